@@ -1,0 +1,21 @@
+"""``svgshade demo``: shade the bundled drawing, to see svgshade work in one command."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from svgshade import demo as library_demo
+
+
+def demo(
+    output: Annotated[Path, typer.Option("-o", "--output", help="Folder for the demo's files (created).")] = Path(
+        "svgshade-demo"
+    ),
+) -> None:
+    """Shade the bundled drawing and say where the result went."""
+    result = library_demo.run(output)
+    typer.echo(f"input:  {result.source}")
+    typer.echo(f"shaded: {result.shaded}")

@@ -1,0 +1,84 @@
+"""The ``svgshade`` command: typer app, error reporting, exit codes.
+
+Exit codes: 0 done, 1 bad input (one line on stderr, nothing written),
+2 bad usage (typer's own message), 70 a bug in svgshade.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from typing import Annotated, Optional
+
+import typer
+
+import svgshade
+
+from .demo import demo
+from .shade import shade
+
+app = typer.Typer(
+    name="svgshade",
+    help="2D cel shading for SVG line drawings: shades from one click, no 3D model.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    pretty_exceptions_show_locals=False,
+)
+app.command()(shade)
+app.command()(demo)
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"svgshade {svgshade.__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(
+    version: Annotated[
+        Optional[bool], typer.Option("--version", callback=_version, is_eager=True, help="Print the version and exit.")
+    ] = None,
+) -> None:
+    """svgshade: shades and self-shadows for SVG line drawings (Hudon et al., 2018)."""
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the app; input errors become one line on stderr and exit status 1."""
+    try:
+        result = app(args=argv, prog_name="svgshade", standalone_mode=False)
+    except svgshade.InputError as exc:
+        print(f"svgshade: error: {exc}", file=sys.stderr)
+        return 1
+    except typer.Exit as exc:
+        return exc.exit_code
+    except typer.Abort:
+        print("svgshade: aborted", file=sys.stderr)
+        return 130
+    except KeyboardInterrupt:
+        print("svgshade: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:  # click's usage errors arrive here too
+        usage = _usage_error(exc)
+        if usage is not None:
+            return usage
+        if os.environ.get("SVGSHADE_DEBUG"):
+            raise
+        print(f"svgshade: internal error: {type(exc).__name__}: {exc} (set SVGSHADE_DEBUG=1 for details)", file=sys.stderr)
+        return 70
+    return result if isinstance(result, int) else 0
+
+
+def _usage_error(exc: Exception) -> int | None:
+    """Print a click usage error the way click would, and return its exit code."""
+    show = getattr(exc, "show", None)
+    code = getattr(exc, "exit_code", None)
+    if callable(show) and isinstance(code, int):
+        show(file=sys.stderr)
+        return code
+    return None
+
+
+if __name__ == "__main__":
+    sys.exit(main())

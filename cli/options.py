@@ -1,0 +1,41 @@
+"""Parsers for the option values the commands share (X,Y pairs, lights, colours)."""
+
+from __future__ import annotations
+
+import math
+
+import typer
+
+from svgshade import PointLight, Sun
+from svgshade.errors import InputError
+from svgshade.light import Light
+
+
+def numbers(text: str, count: int, what: str) -> tuple[float, ...]:
+    """Parse ``count`` comma-separated finite numbers, or raise a usage error."""
+    parts = [p.strip() for p in text.split(",")]
+    try:
+        values = tuple(float(p) for p in parts)
+    except ValueError:
+        values = ()
+    if len(values) != count or not all(math.isfinite(v) for v in values):
+        example = ",".join(["10", "20", "300"][:count])
+        raise typer.BadParameter(f"{what} is {count} numbers like {example}, got '{text}'")
+    return values
+
+
+def point(text: str) -> tuple[float, float]:
+    x, y = numbers(text, 2, "a point")
+    return (x, y)
+
+
+def light(light_text: str | None, sun_text: str | None) -> Light:
+    """The one light given by ``--light X,Y,Z`` or ``--sun AZ,EL``."""
+    if (light_text is None) == (sun_text is None):
+        raise typer.BadParameter("give exactly one of --light X,Y,Z or --sun AZ,EL", param_hint="--light/--sun")
+    try:
+        if light_text is not None:
+            return PointLight(*numbers(light_text, 3, "--light"))
+        return Sun(*numbers(sun_text, 2, "--sun"))
+    except InputError as exc:
+        raise typer.BadParameter(str(exc)) from None

@@ -1,0 +1,405 @@
+"""Shade construction, section 4.2 of Hudon et al. (2018), as ``paper-notes.md`` reads it.
+
+From a click P inside a closed :class:`~svgshade.geometry.Area`:
+
+1. The chord through P along the light's travel direction ``d`` meets the
+   area's walls at the far neighbour N_f (along +d) and the near neighbour N_n
+   (along -d). Eq. 1 puts the shade border point on it:
+   ``S = N_f + (1 - cos theta) (N_n - N_f) / 2`` (Eq. 3 swaps N_f and N_n for
+   concave shapes, and Eq. 4 then pulls S toward the chord middle).
+2. The walk goes both ways from S(0): first perpendicular to ``d``, then along
+   the last two accepted points, with the search interval I = local width / 10.
+3. A step is refused by the *intersection* criterion (the step crosses a wall,
+   or a ray from the new search point escapes), the *discontinuity* criterion
+   (consecutive far neighbours jump: per unit of step, more than beta = 3
+   times the previous jump) and *head to tail* (the new segment crosses the
+   line). A refused step halves I; below the area's pixel that direction ends.
+4. The points are smoothed by the normalised 1D bilateral filter of Eq. 2
+   (end points kept), and the shade is closed on the far neighbours (near ones
+   for concave shades), clipped to the area so it never leaves it nor paints
+   over ink.
+
+Choices the paper leaves open, fixed here:
+
+* theta is taken at the chord's middle, so S does not depend on where along
+  the chord the search point lies (a point light's theta varies across it).
+* The area's pixel is 1/200 of the square root of its area (see
+  :data:`~svgshade.geometry.PIXEL_PER_ROOT_AREA`): the minimum interval is one
+  pixel and sigma_1 eleven, whatever the drawing's units.
+* Where a direction ends on the intersection criterion, the line is carried
+  the last short way to the outline along its own direction, so the shade
+  meets the outline instead of stopping a pixel short of it.
+* Every walk is bounded: at most :data:`MAX_POINTS` points a direction and
+  :data:`MAX_TRIES` chord evaluations a line.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+import shapely
+from shapely.geometry import Polygon
+from shapely.geometry.base import BaseGeometry
+
+from .drawing import Drawing
+from .errors import InputError
+from .geometry import DETAIL_FRACTION, Area, InkMap, segments_cross
+from .light import Light, PointLight, Sun
+
+BETA = 3.0  # discontinuity ratio (section 4.2.2)
+SIGMA_1 = 11.0  # bilateral filter, in area pixels (section 4.2.3)
+SIGMA_2 = 7.0  # bilateral filter, in point indices
+ETA = 2  # half window of the filter
+INTERVAL_DIVISOR = 10.0  # I = local width / 10
+GAMMA = 0.1  # concave accentuation (Eq. 4)
+ZETA = 0.05
+#: A jump ratio below this is not trusted as the base of the discontinuity test
+#: (a far neighbour moving less than half a step along an almost parallel wall).
+JUMP_FLOOR = 0.5
+MAX_POINTS = 2000
+MAX_TRIES = 20000
+
+
+@dataclass(frozen=True)
+class Chord:
+    """One construction: search point, far and near neighbours, shade point, direction."""
+
+    search: np.ndarray
+    far: np.ndarray
+    near: np.ndarray
+    shade: np.ndarray
+    direction: np.ndarray
+
+    @property
+    def width(self) -> float:
+        return float(math.hypot(*(self.far - self.near)))
+
+
+@dataclass(frozen=True, eq=False)
+class Shade:
+    """A shade line and the shade area it closes, in root user units.
+
+    ``points`` (n, 2) are the filtered shade border points in order along the
+    line; ``raw_points``, ``far``, ``near`` and ``search`` (each (n, 2)) are
+    the construction points of section 4.2 (propagation and shadows use them).
+    ``geometry`` is the shade area (a shapely Polygon or MultiPolygon, maybe
+    empty), inside ``area`` and free of ink. ``stops`` says why each end of the
+    line stopped.
+    """
+
+    name: str
+    seed: tuple[float, float]
+    light: Light
+    concave: bool
+    points: np.ndarray
+    raw_points: np.ndarray
+    far: np.ndarray
+    near: np.ndarray
+    search: np.ndarray
+    geometry: BaseGeometry
+    area: Area
+    stops: tuple[str, str]
+    tries: int = field(default=0)
+
+    @property
+    def widths(self) -> np.ndarray:
+        """Omega of section 5.2: the chord width ||N_f - N_n|| at each point, (n,)."""
+        return np.hypot(*(self.far - self.near).T)
+
+    @property
+    def fraction(self) -> float:
+        """The share of the clicked area the shade covers (0..1)."""
+        total = self.area.polygon.area
+        return float(self.geometry.area / total) if total > 0 else 0.0
+
+
+class _Walker:
+    """One shade line's construction state; see the module docstring."""
+
+    def __init__(self, area: Area, light: Light, concave: bool) -> None:
+        self.area = area
+        self.walls = area.walls
+        self.light = light
+        self.concave = concave
+        self.tries = 0
+        self.sun_dir = light.direction if isinstance(light, Sun) else None
+        self.sun_k = (1.0 - math.cos(light.theta)) / 2.0 if isinstance(light, Sun) else None
+
+    def _direction(self, p: np.ndarray) -> np.ndarray | None:
+        if self.sun_dir is not None:
+            return self.sun_dir
+        vx, vy = self.light.x - p[0], self.light.y - p[1]
+        dist = math.hypot(vx, vy)
+        if dist == 0.0:
+            return None  # the light stands right above p: no azimuth, no chord
+        return np.array([-vx / dist, -vy / dist])
+
+    def _k(self, p: np.ndarray) -> float:
+        """(1 - cos theta) / 2 at canvas point p."""
+        if self.sun_k is not None:
+            return self.sun_k
+        dist = math.hypot(self.light.x - p[0], self.light.y - p[1])
+        return (1.0 - math.cos(math.atan2(dist, self.light.z))) / 2.0
+
+    def chord(self, p: np.ndarray) -> Chord | None:
+        """The construction at search point p, or None when p is not enclosed."""
+        self.tries += 1
+        d = self._direction(p)
+        if d is None:
+            return None
+        hit = self.walls.chord(p, d)
+        if hit is None:
+            return None
+        far = p + hit[0] * d
+        near = p - hit[1] * d
+        k = self._k((far + near) / 2.0)
+        if self.concave:
+            shade = near + k * (far - near)  # Eq. 3
+        else:
+            shade = far + k * (near - far)  # Eq. 1
+        return Chord(search=p, far=far, near=near, shade=shade, direction=d)
+
+    def walk(self, start: Chord, sign: float, other: list[Chord]) -> tuple[list[Chord], str]:
+        """Accepted chords from ``start`` (excluded) in one direction, and why it stopped."""
+        pixel = self.area.pixel
+        line: list[Chord] = []
+        interval = start.width / INTERVAL_DIVISOR
+        last_jump: float | None = None
+        reason = "outline"
+        while True:
+            if len(line) >= MAX_POINTS or self.tries >= MAX_TRIES:
+                return line, "limit"
+            if interval < pixel:
+                return line, reason
+            prev = line[-1] if line else start
+            if len(line) == 0:
+                d = start.direction
+                heading = sign * np.array([-d[1], d[0]])
+            else:
+                before = line[-2] if len(line) >= 2 else start
+                step = prev.shade - before.shade
+                norm = math.hypot(*step)
+                heading = step / norm if norm > 0 else sign * np.array([-prev.direction[1], prev.direction[0]])
+            p = prev.shade + interval * heading
+            refused = None
+            if self.walls.crosses(prev.shade, p):
+                refused = "outline"
+            else:
+                c = self.chord(p)
+                if c is None:
+                    refused = "outline"
+                else:
+                    jump = math.hypot(*(c.far - prev.far)) / interval
+                    if last_jump is not None and jump > BETA * max(last_jump, JUMP_FLOOR):
+                        refused = "discontinuity"
+                    elif self._head_to_tail(prev.shade, c.shade, start, line, other):
+                        refused = "head-to-tail"
+            if refused is not None:
+                reason = refused
+                interval /= 2.0
+                continue
+            line.append(c)
+            last_jump = jump
+            interval = c.width / INTERVAL_DIVISOR
+            reason = "outline"
+
+    @staticmethod
+    def _head_to_tail(a: np.ndarray, b: np.ndarray, start: Chord, line: list[Chord], other: list[Chord]) -> bool:
+        """Whether segment a-b crosses the line built so far (both directions)."""
+        pts = [c.shade for c in reversed(other)] + [start.shade] + [c.shade for c in line]
+        if len(pts) < 3:
+            return False
+        arr = np.array(pts)
+        # The last segment ends at a (it shares that point): leave it out.
+        return segments_cross(a, b, arr[:-2], arr[1:-1])
+
+    def finish(self, line: list[Chord], reason: str, start: Chord) -> list[Chord]:
+        """Carry an end that stopped at the outline the last short way onto it."""
+        if reason != "outline":
+            return line
+        last = line[-1] if line else start
+        before = line[-2] if len(line) >= 2 else (start if line else None)
+        if before is None:
+            return line
+        step = last.shade - before.shade
+        norm = math.hypot(*step)
+        if norm == 0:
+            return line
+        heading = step / norm
+        reach = self.walls.first_hit(last.shade, heading)
+        if reach is None or reach > 4.0 * max(self.area.pixel, norm):
+            return line
+        end = last.shade + reach * heading
+        return line + [Chord(search=end, far=end, near=end, shade=end, direction=last.direction)]
+
+
+def _weighted_mean(points: np.ndarray, pixel: float) -> np.ndarray:
+    """Eq. 2 read as paper-notes.md does: a normalised weighted mean over k = i-eta..i+eta,
+    ``w(i,k) = exp(-||S(i)-S(k)|| / sigma_1^2 - |i-k| / sigma_2^2)``, distances in area
+    pixels (so the filter is scale invariant); end points kept."""
+    n = len(points)
+    offsets = np.arange(-ETA, ETA + 1)
+    idx = np.arange(n)[:, None] + offsets[None, :]
+    valid = (idx >= 0) & (idx < n)
+    idx = np.clip(idx, 0, n - 1)
+    neighbours = points[idx]  # (n, 2 eta + 1, 2)
+    dist = np.hypot(*(neighbours - points[:, None, :]).transpose(2, 0, 1)) / pixel
+    w = np.exp(-dist / SIGMA_1**2 - np.abs(offsets)[None, :] / SIGMA_2**2) * valid
+    out = (w[:, :, None] * neighbours).sum(axis=1) / w.sum(axis=1)[:, None]
+    out[0], out[-1] = points[0], points[-1]
+    return out
+
+
+def bilateral_filter(points: np.ndarray, pixel: float) -> np.ndarray:
+    """The bilateral filter of section 4.2.3 on the shade points (n, 2), end points kept.
+
+    Applied as Tukey's *twicing* of Eq. 2's weighted mean F: ``2 F(S) - F(F(S))``.
+    The mean alone pulls every point toward its centre of curvature by about
+    s^2 / rho (s the spacing, rho the radius of curvature): at the paper's
+    spacing of a tenth of the width, a disc's shade comes out 10-15% larger
+    than Eq. 1 says. Twicing cancels that bias to first order and still
+    halves point jitter (the "small discontinuities" the filter is for).
+    """
+    if len(points) < 3:
+        return points.copy()
+    once = _weighted_mean(points, pixel)
+    return 2.0 * once - _weighted_mean(once, pixel)
+
+
+def catmull_rom(points: np.ndarray, per_span: int = 8) -> np.ndarray:
+    """Densify an open polyline (n, k) along its uniform Catmull-Rom spline (the curve the
+    writer draws as cubic Beziers), ``per_span`` points a span; ends are kept."""
+    n = len(points)
+    if n < 3:
+        return points.copy()
+    padded = np.concatenate([2 * points[:1] - points[1:2], points, 2 * points[-1:] - points[-2:-1]])
+    p0, p1, p2, p3 = padded[:-3], padded[1:-2], padded[2:-1], padded[3:]
+    t = np.linspace(0.0, 1.0, per_span, endpoint=False)[None, :, None]
+    c1 = p1 + (p2 - p0) / 6.0
+    c2 = p2 - (p3 - p1) / 6.0
+    u = 1.0 - t
+    a, b, c, d = (x[:, None, :] for x in (p1, c1, c2, p2))
+    spans = u**3 * a + 3 * u * u * t * b + 3 * u * t * t * c + t**3 * d
+    return np.concatenate([spans.reshape(-1, points.shape[1]), points[-1:]])
+
+
+def concave_accentuation(shade: np.ndarray, far: np.ndarray, near: np.ndarray) -> np.ndarray:
+    """Eq. 4: move each S toward the chord middle by (zeta + gamma (1 - t / M_T)) ||S - B||."""
+    middle = (far + near) / 2.0
+    thickness = np.hypot(*(near - shade).T)
+    top = thickness.max() if len(thickness) else 0.0
+    rel = thickness / top if top > 0 else np.zeros_like(thickness)
+    pull = ZETA + GAMMA * (1.0 - rel)  # fraction of ||S - B|| to travel
+    return shade + pull[:, None] * (middle - shade)
+
+
+def _close(shade: np.ndarray, side: np.ndarray, dirs: np.ndarray, push: np.ndarray, area: Area) -> BaseGeometry:
+    """The area between the shade line and the closing side, clipped to the area.
+
+    The closing side is pushed a little past the outline (``push`` (n,) along
+    ``dirs`` (n, 2)) so that, clipped by the exact area, the shade follows the
+    outline itself rather than the chords between sampled neighbours.
+    """
+    if len(shade) < 2:
+        return Polygon()
+    shade = catmull_rom(shade)
+    side = catmull_rom(side)
+    dirs = catmull_rom(dirs)
+    push = catmull_rom(push[:, None])[:, 0]
+    core = shapely.make_valid(Polygon(np.concatenate([shade, side[::-1]])))
+    pushed = shapely.make_valid(Polygon(np.concatenate([shade, (side + push[:, None] * dirs)[::-1]])))
+    clipped = pushed.union(core).intersection(area.polygon)
+    keep = [g for g in getattr(clipped, "geoms", [clipped]) if g.geom_type == "Polygon" and g.intersection(core).area > 0]
+    if not keep:
+        return Polygon()
+    return shapely.union_all(keep) if len(keep) > 1 else keep[0]
+
+
+def build_shade(
+    drawing: Drawing,
+    light: Light,
+    seed: Sequence[float],
+    *,
+    name: str = "shade",
+    concave: bool = False,
+    layers: Sequence[str] | None = None,
+    invisible_layer: str = "invisible",
+    detail_fraction: float = DETAIL_FRACTION,
+) -> Shade:
+    """Build the shade of the closed area around ``seed`` (x, y) under ``light``.
+
+    ``layers`` limits the strokes that bound the shade to those layers (all when
+    ``None``). Raises :class:`~svgshade.errors.SeedError` when the seed is not
+    inside a closed area.
+    """
+    if len(seed) != 2:
+        raise InputError(f"a seed is two numbers, got {tuple(seed)}")
+    for label in layers or ():
+        if not drawing.has_layer(label):
+            known = ", ".join(repr(l) for l in drawing.layer_labels) or "none"
+            raise InputError(f"no layer labelled '{label}' (layers: {known})", drawing.source)
+    inkmap = InkMap.of(drawing, layers, invisible_layer)
+    area = inkmap.area_at(seed, detail_fraction)
+    return shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect)
+
+
+def shade_in_area(
+    area: Area,
+    light: Light,
+    *,
+    name: str = "shade",
+    concave: bool = False,
+    protect: BaseGeometry | None = None,
+) -> Shade:
+    """The shade construction of section 4.2 inside an already found area."""
+    seed = np.array(area.seed, dtype=float)
+    walker = _Walker(area, light, concave)
+    start = walker.chord(seed)
+    empty = np.zeros((0, 2))
+    if start is None:
+        # A point light straight above the seed has no azimuth: no shade here.
+        return Shade(name, area.seed, light, concave, empty, empty, empty, empty, empty, Polygon(), area, ("light", "light"))
+    if isinstance(light, Sun) and light.theta == 0.0:
+        return Shade(name, area.seed, light, concave, empty, empty, empty, empty, empty, Polygon(), area, ("facing", "facing"))
+    plus, plus_reason = walker.walk(start, +1.0, [])
+    minus, minus_reason = walker.walk(start, -1.0, plus)
+    plus = walker.finish(plus, plus_reason, start)
+    minus = walker.finish(minus, minus_reason, start)
+    chords = minus[::-1] + [start] + plus
+    raw = np.array([c.shade for c in chords])
+    far = np.array([c.far for c in chords])
+    near = np.array([c.near for c in chords])
+    search = np.array([c.search for c in chords])
+    dirs = np.array([c.direction for c in chords])
+    points = raw
+    if concave:
+        points = concave_accentuation(points, far, near)
+    points = bilateral_filter(points, area.pixel)
+    widths = np.hypot(*(far - near).T)
+    push = np.maximum(0.25 * widths, 4 * area.pixel)
+    if concave:
+        geometry = _close(points, near, -dirs, push, area)
+    else:
+        geometry = _close(points, far, dirs, push, area)
+    if protect is not None and not geometry.is_empty:
+        geometry = geometry.difference(protect)
+    for arr in (points, raw, far, near, search):
+        arr.setflags(write=False)
+    return Shade(
+        name=name,
+        seed=area.seed,
+        light=light,
+        concave=concave,
+        points=points,
+        raw_points=raw,
+        far=far,
+        near=near,
+        search=search,
+        geometry=geometry,
+        area=area,
+        stops=(minus_reason, plus_reason),
+        tries=walker.tries,
+    )

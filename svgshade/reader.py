@@ -1,0 +1,212 @@
+"""Read an SVG file into a :class:`~svgshade.drawing.Drawing`.
+
+lxml (through :mod:`svgshade.safexml`) parses the file once, safely; that tree
+is kept untouched for the writer. A working copy, annotated with where each
+element came from (its line, its Inkscape layer), is handed to svgelements,
+which resolves ``<use>``, CSS, transforms and units. Its px output is mapped
+back to the root user units with the inverse of the viewBox transform.
+"""
+
+from __future__ import annotations
+
+import copy
+import io
+import math
+from pathlib import Path
+
+import numpy as np
+import svgelements as se
+from lxml import etree
+
+from .drawing import Drawing, Shape
+from .errors import InputError
+from .geometry import cubic_points, drawing_tolerance, quadratic_points
+from .safexml import DEFAULT_MAX_BYTES, INKSCAPE_NS, parse_svg_bytes, read_limited
+
+# Private attributes on the working copy; svgelements copies attributes down
+# to every descendant (and into <use> clones), which is exactly the inheritance we want.
+_LINE = "svgshade-line"
+_LAYER = "svgshade-layer"
+
+_GROUPMODE = f"{{{INKSCAPE_NS}}}groupmode"
+_LABEL = f"{{{INKSCAPE_NS}}}label"
+
+
+def layer_label(element: etree._Element) -> str | None:
+    """The label of an Inkscape layer ``<g>`` (its id when unlabelled), else ``None``."""
+    if element.get(_GROUPMODE) != "layer":
+        return None
+    return element.get(_LABEL) or element.get("id") or ""
+
+
+def _annotate(root: etree._Element) -> list[tuple[str, ...]]:
+    """Mark the working copy for svgelements; return the layer label chains by index."""
+    chains: list[tuple[str, ...]] = []
+    # A Shading layer from an earlier run is output, not drawing: it must not bound shades.
+    for old in root.xpath("//*[@id=$id]", id="svgshade-shading"):
+        old.getparent().remove(old)
+
+    def walk(element: etree._Element, chain: tuple[str, ...]) -> None:
+        for child in element:
+            if not isinstance(child.tag, str):
+                continue  # comments, processing instructions
+            child.set(_LINE, str(child.sourceline or 0))
+            label = layer_label(child)
+            inner = chain
+            if label is not None:
+                inner = chain + (label,)
+                chains.append(inner)
+                child.set(_LAYER, str(len(chains) - 1))
+            if etree.QName(child).localname == "path" and child.get("d") is None:
+                child.set("d", "")  # svgelements 1.9.6 raises TypeError on a path without d
+            walk(child, inner)
+
+    walk(root, ())
+    return chains
+
+
+def _viewbox(root: etree._Element, svg: se.SVG) -> tuple[float, float, float, float]:
+    raw = root.get("viewBox")
+    if raw:
+        try:
+            nums = [float(v) for v in raw.replace(",", " ").split()]
+        except ValueError:
+            nums = []
+        if len(nums) == 4 and all(math.isfinite(v) for v in nums) and nums[2] > 0 and nums[3] > 0:
+            return tuple(nums)  # type: ignore[return-value]
+    w, h = svg.width, svg.height
+    if isinstance(w, (int, float)) and isinstance(h, (int, float)) and w > 0 and h > 0:
+        return (0.0, 0.0, float(w), float(h))
+    return (0.0, 0.0, 0.0, 0.0)  # sized from the content below
+
+
+def _paint(raw: str | None, color: se.Color | None) -> str | None:
+    """Normalise a fill or stroke: '#rrggbb', 'url(#id)', or None for no paint."""
+    if raw is not None and raw.strip().startswith("url("):
+        return raw.strip().split(")")[0] + ")"
+    if color is None or color.value is None or color.alpha == 0:
+        return None
+    return color.hexrgb.lower()
+
+
+def _flatten(path: se.Path, tolerance_px: float) -> tuple[list[np.ndarray], list[bool]]:
+    """Flatten an svgelements path (px) into subpaths of points and their closed flags."""
+    subpaths: list[list[np.ndarray]] = []
+    closed: list[bool] = []
+    current: list[np.ndarray] | None = None
+    for seg in path:
+        if isinstance(seg, se.Move):
+            current = [np.array([[seg.end.x, seg.end.y]])]
+            subpaths.append(current)
+            closed.append(False)
+            continue
+        if current is None:  # svgelements always starts with a Move; be safe anyway
+            start = seg.start if seg.start is not None else seg.end
+            current = [np.array([[start.x, start.y]])]
+            subpaths.append(current)
+            closed.append(False)
+        if isinstance(seg, se.Close):
+            closed[-1] = True
+            current = None
+        elif isinstance(seg, se.Line):
+            current.append(np.array([[seg.end.x, seg.end.y]]))
+        elif isinstance(seg, se.CubicBezier):
+            p = np.array([[q.x, q.y] for q in (seg.start, seg.control1, seg.control2, seg.end)])
+            current.append(cubic_points(p, tolerance_px))
+        elif isinstance(seg, se.QuadraticBezier):
+            p = np.array([[q.x, q.y] for q in (seg.start, seg.control, seg.end)])
+            current.append(quadratic_points(p, tolerance_px))
+        elif isinstance(seg, se.Arc):
+            for cubic in seg.as_cubic_curves():
+                p = np.array([[q.x, q.y] for q in (cubic.start, cubic.control1, cubic.control2, cubic.end)])
+                current.append(cubic_points(p, tolerance_px))
+    return [np.concatenate(parts) for parts in subpaths], closed
+
+
+def read_svg(path: str | Path, *, max_bytes: int = DEFAULT_MAX_BYTES) -> Drawing:
+    """Read and flatten an SVG file; raise :class:`InputError` naming the place on bad input."""
+    path = Path(path)
+    tree = parse_svg_bytes(read_limited(path, max_bytes), path)
+    return drawing_from_tree(tree, path)
+
+
+def drawing_from_tree(tree: etree._ElementTree, source: Path | None = None) -> Drawing:
+    """Flatten an already parsed (safe) SVG tree."""
+    work = copy.deepcopy(tree.getroot())
+    chains = _annotate(work)
+    try:
+        svg = se.SVG.parse(io.BytesIO(etree.tostring(work)), reify=True, ppi=96.0, parse_display_none=True)
+    except Exception as exc:  # svgelements raises bare errors on odd input
+        raise InputError(f"cannot read the SVG: {type(exc).__name__} {exc}".strip(), source) from None
+
+    to_user = ~se.Matrix(svg.viewbox_transform) if getattr(svg, "viewbox_transform", None) else se.Matrix()
+    scale = math.sqrt(abs(to_user.a * to_user.d - to_user.b * to_user.c)) or 1.0
+    viewbox = _viewbox(tree.getroot(), svg)
+    if viewbox[2] <= 0:
+        viewbox = (0.0, 0.0, 1000.0, 1000.0)  # no size at all: tolerance from a nominal canvas
+    tolerance = drawing_tolerance(viewbox)
+    m = np.array([[to_user.a, to_user.c], [to_user.b, to_user.d]])
+    offset = np.array([to_user.e, to_user.f])
+
+    shapes: list[Shape] = []
+    for element in svg.elements():
+        if not isinstance(element, se.Shape) or isinstance(element, se.Group):
+            continue
+        values = element.values
+        line = int(values.get(_LINE, 0)) or None
+        try:
+            flat, closed = _flatten(se.Path(element), tolerance / scale)
+        except (ValueError, ZeroDivisionError, TypeError, OverflowError) as exc:
+            raise InputError(f"cannot read <{element.__class__.__name__.lower()}>: {exc}", source, line) from None
+        subpaths = tuple(p @ m.T + offset for p in flat)
+        for p in subpaths:
+            if not np.all(np.isfinite(p)) or (len(p) and np.abs(p).max() > 1e12):
+                raise InputError(
+                    f"<{_tag(element)}> has coordinates that are not finite numbers (NaN, infinite or huge)",
+                    source,
+                    line,
+                )
+        layer_index = values.get(_LAYER)
+        visibility = str(values.get("visibility", "visible")).strip()
+        display = str(values.get("display", "inline")).strip()
+        opacity = _float(values.get("opacity"), 1.0)
+        shapes.append(
+            Shape(
+                tag=_tag(element),
+                element_id=values.get("id"),
+                line=line,
+                layer=chains[int(layer_index)] if layer_index is not None else (),
+                hidden=display == "none" or visibility in ("hidden", "collapse") or opacity <= 0.0,
+                fill=_paint(values.get("fill"), element.fill),
+                stroke=_paint(values.get("stroke"), element.stroke),
+                stroke_width=float(element.stroke_width or 0.0) * scale if element.stroke is not None else 0.0,
+                linecap=str(values.get("stroke-linecap", "butt")).strip(),
+                linejoin=str(values.get("stroke-linejoin", "miter")).strip(),
+                miterlimit=_float(values.get("stroke-miterlimit"), 4.0),
+                subpaths=subpaths,
+                closed=tuple(closed),
+            )
+        )
+    labels = tuple(dict.fromkeys(label for chain in chains for label in chain))
+    return Drawing(
+        source=source,
+        document=tree,
+        viewbox=viewbox,
+        tolerance=tolerance,
+        shapes=tuple(shapes),
+        layer_labels=labels,
+    )
+
+
+def _tag(element: se.SVGElement) -> str:
+    return {"SimpleLine": "line", "Polyline": "polyline", "Polygon": "polygon"}.get(
+        type(element).__name__, type(element).__name__.lower()
+    )
+
+
+def _float(raw: object, default: float) -> float:
+    try:
+        value = float(str(raw).strip()) if raw is not None else default
+    except ValueError:
+        return default
+    return value if math.isfinite(value) else default

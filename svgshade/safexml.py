@@ -1,0 +1,111 @@
+"""The one place svgshade parses XML.
+
+Every SVG and every file we read back goes through :func:`parse_svg_bytes`, so
+the hardening lives here and nowhere else:
+
+* ``resolve_entities=False`` and ``load_dtd=False``: entity references are never
+  expanded and no DTD is ever read, so neither entity bombs nor local-file leaks
+  through external entities can happen.
+* ``no_network=True``: libxml2 never opens a URL (a DOCTYPE with a public
+  identifier is common in Illustrator exports and is simply ignored).
+* ``huge_tree=False``: libxml2's own limits on depth and text size stay on.
+
+A document that *declares* entities, or uses entity references, is refused
+with one clear line instead of being half-read: its meaning depends on text we
+will not expand.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from lxml import etree
+
+from .errors import InputError
+
+SVG_NS = "http://www.w3.org/2000/svg"
+XLINK_NS = "http://www.w3.org/1999/xlink"
+INKSCAPE_NS = "http://www.inkscape.org/namespaces/inkscape"
+SODIPODI_NS = "http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd"
+
+#: Files larger than this are refused unless the caller raises the limit.
+DEFAULT_MAX_BYTES = 64 * 1024 * 1024
+
+
+def _parser() -> etree.XMLParser:
+    # A new parser per call: lxml parsers keep error logs and are not thread safe.
+    return etree.XMLParser(
+        resolve_entities=False,
+        load_dtd=False,
+        no_network=True,
+        huge_tree=False,
+        remove_comments=False,
+        remove_pis=False,
+    )
+
+
+def read_limited(path: str | Path, max_bytes: int = DEFAULT_MAX_BYTES) -> bytes:
+    """Read a whole file, refusing missing, unreadable, empty and oversized ones."""
+    path = Path(path)
+    try:
+        size = path.stat().st_size
+        if path.is_dir():
+            raise InputError("is a folder, not a file", path)
+        if size > max_bytes:
+            raise InputError(
+                f"file is {size} bytes, over the limit of {max_bytes} bytes "
+                "(raise it with --max-bytes)",
+                path,
+            )
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise InputError("no such file", path) from None
+    except PermissionError:
+        raise InputError("permission denied", path) from None
+    except IsADirectoryError:
+        raise InputError("is a folder, not a file", path) from None
+    except OSError as exc:
+        raise InputError(f"cannot read: {exc.strerror or exc}", path) from None
+    if not data.strip():
+        raise InputError("empty file", path)
+    return data
+
+
+def parse_svg_bytes(data: bytes, source: str | Path) -> etree._ElementTree:
+    """Parse SVG bytes safely; raise :class:`InputError` naming the place on any problem.
+
+    Returns the lxml tree exactly as written (comments, namespaces, ids kept).
+    """
+    if b"\x00" in data[:4096] and not data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise InputError("not an SVG file (binary data)", source)
+    try:
+        tree = etree.ElementTree(etree.fromstring(data, _parser()))
+    except etree.XMLSyntaxError as exc:
+        line, column = exc.position if exc.position else (exc.lineno, None)
+        message = (exc.msg or "malformed XML").split(", line ")[0]
+        raise InputError(f"malformed XML: {message}", source, line, column) from None
+    except ValueError as exc:  # e.g. a str with an encoding declaration
+        raise InputError(f"malformed XML: {exc}", source) from None
+    docinfo = tree.docinfo
+    dtd = docinfo.internalDTD
+    if dtd is not None and any(True for _ in dtd.iterentities()):
+        name = next(iter(dtd.iterentities())).name
+        raise InputError(
+            f"XML entities are not allowed (the DOCTYPE declares entity '{name}'); "
+            "they are never expanded or fetched",
+            source,
+        )
+    for node in tree.iter(etree.Entity):
+        raise InputError(
+            f"XML entity reference '&{node.name};' is not allowed; entities are never expanded",
+            source,
+            node.sourceline,
+        )
+    root = tree.getroot()
+    if etree.QName(root).localname != "svg" or etree.QName(root).namespace not in (SVG_NS, None):
+        raise InputError(
+            f"not an SVG file (the root element is <{etree.QName(root).localname}>)",
+            source,
+            root.sourceline,
+        )
+    return tree

@@ -1,0 +1,215 @@
+"""Write shades into a copy of the user's SVG, as a new Inkscape layer of cubic Beziers.
+
+The output keeps every original element, attribute, namespace and id; it adds
+(or, on a rerun, replaces) one layer ``<g id="svgshade-shading"
+inkscape:label="Shading">`` on top, holding one
+``<path class="svgshade-shade" data-name="NAME">`` per shade. Layers of
+invisible lines are hidden. Files are written atomically and never over an input.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import os
+import re
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterable, Mapping, Sequence
+
+import numpy as np
+from lxml import etree
+from shapely.geometry.base import BaseGeometry
+
+from .drawing import Drawing
+from .engine import Shade
+from .errors import InputError
+from .reader import layer_label
+from .safexml import INKSCAPE_NS, SVG_NS
+
+SHADING_LAYER_ID = "svgshade-shading"
+SHADING_LAYER_LABEL = "Shading"
+#: A ring vertex turning more than this (degrees) is drawn as a corner.
+CORNER_DEGREES = 40.0
+_HEX = re.compile(r"^#[0-9a-fA-F]{6}$")
+
+
+@dataclass(frozen=True)
+class Paint:
+    """How a shade is filled: a ``#rrggbb`` colour and an opacity in 0..1."""
+
+    color: str = "#1d1a3a"
+    opacity: float = 0.4
+
+    def __post_init__(self) -> None:
+        if not _HEX.match(self.color):
+            raise InputError(f"a colour is '#rrggbb', got '{self.color}'")
+        if not (isinstance(self.opacity, (int, float)) and 0.0 <= self.opacity <= 1.0):
+            raise InputError(f"an opacity is a number from 0 to 1, got {self.opacity}")
+
+    def style(self) -> str:
+        return f"fill:{self.color.lower()};fill-opacity:{self.opacity:g};fill-rule:evenodd;stroke:none"
+
+
+def _decimals(drawing: Drawing) -> int:
+    diag = math.hypot(drawing.viewbox[2], drawing.viewbox[3]) or 1.0
+    return int(min(max(5 - math.ceil(math.log10(diag)), 1), 8))
+
+
+def _fmt(value: float, decimals: int) -> str:
+    text = f"{value:.{decimals}f}".rstrip("0").rstrip(".")
+    return "0" if text in ("-0", "") else text
+
+
+def ring_to_beziers(ring: np.ndarray, decimals: int) -> str:
+    """Path data for a closed ring (n, 2) as cubic Beziers through every vertex.
+
+    Smooth vertices get the tangent of their neighbours (Catmull-Rom, scaled
+    by each segment's own length, so uneven spacing does not overshoot);
+    vertices that turn by more than :data:`CORNER_DEGREES` stay corners.
+    """
+    pts = np.asarray(ring, dtype=float)
+    if len(pts) > 1 and np.allclose(pts[0], pts[-1]):
+        pts = pts[:-1]
+    n = len(pts)
+    if n < 3:
+        return ""
+    nxt = np.roll(pts, -1, axis=0)
+    prv = np.roll(pts, 1, axis=0)
+    out_dir = nxt - pts
+    in_dir = pts - prv
+    seg_len = np.hypot(*out_dir.T)
+
+    def unit(v: np.ndarray) -> np.ndarray:
+        norm = np.hypot(*v.T)[:, None]
+        return np.divide(v, norm, out=np.zeros_like(v), where=norm > 0)
+
+    u_out, u_in = unit(out_dir), unit(in_dir)
+    cos_turn = np.clip((u_out * u_in).sum(axis=1), -1.0, 1.0)
+    corner = cos_turn < math.cos(math.radians(CORNER_DEGREES))
+    smooth_tangent = unit(u_in + u_out)
+    leave = np.where(corner[:, None], u_out, smooth_tangent)  # tangent leaving vertex i
+    arrive = np.where(corner[:, None], u_in, smooth_tangent)  # tangent arriving at vertex i
+    c1 = pts + leave * (seg_len / 3.0)[:, None]
+    c2 = nxt - np.roll(arrive, -1, axis=0) * (seg_len / 3.0)[:, None]
+    f = lambda v: _fmt(v, decimals)  # noqa: E731
+    parts = [f"M{f(pts[0, 0])},{f(pts[0, 1])}"]
+    for a, b, c in zip(c1, c2, nxt):
+        parts.append(f"C{f(a[0])},{f(a[1])} {f(b[0])},{f(b[1])} {f(c[0])},{f(c[1])}")
+    parts.append("Z")
+    return " ".join(parts)
+
+
+def geometry_to_path_data(geometry: BaseGeometry, decimals: int = 3) -> str:
+    """SVG path data (cubic Beziers, even-odd holes) for a shapely (Multi)Polygon."""
+    rings: list[str] = []
+    for polygon in getattr(geometry, "geoms", [geometry]):
+        if polygon.is_empty or polygon.geom_type != "Polygon":
+            continue
+        rings.append(ring_to_beziers(np.asarray(polygon.exterior.coords), decimals))
+        rings.extend(ring_to_beziers(np.asarray(h.coords), decimals) for h in polygon.interiors)
+    return " ".join(r for r in rings if r)
+
+
+def _svg(tag: str) -> str:
+    return f"{{{SVG_NS}}}{tag}"
+
+
+def shaded_document(
+    drawing: Drawing,
+    shades: Sequence[Shade],
+    paint: Paint | Mapping[str, Paint] = Paint(),
+    *,
+    invisible_layer: str = "invisible",
+) -> etree._ElementTree:
+    """A new tree: the drawing's document plus the Shading layer (the input is not touched)."""
+    tree = copy.deepcopy(drawing.document)
+    root = tree.getroot()
+    for old in root.iter(_svg("g")):
+        if old.get("id") == SHADING_LAYER_ID:
+            old.getparent().remove(old)
+            break
+    for g in root.iter(_svg("g")):
+        label = layer_label(g)
+        if label is not None and label.casefold() == invisible_layer.casefold():
+            _hide(g)
+    # Declare the inkscape prefix on the layer itself when the root lacks it,
+    # so lxml does not invent an "ns0:" prefix.
+    nsmap = None if root.nsmap.get("inkscape") == INKSCAPE_NS else {"inkscape": INKSCAPE_NS}
+    layer = etree.SubElement(root, _svg("g"), nsmap=nsmap)
+    layer.set("id", SHADING_LAYER_ID)
+    layer.set(f"{{{INKSCAPE_NS}}}groupmode", "layer")
+    layer.set(f"{{{INKSCAPE_NS}}}label", SHADING_LAYER_LABEL)
+    layer.text, layer.tail = "\n", "\n"
+    decimals = _decimals(drawing)
+    for shade in shades:
+        d = geometry_to_path_data(shade.geometry, decimals)
+        if not d:
+            continue  # an empty shade (light facing the drawing) draws nothing
+        style = paint.get(shade.name, Paint()) if isinstance(paint, Mapping) else paint
+        el = etree.SubElement(layer, _svg("path"))
+        el.set("class", "svgshade-shade")
+        el.set("data-name", shade.name)
+        el.set("style", style.style())
+        el.set("d", d)
+        el.tail = "\n"
+    return tree
+
+
+def _hide(element: etree._Element) -> None:
+    style = element.get("style", "")
+    style = re.sub(r"(^|;)\s*display\s*:[^;]*", r"\1", style).strip(";").strip()
+    element.set("style", (style + ";" if style else "") + "display:none")
+
+
+def serialize(tree: etree._ElementTree) -> bytes:
+    """The document as UTF-8 bytes with an XML declaration."""
+    return etree.tostring(tree, xml_declaration=True, encoding="UTF-8")
+
+
+def atomic_write(path: str | Path, data: bytes, inputs: Iterable[str | Path] = ()) -> Path:
+    """Write ``data`` to ``path`` through a temporary file and a rename.
+
+    Refuses to write over any of ``inputs``; on failure nothing is left behind
+    and an existing ``path`` is unchanged.
+    """
+    path = Path(path)
+    for source in inputs:
+        source = Path(source)
+        if path.resolve() == source.resolve() or (path.exists() and source.exists() and os.path.samefile(path, source)):
+            raise InputError("the output would overwrite an input; choose another output file", path)
+    parent = path.parent if str(path.parent) else Path(".")
+    if not parent.is_dir():
+        raise InputError("the output folder does not exist", parent)
+    if path.is_dir():
+        raise InputError("the output is a folder, not a file", path)
+    fd, tmp = tempfile.mkstemp(dir=parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+    return path
+
+
+def write_svg(
+    drawing: Drawing,
+    shades: Sequence[Shade],
+    path: str | Path,
+    paint: Paint | Mapping[str, Paint] = Paint(),
+    *,
+    invisible_layer: str = "invisible",
+) -> Path:
+    """Write the drawing with its shades to ``path`` (atomically, never over the input)."""
+    tree = shaded_document(drawing, shades, paint, invisible_layer=invisible_layer)
+    inputs = [drawing.source] if drawing.source is not None else []
+    return atomic_write(path, serialize(tree), inputs)
