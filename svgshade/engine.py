@@ -59,6 +59,9 @@ ZETA = 0.05
 #: A jump ratio below this is not trusted as the base of the discontinuity test
 #: (a far neighbour moving less than half a step along an almost parallel wall).
 JUMP_FLOOR = 0.5
+TAUBIN_LAMBDA = 0.5  # bilateral filter as lambda|mu smoothing (see bilateral_filter)
+TAUBIN_MU = -0.53
+TAUBIN_PASSES = 2
 MAX_POINTS = 2000
 MAX_TRIES = 20000
 
@@ -254,19 +257,27 @@ def _weighted_mean(points: np.ndarray, pixel: float) -> np.ndarray:
 
 
 def bilateral_filter(points: np.ndarray, pixel: float) -> np.ndarray:
-    """The bilateral filter of section 4.2.3 on the shade points (n, 2), end points kept.
+    """The light bilateral filter of section 4.2.3 on the shade points (n, 2), ends kept.
 
-    Applied as Tukey's *twicing* of Eq. 2's weighted mean F: ``2 F(S) - F(F(S))``.
-    The mean alone pulls every point toward its centre of curvature by about
-    s^2 / rho (s the spacing, rho the radius of curvature): at the paper's
-    spacing of a tenth of the width, a disc's shade comes out 10-15% larger
-    than Eq. 1 says. Twicing cancels that bias to first order and still
-    halves point jitter (the "small discontinuities" the filter is for).
+    Eq. 2's weighted mean F is applied as Taubin's lambda|mu smoothing
+    (lambda = :data:`TAUBIN_LAMBDA`, mu = :data:`TAUBIN_MU`, :data:`TAUBIN_PASSES`
+    passes): ``S += lambda (F(S) - S)`` then ``S += mu (F(S) - S)``.
+
+    Why not F itself: a weighted mean pulls every point toward its centre of
+    curvature by about s^2 / rho (s the spacing, rho the radius of
+    curvature); at the paper's spacing of a tenth of the width a disc's shade
+    comes out 10-15% larger than Eq. 1 says. Tukey's twicing still leaves
+    2-4% on ellipses. Taubin's pair of steps cancels the shrinkage of smooth
+    curves (the shade keeps Eq. 1 within the flattening error) while still
+    damping point jitter, the "small discontinuities" the filter is for.
     """
+    out = points.copy()
     if len(points) < 3:
-        return points.copy()
-    once = _weighted_mean(points, pixel)
-    return 2.0 * once - _weighted_mean(once, pixel)
+        return out
+    for _ in range(TAUBIN_PASSES):
+        out = out + TAUBIN_LAMBDA * (_weighted_mean(out, pixel) - out)
+        out = out + TAUBIN_MU * (_weighted_mean(out, pixel) - out)
+    return out
 
 
 def catmull_rom(points: np.ndarray, per_span: int = 8) -> np.ndarray:

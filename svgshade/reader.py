@@ -155,7 +155,9 @@ def drawing_from_tree(tree: etree._ElementTree, source: Path | None = None) -> D
         values = element.values
         line = int(values.get(_LINE, 0)) or None
         try:
-            flat, closed = _flatten(se.Path(element), tolerance / scale)
+            path = se.Path(element)
+            path.reify()  # shapes svgelements could not reify (a rotated ellipse) keep a transform
+            flat, closed = _flatten(path, tolerance / scale)
         except (ValueError, ZeroDivisionError, TypeError, OverflowError) as exc:
             raise InputError(f"cannot read <{element.__class__.__name__.lower()}>: {exc}", source, line) from None
         subpaths = tuple(p @ m.T + offset for p in flat)

@@ -1,0 +1,34 @@
+"""Helpers the tests share: tiny SVG builders, Eq. 1, ink masks."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+FIXTURES = Path(__file__).resolve().parent.parent / "fixtures"
+
+SVG_HEAD = (
+    '<svg xmlns="http://www.w3.org/2000/svg" '
+    'xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" '
+    'xmlns:xlink="http://www.w3.org/1999/xlink" {size}>'
+)
+
+
+def svg_text(body: str, viewbox: str = "0 0 200 200", size: str | None = None) -> str:
+    """A complete SVG document around ``body``."""
+    w, h = viewbox.split()[2:]
+    size = size or f'width="{w}" height="{h}"'
+    return SVG_HEAD.format(size=f'{size} viewBox="{viewbox}"') + body + "</svg>"
+
+
+def eq1_fraction(elevation: float) -> float:
+    """(1 - cos theta) / 2 for a sun at this elevation (degrees)."""
+    return (1.0 - math.cos(math.radians(90.0 - elevation))) / 2.0
+
+
+def dark_pixels(rgba: np.ndarray, threshold: int = 60) -> np.ndarray:
+    """Mask of near-black, opaque pixels (the ink of the test drawings)."""
+    rgb = rgba[..., :3].astype(int)
+    return (rgb.max(axis=-1) < threshold) & (rgba[..., 3] > 250)
