@@ -14,20 +14,20 @@ from . import options
 
 
 def shade(
-    input: Annotated[Path, typer.Argument(help="The SVG drawing to shade (never modified).")],
-    output: Annotated[Path, typer.Option("-o", "--output", help="Where to write the shaded SVG.")],
+    input: Annotated[Path, typer.Argument(metavar="IN.svg", help="The SVG drawing to shade (never modified).")],
+    output: Annotated[Path, typer.Option("-o", "--output", metavar="OUT.svg", help="Where to write the shaded SVG.")],
     seed: Annotated[
-        Optional[list[str]], typer.Option("--seed", help="A click X,Y inside an area, in root user units. Repeatable.")
+        Optional[list[str]], typer.Option("--seed", metavar="X,Y", help="A click X,Y inside an area, in root user units. Repeatable.")
     ] = None,
-    light: Annotated[Optional[str], typer.Option("--light", help="A point light X,Y,Z (Z > 0: in front).")] = None,
-    sun: Annotated[Optional[str], typer.Option("--sun", help="A sun AZ,EL in degrees (AZ 0: from the right).")] = None,
-    color: Annotated[str, typer.Option("--color", help="Shade colour, #RRGGBB.")] = svgshade.Paint().color,
+    light: Annotated[Optional[str], typer.Option("--light", metavar="X,Y,Z", help="A point light X,Y,Z (Z > 0: in front).")] = None,
+    sun: Annotated[Optional[str], typer.Option("--sun", metavar="AZ,EL", help="A sun AZ,EL in degrees (AZ 0: from the right).")] = None,
+    color: Annotated[str, typer.Option("--color", metavar="#RRGGBB", help="Shade colour, #RRGGBB.")] = svgshade.Paint().color,
     opacity: Annotated[float, typer.Option("--opacity", min=0.0, max=1.0, help="Shade opacity, 0..1.")] = svgshade.Paint().opacity,
     layer: Annotated[
-        Optional[list[str]], typer.Option("--layer", help="Only strokes of this layer bound the shades. Repeatable.")
+        Optional[list[str]], typer.Option("--layer", metavar="NAME", help="Only strokes of this layer bound the shades. Repeatable.")
     ] = None,
     invisible_layer: Annotated[
-        str, typer.Option("--invisible-layer", help="Layer whose lines bound shades but stay invisible.")
+        str, typer.Option("--invisible-layer", metavar="NAME", help="Layer whose lines bound shades but stay invisible.")
     ] = "invisible",
     max_bytes: Annotated[int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")] = DEFAULT_MAX_BYTES,
 ) -> None:

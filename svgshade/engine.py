@@ -320,13 +320,30 @@ def _close(shade: np.ndarray, side: np.ndarray, dirs: np.ndarray, push: np.ndarr
     side = catmull_rom(side)
     dirs = catmull_rom(dirs)
     push = catmull_rom(push[:, None])[:, 0]
-    core = shapely.make_valid(Polygon(np.concatenate([shade, side[::-1]])))
-    pushed = shapely.make_valid(Polygon(np.concatenate([shade, (side + push[:, None] * dirs)[::-1]])))
-    clipped = pushed.union(core).intersection(area.polygon)
-    keep = [g for g in getattr(clipped, "geoms", [clipped]) if g.geom_type == "Polygon" and g.intersection(core).area > 0]
+    pushed = _valid_polygon(np.concatenate([shade, (side + push[:, None] * dirs)[::-1]]))
+    clipped = pushed.intersection(area.polygon)
+    if clipped.geom_type == "Polygon":
+        return clipped
+    # Pieces of the pushed strip that crossed a thin wall into another part of the
+    # same area are not this shade: keep only pieces overlapping the unpushed one.
+    core = _valid_polygon(np.concatenate([shade, side[::-1]]))
+    floor = 1e-9 * area.polygon.area  # drops the zero-area slivers clipping leaves at the ends
+    keep = [
+        g
+        for g in getattr(clipped, "geoms", [clipped])
+        if g.geom_type == "Polygon" and g.area > floor and g.intersection(core).area > floor
+    ]
     if not keep:
         return Polygon()
     return shapely.union_all(keep) if len(keep) > 1 else keep[0]
+
+
+def _valid_polygon(ring: np.ndarray) -> BaseGeometry:
+    polygon = Polygon(ring)
+    # Pushed ends can cross the line near its tips. The "structure" method
+    # (GEOS >= 3.10) repairs that in a tenth of the time of the default, and
+    # keeps every enclosed part.
+    return polygon if polygon.is_valid else shapely.make_valid(polygon, method="structure")
 
 
 def build_shade(

@@ -14,7 +14,7 @@ background or in an open area.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from typing import Iterable, Sequence
 
 import numpy as np
@@ -251,6 +251,9 @@ class InkMap:
     tree: shapely.STRtree
     protect: BaseGeometry | None
     extent: tuple[float, float, float, float]
+    # Areas found so far, by detail fraction: a click in a known area (the same
+    # area in a light change, propagation candidates) reuses it.
+    known: dict[float, list[Area]] = field(default_factory=dict, repr=False)
 
     @classmethod
     def of(
@@ -317,12 +320,17 @@ class InkMap:
         if not (math.isfinite(sx) and math.isfinite(sy)):
             raise SeedError(f"{where} is not a finite point")
         point = shapely.Point(sx, sy)
+        known = self.known.setdefault(detail_fraction, [])
+        for area in known:
+            if area.polygon.contains(point):
+                return replace(area, seed=(sx, sy))
         if any(self.polygons[i].covers(point) for i in self.tree.query(point)):
             raise SeedError(f"{where} is on a line of the drawing; click inside an area")
         x0, y0, x1, y1 = self.extent
         diag = max(math.hypot(x1 - x0, y1 - y0), self.drawing.tolerance)
         outside = not (x0 < sx < x1 and y0 < sy < y1)
-        half = diag / 16.0
+        # Start small and double: each step unions only the ink near the seed.
+        half = diag / 256.0
         eps = self.drawing.tolerance * 1e-3
         while True:
             window = box(sx - half, sy - half, sx + half, sy + half)
@@ -342,7 +350,9 @@ class InkMap:
                     f"{where} is not inside a closed area (it is on the background, or the area around it is open)"
                 )
             half *= 2.0
-        return make_area((sx, sy), piece, detail_fraction)
+        area = make_area((sx, sy), piece, detail_fraction)
+        known.append(area)
+        return area
 
 
 def make_area(seed: tuple[float, float], polygon: Polygon, detail_fraction: float = DETAIL_FRACTION) -> Area:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import copy
 import io
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -63,6 +64,23 @@ def _annotate(root: etree._Element) -> list[tuple[str, ...]]:
 
     walk(root, ())
     return chains
+
+
+_GEOMETRY_ATTRIBUTES = (
+    "d", "points", "x", "y", "cx", "cy", "r", "rx", "ry", "width", "height",
+    "x1", "y1", "x2", "y2", "transform", "viewBox",
+)  # fmt: skip
+_NOT_A_NUMBER = re.compile(r"(?i)(?<![a-z])(nan|inf(inity)?)(?![a-z])")
+
+
+def _check_numbers(root: etree._Element, source: Path | None) -> None:
+    """Refuse NaN and infinite numbers in geometry (svgelements would silently drop them)."""
+    for element in root.iter(etree.Element):
+        for name in _GEOMETRY_ATTRIBUTES:
+            value = element.get(name)
+            if value is not None and _NOT_A_NUMBER.search(value):
+                tag = etree.QName(element).localname
+                raise InputError(f"<{tag}> {name}=\"{value[:40]}\" is not a finite number", source, element.sourceline)
 
 
 def _viewbox(root: etree._Element, svg: se.SVG) -> tuple[float, float, float, float]:
@@ -132,6 +150,7 @@ def read_svg(path: str | Path, *, max_bytes: int = DEFAULT_MAX_BYTES) -> Drawing
 
 def drawing_from_tree(tree: etree._ElementTree, source: Path | None = None) -> Drawing:
     """Flatten an already parsed (safe) SVG tree."""
+    _check_numbers(tree.getroot(), source)
     work = copy.deepcopy(tree.getroot())
     chains = _annotate(work)
     try:
@@ -181,7 +200,8 @@ def drawing_from_tree(tree: etree._ElementTree, source: Path | None = None) -> D
                 hidden=display == "none" or visibility in ("hidden", "collapse") or opacity <= 0.0,
                 fill=_paint(values.get("fill"), element.fill),
                 stroke=_paint(values.get("stroke"), element.stroke),
-                stroke_width=float(element.stroke_width or 0.0) * scale if element.stroke is not None else 0.0,
+                # implicit_stroke_width carries every transform, also through <use>; stroke_width does not.
+                stroke_width=float(element.implicit_stroke_width or 0.0) * scale if element.stroke is not None else 0.0,
                 linecap=str(values.get("stroke-linecap", "butt")).strip(),
                 linejoin=str(values.get("stroke-linejoin", "miter")).strip(),
                 miterlimit=_float(values.get("stroke-miterlimit"), 4.0),

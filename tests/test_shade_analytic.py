@@ -29,7 +29,7 @@ def drawing_of(tmp_path, body, name="d.svg", **kw):
 
 @pytest.mark.parametrize("body", [DISC, ELLIPSE], ids=["disc", "ellipse"])
 @pytest.mark.parametrize("azimuth", [0, 70, 135, 200, 290])
-@pytest.mark.parametrize("elevation", [15, 30, 45, 55])
+@pytest.mark.parametrize("elevation", [5, 15, 30, 45, 60, 75])
 def test_sun_shade_covers_eq1_fraction_of_a_convex_area(tmp_path, body, azimuth, elevation):
     drawing = drawing_of(tmp_path, body)
     shade = svgshade.build_shade(drawing, svgshade.Sun(azimuth, elevation), (100, 100))

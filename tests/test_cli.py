@@ -1,0 +1,103 @@
+"""The command line: every README example runs, output keeps the input, reference output."""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from lxml import etree
+
+import svgshade
+from svgshade.safexml import parse_svg_bytes
+
+README = Path(__file__).resolve().parent.parent / "README.md"
+INKSCAPE = "http://www.inkscape.org/namespaces/inkscape"
+
+
+def readme_blocks(kind: str) -> list[str]:
+    return re.findall(rf"```{kind}\n(.*?)```", README.read_text(), flags=re.S)
+
+
+CONSOLE = [line[2:] for block in readme_blocks("console") for line in block.splitlines() if line.startswith("$ ")]
+
+
+def split_args(line: str) -> list[str]:
+    import shlex
+
+    words = shlex.split(line)
+    assert words[0] == "svgshade"
+    return words[1:]
+
+
+def test_readme_has_examples():
+    assert len(CONSOLE) >= 3 and readme_blocks("python")
+
+
+def test_every_readme_example_runs(tmp_path, monkeypatch, run):
+    monkeypatch.chdir(tmp_path)
+    for line in CONSOLE:
+        code, out, err = run(*split_args(line))
+        assert code == 0, f"{line}\n{err}"
+    namespace: dict = {}
+    for block in readme_blocks("python"):
+        exec(compile(block, "README.md", "exec"), namespace)  # noqa: S102 - our own README
+    assert (tmp_path / "out" / "head.svg").exists()
+
+
+def test_shaded_output_keeps_every_original_element_and_adds_one_layer(tmp_path, monkeypatch, run):
+    monkeypatch.chdir(tmp_path)
+    run("demo", "-o", "out")
+    code, out, _ = run("shade", "out/snowman.svg", "-o", "o.svg", "--sun", "135,35", "--seed", "120,60", "--seed", "150,200")
+    assert code == 0 and "wrote o.svg (2 shades)" in out
+    source = parse_svg_bytes((tmp_path / "out/snowman.svg").read_bytes(), "in")
+    result = parse_svg_bytes((tmp_path / "o.svg").read_bytes(), "out")
+    layer = result.getroot()[-1]
+    assert layer.get("id") == "svgshade-shading"
+    assert layer.get(f"{{{INKSCAPE}}}label") == "Shading" and layer.get(f"{{{INKSCAPE}}}groupmode") == "layer"
+    paths = layer.findall("{http://www.w3.org/2000/svg}path")
+    assert [p.get("data-name") for p in paths] == ["shade-1", "shade-2"]
+    assert all(p.get("class") == "svgshade-shade" for p in paths)
+    assert all(set(re.sub(r"[-\d.,\s]", "", p.get("d"))) <= {"M", "C", "Z"} for p in paths)
+    # Everything else is exactly the input, as canonical XML.
+    result.getroot().remove(layer)
+    assert etree.tostring(result, method="c14n") == etree.tostring(source, method="c14n")
+
+
+def test_a_root_without_the_inkscape_namespace_gets_no_ns0_prefix(tmp_path, run):
+    src = tmp_path / "plain.svg"
+    src.write_text('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200"><circle cx="100" cy="100" r="60" fill="none" stroke="#000"/></svg>')
+    code, _, err = run("shade", src, "-o", tmp_path / "o.svg", "--sun", "0,45", "--seed", "100,100")
+    assert code == 0, err
+    text = (tmp_path / "o.svg").read_text()
+    assert "ns0:" not in text and 'xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"' in text
+
+
+def test_output_matches_the_stored_reference(tmp_path, run):
+    """Canonical XML against fixtures/expected, numbers compared with a tolerance."""
+    fixtures = Path(__file__).resolve().parent.parent / "fixtures"
+    code, _, err = run(
+        "shade", fixtures / "openmoji/1F600.svg", "-o", tmp_path / "o.svg", "--sun", "135,40", "--seed", "36,20"
+    )
+    assert code == 0, err
+    got = etree.tostring(parse_svg_bytes((tmp_path / "o.svg").read_bytes(), "o"), method="c14n").decode()
+    want = (fixtures / "expected/1F600-shaded.c14n.svg").read_text()
+    number = r"-?\d+(?:\.\d+)?"
+    assert re.sub(number, "#", got) == re.sub(number, "#", want)
+    a = [float(x) for x in re.findall(number, got)]
+    b = [float(x) for x in re.findall(number, want)]
+    assert a == pytest.approx(b, abs=2e-3)
+
+
+def test_version_and_help_from_the_installed_command():
+    exe = Path(sys.executable).with_name("svgshade")
+    out = subprocess.run([exe, "--version"], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == f"svgshade {svgshade.__version__}"
+    help_text = subprocess.run([exe, "shade", "--help"], capture_output=True, text=True, check=True).stdout
+    assert "--seed" in help_text and "--sun" in help_text
+
+
+def test_demo_works_from_package_data(tmp_path, run):
+    code, out, _ = run("demo", "-o", tmp_path / "d")
+    assert code == 0
+    assert (tmp_path / "d" / "snowman-shaded.svg").exists() and "shaded:" in out

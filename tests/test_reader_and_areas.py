@@ -1,0 +1,173 @@
+"""The reader (shapes, transforms, use, units, layers, visibility) and the areas it bounds."""
+
+import math
+
+import numpy as np
+import pytest
+from shapely.geometry import Point
+
+import svgshade
+from svgshade.errors import SeedError
+from svgshade.geometry import InkMap
+
+from helpers import eq1_fraction
+
+SUN = svgshade.Sun(135, 40)
+
+
+def test_every_shape_kind_is_read_in_user_units(write_svg_file):
+    path = write_svg_file(
+        '<path d="M10,10 L40,10 L40,40 Z"/><rect x="50" y="10" width="30" height="20"/>'
+        '<circle cx="100" cy="20" r="10"/><ellipse cx="130" cy="20" rx="10" ry="5"/>'
+        '<line x1="0" y1="60" x2="50" y2="60" stroke="#000"/><polyline points="0,70 20,80 40,70" stroke="#000" fill="none"/>'
+        '<polygon points="60,60 80,60 70,80"/><defs><rect id="r" width="5" height="5"/></defs><use xlink:href="#r" x="150" y="150"/>',
+        viewbox="0 0 100 100",
+        size='width="100mm" height="100mm"',
+    )
+    drawing = svgshade.read_svg(path)
+    tags = [s.tag for s in drawing.shapes]
+    assert tags == ["path", "rect", "circle", "ellipse", "line", "polyline", "polygon", "rect"]
+    # An mm document stays in its own user units, not px.
+    assert np.allclose(drawing.shapes[1].subpaths[0].min(axis=0), (50, 10))
+    assert np.allclose(drawing.shapes[-1].subpaths[0].min(axis=0), (150, 150))  # the <use> clone, moved
+    circle = drawing.shapes[2].subpaths[0]
+    assert np.allclose(np.hypot(*(circle - (100, 20)).T), 10, atol=drawing.tolerance)
+
+
+def test_nested_transforms_and_use_give_the_same_area(write_svg_file, tmp_path):
+    plain = write_svg_file('<circle cx="100" cy="100" r="50" fill="none" stroke="#000" stroke-width="2"/>', "plain.svg")
+    moved = write_svg_file(
+        '<defs><circle id="c" r="25" fill="none" stroke="#000" stroke-width="1"/></defs>'
+        '<g transform="translate(100 100)"><g transform="rotate(33) scale(2)"><use xlink:href="#c"/></g></g>',
+        "moved.svg",
+    )
+    a = svgshade.build_shade(svgshade.read_svg(plain), SUN, (100, 100))
+    b = svgshade.build_shade(svgshade.read_svg(moved), SUN, (100, 100))
+    assert b.area.polygon.area == pytest.approx(a.area.polygon.area, rel=2e-3)
+    assert b.geometry.area == pytest.approx(a.geometry.area, rel=0.01)
+
+
+def test_touching_open_strokes_close_an_area(write_svg_file):
+    # Two open half circles that only meet at their round-capped ends (OpenMoji style).
+    path = write_svg_file(
+        '<g fill="none" stroke="#000" stroke-width="3" stroke-linecap="round">'
+        '<path d="M40,100 A60,60 0 0 1 160,100"/><path d="M160,100 A60,60 0 0 1 40,100"/></g>'
+    )
+    shade = svgshade.build_shade(svgshade.read_svg(path), SUN, (100, 100))
+    assert shade.fraction == pytest.approx(eq1_fraction(40), rel=0.02)
+
+
+def test_a_gap_in_the_outline_is_an_open_area(write_svg_file):
+    path = write_svg_file('<path d="M40,100 A60,60 0 1 1 100,160" fill="none" stroke="#000" stroke-width="2"/>')
+    with pytest.raises(SeedError, match="not inside a closed area"):
+        svgshade.build_shade(svgshade.read_svg(path), SUN, (100, 100))
+
+
+def test_filled_outlines_bound_areas_without_strokes(write_svg_file):
+    # Kenney style: a dark silhouette under a lighter shape; no strokes at all.
+    path = write_svg_file('<circle cx="100" cy="100" r="66" fill="#333"/><circle cx="100" cy="100" r="60" fill="#fc9"/>')
+    shade = svgshade.build_shade(svgshade.read_svg(path), SUN, (100, 100))
+    assert shade.area.polygon.area == pytest.approx(math.pi * 60**2, rel=5e-3)
+    assert shade.fraction == pytest.approx(eq1_fraction(40), rel=0.02)
+
+
+def test_stroke_width_sets_the_area_edge(write_svg_file):
+    path = write_svg_file('<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="10"/>')
+    shade = svgshade.build_shade(svgshade.read_svg(path), SUN, (100, 100))
+    assert shade.area.polygon.area == pytest.approx(math.pi * 55**2, rel=5e-3)
+
+
+def test_hidden_elements_and_layers_do_not_bound(write_svg_file):
+    path = write_svg_file(
+        '<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="2"/>'
+        '<line x1="100" y1="0" x2="100" y2="200" stroke="#000" style="display:none"/>'
+        '<line x1="0" y1="100" x2="200" y2="100" stroke="#000" visibility="hidden"/>'
+        '<g inkscape:groupmode="layer" inkscape:label="Sketch" style="display:none">'
+        '<line x1="0" y1="0" x2="200" y2="200" stroke="#000"/></g>'
+    )
+    shade = svgshade.build_shade(svgshade.read_svg(path), SUN, (120, 80))
+    assert shade.area.polygon.area == pytest.approx(math.pi * 59**2, rel=5e-3)
+
+
+@pytest.mark.parametrize("label, option", [("invisible", None), ("INVISIBLE", None), ("helpers", "helpers")])
+def test_invisible_lines_bound_and_stay_invisible(write_svg_file, tmp_path, label, option):
+    path = write_svg_file(
+        '<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="2"/>'
+        f'<g inkscape:groupmode="layer" inkscape:label="{label}" style="display:none">'
+        '<line x1="100" y1="20" x2="100" y2="180" stroke="#f00"/></g>'
+    )
+    drawing = svgshade.read_svg(path)
+    kwargs = {"invisible_layer": option} if option else {}
+    shade = svgshade.build_shade(drawing, svgshade.Sun(0, 40), (70, 100), **kwargs)
+    # The invisible line splits the disc: the shade fills only the left half's share.
+    assert shade.area.polygon.area == pytest.approx(math.pi * 59**2 / 2, rel=0.01)
+    assert shade.geometry.bounds[2] <= 100 + 1e-6
+    out = svgshade.write_svg(drawing, [shade], tmp_path / "out.svg", **kwargs)
+    layer = svgshade.read_svg(out).document.getroot().xpath(f"//*[@inkscape:label='{label}']", namespaces={"inkscape": "http://www.inkscape.org/namespaces/inkscape"})[0]
+    assert "display:none" in layer.get("style")
+
+
+def test_visible_invisible_layer_is_hidden_in_the_output(write_svg_file, tmp_path):
+    path = write_svg_file(
+        '<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="2"/>'
+        '<g inkscape:groupmode="layer" inkscape:label="Invisible" style="opacity:0.5"><line x1="100" y1="20" x2="100" y2="180" stroke="#f00"/></g>'
+    )
+    drawing = svgshade.read_svg(path)
+    shade = svgshade.build_shade(drawing, svgshade.Sun(0, 40), (70, 100))
+    out = svgshade.write_svg(drawing, [shade], tmp_path / "out.svg")
+    text = out.read_text()
+    assert 'style="opacity:0.5;display:none"' in text
+
+
+def test_details_inside_an_area_do_not_stop_the_shade(write_svg_file):
+    eyes = '<circle cx="80" cy="110" r="6" fill="#000"/><circle cx="120" cy="110" r="6" fill="#000"/>'
+    mouth = '<path d="M70,140 Q100,160 130,140" fill="none" stroke="#000" stroke-width="3"/>'
+    plain = write_svg_file('<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="2"/>', "plain.svg")
+    face = write_svg_file('<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="2"/>' + eyes + mouth, "face.svg")
+    light = svgshade.Sun(45, 20)  # from the top right: the shade crosses the eyes and mouth
+    a = svgshade.build_shade(svgshade.read_svg(plain), light, (100, 70))
+    b = svgshade.build_shade(svgshade.read_svg(face), light, (100, 70))
+    assert len(b.area.details) == 3
+    assert np.allclose(a.points, b.points, atol=1e-6)  # the same line: it passes under them
+    for x, y in [(80, 110), (120, 110), (100, 150)]:  # but paints none of them
+        assert not b.geometry.contains(Point(x, y))
+
+
+def test_layer_option_limits_the_bounding_strokes(write_svg_file):
+    path = write_svg_file(
+        '<g inkscape:groupmode="layer" inkscape:label="body"><circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="2"/></g>'
+        '<g inkscape:groupmode="layer" inkscape:label="clothes"><path d="M30,100 H170" stroke="#000" stroke-width="2"/></g>'
+    )
+    drawing = svgshade.read_svg(path)
+    split = svgshade.build_shade(drawing, SUN, (100, 70))
+    whole = svgshade.build_shade(drawing, SUN, (100, 70), layers=["body"])
+    assert split.area.polygon.area < 0.55 * whole.area.polygon.area
+    assert whole.fraction == pytest.approx(eq1_fraction(40), rel=0.03)
+    # The clothes line does not bound it, but the shade still never paints over its ink.
+    ink = InkMap.of(drawing).polygons
+    assert all(whole.geometry.intersection(p).area < 1e-6 for p in ink)
+
+
+def test_unknown_layer_is_an_input_error(write_svg_file):
+    drawing = svgshade.read_svg(write_svg_file('<circle cx="100" cy="100" r="60" fill="none" stroke="#000"/>'))
+    with pytest.raises(svgshade.InputError, match="no layer labelled 'nope'"):
+        svgshade.build_shade(drawing, SUN, (100, 100), layers=["nope"])
+
+
+@pytest.mark.parametrize("seed, message", [((5, 5), "not inside a closed area"), ((160, 100), "on a line"), ((100, 250), "not inside")])
+def test_seeds_outside_closed_areas_are_errors_naming_the_seed(write_svg_file, seed, message):
+    drawing = svgshade.read_svg(write_svg_file('<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="4"/>'))
+    with pytest.raises(SeedError, match=message) as info:
+        svgshade.build_shade(drawing, SUN, seed)
+    assert f"seed ({seed[0]:g}, {seed[1]:g})" in str(info.value)
+
+
+def test_an_earlier_shading_layer_is_replaced_not_read(write_svg_file, tmp_path):
+    path = write_svg_file('<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>')
+    drawing = svgshade.read_svg(path)
+    first = svgshade.write_svg(drawing, [svgshade.build_shade(drawing, SUN, (100, 100))], tmp_path / "once.svg")
+    again = svgshade.read_svg(first)
+    shade = svgshade.build_shade(again, SUN, (100, 100))
+    assert shade.area.polygon.area == pytest.approx(math.pi * 59**2, rel=5e-3)
+    second = svgshade.write_svg(again, [shade], tmp_path / "twice.svg")
+    assert second.read_text().count('id="svgshade-shading"') == 1
