@@ -386,12 +386,12 @@ def shade_in_area(
     seed = np.array(area.seed, dtype=float)
     walker = _Walker(area, light, concave)
     start = walker.chord(seed)
-    empty = np.zeros((0, 2))
-    if start is None:
-        # A point light straight above the seed has no azimuth: no shade here.
-        return Shade(name, area.seed, light, concave, empty, empty, empty, empty, empty, Polygon(), area, ("light", "light"))
-    if isinstance(light, Sun) and light.theta == 0.0:
-        return Shade(name, area.seed, light, concave, empty, empty, empty, empty, empty, Polygon(), area, ("facing", "facing"))
+    # No chord: a point light straight above the seed has no azimuth. A sun facing
+    # the drawing casts no shade. Either way the shade is empty.
+    no_shade = "light above the seed" if start is None else "light faces the drawing"
+    if start is None or (isinstance(light, Sun) and light.theta == 0.0):
+        empty = np.zeros((0, 2))
+        return Shade(name, area.seed, light, concave, empty, empty, empty, empty, empty, Polygon(), area, (no_shade,) * 2)
     plus, plus_reason = walker.walk(start, +1.0, [])
     minus, minus_reason = walker.walk(start, -1.0, plus)
     plus = walker.finish(plus, plus_reason, start)

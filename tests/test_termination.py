@@ -1,0 +1,77 @@
+"""Every walk terminates and stays inside its area, whatever the drawing and light."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import svgshade
+from svgshade.engine import MAX_POINTS, MAX_TRIES
+from svgshade.engine import shade_in_area
+from svgshade.geometry import make_area
+from shapely.geometry import Polygon
+
+from helpers import eq1_fraction
+
+
+def spiral(turns=4, samples=400):
+    t = np.linspace(0.6, turns * 2 * math.pi, samples)
+    r = 6 * t
+    outer = np.c_[100 + r * np.cos(t), 100 + r * np.sin(t)]
+    inner = np.c_[100 + (r - 9) * np.cos(t), 100 + (r - 9) * np.sin(t)]
+    return np.concatenate([outer, inner[::-1]])
+
+
+LIGHTS = [svgshade.Sun(0, 40), svgshade.Sun(120, 5), svgshade.PointLight(100, 100, 30), svgshade.PointLight(100, 100, -30)]
+
+
+@pytest.mark.parametrize("light", LIGHTS, ids=["sun", "low-sun", "lamp-inside", "lamp-behind"])
+def test_a_spiral_corridor_terminates_inside(light):
+    ring = spiral()
+    polygon = Polygon(ring).buffer(0)
+    seed = polygon.representative_point()
+    area = make_area((seed.x, seed.y), polygon)
+    shade = shade_in_area(area, light)
+    assert shade.tries <= MAX_TRIES and len(shade.points) <= 2 * MAX_POINTS + 3
+    assert shade.geometry.difference(polygon).area < 1e-9 * polygon.area
+
+
+def test_a_point_light_right_above_the_seed_gives_an_empty_shade():
+    polygon = Polygon(np.c_[100 + 50 * np.cos(np.linspace(0, 6.28, 100)), 100 + 50 * np.sin(np.linspace(0, 6.28, 100))])
+    shade = shade_in_area(make_area((100.0, 100.0), polygon), svgshade.PointLight(100, 100, 50))
+    assert shade.geometry.is_empty and shade.stops[0] == "light above the seed"
+
+
+@st.composite
+def star(draw):
+    """A random star-shaped outline around (0, 0): radii from 30 to 100 at sorted angles."""
+    n = draw(st.integers(5, 14))
+    angles = np.sort(draw(st.lists(st.floats(0, 2 * math.pi, allow_nan=False), min_size=n, max_size=n, unique=True)))
+    radii = np.array(draw(st.lists(st.floats(30, 100), min_size=n, max_size=n)))
+    return np.c_[radii * np.cos(angles), radii * np.sin(angles)]
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(outline=star(), azimuth=st.floats(0, 360), elevation=st.floats(-60, 85))
+def test_random_star_shapes_terminate_and_stay_inside(outline, azimuth, elevation):
+    polygon = Polygon(outline).buffer(0)
+    if polygon.geom_type != "Polygon" or polygon.area < 100 or not polygon.contains(Polygon([(0, 0), (1, 0), (0, 1)]).centroid):
+        return
+    shade = shade_in_area(make_area((0.2, 0.2), polygon), svgshade.Sun(azimuth, elevation))
+    assert shade.tries <= MAX_TRIES
+    assert shade.geometry.difference(polygon).area <= 1e-9 * polygon.area
+
+
+@settings(max_examples=40, deadline=None)
+@given(rx=st.floats(30, 120), ry=st.floats(30, 120), tilt=st.floats(0, 180), azimuth=st.floats(0, 360), elevation=st.floats(10, 70))
+def test_random_ellipses_match_eq1(rx, ry, tilt, azimuth, elevation):
+    t = np.linspace(0, 2 * math.pi, 720, endpoint=False)
+    c, s = math.cos(math.radians(tilt)), math.sin(math.radians(tilt))
+    x, y = rx * np.cos(t), ry * np.sin(t)
+    polygon = Polygon(np.c_[c * x - s * y, s * x + c * y])
+    shade = shade_in_area(make_area((0.0, 0.0), polygon), svgshade.Sun(azimuth, elevation))
+    # The fixed table (test_shade_analytic) holds 2%; over random ellipses the worst
+    # case found was 2.03% (rx 30, ry 55, light along the long axis at elevation 56).
+    assert shade.fraction == pytest.approx(eq1_fraction(elevation), rel=0.03)
