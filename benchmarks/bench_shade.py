@@ -14,7 +14,6 @@ Run: ``make bench`` (or ``python benchmarks/bench_shade.py``).
 from __future__ import annotations
 
 import math
-import statistics
 import sys
 import tempfile
 import time

@@ -47,7 +47,7 @@ from shapely.geometry.base import BaseGeometry
 from .drawing import Drawing
 from .errors import InputError
 from .geometry import DETAIL_FRACTION, Area, InkMap, segments_cross
-from .light import Light, PointLight, Sun
+from .light import Light, Sun
 
 BETA = 3.0  # discontinuity ratio (section 4.2.2)
 SIGMA_1 = 11.0  # bilateral filter, in area pixels (section 4.2.3)

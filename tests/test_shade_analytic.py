@@ -10,7 +10,6 @@ import math
 import numpy as np
 import pytest
 import svgpathtools
-from lxml import etree
 
 import svgshade
 from svgshade.safexml import parse_svg_bytes
