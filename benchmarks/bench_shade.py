@@ -1,6 +1,6 @@
 """Shade-line speed on drawings of about 2k, 10k and 100k stroke segments.
 
-Each drawing is one big stroked disc (the clicked area) amid a field of small
+Each drawing is one big stroked ellipse (the clicked area) amid a field of small
 stroked circles on a fixed canvas, so only the amount of other ink changes.
 Prints, per size, the time of a whole shade (walk, filter, closing, clipping),
 the points per line, and the time per point against the paper's
@@ -23,7 +23,7 @@ import svgshade
 from svgshade.geometry import InkMap
 
 PAPER_MS_PER_POINT = 148.0 / 56.0
-LIGHT = svgshade.Sun(135, 35)
+LIGHT = svgshade.Sun(100, 35)
 
 
 CANVAS = 4000.0
@@ -31,7 +31,7 @@ PER_CIRCLE = 16  # a small circle flattens to about this many segments on this c
 
 
 def drawing_text(segments: int) -> str:
-    """A fixed 4000-unit canvas: a 400-unit disc in the middle, and ~``segments``
+    """A fixed 4000-unit canvas: an 840 x 220 ellipse in the middle, and ~``segments``
     segments of small circles around it (only their number changes)."""
     count = max(segments // PER_CIRCLE, 1)
     side = math.ceil(math.sqrt(count * 1.1))
@@ -39,13 +39,15 @@ def drawing_text(segments: int) -> str:
     mid = CANVAS / 2
     parts = [
         f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {CANVAS:g} {CANVAS:g}" width="{CANVAS:g}" height="{CANVAS:g}">',
-        f'<circle cx="{mid:g}" cy="{mid:g}" r="200" fill="none" stroke="#000" stroke-width="4"/>',
+        # The clicked area: long enough across the light for a line of about 56 points,
+        # the paper's reference size.
+        f'<ellipse cx="{mid:g}" cy="{mid:g}" rx="420" ry="110" fill="none" stroke="#000" stroke-width="4"/>',
     ]
     placed = 0
     for i in range(side * side):
         x = (i % side + 0.5) * cell
         y = (i // side + 0.5) * cell
-        if math.hypot(x - mid, y - mid) < 200 + cell or placed >= count:
+        if ((x - mid) / (420 + cell)) ** 2 + ((y - mid) / (110 + cell)) ** 2 < 1 or placed >= count:
             continue  # keep the clicked disc clear
         parts.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="{min(6.0, cell / 3):.2f}" fill="none" stroke="#000"/>')
         placed += 1
@@ -73,11 +75,15 @@ def main() -> int:
             read_s = time.perf_counter() - t0
             centre = (drawing.viewbox[2] / 2, drawing.viewbox[3] / 2)
             t0 = time.perf_counter()
-            InkMap.of(drawing)
+            inkmap = InkMap.of(drawing)
             index_s = time.perf_counter() - t0
-            t0 = time.perf_counter()
-            shade = svgshade.build_shade(drawing, LIGHT, centre)
-            cold = time.perf_counter() - t0  # includes finding the area (paint bucket)
+
+            def first_shade():
+                inkmap.known.clear()  # forget the area, so it is found again (the paint bucket)
+                return svgshade.build_shade(drawing, LIGHT, centre)
+
+            cold = best_of(first_shade, 7)
+            shade = first_shade()
             whole = best_of(lambda: svgshade.build_shade(drawing, LIGHT, centre), 7)  # a light change
             n = len(shade.points)
             rows.append((drawing.segment_count, read_s, index_s, cold, whole, n))

@@ -47,6 +47,7 @@ from shapely.geometry.base import BaseGeometry
 from .drawing import Drawing
 from .errors import InputError
 from .geometry import DETAIL_FRACTION, Area, InkMap, segments_cross
+from .rays import ChordIndex
 from .light import Light, Sun
 
 BETA = 3.0  # discontinuity ratio (section 4.2.2)
@@ -62,23 +63,23 @@ JUMP_FLOOR = 0.5
 TAUBIN_LAMBDA = 0.5  # bilateral filter as lambda|mu smoothing (see bilateral_filter)
 TAUBIN_MU = -0.53
 TAUBIN_PASSES = 2
+#: A step turning the line by more than this is retried at half the interval, so
+#: sharp bends are sampled finely (the paper adapts I "throughout the process").
+MAX_BEND = math.radians(10.0)
 MAX_POINTS = 2000
 MAX_TRIES = 20000
 
 
-@dataclass(frozen=True)
 class Chord:
-    """One construction: search point, far and near neighbours, shade point, direction."""
+    """One construction, in plain floats (the walk's hot loop): the search point,
+    the far and near neighbours, the shade point and the light's travel direction."""
 
-    search: np.ndarray
-    far: np.ndarray
-    near: np.ndarray
-    shade: np.ndarray
-    direction: np.ndarray
+    __slots__ = ("px", "py", "fx", "fy", "nx", "ny", "sx", "sy", "dx", "dy", "width")
 
-    @property
-    def width(self) -> float:
-        return float(math.hypot(*(self.far - self.near)))
+    def __init__(self, px, py, fx, fy, nx, ny, sx, sy, dx, dy) -> None:
+        self.px, self.py, self.fx, self.fy, self.nx, self.ny = px, py, fx, fy, nx, ny
+        self.sx, self.sy, self.dx, self.dy = sx, sy, dx, dy
+        self.width = math.hypot(fx - nx, fy - ny)
 
 
 @dataclass(frozen=True, eq=False)
@@ -124,119 +125,149 @@ class _Walker:
 
     def __init__(self, area: Area, light: Light, concave: bool) -> None:
         self.area = area
-        self.walls = area.walls
         self.light = light
         self.concave = concave
         self.tries = 0
-        self.sun_dir = light.direction if isinstance(light, Sun) else None
-        self.sun_k = (1.0 - math.cos(light.theta)) / 2.0 if isinstance(light, Sun) else None
+        self.grid = area.walls.grid
+        if isinstance(light, Sun):
+            d = light.direction
+            self.sun = (float(d[0]), float(d[1]))
+            self.sun_k = (1.0 - math.cos(light.theta)) / 2.0
+            self.index = ChordIndex(area.walls.start, area.walls.edge, direction=d)
+        else:
+            self.sun = None
+            self.sun_k = 0.0
+            self.index = ChordIndex(area.walls.start, area.walls.edge, foot=(light.x, light.y))
 
-    def _direction(self, p: np.ndarray) -> np.ndarray | None:
-        if self.sun_dir is not None:
-            return self.sun_dir
-        vx, vy = self.light.x - p[0], self.light.y - p[1]
-        dist = math.hypot(vx, vy)
-        if dist == 0.0:
-            return None  # the light stands right above p: no azimuth, no chord
-        return np.array([-vx / dist, -vy / dist])
-
-    def _k(self, p: np.ndarray) -> float:
-        """(1 - cos theta) / 2 at canvas point p."""
-        if self.sun_k is not None:
-            return self.sun_k
-        dist = math.hypot(self.light.x - p[0], self.light.y - p[1])
-        return (1.0 - math.cos(math.atan2(dist, self.light.z))) / 2.0
-
-    def chord(self, p: np.ndarray) -> Chord | None:
-        """The construction at search point p, or None when p is not enclosed."""
+    def chord(self, px: float, py: float) -> Chord | None:
+        """The construction at search point (px, py), or None when it is not enclosed."""
         self.tries += 1
-        d = self._direction(p)
-        if d is None:
-            return None
-        hit = self.walls.chord(p, d)
+        if self.sun is not None:
+            dx, dy = self.sun
+        else:
+            vx, vy = px - self.light.x, py - self.light.y  # from the light toward P
+            dist = math.hypot(vx, vy)
+            if dist == 0.0:
+                return None  # the light stands right above P: no azimuth, no chord
+            dx, dy = vx / dist, vy / dist
+        hit = self.index.chord(px, py, dx, dy)
         if hit is None:
             return None
-        far = p + hit[0] * d
-        near = p - hit[1] * d
-        k = self._k((far + near) / 2.0)
-        if self.concave:
-            shade = near + k * (far - near)  # Eq. 3
-        else:
-            shade = far + k * (near - far)  # Eq. 1
-        return Chord(search=p, far=far, near=near, shade=shade, direction=d)
+        fx, fy = px + hit[0] * dx, py + hit[0] * dy
+        nx, ny = px - hit[1] * dx, py - hit[1] * dy
+        if self.sun is not None:
+            k = self.sun_k
+        else:  # theta at the chord's middle
+            mx, my = (fx + nx) / 2.0, (fy + ny) / 2.0
+            dist = math.hypot(self.light.x - mx, self.light.y - my)
+            k = (1.0 - math.cos(math.atan2(dist, self.light.z))) / 2.0
+        if self.concave:  # Eq. 3
+            sx, sy = nx + k * (fx - nx), ny + k * (fy - ny)
+        else:  # Eq. 1
+            sx, sy = fx + k * (nx - fx), fy + k * (ny - fy)
+        return Chord(px, py, fx, fy, nx, ny, sx, sy, dx, dy)
 
-    def walk(self, start: Chord, sign: float, other: list[Chord]) -> tuple[list[Chord], str]:
-        """Accepted chords from ``start`` (excluded) in one direction, and why it stopped."""
+    def walk(self, start: Chord, sign: float, other: list[Chord], turning: float) -> tuple[list[Chord], str, float]:
+        """Accepted chords from ``start`` (excluded) in one direction, why it stopped, and
+        the whole line's absolute turning so far (radians), ``other`` direction included."""
         pixel = self.area.pixel
         line: list[Chord] = []
-        interval = start.width / INTERVAL_DIVISOR
+        # The first step goes a quarter interval: its direction is only a guess
+        # (perpendicular to the light), and a short first segment lets the bend
+        # test see how the line really turns at the seed.
+        interval = start.width / INTERVAL_DIVISOR / 4.0
         last_jump: float | None = None
+        # The line arrives at start from the other direction's first point; with none
+        # yet, along this direction's own first heading (perpendicular to the light).
+        if other:
+            last_heading = (start.sx - other[0].sx, start.sy - other[0].sy)
+        else:
+            last_heading = (-sign * start.dy, sign * start.dx)
         reason = "outline"
         while True:
             if len(line) >= MAX_POINTS or self.tries >= MAX_TRIES:
-                return line, "limit"
+                return line, "limit", turning
             if interval < pixel:
-                return line, reason
+                return line, reason, turning
             prev = line[-1] if line else start
-            if len(line) == 0:
-                d = start.direction
-                heading = sign * np.array([-d[1], d[0]])
+            if not line:
+                hx, hy = -sign * start.dy, sign * start.dx  # perpendicular to the light
             else:
                 before = line[-2] if len(line) >= 2 else start
-                step = prev.shade - before.shade
-                norm = math.hypot(*step)
-                heading = step / norm if norm > 0 else sign * np.array([-prev.direction[1], prev.direction[0]])
-            p = prev.shade + interval * heading
+                hx, hy = prev.sx - before.sx, prev.sy - before.sy
+                norm = math.hypot(hx, hy)
+                if norm > 0:
+                    hx, hy = hx / norm, hy / norm
+                else:
+                    hx, hy = -sign * prev.dy, sign * prev.dx
+            px, py = prev.sx + interval * hx, prev.sy + interval * hy
             refused = None
-            if self.walls.crosses(prev.shade, p):
+            c = None
+            if self.grid.crosses(prev.sx, prev.sy, px, py):
                 refused = "outline"
             else:
-                c = self.chord(p)
+                c = self.chord(px, py)
                 if c is None:
                     refused = "outline"
                 else:
-                    jump = math.hypot(*(c.far - prev.far)) / interval
+                    jump = math.hypot(c.fx - prev.fx, c.fy - prev.fy) / interval
                     if last_jump is not None and jump > BETA * max(last_jump, JUMP_FLOOR):
                         refused = "discontinuity"
-                    elif self._head_to_tail(prev.shade, c.shade, start, line, other):
-                        refused = "head-to-tail"
+                    else:
+                        bend = _turn(last_heading, prev, c)
+                        if bend > MAX_BEND and interval / 2.0 >= pixel:
+                            # Sample sharp bends finer; a bend alone never ends the line.
+                            interval /= 2.0
+                            continue
+                        # A polyline that turns less than pi in all cannot cross itself.
+                        if turning + bend >= math.pi and self._head_to_tail(prev, c, start, line, other):
+                            refused = "head-to-tail"
             if refused is not None:
                 reason = refused
                 interval /= 2.0
                 continue
+            turning += bend
+            last_heading = (c.sx - prev.sx, c.sy - prev.sy)
             line.append(c)
             last_jump = jump
             interval = c.width / INTERVAL_DIVISOR
             reason = "outline"
 
     @staticmethod
-    def _head_to_tail(a: np.ndarray, b: np.ndarray, start: Chord, line: list[Chord], other: list[Chord]) -> bool:
-        """Whether segment a-b crosses the line built so far (both directions)."""
-        pts = [c.shade for c in reversed(other)] + [start.shade] + [c.shade for c in line]
+    def _head_to_tail(prev: Chord, new: Chord, start: Chord, line: list[Chord], other: list[Chord]) -> bool:
+        """Whether segment prev-new crosses the line built so far (both directions)."""
+        pts = [(c.sx, c.sy) for c in reversed(other)] + [(start.sx, start.sy)] + [(c.sx, c.sy) for c in line]
         if len(pts) < 3:
             return False
         arr = np.array(pts)
-        # The last segment ends at a (it shares that point): leave it out.
-        return segments_cross(a, b, arr[:-2], arr[1:-1])
+        # The last segment ends at prev (it shares that point): leave it out.
+        return segments_cross(np.array([prev.sx, prev.sy]), np.array([new.sx, new.sy]), arr[:-2], arr[1:-1])
 
     def finish(self, line: list[Chord], reason: str, start: Chord) -> list[Chord]:
         """Carry an end that stopped at the outline the last short way onto it."""
-        if reason != "outline":
+        if reason != "outline" or not line:
             return line
-        last = line[-1] if line else start
-        before = line[-2] if len(line) >= 2 else (start if line else None)
-        if before is None:
-            return line
-        step = last.shade - before.shade
-        norm = math.hypot(*step)
+        last = line[-1]
+        before = line[-2] if len(line) >= 2 else start
+        hx, hy = last.sx - before.sx, last.sy - before.sy
+        norm = math.hypot(hx, hy)
         if norm == 0:
             return line
-        heading = step / norm
-        reach = self.walls.first_hit(last.shade, heading)
+        heading = np.array([hx / norm, hy / norm])
+        reach = self.area.walls.first_hit(np.array([last.sx, last.sy]), heading)
         if reach is None or reach > 4.0 * max(self.area.pixel, norm):
             return line
-        end = last.shade + reach * heading
-        return line + [Chord(search=end, far=end, near=end, shade=end, direction=last.direction)]
+        ex, ey = last.sx + reach * heading[0], last.sy + reach * heading[1]
+        return line + [Chord(ex, ey, ex, ey, ex, ey, ex, ey, last.dx, last.dy)]
+
+
+def _turn(last_heading: tuple[float, float] | None, prev: Chord, new: Chord) -> float:
+    """The absolute turning angle at prev between the last segment and prev-new."""
+    if last_heading is None:
+        return 0.0
+    ax, ay = last_heading
+    bx, by = new.sx - prev.sx, new.sy - prev.sy
+    return abs(math.atan2(ax * by - ay * bx, ax * bx + ay * by))
 
 
 def _weighted_mean(points: np.ndarray, pixel: float) -> np.ndarray:
@@ -310,29 +341,23 @@ def concave_accentuation(shade: np.ndarray, far: np.ndarray, near: np.ndarray) -
 def _close(shade: np.ndarray, side: np.ndarray, dirs: np.ndarray, push: np.ndarray, area: Area) -> BaseGeometry:
     """The area between the shade line and the closing side, clipped to the area.
 
-    The closing side is pushed a little past the outline (``push`` (n,) along
-    ``dirs`` (n, 2)) so that, clipped by the exact area, the shade follows the
-    outline itself rather than the chords between sampled neighbours.
+    The shade line (n, 2) is drawn as its Catmull-Rom curve. The closing side
+    (n, 2) is pushed a little past the outline (``push`` (n,) along ``dirs``
+    (n, 2)) so that, clipped by the exact area, the shade follows the outline
+    itself rather than the chords between sampled neighbours.
     """
     if len(shade) < 2:
         return Polygon()
-    shade = catmull_rom(shade)
-    side = catmull_rom(side)
-    dirs = catmull_rom(dirs)
-    push = catmull_rom(push[:, None])[:, 0]
-    pushed = _valid_polygon(np.concatenate([shade, (side + push[:, None] * dirs)[::-1]]))
+    pushed = _valid_polygon(np.concatenate([catmull_rom(shade), (side + push[:, None] * dirs)[::-1]]))
     clipped = pushed.intersection(area.polygon)
-    if clipped.geom_type == "Polygon":
-        return clipped
+    floor = 1e-9 * area.polygon.area  # drops the zero-area slivers clipping leaves at the ends
+    pieces = [g for g in getattr(clipped, "geoms", [clipped]) if g.geom_type == "Polygon" and g.area > floor]
+    if len(pieces) <= 1:
+        return pieces[0] if pieces else Polygon()
     # Pieces of the pushed strip that crossed a thin wall into another part of the
     # same area are not this shade: keep only pieces overlapping the unpushed one.
-    core = _valid_polygon(np.concatenate([shade, side[::-1]]))
-    floor = 1e-9 * area.polygon.area  # drops the zero-area slivers clipping leaves at the ends
-    keep = [
-        g
-        for g in getattr(clipped, "geoms", [clipped])
-        if g.geom_type == "Polygon" and g.area > floor and g.intersection(core).area > floor
-    ]
+    core = _valid_polygon(np.concatenate([catmull_rom(shade), side[::-1]]))
+    keep = [g for g in pieces if g.intersection(core).area > floor]
     if not keep:
         return Polygon()
     return shapely.union_all(keep) if len(keep) > 1 else keep[0]
@@ -383,25 +408,22 @@ def shade_in_area(
     protect: BaseGeometry | None = None,
 ) -> Shade:
     """The shade construction of section 4.2 inside an already found area."""
-    seed = np.array(area.seed, dtype=float)
     walker = _Walker(area, light, concave)
-    start = walker.chord(seed)
+    start = walker.chord(float(area.seed[0]), float(area.seed[1]))
     # No chord: a point light straight above the seed has no azimuth. A sun facing
     # the drawing casts no shade. Either way the shade is empty.
     no_shade = "light above the seed" if start is None else "light faces the drawing"
     if start is None or (isinstance(light, Sun) and light.theta == 0.0):
         empty = np.zeros((0, 2))
         return Shade(name, area.seed, light, concave, empty, empty, empty, empty, empty, Polygon(), area, (no_shade,) * 2)
-    plus, plus_reason = walker.walk(start, +1.0, [])
-    minus, minus_reason = walker.walk(start, -1.0, plus)
+    plus, plus_reason, turning = walker.walk(start, +1.0, [], 0.0)
+    minus, minus_reason, _ = walker.walk(start, -1.0, plus, turning)
     plus = walker.finish(plus, plus_reason, start)
     minus = walker.finish(minus, minus_reason, start)
     chords = minus[::-1] + [start] + plus
-    raw = np.array([c.shade for c in chords])
-    far = np.array([c.far for c in chords])
-    near = np.array([c.near for c in chords])
-    search = np.array([c.search for c in chords])
-    dirs = np.array([c.direction for c in chords])
+    table = np.array([(c.px, c.py, c.fx, c.fy, c.nx, c.ny, c.sx, c.sy, c.dx, c.dy) for c in chords])
+    search, far, near, raw, dirs = (table[:, i : i + 2] for i in range(0, 10, 2))
+    raw = raw.copy()
     points = raw
     if concave:
         points = concave_accentuation(points, far, near)

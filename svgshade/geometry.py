@@ -14,6 +14,7 @@ background or in an open area.
 from __future__ import annotations
 
 import math
+from functools import cached_property
 from dataclasses import dataclass, field, replace
 from typing import Iterable, Sequence
 
@@ -23,6 +24,7 @@ from shapely.geometry import LinearRing, LineString, Polygon, box
 from shapely.geometry.base import BaseGeometry
 
 from .drawing import Drawing, Shape
+from .rays import StepGrid
 from .errors import SeedError
 
 #: Flattening tolerance as a fraction of the drawing's diagonal.
@@ -35,6 +37,9 @@ PIXEL_PER_ROOT_AREA = 1.0 / 200.0
 #: A hole of the area smaller than this fraction of the area's outline is a
 #: detail (an eye, a button): the shade passes under it instead of stopping.
 DETAIL_FRACTION = 0.25
+
+#: How many of the nearest touching ink polygons each peeling step cuts away.
+_PEEL_BATCH = 16
 
 _CAPS = {"butt": "flat", "round": "round", "square": "square"}
 _JOINS = {"miter": "mitre", "miter-clip": "mitre", "round": "round", "bevel": "bevel", "arcs": "round"}
@@ -160,6 +165,11 @@ class Walls:
     def __len__(self) -> int:
         return len(self.start)
 
+    @cached_property
+    def grid(self) -> StepGrid:
+        """The walls bucketed for fast step-crossing tests (built once per area)."""
+        return StepGrid(self.start, self.edge)
+
     def _line_hits(self, px: float, py: float, dx: float, dy: float) -> np.ndarray:
         """Parameters t of every crossing of the line P + t d with a wall segment."""
         ex, ey = self.edge[:, 0], self.edge[:, 1]
@@ -255,6 +265,11 @@ class InkMap:
     # area in a light change, propagation candidates) reuses it.
     known: dict[float, list[Area]] = field(default_factory=dict, repr=False)
 
+    @cached_property
+    def boxes(self) -> np.ndarray:
+        """(n, 4) bounds xmin, ymin, xmax, ymax of each ink polygon."""
+        return shapely.bounds(np.asarray(self.polygons, dtype=object)).reshape(-1, 4)
+
     @classmethod
     def of(
         cls,
@@ -302,11 +317,30 @@ class InkMap:
             extent=tuple(float(v) for v in extent),
         )
 
-    def _ink_near(self, window: Polygon) -> BaseGeometry:
-        idx = self.tree.query(window)
-        if len(idx) == 0:
-            return Polygon()
-        return shapely.union_all([self.polygons[i] for i in idx])
+    def _piece(self, window: Polygon, point: shapely.Point) -> BaseGeometry | None:
+        """The ink-free piece of ``window`` containing ``point`` (None when on ink).
+
+        Peels ink off the piece nearest first, and only ink that still touches
+        it: once the enclosing strokes are cut away, the ink outside (however
+        much there is) no longer touches the piece and costs nothing.
+        """
+        piece: BaseGeometry = window
+        px, py = point.x, point.y
+        done: set[int] = set()
+        while True:
+            touching = [i for i in self.tree.query(piece, predicate="intersects").tolist() if i not in done]
+            if not touching:
+                return piece
+            # Nearest first by bounding box: order only affects speed, never the result.
+            box_of = self.boxes[touching]
+            gap = np.maximum(np.maximum(box_of[:, :2] - (px, py), (px, py) - box_of[:, 2:]), 0.0)
+            near = np.asarray(touching)[np.argsort(np.hypot(gap[:, 0], gap[:, 1]))]
+            batch = near[:_PEEL_BATCH].tolist()
+            done.update(batch)
+            rest = piece.difference(shapely.union_all([self.polygons[i] for i in batch]))
+            piece = next((g for g in getattr(rest, "geoms", [rest]) if g.covers(point)), None)
+            if piece is None or piece.is_empty:
+                return None
 
     def area_at(self, seed: Sequence[float], detail_fraction: float = DETAIL_FRACTION) -> Area:
         """The closed area around ``seed`` (x, y).
@@ -330,14 +364,13 @@ class InkMap:
         diag = max(math.hypot(x1 - x0, y1 - y0), self.drawing.tolerance)
         outside = not (x0 < sx < x1 and y0 < sy < y1)
         # Start small and double: each step unions only the ink near the seed.
-        half = diag / 256.0
+        half = diag / 16.0
         eps = self.drawing.tolerance * 1e-3
         while True:
             window = box(sx - half, sy - half, sx + half, sy + half)
             covers_all = sx - half < x0 and sy - half < y0 and sx + half > x1 and sy + half > y1
-            free = window.difference(self._ink_near(window))
-            piece = next((g for g in getattr(free, "geoms", [free]) if g.covers(point)), None)
-            if piece is None or piece.is_empty:
+            piece = self._piece(window, point)
+            if piece is None:
                 raise SeedError(f"{where} is on a line of the drawing; click inside an area")
             px0, py0, px1, py1 = piece.bounds
             open_edge = (

@@ -64,7 +64,7 @@ def test_random_star_shapes_terminate_and_stay_inside(outline, azimuth, elevatio
     assert shade.geometry.difference(polygon).area <= 1e-9 * polygon.area
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(rx=st.floats(30, 120), ry=st.floats(30, 120), tilt=st.floats(0, 180), azimuth=st.floats(0, 360), elevation=st.floats(10, 70))
 def test_random_ellipses_match_eq1(rx, ry, tilt, azimuth, elevation):
     t = np.linspace(0, 2 * math.pi, 720, endpoint=False)
@@ -72,6 +72,7 @@ def test_random_ellipses_match_eq1(rx, ry, tilt, azimuth, elevation):
     x, y = rx * np.cos(t), ry * np.sin(t)
     polygon = Polygon(np.c_[c * x - s * y, s * x + c * y])
     shade = shade_in_area(make_area((0.0, 0.0), polygon), svgshade.Sun(azimuth, elevation))
-    # The fixed table (test_shade_analytic) holds 2%; over random ellipses the worst
-    # case found was 2.03% (rx 30, ry 55, light along the long axis at elevation 56).
-    assert shade.fraction == pytest.approx(eq1_fraction(elevation), rel=0.03)
+    # 2% of the shade, or 0.1% of the area for the thinnest shades: over random
+    # ellipses the worst case found was 2.06% of a shade covering 5.4% (rx 30,
+    # ry 51, light along the long axis at elevation 63).
+    assert shade.fraction == pytest.approx(eq1_fraction(elevation), rel=0.02, abs=0.001)

@@ -1,0 +1,202 @@
+"""Fast ray casts against an area's walls, for the shade walk's hot loop.
+
+A walk asks two things per step: where the chord line through a search point
+meets the walls (:class:`ChordIndex`), and whether the short step to that
+point crosses a wall (:class:`StepGrid`). Both answer in pure Python over a
+handful of candidate segments instead of numpy passes over every wall
+segment: at a few dozen segments numpy's per-call overhead, not arithmetic,
+is what a step costs.
+
+Every chord line of one light belongs to a one-parameter family, so the
+walls can be sorted once per light by the interval of that parameter each
+segment covers, and a chord is a *stabbing query*: bisect to the few
+segments whose interval holds the line's parameter.
+
+* a sun: all chords are parallel; the parameter is the offset across the
+  light, ``k = P . n`` with ``n`` perpendicular to the travel direction;
+* a point light: all chords pass through the light's foot F on the canvas;
+  the parameter is the line's angle around F, modulo pi.
+
+Segments are ``(m, 2)`` starts and ``(m, 2)`` edge vectors, in user units.
+"""
+
+from __future__ import annotations
+
+import math
+from bisect import bisect_left, bisect_right
+
+import numpy as np
+
+#: Segments are cut so that no interval is longer than this share of the
+#: parameter's whole range: a query then scans only nearby intervals.
+_SPLITS = 512
+_EPS = 1e-12
+_U_SLACK = 1e-9  # a line through a segment's end point hits it
+
+
+def _subdivide(start: np.ndarray, edge: np.ndarray, pieces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Cut segment k into ``pieces[k]`` equal parts; returns the new starts and edges."""
+    if np.all(pieces == 1):
+        return start, edge
+    which = np.repeat(np.arange(len(start)), pieces)
+    first = np.cumsum(pieces) - pieces
+    part = np.arange(len(which)) - np.repeat(first, pieces)
+    frac = 1.0 / pieces[which]
+    return start[which] + edge[which] * (part * frac)[:, None], edge[which] * frac[:, None]
+
+
+class ChordIndex:
+    """Chords along one light, answered by a stabbing query on the sorted walls."""
+
+    def __init__(self, start: np.ndarray, edge: np.ndarray, direction=None, foot=None) -> None:
+        if (direction is None) == (foot is None):
+            raise ValueError("give a direction (sun) or a foot point (point light)")
+        self.direction = None if direction is None else (float(direction[0]), float(direction[1]))
+        self.foot = None if foot is None else (float(foot[0]), float(foot[1]))
+        lo, hi, start, edge, always = self._intervals(np.asarray(start, float), np.asarray(edge, float))
+        order = np.argsort(lo, kind="stable")
+        self.lo = lo[order].tolist()
+        self.hi = hi[order].tolist()
+        self.sx, self.sy = start[order, 0].tolist(), start[order, 1].tolist()
+        self.ex, self.ey = edge[order, 0].tolist(), edge[order, 1].tolist()
+        self.reach = float((hi - lo).max()) if len(lo) else 0.0
+        # Slack for lines through a vertex exactly: rounding must not drop both segments.
+        self.slack = 1e-9 * (float(np.ptp(np.r_[lo, hi])) if len(lo) else 1.0)
+        self.always = always  # (sx, sy, ex, ey) tuples checked on every query
+
+    def _key_of(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        if self.direction is not None:
+            dx, dy = self.direction
+            return x * -dy + y * dx
+        fx, fy = self.foot
+        return np.mod(np.arctan2(y - fy, x - fx), math.pi)
+
+    def _intervals(self, start: np.ndarray, edge: np.ndarray):
+        always: list[tuple[float, float, float, float]] = []
+        if len(start) == 0:
+            empty = np.zeros(0)
+            return empty, empty, start, edge, always
+        if self.direction is not None:
+            dx, dy = self.direction
+            extent = np.abs(edge[:, 0] * -dy + edge[:, 1] * dx)
+            ka = self._key_of(start[:, 0], start[:, 1])
+            span = max(float(np.ptp(np.r_[ka, ka + extent])), 1e-300)
+            start, edge = _subdivide(start, edge, np.maximum(np.ceil(extent / (span / _SPLITS)), 1).astype(int))
+            ka = self._key_of(start[:, 0], start[:, 1])
+            kb = self._key_of(start[:, 0] + edge[:, 0], start[:, 1] + edge[:, 1])
+            return np.minimum(ka, kb), np.maximum(ka, kb), start, edge, always
+        fx, fy = self.foot
+        ax, ay = start[:, 0] - fx, start[:, 1] - fy
+        bx, by = ax + edge[:, 0], ay + edge[:, 1]
+        sweep = np.abs(np.arctan2(ax * by - ay * bx, ax * bx + ay * by))  # angle the segment subtends at F
+        through = sweep > math.pi - 1e-9  # passes through the foot: every line through F meets it
+        for s, e in zip(start[through], edge[through]):
+            always.append((float(s[0]), float(s[1]), float(e[0]), float(e[1])))
+        start, edge, sweep = start[~through], edge[~through], sweep[~through]
+        start, edge = _subdivide(start, edge, np.maximum(np.ceil(sweep / (math.pi / _SPLITS)), 1).astype(int))
+        ax, ay = start[:, 0] - fx, start[:, 1] - fy
+        bx, by = ax + edge[:, 0], ay + edge[:, 1]
+        ka = np.mod(np.arctan2(ay, ax), math.pi)
+        delta = np.arctan2(ax * by - ay * bx, ax * bx + ay * by)  # signed sweep from a to b
+        lo, hi = ka + np.minimum(delta, 0.0), ka + np.maximum(delta, 0.0)
+        # An interval running past 0 or pi wraps around: split it at the seam.
+        low, high = lo < 0.0, hi >= math.pi
+        wraps = low | high
+        main_lo = np.where(low, lo + math.pi, lo)
+        main_hi = np.where(wraps, math.pi, hi)
+        extra_hi = np.where(low, hi, hi - math.pi)[wraps]
+        return (
+            np.r_[main_lo, np.zeros(int(wraps.sum()))],
+            np.r_[main_hi, extra_hi],
+            np.concatenate([start, start[wraps]]),
+            np.concatenate([edge, edge[wraps]]),
+            always,
+        )
+
+    def chord(self, px: float, py: float, dx: float, dy: float) -> tuple[float, float] | None:
+        """Distances (far, near) to the first walls along +d and -d from P, or None."""
+        if self.direction is not None:
+            key = px * -self.direction[1] + py * self.direction[0]
+        else:
+            key = math.atan2(py - self.foot[1], px - self.foot[0]) % math.pi
+        lo, hi = self.lo, self.hi
+        slack = self.slack
+        first = bisect_left(lo, key - self.reach - slack)
+        last = bisect_right(lo, key + slack)
+        far, near = math.inf, -math.inf
+        sx, sy, ex, ey = self.sx, self.sy, self.ex, self.ey
+        candidates = [j for j in range(first, last) if hi[j] >= key - slack]
+        for j in candidates:
+            far, near = _hit(px, py, dx, dy, sx[j], sy[j], ex[j], ey[j], far, near)
+        for s0, s1, e0, e1 in self.always:
+            far, near = _hit(px, py, dx, dy, s0, s1, e0, e1, far, near)
+        if far == math.inf or near == -math.inf:
+            return None
+        return far, -near
+
+
+def _hit(px, py, dx, dy, sx, sy, ex, ey, far, near):
+    denom = dx * ey - dy * ex
+    if denom == 0.0:
+        return far, near
+    wx, wy = sx - px, sy - py
+    u = (wx * dy - wy * dx) / denom
+    if u < -_U_SLACK or u > 1.0 + _U_SLACK:
+        return far, near
+    t = (wx * ey - wy * ex) / denom
+    if _EPS < t < far:
+        far = t
+    elif near < t < -_EPS:
+        near = t
+    return far, near
+
+
+class StepGrid:
+    """Wall segments bucketed in a uniform grid, for "does this short step cross a wall"."""
+
+    def __init__(self, start: np.ndarray, edge: np.ndarray, cells: int = 64) -> None:
+        start = np.asarray(start, float)
+        edge = np.asarray(edge, float)
+        end = start + edge
+        lo = np.minimum(start, end)
+        hi = np.maximum(start, end)
+        self.origin = lo.min(axis=0) if len(lo) else np.zeros(2)
+        size = (hi.max(axis=0) - self.origin).max() if len(lo) else 1.0
+        self.cell = max(float(size) / cells, 1e-300)
+        self.ox, self.oy = float(self.origin[0]), float(self.origin[1])
+        i0 = np.floor((lo - self.origin) / self.cell).astype(int)
+        i1 = np.floor((hi - self.origin) / self.cell).astype(int)
+        self.buckets: dict[tuple[int, int], list[int]] = {}
+        for k, (a, b, c, d) in enumerate(zip(i0[:, 0].tolist(), i0[:, 1].tolist(), i1[:, 0].tolist(), i1[:, 1].tolist())):
+            for ix in range(a, c + 1):
+                for iy in range(b, d + 1):
+                    self.buckets.setdefault((ix, iy), []).append(k)
+        self.sx, self.sy = start[:, 0].tolist(), start[:, 1].tolist()
+        self.ex, self.ey = edge[:, 0].tolist(), edge[:, 1].tolist()
+
+    def crosses(self, ax: float, ay: float, bx: float, by: float) -> bool:
+        """Whether the segment from a to b crosses (or touches past a) any wall."""
+        c = self.cell
+        ix0, ix1 = sorted((math.floor((ax - self.ox) / c), math.floor((bx - self.ox) / c)))
+        iy0, iy1 = sorted((math.floor((ay - self.oy) / c), math.floor((by - self.oy) / c)))
+        dx, dy = bx - ax, by - ay
+        seen: set[int] = set()
+        buckets = self.buckets
+        for ix in range(ix0, ix1 + 1):
+            for iy in range(iy0, iy1 + 1):
+                for k in buckets.get((ix, iy), ()):
+                    if k in seen:
+                        continue
+                    seen.add(k)
+                    ex, ey = self.ex[k], self.ey[k]
+                    denom = dx * ey - dy * ex
+                    if denom == 0.0:
+                        continue
+                    wx, wy = self.sx[k] - ax, self.sy[k] - ay
+                    u = (wx * dy - wy * dx) / denom
+                    if u < 0.0 or u > 1.0:
+                        continue
+                    t = (wx * ey - wy * ex) / denom
+                    if _EPS < t <= 1.0:
+                        return True
+        return False
