@@ -39,3 +39,11 @@ def light(light_text: str | None, sun_text: str | None) -> Light:
         return Sun(*numbers(sun_text, 2, "--sun"))
     except InputError as exc:
         raise typer.BadParameter(str(exc)) from None
+
+
+def drag(text: str) -> tuple[tuple[float, float], tuple[float, float]]:
+    """Parse a shadow drag ``X1,Y1:X2,Y2``."""
+    parts = text.split(":")
+    if len(parts) != 2:
+        raise typer.BadParameter(f"a shadow drag is X1,Y1:X2,Y2 like 200,170:200,215, got '{text}'")
+    return point(parts[0]), point(parts[1])

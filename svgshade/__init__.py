@@ -14,6 +14,7 @@ from .errors import InputError, SeedError
 from .geometry import Area
 from .light import Light, PointLight, Sun
 from .reader import read_svg
+from .shadow import Shadow, build_shadow
 from .writer import Paint, shaded_document, write_svg
 
 __version__ = "0.1.0"
@@ -27,9 +28,11 @@ __all__ = [
     "PointLight",
     "SeedError",
     "Shade",
+    "Shadow",
     "Shape",
     "Sun",
     "build_shade",
+    "build_shadow",
     "read_svg",
     "shaded_document",
     "write_svg",

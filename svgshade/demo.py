@@ -1,4 +1,5 @@
-"""The bundled demo: a snowman shaded by a sun from the upper left.
+"""The bundled demo: a snowman shaded by a sun from the upper left, its head
+casting a shadow on its body.
 
 Package data, so ``svgshade demo`` works after a plain ``pip install``.
 """
@@ -13,13 +14,17 @@ from pathlib import Path
 from .engine import build_shade
 from .light import Sun
 from .reader import read_svg
+from .shadow import build_shadow
 from .writer import Paint, write_svg
 
 DRAWING = "snowman.svg"
 LIGHT = Sun(azimuth=135.0, elevation=35.0)
 #: (name, click) pairs in the drawing's user units: the head and the body.
 SEEDS = (("head", (120.0, 60.0)), ("body", (150.0, 200.0)))
+#: (name, drag start, drag end): from the casting area (head) to the receiving one (body).
+SHADOWS = (("chin", (120.0, 130.0), (126.0, 160.0)),)
 PAINT = Paint(color="#3b3f7a", opacity=0.35)
+SHADOW_PAINT = Paint(color="#2a2d5c", opacity=0.45)
 
 
 @dataclass(frozen=True)
@@ -36,6 +41,8 @@ def run(folder: str | Path) -> DemoResult:
     with resources.as_file(resources.files("svgshade") / "data" / DRAWING) as bundled:
         shutil.copyfile(bundled, source)
     drawing = read_svg(source)
-    shades = [build_shade(drawing, LIGHT, seed, name=name) for name, seed in SEEDS]
-    shaded = write_svg(drawing, shades, folder / "snowman-shaded.svg", PAINT)
+    items = [build_shade(drawing, LIGHT, seed, name=name) for name, seed in SEEDS]
+    items += [build_shadow(drawing, LIGHT, a, b, name=name) for name, a, b in SHADOWS]
+    paints = {name: PAINT for name, _ in SEEDS} | {name: SHADOW_PAINT for name, _, _ in SHADOWS}
+    shaded = write_svg(drawing, items, folder / "snowman-shaded.svg", paints)
     return DemoResult(source=source, shaded=shaded)

@@ -3,7 +3,8 @@
 The output keeps every original element, attribute, namespace and id; it adds
 (or, on a rerun, replaces) one layer ``<g id="svgshade-shading"
 inkscape:label="Shading">`` on top, holding one
-``<path class="svgshade-shade" data-name="NAME">`` per shade. Layers of
+``<path class="svgshade-shade" data-name="NAME">`` per shade and one
+``<path class="svgshade-shadow" data-name="NAME">`` per shadow. Layers of
 invisible lines are hidden. Files are written atomically and never over an input.
 """
 
@@ -24,6 +25,7 @@ from shapely.geometry.base import BaseGeometry
 
 from .drawing import Drawing
 from .engine import Shade
+from .shadow import Shadow
 from .errors import InputError
 from .reader import layer_label
 from .safexml import INKSCAPE_NS, SVG_NS
@@ -116,14 +118,23 @@ def _svg(tag: str) -> str:
     return f"{{{SVG_NS}}}{tag}"
 
 
+#: Default paint of shadows: a little darker than shades, as a cast shadow usually is.
+SHADOW_PAINT = Paint(color="#14122a", opacity=0.5)
+
+
 def shaded_document(
     drawing: Drawing,
-    shades: Sequence[Shade],
+    shades: Sequence[Shade | Shadow],
     paint: Paint | Mapping[str, Paint] = Paint(),
     *,
     invisible_layer: str = "invisible",
 ) -> etree._ElementTree:
-    """A new tree: the drawing's document plus the Shading layer (the input is not touched)."""
+    """A new tree: the drawing's document plus the Shading layer (the input is not touched).
+
+    ``shades`` holds shades and shadows, drawn in that order; ``paint`` is one
+    paint for all, or a paint per name (a missing name gets the default for
+    its kind).
+    """
     tree = copy.deepcopy(drawing.document)
     root = tree.getroot()
     for old in root.iter(_svg("g")):
@@ -147,9 +158,11 @@ def shaded_document(
         d = geometry_to_path_data(shade.geometry, decimals)
         if not d:
             continue  # an empty shade (light facing the drawing) draws nothing
-        style = paint.get(shade.name, Paint()) if isinstance(paint, Mapping) else paint
+        is_shadow = isinstance(shade, Shadow)
+        default = SHADOW_PAINT if is_shadow else Paint()
+        style = paint.get(shade.name, default) if isinstance(paint, Mapping) else paint
         el = etree.SubElement(layer, _svg("path"))
-        el.set("class", "svgshade-shade")
+        el.set("class", "svgshade-shadow" if is_shadow else "svgshade-shade")
         el.set("data-name", shade.name)
         el.set("style", style.style())
         el.set("d", d)
@@ -203,13 +216,13 @@ def atomic_write(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (
 
 def write_svg(
     drawing: Drawing,
-    shades: Sequence[Shade],
+    shades: Sequence[Shade | Shadow],
     path: str | Path,
     paint: Paint | Mapping[str, Paint] = Paint(),
     *,
     invisible_layer: str = "invisible",
 ) -> Path:
-    """Write the drawing with its shades to ``path`` (atomically, never over the input)."""
+    """Write the drawing with its shades and shadows to ``path`` (atomically, never over the input)."""
     tree = shaded_document(drawing, shades, paint, invisible_layer=invisible_layer)
     inputs = [drawing.source] if drawing.source is not None else []
     return atomic_write(path, serialize(tree), inputs)

@@ -38,6 +38,39 @@ CASES = [
 ]
 
 
+def _check(before, after, allowed_areas, viewbox):
+    ink = _erode(_ink(before))
+    assert ink.sum() > 100
+    diff = np.abs(after.astype(int) - before.astype(int)).max(axis=-1)
+    assert diff[ink].max() <= 2, "a shade painted over ink"
+    changed = diff > 3
+    assert changed.sum() > 50, "no visible shade"
+    x0, y0, w, h = viewbox
+    px = w / WIDTH
+    ys, xs = np.nonzero(changed)
+    ux, uy = x0 + (xs + 0.5) * px, y0 + (ys + 0.5) * px
+    allowed = shapely.union_all(allowed_areas).buffer(1.5 * px)
+    inside = shapely.contains_xy(allowed, ux, uy)
+    assert inside.all(), f"{(~inside).sum()} changed pixels outside the clicked areas"
+
+
+def test_shadows_and_concave_shades_keep_ink_and_their_areas(tmp_path):
+    path = tmp_path / "chin.svg"
+    path.write_text(svg_text(
+        '<circle cx="100" cy="80" r="40" fill="#fde" stroke="#000" stroke-width="3"/>'
+        '<path d="M80,114 L80,200 L120,200 L120,114" fill="#fde" stroke="#000" stroke-width="3"/>'
+    ))
+    drawing = svgshade.read_svg(path)
+    light = svgshade.PointLight(20, -60, 150)
+    items = [
+        svgshade.build_shadow(drawing, light, (100, 110), (100, 145), name="chin"),
+        svgshade.build_shade(drawing, light, (100, 60), name="head", concave=True),
+    ]
+    before = render(drawing.document, WIDTH)
+    after = render(shaded_document(drawing, items, svgshade.Paint("#202080", 0.6)), WIDTH)
+    _check(before, after, [i.area.polygon for i in items], drawing.viewbox)
+
+
 @pytest.mark.parametrize("name, _, seeds", CASES, ids=[c[0] for c in CASES])
 @pytest.mark.parametrize("light", [svgshade.Sun(135, 30), svgshade.PointLight(-50, 300, 120)], ids=["sun", "point"])
 def test_ink_is_untouched_and_nothing_spills(tmp_path, name, _, seeds, light):
@@ -53,18 +86,4 @@ def test_ink_is_untouched_and_nothing_spills(tmp_path, name, _, seeds, light):
     before = render(drawing.document, WIDTH)
     after = render(shaded_document(drawing, shades, svgshade.Paint("#202080", 0.6)), WIDTH)
     assert before.shape == after.shape
-
-    ink = _erode(_ink(before))
-    assert ink.sum() > 100
-    diff = np.abs(after.astype(int) - before.astype(int)).max(axis=-1)
-    assert diff[ink].max() <= 2, "a shade painted over ink"
-
-    changed = diff > 3
-    assert changed.sum() > 50, "no visible shade"
-    x0, y0, w, h = drawing.viewbox
-    px = w / WIDTH
-    ys, xs = np.nonzero(changed)
-    ux, uy = x0 + (xs + 0.5) * px, y0 + (ys + 0.5) * px
-    allowed = shapely.union_all([s.area.polygon for s in shades]).buffer(1.5 * px)
-    inside = shapely.contains_xy(allowed, ux, uy)
-    assert inside.all(), f"{(~inside).sum()} changed pixels outside the clicked areas"
+    _check(before, after, [s.area.polygon for s in shades], drawing.viewbox)

@@ -1,0 +1,165 @@
+"""Self-cast shadows, section 4.4 of Hudon et al. (2018), as ``paper-notes.md`` reads it.
+
+A drag from A, in the casting area (in front), to B, in the receiving area:
+
+1. The shade construction seeded at A gives its far neighbours: the casting
+   border, the edge of A away from the light.
+2. theta is taken at X, where the drag crosses the stroke between the two areas
+   (the middle of the drag's exit from A's area and entry into B's); with d the
+   drag's length, Eq. 5 gives the depth difference ``dz = d / tan(theta)``.
+3. Each border point Q moves to ``Q + dz tan(theta_Q) d_Q`` (theta_Q, d_Q of
+   the light at Q; a sun moves every point by d along its direction). The
+   border points whose projection lands in B's area are kept.
+4. The shadow closes on the kept border points and their projections and is
+   clipped to B's area, so it never leaves it nor paints over ink.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+import shapely
+from shapely.geometry import LineString, Point, Polygon
+from shapely.geometry.base import BaseGeometry
+
+from .drawing import Drawing
+from .engine import Shade, catmull_rom, shade_in_area
+from .errors import InputError, SeedError
+from .geometry import DETAIL_FRACTION, Area, InkMap
+from .light import Light
+
+
+@dataclass(frozen=True, eq=False)
+class Shadow:
+    """A self-cast shadow on the receiving area, in root user units.
+
+    ``border`` (k, 2) are the kept casting border points (far neighbours of
+    ``casting``), ``projected`` (k, 2) their projections; ``depth`` is Eq. 5's
+    dz; ``crossing`` is X. ``geometry`` is the shadow (shapely, maybe empty),
+    inside ``area``, the receiving area.
+    """
+
+    name: str
+    start: tuple[float, float]
+    end: tuple[float, float]
+    light: Light
+    casting: Shade
+    crossing: tuple[float, float]
+    depth: float
+    border: np.ndarray
+    projected: np.ndarray
+    geometry: BaseGeometry
+    area: Area
+
+    @property
+    def fraction(self) -> float:
+        """The share of the receiving area the shadow covers (0..1)."""
+        return float(self.geometry.area / self.area.polygon.area) if self.area.polygon.area > 0 else 0.0
+
+
+def _crossing(start: np.ndarray, end: np.ndarray, cast: Area, receive: Area) -> np.ndarray:
+    """X: the middle of where the drag leaves the casting area and enters the receiving one."""
+    drag = LineString([start, end])
+    length = drag.length
+
+    def along(area: Area, at_start: bool) -> float:
+        part = drag.intersection(area.polygon)
+        pieces = [g for g in getattr(part, "geoms", [part]) if g.geom_type == "LineString" and not g.is_empty]
+        anchor = Point(start if at_start else end)
+        piece = min(pieces, key=lambda g: g.distance(anchor))
+        ends = [drag.project(Point(c)) for c in (piece.coords[0], piece.coords[-1])]
+        return max(ends) if at_start else min(ends)
+
+    leave, enter = along(cast, True), along(receive, False)
+    middle = (leave + enter) / 2.0 if enter >= leave else leave
+    return start + (end - start) * (middle / length)
+
+
+def build_shadow(
+    drawing: Drawing,
+    light: Light,
+    start: Sequence[float],
+    end: Sequence[float],
+    *,
+    name: str = "shadow",
+    layers: Sequence[str] | None = None,
+    invisible_layer: str = "invisible",
+    detail_fraction: float = DETAIL_FRACTION,
+) -> Shadow:
+    """The shadow the area around ``start`` casts on the area around ``end`` (a drag).
+
+    Raises :class:`~svgshade.errors.SeedError` when the drag starts or ends
+    outside every closed area or stays in one area, and
+    :class:`~svgshade.errors.InputError` when the shadow is undefined for this
+    light (it faces the crossing point, grazes it or lights it from behind).
+    """
+    a = np.asarray(start, dtype=float).reshape(2)
+    b = np.asarray(end, dtype=float).reshape(2)
+    what = f"shadow drag ({a[0]:g}, {a[1]:g}) to ({b[0]:g}, {b[1]:g})"
+    inkmap = InkMap.of(drawing, layers, invisible_layer)
+    try:
+        cast = inkmap.area_at(a, detail_fraction)
+        receive = inkmap.area_at(b, detail_fraction)
+    except SeedError as exc:
+        raise SeedError(f"{what}: {exc.message}") from None
+    if cast.polygon.equals(receive.polygon) or cast.polygon.contains(Point(b)):
+        raise SeedError(f"{what} starts and ends in the same area; drag from the casting area to the receiving one")
+    crossing = _crossing(a, b, cast, receive)
+    _, theta_x = light.at(crossing[None, :])
+    theta = float(theta_x[0])
+    if not 0.0 < theta < math.pi / 2:
+        why = "faces the crossing point" if theta == 0.0 else "grazes or lights from behind the crossing point"
+        raise InputError(f"{what}: no shadow is defined, the light {why} ({light.describe()})")
+    depth = float(np.hypot(*(b - a)) / math.tan(theta))  # Eq. 5
+    casting = shade_in_area(cast, light, name=f"{name}-casting")
+    border = casting.far
+    d, theta_q = light.at(border)
+    projected = border + (depth * np.tan(np.minimum(theta_q, math.pi / 2 - 1e-9)))[:, None] * d
+    inside = receive.contains(projected)
+    geometry = _close_runs(border, projected, inside, receive)
+    if inkmap.protect is not None and not geometry.is_empty:
+        geometry = geometry.difference(inkmap.protect)
+    kept_border, kept_projected = border[inside], projected[inside]
+    for arr in (kept_border, kept_projected):
+        arr.setflags(write=False)
+    return Shadow(
+        name=name,
+        start=(float(a[0]), float(a[1])),
+        end=(float(b[0]), float(b[1])),
+        light=light,
+        casting=casting,
+        crossing=(float(crossing[0]), float(crossing[1])),
+        depth=depth,
+        border=kept_border,
+        projected=kept_projected,
+        geometry=geometry,
+        area=receive,
+    )
+
+
+def _close_runs(border: np.ndarray, projected: np.ndarray, inside: np.ndarray, receive: Area) -> BaseGeometry:
+    """Close each run of kept points on border and projections; clip to the receiving area."""
+    pieces: list[BaseGeometry] = []
+    idx = np.flatnonzero(inside)
+    if len(idx) == 0:
+        return Polygon()
+    runs = np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1)
+    for run in runs:
+        if len(run) < 2:
+            continue
+        ring = np.concatenate([border[run], catmull_rom(projected[run])[::-1]])
+        polygon = Polygon(ring)
+        if not polygon.is_valid:
+            polygon = shapely.make_valid(polygon, method="structure")
+        pieces.append(polygon)
+    if not pieces:
+        return Polygon()
+    clipped = shapely.union_all(pieces).intersection(receive.polygon)
+    floor = 1e-9 * receive.polygon.area
+    keep = [g for g in getattr(clipped, "geoms", [clipped]) if g.geom_type == "Polygon" and g.area > floor]
+    if not keep:
+        return Polygon()
+    return shapely.union_all(keep) if len(keep) > 1 else keep[0]
