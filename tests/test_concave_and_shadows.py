@@ -1,13 +1,11 @@
 """Concave shades (section 4.3) and self-cast shadows (section 4.4)."""
 
-import math
 
 import numpy as np
 import pytest
 from shapely.geometry import Point
 
 import svgshade
-from svgshade.errors import SeedError
 
 from helpers import FIXTURES, eq1_fraction, svg_text
 
