@@ -15,7 +15,10 @@ def demo(
         "svgshade-demo"
     ),
 ) -> None:
-    """Shade the bundled drawing and say where the result went."""
+    """Shade the bundled drawing and animation, and say where the results went."""
     result = library_demo.run(output)
     typer.echo(f"input:  {result.source}")
     typer.echo(f"shaded: {result.shaded}")
+    typer.echo(f"animation job: {result.job}")
+    typer.echo(f"shaded frames: {result.frames[0].parent}/ ({len(result.frames)} frames)")
+    typer.echo(f"report: {result.report}")

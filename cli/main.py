@@ -1,7 +1,7 @@
 """The ``svgshade`` command: typer app, error reporting, exit codes.
 
-Exit codes: 0 done, 1 bad input (one line on stderr, nothing written),
-2 bad usage (typer's own message), 70 a bug in svgshade.
+Exit codes: 0 done, 1 bad input (one line on stderr per mistake, nothing written),
+2 bad usage (typer's own message), 3 a shade lost with ``run --strict``, 70 a bug in svgshade.
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ import typer
 import svgshade
 
 from .demo import demo
+from .run import run
 from .shade import shade
 
 app = typer.Typer(
@@ -26,6 +27,7 @@ app = typer.Typer(
     pretty_exceptions_show_locals=False,
 )
 app.command()(shade)
+app.command()(run)
 app.command()(demo)
 
 
@@ -49,7 +51,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         result = app(args=argv, prog_name="svgshade", standalone_mode=False)
     except svgshade.InputError as exc:
-        print(f"svgshade: error: {exc}", file=sys.stderr)
+        for line in str(exc).splitlines():  # a job file's mistakes come one to a line
+            print(f"svgshade: error: {line}", file=sys.stderr)
         return 1
     except typer.Exit as exc:
         return exc.exit_code

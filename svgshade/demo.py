@@ -1,5 +1,6 @@
-"""The bundled demo: a snowman shaded by a sun from the upper left, its head
-casting a shadow on its body.
+"""The bundled demos: a snowman shaded by a sun from the upper left, its head
+casting a shadow on its body; and a 12-frame bouncing ball shaded from one
+click on frame 1 by a job, while the sun sinks.
 
 Package data, so ``svgshade demo`` works after a plain ``pip install``.
 """
@@ -11,7 +12,9 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
+from .animate import run_job
 from .engine import build_shade
+from .job import load_job
 from .light import Sun
 from .reader import read_svg
 from .shadow import build_shadow
@@ -31,10 +34,13 @@ SHADOW_PAINT = Paint(color="#2a2d5c", opacity=0.45)
 class DemoResult:
     source: Path
     shaded: Path
+    job: Path
+    frames: tuple[Path, ...]
+    report: Path
 
 
 def run(folder: str | Path) -> DemoResult:
-    """Copy the demo drawing into ``folder`` (created) and write its shaded version there."""
+    """Copy the demo drawing and animation into ``folder`` (created) and shade them there."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     source = folder / DRAWING
@@ -45,4 +51,9 @@ def run(folder: str | Path) -> DemoResult:
     items += [build_shadow(drawing, LIGHT, a, b, name=name) for name, a, b in SHADOWS]
     paints = {name: PAINT for name, _ in SEEDS} | {name: SHADOW_PAINT for name, _, _ in SHADOWS}
     shaded = write_svg(drawing, items, folder / "snowman-shaded.svg", paints)
-    return DemoResult(source=source, shaded=shaded)
+    # The animation: copy the bundled job and its frames, then run the job there.
+    bounce = folder / "bounce"
+    with resources.as_file(resources.files("svgshade") / "data" / "bounce") as bundled:
+        shutil.copytree(bundled, bounce, dirs_exist_ok=True)
+    result = run_job(load_job(bounce / "job.yaml"))
+    return DemoResult(source, shaded, bounce / "job.yaml", tuple(result.outputs), result.report)

@@ -54,6 +54,17 @@ class Shape:
         return what + (f" (line {self.line})" if self.line else "")
 
 
+@dataclass(frozen=True)
+class Mark:
+    """A click drawn in the drawing's ``svgshade`` layer: a seed (a circle's centre) or a
+    shadow drag (a line, from its start to its end), in root user units."""
+
+    kind: str  # "seed" or "drag"
+    name: str
+    points: tuple[tuple[float, float], ...]
+    line: int | None = None
+
+
 @dataclass(frozen=True, eq=False)
 class Drawing:
     """A parsed SVG: the untouched document for writing back, and its flattened shapes.
@@ -69,6 +80,7 @@ class Drawing:
     tolerance: float
     shapes: tuple[Shape, ...]
     layer_labels: tuple[str, ...]
+    marks: tuple[Mark, ...] = ()
     # Geometry caches (ink maps per choice of bounding layers); not part of the value.
     cache: dict[Any, Any] = field(default_factory=dict, repr=False, compare=False)
 

@@ -406,3 +406,30 @@ def make_area(seed: tuple[float, float], polygon: Polygon, detail_fraction: floa
         details=tuple(details),
         pixel=math.sqrt(outline.area) * PIXEL_PER_ROOT_AREA,
     )
+
+
+# --------------------------------------------------------------------------- colour under a point
+
+
+def paint_at(drawing: Drawing, point: Sequence[float], invisible_layer: str = "invisible") -> str:
+    """The fill of the topmost visible filled shape containing ``point``, or ``"none"``.
+
+    This is the colour check of section 5.1 (an exact match, as in the paper).
+    """
+    key = ("fills", invisible_layer.casefold())
+    cached = drawing.cache.get(key)
+    if cached is None:
+        fills = [
+            (order, shape.fill, shape_fill_area(shape, drawing.tolerance))
+            for order, shape in enumerate(drawing.shapes)
+            if shape.fill is not None and not shape.hidden and not shape.in_layer(invisible_layer)
+        ]
+        fills = [f for f in fills if not f[2].is_empty]
+        tree = shapely.STRtree([f[2] for f in fills]) if fills else None
+        cached = drawing.cache[key] = (fills, tree)
+    fills, tree = cached
+    if tree is None:
+        return "none"
+    where = shapely.Point(float(point[0]), float(point[1]))
+    hits = [fills[i] for i in tree.query(where, predicate="intersects")]
+    return max(hits, key=lambda f: f[0])[1] if hits else "none"

@@ -19,7 +19,7 @@ import numpy as np
 import svgelements as se
 from lxml import etree
 
-from .drawing import Drawing, Shape
+from .drawing import Drawing, Mark, Shape
 from .errors import InputError
 from .geometry import cubic_points, drawing_tolerance, quadratic_points
 from .safexml import DEFAULT_MAX_BYTES, INKSCAPE_NS, parse_svg_bytes, read_limited
@@ -28,6 +28,9 @@ from .safexml import DEFAULT_MAX_BYTES, INKSCAPE_NS, parse_svg_bytes, read_limit
 # to every descendant (and into <use> clones), which is exactly the inheritance we want.
 _LINE = "svgshade-line"
 _LAYER = "svgshade-layer"
+_NAME = "svgshade-name"
+#: Circles in a layer of this label are clicks (seeds), lines are shadow drags.
+MARKS_LAYER = "svgshade"
 
 _GROUPMODE = f"{{{INKSCAPE_NS}}}groupmode"
 _LABEL = f"{{{INKSCAPE_NS}}}label"
@@ -44,7 +47,7 @@ def _annotate(root: etree._Element) -> list[tuple[str, ...]]:
     """Mark the working copy for svgelements; return the layer label chains by index."""
     chains: list[tuple[str, ...]] = []
     # A Shading layer from an earlier run is output, not drawing: it must not bound shades.
-    for old in root.xpath("//*[@id=$id]", id="svgshade-shading"):
+    for old in root.xpath("//*[starts-with(@id, 'svgshade-shading')]"):
         old.getparent().remove(old)
 
     def walk(element: etree._Element, chain: tuple[str, ...]) -> None:
@@ -52,6 +55,9 @@ def _annotate(root: etree._Element) -> list[tuple[str, ...]]:
             if not isinstance(child.tag, str):
                 continue  # comments, processing instructions
             child.set(_LINE, str(child.sourceline or 0))
+            own_name = child.get(_LABEL) or child.get("id")
+            if own_name and layer_label(child) is None:
+                child.set(_NAME, own_name)
             label = layer_label(child)
             inner = chain
             if label is not None:
@@ -168,6 +174,7 @@ def drawing_from_tree(tree: etree._ElementTree, source: Path | None = None) -> D
     offset = np.array([to_user.e, to_user.f])
 
     shapes: list[Shape] = []
+    marks: list[Mark] = []
     for element in svg.elements():
         if not isinstance(element, se.Shape) or isinstance(element, se.Group):
             continue
@@ -188,6 +195,12 @@ def drawing_from_tree(tree: etree._ElementTree, source: Path | None = None) -> D
                     line,
                 )
         layer_index = values.get(_LAYER)
+        chain = chains[int(layer_index)] if layer_index is not None else ()
+        if any(label.casefold() == MARKS_LAYER for label in chain):
+            mark = _mark(element, subpaths, values.get(_NAME), line, len(marks) + 1)
+            if mark is not None:
+                marks.append(mark)
+            continue
         visibility = str(values.get("visibility", "visible")).strip()
         display = str(values.get("display", "inline")).strip()
         opacity = _float(values.get("opacity"), 1.0)
@@ -196,7 +209,7 @@ def drawing_from_tree(tree: etree._ElementTree, source: Path | None = None) -> D
                 tag=_tag(element),
                 element_id=values.get("id"),
                 line=line,
-                layer=chains[int(layer_index)] if layer_index is not None else (),
+                layer=chain,
                 hidden=display == "none" or visibility in ("hidden", "collapse") or opacity <= 0.0,
                 fill=_paint(values.get("fill"), element.fill),
                 stroke=_paint(values.get("stroke"), element.stroke),
@@ -217,7 +230,22 @@ def drawing_from_tree(tree: etree._ElementTree, source: Path | None = None) -> D
         tolerance=tolerance,
         shapes=tuple(shapes),
         layer_labels=labels,
+        marks=tuple(marks),
     )
+
+
+def _mark(element: se.SVGElement, subpaths: tuple[np.ndarray, ...], name: str | None, line: int | None, number: int) -> Mark | None:
+    """A click (a circle or ellipse: its centre) or a drag (an open line: first to last point)."""
+    points = [p for p in subpaths if len(p)]
+    if not points:
+        return None
+    if isinstance(element, (se.Circle, se.Ellipse)):
+        centre = points[0][:-1].mean(axis=0) if len(points[0]) > 1 else points[0][0]
+        return Mark("seed", name or f"mark-{number}", ((float(centre[0]), float(centre[1])),), line)
+    first, last = points[0][0], points[-1][-1]
+    if isinstance(element, (se.SimpleLine, se.Polyline, se.Path)) and not np.allclose(first, last):
+        return Mark("drag", name or f"mark-{number}", ((float(first[0]), float(first[1])), (float(last[0]), float(last[1]))), line)
+    return None
 
 
 def _tag(element: se.SVGElement) -> str:

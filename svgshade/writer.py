@@ -27,7 +27,7 @@ from .drawing import Drawing
 from .engine import Shade
 from .shadow import Shadow
 from .errors import InputError
-from .reader import layer_label
+from .reader import MARKS_LAYER, layer_label
 from .safexml import INKSCAPE_NS, SVG_NS
 
 SHADING_LAYER_ID = "svgshade-shading"
@@ -54,7 +54,8 @@ class Paint:
         return f"fill:{self.color.lower()};fill-opacity:{self.opacity:g};fill-rule:evenodd;stroke:none"
 
 
-def _decimals(drawing: Drawing) -> int:
+def decimals_for(drawing: Drawing) -> int:
+    """Decimals for path data: about 1/10000 of the drawing's diagonal."""
     diag = math.hypot(drawing.viewbox[2], drawing.viewbox[3]) or 1.0
     return int(min(max(5 - math.ceil(math.log10(diag)), 1), 8))
 
@@ -135,39 +136,60 @@ def shaded_document(
     paint for all, or a paint per name (a missing name gets the default for
     its kind).
     """
-    tree = copy.deepcopy(drawing.document)
+    tree = output_tree(drawing.document, invisible_layer)
+    add_shading_layer(tree.getroot(), shades, paint, decimals_for(drawing), SHADING_LAYER_ID)
+    return tree
+
+
+def output_tree(document: etree._ElementTree, invisible_layer: str = "invisible") -> etree._ElementTree:
+    """A copy of ``document`` ready for new shading: earlier Shading layers and the
+    ``svgshade`` clicks layer removed, the invisible-lines layer hidden."""
+    tree = copy.deepcopy(document)
     root = tree.getroot()
-    for old in root.iter(_svg("g")):
-        if old.get("id") == SHADING_LAYER_ID:
-            old.getparent().remove(old)
-            break
-    for g in root.iter(_svg("g")):
+    for old in root.xpath("//*[starts-with(@id, $id)]", id=SHADING_LAYER_ID):
+        old.getparent().remove(old)
+    for g in list(root.iter(_svg("g"))):
         label = layer_label(g)
-        if label is not None and label.casefold() == invisible_layer.casefold():
+        if label is None:
+            continue
+        if label.casefold() == MARKS_LAYER:
+            g.getparent().remove(g)
+        elif label.casefold() == invisible_layer.casefold():
             _hide(g)
+    return tree
+
+
+def add_shading_layer(
+    parent: etree._Element,
+    items: Sequence[Shade | Shadow],
+    paint: Paint | Mapping[str, Paint],
+    decimals: int,
+    layer_id: str,
+) -> etree._Element:
+    """Append a Shading layer with one path per shade or shadow to ``parent``."""
+    root = parent.getroottree().getroot()
     # Declare the inkscape prefix on the layer itself when the root lacks it,
     # so lxml does not invent an "ns0:" prefix.
     nsmap = None if root.nsmap.get("inkscape") == INKSCAPE_NS else {"inkscape": INKSCAPE_NS}
-    layer = etree.SubElement(root, _svg("g"), nsmap=nsmap)
-    layer.set("id", SHADING_LAYER_ID)
+    layer = etree.SubElement(parent, _svg("g"), nsmap=nsmap)
+    layer.set("id", layer_id)
     layer.set(f"{{{INKSCAPE_NS}}}groupmode", "layer")
     layer.set(f"{{{INKSCAPE_NS}}}label", SHADING_LAYER_LABEL)
     layer.text, layer.tail = "\n", "\n"
-    decimals = _decimals(drawing)
-    for shade in shades:
-        d = geometry_to_path_data(shade.geometry, decimals)
+    for item in items:
+        d = geometry_to_path_data(item.geometry, decimals)
         if not d:
             continue  # an empty shade (light facing the drawing) draws nothing
-        is_shadow = isinstance(shade, Shadow)
+        is_shadow = isinstance(item, Shadow)
         default = SHADOW_PAINT if is_shadow else Paint()
-        style = paint.get(shade.name, default) if isinstance(paint, Mapping) else paint
+        style = paint.get(item.name, default) if isinstance(paint, Mapping) else paint
         el = etree.SubElement(layer, _svg("path"))
         el.set("class", "svgshade-shadow" if is_shadow else "svgshade-shade")
-        el.set("data-name", shade.name)
+        el.set("data-name", item.name)
         el.set("style", style.style())
         el.set("d", d)
         el.tail = "\n"
-    return tree
+    return layer
 
 
 def _hide(element: etree._Element) -> None:

@@ -1,0 +1,37 @@
+"""``svgshade run``: shade a whole animation from a job file."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+from svgshade.animate import run_job
+from svgshade.job import load_job
+
+
+def run(
+    job_file: Annotated[Path, typer.Argument(metavar="JOB.yaml", help="The job file.")],
+    strict: Annotated[bool, typer.Option("--strict", help="Exit with status 3 if any shade is lost in any frame.")] = False,
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar, no warnings.")] = False,
+) -> None:
+    """Shade every frame of an animation from the clicks in JOB.yaml (and in its frames' svgshade layers)."""
+    job = load_job(job_file)
+    console = Console(stderr=True)
+    warn = None if quiet else (lambda message: console.print(f"svgshade: warning: {message}", markup=False, highlight=False))
+    if quiet or not sys.stderr.isatty():
+        result = run_job(job, warn=warn)
+    else:
+        columns = (TextColumn("shading"), BarColumn(), MofNCompleteColumn(), TextColumn("frames"), TimeRemainingColumn())
+        with Progress(*columns, console=console, transient=True) as bar:
+            task = bar.add_task("frames", total=None)
+            result = run_job(job, warn=warn, progress=lambda done, total: bar.update(task, completed=done, total=total))
+    outputs = result.outputs
+    where = outputs[0].parent if outputs else job.output
+    typer.echo(f"wrote {len(result.frames)} frames to {where}/ and {result.report}")
+    if result.lost and strict:
+        raise typer.Exit(3)

@@ -1,0 +1,100 @@
+"""Animation frames: one SVG per frame, or one SVG whose top-level layers are the frames.
+
+Layer frames follow how animators hand them over from Inkscape: every
+top-level layer is a frame, hidden or not (animators hide all but the one they
+draw), in document order, numbered from 1; a single parent layer holding only
+frame layers is looked through. Top-level layers for clicks (``svgshade``) and
+invisible lines are not frames: they apply to every frame.
+"""
+
+from __future__ import annotations
+
+import copy
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+from lxml import etree
+
+from .drawing import Drawing
+from .errors import InputError
+from .reader import MARKS_LAYER, drawing_from_tree, layer_label, read_svg
+from .safexml import DEFAULT_MAX_BYTES, parse_svg_bytes, read_limited
+
+
+@dataclass(frozen=True, eq=False)
+class Frame:
+    """One frame: its number (from 1), where it came from, and its drawing.
+
+    For layer frames ``layer`` is the frame layer's path in the document
+    (an lxml ``getpath`` string) and ``label`` its label.
+    """
+
+    number: int
+    source: Path
+    drawing: Drawing
+    layer: str | None = None
+    label: str | None = None
+
+
+def frame_layers(root: etree._Element, invisible_layer: str) -> list[etree._Element]:
+    """The frame layers of a layer-frames document, in order."""
+    skip = {MARKS_LAYER, invisible_layer.casefold()}
+
+    def layers_of(parent: etree._Element) -> list[etree._Element]:
+        return [
+            c
+            for c in parent
+            if isinstance(c.tag, str) and layer_label(c) is not None and layer_label(c).casefold() not in skip
+        ]
+
+    top = layers_of(root)
+    if len(top) == 1:
+        inner = layers_of(top[0])
+        others = [c for c in top[0] if isinstance(c.tag, str) and c not in inner and etree.QName(c).localname != "title"]
+        if inner and not others:
+            return inner  # one parent layer holding only frame layers: look through it
+    return top
+
+
+def _show(element: etree._Element) -> None:
+    element.attrib.pop("display", None)
+    style = element.get("style")
+    if style is not None:
+        style = re.sub(r"(^|;)\s*display\s*:[^;]*", r"\1", style).strip(";").strip()
+        if style:
+            element.set("style", style)
+        else:
+            del element.attrib["style"]
+
+
+def read_frame_files(paths: Sequence[Path], max_bytes: int = DEFAULT_MAX_BYTES) -> list[Frame]:
+    """One frame per SVG file, all read before anything is shaded."""
+    return [Frame(number=i, source=p, drawing=read_svg(p, max_bytes=max_bytes)) for i, p in enumerate(paths, start=1)]
+
+
+def read_layer_frames(path: Path, invisible_layer: str, max_bytes: int = DEFAULT_MAX_BYTES) -> tuple[etree._ElementTree, list[Frame]]:
+    """The document and one frame per frame layer (each drawn alone, shown)."""
+    tree = parse_svg_bytes(read_limited(path, max_bytes), path)
+    layers = frame_layers(tree.getroot(), invisible_layer)
+    if not layers:
+        raise InputError("has no top-level layers to use as frames", path)
+    paths = [tree.getpath(layer) for layer in layers]
+    frames = []
+    for number, (xpath, layer) in enumerate(zip(paths, layers), start=1):
+        alone = copy.deepcopy(tree)
+        nodes = [alone.xpath(p)[0] for p in paths]  # resolve all before removing any
+        keep = nodes[number - 1]
+        for node in nodes:
+            if node is not keep:
+                node.getparent().remove(node)
+        if number > 1:
+            # Clicks drawn in a top-level svgshade layer are clicks on frame 1.
+            for g in alone.getroot():
+                label = layer_label(g) if isinstance(g.tag, str) else None
+                if label is not None and label.casefold() == MARKS_LAYER:
+                    alone.getroot().remove(g)
+        _show(keep)
+        frames.append(Frame(number, path, drawing_from_tree(alone, path), layer=xpath, label=layer_label(layer)))
+    return tree, frames

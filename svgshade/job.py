@@ -1,0 +1,339 @@
+"""Job files: the YAML that says which frames to shade, under which light, from which clicks.
+
+Loading validates everything at once and reports every mistake on its own line
+as ``job.yaml:12: shades[0].seeds[0].at: expected two numbers``. Paths in the
+job are relative to the job file. The result is a :class:`Job`; frames are
+resolved (globbed, naturally sorted, checked to exist) but not read.
+"""
+
+from __future__ import annotations
+
+import glob
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Any
+
+import yaml
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from .errors import InputError
+from .light import Light, PointLight, Sun
+from .writer import SHADOW_PAINT, Paint
+
+#: Job files larger than this are refused (a job is a few lines of YAML).
+MAX_JOB_BYTES = 1024 * 1024
+
+
+def _numbers(count: int):
+    def check(value: list[float]) -> tuple[float, ...]:
+        if len(value) != count or not all(math.isfinite(v) for v in value):
+            raise ValueError(f"expected {('two', 'three')[count - 2]} numbers")
+        return tuple(float(v) for v in value)
+
+    return AfterValidator(check)
+
+
+Pair = Annotated[list[float], _numbers(2)]
+Triple = Annotated[list[float], _numbers(3)]
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+Colour = Annotated[str, Field(pattern=r"^#[0-9a-fA-F]{6}$")]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class _SunSpec(_Strict):
+    azimuth: Finite
+    elevation: Annotated[float, Field(ge=-90, le=90, allow_inf_nan=False)]
+
+
+class _LightSpec(_Strict):
+    sun: _SunSpec | None = None
+    point: Triple | None = None
+
+    @model_validator(mode="after")
+    def _one(self) -> "_LightSpec":
+        if (self.sun is None) == (self.point is None):
+            raise ValueError("give exactly one of 'sun: {azimuth, elevation}' or 'point: [x, y, z]'")
+        return self
+
+    def light(self) -> Light:
+        if self.sun is not None:
+            return Sun(self.sun.azimuth, self.sun.elevation)
+        return PointLight(*self.point)
+
+
+class _Keyframe(_LightSpec):
+    frame: Annotated[int, Field(ge=1)]
+
+
+class _LightTrackSpec(_Strict):
+    sun: _SunSpec | None = None
+    point: Triple | None = None
+    keyframes: list[_Keyframe] | None = None
+
+    @model_validator(mode="after")
+    def _one(self) -> "_LightTrackSpec":
+        given = [k for k in ("sun", "point", "keyframes") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError("give one light: 'sun', 'point', or 'keyframes'")
+        if self.keyframes is not None:
+            if not self.keyframes:
+                raise ValueError("keyframes is empty")
+            frames = [k.frame for k in self.keyframes]
+            if frames != sorted(set(frames)):
+                raise ValueError("keyframes must be in increasing frame order, one per frame")
+        return self
+
+
+class _Seed(_Strict):
+    frame: Annotated[int, Field(ge=1)] = 1
+    at: Pair
+
+
+class _Drag(_Strict):
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+    frame: Annotated[int, Field(ge=1)] = 1
+    start: Pair = Field(alias="from")
+    end: Pair = Field(alias="to")
+
+
+class _ShadeSpec(_Strict):
+    name: Annotated[str, Field(min_length=1)]
+    seeds: list[_Seed] = []
+    color: Colour = Paint().color
+    opacity: Annotated[float, Field(ge=0, le=1)] = Paint().opacity
+    concave: bool = False
+    layers: list[str] | None = None
+
+
+class _ShadowSpec(_Strict):
+    name: Annotated[str, Field(min_length=1)]
+    drags: list[_Drag] = []
+    color: Colour = SHADOW_PAINT.color
+    opacity: Annotated[float, Field(ge=0, le=1)] = SHADOW_PAINT.opacity
+    layers: list[str] | None = None
+
+
+class _JobSpec(_Strict):
+    frames: Any
+    output: Annotated[str, Field(min_length=1)]
+    light: _LightTrackSpec
+    shades: list[_ShadeSpec] = []
+    shadows: list[_ShadowSpec] = []
+    invisible_layer: Annotated[str, Field(min_length=1)] = "invisible"
+
+    @field_validator("frames")
+    @classmethod
+    def _frames(cls, value: Any) -> Any:
+        if isinstance(value, str) and value:
+            return value
+        if isinstance(value, list) and value and all(isinstance(v, str) and v for v in value):
+            return value
+        if isinstance(value, dict) and set(value) == {"layers"} and isinstance(value["layers"], str):
+            return value
+        raise ValueError("expected a glob, a list of SVG files, or {layers: one.svg}")
+
+    @model_validator(mode="after")
+    def _unique(self) -> "_JobSpec":
+        names = [s.name for s in self.shades] + [s.name for s in self.shadows]
+        twice = sorted({n for n in names if names.count(n) > 1})
+        if twice:
+            raise ValueError(f"names must be unique: {', '.join(twice)}")
+        return self
+
+
+# --------------------------------------------------------------------------- the loaded job
+
+
+@dataclass(frozen=True)
+class LightTrack:
+    """The light for every frame: keyframes (frame, light), linearly interpolated.
+
+    Suns interpolate by azimuth and elevation, point lights by position;
+    between two keyframes of different kinds the earlier light holds. Before
+    the first and after the last keyframe the light holds.
+    """
+
+    keys: tuple[tuple[int, Light], ...]
+
+    def at(self, frame: int) -> Light:
+        keys = self.keys
+        if frame <= keys[0][0]:
+            return keys[0][1]
+        for (f0, a), (f1, b) in zip(keys, keys[1:]):
+            if f0 <= frame < f1:
+                if type(a) is not type(b):
+                    return a
+                t = (frame - f0) / (f1 - f0)
+                if isinstance(a, Sun):
+                    return Sun(a.azimuth + t * (b.azimuth - a.azimuth), a.elevation + t * (b.elevation - a.elevation))
+                return PointLight(*(p + t * (q - p) for p, q in zip((a.x, a.y, a.z), (b.x, b.y, b.z))))
+        return keys[-1][1]
+
+
+@dataclass(frozen=True)
+class ShadeJob:
+    """One shade of the job: its seeds by frame (frame -> (x, y)) and its look."""
+
+    name: str
+    seeds: dict[int, tuple[float, float]]
+    paint: Paint
+    concave: bool = False
+    layers: tuple[str, ...] | None = None
+
+
+@dataclass(frozen=True)
+class ShadowJob:
+    """One shadow of the job: its drags by frame (frame -> (start, end))."""
+
+    name: str
+    drags: dict[int, tuple[tuple[float, float], tuple[float, float]]]
+    paint: Paint
+    layers: tuple[str, ...] | None = None
+
+
+@dataclass(frozen=True)
+class Job:
+    """A loaded job. ``frames`` are SVG paths (one per frame), or ``layers_file`` is the one
+    SVG whose top-level layers are the frames (``frames`` is then empty)."""
+
+    source: Path
+    frames: tuple[Path, ...]
+    layers_file: Path | None
+    output: Path
+    light: LightTrack
+    shades: tuple[ShadeJob, ...]
+    shadows: tuple[ShadowJob, ...]
+    invisible_layer: str
+
+
+def natural_key(path: Path) -> list:
+    """Sort key that orders walk_2 before walk_10."""
+    return [int(part) if part.isdigit() else part.lower() for part in re.split(r"(\d+)", path.name)]
+
+
+def _line_of(root: yaml.Node | None, loc: tuple) -> int | None:
+    """The 1-based line of the YAML node at ``loc`` (or of its nearest existing parent)."""
+    node, line = root, (root.start_mark.line + 1) if root is not None else None
+    for key in loc:
+        if isinstance(node, yaml.MappingNode):
+            match = next((v for k, v in node.value if getattr(k, "value", None) == key), None)
+            if match is None:
+                key_node = next((k for k, v in node.value if getattr(k, "value", None) == key), None)
+                return (key_node.start_mark.line + 1) if key_node is not None else line
+            node = match
+        elif isinstance(node, yaml.SequenceNode) and isinstance(key, int) and key < len(node.value):
+            node = node.value[key]
+        else:
+            return line
+        line = node.start_mark.line + 1
+    return line
+
+
+def _path_text(loc: tuple) -> str:
+    text = ""
+    for key in loc:
+        if isinstance(key, int):
+            text += f"[{key}]"
+        elif key in ("function-after", "function-before") or "[" in str(key):
+            continue
+        else:
+            text += ("." if text else "") + str(key)
+    return text or "(top)"
+
+
+def load_job(path: str | Path) -> Job:
+    """Read and validate a job file; raise :class:`InputError` listing every mistake."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise InputError("no such job file", path) from None
+    except OSError as exc:
+        raise InputError(f"cannot read the job file: {exc.strerror or exc}", path) from None
+    if len(data) > MAX_JOB_BYTES:
+        raise InputError(f"job file is over {MAX_JOB_BYTES} bytes", path)
+    try:
+        text = data.decode("utf-8")
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        raw = yaml.load(text, Loader=yaml.SafeLoader)
+    except UnicodeDecodeError:
+        raise InputError("the job file is not UTF-8 text", path) from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise InputError(f"malformed YAML: {problem}", path, mark.line + 1 if mark else None) from None
+    if not isinstance(raw, dict):
+        raise InputError("a job is a mapping with frames, output, light and shades", path, 1)
+    try:
+        spec = _JobSpec.model_validate(raw)
+    except ValidationError as exc:
+        lines = []
+        for err in exc.errors():
+            loc = tuple(err["loc"])
+            message = err["msg"].removeprefix("Value error, ")
+            if err["type"] == "extra_forbidden":
+                message = "unknown key"
+            where = _line_of(root, loc)
+            lines.append(f"{path}:{where}: {_path_text(loc)}: {message}" if where else f"{path}: {_path_text(loc)}: {message}")
+        raise InputError("\n".join(lines)) from None
+    return _resolve(spec, path, root)
+
+
+def _resolve(spec: _JobSpec, path: Path, root: yaml.Node) -> Job:
+    base = path.parent
+    frames: tuple[Path, ...] = ()
+    layers_file = None
+    line = _line_of(root, ("frames",))
+    if isinstance(spec.frames, dict):
+        layers_file = base / spec.frames["layers"]
+        if not layers_file.is_file():
+            raise InputError(f"frames.layers: no such file '{spec.frames['layers']}'", path, line)
+    elif isinstance(spec.frames, str):
+        found = sorted((Path(p) for p in glob.glob(str(base / spec.frames))), key=natural_key)
+        frames = tuple(p for p in found if p.is_file())
+        if not frames:
+            raise InputError(f"frames: no files match '{spec.frames}'", path, line)
+    else:
+        frames = tuple(base / f for f in spec.frames)
+        missing = [str(f) for f, p in zip(spec.frames, frames) if not p.is_file()]
+        if missing:
+            raise InputError(f"frames: no such file '{missing[0]}'" + (f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""), path, line)
+    track = spec.light
+    if track.keyframes is not None:
+        keys = tuple((k.frame, k.light()) for k in track.keyframes)
+    else:
+        keys = ((1, _LightSpec(sun=track.sun, point=track.point).light()),)
+    shades = tuple(
+        ShadeJob(
+            name=s.name,
+            seeds={seed.frame: seed.at for seed in s.seeds},
+            paint=Paint(s.color, s.opacity),
+            concave=s.concave,
+            layers=tuple(s.layers) if s.layers else None,
+        )
+        for s in spec.shades
+    )
+    shadows = tuple(
+        ShadowJob(
+            name=s.name,
+            drags={d.frame: (d.start, d.end) for d in s.drags},
+            paint=Paint(s.color, s.opacity),
+            layers=tuple(s.layers) if s.layers else None,
+        )
+        for s in spec.shadows
+    )
+    return Job(
+        source=path,
+        frames=frames,
+        layers_file=layers_file,
+        output=base / spec.output,
+        light=LightTrack(keys),
+        shades=shades,
+        shadows=shadows,
+        invisible_layer=spec.invisible_layer,
+    )

@@ -1,0 +1,124 @@
+"""Propagation of a shade to the next frame, section 5 of Hudon et al. (2018).
+
+Any click inside an area gives the same shade, so carrying a shade to frame
+n+1 only needs one point inside the corresponding area there:
+
+1. Candidates (section 5.1): the shade points at 1/4, 1/2 and 3/4 of the line
+   (by arc length); for each, its chord between near and far neighbour split
+   in three, one candidate in the middle of each part: nine. Nine more from
+   motion, ``c(n) + (c(n) - c(n-1))``, from frame 3 on.
+2. Colour check: a candidate is kept only where the paint under it in frame
+   n+1 equals the paint under the seed in frame n (exact, as in the paper).
+3. Similarity (section 5.2, Eqs. 6-8): the chord widths Omega of both shades,
+   resampled at one spacing along the line of far neighbours, the shorter
+   slid over the longer: Pi is the smallest RMSE. The candidate is accepted
+   when Pi <= xi = alpha * RMS(Omega), alpha = 0.02. The first that passes wins.
+
+Resampling along the far neighbours (not the shade points) is this project's
+reading of "at the same spacing along the line": the far side stays on the
+outline, so a light that only changes elevation does not stretch the series.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from .drawing import Drawing
+from .engine import Shade
+from .errors import SeedError
+from .geometry import paint_at
+
+ALPHA = 0.02
+#: Samples of the width series over the previous shade's far-neighbour line.
+PROFILE_SAMPLES = 48
+
+
+def _arc(points: np.ndarray) -> np.ndarray:
+    """Cumulative arc length (n,) along points (n, 2), from 0."""
+    return np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))]) if len(points) else np.zeros(0)
+
+
+def width_profile(shade: Shade, spacing: float) -> np.ndarray:
+    """Omega resampled every ``spacing`` along the far neighbours."""
+    along = _arc(shade.far)
+    if len(along) < 2 or along[-1] <= 0 or spacing <= 0:
+        return shade.widths.copy()
+    keep = np.concatenate([[True], np.diff(along) > 0])  # np.interp needs increasing x
+    grid = np.arange(0.0, along[-1] + 1e-12, spacing)
+    return np.interp(grid, along[keep], shade.widths[keep])
+
+
+def similarity(previous: Shade, candidate: Shade) -> tuple[float, float]:
+    """(Pi, xi) of Eqs. 6-8: the best sliding RMSE of the width series, and the threshold."""
+    total = _arc(previous.far)[-1] if len(previous.far) > 1 else 0.0
+    spacing = total / PROFILE_SAMPLES if total > 0 else 1.0
+    a, b = width_profile(previous, spacing), width_profile(candidate, spacing)
+    xi = ALPHA * math.sqrt(float(np.mean(a * a))) if len(a) else 0.0
+    short, long = (a, b) if len(a) <= len(b) else (b, a)
+    if len(short) == 0:
+        return math.inf, xi
+    windows = np.lib.stride_tricks.sliding_window_view(long, len(short))
+    pi = float(np.sqrt(np.mean((windows - short) ** 2, axis=1)).min())
+    return pi, xi
+
+
+def candidates(shade: Shade) -> np.ndarray:
+    """The nine candidates of section 5.1 (9, 2), in order."""
+    if len(shade.points) == 0:
+        return np.zeros((0, 2))
+    along = _arc(shade.points)
+    picks = [int(np.argmin(np.abs(along - f * along[-1]))) for f in (0.25, 0.5, 0.75)]
+    out = []
+    for i in picks:
+        near, far = shade.near[i], shade.far[i]
+        for t in (1 / 6, 1 / 2, 5 / 6):
+            out.append(near + t * (far - near))
+    return np.array(out)
+
+
+@dataclass(frozen=True)
+class Propagated:
+    """What propagating one shade to the next frame gave."""
+
+    shade: Shade | None
+    similarity: float | None
+    tried: int
+
+
+def propagate(
+    previous: Shade,
+    before: Shade | None,
+    this_drawing: Drawing,
+    next_drawing: Drawing,
+    build: Callable[[tuple[float, float]], Shade],
+    invisible_layer: str = "invisible",
+) -> Propagated:
+    """Carry ``previous`` (frame n; ``before`` is its frame n-1) into ``next_drawing``.
+
+    ``build(seed)`` builds the shade in frame n+1 (it carries the light, layers
+    and concavity). Returns the first candidate's shade that passes, or none.
+    """
+    direct = candidates(previous)
+    pool = [direct]
+    if before is not None:
+        earlier = candidates(before)
+        if len(earlier) == len(direct):
+            pool.append(direct + (direct - earlier))
+    colour = paint_at(this_drawing, previous.seed, invisible_layer)
+    tried = 0
+    for point in np.concatenate(pool):
+        if paint_at(next_drawing, point, invisible_layer) != colour:
+            continue
+        tried += 1
+        try:
+            shade = build((float(point[0]), float(point[1])))
+        except SeedError:
+            continue  # on a line, or outside every closed area there
+        pi, xi = similarity(previous, shade)
+        if pi <= xi:
+            return Propagated(shade, pi, tried)
+    return Propagated(None, None, tried)
