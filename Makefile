@@ -19,6 +19,7 @@ test: $(BIN)/.installed
 
 bench: $(BIN)/.installed
 	$(BIN)/python benchmarks/bench_shade.py
+	$(BIN)/python benchmarks/bench_job.py
 
 docs: $(BIN)/.installed
 	$(BIN)/python docs/make_pictures.py

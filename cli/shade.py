@@ -50,35 +50,40 @@ def shade(
     and cast the shadows dragged with --shadow.
 
     Shades are named shade-1, shade-2, ... (--seed ones first, then --concave-seed ones),
-    shadows shadow-1, shadow-2, ...
+    shadows shadow-1, shadow-2, ... With no clicks given, the circles (clicks) and lines
+    (drags) drawn in the drawing's 'svgshade' layer are used, named by their label or id.
     """
     the_light = options.light(light, sun)
-    if not (seed or concave_seed or shadow):
-        raise typer.BadParameter("give at least one --seed X,Y (or --concave-seed, --shadow)", param_hint="--seed")
-    clicks = [(options.point(s), False) for s in seed or []] + [(options.point(s), True) for s in concave_seed or []]
-    drags = [options.drag(s) for s in shadow or []]
-    paints = {}
-    for hint, colour, alpha, names in (
-        ("--color", color, opacity, [f"shade-{i}" for i in range(1, len(clicks) + 1)]),
-        ("--shadow-color", shadow_color, shadow_opacity, [f"shadow-{i}" for i in range(1, len(drags) + 1)]),
-    ):
-        try:
-            paint = svgshade.Paint(colour, alpha)
-        except svgshade.InputError as exc:
-            raise typer.BadParameter(exc.message, param_hint=hint) from None
-        paints.update({name: paint for name in names})
+    # (name, point, concave) clicks and (name, start, end) drags, from the options...
+    clicks = [(f"shade-{i}", options.point(s), False) for i, s in enumerate(seed or [], start=1)]
+    clicks += [(f"shade-{len(clicks) + i}", options.point(s), True) for i, s in enumerate(concave_seed or [], start=1)]
+    drags = [(f"shadow-{i}", *options.drag(s)) for i, s in enumerate(shadow or [], start=1)]
+    try:
+        paint = svgshade.Paint(color, opacity)
+    except svgshade.InputError as exc:
+        raise typer.BadParameter(exc.message, param_hint="--color") from None
+    try:
+        shadow_paint = svgshade.Paint(shadow_color, shadow_opacity)
+    except svgshade.InputError as exc:
+        raise typer.BadParameter(exc.message, param_hint="--shadow-color") from None
     if output.resolve() == input.resolve():
         raise svgshade.InputError("the output would overwrite the input; choose another output file", output)
     drawing = svgshade.read_svg(input, max_bytes=max_bytes)
+    if not (clicks or drags):
+        # ...or drawn in the drawing: circles in its svgshade layer are clicks, lines drags.
+        clicks = [(m.name, m.points[0], False) for m in drawing.marks if m.kind == "seed"]
+        drags = [(m.name, *m.points) for m in drawing.marks if m.kind == "drag"]
+        if not (clicks or drags):
+            raise svgshade.InputError(
+                "no clicks: give --seed X,Y (or --concave-seed, --shadow), or draw circles in a layer labelled 'svgshade'",
+                input,
+            )
     bounds = {"layers": layer or None, "invisible_layer": invisible_layer}
     items: list = [
-        svgshade.build_shade(drawing, the_light, xy, name=f"shade-{i}", concave=concave, **bounds)
-        for i, (xy, concave) in enumerate(clicks, start=1)
+        svgshade.build_shade(drawing, the_light, xy, name=name, concave=concave, **bounds) for name, xy, concave in clicks
     ]
-    items += [
-        svgshade.build_shadow(drawing, the_light, a, b, name=f"shadow-{i}", **bounds)
-        for i, (a, b) in enumerate(drags, start=1)
-    ]
+    items += [svgshade.build_shadow(drawing, the_light, a, b, name=name, **bounds) for name, a, b in drags]
+    paints = {name: paint for name, _, _ in clicks} | {name: shadow_paint for name, _, _ in drags}
     svgshade.write_svg(drawing, items, output, paints, invisible_layer=invisible_layer)
     typer.echo(f"wrote {output} ({_count(len(clicks), 'shade')}{', ' + _count(len(drags), 'shadow') if drags else ''})")
 

@@ -21,7 +21,7 @@ from .frames import Frame, read_frame_files, read_layer_frames
 from .job import Job, ShadeJob, ShadowJob
 from .propagate import propagate
 from .shadow import Shadow, build_shadow
-from .writer import Paint, SHADOW_PAINT, add_shading_layer, atomic_write, decimals_for, output_tree, serialize
+from .writer import SHADOW_PAINT, Paint, add_shading_layer, atomic_write, decimals_for, output_tree, serialize, simplify_for
 from .geometry import paint_at
 
 
@@ -232,20 +232,25 @@ def _paints(shades: list[ShadeJob], shadows: list[ShadowJob]) -> dict[str, Paint
 def _write(job: Job, document, results: list[FrameResult], shades, shadows) -> Path:
     paints = _paints(shades, shadows)
     job.output.mkdir(parents=True, exist_ok=True)
-    sources = [f.frame.source for f in results]
+    # _outputs() already refused outputs over inputs; each write re-checks its own frame.
+    sources = [results[0].frame.source]
     if document is not None:
         tree = output_tree(document, job.invisible_layer)
         for result in results:
             parent = tree.xpath(result.frame.layer)[0]
             items = [e.item for e in result.shades + result.shadows if e.item is not None]
-            add_shading_layer(parent, items, paints, decimals_for(result.frame.drawing), f"svgshade-shading-{result.frame.number}")
+            drawing = result.frame.drawing
+            add_shading_layer(
+                parent, items, paints, decimals_for(drawing), f"svgshade-shading-{result.frame.number}", simplify_for(drawing)
+            )
         atomic_write(results[0].output, serialize(tree), sources)
     else:
         for result in results:
             items = [e.item for e in result.shades + result.shadows if e.item is not None]
             tree = output_tree(result.frame.drawing.document, job.invisible_layer)
-            add_shading_layer(tree.getroot(), items, paints, decimals_for(result.frame.drawing), "svgshade-shading")
-            atomic_write(result.output, serialize(tree), sources)
+            drawing = result.frame.drawing
+            add_shading_layer(tree.getroot(), items, paints, decimals_for(drawing), "svgshade-shading", simplify_for(drawing))
+            atomic_write(result.output, serialize(tree), [result.frame.source])
     base = job.source.parent
 
     def rel(p: Path) -> str:

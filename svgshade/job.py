@@ -221,16 +221,16 @@ def _line_of(root: yaml.Node | None, loc: tuple) -> int | None:
     node, line = root, (root.start_mark.line + 1) if root is not None else None
     for key in loc:
         if isinstance(node, yaml.MappingNode):
-            match = next((v for k, v in node.value if getattr(k, "value", None) == key), None)
-            if match is None:
-                key_node = next((k for k, v in node.value if getattr(k, "value", None) == key), None)
-                return (key_node.start_mark.line + 1) if key_node is not None else line
-            node = match
+            pair = next(((k, v) for k, v in node.value if getattr(k, "value", None) == key), None)
+            if pair is None:
+                return line  # a missing key: the line of the mapping that lacks it
+            line = pair[0].start_mark.line + 1  # the key's own line
+            node = pair[1]
         elif isinstance(node, yaml.SequenceNode) and isinstance(key, int) and key < len(node.value):
             node = node.value[key]
+            line = node.start_mark.line + 1
         else:
             return line
-        line = node.start_mark.line + 1
     return line
 
 
@@ -272,15 +272,15 @@ def load_job(path: str | Path) -> Job:
     try:
         spec = _JobSpec.model_validate(raw)
     except ValidationError as exc:
-        lines = []
+        lines: list[tuple[int, str]] = []
         for err in exc.errors():
             loc = tuple(err["loc"])
             message = err["msg"].removeprefix("Value error, ")
             if err["type"] == "extra_forbidden":
                 message = "unknown key"
             where = _line_of(root, loc)
-            lines.append(f"{path}:{where}: {_path_text(loc)}: {message}" if where else f"{path}: {_path_text(loc)}: {message}")
-        raise InputError("\n".join(lines)) from None
+            lines.append((where or 0, f"{path}:{where}: {_path_text(loc)}: {message}" if where else f"{path}: {_path_text(loc)}: {message}"))
+        raise InputError("\n".join(text for _, text in sorted(lines, key=lambda pair: pair[0]))) from None
     return _resolve(spec, path, root)
 
 

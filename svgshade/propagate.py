@@ -33,8 +33,10 @@ from .errors import SeedError
 from .geometry import paint_at
 
 ALPHA = 0.02
-#: Samples of the width series over the previous shade's far-neighbour line.
-PROFILE_SAMPLES = 48
+#: Samples of the width series over the previous shade's far-neighbour line. Fine
+#: enough that sliding by whole samples resolves the fraction-of-a-step offsets
+#: between two walks (at 48 samples a thin shade's steep tips alone exceed xi).
+PROFILE_SAMPLES = 192
 
 
 def _arc(points: np.ndarray) -> np.ndarray:

@@ -29,7 +29,7 @@ import numpy as np
 
 #: Segments are cut so that no interval is longer than this share of the
 #: parameter's whole range: a query then scans only nearby intervals.
-_SPLITS = 512
+_SPLITS = 128
 _EPS = 1e-12
 _U_SLACK = 1e-9  # a line through a segment's end point hits it
 
@@ -154,8 +154,10 @@ def _hit(px, py, dx, dy, sx, sy, ex, ey, far, near):
 class StepGrid:
     """Wall segments bucketed in a uniform grid, for "does this short step cross a wall"."""
 
-    def __init__(self, start: np.ndarray, edge: np.ndarray, cells: int = 64) -> None:
+    def __init__(self, start: np.ndarray, edge: np.ndarray, cells: int | None = None) -> None:
         start = np.asarray(start, float)
+        # About two cells per sqrt(segment): a few segments a cell along the walls.
+        cells = cells or int(min(max(2 * math.sqrt(len(start)), 4), 64))
         edge = np.asarray(edge, float)
         end = start + edge
         lo = np.minimum(start, end)
@@ -164,13 +166,22 @@ class StepGrid:
         size = (hi.max(axis=0) - self.origin).max() if len(lo) else 1.0
         self.cell = max(float(size) / cells, 1e-300)
         self.ox, self.oy = float(self.origin[0]), float(self.origin[1])
-        i0 = np.floor((lo - self.origin) / self.cell).astype(int)
-        i1 = np.floor((hi - self.origin) / self.cell).astype(int)
-        self.buckets: dict[tuple[int, int], list[int]] = {}
-        for k, (a, b, c, d) in enumerate(zip(i0[:, 0].tolist(), i0[:, 1].tolist(), i1[:, 0].tolist(), i1[:, 1].tolist())):
-            for ix in range(a, c + 1):
-                for iy in range(b, d + 1):
-                    self.buckets.setdefault((ix, iy), []).append(k)
+        i0 = np.floor((lo - self.origin) / self.cell).astype(np.int64)
+        i1 = np.floor((hi - self.origin) / self.cell).astype(np.int64)
+        # Every (segment, cell) pair of each segment's bounding box, in numpy.
+        nx, ny = i1[:, 0] - i0[:, 0] + 1, i1[:, 1] - i0[:, 1] + 1
+        seg = np.repeat(np.arange(len(start)), nx * ny)
+        k = np.arange(len(seg)) - np.repeat(np.cumsum(nx * ny) - nx * ny, nx * ny)
+        cx, cy = i0[seg, 0] + k % nx[seg], i0[seg, 1] + k // nx[seg]
+        order = np.lexsort((seg, cy, cx))
+        cx, cy, seg = cx[order], cy[order], seg[order]
+        edges = np.flatnonzero((np.diff(cx) != 0) | (np.diff(cy) != 0)) + 1
+        bounds = np.r_[0, edges, len(seg)].tolist()
+        cells = list(zip(cx[bounds[:-1]].tolist(), cy[bounds[:-1]].tolist())) if len(seg) else []
+        segs = seg.tolist()
+        self.buckets: dict[tuple[int, int], list[int]] = {
+            cell: segs[a:b] for cell, a, b in zip(cells, bounds[:-1], bounds[1:])
+        }
         self.sx, self.sy = start[:, 0].tolist(), start[:, 1].tolist()
         self.ex, self.ey = edge[:, 0].tolist(), edge[:, 1].tolist()
 

@@ -60,6 +60,11 @@ def decimals_for(drawing: Drawing) -> int:
     return int(min(max(5 - math.ceil(math.log10(diag)), 1), 8))
 
 
+def simplify_for(drawing: Drawing) -> float:
+    """How far (user units) written outlines may be simplified: a quarter of the flattening tolerance."""
+    return drawing.tolerance / 4.0
+
+
 def _fmt(value: float, decimals: int) -> str:
     text = f"{value:.{decimals}f}".rstrip("0").rstrip(".")
     return "0" if text in ("-0", "") else text
@@ -104,8 +109,15 @@ def ring_to_beziers(ring: np.ndarray, decimals: int) -> str:
     return " ".join(parts)
 
 
-def geometry_to_path_data(geometry: BaseGeometry, decimals: int = 3) -> str:
-    """SVG path data (cubic Beziers, even-odd holes) for a shapely (Multi)Polygon."""
+def geometry_to_path_data(geometry: BaseGeometry, decimals: int = 3, simplify: float = 0.0) -> str:
+    """SVG path data (cubic Beziers, even-odd holes) for a shapely (Multi)Polygon.
+
+    ``simplify`` (user units) first drops vertices that lie within that
+    distance of the outline through their neighbours: far below a pixel, it
+    makes files several times smaller.
+    """
+    if simplify > 0:
+        geometry = geometry.simplify(simplify, preserve_topology=True)
     rings: list[str] = []
     for polygon in getattr(geometry, "geoms", [geometry]):
         if polygon.is_empty or polygon.geom_type != "Polygon":
@@ -137,7 +149,7 @@ def shaded_document(
     its kind).
     """
     tree = output_tree(drawing.document, invisible_layer)
-    add_shading_layer(tree.getroot(), shades, paint, decimals_for(drawing), SHADING_LAYER_ID)
+    add_shading_layer(tree.getroot(), shades, paint, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing))
     return tree
 
 
@@ -165,6 +177,7 @@ def add_shading_layer(
     paint: Paint | Mapping[str, Paint],
     decimals: int,
     layer_id: str,
+    simplify: float = 0.0,
 ) -> etree._Element:
     """Append a Shading layer with one path per shade or shadow to ``parent``."""
     root = parent.getroottree().getroot()
@@ -177,7 +190,7 @@ def add_shading_layer(
     layer.set(f"{{{INKSCAPE_NS}}}label", SHADING_LAYER_LABEL)
     layer.text, layer.tail = "\n", "\n"
     for item in items:
-        d = geometry_to_path_data(item.geometry, decimals)
+        d = geometry_to_path_data(item.geometry, decimals, simplify)
         if not d:
             continue  # an empty shade (light facing the drawing) draws nothing
         is_shadow = isinstance(item, Shadow)
@@ -221,10 +234,10 @@ def atomic_write(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (
         raise InputError("the output is a folder, not a file", path)
     fd, tmp = tempfile.mkstemp(dir=parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
+        # Atomic against interruption (Ctrl-C, a crash): the rename is all or nothing.
+        # No fsync: durability across power loss would cost ~15 ms a file here.
         with os.fdopen(fd, "wb") as handle:
             handle.write(data)
-            handle.flush()
-            os.fsync(handle.fileno())
         os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:

@@ -49,7 +49,7 @@ CASES = [
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--light", "1,2,3", "--seed", "100,100"], 2, ["exactly one"]),
     (["shade", "good.svg", "-o", "out.svg", "--seed", "100,100"], 2, ["exactly one"]),
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "a,b"], 2, ["a point"]),
-    (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45"], 2, ["--seed"]),
+    (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45"], 1, ["no clicks", "svgshade"]),
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--opacity", "2"], 2, ["opacity"]),
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--color", "red"], 2, ["#rrggbb"]),
     (["shade", "good.svg", "--sun", "0,45", "--seed", "100,100"], 2, ["--output"]),

@@ -1,0 +1,246 @@
+"""Animation jobs (section 5): job files, keyframes, frames, drawn clicks, propagation, report."""
+
+import json
+import math
+import shutil
+from pathlib import Path
+
+import pytest
+from lxml import etree
+
+import svgshade
+from svgshade.job import LightTrack, load_job
+
+from helpers import FIXTURES, eq1_fraction
+
+BUNDLED_BOUNCE = Path(svgshade.__file__).parent / "data" / "bounce"
+
+
+def ball_svg(cx, cy, rx, ry):
+    return (
+        '<svg xmlns="http://www.w3.org/2000/svg" width="200" height="260" viewBox="0 0 200 260">'
+        + (f'<ellipse cx="{cx}" cy="{cy}" rx="{rx}" ry="{ry}" fill="#e85d4a" stroke="#222" stroke-width="2.5"/>' if rx else "")
+        + '<path d="M20,250 H180" stroke="#222" stroke-width="2"/></svg>'
+    )
+
+
+def write_job(folder: Path, text: str) -> Path:
+    path = folder / "job.yaml"
+    path.write_text(text)
+    return path
+
+
+def test_bouncing_ball_every_frame_matches_eq1(tmp_path):
+    """A ball squashes and stretches over 12 frames while a sun sinks from elevation 60 to 20;
+    one click on frame 1 shades every frame, each within 4% of Eq. 1 for its ellipse and light."""
+    shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
+    job = load_job(tmp_path / "bounce" / "job.yaml")
+    result = svgshade.animate.run_job(job)
+    assert len(result.frames) == 12 and not result.lost
+    statuses = [f.shades[0].status for f in result.frames]
+    assert statuses == ["seeded"] + ["propagated"] * 11
+    for frame in result.frames:
+        ellipse = etree.parse(str(frame.frame.source)).getroot()[0]
+        rx, ry = float(ellipse.get("rx")), float(ellipse.get("ry"))
+        elevation = 60 + (20 - 60) * (frame.frame.number - 1) / 11
+        shade = frame.shades[0].item
+        inner = math.pi * (rx - 1.25) * (ry - 1.25)  # inside the 2.5-wide stroke
+        assert shade.geometry.area / inner == pytest.approx(eq1_fraction(elevation), rel=0.04), frame.frame.number
+    report = json.loads(result.report.read_text())
+    assert [f["frame"] for f in report["frames"]] == list(range(1, 13))
+    row = report["frames"][3]["shades"][0]
+    assert row["name"] == "ball" and row["status"] == "propagated" and len(row["seed"]) == 2
+    assert 0 <= row["similarity"] and row["points"] > 10
+    assert report["frames"][0]["output"] == "out/ball_01.svg"
+
+
+def test_propagated_seeds_pasted_back_give_the_same_shades(tmp_path):
+    shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
+    first = svgshade.animate.run_job(load_job(tmp_path / "bounce" / "job.yaml"))
+    rows = json.loads(first.report.read_text())["frames"]
+    seeds = "\n".join(f"      - {{frame: {r['frame']}, at: {r['shades'][0]['seed']}}}" for r in rows)
+    pinned = (tmp_path / "bounce" / "job.yaml").read_text().split("    seeds:")[0] + "    seeds:\n" + seeds + "\n"
+    pinned = pinned.replace("output: out", "output: pinned")
+    again = svgshade.animate.run_job(load_job(write_job(tmp_path / "bounce", pinned)))
+    for a, b in zip(first.frames, again.frames):
+        assert b.shades[0].status == "seeded"
+        assert a.shades[0].item.geometry.symmetric_difference(b.shades[0].item.geometry).area < 1e-6
+
+
+def test_an_object_that_vanishes_is_lost_then_restarted(tmp_path, run):
+    frames = tmp_path / "frames"
+    frames.mkdir()
+    for f in range(1, 9):
+        present = f not in (4, 5)
+        (frames / f"f_{f}.svg").write_text(ball_svg(100, 60 + 8 * f, 40 if present else 0, 40))
+    job = write_job(
+        tmp_path,
+        "frames: frames/f_*.svg\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
+        "shades:\n  - name: ball\n    seeds: [{frame: 1, at: [100, 70]}, {frame: 7, at: [100, 116]}]\n",
+    )
+    code, out, err = run("run", job)
+    assert code == 0, err
+    assert "shade 'ball', frame 4" in err and "lost" in err and "Traceback" not in err
+    rows = json.loads((tmp_path / "out" / "report.json").read_text())["frames"]
+    assert [r["shades"][0]["status"] for r in rows] == ["seeded", "propagated", "propagated", "lost", "lost", "lost", "seeded", "propagated"]
+    assert 'class="svgshade-shade"' not in (tmp_path / "out" / "f_5.svg").read_text()
+    code, _, err = run("run", job, "--strict")
+    assert code == 3
+    code, _, err = run("run", job, "--quiet")
+    assert code == 0 and err == ""
+
+
+def test_kenney_walk_cycle_from_one_click(tmp_path):
+    """The Kenney frames as a walk cycle: the head and helmet carried from one click on frame 1.
+    Arms and legs change pose between these key drawings; they are lost and reported."""
+    order = ["walk_a", "walk_b", "walk_a", "walk_b"]
+    for i, name in enumerate(order, start=1):
+        shutil.copy(FIXTURES / "kenney" / f"character_beige_{name}.svg", tmp_path / f"walk_{i}.svg")
+    job = write_job(
+        tmp_path,
+        "frames: walk_*.svg\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\nshades:\n"
+        "  - {name: head, seeds: [{frame: 1, at: [66, 59]}]}\n"
+        "  - {name: helmet, seeds: [{frame: 1, at: [48, 65]}]}\n"
+        "  - {name: leg, seeds: [{frame: 1, at: [80, 110]}]}\n",
+    )
+    lost = []
+    result = svgshade.animate.run_job(load_job(job), warn=lost.append)
+    by_name = {name: [f.shades[i].status for f in result.frames] for i, name in enumerate(["head", "helmet", "leg"])}
+    assert by_name["head"] == ["seeded", "propagated", "propagated", "propagated"]
+    assert by_name["helmet"] == ["seeded", "propagated", "propagated", "propagated"]
+    assert by_name["leg"][1] == "lost" and any("'leg', frame 2" in m for m in lost)
+    for frame in result.frames:
+        head = frame.shades[0].item
+        assert head.geometry.area > 0.05 * head.area.polygon.area
+        assert head.geometry.difference(head.area.polygon).area < 1e-9
+
+
+LAYERED = """<svg xmlns="http://www.w3.org/2000/svg" xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="200" height="200" viewBox="0 0 200 200">
+  <g inkscape:groupmode="layer" inkscape:label="anim">
+    {frames}
+  </g>
+</svg>"""
+
+
+def layered_file(tmp_path, count=5, hidden=(2, 3, 4, 5)):
+    frames = []
+    for f in range(1, count + 1):
+        style = ' style="display:none"' if f in hidden else ""
+        marks = (
+            '<g inkscape:groupmode="layer" inkscape:label="svgshade"><circle id="ball" cx="100" cy="80" r="3" fill="#f0f"/></g>'
+            if f == 1
+            else ""
+        )
+        frames.append(
+            f'<g inkscape:groupmode="layer" inkscape:label="frame {f}" id="frame{f}"{style}>'
+            f'<circle cx="{90 + 4 * f}" cy="100" r="50" fill="#9cf" stroke="#000" stroke-width="2"/>{marks}</g>'
+        )
+    path = tmp_path / "anim.svg"
+    path.write_text(LAYERED.format(frames="\n    ".join(frames)))
+    return path
+
+
+def test_layer_frames_with_clicks_drawn_in_an_svgshade_layer(tmp_path, run):
+    layered_file(tmp_path)
+    job = write_job(tmp_path, "frames: {layers: anim.svg}\noutput: out\nlight: {sun: {azimuth: 0, elevation: 45}}\n")
+    code, out, err = run("run", job)
+    assert code == 0, err
+    result = (tmp_path / "out" / "anim.svg").read_text()
+    tree = etree.fromstring(result.encode())
+    ns = {"svg": "http://www.w3.org/2000/svg", "inkscape": "http://www.inkscape.org/namespaces/inkscape"}
+    for f in range(1, 6):
+        layer = tree.xpath(f"//svg:g[@id='frame{f}']", namespaces=ns)[0]
+        shading = layer.xpath("svg:g[@inkscape:label='Shading']", namespaces=ns)
+        assert len(shading) == 1 and shading[0].get("id") == f"svgshade-shading-{f}"
+        (path,) = shading[0].xpath("svg:path", namespaces=ns)
+        assert path.get("class") == "svgshade-shade" and path.get("data-name") == "ball"
+    assert "inkscape:label=\"svgshade\"" not in result  # the clicks layer is dropped
+    assert tree.xpath("//svg:g[@id='frame3']", namespaces=ns)[0].get("style") == "display:none"  # hidden stays hidden
+    rows = json.loads((tmp_path / "out" / "report.json").read_text())["frames"]
+    assert [r["shades"][0]["status"] for r in rows] == ["seeded"] + ["propagated"] * 4
+    assert rows[2]["source"] == "anim.svg#frame 3"
+
+
+def test_shade_command_takes_clicks_from_the_drawing(tmp_path, run):
+    src = tmp_path / "d.svg"
+    src.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" viewBox="0 0 200 200">'
+        '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'
+        '<g inkscape:groupmode="layer" inkscape:label="svgshade"><circle inkscape:label="belly" cx="100" cy="100" r="2"/></g></svg>'
+    )
+    code, out, err = run("shade", src, "-o", tmp_path / "o.svg", "--sun", "0,40")
+    assert code == 0, err
+    text = (tmp_path / "o.svg").read_text()
+    assert 'data-name="belly"' in text and 'inkscape:label="svgshade"' not in text
+
+
+def test_light_keyframes_interpolate_and_hold():
+    track = LightTrack(
+        (
+            (1, svgshade.Sun(100, 60)),
+            (5, svgshade.Sun(140, 20)),
+            (9, svgshade.PointLight(0, 0, 100)),
+            (13, svgshade.PointLight(100, 40, 300)),
+        )
+    )
+    assert track.at(1) == svgshade.Sun(100, 60)
+    assert track.at(3) == svgshade.Sun(120, 40)  # halfway, by azimuth and elevation
+    assert track.at(7) == svgshade.Sun(140, 20)  # a kind switch holds the earlier light
+    assert track.at(11) == svgshade.PointLight(50, 20, 200)  # by position
+    assert track.at(20) == svgshade.PointLight(100, 40, 300)  # after the last it holds
+    assert LightTrack(((4, svgshade.Sun(1, 2)),)).at(1) == svgshade.Sun(1, 2)  # before the first too
+
+
+GOOD_JOB = """frames: frames/ball_*.svg
+output: out
+light:
+  keyframes:
+    - {frame: 1, sun: {azimuth: 135, elevation: 60}}
+    - {frame: 12, sun: {azimuth: 135, elevation: 20}}
+shades:
+  - name: ball
+    seeds:
+      - {frame: 1, at: [100, 75]}
+"""
+
+JOB_ERRORS = [
+    (GOOD_JOB.replace("      - {frame: 1, at: [100, 75]}", "      - {frame: 1, at: [100]}"), ["job.yaml:10: shades[0].seeds[0].at: expected two numbers"]),
+    (GOOD_JOB + "    colour: red\n", ["job.yaml:11: shades[0].colour: unknown key"]),
+    (GOOD_JOB + "speed: 3\n", ["job.yaml:11: speed: unknown key"]),
+    (GOOD_JOB.replace("elevation: 60}", "elevation: high}"), ["job.yaml:5: light.keyframes[0].sun.elevation:"]),
+    (GOOD_JOB.replace("frames/ball_*.svg", "nothing/*.svg"), ["job.yaml:1: frames: no files match 'nothing/*.svg'"]),
+    (GOOD_JOB.replace("frames/ball_*.svg", "[frames/ball_01.svg, frames/missing.svg]"), ["job.yaml:1: frames: no such file 'frames/missing.svg'"]),
+    (GOOD_JOB.replace("{frame: 1, at: [100, 75]}", "{frame: 40, at: [100, 75]}"), ["shades 'ball': a click for frame 40, but there are 12 frames"]),
+    (GOOD_JOB.replace("{frame: 1, at: [100, 75]}", "{frame: 1, at: [5, 5]}"), ["shade 'ball', frame 1", "not inside a closed area"]),
+    (GOOD_JOB.replace("light:", "lamp:"), ["job.yaml:3: lamp: unknown key", "job.yaml:1: light: Field required"]),
+    (GOOD_JOB.replace("  - name: ball", "  - name: [ball"), ["job.yaml:", "malformed YAML"]),
+    ("- just\n- a list\n", ["job.yaml:1: a job is a mapping"]),
+    (GOOD_JOB.replace("opacity", "x") + "    opacity: 2\n", ["job.yaml:11: shades[0].opacity: Input should be less than or equal to 1"]),
+]
+
+
+@pytest.mark.parametrize("text, words", JOB_ERRORS, ids=[str(i) for i in range(len(JOB_ERRORS))])
+def test_job_errors_name_file_line_and_key_and_write_nothing(tmp_path, run, text, words):
+    shutil.copytree(BUNDLED_BOUNCE / "frames", tmp_path / "frames")
+    job = write_job(tmp_path, text)
+    code, out, err = run("run", job)
+    assert code == 1, err
+    assert "Traceback" not in err
+    for word in words:
+        assert word in err.replace(str(tmp_path) + "/", ""), err
+    assert all(line.startswith("svgshade: error: ") for line in err.strip().splitlines())
+    assert not (tmp_path / "out").exists()
+
+
+def test_an_unreadable_frame_stops_the_run_before_anything_is_written(tmp_path, run):
+    shutil.copytree(BUNDLED_BOUNCE / "frames", tmp_path / "frames")
+    (tmp_path / "frames" / "ball_07.svg").write_text("<svg><broken")
+    code, _, err = run("run", write_job(tmp_path, GOOD_JOB))
+    assert code == 1 and "ball_07.svg:1:" in err and "malformed XML" in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_output_folder_equal_to_input_folder_is_refused(tmp_path, run):
+    shutil.copytree(BUNDLED_BOUNCE / "frames", tmp_path / "frames")
+    code, _, err = run("run", write_job(tmp_path, GOOD_JOB.replace("output: out", "output: frames")))
+    assert code == 1 and "overwrite" in err
