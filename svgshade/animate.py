@@ -80,7 +80,10 @@ def _check_frames_of_clicks(job: Job, shades: list[ShadeJob], shadows: list[Shad
         for spec in specs:
             for number in getattr(spec, clicks):
                 if number > count:
-                    raise InputError(f"{kind} '{spec.name}': a click for frame {number}, but there are {count} frames", job.source)
+                    where = f"{kind}[{spec.name}]" if number not in spec.lines else f"{kind} '{spec.name}'"
+                    raise InputError(
+                        f"{where}: a click for frame {number}, but there are {count} frames", job.source, spec.lines.get(number)
+                    )
 
 
 def _outputs(job: Job, frames: list[Frame]) -> dict[int, Path]:
@@ -159,7 +162,8 @@ def _shade_entry(job, spec: ShadeJob, frame: Frame, previous_frame, light, state
         try:
             shade = build(seed)
         except InputError as exc:
-            raise InputError(f"{_where(job, 'shade', spec.name, frame)}: {exc.message}", job.source) from None
+            where = _where(job, "shade", spec.name, frame)
+            raise InputError(f"{where}: {exc.message}", job.source, spec.lines.get(frame.number)) from None
         state[key] = (prev, shade)
         return Entry(spec.name, "seeded", seed, None, len(shade.points), shade)
     if prev is None:
@@ -190,7 +194,8 @@ def _shadow_entry(job, spec: ShadowJob, frame: Frame, previous_frame, light, sta
         try:
             shadow = build(start, end)
         except InputError as exc:
-            raise InputError(f"{_where(job, 'shadow', spec.name, frame)}: {exc.message}", job.source) from None
+            where = _where(job, "shadow", spec.name, frame)
+            raise InputError(f"{where}: {exc.message}", job.source, spec.lines.get(frame.number)) from None
         state[key] = (prev, shadow)
         return Entry(spec.name, "seeded", (start, end), None, len(shadow.border), shadow)
     if prev is None:

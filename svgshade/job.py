@@ -11,7 +11,7 @@ from __future__ import annotations
 import glob
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -184,6 +184,7 @@ class ShadeJob:
     paint: Paint
     concave: bool = False
     layers: tuple[str, ...] | None = None
+    lines: dict[int, int] = field(default_factory=dict)  # frame -> the job file line of its seed
 
 
 @dataclass(frozen=True)
@@ -194,6 +195,7 @@ class ShadowJob:
     drags: dict[int, tuple[tuple[float, float], tuple[float, float]]]
     paint: Paint
     layers: tuple[str, ...] | None = None
+    lines: dict[int, int] = field(default_factory=dict)  # frame -> the job file line of its drag
 
 
 @dataclass(frozen=True)
@@ -315,8 +317,9 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node) -> Job:
             paint=Paint(s.color, s.opacity),
             concave=s.concave,
             layers=tuple(s.layers) if s.layers else None,
+            lines={seed.frame: _line_of(root, ("shades", i, "seeds", j)) for j, seed in enumerate(s.seeds)},
         )
-        for s in spec.shades
+        for i, s in enumerate(spec.shades)
     )
     shadows = tuple(
         ShadowJob(
@@ -324,8 +327,9 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node) -> Job:
             drags={d.frame: (d.start, d.end) for d in s.drags},
             paint=Paint(s.color, s.opacity),
             layers=tuple(s.layers) if s.layers else None,
+            lines={d.frame: _line_of(root, ("shadows", i, "drags", j)) for j, d in enumerate(s.drags)},
         )
-        for s in spec.shadows
+        for i, s in enumerate(spec.shadows)
     )
     return Job(
         source=path,

@@ -210,8 +210,8 @@ JOB_ERRORS = [
     (GOOD_JOB.replace("elevation: 60}", "elevation: high}"), ["job.yaml:5: light.keyframes[0].sun.elevation:"]),
     (GOOD_JOB.replace("frames/ball_*.svg", "nothing/*.svg"), ["job.yaml:1: frames: no files match 'nothing/*.svg'"]),
     (GOOD_JOB.replace("frames/ball_*.svg", "[frames/ball_01.svg, frames/missing.svg]"), ["job.yaml:1: frames: no such file 'frames/missing.svg'"]),
-    (GOOD_JOB.replace("{frame: 1, at: [100, 75]}", "{frame: 40, at: [100, 75]}"), ["shades 'ball': a click for frame 40, but there are 12 frames"]),
-    (GOOD_JOB.replace("{frame: 1, at: [100, 75]}", "{frame: 1, at: [5, 5]}"), ["shade 'ball', frame 1", "not inside a closed area"]),
+    (GOOD_JOB.replace("{frame: 1, at: [100, 75]}", "{frame: 40, at: [100, 75]}"), ["job.yaml:10: shades 'ball': a click for frame 40, but there are 12 frames"]),
+    (GOOD_JOB.replace("{frame: 1, at: [100, 75]}", "{frame: 1, at: [5, 5]}"), ["job.yaml:10: shade 'ball', frame 1", "not inside a closed area"]),
     (GOOD_JOB.replace("light:", "lamp:"), ["job.yaml:3: lamp: unknown key", "job.yaml:1: light: Field required"]),
     (GOOD_JOB.replace("  - name: ball", "  - name: [ball"), ["job.yaml:", "malformed YAML"]),
     ("- just\n- a list\n", ["job.yaml:1: a job is a mapping"]),
@@ -244,3 +244,32 @@ def test_output_folder_equal_to_input_folder_is_refused(tmp_path, run):
     shutil.copytree(BUNDLED_BOUNCE / "frames", tmp_path / "frames")
     code, _, err = run("run", write_job(tmp_path, GOOD_JOB.replace("output: out", "output: frames")))
     assert code == 1 and "overwrite" in err
+
+
+def test_progress_bar_on_a_terminal_only(tmp_path):
+    """On a terminal the run shows a progress bar; piped, it prints none."""
+    import os
+    import pty
+    import subprocess
+    import sys
+
+    shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
+    exe = Path(sys.executable).with_name("svgshade")
+    main, child = pty.openpty()
+    proc = subprocess.Popen([exe, "run", tmp_path / "bounce" / "job.yaml"], stdout=subprocess.PIPE, stderr=child, env={**os.environ, "COLUMNS": "100"})
+    os.close(child)
+    seen = b""
+    while True:
+        try:
+            chunk = os.read(main, 4096)
+        except OSError:
+            break
+        if not chunk:
+            break
+        seen += chunk
+    proc.wait(timeout=60)
+    os.close(main)
+    assert proc.returncode == 0
+    assert b"shading" in seen and b"frames" in seen
+    piped = subprocess.run([exe, "run", tmp_path / "bounce" / "job.yaml"], capture_output=True, check=True)
+    assert b"shading" not in piped.stderr
