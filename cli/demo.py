@@ -22,3 +22,5 @@ def demo(
     typer.echo(f"animation job: {result.job}")
     typer.echo(f"shaded frames: {result.frames[0].parent}/ ({len(result.frames)} frames)")
     typer.echo(f"report: {result.report}")
+    typer.echo(f"contact sheet: {result.sheet}")
+    typer.echo(f"animated preview: {result.animation}")

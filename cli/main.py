@@ -15,6 +15,8 @@ import typer
 import svgshade
 
 from .demo import demo
+from .preview import preview_light
+from .render import render
 from .run import run
 from .shade import shade
 
@@ -28,6 +30,8 @@ app = typer.Typer(
 )
 app.command()(shade)
 app.command()(run)
+app.command("preview-light")(preview_light)
+app.command()(render)
 app.command()(demo)
 
 

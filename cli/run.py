@@ -8,16 +8,24 @@ from typing import Annotated
 
 import typer
 from rich.console import Console
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+from rich.progress import (
+    BarColumn,
+    MofNCompleteColumn,
+    Progress,
+    TextColumn,
+    TimeRemainingColumn,
+)
 
-from svgshade.animate import run_job
+from svgshade.animate import preview_documents, run_job
 from svgshade.job import load_job
+from svgshade.preview import write_previews
 
 
 def run(
     job_file: Annotated[Path, typer.Argument(metavar="JOB.yaml", help="The job file.")],
     strict: Annotated[bool, typer.Option("--strict", help="Exit with status 3 if any shade is lost in any frame.")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar, no warnings.")] = False,
+    preview: Annotated[bool, typer.Option("--preview", help="Also write a contact sheet and an animated GIF beside the frames.")] = False,
 ) -> None:
     """Shade every frame of an animation from the clicks in JOB.yaml (and in its frames' svgshade layers)."""
     job = load_job(job_file)
@@ -33,5 +41,9 @@ def run(
     outputs = result.outputs
     where = outputs[0].parent if outputs else job.output
     typer.echo(f"wrote {len(result.frames)} frames to {where}/ and {result.report}")
+    if preview:
+        sheet, gif = write_previews(*preview_documents(job, result), result.report.parent)
+        typer.echo(f"preview: {sheet} and {gif}")
     if result.lost and strict:
         raise typer.Exit(3)
+

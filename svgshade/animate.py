@@ -14,15 +14,25 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Callable
 
+from lxml import etree
 
 from .engine import Shade, build_shade
 from .errors import InputError
 from .frames import Frame, read_frame_files, read_layer_frames
+from .geometry import paint_at
 from .job import Job, ShadeJob, ShadowJob
 from .propagate import propagate
 from .shadow import Shadow, build_shadow
-from .writer import SHADOW_PAINT, Paint, add_shading_layer, atomic_write, decimals_for, output_tree, serialize, simplify_for
-from .geometry import paint_at
+from .writer import (
+    SHADOW_PAINT,
+    Paint,
+    add_shading_layer,
+    atomic_write,
+    decimals_for,
+    output_tree,
+    serialize,
+    simplify_for,
+)
 
 
 @dataclass
@@ -277,3 +287,23 @@ def _write(job: Job, document, results: list[FrameResult], shades, shadows) -> P
     path = job.output / "report.json"
     atomic_write(path, (json.dumps(report, indent=2) + "\n").encode(), sources)
     return path
+
+
+def preview_documents(job: Job, result: RunResult) -> tuple[list[etree._ElementTree], list[str], list[bool]]:
+    """Each shaded frame as its own document (a layer frame isolated and shown), its label,
+    and whether it lost a shade or shadow: what a contact sheet and animation show."""
+    from .frames import isolate_frame
+    from .safexml import parse_svg_bytes, read_limited
+
+    documents, labels, lost = [], [], []
+    cache: dict[Path, etree._ElementTree] = {}
+    for r in result.frames:
+        if r.output not in cache:
+            cache[r.output] = parse_svg_bytes(read_limited(r.output), r.output)
+        tree = cache[r.output]
+        if job.layers_file is not None:
+            tree = isolate_frame(tree, r.frame.number, job.invisible_layer)
+        documents.append(tree)
+        labels.append(f"{r.frame.number}: " + (r.frame.label if r.frame.label is not None else r.frame.source.name))
+        lost.append(any(e.status == "lost" for e in r.shades + r.shadows))
+    return documents, labels, lost

@@ -12,10 +12,11 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
-from .animate import run_job
+from .animate import preview_documents, run_job
 from .engine import build_shade
 from .job import load_job
 from .light import Sun
+from .preview import write_previews
 from .reader import read_svg
 from .shadow import build_shadow
 from .writer import Paint, write_svg
@@ -37,6 +38,8 @@ class DemoResult:
     job: Path
     frames: tuple[Path, ...]
     report: Path
+    sheet: Path
+    animation: Path
 
 
 def run(folder: str | Path) -> DemoResult:
@@ -55,5 +58,7 @@ def run(folder: str | Path) -> DemoResult:
     bounce = folder / "bounce"
     with resources.as_file(resources.files("svgshade") / "data" / "bounce") as bundled:
         shutil.copytree(bundled, bounce, dirs_exist_ok=True)
-    result = run_job(load_job(bounce / "job.yaml"))
-    return DemoResult(source, shaded, bounce / "job.yaml", tuple(result.outputs), result.report)
+    job = load_job(bounce / "job.yaml")
+    result = run_job(job)
+    sheet, gif = write_previews(*preview_documents(job, result), result.report.parent)
+    return DemoResult(source, shaded, bounce / "job.yaml", tuple(result.outputs), result.report, sheet, gif)

@@ -47,8 +47,8 @@ from shapely.geometry.base import BaseGeometry
 from .drawing import Drawing
 from .errors import InputError
 from .geometry import DETAIL_FRACTION, Area, InkMap, segments_cross
-from .rays import ChordIndex
 from .light import Light, Sun
+from .rays import ChordIndex
 
 BETA = 3.0  # discontinuity ratio (section 4.2.2)
 SIGMA_1 = 11.0  # bilateral filter, in area pixels (section 4.2.3)

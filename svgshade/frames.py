@@ -69,6 +69,24 @@ def _show(element: etree._Element) -> None:
             del element.attrib["style"]
 
 
+def isolate_frame(tree: etree._ElementTree, number: int, invisible_layer: str) -> etree._ElementTree:
+    """A copy of a layer-frames document holding only frame ``number`` (from 1), shown."""
+    alone = copy.deepcopy(tree)
+    nodes = frame_layers(alone.getroot(), invisible_layer)
+    keep = nodes[number - 1]
+    for node in nodes:
+        if node is not keep:
+            node.getparent().remove(node)
+    if number > 1:
+        # Clicks drawn in a top-level svgshade layer are clicks on frame 1.
+        for g in list(alone.getroot()):
+            label = layer_label(g) if isinstance(g.tag, str) else None
+            if label is not None and label.casefold() == MARKS_LAYER:
+                alone.getroot().remove(g)
+    _show(keep)
+    return alone
+
+
 def read_frame_files(paths: Sequence[Path], max_bytes: int = DEFAULT_MAX_BYTES) -> list[Frame]:
     """One frame per SVG file, all read before anything is shaded."""
     return [Frame(number=i, source=p, drawing=read_svg(p, max_bytes=max_bytes)) for i, p in enumerate(paths, start=1)]
@@ -80,21 +98,8 @@ def read_layer_frames(path: Path, invisible_layer: str, max_bytes: int = DEFAULT
     layers = frame_layers(tree.getroot(), invisible_layer)
     if not layers:
         raise InputError("has no top-level layers to use as frames", path)
-    paths = [tree.getpath(layer) for layer in layers]
     frames = []
-    for number, (xpath, layer) in enumerate(zip(paths, layers), start=1):
-        alone = copy.deepcopy(tree)
-        nodes = [alone.xpath(p)[0] for p in paths]  # resolve all before removing any
-        keep = nodes[number - 1]
-        for node in nodes:
-            if node is not keep:
-                node.getparent().remove(node)
-        if number > 1:
-            # Clicks drawn in a top-level svgshade layer are clicks on frame 1.
-            for g in alone.getroot():
-                label = layer_label(g) if isinstance(g.tag, str) else None
-                if label is not None and label.casefold() == MARKS_LAYER:
-                    alone.getroot().remove(g)
-        _show(keep)
-        frames.append(Frame(number, path, drawing_from_tree(alone, path), layer=xpath, label=layer_label(layer)))
+    for number, layer in enumerate(layers, start=1):
+        alone = isolate_frame(tree, number, invisible_layer)
+        frames.append(Frame(number, path, drawing_from_tree(alone, path), layer=tree.getpath(layer), label=layer_label(layer)))
     return tree, frames

@@ -14,8 +14,8 @@ background or in an open area.
 from __future__ import annotations
 
 import math
-from functools import cached_property
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import Iterable, Sequence
 
 import numpy as np
@@ -24,8 +24,8 @@ from shapely.geometry import LinearRing, LineString, Polygon, box
 from shapely.geometry.base import BaseGeometry
 
 from .drawing import Drawing, Shape
-from .rays import StepGrid
 from .errors import SeedError
+from .rays import StepGrid
 
 #: Flattening tolerance as a fraction of the drawing's diagonal.
 FLATNESS = 1.0 / 4000.0

@@ -25,10 +25,10 @@ from shapely.geometry.base import BaseGeometry
 
 from .drawing import Drawing
 from .engine import Shade
-from .shadow import Shadow
 from .errors import InputError
 from .reader import MARKS_LAYER, layer_label
 from .safexml import INKSCAPE_NS, SVG_NS
+from .shadow import Shadow
 
 SHADING_LAYER_ID = "svgshade-shading"
 SHADING_LAYER_LABEL = "Shading"

@@ -6,7 +6,6 @@ from pathlib import Path
 
 import pytest
 from helpers import svg_text
-
 from svgshade_cli.main import main
 
 

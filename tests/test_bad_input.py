@@ -2,7 +2,6 @@
 nothing written, nothing clobbered. Run as a table of commands (vpype style)."""
 
 import pytest
-
 from helpers import svg_text
 
 DISC = '<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="4"/>'

@@ -3,11 +3,10 @@
 
 import numpy as np
 import pytest
+from helpers import FIXTURES, eq1_fraction, svg_text
 from shapely.geometry import Point
 
 import svgshade
-
-from helpers import FIXTURES, eq1_fraction, svg_text
 
 ELLIPSE = '<ellipse cx="100" cy="100" rx="70" ry="45" fill="#ffe" stroke="#000" stroke-width="2"/>'
 DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'

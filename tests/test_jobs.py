@@ -6,12 +6,11 @@ import shutil
 from pathlib import Path
 
 import pytest
+from helpers import FIXTURES, eq1_fraction
 from lxml import etree
 
 import svgshade
 from svgshade.job import LightTrack, load_job
-
-from helpers import FIXTURES, eq1_fraction
 
 BUNDLED_BOUNCE = Path(svgshade.__file__).parent / "data" / "bounce"
 

@@ -4,13 +4,12 @@ import math
 
 import numpy as np
 import pytest
+from helpers import eq1_fraction
 from shapely.geometry import Point
 
 import svgshade
 from svgshade.errors import SeedError
 from svgshade.geometry import InkMap
-
-from helpers import eq1_fraction
 
 SUN = svgshade.Sun(135, 40)
 

@@ -5,12 +5,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 import shapely
+from helpers import FIXTURES, svg_text
 
 import svgshade
 from svgshade.render import render
 from svgshade.writer import shaded_document
-
-from helpers import FIXTURES, svg_text
 
 DEMO = Path(svgshade.__file__).parent / "data" / "snowman.svg"
 WIDTH = 480

@@ -10,11 +10,10 @@ import math
 import numpy as np
 import pytest
 import svgpathtools
+from helpers import eq1_fraction, svg_text
 
 import svgshade
 from svgshade.safexml import parse_svg_bytes
-
-from helpers import eq1_fraction, svg_text
 
 DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'
 ELLIPSE = '<ellipse cx="100" cy="100" rx="80" ry="45" fill="#ffe" stroke="#000" stroke-width="2" transform="rotate(25 100 100)"/>'

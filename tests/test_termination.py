@@ -4,16 +4,14 @@ import math
 
 import numpy as np
 import pytest
+from helpers import eq1_fraction
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
-import svgshade
-from svgshade.engine import MAX_POINTS, MAX_TRIES
-from svgshade.engine import shade_in_area
-from svgshade.geometry import make_area
 from shapely.geometry import Polygon
 
-from helpers import eq1_fraction
+import svgshade
+from svgshade.engine import MAX_POINTS, MAX_TRIES, shade_in_area
+from svgshade.geometry import make_area
 
 
 def spiral(turns=4, samples=400):

@@ -1,0 +1,58 @@
+"""``svgshade preview-light``: the paper's preview sphere, for one light or several, or a job's."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from svgshade import PointLight, Sun
+from svgshade.errors import InputError
+from svgshade.job import load_job
+from svgshade.preview import light_sphere, save_document_or_png, sphere_row
+
+from . import options
+
+
+def preview_light(
+    output: Annotated[Path, typer.Option("-o", "--output", metavar="SPHERE.svg|.png", help="Where to write the preview.")],
+    light: Annotated[Optional[list[str]], typer.Option("--light", metavar="X,Y,Z", help="A point light. Repeatable.")] = None,
+    sun: Annotated[Optional[list[str]], typer.Option("--sun", metavar="AZ,EL", help="A sun. Repeatable.")] = None,
+    job: Annotated[Optional[Path], typer.Option("--job", metavar="JOB.yaml", help="One sphere per frame of this job's light.")] = None,
+    at: Annotated[str, typer.Option("--at", metavar="X,Y", help="Where the sphere sits, for point lights.")] = "0,0",
+    radius: Annotated[float, typer.Option("--radius", min=1e-9, help="The sphere's radius in user units.")] = 50.0,
+    size: Annotated[int, typer.Option("--size", min=16, max=4096, help="Pixels a sphere, for PNG output.")] = 256,
+) -> None:
+    """Show what a light does to a round shape: a disc shaded by the engine, the light's side marked."""
+    centre = options.point(at)
+    lights = []
+    for text in sun or []:
+        lights.append(_parsed(lambda: Sun(*options.numbers(text, 2, "--sun"))))
+    for text in light or []:
+        lights.append(_parsed(lambda: PointLight(*options.numbers(text, 3, "--light"))))
+    if job is not None:
+        loaded = load_job(job)
+        count = len(loaded.frames) or _layer_count(loaded)
+        lights += [loaded.light.at(frame) for frame in range(1, count + 1)]
+    if not lights:
+        raise typer.BadParameter("give --sun AZ,EL or --light X,Y,Z (repeatable), or --job JOB.yaml", param_hint="--sun/--light/--job")
+    spheres = [light_sphere(l, radius=radius, at=centre) for l in lights]
+    document = sphere_row(spheres)
+    save_document_or_png(document, output, size * len(spheres))
+    typer.echo(f"wrote {output} ({len(spheres)} sphere{'s' if len(spheres) != 1 else ''})")
+
+
+def _parsed(make):
+    try:
+        return make()
+    except InputError as exc:
+        raise typer.BadParameter(exc.message) from None
+
+
+def _layer_count(job) -> int:
+    from svgshade.frames import frame_layers
+    from svgshade.safexml import parse_svg_bytes, read_limited
+
+    tree = parse_svg_bytes(read_limited(job.layers_file), job.layers_file)
+    return len(frame_layers(tree.getroot(), job.invisible_layer))

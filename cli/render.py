@@ -1,0 +1,45 @@
+"""``svgshade render``: PNGs, an animated preview and a contact sheet of shaded SVGs."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from svgshade.preview import (
+    animated,
+    contact_sheet,
+    lost_flags,
+    render_files,
+    to_png_bytes,
+)
+from svgshade.writer import atomic_write
+
+
+def render(
+    inputs: Annotated[list[Path], typer.Argument(metavar="INPUT.svg...", help="SVG files, in frame order.")],
+    output: Annotated[Path, typer.Option("-o", "--output", metavar="DIR", help="Folder for the PNGs (created).")] = Path("."),
+    png: Annotated[bool, typer.Option("--png", help="Write a PNG for each input into DIR.")] = False,
+    gif: Annotated[Optional[Path], typer.Option("--gif", metavar="FILE", help="An animated .gif (or .png: APNG) of the inputs.")] = None,
+    sheet: Annotated[Optional[Path], typer.Option("--sheet", metavar="FILE", help="A contact sheet (PNG) with frame numbers.")] = None,
+    width: Annotated[int, typer.Option("--width", min=8, max=8192, help="Width of each render, pixels.")] = 320,
+    fps: Annotated[float, typer.Option("--fps", min=0.1, max=100, help="Frames a second of the animation.")] = 12.0,
+) -> None:
+    """Render shaded SVGs with resvg. Frames whose report.json says a shade was lost are marked."""
+    if not (png or gif or sheet):
+        raise typer.BadParameter("say what to write: --png, --gif FILE and/or --sheet FILE", param_hint="--png/--gif/--sheet")
+    if sheet is not None and sheet.suffix.lower() != ".png":
+        raise typer.BadParameter("a contact sheet is a .png file", param_hint="--sheet")
+    images = render_files(inputs, width)
+    written = []
+    if png:
+        output.mkdir(parents=True, exist_ok=True)
+        for path, image in zip(inputs, images):
+            written.append(atomic_write(output / (path.stem + ".png"), to_png_bytes(image), inputs))
+    if gif is not None:
+        written.append(animated(images, gif, fps))
+    if sheet is not None:
+        labels = [f"{i}: {p.name}" for i, p in enumerate(inputs, start=1)]
+        written.append(atomic_write(sheet, to_png_bytes(contact_sheet(images, labels, lost_flags(inputs))), inputs))
+    typer.echo(f"wrote {len(written)} file{'s' if len(written) != 1 else ''}" + (f" ({len(images)} PNGs in {output})" if png else ""))

@@ -1,0 +1,122 @@
+"""Previews: the light sphere (Figure 2), renders, animations and contact sheets."""
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import svgshade
+from svgshade.preview import LOST_COLOUR, contact_sheet, light_sphere
+
+from helpers import eq1_fraction
+
+BUNDLED_BOUNCE = Path(svgshade.__file__).parent / "data" / "bounce"
+
+
+@pytest.mark.parametrize("azimuth, elevation", [(0, 30), (135, 45), (250, 60), (90, 15)])
+def test_the_sphere_shade_obeys_eq1(azimuth, elevation):
+    sphere = light_sphere(svgshade.Sun(azimuth, elevation))
+    assert sphere.shade.fraction == pytest.approx(eq1_fraction(elevation), rel=0.02)
+    assert sphere.document.getroot().xpath("//*[@class='svgshade-shade']")
+
+
+def test_a_point_light_sphere_sits_where_asked():
+    here = light_sphere(svgshade.PointLight(300, 100, 200), at=(100, 100))  # light 200 to the right
+    there = light_sphere(svgshade.PointLight(300, 100, 200), at=(500, 100))  # light 200 to the left
+    assert here.shade.geometry.centroid.x < 0 < there.shade.geometry.centroid.x
+
+
+def test_preview_light_row_and_sizes(tmp_path, run):
+    out = tmp_path / "row.png"
+    code, stdout, err = run("preview-light", "--sun", "135,40", "--sun", "0,20", "--light", "200,-100,150", "-o", out, "--size", "100")
+    assert code == 0, err and "3 spheres" in stdout
+    image = Image.open(out)
+    assert image.size[0] == 300 and image.size[1] == 100
+    code, _, _ = run("preview-light", "--sun", "135,40", "-o", tmp_path / "one.svg")
+    assert code == 0 and svgshade.read_svg(tmp_path / "one.svg").shapes
+
+
+def test_preview_light_along_a_jobs_keyframes(tmp_path, run):
+    shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
+    code, stdout, err = run("preview-light", "--job", tmp_path / "bounce" / "job.yaml", "-o", tmp_path / "strip.png", "--size", "40")
+    assert code == 0, err
+    assert Image.open(tmp_path / "strip.png").size == (40 * 12, 40)
+
+
+def test_render_pngs_gif_and_sheet(tmp_path, run):
+    shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
+    code, stdout, err = run("run", tmp_path / "bounce" / "job.yaml", "--preview")
+    assert code == 0, err
+    out = tmp_path / "bounce" / "out"
+    assert (out / "contact-sheet.png").exists() and Image.open(out / "preview.gif").n_frames == 12
+    frames = sorted(out.glob("ball_*.svg"))
+    code, stdout, err = run(
+        "render", *frames, "--png", "-o", tmp_path / "pngs", "--gif", tmp_path / "a.gif", "--sheet", tmp_path / "s.png",
+        "--width", "150", "--fps", "8",
+    )
+    assert code == 0, err
+    pngs = sorted((tmp_path / "pngs").glob("*.png"))
+    assert len(pngs) == 12 and all(Image.open(p).size == (150, 195) for p in pngs)
+    gif = Image.open(tmp_path / "a.gif")
+    assert gif.n_frames == 12 and abs(gif.info["duration"] - 125) <= 10  # GIF keeps centiseconds
+    code, _, _ = run("render", *frames[:3], "--gif", tmp_path / "a.png")
+    assert code == 0 and Image.open(tmp_path / "a.png").n_frames == 3  # APNG
+
+
+def _red_in(sheet: np.ndarray, box) -> bool:
+    """Whether the box holds the sheet's lost-frame red (its frame lines are drawn exactly)."""
+    x0, y0, x1, y1 = box
+    cell = sheet[y0:y1, x0:x1].astype(int)
+    return int((np.abs(cell - LOST_COLOUR).sum(axis=-1) == 0).sum()) > 20
+
+
+def test_the_contact_sheet_marks_lost_frames():
+    frames = [Image.new("RGB", (60, 40), "white") for _ in range(4)]
+    sheet = np.asarray(contact_sheet(frames, [f"{i}" for i in range(1, 5)], [False, True, False, False], columns=4))
+    cell = sheet.shape[1] // 4
+    assert _red_in(sheet, (cell, 0, 2 * cell, sheet.shape[0]))
+    assert not any(_red_in(sheet, (k * cell, 0, (k + 1) * cell, sheet.shape[0])) for k in (0, 2, 3))
+
+
+def test_render_reads_lost_frames_from_the_report(tmp_path, run):
+    shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
+    run("run", tmp_path / "bounce" / "job.yaml")
+    out = tmp_path / "bounce" / "out"
+    report = json.loads((out / "report.json").read_text())
+    report["frames"][1]["shades"][0]["status"] = "lost"
+    (out / "report.json").write_text(json.dumps(report))
+    frames = sorted(out.glob("ball_*.svg"))[:3]
+    code, _, err = run("render", *frames, "--sheet", tmp_path / "s.png", "--width", "60")
+    assert code == 0, err
+    sheet = np.asarray(Image.open(tmp_path / "s.png").convert("RGB"))
+    third = sheet.shape[1] // 3
+    assert _red_in(sheet, (third, 0, 2 * third, sheet.shape[0])) and not _red_in(sheet, (0, 0, third, sheet.shape[0]))
+
+
+@pytest.mark.parametrize(
+    "args, code, words",
+    [
+        (["preview-light", "--sun", "0,30", "-o", "sphere.jpg"], 1, ["sphere.jpg", ".svg or .png"]),
+        (["preview-light", "--sun", "0,30", "-o", "nofolder/s.png"], 1, ["folder does not exist"]),
+        (["preview-light", "-o", "s.png"], 2, ["--sun"]),
+        (["preview-light", "--sun", "0", "-o", "s.png"], 2, ["--sun"]),
+        (["render", "missing.svg", "--png"], 1, ["missing.svg", "no such file"]),
+        (["render", "good.svg"], 2, ["--png"]),
+        (["render", "good.svg", "--sheet", "s.gif"], 2, ["--sheet"]),
+        (["render", "good.svg", "--gif", "a.bmp"], 1, ["a.bmp", ".gif or .png"]),
+        (["render", "bad.svg", "--png"], 1, ["bad.svg:1:", "malformed XML"]),
+    ],
+)
+def test_bad_preview_and_render_input(tmp_path, monkeypatch, run, args, code, words):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "good.svg").write_text('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10"><circle r="3" cx="5" cy="5"/></svg>')
+    (tmp_path / "bad.svg").write_text("<svg")
+    status, _, err = run(*args)
+    assert status == code, err
+    assert "Traceback" not in err and all(w in err for w in words), err
+    if code == 1:
+        assert len(err.strip().splitlines()) == 1
+    assert not any(p.suffix in (".png", ".gif", ".jpg", ".bmp") for p in tmp_path.rglob("*"))
