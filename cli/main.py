@@ -7,6 +7,7 @@ Exit codes: 0 done, 1 bad input (one line on stderr per mistake, nothing written
 from __future__ import annotations
 
 import os
+import signal
 import sys
 from typing import Annotated, Optional
 
@@ -50,8 +51,24 @@ def _root(
     """svgshade: shades and self-shadows for SVG line drawings (Hudon et al., 2018)."""
 
 
+class Terminated(BaseException):
+    """SIGTERM, raised where the program is so that temporary files are cleaned up."""
+
+
+def _terminate(signum, frame) -> None:
+    raise Terminated()
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the app; input errors become one line on stderr and exit status 1."""
+    previous = signal.signal(signal.SIGTERM, _terminate)
+    try:
+        return _main(argv)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _main(argv: list[str] | None) -> int:
     try:
         result = app(args=argv, prog_name="svgshade", standalone_mode=False)
     except svgshade.InputError as exc:
@@ -64,8 +81,11 @@ def main(argv: list[str] | None = None) -> int:
         print("svgshade: aborted", file=sys.stderr)
         return 130
     except KeyboardInterrupt:
-        print("svgshade: interrupted", file=sys.stderr)
+        print("svgshade: interrupted; outputs already written are complete, the rest were not started", file=sys.stderr)
         return 130
+    except Terminated:
+        print("svgshade: terminated; outputs already written are complete, the rest were not started", file=sys.stderr)
+        return 143
     except Exception as exc:  # click's usage errors arrive here too
         usage = _usage_error(exc)
         if usage is not None:

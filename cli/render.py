@@ -14,6 +14,7 @@ from svgshade.preview import (
     render_files,
     to_png_bytes,
 )
+from svgshade.safexml import DEFAULT_MAX_BYTES
 from svgshade.writer import atomic_write
 
 
@@ -25,13 +26,14 @@ def render(
     sheet: Annotated[Optional[Path], typer.Option("--sheet", metavar="FILE", help="A contact sheet (PNG) with frame numbers.")] = None,
     width: Annotated[int, typer.Option("--width", min=8, max=8192, help="Width of each render, pixels.")] = 320,
     fps: Annotated[float, typer.Option("--fps", min=0.1, max=100, help="Frames a second of the animation.")] = 12.0,
+    max_bytes: Annotated[int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")] = DEFAULT_MAX_BYTES,
 ) -> None:
     """Render shaded SVGs with resvg. Frames whose report.json says a shade was lost are marked."""
     if not (png or gif or sheet):
         raise typer.BadParameter("say what to write: --png, --gif FILE and/or --sheet FILE", param_hint="--png/--gif/--sheet")
     if sheet is not None and sheet.suffix.lower() != ".png":
         raise typer.BadParameter("a contact sheet is a .png file", param_hint="--sheet")
-    images = render_files(inputs, width)
+    images = render_files(inputs, width, max_bytes)
     written = []
     if png:
         output.mkdir(parents=True, exist_ok=True)

@@ -19,6 +19,7 @@ from rich.progress import (
 from svgshade.animate import preview_documents, run_job
 from svgshade.job import load_job
 from svgshade.preview import write_previews
+from svgshade.safexml import DEFAULT_MAX_BYTES
 
 
 def run(
@@ -26,18 +27,21 @@ def run(
     strict: Annotated[bool, typer.Option("--strict", help="Exit with status 3 if any shade is lost in any frame.")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar, no warnings.")] = False,
     preview: Annotated[bool, typer.Option("--preview", help="Also write a contact sheet and an animated GIF beside the frames.")] = False,
+    max_bytes: Annotated[int, typer.Option("--max-bytes", min=1, help="Refuse frame files larger than this.")] = DEFAULT_MAX_BYTES,
 ) -> None:
     """Shade every frame of an animation from the clicks in JOB.yaml (and in its frames' svgshade layers)."""
     job = load_job(job_file)
     console = Console(stderr=True)
     warn = None if quiet else (lambda message: console.print(f"svgshade: warning: {message}", markup=False, highlight=False))
     if quiet or not sys.stderr.isatty():
-        result = run_job(job, warn=warn)
+        result = run_job(job, warn=warn, max_bytes=max_bytes)
     else:
         columns = (TextColumn("shading"), BarColumn(), MofNCompleteColumn(), TextColumn("frames"), TimeRemainingColumn())
         with Progress(*columns, console=console, transient=True) as bar:
             task = bar.add_task("frames", total=None)
-            result = run_job(job, warn=warn, progress=lambda done, total: bar.update(task, completed=done, total=total))
+            result = run_job(
+                job, warn=warn, max_bytes=max_bytes, progress=lambda done, total: bar.update(task, completed=done, total=total)
+            )
     outputs = result.outputs
     where = outputs[0].parent if outputs else job.output
     typer.echo(f"wrote {len(result.frames)} frames to {where}/ and {result.report}")

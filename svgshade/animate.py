@@ -22,6 +22,7 @@ from .frames import Frame, read_frame_files, read_layer_frames
 from .geometry import paint_at
 from .job import Job, ShadeJob, ShadowJob
 from .propagate import propagate
+from .safexml import DEFAULT_MAX_BYTES
 from .shadow import Shadow, build_shadow
 from .writer import (
     SHADOW_PAINT,
@@ -118,12 +119,13 @@ def run_job(
     *,
     progress: Callable[[int, int], None] | None = None,
     warn: Callable[[str], None] | None = None,
+    max_bytes: int = DEFAULT_MAX_BYTES,
 ) -> RunResult:
-    """Shade every frame of ``job``; see the module docstring."""
+    """Shade every frame of ``job``; see the module docstring. ``max_bytes`` limits each frame file."""
     if job.layers_file is not None:
-        document, frames = read_layer_frames(job.layers_file, job.invisible_layer)
+        document, frames = read_layer_frames(job.layers_file, job.invisible_layer, max_bytes)
     else:
-        document, frames = None, read_frame_files(job.frames)
+        document, frames = None, read_frame_files(job.frames, max_bytes)
     shade_specs, shadow_specs = _with_marks(job, frames)
     if not shade_specs and not shadow_specs:
         raise InputError("the job has no shades or shadows: list them under shades: or draw circles in an 'svgshade' layer", job.source)

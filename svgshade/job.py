@@ -269,6 +269,12 @@ def load_job(path: str | Path) -> Job:
         raise InputError(f"job file is over {MAX_JOB_BYTES} bytes", path)
     try:
         text = data.decode("utf-8")
+        # Aliases (*name) can make a small file expand a billion times when walked.
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            if isinstance(event, yaml.AliasEvent):
+                raise InputError(
+                    f"YAML aliases (*{event.anchor}) are not allowed in job files", path, event.start_mark.line + 1
+                )
         root = yaml.compose(text, Loader=yaml.SafeLoader)
         raw = yaml.load(text, Loader=yaml.SafeLoader)
     except UnicodeDecodeError:

@@ -23,7 +23,7 @@ from .errors import InputError
 from .light import Light, PointLight, Sun
 from .reader import drawing_from_tree
 from .render import render
-from .safexml import SVG_NS, parse_svg_bytes, read_limited
+from .safexml import DEFAULT_MAX_BYTES, SVG_NS, parse_svg_bytes, read_limited
 from .writer import Paint, add_shading_layer, atomic_write, output_tree
 
 SPHERE_FILL = "#f2efe8"
@@ -204,9 +204,9 @@ def lost_flags(paths: Sequence[Path]) -> list[bool]:
     return flags
 
 
-def render_files(paths: Sequence[Path], width: int) -> list[Image.Image]:
+def render_files(paths: Sequence[Path], width: int, max_bytes: int = DEFAULT_MAX_BYTES) -> list[Image.Image]:
     """Each SVG rendered ``width`` pixels wide (read through the safe parser)."""
-    return [render_image(parse_svg_bytes(read_limited(p), p), width) for p in paths]
+    return [render_image(parse_svg_bytes(read_limited(p, max_bytes), p), width) for p in paths]
 
 
 def write_previews(

@@ -147,20 +147,28 @@ def _flatten(path: se.Path, tolerance_px: float) -> tuple[list[np.ndarray], list
     return [np.concatenate(parts) for parts in subpaths], closed
 
 
-def read_svg(path: str | Path, *, max_bytes: int = DEFAULT_MAX_BYTES) -> Drawing:
+#: Flattened points a drawing may have: past this it is refused, not read for minutes.
+DEFAULT_MAX_POINTS = 5_000_000
+
+
+def read_svg(path: str | Path, *, max_bytes: int = DEFAULT_MAX_BYTES, max_points: int = DEFAULT_MAX_POINTS) -> Drawing:
     """Read and flatten an SVG file; raise :class:`InputError` naming the place on bad input."""
     path = Path(path)
     tree = parse_svg_bytes(read_limited(path, max_bytes), path)
-    return drawing_from_tree(tree, path)
+    return drawing_from_tree(tree, path, max_points=max_points)
 
 
-def drawing_from_tree(tree: etree._ElementTree, source: Path | None = None) -> Drawing:
+def drawing_from_tree(
+    tree: etree._ElementTree, source: Path | None = None, *, max_points: int = DEFAULT_MAX_POINTS
+) -> Drawing:
     """Flatten an already parsed (safe) SVG tree."""
     _check_numbers(tree.getroot(), source)
     work = copy.deepcopy(tree.getroot())
     chains = _annotate(work)
     try:
         svg = se.SVG.parse(io.BytesIO(etree.tostring(work)), reify=True, ppi=96.0, parse_display_none=True)
+    except RecursionError:
+        raise InputError("cannot read the SVG: a <use> refers to itself, or references nest too deeply", source) from None
     except Exception as exc:  # svgelements raises bare errors on odd input
         raise InputError(f"cannot read the SVG: {type(exc).__name__} {exc}".strip(), source) from None
 
@@ -175,6 +183,7 @@ def drawing_from_tree(tree: etree._ElementTree, source: Path | None = None) -> D
 
     shapes: list[Shape] = []
     marks: list[Mark] = []
+    points = 0
     for element in svg.elements():
         if not isinstance(element, se.Shape) or isinstance(element, se.Group):
             continue
@@ -187,6 +196,11 @@ def drawing_from_tree(tree: etree._ElementTree, source: Path | None = None) -> D
         except (ValueError, ZeroDivisionError, TypeError, OverflowError) as exc:
             raise InputError(f"cannot read <{element.__class__.__name__.lower()}>: {exc}", source, line) from None
         subpaths = tuple(p @ m.T + offset for p in flat)
+        points += sum(len(p) for p in subpaths)
+        if points > max_points:
+            raise InputError(
+                f"the drawing is too complex: over {max_points} points once its curves are flattened", source, line
+            )
         for p in subpaths:
             if not np.all(np.isfinite(p)) or (len(p) and np.abs(p).max() > 1e12):
                 raise InputError(

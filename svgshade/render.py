@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import copy
 import io
+import re
 
 import numpy as np
 import resvg
@@ -13,10 +15,13 @@ from PIL import Image
 def render(document: etree._ElementTree | bytes, width: int) -> np.ndarray:
     """Render an SVG tree (or its bytes) ``width`` pixels wide; returns RGBA uint8 (h, w, 4).
 
-    The drawing's root size decides the aspect ratio. Bytes are rendered as
-    given: pass only trees or bytes that went through :mod:`svgshade.safexml`.
+    The drawing's root size decides the aspect ratio. Pass only trees or bytes
+    that went through :mod:`svgshade.safexml`. References outside the document
+    (images, CSS imports) are dropped first: a render never reads another file.
     """
-    data = document if isinstance(document, bytes) else etree.tostring(document)
+    if isinstance(document, bytes):
+        document = etree.ElementTree(etree.fromstring(document))
+    data = etree.tostring(_without_outside_references(document))
     options = resvg.usvg.Options.default()
     # resvg sizes mm documents wrongly unless dpi is 96 (library-notes.md).
     options.dpi = 96.0
@@ -27,3 +32,22 @@ def render(document: etree._ElementTree | bytes, width: int) -> np.ndarray:
     # resvg's transform is row-major (a, b, c, d, e, f) = [[a, b, c], [d, e, f]].
     png = resvg.render(tree, (scale, 0.0, 0.0, 0.0, scale, 0.0), bg_size=(width, height))
     return np.asarray(Image.open(io.BytesIO(bytes(png))).convert("RGBA"))
+
+
+_HREFS = ("href", "{http://www.w3.org/1999/xlink}href")
+
+
+def _without_outside_references(document: etree._ElementTree) -> etree._ElementTree:
+    """A copy with every reference to something outside the document removed."""
+    tree = copy.deepcopy(document)
+    for element in tree.getroot().iter(etree.Element):
+        for name in _HREFS:
+            value = (element.get(name) or "").strip()
+            if value and not value.startswith(("#", "data:")):
+                del element.attrib[name]
+        if etree.QName(element).localname == "style" and element.text:
+            element.text = re.sub(r"@import[^;]*;?", "", element.text)
+        style = element.get("style")
+        if style and "url(" in style:
+            element.set("style", re.sub(r"url\(\s*['\"]?(?!#)[^)]*\)", "none", style))
+    return tree

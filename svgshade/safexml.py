@@ -83,6 +83,8 @@ def parse_svg_bytes(data: bytes, source: str | Path) -> etree._ElementTree:
     except etree.XMLSyntaxError as exc:
         line, column = exc.position if exc.position else (exc.lineno, None)
         message = (exc.msg or "malformed XML").split(", line ")[0]
+        if "Excessive depth" in message:
+            message = "elements nest deeper than 256 levels"
         raise InputError(f"malformed XML: {message}", source, line, column) from None
     except ValueError as exc:  # e.g. a str with an encoding declaration
         raise InputError(f"malformed XML: {exc}", source) from None
