@@ -12,7 +12,8 @@ From a click P inside a closed :class:`~svgshade.geometry.Area`:
 3. A step is refused by the *intersection* criterion (the step crosses a wall,
    or a ray from the new search point escapes), the *discontinuity* criterion
    (consecutive far neighbours jump: per unit of step, more than beta = 3
-   times the previous jump) and *head to tail* (the new segment crosses the
+   times the previous jump, to a part of the walls not close along them)
+   and *head to tail* (the new segment crosses the
    line). A refused step halves I; below the area's pixel that direction ends.
 4. The points are smoothed by the normalised 1D bilateral filter of Eq. 2
    (end points kept), and the shade is closed on the far neighbours (near ones
@@ -57,6 +58,9 @@ ETA = 2  # half window of the filter
 INTERVAL_DIVISOR = 10.0  # I = local width / 10
 GAMMA = 0.1  # concave accentuation (Eq. 4)
 ZETA = 0.05
+#: Far neighbours this many times farther apart along the walls than straight
+#: are not connected: the discontinuity test's jump is real.
+CONNECTED = 3.0
 #: A jump ratio below this is not trusted as the base of the discontinuity test
 #: (a far neighbour moving less than half a step along an almost parallel wall).
 JUMP_FLOOR = 0.5
@@ -74,12 +78,13 @@ class Chord:
     """One construction, in plain floats (the walk's hot loop): the search point,
     the far and near neighbours, the shade point and the light's travel direction."""
 
-    __slots__ = ("px", "py", "fx", "fy", "nx", "ny", "sx", "sy", "dx", "dy", "width")
+    __slots__ = ("px", "py", "fx", "fy", "nx", "ny", "sx", "sy", "dx", "dy", "width", "fwall")
 
-    def __init__(self, px, py, fx, fy, nx, ny, sx, sy, dx, dy) -> None:
+    def __init__(self, px, py, fx, fy, nx, ny, sx, sy, dx, dy, fwall=None) -> None:
         self.px, self.py, self.fx, self.fy, self.nx, self.ny = px, py, fx, fy, nx, ny
         self.sx, self.sy, self.dx, self.dy = sx, sy, dx, dy
         self.width = math.hypot(fx - nx, fy - ny)
+        self.fwall = fwall  # where the far neighbour is on the walls: (segment, u)
 
 
 @dataclass(frozen=True, eq=False)
@@ -165,7 +170,7 @@ class _Walker:
             sx, sy = nx + k * (fx - nx), ny + k * (fy - ny)
         else:  # Eq. 1
             sx, sy = fx + k * (nx - fx), fy + k * (ny - fy)
-        return Chord(px, py, fx, fy, nx, ny, sx, sy, dx, dy)
+        return Chord(px, py, fx, fy, nx, ny, sx, sy, dx, dy, hit[2])
 
     def walk(self, start: Chord, sign: float, other: list[Chord], turning: float) -> tuple[list[Chord], str, float]:
         """Accepted chords from ``start`` (excluded) in one direction, why it stopped, and
@@ -175,7 +180,8 @@ class _Walker:
         # The first step goes a quarter interval: its direction is only a guess
         # (perpendicular to the light), and a short first segment lets the bend
         # test see how the line really turns at the seed.
-        interval = start.width / INTERVAL_DIVISOR / 4.0
+        full = start.width / INTERVAL_DIVISOR
+        interval = max(full / 4.0, min(full, pixel))  # but never below a pixel if a full step is not
         last_jump: float | None = None
         # The line arrives at start from the other direction's first point; with none
         # yet, along this direction's own first heading (perpendicular to the light).
@@ -210,8 +216,9 @@ class _Walker:
                 if c is None:
                     refused = "outline"
                 else:
-                    jump = math.hypot(c.fx - prev.fx, c.fy - prev.fy) / interval
-                    if last_jump is not None and jump > BETA * max(last_jump, JUMP_FLOOR):
+                    gap = math.hypot(c.fx - prev.fx, c.fy - prev.fy)
+                    jump = gap / interval
+                    if last_jump is not None and jump > BETA * max(last_jump, JUMP_FLOOR) and not self._connected(prev, c, gap):
                         refused = "discontinuity"
                     else:
                         bend = _turn(last_heading, prev, c)
@@ -232,6 +239,19 @@ class _Walker:
             last_jump = jump
             interval = c.width / INTERVAL_DIVISOR
             reason = "outline"
+
+    def _connected(self, prev: Chord, new: Chord, gap: float) -> bool:
+        """Whether two far neighbours are joined by a short way along the walls.
+
+        The ratio test of section 4.2.2 also fires where the far neighbour merely
+        speeds up (past a corner, onto a wall almost along the light); a true
+        discontinuity (the paper's sleeve) is a jump to a part of the outline
+        that is far away along the outline itself.
+        """
+        if prev.fwall is None or new.fwall is None:
+            return False
+        way = self.area.walls.wall_distance(prev.fwall, new.fwall)
+        return way <= CONNECTED * gap + 2.0 * self.area.pixel
 
     @staticmethod
     def _head_to_tail(prev: Chord, new: Chord, start: Chord, line: list[Chord], other: list[Chord]) -> bool:
@@ -258,7 +278,11 @@ class _Walker:
         if reach is None or reach > 4.0 * max(self.area.pixel, norm):
             return line
         ex, ey = last.sx + reach * heading[0], last.sy + reach * heading[1]
-        return line + [Chord(ex, ey, ex, ey, ex, ey, ex, ey, last.dx, last.dy)]
+        # The end's neighbours move with it from the last chord's: at a tip that chord
+        # is tiny, so they meet at the end; where the outline runs along the light the
+        # far side is not dragged back along the line.
+        mx, my = ex - last.sx, ey - last.sy
+        return line + [Chord(ex, ey, last.fx + mx, last.fy + my, last.nx + mx, last.ny + my, ex, ey, last.dx, last.dy)]
 
 
 def _turn(last_heading: tuple[float, float] | None, prev: Chord, new: Chord) -> float:
@@ -364,11 +388,36 @@ def _close(shade: np.ndarray, side: np.ndarray, dirs: np.ndarray, push: np.ndarr
 
 
 def _valid_polygon(ring: np.ndarray) -> BaseGeometry:
+    """The polygon a closed ring (n, 2) encloses, repaired where it crosses itself.
+
+    Pushed ends can cross the line near its tips. The ring is turned to run
+    counter-clockwise first: GEOS's repairs keep what a ring winds positively
+    around, and would take a clockwise main part for a hole.
+    """
+    x, y = ring[:, 0], ring[:, 1]
+    if float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y)) < 0:  # shoelace sign
+        ring = ring[::-1]
     polygon = Polygon(ring)
-    # Pushed ends can cross the line near its tips. The "structure" method
-    # (GEOS >= 3.10) repairs that in a tenth of the time of the default, and
-    # keeps every enclosed part.
-    return polygon if polygon.is_valid else shapely.make_valid(polygon, method="structure")
+    if polygon.is_valid:
+        return polygon
+    # The "structure" method (GEOS >= 3.10) is a tenth of the default's time.
+    repaired = shapely.make_valid(polygon, method="structure")
+    parts = [g for g in getattr(repaired, "geoms", [repaired]) if g.geom_type == "Polygon" and g.area > 0]
+    return shapely.union_all(parts) if len(parts) != 1 else parts[0]
+
+
+def on_chords(points: np.ndarray, far: np.ndarray, near: np.ndarray) -> np.ndarray:
+    """Each point (n, 2) moved to the nearest place on its own chord [near, far] (n, 2).
+
+    Near a tip, where chords are short and the line bends, the filter can move
+    a point off its chord and out of the area; back on its chord it is inside
+    again, and what the filter did along the chord is kept.
+    """
+    chord = near - far
+    length2 = (chord * chord).sum(axis=1)
+    t = np.divide(((points - far) * chord).sum(axis=1), length2, out=np.zeros(len(points)), where=length2 > 0)
+    placed = far + np.clip(t, 0.0, 1.0)[:, None] * chord
+    return np.where(length2[:, None] > 0, placed, points)
 
 
 def build_shade(
@@ -428,6 +477,9 @@ def shade_in_area(
     if concave:
         points = concave_accentuation(points, far, near)
     points = bilateral_filter(points, area.pixel)
+    outside = ~shapely.contains_xy(area.outline, points[:, 0], points[:, 1])  # details' holes are fine
+    if outside.any():  # near a tip the filter can move a point out of the area
+        points[outside] = on_chords(points[outside], far[outside], near[outside])
     widths = np.hypot(*(far - near).T)
     push = np.maximum(0.25 * widths, 4 * area.pixel)
     if concave:

@@ -143,24 +143,47 @@ class Walls:
     """Straight segments a shade walk may not cross, with vectorised ray casts.
 
     ``start`` and ``edge`` are ``(m, 2)``: segment ``k`` runs from ``start[k]``
-    to ``start[k] + edge[k]``.
+    to ``start[k] + edge[k]``. Walls made from rings also know, per segment,
+    its ring (``ring``, (m,) ints), the arc length of its start along that
+    ring (``along``, (m,)), and each ring's length (``ring_length``).
     """
 
     start: np.ndarray
     edge: np.ndarray
+    ring: np.ndarray | None = None
+    along: np.ndarray | None = None
+    ring_length: np.ndarray | None = None
 
     @classmethod
     def from_rings(cls, rings: Iterable[np.ndarray]) -> "Walls":
-        starts, edges = [], []
+        starts, edges, ring_ids, alongs, lengths = [], [], [], [], []
         for ring in rings:
             ring = np.asarray(ring, dtype=float)
             if len(ring) < 2:
                 continue
+            edge = np.diff(ring, axis=0)
+            length = np.hypot(edge[:, 0], edge[:, 1])
             starts.append(ring[:-1])
-            edges.append(np.diff(ring, axis=0))
+            edges.append(edge)
+            ring_ids.append(np.full(len(edge), len(lengths)))
+            alongs.append(np.concatenate([[0.0], np.cumsum(length)[:-1]]))
+            lengths.append(float(length.sum()))
         if not starts:
             return cls(np.zeros((0, 2)), np.zeros((0, 2)))
-        return cls(np.concatenate(starts), np.concatenate(edges))
+        return cls(
+            np.concatenate(starts), np.concatenate(edges), np.concatenate(ring_ids), np.concatenate(alongs), np.array(lengths)
+        )
+
+    def wall_distance(self, a: tuple[int, float], b: tuple[int, float]) -> float:
+        """The shorter way along the walls between two points given as (segment, u);
+        infinite when they lie on different rings."""
+        if self.ring is None or self.ring[a[0]] != self.ring[b[0]]:
+            return math.inf
+        length = np.hypot(*self.edge[[a[0], b[0]]].T)
+        sa = self.along[a[0]] + a[1] * length[0]
+        sb = self.along[b[0]] + b[1] * length[1]
+        gap = abs(sa - sb)
+        return float(min(gap, self.ring_length[self.ring[a[0]]] - gap))
 
     def __len__(self) -> int:
         return len(self.start)

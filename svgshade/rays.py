@@ -34,15 +34,23 @@ _EPS = 1e-12
 _U_SLACK = 1e-9  # a line through a segment's end point hits it
 
 
-def _subdivide(start: np.ndarray, edge: np.ndarray, pieces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Cut segment k into ``pieces[k]`` equal parts; returns the new starts and edges."""
+def _subdivide(start: np.ndarray, edge: np.ndarray, origin: np.ndarray, pieces: np.ndarray):
+    """Cut segment k into ``pieces[k]`` equal parts.
+
+    ``origin`` is (m, 3): for each segment, the wall segment it is part of and
+    the span (u0, du) of that wall segment's parameter it covers. Returns the
+    new starts, edges and origins.
+    """
     if np.all(pieces == 1):
-        return start, edge
+        return start, edge, origin
     which = np.repeat(np.arange(len(start)), pieces)
     first = np.cumsum(pieces) - pieces
     part = np.arange(len(which)) - np.repeat(first, pieces)
     frac = 1.0 / pieces[which]
-    return start[which] + edge[which] * (part * frac)[:, None], edge[which] * frac[:, None]
+    sub = origin[which].copy()
+    sub[:, 1] += sub[:, 2] * part * frac
+    sub[:, 2] *= frac
+    return start[which] + edge[which] * (part * frac)[:, None], edge[which] * frac[:, None], sub
 
 
 class ChordIndex:
@@ -53,12 +61,15 @@ class ChordIndex:
             raise ValueError("give a direction (sun) or a foot point (point light)")
         self.direction = None if direction is None else (float(direction[0]), float(direction[1]))
         self.foot = None if foot is None else (float(foot[0]), float(foot[1]))
-        lo, hi, start, edge, always = self._intervals(np.asarray(start, float), np.asarray(edge, float))
+        start, edge = np.asarray(start, float), np.asarray(edge, float)
+        origin = np.c_[np.arange(len(start)), np.zeros(len(start)), np.ones(len(start))]
+        lo, hi, start, edge, origin, always = self._intervals(start, edge, origin)
         order = np.argsort(lo, kind="stable")
         self.lo = lo[order].tolist()
         self.hi = hi[order].tolist()
         self.sx, self.sy = start[order, 0].tolist(), start[order, 1].tolist()
         self.ex, self.ey = edge[order, 0].tolist(), edge[order, 1].tolist()
+        self.origin = origin[order].tolist()  # (wall segment, u0, du) of each piece
         self.reach = float((hi - lo).max()) if len(lo) else 0.0
         # Slack for lines through a vertex exactly: rounding must not drop both segments.
         self.slack = 1e-9 * (float(np.ptp(np.r_[lo, hi])) if len(lo) else 1.0)
@@ -71,29 +82,30 @@ class ChordIndex:
         fx, fy = self.foot
         return np.mod(np.arctan2(y - fy, x - fx), math.pi)
 
-    def _intervals(self, start: np.ndarray, edge: np.ndarray):
-        always: list[tuple[float, float, float, float]] = []
+    def _intervals(self, start: np.ndarray, edge: np.ndarray, origin: np.ndarray):
+        always: list[tuple] = []
         if len(start) == 0:
             empty = np.zeros(0)
-            return empty, empty, start, edge, always
+            return empty, empty, start, edge, origin, always
         if self.direction is not None:
             dx, dy = self.direction
             extent = np.abs(edge[:, 0] * -dy + edge[:, 1] * dx)
             ka = self._key_of(start[:, 0], start[:, 1])
             span = max(float(np.ptp(np.r_[ka, ka + extent])), 1e-300)
-            start, edge = _subdivide(start, edge, np.maximum(np.ceil(extent / (span / _SPLITS)), 1).astype(int))
+            pieces = np.maximum(np.ceil(extent / (span / _SPLITS)), 1).astype(int)
+            start, edge, origin = _subdivide(start, edge, origin, pieces)
             ka = self._key_of(start[:, 0], start[:, 1])
             kb = self._key_of(start[:, 0] + edge[:, 0], start[:, 1] + edge[:, 1])
-            return np.minimum(ka, kb), np.maximum(ka, kb), start, edge, always
+            return np.minimum(ka, kb), np.maximum(ka, kb), start, edge, origin, always
         fx, fy = self.foot
         ax, ay = start[:, 0] - fx, start[:, 1] - fy
         bx, by = ax + edge[:, 0], ay + edge[:, 1]
         sweep = np.abs(np.arctan2(ax * by - ay * bx, ax * bx + ay * by))  # angle the segment subtends at F
         through = sweep > math.pi - 1e-9  # passes through the foot: every line through F meets it
-        for s, e in zip(start[through], edge[through]):
-            always.append((float(s[0]), float(s[1]), float(e[0]), float(e[1])))
-        start, edge, sweep = start[~through], edge[~through], sweep[~through]
-        start, edge = _subdivide(start, edge, np.maximum(np.ceil(sweep / (math.pi / _SPLITS)), 1).astype(int))
+        for s, e, o in zip(start[through], edge[through], origin[through]):
+            always.append((float(s[0]), float(s[1]), float(e[0]), float(e[1]), tuple(o.tolist())))
+        start, edge, sweep, origin = start[~through], edge[~through], sweep[~through], origin[~through]
+        start, edge, origin = _subdivide(start, edge, origin, np.maximum(np.ceil(sweep / (math.pi / _SPLITS)), 1).astype(int))
         ax, ay = start[:, 0] - fx, start[:, 1] - fy
         bx, by = ax + edge[:, 0], ay + edge[:, 1]
         ka = np.mod(np.arctan2(ay, ax), math.pi)
@@ -110,11 +122,13 @@ class ChordIndex:
             np.r_[main_hi, extra_hi],
             np.concatenate([start, start[wraps]]),
             np.concatenate([edge, edge[wraps]]),
+            np.concatenate([origin, origin[wraps]]),
             always,
         )
 
-    def chord(self, px: float, py: float, dx: float, dy: float) -> tuple[float, float] | None:
-        """Distances (far, near) to the first walls along +d and -d from P, or None."""
+    def chord(self, px: float, py: float, dx: float, dy: float) -> tuple[float, float, tuple[int, float]] | None:
+        """Distances (far, near) to the first walls along +d and -d from P, and where the
+        far one is on the walls, (wall segment, u); None when a ray escapes."""
         if self.direction is not None:
             key = px * -self.direction[1] + py * self.direction[0]
         else:
@@ -123,32 +137,38 @@ class ChordIndex:
         slack = self.slack
         first = bisect_left(lo, key - self.reach - slack)
         last = bisect_right(lo, key + slack)
-        far, near = math.inf, -math.inf
+        far, near, where = math.inf, -math.inf, None
         sx, sy, ex, ey = self.sx, self.sy, self.ex, self.ey
-        candidates = [j for j in range(first, last) if hi[j] >= key - slack]
-        for j in candidates:
-            far, near = _hit(px, py, dx, dy, sx[j], sy[j], ex[j], ey[j], far, near)
-        for s0, s1, e0, e1 in self.always:
-            far, near = _hit(px, py, dx, dy, s0, s1, e0, e1, far, near)
+        for j in range(first, last):
+            if hi[j] < key - slack:
+                continue
+            t, u = _hit(px, py, dx, dy, sx[j], sy[j], ex[j], ey[j])
+            if _EPS < t < far:
+                far, where = t, (self.origin[j], u)
+            elif near < t < -_EPS:
+                near = t
+        for s0, s1, e0, e1, origin in self.always:
+            t, u = _hit(px, py, dx, dy, s0, s1, e0, e1)
+            if _EPS < t < far:
+                far, where = t, (origin, u)
+            elif near < t < -_EPS:
+                near = t
         if far == math.inf or near == -math.inf:
             return None
-        return far, -near
+        (segment, u0, du), u = where
+        return far, -near, (int(segment), u0 + du * min(max(u, 0.0), 1.0))
 
 
-def _hit(px, py, dx, dy, sx, sy, ex, ey, far, near):
+def _hit(px, py, dx, dy, sx, sy, ex, ey) -> tuple[float, float]:
+    """(t, u): the line P + t d meets segment s + u e; t is 0 when it misses."""
     denom = dx * ey - dy * ex
     if denom == 0.0:
-        return far, near
+        return 0.0, 0.0
     wx, wy = sx - px, sy - py
     u = (wx * dy - wy * dx) / denom
     if u < -_U_SLACK or u > 1.0 + _U_SLACK:
-        return far, near
-    t = (wx * ey - wy * ex) / denom
-    if _EPS < t < far:
-        far = t
-    elif near < t < -_EPS:
-        near = t
-    return far, near
+        return 0.0, 0.0
+    return (wx * ey - wy * ex) / denom, u
 
 
 class StepGrid:

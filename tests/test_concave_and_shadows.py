@@ -31,7 +31,7 @@ def test_concave_shade_faces_the_light_and_convex_faces_away(tmp_path):
     concave = svgshade.build_shade(drawing, light, (100, 100), concave=True)
     assert convex.geometry.centroid.x < 100 - 20
     assert concave.geometry.centroid.x > 100 + 20
-    assert not convex.geometry.intersects(concave.geometry)
+    assert convex.geometry.intersection(concave.geometry).area < 1e-3  # they only meet at the tips
 
 
 @pytest.mark.parametrize("elevation", [20, 40, 60])

@@ -33,7 +33,10 @@ def test_chord_index_matches_the_numpy_cast(kind):
         got = index.chord(p[0], p[1], d[0], d[1])
         assert (expected is None) == (got is None)
         if got is not None:
-            assert got == pytest.approx(expected, rel=1e-9, abs=1e-9)
+            assert got[:2] == pytest.approx(expected, rel=1e-9, abs=1e-9)
+            segment, u = got[2]  # where the far hit is on the walls
+            far_point = WALLS.start[segment] + u * WALLS.edge[segment]
+            assert far_point == pytest.approx(p + got[0] * d, abs=1e-7)
 
 
 def test_lines_through_vertices_still_hit():
@@ -41,9 +44,17 @@ def test_lines_through_vertices_still_hit():
     walls = Walls.from_rings([square])
     d = np.array([1.0, 1.0]) / math.sqrt(2)
     index = ChordIndex(walls.start, walls.edge, direction=d)
-    assert index.chord(5.0, 5.0, *d) == pytest.approx((5 * math.sqrt(2), 5 * math.sqrt(2)))
+    assert index.chord(5.0, 5.0, *d)[:2] == pytest.approx((5 * math.sqrt(2), 5 * math.sqrt(2)))
     radial = ChordIndex(walls.start, walls.edge, foot=(-5.0, -5.0))
-    assert radial.chord(5.0, 5.0, *d) == pytest.approx((5 * math.sqrt(2), 5 * math.sqrt(2)))
+    assert radial.chord(5.0, 5.0, *d)[:2] == pytest.approx((5 * math.sqrt(2), 5 * math.sqrt(2)))
+
+
+def test_wall_distance_goes_the_short_way_round():
+    square = np.array([[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]], dtype=float)
+    walls = Walls.from_rings([square, square + 20])
+    assert walls.wall_distance((0, 0.5), (1, 0.5)) == pytest.approx(10)  # around the corner
+    assert walls.wall_distance((0, 0.1), (3, 0.9)) == pytest.approx(2)  # across the ring's seam
+    assert walls.wall_distance((0, 0.5), (4, 0.5)) == math.inf  # another ring
 
 
 def test_step_grid_matches_the_numpy_test():

@@ -7,7 +7,7 @@ import pytest
 from helpers import eq1_fraction
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from shapely.geometry import Polygon
+from shapely.geometry import Point, Polygon
 
 import svgshade
 from svgshade.engine import MAX_POINTS, MAX_TRIES, shade_in_area
@@ -74,3 +74,51 @@ def test_random_ellipses_match_eq1(rx, ry, tilt, azimuth, elevation):
     # ellipses the worst case found was 2.06% of a shade covering 5.4% (rx 30,
     # ry 51, light along the long axis at elevation 63).
     assert shade.fraction == pytest.approx(eq1_fraction(elevation), rel=0.02, abs=0.001)
+
+
+@st.composite
+def convex_polygon(draw):
+    """A random convex polygon: the hull of 5 to 14 random points, not a sliver.
+
+    Slivers (roundness 4 pi A / P^2 under 0.4) are left out: a long narrow shape lit
+    along its length is the failure case the paper itself names (section 8)."""
+    from shapely.geometry import MultiPoint
+
+    n = draw(st.integers(5, 14))
+    pts = draw(st.lists(st.tuples(st.floats(-100, 100), st.floats(-100, 100)), min_size=n, max_size=n))
+    hull = MultiPoint(pts).convex_hull
+    if hull.geom_type != "Polygon" or hull.area < 2000 or 4 * math.pi * hull.area / hull.length**2 < 0.4:
+        return None
+    return hull
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(hull=convex_polygon(), azimuth=st.floats(0, 360), elevation=st.floats(10, 50), u=st.floats(0.05, 0.95), v=st.floats(0.05, 0.95))
+def test_random_convex_areas_match_eq1_from_any_click(hull, azimuth, elevation, u, v):
+    if hull is None:
+        return
+    x0, y0, x1, y1 = hull.bounds
+    seed = (x0 + u * (x1 - x0), y0 + v * (y1 - y0))
+    if not hull.buffer(-1).contains(Point(seed)):
+        return
+    shade = shade_in_area(make_area(seed, hull), svgshade.Sun(azimuth, elevation))
+    assert shade.tries <= MAX_TRIES
+    assert shade.geometry.difference(hull).area <= 1e-9 * hull.area
+    # 5% of the shade, or 0.3% of the area. The paper's method is for rounded shapes
+    # (the ellipse tests hold 2%); on polygons two things cost a few percent: the
+    # smoothing rounds the shade line's kinks at corners (up to 9% of thin shades
+    # at elevation 68, 5% at 57: hence elevations to 50 here), and where an edge runs almost
+    # along the light the shade's sliver along it, past the line's tip, is left out
+    # (4% found).
+    assert shade.fraction == pytest.approx(eq1_fraction(elevation), rel=0.05, abs=0.003), (hull.wkt, seed)
+
+
+def test_a_jagged_outline_of_many_thousand_teeth_ends_bounded():
+    """A pathological outline: a circle with 20,000 sawteeth. The walk ends within its bounds."""
+    t = np.linspace(0, 2 * math.pi, 40000, endpoint=False)
+    r = 80 + 1.5 * (np.arange(40000) % 2)
+    polygon = Polygon(np.c_[r * np.cos(t), r * np.sin(t)])
+    for light in (svgshade.Sun(30, 40), svgshade.PointLight(0, 0, 20)):
+        shade = shade_in_area(make_area((0.0, 0.0), polygon), light)
+        assert shade.tries <= MAX_TRIES and len(shade.points) <= 2 * MAX_POINTS + 3
+        assert shade.geometry.difference(polygon).area <= 1e-9 * polygon.area
