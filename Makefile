@@ -3,7 +3,7 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: demo test bench docs clean
+.PHONY: demo test bench fuzz docs clean
 
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -20,6 +20,10 @@ test: $(BIN)/.installed
 bench: $(BIN)/.installed
 	$(BIN)/python benchmarks/bench_shade.py
 	$(BIN)/python benchmarks/bench_job.py
+
+FUZZ_SECONDS ?= 300
+fuzz: $(BIN)/.installed
+	$(BIN)/python tests/fuzz_inputs.py --seconds $(FUZZ_SECONDS)
 
 docs: $(BIN)/.installed
 	$(BIN)/python docs/make_pictures.py

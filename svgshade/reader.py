@@ -114,31 +114,35 @@ def _paint(raw: str | None, color: se.Color | None) -> str | None:
 
 
 def _flatten(path: se.Path, tolerance_px: float) -> tuple[list[np.ndarray], list[bool]]:
-    """Flatten an svgelements path (px) into subpaths of points and their closed flags."""
+    """Flatten an svgelements path (px) into subpaths of points and their closed flags.
+
+    Each curve starts where the previous segment ended (svgelements can leave
+    ``start`` unset on malformed path data); half-built segments are skipped.
+    """
     subpaths: list[list[np.ndarray]] = []
     closed: list[bool] = []
     current: list[np.ndarray] | None = None
     for seg in path:
-        if isinstance(seg, se.Move):
-            current = [np.array([[seg.end.x, seg.end.y]])]
+        if seg.end is None or any(getattr(seg, name, 0) is None for name in ("control", "control1", "control2")):
+            continue  # draw what is whole
+        end = np.array([[seg.end.x, seg.end.y]])
+        if isinstance(seg, se.Move) or current is None:
+            current = [end if isinstance(seg, se.Move) or seg.start is None else np.array([[seg.start.x, seg.start.y]])]
             subpaths.append(current)
             closed.append(False)
-            continue
-        if current is None:  # svgelements always starts with a Move; be safe anyway
-            start = seg.start if seg.start is not None else seg.end
-            current = [np.array([[start.x, start.y]])]
-            subpaths.append(current)
-            closed.append(False)
+            if isinstance(seg, se.Move):
+                continue
+        start = current[-1][-1]
         if isinstance(seg, se.Close):
             closed[-1] = True
             current = None
         elif isinstance(seg, se.Line):
-            current.append(np.array([[seg.end.x, seg.end.y]]))
+            current.append(end)
         elif isinstance(seg, se.CubicBezier):
-            p = np.array([[q.x, q.y] for q in (seg.start, seg.control1, seg.control2, seg.end)])
+            p = np.array([start, [seg.control1.x, seg.control1.y], [seg.control2.x, seg.control2.y], end[0]])
             current.append(cubic_points(p, tolerance_px))
         elif isinstance(seg, se.QuadraticBezier):
-            p = np.array([[q.x, q.y] for q in (seg.start, seg.control, seg.end)])
+            p = np.array([start, [seg.control.x, seg.control.y], end[0]])
             current.append(quadratic_points(p, tolerance_px))
         elif isinstance(seg, se.Arc):
             for cubic in seg.as_cubic_curves():
@@ -172,12 +176,22 @@ def drawing_from_tree(
     except Exception as exc:  # svgelements raises bare errors on odd input
         raise InputError(f"cannot read the SVG: {type(exc).__name__} {exc}".strip(), source) from None
 
-    to_user = ~se.Matrix(svg.viewbox_transform) if getattr(svg, "viewbox_transform", None) else se.Matrix()
+    unusable = InputError("the SVG's size or viewBox is zero or not a number: nothing can be drawn in it", source, 1)
+    try:
+        to_px = se.Matrix(svg.viewbox_transform) if getattr(svg, "viewbox_transform", None) else se.Matrix()
+    except (ZeroDivisionError, ValueError, TypeError, OverflowError):
+        raise unusable from None
+    det = to_px.a * to_px.d - to_px.b * to_px.c
+    if not math.isfinite(det) or abs(det) < 1e-300:
+        raise unusable
+    to_user = ~to_px
     scale = math.sqrt(abs(to_user.a * to_user.d - to_user.b * to_user.c)) or 1.0
     viewbox = _viewbox(tree.getroot(), svg)
     if viewbox[2] <= 0:
         viewbox = (0.0, 0.0, 1000.0, 1000.0)  # no size at all: tolerance from a nominal canvas
     tolerance = drawing_tolerance(viewbox)
+    if not (math.isfinite(tolerance) and tolerance > 0) or max(abs(v) for v in viewbox) > 1e12:
+        raise unusable
     m = np.array([[to_user.a, to_user.c], [to_user.b, to_user.d]])
     offset = np.array([to_user.e, to_user.f])
 
@@ -192,10 +206,12 @@ def drawing_from_tree(
         try:
             path = se.Path(element)
             path.reify()  # shapes svgelements could not reify (a rotated ellipse) keep a transform
-            flat, closed = _flatten(path, tolerance / scale)
+            with np.errstate(over="ignore", invalid="ignore"):  # non-finite results are refused below
+                flat, closed = _flatten(path, tolerance / scale)
         except (ValueError, ZeroDivisionError, TypeError, OverflowError) as exc:
             raise InputError(f"cannot read <{element.__class__.__name__.lower()}>: {exc}", source, line) from None
-        subpaths = tuple(p @ m.T + offset for p in flat)
+        with np.errstate(over="ignore", invalid="ignore"):
+            subpaths = tuple(p @ m.T + offset for p in flat)
         points += sum(len(p) for p in subpaths)
         if points > max_points:
             raise InputError(
@@ -208,6 +224,9 @@ def drawing_from_tree(
                     source,
                     line,
                 )
+        stroke_width = float(element.implicit_stroke_width or 0.0) * scale if element.stroke is not None else 0.0
+        if not math.isfinite(stroke_width) or stroke_width > 1e12:
+            raise InputError(f"<{_tag(element)}> has a stroke width that is not a finite number", source, line)
         layer_index = values.get(_LAYER)
         chain = chains[int(layer_index)] if layer_index is not None else ()
         if any(label.casefold() == MARKS_LAYER for label in chain):
@@ -228,7 +247,7 @@ def drawing_from_tree(
                 fill=_paint(values.get("fill"), element.fill),
                 stroke=_paint(values.get("stroke"), element.stroke),
                 # implicit_stroke_width carries every transform, also through <use>; stroke_width does not.
-                stroke_width=float(element.implicit_stroke_width or 0.0) * scale if element.stroke is not None else 0.0,
+                stroke_width=stroke_width,
                 linecap=str(values.get("stroke-linecap", "butt")).strip(),
                 linejoin=str(values.get("stroke-linejoin", "miter")).strip(),
                 miterlimit=_float(values.get("stroke-miterlimit"), 4.0),
