@@ -1,0 +1,86 @@
+"""Never losing work: an interrupted run leaves every output complete or absent; a rerun completes."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from lxml import etree
+
+FRAMES = 30
+
+
+def ball_frame(f: int) -> str:
+    balls = "".join(
+        f'<ellipse cx="{80 + 160 * b + 2 * f}" cy="{150 + f}" rx="50" ry="{50 - 0.1 * f}" fill="#e85d4a" stroke="#222" stroke-width="3"/>'
+        for b in range(4)
+    )
+    return f'<svg xmlns="http://www.w3.org/2000/svg" width="900" height="300" viewBox="0 0 900 300">{balls}</svg>'
+
+
+@pytest.fixture
+def job(tmp_path):
+    (tmp_path / "frames").mkdir()
+    for f in range(1, FRAMES + 1):
+        (tmp_path / "frames" / f"f_{f:02d}.svg").write_text(ball_frame(f))
+    shades = "".join(f"  - {{name: b{b}, seeds: [{{frame: 1, at: [{82 + 160 * b}, 151]}}]}}\n" for b in range(4))
+    path = tmp_path / "job.yaml"
+    path.write_text(f"frames: frames/f_*.svg\noutput: out\nlight: {{sun: {{azimuth: 135, elevation: 45}}}}\nshades:\n{shades}")
+    return path
+
+
+def check_outputs(out: Path) -> int:
+    """Every output present is a complete shaded frame; no temporary file is left. Returns the count."""
+    if not out.exists():
+        return 0
+    assert not [p.name for p in out.iterdir() if p.name.endswith(".tmp")]
+    frames = sorted(out.glob("f_*.svg"))
+    for path in frames:
+        root = etree.fromstring(path.read_bytes())  # parses: it is complete
+        assert root.xpath("//*[@id='svgshade-shading']"), path
+    return len(frames)
+
+
+@pytest.mark.parametrize("sig, code", [(signal.SIGTERM, 143), (signal.SIGINT, 130)], ids=["sigterm", "ctrl-c"])
+def test_an_interrupted_run_leaves_outputs_complete_or_absent(job, sig, code):
+    exe = Path(sys.executable).with_name("svgshade")
+    # Quick runs to time a whole run, then interrupts spread over it.
+    start = time.monotonic()
+    subprocess.run([exe, "run", job, "--quiet"], check=True, capture_output=True)
+    whole = time.monotonic() - start
+    out = job.parent / "out"
+    interrupted = 0
+    for share in (0.15, 0.35, 0.55, 0.7, 0.8, 0.9, 0.95):
+        for p in out.glob("*"):
+            p.unlink()
+        proc = subprocess.Popen([exe, "run", job, "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        time.sleep(whole * share)
+        proc.send_signal(sig)
+        _, err = proc.communicate(timeout=60)
+        # 0: it finished first; otherwise stopped (quietly while still starting up, before
+        # anything was read; with a line saying so once running). -signal: the signal came
+        # before the interpreter ran any of svgshade at all.
+        assert proc.returncode in (0, code, -sig), (proc.returncode, err)
+        assert b"Traceback" not in err
+        if proc.returncode != 0:
+            interrupted += 1
+            assert not err or b"interrupted" in err or b"terminated" in err, err
+        check_outputs(out)
+    assert interrupted > 0
+    subprocess.run([exe, "run", job, "--quiet"], check=True, capture_output=True)
+    assert check_outputs(out) == FRAMES
+    assert (out / "report.json").exists()
+
+
+def test_a_failed_rerun_keeps_the_earlier_outputs(job):
+    exe = Path(sys.executable).with_name("svgshade")
+    subprocess.run([exe, "run", job, "--quiet"], check=True, capture_output=True)
+    out = job.parent / "out"
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    (job.parent / "frames" / "f_07.svg").write_text("<svg")  # one frame now unreadable
+    result = subprocess.run([exe, "run", job, "--quiet"], capture_output=True)
+    assert result.returncode == 1 and b"f_07.svg" in result.stderr
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
