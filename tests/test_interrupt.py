@@ -1,6 +1,5 @@
 """Never losing work: an interrupted run leaves every output complete or absent; a rerun completes."""
 
-import os
 import signal
 import subprocess
 import sys
