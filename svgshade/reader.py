@@ -162,11 +162,47 @@ def read_svg(path: str | Path, *, max_bytes: int = DEFAULT_MAX_BYTES, max_points
     return drawing_from_tree(tree, path, max_points=max_points)
 
 
+_NUMBER = re.compile(rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+_HREF = ("href", "{http://www.w3.org/1999/xlink}href")
+
+
+def _estimated_points(root: etree._Element) -> int:
+    """About how many points the drawing holds, counted on the raw tree before svgelements
+    expands it: the numbers in path data (halved), shapes as a few points, and every
+    ``<use>`` as many again as what it refers to (a small file can clone a lot)."""
+    by_id = {e.get("id"): e for e in root.iter(etree.Element) if e.get("id")}
+    memo: dict[int, int] = {}
+
+    def weight(element: etree._Element, depth: int) -> int:
+        key = id(element)
+        if key in memo:
+            return memo[key]
+        memo[key] = 0  # a reference cycle counts nothing more (the reader refuses it)
+        total = 0
+        for e in element.iter(etree.Element):
+            data = e.get("d") or e.get("points")
+            if data:
+                total += len(_NUMBER.findall(data.encode())) // 2 + 1
+            elif etree.QName(e).localname in ("rect", "circle", "ellipse", "line"):
+                total += 8
+            if etree.QName(e).localname == "use" and depth < 32:
+                ref = next((e.get(h) for h in _HREF if e.get(h)), "") or ""
+                target = by_id.get(ref[1:]) if ref.startswith("#") else None
+                if target is not None:
+                    total += weight(target, depth + 1)
+        memo[key] = total
+        return total
+
+    return weight(root, 0)
+
+
 def drawing_from_tree(
     tree: etree._ElementTree, source: Path | None = None, *, max_points: int = DEFAULT_MAX_POINTS
 ) -> Drawing:
     """Flatten an already parsed (safe) SVG tree."""
     _check_numbers(tree.getroot(), source)
+    if _estimated_points(tree.getroot()) > max_points:
+        raise InputError(f"the drawing is too complex: over {max_points} points (counting what <use> clones)", source)
     work = copy.deepcopy(tree.getroot())
     chains = _annotate(work)
     try:

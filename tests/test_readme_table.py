@@ -29,6 +29,10 @@ CASES = {
     "huge coordinates": ({"in.svg": svg(DISC + '<path d="M1e300,0 L0,1e300" stroke="#000"/>')}, SHADE),
     "a zero or broken viewBox": ({"in.svg": svg(DISC, 'viewBox="0 0 0 0" width="0" height="0"')}, SHADE),
     "a use that refers to itself": ({"in.svg": svg('<g id="a"><use href="#a"/></g>' + DISC)}, SHADE),
+    "a use bomb (a small file cloning millions of points)": (
+        {"in.svg": svg('<defs><path id="p" d="M0,0 ' + "L1,1 " * 2000 + '"/>' + "".join(f'<g id="g{k}">' + f'<use href="#{"p" if k == 0 else f"g{k - 1}"}"/>' * 10 + "</g>" for k in range(6)) + '</defs><use href="#g5"/>' + DISC)},
+        SHADE,
+    ),
     "a click on the background": ({"in.svg": svg(DISC)}, SHADE[:-1] + ["5,5"]),
     "a click in an open area": ({"in.svg": svg('<path d="M40,100 A60,60 0 1 1 100,160" fill="none" stroke="#000" stroke-width="2"/>')}, SHADE),
     "a click on a line": ({"in.svg": svg(DISC)}, SHADE[:-1] + ["160,100"]),

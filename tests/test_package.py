@@ -1,0 +1,22 @@
+"""A plain (non-editable) install carries the bundled drawing, job and frames."""
+
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_the_wheel_holds_the_package_data(tmp_path):
+    subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(ROOT)],
+        check=True,
+        capture_output=True,
+    )
+    (wheel,) = tmp_path.glob("svgshade-*.whl")
+    names = set(zipfile.ZipFile(wheel).namelist())
+    assert "svgshade/data/snowman.svg" in names
+    assert "svgshade/data/bounce/job.yaml" in names
+    assert {f"svgshade/data/bounce/frames/ball_{i:02d}.svg" for i in range(1, 13)} <= names
+    assert "svgshade_cli/main.py" in names and not any(n.startswith("cli/") for n in names)
