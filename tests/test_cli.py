@@ -101,3 +101,17 @@ def test_demo_works_from_package_data(tmp_path, run):
     code, out, _ = run("demo", "-o", tmp_path / "d")
     assert code == 0
     assert (tmp_path / "d" / "snowman-shaded.svg").exists() and "shaded:" in out
+
+
+def test_the_readme_job_file_is_a_valid_job(tmp_path, run):
+    """The job shown in the README loads and runs as it stands."""
+    from svgshade.job import load_job
+
+    (block,) = readme_blocks("yaml")
+    run("demo", "-o", tmp_path / "d")
+    job = tmp_path / "d" / "bounce" / "readme-job.yaml"
+    job.write_text(block)
+    loaded = load_job(job)
+    assert len(loaded.frames) == 12 and loaded.shades[0].name == "ball"
+    code, _, err = run("run", job, "--quiet")
+    assert code == 0, err
