@@ -13,14 +13,14 @@ From a click P inside a closed :class:`~svgshade.geometry.Area`:
    or a ray from the new search point escapes), the *discontinuity* criterion
    (consecutive far neighbours jump: per unit of step, more than beta = 3
    times the previous jump, to a part of the walls not close along them)
-   and *head to tail* (the new segment crosses the
-   line). A refused step halves I; below the area's pixel that direction ends.
-4. The points are smoothed by the normalised 1D bilateral filter of Eq. 2
-   (end points kept), and the shade is closed on the far neighbours (near ones
-   for concave shades), clipped to the area so it never leaves it nor paints
-   over ink.
+   and *head to tail* (the new segment crosses the line). A refused step
+   halves I; below the area's pixel that direction ends.
+4. The points are smoothed by the bilateral filter of Eq. 2 (see
+   :func:`bilateral_filter`; end points kept), and the shade is closed on the
+   far neighbours (near ones for concave shades), clipped to the area so it
+   never leaves it nor paints over ink.
 
-Choices the paper leaves open, fixed here:
+Choices the paper leaves open, fixed here (each is tested against Eq. 1):
 
 * theta is taken at the chord's middle, so S does not depend on where along
   the chord the search point lies (a point light's theta varies across it).
@@ -30,6 +30,11 @@ Choices the paper leaves open, fixed here:
 * Where a direction ends on the intersection criterion, the line is carried
   the last short way to the outline along its own direction, so the shade
   meets the outline instead of stopping a pixel short of it.
+* The discontinuity test's jump must also be far *along the walls*
+  (:meth:`_Walker._connected`): without that, corners and walls almost along
+  the light read as jumps and stop the line short.
+* The first step of each direction is a quarter interval, and a step turning
+  the line by more than :data:`MAX_BEND` is retried at half the interval.
 * Every walk is bounded: at most :data:`MAX_POINTS` points a direction and
   :data:`MAX_TRIES` chord evaluations a line.
 """
