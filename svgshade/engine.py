@@ -75,7 +75,9 @@ TAUBIN_PASSES = 2
 #: A step turning the line by more than this is retried at half the interval, so
 #: sharp bends are sampled finely (the paper adapts I "throughout the process").
 MAX_BEND = math.radians(10.0)
-MAX_POINTS = 2000
+MAX_POINTS = 1000
+#: Rings longer than this are never handed to make_valid (see _valid_polygon).
+MAX_REPAIR_VERTICES = 4000
 MAX_TRIES = 20000
 
 
@@ -231,8 +233,12 @@ class _Walker:
                             # Sample sharp bends finer; a bend alone never ends the line.
                             interval /= 2.0
                             continue
-                        # A polyline that turns less than pi in all cannot cross itself.
-                        if turning + bend >= math.pi and self._head_to_tail(prev, c, start, line, other):
+                        # A polyline that turns less than pi in all cannot cross itself; one
+                        # that has turned a full circle has closed a loop (a light whose foot
+                        # is inside the area), even if it only runs on along itself.
+                        if turning + bend > 2.0 * math.pi:
+                            refused = "head-to-tail"
+                        elif turning + bend >= math.pi and self._head_to_tail(prev, c, start, line, other):
                             refused = "head-to-tail"
             if refused is not None:
                 reason = refused
@@ -405,8 +411,12 @@ def _valid_polygon(ring: np.ndarray) -> BaseGeometry:
     polygon = Polygon(ring)
     if polygon.is_valid:
         return polygon
-    # The "structure" method (GEOS >= 3.10) is a tenth of the default's time.
-    repaired = shapely.make_valid(polygon, method="structure")
+    # buffer(0) keeps what a counter-clockwise ring winds around, in about n log n;
+    # make_valid can take minutes on a long ring that crosses itself often, so it
+    # is only the fallback, for short rings that buffer(0) could not mend.
+    repaired = polygon.buffer(0)
+    if (repaired.is_empty or not repaired.is_valid) and len(ring) <= MAX_REPAIR_VERTICES:
+        repaired = shapely.make_valid(polygon, method="structure")
     parts = [g for g in getattr(repaired, "geoms", [repaired]) if g.geom_type == "Polygon" and g.area > 0]
     return shapely.union_all(parts) if len(parts) != 1 else parts[0]
 
