@@ -46,10 +46,10 @@ def shade(
     ] = "invisible",
     max_bytes: Annotated[int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")] = DEFAULT_MAX_BYTES,
 ) -> None:
-    """Shade the areas clicked with --seed (away from the light) and --concave-seed (toward it),
-    and cast the shadows dragged with --shadow.
+    """Shade the clicked areas of one drawing and cast the dragged shadows.
 
-    Shades are named shade-1, shade-2, ... (--seed ones first, then --concave-seed ones),
+    --seed shades sit away from the light, --concave-seed ones toward it; --shadow
+    drags go from the casting area to the receiving one. Shades are named shade-1, shade-2, ... (--seed ones first, then --concave-seed ones),
     shadows shadow-1, shadow-2, ... With no clicks given, the circles (clicks) and lines
     (drags) drawn in the drawing's 'svgshade' layer are used, named by their label or id.
     """
