@@ -6,7 +6,7 @@ import math
 
 import typer
 
-from svgshade import PointLight, Sun
+from svgshade import Paint, PointLight, Sun
 from svgshade.errors import InputError
 from svgshade.light import Light
 
@@ -47,3 +47,11 @@ def drag(text: str) -> tuple[tuple[float, float], tuple[float, float]]:
     if len(parts) != 2:
         raise typer.BadParameter(f"a shadow drag is X1,Y1:X2,Y2 like 200,170:200,215, got '{text}'")
     return point(parts[0]), point(parts[1])
+
+
+def paint(color: str, opacity: float, hint: str) -> Paint:
+    """A validated Paint, or a usage error naming the option ``hint``."""
+    try:
+        return Paint(color, opacity)
+    except InputError as exc:
+        raise typer.BadParameter(exc.message, param_hint=hint) from None

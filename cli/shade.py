@@ -58,14 +58,8 @@ def shade(
     clicks = [(f"shade-{i}", options.point(s), False) for i, s in enumerate(seed or [], start=1)]
     clicks += [(f"shade-{len(clicks) + i}", options.point(s), True) for i, s in enumerate(concave_seed or [], start=1)]
     drags = [(f"shadow-{i}", *options.drag(s)) for i, s in enumerate(shadow or [], start=1)]
-    try:
-        paint = svgshade.Paint(color, opacity)
-    except svgshade.InputError as exc:
-        raise typer.BadParameter(exc.message, param_hint="--color") from None
-    try:
-        shadow_paint = svgshade.Paint(shadow_color, shadow_opacity)
-    except svgshade.InputError as exc:
-        raise typer.BadParameter(exc.message, param_hint="--shadow-color") from None
+    paint = options.paint(color, opacity, "--color")
+    shadow_paint = options.paint(shadow_color, shadow_opacity, "--shadow-color")
     if output.resolve() == input.resolve():
         raise svgshade.InputError("the output would overwrite the input; choose another output file", output)
     drawing = svgshade.read_svg(input, max_bytes=max_bytes)

@@ -383,7 +383,8 @@ def _close(shade: np.ndarray, side: np.ndarray, dirs: np.ndarray, push: np.ndarr
     """
     if len(shade) < 2:
         return Polygon()
-    pushed = _valid_polygon(np.concatenate([catmull_rom(shade), (side + push[:, None] * dirs)[::-1]]))
+    curve = catmull_rom(shade)
+    pushed = _valid_polygon(np.concatenate([curve, (side + push[:, None] * dirs)[::-1]]))
     clipped = pushed.intersection(area.polygon)
     floor = 1e-9 * area.polygon.area  # drops the zero-area slivers clipping leaves at the ends
     pieces = [g for g in getattr(clipped, "geoms", [clipped]) if g.geom_type == "Polygon" and g.area > floor]
@@ -391,7 +392,7 @@ def _close(shade: np.ndarray, side: np.ndarray, dirs: np.ndarray, push: np.ndarr
         return pieces[0] if pieces else Polygon()
     # Pieces of the pushed strip that crossed a thin wall into another part of the
     # same area are not this shade: keep only pieces overlapping the unpushed one.
-    core = _valid_polygon(np.concatenate([catmull_rom(shade), side[::-1]]))
+    core = _valid_polygon(np.concatenate([curve, side[::-1]]))
     keep = [g for g in pieces if g.intersection(core).area > floor]
     if not keep:
         return Polygon()

@@ -70,13 +70,24 @@ def _show(element: etree._Element) -> None:
 
 
 def isolate_frame(tree: etree._ElementTree, number: int, invisible_layer: str) -> etree._ElementTree:
-    """A copy of a layer-frames document holding only frame ``number`` (from 1), shown."""
-    alone = copy.deepcopy(tree)
-    nodes = frame_layers(alone.getroot(), invisible_layer)
-    keep = nodes[number - 1]
-    for node in nodes:
-        if node is not keep:
-            node.getparent().remove(node)
+    """A copy of a layer-frames document holding only frame ``number`` (from 1), shown.
+
+    Copies the document without its frame layers, then that one frame: copying
+    the whole document for each frame would make a run quadratic in its length.
+    """
+    layers = frame_layers(tree.getroot(), invisible_layer)
+    parent = layers[0].getparent()  # frame layers are siblings (frame_layers())
+    places = [parent.index(layer) for layer in layers]
+    for layer in layers:  # detach the frames for the copy; put back below
+        parent.remove(layer)
+    try:
+        alone = copy.deepcopy(tree)
+        where = tree.getpath(parent)
+    finally:
+        for layer, place in zip(layers, places):
+            parent.insert(place, layer)
+    keep = copy.deepcopy(layers[number - 1])
+    alone.xpath(where)[0].insert(places[number - 1] - (number - 1), keep)
     if number > 1:
         # Clicks drawn in a top-level svgshade layer are clicks on frame 1.
         for g in list(alone.getroot()):

@@ -5,10 +5,9 @@ Each case must succeed or fail with an InputError: no other exception, no hang.
 
 import random
 
+from fuzz_inputs import case, run_case
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
-from fuzz_inputs import case, run_case
 
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])

@@ -6,12 +6,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from helpers import eq1_fraction
 from PIL import Image
 
 import svgshade
 from svgshade.preview import LOST_COLOUR, contact_sheet, light_sphere
-
-from helpers import eq1_fraction
 
 BUNDLED_BOUNCE = Path(svgshade.__file__).parent / "data" / "bounce"
 
