@@ -7,8 +7,6 @@ from typing import Annotated
 
 import typer
 
-from svgshade import demo as library_demo
-
 
 def demo(
     output: Annotated[Path, typer.Option("-o", "--output", help="Folder for the demo's files (created).")] = Path(
@@ -16,6 +14,8 @@ def demo(
     ),
 ) -> None:
     """Shade the bundled drawing and animation, and say where the results went."""
+    from svgshade import demo as library_demo
+
     result = library_demo.run(output)
     typer.echo(f"input:  {result.source}")
     typer.echo(f"shaded: {result.shaded}")

@@ -13,7 +13,8 @@ from typing import Annotated, Optional
 
 import typer
 
-import svgshade
+from svgshade import __version__
+from svgshade.errors import InputError
 
 from .demo import demo
 from .preview import preview_light
@@ -38,7 +39,7 @@ app.command()(demo)
 
 def _version(value: bool) -> None:
     if value:
-        typer.echo(f"svgshade {svgshade.__version__}")
+        typer.echo(f"svgshade {__version__}")
         raise typer.Exit()
 
 
@@ -55,7 +56,7 @@ class Terminated(BaseException):
     """SIGTERM, raised where the program is so that temporary files are cleaned up."""
 
 
-def _terminate(signum, frame) -> None:
+def _terminate(signum: int, frame: object) -> None:
     raise Terminated()
 
 
@@ -71,7 +72,7 @@ def main(argv: list[str] | None = None) -> int:
 def _main(argv: list[str] | None) -> int:
     try:
         result = app(args=argv, prog_name="svgshade", standalone_mode=False)
-    except svgshade.InputError as exc:
+    except InputError as exc:
         for line in str(exc).splitlines():  # a job file's mistakes come one to a line
             print(f"svgshade: error: {line}", file=sys.stderr)
         return 1

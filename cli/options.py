@@ -1,14 +1,21 @@
-"""Parsers for the option values the commands share (X,Y pairs, lights, colours)."""
+"""Parsers for the option values the commands share (X,Y pairs, lights, colours).
+
+The library is imported inside the parsers, not here: the CLI loads numpy and
+shapely only once a command runs, so ``--version`` and ``--help`` are instant.
+"""
 
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import typer
 
-from svgshade import Paint, PointLight, Sun
 from svgshade.errors import InputError
-from svgshade.light import Light
+from svgshade.paint import Paint
+
+if TYPE_CHECKING:
+    from svgshade.light import Light
 
 
 def numbers(text: str, count: int, what: str) -> tuple[float, ...]:
@@ -31,11 +38,14 @@ def point(text: str) -> tuple[float, float]:
 
 def light(light_text: str | None, sun_text: str | None) -> Light:
     """The one light given by ``--light X,Y,Z`` or ``--sun AZ,EL``."""
+    from svgshade.light import PointLight, Sun
+
     if (light_text is None) == (sun_text is None):
         raise typer.BadParameter("give exactly one of --light X,Y,Z or --sun AZ,EL", param_hint="--light/--sun")
     try:
         if light_text is not None:
             return PointLight(*numbers(light_text, 3, "--light"))
+        assert sun_text is not None
         return Sun(*numbers(sun_text, 2, "--sun"))
     except InputError as exc:
         raise typer.BadParameter(str(exc)) from None

@@ -2,17 +2,21 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import TYPE_CHECKING, Annotated, Optional, TypeVar
+
+T = TypeVar("T")
 
 import typer
 
-from svgshade import PointLight, Sun
 from svgshade.errors import InputError
-from svgshade.job import load_job
-from svgshade.preview import light_sphere, save_document_or_png, sphere_row
 
 from . import options
+
+if TYPE_CHECKING:
+    from svgshade.job import Job
+    from svgshade.light import Light
 
 
 def preview_light(
@@ -25,12 +29,14 @@ def preview_light(
     size: Annotated[int, typer.Option("--size", min=16, max=4096, help="Pixels a sphere, for PNG output.")] = 256,
 ) -> None:
     """Show what a light does to a round shape: a disc shaded by the engine, the light's side marked."""
+    from svgshade.job import load_job
+    from svgshade.light import PointLight, Sun
+    from svgshade.preview import light_sphere, save_document_or_png, sphere_row
+
     centre = options.point(at)
-    lights = []
-    for text in sun or []:
-        lights.append(_parsed(lambda: Sun(*options.numbers(text, 2, "--sun"))))
-    for text in light or []:
-        lights.append(_parsed(lambda: PointLight(*options.numbers(text, 3, "--light"))))
+    lights: list[Light] = []
+    lights += [_parsed(Sun, options.numbers(text, 2, "--sun")) for text in sun or []]
+    lights += [_parsed(PointLight, options.numbers(text, 3, "--light")) for text in light or []]
     if job is not None:
         loaded = load_job(job)
         count = len(loaded.frames) or _layer_count(loaded)
@@ -43,16 +49,18 @@ def preview_light(
     typer.echo(f"wrote {output} ({len(spheres)} sphere{'s' if len(spheres) != 1 else ''})")
 
 
-def _parsed(make):
+def _parsed(make: Callable[..., T], values: tuple[float, ...]) -> T:
+    """``make(*values)``, an input error turned into a usage error."""
     try:
-        return make()
+        return make(*values)
     except InputError as exc:
         raise typer.BadParameter(exc.message) from None
 
 
-def _layer_count(job) -> int:
+def _layer_count(job: Job) -> int:
     from svgshade.frames import frame_layers
     from svgshade.safexml import parse_svg_bytes, read_limited
 
+    assert job.layers_file is not None
     tree = parse_svg_bytes(read_limited(job.layers_file), job.layers_file)
     return len(frame_layers(tree.getroot(), job.invisible_layer))

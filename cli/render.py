@@ -7,15 +7,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from svgshade.preview import (
-    animated,
-    contact_sheet,
-    lost_flags,
-    render_files,
-    to_png_bytes,
-)
-from svgshade.safexml import DEFAULT_MAX_BYTES
-from svgshade.writer import atomic_write
+from svgshade.limits import DEFAULT_MAX_BYTES
 
 
 def render(
@@ -29,6 +21,9 @@ def render(
     max_bytes: Annotated[int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")] = DEFAULT_MAX_BYTES,
 ) -> None:
     """Render shaded SVGs with resvg. Frames whose report.json says a shade was lost are marked."""
+    from svgshade.preview import animated, contact_sheet, lost_flags, render_files, to_png_bytes
+    from svgshade.writer import atomic_write
+
     if not (png or gif or sheet):
         raise typer.BadParameter("say what to write: --png, --gif FILE and/or --sheet FILE", param_hint="--png/--gif/--sheet")
     if sheet is not None and sheet.suffix.lower() != ".png":

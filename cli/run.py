@@ -7,19 +7,8 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
-from rich.console import Console
-from rich.progress import (
-    BarColumn,
-    MofNCompleteColumn,
-    Progress,
-    TextColumn,
-    TimeRemainingColumn,
-)
 
-from svgshade.animate import preview_documents, run_job
-from svgshade.job import load_job
-from svgshade.preview import write_previews
-from svgshade.safexml import DEFAULT_MAX_BYTES
+from svgshade.limits import DEFAULT_MAX_BYTES
 
 
 def run(
@@ -30,6 +19,13 @@ def run(
     max_bytes: Annotated[int, typer.Option("--max-bytes", min=1, help="Refuse frame files larger than this.")] = DEFAULT_MAX_BYTES,
 ) -> None:
     """Shade every frame of an animation from the clicks in JOB.yaml (and in its frames' svgshade layers)."""
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from svgshade.animate import preview_documents, run_job
+    from svgshade.job import load_job
+    from svgshade.preview import write_previews
+
     job = load_job(job_file)
     console = Console(stderr=True)
     warn = None if quiet else (lambda message: console.print(f"svgshade: warning: {message}", markup=False, highlight=False))

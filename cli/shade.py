@@ -7,9 +7,10 @@ from typing import Annotated, Optional
 
 import typer
 
-import svgshade
-from svgshade.safexml import DEFAULT_MAX_BYTES
-from svgshade.writer import SHADOW_PAINT
+from svgshade.errors import InputError
+from svgshade.layers import DEFAULT_INVISIBLE_LAYER
+from svgshade.limits import DEFAULT_MAX_BYTES
+from svgshade.paint import SHADE_PAINT, SHADOW_PAINT
 
 from . import options
 
@@ -32,8 +33,8 @@ def shade(
     ] = None,
     light: Annotated[Optional[str], typer.Option("--light", metavar="X,Y,Z", help="A point light X,Y,Z (Z > 0: in front).")] = None,
     sun: Annotated[Optional[str], typer.Option("--sun", metavar="AZ,EL", help="A sun AZ,EL in degrees (AZ 0: from the right).")] = None,
-    color: Annotated[str, typer.Option("--color", metavar="#RRGGBB", help="Shade colour, #RRGGBB.")] = svgshade.Paint().color,
-    opacity: Annotated[float, typer.Option("--opacity", min=0.0, max=1.0, help="Shade opacity, 0..1.")] = svgshade.Paint().opacity,
+    color: Annotated[str, typer.Option("--color", metavar="#RRGGBB", help="Shade colour, #RRGGBB.")] = SHADE_PAINT.color,
+    opacity: Annotated[float, typer.Option("--opacity", min=0.0, max=1.0, help="Shade opacity, 0..1.")] = SHADE_PAINT.opacity,
     shadow_color: Annotated[str, typer.Option("--shadow-color", metavar="#RRGGBB", help="Shadow colour.")] = SHADOW_PAINT.color,
     shadow_opacity: Annotated[
         float, typer.Option("--shadow-opacity", min=0.0, max=1.0, help="Shadow opacity, 0..1.")
@@ -43,7 +44,7 @@ def shade(
     ] = None,
     invisible_layer: Annotated[
         str, typer.Option("--invisible-layer", metavar="NAME", help="Layer whose lines bound shades but stay invisible.")
-    ] = "invisible",
+    ] = DEFAULT_INVISIBLE_LAYER,
     max_bytes: Annotated[int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")] = DEFAULT_MAX_BYTES,
 ) -> None:
     """Shade the clicked areas of one drawing and cast the dragged shadows.
@@ -53,6 +54,9 @@ def shade(
     shadows shadow-1, shadow-2, ... With no clicks given, the circles (clicks) and lines
     (drags) drawn in the drawing's 'svgshade' layer are used, named by their label or id.
     """
+    import svgshade
+    from svgshade.drawing import MarkKind
+
     the_light = options.light(light, sun)
     # (name, point, concave) clicks and (name, start, end) drags, from the options...
     clicks = [(f"shade-{i}", options.point(s), False) for i, s in enumerate(seed or [], start=1)]
@@ -61,14 +65,14 @@ def shade(
     paint = options.paint(color, opacity, "--color")
     shadow_paint = options.paint(shadow_color, shadow_opacity, "--shadow-color")
     if output.resolve() == input.resolve():
-        raise svgshade.InputError("the output would overwrite the input; choose another output file", output)
+        raise InputError("the output would overwrite the input; choose another output file", output)
     drawing = svgshade.read_svg(input, max_bytes=max_bytes)
     if not (clicks or drags):
         # ...or drawn in the drawing: circles in its svgshade layer are clicks, lines drags.
-        clicks = [(m.name, m.points[0], False) for m in drawing.marks if m.kind == "seed"]
-        drags = [(m.name, *m.points) for m in drawing.marks if m.kind == "drag"]
+        clicks = [(m.name, m.points[0], False) for m in drawing.marks if m.kind is MarkKind.SEED]
+        drags = [(m.name, *m.points) for m in drawing.marks if m.kind is MarkKind.DRAG]
         if not (clicks or drags):
-            raise svgshade.InputError(
+            raise InputError(
                 "no clicks: give --seed X,Y (or --concave-seed, --shadow), or draw circles in a layer labelled 'svgshade'",
                 input,
             )

@@ -16,10 +16,11 @@ from .animate import preview_documents, run_job
 from .engine import build_shade
 from .job import load_job
 from .light import Sun
+from .paint import Paint
 from .preview import write_previews
 from .reader import read_svg
 from .shadow import build_shadow
-from .writer import Paint, write_svg
+from .writer import write_svg
 
 DRAWING = "snowman.svg"
 LIGHT = Sun(azimuth=135.0, elevation=35.0)

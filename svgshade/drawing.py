@@ -8,12 +8,19 @@ within ``Drawing.tolerance`` of the true curve.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import StrEnum
 from functools import cached_property
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from lxml import etree
+
+from .layers import same_label
+
+if TYPE_CHECKING:  # the modules that fill the caches import this one
+    from .areas import InkKey, InkMap
+    from .fills import FillIndex
 
 
 @dataclass(frozen=True, eq=False)
@@ -46,23 +53,43 @@ class Shape:
 
     def in_layer(self, name: str) -> bool:
         """True when any enclosing layer is labelled ``name`` (case-insensitive)."""
-        name = name.casefold()
-        return any(label.casefold() == name for label in self.layer)
+        return any(same_label(label, name) for label in self.layer)
 
     def describe(self) -> str:
         what = f"<{self.tag}>" + (f" id '{self.element_id}'" if self.element_id else "")
         return what + (f" (line {self.line})" if self.line else "")
 
 
+class MarkKind(StrEnum):
+    """What a mark drawn in the ``svgshade`` layer stands for."""
+
+    SEED = "seed"  # a circle: a click at its centre
+    DRAG = "drag"  # a line: a shadow drag from its start to its end
+
+
 @dataclass(frozen=True)
 class Mark:
-    """A click drawn in the drawing's ``svgshade`` layer: a seed (a circle's centre) or a
-    shadow drag (a line, from its start to its end), in root user units."""
+    """A click drawn in the drawing's ``svgshade`` layer: a seed (one point) or a shadow
+    drag (two points, start and end), in root user units."""
 
-    kind: str  # "seed" or "drag"
+    kind: MarkKind
     name: str
     points: tuple[tuple[float, float], ...]
     line: int | None = None
+
+
+@dataclass(eq=False)
+class DerivedGeometry:
+    """What is derived from one drawing and kept for the next question about it.
+
+    The one mutable part of a :class:`Drawing`, owned by it and filled on first
+    use: ``inkmaps`` by :meth:`svgshade.areas.InkMap.of` (one per choice of
+    bounding layers), ``fills`` by :meth:`svgshade.fills.FillIndex.of` (one per
+    invisible-lines layer). Both depend only on the drawing, never on a light.
+    """
+
+    inkmaps: dict[InkKey, InkMap] = field(default_factory=dict)
+    fills: dict[str, FillIndex] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, eq=False)
@@ -81,8 +108,7 @@ class Drawing:
     shapes: tuple[Shape, ...]
     layer_labels: tuple[str, ...]
     marks: tuple[Mark, ...] = ()
-    # Geometry caches (ink maps per choice of bounding layers); not part of the value.
-    cache: dict[Any, Any] = field(default_factory=dict, repr=False, compare=False)
+    derived: DerivedGeometry = field(default_factory=DerivedGeometry, repr=False, compare=False)
 
     @cached_property
     def segment_count(self) -> int:
@@ -100,4 +126,4 @@ class Drawing:
         return (*allp.min(axis=0), *allp.max(axis=0))
 
     def has_layer(self, name: str) -> bool:
-        return any(label.casefold() == name.casefold() for label in self.layer_labels)
+        return any(same_label(label, name) for label in self.layer_labels)

@@ -10,17 +10,18 @@ invisible lines are not frames: they apply to every frame.
 from __future__ import annotations
 
 import copy
-import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Sequence
 
 from lxml import etree
 
 from .drawing import Drawing
 from .errors import InputError
-from .reader import MARKS_LAYER, drawing_from_tree, layer_label, read_svg
-from .safexml import DEFAULT_MAX_BYTES, parse_svg_bytes, read_limited
+from .layers import MARKS_LAYER, layer_label, same_label, show
+from .reader import drawing_from_tree, read_svg
+from .limits import DEFAULT_MAX_BYTES
+from .safexml import parse_svg_bytes, read_limited
 
 
 @dataclass(frozen=True, eq=False)
@@ -40,14 +41,13 @@ class Frame:
 
 def frame_layers(root: etree._Element, invisible_layer: str) -> list[etree._Element]:
     """The frame layers of a layer-frames document, in order."""
-    skip = {MARKS_LAYER, invisible_layer.casefold()}
+
+    def is_frame(element: etree._Element) -> bool:
+        label = layer_label(element) if isinstance(element.tag, str) else None
+        return label is not None and not same_label(label, MARKS_LAYER) and not same_label(label, invisible_layer)
 
     def layers_of(parent: etree._Element) -> list[etree._Element]:
-        return [
-            c
-            for c in parent
-            if isinstance(c.tag, str) and layer_label(c) is not None and layer_label(c).casefold() not in skip
-        ]
+        return [c for c in parent if is_frame(c)]
 
     top = layers_of(root)
     if len(top) == 1:
@@ -56,17 +56,6 @@ def frame_layers(root: etree._Element, invisible_layer: str) -> list[etree._Elem
         if inner and not others:
             return inner  # one parent layer holding only frame layers: look through it
     return top
-
-
-def _show(element: etree._Element) -> None:
-    element.attrib.pop("display", None)
-    style = element.get("style")
-    if style is not None:
-        style = re.sub(r"(^|;)\s*display\s*:[^;]*", r"\1", style).strip(";").strip()
-        if style:
-            element.set("style", style)
-        else:
-            del element.attrib["style"]
 
 
 def isolate_frame(tree: etree._ElementTree, number: int, invisible_layer: str) -> etree._ElementTree:
@@ -92,9 +81,9 @@ def isolate_frame(tree: etree._ElementTree, number: int, invisible_layer: str) -
         # Clicks drawn in a top-level svgshade layer are clicks on frame 1.
         for g in list(alone.getroot()):
             label = layer_label(g) if isinstance(g.tag, str) else None
-            if label is not None and label.casefold() == MARKS_LAYER:
+            if label is not None and same_label(label, MARKS_LAYER):
                 alone.getroot().remove(g)
-    _show(keep)
+    show(keep)
     return alone
 
 

@@ -17,7 +17,7 @@ from typing import Annotated, Any
 
 import yaml
 from pydantic import (
-    AfterValidator,
+    BeforeValidator,
     BaseModel,
     ConfigDict,
     Field,
@@ -27,24 +27,34 @@ from pydantic import (
 )
 
 from .errors import InputError
+from .layers import DEFAULT_INVISIBLE_LAYER
+from .limits import MAX_JOB_BYTES
 from .light import Light, PointLight, Sun
-from .writer import SHADOW_PAINT, Paint
-
-#: Job files larger than this are refused (a job is a few lines of YAML).
-MAX_JOB_BYTES = 1024 * 1024
+from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 
 
-def _numbers(count: int):
-    def check(value: list[float]) -> tuple[float, ...]:
-        if len(value) != count or not all(math.isfinite(v) for v in value):
-            raise ValueError(f"expected {('two', 'three')[count - 2]} numbers")
-        return tuple(float(v) for v in value)
 
-    return AfterValidator(check)
+_COUNT_WORDS = {2: "two", 3: "three"}
 
 
-Pair = Annotated[list[float], _numbers(2)]
-Triple = Annotated[list[float], _numbers(3)]
+def _numbers(count: int) -> BeforeValidator:
+    """A check that a value is ``count`` finite numbers, with the job's own message."""
+
+    def check(value: object) -> object:
+        ok = (
+            isinstance(value, list | tuple)
+            and len(value) == count
+            and all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in value)
+        )
+        if not ok:
+            raise ValueError(f"expected {_COUNT_WORDS[count]} numbers")
+        return value
+
+    return BeforeValidator(check)
+
+
+Pair = Annotated[tuple[float, float], _numbers(2)]
+Triple = Annotated[tuple[float, float, float], _numbers(3)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 Colour = Annotated[str, Field(pattern=r"^#[0-9a-fA-F]{6}$")]
 
@@ -112,8 +122,8 @@ class _Drag(_Strict):
 class _ShadeSpec(_Strict):
     name: Annotated[str, Field(min_length=1)]
     seeds: list[_Seed] = []
-    color: Colour = Paint().color
-    opacity: Annotated[float, Field(ge=0, le=1)] = Paint().opacity
+    color: Colour = SHADE_PAINT.color
+    opacity: Annotated[float, Field(ge=0, le=1)] = SHADE_PAINT.opacity
     concave: bool = False
     layers: list[str] | None = None
 
@@ -132,7 +142,7 @@ class _JobSpec(_Strict):
     light: _LightTrackSpec
     shades: list[_ShadeSpec] = []
     shadows: list[_ShadowSpec] = []
-    invisible_layer: Annotated[str, Field(min_length=1)] = "invisible"
+    invisible_layer: Annotated[str, Field(min_length=1)] = DEFAULT_INVISIBLE_LAYER
 
     @field_validator("frames")
     @classmethod

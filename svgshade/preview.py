@@ -8,11 +8,10 @@ is exactly what the light will do to a round shape. Rasterising is resvg's
 from __future__ import annotations
 
 import io
-import json
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 from lxml import etree
@@ -20,17 +19,22 @@ from PIL import Image, ImageDraw, ImageFont
 
 from .engine import Shade, build_shade
 from .errors import InputError
+from .layers import SHADING_LAYER_ID
 from .light import Light, PointLight, Sun
+from .paint import Paint
 from .reader import drawing_from_tree
 from .render import render
-from .safexml import DEFAULT_MAX_BYTES, SVG_NS, parse_svg_bytes, read_limited
-from .writer import Paint, add_shading_layer, atomic_write, output_tree
+from .report import REPORT_NAME, read_report
+from .limits import DEFAULT_MAX_BYTES
+from .safexml import SVG_NS, parse_svg_bytes, read_limited
+from .writer import add_shading_layer, atomic_write, output_tree
 
 SPHERE_FILL = "#f2efe8"
 SPHERE_INK = "#1e1b2e"
 SPHERE_PAINT = Paint("#2b2f66", 0.55)
 MARK_COLOUR = "#f0a020"
 LOST_COLOUR = (220, 40, 40)
+SPHERE_DECIMALS = 4
 
 
 @dataclass(frozen=True, eq=False)
@@ -88,7 +92,7 @@ def light_sphere(light: Light, radius: float = 50.0, at: Sequence[float] = (0.0,
     drawing = drawing_from_tree(tree)
     shade = build_shade(drawing, local, (0.0, 0.0), name="sphere")
     document = output_tree(drawing.document)
-    add_shading_layer(document.getroot(), [shade], SPHERE_PAINT, 4, "svgshade-shading")
+    add_shading_layer(document.getroot(), [shade], SPHERE_PAINT, SPHERE_DECIMALS, SHADING_LAYER_ID)
     document.getroot().append(_marker(local, radius, stroke))
     return Sphere(light, shade, document)
 
@@ -189,17 +193,9 @@ def lost_flags(paths: Sequence[Path]) -> list[bool]:
     for path in paths:
         folder = path.resolve().parent
         if folder not in reports:
-            reports[folder] = {}
-            report = folder / "report.json"
-            if report.is_file():
-                try:
-                    data = json.loads(report.read_text())
-                    for frame in data.get("frames", []):
-                        rows = frame.get("shades", []) + frame.get("shadows", [])
-                        name = Path(frame.get("output", "")).name
-                        reports[folder][name] = any(r.get("status") == "lost" for r in rows)
-                except (ValueError, OSError, AttributeError, TypeError):
-                    raise InputError("cannot read this report", report) from None
+            report = folder / REPORT_NAME
+            frames = read_report(report).frames if report.is_file() else ()
+            reports[folder] = {Path(frame.output).name: frame.lost for frame in frames}
         flags.append(reports[folder].get(path.name, False))
     return flags
 

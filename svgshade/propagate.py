@@ -23,14 +23,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 
 from .drawing import Drawing
 from .engine import Shade
 from .errors import SeedError
-from .geometry import paint_at
+from .fills import paint_at
+from .layers import DEFAULT_INVISIBLE_LAYER
 
 ALPHA = 0.02
 #: Samples of the width series over the previous shade's far-neighbour line. Fine
@@ -97,7 +98,7 @@ def propagate(
     this_drawing: Drawing,
     next_drawing: Drawing,
     build: Callable[[tuple[float, float]], Shade],
-    invisible_layer: str = "invisible",
+    invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
 ) -> Propagated:
     """Carry ``previous`` (frame n; ``before`` is its frame n-1) into ``next_drawing``.
 

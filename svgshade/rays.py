@@ -1,7 +1,8 @@
-"""Fast ray casts against an area's walls, for the shade walk's hot loop.
+"""Ray casts against an area's walls: the chords and steps of the shade walk.
 
-A walk asks two things per step: where the chord line through a search point
-meets the walls (:class:`ChordIndex`), and whether the short step to that
+:class:`Walls` holds an area's walls as straight segments, with plain numpy
+ray casts and distances along the walls. The walk's hot loop asks two things
+per step: where the chord line through a search point meets the walls (:class:`ChordIndex`), and whether the short step to that
 point crosses a wall (:class:`StepGrid`). Both answer in pure Python over a
 handful of candidate segments instead of numpy passes over every wall
 segment: at a few dozen segments numpy's per-call overhead, not arithmetic,
@@ -24,6 +25,10 @@ from __future__ import annotations
 
 import math
 from bisect import bisect_left, bisect_right
+from collections.abc import Iterable
+from dataclasses import dataclass
+from functools import cached_property
+from typing import NamedTuple
 
 import numpy as np
 
@@ -32,6 +37,22 @@ import numpy as np
 _SPLITS = 128
 _EPS = 1e-12
 _U_SLACK = 1e-9  # a line through a segment's end point hits it
+
+
+class WallPlace(NamedTuple):
+    """A place on an area's walls: wall segment ``segment``, at ``u`` (0..1) along it."""
+
+    segment: int
+    u: float
+
+
+class ChordHit(NamedTuple):
+    """Where a chord line through P meets the walls: the distances ``far`` (along +d) and
+    ``near`` (along -d), both > 0, and the far neighbour's place on the walls."""
+
+    far: float
+    near: float
+    place: WallPlace
 
 
 def _subdivide(start: np.ndarray, edge: np.ndarray, origin: np.ndarray, pieces: np.ndarray):
@@ -126,9 +147,8 @@ class ChordIndex:
             always,
         )
 
-    def chord(self, px: float, py: float, dx: float, dy: float) -> tuple[float, float, tuple[int, float]] | None:
-        """Distances (far, near) to the first walls along +d and -d from P, and where the
-        far one is on the walls, (wall segment, u); None when a ray escapes."""
+    def chord(self, px: float, py: float, dx: float, dy: float) -> ChordHit | None:
+        """The first walls along +d and -d from P; None when a ray escapes."""
         if self.direction is not None:
             key = px * -self.direction[1] + py * self.direction[0]
         else:
@@ -156,7 +176,7 @@ class ChordIndex:
         if far == math.inf or near == -math.inf:
             return None
         (segment, u0, du), u = where
-        return far, -near, (int(segment), u0 + du * min(max(u, 0.0), 1.0))
+        return ChordHit(far, -near, WallPlace(int(segment), u0 + du * min(max(u, 0.0), 1.0)))
 
 
 def _hit(px, py, dx, dy, sx, sy, ex, ey) -> tuple[float, float]:
@@ -231,3 +251,110 @@ class StepGrid:
                     if _EPS < t <= 1.0:
                         return True
         return False
+
+
+@dataclass(frozen=True, eq=False)
+class Walls:
+    """Straight segments a shade walk may not cross, with vectorised ray casts.
+
+    ``start`` and ``edge`` are ``(m, 2)``: segment ``k`` runs from ``start[k]``
+    to ``start[k] + edge[k]``. Walls made from rings also know, per segment,
+    its ring (``ring``, (m,) ints), the arc length of its start along that
+    ring (``along``, (m,)), and each ring's length (``ring_length``).
+    """
+
+    start: np.ndarray
+    edge: np.ndarray
+    ring: np.ndarray | None = None
+    along: np.ndarray | None = None
+    ring_length: np.ndarray | None = None
+
+    @classmethod
+    def from_rings(cls, rings: Iterable[np.ndarray]) -> "Walls":
+        starts, edges, ring_ids, alongs, lengths = [], [], [], [], []
+        for ring in rings:
+            ring = np.asarray(ring, dtype=float)
+            if len(ring) < 2:
+                continue
+            edge = np.diff(ring, axis=0)
+            length = np.hypot(edge[:, 0], edge[:, 1])
+            starts.append(ring[:-1])
+            edges.append(edge)
+            ring_ids.append(np.full(len(edge), len(lengths)))
+            alongs.append(np.concatenate([[0.0], np.cumsum(length)[:-1]]))
+            lengths.append(float(length.sum()))
+        if not starts:
+            return cls(np.zeros((0, 2)), np.zeros((0, 2)))
+        return cls(
+            np.concatenate(starts), np.concatenate(edges), np.concatenate(ring_ids), np.concatenate(alongs), np.array(lengths)
+        )
+
+    def wall_distance(self, a: WallPlace, b: WallPlace) -> float:
+        """The shorter way along the walls between two places; infinite when they lie on
+        different rings."""
+        if self.ring is None or self.ring[a[0]] != self.ring[b[0]]:
+            return math.inf
+        length = np.hypot(*self.edge[[a[0], b[0]]].T)
+        sa = self.along[a[0]] + a[1] * length[0]
+        sb = self.along[b[0]] + b[1] * length[1]
+        gap = abs(sa - sb)
+        return float(min(gap, self.ring_length[self.ring[a[0]]] - gap))
+
+    def __len__(self) -> int:
+        return len(self.start)
+
+    @cached_property
+    def grid(self) -> StepGrid:
+        """The walls bucketed for fast step-crossing tests (built once per area)."""
+        return StepGrid(self.start, self.edge)
+
+    def _line_hits(self, px: float, py: float, dx: float, dy: float) -> np.ndarray:
+        """Parameters t of every crossing of the line P + t d with a wall segment."""
+        ex, ey = self.edge[:, 0], self.edge[:, 1]
+        wx = self.start[:, 0] - px
+        wy = self.start[:, 1] - py
+        denom = dx * ey - dy * ex
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (wx * ey - wy * ex) / denom
+            u = (wx * dy - wy * dx) / denom
+        ok = (u >= 0.0) & (u <= 1.0) & (denom != 0.0)
+        return t[ok]
+
+    def chord(self, point: np.ndarray, direction: np.ndarray) -> tuple[float, float] | None:
+        """Distances to the first wall along ``+direction`` and ``-direction`` (both > 0).
+
+        ``None`` when either ray escapes (the point is not enclosed).
+        """
+        t = self._line_hits(point[0], point[1], direction[0], direction[1])
+        ahead = t[t > 1e-12]
+        behind = t[t < -1e-12]
+        if len(ahead) == 0 or len(behind) == 0:
+            return None
+        return float(ahead.min()), float(-behind.max())
+
+    def first_hit(self, point: np.ndarray, direction: np.ndarray) -> float | None:
+        """Distance to the first wall along ``+direction``, or ``None``."""
+        t = self._line_hits(point[0], point[1], direction[0], direction[1])
+        ahead = t[t > 1e-12]
+        return float(ahead.min()) if len(ahead) else None
+
+    def crosses(self, a: np.ndarray, b: np.ndarray) -> bool:
+        """Whether the segment from ``a`` to ``b`` crosses any wall."""
+        d = b - a
+        t = self._line_hits(a[0], a[1], d[0], d[1])
+        return bool(np.any((t > 1e-12) & (t <= 1.0)))
+
+
+def segments_cross(a: np.ndarray, b: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> bool:
+    """Whether segment a-b properly crosses any of the segments ``starts[k]``-``ends[k]``."""
+    if len(starts) == 0:
+        return False
+    d = b - a
+    e = ends - starts
+    w = starts - a
+    denom = d[0] * e[:, 1] - d[1] * e[:, 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (w[:, 0] * e[:, 1] - w[:, 1] * e[:, 0]) / denom
+        u = (w[:, 0] * d[1] - w[:, 1] * d[0]) / denom
+    eps = 1e-9
+    return bool(np.any((denom != 0) & (t > eps) & (t < 1 - eps) & (u > eps) & (u < 1 - eps)))

@@ -13,41 +13,32 @@ import copy
 import io
 import math
 import re
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import svgelements as se
 from lxml import etree
 
-from .drawing import Drawing, Mark, Shape
+from .drawing import Drawing, Mark, MarkKind, Shape
 from .errors import InputError
-from .geometry import cubic_points, drawing_tolerance, quadratic_points
-from .safexml import DEFAULT_MAX_BYTES, INKSCAPE_NS, parse_svg_bytes, read_limited
+from .flatten import drawing_tolerance, flatten_path
+from .layers import LABEL, MARKS_LAYER, is_shading_id, layer_label, same_label
+from .limits import DEFAULT_MAX_BYTES, DEFAULT_MAX_POINTS
+from .safexml import parse_svg_bytes, read_limited
 
 # Private attributes on the working copy; svgelements copies attributes down
 # to every descendant (and into <use> clones), which is exactly the inheritance we want.
 _LINE = "svgshade-line"
 _LAYER = "svgshade-layer"
 _NAME = "svgshade-name"
-#: Circles in a layer of this label are clicks (seeds), lines are shadow drags.
-MARKS_LAYER = "svgshade"
-
-_GROUPMODE = f"{{{INKSCAPE_NS}}}groupmode"
-_LABEL = f"{{{INKSCAPE_NS}}}label"
-
-
-def layer_label(element: etree._Element) -> str | None:
-    """The label of an Inkscape layer ``<g>`` (its id when unlabelled), else ``None``."""
-    if element.get(_GROUPMODE) != "layer":
-        return None
-    return element.get(_LABEL) or element.get("id") or ""
 
 
 def _annotate(root: etree._Element) -> list[tuple[str, ...]]:
     """Mark the working copy for svgelements; return the layer label chains by index."""
     chains: list[tuple[str, ...]] = []
     # A Shading layer from an earlier run is output, not drawing: it must not bound shades.
-    for old in root.xpath("//*[starts-with(@id, 'svgshade-shading')]"):
+    for old in [e for e in root.iter(etree.Element) if is_shading_id(e.get("id"))]:
         old.getparent().remove(old)
 
     def walk(element: etree._Element, chain: tuple[str, ...]) -> None:
@@ -55,7 +46,7 @@ def _annotate(root: etree._Element) -> list[tuple[str, ...]]:
             if not isinstance(child.tag, str):
                 continue  # comments, processing instructions
             child.set(_LINE, str(child.sourceline or 0))
-            own_name = child.get(_LABEL) or child.get("id")
+            own_name = child.get(LABEL) or child.get("id")
             if own_name and layer_label(child) is None:
                 child.set(_NAME, own_name)
             label = layer_label(child)
@@ -113,46 +104,12 @@ def _paint(raw: str | None, color: se.Color | None) -> str | None:
     return color.hexrgb.lower()
 
 
-def _flatten(path: se.Path, tolerance_px: float) -> tuple[list[np.ndarray], list[bool]]:
-    """Flatten an svgelements path (px) into subpaths of points and their closed flags.
-
-    Each curve starts where the previous segment ended (svgelements can leave
-    ``start`` unset on malformed path data); half-built segments are skipped.
-    """
-    subpaths: list[list[np.ndarray]] = []
-    closed: list[bool] = []
-    current: list[np.ndarray] | None = None
-    for seg in path:
-        if seg.end is None or any(getattr(seg, name, 0) is None for name in ("control", "control1", "control2")):
-            continue  # draw what is whole
-        end = np.array([[seg.end.x, seg.end.y]])
-        if isinstance(seg, se.Move) or current is None:
-            current = [end if isinstance(seg, se.Move) or seg.start is None else np.array([[seg.start.x, seg.start.y]])]
-            subpaths.append(current)
-            closed.append(False)
-            if isinstance(seg, se.Move):
-                continue
-        start = current[-1][-1]
-        if isinstance(seg, se.Close):
-            closed[-1] = True
-            current = None
-        elif isinstance(seg, se.Line):
-            current.append(end)
-        elif isinstance(seg, se.CubicBezier):
-            p = np.array([start, [seg.control1.x, seg.control1.y], [seg.control2.x, seg.control2.y], end[0]])
-            current.append(cubic_points(p, tolerance_px))
-        elif isinstance(seg, se.QuadraticBezier):
-            p = np.array([start, [seg.control.x, seg.control.y], end[0]])
-            current.append(quadratic_points(p, tolerance_px))
-        elif isinstance(seg, se.Arc):
-            for cubic in seg.as_cubic_curves():
-                p = np.array([[q.x, q.y] for q in (cubic.start, cubic.control1, cubic.control2, cubic.end)])
-                current.append(cubic_points(p, tolerance_px))
-    return [np.concatenate(parts) for parts in subpaths], closed
-
-
-#: Flattened points a drawing may have: past this it is refused, not read for minutes.
-DEFAULT_MAX_POINTS = 5_000_000
+#: Coordinates (and stroke widths, viewBox numbers) past this are refused as huge.
+MAX_COORDINATE = 1e12
+#: A viewBox transform with a determinant below this is singular.
+MIN_DETERMINANT = 1e-300
+#: The canvas a drawing with no size at all is given, for its tolerance.
+NOMINAL_VIEWBOX = (0.0, 0.0, 1000.0, 1000.0)
 
 
 def read_svg(path: str | Path, *, max_bytes: int = DEFAULT_MAX_BYTES, max_points: int = DEFAULT_MAX_POINTS) -> Drawing:
@@ -196,6 +153,60 @@ def _estimated_points(root: etree._Element) -> int:
     return weight(root, 0)
 
 
+@dataclass(frozen=True)
+class _UserSpace:
+    """How svgelements' px output maps back to root user units: ``points @ matrix.T +
+    offset``; ``scale`` is the linear factor (for stroke widths and tolerances)."""
+
+    matrix: np.ndarray
+    offset: np.ndarray
+    scale: float
+
+    def apply(self, points: np.ndarray) -> np.ndarray:
+        with np.errstate(over="ignore", invalid="ignore"):  # non-finite results are refused
+            return points @ self.matrix.T + self.offset
+
+
+def _parse(work: etree._Element, source: Path | None) -> se.SVG:
+    """svgelements' reading of the annotated working copy."""
+    try:
+        return se.SVG.parse(io.BytesIO(etree.tostring(work)), reify=True, ppi=96.0, parse_display_none=True)
+    except RecursionError:
+        raise InputError("cannot read the SVG: a <use> refers to itself, or references nest too deeply", source) from None
+    except Exception as exc:  # svgelements raises bare errors on odd input
+        raise InputError(f"cannot read the SVG: {type(exc).__name__} {exc}".strip(), source) from None
+
+
+def _unusable(source: Path | None) -> InputError:
+    return InputError("the SVG's size or viewBox is zero or not a number: nothing can be drawn in it", source, 1)
+
+
+def _user_space(svg: se.SVG, source: Path | None) -> _UserSpace:
+    """The inverse of the viewBox transform, refused where it is singular or not finite."""
+    unusable = _unusable(source)
+    try:
+        to_px = se.Matrix(svg.viewbox_transform) if getattr(svg, "viewbox_transform", None) else se.Matrix()
+    except (ZeroDivisionError, ValueError, TypeError, OverflowError):
+        raise unusable from None
+    det = to_px.a * to_px.d - to_px.b * to_px.c
+    if not math.isfinite(det) or abs(det) < MIN_DETERMINANT:
+        raise unusable
+    to_user = ~to_px
+    scale = math.sqrt(abs(to_user.a * to_user.d - to_user.b * to_user.c)) or 1.0
+    matrix = np.array([[to_user.a, to_user.c], [to_user.b, to_user.d]])
+    return _UserSpace(matrix, np.array([to_user.e, to_user.f]), scale)
+
+
+def _drawing_viewbox(root: etree._Element, svg: se.SVG, source: Path | None) -> tuple[float, float, float, float]:
+    viewbox = _viewbox(root, svg)
+    if viewbox[2] <= 0:
+        viewbox = NOMINAL_VIEWBOX  # no size at all: tolerance from a nominal canvas
+    tolerance = drawing_tolerance(viewbox)
+    if not (math.isfinite(tolerance) and tolerance > 0) or max(abs(v) for v in viewbox) > MAX_COORDINATE:
+        raise _unusable(source)
+    return viewbox
+
+
 def drawing_from_tree(
     tree: etree._ElementTree, source: Path | None = None, *, max_points: int = DEFAULT_MAX_POINTS
 ) -> Drawing:
@@ -205,92 +216,31 @@ def drawing_from_tree(
         raise InputError(f"the drawing is too complex: over {max_points} points (counting what <use> clones)", source)
     work = copy.deepcopy(tree.getroot())
     chains = _annotate(work)
-    try:
-        svg = se.SVG.parse(io.BytesIO(etree.tostring(work)), reify=True, ppi=96.0, parse_display_none=True)
-    except RecursionError:
-        raise InputError("cannot read the SVG: a <use> refers to itself, or references nest too deeply", source) from None
-    except Exception as exc:  # svgelements raises bare errors on odd input
-        raise InputError(f"cannot read the SVG: {type(exc).__name__} {exc}".strip(), source) from None
-
-    unusable = InputError("the SVG's size or viewBox is zero or not a number: nothing can be drawn in it", source, 1)
-    try:
-        to_px = se.Matrix(svg.viewbox_transform) if getattr(svg, "viewbox_transform", None) else se.Matrix()
-    except (ZeroDivisionError, ValueError, TypeError, OverflowError):
-        raise unusable from None
-    det = to_px.a * to_px.d - to_px.b * to_px.c
-    if not math.isfinite(det) or abs(det) < 1e-300:
-        raise unusable
-    to_user = ~to_px
-    scale = math.sqrt(abs(to_user.a * to_user.d - to_user.b * to_user.c)) or 1.0
-    viewbox = _viewbox(tree.getroot(), svg)
-    if viewbox[2] <= 0:
-        viewbox = (0.0, 0.0, 1000.0, 1000.0)  # no size at all: tolerance from a nominal canvas
+    svg = _parse(work, source)
+    space = _user_space(svg, source)
+    viewbox = _drawing_viewbox(tree.getroot(), svg, source)
     tolerance = drawing_tolerance(viewbox)
-    if not (math.isfinite(tolerance) and tolerance > 0) or max(abs(v) for v in viewbox) > 1e12:
-        raise unusable
-    m = np.array([[to_user.a, to_user.c], [to_user.b, to_user.d]])
-    offset = np.array([to_user.e, to_user.f])
-
     shapes: list[Shape] = []
     marks: list[Mark] = []
     points = 0
     for element in svg.elements():
         if not isinstance(element, se.Shape) or isinstance(element, se.Group):
             continue
-        values = element.values
-        line = int(values.get(_LINE, 0)) or None
-        try:
-            path = se.Path(element)
-            path.reify()  # shapes svgelements could not reify (a rotated ellipse) keep a transform
-            with np.errstate(over="ignore", invalid="ignore"):  # non-finite results are refused below
-                flat, closed = _flatten(path, tolerance / scale)
-        except (ValueError, ZeroDivisionError, TypeError, OverflowError) as exc:
-            raise InputError(f"cannot read <{element.__class__.__name__.lower()}>: {exc}", source, line) from None
-        with np.errstate(over="ignore", invalid="ignore"):
-            subpaths = tuple(p @ m.T + offset for p in flat)
+        line = int(element.values.get(_LINE, 0)) or None
+        subpaths, closed = _subpaths(element, space, tolerance, source, line)
         points += sum(len(p) for p in subpaths)
         if points > max_points:
             raise InputError(
                 f"the drawing is too complex: over {max_points} points once its curves are flattened", source, line
             )
-        for p in subpaths:
-            if not np.all(np.isfinite(p)) or (len(p) and np.abs(p).max() > 1e12):
-                raise InputError(
-                    f"<{_tag(element)}> has coordinates that are not finite numbers (NaN, infinite or huge)",
-                    source,
-                    line,
-                )
-        stroke_width = float(element.implicit_stroke_width or 0.0) * scale if element.stroke is not None else 0.0
-        if not math.isfinite(stroke_width) or stroke_width > 1e12:
-            raise InputError(f"<{_tag(element)}> has a stroke width that is not a finite number", source, line)
-        layer_index = values.get(_LAYER)
+        layer_index = element.values.get(_LAYER)
         chain = chains[int(layer_index)] if layer_index is not None else ()
-        if any(label.casefold() == MARKS_LAYER for label in chain):
-            mark = _mark(element, subpaths, values.get(_NAME), line, len(marks) + 1)
+        if any(same_label(label, MARKS_LAYER) for label in chain):
+            mark = _mark(element, subpaths, element.values.get(_NAME), line, len(marks) + 1)
             if mark is not None:
                 marks.append(mark)
             continue
-        visibility = str(values.get("visibility", "visible")).strip()
-        display = str(values.get("display", "inline")).strip()
-        opacity = _float(values.get("opacity"), 1.0)
-        shapes.append(
-            Shape(
-                tag=_tag(element),
-                element_id=values.get("id"),
-                line=line,
-                layer=chain,
-                hidden=display == "none" or visibility in ("hidden", "collapse") or opacity <= 0.0,
-                fill=_paint(values.get("fill"), element.fill),
-                stroke=_paint(values.get("stroke"), element.stroke),
-                # implicit_stroke_width carries every transform, also through <use>; stroke_width does not.
-                stroke_width=stroke_width,
-                linecap=str(values.get("stroke-linecap", "butt")).strip(),
-                linejoin=str(values.get("stroke-linejoin", "miter")).strip(),
-                miterlimit=_float(values.get("stroke-miterlimit"), 4.0),
-                subpaths=subpaths,
-                closed=tuple(closed),
-            )
-        )
+        shapes.append(_shape(element, subpaths, closed, chain, space, source, line))
     labels = tuple(dict.fromkeys(label for chain in chains for label in chain))
     return Drawing(
         source=source,
@@ -303,6 +253,61 @@ def drawing_from_tree(
     )
 
 
+def _subpaths(
+    element: se.Shape, space: _UserSpace, tolerance: float, source: Path | None, line: int | None
+) -> tuple[tuple[np.ndarray, ...], tuple[bool, ...]]:
+    """The element flattened, in root user units, every coordinate checked finite."""
+    try:
+        path = se.Path(element)
+        path.reify()  # shapes svgelements could not reify (a rotated ellipse) keep a transform
+        with np.errstate(over="ignore", invalid="ignore"):  # non-finite results are refused below
+            flat, closed = flatten_path(path, tolerance / space.scale)
+    except (ValueError, ZeroDivisionError, TypeError, OverflowError) as exc:
+        raise InputError(f"cannot read <{element.__class__.__name__.lower()}>: {exc}", source, line) from None
+    subpaths = tuple(space.apply(p) for p in flat)
+    for p in subpaths:
+        if not np.all(np.isfinite(p)) or (len(p) and np.abs(p).max() > MAX_COORDINATE):
+            raise InputError(
+                f"<{_tag(element)}> has coordinates that are not finite numbers (NaN, infinite or huge)", source, line
+            )
+    return subpaths, tuple(closed)
+
+
+def _shape(
+    element: se.Shape,
+    subpaths: tuple[np.ndarray, ...],
+    closed: tuple[bool, ...],
+    chain: tuple[str, ...],
+    space: _UserSpace,
+    source: Path | None,
+    line: int | None,
+) -> Shape:
+    """A :class:`Shape` of a flattened element, with its paint, stroke and visibility."""
+    values = element.values
+    # implicit_stroke_width carries every transform, also through <use>; stroke_width does not.
+    stroke_width = float(element.implicit_stroke_width or 0.0) * space.scale if element.stroke is not None else 0.0
+    if not math.isfinite(stroke_width) or stroke_width > MAX_COORDINATE:
+        raise InputError(f"<{_tag(element)}> has a stroke width that is not a finite number", source, line)
+    visibility = str(values.get("visibility", "visible")).strip()
+    display = str(values.get("display", "inline")).strip()
+    opacity = _float(values.get("opacity"), 1.0)
+    return Shape(
+        tag=_tag(element),
+        element_id=values.get("id"),
+        line=line,
+        layer=chain,
+        hidden=display == "none" or visibility in ("hidden", "collapse") or opacity <= 0.0,
+        fill=_paint(values.get("fill"), element.fill),
+        stroke=_paint(values.get("stroke"), element.stroke),
+        stroke_width=stroke_width,
+        linecap=str(values.get("stroke-linecap", "butt")).strip(),
+        linejoin=str(values.get("stroke-linejoin", "miter")).strip(),
+        miterlimit=_float(values.get("stroke-miterlimit"), 4.0),
+        subpaths=subpaths,
+        closed=closed,
+    )
+
+
 def _mark(element: se.SVGElement, subpaths: tuple[np.ndarray, ...], name: str | None, line: int | None, number: int) -> Mark | None:
     """A click (a circle or ellipse: its centre) or a drag (an open line: first to last point)."""
     points = [p for p in subpaths if len(p)]
@@ -310,10 +315,10 @@ def _mark(element: se.SVGElement, subpaths: tuple[np.ndarray, ...], name: str | 
         return None
     if isinstance(element, (se.Circle, se.Ellipse)):
         centre = points[0][:-1].mean(axis=0) if len(points[0]) > 1 else points[0][0]
-        return Mark("seed", name or f"mark-{number}", ((float(centre[0]), float(centre[1])),), line)
+        return Mark(MarkKind.SEED, name or f"mark-{number}", ((float(centre[0]), float(centre[1])),), line)
     first, last = points[0][0], points[-1][-1]
     if isinstance(element, (se.SimpleLine, se.Polyline, se.Path)) and not np.allclose(first, last):
-        return Mark("drag", name or f"mark-{number}", ((float(first[0]), float(first[1])), (float(last[0]), float(last[1]))), line)
+        return Mark(MarkKind.DRAG, name or f"mark-{number}", ((float(first[0]), float(first[1])), (float(last[0]), float(last[1]))), line)
     return None
 
 

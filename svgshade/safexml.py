@@ -22,14 +22,12 @@ from pathlib import Path
 from lxml import etree
 
 from .errors import InputError
+from .limits import DEFAULT_MAX_BYTES
 
 SVG_NS = "http://www.w3.org/2000/svg"
 XLINK_NS = "http://www.w3.org/1999/xlink"
 INKSCAPE_NS = "http://www.inkscape.org/namespaces/inkscape"
 SODIPODI_NS = "http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd"
-
-#: Files larger than this are refused unless the caller raises the limit.
-DEFAULT_MAX_BYTES = 64 * 1024 * 1024
 
 
 def _parser() -> etree.XMLParser:

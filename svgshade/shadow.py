@@ -18,17 +18,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import shapely
 from shapely.geometry import LineString, Point, Polygon
 from shapely.geometry.base import BaseGeometry
 
+from .areas import DETAIL_FRACTION, Area, InkMap
 from .drawing import Drawing
-from .engine import Shade, catmull_rom, shade_in_area
+from .engine import Shade, shade_in_area
 from .errors import InputError, SeedError
-from .geometry import DETAIL_FRACTION, Area, InkMap
+from .flatten import catmull_rom
+from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light
 
 
@@ -86,7 +88,7 @@ def build_shadow(
     *,
     name: str = "shadow",
     layers: Sequence[str] | None = None,
-    invisible_layer: str = "invisible",
+    invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
     detail_fraction: float = DETAIL_FRACTION,
 ) -> Shadow:
     """The shadow the area around ``start`` casts on the area around ``end`` (a drag).

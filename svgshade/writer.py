@@ -13,9 +13,7 @@ from __future__ import annotations
 import copy
 import math
 import os
-import re
 import tempfile
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
@@ -26,38 +24,32 @@ from shapely.geometry.base import BaseGeometry
 from .drawing import Drawing
 from .engine import Shade
 from .errors import InputError
-from .reader import MARKS_LAYER, layer_label
+from .layers import (
+    DEFAULT_INVISIBLE_LAYER,
+    GROUPMODE,
+    LABEL,
+    MARKS_LAYER,
+    SHADING_LAYER_ID,
+    SHADING_LAYER_LABEL,
+    hide,
+    is_shading_id,
+    layer_label,
+    same_label,
+)
+from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 from .safexml import INKSCAPE_NS, SVG_NS
 from .shadow import Shadow
 
-SHADING_LAYER_ID = "svgshade-shading"
-SHADING_LAYER_LABEL = "Shading"
 #: A ring vertex turning more than this (degrees) is drawn as a corner.
 CORNER_DEGREES = 40.0
-_HEX = re.compile(r"^#[0-9a-fA-F]{6}$")
-
-
-@dataclass(frozen=True)
-class Paint:
-    """How a shade is filled: a ``#rrggbb`` colour and an opacity in 0..1."""
-
-    color: str = "#1d1a3a"
-    opacity: float = 0.4
-
-    def __post_init__(self) -> None:
-        if not _HEX.match(self.color):
-            raise InputError(f"a colour is '#rrggbb', got '{self.color}'")
-        if not (isinstance(self.opacity, (int, float)) and 0.0 <= self.opacity <= 1.0):
-            raise InputError(f"an opacity is a number from 0 to 1, got {self.opacity}")
-
-    def style(self) -> str:
-        return f"fill:{self.color.lower()};fill-opacity:{self.opacity:g};fill-rule:evenodd;stroke:none"
+#: Path data keeps about this share of the drawing's diagonal (as a power of ten).
+DIAGONAL_DIGITS = 5
 
 
 def decimals_for(drawing: Drawing) -> int:
     """Decimals for path data: about 1/10000 of the drawing's diagonal."""
     diag = math.hypot(drawing.viewbox[2], drawing.viewbox[3]) or 1.0
-    return int(min(max(5 - math.ceil(math.log10(diag)), 1), 8))
+    return int(min(max(DIAGONAL_DIGITS - math.ceil(math.log10(diag)), 1), 8))
 
 
 def simplify_for(drawing: Drawing) -> float:
@@ -101,12 +93,11 @@ def ring_to_beziers(ring: np.ndarray, decimals: int) -> str:
     arrive = np.where(corner[:, None], u_in, smooth_tangent)  # tangent arriving at vertex i
     c1 = pts + leave * (seg_len / 3.0)[:, None]
     c2 = nxt - np.roll(arrive, -1, axis=0) * (seg_len / 3.0)[:, None]
-    f = lambda v: _fmt(v, decimals)  # noqa: E731
-    parts = [f"M{f(pts[0, 0])},{f(pts[0, 1])}"]
-    for a, b, c in zip(c1, c2, nxt):
-        parts.append(f"C{f(a[0])},{f(a[1])} {f(b[0])},{f(b[1])} {f(c[0])},{f(c[1])}")
-    parts.append("Z")
-    return " ".join(parts)
+    def xy(p: np.ndarray) -> str:
+        return f"{_fmt(p[0], decimals)},{_fmt(p[1], decimals)}"
+
+    curves = [f"C{xy(a)} {xy(b)} {xy(c)}" for a, b, c in zip(c1, c2, nxt, strict=True)]
+    return " ".join([f"M{xy(pts[0])}", *curves, "Z"])
 
 
 def geometry_to_path_data(geometry: BaseGeometry, decimals: int = 3, simplify: float = 0.0) -> str:
@@ -131,16 +122,12 @@ def _svg(tag: str) -> str:
     return f"{{{SVG_NS}}}{tag}"
 
 
-#: Default paint of shadows: a little darker than shades, as a cast shadow usually is.
-SHADOW_PAINT = Paint(color="#14122a", opacity=0.5)
-
-
 def shaded_document(
     drawing: Drawing,
     shades: Sequence[Shade | Shadow],
-    paint: Paint | Mapping[str, Paint] = Paint(),
+    paint: Paint | Mapping[str, Paint] = SHADE_PAINT,
     *,
-    invisible_layer: str = "invisible",
+    invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
 ) -> etree._ElementTree:
     """A new tree: the drawing's document plus the Shading layer (the input is not touched).
 
@@ -153,21 +140,21 @@ def shaded_document(
     return tree
 
 
-def output_tree(document: etree._ElementTree, invisible_layer: str = "invisible") -> etree._ElementTree:
+def output_tree(document: etree._ElementTree, invisible_layer: str = DEFAULT_INVISIBLE_LAYER) -> etree._ElementTree:
     """A copy of ``document`` ready for new shading: earlier Shading layers and the
     ``svgshade`` clicks layer removed, the invisible-lines layer hidden."""
     tree = copy.deepcopy(document)
     root = tree.getroot()
-    for old in root.xpath("//*[starts-with(@id, $id)]", id=SHADING_LAYER_ID):
+    for old in [e for e in root.iter(etree.Element) if is_shading_id(e.get("id"))]:
         old.getparent().remove(old)
     for g in list(root.iter(_svg("g"))):
         label = layer_label(g)
         if label is None:
             continue
-        if label.casefold() == MARKS_LAYER:
+        if same_label(label, MARKS_LAYER):
             g.getparent().remove(g)
-        elif label.casefold() == invisible_layer.casefold():
-            _hide(g)
+        elif same_label(label, invisible_layer):
+            hide(g)
     return tree
 
 
@@ -186,15 +173,15 @@ def add_shading_layer(
     nsmap = None if root.nsmap.get("inkscape") == INKSCAPE_NS else {"inkscape": INKSCAPE_NS}
     layer = etree.SubElement(parent, _svg("g"), nsmap=nsmap)
     layer.set("id", layer_id)
-    layer.set(f"{{{INKSCAPE_NS}}}groupmode", "layer")
-    layer.set(f"{{{INKSCAPE_NS}}}label", SHADING_LAYER_LABEL)
+    layer.set(GROUPMODE, "layer")
+    layer.set(LABEL, SHADING_LAYER_LABEL)
     layer.text, layer.tail = "\n", "\n"
     for item in items:
         d = geometry_to_path_data(item.geometry, decimals, simplify)
         if not d:
             continue  # an empty shade (light facing the drawing) draws nothing
         is_shadow = isinstance(item, Shadow)
-        default = SHADOW_PAINT if is_shadow else Paint()
+        default = SHADOW_PAINT if is_shadow else SHADE_PAINT
         style = paint.get(item.name, default) if isinstance(paint, Mapping) else paint
         el = etree.SubElement(layer, _svg("path"))
         el.set("class", "svgshade-shadow" if is_shadow else "svgshade-shade")
@@ -203,12 +190,6 @@ def add_shading_layer(
         el.set("d", d)
         el.tail = "\n"
     return layer
-
-
-def _hide(element: etree._Element) -> None:
-    style = element.get("style", "")
-    style = re.sub(r"(^|;)\s*display\s*:[^;]*", r"\1", style).strip(";").strip()
-    element.set("style", (style + ";" if style else "") + "display:none")
 
 
 def serialize(tree: etree._ElementTree) -> bytes:
@@ -253,9 +234,9 @@ def write_svg(
     drawing: Drawing,
     shades: Sequence[Shade | Shadow],
     path: str | Path,
-    paint: Paint | Mapping[str, Paint] = Paint(),
+    paint: Paint | Mapping[str, Paint] = SHADE_PAINT,
     *,
-    invisible_layer: str = "invisible",
+    invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
 ) -> Path:
     """Write the drawing with its shades and shadows to ``path`` (atomically, never over the input)."""
     tree = shaded_document(drawing, shades, paint, invisible_layer=invisible_layer)

@@ -10,6 +10,7 @@ from helpers import FIXTURES, eq1_fraction
 from lxml import etree
 
 import svgshade
+from svgshade.animate import run_job
 from svgshade.job import LightTrack, load_job
 
 BUNDLED_BOUNCE = Path(svgshade.__file__).parent / "data" / "bounce"
@@ -34,7 +35,7 @@ def test_bouncing_ball_every_frame_matches_eq1(tmp_path):
     one click on frame 1 shades every frame, each within 4% of Eq. 1 for its ellipse and light."""
     shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
     job = load_job(tmp_path / "bounce" / "job.yaml")
-    result = svgshade.animate.run_job(job)
+    result = run_job(job)
     assert len(result.frames) == 12 and not result.lost
     statuses = [f.shades[0].status for f in result.frames]
     assert statuses == ["seeded"] + ["propagated"] * 11
@@ -55,12 +56,12 @@ def test_bouncing_ball_every_frame_matches_eq1(tmp_path):
 
 def test_propagated_seeds_pasted_back_give_the_same_shades(tmp_path):
     shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
-    first = svgshade.animate.run_job(load_job(tmp_path / "bounce" / "job.yaml"))
+    first = run_job(load_job(tmp_path / "bounce" / "job.yaml"))
     rows = json.loads(first.report.read_text())["frames"]
     seeds = "\n".join(f"      - {{frame: {r['frame']}, at: {r['shades'][0]['seed']}}}" for r in rows)
     pinned = (tmp_path / "bounce" / "job.yaml").read_text().split("    seeds:")[0] + "    seeds:\n" + seeds + "\n"
     pinned = pinned.replace("output: out", "output: pinned")
-    again = svgshade.animate.run_job(load_job(write_job(tmp_path / "bounce", pinned)))
+    again = run_job(load_job(write_job(tmp_path / "bounce", pinned)))
     for a, b in zip(first.frames, again.frames):
         assert b.shades[0].status == "seeded"
         assert a.shades[0].item.geometry.symmetric_difference(b.shades[0].item.geometry).area < 1e-6
@@ -103,7 +104,7 @@ def test_kenney_walk_cycle_from_one_click(tmp_path):
         "  - {name: leg, seeds: [{frame: 1, at: [80, 110]}]}\n",
     )
     lost = []
-    result = svgshade.animate.run_job(load_job(job), warn=lost.append)
+    result = run_job(load_job(job), warn=lost.append)
     by_name = {name: [f.shades[i].status for f in result.frames] for i, name in enumerate(["head", "helmet", "leg"])}
     assert by_name["head"] == ["seeded", "propagated", "propagated", "propagated"]
     assert by_name["helmet"] == ["seeded", "propagated", "propagated", "propagated"]

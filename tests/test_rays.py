@@ -1,11 +1,11 @@
-"""The fast ray casts agree with the plain numpy ones (svgshade.geometry.Walls)."""
+"""The fast ray casts agree with the plain numpy ones (svgshade.rays.Walls)."""
 
 import math
 
 import numpy as np
 import pytest
 
-from svgshade.geometry import Walls
+from svgshade.rays import Walls
 from svgshade.rays import ChordIndex, StepGrid
 
 

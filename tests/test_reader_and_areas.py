@@ -9,7 +9,7 @@ from shapely.geometry import Point
 
 import svgshade
 from svgshade.errors import SeedError
-from svgshade.geometry import InkMap
+from svgshade.areas import InkMap
 
 SUN = svgshade.Sun(135, 40)
 

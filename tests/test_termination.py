@@ -10,8 +10,9 @@ from hypothesis import strategies as st
 from shapely.geometry import Point, Polygon
 
 import svgshade
-from svgshade.engine import MAX_POINTS, MAX_TRIES, shade_in_area
-from svgshade.geometry import make_area
+from svgshade.engine import shade_in_area
+from svgshade.walk import MAX_POINTS, MAX_TRIES
+from svgshade.areas import make_area
 
 
 def spiral(turns=4, samples=400):

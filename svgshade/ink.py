@@ -1,0 +1,82 @@
+"""Ink: what of a shape bounds areas, as a paint bucket sees it.
+
+The ink of a stroke is the stroke itself, its width, caps and joins included,
+so strokes that merely touch close an area. A filled shape bounds areas by its
+outline, a wall :data:`WALL` tolerances thick, so a dark filled silhouette
+under colour shapes (Kenney's style) works too. Invisible lines are thin walls
+whatever their paint. Everything is in root user units, as shapely polygons.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+from shapely.geometry import LinearRing, LineString, Polygon
+from shapely.geometry.base import BaseGeometry
+
+from .drawing import Shape
+
+#: Filled outlines and invisible lines become walls this many tolerances thick.
+WALL = 1.0
+
+_CAPS = {"butt": "flat", "round": "round", "square": "square"}
+_JOINS = {"miter": "mitre", "miter-clip": "mitre", "round": "round", "bevel": "bevel", "arcs": "round"}
+#: Consecutive points closer than this many tolerances are one point.
+_SAME_POINT = 1e-3
+
+
+def _dedupe(points: np.ndarray, eps: float) -> np.ndarray:
+    """Drop consecutive points closer than ``eps`` (shapely dislikes zero-length edges)."""
+    if len(points) < 2:
+        return points
+    keep = np.ones(len(points), dtype=bool)
+    keep[1:] = np.hypot(*np.diff(points, axis=0).T) > eps
+    return points[keep]
+
+
+def shape_ink(shape: Shape, tolerance: float, *, as_wall: bool = False) -> list[BaseGeometry]:
+    """The ink polygons of one shape: its stroke (with width) and the walls of its fill outline.
+
+    ``as_wall`` treats every subpath as a thin wall whatever its paint (invisible lines).
+    """
+    wall = WALL * tolerance
+    parts: list[BaseGeometry] = []
+    stroked = shape.stroke is not None and shape.stroke_width > 0 and not as_wall
+    filled = shape.fill is not None and not as_wall
+    for pts, closed in zip(shape.subpaths, shape.closed):
+        pts = _dedupe(pts, tolerance * _SAME_POINT)
+        if len(pts) == 0:
+            continue
+        ring_ok = len(pts) >= 3
+        if stroked or as_wall:
+            if len(pts) == 1:
+                line: BaseGeometry = shapely.Point(pts[0])
+            elif closed and ring_ok:
+                line = LinearRing(pts)
+            else:
+                line = LineString(pts)
+            width = max(shape.stroke_width / 2.0, wall) if stroked else wall
+            cap = _CAPS.get(shape.linecap, "flat") if stroked else "round"
+            if cap == "flat" and len(pts) == 1:
+                continue  # a zero-length butt-capped stroke paints nothing
+            join = _JOINS.get(shape.linejoin, "mitre") if stroked else "round"
+            parts.append(
+                line.buffer(width, quad_segs=8, cap_style=cap, join_style=join, mitre_limit=max(shape.miterlimit, 1.0))
+            )
+        if filled and ring_ok and not as_wall:
+            parts.append(LinearRing(pts).buffer(wall, quad_segs=2))
+    return [p for p in parts if not p.is_empty]
+
+
+def shape_fill_area(shape: Shape, tolerance: float) -> BaseGeometry:
+    """The painted fill of a shape as a polygon (even-odd of its closed subpaths)."""
+    rings = [_dedupe(p, tolerance * _SAME_POINT) for p in shape.subpaths]
+    polys = [shapely.make_valid(Polygon(r)) for r in rings if len(r) >= 3]
+    if not polys:
+        return Polygon()
+    out = polys[0]
+    for p in polys[1:]:
+        out = out.symmetric_difference(p)
+    return out
+
+

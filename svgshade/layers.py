@@ -1,0 +1,71 @@
+"""Inkscape layers: how a layer is recognised, and the layer names svgshade reserves.
+
+A layer is ``<g inkscape:groupmode="layer" inkscape:label="...">``. Three
+labels mean something to svgshade, compared case-insensitively:
+
+* :data:`MARKS_LAYER` holds clicks drawn in the drawing (circles are seeds,
+  lines are shadow drags); it is dropped from the output;
+* :data:`DEFAULT_INVISIBLE_LAYER` holds invisible lines: they bound shades
+  like ink and are hidden in the output (another label can be chosen);
+* the Shading layer svgshade writes, ``id`` :data:`SHADING_LAYER_ID` (a
+  suffix ``-N`` per frame layer), is output, never drawing.
+"""
+
+from __future__ import annotations
+
+import re
+
+from lxml import etree
+
+from .safexml import INKSCAPE_NS
+
+MARKS_LAYER = "svgshade"
+DEFAULT_INVISIBLE_LAYER = "invisible"
+SHADING_LAYER_ID = "svgshade-shading"
+SHADING_LAYER_LABEL = "Shading"
+
+GROUPMODE = f"{{{INKSCAPE_NS}}}groupmode"
+LABEL = f"{{{INKSCAPE_NS}}}label"
+
+
+def layer_label(element: etree._Element) -> str | None:
+    """The label of an Inkscape layer ``<g>`` (its id when unlabelled), else ``None``."""
+    if element.get(GROUPMODE) != "layer":
+        return None
+    return element.get(LABEL) or element.get("id") or ""
+
+
+def same_label(a: str, b: str) -> bool:
+    """Whether two layer labels name the same layer (labels compare case-insensitively)."""
+    return a.casefold() == b.casefold()
+
+
+def is_shading_id(element_id: str | None) -> bool:
+    """Whether an element id is one of the Shading layers svgshade writes."""
+    return element_id is not None and element_id.startswith(SHADING_LAYER_ID)
+
+
+_DISPLAY = re.compile(r"(^|;)\s*display\s*:[^;]*")
+
+
+def _without_display(style: str) -> str:
+    return _DISPLAY.sub(r"\1", style).strip(";").strip()
+
+
+def hide(element: etree._Element) -> None:
+    """Hide an element the way Inkscape hides a layer (``style="display:none"``)."""
+    style = _without_display(element.get("style", ""))
+    element.set("style", (style + ";" if style else "") + "display:none")
+
+
+def show(element: etree._Element) -> None:
+    """Undo any ``display`` setting of an element, in its attribute or its style."""
+    element.attrib.pop("display", None)
+    style = element.get("style")
+    if style is None:
+        return
+    style = _without_display(style)
+    if style:
+        element.set("style", style)
+    else:
+        del element.attrib["style"]

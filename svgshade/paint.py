@@ -1,0 +1,33 @@
+"""How svgshade paints what it builds: a colour and an opacity per shade or shadow."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from .errors import InputError
+
+_HEX = re.compile(r"^#[0-9a-fA-F]{6}$")
+
+
+@dataclass(frozen=True)
+class Paint:
+    """How a shade is filled: a ``#rrggbb`` colour and an opacity in 0..1."""
+
+    color: str = "#1d1a3a"
+    opacity: float = 0.4
+
+    def __post_init__(self) -> None:
+        if not _HEX.match(self.color):
+            raise InputError(f"a colour is '#rrggbb', got '{self.color}'")
+        if not (isinstance(self.opacity, int | float) and 0.0 <= self.opacity <= 1.0):
+            raise InputError(f"an opacity is a number from 0 to 1, got {self.opacity}")
+
+    def style(self) -> str:
+        return f"fill:{self.color.lower()};fill-opacity:{self.opacity:g};fill-rule:evenodd;stroke:none"
+
+
+#: Default paint of shades.
+SHADE_PAINT = Paint()
+#: Default paint of shadows: a little darker than shades, as a cast shadow usually is.
+SHADOW_PAINT = Paint(color="#14122a", opacity=0.5)

@@ -1,0 +1,133 @@
+"""``report.json``: what a job run made of every shade and shadow in every frame.
+
+The one place its schema lives: :func:`svgshade.animate.run_job` writes it, the
+previews read it back (to mark frames that lost a shade). Seeds and drags in
+it are in the frames' root user units and can be pasted back into the job.
+
+```json
+{"job": "job.yaml",
+ "frames": [{"frame": 1, "source": "frames/ball_01.svg", "output": "out/ball_01.svg",
+             "shades": [{"name": "ball", "status": "seeded", "seed": [100, 75],
+                         "similarity": null, "points": 40}],
+             "shadows": [{"name": "chin", "status": "propagated", "drag": [[1, 2], [3, 4]],
+                          "similarity": 0.01, "points": 12}]}]}
+```
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from enum import StrEnum
+from pathlib import Path
+from typing import Any
+
+from .errors import InputError
+
+REPORT_NAME = "report.json"
+
+Point = tuple[float, float]
+
+
+class Status(StrEnum):
+    """What became of one shade or shadow in one frame."""
+
+    SEEDED = "seeded"  # built from a click (or drag) given for this frame
+    PROPAGATED = "propagated"  # carried over from the frame before (section 5)
+    LOST = "lost"  # not carried over; lost until a later click restarts it
+
+
+@dataclass(frozen=True)
+class Row:
+    """One shade's or shadow's outcome in one frame. ``click`` is the seed (one point) of a
+    shade or the drag (start, end) of a shadow; ``None`` when lost."""
+
+    name: str
+    status: Status
+    click: tuple[Point, ...] | None = None
+    similarity: float | None = None
+    points: int = 0
+
+    def as_json(self, key: str) -> dict[str, Any]:
+        if self.click is None:
+            click: Any = None
+        elif key == "seed":
+            click = list(self.click[0])
+        else:
+            click = [list(p) for p in self.click]
+        return {"name": self.name, "status": str(self.status), key: click, "similarity": self.similarity, "points": self.points}
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any], key: str) -> Row:
+        raw = data.get(key)
+        click = None if raw is None else ((tuple(raw),) if key == "seed" else tuple(tuple(p) for p in raw))
+        return cls(str(data["name"]), Status(data["status"]), click, data.get("similarity"), int(data.get("points", 0)))
+
+
+@dataclass(frozen=True)
+class FrameReport:
+    """One frame: its number, its source (``file.svg`` or ``file.svg#layer label``) and
+    output, relative to the job file, and a row per shade and shadow."""
+
+    frame: int
+    source: str
+    output: str
+    shades: tuple[Row, ...]
+    shadows: tuple[Row, ...]
+
+    @property
+    def lost(self) -> bool:
+        """Whether any shade or shadow was lost in this frame."""
+        return any(row.status is Status.LOST for row in self.shades + self.shadows)
+
+
+@dataclass(frozen=True)
+class Report:
+    """A run's report: the job file (relative to itself) and its frames in order."""
+
+    job: str
+    frames: tuple[FrameReport, ...]
+
+    def to_json(self) -> bytes:
+        data = {
+            "job": self.job,
+            "frames": [
+                {
+                    "frame": f.frame,
+                    "source": f.source,
+                    "output": f.output,
+                    "shades": [row.as_json("seed") for row in f.shades],
+                    "shadows": [row.as_json("drag") for row in f.shadows],
+                }
+                for f in self.frames
+            ],
+        }
+        return (json.dumps(data, indent=2) + "\n").encode()
+
+    @classmethod
+    def from_json(cls, text: bytes | str, source: Path) -> Report:
+        """Parse a report; raise :class:`InputError` naming ``source`` when it is not one."""
+        try:
+            data = json.loads(text)
+            frames = tuple(
+                FrameReport(
+                    frame=int(f["frame"]),
+                    source=str(f["source"]),
+                    output=str(f["output"]),
+                    shades=tuple(Row.from_json(r, "seed") for r in f.get("shades", [])),
+                    shadows=tuple(Row.from_json(r, "drag") for r in f.get("shadows", [])),
+                )
+                for f in data["frames"]
+            )
+            return cls(str(data.get("job", "")), frames)
+        except (ValueError, KeyError, TypeError, AttributeError):
+            raise InputError("cannot read this report", source) from None
+
+
+def read_report(path: Path) -> Report:
+    """The report at ``path``."""
+    try:
+        text = path.read_bytes()
+    except OSError as exc:
+        raise InputError(f"cannot read: {exc.strerror or exc}", path) from None
+    return Report.from_json(text, path)
