@@ -33,7 +33,9 @@ def frame_svg(f: int) -> str:
         balls.append(
             f'<ellipse cx="{cx:.2f}" cy="{cy:.2f}" rx="{50 * s:.2f}" ry="{50 / s:.2f}" fill="#e85d4a" stroke="#222" stroke-width="3"/>'
         )
-    return f'<svg xmlns="http://www.w3.org/2000/svg" width="860" height="300" viewBox="0 0 860 300">{"".join(balls)}</svg>'
+    return (
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="860" height="300" viewBox="0 0 860 300">{"".join(balls)}</svg>'
+    )
 
 
 def main() -> int:
@@ -63,9 +65,13 @@ def main() -> int:
         result = run_job(load_job(job_path))
         total = time.perf_counter() - t0
         statuses = [e.status for f in result.frames for e in f.shades]
-    print(f"frames: {FRAMES}, shades: {BALLS}, propagated: {statuses.count('propagated')}, lost: {statuses.count('lost')}")
+    print(
+        f"frames: {FRAMES}, shades: {BALLS}, propagated: {statuses.count('propagated')}, lost: {statuses.count('lost')}"
+    )
     print(f"lxml parse + write floor: {floor * 1e3:.1f} ms ({floor / FRAMES * 1e3:.2f} ms a frame)")
-    print(f"svgshade run: {total:.2f} s ({total / FRAMES * 1e3:.1f} ms a frame, {total / FRAMES / BALLS * 1e3:.1f} ms a shade)")
+    print(
+        f"svgshade run: {total:.2f} s ({total / FRAMES * 1e3:.1f} ms a frame, {total / FRAMES / BALLS * 1e3:.1f} ms a shade)"
+    )
     print(f"ratio to the floor: {total / floor:.0f}x (aim: 3x)")
     return 0
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import os
 import signal
 import sys
-from typing import Annotated, Optional
+from typing import Annotated
 
 import typer
 
@@ -46,7 +46,7 @@ def _version(value: bool) -> None:
 @app.callback()
 def _root(
     version: Annotated[
-        Optional[bool], typer.Option("--version", callback=_version, is_eager=True, help="Print the version and exit.")
+        bool | None, typer.Option("--version", callback=_version, is_eager=True, help="Print the version and exit.")
     ] = None,
 ) -> None:
     """svgshade: shades and self-shadows for SVG line drawings (Hudon et al., 2018)."""
@@ -93,7 +93,9 @@ def _main(argv: list[str] | None) -> int:
             return usage
         if os.environ.get("SVGSHADE_DEBUG"):
             raise
-        print(f"svgshade: internal error: {type(exc).__name__}: {exc} (set SVGSHADE_DEBUG=1 for details)", file=sys.stderr)
+        print(
+            f"svgshade: internal error: {type(exc).__name__}: {exc} (set SVGSHADE_DEBUG=1 for details)", file=sys.stderr
+        )
         return 70
     return result if isinstance(result, int) else 0
 

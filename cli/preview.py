@@ -4,9 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Optional, TypeVar
-
-T = TypeVar("T")
+from typing import TYPE_CHECKING, Annotated, TypeVar
 
 import typer
 
@@ -18,12 +16,20 @@ if TYPE_CHECKING:
     from svgshade.job import Job
     from svgshade.light import Light
 
+T = TypeVar("T")
+
 
 def preview_light(
-    output: Annotated[Path, typer.Option("-o", "--output", metavar="SPHERE.svg|.png", help="Where to write the preview.")],
-    light: Annotated[Optional[list[str]], typer.Option("--light", metavar="X,Y,Z", help="A point light. Repeatable.")] = None,
-    sun: Annotated[Optional[list[str]], typer.Option("--sun", metavar="AZ,EL", help="A sun. Repeatable.")] = None,
-    job: Annotated[Optional[Path], typer.Option("--job", metavar="JOB.yaml", help="One sphere per frame of this job's light.")] = None,
+    output: Annotated[
+        Path, typer.Option("-o", "--output", metavar="SPHERE.svg|.png", help="Where to write the preview.")
+    ],
+    light: Annotated[
+        list[str] | None, typer.Option("--light", metavar="X,Y,Z", help="A point light. Repeatable.")
+    ] = None,
+    sun: Annotated[list[str] | None, typer.Option("--sun", metavar="AZ,EL", help="A sun. Repeatable.")] = None,
+    job: Annotated[
+        Path | None, typer.Option("--job", metavar="JOB.yaml", help="One sphere per frame of this job's light.")
+    ] = None,
     at: Annotated[str, typer.Option("--at", metavar="X,Y", help="Where the sphere sits, for point lights.")] = "0,0",
     radius: Annotated[float, typer.Option("--radius", min=1e-9, help="The sphere's radius in user units.")] = 50.0,
     size: Annotated[int, typer.Option("--size", min=16, max=4096, help="Pixels a sphere, for PNG output.")] = 256,
@@ -42,8 +48,10 @@ def preview_light(
         count = len(loaded.frames) or _layer_count(loaded)
         lights += [loaded.light.at(frame) for frame in range(1, count + 1)]
     if not lights:
-        raise typer.BadParameter("give --sun AZ,EL or --light X,Y,Z (repeatable), or --job JOB.yaml", param_hint="--sun/--light/--job")
-    spheres = [light_sphere(l, radius=radius, at=centre) for l in lights]
+        raise typer.BadParameter(
+            "give --sun AZ,EL or --light X,Y,Z (repeatable), or --job JOB.yaml", param_hint="--sun/--light/--job"
+        )
+    spheres = [light_sphere(each, radius=radius, at=centre) for each in lights]
     document = sphere_row(spheres)
     save_document_or_png(document, output, size * len(spheres))
     typer.echo(f"wrote {output} ({len(spheres)} sphere{'s' if len(spheres) != 1 else ''})")

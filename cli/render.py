@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated
 
 import typer
 
@@ -12,31 +12,44 @@ from svgshade.limits import DEFAULT_MAX_BYTES
 
 def render(
     inputs: Annotated[list[Path], typer.Argument(metavar="INPUT.svg...", help="SVG files, in frame order.")],
-    output: Annotated[Path, typer.Option("-o", "--output", metavar="DIR", help="Folder for the PNGs (created).")] = Path("."),
+    output: Annotated[
+        Path, typer.Option("-o", "--output", metavar="DIR", help="Folder for the PNGs (created).")
+    ] = Path("."),
     png: Annotated[bool, typer.Option("--png", help="Write a PNG for each input into DIR.")] = False,
-    gif: Annotated[Optional[Path], typer.Option("--gif", metavar="FILE", help="An animated .gif (or .png: APNG) of the inputs.")] = None,
-    sheet: Annotated[Optional[Path], typer.Option("--sheet", metavar="FILE", help="A contact sheet (PNG) with frame numbers.")] = None,
+    gif: Annotated[
+        Path | None, typer.Option("--gif", metavar="FILE", help="An animated .gif (or .png: APNG) of the inputs.")
+    ] = None,
+    sheet: Annotated[
+        Path | None, typer.Option("--sheet", metavar="FILE", help="A contact sheet (PNG) with frame numbers.")
+    ] = None,
     width: Annotated[int, typer.Option("--width", min=8, max=8192, help="Width of each render, pixels.")] = 320,
     fps: Annotated[float, typer.Option("--fps", min=0.1, max=100, help="Frames a second of the animation.")] = 12.0,
-    max_bytes: Annotated[int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")] = DEFAULT_MAX_BYTES,
+    max_bytes: Annotated[
+        int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")
+    ] = DEFAULT_MAX_BYTES,
 ) -> None:
     """Render shaded SVGs with resvg. Frames whose report.json says a shade was lost are marked."""
     from svgshade.preview import animated, contact_sheet, lost_flags, render_files, to_png_bytes
     from svgshade.writer import atomic_write
 
     if not (png or gif or sheet):
-        raise typer.BadParameter("say what to write: --png, --gif FILE and/or --sheet FILE", param_hint="--png/--gif/--sheet")
+        raise typer.BadParameter(
+            "say what to write: --png, --gif FILE and/or --sheet FILE", param_hint="--png/--gif/--sheet"
+        )
     if sheet is not None and sheet.suffix.lower() != ".png":
         raise typer.BadParameter("a contact sheet is a .png file", param_hint="--sheet")
     images = render_files(inputs, width, max_bytes)
     written = []
     if png:
         output.mkdir(parents=True, exist_ok=True)
-        for path, image in zip(inputs, images):
+        for path, image in zip(inputs, images, strict=True):
             written.append(atomic_write(output / (path.stem + ".png"), to_png_bytes(image), inputs))
     if gif is not None:
         written.append(animated(images, gif, fps))
     if sheet is not None:
         labels = [f"{i}: {p.name}" for i, p in enumerate(inputs, start=1)]
         written.append(atomic_write(sheet, to_png_bytes(contact_sheet(images, labels, lost_flags(inputs))), inputs))
-    typer.echo(f"wrote {len(written)} file{'s' if len(written) != 1 else ''}" + (f" ({len(images)} PNGs in {output})" if png else ""))
+    typer.echo(
+        f"wrote {len(written)} file{'s' if len(written) != 1 else ''}"
+        + (f" ({len(images)} PNGs in {output})" if png else "")
+    )

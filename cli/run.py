@@ -13,10 +13,16 @@ from svgshade.limits import DEFAULT_MAX_BYTES
 
 def run(
     job_file: Annotated[Path, typer.Argument(metavar="JOB.yaml", help="The job file.")],
-    strict: Annotated[bool, typer.Option("--strict", help="Exit with status 3 if any shade is lost in any frame.")] = False,
+    strict: Annotated[
+        bool, typer.Option("--strict", help="Exit with status 3 if any shade is lost in any frame.")
+    ] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar, no warnings.")] = False,
-    preview: Annotated[bool, typer.Option("--preview", help="Also write a contact sheet and an animated GIF beside the frames.")] = False,
-    max_bytes: Annotated[int, typer.Option("--max-bytes", min=1, help="Refuse frame files larger than this.")] = DEFAULT_MAX_BYTES,
+    preview: Annotated[
+        bool, typer.Option("--preview", help="Also write a contact sheet and an animated GIF beside the frames.")
+    ] = False,
+    max_bytes: Annotated[
+        int, typer.Option("--max-bytes", min=1, help="Refuse frame files larger than this.")
+    ] = DEFAULT_MAX_BYTES,
 ) -> None:
     """Shade every frame of an animation from the clicks in JOB.yaml (and in its frames' svgshade layers)."""
     from rich.console import Console
@@ -28,15 +34,28 @@ def run(
 
     job = load_job(job_file)
     console = Console(stderr=True)
-    warn = None if quiet else (lambda message: console.print(f"svgshade: warning: {message}", markup=False, highlight=False))
+    warn = (
+        None
+        if quiet
+        else (lambda message: console.print(f"svgshade: warning: {message}", markup=False, highlight=False))
+    )
     if quiet or not sys.stderr.isatty():
         result = run_job(job, warn=warn, max_bytes=max_bytes)
     else:
-        columns = (TextColumn("shading"), BarColumn(), MofNCompleteColumn(), TextColumn("frames"), TimeRemainingColumn())
+        columns = (
+            TextColumn("shading"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("frames"),
+            TimeRemainingColumn(),
+        )
         with Progress(*columns, console=console, transient=True) as bar:
             task = bar.add_task("frames", total=None)
             result = run_job(
-                job, warn=warn, max_bytes=max_bytes, progress=lambda done, total: bar.update(task, completed=done, total=total)
+                job,
+                warn=warn,
+                max_bytes=max_bytes,
+                progress=lambda done, total: bar.update(task, completed=done, total=total),
             )
     outputs = result.outputs
     where = outputs[0].parent if outputs else job.output
@@ -46,4 +65,3 @@ def run(
         typer.echo(f"preview: {sheet} and {gif}")
     if result.lost and strict:
         raise typer.Exit(3)
-

@@ -11,6 +11,7 @@ from pathlib import Path
 
 FOLDER = Path(__file__).resolve().parent.parent / "svgshade" / "data" / "bounce"
 FRAMES = 12
+BALL_STYLE = 'fill="#e85d4a" stroke="#222" stroke-width="2.5"'
 
 
 def ball(frame: int) -> tuple[float, float, float]:
@@ -28,7 +29,7 @@ def frame_svg(frame: int) -> str:
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <!-- svgshade demo animation, frame {frame} of {FRAMES}: drawn for the svgshade project (CC0). -->
 <svg xmlns="http://www.w3.org/2000/svg" width="200" height="260" viewBox="0 0 200 260">
-  <ellipse id="ball" cx="100" cy="{cy:.3f}" rx="{rx:.3f}" ry="{ry:.3f}" fill="#e85d4a" stroke="#222" stroke-width="2.5"/>
+  <ellipse id="ball" cx="100" cy="{cy:.3f}" rx="{rx:.3f}" ry="{ry:.3f}" {BALL_STYLE}/>
   <path id="floor" d="M20,250 H180" stroke="#222" stroke-width="2"/>
 </svg>
 """

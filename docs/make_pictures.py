@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from svgshade import PointLight, Sun, demo, read_svg
+from svgshade import demo, read_svg
+from svgshade.light import Light, PointLight, Sun
 from svgshade.preview import light_sphere, save_document_or_png, sphere_row
 from svgshade.render import render
 
@@ -26,7 +27,7 @@ def main() -> None:
     canvas.alpha_composite(Image.fromarray(strip))
     canvas.convert("RGB").save(HERE / "demo-before-after.png", optimize=True)
     print(HERE / "demo-before-after.png")
-    lights = [Sun(135, 60), Sun(135, 35), Sun(135, 10), Sun(0, 35), PointLight(60, -60, 40)]
+    lights: list[Light] = [Sun(135, 60), Sun(135, 35), Sun(135, 10), Sun(0, 35), PointLight(60, -60, 40)]
     row = sphere_row([light_sphere(light) for light in lights])
     save_document_or_png(row, HERE / "light-spheres.png", 120 * len(lights))
     print(HERE / "light-spheres.png")

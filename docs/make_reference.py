@@ -3,9 +3,9 @@
 from pathlib import Path
 
 from lxml import etree
-from svgshade_cli.main import main
 
 from svgshade.safexml import parse_svg_bytes
+from svgshade_cli.main import main
 
 ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "fixtures" / "expected" / "1F600-shaded.c14n.svg"

@@ -39,18 +39,43 @@ _EXPORTS = {
     "write_svg": "writer",
 }
 
-__all__ = [*sorted(_EXPORTS), "__version__"]
+__all__ = [  # noqa: RUF022 (sorted, with the version last)
+    "Area",
+    "Drawing",
+    "InputError",
+    "Light",
+    "Paint",
+    "PointLight",
+    "SeedError",
+    "Shade",
+    "Shadow",
+    "Shape",
+    "Sun",
+    "build_shade",
+    "build_shadow",
+    "read_svg",
+    "shaded_document",
+    "write_svg",
+    "__version__",
+]
 
 if TYPE_CHECKING:
-    from .areas import Area
-    from .drawing import Drawing, Shape
-    from .engine import Shade, build_shade
-    from .errors import InputError, SeedError
-    from .light import Light, PointLight, Sun
-    from .paint import Paint
-    from .reader import read_svg
-    from .shadow import Shadow, build_shadow
-    from .writer import shaded_document, write_svg
+    from .areas import Area as Area
+    from .drawing import Drawing as Drawing
+    from .drawing import Shape as Shape
+    from .engine import Shade as Shade
+    from .engine import build_shade as build_shade
+    from .errors import InputError as InputError
+    from .errors import SeedError as SeedError
+    from .light import Light as Light
+    from .light import PointLight as PointLight
+    from .light import Sun as Sun
+    from .paint import Paint as Paint
+    from .reader import read_svg as read_svg
+    from .shadow import Shadow as Shadow
+    from .shadow import build_shadow as build_shadow
+    from .writer import shaded_document as shaded_document
+    from .writer import write_svg as write_svg
 
 
 def __getattr__(name: str) -> Any:

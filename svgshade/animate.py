@@ -19,14 +19,14 @@ from .drawing import MarkKind
 from .engine import Shade, build_shade
 from .errors import InputError
 from .fills import paint_at
-from .frames import Frame, isolate_frame, read_frame_files, read_layer_frames
+from .frames import Frame, frame_layers, isolate_frame, read_frame_files, read_layer_frames
 from .job import Job, ShadeJob, ShadowJob
 from .layers import SHADING_LAYER_ID
 from .light import Light
+from .limits import DEFAULT_MAX_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 from .propagate import propagate
 from .report import REPORT_NAME, FrameReport, Point, Report, Row, Status
-from .limits import DEFAULT_MAX_BYTES
 from .safexml import parse_svg_bytes, read_limited
 from .shadow import Shadow, build_shadow
 from .writer import (
@@ -147,7 +147,9 @@ def _outputs(job: Job, frames: list[Frame]) -> dict[int, Path]:
         raise InputError("two frames have the same file name; the outputs would collide", job.source)
     for frame in frames:
         if targets[frame.number].resolve() == frame.source.resolve():
-            raise InputError(f"the output would overwrite the frame {frame.source}; choose another output folder", job.source)
+            raise InputError(
+                f"the output would overwrite the frame {frame.source}; choose another output folder", job.source
+            )
     return targets
 
 
@@ -215,7 +217,8 @@ def _shade_entry(run: _Run, spec: ShadeJob, frame: Frame, light: Light, track: _
         return Entry(Row(spec.name, Status.SEEDED, (seed,), None, len(shade.points)), shade)
     if track.previous is None or run.previous_frame is None:
         return Entry(Row(spec.name, Status.LOST)) if track.started else None
-    assert isinstance(track.previous, Shade) and (track.before is None or isinstance(track.before, Shade))
+    assert isinstance(track.previous, Shade)
+    assert track.before is None or isinstance(track.before, Shade)
     result = propagate(
         track.previous, track.before, run.previous_frame.drawing, frame.drawing, build, job.invisible_layer
     )
@@ -252,7 +255,8 @@ def _shadow_entry(run: _Run, spec: ShadowJob, frame: Frame, light: Light, track:
     if track.previous is None or run.previous_frame is None:
         return Entry(Row(spec.name, Status.LOST)) if track.started else None
     previous, before = track.previous, track.before
-    assert isinstance(previous, Shadow) and (before is None or isinstance(before, Shadow))
+    assert isinstance(previous, Shadow)
+    assert before is None or isinstance(before, Shadow)
     carried = _carry_shadow(run, previous, before, frame, light, layers, build)
     if carried is None:
         track.lose()
@@ -310,17 +314,15 @@ def _items(result: FrameResult) -> list[Shade | Shadow]:
     return [e.item for e in result.shades + result.shadows if e.item is not None]
 
 
-def _write(
-    job: Job, document: etree._ElementTree | None, results: list[FrameResult], paints: dict[str, Paint]
-) -> Path:
+def _write(job: Job, document: etree._ElementTree | None, results: list[FrameResult], paints: dict[str, Paint]) -> Path:
     job.output.mkdir(parents=True, exist_ok=True)
     # _outputs() already refused outputs over inputs; each write re-checks its own frame.
     sources = [results[0].frame.source]
     if document is not None:
         tree = output_tree(document, job.invisible_layer)
+        layers = frame_layers(tree.getroot(), job.invisible_layer)
         for result in results:
-            assert result.frame.layer is not None
-            parent = tree.xpath(result.frame.layer)[0]
+            parent = layers[result.frame.number - 1]
             drawing = result.frame.drawing
             layer_id = f"{SHADING_LAYER_ID}-{result.frame.number}"
             add_shading_layer(parent, _items(result), paints, decimals_for(drawing), layer_id, simplify_for(drawing))

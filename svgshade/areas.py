@@ -170,9 +170,10 @@ class InkMap:
             batch = near[:_PEEL_BATCH].tolist()
             done.update(batch)
             rest = piece.difference(shapely.union_all([self.polygons[i] for i in batch]))
-            piece = next((g for g in getattr(rest, "geoms", [rest]) if g.covers(point)), None)
-            if piece is None or piece.is_empty:
+            found = next((g for g in getattr(rest, "geoms", [rest]) if g.covers(point)), None)
+            if found is None or found.is_empty:
                 return None
+            piece = found
 
     def area_at(self, seed: Sequence[float], detail_fraction: float = DETAIL_FRACTION) -> Area:
         """The closed area around ``seed`` (x, y).
@@ -215,6 +216,8 @@ class InkMap:
                     f"{where} is not inside a closed area (it is on the background, or the area around it is open)"
                 )
             half *= 2.0
+        if not isinstance(piece, Polygon):  # a piece of a difference that covers a point
+            raise SeedError(f"{where} is on a line of the drawing; click inside an area")
         area = make_area((sx, sy), piece, detail_fraction)
         known.append(area)
         return area
@@ -238,5 +241,3 @@ def make_area(seed: tuple[float, float], polygon: Polygon, detail_fraction: floa
         details=tuple(details),
         pixel=math.sqrt(outline.area) * PIXEL_PER_ROOT_AREA,
     )
-
-

@@ -13,13 +13,13 @@ from importlib import resources
 from pathlib import Path
 
 from .animate import preview_documents, run_job
-from .engine import build_shade
+from .engine import Shade, build_shade
 from .job import load_job
 from .light import Sun
 from .paint import Paint
 from .preview import write_previews
 from .reader import read_svg
-from .shadow import build_shadow
+from .shadow import Shadow, build_shadow
 from .writer import write_svg
 
 DRAWING = "snowman.svg"
@@ -51,7 +51,7 @@ def run(folder: str | Path) -> DemoResult:
     with resources.as_file(resources.files("svgshade") / "data" / DRAWING) as bundled:
         shutil.copyfile(bundled, source)
     drawing = read_svg(source)
-    items = [build_shade(drawing, LIGHT, seed, name=name) for name, seed in SEEDS]
+    items: list[Shade | Shadow] = [build_shade(drawing, LIGHT, seed, name=name) for name, seed in SEEDS]
     items += [build_shadow(drawing, LIGHT, a, b, name=name) for name, a, b in SHADOWS]
     paints = {name: PAINT for name, _ in SEEDS} | {name: SHADOW_PAINT for name, _, _ in SHADOWS}
     shaded = write_svg(drawing, items, folder / "snowman-shaded.svg", paints)

@@ -49,7 +49,7 @@ class Shape:
 
     @property
     def segment_count(self) -> int:
-        return sum(max(len(p) - 1, 0) + (1 if c else 0) for p, c in zip(self.subpaths, self.closed))
+        return sum(max(len(p) - 1, 0) + (1 if c else 0) for p, c in zip(self.subpaths, self.closed, strict=True))
 
     def in_layer(self, name: str) -> bool:
         """True when any enclosing layer is labelled ``name`` (case-insensitive)."""

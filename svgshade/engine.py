@@ -135,7 +135,7 @@ def _valid_polygon(ring: np.ndarray) -> BaseGeometry:
     # buffer(0) keeps what a counter-clockwise ring winds around, in about n log n;
     # make_valid can take minutes on a long ring that crosses itself often, so it
     # is only the fallback, for short rings that buffer(0) could not mend.
-    repaired = polygon.buffer(0)
+    repaired: BaseGeometry = polygon.buffer(0)
     if (repaired.is_empty or not repaired.is_valid) and len(ring) <= MAX_REPAIR_VERTICES:
         repaired = shapely.make_valid(polygon, method="structure")
     parts = [g for g in getattr(repaired, "geoms", [repaired]) if g.geom_type == "Polygon" and g.area > 0]
@@ -206,7 +206,7 @@ def shade_in_area(
         )  # fmt: skip
     plus = walker.walk(start, +1.0, [], 0.0)
     minus = walker.walk(start, -1.0, plus.chords, plus.turning)
-    chords = walker.finish(minus, start)[::-1] + [start] + walker.finish(plus, start)
+    chords = [*walker.finish(minus, start)[::-1], start, *walker.finish(plus, start)]
     search, far, near, raw, dirs = _construction_arrays(chords)
     points = concave_accentuation(raw, far, near) if concave else raw
     points = bilateral_filter(points, area.pixel)
@@ -214,10 +214,7 @@ def shade_in_area(
     if outside.any():  # near a tip the filter can move a point out of the area
         points[outside] = on_chords(points[outside], far[outside], near[outside])
     push = np.maximum(PUSH_WIDTHS * np.hypot(*(far - near).T), PUSH_PIXELS * area.pixel)
-    if concave:
-        geometry = _close(points, near, -dirs, push, area)
-    else:
-        geometry = _close(points, far, dirs, push, area)
+    geometry = _close(points, near, -dirs, push, area) if concave else _close(points, far, dirs, push, area)
     if protect is not None and not geometry.is_empty:
         geometry = geometry.difference(protect)
     for arr in (points, raw, far, near, search):

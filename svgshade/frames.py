@@ -19,8 +19,8 @@ from lxml import etree
 from .drawing import Drawing
 from .errors import InputError
 from .layers import MARKS_LAYER, layer_label, same_label, show
-from .reader import drawing_from_tree, read_svg
 from .limits import DEFAULT_MAX_BYTES
+from .reader import drawing_from_tree, read_svg
 from .safexml import parse_svg_bytes, read_limited
 
 
@@ -28,14 +28,13 @@ from .safexml import parse_svg_bytes, read_limited
 class Frame:
     """One frame: its number (from 1), where it came from, and its drawing.
 
-    For layer frames ``layer`` is the frame layer's path in the document
-    (an lxml ``getpath`` string) and ``label`` its label.
+    A layer frame has its layer's ``label``; the layer itself is the frame's
+    place in :func:`frame_layers` of the document (of a copy, too).
     """
 
     number: int
     source: Path
     drawing: Drawing
-    layer: str | None = None
     label: str | None = None
 
 
@@ -52,7 +51,9 @@ def frame_layers(root: etree._Element, invisible_layer: str) -> list[etree._Elem
     top = layers_of(root)
     if len(top) == 1:
         inner = layers_of(top[0])
-        others = [c for c in top[0] if isinstance(c.tag, str) and c not in inner and etree.QName(c).localname != "title"]
+        others = [
+            c for c in top[0] if isinstance(c.tag, str) and c not in inner and etree.QName(c).localname != "title"
+        ]
         if inner and not others:
             return inner  # one parent layer holding only frame layers: look through it
     return top
@@ -66,17 +67,23 @@ def isolate_frame(tree: etree._ElementTree, number: int, invisible_layer: str) -
     """
     layers = frame_layers(tree.getroot(), invisible_layer)
     parent = layers[0].getparent()  # frame layers are siblings (frame_layers())
+    assert parent is not None
     places = [parent.index(layer) for layer in layers]
+    address = _child_indices(parent)
     for layer in layers:  # detach the frames for the copy; put back below
         parent.remove(layer)
     try:
         alone = copy.deepcopy(tree)
-        where = tree.getpath(parent)
     finally:
-        for layer, place in zip(layers, places):
+        for layer, place in zip(layers, places, strict=True):
             parent.insert(place, layer)
     keep = copy.deepcopy(layers[number - 1])
-    alone.xpath(where)[0].insert(places[number - 1] - (number - 1), keep)
+    # The parent's copy, found by where it stands (a path string such as getpath()'s would
+    # name an svg: prefix that xpath() cannot resolve in files declaring xmlns:svg).
+    parent_copy = alone.getroot()
+    for index in address:
+        parent_copy = parent_copy[index]
+    parent_copy.insert(places[number - 1] - (number - 1), keep)
     if number > 1:
         # Clicks drawn in a top-level svgshade layer are clicks on frame 1.
         for g in list(alone.getroot()):
@@ -87,12 +94,24 @@ def isolate_frame(tree: etree._ElementTree, number: int, invisible_layer: str) -
     return alone
 
 
+def _child_indices(element: etree._Element) -> list[int]:
+    """Where an element stands below the root: the child index at each level, root first."""
+    indices: list[int] = []
+    parent = element.getparent()
+    while parent is not None:
+        indices.append(parent.index(element))
+        element, parent = parent, parent.getparent()
+    return indices[::-1]
+
+
 def read_frame_files(paths: Sequence[Path], max_bytes: int = DEFAULT_MAX_BYTES) -> list[Frame]:
     """One frame per SVG file, all read before anything is shaded."""
     return [Frame(number=i, source=p, drawing=read_svg(p, max_bytes=max_bytes)) for i, p in enumerate(paths, start=1)]
 
 
-def read_layer_frames(path: Path, invisible_layer: str, max_bytes: int = DEFAULT_MAX_BYTES) -> tuple[etree._ElementTree, list[Frame]]:
+def read_layer_frames(
+    path: Path, invisible_layer: str, max_bytes: int = DEFAULT_MAX_BYTES
+) -> tuple[etree._ElementTree, list[Frame]]:
     """The document and one frame per frame layer (each drawn alone, shown)."""
     tree = parse_svg_bytes(read_limited(path, max_bytes), path)
     layers = frame_layers(tree.getroot(), invisible_layer)
@@ -101,5 +120,5 @@ def read_layer_frames(path: Path, invisible_layer: str, max_bytes: int = DEFAULT
     frames = []
     for number, layer in enumerate(layers, start=1):
         alone = isolate_frame(tree, number, invisible_layer)
-        frames.append(Frame(number, path, drawing_from_tree(alone, path), layer=tree.getpath(layer), label=layer_label(layer)))
+        frames.append(Frame(number, path, drawing_from_tree(alone, path), label=layer_label(layer)))
     return tree, frames

@@ -9,6 +9,8 @@ whatever their paint. Everything is in root user units, as shapely polygons.
 
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 import shapely
 from shapely.geometry import LinearRing, LineString, Polygon
@@ -16,11 +18,14 @@ from shapely.geometry.base import BaseGeometry
 
 from .drawing import Shape
 
+Cap = Literal["round", "square", "flat"]
+Join = Literal["round", "mitre", "bevel"]
+
 #: Filled outlines and invisible lines become walls this many tolerances thick.
 WALL = 1.0
 
-_CAPS = {"butt": "flat", "round": "round", "square": "square"}
-_JOINS = {"miter": "mitre", "miter-clip": "mitre", "round": "round", "bevel": "bevel", "arcs": "round"}
+_CAPS: dict[str, Cap] = {"butt": "flat", "round": "round", "square": "square"}
+_JOINS: dict[str, Join] = {"miter": "mitre", "miter-clip": "mitre", "round": "round", "bevel": "bevel", "arcs": "round"}
 #: Consecutive points closer than this many tolerances are one point.
 _SAME_POINT = 1e-3
 
@@ -43,8 +48,8 @@ def shape_ink(shape: Shape, tolerance: float, *, as_wall: bool = False) -> list[
     parts: list[BaseGeometry] = []
     stroked = shape.stroke is not None and shape.stroke_width > 0 and not as_wall
     filled = shape.fill is not None and not as_wall
-    for pts, closed in zip(shape.subpaths, shape.closed):
-        pts = _dedupe(pts, tolerance * _SAME_POINT)
+    for subpath, closed in zip(shape.subpaths, shape.closed, strict=True):
+        pts = _dedupe(subpath, tolerance * _SAME_POINT)
         if len(pts) == 0:
             continue
         ring_ok = len(pts) >= 3
@@ -56,10 +61,10 @@ def shape_ink(shape: Shape, tolerance: float, *, as_wall: bool = False) -> list[
             else:
                 line = LineString(pts)
             width = max(shape.stroke_width / 2.0, wall) if stroked else wall
-            cap = _CAPS.get(shape.linecap, "flat") if stroked else "round"
+            cap: Cap = _CAPS.get(shape.linecap, "flat") if stroked else "round"
             if cap == "flat" and len(pts) == 1:
                 continue  # a zero-length butt-capped stroke paints nothing
-            join = _JOINS.get(shape.linejoin, "mitre") if stroked else "round"
+            join: Join = _JOINS.get(shape.linejoin, "mitre") if stroked else "round"
             parts.append(
                 line.buffer(width, quad_segs=8, cap_style=cap, join_style=join, mitre_limit=max(shape.miterlimit, 1.0))
             )
@@ -78,5 +83,3 @@ def shape_fill_area(shape: Shape, tolerance: float) -> BaseGeometry:
     for p in polys[1:]:
         out = out.symmetric_difference(p)
     return out
-
-

@@ -9,6 +9,7 @@ resolved (globbed, naturally sorted, checked to exist) but not read.
 from __future__ import annotations
 
 import glob
+import itertools
 import math
 import re
 from dataclasses import dataclass, field
@@ -17,8 +18,8 @@ from typing import Annotated, Any
 
 import yaml
 from pydantic import (
-    BeforeValidator,
     BaseModel,
+    BeforeValidator,
     ConfigDict,
     Field,
     ValidationError,
@@ -28,11 +29,9 @@ from pydantic import (
 
 from .errors import InputError
 from .layers import DEFAULT_INVISIBLE_LAYER
-from .limits import MAX_JOB_BYTES
 from .light import Light, PointLight, Sun
+from .limits import MAX_JOB_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
-
-
 
 _COUNT_WORDS = {2: "two", 3: "three"}
 
@@ -73,7 +72,7 @@ class _LightSpec(_Strict):
     point: Triple | None = None
 
     @model_validator(mode="after")
-    def _one(self) -> "_LightSpec":
+    def _one(self) -> _LightSpec:
         if (self.sun is None) == (self.point is None):
             raise ValueError("give exactly one of 'sun: {azimuth, elevation}' or 'point: [x, y, z]'")
         return self
@@ -81,6 +80,7 @@ class _LightSpec(_Strict):
     def light(self) -> Light:
         if self.sun is not None:
             return Sun(self.sun.azimuth, self.sun.elevation)
+        assert self.point is not None  # _one() allows nothing else
         return PointLight(*self.point)
 
 
@@ -94,7 +94,7 @@ class _LightTrackSpec(_Strict):
     keyframes: list[_Keyframe] | None = None
 
     @model_validator(mode="after")
-    def _one(self) -> "_LightTrackSpec":
+    def _one(self) -> _LightTrackSpec:
         given = [k for k in ("sun", "point", "keyframes") if getattr(self, k) is not None]
         if len(given) != 1:
             raise ValueError("give one light: 'sun', 'point', or 'keyframes'")
@@ -156,7 +156,7 @@ class _JobSpec(_Strict):
         raise ValueError("expected a glob, a list of SVG files, or {layers: one.svg}")
 
     @model_validator(mode="after")
-    def _unique(self) -> "_JobSpec":
+    def _unique(self) -> _JobSpec:
         names = [s.name for s in self.shades] + [s.name for s in self.shadows]
         twice = sorted({n for n in names if names.count(n) > 1})
         if twice:
@@ -182,14 +182,14 @@ class LightTrack:
         keys = self.keys
         if frame <= keys[0][0]:
             return keys[0][1]
-        for (f0, a), (f1, b) in zip(keys, keys[1:]):
+        for (f0, a), (f1, b) in itertools.pairwise(keys):
             if f0 <= frame < f1:
-                if type(a) is not type(b):
-                    return a
                 t = (frame - f0) / (f1 - f0)
-                if isinstance(a, Sun):
+                if isinstance(a, Sun) and isinstance(b, Sun):
                     return Sun(a.azimuth + t * (b.azimuth - a.azimuth), a.elevation + t * (b.elevation - a.elevation))
-                return PointLight(*(p + t * (q - p) for p, q in zip((a.x, a.y, a.z), (b.x, b.y, b.z))))
+                if isinstance(a, PointLight) and isinstance(b, PointLight):
+                    return PointLight(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z))
+                return a  # keyframes of different kinds: the earlier light holds
         return keys[-1][1]
 
 
@@ -202,7 +202,7 @@ class ShadeJob:
     paint: Paint
     concave: bool = False
     layers: tuple[str, ...] | None = None
-    lines: dict[int, int] = field(default_factory=dict)  # frame -> the job file line of its seed
+    lines: dict[int, int | None] = field(default_factory=dict)  # frame -> the job file line of its seed
 
 
 @dataclass(frozen=True)
@@ -213,7 +213,7 @@ class ShadowJob:
     drags: dict[int, tuple[tuple[float, float], tuple[float, float]]]
     paint: Paint
     layers: tuple[str, ...] | None = None
-    lines: dict[int, int] = field(default_factory=dict)  # frame -> the job file line of its drag
+    lines: dict[int, int | None] = field(default_factory=dict)  # frame -> the job file line of its drag
 
 
 @dataclass(frozen=True)
@@ -231,12 +231,16 @@ class Job:
     invisible_layer: str
 
 
-def natural_key(path: Path) -> list:
+def natural_key(path: Path) -> list[int | str]:
     """Sort key that orders walk_2 before walk_10."""
     return [int(part) if part.isdigit() else part.lower() for part in re.split(r"(\d+)", path.name)]
 
 
-def _line_of(root: yaml.Node | None, loc: tuple) -> int | None:
+#: Where a value is in a job: mapping keys and sequence indices, outermost first.
+Location = tuple[int | str, ...]
+
+
+def _line_of(root: yaml.Node | None, loc: Location) -> int | None:
     """The 1-based line of the YAML node at ``loc`` (or of its nearest existing parent)."""
     node, line = root, (root.start_mark.line + 1) if root is not None else None
     for key in loc:
@@ -254,7 +258,7 @@ def _line_of(root: yaml.Node | None, loc: tuple) -> int | None:
     return line
 
 
-def _path_text(loc: tuple) -> str:
+def _path_text(loc: Location) -> str:
     text = ""
     for key in loc:
         if isinstance(key, int):
@@ -282,9 +286,8 @@ def load_job(path: str | Path) -> Job:
         # Aliases (*name) can make a small file expand a billion times when walked.
         for event in yaml.parse(text, Loader=yaml.SafeLoader):
             if isinstance(event, yaml.AliasEvent):
-                raise InputError(
-                    f"YAML aliases (*{event.anchor}) are not allowed in job files", path, event.start_mark.line + 1
-                )
+                line = event.start_mark.line + 1 if event.start_mark is not None else None
+                raise InputError(f"YAML aliases (*{event.anchor}) are not allowed in job files", path, line)
         root = yaml.compose(text, Loader=yaml.SafeLoader)
         raw = yaml.load(text, Loader=yaml.SafeLoader)
     except UnicodeDecodeError:
@@ -305,12 +308,19 @@ def load_job(path: str | Path) -> Job:
             if err["type"] == "extra_forbidden":
                 message = "unknown key"
             where = _line_of(root, loc)
-            lines.append((where or 0, f"{path}:{where}: {_path_text(loc)}: {message}" if where else f"{path}: {_path_text(loc)}: {message}"))
+            lines.append(
+                (
+                    where or 0,
+                    f"{path}:{where}: {_path_text(loc)}: {message}"
+                    if where
+                    else f"{path}: {_path_text(loc)}: {message}",
+                )
+            )
         raise InputError("\n".join(text for _, text in sorted(lines, key=lambda pair: pair[0]))) from None
     return _resolve(spec, path, root)
 
 
-def _resolve(spec: _JobSpec, path: Path, root: yaml.Node) -> Job:
+def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None) -> Job:
     base = path.parent
     frames: tuple[Path, ...] = ()
     layers_file = None
@@ -326,9 +336,14 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node) -> Job:
             raise InputError(f"frames: no files match '{spec.frames}'", path, line)
     else:
         frames = tuple(base / f for f in spec.frames)
-        missing = [str(f) for f, p in zip(spec.frames, frames) if not p.is_file()]
+        missing = [str(f) for f, p in zip(spec.frames, frames, strict=True) if not p.is_file()]
         if missing:
-            raise InputError(f"frames: no such file '{missing[0]}'" + (f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""), path, line)
+            raise InputError(
+                f"frames: no such file '{missing[0]}'"
+                + (f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""),
+                path,
+                line,
+            )
     track = spec.light
     if track.keyframes is not None:
         keys = tuple((k.frame, k.light()) for k in track.keyframes)

@@ -69,3 +69,10 @@ def show(element: etree._Element) -> None:
         element.set("style", style)
     else:
         del element.attrib["style"]
+
+
+def detach(element: etree._Element) -> None:
+    """Remove an element from its parent (the root has none: nothing to do)."""
+    parent = element.getparent()
+    if parent is not None:
+        parent.remove(element)

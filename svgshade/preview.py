@@ -21,11 +21,11 @@ from .engine import Shade, build_shade
 from .errors import InputError
 from .layers import SHADING_LAYER_ID
 from .light import Light, PointLight, Sun
+from .limits import DEFAULT_MAX_BYTES
 from .paint import Paint
 from .reader import drawing_from_tree
 from .render import render
 from .report import REPORT_NAME, read_report
-from .limits import DEFAULT_MAX_BYTES
 from .safexml import SVG_NS, parse_svg_bytes, read_limited
 from .writer import add_shading_layer, atomic_write, output_tree
 
@@ -51,7 +51,8 @@ def _disc_svg(radius: float, stroke: float) -> bytes:
     return (
         f'<svg xmlns="{SVG_NS}" viewBox="{-span:g} {-span:g} {2 * span:g} {2 * span:g}" '
         f'width="{2 * span:g}" height="{2 * span:g}">'
-        f'<circle cx="0" cy="0" r="{radius:g}" fill="{SPHERE_FILL}" stroke="{SPHERE_INK}" stroke-width="{stroke:g}"/></svg>'
+        f'<circle cx="0" cy="0" r="{radius:g}" fill="{SPHERE_FILL}" stroke="{SPHERE_INK}" '
+        f'stroke-width="{stroke:g}"/></svg>'
     ).encode()
 
 
@@ -67,11 +68,21 @@ def _marker(light: Light, radius: float, stroke: float) -> etree._Element:
         toward = v / dist if dist > 0 else np.zeros(2)
         reach = 1.35 + 0.2 * min(dist / (radius * 4), 1.0)
     if not np.any(toward):  # straight in front: a ring around the whole disc
-        etree.SubElement(g, f"{{{SVG_NS}}}circle", r=f"{radius * 1.25:g}", fill="none", stroke=MARK_COLOUR, **{"stroke-width": f"{stroke:g}"})
+        ring = {"r": f"{radius * 1.25:g}", "fill": "none", "stroke": MARK_COLOUR, "stroke-width": f"{stroke:g}"}
+        etree.SubElement(g, f"{{{SVG_NS}}}circle", ring)
         return g
     x, y = toward * radius * reach
     x0, y0 = toward * radius * 1.08
-    etree.SubElement(g, f"{{{SVG_NS}}}line", x1=f"{x:.3f}", y1=f"{y:.3f}", x2=f"{x0:.3f}", y2=f"{y0:.3f}", stroke=MARK_COLOUR, **{"stroke-width": f"{stroke:g}", "stroke-linecap": "round"})
+    ray = {
+        "x1": f"{x:.3f}",
+        "y1": f"{y:.3f}",
+        "x2": f"{x0:.3f}",
+        "y2": f"{y0:.3f}",
+        "stroke": MARK_COLOUR,
+        "stroke-width": f"{stroke:g}",
+        "stroke-linecap": "round",
+    }
+    etree.SubElement(g, f"{{{SVG_NS}}}line", ray)
     etree.SubElement(g, f"{{{SVG_NS}}}circle", cx=f"{x:.3f}", cy=f"{y:.3f}", r=f"{radius * 0.09:g}", fill=MARK_COLOUR)
     return g
 
@@ -101,12 +112,18 @@ def sphere_row(spheres: Sequence[Sphere]) -> etree._ElementTree:
     """Several spheres side by side in one SVG, in order."""
     if not spheres:
         raise InputError("no lights to preview")
-    boxes = [[float(v) for v in s.document.getroot().get("viewBox").split()] for s in spheres]
+    boxes = [[float(v) for v in s.document.getroot().get("viewBox", "").split()] for s in spheres]
     width = sum(b[2] for b in boxes)
     height = max(b[3] for b in boxes)
-    root = etree.Element(f"{{{SVG_NS}}}svg", nsmap={None: SVG_NS}, viewBox=f"0 0 {width:g} {height:g}", width=f"{width:g}", height=f"{height:g}")
+    root = etree.Element(
+        f"{{{SVG_NS}}}svg",
+        nsmap={None: SVG_NS},
+        viewBox=f"0 0 {width:g} {height:g}",
+        width=f"{width:g}",
+        height=f"{height:g}",
+    )
     x = 0.0
-    for sphere, (bx, by, bw, bh) in zip(spheres, boxes):
+    for sphere, (bx, by, bw, bh) in zip(spheres, boxes, strict=True):
         g = etree.SubElement(root, f"{{{SVG_NS}}}g", transform=f"translate({x - bx:g},{-by + (height - bh) / 2:g})")
         for child in sphere.document.getroot():
             g.append(etree.fromstring(etree.tostring(child)))
@@ -142,7 +159,9 @@ def _font(size: int) -> ImageFont.ImageFont:
     return ImageFont.load_default(size=size)
 
 
-def contact_sheet(images: Sequence[Image.Image], labels: Sequence[str], lost: Sequence[bool], columns: int | None = None) -> Image.Image:
+def contact_sheet(
+    images: Sequence[Image.Image], labels: Sequence[str], lost: Sequence[bool], columns: int | None = None
+) -> Image.Image:
     """Frames in a grid, each labelled; frames with a lost shade framed in red and marked LOST."""
     if not images:
         raise InputError("no frames for a contact sheet")
@@ -155,7 +174,7 @@ def contact_sheet(images: Sequence[Image.Image], labels: Sequence[str], lost: Se
     sheet = Image.new("RGB", (columns * (cell_w + pad) + pad, rows * (cell_h + label_h + pad) + pad), "white")
     draw = ImageDraw.Draw(sheet)
     font = _font(max(10, label_h - 4))
-    for i, (image, label, is_lost) in enumerate(zip(images, labels, lost)):
+    for i, (image, label, is_lost) in enumerate(zip(images, labels, lost, strict=True)):
         x = pad + (i % columns) * (cell_w + pad)
         y = pad + (i // columns) * (cell_h + label_h + pad)
         sheet.paste(image, (x, y + label_h))
@@ -163,7 +182,10 @@ def contact_sheet(images: Sequence[Image.Image], labels: Sequence[str], lost: Se
         draw.text((x + 2, y), label + ("  LOST" if is_lost else ""), fill=colour, font=font)
         if is_lost:
             for k in range(3):
-                draw.rectangle([x - k, y + label_h - k, x + image.width - 1 + k, y + label_h + image.height - 1 + k], outline=LOST_COLOUR)
+                draw.rectangle(
+                    (x - k, y + label_h - k, x + image.width - 1 + k, y + label_h + image.height - 1 + k),
+                    outline=LOST_COLOUR,
+                )
     return sheet
 
 
@@ -177,7 +199,7 @@ def animated(images: Sequence[Image.Image], path: Path, fps: float) -> Path:
     if suffix not in (".gif", ".png", ".apng"):
         raise InputError("an animation must end in .gif or .png (APNG)", path)
     buffer = io.BytesIO()
-    duration = max(int(round(1000.0 / fps)), 10)
+    duration = max(round(1000.0 / fps), 10)
     first, rest = images[0], list(images[1:])
     if suffix == ".gif":
         first.save(buffer, format="GIF", save_all=True, append_images=rest, duration=duration, loop=0, disposal=2)
@@ -206,8 +228,12 @@ def render_files(paths: Sequence[Path], width: int, max_bytes: int = DEFAULT_MAX
 
 
 def write_previews(
-    documents: Sequence[etree._ElementTree], labels: Sequence[str], lost: Sequence[bool], folder: Path,
-    width: int = 240, fps: float = 12.0,
+    documents: Sequence[etree._ElementTree],
+    labels: Sequence[str],
+    lost: Sequence[bool],
+    folder: Path,
+    width: int = 240,
+    fps: float = 12.0,
 ) -> tuple[Path, Path]:
     """The contact sheet and the animated GIF of shaded frames, written into ``folder``."""
     images = [render_image(d, width) for d in documents]

@@ -22,8 +22,8 @@ outline, so a light that only changes elevation does not stretch the series.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -75,12 +75,8 @@ def candidates(shade: Shade) -> np.ndarray:
         return np.zeros((0, 2))
     along = _arc(shade.points)
     picks = [int(np.argmin(np.abs(along - f * along[-1]))) for f in (0.25, 0.5, 0.75)]
-    out = []
-    for i in picks:
-        near, far = shade.near[i], shade.far[i]
-        for t in (1 / 6, 1 / 2, 5 / 6):
-            out.append(near + t * (far - near))
-    return np.array(out)
+    thirds = np.array([1 / 6, 1 / 2, 5 / 6])[:, None]  # the middle of each third of a chord
+    return np.concatenate([shade.near[i] + thirds * (shade.far[i] - shade.near[i]) for i in picks])
 
 
 @dataclass(frozen=True)

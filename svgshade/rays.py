@@ -2,8 +2,9 @@
 
 :class:`Walls` holds an area's walls as straight segments, with plain numpy
 ray casts and distances along the walls. The walk's hot loop asks two things
-per step: where the chord line through a search point meets the walls (:class:`ChordIndex`), and whether the short step to that
-point crosses a wall (:class:`StepGrid`). Both answer in pure Python over a
+per step: where the chord line through a search point meets the walls
+(:class:`ChordIndex`), and whether the short step to that point crosses a
+wall (:class:`StepGrid`). Both answer in pure Python over a
 handful of candidate segments instead of numpy passes over every wall
 segment: at a few dozen segments numpy's per-call overhead, not arithmetic,
 is what a step costs.
@@ -55,7 +56,16 @@ class ChordHit(NamedTuple):
     place: WallPlace
 
 
-def _subdivide(start: np.ndarray, edge: np.ndarray, origin: np.ndarray, pieces: np.ndarray):
+#: A segment that every chord line meets (it passes through a point light's foot):
+#: start x, y, edge x, y, and its origin (wall segment, u0, du).
+_Always = tuple[float, float, float, float, tuple[float, float, float]]
+#: Sorted-interval data: lo, hi (m,), starts, edges (m, 2), origins (m, 3), always-hit segments.
+_Intervals = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[_Always]]
+
+
+def _subdivide(
+    start: np.ndarray, edge: np.ndarray, origin: np.ndarray, pieces: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Cut segment k into ``pieces[k]`` equal parts.
 
     ``origin`` is (m, 3): for each segment, the wall segment it is part of and
@@ -77,7 +87,13 @@ def _subdivide(start: np.ndarray, edge: np.ndarray, origin: np.ndarray, pieces: 
 class ChordIndex:
     """Chords along one light, answered by a stabbing query on the sorted walls."""
 
-    def __init__(self, start: np.ndarray, edge: np.ndarray, direction=None, foot=None) -> None:
+    def __init__(
+        self,
+        start: np.ndarray,
+        edge: np.ndarray,
+        direction: np.ndarray | tuple[float, float] | None = None,
+        foot: tuple[float, float] | None = None,
+    ) -> None:
         if (direction is None) == (foot is None):
             raise ValueError("give a direction (sun) or a foot point (point light)")
         self.direction = None if direction is None else (float(direction[0]), float(direction[1]))
@@ -100,11 +116,12 @@ class ChordIndex:
         if self.direction is not None:
             dx, dy = self.direction
             return x * -dy + y * dx
+        assert self.foot is not None
         fx, fy = self.foot
         return np.mod(np.arctan2(y - fy, x - fx), math.pi)
 
-    def _intervals(self, start: np.ndarray, edge: np.ndarray, origin: np.ndarray):
-        always: list[tuple] = []
+    def _intervals(self, start: np.ndarray, edge: np.ndarray, origin: np.ndarray) -> _Intervals:
+        always: list[_Always] = []
         if len(start) == 0:
             empty = np.zeros(0)
             return empty, empty, start, edge, origin, always
@@ -118,15 +135,18 @@ class ChordIndex:
             ka = self._key_of(start[:, 0], start[:, 1])
             kb = self._key_of(start[:, 0] + edge[:, 0], start[:, 1] + edge[:, 1])
             return np.minimum(ka, kb), np.maximum(ka, kb), start, edge, origin, always
+        assert self.foot is not None
         fx, fy = self.foot
         ax, ay = start[:, 0] - fx, start[:, 1] - fy
         bx, by = ax + edge[:, 0], ay + edge[:, 1]
         sweep = np.abs(np.arctan2(ax * by - ay * bx, ax * bx + ay * by))  # angle the segment subtends at F
         through = sweep > math.pi - 1e-9  # passes through the foot: every line through F meets it
-        for s, e, o in zip(start[through], edge[through], origin[through]):
-            always.append((float(s[0]), float(s[1]), float(e[0]), float(e[1]), tuple(o.tolist())))
+        for s, e, o in zip(start[through], edge[through], origin[through], strict=True):
+            always.append((float(s[0]), float(s[1]), float(e[0]), float(e[1]), (float(o[0]), float(o[1]), float(o[2]))))
         start, edge, sweep, origin = start[~through], edge[~through], sweep[~through], origin[~through]
-        start, edge, origin = _subdivide(start, edge, origin, np.maximum(np.ceil(sweep / (math.pi / _SPLITS)), 1).astype(int))
+        start, edge, origin = _subdivide(
+            start, edge, origin, np.maximum(np.ceil(sweep / (math.pi / _SPLITS)), 1).astype(int)
+        )
         ax, ay = start[:, 0] - fx, start[:, 1] - fy
         bx, by = ax + edge[:, 0], ay + edge[:, 1]
         ka = np.mod(np.arctan2(ay, ax), math.pi)
@@ -152,12 +172,14 @@ class ChordIndex:
         if self.direction is not None:
             key = px * -self.direction[1] + py * self.direction[0]
         else:
+            assert self.foot is not None
             key = math.atan2(py - self.foot[1], px - self.foot[0]) % math.pi
         lo, hi = self.lo, self.hi
         slack = self.slack
         first = bisect_left(lo, key - self.reach - slack)
         last = bisect_right(lo, key + slack)
-        far, near, where = math.inf, -math.inf, None
+        far, near = math.inf, -math.inf
+        where: tuple[tuple[float, float, float], float] | None = None
         sx, sy, ex, ey = self.sx, self.sy, self.ex, self.ey
         for j in range(first, last):
             if hi[j] < key - slack:
@@ -173,13 +195,13 @@ class ChordIndex:
                 far, where = t, (origin, u)
             elif near < t < -_EPS:
                 near = t
-        if far == math.inf or near == -math.inf:
+        if far == math.inf or near == -math.inf or where is None:
             return None
         (segment, u0, du), u = where
         return ChordHit(far, -near, WallPlace(int(segment), u0 + du * min(max(u, 0.0), 1.0)))
 
 
-def _hit(px, py, dx, dy, sx, sy, ex, ey) -> tuple[float, float]:
+def _hit(px: float, py: float, dx: float, dy: float, sx: float, sy: float, ex: float, ey: float) -> tuple[float, float]:
     """(t, u): the line P + t d meets segment s + u e; t is 0 when it misses."""
     denom = dx * ey - dy * ex
     if denom == 0.0:
@@ -217,10 +239,10 @@ class StepGrid:
         cx, cy, seg = cx[order], cy[order], seg[order]
         edges = np.flatnonzero((np.diff(cx) != 0) | (np.diff(cy) != 0)) + 1
         bounds = np.r_[0, edges, len(seg)].tolist()
-        cells = list(zip(cx[bounds[:-1]].tolist(), cy[bounds[:-1]].tolist())) if len(seg) else []
+        filled = list(zip(cx[bounds[:-1]].tolist(), cy[bounds[:-1]].tolist(), strict=True)) if len(seg) else []
         segs = seg.tolist()
         self.buckets: dict[tuple[int, int], list[int]] = {
-            cell: segs[a:b] for cell, a, b in zip(cells, bounds[:-1], bounds[1:])
+            cell: segs[a:b] for cell, a, b in zip(filled, bounds[:-1], bounds[1:], strict=True)
         }
         self.sx, self.sy = start[:, 0].tolist(), start[:, 1].tolist()
         self.ex, self.ey = edge[:, 0].tolist(), edge[:, 1].tolist()
@@ -270,10 +292,14 @@ class Walls:
     ring_length: np.ndarray | None = None
 
     @classmethod
-    def from_rings(cls, rings: Iterable[np.ndarray]) -> "Walls":
-        starts, edges, ring_ids, alongs, lengths = [], [], [], [], []
-        for ring in rings:
-            ring = np.asarray(ring, dtype=float)
+    def from_rings(cls, rings: Iterable[np.ndarray]) -> Walls:
+        starts: list[np.ndarray] = []
+        edges: list[np.ndarray] = []
+        ring_ids: list[np.ndarray] = []
+        alongs: list[np.ndarray] = []
+        lengths: list[float] = []
+        for points in rings:
+            ring = np.asarray(points, dtype=float)
             if len(ring) < 2:
                 continue
             edge = np.diff(ring, axis=0)
@@ -286,19 +312,24 @@ class Walls:
         if not starts:
             return cls(np.zeros((0, 2)), np.zeros((0, 2)))
         return cls(
-            np.concatenate(starts), np.concatenate(edges), np.concatenate(ring_ids), np.concatenate(alongs), np.array(lengths)
+            np.concatenate(starts),
+            np.concatenate(edges),
+            np.concatenate(ring_ids),
+            np.concatenate(alongs),
+            np.array(lengths),
         )
 
     def wall_distance(self, a: WallPlace, b: WallPlace) -> float:
         """The shorter way along the walls between two places; infinite when they lie on
         different rings."""
-        if self.ring is None or self.ring[a[0]] != self.ring[b[0]]:
+        ring, along, ring_length = self.ring, self.along, self.ring_length
+        if ring is None or along is None or ring_length is None or ring[a.segment] != ring[b.segment]:
             return math.inf
-        length = np.hypot(*self.edge[[a[0], b[0]]].T)
-        sa = self.along[a[0]] + a[1] * length[0]
-        sb = self.along[b[0]] + b[1] * length[1]
+        length = np.hypot(*self.edge[[a.segment, b.segment]].T)
+        sa = along[a.segment] + a.u * length[0]
+        sb = along[b.segment] + b.u * length[1]
         gap = abs(sa - sb)
-        return float(min(gap, self.ring_length[self.ring[a[0]]] - gap))
+        return float(min(gap, ring_length[ring[a.segment]] - gap))
 
     def __len__(self) -> int:
         return len(self.start)

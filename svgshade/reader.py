@@ -23,7 +23,7 @@ from lxml import etree
 from .drawing import Drawing, Mark, MarkKind, Shape
 from .errors import InputError
 from .flatten import drawing_tolerance, flatten_path
-from .layers import LABEL, MARKS_LAYER, is_shading_id, layer_label, same_label
+from .layers import LABEL, MARKS_LAYER, detach, is_shading_id, layer_label, same_label
 from .limits import DEFAULT_MAX_BYTES, DEFAULT_MAX_POINTS
 from .safexml import parse_svg_bytes, read_limited
 
@@ -39,7 +39,7 @@ def _annotate(root: etree._Element) -> list[tuple[str, ...]]:
     chains: list[tuple[str, ...]] = []
     # A Shading layer from an earlier run is output, not drawing: it must not bound shades.
     for old in [e for e in root.iter(etree.Element) if is_shading_id(e.get("id"))]:
-        old.getparent().remove(old)
+        detach(old)
 
     def walk(element: etree._Element, chain: tuple[str, ...]) -> None:
         for child in element:
@@ -52,7 +52,7 @@ def _annotate(root: etree._Element) -> list[tuple[str, ...]]:
             label = layer_label(child)
             inner = chain
             if label is not None:
-                inner = chain + (label,)
+                inner = (*chain, label)
                 chains.append(inner)
                 child.set(_LAYER, str(len(chains) - 1))
             if etree.QName(child).localname == "path" and child.get("d") is None:
@@ -77,7 +77,7 @@ def _check_numbers(root: etree._Element, source: Path | None) -> None:
             value = element.get(name)
             if value is not None and _NOT_A_NUMBER.search(value):
                 tag = etree.QName(element).localname
-                raise InputError(f"<{tag}> {name}=\"{value[:40]}\" is not a finite number", source, element.sourceline)
+                raise InputError(f'<{tag}> {name}="{value[:40]}" is not a finite number', source, element.sourceline)
 
 
 def _viewbox(root: etree._Element, svg: se.SVG) -> tuple[float, float, float, float]:
@@ -172,7 +172,9 @@ def _parse(work: etree._Element, source: Path | None) -> se.SVG:
     try:
         return se.SVG.parse(io.BytesIO(etree.tostring(work)), reify=True, ppi=96.0, parse_display_none=True)
     except RecursionError:
-        raise InputError("cannot read the SVG: a <use> refers to itself, or references nest too deeply", source) from None
+        raise InputError(
+            "cannot read the SVG: a <use> refers to itself, or references nest too deeply", source
+        ) from None
     except Exception as exc:  # svgelements raises bare errors on odd input
         raise InputError(f"cannot read the SVG: {type(exc).__name__} {exc}".strip(), source) from None
 
@@ -308,7 +310,9 @@ def _shape(
     )
 
 
-def _mark(element: se.SVGElement, subpaths: tuple[np.ndarray, ...], name: str | None, line: int | None, number: int) -> Mark | None:
+def _mark(
+    element: se.SVGElement, subpaths: tuple[np.ndarray, ...], name: str | None, line: int | None, number: int
+) -> Mark | None:
     """A click (a circle or ellipse: its centre) or a drag (an open line: first to last point)."""
     points = [p for p in subpaths if len(p)]
     if not points:
@@ -318,7 +322,12 @@ def _mark(element: se.SVGElement, subpaths: tuple[np.ndarray, ...], name: str | 
         return Mark(MarkKind.SEED, name or f"mark-{number}", ((float(centre[0]), float(centre[1])),), line)
     first, last = points[0][0], points[-1][-1]
     if isinstance(element, (se.SimpleLine, se.Polyline, se.Path)) and not np.allclose(first, last):
-        return Mark(MarkKind.DRAG, name or f"mark-{number}", ((float(first[0]), float(first[1])), (float(last[0]), float(last[1]))), line)
+        return Mark(
+            MarkKind.DRAG,
+            name or f"mark-{number}",
+            ((float(first[0]), float(first[1])), (float(last[0]), float(last[1]))),
+            line,
+        )
     return None
 
 

@@ -55,7 +55,13 @@ class Row:
             click = list(self.click[0])
         else:
             click = [list(p) for p in self.click]
-        return {"name": self.name, "status": str(self.status), key: click, "similarity": self.similarity, "points": self.points}
+        return {
+            "name": self.name,
+            "status": str(self.status),
+            key: click,
+            "similarity": self.similarity,
+            "points": self.points,
+        }
 
     @classmethod
     def from_json(cls, data: dict[str, Any], key: str) -> Row:

@@ -51,8 +51,7 @@ def read_limited(path: str | Path, max_bytes: int = DEFAULT_MAX_BYTES) -> bytes:
             raise InputError("is a folder, not a file", path)
         if size > max_bytes:
             raise InputError(
-                f"file is {size} bytes, over the limit of {max_bytes} bytes "
-                "(raise it with --max-bytes)",
+                f"file is {size} bytes, over the limit of {max_bytes} bytes (raise it with --max-bytes)",
                 path,
             )
         data = path.read_bytes()
@@ -91,13 +90,12 @@ def parse_svg_bytes(data: bytes, source: str | Path) -> etree._ElementTree:
     if dtd is not None and any(True for _ in dtd.iterentities()):
         name = next(iter(dtd.iterentities())).name
         raise InputError(
-            f"XML entities are not allowed (the DOCTYPE declares entity '{name}'); "
-            "they are never expanded or fetched",
+            f"XML entities are not allowed (the DOCTYPE declares entity '{name}'); they are never expanded or fetched",
             source,
         )
     for node in tree.iter(etree.Entity):
         raise InputError(
-            f"XML entity reference '&{node.name};' is not allowed; entities are never expanded",
+            f"XML entity reference '{node.text}' is not allowed; entities are never expanded",
             source,
             node.sourceline,
         )

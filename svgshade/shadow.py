@@ -17,8 +17,8 @@ A drag from A, in the casting area (in front), to B, in the receiving area:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 import shapely
@@ -103,8 +103,8 @@ def build_shadow(
     what = f"shadow drag ({a[0]:g}, {a[1]:g}) to ({b[0]:g}, {b[1]:g})"
     inkmap = InkMap.of(drawing, layers, invisible_layer)
     try:
-        cast = inkmap.area_at(a, detail_fraction)
-        receive = inkmap.area_at(b, detail_fraction)
+        cast = inkmap.area_at((float(a[0]), float(a[1])), detail_fraction)
+        receive = inkmap.area_at((float(b[0]), float(b[1])), detail_fraction)
     except SeedError as exc:
         raise SeedError(f"{what}: {exc.message}") from None
     if cast.polygon.equals(receive.polygon) or cast.polygon.contains(Point(b)):
@@ -154,9 +154,7 @@ def _close_runs(border: np.ndarray, projected: np.ndarray, inside: np.ndarray, r
             continue
         ring = np.concatenate([border[run], catmull_rom(projected[run])[::-1]])
         polygon = Polygon(ring)
-        if not polygon.is_valid:
-            polygon = shapely.make_valid(polygon, method="structure")
-        pieces.append(polygon)
+        pieces.append(polygon if polygon.is_valid else shapely.make_valid(polygon, method="structure"))
     if not pieces:
         return Polygon()
     clipped = shapely.union_all(pieces).intersection(receive.polygon)

@@ -10,12 +10,13 @@ invisible lines are hidden. Files are written atomically and never over an input
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import math
 import os
 import tempfile
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 from lxml import etree
@@ -31,6 +32,7 @@ from .layers import (
     MARKS_LAYER,
     SHADING_LAYER_ID,
     SHADING_LAYER_LABEL,
+    detach,
     hide,
     is_shading_id,
     layer_label,
@@ -93,6 +95,7 @@ def ring_to_beziers(ring: np.ndarray, decimals: int) -> str:
     arrive = np.where(corner[:, None], u_in, smooth_tangent)  # tangent arriving at vertex i
     c1 = pts + leave * (seg_len / 3.0)[:, None]
     c2 = nxt - np.roll(arrive, -1, axis=0) * (seg_len / 3.0)[:, None]
+
     def xy(p: np.ndarray) -> str:
         return f"{_fmt(p[0], decimals)},{_fmt(p[1], decimals)}"
 
@@ -146,13 +149,13 @@ def output_tree(document: etree._ElementTree, invisible_layer: str = DEFAULT_INV
     tree = copy.deepcopy(document)
     root = tree.getroot()
     for old in [e for e in root.iter(etree.Element) if is_shading_id(e.get("id"))]:
-        old.getparent().remove(old)
+        detach(old)
     for g in list(root.iter(_svg("g"))):
         label = layer_label(g)
         if label is None:
             continue
         if same_label(label, MARKS_LAYER):
-            g.getparent().remove(g)
+            detach(g)
         elif same_label(label, invisible_layer):
             hide(g)
     return tree
@@ -204,9 +207,10 @@ def atomic_write(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (
     and an existing ``path`` is unchanged.
     """
     path = Path(path)
-    for source in inputs:
-        source = Path(source)
-        if path.resolve() == source.resolve() or (path.exists() and source.exists() and os.path.samefile(path, source)):
+    for given in inputs:
+        source = Path(given)
+        same_file = path.exists() and source.exists() and os.path.samefile(path, source)
+        if path.resolve() == source.resolve() or same_file:
             raise InputError("the output would overwrite an input; choose another output file", path)
     parent = path.parent if str(path.parent) else Path(".")
     if not parent.is_dir():
@@ -222,10 +226,8 @@ def atomic_write(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (
         os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:
-        try:
+        with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
-        except FileNotFoundError:
-            pass
         raise
     return path
 

@@ -11,6 +11,7 @@ with tokens that have hurt SVG and YAML readers before.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import random
 import signal
 import sys
@@ -19,29 +20,96 @@ import time
 import traceback
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
+import svgshade
+from svgshade.job import load_job
 
-import svgshade  # noqa: E402
-from svgshade.job import load_job  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
 
 HANG_SECONDS = 20
 
-SVG_SEEDS = sorted((ROOT / "fixtures").rglob("*.svg")) + [ROOT / "svgshade" / "data" / "snowman.svg"]
+SVG_SEEDS = [*sorted((ROOT / "fixtures").rglob("*.svg")), ROOT / "svgshade" / "data" / "snowman.svg"]
 JOB_SEEDS = [ROOT / "svgshade" / "data" / "bounce" / "job.yaml"]
 
 SVG_TOKENS = [
-    b"<g>", b"</g>", b"<g transform=\"scale(0)\">", b" transform=\"matrix(1e300 0 0 1 0 0)\"", b" transform=\"rotate(",
-    b"<!DOCTYPE svg [<!ENTITY x \"yy\">]>", b"&x;", b"&#0;", b"&#xFFFF;", b"NaN", b"1e308", b"-1e400", b"inf", b"0",
-    b"<use href=\"#a\"/>", b" id=\"a\"", b"<path d=\"", b"\"/>", b"M0,0", b" L", b" A 5 5 0 1 1 ", b"Z", b" C1e9,1e9 -1e9,-1e9 ",
-    b"<![CDATA[", b"]]>", b"<?xml version=\"1.0\"?>", b"\x00", b"\xff\xfe", b" style=\"display:none\"", b" stroke-width=\"1e9\"",
-    b" inkscape:groupmode=\"layer\" inkscape:label=\"svgshade\"", b"<circle r=\"0\"/>", b"<style>*{stroke:#000}</style>",
-    b"<image href=\"file:///etc/passwd\"/>", b"<!--", b"-->", b"<svg>", b"</svg>", b"viewBox=\"0 0 0 0\"", b" r=\"-5\"",
+    b"<g>",
+    b"</g>",
+    b'<g transform="scale(0)">',
+    b' transform="matrix(1e300 0 0 1 0 0)"',
+    b' transform="rotate(',
+    b'<!DOCTYPE svg [<!ENTITY x "yy">]>',
+    b"&x;",
+    b"&#0;",
+    b"&#xFFFF;",
+    b"NaN",
+    b"1e308",
+    b"-1e400",
+    b"inf",
+    b"0",
+    b'<use href="#a"/>',
+    b' id="a"',
+    b'<path d="',
+    b'"/>',
+    b"M0,0",
+    b" L",
+    b" A 5 5 0 1 1 ",
+    b"Z",
+    b" C1e9,1e9 -1e9,-1e9 ",
+    b"<![CDATA[",
+    b"]]>",
+    b'<?xml version="1.0"?>',
+    b"\x00",
+    b"\xff\xfe",
+    b' style="display:none"',
+    b' stroke-width="1e9"',
+    b' inkscape:groupmode="layer" inkscape:label="svgshade"',
+    b'<circle r="0"/>',
+    b"<style>*{stroke:#000}</style>",
+    b'<image href="file:///etc/passwd"/>',
+    b"<!--",
+    b"-->",
+    b"<svg>",
+    b"</svg>",
+    b'viewBox="0 0 0 0"',
+    b' r="-5"',
 ]
 YAML_TOKENS = [
-    "frames:", "output:", "light:", "shades:", "- ", "{", "}", "[", "]", ": ", "\n", "  ", "&a", "*a", "!!python/object:os.system",
-    "keyframes:", "frame: 0", "frame: -1", "at: [1]", "at: [nan, 1]", "sun:", "point: [1, 2]", "elevation: 100", "~", "null",
-    "'", '"', "\t", "1e999", "layers:", "concave: maybe", "name:", "seeds:", "drags:", "from:", "to:", "\x00",
+    "frames:",
+    "output:",
+    "light:",
+    "shades:",
+    "- ",
+    "{",
+    "}",
+    "[",
+    "]",
+    ": ",
+    "\n",
+    "  ",
+    "&a",
+    "*a",
+    "!!python/object:os.system",
+    "keyframes:",
+    "frame: 0",
+    "frame: -1",
+    "at: [1]",
+    "at: [nan, 1]",
+    "sun:",
+    "point: [1, 2]",
+    "elevation: 100",
+    "~",
+    "null",
+    "'",
+    '"',
+    "\t",
+    "1e999",
+    "layers:",
+    "concave: maybe",
+    "name:",
+    "seeds:",
+    "drags:",
+    "from:",
+    "to:",
+    "\x00",
 ]
 
 
@@ -63,12 +131,12 @@ def mutate(data: bytes, tokens: list[bytes], rng: random.Random, count: int) -> 
     return bytes(out)
 
 
-class Hang(Exception):
+class HangError(Exception):
     pass
 
 
 def _alarm(signum, frame):
-    raise Hang()
+    raise HangError()
 
 
 def run_case(kind: str, data: bytes, folder: Path) -> str | None:
@@ -83,10 +151,8 @@ def run_case(kind: str, data: bytes, folder: Path) -> str | None:
             x0, y0, x1, y1 = drawing.bounds
             shades = []
             for seed in (((x0 + x1) / 2, (y0 + y1) / 2), (x0 + (x1 - x0) / 3, y0 + (y1 - y0) / 3)):
-                try:
+                with contextlib.suppress(svgshade.InputError):
                     shades.append(svgshade.build_shade(drawing, svgshade.Sun(135, 40), seed))
-                except svgshade.InputError:
-                    pass
             svgshade.write_svg(drawing, shades, folder / "out.svg")
         else:
             path = folder / "job.yaml"
@@ -95,7 +161,7 @@ def run_case(kind: str, data: bytes, folder: Path) -> str | None:
         return None
     except svgshade.InputError:
         return None
-    except Hang:
+    except HangError:
         return f"hang: over {HANG_SECONDS} s"
     except Exception:
         return traceback.format_exc(limit=6)

@@ -7,6 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
+from svgshade.animate import Entry
+from svgshade.engine import Shade
+from svgshade.shadow import Shadow
+
 FIXTURES = Path(__file__).resolve().parent.parent / "fixtures"
 
 SVG_HEAD = (
@@ -32,3 +36,9 @@ def dark_pixels(rgba: np.ndarray, threshold: int = 60) -> np.ndarray:
     """Mask of near-black, opaque pixels (the ink of the test drawings)."""
     rgb = rgba[..., :3].astype(int)
     return (rgb.max(axis=-1) < threshold) & (rgba[..., 3] > 250)
+
+
+def built(entry: Entry) -> Shade | Shadow:
+    """What a job run built for one shade or shadow in one frame (it was not lost)."""
+    assert entry.item is not None, f"{entry.name}: {entry.status}"
+    return entry.item

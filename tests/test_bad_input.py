@@ -2,11 +2,12 @@
 nothing written, nothing clobbered. Run as a table of commands (vpype style)."""
 
 import pytest
+
 from helpers import svg_text
 
 DISC = '<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="4"/>'
 GOOD = svg_text(DISC)
-INPUTS = {
+INPUTS: dict[str, str | bytes] = {
     "malformed.svg": '<svg xmlns="http://www.w3.org/2000/svg">\n  <circle r="5">\n</svg>',
     "html.svg": "<html><body/></html>",
     "empty.svg": "",
@@ -14,7 +15,11 @@ INPUTS = {
     "binary.svg": b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR\x00\x00",
     "entity.svg": '<?xml version="1.0"?>\n<!DOCTYPE svg [<!ENTITY boom "lol">]>\n<svg xmlns="http://www.w3.org/2000/svg">&boom;</svg>',
     "external.svg": '<?xml version="1.0"?>\n<!DOCTYPE svg [<!ENTITY leak SYSTEM "file:///etc/passwd">]>\n<svg xmlns="http://www.w3.org/2000/svg"><text>&leak;</text></svg>',
-    "bomb.svg": '<?xml version="1.0"?>\n<!DOCTYPE svg [<!ENTITY a "aaaaaaaaaa"><!ENTITY b "&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;"><!ENTITY c "&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;">]>\n<svg xmlns="http://www.w3.org/2000/svg"><text>&c;</text></svg>',
+    "bomb.svg": (
+        '<?xml version="1.0"?>\n<!DOCTYPE svg [<!ENTITY a "aaaaaaaaaa">'
+        '<!ENTITY b "&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;"><!ENTITY c "&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;">]>\n'
+        '<svg xmlns="http://www.w3.org/2000/svg"><text>&c;</text></svg>'
+    ),
     "nan.svg": svg_text(DISC + '\n<path d="M NaN,10 L 20,20" stroke="#000"/>'),
     "open.svg": svg_text('<path d="M40,100 A60,60 0 1 1 100,160" fill="none" stroke="#000" stroke-width="2"/>'),
     "good.svg": GOOD,
@@ -22,30 +27,86 @@ INPUTS = {
 
 CASES = [
     # (arguments, exit code, words the one stderr line must hold)
-    (["shade", "malformed.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["malformed.svg:3:", "malformed XML"]),
-    (["shade", "html.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["html.svg:1:", "not an SVG file"]),
+    (
+        ["shade", "malformed.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"],
+        1,
+        ["malformed.svg:3:", "malformed XML"],
+    ),
+    (
+        ["shade", "html.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"],
+        1,
+        ["html.svg:1:", "not an SVG file"],
+    ),
     (["shade", "empty.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["empty.svg", "empty file"]),
     (["shade", "blank.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["blank.svg", "empty file"]),
-    (["shade", "binary.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["binary.svg", "not an SVG file"]),
-    (["shade", "entity.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["entity.svg", "entities are not allowed", "boom"]),
-    (["shade", "external.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["external.svg", "entities are not allowed"]),
-    (["shade", "bomb.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["bomb.svg", "entities are not allowed"]),
-    (["shade", "nan.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["nan.svg:2:", "not a finite number"]),
-    (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "3,3"], 1, ["seed (3, 3)", "not inside a closed area"]),
+    (
+        ["shade", "binary.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"],
+        1,
+        ["binary.svg", "not an SVG file"],
+    ),
+    (
+        ["shade", "entity.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"],
+        1,
+        ["entity.svg", "entities are not allowed", "boom"],
+    ),
+    (
+        ["shade", "external.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"],
+        1,
+        ["external.svg", "entities are not allowed"],
+    ),
+    (
+        ["shade", "bomb.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"],
+        1,
+        ["bomb.svg", "entities are not allowed"],
+    ),
+    (
+        ["shade", "nan.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"],
+        1,
+        ["nan.svg:2:", "not a finite number"],
+    ),
+    (
+        ["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "3,3"],
+        1,
+        ["seed (3, 3)", "not inside a closed area"],
+    ),
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "160,100"], 1, ["seed (160, 100)", "on a line"]),
-    (["shade", "open.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["seed (100, 100)", "not inside a closed area"]),
-    (["shade", "missing.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["missing.svg", "no such file"]),
+    (
+        ["shade", "open.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"],
+        1,
+        ["seed (100, 100)", "not inside a closed area"],
+    ),
+    (
+        ["shade", "missing.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"],
+        1,
+        ["missing.svg", "no such file"],
+    ),
     (["shade", "good.svg", "-o", "good.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["good.svg", "overwrite"]),
     (["shade", "good.svg", "-o", "./sub/../good.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["overwrite"]),
-    (["shade", "good.svg", "-o", "nofolder/out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["nofolder", "folder does not exist"]),
-    (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--layer", "nope"], 1, ["no layer labelled 'nope'"]),
-    (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--max-bytes", "10"], 1, ["over the limit", "--max-bytes"]),
+    (
+        ["shade", "good.svg", "-o", "nofolder/out.svg", "--sun", "0,45", "--seed", "100,100"],
+        1,
+        ["nofolder", "folder does not exist"],
+    ),
+    (
+        ["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--layer", "nope"],
+        1,
+        ["no layer labelled 'nope'"],
+    ),
+    (
+        ["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--max-bytes", "10"],
+        1,
+        ["over the limit", "--max-bytes"],
+    ),
     # usage errors: exit 2
     (["shade", "good.svg", "-o", "out.svg", "--sun", "45", "--seed", "100,100"], 2, ["--sun"]),
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,nan", "--seed", "100,100"], 2, ["--sun"]),
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,120", "--seed", "100,100"], 2, ["elevation"]),
     (["shade", "good.svg", "-o", "out.svg", "--light", "1,2", "--seed", "100,100"], 2, ["--light"]),
-    (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--light", "1,2,3", "--seed", "100,100"], 2, ["exactly one"]),
+    (
+        ["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--light", "1,2,3", "--seed", "100,100"],
+        2,
+        ["exactly one"],
+    ),
     (["shade", "good.svg", "-o", "out.svg", "--seed", "100,100"], 2, ["exactly one"]),
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "a,b"], 2, ["a point"]),
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45"], 1, ["no clicks", "svgshade"]),
@@ -66,17 +127,19 @@ def workdir(tmp_path, monkeypatch):
     return tmp_path
 
 
-@pytest.mark.parametrize("args, code, words", CASES, ids=[" ".join(c[0][:2] + c[0][-2:]) for c in CASES])
+@pytest.mark.parametrize(("args", "code", "words"), CASES, ids=[" ".join(c[0][:2] + c[0][-2:]) for c in CASES])
 def test_bad_input_is_one_clear_line_and_writes_nothing(workdir, run, args, code, words):
     before = {p.name: p.read_bytes() for p in workdir.iterdir() if p.is_file()}
     status, out, err = run(*args)
     assert status == code, err
-    assert "Traceback" not in err and "Traceback" not in out
+    assert "Traceback" not in err
+    assert "Traceback" not in out
     for word in words:
         assert word.lower() in err.lower(), err
     if code == 1:
         lines = err.strip().splitlines()
-        assert len(lines) == 1 and lines[0].startswith("svgshade: error: "), err
+        assert len(lines) == 1, err
+        assert lines[0].startswith("svgshade: error: "), err
     after = {p.name: p.read_bytes() for p in workdir.iterdir() if p.is_file()}
     assert after == before, "something was written or changed"
     assert not any(p.name.endswith(".tmp") for p in workdir.rglob("*"))

@@ -31,34 +31,39 @@ def split_args(line: str) -> list[str]:
 
 
 def test_readme_has_examples():
-    assert len(CONSOLE) >= 3 and readme_blocks("python")
+    assert len(CONSOLE) >= 3
+    assert readme_blocks("python")
 
 
 def test_every_readme_example_runs(tmp_path, monkeypatch, run):
     monkeypatch.chdir(tmp_path)
     for line in CONSOLE:
-        code, out, err = run(*split_args(line))
+        code, _out, err = run(*split_args(line))
         assert code == 0, f"{line}\n{err}"
-    namespace: dict = {}
+    namespace: dict[str, object] = {}
     for block in readme_blocks("python"):
-        exec(compile(block, "README.md", "exec"), namespace)  # noqa: S102 - our own README
+        exec(compile(block, "README.md", "exec"), namespace)
     assert (tmp_path / "out" / "head.svg").exists()
 
 
 def test_shaded_output_keeps_every_original_element_and_adds_one_layer(tmp_path, monkeypatch, run):
     monkeypatch.chdir(tmp_path)
     run("demo", "-o", "out")
-    code, out, _ = run("shade", "out/snowman.svg", "-o", "o.svg", "--sun", "135,35", "--seed", "120,60", "--seed", "150,200")
-    assert code == 0 and "wrote o.svg (2 shades)" in out
+    code, out, _ = run(
+        "shade", "out/snowman.svg", "-o", "o.svg", "--sun", "135,35", "--seed", "120,60", "--seed", "150,200"
+    )
+    assert code == 0
+    assert "wrote o.svg (2 shades)" in out
     source = parse_svg_bytes((tmp_path / "out/snowman.svg").read_bytes(), "in")
     result = parse_svg_bytes((tmp_path / "o.svg").read_bytes(), "out")
     layer = result.getroot()[-1]
     assert layer.get("id") == "svgshade-shading"
-    assert layer.get(f"{{{INKSCAPE}}}label") == "Shading" and layer.get(f"{{{INKSCAPE}}}groupmode") == "layer"
+    assert layer.get(f"{{{INKSCAPE}}}label") == "Shading"
+    assert layer.get(f"{{{INKSCAPE}}}groupmode") == "layer"
     paths = layer.findall("{http://www.w3.org/2000/svg}path")
     assert [p.get("data-name") for p in paths] == ["shade-1", "shade-2"]
     assert all(p.get("class") == "svgshade-shade" for p in paths)
-    assert all(set(re.sub(r"[-\d.,\s]", "", p.get("d"))) <= {"M", "C", "Z"} for p in paths)
+    assert all(set(re.sub(r"[-\d.,\s]", "", p.get("d", ""))) <= {"M", "C", "Z"} for p in paths)
     # Everything else is exactly the input, as canonical XML.
     result.getroot().remove(layer)
     assert etree.tostring(result, method="c14n") == etree.tostring(source, method="c14n")
@@ -66,11 +71,15 @@ def test_shaded_output_keeps_every_original_element_and_adds_one_layer(tmp_path,
 
 def test_a_root_without_the_inkscape_namespace_gets_no_ns0_prefix(tmp_path, run):
     src = tmp_path / "plain.svg"
-    src.write_text('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200"><circle cx="100" cy="100" r="60" fill="none" stroke="#000"/></svg>')
+    src.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200"><circle cx="100" '
+        'cy="100" r="60" fill="none" stroke="#000"/></svg>'
+    )
     code, _, err = run("shade", src, "-o", tmp_path / "o.svg", "--sun", "0,45", "--seed", "100,100")
     assert code == 0, err
     text = (tmp_path / "o.svg").read_text()
-    assert "ns0:" not in text and 'xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"' in text
+    assert "ns0:" not in text
+    assert 'xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"' in text
 
 
 def test_output_matches_the_stored_reference(tmp_path, run):
@@ -94,13 +103,15 @@ def test_version_and_help_from_the_installed_command():
     out = subprocess.run([exe, "--version"], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == f"svgshade {svgshade.__version__}"
     help_text = subprocess.run([exe, "shade", "--help"], capture_output=True, text=True, check=True).stdout
-    assert "--seed" in help_text and "--sun" in help_text
+    assert "--seed" in help_text
+    assert "--sun" in help_text
 
 
 def test_demo_works_from_package_data(tmp_path, run):
     code, out, _ = run("demo", "-o", tmp_path / "d")
     assert code == 0
-    assert (tmp_path / "d" / "snowman-shaded.svg").exists() and "shaded:" in out
+    assert (tmp_path / "d" / "snowman-shaded.svg").exists()
+    assert "shaded:" in out
 
 
 def test_the_readme_job_file_is_a_valid_job(tmp_path, run):
@@ -112,6 +123,7 @@ def test_the_readme_job_file_is_a_valid_job(tmp_path, run):
     job = tmp_path / "d" / "bounce" / "readme-job.yaml"
     job.write_text(block)
     loaded = load_job(job)
-    assert len(loaded.frames) == 12 and loaded.shades[0].name == "ball"
+    assert len(loaded.frames) == 12
+    assert loaded.shades[0].name == "ball"
     code, _, err = run("run", job, "--quiet")
     assert code == 0, err

@@ -1,12 +1,11 @@
 """Concave shades (section 4.3) and self-cast shadows (section 4.4)."""
 
-
 import numpy as np
 import pytest
-from helpers import FIXTURES, eq1_fraction, svg_text
 from shapely.geometry import Point
 
 import svgshade
+from helpers import FIXTURES, eq1_fraction, svg_text
 
 ELLIPSE = '<ellipse cx="100" cy="100" rx="70" ry="45" fill="#ffe" stroke="#000" stroke-width="2"/>'
 DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'
@@ -49,7 +48,10 @@ def test_concave_shade_area_follows_eq3_and_eq4_chord_by_chord(tmp_path, elevati
     assert shade.fraction > k  # accentuated beyond Eq. 3 alone
 
 
-def chin_shadow(tmp_path, drag, light=svgshade.Sun(90, 45)):
+SUN_ABOVE = svgshade.Sun(90, 45)
+
+
+def chin_shadow(tmp_path, drag, light=SUN_ABOVE):
     drawing = drawing_of(tmp_path, CHIN_NECK)
     return drawing, svgshade.build_shadow(drawing, light, (100, 110), (100, 110 + drag))
 
@@ -87,6 +89,7 @@ def test_point_light_shadow_widens_with_distance_from_the_light(tmp_path):
     def depth_at(x):
         hits = [y for y in np.linspace(100, 200, 2001) if geometry.contains(Point(x, y))]
         return max(hits) if hits else 0
+
     assert depth_at(115) > depth_at(85)
 
 
@@ -103,7 +106,7 @@ def test_shadow_on_a_real_drawing(tmp_path):
 
 
 @pytest.mark.parametrize(
-    "start, end, light, message",
+    ("start", "end", "light", "message"),
     [
         ((100, 100), (100, 60), svgshade.Sun(90, 45), "same area"),
         ((5, 5), (100, 150), svgshade.Sun(90, 45), "not inside a closed area"),
@@ -125,18 +128,34 @@ def test_cli_concave_seeds_and_shadows(tmp_path, run):
     src.write_text(svg_text(CHIN_NECK))
     out = tmp_path / "out.svg"
     code, stdout, err = run(
-        "shade", src, "-o", out, "--sun", "90,45", "--seed", "100,60", "--concave-seed", "100,160",
-        "--shadow", "100,110:100,140", "--shadow-color", "#102030", "--shadow-opacity", "0.7",
+        "shade",
+        src,
+        "-o",
+        out,
+        "--sun",
+        "90,45",
+        "--seed",
+        "100,60",
+        "--concave-seed",
+        "100,160",
+        "--shadow",
+        "100,110:100,140",
+        "--shadow-color",
+        "#102030",
+        "--shadow-opacity",
+        "0.7",
     )
     assert code == 0, err
     assert "2 shades, 1 shadow" in stdout
     text = out.read_text()
-    assert 'class="svgshade-shade" data-name="shade-1"' in text and 'data-name="shade-2"' in text
-    assert 'class="svgshade-shadow" data-name="shadow-1"' in text and "fill:#102030;fill-opacity:0.7" in text
+    assert 'class="svgshade-shade" data-name="shade-1"' in text
+    assert 'data-name="shade-2"' in text
+    assert 'class="svgshade-shadow" data-name="shadow-1"' in text
+    assert "fill:#102030;fill-opacity:0.7" in text
 
 
 @pytest.mark.parametrize(
-    "args, code, words",
+    ("args", "code", "words"),
     [
         (["--shadow", "100,110-100,140"], 2, ["X1,Y1:X2,Y2"]),
         (["--shadow", "100,110:100"], 2, ["a point"]),

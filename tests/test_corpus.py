@@ -7,9 +7,9 @@ clicked area, on the side away from the light.
 
 import numpy as np
 import pytest
-from helpers import FIXTURES
 
 import svgshade
+from helpers import FIXTURES
 
 MAIN_AREAS = {
     "openmoji/1F600.svg": [(36, 20)],  # face (the mouth and eyes are details)

@@ -14,7 +14,8 @@ FRAMES = 30
 
 def ball_frame(f: int) -> str:
     balls = "".join(
-        f'<ellipse cx="{80 + 160 * b + 2 * f}" cy="{150 + f}" rx="50" ry="{50 - 0.1 * f}" fill="#e85d4a" stroke="#222" stroke-width="3"/>'
+        f'<ellipse cx="{80 + 160 * b + 2 * f}" cy="{150 + f}" rx="50" ry="{50 - 0.1 * f}" '
+        f'fill="#e85d4a" stroke="#222" stroke-width="3"/>'
         for b in range(4)
     )
     return f'<svg xmlns="http://www.w3.org/2000/svg" width="900" height="300" viewBox="0 0 900 300">{balls}</svg>'
@@ -27,7 +28,9 @@ def job(tmp_path):
         (tmp_path / "frames" / f"f_{f:02d}.svg").write_text(ball_frame(f))
     shades = "".join(f"  - {{name: b{b}, seeds: [{{frame: 1, at: [{82 + 160 * b}, 151]}}]}}\n" for b in range(4))
     path = tmp_path / "job.yaml"
-    path.write_text(f"frames: frames/f_*.svg\noutput: out\nlight: {{sun: {{azimuth: 135, elevation: 45}}}}\nshades:\n{shades}")
+    path.write_text(
+        f"frames: frames/f_*.svg\noutput: out\nlight: {{sun: {{azimuth: 135, elevation: 45}}}}\nshades:\n{shades}"
+    )
     return path
 
 
@@ -43,7 +46,7 @@ def check_outputs(out: Path) -> int:
     return len(frames)
 
 
-@pytest.mark.parametrize("sig, code", [(signal.SIGTERM, 143), (signal.SIGINT, 130)], ids=["sigterm", "ctrl-c"])
+@pytest.mark.parametrize(("sig", "code"), [(signal.SIGTERM, 143), (signal.SIGINT, 130)], ids=["sigterm", "ctrl-c"])
 def test_an_interrupted_run_leaves_outputs_complete_or_absent(job, sig, code):
     exe = Path(sys.executable).with_name("svgshade")
     # Quick runs to time a whole run, then interrupts spread over it.
@@ -80,6 +83,7 @@ def test_a_failed_rerun_keeps_the_earlier_outputs(job):
     out = job.parent / "out"
     before = {p.name: p.read_bytes() for p in out.iterdir()}
     (job.parent / "frames" / "f_07.svg").write_text("<svg")  # one frame now unreadable
-    result = subprocess.run([exe, "run", job, "--quiet"], capture_output=True)
-    assert result.returncode == 1 and b"f_07.svg" in result.stderr
+    result = subprocess.run([exe, "run", job, "--quiet"], capture_output=True, check=False)
+    assert result.returncode == 1
+    assert b"f_07.svg" in result.stderr
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before

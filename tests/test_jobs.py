@@ -6,10 +6,10 @@ import shutil
 from pathlib import Path
 
 import pytest
-from helpers import FIXTURES, eq1_fraction
 from lxml import etree
 
 import svgshade
+from helpers import FIXTURES, built, eq1_fraction
 from svgshade.animate import run_job
 from svgshade.job import LightTrack, load_job
 
@@ -19,7 +19,11 @@ BUNDLED_BOUNCE = Path(svgshade.__file__).parent / "data" / "bounce"
 def ball_svg(cx, cy, rx, ry):
     return (
         '<svg xmlns="http://www.w3.org/2000/svg" width="200" height="260" viewBox="0 0 200 260">'
-        + (f'<ellipse cx="{cx}" cy="{cy}" rx="{rx}" ry="{ry}" fill="#e85d4a" stroke="#222" stroke-width="2.5"/>' if rx else "")
+        + (
+            f'<ellipse cx="{cx}" cy="{cy}" rx="{rx}" ry="{ry}" fill="#e85d4a" stroke="#222" stroke-width="2.5"/>'
+            if rx
+            else ""
+        )
         + '<path d="M20,250 H180" stroke="#222" stroke-width="2"/></svg>'
     )
 
@@ -36,21 +40,25 @@ def test_bouncing_ball_every_frame_matches_eq1(tmp_path):
     shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
     job = load_job(tmp_path / "bounce" / "job.yaml")
     result = run_job(job)
-    assert len(result.frames) == 12 and not result.lost
+    assert len(result.frames) == 12
+    assert not result.lost
     statuses = [f.shades[0].status for f in result.frames]
     assert statuses == ["seeded"] + ["propagated"] * 11
     for frame in result.frames:
         ellipse = etree.parse(str(frame.frame.source)).getroot()[0]
-        rx, ry = float(ellipse.get("rx")), float(ellipse.get("ry"))
+        rx, ry = float(ellipse.get("rx", "")), float(ellipse.get("ry", ""))
         elevation = 60 + (20 - 60) * (frame.frame.number - 1) / 11
-        shade = frame.shades[0].item
+        shade = built(frame.shades[0])
         inner = math.pi * (rx - 1.25) * (ry - 1.25)  # inside the 2.5-wide stroke
         assert shade.geometry.area / inner == pytest.approx(eq1_fraction(elevation), rel=0.04), frame.frame.number
     report = json.loads(result.report.read_text())
     assert [f["frame"] for f in report["frames"]] == list(range(1, 13))
     row = report["frames"][3]["shades"][0]
-    assert row["name"] == "ball" and row["status"] == "propagated" and len(row["seed"]) == 2
-    assert 0 <= row["similarity"] and row["points"] > 10
+    assert row["name"] == "ball"
+    assert row["status"] == "propagated"
+    assert len(row["seed"]) == 2
+    assert row["similarity"] >= 0
+    assert row["points"] > 10
     assert report["frames"][0]["output"] == "out/ball_01.svg"
 
 
@@ -62,9 +70,9 @@ def test_propagated_seeds_pasted_back_give_the_same_shades(tmp_path):
     pinned = (tmp_path / "bounce" / "job.yaml").read_text().split("    seeds:")[0] + "    seeds:\n" + seeds + "\n"
     pinned = pinned.replace("output: out", "output: pinned")
     again = run_job(load_job(write_job(tmp_path / "bounce", pinned)))
-    for a, b in zip(first.frames, again.frames):
+    for a, b in zip(first.frames, again.frames, strict=True):
         assert b.shades[0].status == "seeded"
-        assert a.shades[0].item.geometry.symmetric_difference(b.shades[0].item.geometry).area < 1e-6
+        assert built(a.shades[0]).geometry.symmetric_difference(built(b.shades[0]).geometry).area < 1e-6
 
 
 def test_an_object_that_vanishes_is_lost_then_restarted(tmp_path, run):
@@ -78,16 +86,28 @@ def test_an_object_that_vanishes_is_lost_then_restarted(tmp_path, run):
         "frames: frames/f_*.svg\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
         "shades:\n  - name: ball\n    seeds: [{frame: 1, at: [100, 70]}, {frame: 7, at: [100, 116]}]\n",
     )
-    code, out, err = run("run", job)
+    code, _out, err = run("run", job)
     assert code == 0, err
-    assert "shade 'ball', frame 4" in err and "lost" in err and "Traceback" not in err
+    assert "shade 'ball', frame 4" in err
+    assert "lost" in err
+    assert "Traceback" not in err
     rows = json.loads((tmp_path / "out" / "report.json").read_text())["frames"]
-    assert [r["shades"][0]["status"] for r in rows] == ["seeded", "propagated", "propagated", "lost", "lost", "lost", "seeded", "propagated"]
+    assert [r["shades"][0]["status"] for r in rows] == [
+        "seeded",
+        "propagated",
+        "propagated",
+        "lost",
+        "lost",
+        "lost",
+        "seeded",
+        "propagated",
+    ]
     assert 'class="svgshade-shade"' not in (tmp_path / "out" / "f_5.svg").read_text()
     code, _, err = run("run", job, "--strict")
     assert code == 3
     code, _, err = run("run", job, "--quiet")
-    assert code == 0 and err == ""
+    assert code == 0
+    assert err == ""
 
 
 def test_kenney_walk_cycle_from_one_click(tmp_path):
@@ -103,19 +123,21 @@ def test_kenney_walk_cycle_from_one_click(tmp_path):
         "  - {name: helmet, seeds: [{frame: 1, at: [48, 65]}]}\n"
         "  - {name: leg, seeds: [{frame: 1, at: [80, 110]}]}\n",
     )
-    lost = []
+    lost: list[str] = []
     result = run_job(load_job(job), warn=lost.append)
     by_name = {name: [f.shades[i].status for f in result.frames] for i, name in enumerate(["head", "helmet", "leg"])}
     assert by_name["head"] == ["seeded", "propagated", "propagated", "propagated"]
     assert by_name["helmet"] == ["seeded", "propagated", "propagated", "propagated"]
-    assert by_name["leg"][1] == "lost" and any("'leg', frame 2" in m for m in lost)
+    assert by_name["leg"][1] == "lost"
+    assert any("'leg', frame 2" in m for m in lost)
     for frame in result.frames:
-        head = frame.shades[0].item
+        head = built(frame.shades[0])
         assert head.geometry.area > 0.05 * head.area.polygon.area
         assert head.geometry.difference(head.area.polygon).area < 1e-9
 
 
-LAYERED = """<svg xmlns="http://www.w3.org/2000/svg" xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="200" height="200" viewBox="0 0 200 200">
+LAYERED = """<svg xmlns="http://www.w3.org/2000/svg" xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"
+  width="200" height="200" viewBox="0 0 200 200">
   <g inkscape:groupmode="layer" inkscape:label="anim">
     {frames}
   </g>
@@ -127,7 +149,8 @@ def layered_file(tmp_path, count=5, hidden=(2, 3, 4, 5)):
     for f in range(1, count + 1):
         style = ' style="display:none"' if f in hidden else ""
         marks = (
-            '<g inkscape:groupmode="layer" inkscape:label="svgshade"><circle id="ball" cx="100" cy="80" r="3" fill="#f0f"/></g>'
+            '<g inkscape:groupmode="layer" inkscape:label="svgshade"><circle id="ball" cx="100" '
+            'cy="80" r="3" fill="#f0f"/></g>'
             if f == 1
             else ""
         )
@@ -143,7 +166,7 @@ def layered_file(tmp_path, count=5, hidden=(2, 3, 4, 5)):
 def test_layer_frames_with_clicks_drawn_in_an_svgshade_layer(tmp_path, run):
     layered_file(tmp_path)
     job = write_job(tmp_path, "frames: {layers: anim.svg}\noutput: out\nlight: {sun: {azimuth: 0, elevation: 45}}\n")
-    code, out, err = run("run", job)
+    code, _out, err = run("run", job)
     assert code == 0, err
     result = (tmp_path / "out" / "anim.svg").read_text()
     tree = etree.fromstring(result.encode())
@@ -151,10 +174,12 @@ def test_layer_frames_with_clicks_drawn_in_an_svgshade_layer(tmp_path, run):
     for f in range(1, 6):
         layer = tree.xpath(f"//svg:g[@id='frame{f}']", namespaces=ns)[0]
         shading = layer.xpath("svg:g[@inkscape:label='Shading']", namespaces=ns)
-        assert len(shading) == 1 and shading[0].get("id") == f"svgshade-shading-{f}"
+        assert len(shading) == 1
+        assert shading[0].get("id") == f"svgshade-shading-{f}"
         (path,) = shading[0].xpath("svg:path", namespaces=ns)
-        assert path.get("class") == "svgshade-shade" and path.get("data-name") == "ball"
-    assert "inkscape:label=\"svgshade\"" not in result  # the clicks layer is dropped
+        assert path.get("class") == "svgshade-shade"
+        assert path.get("data-name") == "ball"
+    assert 'inkscape:label="svgshade"' not in result  # the clicks layer is dropped
     assert tree.xpath("//svg:g[@id='frame3']", namespaces=ns)[0].get("style") == "display:none"  # hidden stays hidden
     rows = json.loads((tmp_path / "out" / "report.json").read_text())["frames"]
     assert [r["shades"][0]["status"] for r in rows] == ["seeded"] + ["propagated"] * 4
@@ -164,14 +189,17 @@ def test_layer_frames_with_clicks_drawn_in_an_svgshade_layer(tmp_path, run):
 def test_shade_command_takes_clicks_from_the_drawing(tmp_path, run):
     src = tmp_path / "d.svg"
     src.write_text(
-        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" viewBox="0 0 200 200">'
+        '<svg xmlns="http://www.w3.org/2000/svg" '
+        'xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" viewBox="0 0 200 200">'
         '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'
-        '<g inkscape:groupmode="layer" inkscape:label="svgshade"><circle inkscape:label="belly" cx="100" cy="100" r="2"/></g></svg>'
+        '<g inkscape:groupmode="layer" inkscape:label="svgshade"><circle inkscape:label="belly" '
+        'cx="100" cy="100" r="2"/></g></svg>'
     )
-    code, out, err = run("shade", src, "-o", tmp_path / "o.svg", "--sun", "0,40")
+    code, _out, err = run("shade", src, "-o", tmp_path / "o.svg", "--sun", "0,40")
     assert code == 0, err
     text = (tmp_path / "o.svg").read_text()
-    assert 'data-name="belly"' in text and 'inkscape:label="svgshade"' not in text
+    assert 'data-name="belly"' in text
+    assert 'inkscape:label="svgshade"' not in text
 
 
 def test_light_keyframes_interpolate_and_hold():
@@ -204,26 +232,41 @@ shades:
 """
 
 JOB_ERRORS = [
-    (GOOD_JOB.replace("      - {frame: 1, at: [100, 75]}", "      - {frame: 1, at: [100]}"), ["job.yaml:10: shades[0].seeds[0].at: expected two numbers"]),
+    (
+        GOOD_JOB.replace("      - {frame: 1, at: [100, 75]}", "      - {frame: 1, at: [100]}"),
+        ["job.yaml:10: shades[0].seeds[0].at: expected two numbers"],
+    ),
     (GOOD_JOB + "    colour: red\n", ["job.yaml:11: shades[0].colour: unknown key"]),
     (GOOD_JOB + "speed: 3\n", ["job.yaml:11: speed: unknown key"]),
     (GOOD_JOB.replace("elevation: 60}", "elevation: high}"), ["job.yaml:5: light.keyframes[0].sun.elevation:"]),
     (GOOD_JOB.replace("frames/ball_*.svg", "nothing/*.svg"), ["job.yaml:1: frames: no files match 'nothing/*.svg'"]),
-    (GOOD_JOB.replace("frames/ball_*.svg", "[frames/ball_01.svg, frames/missing.svg]"), ["job.yaml:1: frames: no such file 'frames/missing.svg'"]),
-    (GOOD_JOB.replace("{frame: 1, at: [100, 75]}", "{frame: 40, at: [100, 75]}"), ["job.yaml:10: shades 'ball': a click for frame 40, but there are 12 frames"]),
-    (GOOD_JOB.replace("{frame: 1, at: [100, 75]}", "{frame: 1, at: [5, 5]}"), ["job.yaml:10: shade 'ball', frame 1", "not inside a closed area"]),
+    (
+        GOOD_JOB.replace("frames/ball_*.svg", "[frames/ball_01.svg, frames/missing.svg]"),
+        ["job.yaml:1: frames: no such file 'frames/missing.svg'"],
+    ),
+    (
+        GOOD_JOB.replace("{frame: 1, at: [100, 75]}", "{frame: 40, at: [100, 75]}"),
+        ["job.yaml:10: shades 'ball': a click for frame 40, but there are 12 frames"],
+    ),
+    (
+        GOOD_JOB.replace("{frame: 1, at: [100, 75]}", "{frame: 1, at: [5, 5]}"),
+        ["job.yaml:10: shade 'ball', frame 1", "not inside a closed area"],
+    ),
     (GOOD_JOB.replace("light:", "lamp:"), ["job.yaml:3: lamp: unknown key", "job.yaml:1: light: Field required"]),
     (GOOD_JOB.replace("  - name: ball", "  - name: [ball"), ["job.yaml:", "malformed YAML"]),
     ("- just\n- a list\n", ["job.yaml:1: a job is a mapping"]),
-    (GOOD_JOB.replace("opacity", "x") + "    opacity: 2\n", ["job.yaml:11: shades[0].opacity: Input should be less than or equal to 1"]),
+    (
+        GOOD_JOB.replace("opacity", "x") + "    opacity: 2\n",
+        ["job.yaml:11: shades[0].opacity: Input should be less than or equal to 1"],
+    ),
 ]
 
 
-@pytest.mark.parametrize("text, words", JOB_ERRORS, ids=[str(i) for i in range(len(JOB_ERRORS))])
+@pytest.mark.parametrize(("text", "words"), JOB_ERRORS, ids=[str(i) for i in range(len(JOB_ERRORS))])
 def test_job_errors_name_file_line_and_key_and_write_nothing(tmp_path, run, text, words):
     shutil.copytree(BUNDLED_BOUNCE / "frames", tmp_path / "frames")
     job = write_job(tmp_path, text)
-    code, out, err = run("run", job)
+    code, _out, err = run("run", job)
     assert code == 1, err
     assert "Traceback" not in err
     for word in words:
@@ -236,14 +279,17 @@ def test_an_unreadable_frame_stops_the_run_before_anything_is_written(tmp_path, 
     shutil.copytree(BUNDLED_BOUNCE / "frames", tmp_path / "frames")
     (tmp_path / "frames" / "ball_07.svg").write_text("<svg><broken")
     code, _, err = run("run", write_job(tmp_path, GOOD_JOB))
-    assert code == 1 and "ball_07.svg:1:" in err and "malformed XML" in err
+    assert code == 1
+    assert "ball_07.svg:1:" in err
+    assert "malformed XML" in err
     assert not (tmp_path / "out").exists()
 
 
 def test_output_folder_equal_to_input_folder_is_refused(tmp_path, run):
     shutil.copytree(BUNDLED_BOUNCE / "frames", tmp_path / "frames")
     code, _, err = run("run", write_job(tmp_path, GOOD_JOB.replace("output: out", "output: frames")))
-    assert code == 1 and "overwrite" in err
+    assert code == 1
+    assert "overwrite" in err
 
 
 def test_progress_bar_on_a_terminal_only(tmp_path):
@@ -256,7 +302,12 @@ def test_progress_bar_on_a_terminal_only(tmp_path):
     shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
     exe = Path(sys.executable).with_name("svgshade")
     main, child = pty.openpty()
-    proc = subprocess.Popen([exe, "run", tmp_path / "bounce" / "job.yaml"], stdout=subprocess.PIPE, stderr=child, env={**os.environ, "COLUMNS": "100"})
+    proc = subprocess.Popen(
+        [exe, "run", tmp_path / "bounce" / "job.yaml"],
+        stdout=subprocess.PIPE,
+        stderr=child,
+        env={**os.environ, "COLUMNS": "100"},
+    )
     os.close(child)
     seen = b""
     while True:
@@ -270,6 +321,7 @@ def test_progress_bar_on_a_terminal_only(tmp_path):
     proc.wait(timeout=60)
     os.close(main)
     assert proc.returncode == 0
-    assert b"shading" in seen and b"frames" in seen
+    assert b"shading" in seen
+    assert b"frames" in seen
     piped = subprocess.run([exe, "run", tmp_path / "bounce" / "job.yaml"], capture_output=True, check=True)
     assert b"shading" not in piped.stderr

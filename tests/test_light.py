@@ -9,7 +9,7 @@ from svgshade import InputError, PointLight, Sun
 
 
 @pytest.mark.parametrize(
-    "azimuth, travel",
+    ("azimuth", "travel"),
     [(0, (-1, 0)), (90, (0, 1)), (180, (1, 0)), (270, (0, -1))],
 )
 def test_sun_azimuth_names_where_the_light_comes_from(azimuth, travel):
@@ -17,7 +17,9 @@ def test_sun_azimuth_names_where_the_light_comes_from(azimuth, travel):
     assert np.allclose(Sun(azimuth, 30).direction, travel, atol=1e-12)
 
 
-@pytest.mark.parametrize("elevation, theta", [(90, 0.0), (0, math.pi / 2), (45, math.pi / 4), (-30, 2 * math.pi / 3)])
+@pytest.mark.parametrize(
+    ("elevation", "theta"), [(90, 0.0), (0, math.pi / 2), (45, math.pi / 4), (-30, 2 * math.pi / 3)]
+)
 def test_sun_elevation_is_the_complement_of_inclination(elevation, theta):
     assert Sun(0, elevation).theta == pytest.approx(theta)
 
@@ -36,7 +38,9 @@ def test_point_light_behind_the_drawing_inclines_past_ninety_degrees():
     assert theta[0] == pytest.approx(3 * math.pi / 4)
 
 
-@pytest.mark.parametrize("make", [lambda: Sun(float("nan"), 10), lambda: Sun(0, 95), lambda: PointLight(0, float("inf"), 1)])
+@pytest.mark.parametrize(
+    "make", [lambda: Sun(float("nan"), 10), lambda: Sun(0, 95), lambda: PointLight(0, float("inf"), 1)]
+)
 def test_bad_lights_are_input_errors(make):
     with pytest.raises(InputError):
         make()

@@ -19,4 +19,5 @@ def test_the_wheel_holds_the_package_data(tmp_path):
     assert "svgshade/data/snowman.svg" in names
     assert "svgshade/data/bounce/job.yaml" in names
     assert {f"svgshade/data/bounce/frames/ball_{i:02d}.svg" for i in range(1, 13)} <= names
-    assert "svgshade_cli/main.py" in names and not any(n.startswith("cli/") for n in names)
+    assert "svgshade_cli/main.py" in names
+    assert not any(n.startswith("cli/") for n in names)

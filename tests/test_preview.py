@@ -6,16 +6,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from helpers import eq1_fraction
 from PIL import Image
 
 import svgshade
+from helpers import eq1_fraction
 from svgshade.preview import LOST_COLOUR, contact_sheet, light_sphere
 
 BUNDLED_BOUNCE = Path(svgshade.__file__).parent / "data" / "bounce"
 
 
-@pytest.mark.parametrize("azimuth, elevation", [(0, 30), (135, 45), (250, 60), (90, 15)])
+@pytest.mark.parametrize(("azimuth", "elevation"), [(0, 30), (135, 45), (250, 60), (90, 15)])
 def test_the_sphere_shade_obeys_eq1(azimuth, elevation):
     sphere = light_sphere(svgshade.Sun(azimuth, elevation))
     assert sphere.shade.fraction == pytest.approx(eq1_fraction(elevation), rel=0.02)
@@ -30,17 +30,24 @@ def test_a_point_light_sphere_sits_where_asked():
 
 def test_preview_light_row_and_sizes(tmp_path, run):
     out = tmp_path / "row.png"
-    code, stdout, err = run("preview-light", "--sun", "135,40", "--sun", "0,20", "--light", "200,-100,150", "-o", out, "--size", "100")
-    assert code == 0, err and "3 spheres" in stdout
+    code, stdout, err = run(
+        "preview-light", "--sun", "135,40", "--sun", "0,20", "--light", "200,-100,150", "-o", out, "--size", "100"
+    )
+    assert code == 0, err
+    assert "3 spheres" in stdout
     image = Image.open(out)
-    assert image.size[0] == 300 and image.size[1] == 100
+    assert image.size[0] == 300
+    assert image.size[1] == 100
     code, _, _ = run("preview-light", "--sun", "135,40", "-o", tmp_path / "one.svg")
-    assert code == 0 and svgshade.read_svg(tmp_path / "one.svg").shapes
+    assert code == 0
+    assert svgshade.read_svg(tmp_path / "one.svg").shapes
 
 
 def test_preview_light_along_a_jobs_keyframes(tmp_path, run):
     shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
-    code, stdout, err = run("preview-light", "--job", tmp_path / "bounce" / "job.yaml", "-o", tmp_path / "strip.png", "--size", "40")
+    code, _stdout, err = run(
+        "preview-light", "--job", tmp_path / "bounce" / "job.yaml", "-o", tmp_path / "strip.png", "--size", "40"
+    )
     assert code == 0, err
     assert Image.open(tmp_path / "strip.png").size == (40 * 12, 40)
 
@@ -49,20 +56,36 @@ def test_render_pngs_gif_and_sheet(tmp_path, run):
     shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
     code, stdout, err = run("run", tmp_path / "bounce" / "job.yaml", "--preview")
     assert code == 0, err
+    assert "preview:" in stdout
     out = tmp_path / "bounce" / "out"
-    assert (out / "contact-sheet.png").exists() and Image.open(out / "preview.gif").n_frames == 12
+    assert (out / "contact-sheet.png").exists()
+    assert Image.open(out / "preview.gif").n_frames == 12
     frames = sorted(out.glob("ball_*.svg"))
-    code, stdout, err = run(
-        "render", *frames, "--png", "-o", tmp_path / "pngs", "--gif", tmp_path / "a.gif", "--sheet", tmp_path / "s.png",
-        "--width", "150", "--fps", "8",
+    code, _stdout, err = run(
+        "render",
+        *frames,
+        "--png",
+        "-o",
+        tmp_path / "pngs",
+        "--gif",
+        tmp_path / "a.gif",
+        "--sheet",
+        tmp_path / "s.png",
+        "--width",
+        "150",
+        "--fps",
+        "8",
     )
     assert code == 0, err
     pngs = sorted((tmp_path / "pngs").glob("*.png"))
-    assert len(pngs) == 12 and all(Image.open(p).size == (150, 195) for p in pngs)
+    assert len(pngs) == 12
+    assert all(Image.open(p).size == (150, 195) for p in pngs)
     gif = Image.open(tmp_path / "a.gif")
-    assert gif.n_frames == 12 and abs(gif.info["duration"] - 125) <= 10  # GIF keeps centiseconds
+    assert gif.n_frames == 12
+    assert abs(gif.info["duration"] - 125) <= 10
     code, _, _ = run("render", *frames[:3], "--gif", tmp_path / "a.png")
-    assert code == 0 and Image.open(tmp_path / "a.png").n_frames == 3  # APNG
+    assert code == 0
+    assert Image.open(tmp_path / "a.png").n_frames == 3
 
 
 def _red_in(sheet: np.ndarray, box) -> bool:
@@ -92,11 +115,12 @@ def test_render_reads_lost_frames_from_the_report(tmp_path, run):
     assert code == 0, err
     sheet = np.asarray(Image.open(tmp_path / "s.png").convert("RGB"))
     third = sheet.shape[1] // 3
-    assert _red_in(sheet, (third, 0, 2 * third, sheet.shape[0])) and not _red_in(sheet, (0, 0, third, sheet.shape[0]))
+    assert _red_in(sheet, (third, 0, 2 * third, sheet.shape[0]))
+    assert not _red_in(sheet, (0, 0, third, sheet.shape[0]))
 
 
 @pytest.mark.parametrize(
-    "args, code, words",
+    ("args", "code", "words"),
     [
         (["preview-light", "--sun", "0,30", "-o", "sphere.jpg"], 1, ["sphere.jpg", ".svg or .png"]),
         (["preview-light", "--sun", "0,30", "-o", "nofolder/s.png"], 1, ["folder does not exist"]),
@@ -111,11 +135,14 @@ def test_render_reads_lost_frames_from_the_report(tmp_path, run):
 )
 def test_bad_preview_and_render_input(tmp_path, monkeypatch, run, args, code, words):
     monkeypatch.chdir(tmp_path)
-    (tmp_path / "good.svg").write_text('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10"><circle r="3" cx="5" cy="5"/></svg>')
+    (tmp_path / "good.svg").write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10"><circle r="3" cx="5" cy="5"/></svg>'
+    )
     (tmp_path / "bad.svg").write_text("<svg")
     status, _, err = run(*args)
     assert status == code, err
-    assert "Traceback" not in err and all(w in err for w in words), err
+    assert "Traceback" not in err
+    assert all(w in err for w in words), err
     if code == 1:
         assert len(err.strip().splitlines()) == 1
     assert not any(p.suffix in (".png", ".gif", ".jpg", ".bmp") for p in tmp_path.rglob("*"))

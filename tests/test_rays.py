@@ -5,8 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from svgshade.rays import Walls
-from svgshade.rays import ChordIndex, StepGrid
+from svgshade.rays import ChordIndex, StepGrid, WallPlace, Walls
 
 
 def ring(n=72, r=60.0, c=(100.0, 100.0), wobble=0.0):
@@ -24,7 +23,11 @@ def test_chord_index_matches_the_numpy_cast(kind):
     rng = np.random.default_rng(7)
     foot = np.array([140.0, 60.0])
     d = np.array([math.cos(1.1), math.sin(1.1)])
-    index = ChordIndex(WALLS.start, WALLS.edge, direction=d) if kind == "sun" else ChordIndex(WALLS.start, WALLS.edge, foot=foot)
+    index = (
+        ChordIndex(WALLS.start, WALLS.edge, direction=d)
+        if kind == "sun"
+        else ChordIndex(WALLS.start, WALLS.edge, foot=(float(foot[0]), float(foot[1])))
+    )
     for p in rng.uniform(20, 180, (3000, 2)):
         if kind == "point":
             v = p - foot
@@ -44,17 +47,21 @@ def test_lines_through_vertices_still_hit():
     walls = Walls.from_rings([square])
     d = np.array([1.0, 1.0]) / math.sqrt(2)
     index = ChordIndex(walls.start, walls.edge, direction=d)
-    assert index.chord(5.0, 5.0, *d)[:2] == pytest.approx((5 * math.sqrt(2), 5 * math.sqrt(2)))
+    hit = index.chord(5.0, 5.0, *d)
+    assert hit is not None
+    assert (hit.far, hit.near) == pytest.approx((5 * math.sqrt(2), 5 * math.sqrt(2)))
     radial = ChordIndex(walls.start, walls.edge, foot=(-5.0, -5.0))
-    assert radial.chord(5.0, 5.0, *d)[:2] == pytest.approx((5 * math.sqrt(2), 5 * math.sqrt(2)))
+    hit = radial.chord(5.0, 5.0, *d)
+    assert hit is not None
+    assert (hit.far, hit.near) == pytest.approx((5 * math.sqrt(2), 5 * math.sqrt(2)))
 
 
 def test_wall_distance_goes_the_short_way_round():
     square = np.array([[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]], dtype=float)
     walls = Walls.from_rings([square, square + 20])
-    assert walls.wall_distance((0, 0.5), (1, 0.5)) == pytest.approx(10)  # around the corner
-    assert walls.wall_distance((0, 0.1), (3, 0.9)) == pytest.approx(2)  # across the ring's seam
-    assert walls.wall_distance((0, 0.5), (4, 0.5)) == math.inf  # another ring
+    assert walls.wall_distance(WallPlace(0, 0.5), WallPlace(1, 0.5)) == pytest.approx(10)  # around the corner
+    assert walls.wall_distance(WallPlace(0, 0.1), WallPlace(3, 0.9)) == pytest.approx(2)  # across the ring's seam
+    assert walls.wall_distance(WallPlace(0, 0.5), WallPlace(4, 0.5)) == math.inf  # another ring
 
 
 def test_step_grid_matches_the_numpy_test():

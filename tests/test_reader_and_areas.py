@@ -4,12 +4,12 @@ import math
 
 import numpy as np
 import pytest
-from helpers import eq1_fraction
 from shapely.geometry import Point
 
 import svgshade
-from svgshade.errors import SeedError
+from helpers import eq1_fraction
 from svgshade.areas import InkMap
+from svgshade.errors import SeedError
 
 SUN = svgshade.Sun(135, 40)
 
@@ -18,8 +18,10 @@ def test_every_shape_kind_is_read_in_user_units(write_svg_file):
     path = write_svg_file(
         '<path d="M10,10 L40,10 L40,40 Z"/><rect x="50" y="10" width="30" height="20"/>'
         '<circle cx="100" cy="20" r="10"/><ellipse cx="130" cy="20" rx="10" ry="5"/>'
-        '<line x1="0" y1="60" x2="50" y2="60" stroke="#000"/><polyline points="0,70 20,80 40,70" stroke="#000" fill="none"/>'
-        '<polygon points="60,60 80,60 70,80"/><defs><rect id="r" width="5" height="5"/></defs><use xlink:href="#r" x="150" y="150"/>',
+        '<line x1="0" y1="60" x2="50" y2="60" stroke="#000"/><polyline points="0,70 20,80 '
+        '40,70" stroke="#000" fill="none"/>'
+        '<polygon points="60,60 80,60 70,80"/><defs><rect id="r" width="5" '
+        'height="5"/></defs><use xlink:href="#r" x="150" y="150"/>',
         viewbox="0 0 100 100",
         size='width="100mm" height="100mm"',
     )
@@ -64,7 +66,9 @@ def test_a_gap_in_the_outline_is_an_open_area(write_svg_file):
 
 def test_filled_outlines_bound_areas_without_strokes(write_svg_file):
     # Kenney style: a dark silhouette under a lighter shape; no strokes at all.
-    path = write_svg_file('<circle cx="100" cy="100" r="66" fill="#333"/><circle cx="100" cy="100" r="60" fill="#fc9"/>')
+    path = write_svg_file(
+        '<circle cx="100" cy="100" r="66" fill="#333"/><circle cx="100" cy="100" r="60" fill="#fc9"/>'
+    )
     shade = svgshade.build_shade(svgshade.read_svg(path), SUN, (100, 100))
     assert shade.area.polygon.area == pytest.approx(math.pi * 60**2, rel=5e-3)
     assert shade.fraction == pytest.approx(eq1_fraction(40), rel=0.02)
@@ -88,7 +92,7 @@ def test_hidden_elements_and_layers_do_not_bound(write_svg_file):
     assert shade.area.polygon.area == pytest.approx(math.pi * 59**2, rel=5e-3)
 
 
-@pytest.mark.parametrize("label, option", [("invisible", None), ("INVISIBLE", None), ("helpers", "helpers")])
+@pytest.mark.parametrize(("label", "option"), [("invisible", None), ("INVISIBLE", None), ("helpers", "helpers")])
 def test_invisible_lines_bound_and_stay_invisible(write_svg_file, tmp_path, label, option):
     path = write_svg_file(
         '<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="2"/>'
@@ -102,14 +106,21 @@ def test_invisible_lines_bound_and_stay_invisible(write_svg_file, tmp_path, labe
     assert shade.area.polygon.area == pytest.approx(math.pi * 59**2 / 2, rel=0.01)
     assert shade.geometry.bounds[2] <= 100 + 1e-6
     out = svgshade.write_svg(drawing, [shade], tmp_path / "out.svg", **kwargs)
-    layer = svgshade.read_svg(out).document.getroot().xpath(f"//*[@inkscape:label='{label}']", namespaces={"inkscape": "http://www.inkscape.org/namespaces/inkscape"})[0]
+    layer = (
+        svgshade.read_svg(out)
+        .document.getroot()
+        .xpath(
+            f"//*[@inkscape:label='{label}']", namespaces={"inkscape": "http://www.inkscape.org/namespaces/inkscape"}
+        )[0]
+    )
     assert "display:none" in layer.get("style")
 
 
 def test_visible_invisible_layer_is_hidden_in_the_output(write_svg_file, tmp_path):
     path = write_svg_file(
         '<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="2"/>'
-        '<g inkscape:groupmode="layer" inkscape:label="Invisible" style="opacity:0.5"><line x1="100" y1="20" x2="100" y2="180" stroke="#f00"/></g>'
+        '<g inkscape:groupmode="layer" inkscape:label="Invisible" style="opacity:0.5"><line '
+        'x1="100" y1="20" x2="100" y2="180" stroke="#f00"/></g>'
     )
     drawing = svgshade.read_svg(path)
     shade = svgshade.build_shade(drawing, svgshade.Sun(0, 40), (70, 100))
@@ -122,7 +133,9 @@ def test_details_inside_an_area_do_not_stop_the_shade(write_svg_file):
     eyes = '<circle cx="80" cy="110" r="6" fill="#000"/><circle cx="120" cy="110" r="6" fill="#000"/>'
     mouth = '<path d="M70,140 Q100,160 130,140" fill="none" stroke="#000" stroke-width="3"/>'
     plain = write_svg_file('<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="2"/>', "plain.svg")
-    face = write_svg_file('<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="2"/>' + eyes + mouth, "face.svg")
+    face = write_svg_file(
+        '<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="2"/>' + eyes + mouth, "face.svg"
+    )
     light = svgshade.Sun(45, 20)  # from the top right: the shade crosses the eyes and mouth
     a = svgshade.build_shade(svgshade.read_svg(plain), light, (100, 70))
     b = svgshade.build_shade(svgshade.read_svg(face), light, (100, 70))
@@ -134,8 +147,10 @@ def test_details_inside_an_area_do_not_stop_the_shade(write_svg_file):
 
 def test_layer_option_limits_the_bounding_strokes(write_svg_file):
     path = write_svg_file(
-        '<g inkscape:groupmode="layer" inkscape:label="body"><circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="2"/></g>'
-        '<g inkscape:groupmode="layer" inkscape:label="clothes"><path d="M30,100 H170" stroke="#000" stroke-width="2"/></g>'
+        '<g inkscape:groupmode="layer" inkscape:label="body"><circle cx="100" cy="100" r="60" '
+        'fill="none" stroke="#000" stroke-width="2"/></g>'
+        '<g inkscape:groupmode="layer" inkscape:label="clothes"><path d="M30,100 H170" '
+        'stroke="#000" stroke-width="2"/></g>'
     )
     drawing = svgshade.read_svg(path)
     split = svgshade.build_shade(drawing, SUN, (100, 70))
@@ -153,9 +168,13 @@ def test_unknown_layer_is_an_input_error(write_svg_file):
         svgshade.build_shade(drawing, SUN, (100, 100), layers=["nope"])
 
 
-@pytest.mark.parametrize("seed, message", [((5, 5), "not inside a closed area"), ((160, 100), "on a line"), ((100, 250), "not inside")])
+@pytest.mark.parametrize(
+    ("seed", "message"), [((5, 5), "not inside a closed area"), ((160, 100), "on a line"), ((100, 250), "not inside")]
+)
 def test_seeds_outside_closed_areas_are_errors_naming_the_seed(write_svg_file, seed, message):
-    drawing = svgshade.read_svg(write_svg_file('<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="4"/>'))
+    drawing = svgshade.read_svg(
+        write_svg_file('<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="4"/>')
+    )
     with pytest.raises(SeedError, match=message) as info:
         svgshade.build_shade(drawing, SUN, seed)
     assert f"seed ({seed[0]:g}, {seed[1]:g})" in str(info.value)

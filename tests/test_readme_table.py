@@ -14,44 +14,88 @@ def svg(body, head='viewBox="0 0 200 200"'):
 
 
 SHADE = ["shade", "in.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"]
-JOB = "frames: f_*.svg\noutput: out\nlight: {sun: {azimuth: 0, elevation: 45}}\nshades: [{name: s, seeds: [{frame: 1, at: [100, 100]}]}]\n"
+JOB = (
+    "frames: f_*.svg\noutput: out\nlight: {sun: {azimuth: 0, elevation: 45}}\nshades: [{name: "
+    "s, seeds: [{frame: 1, at: [100, 100]}]}]\n"
+)
 CASES = {
     "malformed XML": ({"in.svg": svg(DISC).replace("/>", ">\n", 1)}, SHADE),
     "a root that is not svg": ({"in.svg": "<html><body/></html>"}, SHADE),
     "an empty file": ({"in.svg": ""}, SHADE),
     "binary data": ({"in.svg": b"\x89PNG\r\n\x1a\n\x00\x00"}, SHADE),
     "an internal XML entity": ({"in.svg": '<!DOCTYPE svg [<!ENTITY e "x">]>' + svg("&e;")}, SHADE),
-    "an external XML entity": ({"in.svg": '<!DOCTYPE svg [<!ENTITY e SYSTEM "file:///etc/passwd">]>' + svg("<text>&e;</text>")}, SHADE),
-    "an entity bomb": ({"in.svg": '<!DOCTYPE svg [<!ENTITY a "aaaa"><!ENTITY b "&a;&a;&a;&a;"><!ENTITY c "&b;&b;&b;&b;">]>' + svg("<text>&c;</text>")}, SHADE),
-    "a file over the size limit": ({"in.svg": svg(DISC)}, SHADE + ["--max-bytes", "100"]),
+    "an external XML entity": (
+        {"in.svg": '<!DOCTYPE svg [<!ENTITY e SYSTEM "file:///etc/passwd">]>' + svg("<text>&e;</text>")},
+        SHADE,
+    ),
+    "an entity bomb": (
+        {
+            "in.svg": '<!DOCTYPE svg [<!ENTITY a "aaaa"><!ENTITY b "&a;&a;&a;&a;"><!ENTITY c "&b;&b;&b;&b;">]>'
+            + svg("<text>&c;</text>")
+        },
+        SHADE,
+    ),
+    "a file over the size limit": ({"in.svg": svg(DISC)}, [*SHADE, "--max-bytes", "100"]),
     "elements nested deeper than 256": ({"in.svg": svg("<g>" * 300 + DISC + "</g>" * 300)}, SHADE),
     "NaN or infinite coordinates": ({"in.svg": svg(DISC + '<circle cx="NaN" cy="1" r="2"/>')}, SHADE),
     "huge coordinates": ({"in.svg": svg(DISC + '<path d="M1e300,0 L0,1e300" stroke="#000"/>')}, SHADE),
     "a zero or broken viewBox": ({"in.svg": svg(DISC, 'viewBox="0 0 0 0" width="0" height="0"')}, SHADE),
     "a use that refers to itself": ({"in.svg": svg('<g id="a"><use href="#a"/></g>' + DISC)}, SHADE),
     "a use bomb (a small file cloning millions of points)": (
-        {"in.svg": svg('<defs><path id="p" d="M0,0 ' + "L1,1 " * 2000 + '"/>' + "".join(f'<g id="g{k}">' + f'<use href="#{"p" if k == 0 else f"g{k - 1}"}"/>' * 10 + "</g>" for k in range(6)) + '</defs><use href="#g5"/>' + DISC)},
+        {
+            "in.svg": svg(
+                '<defs><path id="p" d="M0,0 '
+                + "L1,1 " * 2000
+                + '"/>'
+                + "".join(
+                    f'<g id="g{k}">' + f'<use href="#{"p" if k == 0 else f"g{k - 1}"}"/>' * 10 + "</g>"
+                    for k in range(6)
+                )
+                + '</defs><use href="#g5"/>'
+                + DISC
+            )
+        },
         SHADE,
     ),
-    "a click on the background": ({"in.svg": svg(DISC)}, SHADE[:-1] + ["5,5"]),
-    "a click in an open area": ({"in.svg": svg('<path d="M40,100 A60,60 0 1 1 100,160" fill="none" stroke="#000" stroke-width="2"/>')}, SHADE),
-    "a click on a line": ({"in.svg": svg(DISC)}, SHADE[:-1] + ["160,100"]),
+    "a click on the background": ({"in.svg": svg(DISC)}, [*SHADE[:-1], "5,5"]),
+    "a click in an open area": (
+        {"in.svg": svg('<path d="M40,100 A60,60 0 1 1 100,160" fill="none" stroke="#000" stroke-width="2"/>')},
+        SHADE,
+    ),
+    "a click on a line": ({"in.svg": svg(DISC)}, [*SHADE[:-1], "160,100"]),
     "a missing file": ({}, SHADE),
-    "the output equal to the input": ({"in.svg": svg(DISC)}, ["shade", "in.svg", "-o", "in.svg", "--sun", "0,45", "--seed", "100,100"]),
-    "a bad option value": ({"in.svg": svg(DISC)}, SHADE[:5] + ["0,nope"] + SHADE[6:]),
+    "the output equal to the input": (
+        {"in.svg": svg(DISC)},
+        ["shade", "in.svg", "-o", "in.svg", "--sun", "0,45", "--seed", "100,100"],
+    ),
+    "a bad option value": ({"in.svg": svg(DISC)}, [*SHADE[:5], "0,nope", *SHADE[6:]]),
     "a job file's mistakes": (
-        {"f_1.svg": svg(DISC), "job.yaml": "frames: f_*.svg\noutput: out\nlight:\n  sun: {azimuth: 0, elevation: 95}\n"},
+        {
+            "f_1.svg": svg(DISC),
+            "job.yaml": "frames: f_*.svg\noutput: out\nlight:\n  sun: {azimuth: 0, elevation: 95}\n",
+        },
         ["run", "job.yaml"],
     ),
     "a job with an unknown key": ({"f_1.svg": svg(DISC), "job.yaml": JOB + "colour: red\n"}, ["run", "job.yaml"]),
     "YAML aliases in a job": ({"f_1.svg": svg(DISC), "job.yaml": "x: &a [1]\n" + JOB + "y: *a\n"}, ["run", "job.yaml"]),
-    "a click for a frame that does not exist": ({"f_1.svg": svg(DISC), "f_2.svg": svg(DISC), "job.yaml": JOB.replace("frame: 1", "frame: 9")}, ["run", "job.yaml"]),
+    "a click for a frame that does not exist": (
+        {"f_1.svg": svg(DISC), "f_2.svg": svg(DISC), "job.yaml": JOB.replace("frame: 1", "frame: 9")},
+        ["run", "job.yaml"],
+    ),
     "an unreadable frame": ({"f_1.svg": svg(DISC), "f_2.svg": "<svg", "job.yaml": JOB}, ["run", "job.yaml"]),
     "degenerate shapes (zero length or area, repeated points)": (
-        {"in.svg": svg(DISC + '<path d="M10,10 L10,10" stroke="#000"/><rect x="5" y="5" width="0" height="9"/><polygon points="30,30 30,30 30,30"/><circle r="0"/>')},
+        {
+            "in.svg": svg(
+                DISC + '<path d="M10,10 L10,10" stroke="#000"/><rect x="5" y="5" width="0" '
+                'height="9"/><polygon points="30,30 30,30 30,30"/><circle r="0"/>'
+            )
+        },
         SHADE,
     ),
-    "a self-intersecting outline": ({"in.svg": svg('<path d="M40,40 L160,160 L160,40 L40,160 Z" fill="#fc9" stroke="#000" stroke-width="2"/>')}, SHADE[:-1] + ["60,100"]),
+    "a self-intersecting outline": (
+        {"in.svg": svg('<path d="M40,40 L160,160 L160,40 L40,160 Z" fill="#fc9" stroke="#000" stroke-width="2"/>')},
+        [*SHADE[:-1], "60,100"],
+    ),
 }
 
 
@@ -68,14 +112,14 @@ def test_every_row_has_a_case_and_every_case_a_row():
     assert {r[0] for r in table_rows()} == set(CASES)
 
 
-@pytest.mark.parametrize("name, code, says", table_rows(), ids=[r[0] for r in table_rows()])
+@pytest.mark.parametrize(("name", "code", "says"), table_rows(), ids=[r[0] for r in table_rows()])
 def test_the_table_is_true(tmp_path, monkeypatch, run, name, code, says):
     files, args = CASES[name]
     for file, text in files.items():
         (tmp_path / file).write_bytes(text if isinstance(text, bytes) else text.encode())
     monkeypatch.chdir(tmp_path)
     before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
-    status, out, err = run(*args)
+    status, _out, err = run(*args)
     assert status == code, err
     assert "Traceback" not in err
     quoted = re.findall(r"`([^`]*)`", says)

@@ -5,9 +5,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 import shapely
-from helpers import FIXTURES, svg_text
 
 import svgshade
+from helpers import FIXTURES, svg_text
 from svgshade.render import render
 from svgshade.writer import shaded_document
 
@@ -44,7 +44,7 @@ def _check(before, after, allowed_areas, viewbox):
     assert diff[ink].max() <= 2, "a shade painted over ink"
     changed = diff > 3
     assert changed.sum() > 50, "no visible shade"
-    x0, y0, w, h = viewbox
+    x0, y0, w, _h = viewbox
     px = w / WIDTH
     ys, xs = np.nonzero(changed)
     ux, uy = x0 + (xs + 0.5) * px, y0 + (ys + 0.5) * px
@@ -55,13 +55,15 @@ def _check(before, after, allowed_areas, viewbox):
 
 def test_shadows_and_concave_shades_keep_ink_and_their_areas(tmp_path):
     path = tmp_path / "chin.svg"
-    path.write_text(svg_text(
-        '<circle cx="100" cy="80" r="40" fill="#fde" stroke="#000" stroke-width="3"/>'
-        '<path d="M80,114 L80,200 L120,200 L120,114" fill="#fde" stroke="#000" stroke-width="3"/>'
-    ))
+    path.write_text(
+        svg_text(
+            '<circle cx="100" cy="80" r="40" fill="#fde" stroke="#000" stroke-width="3"/>'
+            '<path d="M80,114 L80,200 L120,200 L120,114" fill="#fde" stroke="#000" stroke-width="3"/>'
+        )
+    )
     drawing = svgshade.read_svg(path)
     light = svgshade.PointLight(20, -60, 150)
-    items = [
+    items: list[svgshade.Shade | svgshade.Shadow] = [
         svgshade.build_shadow(drawing, light, (100, 110), (100, 145), name="chin"),
         svgshade.build_shade(drawing, light, (100, 60), name="head", concave=True),
     ]
@@ -70,7 +72,7 @@ def test_shadows_and_concave_shades_keep_ink_and_their_areas(tmp_path):
     _check(before, after, [i.area.polygon for i in items], drawing.viewbox)
 
 
-@pytest.mark.parametrize("name, _, seeds", CASES, ids=[c[0] for c in CASES])
+@pytest.mark.parametrize(("name", "_", "seeds"), CASES, ids=[c[0] for c in CASES])
 @pytest.mark.parametrize("light", [svgshade.Sun(135, 30), svgshade.PointLight(-50, 300, 120)], ids=["sun", "point"])
 def test_ink_is_untouched_and_nothing_spills(tmp_path, name, _, seeds, light):
     if name == "disc":

@@ -10,13 +10,16 @@ import math
 import numpy as np
 import pytest
 import svgpathtools
-from helpers import eq1_fraction, svg_text
 
 import svgshade
+from helpers import eq1_fraction, svg_text
 from svgshade.safexml import parse_svg_bytes
 
 DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'
-ELLIPSE = '<ellipse cx="100" cy="100" rx="80" ry="45" fill="#ffe" stroke="#000" stroke-width="2" transform="rotate(25 100 100)"/>'
+ELLIPSE = (
+    '<ellipse cx="100" cy="100" rx="80" ry="45" fill="#ffe" stroke="#000" '
+    'stroke-width="2" transform="rotate(25 100 100)"/>'
+)
 
 
 def drawing_of(tmp_path, body, name="d.svg", **kw):
@@ -83,8 +86,12 @@ def test_point_light_behind_shades_more_than_half(tmp_path):
 
 
 @pytest.mark.parametrize(
-    "viewbox, size, k",
-    [("0 0 200 200", 'width="200" height="200"', 1.0), ("0 0 52.9167 52.9167", 'width="52.9167mm" height="52.9167mm"', 52.9167 / 200), ("0 0 36 36", 'width="36" height="36"', 36 / 200)],
+    ("viewbox", "size", "k"),
+    [
+        ("0 0 200 200", 'width="200" height="200"', 1.0),
+        ("0 0 52.9167 52.9167", 'width="52.9167mm" height="52.9167mm"', 52.9167 / 200),
+        ("0 0 36 36", 'width="36" height="36"', 36 / 200),
+    ],
     ids=["px", "mm", "36-box"],
 )
 def test_scale_invariance(tmp_path, viewbox, size, k):
@@ -93,7 +100,9 @@ def test_scale_invariance(tmp_path, viewbox, size, k):
         f'<g transform="scale({k})"><circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="3"/>'
         '<circle cx="80" cy="80" r="6" fill="#000"/></g>'
     )
-    reference = svgshade.build_shade(drawing_of(tmp_path, body.replace(f"scale({k})", "scale(1)"), "ref.svg"), svgshade.Sun(200, 40), (120, 110))
+    reference = svgshade.build_shade(
+        drawing_of(tmp_path, body.replace(f"scale({k})", "scale(1)"), "ref.svg"), svgshade.Sun(200, 40), (120, 110)
+    )
     drawing = drawing_of(tmp_path, body, viewbox=viewbox, size=size)
     shade = svgshade.build_shade(drawing, svgshade.Sun(200, 40), (120 * k, 110 * k))
     assert len(shade.points) == len(reference.points)

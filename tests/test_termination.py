@@ -4,15 +4,15 @@ import math
 
 import numpy as np
 import pytest
-from helpers import eq1_fraction
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import Point, Polygon
 
 import svgshade
+from helpers import eq1_fraction
+from svgshade.areas import make_area
 from svgshade.engine import shade_in_area
 from svgshade.walk import MAX_POINTS, MAX_TRIES
-from svgshade.areas import make_area
 
 
 def spiral(turns=4, samples=400):
@@ -23,7 +23,12 @@ def spiral(turns=4, samples=400):
     return np.concatenate([outer, inner[::-1]])
 
 
-LIGHTS = [svgshade.Sun(0, 40), svgshade.Sun(120, 5), svgshade.PointLight(100, 100, 30), svgshade.PointLight(100, 100, -30)]
+LIGHTS = [
+    svgshade.Sun(0, 40),
+    svgshade.Sun(120, 5),
+    svgshade.PointLight(100, 100, 30),
+    svgshade.PointLight(100, 100, -30),
+]
 
 
 @pytest.mark.parametrize("light", LIGHTS, ids=["sun", "low-sun", "lamp-inside", "lamp-behind"])
@@ -33,14 +38,16 @@ def test_a_spiral_corridor_terminates_inside(light):
     seed = polygon.representative_point()
     area = make_area((seed.x, seed.y), polygon)
     shade = shade_in_area(area, light)
-    assert shade.tries <= MAX_TRIES and len(shade.points) <= 2 * MAX_POINTS + 3
+    assert shade.tries <= MAX_TRIES
+    assert len(shade.points) <= 2 * MAX_POINTS + 3
     assert shade.geometry.difference(polygon).area < 1e-9 * polygon.area
 
 
 def test_a_point_light_right_above_the_seed_gives_an_empty_shade():
     polygon = Polygon(np.c_[100 + 50 * np.cos(np.linspace(0, 6.28, 100)), 100 + 50 * np.sin(np.linspace(0, 6.28, 100))])
     shade = shade_in_area(make_area((100.0, 100.0), polygon), svgshade.PointLight(100, 100, 50))
-    assert shade.geometry.is_empty and shade.stops[0] == "light above the seed"
+    assert shade.geometry.is_empty
+    assert shade.stops[0] == "light above the seed"
 
 
 @st.composite
@@ -56,7 +63,11 @@ def star(draw):
 @given(outline=star(), azimuth=st.floats(0, 360), elevation=st.floats(-60, 85))
 def test_random_star_shapes_terminate_and_stay_inside(outline, azimuth, elevation):
     polygon = Polygon(outline).buffer(0)
-    if polygon.geom_type != "Polygon" or polygon.area < 100 or not polygon.contains(Polygon([(0, 0), (1, 0), (0, 1)]).centroid):
+    if (
+        polygon.geom_type != "Polygon"
+        or polygon.area < 100
+        or not polygon.contains(Polygon([(0, 0), (1, 0), (0, 1)]).centroid)
+    ):
         return
     shade = shade_in_area(make_area((0.2, 0.2), polygon), svgshade.Sun(azimuth, elevation))
     assert shade.tries <= MAX_TRIES
@@ -64,7 +75,13 @@ def test_random_star_shapes_terminate_and_stay_inside(outline, azimuth, elevatio
 
 
 @settings(max_examples=80, deadline=None)
-@given(rx=st.floats(30, 120), ry=st.floats(30, 120), tilt=st.floats(0, 180), azimuth=st.floats(0, 360), elevation=st.floats(10, 70))
+@given(
+    rx=st.floats(30, 120),
+    ry=st.floats(30, 120),
+    tilt=st.floats(0, 180),
+    azimuth=st.floats(0, 360),
+    elevation=st.floats(10, 70),
+)
 def test_random_ellipses_match_eq1(rx, ry, tilt, azimuth, elevation):
     t = np.linspace(0, 2 * math.pi, 720, endpoint=False)
     c, s = math.cos(math.radians(tilt)), math.sin(math.radians(tilt))
@@ -94,7 +111,13 @@ def convex_polygon(draw):
 
 
 @settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(hull=convex_polygon(), azimuth=st.floats(0, 360), elevation=st.floats(10, 50), u=st.floats(0.05, 0.95), v=st.floats(0.05, 0.95))
+@given(
+    hull=convex_polygon(),
+    azimuth=st.floats(0, 360),
+    elevation=st.floats(10, 50),
+    u=st.floats(0.05, 0.95),
+    v=st.floats(0.05, 0.95),
+)
 def test_random_convex_areas_match_eq1_from_any_click(hull, azimuth, elevation, u, v):
     if hull is None:
         return
@@ -121,5 +144,6 @@ def test_a_jagged_outline_of_many_thousand_teeth_ends_bounded():
     polygon = Polygon(np.c_[r * np.cos(t), r * np.sin(t)])
     for light in (svgshade.Sun(30, 40), svgshade.PointLight(0, 0, 20)):
         shade = shade_in_area(make_area((0.0, 0.0), polygon), light)
-        assert shade.tries <= MAX_TRIES and len(shade.points) <= 2 * MAX_POINTS + 3
+        assert shade.tries <= MAX_TRIES
+        assert len(shade.points) <= 2 * MAX_POINTS + 3
         assert shade.geometry.difference(polygon).area <= 1e-9 * polygon.area
