@@ -18,7 +18,7 @@ point that leaves the area near a tip is put back on its own chord
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,12 +33,14 @@ from .filter import bilateral_filter
 from .flatten import catmull_rom
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, Sun
-from .walk import Chord, Stop, Walker
+from .walk import Chord, Stop, Turning, Walker
 
 GAMMA = 0.1  # concave accentuation (Eq. 4)
 ZETA = 0.05
 #: Rings longer than this are never handed to make_valid (see _valid_polygon).
 MAX_REPAIR_VERTICES = 4000
+#: A repaired ring must keep at least this share of the area it encloses.
+REPAIR_KEEPS = 0.5
 #: The closing side is pushed past the outline by this share of the chord width...
 PUSH_WIDTHS = 0.25
 #: ...and at least this many area pixels.
@@ -125,21 +127,37 @@ def _valid_polygon(ring: np.ndarray) -> BaseGeometry:
     Pushed ends can cross the line near its tips. The ring is turned to run
     counter-clockwise first: GEOS's repairs keep what a ring winds positively
     around, and would take a clockwise main part for a hole.
+
+    A repair is kept only if it keeps most of what the ring encloses (its
+    shoelace area): where a tiny cusp at the line's end pinches the ring, both
+    ``buffer(0)`` and ``make_valid``'s structure method can keep the pinch and
+    drop the body (a grazing sun's shade came out empty). Then the linework
+    method, which keeps every face the ring's lines enclose, decides.
     """
     x, y = ring[:, 0], ring[:, 1]
-    if float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y)) < 0:  # shoelace sign
+    signed = float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y)) / 2.0  # shoelace
+    if signed < 0:
         ring = ring[::-1]
     polygon = Polygon(ring)
     if polygon.is_valid:
         return polygon
-    # buffer(0) keeps what a counter-clockwise ring winds around, in about n log n;
-    # make_valid can take minutes on a long ring that crosses itself often, so it
-    # is only the fallback, for short rings that buffer(0) could not mend.
-    repaired: BaseGeometry = polygon.buffer(0)
-    if (repaired.is_empty or not repaired.is_valid) and len(ring) <= MAX_REPAIR_VERTICES:
-        repaired = shapely.make_valid(polygon, method="structure")
-    parts = [g for g in getattr(repaired, "geoms", [repaired]) if g.geom_type == "Polygon" and g.area > 0]
-    return shapely.union_all(parts) if len(parts) != 1 else parts[0]
+
+    def polygons(geometry: BaseGeometry) -> BaseGeometry:
+        parts = [g for g in getattr(geometry, "geoms", [geometry]) if g.geom_type == "Polygon" and g.area > 0]
+        return shapely.union_all(parts) if len(parts) != 1 else parts[0]
+
+    # buffer(0) is about n log n; make_valid can take minutes on a long ring that
+    # crosses itself often, so it is only the fallback, for short rings.
+    tried = [polygons(polygon.buffer(0))]
+    repairs: list[Callable[[], BaseGeometry]] = [
+        lambda: shapely.make_valid(polygon, method="structure"),
+        lambda: shapely.make_valid(polygon, method="linework"),
+    ]
+    for repair in repairs if len(ring) <= MAX_REPAIR_VERTICES else []:
+        if tried[-1].is_valid and tried[-1].area >= REPAIR_KEEPS * abs(signed):
+            break
+        tried.append(polygons(repair()))
+    return max((g for g in tried if g.is_valid), key=lambda g: g.area, default=Polygon())
 
 
 def on_chords(points: np.ndarray, far: np.ndarray, near: np.ndarray) -> np.ndarray:
@@ -204,7 +222,7 @@ def shade_in_area(
             name=name, seed=area.seed, light=light, concave=concave, points=empty, raw_points=empty,
             far=empty, near=empty, search=empty, geometry=Polygon(), area=area, stops=(stop, stop),
         )  # fmt: skip
-    plus = walker.walk(start, +1.0, [], 0.0)
+    plus = walker.walk(start, +1.0, [], Turning())
     minus = walker.walk(start, -1.0, plus.chords, plus.turning)
     chords = [*walker.finish(minus, start)[::-1], start, *walker.finish(plus, start)]
     search, far, near, raw, dirs = _construction_arrays(chords)

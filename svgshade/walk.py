@@ -103,7 +103,8 @@ class Chord:
 
 @dataclass(slots=True)
 class _Step:
-    """The outcome of trying one step: a new chord, or why not, or "retry finer"."""
+    """The outcome of trying one step: a new chord, or why not, or "retry finer".
+    ``bend`` is the signed turn (radians) the step makes at the previous point."""
 
     chord: Chord | None = None
     refused: Stop | None = None
@@ -113,13 +114,26 @@ class _Step:
 
 
 @dataclass(slots=True)
+class Turning:
+    """How much a line has turned so far, in radians: ``total`` in absolute value (a line
+    that has turned less than pi in all cannot cross itself) and ``winding``, signed (a
+    line that has wound a full circle has closed a loop). A zigzag adds to the first only."""
+
+    total: float = 0.0
+    winding: float = 0.0
+
+    def after(self, bend: float) -> Turning:
+        return Turning(self.total + abs(bend), self.winding + bend)
+
+
+@dataclass(slots=True)
 class DirectionWalk:
     """The accepted chords of one direction (the start excluded), why it stopped, and the
-    whole line's absolute turning so far (radians), the other direction included."""
+    whole line's turning so far, the other direction included."""
 
     chords: list[Chord]
     stop: Stop
-    turning: float
+    turning: Turning
 
 
 class Walker:
@@ -172,9 +186,9 @@ class Walker:
         dist = math.hypot(self.point.x - mx, self.point.y - my)
         return (1.0 - math.cos(math.atan2(dist, self.point.z))) / 2.0
 
-    def walk(self, start: Chord, sign: float, other: list[Chord], turning: float) -> DirectionWalk:
+    def walk(self, start: Chord, sign: float, other: list[Chord], turning: Turning) -> DirectionWalk:
         """Walk from ``start`` in one direction (``sign`` +1 or -1); ``other`` is the other
-        direction's line so far, and ``turning`` its absolute turning."""
+        direction's line so far, and ``turning`` its turning."""
         pixel = self.area.pixel
         line: list[Chord] = []
         full = start.width / INTERVAL_DIVISOR
@@ -207,7 +221,7 @@ class Walker:
                 interval /= 2.0
                 continue
             new = step.chord
-            turning += step.bend
+            turning = turning.after(step.bend)
             last_heading = (new.sx - prev.sx, new.sy - prev.sy)
             line.append(new)
             last_jump = step.jump
@@ -246,7 +260,7 @@ class Walker:
         last_heading: tuple[float, float],
         prev: Chord,
         interval: float,
-        turning: float,
+        turning: Turning,
         start: Chord,
         line: list[Chord],
         other: list[Chord],
@@ -254,14 +268,18 @@ class Walker:
         """The bend test and the head-to-tail criterion for an otherwise accepted step."""
         assert step.chord is not None
         bend = _turn(last_heading, prev, step.chord)
-        if bend > MAX_BEND and interval / 2.0 >= self.area.pixel:
+        if abs(bend) > MAX_BEND and interval / 2.0 >= self.area.pixel:
             return _Step(finer=True)
-        # A polyline that turns less than pi in all cannot cross itself; one that has
-        # turned a full circle has closed a loop (a light whose foot is inside the area),
-        # even if it only runs on along itself.
-        if turning + bend > 2.0 * math.pi:
+        after = turning.after(bend)
+        # A line that has wound a full circle has closed a loop (a light whose foot is
+        # inside the area), even if it only runs on along itself. Absolute turning would
+        # not do here: a zigzag near an end, at steps too short to retry, piles it up
+        # without winding, and stopped convex shades up to a quarter short.
+        if abs(after.winding) > 2.0 * math.pi:
             return _Step(refused=Stop.HEAD_TO_TAIL)
-        if turning + bend >= math.pi and _crosses_line(prev, step.chord, start, line, other):
+        # A polyline that turns less than pi in all cannot cross itself: only past that
+        # is the crossing test worth its cost.
+        if after.total >= math.pi and _crosses_line(prev, step.chord, start, line, other):
             return _Step(refused=Stop.HEAD_TO_TAIL)
         step.bend = bend
         return step
@@ -305,10 +323,10 @@ class Walker:
 
 
 def _turn(last_heading: tuple[float, float], prev: Chord, new: Chord) -> float:
-    """The absolute turning angle at prev between the last segment and prev-new."""
+    """The signed turning angle at prev between the last segment and prev-new (radians)."""
     ax, ay = last_heading
     bx, by = new.sx - prev.sx, new.sy - prev.sy
-    return abs(math.atan2(ax * by - ay * bx, ax * bx + ay * by))
+    return math.atan2(ax * by - ay * bx, ax * bx + ay * by)
 
 
 def _crosses_line(prev: Chord, new: Chord, start: Chord, line: list[Chord], other: list[Chord]) -> bool:
