@@ -2,24 +2,34 @@
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
+# Tests never write into the checkout (tests/conftest.py checks), bytecode included.
+TEST_ENV := PYTHONDONTWRITEBYTECODE=1
 
-.PHONY: demo test bench fuzz docs clean
+.PHONY: demo test test-slow lint bench fuzz docs clean
 
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
+	$(BIN)/python -m pip install --quiet -e '.[test,lint]'
 	touch $@
 
 demo: $(BIN)/.installed
 	$(BIN)/svgshade demo -o svgshade-demo
 
+# The in-process tests; `make test-slow` runs the ones that start svgshade as its own process.
 test: $(BIN)/.installed
-	$(BIN)/python -m pytest -q
+	$(TEST_ENV) $(BIN)/python -m pytest -q -m "not process"
+
+test-slow: $(BIN)/.installed
+	$(TEST_ENV) $(BIN)/python -m pytest -q -m process
+
+lint: $(BIN)/.installed
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+	$(BIN)/mypy
 
 bench: $(BIN)/.installed
-	$(BIN)/python benchmarks/bench_shade.py
-	$(BIN)/python benchmarks/bench_job.py
+	$(BIN)/python -m benchmarks.run
 
 FUZZ_SECONDS ?= 300
 fuzz: $(BIN)/.installed
@@ -29,4 +39,4 @@ docs: $(BIN)/.installed
 	$(BIN)/python docs/make_pictures.py
 
 clean:
-	rm -rf $(VENV) svgshade-demo build *.egg-info
+	rm -rf $(VENV) svgshade-demo build *.egg-info .mypy_cache .ruff_cache

@@ -4,7 +4,7 @@ Each frame holds five balls drifting and squashing a little from frame to
 frame, one click each on frame 1. The floor is what lxml alone takes to parse
 every frame and write it back; the aim is the whole job within 3 times that.
 
-Run: ``make bench`` (or ``python benchmarks/bench_job.py``).
+Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_job``.
 """
 
 from __future__ import annotations
@@ -14,11 +14,15 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 from lxml import etree
 
 from svgshade.animate import run_job
 from svgshade.job import load_job
+from svgshade.report import Status
+
+from .common import machine
 
 FRAMES = 100
 BALLS = 5
@@ -31,18 +35,24 @@ def frame_svg(f: int) -> str:
         cy = 150 + 30 * math.cos(f / 7 + b)
         s = 1 + 0.02 * math.sin(f / 5 + b)
         balls.append(
-            f'<ellipse cx="{cx:.2f}" cy="{cy:.2f}" rx="{50 * s:.2f}" ry="{50 / s:.2f}" fill="#e85d4a" stroke="#222" stroke-width="3"/>'
+            f'<ellipse cx="{cx:.2f}" cy="{cy:.2f}" rx="{50 * s:.2f}" ry="{50 / s:.2f}" '
+            'fill="#e85d4a" stroke="#222" stroke-width="3"/>'
         )
     return (
         f'<svg xmlns="http://www.w3.org/2000/svg" width="860" height="300" viewBox="0 0 860 300">{"".join(balls)}</svg>'
     )
 
 
-def main() -> int:
+SIZES = {"smoke": 6, "full": 100}
+
+
+def measure(size: str) -> dict[str, Any]:
+    """A job of ``SIZES[size]`` frames: its time, the floor's, and what it carried."""
+    frames = SIZES[size]
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         (folder / "frames").mkdir()
-        for f in range(1, FRAMES + 1):
+        for f in range(1, frames + 1):
             (folder / "frames" / f"f_{f:03d}.svg").write_text(frame_svg(f))
         seeds = "\n".join(
             f"  - {{name: ball{b + 1}, seeds: [{{frame: 1, at: [{80 + 160 * b + 20 * math.sin(1 / 9 + b):.2f}, "
@@ -53,26 +63,52 @@ def main() -> int:
         job_path.write_text(
             "frames: frames/f_*.svg\noutput: out\nlight:\n  keyframes:\n"
             "    - {frame: 1, sun: {azimuth: 135, elevation: 60}}\n"
-            f"    - {{frame: {FRAMES}, sun: {{azimuth: 200, elevation: 30}}}}\nshades:\n{seeds}\n"
+            # The light reaches its last keyframe at the full run's last frame, so every size
+            # moves it as fast a frame.
+            f"    - {{frame: {SIZES['full']}, sun: {{azimuth: 200, elevation: 30}}}}\nshades:\n{seeds}\n"
         )
-        t0 = time.perf_counter()
+        start = time.perf_counter()
         (folder / "floor").mkdir()
         for path in sorted((folder / "frames").iterdir()):
             tree = etree.parse(str(path))
             (folder / "floor" / path.name).write_bytes(etree.tostring(tree, xml_declaration=True, encoding="UTF-8"))
-        floor = time.perf_counter() - t0
-        t0 = time.perf_counter()
+        floor = time.perf_counter() - start
+        start = time.perf_counter()
         result = run_job(load_job(job_path))
-        total = time.perf_counter() - t0
+        total = time.perf_counter() - start
         statuses = [e.status for f in result.frames for e in f.shades]
-    print(
-        f"frames: {FRAMES}, shades: {BALLS}, propagated: {statuses.count('propagated')}, lost: {statuses.count('lost')}"
+    return {
+        "machine": machine(),
+        "frames": frames,
+        "shades": BALLS,
+        "propagated": statuses.count(Status.PROPAGATED),
+        "lost": statuses.count(Status.LOST),
+        "floor_s": floor,
+        "run_s": total,
+    }
+
+
+def table(result: dict[str, Any]) -> str:
+    """The README's lines on the job's speed."""
+    m = result["machine"]
+    frames, shades = result["frames"], result["shades"]
+    per_frame = result["run_s"] / frames
+    floor_per_frame = result["floor_s"] / frames
+    return "\n".join(
+        [
+            f"Measured by `make bench` on {m['cpu']}, {m['cores']} cores, Python {m['python']}.",
+            "",
+            "| frames | shades | propagated | lost | run | a frame | a shade | lxml floor a frame | run / floor |",
+            "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+            f"| {frames} | {shades} | {result['propagated']} | {result['lost']} | {result['run_s']:.2f} s "
+            f"| {per_frame * 1e3:.1f} ms | {per_frame / shades * 1e3:.1f} ms | {floor_per_frame * 1e3:.2f} ms "
+            f"| {result['run_s'] / result['floor_s']:.0f}x |",
+        ]
     )
-    print(f"lxml parse + write floor: {floor * 1e3:.1f} ms ({floor / FRAMES * 1e3:.2f} ms a frame)")
-    print(
-        f"svgshade run: {total:.2f} s ({total / FRAMES * 1e3:.1f} ms a frame, {total / FRAMES / BALLS * 1e3:.1f} ms a shade)"
-    )
-    print(f"ratio to the floor: {total / floor:.0f}x (aim: 3x)")
+
+
+def main() -> int:
+    print(table(measure("full")))
     return 0
 
 

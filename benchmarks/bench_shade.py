@@ -8,7 +8,7 @@ the points per line, and the time per point against the paper's
 clicked area (the paint bucket); "rebuild" is a shade in a known area, what a
 light change costs; time per point is the rebuild's.
 
-Run: ``make bench`` (or ``python benchmarks/bench_shade.py``).
+Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_shade``.
 """
 
 from __future__ import annotations
@@ -18,11 +18,15 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 import svgshade
-from svgshade.geometry import InkMap
+from svgshade.areas import InkMap
 
-PAPER_MS_PER_POINT = 148.0 / 56.0
+from .common import best_of, machine
+
+#: The paper's reference: 148 ms for a 56-point line.
+PAPER_S_PER_POINT = 0.148 / 56.0
 LIGHT = svgshade.Sun(100, 35)
 
 
@@ -38,7 +42,8 @@ def drawing_text(segments: int) -> str:
     cell = CANVAS / side
     mid = CANVAS / 2
     parts = [
-        f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {CANVAS:g} {CANVAS:g}" width="{CANVAS:g}" height="{CANVAS:g}">',
+        f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {CANVAS:g} {CANVAS:g}" '
+        f'width="{CANVAS:g}" height="{CANVAS:g}">',
         # The clicked area: long enough across the light for a line of about 56 points,
         # the paper's reference size.
         f'<ellipse cx="{mid:g}" cy="{mid:g}" rx="420" ry="110" fill="none" stroke="#000" stroke-width="4"/>',
@@ -55,52 +60,76 @@ def drawing_text(segments: int) -> str:
     return "\n".join(parts)
 
 
-def best_of(fn, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
+SIZES = {"smoke": (2_000,), "full": (2_000, 10_000, 100_000)}
+REPEAT = {"smoke": 1, "full": 7}
+
+
+def _row(path: Path, repeat: int) -> dict[str, float]:
+    start = time.perf_counter()
+    drawing = svgshade.read_svg(path)
+    read_s = time.perf_counter() - start
+    centre = (drawing.viewbox[2] / 2, drawing.viewbox[3] / 2)
+    inkmap = InkMap.of(drawing)
+
+    def first_shade() -> svgshade.Shade:
+        inkmap.areas_found.clear()  # forget the area, so it is found again (the paint bucket)
+        return svgshade.build_shade(drawing, LIGHT, centre)
+
+    first = best_of(first_shade, repeat)
+    points = len(first_shade().points)
+    rebuild = best_of(lambda: svgshade.build_shade(drawing, LIGHT, centre), repeat)  # a light change
+    return {
+        "segments": drawing.segment_count,
+        "read_s": read_s,
+        "first_s": first,
+        "rebuild_s": rebuild,
+        "points": points,
+    }
+
+
+def measure(size: str) -> dict[str, Any]:
+    """Read, first-shade and rebuild times for each drawing size."""
+    with tempfile.TemporaryDirectory() as tmp:
+        rows = []
+        for target in SIZES[size]:
+            path = Path(tmp) / f"bench-{target}.svg"
+            path.write_text(drawing_text(target))
+            rows.append(_row(path, REPEAT[size]))
+    return {"machine": machine(), "repeat": REPEAT[size], "rows": rows}
+
+
+def table(result: dict[str, Any]) -> str:
+    """The README's table of shade-line speed."""
+    m = result["machine"]
+    lines = [
+        f"Measured by `make bench` on {m['cpu']}, {m['cores']} cores, Python {m['python']}; "
+        f"best of {result['repeat']} runs each.",
+        "",
+        "| segments | read | first shade (finds the area) | rebuild (a light change) "
+        "| points | per point | vs the paper |",
+        "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    for row in result["rows"]:
+        per_point = row["rebuild_s"] / row["points"]
+        lines.append(
+            f"| {row['segments']:,} | {row['read_s']:.2f} s | {row['first_s'] * 1e3:.1f} ms "
+            f"| {row['rebuild_s'] * 1e3:.2f} ms | {row['points']} | {per_point * 1e6:.1f} µs "
+            f"| {PAPER_S_PER_POINT / per_point:.0f}x faster |"
+        )
+    rows = result["rows"]
+    if len(rows) > 1:
+        first, last = rows[0], rows[-1]
+        rebuild, find = last["rebuild_s"] / first["rebuild_s"], last["first_s"] / first["first_s"]
+        lines += [
+            "",
+            f"From {first['segments']:,} to {last['segments']:,} segments a rebuild grows "
+            f"{rebuild:.2f}x and a first shade {find:.2f}x.",
+        ]
+    return "\n".join(lines)
 
 
 def main() -> int:
-    rows = []
-    with tempfile.TemporaryDirectory() as tmp:
-        for target in (2_000, 10_000, 100_000):
-            path = Path(tmp) / f"bench-{target}.svg"
-            path.write_text(drawing_text(target))
-            t0 = time.perf_counter()
-            drawing = svgshade.read_svg(path)
-            read_s = time.perf_counter() - t0
-            centre = (drawing.viewbox[2] / 2, drawing.viewbox[3] / 2)
-            t0 = time.perf_counter()
-            inkmap = InkMap.of(drawing)
-            index_s = time.perf_counter() - t0
-
-            def first_shade():
-                inkmap.known.clear()  # forget the area, so it is found again (the paint bucket)
-                return svgshade.build_shade(drawing, LIGHT, centre)
-
-            cold = best_of(first_shade, 7)
-            shade = first_shade()
-            whole = best_of(lambda: svgshade.build_shade(drawing, LIGHT, centre), 7)  # a light change
-            n = len(shade.points)
-            rows.append((drawing.segment_count, read_s, index_s, cold, whole, n))
-    print(
-        f"{'segments':>9} {'read s':>7} {'index s':>8} {'first ms':>9} {'rebuild ms':>10}"
-        f" {'points':>7} {'us/point':>9} {'vs paper':>9}"
-    )
-    for segs, read_s, index_s, cold, whole, n in rows:
-        per_point = whole / n * 1e6
-        print(
-            f"{segs:>9} {read_s:>7.2f} {index_s:>8.2f} {cold * 1e3:>9.2f} {whole * 1e3:>10.2f}"
-            f" {n:>7} {per_point:>9.1f} {PAPER_MS_PER_POINT * 1e3 / per_point:>8.0f}x"
-        )
-    print(
-        f"growth from {rows[0][0]} to {rows[-1][0]} segments: first shade {rows[-1][3] / rows[0][3]:.2f}x,"
-        f" rebuild {rows[-1][4] / rows[0][4]:.2f}x"
-    )
+    print(table(measure("full")))
     return 0
 
 

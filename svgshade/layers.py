@@ -14,10 +14,12 @@ labels mean something to svgshade, compared case-insensitively:
 from __future__ import annotations
 
 import re
+from typing import TYPE_CHECKING
 
-from lxml import etree
+from .namespaces import INKSCAPE_NS
 
-from .safexml import INKSCAPE_NS
+if TYPE_CHECKING:  # only methods of elements are used: the CLI can import this module cheaply
+    from lxml import etree
 
 MARKS_LAYER = "svgshade"
 DEFAULT_INVISIBLE_LAYER = "invisible"

@@ -22,11 +22,12 @@ from .errors import InputError
 from .layers import SHADING_LAYER_ID
 from .light import Light, PointLight, Sun
 from .limits import DEFAULT_MAX_BYTES
+from .namespaces import SVG_NS
 from .paint import Paint
 from .reader import drawing_from_tree
 from .render import render
 from .report import REPORT_NAME, read_report
-from .safexml import SVG_NS, parse_svg_bytes, read_limited
+from .safexml import parse_svg_bytes, read_limited
 from .writer import add_shading_layer, atomic_write, output_tree
 
 SPHERE_FILL = "#f2efe8"

@@ -23,11 +23,7 @@ from lxml import etree
 
 from .errors import InputError
 from .limits import DEFAULT_MAX_BYTES
-
-SVG_NS = "http://www.w3.org/2000/svg"
-XLINK_NS = "http://www.w3.org/1999/xlink"
-INKSCAPE_NS = "http://www.inkscape.org/namespaces/inkscape"
-SODIPODI_NS = "http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd"
+from .namespaces import SVG_NS
 
 
 def _parser() -> etree.XMLParser:

@@ -38,8 +38,8 @@ from .layers import (
     layer_label,
     same_label,
 )
+from .namespaces import INKSCAPE_NS, SVG_NS
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
-from .safexml import INKSCAPE_NS, SVG_NS
 from .shadow import Shadow
 
 #: A ring vertex turning more than this (degrees) is drawn as a corner.

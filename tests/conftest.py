@@ -1,13 +1,54 @@
-"""Fixtures: files written into tmp_path, and the CLI run in-process."""
+"""Fixtures: files written into tmp_path, and the CLI run in-process; a guard that no test
+writes into the checkout.
+
+Tests write only under pytest's temporary folders: hypothesis's home folder is in the
+system's temporary folder, pytest's cache is off (``-p no:cacheprovider``), and bytecode is
+not written (``sys.dont_write_bytecode``, ``PYTHONDONTWRITEBYTECODE`` in the Makefile). At
+the end of the session, any new file in the checkout fails it.
+"""
 
 from __future__ import annotations
 
+import os
+import sys
+import tempfile
 from pathlib import Path
 
 import pytest
+from hypothesis.configuration import set_hypothesis_home_dir
 
 from helpers import svg_text
 from svgshade_cli.main import main
+
+sys.dont_write_bytecode = True
+# Hypothesis's examples and caches, kept between runs, outside the checkout.
+set_hypothesis_home_dir(Path(tempfile.gettempdir()) / "svgshade-hypothesis")
+
+CHECKOUT = Path(__file__).resolve().parent.parent
+#: Made by installing (make's .venv, setuptools' egg-info), not by the tests.
+_INSTALL_PRODUCTS = {".venv", ".git", "svgshade.egg-info"}
+_BEFORE = pytest.StashKey[set[str]]()
+
+
+def _checkout_files() -> set[str]:
+    found: set[str] = set()
+    for folder, dirs, files in os.walk(CHECKOUT):
+        if folder == str(CHECKOUT):
+            dirs[:] = [d for d in dirs if d not in _INSTALL_PRODUCTS]
+        found.update(os.path.relpath(os.path.join(folder, name), CHECKOUT) for name in files + dirs)
+    return found
+
+
+def pytest_sessionstart(session: pytest.Session) -> None:
+    session.config.stash[_BEFORE] = _checkout_files()
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    before: set[str] = session.config.stash[_BEFORE]
+    new = sorted(_checkout_files() - before)
+    if new:
+        print(f"\ntests wrote into the checkout: {', '.join(new[:10])}", file=sys.stderr)
+        session.exitstatus = pytest.ExitCode.TESTS_FAILED
 
 
 @pytest.fixture

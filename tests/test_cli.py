@@ -98,6 +98,7 @@ def test_output_matches_the_stored_reference(tmp_path, run):
     assert a == pytest.approx(b, abs=2e-3)
 
 
+@pytest.mark.process
 def test_version_and_help_from_the_installed_command():
     exe = Path(sys.executable).with_name("svgshade")
     out = subprocess.run([exe, "--version"], capture_output=True, text=True, check=True)
@@ -127,3 +128,25 @@ def test_the_readme_job_file_is_a_valid_job(tmp_path, run):
     assert loaded.shades[0].name == "ball"
     code, _, err = run("run", job, "--quiet")
     assert code == 0, err
+
+
+def test_version_and_help_load_none_of_the_geometry_libraries():
+    """The CLI imports the library inside its commands: --version and --help stay instant."""
+    probe = (
+        "import sys\n"
+        "from svgshade_cli.main import main\n"
+        "assert main(['--version']) == 0\n"
+        "main(['shade', '--help'])\n"
+        "heavy = sorted({'numpy', 'shapely', 'svgelements', 'lxml', 'PIL', 'resvg', 'yaml'} & set(sys.modules))\n"
+        "print(heavy)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    assert out.stdout.strip().splitlines()[-1] == "[]"
+
+
+def test_the_readme_states_the_walks_bounds_as_the_code_has_them():
+    from svgshade.walk import MAX_POINTS, MAX_TRIES
+
+    found = re.search(r"bounded \(([\d,]+) points a direction, ([\d,]+) chord evaluations a line\)", README.read_text())
+    assert found is not None
+    assert (int(found[1].replace(",", "")), int(found[2].replace(",", ""))) == (MAX_POINTS, MAX_TRIES)

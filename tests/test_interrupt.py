@@ -9,6 +9,8 @@ from pathlib import Path
 import pytest
 from lxml import etree
 
+pytestmark = pytest.mark.process  # signals sent to a real svgshade process
+
 FRAMES = 30
 
 

@@ -292,6 +292,7 @@ def test_output_folder_equal_to_input_folder_is_refused(tmp_path, run):
     assert "overwrite" in err
 
 
+@pytest.mark.process
 def test_progress_bar_on_a_terminal_only(tmp_path):
     """On a terminal the run shows a progress bar; piped, it prints none."""
     import os

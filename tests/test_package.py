@@ -1,16 +1,25 @@
 """A plain (non-editable) install carries the bundled drawing, job and frames."""
 
+import shutil
 import subprocess
 import sys
 import zipfile
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parent.parent
+#: Not sources: what installing, testing and linting leave in a checkout.
+NOT_SOURCE = shutil.ignore_patterns(".venv", ".git", "build", "*.egg-info", "__pycache__", ".*_cache", ".hypothesis")
 
 
+@pytest.mark.process
 def test_the_wheel_holds_the_package_data(tmp_path):
+    # Built from a copy: setuptools writes build/ and egg-info into the tree it builds.
+    source = tmp_path / "source"
+    shutil.copytree(ROOT, source, ignore=NOT_SOURCE)
     subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(ROOT)],
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(source)],
         check=True,
         capture_output=True,
     )

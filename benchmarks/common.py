@@ -1,0 +1,59 @@
+"""What the benchmarks share: timing, the machine they ran on, and the README tables.
+
+Every benchmark module has ``SIZES`` (``"smoke"``, the smallest, run by the
+tests; ``"full"``, for the README), ``measure(size) -> dict`` and
+``table(result) -> str`` (the markdown it puts in the README). ``python -m
+benchmarks.run`` measures them all at full size, stores the results in
+``benchmarks/results.json`` and writes each table into the README between
+``<!-- bench:NAME -->`` and ``<!-- end -->``: the README's numbers are always
+the output of that command.
+"""
+
+from __future__ import annotations
+
+import os
+import platform
+import re
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parent.parent
+README = ROOT / "README.md"
+RESULTS = Path(__file__).resolve().parent / "results.json"
+
+
+def best_of(fn: Callable[[], Any], repeat: int) -> float:
+    """The fastest of ``repeat`` runs of ``fn``, in seconds."""
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def machine() -> dict[str, Any]:
+    """What the numbers were measured on."""
+    cpu = platform.processor() or platform.machine()
+    try:
+        names = [line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
+                 if line.startswith("model name")]  # fmt: skip
+        cpu = names[0] if names else cpu
+    except OSError:
+        pass
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version()}
+
+
+def marked_section(text: str, name: str) -> re.Match[str] | None:
+    """The README's section for benchmark ``name``, between its markers."""
+    return re.search(rf"(<!-- bench:{re.escape(name)} -->\n)(.*?)(<!-- end -->)", text, flags=re.S)
+
+
+def with_section(text: str, name: str, body: str) -> str:
+    """``text`` with benchmark ``name``'s section replaced by ``body``."""
+    found = marked_section(text, name)
+    if found is None:
+        raise ValueError(f"README.md has no <!-- bench:{name} --> ... <!-- end --> section")
+    return text[: found.start(2)] + body.rstrip("\n") + "\n" + text[found.end(2) :]

@@ -1,0 +1,47 @@
+"""Run every benchmark at full size; store the results and write their README tables.
+
+Run: ``make bench`` (or ``python -m benchmarks.run``). ``--smoke`` runs them at
+their smallest size and prints the tables without writing anything.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from types import ModuleType
+
+from . import bench_job, bench_shade
+from .common import README, RESULTS, machine, with_section
+
+BENCHMARKS: dict[str, ModuleType] = {"shade": bench_shade, "job": bench_job}
+
+
+def tables(results: dict[str, dict[str, object]]) -> dict[str, str]:
+    """Each benchmark's README table, from stored results."""
+    return {name: module.table(results[name]) for name, module in BENCHMARKS.items()}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--smoke", action="store_true", help="smallest sizes; print only")
+    args = parser.parse_args(argv)
+    size = "smoke" if args.smoke else "full"
+    results: dict[str, dict[str, object]] = {"machine": machine()}
+    for name, module in BENCHMARKS.items():
+        print(f"benchmark {name} ({size})...", file=sys.stderr, flush=True)
+        results[name] = module.measure(size)
+    for name, text in tables(results).items():
+        print(f"## {name}\n{text}")
+    if not args.smoke:
+        RESULTS.write_text(json.dumps(results, indent=2) + "\n")
+        readme = README.read_text()
+        for name, text in tables(results).items():
+            readme = with_section(readme, name, text)
+        README.write_text(readme)
+        print(f"wrote {RESULTS.name} and the README's tables", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

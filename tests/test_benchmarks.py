@@ -1,0 +1,42 @@
+"""The benchmarks run (at their smallest size), and the README's numbers are their output.
+
+vpype's way: a benchmark that only prints rots; one that runs as a test keeps working, and a
+README table that must equal what ``make bench`` wrote cannot drift from the measurement.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from benchmarks import bench_job, bench_shade
+from benchmarks.common import README, RESULTS, marked_section
+from benchmarks.run import BENCHMARKS, tables
+
+
+def test_the_shade_benchmark_builds_a_full_line_at_its_smallest_size():
+    result = bench_shade.measure("smoke")
+    (row,) = result["rows"]
+    assert row["points"] > 40  # the paper's reference line has 56 points; ours has about 63
+    assert 0 < row["rebuild_s"] <= row["first_s"] + 0.05
+    assert "| 1," in bench_shade.table(result)
+
+
+def test_the_job_benchmark_carries_every_shade_at_its_smallest_size():
+    result = bench_job.measure("smoke")
+    carried = (result["frames"] - 1) * result["shades"]
+    assert (result["propagated"], result["lost"]) == (carried, 0)
+    assert result["run_s"] > result["floor_s"] > 0
+
+
+@pytest.mark.parametrize("name", sorted(BENCHMARKS))
+def test_the_readme_tables_are_what_make_bench_wrote(name):
+    results = json.loads(RESULTS.read_text())
+    section = marked_section(README.read_text(), name)
+    assert section is not None, f"README.md lacks the <!-- bench:{name} --> section"
+    assert section.group(2).rstrip("\n") == tables(results)[name], "run `make bench` to measure again"
+
+
+def test_the_numbers_were_measured_on_this_projects_machine():
+    assert json.loads(RESULTS.read_text())["machine"]["cores"] == 2
