@@ -11,10 +11,10 @@ import json
 import sys
 from types import ModuleType
 
-from . import bench_job, bench_shade
+from . import bench_job, bench_shade, bench_startup
 from .common import README, RESULTS, machine, with_section
 
-BENCHMARKS: dict[str, ModuleType] = {"shade": bench_shade, "job": bench_job}
+BENCHMARKS: dict[str, ModuleType] = {"shade": bench_shade, "job": bench_job, "startup": bench_startup}
 
 
 def tables(results: dict[str, dict[str, object]]) -> dict[str, str]:

@@ -3,15 +3,38 @@
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from svgshade.animate import Entry
 from svgshade.engine import Shade
 from svgshade.shadow import Shadow
 
-FIXTURES = Path(__file__).resolve().parent.parent / "fixtures"
+ROOT = Path(__file__).resolve().parent.parent
+FIXTURES = ROOT / "fixtures"
+#: Real drawings and animations beside the checkout (../shared/corpus, see its README.md;
+#: SVGSHADE_CORPUS names another place). Repository-snapshot material there (Kenney, Tux
+#: Paint, Lottie) is read from there, never copied into the project.
+CORPUS = Path(os.environ.get("SVGSHADE_CORPUS", ROOT.parent / "shared" / "corpus"))
+
+
+def corpus(relative: str) -> Path:
+    """A file or folder of the shared corpus; the test is skipped, saying why, without it."""
+    path = CORPUS / relative
+    if not path.exists():
+        pytest.skip(f"{path} is absent: the shared corpus (../shared/corpus) is read in place, never copied here")
+    return path
+
+
+def drawing_file(name: str) -> Path:
+    """A test drawing by name: ``kenney/...`` from the shared corpus, the rest from fixtures/."""
+    if name.startswith("kenney/"):
+        return corpus("kenney-platformer/" + name.removeprefix("kenney/"))
+    return FIXTURES / name
+
 
 SVG_HEAD = (
     '<svg xmlns="http://www.w3.org/2000/svg" '

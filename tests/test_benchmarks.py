@@ -10,7 +10,7 @@ import json
 
 import pytest
 
-from benchmarks import bench_job, bench_shade
+from benchmarks import bench_job, bench_shade, bench_startup
 from benchmarks.common import README, RESULTS, marked_section
 from benchmarks.run import BENCHMARKS, tables
 
@@ -28,6 +28,16 @@ def test_the_job_benchmark_carries_every_shade_at_its_smallest_size():
     carried = (result["frames"] - 1) * result["shades"]
     assert (result["propagated"], result["lost"]) == (carried, 0)
     assert result["run_s"] > result["floor_s"] > 0
+
+
+def test_the_startup_benchmark_times_each_command():
+    result = bench_startup.measure("smoke")
+    assert set(result["seconds"]) == {"--version", "--help", "shade --help"}
+    assert all(0 < t < 5 for t in result["seconds"].values())
+
+
+def test_the_measured_version_answer_meets_its_aim():
+    assert json.loads(RESULTS.read_text())["startup"]["seconds"]["--version"] < bench_startup.AIM_S
 
 
 @pytest.mark.parametrize("name", sorted(BENCHMARKS))

@@ -150,3 +150,13 @@ def test_the_readme_states_the_walks_bounds_as_the_code_has_them():
     found = re.search(r"bounded \(([\d,]+) points a direction, ([\d,]+) chord evaluations a line\)", README.read_text())
     assert found is not None
     assert (int(found[1].replace(",", "")), int(found[2].replace(",", ""))) == (MAX_POINTS, MAX_TRIES)
+
+
+def test_the_version_is_stated_once():
+    """pyproject.toml reads it from svgshade.__version__; the installed metadata agrees."""
+    from importlib.metadata import version
+
+    import svgshade
+
+    assert version("svgshade") == svgshade.__version__
+    assert 'dynamic = ["version"]' in (README.parent / "pyproject.toml").read_text()

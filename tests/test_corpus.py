@@ -1,4 +1,5 @@
-"""Real drawings nobody here drew (fixtures/CREDITS.md): a click in each main area shades it.
+"""Real drawings nobody here drew (fixtures/CREDITS.md; the Kenney frames are read from
+../shared/corpus): a click in each main area shades it.
 
 OpenMoji closes its areas with open strokes that touch; Kenney draws a dark
 filled silhouette under colour shapes. Both must give a shade inside the
@@ -9,7 +10,7 @@ import numpy as np
 import pytest
 
 import svgshade
-from helpers import FIXTURES
+from helpers import drawing_file
 
 MAIN_AREAS = {
     "openmoji/1F600.svg": [(36, 20)],  # face (the mouth and eyes are details)
@@ -29,7 +30,7 @@ LIGHTS = [svgshade.Sun(135, 40), svgshade.Sun(300, 25)]
 @pytest.mark.parametrize("light", LIGHTS, ids=["sun-top-left", "sun-bottom-right"])
 @pytest.mark.parametrize("name", sorted(MAIN_AREAS))
 def test_a_click_in_each_main_area_shades_that_area(name, light):
-    drawing = svgshade.read_svg(FIXTURES / name)
+    drawing = svgshade.read_svg(drawing_file(name))
     for seed in MAIN_AREAS[name]:
         shade = svgshade.build_shade(drawing, light, seed)
         area = shade.area.polygon

@@ -9,7 +9,7 @@ import pytest
 from lxml import etree
 
 import svgshade
-from helpers import FIXTURES, built, eq1_fraction
+from helpers import built, corpus, eq1_fraction
 from svgshade.animate import run_job
 from svgshade.job import LightTrack, load_job
 
@@ -115,7 +115,7 @@ def test_kenney_walk_cycle_from_one_click(tmp_path):
     Arms and legs change pose between these key drawings; they are lost and reported."""
     order = ["walk_a", "walk_b", "walk_a", "walk_b"]
     for i, name in enumerate(order, start=1):
-        shutil.copy(FIXTURES / "kenney" / f"character_beige_{name}.svg", tmp_path / f"walk_{i}.svg")
+        shutil.copy(corpus(f"kenney-platformer/character_beige_{name}.svg"), tmp_path / f"walk_{i}.svg")
     job = write_job(
         tmp_path,
         "frames: walk_*.svg\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\nshades:\n"

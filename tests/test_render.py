@@ -7,7 +7,7 @@ import pytest
 import shapely
 
 import svgshade
-from helpers import FIXTURES, svg_text
+from helpers import drawing_file, svg_text
 from svgshade.render import render
 from svgshade.writer import shaded_document
 
@@ -81,7 +81,7 @@ def test_ink_is_untouched_and_nothing_spills(tmp_path, name, _, seeds, light):
     elif name == "snowman":
         path = DEMO
     else:
-        path = FIXTURES / name
+        path = drawing_file(name)
     drawing = svgshade.read_svg(path)
     shades = [svgshade.build_shade(drawing, light, s, name=f"s{i}") for i, s in enumerate(seeds)]
     before = render(drawing.document, WIDTH)

@@ -1,0 +1,60 @@
+"""How long the installed ``svgshade`` command takes to answer ``--version`` and ``--help``.
+
+The CLI imports the library inside its commands, so neither loads numpy, shapely
+or svgelements; the aim is ``--version`` in under 0.15 s.
+
+Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_startup``.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+from .common import best_of, machine
+
+COMMANDS: tuple[list[str], ...] = (["--version"], ["--help"], ["shade", "--help"])
+REPEAT = {"smoke": 1, "full": 7}
+AIM_S = 0.15
+
+
+def _svgshade() -> str:
+    beside = Path(sys.executable).with_name("svgshade")
+    return str(beside) if beside.exists() else shutil.which("svgshade") or "svgshade"
+
+
+def measure(size: str) -> dict[str, Any]:
+    """Best-of wall times of each command, run as a new process."""
+    exe = _svgshade()
+
+    def timed(args: list[str]) -> float:
+        return best_of(lambda: subprocess.run([exe, *args], capture_output=True, check=True), REPEAT[size])
+
+    times = {" ".join(args): timed(args) for args in COMMANDS}
+    return {"machine": machine(), "repeat": REPEAT[size], "seconds": times}
+
+
+def table(result: dict[str, Any]) -> str:
+    """The README's table of start-up times."""
+    m = result["machine"]
+    lines = [
+        f"Measured by `make bench` on {m['cpu']}, {m['cores']} cores, Python {m['python']}; "
+        f"best of {result['repeat']} runs each.",
+        "",
+        "| command | wall time |",
+        "| --- | ---: |",
+    ]
+    lines += [f"| `svgshade {command}` | {seconds:.3f} s |" for command, seconds in result["seconds"].items()]
+    return "\n".join(lines)
+
+
+def main() -> int:
+    print(table(measure("full")))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
