@@ -22,7 +22,7 @@ from svgshade.animate import run_job
 from svgshade.job import load_job
 from svgshade.report import Status
 
-from .common import machine
+from .common import machine, measured_on
 
 FRAMES = 100
 BALLS = 5
@@ -90,13 +90,12 @@ def measure(size: str) -> dict[str, Any]:
 
 def table(result: dict[str, Any]) -> str:
     """The README's lines on the job's speed."""
-    m = result["machine"]
     frames, shades = result["frames"], result["shades"]
     per_frame = result["run_s"] / frames
     floor_per_frame = result["floor_s"] / frames
     return "\n".join(
         [
-            f"Measured by `make bench` on {m['cpu']}, {m['cores']} cores, Python {m['python']}.",
+            measured_on(result),
             "",
             "| frames | shades | propagated | lost | run | a frame | a shade | lxml floor a frame | run / floor |",
             "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",

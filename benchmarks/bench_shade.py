@@ -23,7 +23,7 @@ from typing import Any
 import svgshade
 from svgshade.areas import InkMap
 
-from .common import best_of, machine
+from .common import best_of, machine, measured_on
 
 #: The paper's reference: 148 ms for a 56-point line.
 PAPER_S_PER_POINT = 0.148 / 56.0
@@ -100,10 +100,8 @@ def measure(size: str) -> dict[str, Any]:
 
 def table(result: dict[str, Any]) -> str:
     """The README's table of shade-line speed."""
-    m = result["machine"]
     lines = [
-        f"Measured by `make bench` on {m['cpu']}, {m['cores']} cores, Python {m['python']}; "
-        f"best of {result['repeat']} runs each.",
+        measured_on(result),
         "",
         "| segments | read | first shade (finds the area) | rebuild (a light change) "
         "| points | per point | vs the paper |",

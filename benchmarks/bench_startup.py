@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from .common import best_of, machine
+from .common import best_of, machine, measured_on
 
 COMMANDS: tuple[list[str], ...] = (["--version"], ["--help"], ["shade", "--help"])
 REPEAT = {"smoke": 1, "full": 7}
@@ -39,10 +39,8 @@ def measure(size: str) -> dict[str, Any]:
 
 def table(result: dict[str, Any]) -> str:
     """The README's table of start-up times."""
-    m = result["machine"]
     lines = [
-        f"Measured by `make bench` on {m['cpu']}, {m['cores']} cores, Python {m['python']}; "
-        f"best of {result['repeat']} runs each.",
+        measured_on(result),
         "",
         "| command | wall time |",
         "| --- | ---: |",

@@ -46,6 +46,13 @@ def machine() -> dict[str, Any]:
     return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version()}
 
 
+def measured_on(result: dict[str, Any]) -> str:
+    """The line above a README table: where and how its numbers were measured."""
+    m = result["machine"]
+    how = f"; best of {result['repeat']} runs each" if "repeat" in result else ""
+    return f"Measured by `make bench` on {m['cpu']}, {m['cores']} cores, Python {m['python']}{how}."
+
+
 def marked_section(text: str, name: str) -> re.Match[str] | None:
     """The README's section for benchmark ``name``, between its markers."""
     return re.search(rf"(<!-- bench:{re.escape(name)} -->\n)(.*?)(<!-- end -->)", text, flags=re.S)
