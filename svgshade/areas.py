@@ -20,11 +20,12 @@ import shapely
 from shapely.geometry import Polygon, box
 from shapely.geometry.base import BaseGeometry
 
-from .drawing import Drawing
+from .drawing import Drawing, Shape
 from .errors import SeedError
 from .ink import shape_fill_area, shape_ink
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .rays import Walls
+from .visible import Painted, PaintKey, paint_in_order
 
 #: The paper's "pixel" (minimum search interval, bilateral sigma_1) is this
 #: fraction of the square root of the clicked area, so shading is scale invariant.
@@ -32,6 +33,15 @@ PIXEL_PER_ROOT_AREA = 1.0 / 200.0
 #: A hole of the area smaller than this fraction of the area's outline is a
 #: detail (an eye, a button): the shade passes under it instead of stopping.
 DETAIL_FRACTION = 0.25
+#: A shape painted over an area with at least this share of its footprint inside the
+#: silhouette of the shapes that make the area is a detail of it (eyes, spots, gloss).
+DETAIL_INSIDE = 0.9
+#: A shape painted over an area that runs along more than this share of the area's rim
+#: is its outline, not a detail.
+DETAIL_RIM = 0.5
+#: Another piece of the same paint larger than this share of the area, touching a shape
+#: painted over the area, means that shape divides the area: it is no detail.
+DIVIDES = 0.01
 #: How many of the nearest touching ink polygons each peeling step cuts away.
 _PEEL_BATCH = 16
 #: The first window around a click is this share of the drawing's diagonal; it doubles.
@@ -76,12 +86,14 @@ class InkKey:
 
 
 class InkMap:
-    """The bounding ink of a drawing (for one choice of layers), indexed for area look-ups.
+    """What bounds areas in a drawing (for one choice of layers), indexed for area look-ups.
 
-    ``polygons`` are the ink polygons, ``tree`` their STR-tree; ``protect`` is
-    ink the shades must not paint over although it does not bound them (the
-    strokes and details of layers left out by ``layers``); ``extent`` is
-    (xmin, ymin, xmax, ymax) of the ink.
+    Built on the drawing's visible map (:mod:`svgshade.visible`): ``painted``
+    are the bounding shapes in painter's order; ``polygons`` are the obstacles
+    of an unpainted area (the visible strokes, invisible lines and visible
+    fills), ``tree`` their STR-tree; ``protect`` is ink the shades must not
+    paint over although it does not bound them (the shapes of layers left out
+    by ``layers``); ``extent`` is (xmin, ymin, xmax, ymax) of it all.
 
     An ink map keeps the areas it has found (``areas_found``, by detail
     fraction): a click in a known area (the same area under a light change,
@@ -91,20 +103,30 @@ class InkMap:
     def __init__(
         self,
         drawing: Drawing,
-        polygons: tuple[BaseGeometry, ...],
+        painted: list[Painted],
+        walls: list[BaseGeometry],
         protect: BaseGeometry | None,
-        extent: tuple[float, float, float, float],
     ) -> None:
         self.drawing = drawing
-        self.polygons = polygons
-        self.tree = shapely.STRtree(polygons)
+        self.painted = painted
+        self.ink = tuple([p.visible_stroke for p in painted if not p.visible_stroke.is_empty] + walls)
+        self.ink_tree = shapely.STRtree(self.ink)
+        self.fills = tuple(p for p in painted if p.paint is not None and not p.visible_fill.is_empty)
+        self.fill_tree = shapely.STRtree([p.visible_fill for p in self.fills])
+        self.polygons = self.ink + tuple(p.visible_fill for p in self.fills)
+        self.tree = shapely.STRtree(self.polygons)
         self.protect = protect
-        self.extent = extent
+        if self.polygons:
+            xs = shapely.bounds(np.array(self.polygons, dtype=object))
+            self.extent = (float(xs[:, 0].min()), float(xs[:, 1].min()), float(xs[:, 2].max()), float(xs[:, 3].max()))
+        else:
+            self.extent = drawing.bounds
         self.areas_found: dict[float, list[Area]] = {}
+        self._paint_regions: dict[PaintKey, BaseGeometry] = {}
 
     @cached_property
     def boxes(self) -> np.ndarray:
-        """(n, 4) bounds xmin, ymin, xmax, ymax of each ink polygon."""
+        """(n, 4) bounds xmin, ymin, xmax, ymax of each obstacle polygon."""
         return shapely.bounds(np.asarray(self.polygons, dtype=object)).reshape(-1, 4)
 
     @classmethod
@@ -125,36 +147,30 @@ class InkMap:
     @classmethod
     def _build(cls, drawing: Drawing, layers: Sequence[str] | None, invisible_layer: str) -> InkMap:
         tol = drawing.tolerance
-        bounding: list[BaseGeometry] = []
+        bounding: list[tuple[int, Shape]] = []
+        walls: list[BaseGeometry] = []
         protect: list[BaseGeometry] = []
-        for shape in drawing.shapes:
-            invisible = shape.in_layer(invisible_layer)
-            if invisible:
+        for order, shape in enumerate(drawing.shapes):
+            if shape.in_layer(invisible_layer):
                 # Invisible lines close areas even in a hidden layer, and are never drawn.
-                bounding.extend(shape_ink(shape, tol, as_wall=True))
+                walls.extend(shape_ink(shape, tol, as_wall=True))
+            elif shape.hidden:
                 continue
-            if shape.hidden:
-                continue
-            if layers is None or any(shape.in_layer(name) for name in layers):
-                bounding.extend(shape_ink(shape, tol))
+            elif layers is None or any(shape.in_layer(name) for name in layers):
+                bounding.append((order, shape))
             else:
                 protect.extend(shape_ink(shape, tol))
                 if shape.fill is not None:
                     protect.append(shape_fill_area(shape, tol))
-        polygons = tuple(bounding)
-        if polygons:
-            xs = shapely.bounds(np.array(polygons, dtype=object))
-            extent = (float(xs[:, 0].min()), float(xs[:, 1].min()), float(xs[:, 2].max()), float(xs[:, 3].max()))
-        else:
-            extent = drawing.bounds
-        return cls(drawing, polygons, shapely.union_all(protect) if protect else None, extent)
+        painted = paint_in_order(bounding, tol)
+        return cls(drawing, painted, walls, shapely.union_all(protect) if protect else None)
 
     def _piece(self, window: Polygon, point: shapely.Point) -> BaseGeometry | None:
-        """The ink-free piece of ``window`` containing ``point`` (None when on ink).
+        """The obstacle-free piece of ``window`` containing ``point`` (None when on one).
 
-        Peels ink off the piece nearest first, and only ink that still touches
-        it: once the enclosing strokes are cut away, the ink outside (however
-        much there is) no longer touches the piece and costs nothing.
+        Peels obstacles off the piece nearest first, and only those that still touch
+        it: once the enclosing ones are cut away, the rest (however much there is)
+        no longer touches the piece and costs nothing.
         """
         piece: BaseGeometry = window
         px, py = point.x, point.y
@@ -176,11 +192,13 @@ class InkMap:
             piece = found
 
     def area_at(self, seed: Sequence[float], detail_fraction: float = DETAIL_FRACTION) -> Area:
-        """The closed area around ``seed`` (x, y).
+        """The closed area around ``seed`` (x, y), as a paint bucket sees it.
 
-        Grows a window around the seed until the ink-free piece containing it
-        no longer reaches the window's edge. Raises :class:`SeedError` when the
-        seed is on ink, or its piece reaches past the drawing (background, open area).
+        On a visible fill, the connected piece of that paint (the same paint of
+        neighbouring shapes included) free of ink, with the shapes painted over
+        it that are details walked under. On unpainted canvas, the piece free of
+        ink and fills, which must not reach past the drawing. Raises
+        :class:`SeedError` when the seed is on ink, or its piece is open.
         """
         sx, sy = float(seed[0]), float(seed[1])
         where = f"seed ({sx:g}, {sy:g})"
@@ -191,43 +209,152 @@ class InkMap:
         for area in known:
             if area.polygon.contains(point):
                 return replace(area, seed=(sx, sy))
-        if any(self.polygons[i].covers(point) for i in self.tree.query(point)):
+        if any(self.ink[i].covers(point) for i in self.ink_tree.query(point)):
             raise SeedError(f"{where} is on a line of the drawing; click inside an area")
+        under = [self.fills[i] for i in self.fill_tree.query(point) if self.fills[i].visible_fill.covers(point)]
+        opaque = [f for f in under if not f.translucent]
+        if opaque:
+            area = self._painted_area((sx, sy), point, opaque[0], under, detail_fraction)
+        else:
+            area = make_area((sx, sy), self._unpainted_piece((sx, sy), point, where), detail_fraction)
+        known.append(area)
+        return area
+
+    def _unpainted_piece(self, seed: tuple[float, float], point: shapely.Point, where: str) -> Polygon:
+        """The piece of unpainted canvas around ``point``: grows a window around it until
+        the piece no longer reaches the window's edge."""
+        sx, sy = seed
         x0, y0, x1, y1 = self.extent
         diag = max(math.hypot(x1 - x0, y1 - y0), self.drawing.tolerance)
         outside = not (x0 < sx < x1 and y0 < sy < y1)
-        # Start small and double: each step unions only the ink near the seed.
+        # Start small and double: each step peels only the obstacles near the seed.
         half = diag * _FIRST_WINDOW
         eps = self.drawing.tolerance * 1e-3
         while True:
             window = box(sx - half, sy - half, sx + half, sy + half)
             covers_all = sx - half < x0 and sy - half < y0 and sx + half > x1 and sy + half > y1
             piece = self._piece(window, point)
-            if piece is None:
+            if piece is None or not isinstance(piece, Polygon):
                 raise SeedError(f"{where} is on a line of the drawing; click inside an area")
             px0, py0, px1, py1 = piece.bounds
             open_edge = (
                 px0 <= sx - half + eps or py0 <= sy - half + eps or px1 >= sx + half - eps or py1 >= sy + half - eps
             )
             if not open_edge:
-                break
+                return piece
             if covers_all or outside:
                 raise SeedError(
                     f"{where} is not inside a closed area (it is on the background, or the area around it is open)"
                 )
             half *= 2.0
-        if not isinstance(piece, Polygon):  # a piece of a difference that covers a point
-            raise SeedError(f"{where} is on a line of the drawing; click inside an area")
-        area = make_area((sx, sy), piece, detail_fraction)
-        known.append(area)
-        return area
+
+    def paint_region(self, paint: PaintKey) -> BaseGeometry:
+        """Everything of one paint that is visible, free of ink (cached per paint)."""
+        region = self._paint_regions.get(paint)
+        if region is None:
+            same = shapely.union_all([f.visible_fill for f in self.fills if f.paint == paint and not f.translucent])
+            near_ink = [self.ink[i] for i in self.ink_tree.query(same, predicate="intersects").tolist()]
+            region = same.difference(shapely.union_all(near_ink)) if near_ink else same
+            self._paint_regions[paint] = region
+        return region
+
+    def _painted_area(
+        self,
+        seed: tuple[float, float],
+        point: shapely.Point,
+        top: Painted,
+        under: list[Painted],
+        detail_fraction: float,
+    ) -> Area:
+        """The area of the visible paint ``top`` around ``point``; ``under`` are the
+        visible fills there (``top`` and any translucent ones over it)."""
+        assert top.paint is not None
+        region = self.paint_region(top.paint)
+        # Translucent fills change the colour where they are: the area is inside those
+        # over the click and outside the others.
+        for f in self.fills:
+            if f.translucent and f.visible_fill.intersects(region):
+                region = region.intersection(f.visible_fill) if f in under else region.difference(f.visible_fill)
+        piece = _component(region, point)
+        makers = [f for f in self.fills if f.paint == top.paint and f.visible_fill.intersects(piece)]
+        silhouette = shapely.union_all([f.fill for f in makers])
+        lowest = min(f.order for f in makers)
+        details = [
+            d.footprint.intersection(silhouette)
+            for d in self._painted_over(piece, lowest, makers)
+            if _is_detail(d, silhouette, piece, region, self.drawing.tolerance)
+        ]
+        return make_area(seed, piece, detail_fraction, under=shapely.union_all(details) if details else None)
+
+    def _painted_over(self, piece: Polygon, lowest: int, makers: list[Painted]) -> list[Painted]:
+        """The shapes painted after the lowest of ``makers`` whose footprint touches ``piece``."""
+        grown = piece.buffer(self.drawing.tolerance)
+        return [
+            p
+            for p in self.painted
+            if p.order > lowest and p not in makers and not p.footprint.is_empty and p.footprint.intersects(grown)
+        ]
 
 
-def make_area(seed: tuple[float, float], polygon: Polygon, detail_fraction: float = DETAIL_FRACTION) -> Area:
-    """Split a free-space polygon's holes into details and walls, and size its pixel."""
-    outline = Polygon(polygon.exterior)
-    details, wall_rings = [], [np.asarray(polygon.exterior.coords)]
-    for hole in polygon.interiors:
+def _component(geometry: BaseGeometry, point: shapely.Point) -> Polygon:
+    """The polygon of ``geometry`` that covers ``point``."""
+    for g in getattr(geometry, "geoms", [geometry]):
+        if isinstance(g, Polygon) and g.covers(point):
+            return g
+    raise SeedError(f"seed ({point.x:g}, {point.y:g}) is on a line of the drawing; click inside an area")
+
+
+def _is_detail(
+    shape: Painted, silhouette: BaseGeometry, piece: Polygon, region: BaseGeometry, tolerance: float
+) -> bool:
+    """Whether a shape painted over an area is a detail of it (the shade passes under it)
+    rather than an occluder (it bounds the area).
+
+    A detail lies almost entirely (:data:`DETAIL_INSIDE`) within the silhouette of the
+    shapes that make the area, hidden parts included: eyes, spots, a gloss blob even
+    where it touches the rim. A shape that reaches well beyond it (a head over a neck)
+    is an occluder. So is one that runs along most of the area's rim (:data:`DETAIL_RIM`:
+    an outline stroke drawn on a fill that reaches under all of it), and one that
+    divides the area, joining it to another piece of the same paint (a stroke across a
+    face).
+    """
+    footprint = shape.footprint
+    if footprint.area <= 0 or footprint.intersection(silhouette).area < DETAIL_INSIDE * footprint.area:
+        return False
+    rim = piece.exterior
+    if rim.intersection(footprint.buffer(tolerance)).length > DETAIL_RIM * rim.length:
+        return False
+    others = [
+        g
+        for g in getattr(region, "geoms", [region])
+        if not g.equals(piece) and g.area > DIVIDES * piece.area and g.distance(footprint) <= 0
+    ]
+    return not others
+
+
+def make_area(
+    seed: tuple[float, float],
+    polygon: Polygon,
+    detail_fraction: float = DETAIL_FRACTION,
+    under: BaseGeometry | None = None,
+) -> Area:
+    """An area from its free-space polygon: holes into details and walls, and its pixel.
+
+    ``under`` are details painted over the area, which the shade walks under: the
+    walls follow ``polygon`` with them filled in, and the shade is clipped to
+    ``polygon`` itself, so it never paints over them.
+    """
+    walked = polygon
+    extra: list[Polygon] = []
+    if under is not None and not under.is_empty:
+        joined = polygon.union(under)
+        walked = next(
+            (g for g in getattr(joined, "geoms", [joined]) if isinstance(g, Polygon) and g.intersects(polygon)), polygon
+        )
+        extra = [g for g in getattr(under, "geoms", [under]) if isinstance(g, Polygon) and g.area > 0]
+    outline = Polygon(walked.exterior)
+    details, wall_rings = list(extra), [np.asarray(walked.exterior.coords)]
+    for hole in walked.interiors:
         hole_poly = Polygon(hole)
         if hole_poly.area < detail_fraction * outline.area:
             details.append(hole_poly)

@@ -29,7 +29,9 @@ class Shape:
 
     ``subpaths`` are ``(n, 2)`` float arrays in root user units; ``closed[i]``
     says whether subpath ``i`` ended with a close command. ``fill`` and
-    ``stroke`` are normalised paints (``'#rrggbb'``, ``'url(#id)'``) or ``None``.
+    ``stroke`` are normalised paints (``'#rrggbb'``, ``'url(#id)'``) or ``None``;
+    ``fill_alpha`` and ``stroke_alpha`` (0..1) are their effective opacity, the
+    element's (and its groups') ``opacity`` included: below 1 a paint is translucent.
     ``layer`` is the chain of enclosing Inkscape layer labels, outermost first.
     """
 
@@ -46,6 +48,8 @@ class Shape:
     miterlimit: float
     subpaths: tuple[np.ndarray, ...]
     closed: tuple[bool, ...]
+    fill_alpha: float = 1.0
+    stroke_alpha: float = 1.0
 
     @property
     def segment_count(self) -> int:

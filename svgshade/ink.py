@@ -1,10 +1,10 @@
-"""Ink: what of a shape bounds areas, as a paint bucket sees it.
+"""Ink: the painted geometry of one shape, as shapely polygons in root user units.
 
 The ink of a stroke is the stroke itself, its width, caps and joins included,
-so strokes that merely touch close an area. A filled shape bounds areas by its
-outline, a wall :data:`WALL` tolerances thick, so a dark filled silhouette
-under colour shapes (Kenney's style) works too. Invisible lines are thin walls
-whatever their paint. Everything is in root user units, as shapely polygons.
+so strokes that merely touch close an area. A fill is the polygon its closed
+subpaths enclose (even-odd). Invisible lines are thin walls, :data:`WALL`
+tolerances thick, whatever their paint. What of all this is *visible*, in
+painter's order, is :mod:`svgshade.visible`'s business.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from .drawing import Shape
 Cap = Literal["round", "square", "flat"]
 Join = Literal["round", "mitre", "bevel"]
 
-#: Filled outlines and invisible lines become walls this many tolerances thick.
+#: Invisible lines become walls this many tolerances thick (half on each side).
 WALL = 1.0
 
 _CAPS: dict[str, Cap] = {"butt": "flat", "round": "round", "square": "square"}
@@ -40,14 +40,13 @@ def _dedupe(points: np.ndarray, eps: float) -> np.ndarray:
 
 
 def shape_ink(shape: Shape, tolerance: float, *, as_wall: bool = False) -> list[BaseGeometry]:
-    """The ink polygons of one shape: its stroke (with width) and the walls of its fill outline.
+    """The ink polygons of one shape's stroke (with width, caps and joins).
 
     ``as_wall`` treats every subpath as a thin wall whatever its paint (invisible lines).
     """
     wall = WALL * tolerance
     parts: list[BaseGeometry] = []
-    stroked = shape.stroke is not None and shape.stroke_width > 0 and not as_wall
-    filled = shape.fill is not None and not as_wall
+    stroked = shape.stroke is not None and shape.stroke_width > 0 and shape.stroke_alpha > 0 and not as_wall
     for subpath, closed in zip(shape.subpaths, shape.closed, strict=True):
         pts = _dedupe(subpath, tolerance * _SAME_POINT)
         if len(pts) == 0:
@@ -68,8 +67,6 @@ def shape_ink(shape: Shape, tolerance: float, *, as_wall: bool = False) -> list[
             parts.append(
                 line.buffer(width, quad_segs=8, cap_style=cap, join_style=join, mitre_limit=max(shape.miterlimit, 1.0))
             )
-        if filled and ring_ok and not as_wall:
-            parts.append(LinearRing(pts).buffer(wall, quad_segs=2))
     return [p for p in parts if not p.is_empty]
 
 

@@ -292,7 +292,7 @@ def _shape(
         raise InputError(f"<{_tag(element)}> has a stroke width that is not a finite number", source, line)
     visibility = str(values.get("visibility", "visible")).strip()
     display = str(values.get("display", "inline")).strip()
-    opacity = _float(values.get("opacity"), 1.0)
+    opacity = min(max(_float(values.get("opacity"), 1.0), 0.0), 1.0)
     return Shape(
         tag=_tag(element),
         element_id=values.get("id"),
@@ -307,6 +307,8 @@ def _shape(
         miterlimit=_float(values.get("stroke-miterlimit"), 4.0),
         subpaths=subpaths,
         closed=closed,
+        fill_alpha=_alpha(element.fill) * opacity,
+        stroke_alpha=_alpha(element.stroke) * opacity,
     )
 
 
@@ -329,6 +331,13 @@ def _mark(
             line,
         )
     return None
+
+
+def _alpha(color: se.Color | None) -> float:
+    """A paint's own opacity (svgelements folds fill-opacity and stroke-opacity into it)."""
+    if color is None or color.value is None:
+        return 0.0
+    return float(color.alpha) / 255.0
 
 
 def _tag(element: se.SVGElement) -> str:

@@ -94,9 +94,12 @@ def test_point_light_shadow_widens_with_distance_from_the_light(tmp_path):
 
 
 def test_shadow_on_a_real_drawing(tmp_path):
-    """OpenMoji's penguin: the dark head and back cast a shadow on the white belly."""
+    """OpenMoji's penguin: the dark head casts a shadow on the white front below it.
+
+    (The white front is one area from neck to feet, as a paint bucket sees it: the dark
+    body's outline under it bounds nothing.)"""
     drawing = svgshade.read_svg(FIXTURES / "openmoji/1F427.svg")
-    shadow = svgshade.build_shadow(drawing, svgshade.Sun(90, 45), (36, 30), (36, 50))
+    shadow = svgshade.build_shadow(drawing, svgshade.Sun(90, 45), (36, 10), (36, 25))
     belly = shadow.area.polygon
     assert belly.contains(Point(36, 50))
     assert shadow.geometry.area > 0.02 * belly.area

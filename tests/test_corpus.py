@@ -1,41 +1,105 @@
-"""Real drawings nobody here drew (fixtures/CREDITS.md; the Kenney frames are read from
-../shared/corpus): a click in each main area shades it.
+"""Real drawings nobody here drew: a click in each main area shades that area.
 
-OpenMoji closes its areas with open strokes that touch; Kenney draws a dark
-filled silhouette under colour shapes. Both must give a shade inside the
-clicked area, on the side away from the light.
+OpenMoji (fixtures/CREDITS.md) closes its areas with open strokes that touch; Kenney
+and Twemoji (read from ../shared/corpus) stack flat fills: a dark silhouette under
+colour shapes, details on top. A paint bucket sees only what is painted on top, and
+so must svgshade: every shade lies inside its clicked area (so it never paints over
+the silhouette, ink or details), on the side away from the light.
 """
+
+from __future__ import annotations
+
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import svgshade
-from helpers import drawing_file
+from helpers import FIXTURES, corpus
+from svgshade.catalog import list_areas
 
-MAIN_AREAS = {
-    "openmoji/1F600.svg": [(36, 20)],  # face (the mouth and eyes are details)
-    "openmoji/1F95A.svg": [(36, 40)],  # egg
-    "openmoji/1F34E.svg": [(36, 45)],  # apple
-    "openmoji/1F388.svg": [(36, 25)],  # balloon
-    "openmoji/1F438.svg": [(36, 45)],  # frog's face
-    "openmoji/1F427.svg": [(36, 30), (36, 50)],  # penguin's head and belly
-    "kenney/character_beige_idle.svg": [(64, 60), (64, 100), (80, 110), (45, 110)],
-    "kenney/character_beige_jump.svg": [(64, 60), (64, 100)],
-    "kenney/character_beige_walk_a.svg": [(64, 60), (64, 100)],
-    "kenney/character_beige_walk_b.svg": [(64, 60)],
-}
 LIGHTS = [svgshade.Sun(135, 40), svgshade.Sun(300, 25)]
+LIGHT_IDS = ["sun-top-left", "sun-bottom-right"]
+
+OPENMOJI = {
+    "1F600.svg": [(36, 20)],  # face (the mouth and eyes are details)
+    "1F95A.svg": [(36, 40)],  # egg
+    "1F34E.svg": [(36, 45)],  # apple
+    "1F388.svg": [(36, 25)],  # balloon
+    "1F438.svg": [(36, 45)],  # frog's face
+    "1F427.svg": [(36, 10), (36, 50)],  # penguin's head and front
+}
+KENNEY_SKIN = "#e2c3ab"  # the face and the body, the two largest areas of that paint
+KENNEY_FRAMES = ["idle", "jump", "walk_a", "walk_b"]
+#: Twemoji: each drawing's main areas by paint (the largest area of each).
+TWEMOJI = {
+    "1f344.svg": ["#dd2e44", "#99aab5"],  # a mushroom's cap, and the stem under it
+    "1f34e.svg": ["#dd2e44"],  # apple
+    "1f383.svg": ["#f4900c"],  # pumpkin
+    "1f42d.svg": ["#99aab5"],  # mouse's face
+    "1f42f.svg": ["#ffcc4d", "#ffffff"],  # tiger's face (stripes are details) and muzzle
+    "1f431.svg": ["#ffcc4d"],  # cat's face
+    "1f436.svg": ["#d99e82", "#f4c7b5"],  # dog's face and muzzle
+    "1f43c.svg": ["#eeeeee"],  # panda's face
+    "1f916.svg": ["#55acee"],  # robot's head
+    "1f984.svg": ["#c1cdd5"],  # unicorn's head
+}
 
 
-@pytest.mark.parametrize("light", LIGHTS, ids=["sun-top-left", "sun-bottom-right"])
-@pytest.mark.parametrize("name", sorted(MAIN_AREAS))
-def test_a_click_in_each_main_area_shades_that_area(name, light):
-    drawing = svgshade.read_svg(drawing_file(name))
-    for seed in MAIN_AREAS[name]:
-        shade = svgshade.build_shade(drawing, light, seed)
-        area = shade.area.polygon
-        assert shade.geometry.area > 0.02 * area.area, f"{seed}: no shade"
-        assert shade.geometry.difference(area).area < 1e-9 * area.area, f"{seed}: shade leaves its area"
-        # Away from the light: the shade's centre lies along the light's travel from the area's.
-        shift = np.subtract(shade.geometry.centroid.coords[0], area.centroid.coords[0])
-        assert shift @ light.direction > 0, f"{seed}: shade faces the light"
+def check_shade(drawing: svgshade.Drawing, light: svgshade.Sun, seed: tuple[float, float]) -> svgshade.Shade:
+    shade = svgshade.build_shade(drawing, light, seed)
+    area = shade.area.polygon
+    assert shade.geometry.difference(area).area < 1e-9 * area.area, f"{seed}: shade leaves its area"
+    return shade
+
+
+def check_shaded_away_from_light(shade: svgshade.Shade, light: svgshade.Sun) -> None:
+    area = shade.area.polygon
+    assert shade.geometry.area > 0.02 * area.area, f"{shade.seed}: no shade"
+    # Away from the light: the shade's centre lies along the light's travel from the area's.
+    shift = np.subtract(shade.geometry.centroid.coords[0], area.centroid.coords[0])
+    assert shift @ light.direction > 0, f"{shade.seed}: shade faces the light"
+
+
+@pytest.mark.parametrize("light", LIGHTS, ids=LIGHT_IDS)
+@pytest.mark.parametrize("name", sorted(OPENMOJI))
+def test_a_click_in_each_main_area_of_line_art_shades_it(name, light):
+    drawing = svgshade.read_svg(FIXTURES / "openmoji" / name)
+    for seed in OPENMOJI[name]:
+        shade = check_shade(drawing, light, seed)
+        if name == "1F388.svg" and light.azimuth == 135:
+            # The artist's own tone shape, a dark crescent, is a detail: the shade walks
+            # under it and is not painted over it. From the top left the far side is
+            # that crescent, so nothing is left to shade.
+            assert shade.area.details
+            assert shade.fraction < 0.02
+            continue
+        check_shaded_away_from_light(shade, light)
+
+
+def _main_areas(path: Path, paints: list[str], count: int = 1) -> list[tuple[float, float]]:
+    areas = list_areas(svgshade.read_svg(path))
+    seeds = []
+    for paint in paints:
+        of_paint = [a for a in areas if a.paint == paint]
+        assert len(of_paint) >= count, f"{path.name}: fewer than {count} areas of {paint}"
+        seeds += [a.point for a in of_paint[:count]]
+    return seeds
+
+
+@pytest.mark.parametrize("light", LIGHTS, ids=LIGHT_IDS)
+@pytest.mark.parametrize("frame", KENNEY_FRAMES)
+def test_kenney_face_and_body_shade_inside_the_silhouette(frame, light):
+    path = corpus(f"kenney-platformer/character_beige_{frame}.svg")
+    drawing = svgshade.read_svg(path)
+    for seed in _main_areas(path, [KENNEY_SKIN], count=2):
+        check_shaded_away_from_light(check_shade(drawing, light, seed), light)
+
+
+@pytest.mark.parametrize("light", LIGHTS, ids=LIGHT_IDS)
+@pytest.mark.parametrize("name", sorted(TWEMOJI))
+def test_twemoji_main_areas_shade_inside_themselves(name, light):
+    path = corpus(f"twemoji/{name}")
+    drawing = svgshade.read_svg(path)
+    for seed in _main_areas(path, TWEMOJI[name]):
+        check_shaded_away_from_light(check_shade(drawing, light, seed), light)

@@ -57,8 +57,10 @@ def test_shadows_and_concave_shades_keep_ink_and_their_areas(tmp_path):
     path = tmp_path / "chin.svg"
     path.write_text(
         svg_text(
-            '<circle cx="100" cy="80" r="40" fill="#fde" stroke="#000" stroke-width="3"/>'
+            # The neck first, the head over it (drawn the other way round, the neck's fill
+            # would hide the head's outline and join them into one skin area).
             '<path d="M80,114 L80,200 L120,200 L120,114" fill="#fde" stroke="#000" stroke-width="3"/>'
+            '<circle cx="100" cy="80" r="40" fill="#fde" stroke="#000" stroke-width="3"/>'
         )
     )
     drawing = svgshade.read_svg(path)

@@ -1,0 +1,77 @@
+"""Every area of a drawing, numbered, each with a point deep inside it that makes a good click.
+
+This is what ``svgshade areas`` lists and draws, and what ``area:N`` clicks name. The
+areas are those :meth:`svgshade.areas.InkMap.area_at` finds: each connected piece of one
+visible paint free of ink, and each enclosed piece of unpainted canvas. They are numbered
+from 1 by size, largest first (ties by position), so a drawing's main areas come first.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import shapely
+import shapely.ops
+from shapely.geometry import Polygon, box
+from shapely.geometry.base import BaseGeometry
+
+from .areas import InkMap
+from .drawing import Drawing
+from .errors import InputError
+from .layers import DEFAULT_INVISIBLE_LAYER
+
+#: Areas smaller than this share of the drawing's ink extent are slivers: not listed.
+MIN_SHARE = 1e-4
+#: A good click is found to this share of the square root of the area.
+LABEL_PRECISION = 0.01
+
+
+@dataclass(frozen=True, eq=False)
+class AreaEntry:
+    """One area: its ``number`` (from 1), its visible ``paint`` (``None``: unpainted
+    canvas), its ``polygon`` and ``size`` (user units squared), and ``point`` (x, y),
+    deep inside it: the click that names it."""
+
+    number: int
+    paint: str | None
+    polygon: Polygon
+    point: tuple[float, float]
+
+    @property
+    def size(self) -> float:
+        return float(self.polygon.area)
+
+
+def _pieces(geometry: BaseGeometry) -> list[Polygon]:
+    return [g for g in getattr(geometry, "geoms", [geometry]) if isinstance(g, Polygon) and not g.is_empty]
+
+
+def list_areas(
+    drawing: Drawing, layers: Sequence[str] | None = None, invisible_layer: str = DEFAULT_INVISIBLE_LAYER
+) -> list[AreaEntry]:
+    """Every area of ``drawing``, numbered; see the module docstring."""
+    inkmap = InkMap.of(drawing, layers, invisible_layer)
+    x0, y0, x1, y1 = inkmap.extent
+    floor = MIN_SHARE * (x1 - x0) * (y1 - y0)
+    found: list[tuple[str | None, Polygon]] = []
+    for key in dict.fromkeys(f.paint for f in inkmap.fills if f.paint is not None and not f.translucent):
+        found += [(key[0], g) for g in _pieces(inkmap.paint_region(key)) if g.area > floor]
+    # Unpainted canvas: what no obstacle covers, in pieces that do not reach the extent's edge.
+    frame = box(x0, y0, x1, y1)
+    free = frame.difference(shapely.union_all(inkmap.polygons)) if inkmap.polygons else frame
+    edge = frame.exterior
+    found += [(None, g) for g in _pieces(free) if g.area > floor and not g.exterior.intersects(edge)]
+    labelled: list[tuple[str | None, Polygon, tuple[float, float]]] = []
+    for paint, polygon in found:
+        where = shapely.ops.polylabel(polygon, tolerance=max(polygon.area**0.5 * LABEL_PRECISION, 1e-9))
+        labelled.append((paint, polygon, (float(where.x), float(where.y))))
+    labelled.sort(key=lambda item: (-round(item[1].area, 6), item[2][1], item[2][0]))
+    return [AreaEntry(i, paint, polygon, point) for i, (paint, polygon, point) in enumerate(labelled, start=1)]
+
+
+def area_point(entries: Sequence[AreaEntry], number: int, source: str | None = None) -> tuple[float, float]:
+    """The click of area ``number``, or an error saying how many there are."""
+    if not 1 <= number <= len(entries):
+        raise InputError(f"area:{number}: the drawing has {len(entries)} areas (see svgshade areas)", source)
+    return entries[number - 1].point

@@ -1,0 +1,114 @@
+"""What is visible, in painter's order: the drawing as a paint bucket sees it.
+
+Shapes are painted in document order (through groups, layers and ``<use>``),
+each its fill and then its stroke:
+
+* opaque paint hides what is below it;
+* translucent paint (an alpha below 1, from ``opacity``, ``fill-opacity`` or
+  ``stroke-opacity``) hides nothing but changes the colour: its edges bound
+  areas, and the edges under it still show through;
+* hidden shapes (``display:none``, ``visibility:hidden``, zero opacity) neither
+  hide nor bound anything: the reader leaves them out of here.
+
+A stroke is ink whatever its alpha: a line bounds areas. Geometry is shapely,
+in root user units.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import shapely
+from shapely.geometry import Polygon
+from shapely.geometry.base import BaseGeometry
+
+from .drawing import Shape
+from .ink import shape_fill_area, shape_ink
+
+#: An alpha at or above this is opaque.
+OPAQUE = 0.999
+#: Alphas are compared to this many decimals when telling paints apart.
+ALPHA_DECIMALS = 3
+
+#: A visible paint, compared by value: the fill and its alpha.
+PaintKey = tuple[str, float]
+
+_EMPTY = Polygon()
+
+
+@dataclass(frozen=True, eq=False)
+class Painted:
+    """One shape's painted geometry, whole and visible.
+
+    ``order`` is its place in painter's order; ``fill`` and ``stroke`` are its
+    whole fill and stroke ink (hidden parts included), ``visible_fill`` and
+    ``visible_stroke`` what of them no opaque paint above covers (a shape's own
+    stroke covers its own fill).
+    """
+
+    order: int
+    shape: Shape
+    fill: BaseGeometry
+    stroke: BaseGeometry
+    visible_fill: BaseGeometry
+    visible_stroke: BaseGeometry
+
+    @property
+    def paint(self) -> PaintKey | None:
+        """The fill's paint, or ``None`` for a shape without a visible fill."""
+        if self.shape.fill is None or self.fill.is_empty:
+            return None
+        return (self.shape.fill, round(self.shape.fill_alpha, ALPHA_DECIMALS))
+
+    @property
+    def translucent(self) -> bool:
+        return self.shape.fill_alpha < OPAQUE
+
+    @property
+    def footprint(self) -> BaseGeometry:
+        """Everything the shape paints: its fill and its stroke, whole."""
+        return shapely.union_all([g for g in (self.fill, self.stroke) if not g.is_empty]) or _EMPTY
+
+
+def _cover(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry) -> BaseGeometry:
+    """What a shape hides of everything painted before it: its opaque parts."""
+    parts = []
+    if not fill.is_empty and shape.fill_alpha >= OPAQUE:
+        parts.append(fill)
+    if not stroke.is_empty and shape.stroke_alpha >= OPAQUE:
+        parts.append(stroke)
+    return shapely.union_all(parts) if parts else _EMPTY
+
+
+def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> list[Painted]:
+    """Each shape's whole and visible geometry, for (paint order, shape) pairs in that order.
+
+    The covers of the shapes above one are looked up in an STR-tree, so a shape is
+    only cut by the few that overlap it: the cost grows with the overlaps, not with
+    the square of the shape count.
+    """
+    fills: list[BaseGeometry] = []
+    strokes: list[BaseGeometry] = []
+    for _, shape in shapes:
+        fills.append(shape_fill_area(shape, tolerance) if shape.fill is not None and shape.fill_alpha > 0 else _EMPTY)
+        ink = shape_ink(shape, tolerance)
+        strokes.append(shapely.union_all(ink) if ink else _EMPTY)
+    covers = [_cover(shape, f, s) for (_, shape), f, s in zip(shapes, fills, strokes, strict=True)]
+    tree = shapely.STRtree(covers)
+    painted = []
+    for i, ((order, shape), fill, stroke) in enumerate(zip(shapes, fills, strokes, strict=True)):
+        whole = [g for g in (fill, stroke) if not g.is_empty]
+        above: list[BaseGeometry] = []
+        if whole:
+            bounds = shapely.box(*shapely.union_all(whole).bounds)
+            above = [covers[j] for j in tree.query(bounds, predicate="intersects").tolist() if j > i]
+        hidden_above = shapely.union_all(above) if above else _EMPTY
+        visible_stroke = stroke.difference(hidden_above) if not stroke.is_empty and above else stroke
+        visible_fill = fill
+        if not fill.is_empty:
+            over_fill = [g for g in (hidden_above, stroke) if not g.is_empty]
+            if over_fill:
+                visible_fill = fill.difference(shapely.union_all(over_fill))
+        painted.append(Painted(order, shape, fill, stroke, visible_fill, visible_stroke))
+    return painted
