@@ -37,7 +37,7 @@ from .walk import Chord, Stop, Turning, Walker
 
 GAMMA = 0.1  # concave accentuation (Eq. 4)
 ZETA = 0.05
-#: Rings longer than this are never handed to make_valid (see _valid_polygon).
+#: Rings longer than this are never handed to make_valid (see ring_polygon).
 MAX_REPAIR_VERTICES = 4000
 #: A repaired ring must keep at least this share of the area it encloses.
 REPAIR_KEEPS = 0.5
@@ -106,7 +106,7 @@ def _close(shade: np.ndarray, side: np.ndarray, dirs: np.ndarray, push: np.ndarr
     if len(shade) < 2:
         return Polygon()
     curve = catmull_rom(shade)
-    pushed = _valid_polygon(np.concatenate([curve, (side + push[:, None] * dirs)[::-1]]))
+    pushed = ring_polygon(np.concatenate([curve, (side + push[:, None] * dirs)[::-1]]))
     clipped = pushed.intersection(area.polygon)
     floor = 1e-9 * area.polygon.area  # drops the zero-area slivers clipping leaves at the ends
     pieces = [g for g in getattr(clipped, "geoms", [clipped]) if g.geom_type == "Polygon" and g.area > floor]
@@ -114,14 +114,14 @@ def _close(shade: np.ndarray, side: np.ndarray, dirs: np.ndarray, push: np.ndarr
         return pieces[0] if pieces else Polygon()
     # Pieces of the pushed strip that crossed a thin wall into another part of the
     # same area are not this shade: keep only pieces overlapping the unpushed one.
-    core = _valid_polygon(np.concatenate([curve, side[::-1]]))
+    core = ring_polygon(np.concatenate([curve, side[::-1]]))
     keep = [g for g in pieces if g.intersection(core).area > floor]
     if not keep:
         return Polygon()
     return shapely.union_all(keep) if len(keep) > 1 else keep[0]
 
 
-def _valid_polygon(ring: np.ndarray) -> BaseGeometry:
+def ring_polygon(ring: np.ndarray) -> BaseGeometry:
     """The polygon a closed ring (n, 2) encloses, repaired where it crosses itself.
 
     Pushed ends can cross the line near its tips. The ring is turned to run

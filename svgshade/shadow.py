@@ -2,16 +2,21 @@
 
 A drag from A, in the casting area (in front), to B, in the receiving area:
 
-1. The shade construction seeded at A gives its far neighbours: the casting
-   border, the edge of A away from the light.
-2. theta is taken at X, where the drag crosses the stroke between the two areas
+1. theta is taken at X, where the drag crosses the stroke between the two areas
    (the middle of the drag's exit from A's area and entry into B's); with d the
    drag's length, Eq. 5 gives the depth difference ``dz = d / tan(theta)``.
-3. Each border point Q moves to ``Q + dz tan(theta_Q) d_Q`` (theta_Q, d_Q of
-   the light at Q; a sun moves every point by d along its direction). The
-   border points whose projection lands in B's area are kept.
-4. The shadow closes on the kept border points and their projections and is
-   clipped to B's area, so it never leaves it nor paints over ink.
+2. Every point Q of the casting area's rim moves to ``Q + dz tan(theta_Q) d_Q``
+   (theta_Q, d_Q of the light at Q; a sun moves every point by d along its
+   direction, a point light's projection widens with distance).
+3. The shadow is what of that projected silhouette falls inside B's area and
+   is not behind A itself: clipped to B's area, it never leaves it nor paints
+   over ink.
+
+Where this goes past the paper: its border is the far neighbours of one shade
+walk from A, so the shadow was only as wide as that walk's samples reached (a
+strip narrower than the neck under a chin); the whole rim gives a band along
+all of it. The shade construction at A (``Shadow.casting``) is still built:
+propagation carries the shadow with it.
 """
 
 from __future__ import annotations
@@ -27,19 +32,21 @@ from shapely.geometry.base import BaseGeometry
 
 from .areas import DETAIL_FRACTION, Area, InkMap
 from .drawing import Drawing
-from .engine import Shade, shade_in_area
+from .engine import Shade, ring_polygon, shade_in_area
 from .errors import InputError, SeedError
-from .flatten import catmull_rom
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light
+
+#: The casting rim is sampled at least this many casting-area pixels apart.
+RIM_SPACING = 2.0
 
 
 @dataclass(frozen=True, eq=False)
 class Shadow:
     """A self-cast shadow on the receiving area, in root user units.
 
-    ``border`` (k, 2) are the kept casting border points (far neighbours of
-    ``casting``), ``projected`` (k, 2) their projections; ``depth`` is Eq. 5's
+    ``border`` (k, 2) are the casting rim's points whose projections, ``projected``
+    (k, 2), land in the receiving area; ``depth`` is Eq. 5's
     dz; ``crossing`` is X. ``geometry`` is the shadow (shapely, maybe empty),
     inside ``area``, the receiving area.
     """
@@ -117,14 +124,14 @@ def build_shadow(
         raise InputError(f"{what}: no shadow is defined, the light {why} ({light.describe()})")
     depth = float(np.hypot(*(b - a)) / math.tan(theta))  # Eq. 5
     casting = shade_in_area(cast, light, name=f"{name}-casting")
-    border = casting.far
-    d, theta_q = light.at(border)
-    projected = border + (depth * np.tan(np.minimum(theta_q, math.pi / 2 - 1e-9)))[:, None] * d
+    rim = _rim(cast)
+    d, theta_q = light.at(rim)
+    projected = rim + (depth * np.tan(np.minimum(theta_q, math.pi / 2 - 1e-9)))[:, None] * d
     inside = receive.contains(projected)
-    geometry = _close_runs(border, projected, inside, receive)
+    geometry = _cast_silhouette(projected, cast, receive)
     if inkmap.protect is not None and not geometry.is_empty:
         geometry = geometry.difference(inkmap.protect)
-    kept_border, kept_projected = border[inside], projected[inside]
+    kept_border, kept_projected = rim[inside], projected[inside]
     for arr in (kept_border, kept_projected):
         arr.setflags(write=False)
     return Shadow(
@@ -142,22 +149,19 @@ def build_shadow(
     )
 
 
-def _close_runs(border: np.ndarray, projected: np.ndarray, inside: np.ndarray, receive: Area) -> BaseGeometry:
-    """Close each run of kept points on border and projections; clip to the receiving area."""
-    pieces: list[BaseGeometry] = []
-    idx = np.flatnonzero(inside)
-    if len(idx) == 0:
+def _rim(cast: Area) -> np.ndarray:
+    """The casting area's outline (k, 2), points no farther apart than two of its pixels."""
+    ring = shapely.segmentize(cast.outline.exterior, RIM_SPACING * cast.pixel)
+    return np.asarray(ring.coords)[:-1]
+
+
+def _cast_silhouette(projected: np.ndarray, cast: Area, receive: Area) -> BaseGeometry:
+    """What of the casting silhouette, its rim projected (k, 2), falls in the receiving
+    area and is not behind the casting area itself."""
+    moved = ring_polygon(projected)
+    if moved.is_empty:
         return Polygon()
-    runs = np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1)
-    for run in runs:
-        if len(run) < 2:
-            continue
-        ring = np.concatenate([border[run], catmull_rom(projected[run])[::-1]])
-        polygon = Polygon(ring)
-        pieces.append(polygon if polygon.is_valid else shapely.make_valid(polygon, method="structure"))
-    if not pieces:
-        return Polygon()
-    clipped = shapely.union_all(pieces).intersection(receive.polygon)
+    clipped = moved.intersection(receive.polygon).difference(cast.outline)
     floor = 1e-9 * receive.polygon.area
     keep = [g for g in getattr(clipped, "geoms", [clipped]) if g.geom_type == "Polygon" and g.area > floor]
     if not keep:

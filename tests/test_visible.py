@@ -1,0 +1,146 @@
+"""Areas as a paint bucket sees them: only what is painted on top bounds them (issue 9).
+
+Each case is checked against Eq. 1, (1 - cos theta) / 2 of the visible area, or against
+the geometry the drawing paints.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from shapely.geometry import Point, box
+
+import svgshade
+from helpers import eq1_fraction
+from svgshade.areas import InkMap
+
+SUN = svgshade.Sun(135, 40)
+CLICK = (215, 215)
+DISC = '<circle cx="200" cy="200" r="100" fill="#f5c27a"{extra}/>'
+
+
+def drawing_of(write_svg_file, body: str) -> svgshade.Drawing:
+    return svgshade.read_svg(write_svg_file(body, viewbox="0 0 400 400"))
+
+
+def far_side_shade(drawing: svgshade.Drawing, inner_radius: float) -> svgshade.Shade:
+    """The disc's shade, checked: inside the visible disc, on the far side, Eq. 1 within 3%."""
+    shade = svgshade.build_shade(drawing, SUN, CLICK)
+    disc = Point(200, 200).buffer(inner_radius + 0.5, quad_segs=64)
+    assert shade.geometry.difference(disc).area < 1e-6 * disc.area
+    assert shade.geometry.centroid.x > 200
+    assert shade.geometry.centroid.y > 200
+    expected = eq1_fraction(SUN.elevation) * math.pi * inner_radius**2
+    assert shade.geometry.area == pytest.approx(expected, rel=0.03)
+    return shade
+
+
+def test_a_stroke_hidden_under_a_disc_bounds_nothing(write_svg_file):
+    rect = '<rect x="150" y="230" width="100" height="160" fill="#8ac" stroke="#000" stroke-width="3"/>'
+    body = rect + DISC.format(extra=' stroke="#000" stroke-width="2"')
+    far_side_shade(drawing_of(write_svg_file, body), inner_radius=99)
+
+
+def test_stacked_fills_without_strokes_shade_the_top_disc_under_its_eye(write_svg_file):
+    body = (
+        '<circle cx="200" cy="200" r="112" fill="#2b2b3a"/>'
+        + DISC.format(extra="")
+        + '<circle cx="165" cy="170" r="12" fill="#fff"/>'  # the eye, on the lit side
+    )
+    shade = far_side_shade(drawing_of(write_svg_file, body), inner_radius=100)
+    assert len(shade.area.details) == 1  # the eye: walked under, not painted over
+    assert shade.area.outline.area == pytest.approx(math.pi * 100**2, rel=0.01)
+
+
+def test_a_fill_cut_below_a_disc_bounds_nothing(write_svg_file):
+    body = '<rect x="0" y="0" width="200" height="400" fill="#7c9"/>' + DISC.format(extra="")
+    far_side_shade(drawing_of(write_svg_file, body), inner_radius=100)
+
+
+CHIN_OVER_NECK = (
+    '<path d="M175,190 V400 M225,190 V400" stroke="#000" stroke-width="2"/>'
+    '<rect x="175" y="190" width="50" height="210" fill="#f2c9a0" stroke="#000" stroke-width="2"/>'
+    '<circle cx="200" cy="140" r="60" fill="#f2c9a0" stroke="#000" stroke-width="2"/>'
+)
+
+
+def test_the_chin_casts_a_band_across_the_whole_visible_neck(write_svg_file):
+    """Section 4.4, Eq. 5: a sun shifts the chin's rim by the drag's length along the light."""
+    drawing = drawing_of(write_svg_file, CHIN_OVER_NECK)
+    shadow = svgshade.build_shadow(drawing, svgshade.Sun(90, 45), (200, 170), (200, 215))
+    x0, _y0, x1, _y1 = shadow.geometry.bounds
+    assert x0 < 177
+    assert x1 > 223
+    assert shadow.geometry.area == pytest.approx(50 * 45, rel=0.15)
+    neck = shadow.area.polygon
+    assert neck.bounds[1] < 201  # the neck's visible top is the chin's rim, not its hidden edge
+
+
+def test_a_head_over_a_neck_bounds_the_neck(write_svg_file):
+    drawing = drawing_of(write_svg_file, CHIN_OVER_NECK)
+    neck = InkMap.of(drawing).area_at((200, 300)).polygon
+    head = Point(200, 140).buffer(60)
+    assert neck.intersection(head).area < 1.0
+    visible_neck = box(176, 190, 224, 400).difference(head)
+    assert neck.area == pytest.approx(visible_neck.area, rel=0.02)
+    chin = InkMap.of(drawing).area_at((200, 140)).polygon
+    assert chin.area == pytest.approx(math.pi * 59**2, rel=0.01)  # not cut by the neck's hidden top
+
+
+def test_a_gloss_blob_at_the_rim_is_walked_under_and_not_painted(write_svg_file):
+    # A blob on the far side whose edge touches the rim from inside (it covers the stroke there).
+    gloss = '<circle cx="266.6" cy="244.4" r="20" fill="#fff"/>'
+    body = DISC.format(extra=' stroke="#000" stroke-width="2"') + gloss
+    drawing = drawing_of(write_svg_file, body)
+    shade = svgshade.build_shade(drawing, SUN, CLICK)
+    (detail,) = shade.area.details
+    assert shade.geometry.intersection(detail).area < 1e-6
+    assert shade.area.outline.area == pytest.approx(math.pi * 99**2, rel=0.01)  # the rim is whole
+    # The shade is Eq. 1's, less the blob where it lies in it.
+    eq1 = eq1_fraction(SUN.elevation) * math.pi * 99**2
+    assert shade.geometry.area + detail.intersection(shade.geometry.convex_hull).area == pytest.approx(eq1, rel=0.03)
+
+
+def test_a_stroke_across_an_area_divides_it(write_svg_file):
+    body = (
+        DISC.format(extra=' stroke="#000" stroke-width="2"') + '<path d="M90,200 H310" stroke="#000" stroke-width="3"/>'
+    )
+    area = InkMap.of(drawing_of(write_svg_file, body)).area_at(CLICK)
+    assert area.polygon.bounds[1] > 200  # the lower half only
+    assert not area.details
+
+
+def test_translucent_paint_bounds_areas_and_hides_nothing(write_svg_file):
+    veil = '<rect x="150" y="100" width="200" height="60" fill="#000" fill-opacity="0.3"/>'
+    line = '<path d="M200,100 V300" stroke="#000" stroke-width="2"/>'
+    body = DISC.format(extra=' stroke="#000" stroke-width="2"') + line + veil
+    inkmap = InkMap.of(drawing_of(write_svg_file, body))
+    under_veil = inkmap.area_at((250, 130)).polygon
+    assert under_veil.bounds[0] > 199  # the line under the veil still bounds
+    assert under_veil.bounds[3] == pytest.approx(160, abs=0.5)  # the veil's edge bounds
+    inside_disc = Point(200, 200).buffer(99, quad_segs=64)
+    expected = inside_disc.intersection(box(201, 100, 350, 160)).area
+    assert under_veil.area == pytest.approx(expected, rel=0.02)
+    beside = inkmap.area_at((250, 250)).polygon
+    assert beside.intersects(under_veil) is False or beside.intersection(under_veil).area < 1e-6
+    assert beside.bounds[1] > 159  # the veil's edge bounds the area below it
+
+
+@pytest.mark.parametrize(
+    "hidden",
+    [
+        'style="display:none"',
+        'visibility="hidden"',
+        'opacity="0"',
+    ],
+)
+def test_hidden_shapes_neither_hide_nor_bound(write_svg_file, hidden):
+    over = f'<rect x="150" y="150" width="200" height="200" fill="#000" stroke="#000" {hidden}/>'
+    body = DISC.format(extra=' stroke="#000" stroke-width="2"') + over
+    far_side_shade(drawing_of(write_svg_file, body), inner_radius=99)
+
+
+def test_an_unpainted_area_inside_line_art_is_an_area(write_svg_file):
+    body = '<circle cx="200" cy="200" r="100" fill="none" stroke="#000" stroke-width="2"/>'
+    far_side_shade(drawing_of(write_svg_file, body), inner_radius=99)
