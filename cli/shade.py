@@ -60,6 +60,15 @@ def shade(
         str,
         typer.Option("--invisible-layer", metavar="NAME", help="Layer whose lines bound shades but stay invisible."),
     ] = DEFAULT_INVISIBLE_LAYER,
+    close_gaps: Annotated[
+        float,
+        typer.Option(
+            "--close-gaps",
+            metavar="SIZE",
+            min=0.0,
+            help="Stroke ends this close to other ink (user units) close areas.",
+        ),
+    ] = 0.0,
     max_bytes: Annotated[
         int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")
     ] = DEFAULT_MAX_BYTES,
@@ -100,13 +109,27 @@ def shade(
     layers = layer or None
     items: list[svgshade.Shade | svgshade.Shadow] = [
         svgshade.build_shade(
-            drawing, the_light, c.at, name=c.name, concave=c.concave, layers=layers, invisible_layer=invisible_layer
+            drawing,
+            the_light,
+            c.at,
+            name=c.name,
+            concave=c.concave,
+            layers=layers,
+            invisible_layer=invisible_layer,
+            close_gaps=close_gaps,
         )
         for c in clicks
     ]
     items += [
         svgshade.build_shadow(
-            drawing, the_light, d.start, d.end, name=d.name, layers=layers, invisible_layer=invisible_layer
+            drawing,
+            the_light,
+            d.start,
+            d.end,
+            name=d.name,
+            layers=layers,
+            invisible_layer=invisible_layer,
+            close_gaps=close_gaps,
         )
         for d in drags
     ]

@@ -204,6 +204,7 @@ def _shade_entry(run: _Run, spec: ShadeJob, frame: Frame, light: Light, track: _
         return build_shade(
             frame.drawing, light, seed, name=spec.name, concave=spec.concave,
             layers=list(spec.layers) if spec.layers else None, invisible_layer=job.invisible_layer,
+            close_gaps=job.close_gaps,
         )  # fmt: skip
 
     if frame.number in spec.seeds:
@@ -240,8 +241,9 @@ def _shadow_entry(run: _Run, spec: ShadowJob, frame: Frame, light: Light, track:
 
     def build(start: Point, end: Point) -> Shadow:
         return build_shadow(
-            frame.drawing, light, start, end, name=spec.name, layers=layers, invisible_layer=job.invisible_layer
-        )
+            frame.drawing, light, start, end, name=spec.name, layers=layers, invisible_layer=job.invisible_layer,
+            close_gaps=job.close_gaps,
+        )  # fmt: skip
 
     if frame.number in spec.drags:
         start, end = spec.drags[frame.number]
@@ -287,8 +289,9 @@ def _carry_shadow(
 
     def build_casting(seed: Point) -> Shade:
         return build_shade(
-            frame.drawing, light, seed, name=previous.name, layers=layers, invisible_layer=job.invisible_layer
-        )
+            frame.drawing, light, seed, name=previous.name, layers=layers, invisible_layer=job.invisible_layer,
+            close_gaps=job.close_gaps,
+        )  # fmt: skip
 
     earlier = before.casting if before is not None else None
     moved = propagate(

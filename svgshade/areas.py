@@ -21,7 +21,8 @@ from shapely.geometry import Polygon, box
 from shapely.geometry.base import BaseGeometry
 
 from .drawing import Drawing, Shape
-from .errors import SeedError
+from .errors import InputError, SeedError
+from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
 from .ink import shape_fill_area, shape_ink
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .rays import Walls
@@ -78,11 +79,12 @@ class InkKey:
 
     layers: tuple[str, ...] | None
     invisible_layer: str
+    close_gaps: float = 0.0
 
     @classmethod
-    def of(cls, layers: Sequence[str] | None, invisible_layer: str) -> InkKey:
+    def of(cls, layers: Sequence[str] | None, invisible_layer: str, close_gaps: float = 0.0) -> InkKey:
         chosen = tuple(sorted(label.casefold() for label in layers)) if layers else None
-        return cls(chosen, invisible_layer.casefold())
+        return cls(chosen, invisible_layer.casefold(), float(close_gaps))
 
 
 class InkMap:
@@ -106,10 +108,16 @@ class InkMap:
         painted: list[Painted],
         walls: list[BaseGeometry],
         protect: BaseGeometry | None,
+        close_gaps: float = 0.0,
     ) -> None:
         self.drawing = drawing
         self.painted = painted
-        self.ink = tuple([p.visible_stroke for p in painted if not p.visible_stroke.is_empty] + walls)
+        strokes = tuple([p.visible_stroke for p in painted if not p.visible_stroke.is_empty] + walls)
+        self.close_gaps = close_gaps
+        self.closers: list[GapCloser] = []
+        if close_gaps > 0:
+            self.closers = gap_closers(painted, strokes, shapely.STRtree(strokes), close_gaps, drawing.tolerance)
+        self.ink = strokes + tuple(c.ink(drawing.tolerance) for c in self.closers)
         self.ink_tree = shapely.STRtree(self.ink)
         self.fills = tuple(p for p in painted if p.paint is not None and not p.visible_fill.is_empty)
         self.fill_tree = shapely.STRtree([p.visible_fill for p in self.fills])
@@ -135,17 +143,20 @@ class InkMap:
         drawing: Drawing,
         layers: Sequence[str] | None = None,
         invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
+        close_gaps: float = 0.0,
     ) -> InkMap:
-        """The ink map of ``drawing`` bounded by ``layers`` (all when ``None``), built once
-        and kept in ``drawing.derived``."""
-        key = InkKey.of(layers, invisible_layer)
+        """The ink map of ``drawing`` bounded by ``layers`` (all when ``None``), with gaps
+        up to ``close_gaps`` user units closed, built once and kept in ``drawing.derived``."""
+        if not (math.isfinite(close_gaps) and close_gaps >= 0):
+            raise InputError(f"a gap size is a number of user units, 0 or more, got {close_gaps}")
+        key = InkKey.of(layers, invisible_layer, close_gaps)
         inkmap = drawing.derived.inkmaps.get(key)
         if inkmap is None:
-            inkmap = drawing.derived.inkmaps[key] = cls._build(drawing, layers, invisible_layer)
+            inkmap = drawing.derived.inkmaps[key] = cls._build(drawing, layers, invisible_layer, close_gaps)
         return inkmap
 
     @classmethod
-    def _build(cls, drawing: Drawing, layers: Sequence[str] | None, invisible_layer: str) -> InkMap:
+    def _build(cls, drawing: Drawing, layers: Sequence[str] | None, invisible_layer: str, close_gaps: float) -> InkMap:
         tol = drawing.tolerance
         bounding: list[tuple[int, Shape]] = []
         walls: list[BaseGeometry] = []
@@ -163,16 +174,23 @@ class InkMap:
                 if shape.fill is not None:
                     protect.append(shape_fill_area(shape, tol))
         painted = paint_in_order(bounding, tol)
-        return cls(drawing, painted, walls, shapely.union_all(protect) if protect else None)
+        return cls(drawing, painted, walls, shapely.union_all(protect) if protect else None, close_gaps)
 
-    def _piece(self, window: Polygon, point: shapely.Point) -> BaseGeometry | None:
-        """The obstacle-free piece of ``window`` containing ``point`` (None when on one).
+    def _piece(self, window: Polygon, point: shapely.Point, extra: BaseGeometry | None) -> BaseGeometry | None:
+        """The obstacle-free piece of ``window`` containing ``point`` (None when on one);
+        ``extra`` obstacles are cut away first.
 
         Peels obstacles off the piece nearest first, and only those that still touch
         it: once the enclosing ones are cut away, the rest (however much there is)
         no longer touches the piece and costs nothing.
         """
         piece: BaseGeometry = window
+        if extra is not None:
+            rest = window.difference(extra)
+            found = next((g for g in getattr(rest, "geoms", [rest]) if g.covers(point)), None)
+            if found is None or found.is_empty:
+                return None
+            piece = found
         px, py = point.x, point.y
         done: set[int] = set()
         while True:
@@ -216,13 +234,47 @@ class InkMap:
         if opaque:
             area = self._painted_area((sx, sy), point, opaque[0], under, detail_fraction)
         else:
-            area = make_area((sx, sy), self._unpainted_piece((sx, sy), point, where), detail_fraction)
+            piece = self._unpainted_piece((sx, sy), point, where)
+            if piece is None:
+                raise SeedError(f"{where} {self._leak_hint((sx, sy), point, where)}")
+            area = make_area((sx, sy), piece, detail_fraction)
         known.append(area)
         return area
 
-    def _unpainted_piece(self, seed: tuple[float, float], point: shapely.Point, where: str) -> Polygon:
-        """The piece of unpainted canvas around ``point``: grows a window around it until
-        the piece no longer reaches the window's edge."""
+    def _leak_hint(self, seed: tuple[float, float], point: shapely.Point, where: str) -> str:
+        """Why an unpainted area is open, with the narrowest gap whose closing closes it."""
+        plain = "is not inside a closed area (it is on the background, or the area around it is open)"
+        x0, y0, x1, y1 = self.extent
+        if not (x0 < seed[0] < x1 and y0 < seed[1] < y1):
+            return plain
+        limit = HINT_LIMIT * math.hypot(x1 - x0, y1 - y0)
+        closers = gap_closers(self.painted, self.ink, self.ink_tree, limit, self.drawing.tolerance)
+
+        def closed_by(count: int) -> bool:
+            walls = shapely.union_all([c.ink(self.drawing.tolerance) for c in closers[:count]])
+            return self._unpainted_piece(seed, point, where, walls) is not None
+
+        if not closers or not closed_by(len(closers)):
+            return plain
+        low, high = 1, len(closers)  # the fewest narrowest closers that close it
+        while low < high:
+            middle = (low + high) // 2
+            if closed_by(middle):
+                high = middle
+            else:
+                low = middle + 1
+        gap = closers[low - 1]
+        mx, my = gap.middle
+        return (
+            f"is in an area that leaks through a gap of about {gap.width:.2g} units near ({mx:.1f}, {my:.1f}); "
+            f"try --close-gaps {suggested_size(gap.width):g}"
+        )
+
+    def _unpainted_piece(
+        self, seed: tuple[float, float], point: shapely.Point, where: str, extra: BaseGeometry | None = None
+    ) -> Polygon | None:
+        """The piece of unpainted canvas around ``point``, or ``None`` when it is open:
+        grows a window around it until the piece no longer reaches the window's edge."""
         sx, sy = seed
         x0, y0, x1, y1 = self.extent
         diag = max(math.hypot(x1 - x0, y1 - y0), self.drawing.tolerance)
@@ -233,7 +285,7 @@ class InkMap:
         while True:
             window = box(sx - half, sy - half, sx + half, sy + half)
             covers_all = sx - half < x0 and sy - half < y0 and sx + half > x1 and sy + half > y1
-            piece = self._piece(window, point)
+            piece = self._piece(window, point, extra)
             if piece is None or not isinstance(piece, Polygon):
                 raise SeedError(f"{where} is on a line of the drawing; click inside an area")
             px0, py0, px1, py1 = piece.bounds
@@ -243,9 +295,7 @@ class InkMap:
             if not open_edge:
                 return piece
             if covers_all or outside:
-                raise SeedError(
-                    f"{where} is not inside a closed area (it is on the background, or the area around it is open)"
-                )
+                return None
             half *= 2.0
 
     def paint_region(self, paint: PaintKey) -> BaseGeometry:

@@ -184,12 +184,14 @@ def build_shade(
     layers: Sequence[str] | None = None,
     invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
     detail_fraction: float = DETAIL_FRACTION,
+    close_gaps: float = 0.0,
 ) -> Shade:
     """Build the shade of the closed area around ``seed`` (x, y) under ``light``.
 
     ``layers`` limits the strokes that bound the shade to those layers (all when
-    ``None``). Raises :class:`~svgshade.errors.SeedError` when the seed is not
-    inside a closed area.
+    ``None``); stroke ends up to ``close_gaps`` user units from other ink close the
+    area (:mod:`svgshade.gaps`). Raises :class:`~svgshade.errors.SeedError` when the
+    seed is not inside a closed area.
     """
     if len(seed) != 2:
         raise InputError(f"a seed is two numbers, got {tuple(seed)}")
@@ -197,7 +199,7 @@ def build_shade(
         if not drawing.has_layer(label):
             known = ", ".join(repr(label) for label in drawing.layer_labels) or "none"
             raise InputError(f"no layer labelled '{label}' (layers: {known})", drawing.source)
-    inkmap = InkMap.of(drawing, layers, invisible_layer)
+    inkmap = InkMap.of(drawing, layers, invisible_layer, close_gaps)
     area = inkmap.area_at(seed, detail_fraction)
     return shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect)
 

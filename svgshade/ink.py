@@ -39,6 +39,16 @@ def _dedupe(points: np.ndarray, eps: float) -> np.ndarray:
     return points[keep]
 
 
+def stroke_cap(shape: Shape) -> Cap:
+    """The shapely cap style of a shape's stroke."""
+    return _CAPS.get(shape.linecap, "flat")
+
+
+def stroke_join(shape: Shape) -> Join:
+    """The shapely join style of a shape's stroke."""
+    return _JOINS.get(shape.linejoin, "mitre")
+
+
 def shape_ink(shape: Shape, tolerance: float, *, as_wall: bool = False) -> list[BaseGeometry]:
     """The ink polygons of one shape's stroke (with width, caps and joins).
 
@@ -60,10 +70,10 @@ def shape_ink(shape: Shape, tolerance: float, *, as_wall: bool = False) -> list[
             else:
                 line = LineString(pts)
             width = max(shape.stroke_width / 2.0, wall) if stroked else wall
-            cap: Cap = _CAPS.get(shape.linecap, "flat") if stroked else "round"
+            cap: Cap = stroke_cap(shape) if stroked else "round"
             if cap == "flat" and len(pts) == 1:
                 continue  # a zero-length butt-capped stroke paints nothing
-            join: Join = _JOINS.get(shape.linejoin, "mitre") if stroked else "round"
+            join: Join = stroke_join(shape) if stroked else "round"
             parts.append(
                 line.buffer(width, quad_segs=8, cap_style=cap, join_style=join, mitre_limit=max(shape.miterlimit, 1.0))
             )

@@ -143,6 +143,7 @@ class _JobSpec(_Strict):
     shades: list[_ShadeSpec] = []
     shadows: list[_ShadowSpec] = []
     invisible_layer: Annotated[str, Field(min_length=1)] = DEFAULT_INVISIBLE_LAYER
+    close_gaps: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 0.0
 
     @field_validator("frames")
     @classmethod
@@ -229,6 +230,7 @@ class Job:
     shades: tuple[ShadeJob, ...]
     shadows: tuple[ShadowJob, ...]
     invisible_layer: str
+    close_gaps: float = 0.0
 
 
 def natural_key(path: Path) -> list[int | str]:
@@ -379,4 +381,5 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None) -> Job:
         shades=shades,
         shadows=shadows,
         invisible_layer=spec.invisible_layer,
+        close_gaps=spec.close_gaps,
     )

@@ -97,6 +97,7 @@ def build_shadow(
     layers: Sequence[str] | None = None,
     invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
     detail_fraction: float = DETAIL_FRACTION,
+    close_gaps: float = 0.0,
 ) -> Shadow:
     """The shadow the area around ``start`` casts on the area around ``end`` (a drag).
 
@@ -108,7 +109,7 @@ def build_shadow(
     a = np.asarray(start, dtype=float).reshape(2)
     b = np.asarray(end, dtype=float).reshape(2)
     what = f"shadow drag ({a[0]:g}, {a[1]:g}) to ({b[0]:g}, {b[1]:g})"
-    inkmap = InkMap.of(drawing, layers, invisible_layer)
+    inkmap = InkMap.of(drawing, layers, invisible_layer, close_gaps)
     try:
         cast = inkmap.area_at((float(a[0]), float(a[1])), detail_fraction)
         receive = inkmap.area_at((float(b[0]), float(b[1])), detail_fraction)
