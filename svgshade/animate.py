@@ -34,6 +34,7 @@ from .writer import (
     atomic_write,
     decimals_for,
     output_tree,
+    packed_for,
     serialize,
     simplify_for,
 )
@@ -329,7 +330,7 @@ def _write(job: Job, document: etree._ElementTree | None, results: list[FrameRes
             drawing = result.frame.drawing
             layer_id = f"{SHADING_LAYER_ID}-{result.frame.number}"
             add_shading_layer(parent, _items(result), paints, decimals_for(drawing), layer_id, simplify_for(drawing))
-        atomic_write(results[0].output, serialize(tree), sources)
+        atomic_write(results[0].output, packed_for(results[0].output, serialize(tree)), sources)
     else:
         for result in results:
             drawing = result.frame.drawing
@@ -337,7 +338,7 @@ def _write(job: Job, document: etree._ElementTree | None, results: list[FrameRes
             add_shading_layer(
                 tree.getroot(), _items(result), paints, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing)
             )
-            atomic_write(result.output, serialize(tree), [result.frame.source])
+            atomic_write(result.output, packed_for(result.output, serialize(tree)), [result.frame.source])
     base = job.source.parent
 
     def rel(p: Path) -> str:

@@ -17,6 +17,7 @@ will not expand.
 
 from __future__ import annotations
 
+import zlib
 from pathlib import Path
 
 from lxml import etree
@@ -59,9 +60,45 @@ def read_limited(path: str | Path, max_bytes: int = DEFAULT_MAX_BYTES) -> bytes:
         raise InputError("is a folder, not a file", path) from None
     except OSError as exc:
         raise InputError(f"cannot read: {exc.strerror or exc}", path) from None
+    if data.startswith(GZIP_MAGIC):
+        data = _gunzip(data, max_bytes, path)
     if not data.strip():
         raise InputError("empty file", path)
     return data
+
+
+#: Compressed SVG (.svgz, as Inkscape saves it) is gzip data.
+GZIP_MAGIC = b"\x1f\x8b"
+_CHUNK = 1 << 20
+
+
+def _gunzip(data: bytes, max_bytes: int, path: Path) -> bytes:
+    """Unpack gzip data (every member), refusing more than ``max_bytes`` unpacked: a gzip
+    bomb is stopped when its output passes the limit, not after it has filled memory."""
+    out = bytearray()
+    rest = data
+    try:
+        while rest:
+            unpacker = zlib.decompressobj(16 + zlib.MAX_WBITS)
+            chunk = unpacker.decompress(rest, _CHUNK)
+            while True:
+                out += chunk
+                if len(out) > max_bytes:
+                    raise InputError(
+                        f"unpacks to over the limit of {max_bytes} bytes (raise it with --max-bytes)", path
+                    )
+                if not unpacker.unconsumed_tail:
+                    break
+                chunk = unpacker.decompress(unpacker.unconsumed_tail, _CHUNK)
+            out += unpacker.flush()
+            if not unpacker.eof:
+                raise InputError("the compressed SVG (gzip) ends too soon", path)
+            rest = unpacker.unused_data
+            while rest.startswith(b"\x00"):  # padding after the last member
+                rest = rest[1:]
+    except zlib.error as exc:
+        raise InputError(f"not valid compressed SVG (gzip): {exc}", path) from None
+    return bytes(out)
 
 
 def parse_svg_bytes(data: bytes, source: str | Path) -> etree._ElementTree:

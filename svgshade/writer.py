@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import contextlib
 import copy
+import gzip
 import math
 import os
 import tempfile
@@ -200,6 +201,14 @@ def serialize(tree: etree._ElementTree) -> bytes:
     return etree.tostring(tree, xml_declaration=True, encoding="UTF-8")
 
 
+def packed_for(path: str | Path, data: bytes) -> bytes:
+    """``data`` as a file named ``path`` holds it: gzip for ``.svgz`` (compressed SVG, as
+    Inkscape saves it; no time stamp, so reruns give the same bytes), else as it is."""
+    if Path(path).suffix.lower() == ".svgz":
+        return gzip.compress(data, mtime=0)
+    return data
+
+
 def atomic_write(path: str | Path, data: bytes, inputs: Iterable[str | Path] = ()) -> Path:
     """Write ``data`` to ``path`` through a temporary file and a rename.
 
@@ -243,4 +252,4 @@ def write_svg(
     """Write the drawing with its shades and shadows to ``path`` (atomically, never over the input)."""
     tree = shaded_document(drawing, shades, paint, invisible_layer=invisible_layer)
     inputs = [drawing.source] if drawing.source is not None else []
-    return atomic_write(path, serialize(tree), inputs)
+    return atomic_write(path, packed_for(path, serialize(tree)), inputs)

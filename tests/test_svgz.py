@@ -1,0 +1,54 @@
+"""Compressed SVG (.svgz) is read everywhere an .svg is, within the same limits (issue 9)."""
+
+from __future__ import annotations
+
+import gzip
+
+import pytest
+
+import svgshade
+from helpers import svg_text
+from svgshade.errors import InputError
+from svgshade.safexml import read_limited
+
+DISC = '<circle cx="100" cy="100" r="60" fill="#fd8" stroke="#000" stroke-width="2"/>'
+
+
+@pytest.fixture
+def svgz(tmp_path):
+    path = tmp_path / "disc.svgz"
+    path.write_bytes(gzip.compress(svg_text(DISC).encode()))
+    return path
+
+
+def test_a_compressed_drawing_is_shaded_and_written_compressed(svgz, run, tmp_path):
+    out = tmp_path / "out.svgz"
+    code, _, err = run("shade", svgz, "-o", out, "--sun", "135,40", "--seed", "100,100")
+    assert code == 0, err
+    text = gzip.decompress(out.read_bytes()).decode()
+    assert 'class="svgshade-shade"' in text
+    drawing = svgshade.read_svg(out)  # and svgshade reads its own output back
+    assert drawing.document.getroot().find('.//{*}g[@id="svgshade-shading"]') is not None
+
+
+def test_a_compressed_drawing_reads_like_the_plain_one(svgz, tmp_path):
+    plain = tmp_path / "disc.svg"
+    plain.write_text(svg_text(DISC))
+    a = svgshade.build_shade(svgshade.read_svg(svgz), svgshade.Sun(135, 40), (100, 100))
+    b = svgshade.build_shade(svgshade.read_svg(plain), svgshade.Sun(135, 40), (100, 100))
+    assert a.geometry.symmetric_difference(b.geometry).area < 1e-9
+
+
+def test_a_gzip_bomb_is_refused_by_its_unpacked_size(tmp_path):
+    bomb = tmp_path / "bomb.svgz"
+    bomb.write_bytes(gzip.compress(b"<svg>" + b" " * 50_000_000 + b"</svg>"))
+    assert bomb.stat().st_size < 100_000
+    with pytest.raises(InputError, match="unpacks to over the limit of 1000000 bytes"):
+        read_limited(bomb, max_bytes=1_000_000)
+
+
+def test_broken_compressed_data_is_one_clear_line(tmp_path):
+    broken = tmp_path / "broken.svgz"
+    broken.write_bytes(gzip.compress(svg_text(DISC).encode())[:40])
+    with pytest.raises(InputError, match="broken.svgz: .*(gzip|compressed)"):
+        svgshade.read_svg(broken)
