@@ -50,5 +50,5 @@ def test_a_gzip_bomb_is_refused_by_its_unpacked_size(tmp_path):
 def test_broken_compressed_data_is_one_clear_line(tmp_path):
     broken = tmp_path / "broken.svgz"
     broken.write_bytes(gzip.compress(svg_text(DISC).encode())[:40])
-    with pytest.raises(InputError, match="broken.svgz: .*(gzip|compressed)"):
+    with pytest.raises(InputError, match=r"broken\.svgz: .*(gzip|compressed)"):
         svgshade.read_svg(broken)
