@@ -16,6 +16,7 @@ import typer
 from svgshade import __version__
 from svgshade.errors import InputError
 
+from .areas import areas
 from .demo import demo
 from .preview import preview_light
 from .render import render
@@ -34,6 +35,7 @@ app.command()(shade)
 app.command()(run)
 app.command("preview-light")(preview_light)
 app.command()(render)
+app.command()(areas)
 app.command()(demo)
 
 

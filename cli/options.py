@@ -65,3 +65,13 @@ def paint(color: str, opacity: float, hint: str) -> Paint:
         return Paint(color, opacity)
     except InputError as exc:
         raise typer.BadParameter(exc.message, param_hint=hint) from None
+
+
+def click(text: str) -> tuple[float, float] | int:
+    """Parse a click: ``X,Y``, or ``area:N`` for the point of area N (``svgshade areas``)."""
+    from svgshade.catalog import AREA_CLICK
+
+    found = AREA_CLICK.match(text.strip())
+    if found:
+        return int(found.group(1))
+    return point(text)

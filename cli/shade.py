@@ -20,12 +20,16 @@ def shade(
     output: Annotated[Path, typer.Option("-o", "--output", metavar="OUT.svg", help="Where to write the shaded SVG.")],
     seed: Annotated[
         list[str] | None,
-        typer.Option("--seed", metavar="X,Y", help="A click X,Y inside an area, in root user units. Repeatable."),
+        typer.Option(
+            "--seed",
+            metavar="X,Y|area:N",
+            help="A click X,Y inside an area, in root user units, or area:N (see svgshade areas). Repeatable.",
+        ),
     ] = None,
     concave_seed: Annotated[
         list[str] | None,
         typer.Option(
-            "--concave-seed", metavar="X,Y", help="A click for a concave shade (toward the light). Repeatable."
+            "--concave-seed", metavar="X,Y|area:N", help="A click for a concave shade (toward the light). Repeatable."
         ),
     ] = None,
     shadow: Annotated[
@@ -86,9 +90,9 @@ def shade(
 
     the_light = options.light(light, sun)
     # The clicks and drags, from the options...
-    clicks = [Click(f"shade-{i}", options.point(s), False) for i, s in enumerate(seed or [], start=1)]
+    clicks = [Click(f"shade-{i}", options.click(s), False) for i, s in enumerate(seed or [], start=1)]
     clicks += [
-        Click(f"shade-{len(clicks) + i}", options.point(s), True) for i, s in enumerate(concave_seed or [], start=1)
+        Click(f"shade-{len(clicks) + i}", options.click(s), True) for i, s in enumerate(concave_seed or [], start=1)
     ]
     drags = [Drag(f"shadow-{i}", *options.drag(s)) for i, s in enumerate(shadow or [], start=1)]
     paint = options.paint(color, opacity, "--color")
@@ -107,11 +111,18 @@ def shade(
                 input,
             )
     layers = layer or None
+    if any(not isinstance(c.at, tuple) for c in clicks):
+        from svgshade.catalog import area_point, list_areas
+
+        entries = list_areas(drawing, layers, invisible_layer, close_gaps)
+        clicks = [
+            c if isinstance(c.at, tuple) else c._replace(at=area_point(entries, c.at, str(input))) for c in clicks
+        ]
     items: list[svgshade.Shade | svgshade.Shadow] = [
         svgshade.build_shade(
             drawing,
             the_light,
-            c.at,
+            c.point,
             name=c.name,
             concave=c.concave,
             layers=layers,
@@ -139,11 +150,19 @@ def shade(
 
 
 class Click(NamedTuple):
-    """A click for a shade: its name, where, and whether the shade is concave."""
+    """A click for a shade: its name, where (a point, or the number of an area), and whether
+    the shade is concave."""
 
     name: str
-    at: tuple[float, float]
+    at: tuple[float, float] | int
     concave: bool
+
+    @property
+    def point(self) -> tuple[float, float]:
+        """Where the click is, once any area number has been placed."""
+        if not isinstance(self.at, tuple):
+            raise InputError(f"area:{self.at} was not placed on the drawing")
+        return self.at
 
 
 class Drag(NamedTuple):

@@ -131,6 +131,7 @@ class InkMap:
             self.extent = drawing.bounds
         self.areas_found: dict[float, list[Area]] = {}
         self._paint_regions: dict[PaintKey, BaseGeometry] = {}
+        self._paint_pieces: dict[PaintKey, list[Polygon]] = {}
 
     @cached_property
     def boxes(self) -> np.ndarray:
@@ -232,7 +233,7 @@ class InkMap:
         under = [self.fills[i] for i in self.fill_tree.query(point) if self.fills[i].visible_fill.covers(point)]
         opaque = [f for f in under if not f.translucent]
         if opaque:
-            area = self._painted_area((sx, sy), point, opaque[0], under, detail_fraction)
+            area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
         else:
             piece = self._unpainted_piece((sx, sy), point, where)
             if piece is None:
@@ -308,24 +309,36 @@ class InkMap:
             self._paint_regions[paint] = region
         return region
 
+    def paint_pieces(self, paint: PaintKey) -> list[Polygon]:
+        """The areas of one opaque paint: its visible region free of ink, cut where
+        translucent fills over it change the colour (inside each, and outside), in
+        connected pieces (cached per paint)."""
+        pieces = self._paint_pieces.get(paint)
+        if pieces is None:
+            region = self.paint_region(paint)
+            parts: list[BaseGeometry] = [region]
+            for f in self.fills:
+                if f.translucent and f.visible_fill.intersects(region):
+                    cut = f.visible_fill
+                    parts = [piece for g in parts for piece in (g.intersection(cut), g.difference(cut))]
+            pieces = [g for part in parts for g in getattr(part, "geoms", [part]) if isinstance(g, Polygon)]
+            pieces = [g for g in pieces if g.area > 0]
+            self._paint_pieces[paint] = pieces
+        return pieces
+
     def _painted_area(
         self,
         seed: tuple[float, float],
         point: shapely.Point,
         top: Painted,
-        under: list[Painted],
         detail_fraction: float,
     ) -> Area:
-        """The area of the visible paint ``top`` around ``point``; ``under`` are the
-        visible fills there (``top`` and any translucent ones over it)."""
+        """The area of the visible opaque paint ``top`` around ``point``."""
         assert top.paint is not None
         region = self.paint_region(top.paint)
-        # Translucent fills change the colour where they are: the area is inside those
-        # over the click and outside the others.
-        for f in self.fills:
-            if f.translucent and f.visible_fill.intersects(region):
-                region = region.intersection(f.visible_fill) if f in under else region.difference(f.visible_fill)
-        piece = _component(region, point)
+        piece = next((g for g in self.paint_pieces(top.paint) if g.covers(point)), None)
+        if piece is None:
+            raise SeedError(f"seed ({point.x:g}, {point.y:g}) is on a line of the drawing; click inside an area")
         makers = [f for f in self.fills if f.paint == top.paint and f.visible_fill.intersects(piece)]
         silhouette = shapely.union_all([f.fill for f in makers])
         lowest = min(f.order for f in makers)
@@ -344,14 +357,6 @@ class InkMap:
             for p in self.painted
             if p.order > lowest and p not in makers and not p.footprint.is_empty and p.footprint.intersects(grown)
         ]
-
-
-def _component(geometry: BaseGeometry, point: shapely.Point) -> Polygon:
-    """The polygon of ``geometry`` that covers ``point``."""
-    for g in getattr(geometry, "geoms", [geometry]):
-        if isinstance(g, Polygon) and g.covers(point):
-            return g
-    raise SeedError(f"seed ({point.x:g}, {point.y:g}) is on a line of the drawing; click inside an area")
 
 
 def _is_detail(

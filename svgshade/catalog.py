@@ -8,18 +8,22 @@ from 1 by size, largest first (ties by position), so a drawing's main areas come
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import shapely
 import shapely.ops
+from lxml import etree
 from shapely.geometry import Polygon, box
 from shapely.geometry.base import BaseGeometry
 
 from .areas import InkMap
 from .drawing import Drawing
 from .errors import InputError
-from .layers import DEFAULT_INVISIBLE_LAYER
+from .layers import DEFAULT_INVISIBLE_LAYER, GROUPMODE, LABEL
+from .namespaces import INKSCAPE_NS, SVG_NS
+from .writer import decimals_for, geometry_to_path_data, output_tree
 
 #: Areas smaller than this share of the drawing's ink extent are slivers: not listed.
 MIN_SHARE = 1e-4
@@ -48,15 +52,18 @@ def _pieces(geometry: BaseGeometry) -> list[Polygon]:
 
 
 def list_areas(
-    drawing: Drawing, layers: Sequence[str] | None = None, invisible_layer: str = DEFAULT_INVISIBLE_LAYER
+    drawing: Drawing,
+    layers: Sequence[str] | None = None,
+    invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
+    close_gaps: float = 0.0,
 ) -> list[AreaEntry]:
     """Every area of ``drawing``, numbered; see the module docstring."""
-    inkmap = InkMap.of(drawing, layers, invisible_layer)
+    inkmap = InkMap.of(drawing, layers, invisible_layer, close_gaps)
     x0, y0, x1, y1 = inkmap.extent
     floor = MIN_SHARE * (x1 - x0) * (y1 - y0)
     found: list[tuple[str | None, Polygon]] = []
     for key in dict.fromkeys(f.paint for f in inkmap.fills if f.paint is not None and not f.translucent):
-        found += [(key[0], g) for g in _pieces(inkmap.paint_region(key)) if g.area > floor]
+        found += [(key[0], g) for g in inkmap.paint_pieces(key) if g.area > floor]
     # Unpainted canvas: what no obstacle covers, in pieces that do not reach the extent's edge.
     frame = box(x0, y0, x1, y1)
     free = frame.difference(shapely.union_all(inkmap.polygons)) if inkmap.polygons else frame
@@ -75,3 +82,43 @@ def area_point(entries: Sequence[AreaEntry], number: int, source: str | None = N
     if not 1 <= number <= len(entries):
         raise InputError(f"area:{number}: the drawing has {len(entries)} areas (see svgshade areas)", source)
     return entries[number - 1].point
+
+
+#: An ``area:N`` click: the point of area N of the drawing it is used on.
+AREA_CLICK = re.compile(r"^area:(\d+)$")
+#: The map's outlines and numbers.
+MAP_COLOUR = "#d0208a"
+MAP_LAYER_ID = "svgshade-areas"
+
+
+def map_document(drawing: Drawing, entries: Sequence[AreaEntry]) -> etree._ElementTree:
+    """A copy of the drawing with a top layer outlining every area and numbering it at
+    its point (the map ``svgshade areas -o MAP.svg`` writes)."""
+    tree = output_tree(drawing.document)
+    root = tree.getroot()
+    nsmap = None if root.nsmap.get("inkscape") == INKSCAPE_NS else {"inkscape": INKSCAPE_NS}
+    layer = etree.SubElement(root, f"{{{SVG_NS}}}g", nsmap=nsmap)
+    layer.set("id", MAP_LAYER_ID)
+    layer.set(GROUPMODE, "layer")
+    layer.set(LABEL, "Areas")
+    size = map_text_size(drawing)
+    decimals = decimals_for(drawing)
+    for entry in entries:
+        outline = etree.SubElement(layer, f"{{{SVG_NS}}}path")
+        outline.set("d", geometry_to_path_data(entry.polygon, decimals))
+        outline.set("style", f"fill:none;stroke:{MAP_COLOUR};stroke-width:{size / 12:g};stroke-opacity:0.8")
+        label = etree.SubElement(layer, f"{{{SVG_NS}}}text")
+        label.set("x", f"{entry.point[0]:.{decimals}f}")
+        label.set("y", f"{entry.point[1] + size / 3:.{decimals}f}")
+        label.set(
+            "style",
+            f"font-size:{size:g}px;font-family:sans-serif;font-weight:bold;text-anchor:middle;fill:{MAP_COLOUR};"
+            f"stroke:#ffffff;stroke-width:{size / 8:g};paint-order:stroke",
+        )
+        label.text = str(entry.number)
+    return tree
+
+
+def map_text_size(drawing: Drawing) -> float:
+    """The map's number size: a 24th of the drawing's larger side, in user units."""
+    return max(drawing.viewbox[2], drawing.viewbox[3]) / 24.0

@@ -17,9 +17,11 @@ import numpy as np
 from lxml import etree
 from PIL import Image, ImageDraw, ImageFont
 
+from .catalog import MAP_COLOUR, AreaEntry, map_document, map_text_size
+from .drawing import Drawing
 from .engine import Shade, build_shade
 from .errors import InputError
-from .layers import SHADING_LAYER_ID
+from .layers import SHADING_LAYER_ID, detach
 from .light import Light, PointLight, Sun
 from .limits import DEFAULT_MAX_BYTES
 from .namespaces import SVG_NS
@@ -241,3 +243,20 @@ def write_previews(
     sheet = atomic_write(folder / "contact-sheet.png", to_png_bytes(contact_sheet(images, labels, lost)))
     gif = animated(images, folder / "preview.gif", fps)
     return sheet, gif
+
+
+def area_map_image(drawing: Drawing, entries: Sequence[AreaEntry], width: int) -> Image.Image:
+    """The map of areas as an image: outlines rendered with the drawing, numbers drawn
+    with Pillow's own font (a renderer's text would need fonts on the machine)."""
+    document = map_document(drawing, entries)
+    for text in list(document.getroot().iter(f"{{{SVG_NS}}}text")):
+        detach(text)
+    image = render_image(document, width)
+    x0, y0, w, _ = drawing.viewbox
+    scale = width / w
+    draw = ImageDraw.Draw(image)
+    font = _font(max(10, round(map_text_size(drawing) * scale)))
+    for entry in entries:
+        at = ((entry.point[0] - x0) * scale, (entry.point[1] - y0) * scale)
+        draw.text(at, str(entry.number), fill=MAP_COLOUR, font=font, anchor="mm", stroke_width=2, stroke_fill="white")
+    return image

@@ -1,0 +1,68 @@
+"""``svgshade areas``: every area of a drawing, numbered, with a good click in each; a map."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from svgshade.errors import InputError
+from svgshade.layers import DEFAULT_INVISIBLE_LAYER
+from svgshade.limits import DEFAULT_MAX_BYTES
+
+
+def areas(
+    input: Annotated[Path, typer.Argument(metavar="IN.svg", help="The SVG drawing (never modified).")],
+    output: Annotated[
+        Path | None,
+        typer.Option("-o", "--output", metavar="MAP.png|MAP.svg", help="Draw the areas' outlines and numbers."),
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="List the areas as JSON.")] = False,
+    width: Annotated[int, typer.Option("--width", min=64, max=8192, help="Width of a PNG map, pixels.")] = 800,
+    layer: Annotated[
+        list[str] | None, typer.Option("--layer", metavar="NAME", help="Only these layers bound areas. Repeatable.")
+    ] = None,
+    invisible_layer: Annotated[
+        str, typer.Option("--invisible-layer", metavar="NAME", help="Layer of invisible lines.")
+    ] = DEFAULT_INVISIBLE_LAYER,
+    close_gaps: Annotated[
+        float, typer.Option("--close-gaps", metavar="SIZE", min=0.0, help="Close gaps up to this size (user units).")
+    ] = 0.0,
+    max_bytes: Annotated[
+        int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")
+    ] = DEFAULT_MAX_BYTES,
+) -> None:
+    """List every area a click can shade: its number, paint, size and a point deep inside it.
+
+    The number is what --seed area:N means; the point is a good click. -o draws them.
+    """
+    import svgshade
+    from svgshade.catalog import list_areas, map_document
+    from svgshade.preview import area_map_image, to_png_bytes
+    from svgshade.writer import atomic_write, packed_for, serialize
+
+    if output is not None and output.suffix.lower() not in (".png", ".svg", ".svgz"):
+        raise InputError("a map is a .png or .svg file", output)
+    drawing = svgshade.read_svg(input, max_bytes=max_bytes)
+    entries = list_areas(drawing, layer or None, invisible_layer, close_gaps)
+    if as_json:
+        rows = [
+            {"number": e.number, "paint": e.paint, "size": round(e.size, 6), "point": [round(v, 6) for v in e.point]}
+            for e in entries
+        ]
+        typer.echo(json.dumps({"file": str(input), "areas": rows}, indent=2))
+    else:
+        typer.echo(f"{len(entries)} area{'s' if len(entries) != 1 else ''} in {input} (click: --seed area:N)")
+        for e in entries:
+            x, y = e.point
+            typer.echo(f"{e.number:>4}  {e.paint or 'unpainted':<18} {e.size:>12.6g}  at {x:.6g},{y:.6g}")
+    if output is not None:
+        if output.suffix.lower() == ".png":
+            data = to_png_bytes(area_map_image(drawing, entries, width))
+        else:
+            data = packed_for(output, serialize(map_document(drawing, entries)))
+        atomic_write(output, data, [input])
+        if not as_json:
+            typer.echo(f"wrote {output}")
