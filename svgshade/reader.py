@@ -23,6 +23,7 @@ from lxml import etree
 from .drawing import Drawing, Mark, MarkKind, Shape
 from .errors import InputError
 from .flatten import drawing_tolerance, flatten_path
+from .gradients import paint_value
 from .layers import LABEL, MARKS_LAYER, detach, is_shading_id, layer_label, same_label
 from .limits import DEFAULT_MAX_BYTES, DEFAULT_MAX_POINTS
 from .safexml import parse_svg_bytes, read_limited
@@ -95,10 +96,11 @@ def _viewbox(root: etree._Element, svg: se.SVG) -> tuple[float, float, float, fl
     return (0.0, 0.0, 0.0, 0.0)  # sized from the content below
 
 
-def _paint(raw: str | None, color: se.Color | None) -> str | None:
-    """Normalise a fill or stroke: '#rrggbb', 'url(#id)', or None for no paint."""
+def _paint(raw: str | None, color: se.Color | None, by_id: dict[str, etree._Element]) -> str | None:
+    """Normalise a fill or stroke: '#rrggbb', a gradient's value (:mod:`svgshade.gradients`),
+    'url(#id)' for other references, or None for no paint."""
     if raw is not None and raw.strip().startswith("url("):
-        return raw.strip().split(")")[0] + ")"
+        return paint_value(raw.strip().split(")")[0] + ")", by_id)
     if color is None or color.value is None or color.alpha == 0:
         return None
     return color.hexrgb.lower()
@@ -222,6 +224,7 @@ def drawing_from_tree(
     space = _user_space(svg, source)
     viewbox = _drawing_viewbox(tree.getroot(), svg, source)
     tolerance = drawing_tolerance(viewbox)
+    by_id = {str(e.get("id")): e for e in tree.getroot().iter(etree.Element) if e.get("id")}
     shapes: list[Shape] = []
     marks: list[Mark] = []
     points = 0
@@ -242,7 +245,7 @@ def drawing_from_tree(
             if mark is not None:
                 marks.append(mark)
             continue
-        shapes.append(_shape(element, subpaths, closed, chain, space, source, line))
+        shapes.append(_shape(element, subpaths, closed, chain, space, source, line, by_id))
     labels = tuple(dict.fromkeys(label for chain in chains for label in chain))
     return Drawing(
         source=source,
@@ -283,6 +286,7 @@ def _shape(
     space: _UserSpace,
     source: Path | None,
     line: int | None,
+    by_id: dict[str, etree._Element],
 ) -> Shape:
     """A :class:`Shape` of a flattened element, with its paint, stroke and visibility."""
     values = element.values
@@ -299,8 +303,8 @@ def _shape(
         line=line,
         layer=chain,
         hidden=display == "none" or visibility in ("hidden", "collapse") or opacity <= 0.0,
-        fill=_paint(values.get("fill"), element.fill),
-        stroke=_paint(values.get("stroke"), element.stroke),
+        fill=_paint(values.get("fill"), element.fill, by_id),
+        stroke=_paint(values.get("stroke"), element.stroke, by_id),
         stroke_width=stroke_width,
         linecap=str(values.get("stroke-linecap", "butt")).strip(),
         linejoin=str(values.get("stroke-linejoin", "miter")).strip(),

@@ -1,0 +1,57 @@
+"""Paint compared by value: a gradient is its stops and geometry, not its id (issue 9)."""
+
+from __future__ import annotations
+
+import svgshade
+from svgshade.fills import paint_at
+
+GRADIENT = (
+    '<defs><radialGradient id="{id}" cx="0.4" cy="0.35" r="0.6">'
+    '<stop offset="0" stop-color="#FFE08A"/><stop offset="100%" style="stop-color:#f0a030;stop-opacity:1"/>'
+    "</radialGradient></defs>"
+)
+BALL = '<circle cx="100" cy="100" r="60" fill="url(#{id})" stroke="#000" stroke-width="2"/>'
+
+
+def drawing(write_svg_file, gradient_id: str, name: str, stops: str | None = None) -> svgshade.Drawing:
+    gradient = GRADIENT.format(id=gradient_id)
+    if stops is not None:
+        gradient = gradient.replace("#FFE08A", stops)
+    return svgshade.read_svg(write_svg_file(gradient + BALL.format(id=gradient_id), name))
+
+
+def test_the_same_gradient_under_another_id_is_the_same_paint(write_svg_file):
+    a = drawing(write_svg_file, "warm", "a.svg")
+    b = drawing(write_svg_file, "linearGradient4711", "b.svg")
+    assert paint_at(a, (100, 100)) == paint_at(b, (100, 100))
+    assert paint_at(a, (100, 100)) is not None
+    assert "url(" not in str(paint_at(a, (100, 100)))
+
+
+def test_other_stops_are_another_paint(write_svg_file):
+    a = drawing(write_svg_file, "warm", "a.svg")
+    b = drawing(write_svg_file, "warm", "b.svg", stops="#ff0000")
+    assert paint_at(a, (100, 100)) != paint_at(b, (100, 100))
+
+
+def test_a_gradient_inherits_its_stops_through_href(write_svg_file):
+    base = GRADIENT.format(id="base")
+    child = '<defs><radialGradient id="child" xlink:href="#base" cx="0.4" cy="0.35" r="0.6"/></defs>'
+    inherited = svgshade.read_svg(write_svg_file(base + child + BALL.format(id="child"), "c.svg"))
+    direct = drawing(write_svg_file, "warm", "d.svg")
+    assert paint_at(inherited, (100, 100)) == paint_at(direct, (100, 100))
+
+
+def test_a_job_carries_a_shade_across_frames_that_renamed_their_gradient(write_svg_file, tmp_path):
+    from svgshade.animate import run_job
+    from svgshade.job import load_job
+
+    drawing(write_svg_file, "warm", "f_1.svg")
+    write_svg_file(GRADIENT.format(id="g2") + BALL.format(id="g2").replace('cx="100"', 'cx="102"'), "f_2.svg")
+    job = tmp_path / "job.yaml"
+    job.write_text(
+        "frames: f_*.svg\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
+        "shades: [{name: ball, seeds: [{frame: 1, at: [100, 100]}]}]\n"
+    )
+    result = run_job(load_job(job))
+    assert [f.shades[0].status for f in result.frames] == ["seeded", "propagated"]
