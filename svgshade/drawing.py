@@ -32,6 +32,8 @@ class Shape:
     ``stroke`` are normalised paints (``'#rrggbb'``, ``'url(#id)'``) or ``None``;
     ``fill_alpha`` and ``stroke_alpha`` (0..1) are their effective opacity, the
     element's (and its groups') ``opacity`` included: below 1 a paint is translucent.
+    ``dashes`` is the stroke's dash pattern in user units (empty: solid), starting
+    ``dash_offset`` into it.
     ``layer`` is the chain of enclosing Inkscape layer labels, outermost first.
     """
 
@@ -50,6 +52,8 @@ class Shape:
     closed: tuple[bool, ...]
     fill_alpha: float = 1.0
     stroke_alpha: float = 1.0
+    dashes: tuple[float, ...] = ()
+    dash_offset: float = 0.0
 
     @property
     def segment_count(self) -> int:

@@ -13,6 +13,7 @@ from typing import Literal
 
 import numpy as np
 import shapely
+import shapely.ops
 from shapely.geometry import LinearRing, LineString, Polygon
 from shapely.geometry.base import BaseGeometry
 
@@ -70,6 +71,10 @@ def shape_ink(shape: Shape, tolerance: float, *, as_wall: bool = False) -> list[
             else:
                 line = LineString(pts)
             width = max(shape.stroke_width / 2.0, wall) if stroked else wall
+            if stroked and shape.dashes and not isinstance(line, shapely.Point):
+                line = _dashed(line, shape.dashes, shape.dash_offset)
+                if line.is_empty:
+                    continue
             cap: Cap = stroke_cap(shape) if stroked else "round"
             if cap == "flat" and len(pts) == 1:
                 continue  # a zero-length butt-capped stroke paints nothing
@@ -78,6 +83,30 @@ def shape_ink(shape: Shape, tolerance: float, *, as_wall: bool = False) -> list[
                 line.buffer(width, quad_segs=8, cap_style=cap, join_style=join, mitre_limit=max(shape.miterlimit, 1.0))
             )
     return [p for p in parts if not p.is_empty]
+
+
+#: A stroke of more dashes than this is read as solid (a pattern far finer than the drawing).
+MAX_DASHES = 100_000
+
+
+def _dashed(line: BaseGeometry, dashes: tuple[float, ...], offset: float) -> BaseGeometry:
+    """The dashes of a stroke along ``line``: the "on" stretches of the pattern ``dashes``
+    (even length, user units), starting ``offset`` into it; gaps between them are bare."""
+    period = sum(dashes)
+    length = line.length
+    if length <= 0 or length / period * len(dashes) > MAX_DASHES:
+        return line
+    ring = line if isinstance(line, LineString) else LineString(line.coords)
+    pieces = []
+    at = -(offset % period)
+    while at < length:
+        for k in range(0, len(dashes), 2):
+            start, end = at, at + dashes[k]
+            if end > 0 and start < length and dashes[k] > 0:
+                pieces.append(shapely.ops.substring(ring, max(start, 0.0), min(end, length)))
+            at += dashes[k] + dashes[k + 1]
+    kept = [p for p in pieces if not p.is_empty]
+    return shapely.MultiLineString([p for p in kept if p.geom_type == "LineString"]) if kept else LineString()
 
 
 def shape_fill_area(shape: Shape, tolerance: float) -> BaseGeometry:

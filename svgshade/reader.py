@@ -313,6 +313,8 @@ def _shape(
         closed=closed,
         fill_alpha=_alpha(element.fill) * opacity,
         stroke_alpha=_alpha(element.stroke) * opacity,
+        dashes=_dashes(values.get("stroke-dasharray"), space.scale * _stroke_scale(element)),
+        dash_offset=_float(values.get("stroke-dashoffset"), 0.0) * space.scale * _stroke_scale(element),
     )
 
 
@@ -335,6 +337,27 @@ def _mark(
             line,
         )
     return None
+
+
+def _stroke_scale(element: se.Shape) -> float:
+    """How much the element's transforms scale its stroke (and so its dashes)."""
+    width = element.stroke_width or 0.0
+    implicit = element.implicit_stroke_width or 0.0
+    return float(implicit / width) if width and math.isfinite(implicit / width) else 1.0
+
+
+def _dashes(raw: object, scale: float) -> tuple[float, ...]:
+    """A dash pattern in user units: lengths, repeated once if odd (as SVG says); empty
+    for ``none``, a bad list, negative lengths or all zeros (a solid stroke)."""
+    if raw is None or str(raw).strip() in ("", "none"):
+        return ()
+    try:
+        lengths = [float(v) * scale for v in str(raw).replace(",", " ").split()]
+    except ValueError:
+        return ()
+    if not lengths or any(v < 0 or not math.isfinite(v) for v in lengths) or sum(lengths) <= 0:
+        return ()
+    return tuple(lengths * 2 if len(lengths) % 2 else lengths)
 
 
 def _alpha(color: se.Color | None) -> float:

@@ -144,3 +144,21 @@ def test_hidden_shapes_neither_hide_nor_bound(write_svg_file, hidden):
 def test_an_unpainted_area_inside_line_art_is_an_area(write_svg_file):
     body = '<circle cx="200" cy="200" r="100" fill="none" stroke="#000" stroke-width="2"/>'
     far_side_shade(drawing_of(write_svg_file, body), inner_radius=99)
+
+
+def test_a_dashed_outline_is_dashes_and_closes_nothing(write_svg_file):
+    dashed = '<circle cx="200" cy="200" r="100" fill="none" stroke="#000" stroke-width="2" stroke-dasharray="10 6"/>'
+    drawing = drawing_of(write_svg_file, dashed)
+    with pytest.raises(svgshade.SeedError, match="not inside a closed area"):
+        svgshade.build_shade(drawing, SUN, CLICK)
+    ink = InkMap.of(drawing).ink[0]
+    assert ink.area == pytest.approx(2 * math.pi * 100 * 10 / 16 * 2, rel=0.02)  # the dashes' share of the ring
+
+
+def test_a_dash_pattern_scales_with_its_transform(write_svg_file):
+    dashed = (
+        '<g transform="scale(2)"><circle cx="100" cy="100" r="50" fill="none" stroke="#000" '
+        'stroke-width="1" stroke-dasharray="5 3"/></g>'
+    )
+    (shape,) = drawing_of(write_svg_file, dashed).shapes
+    assert shape.dashes == pytest.approx((10, 6))
