@@ -340,10 +340,12 @@ def _mark(
 
 
 def _stroke_scale(element: se.Shape) -> float:
-    """How much the element's transforms scale its stroke (and so its dashes)."""
-    width = element.stroke_width or 0.0
-    implicit = element.implicit_stroke_width or 0.0
-    return float(implicit / width) if width and math.isfinite(implicit / width) else 1.0
+    """How much the element's transforms scale its stroke (and so its dashes): the width
+    svgelements gives (transforms applied) over the width the file writes."""
+    written = _float(element.values.get("stroke-width"), 1.0)
+    scaled = float(element.implicit_stroke_width or 0.0)
+    ratio = scaled / written if written > 0 else 1.0
+    return ratio if math.isfinite(ratio) and ratio > 0 else 1.0
 
 
 def _dashes(raw: object, scale: float) -> tuple[float, ...]:
