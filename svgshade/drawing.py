@@ -33,7 +33,9 @@ class Shape:
     ``fill_alpha`` and ``stroke_alpha`` (0..1) are their effective opacity, the
     element's (and its groups') ``opacity`` included: below 1 a paint is translucent.
     ``dashes`` is the stroke's dash pattern in user units (empty: solid), starting
-    ``dash_offset`` into it.
+    ``dash_offset`` into it. ``clips`` are the clip paths and masks that apply to the
+    shape (:mod:`svgshade.clips`): for each, the rings of its children, root user
+    units; the shape paints only inside all of them.
     ``layer`` is the chain of enclosing Inkscape layer labels, outermost first.
     """
 
@@ -54,6 +56,7 @@ class Shape:
     stroke_alpha: float = 1.0
     dashes: tuple[float, ...] = ()
     dash_offset: float = 0.0
+    clips: tuple[tuple[tuple[np.ndarray, ...], ...], ...] = ()
 
     @property
     def segment_count(self) -> int:

@@ -82,6 +82,9 @@ def shape_ink(shape: Shape, tolerance: float, *, as_wall: bool = False) -> list[
             parts.append(
                 line.buffer(width, quad_segs=8, cap_style=cap, join_style=join, mitre_limit=max(shape.miterlimit, 1.0))
             )
+    clip = clip_region(shape, tolerance) if not as_wall else None
+    if clip is not None:
+        parts = [p.intersection(clip) for p in parts]
     return [p for p in parts if not p.is_empty]
 
 
@@ -109,13 +112,31 @@ def _dashed(line: BaseGeometry, dashes: tuple[float, ...], offset: float) -> Bas
     return shapely.MultiLineString([p for p in kept if p.geom_type == "LineString"]) if kept else LineString()
 
 
-def shape_fill_area(shape: Shape, tolerance: float) -> BaseGeometry:
-    """The painted fill of a shape as a polygon (even-odd of its closed subpaths)."""
-    rings = [_dedupe(p, tolerance * _SAME_POINT) for p in shape.subpaths]
-    polys = [shapely.make_valid(Polygon(r)) for r in rings if len(r) >= 3]
+def _even_odd(rings: tuple[np.ndarray, ...] | list[np.ndarray], tolerance: float) -> BaseGeometry:
+    """The area rings (each (n, 2)) enclose, even-odd."""
+    cleaned = [_dedupe(p, tolerance * _SAME_POINT) for p in rings]
+    polys = [shapely.make_valid(Polygon(r)) for r in cleaned if len(r) >= 3]
     if not polys:
         return Polygon()
     out = polys[0]
     for p in polys[1:]:
         out = out.symmetric_difference(p)
     return out
+
+
+def clip_region(shape: Shape, tolerance: float) -> BaseGeometry | None:
+    """Where the shape's clip paths and masks let it paint (``None``: everywhere)."""
+    if not shape.clips:
+        return None
+    region: BaseGeometry | None = None
+    for clip in shape.clips:
+        inside = shapely.union_all([_even_odd(child, tolerance) for child in clip]) if clip else Polygon()
+        region = inside if region is None else region.intersection(inside)
+    return region
+
+
+def shape_fill_area(shape: Shape, tolerance: float) -> BaseGeometry:
+    """The painted fill of a shape as a polygon (even-odd of its closed subpaths), clipped."""
+    out = _even_odd(shape.subpaths, tolerance)
+    clip = clip_region(shape, tolerance)
+    return out if clip is None or out.is_empty else out.intersection(clip)

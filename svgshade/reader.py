@@ -13,13 +13,14 @@ import copy
 import io
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 import svgelements as se
 from lxml import etree
 
+from .clips import clips_of, is_clipped
 from .drawing import Drawing, Mark, MarkKind, Shape
 from .errors import InputError
 from .flatten import drawing_tolerance, flatten_path
@@ -33,10 +34,12 @@ from .safexml import parse_svg_bytes, read_limited
 _LINE = "svgshade-line"
 _LAYER = "svgshade-layer"
 _NAME = "svgshade-name"
+_INDEX = "svgshade-index"
 
 
-def _annotate(root: etree._Element) -> list[tuple[str, ...]]:
-    """Mark the working copy for svgelements; return the layer label chains by index."""
+def _annotate(root: etree._Element, elements: list[etree._Element]) -> list[tuple[str, ...]]:
+    """Mark the working copy for svgelements; return the layer label chains by index.
+    ``elements`` collects the copy's elements by the index each is marked with."""
     chains: list[tuple[str, ...]] = []
     # A Shading layer from an earlier run is output, not drawing: it must not bound shades.
     for old in [e for e in root.iter(etree.Element) if is_shading_id(e.get("id"))]:
@@ -47,6 +50,8 @@ def _annotate(root: etree._Element) -> list[tuple[str, ...]]:
             if not isinstance(child.tag, str):
                 continue  # comments, processing instructions
             child.set(_LINE, str(child.sourceline or 0))
+            child.set(_INDEX, str(len(elements)))
+            elements.append(child)
             own_name = child.get(LABEL) or child.get("id")
             if own_name and layer_label(child) is None:
                 child.set(_NAME, own_name)
@@ -219,7 +224,8 @@ def drawing_from_tree(
     if _estimated_points(tree.getroot()) > max_points:
         raise InputError(f"the drawing is too complex: over {max_points} points (counting what <use> clones)", source)
     work = copy.deepcopy(tree.getroot())
-    chains = _annotate(work)
+    elements: list[etree._Element] = []
+    chains = _annotate(work, elements)
     svg = _parse(work, source)
     space = _user_space(svg, source)
     viewbox = _drawing_viewbox(tree.getroot(), svg, source)
@@ -245,7 +251,11 @@ def drawing_from_tree(
             if mark is not None:
                 marks.append(mark)
             continue
-        shapes.append(_shape(element, subpaths, closed, chain, space, source, line, by_id))
+        shape = _shape(element, subpaths, closed, chain, space, source, line, by_id)
+        index = element.values.get(_INDEX)
+        if index is not None and is_clipped(elements[int(index)]):
+            shape = replace(shape, clips=_clip_rings(elements[int(index)], by_id, space, tolerance, subpaths))
+        shapes.append(shape)
     labels = tuple(dict.fromkeys(label for chain in chains for label in chain))
     return Drawing(
         source=source,
@@ -256,6 +266,35 @@ def drawing_from_tree(
         layer_labels=labels,
         marks=tuple(marks),
     )
+
+
+def _clip_rings(
+    element: etree._Element,
+    by_id: dict[str, etree._Element],
+    space: _UserSpace,
+    tolerance: float,
+    subpaths: tuple[np.ndarray, ...],
+) -> tuple[tuple[tuple[np.ndarray, ...], ...], ...]:
+    """The element's clips in root user units, bounding-box ones placed on its box."""
+
+    def flatten(clip_shape: se.Shape) -> tuple[np.ndarray, ...]:
+        path = se.Path(clip_shape)
+        path.reify()
+        with np.errstate(over="ignore", invalid="ignore"):
+            flat, _ = flatten_path(path, tolerance)
+        return tuple(p for p in flat if len(p) >= 3 and np.all(np.isfinite(p)))
+
+    placed = []
+    points = [p for p in subpaths if len(p)]
+    lo = np.min([p.min(axis=0) for p in points], axis=0) if points else np.zeros(2)
+    hi = np.max([p.max(axis=0) for p in points], axis=0) if points else np.ones(2)
+    for rings, bounding_box in clips_of(element, by_id, flatten):
+        if bounding_box:
+            placed.append(tuple(tuple(lo + r * (hi - lo) for r in child) for child in rings))
+        else:
+            # Clip children come out in px of an svg without a viewBox: user units already.
+            placed.append(rings)
+    return tuple(placed)
 
 
 def _subpaths(

@@ -162,3 +162,43 @@ def test_a_dash_pattern_scales_with_its_transform(write_svg_file):
     )
     (shape,) = drawing_of(write_svg_file, dashed).shapes
     assert shape.dashes == pytest.approx((10, 6))
+
+
+CLIP_LEFT_HALF = '<defs><clipPath id="left"><rect x="0" y="0" width="200" height="400"/></clipPath></defs>'
+
+
+@pytest.mark.parametrize("how", ['clip-path="url(#left)"', 'style="clip-path:url(#left)"', "group"])
+def test_a_clip_path_cuts_the_geometry(write_svg_file, how):
+    disc = '<circle cx="200" cy="200" r="100" fill="#f5c27a"/>'
+    clipped = f'<g clip-path="url(#left)">{disc}</g>' if how == "group" else disc.replace("/>", f" {how}/>")
+    under = '<rect x="180" y="80" width="160" height="240" fill="#68c" stroke="#000" stroke-width="2"/>'
+    inkmap = InkMap.of(drawing_of(write_svg_file, CLIP_LEFT_HALF + under + clipped))
+    half = inkmap.area_at((150, 200)).polygon
+    assert half.area == pytest.approx(math.pi * 100**2 / 2, rel=0.01)
+    right = inkmap.area_at((260, 200)).polygon  # the clipped-off half hides nothing of the rect
+    visible_half = Point(200, 200).buffer(100, quad_segs=64).intersection(box(0, 0, 200, 400))
+    assert right.area == pytest.approx(box(181, 81, 339, 319).difference(visible_half).area, rel=0.02)
+
+
+def test_a_clip_path_follows_the_transforms_of_the_clipped_element(write_svg_file):
+    disc = (
+        '<g transform="translate(100 0)"><circle cx="100" cy="200" r="100" fill="#f5c27a" clip-path="url(#left)"/></g>'
+    )
+    half = InkMap.of(drawing_of(write_svg_file, CLIP_LEFT_HALF + disc)).area_at((150, 200)).polygon
+    # The clip is in the circle's user space, moved with it: x up to 300 in the root's.
+    assert half.bounds[2] == pytest.approx(300, abs=0.5)
+    assert half.area == pytest.approx(math.pi * 100**2, rel=0.01)
+
+
+def test_a_mask_clips_by_its_shapes(write_svg_file):
+    mask = '<defs><mask id="m"><rect x="0" y="0" width="200" height="400" fill="#fff"/></mask></defs>'
+    disc = '<circle cx="200" cy="200" r="100" fill="#f5c27a" mask="url(#m)"/>'
+    half = InkMap.of(drawing_of(write_svg_file, mask + disc)).area_at((150, 200)).polygon
+    assert half.area == pytest.approx(math.pi * 100**2 / 2, rel=0.01)
+
+
+def test_a_bounding_box_clip_is_placed_on_the_shape(write_svg_file):
+    clip = '<defs><clipPath id="bb" clipPathUnits="objectBoundingBox"><rect width="0.5" height="1"/></clipPath></defs>'
+    disc = '<circle cx="200" cy="200" r="100" fill="#f5c27a" clip-path="url(#bb)"/>'
+    half = InkMap.of(drawing_of(write_svg_file, clip + disc)).area_at((150, 200)).polygon
+    assert half.bounds[2] == pytest.approx(200, abs=0.5)
