@@ -82,7 +82,7 @@ def _rings(
 ) -> ClipRings:
     """The clip's children, flattened in the coordinate system ``matrix`` gives them."""
     outer = etree.Element(f"{{{SVG_NS}}}svg", nsmap={None: SVG_NS})
-    m = matrix
+    m = matrix  # str(Matrix) is not SVG syntax: write the transform out
     group = etree.SubElement(
         outer, f"{{{SVG_NS}}}g", transform=f"matrix({m.a!r} {m.b!r} {m.c!r} {m.d!r} {m.e!r} {m.f!r})"
     )
