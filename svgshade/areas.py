@@ -17,6 +17,8 @@ from functools import cached_property
 
 import numpy as np
 import shapely
+from PIL import Image, ImageDraw, ImageFilter
+from scipy import ndimage
 from shapely.geometry import Polygon, box
 from shapely.geometry.base import BaseGeometry
 
@@ -45,8 +47,14 @@ DETAIL_RIM = 0.5
 DIVIDES = 0.01
 #: How many of the nearest touching ink polygons each peeling step cuts away.
 _PEEL_BATCH = 16
-#: The first window around a click is this share of the drawing's diagonal; it doubles.
+#: The first window around a click is this share of the drawing's diagonal; it doubles...
 _FIRST_WINDOW = 1.0 / 16.0
+#: ...up to this share; an area still open then is found among the whole canvas's pieces.
+LOCAL_REACH = 0.25
+#: Cells across the raster that answers "certainly open" at once (see InkMap._surely_open)...
+RASTER_CELLS = 1024
+#: ...drawn for drawings of at least this many obstacles.
+RASTER_FROM = 500
 
 
 @dataclass(frozen=True, eq=False)
@@ -132,6 +140,7 @@ class InkMap:
         self.areas_found: dict[float, list[Area]] = {}
         self._paint_regions: dict[PaintKey, BaseGeometry] = {}
         self._paint_pieces: dict[PaintKey, list[Polygon]] = {}
+        self._unpainted: tuple[list[Polygon], list[Polygon]] | None = None
 
     @cached_property
     def boxes(self) -> np.ndarray:
@@ -177,6 +186,140 @@ class InkMap:
         painted = paint_in_order(bounding, tol)
         return cls(drawing, painted, walls, shapely.union_all(protect) if protect else None, close_gaps)
 
+    def area_at(self, seed: Sequence[float], detail_fraction: float = DETAIL_FRACTION) -> Area:
+        """The closed area around ``seed`` (x, y), as a paint bucket sees it.
+
+        On a visible fill, the connected piece of that paint (the same paint of
+        neighbouring shapes included) free of ink, with the shapes painted over
+        it that are details walked under. On unpainted canvas, the piece free of
+        ink and fills, which must not reach past the drawing. Raises
+        :class:`SeedError` when the seed is on ink, or its piece is open.
+        """
+        sx, sy = float(seed[0]), float(seed[1])
+        where = f"seed ({sx:g}, {sy:g})"
+        if not (math.isfinite(sx) and math.isfinite(sy)):
+            raise SeedError(f"{where} is not a finite point")
+        point = shapely.Point(sx, sy)
+        known = self.areas_found.setdefault(detail_fraction, [])
+        for area in known:
+            if area.polygon.contains(point):
+                return replace(area, seed=(sx, sy))
+        if any(self.ink[i].covers(point) for i in self.ink_tree.query(point)):
+            raise SeedError(f"{where} is on a line of the drawing; click inside an area")
+        under = [self.fills[i] for i in self.fill_tree.query(point) if self.fills[i].visible_fill.covers(point)]
+        opaque = [f for f in under if not f.translucent]
+        if opaque:
+            area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
+        else:
+            piece = None if self._surely_open(point) else self._unpainted_piece(point)
+            if piece is None:
+                raise SeedError(f"{where} {self._leak_hint((sx, sy), point, where)}")
+            area = make_area((sx, sy), piece, detail_fraction)
+        known.append(area)
+        return area
+
+    def _leak_hint(self, seed: tuple[float, float], point: shapely.Point, where: str) -> str:
+        """Why an unpainted area is open, with the narrowest gap whose closing closes it."""
+        plain = "is not inside a closed area (it is on the background, or the area around it is open)"
+        x0, y0, x1, y1 = self.extent
+        if not (x0 < seed[0] < x1 and y0 < seed[1] < y1):
+            return plain
+        limit = HINT_LIMIT * math.hypot(x1 - x0, y1 - y0)
+        closers = gap_closers(self.painted, self.ink, self.ink_tree, limit, self.drawing.tolerance)
+
+        def closed_by(count: int) -> bool:
+            walls = shapely.union_all([c.ink(self.drawing.tolerance) for c in closers[:count]])
+            return self._unpainted_piece(point, walls) is not None
+
+        if not closers or not closed_by(len(closers)):
+            return plain
+        low, high = 1, len(closers)  # the fewest narrowest closers that close it
+        while low < high:
+            middle = (low + high) // 2
+            if closed_by(middle):
+                high = middle
+            else:
+                low = middle + 1
+        gap = closers[low - 1]
+        mx, my = gap.middle
+        return (
+            f"is in an area that leaks through a gap of about {gap.width:.2g} units near ({mx:.1f}, {my:.1f}); "
+            f"try --close-gaps {suggested_size(gap.width):g}"
+        )
+
+    @cached_property
+    def _raster(self) -> tuple[np.ndarray, float]:
+        """The free cells of a grid of :data:`RASTER_CELLS` across the extent, labelled by
+        connected piece (0: a cell touching an obstacle, the obstacles grown by a cell so
+        that every cell touching one is marked); and the cell size."""
+        x0, y0, x1, y1 = self.extent
+        cell = max(x1 - x0, y1 - y0, 1e-300) / RASTER_CELLS
+        width, height = int((x1 - x0) / cell) + 3, int((y1 - y0) / cell) + 3
+        image = Image.new("L", (width, height), 0)
+        draw = ImageDraw.Draw(image)
+        for geometry in self.polygons:
+            for g in getattr(geometry, "geoms", [geometry]):
+                if isinstance(g, Polygon) and not g.is_empty:
+                    ring = ((np.asarray(g.exterior.coords) - (x0, y0)) / cell + 1.0).ravel().tolist()
+                    draw.polygon(ring, fill=255, outline=255)
+        blocked = np.asarray(image.filter(ImageFilter.MaxFilter(3))) > 0
+        labels, _ = ndimage.label(~blocked)
+        return labels, cell
+
+    def _surely_open(self, point: shapely.Point) -> bool:
+        """Whether the unpainted canvas around ``point`` certainly reaches the drawing's
+        edge: a flood from it on the raster of obstacles gets there through cells that
+        touch no obstacle. (Where it does not, the exact pieces decide.) This answers a
+        click on a large drawing's background in milliseconds."""
+        x0, y0, x1, y1 = self.extent
+        if not (x0 < point.x < x1 and y0 < point.y < y1):
+            return True
+        if len(self.polygons) < RASTER_FROM:
+            return False  # a small drawing's exact pieces cost less than the raster
+        labels, cell = self._raster
+        label = labels[int((point.y - y0) / cell + 1.0), int((point.x - x0) / cell + 1.0)]
+        if label == 0:
+            return False
+        border = np.concatenate([labels[0], labels[-1], labels[:, 0], labels[:, -1]])
+        return bool((border == label).any())
+
+    @cached_property
+    def obstacles(self) -> BaseGeometry:
+        """Everything an unpainted area is bounded by: visible ink and fills, as one geometry."""
+        return shapely.union_all(self.polygons) if self.polygons else Polygon()
+
+    def unpainted_pieces(self, extra: BaseGeometry | None = None) -> tuple[list[Polygon], list[Polygon]]:
+        """The unpainted canvas in pieces: (enclosed ones, open ones), ``extra`` obstacles
+        added. The canvas is the ink's extent; an open piece touches its edge: the
+        background, or an area that leaks out. Computed once per ink map (without
+        ``extra``): one union of the obstacles, so a click on a large drawing's
+        background is answered at once instead of peeling every shape."""
+        if extra is None and self._unpainted is not None:
+            return self._unpainted
+        x0, y0, x1, y1 = self.extent
+        frame = box(x0, y0, x1, y1)
+        walls = self.obstacles if extra is None else self.obstacles.union(extra)
+        free = frame.difference(walls) if not walls.is_empty else frame
+        edge = frame.exterior
+        enclosed: list[Polygon] = []
+        open_: list[Polygon] = []
+        for g in getattr(free, "geoms", [free]):
+            if isinstance(g, Polygon) and not g.is_empty:
+                (open_ if g.exterior.intersects(edge) else enclosed).append(g)
+        if extra is None:
+            self._unpainted = (enclosed, open_)
+        return enclosed, open_
+
+    def _unpainted_piece(self, point: shapely.Point, extra: BaseGeometry | None = None) -> Polygon | None:
+        """The enclosed piece of unpainted canvas around ``point``, or ``None`` when it is open:
+        found near the click when it closes there, else from the whole canvas's pieces."""
+        if extra is None:
+            local = self._local_piece(point)
+            if local is not None:
+                return local
+        enclosed, _ = self.unpainted_pieces(extra)
+        return next((g for g in enclosed if g.covers(point)), None)
+
     def _piece(self, window: Polygon, point: shapely.Point, extra: BaseGeometry | None) -> BaseGeometry | None:
         """The obstacle-free piece of ``window`` containing ``point`` (None when on one);
         ``extra`` obstacles are cut away first.
@@ -210,94 +353,30 @@ class InkMap:
                 return None
             piece = found
 
-    def area_at(self, seed: Sequence[float], detail_fraction: float = DETAIL_FRACTION) -> Area:
-        """The closed area around ``seed`` (x, y), as a paint bucket sees it.
-
-        On a visible fill, the connected piece of that paint (the same paint of
-        neighbouring shapes included) free of ink, with the shapes painted over
-        it that are details walked under. On unpainted canvas, the piece free of
-        ink and fills, which must not reach past the drawing. Raises
-        :class:`SeedError` when the seed is on ink, or its piece is open.
-        """
-        sx, sy = float(seed[0]), float(seed[1])
-        where = f"seed ({sx:g}, {sy:g})"
-        if not (math.isfinite(sx) and math.isfinite(sy)):
-            raise SeedError(f"{where} is not a finite point")
-        point = shapely.Point(sx, sy)
-        known = self.areas_found.setdefault(detail_fraction, [])
-        for area in known:
-            if area.polygon.contains(point):
-                return replace(area, seed=(sx, sy))
-        if any(self.ink[i].covers(point) for i in self.ink_tree.query(point)):
-            raise SeedError(f"{where} is on a line of the drawing; click inside an area")
-        under = [self.fills[i] for i in self.fill_tree.query(point) if self.fills[i].visible_fill.covers(point)]
-        opaque = [f for f in under if not f.translucent]
-        if opaque:
-            area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
-        else:
-            piece = self._unpainted_piece((sx, sy), point, where)
-            if piece is None:
-                raise SeedError(f"{where} {self._leak_hint((sx, sy), point, where)}")
-            area = make_area((sx, sy), piece, detail_fraction)
-        known.append(area)
-        return area
-
-    def _leak_hint(self, seed: tuple[float, float], point: shapely.Point, where: str) -> str:
-        """Why an unpainted area is open, with the narrowest gap whose closing closes it."""
-        plain = "is not inside a closed area (it is on the background, or the area around it is open)"
-        x0, y0, x1, y1 = self.extent
-        if not (x0 < seed[0] < x1 and y0 < seed[1] < y1):
-            return plain
-        limit = HINT_LIMIT * math.hypot(x1 - x0, y1 - y0)
-        closers = gap_closers(self.painted, self.ink, self.ink_tree, limit, self.drawing.tolerance)
-
-        def closed_by(count: int) -> bool:
-            walls = shapely.union_all([c.ink(self.drawing.tolerance) for c in closers[:count]])
-            return self._unpainted_piece(seed, point, where, walls) is not None
-
-        if not closers or not closed_by(len(closers)):
-            return plain
-        low, high = 1, len(closers)  # the fewest narrowest closers that close it
-        while low < high:
-            middle = (low + high) // 2
-            if closed_by(middle):
-                high = middle
-            else:
-                low = middle + 1
-        gap = closers[low - 1]
-        mx, my = gap.middle
-        return (
-            f"is in an area that leaks through a gap of about {gap.width:.2g} units near ({mx:.1f}, {my:.1f}); "
-            f"try --close-gaps {suggested_size(gap.width):g}"
-        )
-
-    def _unpainted_piece(
-        self, seed: tuple[float, float], point: shapely.Point, where: str, extra: BaseGeometry | None = None
-    ) -> Polygon | None:
-        """The piece of unpainted canvas around ``point``, or ``None`` when it is open:
-        grows a window around it until the piece no longer reaches the window's edge."""
-        sx, sy = seed
+    def _local_piece(self, point: shapely.Point) -> Polygon | None:
+        """The enclosed piece of unpainted canvas around ``point`` if it closes within a
+        window of :data:`LOCAL_REACH` of the drawing's diagonal, else ``None``. Growing a
+        window from the click peels only the obstacles near it: most areas are found in
+        milliseconds, whatever the drawing's size."""
+        sx, sy = point.x, point.y
         x0, y0, x1, y1 = self.extent
         diag = max(math.hypot(x1 - x0, y1 - y0), self.drawing.tolerance)
-        outside = not (x0 < sx < x1 and y0 < sy < y1)
-        # Start small and double: each step peels only the obstacles near the seed.
+        if not (x0 < sx < x1 and y0 < sy < y1):
+            return None
         half = diag * _FIRST_WINDOW
         eps = self.drawing.tolerance * 1e-3
-        while True:
+        while half <= diag * LOCAL_REACH:
             window = box(sx - half, sy - half, sx + half, sy + half)
-            covers_all = sx - half < x0 and sy - half < y0 and sx + half > x1 and sy + half > y1
-            piece = self._piece(window, point, extra)
+            piece = self._piece(window, point, None)
             if piece is None or not isinstance(piece, Polygon):
-                raise SeedError(f"{where} is on a line of the drawing; click inside an area")
-            px0, py0, px1, py1 = piece.bounds
-            open_edge = (
-                px0 <= sx - half + eps or py0 <= sy - half + eps or px1 >= sx + half - eps or py1 >= sy + half - eps
-            )
-            if not open_edge:
-                return piece
-            if covers_all or outside:
                 return None
+            px0, py0, px1, py1 = piece.bounds
+            if not (
+                px0 <= sx - half + eps or py0 <= sy - half + eps or px1 >= sx + half - eps or py1 >= sy + half - eps
+            ):
+                return piece
             half *= 2.0
+        return None
 
     def paint_region(self, paint: PaintKey) -> BaseGeometry:
         """Everything of one paint that is visible, free of ink (cached per paint)."""

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import shapely
 import shapely.ops
 from lxml import etree
-from shapely.geometry import Polygon, box
+from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from .areas import InkMap
@@ -64,11 +64,9 @@ def list_areas(
     found: list[tuple[str | None, Polygon]] = []
     for key in dict.fromkeys(f.paint for f in inkmap.fills if f.paint is not None and not f.translucent):
         found += [(key[0], g) for g in inkmap.paint_pieces(key) if g.area > floor]
-    # Unpainted canvas: what no obstacle covers, in pieces that do not reach the extent's edge.
-    frame = box(x0, y0, x1, y1)
-    free = frame.difference(shapely.union_all(inkmap.polygons)) if inkmap.polygons else frame
-    edge = frame.exterior
-    found += [(None, g) for g in _pieces(free) if g.area > floor and not g.exterior.intersects(edge)]
+    # Unpainted canvas: the pieces that no obstacle covers and that do not reach the edge.
+    enclosed, _ = inkmap.unpainted_pieces()
+    found += [(None, g) for g in enclosed if g.area > floor]
     labelled: list[tuple[str | None, Polygon, tuple[float, float]]] = []
     for paint, polygon in found:
         where = shapely.ops.polylabel(polygon, tolerance=max(polygon.area**0.5 * LABEL_PRECISION, 1e-9))

@@ -202,3 +202,21 @@ def test_a_bounding_box_clip_is_placed_on_the_shape(write_svg_file):
     disc = '<circle cx="200" cy="200" r="100" fill="#f5c27a" clip-path="url(#bb)"/>'
     half = InkMap.of(drawing_of(write_svg_file, clip + disc)).area_at((150, 200)).polygon
     assert half.bounds[2] == pytest.approx(200, abs=0.5)
+
+
+def test_on_a_large_drawing_the_background_is_refused_and_enclosed_areas_still_found(write_svg_file):
+    """Past RASTER_FROM obstacles a raster answers "certainly open" first: it must never take
+    an enclosed area for background (a flood only reaches the edge through free cells)."""
+    from svgshade.areas import RASTER_FROM
+
+    dots = "".join(
+        f'<circle cx="{20 + 15 * (i % 26)}" cy="{20 + 15 * (i // 26)}" r="3" fill="#000"/>' for i in range(26 * 26)
+    )
+    ring = '<circle cx="200" cy="200" r="30" fill="none" stroke="#000" stroke-width="2"/>'
+    drawing = drawing_of(write_svg_file, dots + ring)
+    inkmap = InkMap.of(drawing)
+    assert len(inkmap.polygons) >= RASTER_FROM
+    with pytest.raises(svgshade.SeedError, match="not inside a closed area"):
+        inkmap.area_at((27.5, 27.5))
+    inside_ring = inkmap.area_at((190.5, 207.5))  # between the dots inside the ring
+    assert inside_ring.outline.area == pytest.approx(math.pi * 29**2, rel=0.02)
