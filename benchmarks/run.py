@@ -11,10 +11,15 @@ import json
 import sys
 from types import ModuleType
 
-from . import bench_job, bench_shade, bench_startup
+from . import bench_job, bench_shade, bench_startup, bench_visible
 from .common import README, RESULTS, machine, with_section
 
-BENCHMARKS: dict[str, ModuleType] = {"shade": bench_shade, "job": bench_job, "startup": bench_startup}
+BENCHMARKS: dict[str, ModuleType] = {
+    "shade": bench_shade,
+    "job": bench_job,
+    "startup": bench_startup,
+    "visible": bench_visible,
+}
 
 
 def tables(results: dict[str, dict[str, object]]) -> dict[str, str]:

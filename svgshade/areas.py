@@ -421,10 +421,17 @@ class InkMap:
         makers = [f for f in self.fills if f.paint == top.paint and f.visible_fill.intersects(piece)]
         silhouette = shapely.union_all([f.fill for f in makers])
         lowest = min(f.order for f in makers)
+        # Other pieces of the same paint, big enough that a shape touching both divides them.
+        others = [
+            g
+            for g in getattr(region, "geoms", [region])
+            if g.area > DIVIDES * piece.area
+            and not (g.bounds == piece.bounds and abs(g.area - piece.area) <= 1e-9 * piece.area)
+        ]
         details = [
             d.footprint.intersection(silhouette)
             for d in self._painted_over(piece, lowest, makers)
-            if _is_detail(d, silhouette, piece, region, self.drawing.tolerance)
+            if _is_detail(d, silhouette, piece, others, self.drawing.tolerance)
         ]
         return make_area(seed, piece, detail_fraction, under=shapely.union_all(details) if details else None)
 
@@ -439,7 +446,7 @@ class InkMap:
 
 
 def _is_detail(
-    shape: Painted, silhouette: BaseGeometry, piece: Polygon, region: BaseGeometry, tolerance: float
+    shape: Painted, silhouette: BaseGeometry, piece: Polygon, others: list[BaseGeometry], tolerance: float
 ) -> bool:
     """Whether a shape painted over an area is a detail of it (the shade passes under it)
     rather than an occluder (it bounds the area).
@@ -458,12 +465,7 @@ def _is_detail(
     rim = piece.exterior
     if rim.intersection(footprint.buffer(tolerance)).length > DETAIL_RIM * rim.length:
         return False
-    others = [
-        g
-        for g in getattr(region, "geoms", [region])
-        if not g.equals(piece) and g.area > DIVIDES * piece.area and g.distance(footprint) <= 0
-    ]
-    return not others
+    return not any(g.distance(footprint) <= 0 for g in others)
 
 
 def make_area(

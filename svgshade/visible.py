@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import shapely
 from shapely.geometry import Polygon
@@ -65,7 +66,7 @@ class Painted:
     def translucent(self) -> bool:
         return self.shape.fill_alpha < OPAQUE
 
-    @property
+    @cached_property
     def footprint(self) -> BaseGeometry:
         """Everything the shape paints: its fill and its stroke, whole."""
         return shapely.union_all([g for g in (self.fill, self.stroke) if not g.is_empty]) or _EMPTY

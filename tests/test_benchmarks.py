@@ -10,7 +10,7 @@ import json
 
 import pytest
 
-from benchmarks import bench_job, bench_shade, bench_startup
+from benchmarks import bench_job, bench_shade, bench_startup, bench_visible
 from benchmarks.common import README, RESULTS, marked_section
 from benchmarks.run import BENCHMARKS, tables
 
@@ -28,6 +28,13 @@ def test_the_job_benchmark_carries_every_shade_at_its_smallest_size():
     carried = (result["frames"] - 1) * result["shades"]
     assert (result["propagated"], result["lost"]) == (carried, 0)
     assert result["run_s"] > result["floor_s"] > 0
+
+
+def test_the_visible_benchmark_finds_the_body_and_its_spots_and_refuses_the_background():
+    result = bench_visible.measure("smoke")
+    flat = result["flat_art"]
+    assert flat["details"] >= 0.8 * (flat["shapes"] - 11)  # the spots on the body are details (some merge)
+    assert result["large"]["background_s"] > 0  # (it raises if the click was not refused)
 
 
 def test_the_startup_benchmark_times_each_command():

@@ -1,0 +1,153 @@
+"""The visible map (painter's order) and area look-ups on flat art and on a large drawing.
+
+* A flat-art character of about 200 stacked shapes: a dark silhouette, a body, a head
+  and four limbs in colour on it, eyes, and spots (details) on the body: how long the
+  visible map takes, a first click on the body (finding its area, details and all) and
+  a rebuild under a new light.
+* The 81k-segment drawing of the shade benchmark: its visible map, and a click on its
+  background, refused (the first one draws the raster of obstacles).
+
+Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_visible``.
+"""
+
+from __future__ import annotations
+
+import random
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import svgshade
+from svgshade.areas import InkMap
+from svgshade.errors import SeedError
+
+from . import bench_shade
+from .common import best_of, machine, measured_on
+
+SIZES = {"smoke": (40, 2_000), "full": (200, 100_000)}
+REPEAT = {"smoke": 1, "full": 5}
+LIGHTS = (svgshade.Sun(135, 40), svgshade.Sun(60, 30))
+BODY = (200.0, 260.0)
+
+
+def character(shapes: int) -> str:
+    """A flat-art character of about ``shapes`` shapes, no strokes, in a 400-unit box."""
+    rng = random.Random(7)
+    parts = [
+        '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 400 400" width="400" height="400">',
+        '<ellipse cx="200" cy="260" rx="98" ry="118" fill="#2b2b3a"/>',  # the silhouette under it all
+        '<circle cx="200" cy="120" r="82" fill="#2b2b3a"/>',
+    ]
+    for x, y, a in ((110, 250, -30), (290, 250, 30), (160, 370, 0), (240, 370, 0)):  # limbs
+        parts.append(f'<ellipse cx="{x}" cy="{y}" rx="22" ry="50" fill="#e0b89a" transform="rotate({a} {x} {y})"/>')
+    parts.append('<ellipse cx="200" cy="260" rx="90" ry="110" fill="#7fb8e6"/>')  # the body
+    parts.append('<circle cx="200" cy="120" r="74" fill="#e0b89a"/>')  # the head
+    parts.append('<circle cx="175" cy="110" r="9" fill="#fff"/><circle cx="225" cy="110" r="9" fill="#fff"/>')
+    # Spots on the body, apart from each other and from the click: its details.
+    spots = max(shapes - 11, 0)
+    step = 9.0
+    sites = [
+        (200 + step * i + rng.uniform(-2, 2), 260 + step * j + rng.uniform(-2, 2))
+        for j in range(-11, 12)
+        for i in range(-9, 10)
+        if ((i * step) / 78) ** 2 + ((j * step) / 98) ** 2 < 1 and abs(i) + abs(j) > 1
+    ]
+    for sx, sy in rng.sample(sites, min(spots, len(sites))):
+        parts.append(f'<circle cx="{sx:.1f}" cy="{sy:.1f}" r="{rng.uniform(1.5, 3):.1f}" fill="#4a86c0"/>')
+    parts.append("</svg>")
+    return "\n".join(parts)
+
+
+def _flat_art(path: Path, repeat: int) -> dict[str, float]:
+    drawing = svgshade.read_svg(path)
+
+    def visible_map() -> InkMap:
+        drawing.derived.inkmaps.clear()
+        return InkMap.of(drawing)
+
+    build = best_of(visible_map, repeat)
+    inkmap = visible_map()
+
+    def first_click() -> svgshade.Shade:
+        inkmap.areas_found.clear()
+        return svgshade.build_shade(drawing, LIGHTS[0], BODY)
+
+    first = best_of(first_click, repeat)
+    shade = first_click()
+    rebuild = best_of(lambda: svgshade.build_shade(drawing, LIGHTS[1], BODY), repeat)
+    return {
+        "shapes": len(drawing.shapes),
+        "details": len(shade.area.details),
+        "visible_map_s": build,
+        "first_s": first,
+        "rebuild_s": rebuild,
+    }
+
+
+def _large(path: Path, repeat: int) -> dict[str, float]:
+    drawing = svgshade.read_svg(path)
+    start = time.perf_counter()
+    inkmap = InkMap.of(drawing)
+    build = time.perf_counter() - start
+
+    def background() -> None:
+        try:
+            inkmap.area_at((1000.7, 1000.3))  # between the small circles
+        except SeedError:
+            return
+        raise AssertionError("a background click was not refused")
+
+    start = time.perf_counter()
+    background()
+    first = time.perf_counter() - start
+    return {
+        "segments": drawing.segment_count,
+        "bytes": path.stat().st_size,
+        "visible_map_s": build,
+        "background_first_s": first,
+        "background_s": best_of(background, repeat),
+    }
+
+
+def measure(size: str) -> dict[str, Any]:
+    shapes, segments = SIZES[size]
+    with tempfile.TemporaryDirectory() as tmp:
+        flat, large = Path(tmp) / "character.svg", Path(tmp) / "large.svg"
+        flat.write_text(character(shapes))
+        large.write_text(bench_shade.drawing_text(segments))
+        return {
+            "machine": machine(),
+            "repeat": REPEAT[size],
+            "flat_art": _flat_art(flat, REPEAT[size]),
+            "large": _large(large, REPEAT[size]),
+        }
+
+
+def table(result: dict[str, Any]) -> str:
+    """The README's lines on the visible map's speed."""
+    flat, large = result["flat_art"], result["large"]
+    return "\n".join(
+        [
+            measured_on(result),
+            "",
+            "| drawing | visible map | first click (finds the area) | rebuild (a light change) | background click |",
+            "| --- | ---: | ---: | ---: | ---: |",
+            f"| flat-art character, {flat['shapes']} shapes ({flat['details']} details on the body) "
+            f"| {flat['visible_map_s'] * 1e3:.0f} ms | {flat['first_s'] * 1e3:.1f} ms "
+            f"| {flat['rebuild_s'] * 1e3:.2f} ms | |",
+            f"| {large['segments']:,} segments, {large['bytes'] / 1e6:.1f} MB "
+            f"| {large['visible_map_s']:.2f} s | | | {large['background_s'] * 1e3:.0f} ms "
+            f"({large['background_first_s'] * 1e3:.0f} ms the first, drawing the raster) |",
+        ]
+    )
+
+
+def main() -> int:
+    print(table(measure("full")))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
