@@ -15,6 +15,7 @@ from pathlib import Path
 
 from lxml import etree
 
+from .catalog import area_point, list_areas
 from .drawing import MarkKind
 from .engine import Shade, build_shade
 from .errors import InputError
@@ -209,8 +210,8 @@ def _shade_entry(run: _Run, spec: ShadeJob, frame: Frame, light: Light, track: _
         )  # fmt: skip
 
     if frame.number in spec.seeds:
-        seed = spec.seeds[frame.number]
         try:
+            seed = _placed(spec.seeds[frame.number], frame, spec, job)
             shade = build(seed)
         except InputError as exc:
             where = _where("shade", spec.name, frame)
@@ -232,6 +233,14 @@ def _shade_entry(run: _Run, spec: ShadeJob, frame: Frame, light: Light, track: _
     track.advance(result.shade)
     row = Row(spec.name, Status.PROPAGATED, (result.shade.seed,), result.similarity, len(result.shade.points))
     return Entry(row, result.shade)
+
+
+def _placed(at: tuple[float, float] | int, frame: Frame, spec: ShadeJob, job: Job) -> Point:
+    """A seed's point: as given, or the point of the frame's area of that number."""
+    if isinstance(at, tuple):
+        return at
+    entries = list_areas(frame.drawing, list(spec.layers) if spec.layers else None, job.invisible_layer, job.close_gaps)
+    return area_point(entries, at)
 
 
 def _shadow_entry(run: _Run, spec: ShadowJob, frame: Frame, light: Light, track: _Track) -> Entry | None:

@@ -53,6 +53,28 @@ def _numbers(count: int) -> BeforeValidator:
 
 
 Pair = Annotated[tuple[float, float], _numbers(2)]
+_AREA_CLICK = re.compile(r"^area:(\d+)$")
+
+
+def _click(value: object) -> object:
+    """A click: two numbers, or ``area:N`` (the point of area N, see ``svgshade areas``),
+    which becomes the area's number."""
+    if isinstance(value, str):
+        found = _AREA_CLICK.match(value.strip())
+        if found and int(found.group(1)) >= 1:
+            return int(found.group(1))
+    ok = (
+        isinstance(value, list | tuple)
+        and len(value) == 2
+        and all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in value)
+    )
+    if not ok:
+        raise ValueError("expected two numbers, or area:N")
+    return value
+
+
+#: Where a seed is: a point, or the number of an area of the frame.
+Click = Annotated[tuple[float, float] | int, BeforeValidator(_click)]
 Triple = Annotated[tuple[float, float, float], _numbers(3)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 Colour = Annotated[str, Field(pattern=r"^#[0-9a-fA-F]{6}$")]
@@ -109,7 +131,7 @@ class _LightTrackSpec(_Strict):
 
 class _Seed(_Strict):
     frame: Annotated[int, Field(ge=1)] = 1
-    at: Pair
+    at: Click
 
 
 class _Drag(_Strict):
@@ -199,7 +221,7 @@ class ShadeJob:
     """One shade of the job: its seeds by frame (frame -> (x, y)) and its look."""
 
     name: str
-    seeds: dict[int, tuple[float, float]]
+    seeds: dict[int, tuple[float, float] | int]  # a point, or the number of an area of that frame
     paint: Paint
     concave: bool = False
     layers: tuple[str, ...] | None = None

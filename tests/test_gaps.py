@@ -86,3 +86,37 @@ def test_a_background_click_gets_no_gap_hint(write_svg_file):
 @pytest.mark.parametrize(("width", "size"), [(1.8, 2), (0.27, 0.3), (12.0, 20), (0.5, 0.6)])
 def test_the_suggested_size_is_a_round_number_just_above_the_gap(width, size):
     assert suggested_size(width) == pytest.approx(size)
+
+
+def test_a_job_seed_can_name_an_area_of_its_frame(tmp_path):
+    import json
+    import shutil
+
+    from helpers import FIXTURES
+    from svgshade.animate import run_job
+    from svgshade.catalog import list_areas
+    from svgshade.job import load_job
+
+    shutil.copy(FIXTURES / "openmoji" / "1F600.svg", tmp_path / "face.svg")
+    job = tmp_path / "job.yaml"
+    job.write_text(
+        "frames: [face.svg]\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
+        "shades: [{name: face, seeds: [{frame: 1, at: area:1}]}]\n"
+    )
+    result = run_job(load_job(job))
+    point = list_areas(svgshade.read_svg(tmp_path / "face.svg"))[0].point
+    row = json.loads(result.report.read_text())["frames"][0]["shades"][0]
+    assert row["status"] == "seeded"
+    assert row["seed"] == pytest.approx(list(point))
+
+
+def test_a_job_seed_that_is_neither_a_point_nor_an_area_says_so_on_its_line(tmp_path, run):
+    (tmp_path / "f.svg").write_text('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10"/>')
+    job = tmp_path / "job.yaml"
+    job.write_text(
+        "frames: [f.svg]\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
+        "shades:\n  - name: s\n    seeds:\n      - {frame: 1, at: area:x}\n"
+    )
+    code, _, err = run("run", job)
+    assert code == 1
+    assert "job.yaml:7: shades[0].seeds[0].at: expected two numbers, or area:N" in err
