@@ -46,6 +46,19 @@ TWEMOJI = {
 }
 
 
+#: More flat art found for these tests (fixtures/twemoji, from the npm package @twemoji/svg 15.0.0).
+FOUND = {
+    "1f424.svg": ["#ffcc4d"],  # chick's body
+    "1f437.svg": ["#f4abba", "#ea596e"],  # pig's face and snout
+    "1f438.svg": ["#77b255", "#c6e5b3"],  # frog's face and belly
+    "1f981.svg": ["#662113", "#ffcc4d", "#ffe8b6"],  # lion's mane, face and muzzle
+    "1f98a.svg": ["#f18f26"],  # fox's face
+    # The bee's body. Its two wings are one area (one paint, touching in the middle): a
+    # non-convex area, which the paper's single walk shades only around the click (#10).
+    "1f41d.svg": ["#ffcc4d"],
+}
+
+
 def check_shade(drawing: svgshade.Drawing, light: svgshade.Sun, seed: tuple[float, float]) -> svgshade.Shade:
     shade = svgshade.build_shade(drawing, light, seed)
     area = shade.area.polygon
@@ -102,4 +115,13 @@ def test_twemoji_main_areas_shade_inside_themselves(name, light):
     path = corpus(f"twemoji/{name}")
     drawing = svgshade.read_svg(path)
     for seed in _main_areas(path, TWEMOJI[name]):
+        check_shaded_away_from_light(check_shade(drawing, light, seed), light)
+
+
+@pytest.mark.parametrize("light", LIGHTS, ids=LIGHT_IDS)
+@pytest.mark.parametrize("name", sorted(FOUND))
+def test_more_flat_art_main_areas_shade_inside_themselves(name, light):
+    path = FIXTURES / "twemoji" / name
+    drawing = svgshade.read_svg(path)
+    for seed in _main_areas(path, FOUND[name]):
         check_shaded_away_from_light(check_shade(drawing, light, seed), light)
