@@ -125,3 +125,28 @@ def test_more_flat_art_main_areas_shade_inside_themselves(name, light):
     drawing = svgshade.read_svg(path)
     for seed in _main_areas(path, FOUND[name]):
         check_shaded_away_from_light(check_shade(drawing, light, seed), light)
+
+
+def _details_unpainted(drawing: svgshade.Drawing, seed: tuple[float, float]) -> svgshade.Shade:
+    shade = check_shade(drawing, svgshade.Sun(135, 40), seed)
+    check_shaded_away_from_light(shade, svgshade.Sun(135, 40))
+    assert shade.area.details
+    for detail in shade.area.details:
+        assert shade.geometry.intersection(detail).area < 1e-6 * detail.area  # walked under, never painted
+    return shade
+
+
+def test_tuxpaint_apple_gloss_at_the_rim_is_a_detail():
+    """Nicu Buculei's apple (Open Clip Art, public domain): a gloss blob on the body touches its
+    rim; it must not cut the apple, and the shade must not paint over it."""
+    drawing = svgshade.read_svg(corpus("tuxpaint-stamps/apple.svg"))
+    shade = _details_unpainted(drawing, (295.4, 262.3))
+    rim = shade.area.outline.exterior
+    assert any(d.distance(rim) < 5 * drawing.tolerance for d in shade.area.details)
+
+
+def test_tuxpaint_ladybug_spots_are_details_of_its_back():
+    """vance's ladybug (Open Clip Art, public domain): the spots and the gloss on its back."""
+    drawing = svgshade.read_svg(corpus("tuxpaint-stamps/ladybug.svg"))
+    shade = _details_unpainted(drawing, (144.1, 212.8))
+    assert len(shade.area.details) >= 3
