@@ -1,5 +1,6 @@
 """The README's bad-input table, run row by row: each row's exit code and message are true."""
 
+import gzip
 import re
 from pathlib import Path
 
@@ -58,6 +59,15 @@ CASES = {
         SHADE,
     ),
     "a click on the background": ({"in.svg": svg(DISC)}, [*SHADE[:-1], "5,5"]),
+    "a click in an area that leaks through a gap": (
+        {"in.svg": svg('<path d="M159.998,100.9 A60,60 0 1 1 159.998,99.1" fill="none" stroke="#000" stroke-width="2"/>')},
+        SHADE,
+    ),
+    "a gzip bomb (.svgz)": (
+        {"in.svgz": gzip.compress(b"<svg>" + b" " * 2_000_000 + b"</svg>")},
+        ["shade", "in.svgz", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--max-bytes", "1000000"],
+    ),
+    "an area number past the last": ({"in.svg": svg(DISC)}, [*SHADE[:-1], "area:9"]),
     "a click in an open area": (
         {"in.svg": svg('<path d="M40,100 A60,60 0 1 1 100,160" fill="none" stroke="#000" stroke-width="2"/>')},
         SHADE,
