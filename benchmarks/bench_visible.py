@@ -12,6 +12,7 @@ Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.
 
 from __future__ import annotations
 
+import math
 import random
 import sys
 import tempfile
@@ -27,6 +28,7 @@ from . import bench_shade
 from .common import best_of, machine, measured_on
 
 SIZES = {"smoke": (40, 2_000), "full": (200, 100_000)}
+BLOBS = {"smoke": 50, "full": 5200}
 REPEAT = {"smoke": 1, "full": 5}
 LIGHTS = (svgshade.Sun(135, 40), svgshade.Sun(60, 30))
 BODY = (200.0, 260.0)
@@ -111,23 +113,67 @@ def _large(path: Path, repeat: int) -> dict[str, float]:
     }
 
 
+def blobs(count: int) -> str:
+    """About 3 MB of ``count`` filled, stroked 17-sided blobs with long coordinates (88k
+    segments at 5200): a large drawing as an exporter writes one."""
+    rng = random.Random(3)
+    parts = ['<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 4000 4000" width="4000" height="4000">']
+    for _ in range(count):
+        cx, cy = rng.uniform(50, 3950), rng.uniform(50, 3950)
+        ring = [
+            (cx + 12 * math.cos(t) * rng.uniform(0.8, 1.2), cy + 12 * math.sin(t) * rng.uniform(0.8, 1.2))
+            for t in (i * 2 * math.pi / 17 for i in range(17))
+        ]
+        d = "M" + " L".join(f"{x:.9f},{y:.9f}" for x, y in ring) + " Z"
+        parts.append(f'<path d="{d}" fill="#{rng.randrange(16**6):06x}" stroke="#000000" stroke-width="1.5"/>')
+    parts.append("</svg>")
+    return "\n".join(parts)
+
+
+def _exported(path: Path) -> dict[str, float]:
+    """Read, visible map and a first background click (the raster, then the canvas's pieces)."""
+    start = time.perf_counter()
+    drawing = svgshade.read_svg(path)
+    read = time.perf_counter() - start
+    start = time.perf_counter()
+    inkmap = InkMap.of(drawing)
+    build = time.perf_counter() - start
+    start = time.perf_counter()
+    try:
+        inkmap.area_at((2000.3, 2000.7))
+    except SeedError:
+        pass
+    else:
+        raise AssertionError("a background click was not refused")
+    return {
+        "segments": drawing.segment_count,
+        "bytes": path.stat().st_size,
+        "read_s": read,
+        "visible_map_s": build,
+        "background_first_s": time.perf_counter() - start,
+    }
+
+
 def measure(size: str) -> dict[str, Any]:
     shapes, segments = SIZES[size]
     with tempfile.TemporaryDirectory() as tmp:
         flat, large = Path(tmp) / "character.svg", Path(tmp) / "large.svg"
         flat.write_text(character(shapes))
         large.write_text(bench_shade.drawing_text(segments))
+        exported = Path(tmp) / "exported.svg"
+        exported.write_text(blobs(BLOBS[size]))
         return {
             "machine": machine(),
             "repeat": REPEAT[size],
             "flat_art": _flat_art(flat, REPEAT[size]),
             "large": _large(large, REPEAT[size]),
+            "exported": _exported(exported),
         }
 
 
 def table(result: dict[str, Any]) -> str:
     """The README's lines on the visible map's speed."""
-    flat, large = result["flat_art"], result["large"]
+    flat, large, exported = result["flat_art"], result["large"], result["exported"]
     return "\n".join(
         [
             measured_on(result),
@@ -140,6 +186,9 @@ def table(result: dict[str, Any]) -> str:
             f"| {large['segments']:,} segments, {large['bytes'] / 1e6:.1f} MB "
             f"| {large['visible_map_s']:.2f} s | | | {large['background_s'] * 1e3:.0f} ms "
             f"({large['background_first_s'] * 1e3:.0f} ms the first, drawing the raster) |",
+            f"| {exported['segments']:,} segments, {exported['bytes'] / 1e6:.1f} MB of overlapping blobs "
+            f"| {exported['visible_map_s']:.2f} s | | | {exported['background_first_s']:.2f} s the first "
+            f"(reading the file: {exported['read_s']:.2f} s) |",
         ]
     )
 

@@ -49,8 +49,10 @@ DIVIDES = 0.01
 _PEEL_BATCH = 16
 #: The first window around a click is this share of the drawing's diagonal; it doubles...
 _FIRST_WINDOW = 1.0 / 16.0
-#: ...up to this share; an area still open then is found among the whole canvas's pieces.
+#: ...up to this share, peeling at most LOCAL_BUDGET obstacles; an area still open then
+#: is found among the whole canvas's pieces.
 LOCAL_REACH = 0.25
+LOCAL_BUDGET = 256
 #: Cells across the raster that answers "certainly open" at once (see InkMap._surely_open)...
 RASTER_CELLS = 1024
 #: ...drawn for drawings of at least this many obstacles.
@@ -320,7 +322,9 @@ class InkMap:
         enclosed, _ = self.unpainted_pieces(extra)
         return next((g for g in enclosed if g.covers(point)), None)
 
-    def _piece(self, window: Polygon, point: shapely.Point, extra: BaseGeometry | None) -> BaseGeometry | None:
+    def _piece(
+        self, window: Polygon, point: shapely.Point, extra: BaseGeometry | None, budget: int | None = None
+    ) -> BaseGeometry | None:
         """The obstacle-free piece of ``window`` containing ``point`` (None when on one);
         ``extra`` obstacles are cut away first.
 
@@ -347,6 +351,8 @@ class InkMap:
             near = np.asarray(touching)[np.argsort(np.hypot(gap[:, 0], gap[:, 1]))]
             batch = near[:_PEEL_BATCH].tolist()
             done.update(batch)
+            if budget is not None and len(done) > budget:
+                raise _OverBudgetError
             rest = piece.difference(shapely.union_all([self.polygons[i] for i in batch]))
             found = next((g for g in getattr(rest, "geoms", [rest]) if g.covers(point)), None)
             if found is None or found.is_empty:
@@ -355,9 +361,9 @@ class InkMap:
 
     def _local_piece(self, point: shapely.Point) -> Polygon | None:
         """The enclosed piece of unpainted canvas around ``point`` if it closes within a
-        window of :data:`LOCAL_REACH` of the drawing's diagonal, else ``None``. Growing a
-        window from the click peels only the obstacles near it: most areas are found in
-        milliseconds, whatever the drawing's size."""
+        window of :data:`LOCAL_REACH` of the drawing's diagonal and :data:`LOCAL_BUDGET`
+        obstacles, else ``None``. Growing a window from the click peels only the obstacles
+        near it: most areas are found in milliseconds, whatever the drawing's size."""
         sx, sy = point.x, point.y
         x0, y0, x1, y1 = self.extent
         diag = max(math.hypot(x1 - x0, y1 - y0), self.drawing.tolerance)
@@ -367,7 +373,10 @@ class InkMap:
         eps = self.drawing.tolerance * 1e-3
         while half <= diag * LOCAL_REACH:
             window = box(sx - half, sy - half, sx + half, sy + half)
-            piece = self._piece(window, point, None)
+            try:
+                piece = self._piece(window, point, None, LOCAL_BUDGET)
+            except _OverBudgetError:
+                return None  # a crowded neighbourhood: the whole canvas's pieces are cheaper
             if piece is None or not isinstance(piece, Polygon):
                 return None
             px0, py0, px1, py1 = piece.bounds
@@ -466,6 +475,10 @@ def _is_detail(
     if rim.intersection(footprint.buffer(tolerance)).length > DETAIL_RIM * rim.length:
         return False
     return not any(g.distance(footprint) <= 0 for g in others)
+
+
+class _OverBudgetError(Exception):
+    """The local peel touched more obstacles than its budget."""
 
 
 def make_area(

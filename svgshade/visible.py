@@ -20,6 +20,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
+import numpy as np
 import shapely
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
@@ -69,7 +70,18 @@ class Painted:
     @cached_property
     def footprint(self) -> BaseGeometry:
         """Everything the shape paints: its fill and its stroke, whole."""
-        return shapely.union_all([g for g in (self.fill, self.stroke) if not g.is_empty]) or _EMPTY
+        return _union([g for g in (self.fill, self.stroke) if not g.is_empty])
+
+
+def _union(parts: list[BaseGeometry]) -> BaseGeometry:
+    """The union of a few geometries (the common cases without union_all's overhead)."""
+    if not parts:
+        return _EMPTY
+    if len(parts) == 1:
+        return parts[0]
+    if len(parts) == 2:
+        return parts[0].union(parts[1])
+    return shapely.union_all(parts)
 
 
 def _cover(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry) -> BaseGeometry:
@@ -79,7 +91,7 @@ def _cover(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry) -> BaseGeomet
         parts.append(fill)
     if not stroke.is_empty and shape.stroke_alpha >= OPAQUE:
         parts.append(stroke)
-    return shapely.union_all(parts) if parts else _EMPTY
+    return _union(parts)
 
 
 def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> list[Painted]:
@@ -102,14 +114,15 @@ def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> lis
         whole = [g for g in (fill, stroke) if not g.is_empty]
         above: list[BaseGeometry] = []
         if whole:
-            bounds = shapely.box(*shapely.union_all(whole).bounds)
+            boxes = np.array([g.bounds for g in whole])
+            bounds = shapely.box(*boxes[:, :2].min(axis=0), *boxes[:, 2:].max(axis=0))
             above = [covers[j] for j in tree.query(bounds, predicate="intersects").tolist() if j > i]
-        hidden_above = shapely.union_all(above) if above else _EMPTY
+        hidden_above = _union(above)
         visible_stroke = stroke.difference(hidden_above) if not stroke.is_empty and above else stroke
         visible_fill = fill
         if not fill.is_empty:
             over_fill = [g for g in (hidden_above, stroke) if not g.is_empty]
             if over_fill:
-                visible_fill = fill.difference(shapely.union_all(over_fill))
+                visible_fill = fill.difference(_union(over_fill))
         painted.append(Painted(order, shape, fill, stroke, visible_fill, visible_stroke))
     return painted

@@ -19,6 +19,7 @@ JOB = (
     "frames: f_*.svg\noutput: out\nlight: {sun: {azimuth: 0, elevation: 45}}\nshades: [{name: "
     "s, seeds: [{frame: 1, at: [100, 100]}]}]\n"
 )
+GAPPED_RING = '<path d="M159.998,100.9 A60,60 0 1 1 159.998,99.1" fill="none" stroke="#000" stroke-width="2"/>'
 CASES = {
     "malformed XML": ({"in.svg": svg(DISC).replace("/>", ">\n", 1)}, SHADE),
     "a root that is not svg": ({"in.svg": "<html><body/></html>"}, SHADE),
@@ -60,7 +61,11 @@ CASES = {
     ),
     "a click on the background": ({"in.svg": svg(DISC)}, [*SHADE[:-1], "5,5"]),
     "a click in an area that leaks through a gap": (
-        {"in.svg": svg('<path d="M159.998,100.9 A60,60 0 1 1 159.998,99.1" fill="none" stroke="#000" stroke-width="2"/>')},
+        {
+            "in.svg": svg(
+                '<path d="M159.998,100.9 A60,60 0 1 1 159.998,99.1" fill="none" stroke="#000" stroke-width="2"/>'
+            )
+        },
         SHADE,
     ),
     "a gzip bomb (.svgz)": (
