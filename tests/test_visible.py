@@ -220,3 +220,19 @@ def test_on_a_large_drawing_the_background_is_refused_and_enclosed_areas_still_f
         inkmap.area_at((27.5, 27.5))
     inside_ring = inkmap.area_at((190.5, 207.5))  # between the dots inside the ring
     assert inside_ring.outline.area == pytest.approx(math.pi * 29**2, rel=0.02)
+
+
+def test_a_ladybug_whose_spots_touch_its_edge_keeps_its_whole_back(write_svg_file):
+    """Spots painted on the back, two of them touching its edge from inside: details, walked
+    under, not painted over; the back is not cut where they touch."""
+    back = '<circle cx="200" cy="200" r="100" fill="#d42a20" stroke="#000" stroke-width="2"/>'
+    spots = "".join(
+        f'<circle cx="{200 + d * math.cos(a):.2f}" cy="{200 + d * math.sin(a):.2f}" r="{r}" fill="#111"/>'
+        for d, a, r in ((82, 0.6, 18), (84, 2.2, 16), (40, 4.0, 14), (30, 1.2, 12))  # the first two touch
+    )
+    drawing = drawing_of(write_svg_file, back + spots)
+    shade = svgshade.build_shade(drawing, SUN, CLICK)
+    assert len(shade.area.details) == 4
+    assert shade.area.outline.area == pytest.approx(math.pi * 99**2, rel=0.01)
+    for spot in shade.area.details:
+        assert shade.geometry.intersection(spot).area < 1e-6
