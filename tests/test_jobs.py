@@ -9,7 +9,7 @@ import pytest
 from lxml import etree
 
 import svgshade
-from helpers import built, corpus, eq1_fraction
+from helpers import FIXTURES, built, corpus, eq1_fraction
 from svgshade.animate import run_job
 from svgshade.job import LightTrack, load_job
 
@@ -326,3 +326,22 @@ def test_progress_bar_on_a_terminal_only(tmp_path):
     assert b"frames" in seen
     piped = subprocess.run([exe, "run", tmp_path / "bounce" / "job.yaml"], capture_output=True, check=True)
     assert b"shading" not in piped.stderr
+
+
+@pytest.mark.parametrize("name", ["inkscape-layers-svgfirst.svg", "inkscape-layers-defaultfirst.svg"])
+def test_inkscape_layer_frames_with_or_without_the_svg_prefix(tmp_path, name):
+    """Inkscape 0.48-0.92 declare xmlns:svg before xmlns: a frame layer found again by a
+    getpath() string then named an svg: prefix that xpath() could not resolve (a crash)."""
+    shutil.copy(FIXTURES / "inkscape" / name, tmp_path / name)
+    job = tmp_path / "job.yaml"
+    job.write_text(
+        f"frames: {{layers: {name}}}\noutput: out\nlight: {{sun: {{azimuth: 135, elevation: 40}}}}\n"
+        "shades: [{name: ball, seeds: [{frame: 1, at: [50, 50]}]}]\n"
+    )
+    result = run_job(load_job(job))
+    assert [f.shades[0].status for f in result.frames] == ["seeded", "propagated"]
+    out = etree.parse(str(tmp_path / "out" / name)).getroot()
+    for number, layer_id in ((1, "layer1"), (2, "layer2")):
+        frame = out.find(f'.//{{http://www.w3.org/2000/svg}}g[@id="{layer_id}"]')
+        assert frame is not None
+        assert frame.find(f'{{http://www.w3.org/2000/svg}}g[@id="svgshade-shading-{number}"]') is not None
