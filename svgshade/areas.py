@@ -13,15 +13,13 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from functools import cached_property
 
 import numpy as np
 import shapely
-from PIL import Image, ImageDraw, ImageFilter
-from scipy import ndimage
-from shapely.geometry import Polygon, box
+from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
+from .canvas import UnpaintedCanvas
 from .drawing import Drawing, Shape
 from .errors import InputError, SeedError
 from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
@@ -45,18 +43,6 @@ DETAIL_RIM = 0.5
 #: Another piece of the same paint larger than this share of the area, touching a shape
 #: painted over the area, means that shape divides the area: it is no detail.
 DIVIDES = 0.01
-#: How many of the nearest touching ink polygons each peeling step cuts away.
-_PEEL_BATCH = 16
-#: The first window around a click is this share of the drawing's diagonal; it doubles...
-_FIRST_WINDOW = 1.0 / 16.0
-#: ...up to this share, peeling at most LOCAL_BUDGET obstacles; an area still open then
-#: is found among the whole canvas's pieces.
-LOCAL_REACH = 0.25
-LOCAL_BUDGET = 256
-#: Cells across the raster that answers "certainly open" at once (see InkMap._surely_open)...
-RASTER_CELLS = 1024
-#: ...drawn for drawings of at least this many obstacles.
-RASTER_FROM = 500
 
 
 @dataclass(frozen=True, eq=False)
@@ -101,11 +87,11 @@ class InkMap:
     """What bounds areas in a drawing (for one choice of layers), indexed for area look-ups.
 
     Built on the drawing's visible map (:mod:`svgshade.visible`): ``painted``
-    are the bounding shapes in painter's order; ``polygons`` are the obstacles
-    of an unpainted area (the visible strokes, invisible lines and visible
-    fills), ``tree`` their STR-tree; ``protect`` is ink the shades must not
-    paint over although it does not bound them (the shapes of layers left out
-    by ``layers``); ``extent`` is (xmin, ymin, xmax, ymax) of it all.
+    are the bounding shapes in painter's order; ``ink`` the visible strokes,
+    invisible lines and closed gaps; ``fills`` the visible fills; ``canvas`` the
+    unpainted canvas they leave (:mod:`svgshade.canvas`); ``protect`` is ink the
+    shades must not paint over although it does not bound them (the shapes of
+    layers left out by ``layers``); ``extent`` is (xmin, ymin, xmax, ymax) of it all.
 
     An ink map keeps the areas it has found (``areas_found``, by detail
     fraction): a click in a known area (the same area under a light change,
@@ -131,23 +117,17 @@ class InkMap:
         self.ink_tree = shapely.STRtree(self.ink)
         self.fills = tuple(p for p in painted if p.paint is not None and not p.visible_fill.is_empty)
         self.fill_tree = shapely.STRtree([p.visible_fill for p in self.fills])
-        self.polygons = self.ink + tuple(p.visible_fill for p in self.fills)
-        self.tree = shapely.STRtree(self.polygons)
+        obstacles = self.ink + tuple(p.visible_fill for p in self.fills)
         self.protect = protect
-        if self.polygons:
-            xs = shapely.bounds(np.array(self.polygons, dtype=object))
+        if obstacles:
+            xs = shapely.bounds(np.array(obstacles, dtype=object))
             self.extent = (float(xs[:, 0].min()), float(xs[:, 1].min()), float(xs[:, 2].max()), float(xs[:, 3].max()))
         else:
             self.extent = drawing.bounds
+        self.canvas = UnpaintedCanvas(obstacles, self.extent, drawing.tolerance)
         self.areas_found: dict[float, list[Area]] = {}
         self._paint_regions: dict[PaintKey, BaseGeometry] = {}
         self._paint_pieces: dict[PaintKey, list[Polygon]] = {}
-        self._unpainted: tuple[list[Polygon], list[Polygon]] | None = None
-
-    @cached_property
-    def boxes(self) -> np.ndarray:
-        """(n, 4) bounds xmin, ymin, xmax, ymax of each obstacle polygon."""
-        return shapely.bounds(np.asarray(self.polygons, dtype=object)).reshape(-1, 4)
 
     @classmethod
     def of(
@@ -213,7 +193,7 @@ class InkMap:
         if opaque:
             area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
         else:
-            piece = None if self._surely_open(point) else self._unpainted_piece(point)
+            piece = None if self.canvas.surely_open(point) else self.canvas.piece_at(point)
             if piece is None:
                 raise SeedError(f"{where} {self._leak_hint((sx, sy), point, where)}")
             area = make_area((sx, sy), piece, detail_fraction)
@@ -231,7 +211,7 @@ class InkMap:
 
         def closed_by(count: int) -> bool:
             walls = shapely.union_all([c.ink(self.drawing.tolerance) for c in closers[:count]])
-            return self._unpainted_piece(point, walls) is not None
+            return self.canvas.piece_at(point, walls) is not None
 
         if not closers or not closed_by(len(closers)):
             return plain
@@ -248,144 +228,6 @@ class InkMap:
             f"is in an area that leaks through a gap of about {gap.width:.2g} units near ({mx:.1f}, {my:.1f}); "
             f"try --close-gaps {suggested_size(gap.width):g}"
         )
-
-    @cached_property
-    def _raster(self) -> tuple[np.ndarray, float]:
-        """The free cells of a grid of :data:`RASTER_CELLS` across the extent, labelled by
-        connected piece (0: a cell touching an obstacle, the obstacles grown by a cell so
-        that every cell touching one is marked); and the cell size."""
-        x0, y0, x1, y1 = self.extent
-        cell = max(x1 - x0, y1 - y0, 1e-300) / RASTER_CELLS
-        width, height = int((x1 - x0) / cell) + 3, int((y1 - y0) / cell) + 3
-        image = Image.new("L", (width, height), 0)
-        draw = ImageDraw.Draw(image)
-        for geometry in self.polygons:
-            for g in getattr(geometry, "geoms", [geometry]):
-                if isinstance(g, Polygon) and not g.is_empty:
-                    ring = ((np.asarray(g.exterior.coords) - (x0, y0)) / cell + 1.0).ravel().tolist()
-                    draw.polygon(ring, fill=255, outline=255)
-        blocked = np.asarray(image.filter(ImageFilter.MaxFilter(3))) > 0
-        labels, _ = ndimage.label(~blocked)
-        return labels, cell
-
-    def _surely_open(self, point: shapely.Point) -> bool:
-        """Whether the unpainted canvas around ``point`` certainly reaches the drawing's
-        edge: a flood from it on the raster of obstacles gets there through cells that
-        touch no obstacle. (Where it does not, the exact pieces decide.) This answers a
-        click on a large drawing's background in milliseconds."""
-        x0, y0, x1, y1 = self.extent
-        if not (x0 < point.x < x1 and y0 < point.y < y1):
-            return True
-        if len(self.polygons) < RASTER_FROM:
-            return False  # a small drawing's exact pieces cost less than the raster
-        labels, cell = self._raster
-        label = labels[int((point.y - y0) / cell + 1.0), int((point.x - x0) / cell + 1.0)]
-        if label == 0:
-            return False
-        border = np.concatenate([labels[0], labels[-1], labels[:, 0], labels[:, -1]])
-        return bool((border == label).any())
-
-    @cached_property
-    def obstacles(self) -> BaseGeometry:
-        """Everything an unpainted area is bounded by: visible ink and fills, as one geometry."""
-        return shapely.union_all(self.polygons) if self.polygons else Polygon()
-
-    def unpainted_pieces(self, extra: BaseGeometry | None = None) -> tuple[list[Polygon], list[Polygon]]:
-        """The unpainted canvas in pieces: (enclosed ones, open ones), ``extra`` obstacles
-        added. The canvas is the ink's extent; an open piece touches its edge: the
-        background, or an area that leaks out. Computed once per ink map (without
-        ``extra``): one union of the obstacles, so a click on a large drawing's
-        background is answered at once instead of peeling every shape."""
-        if extra is None and self._unpainted is not None:
-            return self._unpainted
-        x0, y0, x1, y1 = self.extent
-        frame = box(x0, y0, x1, y1)
-        walls = self.obstacles if extra is None else self.obstacles.union(extra)
-        free = frame.difference(walls) if not walls.is_empty else frame
-        edge = frame.exterior
-        enclosed: list[Polygon] = []
-        open_: list[Polygon] = []
-        for g in getattr(free, "geoms", [free]):
-            if isinstance(g, Polygon) and not g.is_empty:
-                (open_ if g.exterior.intersects(edge) else enclosed).append(g)
-        if extra is None:
-            self._unpainted = (enclosed, open_)
-        return enclosed, open_
-
-    def _unpainted_piece(self, point: shapely.Point, extra: BaseGeometry | None = None) -> Polygon | None:
-        """The enclosed piece of unpainted canvas around ``point``, or ``None`` when it is open:
-        found near the click when it closes there, else from the whole canvas's pieces."""
-        if extra is None:
-            local = self._local_piece(point)
-            if local is not None:
-                return local
-        enclosed, _ = self.unpainted_pieces(extra)
-        return next((g for g in enclosed if g.covers(point)), None)
-
-    def _piece(
-        self, window: Polygon, point: shapely.Point, extra: BaseGeometry | None, budget: int | None = None
-    ) -> BaseGeometry | None:
-        """The obstacle-free piece of ``window`` containing ``point`` (None when on one);
-        ``extra`` obstacles are cut away first.
-
-        Peels obstacles off the piece nearest first, and only those that still touch
-        it: once the enclosing ones are cut away, the rest (however much there is)
-        no longer touches the piece and costs nothing.
-        """
-        piece: BaseGeometry = window
-        if extra is not None:
-            rest = window.difference(extra)
-            found = next((g for g in getattr(rest, "geoms", [rest]) if g.covers(point)), None)
-            if found is None or found.is_empty:
-                return None
-            piece = found
-        px, py = point.x, point.y
-        done: set[int] = set()
-        while True:
-            touching = [i for i in self.tree.query(piece, predicate="intersects").tolist() if i not in done]
-            if not touching:
-                return piece
-            # Nearest first by bounding box: order only affects speed, never the result.
-            box_of = self.boxes[touching]
-            gap = np.maximum(np.maximum(box_of[:, :2] - (px, py), (px, py) - box_of[:, 2:]), 0.0)
-            near = np.asarray(touching)[np.argsort(np.hypot(gap[:, 0], gap[:, 1]))]
-            batch = near[:_PEEL_BATCH].tolist()
-            done.update(batch)
-            if budget is not None and len(done) > budget:
-                raise _OverBudgetError
-            rest = piece.difference(shapely.union_all([self.polygons[i] for i in batch]))
-            found = next((g for g in getattr(rest, "geoms", [rest]) if g.covers(point)), None)
-            if found is None or found.is_empty:
-                return None
-            piece = found
-
-    def _local_piece(self, point: shapely.Point) -> Polygon | None:
-        """The enclosed piece of unpainted canvas around ``point`` if it closes within a
-        window of :data:`LOCAL_REACH` of the drawing's diagonal and :data:`LOCAL_BUDGET`
-        obstacles, else ``None``. Growing a window from the click peels only the obstacles
-        near it: most areas are found in milliseconds, whatever the drawing's size."""
-        sx, sy = point.x, point.y
-        x0, y0, x1, y1 = self.extent
-        diag = max(math.hypot(x1 - x0, y1 - y0), self.drawing.tolerance)
-        if not (x0 < sx < x1 and y0 < sy < y1):
-            return None
-        half = diag * _FIRST_WINDOW
-        eps = self.drawing.tolerance * 1e-3
-        while half <= diag * LOCAL_REACH:
-            window = box(sx - half, sy - half, sx + half, sy + half)
-            try:
-                piece = self._piece(window, point, None, LOCAL_BUDGET)
-            except _OverBudgetError:
-                return None  # a crowded neighbourhood: the whole canvas's pieces are cheaper
-            if piece is None or not isinstance(piece, Polygon):
-                return None
-            px0, py0, px1, py1 = piece.bounds
-            if not (
-                px0 <= sx - half + eps or py0 <= sy - half + eps or px1 >= sx + half - eps or py1 >= sy + half - eps
-            ):
-                return piece
-            half *= 2.0
-        return None
 
     def paint_region(self, paint: PaintKey) -> BaseGeometry:
         """Everything of one paint that is visible, free of ink (cached per paint)."""
@@ -475,10 +317,6 @@ def _is_detail(
     if rim.intersection(footprint.buffer(tolerance)).length > DETAIL_RIM * rim.length:
         return False
     return not any(g.distance(footprint) <= 0 for g in others)
-
-
-class _OverBudgetError(Exception):
-    """The local peel touched more obstacles than its budget."""
 
 
 def make_area(

@@ -65,7 +65,7 @@ def list_areas(
     for key in dict.fromkeys(f.paint for f in inkmap.fills if f.paint is not None and not f.translucent):
         found += [(key[0], g) for g in inkmap.paint_pieces(key) if g.area > floor]
     # Unpainted canvas: the pieces that no obstacle covers and that do not reach the edge.
-    enclosed, _ = inkmap.unpainted_pieces()
+    enclosed, _ = inkmap.canvas.pieces()
     found += [(None, g) for g in enclosed if g.area > floor]
     labelled: list[tuple[str | None, Polygon, tuple[float, float]]] = []
     for paint, polygon in found:

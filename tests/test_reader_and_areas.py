@@ -158,7 +158,7 @@ def test_layer_option_limits_the_bounding_strokes(write_svg_file):
     assert split.area.polygon.area < 0.55 * whole.area.polygon.area
     assert whole.fraction == pytest.approx(eq1_fraction(40), rel=0.03)
     # The clothes line does not bound it, but the shade still never paints over its ink.
-    ink = InkMap.of(drawing).polygons
+    ink = InkMap.of(drawing).ink
     assert all(whole.geometry.intersection(p).area < 1e-6 for p in ink)
 
 

@@ -207,7 +207,7 @@ def test_a_bounding_box_clip_is_placed_on_the_shape(write_svg_file):
 def test_on_a_large_drawing_the_background_is_refused_and_enclosed_areas_still_found(write_svg_file):
     """Past RASTER_FROM obstacles a raster answers "certainly open" first: it must never take
     an enclosed area for background (a flood only reaches the edge through free cells)."""
-    from svgshade.areas import RASTER_FROM
+    from svgshade.canvas import RASTER_FROM
 
     dots = "".join(
         f'<circle cx="{20 + 15 * (i % 26)}" cy="{20 + 15 * (i // 26)}" r="3" fill="#000"/>' for i in range(26 * 26)
@@ -215,7 +215,7 @@ def test_on_a_large_drawing_the_background_is_refused_and_enclosed_areas_still_f
     ring = '<circle cx="200" cy="200" r="30" fill="none" stroke="#000" stroke-width="2"/>'
     drawing = drawing_of(write_svg_file, dots + ring)
     inkmap = InkMap.of(drawing)
-    assert len(inkmap.polygons) >= RASTER_FROM
+    assert len(inkmap.canvas.polygons) >= RASTER_FROM
     with pytest.raises(svgshade.SeedError, match="not inside a closed area"):
         inkmap.area_at((27.5, 27.5))
     inside_ring = inkmap.area_at((190.5, 207.5))  # between the dots inside the ring
