@@ -33,6 +33,7 @@ from .filter import bilateral_filter
 from .flatten import catmull_rom
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, Sun
+from .sweep import runs
 from .walk import Chord, Stop, Turning, Walker
 
 GAMMA = 0.1  # concave accentuation (Eq. 4)
@@ -56,7 +57,9 @@ class Shade:
     the construction points of section 4.2 (propagation and shadows use them).
     ``geometry`` is the shade area (a shapely Polygon or MultiPolygon, maybe
     empty), inside ``area`` and free of ink. ``stops`` says why each end of the
-    line stopped; ``tries`` counts the chord evaluations.
+    line stopped; ``tries`` counts the chord evaluations. A whole-area shade
+    (:mod:`svgshade.sweep`) may have several shade lines, ``lines``; the
+    construction points are then its longest line's.
     """
 
     name: str
@@ -72,6 +75,7 @@ class Shade:
     area: Area
     stops: tuple[Stop, Stop]
     tries: int = 0
+    lines: int = 1
 
     @property
     def widths(self) -> np.ndarray:
@@ -211,8 +215,13 @@ def shade_in_area(
     name: str = "shade",
     concave: bool = False,
     protect: BaseGeometry | None = None,
+    walk: bool = False,
 ) -> Shade:
-    """The shade construction of section 4.2 inside an already found area."""
+    """The shade construction of section 4.2 inside an already found area: the whole
+    area's shade under a sun (:mod:`svgshade.sweep`), or with ``walk`` (and under a
+    point light, for now) the paper's single walk from the area's seed."""
+    if not walk and isinstance(light, Sun) and light.theta > 0.0:
+        return _swept(area, light, name=name, concave=concave, protect=protect)
     walker = Walker(area, light, concave)
     start = walker.chord(float(area.seed[0]), float(area.seed[1]))
     # No chord: a point light straight above the seed has no azimuth. A sun facing
@@ -228,32 +237,91 @@ def shade_in_area(
     minus = walker.walk(start, -1.0, plus.chords, plus.turning)
     chords = [*walker.finish(minus, start)[::-1], start, *walker.finish(plus, start)]
     search, far, near, raw, dirs = _construction_arrays(chords)
-    points = concave_accentuation(raw, far, near) if concave else raw
-    points = bilateral_filter(points, area.pixel)
-    outside = ~shapely.contains_xy(area.outline, points[:, 0], points[:, 1])  # details' holes are fine
-    if outside.any():  # near a tip the filter can move a point out of the area
-        points[outside] = on_chords(points[outside], far[outside], near[outside])
-    push = np.maximum(PUSH_WIDTHS * np.hypot(*(far - near).T), PUSH_PIXELS * area.pixel)
-    geometry = _close(points, near, -dirs, push, area) if concave else _close(points, far, dirs, push, area)
+    points, geometry = _line_geometry(raw, far, near, dirs, area, concave)
+    line = Construction(points, raw, far, near, search)
+    return _result(area, light, name, concave, line, geometry, protect, (minus.stop, plus.stop), walker.tries, 1)
+
+
+@dataclass(frozen=True)
+class Construction:
+    """One shade line's points of section 4.2, each (n, 2): filtered, raw, far and near
+    neighbours, and search points."""
+
+    points: np.ndarray
+    raw: np.ndarray
+    far: np.ndarray
+    near: np.ndarray
+    search: np.ndarray
+
+
+def _result(
+    area: Area,
+    light: Light,
+    name: str,
+    concave: bool,
+    line: Construction,
+    geometry: BaseGeometry,
+    protect: BaseGeometry | None,
+    stops: tuple[Stop, Stop],
+    tries: int,
+    lines: int,
+) -> Shade:
+    """The finished shade: never over protected ink, its construction frozen."""
     if protect is not None and not geometry.is_empty:
         geometry = geometry.difference(protect)
-    for arr in (points, raw, far, near, search):
+    for arr in (line.points, line.raw, line.far, line.near, line.search):
         arr.setflags(write=False)
     return Shade(
         name=name,
         seed=area.seed,
         light=light,
         concave=concave,
-        points=points,
-        raw_points=raw,
-        far=far,
-        near=near,
-        search=search,
+        points=line.points,
+        raw_points=line.raw,
+        far=line.far,
+        near=line.near,
+        search=line.search,
         geometry=geometry,
         area=area,
-        stops=(minus.stop, plus.stop),
-        tries=walker.tries,
+        stops=stops,
+        tries=tries,
+        lines=lines,
     )
+
+
+def _line_geometry(
+    raw: np.ndarray, far: np.ndarray, near: np.ndarray, dirs: np.ndarray, area: Area, concave: bool
+) -> tuple[np.ndarray, BaseGeometry]:
+    """One shade line's filtered points and the shade it closes (section 4.2.3)."""
+    points = concave_accentuation(raw, far, near) if concave else raw
+    points = bilateral_filter(points, area.pixel)
+    outside = ~shapely.contains_xy(area.outline, points[:, 0], points[:, 1])  # details' holes are fine
+    if outside.any():  # near a tip the filter can move a point out of the area
+        points[outside] = on_chords(points[outside], far[outside], near[outside])
+    push = np.maximum(PUSH_WIDTHS * np.hypot(*(far - near).T), PUSH_PIXELS * area.pixel)
+    if concave:
+        return points, _close(points, near, -dirs, push, area)
+    return points, _close(points, far, dirs, push, area)
+
+
+def _swept(area: Area, light: Sun, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:
+    """The whole area's shade under a sun: every run of the sweep, closed and joined."""
+    found = [r for r in runs(area, light, concave) if len(r.shade) >= 2]
+    pieces, lines = [], []
+    dirs_of = np.broadcast_to(light.direction, (1, 2))
+    for run in found:
+        dirs = np.repeat(dirs_of, len(run.shade), axis=0)
+        points, geometry = _line_geometry(run.shade.copy(), run.far, run.near, dirs, area, concave)
+        lines.append((points, run))
+        if not geometry.is_empty:
+            pieces.append(geometry)
+    geometry = shapely.union_all(pieces) if pieces else Polygon()
+    empty = np.zeros((0, 2))
+    main = Construction(empty, empty, empty, empty, empty)
+    if lines:  # the longest line stands for the shade's construction (propagation uses it)
+        points, run = max(lines, key=lambda line: len(line[0]))
+        main = Construction(points, run.shade, run.far, run.near, run.search)
+    return _result(area, light, name, concave, main, geometry, protect, (Stop.OUTLINE,) * 2, 0, len(lines))
 
 
 def _construction_arrays(chords: list[Chord]) -> tuple[np.ndarray, ...]:

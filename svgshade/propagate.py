@@ -10,13 +10,16 @@ n+1 only needs one point inside the corresponding area there:
 2. Colour check: a candidate is kept only where the paint under it in frame
    n+1 equals the paint under the seed in frame n (exact, as in the paper).
 3. Similarity (section 5.2, Eqs. 6-8): the chord widths Omega of both shades,
-   resampled at one spacing along the line of far neighbours, the shorter
+   resampled at one spacing along the line of the chords' middles, the shorter
    slid over the longer: Pi is the smallest RMSE. The candidate is accepted
    when Pi <= xi = alpha * RMS(Omega), alpha = 0.02. The first that passes wins.
 
-Resampling along the far neighbours (not the shade points) is this project's
-reading of "at the same spacing along the line": the far side stays on the
-outline, so a light that only changes elevation does not stretch the series.
+Resampling along the chords' middles (not the shade points) is this project's
+reading of "at the same spacing along the line": a chord's middle does not move when
+only the light's elevation changes, so such a change does not stretch the series.
+(The far neighbours do not move either, but near a line's ends, where the far
+neighbour runs fast along a coarse outline, they jump between samples: a whole-area
+shade's dense chords then stretched the series differently from frame to frame.)
 """
 
 from __future__ import annotations
@@ -34,7 +37,7 @@ from .fills import paint_at
 from .layers import DEFAULT_INVISIBLE_LAYER
 
 ALPHA = 0.02
-#: Samples of the width series over the previous shade's far-neighbour line. Fine
+#: Samples of the width series over the previous shade's line of chord middles. Fine
 #: enough that sliding by whole samples resolves the fraction-of-a-step offsets
 #: between two walks (at 48 samples a thin shade's steep tips alone exceed xi).
 PROFILE_SAMPLES = 192
@@ -45,9 +48,14 @@ def _arc(points: np.ndarray) -> np.ndarray:
     return np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))]) if len(points) else np.zeros(0)
 
 
+def _middles(shade: Shade) -> np.ndarray:
+    """The middle of each chord of a shade's line, (n, 2)."""
+    return (shade.far + shade.near) / 2.0
+
+
 def width_profile(shade: Shade, spacing: float) -> np.ndarray:
-    """Omega resampled every ``spacing`` along the far neighbours."""
-    along = _arc(shade.far)
+    """Omega resampled every ``spacing`` along the chords' middles."""
+    along = _arc(_middles(shade))
     if len(along) < 2 or along[-1] <= 0 or spacing <= 0:
         return shade.widths.copy()
     keep = np.concatenate([[True], np.diff(along) > 0])  # np.interp needs increasing x
@@ -57,7 +65,7 @@ def width_profile(shade: Shade, spacing: float) -> np.ndarray:
 
 def similarity(previous: Shade, candidate: Shade) -> tuple[float, float]:
     """(Pi, xi) of Eqs. 6-8: the best sliding RMSE of the width series, and the threshold."""
-    total = _arc(previous.far)[-1] if len(previous.far) > 1 else 0.0
+    total = _arc(_middles(previous))[-1] if len(previous.far) > 1 else 0.0
     spacing = total / PROFILE_SAMPLES if total > 0 else 1.0
     a, b = width_profile(previous, spacing), width_profile(candidate, spacing)
     xi = ALPHA * math.sqrt(float(np.mean(a * a))) if len(a) else 0.0

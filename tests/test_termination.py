@@ -53,7 +53,7 @@ def test_a_walk_that_reaches_its_bound_stops_there_and_says_so(monkeypatch, boun
     seed = polygon.representative_point()
     area = make_area((seed.x, seed.y), polygon)
     monkeypatch.setattr(f"svgshade.walk.{bound}", 12)
-    shade = shade_in_area(area, svgshade.Sun(0, 40))
+    shade = shade_in_area(area, svgshade.Sun(0, 40), walk=True)
     assert Stop.LIMIT in shade.stops
     if bound == "MAX_POINTS":
         assert len(shade.points) <= 2 * 12 + 3  # both directions, the start, carried ends

@@ -1,0 +1,206 @@
+"""Whole-area shades under a sun: Eq. 1 on every chord of the area, by a sweep.
+
+The paper's walk (:mod:`svgshade.walk`) builds one shade line from the click and
+stops at the first discontinuity, so on anything non-convex the shade covers only
+the lobe around the click, and it depends on where the click is. Section 4.2 says
+what the shade is on each chord: the part between S (Eq. 1, or Eq. 3 for concave
+areas) and the far end. The shade of an area is then that, on every chord of it:
+the union of every shade a walk could give from any click. Where the area is
+convex, it is the walk's.
+
+Under a sun every chord is parallel to the light's travel ``d``. The sweep takes
+lines along ``d`` at offsets across it, :data:`SPACING_PIXELS` area pixels apart,
+and meets each with the area's walls: each inside interval is a chord, from its
+near end to its far end. Chords on neighbouring lines whose intervals overlap
+continue one *run*; where the area splits or joins, runs end and begin. Each run's
+S points form a shade line, smoothed by the bilateral filter and closed along its
+far ends like a walked line. A run is carried half a spacing past its first and
+last line (on chords met there), so neighbouring runs meet without a gap.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .areas import Area
+from .light import Sun
+
+#: Sweep lines are this many area pixels apart.
+SPACING_PIXELS = 1.0
+#: At most this many sweep lines across an area.
+MAX_LINES = 2000
+#: At least this many.
+MIN_LINES = 24
+#: A run is carried this share of a spacing past its first and last lines.
+EXTEND = 0.49
+#: Runs of fewer chords than this are slivers at the outline's rough edges: left out.
+MIN_RUN = 3
+
+
+@dataclass(frozen=True)
+class Run:
+    """One shade line of a sweep: per chord (n of them, in order across the light), its
+    search point (the chord's middle), far and near ends and shade point S, each (n, 2)."""
+
+    search: np.ndarray
+    far: np.ndarray
+    near: np.ndarray
+    shade: np.ndarray
+
+
+class SunSweep:
+    """The chords of an area along a sun's travel, line by line."""
+
+    def __init__(self, area: Area, sun: Sun) -> None:
+        d = sun.direction
+        self.d = d
+        self.n = np.array([-d[1], d[0]])
+        walls = area.walls
+        start = walls.start
+        a = start @ self.n
+        # Each segment's end is the next one's start: project it once, so the two segments
+        # at a vertex agree on it to the last bit (start + edge need not).
+        b = a[_next_segments(walls.ring, len(start))] if walls.ring is not None else (start + walls.edge) @ self.n
+        self.lo, self.hi = np.minimum(a, b), np.maximum(a, b)
+        self.sn, self.en = a, b - a
+        self.sd, self.ed = start @ d, walls.edge @ d
+        self.pixel = area.pixel
+
+    def offsets(self) -> np.ndarray:
+        """The sweep lines' offsets across the light, (M,), evenly spaced inside the area."""
+        if len(self.lo) == 0:
+            return np.zeros(0)
+        low, high = float(self.lo.min()), float(self.hi.max())
+        # Rounded before ceil: the same drawing at another scale must get as many lines.
+        lines = float(f"{(high - low) / (SPACING_PIXELS * self.pixel):.6g}")
+        count = int(min(max(math.ceil(lines), MIN_LINES), MAX_LINES))
+        return low + (np.arange(count) + 0.5) * (high - low) / count
+
+    def _crossings(self, offsets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(line, segment) index pairs of every line meeting every wall segment. Half-open
+        (lo <= c < hi), so a line through a vertex meets one of its two segments."""
+        count = len(offsets)
+        if count >= 2:  # evenly spaced: each segment's lines are a range, found directly
+            low, delta = float(offsets[0]), float(offsets[1] - offsets[0])
+            # A line more on each side than the ranges say: rounding may put a range's bound
+            # one line off, and the exact test below can only take pairs away.
+            first = np.clip(np.ceil((self.lo - low) / delta) - 1, 0, count).astype(np.int64)
+            stop = np.clip(np.ceil((self.hi - low) / delta) + 1, 0, count).astype(np.int64)
+            span = np.maximum(stop - first, 0)
+            seg = np.repeat(np.arange(len(span)), span)
+            line = np.repeat(first, span) + (np.arange(len(seg)) - np.repeat(np.cumsum(span) - span, span))
+            keep = (self.lo[seg] <= offsets[line]) & (offsets[line] < self.hi[seg])  # rounding at range ends
+            return line[keep], seg[keep]
+        c = offsets[:, None]
+        line, seg = np.nonzero((self.lo[None, :] <= c) & (c < self.hi[None, :]))
+        return line, seg
+
+    def chords(self, offsets: np.ndarray) -> list[np.ndarray]:
+        """For each offset, its chords as a (k, 2) array of (near t, far t) along ``d``."""
+        line, seg = self._crossings(offsets)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = (offsets[line] - self.sn[seg]) / self.en[seg]
+        t = self.sd[seg] + u * self.ed[seg]
+        order = np.lexsort((t, line))
+        line, t = line[order], t[order]
+        counts = np.bincount(line, minlength=len(offsets))
+        out: list[np.ndarray] = []
+        at = 0
+        for count in counts.tolist():
+            hits = t[at : at + count]
+            at += count
+            if count % 2:  # a tangent line, numerically: no chord is trusted on it
+                out.append(np.zeros((0, 2)))
+            else:
+                out.append(hits.reshape(-1, 2))
+        return out
+
+
+def _next_segments(ring: np.ndarray, count: int) -> np.ndarray:
+    """For each wall segment, the index of the one that starts where it ends (rings close)."""
+    following = np.arange(1, count + 1)
+    last = np.r_[ring[1:] != ring[:-1], True]  # a ring's last segment
+    first_of_ring = np.r_[0, np.flatnonzero(last[:-1]) + 1]
+    following[last] = first_of_ring
+    return following
+
+
+def _overlaps(a: np.ndarray, b: np.ndarray) -> bool:
+    return bool(max(a[0], b[0]) < min(a[1], b[1]))
+
+
+def _overlap_pairs(before: np.ndarray, after: np.ndarray) -> list[tuple[int, int]]:
+    """(i, j) for every chord i of one line overlapping chord j of the next, both sorted
+    along the light and disjoint within a line: one merge pass."""
+    pairs = []
+    i = j = 0
+    while i < len(before) and j < len(after):
+        if max(before[i, 0], after[j, 0]) < min(before[i, 1], after[j, 1]):
+            pairs.append((i, j))
+        if before[i, 1] < after[j, 1]:
+            i += 1
+        else:
+            j += 1
+    return pairs
+
+
+def runs(area: Area, sun: Sun, concave: bool) -> list[Run]:
+    """The sweep's shade lines for ``area`` under ``sun``; see the module docstring."""
+    sweep = SunSweep(area, sun)
+    offsets = sweep.offsets()
+    if len(offsets) < 2:
+        return []
+    step = float(offsets[1] - offsets[0])
+    # Chords narrower than a pixel are the outline's own roughness: no shade to speak of.
+    lines = [c[c[:, 1] - c[:, 0] >= sweep.pixel] for c in sweep.chords(offsets)]
+    k = (1.0 - math.cos(sun.theta)) / 2.0
+    # Link chords line to line: a run goes on where exactly one chord overlaps on each side.
+    open_runs: dict[int, list[tuple[float, np.ndarray]]] = {}
+    finished: list[list[tuple[float, np.ndarray]]] = []
+    previous = np.zeros((0, 2))
+    for j, chords in enumerate(lines):
+        pairs = _overlap_pairs(previous, chords)
+        backs = np.bincount([a for a, _ in pairs], minlength=len(previous))
+        aheads = np.bincount([b for _, b in pairs], minlength=len(chords))
+        following: dict[int, list[tuple[float, np.ndarray]]] = {}
+        for a, b in pairs:
+            if backs[a] == 1 and aheads[b] == 1 and a in open_runs:
+                following[b] = open_runs.pop(a)
+                following[b].append((float(offsets[j]), chords[b]))
+        for b, chord in enumerate(chords):
+            following.setdefault(b, [(float(offsets[j]), chord)])
+        finished += list(open_runs.values())
+        open_runs, previous = following, chords
+    finished += list(open_runs.values())
+    return [_run(sweep, chain, step, k, concave) for chain in finished if len(chain) >= MIN_RUN]
+
+
+def _extended(sweep: SunSweep, chain: list[tuple[float, np.ndarray]], step: float) -> list[tuple[float, np.ndarray]]:
+    """The run with a chord half a spacing before its first line and after its last (the
+    chord met there that overlaps the run's end chord), so neighbouring runs meet."""
+    ends = []
+    for offset, chord, sign in ((chain[0][0], chain[0][1], -1.0), (chain[-1][0], chain[-1][1], 1.0)):
+        # Just short of half a spacing: half exactly is the area's extreme vertex past the
+        # first and last lines, met or missed by rounding (and so by the drawing's scale).
+        beyond = offset + sign * step * EXTEND
+        (found,) = sweep.chords(np.array([beyond]))
+        match = [c for c in found if _overlaps(c, chord)]
+        ends.append([(beyond, match[0])] if len(match) == 1 else [])
+    return ends[0] + chain + ends[1]
+
+
+def _run(sweep: SunSweep, chain: list[tuple[float, np.ndarray]], step: float, k: float, concave: bool) -> Run:
+    chain = _extended(sweep, chain, step)
+    c = np.array([offset for offset, _ in chain])
+    near_t = np.array([chord[0] for _, chord in chain])
+    far_t = np.array([chord[1] for _, chord in chain])
+    width = far_t - near_t
+    shade_t = near_t + k * width if concave else far_t - k * width  # Eq. 3, Eq. 1
+
+    def place(t: np.ndarray) -> np.ndarray:
+        return c[:, None] * sweep.n[None, :] + t[:, None] * sweep.d[None, :]
+
+    return Run(search=place((near_t + far_t) / 2.0), far=place(far_t), near=place(near_t), shade=place(shade_t))

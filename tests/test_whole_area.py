@@ -1,0 +1,117 @@
+"""Whole-area shades (issue 10): the same shade wherever you click, on any shape.
+
+The oracle is independent of the engine: the area cut by parallel lines along the
+sun's travel, 0.5 units apart, each piece shaded over its far (1 - cos theta) / 2.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+import shapely
+from shapely.geometry import LineString, Point, Polygon, box
+from shapely.geometry.base import BaseGeometry
+
+import svgshade
+from helpers import eq1_fraction
+from svgshade.areas import InkMap
+
+SUNS = [svgshade.Sun(135, 40), svgshade.Sun(20, 30)]
+
+
+def _star() -> Polygon:
+    t = np.arange(10) * math.pi / 5 - math.pi / 2
+    r = np.where(np.arange(10) % 2 == 0, 150, 60)
+    return Polygon(np.c_[200 + r * np.cos(t), 200 + r * np.sin(t)])
+
+
+def _ghost() -> BaseGeometry:
+    top = Point(200, 170).buffer(110, quad_segs=32).intersection(box(0, 0, 400, 170))
+    x = np.linspace(310, 90, 200)
+    hem = np.c_[x, 300 + 14 * np.sin((x - 90) / 220 * 6 * math.pi)]
+    body = Polygon(np.r_[[[90, 170], [310, 170]], hem])
+    return top.union(body)
+
+
+SHAPES = {
+    "U": box(100, 100, 300, 320).difference(box(160, 90, 240, 260)),
+    "crescent": Point(200, 200).buffer(120, quad_segs=48).difference(Point(250, 170).buffer(110, quad_segs=48)),
+    "bent arm": LineString([(80, 120), (220, 120), (300, 300)]).buffer(35, quad_segs=16),
+    "star": _star(),
+    "ghost": _ghost(),
+}
+
+
+def outline_svg(polygon: BaseGeometry) -> str:
+    assert isinstance(polygon, Polygon)
+    d = "M" + " L".join(f"{x:.3f},{y:.3f}" for x, y in polygon.exterior.coords[:-1]) + " Z"
+    return f'<path d="{d}" fill="none" stroke="#000" stroke-width="2"/>'
+
+
+def oracle(area: Polygon, sun: svgshade.Sun, spacing: float = 0.5) -> BaseGeometry:
+    """Eq. 1 on every chord: each piece of each line along the light, its far k of it."""
+    d = sun.direction
+    n = np.array([-d[1], d[0]])
+    k = eq1_fraction(sun.elevation)
+    coords = np.asarray(area.exterior.coords)
+    lo, hi = (coords @ n).min(), (coords @ n).max()
+    reach = float(np.ptp(coords @ d)) + 10
+    strips = []
+    for c in np.arange(lo + spacing / 2, hi, spacing):
+        centre = c * n
+        line = LineString([centre - reach * 2 * d - 1e4 * d, centre + 1e4 * d])
+        for piece in getattr(area.intersection(line), "geoms", [area.intersection(line)]):
+            if piece.geom_type != "LineString" or piece.length == 0:
+                continue
+            a, b = np.asarray(piece.coords[0]), np.asarray(piece.coords[-1])
+            near, far = (a, b) if (b - a) @ d > 0 else (b, a)
+            s = far + k * (near - far)
+            strips.append(LineString([s, far]).buffer(spacing / 2, cap_style="flat"))
+    return shapely.union_all(strips).intersection(area)
+
+
+def iou(a, b) -> float:
+    return a.intersection(b).area / a.union(b).area
+
+
+def clicks(area: Polygon, count: int = 5) -> list[tuple[float, float]]:
+    """Points spread over the area (deterministic), well inside it."""
+    inner = area.buffer(-8)
+    x0, y0, x1, y1 = inner.bounds
+    found = []
+    for u, v in itertools.product(np.linspace(0.1, 0.9, 9), repeat=2):
+        p = Point(x0 + u * (x1 - x0), y0 + v * (y1 - y0))
+        if inner.contains(p):
+            found.append((p.x, p.y))
+    picks = np.linspace(0, len(found) - 1, count).round().astype(int)
+    return [found[i] for i in picks]
+
+
+@pytest.mark.parametrize("sun", SUNS, ids=["sun-135-40", "sun-20-30"])
+@pytest.mark.parametrize("name", sorted(SHAPES))
+def test_a_non_convex_area_gets_one_shade_from_any_click_and_it_is_eq1_on_every_chord(write_svg_file, name, sun):
+    drawing = svgshade.read_svg(write_svg_file(outline_svg(SHAPES[name]), viewbox="0 0 400 400"))
+    area = InkMap.of(drawing).area_at(clicks(SHAPES[name].buffer(-3))[0]).polygon
+    shades = [svgshade.build_shade(drawing, sun, p).geometry for p in clicks(SHAPES[name].buffer(-3))]
+    for a, b in itertools.combinations(shades, 2):
+        assert iou(a, b) >= 0.95
+    assert iou(shades[0], oracle(area, sun)) >= 0.85
+
+
+@pytest.mark.parametrize("sun", SUNS, ids=["sun-135-40", "sun-20-30"])
+@pytest.mark.parametrize("shape", ["disc", "ellipse"])
+def test_the_walk_and_the_whole_area_shade_agree_on_convex_areas(shape, sun):
+    from svgshade.areas import make_area
+    from svgshade.engine import shade_in_area
+
+    polygon = Point(0, 0).buffer(100, quad_segs=64)
+    if shape == "ellipse":
+        polygon = shapely.affinity.rotate(shapely.affinity.scale(polygon, 1.6, 0.7), 25)
+    area = make_area((0.0, 0.0), polygon)
+    walked = shade_in_area(area, sun, walk=True)
+    swept = shade_in_area(area, sun)
+    assert swept.fraction == pytest.approx(walked.fraction, rel=0.01)
+    assert swept.fraction == pytest.approx(eq1_fraction(sun.elevation), rel=0.02)
