@@ -33,7 +33,7 @@ def run(
     from svgshade.preview import write_previews
 
     job = load_job(job_file)
-    console = Console(stderr=True)
+    console = Console(stderr=True, soft_wrap=True)  # a warning is one line, however long
     warn = (
         None
         if quiet

@@ -64,6 +64,9 @@ def shade(
         str,
         typer.Option("--invisible-layer", metavar="NAME", help="Layer whose lines bound shades but stay invisible."),
     ] = DEFAULT_INVISIBLE_LAYER,
+    walk: Annotated[
+        bool, typer.Option("--walk", help="The paper's single walk from each click, not the whole area's shade.")
+    ] = False,
     close_gaps: Annotated[
         float,
         typer.Option(
@@ -128,6 +131,7 @@ def shade(
             layers=layers,
             invisible_layer=invisible_layer,
             close_gaps=close_gaps,
+            walk=walk,
         )
         for c in clicks
     ]
@@ -144,6 +148,11 @@ def shade(
         )
         for d in drags
     ]
+    from svgshade.engine import Shade, empty_reason
+
+    for item in items:
+        if isinstance(item, Shade) and item.geometry.is_empty:
+            typer.echo(f"svgshade: warning: shade '{item.name}' is empty ({empty_reason(item)})", err=True)
     paints = {c.name: paint for c in clicks} | {d.name: shadow_paint for d in drags}
     svgshade.write_svg(drawing, items, output, paints, invisible_layer=invisible_layer)
     typer.echo(f"wrote {output} ({_count(len(clicks), 'shade')}{', ' + _count(len(drags), 'shadow') if drags else ''})")

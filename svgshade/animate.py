@@ -17,7 +17,7 @@ from lxml import etree
 
 from .catalog import area_point, list_areas
 from .drawing import MarkKind
-from .engine import Shade, build_shade
+from .engine import Shade, build_shade, empty_reason
 from .errors import InputError
 from .fills import paint_at
 from .frames import Frame, frame_layers, isolate_frame, read_frame_files, read_layer_frames
@@ -206,7 +206,7 @@ def _shade_entry(run: _Run, spec: ShadeJob, frame: Frame, light: Light, track: _
         return build_shade(
             frame.drawing, light, seed, name=spec.name, concave=spec.concave,
             layers=list(spec.layers) if spec.layers else None, invisible_layer=job.invisible_layer,
-            close_gaps=job.close_gaps,
+            close_gaps=job.close_gaps, walk=spec.walk,
         )  # fmt: skip
 
     if frame.number in spec.seeds:
@@ -217,7 +217,7 @@ def _shade_entry(run: _Run, spec: ShadeJob, frame: Frame, light: Light, track: _
             where = _where("shade", spec.name, frame)
             raise InputError(f"{where}: {exc.message}", job.source, spec.lines.get(frame.number)) from None
         track.advance(shade)
-        return Entry(Row(spec.name, Status.SEEDED, (seed,), None, len(shade.points)), shade)
+        return _shade_row(run, spec, frame, Status.SEEDED, seed, None, shade)
     if track.previous is None or run.previous_frame is None:
         return Entry(Row(spec.name, Status.LOST)) if track.started else None
     assert isinstance(track.previous, Shade)
@@ -231,8 +231,19 @@ def _shade_entry(run: _Run, spec: ShadeJob, frame: Frame, light: Light, track: _
         run.lose(f"{where}: lost (no seed candidate passed); seed it again to restart")
         return Entry(Row(spec.name, Status.LOST))
     track.advance(result.shade)
-    row = Row(spec.name, Status.PROPAGATED, (result.shade.seed,), result.similarity, len(result.shade.points))
-    return Entry(row, result.shade)
+    return _shade_row(run, spec, frame, Status.PROPAGATED, result.shade.seed, result.similarity, result.shade)
+
+
+def _shade_row(
+    run: _Run, spec: ShadeJob, frame: Frame, status: Status, seed: Point, similarity: float | None, shade: Shade
+) -> Entry:
+    """A built shade's row; one with nothing to shade is said on stderr and marked empty."""
+    if shade.geometry.is_empty:
+        status = Status.EMPTY
+        if run.warn is not None:
+            run.warn(f"{_where('shade', spec.name, frame)}: empty ({empty_reason(shade)})")
+    row = Row(spec.name, status, (seed,), similarity, len(shade.points), round(shade.fraction, 6), shade.lines)
+    return Entry(row, shade)
 
 
 def _placed(at: tuple[float, float] | int, frame: Frame, spec: ShadeJob, job: Job) -> Point:

@@ -189,8 +189,10 @@ def build_shade(
     invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
     detail_fraction: float = DETAIL_FRACTION,
     close_gaps: float = 0.0,
+    walk: bool = False,
 ) -> Shade:
-    """Build the shade of the closed area around ``seed`` (x, y) under ``light``.
+    """Build the shade of the closed area around ``seed`` (x, y) under ``light``: the whole
+    area's (:mod:`svgshade.sweep`), or with ``walk`` the paper's single walk from ``seed``.
 
     ``layers`` limits the strokes that bound the shade to those layers (all when
     ``None``); stroke ends up to ``close_gaps`` user units from other ink close the
@@ -205,7 +207,7 @@ def build_shade(
             raise InputError(f"no layer labelled '{label}' (layers: {known})", drawing.source)
     inkmap = InkMap.of(drawing, layers, invisible_layer, close_gaps)
     area = inkmap.area_at(seed, detail_fraction)
-    return shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect)
+    return shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect, walk=walk)
 
 
 def shade_in_area(
@@ -322,6 +324,15 @@ def _swept(area: Area, light: Sun, *, name: str, concave: bool, protect: BaseGeo
         points, run = max(lines, key=lambda line: len(line[0]))
         main = Construction(points, run.shade, run.far, run.near, run.search)
     return _result(area, light, name, concave, main, geometry, protect, (Stop.OUTLINE,) * 2, 0, len(lines))
+
+
+def empty_reason(shade: Shade) -> str:
+    """Why a shade has nothing to shade, in words for a warning."""
+    if Stop.LIGHT_FACES in shade.stops:
+        return "the light faces the drawing"
+    if Stop.LIGHT_ABOVE_SEED in shade.stops:
+        return "the light stands right above the click"
+    return "the area is too thin for this light, or the light lights all of it"
 
 
 def _construction_arrays(chords: list[Chord]) -> tuple[np.ndarray, ...]:

@@ -147,6 +147,7 @@ class _ShadeSpec(_Strict):
     color: Colour = SHADE_PAINT.color
     opacity: Annotated[float, Field(ge=0, le=1)] = SHADE_PAINT.opacity
     concave: bool = False
+    walk: bool = False
     layers: list[str] | None = None
 
 
@@ -226,6 +227,7 @@ class ShadeJob:
     concave: bool = False
     layers: tuple[str, ...] | None = None
     lines: dict[int, int | None] = field(default_factory=dict)  # frame -> the job file line of its seed
+    walk: bool = False  # the paper's single walk from the seed, not the whole area's shade
 
 
 @dataclass(frozen=True)
@@ -379,6 +381,7 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None) -> Job:
             seeds={seed.frame: seed.at for seed in s.seeds},
             paint=Paint(s.color, s.opacity),
             concave=s.concave,
+            walk=s.walk,
             layers=tuple(s.layers) if s.layers else None,
             lines={seed.frame: _line_of(root, ("shades", i, "seeds", j)) for j, seed in enumerate(s.seeds)},
         )

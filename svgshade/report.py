@@ -8,7 +8,7 @@ it are in the frames' root user units and can be pasted back into the job.
 {"job": "job.yaml",
  "frames": [{"frame": 1, "source": "frames/ball_01.svg", "output": "out/ball_01.svg",
              "shades": [{"name": "ball", "status": "seeded", "seed": [100, 75],
-                         "similarity": null, "points": 40}],
+                         "similarity": null, "points": 40, "fraction": 0.18, "lines": 1}],
              "shadows": [{"name": "chin", "status": "propagated", "drag": [[1, 2], [3, 4]],
                           "similarity": 0.01, "points": 12}]}]}
 ```
@@ -35,6 +35,7 @@ class Status(StrEnum):
     SEEDED = "seeded"  # built from a click (or drag) given for this frame
     PROPAGATED = "propagated"  # carried over from the frame before (section 5)
     LOST = "lost"  # not carried over; lost until a later click restarts it
+    EMPTY = "empty"  # built, but nothing to shade: the light faces the area, or it is too thin
 
 
 @dataclass(frozen=True)
@@ -47,6 +48,8 @@ class Row:
     click: tuple[Point, ...] | None = None
     similarity: float | None = None
     points: int = 0
+    fraction: float | None = None  # the share of the area in shade (shades only)
+    lines: int | None = None  # how many shade lines make it (shades only)
 
     def as_json(self, key: str) -> dict[str, Any]:
         if self.click is None:
@@ -55,19 +58,30 @@ class Row:
             click = list(self.click[0])
         else:
             click = [list(p) for p in self.click]
-        return {
+        row: dict[str, Any] = {
             "name": self.name,
             "status": str(self.status),
             key: click,
             "similarity": self.similarity,
             "points": self.points,
         }
+        if key == "seed":  # shades: their share of the area and their lines
+            row |= {"fraction": self.fraction, "lines": self.lines}
+        return row
 
     @classmethod
     def from_json(cls, data: dict[str, Any], key: str) -> Row:
         raw = data.get(key)
         click = None if raw is None else ((tuple(raw),) if key == "seed" else tuple(tuple(p) for p in raw))
-        return cls(str(data["name"]), Status(data["status"]), click, data.get("similarity"), int(data.get("points", 0)))
+        return cls(
+            str(data["name"]),
+            Status(data["status"]),
+            click,
+            data.get("similarity"),
+            int(data.get("points", 0)),
+            data.get("fraction"),
+            data.get("lines"),
+        )
 
 
 @dataclass(frozen=True)

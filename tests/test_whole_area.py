@@ -12,6 +12,8 @@ import math
 import numpy as np
 import pytest
 import shapely
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
 from shapely.geometry import LineString, Point, Polygon, box
 from shapely.geometry.base import BaseGeometry
 
@@ -115,3 +117,89 @@ def test_the_walk_and_the_whole_area_shade_agree_on_convex_areas(shape, sun):
     swept = shade_in_area(area, sun)
     assert swept.fraction == pytest.approx(walked.fraction, rel=0.01)
     assert swept.fraction == pytest.approx(eq1_fraction(sun.elevation), rel=0.02)
+
+
+@st.composite
+def star_or_polygon(draw):
+    """A random star-shaped outline around (0, 0), or the hull of random points."""
+    n = draw(st.integers(5, 14))
+    if draw(st.booleans()):
+        angles = np.sort(draw(st.lists(st.floats(0, 2 * math.pi), min_size=n, max_size=n, unique=True)))
+        radii = np.array(draw(st.lists(st.floats(30, 100), min_size=n, max_size=n)))
+        polygon = Polygon(np.c_[radii * np.cos(angles), radii * np.sin(angles)]).buffer(0)
+    else:
+        pts = draw(st.lists(st.tuples(st.floats(-100, 100), st.floats(-100, 100)), min_size=n, max_size=n))
+        polygon = shapely.MultiPoint(pts).convex_hull
+    assume(polygon.geom_type == "Polygon" and polygon.area > 2000)
+    return polygon
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(
+    polygon=star_or_polygon(),
+    azimuth=st.floats(0, 360),
+    elevation=st.floats(5, 80),
+    a=st.tuples(st.floats(0, 1), st.floats(0, 1)),
+    b=st.tuples(st.floats(0, 1), st.floats(0, 1)),
+)
+def test_two_clicks_in_one_area_give_the_same_shade(polygon, azimuth, elevation, a, b):
+    from svgshade.areas import make_area
+    from svgshade.engine import shade_in_area
+
+    x0, y0, x1, y1 = polygon.bounds
+    seeds = [(x0 + u * (x1 - x0), y0 + v * (y1 - y0)) for u, v in (a, b)]
+    assume(all(polygon.buffer(-1).contains(Point(s)) for s in seeds))
+    sun = svgshade.Sun(azimuth, elevation)
+    first, second = (shade_in_area(make_area(s, polygon), sun).geometry for s in seeds)
+    assert not first.is_empty
+    assert iou(first, second) >= 0.95
+
+
+def test_the_walk_is_kept_as_an_option_and_differs_on_a_u(write_svg_file, run, tmp_path):
+    path = write_svg_file(outline_svg(SHAPES["U"]), viewbox="0 0 400 400")
+    whole, walked = tmp_path / "whole.svg", tmp_path / "walked.svg"
+    for out, extra in ((whole, []), (walked, ["--walk"])):
+        code, _, err = run("shade", path, "-o", out, "--sun", "180,40", "--seed", "130,200", *extra)
+        assert code == 0, err
+    drawing = svgshade.read_svg(path)
+    full = svgshade.build_shade(drawing, svgshade.Sun(180, 40), (130, 200))
+    lobe = svgshade.build_shade(drawing, svgshade.Sun(180, 40), (130, 200), walk=True)
+    assert full.geometry.area > 1.5 * lobe.geometry.area  # the walk shades only the clicked arm
+    assert whole.read_bytes() != walked.read_bytes()
+
+
+def test_an_empty_shade_is_said_and_marked_empty(write_svg_file, run, tmp_path):
+    import json
+
+    path = write_svg_file(outline_svg(SHAPES["star"]), viewbox="0 0 400 400", name="star.svg")
+    code, _, err = run("shade", path, "-o", tmp_path / "o.svg", "--sun", "0,90", "--seed", "200,200")
+    assert code == 0
+    assert "shade 'shade-1' is empty (the light faces the drawing)" in err
+    job = tmp_path / "job.yaml"
+    job.write_text(
+        "frames: [star.svg]\noutput: out\nlight: {sun: {azimuth: 0, elevation: 90}}\n"
+        "shades: [{name: star, seeds: [{frame: 1, at: [200, 200]}]}]\n"
+    )
+    code, _, err = run("run", job)
+    assert code == 0, err
+    assert "shade 'star', frame 1 (star.svg): empty (the light faces the drawing)" in err
+    row = json.loads((tmp_path / "out" / "report.json").read_text())["frames"][0]["shades"][0]
+    assert (row["status"], row["fraction"], row["lines"]) == ("empty", 0.0, 1)
+
+
+def test_a_job_reports_each_shades_fraction_and_lines(write_svg_file, tmp_path):
+    import json
+
+    from svgshade.animate import run_job
+    from svgshade.job import load_job
+
+    write_svg_file(outline_svg(SHAPES["U"]), viewbox="0 0 400 400", name="u.svg")
+    job = tmp_path / "job.yaml"
+    job.write_text(
+        "frames: [u.svg]\noutput: out\nlight: {sun: {azimuth: 180, elevation: 40}}\n"
+        "shades:\n  - {name: u, seeds: [{frame: 1, at: [130, 200]}]}\n"
+        "  - {name: w, walk: true, seeds: [{frame: 1, at: [130, 200]}]}\n"
+    )
+    rows = json.loads(run_job(load_job(job)).report.read_text())["frames"][0]["shades"]
+    assert rows[0]["lines"] >= 2  # the U's two arms (and its base)
+    assert rows[0]["fraction"] > 1.5 * rows[1]["fraction"]
