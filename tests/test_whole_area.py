@@ -126,7 +126,7 @@ def star_or_polygon(draw):
     if draw(st.booleans()):
         angles = np.sort(draw(st.lists(st.floats(0, 2 * math.pi), min_size=n, max_size=n, unique=True)))
         radii = np.array(draw(st.lists(st.floats(30, 100), min_size=n, max_size=n)))
-        polygon = Polygon(np.c_[radii * np.cos(angles), radii * np.sin(angles)]).buffer(0)
+        polygon: BaseGeometry = Polygon(np.c_[radii * np.cos(angles), radii * np.sin(angles)]).buffer(0)
     else:
         pts = draw(st.lists(st.tuples(st.floats(-100, 100), st.floats(-100, 100)), min_size=n, max_size=n))
         polygon = shapely.MultiPoint(pts).convex_hull
