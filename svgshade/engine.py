@@ -322,7 +322,8 @@ def _swept(area: Area, light: Sun, *, name: str, concave: bool, protect: BaseGeo
     main = Construction(empty, empty, empty, empty, empty)
     if lines:  # the longest line stands for the shade's construction (propagation uses it)
         points, run = max(lines, key=lambda line: len(line[0]))
-        main = Construction(points, run.shade, run.far, run.near, run.search)
+        c = run.core
+        main = Construction(points[c].copy(), run.shade[c], run.far[c], run.near[c], run.search[c])
     return _result(area, light, name, concave, main, geometry, protect, (Stop.OUTLINE,) * 2, 0, len(lines))
 
 

@@ -29,7 +29,7 @@ from .areas import Area
 from .light import Sun
 
 #: Sweep lines are this many area pixels apart.
-SPACING_PIXELS = 1.0
+SPACING_PIXELS = 3.0
 #: At most this many sweep lines across an area.
 MAX_LINES = 2000
 #: At least this many.
@@ -43,12 +43,16 @@ MIN_RUN = 3
 @dataclass(frozen=True)
 class Run:
     """One shade line of a sweep: per chord (n of them, in order across the light), its
-    search point (the chord's middle), far and near ends and shade point S, each (n, 2)."""
+    search point (the chord's middle), far and near ends and shade point S, each (n, 2).
+    ``core`` is the slice of chords on the sweep's own lines: the others carry the run
+    half a spacing on, for its geometry only (propagation compares the core's widths,
+    which a chord met that close to a tip would jolt)."""
 
     search: np.ndarray
     far: np.ndarray
     near: np.ndarray
     shade: np.ndarray
+    core: slice
 
 
 class SunSweep:
@@ -79,11 +83,11 @@ class SunSweep:
         count = int(min(max(math.ceil(lines), MIN_LINES), MAX_LINES))
         return low + (np.arange(count) + 0.5) * (high - low) / count
 
-    def _crossings(self, offsets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _crossings(self, offsets: np.ndarray, even: bool) -> tuple[np.ndarray, np.ndarray]:
         """(line, segment) index pairs of every line meeting every wall segment. Half-open
         (lo <= c < hi), so a line through a vertex meets one of its two segments."""
         count = len(offsets)
-        if count >= 2:  # evenly spaced: each segment's lines are a range, found directly
+        if even and count >= 2:  # evenly spaced: each segment's lines are a range, found directly
             low, delta = float(offsets[0]), float(offsets[1] - offsets[0])
             # A line more on each side than the ranges say: rounding may put a range's bound
             # one line off, and the exact test below can only take pairs away.
@@ -98,9 +102,10 @@ class SunSweep:
         line, seg = np.nonzero((self.lo[None, :] <= c) & (c < self.hi[None, :]))
         return line, seg
 
-    def chords(self, offsets: np.ndarray) -> list[np.ndarray]:
-        """For each offset, its chords as a (k, 2) array of (near t, far t) along ``d``."""
-        line, seg = self._crossings(offsets)
+    def chords(self, offsets: np.ndarray, even: bool = False) -> list[np.ndarray]:
+        """For each offset (``even``: evenly spaced and increasing), its chords as a (k, 2)
+        array of (near t, far t) along ``d``."""
+        line, seg = self._crossings(offsets, even)
         with np.errstate(divide="ignore", invalid="ignore"):
             u = (offsets[line] - self.sn[seg]) / self.en[seg]
         t = self.sd[seg] + u * self.ed[seg]
@@ -128,19 +133,15 @@ def _next_segments(ring: np.ndarray, count: int) -> np.ndarray:
     return following
 
 
-def _overlaps(a: np.ndarray, b: np.ndarray) -> bool:
-    return bool(max(a[0], b[0]) < min(a[1], b[1]))
-
-
-def _overlap_pairs(before: np.ndarray, after: np.ndarray) -> list[tuple[int, int]]:
+def _overlap_pairs(before: list[tuple[float, float]], after: list[tuple[float, float]]) -> list[tuple[int, int]]:
     """(i, j) for every chord i of one line overlapping chord j of the next, both sorted
     along the light and disjoint within a line: one merge pass."""
     pairs = []
     i = j = 0
     while i < len(before) and j < len(after):
-        if max(before[i, 0], after[j, 0]) < min(before[i, 1], after[j, 1]):
+        if max(before[i][0], after[j][0]) < min(before[i][1], after[j][1]):
             pairs.append((i, j))
-        if before[i, 1] < after[j, 1]:
+        if before[i][1] < after[j][1]:
             i += 1
         else:
             j += 1
@@ -154,53 +155,68 @@ def runs(area: Area, sun: Sun, concave: bool) -> list[Run]:
     if len(offsets) < 2:
         return []
     step = float(offsets[1] - offsets[0])
-    # Chords narrower than a pixel are the outline's own roughness: no shade to speak of.
-    lines = [c[c[:, 1] - c[:, 0] >= sweep.pixel] for c in sweep.chords(offsets)]
     k = (1.0 - math.cos(sun.theta)) / 2.0
+    # Chords narrower than a pixel are the outline's own roughness: no shade to speak of.
+    # Plain floats from here: the linking below visits every chord once, and numpy's
+    # per-call cost on arrays of one or two chords is what it would spend its time on.
+    lines = [[(float(a), float(b)) for a, b in c.tolist() if b - a >= sweep.pixel] for c in sweep.chords(offsets)]
     # Link chords line to line: a run goes on where exactly one chord overlaps on each side.
-    open_runs: dict[int, list[tuple[float, np.ndarray]]] = {}
-    finished: list[list[tuple[float, np.ndarray]]] = []
-    previous = np.zeros((0, 2))
+    open_runs: dict[int, Chain] = {}
+    finished: list[Chain] = []
+    previous: list[tuple[float, float]] = []
     for j, chords in enumerate(lines):
         pairs = _overlap_pairs(previous, chords)
-        backs = np.bincount([a for a, _ in pairs], minlength=len(previous))
-        aheads = np.bincount([b for _, b in pairs], minlength=len(chords))
-        following: dict[int, list[tuple[float, np.ndarray]]] = {}
+        backs = [0] * len(previous)
+        aheads = [0] * len(chords)
+        for a, b in pairs:
+            backs[a] += 1
+            aheads[b] += 1
+        following: dict[int, Chain] = {}
+        offset = float(offsets[j])
         for a, b in pairs:
             if backs[a] == 1 and aheads[b] == 1 and a in open_runs:
                 following[b] = open_runs.pop(a)
-                following[b].append((float(offsets[j]), chords[b]))
+                following[b].append((offset, chords[b]))
         for b, chord in enumerate(chords):
-            following.setdefault(b, [(float(offsets[j]), chord)])
+            following.setdefault(b, [(offset, chord)])
         finished += list(open_runs.values())
         open_runs, previous = following, chords
     finished += list(open_runs.values())
-    return [_run(sweep, chain, step, k, concave) for chain in finished if len(chain) >= MIN_RUN]
+    kept = [chain for chain in finished if len(chain) >= MIN_RUN]
+    return [_run(sweep, chain, core, k, concave) for chain, core in _extended(sweep, kept, step)]
 
 
-def _extended(sweep: SunSweep, chain: list[tuple[float, np.ndarray]], step: float) -> list[tuple[float, np.ndarray]]:
-    """The run with a chord half a spacing before its first line and after its last (the
-    chord met there that overlaps the run's end chord), so neighbouring runs meet."""
-    ends = []
-    for offset, chord, sign in ((chain[0][0], chain[0][1], -1.0), (chain[-1][0], chain[-1][1], 1.0)):
-        # Just short of half a spacing: half exactly is the area's extreme vertex past the
-        # first and last lines, met or missed by rounding (and so by the drawing's scale).
-        beyond = offset + sign * step * EXTEND
-        (found,) = sweep.chords(np.array([beyond]))
-        match = [c for c in found if _overlaps(c, chord)]
-        ends.append([(beyond, match[0])] if len(match) == 1 else [])
-    return ends[0] + chain + ends[1]
+Chain = list[tuple[float, tuple[float, float]]]  # (offset, (near t, far t)) per chord
 
 
-def _run(sweep: SunSweep, chain: list[tuple[float, np.ndarray]], step: float, k: float, concave: bool) -> Run:
-    chain = _extended(sweep, chain, step)
-    c = np.array([offset for offset, _ in chain])
-    near_t = np.array([chord[0] for _, chord in chain])
-    far_t = np.array([chord[1] for _, chord in chain])
+def _extended(sweep: SunSweep, chains: list[Chain], step: float) -> list[tuple[Chain, slice]]:
+    """Each run with a chord just short of half a spacing before its first line and after
+    its last (the chord met there that overlaps the run's end chord), so neighbouring runs
+    meet; and the slice of its own chords. One query meets every run's end lines."""
+    # Just short of half a spacing: half exactly is the area's extreme vertex past the
+    # first and last lines, met or missed by rounding (and so by the drawing's scale).
+    beyond = np.array([[ch[0][0] - step * EXTEND, ch[-1][0] + step * EXTEND] for ch in chains]).ravel()
+    met = sweep.chords(beyond) if len(beyond) else []
+    out = []
+    for index, chain in enumerate(chains):
+        ends: list[Chain] = []
+        for side, (_, chord) in enumerate((chain[0], chain[-1])):
+            found = [(float(a), float(b)) for a, b in met[2 * index + side].tolist()]
+            match = [c for c in found if max(c[0], chord[0]) < min(c[1], chord[1])]
+            ends.append([(float(beyond[2 * index + side]), match[0])] if len(match) == 1 else [])
+        out.append((ends[0] + chain + ends[1], slice(len(ends[0]), len(ends[0]) + len(chain))))
+    return out
+
+
+def _run(sweep: SunSweep, chain: Chain, core: slice, k: float, concave: bool) -> Run:
+    table = np.array([(offset, near, far) for offset, (near, far) in chain])
+    c, near_t, far_t = table[:, 0], table[:, 1], table[:, 2]
     width = far_t - near_t
     shade_t = near_t + k * width if concave else far_t - k * width  # Eq. 3, Eq. 1
 
     def place(t: np.ndarray) -> np.ndarray:
         return c[:, None] * sweep.n[None, :] + t[:, None] * sweep.d[None, :]
 
-    return Run(search=place((near_t + far_t) / 2.0), far=place(far_t), near=place(near_t), shade=place(shade_t))
+    return Run(
+        search=place((near_t + far_t) / 2.0), far=place(far_t), near=place(near_t), shade=place(shade_t), core=core
+    )
