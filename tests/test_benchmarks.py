@@ -10,7 +10,7 @@ import json
 
 import pytest
 
-from benchmarks import bench_job, bench_shade, bench_startup, bench_visible
+from benchmarks import bench_job, bench_shade, bench_startup, bench_visible, bench_whole
 from benchmarks.common import README, RESULTS, marked_section
 from benchmarks.run import BENCHMARKS, tables
 
@@ -35,6 +35,12 @@ def test_the_visible_benchmark_finds_the_body_and_its_spots_and_refuses_the_back
     flat = result["flat_art"]
     assert flat["details"] >= 0.8 * (flat["shapes"] - 11)  # the spots on the body are details (some merge)
     assert result["large"]["background_s"] > 0  # (it raises if the click was not refused)
+
+
+def test_the_whole_area_benchmark_relights_every_non_convex_area():
+    result = bench_whole.measure("smoke")
+    assert [r["name"] for r in result["rows"]] == list(bench_whole.SHAPES)
+    assert all(r["lines"] >= 1 and r["relight_s"] > 0 for r in result["rows"])
 
 
 def test_the_startup_benchmark_times_each_command():

@@ -14,43 +14,15 @@ import pytest
 import shapely
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
-from shapely.geometry import LineString, Point, Polygon, box
+from shapely.geometry import LineString, Point, Polygon
 from shapely.geometry.base import BaseGeometry
 
 import svgshade
+from benchmarks.bench_whole import SHAPES, outline_svg  # the benchmark's areas
 from helpers import eq1_fraction
 from svgshade.areas import InkMap
 
 SUNS = [svgshade.Sun(135, 40), svgshade.Sun(20, 30)]
-
-
-def _star() -> Polygon:
-    t = np.arange(10) * math.pi / 5 - math.pi / 2
-    r = np.where(np.arange(10) % 2 == 0, 150, 60)
-    return Polygon(np.c_[200 + r * np.cos(t), 200 + r * np.sin(t)])
-
-
-def _ghost() -> BaseGeometry:
-    top = Point(200, 170).buffer(110, quad_segs=32).intersection(box(0, 0, 400, 170))
-    x = np.linspace(310, 90, 200)
-    hem = np.c_[x, 300 + 14 * np.sin((x - 90) / 220 * 6 * math.pi)]
-    body = Polygon(np.r_[[[90, 170], [310, 170]], hem])
-    return top.union(body)
-
-
-SHAPES = {
-    "U": box(100, 100, 300, 320).difference(box(160, 90, 240, 260)),
-    "crescent": Point(200, 200).buffer(120, quad_segs=48).difference(Point(250, 170).buffer(110, quad_segs=48)),
-    "bent arm": LineString([(80, 120), (220, 120), (300, 300)]).buffer(35, quad_segs=16),
-    "star": _star(),
-    "ghost": _ghost(),
-}
-
-
-def outline_svg(polygon: BaseGeometry) -> str:
-    assert isinstance(polygon, Polygon)
-    d = "M" + " L".join(f"{x:.3f},{y:.3f}" for x, y in polygon.exterior.coords[:-1]) + " Z"
-    return f'<path d="{d}" fill="none" stroke="#000" stroke-width="2"/>'
 
 
 def oracle(area: Polygon, sun: svgshade.Sun, spacing: float = 0.5) -> BaseGeometry:
