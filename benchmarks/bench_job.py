@@ -22,7 +22,7 @@ from svgshade.animate import run_job
 from svgshade.job import load_job
 from svgshade.report import Status
 
-from .common import machine, measured_on
+from .common import machine, main_of, measured_on
 
 FRAMES = 100
 BALLS = 5
@@ -106,10 +106,5 @@ def table(result: dict[str, Any]) -> str:
     )
 
 
-def main() -> int:
-    print(table(measure("full")))
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main_of(measure, table))

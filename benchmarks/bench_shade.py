@@ -23,7 +23,7 @@ from typing import Any
 import svgshade
 from svgshade.areas import InkMap
 
-from .common import best_of, machine, measured_on
+from .common import best_of, machine, main_of, measured_on
 
 #: The paper's reference: 148 ms for a 56-point line.
 PAPER_S_PER_POINT = 0.148 / 56.0
@@ -126,10 +126,5 @@ def table(result: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def main() -> int:
-    print(table(measure("full")))
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main_of(measure, table))

@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from .common import best_of, machine, measured_on
+from .common import best_of, machine, main_of, measured_on
 
 COMMANDS: tuple[list[str], ...] = (["--version"], ["--help"], ["shade", "--help"])
 REPEAT = {"smoke": 1, "full": 7}
@@ -49,10 +49,5 @@ def table(result: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def main() -> int:
-    print(table(measure("full")))
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main_of(measure, table))

@@ -25,7 +25,7 @@ from svgshade.areas import InkMap
 from svgshade.errors import SeedError
 
 from . import bench_shade
-from .common import best_of, machine, measured_on
+from .common import best_of, machine, main_of, measured_on
 
 SIZES = {"smoke": (40, 2_000), "full": (200, 100_000)}
 BLOBS = {"smoke": 50, "full": 5200}
@@ -193,10 +193,5 @@ def table(result: dict[str, Any]) -> str:
     )
 
 
-def main() -> int:
-    print(table(measure("full")))
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main_of(measure, table))

@@ -21,7 +21,7 @@ from shapely.geometry.base import BaseGeometry
 
 import svgshade
 
-from .common import best_of, machine, measured_on
+from .common import best_of, machine, main_of, measured_on
 
 REPEAT = {"smoke": 1, "full": 7}
 SUNS = (svgshade.Sun(135, 40), svgshade.Sun(20, 30))
@@ -85,10 +85,5 @@ def table(result: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def main() -> int:
-    print(table(measure("full")))
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main_of(measure, table))

@@ -46,6 +46,12 @@ def machine() -> dict[str, Any]:
     return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version()}
 
 
+def main_of(measure: Callable[[str], dict[str, Any]], table: Callable[[dict[str, Any]], str]) -> int:
+    """A benchmark run on its own: measure at full size and print its table."""
+    print(table(measure("full")))
+    return 0
+
+
 def measured_on(result: dict[str, Any]) -> str:
     """The line above a README table: where and how its numbers were measured."""
     m = result["machine"]
