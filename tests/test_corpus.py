@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import shapely.geometry
 
 import svgshade
 from helpers import FIXTURES, corpus
@@ -150,3 +151,17 @@ def test_tuxpaint_ladybug_spots_are_details_of_its_back():
     drawing = svgshade.read_svg(corpus("tuxpaint-stamps/ladybug.svg"))
     shade = _details_unpainted(drawing, (144.1, 212.8))
     assert len(shade.area.details) >= 3
+
+
+def test_twemoji_mushroom_cap_casts_a_band_along_its_rim_across_the_stem():
+    """Section 4.4 from the whole casting rim (issue 10): the cap's straight rim, moved down the
+    drag's length by a sun from above, shades the stem across its whole width."""
+    drawing = svgshade.read_svg(corpus("twemoji/1f344.svg"))
+    shadow = svgshade.build_shadow(drawing, svgshade.Sun(90, 45), (18, 20.5), (18, 26.5))
+    stem = shadow.area.polygon
+    x0, y0, x1, y1 = shadow.geometry.bounds
+    top = stem.intersection(shapely.geometry.box(0, y0, 36, y0 + 1)).bounds
+    assert x0 <= top[0] + 0.1  # from one side of the stem...
+    assert x1 >= top[2] - 0.1  # ...to the other
+    assert y1 - y0 == pytest.approx(6, abs=0.2)  # as deep as the drag is long
+    assert shadow.geometry.difference(stem).area < 1e-9 * stem.area
