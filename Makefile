@@ -16,9 +16,10 @@ $(BIN)/.installed: pyproject.toml
 demo: $(BIN)/.installed
 	$(BIN)/svgshade demo -o svgshade-demo
 
-# The in-process tests; `make test-slow` runs the ones that start svgshade as its own process.
+# The in-process tests, on both cores; `make test-slow` runs the ones that start svgshade as its
+# own process (serially: they time signals).
 test: $(BIN)/.installed
-	$(TEST_ENV) $(BIN)/python -m pytest -q -m "not process"
+	$(TEST_ENV) $(BIN)/python -m pytest -q -n 2 -m "not process"
 
 test-slow: $(BIN)/.installed
 	$(TEST_ENV) $(BIN)/python -m pytest -q -m process
