@@ -32,8 +32,8 @@ from .errors import InputError
 from .filter import bilateral_filter
 from .flatten import catmull_rom
 from .layers import DEFAULT_INVISIBLE_LAYER
-from .light import Light, Sun
-from .sweep import runs
+from .light import Light, PointLight, Sun
+from .sweep import point_runs, runs
 from .walk import Chord, Stop, Turning, Walker
 
 GAMMA = 0.1  # concave accentuation (Eq. 4)
@@ -220,9 +220,9 @@ def shade_in_area(
     walk: bool = False,
 ) -> Shade:
     """The shade construction of section 4.2 inside an already found area: the whole
-    area's shade under a sun (:mod:`svgshade.sweep`), or with ``walk`` (and under a
-    point light, for now) the paper's single walk from the area's seed."""
-    if not walk and isinstance(light, Sun) and light.theta > 0.0:
+    area's shade (:mod:`svgshade.sweep`), or with ``walk`` the paper's single walk from
+    the area's seed."""
+    if not walk and (isinstance(light, PointLight) or light.theta > 0.0):
         return _swept(area, light, name=name, concave=concave, protect=protect)
     walker = Walker(area, light, concave)
     start = walker.chord(float(area.seed[0]), float(area.seed[1]))
@@ -306,14 +306,13 @@ def _line_geometry(
     return points, _close(points, far, dirs, push, area)
 
 
-def _swept(area: Area, light: Sun, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:
-    """The whole area's shade under a sun: every run of the sweep, closed and joined."""
-    found = [r for r in runs(area, light, concave) if len(r.shade) >= 2]
+def _swept(area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:
+    """The whole area's shade: every run of the sweep, closed and joined."""
+    swept = runs(area, light, concave) if isinstance(light, Sun) else point_runs(area, light, concave)
+    found = [r for r in swept if len(r.shade) >= 2]
     pieces, lines = [], []
-    dirs_of = np.broadcast_to(light.direction, (1, 2))
     for run in found:
-        dirs = np.repeat(dirs_of, len(run.shade), axis=0)
-        points, geometry = _line_geometry(run.shade.copy(), run.far, run.near, dirs, area, concave)
+        points, geometry = _line_geometry(run.shade.copy(), run.far, run.near, run.dirs, area, concave)
         lines.append((points, run))
         if not geometry.is_empty:
             pieces.append(geometry)

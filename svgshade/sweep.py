@@ -24,9 +24,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import shapely
 
 from .areas import Area
-from .light import Sun
+from .light import PointLight, Sun
 
 #: Sweep lines are this many area pixels apart.
 SPACING_PIXELS = 3.0
@@ -53,6 +54,7 @@ class Run:
     near: np.ndarray
     shade: np.ndarray
     core: slice
+    dirs: np.ndarray  # (n, 2): the light's travel along each chord
 
 
 class SunSweep:
@@ -133,6 +135,33 @@ def _next_segments(ring: np.ndarray, count: int) -> np.ndarray:
     return following
 
 
+def _link(lines: list[list[tuple[float, float]]], keys: np.ndarray) -> list[Chain]:
+    """Chords linked line to line into runs (each chord with its line's key): a run goes on
+    where exactly one chord overlaps on each side."""
+    open_runs: dict[int, Chain] = {}
+    finished: list[Chain] = []
+    previous: list[tuple[float, float]] = []
+    for j, chords in enumerate(lines):
+        pairs = _overlap_pairs(previous, chords)
+        backs = [0] * len(previous)
+        aheads = [0] * len(chords)
+        for a, b in pairs:
+            backs[a] += 1
+            aheads[b] += 1
+        following: dict[int, Chain] = {}
+        offset = float(keys[j])
+        for a, b in pairs:
+            if backs[a] == 1 and aheads[b] == 1 and a in open_runs:
+                following[b] = open_runs.pop(a)
+                following[b].append((offset, chords[b]))
+        for b, chord in enumerate(chords):
+            following.setdefault(b, [(offset, chord)])
+        finished += list(open_runs.values())
+        open_runs, previous = following, chords
+    finished += list(open_runs.values())
+    return finished
+
+
 def _overlap_pairs(before: list[tuple[float, float]], after: list[tuple[float, float]]) -> list[tuple[int, int]]:
     """(i, j) for every chord i of one line overlapping chord j of the next, both sorted
     along the light and disjoint within a line: one merge pass."""
@@ -160,28 +189,7 @@ def runs(area: Area, sun: Sun, concave: bool) -> list[Run]:
     # Plain floats from here: the linking below visits every chord once, and numpy's
     # per-call cost on arrays of one or two chords is what it would spend its time on.
     lines = [[(float(a), float(b)) for a, b in c.tolist() if b - a >= sweep.pixel] for c in sweep.chords(offsets)]
-    # Link chords line to line: a run goes on where exactly one chord overlaps on each side.
-    open_runs: dict[int, Chain] = {}
-    finished: list[Chain] = []
-    previous: list[tuple[float, float]] = []
-    for j, chords in enumerate(lines):
-        pairs = _overlap_pairs(previous, chords)
-        backs = [0] * len(previous)
-        aheads = [0] * len(chords)
-        for a, b in pairs:
-            backs[a] += 1
-            aheads[b] += 1
-        following: dict[int, Chain] = {}
-        offset = float(offsets[j])
-        for a, b in pairs:
-            if backs[a] == 1 and aheads[b] == 1 and a in open_runs:
-                following[b] = open_runs.pop(a)
-                following[b].append((offset, chords[b]))
-        for b, chord in enumerate(chords):
-            following.setdefault(b, [(offset, chord)])
-        finished += list(open_runs.values())
-        open_runs, previous = following, chords
-    finished += list(open_runs.values())
+    finished = _link(lines, offsets)
     kept = [chain for chain in finished if len(chain) >= MIN_RUN]
     return [_run(sweep, chain, core, k, concave) for chain, core in _extended(sweep, kept, step)]
 
@@ -217,6 +225,137 @@ def _run(sweep: SunSweep, chain: Chain, core: slice, k: float, concave: bool) ->
     def place(t: np.ndarray) -> np.ndarray:
         return c[:, None] * sweep.n[None, :] + t[:, None] * sweep.d[None, :]
 
+    dirs = np.repeat(sweep.d[None, :], len(c), axis=0)
     return Run(
-        search=place((near_t + far_t) / 2.0), far=place(far_t), near=place(near_t), shade=place(shade_t), core=core
+        search=place((near_t + far_t) / 2.0),
+        far=place(far_t),
+        near=place(near_t),
+        shade=place(shade_t),
+        core=core,
+        dirs=dirs,
     )
+
+
+class PointSweep:
+    """The chords of an area along a point light's travel: lines through its foot F, by angle.
+
+    A line at angle phi runs through F along u = (cos phi, sin phi); its points are F + t u.
+    The light travels away from F, so a chord on the side t > 0 has its near end at the
+    smaller t and travels along +u; one on the side t < 0 the other way. A chord that holds
+    F (the light stands over the area) is cut there into two, each from F outward. Chords
+    narrower than a pixel are the outline's roughness, as under a sun.
+    """
+
+    def __init__(self, area: Area, light: PointLight) -> None:
+        self.foot = np.array([light.x, light.y])
+        self.z = light.z
+        walls = area.walls
+        self.start = walls.start - self.foot
+        self.edge = walls.edge
+        self.pixel = area.pixel
+        self.inside = bool(shapely.contains_xy(area.outline, light.x, light.y))
+        self.ring = walls.ring
+
+    def angles(self) -> np.ndarray:
+        """The lines' angles (M,), evenly spaced over the angles the walls take from F
+        (mod pi), spaced so that the farthest wall's chords are SPACING_PIXELS apart."""
+        if len(self.start) == 0:
+            return np.zeros(0)
+        ends = self.start + self.edge
+        reach = float(np.hypot(*np.concatenate([self.start, ends]).T).max())
+        if reach <= 0:
+            return np.zeros(0)
+        low, span = self._angular_range(ends)
+        lines = float(f"{span * reach / (SPACING_PIXELS * self.pixel):.6g}")
+        count = int(min(max(math.ceil(lines), MIN_LINES), MAX_LINES))
+        return low + (np.arange(count) + 0.5) * span / count
+
+    def _angular_range(self, ends: np.ndarray) -> tuple[float, float]:
+        """(first angle, span) of the directions from F that meet the walls. The whole half
+        turn when F is inside the walled region; else the angles unwrapped along the walls
+        (each segment turns by less than pi as seen from F), whole if they reach pi."""
+        if self.inside:
+            return 0.0, math.pi
+        a = np.arctan2(self.start[:, 1], self.start[:, 0])
+        b = np.arctan2(ends[:, 1], ends[:, 0])
+        turn = np.mod(b - a + math.pi, 2 * math.pi) - math.pi  # each segment's signed turn
+        # A ring's segments follow each other: unwrap their angles along it, from its first.
+        ring = self.ring if self.ring is not None else np.zeros(len(a), dtype=int)
+        first = np.r_[True, ring[1:] != ring[:-1]]
+        before = np.cumsum(turn) - turn  # the turn done before each segment, over all rings
+        at_first = np.maximum.accumulate(np.where(first, np.arange(len(a)), 0))
+        along = a[at_first] + before - before[at_first]
+        unwrapped = np.concatenate([along, along + turn])
+        low, high = float(unwrapped.min()), float(unwrapped.max())
+        if high - low >= math.pi:
+            return 0.0, math.pi
+        return low, high - low
+
+    def sides(self, angles: np.ndarray) -> dict[float, list[list[tuple[float, float]]]]:
+        """For each side of F (+1, -1) and each angle, the chords there as (near, far)
+        distances from F along sign * u, sorted; chords that hold F are cut there."""
+        u = np.c_[np.cos(angles), np.sin(angles)]  # (M, 2)
+        sx, sy = self.start[:, 0][None, :], self.start[:, 1][None, :]
+        ex, ey = self.edge[:, 0][None, :], self.edge[:, 1][None, :]
+        ux, uy = u[:, 0][:, None], u[:, 1][:, None]
+        denom = ux * ey - uy * ex
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (sx * ey - sy * ex) / denom
+            s = (sx * uy - sy * ux) / denom
+        line, seg = np.nonzero((denom != 0) & (s >= 0) & (s < 1))  # half-open at vertices
+        hits = t[line, seg]
+        order = np.lexsort((hits, line))
+        line, hits = line[order], hits[order]
+        counts = np.bincount(line, minlength=len(angles))
+        even = (counts % 2 == 0)[line]  # a line with an odd count is tangent somewhere: skipped
+        line, hits = line[even], hits[even]
+        pairs, owner = hits.reshape(-1, 2), line[::2]
+        a, b = pairs[:, 0], pairs[:, 1]
+        positive = np.c_[np.maximum(a, 0.0), b][b > 0]
+        negative = np.c_[np.maximum(-b, 0.0), -a][a < 0]
+        out: dict[float, list[list[tuple[float, float]]]] = {}
+        for sign, chords, lines in ((1.0, positive, owner[b > 0]), (-1.0, negative, owner[a < 0])):
+            per_line: list[list[tuple[float, float]]] = [[] for _ in angles]
+            for j, near, far in zip(lines.tolist(), chords[:, 0].tolist(), chords[:, 1].tolist(), strict=True):
+                if far - near >= self.pixel:
+                    per_line[j].append((near, far))
+            out[sign] = [sorted(chords_here) for chords_here in per_line]
+        return out
+
+
+def point_runs(area: Area, light: PointLight, concave: bool) -> list[Run]:
+    """The sweep's shade lines for ``area`` under a point light (theta at each chord's middle).
+
+    Chords are kept per side of F (sign) and in distance from F, so that neighbouring lines'
+    chords link as under a sun."""
+    sweep = PointSweep(area, light)
+    angles = sweep.angles()
+    if len(angles) < 2:
+        return []
+    found = []
+    for sign, lines in sweep.sides(angles).items():
+        for chain in _link(lines, angles):
+            if len(chain) < MIN_RUN:
+                continue
+            table = np.array([(phi, near, far) for phi, (near, far) in chain])
+            phi, near_t, far_t = table[:, 0], table[:, 1], table[:, 2]
+            u = sign * np.c_[np.cos(phi), np.sin(phi)]
+            width = far_t - near_t
+            middle = (near_t + far_t) / 2.0
+            k = (1.0 - np.cos(np.arctan2(middle, light.z))) / 2.0  # theta at the chord's middle
+            shade_t = near_t + k * width if concave else far_t - k * width
+
+            def place(t: np.ndarray, u: np.ndarray = u) -> np.ndarray:
+                return sweep.foot[None, :] + t[:, None] * u
+
+            found.append(
+                Run(
+                    search=place(middle),
+                    far=place(far_t),
+                    near=place(near_t),
+                    shade=place(shade_t),
+                    core=slice(0, len(chain)),
+                    dirs=u,
+                )
+            )
+    return found

@@ -63,11 +63,19 @@ def test_a_walk_that_reaches_its_bound_stops_there_and_says_so(monkeypatch, boun
     assert shade.geometry.difference(polygon).area < 1e-9 * polygon.area
 
 
-def test_a_point_light_right_above_the_seed_gives_an_empty_shade():
-    polygon = Polygon(np.c_[100 + 50 * np.cos(np.linspace(0, 6.28, 100)), 100 + 50 * np.sin(np.linspace(0, 6.28, 100))])
-    shade = shade_in_area(make_area((100.0, 100.0), polygon), svgshade.PointLight(100, 100, 50))
-    assert shade.geometry.is_empty
-    assert shade.stops[0] == "light above the seed"
+def test_a_point_light_right_above_the_seed():
+    """The walk has no chord where the light stands right above the click: no shade. The
+    whole area's shade is Eq. 1 on every chord through the light's foot: on a disc, its
+    radii, theta at each one's middle, so a ring of 1 - (1 - k)^2 of the disc."""
+    t = np.linspace(0, 2 * math.pi, 400, endpoint=False)
+    polygon = Polygon(np.c_[100 + 50 * np.cos(t), 100 + 50 * np.sin(t)])
+    light = svgshade.PointLight(100, 100, 50)
+    walked = shade_in_area(make_area((100.0, 100.0), polygon), light, walk=True)
+    assert walked.geometry.is_empty
+    assert walked.stops[0] == "light above the seed"
+    whole = shade_in_area(make_area((100.0, 100.0), polygon), light)
+    k = (1 - math.cos(math.atan2(25, 50))) / 2
+    assert whole.fraction == pytest.approx(1 - (1 - k) ** 2, rel=0.03)
 
 
 @st.composite

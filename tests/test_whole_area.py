@@ -175,3 +175,46 @@ def test_a_job_reports_each_shades_fraction_and_lines(write_svg_file, tmp_path):
     rows = json.loads(run_job(load_job(job)).report.read_text())["frames"][0]["shades"]
     assert rows[0]["lines"] >= 2  # the U's two arms (and its base)
     assert rows[0]["fraction"] > 1.5 * rows[1]["fraction"]
+
+
+def point_oracle(area: Polygon, light: svgshade.PointLight, spacing: float = 0.5) -> BaseGeometry:
+    """Eq. 1 on every chord through the light's foot: each piece of each line through it
+    (0.5 apart at the farthest wall), its far k of it, theta at the piece's middle."""
+    foot = np.array([light.x, light.y])
+    coords = np.asarray(area.exterior.coords)
+    reach = float(np.hypot(*(coords - foot).T).max()) + 10
+    strips = []
+    for phi in np.arange(0, math.pi, spacing / reach):
+        u = np.array([math.cos(phi), math.sin(phi)])
+        line = LineString([foot - reach * u, foot + reach * u])
+        cut = area.intersection(line)
+        for piece in getattr(cut, "geoms", [cut]):
+            if piece.geom_type != "LineString" or piece.length == 0:
+                continue
+            ends = [np.asarray(piece.coords[0]), np.asarray(piece.coords[-1])]
+            if (ends[0] - foot) @ u * ((ends[1] - foot) @ u) < 0:  # the foot is on this piece
+                halves = [(foot, ends[0]), (foot, ends[1])]
+            else:
+                halves = [tuple(sorted(ends, key=lambda e: float(np.hypot(*(e - foot)))))]
+            for near, far in halves:
+                middle = float(np.hypot(*((near + far) / 2 - foot)))
+                k = (1 - math.cos(math.atan2(middle, light.z))) / 2
+                s = far + k * (near - far)
+                if np.hypot(*(far - s)) > 0:
+                    strips.append(LineString([s, far]).buffer(spacing / 2, cap_style="flat"))
+    return shapely.union_all(strips).intersection(area)
+
+
+LAMPS = [svgshade.PointLight(450, -100, 300), svgshade.PointLight(130, 200, 150)]
+
+
+@pytest.mark.parametrize("lamp", LAMPS, ids=["lamp-outside", "lamp-over-the-u"])
+@pytest.mark.parametrize("name", ["U", "crescent", "star"])
+def test_under_a_point_light_too_the_click_only_picks_the_area(write_svg_file, name, lamp):
+    drawing = svgshade.read_svg(write_svg_file(outline_svg(SHAPES[name]), viewbox="0 0 400 400"))
+    points = clicks(SHAPES[name].buffer(-3))
+    area = InkMap.of(drawing).area_at(points[0]).polygon
+    shades = [svgshade.build_shade(drawing, lamp, p).geometry for p in points]
+    for a, b in itertools.combinations(shades, 2):
+        assert iou(a, b) >= 0.95
+    assert iou(shades[0], point_oracle(area, lamp)) >= 0.85
