@@ -195,7 +195,8 @@ def point_oracle(area: Polygon, light: svgshade.PointLight, spacing: float = 0.5
             if (ends[0] - foot) @ u * ((ends[1] - foot) @ u) < 0:  # the foot is on this piece
                 halves = [(foot, ends[0]), (foot, ends[1])]
             else:
-                halves = [tuple(sorted(ends, key=lambda e: float(np.hypot(*(e - foot)))))]
+                closer, farther = sorted(ends, key=lambda e: float(np.hypot(*(e - foot))))
+                halves = [(closer, farther)]
             for near, far in halves:
                 middle = float(np.hypot(*((near + far) / 2 - foot)))
                 k = (1 - math.cos(math.atan2(middle, light.z))) / 2
