@@ -20,7 +20,9 @@ from shapely.geometry import LineString, Point, Polygon, box
 from shapely.geometry.base import BaseGeometry
 
 import svgshade
+from svgshade.light import Light
 
+from . import bench_shade
 from .common import best_of, machine, main_of, measured_on
 
 REPEAT = {"smoke": 1, "full": 7}
@@ -59,7 +61,30 @@ def outline_svg(polygon: BaseGeometry) -> str:
 
 def measure(size: str) -> dict[str, Any]:
     rows = [_relight(name, shape, REPEAT[size]) for name, shape in SHAPES.items()]
-    return {"machine": machine(), "repeat": REPEAT[size], "rows": rows}
+    return {"machine": machine(), "repeat": REPEAT[size], "rows": rows, "against_walk": _against_walk(REPEAT[size])}
+
+
+def _against_walk(repeat: int) -> dict[str, float]:
+    """Relights of the shade benchmark's ellipse, whole-area and walked, under a sun and a lamp."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "ellipse.svg"
+        path.write_text(bench_shade.drawing_text(2_000))
+        drawing = svgshade.read_svg(path)
+    x, y = drawing.viewbox[2] / 2, drawing.viewbox[3] / 2
+    times = {}
+    lights: tuple[tuple[str, Light], ...] = (
+        ("sun", bench_shade.LIGHT),
+        ("lamp", svgshade.PointLight(x + 300, y - 600, 500)),
+    )
+    for light_name, light in lights:
+        for method, walk in (("whole", False), ("walk", True)):
+
+            def relight(light: Light = light, walk: bool = walk) -> svgshade.Shade:
+                return svgshade.build_shade(drawing, light, (x, y), walk=walk)
+
+            relight()  # the area is found once
+            times[f"{light_name}_{method}_s"] = best_of(relight, repeat)
+    return times
 
 
 def _relight(name: str, shape: BaseGeometry, repeat: int) -> dict[str, Any]:
@@ -82,6 +107,16 @@ def table(result: dict[str, Any]) -> str:
     """The README's table of relights on non-convex areas."""
     lines = [measured_on(result), "", "| area | relight | shade lines |", "| --- | ---: | ---: |"]
     lines += [f"| {r['name']} | {r['relight_s'] * 1e3:.2f} ms | {r['lines']} |" for r in result["rows"]]
+    w = result["against_walk"]
+    lines += [
+        "",
+        "A relight of the shade benchmark's ellipse, the whole area's shade against the paper's walk:",
+        "",
+        "| light | whole area | walk |",
+        "| --- | ---: | ---: |",
+        f"| sun | {w['sun_whole_s'] * 1e3:.2f} ms | {w['sun_walk_s'] * 1e3:.2f} ms |",
+        f"| point light | {w['lamp_whole_s'] * 1e3:.2f} ms | {w['lamp_walk_s'] * 1e3:.2f} ms |",
+    ]
     return "\n".join(lines)
 
 

@@ -138,6 +138,17 @@ def _next_segments(ring: np.ndarray, count: int) -> np.ndarray:
 def _link(lines: list[list[tuple[float, float]]], keys: np.ndarray) -> list[Chain]:
     """Chords linked line to line into runs (each chord with its line's key): a run goes on
     where exactly one chord overlaps on each side."""
+    if all(len(chords) <= 1 for chords in lines):  # one chord a line (a convex area): no merging
+        runs_found: list[Chain] = []
+        current: Chain = []
+        for j, chords in enumerate(lines):
+            if chords and current and max(current[-1][1][0], chords[0][0]) < min(current[-1][1][1], chords[0][1]):
+                current.append((float(keys[j]), chords[0]))
+                continue
+            if current:
+                runs_found.append(current)
+            current = [(float(keys[j]), chords[0])] if chords else []
+        return [*runs_found, current] if current else runs_found
     open_runs: dict[int, Chain] = {}
     finished: list[Chain] = []
     previous: list[tuple[float, float]] = []
@@ -334,6 +345,8 @@ def point_runs(area: Area, light: PointLight, concave: bool) -> list[Run]:
         return []
     found = []
     for sign, lines in sweep.sides(angles).items():
+        if not any(lines):
+            continue  # a lamp beside the area lights it from one side of its foot only
         for chain in _link(lines, angles):
             if len(chain) < MIN_RUN:
                 continue
