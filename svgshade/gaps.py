@@ -75,7 +75,8 @@ def gap_closers(
             tip = own.intersection(Point(end).buffer(half * 1.5 + tolerance))
             if tip.is_empty:
                 continue  # this end is hidden under other paint
-            others = [ink[i] for i in tree.query(reach, predicate="intersects").tolist() if not ink[i].equals(own)]
+            # Identity, not equals(): the ink tuple holds the visible strokes themselves.
+            others = [ink[i] for i in tree.query(reach, predicate="intersects").tolist() if ink[i] is not own]
             others.append(_own_far_part(item, k, end, half, max_width))
             other = shapely.union_all([g for g in others if not g.is_empty]).difference(tip.buffer(tolerance))
             if other.is_empty:
