@@ -16,7 +16,6 @@ import shapely
 import shapely.ops
 from lxml import etree
 from shapely.geometry import Polygon
-from shapely.geometry.base import BaseGeometry
 
 from .areas import InkMap
 from .drawing import Drawing
@@ -45,10 +44,6 @@ class AreaEntry:
     @property
     def size(self) -> float:
         return float(self.polygon.area)
-
-
-def _pieces(geometry: BaseGeometry) -> list[Polygon]:
-    return [g for g in getattr(geometry, "geoms", [geometry]) if isinstance(g, Polygon) and not g.is_empty]
 
 
 def list_areas(

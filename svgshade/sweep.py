@@ -111,19 +111,19 @@ class SunSweep:
         with np.errstate(divide="ignore", invalid="ignore"):
             u = (offsets[line] - self.sn[seg]) / self.en[seg]
         t = self.sd[seg] + u * self.ed[seg]
-        order = np.lexsort((t, line))
-        line, t = line[order], t[order]
-        counts = np.bincount(line, minlength=len(offsets))
-        out: list[np.ndarray] = []
-        at = 0
-        for count in counts.tolist():
-            hits = t[at : at + count]
-            at += count
-            if count % 2:  # a tangent line, numerically: no chord is trusted on it
-                out.append(np.zeros((0, 2)))
-            else:
-                out.append(hits.reshape(-1, 2))
-        return out
+        owner, pairs = _paired_hits(line, t, len(offsets))
+        return np.split(pairs, np.cumsum(np.bincount(owner, minlength=len(offsets)))[:-1])
+
+
+def _paired_hits(line: np.ndarray, t: np.ndarray, lines: int) -> tuple[np.ndarray, np.ndarray]:
+    """The chords of ``lines`` lines from their hits with the walls (line index, t along it):
+    sorted along each line and paired in order (even-odd: inside between each pair). A line
+    with an odd count is tangent somewhere, numerically: no chord on it is trusted. Returns
+    each chord's line (k,) and the chords (k, 2), by line and along it."""
+    order = np.lexsort((t, line))
+    line, t = line[order], t[order]
+    even = (np.bincount(line, minlength=lines) % 2 == 0)[line]
+    return line[even][::2], t[even].reshape(-1, 2)
 
 
 def _next_segments(ring: np.ndarray, count: int) -> np.ndarray:
@@ -314,13 +314,7 @@ class PointSweep:
             t = (sx * ey - sy * ex) / denom
             s = (sx * uy - sy * ux) / denom
         line, seg = np.nonzero((denom != 0) & (s >= 0) & (s < 1))  # half-open at vertices
-        hits = t[line, seg]
-        order = np.lexsort((hits, line))
-        line, hits = line[order], hits[order]
-        counts = np.bincount(line, minlength=len(angles))
-        even = (counts % 2 == 0)[line]  # a line with an odd count is tangent somewhere: skipped
-        line, hits = line[even], hits[even]
-        pairs, owner = hits.reshape(-1, 2), line[::2]
+        owner, pairs = _paired_hits(line, t[line, seg], len(angles))
         a, b = pairs[:, 0], pairs[:, 1]
         positive = np.c_[np.maximum(a, 0.0), b][b > 0]
         negative = np.c_[np.maximum(-b, 0.0), -a][a < 0]
