@@ -13,8 +13,8 @@ from dataclasses import dataclass
 import shapely
 from shapely.geometry.base import BaseGeometry
 
+from .areas import InkMap
 from .drawing import Drawing
-from .ink import shape_fill_area
 from .layers import DEFAULT_INVISIBLE_LAYER
 
 
@@ -41,12 +41,10 @@ class FillIndex:
 
     @classmethod
     def _build(cls, drawing: Drawing, invisible_layer: str) -> FillIndex:
+        # The visible map of every layer already holds each shape's whole fill, in order.
+        painted = InkMap.of(drawing, None, invisible_layer).painted
         fills = tuple(
-            (order, shape.fill, polygon)
-            for order, shape in enumerate(drawing.shapes)
-            if shape.fill is not None and not shape.hidden and not shape.in_layer(invisible_layer)
-            for polygon in (shape_fill_area(shape, drawing.tolerance),)
-            if not polygon.is_empty
+            (p.order, p.shape.fill, p.fill) for p in painted if p.shape.fill is not None and not p.fill.is_empty
         )
         return cls(fills, shapely.STRtree([f[2] for f in fills]) if fills else None)
 
