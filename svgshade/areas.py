@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 import shapely
@@ -289,11 +290,13 @@ class InkMap:
     def _painted_over(self, piece: Polygon, lowest: int, makers: list[Painted]) -> list[Painted]:
         """The shapes painted after the lowest of ``makers`` whose footprint touches ``piece``."""
         grown = piece.buffer(self.drawing.tolerance)
-        return [
-            p
-            for p in self.painted
-            if p.order > lowest and p not in makers and not p.footprint.is_empty and p.footprint.intersects(grown)
-        ]
+        touching = sorted(self._footprint_tree.query(grown, predicate="intersects").tolist())
+        return [p for p in (self.painted[i] for i in touching) if p.order > lowest and p not in makers]
+
+    @cached_property
+    def _footprint_tree(self) -> shapely.STRtree:
+        """The painted shapes' footprints, indexed: a click looks only at the shapes near it."""
+        return shapely.STRtree([p.footprint for p in self.painted])
 
 
 def _is_detail(
