@@ -1,7 +1,7 @@
 """The ``svgshade`` command: typer app, error reporting, exit codes.
 
 Exit codes: 0 done, 1 bad input (one line on stderr per mistake, nothing written),
-2 bad usage (typer's own message), 3 a shade lost with ``run --strict``, 70 a bug in svgshade.
+2 bad usage (typer's own message), 3 a shade lost or uncertain with ``run --strict``, 70 a bug in svgshade.
 """
 
 from __future__ import annotations
@@ -9,6 +9,7 @@ from __future__ import annotations
 import os
 import signal
 import sys
+from types import FrameType
 from typing import Annotated
 
 import typer
@@ -58,17 +59,40 @@ class Terminated(BaseException):
     """SIGTERM, raised where the program is so that temporary files are cleaned up."""
 
 
-def _terminate(signum: int, frame: object) -> None:
+def _terminate(signum: int, frame: FrameType | None) -> None:
+    _stop_quietly_in_an_import(signum, frame)
     raise Terminated()
+
+
+def _interrupt(signum: int, frame: FrameType | None) -> None:
+    _stop_quietly_in_an_import(signum, frame)
+    raise KeyboardInterrupt()
+
+
+def _stop_quietly_in_an_import(signum: int, frame: FrameType | None) -> None:
+    """End the process at once when the signal came while a module was being imported.
+
+    Raised there, it would come out as another exception (numpy re-raises what stopped
+    its import as an ImportError, with the traceback in its message). Commands import
+    the library before they read or write anything, and the library imports nothing
+    later, so no output is half written during an import.
+    """
+    while frame is not None:
+        if frame.f_code.co_filename.startswith("<frozen importlib"):
+            sys.stderr.write(_stopped_line(signum) + "\n")
+            sys.stderr.flush()
+            os._exit(128 + signum)
+        frame = frame.f_back
 
 
 def main(argv: list[str] | None = None) -> int:
     """Run the app; input errors become one line on stderr and exit status 1."""
-    previous = signal.signal(signal.SIGTERM, _terminate)
+    previous = signal.signal(signal.SIGTERM, _terminate), signal.signal(signal.SIGINT, _interrupt)
     try:
         return _main(argv)
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        signal.signal(signal.SIGTERM, previous[0])
+        signal.signal(signal.SIGINT, previous[1])
 
 
 def _main(argv: list[str] | None) -> int:
@@ -84,11 +108,9 @@ def _main(argv: list[str] | None) -> int:
         print("svgshade: aborted", file=sys.stderr)
         return 130
     except KeyboardInterrupt:
-        print("svgshade: interrupted; outputs already written are complete, the rest were not started", file=sys.stderr)
-        return 130
+        return _stopped(signal.SIGINT)
     except Terminated:
-        print("svgshade: terminated; outputs already written are complete, the rest were not started", file=sys.stderr)
-        return 143
+        return _stopped(signal.SIGTERM)
     except Exception as exc:  # click's usage errors arrive here too
         usage = _usage_error(exc)
         if usage is not None:
@@ -100,6 +122,17 @@ def _main(argv: list[str] | None) -> int:
         )
         return 70
     return result if isinstance(result, int) else 0
+
+
+def _stopped(signum: int) -> int:
+    """Say that a signal stopped the run, and return its exit status (128 + the signal)."""
+    print(_stopped_line(signum), file=sys.stderr)
+    return 128 + signum
+
+
+def _stopped_line(signum: int) -> str:
+    what = "terminated" if signum == signal.SIGTERM else "interrupted"
+    return f"svgshade: {what}; outputs already written are complete, the rest were not started"
 
 
 def _usage_error(exc: Exception) -> int | None:

@@ -28,8 +28,8 @@ def render(
         int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")
     ] = DEFAULT_MAX_BYTES,
 ) -> None:
-    """Render shaded SVGs with resvg. Frames whose report.json says a shade was lost are marked."""
-    from svgshade.preview import animated, contact_sheet, lost_flags, render_files, to_png_bytes
+    """Render shaded SVGs with resvg. Frames whose report.json says a shade was lost or is uncertain are marked."""
+    from svgshade.preview import animated, contact_sheet, render_files, review_flags, to_png_bytes
     from svgshade.writer import atomic_write
 
     if not (png or gif or sheet):
@@ -48,7 +48,7 @@ def render(
         written.append(animated(images, gif, fps))
     if sheet is not None:
         labels = [f"{i}: {p.name}" for i, p in enumerate(inputs, start=1)]
-        written.append(atomic_write(sheet, to_png_bytes(contact_sheet(images, labels, lost_flags(inputs))), inputs))
+        written.append(atomic_write(sheet, to_png_bytes(contact_sheet(images, labels, review_flags(inputs))), inputs))
     typer.echo(
         f"wrote {len(written)} file{'s' if len(written) != 1 else ''}"
         + (f" ({len(images)} PNGs in {output})" if png else "")

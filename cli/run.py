@@ -14,7 +14,8 @@ from svgshade.limits import DEFAULT_MAX_BYTES
 def run(
     job_file: Annotated[Path, typer.Argument(metavar="JOB.yaml", help="The job file.")],
     strict: Annotated[
-        bool, typer.Option("--strict", help="Exit with status 3 if any shade is lost in any frame.")
+        bool,
+        typer.Option("--strict", help="Exit with status 3 if any shade or shadow is lost or uncertain in any frame."),
     ] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar, no warnings.")] = False,
     preview: Annotated[
@@ -63,5 +64,5 @@ def run(
     if preview:
         sheet, gif = write_previews(*preview_documents(job, result), result.report.parent)
         typer.echo(f"preview: {sheet} and {gif}")
-    if result.lost and strict:
+    if (result.lost or result.uncertain) and strict:
         raise typer.Exit(3)

@@ -13,12 +13,15 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+import shapely
 from lxml import etree
 
+from .areas import InkKey, InkMap
 from .catalog import area_point, list_areas
-from .drawing import MarkKind
+from .correspond import FrameArea, FrameAreas, Match, Source, frame_shift, match
+from .drawing import Drawing, MarkKind
 from .engine import Shade, build_shade, empty_reason
-from .errors import InputError
+from .errors import InputError, SeedError
 from .fills import paint_at
 from .frames import Frame, frame_layers, isolate_frame, read_frame_files, read_layer_frames
 from .job import Job, ShadeJob, ShadowJob
@@ -27,7 +30,7 @@ from .light import Light
 from .limits import DEFAULT_MAX_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 from .propagate import propagate
-from .report import REPORT_NAME, FrameReport, Point, Report, Row, Status
+from .report import REPORT_NAME, FrameReport, Method, Point, Report, Review, Row, Status, review_of
 from .safexml import parse_svg_bytes, read_limited
 from .shadow import Shadow, build_shadow
 from .writer import (
@@ -72,6 +75,7 @@ class RunResult:
     frames: list[FrameResult]
     report: Path
     lost: list[str]  # one message per loss
+    uncertain: list[str] = field(default_factory=list)  # one message per uncertain shade or shadow
 
     @property
     def outputs(self) -> list[Path]:
@@ -80,7 +84,8 @@ class RunResult:
 
 @dataclass
 class _Track:
-    """One shade's (or shadow's) propagation state: what it was in the last two frames.
+    """One shade's (or shadow's) propagation state: what it was in the last two frames
+    (``previous`` in the frame before this one, ``before`` in the one before that).
     ``started`` stays true once seeded, so a loss is reported until a new seed."""
 
     before: Shade | Shadow | None = None
@@ -96,17 +101,58 @@ class _Track:
 
 @dataclass
 class _Run:
-    """What every frame's shading needs: the job, the frame before, the losses so far."""
+    """What every frame's shading needs: the job, the two frames before, what was lost
+    and what is uncertain so far (one message each)."""
 
     job: Job
     warn: Warn | None
     lost: list[str] = field(default_factory=list)
+    uncertain: list[str] = field(default_factory=list)
     previous_frame: Frame | None = None
+    frame_before: Frame | None = None
 
     def lose(self, message: str) -> None:
         self.lost.append(message)
+        self._say(message)
+
+    def flag(self, message: str) -> None:
+        self.uncertain.append(message)
+        self._say(message)
+
+    def _say(self, message: str) -> None:
         if self.warn is not None:
             self.warn(message)
+
+    def step(self, frame: Frame) -> None:
+        self.frame_before, self.previous_frame = self.previous_frame, frame
+
+
+@dataclass(frozen=True)
+class _Carried:
+    """How a shade or shadow came into this frame from the one before."""
+
+    method: Method
+    confidence: float
+    similarity: float | None = None
+
+
+@dataclass(frozen=True)
+class _Pending:
+    """A shade or shadow whose candidates all failed the paper's test in this frame: it
+    waits for area correspondence (:mod:`svgshade.correspond`)."""
+
+    spec: ShadeJob | ShadowJob
+    track: _Track
+
+
+@dataclass(frozen=True)
+class _Claim:
+    """An area the paper's test carried a shade into: from ``source`` (a point in the frame
+    before) to ``target`` (a point in this one), under the spec's bounding ``layers``."""
+
+    layers: tuple[str, ...] | None
+    source: Point
+    target: Point
 
 
 def _with_marks(job: Job, frames: list[Frame]) -> tuple[list[ShadeJob], list[ShadowJob]]:
@@ -182,33 +228,78 @@ def run_job(
     results: list[FrameResult] = []
     for index, frame in enumerate(frames):
         light = job.light.at(frame.number)
-        shade_rows = [_shade_entry(run, spec, frame, light, shade_tracks[spec.name]) for spec in shade_specs]
-        shadow_rows = [_shadow_entry(run, spec, frame, light, shadow_tracks[spec.name]) for spec in shadow_specs]
-        shades = [r for r in shade_rows if r is not None]
-        shadows = [r for r in shadow_rows if r is not None]
+        claims: list[_Claim] = []
+        shade_rows = [_shade_entry(run, spec, frame, light, shade_tracks[spec.name], claims) for spec in shade_specs]
+        shadow_rows = [
+            _shadow_entry(run, spec, frame, light, shadow_tracks[spec.name], claims) for spec in shadow_specs
+        ]
+        pending = [row for row in shade_rows + shadow_rows if isinstance(row, _Pending)]
+        matched = _match_pending(run, frame, light, pending, claims) if pending else {}
+        shades = [e for e in (matched.get(id(r), r) for r in shade_rows) if isinstance(e, Entry)]
+        shadows = [e for e in (matched.get(id(r), r) for r in shadow_rows) if isinstance(e, Entry)]
         results.append(FrameResult(frame, targets[frame.number], shades, shadows))
-        run.previous_frame = frame
+        run.step(frame)
         if progress is not None:
             progress(index + 1, len(frames))
     report = _write(job, document, results, _paints(shade_specs, shadow_specs))
-    return RunResult(results, report, run.lost)
+    return RunResult(results, report, run.lost, run.uncertain)
 
 
 def _where(kind: str, name: str, frame: Frame) -> str:
     return f"{kind} '{name}', frame {frame.number} ({frame.source.name})"
 
 
-def _shade_entry(run: _Run, spec: ShadeJob, frame: Frame, light: Light, track: _Track) -> Entry | None:
-    """A shade in one frame: seeded where the job clicks, else carried from the frame before."""
-    job = run.job
+def _layers(spec: ShadeJob | ShadowJob) -> list[str] | None:
+    return list(spec.layers) if spec.layers else None
 
-    def build(seed: Point) -> Shade:
-        return build_shade(
-            frame.drawing, light, seed, name=spec.name, concave=spec.concave,
-            layers=list(spec.layers) if spec.layers else None, invisible_layer=job.invisible_layer,
-            close_gaps=job.close_gaps, walk=spec.walk,
+
+class _ShadeBuilder:
+    """Builds one shade spec's shade in one frame under one light, from a seed.
+
+    A whole-area shade is the same from any seed in its area, and the paper's
+    candidates often fall in one area, so each area's shade is built once: a seed in
+    an area already built returns that shade as it is (its seed is the first click
+    that found the area). The paper's single walk (``walk``) depends on its seed and
+    is always built.
+    """
+
+    def __init__(self, job: Job, spec: ShadeJob, frame: Frame, light: Light) -> None:
+        self.job, self.spec, self.frame, self.light = job, spec, frame, light
+        self.built: dict[int, Shade] = {}  # id() of an area's polygon -> its shade
+
+    def __call__(self, seed: Point) -> Shade:
+        job, spec = self.job, self.spec
+        if self.built:
+            inkmap = InkMap.of(self.frame.drawing, _layers(spec), job.invisible_layer, job.close_gaps)
+            known = self.built.get(id(inkmap.area_at(seed).polygon))
+            if known is not None:
+                return known
+        shade = build_shade(
+            self.frame.drawing, self.light, seed, name=spec.name, concave=spec.concave, layers=_layers(spec),
+            invisible_layer=job.invisible_layer, close_gaps=job.close_gaps, walk=spec.walk,
+        )  # fmt: skip
+        if not spec.walk:
+            self.built[id(shade.area.polygon)] = shade
+        return shade
+
+
+def _shadow_builder(job: Job, spec: ShadowJob, frame: Frame, light: Light) -> Callable[[Point, Point], Shadow]:
+    def build(start: Point, end: Point) -> Shadow:
+        return build_shadow(
+            frame.drawing, light, start, end, name=spec.name, layers=_layers(spec),
+            invisible_layer=job.invisible_layer, close_gaps=job.close_gaps,
         )  # fmt: skip
 
+    return build
+
+
+def _shade_entry(
+    run: _Run, spec: ShadeJob, frame: Frame, light: Light, track: _Track, claims: list[_Claim]
+) -> Entry | _Pending | None:
+    """A shade in one frame: seeded where the job clicks, else carried from the frame before
+    by the paper's test, else left pending for area correspondence."""
+    job = run.job
+    build = _ShadeBuilder(job, spec, frame, light)
     if frame.number in spec.seeds:
         try:
             seed = _placed(spec.seeds[frame.number], frame, spec, job)
@@ -217,32 +308,45 @@ def _shade_entry(run: _Run, spec: ShadeJob, frame: Frame, light: Light, track: _
             where = _where("shade", spec.name, frame)
             raise InputError(f"{where}: {exc.message}", job.source, spec.lines.get(frame.number)) from None
         track.advance(shade)
-        return _shade_row(run, spec, frame, Status.SEEDED, seed, None, shade)
+        return _shade_row(run, spec, frame, shade, None)
     if track.previous is None or run.previous_frame is None:
         return Entry(Row(spec.name, Status.LOST)) if track.started else None
-    assert isinstance(track.previous, Shade)
-    assert track.before is None or isinstance(track.before, Shade)
-    result = propagate(
-        track.previous, track.before, run.previous_frame.drawing, frame.drawing, build, job.invisible_layer
-    )
-    if result.shade is None:
-        track.lose()
-        where = _where("shade", spec.name, frame)
-        run.lose(f"{where}: lost (no seed candidate passed); seed it again to restart")
-        return Entry(Row(spec.name, Status.LOST))
+    previous, before = track.previous, track.before
+    assert isinstance(previous, Shade)
+    assert before is None or isinstance(before, Shade)
+    result = propagate(previous, before, run.previous_frame.drawing, frame.drawing, build, job.invisible_layer)
+    if result.shade is None or result.confidence is None:
+        return _Pending(spec, track)
+    claims.append(_Claim(spec.layers, previous.seed, result.shade.seed))
     track.advance(result.shade)
-    return _shade_row(run, spec, frame, Status.PROPAGATED, result.shade.seed, result.similarity, result.shade)
+    return _shade_row(run, spec, frame, result.shade, _Carried(Method.PAPER, result.confidence, result.similarity))
 
 
-def _shade_row(
-    run: _Run, spec: ShadeJob, frame: Frame, status: Status, seed: Point, similarity: float | None, shade: Shade
-) -> Entry:
-    """A built shade's row; one with nothing to shade is said on stderr and marked empty."""
-    if shade.geometry.is_empty:
+def _carried_status(run: _Run, where: str, carried: _Carried) -> Status:
+    """PROPAGATED, or UNCERTAIN (said on stderr) below the job's ``review_below``."""
+    if carried.confidence >= run.job.review_below:
+        return Status.PROPAGATED
+    run.flag(
+        f"{where}: uncertain ({carried.method} with confidence {carried.confidence:.2f}, "
+        f"below review_below {run.job.review_below:g}); check it"
+    )
+    return Status.UNCERTAIN
+
+
+def _shade_row(run: _Run, spec: ShadeJob, frame: Frame, shade: Shade, carried: _Carried | None) -> Entry:
+    """A built shade's row (``carried`` is ``None`` for a seeded one); one with nothing to
+    shade is said on stderr and marked empty, unless it is uncertain."""
+    where = _where("shade", spec.name, frame)
+    status = Status.SEEDED if carried is None else _carried_status(run, where, carried)
+    if shade.geometry.is_empty and status is not Status.UNCERTAIN:
         status = Status.EMPTY
         if run.warn is not None:
-            run.warn(f"{_where('shade', spec.name, frame)}: empty ({empty_reason(shade)})")
-    row = Row(spec.name, status, (seed,), similarity, len(shade.points), round(shade.fraction, 6), shade.lines)
+            run.warn(f"{where}: empty ({empty_reason(shade)})")
+    row = Row(
+        spec.name, status, (shade.seed,), None if carried is None else carried.similarity, len(shade.points),
+        round(shade.fraction, 6), shade.lines, None if carried is None else carried.method,
+        None if carried is None else round(carried.confidence, 4),
+    )  # fmt: skip
     return Entry(row, shade)
 
 
@@ -250,22 +354,17 @@ def _placed(at: tuple[float, float] | int, frame: Frame, spec: ShadeJob, job: Jo
     """A seed's point: as given, or the point of the frame's area of that number."""
     if isinstance(at, tuple):
         return at
-    entries = list_areas(frame.drawing, list(spec.layers) if spec.layers else None, job.invisible_layer, job.close_gaps)
+    entries = list_areas(frame.drawing, _layers(spec), job.invisible_layer, job.close_gaps)
     return area_point(entries, at)
 
 
-def _shadow_entry(run: _Run, spec: ShadowJob, frame: Frame, light: Light, track: _Track) -> Entry | None:
+def _shadow_entry(
+    run: _Run, spec: ShadowJob, frame: Frame, light: Light, track: _Track, claims: list[_Claim]
+) -> Entry | _Pending | None:
     """Shadows propagate as their casting shade does; the drag moves with it, unchanged
     in length and direction (so the depth difference it sets is kept)."""
     job = run.job
-    layers = list(spec.layers) if spec.layers else None
-
-    def build(start: Point, end: Point) -> Shadow:
-        return build_shadow(
-            frame.drawing, light, start, end, name=spec.name, layers=layers, invisible_layer=job.invisible_layer,
-            close_gaps=job.close_gaps,
-        )  # fmt: skip
-
+    build = _shadow_builder(job, spec, frame, light)
     if frame.number in spec.drags:
         start, end = spec.drags[frame.number]
         try:
@@ -280,15 +379,22 @@ def _shadow_entry(run: _Run, spec: ShadowJob, frame: Frame, light: Light, track:
     previous, before = track.previous, track.before
     assert isinstance(previous, Shadow)
     assert before is None or isinstance(before, Shadow)
-    carried = _carry_shadow(run, previous, before, frame, light, layers, build)
+    carried = _carry_shadow(run, previous, before, frame, light, _layers(spec), build)
     if carried is None:
-        track.lose()
-        where = _where("shadow", spec.name, frame)
-        run.lose(f"{where}: lost (no drag candidate passed); drag it again to restart")
-        return Entry(Row(spec.name, Status.LOST))
-    shadow, similarity = carried
+        return _Pending(spec, track)
+    shadow, how = carried
+    claims.append(_Claim(spec.layers, previous.start, shadow.start))
+    claims.append(_Claim(spec.layers, previous.end, shadow.end))
     track.advance(shadow)
-    row = Row(spec.name, Status.PROPAGATED, (shadow.start, shadow.end), similarity, len(shadow.border))
+    return _shadow_row(run, spec, frame, shadow, how)
+
+
+def _shadow_row(run: _Run, spec: ShadowJob, frame: Frame, shadow: Shadow, carried: _Carried) -> Entry:
+    status = _carried_status(run, _where("shadow", spec.name, frame), carried)
+    row = Row(
+        spec.name, status, (shadow.start, shadow.end), carried.similarity, len(shadow.border),
+        method=carried.method, confidence=round(carried.confidence, 4),
+    )  # fmt: skip
     return Entry(row, shadow)
 
 
@@ -300,9 +406,9 @@ def _carry_shadow(
     light: Light,
     layers: list[str] | None,
     build: Callable[[Point, Point], Shadow],
-) -> tuple[Shadow, float | None] | None:
-    """The shadow carried into ``frame`` with its casting shade, or ``None``: the drag's
-    end must land on the paint it ended on before."""
+) -> tuple[Shadow, _Carried] | None:
+    """The shadow carried into ``frame`` with its casting shade by the paper's test, or
+    ``None``: the drag's end must land on the paint it ended on before."""
     job = run.job
     assert run.previous_frame is not None
     drag = (previous.end[0] - previous.start[0], previous.end[1] - previous.start[1])
@@ -318,16 +424,179 @@ def _carry_shadow(
     moved = propagate(
         previous.casting, earlier, run.previous_frame.drawing, frame.drawing, build_casting, job.invisible_layer
     )
-    if moved.shade is None:
+    if moved.shade is None or moved.confidence is None:
         return None
     start = moved.shade.seed
     end = (start[0] + drag[0], start[1] + drag[1])
     if paint_at(frame.drawing, end, job.invisible_layer) != receiving:
         return None
     try:
-        return build(start, end), moved.similarity
+        return build(start, end), _Carried(Method.PAPER, moved.confidence, moved.similarity)
     except InputError:
         return None
+
+
+# ------------------------------------------------------------------ area correspondence
+
+
+def _match_pending(
+    run: _Run, frame: Frame, light: Light, pending: list[_Pending], claims: list[_Claim]
+) -> dict[int, Entry]:
+    """Area correspondence for what the paper's test could not carry: every pending shade
+    and shadow matched jointly (per choice of bounding layers), keyed by ``id()`` of its
+    :class:`_Pending`."""
+    job = run.job
+    groups: dict[InkKey, list[_Pending]] = {}
+    for item in pending:
+        groups.setdefault(_key_of(job, item.spec.layers), []).append(item)
+    entries: dict[int, Entry] = {}
+    for key, items in groups.items():
+        entries |= _match_group(run, frame, light, items, [c for c in claims if _key_of(job, c.layers) == key])
+    return entries
+
+
+def _key_of(job: Job, layers: tuple[str, ...] | None) -> InkKey:
+    return InkKey.of(layers, job.invisible_layer, job.close_gaps)
+
+
+@dataclass
+class _Sources:
+    """The areas of the frame before that pending shades and shadows were in, each once,
+    with its own motion from the frame before that (when both are known)."""
+
+    before: FrameAreas
+    older: FrameAreas | None
+    found: dict[int, Source] = field(default_factory=dict)
+
+    def at(self, point: Point, earlier: Point | None) -> FrameArea | None:
+        area = self.before.at(point)
+        if area is not None and id(area) not in self.found:
+            was = self.older.at(earlier) if self.older is not None and earlier is not None else None
+            motion = None if was is None else (area.centroid[0] - was.centroid[0], area.centroid[1] - was.centroid[1])
+            self.found[id(area)] = Source(area, motion)
+        return area
+
+
+def _clicks(track: _Track) -> list[tuple[Point, Point | None]]:
+    """A track's clicks in the frame before, each with the same click in the frame before
+    that: a shade's seed; a shadow's start and end."""
+    now, then = track.previous, track.before
+    if isinstance(now, Shade):
+        return [(now.seed, then.seed if isinstance(then, Shade) else None)]
+    assert isinstance(now, Shadow)
+    old = then if isinstance(then, Shadow) else None
+    return [(now.start, old.start if old else None), (now.end, old.end if old else None)]
+
+
+def _match_group(
+    run: _Run, frame: Frame, light: Light, items: list[_Pending], claims: list[_Claim]
+) -> dict[int, Entry]:
+    """:func:`_match_pending` for items of one choice of bounding layers. An area the
+    paper's test carried another area's shade into (``claims``) is taken."""
+    job, previous = run.job, run.previous_frame
+    assert previous is not None
+    layers = _layers(items[0].spec)
+
+    def areas_of(drawing: Drawing) -> FrameAreas:
+        return FrameAreas.of(drawing, layers, job.invisible_layer, job.close_gaps)
+
+    before, after = areas_of(previous.drawing), areas_of(frame.drawing)
+    sources = _Sources(before, areas_of(run.frame_before.drawing) if run.frame_before is not None else None)
+    wanted = [(item, [sources.at(now, then) for now, then in _clicks(item.track)]) for item in items]
+    taken: dict[FrameArea, FrameArea] = {}
+    for claim in claims:
+        target, source = after.at(claim.target), before.at(claim.source)
+        if target is not None and source is not None:
+            taken.setdefault(target, source)
+    found = match(list(sources.found.values()), after, frame_shift(before, after), taken)
+    by_source = {id(s.area): m for s, m in zip(sources.found.values(), found, strict=True)}
+    entries: dict[int, Entry] = {}
+    for item, areas in wanted:
+        pairs = [(a, by_source[id(a)]) if a is not None else None for a in areas]
+        if isinstance(item.spec, ShadeJob):
+            entries[id(item)] = _matched_shade(run, item, frame, light, pairs[0])
+        else:
+            entries[id(item)] = _matched_shadow(run, item, frame, light, pairs[0], pairs[1])
+    return entries
+
+
+def _matched_shade(
+    run: _Run, item: _Pending, frame: Frame, light: Light, pair: tuple[FrameArea, Match] | None
+) -> Entry:
+    spec = item.spec
+    assert isinstance(spec, ShadeJob)
+    where = _where("shade", spec.name, frame)
+    if pair is not None and pair[1].area is not None:
+        found = pair[1]
+        assert found.area is not None
+        try:
+            shade = _ShadeBuilder(run.job, spec, frame, light)(found.area.point)
+        except SeedError:
+            pass
+        else:
+            item.track.advance(shade)
+            return _shade_row(run, spec, frame, shade, _Carried(Method.MATCHED, found.confidence))
+    item.track.lose()
+    run.lose(f"{where}: lost (no candidate passed the width test and no area matches); seed it again to restart")
+    return Entry(Row(spec.name, Status.LOST))
+
+
+def _matched_shadow(
+    run: _Run,
+    item: _Pending,
+    frame: Frame,
+    light: Light,
+    cast: tuple[FrameArea, Match] | None,
+    receive: tuple[FrameArea, Match] | None,
+) -> Entry:
+    spec = item.spec
+    assert isinstance(spec, ShadowJob)
+    previous = item.track.previous
+    assert isinstance(previous, Shadow)
+    where = _where("shadow", spec.name, frame)
+    if cast is not None and receive is not None and cast[1].area is not None and receive[1].area is not None:
+        drag = _moved_drag(previous.start, previous.end, (cast[0], cast[1].area), (receive[0], receive[1].area))
+        if drag is not None:
+            try:
+                shadow = _shadow_builder(run.job, spec, frame, light)(*drag)
+            except InputError:
+                pass
+            else:
+                item.track.advance(shadow)
+                confidence = min(cast[1].confidence, receive[1].confidence)
+                return _shadow_row(run, spec, frame, shadow, _Carried(Method.MATCHED, confidence))
+    item.track.lose()
+    run.lose(f"{where}: lost (no candidate passed the width test and no area matches); drag it again to restart")
+    return Entry(Row(spec.name, Status.LOST))
+
+
+def _moved_drag(
+    start: Point, end: Point, cast: tuple[FrameArea, FrameArea], receive: tuple[FrameArea, FrameArea]
+) -> tuple[Point, Point] | None:
+    """A drag moved with its matched areas, keeping its length and direction (so the depth
+    difference it sets is kept): its start moves with the casting area (or goes to its
+    point when it would fall outside), else its end moves with the receiving area.
+    ``None`` when neither keeps both ends in their areas. Each pair is (before, after)."""
+    drag = (end[0] - start[0], end[1] - start[1])
+
+    def moved(point: Point, pair: tuple[FrameArea, FrameArea]) -> Point:
+        (bx, by), (ax, ay) = pair[0].centroid, pair[1].centroid
+        return (point[0] + ax - bx, point[1] + ay - by)
+
+    def inside(point: Point, area: FrameArea) -> bool:
+        return bool(shapely.contains_xy(area.polygon, *point))
+
+    new_start = moved(start, cast)
+    if not inside(new_start, cast[1]):
+        new_start = cast[1].point
+    new_end = (new_start[0] + drag[0], new_start[1] + drag[1])
+    if inside(new_end, receive[1]):
+        return new_start, new_end
+    new_end = moved(end, receive)
+    new_start = (new_end[0] - drag[0], new_end[1] - drag[1])
+    if inside(new_end, receive[1]) and inside(new_start, cast[1]):
+        return new_start, new_end
+    return None
 
 
 def _paints(shades: list[ShadeJob], shadows: list[ShadowJob]) -> dict[str, Paint]:
@@ -382,10 +651,11 @@ def _write(job: Job, document: etree._ElementTree | None, results: list[FrameRes
     return path
 
 
-def preview_documents(job: Job, result: RunResult) -> tuple[list[etree._ElementTree], list[str], list[bool]]:
+def preview_documents(job: Job, result: RunResult) -> tuple[list[etree._ElementTree], list[str], list[Review]]:
     """Each shaded frame as its own document (a layer frame isolated and shown), its label,
-    and whether it lost a shade or shadow: what a contact sheet and animation show."""
-    documents, labels, lost = [], [], []
+    and what it asks of a reviewer (a lost or an uncertain shade or shadow): what a contact
+    sheet and animation show."""
+    documents, labels, reviews = [], [], []
     read: dict[Path, etree._ElementTree] = {}
     for r in result.frames:
         if r.output not in read:
@@ -395,5 +665,5 @@ def preview_documents(job: Job, result: RunResult) -> tuple[list[etree._ElementT
             tree = isolate_frame(tree, r.frame.number, job.invisible_layer)
         documents.append(tree)
         labels.append(f"{r.frame.number}: " + (r.frame.label if r.frame.label is not None else r.frame.source.name))
-        lost.append(any(e.status is Status.LOST for e in r.shades + r.shadows))
-    return documents, labels, lost
+        reviews.append(review_of([e.row for e in r.shades + r.shadows]))
+    return documents, labels, reviews

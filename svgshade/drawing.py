@@ -14,12 +14,15 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
+import shapely
 from lxml import etree
+from shapely.geometry.base import BaseGeometry
 
 from .layers import same_label
 
 if TYPE_CHECKING:  # the modules that fill the caches import this one
     from .areas import InkKey, InkMap
+    from .correspond import FrameAreas
     from .fills import FillIndex
 
 
@@ -96,11 +99,13 @@ class DerivedGeometry:
     The one mutable part of a :class:`Drawing`, owned by it and filled on first
     use: ``inkmaps`` by :meth:`svgshade.areas.InkMap.of` (one per choice of
     bounding layers), ``fills`` by :meth:`svgshade.fills.FillIndex.of` (one per
-    invisible-lines layer). Both depend only on the drawing, never on a light.
+    invisible-lines layer), ``frame_areas`` by :meth:`svgshade.correspond.FrameAreas.of`
+    (one per choice of bounding layers). All depend only on the drawing, never on a light.
     """
 
     inkmaps: dict[InkKey, InkMap] = field(default_factory=dict)
     fills: dict[str, FillIndex] = field(default_factory=dict)
+    frame_areas: dict[InkKey, FrameAreas] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, eq=False)
@@ -135,6 +140,17 @@ class Drawing:
             return (x, y, x + w, y + h)
         allp = np.concatenate(pts)
         return (*allp.min(axis=0), *allp.max(axis=0))
+
+    @cached_property
+    def picture(self) -> BaseGeometry:
+        """The viewBox as a rectangle: what the drawing shows."""
+        x, y, w, h = self.viewbox
+        return shapely.box(x, y, x + w, y + h)
+
+    def shows(self, geometry: BaseGeometry) -> bool:
+        """Whether any of ``geometry`` lies in the picture (an area wholly past the viewBox's
+        edge has left the picture)."""
+        return bool(geometry.intersects(self.picture))
 
     def has_layer(self, name: str) -> bool:
         return any(same_label(label, name) for label in self.layer_labels)

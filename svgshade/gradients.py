@@ -86,3 +86,20 @@ def paint_value(reference: str, by_id: dict[str, etree._Element]) -> str:
         element = by_id.get(href[1:]) if href.startswith("#") else None
     attributes = ";".join(f"{name}={values[name]}" for name in sorted(values))
     return f"{kind}({attributes};stops={','.join(stops)})"
+
+
+def paint_family(paint: str | None) -> str | None:
+    """A paint without a gradient's placement: its kind and stops only.
+
+    A gradient in user space moves with the shape it fills (Kenney's arms carry
+    their own ``gradientTransform``), so frame to frame the same arm's paint value
+    differs in its geometry. Area correspondence compares paints by family; the
+    paper's exact colour check still compares whole values.
+    """
+    if paint is None:
+        return None
+    kind, bracket, rest = paint.partition("(")
+    start = rest.find("stops=")
+    if not bracket or kind not in _GEOMETRY or start < 0:
+        return paint
+    return f"{kind}({rest[start:]}"

@@ -34,6 +34,11 @@ from .limits import MAX_JOB_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 
 _COUNT_WORDS = {2: "two", 3: "three"}
+#: A shade carried into a frame with less confidence than this is ``uncertain``: written,
+#: flagged, marked CHECK. At 0.5 a paper-carried shade (confidence 0.5-1, from its Pi/xi)
+#: never is, and a matched one is when its area is far off in place, size or shape, or
+#: barely ahead of another candidate (see svgshade.correspond).
+DEFAULT_REVIEW_BELOW = 0.5
 
 
 def _numbers(count: int) -> BeforeValidator:
@@ -167,6 +172,7 @@ class _JobSpec(_Strict):
     shadows: list[_ShadowSpec] = []
     invisible_layer: Annotated[str, Field(min_length=1)] = DEFAULT_INVISIBLE_LAYER
     close_gaps: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 0.0
+    review_below: Annotated[float, Field(ge=0, le=1, allow_inf_nan=False)] = DEFAULT_REVIEW_BELOW
 
     @field_validator("frames")
     @classmethod
@@ -255,6 +261,7 @@ class Job:
     shadows: tuple[ShadowJob, ...]
     invisible_layer: str
     close_gaps: float = 0.0
+    review_below: float = DEFAULT_REVIEW_BELOW  # a carried shade less confident than this is uncertain
 
 
 def natural_key(path: Path) -> list[int | str]:
@@ -407,4 +414,5 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None) -> Job:
         shadows=shadows,
         invisible_layer=spec.invisible_layer,
         close_gaps=spec.close_gaps,
+        review_below=spec.review_below,
     )

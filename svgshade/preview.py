@@ -28,7 +28,7 @@ from .namespaces import SVG_NS
 from .paint import Paint
 from .reader import drawing_from_tree
 from .render import render
-from .report import REPORT_NAME, read_report
+from .report import REPORT_NAME, Review, read_report
 from .safexml import parse_svg_bytes, read_limited
 from .writer import add_shading_layer, atomic_write, output_tree
 
@@ -37,6 +37,13 @@ SPHERE_INK = "#1e1b2e"
 SPHERE_PAINT = Paint("#2b2f66", 0.55)
 MARK_COLOUR = "#f0a020"
 LOST_COLOUR = (220, 40, 40)
+CHECK_COLOUR = (235, 150, 0)  # amber
+#: How a contact sheet marks a frame: the colour of its label and frame, and the word.
+REVIEW_MARKS: dict[Review, tuple[tuple[int, int, int], str]] = {
+    Review.OK: ((40, 40, 40), ""),
+    Review.CHECK: (CHECK_COLOUR, "  CHECK"),
+    Review.LOST: (LOST_COLOUR, "  LOST"),
+}
 SPHERE_DECIMALS = 4
 
 
@@ -163,9 +170,10 @@ def _font(size: int) -> ImageFont.ImageFont:
 
 
 def contact_sheet(
-    images: Sequence[Image.Image], labels: Sequence[str], lost: Sequence[bool], columns: int | None = None
+    images: Sequence[Image.Image], labels: Sequence[str], reviews: Sequence[Review], columns: int | None = None
 ) -> Image.Image:
-    """Frames in a grid, each labelled; frames with a lost shade framed in red and marked LOST."""
+    """Frames in a grid, each labelled; frames with a lost shade framed in red and marked
+    LOST, frames with an uncertain one framed in amber and marked CHECK."""
     if not images:
         raise InputError("no frames for a contact sheet")
     columns = columns or min(len(images), max(1, math.ceil(math.sqrt(len(images) * 1.5))))
@@ -177,17 +185,17 @@ def contact_sheet(
     sheet = Image.new("RGB", (columns * (cell_w + pad) + pad, rows * (cell_h + label_h + pad) + pad), "white")
     draw = ImageDraw.Draw(sheet)
     font = _font(max(10, label_h - 4))
-    for i, (image, label, is_lost) in enumerate(zip(images, labels, lost, strict=True)):
+    for i, (image, label, review) in enumerate(zip(images, labels, reviews, strict=True)):
         x = pad + (i % columns) * (cell_w + pad)
         y = pad + (i // columns) * (cell_h + label_h + pad)
         sheet.paste(image, (x, y + label_h))
-        colour = LOST_COLOUR if is_lost else (40, 40, 40)
-        draw.text((x + 2, y), label + ("  LOST" if is_lost else ""), fill=colour, font=font)
-        if is_lost:
+        colour, word = REVIEW_MARKS[review]
+        draw.text((x + 2, y), label + word, fill=colour, font=font)
+        if review is not Review.OK:
             for k in range(3):
                 draw.rectangle(
                     (x - k, y + label_h - k, x + image.width - 1 + k, y + label_h + image.height - 1 + k),
-                    outline=LOST_COLOUR,
+                    outline=colour,
                 )
     return sheet
 
@@ -211,17 +219,18 @@ def animated(images: Sequence[Image.Image], path: Path, fps: float) -> Path:
     return atomic_write(path, buffer.getvalue())
 
 
-def lost_flags(paths: Sequence[Path]) -> list[bool]:
-    """Whether each shaded frame lost a shade or shadow, from the report.json beside it."""
-    reports: dict[Path, dict[str, bool]] = {}
+def review_flags(paths: Sequence[Path]) -> list[Review]:
+    """What each shaded frame asks for (a lost or an uncertain shade or shadow), from the
+    report.json beside it; OK for a file no report names."""
+    reports: dict[Path, dict[str, Review]] = {}
     flags = []
     for path in paths:
         folder = path.resolve().parent
         if folder not in reports:
             report = folder / REPORT_NAME
             frames = read_report(report).frames if report.is_file() else ()
-            reports[folder] = {Path(frame.output).name: frame.lost for frame in frames}
-        flags.append(reports[folder].get(path.name, False))
+            reports[folder] = {Path(frame.output).name: frame.review for frame in frames}
+        flags.append(reports[folder].get(path.name, Review.OK))
     return flags
 
 
@@ -233,14 +242,14 @@ def render_files(paths: Sequence[Path], width: int, max_bytes: int = DEFAULT_MAX
 def write_previews(
     documents: Sequence[etree._ElementTree],
     labels: Sequence[str],
-    lost: Sequence[bool],
+    reviews: Sequence[Review],
     folder: Path,
     width: int = 240,
     fps: float = 12.0,
 ) -> tuple[Path, Path]:
     """The contact sheet and the animated GIF of shaded frames, written into ``folder``."""
     images = [render_image(d, width) for d in documents]
-    sheet = atomic_write(folder / "contact-sheet.png", to_png_bytes(contact_sheet(images, labels, lost)))
+    sheet = atomic_write(folder / "contact-sheet.png", to_png_bytes(contact_sheet(images, labels, reviews)))
     gif = animated(images, folder / "preview.gif", fps)
     return sheet, gif
 

@@ -89,11 +89,22 @@ def candidates(shade: Shade) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Propagated:
-    """What propagating one shade to the next frame gave."""
+    """What propagating one shade to the next frame gave: the shade (``None``: no
+    candidate passed), its Pi and xi (Eqs. 6-8), and how many candidates were built."""
 
     shade: Shade | None
     similarity: float | None
     tried: int
+    threshold: float | None = None
+
+    @property
+    def confidence(self) -> float | None:
+        """``1 - Pi / (2 xi)``: 1 for identical width profiles, 0.5 at the paper's
+        threshold. Not the paper's; it puts the paper's own test on the same [0, 1]
+        scale as area correspondence's confidence."""
+        if self.similarity is None or self.threshold is None:
+            return None
+        return 1.0 if self.threshold <= 0 else 1.0 - 0.5 * min(self.similarity / self.threshold, 1.0)
 
 
 def propagate(
@@ -107,7 +118,9 @@ def propagate(
     """Carry ``previous`` (frame n; ``before`` is its frame n-1) into ``next_drawing``.
 
     ``build(seed)`` builds the shade in frame n+1 (it carries the light, layers
-    and concavity). Returns the first candidate's shade that passes, or none.
+    and concavity); a build that returns a shade already judged (the same object:
+    a whole-area shade is the same from every seed in its area) is not judged
+    again. Returns the first candidate's shade that passes, or none.
     """
     direct = candidates(previous)
     pool = [direct]
@@ -117,6 +130,7 @@ def propagate(
             pool.append(direct + (direct - earlier))
     colour = paint_at(this_drawing, previous.seed, invisible_layer)
     tried = 0
+    judged: set[int] = set()
     for point in np.concatenate(pool):
         if paint_at(next_drawing, point, invisible_layer) != colour:
             continue
@@ -125,7 +139,12 @@ def propagate(
             shade = build((float(point[0]), float(point[1])))
         except SeedError:
             continue  # on a line, or outside every closed area there
+        if id(shade) in judged:
+            continue  # the shade of an area already judged: the same Pi again
+        judged.add(id(shade))
+        if not next_drawing.shows(shade.area.polygon):
+            continue  # beyond the paper: an area wholly past the viewBox has left the picture
         pi, xi = similarity(previous, shade)
         if pi <= xi:
-            return Propagated(shade, pi, tried)
+            return Propagated(shade, pi, tried, xi)
     return Propagated(None, None, tried)

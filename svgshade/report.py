@@ -8,15 +8,22 @@ it are in the frames' root user units and can be pasted back into the job.
 {"job": "job.yaml",
  "frames": [{"frame": 1, "source": "frames/ball_01.svg", "output": "out/ball_01.svg",
              "shades": [{"name": "ball", "status": "seeded", "seed": [100, 75],
+                         "method": null, "confidence": null,
                          "similarity": null, "points": 40, "fraction": 0.18, "lines": 1}],
              "shadows": [{"name": "chin", "status": "propagated", "drag": [[1, 2], [3, 4]],
+                          "method": "paper", "confidence": 0.83,
                           "similarity": 0.01, "points": 12}]}]}
 ```
+
+A carried shade or shadow says which ``method`` carried it: ``"paper"`` (section 5's width
+test) or ``"matched"`` (area correspondence, :mod:`svgshade.correspond`), and its
+``confidence`` in [0, 1]; below the job's ``review_below`` its status is ``uncertain``.
 """
 
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
@@ -34,8 +41,24 @@ class Status(StrEnum):
 
     SEEDED = "seeded"  # built from a click (or drag) given for this frame
     PROPAGATED = "propagated"  # carried over from the frame before (section 5)
+    UNCERTAIN = "uncertain"  # carried over with a confidence below the job's review_below: check it
     LOST = "lost"  # not carried over; lost until a later click restarts it
     EMPTY = "empty"  # built, but nothing to shade: the light faces the area, or it is too thin
+
+
+class Method(StrEnum):
+    """How a shade or shadow was carried over from the frame before."""
+
+    PAPER = "paper"  # section 5: a candidate whose width profile matched (Eqs. 6-8)
+    MATCHED = "matched"  # area correspondence, where the paper's test rejected every candidate
+
+
+class Review(StrEnum):
+    """What a frame asks of the person checking it: nothing, a look, or a new click."""
+
+    OK = "ok"
+    CHECK = "check"  # a shade or shadow is uncertain
+    LOST = "lost"  # a shade or shadow is lost
 
 
 @dataclass(frozen=True)
@@ -50,6 +73,8 @@ class Row:
     points: int = 0
     fraction: float | None = None  # the share of the area in shade (shades only)
     lines: int | None = None  # how many shade lines make it (shades only)
+    method: Method | None = None  # how it was carried over; None when seeded or lost
+    confidence: float | None = None  # in [0, 1], for carried ones
 
     def as_json(self, key: str) -> dict[str, Any]:
         if self.click is None:
@@ -62,6 +87,8 @@ class Row:
             "name": self.name,
             "status": str(self.status),
             key: click,
+            "method": None if self.method is None else str(self.method),
+            "confidence": self.confidence,
             "similarity": self.similarity,
             "points": self.points,
         }
@@ -81,6 +108,8 @@ class Row:
             int(data.get("points", 0)),
             data.get("fraction"),
             data.get("lines"),
+            None if data.get("method") is None else Method(data["method"]),
+            data.get("confidence"),
         )
 
 
@@ -96,9 +125,18 @@ class FrameReport:
     shadows: tuple[Row, ...]
 
     @property
-    def lost(self) -> bool:
-        """Whether any shade or shadow was lost in this frame."""
-        return any(row.status is Status.LOST for row in self.shades + self.shadows)
+    def review(self) -> Review:
+        """LOST when any shade or shadow was lost in this frame, else CHECK when any is
+        uncertain, else OK."""
+        return review_of(self.shades + self.shadows)
+
+
+def review_of(rows: Sequence[Row]) -> Review:
+    """What a frame with these rows asks for (see :class:`Review`)."""
+    statuses = {row.status for row in rows}
+    if Status.LOST in statuses:
+        return Review.LOST
+    return Review.CHECK if Status.UNCERTAIN in statuses else Review.OK
 
 
 @dataclass(frozen=True)

@@ -20,6 +20,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
+import svgelements as se
 from lxml import etree
 from shapely.geometry.base import BaseGeometry
 
@@ -179,6 +180,9 @@ def add_shading_layer(
     layer.set("id", layer_id)
     layer.set(GROUPMODE, "layer")
     layer.set(LABEL, SHADING_LAYER_LABEL)
+    undo = _inverse_placement(parent)
+    if undo is not None:  # shades are in root user units; a transformed parent would move them
+        layer.set("transform", undo)
     layer.text, layer.tail = "\n", "\n"
     for item in items:
         d = geometry_to_path_data(item.geometry, decimals, simplify)
@@ -194,6 +198,24 @@ def add_shading_layer(
         el.set("d", d)
         el.tail = "\n"
     return layer
+
+
+def _inverse_placement(parent: etree._Element) -> str | None:
+    """The ``transform`` that undoes every transform from the root down to ``parent``
+    (an Inkscape layer frame moved, or inside a moved layer), or ``None`` when there is none."""
+    placed = se.Matrix()
+    element: etree._Element | None = parent
+    while element is not None and element.getparent() is not None:
+        own = element.get("transform")
+        if own:
+            placed = placed * se.Matrix(own)  # svgelements applies the left one first: inner first
+        element = element.getparent()
+    if placed.is_identity():
+        return None
+    inverse = ~placed
+    return "matrix({})".format(
+        " ".join(f"{v:.12g}" for v in (inverse.a, inverse.b, inverse.c, inverse.d, inverse.e, inverse.f))
+    )
 
 
 def serialize(tree: etree._ElementTree) -> bytes:

@@ -111,8 +111,9 @@ def test_an_object_that_vanishes_is_lost_then_restarted(tmp_path, run):
 
 
 def test_kenney_walk_cycle_from_one_click(tmp_path):
-    """The Kenney frames as a walk cycle: the head and helmet carried from one click on frame 1.
-    Arms and legs change pose between these key drawings; they are lost and reported."""
+    """The Kenney frames as a walk cycle: the head and helmet carried from one click on frame 1
+    by the paper's test. The legs change pose between these key drawings: the paper's test
+    rejects them, and area correspondence carries them."""
     order = ["walk_a", "walk_b", "walk_a", "walk_b"]
     for i, name in enumerate(order, start=1):
         shutil.copy(corpus(f"kenney-platformer/character_beige_{name}.svg"), tmp_path / f"walk_{i}.svg")
@@ -128,8 +129,11 @@ def test_kenney_walk_cycle_from_one_click(tmp_path):
     by_name = {name: [f.shades[i].status for f in result.frames] for i, name in enumerate(["head", "helmet", "leg"])}
     assert by_name["head"] == ["seeded", "propagated", "propagated", "propagated"]
     assert by_name["helmet"] == ["seeded", "propagated", "propagated", "propagated"]
-    assert by_name["leg"][1] == "lost"
-    assert any("'leg', frame 2" in m for m in lost)
+    methods = {name: [f.shades[i].row.method for f in result.frames] for i, name in ((0, "head"), (2, "leg"))}
+    assert methods["head"][1:] == ["paper"] * 3
+    assert by_name["leg"][1:] == ["propagated"] * 3
+    assert methods["leg"][1:] == ["matched"] * 3
+    assert lost == []
     for frame in result.frames:
         head = built(frame.shades[0])
         assert head.geometry.area > 0.05 * head.area.polygon.area

@@ -11,6 +11,7 @@ from PIL import Image
 import svgshade
 from helpers import eq1_fraction
 from svgshade.preview import LOST_COLOUR, contact_sheet, light_sphere
+from svgshade.report import Review
 
 BUNDLED_BOUNCE = Path(svgshade.__file__).parent / "data" / "bounce"
 
@@ -97,7 +98,9 @@ def _red_in(sheet: np.ndarray, box) -> bool:
 
 def test_the_contact_sheet_marks_lost_frames():
     frames = [Image.new("RGB", (60, 40), "white") for _ in range(4)]
-    sheet = np.asarray(contact_sheet(frames, [f"{i}" for i in range(1, 5)], [False, True, False, False], columns=4))
+    sheet = np.asarray(
+        contact_sheet(frames, [f"{i}" for i in range(1, 5)], [Review.OK, Review.LOST, Review.OK, Review.OK], columns=4)
+    )
     cell = sheet.shape[1] // 4
     assert _red_in(sheet, (cell, 0, 2 * cell, sheet.shape[0]))
     assert not any(_red_in(sheet, (k * cell, 0, (k + 1) * cell, sheet.shape[0])) for k in (0, 2, 3))

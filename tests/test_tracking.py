@@ -1,0 +1,515 @@
+"""Propagation through real animation (issue 11): the paper's width test first, then area
+correspondence, with a confidence and a review of what is uncertain.
+
+Oracles: Eq. 1 on the squash-and-stretch ball; for real sequences, the part each shade
+belongs to named independently of the matcher (the Lottie exports' element ids, which
+the matcher never sees, or hand-picked points in the untrimmed Kenney drawings).
+Corpus: Lottie animations from airbnb/lottie-android (Apache-2.0), Kenney's New
+Platformer Pack (CC0), read from ../shared/corpus.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import shutil
+
+import numpy as np
+import pytest
+import shapely
+from lxml import etree
+from PIL import Image
+from shapely import affinity
+
+from helpers import built, corpus, eq1_fraction, svg_text
+from svgshade.animate import run_job
+from svgshade.areas import InkMap
+from svgshade.correspond import FrameAreas, Source, frame_shift, match
+from svgshade.frames import read_layer_frames
+from svgshade.ink import shape_fill_area
+from svgshade.job import load_job
+from svgshade.light import Sun
+from svgshade.motion import PaintedPiece, overall_shift
+from svgshade.preview import CHECK_COLOUR, contact_sheet
+from svgshade.reader import read_svg
+from svgshade.report import Method, Review, Status, read_report
+
+INKSCAPE_NS = "http://www.inkscape.org/namespaces/inkscape"
+
+
+def write_job(folder, text):
+    path = folder / "job.yaml"
+    path.write_text(text)
+    return path
+
+
+def statuses(result, index=0, kind="shades"):
+    return [str(getattr(f, kind)[index].status) for f in result.frames]
+
+
+# --------------------------------------------------------------------------- the squash ball
+
+
+def ball_shape(frame: int) -> tuple[float, float, float, float]:
+    """(cx, cy, rx, ry) of the squash-and-stretch ball in frames 1-12: squashed on the
+    ground in 1-2, a circle of 40 from 3 on, thrown along an arc."""
+    if frame <= 2:
+        return (70.0, 245.4, 46.2, 34.6)
+    t = (frame - 3) / 9
+    return (90 + 300 * t, 240 - 180 * math.sin(math.pi * t * 0.9), 40.0, 40.0)
+
+
+def write_ball(folder):
+    (folder / "frames").mkdir()
+    for f in range(1, 13):
+        cx, cy, rx, ry = ball_shape(f)
+        body = f'<ellipse cx="{cx}" cy="{cy}" rx="{rx}" ry="{ry}" fill="#e33" stroke="#000" stroke-width="2"/>'
+        (folder / "frames" / f"ball_{f:02d}.svg").write_text(svg_text(body, "0 0 480 300"))
+    return write_job(
+        folder,
+        "frames: frames/ball_*.svg\noutput: out\n"
+        "light:\n  keyframes:\n    - {frame: 1, sun: {azimuth: 135, elevation: 60}}\n"
+        "    - {frame: 12, sun: {azimuth: 135, elevation: 20}}\n"
+        "shades:\n  - {name: ball, seeds: [{frame: 1, at: [70, 245]}]}\n",
+    )
+
+
+def test_squash_and_stretch_ball_is_shaded_in_every_frame_by_eq1(tmp_path):
+    job = load_job(write_ball(tmp_path))
+    result = run_job(job)
+    rows = [f.shades[0].row for f in result.frames]
+    assert [str(r.status) for r in rows] == ["seeded"] + ["propagated"] * 11
+    assert Method.MATCHED in {r.method for r in rows}  # the paper's test alone loses it at frame 3
+    for frame in result.frames:
+        shade = built(frame.shades[0])
+        light = job.light.at(frame.frame.number)
+        assert isinstance(light, Sun)
+        elevation = light.elevation
+        assert shade.fraction == pytest.approx(eq1_fraction(elevation), rel=0.04), frame.frame.number
+        cx, cy, rx, ry = ball_shape(frame.frame.number)
+        ellipse = affinity.scale(shapely.Point(cx, cy).buffer(1.0, 64), rx + 1, ry + 1)
+        assert shade.geometry.difference(ellipse).area < 1e-6 * ellipse.area
+
+
+def test_the_report_says_which_method_carried_each_shade_and_how_sure(tmp_path):
+    job = load_job(write_ball(tmp_path))
+    run_job(job)
+    report = read_report(job.output / "report.json")
+    rows = [f.shades[0] for f in report.frames]
+    assert rows[0].method is None
+    assert rows[0].confidence is None
+    assert rows[1].method is Method.PAPER  # a close inbetween: the paper's test carries it
+    assert rows[1].confidence is not None
+    assert 0.5 <= rows[1].confidence <= 1.0
+    assert rows[2].method is Method.MATCHED
+    assert rows[2].similarity is None
+    assert all(r.confidence is not None and job.review_below <= r.confidence <= 1.0 for r in rows[1:])
+
+
+# --------------------------------------------------------------------------- real sequences
+
+
+CHICKEN_PARTS = {  # the part a click on frame 1 names, by the topmost element painted there
+    "body": ((313.5, 392.5), "path_19"),
+    "left_wing": ((149.6, 349.0), "path_28"),
+    "right_wing": ((409.0, 315.2), "path_11"),
+    "left_lens": ((255.5, 295.5), "path_41"),
+    "right_lens": ((348.8, 282.7), "path_37"),
+    "hair": ((179.0, 149.5), "path_14"),
+}
+
+
+def element_fill(drawing, element_id):
+    shape = next(s for s in drawing.shapes if s.element_id == element_id)
+    return shape_fill_area(shape, drawing.tolerance)
+
+
+def test_the_funky_chicken_keeps_every_part_and_both_wings_their_names(tmp_path):
+    """Two wings and the body of one yellow, two lenses of one pink: clicks on frame 1 only.
+    In all 32 frames each shade lies in the element it was clicked on (ids the matcher never reads)."""
+    source = corpus("lottie-funky-chicken")
+    shutil.copytree(source, tmp_path / "chick", ignore=shutil.ignore_patterns("*.txt"))
+    lines = "".join(
+        f"  - {{name: {n}, seeds: [{{frame: 1, at: [{x}, {y}]}}]}}\n" for n, ((x, y), _) in CHICKEN_PARTS.items()
+    )
+    job = write_job(
+        tmp_path, f"frames: chick/*.svg\noutput: out\nlight: {{sun: {{azimuth: 135, elevation: 40}}}}\nshades:\n{lines}"
+    )
+    result = run_job(load_job(job))
+    assert len(result.frames) == 32
+    methods = set()
+    for frame in result.frames:
+        for entry, (name, (_, element)) in zip(frame.shades, CHICKEN_PARTS.items(), strict=True):
+            assert entry.status in (Status.SEEDED, Status.PROPAGATED), (frame.frame.number, name, entry.status)
+            methods.add(entry.row.method)
+            shade = built(entry)
+            assert not shade.geometry.is_empty
+            part = element_fill(frame.frame.drawing, element)
+            outside = shade.geometry.difference(part.buffer(frame.frame.drawing.tolerance * 4)).area
+            assert outside <= 0.01 * shade.geometry.area, (frame.frame.number, name)
+    assert methods >= {Method.PAPER, Method.MATCHED}
+
+
+def test_the_bouncing_ball_is_carried_through_all_thirty_frames(tmp_path):
+    shutil.copytree(corpus("lottie-bouncing-ball"), tmp_path / "ball", ignore=shutil.ignore_patterns("*.txt"))
+    job = write_job(
+        tmp_path,
+        "frames: ball/*.svg\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
+        "shades:\n  - {name: ball, seeds: [{frame: 1, at: [400, 200]}]}\n",
+    )
+    result = run_job(load_job(job))
+    assert statuses(result) == ["seeded"] + ["propagated"] * 29
+    for frame in result.frames:
+        ball = element_fill(frame.frame.drawing, "ellipse_2")
+        shade = built(frame.shades[0])
+        assert shade.geometry.difference(ball.buffer(1.0)).area <= 0.01 * shade.geometry.area
+
+
+# Hand-picked points inside each part of the two Kenney walk drawings (the figure bobs 5 units).
+KENNEY_PARTS = {
+    "face": {"walk_a": (70.3, 63.6), "walk_b": (70.3, 58.6)},
+    "helmet": {"walk_a": (41.8, 48.1), "walk_b": (41.8, 43.1)},
+    "body": {"walk_a": (56.9, 90.5), "walk_b": (56.9, 85.5)},
+    "visor": {"walk_a": (66.95, 79.0), "walk_b": (66.95, 74.0)},
+    "arm": {"walk_a": (96.7, 92.5), "walk_b": (93.9, 94.5)},
+}
+WALK = ["walk_a", "walk_b", "walk_a", "walk_b", "walk_a", "walk_b"]
+
+
+def kenney(pose):
+    return corpus(f"kenney-platformer/character_beige_{pose}.svg")
+
+
+def trimmed(pose: str, pad: float) -> tuple[str, tuple[float, float]]:
+    """A Kenney frame as a sprite exporter trims it: cropped to its content (plus ``pad``)
+    and moved to the origin. Returns the SVG text and the shift applied to its content."""
+    x0, y0, x1, y1 = read_svg(kenney(pose)).bounds
+    dx, dy = pad - x0, pad - y0
+    w, h = x1 - x0 + 2 * pad, y1 - y0 + 2 * pad
+    text = kenney(pose).read_text()
+    opening = re.search(r"<svg[^>]*>", text)
+    assert opening is not None
+    head = re.sub(r'(width|height|viewBox)="[^"]*"', "", opening.group(0))
+    head = head.replace("<svg", f'<svg width="{w:.3f}" height="{h:.3f}" viewBox="0 0 {w:.3f} {h:.3f}"', 1)
+    body = text[opening.end() :].replace("</svg>", "")
+    return f'{head}<g transform="translate({dx:.3f},{dy:.3f})">{body}</g></svg>', (dx, dy)
+
+
+def assert_in_own_parts(result, shifts):
+    """Each shade, moved back by its frame's shift, lies in the part of the untrimmed drawing."""
+    drawings = {pose: read_svg(kenney(pose)) for pose in set(WALK)}
+    for frame, pose, (dx, dy) in zip(result.frames, WALK, shifts, strict=True):
+        inkmap = InkMap.of(drawings[pose])
+        for entry, (name, points) in zip(frame.shades, KENNEY_PARTS.items(), strict=True):
+            assert entry.status in (Status.SEEDED, Status.PROPAGATED), (frame.frame.number, name, entry.status)
+            shade = affinity.translate(built(entry).geometry, -dx, -dy)
+            part = inkmap.area_at(points[pose]).outline
+            assert not shade.is_empty
+            assert shade.difference(part.buffer(0.5)).area <= 0.01 * shade.area, (frame.frame.number, name)
+
+
+def shade_lines(first_shift):
+    dx, dy = first_shift
+    return "".join(
+        f"  - {{name: {name}, seeds: [{{frame: 1, at: [{x + dx:.3f}, {y + dy:.3f}]}}]}}\n"
+        for name, p in KENNEY_PARTS.items()
+        for x, y in [p["walk_a"]]
+    )
+
+
+def test_a_walk_cycle_of_trimmed_sprite_frames_keeps_every_part(tmp_path):
+    """Each frame cropped to its own content: the figure moves within every new viewBox."""
+    shifts = []
+    for i, pose in enumerate(WALK, start=1):
+        text, shift = trimmed(pose, pad=3 + 2 * (i % 3))
+        (tmp_path / f"walk_{i}.svg").write_text(text)
+        shifts.append(shift)
+    assert len({round(s[1], 3) for s in shifts}) > 1  # the crops really differ
+    job = write_job(
+        tmp_path,
+        "frames: walk_*.svg\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\nshades:\n"
+        + shade_lines(shifts[0]),
+    )
+    result = run_job(load_job(job))
+    assert_in_own_parts(result, shifts)
+
+
+def read_back(path):
+    """The layer frames of a written file with their Shading layers read as drawing (the
+    reader leaves svgshade's own layers out, so they are renamed first)."""
+    copy = path.with_name("read-back.svg")
+    copy.write_text(path.read_text().replace('id="svgshade-shading', 'id="read-back'))
+    _, frames = read_layer_frames(copy, "invisible")
+    return frames
+
+
+def drawn_shades(frame):
+    return [s for s in frame.drawing.shapes if "Shading" in s.layer]
+
+
+def inkscape_walk(tmp_path, moves):
+    """The walk cycle as one Inkscape 0.92 file: xmlns:svg, sodipodi:namedview, every frame a
+    sub-layer of one 'walk' layer, moved by a transform, all but the first hidden, one locked."""
+    layers = []
+    for i, (pose, (dx, dy)) in enumerate(zip(WALK, moves, strict=True), start=1):
+        text = kenney(pose).read_text()
+        opening = re.search(r"<svg[^>]*>", text)
+        assert opening is not None
+        body = text[opening.end() :].replace("</svg>", "")
+        body = re.sub(r'id="(gradient\d+)"', rf'id="\1-f{i}"', body)
+        body = re.sub(r"url\(#(gradient\d+)\)", rf"url(#\1-f{i})", body)
+        hidden = "" if i == 1 else ' style="display:none"'
+        locked = ' sodipodi:insensitive="true"' if i == 2 else ""
+        layers.append(
+            f'<g inkscape:groupmode="layer" id="layer{i}" inkscape:label="walk {i}"'
+            f' transform="translate({dx},{dy})"{hidden}{locked}>{body}</g>'
+        )
+    path = tmp_path / "walk.svg"
+    path.write_text(
+        '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n'
+        '<svg xmlns:svg="http://www.w3.org/2000/svg" xmlns="http://www.w3.org/2000/svg"'
+        ' xmlns:xlink="http://www.w3.org/1999/xlink"'
+        ' xmlns:sodipodi="http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd"'
+        ' xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"'
+        ' width="180" height="160" viewBox="0 0 180 160" version="1.1" inkscape:version="0.92.4">'
+        '<sodipodi:namedview id="base" inkscape:current-layer="layer1"/>'
+        '<g inkscape:groupmode="layer" id="walk" inkscape:label="walk" transform="translate(10,5)">'
+        + "".join(layers)
+        + "</g></svg>"
+    )
+    return path
+
+
+def test_an_inkscape_layer_per_frame_walk_cycle_keeps_every_part(tmp_path):
+    moves = [(0, 0), (6, 1), (12, 0), (18, 1), (24, 0), (30, 1)]  # the animator moved each frame's layer
+    inkscape_walk(tmp_path, moves)
+    first = (10 + moves[0][0], 5 + moves[0][1])
+    job = write_job(
+        tmp_path,
+        "frames: {layers: walk.svg}\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\nshades:\n"
+        + shade_lines(first),
+    )
+    result = run_job(load_job(job))
+    assert_in_own_parts(result, [(10 + dx, 5 + dy) for dx, dy in moves])
+    # Written and read back: each frame's Shading sub-layer draws where the shade was built.
+    for frame, written in zip(result.frames, read_back(result.outputs[0]), strict=True):
+        drawn = drawn_shades(written)
+        assert len(drawn) == len(KENNEY_PARTS)
+        for entry, shape in zip(frame.shades, drawn, strict=True):
+            ink = shape_fill_area(shape, written.drawing.tolerance)
+            shade = built(entry).geometry
+            # Written as Beziers through the outline's vertices: close to it, not equal. An
+            # ignored layer transform would move it 10 units or more, off its small shade.
+            assert ink.symmetric_difference(shade).area <= 0.1 * shade.area, frame.frame.number
+
+
+# --------------------------------------------------------------------------- leaving the picture
+
+
+def ball_a_x(frame: int) -> float:
+    """Ball A runs right out of the picture (400 wide) after frame 4, and comes back in
+    from the left at frame 8."""
+    return 230 + 40 * frame if frame < 8 else 60 + 40 * (frame - 8)
+
+
+def two_balls(tmp_path, off_canvas=False):
+    """Ball A leaves the picture at frame 5 (removed from the drawing, or drawn past the
+    viewBox's edge) and is back at frame 8; ball B, of the same colour, stays."""
+    (tmp_path / "frames").mkdir()
+    circle = '<circle cx="{x}" cy="{y}" r="28" fill="#3a6" stroke="#000" stroke-width="2"/>'
+    for f in range(1, 11):
+        a = circle.format(x=ball_a_x(f), y=80) if f not in (5, 6, 7) or off_canvas else ""
+        b = circle.format(x=150, y=200)
+        (tmp_path / "frames" / f"f_{f:02d}.svg").write_text(svg_text(a + b, "0 0 400 300"))
+
+
+def leaving_job(tmp_path, extra=""):
+    return write_job(
+        tmp_path,
+        "frames: frames/f_*.svg\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\nshades:\n"
+        f"  - {{name: a, seeds: [{{frame: 1, at: [{ball_a_x(1)}, 80]}}, {{frame: 8, at: [{ball_a_x(8)}, 80]}}]}}\n"
+        + extra,
+    )
+
+
+@pytest.mark.parametrize("off_canvas", [False, True], ids=["removed", "off-canvas"])
+def test_an_area_that_leaves_the_picture_is_lost_never_matched_to_another_of_its_colour(tmp_path, off_canvas):
+    two_balls(tmp_path, off_canvas=off_canvas)
+    lost: list[str] = []
+    result = run_job(load_job(leaving_job(tmp_path)), warn=lost.append)
+    assert statuses(result) == ["seeded"] + ["propagated"] * 3 + ["lost"] * 3 + ["seeded", "propagated", "propagated"]
+    assert any("'a', frame 5" in m and "lost" in m for m in lost)
+    for frame in result.frames[4:7]:
+        assert 'data-name="a"' not in frame.output.read_text()  # nothing drawn on ball B, or off the picture
+    for frame in result.frames[7:]:
+        assert built(frame.shades[0]).area.polygon.centroid.y < 150  # on ball A again
+
+
+def test_two_tracked_balls_of_one_colour_do_not_swap_when_one_leaves(tmp_path):
+    two_balls(tmp_path)
+    job = leaving_job(tmp_path, "  - {name: b, seeds: [{frame: 1, at: [150, 200]}]}\n")
+    result = run_job(load_job(job))
+    assert statuses(result, 1) == ["seeded"] + ["propagated"] * 9
+    for frame in result.frames[1:]:
+        assert built(frame.shades[1]).area.polygon.centroid.y > 150  # b stays on ball B
+
+
+# --------------------------------------------------------------------------- confidence and review
+
+
+def crowded(tmp_path):
+    """A ball in frame 1; in frame 2 two squashed copies of it stand a little way off on
+    either side: the paper's test rejects both (their widths differ), and no candidate
+    is clearly the one."""
+    (tmp_path / "frames").mkdir()
+    ball = '<ellipse cx="{x}" cy="{y}" rx="{rx}" ry="{ry}" fill="#39c" stroke="#000" stroke-width="2"/>'
+    (tmp_path / "frames" / "f_1.svg").write_text(svg_text(ball.format(x=200, y=150, rx=25, ry=25), "0 0 400 300"))
+    (tmp_path / "frames" / "f_2.svg").write_text(
+        svg_text(ball.format(x=168, y=150, rx=30, ry=21) + ball.format(x=233, y=151, rx=30, ry=21), "0 0 400 300")
+    )
+    return write_job(
+        tmp_path,
+        "frames: frames/f_*.svg\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
+        "shades:\n  - {name: ball, seeds: [{frame: 1, at: [200, 150]}]}\n",
+    )
+
+
+def test_an_unclear_match_is_uncertain_written_flagged_and_strict_fails(tmp_path, run):
+    job = crowded(tmp_path)
+    warned: list[str] = []
+    result = run_job(load_job(job), warn=warned.append)
+    row = result.frames[1].shades[0].row
+    assert row.status is Status.UNCERTAIN
+    assert row.method is Method.MATCHED
+    assert row.confidence is not None
+    assert row.confidence < 0.5
+    assert 'data-name="ball"' in result.frames[1].output.read_text()  # written all the same
+    assert any("uncertain" in m and "frame 2" in m for m in warned)
+    assert result.uncertain
+    assert not result.lost
+    code, _, err = run("run", job, "--strict")
+    assert code == 3
+    assert "uncertain" in err
+    code, _, _ = run("run", job)
+    assert code == 0
+
+
+def test_review_below_is_a_job_key(tmp_path):
+    job = crowded(tmp_path)
+    job.write_text(job.read_text() + "review_below: 0\n")
+    assert load_job(job).review_below == 0
+    result = run_job(load_job(job))
+    assert result.frames[1].shades[0].status is Status.PROPAGATED
+    job.write_text(job.read_text().replace("review_below: 0", "review_below: 2"))
+    with pytest.raises(Exception, match="review_below"):
+        load_job(job)
+
+
+def test_the_contact_sheet_marks_uncertain_frames_check_in_amber(tmp_path, run):
+    job = crowded(tmp_path)
+    code, _, err = run("run", job, "--preview")
+    assert code == 0, err
+    sheet = np.asarray(Image.open(tmp_path / "out" / "contact-sheet.png").convert("RGB")).astype(int)
+    half = sheet.shape[1] // 2
+    amber = np.abs(sheet - CHECK_COLOUR).sum(axis=-1) == 0
+    assert amber[:, half:].sum() > 20
+    assert amber[:, :half].sum() == 0
+    frames = [Image.new("RGB", (60, 40), "white") for _ in range(3)]
+    marked = np.asarray(contact_sheet(frames, ["1", "2", "3"], [Review.OK, Review.CHECK, Review.LOST], 3)).astype(int)
+    third = marked.shape[1] // 3
+    amber = np.abs(marked - CHECK_COLOUR).sum(axis=-1) == 0
+    assert [bool(amber[:, k * third : (k + 1) * third].sum() > 20) for k in range(3)] == [False, True, False]
+
+
+# --------------------------------------------------------------------------- light independence
+
+
+def test_tracking_does_not_depend_on_the_light(tmp_path):
+    """Under two very different lights the carried shades sit in the same areas in every
+    frame: once tracked, a relight needs no new tracking."""
+    write_ball(tmp_path)
+    first = run_job(load_job(tmp_path / "job.yaml"))
+    text = (tmp_path / "job.yaml").read_text().replace("azimuth: 135", "azimuth: 300")
+    (tmp_path / "job.yaml").write_text(text.replace("output: out", "output: out2"))
+    second = run_job(load_job(tmp_path / "job.yaml"))
+    for a, b in zip(first.frames, second.frames, strict=True):
+        assert built(a.shades[0]).area.polygon.equals(built(b.shades[0]).area.polygon)
+        assert built(a.shades[0]).geometry.symmetric_difference(built(b.shades[0]).geometry).area > 0
+
+
+# --------------------------------------------------------------------------- the parts alone
+
+
+def test_overall_shift_recovers_a_known_motion_within_a_cell():
+    pieces = [PaintedPiece("red", shapely.Point(50, 50).buffer(20)), PaintedPiece("blue", shapely.box(0, 0, 100, 10))]
+    for dx, dy in [(13.3, -8.8), (-30.0, 4.5), (0.0, 0.0)]:
+        moved = [PaintedPiece(p.paint, affinity.translate(p.polygon, dx, dy)) for p in pieces]
+        got = overall_shift(pieces, moved)
+        assert got is not None
+        assert math.hypot(got[0] - dx, got[1] - dy) < 140 / 128
+    ball = [PaintedPiece("red", shapely.Point(200, 150).buffer(25))]
+    twins = [PaintedPiece("red", shapely.Point(x, 150).buffer(25)) for x in (110, 290)]
+    assert overall_shift(ball, twins) is None  # two shifts fit as well: no overall motion
+
+
+def sources_at(frame, *points):
+    areas = [frame.at(p) for p in points]
+    assert None not in areas
+    return [Source(a) for a in areas if a is not None]
+
+
+def test_two_arms_of_one_colour_neither_swap_nor_merge(tmp_path):
+    """Two arms of one paint swing towards each other: each keeps its own, and the joint
+    matching never gives both the same one, even when one arm has left."""
+    arm = '<rect x="{x}" y="100" width="20" height="70" fill="#fc9" stroke="#000" stroke-width="2"/>'
+    frames = []
+    for i, (left, right) in enumerate([(60, 220), (95, 185), (120, 160)]):
+        path = tmp_path / f"arms_{i}.svg"
+        path.write_text(svg_text(arm.format(x=left) + arm.format(x=right), "0 0 300 300"))
+        frames.append(FrameAreas.of(read_svg(path)))
+    sources = sources_at(frames[0], (70, 130), (230, 130))
+    for after in frames[1:]:
+        found = match(sources, after, frame_shift(frames[0], after))
+        areas = [m.area for m in found]
+        assert None not in areas
+        assert [a.centroid[0] < 150 for a in areas if a is not None] == [True, False]
+        sources = [Source(a) for a in areas if a is not None]
+    one_arm = tmp_path / "one.svg"
+    one_arm.write_text(svg_text(arm.format(x=100), "0 0 300 300"))
+    alone = FrameAreas.of(read_svg(one_arm))
+    found = match(sources_at(frames[0], (70, 130), (230, 130)), alone, (0.0, 0.0))
+    assert found[0].area is not None
+    assert found[1].area is None
+
+
+def test_a_layer_frame_moved_by_a_transform_is_shaded_where_it_is_drawn(tmp_path):
+    """The Shading layer inside a transformed frame layer undoes the transform: written and
+    read back, the shade lies on the ball it was built for (Inkscape 1.x mm document)."""
+    layers = "".join(
+        f'<g inkscape:groupmode="layer" id="f{i}" inkscape:label="f{i}" transform="translate({5 * i},2) scale(0.9)"'
+        + ("" if i == 1 else ' style="display:none"')
+        + f'><circle cx="{40 + 3 * i}" cy="50" r="25" fill="#fc0" stroke="#000" stroke-width="1"/></g>'
+        for i in range(1, 4)
+    )
+    (tmp_path / "anim.svg").write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"'
+        ' xmlns:sodipodi="http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd" inkscape:version="1.3 (0e150ed6c4)"'
+        ' width="100mm" height="100mm" viewBox="0 0 100 100">'
+        '<sodipodi:namedview id="namedview1" inkscape:document-units="mm"/>'
+        f'<g inkscape:groupmode="layer" id="anim" inkscape:label="anim" transform="translate(3,4)">{layers}</g></svg>'
+    )
+    job = write_job(
+        tmp_path,
+        "frames: {layers: anim.svg}\noutput: out\nlight: {sun: {azimuth: 45, elevation: 40}}\n"
+        "shades:\n  - {name: ball, seeds: [{frame: 1, at: [47.5, 51]}]}\n",
+    )
+    result = run_job(load_job(job))
+    assert statuses(result) == ["seeded", "propagated", "propagated"]
+    tree = etree.parse(str(result.outputs[0]))
+    assert tree.getroot().get("width") == "100mm"
+    for frame, written in zip(result.frames, read_back(result.outputs[0]), strict=True):
+        (drawn,) = drawn_shades(written)
+        ink = shape_fill_area(drawn, written.drawing.tolerance)
+        shade = built(frame.shades[0]).geometry
+        assert ink.symmetric_difference(shade).area <= 0.05 * shade.area
+        assert ink.difference(built(frame.shades[0]).area.polygon.buffer(0.2)).area < 0.01 * ink.area
