@@ -24,7 +24,7 @@ from shapely import affinity
 from helpers import built, corpus, eq1_fraction, svg_text
 from svgshade.animate import run_job
 from svgshade.areas import InkMap
-from svgshade.correspond import FrameAreas, Source, frame_shift, match
+from svgshade.correspond import FrameAreas, Source, frame_shift, match, scores
 from svgshade.frames import read_layer_frames
 from svgshade.ink import shape_fill_area
 from svgshade.job import load_job
@@ -319,7 +319,7 @@ def two_balls(tmp_path, off_canvas=False):
     circle = '<circle cx="{x}" cy="{y}" r="28" fill="#3a6" stroke="#000" stroke-width="2"/>'
     for f in range(1, 11):
         a = circle.format(x=ball_a_x(f), y=80) if f not in (5, 6, 7) or off_canvas else ""
-        b = circle.format(x=150, y=200)
+        b = circle.format(x=300, y=200)  # 5.4 radii from where A was last seen
         (tmp_path / "frames" / f"f_{f:02d}.svg").write_text(svg_text(a + b, "0 0 400 300"))
 
 
@@ -347,7 +347,7 @@ def test_an_area_that_leaves_the_picture_is_lost_never_matched_to_another_of_its
 
 def test_two_tracked_balls_of_one_colour_do_not_swap_when_one_leaves(tmp_path):
     two_balls(tmp_path)
-    job = leaving_job(tmp_path, "  - {name: b, seeds: [{frame: 1, at: [150, 200]}]}\n")
+    job = leaving_job(tmp_path, "  - {name: b, seeds: [{frame: 1, at: [300, 200]}]}\n")
     result = run_job(load_job(job))
     assert statuses(result, 1) == ["seeded"] + ["propagated"] * 9
     for frame in result.frames[1:]:
@@ -474,12 +474,16 @@ def test_two_arms_of_one_colour_neither_swap_nor_merge(tmp_path):
         assert None not in areas
         assert [a.centroid[0] < 150 for a in areas if a is not None] == [True, False]
         sources = [Source(a) for a in areas if a is not None]
+    # The arms meet and one is hidden: both would pick the one left, which goes to one only.
+    near = tmp_path / "near.svg"
+    near.write_text(svg_text(arm.format(x=110) + arm.format(x=170), "0 0 300 300"))
     one_arm = tmp_path / "one.svg"
-    one_arm.write_text(svg_text(arm.format(x=100), "0 0 300 300"))
-    alone = FrameAreas.of(read_svg(one_arm))
-    found = match(sources_at(frames[0], (70, 130), (230, 130)), alone, (0.0, 0.0))
-    assert found[0].area is not None
-    assert found[1].area is None
+    one_arm.write_text(svg_text(arm.format(x=141), "0 0 300 300"))
+    before, alone = FrameAreas.of(read_svg(near)), FrameAreas.of(read_svg(one_arm))
+    sources = sources_at(before, (120, 130), (180, 130))
+    assert all(s > 0.2 for s in (scores(sources[0], alone, None).max(), scores(sources[1], alone, None).max()))
+    found = match(sources, alone, None)
+    assert sum(m.area is not None for m in found) == 1
 
 
 def test_a_layer_frame_moved_by_a_transform_is_shaded_where_it_is_drawn(tmp_path):
