@@ -7,10 +7,11 @@ README table that must equal what ``make bench`` wrote cannot drift from the mea
 from __future__ import annotations
 
 import json
+import math
 
 import pytest
 
-from benchmarks import bench_job, bench_shade, bench_startup, bench_visible, bench_whole
+from benchmarks import bench_job, bench_shade, bench_startup, bench_track, bench_visible, bench_whole
 from benchmarks.common import README, RESULTS, marked_section
 from benchmarks.run import BENCHMARKS, tables
 
@@ -41,6 +42,14 @@ def test_the_whole_area_benchmark_relights_every_non_convex_area():
     result = bench_whole.measure("smoke")
     assert [r["name"] for r in result["rows"]] == list(bench_whole.SHAPES)
     assert all(r["lines"] >= 1 and r["relight_s"] > 0 for r in result["rows"])
+
+
+def test_the_tracking_benchmark_matches_every_source_to_its_moved_area():
+    result = bench_track.measure("smoke")
+    assert result["areas"] == bench_track.SIZES["smoke"][0]
+    assert result["right"] == result["shades"] == bench_track.SIZES["smoke"][1]
+    assert result["shift"] is not None
+    assert math.hypot(result["shift"][0] - bench_track.TRIM[0], result["shift"][1] - bench_track.TRIM[1]) < 10
 
 
 def test_the_startup_benchmark_times_each_command():
