@@ -517,3 +517,42 @@ def test_a_layer_frame_moved_by_a_transform_is_shaded_where_it_is_drawn(tmp_path
         shade = built(frame.shades[0]).geometry
         assert ink.symmetric_difference(shade).area <= 0.05 * shade.area
         assert ink.difference(built(frame.shades[0]).area.polygon.buffer(0.2)).area < 0.01 * ink.area
+
+
+def chin_and_neck(cx: float, cy: float, rx: float, ry: float) -> str:
+    """A head (ellipse) over a neck: a strip whose top is the head's outline."""
+    top = cy + ry * math.sqrt(1 - (20 / rx) ** 2)
+    return (
+        f'<ellipse cx="{cx}" cy="{cy}" rx="{rx}" ry="{ry}" fill="#fde" stroke="#000" stroke-width="2"/>'
+        f'<path d="M{cx - 20},{top:.3f} L{cx - 20},290 L{cx + 20},290 L{cx + 20},{top:.3f}" fill="none" '
+        'stroke="#000" stroke-width="2"/>'
+    )
+
+
+def test_a_shadow_is_carried_by_area_correspondence_with_its_drag_unchanged(tmp_path):
+    """The head squashes (the paper's test rejects its casting shade) and moves: the shadow
+    under it is matched, its drag the same length and direction, cast onto the neck."""
+    (tmp_path / "frames").mkdir()
+    heads = [(100, 80, 40, 40), (104, 86, 47, 34), (112, 86, 47, 34), (118, 80, 40, 40)]
+    for f, head in enumerate(heads, start=1):
+        (tmp_path / "frames" / f"f_{f}.svg").write_text(svg_text(chin_and_neck(*head), "0 0 300 300"))
+    job = write_job(
+        tmp_path,
+        "frames: frames/f_*.svg\noutput: out\nlight: {sun: {azimuth: 90, elevation: 45}}\n"
+        "shadows:\n  - {name: chin, drags: [{frame: 1, from: [100, 110], to: [100, 135]}]}\n",
+    )
+    result = run_job(load_job(job))
+    rows = [f.shadows[0].row for f in result.frames]
+    assert [str(r.status) for r in rows] == ["seeded", "propagated", "propagated", "propagated"]
+    assert Method.MATCHED in {r.method for r in rows}
+    for frame, (cx, cy, rx, ry) in zip(result.frames, heads, strict=True):
+        shadow = built(frame.shadows[0])
+        start, end = np.array(shadow.start), np.array(shadow.end)
+        assert np.allclose(end - start, [0, 25])
+        assert ((start[0] - cx) / rx) ** 2 + ((start[1] - cy) / ry) ** 2 < 1  # starts on the head
+        neck = shapely.box(cx - 20, cy, cx + 20, 290).difference(
+            affinity.scale(shapely.Point(cx, cy).buffer(1.0, 64), rx, ry)
+        )
+        assert neck.contains(shapely.Point(*end))
+        assert not shadow.geometry.is_empty
+        assert shadow.geometry.difference(neck.buffer(1.5)).area < 1e-6
