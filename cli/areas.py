@@ -40,8 +40,9 @@ def areas(
     """
     import svgshade
     from svgshade.catalog import list_areas, map_document
+    from svgshade.files import atomic_write
     from svgshade.preview import area_map_image, to_png_bytes
-    from svgshade.writer import atomic_write, packed_for, serialize
+    from svgshade.writer import packed_for, serialize
 
     if output is not None and output.suffix.lower() not in (".png", ".svg", ".svgz"):
         raise InputError("a map is a .png or .svg file", output)

@@ -29,8 +29,8 @@ def render(
     ] = DEFAULT_MAX_BYTES,
 ) -> None:
     """Render shaded SVGs with resvg. Frames whose report.json says a shade was lost or is uncertain are marked."""
+    from svgshade.files import atomic_write
     from svgshade.preview import animated, contact_sheet, render_files, review_flags, to_png_bytes
-    from svgshade.writer import atomic_write
 
     if not (png or gif or sheet):
         raise typer.BadParameter(

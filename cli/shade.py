@@ -90,6 +90,7 @@ def shade(
     """
     import svgshade
     from svgshade.drawing import MarkKind
+    from svgshade.files import same_file
 
     the_light = options.light(light, sun)
     # The clicks and drags, from the options...
@@ -100,7 +101,7 @@ def shade(
     drags = [Drag(f"shadow-{i}", *options.drag(s)) for i, s in enumerate(shadow or [], start=1)]
     paint = options.paint(color, opacity, "--color")
     shadow_paint = options.paint(shadow_color, shadow_opacity, "--shadow-color")
-    if output.resolve() == input.resolve():
+    if same_file(output, input):
         raise InputError("the output would overwrite the input; choose another output file", output)
     drawing = svgshade.read_svg(input, max_bytes=max_bytes)
     if not (clicks or drags):

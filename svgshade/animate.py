@@ -22,6 +22,7 @@ from .correspond import FrameArea, FrameAreas, Match, Source, frame_shift, match
 from .drawing import Drawing, MarkKind
 from .engine import Shade, build_shade, empty_reason
 from .errors import InputError, SeedError
+from .files import OutputBatch, os_problem, same_file
 from .fills import paint_at
 from .frames import Frame, frame_layers, isolate_frame, read_frame_files, read_layer_frames
 from .job import Job, ShadeJob, ShadowJob
@@ -35,7 +36,6 @@ from .safexml import parse_svg_bytes, read_limited
 from .shadow import Shadow, build_shadow
 from .writer import (
     add_shading_layer,
-    atomic_write,
     decimals_for,
     output_tree,
     packed_for,
@@ -186,7 +186,7 @@ def _outputs(job: Job, frames: list[Frame]) -> dict[int, Path]:
     out = job.output
     if job.layers_file is not None:
         target = out / job.layers_file.name
-        if target.resolve() == job.layers_file.resolve():
+        if same_file(target, job.layers_file):
             raise InputError("the output would overwrite the input frames; choose another output folder", job.source)
         return {f.number: target for f in frames}
     targets = {f.number: out / f.source.name for f in frames}
@@ -194,7 +194,7 @@ def _outputs(job: Job, frames: list[Frame]) -> dict[int, Path]:
     if len(set(names)) != len(names):
         raise InputError("two frames have the same file name; the outputs would collide", job.source)
     for frame in frames:
-        if targets[frame.number].resolve() == frame.source.resolve():
+        if same_file(targets[frame.number], frame.source):
             raise InputError(
                 f"the output would overwrite the frame {frame.source}; choose another output folder", job.source
             )
@@ -608,32 +608,44 @@ def _items(result: FrameResult) -> list[Shade | Shadow]:
 
 
 def _write(job: Job, document: etree._ElementTree | None, results: list[FrameResult], paints: dict[str, Paint]) -> Path:
-    job.output.mkdir(parents=True, exist_ok=True)
+    """Every output and ``report.json``, all or nothing (:class:`svgshade.files.OutputBatch`)."""
+    try:
+        job.output.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"cannot make the output folder: {os_problem(exc)}", job.output) from None
     # _outputs() already refused outputs over inputs; each write re-checks its own frame.
     sources = [results[0].frame.source]
-    if document is not None:
-        tree = output_tree(document, job.invisible_layer)
-        layers = frame_layers(tree.getroot(), job.invisible_layer)
-        for result in results:
-            parent = layers[result.frame.number - 1]
-            drawing = result.frame.drawing
-            layer_id = f"{SHADING_LAYER_ID}-{result.frame.number}"
-            add_shading_layer(parent, _items(result), paints, decimals_for(drawing), layer_id, simplify_for(drawing))
-        atomic_write(results[0].output, packed_for(results[0].output, serialize(tree)), sources)
-    else:
-        for result in results:
-            drawing = result.frame.drawing
-            tree = output_tree(drawing.document, job.invisible_layer)
-            add_shading_layer(
-                tree.getroot(), _items(result), paints, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing)
-            )
-            atomic_write(result.output, packed_for(result.output, serialize(tree)), [result.frame.source])
+    with OutputBatch() as batch:
+        if document is not None:
+            tree = output_tree(document, job.invisible_layer)
+            layers = frame_layers(tree.getroot(), job.invisible_layer)
+            for result in results:
+                parent = layers[result.frame.number - 1]
+                drawing = result.frame.drawing
+                layer_id = f"{SHADING_LAYER_ID}-{result.frame.number}"
+                add_shading_layer(
+                    parent, _items(result), paints, decimals_for(drawing), layer_id, simplify_for(drawing)
+                )
+            batch.add(results[0].output, packed_for(results[0].output, serialize(tree)), sources)
+        else:
+            for result in results:
+                drawing = result.frame.drawing
+                tree = output_tree(drawing.document, job.invisible_layer)
+                add_shading_layer(
+                    tree.getroot(), _items(result), paints, decimals_for(drawing), SHADING_LAYER_ID,
+                    simplify_for(drawing),
+                )  # fmt: skip
+                batch.add(result.output, packed_for(result.output, serialize(tree)), [result.frame.source])
+        return batch.add(job.output / REPORT_NAME, _report(job, results).to_json(), sources)
+
+
+def _report(job: Job, results: list[FrameResult]) -> Report:
     base = job.source.parent
 
     def rel(p: Path) -> str:
         return Path(os.path.relpath(p, base)).as_posix()
 
-    report = Report(
+    return Report(
         job=rel(job.source),
         frames=tuple(
             FrameReport(
@@ -646,9 +658,6 @@ def _write(job: Job, document: etree._ElementTree | None, results: list[FrameRes
             for r in results
         ),
     )
-    path = job.output / REPORT_NAME
-    atomic_write(path, report.to_json(), sources)
-    return path
 
 
 def preview_documents(job: Job, result: RunResult) -> tuple[list[etree._ElementTree], list[str], list[Review]]:

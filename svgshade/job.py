@@ -28,6 +28,7 @@ from pydantic import (
 )
 
 from .errors import InputError
+from .files import read_regular
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, PointLight, Sun
 from .limits import MAX_JOB_BYTES
@@ -306,14 +307,7 @@ def _path_text(loc: Location) -> str:
 def load_job(path: str | Path) -> Job:
     """Read and validate a job file; raise :class:`InputError` listing every mistake."""
     path = Path(path)
-    try:
-        data = path.read_bytes()
-    except FileNotFoundError:
-        raise InputError("no such job file", path) from None
-    except OSError as exc:
-        raise InputError(f"cannot read the job file: {exc.strerror or exc}", path) from None
-    if len(data) > MAX_JOB_BYTES:
-        raise InputError(f"job file is over {MAX_JOB_BYTES} bytes", path)
+    data = read_regular(path, MAX_JOB_BYTES, "job file")
     try:
         text = data.decode("utf-8")
         # Aliases (*name) can make a small file expand a billion times when walked.

@@ -21,6 +21,7 @@ from .catalog import MAP_COLOUR, AreaEntry, map_document, map_text_size
 from .drawing import Drawing
 from .engine import Shade, build_shade
 from .errors import InputError
+from .files import atomic_write, resolved
 from .layers import SHADING_LAYER_ID, detach
 from .light import Light, PointLight, Sun
 from .limits import DEFAULT_MAX_BYTES
@@ -30,7 +31,7 @@ from .reader import drawing_from_tree
 from .render import render
 from .report import REPORT_NAME, Review, read_report
 from .safexml import parse_svg_bytes, read_limited
-from .writer import add_shading_layer, atomic_write, output_tree
+from .writer import add_shading_layer, output_tree
 
 SPHERE_FILL = "#f2efe8"
 SPHERE_INK = "#1e1b2e"
@@ -225,7 +226,7 @@ def review_flags(paths: Sequence[Path]) -> list[Review]:
     reports: dict[Path, dict[str, Review]] = {}
     flags = []
     for path in paths:
-        folder = path.resolve().parent
+        folder = resolved(path).parent
         if folder not in reports:
             report = folder / REPORT_NAME
             frames = read_report(report).frames if report.is_file() else ()

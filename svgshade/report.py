@@ -30,8 +30,11 @@ from pathlib import Path
 from typing import Any
 
 from .errors import InputError
+from .files import read_regular
 
 REPORT_NAME = "report.json"
+#: A report is a few hundred bytes a frame; one larger than this is not one svgshade wrote.
+MAX_REPORT_BYTES = 64 * 1024 * 1024
 
 Point = tuple[float, float]
 
@@ -184,8 +187,4 @@ class Report:
 
 def read_report(path: Path) -> Report:
     """The report at ``path``."""
-    try:
-        text = path.read_bytes()
-    except OSError as exc:
-        raise InputError(f"cannot read: {exc.strerror or exc}", path) from None
-    return Report.from_json(text, path)
+    return Report.from_json(read_regular(path, MAX_REPORT_BYTES, "report"), path)

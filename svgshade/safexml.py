@@ -23,6 +23,7 @@ from pathlib import Path
 from lxml import etree
 
 from .errors import InputError
+from .files import read_regular
 from .limits import DEFAULT_MAX_BYTES
 from .namespaces import SVG_NS
 
@@ -40,26 +41,10 @@ def _parser() -> etree.XMLParser:
 
 
 def read_limited(path: str | Path, max_bytes: int = DEFAULT_MAX_BYTES) -> bytes:
-    """Read a whole file, refusing missing, unreadable, empty and oversized ones."""
+    """Read a whole SVG file (:func:`svgshade.files.read_regular`), unpacking gzip, refusing
+    empty and oversized ones."""
     path = Path(path)
-    try:
-        size = path.stat().st_size
-        if path.is_dir():
-            raise InputError("is a folder, not a file", path)
-        if size > max_bytes:
-            raise InputError(
-                f"file is {size} bytes, over the limit of {max_bytes} bytes (raise it with --max-bytes)",
-                path,
-            )
-        data = path.read_bytes()
-    except FileNotFoundError:
-        raise InputError("no such file", path) from None
-    except PermissionError:
-        raise InputError("permission denied", path) from None
-    except IsADirectoryError:
-        raise InputError("is a folder, not a file", path) from None
-    except OSError as exc:
-        raise InputError(f"cannot read: {exc.strerror or exc}", path) from None
+    data = read_regular(path, max_bytes)
     if data.startswith(GZIP_MAGIC):
         data = _gunzip(data, max_bytes, path)
     if not data.strip():

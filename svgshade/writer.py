@@ -10,13 +10,10 @@ invisible lines are hidden. Files are written atomically and never over an input
 
 from __future__ import annotations
 
-import contextlib
 import copy
 import gzip
 import math
-import os
-import tempfile
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -26,7 +23,7 @@ from shapely.geometry.base import BaseGeometry
 
 from .drawing import Drawing
 from .engine import Shade
-from .errors import InputError
+from .files import atomic_write
 from .layers import (
     DEFAULT_INVISIBLE_LAYER,
     GROUPMODE,
@@ -229,38 +226,6 @@ def packed_for(path: str | Path, data: bytes) -> bytes:
     if Path(path).suffix.lower() == ".svgz":
         return gzip.compress(data, mtime=0)
     return data
-
-
-def atomic_write(path: str | Path, data: bytes, inputs: Iterable[str | Path] = ()) -> Path:
-    """Write ``data`` to ``path`` through a temporary file and a rename.
-
-    Refuses to write over any of ``inputs``; on failure nothing is left behind
-    and an existing ``path`` is unchanged.
-    """
-    path = Path(path)
-    for given in inputs:
-        source = Path(given)
-        same_file = path.exists() and source.exists() and os.path.samefile(path, source)
-        if path.resolve() == source.resolve() or same_file:
-            raise InputError("the output would overwrite an input; choose another output file", path)
-    parent = path.parent if str(path.parent) else Path(".")
-    if not parent.is_dir():
-        raise InputError("the output folder does not exist", parent)
-    if path.is_dir():
-        raise InputError("the output is a folder, not a file", path)
-    fd, tmp = tempfile.mkstemp(dir=parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        # Atomic against interruption (Ctrl-C, a crash): the rename is all or nothing.
-        # No fsync: durability across power loss would cost ~15 ms a file here.
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
-    return path
 
 
 def write_svg(

@@ -33,6 +33,7 @@ from svgshade.motion import PaintedPiece, overall_shift
 from svgshade.preview import CHECK_COLOUR, contact_sheet
 from svgshade.reader import read_svg
 from svgshade.report import Method, Review, Status, read_report
+from svgshade.shadow import Shadow
 
 INKSCAPE_NS = "http://www.inkscape.org/namespaces/inkscape"
 
@@ -547,6 +548,7 @@ def test_a_shadow_is_carried_by_area_correspondence_with_its_drag_unchanged(tmp_
     assert Method.MATCHED in {r.method for r in rows}
     for frame, (cx, cy, rx, ry) in zip(result.frames, heads, strict=True):
         shadow = built(frame.shadows[0])
+        assert isinstance(shadow, Shadow)
         start, end = np.array(shadow.start), np.array(shadow.end)
         assert np.allclose(end - start, [0, 25])
         assert ((start[0] - cx) / rx) ** 2 + ((start[1] - cy) / ry) ** 2 < 1  # starts on the head

@@ -1,0 +1,191 @@
+"""Files in and out, safely: read only regular files, within a size limit; write atomically.
+
+Reading: a path is opened without blocking and checked to be a regular file *before*
+anything is read (a FIFO would block forever, a device could be read until memory runs
+out), and the size limit is enforced while reading, not from ``stat()`` (a file can
+grow, and ``/proc`` files report size 0).
+
+Writing: every output goes to a temporary file beside it and is renamed into place, so
+it is complete or absent whatever happens. An output may be a new file or an existing
+regular file (or a symlink, which is replaced, never followed); a device, a FIFO, a
+socket or a folder is refused. A new file gets the mode the umask gives; a replaced
+file keeps its own. :class:`OutputBatch` writes several outputs all or nothing: every
+temporary file is written first, and only then are they renamed.
+
+Every operating-system error is one :class:`InputError` line naming the file: disk full,
+a read-only folder, a name too long, a symlink loop.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import stat
+import tempfile
+from collections.abc import Iterable
+from pathlib import Path
+from types import TracebackType
+
+from .errors import InputError
+
+#: Temporary files are named ``.svgshade-XXXXXXXX.tmp`` beside their output: short, so a
+#: long output name fails as itself, not because the temporary name overflowed first.
+TEMP_PREFIX, TEMP_SUFFIX = ".svgshade-", ".tmp"
+
+
+def os_problem(exc: OSError) -> str:
+    """An operating-system error in words: its ``strerror`` (``No space left on device``)."""
+    return exc.strerror or type(exc).__name__
+
+
+def read_regular(path: str | Path, max_bytes: int, what: str = "file") -> bytes:
+    """The bytes of the regular file at ``path``, at most ``max_bytes`` of them.
+
+    Refuses missing, unreadable and special files (a folder, a FIFO, a device, a
+    socket) and files longer than the limit, each with one line naming the file.
+    """
+    path = Path(path)
+    flags = os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0)
+    try:
+        fd = os.open(path, flags)
+    except FileNotFoundError:
+        raise InputError(f"no such {what}", path) from None
+    except PermissionError:
+        raise InputError("permission denied", path) from None
+    except OSError as exc:
+        raise InputError(f"cannot read the {what}: {os_problem(exc)}", path) from None
+    with os.fdopen(fd, "rb") as handle:
+        mode = os.fstat(handle.fileno()).st_mode
+        if stat.S_ISDIR(mode):
+            raise InputError("is a folder, not a file", path)
+        if not stat.S_ISREG(mode):
+            raise InputError(f"is not a regular file ({_kind(mode)}); only files are read", path)
+        try:
+            data = handle.read(max_bytes + 1)
+        except OSError as exc:
+            raise InputError(f"cannot read the {what}: {os_problem(exc)}", path) from None
+    if len(data) > max_bytes:
+        raise InputError(f"{what} is over the limit of {max_bytes} bytes (raise it with --max-bytes)", path)
+    return data
+
+
+def _kind(mode: int) -> str:
+    if stat.S_ISFIFO(mode):
+        return "a FIFO"
+    if stat.S_ISSOCK(mode):
+        return "a socket"
+    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
+        return "a device"
+    return "not a plain file"
+
+
+def resolved(path: str | Path) -> Path:
+    """``path`` made absolute with its symlinks followed; a symlink loop is one line."""
+    try:
+        return Path(path).resolve()
+    except (OSError, RuntimeError) as exc:  # Python 3.11 raises RuntimeError on a loop
+        problem = os_problem(exc) if isinstance(exc, OSError) else "Too many levels of symbolic links"
+        raise InputError(f"cannot follow the path: {problem}", path) from None
+
+
+def same_file(a: str | Path, b: str | Path) -> bool:
+    """Whether two paths name one file (the same path once resolved, or the same inode)."""
+    if resolved(a) == resolved(b):
+        return True
+    try:
+        return os.path.samefile(a, b)
+    except OSError:  # either does not exist (yet)
+        return False
+
+
+def check_output(path: str | Path, inputs: Iterable[str | Path] = ()) -> Path:
+    """Refuse an output that would overwrite an input, lies in no folder, or is not a
+    regular file (a folder, a device, a FIFO, a socket); return it as a :class:`Path`."""
+    path = Path(path)
+    for given in inputs:
+        if same_file(path, given):
+            raise InputError("the output would overwrite an input; choose another output file", path)
+    parent = path.parent if str(path.parent) else Path(".")
+    try:
+        if not parent.is_dir():
+            raise InputError("the output folder does not exist", parent)
+        mode = os.lstat(path).st_mode
+    except FileNotFoundError:
+        return path  # a new file
+    except OSError as exc:
+        raise InputError(f"cannot write: {os_problem(exc)}", path) from None
+    if stat.S_ISDIR(mode):
+        raise InputError("the output is a folder, not a file", path)
+    if not (stat.S_ISREG(mode) or stat.S_ISLNK(mode)):
+        raise InputError(f"the output is {_kind(mode)}, not a file; only files are written", path)
+    return path
+
+
+def _mode_for(path: Path) -> int:
+    """The mode an output gets: a replaced regular file's own, else what the umask allows."""
+    try:
+        st = os.lstat(path)
+        if stat.S_ISREG(st.st_mode):
+            return stat.S_IMODE(st.st_mode)
+    except OSError:
+        pass
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
+class OutputBatch:
+    """Several outputs written all or nothing.
+
+    ``add()`` checks an output and writes its temporary file at once; leaving the
+    ``with`` block renames every temporary file into place, or, on any error
+    (an interruption included), removes them all and leaves every output as it was.
+    """
+
+    def __init__(self) -> None:
+        self._pending: list[tuple[str, Path]] = []
+
+    def __enter__(self) -> OutputBatch:
+        return self
+
+    def add(self, path: str | Path, data: bytes, inputs: Iterable[str | Path] = ()) -> Path:
+        path = check_output(path, inputs)
+        parent = path.parent if str(path.parent) else Path(".")
+        try:
+            fd, tmp = tempfile.mkstemp(dir=parent, prefix=TEMP_PREFIX, suffix=TEMP_SUFFIX)
+        except OSError as exc:
+            raise InputError(f"cannot write: {os_problem(exc)}", path) from None
+        self._pending.append((tmp, path))
+        try:
+            # Atomic against interruption (Ctrl-C, a crash): the rename is all or nothing.
+            # No fsync: durability across power loss would cost ~15 ms a file here.
+            with os.fdopen(fd, "wb") as handle:
+                handle.write(data)
+            os.chmod(tmp, _mode_for(path))
+        except OSError as exc:
+            raise InputError(f"cannot write: {os_problem(exc)}", path) from None
+        return path
+
+    def __exit__(
+        self, kind: type[BaseException] | None, value: BaseException | None, traceback: TracebackType | None
+    ) -> None:
+        try:
+            if kind is None:
+                for tmp, path in self._pending:
+                    try:
+                        os.replace(tmp, path)
+                    except OSError as exc:
+                        raise InputError(f"cannot write: {os_problem(exc)}", path) from None
+        finally:
+            for tmp, _ in self._pending:
+                with contextlib.suppress(FileNotFoundError):
+                    os.unlink(tmp)
+            self._pending.clear()
+
+
+def atomic_write(path: str | Path, data: bytes, inputs: Iterable[str | Path] = ()) -> Path:
+    """Write ``data`` to ``path`` through a temporary file and a rename (see the module
+    docstring). Refuses to write over any of ``inputs``; on failure nothing is left behind
+    and an existing ``path`` is unchanged."""
+    with OutputBatch() as batch:
+        return batch.add(path, data, inputs)

@@ -1,0 +1,177 @@
+"""Hostile input, second round (issue 13), one class of case at a time.
+
+Every case must end in one plain line on stderr naming the file, exit 1 (never 70, the
+code for a bug), no traceback, and nothing written or clobbered.
+"""
+
+from __future__ import annotations
+
+import errno
+import os
+import stat
+import threading
+
+import pytest
+
+from helpers import svg_text
+
+DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="4"/>'
+SHADE = ["--sun", "135,40", "--seed", "100,100"]
+
+
+def one_line(err: str) -> str:
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert "Traceback" not in err
+    return lines[0]
+
+
+@pytest.fixture
+def good(tmp_path):
+    path = tmp_path / "good.svg"
+    path.write_text(svg_text(DISC))
+    return path
+
+
+# --------------------------------------------------------------------------- files that aren't files
+
+
+def test_a_fifo_is_refused_at_once_not_read_forever(tmp_path, run):
+    fifo = tmp_path / "pipe.svg"
+    os.mkfifo(fifo)
+    writer_gone = threading.Timer(20, lambda: os.open(fifo, os.O_WRONLY | os.O_NONBLOCK))  # unblocks a bad reader
+    writer_gone.start()
+    try:
+        code, _, err = run("shade", fifo, "-o", tmp_path / "out.svg", *SHADE)
+    finally:
+        writer_gone.cancel()
+    assert code == 1
+    assert "pipe.svg" in one_line(err)
+    assert "not a regular file (a FIFO)" in err
+    assert not (tmp_path / "out.svg").exists()
+
+
+def test_a_device_is_refused_not_read_until_memory_runs_out(tmp_path, run):
+    code, _, err = run("shade", "/dev/zero", "-o", tmp_path / "out.svg", *SHADE)
+    assert code == 1
+    assert "/dev/zero" in one_line(err)
+    assert "a device" in err
+
+
+def test_a_job_file_that_is_a_fifo_is_refused(tmp_path, run):
+    fifo = tmp_path / "job.yaml"
+    os.mkfifo(fifo)
+    code, _, err = run("run", fifo)
+    assert code == 1
+    assert "not a regular file" in one_line(err)
+
+
+def test_an_output_onto_a_fifo_or_socket_is_refused_and_left_as_it_was(tmp_path, run, good):
+    fifo = tmp_path / "out.svg"
+    os.mkfifo(fifo)
+    code, _, err = run("shade", good, "-o", fifo, *SHADE)
+    assert code == 1
+    assert "a FIFO" in one_line(err)
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+    assert not [p.name for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
+
+
+def test_an_output_through_a_symlink_replaces_the_link_never_its_target(tmp_path, run, good):
+    target = tmp_path / "elsewhere.txt"
+    target.write_text("keep me")
+    link = tmp_path / "out.svg"
+    link.symlink_to(target)
+    code, _, err = run("shade", good, "-o", link, *SHADE)
+    assert code == 0, err
+    assert target.read_text() == "keep me"
+    assert not link.is_symlink()
+    assert "svgshade-shading" in link.read_text()
+
+
+# --------------------------------------------------------------------------- ordinary OS conditions
+
+
+def test_a_symlink_loop_is_one_line(tmp_path, run):
+    loop = tmp_path / "loop.svg"
+    loop.symlink_to(loop)
+    code, _, err = run("shade", loop, "-o", tmp_path / "out.svg", *SHADE)
+    assert code == 1
+    assert "loop.svg" in one_line(err)
+    assert "symbolic links" in err
+
+
+def test_a_name_too_long_fails_as_itself(tmp_path, run, good):
+    name = "n" * 260 + ".svg"  # the final name is too long; a temporary name beside it is not
+    code, _, err = run("shade", good, "-o", tmp_path / name, *SHADE)
+    assert code == 1
+    assert "File name too long" in one_line(err)
+
+
+@pytest.mark.parametrize("number", [errno.ENOSPC, errno.EROFS, errno.EACCES])
+def test_disk_full_or_a_read_only_folder_is_one_line_and_leaves_nothing(tmp_path, run, good, monkeypatch, number):
+    # As root, permissions and a full disk cannot be made for real here; the rename fails as they would.
+    def fail(*_args: object) -> None:
+        raise OSError(number, os.strerror(number))
+
+    monkeypatch.setattr(os, "replace", fail)
+    code, _, err = run("shade", good, "-o", tmp_path / "out.svg", *SHADE)
+    assert code == 1
+    assert os.strerror(number) in one_line(err)
+    assert "out.svg" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["good.svg"]
+
+
+def test_an_output_that_is_a_folder_is_one_line(tmp_path, run, good):
+    (tmp_path / "out.svg").mkdir()
+    code, _, err = run("shade", good, "-o", tmp_path / "out.svg", *SHADE)
+    assert code == 1
+    assert "a folder" in one_line(err)
+
+
+def frames_job(tmp_path, count=3):
+    (tmp_path / "frames").mkdir()
+    for f in range(1, count + 1):
+        (tmp_path / "frames" / f"f_{f}.svg").write_text(svg_text(DISC))
+    job = tmp_path / "job.yaml"
+    job.write_text(
+        "frames: frames/f_*.svg\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
+        "shades: [{name: disc, seeds: [{frame: 1, at: [100, 100]}]}]\n"
+    )
+    return job
+
+
+def test_a_job_whose_third_output_is_blocked_writes_none_of_them(tmp_path, run):
+    job = frames_job(tmp_path)
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "f_3.svg").mkdir()  # blocked
+    code, _, err = run("run", job)
+    assert code == 1
+    assert "f_3.svg" in one_line(err)
+    assert [p.name for p in (tmp_path / "out").iterdir()] == ["f_3.svg"]
+
+
+# --------------------------------------------------------------------------- permissions
+
+
+def test_a_new_output_honours_the_umask(tmp_path, run, good):
+    old = os.umask(0o077)
+    try:
+        code, _, err = run("shade", good, "-o", tmp_path / "out.svg", *SHADE)
+    finally:
+        os.umask(old)
+    assert code == 0, err
+    assert stat.S_IMODE(os.stat(tmp_path / "out.svg").st_mode) == 0o600
+
+
+def test_a_replaced_output_keeps_its_mode(tmp_path, run, good):
+    out = tmp_path / "out.svg"
+    out.write_text("old")
+    out.chmod(0o600)
+    old = os.umask(0o022)
+    try:
+        code, _, err = run("shade", good, "-o", out, *SHADE)
+    finally:
+        os.umask(old)
+    assert code == 0, err
+    assert stat.S_IMODE(os.stat(out).st_mode) == 0o600
+    assert "svgshade-shading" in out.read_text()
