@@ -12,6 +12,8 @@ from svgshade.errors import InputError
 from svgshade.layers import DEFAULT_INVISIBLE_LAYER
 from svgshade.limits import DEFAULT_MAX_BYTES
 
+from .output import say
+
 
 def areas(
     input: Annotated[Path, typer.Argument(metavar="IN.svg", help="The SVG drawing (never modified).")],
@@ -55,10 +57,10 @@ def areas(
         ]
         typer.echo(json.dumps({"file": str(input), "areas": rows}, indent=2))
     else:
-        typer.echo(f"{len(entries)} area{'s' if len(entries) != 1 else ''} in {input} (click: --seed area:N)")
+        say(f"{len(entries)} area{'s' if len(entries) != 1 else ''} in {input} (click: --seed area:N)")
         for e in entries:
             x, y = e.point
-            typer.echo(f"{e.number:>4}  {e.paint or 'unpainted':<18} {e.size:>12.6g}  at {x:.6g},{y:.6g}")
+            say(f"{e.number:>4}  {e.paint or 'unpainted':<18} {e.size:>12.6g}  at {x:.6g},{y:.6g}")
     if output is not None:
         if output.suffix.lower() == ".png":
             data = to_png_bytes(area_map_image(drawing, entries, width))
@@ -66,4 +68,4 @@ def areas(
             data = packed_for(output, serialize(map_document(drawing, entries)))
         atomic_write(output, data, [input])
         if not as_json:
-            typer.echo(f"wrote {output}")
+            say(f"wrote {output}")

@@ -7,6 +7,8 @@ from typing import Annotated
 
 import typer
 
+from .output import say
+
 
 def demo(
     output: Annotated[Path, typer.Option("-o", "--output", help="Folder for the demo's files (created).")] = Path(
@@ -17,10 +19,10 @@ def demo(
     from svgshade import demo as library_demo
 
     result = library_demo.run(output)
-    typer.echo(f"input:  {result.source}")
-    typer.echo(f"shaded: {result.shaded}")
-    typer.echo(f"animation job: {result.job}")
-    typer.echo(f"shaded frames: {result.frames[0].parent}/ ({len(result.frames)} frames)")
-    typer.echo(f"report: {result.report}")
-    typer.echo(f"contact sheet: {result.sheet}")
-    typer.echo(f"animated preview: {result.animation}")
+    say(f"input:  {result.source}")
+    say(f"shaded: {result.shaded}")
+    say(f"animation job: {result.job}")
+    say(f"shaded frames: {result.frames[0].parent}/ ({len(result.frames)} frames)")
+    say(f"report: {result.report}")
+    say(f"contact sheet: {result.sheet}")
+    say(f"animated preview: {result.animation}")

@@ -11,6 +11,7 @@ import typer
 from svgshade.errors import InputError
 
 from . import options
+from .output import say
 
 if TYPE_CHECKING:
     from svgshade.job import Job
@@ -54,7 +55,7 @@ def preview_light(
     spheres = [light_sphere(each, radius=radius, at=centre) for each in lights]
     document = sphere_row(spheres)
     save_document_or_png(document, output, size * len(spheres))
-    typer.echo(f"wrote {output} ({len(spheres)} sphere{'s' if len(spheres) != 1 else ''})")
+    say(f"wrote {output} ({len(spheres)} sphere{'s' if len(spheres) != 1 else ''})")
 
 
 def _parsed(make: Callable[..., T], values: tuple[float, ...]) -> T:

@@ -9,6 +9,8 @@ import typer
 
 from svgshade.limits import DEFAULT_MAX_BYTES
 
+from .output import say
+
 
 def render(
     inputs: Annotated[list[Path], typer.Argument(metavar="INPUT.svg...", help="SVG files, in frame order.")],
@@ -49,7 +51,7 @@ def render(
     if sheet is not None:
         labels = [f"{i}: {p.name}" for i, p in enumerate(inputs, start=1)]
         written.append(atomic_write(sheet, to_png_bytes(contact_sheet(images, labels, review_flags(inputs))), inputs))
-    typer.echo(
+    say(
         f"wrote {len(written)} file{'s' if len(written) != 1 else ''}"
         + (f" ({len(images)} PNGs in {output})" if png else "")
     )

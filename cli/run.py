@@ -8,7 +8,10 @@ from typing import Annotated
 
 import typer
 
+from svgshade.errors import printable
 from svgshade.limits import DEFAULT_MAX_BYTES
+
+from .output import say
 
 
 def run(
@@ -38,7 +41,7 @@ def run(
     warn = (
         None
         if quiet
-        else (lambda message: console.print(f"svgshade: warning: {message}", markup=False, highlight=False))
+        else (lambda message: console.print(f"svgshade: warning: {printable(message)}", markup=False, highlight=False))
     )
     if quiet or not sys.stderr.isatty():
         result = run_job(job, warn=warn, max_bytes=max_bytes)
@@ -60,9 +63,9 @@ def run(
             )
     outputs = result.outputs
     where = outputs[0].parent if outputs else job.output
-    typer.echo(f"wrote {len(result.frames)} frames to {where}/ and {result.report}")
+    say(f"wrote {len(result.frames)} frames to {where}/ and {result.report}")
     if preview:
         sheet, gif = write_previews(*preview_documents(job, result), result.report.parent)
-        typer.echo(f"preview: {sheet} and {gif}")
+        say(f"preview: {sheet} and {gif}")
     if (result.lost or result.uncertain) and strict:
         raise typer.Exit(3)

@@ -13,6 +13,7 @@ from svgshade.limits import DEFAULT_MAX_BYTES
 from svgshade.paint import SHADE_PAINT, SHADOW_PAINT
 
 from . import options
+from .output import say
 
 
 def shade(
@@ -153,10 +154,10 @@ def shade(
 
     for item in items:
         if isinstance(item, Shade) and item.geometry.is_empty:
-            typer.echo(f"svgshade: warning: shade '{item.name}' is empty ({empty_reason(item)})", err=True)
+            say(f"svgshade: warning: shade '{item.name}' is empty ({empty_reason(item)})", err=True)
     paints = {c.name: paint for c in clicks} | {d.name: shadow_paint for d in drags}
     svgshade.write_svg(drawing, items, output, paints, invisible_layer=invisible_layer)
-    typer.echo(f"wrote {output} ({_count(len(clicks), 'shade')}{', ' + _count(len(drags), 'shadow') if drags else ''})")
+    say(f"wrote {output} ({_count(len(clicks), 'shade')}{', ' + _count(len(drags), 'shadow') if drags else ''})")
 
 
 class Click(NamedTuple):

@@ -31,7 +31,7 @@ from .errors import InputError
 from .files import read_regular
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, PointLight, Sun
-from .limits import MAX_JOB_BYTES
+from .limits import MAX_COORDINATE, MAX_JOB_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 
 _COUNT_WORDS = {2: "two", 3: "three"}
@@ -40,19 +40,23 @@ _COUNT_WORDS = {2: "two", 3: "three"}
 #: never is, and a matched one is when its area is far off in place, size or shape, or
 #: barely ahead of another candidate (see svgshade.correspond).
 DEFAULT_REVIEW_BELOW = 0.5
+#: Azimuths are degrees; past ten thousand turns one is a mistake (and interpolating
+#: between two near the float limit would overflow).
+MAX_AZIMUTH = 3.6e6
 
 
 def _numbers(count: int) -> BeforeValidator:
     """A check that a value is ``count`` finite numbers, with the job's own message."""
 
     def check(value: object) -> object:
-        ok = (
-            isinstance(value, list | tuple)
-            and len(value) == count
-            and all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in value)
+        numbers = list(value) if isinstance(value, list | tuple) else []
+        ok = len(numbers) == count and all(
+            isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in numbers
         )
         if not ok:
             raise ValueError(f"expected {_COUNT_WORDS[count]} numbers")
+        if any(abs(v) > MAX_COORDINATE for v in numbers):
+            raise ValueError(f"a coordinate beyond {MAX_COORDINATE:g}: no drawing is that large")
         return value
 
     return BeforeValidator(check)
@@ -91,7 +95,8 @@ class _Strict(BaseModel):
 
 
 class _SunSpec(_Strict):
-    azimuth: Finite
+    # Bounded so that interpolating between keyframes cannot overflow.
+    azimuth: Annotated[float, Field(ge=-MAX_AZIMUTH, le=MAX_AZIMUTH, allow_inf_nan=False)]
     elevation: Annotated[float, Field(ge=-90, le=90, allow_inf_nan=False)]
 
 
@@ -304,6 +309,42 @@ def _path_text(loc: Location) -> str:
     return text or "(top)"
 
 
+#: A job nests a few levels deep; deeper is refused before anything walks it.
+MAX_YAML_DEPTH = 64
+#: A number in a job with more characters than this is refused (Python refuses to read
+#: an integer of over 4300 digits, and no job needs one of 40).
+MAX_NUMBER_CHARS = 40
+_NUMBER_TAGS = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float")
+
+
+def _check_nodes(root: yaml.Node | None, path: Path) -> None:
+    """Refuse what YAML allows and a job never means, each with its line: a key given
+    twice in one mapping (YAML would keep the last silently), nesting deeper than
+    :data:`MAX_YAML_DEPTH`, and numbers longer than :data:`MAX_NUMBER_CHARS`."""
+    stack: list[tuple[yaml.Node, int]] = [(root, 1)] if root is not None else []
+    while stack:  # iterative: the nesting is not trusted yet
+        node, depth = stack.pop()
+        line = node.start_mark.line + 1
+        if depth > MAX_YAML_DEPTH:
+            raise InputError(f"the YAML nests deeper than a job ever does (over {MAX_YAML_DEPTH} levels)", path, line)
+        if isinstance(node, yaml.ScalarNode):
+            if node.tag in _NUMBER_TAGS and len(node.value) > MAX_NUMBER_CHARS:
+                raise InputError(f"a number of {len(node.value)} characters; no job needs one", path, line)
+        elif isinstance(node, yaml.MappingNode):
+            seen: dict[object, int] = {}
+            for key, value in node.value:
+                name = key.value if isinstance(key, yaml.ScalarNode) else None
+                if name is not None and name in seen:
+                    raise InputError(
+                        f"key '{name}' is given twice (first on line {seen[name]})", path, key.start_mark.line + 1
+                    )
+                if name is not None:
+                    seen[name] = key.start_mark.line + 1
+                stack += [(key, depth + 1), (value, depth + 1)]
+        elif isinstance(node, yaml.SequenceNode):
+            stack += [(item, depth + 1) for item in node.value]
+
+
 def load_job(path: str | Path) -> Job:
     """Read and validate a job file; raise :class:`InputError` listing every mistake."""
     path = Path(path)
@@ -316,9 +357,12 @@ def load_job(path: str | Path) -> Job:
                 line = event.start_mark.line + 1 if event.start_mark is not None else None
                 raise InputError(f"YAML aliases (*{event.anchor}) are not allowed in job files", path, line)
         root = yaml.compose(text, Loader=yaml.SafeLoader)
+        _check_nodes(root, path)
         raw = yaml.load(text, Loader=yaml.SafeLoader)
     except UnicodeDecodeError:
         raise InputError("the job file is not UTF-8 text", path) from None
+    except RecursionError:
+        raise InputError(f"the YAML nests deeper than a job ever does (over {MAX_YAML_DEPTH} levels)", path) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         problem = getattr(exc, "problem", None) or str(exc)
@@ -343,7 +387,7 @@ def load_job(path: str | Path) -> Job:
                     else f"{path}: {_path_text(loc)}: {message}",
                 )
             )
-        raise InputError("\n".join(text for _, text in sorted(lines, key=lambda pair: pair[0]))) from None
+        raise InputError.many([text for _, text in sorted(lines, key=lambda pair: pair[0])]) from None
     return _resolve(spec, path, root)
 
 

@@ -9,3 +9,6 @@ DEFAULT_MAX_BYTES = 64 * 1024 * 1024
 DEFAULT_MAX_POINTS = 5_000_000
 #: Job files larger than this are refused (a job is a few lines of YAML).
 MAX_JOB_BYTES = 1024 * 1024
+#: Coordinates beyond this are refused (in drawings and jobs alike): no drawing is that large,
+#: and arithmetic on them would overflow.
+MAX_COORDINATE = 1e12

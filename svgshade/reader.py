@@ -26,7 +26,7 @@ from .errors import InputError
 from .flatten import drawing_tolerance, flatten_path
 from .gradients import paint_value
 from .layers import LABEL, MARKS_LAYER, detach, is_shading_id, layer_label, same_label
-from .limits import DEFAULT_MAX_BYTES, DEFAULT_MAX_POINTS
+from .limits import DEFAULT_MAX_BYTES, DEFAULT_MAX_POINTS, MAX_COORDINATE
 from .safexml import parse_svg_bytes, read_limited
 
 # Private attributes on the working copy; svgelements copies attributes down
@@ -112,7 +112,6 @@ def _paint(raw: str | None, color: se.Color | None, by_id: dict[str, etree._Elem
 
 
 #: Coordinates (and stroke widths, viewBox numbers) past this are refused as huge.
-MAX_COORDINATE = 1e12
 #: A viewBox transform with a determinant below this is singular.
 MIN_DETERMINANT = 1e-300
 #: The canvas a drawing with no size at all is given, for its tolerance.

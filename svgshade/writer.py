@@ -37,7 +37,7 @@ from .layers import (
     layer_label,
     same_label,
 )
-from .namespaces import INKSCAPE_NS, SVG_NS
+from .namespaces import INKSCAPE_NS, SVG_NS, XINCLUDE_NS
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 from .shadow import Shadow
 
@@ -144,10 +144,26 @@ def shaded_document(
 
 def output_tree(document: etree._ElementTree, invisible_layer: str = DEFAULT_INVISIBLE_LAYER) -> etree._ElementTree:
     """A copy of ``document`` ready for new shading: earlier Shading layers and the
-    ``svgshade`` clicks layer removed, the invisible-lines layer hidden."""
-    tree = copy.deepcopy(document)
-    root = tree.getroot()
-    for old in [e for e in root.iter(etree.Element) if is_shading_id(e.get("id"))]:
+    ``svgshade`` clicks layer removed, the invisible-lines layer hidden.
+
+    What the next program to open the file might follow is dropped: the DOCTYPE (an
+    external DTD), processing instructions (``<?xml-stylesheet?>``) and ``xi:include``
+    elements. svgshade itself never follows them; comments before the root are kept.
+    """
+    source = document.getroot()
+    root = copy.deepcopy(source)  # a new document: no DOCTYPE, no top-level instructions
+    tree = etree.ElementTree(root)
+    comments = []
+    before = source.getprevious()
+    while before is not None:
+        if isinstance(before, etree._Comment):
+            comments.append(before)
+        before = before.getprevious()
+    for comment in reversed(comments):  # in document order
+        root.addprevious(copy.deepcopy(comment))
+    followed = [e for e in root.iter(etree.PI) if e is not root]
+    followed += list(root.iter(f"{{{XINCLUDE_NS}}}*"))
+    for old in followed + [e for e in root.iter(etree.Element) if is_shading_id(e.get("id"))]:
         detach(old)
     for g in list(root.iter(_svg("g"))):
         label = layer_label(g)

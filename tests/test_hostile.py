@@ -175,3 +175,85 @@ def test_a_replaced_output_keeps_its_mode(tmp_path, run, good):
     assert code == 0, err
     assert stat.S_IMODE(os.stat(out).st_mode) == 0o600
     assert "svgshade-shading" in out.read_text()
+
+
+# --------------------------------------------------------------------------- terminal injection
+
+
+def test_a_file_name_cannot_forge_a_line_or_drive_the_terminal(tmp_path, run):
+    evil = tmp_path / "a\nsvgshade: error: forged\x1b[2J.svg"
+    evil.write_text("<svg")
+    code, _, err = run("shade", evil, "-o", tmp_path / "out.svg", *SHADE)
+    assert code == 1
+    line = one_line(err)
+    assert "\x1b" not in err
+    assert "a\\nsvgshade: error: forged\\x1b[2J.svg" in line
+
+
+def test_a_warning_naming_a_frame_is_one_printable_line(tmp_path, run):
+    (tmp_path / "frames").mkdir()
+    (tmp_path / "frames" / "f_1.svg").write_text(svg_text(DISC))
+    (tmp_path / "frames" / "f_2\x1b[31m\n.svg").write_text(svg_text(""))  # the disc is gone: lost
+    job = tmp_path / "job.yaml"
+    job.write_text(
+        "frames: frames/f_*.svg\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
+        "shades: [{name: disc, seeds: [{frame: 1, at: [100, 100]}]}]\n"
+    )
+    code, out, err = run("run", job)
+    assert code == 0, err
+    assert "lost" in one_line(err)
+    assert "\x1b" not in err + out
+    assert "f_2\\x1b[31m\\n.svg" in err
+
+
+# --------------------------------------------------------------------------- what outputs must not carry
+
+
+def test_outputs_drop_the_doctype_instructions_and_xincludes_and_keep_comments(tmp_path, run):
+    source = tmp_path / "in.svg"
+    source.write_text(
+        '<?xml version="1.0"?>\n<!-- made by hand -->\n<?xml-stylesheet href="http://example.invalid/x.css"?>\n'
+        '<!DOCTYPE svg PUBLIC "-//W3C//DTD SVG 1.1//EN" "http://www.w3.org/Graphics/SVG/1.1/DTD/svg11.dtd">\n'
+        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xi="http://www.w3.org/2001/XInclude" width="200" height="200"'
+        ' viewBox="0 0 200 200"><?app do-something?><xi:include href="file:///etc/passwd" parse="text"/>'
+        f"{DISC}</svg>"
+    )
+    code, _, err = run("shade", source, "-o", tmp_path / "out.svg", *SHADE)
+    assert code == 0, err
+    text = (tmp_path / "out.svg").read_text()
+    for gone in ("DOCTYPE", "<?xml-stylesheet", "<?app", "xi:include", "/etc/passwd"):
+        assert gone not in text
+    assert "<!-- made by hand -->" in text
+    assert "svgshade-shading" in text
+
+
+# --------------------------------------------------------------------------- jobs that YAML allows
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("frames: a.svg\noutput: out\noutput: elsewhere\n", ["job.yaml:3:", "'output' is given twice", "line 2"]),
+        ("frames: " + "[" * 3000 + "]" * 3000 + "\n", ["job.yaml", "nests deeper"]),
+        ("frames: a.svg\noutput: out\nclose_gaps: " + "9" * 5000 + "\n", ["job.yaml:3:", "5000 characters"]),
+        (
+            "frames: a.svg\noutput: out\nlight: {sun: {azimuth: 1.0e+308, elevation: 10}}\n",
+            ["job.yaml:3:", "light.sun.azimuth"],
+        ),
+        (
+            "frames: a.svg\noutput: out\nlight: {point: [1.0e+300, 0, 10]}\n",
+            ["job.yaml:3:", "light.point", "beyond"],
+        ),
+    ],
+    ids=["duplicate-key", "deep", "digits", "azimuth", "point"],
+)
+def test_what_yaml_allows_and_a_job_never_means_is_refused_with_its_line(tmp_path, run, text, words):
+    (tmp_path / "a.svg").write_text(svg_text(DISC))
+    job = tmp_path / "job.yaml"
+    job.write_text(text)
+    code, _, err = run("run", job)
+    assert code == 1
+    line = err.strip().splitlines()[0]
+    assert "Traceback" not in err
+    for word in words:
+        assert word in line
