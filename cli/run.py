@@ -16,6 +16,15 @@ from .output import say
 
 def run(
     job_file: Annotated[Path, typer.Argument(metavar="JOB.yaml", help="The job file.")],
+    output: Annotated[
+        Path | None,
+        typer.Option(
+            "--output",
+            "-o",
+            metavar="DIR",
+            help="Write here instead of the job's output folder (a job alone writes only inside its own folder).",
+        ),
+    ] = None,
     strict: Annotated[
         bool,
         typer.Option("--strict", help="Exit with status 3 if any shade or shadow is lost or uncertain in any frame."),
@@ -36,7 +45,7 @@ def run(
     from svgshade.job import load_job
     from svgshade.preview import write_previews
 
-    job = load_job(job_file)
+    job = load_job(job_file, output)
     console = Console(stderr=True, soft_wrap=True)  # a warning is one line, however long
     warn = (
         None

@@ -22,7 +22,7 @@ from .correspond import FrameArea, FrameAreas, Match, Source, frame_shift, match
 from .drawing import Drawing, MarkKind
 from .engine import Shade, build_shade, empty_reason
 from .errors import InputError, SeedError
-from .files import OutputBatch, os_problem, same_file
+from .files import OutputBatch, check_output, os_problem, same_file
 from .fills import paint_at
 from .frames import Frame, frame_layers, isolate_frame, read_frame_files, read_layer_frames
 from .job import Job, ShadeJob, ShadowJob
@@ -182,13 +182,38 @@ def _check_frames_of_clicks(job: Job, shades: list[ShadeJob], shadows: list[Shad
                 raise InputError(message, job.source, spec.lines.get(number))
 
 
+#: What a job may write: SVG frames (plain or compressed), and report.json and the
+#: previews, whose names are fixed.
+FRAME_SUFFIXES = (".svg", ".svgz")
+
+
 def _outputs(job: Job, frames: list[Frame]) -> dict[int, Path]:
+    """Every frame's output, checked before anything is shaded or written: named
+    ``*.svg`` (or ``*.svgz``), colliding with no other, writing over no input and onto
+    nothing that is not a file (:func:`svgshade.files.check_output`)."""
     out = job.output
     if job.layers_file is not None:
         target = out / job.layers_file.name
         if same_file(target, job.layers_file):
             raise InputError("the output would overwrite the input frames; choose another output folder", job.source)
-        return {f.number: target for f in frames}
+        targets = {f.number: target for f in frames}
+    else:
+        targets = _frame_targets(job, frames)
+    for frame in frames:
+        name = targets[frame.number].name
+        if not name.lower().endswith(FRAME_SUFFIXES):
+            raise InputError(
+                f"frame {frame.number} would be written as '{name}': a job writes only files named *.svg "
+                "(or *.svgz), *.png, *.gif and report.json",
+                job.source,
+            )
+        if out.is_dir():
+            check_output(targets[frame.number], [frame.source])
+    return targets
+
+
+def _frame_targets(job: Job, frames: list[Frame]) -> dict[int, Path]:
+    out = job.output
     targets = {f.number: out / f.source.name for f in frames}
     names = [t.name for t in targets.values()]
     if len(set(names)) != len(names):

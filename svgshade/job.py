@@ -28,7 +28,7 @@ from pydantic import (
 )
 
 from .errors import InputError
-from .files import read_regular
+from .files import read_regular, resolved
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, PointLight, Sun
 from .limits import MAX_COORDINATE, MAX_JOB_BYTES
@@ -345,8 +345,13 @@ def _check_nodes(root: yaml.Node | None, path: Path) -> None:
             stack += [(item, depth + 1) for item in node.value]
 
 
-def load_job(path: str | Path) -> Job:
-    """Read and validate a job file; raise :class:`InputError` listing every mistake."""
+def load_job(path: str | Path, output: str | Path | None = None) -> Job:
+    """Read and validate a job file; raise :class:`InputError` listing every mistake.
+
+    A job is a thing people download and share, so it writes only inside its own folder
+    (its ``output:`` resolved, symlinks followed, must lie there); ``output`` (the command
+    line's ``-o``) replaces that folder and may be anywhere. Frames may be read from anywhere.
+    """
     path = Path(path)
     data = read_regular(path, MAX_JOB_BYTES, "job file")
     try:
@@ -388,11 +393,21 @@ def load_job(path: str | Path) -> Job:
                 )
             )
         raise InputError.many([text for _, text in sorted(lines, key=lambda pair: pair[0])]) from None
-    return _resolve(spec, path, root)
+    return _resolve(spec, path, root, None if output is None else Path(output))
 
 
-def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None) -> Job:
+def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | None) -> Job:
     base = path.parent
+    if output is None:
+        output = base / spec.output
+        inside = resolved(output).is_relative_to(resolved(base))
+        if not inside:
+            raise InputError(
+                f"output: '{spec.output}' is outside the job's folder; a job writes only inside its own folder "
+                "(or where run -o says)",
+                path,
+                _line_of(root, ("output",)),
+            )
     frames: tuple[Path, ...] = ()
     layers_file = None
     line = _line_of(root, ("frames",))
@@ -446,7 +461,7 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None) -> Job:
         source=path,
         frames=frames,
         layers_file=layers_file,
-        output=base / spec.output,
+        output=output,
         light=LightTrack(keys),
         shades=shades,
         shadows=shadows,

@@ -257,3 +257,71 @@ def test_what_yaml_allows_and_a_job_never_means_is_refused_with_its_line(tmp_pat
     assert "Traceback" not in err
     for word in words:
         assert word in line
+
+
+# --------------------------------------------------------------------------- jobs from strangers
+
+
+def stranger_job(tmp_path, output="out", frames="frames/f_*.svg"):
+    folder = tmp_path / "downloaded"
+    (folder / "frames").mkdir(parents=True)
+    (folder / "frames" / "f_1.svg").write_text(svg_text(DISC))
+    job = folder / "job.yaml"
+    job.write_text(
+        f"frames: {frames}\noutput: {output}\nlight: {{sun: {{azimuth: 135, elevation: 40}}}}\n"
+        "shades: [{name: disc, seeds: [{frame: 1, at: [100, 100]}]}]\n"
+    )
+    return job
+
+
+def files_under(folder):
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*"))
+
+
+@pytest.mark.parametrize("output", ["..", "../../elsewhere", "/tmp/svgshade-stranger-test"])
+def test_a_job_writes_only_inside_its_own_folder(tmp_path, run, output):
+    job = stranger_job(tmp_path, output)
+    before = files_under(tmp_path)
+    code, _, err = run("run", job)
+    assert code == 1
+    assert "job.yaml:2:" in one_line(err)
+    assert "outside the job's folder" in err
+    assert files_under(tmp_path) == before
+
+
+def test_a_symlinked_output_folder_pointing_away_is_outside_too(tmp_path, run):
+    job = stranger_job(tmp_path, "out")
+    (tmp_path / "ssh").mkdir()
+    (job.parent / "out").symlink_to(tmp_path / "ssh")
+    code, _, err = run("run", job)
+    assert code == 1
+    assert "outside the job's folder" in one_line(err)
+    assert list((tmp_path / "ssh").iterdir()) == []
+
+
+def test_the_command_line_may_send_a_job_anywhere(tmp_path, run):
+    job = stranger_job(tmp_path, "..")
+    code, _, err = run("run", job, "-o", tmp_path / "chosen")
+    assert code == 0, err
+    assert sorted(p.name for p in (tmp_path / "chosen").iterdir()) == ["f_1.svg", "report.json"]
+
+
+def test_a_job_never_writes_a_file_not_named_like_its_outputs(tmp_path, run):
+    job = stranger_job(tmp_path, "out", frames="'[../keys/authorized_keys]'")
+    (tmp_path / "keys").mkdir()
+    (tmp_path / "keys" / "authorized_keys").write_text(svg_text(DISC))  # an SVG, named to land on a key file
+    job.write_text(job.read_text().replace("frames: '[../keys/authorized_keys]'", "frames: [../keys/authorized_keys]"))
+    code, _, err = run("run", job)
+    assert code == 1
+    assert "'authorized_keys'" in one_line(err)
+    assert "*.svg" in err
+    assert not (job.parent / "out").exists()
+
+
+def test_frames_may_be_read_from_outside_the_jobs_folder(tmp_path, run):
+    job = stranger_job(tmp_path, "out", frames="[../shared/f_1.svg]")
+    (tmp_path / "shared").mkdir()
+    (tmp_path / "shared" / "f_1.svg").write_text(svg_text(DISC))
+    code, _, err = run("run", job)
+    assert code == 0, err
+    assert (job.parent / "out" / "f_1.svg").is_file()
