@@ -27,6 +27,7 @@ from .flatten import drawing_tolerance, flatten_path
 from .gradients import paint_value
 from .layers import LABEL, MARKS_LAYER, detach, is_shading_id, layer_label, same_label
 from .limits import DEFAULT_MAX_BYTES, DEFAULT_MAX_POINTS, MAX_COORDINATE
+from .pathdata import with_tiny_arcs_rescaled
 from .safexml import parse_svg_bytes, read_limited
 
 # Private attributes on the working copy; svgelements copies attributes down
@@ -61,8 +62,14 @@ def _annotate(root: etree._Element, elements: list[etree._Element]) -> list[tupl
                 inner = (*chain, label)
                 chains.append(inner)
                 child.set(_LAYER, str(len(chains) - 1))
-            if etree.QName(child).localname == "path" and child.get("d") is None:
-                child.set("d", "")  # svgelements 1.9.6 raises TypeError on a path without d
+            if etree.QName(child).localname == "path":
+                d = child.get("d")
+                if d is None:
+                    child.set("d", "")  # svgelements 1.9.6 raises TypeError on a path without d
+                elif "a" in d or "A" in d:
+                    rescaled = with_tiny_arcs_rescaled(d)  # radii svgelements would divide by zero
+                    if rescaled is not None:
+                        child.set("d", rescaled)
             walk(child, inner)
 
     walk(root, ())

@@ -48,9 +48,14 @@ DIAGONAL_DIGITS = 5
 
 
 def decimals_for(drawing: Drawing) -> int:
-    """Decimals for path data: about 1/10000 of the drawing's diagonal."""
+    """Decimals for path data: about 1/10000 of the drawing's diagonal, however small the
+    drawing (at 1e-14 scale, 8 decimals would write every shade as nothing)."""
     diag = math.hypot(drawing.viewbox[2], drawing.viewbox[3]) or 1.0
-    return int(min(max(DIAGONAL_DIGITS - math.ceil(math.log10(diag)), 1), 8))
+    return int(min(max(DIAGONAL_DIGITS - math.ceil(math.log10(diag)), 1), MAX_DECIMALS))
+
+
+#: Enough for a drawing down to 1e-30 units across; the reader refuses smaller ones.
+MAX_DECIMALS = 40
 
 
 def simplify_for(drawing: Drawing) -> float:

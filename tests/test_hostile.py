@@ -11,8 +11,11 @@ import os
 import stat
 import threading
 
+import numpy as np
 import pytest
+from lxml import etree
 
+import svgshade
 from helpers import svg_text
 
 DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="4"/>'
@@ -325,3 +328,37 @@ def test_frames_may_be_read_from_outside_the_jobs_folder(tmp_path, run):
     code, _, err = run("run", job)
     assert code == 0, err
     assert (job.parent / "out" / "f_1.svg").is_file()
+
+
+# --------------------------------------------------------------------------- silent surprises
+
+
+@pytest.mark.parametrize("radius", ["1e-320", "1e-200", "1e-12"])
+def test_an_arc_with_radii_too_small_is_drawn_as_svg_says_not_refused(tmp_path, radius):
+    """SVG scales radii too small to reach the end point up, keeping their ratio: a
+    half circle on the chord from (40, 100) to (160, 100)."""
+    path = tmp_path / "arc.svg"
+    path.write_text(svg_text(f'<path d="M40,100 A{radius},{radius} 0 1 1 160,100 Z" fill="#ffe" stroke="#000"/>'))
+    ring = svgshade.read_svg(path).shapes[0].subpaths[0]
+    distance = np.hypot(ring[:, 0] - 100, ring[:, 1] - 100)
+    on_arc = ring[:, 1] < 100 - 1e-9
+    assert on_arc.sum() > 10
+    assert np.allclose(distance[on_arc], 60, atol=0.1)
+
+
+def test_a_drawing_at_a_tiny_scale_writes_the_shade_it_reports(tmp_path, run):
+    source = tmp_path / "tiny.svg"
+    source.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 2e-12 2e-12" width="200" height="200">'
+        '<circle cx="1e-12" cy="1e-12" r="6e-13" fill="#ffe" stroke="#000" stroke-width="2e-14"/></svg>'
+    )
+    code, out, err = run("shade", source, "-o", tmp_path / "out.svg", "--sun", "135,40", "--seed", "1e-12,1e-12")
+    assert code == 0, err
+    assert "1 shade" in out
+    written = svgshade.read_svg(tmp_path / "out.svg")
+    shade = svgshade.build_shade(written, svgshade.Sun(135, 40), (1e-12, 1e-12))
+    tree = etree.parse(str(tmp_path / "out.svg"))
+    (path,) = tree.getroot().iter("{http://www.w3.org/2000/svg}path")
+    assert len(path.get("d", "")) > 100
+    assert path.get("d", "").count("0.000000000001") > 10  # coordinates kept, not rounded to zero
+    assert shade.fraction > 0.1

@@ -1,0 +1,84 @@
+"""Path data svgelements cannot compute, made computable without changing what it draws.
+
+An elliptical arc whose radii are too small to reach its end point is drawn, per SVG
+(implementation notes, F.6.6), with its radii scaled up until they do: only their ratio
+matters. svgelements squares the radii on the way, and radii such as ``1e-200`` underflow
+to zero and divide by it. :func:`with_tiny_arcs_rescaled` scales such radii up (the ratio
+kept) to ones that still cannot reach, so the arc drawn is the same.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator
+
+#: Radii with a larger of the two below this are rescaled (to exactly this).
+TINY_RADIUS = 1e-9
+_ARITY = {"m": 2, "l": 2, "h": 1, "v": 1, "c": 6, "s": 4, "q": 4, "t": 2, "a": 7, "z": 0}
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+_SEPARATORS = " \t\r\n\f,"
+
+
+def _skip(d: str, at: int) -> int:
+    while at < len(d) and d[at] in _SEPARATORS:
+        at += 1
+    return at
+
+
+def with_tiny_arcs_rescaled(d: str) -> str | None:
+    """``d`` with every arc's too-small radii scaled up (see the module docstring), or
+    ``None`` when it has none (or cannot be read: svgelements will say why)."""
+    spans: list[tuple[int, int, str]] = []
+    radii: list[tuple[int, int, float]] = []
+    try:
+        for command, position, start, end, value in _arguments(d):
+            if command == "a" and position in (0, 1):
+                radii.append((start, end, value))
+                if position == 1:
+                    spans += _rescaled(radii)
+                    radii = []
+    except ValueError:
+        return None
+    if not spans:
+        return None
+    out, last = [], 0
+    for start, end, text in spans:
+        out += [d[last:start], text]
+        last = end
+    return "".join([*out, d[last:]])
+
+
+def _arguments(d: str) -> Iterator[tuple[str, int, int, int, float]]:
+    """Each argument of the path data: its command (lower case), its place among that
+    command's arguments, where it is in ``d``, and its value (an arc's flags are one
+    character, maybe unseparated). Raises ValueError where ``d`` cannot be read."""
+    at, command, index = _skip(d, 0), "", 0
+    while at < len(d):
+        if d[at].isalpha():
+            command, index = d[at].lower(), 0
+            if command not in _ARITY:
+                raise ValueError(command)
+            at = _skip(d, at + 1)
+            continue
+        if not command or _ARITY[command] == 0:
+            raise ValueError(d[at])
+        position = index % _ARITY[command]
+        if command == "a" and position in (3, 4):
+            if d[at] not in "01":
+                raise ValueError(d[at])
+            start, end, value = at, at + 1, float(d[at])
+        else:
+            found = _NUMBER.match(d, at)
+            if found is None:
+                raise ValueError(d[at])
+            start, end, value = found.start(), found.end(), float(found.group(0))
+        yield command, position, start, end, value
+        at, index = _skip(d, end), index + 1
+
+
+def _rescaled(radii: list[tuple[int, int, float]]) -> list[tuple[int, int, str]]:
+    """The replacements for one arc's (rx, ry) when they are tiny and non-zero."""
+    largest = max(abs(r) for _, _, r in radii)
+    if largest == 0 or largest >= TINY_RADIUS or any(r == 0 for _, _, r in radii):
+        return []  # fine as they are, or a zero radius: a straight line, which svgelements draws
+    return [(start, end, repr(abs(r) / largest * TINY_RADIUS)) for start, end, r in radii]
