@@ -47,7 +47,7 @@ def render(
         for path, image in zip(inputs, images, strict=True):
             written.append(atomic_write(output / (path.stem + ".png"), to_png_bytes(image), inputs))
     if gif is not None:
-        written.append(animated(images, gif, fps))
+        written.append(animated(images, gif, fps, inputs))
     if sheet is not None:
         labels = [f"{i}: {p.name}" for i, p in enumerate(inputs, start=1)]
         written.append(atomic_write(sheet, to_png_bytes(contact_sheet(images, labels, review_flags(inputs))), inputs))

@@ -148,9 +148,9 @@ def to_png_bytes(image: Image.Image) -> bytes:
     return buffer.getvalue()
 
 
-def render_image(document: etree._ElementTree, width: int) -> Image.Image:
-    """An RGB image of ``document`` on white, ``width`` pixels wide."""
-    rgba = Image.fromarray(render(document, width))
+def render_image(document: etree._ElementTree, width: int, source: str | Path | None = None) -> Image.Image:
+    """An RGB image of ``document`` on white, ``width`` pixels wide (``source`` names it in errors)."""
+    rgba = Image.fromarray(render(document, width, None if source is None else str(source)))
     canvas = Image.new("RGBA", rgba.size, "white")
     canvas.alpha_composite(rgba)
     return canvas.convert("RGB")
@@ -201,8 +201,9 @@ def contact_sheet(
     return sheet
 
 
-def animated(images: Sequence[Image.Image], path: Path, fps: float) -> Path:
-    """An animated GIF (``.gif``) or APNG (``.png``) of the frames at ``fps`` frames a second."""
+def animated(images: Sequence[Image.Image], path: Path, fps: float, inputs: Sequence[str | Path] = ()) -> Path:
+    """An animated GIF (``.gif``) or APNG (``.png``) of the frames at ``fps`` frames a
+    second, never written over one of ``inputs``."""
     if not images:
         raise InputError("no frames to animate")
     if not (math.isfinite(fps) and fps > 0):
@@ -217,7 +218,7 @@ def animated(images: Sequence[Image.Image], path: Path, fps: float) -> Path:
         first.save(buffer, format="GIF", save_all=True, append_images=rest, duration=duration, loop=0, disposal=2)
     else:
         first.save(buffer, format="PNG", save_all=True, append_images=rest, duration=duration, loop=0)
-    return atomic_write(path, buffer.getvalue())
+    return atomic_write(path, buffer.getvalue(), inputs)
 
 
 def review_flags(paths: Sequence[Path]) -> list[Review]:
@@ -237,7 +238,7 @@ def review_flags(paths: Sequence[Path]) -> list[Review]:
 
 def render_files(paths: Sequence[Path], width: int, max_bytes: int = DEFAULT_MAX_BYTES) -> list[Image.Image]:
     """Each SVG rendered ``width`` pixels wide (read through the safe parser)."""
-    return [render_image(parse_svg_bytes(read_limited(p, max_bytes), p), width) for p in paths]
+    return [render_image(parse_svg_bytes(read_limited(p, max_bytes), p), width, p) for p in paths]
 
 
 def write_previews(

@@ -16,7 +16,10 @@ import pytest
 from lxml import etree
 
 import svgshade
+import svgshade.render as render_module
 from helpers import svg_text
+from svgshade.errors import InputError
+from svgshade.render import Renderer
 
 DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="4"/>'
 SHADE = ["--sun", "135,40", "--seed", "100,100"]
@@ -362,3 +365,65 @@ def test_a_drawing_at_a_tiny_scale_writes_the_shade_it_reports(tmp_path, run):
     assert len(path.get("d", "")) > 100
     assert path.get("d", "").count("0.000000000001") > 10  # coordinates kept, not rounded to zero
     assert shade.fraction > 0.1
+
+
+# --------------------------------------------------------------------------- render
+
+
+HANG = (
+    '<svg xmlns="http://www.w3.org/2000/svg" width="300" height="300"><filter id="f">'
+    '<feTurbulence baseFrequency="0.01" numOctaves="1000000000"/></filter>'
+    '<rect width="300" height="300" filter="url(#f)"/></svg>'
+)
+
+
+def test_a_render_that_never_ends_is_killed_and_the_next_one_works():
+    renderer = Renderer(seconds=2)
+    try:
+        with pytest.raises(InputError, match="took over 2 s"):
+            renderer.render(HANG.encode(), 300, "hang.svg")
+        ok = renderer.render(svg_text(DISC).encode(), 50)
+        assert ok.shape == (50, 50, 4)
+    finally:
+        renderer.stop()
+
+
+def test_a_render_that_runs_out_of_memory_is_one_line_and_the_next_one_works():
+    renderer = Renderer(memory=300 * 1024**2)
+    try:
+        with pytest.raises(InputError, match=r"stopped|out of memory"):
+            renderer.render(svg_text(DISC).encode(), 8000)
+        assert renderer.render(svg_text(DISC).encode(), 50).shape == (50, 50, 4)
+    finally:
+        renderer.stop()
+
+
+def test_a_very_tall_canvas_is_refused_before_rendering(tmp_path, run):
+    tall = tmp_path / "tall.svg"
+    tall.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" width="1" height="100000"><rect width="1" height="9"/></svg>'
+    )
+    code, _, err = run("render", tall, "--png", "-o", tmp_path / "png", "--width", "8192")
+    assert code == 1
+    assert "tall.svg" in one_line(err)
+    assert "pixels, over 64,000,000" in err
+    assert not (tmp_path / "png").exists() or not list((tmp_path / "png").iterdir())
+
+
+def test_a_hung_render_from_the_command_line_is_one_line(tmp_path, run, monkeypatch):
+    monkeypatch.setattr(render_module.RENDERER, "seconds", 2.0)
+    hang = tmp_path / "hang.svg"
+    hang.write_text(HANG)
+    code, _, err = run("render", hang, "--sheet", tmp_path / "sheet.png")
+    assert code == 1
+    assert "hang.svg" in one_line(err)
+    assert "took over 2 s" in err
+
+
+def test_gif_never_overwrites_an_input(tmp_path, run, good):
+    frame = tmp_path / "frame.gif"  # an input that happens to be named like the animation
+    frame.write_text(svg_text(DISC))
+    code, _, err = run("render", frame, "--gif", frame)
+    assert code == 1
+    assert "overwrite an input" in one_line(err)
+    assert frame.read_text() == svg_text(DISC)
