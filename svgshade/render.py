@@ -182,7 +182,8 @@ def _rendered(data: bytes, width: int) -> tuple[bytes, int, int]:  # pragma: no 
     scale = width / w0
     height = max(1, round(h0 * scale))
     if width * height > MAX_PIXELS or not math.isfinite(scale):
-        raise _TooLargeError(f"the render would be {width} x {height} pixels, over {MAX_PIXELS:,}; use a smaller --width")
+        pixels = f"{width} x {height} pixels, over {MAX_PIXELS:,}"
+        raise _TooLargeError(f"the render would be {pixels}; use a smaller --width")
     # resvg's transform is row-major (a, b, c, d, e, f) = [[a, b, c], [d, e, f]].
     png = resvg.render(tree, (scale, 0.0, 0.0, 0.0, scale, 0.0), bg_size=(width, height))
     image = Image.open(io.BytesIO(bytes(png))).convert("RGBA")
