@@ -12,6 +12,7 @@ from svgshade.errors import InputError
 from svgshade.layers import DEFAULT_INVISIBLE_LAYER
 from svgshade.limits import DEFAULT_MAX_BYTES
 
+from . import options
 from .output import say
 
 
@@ -35,6 +36,7 @@ def areas(
     max_bytes: Annotated[
         int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")
     ] = DEFAULT_MAX_BYTES,
+    limit: Annotated[list[str] | None, typer.Option("--limit", metavar="NAME=N", help=options.LIMIT_HELP)] = None,
 ) -> None:
     """List every area a click can shade: its number, paint, size and a point deep inside it.
 
@@ -48,7 +50,7 @@ def areas(
 
     if output is not None and output.suffix.lower() not in (".png", ".svg", ".svgz"):
         raise InputError("a map is a .png or .svg file", output)
-    drawing = svgshade.read_svg(input, max_bytes=max_bytes)
+    drawing = svgshade.read_svg(input, max_bytes=max_bytes, limits=options.limits(limit))
     entries = list_areas(drawing, layer or None, invisible_layer, close_gaps)
     if as_json:
         rows = [

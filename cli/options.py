@@ -15,6 +15,7 @@ from svgshade.errors import InputError
 from svgshade.paint import Paint
 
 if TYPE_CHECKING:
+    from svgshade.budget import Limits
     from svgshade.light import Light
 
 
@@ -75,3 +76,20 @@ def click(text: str) -> tuple[float, float] | int:
     if found:
         return int(found.group(1))
     return point(text)
+
+
+#: ``--limit NAME=N``, repeated: raises one of svgshade.budget.Limits (see the README).
+LIMIT_HELP = (
+    "Raise a limit on what a drawing may expand into, NAME=N: points, shape_points, elements, shapes, "
+    "data_bytes, css_rules, marks, frames (see the README). Repeat for several."
+)
+
+
+def limits(settings: list[str] | None) -> Limits:
+    """The limits with each ``NAME=N`` of ``--limit`` applied."""
+    from svgshade.budget import DEFAULT_LIMITS
+
+    chosen = DEFAULT_LIMITS
+    for setting in settings or ():
+        chosen = chosen.raised(setting)
+    return chosen

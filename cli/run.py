@@ -11,6 +11,7 @@ import typer
 from svgshade.errors import printable
 from svgshade.limits import DEFAULT_MAX_BYTES
 
+from . import options
 from .output import say
 
 
@@ -36,6 +37,7 @@ def run(
     max_bytes: Annotated[
         int, typer.Option("--max-bytes", min=1, help="Refuse frame files larger than this.")
     ] = DEFAULT_MAX_BYTES,
+    limit: Annotated[list[str] | None, typer.Option("--limit", metavar="NAME=N", help=options.LIMIT_HELP)] = None,
 ) -> None:
     """Shade every frame of an animation from the clicks in JOB.yaml (and in its frames' svgshade layers)."""
     from rich.console import Console
@@ -53,7 +55,7 @@ def run(
         else (lambda message: console.print(f"svgshade: warning: {printable(message)}", markup=False, highlight=False))
     )
     if quiet or not sys.stderr.isatty():
-        result = run_job(job, warn=warn, max_bytes=max_bytes)
+        result = run_job(job, warn=warn, max_bytes=max_bytes, limits=options.limits(limit))
     else:
         columns = (
             TextColumn("shading"),
@@ -68,6 +70,7 @@ def run(
                 job,
                 warn=warn,
                 max_bytes=max_bytes,
+                limits=options.limits(limit),
                 progress=lambda done, total: bar.update(task, completed=done, total=total),
             )
     outputs = result.outputs

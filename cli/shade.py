@@ -80,6 +80,7 @@ def shade(
     max_bytes: Annotated[
         int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")
     ] = DEFAULT_MAX_BYTES,
+    limit: Annotated[list[str] | None, typer.Option("--limit", metavar="NAME=N", help=options.LIMIT_HELP)] = None,
 ) -> None:
     """Shade the clicked areas of one drawing and cast the dragged shadows.
 
@@ -104,7 +105,7 @@ def shade(
     shadow_paint = options.paint(shadow_color, shadow_opacity, "--shadow-color")
     if same_file(output, input):
         raise InputError("the output would overwrite the input; choose another output file", output)
-    drawing = svgshade.read_svg(input, max_bytes=max_bytes)
+    drawing = svgshade.read_svg(input, max_bytes=max_bytes, limits=options.limits(limit))
     if not (clicks or drags):
         # ...or drawn in the drawing: circles in its svgshade layer are clicks, lines drags.
         clicks = [Click(m.name, m.points[0], False) for m in drawing.marks if m.kind is MarkKind.SEED]

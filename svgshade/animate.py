@@ -17,6 +17,7 @@ import shapely
 from lxml import etree
 
 from .areas import InkKey, InkMap
+from .budget import DEFAULT_LIMITS, Limits
 from .catalog import area_point, list_areas
 from .correspond import FrameArea, FrameAreas, Match, Source, frame_shift, match
 from .drawing import Drawing, MarkKind
@@ -232,13 +233,15 @@ def run_job(
     progress: Callable[[int, int], None] | None = None,
     warn: Warn | None = None,
     max_bytes: int = DEFAULT_MAX_BYTES,
+    limits: Limits = DEFAULT_LIMITS,
 ) -> RunResult:
-    """Shade every frame of ``job``; see the module docstring. ``max_bytes`` limits each frame file."""
+    """Shade every frame of ``job``; see the module docstring. ``max_bytes`` limits each frame
+    file, ``limits`` what each expands into (:mod:`svgshade.budget`)."""
     document: etree._ElementTree | None = None
     if job.layers_file is not None:
-        document, frames = read_layer_frames(job.layers_file, job.invisible_layer, max_bytes)
+        document, frames = read_layer_frames(job.layers_file, job.invisible_layer, max_bytes, limits)
     else:
-        frames = read_frame_files(job.frames, max_bytes)
+        frames = read_frame_files(job.frames, max_bytes, limits)
     shade_specs, shadow_specs = _with_marks(job, frames)
     if not shade_specs and not shadow_specs:
         raise InputError(

@@ -145,7 +145,13 @@ class InkMap:
         key = InkKey.of(layers, invisible_layer, close_gaps)
         inkmap = drawing.derived.inkmaps.get(key)
         if inkmap is None:
-            inkmap = drawing.derived.inkmaps[key] = cls._build(drawing, layers, invisible_layer, close_gaps)
+            try:
+                inkmap = cls._build(drawing, layers, invisible_layer, close_gaps)
+            except InputError as exc:
+                if exc.source is not None:
+                    raise
+                raise InputError(exc.message, drawing.source, exc.line, exc.column) from None  # name the file
+            drawing.derived.inkmaps[key] = inkmap
         return inkmap
 
     @classmethod

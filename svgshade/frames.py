@@ -16,6 +16,7 @@ from pathlib import Path
 
 from lxml import etree
 
+from .budget import DEFAULT_LIMITS, Limits, check_tree
 from .drawing import Drawing
 from .errors import InputError
 from .layers import MARKS_LAYER, layer_label, same_label, show
@@ -104,21 +105,30 @@ def _child_indices(element: etree._Element) -> list[int]:
     return indices[::-1]
 
 
-def read_frame_files(paths: Sequence[Path], max_bytes: int = DEFAULT_MAX_BYTES) -> list[Frame]:
+def read_frame_files(
+    paths: Sequence[Path], max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS
+) -> list[Frame]:
     """One frame per SVG file, all read before anything is shaded."""
-    return [Frame(number=i, source=p, drawing=read_svg(p, max_bytes=max_bytes)) for i, p in enumerate(paths, start=1)]
+    return [
+        Frame(number=i, source=p, drawing=read_svg(p, max_bytes=max_bytes, limits=limits))
+        for i, p in enumerate(paths, start=1)
+    ]
 
 
 def read_layer_frames(
-    path: Path, invisible_layer: str, max_bytes: int = DEFAULT_MAX_BYTES
+    path: Path, invisible_layer: str, max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS
 ) -> tuple[etree._ElementTree, list[Frame]]:
-    """The document and one frame per frame layer (each drawn alone, shown)."""
+    """The document and one frame per frame layer (each drawn alone, shown); more frame
+    layers than ``limits.frames`` are refused before any is read."""
     tree = parse_svg_bytes(read_limited(path, max_bytes), path)
     layers = frame_layers(tree.getroot(), invisible_layer)
     if not layers:
         raise InputError("has no top-level layers to use as frames", path)
+    if len(layers) > limits.frames:
+        raise limits.refuse("frames", len(layers), "frame layers", path)
+    check_tree(tree.getroot(), limits, path)  # the whole document at once: each frame is a part of it
     frames = []
     for number, layer in enumerate(layers, start=1):
         alone = isolate_frame(tree, number, invisible_layer)
-        frames.append(Frame(number, path, drawing_from_tree(alone, path), label=layer_label(layer)))
+        frames.append(Frame(number, path, drawing_from_tree(alone, path, limits=limits), label=layer_label(layer)))
     return tree, frames

@@ -9,15 +9,19 @@ painter's order, is :mod:`svgshade.visible`'s business.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Literal
 
 import numpy as np
 import shapely
 import shapely.ops
+from shapely.errors import GEOSException
 from shapely.geometry import LinearRing, LineString, Polygon
 from shapely.geometry.base import BaseGeometry
 
 from .drawing import Shape
+from .errors import InputError
 
 Cap = Literal["round", "square", "flat"]
 Join = Literal["round", "mitre", "bevel"]
@@ -50,11 +54,28 @@ def stroke_join(shape: Shape) -> Join:
     return _JOINS.get(shape.linejoin, "mitre")
 
 
+@contextmanager
+def _computable(shape: Shape) -> Iterator[None]:
+    """GEOS failing on a shape (``bad_alloc`` on a huge self-crossing outline) is that
+    shape's fault: one line naming it (the caller adds the file), not a crash."""
+    try:
+        yield
+    except GEOSException as exc:
+        raise InputError(
+            f"{shape.describe()}: its outline is too complex to compute ({exc})", None, shape.line
+        ) from None
+
+
 def shape_ink(shape: Shape, tolerance: float, *, as_wall: bool = False) -> list[BaseGeometry]:
     """The ink polygons of one shape's stroke (with width, caps and joins).
 
     ``as_wall`` treats every subpath as a thin wall whatever its paint (invisible lines).
     """
+    with _computable(shape):
+        return _shape_ink(shape, tolerance, as_wall)
+
+
+def _shape_ink(shape: Shape, tolerance: float, as_wall: bool) -> list[BaseGeometry]:
     wall = WALL * tolerance
     parts: list[BaseGeometry] = []
     stroked = shape.stroke is not None and shape.stroke_width > 0 and shape.stroke_alpha > 0 and not as_wall
@@ -137,6 +158,7 @@ def clip_region(shape: Shape, tolerance: float) -> BaseGeometry | None:
 
 def shape_fill_area(shape: Shape, tolerance: float) -> BaseGeometry:
     """The painted fill of a shape as a polygon (even-odd of its closed subpaths), clipped."""
-    out = _even_odd(shape.subpaths, tolerance)
-    clip = clip_region(shape, tolerance)
-    return out if clip is None or out.is_empty else out.intersection(clip)
+    with _computable(shape):
+        out = _even_odd(shape.subpaths, tolerance)
+        clip = clip_region(shape, tolerance)
+        return out if clip is None or out.is_empty else out.intersection(clip)

@@ -5,8 +5,6 @@ from __future__ import annotations
 
 #: Files larger than this are refused unless the caller raises the limit (``--max-bytes``).
 DEFAULT_MAX_BYTES = 64 * 1024 * 1024
-#: Flattened points a drawing may have: past this it is refused, not read for minutes.
-DEFAULT_MAX_POINTS = 5_000_000
 #: Job files larger than this are refused (a job is a few lines of YAML).
 MAX_JOB_BYTES = 1024 * 1024
 #: Coordinates beyond this are refused (in drawings and jobs alike): no drawing is that large,

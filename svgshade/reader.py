@@ -20,13 +20,14 @@ import numpy as np
 import svgelements as se
 from lxml import etree
 
+from .budget import DEFAULT_LIMITS, Limits, check_tree
 from .clips import clips_of, is_clipped
 from .drawing import Drawing, Mark, MarkKind, Shape
 from .errors import InputError
 from .flatten import drawing_tolerance, flatten_path
 from .gradients import paint_value
 from .layers import LABEL, MARKS_LAYER, detach, is_shading_id, layer_label, same_label
-from .limits import DEFAULT_MAX_BYTES, DEFAULT_MAX_POINTS, MAX_COORDINATE
+from .limits import DEFAULT_MAX_BYTES, MAX_COORDINATE
 from .pathdata import with_tiny_arcs_rescaled
 from .safexml import parse_svg_bytes, read_limited
 
@@ -125,45 +126,12 @@ MIN_DETERMINANT = 1e-300
 NOMINAL_VIEWBOX = (0.0, 0.0, 1000.0, 1000.0)
 
 
-def read_svg(path: str | Path, *, max_bytes: int = DEFAULT_MAX_BYTES, max_points: int = DEFAULT_MAX_POINTS) -> Drawing:
-    """Read and flatten an SVG file; raise :class:`InputError` naming the place on bad input."""
+def read_svg(path: str | Path, *, max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS) -> Drawing:
+    """Read and flatten an SVG file; raise :class:`InputError` naming the place on bad input
+    (and on a drawing over ``limits``, see :mod:`svgshade.budget`)."""
     path = Path(path)
     tree = parse_svg_bytes(read_limited(path, max_bytes), path)
-    return drawing_from_tree(tree, path, max_points=max_points)
-
-
-_NUMBER = re.compile(rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
-_HREF = ("href", "{http://www.w3.org/1999/xlink}href")
-
-
-def _estimated_points(root: etree._Element) -> int:
-    """About how many points the drawing holds, counted on the raw tree before svgelements
-    expands it: the numbers in path data (halved), shapes as a few points, and every
-    ``<use>`` as many again as what it refers to (a small file can clone a lot)."""
-    by_id = {e.get("id"): e for e in root.iter(etree.Element) if e.get("id")}
-    memo: dict[int, int] = {}
-
-    def weight(element: etree._Element, depth: int) -> int:
-        key = id(element)
-        if key in memo:
-            return memo[key]
-        memo[key] = 0  # a reference cycle counts nothing more (the reader refuses it)
-        total = 0
-        for e in element.iter(etree.Element):
-            data = e.get("d") or e.get("points")
-            if data:
-                total += len(_NUMBER.findall(data.encode())) // 2 + 1
-            elif etree.QName(e).localname in ("rect", "circle", "ellipse", "line"):
-                total += 8
-            if etree.QName(e).localname == "use" and depth < 32:
-                ref = next((e.get(h) for h in _HREF if e.get(h)), "") or ""
-                target = by_id.get(ref[1:]) if ref.startswith("#") else None
-                if target is not None:
-                    total += weight(target, depth + 1)
-        memo[key] = total
-        return total
-
-    return weight(root, 0)
+    return drawing_from_tree(tree, path, limits=limits)
 
 
 @dataclass(frozen=True)
@@ -223,12 +191,12 @@ def _drawing_viewbox(root: etree._Element, svg: se.SVG, source: Path | None) -> 
 
 
 def drawing_from_tree(
-    tree: etree._ElementTree, source: Path | None = None, *, max_points: int = DEFAULT_MAX_POINTS
+    tree: etree._ElementTree, source: Path | None = None, *, limits: Limits = DEFAULT_LIMITS
 ) -> Drawing:
-    """Flatten an already parsed (safe) SVG tree."""
+    """Flatten an already parsed (safe) SVG tree, refused at once when it would expand past
+    ``limits`` (:func:`svgshade.budget.check_tree`)."""
     _check_numbers(tree.getroot(), source)
-    if _estimated_points(tree.getroot()) > max_points:
-        raise InputError(f"the drawing is too complex: over {max_points} points (counting what <use> clones)", source)
+    check_tree(tree.getroot(), limits, source)
     work = copy.deepcopy(tree.getroot())
     elements: list[etree._Element] = []
     chains = _annotate(work, elements)
@@ -245,17 +213,20 @@ def drawing_from_tree(
             continue
         line = int(element.values.get(_LINE, 0)) or None
         subpaths, closed = _subpaths(element, space, tolerance, source, line)
-        points += sum(len(p) for p in subpaths)
-        if points > max_points:
-            raise InputError(
-                f"the drawing is too complex: over {max_points} points once its curves are flattened", source, line
-            )
+        own = sum(len(p) for p in subpaths)
+        points += own
+        if own > limits.shape_points:
+            raise limits.refuse("shape_points", own, "points in one shape once flattened", source, line)
+        if points > limits.points:
+            raise limits.refuse("points", points, "points once the curves are flattened", source, line)
         layer_index = element.values.get(_LAYER)
         chain = chains[int(layer_index)] if layer_index is not None else ()
         if any(same_label(label, MARKS_LAYER) for label in chain):
             mark = _mark(element, subpaths, element.values.get(_NAME), line, len(marks) + 1)
             if mark is not None:
                 marks.append(mark)
+                if len(marks) > limits.marks:
+                    raise limits.refuse("marks", len(marks), "clicks in the svgshade layer", source, line)
             continue
         shape = _shape(element, subpaths, closed, chain, space, source, line, by_id)
         index = element.values.get(_INDEX)

@@ -10,14 +10,17 @@ import errno
 import os
 import stat
 import threading
+import time
 
 import numpy as np
 import pytest
 from lxml import etree
+from shapely.errors import GEOSException
 
 import svgshade
 import svgshade.render as render_module
 from helpers import svg_text
+from svgshade import ink
 from svgshade.errors import InputError
 from svgshade.render import Renderer
 
@@ -427,3 +430,105 @@ def test_gif_never_overwrites_an_input(tmp_path, run, good):
     assert code == 1
     assert "overwrite an input" in one_line(err)
     assert frame.read_text() == svg_text(DISC)
+
+
+# --------------------------------------------------------------------------- bombs past the first guard
+
+
+def clone_bomb(levels: int, fan: int, prefix: str) -> str:
+    """``levels`` of groups, each cloning the one below ``fan`` times through hrefs that
+    begin with ``prefix`` (svgelements drops the first character, whatever it is)."""
+    parts = ['<defs><path id="l0" d="' + " ".join(f"L{i},{i % 7}" for i in range(100)).replace("L", "M", 1) + '"/>']
+    for level in range(1, levels + 1):
+        uses = "".join(f'<use href="{prefix}l{level - 1}"/>' for _ in range(fan))
+        parts.append(f'<g id="l{level}">{uses}</g>')
+    parts.append(f'</defs><use href="{prefix}l{levels}"/>')
+    return svg_text(DISC + "".join(parts))
+
+
+BOMBS = {
+    # name: (SVG text, the limit that refuses it)
+    "href-without-hash": (lambda: clone_bomb(8, 10, "x"), "points"),
+    "href-deeper-than-32": (lambda: clone_bomb(40, 2, "#"), "points"),
+    "data-uri-cloned": (
+        lambda: svg_text(
+            DISC + '<defs><image id="im" width="1" height="1" href="data:image/png;base64,' + "A" * 1_000_000 + '"/>'
+            "</defs>" + '<use href="#im"/>' * 100
+        ),
+        "data_bytes",
+    ),
+    "many-empty-groups": (lambda: svg_text(DISC + "<g></g>" * 300_000), "elements"),
+    "many-circles": (lambda: svg_text(DISC + '<circle cx="5" cy="5" r="1"/>' * 60_000), "shapes"),
+    "one-huge-self-crossing-path": (
+        lambda: svg_text(
+            DISC + '<path d="M0,0 ' + " ".join(f"L{(i * 37) % 200},{(i * 91) % 200}" for i in range(600_000)) + '"/>'
+        ),
+        "shape_points",
+    ),
+    "css-rules": (lambda: svg_text("<style>" + ".a{fill:red}" * 20_000 + "</style>" + DISC), "css_rules"),
+    "marks": (
+        lambda: svg_text(
+            DISC
+            + '<g inkscape:groupmode="layer" inkscape:label="svgshade">'
+            + '<circle cx="100" cy="100" r="2"/>' * 1_500
+            + "</g>"
+        ),
+        "marks",
+    ),
+}
+
+
+@pytest.mark.parametrize("name", list(BOMBS))
+def test_a_bomb_is_refused_at_once_with_its_figure_and_limit(tmp_path, run, name):
+    text, limit = BOMBS[name]
+    bomb = tmp_path / "bomb.svg"
+    bomb.write_text(text())
+    started = time.monotonic()
+    code, _, err = run("areas", bomb, "--max-bytes", str(200_000_000))
+    assert code == 1
+    line = one_line(err)
+    assert "bomb.svg" in line
+    assert "too complex" in line
+    assert f"--limit {limit}=N" in line
+    assert time.monotonic() - started < 20
+
+
+def test_three_thousand_layer_frames_are_refused_before_any_is_read(tmp_path, run):
+    layers = "".join(f'<g inkscape:groupmode="layer" inkscape:label="f{i}">{DISC}</g>' for i in range(3000))
+    (tmp_path / "anim.svg").write_text(svg_text(layers))
+    job = tmp_path / "job.yaml"
+    job.write_text(
+        "frames: {layers: anim.svg}\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
+        "shades: [{name: disc, seeds: [{frame: 1, at: [100, 100]}]}]\n"
+    )
+    started = time.monotonic()
+    code, _, err = run("run", job)
+    assert code == 1
+    assert "3,000 frame layers" in one_line(err)
+    assert "--limit frames=N" in err
+    assert time.monotonic() - started < 10
+
+
+def test_a_limit_can_be_raised_from_the_command_line(tmp_path, run):
+    bomb = tmp_path / "rules.svg"
+    bomb.write_text(svg_text("<style>" + ".a{fill:red}" * 12_000 + "</style>" + DISC))
+    assert run("areas", bomb)[0] == 1
+    code, out, err = run("areas", bomb, "--limit", "css_rules=20000")
+    assert code == 0, err
+    assert "1 area" in out
+    code, _, err = run("areas", bomb, "--limit", "nonsense=3")
+    assert code == 1
+    assert "no limit named 'nonsense'" in one_line(err)
+
+
+def test_geos_failing_on_a_shape_is_one_line_naming_the_file_and_shape(tmp_path, run, good, monkeypatch):
+    def fail(*_args: object) -> None:
+        raise GEOSException("std::bad_alloc")
+
+    monkeypatch.setattr(ink, "_even_odd", fail)
+    code, _, err = run("shade", good, "-o", tmp_path / "out.svg", *SHADE)
+    assert code == 1
+    line = one_line(err)
+    assert "good.svg" in line
+    assert "<circle>" in line
+    assert "too complex to compute" in line
