@@ -31,7 +31,7 @@ def render(
     ] = DEFAULT_MAX_BYTES,
 ) -> None:
     """Render shaded SVGs with resvg. Frames whose report.json says a shade was lost or is uncertain are marked."""
-    from svgshade.files import atomic_write
+    from svgshade.files import atomic_write, make_folder
     from svgshade.preview import animated, contact_sheet, render_files, review_flags, to_png_bytes
 
     if not (png or gif or sheet):
@@ -43,7 +43,7 @@ def render(
     images = render_files(inputs, width, max_bytes)
     written = []
     if png:
-        output.mkdir(parents=True, exist_ok=True)
+        make_folder(output)
         for path, image in zip(inputs, images, strict=True):
             written.append(atomic_write(output / (path.stem + ".png"), to_png_bytes(image), inputs))
     if gif is not None:

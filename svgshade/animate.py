@@ -23,7 +23,7 @@ from .correspond import FrameArea, FrameAreas, Match, Source, frame_shift, match
 from .drawing import Drawing, MarkKind
 from .engine import Shade, build_shade, empty_reason
 from .errors import InputError, SeedError
-from .files import OutputBatch, check_output, os_problem, same_file
+from .files import OutputBatch, check_output, make_folder, same_file
 from .fills import paint_at
 from .frames import Frame, frame_layers, isolate_frame, read_frame_files, read_layer_frames
 from .job import Job, ShadeJob, ShadowJob
@@ -637,10 +637,7 @@ def _items(result: FrameResult) -> list[Shade | Shadow]:
 
 def _write(job: Job, document: etree._ElementTree | None, results: list[FrameResult], paints: dict[str, Paint]) -> Path:
     """Every output and ``report.json``, all or nothing (:class:`svgshade.files.OutputBatch`)."""
-    try:
-        job.output.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError(f"cannot make the output folder: {os_problem(exc)}", job.output) from None
+    make_folder(job.output)
     # _outputs() already refused outputs over inputs; each write re-checks its own frame.
     sources = [results[0].frame.source]
     with OutputBatch() as batch:

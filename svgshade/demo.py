@@ -8,12 +8,16 @@ Package data, so ``svgshade demo`` works after a plain ``pip install``.
 from __future__ import annotations
 
 import shutil
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
 from .animate import preview_documents, run_job
 from .engine import Shade, build_shade
+from .errors import InputError
+from .files import make_folder
 from .job import load_job
 from .light import Sun
 from .paint import Paint
@@ -43,12 +47,21 @@ class DemoResult:
     animation: Path
 
 
+@contextmanager
+def _copying(target: Path) -> Iterator[None]:
+    """Copying the demo's files into ``target``: an OS error is one line naming it."""
+    try:
+        yield
+    except (OSError, shutil.Error) as exc:
+        raise InputError(f"cannot copy the demo here: {exc}", target) from None
+
+
 def run(folder: str | Path) -> DemoResult:
     """Copy the demo drawing and animation into ``folder`` (created) and shade them there."""
     folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
+    make_folder(folder)
     source = folder / DRAWING
-    with resources.as_file(resources.files("svgshade") / "data" / DRAWING) as bundled:
+    with resources.as_file(resources.files("svgshade") / "data" / DRAWING) as bundled, _copying(source):
         shutil.copyfile(bundled, source)
     drawing = read_svg(source)
     items: list[Shade | Shadow] = [build_shade(drawing, LIGHT, seed, name=name) for name, seed in SEEDS]
@@ -57,7 +70,7 @@ def run(folder: str | Path) -> DemoResult:
     shaded = write_svg(drawing, items, folder / "snowman-shaded.svg", paints)
     # The animation: copy the bundled job and its frames, then run the job there.
     bounce = folder / "bounce"
-    with resources.as_file(resources.files("svgshade") / "data" / "bounce") as bundled:
+    with resources.as_file(resources.files("svgshade") / "data" / "bounce") as bundled, _copying(bounce):
         shutil.copytree(bundled, bounce, dirs_exist_ok=True)
     job = load_job(bounce / "job.yaml")
     result = run_job(job)

@@ -98,6 +98,19 @@ def same_file(a: str | Path, b: str | Path) -> bool:
         return False
 
 
+def make_folder(path: str | Path) -> Path:
+    """Make the output folder ``path`` (and its parents) if it is not there; one line when it
+    cannot be (a file in the way, a read-only parent)."""
+    path = Path(path)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except FileExistsError:
+        raise InputError("the output folder is a file, not a folder", path) from None
+    except OSError as exc:
+        raise InputError(f"cannot make the output folder: {os_problem(exc)}", path) from None
+    return path
+
+
 def check_output(path: str | Path, inputs: Iterable[str | Path] = ()) -> Path:
     """Refuse an output that would overwrite an input, lies in no folder, or is not a
     regular file (a folder, a device, a FIFO, a socket); return it as a :class:`Path`."""

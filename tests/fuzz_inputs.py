@@ -72,6 +72,37 @@ SVG_TOKENS = [
     b'viewBox="0 0 0 0"',
     b' r="-5"',
 ]
+#: Issue 13's classes: references as svgelements follows them, expanding content, tiny
+#: arcs, what outputs must not carry.
+SECOND_ROUND_SVG_TOKENS = [
+    b'<use href="xa"/>',
+    b'<use xlink:href="?a" href=""/>',
+    b'<g id="b"><use href="#a"/><use href="#a"/><use href="#a"/></g><use href="#b"/><use href="#b"/>',
+    b" A 1e-320 1e-320 0 1 1 ",
+    b" a1e-200,2e-200 0 0110,10",
+    b'<image href="data:image/png;base64,' + b"A" * 2000 + b'"/>',
+    b"<style>" + b".x{fill:red}" * 50 + b"</style>",
+    b'<xi:include xmlns:xi="http://www.w3.org/2001/XInclude" href="file:///etc/passwd"/>',
+    b'<?xml-stylesheet href="http://example.invalid/a.css"?>',
+    b'<!DOCTYPE svg SYSTEM "http://example.invalid/a.dtd">',
+    b' clip-path="url(#a)"',
+    b"9" * 400,
+    b'viewBox="0 0 1e-14 1e-14"',
+    b"\x1b[2J",
+]
+SECOND_ROUND_YAML_TOKENS = [
+    "output: a\noutput: b\n",
+    "[" * 200,
+    "9" * 5000,
+    "azimuth: 1.0e+308",
+    "point: [1.0e+300, 0, 1]",
+    "review_below: 2",
+    "output: ../../x",
+    "frames: [/dev/zero]",
+    "frames: {layers: /dev/zero}",
+]
+SVG_TOKENS += SECOND_ROUND_SVG_TOKENS
+
 YAML_TOKENS = [
     "frames:",
     "output:",
@@ -110,6 +141,7 @@ YAML_TOKENS = [
     "from:",
     "to:",
     "\x00",
+    *SECOND_ROUND_YAML_TOKENS,
 ]
 
 
@@ -170,8 +202,13 @@ def run_case(kind: str, data: bytes, folder: Path) -> str | None:
         signal.signal(signal.SIGALRM, previous)
 
 
-def case(kind: str, seed_index: int, rng: random.Random, edits: int) -> bytes:
-    seeds, tokens = (SVG_SEEDS, SVG_TOKENS) if kind == "svg" else (JOB_SEEDS, [t.encode() for t in YAML_TOKENS])
+def case(kind: str, seed_index: int, rng: random.Random, edits: int, second_round: bool = False) -> bytes:
+    """A mutated input; with ``second_round``, only issue 13's tokens are inserted."""
+    if kind == "svg":
+        seeds, tokens = SVG_SEEDS, SECOND_ROUND_SVG_TOKENS if second_round else SVG_TOKENS
+    else:
+        seeds = JOB_SEEDS
+        tokens = [t.encode() for t in (SECOND_ROUND_YAML_TOKENS if second_round else YAML_TOKENS)]
     return mutate(seeds[seed_index % len(seeds)].read_bytes(), tokens, rng, edits)
 
 

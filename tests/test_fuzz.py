@@ -25,6 +25,22 @@ def test_mutated_inputs_never_crash_or_hang(tmp_path_factory, kind, seed_file, s
     assert run_case(kind, data, folder) is None
 
 
+@settings(
+    max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture]
+)
+@given(
+    kind=st.sampled_from(["svg", "job"]),
+    seed_file=st.integers(0, 1000),
+    salt=st.integers(0, 2**32),
+    edits=st.sampled_from([1, 2, 3, 6]),
+)
+def test_the_second_rounds_classes_never_crash_or_hang(tmp_path_factory, kind, seed_file, salt, edits):
+    """Issue 13's classes alone: references, expanding content, tiny arcs, what outputs must not carry."""
+    folder = tmp_path_factory.mktemp("fuzz2")
+    data = case(kind, seed_file, random.Random(salt), edits, second_round=True)
+    assert run_case(kind, data, folder) is None
+
+
 def test_the_findings_so_far_stay_fixed(tmp_path):
     """Inputs the fuzzer found crashing, kept as regressions."""
     cases = [

@@ -138,7 +138,7 @@ def test_an_output_that_is_a_folder_is_one_line(tmp_path, run, good):
 
 
 def frames_job(tmp_path, count=3):
-    (tmp_path / "frames").mkdir()
+    (tmp_path / "frames").mkdir(parents=True)
     for f in range(1, count + 1):
         (tmp_path / "frames" / f"f_{f}.svg").write_text(svg_text(DISC))
     job = tmp_path / "job.yaml"
@@ -532,3 +532,16 @@ def test_geos_failing_on_a_shape_is_one_line_naming_the_file_and_shape(tmp_path,
     assert "good.svg" in line
     assert "<circle>" in line
     assert "too complex to compute" in line
+
+
+def test_an_output_folder_that_is_a_file_is_one_line(tmp_path, run, good):
+    (tmp_path / "pngs").write_text("a file")
+    code, _, err = run("render", good, "--png", "-o", tmp_path / "pngs")
+    assert code == 1
+    assert "pngs" in one_line(err)
+    assert "is a file, not a folder" in err
+    job = frames_job(tmp_path / "job")
+    (job.parent / "out").write_text("a file")
+    code, _, err = run("run", job)
+    assert code == 1
+    assert "is a file, not a folder" in one_line(err)

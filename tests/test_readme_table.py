@@ -107,6 +107,61 @@ CASES = {
         },
         SHADE,
     ),
+    "a device (or FIFO) instead of a file": (
+        {},
+        ["shade", "/dev/zero", "-o", "out.svg", "--sun", "0,45", "--seed", "1,1"],
+    ),
+    "a use bomb through hrefs without #": (
+        {
+            "in.svg": svg(
+                '<defs><path id="p" d="M0,0 '
+                + "L1,1 " * 2000
+                + '"/>'
+                + "".join(
+                    f'<g id="g{k}">' + f'<use href="x{"p" if k == 0 else f"g{k - 1}"}"/>' * 10 + "</g>"
+                    for k in range(6)
+                )
+                + '</defs><use href="xg5"/>'
+                + DISC
+            )
+        },
+        SHADE,
+    ),
+    "a data: image cloned a hundred times": (
+        {
+            "in.svg": svg(
+                '<defs><image id="i" href="data:image/png;base64,'
+                + "A" * 1_000_000
+                + '"/></defs>'
+                + '<use href="#i"/>' * 100
+                + DISC
+            )
+        },
+        [*SHADE, "--max-bytes", "2000000"],
+    ),
+    "too many CSS rules": ({"in.svg": svg("<style>" + ".a{fill:red}" * 10_001 + "</style>" + DISC)}, SHADE),
+    "an output name too long": ({"in.svg": svg(DISC)}, [*SHADE[:3], "n" * 260 + ".svg", *SHADE[4:]]),
+    "a job that would write outside its folder": (
+        {"f_1.svg": svg(DISC), "job.yaml": JOB.replace("output: out", "output: ../out")},
+        ["run", "job.yaml"],
+    ),
+    "a job frame not named *.svg": (
+        {"authorized_keys": svg(DISC), "job.yaml": JOB.replace("frames: f_*.svg", "frames: [authorized_keys]")},
+        ["run", "job.yaml"],
+    ),
+    "a key given twice in a job": ({"f_1.svg": svg(DISC), "job.yaml": JOB + "output: else\n"}, ["run", "job.yaml"]),
+    "a 5000-digit number in a job": (
+        {"f_1.svg": svg(DISC), "job.yaml": JOB + "close_gaps: " + "9" * 5000 + "\n"},
+        ["run", "job.yaml"],
+    ),
+    "a render over the pixel limit": (
+        {"in.svg": '<svg xmlns="http://www.w3.org/2000/svg" width="1" height="100000"/>'},
+        ["render", "in.svg", "--png", "--width", "8192"],
+    ),
+    "an arc whose radii are too small to reach": (
+        {"in.svg": svg('<path d="M40,100 A1e-300,1e-300 0 1 1 160,100 Z" fill="#ffe" stroke="#000"/>')},
+        [*SHADE[:-1], "100,80"],
+    ),
     "a self-intersecting outline": (
         {"in.svg": svg('<path d="M40,40 L160,160 L160,40 L40,160 Z" fill="#fc9" stroke="#000" stroke-width="2"/>')},
         [*SHADE[:-1], "60,100"],
