@@ -11,6 +11,8 @@ The child decodes resvg's PNG too, so Pillow's own limits are met there.
 
 from __future__ import annotations
 
+import atexit
+import contextlib
 import copy
 import io
 import math
@@ -65,6 +67,7 @@ class Renderer:
     seconds: float = RENDER_SECONDS
     memory: int = RENDER_MEMORY
     _child: subprocess.Popen[bytes] | None = field(default=None, repr=False)
+    _stops_at_exit: bool = field(default=False, repr=False)
 
     def render(self, data: bytes, width: int, source: str | None = None) -> np.ndarray:
         child = self._started()
@@ -91,6 +94,9 @@ class Renderer:
     def _started(self) -> subprocess.Popen[bytes]:
         if self._child is None or self._child.poll() is not None:
             self.stop()
+            if not self._stops_at_exit:
+                atexit.register(self.stop)  # SIGTERM and Ctrl-C end svgshade through here too
+                self._stops_at_exit = True
             self._child = subprocess.Popen(
                 [sys.executable, "-m", "svgshade.render", str(self.memory)],
                 stdin=subprocess.PIPE,
@@ -141,6 +147,7 @@ def _serve(memory: int) -> None:  # pragma: no cover - runs in the child
     import resource
 
     resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+    _die_with_parent()
     source, sink = sys.stdin.buffer, sys.stdout.buffer
     while True:
         header = source.read(_HEADER.size)
@@ -159,6 +166,20 @@ def _serve(memory: int) -> None:  # pragma: no cover - runs in the child
 
 class _TooLargeError(ValueError):
     """A render refused before it is made: it would have too many pixels."""
+
+
+def _die_with_parent() -> None:  # pragma: no cover - runs in the child
+    """On Linux, ask the kernel to kill this child when its parent dies: a render stuck in
+    resvg (which holds the interpreter) would otherwise outlive a svgshade killed with
+    SIGKILL. Best effort: some sandboxes (gVisor) ignore it. A parent that ends any other
+    way (SIGTERM and Ctrl-C included) kills the child itself, at exit."""
+    if not sys.platform.startswith("linux"):
+        return
+    import ctypes
+    import signal
+
+    with contextlib.suppress(OSError, AttributeError):
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGKILL))  # PR_SET_PDEATHSIG = 1
 
 
 def _said(exc: BaseException) -> str:
