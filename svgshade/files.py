@@ -20,9 +20,11 @@ from __future__ import annotations
 
 import contextlib
 import os
+import secrets
+import signal
 import stat
-import tempfile
-from collections.abc import Iterable
+import threading
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 from types import TracebackType
 
@@ -164,11 +166,7 @@ class OutputBatch:
     def add(self, path: str | Path, data: bytes, inputs: Iterable[str | Path] = ()) -> Path:
         path = check_output(path, inputs)
         parent = path.parent if str(path.parent) else Path(".")
-        try:
-            fd, tmp = tempfile.mkstemp(dir=parent, prefix=TEMP_PREFIX, suffix=TEMP_SUFFIX)
-        except OSError as exc:
-            raise InputError(f"cannot write: {os_problem(exc)}", path) from None
-        self._pending.append((tmp, path))
+        fd, tmp = self._temporary(parent, path)
         try:
             # Atomic against interruption (Ctrl-C, a crash): the rename is all or nothing.
             # No fsync: durability across power loss would cost ~15 ms a file here.
@@ -179,11 +177,32 @@ class OutputBatch:
             raise InputError(f"cannot write: {os_problem(exc)}", path) from None
         return path
 
+    def _temporary(self, parent: Path, path: Path) -> tuple[int, str]:
+        """A new temporary file beside ``path``, recorded for removal *before* it is made,
+        so no interruption can leave one behind unrecorded."""
+        for _ in range(100):
+            tmp = str(parent / f"{TEMP_PREFIX}{secrets.token_hex(6)}{TEMP_SUFFIX}")
+            self._pending.append((tmp, path))
+            try:
+                return os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0), 0o600), tmp
+            except FileExistsError:
+                self._pending.pop()  # someone else's: not ours to remove
+            except OSError as exc:
+                self._pending.pop()
+                raise InputError(f"cannot write: {os_problem(exc)}", path) from None
+        raise InputError("cannot write: no free temporary name beside it", path)
+
     def __exit__(
         self, kind: type[BaseException] | None, value: BaseException | None, traceback: TracebackType | None
     ) -> None:
+        # Held: a Ctrl-C or SIGTERM now waits until every output is renamed (or every
+        # temporary file removed), then stops the run as usual.
+        with _signals_held():
+            self._finish(kind is None)
+
+    def _finish(self, rename: bool) -> None:
         try:
-            if kind is None:
+            if rename:
                 for tmp, path in self._pending:
                     try:
                         os.replace(tmp, path)
@@ -194,6 +213,21 @@ class OutputBatch:
                 with contextlib.suppress(FileNotFoundError):
                     os.unlink(tmp)
             self._pending.clear()
+
+
+@contextlib.contextmanager
+def _signals_held() -> Iterator[None]:
+    """Hold SIGINT and SIGTERM back (in the main thread, where Python runs their handlers)
+    until the block ends; they are delivered then."""
+    held = {signal.SIGINT, signal.SIGTERM}
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 def atomic_write(path: str | Path, data: bytes, inputs: Iterable[str | Path] = ()) -> Path:
