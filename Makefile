@@ -11,6 +11,8 @@ $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e '.[test,lint]'
+	# inkex for the extension's tests, without the PyGObject it declares (see pyproject.toml).
+	$(BIN)/python -m pip install --quiet --no-deps 'inkex==1.4.1'
 	touch $@
 
 demo: $(BIN)/.installed
@@ -28,7 +30,7 @@ lint: $(BIN)/.installed
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 	$(BIN)/mypy
-	$(BIN)/mypy --allow-untyped-defs --allow-incomplete-defs --allow-untyped-calls tests docs
+	$(BIN)/mypy --allow-untyped-defs --allow-incomplete-defs --allow-untyped-calls tests docs svgshade/data/inkscape/svgshade_inkscape.py
 
 bench: $(BIN)/.installed
 	$(BIN)/python -m benchmarks.run

@@ -19,6 +19,7 @@ from svgshade.errors import InputError
 
 from .areas import areas
 from .demo import demo
+from .inkscape import inkscape
 from .preview import preview_light
 from .render import render
 from .run import run
@@ -38,6 +39,7 @@ app.command("preview-light")(preview_light)
 app.command()(render)
 app.command()(areas)
 app.command()(demo)
+app.add_typer(inkscape, name="inkscape")
 
 
 def _version(value: bool) -> None:

@@ -124,33 +124,38 @@ def shade(
         clicks = [
             c if isinstance(c.at, tuple) else c._replace(at=area_point(entries, c.at, str(input))) for c in clicks
         ]
-    items: list[svgshade.Shade | svgshade.Shadow] = [
-        svgshade.build_shade(
-            drawing,
-            the_light,
-            c.point,
-            name=c.name,
-            concave=c.concave,
-            layers=layers,
-            invisible_layer=invisible_layer,
-            close_gaps=close_gaps,
-            walk=walk,
-        )
-        for c in clicks
-    ]
-    items += [
-        svgshade.build_shadow(
-            drawing,
-            the_light,
-            d.start,
-            d.end,
-            name=d.name,
-            layers=layers,
-            invisible_layer=invisible_layer,
-            close_gaps=close_gaps,
-        )
-        for d in drags
-    ]
+    try:  # a click's error names the drawing it was made on
+        items: list[svgshade.Shade | svgshade.Shadow] = [
+            svgshade.build_shade(
+                drawing,
+                the_light,
+                c.point,
+                name=c.name,
+                concave=c.concave,
+                layers=layers,
+                invisible_layer=invisible_layer,
+                close_gaps=close_gaps,
+                walk=walk,
+            )
+            for c in clicks
+        ]
+        items += [
+            svgshade.build_shadow(
+                drawing,
+                the_light,
+                d.start,
+                d.end,
+                name=d.name,
+                layers=layers,
+                invisible_layer=invisible_layer,
+                close_gaps=close_gaps,
+            )
+            for d in drags
+        ]
+    except InputError as exc:
+        if exc.source is not None:
+            raise
+        raise InputError(exc.message, input, exc.line, exc.column) from None
     from svgshade.engine import Shade, empty_reason
 
     for item in items:

@@ -1,0 +1,232 @@
+#!/usr/bin/env python3
+"""svgshade in Inkscape: Extensions > Shading > Shade... and Shade animation...
+
+Built on inkex, as Inkscape's own extensions are. It runs the ``svgshade`` command it
+finds on PATH, so Inkscape's bundled Python needs none of svgshade's dependencies, and
+it puts back only what svgshade wrote: the ``Shading`` layer (one in each frame layer
+for an animation), replacing the one from an earlier run. Everything else in the
+document stays as it is. An error shows in Inkscape's message box as the one line the
+command prints.
+
+Clicks: each selected object's centre is a seed; a selected line (two points) is a
+shadow drag. With nothing selected, svgshade takes the circles and lines of the
+document's ``svgshade`` layer. Coordinates are the document's root user units.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import tempfile
+from copy import deepcopy
+
+import inkex
+
+SHADING_ID = "svgshade-shading"
+MARKS_LAYER = "svgshade"
+INVISIBLE_LAYER = "invisible"
+NOT_FOUND = "svgshade is not installed or not on PATH: install it (pip install svgshade), then restart Inkscape"
+_LOOK = ("fill", "fill-opacity")
+#: How long one run may take, in seconds.
+TIMEOUT = 600
+
+
+class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is read as untyped
+    """Both menu entries: ``--mode shade`` (one drawing) or ``--mode animation`` (layer frames)."""
+
+    def add_arguments(self, pars):
+        pars.add_argument("--tab", default="light")
+        pars.add_argument("--mode", default="shade", choices=["shade", "animation"])
+        pars.add_argument("--light", default="sun", choices=["sun", "point"])
+        for prefix, (azimuth, elevation) in (("", (135.0, 40.0)), ("last_", (135.0, 20.0))):
+            pars.add_argument(f"--{prefix}azimuth", type=float, default=azimuth)
+            pars.add_argument(f"--{prefix}elevation", type=float, default=elevation)
+            pars.add_argument(f"--{prefix}x", type=float, default=0.0)
+            pars.add_argument(f"--{prefix}y", type=float, default=0.0)
+            pars.add_argument(f"--{prefix}z", type=float, default=100.0)
+        pars.add_argument("--keyframes", type=inkex.Boolean, default=False)
+        pars.add_argument("--color", type=_colour, default=_colour("#1d1a3a"))
+        pars.add_argument("--opacity", type=float, default=0.4)
+        pars.add_argument("--concave", type=inkex.Boolean, default=False)
+
+    def effect(self):
+        command = shutil.which("svgshade")
+        if command is None:
+            raise inkex.AbortExtension(NOT_FOUND)
+        with tempfile.TemporaryDirectory(prefix="svgshade-inkscape-") as folder:
+            source = os.path.join(folder, "document.svg")
+            if self.options.mode == "shade":
+                clicks, drags = self._clicks()
+                _without(self.document, drags).write(source)  # a drag is a gesture, not ink
+                written = self._shade(command, source, folder, clicks)
+            else:
+                self.document.write(source)
+                written = self._animation(command, source, folder)
+            self._take_shading_from(inkex.load_svg(written).getroot())
+
+    # ------------------------------------------------------------------ one drawing
+
+    def _shade(self, command, source, folder, clicks):
+        output = os.path.join(folder, "shaded.svg")
+        self._run([command, "shade", source, "-o", output, *self._light(""), *self._look(), *clicks], source)
+        return output
+
+    def _clicks(self):
+        """The command line's clicks: ``--seed`` (or ``--concave-seed``) for each selected
+        object's centre, ``--shadow`` for each selected line, and the ids of those lines.
+        Nothing when nothing is selected: svgshade then takes the svgshade layer's marks."""
+        args, drags = [], []
+        seed = "--concave-seed" if self.options.concave else "--seed"
+        for element in self.svg.selection.values():
+            ends = _line_ends(element)
+            if ends is not None:
+                (x1, y1), (x2, y2) = ends
+                args += ["--shadow", f"{x1:.6g},{y1:.6g}:{x2:.6g},{y2:.6g}"]
+                drags.append(element.get("id"))
+                continue
+            parent = element.getparent()
+            box = element.bounding_box(parent.composed_transform() if isinstance(parent, inkex.BaseElement) else None)
+            if box is not None:
+                args += [seed, f"{box.center_x:.6g},{box.center_y:.6g}"]
+        return args, drags
+
+    # ------------------------------------------------------------------ layer frames
+
+    def _animation(self, command, source, folder):
+        job = os.path.join(folder, "job.yaml")
+        frames = max(_frame_count(self.svg), 1)
+        first = self._light_yaml("")
+        if self.options.keyframes and frames > 1:
+            last = self._light_yaml("last_")
+            light = f"  keyframes:\n    - {{frame: 1, {first}}}\n    - {{frame: {frames}, {last}}}\n"
+        else:
+            light = f"  {first}\n"
+        color = self.options.color.to_rgb()
+        # No shades listed: the marks drawn in the svgshade layer are the clicks.
+        text = "frames: {layers: document.svg}\noutput: out\nlight:\n" + light
+        with open(job, "w", encoding="utf-8") as handle:
+            handle.write(text)
+        self._run([command, "run", job, "--quiet"], source)
+        written = os.path.join(folder, "out", "document.svg")
+        self._paint(written, str(color), self.options.opacity)
+        return written
+
+    def _paint(self, written, color, opacity):
+        """A job's shades take their look from the job, and shades clicked with marks have
+        none there: the dialog's colour and opacity are set on them here."""
+        document = inkex.load_svg(written)
+        for path in document.getroot().iter("{http://www.w3.org/2000/svg}path"):
+            if path.get("class") == "svgshade-shade":
+                kept = [p for p in (path.get("style") or "").split(";") if p.split(":")[0].strip() not in _LOOK]
+                path.set("style", ";".join([f"fill:{color}", f"fill-opacity:{opacity:g}", *kept]))
+        document.write(written)
+
+    # ------------------------------------------------------------------ shared
+
+    def _light(self, prefix):
+        o = self.options
+        if o.light == "sun":
+            return ["--sun", f"{getattr(o, prefix + 'azimuth'):g},{getattr(o, prefix + 'elevation'):g}"]
+        return ["--light", ",".join(f"{getattr(o, prefix + k):g}" for k in "xyz")]
+
+    def _light_yaml(self, prefix):
+        o = self.options
+        if o.light == "sun":
+            return (
+                f"sun: {{azimuth: {getattr(o, prefix + 'azimuth'):g}, elevation: {getattr(o, prefix + 'elevation'):g}}}"
+            )
+        return "point: [" + ", ".join(f"{float(getattr(o, prefix + k))!r}" for k in "xyz") + "]"
+
+    def _look(self):
+        return ["--color", str(self.options.color.to_rgb()), "--opacity", f"{self.options.opacity:g}"]
+
+    def _run(self, args, source):
+        try:
+            done = subprocess.run(args, capture_output=True, text=True, timeout=TIMEOUT, check=False)
+        except OSError as exc:
+            raise inkex.AbortExtension(f"cannot run svgshade: {exc}") from None
+        except subprocess.TimeoutExpired:
+            raise inkex.AbortExtension(f"svgshade took over {TIMEOUT} s") from None
+        if done.returncode != 0:
+            lines = [line for line in done.stderr.splitlines() if line.strip()] or [
+                f"svgshade exited {done.returncode}"
+            ]
+            name = self.svg.get("sodipodi:docname") or "the document"
+            raise inkex.AbortExtension("\n".join(line.replace(source, name) for line in lines))
+
+    def _take_shading_from(self, written):
+        """Put the Shading layers svgshade wrote where they go, replacing earlier ones."""
+        for old in [e for e in self.svg.iter() if str(e.get("id") or "").startswith(SHADING_ID)]:
+            old.getparent().remove(old)
+        for layer in [e for e in written.iter() if str(e.get("id") or "").startswith(SHADING_ID)]:
+            parent = layer.getparent()
+            parent_id = parent.get("id") if parent is not written else None
+            target = self.svg if parent_id is None else self.svg.getElementById(parent_id)
+            if target is None:
+                raise inkex.AbortExtension(f"svgshade wrote a layer into '{parent_id}', which the document lacks")
+            target.append(layer)
+
+
+def _without(document, ids):
+    """A copy of ``document`` without the elements of these ids (or the document itself)."""
+    if not ids:
+        return document
+    copy = deepcopy(document)
+    for element_id in ids:
+        found = copy.getroot().getElementById(element_id)
+        if found is not None:
+            found.getparent().remove(found)
+    return copy
+
+
+def _colour(text):
+    """A colour parameter as Inkscape passes it (an RGBA integer, in decimal or ``0x`` hex)
+    or as a person types it (``#1d1a3a``)."""
+    text = str(text).strip()
+    if text.isdigit():
+        return inkex.Color(int(text))
+    if text.lower().startswith("0x"):
+        return inkex.Color(int(text, 16))
+    return inkex.Color(text)
+
+
+def _line_ends(element):
+    """The two ends of a selected line (a ``<line>``, or a path of two points), in the
+    document's user units, or ``None``."""
+    if isinstance(element, inkex.Line):
+        points = [(float(element.get(f"x{i}") or 0), float(element.get(f"y{i}") or 0)) for i in (1, 2)]
+    elif isinstance(element, inkex.PathElement):
+        points = list(element.path.to_absolute().end_points)
+        if len(points) != 2:
+            return None
+    else:
+        return None
+    transform = element.composed_transform()
+    placed = [transform.apply_to_point(p) for p in points]
+    return tuple((float(p.x), float(p.y)) for p in placed)
+
+
+def _frame_count(root):
+    """How many frame layers ``svgshade run`` will find (as its frames module counts them)."""
+
+    def frames_in(parent):
+        found = []
+        for child in parent:
+            if child.get("{http://www.inkscape.org/namespaces/inkscape}groupmode") != "layer":
+                continue
+            label = (child.get("{http://www.inkscape.org/namespaces/inkscape}label") or "").strip().casefold()
+            if label not in (MARKS_LAYER, INVISIBLE_LAYER):
+                found.append(child)
+        return found
+
+    top = frames_in(root)
+    if len(top) == 1:
+        inner = frames_in(top[0])
+        if inner and all(c in inner or not isinstance(c.tag, str) for c in top[0]):
+            return len(inner)
+    return len(top)
+
+
+if __name__ == "__main__":
+    ShadeExtension().run()

@@ -1,0 +1,155 @@
+"""The Inkscape extension (issue 14) under inkex's own tester: its effect on fixture documents
+(``tests/data/svg``) compared with stored references (``tests/data/refs``).
+
+The references are regenerated, after a deliberate change, with
+``EXPORT_COMPARE=1 .venv/bin/python -m pytest tests/test_inkscape_extension.py`` (inkex's
+convention); the tests then fail until the new files are reviewed and renamed from
+``.export`` as inkex says. The extension runs the real ``svgshade`` command of this
+checkout, as Inkscape would find it on PATH.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import sys
+from pathlib import Path
+
+import pytest
+from inkex.tester import ComparisonMixin, TestCase
+from inkex.tester.filters import CompareNumericFuzzy
+
+ROOT = Path(__file__).resolve().parent.parent
+SCRIPT = ROOT / "svgshade" / "data" / "inkscape" / "svgshade_inkscape.py"
+
+
+def _extension_module():
+    spec = importlib.util.spec_from_file_location("svgshade_inkscape", SCRIPT)
+    assert spec is not None
+    assert spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+extension = _extension_module()
+# The extension finds svgshade on PATH, as in Inkscape: this checkout's own command.
+os.environ["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}"
+
+
+class TestShadeSelected(ComparisonMixin, TestCase):
+    """Extensions > Shading > Shade...: each selected object's centre is a click."""
+
+    effect_class = extension.ShadeExtension
+    compare_file = "svg/ball.svg"
+    comparisons = (
+        ("--id=ball", "--light=sun", "--azimuth=135", "--elevation=40"),
+        ("--id=ball", "--light=point", "--x=40", "--y=40", "--z=80", "--color=#802020", "--opacity=0.6"),
+        ("--id=ball", "--concave=true", "--azimuth=0", "--elevation=30"),
+    )
+    compare_filters = (CompareNumericFuzzy(),)
+
+
+class TestShadowDrag(ComparisonMixin, TestCase):
+    """A selected line is a shadow drag (and is not ink while shading)."""
+
+    effect_class = extension.ShadeExtension
+    compare_file = "svg/chin.svg"
+    comparisons = (("--id=chin", "--id=drag", "--azimuth=90", "--elevation=45"),)
+    compare_filters = (CompareNumericFuzzy(),)
+
+
+class TestShadeMarks(ComparisonMixin, TestCase):
+    """Nothing selected: the circles of the svgshade layer are the clicks."""
+
+    effect_class = extension.ShadeExtension
+    compare_file = "svg/marks.svg"
+    comparisons = (("--azimuth=200", "--elevation=25"),)
+    compare_filters = (CompareNumericFuzzy(),)
+
+
+class TestShadeAnimation(ComparisonMixin, TestCase):
+    """Extensions > Shading > Shade animation...: every frame layer gets its Shading layer."""
+
+    effect_class = extension.ShadeExtension
+    compare_file = "svg/frames.svg"
+    comparisons = (
+        ("--mode=animation", "--azimuth=135", "--elevation=60"),
+        ("--mode=animation", "--azimuth=135", "--elevation=60", "--keyframes=true", "--last_elevation=20"),
+    )
+    compare_filters = (CompareNumericFuzzy(),)
+
+
+def _run(args, source: Path) -> tuple[int, str]:
+    """Run the extension as Inkscape does (arguments, then the input file) and return its
+    exit status and stderr (what Inkscape's message box shows)."""
+    import subprocess
+
+    done = subprocess.run(
+        [sys.executable, str(SCRIPT), *args, str(source)], capture_output=True, text=True, check=False, timeout=120
+    )
+    return done.returncode, done.stderr
+
+
+def test_a_rerun_replaces_the_shading_layer(tmp_path):
+    import subprocess
+
+    first = subprocess.run(
+        [sys.executable, str(SCRIPT), "--id=ball", str(ROOT / "tests/data/svg/ball.svg")],
+        capture_output=True, check=True, timeout=120,
+    )  # fmt: skip
+    (tmp_path / "once.svg").write_bytes(first.stdout)
+    second = subprocess.run(
+        [sys.executable, str(SCRIPT), "--id=ball", "--azimuth=0", str(tmp_path / "once.svg")],
+        capture_output=True, check=True, timeout=120,
+    )  # fmt: skip
+    text = second.stdout.decode()
+    assert text.count('id="svgshade-shading"') == 1
+    assert text.count('class="svgshade-shade"') == 1
+    assert 'id="ball"' in text  # the drawing itself is kept
+
+
+def test_an_error_is_the_commands_own_line_naming_the_document(tmp_path):
+    source = tmp_path / "open.svg"
+    source.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:sodipodi="http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd"'
+        ' width="200" height="200" viewBox="0 0 200 200" sodipodi:docname="open.svg">'
+        '<path id="arc" d="M40,100 A60,60 0 1 1 100,160" fill="none" stroke="#000" stroke-width="2"/>'
+        '<rect id="r" x="95" y="95" width="10" height="10" fill="none" stroke="none"/></svg>'
+    )
+    code, err = _run(["--id=r"], source)
+    assert code != 0
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert len(lines) == 1, err
+    assert lines[0].startswith("svgshade: error: open.svg")
+    assert "is not inside a closed area" in lines[0]
+    assert "Traceback" not in err
+
+
+def test_without_svgshade_on_path_it_says_so_in_one_line(tmp_path):
+    import subprocess
+
+    env = {**os.environ, "PATH": str(tmp_path)}  # nothing there
+    done = subprocess.run(
+        [sys.executable, str(SCRIPT), "--id=ball", str(ROOT / "tests/data/svg/ball.svg")],
+        capture_output=True, text=True, env=env, check=False, timeout=60,
+    )  # fmt: skip
+    assert done.returncode != 0
+    assert done.stderr.strip() == extension.NOT_FOUND
+
+
+@pytest.mark.parametrize("platform", ["linux", "darwin", "win32"])
+def test_the_extension_installs_where_inkscape_looks(tmp_path, run, platform):
+    from svgshade.extension import EXTENSION_FILES, user_extensions_folder
+
+    env = {"HOME": "/home/u", "APPDATA": "C:/Users/u/AppData/Roaming"}
+    expected = {
+        "linux": Path("/home/u/.config/inkscape/extensions"),
+        "darwin": Path("/home/u/Library/Application Support/org.inkscape.Inkscape/config/inkscape/extensions"),
+        "win32": Path("C:/Users/u/AppData/Roaming/inkscape/extensions"),
+    }[platform]
+    assert user_extensions_folder(platform, env) == expected
+    code, out, err = run("inkscape", "install", "--dir", tmp_path / "ext")
+    assert code == 0, err
+    assert sorted(p.name for p in (tmp_path / "ext").iterdir()) == sorted(EXTENSION_FILES)
+    assert "restart Inkscape" in out
