@@ -35,12 +35,12 @@ from .propagate import propagate
 from .report import REPORT_NAME, FrameReport, Method, Point, Report, Review, Row, Status, review_of
 from .safexml import parse_svg_bytes, read_limited
 from .shadow import Shadow, build_shadow
+from .splice import serialized
 from .writer import (
     add_shading_layer,
     decimals_for,
     output_tree,
     packed_for,
-    serialize,
     simplify_for,
 )
 
@@ -644,23 +644,28 @@ def _write(job: Job, document: etree._ElementTree | None, results: list[FrameRes
         if document is not None:
             tree = output_tree(document, job.invisible_layer)
             layers = frame_layers(tree.getroot(), job.invisible_layer)
+            added = []
             for result in results:
                 parent = layers[result.frame.number - 1]
                 drawing = result.frame.drawing
                 layer_id = f"{SHADING_LAYER_ID}-{result.frame.number}"
-                add_shading_layer(
-                    parent, _items(result), paints, decimals_for(drawing), layer_id, simplify_for(drawing)
+                added.append(
+                    add_shading_layer(
+                        parent, _items(result), paints, decimals_for(drawing), layer_id, simplify_for(drawing)
+                    )
                 )
-            batch.add(results[0].output, packed_for(results[0].output, serialize(tree)), sources)
+            data = serialized(tree, job.layers_file, added)
+            batch.add(results[0].output, packed_for(results[0].output, data), sources)
         else:
             for result in results:
                 drawing = result.frame.drawing
                 tree = output_tree(drawing.document, job.invisible_layer)
-                add_shading_layer(
+                layer = add_shading_layer(
                     tree.getroot(), _items(result), paints, decimals_for(drawing), SHADING_LAYER_ID,
                     simplify_for(drawing),
                 )  # fmt: skip
-                batch.add(result.output, packed_for(result.output, serialize(tree)), [result.frame.source])
+                data = serialized(tree, result.frame.source, [layer])
+                batch.add(result.output, packed_for(result.output, data), [result.frame.source])
         return batch.add(job.output / REPORT_NAME, _report(job, results).to_json(), sources)
 
 

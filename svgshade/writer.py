@@ -40,6 +40,7 @@ from .layers import (
 from .namespaces import INKSCAPE_NS, SVG_NS, XINCLUDE_NS
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 from .shadow import Shadow
+from .splice import serialized
 
 #: A ring vertex turning more than this (degrees) is drawn as a corner.
 CORNER_DEGREES = 40.0
@@ -260,4 +261,5 @@ def write_svg(
     """Write the drawing with its shades and shadows to ``path`` (atomically, never over the input)."""
     tree = shaded_document(drawing, shades, paint, invisible_layer=invisible_layer)
     inputs = [drawing.source] if drawing.source is not None else []
-    return atomic_write(path, packed_for(path, serialize(tree)), inputs)
+    layers = [e for e in tree.getroot() if e.get("id") == SHADING_LAYER_ID]
+    return atomic_write(path, packed_for(path, serialized(tree, drawing.source, layers)), inputs)

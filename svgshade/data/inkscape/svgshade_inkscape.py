@@ -78,7 +78,13 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         Nothing when nothing is selected: svgshade then takes the svgshade layer's marks."""
         args, drags = [], []
         seed = "--concave-seed" if self.options.concave else "--seed"
-        for element in self.svg.selection.values():
+        # Measured on a copy: reading transforms through inkex can rewrite them in place
+        # (translate(0,-752.36218) came back as translate(0, -752.362)).
+        scratch = deepcopy(self.document).getroot()
+        for selected in self.svg.selection.values():
+            element = scratch.getElementById(selected.get("id"))
+            if element is None:
+                continue
             ends = _line_ends(element)
             if ends is not None:
                 (x1, y1), (x2, y2) = ends

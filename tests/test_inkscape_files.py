@@ -1,0 +1,109 @@
+"""Files from every Inkscape (issue 14): each shaded from the command line, from a job and
+from the extension, with everything outside the Shading layer coming back unchanged.
+
+The fixtures (``fixtures/inkscape``, see CREDITS.md) are the demo snowman as the real
+Inkscape 1.2 saves it (Inkscape SVG, plain SVG, a mm document) and in Inkscape 0.48's
+style. Oracles: canonical XML (C14N) of the output without the Shading layer equals the
+input's; and the command line and jobs write the input's own bytes with the layer
+spliced in, so removing the layer's bytes gives the input byte for byte.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from lxml import etree
+
+from helpers import FIXTURES
+
+ROOT = Path(__file__).resolve().parent.parent
+SCRIPT = ROOT / "svgshade" / "data" / "inkscape" / "svgshade_inkscape.py"
+SVGSHADE = Path(sys.executable).with_name("svgshade")
+
+# name: the ids the extension selects (head, body) and the clicks the command line gets.
+FILES = {
+    "snowman-inkscape-1.2.svg": ("circle2", "ellipse4"),
+    "snowman-inkscape-1.2-plain.svg": ("circle2", "ellipse4"),
+    "snowman-inkscape-1.2-mm.svg": ("circle2", "ellipse4"),
+    "snowman-0.48.svg": ("head", "body"),
+}
+CLICKS = ["--seed", "120,60", "--seed", "150,200", "--shadow", "120,130:126,160"]
+SHADING = "svgshade-shading"
+
+
+def canonical_without_shading(data: bytes) -> bytes:
+    root = etree.fromstring(data)
+    for layer in [e for e in root.iter(etree.Element) if str(e.get("id") or "").startswith(SHADING)]:
+        layer.getparent().remove(layer)
+    return etree.tostring(etree.ElementTree(root), method="c14n")
+
+
+def without_layer_bytes(data: bytes) -> bytes:
+    """The output's bytes with the spliced Shading layer (and its newline) cut out."""
+    at = data.index(f'id="{SHADING}"'.encode())
+    start = data.rindex(b"<", 0, at)
+    tag = data[start + 1 : data.index(b" ", start)]  # g, or svg:g where the file prefixes SVG
+    end = data.index(b"</" + tag + b">\n", start) + len(tag) + 4
+    return data[:start] + data[end:]
+
+
+def shading_paths(data: bytes) -> list[str]:
+    root = etree.fromstring(data)
+    return [str(p.get("class")) for p in root.iter("{http://www.w3.org/2000/svg}path") if p.get("data-name")]
+
+
+@pytest.mark.parametrize("name", list(FILES))
+def test_the_command_line_adds_only_its_layer_byte_for_byte(tmp_path, run, name):
+    source = FIXTURES / "inkscape" / name
+    code, _, err = run("shade", source, "-o", tmp_path / "out.svg", "--sun", "135,35", *CLICKS)
+    assert code == 0, err
+    data = (tmp_path / "out.svg").read_bytes()
+    assert shading_paths(data) == ["svgshade-shade", "svgshade-shade", "svgshade-shadow"]
+    assert canonical_without_shading(data) == canonical_without_shading(source.read_bytes())
+    assert without_layer_bytes(data) == source.read_bytes()
+
+
+@pytest.mark.parametrize("name", list(FILES))
+def test_a_job_adds_only_its_layer_byte_for_byte(tmp_path, run, name):
+    source = FIXTURES / "inkscape" / name
+    (tmp_path / "frames").mkdir()
+    (tmp_path / "frames" / name).write_bytes(source.read_bytes())
+    job = tmp_path / "job.yaml"
+    job.write_text(
+        f"frames: [frames/{name}]\noutput: out\nlight: {{sun: {{azimuth: 135, elevation: 35}}}}\n"
+        "shades:\n  - {name: head, seeds: [{frame: 1, at: [120, 60]}]}\n"
+        "  - {name: body, seeds: [{frame: 1, at: [150, 200]}]}\n"
+        "shadows:\n  - {name: chin, drags: [{frame: 1, from: [120, 130], to: [126, 160]}]}\n"
+    )
+    code, _, err = run("run", job)
+    assert code == 0, err
+    data = (tmp_path / "out" / name).read_bytes()
+    assert shading_paths(data) == ["svgshade-shade", "svgshade-shade", "svgshade-shadow"]
+    assert without_layer_bytes(data) == source.read_bytes()
+
+
+@pytest.mark.parametrize("name", list(FILES))
+def test_the_extension_adds_only_its_layer(tmp_path, name):
+    source = FIXTURES / "inkscape" / name
+    head, body = FILES[name]
+    env_path = f"{SVGSHADE.parent}"
+    done = subprocess.run(
+        [sys.executable, str(SCRIPT), f"--id={head}", f"--id={body}", "--azimuth=135", "--elevation=35", str(source)],
+        capture_output=True, check=False, timeout=120, env={"PATH": env_path, "HOME": str(tmp_path)},
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr.decode()
+    assert shading_paths(done.stdout) == ["svgshade-shade", "svgshade-shade"]
+    assert canonical_without_shading(done.stdout) == canonical_without_shading(source.read_bytes())
+
+
+def test_a_rerun_on_its_own_output_replaces_the_layer_and_keeps_the_rest(tmp_path, run):
+    source = FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg"
+    run("shade", source, "-o", tmp_path / "once.svg", "--sun", "135,35", *CLICKS)
+    code, _, err = run("shade", tmp_path / "once.svg", "-o", tmp_path / "twice.svg", "--sun", "20,35", *CLICKS)
+    assert code == 0, err
+    data = (tmp_path / "twice.svg").read_bytes()
+    assert data.count(f'id="{SHADING}"'.encode()) == 1
+    assert canonical_without_shading(data) == canonical_without_shading(source.read_bytes())
