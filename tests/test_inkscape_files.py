@@ -37,7 +37,9 @@ SHADING = "svgshade-shading"
 def canonical_without_shading(data: bytes) -> bytes:
     root = etree.fromstring(data)
     for layer in [e for e in root.iter(etree.Element) if str(e.get("id") or "").startswith(SHADING)]:
-        layer.getparent().remove(layer)
+        parent = layer.getparent()
+        assert parent is not None
+        parent.remove(layer)
     return etree.tostring(etree.ElementTree(root), method="c14n")
 
 
