@@ -65,3 +65,26 @@ def built(entry: Entry) -> Shade | Shadow:
     """What a job run built for one shade or shadow in one frame (it was not lost)."""
     assert entry.item is not None, f"{entry.name}: {entry.status}"
     return entry.item
+
+
+#: Programs some tests need (``inkscape``, ``xvfb-run``). Listed in ``SVGSHADE_REQUIRE``
+#: (``.ci/run`` lists them), a missing one fails the test instead of skipping it: CI
+#: never skips them.
+REQUIRED = set(os.environ.get("SVGSHADE_REQUIRE", "").split())
+
+
+def program(name: str) -> str:
+    """The path of program ``name``; the test skips, saying why, when it is missing (and
+    fails when ``SVGSHADE_REQUIRE`` names it)."""
+    import shutil
+
+    found = shutil.which(name)
+    if found is None:
+        message = f"{name} is not installed (Debian: apt-get install {DEBIAN_PACKAGES.get(name, name)})"
+        if name in REQUIRED:
+            pytest.fail(message + ", and SVGSHADE_REQUIRE says it must be here")
+        pytest.skip(message)
+    return found
+
+
+DEBIAN_PACKAGES = {"xvfb-run": "xvfb"}

@@ -1,0 +1,109 @@
+"""Against a real Inkscape 1.x (issue 14): Debian's ``inkscape``, run headless.
+
+- The extension, installed in a throw-away profile, runs through Inkscape's own command
+  line (``--actions``, under Xvfb: Inkscape 1.2 registers extension actions only with its
+  window system up) and writes the Shading layer.
+- Inkscape opens svgshade's outputs and lists the layer (``--query-all``).
+- Inkscape's PNG export of an output matches resvg's render of it.
+
+They skip, saying why, where Inkscape or Xvfb is missing; ``.ci/run`` installs both and sets
+``SVGSHADE_REQUIRE`` so that in CI they never skip.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from helpers import FIXTURES, program
+from svgshade.render import render
+from svgshade.safexml import parse_svg_bytes
+
+pytestmark = pytest.mark.process
+ROOT = Path(__file__).resolve().parent.parent
+SVGSHADE = Path(sys.executable).with_name("svgshade")
+
+
+def inkscape_env(tmp_path: Path) -> dict[str, str]:
+    """Inkscape with a fresh profile holding the extension, and this checkout's svgshade on PATH."""
+    profile = tmp_path / "profile"
+    subprocess.run([SVGSHADE, "inkscape", "install", "--dir", profile / "extensions"], check=True, capture_output=True)
+    return {
+        **os.environ,
+        "INKSCAPE_PROFILE_DIR": str(profile),
+        "HOME": str(tmp_path),
+        "PATH": f"{SVGSHADE.parent}{os.pathsep}{os.environ.get('PATH', '')}",
+    }
+
+
+def run_inkscape(args: list[str], env: dict[str, str], gui: bool = False) -> subprocess.CompletedProcess[str]:
+    command = [program("inkscape"), *args]
+    if gui:
+        command = [program("xvfb-run"), "-a", program("inkscape"), "--with-gui", "--batch-process", *args]
+    return subprocess.run(command, env=env, capture_output=True, text=True, timeout=180, check=False)
+
+
+@pytest.mark.parametrize(
+    ("fixture", "actions"),
+    [
+        ("marks.svg", "org.svgshade.shade.noprefs"),  # nothing selected: the svgshade layer's circles
+        ("ball.svg", "select-by-id:ball;org.svgshade.shade.noprefs"),
+    ],
+)
+def test_the_extension_runs_in_a_real_inkscape(tmp_path, fixture, actions):
+    source = tmp_path / fixture
+    source.write_bytes((ROOT / "tests" / "data" / "svg" / fixture).read_bytes())
+    out = tmp_path / "out.svg"
+    done = run_inkscape(
+        [f"--actions={actions};export-filename:{out};export-do", str(source)], inkscape_env(tmp_path), gui=True
+    )
+    assert out.is_file(), done.stderr
+    text = out.read_text()
+    assert text.count('id="svgshade-shading"') == 1
+    assert text.count('class="svgshade-shade"') == 1
+
+
+@pytest.fixture
+def shaded(tmp_path) -> Path:
+    out = tmp_path / "shaded.svg"
+    subprocess.run(
+        [SVGSHADE, "shade", FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg", "-o", out, "--sun", "135,35",
+         "--seed", "120,60", "--seed", "150,200", "--shadow", "120,130:126,160"],
+        check=True, capture_output=True,
+    )  # fmt: skip
+    return out
+
+
+def test_inkscape_opens_the_output_and_lists_the_shading_layer(tmp_path, shaded):
+    done = run_inkscape(["--query-all", str(shaded)], inkscape_env(tmp_path))
+    assert done.returncode == 0, done.stderr
+    ids = [line.split(",")[0] for line in done.stdout.splitlines()]
+    assert "svgshade-shading" in ids
+    assert sum(1 for i in ids if i.startswith("path")) >= 3  # its shades and shadow have boxes
+    done = run_inkscape(["--actions=select-by-id:svgshade-shading;query-width", str(shaded)], inkscape_env(tmp_path))
+    assert float(done.stdout.strip().split(",")[0]) > 50  # a layer with width: it draws
+
+
+def test_inkscapes_png_export_matches_resvgs_render(tmp_path, shaded):
+    png = tmp_path / "inkscape.png"
+    done = run_inkscape(
+        [str(shaded), "--export-type=png", f"--export-filename={png}", "--export-width=240",
+         "--export-background=#ffffff", "--export-background-opacity=1"],
+        inkscape_env(tmp_path),
+    )  # fmt: skip
+    assert png.is_file(), done.stderr
+    theirs = np.asarray(Image.open(png).convert("RGB")).astype(float)
+    rgba = render(parse_svg_bytes(shaded.read_bytes(), shaded), 240).astype(float)
+    ours = rgba[..., :3] * (rgba[..., 3:] / 255) + 255 * (1 - rgba[..., 3:] / 255)
+    assert theirs.shape == ours.shape
+    difference = np.abs(theirs - ours).mean(axis=-1)
+    assert difference.mean() < 3.0  # anti-aliasing differs at edges, not what is drawn
+    assert (difference > 64).mean() < 0.01
+    shade = ours.mean(axis=-1) < 200
+    assert shade.any()
