@@ -41,6 +41,7 @@ fuzz: $(BIN)/.installed
 
 docs: $(BIN)/.installed
 	$(BIN)/python docs/make_pictures.py
+	$(BIN)/python docs/make_inkscape_screenshot.py
 
 clean:
 	rm -rf $(VENV) svgshade-demo build *.egg-info .mypy_cache .ruff_cache
