@@ -10,6 +10,7 @@ spliced in, so removing the layer's bytes gives the input byte for byte.
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -94,7 +95,7 @@ def test_the_extension_adds_only_its_layer(tmp_path, name):
     env_path = f"{SVGSHADE.parent}"
     done = subprocess.run(
         [sys.executable, str(SCRIPT), f"--id={head}", f"--id={body}", "--azimuth=135", "--elevation=35", str(source)],
-        capture_output=True, check=False, timeout=120, env={"PATH": env_path, "HOME": str(tmp_path)},
+        capture_output=True, check=False, timeout=120, env={**os.environ, "PATH": env_path, "HOME": str(tmp_path)},
     )  # fmt: skip
     assert done.returncode == 0, done.stderr.decode()
     assert shading_paths(done.stdout) == ["svgshade-shade", "svgshade-shade"]
