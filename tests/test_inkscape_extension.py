@@ -15,9 +15,14 @@ import os
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
-from inkex.tester import ComparisonMixin, TestCase
-from inkex.tester.filters import CompareNumericFuzzy
+
+# inkex sets numpy to raise on invalid values when imported (inkex/paths): the errstate
+# keeps that to the import, not to every test this worker runs afterwards.
+with np.errstate():
+    from inkex.tester import ComparisonMixin, TestCase
+    from inkex.tester.filters import CompareNumericFuzzy
 
 ROOT = Path(__file__).resolve().parent.parent
 SCRIPT = ROOT / "svgshade" / "data" / "inkscape" / "svgshade_inkscape.py"
@@ -28,7 +33,8 @@ def _extension_module():
     assert spec is not None
     assert spec.loader is not None
     module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    with np.errstate():  # it imports inkex too
+        spec.loader.exec_module(module)
     return module
 
 
