@@ -24,6 +24,7 @@ from .preview import preview_light
 from .render import render
 from .run import run
 from .shade import shade
+from .sweep import sweep
 
 app = typer.Typer(
     name="svgshade",
@@ -35,6 +36,7 @@ app = typer.Typer(
 )
 app.command()(shade)
 app.command()(run)
+app.command()(sweep)
 app.command("preview-light")(preview_light)
 app.command()(render)
 app.command()(areas)

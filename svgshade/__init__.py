@@ -36,6 +36,8 @@ _EXPORTS = {
     "build_shadow": "shadow",
     "read_svg": "reader",
     "shaded_document": "writer",
+    "sweep": "variations",
+    "Variation": "variations",
     "write_svg": "writer",
 }
 
@@ -55,6 +57,8 @@ __all__ = [  # noqa: RUF022 (sorted, with the version last)
     "build_shadow",
     "read_svg",
     "shaded_document",
+    "sweep",
+    "Variation",
     "write_svg",
     "__version__",
 ]
@@ -74,6 +78,8 @@ if TYPE_CHECKING:
     from .reader import read_svg as read_svg
     from .shadow import Shadow as Shadow
     from .shadow import build_shadow as build_shadow
+    from .variations import Variation as Variation
+    from .variations import sweep as sweep
     from .writer import shaded_document as shaded_document
     from .writer import write_svg as write_svg
 

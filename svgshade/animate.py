@@ -237,6 +237,35 @@ def run_job(
 ) -> RunResult:
     """Shade every frame of ``job``; see the module docstring. ``max_bytes`` limits each frame
     file, ``limits`` what each expands into (:mod:`svgshade.budget`)."""
+    carried = carry_job(job, progress=progress, warn=warn, max_bytes=max_bytes, limits=limits)
+    report = _write(job, carried.document, carried.frames, carried.paints)
+    return RunResult(carried.frames, report, carried.lost, carried.uncertain)
+
+
+@dataclass(frozen=True)
+class CarriedJob:
+    """A job's frames read and every shade and shadow carried through them (nothing written):
+    the layer-frames ``document`` (``None`` for frame files), each frame's result, the paint
+    of each name, and what was lost or is uncertain."""
+
+    document: etree._ElementTree | None
+    frames: list[FrameResult]
+    paints: dict[str, Paint]
+    lost: list[str]
+    uncertain: list[str]
+
+
+def carry_job(
+    job: Job,
+    *,
+    progress: Callable[[int, int], None] | None = None,
+    warn: Warn | None = None,
+    max_bytes: int = DEFAULT_MAX_BYTES,
+    limits: Limits = DEFAULT_LIMITS,
+) -> CarriedJob:
+    """Read ``job``'s frames and carry its shades and shadows through them under the job's
+    own light (the paper's test, then area correspondence): :func:`run_job` without writing.
+    The seeds it finds (each row's click) are what a relight needs (:mod:`svgshade.variations`)."""
     document: etree._ElementTree | None = None
     if job.layers_file is not None:
         document, frames = read_layer_frames(job.layers_file, job.invisible_layer, max_bytes, limits)
@@ -269,8 +298,7 @@ def run_job(
         run.step(frame)
         if progress is not None:
             progress(index + 1, len(frames))
-    report = _write(job, document, results, _paints(shade_specs, shadow_specs))
-    return RunResult(results, report, run.lost, run.uncertain)
+    return CarriedJob(document, results, _paints(shade_specs, shadow_specs), run.lost, run.uncertain)
 
 
 def _where(kind: str, name: str, frame: Frame) -> str:

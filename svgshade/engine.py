@@ -27,13 +27,13 @@ from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from .areas import DETAIL_FRACTION, Area, InkMap
+from .chordsweep import point_runs, runs
 from .drawing import Drawing
 from .errors import InputError
 from .filter import bilateral_filter
 from .flatten import catmull_rom
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, PointLight, Sun
-from .sweep import point_runs, runs
 from .walk import Chord, Stop, Turning, Walker
 
 GAMMA = 0.1  # concave accentuation (Eq. 4)
@@ -58,7 +58,7 @@ class Shade:
     ``geometry`` is the shade area (a shapely Polygon or MultiPolygon, maybe
     empty), inside ``area`` and free of ink. ``stops`` says why each end of the
     line stopped; ``tries`` counts the chord evaluations. A whole-area shade
-    (:mod:`svgshade.sweep`) may have several shade lines, ``lines``; the
+    (:mod:`svgshade.chordsweep`) may have several shade lines, ``lines``; the
     construction points are then its longest line's.
     """
 
@@ -192,7 +192,7 @@ def build_shade(
     walk: bool = False,
 ) -> Shade:
     """Build the shade of the closed area around ``seed`` (x, y) under ``light``: the whole
-    area's (:mod:`svgshade.sweep`), or with ``walk`` the paper's single walk from ``seed``.
+    area's (:mod:`svgshade.chordsweep`), or with ``walk`` the paper's single walk from ``seed``.
 
     ``layers`` limits the strokes that bound the shade to those layers (all when
     ``None``); stroke ends up to ``close_gaps`` user units from other ink close the
@@ -220,7 +220,7 @@ def shade_in_area(
     walk: bool = False,
 ) -> Shade:
     """The shade construction of section 4.2 inside an already found area: the whole
-    area's shade (:mod:`svgshade.sweep`), or with ``walk`` the paper's single walk from
+    area's shade (:mod:`svgshade.chordsweep`), or with ``walk`` the paper's single walk from
     the area's seed."""
     if not walk and (isinstance(light, PointLight) or light.theta > 0.0):
         return _swept(area, light, name=name, concave=concave, protect=protect)

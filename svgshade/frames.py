@@ -121,6 +121,13 @@ def read_layer_frames(
     """The document and one frame per frame layer (each drawn alone, shown); more frame
     layers than ``limits.frames`` are refused before any is read."""
     tree = parse_svg_bytes(read_limited(path, max_bytes), path)
+    return tree, frames_of_document(tree, path, invisible_layer, limits)
+
+
+def frames_of_document(
+    tree: etree._ElementTree, path: Path, invisible_layer: str, limits: Limits = DEFAULT_LIMITS
+) -> list[Frame]:
+    """One frame per frame layer of an already parsed layer-frames document."""
     layers = frame_layers(tree.getroot(), invisible_layer)
     if not layers:
         raise InputError("has no top-level layers to use as frames", path)
@@ -131,4 +138,4 @@ def read_layer_frames(
     for number, layer in enumerate(layers, start=1):
         alone = isolate_frame(tree, number, invisible_layer)
         frames.append(Frame(number, path, drawing_from_tree(alone, path, limits=limits), label=layer_label(layer)))
-    return tree, frames
+    return frames

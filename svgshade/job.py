@@ -43,6 +43,8 @@ DEFAULT_REVIEW_BELOW = 0.5
 #: Azimuths are degrees; past ten thousand turns one is a mistake (and interpolating
 #: between two near the float limit would overflow).
 MAX_AZIMUTH = 3.6e6
+#: A sweep has at most this many lights.
+MAX_VARIATIONS = 10_000
 
 
 def _numbers(count: int) -> BeforeValidator:
@@ -170,6 +172,62 @@ class _ShadowSpec(_Strict):
     layers: list[str] | None = None
 
 
+class _Range(_Strict):
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+    start: Finite = Field(alias="from")
+    to: Finite
+    step: Annotated[float, Field(gt=0, allow_inf_nan=False)]
+
+    def values(self) -> list[float]:
+        count = math.floor((self.to - self.start) / self.step + 1e-9) + 1
+        if count < 1:
+            raise ValueError("'to' is before 'from'")
+        if count > MAX_VARIATIONS:
+            raise ValueError(f"{count} values, over {MAX_VARIATIONS}")
+        return [self.start + i * self.step for i in range(count)]
+
+
+#: A value of a sweep's axis: one number, a list, or {from, to, step}.
+_Axis = Finite | list[Finite] | _Range
+
+
+def _axis_values(axis: float | list[float] | _Range) -> list[float]:
+    if isinstance(axis, _Range):
+        return axis.values()
+    return list(axis) if isinstance(axis, list) else [axis]
+
+
+class _SunAxes(_Strict):
+    azimuth: _Axis
+    elevation: _Axis
+
+    @model_validator(mode="after")
+    def _sizes(self) -> _SunAxes:
+        elevations = _axis_values(self.elevation)
+        if any(not -90 <= e <= 90 for e in elevations):
+            raise ValueError("an elevation is between -90 and 90")
+        if any(abs(a) > MAX_AZIMUTH for a in _axis_values(self.azimuth)):
+            raise ValueError(f"an azimuth is within {MAX_AZIMUTH:g}")
+        if len(_axis_values(self.azimuth)) * len(elevations) > MAX_VARIATIONS:
+            raise ValueError(f"over {MAX_VARIATIONS} lights")
+        return self
+
+
+class _NamedLight(_LightSpec):
+    name: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9][A-Za-z0-9._-]*$")]
+
+
+class _VariationsSpec(_Strict):
+    sun: _SunAxes | None = None
+    point: Annotated[list[Triple], Field(min_length=1, max_length=10_000)] | None = None
+
+    @model_validator(mode="after")
+    def _one(self) -> _VariationsSpec:
+        if (self.sun is None) == (self.point is None):
+            raise ValueError("give one of 'sun: {azimuth, elevation}' or 'point: [[x, y, z], ...]'")
+        return self
+
+
 class _JobSpec(_Strict):
     frames: Any
     output: Annotated[str, Field(min_length=1)]
@@ -179,6 +237,7 @@ class _JobSpec(_Strict):
     invisible_layer: Annotated[str, Field(min_length=1)] = DEFAULT_INVISIBLE_LAYER
     close_gaps: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 0.0
     review_below: Annotated[float, Field(ge=0, le=1, allow_inf_nan=False)] = DEFAULT_REVIEW_BELOW
+    variations: _VariationsSpec | Annotated[list[_NamedLight], Field(min_length=1)] | None = None
 
     @field_validator("frames")
     @classmethod
@@ -268,6 +327,8 @@ class Job:
     invisible_layer: str
     close_gaps: float = 0.0
     review_below: float = DEFAULT_REVIEW_BELOW  # a carried shade less confident than this is uncertain
+    #: A sweep's lights (``variations:``): each a name (``None``: named after the light) and a light.
+    variations: tuple[tuple[str | None, Light], ...] = ()
 
 
 def natural_key(path: Path) -> list[int | str]:
@@ -302,7 +363,7 @@ def _path_text(loc: Location) -> str:
     for key in loc:
         if isinstance(key, int):
             text += f"[{key}]"
-        elif key in ("function-after", "function-before") or "[" in str(key):
+        elif key in ("function-after", "function-before") or _is_union_tag(key):
             continue
         else:
             text += ("." if text else "") + str(key)
@@ -378,7 +439,7 @@ def load_job(path: str | Path, output: str | Path | None = None) -> Job:
         spec = _JobSpec.model_validate(raw)
     except ValidationError as exc:
         lines: list[tuple[int, str]] = []
-        for err in exc.errors():
+        for err in _most_specific(exc.errors()):
             loc = tuple(err["loc"])
             message = err["msg"].removeprefix("Value error, ")
             if err["type"] == "extra_forbidden":
@@ -394,6 +455,26 @@ def load_job(path: str | Path, output: str | Path | None = None) -> Job:
             )
         raise InputError.many([text for _, text in sorted(lines, key=lambda pair: pair[0])]) from None
     return _resolve(spec, path, root, None if output is None else Path(output))
+
+
+def _is_union_tag(part: int | str) -> bool:
+    """Whether a part of an error's place names a member of a union, not a key."""
+    return isinstance(part, str) and ("[" in part or part.startswith("_") or part in ("float", "int", "str", "bool"))
+
+
+def _most_specific(errors: list[Any]) -> list[Any]:
+    """One error per place where a value may take several forms (a union): pydantic reports
+    why each form failed; the one that got furthest says what is wrong."""
+    keyed = [(tuple(p for p in e["loc"] if not _is_union_tag(p)), e) for e in errors]
+    kept, seen = [], set()
+    for place, error in keyed:
+        from_union = any(_is_union_tag(p) for p in error["loc"])
+        deeper = any(len(other) > len(place) and other[: len(place)] == place for other, _ in keyed)
+        if from_union and (deeper or place in seen):
+            continue
+        seen.add(place)
+        kept.append(error)
+    return kept
 
 
 def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | None) -> Job:
@@ -468,4 +549,18 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
         invisible_layer=spec.invisible_layer,
         close_gaps=spec.close_gaps,
         review_below=spec.review_below,
+        variations=_variations(spec.variations),
     )
+
+
+def _variations(spec: _VariationsSpec | list[_NamedLight] | None) -> tuple[tuple[str | None, Light], ...]:
+    if spec is None:
+        return ()
+    if isinstance(spec, list):
+        return tuple((named.name, named.light()) for named in spec)
+    if spec.sun is not None:
+        return tuple(
+            (None, Sun(a, e)) for a in _axis_values(spec.sun.azimuth) for e in _axis_values(spec.sun.elevation)
+        )
+    assert spec.point is not None  # _one() allows nothing else
+    return tuple((None, PointLight(*p)) for p in spec.point)

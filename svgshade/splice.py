@@ -29,14 +29,14 @@ from .safexml import parse_svg_bytes, read_limited
 _DECLARED = re.compile(rb"^\s*<\?xml[^>]*encoding\s*=\s*[\"']([A-Za-z0-9._-]+)[\"']")
 
 
-def serialized(tree: etree._ElementTree, original: Path | None, inserted: Sequence[etree._Element]) -> bytes:
-    """The bytes to write for ``tree``: ``original``'s bytes with the ``inserted`` layers
-    spliced in when that is exactly ``tree``, else lxml's serialisation."""
+def serialized(tree: etree._ElementTree, original: Path | bytes | None, inserted: Sequence[etree._Element]) -> bytes:
+    """The bytes to write for ``tree``: ``original``'s bytes (the file, or its bytes) with the
+    ``inserted`` layers spliced in when that is exactly ``tree``, else lxml's serialisation."""
     fallback = etree.tostring(tree, xml_declaration=True, encoding="UTF-8")
     if original is None or not inserted:
         return fallback
     try:
-        raw = read_limited(original)
+        raw = original if isinstance(original, bytes) else read_limited(original)
     except InputError:
         return fallback  # gone or changed since it was read: nothing to keep
     candidate = _spliced(raw, tree, inserted)
@@ -111,7 +111,10 @@ def _is(candidate: bytes, tree: etree._ElementTree) -> bool:
         return False
     if next(root.iter(f"{{{XINCLUDE_NS}}}*"), None) is not None:
         return False
-    return bool(etree.tostring(parsed, method="c14n") == etree.tostring(tree, method="c14n"))
+    try:
+        return bool(etree.tostring(parsed, method="c14n") == etree.tostring(tree, method="c14n"))
+    except etree.C14NError:  # e.g. a relative namespace URI, which C14N refuses: compare nothing
+        return False
 
 
 def _before(root: etree._Element) -> list[etree._Element]:

@@ -64,6 +64,12 @@ def test_the_findings_so_far_stay_fixed(tmp_path):
             b'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10"><circle r="3" cx="5" '
             b'cy="5" stroke="#000" stroke-width="1e400"/></svg>',
         ),
+        # A relative namespace URI: C14N (the byte-for-byte writer's check) refuses it.
+        (
+            "svg",
+            b'<svg xmlns="http://www.w3.org/2000/svg" xmlns:a="rel/ns" viewBox="0 0 200 200">'
+            b'<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000"/></svg>',
+        ),
         ("job", b"frames: &a [*a]\noutput: o\n"),
         ("job", b"frames: x\n\x00"),
     ]

@@ -1,0 +1,170 @@
+"""``svgshade sweep``: one job's frames (or one drawing) under many lights, on every core."""
+
+from __future__ import annotations
+
+import os
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated
+
+import typer
+
+from svgshade.errors import InputError
+from svgshade.limits import DEFAULT_MAX_BYTES
+
+from . import options
+from .output import say
+
+if TYPE_CHECKING:
+    from svgshade.job import Job
+    from svgshade.variations import Variation
+
+
+def sweep(
+    input: Annotated[Path, typer.Argument(metavar="JOB.yaml|IN.svg", help="A job file, or one drawing.")],
+    output: Annotated[Path, typer.Option("--output", "-o", metavar="DIR", help="The folder for every light.")],
+    seed: Annotated[
+        list[str] | None, typer.Option("--seed", metavar="X,Y", help="For one drawing: a click. Repeatable.")
+    ] = None,
+    azimuth: Annotated[
+        str | None,
+        typer.Option("--azimuth", metavar="FROM:TO:STEP|A,B,...", help="Sun azimuths, degrees (with --elevation)."),
+    ] = None,
+    elevation: Annotated[
+        str | None, typer.Option("--elevation", metavar="FROM:TO:STEP|A,B,...", help="Sun elevations, degrees.")
+    ] = None,
+    light: Annotated[
+        list[str] | None, typer.Option("--light", metavar="X,Y,Z", help="A point light. Repeatable.")
+    ] = None,
+    workers: Annotated[
+        int | None, typer.Option("--workers", min=1, help="Processes (default: every core; 1: none).")
+    ] = None,
+    dask: Annotated[
+        str | None,
+        typer.Option(
+            "--dask",
+            metavar="tcp://HOST:8786",
+            help="Run on a Dask cluster (default: $DASK_SCHEDULER_ADDRESS, if set).",
+        ),
+    ] = None,
+    resume: Annotated[bool, typer.Option("--resume", help="Skip lights and frames already written.")] = False,
+    sheet: Annotated[
+        Path | None, typer.Option("--sheet", metavar="FILE.png", help="A sprite sheet: lights by frames.")
+    ] = None,
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar, no warnings.")] = False,
+    max_bytes: Annotated[
+        int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")
+    ] = DEFAULT_MAX_BYTES,
+    limit: Annotated[list[str] | None, typer.Option("--limit", metavar="NAME=N", help=options.LIMIT_HELP)] = None,
+) -> None:
+    """Shade a job's frames, or one drawing, under every light of a sweep, each into its own folder."""
+    from concurrent.futures import Executor, ProcessPoolExecutor
+
+    from svgshade.files import atomic_write
+    from svgshade.preview import to_png_bytes
+    from svgshade.variations import default_workers, sprite_sheet
+    from svgshade.variations import sweep as run_sweep
+
+    if sheet is not None and sheet.suffix.lower() != ".png":
+        raise typer.BadParameter("a sprite sheet is a .png file", param_hint="--sheet")
+    job = _job(input, output, seed)
+    lights = _variations(job, azimuth, elevation, light)
+    address = dask or os.environ.get("DASK_SCHEDULER_ADDRESS") or None
+    cluster = None
+    executor: Executor | None = None
+    if address is not None:
+        from svgshade.cluster import DaskExecutor
+
+        cluster = DaskExecutor(address)
+        executor = cluster.executor
+    elif (workers or default_workers()) > 1:
+        executor = ProcessPoolExecutor(workers or default_workers())
+    warn = None if quiet else (lambda message: say(f"svgshade: warning: {message}", err=True))
+    try:
+        progress = None if quiet or not sys.stderr.isatty() else _bar()
+        result = run_sweep(
+            job, lights, executor, output=output, resume=resume, warn=warn, max_bytes=max_bytes,
+            limits=options.limits(limit), progress=progress,
+        )  # fmt: skip
+    finally:
+        if isinstance(executor, ProcessPoolExecutor):
+            executor.shutdown(wait=False, cancel_futures=True)
+        if cluster is not None:
+            cluster.close()
+    made = sum(len(paths) for paths in result.outputs.values())
+    skipped = f", {result.skipped} tasks already done" if result.skipped else ""
+    say(f"wrote {len(lights)} lights x {made // max(1, len(lights))} outputs to {output}/ and {result.index}{skipped}")
+    if sheet is not None:
+        atomic_write(sheet, to_png_bytes(sprite_sheet(result, job)))
+        say(f"sprite sheet: {sheet}")
+
+
+def _bar() -> Callable[[int, int], None]:
+    """A progress bar on stderr, updated as the sweep's tasks finish."""
+    from rich.console import Console
+    from rich.progress import Progress
+
+    progress = Progress(console=Console(stderr=True), transient=True)
+    progress.start()
+    task = progress.add_task("shading lights", total=None)
+
+    def update(done: int, total: int) -> None:
+        progress.update(task, completed=done, total=total)
+        if done >= total:
+            progress.stop()
+
+    return update
+
+
+def _job(input: Path, output: Path, seeds: list[str] | None) -> Job:
+    """The job: a job file, or one drawing with its --seed clicks."""
+    from svgshade.job import Job, LightTrack, ShadeJob, load_job
+    from svgshade.layers import DEFAULT_INVISIBLE_LAYER
+    from svgshade.light import Sun
+    from svgshade.paint import SHADE_PAINT
+
+    if input.suffix.lower() in (".yaml", ".yml"):
+        if seeds:
+            raise InputError("--seed is for one drawing; a job lists its own clicks", "--seed")
+        return load_job(input, output)
+    clicks = [options.click(s) for s in seeds or ()]
+    shades = tuple(ShadeJob(f"shade-{i}", {1: at}, SHADE_PAINT) for i, at in enumerate(clicks, start=1))
+    return Job(
+        source=input, frames=(input,), layers_file=None, output=output,
+        # The light the clicks are tracked under: one drawing has nothing to track.
+        light=LightTrack(((1, Sun(135.0, 40.0)),)), shades=shades, shadows=(),
+        invisible_layer=DEFAULT_INVISIBLE_LAYER,
+    )  # fmt: skip
+
+
+def _variations(job: Job, azimuth: str | None, elevation: str | None, lights: list[str] | None) -> list[Variation]:
+    """The sweep's lights: from the command line when given there, else the job's."""
+    from svgshade.light import PointLight
+    from svgshade.variations import Variation, sun_variations, variation_name
+
+    chosen: list[Variation] = []
+    if (azimuth is None) != (elevation is None):
+        raise typer.BadParameter("give both --azimuth and --elevation", param_hint="--azimuth/--elevation")
+    if azimuth is not None and elevation is not None:
+        chosen += sun_variations(_axis(azimuth, "--azimuth"), _axis(elevation, "--elevation"))
+    for text in lights or ():
+        point = PointLight(*options.numbers(text, 3, "--light"))
+        chosen.append(Variation(variation_name(point), point))
+    if chosen:
+        return chosen
+    if job.variations:
+        return [Variation(name or variation_name(light), light) for name, light in job.variations]
+    raise InputError("no lights to sweep: give --azimuth and --elevation, --light, or a job's variations:", job.source)
+
+
+def _axis(text: str, hint: str) -> list[float]:
+    """``FROM:TO:STEP`` or ``A,B,...``."""
+    if ":" in text:
+        start, to, step = options.numbers(text.replace(":", ","), 3, hint)
+        if step <= 0 or to < start or (to - start) / step > 10_000:
+            raise typer.BadParameter(f"{hint} FROM:TO:STEP needs FROM <= TO and a positive STEP", param_hint=hint)
+        count = int((to - start) / step + 1e-9) + 1
+        return [start + i * step for i in range(count)]
+    parts = text.split(",")
+    return list(options.numbers(text, len(parts), hint))

@@ -1,0 +1,374 @@
+"""Scripted light-variation renders: one job's frames shaded under many lights, on every core.
+
+Tracking apart from shading. A job's shades and shadows are carried through its frames
+once, under the job's own light (:func:`svgshade.animate.carry_job`: the paper's width test
+decides, then area correspondence). What that leaves is light-free: in every frame, the
+seed of each shade (a point inside its area) and the drag of each shadow. A frame under
+any other light then needs only its own drawing and those seeds, since a whole-area shade
+is the same from any click in its area. So a sweep
+
+* reuses: the reading of every frame, the propagation and the tracking, done once;
+* recomputes, per light and frame: the shades and shadows from the tracked seeds, and the
+  output file.
+
+The work is split into :class:`Task` values, one per (light, chunk of frames), each holding
+the frames' own bytes: a worker needs neither the job file nor a shared folder, only
+svgshade. Tasks run on any ``concurrent.futures`` executor (a process pool by default, a
+Dask cluster's ``Client.get_executor()``); results come back as bytes and are written by
+the caller, atomically, so an interrupted sweep leaves every output complete or absent.
+The same tasks give the same bytes whichever executor runs them.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+from collections.abc import Callable, Iterable, Sequence
+from concurrent.futures import Executor, Future, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from PIL import Image
+
+from .animate import CarriedJob, Warn, carry_job
+from .budget import DEFAULT_LIMITS, Limits
+from .drawing import Drawing
+from .engine import Shade, build_shade
+from .errors import InputError
+from .files import OutputBatch, make_folder
+from .frames import frame_layers, frames_of_document, isolate_frame
+from .job import Job
+from .layers import SHADING_LAYER_ID
+from .light import Light, PointLight, Sun
+from .limits import DEFAULT_MAX_BYTES
+from .paint import Paint
+from .preview import contact_sheet, render_image
+from .reader import drawing_from_tree
+from .report import Review, Status
+from .safexml import parse_svg_bytes, read_limited
+from .shadow import Shadow, build_shadow
+from .splice import serialized
+from .writer import add_shading_layer, decimals_for, output_tree, packed_for, simplify_for
+
+SWEEP_NAME = "sweep.json"
+#: Frames in one task: enough work to be worth sending, small enough to keep cores busy.
+CHUNK_FRAMES = 6
+
+Point = tuple[float, float]
+
+
+@dataclass(frozen=True)
+class Variation:
+    """One light of a sweep, and the folder name its frames go to (``az045-el25``)."""
+
+    name: str
+    light: Light
+
+
+def variation_name(light: Light) -> str:
+    """The folder name of a light: ``az045-el25`` for a sun, ``x10-y20-z300`` for a point light."""
+    if isinstance(light, Sun):
+        return f"az{_number(light.azimuth, 3)}-el{_number(light.elevation, 2)}"
+    assert isinstance(light, PointLight)
+    return f"x{_number(light.x, 0)}-y{_number(light.y, 0)}-z{_number(light.z, 0)}"
+
+
+def _number(value: float, width: int) -> str:
+    text = f"{value:.10g}".replace("-", "m")
+    whole, _, part = text.partition(".")
+    return whole.zfill(width) + (f"p{part}" if part else "")
+
+
+def sun_variations(azimuths: Iterable[float], elevations: Iterable[float]) -> list[Variation]:
+    """Every (azimuth, elevation) pair, azimuth first."""
+    lights = [Sun(a, e) for a in azimuths for e in elevations]
+    return [Variation(variation_name(light), light) for light in lights]
+
+
+@dataclass(frozen=True)
+class PlannedShade:
+    name: str
+    seed: Point
+    concave: bool
+    layers: tuple[str, ...] | None
+    walk: bool
+
+
+@dataclass(frozen=True)
+class PlannedShadow:
+    name: str
+    start: Point
+    end: Point
+    layers: tuple[str, ...] | None
+
+
+@dataclass(frozen=True)
+class FramePlan:
+    """One frame's light-free work: its number and the tracked seeds and drags."""
+
+    number: int
+    shades: tuple[PlannedShade, ...]
+    shadows: tuple[PlannedShadow, ...]
+
+
+@dataclass(frozen=True)
+class Task:
+    """One (light, frames) piece of a sweep, with everything a worker needs.
+
+    ``data`` holds the frames' files (``name`` -> bytes); for layer frames, the one
+    document, and ``output`` the file name of every plan. ``outputs`` maps each plan's
+    frame number to its file name inside the variation's folder.
+    """
+
+    variation: Variation
+    plans: tuple[FramePlan, ...]
+    data: tuple[tuple[str, bytes], ...]
+    outputs: tuple[tuple[int, str], ...]
+    layer_frames: bool
+    invisible_layer: str
+    close_gaps: float
+    paints: tuple[tuple[str, Paint], ...]
+
+
+def run_task(task: Task) -> list[tuple[str, bytes]]:
+    """Shade a task's frames under its light: each output's file name and bytes.
+
+    A top-level function of an importable module, so that any executor can send it.
+    """
+    paints = dict(task.paints)
+    if task.layer_frames:
+        ((source, data),) = task.data
+        tree = parse_svg_bytes(data, source)
+        frames = frames_of_document(tree, Path(source), task.invisible_layer)
+        out = output_tree(tree, task.invisible_layer)
+        layers = frame_layers(out.getroot(), task.invisible_layer)
+        added = []
+        for plan in task.plans:
+            drawing = frames[plan.number - 1].drawing
+            items = _built(task, plan, drawing)
+            layer_id = f"{SHADING_LAYER_ID}-{plan.number}"
+            added.append(
+                add_shading_layer(
+                    layers[plan.number - 1], items, paints, decimals_for(drawing), layer_id, simplify_for(drawing)
+                )
+            )
+        name = task.outputs[0][1]
+        return [(name, packed_for(name, serialized(out, data, added)))]
+    results = []
+    files = dict(task.data)
+    names = dict(task.outputs)
+    for plan in task.plans:
+        name = names[plan.number]
+        data = files[name]
+        tree = parse_svg_bytes(data, name)
+        drawing = drawing_from_tree(tree, Path(name))
+        out = output_tree(tree, task.invisible_layer)
+        items = _built(task, plan, drawing)
+        layer = add_shading_layer(
+            out.getroot(), items, paints, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing)
+        )
+        results.append((name, packed_for(name, serialized(out, data, [layer]))))
+    return results
+
+
+def _built(task: Task, plan: FramePlan, drawing: Drawing) -> list[Shade | Shadow]:
+    light, invisible, gaps = task.variation.light, task.invisible_layer, task.close_gaps
+    items: list[Shade | Shadow] = []
+    for s in plan.shades:
+        layers = list(s.layers) if s.layers else None
+        shade = build_shade(
+            drawing, light, s.seed, name=s.name, concave=s.concave, layers=layers, walk=s.walk,
+            invisible_layer=invisible, close_gaps=gaps,
+        )  # fmt: skip
+        items.append(shade)
+    for d in plan.shadows:
+        layers = list(d.layers) if d.layers else None
+        with contextlib.suppress(InputError):  # this light casts no shadow there (it faces the casting area)
+            shadow = build_shadow(
+                drawing, light, d.start, d.end, name=d.name, layers=layers, invisible_layer=invisible,
+                close_gaps=gaps,
+            )  # fmt: skip
+            items.append(shadow)
+    return items
+
+
+# --------------------------------------------------------------------------- the sweep
+
+
+@dataclass
+class SweepResult:
+    """What a sweep made: each variation's folder and outputs, and the tasks it skipped
+    (``--resume``) because their outputs were already there."""
+
+    folder: Path
+    variations: list[Variation]
+    outputs: dict[str, list[Path]] = field(default_factory=dict)
+    skipped: int = 0
+    carried: CarriedJob | None = field(default=None, repr=False)
+
+    @property
+    def index(self) -> Path:
+        return self.folder / SWEEP_NAME
+
+
+def plans_of(job: Job, carried: CarriedJob) -> list[FramePlan]:
+    """Every frame's tracked seeds and drags (lost ones left out)."""
+    specs = {s.name: s for s in job.shades}
+    shadow_specs = {s.name: s for s in job.shadows}
+    plans = []
+    for result in carried.frames:
+        shades = []
+        for entry in result.shades:
+            if entry.row.click is None or entry.status is Status.LOST:
+                continue
+            spec = specs.get(entry.name)
+            concave, walk = (spec.concave, spec.walk) if spec else (False, False)
+            shades.append(PlannedShade(entry.name, entry.row.click[0], concave, spec.layers if spec else None, walk))
+        shadows = []
+        for entry in result.shadows:
+            if entry.row.click is None or entry.status is Status.LOST:
+                continue
+            shadow_spec = shadow_specs.get(entry.name)
+            start, end = entry.row.click
+            shadows.append(PlannedShadow(entry.name, start, end, shadow_spec.layers if shadow_spec else None))
+        plans.append(FramePlan(result.frame.number, tuple(shades), tuple(shadows)))
+    return plans
+
+
+def sweep(
+    job: Job,
+    lights: Sequence[Variation | Light],
+    executor: Executor | None = None,
+    *,
+    output: str | Path | None = None,
+    resume: bool = False,
+    progress: Callable[[int, int], None] | None = None,
+    warn: Warn | None = None,
+    max_bytes: int = DEFAULT_MAX_BYTES,
+    limits: Limits = DEFAULT_LIMITS,
+) -> SweepResult:
+    """Shade ``job``'s frames under every light (a :class:`Variation`, or a light, named
+    after itself), into ``output`` (default: the job's output folder), one folder per
+    light, and write ``sweep.json`` there.
+
+    ``executor`` runs the tasks (``None``: here, one after another). With ``resume``,
+    tasks whose outputs all exist are skipped. See the module docstring.
+    """
+    variations = [v if isinstance(v, Variation) else Variation(variation_name(v), v) for v in lights]
+    if not variations:
+        raise InputError("a sweep needs at least one light", job.source)
+    names = [v.name for v in variations]
+    if len(set(names)) != len(names):
+        raise InputError("two lights of the sweep have the same name", job.source)
+    folder = make_folder(job.output if output is None else output)
+    carried = carry_job(job, warn=warn, max_bytes=max_bytes, limits=limits)
+    tasks = _tasks(job, carried, variations, max_bytes)
+    result = SweepResult(folder, list(variations), {v.name: [] for v in variations}, carried=carried)
+    pending = []
+    for task in tasks:
+        paths = [folder / task.variation.name / name for name in dict(task.outputs).values()]
+        result.outputs[task.variation.name] += [p for p in paths if p not in result.outputs[task.variation.name]]
+        if resume and all(p.is_file() for p in paths):
+            result.skipped += 1
+            continue
+        pending.append(task)
+    done = result.skipped
+    for task, outputs in _results(pending, executor):
+        target = make_folder(folder / task.variation.name)
+        with OutputBatch() as batch:
+            for name, data in outputs:
+                batch.add(target / name, data)
+        done += 1
+        if progress is not None:
+            progress(done, len(tasks))
+    _write_index(result, job)
+    return result
+
+
+def _tasks(job: Job, carried: CarriedJob, variations: Sequence[Variation], max_bytes: int) -> list[Task]:
+    plans = plans_of(job, carried)
+    paints = tuple(sorted(carried.paints.items()))
+    if job.layers_file is not None:
+        name = job.layers_file.name
+        data = ((str(job.layers_file), read_limited(job.layers_file, max_bytes)),)
+        outputs = tuple((p.number, name) for p in plans)
+        return [
+            Task(v, tuple(plans), data, outputs, True, job.invisible_layer, job.close_gaps, paints) for v in variations
+        ]
+    files = {r.frame.number: r.frame.source for r in carried.frames}
+    chunks = [plans[i : i + CHUNK_FRAMES] for i in range(0, len(plans), CHUNK_FRAMES)]
+    contents = {n: read_limited(p, max_bytes) for n, p in files.items()}
+    tasks = []
+    for v in variations:
+        for chunk in chunks:
+            chunk_data = tuple((files[p.number].name, contents[p.number]) for p in chunk)
+            chunk_outputs = tuple((p.number, files[p.number].name) for p in chunk)
+            tasks.append(
+                Task(v, tuple(chunk), chunk_data, chunk_outputs, False, job.invisible_layer, job.close_gaps, paints)
+            )
+    return tasks
+
+
+def _results(tasks: list[Task], executor: Executor | None) -> Iterable[tuple[Task, list[tuple[str, bytes]]]]:
+    """Each task with its outputs, as they are done."""
+    if executor is None:
+        for task in tasks:
+            yield task, run_task(task)
+        return
+    futures: dict[Future[list[tuple[str, bytes]]], Task] = {executor.submit(run_task, t): t for t in tasks}
+    try:
+        for future in as_completed(futures):
+            yield futures[future], future.result()
+    finally:
+        for future in futures:
+            future.cancel()  # an interruption: nothing more is started
+
+
+def _write_index(result: SweepResult, job: Job) -> None:
+    def light(v: Variation) -> dict[str, object]:
+        if isinstance(v.light, Sun):
+            return {"sun": {"azimuth": v.light.azimuth, "elevation": v.light.elevation}}
+        assert isinstance(v.light, PointLight)
+        return {"point": [v.light.x, v.light.y, v.light.z]}
+
+    index = {
+        "job": Path(os.path.relpath(job.source, result.folder)).as_posix(),
+        "variations": [
+            {
+                "name": v.name,
+                **light(v),
+                "outputs": [Path(os.path.relpath(p, result.folder)).as_posix() for p in result.outputs[v.name]],
+            }
+            for v in result.variations
+        ],
+    }
+    with OutputBatch() as batch:
+        batch.add(result.index, (json.dumps(index, indent=2) + "\n").encode())
+
+
+def default_workers() -> int:
+    """Every core this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def sprite_sheet(result: SweepResult, job: Job, width: int = 96) -> Image.Image:
+    """The sweep's frames in a grid, one row per light and one column per frame, each
+    labelled with its light and frame number."""
+    images, labels = [], []
+    for v in result.variations:
+        paths = result.outputs[v.name]
+        if job.layers_file is not None:
+            tree = parse_svg_bytes(read_limited(paths[0]), paths[0])
+            count = len(frame_layers(tree.getroot(), job.invisible_layer))
+            documents = [isolate_frame(tree, n, job.invisible_layer) for n in range(1, count + 1)]
+        else:
+            documents = [parse_svg_bytes(read_limited(p), p) for p in paths]
+        for number, document in enumerate(documents, start=1):
+            images.append(render_image(document, width))
+            labels.append(f"{v.name} {number}")
+    columns = max(1, len(images) // max(1, len(result.variations)))
+    return contact_sheet(images, labels, [Review.OK] * len(images), columns)

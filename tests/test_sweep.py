@@ -1,0 +1,143 @@
+"""Scripted light-variation renders (issue 15): one tracking, many lights, any executor.
+
+Oracles: a serial sweep's files (the same tasks, run here one after another) for the
+pool and the Dask cluster; Eq. 1 for what a relit frame shades; the job's own run for
+where the tracked seeds are.
+"""
+
+from __future__ import annotations
+
+import filecmp
+import shutil
+from concurrent.futures import ProcessPoolExecutor
+from importlib import resources
+from pathlib import Path
+
+import pytest
+
+import svgshade
+from helpers import eq1_fraction, svg_text
+from svgshade.job import load_job
+from svgshade.variations import SWEEP_NAME, sun_variations, sweep
+
+LIGHTS = sun_variations([0, 90, 180, 270], [30])
+
+
+@pytest.fixture
+def bounce(tmp_path) -> Path:
+    """The bundled 12-frame animation and its job, copied here."""
+    with resources.as_file(resources.files("svgshade") / "data" / "bounce") as bundled:
+        shutil.copytree(bundled, tmp_path / "bounce")
+    return tmp_path / "bounce" / "job.yaml"
+
+
+def same_files(a: Path, b: Path) -> None:
+    left = sorted(p.relative_to(a) for p in a.rglob("*") if p.is_file())
+    right = sorted(p.relative_to(b) for p in b.rglob("*") if p.is_file())
+    assert left == right
+    assert len(left) == 4 * 12 + 1
+    _match, mismatch, errors = filecmp.cmpfiles(a, b, [str(p) for p in left], shallow=False)
+    assert mismatch == []
+    assert errors == []
+
+
+def test_a_sweep_on_two_processes_equals_the_serial_one_file_for_file(bounce, tmp_path):
+    job = load_job(bounce)
+    sweep(job, LIGHTS, output=tmp_path / "serial")
+    with ProcessPoolExecutor(2) as pool:
+        sweep(job, LIGHTS, pool, output=tmp_path / "pool")
+    same_files(tmp_path / "serial", tmp_path / "pool")
+
+
+def test_a_sweep_on_a_local_dask_cluster_equals_the_serial_one(bounce, tmp_path):
+    distributed = pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
+    job = load_job(bounce)
+    sweep(job, LIGHTS, output=tmp_path / "serial")
+    with (
+        distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster,
+        distributed.Client(cluster) as client,
+    ):
+        sweep(job, LIGHTS, client.get_executor(), output=tmp_path / "dask")
+    same_files(tmp_path / "serial", tmp_path / "dask")
+
+
+def test_each_light_relights_the_tracked_areas_by_eq1(tmp_path):
+    """One drawing, four suns: each output's shade covers Eq. 1's share of the disc."""
+    (tmp_path / "disc.svg").write_text(
+        svg_text('<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>')
+    )
+    job = tmp_path / "job.yaml"
+    job.write_text(
+        "frames: [disc.svg]\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
+        "shades: [{name: disc, seeds: [{frame: 1, at: [100, 100]}]}]\n"
+        "variations:\n  sun: {azimuth: [0, 120], elevation: {from: 20, to: 60, step: 40}}\n"
+    )
+    loaded = load_job(job)
+    with pytest.raises(svgshade.InputError, match="same name"):
+        sweep(loaded, [svgshade.Variation("x", light) for _, light in loaded.variations])
+    result = svgshade.sweep(loaded, [light for _, light in loaded.variations], output=tmp_path / "s")
+    assert [v.name for v in result.variations] == ["az000-el20", "az000-el60", "az120-el20", "az120-el60"]
+    for variation in result.variations:
+        (path,) = result.outputs[variation.name]
+        drawn = svgshade.read_svg(path)
+        light = variation.light
+        assert isinstance(light, svgshade.Sun)
+        shade = svgshade.build_shade(drawn, light, (100, 100))
+        assert shade.fraction == pytest.approx(eq1_fraction(light.elevation), rel=0.02)
+        assert 'data-name="disc"' in path.read_text()
+    assert (tmp_path / "s" / SWEEP_NAME).is_file()
+
+
+def test_the_command_line_sweeps_a_job_and_one_drawing(bounce, tmp_path, run):
+    code, out, err = run("sweep", bounce, "-o", tmp_path / "out", "--azimuth", "0:270:90", "--elevation", "30",
+                         "--workers", "1", "--sheet", tmp_path / "sheet.png")  # fmt: skip
+    assert code == 0, err
+    assert "4 lights" in out
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [*sorted(v.name for v in LIGHTS), SWEEP_NAME]
+    assert (tmp_path / "sheet.png").stat().st_size > 1000
+    drawing = tmp_path / "disc.svg"
+    drawing.write_text(svg_text('<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'))
+    code, out, err = run("sweep", drawing, "--seed", "100,100", "--azimuth", "0,180", "--elevation", "45",
+                         "--light", "300,100,200", "-o", tmp_path / "one", "--workers", "1")  # fmt: skip
+    assert code == 0, err
+    assert sorted(p.name for p in (tmp_path / "one").iterdir()) == [
+        "az000-el45", "az180-el45", SWEEP_NAME, "x300-y100-z200",
+    ]  # fmt: skip
+
+
+def test_resume_skips_what_is_done_and_gives_the_same_files(bounce, tmp_path, run):
+    assert (
+        run("sweep", bounce, "-o", tmp_path / "a", "--azimuth", "0:270:90", "--elevation", "30", "--workers", "1")[0]
+        == 0
+    )
+    shutil.copytree(tmp_path / "a", tmp_path / "b")
+    for path in list((tmp_path / "b" / "az180-el30").iterdir())[:5]:
+        path.unlink()
+    code, out, err = run("sweep", bounce, "-o", tmp_path / "b", "--azimuth", "0:270:90", "--elevation", "30",
+                         "--workers", "1", "--resume")  # fmt: skip
+    assert code == 0, err
+    assert "tasks already done" in out
+    same_files(tmp_path / "a", tmp_path / "b")
+
+
+def test_a_bad_variations_block_is_reported_with_its_line(bounce, run):
+    bounce.write_text(bounce.read_text() + "variations:\n  sun: {azimuth: {from: 0, to: 90, step: 0}, elevation: 30}\n")
+    code, _, err = run("sweep", bounce, "-o", bounce.parent / "out")
+    assert code == 1
+    line = err.strip().splitlines()[0]
+    assert "job.yaml:" in line
+    assert "variations.sun.azimuth.step" in line
+    assert "greater than 0" in line
+    assert not (bounce.parent / "out").exists()
+
+
+def test_a_dask_address_that_does_not_answer_is_one_line_and_writes_nothing(bounce, tmp_path, run, monkeypatch):
+    pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
+    monkeypatch.setattr("svgshade.cluster.CONNECT_SECONDS", 2.0)
+    code, _, err = run("sweep", bounce, "-o", tmp_path / "out", "--azimuth", "0", "--elevation", "30",
+                       "--dask", "tcp://127.0.0.1:9")  # fmt: skip
+    assert code == 1
+    lines = err.strip().splitlines()
+    assert len(lines) == 1
+    assert "cannot reach the Dask scheduler at tcp://127.0.0.1:9" in lines[0]
+    assert not (tmp_path / "out").exists()
