@@ -262,10 +262,12 @@ def carry_job(
     warn: Warn | None = None,
     max_bytes: int = DEFAULT_MAX_BYTES,
     limits: Limits = DEFAULT_LIMITS,
+    on_frame: Callable[[FrameResult], None] | None = None,
 ) -> CarriedJob:
     """Read ``job``'s frames and carry its shades and shadows through them under the job's
     own light (the paper's test, then area correspondence): :func:`run_job` without writing.
-    The seeds it finds (each row's click) are what a relight needs (:mod:`svgshade.variations`)."""
+    The seeds it finds (each row's click) are what a relight needs (:mod:`svgshade.variations`);
+    ``on_frame`` hears of each frame as soon as it is carried."""
     document: etree._ElementTree | None = None
     if job.layers_file is not None:
         document, frames = read_layer_frames(job.layers_file, job.invisible_layer, max_bytes, limits)
@@ -295,6 +297,8 @@ def carry_job(
         shades = [e for e in (matched.get(id(r), r) for r in shade_rows) if isinstance(e, Entry)]
         shadows = [e for e in (matched.get(id(r), r) for r in shadow_rows) if isinstance(e, Entry)]
         results.append(FrameResult(frame, targets[frame.number], shades, shadows))
+        if on_frame is not None:
+            on_frame(results[-1])
         run.step(frame)
         if progress is not None:
             progress(index + 1, len(frames))

@@ -31,7 +31,7 @@ from pathlib import Path
 
 from PIL import Image
 
-from .animate import CarriedJob, Warn, carry_job
+from .animate import CarriedJob, FrameResult, Warn, carry_job
 from .budget import DEFAULT_LIMITS, Limits
 from .drawing import Drawing
 from .engine import Shade, build_shade
@@ -212,28 +212,25 @@ class SweepResult:
         return self.folder / SWEEP_NAME
 
 
-def plans_of(job: Job, carried: CarriedJob) -> list[FramePlan]:
-    """Every frame's tracked seeds and drags (lost ones left out)."""
+def plan_of(job: Job, result: FrameResult) -> FramePlan:
+    """One frame's tracked seeds and drags (lost ones left out)."""
     specs = {s.name: s for s in job.shades}
     shadow_specs = {s.name: s for s in job.shadows}
-    plans = []
-    for result in carried.frames:
-        shades = []
-        for entry in result.shades:
-            if entry.row.click is None or entry.status is Status.LOST:
-                continue
-            spec = specs.get(entry.name)
-            concave, walk = (spec.concave, spec.walk) if spec else (False, False)
-            shades.append(PlannedShade(entry.name, entry.row.click[0], concave, spec.layers if spec else None, walk))
-        shadows = []
-        for entry in result.shadows:
-            if entry.row.click is None or entry.status is Status.LOST:
-                continue
-            shadow_spec = shadow_specs.get(entry.name)
-            start, end = entry.row.click
-            shadows.append(PlannedShadow(entry.name, start, end, shadow_spec.layers if shadow_spec else None))
-        plans.append(FramePlan(result.frame.number, tuple(shades), tuple(shadows)))
-    return plans
+    shades = []
+    for entry in result.shades:
+        if entry.row.click is None or entry.status is Status.LOST:
+            continue
+        spec = specs.get(entry.name)
+        concave, walk = (spec.concave, spec.walk) if spec else (False, False)
+        shades.append(PlannedShade(entry.name, entry.row.click[0], concave, spec.layers if spec else None, walk))
+    shadows = []
+    for entry in result.shadows:
+        if entry.row.click is None or entry.status is Status.LOST:
+            continue
+        shadow_spec = shadow_specs.get(entry.name)
+        start, end = entry.row.click
+        shadows.append(PlannedShadow(entry.name, start, end, shadow_spec.layers if shadow_spec else None))
+    return FramePlan(result.frame.number, tuple(shades), tuple(shadows))
 
 
 def sweep(
@@ -262,67 +259,98 @@ def sweep(
     if len(set(names)) != len(names):
         raise InputError("two lights of the sweep have the same name", job.source)
     folder = make_folder(job.output if output is None else output)
-    carried = carry_job(job, warn=warn, max_bytes=max_bytes, limits=limits)
-    tasks = _tasks(job, carried, variations, max_bytes)
-    result = SweepResult(folder, list(variations), {v.name: [] for v in variations}, carried=carried)
-    pending = []
-    for task in tasks:
-        paths = [folder / task.variation.name / name for name in dict(task.outputs).values()]
-        result.outputs[task.variation.name] += [p for p in paths if p not in result.outputs[task.variation.name]]
-        if resume and all(p.is_file() for p in paths):
-            result.skipped += 1
-            continue
-        pending.append(task)
+    result = SweepResult(folder, list(variations), {v.name: [] for v in variations})
+    queue = _Queue(job, variations, executor, folder, resume, result, max_bytes)
+    # Frame files: each chunk's tasks start as soon as its frames are tracked, so tracking
+    # (which is sequential) runs while the workers shade. Layer frames are one file: their
+    # tasks wait for the whole document.
+    pipelined = job.layers_file is None
+    carried = carry_job(job, warn=warn, max_bytes=max_bytes, limits=limits, on_frame=queue.frame if pipelined else None)
+    result.carried = carried
+    if pipelined:
+        queue.flush()
+    else:
+        queue.layer_frames(carried)
     done = result.skipped
-    for task, outputs in _results(pending, executor):
+    for task, outputs in queue.results():
         target = make_folder(folder / task.variation.name)
         with OutputBatch() as batch:
             for name, data in outputs:
                 batch.add(target / name, data)
         done += 1
         if progress is not None:
-            progress(done, len(tasks))
+            progress(done, queue.count)
     _write_index(result, job)
     return result
 
 
-def _tasks(job: Job, carried: CarriedJob, variations: Sequence[Variation], max_bytes: int) -> list[Task]:
-    plans = plans_of(job, carried)
-    paints = tuple(sorted(carried.paints.items()))
-    if job.layers_file is not None:
-        name = job.layers_file.name
-        data = ((str(job.layers_file), read_limited(job.layers_file, max_bytes)),)
-        outputs = tuple((p.number, name) for p in plans)
-        return [
-            Task(v, tuple(plans), data, outputs, True, job.invisible_layer, job.close_gaps, paints) for v in variations
-        ]
-    files = {r.frame.number: r.frame.source for r in carried.frames}
-    chunks = [plans[i : i + CHUNK_FRAMES] for i in range(0, len(plans), CHUNK_FRAMES)]
-    contents = {n: read_limited(p, max_bytes) for n, p in files.items()}
-    tasks = []
-    for v in variations:
-        for chunk in chunks:
-            chunk_data = tuple((files[p.number].name, contents[p.number]) for p in chunk)
-            chunk_outputs = tuple((p.number, files[p.number].name) for p in chunk)
-            tasks.append(
-                Task(v, tuple(chunk), chunk_data, chunk_outputs, False, job.invisible_layer, job.close_gaps, paints)
-            )
-    return tasks
+@dataclass
+class _Queue:
+    """A sweep's tasks, made as frames are tracked and started on the executor at once."""
 
+    job: Job
+    variations: Sequence[Variation]
+    executor: Executor | None
+    folder: Path
+    resume: bool
+    result: SweepResult
+    max_bytes: int
+    chunk: list[FrameResult] = field(default_factory=list)
+    serial: list[Task] = field(default_factory=list)
+    futures: dict[Future[list[tuple[str, bytes]]], Task] = field(default_factory=dict)
+    count: int = 0
 
-def _results(tasks: list[Task], executor: Executor | None) -> Iterable[tuple[Task, list[tuple[str, bytes]]]]:
-    """Each task with its outputs, as they are done."""
-    if executor is None:
-        for task in tasks:
+    def frame(self, result: FrameResult) -> None:
+        self.chunk.append(result)
+        if len(self.chunk) >= CHUNK_FRAMES:
+            self.flush()
+
+    def flush(self) -> None:
+        if not self.chunk:
+            return
+        plans = tuple(plan_of(self.job, r) for r in self.chunk)
+        data = tuple((r.frame.source.name, read_limited(r.frame.source, self.max_bytes)) for r in self.chunk)
+        outputs = tuple((r.frame.number, r.frame.source.name) for r in self.chunk)
+        paints = self._paints()
+        self.chunk = []
+        for v in self.variations:
+            self.add(Task(v, plans, data, outputs, False, self.job.invisible_layer, self.job.close_gaps, paints))
+
+    def layer_frames(self, carried: CarriedJob) -> None:
+        assert self.job.layers_file is not None
+        plans = tuple(plan_of(self.job, r) for r in carried.frames)
+        data = ((str(self.job.layers_file), read_limited(self.job.layers_file, self.max_bytes)),)
+        outputs = tuple((p.number, self.job.layers_file.name) for p in plans)
+        paints = self._paints()
+        for v in self.variations:
+            self.add(Task(v, plans, data, outputs, True, self.job.invisible_layer, self.job.close_gaps, paints))
+
+    def _paints(self) -> tuple[tuple[str, Paint], ...]:
+        paints = {s.name: s.paint for s in self.job.shades} | {s.name: s.paint for s in self.job.shadows}
+        return tuple(sorted(paints.items()))
+
+    def add(self, task: Task) -> None:
+        self.count += 1
+        paths = [self.folder / task.variation.name / name for name in dict(task.outputs).values()]
+        known = self.result.outputs[task.variation.name]
+        known += [p for p in paths if p not in known]
+        if self.resume and all(p.is_file() for p in paths):
+            self.result.skipped += 1
+        elif self.executor is None:
+            self.serial.append(task)
+        else:
+            self.futures[self.executor.submit(run_task, task)] = task
+
+    def results(self) -> Iterable[tuple[Task, list[tuple[str, bytes]]]]:
+        """Each started task with its outputs, as they are done."""
+        for task in self.serial:
             yield task, run_task(task)
-        return
-    futures: dict[Future[list[tuple[str, bytes]]], Task] = {executor.submit(run_task, t): t for t in tasks}
-    try:
-        for future in as_completed(futures):
-            yield futures[future], future.result()
-    finally:
-        for future in futures:
-            future.cancel()  # an interruption: nothing more is started
+        try:
+            for future in as_completed(self.futures):
+                yield self.futures[future], future.result()
+        finally:
+            for future in self.futures:
+                future.cancel()  # an interruption: nothing more is started
 
 
 def _write_index(result: SweepResult, job: Job) -> None:

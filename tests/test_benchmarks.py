@@ -11,7 +11,7 @@ import math
 
 import pytest
 
-from benchmarks import bench_job, bench_shade, bench_startup, bench_track, bench_visible, bench_whole
+from benchmarks import bench_job, bench_shade, bench_startup, bench_sweep, bench_track, bench_visible, bench_whole
 from benchmarks.common import README, RESULTS, marked_section
 from benchmarks.run import BENCHMARKS, tables
 
@@ -50,6 +50,13 @@ def test_the_tracking_benchmark_matches_every_source_to_its_moved_area():
     assert result["right"] == result["shades"] == bench_track.SIZES["smoke"][1]
     assert result["shift"] is not None
     assert math.hypot(result["shift"][0] - bench_track.TRIM[0], result["shift"][1] - bench_track.TRIM[1]) < 10
+
+
+def test_the_sweep_benchmark_runs_serial_and_on_two_processes():
+    result = bench_sweep.measure("smoke")
+    assert result["serial_s"] > 0
+    assert result["pool_s"] > 0
+    assert "speed-up" in bench_sweep.table(result)
 
 
 def test_the_startup_benchmark_times_each_command():

@@ -119,7 +119,7 @@ def test_the_readme_job_file_is_a_valid_job(tmp_path, run):
     """The job shown in the README loads and runs as it stands."""
     from svgshade.job import load_job
 
-    (block,) = readme_blocks("yaml")
+    block, variations = readme_blocks("yaml")
     run("demo", "-o", tmp_path / "d")
     job = tmp_path / "d" / "bounce" / "readme-job.yaml"
     job.write_text(block)
@@ -128,6 +128,9 @@ def test_the_readme_job_file_is_a_valid_job(tmp_path, run):
     assert loaded.shades[0].name == "ball"
     code, _, err = run("run", job, "--quiet")
     assert code == 0, err
+    # The sweep section's variations block, added to that job: 8 azimuths by 2 elevations.
+    job.write_text(block + variations)
+    assert len(load_job(job).variations) == 16
 
 
 def test_version_and_help_load_none_of_the_geometry_libraries():

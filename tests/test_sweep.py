@@ -141,3 +141,39 @@ def test_a_dask_address_that_does_not_answer_is_one_line_and_writes_nothing(boun
     assert len(lines) == 1
     assert "cannot reach the Dask scheduler at tcp://127.0.0.1:9" in lines[0]
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.process
+def test_a_sweep_stopped_by_sigterm_resumes_to_the_same_files(bounce, tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from lxml import etree
+
+    exe = Path(sys.executable).with_name("svgshade")
+    args = [exe, "sweep", bounce, "--azimuth", "0:315:45", "--elevation", "25,50", "--quiet"]
+    subprocess.run([*args, "-o", tmp_path / "whole", "--workers", "1"], check=True, capture_output=True)
+    start = time.monotonic()
+    subprocess.run([*args, "-o", tmp_path / "timed", "--workers", "2"], check=True, capture_output=True)
+    whole = time.monotonic() - start
+    out = tmp_path / "stopped"
+    proc = subprocess.Popen([*args, "-o", out, "--workers", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    time.sleep(whole * 0.6)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode in (0, 143), err
+    assert b"Traceback" not in err
+    written = [p for p in out.rglob("*") if p.is_file()]
+    assert not [p for p in written if p.name.endswith(".tmp")]
+    for path in written:
+        if path.suffix == ".svg":
+            etree.parse(str(path))  # complete, not cut short
+    done = subprocess.run([*args, "-o", out, "--workers", "2", "--resume"], capture_output=True, check=False)
+    assert done.returncode == 0, done.stderr
+    same = [p.relative_to(tmp_path / "whole") for p in (tmp_path / "whole").rglob("*") if p.is_file()]
+    assert sorted(same) == sorted(p.relative_to(out) for p in out.rglob("*") if p.is_file())
+    _match, mismatch, errors = filecmp.cmpfiles(tmp_path / "whole", out, [str(p) for p in same], shallow=False)
+    assert mismatch == []
+    assert errors == []
