@@ -32,7 +32,7 @@ from .light import Light
 from .limits import DEFAULT_MAX_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 from .propagate import propagate
-from .report import REPORT_NAME, FrameReport, Method, Point, Report, Review, Row, Status, review_of
+from .report import REPORT_NAME, FrameReport, Method, Point, Report, Review, Row, Status, read_report, review_of
 from .safexml import parse_svg_bytes, read_limited
 from .shadow import Shadow, build_shadow
 from .splice import serialized
@@ -77,6 +77,7 @@ class RunResult:
     report: Path
     lost: list[str]  # one message per loss
     uncertain: list[str] = field(default_factory=list)  # one message per uncertain shade or shadow
+    reused: int = 0  # placed where an earlier run's correspondence put them (a relight)
 
     @property
     def outputs(self) -> list[Path]:
@@ -111,6 +112,8 @@ class _Run:
     uncertain: list[str] = field(default_factory=list)
     previous_frame: Frame | None = None
     frame_before: Frame | None = None
+    remembered: Remembered | None = None
+    reused: int = 0
 
     def lose(self, message: str) -> None:
         self.lost.append(message)
@@ -135,6 +138,61 @@ class _Carried:
     method: Method
     confidence: float
     similarity: float | None = None
+
+
+@dataclass(frozen=True)
+class Remembered:
+    """What correspondence found in an earlier run of the same job: for (frame, kind, name),
+    the click it chose and its confidence. Correspondence does not depend on the light, so a
+    rerun with only the light changed takes these instead of matching again; the paper's
+    test, which does depend on it, still runs first."""
+
+    clicks: dict[tuple[int, str, str], tuple[tuple[Point, ...], float]] = field(default_factory=dict)
+
+    @classmethod
+    def of(cls, job: Job, frames: list[Frame], shades: list[ShadeJob], shadows: list[ShadowJob]) -> Remembered:
+        """The earlier run's choices, from ``report.json`` in the output folder, when that run
+        had the same frames and the same clicks; else nothing."""
+        path = job.output / REPORT_NAME
+        try:
+            report = read_report(path) if path.is_file() else None
+        except InputError:
+            return cls()
+        if report is None or len(report.frames) != len(frames):
+            return cls()
+        base = job.source.parent
+        clicks: dict[tuple[str, str, int], object] = {
+            ("shade", s.name, n): at for s in shades for n, at in s.seeds.items()
+        }
+        clicks |= {("shadow", s.name, n): drag for s in shadows for n, drag in s.drags.items()}
+        found: dict[tuple[int, str, str], tuple[tuple[Point, ...], float]] = {}
+        for earlier, frame in zip(report.frames, frames, strict=True):
+            if earlier.source.split("#")[0] != Path(os.path.relpath(frame.source, base)).as_posix():
+                return cls()
+            for kind, rows in (("shade", earlier.shades), ("shadow", earlier.shadows)):
+                for row in rows:
+                    given = clicks.get((kind, row.name, frame.number))
+                    if row.status is Status.SEEDED and not _same_click(given, row.click):
+                        return cls()  # a click changed: track again
+                    if row.method is Method.MATCHED and row.click is not None and row.confidence is not None:
+                        found[(frame.number, kind, row.name)] = (row.click, row.confidence)
+        stored = set()
+        for earlier in report.frames:
+            for kind, rows in (("shade", earlier.shades), ("shadow", earlier.shadows)):
+                stored |= {(kind, row.name, earlier.frame) for row in rows if row.status is Status.SEEDED}
+        return cls(found) if set(clicks) == stored else cls()  # no click added or taken away
+
+
+def _same_click(given: object, stored: tuple[Point, ...] | None) -> bool:
+    """Whether a job's click (a point, an area number or a drag) is the one a report stored."""
+    if isinstance(given, int):
+        return stored is not None  # area:N is placed anew each run: the same click
+    if not isinstance(given, tuple) or stored is None:
+        return False
+    points = [p for p in given if isinstance(p, tuple)] if given and isinstance(given[0], tuple) else [given]
+    return len(points) == len(stored) and all(
+        abs(float(a[0]) - b[0]) < 1e-9 and abs(float(a[1]) - b[1]) < 1e-9 for a, b in zip(points, stored, strict=True)
+    )
 
 
 @dataclass(frozen=True)
@@ -237,9 +295,9 @@ def run_job(
 ) -> RunResult:
     """Shade every frame of ``job``; see the module docstring. ``max_bytes`` limits each frame
     file, ``limits`` what each expands into (:mod:`svgshade.budget`)."""
-    carried = carry_job(job, progress=progress, warn=warn, max_bytes=max_bytes, limits=limits)
+    carried = carry_job(job, progress=progress, warn=warn, max_bytes=max_bytes, limits=limits, remember=True)
     report = _write(job, carried.document, carried.frames, carried.paints)
-    return RunResult(carried.frames, report, carried.lost, carried.uncertain)
+    return RunResult(carried.frames, report, carried.lost, carried.uncertain, carried.reused)
 
 
 @dataclass(frozen=True)
@@ -253,6 +311,7 @@ class CarriedJob:
     paints: dict[str, Paint]
     lost: list[str]
     uncertain: list[str]
+    reused: int = 0  # shades and shadows placed where an earlier run's correspondence put them
 
 
 def carry_job(
@@ -263,11 +322,14 @@ def carry_job(
     max_bytes: int = DEFAULT_MAX_BYTES,
     limits: Limits = DEFAULT_LIMITS,
     on_frame: Callable[[FrameResult], None] | None = None,
+    remember: bool = False,
 ) -> CarriedJob:
     """Read ``job``'s frames and carry its shades and shadows through them under the job's
     own light (the paper's test, then area correspondence): :func:`run_job` without writing.
     The seeds it finds (each row's click) are what a relight needs (:mod:`svgshade.variations`);
-    ``on_frame`` hears of each frame as soon as it is carried."""
+    ``on_frame`` hears of each frame as soon as it is carried. With ``remember``, what
+    correspondence found in an earlier run of the same frames and clicks is reused
+    (:class:`Remembered`)."""
     document: etree._ElementTree | None = None
     if job.layers_file is not None:
         document, frames = read_layer_frames(job.layers_file, job.invisible_layer, max_bytes, limits)
@@ -281,7 +343,7 @@ def carry_job(
         )
     _check_frames_of_clicks(job, shade_specs, shadow_specs, len(frames))
     targets = _outputs(job, frames)
-    run = _Run(job, warn)
+    run = _Run(job, warn, remembered=Remembered.of(job, frames, shade_specs, shadow_specs) if remember else None)
     shade_tracks = {spec.name: _Track() for spec in shade_specs}
     shadow_tracks = {spec.name: _Track() for spec in shadow_specs}
     results: list[FrameResult] = []
@@ -302,7 +364,7 @@ def carry_job(
         run.step(frame)
         if progress is not None:
             progress(index + 1, len(frames))
-    return CarriedJob(document, results, _paints(shade_specs, shadow_specs), run.lost, run.uncertain)
+    return CarriedJob(document, results, _paints(shade_specs, shadow_specs), run.lost, run.uncertain, run.reused)
 
 
 def _where(kind: str, name: str, frame: Frame) -> str:
@@ -506,13 +568,43 @@ def _match_pending(
     and shadow matched jointly (per choice of bounding layers), keyed by ``id()`` of its
     :class:`_Pending`."""
     job = run.job
+    entries: dict[int, Entry] = {}
+    if run.remembered is not None:
+        for item in pending:
+            entry = _remembered(run, item, frame, light)
+            if entry is not None:
+                entries[id(item)] = entry
+        pending = [item for item in pending if id(item) not in entries]
     groups: dict[InkKey, list[_Pending]] = {}
     for item in pending:
         groups.setdefault(_key_of(job, item.spec.layers), []).append(item)
-    entries: dict[int, Entry] = {}
     for key, items in groups.items():
         entries |= _match_group(run, frame, light, items, [c for c in claims if _key_of(job, c.layers) == key])
     return entries
+
+
+def _remembered(run: _Run, item: _Pending, frame: Frame, light: Light) -> Entry | None:
+    """The entry an earlier run's correspondence gives ``item`` in ``frame``, built under this
+    light, or ``None`` (nothing remembered, or it cannot be built here)."""
+    assert run.remembered is not None
+    kind = "shade" if isinstance(item.spec, ShadeJob) else "shadow"
+    known = run.remembered.clicks.get((frame.number, kind, item.spec.name))
+    if known is None:
+        return None
+    click, confidence = known
+    try:
+        if isinstance(item.spec, ShadeJob):
+            shade = _ShadeBuilder(run.job, item.spec, frame, light)(click[0])
+            item.track.advance(shade)
+            entry = _shade_row(run, item.spec, frame, shade, _Carried(Method.MATCHED, confidence))
+        else:
+            shadow = _shadow_builder(run.job, item.spec, frame, light)(click[0], click[1])
+            item.track.advance(shadow)
+            entry = _shadow_row(run, item.spec, frame, shadow, _Carried(Method.MATCHED, confidence))
+    except InputError:
+        return None
+    run.reused += 1
+    return entry
 
 
 def _key_of(job: Job, layers: tuple[str, ...] | None) -> InkKey:

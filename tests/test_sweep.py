@@ -177,3 +177,14 @@ def test_a_sweep_stopped_by_sigterm_resumes_to_the_same_files(bounce, tmp_path):
     _match, mismatch, errors = filecmp.cmpfiles(tmp_path / "whole", out, [str(p) for p in same], shallow=False)
     assert mismatch == []
     assert errors == []
+
+
+def test_without_dask_installed_a_dask_sweep_is_one_line(bounce, tmp_path, run, monkeypatch):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "distributed", None)  # as if the extra were not installed
+    code, _, err = run("sweep", bounce, "-o", tmp_path / "out", "--azimuth", "0", "--elevation", "30",
+                       "--dask", "tcp://127.0.0.1:8786")  # fmt: skip
+    assert code == 1
+    assert err.strip() == "svgshade: error: --dask: Dask is not installed: pip install 'svgshade[dask]'"
+    assert not (tmp_path / "out").exists()

@@ -558,3 +558,42 @@ def test_a_shadow_is_carried_by_area_correspondence_with_its_drag_unchanged(tmp_
         assert neck.contains(shapely.Point(*end))
         assert not shadow.geometry.is_empty
         assert shadow.geometry.difference(neck.buffer(1.5)).area < 1e-6
+
+
+def test_a_relight_reuses_the_tracking_and_a_changed_click_redoes_it(tmp_path, monkeypatch):
+    """Rerun with only the light changed: where correspondence carried a shade before, its
+    click is taken from report.json, not matched again (matching is refused here); the
+    paper's test still runs first under the new light."""
+    import svgshade.animate as animate
+
+    job_file = write_ball(tmp_path)
+    first = run_job(load_job(job_file))
+    matched = [f.frame.number for f in first.frames if f.shades[0].row.method is Method.MATCHED]
+    assert matched
+    text = job_file.read_text()
+    job_file.write_text(text.replace("azimuth: 135", "azimuth: 150"))
+
+    def no_matching(*_args, **_kwargs):
+        raise AssertionError("correspondence ran again")
+
+    monkeypatch.setattr(animate, "match", no_matching)
+    again = run_job(load_job(job_file))
+    assert again.reused > 0
+    assert all(f.shades[0].status is Status.PROPAGATED for f in again.frames[1:])
+    for a, b in zip(first.frames, again.frames, strict=True):
+        if b.shades[0].row.method is Method.MATCHED:
+            assert a.shades[0].row.click == b.shades[0].row.click
+    monkeypatch.undo()
+    job_file.write_text(text.replace("at: [70, 245]", "at: [72, 246]"))  # another click: track again
+    from svgshade.correspond import match as original
+
+    calls: list[int] = []
+
+    def counted(*args, **kwargs):
+        calls.append(1)
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(animate, "match", counted)
+    redone = run_job(load_job(job_file))
+    assert calls
+    assert redone.reused == 0
