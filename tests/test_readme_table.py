@@ -20,6 +20,19 @@ JOB = (
     "s, seeds: [{frame: 1, at: [100, 100]}]}]\n"
 )
 GAPPED_RING = '<path d="M159.998,100.9 A60,60 0 1 1 159.998,99.1" fill="none" stroke="#000" stroke-width="2"/>'
+
+
+def use_bomb(prefix: str) -> str:
+    """Six levels of groups, each cloning the one below ten times through hrefs that begin
+    with ``prefix`` (svgelements drops the first character of an href, whatever it is)."""
+    levels = "".join(
+        f'<g id="g{k}">' + f'<use href="{prefix}{"p" if k == 0 else f"g{k - 1}"}"/>' * 10 + "</g>" for k in range(6)
+    )
+    return svg(
+        '<defs><path id="p" d="M0,0 ' + "L1,1 " * 2000 + '"/>' + levels + f'</defs><use href="{prefix}g5"/>' + DISC
+    )
+
+
 CASES = {
     "malformed XML": ({"in.svg": svg(DISC).replace("/>", ">\n", 1)}, SHADE),
     "a root that is not svg": ({"in.svg": "<html><body/></html>"}, SHADE),
@@ -43,22 +56,7 @@ CASES = {
     "huge coordinates": ({"in.svg": svg(DISC + '<path d="M1e300,0 L0,1e300" stroke="#000"/>')}, SHADE),
     "a zero or broken viewBox": ({"in.svg": svg(DISC, 'viewBox="0 0 0 0" width="0" height="0"')}, SHADE),
     "a use that refers to itself": ({"in.svg": svg('<g id="a"><use href="#a"/></g>' + DISC)}, SHADE),
-    "a use bomb (a small file cloning millions of points)": (
-        {
-            "in.svg": svg(
-                '<defs><path id="p" d="M0,0 '
-                + "L1,1 " * 2000
-                + '"/>'
-                + "".join(
-                    f'<g id="g{k}">' + f'<use href="#{"p" if k == 0 else f"g{k - 1}"}"/>' * 10 + "</g>"
-                    for k in range(6)
-                )
-                + '</defs><use href="#g5"/>'
-                + DISC
-            )
-        },
-        SHADE,
-    ),
+    "a use bomb (a small file cloning millions of points)": ({"in.svg": use_bomb("#")}, SHADE),
     "a click on the background": ({"in.svg": svg(DISC)}, [*SHADE[:-1], "5,5"]),
     "a click in an area that leaks through a gap": (
         {
@@ -111,22 +109,7 @@ CASES = {
         {},
         ["shade", "/dev/zero", "-o", "out.svg", "--sun", "0,45", "--seed", "1,1"],
     ),
-    "a use bomb through hrefs without #": (
-        {
-            "in.svg": svg(
-                '<defs><path id="p" d="M0,0 '
-                + "L1,1 " * 2000
-                + '"/>'
-                + "".join(
-                    f'<g id="g{k}">' + f'<use href="x{"p" if k == 0 else f"g{k - 1}"}"/>' * 10 + "</g>"
-                    for k in range(6)
-                )
-                + '</defs><use href="xg5"/>'
-                + DISC
-            )
-        },
-        SHADE,
-    ),
+    "a use bomb through hrefs without #": ({"in.svg": use_bomb("x")}, SHADE),
     "a data: image cloned a hundred times": (
         {
             "in.svg": svg(
