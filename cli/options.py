@@ -68,13 +68,17 @@ def paint(color: str, opacity: float, hint: str) -> Paint:
         raise typer.BadParameter(exc.message, param_hint=hint) from None
 
 
-def click(text: str) -> tuple[float, float] | int:
-    """Parse a click: ``X,Y``, or ``area:N`` for the point of area N (``svgshade areas``)."""
-    from svgshade.catalog import AREA_CLICK
+def click(text: str) -> tuple[float, float] | int | str:
+    """Parse a click: ``X,Y``, ``area:N`` for the point of area N (``svgshade areas``), or
+    ``id:NAME`` for the area the element of that id paints or encloses (returned as NAME)."""
+    from svgshade.catalog import AREA_CLICK, ELEMENT_CLICK
 
     found = AREA_CLICK.match(text.strip())
     if found:
         return int(found.group(1))
+    element = ELEMENT_CLICK.match(text.strip())
+    if element:
+        return element.group(1)
     return point(text)
 
 

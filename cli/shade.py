@@ -23,14 +23,17 @@ def shade(
         list[str] | None,
         typer.Option(
             "--seed",
-            metavar="X,Y|area:N",
-            help="A click X,Y inside an area, in root user units, or area:N (see svgshade areas). Repeatable.",
+            metavar="X,Y|area:N|id:NAME",
+            help="A click X,Y inside an area, in root user units; area:N (see svgshade areas); or id:NAME, "
+            "the area the element of that id paints or encloses. Repeatable.",
         ),
     ] = None,
     concave_seed: Annotated[
         list[str] | None,
         typer.Option(
-            "--concave-seed", metavar="X,Y|area:N", help="A click for a concave shade (toward the light). Repeatable."
+            "--concave-seed",
+            metavar="X,Y|area:N|id:NAME",
+            help="A click for a concave shade (toward the light). Repeatable.",
         ),
     ] = None,
     shadow: Annotated[
@@ -118,12 +121,18 @@ def shade(
             )
     layers = layer or None
     if any(not isinstance(c.at, tuple) for c in clicks):
-        from svgshade.catalog import area_point, list_areas
+        from svgshade.catalog import area_point, element_area, list_areas
 
         entries = list_areas(drawing, layers, invisible_layer, close_gaps)
-        clicks = [
-            c if isinstance(c.at, tuple) else c._replace(at=area_point(entries, c.at, str(input))) for c in clicks
-        ]
+
+        def placed(c: Click) -> Click:
+            if isinstance(c.at, int):
+                return c._replace(at=area_point(entries, c.at, str(input)))
+            if isinstance(c.at, str):
+                return c._replace(at=element_area(entries, drawing, c.at, str(input)).point)
+            return c
+
+        clicks = [placed(c) for c in clicks]
     try:  # a click's error names the drawing it was made on
         items: list[svgshade.Shade | svgshade.Shadow] = [
             svgshade.build_shade(
@@ -171,14 +180,14 @@ class Click(NamedTuple):
     the shade is concave."""
 
     name: str
-    at: tuple[float, float] | int
+    at: tuple[float, float] | int | str  # a point, an area's number, or an element's id
     concave: bool
 
     @property
     def point(self) -> tuple[float, float]:
         """Where the click is, once any area number has been placed."""
         if not isinstance(self.at, tuple):
-            raise InputError(f"area:{self.at} was not placed on the drawing")
+            raise InputError(f"{self.at} was not placed on the drawing")
         return self.at
 
 

@@ -128,7 +128,12 @@ def _job(input: Path, output: Path, seeds: list[str] | None) -> Job:
         if seeds:
             raise InputError("--seed is for one drawing; a job lists its own clicks", "--seed")
         return load_job(input, output)
-    clicks = [options.click(s) for s in seeds or ()]
+    clicks = []
+    for text in seeds or ():
+        at = options.click(text)
+        if isinstance(at, str):
+            raise typer.BadParameter("a sweep's click is X,Y or area:N", param_hint="--seed")
+        clicks.append(at)
     shades = tuple(ShadeJob(f"shade-{i}", {1: at}, SHADE_PAINT) for i, at in enumerate(clicks, start=1))
     return Job(
         source=input, frames=(input,), layers_file=None, output=output,

@@ -20,6 +20,7 @@ from shapely.geometry import Polygon
 from .areas import InkMap
 from .drawing import Drawing
 from .errors import InputError
+from .ink import shape_fill_area
 from .layers import DEFAULT_INVISIBLE_LAYER, GROUPMODE, LABEL
 from .namespaces import INKSCAPE_NS, SVG_NS
 from .writer import decimals_for, geometry_to_path_data, output_tree
@@ -79,6 +80,31 @@ def area_point(entries: Sequence[AreaEntry], number: int, source: str | None = N
 
 #: An ``area:N`` click: the point of area N of the drawing it is used on.
 AREA_CLICK = re.compile(r"^area:(\d+)$")
+#: An ``id:NAME`` click: the point of the area the element of that id paints or encloses.
+ELEMENT_CLICK = re.compile(r"^id:(.+)$")
+
+
+def element_area(
+    entries: Sequence[AreaEntry], drawing: Drawing, element_id: str, source: str | None = None
+) -> AreaEntry:
+    """The area the element ``element_id`` paints or encloses: of the drawing's areas, the one
+    that covers most of the region its outline closes (clones of it included).
+
+    This is the click an object stands for when it is selected (the Inkscape extension):
+    its bounding box's centre can fall on a detail or outside a concave shape, its area cannot.
+    """
+    shapes = [s for s in drawing.shapes if s.element_id == element_id]
+    if not shapes:
+        raise InputError(f"id:{element_id}: no shape of the drawing has that id", source)
+    regions = [shape_fill_area(s, drawing.tolerance) for s in shapes]
+    region = shapely.union_all([r for r in regions if not r.is_empty]) if any(not r.is_empty for r in regions) else None
+    overlaps = [(e.polygon.intersection(region).area if region is not None else 0.0, e) for e in entries]
+    best = max(overlaps, key=lambda pair: pair[0], default=(0.0, None))
+    if best[1] is None or best[0] <= 0:
+        raise InputError(f"id:{element_id}: the element encloses no area of the drawing", source)
+    return best[1]
+
+
 #: The map's outlines and numbers.
 MAP_COLOUR = "#d0208a"
 MAP_LAYER_ID = "svgshade-areas"

@@ -128,7 +128,7 @@ def test_an_error_is_the_commands_own_line_naming_the_document(tmp_path):
     lines = [line for line in err.splitlines() if line.strip()]
     assert len(lines) == 1, err
     assert lines[0].startswith("svgshade: error: open.svg")
-    assert "is not inside a closed area" in lines[0]
+    assert "id:r: the element encloses no area of the drawing" in lines[0]
     assert "Traceback" not in err
 
 

@@ -110,3 +110,22 @@ def test_a_rerun_on_its_own_output_replaces_the_layer_and_keeps_the_rest(tmp_pat
     data = (tmp_path / "twice.svg").read_bytes()
     assert data.count(f'id="{SHADING}"'.encode()) == 1
     assert canonical_without_shading(data) == canonical_without_shading(source.read_bytes())
+
+
+def test_an_id_click_is_the_area_the_element_encloses_not_its_box_centre(tmp_path, run):
+    """The body's fill ellipse has a button at its box's centre: id:ellipse4 still shades the
+    body (what the extension passes for a selected shape)."""
+    source = FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg"
+    code, _, err = run("shade", source, "-o", tmp_path / "id.svg", "--sun", "135,35", "--seed", "id:ellipse4")
+    assert code == 0, err
+    code, _, err = run("shade", source, "-o", tmp_path / "xy.svg", "--sun", "135,35", "--seed", "150,200")
+    assert code == 0, err
+    by_id, by_point = (etree.fromstring((tmp_path / n).read_bytes()) for n in ("id.svg", "xy.svg"))
+    paths = [
+        [p.get("d") for p in t.iter("{http://www.w3.org/2000/svg}path") if p.get("data-name")]
+        for t in (by_id, by_point)
+    ]
+    assert paths[0] == paths[1]  # the same whole-area shade as a click inside the body
+    code, _, err = run("shade", source, "-o", tmp_path / "none.svg", "--sun", "135,35", "--seed", "id:nothing")
+    assert code == 1
+    assert "id:nothing: no shape of the drawing has that id" in err

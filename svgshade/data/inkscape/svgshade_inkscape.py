@@ -8,8 +8,9 @@ for an animation), replacing the one from an earlier run. Everything else in the
 document stays as it is. An error shows in Inkscape's message box as the one line the
 command prints.
 
-Clicks: each selected object's centre is a seed; a selected line (two points) is a
-shadow drag. With nothing selected, svgshade takes the circles and lines of the
+Clicks: each selected shape is a seed in the area it paints or encloses (``--seed
+id:NAME``), each other selected object (a group, a clone) one at its centre; a selected
+line (two points) is a shadow drag. With nothing selected, svgshade takes the circles and lines of the
 document's ``svgshade`` layer. Coordinates are the document's root user units.
 """
 
@@ -28,6 +29,8 @@ MARKS_LAYER = "svgshade"
 INVISIBLE_LAYER = "invisible"
 NOT_FOUND = "svgshade is not installed or not on PATH: install it (pip install svgshade), then restart Inkscape"
 _LOOK = ("fill", "fill-opacity")
+#: Elements whose own outline is a click's area (a group or clone stands for its box's centre).
+_SHAPES = frozenset({"path", "circle", "ellipse", "rect", "polygon", "polyline"})
 #: How long one run may take, in seconds.
 TIMEOUT = 600
 
@@ -90,6 +93,11 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
                 (x1, y1), (x2, y2) = ends
                 args += ["--shadow", f"{x1:.6g},{y1:.6g}:{x2:.6g},{y2:.6g}"]
                 drags.append(element.get("id"))
+                continue
+            if element.TAG in _SHAPES and element.get("id"):
+                # The area the shape paints or encloses: its box's centre could fall on a
+                # detail (a button on a body) or outside it (a crescent).
+                args += [seed, f"id:{element.get('id')}"]
                 continue
             parent = element.getparent()
             box = element.bounding_box(parent.composed_transform() if isinstance(parent, inkex.BaseElement) else None)
