@@ -333,7 +333,9 @@ class _Queue:
         self.count += 1
         paths = [self.folder / task.variation.name / name for name in dict(task.outputs).values()]
         known = self.result.outputs[task.variation.name]
-        known += [p for p in paths if p not in known]
+        for path in paths:
+            if path not in known:  # layer frames: one file for every frame
+                known.append(path)
         if self.resume and all(p.is_file() for p in paths):
             self.result.skipped += 1
         elif self.executor is None:

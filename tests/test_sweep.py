@@ -188,3 +188,28 @@ def test_without_dask_installed_a_dask_sweep_is_one_line(bounce, tmp_path, run, 
     assert code == 1
     assert err.strip() == "svgshade: error: --dask: Dask is not installed: pip install 'svgshade[dask]'"
     assert not (tmp_path / "out").exists()
+
+
+def test_a_layer_frames_job_sweeps_into_one_file_per_light(tmp_path):
+    """Layer frames: each light's output is the one document, every frame layer with its own
+    Shading sub-layer, and each shade lies in its frame's ball."""
+    from lxml import etree
+
+    source = Path(__file__).parent / "data" / "svg" / "frames.svg"
+    shutil.copy(source, tmp_path / "frames.svg")
+    job = tmp_path / "job.yaml"
+    job.write_text("frames: {layers: frames.svg}\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n")
+    result = sweep(load_job(job), sun_variations([0, 180], [30]), output=tmp_path / "sweep")
+    for variation in result.variations:
+        (path,) = result.outputs[variation.name]
+        root = etree.parse(str(path)).getroot()
+        for number in range(1, 5):
+            (frame,) = root.iterfind(f".//{{http://www.w3.org/2000/svg}}g[@id='frame{number}']")
+            (layer,) = frame.iterfind(f"{{http://www.w3.org/2000/svg}}g[@id='svgshade-shading-{number}']")
+            (shade,) = layer
+            assert shade.get("class") == "svgshade-shade"
+    serial = sweep(load_job(job), sun_variations([0, 180], [30]), output=tmp_path / "again")
+    with ProcessPoolExecutor(2) as pool:
+        pooled = sweep(load_job(job), sun_variations([0, 180], [30]), pool, output=tmp_path / "pool")
+    for name in serial.outputs:
+        assert serial.outputs[name][0].read_bytes() == pooled.outputs[name][0].read_bytes()
