@@ -58,7 +58,7 @@ def measure(size: str) -> dict[str, Any]:
             options = {"n_workers": 2, "threads_per_worker": 1, "processes": True, "dashboard_address": None}
             with distributed.LocalCluster(**options) as cluster, distributed.Client(cluster) as client:
                 start = time.perf_counter()
-                sweep(job, lights, client.get_executor(), output=Path(tmp) / "dask")
+                sweep(job, lights, client.get_executor(pure=False), output=Path(tmp) / "dask")
                 dask = time.perf_counter() - start
     return {"machine": machine(), "lights": count, "frames": frames, "serial_s": serial, "pool_s": pooled,
             "dask_s": dask}  # fmt: skip

@@ -33,7 +33,8 @@ class DaskExecutor:
             raise InputError(
                 f"cannot reach the Dask scheduler at {address} within {seconds:g} s ({problem})", "--dask"
             ) from None
-        self.executor: Executor = self.client.get_executor()
+        # pure=False: tasks are never reused, so Dask need not hash their bytes into keys.
+        self.executor: Executor = self.client.get_executor(pure=False)
 
     def close(self) -> None:
         self.client.close()
