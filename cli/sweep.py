@@ -128,12 +128,7 @@ def _job(input: Path, output: Path, seeds: list[str] | None) -> Job:
         if seeds:
             raise InputError("--seed is for one drawing; a job lists its own clicks", "--seed")
         return load_job(input, output)
-    clicks = []
-    for text in seeds or ():
-        at = options.click(text)
-        if isinstance(at, str):
-            raise typer.BadParameter("a sweep's click is X,Y or area:N", param_hint="--seed")
-        clicks.append(at)
+    clicks = [options.click(text) for text in seeds or ()]
     shades = tuple(ShadeJob(f"shade-{i}", {1: at}, SHADE_PAINT) for i, at in enumerate(clicks, start=1))
     return Job(
         source=input, frames=(input,), layers_file=None, output=output,

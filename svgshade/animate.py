@@ -18,7 +18,7 @@ from lxml import etree
 
 from .areas import InkKey, InkMap
 from .budget import DEFAULT_LIMITS, Limits
-from .catalog import area_point, list_areas
+from .catalog import area_point, element_area, list_areas
 from .correspond import FrameArea, FrameAreas, Match, Source, frame_shift, match
 from .drawing import Drawing, MarkKind
 from .engine import Shade, build_shade, empty_reason
@@ -185,8 +185,8 @@ class Remembered:
 
 def _same_click(given: object, stored: tuple[Point, ...] | None) -> bool:
     """Whether a job's click (a point, an area number or a drag) is the one a report stored."""
-    if isinstance(given, int):
-        return stored is not None  # area:N is placed anew each run: the same click
+    if isinstance(given, int | str):
+        return stored is not None  # area:N and id:NAME are placed anew each run: the same click
     if not isinstance(given, tuple) or stored is None:
         return False
     points = [p for p in given if isinstance(p, tuple)] if given and isinstance(given[0], tuple) else [given]
@@ -472,11 +472,14 @@ def _shade_row(run: _Run, spec: ShadeJob, frame: Frame, shade: Shade, carried: _
     return Entry(row, shade)
 
 
-def _placed(at: tuple[float, float] | int, frame: Frame, spec: ShadeJob, job: Job) -> Point:
-    """A seed's point: as given, or the point of the frame's area of that number."""
+def _placed(at: tuple[float, float] | int | str, frame: Frame, spec: ShadeJob, job: Job) -> Point:
+    """A seed's point: as given, the point of the frame's area of that number, or of the area
+    the element of that id paints or encloses."""
     if isinstance(at, tuple):
         return at
     entries = list_areas(frame.drawing, _layers(spec), job.invisible_layer, job.close_gaps)
+    if isinstance(at, str):
+        return element_area(entries, frame.drawing, at).point
     return area_point(entries, at)
 
 

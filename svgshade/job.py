@@ -66,27 +66,32 @@ def _numbers(count: int) -> BeforeValidator:
 
 Pair = Annotated[tuple[float, float], _numbers(2)]
 _AREA_CLICK = re.compile(r"^area:(\d+)$")
+_ELEMENT_CLICK = re.compile(r"^id:(\S+)$")
 
 
 def _click(value: object) -> object:
-    """A click: two numbers, or ``area:N`` (the point of area N, see ``svgshade areas``),
-    which becomes the area's number."""
+    """A click: two numbers; ``area:N`` (the point of area N, see ``svgshade areas``), which
+    becomes the area's number; or ``id:NAME`` (the area the element of that id paints or
+    encloses), which becomes the id."""
     if isinstance(value, str):
         found = _AREA_CLICK.match(value.strip())
         if found and int(found.group(1)) >= 1:
             return int(found.group(1))
+        element = _ELEMENT_CLICK.match(value.strip())
+        if element:
+            return element.group(1)
     ok = (
         isinstance(value, list | tuple)
         and len(value) == 2
         and all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in value)
     )
     if not ok:
-        raise ValueError("expected two numbers, or area:N")
+        raise ValueError("expected two numbers, area:N or id:NAME")
     return value
 
 
-#: Where a seed is: a point, or the number of an area of the frame.
-Click = Annotated[tuple[float, float] | int, BeforeValidator(_click)]
+#: Where a seed is: a point, the number of an area of the frame, or an element's id.
+Click = Annotated[tuple[float, float] | int | str, BeforeValidator(_click)]
 Triple = Annotated[tuple[float, float, float], _numbers(3)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 Colour = Annotated[str, Field(pattern=r"^#[0-9a-fA-F]{6}$")]
@@ -293,7 +298,7 @@ class ShadeJob:
     """One shade of the job: its seeds by frame (frame -> (x, y)) and its look."""
 
     name: str
-    seeds: dict[int, tuple[float, float] | int]  # a point, or the number of an area of that frame
+    seeds: dict[int, tuple[float, float] | int | str]  # a point, an area's number, or an element's id
     paint: Paint
     concave: bool = False
     layers: tuple[str, ...] | None = None

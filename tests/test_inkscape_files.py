@@ -129,3 +129,30 @@ def test_an_id_click_is_the_area_the_element_encloses_not_its_box_centre(tmp_pat
     code, _, err = run("shade", source, "-o", tmp_path / "none.svg", "--sun", "135,35", "--seed", "id:nothing")
     assert code == 1
     assert "id:nothing: no shape of the drawing has that id" in err
+
+
+def test_a_job_and_a_sweep_take_id_clicks_too(tmp_path, run):
+    source = FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg"
+    (tmp_path / "frames").mkdir()
+    (tmp_path / "frames" / "snowman.svg").write_bytes(source.read_bytes())
+    job = tmp_path / "job.yaml"
+    job.write_text(
+        "frames: [frames/snowman.svg]\noutput: out\nlight: {sun: {azimuth: 135, elevation: 35}}\n"
+        "shades: [{name: body, seeds: [{frame: 1, at: 'id:ellipse4'}]}]\n"
+    )
+    code, _, err = run("run", job)
+    assert code == 0, err
+    code, _, err = run("shade", source, "-o", tmp_path / "xy.svg", "--sun", "135,35", "--seed", "150,200")
+    assert code == 0, err
+    by_job, by_point = (
+        etree.fromstring(p.read_bytes()) for p in (tmp_path / "out" / "snowman.svg", tmp_path / "xy.svg")
+    )
+    paths = [
+        [p.get("d") for p in t.iter("{http://www.w3.org/2000/svg}path") if p.get("data-name")]
+        for t in (by_job, by_point)
+    ]
+    assert paths[0] == paths[1]
+    code, _, err = run("sweep", source, "--seed", "id:ellipse4", "--azimuth", "0", "--elevation", "35",
+                       "-o", tmp_path / "sweep", "--workers", "1")  # fmt: skip
+    assert code == 0, err
+    assert 'data-name="shade-1"' in (tmp_path / "sweep" / "az000-el35" / source.name).read_text()
