@@ -8,8 +8,9 @@ frames, a Shading sub-layer inside each frame layer) and ``report.json``.
 
 from __future__ import annotations
 
+import json
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -158,7 +159,7 @@ class Remembered:
             report = read_report(path) if path.is_file() else None
         except InputError:
             return cls()
-        if report is None or len(report.frames) != len(frames):
+        if report is None or len(report.frames) != len(frames) or report.tracking != tracking_of(job, shades, shadows):
             return cls()
         base = job.source.parent
         clicks: dict[tuple[str, str, int], object] = {
@@ -181,6 +182,14 @@ class Remembered:
             for kind, rows in (("shade", earlier.shades), ("shadow", earlier.shadows)):
                 stored |= {(kind, row.name, earlier.frame) for row in rows if row.status is Status.SEEDED}
         return cls(found) if set(clicks) == stored else cls()  # no click added or taken away
+
+
+def tracking_of(job: Job, shades: Sequence[ShadeJob], shadows: Sequence[ShadowJob]) -> str:
+    """What besides frames and clicks decides where shades are tracked, as a short string:
+    each name's bounding layers, the gap size and the invisible-lines layer."""
+    layers = {s.name: list(s.layers or ()) for s in shades} | {s.name: list(s.layers or ()) for s in shadows}
+    settings = {"layers": layers, "close_gaps": job.close_gaps, "invisible_layer": job.invisible_layer}
+    return json.dumps(settings, sort_keys=True, separators=(",", ":"))
 
 
 def _same_click(given: object, stored: tuple[Point, ...] | None) -> bool:
@@ -296,7 +305,7 @@ def run_job(
     """Shade every frame of ``job``; see the module docstring. ``max_bytes`` limits each frame
     file, ``limits`` what each expands into (:mod:`svgshade.budget`)."""
     carried = carry_job(job, progress=progress, warn=warn, max_bytes=max_bytes, limits=limits, remember=True)
-    report = _write(job, carried.document, carried.frames, carried.paints)
+    report = _write(job, carried.document, carried.frames, carried.paints, carried.tracking)
     return RunResult(carried.frames, report, carried.lost, carried.uncertain, carried.reused)
 
 
@@ -312,6 +321,7 @@ class CarriedJob:
     lost: list[str]
     uncertain: list[str]
     reused: int = 0  # shades and shadows placed where an earlier run's correspondence put them
+    tracking: str = ""  # see tracking_of()
 
 
 def carry_job(
@@ -364,7 +374,8 @@ def carry_job(
         run.step(frame)
         if progress is not None:
             progress(index + 1, len(frames))
-    return CarriedJob(document, results, _paints(shade_specs, shadow_specs), run.lost, run.uncertain, run.reused)
+    paints, tracking = _paints(shade_specs, shadow_specs), tracking_of(job, shade_specs, shadow_specs)
+    return CarriedJob(document, results, paints, run.lost, run.uncertain, run.reused, tracking)
 
 
 def _where(kind: str, name: str, frame: Frame) -> str:
@@ -762,7 +773,13 @@ def _items(result: FrameResult) -> list[Shade | Shadow]:
     return [e.item for e in result.shades + result.shadows if e.item is not None]
 
 
-def _write(job: Job, document: etree._ElementTree | None, results: list[FrameResult], paints: dict[str, Paint]) -> Path:
+def _write(
+    job: Job,
+    document: etree._ElementTree | None,
+    results: list[FrameResult],
+    paints: dict[str, Paint],
+    tracking: str = "",
+) -> Path:
     """Every output and ``report.json``, all or nothing (:class:`svgshade.files.OutputBatch`)."""
     make_folder(job.output)
     # _outputs() already refused outputs over inputs; each write re-checks its own frame.
@@ -793,10 +810,10 @@ def _write(job: Job, document: etree._ElementTree | None, results: list[FrameRes
                 )  # fmt: skip
                 data = serialized(tree, result.frame.source, [layer])
                 batch.add(result.output, packed_for(result.output, data), [result.frame.source])
-        return batch.add(job.output / REPORT_NAME, _report(job, results).to_json(), sources)
+        return batch.add(job.output / REPORT_NAME, _report(job, results, tracking).to_json(), sources)
 
 
-def _report(job: Job, results: list[FrameResult]) -> Report:
+def _report(job: Job, results: list[FrameResult], tracking: str) -> Report:
     base = job.source.parent
 
     def rel(p: Path) -> str:
@@ -804,6 +821,7 @@ def _report(job: Job, results: list[FrameResult]) -> Report:
 
     return Report(
         job=rel(job.source),
+        tracking=tracking,
         frames=tuple(
             FrameReport(
                 frame=r.frame.number,

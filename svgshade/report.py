@@ -6,6 +6,7 @@ it are in the frames' root user units and can be pasted back into the job.
 
 ```json
 {"job": "job.yaml",
+ "tracking": "{\"close_gaps\":0.0,\"invisible_layer\":\"invisible\",\"layers\":{\"ball\":[]}}",
  "frames": [{"frame": 1, "source": "frames/ball_01.svg", "output": "out/ball_01.svg",
              "shades": [{"name": "ball", "status": "seeded", "seed": [100, 75],
                          "method": null, "confidence": null,
@@ -148,10 +149,15 @@ class Report:
 
     job: str
     frames: tuple[FrameReport, ...]
+    #: What, besides the frames and clicks, decided where the shades were tracked: the
+    #: bounding layers of each name, the gap size, the invisible-lines layer. A relight
+    #: reuses the tracking only when these are the same.
+    tracking: str = ""
 
     def to_json(self) -> bytes:
         data = {
             "job": self.job,
+            "tracking": self.tracking,
             "frames": [
                 {
                     "frame": f.frame,
@@ -180,7 +186,7 @@ class Report:
                 )
                 for f in data["frames"]
             )
-            return cls(str(data.get("job", "")), frames)
+            return cls(str(data.get("job", "")), frames, str(data.get("tracking", "")))
         except (ValueError, KeyError, TypeError, AttributeError):
             raise InputError("cannot read this report", source) from None
 

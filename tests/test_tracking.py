@@ -597,3 +597,14 @@ def test_a_relight_reuses_the_tracking_and_a_changed_click_redoes_it(tmp_path, m
     redone = run_job(load_job(job_file))
     assert calls
     assert redone.reused == 0
+
+
+def test_a_rerun_with_other_gaps_or_layers_tracks_again(tmp_path, monkeypatch):
+    """The frames and clicks are the same, but what bounds the areas is not: the earlier
+    correspondence may no longer hold, so it is not reused."""
+    job_file = write_ball(tmp_path)
+    run_job(load_job(job_file))
+    job_file.write_text(job_file.read_text() + "close_gaps: 0.5\n")
+    again = run_job(load_job(job_file))
+    assert again.reused == 0
+    assert Method.MATCHED in {f.shades[0].row.method for f in again.frames}
