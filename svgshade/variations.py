@@ -22,13 +22,16 @@ The same tasks give the same bytes whichever executor runs them.
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import json
 import os
+from collections import OrderedDict
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import Executor, Future, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from lxml import etree
 from PIL import Image
 
 from .animate import CarriedJob, FrameResult, Warn, carry_job
@@ -131,6 +134,42 @@ class Task:
     paints: tuple[tuple[str, Paint], ...]
 
 
+class FrameCache:
+    """The frames a process has read for earlier tasks, kept for the tasks of other lights.
+
+    A frame's drawing, and every area found on it, do not depend on the light: a worker
+    that shades the same frames under another light reads them once. Keyed by the file's
+    name and a digest of its bytes; the least recently used are dropped past ``size``.
+    """
+
+    def __init__(self, size: int = 64) -> None:
+        self.size = size
+        self._frames: OrderedDict[tuple[str, bytes, str], tuple[etree._ElementTree, list[Drawing]]] = OrderedDict()
+
+    def read(
+        self, name: str, data: bytes, layer_frames: bool, invisible_layer: str
+    ) -> tuple[etree._ElementTree, list[Drawing]]:
+        """The parsed document and its drawings (one, or one per frame layer)."""
+        key = (name, hashlib.sha256(data).digest(), invisible_layer if layer_frames else "")
+        found = self._frames.get(key)
+        if found is not None:
+            self._frames.move_to_end(key)
+            return found
+        tree = parse_svg_bytes(data, name)
+        if layer_frames:
+            drawings = [f.drawing for f in frames_of_document(tree, Path(name), invisible_layer)]
+        else:
+            drawings = [drawing_from_tree(tree, Path(name))]
+        self._frames[key] = (tree, drawings)
+        while len(self._frames) > self.size:
+            self._frames.popitem(last=False)
+        return tree, drawings
+
+
+#: This process's frames (a worker's, or the caller's in a serial sweep).
+FRAMES = FrameCache()
+
+
 def run_task(task: Task) -> list[tuple[str, bytes]]:
     """Shade a task's frames under its light: each output's file name and bytes.
 
@@ -139,13 +178,12 @@ def run_task(task: Task) -> list[tuple[str, bytes]]:
     paints = dict(task.paints)
     if task.layer_frames:
         ((source, data),) = task.data
-        tree = parse_svg_bytes(data, source)
-        frames = frames_of_document(tree, Path(source), task.invisible_layer)
+        tree, drawings = FRAMES.read(source, data, True, task.invisible_layer)
         out = output_tree(tree, task.invisible_layer)
         layers = frame_layers(out.getroot(), task.invisible_layer)
         added = []
         for plan in task.plans:
-            drawing = frames[plan.number - 1].drawing
+            drawing = drawings[plan.number - 1]
             items = _built(task, plan, drawing)
             layer_id = f"{SHADING_LAYER_ID}-{plan.number}"
             added.append(
@@ -161,8 +199,7 @@ def run_task(task: Task) -> list[tuple[str, bytes]]:
     for plan in task.plans:
         name = names[plan.number]
         data = files[name]
-        tree = parse_svg_bytes(data, name)
-        drawing = drawing_from_tree(tree, Path(name))
+        tree, (drawing,) = FRAMES.read(name, data, False, task.invisible_layer)
         out = output_tree(tree, task.invisible_layer)
         items = _built(task, plan, drawing)
         layer = add_shading_layer(

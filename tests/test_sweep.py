@@ -213,3 +213,19 @@ def test_a_layer_frames_job_sweeps_into_one_file_per_light(tmp_path):
         pooled = sweep(load_job(job), sun_variations([0, 180], [30]), pool, output=tmp_path / "pool")
     for name in serial.outputs:
         assert serial.outputs[name][0].read_bytes() == pooled.outputs[name][0].read_bytes()
+
+
+def test_a_serial_sweep_reads_each_frame_once_whatever_the_number_of_lights(bounce, tmp_path, monkeypatch):
+    import svgshade.variations as variations
+
+    reads: list[str] = []
+    original = variations.drawing_from_tree
+
+    def counted(tree, source=None, **kwargs):
+        reads.append(str(source))
+        return original(tree, source, **kwargs)
+
+    monkeypatch.setattr(variations, "drawing_from_tree", counted)
+    monkeypatch.setattr(variations, "FRAMES", variations.FrameCache())
+    sweep(load_job(bounce), LIGHTS, output=tmp_path / "out")
+    assert len(reads) == 12  # 12 frames, 4 lights: the drawings are the light's to share
