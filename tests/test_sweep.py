@@ -217,9 +217,9 @@ def test_a_layer_frames_job_sweeps_into_one_file_per_light(tmp_path):
 
 def test_a_serial_sweep_reads_each_frame_once_whatever_the_number_of_lights(bounce, tmp_path, monkeypatch):
     import svgshade.variations as variations
+    from svgshade.reader import drawing_from_tree as original
 
     reads: list[str] = []
-    original = variations.drawing_from_tree
 
     def counted(tree, source=None, **kwargs):
         reads.append(str(source))
