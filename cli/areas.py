@@ -33,10 +33,8 @@ def areas(
     close_gaps: Annotated[
         float, typer.Option("--close-gaps", metavar="SIZE", min=0.0, help="Close gaps up to this size (user units).")
     ] = 0.0,
-    max_bytes: Annotated[
-        int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")
-    ] = DEFAULT_MAX_BYTES,
-    limit: Annotated[list[str] | None, typer.Option("--limit", metavar="NAME=N", help=options.LIMIT_HELP)] = None,
+    max_bytes: options.MaxBytes = DEFAULT_MAX_BYTES,
+    limit: options.LimitSettings = None,
 ) -> None:
     """List every area a click can shade: its number, paint, size and a point deep inside it.
 

@@ -7,7 +7,7 @@ shapely only once a command runs, so ``--version`` and ``--help`` are instant.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -87,6 +87,12 @@ LIMIT_HELP = (
     "Raise a limit on what a drawing may expand into, NAME=N: points, shape_points, elements, shapes, "
     "data_bytes, css_rules, marks, frames (see the README). Repeat for several."
 )
+
+
+#: ``--max-bytes N``, shared by every command that reads drawings.
+MaxBytes = Annotated[int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")]
+#: ``--limit NAME=N``, shared by every command that reads drawings (see :func:`limits`).
+LimitSettings = Annotated[list[str] | None, typer.Option("--limit", metavar="NAME=N", help=LIMIT_HELP)]
 
 
 def limits(settings: list[str] | None) -> Limits:

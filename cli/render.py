@@ -9,6 +9,7 @@ import typer
 
 from svgshade.limits import DEFAULT_MAX_BYTES
 
+from . import options
 from .output import say
 
 
@@ -26,9 +27,7 @@ def render(
     ] = None,
     width: Annotated[int, typer.Option("--width", min=8, max=8192, help="Width of each render, pixels.")] = 320,
     fps: Annotated[float, typer.Option("--fps", min=0.1, max=100, help="Frames a second of the animation.")] = 12.0,
-    max_bytes: Annotated[
-        int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")
-    ] = DEFAULT_MAX_BYTES,
+    max_bytes: options.MaxBytes = DEFAULT_MAX_BYTES,
 ) -> None:
     """Render shaded SVGs with resvg. Frames whose report.json says a shade was lost or is uncertain are marked."""
     from svgshade.files import atomic_write, make_folder

@@ -34,10 +34,8 @@ def run(
     preview: Annotated[
         bool, typer.Option("--preview", help="Also write a contact sheet and an animated GIF beside the frames.")
     ] = False,
-    max_bytes: Annotated[
-        int, typer.Option("--max-bytes", min=1, help="Refuse frame files larger than this.")
-    ] = DEFAULT_MAX_BYTES,
-    limit: Annotated[list[str] | None, typer.Option("--limit", metavar="NAME=N", help=options.LIMIT_HELP)] = None,
+    max_bytes: options.MaxBytes = DEFAULT_MAX_BYTES,
+    limit: options.LimitSettings = None,
 ) -> None:
     """Shade every frame of an animation from the clicks in JOB.yaml (and in its frames' svgshade layers)."""
     from rich.console import Console

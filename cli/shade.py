@@ -80,10 +80,8 @@ def shade(
             help="Stroke ends this close to other ink (user units) close areas.",
         ),
     ] = 0.0,
-    max_bytes: Annotated[
-        int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")
-    ] = DEFAULT_MAX_BYTES,
-    limit: Annotated[list[str] | None, typer.Option("--limit", metavar="NAME=N", help=options.LIMIT_HELP)] = None,
+    max_bytes: options.MaxBytes = DEFAULT_MAX_BYTES,
+    limit: options.LimitSettings = None,
 ) -> None:
     """Shade the clicked areas of one drawing and cast the dragged shadows.
 

@@ -53,10 +53,8 @@ def sweep(
         Path | None, typer.Option("--sheet", metavar="FILE.png", help="A sprite sheet: lights by frames.")
     ] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar, no warnings.")] = False,
-    max_bytes: Annotated[
-        int, typer.Option("--max-bytes", min=1, help="Refuse input files larger than this.")
-    ] = DEFAULT_MAX_BYTES,
-    limit: Annotated[list[str] | None, typer.Option("--limit", metavar="NAME=N", help=options.LIMIT_HELP)] = None,
+    max_bytes: options.MaxBytes = DEFAULT_MAX_BYTES,
+    limit: options.LimitSettings = None,
 ) -> None:
     """Shade a job's frames, or one drawing, under every light of a sweep, each into its own folder."""
     from concurrent.futures import Executor, ProcessPoolExecutor
