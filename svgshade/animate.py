@@ -515,7 +515,7 @@ def _shadow_entry(
     previous, before = track.previous, track.before
     assert isinstance(previous, Shadow)
     assert before is None or isinstance(before, Shadow)
-    carried = _carry_shadow(run, previous, before, frame, light, _layers(spec), build)
+    carried = _carry_shadow(run, previous, before, frame, light, spec, build)
     if carried is None:
         return _Pending(spec, track)
     shadow, how = carried
@@ -540,7 +540,7 @@ def _carry_shadow(
     before: Shadow | None,
     frame: Frame,
     light: Light,
-    layers: list[str] | None,
+    spec: ShadowJob,
     build: Callable[[Point, Point], Shadow],
 ) -> tuple[Shadow, _Carried] | None:
     """The shadow carried into ``frame`` with its casting shade by the paper's test, or
@@ -549,13 +549,8 @@ def _carry_shadow(
     assert run.previous_frame is not None
     drag = (previous.end[0] - previous.start[0], previous.end[1] - previous.start[1])
     receiving = paint_at(run.previous_frame.drawing, previous.end, job.invisible_layer)
-
-    def build_casting(seed: Point) -> Shade:
-        return build_shade(
-            frame.drawing, light, seed, name=previous.name, layers=layers, invisible_layer=job.invisible_layer,
-            close_gaps=job.close_gaps,
-        )  # fmt: skip
-
+    # The casting shade is a plain shade of the casting area, bounded by the shadow's layers.
+    build_casting = _ShadeBuilder(job, ShadeJob(previous.name, {}, SHADE_PAINT, layers=spec.layers), frame, light)
     earlier = before.casting if before is not None else None
     moved = propagate(
         previous.casting, earlier, run.previous_frame.drawing, frame.drawing, build_casting, job.invisible_layer
