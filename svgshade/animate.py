@@ -793,7 +793,7 @@ def _write(
                         parent, _items(result), paints, decimals_for(drawing), layer_id, simplify_for(drawing)
                     )
                 )
-            data = serialized(tree, job.layers_file, added)
+            data = serialized(tree, results[0].frame.data or job.layers_file, added)
             batch.add(results[0].output, packed_for(results[0].output, data), sources)
         else:
             for result in results:
@@ -803,7 +803,7 @@ def _write(
                     tree.getroot(), _items(result), paints, decimals_for(drawing), SHADING_LAYER_ID,
                     simplify_for(drawing),
                 )  # fmt: skip
-                data = serialized(tree, result.frame.source, [layer])
+                data = serialized(tree, result.frame.data or result.frame.source, [layer])
                 batch.add(result.output, packed_for(result.output, data), [result.frame.source])
         return batch.add(job.output / REPORT_NAME, _report(job, results, tracking).to_json(), sources)
 

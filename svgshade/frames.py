@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import copy
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from lxml import etree
@@ -21,7 +21,7 @@ from .drawing import Drawing
 from .errors import InputError
 from .layers import MARKS_LAYER, layer_label, same_label, show
 from .limits import DEFAULT_MAX_BYTES
-from .reader import drawing_from_tree, read_svg
+from .reader import drawing_from_tree
 from .safexml import parse_svg_bytes, read_limited
 
 
@@ -30,13 +30,16 @@ class Frame:
     """One frame: its number (from 1), where it came from, and its drawing.
 
     A layer frame has its layer's ``label``; the layer itself is the frame's
-    place in :func:`frame_layers` of the document (of a copy, too).
+    place in :func:`frame_layers` of the document (of a copy, too). ``data`` is the
+    file's bytes as they were read (the whole document's, for layer frames): outputs are
+    spliced into them, and sweeps send them to their workers, without reading again.
     """
 
     number: int
     source: Path
     drawing: Drawing
     label: str | None = None
+    data: bytes = field(default=b"", repr=False)
 
 
 def frame_layers(root: etree._Element, invisible_layer: str) -> list[etree._Element]:
@@ -109,10 +112,12 @@ def read_frame_files(
     paths: Sequence[Path], max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS
 ) -> list[Frame]:
     """One frame per SVG file, all read before anything is shaded."""
-    return [
-        Frame(number=i, source=p, drawing=read_svg(p, max_bytes=max_bytes, limits=limits))
-        for i, p in enumerate(paths, start=1)
-    ]
+    frames = []
+    for number, path in enumerate(paths, start=1):
+        data = read_limited(path, max_bytes)
+        drawing = drawing_from_tree(parse_svg_bytes(data, path), path, limits=limits)
+        frames.append(Frame(number, path, drawing, data=data))
+    return frames
 
 
 def read_layer_frames(
@@ -120,12 +125,17 @@ def read_layer_frames(
 ) -> tuple[etree._ElementTree, list[Frame]]:
     """The document and one frame per frame layer (each drawn alone, shown); more frame
     layers than ``limits.frames`` are refused before any is read."""
-    tree = parse_svg_bytes(read_limited(path, max_bytes), path)
-    return tree, frames_of_document(tree, path, invisible_layer, limits)
+    data = read_limited(path, max_bytes)
+    tree = parse_svg_bytes(data, path)
+    return tree, frames_of_document(tree, path, invisible_layer, limits, data)
 
 
 def frames_of_document(
-    tree: etree._ElementTree, path: Path, invisible_layer: str, limits: Limits = DEFAULT_LIMITS
+    tree: etree._ElementTree,
+    path: Path,
+    invisible_layer: str,
+    limits: Limits = DEFAULT_LIMITS,
+    data: bytes = b"",
 ) -> list[Frame]:
     """One frame per frame layer of an already parsed layer-frames document."""
     layers = frame_layers(tree.getroot(), invisible_layer)
@@ -137,5 +147,6 @@ def frames_of_document(
     frames = []
     for number, layer in enumerate(layers, start=1):
         alone = isolate_frame(tree, number, invisible_layer)
-        frames.append(Frame(number, path, drawing_from_tree(alone, path, limits=limits), label=layer_label(layer)))
+        drawing = drawing_from_tree(alone, path, limits=limits)
+        frames.append(Frame(number, path, drawing, label=layer_label(layer), data=data))
     return frames

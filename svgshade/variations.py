@@ -297,7 +297,7 @@ def sweep(
         raise InputError("two lights of the sweep have the same name", job.source)
     folder = make_folder(job.output if output is None else output)
     result = SweepResult(folder, list(variations), {v.name: [] for v in variations})
-    queue = _Queue(job, variations, executor, folder, resume, result, max_bytes)
+    queue = _Queue(job, variations, executor, folder, resume, result)
     # Frame files: each chunk's tasks start as soon as its frames are tracked, so tracking
     # (which is sequential) runs while the workers shade. Layer frames are one file: their
     # tasks wait for the whole document.
@@ -331,7 +331,6 @@ class _Queue:
     folder: Path
     resume: bool
     result: SweepResult
-    max_bytes: int
     chunk: list[FrameResult] = field(default_factory=list)
     serial: list[Task] = field(default_factory=list)
     futures: dict[Future[list[tuple[str, bytes]]], Task] = field(default_factory=dict)
@@ -346,7 +345,7 @@ class _Queue:
         if not self.chunk:
             return
         plans = tuple(plan_of(self.job, r) for r in self.chunk)
-        data = tuple((r.frame.source.name, read_limited(r.frame.source, self.max_bytes)) for r in self.chunk)
+        data = tuple((r.frame.source.name, r.frame.data) for r in self.chunk)
         outputs = tuple((r.frame.number, r.frame.source.name) for r in self.chunk)
         paints = self._paints()
         self.chunk = []
@@ -356,7 +355,7 @@ class _Queue:
     def layer_frames(self, carried: CarriedJob) -> None:
         assert self.job.layers_file is not None
         plans = tuple(plan_of(self.job, r) for r in carried.frames)
-        data = ((str(self.job.layers_file), read_limited(self.job.layers_file, self.max_bytes)),)
+        data = ((str(self.job.layers_file), carried.frames[0].frame.data),)
         outputs = tuple((p.number, self.job.layers_file.name) for p in plans)
         paints = self._paints()
         for v in self.variations:
