@@ -107,7 +107,7 @@ def _is(candidate: bytes, tree: etree._ElementTree) -> bool:
     root = parsed.getroot()
     if parsed.docinfo.doctype or next(root.iter(etree.PI), None) is not None:
         return False
-    if root.getprevious() is not None and any(isinstance(e, etree._ProcessingInstruction) for e in _before(root)):
+    if any(isinstance(e, etree._ProcessingInstruction) for e in root.itersiblings(preceding=True)):
         return False
     if next(root.iter(f"{{{XINCLUDE_NS}}}*"), None) is not None:
         return False
@@ -115,12 +115,3 @@ def _is(candidate: bytes, tree: etree._ElementTree) -> bool:
         return bool(etree.tostring(parsed, method="c14n") == etree.tostring(tree, method="c14n"))
     except etree.C14NError:  # e.g. a relative namespace URI, which C14N refuses: compare nothing
         return False
-
-
-def _before(root: etree._Element) -> list[etree._Element]:
-    found = []
-    node = root.getprevious()
-    while node is not None:
-        found.append(node)
-        node = node.getprevious()
-    return found

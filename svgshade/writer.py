@@ -159,13 +159,8 @@ def output_tree(document: etree._ElementTree, invisible_layer: str = DEFAULT_INV
     source = document.getroot()
     root = copy.deepcopy(source)  # a new document: no DOCTYPE, no top-level instructions
     tree = etree.ElementTree(root)
-    comments = []
-    before = source.getprevious()
-    while before is not None:
-        if isinstance(before, etree._Comment):
-            comments.append(before)
-        before = before.getprevious()
-    for comment in reversed(comments):  # in document order
+    comments = [e for e in source.itersiblings(preceding=True) if isinstance(e, etree._Comment)]
+    for comment in reversed(comments):  # nearest first: add them back in document order
         root.addprevious(copy.deepcopy(comment))
     followed = [e for e in root.iter(etree.PI) if e is not root]
     followed += list(root.iter(f"{{{XINCLUDE_NS}}}*"))
