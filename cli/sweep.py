@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import os
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -80,11 +81,11 @@ def sweep(
         executor = ProcessPoolExecutor(workers or default_workers())
     warn = None if quiet else (lambda message: say(f"svgshade: warning: {message}", err=True))
     try:
-        progress = None if quiet or not sys.stderr.isatty() else _bar()
-        result = run_sweep(
-            job, lights, executor, output=output, resume=resume, warn=warn, max_bytes=max_bytes,
-            limits=options.limits(limit), progress=progress,
-        )  # fmt: skip
+        with _bar(not quiet and sys.stderr.isatty()) as progress:
+            result = run_sweep(
+                job, lights, executor, output=output, resume=resume, warn=warn, max_bytes=max_bytes,
+                limits=options.limits(limit), progress=progress,
+            )  # fmt: skip
     finally:
         if isinstance(executor, ProcessPoolExecutor):
             executor.shutdown(wait=False, cancel_futures=True)
@@ -98,21 +99,19 @@ def sweep(
         say(f"sprite sheet: {sheet}")
 
 
-def _bar() -> Callable[[int, int], None]:
-    """A progress bar on stderr, updated as the sweep's tasks finish."""
+@contextmanager
+def _bar(shown: bool) -> Iterator[Callable[[int, int], None] | None]:
+    """A progress bar on stderr (when ``shown``), updated as the sweep's tasks finish and
+    taken down however the sweep ends."""
+    if not shown:
+        yield None
+        return
     from rich.console import Console
     from rich.progress import Progress
 
-    progress = Progress(console=Console(stderr=True), transient=True)
-    progress.start()
-    task = progress.add_task("shading lights", total=None)
-
-    def update(done: int, total: int) -> None:
-        progress.update(task, completed=done, total=total)
-        if done >= total:
-            progress.stop()
-
-    return update
+    with Progress(console=Console(stderr=True), transient=True) as progress:
+        task = progress.add_task("shading lights", total=None)
+        yield lambda done, total: progress.update(task, completed=done, total=total)
 
 
 def _job(input: Path, output: Path, seeds: list[str] | None) -> Job:
