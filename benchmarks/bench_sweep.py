@@ -2,9 +2,9 @@
 a local Dask cluster of 2 worker processes (started before the clock, as a cluster is).
 
 The 24 frames are the bundled 12 twice over. Tracking (reading every frame and carrying the
-shade through them) is done once, in the caller; each (light, 6 frames) task shades its
-frames from the tracked seeds. The aim: at least 1.7x faster than serial on this 2-core
-machine.
+shade through them) is done once, in the caller; each task (up to 8 lights, 3 frames) shades
+its frames from the tracked seeds. Every run starts cold: a new pool, empty frame caches. The
+aim: at least 1.7x faster than serial on this 2-core machine.
 
 Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_sweep``.
 """
@@ -14,18 +14,17 @@ from __future__ import annotations
 import shutil
 import sys
 import tempfile
-import time
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Executor, ProcessPoolExecutor
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
 from svgshade.job import load_job
-from svgshade.variations import sun_variations, sweep
+from svgshade.variations import FRAMES, sun_variations, sweep
 
-from .common import machine, main_of, measured_on
+from .common import best_of, machine, main_of, measured_on
 
-SIZES = {"smoke": (2, 4, False), "full": (8, 24, True)}  # lights, frames, with Dask
+SIZES = {"smoke": (2, 4, False, 1), "full": (8, 24, True, 5)}  # lights, frames, with Dask, runs
 AIM = 1.7
 
 
@@ -39,29 +38,46 @@ def _job(folder: Path, frames: int) -> Path:
     return folder / "job.yaml"
 
 
+def _forget_frames() -> None:
+    """Empty this process's frame cache: every run starts cold, as a new sweep would."""
+    FRAMES.clear()
+
+
 def measure(size: str) -> dict[str, Any]:
-    count, frames, with_dask = SIZES[size]
+    count, frames, with_dask, repeat = SIZES[size]
     lights = sun_variations([i * 360 / count for i in range(count)], [35])
     with tempfile.TemporaryDirectory() as tmp:
         job = load_job(_job(Path(tmp), frames))
-        start = time.perf_counter()
-        sweep(job, lights, output=Path(tmp) / "serial")
-        serial = time.perf_counter() - start
-        with ProcessPoolExecutor(2) as pool:
-            start = time.perf_counter()
-            sweep(job, lights, pool, output=Path(tmp) / "pool")
-            pooled = time.perf_counter() - start
-        dask = None
+        runs = iter(range(10**6))
+
+        def run(executor: Executor | None = None) -> None:
+            sweep(job, lights, executor, output=Path(tmp) / f"run{next(runs)}")
+
+        def serial() -> None:
+            _forget_frames()
+            run()
+
+        def pooled() -> None:
+            _forget_frames()  # the workers are forked from this process
+            with ProcessPoolExecutor(2) as pool:  # new workers, new caches: the pool starts in the clock
+                run(pool)
+
+        result = {"serial_s": best_of(serial, repeat), "pool_s": best_of(pooled, repeat), "dask_s": None}
         if with_dask:
             import distributed
 
-            options = {"n_workers": 2, "threads_per_worker": 1, "processes": True, "dashboard_address": None}
+            # --preload, as the README's `dask worker` has it: svgshade is imported when a
+            # worker starts, not by its first task. The cluster is started before the clock.
+            options = {"n_workers": 2, "threads_per_worker": 1, "processes": True, "dashboard_address": None,
+                       "preload": ["svgshade.variations"]}  # fmt: skip
             with distributed.LocalCluster(**options) as cluster, distributed.Client(cluster) as client:
-                start = time.perf_counter()
-                sweep(job, lights, client.get_executor(pure=False), output=Path(tmp) / "dask")
-                dask = time.perf_counter() - start
-    return {"machine": machine(), "lights": count, "frames": frames, "serial_s": serial, "pool_s": pooled,
-            "dask_s": dask}  # fmt: skip
+
+                def on_dask() -> None:
+                    client.run(_forget_frames)
+                    run(client.get_executor(pure=False))
+
+                result["dask_s"] = best_of(on_dask, repeat)
+    return {"machine": machine(), "lights": count, "frames": frames, "repeat": repeat, **result}
 
 
 def table(result: dict[str, Any]) -> str:

@@ -92,7 +92,7 @@ def sweep(
         if cluster is not None:
             cluster.close()
     made = sum(len(paths) for paths in result.outputs.values())
-    skipped = f", {result.skipped} tasks already done" if result.skipped else ""
+    skipped = f", {result.skipped} outputs already there" if result.skipped else ""
     say(f"wrote {len(lights)} lights x {made // max(1, len(lights))} outputs to {output}/ and {result.index}{skipped}")
     if sheet is not None:
         atomic_write(sheet, to_png_bytes(sprite_sheet(result, job)))

@@ -11,11 +11,15 @@ is the same from any click in its area. So a sweep
 * recomputes, per light and frame: the shades and shadows from the tracked seeds, and the
   output file.
 
-The work is split into :class:`Task` values, one per (light, chunk of frames), each holding
-the frames' own bytes: a worker needs neither the job file nor a shared folder, only
-svgshade. Tasks run on any ``concurrent.futures`` executor (a process pool by default, a
-Dask cluster's ``Client.get_executor()``); results come back as bytes and are written by
-the caller, atomically, so an interrupted sweep leaves every output complete or absent.
+The work is split into :class:`Task` values, one per (group of lights, chunk of frames),
+each holding the frames' own bytes: a worker needs neither the job file nor a shared folder,
+only svgshade. A task shades each of its frames under every light of its group, so a frame
+is read once per task, not once per light: reading a frame costs about as much as shading
+it, and a worker given one light at a time reads every frame of the sweep again (measured
+by ``benchmarks/bench_sweep.py`` on 2 cores: with Dask, about 1.2x for one light a task and
+1.4x for eight). Tasks run on any ``concurrent.futures`` executor (a process pool by
+default, a Dask cluster's ``Client.get_executor()``); results come back as bytes and are
+written by the caller, atomically, so an interrupted sweep leaves every output complete or absent.
 The same tasks give the same bytes whichever executor runs them.
 """
 
@@ -28,7 +32,7 @@ import os
 from collections import OrderedDict
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import Executor, Future, as_completed
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from lxml import etree
@@ -55,8 +59,12 @@ from .splice import serialized
 from .writer import add_shading_layer, decimals_for, output_tree, packed_for, simplify_for
 
 SWEEP_NAME = "sweep.json"
-#: Frames in one task: enough work to be worth sending, small enough to keep cores busy.
-CHUNK_FRAMES = 6
+#: Frames in one task: few, so that the first tasks start while tracking goes on and the
+#: last one leaves no core idle for long.
+CHUNK_FRAMES = 3
+#: Lights in one task: each frame read is shaded under all of them. Enough that a task is
+#: worth sending (a Dask task costs a few milliseconds), few enough for many tasks.
+LIGHTS_PER_TASK = 8
 
 Point = tuple[float, float]
 
@@ -117,14 +125,14 @@ class FramePlan:
 
 @dataclass(frozen=True)
 class Task:
-    """One (light, frames) piece of a sweep, with everything a worker needs.
+    """One (lights, frames) piece of a sweep, with everything a worker needs.
 
     ``data`` holds the frames' files (``name`` -> bytes); for layer frames, the one
     document, and ``output`` the file name of every plan. ``outputs`` maps each plan's
-    frame number to its file name inside the variation's folder.
+    frame number to its file name inside each variation's folder.
     """
 
-    variation: Variation
+    variations: tuple[Variation, ...]
     plans: tuple[FramePlan, ...]
     data: tuple[tuple[str, bytes], ...]
     outputs: tuple[tuple[int, str], ...]
@@ -165,34 +173,31 @@ class FrameCache:
             self._frames.popitem(last=False)
         return tree, drawings
 
+    def clear(self) -> None:
+        """Forget every frame."""
+        self._frames.clear()
+
 
 #: This process's frames (a worker's, or the caller's in a serial sweep).
 FRAMES = FrameCache()
 
 
-def run_task(task: Task) -> list[tuple[str, bytes]]:
-    """Shade a task's frames under its light: each output's file name and bytes.
+@dataclass(frozen=True)
+class Output:
+    """One file a task made: the variation (folder) it belongs to, its name and bytes."""
+
+    variation: str
+    name: str
+    data: bytes
+
+
+def run_task(task: Task) -> list[Output]:
+    """Shade a task's frames under each of its lights.
 
     A top-level function of an importable module, so that any executor can send it.
     """
-    paints = dict(task.paints)
     if task.layer_frames:
-        ((source, data),) = task.data
-        tree, drawings = FRAMES.read(source, data, True, task.invisible_layer)
-        out = output_tree(tree, task.invisible_layer)
-        layers = frame_layers(out.getroot(), task.invisible_layer)
-        added = []
-        for plan in task.plans:
-            drawing = drawings[plan.number - 1]
-            items = _built(task, plan, drawing)
-            layer_id = f"{SHADING_LAYER_ID}-{plan.number}"
-            added.append(
-                add_shading_layer(
-                    layers[plan.number - 1], items, paints, decimals_for(drawing), layer_id, simplify_for(drawing)
-                )
-            )
-        name = task.outputs[0][1]
-        return [(name, packed_for(name, serialized(out, data, added)))]
+        return [_layer_frames_output(task, v) for v in task.variations]
     results = []
     files = dict(task.data)
     names = dict(task.outputs)
@@ -200,17 +205,39 @@ def run_task(task: Task) -> list[tuple[str, bytes]]:
         name = names[plan.number]
         data = files[name]
         tree, (drawing,) = FRAMES.read(name, data, False, task.invisible_layer)
-        out = output_tree(tree, task.invisible_layer)
-        items = _built(task, plan, drawing)
-        layer = add_shading_layer(
-            out.getroot(), items, paints, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing)
-        )
-        results.append((name, packed_for(name, serialized(out, data, [layer]))))
+        for v in task.variations:
+            out = output_tree(tree, task.invisible_layer)
+            items = _built(task, v.light, plan, drawing)
+            layer = add_shading_layer(
+                out.getroot(), items, dict(task.paints), decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing)
+            )
+            results.append(Output(v.name, name, packed_for(name, serialized(out, data, [layer]))))
     return results
 
 
-def _built(task: Task, plan: FramePlan, drawing: Drawing) -> list[Shade | Shadow]:
-    light, invisible, gaps = task.variation.light, task.invisible_layer, task.close_gaps
+def _layer_frames_output(task: Task, variation: Variation) -> Output:
+    """The one document of layer frames, every frame shaded under ``variation``'s light."""
+    ((source, data),) = task.data
+    tree, drawings = FRAMES.read(source, data, True, task.invisible_layer)
+    out = output_tree(tree, task.invisible_layer)
+    layers = frame_layers(out.getroot(), task.invisible_layer)
+    added = []
+    paints = dict(task.paints)
+    for plan in task.plans:
+        drawing = drawings[plan.number - 1]
+        items = _built(task, variation.light, plan, drawing)
+        layer_id = f"{SHADING_LAYER_ID}-{plan.number}"
+        added.append(
+            add_shading_layer(
+                layers[plan.number - 1], items, paints, decimals_for(drawing), layer_id, simplify_for(drawing)
+            )
+        )
+    name = task.outputs[0][1]
+    return Output(variation.name, name, packed_for(name, serialized(out, data, added)))
+
+
+def _built(task: Task, light: Light, plan: FramePlan, drawing: Drawing) -> list[Shade | Shadow]:
+    invisible, gaps = task.invisible_layer, task.close_gaps
     items: list[Shade | Shadow] = []
     for s in plan.shades:
         layers = list(s.layers) if s.layers else None
@@ -235,8 +262,8 @@ def _built(task: Task, plan: FramePlan, drawing: Drawing) -> list[Shade | Shadow
 
 @dataclass
 class SweepResult:
-    """What a sweep made: each variation's folder and outputs, and the tasks it skipped
-    (``--resume``) because their outputs were already there."""
+    """What a sweep made: each variation's folder and outputs, and how many outputs it
+    skipped (``--resume``) because they were already there."""
 
     folder: Path
     variations: list[Variation]
@@ -287,7 +314,7 @@ def sweep(
     light, and write ``sweep.json`` there.
 
     ``executor`` runs the tasks (``None``: here, one after another). With ``resume``,
-    tasks whose outputs all exist are skipped. See the module docstring.
+    a light's frames whose outputs all exist are skipped. See the module docstring.
     """
     variations = [v if isinstance(v, Variation) else Variation(variation_name(v), v) for v in lights]
     if not variations:
@@ -308,15 +335,13 @@ def sweep(
         queue.flush()
     else:
         queue.layer_frames(carried)
-    done = result.skipped
-    for task, outputs in queue.results():
-        target = make_folder(folder / task.variation.name)
+    for outputs in queue.results():
         with OutputBatch() as batch:
-            for name, data in outputs:
-                batch.add(target / name, data)
-        done += 1
+            for made in outputs:
+                batch.add(make_folder(folder / made.variation) / made.name, made.data)
+        queue.done += 1
         if progress is not None:
-            progress(done, queue.count)
+            progress(queue.done, queue.count)
     _write_index(result, job)
     return result
 
@@ -333,8 +358,9 @@ class _Queue:
     result: SweepResult
     chunk: list[FrameResult] = field(default_factory=list)
     serial: list[Task] = field(default_factory=list)
-    futures: dict[Future[list[tuple[str, bytes]]], Task] = field(default_factory=dict)
+    futures: list[Future[list[Output]]] = field(default_factory=list)
     count: int = 0
+    done: int = 0
 
     def frame(self, result: FrameResult) -> None:
         self.chunk.append(result)
@@ -349,8 +375,8 @@ class _Queue:
         outputs = tuple((r.frame.number, r.frame.source.name) for r in self.chunk)
         paints = self._paints()
         self.chunk = []
-        for v in self.variations:
-            self.add(Task(v, plans, data, outputs, False, self.job.invisible_layer, self.job.close_gaps, paints))
+        for group in _groups(self.variations, LIGHTS_PER_TASK):
+            self.add(Task(group, plans, data, outputs, False, self.job.invisible_layer, self.job.close_gaps, paints))
 
     def layer_frames(self, carried: CarriedJob) -> None:
         assert self.job.layers_file is not None
@@ -358,37 +384,50 @@ class _Queue:
         data = ((str(self.job.layers_file), carried.frames[0].frame.data),)
         outputs = tuple((p.number, self.job.layers_file.name) for p in plans)
         paints = self._paints()
-        for v in self.variations:
-            self.add(Task(v, plans, data, outputs, True, self.job.invisible_layer, self.job.close_gaps, paints))
+        for v in self.variations:  # one light a task: the whole document is one output a light
+            self.add(Task((v,), plans, data, outputs, True, self.job.invisible_layer, self.job.close_gaps, paints))
 
     def _paints(self) -> tuple[tuple[str, Paint], ...]:
         paints = {s.name: s.paint for s in self.job.shades} | {s.name: s.paint for s in self.job.shadows}
         return tuple(sorted(paints.items()))
 
     def add(self, task: Task) -> None:
+        """Start ``task``, without the lights whose outputs of these frames all exist
+        (``--resume``); a task left with no light is done already."""
         self.count += 1
-        paths = [self.folder / task.variation.name / name for name in dict(task.outputs).values()]
-        known = self.result.outputs[task.variation.name]
-        for path in paths:
-            if path not in known:  # layer frames: one file for every frame
-                known.append(path)
-        if self.resume and all(p.is_file() for p in paths):
-            self.result.skipped += 1
-        elif self.executor is None:
+        names = list(dict.fromkeys(dict(task.outputs).values()))  # layer frames: one file for every frame
+        missing = []
+        for v in task.variations:
+            paths = [self.folder / v.name / name for name in names]
+            self.result.outputs[v.name].extend(paths)
+            if self.resume and all(p.is_file() for p in paths):
+                self.result.skipped += len(paths)
+            else:
+                missing.append(v)
+        if not missing:
+            self.done += 1
+            return
+        task = replace(task, variations=tuple(missing))
+        if self.executor is None:
             self.serial.append(task)
         else:
-            self.futures[self.executor.submit(run_task, task)] = task
+            self.futures.append(self.executor.submit(run_task, task))
 
-    def results(self) -> Iterable[tuple[Task, list[tuple[str, bytes]]]]:
-        """Each started task with its outputs, as they are done."""
+    def results(self) -> Iterable[list[Output]]:
+        """Each started task's outputs, as they are done."""
         for task in self.serial:
-            yield task, run_task(task)
+            yield run_task(task)
         try:
             for future in as_completed(self.futures):
-                yield self.futures[future], future.result()
+                yield future.result()
         finally:
             for future in self.futures:
                 future.cancel()  # an interruption: nothing more is started
+
+
+def _groups(variations: Sequence[Variation], size: int) -> list[tuple[Variation, ...]]:
+    """``variations`` in order, ``size`` at a time."""
+    return [tuple(variations[i : i + size]) for i in range(0, len(variations), size)]
 
 
 def _write_index(result: SweepResult, job: Job) -> None:

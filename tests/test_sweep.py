@@ -8,6 +8,7 @@ where the tracked seeds are.
 from __future__ import annotations
 
 import filecmp
+import math
 import shutil
 from concurrent.futures import ProcessPoolExecutor
 from importlib import resources
@@ -18,7 +19,7 @@ import pytest
 import svgshade
 from helpers import eq1_fraction, svg_text
 from svgshade.job import load_job
-from svgshade.variations import SWEEP_NAME, sun_variations, sweep
+from svgshade.variations import CHUNK_FRAMES, SWEEP_NAME, sun_variations, sweep
 
 LIGHTS = sun_variations([0, 90, 180, 270], [30])
 
@@ -111,12 +112,16 @@ def test_resume_skips_what_is_done_and_gives_the_same_files(bounce, tmp_path, ru
         == 0
     )
     shutil.copytree(tmp_path / "a", tmp_path / "b")
-    for path in list((tmp_path / "b" / "az180-el30").iterdir())[:5]:
+    for path in sorted((tmp_path / "b" / "az180-el30").iterdir())[:5]:  # frames 1 to 5
         path.unlink()
+    untouched = {p: p.stat().st_ino for p in (tmp_path / "b" / "az090-el30").iterdir()}
     code, out, err = run("sweep", bounce, "-o", tmp_path / "b", "--azimuth", "0:270:90", "--elevation", "30",
                          "--workers", "1", "--resume")  # fmt: skip
     assert code == 0, err
-    assert "tasks already done" in out
+    # The three other lights' 12 frames each, and this light's frames in no chunk with 1 to 5.
+    redone = min(12, math.ceil(5 / CHUNK_FRAMES) * CHUNK_FRAMES)
+    assert f"{36 + 12 - redone} outputs already there" in out
+    assert {p: p.stat().st_ino for p in untouched} == untouched  # not written again
     same_files(tmp_path / "a", tmp_path / "b")
 
 
