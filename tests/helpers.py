@@ -87,4 +87,4 @@ def program(name: str) -> str:
     return found
 
 
-DEBIAN_PACKAGES = {"xvfb-run": "xvfb"}
+DEBIAN_PACKAGES = {"xvfb-run": "xvfb", "Xvfb": "xvfb"}
