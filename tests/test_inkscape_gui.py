@@ -207,9 +207,15 @@ def test_live_preview_follows_the_light_and_apply_writes_the_command_line_layer(
         main = screen.window(r"snowman\.svg - Inkscape")
         dialog = screen.window(r"^Shade$")
         box = screen.box(dialog)
-        time.sleep(2)  # the canvas's first drawing
         canvas = Canvas(screen, box.width, box.height, np.zeros(0))
-        canvas.before = canvas.now()
+        grabs = [canvas.now()]
+
+        def drawn() -> bool:  # the page is up, and two looks a moment apart agree
+            grabs.append(canvas.now())
+            return bool((grabs[-1] == grabs[-2]).all() and (grabs[-1] >= 250).all(axis=2).sum() > 20000)
+
+        wait_for("the drawing on the canvas", drawn)
+        canvas.before = grabs[-1]
 
         # Tick "Live preview": the head's shade appears, away from the sun (azimuth 135).
         live_preview = (24, box.height - 58)
