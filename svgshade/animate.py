@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -340,42 +340,80 @@ def carry_job(
     ``on_frame`` hears of each frame as soon as it is carried. With ``remember``, what
     correspondence found in an earlier run of the same frames and clicks is reused
     (:class:`Remembered`)."""
-    document: etree._ElementTree | None = None
-    if job.layers_file is not None:
-        document, frames = read_layer_frames(job.layers_file, job.invisible_layer, max_bytes, limits)
-    else:
-        frames = read_frame_files(job.frames, max_bytes, limits)
-    shade_specs, shadow_specs = _with_marks(job, frames)
-    if not shade_specs and not shadow_specs:
-        raise InputError(
-            "the job has no shades or shadows: list them under shades: or draw circles in an 'svgshade' layer",
-            job.source,
-        )
-    _check_frames_of_clicks(job, shade_specs, shadow_specs, len(frames))
-    targets = _outputs(job, frames)
-    run = _Run(job, warn, remembered=Remembered.of(job, frames, shade_specs, shadow_specs) if remember else None)
-    shade_tracks = {spec.name: _Track() for spec in shade_specs}
-    shadow_tracks = {spec.name: _Track() for spec in shadow_specs}
+    document, frames = read_job_frames(job, max_bytes, limits)
+    carrying = Carrying(job, frames, warn=warn, remember=remember)
     results: list[FrameResult] = []
-    for index, frame in enumerate(frames):
-        light = job.light.at(frame.number)
+    for result in carrying:
+        results.append(result)
+        if on_frame is not None:
+            on_frame(result)
+        if progress is not None:
+            progress(len(results), len(frames))
+    return carrying.carried(document, results)
+
+
+def read_job_frames(
+    job: Job, max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS
+) -> tuple[etree._ElementTree | None, list[Frame]]:
+    """A job's frames, read: the layer-frames document (``None`` for frame files) and each frame."""
+    if job.layers_file is not None:
+        return read_layer_frames(job.layers_file, job.invisible_layer, max_bytes, limits)
+    return None, read_frame_files(job.frames, max_bytes, limits)
+
+
+class Carrying:
+    """A job's shades and shadows carried through already read frames, one frame at a time:
+    iterate for each frame's :class:`FrameResult`, in order. The state of the carry (the
+    last two frames, each track) lives here between frames, so a caller may stop after
+    any frame and go on later (the studio's safe mode approves each frame before the next)."""
+
+    def __init__(self, job: Job, frames: list[Frame], *, warn: Warn | None = None, remember: bool = False) -> None:
+        self.job, self.frames = job, frames
+        self.shade_specs, self.shadow_specs = _with_marks(job, frames)
+        if not self.shade_specs and not self.shadow_specs:
+            raise InputError(
+                "the job has no shades or shadows: list them under shades: or draw circles in an 'svgshade' layer",
+                job.source,
+            )
+        _check_frames_of_clicks(job, self.shade_specs, self.shadow_specs, len(frames))
+        self._targets = _outputs(job, frames)
+        remembered = Remembered.of(job, frames, self.shade_specs, self.shadow_specs) if remember else None
+        self.run = _Run(job, warn, remembered=remembered)
+        self._shade_tracks = {spec.name: _Track() for spec in self.shade_specs}
+        self._shadow_tracks = {spec.name: _Track() for spec in self.shadow_specs}
+        self._next = 0
+
+    def __iter__(self) -> Iterator[FrameResult]:
+        return self
+
+    def __next__(self) -> FrameResult:
+        if self._next >= len(self.frames):
+            raise StopIteration
+        frame = self.frames[self._next]
+        self._next += 1
+        run = self.run
+        light = self.job.light.at(frame.number)
         claims: list[_Claim] = []
-        shade_rows = [_shade_entry(run, spec, frame, light, shade_tracks[spec.name], claims) for spec in shade_specs]
+        shade_rows = [
+            _shade_entry(run, spec, frame, light, self._shade_tracks[spec.name], claims) for spec in self.shade_specs
+        ]
         shadow_rows = [
-            _shadow_entry(run, spec, frame, light, shadow_tracks[spec.name], claims) for spec in shadow_specs
+            _shadow_entry(run, spec, frame, light, self._shadow_tracks[spec.name], claims)
+            for spec in self.shadow_specs
         ]
         pending = [row for row in shade_rows + shadow_rows if isinstance(row, _Pending)]
         matched = _match_pending(run, frame, light, pending, claims) if pending else {}
         shades = [e for e in (matched.get(id(r), r) for r in shade_rows) if isinstance(e, Entry)]
         shadows = [e for e in (matched.get(id(r), r) for r in shadow_rows) if isinstance(e, Entry)]
-        results.append(FrameResult(frame, targets[frame.number], shades, shadows))
-        if on_frame is not None:
-            on_frame(results[-1])
         run.step(frame)
-        if progress is not None:
-            progress(index + 1, len(frames))
-    paints, tracking = _paints(shade_specs, shadow_specs), tracking_of(job, shade_specs, shadow_specs)
-    return CarriedJob(document, results, paints, run.lost, run.uncertain, run.reused, tracking)
+        return FrameResult(frame, self._targets[frame.number], shades, shadows)
+
+    def carried(self, document: etree._ElementTree | None, results: list[FrameResult]) -> CarriedJob:
+        """What :func:`carry_job` returns, once every frame is carried."""
+        paints = _paints(self.shade_specs, self.shadow_specs)
+        tracking = tracking_of(self.job, self.shade_specs, self.shadow_specs)
+        run = self.run
+        return CarriedJob(document, results, paints, run.lost, run.uncertain, run.reused, tracking)
 
 
 def _where(kind: str, name: str, frame: Frame) -> str:
