@@ -11,6 +11,7 @@ from __future__ import annotations
 import glob
 import itertools
 import math
+import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -334,6 +335,8 @@ class Job:
     review_below: float = DEFAULT_REVIEW_BELOW  # a carried shade less confident than this is uncertain
     #: A sweep's lights (``variations:``): each a name (``None``: named after the light) and a light.
     variations: tuple[tuple[str | None, Light], ...] = ()
+    #: The glob the frames were given as (``frames: walk/*.svg``), kept for writing the job back.
+    frames_glob: str | None = None
 
 
 def natural_key(path: Path) -> list[int | str]:
@@ -555,6 +558,7 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
         close_gaps=spec.close_gaps,
         review_below=spec.review_below,
         variations=_variations(spec.variations),
+        frames_glob=spec.frames if isinstance(spec.frames, str) else None,
     )
 
 
@@ -569,3 +573,80 @@ def _variations(spec: _VariationsSpec | list[_NamedLight] | None) -> tuple[tuple
         )
     assert spec.point is not None  # _one() allows nothing else
     return tuple((None, PointLight(*p)) for p in spec.point)
+
+
+# --------------------------------------------------------------------------- writing a job
+
+
+def job_text(job: Job, comment: str | None = None) -> str:
+    """``job`` as the YAML :func:`load_job` reads back to the same job: paths relative to
+    the job file's folder, clicks as points, ``area:N`` or ``id:NAME``. The studio saves its
+    sessions so; nothing else is a studio-only format."""
+    base = job.source.parent
+
+    def relative(path: Path) -> str:
+        return Path(os.path.relpath(path, base)).as_posix()
+
+    def click(at: tuple[float, float] | int | str) -> object:
+        if isinstance(at, int):
+            return f"area:{at}"
+        if isinstance(at, str):
+            return f"id:{at}"
+        return [_number(at[0]), _number(at[1])]
+
+    frames: object = [relative(f) for f in job.frames]
+    if job.layers_file is not None:
+        frames = {"layers": relative(job.layers_file)}
+    elif job.frames_glob is not None:
+        frames = job.frames_glob  # what load_job resolves it to is job.frames
+    keys = job.light.keys
+    light: dict[str, object] = (
+        _light_entry(keys[0][1])
+        if len(keys) == 1
+        else {"keyframes": [{"frame": f, **_light_entry(k)} for f, k in keys]}
+    )
+    text: dict[str, object] = {"frames": frames, "output": relative(job.output), "light": light}
+    if job.shades:
+        text["shades"] = [
+            {
+                "name": s.name,
+                "seeds": [{"frame": f, "at": click(at)} for f, at in sorted(s.seeds.items())],
+                "color": s.paint.color,
+                "opacity": _number(s.paint.opacity),
+                **({"concave": True} if s.concave else {}),
+                **({"walk": True} if s.walk else {}),
+                **({"layers": list(s.layers)} if s.layers else {}),
+            }
+            for s in job.shades
+        ]
+    if job.shadows:
+        text["shadows"] = [
+            {
+                "name": s.name,
+                "drags": [{"frame": f, "from": click(a), "to": click(b)} for f, (a, b) in sorted(s.drags.items())],
+                "color": s.paint.color,
+                "opacity": _number(s.paint.opacity),
+                **({"layers": list(s.layers)} if s.layers else {}),
+            }
+            for s in job.shadows
+        ]
+    if job.invisible_layer != DEFAULT_INVISIBLE_LAYER:
+        text["invisible_layer"] = job.invisible_layer
+    if job.close_gaps:
+        text["close_gaps"] = _number(job.close_gaps)
+    if job.review_below != DEFAULT_REVIEW_BELOW:
+        text["review_below"] = _number(job.review_below)
+    head = "".join(f"# {line}\n" for line in comment.splitlines()) if comment else ""
+    return head + yaml.safe_dump(text, sort_keys=False, default_flow_style=None, width=100, allow_unicode=True)
+
+
+def _light_entry(light: Light) -> dict[str, object]:
+    if isinstance(light, Sun):
+        return {"sun": {"azimuth": _number(light.azimuth), "elevation": _number(light.elevation)}}
+    return {"point": [_number(light.x), _number(light.y), _number(light.z)]}
+
+
+def _number(value: float) -> float | int:
+    """A number as a person would write it: 135, not 135.0; at most 6 decimals."""
+    rounded = round(float(value), 6)
+    return int(rounded) if rounded.is_integer() else rounded

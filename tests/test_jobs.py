@@ -349,3 +349,63 @@ def test_inkscape_layer_frames_with_or_without_the_svg_prefix(tmp_path, name):
         frame = out.find(f'.//{{http://www.w3.org/2000/svg}}g[@id="{layer_id}"]')
         assert frame is not None
         assert frame.find(f'{{http://www.w3.org/2000/svg}}g[@id="svgshade-shading-{number}"]') is not None
+
+
+# --------------------------------------------------------------------------- job_text
+
+
+def _same_job(a, b):
+    """Equal as jobs: everything but where the file was and the line each click was on."""
+    import dataclasses
+
+    def plain(job):
+        shades = tuple(dataclasses.replace(s, lines={}) for s in job.shades)
+        shadows = tuple(dataclasses.replace(s, lines={}) for s in job.shadows)
+        return dataclasses.replace(job, source=Path("job.yaml"), shades=shades, shadows=shadows)
+
+    return plain(a) == plain(b)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # the bundled job: a glob, keyframes, a coloured shade
+        None,
+        # frame files listed, a point light, a concave shade clicked by area and by id,
+        # a shadow, every optional key
+        """frames: [a.svg, b.svg]
+output: out/shaded
+light: {point: [10.5, -20, 300]}
+shades:
+  - {name: cheek, seeds: [{frame: 1, at: area:2}, {frame: 2, at: "id:face"}], concave: true, walk: true,
+     layers: [Ink], opacity: 0.25}
+shadows:
+  - {name: nose, drags: [{frame: 1, from: [1, 2], to: [3.25, 4]}], color: "#102030"}
+invisible_layer: hidden lines
+close_gaps: 1.5
+review_below: 0.7
+""",
+        """frames: {layers: a.svg}
+output: out
+light: {sun: {azimuth: -45.5, elevation: 10}}
+shades: [{name: s, seeds: [{at: [5, 5]}]}]
+""",
+    ],
+)
+def test_job_text_is_read_back_as_the_same_job(tmp_path, text):
+    from svgshade.job import job_text
+
+    if text is None:
+        bundled = Path(__file__).resolve().parent.parent / "svgshade" / "data" / "bounce"
+        shutil.copytree(bundled, tmp_path, dirs_exist_ok=True)
+    else:
+        for name in ("a.svg", "b.svg"):
+            (tmp_path / name).write_text('<svg xmlns="http://www.w3.org/2000/svg"/>')
+        (tmp_path / "job.yaml").write_text(text)
+    job = load_job(tmp_path / "job.yaml")
+    (tmp_path / "again.yaml").write_text(job_text(job, comment="written back\nby the test"))
+    again = load_job(tmp_path / "again.yaml")
+    assert _same_job(job, again)
+    assert (tmp_path / "again.yaml").read_text().startswith("# written back\n# by the test\n")
+    if text is None:
+        assert "frames: frames/ball_*.svg" in (tmp_path / "again.yaml").read_text()  # the glob, kept
