@@ -24,6 +24,7 @@ from .preview import preview_light
 from .render import render
 from .run import run
 from .shade import shade
+from .studio import studio
 from .sweep import sweep
 
 app = typer.Typer(
@@ -41,6 +42,7 @@ app.command("preview-light")(preview_light)
 app.command()(render)
 app.command()(areas)
 app.command()(demo)
+app.command()(studio)
 app.add_typer(inkscape, name="inkscape")
 
 

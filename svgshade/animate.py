@@ -398,8 +398,7 @@ class Carrying:
             _shade_entry(run, spec, frame, light, self._shade_tracks[spec.name], claims) for spec in self.shade_specs
         ]
         shadow_rows = [
-            _shadow_entry(run, spec, frame, light, self._shadow_tracks[spec.name], claims)
-            for spec in self.shadow_specs
+            _shadow_entry(run, spec, frame, light, self._shadow_tracks[spec.name], claims) for spec in self.shadow_specs
         ]
         pending = [row for row in shade_rows + shadow_rows if isinstance(row, _Pending)]
         matched = _match_pending(run, frame, light, pending, claims) if pending else {}

@@ -122,6 +122,11 @@ class FramePlan:
     shades: tuple[PlannedShade, ...]
     shadows: tuple[PlannedShadow, ...]
 
+    @property
+    def items(self) -> tuple[PlannedShade | PlannedShadow, ...]:
+        """The shades, then the shadows."""
+        return (*self.shades, *self.shadows)
+
 
 @dataclass(frozen=True)
 class Task:
@@ -237,24 +242,28 @@ def _layer_frames_output(task: Task, variation: Variation) -> Output:
 
 
 def _built(task: Task, light: Light, plan: FramePlan, drawing: Drawing) -> list[Shade | Shadow]:
-    invisible, gaps = task.invisible_layer, task.close_gaps
     items: list[Shade | Shadow] = []
-    for s in plan.shades:
-        layers = list(s.layers) if s.layers else None
-        shade = build_shade(
-            drawing, light, s.seed, name=s.name, concave=s.concave, layers=layers, walk=s.walk,
-            invisible_layer=invisible, close_gaps=gaps,
-        )  # fmt: skip
-        items.append(shade)
-    for d in plan.shadows:
-        layers = list(d.layers) if d.layers else None
+    for item in plan.items:
         with contextlib.suppress(InputError):  # this light casts no shadow there (it faces the casting area)
-            shadow = build_shadow(
-                drawing, light, d.start, d.end, name=d.name, layers=layers, invisible_layer=invisible,
-                close_gaps=gaps,
-            )  # fmt: skip
-            items.append(shadow)
+            items.append(build_planned(drawing, light, item, task.invisible_layer, task.close_gaps))
     return items
+
+
+def build_planned(
+    drawing: Drawing, light: Light, item: PlannedShade | PlannedShadow, invisible_layer: str, close_gaps: float
+) -> Shade | Shadow:
+    """A tracked shade or shadow built under ``light`` from its click in ``drawing``. Raises
+    :class:`InputError` as the command line would (a shadow this light does not cast)."""
+    layers = list(item.layers) if item.layers else None
+    if isinstance(item, PlannedShade):
+        return build_shade(
+            drawing, light, item.seed, name=item.name, concave=item.concave, layers=layers, walk=item.walk,
+            invisible_layer=invisible_layer, close_gaps=close_gaps,
+        )  # fmt: skip
+    return build_shadow(
+        drawing, light, item.start, item.end, name=item.name, layers=layers, invisible_layer=invisible_layer,
+        close_gaps=close_gaps,
+    )  # fmt: skip
 
 
 # --------------------------------------------------------------------------- the sweep

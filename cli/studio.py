@@ -1,0 +1,65 @@
+"""``svgshade studio``: click, drag the light, watch every shade follow, in a browser."""
+
+from __future__ import annotations
+
+import socket
+import threading
+import webbrowser
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from svgshade.limits import DEFAULT_MAX_BYTES
+
+from .options import LimitSettings, MaxBytes, limits
+from .output import say
+
+
+def studio(
+    source: Annotated[Path, typer.Argument(metavar="FILE.svg|JOB.yaml", help="A drawing, or a job to go on with.")],
+    port: Annotated[int, typer.Option("--port", help="The port on 127.0.0.1 (0: any free one).", min=0, max=65535)] = 0,
+    no_browser: Annotated[bool, typer.Option("--no-browser", help="Print the address; open no browser.")] = False,
+    job: Annotated[
+        Path | None,
+        typer.Option("--job", metavar="JOB.yaml", help="Where Save writes a drawing's job (default: NAME.job.yaml)."),
+    ] = None,
+    max_bytes: MaxBytes = DEFAULT_MAX_BYTES,
+    limit: LimitSettings = None,
+) -> None:
+    """Shade a drawing or a job interactively: a page on 127.0.0.1, at an address with a
+    token that every request must present. Ctrl-C stops it."""
+    import uvicorn
+
+    from svgshade.studio import Session
+    from svgshade.studio_server import MAX_REQUEST_BYTES, make_app, new_token
+
+    session = Session.open(source, job, max_bytes=max_bytes, limits=limits(limit))
+    listener = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    listener.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        listener.bind(("127.0.0.1", port))
+    except OSError as exc:
+        listener.close()
+        from svgshade.errors import InputError
+
+        raise InputError(f"cannot listen on 127.0.0.1:{port}: {exc.strerror}", "--port") from None
+    bound = listener.getsockname()[1]
+    token = new_token()
+    url = f"http://127.0.0.1:{bound}/?token={token}"
+    config = uvicorn.Config(
+        make_app(session, token, bound), log_level="warning", ws_max_size=MAX_REQUEST_BYTES, lifespan="off",
+        ws="websockets-sansio",
+    )  # fmt: skip
+    server = uvicorn.Server(config)
+    say(f"svgshade studio on {source}: {url}")
+    say("Ctrl-C stops it.")
+    if not no_browser:
+        threading.Timer(0.5, webbrowser.open, args=(url,)).start()
+    try:
+        server.run(sockets=[listener])
+    except KeyboardInterrupt:
+        pass  # uvicorn hands the Ctrl-C it caught back once it has stopped
+    finally:
+        listener.close()
+    say("svgshade studio stopped")

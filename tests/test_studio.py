@@ -1,0 +1,185 @@
+"""The studio's session (issue 16): clicks, drags, the light, safe mode and saving, held to
+what the command line does with the same clicks, and to the area each shade is in."""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+from shapely.geometry import Polygon
+from shapely.geometry.base import BaseGeometry
+
+from helpers import FIXTURES, svg_text
+from svgshade.engine import build_shade
+from svgshade.errors import InputError
+from svgshade.job import load_job
+from svgshade.light import Sun
+from svgshade.report import Status
+from svgshade.studio import Session
+
+SNOWMAN = FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg"
+BOUNCE = Path(__file__).resolve().parent.parent / "svgshade" / "data" / "bounce"
+HEAD = (120.0, 60.0)
+
+
+def outline(d: str) -> BaseGeometry:
+    """A studio path ("M x y x y ... Z", rings even-odd) as a shapely geometry."""
+    rings = []
+    for ring in re.findall(r"M([^MZ]+)Z", d):
+        numbers = [float(v) for v in ring.split()]
+        rings.append(Polygon(list(zip(numbers[::2], numbers[1::2], strict=True))))
+    found: BaseGeometry = Polygon()
+    for ring in rings:
+        found = found.symmetric_difference(ring)
+    return found
+
+
+@pytest.fixture
+def snowman(tmp_path) -> Path:
+    path = tmp_path / "snowman.svg"
+    path.write_bytes(SNOWMAN.read_bytes())
+    return path
+
+
+@pytest.fixture
+def bounce(tmp_path) -> Path:
+    shutil.copytree(BOUNCE, tmp_path / "bounce")
+    return tmp_path / "bounce" / "job.yaml"
+
+
+def test_a_click_shades_its_area_as_the_command_line_would(snowman):
+    session = Session.open(snowman)
+    name = session.add(1, "seed", (HEAD,))
+    view = session.view(1)
+    (shade,) = view.shades
+    assert (shade.name, shade.kind, shade.status, shade.points) == (name, "seed", Status.SEEDED, (HEAD,))
+    drawn = outline(shade.d)
+    expected = build_shade(session.frames[0].drawing, Sun(135, 40), HEAD)
+    assert drawn.symmetric_difference(expected.geometry).area < 0.01 * expected.geometry.area
+    assert expected.area.polygon.buffer(0.05).contains(drawn)  # inside the head, nowhere else
+
+
+def test_a_light_change_relights_from_the_same_click(snowman):
+    session = Session.open(snowman)
+    session.add(1, "seed", (HEAD,))
+    before = outline(session.view(1).shades[0].d)
+    session.set_light(1, Sun(315, 30))
+    after = outline(session.view(1).shades[0].d)
+    expected = build_shade(session.frames[0].drawing, Sun(315, 30), HEAD).geometry
+    assert after.symmetric_difference(expected).area < 0.01 * expected.area
+    assert after.intersection(before).area < 0.2 * before.area  # the other side of the head
+    assert session.keys == (1,)  # one light for every frame: its one keyframe was changed
+
+
+def test_errors_are_the_command_lines_lines_and_change_nothing(snowman, run, write_svg_file):
+    session = Session.open(snowman)
+    with pytest.raises(InputError) as raised:
+        session.add(1, "seed", ((5.0, 5.0),))
+    code, _, err = run("shade", snowman, "--sun", "135,40", "--seed", "5,5", "-o", snowman.with_name("x.svg"))
+    assert code == 1
+    assert err.strip() == f"svgshade: error: {raised.value}"
+    assert session.specs == ()
+    # An area that leaks through a gap says so, with the --close-gaps hint.
+    gap = write_svg_file('<path d="M 50 50 L 150 50 L 150 150 L 50 150 L 50 52" fill="none" stroke="#000"/>')
+    leaking = Session.open(gap)
+    with pytest.raises(InputError, match=r"leaks through a gap .*--close-gaps"):
+        leaking.add(1, "seed", ((100.0, 100.0),))
+
+
+def test_marks_are_named_moved_repainted_and_deleted(snowman):
+    session = Session.open(snowman)
+    first = session.add(1, "seed", (HEAD,))
+    second = session.add(1, "concave", ((150.0, 200.0),))
+    shadow = session.add(1, "shadow", ((120.0, 130.0), (126.0, 160.0)))
+    assert (first, second, shadow) == ("shade-1", "shade-2", "shadow-3")
+    kinds = {v.name: v.kind for v in session.view(1).shades}
+    assert kinds == {"shade-1": "seed", "shade-2": "concave", "shadow-3": "shadow"}
+    session.place(second, 1, ((140.0, 230.0),))
+    moved = {v.name: v for v in session.view(1).shades}[second]
+    assert moved.points == ((140.0, 230.0),)
+    session.set_paint(first, "#ff0000", 0.25)
+    assert {v.name: (v.paint.color, v.paint.opacity) for v in session.view(1).shades}[first] == ("#ff0000", 0.25)
+    with pytest.raises(InputError):  # a move onto the background is refused; the mark stays
+        session.place(first, 1, ((5.0, 5.0),))
+    assert {v.name: v.points for v in session.view(1).shades}[first] == (HEAD,)
+    session.delete(first)
+    assert [v.name for v in session.view(1).shades] == [second, shadow]
+    assert session.add(1, "seed", (HEAD,)) == "shade-4"  # names are never reused
+
+
+def test_save_writes_the_job_the_command_line_runs_to_the_same_file(snowman, run):
+    session = Session.open(snowman)
+    session.add(1, "seed", (HEAD,))
+    session.set_light(1, Sun(300, 30))
+    done = session.save()
+    job_path = snowman.with_name("snowman.job.yaml")
+    job = load_job(job_path)
+    assert [s.seeds for s in job.shades] == [{1: HEAD}]
+    assert job.light.at(1) == Sun(300, 30)
+    (output,) = done.outputs
+    assert (output.parent / "report.json").is_file()
+    cli = snowman.with_name("cli.svg")
+    code, _, err = run("shade", snowman, "--sun", "300,30", "--seed", "120,60", "-o", cli)
+    assert code == 0, err
+    assert output.read_bytes() == cli.read_bytes()
+    # Opened again, the job is the session.
+    again = Session.open(job_path)
+    assert [(v.name, v.points, v.d) for v in again.view(1).shades] == [
+        (v.name, v.points, v.d) for v in session.view(1).shades
+    ]
+    # A drawing whose job is already there is not started afresh over it.
+    with pytest.raises(InputError, match="a job is already there"):
+        Session.open(snowman)
+
+
+def test_keyframes_the_light_moves_between(bounce):
+    session = Session.open(bounce)
+    assert list(session.keys) == [1, 12]
+    session.set_light(12, Sun(135, 10))  # the key on that frame
+    session.set_light(6, Sun(90, 45))  # a new key
+    assert list(session.keys) == [1, 6, 12]
+    assert session.view(9).light == Sun(112.5, 27.5)
+    session.remove_key(6)
+    session.add_key(3)
+    assert list(session.keys) == [1, 3, 12]
+
+
+def test_safe_mode_approves_rejects_reseeds_and_accepts_the_rest(bounce):
+    session = Session.open(bounce)
+    session.set_safe_mode(True)
+    assert session.view(3).state == "pending"
+    assert session.view(3).shades[0].d == ""
+    for number in (2, 3, 4):  # approve three frames
+        view = session.view(number)
+        assert view.state in ("propagated", "matched")
+        assert view.shades[0].d
+        session.accept(number)
+    assert session.frontier() == 5
+    session.reject(5)
+    assert session.view(5).rejected
+    reseed = (100.0, 150.0)  # inside the ball in frame 5
+    session.place("ball", 5, (reseed,))
+    reseeded = session.view(5)
+    assert reseeded.shades[0].seeded_here
+    assert reseeded.shades[0].status is Status.SEEDED
+    assert session.approved == {2, 3, 4}  # what came before the reseed stands
+    session.accept(5)
+    session.accept_rest()
+    states = session.states()
+    assert None not in states
+    assert "pending" not in states
+    assert "lost" not in states
+    assert session.approved == set(range(2, 13))
+    assert load_job(bounce).shades[0].seeds == {1: (100.0, 75.0)}  # nothing saved yet
+    session.save()
+    assert load_job(bounce).shades[0].seeds == {1: (100.0, 75.0), 5: reseed}
+
+
+def test_a_drawing_with_nothing_to_carry_has_no_frames_pending(tmp_path):
+    path = tmp_path / "empty.svg"
+    path.write_text(svg_text('<circle cx="100" cy="100" r="50" fill="#fff" stroke="#000"/>'))
+    session = Session.open(path)
+    assert session.view(1).shades == ()
+    assert session.states() == ["seeded"]

@@ -1,0 +1,110 @@
+"""The studio's server (issue 16): only its own page and drawings, only with the token,
+only on 127.0.0.1, nothing oversized; and the WebSocket that edits the session.
+
+In-process through Starlette's test client; the real server, bound and stopped with Ctrl-C,
+is tested in test_studio_browser.py."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from starlette.testclient import TestClient
+from starlette.websockets import WebSocketDisconnect
+
+from helpers import FIXTURES
+from svgshade.studio import Session
+from svgshade.studio_server import MAX_REQUEST_BYTES, make_app
+
+TOKEN = "test-token-0123456789abcdef"
+PORT = 8999
+HOST = {"host": f"127.0.0.1:{PORT}"}
+
+
+@pytest.fixture
+def client(tmp_path):
+    drawing = tmp_path / "snowman.svg"
+    drawing.write_bytes((FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg").read_bytes())
+    app = make_app(Session.open(drawing), TOKEN, PORT)
+    with TestClient(app, base_url=f"http://127.0.0.1:{PORT}") as test_client:
+        yield test_client
+
+
+def test_every_request_needs_the_token(client):
+    for path in ("/", "/page/studio.js", "/page/studio.css", "/frame/1.svg"):
+        assert client.get(path).status_code == 403
+        assert client.get(path, params={"token": "wrong"}).status_code == 403
+        assert client.get(path, params={"token": TOKEN}).status_code == 200
+    assert client.get("/frame/1.svg", headers={"X-Svgshade-Token": TOKEN}).status_code == 200
+    with pytest.raises(WebSocketDisconnect) as closed, client.websocket_connect("/live", headers=HOST):
+        pass
+    assert closed.value.code == 1008
+
+
+def test_only_its_own_files_are_served(client):
+    token = {"token": TOKEN}
+    refused = [
+        "/page/../../pyproject.toml", "/page/..%2F..%2Fpyproject.toml", "/page/index.html", "/page/%2Fetc%2Fpasswd",
+        "/frame/0.svg", "/frame/2.svg", "/frame/..%2Fsnowman.svg", "/etc/passwd",
+    ]  # fmt: skip
+    for path in refused:
+        response = client.get(path, params=token)
+        assert response.status_code == 404, path
+        assert "svgshade" not in response.text  # nothing of a file leaks into the refusal
+    page = client.get("/", params=token)
+    assert TOKEN in page.text
+    policy = page.headers["content-security-policy"]
+    assert "default-src 'none'" in policy
+    assert "script-src 'self'" in policy
+    drawing = client.get("/frame/1.svg", params=token)
+    assert drawing.headers["content-type"] == "image/svg+xml"
+    assert "script-src" not in drawing.headers["content-security-policy"]  # default-src 'none': no scripts
+
+
+def test_a_host_other_than_the_loopback_is_refused(client):
+    for host in ("evil.example", f"evil.example:{PORT}", "127.0.0.1:80", f"192.168.1.5:{PORT}"):
+        assert client.get("/", params={"token": TOKEN}, headers={"Host": host}).status_code == 400
+    assert client.get("/", params={"token": TOKEN}, headers={"Host": f"localhost:{PORT}"}).status_code == 200
+
+
+def test_oversized_requests_are_refused(client):
+    big = b"x" * (MAX_REQUEST_BYTES + 1)
+    assert client.post("/", params={"token": TOKEN}, content=big).status_code == 413
+    with client.websocket_connect(f"/live?token={TOKEN}", headers=HOST) as live:
+        live.send_text(json.dumps({"op": "hello", "pad": "x" * MAX_REQUEST_BYTES}))
+        with pytest.raises(WebSocketDisconnect) as closed:
+            live.receive_text()
+    assert closed.value.code == 1009
+
+
+def test_the_websocket_edits_the_session(client):
+    with client.websocket_connect(f"/live?token={TOKEN}", headers=HOST) as live:
+
+        def ask(**message):
+            live.send_json(message)
+            return live.receive_json()
+
+        hello = ask(id=1, op="hello")
+        assert hello["id"] == 1
+        assert hello["ok"]
+        assert hello["session"]["frames"] == 1
+        assert hello["view"]["shades"] == []
+        added = ask(id=2, op="add", frame=1, kind="seed", points=[[120, 60]])
+        assert added["ok"]
+        assert added["name"] == "shade-1"
+        (shade,) = added["view"]["shades"]
+        assert shade["d"].startswith("M")
+        assert shade["status"] == "seeded"
+        relit = ask(id=3, op="light", frame=1, light={"sun": {"azimuth": 315, "elevation": 30}})
+        assert relit["view"]["light"] == {"sun": {"azimuth": 315.0, "elevation": 30.0}}
+        assert relit["view"]["shades"][0]["d"] != shade["d"]
+        assert "session" not in relit  # the live path carries the view only
+        wrong = ask(id=4, op="add", frame=1, kind="seed", points=[[5, 5]])
+        assert not wrong["ok"]
+        assert wrong["at"] == [5, 5]
+        assert wrong["error"].endswith(
+            "seed (5, 5) is not inside a closed area (it is on the background, or the area around it is open)"
+        )
+        assert ask(id=5, op="nonsense")["error"].startswith("not a studio message")
+        live.send_text("[1, 2")
+        assert live.receive_json()["error"].startswith("not a studio message")
