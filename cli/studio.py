@@ -39,6 +39,7 @@ def studio(
     listener.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
     try:
         listener.bind(("127.0.0.1", port))
+        listener.listen(128)  # connections wait in the queue until the server takes them
     except OSError as exc:
         listener.close()
         from svgshade.errors import InputError

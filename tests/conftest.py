@@ -46,6 +46,8 @@ def pytest_sessionstart(session: pytest.Session) -> None:
 def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
     before: set[str] = session.config.stash[_BEFORE]
     new = sorted(_checkout_files() - before)
+    if os.environ.get("SVGSHADE_WRITE_DOCS"):  # `make docs`: the README's pictures, asked for
+        new = [n for n in new if not n.startswith("docs" + os.sep)]
     if new:
         print(f"\ntests wrote into the checkout: {', '.join(new[:10])}", file=sys.stderr)
         session.exitstatus = pytest.ExitCode.TESTS_FAILED

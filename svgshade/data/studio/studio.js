@@ -273,7 +273,7 @@ $("view").addEventListener("pointerdown", (event) => {
     box: state.box, mark: markElement ? markElement.dataset.name : null,
     end: event.target.dataset.end !== undefined ? Number(event.target.dataset.end) : 0, moved: false,
   };
-  if (press.mark) select(press.mark);
+  if (press.mark && state.selected !== press.mark) select(press.mark);
 });
 
 $("view").addEventListener("pointermove", (event) => {
@@ -297,8 +297,13 @@ $("view").addEventListener("pointerup", async (event) => {
   if (p.pan) return;
   const at = toDrawing(event);
   const where = [event.clientX, event.clientY];
+  // A click on a rejected frame reseeds the selected shade there (safe mode).
+  if (!p.moved && state.view.rejected && state.selected) {
+    take(await ask("place", { name: state.selected, points: [at] }), where);
+    return;
+  }
   if (p.mark) {
-    if (!p.moved) return;
+    if (!p.moved) return; // a click on a mark selects it
     const view = state.view.shades.find((v) => v.name === p.mark);
     const points = view.points.map((q) => [...q]);
     points[p.end] = at;
@@ -308,11 +313,6 @@ $("view").addEventListener("pointerup", async (event) => {
   if (p.moved) {
     const reply = take(await ask("add", { kind: "shadow", points: [p.start, at] }), where);
     if (reply.ok) state.selected = reply.name;
-    return;
-  }
-  // A click on a rejected frame reseeds the selected shade there (safe mode).
-  if (state.view.rejected && state.selected) {
-    take(await ask("place", { name: state.selected, points: [at] }), where);
     return;
   }
   const reply = take(await ask("add", { kind: p.alt ? "concave" : "seed", points: [at] }), where);

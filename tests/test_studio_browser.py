@@ -1,0 +1,331 @@
+"""The studio for real (issue 16): ``svgshade studio`` as its own process, its page in a
+real headless Chromium (Debian's ``chromium``, driven by Playwright, under the page's own
+Content-Security-Policy), clicked and dragged as a person would.
+
+- On the demo drawing (the snowman): a click seeds a shade; a drag on the sphere moves the
+  light; the shade's path in the page's DOM changes and stays inside its area; Save writes
+  the job the command line would need, and its output is the command line's, byte for
+  byte; the screenshots show the shade, and the sphere lit on the light's side.
+- Safe mode on the bundled animation: three frames approved, one rejected and reseeded, the
+  rest accepted.
+- The server: bound to 127.0.0.1 only, and stopped cleanly by Ctrl-C.
+
+With ``SVGSHADE_WRITE_DOCS=1`` the first test also writes the README's screenshot,
+``docs/studio.png`` (``make docs`` does so); otherwise nothing is written into the checkout.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from io import BytesIO
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+from test_studio import outline
+
+from helpers import FIXTURES, ROOT, program
+from svgshade.engine import build_shade
+from svgshade.job import load_job
+from svgshade.light import Sun
+from svgshade.studio import Session
+
+pytestmark = pytest.mark.process
+SVGSHADE = Path(sys.executable).with_name("svgshade")
+#: Chromium as root in a container: no sandbox, and nothing fetched from Google's hosts.
+CHROMIUM_FLAGS = [
+    "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+    "--disable-component-update", "--disable-sync",
+]  # fmt: skip
+HEAD = (120.0, 60.0)
+
+
+@dataclass
+class Studio:
+    """A running ``svgshade studio``: its address and its process."""
+
+    url: str
+    process: subprocess.Popen[str]
+
+    @property
+    def port(self) -> int:
+        return int(re.search(r":(\d+)/", self.url).group(1))  # type: ignore[union-attr]
+
+    def stop(self) -> tuple[int, str]:
+        """Ctrl-C: the exit status and everything it printed."""
+        self.process.send_signal(signal.SIGINT)
+        out, _ = self.process.communicate(timeout=20)
+        return self.process.returncode, out
+
+
+def start_studio(*args: str | Path) -> Studio:
+    process = subprocess.Popen(
+        [SVGSHADE, "studio", *map(str, args), "--no-browser", "--port", "0"],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+    )  # fmt: skip
+    assert process.stdout is not None
+    line = process.stdout.readline()
+    found = re.search(r"http://127\.0\.0\.1:\d+/\?token=\S+", line)
+    if found is None:
+        process.kill()
+        raise AssertionError(f"no address from svgshade studio: {line!r} {process.stdout.read()}")
+    process.stdout.readline()  # "Ctrl-C stops it."
+    return Studio(found.group(0), process)
+
+
+@pytest.fixture
+def studio_on() -> Iterator[Callable[..., Studio]]:
+    started: list[Studio] = []
+
+    def start(*args: str | Path) -> Studio:
+        started.append(start_studio(*args))
+        return started[-1]
+
+    yield start
+    for studio in started:
+        if studio.process.poll() is None:
+            code, out = studio.stop()
+            assert code == 0, out
+            assert "svgshade studio stopped" in out
+
+
+@pytest.fixture(scope="module")
+def chromium():
+    executable = program("chromium")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=executable, args=CHROMIUM_FLAGS)
+        yield browser
+        browser.close()
+
+
+@pytest.fixture
+def page(chromium):
+    context = chromium.new_context(viewport={"width": 1200, "height": 800})
+    page = context.new_page()
+    problems: list[str] = []
+    page.on("pageerror", lambda error: problems.append(str(error)))
+    page.on("console", lambda m: problems.append(m.text) if m.type == "error" else None)
+    yield page
+    context.close()
+    assert problems == []  # no script error, nothing the page's policy refused
+
+
+def wait_until(page, script: str, what: str, timeout: float = 30.0):
+    """Poll ``script`` (a JavaScript function) in the page until it returns something truthy.
+    (Playwright's wait_for_function evaluates a string, which the page's policy forbids.)"""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        found = page.evaluate(script)
+        if found:
+            return found
+        time.sleep(0.05)
+    raise AssertionError(f"{what}: not within {timeout} s")
+
+
+def on_screen(page, point: tuple[float, float]) -> tuple[float, float]:
+    """Where a point of the drawing (user units) is on the page, in CSS pixels."""
+    x, y = page.evaluate(
+        """([x, y]) => { const svg = document.getElementById('view');
+             const p = new DOMPoint(x, y).matrixTransform(svg.getScreenCTM()); return [p.x, p.y]; }""",
+        list(point),
+    )
+    return float(x), float(y)
+
+
+def shade_paths(page) -> dict[str, str]:
+    return dict(
+        page.evaluate(
+            "() => [...document.querySelectorAll('#shades path')].map(p => [p.dataset.name, p.getAttribute('d')])"
+        )
+    )
+
+
+def shot(locator) -> np.ndarray:
+    return np.asarray(Image.open(BytesIO(locator.screenshot())).convert("RGB")).astype(int)
+
+
+def test_seed_drag_the_light_save_and_look(tmp_path, studio_on, page):
+    drawing = tmp_path / "snowman.svg"
+    drawing.write_bytes((FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg").read_bytes())
+    studio = studio_on(drawing)
+    page.goto(studio.url)
+    wait_until(page, "() => document.querySelector('#drawing').getAttribute('href')", "the drawing")
+    stage = page.locator("#stage")
+    time.sleep(0.3)
+    before = shot(stage)
+
+    # A click in the head seeds its shade, drawn inside the head.
+    page.mouse.click(*on_screen(page, HEAD))
+    wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "the shade")
+    first = shade_paths(page)["shade-1"]
+    head = build_shade(Session.open(drawing).frames[0].drawing, Sun(135, 40), HEAD).area.polygon
+    assert head.buffer(0.05).contains(outline(first))
+
+    # A drag on the sphere to its right edge: the light comes from the right (azimuth 0).
+    sphere = page.locator("#sphere").bounding_box()
+    cx, cy = sphere["x"] + sphere["width"] / 2, sphere["y"] + sphere["height"] / 2
+    page.mouse.move(cx, cy)
+    page.mouse.down()
+    for step in range(1, 11):
+        page.mouse.move(cx + step * 0.08 * (sphere["width"] / 2 - 2), cy)
+        time.sleep(0.03)
+    page.mouse.up()
+    wait_until(page, "() => window.svgshadeStats.relights.length >= 3", "relights")
+    light = wait_until(
+        page, "() => document.getElementById('light-text').textContent.match(/sun 0(\\.0)?\\u00b0/)", "the light"
+    )
+    assert light
+    time.sleep(0.3)
+    relit = shade_paths(page)["shade-1"]
+    assert relit != first
+    assert head.buffer(0.05).contains(outline(relit))
+    # The shade now lies on the head's left, away from the light.
+    assert outline(relit).centroid.x < head.centroid.x < outline(first).centroid.x
+
+    # Screenshots: the shade is there (the head darkened on its left), and the sphere is lit
+    # on its right, where the light is.
+    after = shot(stage)
+    box = stage.bounding_box()
+    left, top = on_screen(page, head.bounds[:2])
+    right, bottom = on_screen(page, head.bounds[2:])
+    region = (slice(int(top - box["y"]), int(bottom - box["y"])), slice(int(left - box["x"]), int(right - box["x"])))
+    darkened = (before[region] - after[region]).sum(axis=2) > 60
+    _rows, columns = np.nonzero(darkened)
+    assert darkened.sum() > 0.15 * darkened.size  # a good part of the head's box
+    assert columns.mean() < darkened.shape[1] / 2  # on its left
+    sphere_pixels = shot(page.locator("#sphere")).sum(axis=2)
+    bright = np.nonzero(sphere_pixels > np.percentile(sphere_pixels[sphere_pixels > 0], 90))
+    dy, dx = bright[0].mean() - sphere_pixels.shape[0] / 2, bright[1].mean() - sphere_pixels.shape[1] / 2
+    assert abs(math.degrees(math.atan2(-dy, dx))) < 20  # the lit side faces azimuth 0
+    if os.environ.get("SVGSHADE_WRITE_DOCS"):
+        page.screenshot(path=str(ROOT / "docs" / "studio.png"))
+
+    # Save: the job the command line needs for this shade, and its output is the command's.
+    page.click("#save")
+    wait_until(page, "() => document.getElementById('message').textContent.startsWith('saved')", "the save")
+    job = load_job(tmp_path / "snowman.job.yaml")
+    ((seed_frame, seed),) = job.shades[0].seeds.items()
+    assert seed_frame == 1
+    assert isinstance(seed, tuple)
+    assert math.dist(seed, HEAD) < 1.5  # the click, as the page placed it
+    sun = job.light.at(1)
+    assert isinstance(sun, Sun)
+    assert abs(sun.azimuth) < 0.01 or abs(sun.azimuth - 360) < 0.01
+    assert job.frames == (drawing,)
+    assert job.output == tmp_path / "snowman-shaded"
+    cli = tmp_path / "cli.svg"
+    done = subprocess.run(
+        [SVGSHADE, "shade", drawing, "-o", cli, "--sun", f"{sun.azimuth:g},{sun.elevation:g}",
+         "--seed", f"{seed[0]:g},{seed[1]:g}"],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "snowman-shaded" / "snowman.svg").read_bytes() == cli.read_bytes()
+    assert (tmp_path / "snowman-shaded" / "report.json").is_file()
+
+
+def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):
+    shutil.copytree(ROOT / "svgshade" / "data" / "bounce", tmp_path / "bounce")
+    job_path = tmp_path / "bounce" / "job.yaml"
+    studio = studio_on(job_path)
+    page.goto(studio.url)
+    wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "frame 1's shade")
+    page.check("#safe")
+    wait_until(
+        page, "() => document.querySelector('#strip button:nth-child(3)').classList.contains('pending')", "pending"
+    )
+
+    def strip_classes() -> list[list[str]]:
+        return page.evaluate("() => [...document.querySelectorAll('#strip button')].map(b => [...b.classList])")
+
+    page.click("#strip button:nth-child(2)")
+    for number in (2, 3, 4):  # approve three frames
+        wait_until(
+            page,
+            f"() => document.getElementById('frame-text').textContent.startsWith('frame {number} ')",
+            f"frame {number}",
+        )
+        assert not page.locator("#review").is_hidden()
+        assert shade_paths(page)["ball"]
+        page.click("#accept")
+    wait_until(page, "() => document.getElementById('frame-text').textContent.startsWith('frame 5 ')", "frame 5")
+    assert all("approved" in strip_classes()[n - 1] for n in (2, 3, 4))
+    assert "pending" in strip_classes()[5]  # frame 6 waits
+
+    # Reject frame 5 and reseed it: select the ball, click inside it.
+    page.click("#reject")
+    page.click("#names li[data-name=ball] .name")
+    session = Session.open(job_path)
+    ball = session.carried_through(5)[4].shades[0].row.click[0]  # type: ignore[index]
+    page.mouse.click(*on_screen(page, ball))
+    wait_until(
+        page, "() => document.querySelector('#names li[data-name=ball] .status').textContent === 'seeded'", "the reseed"
+    )
+    page.click("#accept")
+    page.click("#accept-rest")
+    wait_until(
+        page,
+        "() => [...document.querySelectorAll('#strip button')]"
+        ".every((b, i) => i === 0 || b.classList.contains('approved'))",
+        "every frame approved",
+    )
+    assert not any(set(c) & {"pending", "lost"} for c in strip_classes())
+
+    page.click("#save")
+    wait_until(page, "() => document.getElementById('message').textContent.startsWith('saved')", "the save")
+    seeds = load_job(job_path).shades[0].seeds
+    assert sorted(seeds) == [1, 5]
+    assert math.dist(seeds[5], ball) < 1.5  # type: ignore[arg-type]
+    report = (tmp_path / "bounce" / "out" / "report.json").read_text()
+    assert '"lost"' not in report
+
+
+def test_the_server_listens_on_the_loopback_only_and_stops_on_ctrl_c(tmp_path):
+    drawing = tmp_path / "snowman.svg"
+    drawing.write_bytes((FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg").read_bytes())
+    studio = start_studio(drawing)
+    try:
+        listening = _listening(studio.port)
+        assert listening == ["127.0.0.1"]  # not 0.0.0.0, not any IPv6 address
+        for address in _other_addresses():
+            with pytest.raises(ConnectionRefusedError):
+                socket.create_connection((address, studio.port), timeout=2)
+    finally:
+        code, out = studio.stop()
+    assert code == 0, out
+    assert "svgshade studio stopped" in out
+    assert "Traceback" not in out
+
+
+def _listening(port: int) -> list[str]:
+    """The local addresses listening on ``port`` (from /proc/net/tcp and tcp6)."""
+    found = []
+    for table, width in (("/proc/net/tcp", 8), ("/proc/net/tcp6", 32)):
+        for line in Path(table).read_text().splitlines()[1:]:
+            local, state = line.split()[1], line.split()[3]
+            address, hex_port = local.split(":")
+            if int(hex_port, 16) == port and state == "0A":  # LISTEN
+                if width == 8:
+                    found.append(".".join(str(b) for b in reversed(bytes.fromhex(address))))
+                else:
+                    found.append(address)
+    return found
+
+
+def _other_addresses() -> list[str]:
+    """This machine's IPv4 addresses other than the loopback."""
+    done = subprocess.run(["hostname", "-I"], capture_output=True, text=True, check=False)
+    return [a for a in done.stdout.split() if "." in a and not a.startswith("127.")]
