@@ -30,7 +30,7 @@ from .areas import DETAIL_FRACTION, Area, InkMap
 from .chordsweep import point_runs, runs
 from .drawing import Drawing
 from .errors import InputError
-from .filter import bilateral_filter
+from .filter import bilateral_filter_lines
 from .flatten import catmull_rom
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, PointLight, Sun
@@ -295,15 +295,26 @@ def _line_geometry(
     raw: np.ndarray, far: np.ndarray, near: np.ndarray, dirs: np.ndarray, area: Area, concave: bool
 ) -> tuple[np.ndarray, BaseGeometry]:
     """One shade line's filtered points and the shade it closes (section 4.2.3)."""
-    points = concave_accentuation(raw, far, near) if concave else raw
-    points = bilateral_filter(points, area.pixel)
-    outside = ~shapely.contains_xy(area.outline, points[:, 0], points[:, 1])  # details' holes are fine
-    if outside.any():  # near a tip the filter can move a point out of the area
-        points[outside] = on_chords(points[outside], far[outside], near[outside])
-    push = np.maximum(PUSH_WIDTHS * np.hypot(*(far - near).T), PUSH_PIXELS * area.pixel)
-    if concave:
-        return points, _close(points, near, -dirs, push, area)
-    return points, _close(points, far, dirs, push, area)
+    return _lines_geometry([(raw, far, near, dirs)], area, concave)[0]
+
+
+def _lines_geometry(
+    lines: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]], area: Area, concave: bool
+) -> list[tuple[np.ndarray, BaseGeometry]]:
+    """Each shade line's filtered points and the shade it closes (section 4.2.3), from its
+    (raw, far, near, dirs) arrays. The lines are filtered in one pass (they are independent)."""
+    accented = [concave_accentuation(raw, far, near) if concave else raw for raw, far, near, _ in lines]
+    found = []
+    for points, (_, far, near, dirs) in zip(bilateral_filter_lines(accented, area.pixel), lines, strict=True):
+        outside = ~shapely.contains_xy(area.outline, points[:, 0], points[:, 1])  # details' holes are fine
+        if outside.any():  # near a tip the filter can move a point out of the area
+            points[outside] = on_chords(points[outside], far[outside], near[outside])
+        push = np.maximum(PUSH_WIDTHS * np.hypot(*(far - near).T), PUSH_PIXELS * area.pixel)
+        if concave:
+            found.append((points, _close(points, near, -dirs, push, area)))
+        else:
+            found.append((points, _close(points, far, dirs, push, area)))
+    return found
 
 
 def _swept(area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:
@@ -311,8 +322,8 @@ def _swept(area: Area, light: Light, *, name: str, concave: bool, protect: BaseG
     swept = runs(area, light, concave) if isinstance(light, Sun) else point_runs(area, light, concave)
     found = [r for r in swept if len(r.shade) >= 2]
     pieces, lines = [], []
-    for run in found:
-        points, geometry = _line_geometry(run.shade.copy(), run.far, run.near, run.dirs, area, concave)
+    built = _lines_geometry([(run.shade.copy(), run.far, run.near, run.dirs) for run in found], area, concave)
+    for run, (points, geometry) in zip(found, built, strict=True):
         lines.append((points, run))
         if not geometry.is_empty:
             pieces.append(geometry)

@@ -16,20 +16,28 @@ TAUBIN_MU = -0.53
 TAUBIN_PASSES = 2
 
 
-def _weighted_mean(points: np.ndarray, pixel: float) -> np.ndarray:
+def _weighted_mean(points: np.ndarray, pixel: float, apart: list[np.ndarray], ends: np.ndarray) -> np.ndarray:
     """Eq. 2 read as paper-notes.md does: a normalised weighted mean over k = i-eta..i+eta,
     ``w(i,k) = exp(-||S(i)-S(k)|| / sigma_1^2 - |i-k| / sigma_2^2)``, distances in area
-    pixels (so the filter is scale invariant); end points kept."""
+    pixels (so the filter is scale invariant); end points kept.
+
+    ``points`` (n, 2) may be several lines end to end: ``apart[o]`` (n,) says where the
+    neighbour at offset ``o - eta`` is in another line (or past the ends), where it weighs
+    nothing, and ``ends`` (n,) where a line ends. One offset at a time, on shifted views:
+    a relight filters every shade line four times, and this is on the studio's live path."""
     n = len(points)
-    offsets = np.arange(-ETA, ETA + 1)
-    idx = np.arange(n)[:, None] + offsets[None, :]
-    valid = (idx >= 0) & (idx < n)
-    idx = np.clip(idx, 0, n - 1)
-    neighbours = points[idx]  # (n, 2 eta + 1, 2)
-    dist = np.hypot(*(neighbours - points[:, None, :]).transpose(2, 0, 1)) / pixel
-    w = np.exp(-dist / SIGMA_1**2 - np.abs(offsets)[None, :] / SIGMA_2**2) * valid
-    out = (w[:, :, None] * neighbours).sum(axis=1) / w.sum(axis=1)[:, None]
-    out[0], out[-1] = points[0], points[-1]
+    padded = np.concatenate([np.repeat(points[:1], ETA, axis=0), points, np.repeat(points[-1:], ETA, axis=0)])
+    total = np.zeros_like(points)
+    weight = np.zeros(n)
+    for offset in range(-ETA, ETA + 1):
+        neighbours = padded[ETA + offset : ETA + offset + n]
+        dist = np.hypot(neighbours[:, 0] - points[:, 0], neighbours[:, 1] - points[:, 1]) / pixel
+        w = np.exp(-dist / SIGMA_1**2 - abs(offset) / SIGMA_2**2)
+        w[apart[offset + ETA]] = 0.0
+        total += w[:, None] * neighbours
+        weight += w
+    out = total / weight[:, None]
+    out[ends] = points[ends]
     return out
 
 
@@ -48,10 +56,26 @@ def bilateral_filter(points: np.ndarray, pixel: float) -> np.ndarray:
     curves (the shade keeps Eq. 1 within the flattening error) while still
     damping point jitter, the "small discontinuities" the filter is for.
     """
-    out = points.copy()
-    if len(points) < 3:
+    return bilateral_filter_lines([points], pixel)[0]
+
+
+def bilateral_filter_lines(lines: list[np.ndarray], pixel: float) -> list[np.ndarray]:
+    """:func:`bilateral_filter` on each line, (n_j, 2) each, all in one pass: the same
+    numbers as one at a time, for a quarter of the calls when an area has several lines."""
+    taken = [i for i, points in enumerate(lines) if len(points) >= 3]
+    out = [points.copy() for points in lines]
+    if not taken:
         return out
+    lengths = np.array([len(lines[i]) for i in taken])
+    starts = np.concatenate([[0], np.cumsum(lengths)[:-1]])
+    joined = np.concatenate([lines[i] for i in taken]).astype(float)
+    which = np.repeat(np.arange(len(lengths)), lengths)
+    position, length = np.arange(len(joined)) - starts[which], lengths[which]
+    apart = [(position + o < 0) | (position + o >= length) for o in range(-ETA, ETA + 1)]
+    ends = (position == 0) | (position == length - 1)
     for _ in range(TAUBIN_PASSES):
-        out = out + TAUBIN_LAMBDA * (_weighted_mean(out, pixel) - out)
-        out = out + TAUBIN_MU * (_weighted_mean(out, pixel) - out)
+        joined = joined + TAUBIN_LAMBDA * (_weighted_mean(joined, pixel, apart, ends) - joined)
+        joined = joined + TAUBIN_MU * (_weighted_mean(joined, pixel, apart, ends) - joined)
+    for i, start, length in zip(taken, starts, lengths, strict=True):
+        out[i] = joined[start : start + length]
     return out
