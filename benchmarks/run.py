@@ -11,7 +11,7 @@ import json
 import sys
 from types import ModuleType
 
-from . import bench_job, bench_shade, bench_startup, bench_sweep, bench_track, bench_visible, bench_whole
+from . import bench_job, bench_shade, bench_startup, bench_studio, bench_sweep, bench_track, bench_visible, bench_whole
 from .common import README, RESULTS, machine, with_section
 
 BENCHMARKS: dict[str, ModuleType] = {
@@ -22,6 +22,7 @@ BENCHMARKS: dict[str, ModuleType] = {
     "whole": bench_whole,
     "track": bench_track,
     "sweep": bench_sweep,
+    "studio": bench_studio,
 }
 
 

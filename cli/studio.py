@@ -33,8 +33,10 @@ def studio(
 
     from svgshade.studio import Session
     from svgshade.studio_server import MAX_REQUEST_BYTES, make_app, new_token
+    from svgshade.variations import default_workers
 
     session = Session.open(source, job, max_bytes=max_bytes, limits=limits(limit))
+    session.use_every_core(default_workers())  # forks: before any thread starts
     listener = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     listener.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
     try:
@@ -63,4 +65,5 @@ def studio(
         pass  # uvicorn hands the Ctrl-C it caught back once it has stopped
     finally:
         listener.close()
+        session.close()
     say("svgshade studio stopped")

@@ -40,9 +40,10 @@ from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, Sun
 from .limits import DEFAULT_MAX_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
+from .relight import RelightPool, RelightSettings, Relit, relight
 from .report import Method, Status
 from .variations import PlannedShade, PlannedShadow, build_planned, plan_of
-from .writer import decimals_for, outline_path_data, serialize
+from .writer import serialize
 
 Point = tuple[float, float]
 MarkKind = Literal["seed", "concave", "shadow"]
@@ -105,6 +106,19 @@ class Session:
         self.rejected: set[int] = set()
         self._carry: Carrying | None = None
         self._carried: list[FrameResult] = []
+        #: Relights on every core when set (:meth:`use_every_core`); else here.
+        self.pool: RelightPool | None = None
+
+    def use_every_core(self, workers: int) -> None:
+        """Relight on ``workers`` processes, forked now with this session's frames (call it
+        before the process starts threads: see :mod:`svgshade.relight`)."""
+        if workers > 1 and self.pool is None:
+            self.pool = RelightPool(self.frames, workers)
+
+    def close(self) -> None:
+        if self.pool is not None:
+            self.pool.close()
+            self.pool = None
 
     @classmethod
     def open(
@@ -367,30 +381,26 @@ class Session:
 
     def _views(self, frame: Frame, light: Light, result: FrameResult | None) -> list[ShadeView]:
         entries = {} if result is None else {e.name: e for e in (*result.shades, *result.shadows)}
-        plan = None if result is None else plan_of(self.job, result)
-        planned: dict[str, PlannedShade | PlannedShadow] = {}
-        if plan is not None:
-            planned = {p.name: p for p in plan.items}
-        decimals = decimals_for(frame.drawing)
+        items = [] if result is None else list(plan_of(self.job, result).items)
+        settings = RelightSettings(self.job.invisible_layer, self.job.close_gaps)
+        if self.pool is not None:
+            relit = self.pool.relight(frame.number, light, items, settings)
+        else:
+            relit = relight(frame, light, items, settings)
+        built = {item.name: one for item, one in zip(items, relit, strict=True)}
         views = []
         for spec in self.specs:
             kind: MarkKind = "shadow" if isinstance(spec, ShadowJob) else ("concave" if spec.concave else "seed")
             entry = entries.get(spec.name)
             row = entry.row if entry is not None else None
             here = spec.drags if isinstance(spec, ShadowJob) else spec.seeds
-            item = planned.get(spec.name)
-            d, error = "", None
+            one = built.get(spec.name, Relit(""))
             points: tuple[Point, ...] = () if row is None or row.click is None else tuple(row.click)
-            if item is not None:
-                try:
-                    with _in_file(frame):
-                        built = build_planned(frame.drawing, light, item, self.job.invisible_layer, self.job.close_gaps)
-                    d = outline_path_data(built.geometry, decimals)
-                except InputError as exc:
-                    error = str(exc)
             status, method, confidence = (None, None, None) if row is None else (row.status, row.method, row.confidence)
             seeded = frame.number in here
-            views.append(ShadeView(spec.name, kind, d, points, spec.paint, status, method, confidence, seeded, error))
+            views.append(
+                ShadeView(spec.name, kind, one.d, points, spec.paint, status, method, confidence, seeded, one.error)
+            )
         return views
 
     # ------------------------------------------------------------------ saving

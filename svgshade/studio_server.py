@@ -223,9 +223,14 @@ class _Live:
     # One method an op: each does its edit and says which frame to show next.
 
     def _op_hello(self, ask: _Ask, reply: dict[str, Any]) -> int:
+        """The page's first message: every frame carried (outside safe mode), so that the
+        frame strip shows each frame's state from the start."""
+        if not self.session.safe_mode:
+            self.session.carried_through(self.session.count)
         return ask.frame
 
-    _op_view = _op_hello
+    def _op_view(self, ask: _Ask, reply: dict[str, Any]) -> int:
+        return ask.frame
 
     def _op_add(self, ask: _Ask, reply: dict[str, Any]) -> int:
         kind = ask.message["kind"]

@@ -11,7 +11,16 @@ import math
 
 import pytest
 
-from benchmarks import bench_job, bench_shade, bench_startup, bench_sweep, bench_track, bench_visible, bench_whole
+from benchmarks import (
+    bench_job,
+    bench_shade,
+    bench_startup,
+    bench_studio,
+    bench_sweep,
+    bench_track,
+    bench_visible,
+    bench_whole,
+)
 from benchmarks.common import README, RESULTS, marked_section
 from benchmarks.run import BENCHMARKS, tables
 
@@ -79,3 +88,11 @@ def test_the_readme_tables_are_what_make_bench_wrote(name):
 
 def test_the_numbers_were_measured_on_this_projects_machine():
     assert json.loads(RESULTS.read_text())["machine"]["cores"] == 2
+
+
+def test_the_studio_benchmark_relights_every_shade_here_and_on_every_core():
+    result = bench_studio.measure("smoke")
+    assert result["shades"] == bench_studio.SIZES["smoke"][0]
+    assert result["here_ms"]["median"] > 0
+    assert result["pool_ms"]["median"] > 0
+    assert "not measured" in bench_studio.table(result)  # the page's row, not run at smoke size

@@ -15,7 +15,7 @@ from helpers import FIXTURES, svg_text
 from svgshade.engine import build_shade
 from svgshade.errors import InputError
 from svgshade.job import load_job
-from svgshade.light import Sun
+from svgshade.light import PointLight, Sun
 from svgshade.report import Status
 from svgshade.studio import Session
 
@@ -29,7 +29,7 @@ def outline(d: str) -> BaseGeometry:
     rings = []
     for ring in re.findall(r"M([^MZ]+)Z", d):
         numbers = [float(v) for v in ring.split()]
-        rings.append(Polygon(list(zip(numbers[::2], numbers[1::2], strict=True))))
+        rings.append(Polygon(list(zip(numbers[::2], numbers[1::2], strict=True))).buffer(0))  # rounding may pinch
     found: BaseGeometry = Polygon()
     for ring in rings:
         found = found.symmetric_difference(ring)
@@ -71,6 +71,19 @@ def test_a_light_change_relights_from_the_same_click(snowman):
     assert after.symmetric_difference(expected).area < 0.01 * expected.area
     assert after.intersection(before).area < 0.2 * before.area  # the other side of the head
     assert session.keys == (1,)  # one light for every frame: its one keyframe was changed
+
+
+def test_a_point_light_relights_as_the_engine_builds(snowman):
+    session = Session.open(snowman)
+    session.add(1, "seed", (HEAD,))
+    lamp = PointLight(260.0, -40.0, 150.0)
+    session.set_light(1, lamp)
+    view = session.view(1)
+    assert view.light == lamp
+    expected = build_shade(session.frames[0].drawing, lamp, HEAD).geometry
+    drawn = outline(view.shades[0].d)
+    assert not expected.is_empty
+    assert drawn.symmetric_difference(expected).area < 0.01 * expected.area
 
 
 def test_errors_are_the_command_lines_lines_and_change_nothing(snowman, run, write_svg_file):
@@ -183,3 +196,27 @@ def test_a_drawing_with_nothing_to_carry_has_no_frames_pending(tmp_path):
     session = Session.open(path)
     assert session.view(1).shades == ()
     assert session.states() == ["seeded"]
+
+
+def test_relighting_on_every_core_gives_the_same_shades(tmp_path):
+    path = tmp_path / "blobs.svg"
+    circles = "".join(
+        f'<circle cx="{40 + 60 * i}" cy="{40 + 60 * j}" r="25" fill="#fed" stroke="#000"/>'
+        for i in range(3)
+        for j in range(2)
+    )
+    path.write_text(svg_text(circles))
+    here, pooled = Session.open(path), Session.open(path)
+    for session in (here, pooled):
+        for i in range(3):
+            for j in range(2):
+                session.add(1, "seed", ((40.0 + 60 * i, 40.0 + 60 * j),))
+    pooled.use_every_core(2)
+    try:
+        for light in (Sun(10, 30), Sun(200, 60)):
+            here.set_light(1, light)
+            pooled.set_light(1, light)
+            assert [v.d for v in pooled.view(1).shades] == [v.d for v in here.view(1).shades]
+        assert all(v.d for v in pooled.view(1).shades)
+    finally:
+        pooled.close()

@@ -1,0 +1,104 @@
+"""Relighting a frame's tracked shades, here or on every core (the studio's live path).
+
+A relight rebuilds each shade and shadow of one frame under a new light from its tracked
+click (:func:`svgshade.variations.build_planned`) and gives its outline as path data
+(:func:`svgshade.writer.outline_path_data`). The shades are independent, so
+:class:`RelightPool` shares them among worker processes: on 2 cores, 10 shades on
+400-vertex outlines relight in about 10 ms rather than 20 (``benchmarks/bench_studio.py``).
+
+Each worker is forked once, when the pool starts, and keeps the frames it was forked with
+(their drawings, and the areas it finds on them, built on first use and kept: the areas
+do not depend on the light). Only the clicks and the light travel to it, and only path data
+and error lines come back. Fork, not spawn: a worker has the frames without reading a file
+again. So the pool must start before the process has threads (``svgshade studio`` starts it
+before its server).
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+from collections.abc import Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+
+from .errors import InputError
+from .frames import Frame
+from .light import Light
+from .variations import PlannedShade, PlannedShadow, build_planned
+from .writer import decimals_for, outline_path_data
+
+Planned = PlannedShade | PlannedShadow
+
+
+@dataclass(frozen=True)
+class Relit:
+    """One shade or shadow relit: its outline's path data ("" when there is none), or the
+    command line's one line saying why it could not be built."""
+
+    d: str
+    error: str | None = None
+
+
+@dataclass(frozen=True)
+class RelightSettings:
+    """What besides the clicks and the light decides a shade: the job's invisible-lines
+    layer and gap size."""
+
+    invisible_layer: str
+    close_gaps: float
+
+
+def relight(frame: Frame, light: Light, items: Sequence[Planned], settings: RelightSettings) -> list[Relit]:
+    """``items`` of ``frame`` built under ``light``, here, in order."""
+    decimals = decimals_for(frame.drawing)
+    found = []
+    for item in items:
+        try:
+            built = build_planned(frame.drawing, light, item, settings.invisible_layer, settings.close_gaps)
+        except InputError as exc:
+            if exc.source is None and exc.lines is None:  # name the file, as the command line does
+                exc = InputError(exc.message, frame.source, exc.line, exc.column)
+            found.append(Relit("", str(exc)))
+            continue
+        found.append(Relit(outline_path_data(built.geometry, decimals)))
+    return found
+
+
+#: The frames a worker was forked with (filled once in each worker by the pool's initializer).
+_worker_frames: list[Frame] = []
+
+
+def _keep_frames(frames: list[Frame]) -> None:
+    _worker_frames[:] = frames
+
+
+def _relight_in_worker(number: int, light: Light, items: list[Planned], settings: RelightSettings) -> list[Relit]:
+    return relight(_worker_frames[number - 1], light, items, settings)
+
+
+class RelightPool:
+    """:func:`relight` shared among ``workers`` processes forked now, each holding ``frames``."""
+
+    def __init__(self, frames: list[Frame], workers: int) -> None:
+        self.frames = frames
+        self.workers = workers
+        context = multiprocessing.get_context("fork")
+        # With fork, initargs are inherited, not pickled: the frames cost nothing to send.
+        self._pool = ProcessPoolExecutor(workers, mp_context=context, initializer=_keep_frames, initargs=(frames,))
+        self._pool.submit(int).result()  # fork every worker now (a fork pool starts them all at once)
+
+    def relight(self, number: int, light: Light, items: Sequence[Planned], settings: RelightSettings) -> list[Relit]:
+        """Frame ``number``'s ``items`` under ``light``, in order: one share a worker (every
+        ``workers``-th item, so that neighbours in the list, often alike in size, are spread)."""
+        if len(items) < 2:
+            return relight(self.frames[number - 1], light, items, settings)
+        shares = [list(items[i :: self.workers]) for i in range(self.workers)]
+        futures = [self._pool.submit(_relight_in_worker, number, light, share, settings) for share in shares if share]
+        answers = [future.result() for future in futures]
+        found: list[Relit] = [Relit("")] * len(items)
+        for i, answer in enumerate(answers):
+            found[i :: self.workers] = answer
+        return found
+
+    def close(self) -> None:
+        self._pool.shutdown(wait=True, cancel_futures=True)
