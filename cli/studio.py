@@ -36,30 +36,21 @@ def studio(
     from svgshade.variations import default_workers
 
     session = Session.open(source, job, max_bytes=max_bytes, limits=limits(limit))
-    session.use_every_core(default_workers())  # forks: before any thread starts
-    listener = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-    listener.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    listener = _listen(port)
     try:
-        listener.bind(("127.0.0.1", port))
-        listener.listen(128)  # connections wait in the queue until the server takes them
-    except OSError as exc:
-        listener.close()
-        from svgshade.errors import InputError
-
-        raise InputError(f"cannot listen on 127.0.0.1:{port}: {exc.strerror}", "--port") from None
-    bound = listener.getsockname()[1]
-    token = new_token()
-    url = f"http://127.0.0.1:{bound}/?token={token}"
-    config = uvicorn.Config(
-        make_app(session, token, bound), log_level="warning", ws_max_size=MAX_REQUEST_BYTES, lifespan="off",
-        ws="websockets-sansio",
-    )  # fmt: skip
-    server = uvicorn.Server(config)
-    say(f"svgshade studio on {source}: {url}")
-    say("Ctrl-C stops it.")
-    if not no_browser:
-        threading.Timer(0.5, webbrowser.open, args=(url,)).start()
-    try:
+        session.use_every_core(default_workers())  # forks: before any thread starts
+        bound = listener.getsockname()[1]
+        token = new_token()
+        url = f"http://127.0.0.1:{bound}/?token={token}"
+        config = uvicorn.Config(
+            make_app(session, token, bound), log_level="warning", ws_max_size=MAX_REQUEST_BYTES, lifespan="off",
+            ws="websockets-sansio",
+        )  # fmt: skip
+        server = uvicorn.Server(config)
+        say(f"svgshade studio on {source}: {url}")
+        say("Ctrl-C stops it.")
+        if not no_browser:
+            threading.Timer(0.5, webbrowser.open, args=(url,)).start()
         server.run(sockets=[listener])
     except KeyboardInterrupt:
         pass  # uvicorn hands the Ctrl-C it caught back once it has stopped
@@ -67,3 +58,18 @@ def studio(
         listener.close()
         session.close()
     say("svgshade studio stopped")
+
+
+def _listen(port: int) -> socket.socket:
+    """A socket listening on 127.0.0.1:``port`` (0: any free port), and only there."""
+    from svgshade.errors import InputError
+
+    listener = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    listener.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        listener.bind(("127.0.0.1", port))
+        listener.listen(128)  # connections wait in the queue until the server takes them
+    except OSError as exc:
+        listener.close()
+        raise InputError(f"cannot listen on 127.0.0.1:{port}: {exc.strerror}", "--port") from None
+    return listener

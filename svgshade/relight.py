@@ -17,6 +17,7 @@ before its server).
 from __future__ import annotations
 
 import multiprocessing
+import signal
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -69,6 +70,8 @@ _worker_frames: list[Frame] = []
 
 
 def _keep_frames(frames: list[Frame]) -> None:
+    # Ctrl-C reaches the whole process group: the studio stops its workers itself.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     _worker_frames[:] = frames
 
 

@@ -202,7 +202,7 @@ class _Live:
             try:
                 reply = self._do(message)
             except InputError as exc:
-                reply = {"ok": False, "error": str(exc), "at": message.get("points", [None])[0]}
+                reply = {"ok": False, "error": str(exc), "at": (message.get("points") or [None])[0]}
             except (KeyError, TypeError, ValueError) as exc:
                 reply = {"ok": False, "error": f"not a studio message: {type(exc).__name__}: {exc}"}
         reply["id"] = message.get("id")

@@ -63,8 +63,9 @@ class Studio:
         return int(re.search(r":(\d+)/", self.url).group(1))  # type: ignore[union-attr]
 
     def stop(self) -> tuple[int, str]:
-        """Ctrl-C: the exit status and everything it printed."""
-        self.process.send_signal(signal.SIGINT)
+        """Ctrl-C, as a terminal sends it (to the whole process group, the studio's relight
+        workers too): the exit status and everything it printed."""
+        os.killpg(self.process.pid, signal.SIGINT)
         out, _ = self.process.communicate(timeout=20)
         return self.process.returncode, out
 
@@ -72,7 +73,7 @@ class Studio:
 def start_studio(*args: str | Path) -> Studio:
     process = subprocess.Popen(
         [SVGSHADE, "studio", *map(str, args), "--no-browser", "--port", "0"],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True,
     )  # fmt: skip
     assert process.stdout is not None
     line = process.stdout.readline()

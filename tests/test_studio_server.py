@@ -108,3 +108,19 @@ def test_the_websocket_edits_the_session(client):
         assert ask(id=5, op="nonsense")["error"].startswith("not a studio message")
         live.send_text("[1, 2")
         assert live.receive_json()["error"].startswith("not a studio message")
+
+
+def test_a_port_in_use_is_one_line(tmp_path, run):
+    import socket
+
+    drawing = tmp_path / "snowman.svg"
+    drawing.write_bytes((FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg").read_bytes())
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen(1)
+        port = taken.getsockname()[1]
+        code, out, err = run("studio", drawing, "--port", port, "--no-browser")
+    assert code == 1
+    assert err == f"svgshade: error: --port: cannot listen on 127.0.0.1:{port}: Address already in use\n"
+    assert out == ""
+    assert not (tmp_path / "snowman.job.yaml").exists()
