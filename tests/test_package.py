@@ -28,5 +28,8 @@ def test_the_wheel_holds_the_package_data(tmp_path):
     assert "svgshade/data/snowman.svg" in names
     assert "svgshade/data/bounce/job.yaml" in names
     assert {f"svgshade/data/bounce/frames/ball_{i:02d}.svg" for i in range(1, 13)} <= names
+    assert {f"svgshade/data/studio/{name}" for name in ("index.html", "studio.js", "studio.css")} <= names
+    assert {f"svgshade/data/inkscape/{name}" for name in ("svgshade_shade.inx", "svgshade_animation.inx",
+                                                           "svgshade_inkscape.py")} <= names  # fmt: skip
     assert "svgshade_cli/main.py" in names
     assert not any(n.startswith("cli/") for n in names)

@@ -220,3 +220,27 @@ def test_relighting_on_every_core_gives_the_same_shades(tmp_path):
         assert all(v.d for v in pooled.view(1).shades)
     finally:
         pooled.close()
+
+
+def test_layer_frames_are_shown_one_at_a_time_and_carried(tmp_path):
+    """An Inkscape document with a layer a frame (the second one hidden, as Inkscape saves
+    an animation): each frame's drawing is that layer alone, shown; the shade is carried."""
+    (tmp_path / "anim.svg").write_bytes((FIXTURES / "inkscape" / "inkscape-layers-defaultfirst.svg").read_bytes())
+    (tmp_path / "job.yaml").write_text(
+        "frames: {layers: anim.svg}\noutput: out\nlight: {sun: {azimuth: 45, elevation: 40}}\n"
+        "shades: [{name: ball, seeds: [{frame: 1, at: [50, 50]}]}]\n"
+    )
+    session = Session.open(tmp_path / "job.yaml")
+    assert session.count == 2
+    from svgshade.safexml import parse_svg_bytes
+
+    second = parse_svg_bytes(session.frame_svg(2), "frame 2").getroot()
+    layers = {g.get("id"): g.get("style") or "" for g in second.iter("{http://www.w3.org/2000/svg}g")}
+    assert "display:none" not in layers["layer2"]
+    assert "layer1" not in layers or "display:none" in layers["layer1"]
+    view = session.view(2)
+    assert view.state in ("propagated", "matched")
+    drawn = outline(view.shades[0].d)
+    assert drawn.centroid.x < 52  # the ball's centre in frame 2 is x = 52: a sun from the upper right
+    done = session.save()
+    assert [p.name for p in done.outputs] == ["anim.svg"]
