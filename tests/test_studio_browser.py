@@ -36,6 +36,7 @@ from PIL import Image
 from test_studio import outline
 
 from helpers import FIXTURES, ROOT, program
+from svgshade import read_svg
 from svgshade.engine import build_shade
 from svgshade.job import load_job
 from svgshade.light import Sun
@@ -211,12 +212,13 @@ def test_seed_drag_the_light_save_and_look(tmp_path, studio_on, page):
     bright = np.nonzero(sphere_pixels > np.percentile(sphere_pixels[sphere_pixels > 0], 90))
     dy, dx = bright[0].mean() - sphere_pixels.shape[0] / 2, bright[1].mean() - sphere_pixels.shape[1] / 2
     assert abs(math.degrees(math.atan2(-dy, dx))) < 20  # the lit side faces azimuth 0
-    if os.environ.get("SVGSHADE_WRITE_DOCS"):
-        page.screenshot(path=str(ROOT / "docs" / "studio.png"))
 
     # Save: the job the command line needs for this shade, and its output is the command's.
     page.click("#save")
     wait_until(page, "() => document.getElementById('message').textContent.startsWith('saved')", "the save")
+    assert (
+        page.text_content("#message") == "saved snowman.job.yaml; wrote 1 output and report.json into snowman-shaded/"
+    )
     job = load_job(tmp_path / "snowman.job.yaml")
     ((seed_frame, seed),) = job.shades[0].seeds.items()
     assert seed_frame == 1
@@ -236,6 +238,66 @@ def test_seed_drag_the_light_save_and_look(tmp_path, studio_on, page):
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "snowman-shaded" / "snowman.svg").read_bytes() == cli.read_bytes()
     assert (tmp_path / "snowman-shaded" / "report.json").is_file()
+    more_marks(page, drawing)
+
+
+BODY = (150.0, 200.0)
+#: A drag from the head down into the body: the shadow the head casts on it.
+DRAG = ((120.0, 130.0), (126.0, 160.0))
+
+
+def more_marks(page, drawing: Path) -> None:
+    """A drag makes a shadow, a click in the body a second shade; a mark dragged moves, and
+    Delete takes the selected one away. Then the README's screenshot, when asked for."""
+    # The demo's light, typed into the fields: a sun from the upper left.
+    page.locator("#azimuth").fill("135")
+    page.locator("#elevation").fill("35")
+    page.locator("#elevation").press("Tab")
+    wait_until(
+        page,
+        "() => document.getElementById('light-text').textContent.startsWith('sun 135\u00b0, 35\u00b0')",
+        "the light",
+    )
+    start, end = on_screen(page, DRAG[0]), on_screen(page, DRAG[1])
+    page.mouse.move(*start)
+    page.mouse.down()
+    for step in range(1, 9):
+        page.mouse.move(start[0] + (end[0] - start[0]) * step / 8, start[1] + (end[1] - start[1]) * step / 8)
+    page.mouse.up()
+    wait_until(page, "() => document.querySelectorAll('#shades path').length === 2", "the shadow")
+    body_area = build_shade(read_svg(drawing), Sun(135, 35), BODY).area.polygon
+    shadow = outline(shade_paths(page)["shadow-2"])
+    assert not shadow.is_empty
+    assert body_area.buffer(0.05).contains(shadow)  # the shadow falls on the body
+    page.mouse.click(*on_screen(page, BODY))
+    wait_until(page, "() => document.querySelectorAll('#shades path').length === 3", "the body's shade")
+    assert body_area.buffer(0.05).contains(outline(shade_paths(page)["shade-3"]))
+
+    # Drag shade-1's mark across the head: the mark and its shade follow (the whole head is
+    # one area, so the shade stays the head's).
+    marks = page.evaluate("() => [...document.querySelectorAll('.mark')].map(m => m.dataset.name)")
+    assert marks == ["shade-1", "shade-3", "shadow-2"]
+    seed = page.evaluate("() => document.querySelector('.mark[data-name=\"shade-1\"] circle').getAttribute('cx')")
+    grab = on_screen(page, (float(seed), HEAD[1]))
+    to = on_screen(page, (110.0, 80.0))
+    replies = page.evaluate("() => window.svgshadeStats.replies")
+    page.mouse.move(*grab)
+    page.mouse.down()
+    for step in range(1, 9):
+        page.mouse.move(grab[0] + (to[0] - grab[0]) * step / 8, grab[1] + (to[1] - grab[1]) * step / 8)
+    page.mouse.up()
+    wait_until(
+        page,
+        "() => document.querySelector('.mark[data-name=\"shade-1\"] circle').getAttribute('cx') === '110'",
+        "the mark moved",
+    )
+    wait_until(page, f"() => window.svgshadeStats.replies > {replies}", "the server's answer to the move")
+    if os.environ.get("SVGSHADE_WRITE_DOCS"):
+        page.screenshot(path=str(ROOT / "docs" / "studio.png"))
+    # Delete takes the selected mark (the one just moved) away, and its shade.
+    page.keyboard.press("Delete")
+    wait_until(page, "() => !document.querySelector('#shades path[data-name=\"shade-1\"]')", "the delete")
+    assert sorted(shade_paths(page)) == ["shade-3", "shadow-2"]
 
 
 def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):

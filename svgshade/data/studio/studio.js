@@ -21,7 +21,7 @@ const state = {
 };
 // What tests and the status line read: how long relights took, from sending the light to
 // the shades being in the page.
-window.svgshadeStats = { relights: [], lastRelightMs: null };
+window.svgshadeStats = { relights: [], lastRelightMs: null, replies: 0 };
 
 // ------------------------------------------------------------------ the connection
 
@@ -50,6 +50,7 @@ socket.addEventListener("open", async () => {
 
 // Apply a reply: the session summary and the view it carries, or its error in place.
 function take(reply, where = null) {
+  window.svgshadeStats.replies += 1;
   if (reply.session) state.session = reply.session;
   if (reply.view) {
     state.view = reply.view;
@@ -545,6 +546,9 @@ $("save").addEventListener("click", async () => {
   if (reply.ok) {
     const s = reply.saved;
     const lost = s.lost.length ? `; ${s.lost.length} lost` : "";
-    say(`saved ${s.job}; wrote ${s.outputs.length} output${s.outputs.length === 1 ? "" : "s"} and ${s.report}${lost}`);
+    const folder = s.report.split("/").slice(-2, -1)[0];
+    const outputs = `${s.outputs.length} output${s.outputs.length === 1 ? "" : "s"}`;
+    say(`saved ${s.job.split("/").pop()}; wrote ${outputs} and report.json into ${folder}/${lost}`);
+    $("message").title = `${s.job}\n${s.outputs.join("\n")}\n${s.report}`;
   }
 });
