@@ -275,6 +275,7 @@ def more_marks(page, drawing: Path) -> None:
 
     # Drag shade-1's mark across the head: the mark and its shade follow (the whole head is
     # one area, so the shade stays the head's).
+    scale = page.evaluate("() => document.getElementById('view').getScreenCTM().a")
     marks = page.evaluate("() => [...document.querySelectorAll('.mark')].map(m => m.dataset.name)")
     assert marks == ["shade-1", "shade-3", "shadow-2"]
     seed = page.evaluate("() => document.querySelector('.mark[data-name=\"shade-1\"] circle').getAttribute('cx')")
@@ -298,6 +299,17 @@ def more_marks(page, drawing: Path) -> None:
     page.keyboard.press("Delete")
     wait_until(page, "() => !document.querySelector('#shades path[data-name=\"shade-1\"]')", "the delete")
     assert sorted(shade_paths(page)) == ["shade-3", "shadow-2"]
+
+    # Zoomed in on the head (the wheel, at the pointer), a click still lands where it is.
+    box = page.evaluate("() => document.getElementById('view').getAttribute('viewBox')")
+    page.mouse.move(*on_screen(page, HEAD))
+    page.mouse.wheel(0, -400)
+    wait_until(page, f"() => document.getElementById('view').getAttribute('viewBox') !== '{box}'", "the zoom")
+    assert page.evaluate("() => document.getElementById('view').getScreenCTM().a") > 1.5 * scale
+    page.mouse.click(*on_screen(page, (HEAD[0] + 10, HEAD[1] + 10)))
+    wait_until(page, "() => document.querySelectorAll('#shades path').length === 3", "a shade at the new zoom")
+    head = build_shade(read_svg(drawing), Sun(135, 35), HEAD).area.polygon
+    assert head.buffer(0.05).contains(outline(shade_paths(page)["shade-4"]))
 
 
 def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):
@@ -347,9 +359,24 @@ def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):
     )
     assert not any(set(c) & {"pending", "lost"} for c in strip_classes())
 
+    # A light keyframe on frame 6, with the sun turned there; then play, and stop.
+    page.click("#strip button:nth-child(6)")
+    wait_until(page, "() => document.getElementById('frame-text').textContent.startsWith('frame 6 ')", "frame 6")
+    page.click("#key")
+    wait_until(page, "() => document.querySelector('#strip button:nth-child(6)').classList.contains('key')", "the key")
+    page.locator("#azimuth").fill("60")
+    page.locator("#azimuth").press("Tab")
+    wait_until(page, "() => document.getElementById('light-text').textContent.startsWith('sun 60\u00b0')", "the light")
+    page.click("#play")
+    wait_until(page, "() => !document.getElementById('frame-text').textContent.startsWith('frame 6 ')", "playing")
+    page.click("#play")
+
     page.click("#save")
     wait_until(page, "() => document.getElementById('message').textContent.startsWith('saved')", "the save")
-    seeds = load_job(job_path).shades[0].seeds
+    saved = load_job(job_path)
+    assert [f for f, _ in saved.light.keys] == [1, 6, 12]
+    assert saved.light.at(6) == Sun(60, saved.light.at(6).elevation)  # type: ignore[union-attr]
+    seeds = saved.shades[0].seeds
     assert sorted(seeds) == [1, 5]
     assert math.dist(seeds[5], ball) < 1.5  # type: ignore[arg-type]
     report = (tmp_path / "bounce" / "out" / "report.json").read_text()
