@@ -94,6 +94,11 @@ def test_errors_are_the_command_lines_lines_and_change_nothing(snowman, run, wri
     assert code == 1
     assert err.strip() == f"svgshade: error: {raised.value}"
     assert session.specs == ()
+    # A click on a line: the command line's words too.
+    with pytest.raises(InputError, match=r"seed \(120, 40\) is on a line of the drawing; click inside an area") as line:
+        session.add(1, "seed", ((120.0, 40.0),))
+    code, _, err = run("shade", snowman, "--sun", "135,40", "--seed", "120,40", "-o", snowman.with_name("x.svg"))
+    assert err.strip() == f"svgshade: error: {line.value}"
     # An area that leaks through a gap says so, with the --close-gaps hint.
     gap = write_svg_file('<path d="M 50 50 L 150 50 L 150 150 L 50 150 L 50 52" fill="none" stroke="#000"/>')
     leaking = Session.open(gap)
