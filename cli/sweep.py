@@ -18,6 +18,8 @@ from . import options
 from .output import say
 
 if TYPE_CHECKING:
+    from concurrent.futures import ProcessPoolExecutor
+
     from svgshade.job import Job
     from svgshade.variations import Variation
 
@@ -80,15 +82,17 @@ def sweep(
     elif (workers or default_workers()) > 1:
         executor = ProcessPoolExecutor(workers or default_workers())
     warn = None if quiet else (lambda message: say(f"svgshade: warning: {message}", err=True))
+    interrupted = True  # until the sweep returns: an error, Ctrl-C or SIGTERM stops the workers
     try:
         with _bar(not quiet and sys.stderr.isatty()) as progress:
             result = run_sweep(
                 job, lights, executor, output=output, resume=resume, warn=warn, max_bytes=max_bytes,
                 limits=options.limits(limit), progress=progress,
             )  # fmt: skip
+        interrupted = False
     finally:
         if isinstance(executor, ProcessPoolExecutor):
-            executor.shutdown(wait=False, cancel_futures=True)
+            _stop_pool(executor, interrupted)
         if cluster is not None:
             cluster.close()
     made = sum(len(paths) for paths in result.outputs.values())
@@ -165,3 +169,21 @@ def _axis(text: str, hint: str) -> list[float]:
         return [start + i * step for i in range(count)]
     parts = text.split(",")
     return list(options.numbers(text, len(parts), hint))
+
+
+def _stop_pool(pool: ProcessPoolExecutor, interrupted: bool) -> None:
+    """Shut the sweep's pool down: waiting for its workers when the sweep ended; when it was
+    interrupted, terminating every worker this command started. Left to themselves, they
+    can keep the command from ever exiting (one SIGTERM in forty, under load): a signal that
+    lands while the pool forks leaves a worker it never registered, waiting on a queue
+    nobody feeds, and multiprocessing joins it at exit. Outputs are written by the command,
+    atomically, so a worker stopped loses no file."""
+    import multiprocessing
+
+    pool.shutdown(wait=not interrupted, cancel_futures=True)
+    if interrupted:
+        children = multiprocessing.active_children()
+        for child in children:
+            child.terminate()
+        for child in children:
+            child.join(timeout=10)

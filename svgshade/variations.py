@@ -373,10 +373,15 @@ class _Queue:
 
     def frame(self, result: FrameResult) -> None:
         self.chunk.append(result)
-        if len(self.chunk) >= CHUNK_FRAMES:
+        if result.frame.number == len(self.job.frames):
+            self.flush(last=True)
+        elif len(self.chunk) >= CHUNK_FRAMES:
             self.flush()
 
-    def flush(self) -> None:
+    def flush(self, last: bool = False) -> None:
+        """Make the tasks of the frames tracked since the last flush. The ``last`` chunk's
+        tasks take one light each: they end the sweep, and small ones leave no core idle
+        while another finishes a big one."""
         if not self.chunk:
             return
         plans = tuple(plan_of(self.job, r) for r in self.chunk)
@@ -384,7 +389,7 @@ class _Queue:
         outputs = tuple((r.frame.number, r.frame.source.name) for r in self.chunk)
         paints = self._paints()
         self.chunk = []
-        for group in _groups(self.variations, LIGHTS_PER_TASK):
+        for group in _groups(self.variations, 1 if last else LIGHTS_PER_TASK):
             self.add(Task(group, plans, data, outputs, False, self.job.invisible_layer, self.job.close_gaps, paints))
 
     def layer_frames(self, carried: CarriedJob) -> None:
