@@ -124,3 +124,9 @@ def test_a_port_in_use_is_one_line(tmp_path, run):
     assert err == f"svgshade: error: --port: cannot listen on 127.0.0.1:{port}: Address already in use\n"
     assert out == ""
     assert not (tmp_path / "snowman.job.yaml").exists()
+
+
+def test_a_missing_drawing_is_one_line(tmp_path, run):
+    code, out, err = run("studio", tmp_path / "nope.svg", "--no-browser")
+    assert (code, out) == (1, "")
+    assert err == f"svgshade: error: {tmp_path / 'nope.svg'}: no such file\n"
