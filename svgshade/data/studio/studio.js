@@ -48,8 +48,9 @@ socket.addEventListener("open", async () => {
   fitDrawing();
 });
 
-// Apply a reply: the session summary and the view it carries, or its error in place.
-function take(reply, where = null) {
+// Apply a reply: the session summary and the view it carries, or its error in place. A
+// relight (``live``) changes only the shades and the light: nothing else is redrawn.
+function take(reply, where = null, live = false) {
   window.svgshadeStats.replies += 1;
   if (reply.session) state.session = reply.session;
   if (reply.view) {
@@ -62,7 +63,12 @@ function take(reply, where = null) {
   } else {
     hideBubble();
   }
-  draw();
+  if (live && reply.ok) {
+    drawShades();
+    drawLight();
+  } else {
+    draw();
+  }
   return reply;
 }
 
@@ -469,12 +475,13 @@ async function pumpLight() {
   lightInFlight = true;
   const started = performance.now();
   const reply = await ask("light", { light });
-  take(reply);
+  take(reply, null, true);
   requestAnimationFrame(() => {
     const ms = performance.now() - started;
     window.svgshadeStats.lastRelightMs = ms;
     window.svgshadeStats.relights.push({ ms, server: reply.view ? reply.view.ms : null });
     lightInFlight = false;
+    if (!lightWaiting && !sphereDrag) draw(); // the light has settled: the lists and marks too
     pumpLight();
   });
 }
@@ -490,6 +497,7 @@ $("sphere").addEventListener("pointermove", (event) => {
 });
 $("sphere").addEventListener("pointerup", () => {
   sphereDrag = false;
+  if (!lightInFlight) draw();
 });
 
 for (const id of ["azimuth", "elevation", "px", "py", "pz"]) {
