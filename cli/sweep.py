@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import signal
 import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -80,7 +81,7 @@ def sweep(
         cluster = DaskExecutor(address)
         executor = cluster.executor
     elif (workers or default_workers()) > 1:
-        executor = ProcessPoolExecutor(workers or default_workers())
+        executor = _process_pool(workers or default_workers())
     warn = None if quiet else (lambda message: say(f"svgshade: warning: {message}", err=True))
     interrupted = True  # until the sweep returns: an error, Ctrl-C or SIGTERM stops the workers
     try:
@@ -187,3 +188,33 @@ def _stop_pool(pool: ProcessPoolExecutor, interrupted: bool) -> None:
             child.terminate()
         for child in children:
             child.join(timeout=10)
+            if child.is_alive():
+                child.kill()
+
+
+_HELD = {signal.SIGINT, signal.SIGTERM}
+
+
+def _process_pool(workers: int) -> ProcessPoolExecutor:
+    """The sweep's pool, its workers forked now with Ctrl-C and SIGTERM held: a signal that
+    lands in a fork raises in the middle of it (in an at-fork hook: a traceback), or leaves a
+    worker the pool never registered. Held, it arrives once the workers are up."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    signal.pthread_sigmask(signal.SIG_BLOCK, _HELD)
+    try:
+        pool = ProcessPoolExecutor(workers, initializer=_quiet_worker)
+        pool.submit(int).result()  # a fork pool starts every worker with its first task
+    finally:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, _HELD)
+    return pool
+
+
+def _quiet_worker() -> None:
+    """A pool worker's signals: SIGTERM ends it at once, without the command's handler
+    (inherited by the fork, it would raise in the worker and print a traceback), and
+    Ctrl-C is the command's to handle (a terminal sends it to every process in the group).
+    Then the signals the fork held are let through."""
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, _HELD)

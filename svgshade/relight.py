@@ -29,6 +29,7 @@ from .variations import PlannedShade, PlannedShadow, build_planned
 from .writer import decimals_for, outline_path_data
 
 Planned = PlannedShade | PlannedShadow
+_HELD = {signal.SIGINT, signal.SIGTERM}
 
 
 @dataclass(frozen=True)
@@ -70,8 +71,11 @@ _worker_frames: list[Frame] = []
 
 
 def _keep_frames(frames: list[Frame]) -> None:
-    # Ctrl-C reaches the whole process group: the studio stops its workers itself.
+    # Ctrl-C reaches the whole process group: the studio stops its workers itself. SIGTERM
+    # ends a worker at once, not through a handler the fork inherited.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, _HELD)  # held by the pool while it forked
     _worker_frames[:] = frames
 
 
@@ -86,9 +90,14 @@ class RelightPool:
         self.frames = frames
         self.workers = workers
         context = multiprocessing.get_context("fork")
-        # With fork, initargs are inherited, not pickled: the frames cost nothing to send.
-        self._pool = ProcessPoolExecutor(workers, mp_context=context, initializer=_keep_frames, initargs=(frames,))
-        self._pool.submit(int).result()  # fork every worker now (a fork pool starts them all at once)
+        # Signals held while forking: one landing in a fork would raise inside it.
+        signal.pthread_sigmask(signal.SIG_BLOCK, _HELD)
+        try:
+            # With fork, initargs are inherited, not pickled: the frames cost nothing to send.
+            self._pool = ProcessPoolExecutor(workers, mp_context=context, initializer=_keep_frames, initargs=(frames,))
+            self._pool.submit(int).result()  # fork every worker now (a fork pool starts them all at once)
+        finally:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, _HELD)
 
     def relight(self, number: int, light: Light, items: Sequence[Planned], settings: RelightSettings) -> list[Relit]:
         """Frame ``number``'s ``items`` under ``light``, in order: one share a worker (every
