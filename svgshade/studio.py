@@ -341,10 +341,11 @@ class Session:
         if self._carry is None:
             self._carry = Carrying(self.job, self.frames)
             self._carried = []
-        for result in self._carry:
-            self._carried.append(result)
-            if len(self._carried) >= number:
+        while len(self._carried) < number:  # no further: a relight asks on every pointer move
+            result = next(self._carry, None)
+            if result is None:
                 break
+            self._carried.append(result)
         return self._carried
 
     def states(self) -> list[FrameState | None]:

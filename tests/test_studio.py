@@ -167,6 +167,9 @@ def test_keyframes_the_light_moves_between(bounce):
 def test_safe_mode_approves_rejects_reseeds_and_accepts_the_rest(bounce):
     session = Session.open(bounce)
     session.set_safe_mode(True)
+    for _ in range(3):  # relights of frame 1: nothing is carried past what is shown
+        session.view(1)
+    assert len(session.carried_through(1)) == 1
     assert session.view(3).state == "pending"
     assert session.view(3).shades[0].d == ""
     for number in (2, 3, 4):  # approve three frames
