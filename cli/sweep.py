@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import signal
 import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -64,6 +63,7 @@ def sweep(
     from concurrent.futures import Executor, ProcessPoolExecutor
 
     from svgshade.files import atomic_write
+    from svgshade.pools import started_pool
     from svgshade.preview import to_png_bytes
     from svgshade.variations import default_workers, sprite_sheet
     from svgshade.variations import sweep as run_sweep
@@ -81,7 +81,7 @@ def sweep(
         cluster = DaskExecutor(address)
         executor = cluster.executor
     elif (workers or default_workers()) > 1:
-        executor = _process_pool(workers or default_workers())
+        executor = started_pool(workers or default_workers())  # up while the frames are tracked
     warn = None if quiet else (lambda message: say(f"svgshade: warning: {message}", err=True))
     interrupted = True  # until the sweep returns: an error, Ctrl-C or SIGTERM stops the workers
     try:
@@ -190,31 +190,3 @@ def _stop_pool(pool: ProcessPoolExecutor, interrupted: bool) -> None:
             child.join(timeout=10)
             if child.is_alive():
                 child.kill()
-
-
-_HELD = {signal.SIGINT, signal.SIGTERM}
-
-
-def _process_pool(workers: int) -> ProcessPoolExecutor:
-    """The sweep's pool, its workers forked now with Ctrl-C and SIGTERM held: a signal that
-    lands in a fork raises in the middle of it (in an at-fork hook: a traceback), or leaves a
-    worker the pool never registered. Held, it arrives once the workers are up."""
-    from concurrent.futures import ProcessPoolExecutor
-
-    signal.pthread_sigmask(signal.SIG_BLOCK, _HELD)
-    try:
-        pool = ProcessPoolExecutor(workers, initializer=_quiet_worker)
-        pool.submit(int).result()  # a fork pool starts every worker with its first task
-    finally:
-        signal.pthread_sigmask(signal.SIG_UNBLOCK, _HELD)
-    return pool
-
-
-def _quiet_worker() -> None:
-    """A pool worker's signals: SIGTERM ends it at once, without the command's handler
-    (inherited by the fork, it would raise in the worker and print a traceback), and
-    Ctrl-C is the command's to handle (a terminal sends it to every process in the group).
-    Then the signals the fork held are let through."""
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.pthread_sigmask(signal.SIG_UNBLOCK, _HELD)

@@ -17,19 +17,17 @@ before its server).
 from __future__ import annotations
 
 import multiprocessing
-import signal
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 from .errors import InputError
 from .frames import Frame
 from .light import Light
+from .pools import started_pool
 from .variations import PlannedShade, PlannedShadow, build_planned
 from .writer import decimals_for, outline_path_data
 
 Planned = PlannedShade | PlannedShadow
-_HELD = {signal.SIGINT, signal.SIGTERM}
 
 
 @dataclass(frozen=True)
@@ -71,11 +69,6 @@ _worker_frames: list[Frame] = []
 
 
 def _keep_frames(frames: list[Frame]) -> None:
-    # Ctrl-C reaches the whole process group: the studio stops its workers itself. SIGTERM
-    # ends a worker at once, not through a handler the fork inherited.
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    signal.pthread_sigmask(signal.SIG_UNBLOCK, _HELD)  # held by the pool while it forked
     _worker_frames[:] = frames
 
 
@@ -89,15 +82,9 @@ class RelightPool:
     def __init__(self, frames: list[Frame], workers: int) -> None:
         self.frames = frames
         self.workers = workers
+        # With fork, initargs are inherited, not pickled: the frames cost nothing to send.
         context = multiprocessing.get_context("fork")
-        # Signals held while forking: one landing in a fork would raise inside it.
-        signal.pthread_sigmask(signal.SIG_BLOCK, _HELD)
-        try:
-            # With fork, initargs are inherited, not pickled: the frames cost nothing to send.
-            self._pool = ProcessPoolExecutor(workers, mp_context=context, initializer=_keep_frames, initargs=(frames,))
-            self._pool.submit(int).result()  # fork every worker now (a fork pool starts them all at once)
-        finally:
-            signal.pthread_sigmask(signal.SIG_UNBLOCK, _HELD)
+        self._pool = started_pool(workers, context=context, initializer=_keep_frames, initargs=(frames,))
 
     def relight(self, number: int, light: Light, items: Sequence[Planned], settings: RelightSettings) -> list[Relit]:
         """Frame ``number``'s ``items`` under ``light``, in order: one share a worker (every
