@@ -20,10 +20,12 @@ import multiprocessing
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from .engine import Shade
 from .errors import InputError
 from .frames import Frame
 from .light import Light
 from .pools import started_pool
+from .shadow import Shadow
 from .variations import PlannedShade, PlannedShadow, build_planned
 from .writer import decimals_for, outline_path_data
 
@@ -48,16 +50,25 @@ class RelightSettings:
     close_gaps: float
 
 
+def build_in_frame(frame: Frame, light: Light, item: Planned, settings: RelightSettings) -> Shade | Shadow:
+    """``item`` built in ``frame`` under ``light``. An error about the click names the
+    frame's file, as the command line's does."""
+    try:
+        return build_planned(frame.drawing, light, item, settings.invisible_layer, settings.close_gaps)
+    except InputError as exc:
+        if exc.source is not None or exc.lines is not None:
+            raise
+        raise InputError(exc.message, frame.source, exc.line, exc.column) from None
+
+
 def relight(frame: Frame, light: Light, items: Sequence[Planned], settings: RelightSettings) -> list[Relit]:
     """``items`` of ``frame`` built under ``light``, here, in order."""
     decimals = decimals_for(frame.drawing)
     found = []
     for item in items:
         try:
-            built = build_planned(frame.drawing, light, item, settings.invisible_layer, settings.close_gaps)
+            built = build_in_frame(frame, light, item, settings)
         except InputError as exc:
-            if exc.source is None and exc.lines is None:  # name the file, as the command line does
-                exc = InputError(exc.message, frame.source, exc.line, exc.column)
             found.append(Relit("", str(exc)))
             continue
         found.append(Relit(outline_path_data(built.geometry, decimals)))

@@ -19,11 +19,9 @@ be accepted before the next is shown. A rejected frame is reseeded with a click 
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import re
 import time
-from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
@@ -40,9 +38,9 @@ from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, Sun
 from .limits import DEFAULT_MAX_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
-from .relight import RelightPool, RelightSettings, Relit, relight
+from .relight import RelightPool, RelightSettings, Relit, build_in_frame, relight
 from .report import Method, Status
-from .variations import PlannedShade, PlannedShadow, build_planned, plan_of
+from .variations import PlannedShade, PlannedShadow, plan_of
 from .writer import serialize
 
 Point = tuple[float, float]
@@ -305,10 +303,9 @@ class Session:
     def _check(self, job: Job, name: str, number: int) -> None:
         """Build ``name`` on frame ``number`` as ``job`` has it: raises what the command line would."""
         planned = _planned(job, name, number)
-        frame = self.frame(number)
         if planned is not None:
-            with _in_file(frame):
-                build_planned(frame.drawing, job.light.at(number), planned, job.invisible_layer, job.close_gaps)
+            settings = RelightSettings(job.invisible_layer, job.close_gaps)
+            build_in_frame(self.frame(number), job.light.at(number), planned, settings)
 
     def _new_name(self, kind: str) -> str:
         taken = [int(m.group(2)) for s in self.specs if (m := _NAME.match(s.name))]
@@ -417,17 +414,6 @@ class Session:
         result = run_job(saved)
         self.job = dataclasses.replace(saved, light=self.job.light)
         return result
-
-
-@contextlib.contextmanager
-def _in_file(frame: Frame) -> Iterator[None]:
-    """An error about a click names the frame's file, as the command line's does."""
-    try:
-        yield
-    except InputError as exc:
-        if exc.source is not None or exc.lines is not None:
-            raise
-        raise InputError(exc.message, frame.source, exc.line, exc.column) from None
 
 
 def _planned(job: Job, name: str, number: int) -> PlannedShade | PlannedShadow | None:
