@@ -31,7 +31,7 @@ from pydantic import (
 from .errors import InputError
 from .files import read_regular, resolved
 from .layers import DEFAULT_INVISIBLE_LAYER
-from .light import Light, PointLight, Sun
+from .light import Light, PointLight, Sun, light_spec
 from .limits import MAX_COORDINATE, MAX_JOB_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 
@@ -601,9 +601,9 @@ def job_text(job: Job, comment: str | None = None) -> str:
         frames = job.frames_glob  # what load_job resolves it to is job.frames
     keys = job.light.keys
     light: dict[str, object] = (
-        _light_entry(keys[0][1])
+        light_spec(keys[0][1], _number)
         if len(keys) == 1
-        else {"keyframes": [{"frame": f, **_light_entry(k)} for f, k in keys]}
+        else {"keyframes": [{"frame": f, **light_spec(k, _number)} for f, k in keys]}
     )
     text: dict[str, object] = {"frames": frames, "output": relative(job.output), "light": light}
     if job.shades:
@@ -638,12 +638,6 @@ def job_text(job: Job, comment: str | None = None) -> str:
         text["review_below"] = _number(job.review_below)
     head = "".join(f"# {line}\n" for line in comment.splitlines()) if comment else ""
     return head + yaml.safe_dump(text, sort_keys=False, default_flow_style=None, width=100, allow_unicode=True)
-
-
-def _light_entry(light: Light) -> dict[str, object]:
-    if isinstance(light, Sun):
-        return {"sun": {"azimuth": _number(light.azimuth), "elevation": _number(light.elevation)}}
-    return {"point": [_number(light.x), _number(light.y), _number(light.z)]}
 
 
 def _number(value: float) -> float | int:

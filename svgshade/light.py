@@ -16,7 +16,9 @@ Both are evaluated for many points at once: ``points`` is an ``(n, 2)`` array,
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -96,3 +98,21 @@ class Sun:
 
 
 Light = PointLight | Sun
+
+
+def light_spec(light: Light, number: Callable[[float], float] = float) -> dict[str, object]:
+    """``light`` as a job file gives it: ``{"sun": {"azimuth": A, "elevation": E}}`` (degrees)
+    or ``{"point": [x, y, z]}`` (root user units), each number passed through ``number``.
+    Jobs, sweep.json and the studio's messages all say a light so."""
+    if isinstance(light, Sun):
+        return {"sun": {"azimuth": number(light.azimuth), "elevation": number(light.elevation)}}
+    return {"point": [number(light.x), number(light.y), number(light.z)]}
+
+
+def light_of_spec(spec: dict[str, Any]) -> Light:
+    """The light a :func:`light_spec` mapping gives (``KeyError``, ``TypeError`` or
+    ``ValueError`` when it is not one; :class:`InputError` for a sun out of range)."""
+    if "sun" in spec:
+        return Sun(float(spec["sun"]["azimuth"]), float(spec["sun"]["elevation"]))
+    x, y, z = (float(v) for v in spec["point"])
+    return PointLight(x, y, z)

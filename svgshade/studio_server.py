@@ -34,7 +34,7 @@ from starlette.routing import Route, WebSocketRoute
 from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from .errors import InputError
-from .light import Light, PointLight, Sun
+from .light import light_of_spec, light_spec
 from .studio import FrameView, Session
 
 #: The largest request body or WebSocket message the studio takes: a message is one edit.
@@ -253,7 +253,7 @@ class _Live:
 
     def _op_light(self, ask: _Ask, reply: dict[str, Any]) -> int:
         """The live path: the shades relit, without the session's summary."""
-        self.session.set_light(ask.frame, _light(ask.message["light"]))
+        self.session.set_light(ask.frame, light_of_spec(ask.message["light"]))
         return ask.frame
 
     def _op_key(self, ask: _Ask, reply: dict[str, Any]) -> int:
@@ -317,7 +317,7 @@ class _Ask:
 
 def _view(view: FrameView) -> dict[str, Any]:
     return {
-        "frame": view.number, "light": _light_json(view.light), "state": view.state, "approved": view.approved,
+        "frame": view.number, "light": light_spec(view.light), "state": view.state, "approved": view.approved,
         "rejected": view.rejected, "ms": round(view.seconds * 1000, 2),
         "shades": [
             {
@@ -330,16 +330,3 @@ def _view(view: FrameView) -> dict[str, Any]:
             for v in view.shades
         ],
     }  # fmt: skip
-
-
-def _light(spec: dict[str, Any]) -> Light:
-    if "sun" in spec:
-        return Sun(float(spec["sun"]["azimuth"]), float(spec["sun"]["elevation"]))
-    x, y, z = (float(v) for v in spec["point"])
-    return PointLight(x, y, z)
-
-
-def _light_json(light: Light) -> dict[str, Any]:
-    if isinstance(light, Sun):
-        return {"sun": {"azimuth": light.azimuth, "elevation": light.elevation}}
-    return {"point": [light.x, light.y, light.z]}

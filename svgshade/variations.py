@@ -47,7 +47,7 @@ from .files import OutputBatch, make_folder
 from .frames import frame_layers, frames_of_document, isolate_frame
 from .job import Job
 from .layers import SHADING_LAYER_ID
-from .light import Light, PointLight, Sun
+from .light import Light, PointLight, Sun, light_spec
 from .limits import DEFAULT_MAX_BYTES
 from .paint import Paint
 from .preview import contact_sheet, render_image
@@ -445,18 +445,12 @@ def _groups(variations: Sequence[Variation], size: int) -> list[tuple[Variation,
 
 
 def _write_index(result: SweepResult, job: Job) -> None:
-    def light(v: Variation) -> dict[str, object]:
-        if isinstance(v.light, Sun):
-            return {"sun": {"azimuth": v.light.azimuth, "elevation": v.light.elevation}}
-        assert isinstance(v.light, PointLight)
-        return {"point": [v.light.x, v.light.y, v.light.z]}
-
     index = {
         "job": Path(os.path.relpath(job.source, result.folder)).as_posix(),
         "variations": [
             {
                 "name": v.name,
-                **light(v),
+                **light_spec(v.light),
                 "outputs": [Path(os.path.relpath(p, result.folder)).as_posix() for p in result.outputs[v.name]],
             }
             for v in result.variations
