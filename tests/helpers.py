@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import math
 import os
+import time
+from collections.abc import Callable
 from pathlib import Path
+from typing import TypeVar
 
 import numpy as np
 import pytest
@@ -12,6 +15,8 @@ import pytest
 from svgshade.animate import Entry
 from svgshade.engine import Shade
 from svgshade.shadow import Shadow
+
+T = TypeVar("T")
 
 ROOT = Path(__file__).resolve().parent.parent
 FIXTURES = ROOT / "fixtures"
@@ -88,3 +93,16 @@ def program(name: str) -> str:
 
 
 DEBIAN_PACKAGES = {"xvfb-run": "xvfb", "Xvfb": "xvfb"}
+
+
+def wait_for(what: str, ready: Callable[[], T], timeout: float, every: float = 0.05) -> T:
+    """Poll ``ready()`` every ``every`` seconds until it gives something truthy, and return
+    that; fail naming ``what`` after ``timeout`` seconds."""
+    deadline = time.monotonic() + timeout
+    while True:
+        found = ready()
+        if found:
+            return found
+        if time.monotonic() > deadline:
+            raise AssertionError(f"{what}: not within {timeout} s")
+        time.sleep(every)

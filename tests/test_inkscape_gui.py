@@ -28,6 +28,7 @@ import pytest
 from PIL import Image, ImageGrab
 from scipy import ndimage
 
+import helpers
 from helpers import FIXTURES, program
 from svgshade.safexml import parse_svg_bytes
 
@@ -112,11 +113,7 @@ def screen() -> Iterator[Screen]:
 
 
 def wait_for(what: str, ready: Callable[[], bool], timeout: float = PATIENCE) -> None:
-    deadline = time.monotonic() + timeout
-    while not ready():
-        if time.monotonic() > deadline:
-            raise AssertionError(f"{what}: not within {timeout} s")
-        time.sleep(0.5)
+    helpers.wait_for(what, ready, timeout, every=0.5)
 
 
 @dataclass

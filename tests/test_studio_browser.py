@@ -35,7 +35,7 @@ import pytest
 from PIL import Image
 from test_studio import outline
 
-from helpers import FIXTURES, ROOT, program
+from helpers import FIXTURES, ROOT, program, wait_for
 from svgshade import read_svg
 from svgshade.engine import build_shade
 from svgshade.job import load_job
@@ -128,13 +128,7 @@ def page(chromium):
 def wait_until(page, script: str, what: str, timeout: float = 30.0):
     """Poll ``script`` (a JavaScript function) in the page until it returns something truthy.
     (Playwright's wait_for_function evaluates a string, which the page's policy forbids.)"""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        found = page.evaluate(script)
-        if found:
-            return found
-        time.sleep(0.05)
-    raise AssertionError(f"{what}: not within {timeout} s")
+    return wait_for(what, lambda: page.evaluate(script), timeout)
 
 
 def on_screen(page, point: tuple[float, float]) -> tuple[float, float]:
