@@ -11,6 +11,7 @@ Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.
 
 from __future__ import annotations
 
+import itertools
 import shutil
 import sys
 import tempfile
@@ -48,7 +49,7 @@ def measure(size: str) -> dict[str, Any]:
     lights = sun_variations([i * 360 / count for i in range(count)], [35])
     with tempfile.TemporaryDirectory() as tmp:
         job = load_job(_job(Path(tmp), frames))
-        runs = iter(range(10**6))
+        runs = itertools.count()
 
         def run(executor: Executor | None = None) -> None:
             sweep(job, lights, executor, output=Path(tmp) / f"run{next(runs)}")

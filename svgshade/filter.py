@@ -11,7 +11,7 @@ import numpy as np
 SIGMA_1 = 11.0  # bilateral filter, in area pixels (section 4.2.3)
 SIGMA_2 = 7.0  # bilateral filter, in point indices
 ETA = 2  # half window of the filter
-TAUBIN_LAMBDA = 0.5  # Eq. 2's mean applied as lambda|mu smoothing (see bilateral_filter)
+TAUBIN_LAMBDA = 0.5  # Eq. 2's mean applied as lambda|mu smoothing (see bilateral_filter_lines)
 TAUBIN_MU = -0.53
 TAUBIN_PASSES = 2
 
@@ -41,8 +41,10 @@ def _weighted_mean(points: np.ndarray, pixel: float, apart: list[np.ndarray], en
     return out
 
 
-def bilateral_filter(points: np.ndarray, pixel: float) -> np.ndarray:
-    """The light bilateral filter of section 4.2.3 on the shade points (n, 2), ends kept.
+def bilateral_filter_lines(lines: list[np.ndarray], pixel: float) -> list[np.ndarray]:
+    """The light bilateral filter of section 4.2.3 on each shade line (n_j, 2), ends kept.
+    The lines are independent; they are filtered in one pass, for a quarter of the calls
+    when an area has several (the numbers are the same as one line at a time).
 
     Eq. 2's weighted mean F is applied as Taubin's lambda|mu smoothing
     (lambda = :data:`TAUBIN_LAMBDA`, mu = :data:`TAUBIN_MU`, :data:`TAUBIN_PASSES`
@@ -56,12 +58,6 @@ def bilateral_filter(points: np.ndarray, pixel: float) -> np.ndarray:
     curves (the shade keeps Eq. 1 within the flattening error) while still
     damping point jitter, the "small discontinuities" the filter is for.
     """
-    return bilateral_filter_lines([points], pixel)[0]
-
-
-def bilateral_filter_lines(lines: list[np.ndarray], pixel: float) -> list[np.ndarray]:
-    """:func:`bilateral_filter` on each line, (n_j, 2) each, all in one pass: the same
-    numbers as one at a time, for a quarter of the calls when an area has several lines."""
     taken = [i for i, points in enumerate(lines) if len(points) >= 3]
     out = [points.copy() for points in lines]
     if not taken:
