@@ -355,8 +355,7 @@ class Session:
             elif not self.specs:
                 found.append("seeded")
             elif number <= len(self._carried):
-                result = self._carried[number - 1]
-                found.append(_state([(e.row.status, e.row.method) for e in (*result.shades, *result.shadows)]))
+                found.append(_state(self._carried[number - 1]))
             else:
                 found.append(None)
         return found
@@ -370,8 +369,9 @@ class Session:
         results = [] if pending else self.carried_through(number)
         result = results[number - 1] if len(results) >= number else None
         views = tuple(self._views(frame, light, result))
-        rows = [(v.status, v.method) for v in views]
-        state: FrameState = "pending" if pending or (result is None and views) else _state(rows)
+        state: FrameState = "seeded" if result is None else _state(result)  # nothing to carry: as states() says
+        if pending or (result is None and views):
+            state = "pending"
         return FrameView(
             number, light, views, state, number in self.approved or number == 1, number in self.rejected,
             time.perf_counter() - start,
@@ -430,7 +430,9 @@ def _planned(job: Job, name: str, number: int) -> PlannedShade | PlannedShadow |
     return None
 
 
-def _state(rows: list[tuple[Status | None, Method | None]]) -> FrameState:
+def _state(result: FrameResult) -> FrameState:
+    """A carried frame's state: the worst of its shades' and shadows'."""
+    rows = [(e.row.status, e.row.method) for e in (*result.shades, *result.shadows)]
     statuses = {status for status, _ in rows}
     if Status.LOST in statuses:
         return "lost"
