@@ -228,7 +228,7 @@ def _with_marks(job: Job, frames: list[Frame]) -> tuple[list[ShadeJob], list[Sha
     shades = {s.name: s for s in job.shades}
     shadows = {s.name: s for s in job.shadows}
     for frame in frames:
-        for mark in frame.drawing.marks:
+        for mark in frame.marks:
             if mark.kind is MarkKind.SEED:
                 spec = shades.get(mark.name) or ShadeJob(mark.name, {}, SHADE_PAINT)
                 shades[mark.name] = replace(spec, seeds={**spec.seeds, frame.number: mark.points[0]})
@@ -337,10 +337,12 @@ def carry_job(
     """Read ``job``'s frames and carry its shades and shadows through them under the job's
     own light (the paper's test, then area correspondence): :func:`run_job` without writing.
     The seeds it finds (each row's click) are what a relight needs (:mod:`svgshade.variations`);
-    ``on_frame`` hears of each frame as soon as it is carried. With ``remember``, what
+    ``on_frame`` hears of each frame as soon as it is carried; with it, each frame file is
+    flattened as it is carried rather than all first, so frame 1 is heard of at once (a frame
+    that cannot be drawn still stops the carry, later). With ``remember``, what
     correspondence found in an earlier run of the same frames and clicks is reused
     (:class:`Remembered`)."""
-    document, frames = read_job_frames(job, max_bytes, limits)
+    document, frames = read_job_frames(job, max_bytes, limits, drawn=on_frame is None)
     carrying = Carrying(job, frames, warn=warn, remember=remember)
     results: list[FrameResult] = []
     for result in carrying:
@@ -353,12 +355,14 @@ def carry_job(
 
 
 def read_job_frames(
-    job: Job, max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS
+    job: Job, max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS, *, drawn: bool = True
 ) -> tuple[etree._ElementTree | None, list[Frame]]:
-    """A job's frames, read: the layer-frames document (``None`` for frame files) and each frame."""
+    """A job's frames, read: the layer-frames document (``None`` for frame files) and each
+    frame. Frame files are flattened as they are first used unless ``drawn``
+    (:func:`svgshade.frames.read_frame_files`)."""
     if job.layers_file is not None:
         return read_layer_frames(job.layers_file, job.invisible_layer, max_bytes, limits)
-    return None, read_frame_files(job.frames, max_bytes, limits)
+    return None, read_frame_files(job.frames, max_bytes, limits, drawn=drawn)
 
 
 class Carrying:
@@ -390,6 +394,9 @@ class Carrying:
         if self._next >= len(self.frames):
             raise StopIteration
         frame = self.frames[self._next]
+        # Flattened here, if not yet (:class:`Frame`), so that a frame that cannot be drawn
+        # stops the carry with its own error, not one a shade's "lost" would swallow.
+        frame.drawing  # noqa: B018
         self._next += 1
         run = self.run
         light = self.job.light.at(frame.number)

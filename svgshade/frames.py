@@ -12,14 +12,15 @@ from __future__ import annotations
 import copy
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 from lxml import etree
 
 from .budget import DEFAULT_LIMITS, Limits, check_tree
-from .drawing import Drawing
+from .drawing import Drawing, Mark
 from .errors import InputError
-from .layers import MARKS_LAYER, layer_label, same_label, show
+from .layers import MARKS_LAYER, has_layer, layer_label, same_label, show
 from .limits import DEFAULT_MAX_BYTES
 from .reader import drawing_from_tree
 from .safexml import parse_svg_bytes, read_limited
@@ -27,19 +28,40 @@ from .safexml import parse_svg_bytes, read_limited
 
 @dataclass(frozen=True, eq=False)
 class Frame:
-    """One frame: its number (from 1), where it came from, and its drawing.
+    """One frame: its number (from 1), where it came from, and its parsed ``document``.
 
-    A layer frame has its layer's ``label``; the layer itself is the frame's
-    place in :func:`frame_layers` of the document (of a copy, too). ``data`` is the
-    file's bytes as they were read (the whole document's, for layer frames): outputs are
-    spliced into them, and sweeps send them to their workers, without reading again.
+    A layer frame has its layer's ``label``, and its ``document`` is a copy holding that
+    frame alone (:func:`isolate_frame`); the layer itself is the frame's place in
+    :func:`frame_layers` of the whole document. ``data`` is the file's bytes as they were
+    read (the whole document's, for layer frames): outputs are spliced into them, and
+    sweeps send them to their workers, without reading again.
+
+    The :attr:`drawing` is made on first use. Flattening a frame costs far more than
+    parsing it, and a sweep tracks frame 1 and starts shading it while the later frames are
+    still to be flattened (:mod:`svgshade.variations`); a run that promises every frame
+    read before anything is shaded makes them all at once (``drawn=True`` below).
     """
 
     number: int
     source: Path
-    drawing: Drawing
+    document: etree._ElementTree = field(repr=False)
     label: str | None = None
     data: bytes = field(default=b"", repr=False)
+    limits: Limits = field(default=DEFAULT_LIMITS, repr=False)
+
+    @cached_property
+    def drawing(self) -> Drawing:
+        """The frame flattened (:func:`svgshade.reader.drawing_from_tree`); raises
+        :class:`InputError` for a frame that cannot be drawn, the first time only."""
+        return drawing_from_tree(self.document, self.source, limits=self.limits)
+
+    @property
+    def marks(self) -> tuple[Mark, ...]:
+        """The clicks drawn in the frame's ``svgshade`` layer. A frame with no such layer has
+        none, found without flattening it: a job looks for clicks in every frame first."""
+        if not has_layer(self.document.getroot(), MARKS_LAYER):
+            return ()
+        return self.drawing.marks
 
 
 def frame_layers(root: etree._Element, invisible_layer: str) -> list[etree._Element]:
@@ -109,14 +131,17 @@ def _child_indices(element: etree._Element) -> list[int]:
 
 
 def read_frame_files(
-    paths: Sequence[Path], max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS
+    paths: Sequence[Path], max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS, *, drawn: bool = True
 ) -> list[Frame]:
-    """One frame per SVG file, all read before anything is shaded."""
+    """One frame per SVG file, every file read and parsed at once; with ``drawn``, every
+    frame flattened too, so that a frame that cannot be drawn stops the run before anything
+    is shaded. Without it, each is flattened when first used (:class:`Frame`)."""
     frames = []
     for number, path in enumerate(paths, start=1):
         data = read_limited(path, max_bytes)
-        drawing = drawing_from_tree(parse_svg_bytes(data, path), path, limits=limits)
-        frames.append(Frame(number, path, drawing, data=data))
+        frames.append(Frame(number, path, parse_svg_bytes(data, path), data=data, limits=limits))
+        if drawn:
+            frames[-1].drawing  # noqa: B018 (made now: see the docstring)
     return frames
 
 
@@ -146,7 +171,7 @@ def frames_of_document(
     check_tree(tree.getroot(), limits, path)  # the whole document at once: each frame is a part of it
     frames = []
     for number, layer in enumerate(layers, start=1):
-        alone = isolate_frame(tree, number, invisible_layer)
-        drawing = drawing_from_tree(alone, path, limits=limits)
-        frames.append(Frame(number, path, drawing, label=layer_label(layer), data=data))
+        frame = Frame(number, path, isolate_frame(tree, number, invisible_layer), layer_label(layer), data, limits)
+        frame.drawing  # noqa: B018 (layer frames are one file, read as one: flattened at once)
+        frames.append(frame)
     return frames

@@ -42,6 +42,15 @@ def same_label(a: str, b: str) -> bool:
     return a.casefold() == b.casefold()
 
 
+def has_layer(root: etree._Element, label: str) -> bool:
+    """Whether any layer below ``root`` has ``label``."""
+    for element in root.iterdescendants():
+        own = layer_label(element) if isinstance(element.tag, str) else None  # not comments
+        if own is not None and same_label(own, label):
+            return True
+    return False
+
+
 def is_shading_id(element_id: str | None) -> bool:
     """Whether an element id is one of the Shading layers svgshade writes."""
     return element_id is not None and element_id.startswith(SHADING_LAYER_ID)

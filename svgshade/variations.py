@@ -33,6 +33,7 @@ from collections import OrderedDict
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import Executor, Future, as_completed
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
 
 from lxml import etree
@@ -60,7 +61,7 @@ from .writer import add_shading_layer, decimals_for, output_tree, packed_for, si
 
 SWEEP_NAME = "sweep.json"
 #: Frames in one task: few, so that the first tasks start while tracking goes on and the
-#: last one leaves no core idle for long.
+#: last one leaves no core idle for long (see :func:`frame_chunks` for the first ones).
 CHUNK_FRAMES = 3
 #: Lights in one task: each frame read is shaded under all of them. Enough that a task is
 #: worth sending (a Dask task costs a few milliseconds), few enough for many tasks.
@@ -331,19 +332,27 @@ def sweep(
     names = [v.name for v in variations]
     if len(set(names)) != len(names):
         raise InputError("two lights of the sweep have the same name", job.source)
-    folder = make_folder(job.output if output is None else output)
+    folder = Path(job.output if output is None else output)  # made once the frames are tracked
     result = SweepResult(folder, list(variations), {v.name: [] for v in variations})
     queue = _Queue(job, variations, executor, folder, resume, result)
     # Frame files: each chunk's tasks start as soon as its frames are tracked, so tracking
-    # (which is sequential) runs while the workers shade. Layer frames are one file: their
-    # tasks wait for the whole document.
+    # (which is sequential) runs while the workers shade, and each frame is flattened only
+    # when tracking reaches it, so the first tasks start without waiting for the rest to be
+    # read. Layer frames are one file: their tasks wait for the whole document.
     pipelined = job.layers_file is None
-    carried = carry_job(job, warn=warn, max_bytes=max_bytes, limits=limits, on_frame=queue.frame if pipelined else None)
+    try:
+        carried = carry_job(
+            job, warn=warn, max_bytes=max_bytes, limits=limits, on_frame=queue.frame if pipelined else None
+        )
+    except BaseException:
+        queue.cancel()  # a frame that cannot be drawn, or an interruption: nothing is written
+        raise
     result.carried = carried
     if pipelined:
         queue.flush()
     else:
         queue.layer_frames(carried)
+    make_folder(folder)
     for outputs in queue.results():
         with OutputBatch() as batch:
             for made in outputs:
@@ -375,8 +384,12 @@ class _Queue:
         self.chunk.append(result)
         if result.frame.number == len(self.job.frames):
             self.flush(last=True)
-        elif len(self.chunk) >= CHUNK_FRAMES:
+        elif result.frame.number in self.chunk_ends:
             self.flush()
+
+    @cached_property
+    def chunk_ends(self) -> frozenset[int]:
+        return frozenset(chunk[-1] for chunk in frame_chunks(len(self.job.frames)))
 
     def flush(self, last: bool = False) -> None:
         """Make the tasks of the frames tracked since the last flush. The ``last`` chunk's
@@ -435,8 +448,26 @@ class _Queue:
             for future in as_completed(self.futures):
                 yield future.result()
         finally:
-            for future in self.futures:
-                future.cancel()  # an interruption: nothing more is started
+            self.cancel()
+
+    def cancel(self) -> None:
+        """Start no more tasks (an interruption, or an error): their outputs are not written."""
+        for future in self.futures:
+            future.cancel()
+
+
+def frame_chunks(count: int) -> list[range]:
+    """How a sweep groups frames ``1..count`` into tasks: frame 1 alone, then 2 and 3, then
+    :data:`CHUNK_FRAMES` at a time. Tracking is sequential and the workers have nothing to
+    do until it hands them frames; small first chunks start one worker after frame 1 and the
+    other after frame 3, instead of both waiting for the first full chunk."""
+    chunks: list[range] = []
+    start = 1
+    while start <= count:
+        size = min(len(chunks) + 1, CHUNK_FRAMES)
+        chunks.append(range(start, min(start + size, count + 1)))
+        start += size
+    return chunks
 
 
 def _groups(variations: Sequence[Variation], size: int) -> list[tuple[Variation, ...]]:

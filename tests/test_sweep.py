@@ -8,9 +8,8 @@ where the tracked seeds are.
 from __future__ import annotations
 
 import filecmp
-import math
 import shutil
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Executor, Future, ProcessPoolExecutor
 from importlib import resources
 from pathlib import Path
 
@@ -19,7 +18,7 @@ import pytest
 import svgshade
 from helpers import eq1_fraction, svg_text
 from svgshade.job import load_job
-from svgshade.variations import CHUNK_FRAMES, SWEEP_NAME, sun_variations, sweep
+from svgshade.variations import CHUNK_FRAMES, SWEEP_NAME, frame_chunks, sun_variations, sweep
 
 LIGHTS = sun_variations([0, 90, 180, 270], [30])
 
@@ -119,7 +118,8 @@ def test_resume_skips_what_is_done_and_gives_the_same_files(bounce, tmp_path, ru
                          "--workers", "1", "--resume")  # fmt: skip
     assert code == 0, err
     # The three other lights' 12 frames each, and this light's frames in no chunk with 1 to 5.
-    redone = min(12, math.ceil(5 / CHUNK_FRAMES) * CHUNK_FRAMES)
+    redone = sum(len(chunk) for chunk in frame_chunks(12) if chunk[0] <= 5)
+    assert redone == 6  # chunks 1, 2-3, 4-6
     assert f"{36 + 12 - redone} outputs already there" in out
     assert {p: p.stat().st_ino for p in untouched} == untouched  # not written again
     same_files(tmp_path / "a", tmp_path / "b")
@@ -234,3 +234,61 @@ def test_a_serial_sweep_reads_each_frame_once_whatever_the_number_of_lights(boun
     monkeypatch.setattr(variations, "FRAMES", variations.FrameCache())
     sweep(load_job(bounce), LIGHTS, output=tmp_path / "out")
     assert len(reads) == 12  # 12 frames, 4 lights: the drawings are the light's to share
+
+
+def test_frames_are_chunked_one_then_two_then_chunk_frames_at_a_time():
+    assert [list(c) for c in frame_chunks(12)] == [[1], [2, 3], [4, 5, 6], [7, 8, 9], [10, 11, 12]]
+    assert [list(c) for c in frame_chunks(2)] == [[1], [2]]
+    assert frame_chunks(0) == []
+    for count in range(1, 40):
+        chunks = frame_chunks(count)
+        assert [n for c in chunks for n in c] == list(range(1, count + 1))
+        assert max(len(c) for c in chunks) <= CHUNK_FRAMES
+
+
+class _Inline(Executor):
+    """Runs each task at once, and notes how many frames were flattened when it came."""
+
+    def __init__(self, flattened: list[str]) -> None:
+        self.flattened = flattened
+        self.seen: list[tuple[int, int]] = []  # (frames in the task, frames flattened by then)
+
+    def submit(self, fn, /, *args, **kwargs):
+        (task,) = args
+        self.seen.append((len(task.plans), len(self.flattened)))
+        future: Future[object] = Future()
+        future.set_result(fn(task))
+        return future
+
+
+def test_the_first_task_starts_when_frame_1_is_tracked_not_when_every_frame_is_read(bounce, tmp_path, monkeypatch):
+    """Tracking flattens each frame as it reaches it: the first task goes to the workers
+    after one frame is flattened, not twelve, and each is flattened once all the same."""
+    import svgshade.frames as frames
+    from svgshade.reader import drawing_from_tree as original
+
+    flattened: list[str] = []
+
+    def counted(tree, source=None, **kwargs):
+        flattened.append(str(source))
+        return original(tree, source, **kwargs)
+
+    monkeypatch.setattr(frames, "drawing_from_tree", counted)
+    executor = _Inline(flattened)
+    sweep(load_job(bounce), LIGHTS, executor, output=tmp_path / "out")
+    assert executor.seen[:3] == [(1, 1), (2, 3), (3, 6)]
+    assert len(flattened) == 12  # by the tracking; the tasks flatten in their own cache
+
+
+def test_a_frame_that_cannot_be_drawn_stops_the_sweep_with_its_line_and_writes_nothing(bounce, tmp_path, run):
+    """Frame 10 is flattened only when tracking reaches it, once tasks of frames 1 to 6 have
+    started on the pool: its error is still one line, and nothing is written."""
+    frame = bounce.parent / "frames" / "ball_10.svg"
+    frame.write_text(frame.read_text().replace('d="M20,250 H180"', 'd="M20,250 H1e999"'))
+    code, _, err = run("sweep", bounce, "-o", tmp_path / "out", "--azimuth", "0:270:90", "--elevation", "30",
+                       "--workers", "2")  # fmt: skip
+    assert code == 1
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert lines[0].startswith(f"svgshade: error: {frame}:5: <path> has coordinates that are not finite")
+    assert not (tmp_path / "out").exists()
