@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 
 import pytest
 
@@ -23,6 +24,7 @@ from benchmarks import (
 )
 from benchmarks.common import README, RESULTS, marked_section
 from benchmarks.run import BENCHMARKS, tables
+from svgshade.variations import frame_chunks
 
 
 def test_the_shade_benchmark_builds_a_full_line_at_its_smallest_size():
@@ -65,7 +67,17 @@ def test_the_sweep_benchmark_runs_serial_and_on_two_processes():
     result = bench_sweep.measure("smoke")
     assert result["serial_s"] > 0
     assert result["pool_s"] > 0
-    assert "speed-up" in bench_sweep.table(result)
+    # 2 lights: one task a chunk of frames, and the last chunk one task a light
+    assert result["tasks"] == len(frame_chunks(bench_sweep.SIZES["smoke"][1])) - 1 + 2
+    assert 0.5 < result["pool_ceiling"] < 2.5  # 2 processes: at most about 2x, and never a stall
+    assert "the executor's ceiling" in bench_sweep.table(result)
+
+
+def test_busy_tasks_last_about_as_long_as_asked():
+    busy = bench_sweep.BusyTasks.lasting(0.02, 3)
+    start = time.perf_counter()
+    busy.serial()
+    assert 0.02 < time.perf_counter() - start < 0.2  # 3 x 20 ms, on a machine that may be busy
 
 
 def test_the_startup_benchmark_times_each_command():
