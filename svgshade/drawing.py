@@ -154,3 +154,29 @@ class Drawing:
 
     def has_layer(self, name: str) -> bool:
         return any(same_label(label, name) for label in self.layer_labels)
+
+    def flattened(self) -> Flattened:
+        """The drawing without its document and caches: small, and cheap to send to
+        another process (a sweep's worker), where :meth:`Flattened.drawing` puts it back."""
+        return Flattened(self.source, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks)
+
+
+@dataclass(frozen=True, eq=False)
+class Flattened:
+    """A :class:`Drawing`'s flattened shapes, without the document they were read from.
+
+    Flattening a frame costs twenty times what sending these costs (the bundled frames:
+    1.7 ms against 0.1 ms pickled and read back), so a sweep sends its workers each frame as
+    tracking flattened it, with the frame's bytes for the document (:mod:`svgshade.variations`).
+    """
+
+    source: Path | None
+    viewbox: tuple[float, float, float, float]
+    tolerance: float
+    shapes: tuple[Shape, ...]
+    layer_labels: tuple[str, ...]
+    marks: tuple[Mark, ...]
+
+    def drawing(self, document: etree._ElementTree) -> Drawing:
+        """The drawing again, with ``document`` (parsed from the bytes it was flattened from)."""
+        return Drawing(self.source, document, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks)

@@ -17,7 +17,9 @@ only svgshade. A task shades each of its frames under every light of its group, 
 is read once per task, not once per light: reading a frame costs about as much as shading
 it, and a worker given one light at a time reads every frame of the sweep again (measured
 by ``benchmarks/bench_sweep.py`` on 2 cores: with Dask, about 1.2x for one light a task and
-1.4x for eight). Tasks run on any ``concurrent.futures`` executor (a process pool by
+1.4x for eight). A worker is another process and flattens its frames again (and finds their
+areas again); tasks run here, with no executor, take the frames as tracking left them, so a
+serial sweep flattens each frame once. Tasks run on any ``concurrent.futures`` executor (a process pool by
 default, a Dask cluster's ``Client.get_executor()``); results come back as bytes and are
 written by the caller, atomically, so an interrupted sweep leaves every output complete or absent.
 The same tasks give the same bytes whichever executor runs them.
@@ -41,7 +43,7 @@ from PIL import Image
 
 from .animate import CarriedJob, FrameResult, Warn, carry_job
 from .budget import DEFAULT_LIMITS, Limits
-from .drawing import Drawing
+from .drawing import Drawing, Flattened
 from .engine import Shade, build_shade
 from .errors import InputError
 from .files import OutputBatch, make_folder
@@ -135,7 +137,9 @@ class Task:
 
     ``data`` holds the frames' files (``name`` -> bytes); for layer frames, the one
     document, and ``output`` the file name of every plan. ``outputs`` maps each plan's
-    frame number to its file name inside each variation's folder.
+    frame number to its file name inside each variation's folder. ``flattened`` maps frame
+    files' numbers to their shapes as tracking flattened them, so that a worker need not
+    flatten them again (none for layer frames: their one document is flattened whole).
     """
 
     variations: tuple[Variation, ...]
@@ -146,6 +150,7 @@ class Task:
     invisible_layer: str
     close_gaps: float
     paints: tuple[tuple[str, Paint], ...]
+    flattened: tuple[tuple[int, Flattened], ...] = ()
 
 
 class FrameCache:
@@ -153,18 +158,20 @@ class FrameCache:
 
     A frame's drawing, and every area found on it, do not depend on the light: a worker
     that shades the same frames under another light reads them once. Keyed by the file's
-    name and a digest of its bytes; the least recently used are dropped past ``size``.
+    name and a digest of its bytes; the least recently used are dropped past ``size``
+    (``None``: none are).
     """
 
-    def __init__(self, size: int = 64) -> None:
+    def __init__(self, size: int | None = 64) -> None:
         self.size = size
         self._frames: OrderedDict[tuple[str, bytes, str], tuple[etree._ElementTree, list[Drawing]]] = OrderedDict()
 
     def read(
-        self, name: str, data: bytes, layer_frames: bool, invisible_layer: str
+        self, name: str, data: bytes, layer_frames: bool, invisible_layer: str, flattened: Flattened | None = None
     ) -> tuple[etree._ElementTree, list[Drawing]]:
-        """The parsed document and its drawings (one, or one per frame layer)."""
-        key = (name, hashlib.sha256(data).digest(), invisible_layer if layer_frames else "")
+        """The parsed document and its drawings (one, or one per frame layer); a frame
+        file's drawing is ``flattened`` with the document, when given, not flattened here."""
+        key = self._key(name, data, layer_frames, invisible_layer)
         found = self._frames.get(key)
         if found is not None:
             self._frames.move_to_end(key)
@@ -172,12 +179,31 @@ class FrameCache:
         tree = parse_svg_bytes(data, name)
         if layer_frames:
             drawings = [f.drawing for f in frames_of_document(tree, Path(name), invisible_layer)]
+        elif flattened is not None:
+            drawings = [flattened.drawing(tree)]
         else:
             drawings = [drawing_from_tree(tree, Path(name))]
-        self._frames[key] = (tree, drawings)
-        while len(self._frames) > self.size:
-            self._frames.popitem(last=False)
+        self.keep(name, data, layer_frames, invisible_layer, tree, drawings)
         return tree, drawings
+
+    def keep(
+        self,
+        name: str,
+        data: bytes,
+        layer_frames: bool,
+        invisible_layer: str,
+        tree: etree._ElementTree,
+        drawings: list[Drawing],
+    ) -> None:
+        """Hold a file already read, as :meth:`read` would have read it: ``tree`` parsed
+        from ``data``, and its drawings (one, or one per frame layer)."""
+        self._frames[self._key(name, data, layer_frames, invisible_layer)] = (tree, drawings)
+        while self.size is not None and len(self._frames) > self.size:
+            self._frames.popitem(last=False)
+
+    @staticmethod
+    def _key(name: str, data: bytes, layer_frames: bool, invisible_layer: str) -> tuple[str, bytes, str]:
+        return (name, hashlib.sha256(data).digest(), invisible_layer if layer_frames else "")
 
     def clear(self) -> None:
         """Forget every frame."""
@@ -197,20 +223,23 @@ class Output:
     data: bytes
 
 
-def run_task(task: Task) -> list[Output]:
-    """Shade a task's frames under each of its lights.
+def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
+    """Shade a task's frames under each of its lights, reading them through ``frames``
+    (default: this process's :data:`FRAMES`).
 
     A top-level function of an importable module, so that any executor can send it.
     """
+    cache = FRAMES if frames is None else frames
     if task.layer_frames:
-        return [_layer_frames_output(task, v) for v in task.variations]
+        return [_layer_frames_output(task, v, cache) for v in task.variations]
     results = []
     files = dict(task.data)
     names = dict(task.outputs)
+    flattened = dict(task.flattened)
     for plan in task.plans:
         name = names[plan.number]
         data = files[name]
-        tree, (drawing,) = FRAMES.read(name, data, False, task.invisible_layer)
+        tree, (drawing,) = cache.read(name, data, False, task.invisible_layer, flattened.get(plan.number))
         for v in task.variations:
             out = output_tree(tree, task.invisible_layer)
             items = _built(task, v.light, plan, drawing)
@@ -221,10 +250,10 @@ def run_task(task: Task) -> list[Output]:
     return results
 
 
-def _layer_frames_output(task: Task, variation: Variation) -> Output:
+def _layer_frames_output(task: Task, variation: Variation, frames: FrameCache) -> Output:
     """The one document of layer frames, every frame shaded under ``variation``'s light."""
     ((source, data),) = task.data
-    tree, drawings = FRAMES.read(source, data, True, task.invisible_layer)
+    tree, drawings = frames.read(source, data, True, task.invisible_layer)
     out = output_tree(tree, task.invisible_layer)
     layers = frame_layers(out.getroot(), task.invisible_layer)
     added = []
@@ -379,9 +408,17 @@ class _Queue:
     futures: list[Future[list[Output]]] = field(default_factory=list)
     count: int = 0
     done: int = 0
+    #: The tracked frames, for tasks run here (no executor): tracking has flattened each
+    #: and found its areas already, so a serial sweep reads every frame once. Workers of
+    #: an executor are other processes, which read the frames again (:data:`FRAMES`).
+    tracked: FrameCache = field(default_factory=lambda: FrameCache(size=None))
 
     def frame(self, result: FrameResult) -> None:
         self.chunk.append(result)
+        if self.executor is None:
+            frame = result.frame
+            self.tracked.keep(frame.source.name, frame.data, False, self.job.invisible_layer, frame.document,
+                              [frame.drawing])  # fmt: skip
         if result.frame.number == len(self.job.frames):
             self.flush(last=True)
         elif result.frame.number in self.chunk_ends:
@@ -400,10 +437,12 @@ class _Queue:
         plans = tuple(plan_of(self.job, r) for r in self.chunk)
         data = tuple((r.frame.source.name, r.frame.data) for r in self.chunk)
         outputs = tuple((r.frame.number, r.frame.source.name) for r in self.chunk)
+        flattened = tuple((r.frame.number, r.frame.drawing.flattened()) for r in self.chunk)
         paints = self._paints()
         self.chunk = []
+        job = self.job
         for group in _groups(self.variations, 1 if last else LIGHTS_PER_TASK):
-            self.add(Task(group, plans, data, outputs, False, self.job.invisible_layer, self.job.close_gaps, paints))
+            self.add(Task(group, plans, data, outputs, False, job.invisible_layer, job.close_gaps, paints, flattened))
 
     def layer_frames(self, carried: CarriedJob) -> None:
         assert self.job.layers_file is not None
@@ -411,6 +450,9 @@ class _Queue:
         data = ((str(self.job.layers_file), carried.frames[0].frame.data),)
         outputs = tuple((p.number, self.job.layers_file.name) for p in plans)
         paints = self._paints()
+        if self.executor is None and carried.document is not None:
+            drawings = [r.frame.drawing for r in carried.frames]
+            self.tracked.keep(data[0][0], data[0][1], True, self.job.invisible_layer, carried.document, drawings)
         for v in self.variations:  # one light a task: the whole document is one output a light
             self.add(Task((v,), plans, data, outputs, True, self.job.invisible_layer, self.job.close_gaps, paints))
 
@@ -443,7 +485,7 @@ class _Queue:
     def results(self) -> Iterable[list[Output]]:
         """Each started task's outputs, as they are done."""
         for task in self.serial:
-            yield run_task(task)
+            yield run_task(task, self.tracked)
         try:
             for future in as_completed(self.futures):
                 yield future.result()

@@ -220,20 +220,27 @@ def test_a_layer_frames_job_sweeps_into_one_file_per_light(tmp_path):
         assert serial.outputs[name][0].read_bytes() == pooled.outputs[name][0].read_bytes()
 
 
-def test_a_serial_sweep_reads_each_frame_once_whatever_the_number_of_lights(bounce, tmp_path, monkeypatch):
+def test_a_serial_sweep_flattens_each_frame_once_for_the_tracking_and_every_light(bounce, tmp_path, monkeypatch):
+    import svgshade.frames as frames
     import svgshade.variations as variations
     from svgshade.reader import drawing_from_tree as original
 
-    reads: list[str] = []
+    flattened: list[str] = []
 
     def counted(tree, source=None, **kwargs):
-        reads.append(str(source))
+        flattened.append(Path(source).name)
         return original(tree, source, **kwargs)
 
-    monkeypatch.setattr(variations, "drawing_from_tree", counted)
+    monkeypatch.setattr(frames, "drawing_from_tree", counted)  # the tracking's
+    monkeypatch.setattr(variations, "drawing_from_tree", counted)  # the tasks'
     monkeypatch.setattr(variations, "FRAMES", variations.FrameCache())
-    sweep(load_job(bounce), LIGHTS, output=tmp_path / "out")
-    assert len(reads) == 12  # 12 frames, 4 lights: the drawings are the light's to share
+    serial = tmp_path / "serial"
+    sweep(load_job(bounce), LIGHTS, output=serial)
+    assert sorted(flattened) == sorted(p.name for p in (bounce.parent / "frames").glob("*.svg"))
+    flattened.clear()
+    with ProcessPoolExecutor(2) as pool:  # the workers read the frames again: the same files
+        sweep(load_job(bounce), LIGHTS, pool, output=tmp_path / "pool")
+    same_files(serial, tmp_path / "pool")
 
 
 def test_frames_are_chunked_one_then_two_then_chunk_frames_at_a_time():
