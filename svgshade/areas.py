@@ -107,7 +107,7 @@ class InkMap:
         protect: BaseGeometry | None,
         close_gaps: float = 0.0,
     ) -> None:
-        self.drawing = drawing
+        self.tolerance = drawing.tolerance  # not the drawing: an ink map is sent to sweeps' workers
         self.painted = painted
         strokes = tuple([p.visible_stroke for p in painted if not p.visible_stroke.is_empty] + walls)
         self.close_gaps = close_gaps
@@ -214,10 +214,10 @@ class InkMap:
         if not (x0 < seed[0] < x1 and y0 < seed[1] < y1):
             return plain
         limit = HINT_LIMIT * math.hypot(x1 - x0, y1 - y0)
-        closers = gap_closers(self.painted, self.ink, self.ink_tree, limit, self.drawing.tolerance)
+        closers = gap_closers(self.painted, self.ink, self.ink_tree, limit, self.tolerance)
 
         def closed_by(count: int) -> bool:
-            walls = shapely.union_all([c.ink(self.drawing.tolerance) for c in closers[:count]])
+            walls = shapely.union_all([c.ink(self.tolerance) for c in closers[:count]])
             return self.canvas.piece_at(point, walls) is not None
 
         if not closers or not closed_by(len(closers)):
@@ -289,13 +289,13 @@ class InkMap:
         details = [
             d.footprint.intersection(silhouette)
             for d in self._painted_over(piece, lowest, makers)
-            if _is_detail(d, silhouette, piece, others, self.drawing.tolerance)
+            if _is_detail(d, silhouette, piece, others, self.tolerance)
         ]
         return make_area(seed, piece, detail_fraction, under=shapely.union_all(details) if details else None)
 
     def _painted_over(self, piece: Polygon, lowest: int, makers: list[Painted]) -> list[Painted]:
         """The shapes painted after the lowest of ``makers`` whose footprint touches ``piece``."""
-        grown = piece.buffer(self.drawing.tolerance)
+        grown = piece.buffer(self.tolerance)
         touching = sorted(self._footprint_tree.query(grown, predicate="intersects").tolist())
         return [p for p in (self.painted[i] for i in touching) if p.order > lowest and p not in makers]
 

@@ -62,6 +62,14 @@ class UnpaintedCanvas:
         self.tolerance = tolerance
         self._pieces_cache: tuple[list[Polygon], list[Polygon]] | None = None
 
+    def __getstate__(self) -> dict[str, object]:
+        """Pickled (a sweep sends its workers each frame's ink maps) without what it
+        computed from its obstacles: the raster alone is RASTER_CELLS squared labels, 4 MB.
+        A worker asks again only for a click in no area found yet (:meth:`InkMap.area_at`)."""
+        state = {k: v for k, v in vars(self).items() if k not in ("_raster", "boxes", "obstacles")}
+        state["_pieces_cache"] = None
+        return state
+
     @cached_property
     def boxes(self) -> np.ndarray:
         """(n, 4) bounds xmin, ymin, xmax, ymax of each obstacle polygon."""

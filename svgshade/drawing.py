@@ -7,6 +7,7 @@ within ``Drawing.tolerance`` of the true curve.
 
 from __future__ import annotations
 
+import pickle
 from dataclasses import dataclass, field
 from enum import StrEnum
 from functools import cached_property
@@ -155,19 +156,25 @@ class Drawing:
     def has_layer(self, name: str) -> bool:
         return any(same_label(label, name) for label in self.layer_labels)
 
-    def flattened(self) -> Flattened:
-        """The drawing without its document and caches: small, and cheap to send to
-        another process (a sweep's worker), where :meth:`Flattened.drawing` puts it back."""
-        return Flattened(self.source, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks)
+    def portable(self) -> PortableDrawing:
+        """The drawing without its document: small, and cheap to send to another process
+        (a sweep's worker), where :meth:`PortableDrawing.drawing` puts it back."""
+        shading = DerivedGeometry(inkmaps=dict(self.derived.inkmaps), fills=dict(self.derived.fills))
+        return PortableDrawing(
+            self.source, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks, shading
+        )
 
 
 @dataclass(frozen=True, eq=False)
-class Flattened:
-    """A :class:`Drawing`'s flattened shapes, without the document they were read from.
+class PortableDrawing:
+    """A :class:`Drawing` without the document it was read from: its flattened shapes and
+    the ink maps and fill indexes found on it so far (what shading asks for; not the areas
+    that tracking matches frames by, nor anything to do with the light).
 
-    Flattening a frame costs twenty times what sending these costs (the bundled frames:
-    1.7 ms against 0.1 ms pickled and read back), so a sweep sends its workers each frame as
-    tracking flattened it, with the frame's bytes for the document (:mod:`svgshade.variations`).
+    A sweep sends its workers every frame as tracking left it, with the frame's bytes for the
+    document (:mod:`svgshade.variations`). Flattening a frame and finding its areas costs a
+    worker far more than reading them: 3 ms against 0.4 ms (13 kB, pickled and read back) for
+    a frame of the bundled animation, 15 ms against 0.5 ms (46 kB) for a Kenney character.
     """
 
     source: Path | None
@@ -176,7 +183,24 @@ class Flattened:
     shapes: tuple[Shape, ...]
     layer_labels: tuple[str, ...]
     marks: tuple[Mark, ...]
+    derived: DerivedGeometry
 
     def drawing(self, document: etree._ElementTree) -> Drawing:
         """The drawing again, with ``document`` (parsed from the bytes it was flattened from)."""
-        return Drawing(self.source, document, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks)
+        return Drawing(
+            self.source, document, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks,
+            self.derived,
+        )  # fmt: skip
+
+    def __reduce__(self) -> tuple[object, ...]:
+        # Pickled once, however many tasks send it (a sweep's last frames go in one task a light).
+        return (_portable_from, (self._pickled,))
+
+    @cached_property
+    def _pickled(self) -> bytes:
+        fields = (self.source, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks, self.derived)
+        return pickle.dumps(fields, protocol=pickle.HIGHEST_PROTOCOL)
+
+
+def _portable_from(pickled: bytes) -> PortableDrawing:
+    return PortableDrawing(*pickle.loads(pickled))

@@ -12,17 +12,16 @@ is the same from any click in its area. So a sweep
   output file.
 
 The work is split into :class:`Task` values, one per (group of lights, chunk of frames),
-each holding the frames' own bytes: a worker needs neither the job file nor a shared folder,
-only svgshade. A task shades each of its frames under every light of its group, so a frame
-is read once per task, not once per light: reading a frame costs about as much as shading
-it, and a worker given one light at a time reads every frame of the sweep again (measured
-by ``benchmarks/bench_sweep.py`` on 2 cores: with Dask, about 1.2x for one light a task and
-1.4x for eight). A worker is another process and flattens its frames again (and finds their
-areas again); tasks run here, with no executor, take the frames as tracking left them, so a
-serial sweep flattens each frame once. Tasks run on any ``concurrent.futures`` executor (a process pool by
-default, a Dask cluster's ``Client.get_executor()``); results come back as bytes and are
-written by the caller, atomically, so an interrupted sweep leaves every output complete or absent.
-The same tasks give the same bytes whichever executor runs them.
+each holding the frames' own bytes and the frames as tracking left them, flattened and with
+their areas found (:class:`svgshade.drawing.PortableDrawing`): a worker needs neither the job
+file nor a shared folder, only svgshade, and flattens no frame again. A task shades each of
+its frames under every light of its group, so a frame is parsed once per task, not once per
+light (measured by ``benchmarks/bench_sweep.py`` on 2 cores, when workers still flattened the
+frames: with Dask, about 1.2x for one light a task and 1.4x for eight). Tasks run here, with
+no executor, take the tracked frames themselves. Tasks run on any ``concurrent.futures``
+executor (a process pool by default, a Dask cluster's ``Client.get_executor()``); results
+come back as bytes and are written by the caller, atomically, so an interrupted sweep leaves
+every output complete or absent. The same tasks give the same bytes whichever executor runs them.
 """
 
 from __future__ import annotations
@@ -43,7 +42,7 @@ from PIL import Image
 
 from .animate import CarriedJob, FrameResult, Warn, carry_job
 from .budget import DEFAULT_LIMITS, Limits
-from .drawing import Drawing, Flattened
+from .drawing import Drawing, PortableDrawing
 from .engine import Shade, build_shade
 from .errors import InputError
 from .files import OutputBatch, make_folder
@@ -137,9 +136,10 @@ class Task:
 
     ``data`` holds the frames' files (``name`` -> bytes); for layer frames, the one
     document, and ``output`` the file name of every plan. ``outputs`` maps each plan's
-    frame number to its file name inside each variation's folder. ``flattened`` maps frame
-    files' numbers to their shapes as tracking flattened them, so that a worker need not
-    flatten them again (none for layer frames: their one document is flattened whole).
+    frame number to its file name inside each variation's folder. ``drawings`` maps frame
+    files' numbers to their drawings as tracking left them (flattened, their areas found),
+    so that a worker need not do either again (none for layer frames: their one document
+    is read whole).
     """
 
     variations: tuple[Variation, ...]
@@ -150,7 +150,7 @@ class Task:
     invisible_layer: str
     close_gaps: float
     paints: tuple[tuple[str, Paint], ...]
-    flattened: tuple[tuple[int, Flattened], ...] = ()
+    drawings: tuple[tuple[int, PortableDrawing], ...] = ()
 
 
 class FrameCache:
@@ -167,10 +167,10 @@ class FrameCache:
         self._frames: OrderedDict[tuple[str, bytes, str], tuple[etree._ElementTree, list[Drawing]]] = OrderedDict()
 
     def read(
-        self, name: str, data: bytes, layer_frames: bool, invisible_layer: str, flattened: Flattened | None = None
+        self, name: str, data: bytes, layer_frames: bool, invisible_layer: str, portable: PortableDrawing | None = None
     ) -> tuple[etree._ElementTree, list[Drawing]]:
         """The parsed document and its drawings (one, or one per frame layer); a frame
-        file's drawing is ``flattened`` with the document, when given, not flattened here."""
+        file's drawing is ``portable`` with the document, when given, not flattened here."""
         key = self._key(name, data, layer_frames, invisible_layer)
         found = self._frames.get(key)
         if found is not None:
@@ -179,8 +179,8 @@ class FrameCache:
         tree = parse_svg_bytes(data, name)
         if layer_frames:
             drawings = [f.drawing for f in frames_of_document(tree, Path(name), invisible_layer)]
-        elif flattened is not None:
-            drawings = [flattened.drawing(tree)]
+        elif portable is not None:
+            drawings = [portable.drawing(tree)]
         else:
             drawings = [drawing_from_tree(tree, Path(name))]
         self.keep(name, data, layer_frames, invisible_layer, tree, drawings)
@@ -235,11 +235,11 @@ def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
     results = []
     files = dict(task.data)
     names = dict(task.outputs)
-    flattened = dict(task.flattened)
+    drawings = dict(task.drawings)
     for plan in task.plans:
         name = names[plan.number]
         data = files[name]
-        tree, (drawing,) = cache.read(name, data, False, task.invisible_layer, flattened.get(plan.number))
+        tree, (drawing,) = cache.read(name, data, False, task.invisible_layer, drawings.get(plan.number))
         for v in task.variations:
             out = output_tree(tree, task.invisible_layer)
             items = _built(task, v.light, plan, drawing)
@@ -437,12 +437,12 @@ class _Queue:
         plans = tuple(plan_of(self.job, r) for r in self.chunk)
         data = tuple((r.frame.source.name, r.frame.data) for r in self.chunk)
         outputs = tuple((r.frame.number, r.frame.source.name) for r in self.chunk)
-        flattened = tuple((r.frame.number, r.frame.drawing.flattened()) for r in self.chunk)
+        drawings = tuple((r.frame.number, r.frame.drawing.portable()) for r in self.chunk)
         paints = self._paints()
         self.chunk = []
         job = self.job
         for group in _groups(self.variations, 1 if last else LIGHTS_PER_TASK):
-            self.add(Task(group, plans, data, outputs, False, job.invisible_layer, job.close_gaps, paints, flattened))
+            self.add(Task(group, plans, data, outputs, False, job.invisible_layer, job.close_gaps, paints, drawings))
 
     def layer_frames(self, carried: CarriedJob) -> None:
         assert self.job.layers_file is not None

@@ -299,3 +299,71 @@ def test_a_frame_that_cannot_be_drawn_stops_the_sweep_with_its_line_and_writes_n
     assert len(lines) == 1, err
     assert lines[0].startswith(f"svgshade: error: {frame}:5: <path> has coordinates that are not finite")
     assert not (tmp_path / "out").exists()
+
+
+def test_a_frame_sent_to_a_worker_shades_the_same_without_finding_its_areas_again(monkeypatch):
+    """What a sweep sends its workers: the tracked frame, pickled and read back in another
+    process, shades byte for byte as the frame itself, from the ink map found by tracking."""
+    import pickle
+
+    from svgshade.areas import InkMap
+    from svgshade.reader import drawing_from_tree
+    from svgshade.safexml import parse_svg_bytes
+    from svgshade.writer import geometry_to_path_data
+
+    data = svg_text('<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>').encode()
+    tracked = drawing_from_tree(parse_svg_bytes(data, "disc.svg"))
+    sun = svgshade.Sun(30, 40)
+    here = svgshade.build_shade(tracked, sun, (100, 100))
+    sent = pickle.loads(pickle.dumps(tracked.portable()))
+
+    def no_rebuild(*args, **kwargs):
+        raise AssertionError("the worker found the areas again")
+
+    monkeypatch.setattr(InkMap, "_build", no_rebuild)
+    there = svgshade.build_shade(sent.drawing(parse_svg_bytes(data, "disc.svg")), sun, (100, 100))
+    assert geometry_to_path_data(there.geometry, 3) == geometry_to_path_data(here.geometry, 3)
+    assert there.fraction == pytest.approx(eq1_fraction(40), rel=0.02)
+
+
+def test_a_frame_is_pickled_once_however_many_tasks_send_it():
+    import pickle
+
+    from svgshade.reader import drawing_from_tree
+    from svgshade.safexml import parse_svg_bytes
+
+    data = svg_text('<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000"/>').encode()
+    portable = drawing_from_tree(parse_svg_bytes(data, "disc.svg")).portable()
+    first = pickle.dumps(portable)
+    blob = portable.__dict__["_pickled"]  # kept: the next task sends the same bytes
+    assert pickle.dumps(portable) == first
+    assert portable.__dict__["_pickled"] is blob
+
+
+def test_an_ink_map_is_sent_without_its_raster_and_answers_the_same(tmp_path):
+    """A large drawing's unpainted canvas keeps a 1024-square raster: it is not pickled (4 MB
+    a frame), and a worker that needs it makes it again."""
+    import pickle
+
+    import shapely
+
+    from svgshade.areas import InkMap
+    from svgshade.canvas import RASTER_FROM
+    from svgshade.reader import drawing_from_tree
+    from svgshade.safexml import parse_svg_bytes
+
+    dots = "".join(
+        f'<circle cx="{20 + 15 * (i % 26)}" cy="{20 + 15 * (i // 26)}" r="3" fill="#000"/>' for i in range(26 * 26)
+    )
+    ring = '<circle cx="200" cy="200" r="30" fill="none" stroke="#000" stroke-width="2"/>'
+    drawing = drawing_from_tree(parse_svg_bytes(svg_text(dots + ring, "0 0 420 420").encode(), "dots.svg"))
+    inkmap = InkMap.of(drawing)
+    assert len(inkmap.canvas.polygons) >= RASTER_FROM
+    assert inkmap.canvas.surely_open(shapely.Point(27.5, 27.5))  # the raster, made
+    sent = pickle.dumps(inkmap)
+    assert len(sent) < 1_000_000
+    back = pickle.loads(sent)
+    assert "_raster" not in vars(back.canvas)
+    assert back.canvas.surely_open(shapely.Point(27.5, 27.5))
+    inside = back.area_at((190.5, 207.5))
+    assert inside.outline.area == pytest.approx(inkmap.area_at((190.5, 207.5)).outline.area)
