@@ -367,3 +367,32 @@ def test_an_ink_map_is_sent_without_its_raster_and_answers_the_same(tmp_path):
     assert back.canvas.surely_open(shapely.Point(27.5, 27.5))
     inside = back.area_at((190.5, 207.5))
     assert inside.outline.area == pytest.approx(inkmap.area_at((190.5, 207.5)).outline.area)
+
+
+def test_clicks_drawn_in_later_frames_are_found_when_frames_are_flattened_as_tracked(bounce, tmp_path):
+    """A sweep flattens each frame only when tracking reaches it, but a job's clicks may be
+    drawn in any frame's svgshade layer: those frames are read for them first. The carry is
+    the same as a run's, which flattens every frame at once."""
+    from svgshade.animate import carry_job
+
+    text = bounce.read_text()
+    bounce.write_text(text[: text.index("shades:")])  # no clicks in the job: all drawn
+    inkscape = 'xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"'
+    click = '<circle inkscape:label="ball" cx="100" cy="{}" r="2"/>'
+    layer = f'<g inkscape:groupmode="layer" inkscape:label="svgshade">{click}</g>'
+    for number, cy in ((1, 70), (7, 189)):
+        frame = bounce.parent / "frames" / f"ball_{number:02d}.svg"
+        body = frame.read_text().replace("<svg ", f"<svg {inkscape} ", 1)
+        frame.write_text(body.replace("</svg>", layer.format(cy) + "</svg>"))
+    job = load_job(bounce)
+    heard: list[int] = []
+    streamed = carry_job(job, on_frame=lambda result: heard.append(result.frame.number))
+    whole = carry_job(job)
+    assert heard == list(range(1, 13))
+
+    def rows(carried):
+        return [[(e.name, e.status, e.row.click) for e in r.shades] for r in carried.frames]
+
+    assert rows(streamed) == rows(whole)
+    statuses = [r.shades[0].status.value for r in whole.frames]
+    assert statuses[:8] == ["seeded", *["propagated"] * 5, "seeded", "propagated"]
