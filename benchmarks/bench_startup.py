@@ -1,7 +1,9 @@
-"""How long the installed ``svgshade`` command takes to answer ``--version`` and ``--help``.
+"""How long the installed ``svgshade`` command takes to answer ``--version`` and ``--help``,
+and to shade the bundled snowman from one click.
 
 The CLI imports the library inside its commands, so neither loads numpy, shapely
-or svgelements; the aim is ``--version`` in under 0.15 s.
+or svgelements; the aim is ``--version`` in under 0.15 s. A shade loads them (not scipy,
+which only a large drawing's background click and tracking between frames import).
 
 Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_startup``.
 """
@@ -11,12 +13,16 @@ from __future__ import annotations
 import shutil
 import subprocess
 import sys
+import tempfile
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
 from .common import best_of, machine, main_of, measured_on
 
 COMMANDS: tuple[list[str], ...] = (["--version"], ["--help"], ["shade", "--help"])
+#: A real command: one shade of the bundled drawing, written to OUT.
+SHADE = ["shade", "snowman.svg", "--sun", "135,35", "--seed", "120,60", "-o", "OUT.svg"]
 REPEAT = {"smoke": 1, "full": 7}
 AIM_S = 0.15
 
@@ -34,6 +40,9 @@ def measure(size: str) -> dict[str, Any]:
         return best_of(lambda: subprocess.run([exe, *args], capture_output=True, check=True), REPEAT[size])
 
     times = {" ".join(args): timed(args) for args in COMMANDS}
+    with tempfile.TemporaryDirectory() as tmp, resources.as_file(resources.files("svgshade") / "data") as data:
+        named = {"snowman.svg": str(data / "snowman.svg"), "OUT.svg": str(Path(tmp) / "out.svg")}
+        times[" ".join(SHADE)] = timed([named.get(arg, arg) for arg in SHADE])
     return {"machine": machine(), "repeat": REPEAT[size], "seconds": times}
 
 

@@ -25,7 +25,6 @@ from functools import cached_property
 import numpy as np
 import shapely
 from PIL import Image, ImageDraw, ImageFilter
-from scipy import ndimage
 from shapely.geometry import Polygon, box
 from shapely.geometry.base import BaseGeometry
 
@@ -91,6 +90,8 @@ class UnpaintedCanvas:
                     ring = ((np.asarray(g.exterior.coords) - (x0, y0)) / cell + 1.0).ravel().tolist()
                     draw.polygon(ring, fill=255, outline=255)
         blocked = np.asarray(image.filter(ImageFilter.MaxFilter(3))) > 0
+        from scipy import ndimage  # here: scipy costs every command a quarter second to import
+
         labels, _ = ndimage.label(~blocked)
         return labels, cell
 

@@ -41,7 +41,6 @@ from functools import cached_property
 
 import numpy as np
 import shapely
-from scipy.optimize import linear_sum_assignment
 from shapely import affinity
 from shapely.geometry import Polygon
 
@@ -255,6 +254,8 @@ def match(
     full = np.full((len(sources), count + len(sources)), forbidden)
     full[:, :count] = np.where(table > MIN_SCORE, table, forbidden)
     full[np.arange(len(sources)), count + np.arange(len(sources))] = MIN_SCORE
+    from scipy.optimize import linear_sum_assignment  # here: scipy.optimize costs a quarter second to import
+
     rows, columns = linear_sum_assignment(full, maximize=True)
     matches = []
     for row, column in zip(rows.tolist(), columns.tolist(), strict=True):

@@ -24,7 +24,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from PIL import Image, ImageDraw
-from scipy import ndimage
 from shapely.geometry import MultiPolygon, Polygon
 
 #: Cells along the longer side of the two frames' common extent. Coarse on purpose:
@@ -79,6 +78,8 @@ def overall_shift(before: Sequence[PaintedPiece], after: Sequence[PaintedPiece])
 def _rival(values: np.ndarray, peak: tuple[int, ...]) -> float:
     """The highest local maximum of the (cyclic) correlation farther than
     :data:`PEAK_CELLS` from ``peak``, or 0."""
+    from scipy import ndimage  # here: scipy costs every command a quarter second to import
+
     local = values == ndimage.maximum_filter(values, size=2 * PEAK_CELLS + 1, mode="wrap")
     rows, columns = np.nonzero(local & (values > 0))
     n, m = values.shape

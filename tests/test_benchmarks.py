@@ -82,7 +82,7 @@ def test_busy_tasks_last_about_as_long_as_asked():
 
 def test_the_startup_benchmark_times_each_command():
     result = bench_startup.measure("smoke")
-    assert set(result["seconds"]) == {"--version", "--help", "shade --help"}
+    assert set(result["seconds"]) == {"--version", "--help", "shade --help", " ".join(bench_startup.SHADE)}
     assert all(0 < t < 5 for t in result["seconds"].values())
 
 

@@ -147,6 +147,21 @@ def test_version_and_help_load_none_of_the_geometry_libraries():
     assert out.stdout.strip().splitlines()[-1] == "[]"
 
 
+def test_a_shade_of_a_drawing_loads_no_scipy(tmp_path):
+    """scipy costs a command half a second to import (ndimage and optimize): only a large
+    drawing's background click and tracking between frames import it, when they need it."""
+    probe = (
+        "import sys\n"
+        "from svgshade_cli.main import main\n"
+        "code = main(['shade', sys.argv[1], '--sun', '135,35', '--seed', '120,60', '-o', sys.argv[2]])\n"
+        "print(code, sorted(m for m in sys.modules if m.split('.')[0] == 'scipy')[:3])\n"
+    )
+    snowman = README.parent / "svgshade" / "data" / "snowman.svg"
+    args = [sys.executable, "-c", probe, str(snowman), str(tmp_path / "out.svg")]
+    out = subprocess.run(args, capture_output=True, text=True, check=False)
+    assert out.stdout.strip().splitlines()[-1] == "0 []", out.stderr
+
+
 def test_the_readme_states_the_walks_bounds_as_the_code_has_them():
     from svgshade.walk import MAX_POINTS, MAX_TRIES
 
