@@ -2,12 +2,17 @@
 
 Run: ``make bench`` (or ``python -m benchmarks.run``). ``--smoke`` runs them at
 their smallest size and prints the tables without writing anything.
+
+Each benchmark runs in a process of its own, as a command would: one benchmark's imports and
+heap would otherwise weigh on the next (a sweep's pool forks its workers from this process,
+and after the others it is half as big again, which cost the sweep a tenth of its speed-up).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import subprocess
 import sys
 from types import ModuleType
 
@@ -31,15 +36,28 @@ def tables(results: dict[str, dict[str, object]]) -> dict[str, str]:
     return {name: module.table(results[name]) for name, module in BENCHMARKS.items()}
 
 
+def measured_apart(name: str, size: str) -> dict[str, object]:
+    """Benchmark ``name``'s measurement, made in a new Python process."""
+    args = [sys.executable, "-m", "benchmarks.run", "--only", name, "--size", size]
+    done = subprocess.run(args, stdout=subprocess.PIPE, check=True, text=True)
+    result: dict[str, object] = json.loads(done.stdout.strip().splitlines()[-1])  # after anything it printed
+    return result
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--smoke", action="store_true", help="smallest sizes; print only")
+    parser.add_argument("--only", choices=BENCHMARKS, help="measure this one here and print its result as JSON")
+    parser.add_argument("--size", choices=("smoke", "full"), default="full", help="with --only")
     args = parser.parse_args(argv)
+    if args.only:
+        print(json.dumps(BENCHMARKS[args.only].measure(args.size)))
+        return 0
     size = "smoke" if args.smoke else "full"
     results: dict[str, dict[str, object]] = {"machine": machine()}
-    for name, module in BENCHMARKS.items():
+    for name in BENCHMARKS:
         print(f"benchmark {name} ({size})...", file=sys.stderr, flush=True)
-        results[name] = module.measure(size)
+        results[name] = measured_apart(name, size)
     for name, text in tables(results).items():
         print(f"## {name}\n{text}")
     if not args.smoke:

@@ -23,7 +23,7 @@ from benchmarks import (
     bench_whole,
 )
 from benchmarks.common import README, RESULTS, marked_section
-from benchmarks.run import BENCHMARKS, tables
+from benchmarks.run import BENCHMARKS, measured_apart, tables
 from svgshade.variations import frame_chunks
 
 
@@ -108,3 +108,11 @@ def test_the_studio_benchmark_relights_every_shade_here_and_on_every_core():
     assert result["here_ms"]["median"] > 0
     assert result["pool_ms"]["median"] > 0
     assert "not measured" in bench_studio.table(result)  # the page's row, not run at smoke size
+
+
+def test_a_benchmark_measured_in_a_new_process_gives_what_it_gives_here():
+    """A sweep's pool forks its workers from the process that measures it: after the other
+    benchmarks that process is bigger, and the fork slower, than a command's would be."""
+    apart = measured_apart("sweep", "smoke")
+    assert set(apart) == set(bench_sweep.measure("smoke"))
+    assert apart["tasks"] == len(frame_chunks(bench_sweep.SIZES["smoke"][1])) - 1 + 2
