@@ -409,8 +409,8 @@ class _Queue:
     count: int = 0
     done: int = 0
     #: The tracked frames, for tasks run here (no executor): tracking has flattened each
-    #: and found its areas already, so a serial sweep reads every frame once. Workers of
-    #: an executor are other processes, which read the frames again (:data:`FRAMES`).
+    #: and found its areas already. An executor's workers are other processes: their tasks
+    #: carry the frames instead (``Task.drawings``), and they parse only the documents.
     tracked: FrameCache = field(default_factory=lambda: FrameCache(size=None))
 
     def frame(self, result: FrameResult) -> None:
@@ -437,7 +437,9 @@ class _Queue:
         plans = tuple(plan_of(self.job, r) for r in self.chunk)
         data = tuple((r.frame.source.name, r.frame.data) for r in self.chunk)
         outputs = tuple((r.frame.number, r.frame.source.name) for r in self.chunk)
-        drawings = tuple((r.frame.number, r.frame.drawing.portable()) for r in self.chunk)
+        drawings = (
+            () if self.executor is None else tuple((r.frame.number, r.frame.drawing.portable()) for r in self.chunk)
+        )
         paints = self._paints()
         self.chunk = []
         job = self.job
