@@ -13,6 +13,7 @@ from __future__ import annotations
 import copy
 import gzip
 import math
+import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -64,9 +65,18 @@ def simplify_for(drawing: Drawing) -> float:
     return drawing.tolerance / 4.0
 
 
-def _fmt(value: float, decimals: int) -> str:
-    text = f"{value:.{decimals}f}".rstrip("0").rstrip(".")
-    return "0" if text in ("-0", "") else text
+#: In numbers printed with a fixed count of decimals: the trailing zeros (and a point left
+#: bare), and a negative zero once they are gone. Numbers are followed by "," or " ".
+_TRAILING_ZEROS = re.compile(r"\.?0+(?=[ ,]|$)")
+_NEGATIVE_ZERO = re.compile(r"-0(?=[ ,]|$)")
+
+
+def _printed(template: str, numbers: list[float], decimals: int) -> str:
+    """``template`` with each ``%f`` filled from ``numbers``, each number with at most
+    ``decimals`` decimals and no trailing zeros ("1.5", "2", "0"), in one printf call and two
+    regular expressions: several times quicker than formatting the numbers one by one."""
+    text = template.replace("%f", f"%.{decimals}f") % tuple(numbers)
+    return _NEGATIVE_ZERO.sub("0", _TRAILING_ZEROS.sub("", text))
 
 
 def ring_to_beziers(ring: np.ndarray, decimals: int) -> str:
@@ -100,12 +110,8 @@ def ring_to_beziers(ring: np.ndarray, decimals: int) -> str:
     arrive = np.where(corner[:, None], u_in, smooth_tangent)  # tangent arriving at vertex i
     c1 = pts + leave * (seg_len / 3.0)[:, None]
     c2 = nxt - np.roll(arrive, -1, axis=0) * (seg_len / 3.0)[:, None]
-
-    def xy(p: np.ndarray) -> str:
-        return f"{_fmt(p[0], decimals)},{_fmt(p[1], decimals)}"
-
-    curves = [f"C{xy(a)} {xy(b)} {xy(c)}" for a, b, c in zip(c1, c2, nxt, strict=True)]
-    return " ".join([f"M{xy(pts[0])}", *curves, "Z"])
+    numbers = [*pts[0].tolist(), *np.hstack([c1, c2, nxt]).ravel().tolist()]
+    return _printed(" ".join(["M%f,%f", *["C%f,%f %f,%f %f,%f"] * n, "Z"]), numbers, decimals)
 
 
 def geometry_to_path_data(geometry: BaseGeometry, decimals: int = 3, simplify: float = 0.0) -> str:
