@@ -7,7 +7,8 @@ seed of each shade (a point inside its area) and the drag of each shadow. A fram
 any other light then needs only its own drawing and those seeds, since a whole-area shade
 is the same from any click in its area. So a sweep
 
-* reuses: the reading of every frame, the propagation and the tracking, done once;
+* reuses: the reading of every frame, the propagation and the tracking, done once (and
+  what correspondence found in an earlier ``svgshade run`` of the same frames and clicks);
 * recomputes, per light and frame: the shades and shadows from the tracked seeds, and the
   output file.
 
@@ -370,9 +371,13 @@ def sweep(
     # read. Layer frames are one file: their tasks wait for the whole document.
     pipelined = job.layers_file is None
     try:
+        # remember: what correspondence found in an earlier `svgshade run` of the same frames
+        # and clicks (its report.json) is taken, not matched again; the paper's test still
+        # runs under the job's own light (:class:`svgshade.animate.Remembered`).
         carried = carry_job(
-            job, warn=warn, max_bytes=max_bytes, limits=limits, on_frame=queue.frame if pipelined else None
-        )
+            job, warn=warn, max_bytes=max_bytes, limits=limits, on_frame=queue.frame if pipelined else None,
+            remember=True,
+        )  # fmt: skip
     except BaseException:
         queue.cancel()  # a frame that cannot be drawn, or an interruption: nothing is written
         raise

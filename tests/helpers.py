@@ -106,3 +106,30 @@ def wait_for(what: str, ready: Callable[[], T], timeout: float, every: float = 0
         if time.monotonic() > deadline:
             raise AssertionError(f"{what}: not within {timeout} s")
         time.sleep(every)
+
+
+def ball_shape(frame: int) -> tuple[float, float, float, float]:
+    """(cx, cy, rx, ry) of the squash-and-stretch ball in frames 1-12: squashed on the
+    ground in 1-2, a circle of 40 from 3 on, thrown along an arc."""
+    if frame <= 2:
+        return (70.0, 245.4, 46.2, 34.6)
+    t = (frame - 3) / 9
+    return (90 + 300 * t, 240 - 180 * math.sin(math.pi * t * 0.9), 40.0, 40.0)
+
+
+def write_ball(folder: Path) -> Path:
+    """The squash-and-stretch ball's 12 frames and its job (one click on frame 1): the
+    paper's test alone loses the shade at frame 3, correspondence carries it."""
+    (folder / "frames").mkdir()
+    for f in range(1, 13):
+        cx, cy, rx, ry = ball_shape(f)
+        body = f'<ellipse cx="{cx}" cy="{cy}" rx="{rx}" ry="{ry}" fill="#e33" stroke="#000" stroke-width="2"/>'
+        (folder / "frames" / f"ball_{f:02d}.svg").write_text(svg_text(body, "0 0 480 300"))
+    job = folder / "job.yaml"
+    job.write_text(
+        "frames: frames/ball_*.svg\noutput: out\n"
+        "light:\n  keyframes:\n    - {frame: 1, sun: {azimuth: 135, elevation: 60}}\n"
+        "    - {frame: 12, sun: {azimuth: 135, elevation: 20}}\n"
+        "shades:\n  - {name: ball, seeds: [{frame: 1, at: [70, 245]}]}\n"
+    )
+    return job

@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 import svgshade
-from helpers import eq1_fraction, svg_text
+from helpers import eq1_fraction, svg_text, write_ball
 from svgshade.job import load_job
 from svgshade.variations import CHUNK_FRAMES, SWEEP_NAME, frame_chunks, sun_variations, sweep
 
@@ -396,3 +396,30 @@ def test_clicks_drawn_in_later_frames_are_found_when_frames_are_flattened_as_tra
     assert rows(streamed) == rows(whole)
     statuses = [r.shades[0].status.value for r in whole.frames]
     assert statuses[:8] == ["seeded", *["propagated"] * 5, "seeded", "propagated"]
+
+
+def test_a_sweep_after_a_run_takes_the_runs_correspondence_and_makes_the_same_files(tmp_path, monkeypatch):
+    """Issue 15's reuse: `svgshade run` stored the tracked clicks; a sweep of the same frames
+    and clicks takes what correspondence found there instead of matching again (matching is
+    refused here), and its files are those of a sweep that matched."""
+    import svgshade.animate as animate
+    from svgshade.animate import run_job
+    from svgshade.report import Method
+
+    job_file = write_ball(tmp_path)
+    fresh = sweep(load_job(job_file), LIGHTS, output=tmp_path / "fresh")
+    assert fresh.carried is not None
+    assert Method.MATCHED in {f.shades[0].row.method for f in fresh.carried.frames}
+    run_job(load_job(job_file))
+
+    def no_matching(*_args, **_kwargs):
+        raise AssertionError("correspondence ran again")
+
+    monkeypatch.setattr(animate, "match", no_matching)
+    again = sweep(load_job(job_file), LIGHTS, output=tmp_path / "again")
+    assert again.carried is not None
+    assert again.carried.reused > 0
+    left = sorted(p.relative_to(tmp_path / "fresh") for p in (tmp_path / "fresh").rglob("*.svg"))
+    assert left == sorted(p.relative_to(tmp_path / "again") for p in (tmp_path / "again").rglob("*.svg"))
+    _match, mismatch, errors = filecmp.cmpfiles(tmp_path / "fresh", tmp_path / "again", [str(p) for p in left])
+    assert (mismatch, errors) == ([], [])

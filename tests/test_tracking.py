@@ -21,7 +21,7 @@ from lxml import etree
 from PIL import Image
 from shapely import affinity
 
-from helpers import built, corpus, eq1_fraction, svg_text
+from helpers import ball_shape, built, corpus, eq1_fraction, svg_text, write_ball
 from svgshade.animate import run_job
 from svgshade.areas import InkMap
 from svgshade.correspond import FrameAreas, Source, frame_shift, match, scores
@@ -49,30 +49,6 @@ def statuses(result, index=0, kind="shades"):
 
 
 # --------------------------------------------------------------------------- the squash ball
-
-
-def ball_shape(frame: int) -> tuple[float, float, float, float]:
-    """(cx, cy, rx, ry) of the squash-and-stretch ball in frames 1-12: squashed on the
-    ground in 1-2, a circle of 40 from 3 on, thrown along an arc."""
-    if frame <= 2:
-        return (70.0, 245.4, 46.2, 34.6)
-    t = (frame - 3) / 9
-    return (90 + 300 * t, 240 - 180 * math.sin(math.pi * t * 0.9), 40.0, 40.0)
-
-
-def write_ball(folder):
-    (folder / "frames").mkdir()
-    for f in range(1, 13):
-        cx, cy, rx, ry = ball_shape(f)
-        body = f'<ellipse cx="{cx}" cy="{cy}" rx="{rx}" ry="{ry}" fill="#e33" stroke="#000" stroke-width="2"/>'
-        (folder / "frames" / f"ball_{f:02d}.svg").write_text(svg_text(body, "0 0 480 300"))
-    return write_job(
-        folder,
-        "frames: frames/ball_*.svg\noutput: out\n"
-        "light:\n  keyframes:\n    - {frame: 1, sun: {azimuth: 135, elevation: 60}}\n"
-        "    - {frame: 12, sun: {azimuth: 135, elevation: 20}}\n"
-        "shades:\n  - {name: ball, seeds: [{frame: 1, at: [70, 245]}]}\n",
-    )
 
 
 def test_squash_and_stretch_ball_is_shaded_in_every_frame_by_eq1(tmp_path):
