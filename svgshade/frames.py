@@ -51,8 +51,8 @@ class Frame:
 
     @cached_property
     def drawing(self) -> Drawing:
-        """The frame flattened (:func:`svgshade.reader.drawing_from_tree`); raises
-        :class:`InputError` for a frame that cannot be drawn, the first time only."""
+        """The frame flattened (:func:`svgshade.reader.drawing_from_tree`), once; raises
+        :class:`InputError` for a frame that cannot be drawn (each time it is asked)."""
         return drawing_from_tree(self.document, self.source, limits=self.limits)
 
     @property
