@@ -6,6 +6,12 @@ shade through them) is done once, in the caller; each task (up to 8 lights, 3 fr
 its frames from the tracked seeds. Every run starts cold: a new pool, empty frame caches. The
 aim: at least 1.7x faster than serial on this 2-core machine.
 
+Beside it, a real animation: the corpus's Lottie "funky chicken" (``lottie-funky-chicken``, 32
+frames exported from airbnb/lottie-android's snapshot assets, Apache-2.0; read from
+``../shared/corpus``, never copied here), six shades clicked on frame 1, under the same suns,
+best of :data:`CHICKEN_RUNS` (a run takes seconds): its frames cost twenty times the bundled
+ones to shade, so there the executors' own costs weigh little.
+
 Each executor's *ceiling* is measured beside it, with no svgshade in it: the serial sweep's
 time cut into as many equal tasks as the sweep sends, each a busy loop of pure Python
 (``sum(range(n))``), all sent at once; the ceiling is their time one after another over their
@@ -17,25 +23,35 @@ Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import shutil
 import sys
 import tempfile
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import partial
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from svgshade.job import load_job
-from svgshade.variations import FRAMES, sun_variations, sweep
+from svgshade.job import Job, load_job
+from svgshade.variations import FRAMES, Variation, sun_variations, sweep
 
-from .common import best_of, machine, main_of, measured_on
+from .common import CORPUS, best_of, machine, main_of, measured_on
 
-SIZES = {"smoke": (2, 4, False, 1), "full": (8, 24, True, 5)}  # lights, frames, with Dask, runs
+SIZES = {"smoke": (2, 4, False, 1), "full": (8, 24, True, 5)}  # lights, frames, with Dask and the corpus, runs
 AIM = 1.7
+#: The corpus animation and a click on frame 1 inside each of six parts (its body, wings,
+#: lenses and hair), as tests/test_tracking.py has them.
+CHICKEN = "lottie-funky-chicken"
+CHICKEN_RUNS = 2  # a run takes seconds
+CHICKEN_CLICKS = {
+    "body": (313.5, 392.5), "left_wing": (149.6, 349.0), "right_wing": (409.0, 315.2),
+    "left_lens": (255.5, 295.5), "right_lens": (348.8, 282.7), "hair": (179.0, 149.5),
+}  # fmt: skip
 
 
 def _job(folder: Path, frames: int) -> Path:
@@ -46,6 +62,22 @@ def _job(folder: Path, frames: int) -> Path:
             shutil.copy(originals[i % len(originals)], folder / "frames" / f"ball_{i + 1:02d}.svg")
         shutil.copy(bundled / "job.yaml", folder / "job.yaml")
     return folder / "job.yaml"
+
+
+def _chicken_job(folder: Path) -> Path | None:
+    """The corpus animation's job in ``folder``, or ``None`` without the corpus."""
+    source = CORPUS / CHICKEN
+    if not source.is_dir():
+        return None
+    shutil.copytree(source, folder / "chicken", ignore=shutil.ignore_patterns("*.txt"))
+    seeds = "".join(
+        f"  - {{name: {n}, seeds: [{{frame: 1, at: [{x}, {y}]}}]}}\n" for n, (x, y) in CHICKEN_CLICKS.items()
+    )
+    job = folder / "chicken.yaml"
+    job.write_text(
+        f"frames: chicken/*.svg\noutput: out\nlight: {{sun: {{azimuth: 135, elevation: 40}}}}\nshades:\n{seeds}"
+    )
+    return job
 
 
 def _forget_frames() -> None:
@@ -71,70 +103,108 @@ class BusyTasks:
         for _ in range(self.count):
             sum(range(self.loops))
 
-    def on(self, executor: Executor) -> None:
+    def on(self, executor: Executor | None) -> None:
+        assert executor is not None
         futures = [executor.submit(sum, range(self.loops)) for _ in range(self.count)]
         for future in as_completed(futures):
             future.result()
 
-    def ceiling(self, executor_run: Callable[[Callable[[Executor], None]], None], repeat: int) -> float:
+    def ceiling(self, executor_run: Callable[[Work], None], repeat: int) -> float:
         """Serial time over time on the executor that ``executor_run`` hands the tasks to."""
         return best_of(self.serial, repeat) / best_of(lambda: executor_run(self.on), repeat)
+
+
+@dataclass
+class _Sweeps:
+    """Sweeps of jobs under ``lights``, each into a new folder; ``tasks`` the last one sent."""
+
+    folder: Path
+    lights: list[Variation]
+    runs: itertools.count[int] = field(default_factory=itertools.count)
+    tasks: int = 0
+
+    def of(self, job: Job) -> Work:
+        def work(executor: Executor | None) -> None:
+            sweep(job, self.lights, executor, output=self.folder / f"run{next(self.runs)}", progress=self._counted)
+
+        return work
+
+    def _counted(self, done: int, count: int) -> None:
+        self.tasks = count
+
+
+Work = Callable[[Executor | None], None]
+
+
+def _serially(work: Work) -> None:
+    _forget_frames()
+    work(None)
+
+
+def _on_new_pool(work: Work) -> None:
+    _forget_frames()  # the workers are forked from this process, with new caches
+    with ProcessPoolExecutor(2) as pool:  # new workers: the pool starts in the clock
+        work(pool)
+
+
+@contextlib.contextmanager
+def _local_cluster() -> Iterator[None]:
+    """A local Dask cluster of 2 worker processes, and its client the default one, set up
+    as the README's `dask worker` command: ``--preload`` (svgshade is imported when a worker
+    starts, not by its first task) and the workers' profiler off (sampling every thread
+    every 10 ms costs a sweep several percent). Started before the clock, and after the other runs
+    (it idles at a cost to everything else on the machine)."""
+    import dask
+    import distributed
+
+    options = {"n_workers": 2, "threads_per_worker": 1, "processes": True, "dashboard_address": None,
+               "preload": ["svgshade.variations"]}  # fmt: skip
+    with (
+        dask.config.set({"distributed.worker.profile.enabled": False}),
+        distributed.LocalCluster(**options) as cluster,
+        distributed.Client(cluster),
+    ):
+        yield
+
+
+def _on_cluster(work: Work) -> None:
+    import distributed
+
+    client = distributed.get_client()
+    client.run(_forget_frames)
+    work(client.get_executor(pure=False))
 
 
 def measure(size: str) -> dict[str, Any]:
     count, frames, with_dask, repeat = SIZES[size]
     lights = sun_variations([i * 360 / count for i in range(count)], [35])
     with tempfile.TemporaryDirectory() as tmp:
-        job = load_job(_job(Path(tmp), frames))
-        runs = itertools.count()
-        tasks: list[int] = []
-
-        def run(executor: Executor | None = None) -> None:
-            def counted(done: int, count: int) -> None:
-                tasks[:] = [count]
-
-            sweep(job, lights, executor, output=Path(tmp) / f"run{next(runs)}", progress=counted)
-
-        def serial() -> None:
-            _forget_frames()
-            run()
-
-        def on_new_pool(work: Callable[[Executor], None]) -> None:
-            with ProcessPoolExecutor(2) as pool:  # new workers: the pool starts in the clock
-                work(pool)
-
-        def pooled() -> None:
-            _forget_frames()  # the workers are forked from this process, with new caches
-            on_new_pool(run)
-
-        serial_s = best_of(serial, repeat)
-        busy = BusyTasks.lasting(serial_s / tasks[0], tasks[0])
-        result = {
+        sweeps = _Sweeps(Path(tmp), lights)
+        bundled = sweeps.of(load_job(_job(Path(tmp), frames)))
+        serial_s = best_of(partial(_serially, bundled), repeat)
+        tasks = sweeps.tasks
+        busy = BusyTasks.lasting(serial_s / tasks, tasks)
+        result: dict[str, Any] = {
             "serial_s": serial_s,
-            "tasks": tasks[0],
-            "pool_s": best_of(pooled, repeat),
-            "pool_ceiling": busy.ceiling(on_new_pool, repeat),
+            "tasks": tasks,
+            "pool_s": best_of(partial(_on_new_pool, bundled), repeat),
+            "pool_ceiling": busy.ceiling(_on_new_pool, repeat),
             "dask_s": None,
             "dask_ceiling": None,
+            "chicken": None,
         }
+        chicken_job = _chicken_job(Path(tmp)) if with_dask else None
+        if chicken_job is not None:
+            chicken = load_job(chicken_job)
+            result["chicken"] = {"frames": len(chicken.frames), "shades": len(chicken.shades)}
+            runs = {"serial_s": _serially, "pool_s": _on_new_pool}
+            result["chicken"] |= {k: best_of(partial(on, sweeps.of(chicken)), CHICKEN_RUNS) for k, on in runs.items()}
         if with_dask:
-            import distributed
-
-            # --preload, as the README's `dask worker` has it: svgshade is imported when a
-            # worker starts, not by its first task. The cluster is started before the clock.
-            options = {"n_workers": 2, "threads_per_worker": 1, "processes": True, "dashboard_address": None,
-                       "preload": ["svgshade.variations"]}  # fmt: skip
-            with distributed.LocalCluster(**options) as cluster, distributed.Client(cluster) as client:
-
-                def on_dask() -> None:
-                    client.run(_forget_frames)
-                    run(client.get_executor(pure=False))
-
-                def on_cluster(work: Callable[[Executor], None]) -> None:
-                    work(client.get_executor(pure=False))
-
-                result["dask_s"] = best_of(on_dask, repeat)
-                result["dask_ceiling"] = busy.ceiling(on_cluster, repeat)
+            with _local_cluster():
+                result["dask_s"] = best_of(partial(_on_cluster, bundled), repeat)
+                result["dask_ceiling"] = busy.ceiling(_on_cluster, repeat)
+                if chicken_job is not None:
+                    result["chicken"]["dask_s"] = best_of(partial(_on_cluster, sweeps.of(chicken)), CHICKEN_RUNS)
     return {"machine": machine(), "lights": count, "frames": frames, "repeat": repeat, **result}
 
 
@@ -161,8 +231,33 @@ def table(result: dict[str, Any]) -> str:
             row("serial", result["serial_s"]),
             row("`--workers 2` (process pool)", result["pool_s"], result["pool_ceiling"]),
             row("local Dask cluster, 2 worker processes", result["dask_s"], result["dask_ceiling"]),
+            "",
+            *_chicken_lines(result),
         ]
     )
+
+
+def _chicken_lines(result: dict[str, Any]) -> list[str]:
+    chicken = result.get("chicken")
+    if not chicken:
+        return [f"The corpus animation ({CHICKEN}): not measured (no ../shared/corpus here)."]
+
+    def row(name: str, seconds: float) -> str:
+        return f"| {name} | {seconds:.1f} s | {chicken['serial_s'] / seconds:.2f}x |"
+
+    speedups = [chicken["serial_s"] / chicken[k] for k in ("pool_s", "dask_s")]
+    verdict = "met" if min(speedups) >= AIM else "not met"
+    return [
+        f"The corpus's Lottie chicken ({CHICKEN}), {chicken['frames']} frames, {chicken['shades']} shades, "
+        f"under the same {result['lights']} suns, best of {CHICKEN_RUNS} runs each; "
+        f"the aim of {AIM}x is {verdict} here:",
+        "",
+        "| run | time | speed-up |",
+        "| --- | ---: | ---: |",
+        row("serial", chicken["serial_s"]),
+        row("`--workers 2` (process pool)", chicken["pool_s"]),
+        row("local Dask cluster, 2 worker processes", chicken["dask_s"]),
+    ]
 
 
 if __name__ == "__main__":

@@ -20,6 +20,8 @@ from pathlib import Path
 from typing import Any
 
 ROOT = Path(__file__).resolve().parent.parent
+#: The shared corpus of real drawings (../shared/corpus), read where it is and never copied.
+CORPUS = Path(os.environ.get("SVGSHADE_CORPUS", ROOT.parent / "shared" / "corpus"))
 README = ROOT / "README.md"
 RESULTS = Path(__file__).resolve().parent / "results.json"
 

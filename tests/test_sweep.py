@@ -423,3 +423,61 @@ def test_a_sweep_after_a_run_takes_the_runs_correspondence_and_makes_the_same_fi
     assert left == sorted(p.relative_to(tmp_path / "again") for p in (tmp_path / "again").rglob("*.svg"))
     _match, mismatch, errors = filecmp.cmpfiles(tmp_path / "fresh", tmp_path / "again", [str(p) for p in left])
     assert (mismatch, errors) == ([], [])
+
+
+@pytest.mark.process
+def test_the_readmes_dask_commands_start_a_cluster_that_sweeps(bounce, tmp_path):
+    """The README's three commands, as written there (another port, these paths): a real
+    `dask scheduler`, a real `dask worker` of 2 processes, and the sweep through them gives
+    the serial sweep's files."""
+    import os
+    import re
+    import shlex
+    import socket
+    import subprocess
+    import sys
+    import time
+
+    pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
+    readme = (Path(__file__).resolve().parent.parent / "README.md").read_text()
+    (block,) = [b for b in re.findall(r"```sh\n(.*?)```", readme, flags=re.S) if "dask scheduler" in b]
+    commands = [c.split("  #")[0].strip() for c in block.replace("\\\n", " ").splitlines() if c.strip()]
+    assert [c.split()[0] for c in commands] == ["dask", "DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False", "svgshade"]
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = str(probe.getsockname()[1])
+    bin_dir = Path(sys.executable).parent
+    environment = {**os.environ, "PATH": f"{bin_dir}{os.pathsep}{os.environ['PATH']}"}
+
+    def words(command: str) -> tuple[dict[str, str], list[str]]:
+        parts = shlex.split(command.replace("8786", port))
+        settings = dict(p.split("=", 1) for p in parts if re.fullmatch(r"[A-Z_]+=\S*", p))
+        return settings, [p for p in parts if p.split("=", 1)[0] not in settings]
+
+    started = []
+    try:
+        for command in commands[:2]:
+            settings, args = words(command)
+            started.append(subprocess.Popen(args, env={**environment, **settings}, cwd=tmp_path,
+                                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE))  # fmt: skip
+        import distributed
+
+        with distributed.Client(f"tcp://127.0.0.1:{port}", timeout=60) as client:
+            client.wait_for_workers(2, timeout=60)
+            profiling = client.run(lambda: __import__("dask").config.get("distributed.worker.profile.enabled"))
+            assert profiling == dict.fromkeys(client.scheduler_info()["workers"], False)
+        _, args = words(commands[2])
+        args = [str(bounce) if a == "job.yaml" else str(tmp_path / "dask") if a == "out/sweep" else a for a in args]
+        args[args.index("--azimuth") + 1 : args.index("--azimuth") + 2] = ["0:270:90"]
+        args[args.index("--elevation") + 1 : args.index("--elevation") + 2] = ["30"]
+        start = time.monotonic()
+        done = subprocess.run(args, env=environment, capture_output=True, text=True, timeout=120, check=False)
+        assert done.returncode == 0, done.stderr
+        assert time.monotonic() - start < 60
+    finally:
+        for process in reversed(started):
+            process.terminate()
+        for process in started:
+            process.wait(timeout=30)
+    sweep(load_job(bounce), LIGHTS, output=tmp_path / "serial")
+    same_files(tmp_path / "serial", tmp_path / "dask")
