@@ -157,50 +157,34 @@ class Drawing:
         return any(same_label(label, name) for label in self.layer_labels)
 
     def portable(self) -> PortableDrawing:
-        """The drawing without its document: small, and cheap to send to another process
-        (a sweep's worker), where :meth:`PortableDrawing.drawing` puts it back."""
+        """The drawing as it is now, without its document: small, and cheap to send to
+        another process (a sweep's worker), where :meth:`PortableDrawing.drawing` puts it
+        back."""
         shading = DerivedGeometry(inkmaps=dict(self.derived.inkmaps), fills=dict(self.derived.fills))
-        return PortableDrawing(
-            self.source, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks, shading
-        )
+        fields = (self.source, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks, shading)
+        return PortableDrawing(pickle.dumps(fields, protocol=pickle.HIGHEST_PROTOCOL))
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True)
 class PortableDrawing:
-    """A :class:`Drawing` without the document it was read from: its flattened shapes and
-    the ink maps and fill indexes found on it so far (what shading asks for; not the areas
-    that tracking matches frames by, nor anything to do with the light).
+    """A :class:`Drawing` without the document it was read from, pickled: its flattened
+    shapes and the ink maps and fill indexes found on it so far (what shading asks for; not
+    the areas that tracking matches frames by, nor anything to do with the light).
 
     A sweep sends its workers every frame as tracking left it, with the frame's bytes for the
     document (:mod:`svgshade.variations`). Flattening a frame and finding its areas costs a
     worker far more than reading them: 3 ms against 0.4 ms (13 kB, pickled and read back) for
     a frame of the bundled animation, 15 ms against 0.5 ms (46 kB) for a Kenney character.
+
+    Pickled when made, in the thread that made it: tracking goes on filling the ink maps'
+    caches (an earlier frame's, too), and an executor's own thread, which sends the tasks,
+    must not read them half changed. Bytes are also sent as they are, however many tasks
+    (one a light, for a sweep's last frames) carry the same frame.
     """
 
-    source: Path | None
-    viewbox: tuple[float, float, float, float]
-    tolerance: float
-    shapes: tuple[Shape, ...]
-    layer_labels: tuple[str, ...]
-    marks: tuple[Mark, ...]
-    derived: DerivedGeometry
+    pickled: bytes
 
     def drawing(self, document: etree._ElementTree) -> Drawing:
         """The drawing again, with ``document`` (parsed from the bytes it was flattened from)."""
-        return Drawing(
-            self.source, document, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks,
-            self.derived,
-        )  # fmt: skip
-
-    def __reduce__(self) -> tuple[object, ...]:
-        # Pickled once, however many tasks send it (a sweep's last frames go in one task a light).
-        return (_portable_from, (self._pickled,))
-
-    @cached_property
-    def _pickled(self) -> bytes:
-        fields = (self.source, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks, self.derived)
-        return pickle.dumps(fields, protocol=pickle.HIGHEST_PROTOCOL)
-
-
-def _portable_from(pickled: bytes) -> PortableDrawing:
-    return PortableDrawing(*pickle.loads(pickled))
+        source, viewbox, tolerance, shapes, layer_labels, marks, derived = pickle.loads(self.pickled)
+        return Drawing(source, document, viewbox, tolerance, shapes, layer_labels, marks, derived)

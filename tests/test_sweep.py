@@ -326,18 +326,24 @@ def test_a_frame_sent_to_a_worker_shades_the_same_without_finding_its_areas_agai
     assert there.fraction == pytest.approx(eq1_fraction(40), rel=0.02)
 
 
-def test_a_frame_is_pickled_once_however_many_tasks_send_it():
+def test_a_frame_sent_is_the_frame_as_it_was_when_its_task_was_made():
+    """Tracking goes on filling an ink map's caches after a frame's tasks are made (the next
+    frame asks its areas of the last); what is sent is what was there then, read by no other
+    thread later."""
     import pickle
 
+    from svgshade.areas import InkMap
     from svgshade.reader import drawing_from_tree
     from svgshade.safexml import parse_svg_bytes
 
-    data = svg_text('<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000"/>').encode()
-    portable = drawing_from_tree(parse_svg_bytes(data, "disc.svg")).portable()
-    first = pickle.dumps(portable)
-    blob = portable.__dict__["_pickled"]  # kept: the next task sends the same bytes
-    assert pickle.dumps(portable) == first
-    assert portable.__dict__["_pickled"] is blob
+    body = '<rect x="10" y="10" width="80" height="80" fill="#ffe" stroke="#000"/>'
+    data = svg_text(body + body.replace('x="10"', 'x="110"')).encode()
+    drawing = drawing_from_tree(parse_svg_bytes(data, "two.svg"))
+    InkMap.of(drawing).area_at((50, 50))
+    portable = drawing.portable()
+    InkMap.of(drawing).area_at((150, 50))  # found after the task was made
+    (sent,) = pickle.loads(pickle.dumps(portable)).drawing(parse_svg_bytes(data, "two.svg")).derived.inkmaps.values()
+    assert [a.seed for areas in sent.areas_found.values() for a in areas] == [(50.0, 50.0)]
 
 
 def test_an_ink_map_is_sent_without_its_raster_and_answers_the_same(tmp_path):
