@@ -7,7 +7,7 @@ it are in the frames' root user units and can be pasted back into the job.
 ```json
 {"job": "job.yaml",
  "tracking": "{\"close_gaps\":0.0,\"invisible_layer\":\"invisible\",\"layers\":{\"ball\":[]}}",
- "frames": [{"frame": 1, "source": "frames/ball_01.svg", "output": "out/ball_01.svg",
+ "frames": [{"frame": 1, "source": "frames/ball_01.svg", "digest": "9f86d0...", "output": "out/ball_01.svg",
              "shades": [{"name": "ball", "status": "seeded", "seed": [100, 75],
                          "method": null, "confidence": null,
                          "similarity": null, "points": 40, "fraction": 0.18, "lines": 1}],
@@ -120,13 +120,16 @@ class Row:
 @dataclass(frozen=True)
 class FrameReport:
     """One frame: its number, its source (``file.svg`` or ``file.svg#layer label``) and
-    output, relative to the job file, and a row per shade and shadow."""
+    output, relative to the job file, and a row per shade and shadow. ``digest`` is the
+    SHA-256 of the source file's bytes as they were read (the whole document's, for layer
+    frames): a later run reuses this tracking only for the same drawings."""
 
     frame: int
     source: str
     output: str
     shades: tuple[Row, ...]
     shadows: tuple[Row, ...]
+    digest: str = ""
 
     @property
     def review(self) -> Review:
@@ -162,6 +165,7 @@ class Report:
                 {
                     "frame": f.frame,
                     "source": f.source,
+                    "digest": f.digest,
                     "output": f.output,
                     "shades": [row.as_json("seed") for row in f.shades],
                     "shadows": [row.as_json("drag") for row in f.shadows],
@@ -183,6 +187,7 @@ class Report:
                     output=str(f["output"]),
                     shades=tuple(Row.from_json(r, "seed") for r in f.get("shades", [])),
                     shadows=tuple(Row.from_json(r, "drag") for r in f.get("shadows", [])),
+                    digest=str(f.get("digest", "")),  # reports before it: no reuse
                 )
                 for f in data["frames"]
             )

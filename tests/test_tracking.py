@@ -575,6 +575,38 @@ def test_a_relight_reuses_the_tracking_and_a_changed_click_redoes_it(tmp_path, m
     assert redone.reused == 0
 
 
+def test_a_rerun_after_a_frame_is_redrawn_tracks_again(tmp_path, monkeypatch):
+    """The same files and clicks, but frame 7 redrawn (the ball moved): what correspondence
+    found there before may now be another area, so nothing is reused, and report.json keeps
+    each frame's digest to tell."""
+    import hashlib
+    import json
+
+    import svgshade.animate as animate
+    from svgshade.correspond import match as original
+
+    job_file = write_ball(tmp_path)
+    run_job(load_job(job_file))
+    digests = [f["digest"] for f in json.loads((tmp_path / "out" / "report.json").read_text())["frames"]]
+    files = sorted((tmp_path / "frames").glob("ball_*.svg"))
+    assert digests == [hashlib.sha256(f.read_bytes()).hexdigest() for f in files]
+    again = run_job(load_job(job_file))
+    assert again.reused > 0  # nothing changed: reused
+    frame = tmp_path / "frames" / "ball_07.svg"
+    cx = ball_shape(7)[0]
+    frame.write_text(frame.read_text().replace(f'cx="{cx}"', f'cx="{cx + 30}"'))
+    calls: list[int] = []
+
+    def counted(*args, **kwargs):
+        calls.append(1)
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(animate, "match", counted)
+    redrawn = run_job(load_job(job_file))
+    assert redrawn.reused == 0
+    assert calls
+
+
 def test_a_rerun_with_other_gaps_or_layers_tracks_again(tmp_path, monkeypatch):
     """The frames and clicks are the same, but what bounds the areas is not: the earlier
     correspondence may no longer hold, so it is not reused."""
