@@ -561,6 +561,15 @@ def test_a_relight_reuses_the_tracking_and_a_changed_click_redoes_it(tmp_path, m
             assert a.shades[0].row.click == b.shades[0].row.click
     monkeypatch.undo()
     job_file.write_text(text.replace("at: [70, 245]", "at: [72, 246]"))  # another click: track again
+    calls = counted_matching(monkeypatch)
+    redone = run_job(load_job(job_file))
+    assert calls
+    assert redone.reused == 0
+
+
+def counted_matching(monkeypatch) -> list[int]:
+    """Correspondence counted: a 1 in the list for every call of the matcher."""
+    import svgshade.animate as animate
     from svgshade.correspond import match as original
 
     calls: list[int] = []
@@ -570,9 +579,7 @@ def test_a_relight_reuses_the_tracking_and_a_changed_click_redoes_it(tmp_path, m
         return original(*args, **kwargs)
 
     monkeypatch.setattr(animate, "match", counted)
-    redone = run_job(load_job(job_file))
-    assert calls
-    assert redone.reused == 0
+    return calls
 
 
 def test_a_rerun_after_a_frame_is_redrawn_tracks_again(tmp_path, monkeypatch):
@@ -581,9 +588,6 @@ def test_a_rerun_after_a_frame_is_redrawn_tracks_again(tmp_path, monkeypatch):
     each frame's digest to tell."""
     import hashlib
     import json
-
-    import svgshade.animate as animate
-    from svgshade.correspond import match as original
 
     job_file = write_ball(tmp_path)
     run_job(load_job(job_file))
@@ -595,13 +599,7 @@ def test_a_rerun_after_a_frame_is_redrawn_tracks_again(tmp_path, monkeypatch):
     frame = tmp_path / "frames" / "ball_07.svg"
     cx = ball_shape(7)[0]
     frame.write_text(frame.read_text().replace(f'cx="{cx}"', f'cx="{cx + 30}"'))
-    calls: list[int] = []
-
-    def counted(*args, **kwargs):
-        calls.append(1)
-        return original(*args, **kwargs)
-
-    monkeypatch.setattr(animate, "match", counted)
+    calls = counted_matching(monkeypatch)
     redrawn = run_job(load_job(job_file))
     assert redrawn.reused == 0
     assert calls
