@@ -8,7 +8,6 @@ frames, a Shading sub-layer inside each frame layer) and ``report.json``.
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 from collections.abc import Callable, Iterator, Sequence
@@ -171,7 +170,7 @@ class Remembered:
         for earlier, frame in zip(report.frames, frames, strict=True):
             if earlier.source.split("#")[0] != Path(os.path.relpath(frame.source, base)).as_posix():
                 return cls()
-            if earlier.digest != frame_digest(frame):
+            if earlier.digest != frame.digest:
                 return cls()  # a frame redrawn: correspondence may match it elsewhere now
             for kind, rows in (("shade", earlier.shades), ("shadow", earlier.shadows)):
                 for row in rows:
@@ -193,11 +192,6 @@ def tracking_of(job: Job, shades: Sequence[ShadeJob], shadows: Sequence[ShadowJo
     layers = {s.name: list(s.layers or ()) for s in shades} | {s.name: list(s.layers or ()) for s in shadows}
     settings = {"layers": layers, "close_gaps": job.close_gaps, "invisible_layer": job.invisible_layer}
     return json.dumps(settings, sort_keys=True, separators=(",", ":"))
-
-
-def frame_digest(frame: Frame) -> str:
-    """The SHA-256 of the bytes a frame was read from (report.json's ``digest``)."""
-    return hashlib.sha256(frame.data).hexdigest()
 
 
 def _same_click(given: object, stored: tuple[Point, ...] | None) -> bool:
@@ -876,7 +870,7 @@ def _report(job: Job, results: list[FrameResult], tracking: str) -> Report:
                 output=rel(r.output),
                 shades=tuple(e.row for e in r.shades),
                 shadows=tuple(e.row for e in r.shadows),
-                digest=frame_digest(r.frame),
+                digest=r.frame.digest,
             )
             for r in results
         ),

@@ -10,6 +10,7 @@ invisible lines are not frames: they apply to every frame.
 from __future__ import annotations
 
 import copy
+import hashlib
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -34,7 +35,8 @@ class Frame:
     frame alone (:func:`isolate_frame`); the layer itself is the frame's place in
     :func:`frame_layers` of the whole document. ``data`` is the file's bytes as they were
     read (the whole document's, for layer frames): outputs are spliced into them, and
-    sweeps send them to their workers, without reading again.
+    sweeps send them to their workers, without reading again; ``digest`` is theirs
+    (:func:`digest_of`), taken once a file (report.json keeps it, to tell a redrawn frame).
 
     The :attr:`drawing` is made on first use. Flattening a frame costs far more than
     parsing it, and a sweep tracks frame 1 and starts shading it while the later frames are
@@ -48,6 +50,7 @@ class Frame:
     label: str | None = None
     data: bytes = field(default=b"", repr=False)
     limits: Limits = field(default=DEFAULT_LIMITS, repr=False)
+    digest: str = field(default="", repr=False)
 
     @cached_property
     def drawing(self) -> Drawing:
@@ -62,6 +65,11 @@ class Frame:
         if not has_layer(self.document.getroot(), MARKS_LAYER):
             return ()
         return self.drawing.marks
+
+
+def digest_of(data: bytes) -> str:
+    """The SHA-256 of a file's bytes, in hex: what tells one drawing from another."""
+    return hashlib.sha256(data).hexdigest()
 
 
 def frame_layers(root: etree._Element, invisible_layer: str) -> list[etree._Element]:
@@ -139,7 +147,8 @@ def read_frame_files(
     frames = []
     for number, path in enumerate(paths, start=1):
         data = read_limited(path, max_bytes)
-        frames.append(Frame(number, path, parse_svg_bytes(data, path), data=data, limits=limits))
+        document = parse_svg_bytes(data, path)
+        frames.append(Frame(number, path, document, data=data, limits=limits, digest=digest_of(data)))
         if drawn:
             frames[-1].drawing  # noqa: B018 (made now: see the docstring)
     return frames
@@ -170,8 +179,10 @@ def frames_of_document(
         raise limits.refuse("frames", len(layers), "frame layers", path)
     check_tree(tree.getroot(), limits, path)  # the whole document at once: each frame is a part of it
     frames = []
+    digest = digest_of(data)  # the one file's: every frame's
     for number, layer in enumerate(layers, start=1):
-        frame = Frame(number, path, isolate_frame(tree, number, invisible_layer), layer_label(layer), data, limits)
+        alone = isolate_frame(tree, number, invisible_layer)
+        frame = Frame(number, path, alone, layer_label(layer), data, limits, digest)
         frame.drawing  # noqa: B018 (layer frames are one file, read as one: flattened at once)
         frames.append(frame)
     return frames

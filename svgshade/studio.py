@@ -32,7 +32,7 @@ from .animate import Carrying, FrameResult, RunResult, read_job_frames, run_job
 from .budget import DEFAULT_LIMITS, Limits
 from .errors import InputError
 from .files import atomic_write
-from .frames import Frame, isolate_frame
+from .frames import Frame
 from .job import Job, LightTrack, ShadeJob, ShadowJob, job_text, load_job
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, Sun
@@ -164,9 +164,7 @@ class Session:
     def frame_svg(self, number: int) -> bytes:
         """The drawing of frame ``number`` as an SVG document (a layer frame alone, shown)."""
         frame = self.frame(number)
-        if self.document is not None:
-            return serialize(isolate_frame(self.document, number, self.job.invisible_layer))
-        return frame.data
+        return frame.data if self.document is None else serialize(frame.document)  # a layer frame's: it alone
 
     def viewbox(self, number: int = 1) -> tuple[float, float, float, float]:
         return self.frame(number).drawing.viewbox

@@ -214,8 +214,8 @@ class _Live:
         if handler is None:
             raise ValueError(f"unknown op {ask.op!r}")
         reply: dict[str, Any] = {"ok": True}
-        shown = handler(ask, reply)  # the frame to show after it (None: no view, as for "light")
-        if ask.op != "light":
+        shown = handler(ask, reply)  # the frame to show after it
+        if ask.op != "light":  # the live path: the view alone
             reply["session"] = self._summary()
         reply["view"] = _view(self.session.view(shown))
         return reply

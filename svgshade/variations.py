@@ -28,7 +28,6 @@ every output complete or absent. The same tasks give the same bytes whichever ex
 from __future__ import annotations
 
 import contextlib
-import hashlib
 import json
 import os
 from collections import OrderedDict
@@ -47,7 +46,7 @@ from .drawing import Drawing, PortableDrawing
 from .engine import Shade, build_shade
 from .errors import InputError
 from .files import OutputBatch, make_folder
-from .frames import frame_layers, frames_of_document, isolate_frame
+from .frames import digest_of, frame_layers, frames_of_document, isolate_frame
 from .job import Job
 from .layers import SHADING_LAYER_ID
 from .light import Light, PointLight, Sun, light_spec
@@ -165,14 +164,15 @@ class FrameCache:
 
     def __init__(self, size: int | None = 64) -> None:
         self.size = size
-        self._frames: OrderedDict[tuple[str, bytes, str], tuple[etree._ElementTree, list[Drawing]]] = OrderedDict()
+        self._frames: OrderedDict[tuple[str, str, str], tuple[etree._ElementTree, list[Drawing]]] = OrderedDict()
 
     def read(
         self, name: str, data: bytes, layer_frames: bool, invisible_layer: str, portable: PortableDrawing | None = None
     ) -> tuple[etree._ElementTree, list[Drawing]]:
         """The parsed document and its drawings (one, or one per frame layer); a frame
         file's drawing is ``portable`` with the document, when given, not flattened here."""
-        key = self._key(name, data, layer_frames, invisible_layer)
+        digest = digest_of(data)
+        key = self._key(name, digest, layer_frames, invisible_layer)
         found = self._frames.get(key)
         if found is not None:
             self._frames.move_to_end(key)
@@ -184,27 +184,28 @@ class FrameCache:
             drawings = [portable.drawing(tree)]
         else:
             drawings = [drawing_from_tree(tree, Path(name))]
-        self.keep(name, data, layer_frames, invisible_layer, tree, drawings)
+        self.keep(name, digest, layer_frames, invisible_layer, tree, drawings)
         return tree, drawings
 
     def keep(
         self,
         name: str,
-        data: bytes,
+        digest: str,
         layer_frames: bool,
         invisible_layer: str,
         tree: etree._ElementTree,
         drawings: list[Drawing],
     ) -> None:
         """Hold a file already read, as :meth:`read` would have read it: ``tree`` parsed
-        from ``data``, and its drawings (one, or one per frame layer)."""
-        self._frames[self._key(name, data, layer_frames, invisible_layer)] = (tree, drawings)
+        from the bytes of this ``digest`` (:func:`svgshade.frames.digest_of`), and its
+        drawings (one, or one per frame layer)."""
+        self._frames[self._key(name, digest, layer_frames, invisible_layer)] = (tree, drawings)
         while self.size is not None and len(self._frames) > self.size:
             self._frames.popitem(last=False)
 
     @staticmethod
-    def _key(name: str, data: bytes, layer_frames: bool, invisible_layer: str) -> tuple[str, bytes, str]:
-        return (name, hashlib.sha256(data).digest(), invisible_layer if layer_frames else "")
+    def _key(name: str, digest: str, layer_frames: bool, invisible_layer: str) -> tuple[str, str, str]:
+        return (name, digest, invisible_layer if layer_frames else "")
 
     def clear(self) -> None:
         """Forget every frame."""
@@ -237,6 +238,7 @@ def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
     files = dict(task.data)
     names = dict(task.outputs)
     drawings = dict(task.drawings)
+    paints = dict(task.paints)
     for plan in task.plans:
         name = names[plan.number]
         data = files[name]
@@ -245,7 +247,7 @@ def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
             out = output_tree(tree, task.invisible_layer)
             items = _built(task, v.light, plan, drawing)
             layer = add_shading_layer(
-                out.getroot(), items, dict(task.paints), decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing)
+                out.getroot(), items, paints, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing)
             )
             results.append(Output(v.name, name, packed_for(name, serialized(out, data, [layer]))))
     return results
@@ -422,7 +424,7 @@ class _Queue:
         self.chunk.append(result)
         if self.executor is None:
             frame = result.frame
-            self.tracked.keep(frame.source.name, frame.data, False, self.job.invisible_layer, frame.document,
+            self.tracked.keep(frame.source.name, frame.digest, False, self.job.invisible_layer, frame.document,
                               [frame.drawing])  # fmt: skip
         if result.frame.number == len(self.job.frames):
             self.flush(last=True)
@@ -445,7 +447,7 @@ class _Queue:
         drawings = (
             () if self.executor is None else tuple((r.frame.number, r.frame.drawing.portable()) for r in self.chunk)
         )
-        paints = self._paints()
+        paints = self.paints
         self.chunk = []
         job = self.job
         for group in _groups(self.variations, 1 if last else LIGHTS_PER_TASK):
@@ -456,14 +458,17 @@ class _Queue:
         plans = tuple(plan_of(self.job, r) for r in carried.frames)
         data = ((str(self.job.layers_file), carried.frames[0].frame.data),)
         outputs = tuple((p.number, self.job.layers_file.name) for p in plans)
-        paints = self._paints()
+        paints = self.paints
         if self.executor is None and carried.document is not None:
             drawings = [r.frame.drawing for r in carried.frames]
-            self.tracked.keep(data[0][0], data[0][1], True, self.job.invisible_layer, carried.document, drawings)
+            digest = carried.frames[0].frame.digest
+            self.tracked.keep(data[0][0], digest, True, self.job.invisible_layer, carried.document, drawings)
         for v in self.variations:  # one light a task: the whole document is one output a light
             self.add(Task((v,), plans, data, outputs, True, self.job.invisible_layer, self.job.close_gaps, paints))
 
-    def _paints(self) -> tuple[tuple[str, Paint], ...]:
+    @cached_property
+    def paints(self) -> tuple[tuple[str, Paint], ...]:
+        """The paint of each name, as every task carries it."""
         paints = {s.name: s.paint for s in self.job.shades} | {s.name: s.paint for s in self.job.shadows}
         return tuple(sorted(paints.items()))
 

@@ -14,7 +14,7 @@ import copy
 import gzip
 import math
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -123,12 +123,7 @@ def geometry_to_path_data(geometry: BaseGeometry, decimals: int = 3, simplify: f
     """
     if simplify > 0:
         geometry = geometry.simplify(simplify, preserve_topology=True)
-    rings: list[str] = []
-    for polygon in getattr(geometry, "geoms", [geometry]):
-        if polygon.is_empty or polygon.geom_type != "Polygon":
-            continue
-        rings.append(ring_to_beziers(np.asarray(polygon.exterior.coords), decimals))
-        rings.extend(ring_to_beziers(np.asarray(h.coords), decimals) for h in polygon.interiors)
+    rings = [ring_to_beziers(ring, decimals) for ring in _rings(geometry)]
     return " ".join(r for r in rings if r)
 
 
@@ -138,17 +133,23 @@ def outline_path_data(geometry: BaseGeometry, decimals: int = 2) -> str:
     relights on every pointer move). About 0.1 ms for 500 points, against about 1.5 ms
     for :func:`geometry_to_path_data`; the two differ by well under a pixel."""
     rings: list[str] = []
+    for ring in _rings(geometry):
+        points = ring[:-1]
+        if len(points) >= 3:
+            # printf-style in one call: several times quicker than a str() a number.
+            # After M, further pairs are lines: "M x y x y ... Z".
+            numbers = (np.round(points.ravel(), decimals) + 0.0).tolist()  # + 0.0: no "-0"
+            rings.append("M" + " ".join([f"%.{decimals}f"] * len(numbers)) % tuple(numbers) + "Z")
+    return " ".join(rings)
+
+
+def _rings(geometry: BaseGeometry) -> Iterator[np.ndarray]:
+    """Each polygon's outline then its holes, as closed (n, 2) coordinate arrays."""
     for polygon in getattr(geometry, "geoms", [geometry]):
         if polygon.is_empty or polygon.geom_type != "Polygon":
             continue
         for ring in (polygon.exterior, *polygon.interiors):
-            points = np.asarray(ring.coords)[:-1]
-            if len(points) >= 3:
-                # printf-style in one call: several times quicker than a str() a number.
-                # After M, further pairs are lines: "M x y x y ... Z".
-                numbers = (np.round(points.ravel(), decimals) + 0.0).tolist()  # + 0.0: no "-0"
-                rings.append("M" + " ".join([f"%.{decimals}f"] * len(numbers)) % tuple(numbers) + "Z")
-    return " ".join(rings)
+            yield np.asarray(ring.coords)
 
 
 def _svg(tag: str) -> str:
