@@ -26,24 +26,16 @@ from .engine import Shade, build_shade, empty_reason
 from .errors import InputError, SeedError
 from .files import OutputBatch, check_output, make_folder, same_file
 from .fills import paint_at
-from .frames import Frame, frame_layers, isolate_frame, read_frame_files, read_layer_frames
+from .frames import Frame, isolate_frame, read_frame_files, read_layer_frames
 from .job import Job, ShadeJob, ShadowJob
-from .layers import SHADING_LAYER_ID
 from .light import Light
 from .limits import DEFAULT_MAX_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 from .propagate import propagate
 from .report import REPORT_NAME, FrameReport, Method, Point, Report, Review, Row, Status, read_report, review_of
 from .safexml import parse_svg_bytes, read_limited
+from .shaded import frame_file, layer_frames_file
 from .shadow import Shadow, build_shadow
-from .splice import serialized
-from .writer import (
-    add_shading_layer,
-    decimals_for,
-    output_tree,
-    packed_for,
-    simplify_for,
-)
 
 Warn = Callable[[str], None]
 
@@ -827,30 +819,16 @@ def _write(
     sources = [results[0].frame.source]
     with OutputBatch() as batch:
         if document is not None:
-            tree = output_tree(document, job.invisible_layer)
-            layers = frame_layers(tree.getroot(), job.invisible_layer)
-            added = []
-            for result in results:
-                parent = layers[result.frame.number - 1]
-                drawing = result.frame.drawing
-                layer_id = f"{SHADING_LAYER_ID}-{result.frame.number}"
-                added.append(
-                    add_shading_layer(
-                        parent, _items(result), paints, decimals_for(drawing), layer_id, simplify_for(drawing)
-                    )
-                )
-            data = serialized(tree, results[0].frame.data or job.layers_file, added)
-            batch.add(results[0].output, packed_for(results[0].output, data), sources)
+            frames = [(r.frame.number, r.frame.drawing, _items(r)) for r in results]
+            original = results[0].frame.data or job.layers_file
+            data = layer_frames_file(document, frames, paints, job.invisible_layer, original, results[0].output)
+            batch.add(results[0].output, data, sources)
         else:
             for result in results:
-                drawing = result.frame.drawing
-                tree = output_tree(drawing.document, job.invisible_layer)
-                layer = add_shading_layer(
-                    tree.getroot(), _items(result), paints, decimals_for(drawing), SHADING_LAYER_ID,
-                    simplify_for(drawing),
-                )  # fmt: skip
-                data = serialized(tree, result.frame.data or result.frame.source, [layer])
-                batch.add(result.output, packed_for(result.output, data), [result.frame.source])
+                original = result.frame.data or result.frame.source
+                drawing, items = result.frame.drawing, _items(result)
+                data = frame_file(drawing, items, paints, job.invisible_layer, original, result.output)
+                batch.add(result.output, data, [result.frame.source])
         return batch.add(job.output / REPORT_NAME, _report(job, results, tracking).to_json(), sources)
 
 

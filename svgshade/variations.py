@@ -48,7 +48,6 @@ from .errors import InputError
 from .files import OutputBatch, make_folder
 from .frames import digest_of, frame_layers, frames_of_document, isolate_frame
 from .job import Job
-from .layers import SHADING_LAYER_ID
 from .light import Light, PointLight, Sun, light_spec
 from .limits import DEFAULT_MAX_BYTES
 from .paint import Paint
@@ -56,9 +55,8 @@ from .preview import contact_sheet, render_image
 from .reader import drawing_from_tree
 from .report import Review, Status
 from .safexml import parse_svg_bytes, read_limited
+from .shaded import frame_file, layer_frames_file
 from .shadow import Shadow, build_shadow
-from .splice import serialized
-from .writer import add_shading_layer, decimals_for, output_tree, packed_for, simplify_for
 
 SWEEP_NAME = "sweep.json"
 #: Frames in one task: few, so that the first tasks start while tracking goes on and the
@@ -242,14 +240,10 @@ def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
     for plan in task.plans:
         name = names[plan.number]
         data = files[name]
-        tree, (drawing,) = cache.read(name, data, False, task.invisible_layer, drawings.get(plan.number))
+        _, (drawing,) = cache.read(name, data, False, task.invisible_layer, drawings.get(plan.number))
         for v in task.variations:
-            out = output_tree(tree, task.invisible_layer)
             items = _built(task, v.light, plan, drawing)
-            layer = add_shading_layer(
-                out.getroot(), items, paints, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing)
-            )
-            results.append(Output(v.name, name, packed_for(name, serialized(out, data, [layer]))))
+            results.append(Output(v.name, name, frame_file(drawing, items, paints, task.invisible_layer, data, name)))
     return results
 
 
@@ -257,21 +251,13 @@ def _layer_frames_output(task: Task, variation: Variation, frames: FrameCache) -
     """The one document of layer frames, every frame shaded under ``variation``'s light."""
     ((source, data),) = task.data
     tree, drawings = frames.read(source, data, True, task.invisible_layer)
-    out = output_tree(tree, task.invisible_layer)
-    layers = frame_layers(out.getroot(), task.invisible_layer)
-    added = []
-    paints = dict(task.paints)
+    shaded = []
     for plan in task.plans:
         drawing = drawings[plan.number - 1]
-        items = _built(task, variation.light, plan, drawing)
-        layer_id = f"{SHADING_LAYER_ID}-{plan.number}"
-        added.append(
-            add_shading_layer(
-                layers[plan.number - 1], items, paints, decimals_for(drawing), layer_id, simplify_for(drawing)
-            )
-        )
+        shaded.append((plan.number, drawing, _built(task, variation.light, plan, drawing)))
     name = task.outputs[0][1]
-    return Output(variation.name, name, packed_for(name, serialized(out, data, added)))
+    file = layer_frames_file(tree, shaded, dict(task.paints), task.invisible_layer, data, name)
+    return Output(variation.name, name, file)
 
 
 def _built(task: Task, light: Light, plan: FramePlan, drawing: Drawing) -> list[Shade | Shadow]:
