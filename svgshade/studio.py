@@ -420,11 +420,10 @@ def _planned(job: Job, name: str, number: int) -> PlannedShade | PlannedShadow |
     for s in job.shades:
         seed = s.seeds.get(number)
         if s.name == name and isinstance(seed, tuple):
-            return PlannedShade(name, seed, s.concave, s.layers, s.walk)
+            return PlannedShade.of(name, seed, s)
     for d in job.shadows:
         if d.name == name and number in d.drags:
-            start, end = d.drags[number]
-            return PlannedShadow(name, start, end, d.layers)
+            return PlannedShadow.of(name, d.drags[number], d)
     return None
 
 

@@ -47,7 +47,7 @@ from .engine import Shade, build_shade
 from .errors import InputError
 from .files import OutputBatch, make_folder
 from .frames import digest_of, frame_layers, frames_of_document, isolate_frame
-from .job import Job
+from .job import Job, ShadeJob, ShadowJob
 from .light import Light, PointLight, Sun, light_spec
 from .limits import DEFAULT_MAX_BYTES
 from .paint import Paint
@@ -99,19 +99,35 @@ def sun_variations(azimuths: Iterable[float], elevations: Iterable[float]) -> li
 
 @dataclass(frozen=True)
 class PlannedShade:
+    """A shade to build from one click: its name, the click and how its job says to build it."""
+
     name: str
     seed: Point
     concave: bool
     layers: tuple[str, ...] | None
     walk: bool
 
+    @classmethod
+    def of(cls, name: str, seed: Point, spec: ShadeJob | None) -> PlannedShade:
+        """``name`` clicked at ``seed``, built as ``spec`` says (``None``, a click drawn in
+        the frame's svgshade layer: as a plain click)."""
+        if spec is None:
+            return cls(name, seed, False, None, False)
+        return cls(name, seed, spec.concave, spec.layers, spec.walk)
+
 
 @dataclass(frozen=True)
 class PlannedShadow:
+    """A shadow to build from one drag: its name, the drag and the layers bounding it."""
+
     name: str
     start: Point
     end: Point
     layers: tuple[str, ...] | None
+
+    @classmethod
+    def of(cls, name: str, drag: tuple[Point, Point], spec: ShadowJob | None) -> PlannedShadow:
+        return cls(name, drag[0], drag[1], spec.layers if spec is not None else None)
 
 
 @dataclass(frozen=True)
@@ -312,16 +328,13 @@ def plan_of(job: Job, result: FrameResult) -> FramePlan:
     for entry in result.shades:
         if entry.row.click is None or entry.status is Status.LOST:
             continue
-        spec = specs.get(entry.name)
-        concave, walk = (spec.concave, spec.walk) if spec else (False, False)
-        shades.append(PlannedShade(entry.name, entry.row.click[0], concave, spec.layers if spec else None, walk))
+        shades.append(PlannedShade.of(entry.name, entry.row.click[0], specs.get(entry.name)))
     shadows = []
     for entry in result.shadows:
         if entry.row.click is None or entry.status is Status.LOST:
             continue
-        shadow_spec = shadow_specs.get(entry.name)
         start, end = entry.row.click
-        shadows.append(PlannedShadow(entry.name, start, end, shadow_spec.layers if shadow_spec else None))
+        shadows.append(PlannedShadow.of(entry.name, (start, end), shadow_specs.get(entry.name)))
     return FramePlan(result.frame.number, tuple(shades), tuple(shadows))
 
 
