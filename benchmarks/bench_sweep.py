@@ -150,17 +150,19 @@ def _on_new_pool(work: Work) -> None:
 @contextlib.contextmanager
 def _local_cluster() -> Iterator[None]:
     """A local Dask cluster of 2 worker processes, and its client the default one, set up
-    as the README's `dask worker` command: ``--preload`` (svgshade is imported when a worker
-    starts, not by its first task) and the workers' profiler off (sampling every thread
-    every 10 ms costs a sweep several percent). Started before the clock, and after the other runs
-    (it idles at a cost to everything else on the machine)."""
+    as the README's commands: ``--preload`` (svgshade is imported when a worker starts, not
+    by its first task) and :data:`svgshade.cluster.SWEEP_CONFIG` (Dask's own clocks slowed).
+    Started before the clock, and after the other runs (it idles at a cost to everything
+    else on the machine)."""
     import dask
     import distributed
+
+    from svgshade.cluster import SWEEP_CONFIG
 
     options = {"n_workers": 2, "threads_per_worker": 1, "processes": True, "dashboard_address": None,
                "preload": ["svgshade.variations"]}  # fmt: skip
     with (
-        dask.config.set({"distributed.worker.profile.enabled": False}),
+        dask.config.set(SWEEP_CONFIG),
         distributed.LocalCluster(**options) as cluster,
         distributed.Client(cluster),
     ):

@@ -16,6 +16,28 @@ from .errors import InputError
 #: How long to wait for a scheduler to answer, in seconds.
 CONNECT_SECONDS = 10.0
 
+#: Dask settings for a sweep's scheduler and workers, as the README's commands set them
+#: (``DASK_DISTRIBUTED__...`` variables) and the benchmark's and tests' local clusters do.
+#: A sweep's tasks are short and CPU-bound, and a small cluster's machines run nothing else;
+#: Dask's own clocks, meant for long tasks on big machines, then cost a sweep its cores:
+#:
+#: * the profiler samples every worker thread every 10 ms (several percent of a sweep of
+#:   the corpus's Lottie chicken);
+#: * every server checks its event loop every 20 ms (``admin.tick.interval``, only to warn
+#:   of a blocked loop), and every worker and nanny reads its memory every 100 ms
+#:   (``worker.memory.monitor-interval``, for spilling and pausing). Measured on a 2-core
+#:   machine (processes' CPU times, 2026-12): an idle local cluster of 2 workers took 105 ms
+#:   of CPU a second, 33 ms with both at 1 s; a sweep of the bundled job (8 suns, 24 frames)
+#:   took about a tenth less CPU, and as much less time.
+#:
+#: A worker still checks its memory every second: a sweep's task holds a few frames and
+#: their outputs, megabytes, not gigabytes.
+SWEEP_CONFIG: dict[str, object] = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
 
 class DaskExecutor:
     """The executor of a connected ``distributed.Client``, and the client to close."""

@@ -17,6 +17,7 @@ import pytest
 
 import svgshade
 from helpers import eq1_fraction, svg_text, write_ball
+from svgshade.cluster import SWEEP_CONFIG
 from svgshade.job import load_job
 from svgshade.variations import CHUNK_FRAMES, SWEEP_NAME, frame_chunks, sun_variations, sweep
 
@@ -51,9 +52,11 @@ def test_a_sweep_on_two_processes_equals_the_serial_one_file_for_file(bounce, tm
 
 def test_a_sweep_on_a_local_dask_cluster_equals_the_serial_one(bounce, tmp_path):
     distributed = pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
+    dask = pytest.importorskip("dask")
     job = load_job(bounce)
     sweep(job, LIGHTS, output=tmp_path / "serial")
     with (
+        dask.config.set(SWEEP_CONFIG),
         distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster,
         distributed.Client(cluster) as client,
     ):
@@ -433,9 +436,10 @@ def test_a_sweep_after_a_run_takes_the_runs_correspondence_and_makes_the_same_fi
 
 @pytest.mark.process
 def test_the_readmes_dask_commands_start_a_cluster_that_sweeps(bounce, tmp_path):
-    """The README's three commands, as written there (another port, these paths): a real
-    `dask scheduler`, a real `dask worker` of 2 processes, and the sweep through them gives
-    the serial sweep's files."""
+    """The README's commands, as written there (another port, these paths): the settings of
+    :data:`SWEEP_CONFIG` exported, a real `dask scheduler`, a real `dask worker` of 2
+    processes, both with those settings, and the sweep through them gives the serial sweep's
+    files."""
     import os
     import re
     import shlex
@@ -448,31 +452,40 @@ def test_the_readmes_dask_commands_start_a_cluster_that_sweeps(bounce, tmp_path)
     readme = (Path(__file__).resolve().parent.parent / "README.md").read_text()
     (block,) = [b for b in re.findall(r"```sh\n(.*?)```", readme, flags=re.S) if "dask scheduler" in b]
     commands = [c.split("  #")[0].strip() for c in block.replace("\\\n", " ").splitlines() if c.strip()]
-    assert [c.split()[0] for c in commands] == ["dask", "DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False", "svgshade"]
+    assert [c.split()[0] for c in commands] == ["export", "dask", "dask", "svgshade"]
+    assert [c.split()[1] for c in commands[1:]] == ["scheduler", "worker", "sweep"]
+    exported = dict(word.split("=", 1) for word in shlex.split(commands.pop(0))[1:])
+    # The README sets what SWEEP_CONFIG holds, in the variables Dask reads (a.b-c -> DASK_A__B_C).
+    variables = {"DASK_" + "__".join(p.replace("-", "_").upper() for p in key.split(".")): key for key in SWEEP_CONFIG}
+    assert exported == {variable: str(SWEEP_CONFIG[key]) for variable, key in variables.items()}
     with socket.socket() as probe:
         probe.bind(("127.0.0.1", 0))
         port = str(probe.getsockname()[1])
     bin_dir = Path(sys.executable).parent
-    environment = {**os.environ, "PATH": f"{bin_dir}{os.pathsep}{os.environ['PATH']}"}
+    environment = {**os.environ, **exported, "PATH": f"{bin_dir}{os.pathsep}{os.environ['PATH']}"}
 
-    def words(command: str) -> tuple[dict[str, str], list[str]]:
-        parts = shlex.split(command.replace("8786", port))
-        settings = dict(p.split("=", 1) for p in parts if re.fullmatch(r"[A-Z_]+=\S*", p))
-        return settings, [p for p in parts if p.split("=", 1)[0] not in settings]
+    def words(command: str) -> list[str]:
+        return shlex.split(command.replace("8786", port))
+
+    def settings() -> dict[str, object]:
+        """This process's values of SWEEP_CONFIG's keys, as Dask reads them."""
+        import dask
+
+        return {key: dask.config.get(key) for key in SWEEP_CONFIG}
 
     started = []
     try:
-        for command in commands[:2]:
-            settings, args = words(command)
-            started.append(subprocess.Popen(args, env={**environment, **settings}, cwd=tmp_path,
-                                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE))  # fmt: skip
+        started.extend(
+            subprocess.Popen(words(c), env=environment, cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+            for c in commands[:2]
+        )
         import distributed
 
         with distributed.Client(f"tcp://127.0.0.1:{port}", timeout=60) as client:
             client.wait_for_workers(2, timeout=60)
-            profiling = client.run(lambda: __import__("dask").config.get("distributed.worker.profile.enabled"))
-            assert profiling == dict.fromkeys(client.scheduler_info()["workers"], False)
-        _, args = words(commands[2])
+            assert client.run_on_scheduler(settings) == SWEEP_CONFIG
+            assert client.run(settings) == dict.fromkeys(client.scheduler_info()["workers"], SWEEP_CONFIG)
+        args = words(commands[2])
         args = [str(bounce) if a == "job.yaml" else str(tmp_path / "dask") if a == "out/sweep" else a for a in args]
         args[args.index("--azimuth") + 1 : args.index("--azimuth") + 2] = ["0:270:90"]
         args[args.index("--elevation") + 1 : args.index("--elevation") + 2] = ["30"]
