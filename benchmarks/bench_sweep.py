@@ -1,5 +1,6 @@
 """A light sweep: 8 suns x 24 frames of the bundled animation, serial, on 2 processes and on
-a local Dask cluster of 2 worker processes (started before the clock, as a cluster is).
+a local Dask cluster of 2 worker processes (started before the clock, as a cluster is, and
+given one sweep before it).
 
 The 24 frames are the bundled 12 twice over. Tracking (reading every frame and carrying the
 shade through them) is done once, in the caller; each task (up to 8 lights, 3 frames) shades
@@ -18,6 +19,11 @@ time cut into as many equal tasks as the sweep sends, each a busy loop of pure P
 time on the executor. It is the most any sweep of that many tasks could gain there (nothing
 sequential, tasks of equal length, nothing to send back): what the executor itself costs.
 
+The runs are taken in rounds, each of every kind (serial, pool, busy tasks, a new Dask
+cluster's): the best of each kind over the rounds. This shared machine's speed drifts, at times
+by a third within minutes, and one kind's runs all taken before another's would compare two
+different machines.
+
 Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_sweep``.
 """
 
@@ -29,6 +35,7 @@ import shutil
 import sys
 import tempfile
 import time
+from collections import defaultdict
 from collections.abc import Callable, Iterator
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
@@ -40,7 +47,7 @@ from typing import Any
 from svgshade.job import Job, load_job
 from svgshade.variations import FRAMES, Variation, sun_variations, sweep
 
-from .common import CORPUS, best_of, machine, main_of, measured_on
+from .common import CORPUS, machine, main_of, measured_on
 
 SIZES = {"smoke": (2, 4, False, 1), "full": (8, 24, True, 5)}  # lights, frames, with Dask and the corpus, runs
 AIM = 1.7
@@ -109,10 +116,6 @@ class BusyTasks:
         for future in as_completed(futures):
             future.result()
 
-    def ceiling(self, executor_run: Callable[[Work], None], repeat: int) -> float:
-        """Serial time over time on the executor that ``executor_run`` hands the tasks to."""
-        return best_of(self.serial, repeat) / best_of(lambda: executor_run(self.on), repeat)
-
 
 @dataclass
 class _Sweeps:
@@ -177,37 +180,77 @@ def _on_cluster(work: Work) -> None:
     work(client.get_executor(pure=False))
 
 
+@dataclass
+class _Times:
+    """Each kind of run's times, in seconds, round after round."""
+
+    seconds: dict[str, list[float]] = field(default_factory=lambda: defaultdict(list))
+
+    def time(self, name: str, run: Callable[[], None]) -> None:
+        start = time.perf_counter()
+        run()
+        self.seconds[name].append(time.perf_counter() - start)
+
+    def best(self, name: str) -> float | None:
+        """The fastest run of ``name``, or ``None`` if none ran."""
+        return min(self.seconds[name]) if name in self.seconds else None
+
+
 def measure(size: str) -> dict[str, Any]:
     count, frames, with_dask, repeat = SIZES[size]
     lights = sun_variations([i * 360 / count for i in range(count)], [35])
+    times = _Times()
     with tempfile.TemporaryDirectory() as tmp:
         sweeps = _Sweeps(Path(tmp), lights)
         bundled = sweeps.of(load_job(_job(Path(tmp), frames)))
-        serial_s = best_of(partial(_serially, bundled), repeat)
+        _serially(bundled)  # not timed: this process's first shades (lazy imports, caches)
+        times.time("serial", partial(_serially, bundled))
         tasks = sweeps.tasks
-        busy = BusyTasks.lasting(serial_s / tasks, tasks)
-        result: dict[str, Any] = {
-            "serial_s": serial_s,
-            "tasks": tasks,
-            "pool_s": best_of(partial(_on_new_pool, bundled), repeat),
-            "pool_ceiling": busy.ceiling(_on_new_pool, repeat),
-            "dask_s": None,
-            "dask_ceiling": None,
-            "chicken": None,
-        }
+        busy = BusyTasks.lasting(times.seconds["serial"][0] / tasks, tasks)
         chicken_job = _chicken_job(Path(tmp)) if with_dask else None
-        if chicken_job is not None:
-            chicken = load_job(chicken_job)
-            result["chicken"] = {"frames": len(chicken.frames), "shades": len(chicken.shades)}
-            runs = {"serial_s": _serially, "pool_s": _on_new_pool}
-            result["chicken"] |= {k: best_of(partial(on, sweeps.of(chicken)), CHICKEN_RUNS) for k, on in runs.items()}
-        if with_dask:
-            with _local_cluster():
-                result["dask_s"] = best_of(partial(_on_cluster, bundled), repeat)
-                result["dask_ceiling"] = busy.ceiling(_on_cluster, repeat)
-                if chicken_job is not None:
-                    result["chicken"]["dask_s"] = best_of(partial(_on_cluster, sweeps.of(chicken)), CHICKEN_RUNS)
+        chicken_loaded = load_job(chicken_job) if chicken_job is not None else None
+        chicken = sweeps.of(chicken_loaded) if chicken_loaded is not None else None
+        # Rounds, each of every kind of run: this shared machine's speed drifts, by a third
+        # within minutes at times, and runs measured one kind after another would compare
+        # one minute's machine with another's. The cluster is new each round, and only up
+        # for its own runs: an idle cluster takes CPU from everything else.
+        for round_ in range(repeat):
+            if round_:
+                times.time("serial", partial(_serially, bundled))
+            times.time("pool", partial(_on_new_pool, bundled))
+            times.time("busy serial", busy.serial)
+            times.time("busy pool", partial(_on_new_pool, busy.on))
+            chicken_round = chicken if round_ < CHICKEN_RUNS else None  # a chicken run takes seconds
+            if chicken_round is not None:
+                times.time("chicken serial", partial(_serially, chicken_round))
+                times.time("chicken pool", partial(_on_new_pool, chicken_round))
+            if with_dask:
+                with _local_cluster():
+                    _on_cluster(bundled)  # not timed: the new workers' first tasks
+                    times.time("dask", partial(_on_cluster, bundled))
+                    times.time("busy dask", partial(_on_cluster, busy.on))
+                    if chicken_round is not None:
+                        times.time("chicken dask", partial(_on_cluster, chicken_round))
+    result: dict[str, Any] = {
+        "serial_s": times.best("serial"),
+        "tasks": tasks,
+        "pool_s": times.best("pool"),
+        "pool_ceiling": _ceiling(times, "busy pool"),
+        "dask_s": times.best("dask"),
+        "dask_ceiling": _ceiling(times, "busy dask"),
+        "chicken": None,
+    }
+    if chicken_loaded is not None:
+        result["chicken"] = {"frames": len(chicken_loaded.frames), "shades": len(chicken_loaded.shades)} | {
+            f"{kind}_s": times.best(f"chicken {kind}") for kind in ("serial", "pool", "dask")
+        }
     return {"machine": machine(), "lights": count, "frames": frames, "repeat": repeat, **result}
+
+
+def _ceiling(times: _Times, busy_run: str) -> float | None:
+    """The busy tasks' best time one after another over their best on an executor."""
+    serial, parallel = times.best("busy serial"), times.best(busy_run)
+    return None if serial is None or parallel is None else serial / parallel
 
 
 def table(result: dict[str, Any]) -> str:
