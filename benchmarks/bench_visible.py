@@ -6,6 +6,9 @@
   a rebuild under a new light.
 * The 81k-segment drawing of the shade benchmark: its visible map, and a click on its
   background, refused (the first one draws the raster of obstacles).
+* A mosaic of tiles each in a paint of its own, as a tracer writes a bitmap (a vectorised
+  logo of 3,683 shapes had 1,978 paints): its visible map, and every area listed
+  (``svgshade areas``), which must not ask each paint about every fill.
 
 Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_visible``.
 """
@@ -22,6 +25,7 @@ from typing import Any
 
 import svgshade
 from svgshade.areas import InkMap
+from svgshade.catalog import list_areas
 from svgshade.errors import SeedError
 
 from . import bench_shade
@@ -29,6 +33,7 @@ from .common import best_of, machine, main_of, measured_on
 
 SIZES = {"smoke": (40, 2_000), "full": (200, 100_000)}
 BLOBS = {"smoke": 50, "full": 5200}
+MOSAIC = {"smoke": 6, "full": 60}  # tiles a side
 REPEAT = {"smoke": 1, "full": 5}
 LIGHTS = (svgshade.Sun(135, 40), svgshade.Sun(60, 30))
 BODY = (200.0, 260.0)
@@ -154,26 +159,55 @@ def _exported(path: Path) -> dict[str, float]:
     }
 
 
+def mosaic(side: int) -> str:
+    """``side`` x ``side`` square tiles, slightly jittered, each filled with a paint of its own."""
+    rng = random.Random(5)
+    parts = [f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {side * 10} {side * 10}">']
+    for row in range(side):
+        for column in range(side):
+            x, y = column * 10 + rng.uniform(-0.5, 0.5), row * 10 + rng.uniform(-0.5, 0.5)
+            parts.append(f'<rect x="{x:.2f}" y="{y:.2f}" width="11" height="11" fill="#{rng.randrange(16**6):06x}"/>')
+    parts.append("</svg>")
+    return "\n".join(parts)
+
+
+def _mosaic(path: Path) -> dict[str, float]:
+    drawing = svgshade.read_svg(path)
+    start = time.perf_counter()
+    InkMap.of(drawing)
+    build = time.perf_counter() - start
+    start = time.perf_counter()
+    listed = len(list_areas(drawing))
+    return {
+        "shapes": len(drawing.shapes),
+        "visible_map_s": build,
+        "list_s": time.perf_counter() - start,
+        "listed": listed,
+    }
+
+
 def measure(size: str) -> dict[str, Any]:
     shapes, segments = SIZES[size]
     with tempfile.TemporaryDirectory() as tmp:
         flat, large = Path(tmp) / "character.svg", Path(tmp) / "large.svg"
         flat.write_text(character(shapes))
         large.write_text(bench_shade.drawing_text(segments))
-        exported = Path(tmp) / "exported.svg"
+        exported, tiles = Path(tmp) / "exported.svg", Path(tmp) / "mosaic.svg"
         exported.write_text(blobs(BLOBS[size]))
+        tiles.write_text(mosaic(MOSAIC[size]))
         return {
             "machine": machine(),
             "repeat": REPEAT[size],
             "flat_art": _flat_art(flat, REPEAT[size]),
             "large": _large(large, REPEAT[size]),
             "exported": _exported(exported),
+            "mosaic": _mosaic(tiles),
         }
 
 
 def table(result: dict[str, Any]) -> str:
     """The README's lines on the visible map's speed."""
-    flat, large, exported = result["flat_art"], result["large"], result["exported"]
+    flat, large, exported, tiles = result["flat_art"], result["large"], result["exported"], result["mosaic"]
     return "\n".join(
         [
             measured_on(result),
@@ -189,6 +223,11 @@ def table(result: dict[str, Any]) -> str:
             f"| {exported['segments']:,} segments, {exported['bytes'] / 1e6:.1f} MB of overlapping blobs "
             f"| {exported['visible_map_s']:.2f} s | | | {exported['background_first_s']:.2f} s the first "
             f"(reading the file: {exported['read_s']:.2f} s) |",
+            "",
+            "| drawing | visible map | every area listed (`svgshade areas`) |",
+            "| --- | ---: | ---: |",
+            f"| mosaic of {tiles['shapes']:,} tiles, a paint each | {tiles['visible_map_s']:.2f} s "
+            f"| {tiles['list_s']:.2f} s ({tiles['listed']:,} areas) |",
         ]
     )
 

@@ -118,6 +118,15 @@ class InkMap:
         self.ink_tree = shapely.STRtree(self.ink)
         self.fills = tuple(p for p in painted if p.paint is not None and not p.visible_fill.is_empty)
         self.fill_tree = shapely.STRtree([p.visible_fill for p in self.fills])
+        # Each paint's fills, in painter's order, and the translucent ones: a question about
+        # one paint must not walk every fill, since traced art has a paint for nearly every
+        # shape (a vectorised logo: 3,683 shapes in 1,978 paints, and listing its areas
+        # walked 7 million fills).
+        self.fills_by_paint: dict[PaintKey, list[Painted]] = {}
+        for f in self.fills:
+            assert f.paint is not None
+            self.fills_by_paint.setdefault(f.paint, []).append(f)
+        self.translucent_fills = tuple(f for f in self.fills if f.translucent)
         obstacles = self.ink + tuple(p.visible_fill for p in self.fills)
         self.protect = protect
         if obstacles:
@@ -240,7 +249,7 @@ class InkMap:
         """Everything of one paint that is visible, free of ink (cached per paint)."""
         region = self._paint_regions.get(paint)
         if region is None:
-            same = shapely.union_all([f.visible_fill for f in self.fills if f.paint == paint and not f.translucent])
+            same = shapely.union_all([f.visible_fill for f in self.fills_by_paint.get(paint, []) if not f.translucent])
             near_ink = [self.ink[i] for i in self.ink_tree.query(same, predicate="intersects").tolist()]
             region = same.difference(shapely.union_all(near_ink)) if near_ink else same
             self._paint_regions[paint] = region
@@ -254,8 +263,8 @@ class InkMap:
         if pieces is None:
             region = self.paint_region(paint)
             parts: list[BaseGeometry] = [region]
-            for f in self.fills:
-                if f.translucent and f.visible_fill.intersects(region):
+            for f in self.translucent_fills:
+                if f.visible_fill.intersects(region):
                     cut = f.visible_fill
                     parts = [piece for g in parts for piece in (g.intersection(cut), g.difference(cut))]
             pieces = [g for part in parts for g in getattr(part, "geoms", [part]) if isinstance(g, Polygon)]
@@ -276,7 +285,7 @@ class InkMap:
         piece = next((g for g in self.paint_pieces(top.paint) if g.covers(point)), None)
         if piece is None:
             raise SeedError(f"seed ({point.x:g}, {point.y:g}) is on a line of the drawing; click inside an area")
-        makers = [f for f in self.fills if f.paint == top.paint and f.visible_fill.intersects(piece)]
+        makers = [f for f in self.fills_by_paint[top.paint] if f.visible_fill.intersects(piece)]
         silhouette = shapely.union_all([f.fill for f in makers])
         lowest = min(f.order for f in makers)
         # Other pieces of the same paint, big enough that a shape touching both divides them.

@@ -59,6 +59,11 @@ def list_areas(
     floor = MIN_SHARE * (x1 - x0) * (y1 - y0)
     found: list[tuple[str | None, Polygon]] = []
     for key in dict.fromkeys(f.paint for f in inkmap.fills if f.paint is not None and not f.translucent):
+        # A paint's pieces lie in its visible fills: when those together are too small to be
+        # listed, so is every piece, and cutting them out of the ink need not be done (most
+        # paints of traced art and of exported scatter plots).
+        if sum(f.visible_fill.area for f in inkmap.fills_by_paint[key] if not f.translucent) <= floor:
+            continue
         found += [(key[0], g) for g in inkmap.paint_pieces(key) if g.area > floor]
     # Unpainted canvas: the pieces that no obstacle covers and that do not reach the edge.
     enclosed, _ = inkmap.canvas.pieces()

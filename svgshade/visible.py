@@ -56,7 +56,7 @@ class Painted:
     visible_fill: BaseGeometry
     visible_stroke: BaseGeometry
 
-    @property
+    @cached_property
     def paint(self) -> PaintKey | None:
         """The fill's paint, or ``None`` for a shape without a visible fill."""
         if self.shape.fill is None or self.fill.is_empty:

@@ -76,3 +76,48 @@ def test_an_area_number_past_the_last_says_how_many_there_are(run, tmp_path):
     code, _, err = run("shade", path, "-o", tmp_path / "o.svg", "--sun", "135,40", "--seed", "area:999")
     assert code == 1
     assert f"area:999: the drawing has {count} areas" in err
+
+
+def test_a_mosaic_of_a_paint_a_tile_lists_each_tiles_visible_part(tmp_path):
+    """Traced art: nearly every shape its own paint. Oracle: painter's order done here with
+    shapely, each tile less the tiles painted after it; the listing holds each visible part
+    above the sliver floor, in its paint, and nothing else (not the specks below it, nor
+    the canvas). Two tiles far apart share a paint: two areas of one paint."""
+    import random
+
+    from shapely.geometry import box
+    from shapely.ops import unary_union
+
+    from helpers import svg_text
+    from svgshade.catalog import MIN_SHARE
+
+    rng = random.Random(11)
+    tiles, specks = [], []
+    for row in range(8):
+        for column in range(8):
+            x, y = column * 10 + rng.uniform(-0.25, 0.25), row * 10 + rng.uniform(-0.25, 0.25)
+            tiles.append((box(x, y, x + 11, y + 11), f"#{len(tiles) * 4099 + 0x102030:06x}"))
+    tiles[63] = (tiles[63][0], tiles[0][1])  # the last tile in the first one's paint
+    for i in range(5):
+        specks.append((box(12 * i + 5, 33, 12 * i + 5.5, 33.5), f"#ff{i:02x}00"))  # painted last, too small
+    painted = tiles + specks
+    body = "".join(
+        f'<rect x="{g.bounds[0]!r}" y="{g.bounds[1]!r}" width="{g.bounds[2] - g.bounds[0]!r}" '
+        f'height="{g.bounds[3] - g.bounds[1]!r}" fill="{paint}"/>'
+        for g, paint in painted
+    )
+    path = tmp_path / "mosaic.svg"
+    path.write_text(svg_text(body, viewbox="-5 -5 95 95"))
+    x0, y0, x1, y1 = unary_union([g for g, _ in painted]).bounds
+    floor = MIN_SHARE * (x1 - x0) * (y1 - y0)
+    expected = []
+    for i, (tile, paint) in enumerate(tiles):
+        visible = tile.difference(unary_union([g for g, _ in painted[i + 1 :]])) if i + 1 < len(painted) else tile
+        expected += [(paint, g) for g in getattr(visible, "geoms", [visible]) if g.area > floor]
+    assert all(g.area < floor for g, _ in specks)
+
+    entries = list_areas(svgshade.read_svg(path))
+    assert len(entries) == len(expected) == 64
+    for paint, polygon in expected:
+        (match,) = [e for e in entries if e.polygon.symmetric_difference(polygon).area < 1e-6 * polygon.area]
+        assert match.paint == paint
