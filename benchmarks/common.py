@@ -55,10 +55,13 @@ def main_of(measure: Callable[[str], dict[str, Any]], table: Callable[[dict[str,
 
 
 def measured_on(result: dict[str, Any]) -> str:
-    """The line above a README table: where and how its numbers were measured."""
+    """The line above a README table: by what command, where, when and how its numbers were
+    measured (results stored before commands and days were: by ``make bench``, no day)."""
     m = result["machine"]
+    day = f", on {result['date']}" if "date" in result else ""
     how = f"; best of {result['repeat']} runs each" if "repeat" in result else ""
-    return f"Measured by `make bench` on {m['cpu']}, {m['cores']} cores, Python {m['python']}{how}."
+    by = result.get("by", "make bench")
+    return f"Measured by `{by}` on {m['cpu']}, {m['cores']} cores, Python {m['python']}{day}{how}."
 
 
 def marked_section(text: str, name: str) -> re.Match[str] | None:

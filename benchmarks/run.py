@@ -1,7 +1,10 @@
 """Run every benchmark at full size; store the results and write their README tables.
 
 Run: ``make bench`` (or ``python -m benchmarks.run``). ``--smoke`` runs them at
-their smallest size and prints the tables without writing anything.
+their smallest size and prints the tables without writing anything. ``--update NAME``
+measures only that benchmark (repeatable), after a change to it or to what it measures, and
+rewrites its results and README table, the others as stored: each table names the command,
+machine and day of its numbers.
 
 Each benchmark runs in a process of its own, as a command would: one benchmark's imports and
 heap would otherwise weigh on the next (a sweep's pool forks its workers from this process,
@@ -11,6 +14,7 @@ and after the others it is half as big again, which cost the sweep a tenth of it
 from __future__ import annotations
 
 import argparse
+import datetime
 import json
 import subprocess
 import sys
@@ -49,17 +53,26 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--smoke", action="store_true", help="smallest sizes; print only")
     parser.add_argument("--only", choices=BENCHMARKS, help="measure this one here and print its result as JSON")
     parser.add_argument("--size", choices=("smoke", "full"), default="full", help="with --only")
+    parser.add_argument(
+        "--update", choices=BENCHMARKS, action="append", help="measure only this one (repeatable) and rewrite its table"
+    )
     args = parser.parse_args(argv)
     if args.only:
         print(json.dumps(BENCHMARKS[args.only].measure(args.size)))
         return 0
     size = "smoke" if args.smoke else "full"
-    results: dict[str, dict[str, object]] = {"machine": machine()}
-    for name in BENCHMARKS:
+    if args.update:
+        results = json.loads(RESULTS.read_text())
+        names = list(dict.fromkeys(args.update))
+        by = " ".join(["python -m benchmarks.run", *(f"--update {n}" for n in names)])
+    else:
+        results, names, by = {"machine": machine()}, list(BENCHMARKS), "make bench"
+    for name in names:
         print(f"benchmark {name} ({size})...", file=sys.stderr, flush=True)
-        results[name] = measured_apart(name, size)
+        results[name] = measured_apart(name, size) | {"by": by, "date": datetime.date.today().isoformat()}
     for name, text in tables(results).items():
-        print(f"## {name}\n{text}")
+        if name in names:
+            print(f"## {name}\n{text}")
     if not args.smoke:
         RESULTS.write_text(json.dumps(results, indent=2) + "\n")
         readme = README.read_text()

@@ -7,7 +7,7 @@ import json
 import pytest
 from lxml import etree
 from PIL import Image
-from shapely.geometry import Point
+from shapely.geometry import Point, Polygon
 
 import svgshade
 from helpers import FIXTURES, corpus
@@ -92,14 +92,13 @@ def test_a_mosaic_of_a_paint_a_tile_lists_each_tiles_visible_part(tmp_path):
     from svgshade.catalog import MIN_SHARE
 
     rng = random.Random(11)
-    tiles, specks = [], []
+    tiles: list[tuple[Polygon, str]] = []
     for row in range(8):
         for column in range(8):
             x, y = column * 10 + rng.uniform(-0.25, 0.25), row * 10 + rng.uniform(-0.25, 0.25)
             tiles.append((box(x, y, x + 11, y + 11), f"#{len(tiles) * 4099 + 0x102030:06x}"))
     tiles[63] = (tiles[63][0], tiles[0][1])  # the last tile in the first one's paint
-    for i in range(5):
-        specks.append((box(12 * i + 5, 33, 12 * i + 5.5, 33.5), f"#ff{i:02x}00"))  # painted last, too small
+    specks = [(box(12 * i + 5, 33, 12 * i + 5.5, 33.5), f"#ff{i:02x}00") for i in range(5)]  # painted last, too small
     painted = tiles + specks
     body = "".join(
         f'<rect x="{g.bounds[0]!r}" y="{g.bounds[1]!r}" width="{g.bounds[2] - g.bounds[0]!r}" '

@@ -116,3 +116,34 @@ def test_a_benchmark_measured_in_a_new_process_gives_what_it_gives_here():
     apart = measured_apart("sweep", "smoke")
     assert set(apart) == set(bench_sweep.measure("smoke"))
     assert apart["tasks"] == len(frame_chunks(bench_sweep.SIZES["smoke"][1])) - 1 + 2
+
+
+def test_an_update_measures_one_benchmark_and_rewrites_only_its_table(tmp_path, monkeypatch):
+    """``python -m benchmarks.run --update startup``: that benchmark is measured again (here a
+    stand-in, as the real one takes minutes), its stored result and README table replaced and
+    marked with the command and the day; every other table stays as stored."""
+    from benchmarks import run
+
+    readme, results = tmp_path / "README.md", tmp_path / "results.json"
+    readme.write_text(README.read_text())
+    results.write_text(RESULTS.read_text())
+    stored = json.loads(RESULTS.read_text())
+    new = stored["startup"] | {"seconds": {k: v / 2 for k, v in stored["startup"]["seconds"].items()}}
+    monkeypatch.setattr(run, "README", readme)
+    monkeypatch.setattr(run, "RESULTS", results)
+    monkeypatch.setattr(run, "measured_apart", lambda name, size: new if (name, size) == ("startup", "full") else None)
+    assert run.main(["--update", "startup"]) == 0
+    written = json.loads(results.read_text())
+    assert written["startup"]["seconds"] == new["seconds"]
+    assert written["startup"]["by"] == "python -m benchmarks.run --update startup"
+    assert {k: v for k, v in written.items() if k != "startup"} == {k: v for k, v in stored.items() if k != "startup"}
+    section = marked_section(readme.read_text(), "startup")
+    assert section is not None
+    assert section.group(2).startswith("Measured by `python -m benchmarks.run --update startup` on ")
+    assert f", on {written['startup']['date']};" in section.group(2)
+    for name in BENCHMARKS:
+        if name != "startup":
+            before, after = marked_section(README.read_text(), name), marked_section(readme.read_text(), name)
+            assert before is not None
+            assert after is not None
+            assert after.group(2) == before.group(2)

@@ -473,7 +473,7 @@ def test_the_readmes_dask_commands_start_a_cluster_that_sweeps(bounce, tmp_path)
 
         return {key: dask.config.get(key) for key in SWEEP_CONFIG}
 
-    started = []
+    started: list[subprocess.Popen[bytes]] = []
     try:
         started.extend(
             subprocess.Popen(words(c), env=environment, cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
