@@ -49,7 +49,7 @@ from svgshade.variations import FRAMES, Variation, sun_variations, sweep
 
 from .common import CORPUS, machine, main_of, measured_on
 
-SIZES = {"smoke": (2, 4, False, 1), "full": (8, 24, True, 5)}  # lights, frames, with Dask and the corpus, runs
+SIZES = {"smoke": (2, 4, False, 1), "full": (8, 24, True, 8)}  # lights, frames, with Dask and the corpus, rounds
 AIM = 1.7
 #: The corpus animation and a click on frame 1 inside each of six parts (its body, wings,
 #: lenses and hair), as tests/test_tracking.py has them.
@@ -172,6 +172,23 @@ def _local_cluster() -> Iterator[None]:
         yield
 
 
+def _dask_cpu_a_task(count: int = 200) -> float:
+    """The CPU seconds Dask itself spends on one task that does nothing, over this process
+    (the client, the local scheduler and the nannies) and its children (the workers)."""
+    import distributed
+    import psutil
+
+    def cpu() -> float:
+        here = psutil.Process()
+        return sum(sum(p.cpu_times()[:2]) for p in [here, *here.children(recursive=True)])
+
+    executor = distributed.get_client().get_executor(pure=False)
+    before = cpu()
+    for future in as_completed([executor.submit(int) for _ in range(count)]):
+        future.result()
+    return (cpu() - before) / count
+
+
 def _on_cluster(work: Work) -> None:
     import distributed
 
@@ -195,11 +212,19 @@ class _Times:
         """The fastest run of ``name``, or ``None`` if none ran."""
         return min(self.seconds[name]) if name in self.seconds else None
 
+    def speedups(self, serial: str, parallel: str) -> list[float] | None:
+        """Round by round, the ``serial`` run's time over the ``parallel`` one's (``None``
+        if that did not run): two runs minutes apart would compare two machines."""
+        if parallel not in self.seconds:
+            return None
+        return [a / b for a, b in zip(self.seconds[serial], self.seconds[parallel], strict=False)]
+
 
 def measure(size: str) -> dict[str, Any]:
     count, frames, with_dask, repeat = SIZES[size]
     lights = sun_variations([i * 360 / count for i in range(count)], [35])
     times = _Times()
+    dask_cpu_a_task: float | None = None
     with tempfile.TemporaryDirectory() as tmp:
         sweeps = _Sweeps(Path(tmp), lights)
         bundled = sweeps.of(load_job(_job(Path(tmp), frames)))
@@ -229,56 +254,88 @@ def measure(size: str) -> dict[str, Any]:
                     _on_cluster(bundled)  # not timed: the new workers' first tasks
                     times.time("dask", partial(_on_cluster, bundled))
                     times.time("busy dask", partial(_on_cluster, busy.on))
+                    if not round_:
+                        dask_cpu_a_task = _dask_cpu_a_task()
                     if chicken_round is not None:
                         times.time("chicken dask", partial(_on_cluster, chicken_round))
     result: dict[str, Any] = {
         "serial_s": times.best("serial"),
         "tasks": tasks,
+        "busy_serial_s": times.best("busy serial"),
+        "busy_pool_s": times.best("busy pool"),
+        "busy_dask_s": times.best("busy dask"),
         "pool_s": times.best("pool"),
-        "pool_ceiling": _ceiling(times, "busy pool"),
+        "pool_speedups": times.speedups("serial", "pool"),
+        "pool_ceilings": times.speedups("busy serial", "busy pool"),
         "dask_s": times.best("dask"),
-        "dask_ceiling": _ceiling(times, "busy dask"),
+        "dask_speedups": times.speedups("serial", "dask"),
+        "dask_ceilings": times.speedups("busy serial", "busy dask"),
+        "dask_cpu_a_task_s": dask_cpu_a_task,
         "chicken": None,
     }
     if chicken_loaded is not None:
-        result["chicken"] = {"frames": len(chicken_loaded.frames), "shades": len(chicken_loaded.shades)} | {
-            f"{kind}_s": times.best(f"chicken {kind}") for kind in ("serial", "pool", "dask")
+        result["chicken"] = {
+            "frames": len(chicken_loaded.frames),
+            "shades": len(chicken_loaded.shades),
+            **{f"{kind}_s": times.best(f"chicken {kind}") for kind in ("serial", "pool", "dask")},
+            **{f"{kind}_speedups": times.speedups("chicken serial", f"chicken {kind}") for kind in ("pool", "dask")},
         }
     return {"machine": machine(), "lights": count, "frames": frames, "repeat": repeat, **result}
 
 
-def _ceiling(times: _Times, busy_run: str) -> float | None:
-    """The busy tasks' best time one after another over their best on an executor."""
-    serial, parallel = times.best("busy serial"), times.best(busy_run)
+def _speedup(serial: float | None, parallel: float | None) -> float | None:
     return None if serial is None or parallel is None else serial / parallel
 
 
+def _rounds(values: list[float] | None) -> str:
+    """The lowest and highest of a speed-up taken round by round."""
+    return f"{min(values):.2f} to {max(values):.2f}" if values else ""
+
+
 def table(result: dict[str, Any]) -> str:
-    """The README's lines on a sweep's speed."""
+    """The README's lines on a sweep's speed: each run's best time; each speed-up and ceiling
+    as the ratio of the best times, and round by round (its lowest and highest)."""
 
-    def row(name: str, seconds: float | None, ceiling: float | None = None) -> str:
+    def row(name: str, kind: str) -> str:
+        seconds = result[f"{kind}_s"]
         if seconds is None:
-            return f"| {name} | not measured | | |"
-        most = f"{ceiling:.2f}x" if ceiling else "1.00x"
-        return f"| {name} | {seconds:.2f} s | {result['serial_s'] / seconds:.2f}x | {most} |"
+            return f"| {name} | not measured | | | |"
+        speedup = _speedup(result["serial_s"], seconds)
+        ceiling = _speedup(result["busy_serial_s"], result[f"busy_{kind}_s"])
+        return (
+            f"| {name} | {seconds:.2f} s | {speedup:.2f}x | {_rounds(result[f'{kind}_speedups'])} "
+            f"| {ceiling:.2f}x ({_rounds(result[f'{kind}_ceilings'])}) |"
+        )
 
-    speedups = [result["serial_s"] / s for s in (result["pool_s"], result["dask_s"]) if s]
-    verdict = "met" if speedups and min(speedups) >= AIM else "**not met** (see below)"
+    speedups = [_speedup(result["serial_s"], result[f"{k}_s"]) for k in ("pool", "dask")]
+    verdict = "met" if all(s is not None and s >= AIM for s in speedups) else "**not met** (see below)"
     return "\n".join(
         [
             measured_on(result),
             "",
-            f"{result['lights']} suns x {result['frames']} frames, {result['tasks']} tasks; "
+            f"{result['lights']} suns x {result['frames']} frames, {result['tasks']} tasks, {result['repeat']} rounds; "
             f"the aim of {AIM}x is {verdict}.",
             "",
-            "| run | time | speed-up | the executor's ceiling |",
-            "| --- | ---: | ---: | ---: |",
-            row("serial", result["serial_s"]),
-            row("`--workers 2` (process pool)", result["pool_s"], result["pool_ceiling"]),
-            row("local Dask cluster, 2 worker processes", result["dask_s"], result["dask_ceiling"]),
+            "| run | best time | speed-up (best over best) | round by round | the executor's ceiling (rounds) |",
+            "| --- | ---: | ---: | ---: | ---: |",
+            f"| serial | {result['serial_s']:.2f} s | | | |",
+            row("`--workers 2` (process pool)", "pool"),
+            row("local Dask cluster, 2 worker processes", "dask"),
+            "",
+            _dask_cost(result),
             "",
             *_chicken_lines(result),
         ]
+    )
+
+
+def _dask_cost(result: dict[str, Any]) -> str:
+    cost = result.get("dask_cpu_a_task_s")
+    if cost is None:
+        return "Dask's own cost a task: not measured."
+    return (
+        f"Dask's own cost a task here: {cost * 1e3:.1f} ms of CPU (client, scheduler and workers together, "
+        "over 200 tasks that do nothing)."
     )
 
 
@@ -287,21 +344,22 @@ def _chicken_lines(result: dict[str, Any]) -> list[str]:
     if not chicken:
         return [f"The corpus animation ({CHICKEN}): not measured (no ../shared/corpus here)."]
 
-    def row(name: str, seconds: float) -> str:
-        return f"| {name} | {seconds:.1f} s | {chicken['serial_s'] / seconds:.2f}x |"
+    def row(name: str, kind: str) -> str:
+        seconds = chicken[f"{kind}_s"]
+        speedup = chicken["serial_s"] / seconds
+        return f"| {name} | {seconds:.1f} s | {speedup:.2f}x | {_rounds(chicken[f'{kind}_speedups'])} |"
 
-    speedups = [chicken["serial_s"] / chicken[k] for k in ("pool_s", "dask_s")]
+    speedups = [chicken["serial_s"] / chicken[f"{k}_s"] for k in ("pool", "dask")]
     verdict = "met" if min(speedups) >= AIM else "not met"
     return [
         f"The corpus's Lottie chicken ({CHICKEN}), {chicken['frames']} frames, {chicken['shades']} shades, "
-        f"under the same {result['lights']} suns, best of {CHICKEN_RUNS} runs each; "
-        f"the aim of {AIM}x is {verdict} here:",
+        f"under the same {result['lights']} suns, {CHICKEN_RUNS} rounds; the aim of {AIM}x is {verdict} here:",
         "",
-        "| run | time | speed-up |",
-        "| --- | ---: | ---: |",
-        row("serial", chicken["serial_s"]),
-        row("`--workers 2` (process pool)", chicken["pool_s"]),
-        row("local Dask cluster, 2 worker processes", chicken["dask_s"]),
+        "| run | best time | speed-up (best over best) | round by round |",
+        "| --- | ---: | ---: | ---: |",
+        f"| serial | {chicken['serial_s']:.1f} s | | |",
+        row("`--workers 2` (process pool)", "pool"),
+        row("local Dask cluster, 2 worker processes", "dask"),
     ]
 
 

@@ -69,7 +69,9 @@ def test_the_sweep_benchmark_runs_serial_and_on_two_processes():
     assert result["pool_s"] > 0
     # 2 lights: one task a chunk of frames, and the last chunk one task a light
     assert result["tasks"] == len(frame_chunks(bench_sweep.SIZES["smoke"][1])) - 1 + 2
-    assert 0.5 < result["pool_ceiling"] < 2.5  # 2 processes: at most about 2x, and never a stall
+    (ceiling,) = result["pool_ceilings"]  # one round at the smallest size
+    assert 0.5 < ceiling < 2.5  # 2 processes: at most about 2x, and never a stall
+    assert result["pool_speedups"] == [pytest.approx(result["serial_s"] / result["pool_s"])]
     assert "the executor's ceiling" in bench_sweep.table(result)
 
 
