@@ -18,8 +18,6 @@ from . import options
 from .output import say
 
 if TYPE_CHECKING:
-    from concurrent.futures import ProcessPoolExecutor
-
     from svgshade.job import Job
     from svgshade.variations import Variation
 
@@ -63,7 +61,7 @@ def sweep(
     from concurrent.futures import Executor, ProcessPoolExecutor
 
     from svgshade.files import atomic_write
-    from svgshade.pools import started_pool
+    from svgshade.pools import started_pool, stop_pool
     from svgshade.preview import to_png_bytes
     from svgshade.variations import default_workers, sprite_sheet
     from svgshade.variations import sweep as run_sweep
@@ -93,7 +91,7 @@ def sweep(
         interrupted = False
     finally:
         if isinstance(executor, ProcessPoolExecutor):
-            _stop_pool(executor, interrupted)
+            stop_pool(executor, interrupted)
         if cluster is not None:
             cluster.close()
     made = sum(len(paths) for paths in result.outputs.values())
@@ -170,23 +168,3 @@ def _axis(text: str, hint: str) -> list[float]:
         return [start + i * step for i in range(count)]
     parts = text.split(",")
     return list(options.numbers(text, len(parts), hint))
-
-
-def _stop_pool(pool: ProcessPoolExecutor, interrupted: bool) -> None:
-    """Shut the sweep's pool down: waiting for its workers when the sweep ended; when it was
-    interrupted, terminating every worker this command started. Left to themselves, they
-    can keep the command from ever exiting (one SIGTERM in forty, under load): a signal that
-    lands while the pool forks leaves a worker it never registered, waiting on a queue
-    nobody feeds, and multiprocessing joins it at exit. Outputs are written by the command,
-    atomically, so a worker stopped loses no file."""
-    import multiprocessing
-
-    pool.shutdown(wait=not interrupted, cancel_futures=True)
-    if interrupted:
-        children = multiprocessing.active_children()
-        for child in children:
-            child.terminate()
-        for child in children:
-            child.join(timeout=10)
-            if child.is_alive():
-                child.kill()

@@ -89,3 +89,27 @@ def test_a_failed_rerun_keeps_the_earlier_outputs(job):
     assert result.returncode == 1
     assert b"f_07.svg" in result.stderr
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+
+
+def test_a_pool_stopped_while_its_workers_send_results_lets_the_process_end(tmp_path):
+    """svgshade.pools.stop_pool, interrupted while both workers are sending results far larger
+    than a pipe holds: the workers are terminated mid-message, and the process still ends
+    (CPython's pool thread would wait forever for the rest of the message, and Python joins it
+    at exit: without the fix, every run of this script hangs)."""
+    script = tmp_path / "stop.py"
+    script.write_text(
+        "import time\n"
+        "from svgshade.pools import started_pool, stop_pool\n"
+        "def big(n):\n"
+        "    return b'x' * n\n"
+        "if __name__ == '__main__':\n"
+        "    pool = started_pool(2)\n"
+        "    futures = [pool.submit(big, 50_000_000) for _ in range(40)]\n"
+        "    futures[0].result()  # results are flowing: the next ones are being sent\n"
+        "    time.sleep(0.05)\n"
+        "    stop_pool(pool, interrupted=True)\n"
+        "    print('stopped', flush=True)\n"
+    )
+    done = subprocess.run([sys.executable, script], capture_output=True, text=True, timeout=30, check=False)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout == "stopped\n"
