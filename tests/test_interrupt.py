@@ -113,3 +113,28 @@ def test_a_pool_stopped_while_its_workers_send_results_lets_the_process_end(tmp_
     done = subprocess.run([sys.executable, script], capture_output=True, text=True, timeout=30, check=False)
     assert done.returncode == 0, done.stderr
     assert done.stdout == "stopped\n"
+
+
+def test_a_signal_while_the_command_ends_exits_quietly_with_its_output(tmp_path):
+    """A SIGTERM after the command's work, while Python tears down (here, slowly): the process
+    exits 143 at once with what it printed flushed, not killed by the signal with it lost."""
+    script = tmp_path / "ending.py"
+    script.write_text(
+        "import atexit, sys, time\n"
+        "import svgshade_cli.main\n"
+        "def work(argv):\n"
+        "    print('all written')  # stdout is a pipe: buffered\n"
+        "    atexit.register(time.sleep, 30)  # a slow teardown\n"
+        "    atexit.register(lambda: print('tearing down', file=sys.stderr, flush=True))\n"
+        "    return 0\n"
+        "svgshade_cli.main.main = work\n"
+        "from svgshade_cli.entry import main\n"
+        "sys.exit(main())\n"
+    )
+    proc = subprocess.Popen([sys.executable, script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert proc.stderr is not None
+    assert proc.stderr.readline() == "tearing down\n"
+    proc.send_signal(signal.SIGTERM)
+    out, _ = proc.communicate(timeout=20)
+    assert proc.returncode == 128 + signal.SIGTERM
+    assert out == "all written\n"
