@@ -14,8 +14,10 @@ from __future__ import annotations
 
 import multiprocessing
 import signal
+import threading
+import traceback
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import InvalidStateError, ProcessPoolExecutor
 from multiprocessing.context import BaseContext
 from typing import Any
 
@@ -60,10 +62,18 @@ def stop_pool(pool: ProcessPoolExecutor, interrupted: bool) -> None:
     and at exit Python joins that thread: the command said it was stopped and never ended
     (seen in CI under load, once a sweep's results outgrew the 64 kB pipe). Closing this
     process's writing end, once the workers are gone, ends the read: the pool counts itself
-    broken and its thread ends. The queue is CPython's own (``_result_queue``, as in 3.11),
-    read before ``shutdown`` drops it; where it is not, the close is skipped.
+    broken and its thread ends. The other way round, the thread that feeds tasks to the
+    workers can be left writing a task (a sweep's carry their frames, tens of kilobytes)
+    into a full pipe nobody reads any more, and at exit multiprocessing joins that thread
+    (seen once in 200 stopped sweeps): the task queue is told not to be joined (its
+    ``cancel_join_thread``), which loses only tasks no worker will run. (Closing that pipe's
+    reading end instead races with the pool's own thread, which closes it too: a file
+    descriptor closed twice.) Both queues are CPython's (``_result_queue``, ``_call_queue``,
+    as in 3.11), read before ``shutdown`` drops them; where they are not, this is skipped.
     """
-    results = getattr(pool, "_result_queue", None)
+    results, calls = getattr(pool, "_result_queue", None), getattr(pool, "_call_queue", None)
+    if interrupted:
+        _quiet_about_cancelled_tasks()
     pool.shutdown(wait=not interrupted, cancel_futures=True)
     if not interrupted:
         return
@@ -77,3 +87,23 @@ def stop_pool(pool: ProcessPoolExecutor, interrupted: bool) -> None:
     writer = getattr(results, "_writer", None)
     if writer is not None:
         writer.close()
+    if calls is not None and hasattr(calls, "cancel_join_thread"):
+        calls.cancel_join_thread()
+
+
+def _quiet_about_cancelled_tasks() -> None:
+    """Keep the pool's thread from printing a traceback when it finds its workers gone.
+
+    CPython 3.11's pool then marks every task it still holds broken, the cancelled ones too,
+    and ``set_exception`` on a cancelled future raises ``InvalidStateError`` in that thread
+    (later versions catch it there): the traceback would follow the command's one line.
+    """
+    previous = threading.excepthook
+
+    def hook(args: threading.ExceptHookArgs) -> None:
+        frames = traceback.extract_tb(args.exc_traceback) if args.exc_traceback is not None else []
+        if args.exc_type is InvalidStateError and any(f.name == "terminate_broken" for f in frames):
+            return
+        previous(args)
+
+    threading.excepthook = hook

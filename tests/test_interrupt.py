@@ -95,7 +95,7 @@ def test_a_pool_stopped_while_its_workers_send_results_lets_the_process_end(tmp_
     """svgshade.pools.stop_pool, interrupted while both workers are sending results far larger
     than a pipe holds: the workers are terminated mid-message, and the process still ends
     (CPython's pool thread would wait forever for the rest of the message, and Python joins it
-    at exit: without the fix, every run of this script hangs)."""
+    at exit: without the fix, every run of this script hangs), quietly."""
     script = tmp_path / "stop.py"
     script.write_text(
         "import time\n"
@@ -113,6 +113,7 @@ def test_a_pool_stopped_while_its_workers_send_results_lets_the_process_end(tmp_
     done = subprocess.run([sys.executable, script], capture_output=True, text=True, timeout=30, check=False)
     assert done.returncode == 0, done.stderr
     assert done.stdout == "stopped\n"
+    assert "Traceback" not in done.stderr  # nor the pool's thread, marking its cancelled tasks broken
 
 
 def test_a_signal_while_the_command_ends_exits_quietly_with_its_output(tmp_path):
