@@ -68,10 +68,12 @@ def stop_pool(pool: ProcessPoolExecutor, interrupted: bool) -> None:
     (seen once in 200 stopped sweeps): the task queue is told not to be joined (its
     ``cancel_join_thread``), which loses only tasks no worker will run. (Closing that pipe's
     reading end instead races with the pool's own thread, which closes it too: a file
-    descriptor closed twice.) Both queues are CPython's (``_result_queue``, ``_call_queue``,
-    as in 3.11), read before ``shutdown`` drops them; where they are not, this is skipped.
+    descriptor closed twice.) Both queues and the thread are CPython's (``_result_queue``,
+    ``_call_queue``, ``_executor_manager_thread``, as in 3.11), read before ``shutdown`` drops
+    them; where they are not, this is skipped.
     """
     results, calls = getattr(pool, "_result_queue", None), getattr(pool, "_call_queue", None)
+    thread = getattr(pool, "_executor_manager_thread", None)
     if interrupted:
         _quiet_about_cancelled_tasks()
     pool.shutdown(wait=not interrupted, cancel_futures=True)
@@ -89,6 +91,10 @@ def stop_pool(pool: ProcessPoolExecutor, interrupted: bool) -> None:
         writer.close()
     if calls is not None and hasattr(calls, "cancel_join_thread"):
         calls.cancel_join_thread()
+    if thread is not None:
+        # Let the pool's thread, now free, wind down here rather than while Python exits:
+        # there, 3.11 wakes it through a pipe it may be closing (a write on a closed file).
+        thread.join(timeout=10)
 
 
 def _quiet_about_cancelled_tasks() -> None:
