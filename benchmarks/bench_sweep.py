@@ -20,9 +20,9 @@ time on the executor. It is the most any sweep of that many tasks could gain the
 sequential, tasks of equal length, nothing to send back): what the executor itself costs.
 
 The runs are taken in rounds, each of every kind (serial, pool, busy tasks, a new Dask
-cluster's): the best of each kind over the rounds. This shared machine's speed drifts, at times
-by a third within minutes, and one kind's runs all taken before another's would compare two
-different machines.
+cluster's): a speed-up is the best of one kind over the best of another, with the same ratio
+round by round beside it. This shared machine's Python slows by up to half, for seconds or
+minutes at a time, and one kind's runs all taken before another's would compare two machines.
 
 Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_sweep``.
 """
@@ -172,7 +172,11 @@ def _local_cluster() -> Iterator[None]:
         yield
 
 
-def _dask_cpu_a_task(count: int = 200) -> float:
+#: Tasks that do nothing, sent to measure what Dask itself costs a task.
+DASK_NOOP_TASKS = 200
+
+
+def _dask_cpu_a_task(count: int = DASK_NOOP_TASKS) -> float:
     """The CPU seconds Dask itself spends on one task that does nothing, over this process
     (the client, the local scheduler and the nannies) and its children (the workers)."""
     import distributed
@@ -235,9 +239,9 @@ def measure(size: str) -> dict[str, Any]:
         chicken_job = _chicken_job(Path(tmp)) if with_dask else None
         chicken_loaded = load_job(chicken_job) if chicken_job is not None else None
         chicken = sweeps.of(chicken_loaded) if chicken_loaded is not None else None
-        # Rounds, each of every kind of run: this shared machine's speed drifts, by a third
-        # within minutes at times, and runs measured one kind after another would compare
-        # one minute's machine with another's. The cluster is new each round, and only up
+        # Rounds, each of every kind of run: this shared machine's Python slows by up to half,
+        # for seconds or minutes at a time, and runs measured one kind after another would
+        # compare one minute's machine with another's. The cluster is new each round, and only up
         # for its own runs: an idle cluster takes CPU from everything else.
         for round_ in range(repeat):
             if round_:
@@ -335,7 +339,7 @@ def _dask_cost(result: dict[str, Any]) -> str:
         return "Dask's own cost a task: not measured."
     return (
         f"Dask's own cost a task here: {cost * 1e3:.1f} ms of CPU (client, scheduler and workers together, "
-        "over 200 tasks that do nothing)."
+        f"over {DASK_NOOP_TASKS} tasks that do nothing)."
     )
 
 

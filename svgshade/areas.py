@@ -245,11 +245,15 @@ class InkMap:
             f"try --close-gaps {suggested_size(gap.width):g}"
         )
 
+    def opaque_fills(self, paint: PaintKey) -> list[Painted]:
+        """The opaque fills of one paint, in painter's order."""
+        return [f for f in self.fills_by_paint.get(paint, []) if not f.translucent]
+
     def paint_region(self, paint: PaintKey) -> BaseGeometry:
         """Everything of one paint that is visible, free of ink (cached per paint)."""
         region = self._paint_regions.get(paint)
         if region is None:
-            same = shapely.union_all([f.visible_fill for f in self.fills_by_paint.get(paint, []) if not f.translucent])
+            same = shapely.union_all([f.visible_fill for f in self.opaque_fills(paint)])
             near_ink = [self.ink[i] for i in self.ink_tree.query(same, predicate="intersects").tolist()]
             region = same.difference(shapely.union_all(near_ink)) if near_ink else same
             self._paint_regions[paint] = region

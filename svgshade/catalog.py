@@ -62,7 +62,7 @@ def list_areas(
         # A paint's pieces lie in its visible fills: when those together are too small to be
         # listed, so is every piece, and cutting them out of the ink need not be done (most
         # paints of traced art and of exported scatter plots).
-        if sum(f.visible_fill.area for f in inkmap.fills_by_paint[key] if not f.translucent) <= floor:
+        if sum(f.visible_fill.area for f in inkmap.opaque_fills(key)) <= floor:
             continue
         found += [(key[0], g) for g in inkmap.paint_pieces(key) if g.area > floor]
     # Unpainted canvas: the pieces that no obstacle covers and that do not reach the edge.
