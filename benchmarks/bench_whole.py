@@ -20,6 +20,7 @@ from shapely.geometry import LineString, Point, Polygon, box
 from shapely.geometry.base import BaseGeometry
 
 import svgshade
+from svgshade.constructions import Construction
 from svgshade.light import Light
 
 from . import bench_shade
@@ -77,10 +78,11 @@ def _against_walk(repeat: int) -> dict[str, float]:
         ("lamp", svgshade.PointLight(x + 300, y - 600, 500)),
     )
     for light_name, light in lights:
-        for method, walk in (("whole", False), ("walk", True)):
+        methods: tuple[tuple[str, Construction], ...] = (("surface", "surface"), ("whole", "chords"), ("walk", "walk"))
+        for method, construction in methods:
 
-            def relight(light: Light = light, walk: bool = walk) -> svgshade.Shade:
-                return svgshade.build_shade(drawing, light, (x, y), walk=walk)
+            def relight(light: Light = light, construction: Construction = construction) -> svgshade.Shade:
+                return svgshade.build_shade(drawing, light, (x, y), construction=construction)
 
             relight()  # the area is found once
             times[f"{light_name}_{method}_s"] = best_of(relight, repeat)

@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
+from svgshade.constructions import CONSTRUCTIONS, DEFAULT_CONSTRUCTION, Construction
 from svgshade.errors import InputError
 from svgshade.paint import Paint
 
@@ -50,6 +51,17 @@ def light(light_text: str | None, sun_text: str | None) -> Light:
         return Sun(*numbers(sun_text, 2, "--sun"))
     except InputError as exc:
         raise typer.BadParameter(str(exc)) from None
+
+
+def construction(name: str, walk: bool) -> Construction:
+    """The construction ``--construction NAME`` names, or ``walk`` for ``--walk`` (which
+    only ``--construction walk`` or none may go with)."""
+    chosen = next((known for known in CONSTRUCTIONS if known == name), None)
+    if chosen is None:
+        raise typer.BadParameter(f"is one of {', '.join(CONSTRUCTIONS)}, got '{name}'", param_hint="--construction")
+    if walk and chosen not in ("walk", DEFAULT_CONSTRUCTION):
+        raise typer.BadParameter(f"--walk is --construction walk, not {chosen}", param_hint="--walk")
+    return "walk" if walk else chosen
 
 
 def drag(text: str) -> tuple[tuple[float, float], tuple[float, float]]:

@@ -7,6 +7,7 @@ from typing import Annotated, NamedTuple
 
 import typer
 
+from svgshade.constructions import DEFAULT_CONSTRUCTION
 from svgshade.errors import InputError
 from svgshade.layers import DEFAULT_INVISIBLE_LAYER
 from svgshade.limits import DEFAULT_MAX_BYTES
@@ -68,8 +69,17 @@ def shade(
         str,
         typer.Option("--invisible-layer", metavar="NAME", help="Layer whose lines bound shades but stay invisible."),
     ] = DEFAULT_INVISIBLE_LAYER,
+    construction: Annotated[
+        str,
+        typer.Option(
+            "--construction",
+            metavar="surface|chords|walk",
+            help="How each shade is built: read off the form's inflated surface (the default), "
+            "Eq. 1 on every chord of the area, or the paper's single walk from the click.",
+        ),
+    ] = DEFAULT_CONSTRUCTION,
     walk: Annotated[
-        bool, typer.Option("--walk", help="The paper's single walk from each click, not the whole area's shade.")
+        bool, typer.Option("--walk", help="Short for --construction walk: the paper's single walk from each click.")
     ] = False,
     close_gaps: Annotated[
         float,
@@ -96,6 +106,7 @@ def shade(
     from svgshade.files import same_file
 
     the_light = options.light(light, sun)
+    chosen = options.construction(construction, walk)
     # The clicks and drags, from the options...
     clicks = [Click(f"shade-{i}", options.click(s), False) for i, s in enumerate(seed or [], start=1)]
     clicks += [
@@ -142,7 +153,7 @@ def shade(
                 layers=layers,
                 invisible_layer=invisible_layer,
                 close_gaps=close_gaps,
-                walk=walk,
+                construction=chosen,
             )
             for c in clicks
         ]

@@ -430,8 +430,8 @@ class _ShadeBuilder:
     A whole-area shade is the same from any seed in its area, and the paper's
     candidates often fall in one area, so each area's shade is built once: a seed in
     an area already built returns that shade as it is (its seed is the first click
-    that found the area). The paper's single walk (``walk``) depends on its seed and
-    is always built.
+    that found the area). The paper's single walk (construction ``walk``) depends on its
+    seed and is always built.
     """
 
     def __init__(self, job: Job, spec: ShadeJob, frame: Frame, light: Light) -> None:
@@ -447,9 +447,9 @@ class _ShadeBuilder:
                 return known
         shade = build_shade(
             self.frame.drawing, self.light, seed, name=spec.name, concave=spec.concave, layers=_layers(spec),
-            invisible_layer=job.invisible_layer, close_gaps=job.close_gaps, walk=spec.walk,
+            invisible_layer=job.invisible_layer, close_gaps=job.close_gaps, construction=spec.construction,
         )  # fmt: skip
-        if not spec.walk:
+        if spec.construction != "walk":
             self.built[id(shade.area.polygon)] = shade
         return shade
 

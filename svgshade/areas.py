@@ -27,6 +27,7 @@ from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
 from .ink import shape_fill_area, shape_ink
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .rays import Walls
+from .surface import Surface, inflate
 from .visible import Painted, PaintKey, paint_in_order
 
 #: The paper's "pixel" (minimum search interval, bilateral sigma_1) is this
@@ -46,6 +47,32 @@ DETAIL_RIM = 0.5
 DIVIDES = 0.01
 
 
+class Form:
+    """What an artist shades as one thing: the silhouette a surface is inflated from, and
+    that surface (:mod:`svgshade.surface`), built on first use and kept.
+
+    An area's form is its outline with the holes that bound it (a ring's hole) and
+    without its details: eyes, spots and gloss painted over it never shape the surface.
+    Every copy of an area made for another click in it shares its form, so a relight or
+    another click only re-thresholds the kept normals.
+    """
+
+    def __init__(self, silhouette: BaseGeometry) -> None:
+        self.silhouette = silhouette
+        self._surface: Surface | None = None
+
+    @property
+    def surface(self) -> Surface:
+        """The inflated surface, built once."""
+        if self._surface is None:
+            self._surface = inflate(self.silhouette)
+        return self._surface
+
+    def __getstate__(self) -> dict[str, object]:
+        # The surface is rebuilt where it is needed rather than sent to another process.
+        return {"silhouette": self.silhouette, "_surface": None}
+
+
 @dataclass(frozen=True, eq=False)
 class Area:
     """A closed area of the drawing, as a paint bucket clicked at ``seed`` sees it.
@@ -53,7 +80,8 @@ class Area:
     ``polygon`` is the ink-free region (its holes are the ink and shapes inside
     it); ``outline`` is the same without holes. ``walls`` are the edges a shade
     walk respects: the outline and the holes that are not details. ``pixel``
-    is the paper's pixel for this area, in user units.
+    is the paper's pixel for this area, in user units. ``form`` is what the
+    surface construction inflates (:class:`Form`).
     """
 
     seed: tuple[float, float]
@@ -62,6 +90,7 @@ class Area:
     walls: Walls
     details: tuple[Polygon, ...]
     pixel: float
+    form: Form
 
     def contains(self, points: np.ndarray) -> np.ndarray:
         """Boolean (n,) mask of ``points`` (n, 2) inside the area."""
@@ -362,13 +391,14 @@ def make_area(
         )
         extra = [g for g in getattr(under, "geoms", [under]) if isinstance(g, Polygon) and g.area > 0]
     outline = Polygon(walked.exterior)
-    details, wall_rings = list(extra), [np.asarray(walked.exterior.coords)]
+    details, wall_rings, wall_holes = list(extra), [np.asarray(walked.exterior.coords)], []
     for hole in walked.interiors:
         hole_poly = Polygon(hole)
         if hole_poly.area < detail_fraction * outline.area:
             details.append(hole_poly)
         else:
             wall_rings.append(np.asarray(hole.coords))
+            wall_holes.append(hole)
     return Area(
         seed=seed,
         polygon=polygon,
@@ -376,4 +406,5 @@ def make_area(
         walls=Walls.from_rings(wall_rings),
         details=tuple(details),
         pixel=math.sqrt(outline.area) * PIXEL_PER_ROOT_AREA,
+        form=Form(Polygon(walked.exterior, wall_holes)),
     )

@@ -1,6 +1,17 @@
 """Shade construction, section 4.2 of Hudon et al. (2018), as ``paper-notes.md`` reads it.
 
-From a click inside a closed :class:`~svgshade.areas.Area`:
+Three constructions (:data:`Construction`), each from a click inside a closed
+:class:`~svgshade.areas.Area`:
+
+- ``surface`` (the default): the shade is where the form's inflated surface
+  (:mod:`svgshade.surface`) faces away from the light, ``n . l < 0``, clipped to the
+  area; on a disc that is Eq. 1's crescent. The chords of the sweep still give the
+  construction points that propagation compares (section 5), but not the shade's shape.
+- ``chords``: Eq. 1 on every chord of the area (:mod:`svgshade.chordsweep`), each run of
+  chords closed as the paper closes its line, and joined.
+- ``walk``: the paper's single walk from the click, steps 1-3 below.
+
+The walk and the chords:
 
 1. the walk (:mod:`svgshade.walk`) builds the shade line from the chords along
    the light, Eq. 1 (Eq. 3 for concave shapes) on each;
@@ -18,6 +29,7 @@ point that leaves the area near a tip is put back on its own chord
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -28,6 +40,7 @@ from shapely.geometry.base import BaseGeometry
 
 from .areas import DETAIL_FRACTION, Area, InkMap
 from .chordsweep import point_runs, runs
+from .constructions import CONSTRUCTIONS, DEFAULT_CONSTRUCTION, Construction
 from .drawing import Drawing
 from .errors import InputError
 from .filter import bilateral_filter_lines
@@ -189,10 +202,10 @@ def build_shade(
     invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
     detail_fraction: float = DETAIL_FRACTION,
     close_gaps: float = 0.0,
-    walk: bool = False,
+    construction: Construction = DEFAULT_CONSTRUCTION,
 ) -> Shade:
-    """Build the shade of the closed area around ``seed`` (x, y) under ``light``: the whole
-    area's (:mod:`svgshade.chordsweep`), or with ``walk`` the paper's single walk from ``seed``.
+    """Build the shade of the closed area around ``seed`` (x, y) under ``light``, by
+    ``construction`` (see the module docstring).
 
     ``layers`` limits the strokes that bound the shade to those layers (all when
     ``None``); stroke ends up to ``close_gaps`` user units from other ink close the
@@ -207,7 +220,7 @@ def build_shade(
             raise InputError(f"no layer labelled '{label}' (layers: {known})", drawing.source)
     inkmap = InkMap.of(drawing, layers, invisible_layer, close_gaps)
     area = inkmap.area_at(seed, detail_fraction)
-    return shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect, walk=walk)
+    return shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction)
 
 
 def shade_in_area(
@@ -217,12 +230,15 @@ def shade_in_area(
     name: str = "shade",
     concave: bool = False,
     protect: BaseGeometry | None = None,
-    walk: bool = False,
+    construction: Construction = DEFAULT_CONSTRUCTION,
 ) -> Shade:
-    """The shade construction of section 4.2 inside an already found area: the whole
-    area's shade (:mod:`svgshade.chordsweep`), or with ``walk`` the paper's single walk from
-    the area's seed."""
-    if not walk and (isinstance(light, PointLight) or light.theta > 0.0):
+    """The shade construction of section 4.2 inside an already found area, by
+    ``construction`` (see the module docstring)."""
+    if construction not in CONSTRUCTIONS:
+        raise InputError(f"a construction is one of {', '.join(CONSTRUCTIONS)}, got {construction!r}")
+    if construction != "walk" and (isinstance(light, PointLight) or light.theta > 0.0):
+        if construction == "surface":
+            return _on_surface(area, light, name=name, concave=concave, protect=protect)
         return _swept(area, light, name=name, concave=concave, protect=protect)
     walker = Walker(area, light, concave)
     start = walker.chord(float(area.seed[0]), float(area.seed[1]))
@@ -240,12 +256,12 @@ def shade_in_area(
     chords = [*walker.finish(minus, start)[::-1], start, *walker.finish(plus, start)]
     search, far, near, raw, dirs = _construction_arrays(chords)
     points, geometry = _line_geometry(raw, far, near, dirs, area, concave)
-    line = Construction(points, raw, far, near, search)
+    line = ShadeLine(points, raw, far, near, search)
     return _result(area, light, name, concave, line, geometry, protect, (minus.stop, plus.stop), walker.tries, 1)
 
 
 @dataclass(frozen=True)
-class Construction:
+class ShadeLine:
     """One shade line's points of section 4.2, each (n, 2): filtered, raw, far and near
     neighbours, and search points."""
 
@@ -261,7 +277,7 @@ def _result(
     light: Light,
     name: str,
     concave: bool,
-    line: Construction,
+    line: ShadeLine,
     geometry: BaseGeometry,
     protect: BaseGeometry | None,
     stops: tuple[Stop, Stop],
@@ -317,6 +333,61 @@ def _lines_geometry(
     return found
 
 
+def _on_surface(area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:
+    """The shade read off the form's surface: where it faces away from the light, clipped to
+    the area (so it passes under details and is cut out where they are drawn on top).
+
+    The sweep's longest run still gives the shade line's construction points, Eq. 1's S on
+    its chords among them: propagation (section 5) compares their widths, which do not
+    depend on how the shade's outline is drawn.
+    """
+    region = area.form.surface.region(light, concave)
+    geometry = _clean(region.intersection(area.polygon), area) if not region.is_empty else Polygon()
+    swept = runs(area, light, concave) if isinstance(light, Sun) else point_runs(area, light, concave)
+    found = [r for r in swept if len(r.shade) >= 2]
+    line = ShadeLine(*(np.zeros((0, 2)),) * 5)
+    if found:
+        run = max(found, key=lambda r: len(r.shade))
+        c = run.core
+        (points,) = bilateral_filter_lines(
+            [concave_accentuation(run.shade, run.far, run.near) if concave else run.shade.copy()], area.pixel
+        )
+        line = ShadeLine(points[c].copy(), run.shade[c], run.far[c], run.near[c], run.search[c])
+    return _result(area, light, name, concave, line, geometry, protect, (Stop.OUTLINE,) * 2, 0, len(found))
+
+
+#: Pieces of a surface shade smaller than this share of the area are the contour's crumbs
+#: at the silhouette, where the surface grazes the light.
+CRUMB_FRACTION = 1e-4
+#: Pieces of one shade closer than this share of its size (its bounds' diagonal), with no
+#: ink between them, are joined: a gap that thin is a crack, not two shades.
+JOIN_FRACTION = 0.01
+
+
+def _clean(geometry: BaseGeometry, area: Area) -> BaseGeometry:
+    """The clipped shade as one clean geometry: no crumbs, and no cracks between pieces.
+
+    A crack is closed by a morphological closing (grown by half the gap, then shrunk)
+    clipped to the area again, so pieces are joined only across the area itself, never
+    across ink or a detail drawn on top.
+    """
+    pieces = _pieces(geometry, CRUMB_FRACTION * area.outline.area)
+    if len(pieces) > 1:
+        joined = shapely.union_all(pieces)
+        x0, y0, x1, y1 = joined.bounds
+        reach = JOIN_FRACTION * math.hypot(x1 - x0, y1 - y0) / 2.0
+        closed = joined.buffer(reach, quad_segs=4).buffer(-reach, quad_segs=4)
+        pieces = _pieces(closed.intersection(area.polygon).union(joined), CRUMB_FRACTION * area.outline.area)
+    if not pieces:
+        return Polygon()
+    return shapely.union_all(pieces) if len(pieces) > 1 else pieces[0]
+
+
+def _pieces(geometry: BaseGeometry, floor: float) -> list[Polygon]:
+    """The polygons of ``geometry`` larger than ``floor`` (square user units)."""
+    return [g for g in getattr(geometry, "geoms", [geometry]) if isinstance(g, Polygon) and g.area > floor]
+
+
 def _swept(area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:
     """The whole area's shade: every run of the sweep, closed and joined."""
     swept = runs(area, light, concave) if isinstance(light, Sun) else point_runs(area, light, concave)
@@ -329,11 +400,11 @@ def _swept(area: Area, light: Light, *, name: str, concave: bool, protect: BaseG
             pieces.append(geometry)
     geometry = shapely.union_all(pieces) if pieces else Polygon()
     empty = np.zeros((0, 2))
-    main = Construction(empty, empty, empty, empty, empty)
+    main = ShadeLine(empty, empty, empty, empty, empty)
     if lines:  # the longest line stands for the shade's construction (propagation uses it)
         points, run = max(lines, key=lambda line: len(line[0]))
         c = run.core
-        main = Construction(points[c].copy(), run.shade[c], run.far[c], run.near[c], run.search[c])
+        main = ShadeLine(points[c].copy(), run.shade[c], run.far[c], run.near[c], run.search[c])
     return _result(area, light, name, concave, main, geometry, protect, (Stop.OUTLINE,) * 2, 0, len(lines))
 
 

@@ -28,6 +28,7 @@ from pydantic import (
     model_validator,
 )
 
+from .constructions import DEFAULT_CONSTRUCTION, Construction
 from .errors import InputError
 from .files import read_regular, resolved
 from .layers import DEFAULT_INVISIBLE_LAYER
@@ -166,8 +167,19 @@ class _ShadeSpec(_Strict):
     color: Colour = SHADE_PAINT.color
     opacity: Annotated[float, Field(ge=0, le=1)] = SHADE_PAINT.opacity
     concave: bool = False
-    walk: bool = False
+    construction: Construction | None = None
+    walk: bool = False  # the short form of construction: walk
     layers: list[str] | None = None
+
+    @model_validator(mode="after")
+    def _one_construction(self) -> _ShadeSpec:
+        if self.walk and self.construction not in (None, "walk"):
+            raise ValueError(f"walk: true is construction: walk, not {self.construction}")
+        return self
+
+    @property
+    def chosen_construction(self) -> Construction:
+        return "walk" if self.walk else self.construction or DEFAULT_CONSTRUCTION
 
 
 class _ShadowSpec(_Strict):
@@ -304,7 +316,7 @@ class ShadeJob:
     concave: bool = False
     layers: tuple[str, ...] | None = None
     lines: dict[int, int | None] = field(default_factory=dict)  # frame -> the job file line of its seed
-    walk: bool = False  # the paper's single walk from the seed, not the whole area's shade
+    construction: Construction = DEFAULT_CONSTRUCTION  # how the shade is built (svgshade.constructions)
 
 
 @dataclass(frozen=True)
@@ -530,7 +542,7 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
             seeds={seed.frame: seed.at for seed in s.seeds},
             paint=Paint(s.color, s.opacity),
             concave=s.concave,
-            walk=s.walk,
+            construction=s.chosen_construction,
             layers=tuple(s.layers) if s.layers else None,
             lines={seed.frame: _line_of(root, ("shades", i, "seeds", j)) for j, seed in enumerate(s.seeds)},
         )
@@ -614,7 +626,7 @@ def job_text(job: Job, comment: str | None = None) -> str:
                 "color": s.paint.color,
                 "opacity": _number(s.paint.opacity),
                 **({"concave": True} if s.concave else {}),
-                **({"walk": True} if s.walk else {}),
+                **({"construction": s.construction} if s.construction != DEFAULT_CONSTRUCTION else {}),
                 **({"layers": list(s.layers)} if s.layers else {}),
             }
             for s in job.shades

@@ -24,7 +24,9 @@ class Paint:
             raise InputError(f"an opacity is a number from 0 to 1, got {self.opacity}")
 
     def style(self) -> str:
-        return f"fill:{self.color.lower()};fill-opacity:{self.opacity:g};fill-rule:evenodd;stroke:none"
+        """The written path's style. Non-zero: the writer winds holes against their outline,
+        so no two overlapping pieces of one path could ever leave a hole where they meet."""
+        return f"fill:{self.color.lower()};fill-opacity:{self.opacity:g};fill-rule:nonzero;stroke:none"
 
 
 #: Default paint of shades.

@@ -42,6 +42,7 @@ from PIL import Image
 
 from .animate import CarriedJob, FrameResult, Warn, carry_job
 from .budget import DEFAULT_LIMITS, Limits
+from .constructions import DEFAULT_CONSTRUCTION, Construction
 from .drawing import Drawing, PortableDrawing
 from .engine import Shade, build_shade
 from .errors import InputError
@@ -105,15 +106,15 @@ class PlannedShade:
     seed: Point
     concave: bool
     layers: tuple[str, ...] | None
-    walk: bool
+    construction: Construction
 
     @classmethod
     def of(cls, name: str, seed: Point, spec: ShadeJob | None) -> PlannedShade:
         """``name`` clicked at ``seed``, built as ``spec`` says (``None``, a click drawn in
         the frame's svgshade layer: as a plain click)."""
         if spec is None:
-            return cls(name, seed, False, None, False)
-        return cls(name, seed, spec.concave, spec.layers, spec.walk)
+            return cls(name, seed, False, None, DEFAULT_CONSTRUCTION)
+        return cls(name, seed, spec.concave, spec.layers, spec.construction)
 
 
 @dataclass(frozen=True)
@@ -292,8 +293,8 @@ def build_planned(
     layers = list(item.layers) if item.layers else None
     if isinstance(item, PlannedShade):
         return build_shade(
-            drawing, light, item.seed, name=item.name, concave=item.concave, layers=layers, walk=item.walk,
-            invisible_layer=invisible_layer, close_gaps=close_gaps,
+            drawing, light, item.seed, name=item.name, concave=item.concave, layers=layers,
+            construction=item.construction, invisible_layer=invisible_layer, close_gaps=close_gaps,
         )  # fmt: skip
     return build_shadow(
         drawing, light, item.start, item.end, name=item.name, layers=layers, invisible_layer=invisible_layer,

@@ -21,6 +21,7 @@ import numpy as np
 import svgelements as se
 from lxml import etree
 from shapely.geometry.base import BaseGeometry
+from shapely.geometry.polygon import orient
 
 from .drawing import Drawing
 from .engine import Shade
@@ -82,8 +83,9 @@ def _printed(template: str, numbers: list[float], decimals: int) -> str:
 def ring_to_beziers(ring: np.ndarray, decimals: int) -> str:
     """Path data for a closed ring (n, 2) as cubic Beziers through every vertex.
 
-    Smooth vertices get the tangent of their neighbours (Catmull-Rom, scaled
-    by each segment's own length, so uneven spacing does not overshoot);
+    Smooth vertices get the tangent of their neighbours (Catmull-Rom, each side
+    weighted by its length, and scaled by each segment's own length, so uneven
+    spacing does not overshoot);
     vertices that turn by more than :data:`CORNER_DEGREES` stay corners.
     """
     pts = np.asarray(ring, dtype=float)
@@ -105,7 +107,10 @@ def ring_to_beziers(ring: np.ndarray, decimals: int) -> str:
     u_out, u_in = unit(out_dir), unit(in_dir)
     cos_turn = np.clip((u_out * u_in).sum(axis=1), -1.0, 1.0)
     corner = cos_turn < math.cos(math.radians(CORNER_DEGREES))
-    smooth_tangent = unit(u_in + u_out)
+    # Each side's direction weighted by its own length: beside a long straight stretch (an
+    # outline's edge a shade is clipped to) the tangent follows the stretch, so the curve
+    # through a short turn does not bow the long edge out past the outline.
+    smooth_tangent = unit(u_in * np.roll(seg_len, 1)[:, None] + u_out * seg_len[:, None])
     leave = np.where(corner[:, None], u_out, smooth_tangent)  # tangent leaving vertex i
     arrive = np.where(corner[:, None], u_in, smooth_tangent)  # tangent arriving at vertex i
     c1 = pts + leave * (seg_len / 3.0)[:, None]
@@ -115,7 +120,7 @@ def ring_to_beziers(ring: np.ndarray, decimals: int) -> str:
 
 
 def geometry_to_path_data(geometry: BaseGeometry, decimals: int = 3, simplify: float = 0.0) -> str:
-    """SVG path data (cubic Beziers, even-odd holes) for a shapely (Multi)Polygon.
+    """SVG path data (cubic Beziers, holes wound against their outline) for a shapely (Multi)Polygon.
 
     ``simplify`` (user units) first drops vertices that lie within that
     distance of the outline through their neighbours: far below a pixel, it
@@ -128,7 +133,7 @@ def geometry_to_path_data(geometry: BaseGeometry, decimals: int = 3, simplify: f
 
 
 def outline_path_data(geometry: BaseGeometry, decimals: int = 2) -> str:
-    """SVG path data of a shapely (Multi)Polygon as its straight outline (even-odd holes):
+    """SVG path data of a shapely (Multi)Polygon as its straight outline (holes wound against it):
     no curve fitting and no simplifying, for a live preview that must be quick (the studio
     relights on every pointer move). About 0.1 ms for 500 points, against about 1.5 ms
     for :func:`geometry_to_path_data`; the two differ by well under a pixel."""
@@ -144,11 +149,13 @@ def outline_path_data(geometry: BaseGeometry, decimals: int = 2) -> str:
 
 
 def _rings(geometry: BaseGeometry) -> Iterator[np.ndarray]:
-    """Each polygon's outline then its holes, as closed (n, 2) coordinate arrays."""
+    """Each polygon's outline then its holes, as closed (n, 2) coordinate arrays, wound
+    for the non-zero rule: every outline one way round, every hole the other."""
     for polygon in getattr(geometry, "geoms", [geometry]):
         if polygon.is_empty or polygon.geom_type != "Polygon":
             continue
-        for ring in (polygon.exterior, *polygon.interiors):
+        oriented = orient(polygon, 1.0)
+        for ring in (oriented.exterior, *oriented.interiors):
             yield np.asarray(ring.coords)
 
 

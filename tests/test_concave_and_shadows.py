@@ -38,7 +38,7 @@ def test_concave_shade_area_follows_eq3_and_eq4_chord_by_chord(tmp_path, elevati
     """Oracle: on a disc, Eq. 3 puts S a fraction k from the near side; Eq. 4 then moves it
     toward the chord middle by (zeta + gamma (1 - t / M_T)) of the way, t = k w, M_T = k w_max."""
     drawing = drawing_of(tmp_path, DISC)
-    shade = svgshade.build_shade(drawing, svgshade.Sun(200, elevation), (100, 100), concave=True)
+    shade = svgshade.build_shade(drawing, svgshade.Sun(200, elevation), (100, 100), concave=True, construction="chords")
     k = eq1_fraction(elevation)
     r = 59.0
     y = np.linspace(-r, r, 100001)

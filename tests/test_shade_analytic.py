@@ -32,8 +32,9 @@ def drawing_of(tmp_path, body, name="d.svg", **kw):
 @pytest.mark.parametrize("azimuth", [0, 70, 135, 200, 290])
 @pytest.mark.parametrize("elevation", [5, 15, 30, 45, 60, 75])
 def test_sun_shade_covers_eq1_fraction_of_a_convex_area(tmp_path, body, azimuth, elevation):
+    """The chords construction: Eq. 1 on every chord (the surface's are test_surface.py's)."""
     drawing = drawing_of(tmp_path, body)
-    shade = svgshade.build_shade(drawing, svgshade.Sun(azimuth, elevation), (100, 100))
+    shade = svgshade.build_shade(drawing, svgshade.Sun(azimuth, elevation), (100, 100), construction="chords")
     expected = eq1_fraction(elevation)
     assert shade.fraction == pytest.approx(expected, rel=0.02)
 

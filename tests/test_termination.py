@@ -53,7 +53,7 @@ def test_a_walk_that_reaches_its_bound_stops_there_and_says_so(monkeypatch, boun
     seed = polygon.representative_point()
     area = make_area((seed.x, seed.y), polygon)
     monkeypatch.setattr(f"svgshade.walk.{bound}", 12)
-    shade = shade_in_area(area, svgshade.Sun(0, 40), walk=True)
+    shade = shade_in_area(area, svgshade.Sun(0, 40), construction="walk")
     assert Stop.LIMIT in shade.stops
     if bound == "MAX_POINTS":
         assert len(shade.points) <= 2 * 12 + 3  # both directions, the start, carried ends
@@ -70,10 +70,10 @@ def test_a_point_light_right_above_the_seed():
     t = np.linspace(0, 2 * math.pi, 400, endpoint=False)
     polygon = Polygon(np.c_[100 + 50 * np.cos(t), 100 + 50 * np.sin(t)])
     light = svgshade.PointLight(100, 100, 50)
-    walked = shade_in_area(make_area((100.0, 100.0), polygon), light, walk=True)
+    walked = shade_in_area(make_area((100.0, 100.0), polygon), light, construction="walk")
     assert walked.geometry.is_empty
     assert walked.stops[0] == "light above the seed"
-    whole = shade_in_area(make_area((100.0, 100.0), polygon), light)
+    whole = shade_in_area(make_area((100.0, 100.0), polygon), light, construction="chords")
     k = (1 - math.cos(math.atan2(25, 50))) / 2
     assert whole.fraction == pytest.approx(1 - (1 - k) ** 2, rel=0.03)
 
@@ -88,13 +88,24 @@ def star(draw):
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(outline=star(), azimuth=st.floats(0, 360), elevation=st.floats(-60, 85))
-def test_random_star_shapes_terminate_and_stay_inside(outline, azimuth, elevation):
+@given(
+    outline=star(),
+    azimuth=st.floats(0, 360),
+    elevation=st.floats(-60, 85),
+    construction=st.sampled_from(["surface", "chords"]),
+)
+def test_random_star_shapes_terminate_and_stay_inside(outline, azimuth, elevation, construction):
     polygon = Polygon(outline).buffer(0)
     assume(polygon.geom_type == "Polygon" and polygon.area >= 100)
     assume(polygon.buffer(-1).contains(Point(0.2, 0.2)))
-    shade = shade_in_area(make_area((0.2, 0.2), polygon), svgshade.Sun(azimuth, elevation))
-    assert shade.geometry.area > 0, shade.stops  # a light short of facing the drawing shades something
+    area = make_area((0.2, 0.2), polygon)
+    shade = shade_in_area(area, svgshade.Sun(azimuth, elevation), construction=construction)
+    # A light short of facing the drawing shades something: on every chord (chords), or on
+    # the surface wherever the light is 20 degrees or more off the drawing's normal (beside a
+    # straight edge the surface is flatter than a sphere: a near-frontal light's terminator
+    # lies within a grid cell of the outline, and a crescent that thin is left out).
+    if construction == "chords" or elevation <= 70:
+        assert shade.geometry.area > 0, shade.stops
     assert shade.geometry.difference(polygon).area <= 1e-9 * polygon.area
 
 
@@ -111,7 +122,7 @@ def test_random_ellipses_match_eq1(rx, ry, tilt, azimuth, elevation):
     c, s = math.cos(math.radians(tilt)), math.sin(math.radians(tilt))
     x, y = rx * np.cos(t), ry * np.sin(t)
     polygon = Polygon(np.c_[c * x - s * y, s * x + c * y])
-    shade = shade_in_area(make_area((0.0, 0.0), polygon), svgshade.Sun(azimuth, elevation))
+    shade = shade_in_area(make_area((0.0, 0.0), polygon), svgshade.Sun(azimuth, elevation), construction="chords")
     # 2% of the shade, or 0.1% of the area for the thinnest shades: over random
     # ellipses the worst case found was 2.06% of a shade covering 5.4% (rx 30,
     # ry 51, light along the long axis at elevation 63).
@@ -150,7 +161,7 @@ def test_random_convex_areas_match_eq1_from_any_click(hull, azimuth, elevation, 
     x0, y0, x1, y1 = hull.bounds
     seed = (x0 + u * (x1 - x0), y0 + v * (y1 - y0))
     assume(hull.buffer(-1).contains(Point(seed)))
-    shade = shade_in_area(make_area(seed, hull), svgshade.Sun(azimuth, elevation))
+    shade = shade_in_area(make_area(seed, hull), svgshade.Sun(azimuth, elevation), construction="chords")
     assert shade.geometry.difference(hull).area <= 1e-9 * hull.area
     # 7% of the shade, or 0.3% of the area. The paper's method is for rounded shapes
     # (the ellipse tests hold 2%); on polygons two things cost a few percent. Where a
@@ -169,7 +180,7 @@ def test_a_zigzag_near_an_end_does_not_stop_a_convex_line():
     hull = Polygon([(-70.62, -81.73), (-75.42, -44.98), (-90.56, 75.0), (-34.19, 99.15), (77.77, 96.77),
                     (64.34, 23.2), (54.89, -10.16)])  # fmt: skip
     light = svgshade.Sun(282.88195356982953, 34.78687654597465)
-    shade = shade_in_area(make_area((-34.584276251680855, 10.056258638142111), hull), light)
+    shade = shade_in_area(make_area((-34.584276251680855, 10.056258638142111), hull), light, construction="chords")
     assert shade.stops == (Stop.OUTLINE, Stop.OUTLINE)
     assert shade.fraction == pytest.approx(eq1_fraction(light.elevation), rel=0.02)
 

@@ -1,7 +1,9 @@
 """Whole-area shades (issue 10): the same shade wherever you click, on any shape.
 
-The oracle is independent of the engine: the area cut by parallel lines along the
-sun's travel, 0.5 units apart, each piece shaded over its far (1 - cos theta) / 2.
+The oracle of the chords construction is independent of the engine: the area cut by
+parallel lines along the sun's travel, 0.5 units apart, each piece shaded over its far
+(1 - cos theta) / 2. The surface construction (the default) is the same wherever you
+click too; how it meets Eq. 1 is tests/test_surface.py's.
 """
 
 from __future__ import annotations
@@ -69,10 +71,21 @@ def clicks(area: Polygon, count: int = 5) -> list[tuple[float, float]]:
 def test_a_non_convex_area_gets_one_shade_from_any_click_and_it_is_eq1_on_every_chord(write_svg_file, name, sun):
     drawing = svgshade.read_svg(write_svg_file(outline_svg(SHAPES[name]), viewbox="0 0 400 400"))
     area = InkMap.of(drawing).area_at(clicks(SHAPES[name].buffer(-3))[0]).polygon
-    shades = [svgshade.build_shade(drawing, sun, p).geometry for p in clicks(SHAPES[name].buffer(-3))]
+    points = clicks(SHAPES[name].buffer(-3))
+    shades = [svgshade.build_shade(drawing, sun, p, construction="chords").geometry for p in points]
     for a, b in itertools.combinations(shades, 2):
         assert iou(a, b) >= 0.95
     assert iou(shades[0], oracle(area, sun)) >= 0.85
+
+
+@pytest.mark.parametrize("sun", SUNS, ids=["sun-135-40", "sun-20-30"])
+@pytest.mark.parametrize("name", sorted(SHAPES))
+def test_the_surface_shade_is_the_same_from_any_click(write_svg_file, name, sun):
+    drawing = svgshade.read_svg(write_svg_file(outline_svg(SHAPES[name]), viewbox="0 0 400 400"))
+    shades = [svgshade.build_shade(drawing, sun, p).geometry for p in clicks(SHAPES[name].buffer(-3))]
+    assert not shades[0].is_empty
+    for a, b in itertools.combinations(shades, 2):
+        assert iou(a, b) >= 0.99
 
 
 @pytest.mark.parametrize("sun", SUNS, ids=["sun-135-40", "sun-20-30"])
@@ -85,8 +98,8 @@ def test_the_walk_and_the_whole_area_shade_agree_on_convex_areas(shape, sun):
     if shape == "ellipse":
         polygon = shapely.affinity.rotate(shapely.affinity.scale(polygon, 1.6, 0.7), 25)
     area = make_area((0.0, 0.0), polygon)
-    walked = shade_in_area(area, sun, walk=True)
-    swept = shade_in_area(area, sun)
+    walked = shade_in_area(area, sun, construction="walk")
+    swept = shade_in_area(area, sun, construction="chords")
     assert swept.fraction == pytest.approx(walked.fraction, rel=0.01)
     assert swept.fraction == pytest.approx(eq1_fraction(sun.elevation), rel=0.02)
 
@@ -135,7 +148,7 @@ def test_the_walk_is_kept_as_an_option_and_differs_on_a_u(write_svg_file, run, t
         assert code == 0, err
     drawing = svgshade.read_svg(path)
     full = svgshade.build_shade(drawing, svgshade.Sun(180, 40), (130, 200))
-    lobe = svgshade.build_shade(drawing, svgshade.Sun(180, 40), (130, 200), walk=True)
+    lobe = svgshade.build_shade(drawing, svgshade.Sun(180, 40), (130, 200), construction="walk")
     assert full.geometry.area > 1.5 * lobe.geometry.area  # the walk shades only the clicked arm
     assert whole.read_bytes() != walked.read_bytes()
 
@@ -209,13 +222,16 @@ def point_oracle(area: Polygon, light: svgshade.PointLight, spacing: float = 0.5
 LAMPS = [svgshade.PointLight(450, -100, 300), svgshade.PointLight(130, 200, 150)]
 
 
+@pytest.mark.parametrize("construction", ["chords", "surface"])
 @pytest.mark.parametrize("lamp", LAMPS, ids=["lamp-outside", "lamp-over-the-u"])
 @pytest.mark.parametrize("name", ["U", "crescent", "star"])
-def test_under_a_point_light_too_the_click_only_picks_the_area(write_svg_file, name, lamp):
+def test_under_a_point_light_too_the_click_only_picks_the_area(write_svg_file, name, lamp, construction):
     drawing = svgshade.read_svg(write_svg_file(outline_svg(SHAPES[name]), viewbox="0 0 400 400"))
     points = clicks(SHAPES[name].buffer(-3))
     area = InkMap.of(drawing).area_at(points[0]).polygon
-    shades = [svgshade.build_shade(drawing, lamp, p).geometry for p in points]
+    shades = [svgshade.build_shade(drawing, lamp, p, construction=construction).geometry for p in points]
+    assert not shades[0].is_empty
     for a, b in itertools.combinations(shades, 2):
-        assert iou(a, b) >= 0.95
-    assert iou(shades[0], point_oracle(area, lamp)) >= 0.85
+        assert iou(a, b) >= (0.95 if construction == "chords" else 0.99)
+    if construction == "chords":
+        assert iou(shades[0], point_oracle(area, lamp)) >= 0.85

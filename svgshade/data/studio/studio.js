@@ -107,7 +107,7 @@ function drawShades() {
       path = document.createElementNS(SVG_NS, "path");
       path.dataset.name = shade.name;
       path.setAttribute("class", "shade");
-      path.setAttribute("fill-rule", "evenodd");
+      path.setAttribute("fill-rule", "nonzero");
       path.setAttribute("pointer-events", "none");
       group.appendChild(path);
     }

@@ -1,0 +1,338 @@
+"""A surface for every form: the normals of a blob inflated from the form's outline alone.
+
+Where the paper stops short: section 4.2 describes the implicit shape it shades as "a
+sinus blob whose height is directly related to the local width of the 2D shape" (after
+Johnston's Lumo, 2002), then builds its shade chord by chord. Chords share no surface, so
+neighbouring chords of different lengths jump and every island cuts them. Here the blob
+is built once per form, as Lumo does it: the normal's in-plane part ``(nx, ny)`` is the
+outline's outward unit normal on the silhouette and harmonic inside (Laplace's equation,
+solved on a grid over the form), and ``nz = sqrt(1 - nx^2 - ny^2)``.
+
+Why this surface and not another (measured on a disc, a 1.8:1 ellipse and a capsule):
+
+- On a disc the in-plane normal ``p / R`` is linear, hence harmonic: the field is exactly
+  the hemisphere's, and the shade is Eq. 1's crescent (``paper-notes.md``: Eq. 1 is the
+  sphere's ``n . l < 0`` slice by slice).
+- Across a long part (a capsule lit across its length) the harmonic field is linear across
+  it: a circular cross-section, so again Eq. 1 on every chord. A Poisson height with a
+  square-root profile (Teddy, Monster Mash) gives a disc's hemisphere too, but a tube
+  sqrt(2) times too tall, which shades a sixth too much across a limb.
+- ``|(nx, ny)| <= 1`` inside, since the squared length of a harmonic vector field is
+  subharmonic: ``nz`` is always real.
+- Merged parts (a head running into a body) each get their own dome: the silhouette's
+  normals turn all the way round each blob.
+
+The surface is a field of normals, not of heights: what a shade needs is ``n . l``, and
+a tone is a threshold on it. Nothing but the form's outline goes in and nothing leaves
+the engine (the paper's "no 3D model").
+
+The field is solved on a grid of at most :data:`GRID_CELLS` cells along the form's longer
+side. The silhouette condition is met where the outline crosses each grid link (a ghost
+value extrapolated linearly through it, after Gibou et al.'s ghost-fluid scheme), not at
+the nearest node, so a disc's crescent keeps its area on a coarse grid. The shade region
+is the zero set of a smooth quantity (:meth:`Surface.unlit`), contoured with linear
+interpolation between nodes, and clipped afterwards to the exact form by the caller.
+
+Units: the form's root user units; grids are ``(rows, columns)`` = ``(y, x)``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import cast
+
+import numpy as np
+import shapely
+from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry.base import BaseGeometry
+from shapely.geometry.polygon import orient
+
+from .light import Light, Sun
+
+#: Grid cells along the longer side of a form's bounds (the shade's resolution before it
+#: is clipped to the exact outline).
+GRID_CELLS = 64
+#: Grid cells the grid reaches past the form on every side.
+GRID_MARGIN = 2
+#: A link the outline crosses closer than this share of a cell to its inside node takes
+#: the silhouette's value at that node (the ghost value's extrapolation blows up there).
+NEAREST_CROSSING = 0.05
+#: Halvings of a grid link that place the outline's crossing on it.
+CROSSING_HALVINGS = 10
+#: The normals' solve stops when its residual is this share of the right-hand side's...
+SOLVER_TOLERANCE = 1e-5
+#: ...or after this many conjugate-gradient steps.
+SOLVER_STEPS = 2000
+#: Rings of nodes the field is carried past the silhouette (the contour's reach outside).
+CARRY_RINGS = 3
+
+_LINKS = ((0, 1), (0, -1), (1, 0), (-1, 0))  # (row step, column step) to the 4 neighbours
+
+
+@dataclass(frozen=True, eq=False)
+class Surface:
+    """A form's inflated surface, as its normals on a grid.
+
+    ``xs`` (columns,) and ``ys`` (rows,) are the grid nodes' coordinates; ``nx`` and ``ny``
+    (rows, columns) the normal's in-plane part at each node. Nodes outside the form hold
+    the field carried on past the silhouette (its ghost values, then the nearest ghost's),
+    so that a contour crossing the outline meets it where the silhouette's own normal says.
+    ``inside`` (rows, columns) marks the nodes inside the form.
+    """
+
+    xs: np.ndarray
+    ys: np.ndarray
+    nx: np.ndarray
+    ny: np.ndarray
+    inside: np.ndarray
+
+    @property
+    def nz_squared(self) -> np.ndarray:
+        """``nz^2 = 1 - nx^2 - ny^2`` at each node, 0 outside the silhouette (rows, columns)."""
+        return np.clip(1.0 - self.nx * self.nx - self.ny * self.ny, 0.0, 1.0)
+
+    def unlit(self, light: Light, concave: bool = False) -> np.ndarray:
+        """A smooth quantity with the sign of ``-n . l`` at each node (rows, columns).
+
+        With ``a = -(nx, ny) . l_xy`` and ``b = l_z``: ``n . l < 0`` exactly where
+        ``a |a| > nz^2 b |b|``, which needs no square root of ``nz^2`` and so has no kink on
+        the silhouette: its zero set contours cleanly with linear interpolation. A sun has
+        one ``l``; a point light's is taken from each canvas point, as the paper's
+        inclination is (``paper-notes.md``). ``concave`` inverts the surface (a dent,
+        section 4.3), shading the side nearer the light.
+        """
+        sign = -1.0 if concave else 1.0
+        if isinstance(light, Sun):
+            # The light travels along d with inclination theta: l = (-d sin theta, cos theta).
+            travel = light.direction
+            a = sign * (self.nx * travel[0] + self.ny * travel[1]) * math.sin(light.theta)
+            b = np.full(self.nx.shape, math.cos(light.theta))
+        else:
+            gx, gy = np.meshgrid(self.xs, self.ys)
+            tx, ty, tz = light.x - gx, light.y - gy, np.full(gx.shape, light.z)
+            length = np.sqrt(tx * tx + ty * ty + tz * tz)
+            length[length == 0] = 1.0
+            a = -sign * (self.nx * tx + self.ny * ty) / length
+            b = tz / length
+        return a * np.abs(a) - self.nz_squared * b * np.abs(b)
+
+    def region(self, light: Light, concave: bool = False) -> BaseGeometry:
+        """Where the surface faces away from ``light`` (``n . l < 0``), as polygons over the
+        grid's extent, not yet clipped to the form."""
+        import contourpy
+
+        values = self.unlit(light, concave)
+        if not (values > 0).any():
+            return Polygon()
+        generator = contourpy.contour_generator(
+            self.xs, self.ys, values, name="serial", fill_type=contourpy.FillType.OuterOffset
+        )
+        filled = generator.filled(0.0, np.inf)  # OuterOffset: (points, offsets) per polygon
+        points = cast(list[np.ndarray], filled[0])
+        offsets = cast(list[np.ndarray], filled[1])
+        polygons = []
+        for pts, off in zip(points, offsets, strict=True):
+            rings = [pts[off[i] : off[i + 1]] for i in range(len(off) - 1)]
+            if len(rings[0]) >= 4:
+                polygons.append(Polygon(rings[0], [r for r in rings[1:] if len(r) >= 4]))
+        valid = [p if p.is_valid else shapely.make_valid(p) for p in polygons]
+        return shapely.union_all(valid) if valid else Polygon()
+
+
+def inflate(form: BaseGeometry, cells: int = GRID_CELLS) -> Surface:
+    """The surface inflated from ``form`` (a Polygon or MultiPolygon in user units), its
+    silhouette the form's boundary: outline and holes alike."""
+    shape = _oriented(form)
+    if shape.is_empty:
+        raise ValueError("a surface needs a form with area")
+    x0, y0, x1, y1 = shape.bounds
+    h = max(x1 - x0, y1 - y0) / cells
+    xs = x0 + h * np.arange(-GRID_MARGIN, math.ceil((x1 - x0) / h) + GRID_MARGIN + 1)
+    ys = y0 + h * np.arange(-GRID_MARGIN, math.ceil((y1 - y0) / h) + GRID_MARGIN + 1)
+    gx, gy = np.meshgrid(xs, ys)
+    shapely.prepare(shape)
+    inside = np.asarray(shapely.contains_xy(shape, gx, gy), dtype=bool)
+    inside[[0, -1], :] = False  # the margin keeps every neighbour of an inside node on the grid
+    inside[:, [0, -1]] = False
+    nx, ny = _harmonic_normals(shape, gx, gy, inside)
+    return Surface(xs=xs, ys=ys, nx=nx, ny=ny, inside=inside)
+
+
+def _oriented(geometry: BaseGeometry) -> BaseGeometry:
+    """``geometry``'s polygons with every outline counter-clockwise and every hole clockwise
+    (the form left of every ring), as one Polygon or MultiPolygon; empty if it has none."""
+    parts = [orient(p, 1.0) for p in getattr(geometry, "geoms", [geometry]) if isinstance(p, Polygon)]
+    parts = [p for p in parts if not p.is_empty]
+    if not parts:
+        return Polygon()
+    return MultiPolygon(parts) if len(parts) > 1 else parts[0]
+
+
+@dataclass(frozen=True)
+class _Silhouette:
+    """The form's boundary as segments, for the outward normal at any point near it:
+    ``start`` and ``end`` (m, 2) of each segment, ``vertex_normal`` (m, 2) at each start
+    (the mean of the two segments meeting there) and ``next_index`` (m,) of the segment
+    that follows each."""
+
+    start: np.ndarray
+    end: np.ndarray
+    vertex_normal: np.ndarray
+    next_index: np.ndarray
+    tree: shapely.STRtree
+
+    @classmethod
+    def of(cls, shape: BaseGeometry) -> _Silhouette:
+        starts, ends, normals, nexts = [], [], [], []
+        count = 0
+        for part in getattr(shape, "geoms", [shape]):
+            for ring in (part.exterior, *part.interiors):
+                xy = np.asarray(ring.coords)[:-1]  # oriented: the form lies left of every ring
+                if len(xy) < 3:
+                    continue
+                following = np.roll(xy, -1, axis=0)
+                edge = following - xy
+                length = np.hypot(*edge.T)
+                keep = length > 0
+                xy, following, edge, length = xy[keep], following[keep], edge[keep], length[keep]
+                outward = np.stack([edge[:, 1], -edge[:, 0]], axis=1) / length[:, None]
+                # Weighted by length: a notch far shorter than its neighbours barely turns them.
+                weighted = outward * length[:, None]
+                at_vertex = weighted + np.roll(weighted, 1, axis=0)
+                at_vertex /= np.maximum(np.hypot(*at_vertex.T), 1e-300)[:, None]
+                starts.append(xy)
+                ends.append(following)
+                normals.append(at_vertex)
+                nexts.append(count + (np.arange(len(xy)) + 1) % len(xy))
+                count += len(xy)
+        start, end = np.concatenate(starts), np.concatenate(ends)
+        tree = shapely.STRtree(np.asarray(shapely.linestrings(np.stack([start, end], axis=1))))
+        return cls(start, end, np.concatenate(normals), np.concatenate(nexts), tree)
+
+    def normal_near(self, points: np.ndarray) -> np.ndarray:
+        """The outward unit normal (k, 2) of the boundary at its nearest point to each of
+        ``points`` (k, 2), interpolated between the vertex normals so it turns smoothly."""
+        _, index = self.tree.query_nearest(shapely.points(points), all_matches=False)
+        a, b = self.start[index], self.end[index]
+        edge = b - a
+        t = np.clip(((points - a) * edge).sum(axis=1) / np.maximum((edge * edge).sum(axis=1), 1e-300), 0.0, 1.0)
+        mixed = (1 - t)[:, None] * self.vertex_normal[index] + t[:, None] * self.vertex_normal[self.next_index[index]]
+        return mixed / np.maximum(np.hypot(*mixed.T), 1e-300)[:, None]
+
+
+def _harmonic_normals(
+    shape: BaseGeometry, gx: np.ndarray, gy: np.ndarray, inside: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Laplace's equation for ``nx`` and ``ny`` on the inside nodes, the outline's outward
+    normal on the silhouette; both (rows, columns), carried past the silhouette outside."""
+    rows, cols = np.nonzero(inside)
+    h = float(gx[0, 1] - gx[0, 0])
+    silhouette = _Silhouette.of(shape)
+    diagonal = np.where(inside, 4.0, 1.0)
+    rhs = np.zeros((2, *inside.shape))
+    ghosts: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
+    for dr, dc in _LINKS:
+        out = ~inside[rows + dr, cols + dc]
+        if not out.any():
+            continue
+        r, c = rows[out], cols[out]
+        start = np.stack([gx[r, c], gy[r, c]], axis=1)
+        theta = _crossing(shape, start, np.array([dc * h, dr * h]))
+        normal = silhouette.normal_near(start + theta[:, None] * np.array([dc * h, dr * h]))
+        # Ghost value g on the link's outer node, extrapolated through the silhouette value at
+        # theta: g = u + (n - u) / theta, so the stencil's -g moves (1/theta - 1) onto the
+        # diagonal and n / theta onto the right-hand side.
+        theta = np.maximum(theta, NEAREST_CROSSING)
+        np.add.at(diagonal, (r, c), 1.0 / theta - 1.0)
+        for k in range(2):
+            np.add.at(rhs[k], (r, c), normal[:, k] / theta)
+        ghosts.append((r, c, r + dr, c + dc, normal, theta))
+    solved = _solve(diagonal, rhs, inside)
+    # Outside: each ghost node the mean of its extrapolations, then the field carried on outwards.
+    total = np.zeros_like(rhs)
+    seen = np.zeros(inside.shape)
+    for r, c, gr, gc, normal, theta in ghosts:
+        for k in range(2):
+            u = solved[k, r, c]
+            np.add.at(total[k], (gr, gc), u + (normal[:, k] - u) / theta)
+        np.add.at(seen, (gr, gc), 1.0)
+    ghost = seen > 0
+    field = np.where(ghost, total / np.maximum(seen, 1.0), solved)
+    return _carried_out(field, inside | ghost)
+
+
+def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray) -> np.ndarray:
+    """The 5-point system ``diagonal u - (sum of inside neighbours) = rhs`` on the inside
+    nodes, for both right-hand sides ``rhs`` (2, rows, columns) at once; 0 elsewhere.
+
+    Conjugate gradients on the stencil itself, preconditioned by the diagonal: the system is
+    symmetric and diagonally dominant, and numpy does each step on the whole grid. (A sparse
+    direct solver would need scipy, whose import costs a command a third of a second.)
+    """
+    mask = inside.astype(float)
+    inverse = np.where(inside, 1.0 / diagonal, 0.0)
+
+    def apply(u: np.ndarray) -> np.ndarray:
+        around = np.zeros_like(u)
+        around[:, 1:, :] += u[:, :-1, :]
+        around[:, :-1, :] += u[:, 1:, :]
+        around[:, :, 1:] += u[:, :, :-1]
+        around[:, :, :-1] += u[:, :, 1:]
+        return (diagonal * u - around) * mask
+
+    b = rhs * mask
+    u = b * inverse  # one Jacobi step from zero
+    residual = b - apply(u)
+    z = residual * inverse
+    p = z.copy()
+    rz = (residual * z).sum(axis=(1, 2))
+    scale = np.maximum(np.sqrt((b * b).sum(axis=(1, 2))), 1e-300)
+    for _ in range(SOLVER_STEPS):
+        if np.all(np.sqrt((residual * residual).sum(axis=(1, 2))) <= SOLVER_TOLERANCE * scale):
+            break
+        ap = apply(p)
+        alpha = rz / np.maximum((p * ap).sum(axis=(1, 2)), 1e-300)
+        u += alpha[:, None, None] * p
+        residual -= alpha[:, None, None] * ap
+        z = residual * inverse
+        rz_next = (residual * z).sum(axis=(1, 2))
+        p = z + (rz_next / np.maximum(rz, 1e-300))[:, None, None] * p
+        rz = rz_next
+    return u
+
+
+def _carried_out(field: np.ndarray, known: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``field`` (2, rows, columns) carried from the ``known`` nodes to their neighbours, ring
+    by ring (each new node the mean of its known neighbours), :data:`CARRY_RINGS` rings out;
+    nodes further out take a flat normal. A contour between such nodes lies outside the form
+    and is clipped away with it."""
+    field = np.where(known, field, 0.0)
+    known = known.copy()
+    for _ in range(CARRY_RINGS):
+        total = np.zeros_like(field)
+        count = np.zeros(known.shape)
+        weight = known.astype(float)
+        for axis, step in ((1, 1), (1, -1), (2, 1), (2, -1)):
+            total += np.roll(field * weight, step, axis=axis)
+            count += np.roll(weight, step, axis=axis - 1)
+        new = ~known & (count > 0)
+        if not new.any():
+            break
+        field = np.where(new, total / np.maximum(count, 1.0), field)
+        known |= new
+    return field[0], field[1]
+
+
+def _crossing(shape: BaseGeometry, start: np.ndarray, step: np.ndarray) -> np.ndarray:
+    """Where each link from an inside node ``start`` (k, 2) by ``step`` (2,) to an outside
+    node leaves the form, as a share of the link (k,) in (0, 1], by halving."""
+    lo = np.zeros(len(start))
+    hi = np.ones(len(start))
+    for _ in range(CROSSING_HALVINGS):
+        mid = (lo + hi) / 2.0
+        probe = start + mid[:, None] * step
+        inner = shapely.contains_xy(shape, probe[:, 0], probe[:, 1])
+        lo = np.where(inner, mid, lo)
+        hi = np.where(inner, hi, mid)
+    return (lo + hi) / 2.0

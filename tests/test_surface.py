@@ -1,0 +1,209 @@
+"""The surface construction (issue 23) against the sphere's maths and chord-by-chord Eq. 1.
+
+Oracles, none of them the engine's:
+- on a disc, the hemisphere's ``n . l < 0`` in closed form: the far half of the disc
+  outside the ellipse of semi-axes ``R cos(theta)`` along the light and ``R`` across it;
+  that is Eq. 1 on every chord (``paper-notes.md``);
+- on other forms, Eq. 1 chord by chord: lines along the light cut by shapely, each chord's
+  shaded length measured on the shade as built;
+- a lamp over a disc's centre: the sphere's terminator under the paper's light model (the
+  inclination taken at the canvas point), ``r^2 = Z sqrt(R^2 - r^2)``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+from shapely import affinity
+from shapely.geometry import LineString, Point, Polygon
+from shapely.geometry.base import BaseGeometry
+
+import svgshade
+from helpers import eq1_fraction, svg_text
+from svgshade.areas import make_area
+from svgshade.engine import shade_in_area
+
+R = 59.0  # the disc's inner radius: r 60, stroke 2
+DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'
+EYE = '<circle cx="118" cy="92" r="9" fill="#222"/>'
+
+
+def drawing_of(tmp_path, body, name="d.svg"):
+    path = tmp_path / name
+    path.write_text(svg_text(body))
+    return svgshade.read_svg(path)
+
+
+def iou(a: BaseGeometry, b: BaseGeometry) -> float:
+    return a.intersection(b).area / a.union(b).area
+
+
+def sphere_crescent(sun: svgshade.Sun, centre=(100.0, 100.0), radius=R) -> BaseGeometry:
+    """The hemisphere's n . l < 0, in closed form."""
+    d = sun.direction
+    angle = math.degrees(math.atan2(d[1], d[0]))
+    far_half = (
+        Point(0, 0).buffer(radius, quad_segs=256).intersection(shapely.box(0, -2 * radius, 2 * radius, 2 * radius))
+    )
+    lit_core = affinity.scale(Point(0, 0).buffer(1, quad_segs=256), radius * math.cos(sun.theta), radius)
+    return affinity.translate(affinity.rotate(far_half.difference(lit_core), angle, origin=(0, 0)), *centre)
+
+
+def chord_errors(form: Polygon, shade: BaseGeometry, sun: svgshade.Sun, lines: int = 200) -> np.ndarray:
+    """On each chord of ``form`` along the light, |shaded share - Eq. 1's share|, (m,)."""
+    d = sun.direction
+    n = np.array([-d[1], d[0]])
+    coords = np.asarray(form.exterior.coords)
+    lo, hi = (coords @ n).min(), (coords @ n).max()
+    reach = 4 * float(np.ptp(coords @ d)) + 1
+    errors = []
+    for offset in np.linspace(lo, hi, lines + 2)[1:-1]:
+        chord = form.intersection(LineString([offset * n - reach * d, offset * n + reach * d]))
+        if chord.is_empty or chord.length <= 0:
+            continue
+        errors.append(abs(chord.intersection(shade).length / chord.length - eq1_fraction(sun.elevation)))
+    return np.array(errors)
+
+
+@pytest.mark.parametrize("azimuth", [0, 70, 135, 200, 290])
+@pytest.mark.parametrize("elevation", [25, 40, 60])
+def test_on_a_disc_the_shade_is_the_spheres_crescent(tmp_path, azimuth, elevation):
+    sun = svgshade.Sun(azimuth, elevation)
+    shade = svgshade.build_shade(drawing_of(tmp_path, DISC), sun, (100, 100))
+    oracle = sphere_crescent(sun)
+    assert shade.fraction == pytest.approx(eq1_fraction(elevation), rel=0.03)
+    assert iou(shade.geometry, oracle) >= 0.97
+    assert shade.geometry.geom_type == "Polygon"  # one piece
+
+
+@pytest.mark.parametrize(
+    "sun", [svgshade.Sun(0, 25), svgshade.Sun(90, 40), svgshade.Sun(135, 40), svgshade.Sun(200, 60)]
+)
+def test_on_an_ellipse_the_shade_is_eq1_chord_by_chord_within_5_percent(sun):
+    """A 3:2 ellipse. Eq. 1 takes every chord's cross-section for a circle, which no one
+    surface can give in every direction of an elongated form: the median chord is within
+    5% of the chord's length, the worst within 10%."""
+    form = affinity.scale(Point(0, 0).buffer(1, quad_segs=256), 60, 40)
+    shade = shade_in_area(make_area((0.0, 0.0), form), sun)
+    errors = chord_errors(form, shade.geometry, sun)
+    assert np.median(errors) <= 0.05
+    assert np.percentile(errors, 90) <= 0.10
+
+
+@pytest.mark.parametrize("elevation", [25, 40, 60])
+@pytest.mark.parametrize("azimuth", [90, 270, 60])
+def test_a_capsule_lit_across_is_eq1_on_every_chord(azimuth, elevation):
+    """Across a long part the surface's cross-section is a circle: Eq. 1 exactly, chord by
+    chord: within 5% of each chord's length on nine chords in ten, the caps' included."""
+    form = LineString([(-50, 0), (50, 0)]).buffer(30, quad_segs=64)
+    sun = svgshade.Sun(azimuth, elevation)
+    shade = shade_in_area(make_area((0.0, 0.0), form), sun)
+    errors = chord_errors(form, shade.geometry, sun)
+    assert np.median(errors) <= 0.035
+    assert np.percentile(errors, 90) <= 0.05
+
+
+def test_the_chords_construction_keeps_eq1_exactly_where_the_surface_does_not():
+    """Along its length a capsule's cross-section is no circle: the surface shades its far
+    cap only, Eq. 1 on every chord shades every chord's far share. Both are kept."""
+    form = LineString([(-50, 0), (50, 0)]).buffer(30, quad_segs=64)
+    sun = svgshade.Sun(0, 40)
+    surface = shade_in_area(make_area((0.0, 0.0), form), sun)
+    chords = shade_in_area(make_area((0.0, 0.0), form), sun, construction="chords")
+    assert chords.fraction == pytest.approx(eq1_fraction(40), rel=0.02)
+    assert surface.fraction < 0.8 * chords.fraction
+    assert surface.geometry.centroid.x < -30  # the far cap (the light comes from the right)
+
+
+def test_a_lamp_over_the_centre_shades_the_spheres_ring(tmp_path):
+    z = 60.0
+    shade = svgshade.build_shade(drawing_of(tmp_path, DISC), svgshade.PointLight(100, 100, z), (120, 100))
+    inner = math.sqrt((-(z**2) + math.sqrt(z**4 + 4 * z**2 * R**2)) / 2)  # r^2 = Z sqrt(R^2 - r^2)
+    ring = Point(100, 100).buffer(R, quad_segs=256).difference(Point(100, 100).buffer(inner, quad_segs=256))
+    assert iou(shade.geometry, ring) >= 0.95
+    assert isinstance(shade.geometry, Polygon)
+    assert len(shade.geometry.interiors) == 1  # one ring round the rim
+
+
+def test_a_lamp_beside_the_disc_shades_its_far_side_more_as_it_lowers(tmp_path):
+    drawing = drawing_of(tmp_path, DISC)
+    high = svgshade.build_shade(drawing, svgshade.PointLight(300, 100, 400), (100, 100))
+    low = svgshade.build_shade(drawing, svgshade.PointLight(300, 100, 100), (100, 100))
+    behind = svgshade.build_shade(drawing, svgshade.PointLight(400, 100, -100), (100, 100))
+    assert 0 < high.fraction < low.fraction < 0.5 < behind.fraction
+    assert low.geometry.centroid.x < 100
+
+
+@pytest.mark.parametrize("elevation", [25, 40, 60])
+def test_a_concave_shade_is_the_inverted_surfaces_crescent_on_the_near_side(tmp_path, elevation):
+    sun = svgshade.Sun(200, elevation)
+    shade = svgshade.build_shade(drawing_of(tmp_path, DISC), sun, (100, 100), concave=True)
+    mirrored = affinity.rotate(sphere_crescent(sun), 180, origin=(100, 100))
+    assert iou(shade.geometry, mirrored) >= 0.97
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(135, 40), svgshade.Sun(0, 30), svgshade.Sun(250, 55)])
+def test_a_detail_never_shapes_the_surface_the_shade_passes_under_it(tmp_path, sun):
+    """An eye on the disc: the shade is the plain disc's, with the eye cut out where it is
+    drawn on top: no band on the eye's lit side, no patch beside it."""
+    plain = svgshade.build_shade(drawing_of(tmp_path, DISC, "plain.svg"), sun, (80, 120))
+    with_eye = svgshade.build_shade(drawing_of(tmp_path, DISC + EYE, "eye.svg"), sun, (80, 120))
+    eye = Point(118, 92).buffer(9)
+    expected = plain.geometry.difference(eye)
+    assert with_eye.geometry.symmetric_difference(expected).area <= 0.01 * plain.geometry.area
+
+
+def test_the_shade_is_the_same_wherever_the_click_is(tmp_path):
+    drawing = drawing_of(tmp_path, DISC + EYE)
+    sun = svgshade.Sun(135, 40)
+    shades = [svgshade.build_shade(drawing, sun, seed).geometry for seed in [(100, 100), (70, 130), (130, 70)]]
+    assert all(iou(shades[0], other) >= 0.99 for other in shades[1:])
+
+
+def test_a_form_is_inflated_once_and_a_relight_only_rethresholds_it(tmp_path, monkeypatch):
+    import svgshade.areas
+    import svgshade.surface
+
+    drawing = drawing_of(tmp_path, DISC)
+    inflated = []
+
+    def counted(form):
+        inflated.append(form)
+        return svgshade.surface.inflate(form)
+
+    monkeypatch.setattr(svgshade.areas, "inflate", counted)
+    first = svgshade.build_shade(drawing, svgshade.Sun(135, 40), (100, 100))
+    again = svgshade.build_shade(drawing, svgshade.Sun(20, 55), (70, 130))
+    lamp = svgshade.build_shade(drawing, svgshade.PointLight(300, 0, 100), (110, 90))
+    assert len(inflated) == 1
+    assert first.area.form is again.area.form is lamp.area.form
+    assert iou(again.geometry, sphere_crescent(svgshade.Sun(20, 55))) >= 0.97
+
+
+def test_a_ring_shaped_form_is_a_torus_not_a_disc():
+    """A hole that bounds the form (a ring's, not a detail's) is silhouette too: the shade
+    runs along both its rims."""
+    ring = Point(0, 0).buffer(80, quad_segs=64).difference(Point(0, 0).buffer(50, quad_segs=64))
+    assert isinstance(ring, Polygon)
+    shade = shade_in_area(make_area((65.0, 0.0), ring, detail_fraction=0.1), svgshade.Sun(0, 40))  # from the right
+    # Shaded: the outer rim's far side, and the hole's rim on the light's side (it faces the hole).
+    assert shade.geometry.distance(Point(-78, 0)) < 2.0
+    assert shade.geometry.distance(Point(52, 0)) < 2.0
+    # Lit: the outer rim facing the light, and the hole's rim across from it.
+    assert not shade.geometry.intersects(Point(78, 0).buffer(2))
+    assert not shade.geometry.intersects(Point(-52, 0).buffer(2))
+
+
+def test_scale_invariance(tmp_path):
+    """The same drawing in a 36-unit box: the same shade, scaled."""
+    k = 36 / 200
+    body = f'<g transform="scale({k})">{DISC}{EYE}</g>'
+    reference = svgshade.build_shade(drawing_of(tmp_path, DISC + EYE, "ref.svg"), svgshade.Sun(200, 40), (80, 120))
+    path = tmp_path / "small.svg"
+    path.write_text(svg_text(body, viewbox="0 0 36 36"))
+    small = svgshade.build_shade(svgshade.read_svg(path), svgshade.Sun(200, 40), (80 * k, 120 * k))
+    scaled = affinity.scale(reference.geometry, k, k, origin=(0, 0))
+    assert iou(small.geometry, scaled) >= 0.99
