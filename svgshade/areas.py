@@ -10,7 +10,10 @@ buttons): the shade walks under them.
 
 from __future__ import annotations
 
+import colorsys
+import itertools
 import math
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from functools import cached_property
@@ -42,6 +45,16 @@ DETAIL_INSIDE = 0.9
 #: A shape painted over an area that runs along more than this share of the area's rim
 #: is its outline, not a detail.
 DETAIL_RIM = 0.5
+#: In a part one outline encloses, a piece of another paint at least this share of the part
+#: is a band of it (the shade crosses it); a smaller one is a detail (cut out).
+BAND_FRACTION = 0.1
+#: Bands are tones of one colour: their hues lie within this arc (degrees)...
+BAND_HUE_DEGREES = 30.0
+#: ...or they are all greys, of a saturation (HSV) under this.
+BAND_GREY_SATURATION = 0.12
+_HEX_COLOUR = re.compile(r"^#[0-9a-fA-F]{6}$")
+#: A part one outline encloses is a coloured part when at most this share of it is unpainted.
+PART_UNPAINTED = 0.02
 #: Another piece of the same paint larger than this share of the area, touching a shape
 #: painted over the area, means that shape divides the area: it is no detail.
 DIVIDES = 0.01
@@ -237,6 +250,7 @@ class InkMap:
         opaque = [f for f in under if not f.translucent]
         if opaque:
             area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
+            area = self._outlined_part(area, point, detail_fraction) or area
         else:
             piece = None if self.canvas.surely_open(point) else self.canvas.piece_at(point)
             if piece is None:
@@ -273,6 +287,53 @@ class InkMap:
             f"is in an area that leaks through a gap of about {gap.width:.2g} units near ({mx:.1f}, {my:.1f}); "
             f"try --close-gaps {suggested_size(gap.width):g}"
         )
+
+    @cached_property
+    def line_canvas(self) -> UnpaintedCanvas:
+        """The canvas as the line art alone bounds it (strokes, invisible lines, closed
+        gaps; no fills): its pieces are what a paint bucket fills on the ink layer."""
+        return UnpaintedCanvas(self.ink, self.extent, self.tolerance)
+
+    def _outlined_part(self, area: Area, point: shapely.Point, detail_fraction: float) -> Area | None:
+        """The part an outline encloses around a painted ``area``, when the part holds
+        bands of other paints: the form an artist shades as one thing. ``None`` otherwise.
+
+        Where the paper stops short: its areas are closed by lines alone, and flat colour
+        art often builds one part of nested bands of colour inside one outline (a snail's
+        shell of two tones, a pear's darker lower band). A paint bucket on the colour sees
+        each band; the line art sees the part. So the part is the piece of canvas the
+        strokes alone enclose around the click, when it is painted throughout and some
+        pieces of at least two paints in it are bands (each at least :data:`BAND_FRACTION` of
+        the part). Smaller pieces in it (a gloss, a spot) stay details: the shade passes
+        under them and is cut out, and a click on one shades it alone. A click on any band
+        gives the same part.
+        """
+        if not self.ink:
+            return None
+        face = self.line_canvas.piece_at(point)
+        if face is None or face.area <= area.polygon.area * (1.0 + BAND_FRACTION):
+            return None
+        near = [self.fills[i] for i in self.fill_tree.query(face, predicate="intersects").tolist()]
+        if any(f.translucent and f.visible_fill.intersects(face) for f in near):
+            return None  # a veil over it bounds its areas (visible's rule), and so the part
+        paints = {f.paint for f in near if f.paint is not None}
+        inside = [
+            (paint, g) for paint in paints for g in self.paint_pieces(paint) if face.covers(g.representative_point())
+        ]
+        if sum(g.area for _, g in inside) < (1.0 - PART_UNPAINTED) * face.area:
+            return None  # background shows through: no coloured part
+        bands = [(p, g) for p, g in inside if g.area >= BAND_FRACTION * face.area]
+        if len({p for p, _ in bands}) < 2 or not any(g.covers(point) for _, g in bands):
+            return None  # one paint (or a click on a detail): the area is what it is
+        if not _tones_of_one_colour({p[0] for p, _ in bands}):
+            return None  # parts of other colours (a lens in its frame): the outline holds several
+        details = [g for _, g in inside if g.area < BAND_FRACTION * face.area]
+        under = shapely.union_all(details) if details else None
+        polygon = face.difference(under) if under is not None else face
+        found = [g for g in getattr(polygon, "geoms", [polygon]) if isinstance(g, Polygon) and g.covers(point)]
+        if not found:
+            return None
+        return make_area(area.seed, found[0], detail_fraction, under=under)
 
     def opaque_fills(self, paint: PaintKey) -> list[Painted]:
         """The opaque fills of one paint, in painter's order."""
@@ -345,6 +406,26 @@ class InkMap:
     def _footprint_tree(self) -> shapely.STRtree:
         """The painted shapes' footprints, indexed: a click looks only at the shapes near it."""
         return shapely.STRtree([p.footprint for p in self.painted])
+
+
+def _tones_of_one_colour(paints: set[str]) -> bool:
+    """Whether ``paints`` ('#rrggbb' each) are tones of one colour, as an artist's bands are:
+    all of one hue (within :data:`BAND_HUE_DEGREES`), or all near greys. A gradient or any
+    other paint is no tone."""
+    found = []
+    for paint in paints:
+        if not _HEX_COLOUR.match(paint):
+            return False
+        red, green, blue = (int(paint[i : i + 2], 16) / 255.0 for i in (1, 3, 5))
+        found.append(colorsys.rgb_to_hsv(red, green, blue))
+    greys = [s < BAND_GREY_SATURATION for _, s, _ in found]
+    if all(greys):
+        return True
+    if any(greys):
+        return False
+    hues = sorted(h * 360.0 for h, _, _ in found)
+    gaps = [b - a for a, b in itertools.pairwise(hues)] + [hues[0] + 360.0 - hues[-1]]
+    return 360.0 - max(gaps) <= BAND_HUE_DEGREES  # the smallest arc holding every hue
 
 
 def _is_detail(

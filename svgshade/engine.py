@@ -360,24 +360,33 @@ def _on_surface(area: Area, light: Light, *, name: str, concave: bool, protect: 
 #: at the silhouette, where the surface grazes the light.
 CRUMB_FRACTION = 1e-4
 #: Pieces of one shade closer than this share of its size (its bounds' diagonal), with no
-#: ink between them, are joined: a gap that thin is a crack, not two shades.
+#: ink between them, are joined: a gap that narrow is a crack, not two shades.
 JOIN_FRACTION = 0.01
 
 
 def _clean(geometry: BaseGeometry, area: Area) -> BaseGeometry:
     """The clipped shade as one clean geometry: no crumbs, and no cracks between pieces.
 
-    A crack is closed by a morphological closing (grown by half the gap, then shrunk)
-    clipped to the area again, so pieces are joined only across the area itself, never
-    across ink or a detail drawn on top.
+    Two pieces closer than :data:`JOIN_FRACTION` of the shade's size are bridged by what
+    lies within that distance of both, clipped to the area again: so pieces are joined
+    only across the area itself, never across ink or a detail drawn on top.
     """
-    pieces = _pieces(geometry, CRUMB_FRACTION * area.outline.area)
+    floor = CRUMB_FRACTION * area.outline.area
+    pieces = _pieces(geometry, floor)
     if len(pieces) > 1:
         joined = shapely.union_all(pieces)
         x0, y0, x1, y1 = joined.bounds
-        reach = JOIN_FRACTION * math.hypot(x1 - x0, y1 - y0) / 2.0
-        closed = joined.buffer(reach, quad_segs=4).buffer(-reach, quad_segs=4)
-        pieces = _pieces(closed.intersection(area.polygon).union(joined), CRUMB_FRACTION * area.outline.area)
+        reach = JOIN_FRACTION * math.hypot(x1 - x0, y1 - y0)
+        tree = shapely.STRtree(pieces)
+        pairs = [
+            (i, j)
+            for i, j in zip(*tree.query(pieces, predicate="dwithin", distance=reach).tolist(), strict=True)
+            if i < j
+        ]
+        if pairs:
+            grown = {k: pieces[k].buffer(reach, quad_segs=4) for k in {k for pair in pairs for k in pair}}
+            lenses = shapely.union_all([grown[i].intersection(grown[j]) for i, j in pairs])
+            pieces = _pieces(joined.union(lenses.intersection(area.polygon)), floor)
     if not pieces:
         return Polygon()
     return shapely.union_all(pieces) if len(pieces) > 1 else pieces[0]

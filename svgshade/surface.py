@@ -53,6 +53,11 @@ from .light import Light, Sun
 #: Grid cells along the longer side of a form's bounds (the shade's resolution before it
 #: is clipped to the exact outline).
 GRID_CELLS = 64
+#: Notches in a form's outline narrower than twice this share of the square root of its
+#: area do not shape its surface.
+NOTCH_FRACTION = 0.03
+#: An outline of more vertices than this is simplified before its notches are closed.
+CLOSING_VERTICES = 5000
 #: Grid cells the grid reaches past the form on every side.
 GRID_MARGIN = 2
 #: A link the outline crosses closer than this share of a cell to its inside node takes
@@ -143,7 +148,7 @@ class Surface:
 def inflate(form: BaseGeometry, cells: int = GRID_CELLS) -> Surface:
     """The surface inflated from ``form`` (a Polygon or MultiPolygon in user units), its
     silhouette the form's boundary: outline and holes alike."""
-    shape = _oriented(form)
+    shape = _oriented(_without_notches(form))
     if shape.is_empty:
         raise ValueError("a surface needs a form with area")
     x0, y0, x1, y1 = shape.bounds
@@ -157,6 +162,22 @@ def inflate(form: BaseGeometry, cells: int = GRID_CELLS) -> Surface:
     inside[:, [0, -1]] = False
     nx, ny = _harmonic_normals(shape, gx, gy, inside)
     return Surface(xs=xs, ys=ys, nx=nx, ny=ny, inside=inside)
+
+
+def _without_notches(form: BaseGeometry) -> BaseGeometry:
+    """``form`` closed (grown, then shrunk) by :data:`NOTCH_FRACTION` of its size: a notch
+    where a stroke crosses the outline (an arm's line entering a snowman's body) would turn
+    the silhouette's normals and leave a lit nick in the shade. Only gaps narrower than
+    twice that are bridged; the shade is clipped to the exact area afterwards."""
+    reach = NOTCH_FRACTION * math.sqrt(form.area)
+    if reach <= 0:
+        return form
+    # GEOS's buffer of an outline of many thousand fine teeth runs out of memory: such an
+    # outline is simplified to half the reach first (its rims then move by up to that much).
+    if shapely.get_num_coordinates(form) > CLOSING_VERTICES:
+        form = form.simplify(reach / 2.0, preserve_topology=True)
+    closed = form.buffer(reach, quad_segs=8).buffer(-reach, quad_segs=8)
+    return closed if not closed.is_empty else form
 
 
 def _oriented(geometry: BaseGeometry) -> BaseGeometry:

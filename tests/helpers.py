@@ -60,6 +60,28 @@ def eq1_fraction(elevation: float) -> float:
     return (1.0 - math.cos(math.radians(90.0 - elevation))) / 2.0
 
 
+def assert_one_clean_shade(shade: Shade) -> None:
+    """Issue 23's clean shade: its pieces never overlap (a valid geometry), and no two lie
+    closer than 1% of its size unless something the area excludes (ink, a detail drawn on
+    top) lies between them: the shortest line from one to the other leaves the area."""
+    import shapely
+
+    geometry = shade.geometry
+    assert geometry.is_valid, f"{shade.name}: pieces overlap"
+    pieces = list(getattr(geometry, "geoms", [geometry]))
+    if len(pieces) < 2:
+        return
+    x0, y0, x1, y1 = geometry.bounds
+    near = 0.01 * math.hypot(x1 - x0, y1 - y0)
+    free = shade.area.polygon
+    for i, a in enumerate(pieces):
+        for b in pieces[i + 1 :]:
+            if a.distance(b) >= near:
+                continue
+            gap = shapely.shortest_line(a, b)
+            assert gap.length == 0 or not free.covers(gap), f"{shade.name}: a crack at {gap.centroid}"
+
+
 def dark_pixels(rgba: np.ndarray, threshold: int = 60) -> np.ndarray:
     """Mask of near-black, opaque pixels (the ink of the test drawings)."""
     rgb = rgba[..., :3].astype(int)

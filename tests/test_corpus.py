@@ -16,7 +16,7 @@ import pytest
 import shapely.geometry
 
 import svgshade
-from helpers import FIXTURES, corpus
+from helpers import FIXTURES, assert_one_clean_shade, corpus, eq1_fraction
 from svgshade.catalog import list_areas
 
 LIGHTS = [svgshade.Sun(135, 40), svgshade.Sun(300, 25)]
@@ -64,6 +64,7 @@ def check_shade(drawing: svgshade.Drawing, light: svgshade.Sun, seed: tuple[floa
     shade = svgshade.build_shade(drawing, light, seed)
     area = shade.area.polygon
     assert shade.geometry.difference(area).area < 1e-9 * area.area, f"{seed}: shade leaves its area"
+    assert_one_clean_shade(shade)
     return shade
 
 
@@ -81,13 +82,12 @@ def test_a_click_in_each_main_area_of_line_art_shades_it(name, light):
     drawing = svgshade.read_svg(FIXTURES / "openmoji" / name)
     for seed in OPENMOJI[name]:
         shade = check_shade(drawing, light, seed)
-        if name == "1F388.svg" and light.azimuth == 135:
-            # The artist's own tone shape, a dark crescent, is a detail: the shade walks
-            # under it and is not painted over it. From the top left the far side is
-            # that crescent, so nothing is left to shade.
-            assert shade.area.details
-            assert shade.fraction < 0.02
-            continue
+        if name == "1F388.svg":
+            # The artist's own tone shape, a dark crescent, is a band of the balloon (29% of
+            # what its outline encloses): the balloon is shaded as one form, across it.
+            crescent = next(a for a in list_areas(drawing) if a.paint == "#d22f27")
+            assert shade.area.polygon.covers(shapely.geometry.Point(crescent.point))
+            assert shade.fraction == pytest.approx(eq1_fraction(light.elevation), rel=0.1)
         check_shaded_away_from_light(shade, light)
 
 

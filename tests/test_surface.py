@@ -207,3 +207,18 @@ def test_scale_invariance(tmp_path):
     small = svgshade.build_shade(svgshade.read_svg(path), svgshade.Sun(200, 40), (80 * k, 120 * k))
     scaled = affinity.scale(reference.geometry, k, k, origin=(0, 0))
     assert iou(small.geometry, scaled) >= 0.99
+
+
+def test_merged_parts_get_a_dome_each():
+    """One paint running from a head into a body (a teddy drawn as one shape): each blob
+    is inflated as its own dome, so lit from the right each has its own crescent, as wide
+    on its middle row as Eq. 1 says of its own chord there."""
+    head, body = Point(100, 60).buffer(40, quad_segs=64), Point(100, 150).buffer(60, quad_segs=64)
+    bear = head.union(body)
+    assert isinstance(bear, Polygon)
+    sun = svgshade.Sun(0, 40)  # from the right: the far sides are on the left
+    shade = shade_in_area(make_area((100.0, 150.0), bear), sun).geometry
+    for centre, radius in (((100, 60), 40), ((100, 150), 60)):
+        row = LineString([(centre[0] - radius - 1, centre[1]), (centre[0], centre[1])]).intersection(shade)
+        assert row.length == pytest.approx(2 * radius * eq1_fraction(40), rel=0.15)
+    assert shade.geom_type == "Polygon"  # the two crescents meet at the neck: one piece

@@ -90,12 +90,14 @@ def test_the_report_says_which_method_carried_each_shade_and_how_sure(tmp_path):
 # --------------------------------------------------------------------------- real sequences
 
 
-CHICKEN_PARTS = {  # the part a click on frame 1 names, by the topmost element painted there
+CHICKEN_PARTS = {  # the part a click on frame 1 names, by the element whose fill holds it
     "body": ((313.5, 392.5), "path_19"),
     "left_wing": ((149.6, 349.0), "path_28"),
     "right_wing": ((409.0, 315.2), "path_11"),
-    "left_lens": ((255.5, 295.5), "path_41"),
-    "right_lens": ((348.8, 282.7), "path_37"),
+    # A lens is two tones of pink in the frame's outline (path_41 lighter over path_40): one
+    # part, shaded across both (issue 23), inside the darker shape's fill.
+    "left_lens": ((255.5, 295.5), "path_40"),
+    "right_lens": ((348.8, 282.7), "path_36"),
     "hair": ((179.0, 149.5), "path_14"),
 }
 
