@@ -32,6 +32,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 import shapely
@@ -61,34 +62,96 @@ PUSH_WIDTHS = 0.25
 PUSH_PIXELS = 4.0
 
 
+@dataclass(frozen=True)
+class ShadeLine:
+    """One shade line's points of section 4.2, each (n, 2): filtered, raw, far and near
+    neighbours, and search points."""
+
+    points: np.ndarray
+    raw: np.ndarray
+    far: np.ndarray
+    near: np.ndarray
+    search: np.ndarray
+
+    def frozen(self) -> ShadeLine:
+        for arr in (self.points, self.raw, self.far, self.near, self.search):
+            arr.setflags(write=False)
+        return self
+
+
+class LineWhenAsked:
+    """A shade line built the first time it is asked for, then kept.
+
+    A surface shade's outline does not need its chords: only propagation (section 5) and
+    the report read its line. So a relight, which only re-thresholds the form's normals,
+    does not sweep the chords again. Pickled with the line built.
+    """
+
+    def __init__(self, build: Callable[[], ShadeLine]) -> None:
+        self._build: Callable[[], ShadeLine] | None = build
+        self._line: ShadeLine | None = None
+
+    def get(self) -> ShadeLine:
+        if self._line is None:
+            assert self._build is not None
+            self._line = self._build().frozen()
+            self._build = None
+        return self._line
+
+    def __getstate__(self) -> dict[str, object]:
+        return {"_line": self.get(), "_build": None}
+
+
 @dataclass(frozen=True, eq=False)
 class Shade:
     """A shade line and the shade area it closes, in root user units.
 
     ``points`` (n, 2) are the filtered shade border points in order along the
     line; ``raw_points``, ``far``, ``near`` and ``search`` (each (n, 2)) are
-    the construction points of section 4.2 (propagation and shadows use them).
-    ``geometry`` is the shade area (a shapely Polygon or MultiPolygon, maybe
-    empty), inside ``area`` and free of ink. ``stops`` says why each end of the
-    line stopped; ``tries`` counts the chord evaluations. A whole-area shade
-    (:mod:`svgshade.chordsweep`) may have several shade lines, ``lines``; the
-    construction points are then its longest line's.
+    the construction points of section 4.2 (propagation and shadows use them),
+    kept in ``line`` (for a surface shade, built when first asked). ``geometry``
+    is the shade area (a shapely Polygon or MultiPolygon, maybe empty), inside
+    ``area`` and free of ink. ``stops`` says why each end of the line stopped;
+    ``tries`` counts the chord evaluations. ``lines`` counts a whole-area shade's
+    shade lines (runs of chords), or a surface shade's pieces; the construction
+    points are then its longest run's.
     """
 
     name: str
     seed: tuple[float, float]
     light: Light
     concave: bool
-    points: np.ndarray
-    raw_points: np.ndarray
-    far: np.ndarray
-    near: np.ndarray
-    search: np.ndarray
+    line: ShadeLine | LineWhenAsked
     geometry: BaseGeometry
     area: Area
     stops: tuple[Stop, Stop]
     tries: int = 0
     lines: int = 1
+
+    @property
+    def construction(self) -> ShadeLine:
+        """The shade line's construction points."""
+        return self.line.get() if isinstance(self.line, LineWhenAsked) else self.line
+
+    @property
+    def points(self) -> np.ndarray:
+        return self.construction.points
+
+    @property
+    def raw_points(self) -> np.ndarray:
+        return self.construction.raw
+
+    @property
+    def far(self) -> np.ndarray:
+        return self.construction.far
+
+    @property
+    def near(self) -> np.ndarray:
+        return self.construction.near
+
+    @property
+    def search(self) -> np.ndarray:
+        return self.construction.search
 
     @property
     def widths(self) -> np.ndarray:
@@ -248,8 +311,8 @@ def shade_in_area(
         stop = Stop.LIGHT_ABOVE_SEED if start is None else Stop.LIGHT_FACES
         empty = np.zeros((0, 2))
         return Shade(
-            name=name, seed=area.seed, light=light, concave=concave, points=empty, raw_points=empty,
-            far=empty, near=empty, search=empty, geometry=Polygon(), area=area, stops=(stop, stop),
+            name=name, seed=area.seed, light=light, concave=concave, line=ShadeLine(*(empty,) * 5).frozen(),
+            geometry=Polygon(), area=area, stops=(stop, stop),
         )  # fmt: skip
     plus = walker.walk(start, +1.0, [], Turning())
     minus = walker.walk(start, -1.0, plus.chords, plus.turning)
@@ -260,24 +323,12 @@ def shade_in_area(
     return _result(area, light, name, concave, line, geometry, protect, (minus.stop, plus.stop), walker.tries, 1)
 
 
-@dataclass(frozen=True)
-class ShadeLine:
-    """One shade line's points of section 4.2, each (n, 2): filtered, raw, far and near
-    neighbours, and search points."""
-
-    points: np.ndarray
-    raw: np.ndarray
-    far: np.ndarray
-    near: np.ndarray
-    search: np.ndarray
-
-
 def _result(
     area: Area,
     light: Light,
     name: str,
     concave: bool,
-    line: ShadeLine,
+    line: ShadeLine | LineWhenAsked,
     geometry: BaseGeometry,
     protect: BaseGeometry | None,
     stops: tuple[Stop, Stop],
@@ -287,18 +338,12 @@ def _result(
     """The finished shade: never over protected ink, its construction frozen."""
     if protect is not None and not geometry.is_empty:
         geometry = geometry.difference(protect)
-    for arr in (line.points, line.raw, line.far, line.near, line.search):
-        arr.setflags(write=False)
     return Shade(
         name=name,
         seed=area.seed,
         light=light,
         concave=concave,
-        points=line.points,
-        raw_points=line.raw,
-        far=line.far,
-        near=line.near,
-        search=line.search,
+        line=line.frozen() if isinstance(line, ShadeLine) else line,
         geometry=geometry,
         area=area,
         stops=stops,
@@ -343,17 +388,23 @@ def _on_surface(area: Area, light: Light, *, name: str, concave: bool, protect: 
     """
     region = area.form.surface.region(light, concave)
     geometry = _clean(region.intersection(area.polygon), area) if not region.is_empty else Polygon()
+    line = LineWhenAsked(partial(_longest_run_line, area, light, concave))
+    pieces = len(getattr(geometry, "geoms", [geometry])) if not geometry.is_empty else 0
+    return _result(area, light, name, concave, line, geometry, protect, (Stop.OUTLINE,) * 2, 0, pieces)
+
+
+def _longest_run_line(area: Area, light: Light, concave: bool) -> ShadeLine:
+    """The shade line of the sweep's longest run of chords in ``area`` (section 4.2: Eq. 1
+    or Eq. 3 on each chord, Eq. 4 and Eq. 2 on the line)."""
     swept = runs(area, light, concave) if isinstance(light, Sun) else point_runs(area, light, concave)
     found = [r for r in swept if len(r.shade) >= 2]
-    line = ShadeLine(*(np.zeros((0, 2)),) * 5)
-    if found:
-        run = max(found, key=lambda r: len(r.shade))
-        c = run.core
-        (points,) = bilateral_filter_lines(
-            [concave_accentuation(run.shade, run.far, run.near) if concave else run.shade.copy()], area.pixel
-        )
-        line = ShadeLine(points[c].copy(), run.shade[c], run.far[c], run.near[c], run.search[c])
-    return _result(area, light, name, concave, line, geometry, protect, (Stop.OUTLINE,) * 2, 0, len(found))
+    if not found:
+        return ShadeLine(*(np.zeros((0, 2)),) * 5)
+    run = max(found, key=lambda r: len(r.shade))
+    c = run.core
+    raw = concave_accentuation(run.shade, run.far, run.near) if concave else run.shade.copy()
+    (points,) = bilateral_filter_lines([raw], area.pixel)
+    return ShadeLine(points[c].copy(), run.shade[c], run.far[c], run.near[c], run.search[c])
 
 
 #: Pieces of a surface shade smaller than this share of the area are the contour's crumbs
