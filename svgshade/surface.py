@@ -26,7 +26,7 @@ The surface is a field of normals, not of heights: what a shade needs is ``n . l
 a tone is a threshold on it. Nothing but the form's outline goes in and nothing leaves
 the engine (the paper's "no 3D model").
 
-The field is solved on a grid of at most :data:`GRID_CELLS` cells along the form's longer
+The field is solved on a grid of :func:`grid_cells` cells along the form's longer
 side. The silhouette condition is met where the outline crosses each grid link (a ghost
 value extrapolated linearly through it, after Gibou et al.'s ghost-fluid scheme), not at
 the nearest node, so a disc's crescent keeps its area on a coarse grid. The shade region
@@ -50,9 +50,11 @@ from shapely.geometry.polygon import orient
 
 from .light import Light, Sun
 
-#: Grid cells along the longer side of a form's bounds (the shade's resolution before it
-#: is clipped to the exact outline).
-GRID_CELLS = 64
+#: Grid cells along the longer side of a form's bounds, fewest and most (the shade's
+#: resolution before it is clipped to the exact outline)...
+GRID_CELLS = (40, 80)
+#: ...by this many a unit of the outline's intricacy (see grid_cells).
+CELLS_PER_INTRICACY = 11.0
 #: Notches in a form's outline narrower than twice this share of the square root of its
 #: area do not shape its surface.
 NOTCH_FRACTION = 0.03
@@ -145,16 +147,20 @@ class Surface:
         return shapely.union_all(valid) if valid else Polygon()
 
 
-def inflate(form: BaseGeometry, cells: int = GRID_CELLS) -> Surface:
+def inflate(form: BaseGeometry, cells: int | None = None) -> Surface:
     """The surface inflated from ``form`` (a Polygon or MultiPolygon in user units), its
-    silhouette the form's boundary: outline and holes alike."""
+    silhouette the form's boundary: outline and holes alike; on a grid of ``cells`` along
+    its longer side (by default, :func:`grid_cells` of it)."""
     shape = _oriented(_without_notches(form))
     if shape.is_empty:
         raise ValueError("a surface needs a form with area")
+    cells = cells or grid_cells(shape)
     x0, y0, x1, y1 = shape.bounds
     h = max(x1 - x0, y1 - y0) / cells
-    xs = x0 + h * np.arange(-GRID_MARGIN, math.ceil((x1 - x0) / h) + GRID_MARGIN + 1)
-    ys = y0 + h * np.arange(-GRID_MARGIN, math.ceil((y1 - y0) / h) + GRID_MARGIN + 1)
+    # Cells a side, rounded so that the same form at another scale gets the same grid (the
+    # longer side is exactly ``cells`` but for the last bit).
+    xs = x0 + h * np.arange(-GRID_MARGIN, math.ceil((x1 - x0) / h - 1e-9) + GRID_MARGIN + 1)
+    ys = y0 + h * np.arange(-GRID_MARGIN, math.ceil((y1 - y0) / h - 1e-9) + GRID_MARGIN + 1)
     gx, gy = np.meshgrid(xs, ys)
     shapely.prepare(shape)
     inside = np.asarray(shapely.contains_xy(shape, gx, gy), dtype=bool)
@@ -162,6 +168,16 @@ def inflate(form: BaseGeometry, cells: int = GRID_CELLS) -> Surface:
     inside[:, [0, -1]] = False
     nx, ny = _harmonic_normals(shape, gx, gy, inside)
     return Surface(xs=xs, ys=ys, nx=nx, ny=ny, inside=inside)
+
+
+def grid_cells(shape: BaseGeometry) -> int:
+    """Cells along a form's longer side, as many as its outline's intricacy needs: its
+    perimeter over the square root of its area (3.5 for a disc, more for lobes, ears and
+    limbs) times :data:`CELLS_PER_INTRICACY`, within :data:`GRID_CELLS`. A round blob needs
+    few cells; a character's outline gets cells enough for its ears and fingers."""
+    lo, hi = GRID_CELLS
+    intricacy = shape.length / math.sqrt(shape.area)
+    return int(min(max(round(CELLS_PER_INTRICACY * intricacy), lo), hi))
 
 
 def _without_notches(form: BaseGeometry) -> BaseGeometry:

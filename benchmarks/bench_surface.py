@@ -1,0 +1,125 @@
+"""The surface construction (issue 23): a form's first shade, a relight, ten relights, a frame.
+
+- The first shade of a form on a 2,000-vertex outline, its surface included (the area is
+  made anew each run, so its form is inflated each run). The aim: at most 25 ms.
+- A relight of a built form: a new sun on the same area, which only re-thresholds the kept
+  normals. The aim: at least 100 times the paper's 148 ms a shade (at most 1.48 ms).
+- Ten shades relit, each on its own 400-vertex outline, in one process, each given as path
+  data for the page as the studio's view does. The aim: at most 5 ms.
+- A frame of the bundled animation (``svgshade demo``'s job, 24 frames, its clicks carried
+  through them), per construction: the surface must cost no more than the chords.
+
+Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_surface``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import shutil
+import sys
+import tempfile
+from functools import partial
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from shapely.geometry import Polygon
+
+import svgshade
+from svgshade.animate import run_job
+from svgshade.areas import make_area
+from svgshade.constructions import Construction
+from svgshade.engine import shade_in_area
+from svgshade.job import load_job
+from svgshade.writer import outline_path_data
+
+from .common import best_of, machine, main_of, measured_on
+
+SIZES = {"smoke": 1, "full": 9}  # runs of each, the best kept
+FRAMES = {"smoke": 2, "full": 24}  # of the bundled animation
+AIM_FIRST_MS = 25.0
+AIM_RELIGHT_MS = 1.48  # the paper's 148 ms, a hundred times over
+AIM_TEN_MS = 5.0
+PAPER_MS = 148.0
+
+
+def lobed(vertices: int, cx: float = 0.0, cy: float = 0.0, radius: float = 45.0) -> Polygon:
+    """A five-lobed blob of ``vertices`` points (bench_studio's shape)."""
+    t = np.linspace(0, 2 * math.pi, vertices, endpoint=False)
+    r = radius * (1 + 0.12 * np.sin(5 * t))
+    return Polygon(np.c_[cx + r * np.cos(t), cy + r * np.sin(t)])
+
+
+def _frame_times(frames: int, repeat: int) -> dict[str, float]:
+    """Seconds a frame of the bundled job, carried whole, by construction."""
+    found: dict[str, float] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        bounce = Path(tmp) / "bounce"
+        shutil.copytree(str(resources.files("svgshade.data") / "bounce"), bounce)
+        for extra in sorted((bounce / "frames").glob("*.svg"))[frames:]:
+            extra.unlink()
+        job = load_job(bounce / "job.yaml")
+        methods: tuple[Construction, ...] = ("surface", "chords")
+        for construction in methods:
+            shades = tuple(dataclasses.replace(s, construction=construction) for s in job.shades)
+            this = dataclasses.replace(job, shades=shades, output=Path(tmp) / f"out-{construction}")
+            found[construction] = best_of(partial(run_job, this), repeat) / frames
+    return found
+
+
+def measure(size: str) -> dict[str, Any]:
+    repeat = SIZES[size]
+    sun, other = svgshade.Sun(100, 35), svgshade.Sun(230, 50)
+    outline = lobed(2000, radius=420)
+
+    def first_shade() -> svgshade.Shade:
+        return shade_in_area(make_area((0.0, 0.0), outline), sun)
+
+    first = best_of(first_shade, repeat)
+    area = make_area((0.0, 0.0), outline)
+    shade_in_area(area, sun)
+    suns = [svgshade.Sun(azimuth, 40) for azimuth in range(0, 360, 10)]
+    relight = min(best_of(partial(shade_in_area, area, s), repeat) for s in suns[::4])
+    ten = [make_area((110.0 * i, 0.0), lobed(400, 110.0 * i)) for i in range(10)]
+    for a in ten:
+        shade_in_area(a, sun)
+
+    def relight_ten() -> list[str]:
+        return [outline_path_data(shade_in_area(a, other).geometry) for a in ten]
+
+    return {
+        "machine": machine(),
+        "repeat": repeat,
+        "first_s": first,
+        "relight_s": relight,
+        "ten_s": best_of(relight_ten, repeat),
+        "frame_s": _frame_times(FRAMES[size], max(1, repeat // 3)),
+        "frames": FRAMES[size],
+    }
+
+
+def table(result: dict[str, Any]) -> str:
+    """The README's table of the surface construction's costs against its aims."""
+    first, relight, ten = (result[k] * 1e3 for k in ("first_s", "relight_s", "ten_s"))
+    frame = {k: v * 1e3 for k, v in result["frame_s"].items()}
+    return "\n".join(
+        [
+            measured_on(result),
+            "",
+            "| what | time | aim |",
+            "| --- | ---: | ---: |",
+            f"| first shade of a form, surface included (2,000 vertices) | {first:.1f} ms | <= {AIM_FIRST_MS:g} ms |",
+            f"| relight of a built form (2,000 vertices) | {relight:.2f} ms ({PAPER_MS / relight:.0f}x the paper's"
+            f" {PAPER_MS:g} ms) | <= {AIM_RELIGHT_MS:g} ms |",
+            f"| ten shades relit, 400 vertices each, as path data | {ten:.1f} ms | <= {AIM_TEN_MS:g} ms |",
+            f"| a frame of the bundled animation ({result['frames']} frames), surface | {frame['surface']:.1f} ms"
+            f" | <= chords |",
+            f"| the same, chords | {frame['chords']:.1f} ms | |",
+        ]
+    )
+
+
+if __name__ == "__main__":
+    sys.exit(main_of(measure, table))
