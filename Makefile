@@ -41,6 +41,7 @@ fuzz: $(BIN)/.installed
 
 docs: $(BIN)/.installed
 	$(BIN)/python docs/make_pictures.py
+	$(BIN)/python docs/make_constructions.py
 	$(BIN)/python docs/make_inkscape_screenshot.py
 	# The studio's screenshot, taken by its browser test in a real Chromium.
 	SVGSHADE_WRITE_DOCS=1 $(TEST_ENV) $(BIN)/python -m pytest -q tests/test_studio_browser.py -k seed_drag

@@ -112,12 +112,14 @@ def table(result: dict[str, Any]) -> str:
     w = result["against_walk"]
     lines += [
         "",
-        "A relight of the shade benchmark's ellipse, the whole area's shade against the paper's walk:",
+        "A relight of the shade benchmark's ellipse by each construction:",
         "",
-        "| light | whole area | walk |",
-        "| --- | ---: | ---: |",
-        f"| sun | {w['sun_whole_s'] * 1e3:.2f} ms | {w['sun_walk_s'] * 1e3:.2f} ms |",
-        f"| point light | {w['lamp_whole_s'] * 1e3:.2f} ms | {w['lamp_walk_s'] * 1e3:.2f} ms |",
+        "| light | surface | whole area (chords) | walk |",
+        "| --- | ---: | ---: | ---: |",
+        f"| sun | {w['sun_surface_s'] * 1e3:.2f} ms | {w['sun_whole_s'] * 1e3:.2f} ms"
+        f" | {w['sun_walk_s'] * 1e3:.2f} ms |",
+        f"| point light | {w['lamp_surface_s'] * 1e3:.2f} ms | {w['lamp_whole_s'] * 1e3:.2f} ms"
+        f" | {w['lamp_walk_s'] * 1e3:.2f} ms |",
     ]
     return "\n".join(lines)
 

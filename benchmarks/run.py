@@ -20,7 +20,17 @@ import subprocess
 import sys
 from types import ModuleType
 
-from . import bench_job, bench_shade, bench_startup, bench_studio, bench_sweep, bench_track, bench_visible, bench_whole
+from . import (
+    bench_job,
+    bench_shade,
+    bench_startup,
+    bench_studio,
+    bench_surface,
+    bench_sweep,
+    bench_track,
+    bench_visible,
+    bench_whole,
+)
 from .common import README, RESULTS, machine, with_section
 
 BENCHMARKS: dict[str, ModuleType] = {
@@ -29,6 +39,7 @@ BENCHMARKS: dict[str, ModuleType] = {
     "startup": bench_startup,
     "visible": bench_visible,
     "whole": bench_whole,
+    "surface": bench_surface,
     "track": bench_track,
     "sweep": bench_sweep,
     "studio": bench_studio,

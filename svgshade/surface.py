@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from typing import cast
 
 import numpy as np
@@ -94,6 +95,12 @@ class Surface:
     ny: np.ndarray
     inside: np.ndarray
 
+    @cached_property
+    def grid(self) -> tuple[np.ndarray, np.ndarray]:
+        """The nodes' x and y (rows, columns each), kept: every relight contours over them."""
+        gx, gy = np.meshgrid(self.xs, self.ys)
+        return gx, gy
+
     @property
     def nz_squared(self) -> np.ndarray:
         """``nz^2 = 1 - nx^2 - ny^2`` at each node, 0 outside the silhouette (rows, columns)."""
@@ -116,7 +123,7 @@ class Surface:
             a = sign * (self.nx * travel[0] + self.ny * travel[1]) * math.sin(light.theta)
             b = np.full(self.nx.shape, math.cos(light.theta))
         else:
-            gx, gy = np.meshgrid(self.xs, self.ys)
+            gx, gy = self.grid
             tx, ty, tz = light.x - gx, light.y - gy, np.full(gx.shape, light.z)
             length = np.sqrt(tx * tx + ty * ty + tz * tz)
             length[length == 0] = 1.0
@@ -132,8 +139,9 @@ class Surface:
         values = self.unlit(light, concave)
         if not (values > 0).any():
             return Polygon()
+        gx, gy = self.grid
         generator = contourpy.contour_generator(
-            self.xs, self.ys, values, name="serial", fill_type=contourpy.FillType.OuterOffset
+            gx, gy, values, name="serial", fill_type=contourpy.FillType.OuterOffset, corner_mask=False
         )
         filled = generator.filled(0.0, np.inf)  # OuterOffset: (points, offsets) per polygon
         points = cast(list[np.ndarray], filled[0])
@@ -143,8 +151,11 @@ class Surface:
             rings = [pts[off[i] : off[i + 1]] for i in range(len(off) - 1)]
             if len(rings[0]) >= 4:
                 polygons.append(Polygon(rings[0], [r for r in rings[1:] if len(r) >= 4]))
-        valid = [p if p.is_valid else shapely.make_valid(p) for p in polygons]
-        return shapely.union_all(valid) if valid else Polygon()
+        if len(polygons) <= 1:
+            return polygons[0] if polygons else Polygon()
+        # The filled contour's polygons are disjoint by construction: no union to compute.
+        joined = MultiPolygon(polygons)
+        return joined if joined.is_valid else shapely.union_all([shapely.make_valid(p) for p in polygons])
 
 
 def inflate(form: BaseGeometry, cells: int | None = None) -> Surface:
