@@ -69,7 +69,7 @@ NEAREST_CROSSING = 0.05
 #: Halvings of a grid link that place the outline's crossing on it.
 CROSSING_HALVINGS = 10
 #: The normals' solve stops when its residual is this share of the right-hand side's...
-SOLVER_TOLERANCE = 1e-5
+SOLVER_TOLERANCE = 1e-4
 #: ...or after this many conjugate-gradient steps.
 SOLVER_STEPS = 2000
 #: Rings of nodes the field is carried past the silhouette (the contour's reach outside).

@@ -108,7 +108,7 @@ def test_scale_invariance(tmp_path, viewbox, size, k):
     shade = svgshade.build_shade(drawing, svgshade.Sun(200, 40), (120 * k, 110 * k))
     assert len(shade.points) == len(reference.points)
     assert np.allclose(shade.points, reference.points * k, atol=1e-6 * k * 200)
-    # The surface's normals are solved to a relative residual of 1e-5: the same to about that.
+    # The surface's normals are solved to a relative residual of 1e-4: the same to about that.
     assert shade.geometry.area == pytest.approx(reference.geometry.area * k * k, rel=1e-4)
 
 
