@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 from lxml import etree
 
@@ -44,6 +45,35 @@ def test_every_readme_example_runs(tmp_path, monkeypatch, run):
     for block in readme_blocks("python"):
         exec(compile(block, "README.md", "exec"), namespace)
     assert (tmp_path / "out" / "head.svg").exists()
+    written = list((tmp_path / "out").glob("snowman-*.svg"))
+    assert len(written) >= 6
+    for path in written:
+        assert_each_shade_one_clean_path(path)
+
+
+def assert_each_shade_one_clean_path(path: Path) -> None:
+    """Issue 23's clean path, as written: one ``<path>`` a shade or shadow, non-zero, its
+    pieces never overlapping. Measured with svgpathtools (not our reader): with every hole
+    wound against its outline and no overlap, the rings' signed areas add up to the even-odd
+    area; two pieces overlapping, or a hole wound the wrong way, would not."""
+    import shapely
+    import svgpathtools
+
+    tree = parse_svg_bytes(path.read_bytes(), path)
+    found = tree.getroot().xpath("//*[@class='svgshade-shade' or @class='svgshade-shadow']")
+    names = [p.get("data-name") for p in found]
+    assert len(names) == len(set(names)), f"{path.name}: a shade written as several paths"
+    for element in found:
+        assert "fill-rule:nonzero" in element.get("style", ""), path.name
+        rings = []
+        for sub in svgpathtools.parse_path(element.get("d")).continuous_subpaths():
+            points = [sub.point(t) for t in np.linspace(0, 1, 400, endpoint=False)]
+            rings.append([(z.real, z.imag) for z in points])
+        signed = sum(shapely.Polygon(r).area * (1 if shapely.LinearRing(r).is_ccw else -1) for r in rings)
+        even_odd: shapely.geometry.base.BaseGeometry = shapely.Polygon()
+        for ring in rings:
+            even_odd = even_odd.symmetric_difference(shapely.Polygon(ring).buffer(0))
+        assert abs(signed) == pytest.approx(even_odd.area, rel=0.01), f"{path.name}: pieces overlap"
 
 
 def test_shaded_output_keeps_every_original_element_and_adds_one_layer(tmp_path, monkeypatch, run):
