@@ -17,6 +17,7 @@ from svgshade.paint import Paint
 
 if TYPE_CHECKING:
     from svgshade.budget import Limits
+    from svgshade.catalog import AreaUnion
     from svgshade.light import Light
 
 
@@ -80,11 +81,15 @@ def paint(color: str, opacity: float, hint: str) -> Paint:
         raise typer.BadParameter(exc.message, param_hint=hint) from None
 
 
-def click(text: str) -> tuple[float, float] | int | str:
-    """Parse a click: ``X,Y``, ``area:N`` for the point of area N (``svgshade areas``), or
-    ``id:NAME`` for the area the element of that id paints or encloses (returned as NAME)."""
-    from svgshade.catalog import AREA_CLICK, ELEMENT_CLICK
+def click(text: str) -> tuple[float, float] | int | AreaUnion | str:
+    """Parse a click: ``X,Y``, ``area:N`` for the point of area N (``svgshade areas``),
+    ``area:N+M+...`` for those areas as one form, or ``id:NAME`` for the area the element of
+    that id paints or encloses (returned as NAME)."""
+    from svgshade.catalog import AREA_CLICK, ELEMENT_CLICK, AreaUnion
 
+    union = AreaUnion.parse(text)
+    if union is not None:
+        return union
     found = AREA_CLICK.match(text.strip())
     if found:
         return int(found.group(1))

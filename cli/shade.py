@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, NamedTuple
+from typing import TYPE_CHECKING, Annotated, NamedTuple
 
 import typer
 
@@ -14,6 +14,10 @@ from svgshade.limits import DEFAULT_MAX_BYTES
 from svgshade.paint import SHADE_PAINT, SHADOW_PAINT
 
 from . import options
+
+if TYPE_CHECKING:
+    import svgshade
+    from svgshade.catalog import AreaUnion
 from .output import say
 
 
@@ -25,8 +29,9 @@ def shade(
         typer.Option(
             "--seed",
             metavar="X,Y|area:N|id:NAME",
-            help="A click X,Y inside an area, in root user units; area:N (see svgshade areas); or id:NAME, "
-            "the area the element of that id paints or encloses. Repeatable.",
+            help="A click X,Y inside an area, in root user units; area:N (see svgshade areas), or area:N+M+... "
+            "for those areas as one form; or id:NAME, the area the element of that id paints or encloses. "
+            "Repeatable.",
         ),
     ] = None,
     concave_seed: Annotated[
@@ -130,18 +135,7 @@ def shade(
             )
     layers = layer or None
     if any(not isinstance(c.at, tuple) for c in clicks):
-        from svgshade.catalog import area_point, element_area, list_areas
-
-        entries = list_areas(drawing, layers, invisible_layer, close_gaps)
-
-        def placed(c: Click) -> Click:
-            if isinstance(c.at, int):
-                return c._replace(at=area_point(entries, c.at, str(input)))
-            if isinstance(c.at, str):
-                return c._replace(at=element_area(entries, drawing, c.at, str(input)).point)
-            return c
-
-        clicks = [placed(c) for c in clicks]
+        clicks = _placed(clicks, drawing, input, layers, invisible_layer, close_gaps)
     try:  # a click's error names the drawing it was made on
         items: list[svgshade.Shade | svgshade.Shadow] = [
             svgshade.build_shade(
@@ -154,6 +148,7 @@ def shade(
                 invisible_layer=invisible_layer,
                 close_gaps=close_gaps,
                 construction=chosen,
+                joined=c.joined,
             )
             for c in clicks
         ]
@@ -184,13 +179,40 @@ def shade(
     say(f"wrote {output} ({_count(len(clicks), 'shade')}{', ' + _count(len(drags), 'shadow') if drags else ''})")
 
 
+def _placed(
+    clicks: list[Click],
+    drawing: svgshade.Drawing,
+    input: Path,
+    layers: list[str] | None,
+    invisible_layer: str,
+    close_gaps: float,
+) -> list[Click]:
+    """The clicks given by area number, area union or element id, placed at points."""
+    from svgshade.catalog import AreaUnion, area_point, element_area, list_areas
+
+    entries = list_areas(drawing, layers, invisible_layer, close_gaps)
+
+    def placed(c: Click) -> Click:
+        if isinstance(c.at, AreaUnion):
+            first, *more = c.at.points(entries, str(input))
+            return c._replace(at=first, joined=tuple(more))
+        if isinstance(c.at, int):
+            return c._replace(at=area_point(entries, c.at, str(input)))
+        if isinstance(c.at, str):
+            return c._replace(at=element_area(entries, drawing, c.at, str(input)).point)
+        return c
+
+    return [placed(c) for c in clicks]
+
+
 class Click(NamedTuple):
     """A click for a shade: its name, where (a point, or the number of an area), and whether
     the shade is concave."""
 
     name: str
-    at: tuple[float, float] | int | str  # a point, an area's number, or an element's id
+    at: tuple[float, float] | int | AreaUnion | str  # a point, an area's number or union, or an element's id
     concave: bool
+    joined: tuple[tuple[float, float], ...] = ()  # clicks in the further areas of a union
 
     @property
     def point(self) -> tuple[float, float]:

@@ -180,6 +180,7 @@ class InkMap:
         self.areas_found: dict[float, list[Area]] = {}
         self._paint_regions: dict[PaintKey, BaseGeometry] = {}
         self._paint_pieces: dict[PaintKey, list[Polygon]] = {}
+        self._unions: dict[tuple[float, ...], Area] = {}
 
     @classmethod
     def of(
@@ -287,6 +288,29 @@ class InkMap:
             f"is in an area that leaks through a gap of about {gap.width:.2g} units near ({mx:.1f}, {my:.1f}); "
             f"try --close-gaps {suggested_size(gap.width):g}"
         )
+
+    def united(self, seeds: Sequence[Sequence[float]], detail_fraction: float = DETAIL_FRACTION) -> Area:
+        """The areas around ``seeds`` as one form (``--seed area:2+3+6``), for when the form
+        an artist means is not the one found: its surface is inflated from their union, the
+        shade crosses all of them. They must touch (ink between them keeps them apart: a
+        ``SeedError`` says which). Kept, so another light on the same union re-thresholds it."""
+        areas = [self.area_at(seed, detail_fraction) for seed in seeds]
+        key = (detail_fraction, *sorted({id(a.form) for a in areas}))
+        known = self._unions.get(key)
+        if known is not None:
+            return replace(known, seed=areas[0].seed)
+        union = shapely.union_all([a.polygon for a in areas])
+        # Neighbours that share an edge can leave a sliver of rounding between them.
+        closed = union.buffer(self.tolerance * 1e-3).buffer(-self.tolerance * 1e-3)
+        joined = next((g for g in (union, closed) if isinstance(g, Polygon)), None)
+        if joined is None:
+            apart = [f"({a.seed[0]:g}, {a.seed[1]:g})" for a in areas]
+            raise SeedError(f"the areas at {', '.join(apart)} do not touch: a form of several areas is one piece")
+        details = [d for a in areas for d in a.details]
+        under = shapely.union_all(details).difference(joined) if details else None
+        area = make_area(areas[0].seed, joined, detail_fraction, under=under if under and not under.is_empty else None)
+        self._unions[key] = area
+        return area
 
     @cached_property
     def line_canvas(self) -> UnpaintedCanvas:

@@ -85,6 +85,27 @@ def area_point(entries: Sequence[AreaEntry], number: int, source: str | None = N
 
 #: An ``area:N`` click: the point of area N of the drawing it is used on.
 AREA_CLICK = re.compile(r"^area:(\d+)$")
+#: An ``area:N+M+...`` click: areas N, M, ... of the drawing shaded as one form.
+AREA_UNION_CLICK = re.compile(r"^area:(\d+(?:\+\d+)+)$")
+
+
+@dataclass(frozen=True)
+class AreaUnion:
+    """An ``area:N+M+...`` click: the numbers of the areas (as ``svgshade areas`` numbers
+    them) an artist means as one form."""
+
+    numbers: tuple[int, ...]
+
+    @classmethod
+    def parse(cls, text: str) -> AreaUnion | None:
+        found = AREA_UNION_CLICK.match(text.strip())
+        return cls(tuple(int(n) for n in found.group(1).split("+"))) if found else None
+
+    def points(self, entries: Sequence[AreaEntry], source: str | None = None) -> list[tuple[float, float]]:
+        """Each area's click, or an error naming the number that is not an area."""
+        return [area_point(entries, n, source) for n in self.numbers]
+
+
 #: An ``id:NAME`` click: the point of the area the element of that id paints or encloses.
 ELEMENT_CLICK = re.compile(r"^id:(.+)$")
 

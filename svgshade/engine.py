@@ -266,9 +266,11 @@ def build_shade(
     detail_fraction: float = DETAIL_FRACTION,
     close_gaps: float = 0.0,
     construction: Construction = DEFAULT_CONSTRUCTION,
+    joined: Sequence[Sequence[float]] = (),
 ) -> Shade:
     """Build the shade of the closed area around ``seed`` (x, y) under ``light``, by
-    ``construction`` (see the module docstring).
+    ``construction`` (see the module docstring). ``joined`` are clicks in further areas that
+    form one form with the seed's (:meth:`InkMap.united`; they must touch it or each other).
 
     ``layers`` limits the strokes that bound the shade to those layers (all when
     ``None``); stroke ends up to ``close_gaps`` user units from other ink close the
@@ -282,7 +284,7 @@ def build_shade(
             known = ", ".join(repr(label) for label in drawing.layer_labels) or "none"
             raise InputError(f"no layer labelled '{label}' (layers: {known})", drawing.source)
     inkmap = InkMap.of(drawing, layers, invisible_layer, close_gaps)
-    area = inkmap.area_at(seed, detail_fraction)
+    area = inkmap.united([seed, *joined], detail_fraction) if joined else inkmap.area_at(seed, detail_fraction)
     return shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction)
 
 

@@ -98,3 +98,41 @@ def test_small_pieces_inside_an_outline_stay_details():
     gloss = area_points(path, "#fff5e3")[1]
     assert not body.area.polygon.covers(Point(gloss))
     assert body.area.outline.covers(Point(gloss))  # inside the form: it never shaped the surface
+
+
+def test_a_union_of_areas_is_one_form(run, tmp_path):
+    """``--seed area:1+2``: the Twemoji pig's face and snout (two paints, touching) shaded as
+    one form: one surface inflated from their union, the shade across both; the same from the
+    API's ``joined`` clicks, whichever area comes first."""
+    from svgshade.areas import InkMap
+
+    path = FIXTURES / "twemoji" / "1f437.svg"
+    drawing = svgshade.read_svg(path)
+    entries = list_areas(drawing)
+    face, snout = entries[0].point, entries[1].point
+    sun = svgshade.Sun(135, 35)
+    alone = svgshade.build_shade(drawing, sun, face)
+    united = svgshade.build_shade(drawing, sun, face, joined=[snout])
+    again = svgshade.build_shade(drawing, sun, snout, joined=[face])
+    assert united.area.polygon.covers(Point(snout))
+    assert united.area.polygon.covers(Point(face))
+    assert not alone.area.polygon.covers(Point(snout))
+    assert united.area.form is again.area.form  # kept: another light only re-thresholds it
+    assert united.geometry.symmetric_difference(again.geometry).area <= 1e-6 * united.geometry.area
+    assert united.geometry.intersection(InkMap.of(drawing).area_at(snout).polygon).area > 0  # across the snout
+    assert_one_clean_shade(united)
+    code, out, err = run("shade", path, "-o", tmp_path / "pig.svg", "--sun", "135,35", "--seed", "area:1+2")
+    assert code == 0, err
+    assert "(1 shade)" in out
+
+
+def test_a_union_of_areas_apart_or_unknown_is_refused_in_one_line(run, tmp_path):
+    path = FIXTURES / "twemoji" / "1f437.svg"
+    code, _, err = run("shade", path, "-o", tmp_path / "o.svg", "--sun", "135,35", "--seed", "area:5+6")  # the eyes
+    assert code == 1
+    assert "do not touch: a form of several areas is one piece" in err
+    assert len(err.strip().splitlines()) == 1
+    code, _, err = run("shade", path, "-o", tmp_path / "o.svg", "--sun", "135,35", "--seed", "area:1+99")
+    assert code == 1
+    assert "area:99: the drawing has 8 areas" in err
+    assert not (tmp_path / "o.svg").exists()
