@@ -188,7 +188,7 @@ def _placed(
     close_gaps: float,
 ) -> list[Click]:
     """The clicks given by area number, area union or element id, placed at points."""
-    from svgshade.catalog import AreaUnion, area_point, element_area, list_areas
+    from svgshade.catalog import AreaUnion, area_point, element_areas, list_areas
 
     entries = list_areas(drawing, layers, invisible_layer, close_gaps)
 
@@ -198,8 +198,9 @@ def _placed(
             return c._replace(at=first, joined=tuple(more))
         if isinstance(c.at, int):
             return c._replace(at=area_point(entries, c.at, str(input)))
-        if isinstance(c.at, str):
-            return c._replace(at=element_area(entries, drawing, c.at, str(input)).point)
+        if isinstance(c.at, str):  # an element, or a group: all its areas as one form
+            first, *more = (e.point for e in element_areas(entries, drawing, c.at, str(input)))
+            return c._replace(at=first, joined=tuple(more))
         return c
 
     return [placed(c) for c in clicks]

@@ -110,6 +110,28 @@ class AreaUnion:
 ELEMENT_CLICK = re.compile(r"^id:(.+)$")
 
 
+#: An area is a group's when at least this share of it lies in what the group's shapes paint.
+GROUP_SHARE = 0.5
+
+
+def element_areas(
+    entries: Sequence[AreaEntry], drawing: Drawing, element_id: str, source: str | None = None
+) -> list[AreaEntry]:
+    """The areas an ``id:NAME`` click stands for: the one area of the element of that id
+    (:func:`element_area`), or, for a group (``<g id="NAME">``), every area that lies mostly
+    in what the group's shapes paint, largest first: the group's union, one form."""
+    if any(s.element_id == element_id for s in drawing.shapes):
+        return [element_area(entries, drawing, element_id, source)]
+    members = [s for s in drawing.shapes if element_id in s.groups]
+    if not members:
+        raise InputError(f"id:{element_id}: no shape or group of the drawing has that id", source)
+    painted = shapely.union_all([shape_fill_area(s, drawing.tolerance) for s in members])
+    found = [e for e in entries if e.polygon.intersection(painted).area >= GROUP_SHARE * e.polygon.area]
+    if not found:
+        raise InputError(f"id:{element_id}: the group encloses no area of the drawing", source)
+    return found
+
+
 def element_area(
     entries: Sequence[AreaEntry], drawing: Drawing, element_id: str, source: str | None = None
 ) -> AreaEntry:

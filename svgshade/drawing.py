@@ -40,7 +40,8 @@ class Shape:
     ``dash_offset`` into it. ``clips`` are the clip paths and masks that apply to the
     shape (:mod:`svgshade.clips`): for each, the rings of its children, root user
     units; the shape paints only inside all of them.
-    ``layer`` is the chain of enclosing Inkscape layer labels, outermost first.
+    ``layer`` is the chain of enclosing Inkscape layer labels, outermost first; ``groups``
+    the ids of the enclosing groups that have one, outermost first.
     """
 
     tag: str
@@ -61,6 +62,7 @@ class Shape:
     dashes: tuple[float, ...] = ()
     dash_offset: float = 0.0
     clips: tuple[tuple[tuple[np.ndarray, ...], ...], ...] = ()
+    groups: tuple[str, ...] = ()
 
     @property
     def segment_count(self) -> int:

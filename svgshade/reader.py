@@ -37,12 +37,19 @@ _LINE = "svgshade-line"
 _LAYER = "svgshade-layer"
 _NAME = "svgshade-name"
 _INDEX = "svgshade-index"
+#: On each group with an id, the index of its chain of group ids (outermost first) in the
+#: list :func:`_annotate` returns: svgelements hands a group's attributes down to its shapes.
+_GROUPS = "svgshade-groups"
 
 
-def _annotate(root: etree._Element, elements: list[etree._Element]) -> list[tuple[str, ...]]:
+def _annotate(
+    root: etree._Element, elements: list[etree._Element], group_chains: list[tuple[str, ...]] | None = None
+) -> list[tuple[str, ...]]:
     """Mark the working copy for svgelements; return the layer label chains by index.
-    ``elements`` collects the copy's elements by the index each is marked with."""
+    ``elements`` collects the copy's elements by the index each is marked with, and
+    ``group_chains`` the chains of enclosing group ids, by the index marked on each group."""
     chains: list[tuple[str, ...]] = []
+    groups_of: dict[int, tuple[str, ...]] = {}
     # A Shading layer from an earlier run is output, not drawing: it must not bound shades.
     for old in [e for e in root.iter(etree.Element) if is_shading_id(e.get("id"))]:
         detach(old)
@@ -63,18 +70,42 @@ def _annotate(root: etree._Element, elements: list[etree._Element]) -> list[tupl
                 inner = (*chain, label)
                 chains.append(inner)
                 child.set(_LAYER, str(len(chains) - 1))
+            if group_chains is not None:
+                _mark_group(child, groups_of.get(id(element), ()), groups_of, group_chains)
             if etree.QName(child).localname == "path":
-                d = child.get("d")
-                if d is None:
-                    child.set("d", "")  # svgelements 1.9.6 raises TypeError on a path without d
-                elif "a" in d or "A" in d:
-                    rescaled = with_tiny_arcs_rescaled(d)  # radii svgelements would divide by zero
-                    if rescaled is not None:
-                        child.set("d", rescaled)
+                _prepare_path(child)
             walk(child, inner)
 
     walk(root, ())
     return chains
+
+
+def _prepare_path(path: etree._Element) -> None:
+    """A ``<path>`` of the working copy made readable by svgelements 1.9.6, which raises
+    TypeError on a path without ``d`` and divides by zero on tiny arc radii."""
+    d = path.get("d")
+    if d is None:
+        path.set("d", "")
+    elif "a" in d or "A" in d:
+        rescaled = with_tiny_arcs_rescaled(d)
+        if rescaled is not None:
+            path.set("d", rescaled)
+
+
+def _mark_group(
+    child: etree._Element,
+    outer: tuple[str, ...],
+    groups_of: dict[int, tuple[str, ...]],
+    group_chains: list[tuple[str, ...]],
+) -> None:
+    """Record ``child``'s chain of enclosing group ids (``outer``, its parent's), marking a
+    group that has an id with the index of its own chain."""
+    if etree.QName(child).localname == "g" and child.get("id"):
+        groups_of[id(child)] = (*outer, str(child.get("id")))
+        group_chains.append(groups_of[id(child)])
+        child.set(_GROUPS, str(len(group_chains) - 1))
+    elif outer:
+        groups_of[id(child)] = outer
 
 
 _GEOMETRY_ATTRIBUTES = (
@@ -199,7 +230,8 @@ def drawing_from_tree(
     check_tree(tree.getroot(), limits, source)
     work = copy.deepcopy(tree.getroot())
     elements: list[etree._Element] = []
-    chains = _annotate(work, elements)
+    group_chains: list[tuple[str, ...]] = []
+    chains = _annotate(work, elements, group_chains)
     svg = _parse(work, source)
     space = _user_space(svg, source)
     viewbox = _drawing_viewbox(tree.getroot(), svg, source)
@@ -229,6 +261,9 @@ def drawing_from_tree(
                     raise limits.refuse("marks", len(marks), "clicks in the svgshade layer", source, line)
             continue
         shape = _shape(element, subpaths, closed, chain, space, source, line, by_id)
+        group_index = element.values.get(_GROUPS)
+        if group_index is not None:
+            shape = replace(shape, groups=group_chains[int(group_index)])
         index = element.values.get(_INDEX)
         if index is not None and is_clipped(elements[int(index)]):
             shape = replace(shape, clips=_clip_rings(elements[int(index)], by_id, space, tolerance, subpaths))

@@ -14,11 +14,13 @@ from __future__ import annotations
 
 import pytest
 import shapely
+import svgpathtools
 from shapely.geometry import Point
 
 import svgshade
 from helpers import FIXTURES, assert_one_clean_shade, corpus
 from svgshade.catalog import list_areas
+from svgshade.safexml import parse_svg_bytes
 
 SUNS = [svgshade.Sun(135, 40), svgshade.Sun(300, 30), svgshade.Sun(200, 55)]
 SUN_IDS = ["sun-135-40", "sun-300-30", "sun-200-55"]
@@ -136,3 +138,23 @@ def test_a_union_of_areas_apart_or_unknown_is_refused_in_one_line(run, tmp_path)
     assert code == 1
     assert "area:99: the drawing has 8 areas" in err
     assert not (tmp_path / "o.svg").exists()
+
+
+def test_a_click_on_a_groups_id_shades_the_groups_union(write_svg_file, run, tmp_path):
+    """``--seed id:GROUP`` on a ``<g>``: the areas its shapes paint, as one form (a head and a
+    body in two paints); a shape's own id still gives its own area."""
+    path = write_svg_file(
+        '<g id="bear"><circle id="body" cx="100" cy="140" r="50" fill="#a0522d"/>'
+        '<circle id="head" cx="100" cy="70" r="35" fill="#c0724d"/></g>'
+    )
+    outputs = {}
+    for click in ("id:bear", "id:head"):
+        out = tmp_path / f"{click[3:]}.svg"
+        code, _, err = run("shade", path, "-o", out, "--sun", "0,40", "--seed", click)
+        assert code == 0, err
+        (element,) = parse_svg_bytes(out.read_bytes(), out).getroot().xpath("//*[@class='svgshade-shade']")
+        outputs[click] = svgpathtools.parse_path(element.get("d"))
+    bear_box, head_box = (outputs[c].bbox() for c in ("id:bear", "id:head"))  # (xmin, xmax, ymin, ymax)
+    assert bear_box[3] > 150  # the group's shade runs down the body...
+    assert bear_box[2] < 60  # ...and up the head: one form of both
+    assert head_box[3] < 106  # the head's alone stays in the head

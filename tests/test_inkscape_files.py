@@ -128,7 +128,7 @@ def test_an_id_click_is_the_area_the_element_encloses_not_its_box_centre(tmp_pat
     assert paths[0] == paths[1]  # the same whole-area shade as a click inside the body
     code, _, err = run("shade", source, "-o", tmp_path / "none.svg", "--sun", "135,35", "--seed", "id:nothing")
     assert code == 1
-    assert "id:nothing: no shape of the drawing has that id" in err
+    assert "id:nothing: no shape or group of the drawing has that id" in err
 
 
 def test_a_job_and_a_sweep_take_id_clicks_too(tmp_path, run):
