@@ -41,7 +41,7 @@ def areas(
     The number is what --seed area:N means; the point is a good click. -o draws them.
     """
     import svgshade
-    from svgshade.catalog import list_areas, map_document
+    from svgshade.catalog import list_areas, map_document, parts
     from svgshade.files import atomic_write
     from svgshade.preview import area_map_image, to_png_bytes
     from svgshade.writer import packed_for, serialize
@@ -50,9 +50,11 @@ def areas(
         raise InputError("a map is a .png or .svg file", output)
     drawing = svgshade.read_svg(input, max_bytes=max_bytes, limits=options.limits(limit))
     entries = list_areas(drawing, layer or None, invisible_layer, close_gaps)
+    part_of = parts(drawing, entries, layer or None, invisible_layer, close_gaps)
     if as_json:
         rows = [
             {"number": e.number, "paint": e.paint, "size": round(e.size, 6), "point": [round(v, 6) for v in e.point]}
+            | ({"part": list(part_of[e.number])} if e.number in part_of else {})
             for e in entries
         ]
         typer.echo(json.dumps({"file": str(input), "areas": rows}, indent=2))
@@ -60,7 +62,8 @@ def areas(
         say(f"{len(entries)} area{'s' if len(entries) != 1 else ''} in {input} (click: --seed area:N)")
         for e in entries:
             x, y = e.point
-            say(f"{e.number:>4}  {e.paint or 'unpainted':<18} {e.size:>12.6g}  at {x:.6g},{y:.6g}")
+            part = f"  one form with {'+'.join(map(str, part_of[e.number]))}" if e.number in part_of else ""
+            say(f"{e.number:>4}  {e.paint or 'unpainted':<18} {e.size:>12.6g}  at {x:.6g},{y:.6g}{part}")
     if output is not None:
         if output.suffix.lower() == ".png":
             data = to_png_bytes(area_map_image(drawing, entries, width))

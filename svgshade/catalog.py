@@ -76,6 +76,35 @@ def list_areas(
     return [AreaEntry(i, paint, polygon, point) for i, (paint, polygon, point) in enumerate(labelled, start=1)]
 
 
+#: Parts are looked for in drawings of at most this many listed areas (a click's area each).
+MAX_PART_AREAS = 300
+
+
+def parts(
+    drawing: Drawing,
+    entries: Sequence[AreaEntry],
+    layers: Sequence[str] | None = None,
+    invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
+    close_gaps: float = 0.0,
+) -> dict[int, tuple[int, ...]]:
+    """The areas that are shaded as one form with others (the bands one outline encloses,
+    :meth:`InkMap._outlined_part`): each such area's number, to the numbers of its part's
+    areas. Empty for a drawing of more than :data:`MAX_PART_AREAS` areas."""
+    if len(entries) > MAX_PART_AREAS:
+        return {}
+    inkmap = InkMap.of(drawing, layers, invisible_layer, close_gaps)
+    by_form: dict[int, list[int]] = {}
+    for entry in entries:
+        if entry.paint is None:
+            continue
+        try:
+            form = inkmap.area_at(entry.point).form
+        except InputError:
+            continue
+        by_form.setdefault(id(form), []).append(entry.number)
+    return {n: tuple(numbers) for numbers in by_form.values() if len(numbers) > 1 for n in numbers}
+
+
 def area_point(entries: Sequence[AreaEntry], number: int, source: str | None = None) -> tuple[float, float]:
     """The click of area ``number``, or an error saying how many there are."""
     if not 1 <= number <= len(entries):

@@ -120,3 +120,19 @@ def test_a_mosaic_of_a_paint_a_tile_lists_each_tiles_visible_part(tmp_path):
     for paint, polygon in expected:
         (match,) = [e for e in entries if e.polygon.symmetric_difference(polygon).area < 1e-6 * polygon.area]
         assert match.paint == paint
+
+
+def test_the_listing_says_which_areas_are_one_form(run):
+    """The Streamline snail's shell is two bands in one outline: areas 2 and 3, one form."""
+    path = FIXTURES / "streamline" / "snail.svg"
+    code, out, err = run("areas", path)
+    assert code == 0, err
+    rows = {line.split()[0]: line for line in out.splitlines()[1:]}
+    assert rows["2"].endswith("one form with 2+3")
+    assert rows["3"].endswith("one form with 2+3")
+    assert "one form" not in rows["1"]  # the body, with its gloss as a detail
+    code, out, err = run("areas", path, "--json")
+    assert code == 0, err
+    parts = {row["number"]: row.get("part") for row in json.loads(out)["areas"]}
+    assert parts[2] == parts[3] == [2, 3]
+    assert parts[1] is None

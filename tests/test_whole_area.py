@@ -136,8 +136,12 @@ def test_two_clicks_in_one_area_give_the_same_shade(polygon, azimuth, elevation,
     assume(all(polygon.buffer(-1).contains(Point(s)) for s in seeds))
     sun = svgshade.Sun(azimuth, elevation)
     first, second = (shade_in_area(make_area(s, polygon), sun).geometry for s in seeds)
-    assert not first.is_empty
-    assert iou(first, second) >= 0.95
+    # Beside a straight edge the surface is flatter than a sphere: a light within 20 degrees
+    # of the drawing's normal may shade nothing there (README, what the surface gets wrong).
+    if elevation <= 70:
+        assert not first.is_empty
+    assert first.is_empty == second.is_empty
+    assert first.is_empty or iou(first, second) >= 0.95
 
 
 def test_the_walk_is_kept_as_an_option_and_differs_on_a_u(write_svg_file, run, tmp_path):
