@@ -21,7 +21,7 @@ from lxml import etree
 from PIL import Image
 from shapely import affinity
 
-from helpers import ball_shape, built, corpus, eq1_fraction, svg_text, write_ball
+from helpers import assert_one_clean_shade, ball_shape, built, corpus, eq1_fraction, svg_text, write_ball
 from svgshade.animate import run_job
 from svgshade.areas import InkMap
 from svgshade.correspond import FrameAreas, Source, frame_shift, match, scores
@@ -127,6 +127,7 @@ def test_the_funky_chicken_keeps_every_part_and_both_wings_their_names(tmp_path)
             methods.add(entry.row.method)
             shade = built(entry)
             assert not shade.geometry.is_empty
+            assert_one_clean_shade(shade)  # no wedges or cracks, in any frame (issue 23)
             part = element_fill(frame.frame.drawing, element)
             outside = shade.geometry.difference(part.buffer(frame.frame.drawing.tolerance * 4)).area
             assert outside <= 0.01 * shade.geometry.area, (frame.frame.number, name)
