@@ -25,6 +25,7 @@ from helpers import assert_one_clean_shade, ball_shape, built, corpus, eq1_fract
 from svgshade.animate import run_job
 from svgshade.areas import InkMap
 from svgshade.correspond import FrameAreas, Source, frame_shift, match, scores
+from svgshade.engine import Shade
 from svgshade.frames import read_layer_frames
 from svgshade.ink import shape_fill_area
 from svgshade.job import load_job
@@ -127,6 +128,7 @@ def test_the_funky_chicken_keeps_every_part_and_both_wings_their_names(tmp_path)
             methods.add(entry.row.method)
             shade = built(entry)
             assert not shade.geometry.is_empty
+            assert isinstance(shade, Shade)
             assert_one_clean_shade(shade)  # no wedges or cracks, in any frame (issue 23)
             part = element_fill(frame.frame.drawing, element)
             outside = shade.geometry.difference(part.buffer(frame.frame.drawing.tolerance * 4)).area
