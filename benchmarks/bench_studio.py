@@ -32,7 +32,7 @@ from svgshade.light import Sun
 from svgshade.studio import Session
 from svgshade.variations import default_workers
 
-from .common import machine, main_of, measured_on
+from .common import lobed_ring, machine, main_of, measured_on
 
 SIZES = {"smoke": (2, 4, False), "full": (10, 36, True)}  # shades, suns, in the page too
 REPEAT = {"smoke": 1, "full": 5}
@@ -46,11 +46,7 @@ def blobs(count: int) -> tuple[str, list[tuple[float, float]]]:
     parts, centres = [], []
     for i in range(count):
         cx, cy = 60 + 110 * (i % 5), 60 + 120 * (i // 5)
-        ring = []
-        for k in range(VERTICES):
-            t = 2 * math.pi * k / VERTICES
-            r = 45 * (1 + 0.12 * math.sin(5 * t))
-            ring.append(f"{cx + r * math.cos(t):.2f},{cy + r * math.sin(t):.2f}")
+        ring = [f"{x:.2f},{y:.2f}" for x, y in lobed_ring(VERTICES, cx, cy)]
         parts.append(f'<path d="M{" L".join(ring)} Z" fill="#f4e0c0" stroke="#000" stroke-width="2"/>')
         centres.append((float(cx), float(cy)))
     rows = math.ceil(count / 5)

@@ -15,7 +15,6 @@ Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.
 from __future__ import annotations
 
 import dataclasses
-import math
 import shutil
 import sys
 import tempfile
@@ -24,7 +23,6 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 from shapely.geometry import Polygon
 
 import svgshade
@@ -35,7 +33,7 @@ from svgshade.engine import shade_in_area
 from svgshade.job import load_job
 from svgshade.writer import outline_path_data
 
-from .common import best_of, machine, main_of, measured_on
+from .common import best_of, lobed_ring, machine, main_of, measured_on
 
 SIZES = {"smoke": 1, "full": 9}  # runs of each, the best kept
 FRAMES = {"smoke": 2, "full": 24}  # of the bundled animation
@@ -47,9 +45,7 @@ PAPER_MS = 148.0
 
 def lobed(vertices: int, cx: float = 0.0, cy: float = 0.0, radius: float = 45.0) -> Polygon:
     """A five-lobed blob of ``vertices`` points (bench_studio's shape)."""
-    t = np.linspace(0, 2 * math.pi, vertices, endpoint=False)
-    r = radius * (1 + 0.12 * np.sin(5 * t))
-    return Polygon(np.c_[cx + r * np.cos(t), cy + r * np.sin(t)])
+    return Polygon(lobed_ring(vertices, cx, cy, radius))
 
 
 def _frame_times(frames: int, repeat: int) -> dict[str, float]:

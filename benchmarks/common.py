@@ -19,11 +19,20 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 ROOT = Path(__file__).resolve().parent.parent
 #: The shared corpus of real drawings (../shared/corpus), read where it is and never copied.
 CORPUS = Path(os.environ.get("SVGSHADE_CORPUS", ROOT.parent / "shared" / "corpus"))
 README = ROOT / "README.md"
 RESULTS = Path(__file__).resolve().parent / "results.json"
+
+
+def lobed_ring(vertices: int, cx: float = 0.0, cy: float = 0.0, radius: float = 45.0) -> np.ndarray:
+    """A five-lobed blob's outline, (vertices, 2): the studio's and the surface's benchmark shape."""
+    t = 2 * np.pi * np.arange(vertices) / vertices
+    r = radius * (1 + 0.12 * np.sin(5 * t))
+    return np.c_[cx + r * np.cos(t), cy + r * np.sin(t)]
 
 
 def best_of(fn: Callable[[], Any], repeat: int) -> float:

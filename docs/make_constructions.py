@@ -15,7 +15,7 @@ from PIL import Image, ImageDraw
 
 import svgshade
 from svgshade.catalog import list_areas
-from svgshade.constructions import CONSTRUCTIONS
+from svgshade.constructions import CONSTRUCTIONS, Construction
 from svgshade.render import render
 
 HERE = Path(__file__).resolve().parent
@@ -48,9 +48,9 @@ def clicks(label: str, path: Path, paints: list[str] | None) -> list[tuple[float
     return [next(a.point for a in areas if a.paint == paint) for paint in paints]
 
 
-def shaded(path: Path, seeds: list[tuple[float, float]], construction: str, tmp: Path) -> np.ndarray:
+def shaded(path: Path, seeds: list[tuple[float, float]], construction: Construction, tmp: Path) -> np.ndarray:
     drawing = svgshade.read_svg(path)
-    shades = [svgshade.build_shade(drawing, SUN, seed, construction=construction) for seed in seeds]  # type: ignore[arg-type]
+    shades = [svgshade.build_shade(drawing, SUN, seed, construction=construction) for seed in seeds]
     out = svgshade.write_svg(drawing, shades, tmp / f"{path.stem}-{construction}.svg")
     return render(svgshade.read_svg(out).document, CELL)
 

@@ -13,7 +13,6 @@ from __future__ import annotations
 import colorsys
 import itertools
 import math
-import re
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from functools import cached_property
@@ -29,6 +28,7 @@ from .errors import InputError, SeedError
 from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
 from .ink import shape_fill_area, shape_ink
 from .layers import DEFAULT_INVISIBLE_LAYER
+from .paint import HEX_COLOUR
 from .rays import Walls
 from .surface import Surface, inflate
 from .visible import Painted, PaintKey, paint_in_order
@@ -52,7 +52,6 @@ BAND_FRACTION = 0.1
 BAND_HUE_DEGREES = 30.0
 #: ...or they are all greys, of a saturation (HSV) under this.
 BAND_GREY_SATURATION = 0.12
-_HEX_COLOUR = re.compile(r"^#[0-9a-fA-F]{6}$")
 #: A part one outline encloses is a coloured part when at most this share of it is unpainted.
 PART_UNPAINTED = 0.02
 #: Another piece of the same paint larger than this share of the area, touching a shape
@@ -438,7 +437,7 @@ def _tones_of_one_colour(paints: set[str]) -> bool:
     other paint is no tone."""
     found = []
     for paint in paints:
-        if not _HEX_COLOUR.match(paint):
+        if not HEX_COLOUR.match(paint):
             return False
         red, green, blue = (int(paint[i : i + 2], 16) / 255.0 for i in (1, 3, 5))
         found.append(colorsys.rgb_to_hsv(red, green, blue))

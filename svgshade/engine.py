@@ -40,7 +40,7 @@ from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from .areas import DETAIL_FRACTION, Area, InkMap
-from .chordsweep import point_runs, runs
+from .chordsweep import Run, point_runs, runs
 from .constructions import CONSTRUCTIONS, DEFAULT_CONSTRUCTION, Construction
 from .drawing import Drawing
 from .errors import InputError
@@ -73,9 +73,18 @@ class ShadeLine:
     near: np.ndarray
     search: np.ndarray
 
+    @classmethod
+    def empty(cls) -> ShadeLine:
+        """No line: a shade with nothing to shade."""
+        return cls(*(np.zeros((0, 2)),) * 5).frozen()
+
     def frozen(self) -> ShadeLine:
         for arr in (self.points, self.raw, self.far, self.near, self.search):
             arr.setflags(write=False)
+        return self
+
+    def get(self) -> ShadeLine:
+        """The line itself (as :meth:`LineWhenAsked.get` gives its built one)."""
         return self
 
 
@@ -131,7 +140,7 @@ class Shade:
     @property
     def construction(self) -> ShadeLine:
         """The shade line's construction points."""
-        return self.line.get() if isinstance(self.line, LineWhenAsked) else self.line
+        return self.line.get()
 
     @property
     def points(self) -> np.ndarray:
@@ -189,7 +198,7 @@ def _close(shade: np.ndarray, side: np.ndarray, dirs: np.ndarray, push: np.ndarr
     pushed = ring_polygon(np.concatenate([curve, (side + push[:, None] * dirs)[::-1]]))
     clipped = pushed.intersection(area.polygon)
     floor = 1e-9 * area.polygon.area  # drops the zero-area slivers clipping leaves at the ends
-    pieces = [g for g in getattr(clipped, "geoms", [clipped]) if g.geom_type == "Polygon" and g.area > floor]
+    pieces = _pieces(clipped, floor)
     if len(pieces) <= 1:
         return pieces[0] if pieces else Polygon()
     # Pieces of the pushed strip that crossed a thin wall into another part of the
@@ -311,9 +320,8 @@ def shade_in_area(
     # the drawing casts no shade. Either way the shade is empty.
     if start is None or (isinstance(light, Sun) and light.theta == 0.0):
         stop = Stop.LIGHT_ABOVE_SEED if start is None else Stop.LIGHT_FACES
-        empty = np.zeros((0, 2))
         return Shade(
-            name=name, seed=area.seed, light=light, concave=concave, line=ShadeLine(*(empty,) * 5).frozen(),
+            name=name, seed=area.seed, light=light, concave=concave, line=ShadeLine.empty(),
             geometry=Polygon(), area=area, stops=(stop, stop),
         )  # fmt: skip
     plus = walker.walk(start, +1.0, [], Turning())
@@ -398,14 +406,25 @@ def _on_surface(area: Area, light: Light, *, name: str, concave: bool, protect: 
 def _longest_run_line(area: Area, light: Light, concave: bool) -> ShadeLine:
     """The shade line of the sweep's longest run of chords in ``area`` (section 4.2: Eq. 1
     or Eq. 3 on each chord, Eq. 4 and Eq. 2 on the line)."""
-    swept = runs(area, light, concave) if isinstance(light, Sun) else point_runs(area, light, concave)
-    found = [r for r in swept if len(r.shade) >= 2]
+    found = _sweep(area, light, concave)
     if not found:
-        return ShadeLine(*(np.zeros((0, 2)),) * 5)
+        return ShadeLine.empty()
     run = max(found, key=lambda r: len(r.shade))
-    c = run.core
     raw = concave_accentuation(run.shade, run.far, run.near) if concave else run.shade.copy()
     (points,) = bilateral_filter_lines([raw], area.pixel)
+    return _run_line(points, run)
+
+
+def _sweep(area: Area, light: Light, concave: bool) -> list[Run]:
+    """The sweep's runs of chords in ``area`` that make a line (two chords or more)."""
+    swept = runs(area, light, concave) if isinstance(light, Sun) else point_runs(area, light, concave)
+    return [r for r in swept if len(r.shade) >= 2]
+
+
+def _run_line(points: np.ndarray, run: Run) -> ShadeLine:
+    """A run's shade line from its filtered ``points`` (n, 2): its core chords only (the
+    chords carried past its ends serve its geometry, not propagation)."""
+    c = run.core
     return ShadeLine(points[c].copy(), run.shade[c], run.far[c], run.near[c], run.search[c])
 
 
@@ -452,8 +471,7 @@ def _pieces(geometry: BaseGeometry, floor: float) -> list[Polygon]:
 
 def _swept(area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:
     """The whole area's shade: every run of the sweep, closed and joined."""
-    swept = runs(area, light, concave) if isinstance(light, Sun) else point_runs(area, light, concave)
-    found = [r for r in swept if len(r.shade) >= 2]
+    found = _sweep(area, light, concave)
     pieces, lines = [], []
     built = _lines_geometry([(run.shade.copy(), run.far, run.near, run.dirs) for run in found], area, concave)
     for run, (points, geometry) in zip(found, built, strict=True):
@@ -461,12 +479,10 @@ def _swept(area: Area, light: Light, *, name: str, concave: bool, protect: BaseG
         if not geometry.is_empty:
             pieces.append(geometry)
     geometry = shapely.union_all(pieces) if pieces else Polygon()
-    empty = np.zeros((0, 2))
-    main = ShadeLine(empty, empty, empty, empty, empty)
+    main = ShadeLine.empty()
     if lines:  # the longest line stands for the shade's construction (propagation uses it)
         points, run = max(lines, key=lambda line: len(line[0]))
-        c = run.core
-        main = ShadeLine(points[c].copy(), run.shade[c], run.far[c], run.near[c], run.search[c])
+        main = _run_line(points, run)
     return _result(area, light, name, concave, main, geometry, protect, (Stop.OUTLINE,) * 2, 0, len(lines))
 
 

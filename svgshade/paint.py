@@ -7,7 +7,8 @@ from dataclasses import dataclass
 
 from .errors import InputError
 
-_HEX = re.compile(r"^#[0-9a-fA-F]{6}$")
+#: A ``#rrggbb`` colour.
+HEX_COLOUR = re.compile(r"^#[0-9a-fA-F]{6}$")
 
 
 @dataclass(frozen=True)
@@ -18,7 +19,7 @@ class Paint:
     opacity: float = 0.4
 
     def __post_init__(self) -> None:
-        if not _HEX.match(self.color):
+        if not HEX_COLOUR.match(self.color):
             raise InputError(f"a colour is '#rrggbb', got '{self.color}'")
         if not (isinstance(self.opacity, int | float) and 0.0 <= self.opacity <= 1.0):
             raise InputError(f"an opacity is a number from 0 to 1, got {self.opacity}")

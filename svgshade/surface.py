@@ -43,6 +43,7 @@ from dataclasses import dataclass
 from functools import cached_property
 from typing import cast
 
+import contourpy
 import numpy as np
 import shapely
 from shapely.geometry import MultiPolygon, Polygon
@@ -84,16 +85,15 @@ class Surface:
 
     ``xs`` (columns,) and ``ys`` (rows,) are the grid nodes' coordinates; ``nx`` and ``ny``
     (rows, columns) the normal's in-plane part at each node. Nodes outside the form hold
-    the field carried on past the silhouette (its ghost values, then the nearest ghost's),
-    so that a contour crossing the outline meets it where the silhouette's own normal says.
-    ``inside`` (rows, columns) marks the nodes inside the form.
+    the field carried on past the silhouette (its ghost values, then a few rings more, each
+    node the mean of its carried neighbours), so that a contour crossing the outline meets
+    it where the silhouette's own normal says.
     """
 
     xs: np.ndarray
     ys: np.ndarray
     nx: np.ndarray
     ny: np.ndarray
-    inside: np.ndarray
 
     @cached_property
     def grid(self) -> tuple[np.ndarray, np.ndarray]:
@@ -101,9 +101,10 @@ class Surface:
         gx, gy = np.meshgrid(self.xs, self.ys)
         return gx, gy
 
-    @property
+    @cached_property
     def nz_squared(self) -> np.ndarray:
-        """``nz^2 = 1 - nx^2 - ny^2`` at each node, 0 outside the silhouette (rows, columns)."""
+        """``nz^2 = 1 - nx^2 - ny^2`` at each node, 0 outside the silhouette (rows, columns),
+        kept: every relight reads it."""
         return np.clip(1.0 - self.nx * self.nx - self.ny * self.ny, 0.0, 1.0)
 
     def unlit(self, light: Light, concave: bool = False) -> np.ndarray:
@@ -134,8 +135,6 @@ class Surface:
     def region(self, light: Light, concave: bool = False) -> BaseGeometry:
         """Where the surface faces away from ``light`` (``n . l < 0``), as polygons over the
         grid's extent, not yet clipped to the form."""
-        import contourpy
-
         values = self.unlit(light, concave)
         if not (values > 0).any():
             return Polygon()
@@ -178,7 +177,7 @@ def inflate(form: BaseGeometry, cells: int | None = None) -> Surface:
     inside[[0, -1], :] = False  # the margin keeps every neighbour of an inside node on the grid
     inside[:, [0, -1]] = False
     nx, ny = _harmonic_normals(shape, gx, gy, inside)
-    return Surface(xs=xs, ys=ys, nx=nx, ny=ny, inside=inside)
+    return Surface(xs=xs, ys=ys, nx=nx, ny=ny)
 
 
 def grid_cells(shape: BaseGeometry) -> int:
@@ -221,8 +220,8 @@ def _oriented(geometry: BaseGeometry) -> BaseGeometry:
 class _Silhouette:
     """The form's boundary as segments, for the outward normal at any point near it:
     ``start`` and ``end`` (m, 2) of each segment, ``vertex_normal`` (m, 2) at each start
-    (the mean of the two segments meeting there) and ``next_index`` (m,) of the segment
-    that follows each."""
+    (the two segments' normals meeting there, each weighted by its length) and
+    ``next_index`` (m,) of the segment that follows each."""
 
     start: np.ndarray
     end: np.ndarray
@@ -286,8 +285,9 @@ def _harmonic_normals(
             continue
         r, c = rows[out], cols[out]
         start = np.stack([gx[r, c], gy[r, c]], axis=1)
-        theta = _crossing(shape, start, np.array([dc * h, dr * h]))
-        normal = silhouette.normal_near(start + theta[:, None] * np.array([dc * h, dr * h]))
+        step = np.array([dc * h, dr * h])
+        theta = _crossing(shape, start, step)
+        normal = silhouette.normal_near(start + theta[:, None] * step)
         # Ghost value g on the link's outer node, extrapolated through the silhouette value at
         # theta: g = u + (n - u) / theta, so the stencil's -g moves (1/theta - 1) onto the
         # diagonal and n / theta onto the right-hand side.
@@ -361,8 +361,9 @@ def _carried_out(field: np.ndarray, known: np.ndarray) -> tuple[np.ndarray, np.n
         total = np.zeros_like(field)
         count = np.zeros(known.shape)
         weight = known.astype(float)
+        weighted = field * weight
         for axis, step in ((1, 1), (1, -1), (2, 1), (2, -1)):
-            total += np.roll(field * weight, step, axis=axis)
+            total += np.roll(weighted, step, axis=axis)
             count += np.roll(weight, step, axis=axis - 1)
         new = ~known & (count > 0)
         if not new.any():
