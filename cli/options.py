@@ -17,7 +17,7 @@ from svgshade.paint import Paint
 
 if TYPE_CHECKING:
     from svgshade.budget import Limits
-    from svgshade.catalog import AreaUnion
+    from svgshade.clicks import ClickAt
     from svgshade.light import Light
 
 
@@ -81,22 +81,14 @@ def paint(color: str, opacity: float, hint: str) -> Paint:
         raise typer.BadParameter(exc.message, param_hint=hint) from None
 
 
-def click(text: str) -> tuple[float, float] | int | AreaUnion | str:
+def click(text: str) -> ClickAt:
     """Parse a click: ``X,Y``, ``area:N`` for the point of area N (``svgshade areas``),
     ``area:N+M+...`` for those areas as one form, or ``id:NAME`` for the area the element of
-    that id paints or encloses (returned as NAME)."""
-    from svgshade.catalog import AREA_CLICK, ELEMENT_CLICK, AreaUnion
+    that id paints or encloses (returned as NAME); see :mod:`svgshade.clicks`."""
+    from svgshade.clicks import named_click
 
-    union = AreaUnion.parse(text)
-    if union is not None:
-        return union
-    found = AREA_CLICK.match(text.strip())
-    if found:
-        return int(found.group(1))
-    element = ELEMENT_CLICK.match(text.strip())
-    if element:
-        return element.group(1)
-    return point(text)
+    named = named_click(text)
+    return point(text) if named is None else named
 
 
 #: ``--limit NAME=N``, repeated: raises one of svgshade.budget.Limits (see the README).

@@ -17,7 +17,7 @@ from . import options
 
 if TYPE_CHECKING:
     import svgshade
-    from svgshade.catalog import AreaUnion
+    from svgshade.clicks import ClickAt
 from .output import say
 
 
@@ -188,22 +188,15 @@ def _placed(
     close_gaps: float,
 ) -> list[Click]:
     """The clicks given by area number, area union or element id, placed at points."""
-    from svgshade.catalog import AreaUnion, area_point, element_areas, list_areas
+    from svgshade.catalog import list_areas, placed
 
     entries = list_areas(drawing, layers, invisible_layer, close_gaps)
 
-    def placed(c: Click) -> Click:
-        if isinstance(c.at, AreaUnion):
-            first, *more = c.at.points(entries, str(input))
-            return c._replace(at=first, joined=tuple(more))
-        if isinstance(c.at, int):
-            return c._replace(at=area_point(entries, c.at, str(input)))
-        if isinstance(c.at, str):  # an element, or a group: all its areas as one form
-            first, *more = (e.point for e in element_areas(entries, drawing, c.at, str(input)))
-            return c._replace(at=first, joined=tuple(more))
-        return c
+    def place(c: Click) -> Click:
+        first, *more = placed(c.at, entries, drawing, str(input))
+        return c._replace(at=first, joined=tuple(more))
 
-    return [placed(c) for c in clicks]
+    return [place(c) for c in clicks]
 
 
 class Click(NamedTuple):
@@ -211,7 +204,7 @@ class Click(NamedTuple):
     the shade is concave."""
 
     name: str
-    at: tuple[float, float] | int | AreaUnion | str  # a point, an area's number or union, or an element's id
+    at: ClickAt  # a point, an area's number or union, or an element's id (svgshade.clicks)
     concave: bool
     joined: tuple[tuple[float, float], ...] = ()  # clicks in the further areas of a union
 

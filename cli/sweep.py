@@ -128,16 +128,8 @@ def _job(input: Path, output: Path, seeds: list[str] | None) -> Job:
         if seeds:
             raise InputError("--seed is for one drawing; a job lists its own clicks", "--seed")
         return load_job(input, output)
-    from svgshade.catalog import AreaUnion
-
     clicks = [options.click(text) for text in seeds or ()]
-    if any(isinstance(at, AreaUnion) for at in clicks):
-        raise InputError("a union of areas (area:N+M) is for svgshade shade; a sweep tracks one area a click", "--seed")
-    shades = tuple(
-        ShadeJob(f"shade-{i}", {1: at}, SHADE_PAINT)
-        for i, at in enumerate(clicks, start=1)
-        if not isinstance(at, AreaUnion)
-    )
+    shades = tuple(ShadeJob(f"shade-{i}", {1: at}, SHADE_PAINT) for i, at in enumerate(clicks, start=1))
     return Job(
         source=input, frames=(input,), layers_file=None, output=output,
         # The light the clicks are tracked under: one drawing has nothing to track.

@@ -19,7 +19,8 @@ from lxml import etree
 
 from .areas import InkKey, InkMap
 from .budget import DEFAULT_LIMITS, Limits
-from .catalog import area_point, element_area, list_areas
+from .catalog import list_areas, placed
+from .clicks import AreaUnion, ClickAt
 from .correspond import FrameArea, FrameAreas, Match, Source, frame_shift, match
 from .drawing import Drawing, MarkKind
 from .engine import Shade, build_shade, empty_reason
@@ -188,8 +189,8 @@ def tracking_of(job: Job, shades: Sequence[ShadeJob], shadows: Sequence[ShadowJo
 
 def _same_click(given: object, stored: tuple[Point, ...] | None) -> bool:
     """Whether a job's click (a point, an area number or a drag) is the one a report stored."""
-    if isinstance(given, int | str):
-        return stored is not None  # area:N and id:NAME are placed anew each run: the same click
+    if isinstance(given, int | str | AreaUnion):
+        return stored is not None  # area:N, area:N+M and id:NAME are placed anew each run: the same click
     if not isinstance(given, tuple) or stored is None:
         return False
     points = [p for p in given if isinstance(p, tuple)] if given and isinstance(given[0], tuple) else [given]
@@ -438,9 +439,10 @@ class _ShadeBuilder:
         self.job, self.spec, self.frame, self.light = job, spec, frame, light
         self.built: dict[int, Shade] = {}  # id() of an area's polygon -> its shade
 
-    def __call__(self, seed: Point) -> Shade:
+    def __call__(self, seed: Point, joined: tuple[Point, ...] = ()) -> Shade:
+        """The shade from ``seed``; with ``joined``, of the union of its area and theirs."""
         job, spec = self.job, self.spec
-        if self.built:
+        if self.built and not joined:
             inkmap = InkMap.of(self.frame.drawing, _layers(spec), job.invisible_layer, job.close_gaps)
             known = self.built.get(id(inkmap.area_at(seed).polygon))
             if known is not None:
@@ -448,8 +450,9 @@ class _ShadeBuilder:
         shade = build_shade(
             self.frame.drawing, self.light, seed, name=spec.name, concave=spec.concave, layers=_layers(spec),
             invisible_layer=job.invisible_layer, close_gaps=job.close_gaps, construction=spec.construction,
+            joined=joined,
         )  # fmt: skip
-        if spec.construction != "walk":
+        if spec.construction != "walk" and not joined:
             self.built[id(shade.area.polygon)] = shade
         return shade
 
@@ -473,8 +476,8 @@ def _shade_entry(
     build = _ShadeBuilder(job, spec, frame, light)
     if frame.number in spec.seeds:
         try:
-            seed = _placed(spec.seeds[frame.number], frame, spec, job)
-            shade = build(seed)
+            seed, *joined = _placed(spec.seeds[frame.number], frame, spec, job)
+            shade = build(seed, tuple(joined))
         except InputError as exc:
             where = _where("shade", spec.name, frame)
             raise InputError(f"{where}: {exc.message}", job.source, spec.lines.get(frame.number)) from None
@@ -485,6 +488,10 @@ def _shade_entry(
     previous, before = track.previous, track.before
     assert isinstance(previous, Shade)
     assert before is None or isinstance(before, Shade)
+    if previous.joined:
+        # Beyond the paper: its candidates would each find one member of a union of areas.
+        # Area correspondence carries every member instead (_matched_shade).
+        return _Pending(spec, track)
     result = propagate(previous, before, run.previous_frame.drawing, frame.drawing, build, job.invisible_layer)
     if result.shade is None or result.confidence is None:
         return _Pending(spec, track)
@@ -514,22 +521,20 @@ def _shade_row(run: _Run, spec: ShadeJob, frame: Frame, shade: Shade, carried: _
         if run.warn is not None:
             run.warn(f"{where}: empty ({empty_reason(shade)})")
     row = Row(
-        spec.name, status, (shade.seed,), None if carried is None else carried.similarity, len(shade.points),
+        spec.name, status, shade.clicks, None if carried is None else carried.similarity, len(shade.points),
         round(shade.fraction, 6), shade.lines, None if carried is None else carried.method,
         None if carried is None else round(carried.confidence, 4),
     )  # fmt: skip
     return Entry(row, shade)
 
 
-def _placed(at: tuple[float, float] | int | str, frame: Frame, spec: ShadeJob, job: Job) -> Point:
-    """A seed's point: as given, the point of the frame's area of that number, or of the area
-    the element of that id paints or encloses."""
+def _placed(at: ClickAt, frame: Frame, spec: ShadeJob, job: Job) -> tuple[Point, ...]:
+    """A seed's points in ``frame`` (:func:`svgshade.catalog.placed`): one, or one in each
+    area of a union."""
     if isinstance(at, tuple):
-        return at
+        return (at,)
     entries = list_areas(frame.drawing, _layers(spec), job.invisible_layer, job.close_gaps)
-    if isinstance(at, str):
-        return element_area(entries, frame.drawing, at).point
-    return area_point(entries, at)
+    return placed(at, entries, frame.drawing)
 
 
 def _shadow_entry(
@@ -641,7 +646,7 @@ def _remembered(run: _Run, item: _Pending, frame: Frame, light: Light) -> Entry 
     click, confidence = known
     try:
         if isinstance(item.spec, ShadeJob):
-            shade = _ShadeBuilder(run.job, item.spec, frame, light)(click[0])
+            shade = _ShadeBuilder(run.job, item.spec, frame, light)(click[0], click[1:])
             item.track.advance(shade)
             entry = _shade_row(run, item.spec, frame, shade, _Carried(Method.MATCHED, confidence))
         else:
@@ -678,10 +683,13 @@ class _Sources:
 
 def _clicks(track: _Track) -> list[tuple[Point, Point | None]]:
     """A track's clicks in the frame before, each with the same click in the frame before
-    that: a shade's seed; a shadow's start and end."""
+    that: a shade's seed (and those of a union's further areas); a shadow's start and end."""
     now, then = track.previous, track.before
     if isinstance(now, Shade):
-        return [(now.seed, then.seed if isinstance(then, Shade) else None)]
+        same = isinstance(then, Shade) and len(then.clicks) == len(now.clicks)
+        return [
+            (click, then.clicks[i] if same and isinstance(then, Shade) else None) for i, click in enumerate(now.clicks)
+        ]
     assert isinstance(now, Shadow)
     old = then if isinstance(then, Shadow) else None
     return [(now.start, old.start if old else None), (now.end, old.end if old else None)]
@@ -713,30 +721,38 @@ def _match_group(
     for item, areas in wanted:
         pairs = [(a, by_source[id(a)]) if a is not None else None for a in areas]
         if isinstance(item.spec, ShadeJob):
-            entries[id(item)] = _matched_shade(run, item, frame, light, pairs[0])
+            entries[id(item)] = _matched_shade(run, item, frame, light, pairs)
         else:
             entries[id(item)] = _matched_shadow(run, item, frame, light, pairs[0], pairs[1])
     return entries
 
 
 def _matched_shade(
-    run: _Run, item: _Pending, frame: Frame, light: Light, pair: tuple[FrameArea, Match] | None
+    run: _Run, item: _Pending, frame: Frame, light: Light, pairs: list[tuple[FrameArea, Match] | None]
 ) -> Entry:
+    """The shade built in the areas matched to its clicks' areas (one, or each area of a
+    union: as sure as its least sure match), or lost."""
     spec = item.spec
     assert isinstance(spec, ShadeJob)
     where = _where("shade", spec.name, frame)
-    if pair is not None and pair[1].area is not None:
-        found = pair[1]
-        assert found.area is not None
+    found = [pair[1] for pair in pairs if pair is not None and pair[1].area is not None]
+    if found and len(found) == len(pairs):
+        points = [m.area.point for m in found if m.area is not None]
         try:
-            shade = _ShadeBuilder(run.job, spec, frame, light)(found.area.point)
+            shade = _ShadeBuilder(run.job, spec, frame, light)(points[0], tuple(points[1:]))
         except SeedError:
-            pass
+            pass  # on a line; or a union's areas no longer touch
         else:
             item.track.advance(shade)
-            return _shade_row(run, spec, frame, shade, _Carried(Method.MATCHED, found.confidence))
+            confidence = min(m.confidence for m in found)
+            return _shade_row(run, spec, frame, shade, _Carried(Method.MATCHED, confidence))
     item.track.lose()
-    run.lose(f"{where}: lost (no candidate passed the width test and no area matches); seed it again to restart")
+    why = (
+        "an area of its union matches no area, or the matched areas do not touch"
+        if len(pairs) > 1
+        else "no candidate passed the width test and no area matches"
+    )
+    run.lose(f"{where}: lost ({why}); seed it again to restart")
     return Entry(Row(spec.name, Status.LOST))
 
 

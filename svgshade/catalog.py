@@ -8,7 +8,6 @@ from 1 by size, largest first (ties by position), so a drawing's main areas come
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -18,6 +17,7 @@ from lxml import etree
 from shapely.geometry import Polygon
 
 from .areas import InkMap
+from .clicks import AreaUnion, ClickAt
 from .drawing import Drawing
 from .errors import InputError
 from .ink import shape_fill_area
@@ -112,31 +112,30 @@ def area_point(entries: Sequence[AreaEntry], number: int, source: str | None = N
     return entries[number - 1].point
 
 
-#: An ``area:N`` click: the point of area N of the drawing it is used on.
-AREA_CLICK = re.compile(r"^area:(\d+)$")
-#: An ``area:N+M+...`` click: areas N, M, ... of the drawing shaded as one form.
-AREA_UNION_CLICK = re.compile(r"^area:(\d+(?:\+\d+)+)$")
+def area_number_at(entries: Sequence[AreaEntry], point: Sequence[float], source: str | None = None) -> int:
+    """The number of the listed area a click at ``point`` is in (the smallest that covers
+    it: a detail, not the part around it), or an error saying there is none there."""
+    where = shapely.Point(float(point[0]), float(point[1]))
+    found = [e for e in entries if e.polygon.covers(where)]
+    if not found:
+        raise InputError(f"no listed area at ({point[0]:g}, {point[1]:g}) (see svgshade areas)", source)
+    return min(found, key=lambda e: e.size).number
 
 
-@dataclass(frozen=True)
-class AreaUnion:
-    """An ``area:N+M+...`` click: the numbers of the areas (as ``svgshade areas`` numbers
-    them) an artist means as one form."""
-
-    numbers: tuple[int, ...]
-
-    @classmethod
-    def parse(cls, text: str) -> AreaUnion | None:
-        found = AREA_UNION_CLICK.match(text.strip())
-        return cls(tuple(int(n) for n in found.group(1).split("+"))) if found else None
-
-    def points(self, entries: Sequence[AreaEntry], source: str | None = None) -> list[tuple[float, float]]:
-        """Each area's click, or an error naming the number that is not an area."""
-        return [area_point(entries, n, source) for n in self.numbers]
-
-
-#: An ``id:NAME`` click: the point of the area the element of that id paints or encloses.
-ELEMENT_CLICK = re.compile(r"^id:(.+)$")
+def placed(
+    at: ClickAt, entries: Sequence[AreaEntry], drawing: Drawing, source: str | None = None
+) -> tuple[tuple[float, float], ...]:
+    """The points a click stands for on ``drawing`` (``entries`` are its areas): a point as
+    given; the point of area N; one point in each area of a union or of a group; the point of
+    the area an element paints or encloses. More than one point is one form (the first
+    point's area and the areas of the rest, :meth:`~svgshade.areas.InkMap.united`)."""
+    if isinstance(at, tuple):
+        return (at,)
+    if isinstance(at, int):
+        return (area_point(entries, at, source),)
+    if isinstance(at, AreaUnion):
+        return tuple(area_point(entries, n, source) for n in at.numbers)
+    return tuple(e.point for e in element_areas(entries, drawing, at, source))
 
 
 #: An area is a group's when at least this share of it lies in what the group's shapes paint.

@@ -29,6 +29,7 @@ point that leaves the area near a tip is put back on its own chord
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -123,7 +124,8 @@ class Shade:
     ``area`` and free of ink. ``stops`` says why each end of the line stopped;
     ``tries`` counts the chord evaluations. ``lines`` counts a whole-area shade's
     shade lines (runs of chords), or a surface shade's pieces; the construction
-    points are then its longest run's.
+    points are then its longest run's. ``joined`` are the clicks in the further areas of a
+    union of areas shaded as one form (``area:N+M``), in the seed's frame.
     """
 
     name: str
@@ -136,6 +138,12 @@ class Shade:
     stops: tuple[Stop, Stop]
     tries: int = 0
     lines: int = 1
+    joined: tuple[tuple[float, float], ...] = ()  # clicks in the further areas of a union
+
+    @property
+    def clicks(self) -> tuple[tuple[float, float], ...]:
+        """Every click the shade was built from: the seed, then those of a union's further areas."""
+        return (self.seed, *self.joined)
 
     @property
     def construction(self) -> ShadeLine:
@@ -293,8 +301,12 @@ def build_shade(
             known = ", ".join(repr(label) for label in drawing.layer_labels) or "none"
             raise InputError(f"no layer labelled '{label}' (layers: {known})", drawing.source)
     inkmap = InkMap.of(drawing, layers, invisible_layer, close_gaps)
-    area = inkmap.united([seed, *joined], detail_fraction) if joined else inkmap.area_at(seed, detail_fraction)
-    return shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction)
+    if not joined:
+        area = inkmap.area_at(seed, detail_fraction)
+        return shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction)
+    area = inkmap.united([seed, *joined], detail_fraction)
+    shade = shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction)
+    return dataclasses.replace(shade, joined=tuple((float(p[0]), float(p[1])) for p in joined))
 
 
 def shade_in_area(

@@ -28,6 +28,7 @@ from pydantic import (
     model_validator,
 )
 
+from .clicks import AreaUnion, ClickAt, click_text, named_click
 from .constructions import DEFAULT_CONSTRUCTION, Construction
 from .errors import InputError
 from .files import read_regular, resolved
@@ -67,33 +68,28 @@ def _numbers(count: int) -> BeforeValidator:
 
 
 Pair = Annotated[tuple[float, float], _numbers(2)]
-_AREA_CLICK = re.compile(r"^area:(\d+)$")
-_ELEMENT_CLICK = re.compile(r"^id:(\S+)$")
 
 
 def _click(value: object) -> object:
-    """A click: two numbers; ``area:N`` (the point of area N, see ``svgshade areas``), which
-    becomes the area's number; or ``id:NAME`` (the area the element of that id paints or
-    encloses), which becomes the id."""
+    """A click (:mod:`svgshade.clicks`): two numbers; ``area:N``, which becomes the area's
+    number; ``area:N+M+...``, an :class:`AreaUnion`; or ``id:NAME``, which becomes the id."""
     if isinstance(value, str):
-        found = _AREA_CLICK.match(value.strip())
-        if found and int(found.group(1)) >= 1:
-            return int(found.group(1))
-        element = _ELEMENT_CLICK.match(value.strip())
-        if element:
-            return element.group(1)
+        named = named_click(value)
+        if named is not None and (not isinstance(named, int) or named >= 1):
+            return named
     ok = (
         isinstance(value, list | tuple)
         and len(value) == 2
         and all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in value)
     )
     if not ok:
-        raise ValueError("expected two numbers, area:N or id:NAME")
+        raise ValueError("expected two numbers, area:N, area:N+M or id:NAME")
     return value
 
 
-#: Where a seed is: a point, the number of an area of the frame, or an element's id.
-Click = Annotated[tuple[float, float] | int | str, BeforeValidator(_click)]
+#: Where a seed is: a point, the number of an area of the frame, several areas as one form,
+#: or an element's id.
+Click = Annotated[tuple[float, float] | int | AreaUnion | str, BeforeValidator(_click)]
 Triple = Annotated[tuple[float, float, float], _numbers(3)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 Colour = Annotated[str, Field(pattern=r"^#[0-9a-fA-F]{6}$")]
@@ -311,7 +307,7 @@ class ShadeJob:
     """One shade of the job: its seeds by frame (frame -> (x, y)) and its look."""
 
     name: str
-    seeds: dict[int, tuple[float, float] | int | str]  # a point, an area's number, or an element's id
+    seeds: dict[int, ClickAt]  # a point, an area's number or union, or an element's id
     paint: Paint
     concave: bool = False
     layers: tuple[str, ...] | None = None
@@ -592,19 +588,17 @@ def _variations(spec: _VariationsSpec | list[_NamedLight] | None) -> tuple[tuple
 
 def job_text(job: Job, comment: str | None = None) -> str:
     """``job`` as the YAML :func:`load_job` reads back to the same job: paths relative to
-    the job file's folder, clicks as points, ``area:N`` or ``id:NAME``. The studio saves its
+    the job file's folder, clicks as points, ``area:N``, ``area:N+M`` or ``id:NAME``. The studio saves its
     sessions so; nothing else is a studio-only format."""
     base = job.source.parent
 
     def relative(path: Path) -> str:
         return Path(os.path.relpath(path, base)).as_posix()
 
-    def click(at: tuple[float, float] | int | str) -> object:
-        if isinstance(at, int):
-            return f"area:{at}"
-        if isinstance(at, str):
-            return f"id:{at}"
-        return [_number(at[0]), _number(at[1])]
+    def click(at: ClickAt) -> object:
+        if isinstance(at, tuple):
+            return [_number(at[0]), _number(at[1])]
+        return click_text(at)
 
     frames: object = [relative(f) for f in job.frames]
     if job.layers_file is not None:

@@ -68,7 +68,8 @@ class Review(StrEnum):
 @dataclass(frozen=True)
 class Row:
     """One shade's or shadow's outcome in one frame. ``click`` is the seed (one point) of a
-    shade or the drag (start, end) of a shadow; ``None`` when lost."""
+    shade, then the clicks in a union's further areas (``"joined"`` in the JSON), or the drag
+    (start, end) of a shadow; ``None`` when lost."""
 
     name: str
     status: Status
@@ -98,12 +99,16 @@ class Row:
         }
         if key == "seed":  # shades: their share of the area and their lines
             row |= {"fraction": self.fraction, "lines": self.lines}
+            if self.click is not None and len(self.click) > 1:
+                row["joined"] = [list(p) for p in self.click[1:]]
         return row
 
     @classmethod
     def from_json(cls, data: dict[str, Any], key: str) -> Row:
         raw = data.get(key)
         click = None if raw is None else ((tuple(raw),) if key == "seed" else tuple(tuple(p) for p in raw))
+        if click is not None and key == "seed":
+            click += tuple(tuple(p) for p in data.get("joined") or ())
         return cls(
             str(data["name"]),
             Status(data["status"]),

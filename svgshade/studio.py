@@ -30,6 +30,8 @@ from lxml import etree
 
 from .animate import Carrying, FrameResult, RunResult, read_job_frames, run_job
 from .budget import DEFAULT_LIMITS, Limits
+from .catalog import AreaEntry, area_number_at, list_areas, placed
+from .clicks import AreaUnion, ClickAt
 from .errors import InputError
 from .files import atomic_write
 from .frames import Frame
@@ -203,8 +205,10 @@ class Session:
         """Move ``name``'s click on frame ``number`` there: its seed or drag of that frame,
         or a new one (a reseed) where it was carried."""
         self.frame(number)
-        if any(s.name == name for s in self.job.shades):
-            seed = _one(points)
+        spec = self._spec(name)
+        if isinstance(spec, ShadeJob):
+            # A union's marks: one in each of its areas; one moved moves that member.
+            seed = _one(points) if len(points) <= 1 else self._union(spec, number, points)
             shades = tuple(
                 dataclasses.replace(s, seeds={**s.seeds, number: seed}) if s.name == name else s
                 for s in self.job.shades
@@ -212,7 +216,6 @@ class Session:
             job = dataclasses.replace(self.job, shades=shades)
         else:
             drag = _drag(points)
-            self._shadow(name)
             shadows = tuple(
                 dataclasses.replace(s, drags={**s.drags, number: drag}) if s.name == name else s
                 for s in self.job.shadows
@@ -220,6 +223,50 @@ class Session:
             job = dataclasses.replace(self.job, shadows=shadows)
         self._check(job, name, number)
         self._edit(job, number)
+
+    def join(self, name: str, number: int, point: Point) -> None:
+        """Shift+click: the area at ``point`` joins shade ``name``'s form on frame ``number``
+        (or leaves it, when it is in already), and the shade is seeded there with the union
+        as ``area:N+M`` (as a job writes it). Beyond the paper: a form of several areas,
+        for when the form found is not the one the artist means."""
+        spec = self._spec(name)
+        if not isinstance(spec, ShadeJob):
+            raise InputError(f"'{name}' is a shadow: only a shade's form takes more areas", self.job.source)
+        entries = self._entries(spec, number)
+        numbers = list(dict.fromkeys(area_number_at(entries, p) for p in self._clicks_on(spec, number, entries)))
+        clicked = area_number_at(entries, _point(point))
+        numbers = [n for n in numbers if n != clicked] if clicked in numbers else [*numbers, clicked]
+        if not numbers:
+            raise InputError("a shade's form keeps one area at least (delete the shade instead)", self.job.source)
+        seed: ClickAt = AreaUnion(tuple(numbers)) if len(numbers) > 1 else numbers[0]
+        shades = tuple(
+            dataclasses.replace(s, seeds={**s.seeds, number: seed}) if s.name == name else s for s in self.job.shades
+        )
+        job = dataclasses.replace(self.job, shades=shades)
+        self._check(job, name, number)
+        self._edit(job, number)
+
+    def _entries(self, spec: ShadeJob, number: int) -> list[AreaEntry]:
+        """Frame ``number``'s areas as ``spec``'s bounding layers see them (``svgshade areas``)."""
+        layers = list(spec.layers) if spec.layers else None
+        return list_areas(self.frame(number).drawing, layers, self.job.invisible_layer, self.job.close_gaps)
+
+    def _union(self, spec: ShadeJob, number: int, points: tuple[Point, ...]) -> ClickAt:
+        """The union of the areas at ``points`` on frame ``number`` (one area: its number)."""
+        entries = self._entries(spec, number)
+        numbers = tuple(dict.fromkeys(area_number_at(entries, _point(p)) for p in points))
+        return AreaUnion(numbers) if len(numbers) > 1 else numbers[0]
+
+    def _clicks_on(self, spec: ShadeJob, number: int, entries: list[AreaEntry]) -> tuple[Point, ...]:
+        """A shade's clicks on frame ``number``: as seeded there, or as carried there."""
+        given = spec.seeds.get(number)
+        if given is not None:
+            return placed(given, entries, self.frame(number).drawing)
+        results = self.carried_through(number)
+        found = [e for e in results[number - 1].shades if e.name == spec.name] if len(results) >= number else []
+        if not found or found[0].row.click is None:
+            raise InputError(f"'{spec.name}' is not on frame {number}: click it there first", self.job.source)
+        return found[0].row.click
 
     def delete(self, name: str) -> None:
         """Take a shade or shadow away, in every frame."""
@@ -300,7 +347,7 @@ class Session:
 
     def _check(self, job: Job, name: str, number: int) -> None:
         """Build ``name`` on frame ``number`` as ``job`` has it: raises what the command line would."""
-        planned = _planned(job, name, number)
+        planned = _planned(job, name, number, self.frame(number))
         if planned is not None:
             settings = RelightSettings(job.invisible_layer, job.close_gaps)
             build_in_frame(self.frame(number), job.light.at(number), planned, settings)
@@ -320,12 +367,6 @@ class Session:
             if spec.name == name:
                 return spec
         raise InputError(f"no shade or shadow named '{name}'", self.job.source)
-
-    def _shadow(self, name: str) -> ShadowJob:
-        spec = self._spec(name)
-        if not isinstance(spec, ShadowJob):
-            raise InputError(f"'{name}' is a shade: it has a seed, not a drag", self.job.source)
-        return spec
 
     # ------------------------------------------------------------------ frames shown
 
@@ -414,13 +455,16 @@ class Session:
         return result
 
 
-def _planned(job: Job, name: str, number: int) -> PlannedShade | PlannedShadow | None:
-    """``name``'s click given on frame ``number`` (``None`` for one given as area:N or id:NAME,
-    which the carry places)."""
+def _planned(job: Job, name: str, number: int, frame: Frame) -> PlannedShade | PlannedShadow | None:
+    """``name``'s click given on ``frame`` (numbered ``number``), placed there."""
     for s in job.shades:
         seed = s.seeds.get(number)
-        if s.name == name and isinstance(seed, tuple):
-            return PlannedShade.of(name, seed, s)
+        if s.name == name and seed is not None:
+            if isinstance(seed, tuple):
+                return PlannedShade.of(name, (seed,), s)
+            layers = list(s.layers) if s.layers else None
+            entries = list_areas(frame.drawing, layers, job.invisible_layer, job.close_gaps)
+            return PlannedShade.of(name, placed(seed, entries, frame.drawing), s)
     for d in job.shadows:
         if d.name == name and number in d.drags:
             return PlannedShadow.of(name, d.drags[number], d)

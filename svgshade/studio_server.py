@@ -243,6 +243,12 @@ class _Live:
         self.session.place(ask.name, ask.frame, ask.points)
         return ask.frame
 
+    def _op_join(self, ask: _Ask, reply: dict[str, Any]) -> int:
+        if len(ask.points) != 1:
+            raise ValueError("a join is one click")
+        self.session.join(ask.name, ask.frame, ask.points[0])
+        return ask.frame
+
     def _op_delete(self, ask: _Ask, reply: dict[str, Any]) -> int:
         self.session.delete(ask.name)
         return ask.frame

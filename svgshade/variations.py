@@ -100,21 +100,24 @@ def sun_variations(azimuths: Iterable[float], elevations: Iterable[float]) -> li
 
 @dataclass(frozen=True)
 class PlannedShade:
-    """A shade to build from one click: its name, the click and how its job says to build it."""
+    """A shade to build from one click (and one in each further area of a union): its name,
+    the clicks and how its job says to build it."""
 
     name: str
     seed: Point
     concave: bool
     layers: tuple[str, ...] | None
     construction: Construction
+    joined: tuple[Point, ...] = ()
 
     @classmethod
-    def of(cls, name: str, seed: Point, spec: ShadeJob | None) -> PlannedShade:
-        """``name`` clicked at ``seed``, built as ``spec`` says (``None``, a click drawn in
-        the frame's svgshade layer: as a plain click)."""
+    def of(cls, name: str, clicks: tuple[Point, ...], spec: ShadeJob | None) -> PlannedShade:
+        """``name`` clicked at ``clicks`` (the seed first), built as ``spec`` says (``None``,
+        a click drawn in the frame's svgshade layer: as a plain click)."""
+        seed, joined = clicks[0], clicks[1:]
         if spec is None:
-            return cls(name, seed, False, None, DEFAULT_CONSTRUCTION)
-        return cls(name, seed, spec.concave, spec.layers, spec.construction)
+            return cls(name, seed, False, None, DEFAULT_CONSTRUCTION, joined)
+        return cls(name, seed, spec.concave, spec.layers, spec.construction, joined)
 
 
 @dataclass(frozen=True)
@@ -295,6 +298,7 @@ def build_planned(
         return build_shade(
             drawing, light, item.seed, name=item.name, concave=item.concave, layers=layers,
             construction=item.construction, invisible_layer=invisible_layer, close_gaps=close_gaps,
+            joined=item.joined,
         )  # fmt: skip
     return build_shadow(
         drawing, light, item.start, item.end, name=item.name, layers=layers, invisible_layer=invisible_layer,
@@ -329,7 +333,7 @@ def plan_of(job: Job, result: FrameResult) -> FramePlan:
     for entry in result.shades:
         if entry.row.click is None or entry.status is Status.LOST:
             continue
-        shades.append(PlannedShade.of(entry.name, entry.row.click[0], specs.get(entry.name)))
+        shades.append(PlannedShade.of(entry.name, entry.row.click, specs.get(entry.name)))
     shadows = []
     for entry in result.shadows:
         if entry.row.click is None or entry.status is Status.LOST:

@@ -12,14 +12,17 @@ CC BY 4.0), and the Tux Paint toadstool read from ../shared/corpus (see fixtures
 
 from __future__ import annotations
 
+import math
+
 import pytest
 import shapely
 import svgpathtools
 from shapely.geometry import Point
 
 import svgshade
-from helpers import FIXTURES, assert_one_clean_shade, corpus
+from helpers import FIXTURES, assert_one_clean_shade, built, corpus
 from svgshade.catalog import list_areas
+from svgshade.report import Method
 from svgshade.safexml import parse_svg_bytes
 
 SUNS = [svgshade.Sun(135, 40), svgshade.Sun(300, 30), svgshade.Sun(200, 55)]
@@ -158,3 +161,87 @@ def test_a_click_on_a_groups_id_shades_the_groups_union(write_svg_file, run, tmp
     assert bear_box[3] > 150  # the group's shade runs down the body...
     assert bear_box[2] < 60  # ...and up the head: one form of both
     assert head_box[3] < 106  # the head's alone stays in the head
+
+
+# ------------------------------------------------------------------ unions through frames
+
+
+def bear_svg(dx: float, head_dy: float = 0.0, head_dx: float = 0.0) -> str:
+    """A bear of two paints, a head over a body (as a group), moved ``dx`` to the right; the
+    head ``head_dy`` further down (and ``head_dx`` further right)."""
+    return (
+        '<svg xmlns="http://www.w3.org/2000/svg" width="320" height="220" viewBox="0 0 320 220">'
+        f'<g id="bear"><circle cx="{100 + dx}" cy="140" r="50" fill="#a0522d"/>'
+        f'<circle cx="{100 + dx + head_dx}" cy="{70 + head_dy}" r="35" fill="#c0724d"/></g></svg>'
+    )
+
+
+def bear_job(folder, frames, at: str, light: str = "sun: {azimuth: 0, elevation: 40}"):
+    (folder / "frames").mkdir(exist_ok=True)
+    for i, text in enumerate(frames, start=1):
+        (folder / "frames" / f"bear_{i:02d}.svg").write_text(text)
+    job = folder / "job.yaml"
+    job.write_text(
+        f"frames: frames/bear_*.svg\noutput: out\nlight:\n  {light}\n"
+        f"shades:\n  - name: bear\n    seeds:\n      - {{frame: 1, at: '{at}'}}\n"
+    )
+    return job
+
+
+@pytest.mark.parametrize("at", ["area:1+2", "id:bear"])
+def test_a_union_in_a_job_is_carried_through_every_frame_as_one_form(tmp_path, at):
+    """``at: area:1+2`` (or a group's ``id:``) on frame 1: the bear's head and body are one
+    form in every frame as it walks and its head bobs; every member area is carried by area
+    correspondence (the paper's candidates would each find one member), and report.json keeps
+    every member's click."""
+    import json
+
+    from svgshade.animate import run_job
+    from svgshade.job import job_text, load_job
+
+    moves = [(12.0 * i, 4.0 * math.sin(i)) for i in range(6)]
+    job = load_job(bear_job(tmp_path, [bear_svg(dx, dy) for dx, dy in moves], at))
+    result = run_job(job)
+    assert not result.lost
+    for frame, (dx, dy) in zip(result.frames, moves, strict=True):
+        (entry,) = frame.shades
+        shade = built(entry)
+        assert isinstance(shade, svgshade.Shade)
+        assert shade.area.polygon.covers(Point(100 + dx, 150)), frame.frame.number  # the body...
+        assert shade.area.polygon.covers(Point(100 + dx, 60 + dy)), frame.frame.number  # ...and the head
+        assert len(shade.clicks) == 2
+        assert_one_clean_shade(shade)
+    assert [f.shades[0].status for f in result.frames][1:] == ["propagated"] * 5
+    assert {f.shades[0].row.method for f in result.frames[1:]} == {Method.MATCHED}
+    rows = json.loads(result.report.read_text())["frames"]
+    assert all(len(r["shades"][0]["joined"]) == 1 for r in rows)
+    assert f"at: '{at}'" in job_text(job)  # written back as given...
+    (tmp_path / "again.yaml").write_text(job_text(job))
+    assert load_job(tmp_path / "again.yaml").shades[0].seeds == job.shades[0].seeds  # ...and read back the same
+
+
+def test_a_union_whose_areas_part_is_lost_with_a_reason(tmp_path):
+    """Frame 3's head has left the body: the union's areas no longer touch, so the shade is
+    lost there, saying why, and not shaded as the body alone."""
+    from svgshade.animate import run_job
+    from svgshade.job import load_job
+
+    frames = [bear_svg(0), bear_svg(6), bear_svg(12, head_dx=150)]
+    warnings: list[str] = []
+    result = run_job(load_job(bear_job(tmp_path, frames, "area:1+2")), warn=warnings.append)
+    assert [f.shades[0].status for f in result.frames] == ["seeded", "propagated", "lost"]
+    assert any("or the matched areas do not touch" in w for w in warnings)
+
+
+def test_a_sweep_takes_a_union_of_areas(tmp_path, run):
+    """``svgshade sweep --seed area:1+2``: each light's shade is the union's."""
+    path = tmp_path / "bear.svg"
+    path.write_text(bear_svg(0))
+    code, _, err = run("sweep", path, "--seed", "area:1+2", "--azimuth", "0,180", "--elevation", "40",
+                       "-o", tmp_path / "sweep", "--workers", "1")  # fmt: skip
+    assert code == 0, err
+    for folder in ("az000-el40", "az180-el40"):
+        out = tmp_path / "sweep" / folder / "bear.svg"
+        (element,) = parse_svg_bytes(out.read_bytes(), out).getroot().xpath("//*[@class='svgshade-shade']")
+        _, _, ymin, ymax = svgpathtools.parse_path(element.get("d")).bbox()
+        assert ymax - ymin > 120, folder  # across the head and the body: one form

@@ -119,4 +119,4 @@ def test_a_job_seed_that_is_neither_a_point_nor_an_area_says_so_on_its_line(tmp_
     )
     code, _, err = run("run", job)
     assert code == 1
-    assert "job.yaml:7: shades[0].seeds[0].at: expected two numbers, area:N or id:NAME" in err
+    assert "job.yaml:7: shades[0].seeds[0].at: expected two numbers, area:N, area:N+M or id:NAME" in err

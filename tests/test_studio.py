@@ -252,3 +252,44 @@ def test_layer_frames_are_shown_one_at_a_time_and_carried(tmp_path):
     assert drawn.centroid.x < 52  # the ball's centre in frame 2 is x = 52: a sun from the upper right
     done = session.save()
     assert [p.name for p in done.outputs] == ["anim.svg"]
+
+
+def test_shift_click_joins_an_area_to_the_selected_shades_form_and_takes_it_out(tmp_path, run):
+    """Shift+click (``join``): the bear's head joins the body's shade as one form, seeded as
+    ``area:N+M``; the saved job shades the same as ``svgshade shade --seed area:N+M``; a mark of
+    the union moved moves that member; a second shift+click on the head takes it out."""
+    from svgshade.catalog import list_areas
+    from svgshade.clicks import AreaUnion
+
+    path = tmp_path / "bear.svg"
+    path.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" width="220" height="220" viewBox="0 0 220 220">'
+        '<circle cx="100" cy="140" r="50" fill="#a0522d"/><circle cx="100" cy="70" r="35" fill="#c0724d"/></svg>'
+    )
+    body, head = (100.0, 160.0), (100.0, 60.0)
+    session = Session.open(path)
+    name = session.add(1, "seed", (body,))
+    alone = outline(session.view(1).shades[0].d)
+    session.join(name, 1, head)
+    (view,) = session.view(1).shades
+    united = outline(view.d)
+    assert [e.paint for e in list_areas(session.frames[0].drawing)] == ["#a0522d", "#c0724d"]  # area 1, area 2
+    assert session.job.shades[0].seeds == {1: AreaUnion((1, 2))}
+    assert len(view.points) == 2  # a mark in each area
+    assert united.bounds[1] < 60 < alone.bounds[1]  # up into the head
+    expected = build_shade(session.frames[0].drawing, Sun(135, 40), body, joined=[head])
+    assert united.symmetric_difference(expected.geometry).area < 0.01 * expected.geometry.area
+    (output,) = session.save().outputs
+    assert "at: area:1+2" in path.with_name("bear.job.yaml").read_text().replace("'", "")
+    code, _, err = run("shade", path, "--sun", "135,40", "--seed", "area:1+2", "-o", tmp_path / "cli.svg")
+    assert code == 0, err
+    assert output.read_bytes() == (tmp_path / "cli.svg").read_bytes()
+    session.place(name, 1, (body, (100.0, 80.0)))  # the head's mark moved within the head: the same union
+    assert session.job.shades[0].seeds == {1: AreaUnion((1, 2))}
+    session.join(name, 1, head)
+    assert session.job.shades[0].seeds == {1: 1}
+    assert outline(session.view(1).shades[0].d).symmetric_difference(alone).area < 0.01 * alone.area
+    with pytest.raises(InputError, match="keeps one area at least"):
+        session.join(name, 1, body)
+    with pytest.raises(InputError, match="no listed area"):
+        session.join(name, 1, (5.0, 5.0))

@@ -236,6 +236,8 @@ def test_seed_drag_the_light_save_and_look(tmp_path, studio_on, page):
 
 
 BODY = (150.0, 200.0)
+#: The snowman's top button, a detail painted over the body (area 3).
+BUTTON = (120.0, 180.0)
 #: A drag from the head down into the body: the shadow the head casts on it.
 DRAG = ((120.0, 130.0), (126.0, 160.0))
 
@@ -304,6 +306,23 @@ def more_marks(page, drawing: Path) -> None:
     wait_until(page, "() => document.querySelectorAll('#shades path').length === 3", "a shade at the new zoom")
     head = build_shade(read_svg(drawing), Sun(135, 35), HEAD).area.polygon
     assert head.buffer(0.05).contains(outline(shade_paths(page)["shade-4"]))
+
+    # Shift+click on a button with the body's shade selected: the button joins the body's
+    # form (a mark in each), and the shade is the union's, as the engine builds it; a second
+    # shift+click takes the button out again.
+    page.click("#names li[data-name=shade-3] .name")
+    body_marks = "() => document.querySelectorAll('.mark[data-name=\"shade-3\"] circle').length"
+    page.keyboard.down("Shift")
+    page.mouse.click(*on_screen(page, BUTTON))
+    page.keyboard.up("Shift")
+    wait_until(page, f"() => ({body_marks})() === 2", "the button joined")
+    united = build_shade(read_svg(drawing), Sun(135, 35), BODY, joined=[BUTTON]).geometry
+    drawn = outline(shade_paths(page)["shade-3"])
+    assert drawn.symmetric_difference(united).area < 0.01 * united.area
+    page.keyboard.down("Shift")
+    page.mouse.click(*on_screen(page, BUTTON))
+    page.keyboard.up("Shift")
+    wait_until(page, f"() => ({body_marks})() === 1", "the button taken out")
 
 
 def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):

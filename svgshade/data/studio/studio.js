@@ -301,9 +301,14 @@ $("view").addEventListener("pointerup", async (event) => {
   if (!press) return;
   const p = press;
   press = null;
-  if (p.pan) return;
   const at = toDrawing(event);
   const where = [event.clientX, event.clientY];
+  // Shift+click (no drag) adds the area under it to the selected shade's form, or takes
+  // it out: one form of several areas. Shift+drag pans.
+  if (p.pan) {
+    if (!p.moved && state.selected) take(await ask("join", { name: state.selected, points: [at] }), where);
+    return;
+  }
   // A click on a rejected frame reseeds the selected shade there (safe mode).
   if (!p.moved && state.view.rejected && state.selected) {
     take(await ask("place", { name: state.selected, points: [at] }), where);

@@ -1,0 +1,61 @@
+"""What a click names, as the command line, a job's ``at:`` and the studio write it.
+
+- ``X,Y`` (a job: ``[X, Y]``): a point in root user units;
+- ``area:N``: the point of area N, as ``svgshade areas`` numbers them (an ``int`` here);
+- ``area:N+M+...``: areas N, M, ... shaded as one form (an :class:`AreaUnion`);
+- ``id:NAME``: the area the element of that id paints or encloses, or for a group every
+  area it paints, as one form (a ``str`` here).
+
+Only the text is read here; :func:`svgshade.catalog.placed` puts a click on a drawing.
+This module imports nothing else of the package, so the job loader can use it.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+#: An ``area:N`` click.
+AREA_CLICK = re.compile(r"^area:(\d+)$")
+#: An ``area:N+M+...`` click.
+AREA_UNION_CLICK = re.compile(r"^area:(\d+(?:\+\d+)+)$")
+#: An ``id:NAME`` click (no white space in NAME: an XML id has none).
+ELEMENT_CLICK = re.compile(r"^id:(\S+)$")
+
+
+@dataclass(frozen=True)
+class AreaUnion:
+    """An ``area:N+M+...`` click: the numbers of the areas (as ``svgshade areas`` numbers
+    them, from 1) an artist means as one form, in the order given."""
+
+    numbers: tuple[int, ...]
+
+    def __str__(self) -> str:
+        return "area:" + "+".join(str(n) for n in self.numbers)
+
+
+#: Where a click is: a point, an area's number, a union of areas, or an element's id.
+ClickAt = tuple[float, float] | int | AreaUnion | str
+
+
+def named_click(text: str) -> int | AreaUnion | str | None:
+    """The click ``text`` names by area or id (see the module docstring), or ``None`` when
+    it is none of those (it may be a point)."""
+    text = text.strip()
+    union = AREA_UNION_CLICK.match(text)
+    if union:
+        return AreaUnion(tuple(int(n) for n in union.group(1).split("+")))
+    area = AREA_CLICK.match(text)
+    if area:
+        return int(area.group(1))
+    element = ELEMENT_CLICK.match(text)
+    return element.group(1) if element else None
+
+
+def click_text(at: int | AreaUnion | str) -> str:
+    """A named click written back as :func:`named_click` reads it."""
+    if isinstance(at, int):
+        return f"area:{at}"
+    if isinstance(at, AreaUnion):
+        return str(at)
+    return f"id:{at}"
