@@ -38,6 +38,7 @@ Units: the form's root user units; grids are ``(rows, columns)`` = ``(y, x)``.
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 from functools import cached_property
@@ -102,6 +103,11 @@ class Surface:
         return gx, gy
 
     @cached_property
+    def every_node(self) -> np.ndarray:
+        """A mask (rows, columns) that masks no node, for contourpy, kept."""
+        return np.zeros(self.nx.shape, dtype=bool)
+
+    @cached_property
     def nz_squared(self) -> np.ndarray:
         """``nz^2 = 1 - nx^2 - ny^2`` at each node, 0 outside the silhouette (rows, columns),
         kept: every relight reads it."""
@@ -139,22 +145,43 @@ class Surface:
         if not (values > 0).any():
             return Polygon()
         gx, gy = self.grid
-        generator = contourpy.contour_generator(
-            gx, gy, values, name="serial", fill_type=contourpy.FillType.OuterOffset, corner_mask=False
-        )
-        filled = generator.filled(0.0, np.inf)  # OuterOffset: (points, offsets) per polygon
-        points = cast(list[np.ndarray], filled[0])
-        offsets = cast(list[np.ndarray], filled[1])
-        polygons = []
-        for pts, off in zip(points, offsets, strict=True):
-            rings = [pts[off[i] : off[i + 1]] for i in range(len(off) - 1)]
-            if len(rings[0]) >= 4:
-                polygons.append(Polygon(rings[0], [r for r in rings[1:] if len(r) >= 4]))
-        if len(polygons) <= 1:
-            return polygons[0] if polygons else Polygon()
+        # The generator's class itself: contourpy.contour_generator() first checks the values
+        # for NaNs through a masked array, which cost more than the contouring here (these
+        # values are finite by construction).
+        generator = contourpy.SerialContourGenerator(
+            gx, gy, values, self.every_node, corner_mask=False, line_type=contourpy.LineType.Separate,
+            fill_type=contourpy.FillType.ChunkCombinedOffsetOffset, quad_as_tri=False,
+            z_interp=contourpy.ZInterp.Linear,
+        )  # fmt: skip
+        # One chunk: every point, where each ring starts, and where each polygon's rings start.
+        filled = generator.filled(0.0, np.inf)
+        points, ring_starts, polygon_starts = (cast(list[np.ndarray], part)[0] for part in filled)
+        if points is None or len(polygon_starts) < 2:
+            return Polygon()
+        if (np.diff(ring_starts) >= 4).all():
+            polygons = list(
+                shapely.from_ragged_array(shapely.GeometryType.POLYGON, points, (ring_starts, polygon_starts))
+            )
+        else:  # a degenerate ring (none seen): dropped ring by ring, as GEOS refuses it
+            polygons = _polygons_one_by_one(points, ring_starts, polygon_starts)
+        if not polygons:
+            return Polygon()
+        if len(polygons) == 1:
+            return cast(Polygon, polygons[0])
         # The filled contour's polygons are disjoint by construction: no union to compute.
-        joined = MultiPolygon(polygons)
+        joined = shapely.multipolygons(polygons)
         return joined if joined.is_valid else shapely.union_all([shapely.make_valid(p) for p in polygons])
+
+
+def _polygons_one_by_one(points: np.ndarray, ring_starts: np.ndarray, polygon_starts: np.ndarray) -> list[Polygon]:
+    """The polygons of a filled contour (``points`` (n, 2); each ring's first point's index;
+    each polygon's first ring's index), leaving out rings of fewer than 4 points."""
+    rings = [points[ring_starts[i] : ring_starts[i + 1]] for i in range(len(ring_starts) - 1)]
+    found = []
+    for first, last in itertools.pairwise(polygon_starts):
+        if len(rings[first]) >= 4:
+            found.append(Polygon(rings[first], [r for r in rings[first + 1 : last] if len(r) >= 4]))
+    return found
 
 
 def inflate(form: BaseGeometry, cells: int | None = None) -> Surface:
@@ -275,36 +302,35 @@ def _harmonic_normals(
     normal on the silhouette; both (rows, columns), carried past the silhouette outside."""
     rows, cols = np.nonzero(inside)
     h = float(gx[0, 1] - gx[0, 0])
-    silhouette = _Silhouette.of(shape)
+    # Every link from an inside node to an outside one, in the four directions at once (one
+    # batch of point-in-form tests and nearest-segment queries, not four).
+    links = [(dr, dc, ~inside[rows + dr, cols + dc]) for dr, dc in _LINKS]
+    r = np.concatenate([rows[out] for _, _, out in links])
+    c = np.concatenate([cols[out] for _, _, out in links])
+    dr = np.concatenate([np.full(int(out.sum()), step) for step, _, out in links])
+    dc = np.concatenate([np.full(int(out.sum()), step) for _, step, out in links])
+    start = np.stack([gx[r, c], gy[r, c]], axis=1)
+    step = np.stack([dc * h, dr * h], axis=1).astype(float)
+    theta = _crossing(shape, start, step)
+    normal = _Silhouette.of(shape).normal_near(start + theta[:, None] * step)
+    # Ghost value g on the link's outer node, extrapolated through the silhouette value at
+    # theta: g = u + (n - u) / theta, so the stencil's -g moves (1/theta - 1) onto the
+    # diagonal and n / theta onto the right-hand side.
+    theta = np.maximum(theta, NEAREST_CROSSING)
     diagonal = np.where(inside, 4.0, 1.0)
+    np.add.at(diagonal, (r, c), 1.0 / theta - 1.0)
     rhs = np.zeros((2, *inside.shape))
-    ghosts: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
-    for dr, dc in _LINKS:
-        out = ~inside[rows + dr, cols + dc]
-        if not out.any():
-            continue
-        r, c = rows[out], cols[out]
-        start = np.stack([gx[r, c], gy[r, c]], axis=1)
-        step = np.array([dc * h, dr * h])
-        theta = _crossing(shape, start, step)
-        normal = silhouette.normal_near(start + theta[:, None] * step)
-        # Ghost value g on the link's outer node, extrapolated through the silhouette value at
-        # theta: g = u + (n - u) / theta, so the stencil's -g moves (1/theta - 1) onto the
-        # diagonal and n / theta onto the right-hand side.
-        theta = np.maximum(theta, NEAREST_CROSSING)
-        np.add.at(diagonal, (r, c), 1.0 / theta - 1.0)
-        for k in range(2):
-            np.add.at(rhs[k], (r, c), normal[:, k] / theta)
-        ghosts.append((r, c, r + dr, c + dc, normal, theta))
+    for k in range(2):
+        np.add.at(rhs[k], (r, c), normal[:, k] / theta)
     solved = _solve(diagonal, rhs, inside)
     # Outside: each ghost node the mean of its extrapolations, then the field carried on outwards.
     total = np.zeros_like(rhs)
     seen = np.zeros(inside.shape)
-    for r, c, gr, gc, normal, theta in ghosts:
-        for k in range(2):
-            u = solved[k, r, c]
-            np.add.at(total[k], (gr, gc), u + (normal[:, k] - u) / theta)
-        np.add.at(seen, (gr, gc), 1.0)
+    ghost_at = (r + dr, c + dc)
+    for k in range(2):
+        u = solved[k, r, c]
+        np.add.at(total[k], ghost_at, u + (normal[:, k] - u) / theta)
+    np.add.at(seen, ghost_at, 1.0)
     ghost = seen > 0
     field = np.where(ghost, total / np.maximum(seen, 1.0), solved)
     return _carried_out(field, inside | ghost)
@@ -317,35 +343,44 @@ def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray) -> np.ndar
     Conjugate gradients on the stencil itself, preconditioned by the diagonal: the system is
     symmetric and diagonally dominant, and numpy does each step on the whole grid. (A sparse
     direct solver would need scipy, whose import costs a command a third of a second.)
+
+    Each step is a few whole-array operations, since on these grids (a few thousand nodes)
+    their count, not their size, is the cost. The search direction and the solution stay 0
+    outside (the preconditioner is 0 there), so the stencil needs no mask: its values on
+    outside nodes only ever meet a 0. The stop is on the preconditioned residual's norm.
     """
-    mask = inside.astype(float)
     inverse = np.where(inside, 1.0 / diagonal, 0.0)
+    centre = diagonal[1:-1, 1:-1]
 
     def apply(u: np.ndarray) -> np.ndarray:
-        around = np.zeros_like(u)
-        around[:, 1:, :] += u[:, :-1, :]
-        around[:, :-1, :] += u[:, 1:, :]
-        around[:, :, 1:] += u[:, :, :-1]
-        around[:, :, :-1] += u[:, :, 1:]
-        return (diagonal * u - around) * mask
+        """The stencil on the grid's interior (2, rows - 2, columns - 2); the grid's edge
+        nodes are outside the form (its margin)."""
+        around = u[:, :-2, 1:-1] + u[:, 2:, 1:-1]
+        around += u[:, 1:-1, :-2]
+        around += u[:, 1:-1, 2:]
+        return centre * u[:, 1:-1, 1:-1] - around
 
-    b = rhs * mask
-    u = b * inverse  # one Jacobi step from zero
-    residual = b - apply(u)
-    z = residual * inverse
-    p = z.copy()
-    rz = (residual * z).sum(axis=(1, 2))
-    scale = np.maximum(np.sqrt((b * b).sum(axis=(1, 2))), 1e-300)
+    def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        return np.einsum("kij,kij->k", a, b)
+
+    u = np.zeros_like(rhs)
+    residual = rhs[:, 1:-1, 1:-1] * inside[1:-1, 1:-1]
+    z = residual * inverse[1:-1, 1:-1]
+    p = np.zeros_like(rhs)
+    p[:, 1:-1, 1:-1] = z
+    rz = dot(residual, z)
+    stop = (SOLVER_TOLERANCE**2) * np.maximum(rz, 1e-300)
     for _ in range(SOLVER_STEPS):
-        if np.all(np.sqrt((residual * residual).sum(axis=(1, 2))) <= SOLVER_TOLERANCE * scale):
+        if np.all(rz <= stop):
             break
         ap = apply(p)
-        alpha = rz / np.maximum((p * ap).sum(axis=(1, 2)), 1e-300)
+        alpha = rz / np.maximum(dot(p[:, 1:-1, 1:-1], ap), 1e-300)
         u += alpha[:, None, None] * p
         residual -= alpha[:, None, None] * ap
-        z = residual * inverse
-        rz_next = (residual * z).sum(axis=(1, 2))
-        p = z + (rz_next / np.maximum(rz, 1e-300))[:, None, None] * p
+        z = residual * inverse[1:-1, 1:-1]
+        rz_next = dot(residual, z)
+        p[:, 1:-1, 1:-1] *= (rz_next / np.maximum(rz, 1e-300))[:, None, None]
+        p[:, 1:-1, 1:-1] += z
         rz = rz_next
     return u
 
