@@ -236,3 +236,44 @@ def atomic_write(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (
     and an existing ``path`` is unchanged."""
     with OutputBatch() as batch:
         return batch.add(path, data, inputs)
+
+
+def write_over_own(path: str | Path, data: bytes, previous: bytes | None, inputs: Iterable[str | Path] = ()) -> Path:
+    """:func:`atomic_write`, but only over what the caller itself last read or wrote there:
+    ``previous`` is that file's bytes, or ``None`` when it had none, and the file is then
+    created exclusively (it must not have appeared meanwhile). Anything else there, another
+    session's job written since, is refused, not replaced.
+
+    The exclusive create is a hard link of the temporary file (atomic: it fails if the
+    name exists). A later write compares the file with ``previous`` just before its rename;
+    another writer in that instant is not caught (no lock file is kept).
+    """
+    path = check_output(path, inputs)
+    if previous is not None:
+        try:
+            current: bytes | None = path.read_bytes()
+        except FileNotFoundError:
+            current = None  # taken away since: nothing of anyone's is lost by writing it
+        except OSError as exc:
+            raise InputError(f"cannot read: {os_problem(exc)}", path) from None
+        if current is not None and current != previous:
+            raise InputError(_CHANGED, path)
+        return atomic_write(path, data, inputs)
+    parent = path.parent if str(path.parent) else Path(".")
+    with OutputBatch() as batch:
+        fd, tmp = batch._temporary(parent, path)
+        try:
+            with os.fdopen(fd, "wb") as handle:
+                handle.write(data)
+            os.chmod(tmp, _mode_for(path))
+            os.link(tmp, path)
+        except FileExistsError:
+            raise InputError(_CHANGED, path) from None
+        except OSError as exc:
+            raise InputError(f"cannot write: {os_problem(exc)}", path) from None
+        os.unlink(tmp)  # the name holds the file now; then nothing is left to rename
+        batch._pending.clear()
+    return path
+
+
+_CHANGED = "someone else wrote this file after this session opened it; it is kept: save elsewhere, or reopen it"

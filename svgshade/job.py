@@ -23,6 +23,7 @@ from pydantic import (
     BeforeValidator,
     ConfigDict,
     Field,
+    PlainSerializer,
     ValidationError,
     field_validator,
     model_validator,
@@ -33,7 +34,7 @@ from .constructions import DEFAULT_CONSTRUCTION, Construction
 from .errors import InputError
 from .files import read_regular, resolved
 from .layers import DEFAULT_INVISIBLE_LAYER
-from .light import Light, PointLight, Sun, light_spec
+from .light import Light, PointLight, Sun
 from .limits import MAX_COORDINATE, MAX_JOB_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 
@@ -87,9 +88,14 @@ def _click(value: object) -> object:
     return value
 
 
+def _click_out(at: ClickAt) -> object:
+    """A click as a job gives it (what :func:`_click` reads back to ``at``)."""
+    return list(at) if isinstance(at, tuple) else click_text(at)
+
+
 #: Where a seed is: a point, the number of an area of the frame, several areas as one form,
 #: or an element's id.
-Click = Annotated[tuple[float, float] | int | AreaUnion | str, BeforeValidator(_click)]
+Click = Annotated[tuple[float, float] | int | AreaUnion | str, BeforeValidator(_click), PlainSerializer(_click_out)]
 Triple = Annotated[tuple[float, float, float], _numbers(3)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 Colour = Annotated[str, Field(pattern=r"^#[0-9a-fA-F]{6}$")]
@@ -588,65 +594,130 @@ def _variations(spec: _VariationsSpec | list[_NamedLight] | None) -> tuple[tuple
 
 def job_text(job: Job, comment: str | None = None) -> str:
     """``job`` as the YAML :func:`load_job` reads back to the same job: paths relative to
-    the job file's folder, clicks as points, ``area:N``, ``area:N+M`` or ``id:NAME``. The studio saves its
-    sessions so; nothing else is a studio-only format."""
+    the job file's folder, clicks as points, ``area:N``, ``area:N+M`` or ``id:NAME``, every
+    key the job has. The studio saves its sessions so; nothing else is a studio-only format.
+
+    The text is dumped from the same declaration that reads it (the ``_JobSpec`` models,
+    built here field by field), and read back before it is returned: a job that would not
+    read back as the same spec raises :class:`InputError`, and nothing is written.
+    """
+    spec = _spec_of(job)
+    data = spec.model_dump(by_alias=True, exclude_unset=True)
+    head = "".join(f"# {line}\n" for line in comment.splitlines()) if comment else ""
+    text = head + yaml.safe_dump(_plain(data), sort_keys=False, default_flow_style=None, width=100, allow_unicode=True)
+    try:
+        again = _JobSpec.model_validate(yaml.safe_load(text))
+    except ValidationError as exc:
+        raise InputError(f"the job cannot be written as a job file ({exc.errors()[0]['msg']})", job.source) from None
+    if again != spec:
+        raise InputError("the job cannot be written as a job file that reads back the same", job.source)
+    return text
+
+
+def _spec_of(job: Job) -> _JobSpec:
+    """The declaration :func:`load_job` validates, for ``job``: only what differs from a
+    default is set (and so written)."""
     base = job.source.parent
 
     def relative(path: Path) -> str:
         return Path(os.path.relpath(path, base)).as_posix()
 
-    def click(at: ClickAt) -> object:
-        if isinstance(at, tuple):
-            return [_number(at[0]), _number(at[1])]
-        return click_text(at)
-
-    frames: object = [relative(f) for f in job.frames]
+    frames: Any = [relative(f) for f in job.frames]
     if job.layers_file is not None:
         frames = {"layers": relative(job.layers_file)}
     elif job.frames_glob is not None:
         frames = job.frames_glob  # what load_job resolves it to is job.frames
     keys = job.light.keys
-    light: dict[str, object] = (
-        light_spec(keys[0][1], _number)
-        if len(keys) == 1
-        else {"keyframes": [{"frame": f, **light_spec(k, _number)} for f, k in keys]}
+    light = (
+        _LightTrackSpec(**_light_fields(keys[0][1]))
+        if len(keys) == 1 and keys[0][0] == 1
+        else _LightTrackSpec(keyframes=[_Keyframe(frame=f, **_light_fields(k)) for f, k in keys])
     )
-    text: dict[str, object] = {"frames": frames, "output": relative(job.output), "light": light}
+    fields: dict[str, Any] = {"frames": frames, "output": relative(job.output), "light": light}
     if job.shades:
-        text["shades"] = [
-            {
-                "name": s.name,
-                "seeds": [{"frame": f, "at": click(at)} for f, at in sorted(s.seeds.items())],
-                "color": s.paint.color,
-                "opacity": _number(s.paint.opacity),
-                **({"concave": True} if s.concave else {}),
-                **({"construction": s.construction} if s.construction != DEFAULT_CONSTRUCTION else {}),
-                **({"layers": list(s.layers)} if s.layers else {}),
-            }
-            for s in job.shades
-        ]
+        fields["shades"] = [_shade_spec(s) for s in job.shades]
     if job.shadows:
-        text["shadows"] = [
-            {
-                "name": s.name,
-                "drags": [{"frame": f, "from": click(a), "to": click(b)} for f, (a, b) in sorted(s.drags.items())],
-                "color": s.paint.color,
-                "opacity": _number(s.paint.opacity),
-                **({"layers": list(s.layers)} if s.layers else {}),
-            }
-            for s in job.shadows
-        ]
+        fields["shadows"] = [_shadow_spec(s) for s in job.shadows]
     if job.invisible_layer != DEFAULT_INVISIBLE_LAYER:
-        text["invisible_layer"] = job.invisible_layer
+        fields["invisible_layer"] = job.invisible_layer
     if job.close_gaps:
-        text["close_gaps"] = _number(job.close_gaps)
+        fields["close_gaps"] = job.close_gaps
     if job.review_below != DEFAULT_REVIEW_BELOW:
-        text["review_below"] = _number(job.review_below)
-    head = "".join(f"# {line}\n" for line in comment.splitlines()) if comment else ""
-    return head + yaml.safe_dump(text, sort_keys=False, default_flow_style=None, width=100, allow_unicode=True)
+        fields["review_below"] = job.review_below
+    if job.variations:
+        fields["variations"] = _variations_spec(job)
+    try:
+        return _JobSpec(**fields)
+    except ValidationError as exc:
+        raise InputError(f"the job cannot be written as a job file ({exc.errors()[0]['msg']})", job.source) from None
+
+
+def _light_fields(light: Light) -> dict[str, Any]:
+    if isinstance(light, Sun):
+        return {"sun": _SunSpec(azimuth=light.azimuth, elevation=light.elevation)}
+    return {"point": (light.x, light.y, light.z)}
+
+
+def _shade_spec(shade: ShadeJob) -> _ShadeSpec:
+    fields: dict[str, Any] = {
+        "name": shade.name,
+        "seeds": [_Seed.model_validate({"frame": f, "at": _click_out(at)}) for f, at in sorted(shade.seeds.items())],
+        "color": shade.paint.color,
+        "opacity": shade.paint.opacity,
+    }
+    if shade.concave:
+        fields["concave"] = True
+    if shade.construction != DEFAULT_CONSTRUCTION:
+        fields["construction"] = shade.construction
+    if shade.layers:
+        fields["layers"] = list(shade.layers)
+    return _ShadeSpec(**fields)
+
+
+def _shadow_spec(shadow: ShadowJob) -> _ShadowSpec:
+    fields: dict[str, Any] = {
+        "name": shadow.name,
+        "drags": [_Drag.model_validate({"frame": f, "from": a, "to": b}) for f, (a, b) in sorted(shadow.drags.items())],
+        "color": shadow.paint.color,
+        "opacity": shadow.paint.opacity,
+    }
+    if shadow.layers:
+        fields["layers"] = list(shadow.layers)
+    return _ShadowSpec(**fields)
+
+
+def _variations_spec(job: Job) -> _VariationsSpec | list[_NamedLight]:
+    """A job's sweep lights as ``variations:`` gives them: named lights as a list; unnamed
+    point lights as ``point:``; unnamed suns as the azimuths and elevations they are every
+    pairing of (as they were read)."""
+    lights = job.variations
+    named = [(name, light) for name, light in lights if name is not None]
+    if len(named) == len(lights):
+        return [_NamedLight(name=name, **_light_fields(light)) for name, light in named]
+    if all(name is None and isinstance(light, PointLight) for name, light in lights):
+        return _VariationsSpec(point=[(p.x, p.y, p.z) for _, p in lights if isinstance(p, PointLight)])
+    suns = [light for name, light in lights if name is None and isinstance(light, Sun)]
+    azimuths = list(dict.fromkeys(sun.azimuth for sun in suns))
+    elevations = list(dict.fromkeys(sun.elevation for sun in suns))
+    if len(suns) != len(lights) or [(s.azimuth, s.elevation) for s in suns] != [
+        (a, e) for a in azimuths for e in elevations
+    ]:
+        raise InputError("the job's variations cannot be written as a job file's variations", job.source)
+    return _VariationsSpec(sun=_SunAxes(azimuth=azimuths, elevation=elevations))
+
+
+def _plain(value: Any) -> Any:
+    """A dumped spec as YAML writes it plainly: tuples as lists, whole numbers as integers."""
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_plain(v) for v in value]
+    if isinstance(value, float):
+        return _number(value)
+    return value
 
 
 def _number(value: float) -> float | int:
-    """A number as a person would write it: 135, not 135.0; at most 6 decimals."""
-    rounded = round(float(value), 6)
-    return int(rounded) if rounded.is_integer() else rounded
+    """A number as a person would write it, 135, not 135.0, and exactly (YAML writes a float's
+    shortest repr, which reads back to the same float)."""
+    return int(value) if value.is_integer() and abs(value) < 2**53 else value

@@ -33,12 +33,12 @@ from .budget import DEFAULT_LIMITS, Limits
 from .catalog import AreaEntry, area_number_at, list_areas, placed
 from .clicks import AreaUnion, ClickAt
 from .errors import InputError
-from .files import atomic_write
+from .files import read_regular, write_over_own
 from .frames import Frame
 from .job import Job, LightTrack, ShadeJob, ShadowJob, job_text, load_job
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, Sun
-from .limits import DEFAULT_MAX_BYTES
+from .limits import DEFAULT_MAX_BYTES, MAX_JOB_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 from .relight import RelightPool, RelightSettings, Relit, build_in_frame, relight
 from .report import Method, Status
@@ -108,6 +108,9 @@ class Session:
         self._carried: list[FrameResult] = []
         #: Relights on every core when set (:meth:`use_every_core`); else here.
         self.pool: RelightPool | None = None
+        #: The job file as this session read or last wrote it (``None``: there was none), so
+        #: that Save never replaces a job someone else wrote meanwhile.
+        self.saved: bytes | None = None
 
     def use_every_core(self, workers: int) -> None:
         """Relight on ``workers`` processes, forked now with this session's frames (call it
@@ -133,7 +136,10 @@ class Session:
         (default ``NAME.job.yaml`` beside it, writing into ``NAME-shaded/``). A drawing
         whose job is already there is refused: that job is the session to open."""
         path = Path(path)
+        saved = None
         if path.suffix.lower() in JOB_SUFFIXES:
+            # Read before it is loaded: a job written over in between is then refused at Save.
+            saved = read_regular(path, MAX_JOB_BYTES, "job file")
             job = load_job(path)
         else:
             stem = path.name.split(".")[0] or "drawing"
@@ -149,7 +155,9 @@ class Session:
                 light=LightTrack(((1, DEFAULT_LIGHT),)), shades=(), shadows=(), invisible_layer=DEFAULT_INVISIBLE_LAYER,
             )  # fmt: skip
         document, frames = read_job_frames(job, max_bytes, limits)
-        return cls(job, frames, document)
+        session = cls(job, frames, document)
+        session.saved = saved
+        return session
 
     # ------------------------------------------------------------------ what there is
 
@@ -448,7 +456,9 @@ class Session:
         path = self.job.source
         comment = f"Written by svgshade studio. Run it with: svgshade run {path.name}"
         inputs = [*self.job.frames, *([self.job.layers_file] if self.job.layers_file else [])]
-        atomic_write(path, job_text(self.job, comment).encode(), inputs=inputs)
+        data = job_text(self.job, comment).encode()
+        write_over_own(path, data, self.saved, inputs=inputs)
+        self.saved = data
         saved = load_job(path)  # as read back: the lines of its clicks, for its messages
         result = run_job(saved)
         self.job = dataclasses.replace(saved, light=self.job.light)

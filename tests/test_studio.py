@@ -293,3 +293,28 @@ def test_shift_click_joins_an_area_to_the_selected_shades_form_and_takes_it_out(
         session.join(name, 1, body)
     with pytest.raises(InputError, match="no listed area"):
         session.join(name, 1, (5.0, 5.0))
+
+
+def test_a_save_never_replaces_a_job_another_session_wrote(snowman):
+    """Two studios on one drawing: the first Save creates the job; the second session's
+    Save is refused and the first one's clicks are kept. A session saves over its own job
+    again and again, and one opened on the job saves over it, until someone else writes it."""
+    first, second = Session.open(snowman), Session.open(snowman)
+    first.add(1, "seed", (HEAD,))
+    second.add(1, "seed", ((150.0, 200.0),))
+    first.save()
+    job_path = snowman.with_name("snowman.job.yaml")
+    written = job_path.read_bytes()
+    with pytest.raises(InputError, match="someone else wrote this file"):
+        second.save()
+    assert job_path.read_bytes() == written
+    assert not [p for p in job_path.parent.iterdir() if p.name.startswith(".svgshade-")]  # no temporary left
+    first.set_light(1, Sun(300, 30))
+    first.save()  # its own file: written over
+    assert load_job(job_path).light.at(1) == Sun(300, 30)
+    reopened = Session.open(job_path)
+    reopened.set_light(1, Sun(10, 30))
+    reopened.save()
+    with pytest.raises(InputError, match="someone else wrote this file"):
+        first.save()  # the reopened session wrote it since
+    assert load_job(job_path).light.at(1) == Sun(10, 30)

@@ -1,0 +1,145 @@
+"""A job written and read back is the same job (issue 24: the studio's Save dropped every key
+it did not write by hand). Over generated jobs: every key, every kind of click, light and
+sweep; and a job that cannot be written is refused, not written short."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from svgshade.clicks import AreaUnion
+from svgshade.errors import InputError
+from svgshade.job import Job, LightTrack, ShadeJob, ShadowJob, job_text, load_job
+from svgshade.light import PointLight, Sun
+from svgshade.paint import Paint
+
+FRAMES = ("a_1.svg", "a_2.svg", "a_3.svg")
+
+coordinate = st.floats(-1e5, 1e5, allow_nan=False, allow_infinity=False)
+point = st.tuples(coordinate, coordinate)
+sun = st.builds(Sun, st.floats(-720, 720, allow_nan=False), st.floats(-90, 90, allow_nan=False))
+point_light = st.builds(PointLight, coordinate, coordinate, coordinate)
+light = st.one_of(sun, point_light)
+name = st.from_regex(r"[A-Za-z][A-Za-z0-9_-]{0,8}", fullmatch=True)
+click = st.one_of(
+    point,
+    st.integers(1, 500),
+    st.lists(st.integers(1, 500), min_size=2, max_size=4).map(lambda n: AreaUnion(tuple(n))),
+    name,
+)
+paint = st.builds(Paint, st.from_regex(r"#[0-9a-f]{6}", fullmatch=True), st.floats(0, 1, allow_nan=False))
+layers = st.one_of(st.none(), st.lists(name, min_size=1, max_size=2).map(tuple))
+frame_number = st.integers(1, len(FRAMES))
+
+
+@st.composite
+def jobs(draw: st.DrawFn, folder: Path) -> Job:
+    keyframes = draw(st.lists(st.tuples(frame_number, light), min_size=1, max_size=3, unique_by=lambda k: k[0]))
+    names = draw(st.lists(name, min_size=0, max_size=4, unique=True))
+    split = draw(st.integers(0, len(names)))
+    shades = tuple(
+        ShadeJob(
+            n, draw(st.dictionaries(frame_number, click, min_size=1, max_size=2)), draw(paint), draw(st.booleans()),
+            draw(layers), construction=draw(st.sampled_from(["surface", "chords", "walk"])),
+        )  # fmt: skip
+        for n in names[:split]
+    )
+    shadows = tuple(
+        ShadowJob(n, draw(st.dictionaries(frame_number, st.tuples(point, point), min_size=1, max_size=2)), draw(paint),
+                  draw(layers))  # fmt: skip
+        for n in names[split:]
+    )
+    kind = draw(st.sampled_from(["none", "named", "points", "suns"]))
+    variations: tuple[tuple[str | None, Sun | PointLight], ...] = ()
+    if kind == "named":
+        variations = tuple((n, draw(light)) for n in draw(st.lists(name, min_size=1, max_size=3, unique=True)))
+    elif kind == "points":
+        variations = tuple((None, p) for p in draw(st.lists(point_light, min_size=1, max_size=3)))
+    elif kind == "suns":
+        azimuths = draw(st.lists(st.floats(-360, 360, allow_nan=False), min_size=1, max_size=3, unique=True))
+        elevations = draw(st.lists(st.floats(-90, 90, allow_nan=False), min_size=1, max_size=2, unique=True))
+        variations = tuple((None, Sun(a, e)) for a in azimuths for e in elevations)
+    glob = draw(st.booleans())
+    return Job(
+        source=folder / "job.yaml",
+        frames=tuple(folder / f for f in FRAMES),
+        layers_file=None,
+        output=folder / draw(st.sampled_from(["out", "renders/out"])),
+        light=LightTrack(tuple(sorted(keyframes, key=lambda k: k[0]))),
+        shades=shades,
+        shadows=shadows,
+        invisible_layer=draw(st.sampled_from(["invisible", "Hidden lines"])),
+        close_gaps=draw(st.sampled_from([0.0, 1.5, 1e-3])),
+        review_below=draw(st.floats(0, 1, allow_nan=False)),
+        variations=variations,
+        frames_glob="a_*.svg" if glob else None,
+    )
+
+
+def without_lines(job: Job) -> Job:
+    """The job without the lines of its clicks in its file (they are where the text put them)."""
+    return dataclasses.replace(
+        job,
+        shades=tuple(dataclasses.replace(s, lines={}) for s in job.shades),
+        shadows=tuple(dataclasses.replace(s, lines={}) for s in job.shadows),
+    )
+
+
+@pytest.fixture(scope="module")
+def folder(tmp_path_factory) -> Path:
+    found = tmp_path_factory.mktemp("roundtrip")
+    for frame in FRAMES:
+        (found / frame).write_text("<svg/>")
+    return found
+
+
+def test_a_job_written_and_read_back_is_the_same_job(folder):
+    @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(jobs(folder))
+    def check(job: Job) -> None:
+        job.source.write_text(job_text(job, "a comment\nof two lines"))
+        assert without_lines(load_job(job.source)) == job
+
+    check()
+
+
+def test_the_studios_save_keeps_a_jobs_variations(tmp_path):
+    """The case the issue names: a job with a ``variations:`` block, opened in the studio and
+    saved, keeps its variations (and every other key)."""
+    from svgshade.studio import Session
+
+    (tmp_path / "f.svg").write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><circle cx="50" cy="50" r="30" fill="#c00"/></svg>'
+    )
+    path = tmp_path / "job.yaml"
+    path.write_text(
+        "frames: [f.svg]\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
+        "shades:\n  - name: ball\n    seeds: [{frame: 1, at: [50, 50]}]\n"
+        "close_gaps: 0.5\nreview_below: 0.25\ninvisible_layer: lines\n"
+        "variations:\n  sun: {azimuth: {from: 0, to: 90, step: 45}, elevation: [30, 60]}\n"
+    )
+    before = load_job(path)
+    session = Session.open(path)
+    session.set_light(1, Sun(200, 30))
+    session.save()
+    after = load_job(path)
+    assert len(after.variations) == 6
+    assert after.variations == before.variations
+    assert (after.close_gaps, after.review_below, after.invisible_layer) == (0.5, 0.25, "lines")
+
+
+def test_a_job_that_cannot_be_written_is_refused_and_nothing_is_written(tmp_path):
+    """Suns that are not every pairing of some azimuths and elevations have no ``variations:``
+    form: writing the job is refused, in one line naming the job."""
+    job = Job(
+        source=tmp_path / "job.yaml", frames=(tmp_path / "f.svg",), layers_file=None, output=tmp_path / "out",
+        light=LightTrack(((1, Sun(0, 40)),)), shades=(), shadows=(), invisible_layer="invisible",
+        variations=((None, Sun(0, 30)), (None, Sun(90, 60))),
+    )  # fmt: skip
+    with pytest.raises(InputError, match="cannot be written") as caught:
+        job_text(job)
+    assert str(caught.value).startswith(str(tmp_path / "job.yaml"))
