@@ -41,18 +41,14 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
     keyframes = draw(st.lists(st.tuples(frame_number, light), min_size=1, max_size=3, unique_by=lambda k: k[0]))
     names = draw(st.lists(name, min_size=0, max_size=4, unique=True))
     split = draw(st.integers(0, len(names)))
+    constructions = st.sampled_from(["surface", "chords", "walk"])
+    seeds = st.dictionaries(frame_number, click, min_size=1, max_size=2)
+    drags = st.dictionaries(frame_number, st.tuples(point, point), min_size=1, max_size=2)
     shades = tuple(
-        ShadeJob(
-            n, draw(st.dictionaries(frame_number, click, min_size=1, max_size=2)), draw(paint), draw(st.booleans()),
-            draw(layers), construction=draw(st.sampled_from(["surface", "chords", "walk"])),
-        )  # fmt: skip
+        ShadeJob(n, draw(seeds), draw(paint), draw(st.booleans()), draw(layers), construction=draw(constructions))
         for n in names[:split]
     )
-    shadows = tuple(
-        ShadowJob(n, draw(st.dictionaries(frame_number, st.tuples(point, point), min_size=1, max_size=2)), draw(paint),
-                  draw(layers))  # fmt: skip
-        for n in names[split:]
-    )
+    shadows = tuple(ShadowJob(n, draw(drags), draw(paint), draw(layers)) for n in names[split:])
     kind = draw(st.sampled_from(["none", "named", "points", "suns"]))
     variations: tuple[tuple[str | None, Sun | PointLight], ...] = ()
     if kind == "named":
