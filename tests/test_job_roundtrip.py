@@ -109,7 +109,8 @@ def test_the_studios_save_keeps_a_jobs_variations(tmp_path):
     from svgshade.studio import Session
 
     (tmp_path / "f.svg").write_text(
-        '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><circle cx="50" cy="50" r="30" fill="#c00"/></svg>'
+        '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">'
+        '<circle cx="50" cy="50" r="30" fill="#c00"/></svg>'
     )
     path = tmp_path / "job.yaml"
     path.write_text(
