@@ -12,6 +12,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from svgshade.clicks import AreaUnion
+from svgshade.constructions import CONSTRUCTIONS
 from svgshade.errors import InputError
 from svgshade.job import Job, LightTrack, ShadeJob, ShadowJob, job_text, load_job
 from svgshade.light import PointLight, Sun
@@ -41,7 +42,7 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
     keyframes = draw(st.lists(st.tuples(frame_number, light), min_size=1, max_size=3, unique_by=lambda k: k[0]))
     names = draw(st.lists(name, min_size=0, max_size=4, unique=True))
     split = draw(st.integers(0, len(names)))
-    constructions = st.sampled_from(["surface", "chords", "walk"])
+    constructions = st.sampled_from(CONSTRUCTIONS)
     seeds = st.dictionaries(frame_number, click, min_size=1, max_size=2)
     drags = st.dictionaries(frame_number, st.tuples(point, point), min_size=1, max_size=2)
     shades = tuple(
