@@ -98,7 +98,7 @@ def sweep(
     skipped = f", {result.skipped} outputs already there" if result.skipped else ""
     say(f"wrote {len(lights)} lights x {made // max(1, len(lights))} outputs to {output}/ and {result.index}{skipped}")
     if sheet is not None:
-        atomic_write(sheet, to_png_bytes(sprite_sheet(result, job)))
+        atomic_write(sheet, to_png_bytes(sprite_sheet(result, job)), inputs=[job.source, *job.frames])
         say(f"sprite sheet: {sheet}")
 
 

@@ -12,7 +12,7 @@ import sys
 from importlib import resources
 from pathlib import Path
 
-from .files import atomic_write, make_folder
+from .files import OutputBatch, make_folder
 
 #: The extension's files, in svgshade's package data.
 EXTENSION_FILES = ("svgshade_shade.inx", "svgshade_animation.inx", "svgshade_inkscape.py")
@@ -31,18 +31,19 @@ def user_extensions_folder(platform: str = sys.platform, environ: dict[str, str]
         return home / "Library" / "Application Support" / "org.inkscape.Inkscape" / "config" / "inkscape" / "extensions"
     if platform.startswith("win"):
         return Path(env.get("APPDATA") or home / "AppData" / "Roaming") / "inkscape" / "extensions"
-    return Path(env.get("XDG_CONFIG_HOME") or home / ".config") / "inkscape" / "extensions"
+    # The XDG spec: a relative XDG_CONFIG_HOME is invalid and is ignored.
+    config = env.get("XDG_CONFIG_HOME") or ""
+    return (Path(config) if Path(config).is_absolute() else home / ".config") / "inkscape" / "extensions"
 
 
 def install_extension(folder: str | Path | None = None) -> list[Path]:
     """Copy the extension into ``folder`` (default: :func:`user_extensions_folder`), made if
-    needed; an earlier copy is replaced. Returns the files written."""
+    needed; an earlier copy is replaced. All three files or none: menu entries without
+    their script would be half an extension. Returns the files written."""
     target = make_folder(user_extensions_folder() if folder is None else folder)
-    written = []
-    for name in EXTENSION_FILES:
-        data = (resources.files("svgshade") / "data" / "inkscape" / name).read_bytes()
-        path = atomic_write(target / name, data)
-        if name.endswith(".py"):
-            path.chmod(path.stat().st_mode | 0o111)  # Inkscape runs it through its interpreter; executable anyway
-        written.append(path)
-    return written
+    files = [
+        (name, (resources.files("svgshade") / "data" / "inkscape" / name).read_bytes()) for name in EXTENSION_FILES
+    ]
+    with OutputBatch() as batch:
+        # The script executable: Inkscape runs it through its interpreter, but executable anyway.
+        return [batch.add(target / name, data, executable=name.endswith(".py")) for name, data in files]

@@ -136,17 +136,19 @@ def check_output(path: str | Path, inputs: Iterable[str | Path] = ()) -> Path:
     return path
 
 
-def _mode_for(path: Path) -> int:
-    """The mode an output gets: a replaced regular file's own, else what the umask allows."""
+def _mode_for(path: Path, executable: bool = False) -> int:
+    """The mode an output gets: a replaced regular file's own, else what the umask allows
+    (with the execute bits, for an ``executable`` one)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    wanted = (0o777 if executable else 0o666) & ~mask
     try:
         st = os.lstat(path)
         if stat.S_ISREG(st.st_mode):
-            return stat.S_IMODE(st.st_mode)
+            return stat.S_IMODE(st.st_mode) | (wanted & 0o111)
     except OSError:
         pass
-    mask = os.umask(0)
-    os.umask(mask)
-    return 0o666 & ~mask
+    return wanted
 
 
 class OutputBatch:
@@ -163,7 +165,11 @@ class OutputBatch:
     def __enter__(self) -> OutputBatch:
         return self
 
-    def add(self, path: str | Path, data: bytes, inputs: Iterable[str | Path] = ()) -> Path:
+    def add(
+        self, path: str | Path, data: bytes, inputs: Iterable[str | Path] = (), *, executable: bool = False
+    ) -> Path:
+        """Check ``path`` as an output (never one of ``inputs``) and write ``data`` to its
+        temporary file; ``executable`` sets the execute bits the umask allows."""
         path = check_output(path, inputs)
         parent = path.parent if str(path.parent) else Path(".")
         fd, tmp = self._temporary(parent, path)
@@ -172,7 +178,7 @@ class OutputBatch:
             # No fsync: durability across power loss would cost ~15 ms a file here.
             with os.fdopen(fd, "wb") as handle:
                 handle.write(data)
-            os.chmod(tmp, _mode_for(path))
+            os.chmod(tmp, _mode_for(path, executable))
         except OSError as exc:
             raise InputError(f"cannot write: {os_problem(exc)}", path) from None
         return path

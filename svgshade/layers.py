@@ -51,9 +51,27 @@ def has_layer(root: etree._Element, label: str) -> bool:
     return False
 
 
-def is_shading_id(element_id: str | None) -> bool:
-    """Whether an element id is one of the Shading layers svgshade writes."""
-    return element_id is not None and element_id.startswith(SHADING_LAYER_ID)
+#: The attribute (and its value) that marks a Shading layer as svgshade's own.
+SHADING_MARKER = ("data-svgshade", "shading")
+#: The ids of svgshade's Shading layers: ``svgshade-shading``, and ``-N`` per frame layer.
+_SHADING_ID = re.compile(rf"{SHADING_LAYER_ID}(-[0-9]+)?")
+
+
+def is_shading_layer(element: etree._Element) -> bool:
+    """Whether ``element`` is a Shading layer svgshade wrote (so a rerun may replace it):
+    marked so (:data:`SHADING_MARKER`), or, as svgshade wrote them before the marker, a
+    layer of exactly its id and label. A user's element whose id merely begins the same
+    is the user's."""
+    name, value = SHADING_MARKER
+    if element.get(name) == value:
+        return True
+    element_id = element.get("id")
+    return (
+        element_id is not None
+        and _SHADING_ID.fullmatch(element_id) is not None
+        and element.get(GROUPMODE) == "layer"
+        and element.get(LABEL) == SHADING_LAYER_LABEL
+    )
 
 
 _DISPLAY = re.compile(r"(^|;)\s*display\s*:[^;]*")

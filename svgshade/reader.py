@@ -26,7 +26,7 @@ from .drawing import Drawing, Mark, MarkKind, Shape
 from .errors import InputError
 from .flatten import drawing_tolerance, flatten_path
 from .gradients import paint_value
-from .layers import LABEL, MARKS_LAYER, detach, is_shading_id, layer_label, same_label
+from .layers import LABEL, MARKS_LAYER, detach, is_shading_layer, layer_label, same_label
 from .limits import DEFAULT_MAX_BYTES, MAX_COORDINATE
 from .pathdata import with_tiny_arcs_rescaled
 from .safexml import parse_svg_bytes, read_limited
@@ -51,7 +51,7 @@ def _annotate(
     chains: list[tuple[str, ...]] = []
     groups_of: dict[int, tuple[str, ...]] = {}
     # A Shading layer from an earlier run is output, not drawing: it must not bound shades.
-    for old in [e for e in root.iter(etree.Element) if is_shading_id(e.get("id"))]:
+    for old in [e for e in root.iter(etree.Element) if is_shading_layer(e)]:
         detach(old)
 
     def walk(element: etree._Element, chain: tuple[str, ...]) -> None:

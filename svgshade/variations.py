@@ -46,7 +46,7 @@ from .constructions import DEFAULT_CONSTRUCTION, Construction
 from .drawing import Drawing, PortableDrawing
 from .engine import Shade, build_shade
 from .errors import InputError
-from .files import OutputBatch, make_folder
+from .files import OutputBatch, check_output, make_folder, resolved
 from .frames import digest_of, frame_layers, frames_of_document, isolate_frame
 from .job import Job, ShadeJob, ShadowJob
 from .light import Light, PointLight, Sun, light_spec
@@ -369,6 +369,7 @@ def sweep(
     if len(set(names)) != len(names):
         raise InputError("two lights of the sweep have the same name", job.source)
     folder = Path(job.output if output is None else output)  # made once the frames are tracked
+    inputs = _check_outputs(job, variations, folder)
     result = SweepResult(folder, list(variations), {v.name: [] for v in variations})
     queue = _Queue(job, variations, executor, folder, resume, result)
     # Frame files: each chunk's tasks start as soon as its frames are tracked, so tracking
@@ -396,12 +397,39 @@ def sweep(
     for outputs in queue.results():
         with OutputBatch() as batch:
             for made in outputs:
-                batch.add(make_folder(folder / made.variation) / made.name, made.data)
+                batch.add(make_folder(folder / made.variation) / made.name, made.data, inputs)
         queue.done += 1
         if progress is not None:
             progress(queue.done, queue.count)
-    _write_index(result, job)
+    _write_index(result, job, inputs)
     return result
+
+
+def _check_outputs(job: Job, variations: Sequence[Variation], folder: Path) -> list[Path]:
+    """Every output of the sweep checked before anything is tracked or shaded, as ``svgshade
+    run`` checks its own: each light's folder lies inside ``folder`` once symlinks are
+    followed (a light's folder that is a link elsewhere is refused), and no output, nor
+    ``sweep.json``, is an input (a frame, the layer file, the job) or anything but a file.
+    Returns the inputs, for the writes to check again."""
+    inputs = [job.source, *job.frames, *([job.layers_file] if job.layers_file is not None else [])]
+    names = [job.layers_file.name] if job.layers_file is not None else [f.name for f in job.frames]
+    root = resolved(folder)
+    if folder.is_dir():
+        check_output(folder / SWEEP_NAME, inputs)
+    for v in variations:
+        light_folder = folder / v.name
+        if not resolved(light_folder).is_relative_to(root) or resolved(light_folder) == root:
+            raise InputError(
+                f"light '{v.name}': its folder would lie outside the sweep's folder (a link elsewhere?); "
+                "svgshade writes only inside it",
+                light_folder,
+            )
+        if light_folder.is_dir():
+            for name in names:
+                check_output(light_folder / name, inputs)
+        elif light_folder.exists():
+            raise InputError(f"light '{v.name}': its folder is a file, not a folder", light_folder)
+    return inputs
 
 
 @dataclass
@@ -533,7 +561,7 @@ def _groups(variations: Sequence[Variation], size: int) -> list[tuple[Variation,
     return [tuple(variations[i : i + size]) for i in range(0, len(variations), size)]
 
 
-def _write_index(result: SweepResult, job: Job) -> None:
+def _write_index(result: SweepResult, job: Job, inputs: Sequence[Path]) -> None:
     index = {
         "job": Path(os.path.relpath(job.source, result.folder)).as_posix(),
         "variations": [
@@ -546,7 +574,7 @@ def _write_index(result: SweepResult, job: Job) -> None:
         ],
     }
     with OutputBatch() as batch:
-        batch.add(result.index, (json.dumps(index, indent=2) + "\n").encode())
+        batch.add(result.index, (json.dumps(index, indent=2) + "\n").encode(), inputs)
 
 
 def default_workers() -> int:

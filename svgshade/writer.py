@@ -33,9 +33,10 @@ from .layers import (
     MARKS_LAYER,
     SHADING_LAYER_ID,
     SHADING_LAYER_LABEL,
+    SHADING_MARKER,
     detach,
     hide,
-    is_shading_id,
+    is_shading_layer,
     layer_label,
     same_label,
 )
@@ -197,7 +198,7 @@ def output_tree(document: etree._ElementTree, invisible_layer: str = DEFAULT_INV
         root.addprevious(copy.deepcopy(comment))
     followed = [e for e in root.iter(etree.PI) if e is not root]
     followed += list(root.iter(f"{{{XINCLUDE_NS}}}*"))
-    for old in followed + [e for e in root.iter(etree.Element) if is_shading_id(e.get("id"))]:
+    for old in followed + [e for e in root.iter(etree.Element) if is_shading_layer(e)]:
         detach(old)
     for g in list(root.iter(_svg("g"))):
         label = layer_label(g)
@@ -227,6 +228,7 @@ def add_shading_layer(
     layer.set("id", layer_id)
     layer.set(GROUPMODE, "layer")
     layer.set(LABEL, SHADING_LAYER_LABEL)
+    layer.set(*SHADING_MARKER)
     undo = _inverse_placement(parent)
     if undo is not None:  # shades are in root user units; a transformed parent would move them
         layer.set("transform", undo)

@@ -208,3 +208,23 @@ def test_the_version_is_stated_once():
 
     assert version("svgshade") == svgshade.__version__
     assert 'dynamic = ["version"]' in (README.parent / "pyproject.toml").read_text()
+
+
+def test_an_element_whose_id_merely_begins_like_the_shading_layer_is_kept(write_svg_file, run, tmp_path):
+    """Only svgshade's own Shading layers are replaced on a rerun (by their marker, or
+    exactly their id and label): the user's ``svgshade-shading-notes`` group stays, and a
+    rerun over svgshade's own output replaces its layer rather than adding a second."""
+    path = write_svg_file(
+        '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'
+        '<g id="svgshade-shading-notes"><rect x="1" y="1" width="5" height="5" fill="#00f"/></g>'
+        '<g id="svgshade-shadingX" inkscape:groupmode="layer" inkscape:label="Shading"'
+        ' xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"/>'
+    )
+    once, twice = tmp_path / "once.svg", tmp_path / "twice.svg"
+    for source, target in ((path, once), (once, twice)):
+        code, _, err = run("shade", source, "-o", target, "--sun", "135,40", "--seed", "100,100")
+        assert code == 0, err
+    text = twice.read_text()
+    assert 'id="svgshade-shading-notes"' in text
+    assert 'id="svgshade-shadingX"' in text
+    assert text.count('data-svgshade="shading"') == 1

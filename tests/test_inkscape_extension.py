@@ -159,3 +159,57 @@ def test_the_extension_installs_where_inkscape_looks(tmp_path, run, platform):
     assert code == 0, err
     assert sorted(p.name for p in (tmp_path / "ext").iterdir()) == sorted(EXTENSION_FILES)
     assert "restart Inkscape" in out
+
+
+def test_a_relative_xdg_config_home_is_ignored():
+    """The XDG spec: a relative ``XDG_CONFIG_HOME`` is invalid, and ``~/.config`` is used."""
+    from svgshade.extension import user_extensions_folder
+
+    assert user_extensions_folder("linux", {"HOME": "/home/u", "XDG_CONFIG_HOME": "conf"}) == Path(
+        "/home/u/.config/inkscape/extensions"
+    )
+    assert user_extensions_folder("linux", {"HOME": "/home/u", "XDG_CONFIG_HOME": "/x/conf"}) == Path(
+        "/x/conf/inkscape/extensions"
+    )
+
+
+def test_a_failed_install_leaves_no_half_extension(tmp_path, run):
+    """The script's place is taken (a folder there): the install fails in one line, and no
+    menu entry is left without its script; an earlier copy's menu entries stay as they were."""
+    from svgshade.extension import EXTENSION_FILES
+
+    target = tmp_path / "ext"
+    (target / "svgshade_inkscape.py").mkdir(parents=True)
+    code, _, err = run("inkscape", "install", "--dir", target)
+    assert code == 1
+    assert "the output is a folder, not a file" in err
+    assert sorted(p.name for p in target.iterdir()) == ["svgshade_inkscape.py"]
+    (target / "svgshade_inkscape.py").rmdir()
+    assert run("inkscape", "install", "--dir", target)[0] == 0
+    script = target / "svgshade_inkscape.py"
+    assert script.stat().st_mode & 0o100  # executable
+    assert sorted(p.name for p in target.iterdir()) == sorted(EXTENSION_FILES)
+
+
+def test_the_extension_replaces_only_svgshades_own_shading_layers():
+    """The extension takes away earlier Shading layers before it adds the new ones: only
+    svgshade's own (marked, or exactly its id and label), never a user's element whose id
+    merely begins the same."""
+    from lxml import etree
+
+    ink = "http://www.inkscape.org/namespaces/inkscape"
+
+    marked = etree.Element("g", {"id": "whatever", "data-svgshade": "shading"})
+    layer: dict[str | bytes | etree.QName, str | bytes | bytearray | etree.QName] = {
+        f"{{{ink}}}groupmode": "layer",
+        f"{{{ink}}}label": "Shading",
+    }
+    legacy = etree.Element("g", {"id": "svgshade-shading-3", **layer})
+    users = [
+        etree.Element("g", {"id": "svgshade-shading-notes"}),
+        etree.Element("g", {"id": "svgshade-shadingX", **layer}),
+        etree.Element("g", {"id": "svgshade-shading", f"{{{ink}}}label": "Shading"}),  # not a layer
+    ]
+    assert extension._is_shading_layer(marked)
+    assert extension._is_shading_layer(legacy)
+    assert not any(extension._is_shading_layer(e) for e in users)

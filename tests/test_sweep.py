@@ -500,3 +500,47 @@ def test_the_readmes_dask_commands_start_a_cluster_that_sweeps(bounce, tmp_path)
             process.wait(timeout=30)
     sweep(load_job(bounce), LIGHTS, output=tmp_path / "serial")
     same_files(tmp_path / "serial", tmp_path / "dask")
+
+
+def snapshot(folder: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_a_light_named_like_the_frames_folder_never_writes_over_the_frames(bounce, run):
+    """``-o .`` beside the frames' folder, and a light named ``frames``: its outputs would be
+    the frames themselves. Refused in one line before anything is tracked; nothing changes."""
+    folder = bounce.parent
+    text = bounce.read_text() + "variations:\n  - {name: frames, sun: {azimuth: 0, elevation: 30}}\n"
+    bounce.write_text(text)
+    before = snapshot(folder)
+    code, _, err = run("sweep", bounce, "-o", folder, "--workers", "1")
+    assert code == 1
+    assert "the output would overwrite an input" in err
+    assert len(err.strip().splitlines()) == 1
+    assert snapshot(folder) == before
+
+
+def test_a_light_folder_that_links_elsewhere_is_refused_before_anything_is_shaded(bounce, tmp_path, run):
+    """A light's folder that is a symlink (to the frames, or anywhere outside ``-o``) is not
+    followed: refused, and nothing is written there or in ``-o``."""
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "az000-el30").symlink_to(bounce.parent / "frames")
+    before = snapshot(bounce.parent)
+    code, _, err = run("sweep", bounce, "-o", out, "--azimuth", "0,90", "--elevation", "30", "--workers", "1")
+    assert code == 1
+    assert "light 'az000-el30': its folder would lie outside the sweep's folder" in err
+    assert snapshot(bounce.parent) == before
+    assert sorted(p.name for p in out.iterdir()) == ["az000-el30"]  # no sweep.json, no other light
+
+
+def test_a_sweep_json_that_is_an_input_is_refused_before_the_first_light(bounce, tmp_path, run):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / SWEEP_NAME).symlink_to(bounce)
+    before = bounce.read_bytes()
+    code, _, err = run("sweep", bounce, "-o", out, "--azimuth", "0", "--elevation", "30", "--workers", "1")
+    assert code == 1
+    assert "sweep.json: the output would overwrite an input" in err
+    assert bounce.read_bytes() == before
+    assert sorted(p.name for p in out.iterdir()) == [SWEEP_NAME]

@@ -222,9 +222,10 @@ def test_a_walk_cycle_of_trimmed_sprite_frames_keeps_every_part(tmp_path):
 
 def read_back(path):
     """The layer frames of a written file with their Shading layers read as drawing (the
-    reader leaves svgshade's own layers out, so they are renamed first)."""
+    reader leaves svgshade's own layers out, so they are renamed and unmarked first)."""
     copy = path.with_name("read-back.svg")
-    copy.write_text(path.read_text().replace('id="svgshade-shading', 'id="read-back'))
+    text = path.read_text().replace('id="svgshade-shading', 'id="read-back').replace(' data-svgshade="shading"', "")
+    copy.write_text(text)
     _, frames = read_layer_frames(copy, "invisible")
     return frames
 

@@ -17,6 +17,7 @@ document's ``svgshade`` layer. Coordinates are the document's root user units.
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import tempfile
@@ -25,6 +26,9 @@ from copy import deepcopy
 import inkex
 
 SHADING_ID = "svgshade-shading"
+INKSCAPE_NS = "http://www.inkscape.org/namespaces/inkscape"
+GROUPMODE = f"{{{INKSCAPE_NS}}}groupmode"
+LABEL = f"{{{INKSCAPE_NS}}}label"
 MARKS_LAYER = "svgshade"
 INVISIBLE_LAYER = "invisible"
 NOT_FOUND = "svgshade is not installed or not on PATH: install it (pip install svgshade), then restart Inkscape"
@@ -171,15 +175,28 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
 
     def _take_shading_from(self, written):
         """Put the Shading layers svgshade wrote where they go, replacing earlier ones."""
-        for old in [e for e in self.svg.iter() if str(e.get("id") or "").startswith(SHADING_ID)]:
+        for old in [e for e in self.svg.iter() if _is_shading_layer(e)]:
             old.getparent().remove(old)
-        for layer in [e for e in written.iter() if str(e.get("id") or "").startswith(SHADING_ID)]:
+        for layer in [e for e in written.iter() if _is_shading_layer(e)]:
             parent = layer.getparent()
             parent_id = parent.get("id") if parent is not written else None
             target = self.svg if parent_id is None else self.svg.getElementById(parent_id)
             if target is None:
                 raise inkex.AbortExtension(f"svgshade wrote a layer into '{parent_id}', which the document lacks")
             target.append(layer)
+
+
+def _is_shading_layer(element):
+    """Whether an element is a Shading layer svgshade wrote (svgshade.layers.is_shading_layer:
+    its marker, or exactly its id and label as written before the marker). A user's element
+    whose id merely begins the same is the user's, and is kept."""
+    if element.get("data-svgshade") == "shading":
+        return True
+    return (
+        re.fullmatch(SHADING_ID + r"(-[0-9]+)?", str(element.get("id") or "")) is not None
+        and element.get(GROUPMODE) == "layer"
+        and element.get(LABEL) == "Shading"
+    )
 
 
 def _without(document, ids):
