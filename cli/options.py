@@ -87,7 +87,10 @@ def click(text: str) -> ClickAt:
     that id paints or encloses (returned as NAME); see :mod:`svgshade.clicks`."""
     from svgshade.clicks import named_click
 
-    named = named_click(text)
+    try:
+        named = named_click(text)
+    except ValueError as exc:
+        raise InputError(str(exc), "--seed") from None
     return point(text) if named is None else named
 
 

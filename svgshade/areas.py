@@ -437,7 +437,7 @@ def _tones_of_one_colour(paints: set[str]) -> bool:
     other paint is no tone."""
     found = []
     for paint in paints:
-        if not HEX_COLOUR.match(paint):
+        if not HEX_COLOUR.fullmatch(paint):
             return False
         red, green, blue = (int(paint[i : i + 2], 16) / 255.0 for i in (1, 3, 5))
         found.append(colorsys.rgb_to_hsv(red, green, blue))

@@ -21,6 +21,7 @@ Then, while reading: flattened points in all and in any one shape, the marks in 
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, fields, replace
 from os import PathLike
@@ -37,6 +38,12 @@ _BASIC = frozenset({"rect", "circle", "ellipse", "line"})
 _DRAWN = _BASIC | {"path", "polyline", "polygon"}
 _XLINK_HREF = "{http://www.w3.org/1999/xlink}href"
 _CLIP_URL = re.compile(r"url\(\s*['\"]?#([^)'\"\s]+)")
+
+
+#: A limit raised past this is a mistake (a drawing of 10^12 shapes could not be read).
+MAX_LIMIT = 10**12
+#: A limit's number in more characters than this is refused unread.
+MAX_LIMIT_CHARS = 24
 
 
 @dataclass(frozen=True)
@@ -62,12 +69,16 @@ class Limits:
         name = name.strip().replace("-", "_")
         if name not in self.names():
             raise InputError(f"no limit named '{name}' (limits: {', '.join(self.names())})", "--limit")
+        text = number.strip()
         try:
-            value = int(float(number))
+            figure = float(text) if len(text) <= MAX_LIMIT_CHARS else math.nan
         except ValueError:
-            raise InputError(f"a limit is a whole number, got '{number}'", "--limit") from None
-        if value < 1:
-            raise InputError(f"a limit is at least 1, got {value}", "--limit")
+            figure = math.nan
+        if not math.isfinite(figure) or figure != int(figure):
+            raise InputError(f"a limit is a whole number, got '{text[:MAX_LIMIT_CHARS]}'", "--limit")
+        value = int(figure)
+        if not 1 <= value <= MAX_LIMIT:
+            raise InputError(f"a limit is from 1 to {MAX_LIMIT:.0e}, got {value:g}", "--limit")
         return replace(self, **{name: value})
 
     def refuse(self, name: str, figure: int, what: str, source: Source, line: int | None = None) -> InputError:

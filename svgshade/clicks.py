@@ -15,12 +15,15 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+# Each is matched whole (fullmatch: "$" would also match before a final newline).
 #: An ``area:N`` click.
-AREA_CLICK = re.compile(r"^area:(\d+)$")
+AREA_CLICK = re.compile(r"area:(\d+)")
 #: An ``area:N+M+...`` click.
-AREA_UNION_CLICK = re.compile(r"^area:(\d+(?:\+\d+)+)$")
+AREA_UNION_CLICK = re.compile(r"area:(\d+(?:\+\d+)+)")
+#: An area number of more digits than this names no area of any drawing.
+MAX_AREA_DIGITS = 9
 #: An ``id:NAME`` click (no white space in NAME: an XML id has none).
-ELEMENT_CLICK = re.compile(r"^id:(\S+)$")
+ELEMENT_CLICK = re.compile(r"id:(\S+)")
 
 
 @dataclass(frozen=True)
@@ -40,16 +43,24 @@ ClickAt = tuple[float, float] | int | AreaUnion | str
 
 def named_click(text: str) -> int | AreaUnion | str | None:
     """The click ``text`` names by area or id (see the module docstring), or ``None`` when
-    it is none of those (it may be a point)."""
+    it is none of those (it may be a point). ``ValueError`` for an area number too long."""
     text = text.strip()
-    union = AREA_UNION_CLICK.match(text)
+    union = AREA_UNION_CLICK.fullmatch(text)
     if union:
-        return AreaUnion(tuple(int(n) for n in union.group(1).split("+")))
-    area = AREA_CLICK.match(text)
+        return AreaUnion(tuple(_number(n) for n in union.group(1).split("+")))
+    area = AREA_CLICK.fullmatch(text)
     if area:
-        return int(area.group(1))
-    element = ELEMENT_CLICK.match(text)
+        return _number(area.group(1))
+    element = ELEMENT_CLICK.fullmatch(text)
     return element.group(1) if element else None
+
+
+def _number(digits: str) -> int:
+    """An area's number, refused unread past :data:`MAX_AREA_DIGITS` digits (Python refuses
+    to read an integer of over 4300, and no drawing has a billion areas)."""
+    if len(digits) > MAX_AREA_DIGITS:
+        raise ValueError(f"area:{digits[:12]}...: no drawing has that many areas (see svgshade areas)")
+    return int(digits)
 
 
 def click_text(at: int | AreaUnion | str) -> str:

@@ -56,12 +56,13 @@ def read_regular(path: str | Path, max_bytes: int, what: str = "file") -> bytes:
         raise InputError("permission denied", path) from None
     except OSError as exc:
         raise InputError(f"cannot read the {what}: {os_problem(exc)}", path) from None
-    with os.fdopen(fd, "rb") as handle:
-        mode = os.fstat(handle.fileno()).st_mode
+    mode = os.fstat(fd).st_mode  # before fdopen, which refuses a folder with its own error
+    if not stat.S_ISREG(mode):
+        os.close(fd)
         if stat.S_ISDIR(mode):
             raise InputError("is a folder, not a file", path)
-        if not stat.S_ISREG(mode):
-            raise InputError(f"is not a regular file ({_kind(mode)}); only files are read", path)
+        raise InputError(f"is not a regular file ({_kind(mode)}); only files are read", path)
+    with os.fdopen(fd, "rb") as handle:
         try:
             data = handle.read(max_bytes + 1)
         except OSError as exc:

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from .errors import InputError
 
 #: A ``#rrggbb`` colour.
-HEX_COLOUR = re.compile(r"^#[0-9a-fA-F]{6}$")
+HEX_COLOUR = re.compile(r"#[0-9a-fA-F]{6}")  # always fullmatch: "$" would match before a newline
 
 
 @dataclass(frozen=True)
@@ -19,8 +19,8 @@ class Paint:
     opacity: float = 0.4
 
     def __post_init__(self) -> None:
-        if not HEX_COLOUR.match(self.color):
-            raise InputError(f"a colour is '#rrggbb', got '{self.color}'")
+        if not HEX_COLOUR.fullmatch(self.color):
+            raise InputError(f"a colour is '#rrggbb', got {self.color!r}")
         if not (isinstance(self.opacity, int | float) and 0.0 <= self.opacity <= 1.0):
             raise InputError(f"an opacity is a number from 0 to 1, got {self.opacity}")
 

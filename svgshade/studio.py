@@ -53,7 +53,7 @@ FrameState = Literal["seeded", "propagated", "matched", "uncertain", "lost", "em
 #: The light a new session starts with: the sun high on the upper left, as in the paper's figures.
 DEFAULT_LIGHT = Sun(135.0, 40.0)
 JOB_SUFFIXES = (".yaml", ".yml")
-_NAME = re.compile(r"^(shade|shadow)-(\d+)$")
+_NAME = re.compile(r"(shade|shadow)-(\d+)")
 
 
 @dataclass(frozen=True)
@@ -361,7 +361,7 @@ class Session:
             build_in_frame(self.frame(number), job.light.at(number), planned, settings)
 
     def _new_name(self, kind: str) -> str:
-        taken = [int(m.group(2)) for s in self.specs if (m := _NAME.match(s.name))]
+        taken = [int(m.group(2)) for s in self.specs if (m := _NAME.fullmatch(s.name))]
         taken += [0]
         return f"{kind}-{max(taken) + 1}"
 
