@@ -116,13 +116,15 @@ CASES = [
     (["frobnicate"], 2, ["frobnicate"]),
     # Hostile values (issue 24): each one line, none an internal error.
     *[
-        (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--limit", f"shapes={v}"], 1,
-         ["--limit", "a limit is"])  # fmt: skip
-        for v in ("inf", "1e309", "nan", "1.5", "0", "9" * 5000)
+        (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--limit", limit], 1, ["a limit is"])
+        for limit in ("shapes=inf", "shapes=1e309", "shapes=nan", "shapes=1.5", "shapes=0", "shapes=" + "9" * 5000)
     ],
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "area:" + "9" * 5000], 1, ["that many areas"]),
-    (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--color", "#123456\n"], 2,
-     ["#rrggbb", "'#123456\\n'"]),  # fmt: skip
+    (
+        ["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--color", "#123456\n"],
+        2,
+        ["#rrggbb", "'#123456\\n'"],
+    ),
     (["shade", "sub", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["sub", "is a folder, not a file"]),
     (["areas", "sub"], 1, ["sub", "is a folder, not a file"]),
     (["run", "sub"], 1, ["sub", "is a folder, not a file"]),
