@@ -116,7 +116,7 @@ CASES = [
     (["frobnicate"], 2, ["frobnicate"]),
     # Hostile values (issue 24): each one line, none an internal error.
     *[
-        (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--limit", limit], 1, ["a limit is"])
+        (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "1,1", "--limit", limit], 1, ["a limit is"])
         for limit in ("shapes=inf", "shapes=1e309", "shapes=nan", "shapes=1.5", "shapes=0", "shapes=" + "9" * 5000)
     ],
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "area:" + "9" * 5000], 1, ["that many areas"]),
