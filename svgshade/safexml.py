@@ -17,6 +17,7 @@ will not expand.
 
 from __future__ import annotations
 
+import re
 import zlib
 from pathlib import Path
 
@@ -55,32 +56,48 @@ def read_limited(path: str | Path, max_bytes: int = DEFAULT_MAX_BYTES) -> bytes:
 #: Compressed SVG (.svgz, as Inkscape saves it) is gzip data.
 GZIP_MAGIC = b"\x1f\x8b"
 _CHUNK = 1 << 20
+#: Bytes of gzip data handed to a member's decompressor at first, and at most at once.
+_FIRST_FEED, _FEED = 1 << 8, 1 << 16
+_NOT_NUL = re.compile(rb"[^\x00]")
 
 
 def _gunzip(data: bytes, max_bytes: int, path: Path) -> bytes:
-    """Unpack gzip data (every member), refusing more than ``max_bytes`` unpacked: a gzip
-    bomb is stopped when its output passes the limit, not after it has filled memory."""
+    """Unpack gzip data (every member, NUL padding between and after them skipped), refusing
+    more than ``max_bytes`` unpacked: a gzip bomb is stopped when its output passes the
+    limit, not after it has filled memory.
+
+    Linear in the input: it is fed to each member's decompressor from one view, in pieces
+    that start at :data:`_FIRST_FEED` bytes and double up to :data:`_FEED`, so what a
+    member leaves over (copied by zlib) is never more than its own size and a piece; and
+    a run of padding is skipped in one search, not a byte at a time."""
     out = bytearray()
-    rest = data
+    view = memoryview(data)
+    at = 0
     try:
-        while rest:
+        while True:
+            found = _NOT_NUL.search(data, at)
+            if found is None:
+                break
+            at = found.start()
             unpacker = zlib.decompressobj(16 + zlib.MAX_WBITS)
-            chunk = unpacker.decompress(rest, _CHUNK)
-            while True:
-                out += chunk
-                if len(out) > max_bytes:
-                    raise InputError(
-                        f"unpacks to over the limit of {max_bytes} bytes (raise it with --max-bytes)", path
-                    )
-                if not unpacker.unconsumed_tail:
-                    break
-                chunk = unpacker.decompress(unpacker.unconsumed_tail, _CHUNK)
-            out += unpacker.flush()
-            if not unpacker.eof:
-                raise InputError("the compressed SVG (gzip) ends too soon", path)
-            rest = unpacker.unused_data
-            while rest.startswith(b"\x00"):  # padding after the last member
-                rest = rest[1:]
+            feed = _FIRST_FEED
+            while not unpacker.eof:
+                if at >= len(data):
+                    raise InputError("the compressed SVG (gzip) ends too soon", path)
+                piece = view[at : at + feed]
+                at += len(piece)
+                feed = min(2 * feed, _FEED)
+                chunk = unpacker.decompress(piece, _CHUNK)
+                while True:
+                    out += chunk
+                    if len(out) > max_bytes:
+                        raise InputError(
+                            f"unpacks to over the limit of {max_bytes} bytes (raise it with --max-bytes)", path
+                        )
+                    if not unpacker.unconsumed_tail:
+                        break
+                    chunk = unpacker.decompress(unpacker.unconsumed_tail, _CHUNK)
+            at -= len(unpacker.unused_data)  # the next member's start, fed with this one
     except zlib.error as exc:
         raise InputError(f"not valid compressed SVG (gzip): {exc}", path) from None
     return bytes(out)

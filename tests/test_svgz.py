@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import gzip
+from pathlib import Path
 
 import pytest
 
@@ -52,3 +53,39 @@ def test_broken_compressed_data_is_one_clear_line(tmp_path):
     broken.write_bytes(gzip.compress(svg_text(DISC).encode())[:40])
     with pytest.raises(InputError, match=r"broken\.svgz: .*(gzip|compressed)"):
         svgshade.read_svg(broken)
+
+
+def test_padding_and_many_members_unpack_in_one_pass(monkeypatch):
+    """NUL padding (a megabyte of it, between members and after the last) is skipped, and
+    20,000 members unpack, with every input byte handed to zlib about once: linear work,
+    where a byte-at-a-time strip and a copy of the rest per member were quadratic (1 MB of
+    padding took 38 s)."""
+    import gzip
+    import zlib
+
+    from svgshade import safexml
+
+    fed = []
+    real = zlib.decompressobj
+
+    class Counting:
+        def __init__(self, wbits: int) -> None:
+            self.inner = real(wbits)
+
+        def decompress(self, data, max_length=0):
+            fed.append(len(data))
+            return self.inner.decompress(data, max_length)
+
+        def __getattr__(self, name):
+            return getattr(self.inner, name)
+
+    monkeypatch.setattr(zlib, "decompressobj", Counting)
+    svg = b'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10"/>'
+    half = len(svg) // 2
+    padded = gzip.compress(svg[:half]) + b"\0" * 1000 + gzip.compress(svg[half:]) + b"\0" * 1_000_000
+    assert safexml._gunzip(padded, 10**7, Path("p.svgz")) == svg
+    assert sum(fed) < 2 * len(padded) - 1_000_000  # the padding itself is never fed
+    fed.clear()
+    members = b"".join(gzip.compress(b"<g/>") for _ in range(20_000))
+    assert safexml._gunzip(members, 10**7, Path("m.svgz")) == b"<g/>" * 20_000
+    assert sum(fed) <= 3 * len(members) + 20_000 * safexml._FIRST_FEED  # each member fed about its own size
