@@ -22,6 +22,7 @@ import shapely
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
+from . import overlay
 from .canvas import UnpaintedCanvas
 from .drawing import Drawing, Shape
 from .errors import InputError, SeedError
@@ -298,7 +299,7 @@ class InkMap:
         known = self._unions.get(key)
         if known is not None:
             return replace(known, seed=areas[0].seed)
-        union = shapely.union_all([a.polygon for a in areas])
+        union = overlay.union_all([a.polygon for a in areas])
         # Neighbours that share an edge can leave a sliver of rounding between them.
         closed = union.buffer(self.tolerance * 1e-3).buffer(-self.tolerance * 1e-3)
         joined = next((g for g in (union, closed) if isinstance(g, Polygon)), None)
@@ -306,7 +307,7 @@ class InkMap:
             apart = [f"({a.seed[0]:g}, {a.seed[1]:g})" for a in areas]
             raise SeedError(f"the areas at {', '.join(apart)} do not touch: a form of several areas is one piece")
         details = [d for a in areas for d in a.details]
-        under = shapely.union_all(details).difference(joined) if details else None
+        under = overlay.difference(overlay.union_all(details), joined) if details else None
         area = make_area(areas[0].seed, joined, detail_fraction, under=under if under and not under.is_empty else None)
         self._unions[key] = area
         return area
@@ -351,8 +352,8 @@ class InkMap:
         if not _tones_of_one_colour({p[0] for p, _ in bands}):
             return None  # parts of other colours (a lens in its frame): the outline holds several
         details = [g for _, g in inside if g.area < BAND_FRACTION * face.area]
-        under = shapely.union_all(details) if details else None
-        polygon = face.difference(under) if under is not None else face
+        under = overlay.union_all(details) if details else None
+        polygon = overlay.difference(face, under) if under is not None else face
         found = [g for g in getattr(polygon, "geoms", [polygon]) if isinstance(g, Polygon) and g.covers(point)]
         if not found:
             return None
@@ -366,9 +367,9 @@ class InkMap:
         """Everything of one paint that is visible, free of ink (cached per paint)."""
         region = self._paint_regions.get(paint)
         if region is None:
-            same = shapely.union_all([f.visible_fill for f in self.opaque_fills(paint)])
+            same = overlay.union_all([f.visible_fill for f in self.opaque_fills(paint)])
             near_ink = [self.ink[i] for i in self.ink_tree.query(same, predicate="intersects").tolist()]
-            region = same.difference(shapely.union_all(near_ink)) if near_ink else same
+            region = overlay.difference(same, overlay.union_all(near_ink)) if near_ink else same
             self._paint_regions[paint] = region
         return region
 
@@ -383,7 +384,16 @@ class InkMap:
             for f in self.translucent_fills:
                 if f.visible_fill.intersects(region):
                     cut = f.visible_fill
-                    parts = [piece for g in parts for piece in (g.intersection(cut), g.difference(cut))]
+                    # Only the parts it overlaps are cut, and empty halves dropped: the parts
+                    # are then the faces the fills make, not two to the power of the fills.
+                    parts = [
+                        piece
+                        for g in parts
+                        for piece in (
+                            (overlay.intersection(g, cut), overlay.difference(g, cut)) if g.intersects(cut) else (g,)
+                        )
+                        if not piece.is_empty
+                    ]
             pieces = [g for part in parts for g in getattr(part, "geoms", [part]) if isinstance(g, Polygon)]
             pieces = [g for g in pieces if g.area > 0]
             self._paint_pieces[paint] = pieces
@@ -403,7 +413,7 @@ class InkMap:
         if piece is None:
             raise SeedError(f"seed ({point.x:g}, {point.y:g}) is on a line of the drawing; click inside an area")
         makers = [f for f in self.fills_by_paint[top.paint] if f.visible_fill.intersects(piece)]
-        silhouette = shapely.union_all([f.fill for f in makers])
+        silhouette = overlay.union_all([f.fill for f in makers])
         lowest = min(f.order for f in makers)
         # Other pieces of the same paint, big enough that a shape touching both divides them.
         others = [
@@ -413,11 +423,11 @@ class InkMap:
             and not (g.bounds == piece.bounds and abs(g.area - piece.area) <= 1e-9 * piece.area)
         ]
         details = [
-            d.footprint.intersection(silhouette)
+            overlay.intersection(d.footprint, silhouette)
             for d in self._painted_over(piece, lowest, makers)
             if _is_detail(d, silhouette, piece, others, self.tolerance)
         ]
-        return make_area(seed, piece, detail_fraction, under=shapely.union_all(details) if details else None)
+        return make_area(seed, piece, detail_fraction, under=overlay.union_all(details) if details else None)
 
     def _painted_over(self, piece: Polygon, lowest: int, makers: list[Painted]) -> list[Painted]:
         """The shapes painted after the lowest of ``makers`` whose footprint touches ``piece``."""
@@ -466,7 +476,7 @@ def _is_detail(
     face).
     """
     footprint = shape.footprint
-    if footprint.area <= 0 or footprint.intersection(silhouette).area < DETAIL_INSIDE * footprint.area:
+    if footprint.area <= 0 or overlay.intersection(footprint, silhouette).area < DETAIL_INSIDE * footprint.area:
         return False
     rim = piece.exterior
     if rim.intersection(footprint.buffer(tolerance)).length > DETAIL_RIM * rim.length:
@@ -489,7 +499,7 @@ def make_area(
     walked = polygon
     extra: list[Polygon] = []
     if under is not None and not under.is_empty:
-        joined = polygon.union(under)
+        joined = overlay.union(polygon, under)
         walked = next(
             (g for g in getattr(joined, "geoms", [joined]) if isinstance(g, Polygon) and g.intersects(polygon)), polygon
         )

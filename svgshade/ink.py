@@ -20,6 +20,7 @@ from shapely.errors import GEOSException
 from shapely.geometry import LinearRing, LineString, Polygon
 from shapely.geometry.base import BaseGeometry
 
+from . import overlay
 from .drawing import Shape
 from .errors import InputError
 
@@ -105,7 +106,7 @@ def _shape_ink(shape: Shape, tolerance: float, as_wall: bool) -> list[BaseGeomet
             )
     clip = clip_region(shape, tolerance) if not as_wall else None
     if clip is not None:
-        parts = [p.intersection(clip) for p in parts]
+        parts = [overlay.intersection(p, clip) for p in parts]
     return [p for p in parts if not p.is_empty]
 
 
@@ -141,7 +142,7 @@ def _even_odd(rings: tuple[np.ndarray, ...] | list[np.ndarray], tolerance: float
         return Polygon()
     out = polys[0]
     for p in polys[1:]:
-        out = out.symmetric_difference(p)
+        out = overlay.symmetric_difference(out, p)
     return out
 
 
@@ -151,8 +152,8 @@ def clip_region(shape: Shape, tolerance: float) -> BaseGeometry | None:
         return None
     region: BaseGeometry | None = None
     for clip in shape.clips:
-        inside = shapely.union_all([_even_odd(child, tolerance) for child in clip]) if clip else Polygon()
-        region = inside if region is None else region.intersection(inside)
+        inside = overlay.union_all([_even_odd(child, tolerance) for child in clip]) if clip else Polygon()
+        region = inside if region is None else overlay.intersection(region, inside)
     return region
 
 
@@ -161,4 +162,4 @@ def shape_fill_area(shape: Shape, tolerance: float) -> BaseGeometry:
     with _computable(shape):
         out = _even_odd(shape.subpaths, tolerance)
         clip = clip_region(shape, tolerance)
-        return out if clip is None or out.is_empty else out.intersection(clip)
+        return out if clip is None or out.is_empty else overlay.intersection(out, clip)

@@ -1,0 +1,99 @@
+"""Set operations on a drawing's geometry that GEOS's robustness failures never stop.
+
+GEOS's overlay can fail on ordinary drawings: nearly coincident edges (an Inkscape 0.92
+highlight drawn over its base with gradients), chained clones that land a hair apart, a
+ring that touches itself at one corner (an Illustrator blend step). It raises
+``Unable to determine overlay result geometry dimension`` or ``TopologyException``, and
+a paint bucket must not stop there. Each operation here is tried as it is; on such a
+failure it is repaired and tried again, in this order:
+
+1. each input made valid (``make_valid``, keeping its polygons);
+2. the operation snap-rounded to a grid (GEOS's OverlayNG with a fixed precision), of
+   :data:`SNAP_SHARES` of the inputs' extent, finest first: far below a pixel, so what
+   it changes is never seen;
+3. each input cleaned by ``buffer(0)`` as well, on the coarsest grid.
+
+Only when all of these fail is the original error raised (and the command line reports
+it as an internal error: a bug to fix, not the user's input). tests/test_overlay.py holds
+each stage to an operation that fails as GEOS does until that stage's repair.
+
+Used where a drawing's own geometry meets: fills, clips and even-odd rings (:mod:`ink`),
+paints, translucent cuts and details (:mod:`areas`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import shapely
+from shapely.errors import GEOSException
+from shapely.geometry import GeometryCollection, MultiPolygon, Polygon
+from shapely.geometry.base import BaseGeometry
+
+#: The snapping grids tried, as shares of the inputs' larger extent.
+SNAP_SHARES = (1e-12, 1e-9, 1e-6)
+
+
+def intersection(a: BaseGeometry, b: BaseGeometry) -> BaseGeometry:
+    return _robust(shapely.intersection, [a, b])
+
+
+def difference(a: BaseGeometry, b: BaseGeometry) -> BaseGeometry:
+    return _robust(shapely.difference, [a, b])
+
+
+def union(a: BaseGeometry, b: BaseGeometry) -> BaseGeometry:
+    return _robust(shapely.union, [a, b])
+
+
+def symmetric_difference(a: BaseGeometry, b: BaseGeometry) -> BaseGeometry:
+    return _robust(shapely.symmetric_difference, [a, b])
+
+
+def union_all(geometries: Sequence[BaseGeometry]) -> BaseGeometry:
+    """The union of ``geometries`` (an empty polygon for none)."""
+    if not geometries:
+        return Polygon()
+    return _robust(lambda *parts, **grid: shapely.union_all(list(parts), **grid), list(geometries))
+
+
+def _robust(operation: Callable[..., BaseGeometry], inputs: list[BaseGeometry]) -> BaseGeometry:
+    try:
+        return operation(*inputs)
+    except GEOSException as failure:
+        error = failure
+    valid = [_valid(g) for g in inputs]
+    try:
+        return operation(*valid)
+    except GEOSException:
+        pass
+    extent = max((_extent(g) for g in valid), default=0.0) or 1.0
+    for share in SNAP_SHARES:
+        try:
+            return operation(*valid, grid_size=extent * share)
+        except GEOSException:
+            continue
+    try:
+        return operation(*[g.buffer(0) for g in valid], grid_size=extent * SNAP_SHARES[-1])
+    except GEOSException:
+        raise error from None
+
+
+def _valid(geometry: BaseGeometry) -> BaseGeometry:
+    """``geometry`` made valid, keeping only its polygons (a repair can leave lines)."""
+    if geometry.is_empty or geometry.is_valid:
+        return geometry
+    repaired = shapely.make_valid(geometry)
+    if isinstance(repaired, Polygon | MultiPolygon):
+        return repaired
+    if isinstance(repaired, GeometryCollection):
+        polygons = [g for g in repaired.geoms if isinstance(g, Polygon | MultiPolygon) and not g.is_empty]
+        return shapely.union_all(polygons) if polygons else Polygon()
+    return Polygon()
+
+
+def _extent(geometry: BaseGeometry) -> float:
+    if geometry.is_empty:
+        return 0.0
+    x0, y0, x1, y1 = geometry.bounds
+    return max(x1 - x0, y1 - y0, abs(x0), abs(y0), abs(x1), abs(y1))

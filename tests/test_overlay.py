@@ -1,0 +1,81 @@
+"""Set operations that GEOS's robustness failures never stop (svgshade.overlay, issue 24).
+
+Each stage of the repair is held to an operation that fails as GEOS does until that
+stage's repair is made, so each test fails if its stage is taken away; and the result is
+the exact operation's, within the snapping grid."""
+
+from __future__ import annotations
+
+import pytest
+import shapely
+from shapely.errors import GEOSException
+from shapely.geometry import Polygon, box
+
+from svgshade import overlay
+
+SQUARE = box(0, 0, 10, 10)
+SHIFTED = box(5, 5, 15, 15)
+#: A bow-tie: invalid (it crosses itself), as real rings that touch themselves are.
+BOWTIE = Polygon([(0, 0), (10, 10), (10, 0), (0, 10)])
+
+
+def failing_until(stage: str):
+    """shapely.intersection, failing as GEOS does unless ``stage``'s repair was made:
+    ``valid`` inputs, a ``grid``, or ``cleaned`` inputs (buffer(0), on the coarsest grid)."""
+
+    coarse: list[float] = []  # the coarsest grid's calls: the grid stage's, then the cleaned one's
+
+    def operation(a, b, grid_size=None):
+        calls.append(grid_size)
+        if stage == "valid" and len(calls) == 2:  # the first retry: the inputs made valid
+            return shapely.intersection(a, b)
+        if stage == "grid" and grid_size is not None:
+            return shapely.intersection(a, b, grid_size=grid_size)
+        if grid_size == pytest.approx(15 * overlay.SNAP_SHARES[-1]):
+            coarse.append(grid_size)
+            if stage == "cleaned" and len(coarse) == 2:
+                return shapely.intersection(a, b, grid_size=grid_size)
+        raise GEOSException("TopologyException: unable to assign free hole to a shell")
+
+    calls: list[float | None] = []
+
+    return operation
+
+
+@pytest.mark.parametrize("stage", ["valid", "grid", "cleaned"])
+def test_each_repair_stage_recovers_the_exact_result(stage):
+    result = overlay._robust(failing_until(stage), [SQUARE, SHIFTED])
+    assert result.area == pytest.approx(25.0, abs=1e-3)  # within the snapping grid
+    assert result.bounds == pytest.approx((5, 5, 10, 10), abs=1e-4)
+
+
+def test_an_invalid_input_is_made_valid_keeping_its_polygons():
+    """A bow-tie ring is repaired into its two triangles before the operation is tried again."""
+    calls = []
+
+    def operation(a, b, grid_size=None):
+        calls.append(a.is_valid)
+        if not a.is_valid:
+            raise GEOSException("Unable to determine overlay result geometry dimension")
+        return shapely.intersection(a, b)
+
+    result = overlay._robust(operation, [BOWTIE, SQUARE])
+    assert calls == [False, True]
+    assert result.area == pytest.approx(50.0)
+
+
+def test_when_every_repair_fails_the_first_error_is_raised():
+    def operation(*parts, grid_size=None):
+        raise GEOSException("first" if grid_size is None else "later")
+
+    with pytest.raises(GEOSException, match="first"):
+        overlay._robust(operation, [SQUARE, SHIFTED])
+
+
+def test_the_operations_are_the_exact_ones_when_nothing_fails():
+    assert overlay.intersection(SQUARE, SHIFTED).equals(box(5, 5, 10, 10))
+    assert overlay.difference(SQUARE, SHIFTED).area == pytest.approx(75.0)
+    assert overlay.union(SQUARE, SHIFTED).area == pytest.approx(175.0)
+    assert overlay.symmetric_difference(SQUARE, SHIFTED).area == pytest.approx(150.0)
+    assert overlay.union_all([SQUARE, SHIFTED]).area == pytest.approx(175.0)
+    assert overlay.union_all([]).is_empty
