@@ -171,12 +171,15 @@ def shade(
         raise InputError(exc.message, input, exc.line, exc.column) from None
     from svgshade.engine import Shade, empty_reason
 
-    for item in items:
-        if isinstance(item, Shade) and item.geometry.is_empty:
-            say(f"svgshade: warning: shade '{item.name}' is empty ({empty_reason(item)})", err=True)
+    empty = [item for item in items if isinstance(item, Shade) and item.geometry.is_empty]
+    for item in empty:
+        say(f"svgshade: warning: shade '{item.name}' is empty ({empty_reason(item)})", err=True)
     paints = {c.name: paint for c in clicks} | {d.name: shadow_paint for d in drags}
     svgshade.write_svg(drawing, items, output, paints, invisible_layer=invisible_layer)
-    say(f"wrote {output} ({_count(len(clicks), 'shade')}{', ' + _count(len(drags), 'shadow') if drags else ''})")
+    counts = [_count(len(clicks), "shade"), *([_count(len(drags), "shadow")] if drags else [])]
+    if empty:
+        counts.insert(1, "empty" if len(clicks) == 1 else f"{len(empty)} of them empty")
+    say(f"wrote {output} ({', '.join(counts)})")
 
 
 def _placed(

@@ -212,6 +212,13 @@ class InkMap:
         bounding: list[tuple[int, Shape]] = []
         walls: list[BaseGeometry] = []
         protect: list[BaseGeometry] = []
+        # Paint of another layer drawn under the bounding line art (a colour layer under an
+        # ink layer) is what a shade lies on: only paint drawn after the first bounding shape
+        # (details over it) is kept free of shade. Other layers' strokes always are.
+        first = next(
+            (i for i, s in enumerate(drawing.shapes) if layers is None or any(s.in_layer(n) for n in layers)),
+            len(drawing.shapes),
+        )
         for order, shape in enumerate(drawing.shapes):
             if shape.in_layer(invisible_layer):
                 # Invisible lines close areas even in a hidden layer, and are never drawn.
@@ -222,7 +229,7 @@ class InkMap:
                 bounding.append((order, shape))
             else:
                 protect.extend(shape_ink(shape, tol))
-                if shape.fill is not None:
+                if shape.fill is not None and order > first:
                     protect.append(shape_fill_area(shape, tol))
         painted = paint_in_order(bounding, tol)
         return cls(drawing, painted, walls, shapely.union_all(protect) if protect else None, close_gaps)

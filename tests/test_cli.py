@@ -39,8 +39,17 @@ def test_readme_has_examples():
 def test_every_readme_example_runs(tmp_path, monkeypatch, run):
     monkeypatch.chdir(tmp_path)
     for line in CONSOLE:
-        code, _out, err = run(*split_args(line))
+        args = split_args(line)
+        code, out, err = run(*args)
         assert code == 0, f"{line}\n{err}"
+        if args[0] == "shade":  # what it wrote: every shade and shadow it counts, none empty
+            assert "warning" not in err, f"{line}\n{err}"
+            said = re.search(r"\((\d+) shades?(?:, (\d+) shadows?)?\)", out)
+            assert said is not None, out
+            document = parse_svg_bytes((tmp_path / args[args.index("-o") + 1]).read_bytes(), line)
+            drawn = document.getroot().xpath("//*[@class='svgshade-shade' or @class='svgshade-shadow']")
+            assert len(drawn) == int(said.group(1)) + int(said.group(2) or 0), line
+            assert all(p.get("d") for p in drawn), line
     namespace: dict[str, object] = {}
     for block in readme_blocks("python"):
         exec(compile(block, "README.md", "exec"), namespace)
