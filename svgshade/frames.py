@@ -82,7 +82,7 @@ def frame_layers(root: etree._Element, invisible_layer: str) -> list[etree._Elem
     def layers_of(parent: etree._Element) -> list[etree._Element]:
         return [c for c in parent if is_frame(c)]
 
-    top = layers_of(root)
+    top = _without_templates(layers_of(root))
     if len(top) == 1:
         inner = layers_of(top[0])
         others = [
@@ -91,6 +91,29 @@ def frame_layers(root: etree._Element, invisible_layer: str) -> list[etree._Elem
         if inner and not others:
             return inner  # one parent layer holding only frame layers: look through it
     return top
+
+
+_HREFS = ("href", "{http://www.w3.org/1999/xlink}href")
+
+
+def _without_templates(layers: list[etree._Element]) -> list[etree._Element]:
+    """``layers`` without the template layers: hidden layers whose parts the other layers
+    clone (``<use>``), as Inkscape 0.48 game sprites keep a torso and legs that every walk
+    frame clones. A template is drawn only through its clones, so it is not a frame."""
+    if len(layers) < 2:
+        return layers
+    cloned_by = []
+    for layer in layers:
+        hrefs = {(use.get(_HREFS[0]) or use.get(_HREFS[1]) or "") for use in layer.iter("{*}use")}
+        cloned_by.append({h[1:] for h in hrefs if h.startswith("#")})
+    kept = []
+    for i, layer in enumerate(layers):
+        others = set().union(*(c for j, c in enumerate(cloned_by) if j != i))
+        hidden = "display:none" in (layer.get("style") or "").replace(" ", "") or layer.get("display") == "none"
+        ids = {e.get("id") for e in layer.iter() if isinstance(e.tag, str) and e.get("id")}
+        if not (hidden and ids & others):
+            kept.append(layer)
+    return kept or layers
 
 
 def isolate_frame(tree: etree._ElementTree, number: int, invisible_layer: str) -> etree._ElementTree:

@@ -624,3 +624,38 @@ def test_a_rerun_with_other_gaps_or_layers_tracks_again(tmp_path, monkeypatch):
     again = run_job(load_job(job_file))
     assert again.reused == 0
     assert Method.MATCHED in {f.shades[0].row.method for f in again.frames}
+
+
+def test_layer_frames_of_clones_of_a_hidden_template_layer_are_drawn_and_carried(tmp_path):
+    """An Inkscape 0.48 game sprite: a hidden template layer holds a torso and a leg, and each
+    walk frame is three clones of them. The template is no frame (other layers clone it); the
+    clones are drawn though it is hidden, as SVG says and resvg and Inkscape draw them; the
+    shade seeded on frame 1's torso is carried to every frame's torso."""
+    moves = [0.0, 4.0, 8.0, 12.0]
+    hidden = ' style="display:none"'
+    frames = "".join(
+        f'<g inkscape:groupmode="layer" inkscape:label="walk{i}" id="walk{i}"{"" if i == 1 else hidden}>'
+        f'<use xlink:href="#torso" transform="translate({dx},0)"/>'
+        f'<use xlink:href="#leg" transform="translate({dx + 2 * (i % 2)},0)"/>'
+        f'<use xlink:href="#leg" transform="translate({dx + 12},0)"/></g>'
+        for i, dx in enumerate(moves, start=1)
+    )
+    (tmp_path / "sprite.svg").write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '
+        'xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="200" height="200" viewBox="0 0 200 200">'
+        '<g inkscape:groupmode="layer" inkscape:label="template" id="template" style="display:none">'
+        '<g id="torso"><ellipse cx="100" cy="90" rx="30" ry="40" fill="#6a5" stroke="#000" stroke-width="2"/></g>'
+        '<g id="leg"><rect x="90" y="128" width="8" height="40" fill="#333" stroke="#000"/></g></g>' + frames + "</svg>"
+    )
+    job = write_job(
+        tmp_path,
+        "frames: {layers: sprite.svg}\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
+        "shades:\n  - {name: torso, seeds: [{frame: 1, at: [100, 90]}]}\n",
+    )
+    result = run_job(load_job(job))
+    assert len(result.frames) == len(moves)  # the template is not a frame
+    assert statuses(result) == ["seeded", "propagated", "propagated", "propagated"]
+    for frame, dx in zip(result.frames, moves, strict=True):
+        torso = built(frame.shades[0]).area
+        assert torso.polygon.centroid.x == pytest.approx(100 + dx, abs=0.5)
+        assert torso.polygon.area == pytest.approx(math.pi * 29 * 39, rel=0.02)  # inside the stroke
