@@ -9,6 +9,9 @@
 * A mosaic of tiles each in a paint of its own, as a tracer writes a bitmap (a vectorised
   logo of 3,683 shapes had 1,978 paints): its visible map, and every area listed
   (``svgshade areas``), which must not ask each paint about every fill.
+* A target of nested stroked rings (tree rings, contour lines): a click in the innermost,
+  visible map included, at :data:`RINGS` rings. The aim: 16 times the rings cost at most
+  32 times as much (near-linear).
 
 Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_visible``.
 """
@@ -34,6 +37,8 @@ from .common import best_of, machine, main_of, measured_on
 SIZES = {"smoke": (40, 2_000), "full": (200, 100_000)}
 BLOBS = {"smoke": 50, "full": 5200}
 MOSAIC = {"smoke": 6, "full": 60}  # tiles a side
+RINGS = {"smoke": (10, 40), "full": (100, 1600)}
+AIM_RINGS_RATIO = 32.0
 REPEAT = {"smoke": 1, "full": 5}
 LIGHTS = (svgshade.Sun(135, 40), svgshade.Sun(60, 30))
 BODY = (200.0, 260.0)
@@ -186,6 +191,28 @@ def _mosaic(path: Path) -> dict[str, float]:
     }
 
 
+def target(rings: int) -> str:
+    """``rings`` concentric stroked circles, 1.2 units apart, drawn largest first."""
+    circles = "".join(
+        f'<circle cx="2000" cy="2000" r="{10 + 1.2 * i:.2f}" fill="none" stroke="#000" stroke-width="0.4"/>'
+        for i in reversed(range(rings))
+    )
+    return f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 4000 4000">{circles}</svg>'
+
+
+def _rings(folder: Path, counts: tuple[int, int]) -> dict[str, float]:
+    """Seconds for a first click in the innermost ring (the visible map built), by count."""
+    found: dict[str, float] = {}
+    for count in counts:
+        path = folder / f"target-{count}.svg"
+        path.write_text(target(count))
+        drawing = svgshade.read_svg(path)
+        start = time.perf_counter()
+        svgshade.build_shade(drawing, LIGHTS[0], (2000.0, 2000.0))
+        found[str(count)] = time.perf_counter() - start
+    return found
+
+
 def measure(size: str) -> dict[str, Any]:
     shapes, segments = SIZES[size]
     with tempfile.TemporaryDirectory() as tmp:
@@ -202,12 +229,15 @@ def measure(size: str) -> dict[str, Any]:
             "large": _large(large, REPEAT[size]),
             "exported": _exported(exported),
             "mosaic": _mosaic(tiles),
+            "rings": _rings(Path(tmp), RINGS[size]),
         }
 
 
 def table(result: dict[str, Any]) -> str:
     """The README's lines on the visible map's speed."""
     flat, large, exported, tiles = result["flat_art"], result["large"], result["exported"], result["mosaic"]
+    (few, few_s), (many, many_s) = ((int(k), v) for k, v in result["rings"].items())
+    ratio = many_s / few_s
     return "\n".join(
         [
             measured_on(result),
@@ -228,6 +258,12 @@ def table(result: dict[str, Any]) -> str:
             "| --- | ---: | ---: |",
             f"| mosaic of {tiles['shapes']:,} tiles, a paint each | {tiles['visible_map_s']:.2f} s "
             f"| {tiles['list_s']:.2f} s ({tiles['listed']:,} areas) |",
+            "",
+            "| nested stroked rings | a click in the innermost (visible map included) |",
+            "| --- | ---: |",
+            f"| {few:,} | {few_s:.2f} s |",
+            f"| {many:,} | {many_s:.2f} s: {ratio:.0f}x the {few:,} rings' for {many // few}x the rings "
+            f"(aim: at most {AIM_RINGS_RATIO:g}x, {'met' if ratio <= AIM_RINGS_RATIO else 'not met'}) |",
         ]
     )
 
