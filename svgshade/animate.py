@@ -144,13 +144,18 @@ class Remembered:
     clicks: dict[tuple[int, str, str], tuple[tuple[Point, ...], float]] = field(default_factory=dict)
 
     @classmethod
-    def of(cls, job: Job, frames: list[Frame], shades: list[ShadeJob], shadows: list[ShadowJob]) -> Remembered:
+    def of(
+        cls, job: Job, frames: list[Frame], shades: list[ShadeJob], shadows: list[ShadowJob], warn: Warn | None = None
+    ) -> Remembered:
         """The earlier run's choices, from ``report.json`` in the output folder, when that run
-        had the same frames and the same clicks; else nothing."""
+        had the same frames and the same clicks; else nothing. A report that is not one (a
+        stranger's, a damaged one) is never trusted: it is ignored, and ``warn`` says so."""
         path = job.output / REPORT_NAME
         try:
             report = read_report(path) if path.is_file() else None
-        except InputError:
+        except InputError as exc:
+            if warn is not None:
+                warn(f"{exc}; ignored: the frames are tracked anew")
             return cls()
         if report is None or len(report.frames) != len(frames) or report.tracking != tracking_of(job, shades, shadows):
             return cls()
@@ -376,7 +381,7 @@ class Carrying:
             )
         _check_frames_of_clicks(job, self.shade_specs, self.shadow_specs, len(frames))
         self._targets = _outputs(job, frames)
-        remembered = Remembered.of(job, frames, self.shade_specs, self.shadow_specs) if remember else None
+        remembered = Remembered.of(job, frames, self.shade_specs, self.shadow_specs, warn) if remember else None
         self.run = _Run(job, warn, remembered=remembered)
         self._shade_tracks = {spec.name: _Track() for spec in self.shade_specs}
         self._shadow_tracks = {spec.name: _Track() for spec in self.shadow_specs}

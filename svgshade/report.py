@@ -28,7 +28,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from .errors import InputError
 from .files import read_regular
@@ -182,9 +184,23 @@ class Report:
 
     @classmethod
     def from_json(cls, text: bytes | str, source: Path) -> Report:
-        """Parse a report; raise :class:`InputError` naming ``source`` when it is not one."""
+        """Parse a report; raise :class:`InputError` naming ``source`` when it is not one.
+
+        A report in an output folder is input from whoever wrote there: it is validated as
+        strictly as a job file (:class:`_ReportSpec`: every type, every range, no NaN, no
+        nesting a report never has) before anything of it is used."""
         try:
-            data = json.loads(text)
+            data = json.loads(text, parse_constant=_no_constant)
+            _ReportSpec.model_validate(data)
+        except RecursionError:
+            raise InputError("cannot read this report: it nests deeper than a report ever does", source) from None
+        except ValidationError as exc:
+            first = exc.errors()[0]
+            place = ".".join(str(p) for p in first["loc"])
+            raise InputError(f"cannot read this report: {place}: {first['msg']}", source) from None
+        except ValueError as exc:
+            raise InputError(f"cannot read this report: {exc}", source) from None
+        try:
             frames = tuple(
                 FrameReport(
                     frame=int(f["frame"]),
@@ -199,6 +215,50 @@ class Report:
             return cls(str(data.get("job", "")), frames, str(data.get("tracking", "")))
         except (ValueError, KeyError, TypeError, AttributeError):
             raise InputError("cannot read this report", source) from None
+
+
+def _no_constant(name: str) -> float:
+    raise ValueError(f"{name} is not JSON")
+
+
+_Finite = Annotated[float, Field(allow_inf_nan=False)]
+_Share = Annotated[float, Field(ge=0, le=1, allow_inf_nan=False)]
+_XY = Annotated[list[_Finite], Field(min_length=2, max_length=2)]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True)
+
+
+class _RowSpec(_Strict):
+    name: str
+    status: Annotated[Status, Field(strict=False)]  # from its JSON string
+    seed: _XY | None = None
+    joined: list[_XY] | None = None
+    drag: Annotated[list[_XY], Field(min_length=2, max_length=2)] | None = None
+    method: Annotated[Method, Field(strict=False)] | None = None
+    confidence: _Share | None = None
+    similarity: Annotated[float, Field(ge=0, allow_inf_nan=False)] | None = None
+    points: Annotated[int, Field(ge=0)] = 0
+    fraction: _Share | None = None
+    lines: Annotated[int, Field(ge=0)] | None = None
+
+
+class _FrameSpec(_Strict):
+    frame: Annotated[int, Field(ge=1)]
+    source: str
+    digest: str = ""
+    output: str
+    shades: list[_RowSpec] = []
+    shadows: list[_RowSpec] = []
+
+
+class _ReportSpec(_Strict):
+    """What :meth:`Report.to_json` writes, and all a report read back may hold."""
+
+    job: str = ""
+    tracking: str = ""
+    frames: list[_FrameSpec]
 
 
 def read_report(path: Path) -> Report:

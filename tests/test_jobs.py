@@ -2,6 +2,7 @@
 
 import json
 import math
+import re
 import shutil
 from pathlib import Path
 
@@ -409,3 +410,37 @@ def test_job_text_is_read_back_as_the_same_job(tmp_path, text):
     assert (tmp_path / "again.yaml").read_text().startswith("# written back\n# by the test\n")
     if text is None:
         assert "frames: frames/ball_*.svg" in (tmp_path / "again.yaml").read_text()  # the glob, kept
+
+
+HOSTILE_REPORTS = {
+    "wrong types": '{"frames": [{"frame": "one", "source": 3, "output": [], "shades": {}}]}',
+    "deep nesting": "[" * 20_000 + "]" * 20_000,
+    "NaN confidence": None,  # the run's own report, its confidences made NaN
+    "confidence over 1": None,
+    "not JSON": "\x00\x01garbage",
+}
+
+
+@pytest.mark.parametrize("case", list(HOSTILE_REPORTS))
+def test_a_stale_or_hostile_report_is_ignored_with_a_warning_never_trusted(tmp_path, run, case):
+    """``out/report.json`` is input from whoever wrote there: validated as strictly as a job,
+    and one that fails is ignored with one warning; the run tracks anew and writes a valid
+    report (no NaN, confidences in [0, 1])."""
+    shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
+    job = tmp_path / "bounce" / "job.yaml"
+    assert run("run", job, "--quiet")[0] == 0
+    report = tmp_path / "bounce" / "out" / "report.json"
+    text = HOSTILE_REPORTS[case]
+    if text is None:
+        value = "NaN" if case == "NaN confidence" else "7.5"
+        text = re.sub(r'"confidence": [0-9.]+', f'"confidence": {value}', report.read_text())
+    report.write_text(text)
+    code, _, err = run("run", job)
+    assert code == 0, err
+    warnings = [line for line in err.splitlines() if "cannot read this report" in line]
+    assert len(warnings) == 1, err
+    assert "ignored" in warnings[0]
+    written = json.loads(report.read_text(), parse_constant=lambda name: pytest.fail(f"{name} in the report"))
+    confidences = [r["confidence"] for f in written["frames"] for r in f["shades"] if r["confidence"] is not None]
+    assert confidences
+    assert all(0 <= c <= 1 for c in confidences)
