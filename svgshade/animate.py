@@ -150,13 +150,7 @@ class Remembered:
         """The earlier run's choices, from ``report.json`` in the output folder, when that run
         had the same frames and the same clicks; else nothing. A report that is not one (a
         stranger's, a damaged one) is never trusted: it is ignored, and ``warn`` says so."""
-        path = job.output / REPORT_NAME
-        try:
-            report = read_report(path) if path.is_file() else None
-        except InputError as exc:
-            if warn is not None:
-                warn(f"{exc}; ignored: the frames are tracked anew")
-            return cls()
+        report = _earlier_report(job.output / REPORT_NAME, warn)
         if report is None or len(report.frames) != len(frames) or report.tracking != tracking_of(job, shades, shadows):
             return cls()
         base = job.source.parent
@@ -182,6 +176,17 @@ class Remembered:
             for kind, rows in (("shade", earlier.shades), ("shadow", earlier.shadows)):
                 stored |= {(kind, row.name, earlier.frame) for row in rows if row.status is Status.SEEDED}
         return cls(found) if set(clicks) == stored else cls()  # no click added or taken away
+
+
+def _earlier_report(path: Path, warn: Warn | None) -> Report | None:
+    """The report an earlier run left at ``path``, or ``None``: none there, or one that is
+    not a report (said through ``warn``)."""
+    try:
+        return read_report(path) if path.is_file() else None
+    except InputError as exc:
+        if warn is not None:
+            warn(f"{exc}; ignored: the frames are tracked anew")
+        return None
 
 
 def tracking_of(job: Job, shades: Sequence[ShadeJob], shadows: Sequence[ShadowJob]) -> str:
