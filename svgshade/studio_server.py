@@ -39,14 +39,18 @@ from .studio import FrameView, Session
 
 #: The largest request body or WebSocket message the studio takes: a message is one edit.
 MAX_REQUEST_BYTES = 64 * 1024
+#: A frame number of more digits than this names no frame (and is never read as one).
+MAX_FRAME_DIGITS = 9
 TOKEN_HEADER = "x-svgshade-token"
 PAGE_FILES = {"studio.js": "text/javascript; charset=utf-8", "studio.css": "text/css; charset=utf-8"}
 PAGE_POLICY = (
     "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; connect-src 'self'; "
     "base-uri 'none'; form-action 'none'; frame-ancestors 'none'"
 )
-#: A drawing may style itself and hold data: images; it runs and fetches nothing.
-DRAWING_POLICY = "default-src 'none'; style-src 'unsafe-inline'; img-src data:"
+#: A drawing may style itself and hold data: images; it runs and fetches nothing, and opened
+#: in a tab of its own it is sandboxed: a <meta http-equiv=refresh> in a foreignObject
+#: cannot take that tab out of the studio.
+DRAWING_POLICY = "default-src 'none'; style-src 'unsafe-inline'; img-src data:; sandbox"
 
 Scope = MutableMapping[str, Any]
 Message = MutableMapping[str, Any]
@@ -75,7 +79,10 @@ def make_app(session: Session, token: str, port: int | None = None) -> ASGIApp:
         return Response(_page_file(name), media_type=PAGE_FILES[name], headers=_headers(PAGE_POLICY))
 
     async def drawing(request: Request) -> Response:
-        number = int(request.path_params["number"])
+        text = request.path_params["number"]
+        if not (text.isascii() and text.isdigit() and len(text) <= MAX_FRAME_DIGITS):
+            return PlainTextResponse("not found", status_code=404)  # not a frame (nor 5,000 digits read)
+        number = int(text)
         try:
             data = await asyncio.to_thread(live.frame_svg, number)
         except InputError:
@@ -83,27 +90,39 @@ def make_app(session: Session, token: str, port: int | None = None) -> ASGIApp:
         return Response(data, media_type="image/svg+xml", headers=_headers(DRAWING_POLICY))
 
     async def socket(websocket: WebSocket) -> None:
-        await websocket.accept()
-        try:
-            while True:
-                text = await websocket.receive_text()
-                if len(text.encode()) > MAX_REQUEST_BYTES:
-                    await websocket.close(code=1009, reason="message too big")
-                    return
-                reply = await asyncio.to_thread(live.answer, text)
-                await websocket.send_text(reply)
-        except WebSocketDisconnect:
-            return
+        await _serve(websocket, live)
 
     app = Starlette(
         routes=[
             Route("/", page),
             Route("/page/{name}", page_file),
-            Route("/frame/{number:int}.svg", drawing),
+            Route("/frame/{number}.svg", drawing),
             WebSocketRoute("/live", socket),
         ]
     )
     return _Guard(app, token, port)
+
+
+async def _serve(websocket: WebSocket, live: _Live) -> None:
+    """One page's socket: each text message answered in turn (:meth:`_Live.answer`); a
+    binary one answered with an error, the socket kept; one too big closes it."""
+    await websocket.accept()
+    try:
+        while True:
+            message = await websocket.receive()
+            if message["type"] == "websocket.disconnect":
+                return
+            text = message.get("text")
+            if text is None:
+                await websocket.send_text(json.dumps({"ok": False, "error": "not a studio message: binary"}))
+                continue
+            if len(text.encode()) > MAX_REQUEST_BYTES:
+                await websocket.close(code=1009, reason="message too big")
+                return
+            reply = await asyncio.to_thread(live.answer, text)
+            await websocket.send_text(reply)
+    except WebSocketDisconnect:
+        return
 
 
 def _headers(policy: str) -> dict[str, str]:
@@ -193,9 +212,11 @@ class _Live:
 
     def answer(self, text: str) -> str:
         try:
-            message = json.loads(text)
+            message = json.loads(text, parse_constant=_no_constant)
             if not isinstance(message, dict):
                 raise ValueError("a message is a JSON object")
+        except RecursionError:
+            return json.dumps({"ok": False, "error": "not a studio message: it nests too deep"})
         except ValueError as exc:
             return json.dumps({"ok": False, "error": f"not a studio message: {exc}"})
         with self._lock:
@@ -203,7 +224,7 @@ class _Live:
                 reply = self._do(message)
             except InputError as exc:
                 reply = {"ok": False, "error": str(exc), "at": (message.get("points") or [None])[0]}
-            except (KeyError, TypeError, ValueError) as exc:
+            except (KeyError, TypeError, ValueError, IndexError, OverflowError) as exc:
                 reply = {"ok": False, "error": f"not a studio message: {type(exc).__name__}: {exc}"}
         reply["id"] = message.get("id")
         return json.dumps(reply)
@@ -317,8 +338,24 @@ class _Ask:
 
     @classmethod
     def of(cls, message: dict[str, Any]) -> _Ask:
-        points = tuple((float(p[0]), float(p[1])) for p in message.get("points", []))
-        return cls(str(message["op"]), int(message.get("frame", 1)), str(message.get("name", "")), points, message)
+        """The message's fields, checked: a frame is a whole number, a point two numbers."""
+        frame = message.get("frame", 1)
+        if not isinstance(frame, int) or isinstance(frame, bool) or not 0 <= frame < 10**MAX_FRAME_DIGITS:
+            raise ValueError(f"a frame is a frame's number, got {str(frame)[:20]!r}")
+        raw = message.get("points", [])
+        if not isinstance(raw, list) or not all(
+            isinstance(p, list)
+            and len(p) == 2
+            and all(isinstance(v, int | float) and not isinstance(v, bool) for v in p)
+            for p in raw
+        ):
+            raise ValueError("points are [x, y] pairs of numbers")
+        points = tuple((float(p[0]), float(p[1])) for p in raw)
+        return cls(str(message["op"]), frame, str(message.get("name", "")), points, message)
+
+
+def _no_constant(name: str) -> float:
+    raise ValueError(f"{name} is not JSON")
 
 
 def _view(view: FrameView) -> dict[str, Any]:

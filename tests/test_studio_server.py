@@ -130,3 +130,50 @@ def test_a_missing_drawing_is_one_line(tmp_path, run):
     code, out, err = run("studio", tmp_path / "nope.svg", "--no-browser")
     assert (code, out) == (1, "")
     assert err == f"svgshade: error: {tmp_path / 'nope.svg'}: no such file\n"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        '{"op": "view", "frame": Infinity}',
+        '{"op": "view", "frame": 1e400}',
+        '{"op": "view", "frame": 2.5}',
+        '{"op": "add", "frame": 1, "kind": "seed", "points": [[120]]}',
+        '{"op": "add", "frame": 1, "kind": "seed", "points": [[120, NaN]]}',
+        '{"op": "add", "frame": 1, "kind": "seed", "points": "120,60"}',
+        '{"op": "view", "frame": ' + "9" * 5000 + "}",
+        "[" * 20_000 + "]" * 20_000,
+    ],
+    ids=["infinity", "1e400", "fraction", "one-number", "nan", "text-points", "5000-digits", "deep"],
+)
+def test_a_malformed_message_gets_an_error_reply_and_the_socket_stays(client, text):
+    with client.websocket_connect(f"/live?token={TOKEN}", headers=HOST) as live:
+        live.send_text(text)
+        reply = live.receive_json()
+        assert reply["ok"] is False
+        assert reply["error"].startswith("not a studio message")
+        live.send_json({"id": 9, "op": "hello"})  # still open, and still answering
+        assert live.receive_json()["ok"]
+
+
+def test_a_binary_message_gets_an_error_reply_and_the_socket_stays(client):
+    with client.websocket_connect(f"/live?token={TOKEN}", headers=HOST) as live:
+        live.send_bytes(b"\x00\x01")
+        assert live.receive_json()["error"] == "not a studio message: binary"
+        live.send_json({"id": 9, "op": "hello"})
+        assert live.receive_json()["ok"]
+
+
+def test_a_frame_number_of_5000_digits_in_a_url_is_not_found(client):
+    response = client.get(f"/frame/{'9' * 5000}.svg", params={"token": TOKEN}, headers=HOST)
+    assert response.status_code == 404
+
+
+def test_a_drawing_opened_in_a_tab_of_its_own_is_sandboxed(client):
+    """Its policy runs and fetches nothing, and sandboxes it: a refresh in a foreignObject
+    cannot navigate the tab out of the studio."""
+    response = client.get("/frame/1.svg", params={"token": TOKEN}, headers=HOST)
+    assert response.status_code == 200
+    policy = [p.strip() for p in response.headers["content-security-policy"].split(";")]
+    assert "sandbox" in policy
+    assert "default-src 'none'" in policy
