@@ -324,6 +324,15 @@ def more_marks(page, drawing: Path) -> None:
     page.keyboard.up("Shift")
     wait_until(page, f"() => ({body_marks})() === 1", "the button taken out")
 
+    # A click on the background: its error in the header; the next action that succeeds
+    # clears it.
+    _, y0, x1, _ = head.bounds  # the head's box corner, outside the round head: background
+    page.mouse.click(*on_screen(page, (x1 - 2, y0 + 2)))
+    wait_until(page, "() => document.getElementById('message').classList.contains('error')", "the error")
+    page.mouse.click(*on_screen(page, (HEAD[0] - 10, HEAD[1] + 10)))  # a new shade in the head
+    wait_until(page, "() => !document.getElementById('message').classList.contains('error')", "the error cleared")
+    assert page.text_content("#message") == ""
+
 
 def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):
     shutil.copytree(ROOT / "svgshade" / "data" / "bounce", tmp_path / "bounce")

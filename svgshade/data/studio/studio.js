@@ -62,6 +62,8 @@ function take(reply, where = null, live = false) {
     showBubble(reply.error, where);
   } else {
     hideBubble();
+    // An earlier error is over once an action succeeds: it does not stay in the header.
+    if ($("message").classList.contains("error")) say("");
   }
   if (live && reply.ok) {
     drawShades();
