@@ -13,7 +13,7 @@ from svgshade.layers import DEFAULT_INVISIBLE_LAYER
 from svgshade.limits import DEFAULT_MAX_BYTES
 
 from . import options
-from .output import say
+from .output import emit, say
 
 
 def areas(
@@ -57,7 +57,7 @@ def areas(
             | ({"part": list(part_of[e.number])} if e.number in part_of else {})
             for e in entries
         ]
-        typer.echo(json.dumps({"file": str(input), "areas": rows}, indent=2))
+        emit(json.dumps({"file": str(input), "areas": rows}, indent=2))
     else:
         say(f"{len(entries)} area{'s' if len(entries) != 1 else ''} in {input} (click: --seed area:N)")
         for e in entries:

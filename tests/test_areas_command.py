@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import os
+from pathlib import Path
 
 import pytest
 from lxml import etree
@@ -136,3 +138,29 @@ def test_the_listing_says_which_areas_are_one_form(run):
     parts = {row["number"]: row.get("part") for row in json.loads(out)["areas"]}
     assert parts[2] == parts[3] == [2, 3]
     assert parts[1] is None
+
+
+def test_a_reader_that_stops_reading_does_not_stop_the_map(tmp_path):
+    """``svgshade areas IN -o MAP.png | head``: the pipe closes before the listing is done;
+    the map is written all the same, nothing is said on stderr and the exit status is 0."""
+    import subprocess
+    import sys
+
+    drawing = tmp_path / "many.svg"
+    circles = "".join(
+        f'<circle cx="{10 + 20 * (i % 20)}" cy="{10 + 20 * (i // 20)}" r="8" fill="#{i * 9973 % 0xFFFFFF:06x}"/>'
+        for i in range(100)
+    )
+    drawing.write_text(f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 400 400">{circles}</svg>')
+    svgshade = Path(sys.executable).with_name("svgshade")
+    for attempt in range(2):
+        target = tmp_path / f"map-{attempt}.png"
+        reader, writer = os.pipe()
+        os.close(reader)  # the reader has gone before anything is printed
+        done = subprocess.run(
+            [svgshade, "areas", drawing, "-o", target], stdout=writer, stderr=subprocess.PIPE, text=True, check=False
+        )
+        os.close(writer)
+        assert done.returncode == 0, done.stderr
+        assert done.stderr == ""
+        assert target.stat().st_size > 1000
