@@ -17,10 +17,22 @@ import signal
 import sys
 
 
+#: Where the command is when a signal comes before or after its own handlers: what the one
+#: line says.
+_PHASE = {"now": "starting"}
+_LINES = {
+    "starting": "before it started; nothing was read or written",
+    "finished": "as it finished; everything was written",
+}
+
+
 def _quiet_exit(signum: int, frame: object) -> None:
     for stream in (sys.stdout, sys.stderr):
         with contextlib.suppress(OSError, RuntimeError, ValueError):  # closed, or the signal came mid-write
             stream.flush()
+    what = "terminated" if signum == signal.SIGTERM else "interrupted"
+    with contextlib.suppress(OSError):  # one line, every time (a raw write: safe in a handler)
+        os.write(2, f"svgshade: {what} {_LINES[_PHASE['now']]}\n".encode())
     os._exit(128 + signum)
 
 
@@ -29,7 +41,10 @@ def main() -> int:
         signal.signal(s, _quiet_exit)
     from .main import main as run  # the heavy imports
 
-    return run(sys.argv[1:])  # which hands _quiet_exit back when it returns
+    try:
+        return run(sys.argv[1:])  # which hands _quiet_exit back when it returns
+    finally:
+        _PHASE["now"] = "finished"
 
 
 if __name__ == "__main__":

@@ -127,6 +127,10 @@ def _main(argv: list[str] | None) -> int:
             f"svgshade: internal error: {type(exc).__name__}: {exc} (set SVGSHADE_DEBUG=1 for details)", file=sys.stderr
         )
         return 70
+    if result == 128 + signal.SIGINT:
+        # Typer turns a Ctrl-C into Exit(130) and, outside standalone mode, returns that
+        # silently: no command of ours returns it, so it is the interruption, said in one line.
+        return _stopped(signal.SIGINT)
     return result if isinstance(result, int) else 0
 
 

@@ -64,14 +64,16 @@ def test_an_interrupted_run_leaves_outputs_complete_or_absent(job, sig, code):
         time.sleep(whole * share)
         proc.send_signal(sig)
         _, err = proc.communicate(timeout=60)
-        # 0: it finished first; otherwise stopped (quietly while still starting up, before
-        # anything was read; with a line saying so once running). -signal: the signal came
-        # before the interpreter ran any of svgshade at all.
+        # 0: it finished first; otherwise stopped, with one line saying so, whether it was
+        # still starting up, running or ending. -signal: the signal came before the
+        # interpreter ran any of svgshade at all.
         assert proc.returncode in (0, code, -sig), (proc.returncode, err)
         assert b"Traceback" not in err
-        if proc.returncode != 0:
+        if proc.returncode == code:
             interrupted += 1
-            assert not err or b"interrupted" in err or b"terminated" in err, err
+            said = [line for line in err.splitlines() if line.strip()]
+            assert len(said) == 1, err
+            assert said[0].startswith((b"svgshade: interrupted", b"svgshade: terminated")), err
         check_outputs(out)
     assert interrupted > 0
     subprocess.run([exe, "run", job, "--quiet"], check=True, capture_output=True)
@@ -136,6 +138,32 @@ def test_a_signal_while_the_command_ends_exits_quietly_with_its_output(tmp_path)
     assert proc.stderr is not None
     assert proc.stderr.readline() == "tearing down\n"
     proc.send_signal(signal.SIGTERM)
-    out, _ = proc.communicate(timeout=20)
+    out, err = proc.communicate(timeout=20)
     assert proc.returncode == 128 + signal.SIGTERM
     assert out == "all written\n"
+    assert err == "svgshade: terminated as it finished; everything was written\n"
+
+
+def test_a_signal_while_the_command_starts_says_so_in_one_line(tmp_path):
+    """A Ctrl-C while the heavy imports run (here held up): one line, exit 130, nothing read."""
+    script = tmp_path / "starting.py"
+    script.write_text(
+        "import sys, time\n"
+        "import svgshade_cli.entry as entry\n"
+        "import builtins\n"
+        "real = builtins.__import__\n"
+        "def slow(name, *args, **kwargs):\n"
+        "    if name == 'main' or name.endswith('.main'):\n"
+        "        print('importing', file=sys.stderr, flush=True)\n"
+        "        time.sleep(30)\n"
+        "    return real(name, *args, **kwargs)\n"
+        "builtins.__import__ = slow\n"
+        "sys.exit(entry.main())\n"
+    )
+    proc = subprocess.Popen([sys.executable, script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert proc.stderr is not None
+    assert proc.stderr.readline() == "importing\n"
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=20)
+    assert proc.returncode == 128 + signal.SIGINT
+    assert err == "svgshade: interrupted before it started; nothing was read or written\n"
