@@ -16,7 +16,6 @@ import os
 import signal
 import sys
 
-
 #: Where the command is when a signal comes before or after its own handlers: what the one
 #: line says.
 _PHASE = {"now": "starting"}
