@@ -1,10 +1,10 @@
-"""The ``svgshade`` console script: stop quietly if interrupted while starting up or ending.
+"""The ``svgshade`` console script: stop in one line if interrupted while starting or ending.
 
 Importing numpy, shapely and svgelements takes a moment; a Ctrl-C or SIGTERM
 then would print a traceback from deep inside an import. Until the real
-``main`` takes over the signals, one ends the process at once, quietly
-(nothing has been read or written yet); and again once it has handed them
-back, while the interpreter tears down (everything has been written): a
+``main`` takes over the signals, one ends the process at once with one line
+saying nothing was read or written yet; and again once it has handed them
+back, while the interpreter tears down, saying everything was written: a
 signal's default action there would kill the process with what it printed
 still in its buffers, and no exit status of its own.
 """
