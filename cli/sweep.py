@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from svgshade.errors import InputError
-from svgshade.limits import DEFAULT_MAX_BYTES
+from svgshade.limits import DEFAULT_MAX_BYTES, MAX_VARIATIONS
 
 from . import options
 from .output import say
@@ -147,7 +147,13 @@ def _variations(job: Job, azimuth: str | None, elevation: str | None, lights: li
     if (azimuth is None) != (elevation is None):
         raise typer.BadParameter("give both --azimuth and --elevation", param_hint="--azimuth/--elevation")
     if azimuth is not None and elevation is not None:
-        chosen += sun_variations(_axis(azimuth, "--azimuth"), _axis(elevation, "--elevation"))
+        azimuths, elevations = _axis(azimuth, "--azimuth"), _axis(elevation, "--elevation")
+        count = len(azimuths) * len(elevations) + len(lights or ())
+        if count > MAX_VARIATIONS:  # refused before a light is made
+            raise InputError(f"{count:,} lights, over the {MAX_VARIATIONS:,} a sweep may have", "--azimuth/--elevation")
+        chosen += sun_variations(azimuths, elevations)
+    if len(lights or ()) > MAX_VARIATIONS:
+        raise InputError(f"{len(lights or ()):,} lights, over the {MAX_VARIATIONS:,} a sweep may have", "--light")
     for text in lights or ():
         point = PointLight(*options.numbers(text, 3, "--light"))
         chosen.append(Variation(variation_name(point), point))
@@ -159,12 +165,17 @@ def _variations(job: Job, azimuth: str | None, elevation: str | None, lights: li
 
 
 def _axis(text: str, hint: str) -> list[float]:
-    """``FROM:TO:STEP`` or ``A,B,...``."""
+    """``FROM:TO:STEP`` or ``A,B,...``, of at most :data:`MAX_VARIATIONS` values."""
     if ":" in text:
         start, to, step = options.numbers(text.replace(":", ","), 3, hint)
-        if step <= 0 or to < start or (to - start) / step > 10_000:
-            raise typer.BadParameter(f"{hint} FROM:TO:STEP needs FROM <= TO and a positive STEP", param_hint=hint)
+        if step <= 0 or to < start or (to - start) / step >= MAX_VARIATIONS:
+            raise typer.BadParameter(
+                f"{hint} FROM:TO:STEP needs FROM <= TO, a positive STEP and at most {MAX_VARIATIONS:,} values",
+                param_hint=hint,
+            )
         count = int((to - start) / step + 1e-9) + 1
         return [start + i * step for i in range(count)]
-    parts = text.split(",")
-    return list(options.numbers(text, len(parts), hint))
+    count = text.count(",") + 1
+    if count > MAX_VARIATIONS:  # counted, not parsed: 10^8 values are refused at once
+        raise InputError(f"{count:,} values, over the {MAX_VARIATIONS:,} a sweep may have", hint)
+    return list(options.numbers(text, count, hint))

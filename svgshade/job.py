@@ -35,7 +35,7 @@ from .errors import InputError
 from .files import read_regular, resolved
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, PointLight, Sun
-from .limits import MAX_COORDINATE, MAX_JOB_BYTES
+from .limits import MAX_COORDINATE, MAX_JOB_BYTES, MAX_VARIATIONS
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 
 _COUNT_WORDS = {2: "two", 3: "three"}
@@ -47,8 +47,6 @@ DEFAULT_REVIEW_BELOW = 0.5
 #: Azimuths are degrees; past ten thousand turns one is a mistake (and interpolating
 #: between two near the float limit would overflow).
 MAX_AZIMUTH = 3.6e6
-#: A sweep has at most this many lights.
-MAX_VARIATIONS = 10_000
 
 
 def _numbers(count: int) -> BeforeValidator:
@@ -239,7 +237,7 @@ class _NamedLight(_LightSpec):
 
 class _VariationsSpec(_Strict):
     sun: _SunAxes | None = None
-    point: Annotated[list[Triple], Field(min_length=1, max_length=10_000)] | None = None
+    point: Annotated[list[Triple], Field(min_length=1, max_length=MAX_VARIATIONS)] | None = None
 
     @model_validator(mode="after")
     def _one(self) -> _VariationsSpec:
@@ -257,7 +255,9 @@ class _JobSpec(_Strict):
     invisible_layer: Annotated[str, Field(min_length=1)] = DEFAULT_INVISIBLE_LAYER
     close_gaps: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 0.0
     review_below: Annotated[float, Field(ge=0, le=1, allow_inf_nan=False)] = DEFAULT_REVIEW_BELOW
-    variations: _VariationsSpec | Annotated[list[_NamedLight], Field(min_length=1)] | None = None
+    variations: (
+        _VariationsSpec | Annotated[list[_NamedLight], Field(min_length=1, max_length=MAX_VARIATIONS)] | None
+    ) = None
 
     @field_validator("frames")
     @classmethod
@@ -392,11 +392,15 @@ def _path_text(loc: Location) -> str:
     return text or "(top)"
 
 
+#: libyaml's safe loader where PyYAML was built with it (ten times quicker: a job of 10,000
+#: named lights took half a minute in pure Python), else PyYAML's own.
+_LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 #: A job nests a few levels deep; deeper is refused before anything walks it.
 MAX_YAML_DEPTH = 64
 #: A number in a job with more characters than this is refused (Python refuses to read
 #: an integer of over 4300 digits, and no job needs one of 40).
 MAX_NUMBER_CHARS = 40
+_TOO_DEEP = f"the YAML nests deeper than a job ever does (over {MAX_YAML_DEPTH} levels)"
 _NUMBER_TAGS = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float")
 
 
@@ -409,7 +413,7 @@ def _check_nodes(root: yaml.Node | None, path: Path) -> None:
         node, depth = stack.pop()
         line = node.start_mark.line + 1
         if depth > MAX_YAML_DEPTH:
-            raise InputError(f"the YAML nests deeper than a job ever does (over {MAX_YAML_DEPTH} levels)", path, line)
+            raise InputError(_TOO_DEEP, path, line)
         if isinstance(node, yaml.ScalarNode):
             if node.tag in _NUMBER_TAGS and len(node.value) > MAX_NUMBER_CHARS:
                 raise InputError(f"a number of {len(node.value)} characters; no job needs one", path, line)
@@ -440,20 +444,22 @@ def load_job(path: str | Path, output: str | Path | None = None) -> Job:
     try:
         text = data.decode("utf-8")
         # Aliases (*name) can make a small file expand a billion times when walked.
-        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+        for event in yaml.parse(text, Loader=_LOADER):
             if isinstance(event, yaml.AliasEvent):
                 line = event.start_mark.line + 1 if event.start_mark is not None else None
                 raise InputError(f"YAML aliases (*{event.anchor}) are not allowed in job files", path, line)
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = yaml.compose(text, Loader=_LOADER)
         _check_nodes(root, path)
-        raw = yaml.load(text, Loader=yaml.SafeLoader)
+        raw = yaml.load(text, Loader=_LOADER)
     except UnicodeDecodeError:
         raise InputError("the job file is not UTF-8 text", path) from None
     except RecursionError:
-        raise InputError(f"the YAML nests deeper than a job ever does (over {MAX_YAML_DEPTH} levels)", path) from None
+        raise InputError(_TOO_DEEP, path) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         problem = getattr(exc, "problem", None) or str(exc)
+        if "nesting depth" in problem:  # libyaml's own limit, said as ours is
+            raise InputError(_TOO_DEEP, path) from None
         raise InputError(f"malformed YAML: {problem}", path, mark.line + 1 if mark else None) from None
     if not isinstance(raw, dict):
         raise InputError("a job is a mapping with frames, output, light and shades", path, 1)
@@ -487,6 +493,9 @@ def _is_union_tag(part: int | str) -> bool:
 def _most_specific(errors: list[Any]) -> list[Any]:
     """One error per place where a value may take several forms (a union): pydantic reports
     why each form failed; the one that got furthest says what is wrong."""
+    # Of a union's forms, one the value has the shape of (a list for a list) says more than
+    # one it is the wrong type for: those come last.
+    errors = sorted(errors, key=lambda e: str(e["type"]).endswith("_type"))
     keyed = [(tuple(p for p in e["loc"] if not _is_union_tag(p)), e) for e in errors]
     kept, seen = [], set()
     for place, error in keyed:

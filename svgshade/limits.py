@@ -10,3 +10,5 @@ MAX_JOB_BYTES = 1024 * 1024
 #: Coordinates beyond this are refused (in drawings and jobs alike): no drawing is that large,
 #: and arithmetic on them would overflow.
 MAX_COORDINATE = 1e12
+#: A sweep has at most this many lights (from the command line or a job's variations).
+MAX_VARIATIONS = 10_000

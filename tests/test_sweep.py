@@ -544,3 +544,30 @@ def test_a_sweep_json_that_is_an_input_is_refused_before_the_first_light(bounce,
     assert "sweep.json: the output would overwrite an input" in err
     assert bounce.read_bytes() == before
     assert sorted(p.name for p in out.iterdir()) == [SWEEP_NAME]
+
+
+@pytest.mark.parametrize(
+    ("args", "words"),
+    [
+        (["--azimuth", "0:359:1", "--elevation", "0:89:1"], "32,400 lights, over the 10,000"),
+        (["--azimuth", ",".join(["1"] * 20_001), "--elevation", "30"], "20,001 values, over the 10,000"),
+        (["--azimuth", "0:359.99:0.01", "--elevation", "30"], "at most 10,000 values"),
+    ],
+    ids=["product", "list", "range"],
+)
+def test_a_sweep_of_too_many_lights_is_refused_before_any_is_made(tmp_path, run, args, words):
+    drawing = tmp_path / "disc.svg"
+    drawing.write_text(svg_text('<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'))
+    code, _, err = run("sweep", drawing, "--seed", "100,100", *args, "-o", tmp_path / "out", "--workers", "1")
+    assert code in (1, 2)
+    assert words in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_jobs_named_lights_are_capped_as_the_command_lines_are(bounce, run, tmp_path):
+    lights = "".join(f"  - {{name: l{i}, sun: {{azimuth: {i % 360}, elevation: 30}}}}\n" for i in range(10_001))
+    bounce.write_text(bounce.read_text() + "variations:\n" + lights)
+    code, _, err = run("sweep", bounce, "-o", tmp_path / "out", "--workers", "1")
+    assert code == 1
+    assert "variations" in err
+    assert "10000" in err.replace(",", "")
