@@ -32,7 +32,9 @@ def preview_light(
         Path | None, typer.Option("--job", metavar="JOB.yaml", help="One sphere per frame of this job's light.")
     ] = None,
     at: Annotated[str, typer.Option("--at", metavar="X,Y", help="Where the sphere sits, for point lights.")] = "0,0",
-    radius: Annotated[float, typer.Option("--radius", min=1e-9, help="The sphere's radius in user units.")] = 50.0,
+    radius: Annotated[
+        float, typer.Option("--radius", min=1e-9, max=1e9, help="The sphere's radius in user units.")
+    ] = 50.0,
     size: Annotated[int, typer.Option("--size", min=16, max=4096, help="Pixels a sphere, for PNG output.")] = 256,
 ) -> None:
     """Show what a light does to a round shape: a disc shaded by the engine, the light's side marked."""

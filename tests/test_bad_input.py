@@ -127,6 +127,10 @@ CASES = [
     ),
     (["shade", "sub", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"], 1, ["sub", "is a folder, not a file"]),
     (["areas", "sub"], 1, ["sub", "is a folder, not a file"]),
+    *[
+        (["preview-light", "-o", "s.svg", "--sun", "135,40", "--radius", radius], 2, ["--radius"])
+        for radius in ("1e300", "inf", "nan", "0")
+    ],
     (["run", "sub"], 1, ["sub", "is a folder, not a file"]),
 ]
 

@@ -31,7 +31,10 @@ GROUPMODE = f"{{{INKSCAPE_NS}}}groupmode"
 LABEL = f"{{{INKSCAPE_NS}}}label"
 MARKS_LAYER = "svgshade"
 INVISIBLE_LAYER = "invisible"
-NOT_FOUND = "svgshade is not installed or not on PATH: install it (pip install svgshade), then restart Inkscape"
+NOT_FOUND = (
+    "svgshade is not on PATH: put its folder there (.venv/bin of svgshade's checkout, after make demo), "
+    "then restart Inkscape"
+)
 _LOOK = ("fill", "fill-opacity")
 #: Elements whose own outline is a click's area (a group or clone stands for its box's centre).
 _SHAPES = frozenset({"path", "circle", "ellipse", "rect", "polygon", "polyline"})
