@@ -48,15 +48,44 @@ class DaskExecutor:
             import distributed
         except ImportError:
             raise InputError("Dask is not installed: pip install 'svgshade[dask]'", "--dask") from None
+        _handshake(address, seconds)
         try:
             self.client: Any = distributed.Client(address, timeout=f"{seconds}s", set_as_default=False)
         except (OSError, TimeoutError, ValueError) as exc:
-            problem = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-            raise InputError(
-                f"cannot reach the Dask scheduler at {address} within {seconds:g} s ({problem})", "--dask"
-            ) from None
+            raise _unreachable(address, seconds, exc) from None
         # pure=False: tasks are never reused, so Dask need not hash their bytes into keys.
         self.executor: Executor = self.client.get_executor(pure=False)
 
     def close(self) -> None:
         self.client.close()
+
+
+def _handshake(address: str, seconds: float) -> None:
+    """Connect to the scheduler and exchange Dask's handshake, all within ``seconds``, or
+    raise the one-line error: Dask's own connect waits for ever on a port that accepts and
+    never answers, a port that answers garbage gets it to allocate exabytes, and a failed
+    ``Client`` leaves a traceback from its ``__del__``. Nothing is left open."""
+    import asyncio
+
+    from distributed.comm.core import connect
+    from distributed.security import Security
+
+    async def probe() -> None:
+        arguments = Security().get_connection_args("client")  # tls:// as the client will connect
+        comm = await asyncio.wait_for(connect(address, timeout=seconds, **arguments), seconds)
+        await comm.close()
+
+    try:
+        asyncio.run(probe())
+    except Exception as exc:  # a stranger's port: whatever it answers is one line
+        raise _unreachable(address, seconds, exc) from None
+
+
+def _unreachable(address: str, seconds: float, exc: BaseException) -> InputError:
+    if isinstance(exc, TimeoutError):
+        problem = "no answer"
+    elif isinstance(exc, OSError | ValueError | TimeoutError):
+        problem = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+    else:
+        problem = f"what it answered is not Dask's ({type(exc).__name__})"
+    return InputError(f"cannot reach the Dask scheduler at {address} within {seconds:g} s ({problem})", "--dask")

@@ -7,6 +7,7 @@ where the tracked seeds are.
 
 from __future__ import annotations
 
+import contextlib
 import filecmp
 import shutil
 from concurrent.futures import Executor, Future, ProcessPoolExecutor
@@ -465,7 +466,7 @@ def test_the_readmes_dask_commands_start_a_cluster_that_sweeps(bounce, tmp_path)
     environment = {**os.environ, **exported, "PATH": f"{bin_dir}{os.pathsep}{os.environ['PATH']}"}
 
     def words(command: str) -> list[str]:
-        return shlex.split(command.replace("8786", port))
+        return shlex.split(command.replace("8786", port).replace("8787", "0"))
 
     def settings() -> dict[str, object]:
         """This process's values of SWEEP_CONFIG's keys, as Dask reads them."""
@@ -483,6 +484,9 @@ def test_the_readmes_dask_commands_start_a_cluster_that_sweeps(bounce, tmp_path)
 
         with distributed.Client(f"tcp://127.0.0.1:{port}", timeout=60) as client:
             client.wait_for_workers(2, timeout=60)
+            listening = _listening(started)
+            assert listening, "no listening socket found"
+            assert {ip for ip, _ in listening} == {"127.0.0.1"}, listening  # nothing on every interface
             assert client.run_on_scheduler(settings) == SWEEP_CONFIG
             assert client.run(settings) == dict.fromkeys(client.scheduler_info()["workers"], SWEEP_CONFIG)
         args = words(commands[2])
@@ -500,6 +504,20 @@ def test_the_readmes_dask_commands_start_a_cluster_that_sweeps(bounce, tmp_path)
             process.wait(timeout=30)
     sweep(load_job(bounce), LIGHTS, output=tmp_path / "serial")
     same_files(tmp_path / "serial", tmp_path / "dask")
+
+
+def _listening(processes) -> set[tuple[str, int]]:
+    """Every (address, port) the processes and their children listen on."""
+    import psutil
+
+    found = set()
+    for process in processes:
+        parent = psutil.Process(process.pid)
+        for each in [parent, *parent.children(recursive=True)]:
+            for conn in each.net_connections(kind="inet"):
+                if conn.status == psutil.CONN_LISTEN:
+                    found.add((conn.laddr.ip, conn.laddr.port))
+    return found
 
 
 def snapshot(folder: Path) -> dict[str, bytes]:
@@ -571,3 +589,48 @@ def test_a_jobs_named_lights_are_capped_as_the_command_lines_are(bounce, run, tm
     assert code == 1
     assert "variations" in err
     assert "10000" in err.replace(",", "")
+
+
+@pytest.mark.parametrize("answer", ["silence", "garbage", "scheme"])
+def test_a_dask_port_that_is_not_a_scheduler_is_one_line_in_time(bounce, tmp_path, run, monkeypatch, answer):
+    """A port that accepts and never speaks, one that answers garbage, an unknown scheme:
+    each one line within the connect time (Dask's own connect waited for ever on the first,
+    tried to allocate exabytes on the second and left a traceback on the last)."""
+    import socket
+    import threading
+    import time
+
+    pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
+    monkeypatch.setattr("svgshade.cluster.CONNECT_SECONDS", 2.0)
+    server = socket.create_server(("127.0.0.1", 0))
+    port = server.getsockname()[1]
+    accepted: list[socket.socket] = []
+
+    def serve() -> None:
+        while True:
+            try:
+                conn, _ = server.accept()
+            except OSError:
+                return
+            accepted.append(conn)
+            if answer == "garbage":
+                with contextlib.suppress(OSError):
+                    conn.sendall(b"\x00\xffnot dask" * 1000)
+
+    threading.Thread(target=serve, daemon=True).start()
+    address = f"tcp://127.0.0.1:{port}" if answer != "scheme" else f"nosuch://127.0.0.1:{port}"
+    start = time.monotonic()
+    try:
+        code, _, err = run("sweep", bounce, "-o", tmp_path / "out", "--azimuth", "0", "--elevation", "30",
+                           "--dask", address)  # fmt: skip
+    finally:
+        server.close()
+        for conn in accepted:
+            conn.close()
+    assert time.monotonic() - start < 2.0 + 5.0
+    assert code == 1
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert f"cannot reach the Dask scheduler at {address}" in lines[0]
+    assert "Traceback" not in err
+    assert not (tmp_path / "out").exists()
