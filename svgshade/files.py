@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
 import secrets
 import signal
 import stat
@@ -152,6 +153,41 @@ def _mode_for(path: Path, executable: bool = False) -> int:
     return wanted
 
 
+#: A temporary file of svgshade's: its writer's process id, and a random part.
+_OUR_TEMPORARY = re.compile(rf"{re.escape(TEMP_PREFIX)}(\d{{1,10}})-[0-9a-f]{{12}}{re.escape(TEMP_SUFFIX)}")
+_SWEPT: set[str] = set()  # the folders this process has swept
+
+
+def remove_stale_temporaries(folder: Path) -> list[Path]:
+    """Remove the temporary files a killed run of svgshade left in ``folder`` (SIGKILL gives
+    it no chance to): those whose writer process no longer exists. Once a folder a process;
+    anyone else's files, and a running writer's, are never touched. Returns those removed."""
+    key = str(folder.resolve()) if folder.exists() else str(folder)
+    if key in _SWEPT:
+        return []
+    _SWEPT.add(key)
+    removed = []
+    with contextlib.suppress(OSError):
+        for entry in os.scandir(folder):
+            found = _OUR_TEMPORARY.fullmatch(entry.name)
+            if found is None or int(found.group(1)) == os.getpid() or _alive(int(found.group(1))):
+                continue
+            with contextlib.suppress(OSError):
+                os.unlink(entry.path)
+                removed.append(Path(entry.path))
+    return removed
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError):
+        return True  # someone else's process (or no pid at all): leave its files
+    return True
+
+
 class OutputBatch:
     """Several outputs written all or nothing.
 
@@ -173,6 +209,7 @@ class OutputBatch:
         temporary file; ``executable`` sets the execute bits the umask allows."""
         path = check_output(path, inputs)
         parent = path.parent if str(path.parent) else Path(".")
+        remove_stale_temporaries(parent)
         fd, tmp = self._temporary(parent, path)
         try:
             # Atomic against interruption (Ctrl-C, a crash): the rename is all or nothing.
@@ -188,7 +225,7 @@ class OutputBatch:
         """A new temporary file beside ``path``, recorded for removal *before* it is made,
         so no interruption can leave one behind unrecorded."""
         for _ in range(100):
-            tmp = str(parent / f"{TEMP_PREFIX}{secrets.token_hex(6)}{TEMP_SUFFIX}")
+            tmp = str(parent / f"{TEMP_PREFIX}{os.getpid()}-{secrets.token_hex(6)}{TEMP_SUFFIX}")
             self._pending.append((tmp, path))
             try:
                 return os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0), 0o600), tmp

@@ -1,5 +1,6 @@
 """Never losing work: an interrupted run leaves every output complete or absent; a rerun completes."""
 
+import os
 import signal
 import subprocess
 import sys
@@ -167,3 +168,24 @@ def test_a_signal_while_the_command_starts_says_so_in_one_line(tmp_path):
     _, err = proc.communicate(timeout=20)
     assert proc.returncode == 128 + signal.SIGINT
     assert err == "svgshade: interrupted before it started; nothing was read or written\n"
+
+
+def test_a_killed_runs_temporaries_are_removed_by_the_next_run(tmp_path, run, write_svg_file):
+    """SIGKILL leaves a run's temporary files behind: the next write into that folder
+    removes those whose writer is gone, and keeps a running writer's and anyone else's."""
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    out = tmp_path / "out"
+    out.mkdir()
+    stale = out / f".svgshade-{dead.pid}-0123456789ab.tmp"
+    running = out / f".svgshade-{os.getppid()}-0123456789ab.tmp"  # this test's parent: alive
+    other = out / ".other-tool.tmp"
+    for path in (stale, running, other):
+        path.write_text("half a file")
+    path = write_svg_file('<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>')
+    code, _, err = run("shade", path, "-o", out / "shaded.svg", "--sun", "135,40", "--seed", "100,100")
+    assert code == 0, err
+    assert not stale.exists()
+    assert running.exists()
+    assert other.exists()
+    assert (out / "shaded.svg").is_file()
