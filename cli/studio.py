@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import html
+import os
+import shutil
 import socket
+import tempfile
 import threading
 import webbrowser
 from pathlib import Path
@@ -37,6 +41,7 @@ def studio(
 
     session = Session.open(source, job, max_bytes=max_bytes, limits=limits(limit))
     listener = _listen(port)
+    redirect: Path | None = None
     try:
         session.use_every_core(default_workers())  # forks: before any thread starts
         bound = listener.getsockname()[1]
@@ -50,14 +55,34 @@ def studio(
         say(f"svgshade studio on {source}: {url}")
         say("Ctrl-C stops it.")
         if not no_browser:
-            threading.Timer(0.5, webbrowser.open, args=(url,)).start()
+            redirect = redirect_file(url)
+            threading.Timer(0.5, webbrowser.open, args=(redirect.as_uri(),)).start()
         server.run(sockets=[listener])
     except KeyboardInterrupt:
         pass  # uvicorn hands the Ctrl-C it caught back once it has stopped
     finally:
         listener.close()
         session.close()
+        if redirect is not None:
+            shutil.rmtree(redirect.parent, ignore_errors=True)
     say("svgshade studio stopped")
+
+
+def redirect_file(url: str) -> Path:
+    """A page only this user can read that sends the browser on to ``url``: the browser is
+    handed its path, so the token is never on a command line any local user can read with
+    ``ps`` (Jupyter does the same). In a folder of its own, removed when the studio stops."""
+    folder = Path(tempfile.mkdtemp(prefix="svgshade-studio-"))  # mode 0700
+    path = folder / "open.html"
+    target = html.escape(url, quote=True)
+    page = (
+        f'<!DOCTYPE html><meta charset="utf-8"><meta http-equiv="refresh" content="0;url={target}">'
+        f'<title>svgshade studio</title><p><a href="{target}">Open the studio</a></p>\n'
+    )
+    descriptor = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+    with os.fdopen(descriptor, "w", encoding="utf-8") as handle:
+        handle.write(page)
+    return path
 
 
 def _listen(port: int) -> socket.socket:

@@ -338,7 +338,12 @@ def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):
     shutil.copytree(ROOT / "svgshade" / "data" / "bounce", tmp_path / "bounce")
     job_path = tmp_path / "bounce" / "job.yaml"
     studio = studio_on(job_path)
-    page.goto(studio.url)
+    # As the studio hands it to a browser: a private file that sends it on to the page.
+    from svgshade_cli.studio import redirect_file
+
+    redirect = redirect_file(studio.url)
+    page.goto(redirect.as_uri())
+    page.wait_for_url(studio.url, timeout=30_000)  # the redirect to the studio
     wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "frame 1's shade")
     page.check("#safe")
     wait_until(

@@ -177,3 +177,22 @@ def test_a_drawing_opened_in_a_tab_of_its_own_is_sandboxed(client):
     policy = [p.strip() for p in response.headers["content-security-policy"].split(";")]
     assert "sandbox" in policy
     assert "default-src 'none'" in policy
+
+
+def test_the_browser_is_handed_a_private_file_not_the_token():
+    """The token never goes on the browser's command line (readable by any local user with
+    ps): the browser opens a file only this user can read, which sends it on to the page."""
+    import stat
+
+    from svgshade_cli.studio import redirect_file
+
+    url = f"http://127.0.0.1:{PORT}/?token={TOKEN}"
+    path = redirect_file(url)
+    try:
+        assert TOKEN not in path.as_uri()
+        assert stat.S_IMODE(path.stat().st_mode) == 0o600
+        assert stat.S_IMODE(path.parent.stat().st_mode) == 0o700
+        assert f'content="0;url={url}"' in path.read_text()
+    finally:
+        path.unlink()
+        path.parent.rmdir()
