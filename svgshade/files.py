@@ -198,15 +198,24 @@ class OutputBatch:
 
     def __init__(self) -> None:
         self._pending: list[tuple[str, Path]] = []
+        self._new: set[str] = set()  # temporary files whose output must not exist yet
 
     def __enter__(self) -> OutputBatch:
         return self
 
     def add(
-        self, path: str | Path, data: bytes, inputs: Iterable[str | Path] = (), *, executable: bool = False
+        self,
+        path: str | Path,
+        data: bytes,
+        inputs: Iterable[str | Path] = (),
+        *,
+        executable: bool = False,
+        new: bool = False,
     ) -> Path:
         """Check ``path`` as an output (never one of ``inputs``) and write ``data`` to its
-        temporary file; ``executable`` sets the execute bits the umask allows."""
+        temporary file; ``executable`` sets the execute bits the umask allows. A ``new``
+        output is created, never written over: linked into place (atomic, and refused if
+        the name exists by then) rather than renamed."""
         path = check_output(path, inputs)
         parent = path.parent if str(path.parent) else Path(".")
         remove_stale_temporaries(parent)
@@ -219,6 +228,8 @@ class OutputBatch:
             os.chmod(tmp, _mode_for(path, executable))
         except OSError as exc:
             raise InputError(f"cannot write: {os_problem(exc)}", path) from None
+        if new:
+            self._new.add(tmp)
         return path
 
     def _temporary(self, parent: Path, path: Path) -> tuple[int, str]:
@@ -249,7 +260,12 @@ class OutputBatch:
             if rename:
                 for tmp, path in self._pending:
                     try:
-                        os.replace(tmp, path)
+                        if tmp in self._new:
+                            os.link(tmp, path)  # the temporary file itself is removed below
+                        else:
+                            os.replace(tmp, path)
+                    except FileExistsError:
+                        raise InputError(_WRITTEN_MEANWHILE, path) from None
                     except OSError as exc:
                         raise InputError(f"cannot write: {os_problem(exc)}", path) from None
         finally:
@@ -257,6 +273,7 @@ class OutputBatch:
                 with contextlib.suppress(FileNotFoundError):
                     os.unlink(tmp)
             self._pending.clear()
+            self._new.clear()
 
 
 @contextlib.contextmanager
@@ -288,9 +305,9 @@ def write_over_own(path: str | Path, data: bytes, previous: bytes | None, inputs
     created exclusively (it must not have appeared meanwhile). Anything else there, another
     session's job written since, is refused, not replaced.
 
-    The exclusive create is a hard link of the temporary file (atomic: it fails if the
-    name exists). A later write compares the file with ``previous`` just before its rename;
-    another writer in that instant is not caught (no lock file is kept).
+    The exclusive create is :class:`OutputBatch`'s ``new`` output. A later write compares
+    the file with ``previous`` just before its rename; another writer in that instant is
+    not caught (no lock file is kept).
     """
     path = check_output(path, inputs)
     if previous is not None:
@@ -303,21 +320,11 @@ def write_over_own(path: str | Path, data: bytes, previous: bytes | None, inputs
         if current is not None and current != previous:
             raise InputError(_CHANGED, path)
         return atomic_write(path, data, inputs)
-    parent = path.parent if str(path.parent) else Path(".")
-    with OutputBatch() as batch:
-        fd, tmp = batch._temporary(parent, path)
-        try:
-            with os.fdopen(fd, "wb") as handle:
-                handle.write(data)
-            os.chmod(tmp, _mode_for(path))
-            os.link(tmp, path)
-        except FileExistsError:
-            raise InputError(_CHANGED, path) from None
-        except OSError as exc:
-            raise InputError(f"cannot write: {os_problem(exc)}", path) from None
-        os.unlink(tmp)  # the name holds the file now; then nothing is left to rename
-        batch._pending.clear()
-    return path
+    if os.path.lexists(path):
+        raise InputError(_CHANGED, path)
+    with OutputBatch() as batch:  # and if it appears in the meantime, the link says so
+        return batch.add(path, data, inputs, new=True)
 
 
 _CHANGED = "someone else wrote this file after this session opened it; it is kept: save elsewhere, or reopen it"
+_WRITTEN_MEANWHILE = "someone else wrote this file while this was written; it is kept"

@@ -34,6 +34,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from .errors import InputError
 from .files import read_regular
+from .safexml import parse_json
 
 REPORT_NAME = "report.json"
 #: A report is a few hundred bytes a frame; one larger than this is not one svgshade wrote.
@@ -190,7 +191,7 @@ class Report:
         strictly as a job file (:class:`_ReportSpec`: every type, every range, no NaN, no
         nesting a report never has) before anything of it is used."""
         try:
-            data = json.loads(text, parse_constant=_no_constant)
+            data = parse_json(text)
             _ReportSpec.model_validate(data)
         except RecursionError:
             raise InputError("cannot read this report: it nests deeper than a report ever does", source) from None
@@ -215,10 +216,6 @@ class Report:
             return cls(str(data.get("job", "")), frames, str(data.get("tracking", "")))
         except (ValueError, KeyError, TypeError, AttributeError):
             raise InputError("cannot read this report", source) from None
-
-
-def _no_constant(name: str) -> float:
-    raise ValueError(f"{name} is not JSON")
 
 
 _Finite = Annotated[float, Field(allow_inf_nan=False)]

@@ -17,9 +17,11 @@ will not expand.
 
 from __future__ import annotations
 
+import json
 import re
 import zlib
 from pathlib import Path
+from typing import Any
 
 from lxml import etree
 
@@ -142,3 +144,15 @@ def parse_svg_bytes(data: bytes, source: str | Path) -> etree._ElementTree:
             root.sourceline,
         )
     return tree
+
+
+def parse_json(text: str | bytes) -> Any:
+    """JSON from outside (a report left in an output folder, a studio page's message),
+    parsed as JSON says: ``NaN`` and ``Infinity``, which Python's reader takes, are refused
+    with ``ValueError``, as is anything else not JSON; ``RecursionError`` when it nests too
+    deep for the reader."""
+    return json.loads(text, parse_constant=_not_json)
+
+
+def _not_json(name: str) -> float:
+    raise ValueError(f"{name} is not JSON")

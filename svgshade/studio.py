@@ -241,7 +241,7 @@ class Session:
         if not isinstance(spec, ShadeJob):
             raise InputError(f"'{name}' is a shadow: only a shade's form takes more areas", self.job.source)
         entries = self._entries(spec, number)
-        numbers = list(dict.fromkeys(area_number_at(entries, p) for p in self._clicks_on(spec, number, entries)))
+        numbers = list(_area_numbers(entries, self._clicks_on(spec, number, entries)))
         clicked = area_number_at(entries, _point(point))
         numbers = [n for n in numbers if n != clicked] if clicked in numbers else [*numbers, clicked]
         if not numbers:
@@ -262,7 +262,7 @@ class Session:
     def _union(self, spec: ShadeJob, number: int, points: tuple[Point, ...]) -> ClickAt:
         """The union of the areas at ``points`` on frame ``number`` (one area: its number)."""
         entries = self._entries(spec, number)
-        numbers = tuple(dict.fromkeys(area_number_at(entries, _point(p)) for p in points))
+        numbers = _area_numbers(entries, points)
         return AreaUnion(numbers) if len(numbers) > 1 else numbers[0]
 
     def _clicks_on(self, spec: ShadeJob, number: int, entries: list[AreaEntry]) -> tuple[Point, ...]:
@@ -479,6 +479,11 @@ def _planned(job: Job, name: str, number: int, frame: Frame) -> PlannedShade | P
         if d.name == name and number in d.drags:
             return PlannedShadow.of(name, d.drags[number], d)
     return None
+
+
+def _area_numbers(entries: list[AreaEntry], points: tuple[Point, ...]) -> tuple[int, ...]:
+    """The numbers of the areas at ``points``, each once, in the order of the points."""
+    return tuple(dict.fromkeys(area_number_at(entries, _point(p)) for p in points))
 
 
 def _state(result: FrameResult) -> FrameState:

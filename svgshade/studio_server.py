@@ -35,6 +35,7 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from .errors import InputError
 from .light import light_of_spec, light_spec
+from .safexml import parse_json
 from .studio import FrameView, Session
 
 #: The largest request body or WebSocket message the studio takes: a message is one edit.
@@ -212,7 +213,7 @@ class _Live:
 
     def answer(self, text: str) -> str:
         try:
-            message = json.loads(text, parse_constant=_no_constant)
+            message = parse_json(text)
             if not isinstance(message, dict):
                 raise ValueError("a message is a JSON object")
         except RecursionError:
@@ -352,10 +353,6 @@ class _Ask:
             raise ValueError("points are [x, y] pairs of numbers")
         points = tuple((float(p[0]), float(p[1])) for p in raw)
         return cls(str(message["op"]), frame, str(message.get("name", "")), points, message)
-
-
-def _no_constant(name: str) -> float:
-    raise ValueError(f"{name} is not JSON")
 
 
 def _view(view: FrameView) -> dict[str, Any]:

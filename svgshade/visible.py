@@ -96,7 +96,7 @@ def _cover(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry) -> BaseGeomet
 
 #: The segments of one piece of an outline, as the covers' index boxes them: few, so that
 #: a piece's box holds little but its own segments (a ring's neighbours, not its insides).
-PIECE_VERTICES = 1
+PIECE_SEGMENTS = 1
 
 
 #: A shape whose box meets more covers' boxes than this (a ring of a target, holding every
@@ -127,8 +127,9 @@ class _Covers:
         box), in order."""
         boxes = np.array([g.bounds for g in parts])
         bounds = shapely.box(*boxes[:, :2].min(axis=0), *boxes[:, 2:].max(axis=0))
-        if len(self.whole.query(bounds)) <= MANY_COVERS:
-            return sorted(self.whole.query(bounds, predicate="intersects").tolist())
+        near_box = self.whole.query(bounds)
+        if len(near_box) <= MANY_COVERS:
+            return sorted(near_box[shapely.intersects(self.array[near_box], bounds)].tolist())
         found: set[int] = set()
         segments, owner = self.segments
         points, where, xy = self.points
@@ -159,7 +160,7 @@ class _Covers:
 
 
 def _piece_boxes(geometries: Sequence[BaseGeometry]) -> tuple[np.ndarray, np.ndarray]:
-    """Boxes (k, 4: x0, y0, x1, y1) of the pieces of :data:`PIECE_VERTICES` segments of every
+    """Boxes (k, 4: x0, y0, x1, y1) of the pieces of :data:`PIECE_SEGMENTS` segments of every
     ring of ``geometries``, and the index of the geometry each belongs to (k,): all at once,
     in numpy."""
     parts, owner_of_part = shapely.get_parts(np.asarray(geometries, dtype=object), return_index=True)
@@ -172,7 +173,7 @@ def _piece_boxes(geometries: Sequence[BaseGeometry]) -> tuple[np.ndarray, np.nda
     low = np.minimum(xy[:-1], xy[1:])[same]
     high = np.maximum(xy[:-1], xy[1:])[same]
     first = np.searchsorted(ring, ring)  # each segment's ring's first segment
-    piece = ring * (len(xy) + 1) + (np.arange(len(ring)) - first) // PIECE_VERTICES
+    piece = ring * (len(xy) + 1) + (np.arange(len(ring)) - first) // PIECE_SEGMENTS
     starts = np.concatenate([[0], np.nonzero(np.diff(piece))[0] + 1])
     boxes = np.hstack([np.minimum.reduceat(low, starts), np.maximum.reduceat(high, starts)])
     return boxes, owner_of_part[part_of_ring[ring[starts]]]

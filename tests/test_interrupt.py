@@ -119,6 +119,17 @@ def test_a_pool_stopped_while_its_workers_send_results_lets_the_process_end(tmp_
     assert "Traceback" not in done.stderr  # nor the pool's thread, marking its cancelled tasks broken
 
 
+def signalled(script: Path, ready: str, sig: int) -> tuple[int, str, str]:
+    """Run ``script``, send it ``sig`` once it has said ``ready`` on stderr, and return its
+    exit status and what it printed after that."""
+    proc = subprocess.Popen([sys.executable, script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert proc.stderr is not None
+    assert proc.stderr.readline() == ready
+    proc.send_signal(sig)
+    out, err = proc.communicate(timeout=20)
+    return proc.returncode, out, err
+
+
 def test_a_signal_while_the_command_ends_exits_quietly_with_its_output(tmp_path):
     """A SIGTERM after the command's work, while Python tears down (here, slowly): the process
     exits 143 at once with what it printed flushed, not killed by the signal with it lost."""
@@ -135,12 +146,8 @@ def test_a_signal_while_the_command_ends_exits_quietly_with_its_output(tmp_path)
         "from svgshade_cli.entry import main\n"
         "sys.exit(main())\n"
     )
-    proc = subprocess.Popen([sys.executable, script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    assert proc.stderr is not None
-    assert proc.stderr.readline() == "tearing down\n"
-    proc.send_signal(signal.SIGTERM)
-    out, err = proc.communicate(timeout=20)
-    assert proc.returncode == 128 + signal.SIGTERM
+    code, out, err = signalled(script, "tearing down\n", signal.SIGTERM)
+    assert code == 128 + signal.SIGTERM
     assert out == "all written\n"
     assert err == "svgshade: terminated as it finished; everything was written\n"
 
@@ -161,12 +168,8 @@ def test_a_signal_while_the_command_starts_says_so_in_one_line(tmp_path):
         "builtins.__import__ = slow\n"
         "sys.exit(entry.main())\n"
     )
-    proc = subprocess.Popen([sys.executable, script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    assert proc.stderr is not None
-    assert proc.stderr.readline() == "importing\n"
-    proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=20)
-    assert proc.returncode == 128 + signal.SIGINT
+    code, _, err = signalled(script, "importing\n", signal.SIGINT)
+    assert code == 128 + signal.SIGINT
     assert err == "svgshade: interrupted before it started; nothing was read or written\n"
 
 
