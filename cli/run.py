@@ -41,9 +41,8 @@ def run(
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-    from svgshade.animate import preview_documents, run_job
+    from svgshade.animate import run_job
     from svgshade.job import load_job
-    from svgshade.preview import write_previews
 
     job = load_job(job_file, output)
     console = Console(stderr=True, soft_wrap=True)  # a warning is one line, however long
@@ -53,7 +52,7 @@ def run(
         else (lambda message: console.print(f"svgshade: warning: {printable(message)}", markup=False, highlight=False))
     )
     if quiet or not sys.stderr.isatty():
-        result = run_job(job, warn=warn, max_bytes=max_bytes, limits=options.limits(limit))
+        result = run_job(job, warn=warn, max_bytes=max_bytes, limits=options.limits(limit), preview=preview)
     else:
         columns = (
             TextColumn("shading"),
@@ -69,13 +68,13 @@ def run(
                 warn=warn,
                 max_bytes=max_bytes,
                 limits=options.limits(limit),
+                preview=preview,
                 progress=lambda done, total: bar.update(task, completed=done, total=total),
             )
     outputs = result.outputs
     where = outputs[0].parent if outputs else job.output
     say(f"wrote {len(result.frames)} frames to {where}/ and {result.report}")
-    if preview:
-        sheet, gif = write_previews(*preview_documents(job, result), result.report.parent)
-        say(f"preview: {sheet} and {gif}")
+    if result.previews:
+        say("preview: " + " and ".join(str(p) for p in result.previews))
     if (result.lost or result.uncertain) and strict:
         raise typer.Exit(3)

@@ -32,9 +32,10 @@ from .job import Job, ShadeJob, ShadowJob
 from .light import Light
 from .limits import DEFAULT_MAX_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
+from .preview import preview_files
 from .propagate import propagate
 from .report import REPORT_NAME, FrameReport, Method, Point, Report, Review, Row, Status, read_report, review_of
-from .safexml import parse_svg_bytes, read_limited
+from .safexml import parse_svg_bytes
 from .shaded import frame_file, layer_frames_file
 from .shadow import Shadow, build_shadow
 
@@ -72,6 +73,7 @@ class RunResult:
     lost: list[str]  # one message per loss
     uncertain: list[str] = field(default_factory=list)  # one message per uncertain shade or shadow
     reused: int = 0  # placed where an earlier run's correspondence put them (a relight)
+    previews: tuple[Path, ...] = ()  # the contact sheet and the animation, when asked for
 
     @property
     def outputs(self) -> list[Path]:
@@ -260,42 +262,40 @@ def _check_frames_of_clicks(job: Job, shades: list[ShadeJob], shadows: list[Shad
 FRAME_SUFFIXES = (".svg", ".svgz")
 
 
-def _outputs(job: Job, frames: list[Frame]) -> dict[int, Path]:
-    """Every frame's output, checked before anything is shaded or written: named
-    ``*.svg`` (or ``*.svgz``), colliding with no other, writing over no input and onto
-    nothing that is not a file (:func:`svgshade.files.check_output`)."""
+def _outputs(job: Job, sources: dict[int, Path]) -> dict[int, Path]:
+    """Every frame's output (``sources`` maps frame numbers to the files they are read
+    from), checked before anything is shaded or written: named ``*.svg`` (or ``*.svgz``),
+    colliding with no other, writing over no input and onto nothing that is not a file
+    (:func:`svgshade.files.check_output`)."""
     out = job.output
     if job.layers_file is not None:
         target = out / job.layers_file.name
         if same_file(target, job.layers_file):
             raise InputError("the output would overwrite the input frames; choose another output folder", job.source)
-        targets = {f.number: target for f in frames}
+        targets = dict.fromkeys(sources, target)
     else:
-        targets = _frame_targets(job, frames)
-    for frame in frames:
-        name = targets[frame.number].name
+        targets = _frame_targets(job, sources)
+    for number, source in sources.items():
+        name = targets[number].name
         if not name.lower().endswith(FRAME_SUFFIXES):
             raise InputError(
-                f"frame {frame.number} would be written as '{name}': a job writes only files named *.svg "
+                f"frame {number} would be written as '{name}': a job writes only files named *.svg "
                 "(or *.svgz), *.png, *.gif and report.json",
                 job.source,
             )
         if out.is_dir():
-            check_output(targets[frame.number], [frame.source])
+            check_output(targets[number], [source])
     return targets
 
 
-def _frame_targets(job: Job, frames: list[Frame]) -> dict[int, Path]:
+def _frame_targets(job: Job, sources: dict[int, Path]) -> dict[int, Path]:
     out = job.output
-    targets = {f.number: out / f.source.name for f in frames}
-    names = [t.name for t in targets.values()]
-    if len(set(names)) != len(names):
+    targets = {number: out / source.name for number, source in sources.items()}
+    if len(set(targets.values())) != len(targets):
         raise InputError("two frames have the same file name; the outputs would collide", job.source)
-    for frame in frames:
-        if same_file(targets[frame.number], frame.source):
-            raise InputError(
-                f"the output would overwrite the frame {frame.source}; choose another output folder", job.source
-            )
+    for number, source in sources.items():
+        if same_file(targets[number], source):
+            raise InputError(f"the output would overwrite the frame {source}; choose another output folder", job.source)
     return targets
 
 
@@ -306,12 +306,15 @@ def run_job(
     warn: Warn | None = None,
     max_bytes: int = DEFAULT_MAX_BYTES,
     limits: Limits = DEFAULT_LIMITS,
+    preview: bool = False,
 ) -> RunResult:
     """Shade every frame of ``job``; see the module docstring. ``max_bytes`` limits each frame
-    file, ``limits`` what each expands into (:mod:`svgshade.budget`)."""
+    file, ``limits`` what each expands into (:mod:`svgshade.budget`). With ``preview``, a
+    contact sheet and an animated GIF are written beside the report, in the same batch: a
+    render that fails leaves every output as it was."""
     carried = carry_job(job, progress=progress, warn=warn, max_bytes=max_bytes, limits=limits, remember=True)
-    report = _write(job, carried.document, carried.frames, carried.paints, carried.tracking)
-    return RunResult(carried.frames, report, carried.lost, carried.uncertain, carried.reused)
+    report, previews = _write(job, carried, preview)
+    return RunResult(carried.frames, report, carried.lost, carried.uncertain, carried.reused, previews)
 
 
 @dataclass(frozen=True)
@@ -367,6 +370,10 @@ def read_job_frames(
     (:func:`svgshade.frames.read_frame_files`)."""
     if job.layers_file is not None:
         return read_layer_frames(job.layers_file, job.invisible_layer, max_bytes, limits)
+    # Refused before any file is read (20,000 frames of one file took minutes to refuse).
+    if len(job.frames) > limits.frames:
+        raise limits.refuse("frames", len(job.frames), "frames", job.source, problem="the job is too long")
+    _outputs(job, dict(enumerate(job.frames, start=1)))
     return None, read_frame_files(job.frames, max_bytes, limits, drawn=drawn)
 
 
@@ -385,7 +392,7 @@ class Carrying:
                 job.source,
             )
         _check_frames_of_clicks(job, self.shade_specs, self.shadow_specs, len(frames))
-        self._targets = _outputs(job, frames)
+        self._targets = _outputs(job, {f.number: f.source for f in frames})
         remembered = Remembered.of(job, frames, self.shade_specs, self.shadow_specs, warn) if remember else None
         self.run = _Run(job, warn, remembered=remembered)
         self._shade_tracks = {spec.name: _Track() for spec in self.shade_specs}
@@ -832,30 +839,31 @@ def _items(result: FrameResult) -> list[Shade | Shadow]:
     return [e.item for e in result.shades + result.shadows if e.item is not None]
 
 
-def _write(
-    job: Job,
-    document: etree._ElementTree | None,
-    results: list[FrameResult],
-    paints: dict[str, Paint],
-    tracking: str = "",
-) -> Path:
-    """Every output and ``report.json``, all or nothing (:class:`svgshade.files.OutputBatch`)."""
+def _write(job: Job, carried: CarriedJob, preview: bool) -> tuple[Path, tuple[Path, ...]]:
+    """Every output, ``report.json`` and (with ``preview``) the previews, all or nothing
+    (:class:`svgshade.files.OutputBatch`): the report's path and the previews'."""
     make_folder(job.output)
+    results, paints = carried.frames, carried.paints
     # _outputs() already refused outputs over inputs; each write re-checks its own frame.
-    sources = [results[0].frame.source]
+    sources = [r.frame.source for r in results]
+    written: dict[Path, bytes] = {}
     with OutputBatch() as batch:
-        if document is not None:
+        if carried.document is not None:
             frames = [(r.frame.number, r.frame.drawing, _items(r)) for r in results]
             original = results[0].frame.data or job.layers_file
-            data = layer_frames_file(document, frames, paints, job.invisible_layer, original, results[0].output)
-            batch.add(results[0].output, data, sources)
+            data = layer_frames_file(carried.document, frames, paints, job.invisible_layer, original, results[0].output)
+            batch.add(results[0].output, data, sources[:1])
+            written[results[0].output] = data
         else:
             for result in results:
                 original = result.frame.data or result.frame.source
                 drawing, items = result.frame.drawing, _items(result)
                 data = frame_file(drawing, items, paints, job.invisible_layer, original, result.output)
                 batch.add(result.output, data, [result.frame.source])
-        return batch.add(job.output / REPORT_NAME, _report(job, results, tracking).to_json(), sources)
+                written[result.output] = data
+        report = batch.add(job.output / REPORT_NAME, _report(job, results, carried.tracking).to_json(), sources[:1])
+        previews = preview_files(*_preview_documents(job, results, written), report.parent).items() if preview else ()
+        return report, tuple(batch.add(path, data, sources) for path, data in previews)
 
 
 def _report(job: Job, results: list[FrameResult], tracking: str) -> Report:
@@ -881,16 +889,18 @@ def _report(job: Job, results: list[FrameResult], tracking: str) -> Report:
     )
 
 
-def preview_documents(job: Job, result: RunResult) -> tuple[list[etree._ElementTree], list[str], list[Review]]:
-    """Each shaded frame as its own document (a layer frame isolated and shown), its label,
-    and what it asks of a reviewer (a lost or an uncertain shade or shadow): what a contact
-    sheet and animation show."""
+def _preview_documents(
+    job: Job, results: list[FrameResult], written: dict[Path, bytes]
+) -> tuple[list[etree._ElementTree], list[str], list[Review]]:
+    """Each shaded frame as its own document (a layer frame isolated and shown) parsed from
+    the bytes ``written`` for its output, its label, and what it asks of a reviewer (a lost
+    or an uncertain shade or shadow): what a contact sheet and animation show."""
     documents, labels, reviews = [], [], []
-    read: dict[Path, etree._ElementTree] = {}
-    for r in result.frames:
-        if r.output not in read:
-            read[r.output] = parse_svg_bytes(read_limited(r.output), r.output)
-        tree = read[r.output]
+    parsed: dict[Path, etree._ElementTree] = {}
+    for r in results:
+        if r.output not in parsed:
+            parsed[r.output] = parse_svg_bytes(written[r.output], r.output)
+        tree = parsed[r.output]
         if job.layers_file is not None:
             tree = isolate_frame(tree, r.frame.number, job.invisible_layer)
         documents.append(tree)

@@ -15,7 +15,7 @@ reader does, and refused at once with the figure and its limit:
   shapes, the bytes of ``data:`` URIs and the rules of ``<style>`` sheets.
 
 Then, while reading: flattened points in all and in any one shape, the marks in the
-``svgshade`` layer, and the frame layers of a layer-frames file. Every limit is in
+``svgshade`` layer, and a job's frames (files, or layers of one file). Every limit is in
 :class:`Limits`, documented in the README, and can be raised with ``--limit NAME=N``.
 """
 
@@ -57,7 +57,7 @@ class Limits:
     data_bytes: int = 64 * 1024 * 1024  # bytes of data: URIs, counting what <use> clones
     css_rules: int = 10_000  # rules in <style> sheets
     marks: int = 1_000  # clicks drawn in the svgshade layer
-    frames: int = 1_000  # frame layers of one layer-frames file
+    frames: int = 1_000  # frames of a job: frame files, or frame layers of one file
 
     @classmethod
     def names(cls) -> tuple[str, ...]:
@@ -81,12 +81,19 @@ class Limits:
             raise InputError(f"a limit is from 1 to {MAX_LIMIT:.0e}, got {value:g}", "--limit")
         return replace(self, **{name: value})
 
-    def refuse(self, name: str, figure: int, what: str, source: Source, line: int | None = None) -> InputError:
+    def refuse(
+        self,
+        name: str,
+        figure: int,
+        what: str,
+        source: Source,
+        line: int | None = None,
+        problem: str = "the drawing is too complex",
+    ) -> InputError:
         """The error for a figure over limit ``name``."""
         limit = getattr(self, name)
         return InputError(
-            f"the drawing is too complex: {figure:,} {what}, over the limit of {limit:,} "
-            f"(raise it with --limit {name}=N)",
+            f"{problem}: {figure:,} {what}, over the limit of {limit:,} (raise it with --limit {name}=N)",
             source,
             line,
         )

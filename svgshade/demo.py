@@ -14,14 +14,13 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
-from .animate import preview_documents, run_job
+from .animate import run_job
 from .engine import Shade, build_shade
 from .errors import InputError
 from .files import make_folder
 from .job import load_job
 from .light import Sun
 from .paint import Paint
-from .preview import write_previews
 from .reader import read_svg
 from .shadow import Shadow, build_shadow
 from .writer import write_svg
@@ -73,6 +72,6 @@ def run(folder: str | Path) -> DemoResult:
     with resources.as_file(resources.files("svgshade") / "data" / "bounce") as bundled, _copying(bounce):
         shutil.copytree(bundled, bounce, dirs_exist_ok=True)
     job = load_job(bounce / "job.yaml")
-    result = run_job(job)
-    sheet, gif = write_previews(*preview_documents(job, result), result.report.parent)
+    result = run_job(job, preview=True)
+    sheet, gif = result.previews
     return DemoResult(source, shaded, bounce / "job.yaml", tuple(result.outputs), result.report, sheet, gif)

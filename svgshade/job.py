@@ -392,9 +392,19 @@ def _path_text(loc: Location) -> str:
     return text or "(top)"
 
 
-#: libyaml's safe loader where PyYAML was built with it (ten times quicker: a job of 10,000
-#: named lights took half a minute in pure Python), else PyYAML's own.
-_LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+class _JobLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore[misc]
+    """libyaml's safe loader where PyYAML was built with it (ten times quicker: a job of
+    10,000 named lights took half a minute in pure Python), else PyYAML's own; numbers as
+    YAML 1.2 reads them. PyYAML follows YAML 1.1, where ``1e-3`` and ``1.5e6`` (no dot, or no
+    sign in the exponent) are text, so ``elevation: 1e1`` would be refused as "not a number"."""
+
+
+_JobLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?$"),
+    list("-+.0123456789"),
+)
+_LOADER: Any = _JobLoader
 #: A job nests a few levels deep; deeper is refused before anything walks it.
 MAX_YAML_DEPTH = 64
 #: A number in a job with more characters than this is refused (Python refuses to read
@@ -448,9 +458,13 @@ def load_job(path: str | Path, output: str | Path | None = None) -> Job:
             if isinstance(event, yaml.AliasEvent):
                 line = event.start_mark.line + 1 if event.start_mark is not None else None
                 raise InputError(f"YAML aliases (*{event.anchor}) are not allowed in job files", path, line)
-        root = yaml.compose(text, Loader=_LOADER)
-        _check_nodes(root, path)
-        raw = yaml.load(text, Loader=_LOADER)
+        loader = _LOADER(text)
+        try:  # composed once, checked, then built from the same nodes
+            root = loader.get_single_node()
+            _check_nodes(root, path)
+            raw = loader.construct_document(root) if root is not None else None
+        finally:
+            loader.dispose()
     except UnicodeDecodeError:
         raise InputError("the job file is not UTF-8 text", path) from None
     except RecursionError:

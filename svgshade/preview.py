@@ -204,21 +204,26 @@ def contact_sheet(
 def animated(images: Sequence[Image.Image], path: Path, fps: float, inputs: Sequence[str | Path] = ()) -> Path:
     """An animated GIF (``.gif``) or APNG (``.png``) of the frames at ``fps`` frames a
     second, never written over one of ``inputs``."""
+    suffix = path.suffix.lower()
+    if suffix not in (".gif", ".png", ".apng"):
+        raise InputError("an animation must end in .gif or .png (APNG)", path)
+    return atomic_write(path, animation_bytes(images, fps, gif=suffix == ".gif"), inputs)
+
+
+def animation_bytes(images: Sequence[Image.Image], fps: float, *, gif: bool = True) -> bytes:
+    """The frames as an animated GIF (or, unless ``gif``, an APNG) at ``fps`` frames a second."""
     if not images:
         raise InputError("no frames to animate")
     if not (math.isfinite(fps) and fps > 0):
         raise InputError(f"frames a second must be a positive number, got {fps}")
-    suffix = path.suffix.lower()
-    if suffix not in (".gif", ".png", ".apng"):
-        raise InputError("an animation must end in .gif or .png (APNG)", path)
     buffer = io.BytesIO()
     duration = max(round(1000.0 / fps), 10)
     first, rest = images[0], list(images[1:])
-    if suffix == ".gif":
+    if gif:
         first.save(buffer, format="GIF", save_all=True, append_images=rest, duration=duration, loop=0, disposal=2)
     else:
         first.save(buffer, format="PNG", save_all=True, append_images=rest, duration=duration, loop=0)
-    return atomic_write(path, buffer.getvalue(), inputs)
+    return buffer.getvalue()
 
 
 def review_flags(paths: Sequence[Path]) -> list[Review]:
@@ -241,19 +246,26 @@ def render_files(paths: Sequence[Path], width: int, max_bytes: int = DEFAULT_MAX
     return [render_image(parse_svg_bytes(read_limited(p, max_bytes), p), width, p) for p in paths]
 
 
-def write_previews(
+#: What ``svgshade run --preview`` writes beside a job's frames.
+CONTACT_SHEET_NAME = "contact-sheet.png"
+ANIMATION_NAME = "preview.gif"
+
+
+def preview_files(
     documents: Sequence[etree._ElementTree],
     labels: Sequence[str],
     reviews: Sequence[Review],
     folder: Path,
     width: int = 240,
     fps: float = 12.0,
-) -> tuple[Path, Path]:
-    """The contact sheet and the animated GIF of shaded frames, written into ``folder``."""
+) -> dict[Path, bytes]:
+    """The contact sheet and the animated GIF of shaded frames, to be written into
+    ``folder``: each file's path and bytes."""
     images = [render_image(d, width) for d in documents]
-    sheet = atomic_write(folder / "contact-sheet.png", to_png_bytes(contact_sheet(images, labels, reviews)))
-    gif = animated(images, folder / "preview.gif", fps)
-    return sheet, gif
+    return {
+        folder / CONTACT_SHEET_NAME: to_png_bytes(contact_sheet(images, labels, reviews)),
+        folder / ANIMATION_NAME: animation_bytes(images, fps),
+    }
 
 
 def area_map_image(drawing: Drawing, entries: Sequence[AreaEntry], width: int) -> Image.Image:

@@ -38,6 +38,12 @@ RENDER_MEMORY = 4 * 1024**3
 #: A render of more pixels than this is refused (a 8192-wide render of a very tall
 #: drawing would need gigabytes).
 MAX_PIXELS = 64_000_000
+#: Turbulence octaves a render computes at most. Octave k adds noise of amplitude 2^-k, so
+#: past 24 (below float32's precision, let alone 8-bit colour) nothing can change: resvg
+#: draws 24 to 40 octaves alike, pixel for pixel. But it computes every octave asked for, so
+#: ``numOctaves="1e9"`` would hold a render for its whole time limit (and from about 60 its
+#: lattice arithmetic overflows into other pictures). SVG itself sets no maximum.
+MAX_OCTAVES = 24
 
 
 def render(document: etree._ElementTree | bytes, width: int, source: str | None = None) -> np.ndarray:
@@ -50,7 +56,7 @@ def render(document: etree._ElementTree | bytes, width: int, source: str | None 
     """
     if isinstance(document, bytes):
         document = etree.ElementTree(etree.fromstring(document))
-    data = etree.tostring(_without_outside_references(document))
+    data = etree.tostring(_renderable(document))
     return RENDERER.render(data, width, source)
 
 
@@ -214,10 +220,13 @@ def _rendered(data: bytes, width: int) -> tuple[bytes, int, int]:  # pragma: no 
 _HREFS = ("href", "{http://www.w3.org/1999/xlink}href")
 
 
-def _without_outside_references(document: etree._ElementTree) -> etree._ElementTree:
-    """A copy with every reference to something outside the document removed."""
+def _renderable(document: etree._ElementTree) -> etree._ElementTree:
+    """A copy to render: every reference to something outside the document removed, and
+    turbulence octaves clamped to :data:`MAX_OCTAVES`."""
     tree = copy.deepcopy(document)
     for element in tree.getroot().iter(etree.Element):
+        if etree.QName(element).localname == "feTurbulence" and _octaves(element.get("numOctaves")) > MAX_OCTAVES:
+            element.set("numOctaves", str(MAX_OCTAVES))
         for name in _HREFS:
             value = (element.get(name) or "").strip()
             if value and not value.startswith(("#", "data:")):
@@ -228,6 +237,14 @@ def _without_outside_references(document: etree._ElementTree) -> etree._ElementT
         if style and "url(" in style:
             element.set("style", re.sub(r"url\(\s*['\"]?(?!#)[^)]*\)", "none", style))
     return tree
+
+
+def _octaves(value: str | None) -> float:
+    """``numOctaves`` as a number (0 where it is not one: resvg then takes the default, 1)."""
+    try:
+        return float(value) if value is not None else 0.0
+    except ValueError:
+        return 0.0
 
 
 if __name__ == "__main__":  # the renderer's child process (see Renderer)

@@ -22,7 +22,7 @@ import svgshade.render as render_module
 from helpers import svg_text
 from svgshade import ink
 from svgshade.errors import InputError
-from svgshade.render import Renderer
+from svgshade.render import Renderer, render
 
 DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="4"/>'
 SHADE = ["--sun", "135,40", "--seed", "100,100"]
@@ -380,6 +380,23 @@ HANG = (
 )
 
 
+#: A filter that takes minutes however its octaves are clamped: 1,000 primitives of 24 each.
+SLOW = (
+    '<svg xmlns="http://www.w3.org/2000/svg" width="300" height="300"><filter id="f">'
+    + '<feTurbulence baseFrequency="0.01" numOctaves="24"/>' * 1000
+    + '</filter><rect width="300" height="300" filter="url(#f)"/></svg>'
+)
+
+
+def test_a_billion_octaves_render_as_the_last_ones_that_can_show():
+    """resvg would compute all 10^9 octaves (the whole time limit); render() clamps them to
+    MAX_OCTAVES, which resvg itself, unclamped, draws exactly as it draws 40."""
+    clamped = HANG.replace("1000000000", str(render_module.MAX_OCTAVES))
+    forty = HANG.replace("1000000000", "40")
+    assert np.array_equal(render(HANG.encode(), 120), render(clamped.encode(), 120))
+    assert np.array_equal(render_module.RENDERER.render(forty.encode(), 120), render(clamped.encode(), 120))
+
+
 def test_a_render_that_never_ends_is_killed_and_the_next_one_works():
     renderer = Renderer(seconds=2)
     try:
@@ -416,7 +433,7 @@ def test_a_very_tall_canvas_is_refused_before_rendering(tmp_path, run):
 def test_a_hung_render_from_the_command_line_is_one_line(tmp_path, run, monkeypatch):
     monkeypatch.setattr(render_module.RENDERER, "seconds", 2.0)
     hang = tmp_path / "hang.svg"
-    hang.write_text(HANG)
+    hang.write_text(SLOW)
     code, _, err = run("render", hang, "--sheet", tmp_path / "sheet.png")
     assert code == 1
     assert "hang.svg" in one_line(err)

@@ -264,7 +264,21 @@ JOB_ERRORS = [
         GOOD_JOB.replace("opacity", "x") + "    opacity: 2\n",
         ["job.yaml:11: shades[0].opacity: Input should be less than or equal to 1"],
     ),
+    (  # a number YAML 1.1 would read as text, so the message would be "expected two numbers"
+        GOOD_JOB.replace("sun: {azimuth: 135, elevation: 20}", "point: [1.7e308, 0, 100]"),
+        ["job.yaml:6: light.keyframes[1].point: a coordinate beyond"],
+    ),
 ]
+
+
+def test_numbers_in_a_job_are_read_as_yaml_1_2_reads_them(tmp_path):
+    """``1e1`` and ``6.0e-1`` are numbers (YAML 1.1, PyYAML's, reads them as text)."""
+    shutil.copytree(BUNDLED_BOUNCE / "frames", tmp_path / "frames")
+    text = GOOD_JOB.replace("elevation: 20}", "elevation: 2e1}").replace("at: [100, 75]", "at: [1e2, 7.5e+1]")
+    job = load_job(write_job(tmp_path, text + "    opacity: 6e-1\n"))
+    assert job.light.at(12) == svgshade.Sun(135.0, 20.0)
+    assert job.shades[0].paint.opacity == 0.6
+    assert job.shades[0].seeds == {1: (100.0, 75.0)}
 
 
 @pytest.mark.parametrize(("text", "words"), JOB_ERRORS, ids=[str(i) for i in range(len(JOB_ERRORS))])
@@ -444,3 +458,20 @@ def test_a_stale_or_hostile_report_is_ignored_with_a_warning_never_trusted(tmp_p
     confidences = [r["confidence"] for f in written["frames"] for r in f["shades"] if r["confidence"] is not None]
     assert confidences
     assert all(0 <= c <= 1 for c in confidences)
+
+
+@pytest.mark.parametrize(
+    ("count", "says"),
+    [
+        (1001, "the job is too long: 1,001 frames, over the limit of 1,000 (raise it with --limit frames=N)"),
+        (2, "two frames have the same file name"),
+    ],
+)
+def test_too_many_or_colliding_frames_are_refused_before_any_is_read(tmp_path, run, count, says):
+    """The frame is malformed: had it been read first, that would be the error."""
+    (tmp_path / "f.svg").write_text("<svg><broken")
+    text = GOOD_JOB.replace("frames/ball_*.svg", "[" + ", ".join(["f.svg"] * count) + "]")
+    code, _, err = run("run", write_job(tmp_path, text))
+    assert code == 1
+    assert says in err
+    assert "malformed" not in err

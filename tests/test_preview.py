@@ -149,3 +149,25 @@ def test_bad_preview_and_render_input(tmp_path, monkeypatch, run, args, code, wo
     if code == 1:
         assert len(err.strip().splitlines()) == 1
     assert not any(p.suffix in (".png", ".gif", ".jpg", ".bmp") for p in tmp_path.rglob("*"))
+
+
+def test_a_preview_that_cannot_render_leaves_every_output_as_it_was(tmp_path, run, monkeypatch):
+    """The previews are written in the frames' batch: a render past its time limit (a filter
+    of 1,000 turbulence primitives in the frames) writes no frame and no report."""
+    import svgshade.render as render_module
+
+    shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
+    slow = '<filter id="slow">' + '<feTurbulence baseFrequency="0.01" numOctaves="24"/>' * 1000 + "</filter>"
+    for frame in (tmp_path / "bounce").rglob("*.svg"):
+        text = frame.read_text()
+        at = text.index(">", text.index("<svg")) + 1
+        frame.write_text(
+            text[:at] + slow + '<rect width="100%" height="100%" opacity="0.01" filter="url(#slow)"/>' + text[at:]
+        )
+    monkeypatch.setattr(render_module.RENDERER, "seconds", 2.0)
+    code, _, err = run("run", tmp_path / "bounce" / "job.yaml", "--preview")
+    assert code == 1
+    assert "took over 2 s" in err
+    assert not (tmp_path / "bounce" / "out").exists() or not list((tmp_path / "bounce" / "out").iterdir())
+    code, _, err = run("run", tmp_path / "bounce" / "job.yaml")
+    assert code == 0, err  # the same frames shade without previews
