@@ -197,11 +197,12 @@ class _Range(_Strict):
     step: Annotated[float, Field(gt=0, allow_inf_nan=False)]
 
     def values(self) -> list[float]:
-        count = math.floor((self.to - self.start) / self.step + 1e-9) + 1
-        if count < 1:
+        steps = (self.to - self.start) / self.step  # infinite from -1e308 to 1e308
+        if steps < 0:
             raise ValueError("'to' is before 'from'")
-        if count > MAX_VARIATIONS:
-            raise ValueError(f"{count} values, over {MAX_VARIATIONS}")
+        if not steps < MAX_VARIATIONS:
+            raise ValueError(f"over {MAX_VARIATIONS:,} values")
+        count = math.floor(steps + 1e-9) + 1
         return [self.start + i * self.step for i in range(count)]
 
 
@@ -231,8 +232,12 @@ class _SunAxes(_Strict):
         return self
 
 
+#: A light's name is its folder's: one short file name (file systems allow 255 bytes).
+MAX_LIGHT_NAME = 100
+
+
 class _NamedLight(_LightSpec):
-    name: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9][A-Za-z0-9._-]*$")]
+    name: Annotated[str, Field(min_length=1, max_length=MAX_LIGHT_NAME, pattern=r"^[A-Za-z0-9][A-Za-z0-9._-]*$")]
 
 
 class _VariationsSpec(_Strict):

@@ -46,7 +46,7 @@ from .constructions import DEFAULT_CONSTRUCTION, Construction
 from .drawing import Drawing, PortableDrawing
 from .engine import Shade, build_shade
 from .errors import InputError
-from .files import OutputBatch, check_output, make_folder, resolved
+from .files import OutputBatch, check_output, make_folder, os_problem, resolved
 from .frames import digest_of, frame_layers, frames_of_document, isolate_frame
 from .job import Job, ShadeJob, ShadowJob
 from .light import Light, PointLight, Sun, light_spec
@@ -418,18 +418,25 @@ def _check_outputs(job: Job, variations: Sequence[Variation], folder: Path) -> l
         check_output(folder / SWEEP_NAME, inputs)
     for v in variations:
         light_folder = folder / v.name
-        if not resolved(light_folder).is_relative_to(root) or resolved(light_folder) == root:
-            raise InputError(
-                f"light '{v.name}': its folder would lie outside the sweep's folder (a link elsewhere?); "
-                "svgshade writes only inside it",
-                light_folder,
-            )
-        if light_folder.is_dir():
-            for name in names:
-                check_output(light_folder / name, inputs)
-        elif light_folder.exists():
-            raise InputError(f"light '{v.name}': its folder is a file, not a folder", light_folder)
+        try:  # a name from Python may be anything: too long, say
+            _check_light_folder(v.name, light_folder, root, names, inputs)
+        except OSError as exc:
+            raise InputError(f"light '{v.name[:40]}': {os_problem(exc)}", folder) from None
     return inputs
+
+
+def _check_light_folder(name: str, light_folder: Path, root: Path, names: list[str], inputs: list[Path]) -> None:
+    if not resolved(light_folder).is_relative_to(root) or resolved(light_folder) == root:
+        raise InputError(
+            f"light '{name}': its folder would lie outside the sweep's folder (a link elsewhere?); "
+            "svgshade writes only inside it",
+            light_folder,
+        )
+    if light_folder.is_dir():
+        for frame_name in names:
+            check_output(light_folder / frame_name, inputs)
+    elif light_folder.exists():
+        raise InputError(f"light '{name}': its folder is a file, not a folder", light_folder)
 
 
 @dataclass

@@ -149,6 +149,35 @@ CASES = {
         {"in.svg": svg('<path d="M40,40 L160,160 L160,40 L40,160 Z" fill="#fc9" stroke="#000" stroke-width="2"/>')},
         [*SHADE[:-1], "60,100"],
     ),
+    # Issue 24's third round of hostile input.
+    "a limit that is not a whole number": ({"in.svg": svg(DISC)}, [*SHADE, "--limit", "points=inf"]),
+    "an area number of 5000 digits": ({"in.svg": svg(DISC)}, [*SHADE[:-1], "area:" + "9" * 5000]),
+    "a folder instead of a file": ({}, ["shade", ".", *SHADE[2:]]),
+    "a colour with a trailing newline": ({"in.svg": svg(DISC)}, [*SHADE, "--color", "#123456\n"]),
+    "a sweep of over 10,000 lights": (
+        {"f_1.svg": svg(DISC), "job.yaml": JOB},
+        ["sweep", "job.yaml", "-o", "lights", "--azimuth", "0:360:0.001", "--elevation", "45"],
+    ),
+    "a job of more frames than the limit": (
+        {
+            "f.svg": svg(DISC),
+            "job.yaml": JOB.replace("frames: f_*.svg", "frames: [" + ", ".join(["f.svg"] * 1001) + "]"),
+        },
+        ["run", "job.yaml"],
+    ),
+    "a hostile report.json from an earlier run": (
+        {"f_1.svg": svg(DISC), "job.yaml": JOB, "out/report.json": "[" * 20_000 + "]" * 20_000},
+        ["run", "job.yaml"],
+    ),
+    "a filter of a billion octaves, rendered": (
+        {
+            "in.svg": svg(
+                '<filter id="f"><feTurbulence baseFrequency="0.05" numOctaves="1000000000"/></filter>'
+                '<rect width="200" height="200" filter="url(#f)"/>' + DISC
+            )
+        },
+        ["render", "in.svg", "--png", "-o", "png"],
+    ),
 }
 
 
@@ -169,9 +198,10 @@ def test_every_row_has_a_case_and_every_case_a_row():
 def test_the_table_is_true(tmp_path, monkeypatch, run, name, code, says):
     files, args = CASES[name]
     for file, text in files.items():
+        (tmp_path / file).parent.mkdir(exist_ok=True)
         (tmp_path / file).write_bytes(text if isinstance(text, bytes) else text.encode())
     monkeypatch.chdir(tmp_path)
-    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir() if p.is_file()}
     status, _out, err = run(*args)
     assert status == code, err
     assert "Traceback" not in err
@@ -180,6 +210,6 @@ def test_the_table_is_true(tmp_path, monkeypatch, run, name, code, says):
         for piece in fragment.split("..."):
             assert piece.strip() in err, (piece, err)
     if code != 0:
-        assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
+        assert {p.name: p.read_bytes() for p in tmp_path.iterdir() if p.is_file()} == before
         if code == 1:
             assert all(line.startswith("svgshade: error: ") for line in err.strip().splitlines())

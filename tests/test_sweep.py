@@ -140,6 +140,21 @@ def test_a_bad_variations_block_is_reported_with_its_line(bounce, run):
     assert not (bounce.parent / "out").exists()
 
 
+def test_a_light_named_longer_than_a_file_name_may_be_is_one_error(bounce, tmp_path, run):
+    """In a job the name is refused with its line; from Python (a Variation of any name) the
+    sweep's check refuses it before anything is tracked, where the file system would raise."""
+    named = "variations:\n  - {name: " + "x" * 300 + ", sun: {azimuth: 10, elevation: 40}}\n"
+    bounce.write_text(bounce.read_text() + named)
+    code, _, err = run("sweep", bounce, "-o", tmp_path / "lights")
+    assert code == 1
+    assert "variations[0].name: String should have at most 100 characters" in err
+    (tmp_path / "lights").mkdir()  # an existing sweep folder: its lights' folders are looked at
+    bounce.write_text(bounce.read_text().replace(named, ""))
+    with pytest.raises(svgshade.InputError, match="File name too long"):
+        sweep(load_job(bounce), [svgshade.Variation("x" * 300, svgshade.Sun(10, 40))], output=tmp_path / "lights")
+    assert list((tmp_path / "lights").iterdir()) == []
+
+
 def test_a_dask_address_that_does_not_answer_is_one_line_and_writes_nothing(bounce, tmp_path, run, monkeypatch):
     pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
     monkeypatch.setattr("svgshade.cluster.CONNECT_SECONDS", 2.0)
