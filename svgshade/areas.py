@@ -155,7 +155,7 @@ class InkMap:
         self.close_gaps = close_gaps
         self.closers: list[GapCloser] = []
         if close_gaps > 0:
-            self.closers = gap_closers(painted, strokes, shapely.STRtree(strokes), close_gaps, drawing.tolerance)
+            self.closers = gap_closers(painted, strokes, close_gaps, drawing.tolerance)
         self.ink = strokes + tuple(c.ink(drawing.tolerance) for c in self.closers)
         self.ink_tree = shapely.STRtree(self.ink)
         self.fills = tuple(p for p in painted if p.paint is not None and not p.visible_fill.is_empty)
@@ -274,7 +274,7 @@ class InkMap:
         if not (x0 < seed[0] < x1 and y0 < seed[1] < y1):
             return plain
         limit = HINT_LIMIT * math.hypot(x1 - x0, y1 - y0)
-        closers = gap_closers(self.painted, self.ink, self.ink_tree, limit, self.tolerance)
+        closers = gap_closers(self.painted, self.ink, limit, self.tolerance)
 
         def closed_by(count: int) -> bool:
             walls = shapely.union_all([c.ink(self.tolerance) for c in closers[:count]])

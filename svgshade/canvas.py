@@ -28,6 +28,8 @@ from PIL import Image, ImageDraw, ImageFilter
 from shapely.geometry import Polygon, box
 from shapely.geometry.base import BaseGeometry
 
+from . import overlay
+
 #: How many of the nearest touching obstacles each peeling step cuts away.
 _PEEL_BATCH = 16
 #: The first window around a click is this share of the drawing's diagonal; it doubles...
@@ -115,7 +117,7 @@ class UnpaintedCanvas:
     @cached_property
     def obstacles(self) -> BaseGeometry:
         """Everything an unpainted area is bounded by: visible ink and fills, as one geometry."""
-        return shapely.union_all(self.polygons) if self.polygons else Polygon()
+        return overlay.union_all(self.polygons) if self.polygons else Polygon()
 
     def pieces(self, extra: BaseGeometry | None = None) -> tuple[list[Polygon], list[Polygon]]:
         """The unpainted canvas in pieces: (enclosed ones, open ones), ``extra`` obstacles
@@ -127,8 +129,8 @@ class UnpaintedCanvas:
             return self._pieces_cache
         x0, y0, x1, y1 = self.extent
         frame = box(x0, y0, x1, y1)
-        walls = self.obstacles if extra is None else self.obstacles.union(extra)
-        free = frame.difference(walls) if not walls.is_empty else frame
+        walls = self.obstacles if extra is None else overlay.union(self.obstacles, extra)
+        free = overlay.difference(frame, walls) if not walls.is_empty else frame
         edge = frame.exterior
         enclosed: list[Polygon] = []
         open_: list[Polygon] = []
@@ -161,7 +163,7 @@ class UnpaintedCanvas:
         """
         piece: BaseGeometry = window
         if extra is not None:
-            rest = window.difference(extra)
+            rest = overlay.difference(window, extra)
             found = next((g for g in getattr(rest, "geoms", [rest]) if g.covers(point)), None)
             if found is None or found.is_empty:
                 return None
@@ -180,7 +182,7 @@ class UnpaintedCanvas:
             done.update(batch)
             if budget is not None and len(done) > budget:
                 raise _OverBudgetError
-            rest = piece.difference(shapely.union_all([self.polygons[i] for i in batch]))
+            rest = overlay.difference(piece, overlay.union_all([self.polygons[i] for i in batch]))
             found = next((g for g in getattr(rest, "geoms", [rest]) if g.covers(point)), None)
             if found is None or found.is_empty:
                 return None

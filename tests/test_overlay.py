@@ -6,12 +6,15 @@ the exact operation's, within the snapping grid."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 import shapely
 from shapely.errors import GEOSException
 from shapely.geometry import Polygon, box
 
 from svgshade import overlay
+from svgshade.canvas import UnpaintedCanvas
 
 SQUARE = box(0, 0, 10, 10)
 SHIFTED = box(5, 5, 15, 15)
@@ -79,3 +82,24 @@ def test_the_operations_are_the_exact_ones_when_nothing_fails():
     assert overlay.symmetric_difference(SQUARE, SHIFTED).area == pytest.approx(150.0)
     assert overlay.union_all([SQUARE, SHIFTED]).area == pytest.approx(175.0)
     assert overlay.union_all([]).is_empty
+
+
+#: The ink and closed gaps of Streamline's bear face (fixtures/streamline, CC BY 4.0) as an
+#: early ribbon-closing change made them: GEOS cannot cut them from the canvas.
+BEAR_WALLS = Path(__file__).parent / "data" / "geos" / "bear-face-walls.wkt"
+BEAR_EXTENT = (5.800711351731821, 3.870790659254586, 42.249193819575595, 47.0)
+
+
+def test_the_canvas_is_cut_in_pieces_where_geos_alone_cannot():
+    """`svgshade areas` stopped with "TopologyException: unable to assign free hole to a
+    shell" on these walls; the canvas's set operations are the repairing ones."""
+    walls = shapely.from_wkt(BEAR_WALLS.read_text())
+    frame = box(*BEAR_EXTENT)
+    with pytest.raises(GEOSException, match="TopologyException"):
+        frame.difference(walls)
+    canvas = UnpaintedCanvas(list(shapely.get_parts(walls)), BEAR_EXTENT, 0.017)
+    canvas.__dict__["obstacles"] = walls  # the union exactly as the drawing's came out (cached_property)
+    enclosed, open_ = canvas.pieces()
+    free = sum(p.area for p in enclosed + open_)
+    assert free == pytest.approx(frame.area - frame.intersection(walls.buffer(0)).area, rel=1e-4)
+    assert len(enclosed) >= 10  # the face's areas, each enclosed by its outlines
