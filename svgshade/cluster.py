@@ -1,6 +1,6 @@
 """A Dask cluster as a ``concurrent.futures`` executor, for sweeps too large for one machine.
 
-Dask is optional (``pip install 'svgshade[dask]'``) and imported only here, when a sweep
+Dask is optional (``pip install '.[dask]'`` in the checkout) and imported only here, when a sweep
 asks for it. The cluster's workers need svgshade installed; they need no shared folder,
 since every task carries its frames' bytes and sends its outputs back as bytes
 (:mod:`svgshade.variations`).
@@ -47,7 +47,7 @@ class DaskExecutor:
         try:
             import distributed
         except ImportError:
-            raise InputError("Dask is not installed: pip install 'svgshade[dask]'", "--dask") from None
+            raise InputError("Dask is not installed: pip install '.[dask]' in svgshade's checkout", "--dask") from None
         _handshake(address, seconds)
         try:
             self.client: Any = distributed.Client(address, timeout=f"{seconds}s", set_as_default=False)

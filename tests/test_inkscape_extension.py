@@ -144,6 +144,22 @@ def test_without_svgshade_on_path_it_says_so_in_one_line(tmp_path):
     assert done.stderr.strip() == extension.NOT_FOUND
 
 
+def test_with_an_errors_file_the_error_goes_there_and_nothing_to_stderr(tmp_path):
+    """For a batch run: anything on stderr opens Inkscape's message box, which waits for a
+    click. A relative name is from the shell's folder (Inkscape runs the script in its own)."""
+    import subprocess
+
+    env = {**os.environ, "PATH": str(tmp_path), extension.ERRORS_ENV: "errors.txt", "PWD": str(tmp_path)}
+    done = subprocess.run(
+        [sys.executable, str(SCRIPT), "--id=ball", str(ROOT / "tests/data/svg/ball.svg")],
+        capture_output=True, text=True, env=env, check=False, timeout=60, cwd=ROOT,
+    )  # fmt: skip
+    assert done.returncode == 0
+    assert done.stderr == ""
+    assert (tmp_path / "errors.txt").read_text() == extension.NOT_FOUND + "\n"
+    assert 'id="svgshade-shading"' not in done.stdout  # the document left as it was (inkex writes none)
+
+
 @pytest.mark.parametrize("platform", ["linux", "darwin", "win32"])
 def test_the_extension_installs_where_inkscape_looks(tmp_path, run, platform):
     from svgshade.extension import EXTENSION_FILES, user_extensions_folder

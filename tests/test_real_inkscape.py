@@ -13,6 +13,7 @@ They skip, saying why, where Inkscape or Xvfb is missing; ``.ci/run`` installs b
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -107,3 +108,41 @@ def test_inkscapes_png_export_matches_resvgs_render(tmp_path, shaded):
     assert (difference > 64).mean() < 0.01
     shade = ours.mean(axis=-1) < 200
     assert shade.any()
+
+
+README = ROOT / "README.md"
+
+
+def readme_inkscape_block() -> str:
+    """The README's one ``shell`` block: the command line it documents for Inkscape."""
+    (block,) = re.findall(r"```shell\n(.*?)```", README.read_text(), flags=re.S)
+    return block
+
+
+def test_the_readmes_inkscape_command_line_runs_as_written(tmp_path):
+    """The block, run by bash as a user would (HOME here, this checkout's svgshade on PATH):
+    the extension installed where Inkscape looks, the head shaded, nothing in errors.txt.
+    Then the same Inkscape line without svgshade on PATH: the error goes to errors.txt and
+    the run ends (Inkscape's message box would wait for a click for ever)."""
+    env = {k: v for k, v in os.environ.items() if k not in ("INKSCAPE_PROFILE_DIR", "XDG_CONFIG_HOME")}
+    env |= {"HOME": str(tmp_path), "PATH": f"{SVGSHADE.parent}{os.pathsep}{env.get('PATH', '')}"}
+    for name in ("xvfb-run", "inkscape"):
+        program(name)  # skips, saying why, where one is missing
+    block = readme_inkscape_block()
+    done = subprocess.run(["bash", "-e", "-c", block], cwd=tmp_path, env=env, capture_output=True, text=True,
+                          timeout=300, check=False)  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    text = (tmp_path / "head.svg").read_text()
+    assert text.count('id="svgshade-shading"') == 1
+    assert text.count('class="svgshade-shade"') == 1
+    inkscape_line = block[block.index("SVGSHADE_INKSCAPE_ERRORS") : block.index("\ntest ")].replace("\\\n", " ")
+    (tmp_path / "head.svg").unlink()
+    env["PATH"] = os.pathsep.join(p for p in env["PATH"].split(os.pathsep) if not (Path(p) / "svgshade").exists())
+    done = subprocess.run(["bash", "-e", "-c", inkscape_line], cwd=tmp_path, env=env, capture_output=True, text=True,
+                          timeout=120, check=False)  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "errors.txt").read_text().splitlines() == [
+        "svgshade is not on PATH: put its folder there (.venv/bin of svgshade's checkout, after make demo), "
+        "then restart Inkscape"
+    ]
+    assert 'id="svgshade-shading"' not in (tmp_path / "head.svg").read_text()

@@ -210,7 +210,7 @@ def test_without_dask_installed_a_dask_sweep_is_one_line(bounce, tmp_path, run, 
     code, _, err = run("sweep", bounce, "-o", tmp_path / "out", "--azimuth", "0", "--elevation", "30",
                        "--dask", "tcp://127.0.0.1:8786")  # fmt: skip
     assert code == 1
-    assert err.strip() == "svgshade: error: --dask: Dask is not installed: pip install 'svgshade[dask]'"
+    assert err.strip() == "svgshade: error: --dask: Dask is not installed: pip install '.[dask]' in svgshade's checkout"
     assert not (tmp_path / "out").exists()
 
 

@@ -6,7 +6,10 @@ finds on PATH, so Inkscape's bundled Python needs none of svgshade's dependencie
 it puts back only what svgshade wrote: the ``Shading`` layer (one in each frame layer
 for an animation), replacing the one from an earlier run. Everything else in the
 document stays as it is. An error shows in Inkscape's message box as the one line the
-command prints.
+command prints; with ``SVGSHADE_INKSCAPE_ERRORS=FILE`` set, it is written to FILE
+instead and the document is left as it was: Inkscape's box waits for a click even in a
+``--batch-process`` run (anything on an extension's stderr opens it), which would hang a
+script for ever.
 
 Clicks: each selected shape is a seed in the area it paints or encloses (``--seed
 id:NAME``), each other selected object (a group, a clone) one at its centre; a selected
@@ -40,6 +43,8 @@ _LOOK = ("fill", "fill-opacity")
 _SHAPES = frozenset({"path", "circle", "ellipse", "rect", "polygon", "polyline"})
 #: How long one run may take, in seconds.
 TIMEOUT = 600
+#: Where an error goes instead of Inkscape's message box (a batch run), when set.
+ERRORS_ENV = "SVGSHADE_INKSCAPE_ERRORS"
 
 
 class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is read as untyped
@@ -61,6 +66,22 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         pars.add_argument("--concave", type=inkex.Boolean, default=False)
 
     def effect(self):
+        try:
+            self._effect()
+        except inkex.AbortExtension as error:
+            errors = os.environ.get(ERRORS_ENV)
+            if not errors:
+                raise
+            # Inkscape runs an extension in the extension's folder: a relative name is the
+            # user's, from the folder the command was given in (the shell's PWD).
+            errors = os.path.join(os.environ.get("PWD", ""), errors)
+            try:  # appended, one line: a batch script may shade many documents and read them after
+                with open(errors, "a", encoding="utf-8") as file:
+                    file.write(f"{error}\n")
+            except OSError as exc:
+                raise inkex.AbortExtension(f"{error} (and cannot write to {ERRORS_ENV}: {exc})") from None
+
+    def _effect(self):
         command = shutil.which("svgshade")
         if command is None:
             raise inkex.AbortExtension(NOT_FOUND)
