@@ -387,21 +387,7 @@ class InkMap:
         pieces = self._paint_pieces.get(paint)
         if pieces is None:
             region = self.paint_region(paint)
-            parts: list[BaseGeometry] = [region]
-            for f in self.translucent_fills:
-                if f.visible_fill.intersects(region):
-                    cut = f.visible_fill
-                    # Only the parts it overlaps are cut, and empty halves dropped: the parts
-                    # are then the faces the fills make, not two to the power of the fills.
-                    parts = [
-                        piece
-                        for g in parts
-                        for piece in (
-                            (overlay.intersection(g, cut), overlay.difference(g, cut)) if g.intersects(cut) else (g,)
-                        )
-                        if not piece.is_empty
-                    ]
-            pieces = [g for part in parts for g in getattr(part, "geoms", [part]) if isinstance(g, Polygon)]
+            pieces = _faces(list(shapely.get_parts(region)), [f.visible_fill for f in self.translucent_fills])
             pieces = [g for g in pieces if g.area > 0]
             self._paint_pieces[paint] = pieces
         return pieces
@@ -529,3 +515,28 @@ def make_area(
         pixel=math.sqrt(outline.area) * PIXEL_PER_ROOT_AREA,
         form=Form(Polygon(walked.exterior, wall_holes)),
     )
+
+
+def _faces(parts: list[BaseGeometry], cuts: list[BaseGeometry]) -> list[Polygon]:
+    """``parts`` (polygons) cut by each of ``cuts`` in turn into the faces they make: a cut
+    splits only the parts it overlaps (found by their boxes first, then exactly), inside it
+    and outside, and empty halves are dropped, so the parts are the faces the cuts make, not
+    two to the power of the cuts. Part by part: a tiling of 163 translucent tiles took
+    minutes when each cut was made on the whole paint."""
+    for cut in cuts:
+        if not parts:
+            break
+        boxes = shapely.bounds(np.asarray(parts, dtype=object))
+        x0, y0, x1, y1 = cut.bounds
+        near = np.flatnonzero((boxes[:, 0] <= x1) & (boxes[:, 2] >= x0) & (boxes[:, 1] <= y1) & (boxes[:, 3] >= y0))
+        if len(near) == 0:
+            continue
+        shapely.prepare(cut)
+        candidates = np.asarray(parts, dtype=object)[near]
+        # A part wholly inside the cut is one face already: only those it crosses are split.
+        near = near[shapely.intersects(cut, candidates) & ~shapely.contains(cut, candidates)]
+        split = set(near.tolist())
+        halves = [h for i in near for h in (overlay.intersection(parts[i], cut), overlay.difference(parts[i], cut))]
+        parts = [g for i, g in enumerate(parts) if i not in split]
+        parts += [piece for h in halves for piece in shapely.get_parts(h) if not piece.is_empty]
+    return [g for g in parts if isinstance(g, Polygon)]

@@ -10,6 +10,7 @@ import math
 
 import pytest
 from shapely.geometry import Point, box
+from shapely.geometry.base import BaseGeometry
 
 import svgshade
 from helpers import eq1_fraction
@@ -236,3 +237,32 @@ def test_a_ladybug_whose_spots_touch_its_edge_keeps_its_whole_back(write_svg_fil
     assert shade.area.outline.area == pytest.approx(math.pi * 99**2, rel=0.01)
     for spot in shade.area.details:
         assert shade.geometry.intersection(spot).area < 1e-6
+
+
+def test_translucent_cuts_make_the_faces_the_whole_paint_cut_at_once_makes():
+    """Part by part (issue 24's tiling of translucent tiles), the faces are those of the
+    naive cut of the whole paint by each fill in turn: as many, of the same areas, tiling
+    the paint, none crossing a cut."""
+    from svgshade import overlay
+    from svgshade.areas import _faces
+
+    region = Point(50, 50).buffer(45).difference(Point(50, 50).buffer(10))
+    cuts: list[BaseGeometry] = [box(x, y, x + 17, y + 13) for x in range(0, 90, 11) for y in range(0, 90, 23)]
+    naive: list[BaseGeometry] = [region]
+    for cut in cuts:
+        naive = [
+            h
+            for g in naive
+            for h in ((overlay.intersection(g, cut), overlay.difference(g, cut)) if g.intersects(cut) else (g,))
+            if not h.is_empty
+        ]
+    expected = sorted(
+        round(g.area, 6) for part in naive for g in getattr(part, "geoms", [part]) if g.geom_type == "Polygon"
+    )
+    faces = _faces([region], cuts)
+    assert sorted(round(f.area, 6) for f in faces) == expected
+    assert sum(f.area for f in faces) == pytest.approx(region.area)
+    for face in faces:
+        for cut in cuts:
+            inside = face.intersection(cut).area
+            assert inside == pytest.approx(0, abs=1e-6) or inside == pytest.approx(face.area, rel=1e-6)
