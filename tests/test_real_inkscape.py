@@ -146,3 +146,28 @@ def test_the_readmes_inkscape_command_line_runs_as_written(tmp_path):
         "then restart Inkscape"
     ]
     assert 'id="svgshade-shading"' not in (tmp_path / "head.svg").read_text()
+
+
+#: Inkscape's own example drawings (Debian's inkscape package installs them; read in place,
+#: never copied here): a tiling of translucent tiles, a car, the tiger, gradient meshes.
+INKSCAPE_EXAMPLES = ("tesselation-P3.svg", "car.svgz", "tiger.svgz", "gallardo.svgz", "gradient-mesh-experimental.svgz")
+
+
+@pytest.mark.parametrize("name", INKSCAPE_EXAMPLES)
+def test_inkscapes_own_examples_list_their_areas_and_shade(name):
+    """Real drawings of every kind Inkscape makes: each lists its areas (the tiling took over
+    two minutes before translucent cuts went part by part) and its largest area shades."""
+    import svgshade
+    from svgshade.catalog import list_areas
+
+    program("inkscape")  # the examples come with it
+    path = Path("/usr/share/inkscape/examples") / name
+    if not path.exists():
+        pytest.skip(f"{path} is absent: this Inkscape package ships no examples")
+    drawing = svgshade.read_svg(path)
+    areas = list_areas(drawing)
+    assert len(areas) > 10
+    largest = max(areas, key=lambda a: a.size)
+    shade = svgshade.build_shade(drawing, svgshade.Sun(135, 40), largest.point)
+    assert 0 < shade.fraction < 1
+    assert shade.geometry.within(largest.polygon.buffer(drawing.tolerance))
