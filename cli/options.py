@@ -18,6 +18,7 @@ from svgshade.paint import Paint
 if TYPE_CHECKING:
     from svgshade.budget import Limits
     from svgshade.clicks import ClickAt
+    from svgshade.drawing import Point
     from svgshade.light import Light
 
 
@@ -34,7 +35,7 @@ def numbers(text: str, count: int, what: str) -> tuple[float, ...]:
     return values
 
 
-def point(text: str) -> tuple[float, float]:
+def point(text: str) -> Point:
     x, y = numbers(text, 2, "a point")
     return (x, y)
 
@@ -65,7 +66,7 @@ def construction(name: str, walk: bool) -> Construction:
     return "walk" if walk else chosen
 
 
-def drag(text: str) -> tuple[tuple[float, float], tuple[float, float]]:
+def drag(text: str) -> tuple[Point, Point]:
     """Parse a shadow drag ``X1,Y1:X2,Y2``."""
     parts = text.split(":")
     if len(parts) != 2:

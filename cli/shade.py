@@ -18,6 +18,7 @@ from . import options
 if TYPE_CHECKING:
     import svgshade
     from svgshade.clicks import ClickAt
+    from svgshade.drawing import Point
 from .output import say
 
 
@@ -209,10 +210,10 @@ class Click(NamedTuple):
     name: str
     at: ClickAt  # a point, an area's number or union, or an element's id (svgshade.clicks)
     concave: bool
-    joined: tuple[tuple[float, float], ...] = ()  # clicks in the further areas of a union
+    joined: tuple[Point, ...] = ()  # clicks in the further areas of a union
 
     @property
-    def point(self) -> tuple[float, float]:
+    def point(self) -> Point:
         """Where the click is, once any area number has been placed."""
         if not isinstance(self.at, tuple):
             raise InputError(f"{self.at} was not placed on the drawing")
@@ -223,8 +224,8 @@ class Drag(NamedTuple):
     """A drag for a shadow: its name, from the casting area to the receiving one."""
 
     name: str
-    start: tuple[float, float]
-    end: tuple[float, float]
+    start: Point
+    end: Point
 
 
 def _count(n: int, what: str) -> str:

@@ -22,7 +22,7 @@ from .budget import DEFAULT_LIMITS, Limits
 from .catalog import list_areas, placed
 from .clicks import AreaUnion, ClickAt
 from .correspond import FrameArea, FrameAreas, Match, Source, frame_shift, match
-from .drawing import Drawing, MarkKind
+from .drawing import Drawing, MarkKind, Point
 from .engine import Shade, build_shade, empty_reason
 from .errors import InputError, SeedError
 from .files import OutputBatch, check_output, make_folder, same_file
@@ -34,7 +34,7 @@ from .limits import DEFAULT_MAX_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 from .preview import preview_files
 from .propagate import propagate
-from .report import REPORT_NAME, FrameReport, Method, Point, Report, Review, Row, Status, read_report, review_of
+from .report import REPORT_NAME, FrameReport, Method, Report, Review, Row, Status, read_report, review_of
 from .safexml import parse_svg_bytes
 from .shaded import frame_file, layer_frames_file
 from .shadow import Shadow, build_shadow

@@ -24,7 +24,7 @@ from shapely.geometry.base import BaseGeometry
 
 from . import overlay
 from .canvas import UnpaintedCanvas
-from .drawing import Drawing, Shape
+from .drawing import Drawing, Point, Shape
 from .errors import InputError, SeedError
 from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
 from .ink import shape_fill_area, shape_ink
@@ -97,7 +97,7 @@ class Area:
     surface construction inflates (:class:`Form`).
     """
 
-    seed: tuple[float, float]
+    seed: Point
     polygon: Polygon
     outline: Polygon
     walls: Walls
@@ -267,7 +267,7 @@ class InkMap:
         known.append(area)
         return area
 
-    def _leak_hint(self, seed: tuple[float, float], point: shapely.Point, where: str) -> str:
+    def _leak_hint(self, seed: Point, point: shapely.Point, where: str) -> str:
         """Why an unpainted area is open, with the narrowest gap whose closing closes it."""
         plain = "is not inside a closed area (it is on the background, or the area around it is open)"
         x0, y0, x1, y1 = self.extent
@@ -394,7 +394,7 @@ class InkMap:
 
     def _painted_area(
         self,
-        seed: tuple[float, float],
+        seed: Point,
         point: shapely.Point,
         top: Painted,
         detail_fraction: float,
@@ -478,7 +478,7 @@ def _is_detail(
 
 
 def make_area(
-    seed: tuple[float, float],
+    seed: Point,
     polygon: Polygon,
     detail_fraction: float = DETAIL_FRACTION,
     under: BaseGeometry | None = None,

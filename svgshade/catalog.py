@@ -18,7 +18,7 @@ from shapely.geometry import Polygon
 
 from .areas import InkMap
 from .clicks import AreaUnion, ClickAt
-from .drawing import Drawing
+from .drawing import Drawing, Point
 from .errors import InputError
 from .ink import shape_fill_area
 from .layers import DEFAULT_INVISIBLE_LAYER, GROUPMODE, LABEL
@@ -40,7 +40,7 @@ class AreaEntry:
     number: int
     paint: str | None
     polygon: Polygon
-    point: tuple[float, float]
+    point: Point
 
     @property
     def size(self) -> float:
@@ -68,7 +68,7 @@ def list_areas(
     # Unpainted canvas: the pieces that no obstacle covers and that do not reach the edge.
     enclosed, _ = inkmap.canvas.pieces()
     found += [(None, g) for g in enclosed if g.area > floor]
-    labelled: list[tuple[str | None, Polygon, tuple[float, float]]] = []
+    labelled: list[tuple[str | None, Polygon, Point]] = []
     for paint, polygon in found:
         where = shapely.ops.polylabel(polygon, tolerance=max(polygon.area**0.5 * LABEL_PRECISION, 1e-9))
         labelled.append((paint, polygon, (float(where.x), float(where.y))))
@@ -105,7 +105,7 @@ def parts(
     return {n: tuple(numbers) for numbers in by_form.values() if len(numbers) > 1 for n in numbers}
 
 
-def area_point(entries: Sequence[AreaEntry], number: int, source: str | None = None) -> tuple[float, float]:
+def area_point(entries: Sequence[AreaEntry], number: int, source: str | None = None) -> Point:
     """The click of area ``number``, or an error saying how many there are."""
     if not 1 <= number <= len(entries):
         raise InputError(f"area:{number}: the drawing has {len(entries)} areas (see svgshade areas)", source)
@@ -122,9 +122,7 @@ def area_number_at(entries: Sequence[AreaEntry], point: Sequence[float], source:
     return min(found, key=lambda e: e.size).number
 
 
-def placed(
-    at: ClickAt, entries: Sequence[AreaEntry], drawing: Drawing, source: str | None = None
-) -> tuple[tuple[float, float], ...]:
+def placed(at: ClickAt, entries: Sequence[AreaEntry], drawing: Drawing, source: str | None = None) -> tuple[Point, ...]:
     """The points a click stands for on ``drawing`` (``entries`` are its areas): a point as
     given; the point of area N; one point in each area of a union or of a group; the point of
     the area an element paints or encloses. More than one point is one form (the first

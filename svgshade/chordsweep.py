@@ -28,6 +28,7 @@ import numpy as np
 import shapely
 
 from .areas import Area
+from .drawing import Point
 from .light import PointLight, Sun
 
 #: Sweep lines are this many area pixels apart.
@@ -137,7 +138,7 @@ def _next_segments(ring: np.ndarray, count: int) -> np.ndarray:
     return following
 
 
-def _link(lines: list[list[tuple[float, float]]], keys: np.ndarray) -> list[Chain]:
+def _link(lines: list[list[Point]], keys: np.ndarray) -> list[Chain]:
     """Chords linked line to line into runs (each chord with its line's key): a run goes on
     where exactly one chord overlaps on each side."""
     if all(len(chords) <= 1 for chords in lines):  # one chord a line (a convex area): no merging
@@ -153,7 +154,7 @@ def _link(lines: list[list[tuple[float, float]]], keys: np.ndarray) -> list[Chai
         return [*runs_found, current] if current else runs_found
     open_runs: dict[int, Chain] = {}
     finished: list[Chain] = []
-    previous: list[tuple[float, float]] = []
+    previous: list[Point] = []
     for j, chords in enumerate(lines):
         pairs = _overlap_pairs(previous, chords)
         backs = [0] * len(previous)
@@ -175,7 +176,7 @@ def _link(lines: list[list[tuple[float, float]]], keys: np.ndarray) -> list[Chai
     return finished
 
 
-def _overlap_pairs(before: list[tuple[float, float]], after: list[tuple[float, float]]) -> list[tuple[int, int]]:
+def _overlap_pairs(before: list[Point], after: list[Point]) -> list[tuple[int, int]]:
     """(i, j) for every chord i of one line overlapping chord j of the next, both sorted
     along the light and disjoint within a line: one merge pass."""
     pairs = []
@@ -207,7 +208,7 @@ def runs(area: Area, sun: Sun, concave: bool) -> list[Run]:
     return [_run(sweep, chain, core, k, concave) for chain, core in _extended(sweep, kept, step)]
 
 
-Chain = list[tuple[float, tuple[float, float]]]  # (offset, (near t, far t)) per chord
+Chain = list[tuple[float, Point]]  # (offset, (near t, far t)) per chord
 
 
 def _extended(sweep: SunSweep, chains: list[Chain], step: float) -> list[tuple[Chain, slice]]:
@@ -283,7 +284,7 @@ class PointSweep:
         count = int(min(max(math.ceil(lines), MIN_LINES), MAX_LINES))
         return low + (np.arange(count) + 0.5) * span / count
 
-    def _angular_range(self, ends: np.ndarray) -> tuple[float, float]:
+    def _angular_range(self, ends: np.ndarray) -> Point:
         """(first angle, span) of the directions from F that meet the walls. The whole half
         turn when F is inside the walled region; else the angles unwrapped along the walls
         (each segment turns by less than pi as seen from F), whole if they reach pi."""
@@ -304,7 +305,7 @@ class PointSweep:
             return 0.0, math.pi
         return low, high - low
 
-    def sides(self, angles: np.ndarray) -> dict[float, list[list[tuple[float, float]]]]:
+    def sides(self, angles: np.ndarray) -> dict[float, list[list[Point]]]:
         """For each side of F (+1, -1) and each angle, the chords there as (near, far)
         distances from F along sign * u, sorted; chords that hold F are cut there."""
         u = np.c_[np.cos(angles), np.sin(angles)]  # (M, 2)
@@ -320,9 +321,9 @@ class PointSweep:
         a, b = pairs[:, 0], pairs[:, 1]
         positive = np.c_[np.maximum(a, 0.0), b][b > 0]
         negative = np.c_[np.maximum(-b, 0.0), -a][a < 0]
-        out: dict[float, list[list[tuple[float, float]]]] = {}
+        out: dict[float, list[list[Point]]] = {}
         for sign, chords, lines in ((1.0, positive, owner[b > 0]), (-1.0, negative, owner[a < 0])):
-            per_line: list[list[tuple[float, float]]] = [[] for _ in angles]
+            per_line: list[list[Point]] = [[] for _ in angles]
             for j, near, far in zip(lines.tolist(), chords[:, 0].tolist(), chords[:, 1].tolist(), strict=True):
                 if far - near >= self.pixel:
                     per_line[j].append((near, far))

@@ -15,6 +15,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from .drawing import Point
+
 # Each is matched whole (fullmatch: "$" would also match before a final newline).
 #: An ``area:N`` click.
 AREA_CLICK = re.compile(r"area:(\d+)")
@@ -38,7 +40,7 @@ class AreaUnion:
 
 
 #: Where a click is: a point, an area's number, a union of areas, or an element's id.
-ClickAt = tuple[float, float] | int | AreaUnion | str
+ClickAt = Point | int | AreaUnion | str
 
 
 def named_click(text: str) -> int | AreaUnion | str | None:

@@ -46,12 +46,12 @@ from shapely.geometry import Polygon
 
 from .areas import InkKey
 from .catalog import list_areas
-from .drawing import Drawing
+from .drawing import Drawing, Point
 from .gradients import paint_family
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .motion import PaintedPiece, overall_shift
 
-Vector = tuple[float, float]
+Vector = Point
 
 #: Nearness falls to 1/e at this many radii of the area between the centroids. At 1,
 #: an area as big 4 radii away scores below MIN_SCORE: another object, not this one.

@@ -26,6 +26,9 @@ if TYPE_CHECKING:  # the modules that fill the caches import this one
     from .correspond import FrameAreas
     from .fills import FillIndex
 
+#: A point of the drawing: (x, y) in root user units.
+Point = tuple[float, float]
+
 
 @dataclass(frozen=True, eq=False)
 class Shape:

@@ -43,7 +43,7 @@ from shapely.geometry.base import BaseGeometry
 from .areas import DETAIL_FRACTION, Area, InkMap
 from .chordsweep import Run, point_runs, runs
 from .constructions import CONSTRUCTIONS, DEFAULT_CONSTRUCTION, Construction
-from .drawing import Drawing
+from .drawing import Drawing, Point
 from .errors import InputError
 from .filter import bilateral_filter_lines
 from .flatten import catmull_rom
@@ -129,7 +129,7 @@ class Shade:
     """
 
     name: str
-    seed: tuple[float, float]
+    seed: Point
     light: Light
     concave: bool
     line: ShadeLine | LineWhenAsked
@@ -138,10 +138,10 @@ class Shade:
     stops: tuple[Stop, Stop]
     tries: int = 0
     lines: int = 1
-    joined: tuple[tuple[float, float], ...] = ()  # clicks in the further areas of a union
+    joined: tuple[Point, ...] = ()  # clicks in the further areas of a union
 
     @property
-    def clicks(self) -> tuple[tuple[float, float], ...]:
+    def clicks(self) -> tuple[Point, ...]:
         """Every click the shade was built from: the seed, then those of a union's further areas."""
         return (self.seed, *self.joined)
 

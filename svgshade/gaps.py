@@ -22,10 +22,11 @@ from dataclasses import dataclass
 
 import numpy as np
 import shapely
-from shapely.geometry import LineString, Point, Polygon
+from shapely.geometry import LineString, Polygon
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import nearest_points
 
+from .drawing import Point
 from .ink import WALL, stroke_cap, stroke_join
 from .visible import Painted
 
@@ -38,12 +39,12 @@ class GapCloser:
     """A line closing one gap: from the ink at a stroke's end to the nearest other ink;
     ``width`` is the gap's width, user units."""
 
-    start: tuple[float, float]
-    end: tuple[float, float]
+    start: Point
+    end: Point
     width: float
 
     @property
-    def middle(self) -> tuple[float, float]:
+    def middle(self) -> Point:
         return ((self.start[0] + self.end[0]) / 2.0, (self.start[1] + self.end[1]) / 2.0)
 
     def ink(self, tolerance: float) -> BaseGeometry:
@@ -126,7 +127,7 @@ def _stroke_ends(item: Painted, max_width: float, tolerance: float) -> list[tupl
     half = max(item.shape.stroke_width / 2.0, WALL * tolerance)
     ends = []
     for end, k in _open_ends(item):
-        tip = item.visible_stroke.intersection(Point(end).buffer(half * 1.5 + tolerance))
+        tip = item.visible_stroke.intersection(shapely.Point(end).buffer(half * 1.5 + tolerance))
         if not tip.is_empty:  # else this end is hidden under other paint
             ends.append((tip, _own_far_part(item, k, end, half, max_width)))
     return ends
@@ -160,12 +161,12 @@ def _ribbon_ends(item: Painted, max_width: float, tolerance: float) -> list[tupl
     ends = []
     for polygon, width in _ribbons(item, tolerance):
         for tip in _ribbon_tips(polygon, width):
-            ink = polygon.intersection(Point(tip).buffer(width + tolerance))
+            ink = polygon.intersection(shapely.Point(tip).buffer(width + tolerance))
             ends.append((ink, _ribbon_far_part(polygon, tip, width, max_width)))
     return ends
 
 
-def _ribbon_tips(polygon: Polygon, width: float) -> list[tuple[float, float]]:
+def _ribbon_tips(polygon: Polygon, width: float) -> list[Point]:
     """The tips of a ribbon of mean ``width``: outline points where a circle 1.5 widths
     round crosses the ribbon once and across about its width (the ribbon leaves it one
     way), not twice (along its middle, it leaves ahead and behind) nor along half the
@@ -195,7 +196,7 @@ def _ribbon_tips(polygon: Polygon, width: float) -> list[tuple[float, float]]:
     return tips
 
 
-def _ribbon_far_part(polygon: Polygon, tip: tuple[float, float], width: float, max_width: float) -> BaseGeometry:
+def _ribbon_far_part(polygon: Polygon, tip: Point, width: float, max_width: float) -> BaseGeometry:
     """The ribbon's own outline more than a gap's reach from ``tip`` along it (both ways),
     and its holes: what the tip may close to on its own ribbon."""
     ring = LineString(polygon.exterior.coords)
@@ -203,12 +204,12 @@ def _ribbon_far_part(polygon: Polygon, tip: tuple[float, float], width: float, m
     skip = 2.0 * (width + max_width) + width
     lines: list[BaseGeometry] = [LineString(h.coords) for h in polygon.interiors]
     if 2.0 * skip < length:
-        at = ring.project(Point(tip))
+        at = ring.project(shapely.Point(tip))
         a, b = (at + skip) % length, (at - skip) % length
         pieces = [(a, b)] if a < b else [(a, length), (0.0, b)]
         lines += [shapely.ops.substring(ring, lo, hi) for lo, hi in pieces if hi > lo]
     lines = [g for g in lines if not g.is_empty and g.length > 0]
-    return shapely.union_all(lines) if lines else Point(tip).buffer(0)
+    return shapely.union_all(lines) if lines else shapely.Point(tip).buffer(0)
 
 
 def _own_far_part(item: Painted, k: int, end: np.ndarray, half: float, max_width: float) -> BaseGeometry:
@@ -226,7 +227,7 @@ def _own_far_part(item: Painted, k: int, end: np.ndarray, half: float, max_width
         parts.append(shapely.ops.substring(line, lo, hi))
     lines = [p for p in parts if not p.is_empty and p.length > 0]
     if not lines:
-        return Point(end).buffer(0)
+        return shapely.Point(end).buffer(0)
     # As the stroke paints it: its own caps and joins (round caps would narrow a butt's gap).
     return shapely.union_all(lines).buffer(half, cap_style=stroke_cap(shape), join_style=stroke_join(shape))
 

@@ -31,6 +31,7 @@ from pydantic import (
 
 from .clicks import AreaUnion, ClickAt, click_text, named_click
 from .constructions import DEFAULT_CONSTRUCTION, Construction
+from .drawing import Point
 from .errors import InputError
 from .files import read_regular, resolved
 from .layers import DEFAULT_INVISIBLE_LAYER
@@ -66,7 +67,7 @@ def _numbers(count: int) -> BeforeValidator:
     return BeforeValidator(check)
 
 
-Pair = Annotated[tuple[float, float], _numbers(2)]
+Pair = Annotated[Point, _numbers(2)]
 
 
 def _click(value: object) -> object:
@@ -93,7 +94,7 @@ def _click_out(at: ClickAt) -> object:
 
 #: Where a seed is: a point, the number of an area of the frame, several areas as one form,
 #: or an element's id.
-Click = Annotated[tuple[float, float] | int | AreaUnion | str, BeforeValidator(_click), PlainSerializer(_click_out)]
+Click = Annotated[Point | int | AreaUnion | str, BeforeValidator(_click), PlainSerializer(_click_out)]
 Triple = Annotated[tuple[float, float, float], _numbers(3)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 Colour = Annotated[str, Field(pattern=r"^#[0-9a-fA-F]{6}$")]
@@ -331,7 +332,7 @@ class ShadowJob:
     """One shadow of the job: its drags by frame (frame -> (start, end))."""
 
     name: str
-    drags: dict[int, tuple[tuple[float, float], tuple[float, float]]]
+    drags: dict[int, tuple[Point, Point]]
     paint: Paint
     layers: tuple[str, ...] | None = None
     lines: dict[int, int | None] = field(default_factory=dict)  # frame -> the job file line of its drag

@@ -26,6 +26,8 @@ import numpy as np
 from PIL import Image, ImageDraw
 from shapely.geometry import MultiPolygon, Polygon
 
+from .drawing import Point
+
 #: Cells along the longer side of the two frames' common extent. Coarse on purpose:
 #: the shift only has to bring an area near its counterpart (nearness is judged in
 #: radii of the area), and 128 cells keep one estimate near a millisecond.
@@ -47,7 +49,7 @@ class PaintedPiece:
     polygon: Polygon | MultiPolygon
 
 
-def overall_shift(before: Sequence[PaintedPiece], after: Sequence[PaintedPiece]) -> tuple[float, float] | None:
+def overall_shift(before: Sequence[PaintedPiece], after: Sequence[PaintedPiece]) -> Point | None:
     """The (dx, dy) in user units that best moves ``before``'s paint onto ``after``'s.
 
     ``None`` when the frames share no paint, or the motion is unclear (see above).
@@ -113,7 +115,7 @@ def _mask(polygons: list[Polygon | MultiPolygon], x0: float, y0: float, cell: fl
     return np.asarray(image, dtype=float)
 
 
-def _cells(coords: Iterable[Sequence[float]], x0: float, y0: float, cell: float) -> list[tuple[float, float]]:
+def _cells(coords: Iterable[Sequence[float]], x0: float, y0: float, cell: float) -> list[Point]:
     xy = (np.asarray(list(coords), dtype=float)[:, :2] - (x0, y0)) / cell
     return [(float(x), float(y)) for x, y in xy]
 

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .drawing import Drawing
+from .drawing import Drawing, Point
 from .engine import Shade
 from .errors import SeedError
 from .fills import paint_at
@@ -63,7 +63,7 @@ def width_profile(shade: Shade, spacing: float) -> np.ndarray:
     return np.interp(grid, along[keep], shade.widths[keep])
 
 
-def similarity(previous: Shade, candidate: Shade) -> tuple[float, float]:
+def similarity(previous: Shade, candidate: Shade) -> Point:
     """(Pi, xi) of Eqs. 6-8: the best sliding RMSE of the width series, and the threshold."""
     total = _arc(_middles(previous))[-1] if len(previous.far) > 1 else 0.0
     spacing = total / PROFILE_SAMPLES if total > 0 else 1.0
@@ -112,7 +112,7 @@ def propagate(
     before: Shade | None,
     this_drawing: Drawing,
     next_drawing: Drawing,
-    build: Callable[[tuple[float, float]], Shade],
+    build: Callable[[Point], Shade],
     invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
 ) -> Propagated:
     """Carry ``previous`` (frame n; ``before`` is its frame n-1) into ``next_drawing``.

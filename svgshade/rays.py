@@ -33,6 +33,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .drawing import Point
+
 #: Segments are cut so that no interval is longer than this share of the
 #: parameter's whole range: a query then scans only nearby intervals.
 _SPLITS = 128
@@ -91,8 +93,8 @@ class ChordIndex:
         self,
         start: np.ndarray,
         edge: np.ndarray,
-        direction: np.ndarray | tuple[float, float] | None = None,
-        foot: tuple[float, float] | None = None,
+        direction: np.ndarray | Point | None = None,
+        foot: Point | None = None,
     ) -> None:
         if (direction is None) == (foot is None):
             raise ValueError("give a direction (sun) or a foot point (point light)")
@@ -201,7 +203,7 @@ class ChordIndex:
         return ChordHit(far, -near, WallPlace(int(segment), u0 + du * min(max(u, 0.0), 1.0)))
 
 
-def _hit(px: float, py: float, dx: float, dy: float, sx: float, sy: float, ex: float, ey: float) -> tuple[float, float]:
+def _hit(px: float, py: float, dx: float, dy: float, sx: float, sy: float, ex: float, ey: float) -> Point:
     """(t, u): the line P + t d meets segment s + u e; t is 0 when it misses."""
     denom = dx * ey - dy * ex
     if denom == 0.0:
@@ -351,7 +353,7 @@ class Walls:
         ok = (u >= 0.0) & (u <= 1.0) & (denom != 0.0)
         return t[ok]
 
-    def chord(self, point: np.ndarray, direction: np.ndarray) -> tuple[float, float] | None:
+    def chord(self, point: np.ndarray, direction: np.ndarray) -> Point | None:
         """Distances to the first wall along ``+direction`` and ``-direction`` (both > 0).
 
         ``None`` when either ray escapes (the point is not enclosed).

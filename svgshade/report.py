@@ -32,6 +32,7 @@ from typing import Annotated, Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from .drawing import Point
 from .errors import InputError
 from .files import read_regular
 from .safexml import parse_json
@@ -39,8 +40,6 @@ from .safexml import parse_json
 REPORT_NAME = "report.json"
 #: A report is a few hundred bytes a frame; one larger than this is not one svgshade wrote.
 MAX_REPORT_BYTES = 64 * 1024 * 1024
-
-Point = tuple[float, float]
 
 
 class Status(StrEnum):

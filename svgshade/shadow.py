@@ -27,11 +27,11 @@ from dataclasses import dataclass
 
 import numpy as np
 import shapely
-from shapely.geometry import LineString, Point, Polygon
+from shapely.geometry import LineString, Polygon
 from shapely.geometry.base import BaseGeometry
 
 from .areas import DETAIL_FRACTION, Area, InkMap
-from .drawing import Drawing
+from .drawing import Drawing, Point
 from .engine import Shade, ring_polygon, shade_in_area
 from .errors import InputError, SeedError
 from .layers import DEFAULT_INVISIBLE_LAYER
@@ -52,11 +52,11 @@ class Shadow:
     """
 
     name: str
-    start: tuple[float, float]
-    end: tuple[float, float]
+    start: Point
+    end: Point
     light: Light
     casting: Shade
-    crossing: tuple[float, float]
+    crossing: Point
     depth: float
     border: np.ndarray
     projected: np.ndarray
@@ -77,9 +77,9 @@ def _crossing(start: np.ndarray, end: np.ndarray, cast: Area, receive: Area) -> 
     def along(area: Area, at_start: bool) -> float:
         part = drag.intersection(area.polygon)
         pieces = [g for g in getattr(part, "geoms", [part]) if g.geom_type == "LineString" and not g.is_empty]
-        anchor = Point(start if at_start else end)
+        anchor = shapely.Point(start if at_start else end)
         piece = min(pieces, key=lambda g: g.distance(anchor))
-        ends = [drag.project(Point(c)) for c in (piece.coords[0], piece.coords[-1])]
+        ends = [drag.project(shapely.Point(c)) for c in (piece.coords[0], piece.coords[-1])]
         return max(ends) if at_start else min(ends)
 
     leave, enter = along(cast, True), along(receive, False)
@@ -115,7 +115,7 @@ def build_shadow(
         receive = inkmap.area_at((float(b[0]), float(b[1])), detail_fraction)
     except SeedError as exc:
         raise SeedError(f"{what}: {exc.message}") from None
-    if cast.polygon.equals(receive.polygon) or cast.polygon.contains(Point(b)):
+    if cast.polygon.equals(receive.polygon) or cast.polygon.contains(shapely.Point(b)):
         raise SeedError(f"{what} starts and ends in the same area; drag from the casting area to the receiving one")
     crossing = _crossing(a, b, cast, receive)
     _, theta_x = light.at(crossing[None, :])

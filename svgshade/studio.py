@@ -32,6 +32,7 @@ from .animate import Carrying, FrameResult, RunResult, read_job_frames, run_job
 from .budget import DEFAULT_LIMITS, Limits
 from .catalog import AreaEntry, area_number_at, list_areas, placed
 from .clicks import AreaUnion, ClickAt
+from .drawing import Point
 from .errors import InputError
 from .files import read_regular, write_over_own
 from .frames import Frame
@@ -45,7 +46,6 @@ from .report import Method, Status
 from .variations import PlannedShade, PlannedShadow, plan_of
 from .writer import serialize
 
-Point = tuple[float, float]
 MarkKind = Literal["seed", "concave", "shadow"]
 #: A frame as the frame strip shows it: the worst of its shades' states, or ``pending``
 #: (not carried yet: safe mode waits for the frame before it to be accepted).

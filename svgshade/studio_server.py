@@ -33,6 +33,7 @@ from starlette.responses import PlainTextResponse, Response
 from starlette.routing import Route, WebSocketRoute
 from starlette.websockets import WebSocket, WebSocketDisconnect
 
+from .drawing import Point
 from .errors import InputError
 from .light import light_of_spec, light_spec
 from .safexml import parse_json
@@ -334,7 +335,7 @@ class _Ask:
     op: str
     frame: int
     name: str
-    points: tuple[tuple[float, float], ...]
+    points: tuple[Point, ...]
     message: dict[str, Any]
 
     @classmethod

@@ -43,7 +43,7 @@ from PIL import Image
 from .animate import CarriedJob, FrameResult, Warn, carry_job
 from .budget import DEFAULT_LIMITS, Limits
 from .constructions import DEFAULT_CONSTRUCTION, Construction
-from .drawing import Drawing, PortableDrawing
+from .drawing import Drawing, Point, PortableDrawing
 from .engine import Shade, build_shade
 from .errors import InputError
 from .files import OutputBatch, check_output, make_folder, os_problem, resolved
@@ -66,8 +66,6 @@ CHUNK_FRAMES = 3
 #: Lights in one task: each frame read is shaded under all of them. Enough that a task is
 #: worth sending (a Dask task costs a few milliseconds), few enough for many tasks.
 LIGHTS_PER_TASK = 8
-
-Point = tuple[float, float]
 
 
 @dataclass(frozen=True)

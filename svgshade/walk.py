@@ -42,6 +42,7 @@ from enum import StrEnum
 import numpy as np
 
 from .areas import Area
+from .drawing import Point
 from .light import Light, PointLight, Sun
 from .rays import ChordIndex, WallPlace, segments_cross
 
@@ -149,7 +150,7 @@ class Walker:
         self.point: PointLight | None = None
         if isinstance(light, Sun):
             d = light.direction
-            self.sun: tuple[float, float] | None = (float(d[0]), float(d[1]))
+            self.sun: Point | None = (float(d[0]), float(d[1]))
             self.sun_k = (1.0 - math.cos(light.theta)) / 2.0
             self.index = ChordIndex(area.walls.start, area.walls.edge, direction=d)
         else:
@@ -229,7 +230,7 @@ class Walker:
             reason = Stop.OUTLINE
 
     @staticmethod
-    def _heading(line: list[Chord], start: Chord, sign: float) -> tuple[float, float]:
+    def _heading(line: list[Chord], start: Chord, sign: float) -> Point:
         """The unit direction of the next step: along the last two points, or, with none
         yet, perpendicular to the light."""
         prev = line[-1] if line else start
@@ -257,7 +258,7 @@ class Walker:
     def _check_turn(
         self,
         step: _Step,
-        last_heading: tuple[float, float],
+        last_heading: Point,
         prev: Chord,
         interval: float,
         turning: Turning,
@@ -322,7 +323,7 @@ class Walker:
         return [*line, end]
 
 
-def _turn(last_heading: tuple[float, float], prev: Chord, new: Chord) -> float:
+def _turn(last_heading: Point, prev: Chord, new: Chord) -> float:
     """The signed turning angle at prev between the last segment and prev-new (radians)."""
     ax, ay = last_heading
     bx, by = new.sx - prev.sx, new.sy - prev.sy
