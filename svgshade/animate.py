@@ -370,7 +370,7 @@ def read_job_frames(
     (:func:`svgshade.frames.read_frame_files`)."""
     if job.layers_file is not None:
         return read_layer_frames(job.layers_file, job.invisible_layer, max_bytes, limits)
-    # Refused before any file is read (20,000 frames of one file took minutes to refuse).
+    # Refused before any file is read: a long list of frames must not be read first.
     if len(job.frames) > limits.frames:
         raise limits.refuse("frames", len(job.frames), "frames", job.source, problem="the job is too long")
     _outputs(job, dict(enumerate(job.frames, start=1)))

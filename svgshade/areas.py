@@ -521,8 +521,8 @@ def _faces(parts: list[BaseGeometry], cuts: list[BaseGeometry]) -> list[Polygon]
     """``parts`` (polygons) cut by each of ``cuts`` in turn into the faces they make: a cut
     splits only the parts it overlaps (found by their boxes first, then exactly), inside it
     and outside, and empty halves are dropped, so the parts are the faces the cuts make, not
-    two to the power of the cuts. Part by part: a tiling of 163 translucent tiles took
-    minutes when each cut was made on the whole paint."""
+    two to the power of the cuts. Part by part, so that a cut costs what it crosses, not the
+    whole paint (a tiling of many translucent tiles)."""
     for cut in cuts:
         if not parts:
             break
