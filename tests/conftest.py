@@ -39,6 +39,18 @@ def _checkout_files() -> set[str]:
     return found
 
 
+#: Where ``--regenerate-goldens`` writes (tests/test_golden.py).
+GOLDEN = os.path.join("tests", "data", "golden")
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption(
+        "--regenerate-goldens",
+        action="store_true",
+        help="write the before/after pairs' outputs anew (tests/test_golden.py), after a deliberate change",
+    )
+
+
 def pytest_sessionstart(session: pytest.Session) -> None:
     session.config.stash[_BEFORE] = _checkout_files()
 
@@ -48,6 +60,8 @@ def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
     new = sorted(_checkout_files() - before)
     if os.environ.get("SVGSHADE_WRITE_DOCS"):  # `make docs`: the README's pictures, asked for
         new = [n for n in new if not n.startswith("docs" + os.sep)]
+    if session.config.getoption("--regenerate-goldens"):  # asked for, too
+        new = [n for n in new if not n.startswith(GOLDEN)]
     if new:
         print(f"\ntests wrote into the checkout: {', '.join(new[:10])}", file=sys.stderr)
         session.exitstatus = pytest.ExitCode.TESTS_FAILED

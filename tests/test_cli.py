@@ -121,22 +121,6 @@ def test_a_root_without_the_inkscape_namespace_gets_no_ns0_prefix(tmp_path, run)
     assert 'xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"' in text
 
 
-def test_output_matches_the_stored_reference(tmp_path, run):
-    """Canonical XML against fixtures/expected, numbers compared with a tolerance."""
-    fixtures = Path(__file__).resolve().parent.parent / "fixtures"
-    code, _, err = run(
-        "shade", fixtures / "openmoji/1F600.svg", "-o", tmp_path / "o.svg", "--sun", "135,40", "--seed", "36,20"
-    )
-    assert code == 0, err
-    got = etree.tostring(parse_svg_bytes((tmp_path / "o.svg").read_bytes(), "o"), method="c14n").decode()
-    want = (fixtures / "expected/1F600-shaded.c14n.svg").read_text()
-    number = r"-?\d+(?:\.\d+)?"
-    assert re.sub(number, "#", got) == re.sub(number, "#", want)
-    a = [float(x) for x in re.findall(number, got)]
-    b = [float(x) for x in re.findall(number, want)]
-    assert a == pytest.approx(b, abs=2e-3)
-
-
 @pytest.mark.process
 def test_version_and_help_from_the_installed_command():
     exe = Path(sys.executable).with_name("svgshade")
