@@ -273,8 +273,7 @@ class InkMap:
         x0, y0, x1, y1 = self.extent
         if not (x0 < seed[0] < x1 and y0 < seed[1] < y1):
             return plain
-        limit = HINT_LIMIT * math.hypot(x1 - x0, y1 - y0)
-        closers = gap_closers(self.painted, self.ink, limit, self.tolerance)
+        closers = self.hint_closers
 
         def closed_by(count: int) -> bool:
             walls = shapely.union_all([c.ink(self.tolerance) for c in closers[:count]])
@@ -318,6 +317,13 @@ class InkMap:
         area = make_area(areas[0].seed, joined, detail_fraction, under=under if under and not under.is_empty else None)
         self._unions[key] = area
         return area
+
+    @cached_property
+    def hint_closers(self) -> list[GapCloser]:
+        """Every gap up to :data:`HINT_LIMIT` of the ink's diagonal, narrowest first: what a
+        leak's hint picks from, found once (a large drawing's take seconds) and kept."""
+        x0, y0, x1, y1 = self.extent
+        return gap_closers(self.painted, self.ink, HINT_LIMIT * math.hypot(x1 - x0, y1 - y0), self.tolerance)
 
     @cached_property
     def line_canvas(self) -> UnpaintedCanvas:

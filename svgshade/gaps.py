@@ -136,8 +136,9 @@ def _stroke_ends(item: Painted, max_width: float, tolerance: float) -> list[tupl
 #: A fill is a ribbon when its outline is at least this many times its mean width
 #: (2 x area / perimeter): a stroke turned into a shape. A disc's is 2 pi.
 RIBBON_ELONGATION = 10.0
-#: Points tested along a ribbon's outline, at most (a long thin ribbon is sampled more coarsely).
-RIBBON_SAMPLES = 2000
+#: Points tested along a ribbon's outline, one a width apart and at most this many (a long
+#: thin ribbon is sampled more coarsely): a tip's run of points is about four widths long.
+RIBBON_SAMPLES = 500
 
 
 def _ribbons(item: Painted, tolerance: float) -> list[tuple[Polygon, float]]:
@@ -172,7 +173,7 @@ def _ribbon_tips(polygon: Polygon, width: float) -> list[Point]:
     way), not twice (along its middle, it leaves ahead and behind) nor along half the
     circle (the edge of a blob). Each run of such points is one tip, at its middle."""
     ring = polygon.exterior
-    count = int(min(RIBBON_SAMPLES, max(8, math.ceil(ring.length / (width / 2.0)))))
+    count = int(min(RIBBON_SAMPLES, max(8, math.ceil(ring.length / width))))
     along = np.linspace(0.0, ring.length, count, endpoint=False)
     points = shapely.line_interpolate_point(ring, along)
     circles = shapely.boundary(shapely.buffer(points, 1.5 * width, quad_segs=8))
