@@ -41,6 +41,7 @@ def areas(
     The number is what --seed area:N means; the point is a good click. -o draws them.
     """
     import svgshade
+    from svgshade.areas import InkKey
     from svgshade.catalog import list_areas, map_document, parts
     from svgshade.files import atomic_write
     from svgshade.preview import area_map_image, to_png_bytes
@@ -49,8 +50,9 @@ def areas(
     if output is not None and output.suffix.lower() not in (".png", ".svg", ".svgz"):
         raise InputError("a map is a .png or .svg file", output)
     drawing = svgshade.read_svg(input, max_bytes=max_bytes, limits=options.limits(limit))
-    entries = list_areas(drawing, layer or None, invisible_layer, close_gaps)
-    part_of = parts(drawing, entries, layer or None, invisible_layer, close_gaps)
+    ink = InkKey.of(layer or None, invisible_layer, close_gaps)
+    entries = list_areas(drawing, ink)
+    part_of = parts(drawing, entries, ink)
     if as_json:
         rows = [
             {"number": e.number, "paint": e.paint, "size": round(e.size, 6), "point": [round(v, 6) for v in e.point]}

@@ -192,9 +192,10 @@ def _placed(
     close_gaps: float,
 ) -> list[Click]:
     """The clicks given by area number, area union or element id, placed at points."""
+    from svgshade.areas import InkKey
     from svgshade.catalog import list_areas, placed
 
-    entries = list_areas(drawing, layers, invisible_layer, close_gaps)
+    entries = list_areas(drawing, InkKey.of(layers, invisible_layer, close_gaps))
 
     def place(c: Click) -> Click:
         first, *more = placed(c.at, entries, drawing, str(input))

@@ -460,7 +460,7 @@ class _ShadeBuilder:
         """The shade from ``seed``; with ``joined``, of the union of its area and theirs."""
         job, spec = self.job, self.spec
         if self.built and not joined:
-            inkmap = InkMap.of(self.frame.drawing, _layers(spec), job.invisible_layer, job.close_gaps)
+            inkmap = InkMap.of(self.frame.drawing, _key_of(job, _layers(spec)))
             known = self.built.get(id(inkmap.area_at(seed).polygon))
             if known is not None:
                 return known
@@ -550,7 +550,7 @@ def _placed(at: ClickAt, frame: Frame, spec: ShadeJob, job: Job) -> tuple[Point,
     area of a union."""
     if isinstance(at, tuple):
         return (at,)
-    entries = list_areas(frame.drawing, _layers(spec), job.invisible_layer, job.close_gaps)
+    entries = list_areas(frame.drawing, _key_of(job, _layers(spec)))
     return placed(at, entries, frame.drawing)
 
 
@@ -676,7 +676,7 @@ def _remembered(run: _Run, item: _Pending, frame: Frame, light: Light) -> Entry 
     return entry
 
 
-def _key_of(job: Job, layers: tuple[str, ...] | None) -> InkKey:
+def _key_of(job: Job, layers: Sequence[str] | None) -> InkKey:
     return InkKey.of(layers, job.invisible_layer, job.close_gaps)
 
 
@@ -722,7 +722,7 @@ def _match_group(
     layers = _layers(items[0].spec)
 
     def areas_of(drawing: Drawing) -> FrameAreas:
-        return FrameAreas.of(drawing, layers, job.invisible_layer, job.close_gaps)
+        return FrameAreas.of(drawing, _key_of(job, layers))
 
     before, after = areas_of(previous.drawing), areas_of(frame.drawing)
     sources = _Sources(before, areas_of(run.frame_before.drawing) if run.frame_before is not None else None)

@@ -114,16 +114,27 @@ class Area:
 @dataclass(frozen=True)
 class InkKey:
     """Which ink bounds areas: the bounding layers (``None``: all), casefolded and sorted,
-    and the invisible-lines layer."""
+    the invisible-lines layer, and the gaps closed (up to this many user units). One value
+    from the command line or job to every stage that finds areas, and the key their caches
+    are kept under."""
 
     layers: tuple[str, ...] | None
     invisible_layer: str
     close_gaps: float = 0.0
 
     @classmethod
-    def of(cls, layers: Sequence[str] | None, invisible_layer: str, close_gaps: float = 0.0) -> InkKey:
+    def of(
+        cls,
+        layers: Sequence[str] | None = None,
+        invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
+        close_gaps: float = 0.0,
+    ) -> InkKey:
         chosen = tuple(sorted(label.casefold() for label in layers)) if layers else None
         return cls(chosen, invisible_layer.casefold(), float(close_gaps))
+
+
+#: All the drawing's ink bounds areas; the default invisible-lines layer; no gap closed.
+ALL_INK = InkKey.of()
 
 
 class InkMap:
@@ -183,32 +194,26 @@ class InkMap:
         self._unions: dict[tuple[float, ...], Area] = {}
 
     @classmethod
-    def of(
-        cls,
-        drawing: Drawing,
-        layers: Sequence[str] | None = None,
-        invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
-        close_gaps: float = 0.0,
-    ) -> InkMap:
-        """The ink map of ``drawing`` bounded by ``layers`` (all when ``None``), with gaps
-        up to ``close_gaps`` user units closed, built once and kept in ``drawing.derived``."""
-        if not (math.isfinite(close_gaps) and close_gaps >= 0):
-            raise InputError(f"a gap size is a number of user units, 0 or more, got {close_gaps}")
-        key = InkKey.of(layers, invisible_layer, close_gaps)
-        inkmap = drawing.derived.inkmaps.get(key)
+    def of(cls, drawing: Drawing, ink: InkKey = ALL_INK) -> InkMap:
+        """The ink map of ``drawing`` bounded by ``ink`` (its layers, its invisible-lines
+        layer, its gaps closed), built once and kept in ``drawing.derived``."""
+        if not (math.isfinite(ink.close_gaps) and ink.close_gaps >= 0):
+            raise InputError(f"a gap size is a number of user units, 0 or more, got {ink.close_gaps}")
+        inkmap = drawing.derived.inkmaps.get(ink)
         if inkmap is None:
             try:
-                inkmap = cls._build(drawing, layers, invisible_layer, close_gaps)
+                inkmap = cls._build(drawing, ink)
             except InputError as exc:
                 if exc.source is not None:
                     raise
                 raise InputError(exc.message, drawing.source, exc.line, exc.column) from None  # name the file
-            drawing.derived.inkmaps[key] = inkmap
+            drawing.derived.inkmaps[ink] = inkmap
         return inkmap
 
     @classmethod
-    def _build(cls, drawing: Drawing, layers: Sequence[str] | None, invisible_layer: str, close_gaps: float) -> InkMap:
+    def _build(cls, drawing: Drawing, ink: InkKey) -> InkMap:
         tol = drawing.tolerance
+        layers, invisible_layer = ink.layers, ink.invisible_layer
         bounding: list[tuple[int, Shape]] = []
         walls: list[BaseGeometry] = []
         protect: list[BaseGeometry] = []
@@ -232,7 +237,7 @@ class InkMap:
                 if shape.fill is not None and order > first:
                     protect.append(shape_fill_area(shape, tol))
         painted = paint_in_order(bounding, tol)
-        return cls(drawing, painted, walls, shapely.union_all(protect) if protect else None, close_gaps)
+        return cls(drawing, painted, walls, shapely.union_all(protect) if protect else None, ink.close_gaps)
 
     def area_at(self, seed: Sequence[float], detail_fraction: float = DETAIL_FRACTION) -> Area:
         """The closed area around ``seed`` (x, y), as a paint bucket sees it.

@@ -16,12 +16,12 @@ import shapely.ops
 from lxml import etree
 from shapely.geometry import Polygon
 
-from .areas import InkMap
+from .areas import ALL_INK, InkKey, InkMap
 from .clicks import AreaUnion, ClickAt
 from .drawing import Drawing, Point
 from .errors import InputError
 from .ink import shape_fill_area
-from .layers import DEFAULT_INVISIBLE_LAYER, GROUPMODE, LABEL
+from .layers import GROUPMODE, LABEL
 from .namespaces import INKSCAPE_NS, SVG_NS
 from .writer import decimals_for, geometry_to_path_data, output_tree
 
@@ -47,14 +47,9 @@ class AreaEntry:
         return float(self.polygon.area)
 
 
-def list_areas(
-    drawing: Drawing,
-    layers: Sequence[str] | None = None,
-    invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
-    close_gaps: float = 0.0,
-) -> list[AreaEntry]:
-    """Every area of ``drawing``, numbered; see the module docstring."""
-    inkmap = InkMap.of(drawing, layers, invisible_layer, close_gaps)
+def list_areas(drawing: Drawing, ink: InkKey = ALL_INK) -> list[AreaEntry]:
+    """Every area of ``drawing`` that ``ink`` bounds, numbered; see the module docstring."""
+    inkmap = InkMap.of(drawing, ink)
     x0, y0, x1, y1 = inkmap.extent
     floor = MIN_SHARE * (x1 - x0) * (y1 - y0)
     found: list[tuple[str | None, Polygon]] = []
@@ -80,19 +75,13 @@ def list_areas(
 MAX_PART_AREAS = 300
 
 
-def parts(
-    drawing: Drawing,
-    entries: Sequence[AreaEntry],
-    layers: Sequence[str] | None = None,
-    invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
-    close_gaps: float = 0.0,
-) -> dict[int, tuple[int, ...]]:
+def parts(drawing: Drawing, entries: Sequence[AreaEntry], ink: InkKey = ALL_INK) -> dict[int, tuple[int, ...]]:
     """The areas that are shaded as one form with others (the bands one outline encloses,
     :meth:`InkMap._outlined_part`): each such area's number, to the numbers of its part's
     areas. Empty for a drawing of more than :data:`MAX_PART_AREAS` areas."""
     if len(entries) > MAX_PART_AREAS:
         return {}
-    inkmap = InkMap.of(drawing, layers, invisible_layer, close_gaps)
+    inkmap = InkMap.of(drawing, ink)
     by_form: dict[int, list[int]] = {}
     for entry in entries:
         if entry.paint is None:

@@ -44,11 +44,10 @@ import shapely
 from shapely import affinity
 from shapely.geometry import Polygon
 
-from .areas import InkKey
+from .areas import ALL_INK, InkKey
 from .catalog import list_areas
 from .drawing import Drawing, Point
 from .gradients import paint_family
-from .layers import DEFAULT_INVISIBLE_LAYER
 from .motion import PaintedPiece, overall_shift
 
 Vector = Point
@@ -107,26 +106,17 @@ class FrameAreas:
     tree: shapely.STRtree
 
     @classmethod
-    def of(
-        cls,
-        drawing: Drawing,
-        layers: Sequence[str] | None = None,
-        invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
-        close_gaps: float = 0.0,
-    ) -> FrameAreas:
-        """The areas of ``drawing``, built once and kept in ``drawing.derived``."""
-        key = InkKey.of(layers, invisible_layer, close_gaps)
-        found = drawing.derived.frame_areas.get(key)
+    def of(cls, drawing: Drawing, ink: InkKey = ALL_INK) -> FrameAreas:
+        """The areas of ``drawing`` that ``ink`` bounds, built once and kept in ``drawing.derived``."""
+        found = drawing.derived.frame_areas.get(ink)
         if found is None:
-            found = drawing.derived.frame_areas[key] = cls._build(drawing, layers, invisible_layer, close_gaps)
+            found = drawing.derived.frame_areas[ink] = cls._build(drawing, ink)
         return found
 
     @classmethod
-    def _build(
-        cls, drawing: Drawing, layers: Sequence[str] | None, invisible_layer: str, close_gaps: float
-    ) -> FrameAreas:
+    def _build(cls, drawing: Drawing, ink: InkKey) -> FrameAreas:
         # An area wholly outside the viewBox has left the picture: it matches nothing.
-        entries = [e for e in list_areas(drawing, layers, invisible_layer, close_gaps) if drawing.shows(e.polygon)]
+        entries = [e for e in list_areas(drawing, ink) if drawing.shows(e.polygon)]
         polygons = [e.polygon for e in entries]
         tree = shapely.STRtree(polygons)
         families = [paint_family(e.paint) for e in entries]

@@ -40,7 +40,7 @@ import shapely
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
-from .areas import DETAIL_FRACTION, Area, InkMap
+from .areas import DETAIL_FRACTION, Area, InkKey, InkMap
 from .chordsweep import Run, point_runs, runs
 from .constructions import CONSTRUCTIONS, DEFAULT_CONSTRUCTION, Construction
 from .drawing import Drawing, Point
@@ -300,7 +300,7 @@ def build_shade(
         if not drawing.has_layer(label):
             known = ", ".join(repr(label) for label in drawing.layer_labels) or "none"
             raise InputError(f"no layer labelled '{label}' (layers: {known})", drawing.source)
-    inkmap = InkMap.of(drawing, layers, invisible_layer, close_gaps)
+    inkmap = InkMap.of(drawing, InkKey.of(layers, invisible_layer, close_gaps))
     if not joined:
         area = inkmap.area_at(seed, detail_fraction)
         return shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction)

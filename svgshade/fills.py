@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import shapely
 from shapely.geometry.base import BaseGeometry
 
-from .areas import InkMap
+from .areas import InkKey, InkMap
 from .drawing import Drawing
 from .layers import DEFAULT_INVISIBLE_LAYER
 
@@ -42,7 +42,7 @@ class FillIndex:
     @classmethod
     def _build(cls, drawing: Drawing, invisible_layer: str) -> FillIndex:
         # The visible map of every layer already holds each shape's whole fill, in order.
-        painted = InkMap.of(drawing, None, invisible_layer).painted
+        painted = InkMap.of(drawing, InkKey.of(None, invisible_layer)).painted
         fills = tuple(
             (p.order, p.shape.fill, p.fill) for p in painted if p.shape.fill is not None and not p.fill.is_empty
         )

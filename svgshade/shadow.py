@@ -30,7 +30,7 @@ import shapely
 from shapely.geometry import LineString, Polygon
 from shapely.geometry.base import BaseGeometry
 
-from .areas import DETAIL_FRACTION, Area, InkMap
+from .areas import DETAIL_FRACTION, Area, InkKey, InkMap
 from .drawing import Drawing, Point
 from .engine import Shade, ring_polygon, shade_in_area
 from .errors import InputError, SeedError
@@ -109,7 +109,7 @@ def build_shadow(
     a = np.asarray(start, dtype=float).reshape(2)
     b = np.asarray(end, dtype=float).reshape(2)
     what = f"shadow drag ({a[0]:g}, {a[1]:g}) to ({b[0]:g}, {b[1]:g})"
-    inkmap = InkMap.of(drawing, layers, invisible_layer, close_gaps)
+    inkmap = InkMap.of(drawing, InkKey.of(layers, invisible_layer, close_gaps))
     try:
         cast = inkmap.area_at((float(a[0]), float(a[1])), detail_fraction)
         receive = inkmap.area_at((float(b[0]), float(b[1])), detail_fraction)

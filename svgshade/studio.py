@@ -29,6 +29,7 @@ from typing import Literal
 from lxml import etree
 
 from .animate import Carrying, FrameResult, RunResult, read_job_frames, run_job
+from .areas import InkKey
 from .budget import DEFAULT_LIMITS, Limits
 from .catalog import AreaEntry, area_number_at, list_areas, placed
 from .clicks import AreaUnion, ClickAt
@@ -257,7 +258,7 @@ class Session:
     def _entries(self, spec: ShadeJob, number: int) -> list[AreaEntry]:
         """Frame ``number``'s areas as ``spec``'s bounding layers see them (``svgshade areas``)."""
         layers = list(spec.layers) if spec.layers else None
-        return list_areas(self.frame(number).drawing, layers, self.job.invisible_layer, self.job.close_gaps)
+        return list_areas(self.frame(number).drawing, InkKey.of(layers, self.job.invisible_layer, self.job.close_gaps))
 
     def _union(self, spec: ShadeJob, number: int, points: tuple[Point, ...]) -> ClickAt:
         """The union of the areas at ``points`` on frame ``number`` (one area: its number)."""
@@ -473,7 +474,7 @@ def _planned(job: Job, name: str, number: int, frame: Frame) -> PlannedShade | P
             if isinstance(seed, tuple):
                 return PlannedShade.of(name, (seed,), s)
             layers = list(s.layers) if s.layers else None
-            entries = list_areas(frame.drawing, layers, job.invisible_layer, job.close_gaps)
+            entries = list_areas(frame.drawing, InkKey.of(layers, job.invisible_layer, job.close_gaps))
             return PlannedShade.of(name, placed(seed, entries, frame.drawing), s)
     for d in job.shadows:
         if d.name == name and number in d.drags:
