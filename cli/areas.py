@@ -49,7 +49,7 @@ def areas(
 
     if output is not None and output.suffix.lower() not in (".png", ".svg", ".svgz"):
         raise InputError("a map is a .png or .svg file", output)
-    drawing = svgshade.read_svg(input, max_bytes=max_bytes, limits=options.limits(limit))
+    drawing = svgshade.read_svg(input, limits=options.limits(limit, max_bytes))
     ink = InkKey.of(layer or None, invisible_layer, close_gaps)
     entries = list_areas(drawing, ink)
     part_of = parts(drawing, entries, ink)

@@ -98,7 +98,7 @@ def click(text: str) -> ClickAt:
 #: ``--limit NAME=N``, repeated: raises one of svgshade.budget.Limits (see the README).
 LIMIT_HELP = (
     "Raise a limit on what a drawing may expand into, NAME=N: points, shape_points, elements, shapes, "
-    "data_bytes, css_rules, marks, frames (see the README). Repeat for several."
+    "data_bytes, css_rules, marks, frames, file_bytes (as --max-bytes; see the README). Repeat for several."
 )
 
 
@@ -108,11 +108,14 @@ MaxBytes = Annotated[int, typer.Option("--max-bytes", min=1, help="Refuse input 
 LimitSettings = Annotated[list[str] | None, typer.Option("--limit", metavar="NAME=N", help=LIMIT_HELP)]
 
 
-def limits(settings: list[str] | None) -> Limits:
-    """The limits with each ``NAME=N`` of ``--limit`` applied."""
+def limits(settings: list[str] | None, max_bytes: int | None = None) -> Limits:
+    """The limits with each ``NAME=N`` of ``--limit`` applied, and ``--max-bytes`` (the
+    ``file_bytes`` limit's own option)."""
+    from dataclasses import replace
+
     from svgshade.budget import DEFAULT_LIMITS
 
-    chosen = DEFAULT_LIMITS
+    chosen = DEFAULT_LIMITS if max_bytes is None else replace(DEFAULT_LIMITS, file_bytes=max_bytes)
     for setting in settings or ():
         chosen = chosen.raised(setting)
     return chosen

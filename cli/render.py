@@ -39,7 +39,7 @@ def render(
         )
     if sheet is not None and sheet.suffix.lower() != ".png":
         raise typer.BadParameter("a contact sheet is a .png file", param_hint="--sheet")
-    images = render_files(inputs, width, max_bytes)
+    images = render_files(inputs, width, options.limits(None, max_bytes))
     written = []
     if png:
         make_folder(output)

@@ -52,7 +52,7 @@ def run(
         else (lambda message: console.print(f"svgshade: warning: {printable(message)}", markup=False, highlight=False))
     )
     if quiet or not sys.stderr.isatty():
-        result = run_job(job, warn=warn, max_bytes=max_bytes, limits=options.limits(limit), preview=preview)
+        result = run_job(job, warn=warn, limits=options.limits(limit, max_bytes), preview=preview)
     else:
         columns = (
             TextColumn("shading"),
@@ -66,8 +66,7 @@ def run(
             result = run_job(
                 job,
                 warn=warn,
-                max_bytes=max_bytes,
-                limits=options.limits(limit),
+                limits=options.limits(limit, max_bytes),
                 preview=preview,
                 progress=lambda done, total: bar.update(task, completed=done, total=total),
             )

@@ -123,7 +123,7 @@ def shade(
     shadow_paint = options.paint(shadow_color, shadow_opacity, "--shadow-color")
     if same_file(output, input):
         raise InputError("the output would overwrite the input; choose another output file", output)
-    drawing = svgshade.read_svg(input, max_bytes=max_bytes, limits=options.limits(limit))
+    drawing = svgshade.read_svg(input, limits=options.limits(limit, max_bytes))
     if not (clicks or drags):
         # ...or drawn in the drawing: circles in its svgshade layer are clicks, lines drags.
         clicks = [Click(m.name, m.points[0], False) for m in drawing.marks if m.kind is MarkKind.SEED]

@@ -39,7 +39,7 @@ def studio(
     from svgshade.studio_server import MAX_REQUEST_BYTES, make_app, new_token
     from svgshade.variations import default_workers
 
-    session = Session.open(source, job, max_bytes=max_bytes, limits=limits(limit))
+    session = Session.open(source, job, limits=limits(limit, max_bytes))
     listener = _listen(port)
     redirect: Path | None = None
     try:

@@ -85,8 +85,8 @@ def sweep(
     try:
         with _bar(not quiet and sys.stderr.isatty()) as progress:
             result = run_sweep(
-                job, lights, executor, output=output, resume=resume, warn=warn, max_bytes=max_bytes,
-                limits=options.limits(limit), progress=progress,
+                job, lights, executor, output=output, resume=resume, warn=warn,
+                limits=options.limits(limit, max_bytes), progress=progress,
             )  # fmt: skip
         interrupted = False
     finally:

@@ -30,7 +30,6 @@ from .fills import paint_at
 from .frames import Frame, isolate_frame, read_frame_files, read_layer_frames
 from .job import Job, ShadeJob, ShadowJob
 from .light import Light
-from .limits import DEFAULT_MAX_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 from .preview import preview_files
 from .propagate import propagate
@@ -304,15 +303,14 @@ def run_job(
     *,
     progress: Callable[[int, int], None] | None = None,
     warn: Warn | None = None,
-    max_bytes: int = DEFAULT_MAX_BYTES,
     limits: Limits = DEFAULT_LIMITS,
     preview: bool = False,
 ) -> RunResult:
-    """Shade every frame of ``job``; see the module docstring. ``max_bytes`` limits each frame
-    file, ``limits`` what each expands into (:mod:`svgshade.budget`). With ``preview``, a
+    """Shade every frame of ``job``; see the module docstring. ``limits`` bound each frame
+    file's size and what it expands into (:mod:`svgshade.budget`). With ``preview``, a
     contact sheet and an animated GIF are written beside the report, in the same batch: a
     render that fails leaves every output as it was."""
-    carried = carry_job(job, progress=progress, warn=warn, max_bytes=max_bytes, limits=limits, remember=True)
+    carried = carry_job(job, progress=progress, warn=warn, limits=limits, remember=True)
     report, previews = _write(job, carried, preview)
     return RunResult(carried.frames, report, carried.lost, carried.uncertain, carried.reused, previews)
 
@@ -337,7 +335,6 @@ def carry_job(
     *,
     progress: Callable[[int, int], None] | None = None,
     warn: Warn | None = None,
-    max_bytes: int = DEFAULT_MAX_BYTES,
     limits: Limits = DEFAULT_LIMITS,
     on_frame: Callable[[FrameResult], None] | None = None,
     remember: bool = False,
@@ -350,7 +347,7 @@ def carry_job(
     that cannot be drawn still stops the carry, later). With ``remember``, what
     correspondence found in an earlier run of the same frames and clicks is reused
     (:class:`Remembered`)."""
-    document, frames = read_job_frames(job, max_bytes, limits, drawn=on_frame is None)
+    document, frames = read_job_frames(job, limits, drawn=on_frame is None)
     carrying = Carrying(job, frames, warn=warn, remember=remember)
     results: list[FrameResult] = []
     for result in carrying:
@@ -363,18 +360,18 @@ def carry_job(
 
 
 def read_job_frames(
-    job: Job, max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS, *, drawn: bool = True
+    job: Job, limits: Limits = DEFAULT_LIMITS, *, drawn: bool = True
 ) -> tuple[etree._ElementTree | None, list[Frame]]:
     """A job's frames, read: the layer-frames document (``None`` for frame files) and each
     frame. Frame files are flattened as they are first used unless ``drawn``
     (:func:`svgshade.frames.read_frame_files`)."""
     if job.layers_file is not None:
-        return read_layer_frames(job.layers_file, job.invisible_layer, max_bytes, limits)
+        return read_layer_frames(job.layers_file, job.invisible_layer, limits)
     # Refused before any file is read: a long list of frames must not be read first.
     if len(job.frames) > limits.frames:
         raise limits.refuse("frames", len(job.frames), "frames", job.source, problem="the job is too long")
     _outputs(job, dict(enumerate(job.frames, start=1)))
-    return None, read_frame_files(job.frames, max_bytes, limits, drawn=drawn)
+    return None, read_frame_files(job.frames, limits, drawn=drawn)
 
 
 class Carrying:

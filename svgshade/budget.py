@@ -29,6 +29,7 @@ from os import PathLike
 from lxml import etree
 
 from .errors import InputError
+from .limits import DEFAULT_MAX_BYTES
 
 #: Where the drawing came from, for errors.
 Source = str | PathLike[str] | None
@@ -58,6 +59,7 @@ class Limits:
     css_rules: int = 10_000  # rules in <style> sheets
     marks: int = 1_000  # clicks drawn in the svgshade layer
     frames: int = 1_000  # frames of a job: frame files, or frame layers of one file
+    file_bytes: int = DEFAULT_MAX_BYTES  # bytes of one input file (unpacked, for .svgz): --max-bytes
 
     @classmethod
     def names(cls) -> tuple[str, ...]:

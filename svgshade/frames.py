@@ -22,7 +22,6 @@ from .budget import DEFAULT_LIMITS, Limits, check_tree
 from .drawing import Drawing, Mark
 from .errors import InputError
 from .layers import MARKS_LAYER, has_layer, layer_label, same_label, show
-from .limits import DEFAULT_MAX_BYTES
 from .reader import drawing_from_tree
 from .safexml import parse_svg_bytes, read_limited
 
@@ -161,15 +160,13 @@ def _child_indices(element: etree._Element) -> list[int]:
     return indices[::-1]
 
 
-def read_frame_files(
-    paths: Sequence[Path], max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS, *, drawn: bool = True
-) -> list[Frame]:
+def read_frame_files(paths: Sequence[Path], limits: Limits = DEFAULT_LIMITS, *, drawn: bool = True) -> list[Frame]:
     """One frame per SVG file, every file read and parsed at once; with ``drawn``, every
     frame flattened too, so that a frame that cannot be drawn stops the run before anything
     is shaded. Without it, each is flattened when first used (:class:`Frame`)."""
     frames = []
     for number, path in enumerate(paths, start=1):
-        data = read_limited(path, max_bytes)
+        data = read_limited(path, limits.file_bytes)
         document = parse_svg_bytes(data, path)
         frames.append(Frame(number, path, document, data=data, limits=limits, digest=digest_of(data)))
         if drawn:
@@ -178,11 +175,11 @@ def read_frame_files(
 
 
 def read_layer_frames(
-    path: Path, invisible_layer: str, max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS
+    path: Path, invisible_layer: str, limits: Limits = DEFAULT_LIMITS
 ) -> tuple[etree._ElementTree, list[Frame]]:
     """The document and one frame per frame layer (each drawn alone, shown); more frame
     layers than ``limits.frames`` are refused before any is read."""
-    data = read_limited(path, max_bytes)
+    data = read_limited(path, limits.file_bytes)
     tree = parse_svg_bytes(data, path)
     return tree, frames_of_document(tree, path, invisible_layer, limits, data)
 

@@ -17,6 +17,7 @@ import numpy as np
 from lxml import etree
 from PIL import Image, ImageDraw, ImageFont
 
+from .budget import DEFAULT_LIMITS, Limits
 from .catalog import MAP_COLOUR, AreaEntry, map_document, map_text_size
 from .drawing import Drawing
 from .engine import Shade, build_shade
@@ -24,7 +25,6 @@ from .errors import InputError
 from .files import atomic_write, resolved
 from .layers import SHADING_LAYER_ID, detach
 from .light import Light, PointLight, Sun
-from .limits import DEFAULT_MAX_BYTES
 from .namespaces import SVG_NS
 from .paint import Paint
 from .reader import drawing_from_tree
@@ -241,9 +241,9 @@ def review_flags(paths: Sequence[Path]) -> list[Review]:
     return flags
 
 
-def render_files(paths: Sequence[Path], width: int, max_bytes: int = DEFAULT_MAX_BYTES) -> list[Image.Image]:
+def render_files(paths: Sequence[Path], width: int, limits: Limits = DEFAULT_LIMITS) -> list[Image.Image]:
     """Each SVG rendered ``width`` pixels wide (read through the safe parser)."""
-    return [render_image(parse_svg_bytes(read_limited(p, max_bytes), p), width, p) for p in paths]
+    return [render_image(parse_svg_bytes(read_limited(p, limits.file_bytes), p), width, p) for p in paths]
 
 
 #: What ``svgshade run --preview`` writes beside a job's frames.

@@ -27,7 +27,7 @@ from .errors import InputError
 from .flatten import drawing_tolerance, flatten_path
 from .gradients import paint_value
 from .layers import LABEL, MARKS_LAYER, detach, is_shading_layer, layer_label, same_label
-from .limits import DEFAULT_MAX_BYTES, MAX_COORDINATE
+from .limits import MAX_COORDINATE
 from .pathdata import with_tiny_arcs_rescaled
 from .safexml import parse_svg_bytes, read_limited
 
@@ -157,11 +157,11 @@ MIN_DETERMINANT = 1e-300
 NOMINAL_VIEWBOX = (0.0, 0.0, 1000.0, 1000.0)
 
 
-def read_svg(path: str | Path, *, max_bytes: int = DEFAULT_MAX_BYTES, limits: Limits = DEFAULT_LIMITS) -> Drawing:
+def read_svg(path: str | Path, *, limits: Limits = DEFAULT_LIMITS) -> Drawing:
     """Read and flatten an SVG file; raise :class:`InputError` naming the place on bad input
     (and on a drawing over ``limits``, see :mod:`svgshade.budget`)."""
     path = Path(path)
-    tree = parse_svg_bytes(read_limited(path, max_bytes), path)
+    tree = parse_svg_bytes(read_limited(path, limits.file_bytes), path)
     return drawing_from_tree(tree, path, limits=limits)
 
 

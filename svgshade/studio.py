@@ -40,7 +40,7 @@ from .frames import Frame
 from .job import Job, LightTrack, ShadeJob, ShadowJob, job_text, load_job
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, Sun
-from .limits import DEFAULT_MAX_BYTES, MAX_JOB_BYTES
+from .limits import MAX_JOB_BYTES
 from .paint import SHADE_PAINT, SHADOW_PAINT, Paint
 from .relight import RelightPool, RelightSettings, Relit, build_in_frame, relight
 from .report import Method, Status
@@ -130,7 +130,6 @@ class Session:
         path: str | Path,
         job_path: str | Path | None = None,
         *,
-        max_bytes: int = DEFAULT_MAX_BYTES,
         limits: Limits = DEFAULT_LIMITS,
     ) -> Session:
         """A session on a job file, or on one drawing whose job will be saved to ``job_path``
@@ -155,7 +154,7 @@ class Session:
                 source=target, frames=(path,), layers_file=None, output=target.parent / f"{stem}-shaded",
                 light=LightTrack(((1, DEFAULT_LIGHT),)), shades=(), shadows=(), invisible_layer=DEFAULT_INVISIBLE_LAYER,
             )  # fmt: skip
-        document, frames = read_job_frames(job, max_bytes, limits)
+        document, frames = read_job_frames(job, limits)
         session = cls(job, frames, document)
         session.saved = saved
         return session

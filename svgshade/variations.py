@@ -50,7 +50,6 @@ from .files import OutputBatch, check_output, make_folder, os_problem, resolved
 from .frames import digest_of, frame_layers, frames_of_document, isolate_frame
 from .job import Job, ShadeJob, ShadowJob
 from .light import Light, PointLight, Sun, light_spec
-from .limits import DEFAULT_MAX_BYTES
 from .paint import Paint
 from .preview import contact_sheet, render_image
 from .reader import drawing_from_tree
@@ -350,7 +349,6 @@ def sweep(
     resume: bool = False,
     progress: Callable[[int, int], None] | None = None,
     warn: Warn | None = None,
-    max_bytes: int = DEFAULT_MAX_BYTES,
     limits: Limits = DEFAULT_LIMITS,
 ) -> SweepResult:
     """Shade ``job``'s frames under every light (a :class:`Variation`, or a light, named
@@ -380,7 +378,7 @@ def sweep(
         # and clicks (its report.json) is taken, not matched again; the paper's test still
         # runs under the job's own light (:class:`svgshade.animate.Remembered`).
         carried = carry_job(
-            job, warn=warn, max_bytes=max_bytes, limits=limits, on_frame=queue.frame if pipelined else None,
+            job, warn=warn, limits=limits, on_frame=queue.frame if pipelined else None,
             remember=True,
         )  # fmt: skip
     except BaseException:

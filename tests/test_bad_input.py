@@ -97,6 +97,11 @@ CASES = [
         1,
         ["over the limit", "--max-bytes"],
     ),
+    (  # the same limit, by its name among the others
+        ["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--limit", "file_bytes=10"],
+        1,
+        ["over the limit of 10 bytes", "--max-bytes"],
+    ),
     # usage errors: exit 2
     (["shade", "good.svg", "-o", "out.svg", "--sun", "45", "--seed", "100,100"], 2, ["--sun"]),
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,nan", "--seed", "100,100"], 2, ["--sun"]),
