@@ -1,11 +1,13 @@
 """Modules no other test imports, each held to its own promise against an independent oracle
 (issue 25): flattening against svgpathtools' curves, the chord sweep against Eq. 1, the
 budget against svgelements' own expansion, the visible map against shapely's difference,
-stale temporaries against the processes that wrote them."""
+stale temporaries against the processes that wrote them, propagation against section 5's
+candidates and Eqs. 6-8, the byte-for-byte splice against the input's own bytes."""
 
 from __future__ import annotations
 
 import io
+import math
 import os
 from pathlib import Path
 
@@ -128,3 +130,83 @@ def test_only_a_dead_writers_temporaries_are_removed(tmp_path):
     removed = remove_stale_temporaries(tmp_path)
     assert removed == [tmp_path / names["dead"]]
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(v for k, v in names.items() if k != "dead")
+
+
+def _disc_shade(tmp_path, name: str, cx: float, cy: float, r: float) -> svgshade.Shade:
+    path = tmp_path / f"{name}.svg"
+    path.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 400 400">'
+        f'<circle cx="{cx}" cy="{cy}" r="{r}" fill="#e85d4a" stroke="#222" stroke-width="2"/></svg>'
+    )
+    return svgshade.build_shade(svgshade.read_svg(path), svgshade.Sun(135, 40), (cx, cy), construction="chords")
+
+
+def test_the_papers_similarity_takes_a_moved_shape_and_refuses_a_grown_one(tmp_path):
+    """Section 5.2, Eqs. 6-8: Pi is the best sliding RMSE of the chord widths, xi = 0.02 x
+    RMS(Omega). The same disc moved is the same width profile (Pi ~ 0, far under xi); one
+    half as large again is not (Pi over xi)."""
+    from svgshade.propagate import PROFILE_SAMPLES, similarity, width_profile
+
+    here = _disc_shade(tmp_path, "here", 120, 150, 60)
+    moved = _disc_shade(tmp_path, "moved", 230, 190, 60)
+    grown = _disc_shade(tmp_path, "grown", 200, 200, 90)
+    pi, xi = similarity(here, moved)
+    middles = (here.far + here.near) / 2
+    spacing = float(np.hypot(*np.diff(middles, axis=0).T).sum()) / PROFILE_SAMPLES
+    assert xi == pytest.approx(0.02 * math.sqrt(float(np.mean(width_profile(here, spacing) ** 2))))
+    assert pi < 0.1 * xi
+    pi_grown, xi_grown = similarity(here, grown)
+    assert xi_grown == pytest.approx(xi)  # the threshold is the previous shade's
+    assert pi_grown > xi
+
+
+def test_the_nine_candidates_sit_in_the_thirds_of_three_chords(tmp_path):
+    """Section 5.1: the shade points at 1/4, 1/2 and 3/4 of the line by arc length; on
+    each one's chord, the middle of each third, from the near end."""
+    from svgshade.propagate import candidates
+
+    shade = _disc_shade(tmp_path, "disc", 200, 200, 80)
+    found = candidates(shade)
+    assert found.shape == (9, 2)
+    for k in range(3):
+        near, far = None, None
+        for i in range(len(shade.near)):  # the chord whose thirds these are
+            step = shade.far[i] - shade.near[i]
+            if np.allclose(found[3 * k], shade.near[i] + step / 6):
+                near, far = shade.near[i], shade.far[i]
+                break
+        assert near is not None, k
+        assert found[3 * k + 1] == pytest.approx(near + (far - near) / 2)
+        assert found[3 * k + 2] == pytest.approx(near + 5 * (far - near) / 6)
+        assert shade.area.contains(found[3 * k : 3 * k + 3]).all()
+
+
+def test_a_layer_is_spliced_into_the_inputs_own_bytes():
+    """Everything outside the inserted layer keeps its bytes (quotes, spacing, comments,
+    the declaration); the result parses to the very tree built. Bytes carrying what an
+    output must not (a DOCTYPE) are not spliced: lxml's serialisation is written instead."""
+    from svgshade.safexml import parse_svg_bytes
+    from svgshade.splice import serialized
+
+    original = (
+        b"<?xml version='1.0' encoding='UTF-8'?>\n<!-- kept -->\n"
+        b"<svg xmlns='http://www.w3.org/2000/svg'   viewBox = '0 0 10 10'>\n"
+        b"  <circle cx='5' cy='5'    r='4'/>\n</svg>\n"
+    )
+    tree = parse_svg_bytes(original, "in.svg")
+    layer = etree.SubElement(tree.getroot(), "{http://www.w3.org/2000/svg}g", id="svgshade-shading")
+    out = serialized(tree, original, [layer])
+    end = original.rindex(b"</svg>")
+    assert out.startswith(original[:end])
+    assert out.endswith(original[end:])
+    inserted = out[end : len(out) - (len(original) - end)]
+    assert inserted.startswith(b"<g")
+    assert b'id="svgshade-shading"' in inserted
+    again = parse_svg_bytes(out, "out.svg")
+    assert etree.tostring(again, method="c14n") == etree.tostring(tree, method="c14n")
+    with_doctype = original.replace(b"<!-- kept -->", b"<!DOCTYPE svg>")
+    tree = parse_svg_bytes(with_doctype, "in.svg")
+    layer = etree.SubElement(tree.getroot(), "{http://www.w3.org/2000/svg}g", id="svgshade-shading")
+    rewritten = serialized(tree, with_doctype, [layer])
+    assert b"viewBox = '0 0 10 10'" not in rewritten  # not the input's bytes
+    assert etree.tostring(parse_svg_bytes(rewritten, "out.svg"), method="c14n") == etree.tostring(tree, method="c14n")
