@@ -9,6 +9,9 @@
 * A mosaic of tiles each in a paint of its own, as a tracer writes a bitmap (a vectorised
   logo of 3,683 shapes had 1,978 paints): its visible map, and every area listed
   (``svgshade areas``), which must not ask each paint about every fill.
+* The same mosaic's grid in three paints under translucent glazes (as Inkscape's own
+  tiling examples are drawn): every area listed, each glaze cutting only the pieces of
+  paint it crosses.
 * A target of nested stroked rings (tree rings, contour lines): a click in the innermost,
   visible map included, at :data:`RINGS` rings. The aim: 16 times the rings cost at most
   32 times as much (near-linear).
@@ -37,6 +40,7 @@ from .common import best_of, machine, main_of, measured_on
 SIZES = {"smoke": (40, 2_000), "full": (200, 100_000)}
 BLOBS = {"smoke": 50, "full": 5200}
 MOSAIC = {"smoke": 6, "full": 60}  # tiles a side
+GLAZED = {"smoke": (6, 6), "full": (40, 160)}  # tiles a side, translucent glazes
 RINGS = {"smoke": (10, 40), "full": (100, 1600)}
 AIM_RINGS_RATIO = 32.0
 REPEAT = {"smoke": 1, "full": 5}
@@ -176,6 +180,27 @@ def mosaic(side: int) -> str:
     return "\n".join(parts)
 
 
+def glazed(side: int, glazes: int) -> str:
+    """``side`` x ``side`` square tiles in three paints, under ``glazes`` translucent
+    rectangles about three tiles a side."""
+    rng = random.Random(7)
+    paints = ("#d9a441", "#3f6e8c", "#a33b2f")
+    parts = [f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {side * 10} {side * 10}">']
+    parts += [
+        f'<rect x="{column * 10}" y="{row * 10}" width="10" height="10" fill="{paints[(row + column) % 3]}"/>'
+        for row in range(side)
+        for column in range(side)
+    ]
+    for _ in range(glazes):
+        x, y = rng.uniform(0, side * 10 - 30), rng.uniform(0, side * 10 - 30)
+        w, h = rng.uniform(20, 40), rng.uniform(20, 40)
+        parts.append(
+            f'<rect x="{x:.2f}" y="{y:.2f}" width="{w:.2f}" height="{h:.2f}" fill="#fff" fill-opacity="0.35"/>'
+        )
+    parts.append("</svg>")
+    return "\n".join(parts)
+
+
 def _mosaic(path: Path) -> dict[str, float]:
     drawing = svgshade.read_svg(path)
     start = time.perf_counter()
@@ -222,6 +247,8 @@ def measure(size: str) -> dict[str, Any]:
         exported, tiles = Path(tmp) / "exported.svg", Path(tmp) / "mosaic.svg"
         exported.write_text(blobs(BLOBS[size]))
         tiles.write_text(mosaic(MOSAIC[size]))
+        glazes = Path(tmp) / "glazed.svg"
+        glazes.write_text(glazed(*GLAZED[size]))
         return {
             "machine": machine(),
             "repeat": REPEAT[size],
@@ -229,6 +256,7 @@ def measure(size: str) -> dict[str, Any]:
             "large": _large(large, REPEAT[size]),
             "exported": _exported(exported),
             "mosaic": _mosaic(tiles),
+            "glazed": {**_mosaic(glazes), "glazes": GLAZED[size][1]},
             "rings": _rings(Path(tmp), RINGS[size]),
         }
 
@@ -236,6 +264,7 @@ def measure(size: str) -> dict[str, Any]:
 def table(result: dict[str, Any]) -> str:
     """The README's lines on the visible map's speed."""
     flat, large, exported, tiles = result["flat_art"], result["large"], result["exported"], result["mosaic"]
+    glazes = result["glazed"]
     (few, few_s), (many, many_s) = ((int(k), v) for k, v in result["rings"].items())
     ratio = many_s / few_s
     return "\n".join(
@@ -258,6 +287,9 @@ def table(result: dict[str, Any]) -> str:
             "| --- | ---: | ---: |",
             f"| mosaic of {tiles['shapes']:,} tiles, a paint each | {tiles['visible_map_s']:.2f} s "
             f"| {tiles['list_s']:.2f} s ({tiles['listed']:,} areas) |",
+            f"| {glazes['shapes'] - glazes['glazes']:,} tiles in 3 paints under {glazes['glazes']:,} "
+            f"translucent glazes | {glazes['visible_map_s']:.2f} s | {glazes['list_s']:.2f} s "
+            f"({glazes['listed']:,} areas) |",
             "",
             "| nested stroked rings | a click in the innermost (visible map included) |",
             "| --- | ---: |",

@@ -47,6 +47,8 @@ def test_the_visible_benchmark_finds_the_body_and_its_spots_and_refuses_the_back
     flat = result["flat_art"]
     assert flat["details"] >= 0.8 * (flat["shapes"] - 11)  # the spots on the body are details (some merge)
     assert result["large"]["background_s"] > 0  # (it raises if the click was not refused)
+    glazed = result["glazed"]
+    assert glazed["listed"] > glazed["shapes"] - glazed["glazes"]  # the glazes cut the tiles into more areas
 
 
 def test_the_whole_area_benchmark_relights_every_non_convex_area():
