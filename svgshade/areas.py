@@ -528,26 +528,29 @@ def make_area(
     )
 
 
-def _faces(parts: list[BaseGeometry], cuts: list[BaseGeometry]) -> list[Polygon]:
-    """``parts`` (polygons) cut by each of ``cuts`` in turn into the faces they make: a cut
+def _faces(given: list[BaseGeometry], cuts: list[BaseGeometry]) -> list[Polygon]:
+    """The polygons of ``given`` cut by each of ``cuts`` in turn into the faces they make: a cut
     splits only the parts it overlaps (found by their boxes first, then exactly), inside it
     and outside, and empty halves are dropped, so the parts are the faces the cuts make, not
     two to the power of the cuts. Part by part, so that a cut costs what it crosses, not the
     whole paint (a tiling of many translucent tiles)."""
+    parts = [g for g in given if isinstance(g, Polygon)]
     for cut in cuts:
         if not parts:
             break
-        boxes = shapely.bounds(np.asarray(parts, dtype=object))
+        array = np.asarray(parts, dtype=object)
+        boxes = shapely.bounds(array)
         x0, y0, x1, y1 = cut.bounds
         near = np.flatnonzero((boxes[:, 0] <= x1) & (boxes[:, 2] >= x0) & (boxes[:, 1] <= y1) & (boxes[:, 3] >= y0))
         if len(near) == 0:
             continue
-        shapely.prepare(cut)
-        candidates = np.asarray(parts, dtype=object)[near]
+        shapely.prepare(cut)  # tested against every part near it
         # A part wholly inside the cut is one face already: only those it crosses are split.
-        near = near[shapely.intersects(cut, candidates) & ~shapely.contains(cut, candidates)]
+        near = near[shapely.intersects(cut, array[near]) & ~shapely.contains(cut, array[near])]
         split = set(near.tolist())
         halves = [h for i in near for h in (overlay.intersection(parts[i], cut), overlay.difference(parts[i], cut))]
         parts = [g for i, g in enumerate(parts) if i not in split]
-        parts += [piece for h in halves for piece in shapely.get_parts(h) if not piece.is_empty]
-    return [g for g in parts if isinstance(g, Polygon)]
+        parts += [
+            piece for h in halves for piece in shapely.get_parts(h) if isinstance(piece, Polygon) and not piece.is_empty
+        ]
+    return parts

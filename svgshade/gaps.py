@@ -10,9 +10,10 @@ the inks (the stroke's width and caps excluded).
 
 Much line art is not strokes: an outline converted to a shape ("Stroke to Path",
 "Outline Stroke", traced and vectorised art) is a filled ribbon, and its ends are
-the ribbon's tips (:func:`_ribbon_tips`). A tip closes to the nearest other ink as a
+the ribbon's tips (:func:`_ribbon_tips`). A tip closes to the nearest other line art as a
 stroke's end does, the ribbon's own far part included (a ring drawn as a ribbon with
-its ends apart). Other ink is every stroke and every fill but the end's own shape's.
+its ends apart): every stroke and ribbon but its own shape's. A stroke's end closes to
+strokes only (:class:`_Obstacles`).
 """
 
 from __future__ import annotations
@@ -70,15 +71,16 @@ def gap_closers(
     visible ribbons (outlines drawn as fills), narrowest first. ``ink`` is the strokes and
     invisible lines that bound areas; the fills are ``painted``'s own.
 
-    For each end, the other ink is every stroke and fill but the end's own shape's, plus
-    its own stroke or ribbon away from that end (a line curling back on itself leaves a
-    gap too).
+    For each end, the other line art is every stroke (and, for a ribbon's end, every
+    ribbon) but the end's own shape's, plus its own stroke or ribbon away from that end (a
+    line curling back on itself leaves a gap too).
     """
-    obstacles = _Obstacles(painted, ink)
+    ribbons = [_ribbons(item) for item in painted]  # found once: ends and obstacles both
+    obstacles = _Obstacles(painted, ink, ribbons)
     closers = []
-    for item in painted:
+    for item, own_ribbons in zip(painted, ribbons, strict=True):
         ends = [(e, False) for e in _stroke_ends(item, max_width, tolerance)]
-        ends += [(e, True) for e in _ribbon_ends(item, max_width, tolerance)]
+        ends += [(e, True) for e in _ribbon_ends(own_ribbons, max_width, tolerance)]
         for (tip, far), from_ribbon in ends:
             near = obstacles.near(tip.envelope.buffer(max_width), item, with_ribbons=from_ribbon)
             if near and shapely.dwithin(np.array(near, dtype=object), tip, tolerance).any():
@@ -100,11 +102,13 @@ class _Obstacles:
     fills, and a stroke's end not the ribbons: line art drawn over its colours (OpenMoji's
     strokes over thin coloured fills) closes to its lines, not to the colour under its end."""
 
-    def __init__(self, painted: list[Painted], ink: tuple[BaseGeometry, ...]) -> None:
+    def __init__(
+        self, painted: list[Painted], ink: tuple[BaseGeometry, ...], ribbons: list[list[tuple[Polygon, float]]]
+    ) -> None:
         strokes = {id(p.visible_stroke): p for p in painted}
         # Identity, not equals(): the ink tuple holds the visible strokes themselves.
         owned: list[tuple[BaseGeometry, Painted | None, bool]] = [(g, strokes.get(id(g)), False) for g in ink]
-        owned += [(ribbon, p, True) for p in painted for ribbon, _ in _ribbons(p, 0.0)]
+        owned += [(ribbon, p, True) for p, found in zip(painted, ribbons, strict=True) for ribbon, _ in found]
         self.geometries = [g for g, _, _ in owned]
         self.owners = [o for _, o, _ in owned]
         self.is_ribbon = [r for _, _, r in owned]
@@ -141,26 +145,30 @@ RIBBON_ELONGATION = 10.0
 RIBBON_SAMPLES = 500
 
 
-def _ribbons(item: Painted, tolerance: float) -> list[tuple[Polygon, float]]:
+def _ribbons(item: Painted) -> list[tuple[Polygon, float]]:
     """The ribbons of ``item``'s visible fill, each with its mean width: its pieces at least
-    :data:`RIBBON_ELONGATION` times as long round as wide, and wider than ``tolerance``
-    (a sliver left between paints is no line anyone drew)."""
+    :data:`RIBBON_ELONGATION` times as long round as wide."""
     if item.shape.fill is None or item.visible_fill.is_empty:
         return []
     ribbons = []
     for polygon in getattr(item.visible_fill, "geoms", [item.visible_fill]):
         if isinstance(polygon, Polygon) and polygon.area > 0:
             width = 2.0 * polygon.area / polygon.length
-            if width > tolerance and polygon.exterior.length >= RIBBON_ELONGATION * width:
+            if polygon.exterior.length >= RIBBON_ELONGATION * width:
                 ribbons.append((polygon, width))
     return ribbons
 
 
-def _ribbon_ends(item: Painted, max_width: float, tolerance: float) -> list[tuple[BaseGeometry, BaseGeometry]]:
+def _ribbon_ends(
+    ribbons: list[tuple[Polygon, float]], max_width: float, tolerance: float
+) -> list[tuple[BaseGeometry, BaseGeometry]]:
     """(the ribbon's ink at the tip, its own outline away from the tip) for each tip of
-    each visible ribbon of ``item``'s fill."""
+    each of ``ribbons`` (with their widths) wider than ``tolerance``: a sliver left between
+    paints is no line anyone drew."""
     ends = []
-    for polygon, width in _ribbons(item, tolerance):
+    for polygon, width in ribbons:
+        if width <= tolerance:
+            continue
         for tip in _ribbon_tips(polygon, width):
             ink = polygon.intersection(shapely.Point(tip).buffer(width + tolerance))
             ends.append((ink, _ribbon_far_part(polygon, tip, width, max_width)))

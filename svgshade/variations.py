@@ -422,7 +422,8 @@ def _check_outputs(job: Job, variations: Sequence[Variation], folder: Path) -> l
 
 
 def _check_light_folder(name: str, light_folder: Path, root: Path, names: list[str], inputs: list[Path]) -> None:
-    if not resolved(light_folder).is_relative_to(root) or resolved(light_folder) == root:
+    where = resolved(light_folder)
+    if not where.is_relative_to(root) or where == root:
         raise InputError(
             f"light '{name}': its folder would lie outside the sweep's folder (a link elsewhere?); "
             "svgshade writes only inside it",
