@@ -153,11 +153,14 @@ class _Costing:
 
     def __init__(self, root: etree._Element, limits: Limits, source: Source) -> None:
         self.by_id = {str(e.get("id")): e for e in root.iter(etree.Element) if e.get("id") is not None}
-        self.memo: dict[int, Cost] = {}
+        # Keyed by the element itself, which keeps its proxy alive: lxml makes a new Python
+        # object for a node each time one is asked for, so an id() of a child no longer held
+        # is soon another element's, and its cost would be taken for that one's.
+        self.memo: dict[etree._Element, Cost] = {}
         self.limits, self.source = limits, source
 
     def of(self, element: etree._Element) -> Cost:
-        key = id(element)
+        key = element
         known = self.memo.get(key)
         if known is not None:
             return known

@@ -1,15 +1,13 @@
 """Modules no other test imports, each held to its own promise against an independent oracle
 (issue 25): flattening against svgpathtools' curves, the chord sweep against Eq. 1, the
 budget against svgelements' own expansion, the visible map against shapely's difference,
-stale temporaries against the processes that wrote them, propagation against section 5's
-candidates and Eqs. 6-8, the byte-for-byte splice against the input's own bytes."""
+propagation against section 5's candidates and Eqs. 6-8, the byte-for-byte splice against
+the input's own bytes. (Stale temporaries are held in tests/test_interrupt.py.)"""
 
 from __future__ import annotations
 
 import io
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -24,7 +22,6 @@ from helpers import eq1_fraction
 from svgshade.areas import make_area
 from svgshade.budget import DEFAULT_LIMITS, check_tree
 from svgshade.chordsweep import runs
-from svgshade.files import TEMP_PREFIX, TEMP_SUFFIX, remove_stale_temporaries
 from svgshade.flatten import cubic_points, quadratic_points
 from svgshade.visible import paint_in_order
 
@@ -110,28 +107,6 @@ def test_what_is_painted_over_a_fill_hides_it_and_a_translucent_one_does_not(tmp
     assert painted[2].visible_fill.area == pytest.approx(64)  # the glaze hides nothing under it
 
 
-def test_only_a_dead_writers_temporaries_are_removed(tmp_path):
-    """A killed run's temporary files go on the next write into the folder; a running
-    writer's (this process's parent here) and anyone else's files stay."""
-    # A process id past the kernel's largest: no process has it, or ever will.
-    dead_pid = (
-        int(Path("/proc/sys/kernel/pid_max").read_text()) + 1
-        if Path("/proc/sys/kernel/pid_max").exists()
-        else 2**31 - 1
-    )
-    names = {
-        "dead": f"{TEMP_PREFIX}{dead_pid}-0a1b2c3d4e5f{TEMP_SUFFIX}",
-        "alive": f"{TEMP_PREFIX}{os.getppid()}-0a1b2c3d4e5f{TEMP_SUFFIX}",
-        "mine": f"{TEMP_PREFIX}{os.getpid()}-0a1b2c3d4e5f{TEMP_SUFFIX}",
-        "other": "notes.tmp",
-    }
-    for name in names.values():
-        (tmp_path / name).write_text("x")
-    removed = remove_stale_temporaries(tmp_path)
-    assert removed == [tmp_path / names["dead"]]
-    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(v for k, v in names.items() if k != "dead")
-
-
 def _disc_shade(tmp_path, name: str, cx: float, cy: float, r: float) -> svgshade.Shade:
     path = tmp_path / f"{name}.svg"
     path.write_text(
@@ -210,3 +185,15 @@ def test_a_layer_is_spliced_into_the_inputs_own_bytes():
     rewritten = serialized(tree, with_doctype, [layer])
     assert b"viewBox = '0 0 10 10'" not in rewritten  # not the input's bytes
     assert etree.tostring(parse_svg_bytes(rewritten, "out.svg"), method="c14n") == etree.tostring(tree, method="c14n")
+
+
+def test_the_budget_costs_each_of_many_unnamed_groups_as_itself():
+    """Its memo once went by id() of lxml's element proxies, which lxml makes anew and
+    frees: a later group took an earlier one's cost (357 shapes counted here, not 603)."""
+    body = "".join('<g><g><use href="#a"/></g><circle r="1"/></g>' for _ in range(200))
+    text = (
+        '<svg xmlns="http://www.w3.org/2000/svg"><defs><path id="p" d="M0,0 L1,1"/>'
+        f'<g id="a"><use href="#p"/><use href="#p"/></g></defs>{body}</svg>'
+    )
+    cost = check_tree(etree.fromstring(text.encode()), DEFAULT_LIMITS, "groups.svg")
+    assert cost.shapes == 1 + 2 + 200 * (2 + 1)  # the definitions, then each group's two clones and circle
