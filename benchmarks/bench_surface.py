@@ -6,7 +6,7 @@
   normals. The aim: at least 100 times the paper's 148 ms a shade (at most 1.48 ms).
 - Ten shades relit, each on its own 400-vertex outline, in one process, each given as path
   data for the page as the studio's view does. The aim: at most 5 ms.
-- A frame of the bundled animation (``svgshade demo``'s job, 24 frames, its clicks carried
+- A frame of the bundled animation (``svgshade demo``'s job, 12 frames, its clicks carried
   through them), per construction: the surface must cost no more than the chords.
 
 Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_surface``.
@@ -36,7 +36,7 @@ from svgshade.writer import outline_path_data
 from .common import best_of, lobed_ring, machine, main_of, measured_on
 
 SIZES = {"smoke": 1, "full": 9}  # runs of each, the best kept
-FRAMES = {"smoke": 2, "full": 24}  # of the bundled animation
+FRAMES = {"smoke": 2, "full": 12}  # of the bundled animation (all of its 12)
 AIM_FIRST_MS = 25.0
 AIM_RELIGHT_MS = 1.48  # the paper's 148 ms, a hundred times over
 AIM_TEN_MS = 5.0
@@ -48,8 +48,9 @@ def lobed(vertices: int, cx: float = 0.0, cy: float = 0.0, radius: float = 45.0)
     return Polygon(lobed_ring(vertices, cx, cy, radius))
 
 
-def _frame_times(frames: int, repeat: int) -> dict[str, float]:
-    """Seconds a frame of the bundled job, carried whole, by construction."""
+def _frame_times(frames: int, repeat: int) -> tuple[dict[str, float], int]:
+    """Seconds a frame of the bundled job's first ``frames``, carried whole, by
+    construction; and how many frames were carried."""
     found: dict[str, float] = {}
     with tempfile.TemporaryDirectory() as tmp:
         bounce = Path(tmp) / "bounce"
@@ -57,12 +58,13 @@ def _frame_times(frames: int, repeat: int) -> dict[str, float]:
         for extra in sorted((bounce / "frames").glob("*.svg"))[frames:]:
             extra.unlink()
         job = load_job(bounce / "job.yaml")
+        frames = len(job.frames)  # the animation may have fewer
         methods: tuple[Construction, ...] = ("surface", "chords")
         for construction in methods:
             shades = tuple(dataclasses.replace(s, construction=construction) for s in job.shades)
             this = dataclasses.replace(job, shades=shades, output=Path(tmp) / f"out-{construction}")
             found[construction] = best_of(partial(run_job, this), repeat) / frames
-    return found
+    return found, frames
 
 
 def measure(size: str) -> dict[str, Any]:
@@ -78,6 +80,7 @@ def measure(size: str) -> dict[str, Any]:
     shade_in_area(area, sun)
     suns = [svgshade.Sun(azimuth, 40) for azimuth in range(0, 360, 10)]
     relight = min(best_of(partial(shade_in_area, area, s), repeat) for s in suns[::4])
+    frame_s, frames = _frame_times(FRAMES[size], max(1, repeat // 3))
     ten = [make_area((110.0 * i, 0.0), lobed(400, 110.0 * i)) for i in range(10)]
     for a in ten:
         shade_in_area(a, sun)
@@ -91,8 +94,8 @@ def measure(size: str) -> dict[str, Any]:
         "first_s": first,
         "relight_s": relight,
         "ten_s": best_of(relight_ten, repeat),
-        "frame_s": _frame_times(FRAMES[size], max(1, repeat // 3)),
-        "frames": FRAMES[size],
+        "frame_s": frame_s,
+        "frames": frames,
     }
 
 

@@ -37,6 +37,7 @@ from .report import REPORT_NAME, FrameReport, Method, Report, Review, Row, Statu
 from .safexml import parse_svg_bytes
 from .shaded import frame_file, layer_frames_file
 from .shadow import Shadow, build_shadow
+from .surface import SurfaceMemo
 
 Warn = Callable[[str], None]
 
@@ -99,7 +100,8 @@ class _Track:
 @dataclass
 class _Run:
     """What every frame's shading needs: the job, the two frames before, what was lost
-    and what is uncertain so far (one message each)."""
+    and what is uncertain so far (one message each), and the surfaces inflated so far (a
+    pose held or drawn again is not inflated again)."""
 
     job: Job
     warn: Warn | None
@@ -109,6 +111,7 @@ class _Run:
     frame_before: Frame | None = None
     remembered: Remembered | None = None
     reused: int = 0
+    surfaces: SurfaceMemo = field(default_factory=SurfaceMemo)
 
     def lose(self, message: str) -> None:
         self.lost.append(message)
@@ -449,8 +452,8 @@ class _ShadeBuilder:
     seed and is always built.
     """
 
-    def __init__(self, job: Job, spec: ShadeJob, frame: Frame, light: Light) -> None:
-        self.job, self.spec, self.frame, self.light = job, spec, frame, light
+    def __init__(self, job: Job, spec: ShadeJob, frame: Frame, light: Light, surfaces: SurfaceMemo) -> None:
+        self.job, self.spec, self.frame, self.light, self.surfaces = job, spec, frame, light, surfaces
         self.built: dict[int, Shade] = {}  # id() of an area's polygon -> its shade
 
     def __call__(self, seed: Point, joined: tuple[Point, ...] = ()) -> Shade:
@@ -464,7 +467,7 @@ class _ShadeBuilder:
         shade = build_shade(
             self.frame.drawing, self.light, seed, name=spec.name, concave=spec.concave, layers=_layers(spec),
             invisible_layer=job.invisible_layer, close_gaps=job.close_gaps, construction=spec.construction,
-            joined=joined,
+            joined=joined, surfaces=self.surfaces,
         )  # fmt: skip
         if spec.construction != "walk" and not joined:
             self.built[id(shade.area.polygon)] = shade
@@ -487,7 +490,7 @@ def _shade_entry(
     """A shade in one frame: seeded where the job clicks, else carried from the frame before
     by the paper's test, else left pending for area correspondence."""
     job = run.job
-    build = _ShadeBuilder(job, spec, frame, light)
+    build = _ShadeBuilder(job, spec, frame, light, run.surfaces)
     if frame.number in spec.seeds:
         try:
             seed, *joined = _placed(spec.seeds[frame.number], frame, spec, job)
@@ -607,7 +610,9 @@ def _carry_shadow(
     drag = (previous.end[0] - previous.start[0], previous.end[1] - previous.start[1])
     receiving = paint_at(run.previous_frame.drawing, previous.end, job.invisible_layer)
     # The casting shade is a plain shade of the casting area, bounded by the shadow's layers.
-    build_casting = _ShadeBuilder(job, ShadeJob(previous.name, {}, SHADE_PAINT, layers=spec.layers), frame, light)
+    build_casting = _ShadeBuilder(
+        job, ShadeJob(previous.name, {}, SHADE_PAINT, layers=spec.layers), frame, light, run.surfaces
+    )
     earlier = before.casting if before is not None else None
     moved = propagate(
         previous.casting, earlier, run.previous_frame.drawing, frame.drawing, build_casting, job.invisible_layer
@@ -660,7 +665,7 @@ def _remembered(run: _Run, item: _Pending, frame: Frame, light: Light) -> Entry 
     click, confidence = known
     try:
         if isinstance(item.spec, ShadeJob):
-            shade = _ShadeBuilder(run.job, item.spec, frame, light)(click[0], click[1:])
+            shade = _ShadeBuilder(run.job, item.spec, frame, light, run.surfaces)(click[0], click[1:])
             item.track.advance(shade)
             entry = _shade_row(run, item.spec, frame, shade, _Carried(Method.MATCHED, confidence))
         else:
@@ -753,7 +758,7 @@ def _matched_shade(
     if found and len(found) == len(pairs):
         points = [m.area.point for m in found if m.area is not None]
         try:
-            shade = _ShadeBuilder(run.job, spec, frame, light)(points[0], tuple(points[1:]))
+            shade = _ShadeBuilder(run.job, spec, frame, light, run.surfaces)(points[0], tuple(points[1:]))
         except SeedError:
             pass  # on a line; or a union's areas no longer touch
         else:

@@ -31,7 +31,7 @@ from .ink import shape_fill_area, shape_ink
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .paint import HEX_COLOUR
 from .rays import Walls
-from .surface import Surface, inflate
+from .surface import Surface, SurfaceMemo, inflate
 from .visible import Painted, PaintKey, paint_in_order
 
 #: The paper's "pixel" (minimum search interval, bilateral sigma_1) is this
@@ -77,8 +77,13 @@ class Form:
     @property
     def surface(self) -> Surface:
         """The inflated surface, built once."""
+        return self.surface_from(None)
+
+    def surface_from(self, memo: SurfaceMemo | None) -> Surface:
+        """The inflated surface, built once; taken from ``memo`` when an earlier frame of
+        the same run had this very form."""
         if self._surface is None:
-            self._surface = inflate(self.silhouette)
+            self._surface = inflate(self.silhouette) if memo is None else memo.inflated(self.silhouette)
         return self._surface
 
     def __getstate__(self) -> dict[str, object]:

@@ -49,6 +49,7 @@ from .filter import bilateral_filter_lines
 from .flatten import catmull_rom
 from .layers import DEFAULT_INVISIBLE_LAYER
 from .light import Light, PointLight, Sun
+from .surface import SurfaceMemo
 from .walk import Chord, Stop, Turning, Walker
 
 GAMMA = 0.1  # concave accentuation (Eq. 4)
@@ -284,6 +285,7 @@ def build_shade(
     close_gaps: float = 0.0,
     construction: Construction = DEFAULT_CONSTRUCTION,
     joined: Sequence[Sequence[float]] = (),
+    surfaces: SurfaceMemo | None = None,
 ) -> Shade:
     """Build the shade of the closed area around ``seed`` (x, y) under ``light``, by
     ``construction`` (see the module docstring). ``joined`` are clicks in further areas that
@@ -301,11 +303,12 @@ def build_shade(
             known = ", ".join(repr(label) for label in drawing.layer_labels) or "none"
             raise InputError(f"no layer labelled '{label}' (layers: {known})", drawing.source)
     inkmap = InkMap.of(drawing, InkKey.of(layers, invisible_layer, close_gaps))
+    area = inkmap.united([seed, *joined], detail_fraction) if joined else inkmap.area_at(seed, detail_fraction)
+    shade = shade_in_area(
+        area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction, surfaces=surfaces
+    )
     if not joined:
-        area = inkmap.area_at(seed, detail_fraction)
-        return shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction)
-    area = inkmap.united([seed, *joined], detail_fraction)
-    shade = shade_in_area(area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction)
+        return shade
     return dataclasses.replace(shade, joined=tuple((float(p[0]), float(p[1])) for p in joined))
 
 
@@ -317,14 +320,16 @@ def shade_in_area(
     concave: bool = False,
     protect: BaseGeometry | None = None,
     construction: Construction = DEFAULT_CONSTRUCTION,
+    surfaces: SurfaceMemo | None = None,
 ) -> Shade:
     """The shade construction of section 4.2 inside an already found area, by
-    ``construction`` (see the module docstring)."""
+    ``construction`` (see the module docstring); a surface is taken from ``surfaces`` when
+    it holds the area's form."""
     if construction not in CONSTRUCTIONS:
         raise InputError(f"a construction is one of {', '.join(CONSTRUCTIONS)}, got {construction!r}")
     if construction != "walk" and (isinstance(light, PointLight) or light.theta > 0.0):
         if construction == "surface":
-            return _on_surface(area, light, name=name, concave=concave, protect=protect)
+            return _on_surface(area, light, name=name, concave=concave, protect=protect, surfaces=surfaces)
         return _swept(area, light, name=name, concave=concave, protect=protect)
     walker = Walker(area, light, concave)
     start = walker.chord(float(area.seed[0]), float(area.seed[1]))
@@ -400,7 +405,9 @@ def _lines_geometry(
     return found
 
 
-def _on_surface(area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:
+def _on_surface(
+    area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None, surfaces: SurfaceMemo | None
+) -> Shade:
     """The shade read off the form's surface: where it faces away from the light, clipped to
     the area (so it passes under details and is cut out where they are drawn on top).
 
@@ -408,7 +415,7 @@ def _on_surface(area: Area, light: Light, *, name: str, concave: bool, protect: 
     its chords among them: propagation (section 5) compares their widths, which do not
     depend on how the shade's outline is drawn.
     """
-    region = area.form.surface.region(light, concave)
+    region = area.form.surface_from(surfaces).region(light, concave)
     geometry = _clean(region.intersection(area.polygon), area) if not region.is_empty else Polygon()
     line = LineWhenAsked(partial(_longest_run_line, area, light, concave))
     pieces = len(getattr(geometry, "geoms", [geometry])) if not geometry.is_empty else 0

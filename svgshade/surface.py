@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections import OrderedDict
 from dataclasses import dataclass
 from functools import cached_property
 from typing import cast
@@ -76,6 +77,8 @@ SOLVER_TOLERANCE = 1e-4
 SOLVER_STEPS = 2000
 #: Rings of nodes the field is carried past the silhouette (the contour's reach outside).
 CARRY_RINGS = 3
+#: Surfaces a :class:`SurfaceMemo` keeps, the most recently used.
+MEMO_SURFACES = 64
 
 _LINKS = ((0, 1), (0, -1), (1, 0), (-1, 0))  # (row step, column step) to the 4 neighbours
 
@@ -173,6 +176,35 @@ class Surface:
         return joined if joined.is_valid else shapely.union_all([shapely.make_valid(p) for p in polygons])
 
 
+class SurfaceMemo:
+    """The surfaces one run has inflated, by their form's exact outline: a pose an animation
+    holds, or draws again (a bounce's way down and up, a cycle's frames), is inflated once.
+
+    Owned by whatever shades many frames (a job's carry); :meth:`Form.surface_from
+    <svgshade.areas.Form.surface_from>` asks it. The key is the form's coordinates to the
+    last bit, so a surface taken from the memo is the one :func:`inflate` would build: the
+    result never depends on which frames came first. It keeps :data:`MEMO_SURFACES`.
+    """
+
+    def __init__(self, size: int = MEMO_SURFACES) -> None:
+        self.size = size
+        self._kept: OrderedDict[bytes, Surface] = OrderedDict()
+        self.inflations = 0  # surfaces built, not found (for tests and benchmarks)
+
+    def inflated(self, form: BaseGeometry) -> Surface:
+        """``inflate(form)``, built only if this memo has not built it already."""
+        key = shapely.to_wkb(form, hex=False, output_dimension=2, include_srid=False)
+        found = self._kept.get(key)
+        if found is not None:
+            self._kept.move_to_end(key)
+            return found
+        built = self._kept[key] = inflate(form)
+        self.inflations += 1
+        if len(self._kept) > self.size:
+            self._kept.popitem(last=False)
+        return built
+
+
 def _polygons_one_by_one(points: np.ndarray, ring_starts: np.ndarray, polygon_starts: np.ndarray) -> list[Polygon]:
     """The polygons of a filled contour (``points`` (n, 2); each ring's first point's index;
     each polygon's first ring's index), leaving out rings of fewer than 4 points."""
@@ -243,7 +275,7 @@ def _oriented(geometry: BaseGeometry) -> BaseGeometry:
     return MultiPolygon(parts) if len(parts) > 1 else parts[0]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class _Silhouette:
     """The form's boundary as segments, for the outward normal at any point near it:
     ``start`` and ``end`` (m, 2) of each segment, ``vertex_normal`` (m, 2) at each start
@@ -254,7 +286,11 @@ class _Silhouette:
     end: np.ndarray
     vertex_normal: np.ndarray
     next_index: np.ndarray
-    tree: shapely.STRtree
+
+    @cached_property
+    def tree(self) -> shapely.STRtree:
+        """The segments' index, kept: built only if a link's crossing is not found exactly."""
+        return shapely.STRtree(np.asarray(shapely.linestrings(np.stack([self.start, self.end], axis=1))))
 
     @classmethod
     def of(cls, shape: BaseGeometry) -> _Silhouette:
@@ -280,9 +316,62 @@ class _Silhouette:
                 normals.append(at_vertex)
                 nexts.append(count + (np.arange(len(xy)) + 1) % len(xy))
                 count += len(xy)
-        start, end = np.concatenate(starts), np.concatenate(ends)
-        tree = shapely.STRtree(np.asarray(shapely.linestrings(np.stack([start, end], axis=1))))
-        return cls(start, end, np.concatenate(normals), np.concatenate(nexts), tree)
+        return cls(np.concatenate(starts), np.concatenate(ends), np.concatenate(normals), np.concatenate(nexts))
+
+    def normal_at(self, index: np.ndarray, share: np.ndarray) -> np.ndarray:
+        """The outward unit normal (k, 2) at ``share`` (k,) of the way along each segment
+        ``index`` (k,), interpolated between its vertex normals so it turns smoothly."""
+        following = self.vertex_normal[self.next_index[index]]
+        mixed = (1 - share)[:, None] * self.vertex_normal[index] + share[:, None] * following
+        return mixed / np.maximum(np.hypot(*mixed.T), 1e-300)[:, None]
+
+    def link_crossings(
+        self, xs: np.ndarray, ys: np.ndarray, rows: np.ndarray, cols: np.ndarray, dr: np.ndarray, dc: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Where each grid link from node (``rows``, ``cols``) one step (``dr``, ``dc``) along
+        a grid line first meets the boundary, from the node, as a share of the link (k,) in
+        (0, 1], NaN where it meets none (the links and the grid: see :func:`inflate`); and
+        the boundary's outward normal there (k, 2), NaN with it.
+
+        Exact, as a scanline finds it: each segment's crossings with the grid's rows (and
+        columns), half-open so a vertex on a grid line is met once, sorted along each line;
+        a link takes the first crossing past its node.
+        """
+        theta = np.full(len(rows), np.nan)
+        normal = np.full((len(rows), 2), np.nan)
+        for axis, lines, along_lines, link_line, link_from, step in (
+            (1, ys, xs, rows, cols, dc),  # links along rows: crossings of the row lines, x along them
+            (0, xs, ys, cols, rows, dr),
+        ):
+            on = step != 0
+            if not on.any():
+                continue
+            line, segment, share = _scanline_hits(self.start[:, axis], self.end[:, axis], lines)
+            across = 1 - axis
+            along = self.start[segment, across] + share * (self.end[segment, across] - self.start[segment, across])
+            # One sorted key for (line, position along it): lines are a whole span apart.
+            span = float(along_lines[-1] - along_lines[0]) * 2.0 + 1.0
+            keys = line * span + (along - along_lines[0])
+            order = np.argsort(keys, kind="stable")
+            keys, along, segment, share = keys[order], along[order], segment[order], share[order]
+            here = np.nonzero(on)[0]
+            origin = along_lines[link_from[here]]
+            forward = step[here] > 0
+            key = link_line[here] * span + (origin - along_lines[0])
+            found = np.where(
+                forward, np.searchsorted(keys, key, side="right"), np.searchsorted(keys, key, side="left") - 1
+            )
+            valid = (found >= 0) & (found < len(keys))
+            found = np.clip(found, 0, max(len(keys) - 1, 0))
+            if len(keys) == 0:
+                continue
+            h = float(along_lines[1] - along_lines[0])
+            reach = (along[found] - origin) * np.where(forward, 1.0, -1.0) / h
+            valid &= (line[order][found] == link_line[here]) & (reach > 0) & (reach <= 1.0)
+            chosen = here[valid]
+            theta[chosen] = reach[valid]
+            normal[chosen] = self.normal_at(segment[found[valid]], share[found[valid]])
+        return theta, normal
 
     def normal_near(self, points: np.ndarray) -> np.ndarray:
         """The outward unit normal (k, 2) of the boundary at its nearest point to each of
@@ -291,8 +380,33 @@ class _Silhouette:
         a, b = self.start[index], self.end[index]
         edge = b - a
         t = np.clip(((points - a) * edge).sum(axis=1) / np.maximum((edge * edge).sum(axis=1), 1e-300), 0.0, 1.0)
-        mixed = (1 - t)[:, None] * self.vertex_normal[index] + t[:, None] * self.vertex_normal[self.next_index[index]]
-        return mixed / np.maximum(np.hypot(*mixed.T), 1e-300)[:, None]
+        return self.normal_at(index, t)
+
+
+def _scanline_hits(a: np.ndarray, b: np.ndarray, lines: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Every segment's crossings with the grid ``lines`` (sorted coordinates): the segments'
+    ends' coordinates across the lines are ``a`` and ``b`` (m,). A segment meets the lines
+    at ``min <= line < max`` (half-open). Returns each crossing's line index, segment index
+    and share along the segment from ``a``."""
+    first = np.searchsorted(lines, np.minimum(a, b), side="left")
+    span = np.searchsorted(lines, np.maximum(a, b), side="left") - first
+    segment = np.repeat(np.arange(len(a)), span)
+    line = np.repeat(first, span) + (np.arange(len(segment)) - np.repeat(np.cumsum(span) - span, span))
+    share = (lines[line] - a[segment]) / (b[segment] - a[segment])
+    return line, segment, share
+
+
+def _outward_links(inside: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Every link from an ``inside`` node (rows, columns) to an outside neighbour, in the
+    four directions at once (one batch of crossings, not four): each link's node's row and
+    column, and its step's rows and columns (k,) each."""
+    rows, cols = np.nonzero(inside)
+    links = [(dr, dc, ~inside[rows + dr, cols + dc]) for dr, dc in _LINKS]
+    r = np.concatenate([rows[out] for _, _, out in links])
+    c = np.concatenate([cols[out] for _, _, out in links])
+    dr = np.concatenate([np.full(int(out.sum()), step) for step, _, out in links])
+    dc = np.concatenate([np.full(int(out.sum()), step) for _, step, out in links])
+    return r, c, dr, dc
 
 
 def _harmonic_normals(
@@ -300,19 +414,17 @@ def _harmonic_normals(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Laplace's equation for ``nx`` and ``ny`` on the inside nodes, the outline's outward
     normal on the silhouette; both (rows, columns), carried past the silhouette outside."""
-    rows, cols = np.nonzero(inside)
     h = float(gx[0, 1] - gx[0, 0])
-    # Every link from an inside node to an outside one, in the four directions at once (one
-    # batch of point-in-form tests and nearest-segment queries, not four).
-    links = [(dr, dc, ~inside[rows + dr, cols + dc]) for dr, dc in _LINKS]
-    r = np.concatenate([rows[out] for _, _, out in links])
-    c = np.concatenate([cols[out] for _, _, out in links])
-    dr = np.concatenate([np.full(int(out.sum()), step) for step, _, out in links])
-    dc = np.concatenate([np.full(int(out.sum()), step) for _, step, out in links])
+    r, c, dr, dc = _outward_links(inside)
     start = np.stack([gx[r, c], gy[r, c]], axis=1)
     step = np.stack([dc * h, dr * h], axis=1).astype(float)
-    theta = _crossing(shape, start, step)
-    normal = _Silhouette.of(shape).normal_near(start + theta[:, None] * step)
+    silhouette = _Silhouette.of(shape)
+    theta, normal = silhouette.link_crossings(gx[0], gy[:, 0], r, c, dr, dc)
+    missed = np.isnan(theta)
+    if missed.any():  # a link the scanline missed by rounding (a node on the outline): found by halving
+        theta[missed] = _crossing(shape, start[missed], step[missed])
+        normal[missed] = silhouette.normal_near(start[missed] + theta[missed, None] * step[missed])
+    crossing = start + theta[:, None] * step
     # Ghost value g on the link's outer node, extrapolated through the silhouette value at
     # theta: g = u + (n - u) / theta, so the stencil's -g moves (1/theta - 1) onto the
     # diagonal and n / theta onto the right-hand side.
@@ -322,7 +434,7 @@ def _harmonic_normals(
     rhs = np.zeros((2, *inside.shape))
     for k in range(2):
         np.add.at(rhs[k], (r, c), normal[:, k] / theta)
-    solved = _solve(diagonal, rhs, inside)
+    solved = _solve(diagonal, rhs, inside, _linear_guess(crossing, normal, gx, gy, inside))
     # Outside: each ghost node the mean of its extrapolations, then the field carried on outwards.
     total = np.zeros_like(rhs)
     seen = np.zeros(inside.shape)
@@ -336,9 +448,28 @@ def _harmonic_normals(
     return _carried_out(field, inside | ghost)
 
 
-def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray) -> np.ndarray:
+def _linear_guess(
+    points: np.ndarray, normal: np.ndarray, gx: np.ndarray, gy: np.ndarray, inside: np.ndarray
+) -> np.ndarray:
+    """Where the solve starts (2, rows, columns): the linear field nearest, in least squares,
+    to the silhouette's ``normal`` (k, 2) at ``points`` (k, 2), on the inside nodes.
+
+    A linear field is harmonic, and the ghost-value scheme reproduces it exactly, so on a
+    disc (whose normals are ``p / R``) this is the answer, and on a round blob nearly: the
+    solve then only corrects what the form adds to it. Built from the form alone, so the
+    surface is the same whatever was inflated before it.
+    """
+    design = np.column_stack([points - points.mean(axis=0), np.ones(len(points))])
+    coefficients, *_ = np.linalg.lstsq(design, normal, rcond=None)
+    (ax, ay), (bx, by), (cx, cy) = coefficients
+    mx, my = points.mean(axis=0)
+    return np.stack([ax * (gx - mx) + bx * (gy - my) + cx, ay * (gx - mx) + by * (gy - my) + cy]) * inside
+
+
+def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray, guess: np.ndarray) -> np.ndarray:
     """The 5-point system ``diagonal u - (sum of inside neighbours) = rhs`` on the inside
-    nodes, for both right-hand sides ``rhs`` (2, rows, columns) at once; 0 elsewhere.
+    nodes, for both right-hand sides ``rhs`` (2, rows, columns) at once, from ``guess`` (2,
+    rows, columns; 0 outside); 0 elsewhere.
 
     Conjugate gradients on the stencil itself, preconditioned by the diagonal: the system is
     symmetric and diagonally dominant, and numpy does each step on the whole grid. (A sparse
@@ -347,10 +478,12 @@ def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray) -> np.ndar
     Each step is a few whole-array operations, since on these grids (a few thousand nodes)
     their count, not their size, is the cost. The search direction and the solution stay 0
     outside (the preconditioner is 0 there), so the stencil needs no mask: its values on
-    outside nodes only ever meet a 0. The stop is on the preconditioned residual's norm.
+    outside nodes only ever meet a 0. The stop is on the preconditioned residual's norm, a
+    share of the right-hand side's: the same answer to within it from any guess.
     """
-    inverse = np.where(inside, 1.0 / diagonal, 0.0)
+    inverse = np.where(inside, 1.0 / diagonal, 0.0)[1:-1, 1:-1]
     centre = diagonal[1:-1, 1:-1]
+    interior = (slice(None), slice(1, -1), slice(1, -1))
 
     def apply(u: np.ndarray) -> np.ndarray:
         """The stencil on the grid's interior (2, rows - 2, columns - 2); the grid's edge
@@ -358,29 +491,30 @@ def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray) -> np.ndar
         around = u[:, :-2, 1:-1] + u[:, 2:, 1:-1]
         around += u[:, 1:-1, :-2]
         around += u[:, 1:-1, 2:]
-        return centre * u[:, 1:-1, 1:-1] - around
+        return centre * u[interior] - around
 
     def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         return np.einsum("kij,kij->k", a, b)
 
-    u = np.zeros_like(rhs)
-    residual = rhs[:, 1:-1, 1:-1] * inside[1:-1, 1:-1]
-    z = residual * inverse[1:-1, 1:-1]
+    given = rhs[interior] * inside[1:-1, 1:-1]
+    stop = (SOLVER_TOLERANCE**2) * np.maximum(dot(given, given * inverse), 1e-300)
+    u = guess.copy()
+    residual = (given - apply(u)) * inside[1:-1, 1:-1]
+    z = residual * inverse
     p = np.zeros_like(rhs)
-    p[:, 1:-1, 1:-1] = z
+    p[interior] = z
     rz = dot(residual, z)
-    stop = (SOLVER_TOLERANCE**2) * np.maximum(rz, 1e-300)
     for _ in range(SOLVER_STEPS):
         if np.all(rz <= stop):
             break
         ap = apply(p)
-        alpha = rz / np.maximum(dot(p[:, 1:-1, 1:-1], ap), 1e-300)
+        alpha = rz / np.maximum(dot(p[interior], ap), 1e-300)
         u += alpha[:, None, None] * p
         residual -= alpha[:, None, None] * ap
-        z = residual * inverse[1:-1, 1:-1]
+        z = residual * inverse
         rz_next = dot(residual, z)
-        p[:, 1:-1, 1:-1] *= (rz_next / np.maximum(rz, 1e-300))[:, None, None]
-        p[:, 1:-1, 1:-1] += z
+        p[interior] *= (rz_next / np.maximum(rz, 1e-300))[:, None, None]
+        p[interior] += z
         rz = rz_next
     return u
 
@@ -389,22 +523,24 @@ def _carried_out(field: np.ndarray, known: np.ndarray) -> tuple[np.ndarray, np.n
     """``field`` (2, rows, columns) carried from the ``known`` nodes to their neighbours, ring
     by ring (each new node the mean of its known neighbours), :data:`CARRY_RINGS` rings out;
     nodes further out take a flat normal. A contour between such nodes lies outside the form
-    and is clipped away with it."""
+    and is clipped away with it. The grid's edge nodes are never carried to (its margin)."""
     field = np.where(known, field, 0.0)
     known = known.copy()
+    interior = (slice(None), slice(1, -1), slice(1, -1))
     for _ in range(CARRY_RINGS):
-        total = np.zeros_like(field)
-        count = np.zeros(known.shape)
         weight = known.astype(float)
         weighted = field * weight
-        for axis, step in ((1, 1), (1, -1), (2, 1), (2, -1)):
-            total += np.roll(weighted, step, axis=axis)
-            count += np.roll(weight, step, axis=axis - 1)
-        new = ~known & (count > 0)
+        total = weighted[:, :-2, 1:-1] + weighted[:, 2:, 1:-1]
+        total += weighted[:, 1:-1, :-2]
+        total += weighted[:, 1:-1, 2:]
+        count = weight[:-2, 1:-1] + weight[2:, 1:-1]
+        count += weight[1:-1, :-2]
+        count += weight[1:-1, 2:]
+        new = ~known[1:-1, 1:-1] & (count > 0)
         if not new.any():
             break
-        field = np.where(new, total / np.maximum(count, 1.0), field)
-        known |= new
+        field[interior] = np.where(new, total / np.maximum(count, 1.0), field[interior])
+        known[1:-1, 1:-1] |= new
     return field[0], field[1]
 
 

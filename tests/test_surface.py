@@ -13,6 +13,7 @@ Oracles, none of them the engine's:
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -22,6 +23,7 @@ from shapely.geometry import LineString, Point, Polygon
 from shapely.geometry.base import BaseGeometry
 
 import svgshade
+from benchmarks.common import lobed_ring
 from helpers import eq1_fraction, svg_text
 from svgshade.areas import make_area
 from svgshade.engine import shade_in_area
@@ -222,3 +224,96 @@ def test_merged_parts_get_a_dome_each():
         row = LineString([(centre[0] - radius - 1, centre[1]), (centre[0], centre[1])]).intersection(shade)
         assert row.length == pytest.approx(2 * radius * eq1_fraction(40), rel=0.15)
     assert shade.geom_type == "Polygon"  # the two crescents meet at the neck: one piece
+
+
+def test_a_pose_drawn_again_is_inflated_once_a_run_and_shades_the_same(tmp_path, monkeypatch):
+    """The bundled bounce mirrors its way down on its way up (six poses, twelve frames): a
+    job's run inflates each pose once, and its frames come out byte for byte as when every
+    frame inflates its own."""
+    import shutil
+
+    import svgshade.surface
+    from svgshade.animate import run_job
+    from svgshade.job import load_job
+
+    bounce = Path(svgshade.__file__).parent / "data" / "bounce"
+    inflated: list[BaseGeometry] = []
+    plain_inflate = svgshade.surface.inflate
+
+    def counted(form, cells=None):
+        inflated.append(form)
+        return plain_inflate(form, cells)
+
+    outputs = {}
+    for memo in ("kept", "none"):
+        shutil.copytree(bounce, tmp_path / memo)
+        with monkeypatch.context() as patch:
+            patch.setattr(svgshade.surface, "inflate", counted)
+            if memo == "none":
+                patch.setattr(svgshade.surface.SurfaceMemo, "inflated", lambda self, form: counted(form))
+            inflated.clear()
+            run_job(load_job(tmp_path / memo / "job.yaml"))
+        outputs[memo] = {p.name: p.read_bytes() for p in sorted((tmp_path / memo / "out").glob("*.svg"))}
+        assert len(inflated) == (6 if memo == "kept" else 12)
+    assert len(outputs["kept"]) == 12
+    assert outputs["kept"] == outputs["none"]
+
+
+def test_a_memo_keeps_a_surface_by_the_forms_exact_coordinates():
+    from svgshade.surface import SurfaceMemo
+
+    memo = SurfaceMemo(size=2)
+    disc = Point(0, 0).buffer(40, quad_segs=32)
+    first = memo.inflated(disc)
+    assert memo.inflated(shapely.from_wkb(shapely.to_wkb(disc))) is first  # another object, the same form
+    moved = memo.inflated(affinity.translate(disc, 1e-9, 0))  # moved by a hair: its own surface
+    assert moved is not first
+    assert memo.inflations == 2
+    memo.inflated(Point(0, 0).buffer(10))
+    assert memo.inflated(disc) is not first  # the least recently used went first
+
+
+@pytest.mark.parametrize(
+    "form",
+    [
+        Polygon(lobed_ring(400, 0.0, 0.0, 45.0)),
+        Polygon([(0, 0), (100, 0), (100, 30), (30, 30), (30, 100), (0, 100)]),
+        Point(0, 0).buffer(50).difference(Point(5, 0).buffer(20)),
+    ],
+    ids=["lobed", "L", "ring"],
+)
+def test_each_link_meets_the_silhouette_where_it_first_leaves_the_form(form):
+    """The silhouette's crossings of the grid's links, found by scanlines, against shapely:
+    each lies on the outline, and the link is inside the form up to it."""
+    from svgshade import surface
+
+    shape = surface._oriented(form)
+    x0, y0, x1, y1 = shape.bounds
+    h = max(x1 - x0, y1 - y0) / 40
+    xs, ys = x0 + h * np.arange(-2, 44), y0 + h * np.arange(-2, 44)
+    gx, gy = np.meshgrid(xs, ys)
+    inside = np.asarray(shapely.contains_xy(shape, gx, gy))
+    r, c, dr, dc = surface._outward_links(inside)
+    theta, normal = surface._Silhouette.of(shape).link_crossings(xs, ys, r, c, dr, dc)
+    found = ~np.isnan(theta)
+    assert found.mean() > 0.8
+    start = np.stack([gx[r, c], gy[r, c]], axis=1)[found]
+    step = np.stack([dc, dr], axis=1)[found] * h
+    at = start + theta[found, None] * step
+    assert shapely.distance(shape.boundary, shapely.points(at)).max() < 1e-9
+    short_of = start + (theta[found, None] - 1e-6) * step
+    assert shapely.contains_xy(shape, short_of[:, 0], short_of[:, 1]).all()
+    assert np.allclose(np.hypot(*normal[found].T), 1.0)
+
+
+def test_on_a_disc_the_solve_starts_at_its_answer(monkeypatch):
+    """The solve starts from the linear field nearest the silhouette's normals: on a disc
+    that is the hemisphere's own ``p / R``, so no conjugate-gradient step is needed."""
+    from svgshade import surface
+
+    monkeypatch.setattr(surface, "SOLVER_STEPS", 0)
+    built = surface.inflate(Point(0, 0).buffer(40, quad_segs=128))
+    gx, gy = built.grid
+    inner = np.hypot(gx, gy) < 38
+    assert np.abs(built.nx[inner] - gx[inner] / 40).max() < 2e-3
+    assert np.abs(built.ny[inner] - gy[inner] / 40).max() < 2e-3
