@@ -30,7 +30,7 @@ lint: $(BIN)/.installed
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 	$(BIN)/mypy
-	$(BIN)/mypy --allow-untyped-defs --allow-incomplete-defs --allow-untyped-calls tests docs svgshade/data/inkscape/svgshade_inkscape.py
+	$(BIN)/mypy --allow-untyped-defs --allow-incomplete-defs --allow-untyped-calls tests scripts svgshade/data/inkscape/svgshade_inkscape.py
 
 bench: $(BIN)/.installed
 	$(BIN)/python -m benchmarks.run
@@ -40,9 +40,9 @@ fuzz: $(BIN)/.installed
 	$(BIN)/python tests/fuzz_inputs.py --seconds $(FUZZ_SECONDS)
 
 docs: $(BIN)/.installed
-	$(BIN)/python docs/make_pictures.py
-	$(BIN)/python docs/make_constructions.py
-	$(BIN)/python docs/make_inkscape_screenshot.py
+	$(BIN)/python scripts/make_pictures.py
+	$(BIN)/python scripts/make_constructions.py
+	$(BIN)/python scripts/make_inkscape_screenshot.py
 	# The studio's screenshot, taken by its browser test in a real Chromium.
 	SVGSHADE_WRITE_DOCS=1 $(TEST_ENV) $(BIN)/python -m pytest -q tests/test_studio_browser.py -k seed_drag
 

@@ -377,7 +377,7 @@ class InkMap:
         details = [g for _, g in inside if g.area < BAND_FRACTION * face.area]
         under = overlay.union_all(details) if details else None
         polygon = overlay.difference(face, under) if under is not None else face
-        found = [g for g in getattr(polygon, "geoms", [polygon]) if isinstance(g, Polygon) and g.covers(point)]
+        found = [g for g in shapely.get_parts(polygon) if isinstance(g, Polygon) and g.covers(point)]
         if not found:
             return None
         return make_area(area.seed, found[0], detail_fraction, under=under)
@@ -427,7 +427,7 @@ class InkMap:
         # Other pieces of the same paint, big enough that a shape touching both divides them.
         others = [
             g
-            for g in getattr(region, "geoms", [region])
+            for g in shapely.get_parts(region)
             if g.area > DIVIDES * piece.area
             and not (g.bounds == piece.bounds and abs(g.area - piece.area) <= 1e-9 * piece.area)
         ]
@@ -510,9 +510,9 @@ def make_area(
     if under is not None and not under.is_empty:
         joined = overlay.union(polygon, under)
         walked = next(
-            (g for g in getattr(joined, "geoms", [joined]) if isinstance(g, Polygon) and g.intersects(polygon)), polygon
+            (g for g in shapely.get_parts(joined) if isinstance(g, Polygon) and g.intersects(polygon)), polygon
         )
-        extra = [g for g in getattr(under, "geoms", [under]) if isinstance(g, Polygon) and g.area > 0]
+        extra = [g for g in shapely.get_parts(under) if isinstance(g, Polygon) and g.area > 0]
     outline = Polygon(walked.exterior)
     details, wall_rings, wall_holes = list(extra), [np.asarray(walked.exterior.coords)], []
     for hole in walked.interiors:

@@ -87,7 +87,7 @@ class UnpaintedCanvas:
         image = Image.new("L", (width, height), 0)
         draw = ImageDraw.Draw(image)
         for geometry in self.polygons:
-            for g in getattr(geometry, "geoms", [geometry]):
+            for g in shapely.get_parts(geometry):
                 if isinstance(g, Polygon) and not g.is_empty:
                     ring = ((np.asarray(g.exterior.coords) - (x0, y0)) / cell + 1.0).ravel().tolist()
                     draw.polygon(ring, fill=255, outline=255)
@@ -134,7 +134,7 @@ class UnpaintedCanvas:
         edge = frame.exterior
         enclosed: list[Polygon] = []
         open_: list[Polygon] = []
-        for g in getattr(free, "geoms", [free]):
+        for g in shapely.get_parts(free):
             if isinstance(g, Polygon) and not g.is_empty:
                 (open_ if g.exterior.intersects(edge) else enclosed).append(g)
         if extra is None:
@@ -164,7 +164,7 @@ class UnpaintedCanvas:
         piece: BaseGeometry = window
         if extra is not None:
             rest = overlay.difference(window, extra)
-            found = next((g for g in getattr(rest, "geoms", [rest]) if g.covers(point)), None)
+            found = next((g for g in shapely.get_parts(rest) if g.covers(point)), None)
             if found is None or found.is_empty:
                 return None
             piece = found
@@ -183,7 +183,7 @@ class UnpaintedCanvas:
             if budget is not None and len(done) > budget:
                 raise _OverBudgetError
             rest = overlay.difference(piece, overlay.union_all([self.polygons[i] for i in batch]))
-            found = next((g for g in getattr(rest, "geoms", [rest]) if g.covers(point)), None)
+            found = next((g for g in shapely.get_parts(rest) if g.covers(point)), None)
             if found is None or found.is_empty:
                 return None
             piece = found

@@ -21,14 +21,13 @@ CONNECT_SECONDS = 10.0
 #: A sweep's tasks are short and CPU-bound, and a small cluster's machines run nothing else;
 #: Dask's own clocks, meant for long tasks on big machines, then cost a sweep its cores:
 #:
-#: * the profiler samples every worker thread every 10 ms (several percent of a sweep of
-#:   the corpus's Lottie chicken);
-#: * every server checks its event loop every 20 ms (``admin.tick.interval``, only to warn
-#:   of a blocked loop), and every worker and nanny reads its memory every 100 ms
-#:   (``worker.memory.monitor-interval``, for spilling and pausing). Measured on a 2-core
-#:   machine (processes' CPU times, 2026-12): an idle local cluster of 2 workers took 105 ms
-#:   of CPU a second, 33 ms with both at 1 s; a sweep of the bundled job (8 suns, 24 frames)
-#:   took about a tenth less CPU, and as much less time.
+#: * the profiler samples every worker thread many times a second, which costs a sweep of
+#:   short tasks several percent of its CPU;
+#: * every server checks its event loop (``admin.tick.interval``, only to warn of a blocked
+#:   loop), and every worker and nanny reads its memory (``worker.memory.monitor-interval``,
+#:   for spilling and pausing), many times a second too: an idle local cluster then keeps a
+#:   tenth of a core busy, which a sweep on a small machine pays in time. ``benchmarks/
+#:   bench_sweep.py`` measures the difference.
 #:
 #: A worker still checks its memory every second: a sweep's task holds a few frames and
 #: their outputs, megabytes, not gigabytes.

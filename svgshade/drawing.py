@@ -178,8 +178,7 @@ class PortableDrawing:
 
     A sweep sends its workers every frame as tracking left it, with the frame's bytes for the
     document (:mod:`svgshade.variations`). Flattening a frame and finding its areas costs a
-    worker far more than reading them: 3 ms against 0.4 ms (13 kB, pickled and read back) for
-    a frame of the bundled animation, 15 ms against 0.5 ms (46 kB) for a Kenney character.
+    worker several to tens of times more than unpickling what tracking found.
 
     Pickled when made, in the thread that made it: tracking goes on filling the ink maps'
     caches (an earlier frame's, too), and an executor's own thread, which sends the tasks,

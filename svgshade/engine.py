@@ -241,7 +241,7 @@ def ring_polygon(ring: np.ndarray) -> BaseGeometry:
         return polygon
 
     def polygons(geometry: BaseGeometry) -> BaseGeometry:
-        parts = [g for g in getattr(geometry, "geoms", [geometry]) if g.geom_type == "Polygon" and g.area > 0]
+        parts = [g for g in shapely.get_parts(geometry) if g.geom_type == "Polygon" and g.area > 0]
         return shapely.union_all(parts) if len(parts) != 1 else parts[0]
 
     # buffer(0) is about n log n; make_valid can take minutes on a long ring that
@@ -418,7 +418,7 @@ def _on_surface(
     region = area.form.surface_from(surfaces).region(light, concave)
     geometry = _clean(region.intersection(area.polygon), area) if not region.is_empty else Polygon()
     line = LineWhenAsked(partial(_longest_run_line, area, light, concave))
-    pieces = len(getattr(geometry, "geoms", [geometry])) if not geometry.is_empty else 0
+    pieces = len(shapely.get_parts(geometry)) if not geometry.is_empty else 0
     return _result(area, light, name, concave, line, geometry, protect, (Stop.OUTLINE,) * 2, 0, pieces)
 
 
@@ -485,7 +485,7 @@ def _clean(geometry: BaseGeometry, area: Area) -> BaseGeometry:
 
 def _pieces(geometry: BaseGeometry, floor: float) -> list[Polygon]:
     """The polygons of ``geometry`` larger than ``floor`` (square user units)."""
-    return [g for g in getattr(geometry, "geoms", [geometry]) if isinstance(g, Polygon) and g.area > floor]
+    return [g for g in shapely.get_parts(geometry) if isinstance(g, Polygon) and g.area > floor]
 
 
 def _swept(area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:

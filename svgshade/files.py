@@ -222,7 +222,8 @@ class OutputBatch:
         fd, tmp = self._temporary(parent, path)
         try:
             # Atomic against interruption (Ctrl-C, a crash): the rename is all or nothing.
-            # No fsync: durability across power loss would cost ~15 ms a file here.
+            # No fsync: durability across power loss would cost a disk flush a file, which
+            # outweighs writing a frame; a rename is atomic without it.
             with os.fdopen(fd, "wb") as handle:
                 handle.write(data)
             os.chmod(tmp, _mode_for(path, executable))

@@ -151,7 +151,7 @@ def _ribbons(item: Painted) -> list[tuple[Polygon, float]]:
     if item.shape.fill is None or item.visible_fill.is_empty:
         return []
     ribbons = []
-    for polygon in getattr(item.visible_fill, "geoms", [item.visible_fill]):
+    for polygon in shapely.get_parts(item.visible_fill):
         if isinstance(polygon, Polygon) and polygon.area > 0:
             width = 2.0 * polygon.area / polygon.length
             if polygon.exterior.length >= RIBBON_ELONGATION * width:

@@ -3,8 +3,8 @@
 A relight rebuilds each shade and shadow of one frame under a new light from its tracked
 click (:func:`svgshade.variations.build_planned`) and gives its outline as path data
 (:func:`svgshade.writer.outline_path_data`). The shades are independent, so
-:class:`RelightPool` shares them among worker processes: on 2 cores, 10 shades on
-400-vertex outlines relight in about 10 ms rather than 20 (``benchmarks/bench_studio.py``).
+:class:`RelightPool` shares them among worker processes, so a frame of many shades relights
+in about the time of its share of them (``benchmarks/bench_studio.py`` measures it).
 
 Each worker is forked once, when the pool starts, and keeps the frames it was forked with
 (their drawings, and the areas it finds on them, built on first use and kept: the areas

@@ -76,7 +76,7 @@ def _crossing(start: np.ndarray, end: np.ndarray, cast: Area, receive: Area) -> 
 
     def along(area: Area, at_start: bool) -> float:
         part = drag.intersection(area.polygon)
-        pieces = [g for g in getattr(part, "geoms", [part]) if g.geom_type == "LineString" and not g.is_empty]
+        pieces = [g for g in shapely.get_parts(part) if g.geom_type == "LineString" and not g.is_empty]
         anchor = shapely.Point(start if at_start else end)
         piece = min(pieces, key=lambda g: g.distance(anchor))
         ends = [drag.project(shapely.Point(c)) for c in (piece.coords[0], piece.coords[-1])]
@@ -164,7 +164,7 @@ def _cast_silhouette(projected: np.ndarray, cast: Area, receive: Area) -> BaseGe
         return Polygon()
     clipped = moved.intersection(receive.polygon).difference(cast.outline)
     floor = 1e-9 * receive.polygon.area
-    keep = [g for g in getattr(clipped, "geoms", [clipped]) if g.geom_type == "Polygon" and g.area > floor]
+    keep = [g for g in shapely.get_parts(clipped) if g.geom_type == "Polygon" and g.area > floor]
     if not keep:
         return Polygon()
     return shapely.union_all(keep) if len(keep) > 1 else keep[0]

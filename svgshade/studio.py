@@ -1,4 +1,4 @@
-"""The studio's session: one drawing or job shaded interactively (issue 16).
+"""The studio's session: one drawing or job shaded interactively.
 
 The session's state is a :class:`~svgshade.job.Job`: its clicks (each shade's seeds and
 each shadow's drags, by frame), its paints and its light keyframes. Every edit makes a new
@@ -8,7 +8,7 @@ is a studio-only format, so opening the saved job again restores the session.
 Propagation is the command line's (:class:`~svgshade.animate.Carrying`), frame by frame,
 under the light the job had when the frame was carried. A light change does not carry
 again: it rebuilds the shades of the frame on show from their tracked clicks, as a sweep
-does (:mod:`svgshade.variations`), which is what keeps a relight live (about 1 ms a shade).
+does (:mod:`svgshade.variations`), which is what keeps a relight live: no carry, no areas found.
 Saving runs the job anew under its final light, and its ``report.json`` is the final word.
 An edit on frame k carries again from frame 1 when a frame past k is next shown: simple,
 and quick on short shots; keeping the carry's state per frame would make it O(1).

@@ -1,4 +1,4 @@
-"""The studio's web server (issue 16): its page, the drawings of its frames, and one
+"""The studio's web server: its page, the drawings of its frames, and one
 WebSocket through which the page edits the session and hears every shade back.
 
 Starlette on uvicorn, bound to 127.0.0.1 only. Every request presents the session's random

@@ -268,7 +268,7 @@ def _without_notches(form: BaseGeometry) -> BaseGeometry:
 def _oriented(geometry: BaseGeometry) -> BaseGeometry:
     """``geometry``'s polygons with every outline counter-clockwise and every hole clockwise
     (the form left of every ring), as one Polygon or MultiPolygon; empty if it has none."""
-    parts = [orient(p, 1.0) for p in getattr(geometry, "geoms", [geometry]) if isinstance(p, Polygon)]
+    parts = [orient(p, 1.0) for p in shapely.get_parts(geometry) if isinstance(p, Polygon)]
     parts = [p for p in parts if not p.is_empty]
     if not parts:
         return Polygon()
@@ -296,7 +296,7 @@ class _Silhouette:
     def of(cls, shape: BaseGeometry) -> _Silhouette:
         starts, ends, normals, nexts = [], [], [], []
         count = 0
-        for part in getattr(shape, "geoms", [shape]):
+        for part in shapely.get_parts(shape):
             for ring in (part.exterior, *part.interiors):
                 xy = np.asarray(ring.coords)[:-1]  # oriented: the form lies left of every ring
                 if len(xy) < 3:

@@ -18,6 +18,7 @@ from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
+import shapely
 import svgelements as se
 from lxml import etree
 from shapely.geometry.base import BaseGeometry
@@ -136,8 +137,8 @@ def geometry_to_path_data(geometry: BaseGeometry, decimals: int = 3, simplify: f
 def outline_path_data(geometry: BaseGeometry, decimals: int = 2) -> str:
     """SVG path data of a shapely (Multi)Polygon as its straight outline (holes wound against it):
     no curve fitting and no simplifying, for a live preview that must be quick (the studio
-    relights on every pointer move). About 0.1 ms for 500 points, against about 1.5 ms
-    for :func:`geometry_to_path_data`; the two differ by well under a pixel."""
+    relights on every pointer move): an order of magnitude quicker than
+    :func:`geometry_to_path_data`, and the two differ by well under a pixel."""
     rings: list[str] = []
     for ring in _rings(geometry):
         points = ring[:-1]
@@ -152,7 +153,7 @@ def outline_path_data(geometry: BaseGeometry, decimals: int = 2) -> str:
 def _rings(geometry: BaseGeometry) -> Iterator[np.ndarray]:
     """Each polygon's outline then its holes, as closed (n, 2) coordinate arrays, wound
     for the non-zero rule: every outline one way round, every hole the other."""
-    for polygon in getattr(geometry, "geoms", [geometry]):
+    for polygon in shapely.get_parts(geometry):
         if polygon.is_empty or polygon.geom_type != "Polygon":
             continue
         oriented = orient(polygon, 1.0)

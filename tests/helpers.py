@@ -11,6 +11,7 @@ from typing import TypeVar
 
 import numpy as np
 import pytest
+import shapely
 
 from svgshade.animate import Entry
 from svgshade.engine import Shade
@@ -64,11 +65,10 @@ def assert_one_clean_shade(shade: Shade) -> None:
     """Issue 23's clean shade: its pieces never overlap (a valid geometry), and no two lie
     closer than 1% of its size unless something the area excludes (ink, a detail drawn on
     top) lies between them: the shortest line from one to the other leaves the area."""
-    import shapely
 
     geometry = shade.geometry
     assert geometry.is_valid, f"{shade.name}: pieces overlap"
-    pieces = list(getattr(geometry, "geoms", [geometry]))
+    pieces = list(shapely.get_parts(geometry))
     if len(pieces) < 2:
         return
     x0, y0, x1, y1 = geometry.bounds

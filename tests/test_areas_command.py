@@ -7,6 +7,7 @@ import os
 from pathlib import Path
 
 import pytest
+import shapely
 from lxml import etree
 from PIL import Image
 from shapely.geometry import Point, Polygon
@@ -114,7 +115,7 @@ def test_a_mosaic_of_a_paint_a_tile_lists_each_tiles_visible_part(tmp_path):
     expected = []
     for i, (tile, paint) in enumerate(tiles):
         visible = tile.difference(unary_union([g for g, _ in painted[i + 1 :]])) if i + 1 < len(painted) else tile
-        expected += [(paint, g) for g in getattr(visible, "geoms", [visible]) if g.area > floor]
+        expected += [(paint, g) for g in shapely.get_parts(visible) if g.area > floor]
     assert all(g.area < floor for g, _ in specks)
 
     entries = list_areas(svgshade.read_svg(path))

@@ -30,7 +30,7 @@ SUN_IDS = ["sun-135-40", "sun-300-30", "sun-200-55"]
 
 
 def pieces(geometry):
-    return [g for g in getattr(geometry, "geoms", [geometry]) if not g.is_empty]
+    return [g for g in shapely.get_parts(geometry) if not g.is_empty]
 
 
 def assert_a_crescent_under_its_details(shade: svgshade.Shade) -> None:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 
 import pytest
+import shapely
 from shapely.geometry import Point, box
 from shapely.geometry.base import BaseGeometry
 
@@ -256,9 +257,7 @@ def test_translucent_cuts_make_the_faces_the_whole_paint_cut_at_once_makes():
             for h in ((overlay.intersection(g, cut), overlay.difference(g, cut)) if g.intersects(cut) else (g,))
             if not h.is_empty
         ]
-    expected = sorted(
-        round(g.area, 6) for part in naive for g in getattr(part, "geoms", [part]) if g.geom_type == "Polygon"
-    )
+    expected = sorted(round(g.area, 6) for part in naive for g in shapely.get_parts(part) if g.geom_type == "Polygon")
     faces = _faces([region], cuts)
     assert sorted(round(f.area, 6) for f in faces) == expected
     assert sum(f.area for f in faces) == pytest.approx(region.area)

@@ -205,7 +205,7 @@ def point_oracle(area: Polygon, light: svgshade.PointLight, spacing: float = 0.5
         u = np.array([math.cos(phi), math.sin(phi)])
         line = LineString([foot - reach * u, foot + reach * u])
         cut = area.intersection(line)
-        for piece in getattr(cut, "geoms", [cut]):
+        for piece in shapely.get_parts(cut):
             if piece.geom_type != "LineString" or piece.length == 0:
                 continue
             ends = [np.asarray(piece.coords[0]), np.asarray(piece.coords[-1])]

@@ -13,7 +13,7 @@ from svgshade.light import Light, PointLight, Sun
 from svgshade.preview import light_sphere, save_document_or_png, sphere_row
 from svgshade.render import render
 
-HERE = Path(__file__).resolve().parent
+DOCS = Path(__file__).resolve().parent.parent / "docs"  # where the README's pictures live
 
 
 def main() -> None:
@@ -25,12 +25,12 @@ def main() -> None:
     strip = np.concatenate([before, gap, after], axis=1)
     canvas = Image.new("RGBA", (strip.shape[1], strip.shape[0]), "white")
     canvas.alpha_composite(Image.fromarray(strip))
-    canvas.convert("RGB").save(HERE / "demo-before-after.png", optimize=True)
-    print(HERE / "demo-before-after.png")
+    canvas.convert("RGB").save(DOCS / "demo-before-after.png", optimize=True)
+    print(DOCS / "demo-before-after.png")
     lights: list[Light] = [Sun(135, 60), Sun(135, 35), Sun(135, 10), Sun(0, 35), PointLight(60, -60, 40)]
     row = sphere_row([light_sphere(light) for light in lights])
-    save_document_or_png(row, HERE / "light-spheres.png", 120 * len(lights))
-    print(HERE / "light-spheres.png")
+    save_document_or_png(row, DOCS / "light-spheres.png", 120 * len(lights))
+    print(DOCS / "light-spheres.png")
 
 
 if __name__ == "__main__":

@@ -19,8 +19,8 @@ from pathlib import Path
 import numpy as np
 from PIL import ImageGrab
 
-HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
+ROOT = Path(__file__).resolve().parent.parent
+DOCS = ROOT / "docs"  # where the README's pictures live
 DISPLAY = ":73"
 
 
@@ -59,8 +59,8 @@ def main() -> int:
             server.kill()
     pixels = np.asarray(image.convert("RGB"))
     rows = np.nonzero(pixels.max(axis=(1, 2)) > 0)[0]  # the window, without the empty screen below
-    image.crop((0, 0, image.width, int(rows.max()) + 1)).save(HERE / "inkscape.png", optimize=True)
-    print(HERE / "inkscape.png")
+    image.crop((0, 0, image.width, int(rows.max()) + 1)).save(DOCS / "inkscape.png", optimize=True)
+    print(DOCS / "inkscape.png")
     return 0
 
 

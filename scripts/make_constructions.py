@@ -18,8 +18,8 @@ from svgshade.catalog import list_areas
 from svgshade.constructions import CONSTRUCTIONS, Construction
 from svgshade.render import render
 
-HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
+ROOT = Path(__file__).resolve().parent.parent
+DOCS = ROOT / "docs"  # where the README's pictures live
 FIXTURES = ROOT / "fixtures"
 SUN = svgshade.Sun(135, 35)
 CELL = 220
@@ -72,8 +72,8 @@ def main() -> None:
                 tile.alpha_composite(image)
                 tile.thumbnail((CELL, CELL))
                 sheet.paste(tile.convert("RGB"), (CELL * (c + 1), top))
-    sheet.save(HERE / "constructions.png", optimize=True)
-    print(HERE / "constructions.png")
+    sheet.save(DOCS / "constructions.png", optimize=True)
+    print(DOCS / "constructions.png")
 
 
 if __name__ == "__main__":
