@@ -18,9 +18,9 @@ from typing import Any
 
 from lxml import etree
 
-from svgshade.animate import run_job
-from svgshade.job import load_job
-from svgshade.report import Status
+from svgshade.animation.animate import run_job
+from svgshade.animation.job import load_job
+from svgshade.animation.report import Status
 
 from .common import machine, main_of, measured_on
 

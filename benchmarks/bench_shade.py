@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 import svgshade
-from svgshade.areas import InkMap
+from svgshade.geometry.areas import InkMap
 
 from .common import best_of, machine, main_of, measured_on
 

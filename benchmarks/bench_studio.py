@@ -4,7 +4,7 @@ The drawing: ten wobbly blobs (five lobes each, 400 vertices an outline), one sh
 clicked in each. Timed on the server: a light change and the frame's view (every shade
 rebuilt from its click, as path data for the page), at 36 suns round the circle (the work
 depends on the direction: a lobed outline has more shade lines under some lights), in one
-process and on every core (:class:`svgshade.relight.RelightPool`). The aim: at most 16 ms,
+process and on every core (:class:`svgshade.apps.relight.RelightPool`). The aim: at most 16 ms,
 60 a second.
 
 In the page (when Debian's Chromium is here, driven by Playwright): a drag on the sphere,
@@ -28,9 +28,9 @@ from pathlib import Path
 from statistics import median
 from typing import Any
 
+from svgshade.apps.studio import Session
+from svgshade.apps.variations import default_workers
 from svgshade.light import Sun
-from svgshade.studio import Session
-from svgshade.variations import default_workers
 
 from .common import lobed_ring, machine, main_of, measured_on
 

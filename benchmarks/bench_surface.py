@@ -26,12 +26,12 @@ from typing import Any
 from shapely.geometry import Polygon
 
 import svgshade
-from svgshade.animate import run_job
-from svgshade.areas import make_area
+from svgshade.animation.animate import run_job
+from svgshade.animation.job import load_job
 from svgshade.constructions import Construction
-from svgshade.engine import shade_in_area
-from svgshade.job import load_job
-from svgshade.writer import outline_path_data
+from svgshade.geometry.areas import make_area
+from svgshade.io.writer import outline_path_data
+from svgshade.shading.engine import shade_in_area
 
 from .common import best_of, lobed_ring, machine, main_of, measured_on
 

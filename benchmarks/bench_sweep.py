@@ -44,8 +44,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from svgshade.job import Job, load_job
-from svgshade.variations import FRAMES, Variation, sun_variations, sweep
+from svgshade.animation.job import Job, load_job
+from svgshade.apps.variations import FRAMES, Variation, sun_variations, sweep
 
 from .common import CORPUS, machine, main_of, measured_on
 
@@ -154,16 +154,16 @@ def _on_new_pool(work: Work) -> None:
 def _local_cluster() -> Iterator[None]:
     """A local Dask cluster of 2 worker processes, and its client the default one, set up
     as the README's commands: ``--preload`` (svgshade is imported when a worker starts, not
-    by its first task) and :data:`svgshade.cluster.SWEEP_CONFIG` (Dask's own clocks slowed).
+    by its first task) and :data:`svgshade.apps.cluster.SWEEP_CONFIG` (Dask's own clocks slowed).
     Started before the clock, and after the other runs (it idles at a cost to everything
     else on the machine)."""
     import dask
     import distributed
 
-    from svgshade.cluster import SWEEP_CONFIG
+    from svgshade.apps.cluster import SWEEP_CONFIG
 
     options = {"n_workers": 2, "threads_per_worker": 1, "processes": True, "dashboard_address": None,
-               "preload": ["svgshade.variations"]}  # fmt: skip
+               "preload": ["svgshade.apps.variations"]}  # fmt: skip
     with (
         dask.config.set(SWEEP_CONFIG),
         distributed.LocalCluster(**options) as cluster,

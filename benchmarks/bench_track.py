@@ -23,7 +23,8 @@ from typing import Any
 import shapely
 
 import svgshade
-from svgshade.correspond import FrameAreas, Source, frame_shift, match
+from svgshade.animation.correspond import FrameAreas, Source, frame_shift, match
+from svgshade.geometry.areas import InkMap
 
 from .common import best_of, machine, main_of, measured_on
 
@@ -75,8 +76,8 @@ def measure(size: str) -> dict[str, Any]:
         sources = [Source(area) for area in (before.at(centres[i]) for i in picked) if area is not None]
 
         def areas() -> FrameAreas:
-            after_drawing.derived.frame_areas.clear()
-            after_drawing.derived.inkmaps.clear()
+            after_drawing.derived.forget(FrameAreas)
+            after_drawing.derived.forget(InkMap)
             return FrameAreas.of(after_drawing)
 
         areas_s = best_of(areas, repeat)

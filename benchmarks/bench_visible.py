@@ -30,9 +30,9 @@ from pathlib import Path
 from typing import Any
 
 import svgshade
-from svgshade.areas import InkMap
-from svgshade.catalog import list_areas
 from svgshade.errors import SeedError
+from svgshade.geometry.areas import InkMap
+from svgshade.geometry.catalog import list_areas
 
 from . import bench_shade
 from .common import best_of, machine, main_of, measured_on
@@ -80,7 +80,7 @@ def _flat_art(path: Path, repeat: int) -> dict[str, float]:
     drawing = svgshade.read_svg(path)
 
     def visible_map() -> InkMap:
-        drawing.derived.inkmaps.clear()
+        drawing.derived.forget(InkMap)
         return InkMap.of(drawing)
 
     build = best_of(visible_map, repeat)

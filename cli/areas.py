@@ -9,8 +9,8 @@ from typing import Annotated
 import typer
 
 from svgshade.errors import InputError
-from svgshade.layers import DEFAULT_INVISIBLE_LAYER
-from svgshade.limits import DEFAULT_MAX_BYTES
+from svgshade.io.layers import DEFAULT_INVISIBLE_LAYER
+from svgshade.io.limits import DEFAULT_MAX_BYTES
 
 from . import options
 from .output import emit, say
@@ -41,11 +41,11 @@ def areas(
     The number is what --seed area:N means; the point is a good click. -o draws them.
     """
     import svgshade
-    from svgshade.areas import InkKey
-    from svgshade.catalog import list_areas, map_document, parts
-    from svgshade.files import atomic_write
-    from svgshade.preview import area_map_image, to_png_bytes
-    from svgshade.writer import packed_for, serialize
+    from svgshade.animation.preview import area_map_image, to_png_bytes
+    from svgshade.geometry.areas import InkKey
+    from svgshade.geometry.catalog import list_areas, map_document, parts
+    from svgshade.io.files import atomic_write
+    from svgshade.io.writer import packed_for, serialize
 
     if output is not None and output.suffix.lower() not in (".png", ".svg", ".svgz"):
         raise InputError("a map is a .png or .svg file", output)

@@ -16,7 +16,7 @@ def demo(
     ),
 ) -> None:
     """Shade the bundled drawing and animation, and say where the results went."""
-    from svgshade import demo as library_demo
+    from svgshade.apps import demo as library_demo
 
     result = library_demo.run(output)
     say(f"input:  {result.source}")

@@ -24,7 +24,7 @@ def install(
     ] = None,
 ) -> None:
     """Install the extension; restart Inkscape to see Extensions > Shading."""
-    from svgshade.extension import install_extension
+    from svgshade.apps.extension import install_extension
 
     written = install_extension(folder)
     say(f"installed the Inkscape extension in {written[0].parent}/ ({len(written)} files); restart Inkscape")

@@ -16,9 +16,9 @@ from svgshade.errors import InputError
 from svgshade.paint import Paint
 
 if TYPE_CHECKING:
-    from svgshade.budget import Limits
     from svgshade.clicks import ClickAt
     from svgshade.drawing import Point
+    from svgshade.io.budget import Limits
     from svgshade.light import Light
 
 
@@ -95,7 +95,7 @@ def click(text: str) -> ClickAt:
     return point(text) if named is None else named
 
 
-#: ``--limit NAME=N``, repeated: raises one of svgshade.budget.Limits (see the README).
+#: ``--limit NAME=N``, repeated: raises one of svgshade.io.budget.Limits (see the README).
 LIMIT_HELP = (
     "Raise a limit on what a drawing may expand into, NAME=N: points, shape_points, elements, shapes, "
     "data_bytes, css_rules, marks, frames, file_bytes (as --max-bytes; see the README). Repeat for several."
@@ -113,7 +113,7 @@ def limits(settings: list[str] | None, max_bytes: int | None = None) -> Limits:
     ``file_bytes`` limit's own option)."""
     from dataclasses import replace
 
-    from svgshade.budget import DEFAULT_LIMITS
+    from svgshade.io.budget import DEFAULT_LIMITS
 
     chosen = DEFAULT_LIMITS if max_bytes is None else replace(DEFAULT_LIMITS, file_bytes=max_bytes)
     for setting in settings or ():

@@ -14,7 +14,7 @@ from . import options
 from .output import say
 
 if TYPE_CHECKING:
-    from svgshade.job import Job
+    from svgshade.animation.job import Job
     from svgshade.light import Light
 
 T = TypeVar("T")
@@ -38,9 +38,9 @@ def preview_light(
     size: Annotated[int, typer.Option("--size", min=16, max=4096, help="Pixels a sphere, for PNG output.")] = 256,
 ) -> None:
     """Show what a light does to a round shape: a disc shaded by the engine, the light's side marked."""
-    from svgshade.job import load_job
+    from svgshade.animation.job import load_job
+    from svgshade.animation.preview import light_sphere, save_document_or_png, sphere_row
     from svgshade.light import PointLight, Sun
-    from svgshade.preview import light_sphere, save_document_or_png, sphere_row
 
     centre = options.point(at)
     lights: list[Light] = []
@@ -69,8 +69,8 @@ def _parsed(make: Callable[..., T], values: tuple[float, ...]) -> T:
 
 
 def _layer_count(job: Job) -> int:
-    from svgshade.frames import frame_layers
-    from svgshade.safexml import parse_svg_bytes, read_limited
+    from svgshade.animation.frames import frame_layers
+    from svgshade.io.safexml import parse_svg_bytes, read_limited
 
     assert job.layers_file is not None
     tree = parse_svg_bytes(read_limited(job.layers_file), job.layers_file)

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from svgshade.limits import DEFAULT_MAX_BYTES
+from svgshade.io.limits import DEFAULT_MAX_BYTES
 
 from . import options
 from .output import say
@@ -30,8 +30,8 @@ def render(
     max_bytes: options.MaxBytes = DEFAULT_MAX_BYTES,
 ) -> None:
     """Render shaded SVGs with resvg. Frames whose report.json says a shade was lost or is uncertain are marked."""
-    from svgshade.files import atomic_write, make_folder
-    from svgshade.preview import animated, contact_sheet, render_files, review_flags, to_png_bytes
+    from svgshade.animation.preview import animated, contact_sheet, render_files, review_flags, to_png_bytes
+    from svgshade.io.files import atomic_write, make_folder
 
     if not (png or gif or sheet):
         raise typer.BadParameter(

@@ -9,7 +9,7 @@ from typing import Annotated
 import typer
 
 from svgshade.errors import printable
-from svgshade.limits import DEFAULT_MAX_BYTES
+from svgshade.io.limits import DEFAULT_MAX_BYTES
 
 from . import options
 from .output import say
@@ -41,8 +41,8 @@ def run(
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-    from svgshade.animate import run_job
-    from svgshade.job import load_job
+    from svgshade.animation.animate import run_job
+    from svgshade.animation.job import load_job
 
     job = load_job(job_file, output)
     console = Console(stderr=True, soft_wrap=True)  # a warning is one line, however long

@@ -9,8 +9,8 @@ import typer
 
 from svgshade.constructions import DEFAULT_CONSTRUCTION
 from svgshade.errors import InputError
-from svgshade.layers import DEFAULT_INVISIBLE_LAYER
-from svgshade.limits import DEFAULT_MAX_BYTES
+from svgshade.io.layers import DEFAULT_INVISIBLE_LAYER
+from svgshade.io.limits import DEFAULT_MAX_BYTES
 from svgshade.paint import SHADE_PAINT, SHADOW_PAINT
 
 from . import options
@@ -109,7 +109,7 @@ def shade(
     """
     import svgshade
     from svgshade.drawing import MarkKind
-    from svgshade.files import same_file
+    from svgshade.io.files import same_file
 
     the_light = options.light(light, sun)
     chosen = options.construction(construction, walk)
@@ -170,7 +170,7 @@ def shade(
         if exc.source is not None:
             raise
         raise InputError(exc.message, input, exc.line, exc.column) from None
-    from svgshade.engine import Shade, empty_reason
+    from svgshade.shading.engine import Shade, empty_reason
 
     empty = [item for item in items if isinstance(item, Shade) and item.geometry.is_empty]
     for item in empty:
@@ -192,8 +192,8 @@ def _placed(
     close_gaps: float,
 ) -> list[Click]:
     """The clicks given by area number, area union or element id, placed at points."""
-    from svgshade.areas import InkKey
-    from svgshade.catalog import list_areas, placed
+    from svgshade.geometry.areas import InkKey
+    from svgshade.geometry.catalog import list_areas, placed
 
     entries = list_areas(drawing, InkKey.of(layers, invisible_layer, close_gaps))
 

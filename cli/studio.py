@@ -14,7 +14,7 @@ from typing import Annotated
 
 import typer
 
-from svgshade.limits import DEFAULT_MAX_BYTES
+from svgshade.io.limits import DEFAULT_MAX_BYTES
 
 from .options import LimitSettings, MaxBytes, limits
 from .output import say
@@ -35,9 +35,9 @@ def studio(
     token that every request must present. Ctrl-C stops it."""
     import uvicorn
 
-    from svgshade.studio import Session
-    from svgshade.studio_server import MAX_REQUEST_BYTES, make_app, new_token
-    from svgshade.variations import default_workers
+    from svgshade.apps.studio import Session
+    from svgshade.apps.studio_server import MAX_REQUEST_BYTES, make_app, new_token
+    from svgshade.apps.variations import default_workers
 
     session = Session.open(source, job, limits=limits(limit, max_bytes))
     listener = _listen(port)

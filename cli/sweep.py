@@ -12,14 +12,14 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from svgshade.errors import InputError
-from svgshade.limits import DEFAULT_MAX_BYTES, MAX_VARIATIONS
+from svgshade.io.limits import DEFAULT_MAX_BYTES, MAX_VARIATIONS
 
 from . import options
 from .output import say
 
 if TYPE_CHECKING:
-    from svgshade.job import Job
-    from svgshade.variations import Variation
+    from svgshade.animation.job import Job
+    from svgshade.apps.variations import Variation
 
 
 def sweep(
@@ -60,11 +60,11 @@ def sweep(
     """Shade a job's frames, or one drawing, under every light of a sweep, each into its own folder."""
     from concurrent.futures import Executor, ProcessPoolExecutor
 
-    from svgshade.files import atomic_write
-    from svgshade.pools import started_pool, stop_pool
-    from svgshade.preview import to_png_bytes
-    from svgshade.variations import default_workers, sprite_sheet
-    from svgshade.variations import sweep as run_sweep
+    from svgshade.animation.preview import to_png_bytes
+    from svgshade.apps.pools import started_pool, stop_pool
+    from svgshade.apps.variations import default_workers, sprite_sheet
+    from svgshade.apps.variations import sweep as run_sweep
+    from svgshade.io.files import atomic_write
 
     if sheet is not None and sheet.suffix.lower() != ".png":
         raise typer.BadParameter("a sprite sheet is a .png file", param_hint="--sheet")
@@ -74,7 +74,7 @@ def sweep(
     cluster = None
     executor: Executor | None = None
     if address is not None:
-        from svgshade.cluster import DaskExecutor
+        from svgshade.apps.cluster import DaskExecutor
 
         cluster = DaskExecutor(address)
         executor = cluster.executor
@@ -119,8 +119,8 @@ def _bar(shown: bool) -> Iterator[Callable[[int, int], None] | None]:
 
 def _job(input: Path, output: Path, seeds: list[str] | None) -> Job:
     """The job: a job file, or one drawing with its --seed clicks."""
-    from svgshade.job import Job, LightTrack, ShadeJob, load_job
-    from svgshade.layers import DEFAULT_INVISIBLE_LAYER
+    from svgshade.animation.job import Job, LightTrack, ShadeJob, load_job
+    from svgshade.io.layers import DEFAULT_INVISIBLE_LAYER
     from svgshade.light import Sun
     from svgshade.paint import SHADE_PAINT
 
@@ -140,8 +140,8 @@ def _job(input: Path, output: Path, seeds: list[str] | None) -> Job:
 
 def _variations(job: Job, azimuth: str | None, elevation: str | None, lights: list[str] | None) -> list[Variation]:
     """The sweep's lights: from the command line when given there, else the job's."""
+    from svgshade.apps.variations import Variation, sun_variations, variation_name
     from svgshade.light import PointLight
-    from svgshade.variations import Variation, sun_variations, variation_name
 
     chosen: list[Variation] = []
     if (azimuth is None) != (elevation is None):

@@ -14,9 +14,9 @@ import numpy as np
 from PIL import Image, ImageDraw
 
 import svgshade
-from svgshade.catalog import list_areas
 from svgshade.constructions import CONSTRUCTIONS, Construction
-from svgshade.render import render
+from svgshade.geometry.catalog import list_areas
+from svgshade.io.render import render
 
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs"  # where the README's pictures live

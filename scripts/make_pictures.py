@@ -8,10 +8,11 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from svgshade import demo, read_svg
+from svgshade import read_svg
+from svgshade.animation.preview import light_sphere, save_document_or_png, sphere_row
+from svgshade.apps import demo
+from svgshade.io.render import render
 from svgshade.light import Light, PointLight, Sun
-from svgshade.preview import light_sphere, save_document_or_png, sphere_row
-from svgshade.render import render
 
 DOCS = Path(__file__).resolve().parent.parent / "docs"  # where the README's pictures live
 

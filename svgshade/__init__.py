@@ -21,24 +21,24 @@ __version__ = "0.1.0"
 
 #: Each public name and the module that defines it.
 _EXPORTS = {
-    "Area": "areas",
+    "Area": "geometry.areas",
     "Drawing": "drawing",
     "InputError": "errors",
     "Light": "light",
     "Paint": "paint",
     "PointLight": "light",
     "SeedError": "errors",
-    "Shade": "engine",
-    "Shadow": "shadow",
+    "Shade": "shading.engine",
+    "Shadow": "shading.shadow",
     "Shape": "drawing",
     "Sun": "light",
-    "build_shade": "engine",
-    "build_shadow": "shadow",
-    "read_svg": "reader",
-    "shaded_document": "writer",
-    "sweep": "variations",
-    "Variation": "variations",
-    "write_svg": "writer",
+    "build_shade": "shading.engine",
+    "build_shadow": "shading.shadow",
+    "read_svg": "io.reader",
+    "shaded_document": "io.writer",
+    "sweep": "apps.variations",
+    "Variation": "apps.variations",
+    "write_svg": "io.writer",
 }
 
 __all__ = [  # noqa: RUF022 (sorted, with the version last)
@@ -64,24 +64,24 @@ __all__ = [  # noqa: RUF022 (sorted, with the version last)
 ]
 
 if TYPE_CHECKING:
-    from .areas import Area as Area
+    from .apps.variations import Variation as Variation
+    from .apps.variations import sweep as sweep
     from .drawing import Drawing as Drawing
     from .drawing import Shape as Shape
-    from .engine import Shade as Shade
-    from .engine import build_shade as build_shade
     from .errors import InputError as InputError
     from .errors import SeedError as SeedError
+    from .geometry.areas import Area as Area
+    from .io.reader import read_svg as read_svg
+    from .io.writer import shaded_document as shaded_document
+    from .io.writer import write_svg as write_svg
     from .light import Light as Light
     from .light import PointLight as PointLight
     from .light import Sun as Sun
     from .paint import Paint as Paint
-    from .reader import read_svg as read_svg
-    from .shadow import Shadow as Shadow
-    from .shadow import build_shadow as build_shadow
-    from .variations import Variation as Variation
-    from .variations import sweep as sweep
-    from .writer import shaded_document as shaded_document
-    from .writer import write_svg as write_svg
+    from .shading.engine import Shade as Shade
+    from .shading.engine import build_shade as build_shade
+    from .shading.shadow import Shadow as Shadow
+    from .shading.shadow import build_shadow as build_shadow
 
 
 def __getattr__(name: str) -> Any:

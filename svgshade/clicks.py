@@ -6,7 +6,7 @@
 - ``id:NAME``: the area the element of that id paints or encloses, or for a group every
   area it paints, as one form (a ``str`` here).
 
-Only the text is read here; :func:`svgshade.catalog.placed` puts a click on a drawing.
+Only the text is read here; :func:`svgshade.geometry.catalog.placed` puts a click on a drawing.
 This module imports nothing else of the package, so the job loader can use it.
 """
 

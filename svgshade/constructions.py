@@ -1,10 +1,10 @@
 """The ways a shade can be built, named once for the engine, jobs and the command line.
 
 - ``surface`` (the default): where the form's inflated surface faces away from the light
-  (:mod:`svgshade.surface`); one smooth shade that passes under details.
+  (:mod:`svgshade.geometry.surface`); one smooth shade that passes under details.
 - ``chords``: Eq. 1 (Eq. 3) on every chord of the area along the light, the runs of
-  chords closed and joined (:mod:`svgshade.chordsweep`).
-- ``walk``: the paper's single walk from the click (:mod:`svgshade.walk`), the lobe
+  chords closed and joined (:mod:`svgshade.shading.chordsweep`).
+- ``walk``: the paper's single walk from the click (:mod:`svgshade.shading.walk`), the lobe
   around it.
 """
 

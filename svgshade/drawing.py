@@ -8,23 +8,22 @@ within ``Drawing.tolerance`` of the true curve.
 from __future__ import annotations
 
 import pickle
+from collections.abc import Hashable
 from dataclasses import dataclass, field
 from enum import StrEnum
 from functools import cached_property
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TypeVar, cast
 
 import numpy as np
 import shapely
 from lxml import etree
 from shapely.geometry.base import BaseGeometry
 
-from .layers import same_label
+from .labels import same_label
 
-if TYPE_CHECKING:  # the modules that fill the caches import this one
-    from .areas import InkKey, InkMap
-    from .correspond import FrameAreas
-    from .fills import FillIndex
+#: What a :class:`Derived` keeps: an ink map, a fill index, a frame's areas.
+Kept = TypeVar("Kept")
 
 #: A point of the drawing: (x, y) in root user units.
 Point = tuple[float, float]
@@ -41,7 +40,7 @@ class Shape:
     element's (and its groups') ``opacity`` included: below 1 a paint is translucent.
     ``dashes`` is the stroke's dash pattern in user units (empty: solid), starting
     ``dash_offset`` into it. ``clips`` are the clip paths and masks that apply to the
-    shape (:mod:`svgshade.clips`): for each, the rings of its children, root user
+    shape (:mod:`svgshade.io.clips`): for each, the rings of its children, root user
     units; the shape paints only inside all of them.
     ``layer`` is the chain of enclosing Inkscape layer labels, outermost first; ``groups``
     the ids of the enclosing groups that have one, outermost first.
@@ -98,20 +97,46 @@ class Mark:
     line: int | None = None
 
 
-@dataclass(eq=False)
-class DerivedGeometry:
+class Derived:
     """What is derived from one drawing and kept for the next question about it.
 
-    The one mutable part of a :class:`Drawing`, owned by it and filled on first
-    use: ``inkmaps`` by :meth:`svgshade.areas.InkMap.of` (one per choice of
-    bounding layers), ``fills`` by :meth:`svgshade.fills.FillIndex.of` (one per
-    invisible-lines layer), ``frame_areas`` by :meth:`svgshade.correspond.FrameAreas.of`
-    (one per choice of bounding layers). All depend only on the drawing, never on a light.
+    The one mutable part of a :class:`Drawing`, owned by it and filled on first use by the
+    classes that derive things from a drawing, each under its own type and key: an ink map
+    per choice of bounding ink (:meth:`svgshade.geometry.areas.InkMap.of`), a fill index per
+    invisible-lines layer (:meth:`svgshade.geometry.fills.FillIndex.of`), a frame's areas
+    (:meth:`svgshade.animation.correspond.FrameAreas.of`). All depend only on the drawing,
+    never on a light. The store names none of their types, so the data model imports
+    nothing above it.
     """
 
-    inkmaps: dict[InkKey, InkMap] = field(default_factory=dict)
-    fills: dict[str, FillIndex] = field(default_factory=dict)
-    frame_areas: dict[InkKey, FrameAreas] = field(default_factory=dict)
+    def __init__(self) -> None:
+        self._kept: dict[tuple[type, Hashable], object] = {}
+        self._portable: set[tuple[type, Hashable]] = set()
+
+    def get(self, kind: type[Kept], key: Hashable) -> Kept | None:
+        """What was kept of ``kind`` under ``key``, or ``None``."""
+        return cast("Kept | None", self._kept.get((kind, key)))
+
+    def keep(self, kind: type[Kept], key: Hashable, value: Kept, *, portable: bool = True) -> Kept:
+        """Keep ``value`` of ``kind`` under ``key``; ``portable`` ones travel with
+        :meth:`Drawing.portable` (what shading asks for), the rest stay in this process."""
+        self._kept[(kind, key)] = value
+        if portable:
+            self._portable.add((kind, key))
+        return value
+
+    def forget(self, kind: type) -> None:
+        """Forget everything kept of ``kind`` (a benchmark builds it again)."""
+        for found in [k for k in self._kept if k[0] is kind]:
+            del self._kept[found]
+            self._portable.discard(found)
+
+    def portable(self) -> Derived:
+        """A copy of what is portable, as it is now."""
+        copy = Derived()
+        copy._kept = {k: v for k, v in self._kept.items() if k in self._portable}
+        copy._portable = set(copy._kept)
+        return copy
 
 
 @dataclass(frozen=True, eq=False)
@@ -130,7 +155,7 @@ class Drawing:
     shapes: tuple[Shape, ...]
     layer_labels: tuple[str, ...]
     marks: tuple[Mark, ...] = ()
-    derived: DerivedGeometry = field(default_factory=DerivedGeometry, repr=False, compare=False)
+    derived: Derived = field(default_factory=Derived, repr=False, compare=False)
 
     @cached_property
     def segment_count(self) -> int:
@@ -159,13 +184,14 @@ class Drawing:
         return bool(geometry.intersects(self.picture))
 
     def has_layer(self, name: str) -> bool:
+        """Whether a layer is labelled ``name`` (:func:`~svgshade.labels.same_label`)."""
         return any(same_label(label, name) for label in self.layer_labels)
 
     def portable(self) -> PortableDrawing:
         """The drawing as it is now, without its document: small, and cheap to send to
         another process (a sweep's worker), where :meth:`PortableDrawing.drawing` puts it
         back."""
-        shading = DerivedGeometry(inkmaps=dict(self.derived.inkmaps), fills=dict(self.derived.fills))
+        shading = self.derived.portable()
         fields = (self.source, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks, shading)
         return PortableDrawing(pickle.dumps(fields, protocol=pickle.HIGHEST_PROTOCOL))
 
@@ -177,7 +203,7 @@ class PortableDrawing:
     the areas that tracking matches frames by, nor anything to do with the light).
 
     A sweep sends its workers every frame as tracking left it, with the frame's bytes for the
-    document (:mod:`svgshade.variations`). Flattening a frame and finding its areas costs a
+    document (:mod:`svgshade.apps.variations`). Flattening a frame and finding its areas costs a
     worker several to tens of times more than unpickling what tracking found.
 
     Pickled when made, in the thread that made it: tracking goes on filling the ink maps'

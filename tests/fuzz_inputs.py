@@ -30,11 +30,11 @@ from pathlib import Path
 import typer
 
 import svgshade
-from svgshade.animate import run_job
-from svgshade.job import load_job
-from svgshade.studio import Session
-from svgshade.studio_server import _Live
-from svgshade.variations import Variation, sweep, variation_name
+from svgshade.animation.animate import run_job
+from svgshade.animation.job import load_job
+from svgshade.apps.studio import Session
+from svgshade.apps.studio_server import _Live
+from svgshade.apps.variations import Variation, sweep, variation_name
 from svgshade_cli.sweep import _axis
 
 ROOT = Path(__file__).resolve().parent.parent

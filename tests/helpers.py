@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 import shapely
 
-from svgshade.animate import Entry
-from svgshade.engine import Shade
-from svgshade.shadow import Shadow
+from svgshade.animation.animate import Entry
+from svgshade.shading.engine import Shade
+from svgshade.shading.shadow import Shadow
 
 T = TypeVar("T")
 

@@ -14,8 +14,8 @@ from shapely.geometry import Point, Polygon
 
 import svgshade
 from helpers import FIXTURES, corpus
-from svgshade.areas import InkMap
-from svgshade.catalog import list_areas
+from svgshade.geometry.areas import InkMap
+from svgshade.geometry.catalog import list_areas
 
 DRAWINGS = ["openmoji/1F600.svg", "openmoji/1F427.svg", "twemoji/1f344.svg", "twemoji/1f43c.svg", "kenney"]
 
@@ -92,7 +92,7 @@ def test_a_mosaic_of_a_paint_a_tile_lists_each_tiles_visible_part(tmp_path):
     from shapely.ops import unary_union
 
     from helpers import svg_text
-    from svgshade.catalog import MIN_SHARE
+    from svgshade.geometry.catalog import MIN_SHARE
 
     rng = random.Random(11)
     tiles: list[tuple[Polygon, str]] = []

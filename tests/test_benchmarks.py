@@ -24,7 +24,7 @@ from benchmarks import (
 )
 from benchmarks.common import README, RESULTS, marked_section
 from benchmarks.run import BENCHMARKS, measured_apart, tables
-from svgshade.variations import frame_chunks
+from svgshade.apps.variations import frame_chunks
 
 
 def test_the_shade_benchmark_builds_a_full_line_at_its_smallest_size():

@@ -10,7 +10,7 @@ import pytest
 from lxml import etree
 
 import svgshade
-from svgshade.safexml import parse_svg_bytes
+from svgshade.io.safexml import parse_svg_bytes
 
 README = Path(__file__).resolve().parent.parent / "README.md"
 INKSCAPE = "http://www.inkscape.org/namespaces/inkscape"
@@ -140,7 +140,7 @@ def test_demo_works_from_package_data(tmp_path, run):
 
 def test_the_readme_job_file_is_a_valid_job(tmp_path, run):
     """The job shown in the README loads and runs as it stands."""
-    from svgshade.job import load_job
+    from svgshade.animation.job import load_job
 
     block, variations = readme_blocks("yaml")
     run("demo", "-o", tmp_path / "d")
@@ -186,7 +186,7 @@ def test_a_shade_of_a_drawing_loads_no_scipy(tmp_path):
 
 
 def test_the_readme_states_the_walks_bounds_as_the_code_has_them():
-    from svgshade.walk import MAX_POINTS, MAX_TRIES
+    from svgshade.shading.walk import MAX_POINTS, MAX_TRIES
 
     found = re.search(r"bounded \(([\d,]+) points a direction, ([\d,]+) chord evaluations a line\)", README.read_text())
     assert found is not None

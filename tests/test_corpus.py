@@ -17,7 +17,7 @@ import shapely.geometry
 
 import svgshade
 from helpers import FIXTURES, assert_one_clean_shade, corpus, eq1_fraction
-from svgshade.catalog import list_areas
+from svgshade.geometry.catalog import list_areas
 
 LIGHTS = [svgshade.Sun(135, 40), svgshade.Sun(300, 25)]
 LIGHT_IDS = ["sun-top-left", "sun-bottom-right"]

@@ -21,9 +21,9 @@ from shapely.geometry import Point
 
 import svgshade
 from helpers import FIXTURES, assert_one_clean_shade, built, corpus
-from svgshade.catalog import list_areas
-from svgshade.report import Method
-from svgshade.safexml import parse_svg_bytes
+from svgshade.animation.report import Method
+from svgshade.geometry.catalog import list_areas
+from svgshade.io.safexml import parse_svg_bytes
 
 SUNS = [svgshade.Sun(135, 40), svgshade.Sun(300, 30), svgshade.Sun(200, 55)]
 SUN_IDS = ["sun-135-40", "sun-300-30", "sun-200-55"]
@@ -109,7 +109,7 @@ def test_a_union_of_areas_is_one_form(run, tmp_path):
     """``--seed area:1+2``: the Twemoji pig's face and snout (two paints, touching) shaded as
     one form: one surface inflated from their union, the shade across both; the same from the
     API's ``joined`` clicks, whichever area comes first."""
-    from svgshade.areas import InkMap
+    from svgshade.geometry.areas import InkMap
 
     path = FIXTURES / "twemoji" / "1f437.svg"
     drawing = svgshade.read_svg(path)
@@ -196,8 +196,8 @@ def test_a_union_in_a_job_is_carried_through_every_frame_as_one_form(tmp_path, a
     every member's click."""
     import json
 
-    from svgshade.animate import run_job
-    from svgshade.job import job_text, load_job
+    from svgshade.animation.animate import run_job
+    from svgshade.animation.job import job_text, load_job
 
     moves = [(12.0 * i, 4.0 * math.sin(i)) for i in range(6)]
     job = load_job(bear_job(tmp_path, [bear_svg(dx, dy) for dx, dy in moves], at))
@@ -223,8 +223,8 @@ def test_a_union_in_a_job_is_carried_through_every_frame_as_one_form(tmp_path, a
 def test_a_union_whose_areas_part_is_lost_with_a_reason(tmp_path):
     """Frame 3's head has left the body: the union's areas no longer touch, so the shade is
     lost there, saying why, and not shaded as the body alone."""
-    from svgshade.animate import run_job
-    from svgshade.job import load_job
+    from svgshade.animation.animate import run_job
+    from svgshade.animation.job import load_job
 
     frames = [bear_svg(0), bear_svg(6), bear_svg(12, head_dx=150)]
     warnings: list[str] = []

@@ -12,7 +12,7 @@ from shapely.geometry import LineString, Point, box
 import svgshade
 from helpers import eq1_fraction
 from svgshade.errors import SeedError
-from svgshade.gaps import _ribbon_tips, suggested_size
+from svgshade.geometry.gaps import _ribbon_tips, suggested_size
 
 # A circle of radius 100 drawn as an arc whose ends stop about 1.8 units apart, at (300, 200).
 GAPPED = '<path d="M299.996,200.9 A100,100 0 1 1 299.996,199.1" fill="none" stroke="#000" stroke-width="2"/>'
@@ -66,8 +66,8 @@ def test_the_command_line_gives_the_hint_and_takes_the_size(gapped, run, tmp_pat
 
 
 def test_a_job_closes_gaps_with_its_key(gapped, tmp_path):
-    from svgshade.animate import run_job
-    from svgshade.job import load_job
+    from svgshade.animation.animate import run_job
+    from svgshade.animation.job import load_job
 
     job = tmp_path / "job.yaml"
     job.write_text(
@@ -95,9 +95,9 @@ def test_a_job_seed_can_name_an_area_of_its_frame(tmp_path):
     import shutil
 
     from helpers import FIXTURES
-    from svgshade.animate import run_job
-    from svgshade.catalog import list_areas
-    from svgshade.job import load_job
+    from svgshade.animation.animate import run_job
+    from svgshade.animation.job import load_job
+    from svgshade.geometry.catalog import list_areas
 
     shutil.copy(FIXTURES / "openmoji" / "1F600.svg", tmp_path / "face.svg")
     job = tmp_path / "job.yaml"

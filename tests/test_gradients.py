@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import svgshade
-from svgshade.fills import paint_at
+from svgshade.geometry.fills import paint_at
 
 GRADIENT = (
     '<defs><radialGradient id="{id}" cx="0.4" cy="0.35" r="0.6">'
@@ -43,8 +43,8 @@ def test_a_gradient_inherits_its_stops_through_href(write_svg_file):
 
 
 def test_a_job_carries_a_shade_across_frames_that_renamed_their_gradient(write_svg_file, tmp_path):
-    from svgshade.animate import run_job
-    from svgshade.job import load_job
+    from svgshade.animation.animate import run_job
+    from svgshade.animation.job import load_job
 
     drawing(write_svg_file, "warm", "f_1.svg")
     write_svg_file(GRADIENT.format(id="g2") + BALL.format(id="g2").replace('cx="100"', 'cx="102"'), "f_2.svg")

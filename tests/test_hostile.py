@@ -18,11 +18,11 @@ from lxml import etree
 from shapely.errors import GEOSException
 
 import svgshade
-import svgshade.render as render_module
+import svgshade.io.render as render_module
 from helpers import svg_text
-from svgshade import ink
 from svgshade.errors import InputError
-from svgshade.render import Renderer, render
+from svgshade.geometry import ink
+from svgshade.io.render import Renderer, render
 
 DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="4"/>'
 SHADE = ["--sun", "135,40", "--seed", "100,100"]

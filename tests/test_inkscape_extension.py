@@ -162,7 +162,7 @@ def test_with_an_errors_file_the_error_goes_there_and_nothing_to_stderr(tmp_path
 
 @pytest.mark.parametrize("platform", ["linux", "darwin", "win32"])
 def test_the_extension_installs_where_inkscape_looks(tmp_path, run, platform):
-    from svgshade.extension import EXTENSION_FILES, user_extensions_folder
+    from svgshade.apps.extension import EXTENSION_FILES, user_extensions_folder
 
     env = {"HOME": "/home/u", "APPDATA": "C:/Users/u/AppData/Roaming"}
     expected = {
@@ -179,7 +179,7 @@ def test_the_extension_installs_where_inkscape_looks(tmp_path, run, platform):
 
 def test_a_relative_xdg_config_home_is_ignored():
     """The XDG spec: a relative ``XDG_CONFIG_HOME`` is invalid, and ``~/.config`` is used."""
-    from svgshade.extension import user_extensions_folder
+    from svgshade.apps.extension import user_extensions_folder
 
     assert user_extensions_folder("linux", {"HOME": "/home/u", "XDG_CONFIG_HOME": "conf"}) == Path(
         "/home/u/.config/inkscape/extensions"
@@ -192,7 +192,7 @@ def test_a_relative_xdg_config_home_is_ignored():
 def test_a_failed_install_leaves_no_half_extension(tmp_path, run):
     """The script's place is taken (a folder there): the install fails in one line, and no
     menu entry is left without its script; an earlier copy's menu entries stay as they were."""
-    from svgshade.extension import EXTENSION_FILES
+    from svgshade.apps.extension import EXTENSION_FILES
 
     target = tmp_path / "ext"
     (target / "svgshade_inkscape.py").mkdir(parents=True)

@@ -30,7 +30,7 @@ from scipy import ndimage
 
 import helpers
 from helpers import FIXTURES, program
-from svgshade.safexml import parse_svg_bytes
+from svgshade.io.safexml import parse_svg_bytes
 
 pytestmark = pytest.mark.process
 SVGSHADE = Path(sys.executable).with_name("svgshade")

@@ -95,14 +95,14 @@ def test_a_failed_rerun_keeps_the_earlier_outputs(job):
 
 
 def test_a_pool_stopped_while_its_workers_send_results_lets_the_process_end(tmp_path):
-    """svgshade.pools.stop_pool, interrupted while both workers are sending results far larger
+    """svgshade.apps.pools.stop_pool, interrupted while both workers are sending results far larger
     than a pipe holds: the workers are terminated mid-message, and the process still ends
     (CPython's pool thread would wait forever for the rest of the message, and Python joins it
     at exit: without the fix, every run of this script hangs), quietly."""
     script = tmp_path / "stop.py"
     script.write_text(
         "import time\n"
-        "from svgshade.pools import started_pool, stop_pool\n"
+        "from svgshade.apps.pools import started_pool, stop_pool\n"
         "def big(n):\n"
         "    return b'x' * n\n"
         "if __name__ == '__main__':\n"

@@ -11,10 +11,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from svgshade.animation.job import Job, LightTrack, ShadeJob, ShadowJob, job_text, load_job
 from svgshade.clicks import AreaUnion
 from svgshade.constructions import CONSTRUCTIONS
 from svgshade.errors import InputError
-from svgshade.job import Job, LightTrack, ShadeJob, ShadowJob, job_text, load_job
 from svgshade.light import PointLight, Sun
 from svgshade.paint import Paint
 
@@ -107,7 +107,7 @@ def test_a_job_written_and_read_back_is_the_same_job(folder):
 def test_the_studios_save_keeps_a_jobs_variations(tmp_path):
     """The case the issue names: a job with a ``variations:`` block, opened in the studio and
     saved, keeps its variations (and every other key)."""
-    from svgshade.studio import Session
+    from svgshade.apps.studio import Session
 
     (tmp_path / "f.svg").write_text(
         '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">'

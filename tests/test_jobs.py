@@ -11,8 +11,8 @@ from lxml import etree
 
 import svgshade
 from helpers import FIXTURES, built, corpus, eq1_fraction
-from svgshade.animate import run_job
-from svgshade.job import LightTrack, load_job
+from svgshade.animation.animate import run_job
+from svgshade.animation.job import LightTrack, load_job
 
 BUNDLED_BOUNCE = Path(svgshade.__file__).parent / "data" / "bounce"
 
@@ -408,7 +408,7 @@ shades: [{name: s, seeds: [{at: [5, 5]}]}]
     ],
 )
 def test_job_text_is_read_back_as_the_same_job(tmp_path, text):
-    from svgshade.job import job_text
+    from svgshade.animation.job import job_text
 
     if text is None:
         bundled = Path(__file__).resolve().parent.parent / "svgshade" / "data" / "bounce"

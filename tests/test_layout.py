@@ -1,11 +1,14 @@
-"""The package's layout: one-way imports between its modules, and never the command line.
+"""The package's layout: stages as floors, each importing only the floors below it, with
+one-way imports between modules and never the command line.
 
-Imports under ``if TYPE_CHECKING:`` are for annotations only and do not count.
+Every import counts, those under ``if TYPE_CHECKING:`` too: a type named from a floor above
+is an arrow running back up all the same.
 """
 
 from __future__ import annotations
 
 import ast
+import re
 from graphlib import CycleError, TopologicalSorter
 from pathlib import Path
 
@@ -13,29 +16,64 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "svgshade"
 
+#: Each floor's subpackage, bottom first ("" is the package itself: the plain values).
+FLOORS = ("", "io", "geometry", "shading", "animation", "apps")
+
+
+def _module_name(path: Path) -> str:
+    """``svgshade.sub.module`` for a path under the package (the package's ``__init__``
+    named by its folder)."""
+    parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
 
 def _imports(path: Path) -> set[str]:
-    """The svgshade modules a module imports at run time (relative imports)."""
+    """The svgshade modules a module imports, by full name."""
     tree = ast.parse(path.read_text())
-    type_only = {
-        id(node)
-        for block in ast.walk(tree)
-        if isinstance(block, ast.If) and "TYPE_CHECKING" in ast.unparse(block.test)
-        for node in ast.walk(block)
-    }
+    package = _module_name(path) if path.name == "__init__.py" else _module_name(path).rpartition(".")[0]
     found = set()
     for node in ast.walk(tree):
-        if id(node) in type_only:
-            continue
-        if isinstance(node, ast.ImportFrom) and node.level == 1:
-            found.add(node.module or "")
         if isinstance(node, ast.Import | ast.ImportFrom):
             names = [a.name for a in node.names] + [getattr(node, "module", None) or ""]
             assert not any(n.startswith("svgshade_cli") for n in names), f"{path.name} imports the CLI"
-    return {m.split(".")[0] for m in found if m}
+        if isinstance(node, ast.ImportFrom) and node.level > 0:
+            base = package.split(".")
+            base = base[: len(base) - (node.level - 1)]
+            if node.module:
+                found.add(".".join([*base, node.module]))
+            else:  # from . import module
+                found.update(".".join([*base, a.name]) for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("svgshade"):
+            found.add(node.module or "")
+    return found
 
 
-GRAPH = {p.stem: _imports(p) for p in PACKAGE.glob("*.py") if p.stem != "__init__"}
+MODULES = {_module_name(p): p for p in PACKAGE.rglob("*.py") if "data" not in p.relative_to(PACKAGE).parts}
+GRAPH = {name: {m for m in _imports(path) if m in MODULES} for name, path in MODULES.items()}
+
+
+def floor_of(module: str) -> int:
+    """The floor a module lives on: its subpackage's place in :data:`FLOORS`."""
+    parts = module.split(".")
+    sub = parts[1] if len(parts) > 2 or (len(parts) == 2 and parts[1] in FLOORS) else ""
+    return FLOORS.index(sub)
+
+
+def test_every_module_lives_on_a_floor():
+    stray = [m for m in MODULES if len(m.split(".")) > 3 or (len(m.split(".")) == 3 and m.split(".")[1] not in FLOORS)]
+    assert not stray
+    assert {p.name for p in PACKAGE.iterdir() if p.is_dir() and p.name != "__pycache__"} == {*FLOORS[1:], "data"}
+
+
+def test_no_module_imports_a_floor_above_its_own():
+    upward = [
+        f"{m} (floor {floor_of(m)}) imports {d} (floor {floor_of(d)})"
+        for m, deps in GRAPH.items()
+        if m != "svgshade"  # the package's lazy exports name every floor
+        for d in deps
+        if floor_of(d) > floor_of(m)
+    ]
+    assert not upward
 
 
 def test_the_modules_import_one_way():
@@ -46,16 +84,37 @@ def test_the_modules_import_one_way():
     assert set(order) >= set(GRAPH)
 
 
+def test_each_floor_says_its_place_in_the_flow():
+    for sub in FLOORS[1:]:
+        doc = ast.get_docstring(ast.parse((PACKAGE / sub / "__init__.py").read_text()))
+        assert doc is not None
+        assert doc.startswith(f"Floor {FLOORS.index(sub)}, ")
+
+
+def test_a_newcomer_finds_the_shade_and_eq1_from_the_folder_listing():
+    assert (PACKAGE / "shading" / "engine.py").exists()  # where a shade is built
+    assert "def shaded_share" in (PACKAGE / "shading" / "equations.py").read_text()  # where Eq. 1 lives
+
+
+def test_eq1_is_written_once():
+    """No module but the equations computes Eq. 1's share ``(1 - cos theta) / 2`` itself."""
+    written = [
+        name
+        for name, path in MODULES.items()
+        if name != "svgshade.shading.equations" and re.search(r"1(\.0)? - (math|np)\.cos\(", path.read_text())
+    ]
+    assert not written
+
+
 @pytest.mark.parametrize(
     ("module", "must_not_import"),
     [
-        ("job", "writer"),  # a job's paint is paint.Paint
-        ("writer", "reader"),  # layer names live in layers
-        ("reader", "areas"),  # the reader flattens; areas come after it
-        ("drawing", "areas"),  # the data model comes first
-        ("engine", "writer"),
-        ("visible", "areas"),
+        ("svgshade.animation.job", "svgshade.io.writer"),  # a job's paint is paint.Paint
+        ("svgshade.io.writer", "svgshade.io.reader"),  # layer names live in layers
+        ("svgshade.io.writer", "svgshade.shading.engine"),  # the writer draws Drawn items
+        ("svgshade.drawing", "svgshade.geometry.areas"),  # the data model comes first
+        ("svgshade.geometry.visible", "svgshade.geometry.areas"),
     ],
 )
-def test_the_layers_named_in_issue_12_stay_apart(module, must_not_import):
+def test_named_modules_stay_apart(module, must_not_import):
     assert must_not_import not in GRAPH[module]

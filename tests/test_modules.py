@@ -19,11 +19,11 @@ from shapely.geometry import Point, box
 
 import svgshade
 from helpers import eq1_fraction
-from svgshade.areas import make_area
-from svgshade.budget import DEFAULT_LIMITS, check_tree
-from svgshade.chordsweep import runs
-from svgshade.flatten import cubic_points, quadratic_points
-from svgshade.visible import paint_in_order
+from svgshade.geometry.areas import make_area
+from svgshade.geometry.visible import paint_in_order
+from svgshade.io.budget import DEFAULT_LIMITS, check_tree
+from svgshade.io.flatten import cubic_points, quadratic_points
+from svgshade.shading.chordsweep import runs
 
 
 def _deviation(chord_ends: np.ndarray, curve: svgpathtools.path.Segment) -> float:
@@ -120,7 +120,7 @@ def test_the_papers_similarity_takes_a_moved_shape_and_refuses_a_grown_one(tmp_p
     """Section 5.2, Eqs. 6-8: Pi is the best sliding RMSE of the chord widths, xi = 0.02 x
     RMS(Omega). The same disc moved is the same width profile (Pi ~ 0, far under xi); one
     half as large again is not (Pi over xi)."""
-    from svgshade.propagate import PROFILE_SAMPLES, similarity, width_profile
+    from svgshade.animation.propagate import PROFILE_SAMPLES, similarity, width_profile
 
     here = _disc_shade(tmp_path, "here", 120, 150, 60)
     moved = _disc_shade(tmp_path, "moved", 230, 190, 60)
@@ -138,7 +138,7 @@ def test_the_papers_similarity_takes_a_moved_shape_and_refuses_a_grown_one(tmp_p
 def test_the_nine_candidates_sit_in_the_thirds_of_three_chords(tmp_path):
     """Section 5.1: the shade points at 1/4, 1/2 and 3/4 of the line by arc length; on
     each one's chord, the middle of each third, from the near end."""
-    from svgshade.propagate import candidates
+    from svgshade.animation.propagate import candidates
 
     shade = _disc_shade(tmp_path, "disc", 200, 200, 80)
     found = candidates(shade)
@@ -160,8 +160,8 @@ def test_a_layer_is_spliced_into_the_inputs_own_bytes():
     """Everything outside the inserted layer keeps its bytes (quotes, spacing, comments,
     the declaration); the result parses to the very tree built. Bytes carrying what an
     output must not (a DOCTYPE) are not spliced: lxml's serialisation is written instead."""
-    from svgshade.safexml import parse_svg_bytes
-    from svgshade.splice import serialized
+    from svgshade.io.safexml import parse_svg_bytes
+    from svgshade.io.splice import serialized
 
     original = (
         b"<?xml version='1.0' encoding='UTF-8'?>\n<!-- kept -->\n"
@@ -197,3 +197,20 @@ def test_the_budget_costs_each_of_many_unnamed_groups_as_itself():
     )
     cost = check_tree(etree.fromstring(text.encode()), DEFAULT_LIMITS, "groups.svg")
     assert cost.shapes == 1 + 2 + 200 * (2 + 1)  # the definitions, then each group's two clones and circle
+
+
+@pytest.mark.parametrize("elevation", [10.0, 25.0, 40.0, 60.0, 85.0])
+def test_eq1_share_is_the_spheres_unlit_slice(elevation):
+    """Eq. 1's share against a sphere's slice along the light, sampled: the light comes from
+    the chord's near end (x = -1) at inclination theta; a point x of the unit circle has the
+    normal (x, sqrt(1 - x^2)), and it is unlit where n . l < 0."""
+    from svgshade.shading.equations import shade_point, shaded_share
+
+    theta = math.radians(90.0 - elevation)
+    x = np.linspace(-1.0, 1.0, 200_001)
+    unlit = -x * math.sin(theta) + np.sqrt(1.0 - x * x) * math.cos(theta) < 0.0
+    assert shaded_share(theta) == pytest.approx(unlit.mean(), abs=1e-4)
+    assert shaded_share(np.array([theta]))[0] == pytest.approx(shaded_share(theta), abs=1e-15)
+    # S lies where the unlit part begins, from the far end (Eq. 1); from the near one, Eq. 3.
+    assert shade_point(-1.0, 1.0, shaded_share(theta), False) == pytest.approx(x[unlit].min(), abs=1e-4)
+    assert shade_point(-1.0, 1.0, shaded_share(theta), True) == pytest.approx(-x[unlit].min(), abs=1e-4)

@@ -1,4 +1,4 @@
-"""Set operations that GEOS's robustness failures never stop (svgshade.overlay, issue 24).
+"""Set operations that GEOS's robustness failures never stop (svgshade.geometry.overlay, issue 24).
 
 Each stage of the repair is held to an operation that fails as GEOS does until that
 stage's repair is made, so each test fails if its stage is taken away; and the result is
@@ -13,8 +13,8 @@ import shapely
 from shapely.errors import GEOSException
 from shapely.geometry import Polygon, box
 
-from svgshade import overlay
-from svgshade.canvas import UnpaintedCanvas
+from svgshade.geometry import overlay
+from svgshade.geometry.canvas import UnpaintedCanvas
 
 SQUARE = box(0, 0, 10, 10)
 SHIFTED = box(5, 5, 15, 15)

@@ -32,4 +32,6 @@ def test_the_wheel_holds_the_package_data(tmp_path):
     assert {f"svgshade/data/inkscape/{name}" for name in ("svgshade_shade.inx", "svgshade_animation.inx",
                                                            "svgshade_inkscape.py")} <= names  # fmt: skip
     assert "svgshade_cli/main.py" in names
+    floors = ("io/reader", "geometry/areas", "shading/engine", "shading/equations", "animation/animate", "apps/studio")
+    assert {f"svgshade/{module}.py" for module in floors} <= names
     assert not any(n.startswith("cli/") for n in names)

@@ -1,4 +1,4 @@
-"""svgshade.pools: what an interrupted pool's own thread may say at the end."""
+"""svgshade.apps.pools: what an interrupted pool's own thread may say at the end."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from concurrent.futures import InvalidStateError
 
 import pytest
 
-from svgshade import pools
+from svgshade.apps import pools
 
 
 @pytest.fixture

@@ -10,8 +10,8 @@ from PIL import Image
 
 import svgshade
 from helpers import eq1_fraction
-from svgshade.preview import LOST_COLOUR, contact_sheet, light_sphere
-from svgshade.report import Review
+from svgshade.animation.preview import LOST_COLOUR, contact_sheet, light_sphere
+from svgshade.animation.report import Review
 
 BUNDLED_BOUNCE = Path(svgshade.__file__).parent / "data" / "bounce"
 
@@ -154,7 +154,7 @@ def test_bad_preview_and_render_input(tmp_path, monkeypatch, run, args, code, wo
 def test_a_preview_that_cannot_render_leaves_every_output_as_it_was(tmp_path, run, monkeypatch):
     """The previews are written in the frames' batch: a render past its time limit (a filter
     of 1,000 turbulence primitives in the frames) writes no frame and no report."""
-    import svgshade.render as render_module
+    import svgshade.io.render as render_module
 
     shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
     slow = '<filter id="slow">' + '<feTurbulence baseFrequency="0.01" numOctaves="24"/>' * 1000 + "</filter>"

@@ -1,11 +1,11 @@
-"""The fast ray casts agree with the plain numpy ones (svgshade.rays.Walls)."""
+"""The fast ray casts agree with the plain numpy ones (svgshade.geometry.rays.Walls)."""
 
 import math
 
 import numpy as np
 import pytest
 
-from svgshade.rays import ChordIndex, StepGrid, WallPlace, Walls
+from svgshade.geometry.rays import ChordIndex, StepGrid, WallPlace, Walls
 
 
 def ring(n=72, r=60.0, c=(100.0, 100.0), wobble=0.0):

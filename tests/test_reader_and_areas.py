@@ -8,8 +8,8 @@ from shapely.geometry import Point
 
 import svgshade
 from helpers import eq1_fraction
-from svgshade.areas import InkMap
 from svgshade.errors import SeedError
+from svgshade.geometry.areas import InkMap
 
 SUN = svgshade.Sun(135, 40)
 

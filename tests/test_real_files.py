@@ -13,8 +13,8 @@ import pytest
 import shapely
 
 import svgshade
-from svgshade.areas import InkMap
-from svgshade.catalog import list_areas
+from svgshade.geometry.areas import InkMap
+from svgshade.geometry.catalog import list_areas
 
 INKSCAPE_LOGO = Path("/usr/share/inkscape/branding/inkscape.svg")
 

@@ -23,8 +23,8 @@ import pytest
 from PIL import Image
 
 from helpers import FIXTURES, program
-from svgshade.render import render
-from svgshade.safexml import parse_svg_bytes
+from svgshade.io.render import render
+from svgshade.io.safexml import parse_svg_bytes
 
 pytestmark = pytest.mark.process
 ROOT = Path(__file__).resolve().parent.parent
@@ -158,7 +158,7 @@ def test_inkscapes_own_examples_list_their_areas_and_shade(name):
     """Real drawings of every kind Inkscape makes: each lists its areas (the tiling took over
     two minutes before translucent cuts went part by part) and its largest area shades."""
     import svgshade
-    from svgshade.catalog import list_areas
+    from svgshade.geometry.catalog import list_areas
 
     program("inkscape")  # the examples come with it
     path = Path("/usr/share/inkscape/examples") / name

@@ -8,8 +8,8 @@ import shapely
 
 import svgshade
 from helpers import drawing_file, svg_text
-from svgshade.render import render
-from svgshade.writer import shaded_document
+from svgshade.io.render import render
+from svgshade.io.writer import shaded_document
 
 DEMO = Path(svgshade.__file__).parent / "data" / "snowman.svg"
 WIDTH = 480

@@ -13,7 +13,7 @@ import svgpathtools
 
 import svgshade
 from helpers import eq1_fraction, svg_text
-from svgshade.safexml import parse_svg_bytes
+from svgshade.io.safexml import parse_svg_bytes
 
 DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'
 ELLIPSE = (

@@ -12,12 +12,12 @@ from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from helpers import FIXTURES, svg_text
-from svgshade.engine import build_shade
+from svgshade.animation.job import load_job
+from svgshade.animation.report import Status
+from svgshade.apps.studio import Session
 from svgshade.errors import InputError
-from svgshade.job import load_job
 from svgshade.light import PointLight, Sun
-from svgshade.report import Status
-from svgshade.studio import Session
+from svgshade.shading.engine import build_shade
 
 SNOWMAN = FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg"
 BOUNCE = Path(__file__).resolve().parent.parent / "svgshade" / "data" / "bounce"
@@ -240,7 +240,7 @@ def test_layer_frames_are_shown_one_at_a_time_and_carried(tmp_path):
     )
     session = Session.open(tmp_path / "job.yaml")
     assert session.count == 2
-    from svgshade.safexml import parse_svg_bytes
+    from svgshade.io.safexml import parse_svg_bytes
 
     second = parse_svg_bytes(session.frame_svg(2), "frame 2").getroot()
     layers = {g.get("id"): g.get("style") or "" for g in second.iter("{http://www.w3.org/2000/svg}g")}
@@ -258,8 +258,8 @@ def test_shift_click_joins_an_area_to_the_selected_shades_form_and_takes_it_out(
     """Shift+click (``join``): the bear's head joins the body's shade as one form, seeded as
     ``area:N+M``; the saved job shades the same as ``svgshade shade --seed area:N+M``; a mark of
     the union moved moves that member; a second shift+click on the head takes it out."""
-    from svgshade.catalog import list_areas
     from svgshade.clicks import AreaUnion
+    from svgshade.geometry.catalog import list_areas
 
     path = tmp_path / "bear.svg"
     path.write_text(

@@ -37,10 +37,10 @@ from test_studio import outline
 
 from helpers import FIXTURES, ROOT, program, wait_for
 from svgshade import read_svg
-from svgshade.engine import build_shade
-from svgshade.job import load_job
+from svgshade.animation.job import load_job
+from svgshade.apps.studio import Session
 from svgshade.light import Sun
-from svgshade.studio import Session
+from svgshade.shading.engine import build_shade
 
 pytestmark = pytest.mark.process
 SVGSHADE = Path(sys.executable).with_name("svgshade")

@@ -13,8 +13,8 @@ from starlette.testclient import TestClient
 from starlette.websockets import WebSocketDisconnect
 
 from helpers import FIXTURES
-from svgshade.studio import Session
-from svgshade.studio_server import MAX_REQUEST_BYTES, make_app
+from svgshade.apps.studio import Session
+from svgshade.apps.studio_server import MAX_REQUEST_BYTES, make_app
 
 TOKEN = "test-token-0123456789abcdef"
 PORT = 8999

@@ -25,8 +25,8 @@ from shapely.geometry.base import BaseGeometry
 import svgshade
 from benchmarks.common import lobed_ring
 from helpers import eq1_fraction, svg_text
-from svgshade.areas import make_area
-from svgshade.engine import shade_in_area
+from svgshade.geometry.areas import make_area
+from svgshade.shading.engine import shade_in_area
 
 R = 59.0  # the disc's inner radius: r 60, stroke 2
 DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'
@@ -166,17 +166,17 @@ def test_the_shade_is_the_same_wherever_the_click_is(tmp_path):
 
 
 def test_a_form_is_inflated_once_and_a_relight_only_rethresholds_it(tmp_path, monkeypatch):
-    import svgshade.areas
-    import svgshade.surface
+    import svgshade.geometry.areas
+    import svgshade.geometry.surface
 
     drawing = drawing_of(tmp_path, DISC)
     inflated = []
 
     def counted(form):
         inflated.append(form)
-        return svgshade.surface.inflate(form)
+        return svgshade.geometry.surface.inflate(form)
 
-    monkeypatch.setattr(svgshade.areas, "inflate", counted)
+    monkeypatch.setattr(svgshade.geometry.areas, "inflate", counted)
     first = svgshade.build_shade(drawing, svgshade.Sun(135, 40), (100, 100))
     again = svgshade.build_shade(drawing, svgshade.Sun(20, 55), (70, 130))
     lamp = svgshade.build_shade(drawing, svgshade.PointLight(300, 0, 100), (110, 90))
@@ -232,13 +232,13 @@ def test_a_pose_drawn_again_is_inflated_once_a_run_and_shades_the_same(tmp_path,
     frame inflates its own."""
     import shutil
 
-    import svgshade.surface
-    from svgshade.animate import run_job
-    from svgshade.job import load_job
+    import svgshade.geometry.surface
+    from svgshade.animation.animate import run_job
+    from svgshade.animation.job import load_job
 
     bounce = Path(svgshade.__file__).parent / "data" / "bounce"
     inflated: list[BaseGeometry] = []
-    plain_inflate = svgshade.surface.inflate
+    plain_inflate = svgshade.geometry.surface.inflate
 
     def counted(form, cells=None):
         inflated.append(form)
@@ -248,9 +248,9 @@ def test_a_pose_drawn_again_is_inflated_once_a_run_and_shades_the_same(tmp_path,
     for memo in ("kept", "none"):
         shutil.copytree(bounce, tmp_path / memo)
         with monkeypatch.context() as patch:
-            patch.setattr(svgshade.surface, "inflate", counted)
+            patch.setattr(svgshade.geometry.surface, "inflate", counted)
             if memo == "none":
-                patch.setattr(svgshade.surface.SurfaceMemo, "inflated", lambda self, form: counted(form))
+                patch.setattr(svgshade.geometry.surface.SurfaceMemo, "inflated", lambda self, form: counted(form))
             inflated.clear()
             run_job(load_job(tmp_path / memo / "job.yaml"))
         outputs[memo] = {p.name: p.read_bytes() for p in sorted((tmp_path / memo / "out").glob("*.svg"))}
@@ -260,7 +260,7 @@ def test_a_pose_drawn_again_is_inflated_once_a_run_and_shades_the_same(tmp_path,
 
 
 def test_a_memo_keeps_a_surface_by_the_forms_exact_coordinates():
-    from svgshade.surface import SurfaceMemo
+    from svgshade.geometry.surface import SurfaceMemo
 
     memo = SurfaceMemo(size=2)
     disc = Point(0, 0).buffer(40, quad_segs=32)
@@ -285,7 +285,7 @@ def test_a_memo_keeps_a_surface_by_the_forms_exact_coordinates():
 def test_each_link_meets_the_silhouette_where_it_first_leaves_the_form(form):
     """The silhouette's crossings of the grid's links, found by scanlines, against shapely:
     each lies on the outline, and the link is inside the form up to it."""
-    from svgshade import surface
+    from svgshade.geometry import surface
 
     shape = surface._oriented(form)
     x0, y0, x1, y1 = shape.bounds
@@ -309,7 +309,7 @@ def test_each_link_meets_the_silhouette_where_it_first_leaves_the_form(form):
 def test_on_a_disc_the_solve_starts_at_its_answer(monkeypatch):
     """The solve starts from the linear field nearest the silhouette's normals: on a disc
     that is the hemisphere's own ``p / R``, so no conjugate-gradient step is needed."""
-    from svgshade import surface
+    from svgshade.geometry import surface
 
     monkeypatch.setattr(surface, "SOLVER_STEPS", 0)
     built = surface.inflate(Point(0, 0).buffer(40, quad_segs=128))

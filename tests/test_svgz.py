@@ -10,7 +10,7 @@ import pytest
 import svgshade
 from helpers import svg_text
 from svgshade.errors import InputError
-from svgshade.safexml import read_limited
+from svgshade.io.safexml import read_limited
 
 DISC = '<circle cx="100" cy="100" r="60" fill="#fd8" stroke="#000" stroke-width="2"/>'
 
@@ -63,7 +63,7 @@ def test_padding_and_many_members_unpack_in_one_pass(monkeypatch):
     import gzip
     import zlib
 
-    from svgshade import safexml
+    from svgshade.io import safexml
 
     fed = []
     real = zlib.decompressobj

@@ -18,9 +18,9 @@ import pytest
 
 import svgshade
 from helpers import eq1_fraction, svg_text, write_ball
-from svgshade.cluster import SWEEP_CONFIG
-from svgshade.job import load_job
-from svgshade.variations import CHUNK_FRAMES, SWEEP_NAME, frame_chunks, sun_variations, sweep
+from svgshade.animation.job import load_job
+from svgshade.apps.cluster import SWEEP_CONFIG
+from svgshade.apps.variations import CHUNK_FRAMES, SWEEP_NAME, frame_chunks, sun_variations, sweep
 
 LIGHTS = sun_variations([0, 90, 180, 270], [30])
 
@@ -157,7 +157,7 @@ def test_a_light_named_longer_than_a_file_name_may_be_is_one_error(bounce, tmp_p
 
 def test_a_dask_address_that_does_not_answer_is_one_line_and_writes_nothing(bounce, tmp_path, run, monkeypatch):
     pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
-    monkeypatch.setattr("svgshade.cluster.CONNECT_SECONDS", 2.0)
+    monkeypatch.setattr("svgshade.apps.cluster.CONNECT_SECONDS", 2.0)
     code, _, err = run("sweep", bounce, "-o", tmp_path / "out", "--azimuth", "0", "--elevation", "30",
                        "--dask", "tcp://127.0.0.1:9")  # fmt: skip
     assert code == 1
@@ -240,9 +240,9 @@ def test_a_layer_frames_job_sweeps_into_one_file_per_light(tmp_path):
 
 
 def test_a_serial_sweep_flattens_each_frame_once_for_the_tracking_and_every_light(bounce, tmp_path, monkeypatch):
-    import svgshade.frames as frames
-    import svgshade.variations as variations
-    from svgshade.reader import drawing_from_tree as original
+    import svgshade.animation.frames as frames
+    import svgshade.apps.variations as variations
+    from svgshade.io.reader import drawing_from_tree as original
 
     flattened: list[str] = []
 
@@ -290,8 +290,8 @@ class _Inline(Executor):
 def test_the_first_task_starts_when_frame_1_is_tracked_not_when_every_frame_is_read(bounce, tmp_path, monkeypatch):
     """Tracking flattens each frame as it reaches it: the first task goes to the workers
     after one frame is flattened, not twelve, and each is flattened once all the same."""
-    import svgshade.frames as frames
-    from svgshade.reader import drawing_from_tree as original
+    import svgshade.animation.frames as frames
+    from svgshade.io.reader import drawing_from_tree as original
 
     flattened: list[str] = []
 
@@ -325,10 +325,10 @@ def test_a_frame_sent_to_a_worker_shades_the_same_without_finding_its_areas_agai
     process, shades byte for byte as the frame itself, from the ink map found by tracking."""
     import pickle
 
-    from svgshade.areas import InkMap
-    from svgshade.reader import drawing_from_tree
-    from svgshade.safexml import parse_svg_bytes
-    from svgshade.writer import geometry_to_path_data
+    from svgshade.geometry.areas import InkMap
+    from svgshade.io.reader import drawing_from_tree
+    from svgshade.io.safexml import parse_svg_bytes
+    from svgshade.io.writer import geometry_to_path_data
 
     data = svg_text('<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>').encode()
     tracked = drawing_from_tree(parse_svg_bytes(data, "disc.svg"))
@@ -351,9 +351,9 @@ def test_a_frame_sent_is_the_frame_as_it_was_when_its_task_was_made():
     thread later."""
     import pickle
 
-    from svgshade.areas import InkMap
-    from svgshade.reader import drawing_from_tree
-    from svgshade.safexml import parse_svg_bytes
+    from svgshade.geometry.areas import ALL_INK, InkMap
+    from svgshade.io.reader import drawing_from_tree
+    from svgshade.io.safexml import parse_svg_bytes
 
     body = '<rect x="10" y="10" width="80" height="80" fill="#ffe" stroke="#000"/>'
     data = svg_text(body + body.replace('x="10"', 'x="110"')).encode()
@@ -361,7 +361,8 @@ def test_a_frame_sent_is_the_frame_as_it_was_when_its_task_was_made():
     InkMap.of(drawing).area_at((50, 50))
     portable = drawing.portable()
     InkMap.of(drawing).area_at((150, 50))  # found after the task was made
-    (sent,) = pickle.loads(pickle.dumps(portable)).drawing(parse_svg_bytes(data, "two.svg")).derived.inkmaps.values()
+    sent = pickle.loads(pickle.dumps(portable)).drawing(parse_svg_bytes(data, "two.svg")).derived.get(InkMap, ALL_INK)
+    assert sent is not None
     assert [a.seed for areas in sent.areas_found.values() for a in areas] == [(50.0, 50.0)]
 
 
@@ -372,10 +373,10 @@ def test_an_ink_map_is_sent_without_its_raster_and_answers_the_same(tmp_path):
 
     import shapely
 
-    from svgshade.areas import InkMap
-    from svgshade.canvas import RASTER_FROM
-    from svgshade.reader import drawing_from_tree
-    from svgshade.safexml import parse_svg_bytes
+    from svgshade.geometry.areas import InkMap
+    from svgshade.geometry.canvas import RASTER_FROM
+    from svgshade.io.reader import drawing_from_tree
+    from svgshade.io.safexml import parse_svg_bytes
 
     dots = "".join(
         f'<circle cx="{20 + 15 * (i % 26)}" cy="{20 + 15 * (i // 26)}" r="3" fill="#000"/>' for i in range(26 * 26)
@@ -398,7 +399,7 @@ def test_clicks_drawn_in_later_frames_are_found_when_frames_are_flattened_as_tra
     """A sweep flattens each frame only when tracking reaches it, but a job's clicks may be
     drawn in any frame's svgshade layer: those frames are read for them first. The carry is
     the same as a run's, which flattens every frame at once."""
-    from svgshade.animate import carry_job
+    from svgshade.animation.animate import carry_job
 
     text = bounce.read_text()
     bounce.write_text(text[: text.index("shades:")])  # no clicks in the job: all drawn
@@ -427,9 +428,9 @@ def test_a_sweep_after_a_run_takes_the_runs_correspondence_and_makes_the_same_fi
     """Issue 15's reuse: `svgshade run` stored the tracked clicks; a sweep of the same frames
     and clicks takes what correspondence found there instead of matching again (matching is
     refused here), and its files are those of a sweep that matched."""
-    import svgshade.animate as animate
-    from svgshade.animate import run_job
-    from svgshade.report import Method
+    import svgshade.animation.animate as animate
+    from svgshade.animation.animate import run_job
+    from svgshade.animation.report import Method
 
     job_file = write_ball(tmp_path)
     fresh = sweep(load_job(job_file), LIGHTS, output=tmp_path / "fresh")
@@ -616,7 +617,7 @@ def test_a_dask_port_that_is_not_a_scheduler_is_one_line_in_time(bounce, tmp_pat
     import time
 
     pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
-    monkeypatch.setattr("svgshade.cluster.CONNECT_SECONDS", 2.0)
+    monkeypatch.setattr("svgshade.apps.cluster.CONNECT_SECONDS", 2.0)
     server = socket.create_server(("127.0.0.1", 0))
     port = server.getsockname()[1]
     accepted: list[socket.socket] = []

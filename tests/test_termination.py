@@ -10,9 +10,9 @@ from shapely.geometry import Point, Polygon
 
 import svgshade
 from helpers import eq1_fraction
-from svgshade.areas import make_area
-from svgshade.engine import shade_in_area
-from svgshade.walk import MAX_POINTS, Stop
+from svgshade.geometry.areas import make_area
+from svgshade.shading.engine import shade_in_area
+from svgshade.shading.walk import MAX_POINTS, Stop
 
 
 def spiral(turns=4, samples=400):
@@ -52,7 +52,7 @@ def test_a_walk_that_reaches_its_bound_stops_there_and_says_so(monkeypatch, boun
     polygon = Polygon(ring).buffer(0)
     seed = polygon.representative_point()
     area = make_area((seed.x, seed.y), polygon)
-    monkeypatch.setattr(f"svgshade.walk.{bound}", 12)
+    monkeypatch.setattr(f"svgshade.shading.walk.{bound}", 12)
     shade = shade_in_area(area, svgshade.Sun(0, 40), construction="walk")
     assert Stop.LIMIT in shade.stops
     if bound == "MAX_POINTS":

@@ -22,19 +22,19 @@ from PIL import Image
 from shapely import affinity
 
 from helpers import assert_one_clean_shade, ball_shape, built, corpus, eq1_fraction, svg_text, write_ball
-from svgshade.animate import run_job
-from svgshade.areas import InkMap
-from svgshade.correspond import FrameAreas, Source, frame_shift, match, scores
-from svgshade.engine import Shade
-from svgshade.frames import read_layer_frames
-from svgshade.ink import shape_fill_area
-from svgshade.job import load_job
+from svgshade.animation.animate import run_job
+from svgshade.animation.correspond import FrameAreas, Source, frame_shift, match, scores
+from svgshade.animation.frames import read_layer_frames
+from svgshade.animation.job import load_job
+from svgshade.animation.motion import PaintedPiece, overall_shift
+from svgshade.animation.preview import CHECK_COLOUR, contact_sheet
+from svgshade.animation.report import Method, Review, Status, read_report
+from svgshade.geometry.areas import InkMap
+from svgshade.geometry.ink import shape_fill_area
+from svgshade.io.reader import read_svg
 from svgshade.light import Sun
-from svgshade.motion import PaintedPiece, overall_shift
-from svgshade.preview import CHECK_COLOUR, contact_sheet
-from svgshade.reader import read_svg
-from svgshade.report import Method, Review, Status, read_report
-from svgshade.shadow import Shadow
+from svgshade.shading.engine import Shade
+from svgshade.shading.shadow import Shadow
 
 INKSCAPE_NS = "http://www.inkscape.org/namespaces/inkscape"
 
@@ -550,7 +550,7 @@ def test_a_relight_reuses_the_tracking_and_a_changed_click_redoes_it(tmp_path, m
     """Rerun with only the light changed: where correspondence carried a shade before, its
     click is taken from report.json, not matched again (matching is refused here); the
     paper's test still runs first under the new light."""
-    import svgshade.animate as animate
+    import svgshade.animation.animate as animate
 
     job_file = write_ball(tmp_path)
     first = run_job(load_job(job_file))
@@ -579,8 +579,8 @@ def test_a_relight_reuses_the_tracking_and_a_changed_click_redoes_it(tmp_path, m
 
 def counted_matching(monkeypatch) -> list[int]:
     """Correspondence counted: a 1 in the list for every call of the matcher."""
-    import svgshade.animate as animate
-    from svgshade.correspond import match as original
+    import svgshade.animation.animate as animate
+    from svgshade.animation.correspond import match as original
 
     calls: list[int] = []
 

@@ -15,7 +15,7 @@ from shapely.geometry.base import BaseGeometry
 
 import svgshade
 from helpers import eq1_fraction
-from svgshade.areas import InkMap
+from svgshade.geometry.areas import InkMap
 
 SUN = svgshade.Sun(135, 40)
 CLICK = (215, 215)
@@ -209,7 +209,7 @@ def test_a_bounding_box_clip_is_placed_on_the_shape(write_svg_file):
 def test_on_a_large_drawing_the_background_is_refused_and_enclosed_areas_still_found(write_svg_file):
     """Past RASTER_FROM obstacles a raster answers "certainly open" first: it must never take
     an enclosed area for background (a flood only reaches the edge through free cells)."""
-    from svgshade.canvas import RASTER_FROM
+    from svgshade.geometry.canvas import RASTER_FROM
 
     dots = "".join(
         f'<circle cx="{20 + 15 * (i % 26)}" cy="{20 + 15 * (i // 26)}" r="3" fill="#000"/>' for i in range(26 * 26)
@@ -244,8 +244,8 @@ def test_translucent_cuts_make_the_faces_the_whole_paint_cut_at_once_makes():
     """Part by part (issue 24's tiling of translucent tiles), the faces are those of the
     naive cut of the whole paint by each fill in turn: as many, of the same areas, tiling
     the paint, none crossing a cut."""
-    from svgshade import overlay
-    from svgshade.areas import _faces
+    from svgshade.geometry import overlay
+    from svgshade.geometry.areas import _faces
 
     region = Point(50, 50).buffer(45).difference(Point(50, 50).buffer(10))
     cuts: list[BaseGeometry] = [box(x, y, x + 17, y + 13) for x in range(0, 90, 11) for y in range(0, 90, 23)]

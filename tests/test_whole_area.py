@@ -22,7 +22,7 @@ from shapely.geometry.base import BaseGeometry
 import svgshade
 from benchmarks.bench_whole import SHAPES, outline_svg  # the benchmark's areas
 from helpers import eq1_fraction
-from svgshade.areas import InkMap
+from svgshade.geometry.areas import InkMap
 
 SUNS = [svgshade.Sun(135, 40), svgshade.Sun(20, 30)]
 
@@ -91,8 +91,8 @@ def test_the_surface_shade_is_the_same_from_any_click(write_svg_file, name, sun)
 @pytest.mark.parametrize("sun", SUNS, ids=["sun-135-40", "sun-20-30"])
 @pytest.mark.parametrize("shape", ["disc", "ellipse"])
 def test_the_walk_and_the_whole_area_shade_agree_on_convex_areas(shape, sun):
-    from svgshade.areas import make_area
-    from svgshade.engine import shade_in_area
+    from svgshade.geometry.areas import make_area
+    from svgshade.shading.engine import shade_in_area
 
     polygon = Point(0, 0).buffer(100, quad_segs=64)
     if shape == "ellipse":
@@ -128,8 +128,8 @@ def star_or_polygon(draw):
     b=st.tuples(st.floats(0, 1), st.floats(0, 1)),
 )
 def test_two_clicks_in_one_area_give_the_same_shade(polygon, azimuth, elevation, a, b):
-    from svgshade.areas import make_area
-    from svgshade.engine import shade_in_area
+    from svgshade.geometry.areas import make_area
+    from svgshade.shading.engine import shade_in_area
 
     x0, y0, x1, y1 = polygon.bounds
     seeds = [(x0 + u * (x1 - x0), y0 + v * (y1 - y0)) for u, v in (a, b)]
@@ -179,8 +179,8 @@ def test_an_empty_shade_is_said_and_marked_empty(write_svg_file, run, tmp_path):
 def test_a_job_reports_each_shades_fraction_and_lines(write_svg_file, tmp_path):
     import json
 
-    from svgshade.animate import run_job
-    from svgshade.job import load_job
+    from svgshade.animation.animate import run_job
+    from svgshade.animation.job import load_job
 
     write_svg_file(outline_svg(SHAPES["U"]), viewbox="0 0 400 400", name="u.svg")
     job = tmp_path / "job.yaml"

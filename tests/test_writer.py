@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import svgelements as se
 
-from svgshade.writer import ring_to_beziers
+from svgshade.io.writer import ring_to_beziers
 
 
 def test_a_square_keeps_its_corners_with_control_points_at_thirds_of_each_edge():

@@ -211,7 +211,7 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
 
 
 def _is_shading_layer(element):
-    """Whether an element is a Shading layer svgshade wrote (svgshade.layers.is_shading_layer:
+    """Whether an element is a Shading layer svgshade wrote (svgshade.io.layers.is_shading_layer:
     its marker, or exactly its id and label as written before the marker). A user's element
     whose id merely begins the same is the user's, and is kept."""
     if element.get("data-svgshade") == "shading":

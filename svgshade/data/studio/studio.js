@@ -1,5 +1,5 @@
 // svgshade studio: the page. Plain JavaScript, no build step, nothing fetched from elsewhere.
-// Everything the page knows comes from the server over one WebSocket (svgshade/studio_server.py);
+// Everything the page knows comes from the server over one WebSocket (svgshade/apps/studio_server.py);
 // coordinates are the drawing's root user units, as in the job file.
 "use strict";
 

@@ -1,0 +1,752 @@
+"""Job files: the YAML that says which frames to shade, under which light, from which clicks.
+
+Loading validates everything at once and reports every mistake on its own line
+as ``job.yaml:12: shades[0].seeds[0].at: expected two numbers``. Paths in the
+job are relative to the job file. The result is a :class:`Job`; frames are
+resolved (globbed, naturally sorted, checked to exist) but not read.
+"""
+
+from __future__ import annotations
+
+import glob
+import itertools
+import math
+import os
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Annotated, Any
+
+import yaml
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    PlainSerializer,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
+
+from ..clicks import AreaUnion, ClickAt, click_text, named_click
+from ..constructions import DEFAULT_CONSTRUCTION, Construction
+from ..drawing import Point
+from ..errors import InputError
+from ..io.files import read_regular, resolved
+from ..io.layers import DEFAULT_INVISIBLE_LAYER
+from ..io.limits import MAX_COORDINATE, MAX_JOB_BYTES, MAX_VARIATIONS
+from ..light import Light, PointLight, Sun
+from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint
+
+_COUNT_WORDS = {2: "two", 3: "three"}
+#: A shade carried into a frame with less confidence than this is ``uncertain``: written,
+#: flagged, marked CHECK. At 0.5 a paper-carried shade (confidence 0.5-1, from its Pi/xi)
+#: never is, and a matched one is when its area is far off in place, size or shape, or
+#: barely ahead of another candidate (see svgshade.animation.correspond).
+DEFAULT_REVIEW_BELOW = 0.5
+#: Azimuths are degrees; past ten thousand turns one is a mistake (and interpolating
+#: between two near the float limit would overflow).
+MAX_AZIMUTH = 3.6e6
+
+
+def _numbers(count: int) -> BeforeValidator:
+    """A check that a value is ``count`` finite numbers, with the job's own message."""
+
+    def check(value: object) -> object:
+        numbers = list(value) if isinstance(value, list | tuple) else []
+        ok = len(numbers) == count and all(
+            isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in numbers
+        )
+        if not ok:
+            raise ValueError(f"expected {_COUNT_WORDS[count]} numbers")
+        if any(abs(v) > MAX_COORDINATE for v in numbers):
+            raise ValueError(f"a coordinate beyond {MAX_COORDINATE:g}: no drawing is that large")
+        return value
+
+    return BeforeValidator(check)
+
+
+Pair = Annotated[Point, _numbers(2)]
+
+
+def _click(value: object) -> object:
+    """A click (:mod:`svgshade.clicks`): two numbers; ``area:N``, which becomes the area's
+    number; ``area:N+M+...``, an :class:`AreaUnion`; or ``id:NAME``, which becomes the id."""
+    if isinstance(value, str):
+        named = named_click(value)
+        if named is not None and (not isinstance(named, int) or named >= 1):
+            return named
+    ok = (
+        isinstance(value, list | tuple)
+        and len(value) == 2
+        and all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in value)
+    )
+    if not ok:
+        raise ValueError("expected two numbers, area:N, area:N+M or id:NAME")
+    return value
+
+
+def _click_out(at: ClickAt) -> object:
+    """A click as a job gives it (what :func:`_click` reads back to ``at``)."""
+    return list(at) if isinstance(at, tuple) else click_text(at)
+
+
+#: Where a seed is: a point, the number of an area of the frame, several areas as one form,
+#: or an element's id.
+Click = Annotated[Point | int | AreaUnion | str, BeforeValidator(_click), PlainSerializer(_click_out)]
+Triple = Annotated[tuple[float, float, float], _numbers(3)]
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+Colour = Annotated[str, Field(pattern=r"^#[0-9a-fA-F]{6}$")]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class _SunSpec(_Strict):
+    # Bounded so that interpolating between keyframes cannot overflow.
+    azimuth: Annotated[float, Field(ge=-MAX_AZIMUTH, le=MAX_AZIMUTH, allow_inf_nan=False)]
+    elevation: Annotated[float, Field(ge=-90, le=90, allow_inf_nan=False)]
+
+
+class _LightSpec(_Strict):
+    sun: _SunSpec | None = None
+    point: Triple | None = None
+
+    @model_validator(mode="after")
+    def _one(self) -> _LightSpec:
+        if (self.sun is None) == (self.point is None):
+            raise ValueError("give exactly one of 'sun: {azimuth, elevation}' or 'point: [x, y, z]'")
+        return self
+
+    def light(self) -> Light:
+        if self.sun is not None:
+            return Sun(self.sun.azimuth, self.sun.elevation)
+        assert self.point is not None  # _one() allows nothing else
+        return PointLight(*self.point)
+
+
+class _Keyframe(_LightSpec):
+    frame: Annotated[int, Field(ge=1)]
+
+
+class _LightTrackSpec(_Strict):
+    sun: _SunSpec | None = None
+    point: Triple | None = None
+    keyframes: list[_Keyframe] | None = None
+
+    @model_validator(mode="after")
+    def _one(self) -> _LightTrackSpec:
+        given = [k for k in ("sun", "point", "keyframes") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError("give one light: 'sun', 'point', or 'keyframes'")
+        if self.keyframes is not None:
+            if not self.keyframes:
+                raise ValueError("keyframes is empty")
+            frames = [k.frame for k in self.keyframes]
+            if frames != sorted(set(frames)):
+                raise ValueError("keyframes must be in increasing frame order, one per frame")
+        return self
+
+
+class _Seed(_Strict):
+    frame: Annotated[int, Field(ge=1)] = 1
+    at: Click
+
+
+class _Drag(_Strict):
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+    frame: Annotated[int, Field(ge=1)] = 1
+    start: Pair = Field(alias="from")
+    end: Pair = Field(alias="to")
+
+
+class _ShadeSpec(_Strict):
+    name: Annotated[str, Field(min_length=1)]
+    seeds: list[_Seed] = []
+    color: Colour = SHADE_PAINT.color
+    opacity: Annotated[float, Field(ge=0, le=1)] = SHADE_PAINT.opacity
+    concave: bool = False
+    construction: Construction | None = None
+    walk: bool = False  # the short form of construction: walk
+    layers: list[str] | None = None
+
+    @model_validator(mode="after")
+    def _one_construction(self) -> _ShadeSpec:
+        if self.walk and self.construction not in (None, "walk"):
+            raise ValueError(f"walk: true is construction: walk, not {self.construction}")
+        return self
+
+    @property
+    def chosen_construction(self) -> Construction:
+        return "walk" if self.walk else self.construction or DEFAULT_CONSTRUCTION
+
+
+class _ShadowSpec(_Strict):
+    name: Annotated[str, Field(min_length=1)]
+    drags: list[_Drag] = []
+    color: Colour = SHADOW_PAINT.color
+    opacity: Annotated[float, Field(ge=0, le=1)] = SHADOW_PAINT.opacity
+    layers: list[str] | None = None
+
+
+class _Range(_Strict):
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+    start: Finite = Field(alias="from")
+    to: Finite
+    step: Annotated[float, Field(gt=0, allow_inf_nan=False)]
+
+    def values(self) -> list[float]:
+        steps = (self.to - self.start) / self.step  # infinite from -1e308 to 1e308
+        if steps < 0:
+            raise ValueError("'to' is before 'from'")
+        if not steps < MAX_VARIATIONS:
+            raise ValueError(f"over {MAX_VARIATIONS:,} values")
+        count = math.floor(steps + 1e-9) + 1
+        return [self.start + i * self.step for i in range(count)]
+
+
+#: A value of a sweep's axis: one number, a list, or {from, to, step}.
+_Axis = Finite | list[Finite] | _Range
+
+
+def _axis_values(axis: float | list[float] | _Range) -> list[float]:
+    if isinstance(axis, _Range):
+        return axis.values()
+    return list(axis) if isinstance(axis, list) else [axis]
+
+
+class _SunAxes(_Strict):
+    azimuth: _Axis
+    elevation: _Axis
+
+    @model_validator(mode="after")
+    def _sizes(self) -> _SunAxes:
+        elevations = _axis_values(self.elevation)
+        if any(not -90 <= e <= 90 for e in elevations):
+            raise ValueError("an elevation is between -90 and 90")
+        if any(abs(a) > MAX_AZIMUTH for a in _axis_values(self.azimuth)):
+            raise ValueError(f"an azimuth is within {MAX_AZIMUTH:g}")
+        if len(_axis_values(self.azimuth)) * len(elevations) > MAX_VARIATIONS:
+            raise ValueError(f"over {MAX_VARIATIONS} lights")
+        return self
+
+
+#: A light's name is its folder's: one short file name (file systems allow 255 bytes).
+MAX_LIGHT_NAME = 100
+
+
+class _NamedLight(_LightSpec):
+    name: Annotated[str, Field(min_length=1, max_length=MAX_LIGHT_NAME, pattern=r"^[A-Za-z0-9][A-Za-z0-9._-]*$")]
+
+
+class _VariationsSpec(_Strict):
+    sun: _SunAxes | None = None
+    point: Annotated[list[Triple], Field(min_length=1, max_length=MAX_VARIATIONS)] | None = None
+
+    @model_validator(mode="after")
+    def _one(self) -> _VariationsSpec:
+        if (self.sun is None) == (self.point is None):
+            raise ValueError("give one of 'sun: {azimuth, elevation}' or 'point: [[x, y, z], ...]'")
+        return self
+
+
+class _JobSpec(_Strict):
+    frames: Any
+    output: Annotated[str, Field(min_length=1)]
+    light: _LightTrackSpec
+    shades: list[_ShadeSpec] = []
+    shadows: list[_ShadowSpec] = []
+    invisible_layer: Annotated[str, Field(min_length=1)] = DEFAULT_INVISIBLE_LAYER
+    close_gaps: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 0.0
+    review_below: Annotated[float, Field(ge=0, le=1, allow_inf_nan=False)] = DEFAULT_REVIEW_BELOW
+    variations: (
+        _VariationsSpec | Annotated[list[_NamedLight], Field(min_length=1, max_length=MAX_VARIATIONS)] | None
+    ) = None
+
+    @field_validator("frames")
+    @classmethod
+    def _frames(cls, value: Any) -> Any:
+        if isinstance(value, str) and value:
+            return value
+        if isinstance(value, list) and value and all(isinstance(v, str) and v for v in value):
+            return value
+        if isinstance(value, dict) and set(value) == {"layers"} and isinstance(value["layers"], str):
+            return value
+        raise ValueError("expected a glob, a list of SVG files, or {layers: one.svg}")
+
+    @model_validator(mode="after")
+    def _unique(self) -> _JobSpec:
+        names = [s.name for s in self.shades] + [s.name for s in self.shadows]
+        twice = sorted({n for n in names if names.count(n) > 1})
+        if twice:
+            raise ValueError(f"names must be unique: {', '.join(twice)}")
+        return self
+
+
+# --------------------------------------------------------------------------- the loaded job
+
+
+@dataclass(frozen=True)
+class LightTrack:
+    """The light for every frame: keyframes (frame, light), linearly interpolated.
+
+    Suns interpolate by azimuth and elevation, point lights by position;
+    between two keyframes of different kinds the earlier light holds. Before
+    the first and after the last keyframe the light holds.
+    """
+
+    keys: tuple[tuple[int, Light], ...]
+
+    def at(self, frame: int) -> Light:
+        keys = self.keys
+        if frame <= keys[0][0]:
+            return keys[0][1]
+        for (f0, a), (f1, b) in itertools.pairwise(keys):
+            if f0 <= frame < f1:
+                t = (frame - f0) / (f1 - f0)
+                if isinstance(a, Sun) and isinstance(b, Sun):
+                    return Sun(a.azimuth + t * (b.azimuth - a.azimuth), a.elevation + t * (b.elevation - a.elevation))
+                if isinstance(a, PointLight) and isinstance(b, PointLight):
+                    return PointLight(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z))
+                return a  # keyframes of different kinds: the earlier light holds
+        return keys[-1][1]
+
+
+@dataclass(frozen=True)
+class ShadeJob:
+    """One shade of the job: its seeds by frame (frame -> (x, y)) and its look."""
+
+    name: str
+    seeds: dict[int, ClickAt]  # a point, an area's number or union, or an element's id
+    paint: Paint
+    concave: bool = False
+    layers: tuple[str, ...] | None = None
+    lines: dict[int, int | None] = field(default_factory=dict)  # frame -> the job file line of its seed
+    construction: Construction = DEFAULT_CONSTRUCTION  # how the shade is built (svgshade.constructions)
+
+
+@dataclass(frozen=True)
+class ShadowJob:
+    """One shadow of the job: its drags by frame (frame -> (start, end))."""
+
+    name: str
+    drags: dict[int, tuple[Point, Point]]
+    paint: Paint
+    layers: tuple[str, ...] | None = None
+    lines: dict[int, int | None] = field(default_factory=dict)  # frame -> the job file line of its drag
+
+
+@dataclass(frozen=True)
+class Job:
+    """A loaded job. ``frames`` are SVG paths (one per frame), or ``layers_file`` is the one
+    SVG whose top-level layers are the frames (``frames`` is then empty)."""
+
+    source: Path
+    frames: tuple[Path, ...]
+    layers_file: Path | None
+    output: Path
+    light: LightTrack
+    shades: tuple[ShadeJob, ...]
+    shadows: tuple[ShadowJob, ...]
+    invisible_layer: str
+    close_gaps: float = 0.0
+    review_below: float = DEFAULT_REVIEW_BELOW  # a carried shade less confident than this is uncertain
+    #: A sweep's lights (``variations:``): each a name (``None``: named after the light) and a light.
+    variations: tuple[tuple[str | None, Light], ...] = ()
+    #: The glob the frames were given as (``frames: walk/*.svg``), kept for writing the job back.
+    frames_glob: str | None = None
+
+
+def natural_key(path: Path) -> list[int | str]:
+    """Sort key that orders walk_2 before walk_10."""
+    return [int(part) if part.isdigit() else part.lower() for part in re.split(r"(\d+)", path.name)]
+
+
+#: Where a value is in a job: mapping keys and sequence indices, outermost first.
+Location = tuple[int | str, ...]
+
+
+def _line_of(root: yaml.Node | None, loc: Location) -> int | None:
+    """The 1-based line of the YAML node at ``loc`` (or of its nearest existing parent)."""
+    node, line = root, (root.start_mark.line + 1) if root is not None else None
+    for key in loc:
+        if isinstance(node, yaml.MappingNode):
+            pair = next(((k, v) for k, v in node.value if getattr(k, "value", None) == key), None)
+            if pair is None:
+                return line  # a missing key: the line of the mapping that lacks it
+            line = pair[0].start_mark.line + 1  # the key's own line
+            node = pair[1]
+        elif isinstance(node, yaml.SequenceNode) and isinstance(key, int) and key < len(node.value):
+            node = node.value[key]
+            line = node.start_mark.line + 1
+        else:
+            return line
+    return line
+
+
+def _path_text(loc: Location) -> str:
+    text = ""
+    for key in loc:
+        if isinstance(key, int):
+            text += f"[{key}]"
+        elif key in ("function-after", "function-before") or _is_union_tag(key):
+            continue
+        else:
+            text += ("." if text else "") + str(key)
+    return text or "(top)"
+
+
+class _JobLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore[misc]
+    """libyaml's safe loader where PyYAML was built with it (ten times quicker: a job of
+    10,000 named lights took half a minute in pure Python), else PyYAML's own; numbers as
+    YAML 1.2 reads them. PyYAML follows YAML 1.1, where ``1e-3`` and ``1.5e6`` (no dot, or no
+    sign in the exponent) are text, so ``elevation: 1e1`` would be refused as "not a number"."""
+
+
+_JobLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?$"),
+    list("-+.0123456789"),
+)
+_LOADER: Any = _JobLoader
+#: A job nests a few levels deep; deeper is refused before anything walks it.
+MAX_YAML_DEPTH = 64
+#: A number in a job with more characters than this is refused (Python refuses to read
+#: an integer of over 4300 digits, and no job needs one of 40).
+MAX_NUMBER_CHARS = 40
+_TOO_DEEP = f"the YAML nests deeper than a job ever does (over {MAX_YAML_DEPTH} levels)"
+_NUMBER_TAGS = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float")
+
+
+def _check_nodes(root: yaml.Node | None, path: Path) -> None:
+    """Refuse what YAML allows and a job never means, each with its line: a key given
+    twice in one mapping (YAML would keep the last silently), nesting deeper than
+    :data:`MAX_YAML_DEPTH`, and numbers longer than :data:`MAX_NUMBER_CHARS`."""
+    stack: list[tuple[yaml.Node, int]] = [(root, 1)] if root is not None else []
+    while stack:  # iterative: the nesting is not trusted yet
+        node, depth = stack.pop()
+        line = node.start_mark.line + 1
+        if depth > MAX_YAML_DEPTH:
+            raise InputError(_TOO_DEEP, path, line)
+        if isinstance(node, yaml.ScalarNode):
+            if node.tag in _NUMBER_TAGS and len(node.value) > MAX_NUMBER_CHARS:
+                raise InputError(f"a number of {len(node.value)} characters; no job needs one", path, line)
+        elif isinstance(node, yaml.MappingNode):
+            seen: dict[object, int] = {}
+            for key, value in node.value:
+                name = key.value if isinstance(key, yaml.ScalarNode) else None
+                if name is not None and name in seen:
+                    raise InputError(
+                        f"key '{name}' is given twice (first on line {seen[name]})", path, key.start_mark.line + 1
+                    )
+                if name is not None:
+                    seen[name] = key.start_mark.line + 1
+                stack += [(key, depth + 1), (value, depth + 1)]
+        elif isinstance(node, yaml.SequenceNode):
+            stack += [(item, depth + 1) for item in node.value]
+
+
+def load_job(path: str | Path, output: str | Path | None = None) -> Job:
+    """Read and validate a job file; raise :class:`InputError` listing every mistake.
+
+    A job is a thing people download and share, so it writes only inside its own folder
+    (its ``output:`` resolved, symlinks followed, must lie there); ``output`` (the command
+    line's ``-o``) replaces that folder and may be anywhere. Frames may be read from anywhere.
+    """
+    path = Path(path)
+    data = read_regular(path, MAX_JOB_BYTES, "job file")
+    try:
+        text = data.decode("utf-8")
+        # Aliases (*name) can make a small file expand a billion times when walked.
+        for event in yaml.parse(text, Loader=_LOADER):
+            if isinstance(event, yaml.AliasEvent):
+                line = event.start_mark.line + 1 if event.start_mark is not None else None
+                raise InputError(f"YAML aliases (*{event.anchor}) are not allowed in job files", path, line)
+        loader = _LOADER(text)
+        try:  # composed once, checked, then built from the same nodes
+            root = loader.get_single_node()
+            _check_nodes(root, path)
+            raw = loader.construct_document(root) if root is not None else None
+        finally:
+            loader.dispose()
+    except UnicodeDecodeError:
+        raise InputError("the job file is not UTF-8 text", path) from None
+    except RecursionError:
+        raise InputError(_TOO_DEEP, path) from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        problem = getattr(exc, "problem", None) or str(exc)
+        if "nesting depth" in problem:  # libyaml's own limit, said as ours is
+            raise InputError(_TOO_DEEP, path) from None
+        raise InputError(f"malformed YAML: {problem}", path, mark.line + 1 if mark else None) from None
+    if not isinstance(raw, dict):
+        raise InputError("a job is a mapping with frames, output, light and shades", path, 1)
+    try:
+        spec = _JobSpec.model_validate(raw)
+    except ValidationError as exc:
+        lines: list[tuple[int, str]] = []
+        for err in _most_specific(exc.errors()):
+            loc = tuple(err["loc"])
+            message = err["msg"].removeprefix("Value error, ")
+            if err["type"] == "extra_forbidden":
+                message = "unknown key"
+            where = _line_of(root, loc)
+            lines.append(
+                (
+                    where or 0,
+                    f"{path}:{where}: {_path_text(loc)}: {message}"
+                    if where
+                    else f"{path}: {_path_text(loc)}: {message}",
+                )
+            )
+        raise InputError.many([text for _, text in sorted(lines, key=lambda pair: pair[0])]) from None
+    return _resolve(spec, path, root, None if output is None else Path(output))
+
+
+def _is_union_tag(part: int | str) -> bool:
+    """Whether a part of an error's place names a member of a union, not a key."""
+    return isinstance(part, str) and ("[" in part or part.startswith("_") or part in ("float", "int", "str", "bool"))
+
+
+def _most_specific(errors: list[Any]) -> list[Any]:
+    """One error per place where a value may take several forms (a union): pydantic reports
+    why each form failed; the one that got furthest says what is wrong."""
+    # Of a union's forms, one the value has the shape of (a list for a list) says more than
+    # one it is the wrong type for: those come last.
+    errors = sorted(errors, key=lambda e: str(e["type"]).endswith("_type"))
+    keyed = [(tuple(p for p in e["loc"] if not _is_union_tag(p)), e) for e in errors]
+    kept, seen = [], set()
+    for place, error in keyed:
+        from_union = any(_is_union_tag(p) for p in error["loc"])
+        deeper = any(len(other) > len(place) and other[: len(place)] == place for other, _ in keyed)
+        if from_union and (deeper or place in seen):
+            continue
+        seen.add(place)
+        kept.append(error)
+    return kept
+
+
+def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | None) -> Job:
+    base = path.parent
+    if output is None:
+        output = base / spec.output
+        inside = resolved(output).is_relative_to(resolved(base))
+        if not inside:
+            raise InputError(
+                f"output: '{spec.output}' is outside the job's folder; a job writes only inside its own folder "
+                "(or where run -o says)",
+                path,
+                _line_of(root, ("output",)),
+            )
+    frames: tuple[Path, ...] = ()
+    layers_file = None
+    line = _line_of(root, ("frames",))
+    if isinstance(spec.frames, dict):
+        layers_file = base / spec.frames["layers"]
+        if not layers_file.is_file():
+            raise InputError(f"frames.layers: no such file '{spec.frames['layers']}'", path, line)
+    elif isinstance(spec.frames, str):
+        found = sorted((Path(p) for p in glob.glob(str(base / spec.frames))), key=natural_key)
+        frames = tuple(p for p in found if p.is_file())
+        if not frames:
+            raise InputError(f"frames: no files match '{spec.frames}'", path, line)
+    else:
+        frames = tuple(base / f for f in spec.frames)
+        missing = [str(f) for f, p in zip(spec.frames, frames, strict=True) if not p.is_file()]
+        if missing:
+            raise InputError(
+                f"frames: no such file '{missing[0]}'"
+                + (f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""),
+                path,
+                line,
+            )
+    track = spec.light
+    if track.keyframes is not None:
+        keys = tuple((k.frame, k.light()) for k in track.keyframes)
+    else:
+        keys = ((1, _LightSpec(sun=track.sun, point=track.point).light()),)
+    shades = tuple(
+        ShadeJob(
+            name=s.name,
+            seeds={seed.frame: seed.at for seed in s.seeds},
+            paint=Paint(s.color, s.opacity),
+            concave=s.concave,
+            construction=s.chosen_construction,
+            layers=tuple(s.layers) if s.layers else None,
+            lines={seed.frame: _line_of(root, ("shades", i, "seeds", j)) for j, seed in enumerate(s.seeds)},
+        )
+        for i, s in enumerate(spec.shades)
+    )
+    shadows = tuple(
+        ShadowJob(
+            name=s.name,
+            drags={d.frame: (d.start, d.end) for d in s.drags},
+            paint=Paint(s.color, s.opacity),
+            layers=tuple(s.layers) if s.layers else None,
+            lines={d.frame: _line_of(root, ("shadows", i, "drags", j)) for j, d in enumerate(s.drags)},
+        )
+        for i, s in enumerate(spec.shadows)
+    )
+    return Job(
+        source=path,
+        frames=frames,
+        layers_file=layers_file,
+        output=output,
+        light=LightTrack(keys),
+        shades=shades,
+        shadows=shadows,
+        invisible_layer=spec.invisible_layer,
+        close_gaps=spec.close_gaps,
+        review_below=spec.review_below,
+        variations=_variations(spec.variations),
+        frames_glob=spec.frames if isinstance(spec.frames, str) else None,
+    )
+
+
+def _variations(spec: _VariationsSpec | list[_NamedLight] | None) -> tuple[tuple[str | None, Light], ...]:
+    if spec is None:
+        return ()
+    if isinstance(spec, list):
+        return tuple((named.name, named.light()) for named in spec)
+    if spec.sun is not None:
+        return tuple(
+            (None, Sun(a, e)) for a in _axis_values(spec.sun.azimuth) for e in _axis_values(spec.sun.elevation)
+        )
+    assert spec.point is not None  # _one() allows nothing else
+    return tuple((None, PointLight(*p)) for p in spec.point)
+
+
+# --------------------------------------------------------------------------- writing a job
+
+
+def job_text(job: Job, comment: str | None = None) -> str:
+    """``job`` as the YAML :func:`load_job` reads back to the same job: paths relative to
+    the job file's folder, clicks as points, ``area:N``, ``area:N+M`` or ``id:NAME``, every
+    key the job has. The studio saves its sessions so; nothing else is a studio-only format.
+
+    The text is dumped from the same declaration that reads it (the ``_JobSpec`` models,
+    built here field by field), and read back before it is returned: a job that would not
+    read back as the same spec raises :class:`InputError`, and nothing is written.
+    """
+    spec = _spec_of(job)
+    data = spec.model_dump(by_alias=True, exclude_unset=True)
+    head = "".join(f"# {line}\n" for line in comment.splitlines()) if comment else ""
+    text = head + yaml.safe_dump(_plain(data), sort_keys=False, default_flow_style=None, width=100, allow_unicode=True)
+    try:
+        again = _JobSpec.model_validate(yaml.safe_load(text))
+    except ValidationError as exc:
+        raise InputError(f"the job cannot be written as a job file ({exc.errors()[0]['msg']})", job.source) from None
+    if again != spec:
+        raise InputError("the job cannot be written as a job file that reads back the same", job.source)
+    return text
+
+
+def _spec_of(job: Job) -> _JobSpec:
+    """The declaration :func:`load_job` validates, for ``job``: only what differs from a
+    default is set (and so written)."""
+    base = job.source.parent
+
+    def relative(path: Path) -> str:
+        return Path(os.path.relpath(path, base)).as_posix()
+
+    frames: Any = [relative(f) for f in job.frames]
+    if job.layers_file is not None:
+        frames = {"layers": relative(job.layers_file)}
+    elif job.frames_glob is not None:
+        frames = job.frames_glob  # what load_job resolves it to is job.frames
+    keys = job.light.keys
+    light = (
+        _LightTrackSpec(**_light_fields(keys[0][1]))
+        if len(keys) == 1 and keys[0][0] == 1
+        else _LightTrackSpec(keyframes=[_Keyframe(frame=f, **_light_fields(k)) for f, k in keys])
+    )
+    fields: dict[str, Any] = {"frames": frames, "output": relative(job.output), "light": light}
+    if job.shades:
+        fields["shades"] = [_shade_spec(s) for s in job.shades]
+    if job.shadows:
+        fields["shadows"] = [_shadow_spec(s) for s in job.shadows]
+    if job.invisible_layer != DEFAULT_INVISIBLE_LAYER:
+        fields["invisible_layer"] = job.invisible_layer
+    if job.close_gaps:
+        fields["close_gaps"] = job.close_gaps
+    if job.review_below != DEFAULT_REVIEW_BELOW:
+        fields["review_below"] = job.review_below
+    if job.variations:
+        fields["variations"] = _variations_spec(job)
+    try:
+        return _JobSpec(**fields)
+    except ValidationError as exc:
+        raise InputError(f"the job cannot be written as a job file ({exc.errors()[0]['msg']})", job.source) from None
+
+
+def _light_fields(light: Light) -> dict[str, Any]:
+    if isinstance(light, Sun):
+        return {"sun": _SunSpec(azimuth=light.azimuth, elevation=light.elevation)}
+    return {"point": (light.x, light.y, light.z)}
+
+
+def _shade_spec(shade: ShadeJob) -> _ShadeSpec:
+    fields: dict[str, Any] = {
+        "name": shade.name,
+        "seeds": [_Seed.model_validate({"frame": f, "at": _click_out(at)}) for f, at in sorted(shade.seeds.items())],
+        "color": shade.paint.color,
+        "opacity": shade.paint.opacity,
+    }
+    if shade.concave:
+        fields["concave"] = True
+    if shade.construction != DEFAULT_CONSTRUCTION:
+        fields["construction"] = shade.construction
+    if shade.layers:
+        fields["layers"] = list(shade.layers)
+    return _ShadeSpec(**fields)
+
+
+def _shadow_spec(shadow: ShadowJob) -> _ShadowSpec:
+    fields: dict[str, Any] = {
+        "name": shadow.name,
+        "drags": [_Drag.model_validate({"frame": f, "from": a, "to": b}) for f, (a, b) in sorted(shadow.drags.items())],
+        "color": shadow.paint.color,
+        "opacity": shadow.paint.opacity,
+    }
+    if shadow.layers:
+        fields["layers"] = list(shadow.layers)
+    return _ShadowSpec(**fields)
+
+
+def _variations_spec(job: Job) -> _VariationsSpec | list[_NamedLight]:
+    """A job's sweep lights as ``variations:`` gives them: named lights as a list; unnamed
+    point lights as ``point:``; unnamed suns as the azimuths and elevations they are every
+    pairing of (as they were read)."""
+    lights = job.variations
+    named = [(name, light) for name, light in lights if name is not None]
+    if len(named) == len(lights):
+        return [_NamedLight(name=name, **_light_fields(light)) for name, light in named]
+    if all(name is None and isinstance(light, PointLight) for name, light in lights):
+        return _VariationsSpec(point=[(p.x, p.y, p.z) for _, p in lights if isinstance(p, PointLight)])
+    suns = [light for name, light in lights if name is None and isinstance(light, Sun)]
+    azimuths = list(dict.fromkeys(sun.azimuth for sun in suns))
+    elevations = list(dict.fromkeys(sun.elevation for sun in suns))
+    if len(suns) != len(lights) or [(s.azimuth, s.elevation) for s in suns] != [
+        (a, e) for a in azimuths for e in elevations
+    ]:
+        raise InputError("the job's variations cannot be written as a job file's variations", job.source)
+    return _VariationsSpec(sun=_SunAxes(azimuth=azimuths, elevation=elevations))
+
+
+def _plain(value: Any) -> Any:
+    """A dumped spec as YAML writes it plainly: tuples as lists, whole numbers as integers."""
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_plain(v) for v in value]
+    if isinstance(value, float):
+        return _number(value)
+    return value
+
+
+def _number(value: float) -> float | int:
+    """A number as a person would write it, 135, not 135.0, and exactly (YAML writes a float's
+    shortest repr, which reads back to the same float)."""
+    return int(value) if value.is_integer() and abs(value) < 2**53 else value

@@ -1,0 +1,114 @@
+"""Relighting a frame's tracked shades, here or on every core (the studio's live path).
+
+A relight rebuilds each shade and shadow of one frame under a new light from its tracked
+click (:func:`svgshade.apps.variations.build_planned`) and gives its outline as path data
+(:func:`svgshade.io.writer.outline_path_data`). The shades are independent, so
+:class:`RelightPool` shares them among worker processes, so a frame of many shades relights
+in about the time of its share of them (``benchmarks/bench_studio.py`` measures it).
+
+Each worker is forked once, when the pool starts, and keeps the frames it was forked with
+(their drawings, and the areas it finds on them, built on first use and kept: the areas
+do not depend on the light). Only the clicks and the light travel to it, and only path data
+and error lines come back. Fork, not spawn: a worker has the frames without reading a file
+again. So the pool must start before the process has threads (``svgshade studio`` starts it
+before its server).
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from ..animation.frames import Frame
+from ..errors import InputError
+from ..io.writer import decimals_for, outline_path_data
+from ..light import Light
+from ..shading.engine import Shade
+from ..shading.shadow import Shadow
+from .pools import started_pool
+from .variations import PlannedShade, PlannedShadow, build_planned
+
+Planned = PlannedShade | PlannedShadow
+
+
+@dataclass(frozen=True)
+class Relit:
+    """One shade or shadow relit: its outline's path data ("" when there is none), or the
+    command line's one line saying why it could not be built."""
+
+    d: str
+    error: str | None = None
+
+
+@dataclass(frozen=True)
+class RelightSettings:
+    """What besides the clicks and the light decides a shade: the job's invisible-lines
+    layer and gap size."""
+
+    invisible_layer: str
+    close_gaps: float
+
+
+def build_in_frame(frame: Frame, light: Light, item: Planned, settings: RelightSettings) -> Shade | Shadow:
+    """``item`` built in ``frame`` under ``light``. An error about the click names the
+    frame's file, as the command line's does."""
+    try:
+        return build_planned(frame.drawing, light, item, settings.invisible_layer, settings.close_gaps)
+    except InputError as exc:
+        if exc.source is not None or exc.lines is not None:
+            raise
+        raise InputError(exc.message, frame.source, exc.line, exc.column) from None
+
+
+def relight(frame: Frame, light: Light, items: Sequence[Planned], settings: RelightSettings) -> list[Relit]:
+    """``items`` of ``frame`` built under ``light``, here, in order."""
+    decimals = decimals_for(frame.drawing)
+    found = []
+    for item in items:
+        try:
+            built = build_in_frame(frame, light, item, settings)
+        except InputError as exc:
+            found.append(Relit("", str(exc)))
+            continue
+        found.append(Relit(outline_path_data(built.geometry, decimals)))
+    return found
+
+
+#: The frames a worker was forked with (filled once in each worker by the pool's initializer).
+_worker_frames: list[Frame] = []
+
+
+def _keep_frames(frames: list[Frame]) -> None:
+    _worker_frames[:] = frames
+
+
+def _relight_in_worker(number: int, light: Light, items: list[Planned], settings: RelightSettings) -> list[Relit]:
+    return relight(_worker_frames[number - 1], light, items, settings)
+
+
+class RelightPool:
+    """:func:`relight` shared among ``workers`` processes forked now, each holding ``frames``."""
+
+    def __init__(self, frames: list[Frame], workers: int) -> None:
+        self.frames = frames
+        self.workers = workers
+        # With fork, initargs are inherited, not pickled: the frames cost nothing to send.
+        context = multiprocessing.get_context("fork")
+        self._pool = started_pool(workers, context=context, initializer=_keep_frames, initargs=(frames,))
+
+    def relight(self, number: int, light: Light, items: Sequence[Planned], settings: RelightSettings) -> list[Relit]:
+        """Frame ``number``'s ``items`` under ``light``, in order: one share a worker (every
+        ``workers``-th item, so that neighbours in the list, often alike in size, are spread)."""
+        if len(items) < 2:
+            return relight(self.frames[number - 1], light, items, settings)
+        shares = [list(items[i :: self.workers]) for i in range(self.workers)]
+        futures = [self._pool.submit(_relight_in_worker, number, light, share, settings) for share in shares if share]
+        answers = [future.result() for future in futures]
+        found: list[Relit] = [Relit("")] * len(items)
+        for i, answer in enumerate(answers):
+            found[i :: self.workers] = answer
+        return found
+
+    def close(self) -> None:
+        self._pool.shutdown(wait=True, cancel_futures=True)

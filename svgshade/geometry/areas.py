@@ -1,0 +1,561 @@
+"""Areas: the closed pieces of canvas a paint bucket sees, around a click.
+
+Units are the drawing's root user units throughout; points are ``(n, 2)``
+float arrays. The boundary of an area is the drawing's ink (:mod:`svgshade.geometry.ink`).
+An :class:`Area` is the connected piece of ink-free canvas around a click;
+it must be bounded, or the click was on the background or in an open area.
+Holes smaller than :data:`DETAIL_FRACTION` of the area are details (eyes,
+buttons): the shade walks under them.
+"""
+
+from __future__ import annotations
+
+import colorsys
+import itertools
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from functools import cached_property
+
+import numpy as np
+import shapely
+from shapely.geometry import Polygon
+from shapely.geometry.base import BaseGeometry
+
+from ..drawing import Drawing, Point, Shape
+from ..errors import InputError, SeedError
+from ..io.layers import DEFAULT_INVISIBLE_LAYER
+from ..paint import HEX_COLOUR
+from . import overlay
+from .canvas import UnpaintedCanvas
+from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
+from .ink import shape_fill_area, shape_ink
+from .rays import Walls
+from .surface import Surface, SurfaceMemo, inflate
+from .visible import Painted, PaintKey, paint_in_order
+
+#: The paper's "pixel" (minimum search interval, bilateral sigma_1) is this
+#: fraction of the square root of the clicked area, so shading is scale invariant.
+PIXEL_PER_ROOT_AREA = 1.0 / 200.0
+#: A hole of the area smaller than this fraction of the area's outline is a
+#: detail (an eye, a button): the shade passes under it instead of stopping.
+DETAIL_FRACTION = 0.25
+#: A shape painted over an area with at least this share of its footprint inside the
+#: silhouette of the shapes that make the area is a detail of it (eyes, spots, gloss).
+DETAIL_INSIDE = 0.9
+#: A shape painted over an area that runs along more than this share of the area's rim
+#: is its outline, not a detail.
+DETAIL_RIM = 0.5
+#: In a part one outline encloses, a piece of another paint at least this share of the part
+#: is a band of it (the shade crosses it); a smaller one is a detail (cut out).
+BAND_FRACTION = 0.1
+#: Bands are tones of one colour: their hues lie within this arc (degrees)...
+BAND_HUE_DEGREES = 30.0
+#: ...or they are all greys, of a saturation (HSV) under this.
+BAND_GREY_SATURATION = 0.12
+#: A part one outline encloses is a coloured part when at most this share of it is unpainted.
+PART_UNPAINTED = 0.02
+#: Another piece of the same paint larger than this share of the area, touching a shape
+#: painted over the area, means that shape divides the area: it is no detail.
+DIVIDES = 0.01
+
+
+class Form:
+    """What an artist shades as one thing: the silhouette a surface is inflated from, and
+    that surface (:mod:`svgshade.geometry.surface`), built on first use and kept.
+
+    An area's form is its outline with the holes that bound it (a ring's hole) and
+    without its details: eyes, spots and gloss painted over it never shape the surface.
+    Every copy of an area made for another click in it shares its form, so a relight or
+    another click only re-thresholds the kept normals.
+    """
+
+    def __init__(self, silhouette: BaseGeometry) -> None:
+        self.silhouette = silhouette
+        self._surface: Surface | None = None
+
+    @property
+    def surface(self) -> Surface:
+        """The inflated surface, built once."""
+        return self.surface_from(None)
+
+    def surface_from(self, memo: SurfaceMemo | None) -> Surface:
+        """The inflated surface, built once; taken from ``memo`` when an earlier frame of
+        the same run had this very form."""
+        if self._surface is None:
+            self._surface = inflate(self.silhouette) if memo is None else memo.inflated(self.silhouette)
+        return self._surface
+
+    def __getstate__(self) -> dict[str, object]:
+        # The surface is rebuilt where it is needed rather than sent to another process.
+        return {"silhouette": self.silhouette, "_surface": None}
+
+
+@dataclass(frozen=True, eq=False)
+class Area:
+    """A closed area of the drawing, as a paint bucket clicked at ``seed`` sees it.
+
+    ``polygon`` is the ink-free region (its holes are the ink and shapes inside
+    it); ``outline`` is the same without holes. ``walls`` are the edges a shade
+    walk respects: the outline and the holes that are not details. ``pixel``
+    is the paper's pixel for this area, in user units. ``form`` is what the
+    surface construction inflates (:class:`Form`).
+    """
+
+    seed: Point
+    polygon: Polygon
+    outline: Polygon
+    walls: Walls
+    details: tuple[Polygon, ...]
+    pixel: float
+    form: Form
+
+    def contains(self, points: np.ndarray) -> np.ndarray:
+        """Boolean (n,) mask of ``points`` (n, 2) inside the area."""
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        return shapely.contains_xy(self.polygon, pts[:, 0], pts[:, 1])
+
+
+@dataclass(frozen=True)
+class InkKey:
+    """Which ink bounds areas: the bounding layers (``None``: all), casefolded and sorted,
+    the invisible-lines layer, and the gaps closed (up to this many user units). One value
+    from the command line or job to every stage that finds areas, and the key their caches
+    are kept under."""
+
+    layers: tuple[str, ...] | None
+    invisible_layer: str
+    close_gaps: float = 0.0
+
+    @classmethod
+    def of(
+        cls,
+        layers: Sequence[str] | None = None,
+        invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
+        close_gaps: float = 0.0,
+    ) -> InkKey:
+        chosen = tuple(sorted(label.casefold() for label in layers)) if layers else None
+        return cls(chosen, invisible_layer.casefold(), float(close_gaps))
+
+
+#: All the drawing's ink bounds areas; the default invisible-lines layer; no gap closed.
+ALL_INK = InkKey.of()
+
+
+class InkMap:
+    """What bounds areas in a drawing (for one choice of layers), indexed for area look-ups.
+
+    Built on the drawing's visible map (:mod:`svgshade.geometry.visible`): ``painted``
+    are the bounding shapes in painter's order; ``ink`` the visible strokes,
+    invisible lines and closed gaps; ``fills`` the visible fills; ``canvas`` the
+    unpainted canvas they leave (:mod:`svgshade.geometry.canvas`); ``protect`` is ink the
+    shades must not paint over although it does not bound them (the shapes of
+    layers left out by ``layers``); ``extent`` is (xmin, ymin, xmax, ymax) of it all.
+
+    An ink map keeps the areas it has found (``areas_found``, by detail
+    fraction): a click in a known area (the same area under a light change,
+    propagation candidates) reuses it. That cache is the one thing that changes.
+    """
+
+    def __init__(
+        self,
+        drawing: Drawing,
+        painted: list[Painted],
+        walls: list[BaseGeometry],
+        protect: BaseGeometry | None,
+        close_gaps: float = 0.0,
+    ) -> None:
+        self.tolerance = drawing.tolerance  # not the drawing: an ink map is sent to sweeps' workers
+        self.painted = painted
+        strokes = tuple([p.visible_stroke for p in painted if not p.visible_stroke.is_empty] + walls)
+        self.close_gaps = close_gaps
+        self.closers: list[GapCloser] = []
+        if close_gaps > 0:
+            self.closers = gap_closers(painted, strokes, close_gaps, drawing.tolerance)
+        self.ink = strokes + tuple(c.ink(drawing.tolerance) for c in self.closers)
+        self.ink_tree = shapely.STRtree(self.ink)
+        self.fills = tuple(p for p in painted if p.paint is not None and not p.visible_fill.is_empty)
+        self.fill_tree = shapely.STRtree([p.visible_fill for p in self.fills])
+        # Each paint's fills, in painter's order, and the translucent ones: a question about
+        # one paint must not walk every fill, since traced art has a paint for nearly every
+        # shape (a vectorised logo: 3,683 shapes in 1,978 paints, and listing its areas
+        # walked 7 million fills).
+        self.fills_by_paint: dict[PaintKey, list[Painted]] = {}
+        for f in self.fills:
+            assert f.paint is not None
+            self.fills_by_paint.setdefault(f.paint, []).append(f)
+        self.translucent_fills = tuple(f for f in self.fills if f.translucent)
+        obstacles = self.ink + tuple(p.visible_fill for p in self.fills)
+        self.protect = protect
+        if obstacles:
+            xs = shapely.bounds(np.array(obstacles, dtype=object))
+            self.extent = (float(xs[:, 0].min()), float(xs[:, 1].min()), float(xs[:, 2].max()), float(xs[:, 3].max()))
+        else:
+            self.extent = drawing.bounds
+        self.canvas = UnpaintedCanvas(obstacles, self.extent, drawing.tolerance)
+        self.areas_found: dict[float, list[Area]] = {}
+        self._paint_regions: dict[PaintKey, BaseGeometry] = {}
+        self._paint_pieces: dict[PaintKey, list[Polygon]] = {}
+        self._unions: dict[tuple[float, ...], Area] = {}
+
+    @classmethod
+    def of(cls, drawing: Drawing, ink: InkKey = ALL_INK) -> InkMap:
+        """The ink map of ``drawing`` bounded by ``ink`` (its layers, its invisible-lines
+        layer, its gaps closed), built once and kept in ``drawing.derived``."""
+        if not (math.isfinite(ink.close_gaps) and ink.close_gaps >= 0):
+            raise InputError(f"a gap size is a number of user units, 0 or more, got {ink.close_gaps}")
+        inkmap = drawing.derived.get(InkMap, ink)
+        if inkmap is None:
+            try:
+                inkmap = cls._build(drawing, ink)
+            except InputError as exc:
+                if exc.source is not None:
+                    raise
+                raise InputError(exc.message, drawing.source, exc.line, exc.column) from None  # name the file
+            drawing.derived.keep(InkMap, ink, inkmap)
+        return inkmap
+
+    @classmethod
+    def _build(cls, drawing: Drawing, ink: InkKey) -> InkMap:
+        tol = drawing.tolerance
+        layers, invisible_layer = ink.layers, ink.invisible_layer
+        bounding: list[tuple[int, Shape]] = []
+        walls: list[BaseGeometry] = []
+        protect: list[BaseGeometry] = []
+        # Paint of another layer drawn under the bounding line art (a colour layer under an
+        # ink layer) is what a shade lies on: only paint drawn after the first bounding shape
+        # (details over it) is kept free of shade. Other layers' strokes always are.
+        first = next(
+            (i for i, s in enumerate(drawing.shapes) if layers is None or any(s.in_layer(n) for n in layers)),
+            len(drawing.shapes),
+        )
+        for order, shape in enumerate(drawing.shapes):
+            if shape.in_layer(invisible_layer):
+                # Invisible lines close areas even in a hidden layer, and are never drawn.
+                walls.extend(shape_ink(shape, tol, as_wall=True))
+            elif shape.hidden:
+                continue
+            elif layers is None or any(shape.in_layer(name) for name in layers):
+                bounding.append((order, shape))
+            else:
+                protect.extend(shape_ink(shape, tol))
+                if shape.fill is not None and order > first:
+                    protect.append(shape_fill_area(shape, tol))
+        painted = paint_in_order(bounding, tol)
+        return cls(drawing, painted, walls, shapely.union_all(protect) if protect else None, ink.close_gaps)
+
+    def area_at(self, seed: Sequence[float], detail_fraction: float = DETAIL_FRACTION) -> Area:
+        """The closed area around ``seed`` (x, y), as a paint bucket sees it.
+
+        On a visible fill, the connected piece of that paint (the same paint of
+        neighbouring shapes included) free of ink, with the shapes painted over
+        it that are details walked under. On unpainted canvas, the piece free of
+        ink and fills, which must not reach past the drawing. Raises
+        :class:`SeedError` when the seed is on ink, or its piece is open.
+        """
+        sx, sy = float(seed[0]), float(seed[1])
+        where = f"seed ({sx:g}, {sy:g})"
+        if not (math.isfinite(sx) and math.isfinite(sy)):
+            raise SeedError(f"{where} is not a finite point")
+        point = shapely.Point(sx, sy)
+        known = self.areas_found.setdefault(detail_fraction, [])
+        for area in known:
+            if area.polygon.contains(point):
+                return replace(area, seed=(sx, sy))
+        if any(self.ink[i].covers(point) for i in self.ink_tree.query(point)):
+            raise SeedError(f"{where} is on a line of the drawing; click inside an area")
+        under = [self.fills[i] for i in self.fill_tree.query(point) if self.fills[i].visible_fill.covers(point)]
+        opaque = [f for f in under if not f.translucent]
+        if opaque:
+            area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
+            area = self._outlined_part(area, point, detail_fraction) or area
+        else:
+            piece = None if self.canvas.surely_open(point) else self.canvas.piece_at(point)
+            if piece is None:
+                raise SeedError(f"{where} {self._leak_hint((sx, sy), point, where)}")
+            area = make_area((sx, sy), piece, detail_fraction)
+        known.append(area)
+        return area
+
+    def _leak_hint(self, seed: Point, point: shapely.Point, where: str) -> str:
+        """Why an unpainted area is open, with the narrowest gap whose closing closes it."""
+        plain = "is not inside a closed area (it is on the background, or the area around it is open)"
+        x0, y0, x1, y1 = self.extent
+        if not (x0 < seed[0] < x1 and y0 < seed[1] < y1):
+            return plain
+        closers = self.hint_closers
+
+        def closed_by(count: int) -> bool:
+            walls = shapely.union_all([c.ink(self.tolerance) for c in closers[:count]])
+            return self.canvas.piece_at(point, walls) is not None
+
+        if not closers or not closed_by(len(closers)):
+            return plain
+        low, high = 1, len(closers)  # the fewest narrowest closers that close it
+        while low < high:
+            middle = (low + high) // 2
+            if closed_by(middle):
+                high = middle
+            else:
+                low = middle + 1
+        gap = closers[low - 1]
+        mx, my = gap.middle
+        return (
+            f"is in an area that leaks through a gap of about {gap.width:.2g} units near ({mx:.1f}, {my:.1f}); "
+            f"try --close-gaps {suggested_size(gap.width):g}"
+        )
+
+    def united(self, seeds: Sequence[Sequence[float]], detail_fraction: float = DETAIL_FRACTION) -> Area:
+        """The areas around ``seeds`` as one form (``--seed area:2+3+6``), for when the form
+        an artist means is not the one found: its surface is inflated from their union, the
+        shade crosses all of them. They must touch (ink between them keeps them apart: a
+        ``SeedError`` says which). Kept, so another light on the same union re-thresholds it."""
+        areas = [self.area_at(seed, detail_fraction) for seed in seeds]
+        key = (detail_fraction, *sorted({id(a.form) for a in areas}))
+        known = self._unions.get(key)
+        if known is not None:
+            return replace(known, seed=areas[0].seed)
+        union = overlay.union_all([a.polygon for a in areas])
+        # Neighbours that share an edge can leave a sliver of rounding between them.
+        closed = union.buffer(self.tolerance * 1e-3).buffer(-self.tolerance * 1e-3)
+        joined = next((g for g in (union, closed) if isinstance(g, Polygon)), None)
+        if joined is None:
+            apart = [f"({a.seed[0]:g}, {a.seed[1]:g})" for a in areas]
+            raise SeedError(f"the areas at {', '.join(apart)} do not touch: a form of several areas is one piece")
+        details = [d for a in areas for d in a.details]
+        under = overlay.difference(overlay.union_all(details), joined) if details else None
+        area = make_area(areas[0].seed, joined, detail_fraction, under=under if under and not under.is_empty else None)
+        self._unions[key] = area
+        return area
+
+    @cached_property
+    def hint_closers(self) -> list[GapCloser]:
+        """Every gap up to :data:`HINT_LIMIT` of the ink's diagonal, narrowest first: what a
+        leak's hint picks from, found once (a large drawing's take seconds) and kept."""
+        x0, y0, x1, y1 = self.extent
+        return gap_closers(self.painted, self.ink, HINT_LIMIT * math.hypot(x1 - x0, y1 - y0), self.tolerance)
+
+    @cached_property
+    def line_canvas(self) -> UnpaintedCanvas:
+        """The canvas as the line art alone bounds it (strokes, invisible lines, closed
+        gaps; no fills): its pieces are what a paint bucket fills on the ink layer."""
+        return UnpaintedCanvas(self.ink, self.extent, self.tolerance)
+
+    def _outlined_part(self, area: Area, point: shapely.Point, detail_fraction: float) -> Area | None:
+        """The part an outline encloses around a painted ``area``, when the part holds
+        bands of other paints: the form an artist shades as one thing. ``None`` otherwise.
+
+        Where the paper stops short: its areas are closed by lines alone, and flat colour
+        art often builds one part of nested bands of colour inside one outline (a snail's
+        shell of two tones, a pear's darker lower band). A paint bucket on the colour sees
+        each band; the line art sees the part. So the part is the piece of canvas the
+        strokes alone enclose around the click, when it is painted throughout and some
+        pieces of at least two paints in it are bands (each at least :data:`BAND_FRACTION` of
+        the part). Smaller pieces in it (a gloss, a spot) stay details: the shade passes
+        under them and is cut out, and a click on one shades it alone. A click on any band
+        gives the same part.
+        """
+        if not self.ink:
+            return None
+        face = self.line_canvas.piece_at(point)
+        if face is None or face.area <= area.polygon.area * (1.0 + BAND_FRACTION):
+            return None
+        near = [self.fills[i] for i in self.fill_tree.query(face, predicate="intersects").tolist()]
+        if any(f.translucent and f.visible_fill.intersects(face) for f in near):
+            return None  # a veil over it bounds its areas (visible's rule), and so the part
+        paints = {f.paint for f in near if f.paint is not None}
+        inside = [
+            (paint, g) for paint in paints for g in self.paint_pieces(paint) if face.covers(g.representative_point())
+        ]
+        if sum(g.area for _, g in inside) < (1.0 - PART_UNPAINTED) * face.area:
+            return None  # background shows through: no coloured part
+        bands = [(p, g) for p, g in inside if g.area >= BAND_FRACTION * face.area]
+        if len({p for p, _ in bands}) < 2 or not any(g.covers(point) for _, g in bands):
+            return None  # one paint (or a click on a detail): the area is what it is
+        if not _tones_of_one_colour({p[0] for p, _ in bands}):
+            return None  # parts of other colours (a lens in its frame): the outline holds several
+        details = [g for _, g in inside if g.area < BAND_FRACTION * face.area]
+        under = overlay.union_all(details) if details else None
+        polygon = overlay.difference(face, under) if under is not None else face
+        found = [g for g in shapely.get_parts(polygon) if isinstance(g, Polygon) and g.covers(point)]
+        if not found:
+            return None
+        return make_area(area.seed, found[0], detail_fraction, under=under)
+
+    def opaque_fills(self, paint: PaintKey) -> list[Painted]:
+        """The opaque fills of one paint, in painter's order."""
+        return [f for f in self.fills_by_paint.get(paint, []) if not f.translucent]
+
+    def paint_region(self, paint: PaintKey) -> BaseGeometry:
+        """Everything of one paint that is visible, free of ink (cached per paint)."""
+        region = self._paint_regions.get(paint)
+        if region is None:
+            same = overlay.union_all([f.visible_fill for f in self.opaque_fills(paint)])
+            near_ink = [self.ink[i] for i in self.ink_tree.query(same, predicate="intersects").tolist()]
+            region = overlay.difference(same, overlay.union_all(near_ink)) if near_ink else same
+            self._paint_regions[paint] = region
+        return region
+
+    def paint_pieces(self, paint: PaintKey) -> list[Polygon]:
+        """The areas of one opaque paint: its visible region free of ink, cut where
+        translucent fills over it change the colour (inside each, and outside), in
+        connected pieces (cached per paint)."""
+        pieces = self._paint_pieces.get(paint)
+        if pieces is None:
+            region = self.paint_region(paint)
+            pieces = _faces(list(shapely.get_parts(region)), [f.visible_fill for f in self.translucent_fills])
+            pieces = [g for g in pieces if g.area > 0]
+            self._paint_pieces[paint] = pieces
+        return pieces
+
+    def _painted_area(
+        self,
+        seed: Point,
+        point: shapely.Point,
+        top: Painted,
+        detail_fraction: float,
+    ) -> Area:
+        """The area of the visible opaque paint ``top`` around ``point``."""
+        assert top.paint is not None
+        region = self.paint_region(top.paint)
+        piece = next((g for g in self.paint_pieces(top.paint) if g.covers(point)), None)
+        if piece is None:
+            raise SeedError(f"seed ({point.x:g}, {point.y:g}) is on a line of the drawing; click inside an area")
+        makers = [f for f in self.fills_by_paint[top.paint] if f.visible_fill.intersects(piece)]
+        silhouette = overlay.union_all([f.fill for f in makers])
+        lowest = min(f.order for f in makers)
+        # Other pieces of the same paint, big enough that a shape touching both divides them.
+        others = [
+            g
+            for g in shapely.get_parts(region)
+            if g.area > DIVIDES * piece.area
+            and not (g.bounds == piece.bounds and abs(g.area - piece.area) <= 1e-9 * piece.area)
+        ]
+        details = [
+            overlay.intersection(d.footprint, silhouette)
+            for d in self._painted_over(piece, lowest, makers)
+            if _is_detail(d, silhouette, piece, others, self.tolerance)
+        ]
+        return make_area(seed, piece, detail_fraction, under=overlay.union_all(details) if details else None)
+
+    def _painted_over(self, piece: Polygon, lowest: int, makers: list[Painted]) -> list[Painted]:
+        """The shapes painted after the lowest of ``makers`` whose footprint touches ``piece``."""
+        grown = piece.buffer(self.tolerance)
+        touching = sorted(self._footprint_tree.query(grown, predicate="intersects").tolist())
+        return [p for p in (self.painted[i] for i in touching) if p.order > lowest and p not in makers]
+
+    @cached_property
+    def _footprint_tree(self) -> shapely.STRtree:
+        """The painted shapes' footprints, indexed: a click looks only at the shapes near it."""
+        return shapely.STRtree([p.footprint for p in self.painted])
+
+
+def _tones_of_one_colour(paints: set[str]) -> bool:
+    """Whether ``paints`` ('#rrggbb' each) are tones of one colour, as an artist's bands are:
+    all of one hue (within :data:`BAND_HUE_DEGREES`), or all near greys. A gradient or any
+    other paint is no tone."""
+    found = []
+    for paint in paints:
+        if not HEX_COLOUR.fullmatch(paint):
+            return False
+        red, green, blue = (int(paint[i : i + 2], 16) / 255.0 for i in (1, 3, 5))
+        found.append(colorsys.rgb_to_hsv(red, green, blue))
+    greys = [s < BAND_GREY_SATURATION for _, s, _ in found]
+    if all(greys):
+        return True
+    if any(greys):
+        return False
+    hues = sorted(h * 360.0 for h, _, _ in found)
+    gaps = [b - a for a, b in itertools.pairwise(hues)] + [hues[0] + 360.0 - hues[-1]]
+    return 360.0 - max(gaps) <= BAND_HUE_DEGREES  # the smallest arc holding every hue
+
+
+def _is_detail(
+    shape: Painted, silhouette: BaseGeometry, piece: Polygon, others: list[BaseGeometry], tolerance: float
+) -> bool:
+    """Whether a shape painted over an area is a detail of it (the shade passes under it)
+    rather than an occluder (it bounds the area).
+
+    A detail lies almost entirely (:data:`DETAIL_INSIDE`) within the silhouette of the
+    shapes that make the area, hidden parts included: eyes, spots, a gloss blob even
+    where it touches the rim. A shape that reaches well beyond it (a head over a neck)
+    is an occluder. So is one that runs along most of the area's rim (:data:`DETAIL_RIM`:
+    an outline stroke drawn on a fill that reaches under all of it), and one that
+    divides the area, joining it to another piece of the same paint (a stroke across a
+    face).
+    """
+    footprint = shape.footprint
+    if footprint.area <= 0 or overlay.intersection(footprint, silhouette).area < DETAIL_INSIDE * footprint.area:
+        return False
+    rim = piece.exterior
+    if rim.intersection(footprint.buffer(tolerance)).length > DETAIL_RIM * rim.length:
+        return False
+    return not any(g.distance(footprint) <= 0 for g in others)
+
+
+def make_area(
+    seed: Point,
+    polygon: Polygon,
+    detail_fraction: float = DETAIL_FRACTION,
+    under: BaseGeometry | None = None,
+) -> Area:
+    """An area from its free-space polygon: holes into details and walls, and its pixel.
+
+    ``under`` are details painted over the area, which the shade walks under: the
+    walls follow ``polygon`` with them filled in, and the shade is clipped to
+    ``polygon`` itself, so it never paints over them.
+    """
+    walked = polygon
+    extra: list[Polygon] = []
+    if under is not None and not under.is_empty:
+        joined = overlay.union(polygon, under)
+        walked = next(
+            (g for g in shapely.get_parts(joined) if isinstance(g, Polygon) and g.intersects(polygon)), polygon
+        )
+        extra = [g for g in shapely.get_parts(under) if isinstance(g, Polygon) and g.area > 0]
+    outline = Polygon(walked.exterior)
+    details, wall_rings, wall_holes = list(extra), [np.asarray(walked.exterior.coords)], []
+    for hole in walked.interiors:
+        hole_poly = Polygon(hole)
+        if hole_poly.area < detail_fraction * outline.area:
+            details.append(hole_poly)
+        else:
+            wall_rings.append(np.asarray(hole.coords))
+            wall_holes.append(hole)
+    return Area(
+        seed=seed,
+        polygon=polygon,
+        outline=outline,
+        walls=Walls.from_rings(wall_rings),
+        details=tuple(details),
+        pixel=math.sqrt(outline.area) * PIXEL_PER_ROOT_AREA,
+        form=Form(Polygon(walked.exterior, wall_holes)),
+    )
+
+
+def _faces(given: list[BaseGeometry], cuts: list[BaseGeometry]) -> list[Polygon]:
+    """The polygons of ``given`` cut by each of ``cuts`` in turn into the faces they make: a cut
+    splits only the parts it overlaps (found by their boxes first, then exactly), inside it
+    and outside, and empty halves are dropped, so the parts are the faces the cuts make, not
+    two to the power of the cuts. Part by part, so that a cut costs what it crosses, not the
+    whole paint (a tiling of many translucent tiles)."""
+    parts = [g for g in given if isinstance(g, Polygon)]
+    for cut in cuts:
+        if not parts:
+            break
+        array = np.asarray(parts, dtype=object)
+        boxes = shapely.bounds(array)
+        x0, y0, x1, y1 = cut.bounds
+        near = np.flatnonzero((boxes[:, 0] <= x1) & (boxes[:, 2] >= x0) & (boxes[:, 1] <= y1) & (boxes[:, 3] >= y0))
+        if len(near) == 0:
+            continue
+        shapely.prepare(cut)  # tested against every part near it
+        # A part wholly inside the cut is one face already: only those it crosses are split.
+        near = near[shapely.intersects(cut, array[near]) & ~shapely.contains(cut, array[near])]
+        split = set(near.tolist())
+        halves = [h for i in near for h in (overlay.intersection(parts[i], cut), overlay.difference(parts[i], cut))]
+        parts = [g for i, g in enumerate(parts) if i not in split]
+        parts += [
+            piece for h in halves for piece in shapely.get_parts(h) if isinstance(piece, Polygon) and not piece.is_empty
+        ]
+    return parts

@@ -1,0 +1,558 @@
+"""A surface for every form: the normals of a blob inflated from the form's outline alone.
+
+Where the paper stops short: section 4.2 describes the implicit shape it shades as "a
+sinus blob whose height is directly related to the local width of the 2D shape" (after
+Johnston's Lumo, 2002), then builds its shade chord by chord. Chords share no surface, so
+neighbouring chords of different lengths jump and every island cuts them. Here the blob
+is built once per form, as Lumo does it: the normal's in-plane part ``(nx, ny)`` is the
+outline's outward unit normal on the silhouette and harmonic inside (Laplace's equation,
+solved on a grid over the form), and ``nz = sqrt(1 - nx^2 - ny^2)``.
+
+Why this surface and not another (measured on a disc, a 1.8:1 ellipse and a capsule):
+
+- On a disc the in-plane normal ``p / R`` is linear, hence harmonic: the field is exactly
+  the hemisphere's, and the shade is Eq. 1's crescent (``paper-notes.md``: Eq. 1 is the
+  sphere's ``n . l < 0`` slice by slice).
+- Across a long part (a capsule lit across its length) the harmonic field is linear across
+  it: a circular cross-section, so again Eq. 1 on every chord. A Poisson height with a
+  square-root profile (Teddy, Monster Mash) gives a disc's hemisphere too, but a tube
+  sqrt(2) times too tall, which shades a sixth too much across a limb.
+- ``|(nx, ny)| <= 1`` inside, since the squared length of a harmonic vector field is
+  subharmonic: ``nz`` is always real.
+- Merged parts (a head running into a body) each get their own dome: the silhouette's
+  normals turn all the way round each blob.
+
+The surface is a field of normals, not of heights: what a shade needs is ``n . l``, and
+a tone is a threshold on it. Nothing but the form's outline goes in and nothing leaves
+the engine (the paper's "no 3D model").
+
+The field is solved on a grid of :func:`grid_cells` cells along the form's longer
+side. The silhouette condition is met where the outline crosses each grid link (a ghost
+value extrapolated linearly through it, after Gibou et al.'s ghost-fluid scheme), not at
+the nearest node, so a disc's crescent keeps its area on a coarse grid. The shade region
+is the zero set of a smooth quantity (:meth:`Surface.unlit`), contoured with linear
+interpolation between nodes, and clipped afterwards to the exact form by the caller.
+
+Units: the form's root user units; grids are ``(rows, columns)`` = ``(y, x)``.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections import OrderedDict
+from dataclasses import dataclass
+from functools import cached_property
+from typing import cast
+
+import contourpy
+import numpy as np
+import shapely
+from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry.base import BaseGeometry
+from shapely.geometry.polygon import orient
+
+from ..light import Light, Sun
+
+#: Grid cells along the longer side of a form's bounds, fewest and most (the shade's
+#: resolution before it is clipped to the exact outline)...
+GRID_CELLS = (40, 80)
+#: ...by this many a unit of the outline's intricacy (see grid_cells).
+CELLS_PER_INTRICACY = 11.0
+#: Notches in a form's outline narrower than twice this share of the square root of its
+#: area do not shape its surface.
+NOTCH_FRACTION = 0.03
+#: An outline of more vertices than this is simplified before its notches are closed.
+CLOSING_VERTICES = 5000
+#: Grid cells the grid reaches past the form on every side.
+GRID_MARGIN = 2
+#: A link the outline crosses closer than this share of a cell to its inside node takes
+#: the silhouette's value at that node (the ghost value's extrapolation blows up there).
+NEAREST_CROSSING = 0.05
+#: Halvings of a grid link that place the outline's crossing on it.
+CROSSING_HALVINGS = 10
+#: The normals' solve stops when its residual is this share of the right-hand side's...
+SOLVER_TOLERANCE = 1e-4
+#: ...or after this many conjugate-gradient steps.
+SOLVER_STEPS = 2000
+#: Rings of nodes the field is carried past the silhouette (the contour's reach outside).
+CARRY_RINGS = 3
+#: Surfaces a :class:`SurfaceMemo` keeps, the most recently used.
+MEMO_SURFACES = 64
+
+_LINKS = ((0, 1), (0, -1), (1, 0), (-1, 0))  # (row step, column step) to the 4 neighbours
+
+
+@dataclass(frozen=True, eq=False)
+class Surface:
+    """A form's inflated surface, as its normals on a grid.
+
+    ``xs`` (columns,) and ``ys`` (rows,) are the grid nodes' coordinates; ``nx`` and ``ny``
+    (rows, columns) the normal's in-plane part at each node. Nodes outside the form hold
+    the field carried on past the silhouette (its ghost values, then a few rings more, each
+    node the mean of its carried neighbours), so that a contour crossing the outline meets
+    it where the silhouette's own normal says.
+    """
+
+    xs: np.ndarray
+    ys: np.ndarray
+    nx: np.ndarray
+    ny: np.ndarray
+
+    @cached_property
+    def grid(self) -> tuple[np.ndarray, np.ndarray]:
+        """The nodes' x and y (rows, columns each), kept: every relight contours over them."""
+        gx, gy = np.meshgrid(self.xs, self.ys)
+        return gx, gy
+
+    @cached_property
+    def every_node(self) -> np.ndarray:
+        """A mask (rows, columns) that masks no node, for contourpy, kept."""
+        return np.zeros(self.nx.shape, dtype=bool)
+
+    @cached_property
+    def nz_squared(self) -> np.ndarray:
+        """``nz^2 = 1 - nx^2 - ny^2`` at each node, 0 outside the silhouette (rows, columns),
+        kept: every relight reads it."""
+        return np.clip(1.0 - self.nx * self.nx - self.ny * self.ny, 0.0, 1.0)
+
+    def unlit(self, light: Light, concave: bool = False) -> np.ndarray:
+        """A smooth quantity with the sign of ``-n . l`` at each node (rows, columns).
+
+        With ``a = -(nx, ny) . l_xy`` and ``b = l_z``: ``n . l < 0`` exactly where
+        ``a |a| > nz^2 b |b|``, which needs no square root of ``nz^2`` and so has no kink on
+        the silhouette: its zero set contours cleanly with linear interpolation. A sun has
+        one ``l``; a point light's is taken from each canvas point, as the paper's
+        inclination is (``paper-notes.md``). ``concave`` inverts the surface (a dent,
+        section 4.3), shading the side nearer the light.
+        """
+        sign = -1.0 if concave else 1.0
+        if isinstance(light, Sun):
+            # The light travels along d with inclination theta: l = (-d sin theta, cos theta).
+            travel = light.direction
+            a = sign * (self.nx * travel[0] + self.ny * travel[1]) * math.sin(light.theta)
+            b = np.full(self.nx.shape, math.cos(light.theta))
+        else:
+            gx, gy = self.grid
+            tx, ty, tz = light.x - gx, light.y - gy, np.full(gx.shape, light.z)
+            length = np.sqrt(tx * tx + ty * ty + tz * tz)
+            length[length == 0] = 1.0
+            a = -sign * (self.nx * tx + self.ny * ty) / length
+            b = tz / length
+        return a * np.abs(a) - self.nz_squared * b * np.abs(b)
+
+    def region(self, light: Light, concave: bool = False) -> BaseGeometry:
+        """Where the surface faces away from ``light`` (``n . l < 0``), as polygons over the
+        grid's extent, not yet clipped to the form."""
+        values = self.unlit(light, concave)
+        if not (values > 0).any():
+            return Polygon()
+        gx, gy = self.grid
+        # The generator's class itself: contourpy.contour_generator() first checks the values
+        # for NaNs through a masked array, which cost more than the contouring here (these
+        # values are finite by construction).
+        generator = contourpy.SerialContourGenerator(
+            gx, gy, values, self.every_node, corner_mask=False, line_type=contourpy.LineType.Separate,
+            fill_type=contourpy.FillType.ChunkCombinedOffsetOffset, quad_as_tri=False,
+            z_interp=contourpy.ZInterp.Linear,
+        )  # fmt: skip
+        # One chunk: every point, where each ring starts, and where each polygon's rings start.
+        filled = generator.filled(0.0, np.inf)
+        points, ring_starts, polygon_starts = (cast(list[np.ndarray], part)[0] for part in filled)
+        if points is None or len(polygon_starts) < 2:
+            return Polygon()
+        if (np.diff(ring_starts) >= 4).all():
+            polygons = list(
+                shapely.from_ragged_array(shapely.GeometryType.POLYGON, points, (ring_starts, polygon_starts))
+            )
+        else:  # a degenerate ring (none seen): dropped ring by ring, as GEOS refuses it
+            polygons = _polygons_one_by_one(points, ring_starts, polygon_starts)
+        if not polygons:
+            return Polygon()
+        if len(polygons) == 1:
+            return cast(Polygon, polygons[0])
+        # The filled contour's polygons are disjoint by construction: no union to compute.
+        joined = shapely.multipolygons(polygons)
+        return joined if joined.is_valid else shapely.union_all([shapely.make_valid(p) for p in polygons])
+
+
+class SurfaceMemo:
+    """The surfaces one run has inflated, by their form's exact outline: a pose an animation
+    holds, or draws again (a bounce's way down and up, a cycle's frames), is inflated once.
+
+    Owned by whatever shades many frames (a job's carry); :meth:`Form.surface_from
+    <svgshade.geometry.areas.Form.surface_from>` asks it. The key is the form's coordinates to the
+    last bit, so a surface taken from the memo is the one :func:`inflate` would build: the
+    result never depends on which frames came first. It keeps :data:`MEMO_SURFACES`.
+    """
+
+    def __init__(self, size: int = MEMO_SURFACES) -> None:
+        self.size = size
+        self._kept: OrderedDict[bytes, Surface] = OrderedDict()
+        self.inflations = 0  # surfaces built, not found (for tests and benchmarks)
+
+    def inflated(self, form: BaseGeometry) -> Surface:
+        """``inflate(form)``, built only if this memo has not built it already."""
+        key = shapely.to_wkb(form, hex=False, output_dimension=2, include_srid=False)
+        found = self._kept.get(key)
+        if found is not None:
+            self._kept.move_to_end(key)
+            return found
+        built = self._kept[key] = inflate(form)
+        self.inflations += 1
+        if len(self._kept) > self.size:
+            self._kept.popitem(last=False)
+        return built
+
+
+def _polygons_one_by_one(points: np.ndarray, ring_starts: np.ndarray, polygon_starts: np.ndarray) -> list[Polygon]:
+    """The polygons of a filled contour (``points`` (n, 2); each ring's first point's index;
+    each polygon's first ring's index), leaving out rings of fewer than 4 points."""
+    rings = [points[ring_starts[i] : ring_starts[i + 1]] for i in range(len(ring_starts) - 1)]
+    found = []
+    for first, last in itertools.pairwise(polygon_starts):
+        if len(rings[first]) >= 4:
+            found.append(Polygon(rings[first], [r for r in rings[first + 1 : last] if len(r) >= 4]))
+    return found
+
+
+def inflate(form: BaseGeometry, cells: int | None = None) -> Surface:
+    """The surface inflated from ``form`` (a Polygon or MultiPolygon in user units), its
+    silhouette the form's boundary: outline and holes alike; on a grid of ``cells`` along
+    its longer side (by default, :func:`grid_cells` of it)."""
+    shape = _oriented(_without_notches(form))
+    if shape.is_empty:
+        raise ValueError("a surface needs a form with area")
+    cells = cells or grid_cells(shape)
+    x0, y0, x1, y1 = shape.bounds
+    h = max(x1 - x0, y1 - y0) / cells
+    # Cells a side, rounded so that the same form at another scale gets the same grid (the
+    # longer side is exactly ``cells`` but for the last bit).
+    xs = x0 + h * np.arange(-GRID_MARGIN, math.ceil((x1 - x0) / h - 1e-9) + GRID_MARGIN + 1)
+    ys = y0 + h * np.arange(-GRID_MARGIN, math.ceil((y1 - y0) / h - 1e-9) + GRID_MARGIN + 1)
+    gx, gy = np.meshgrid(xs, ys)
+    shapely.prepare(shape)
+    inside = np.asarray(shapely.contains_xy(shape, gx, gy), dtype=bool)
+    inside[[0, -1], :] = False  # the margin keeps every neighbour of an inside node on the grid
+    inside[:, [0, -1]] = False
+    nx, ny = _harmonic_normals(shape, gx, gy, inside)
+    return Surface(xs=xs, ys=ys, nx=nx, ny=ny)
+
+
+def grid_cells(shape: BaseGeometry) -> int:
+    """Cells along a form's longer side, as many as its outline's intricacy needs: its
+    perimeter over the square root of its area (3.5 for a disc, more for lobes, ears and
+    limbs) times :data:`CELLS_PER_INTRICACY`, within :data:`GRID_CELLS`. A round blob needs
+    few cells; a character's outline gets cells enough for its ears and fingers."""
+    lo, hi = GRID_CELLS
+    intricacy = shape.length / math.sqrt(shape.area)
+    return int(min(max(round(CELLS_PER_INTRICACY * intricacy), lo), hi))
+
+
+def _without_notches(form: BaseGeometry) -> BaseGeometry:
+    """``form`` closed (grown, then shrunk) by :data:`NOTCH_FRACTION` of its size: a notch
+    where a stroke crosses the outline (an arm's line entering a snowman's body) would turn
+    the silhouette's normals and leave a lit nick in the shade. Only gaps narrower than
+    twice that are bridged; the shade is clipped to the exact area afterwards."""
+    reach = NOTCH_FRACTION * math.sqrt(form.area)
+    if reach <= 0:
+        return form
+    # GEOS's buffer of an outline of many thousand fine teeth runs out of memory: such an
+    # outline is simplified to half the reach first (its rims then move by up to that much).
+    if shapely.get_num_coordinates(form) > CLOSING_VERTICES:
+        form = form.simplify(reach / 2.0, preserve_topology=True)
+    closed = form.buffer(reach, quad_segs=8).buffer(-reach, quad_segs=8)
+    return closed if not closed.is_empty else form
+
+
+def _oriented(geometry: BaseGeometry) -> BaseGeometry:
+    """``geometry``'s polygons with every outline counter-clockwise and every hole clockwise
+    (the form left of every ring), as one Polygon or MultiPolygon; empty if it has none."""
+    parts = [orient(p, 1.0) for p in shapely.get_parts(geometry) if isinstance(p, Polygon)]
+    parts = [p for p in parts if not p.is_empty]
+    if not parts:
+        return Polygon()
+    return MultiPolygon(parts) if len(parts) > 1 else parts[0]
+
+
+@dataclass(frozen=True, eq=False)
+class _Silhouette:
+    """The form's boundary as segments, for the outward normal at any point near it:
+    ``start`` and ``end`` (m, 2) of each segment, ``vertex_normal`` (m, 2) at each start
+    (the two segments' normals meeting there, each weighted by its length) and
+    ``next_index`` (m,) of the segment that follows each."""
+
+    start: np.ndarray
+    end: np.ndarray
+    vertex_normal: np.ndarray
+    next_index: np.ndarray
+
+    @cached_property
+    def tree(self) -> shapely.STRtree:
+        """The segments' index, kept: built only if a link's crossing is not found exactly."""
+        return shapely.STRtree(np.asarray(shapely.linestrings(np.stack([self.start, self.end], axis=1))))
+
+    @classmethod
+    def of(cls, shape: BaseGeometry) -> _Silhouette:
+        starts, ends, normals, nexts = [], [], [], []
+        count = 0
+        for part in shapely.get_parts(shape):
+            for ring in (part.exterior, *part.interiors):
+                xy = np.asarray(ring.coords)[:-1]  # oriented: the form lies left of every ring
+                if len(xy) < 3:
+                    continue
+                following = np.roll(xy, -1, axis=0)
+                edge = following - xy
+                length = np.hypot(*edge.T)
+                keep = length > 0
+                xy, following, edge, length = xy[keep], following[keep], edge[keep], length[keep]
+                outward = np.stack([edge[:, 1], -edge[:, 0]], axis=1) / length[:, None]
+                # Weighted by length: a notch far shorter than its neighbours barely turns them.
+                weighted = outward * length[:, None]
+                at_vertex = weighted + np.roll(weighted, 1, axis=0)
+                at_vertex /= np.maximum(np.hypot(*at_vertex.T), 1e-300)[:, None]
+                starts.append(xy)
+                ends.append(following)
+                normals.append(at_vertex)
+                nexts.append(count + (np.arange(len(xy)) + 1) % len(xy))
+                count += len(xy)
+        return cls(np.concatenate(starts), np.concatenate(ends), np.concatenate(normals), np.concatenate(nexts))
+
+    def normal_at(self, index: np.ndarray, share: np.ndarray) -> np.ndarray:
+        """The outward unit normal (k, 2) at ``share`` (k,) of the way along each segment
+        ``index`` (k,), interpolated between its vertex normals so it turns smoothly."""
+        following = self.vertex_normal[self.next_index[index]]
+        mixed = (1 - share)[:, None] * self.vertex_normal[index] + share[:, None] * following
+        return mixed / np.maximum(np.hypot(*mixed.T), 1e-300)[:, None]
+
+    def link_crossings(
+        self, xs: np.ndarray, ys: np.ndarray, rows: np.ndarray, cols: np.ndarray, dr: np.ndarray, dc: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Where each grid link from node (``rows``, ``cols``) one step (``dr``, ``dc``) along
+        a grid line first meets the boundary, from the node, as a share of the link (k,) in
+        (0, 1], NaN where it meets none (the links and the grid: see :func:`inflate`); and
+        the boundary's outward normal there (k, 2), NaN with it.
+
+        Exact, as a scanline finds it: each segment's crossings with the grid's rows (and
+        columns), half-open so a vertex on a grid line is met once, sorted along each line;
+        a link takes the first crossing past its node.
+        """
+        theta = np.full(len(rows), np.nan)
+        normal = np.full((len(rows), 2), np.nan)
+        for axis, lines, along_lines, link_line, link_from, step in (
+            (1, ys, xs, rows, cols, dc),  # links along rows: crossings of the row lines, x along them
+            (0, xs, ys, cols, rows, dr),
+        ):
+            on = step != 0
+            if not on.any():
+                continue
+            line, segment, share = _scanline_hits(self.start[:, axis], self.end[:, axis], lines)
+            across = 1 - axis
+            along = self.start[segment, across] + share * (self.end[segment, across] - self.start[segment, across])
+            # One sorted key for (line, position along it): lines are a whole span apart.
+            span = float(along_lines[-1] - along_lines[0]) * 2.0 + 1.0
+            keys = line * span + (along - along_lines[0])
+            order = np.argsort(keys, kind="stable")
+            keys, along, segment, share = keys[order], along[order], segment[order], share[order]
+            here = np.nonzero(on)[0]
+            origin = along_lines[link_from[here]]
+            forward = step[here] > 0
+            key = link_line[here] * span + (origin - along_lines[0])
+            found = np.where(
+                forward, np.searchsorted(keys, key, side="right"), np.searchsorted(keys, key, side="left") - 1
+            )
+            valid = (found >= 0) & (found < len(keys))
+            found = np.clip(found, 0, max(len(keys) - 1, 0))
+            if len(keys) == 0:
+                continue
+            h = float(along_lines[1] - along_lines[0])
+            reach = (along[found] - origin) * np.where(forward, 1.0, -1.0) / h
+            valid &= (line[order][found] == link_line[here]) & (reach > 0) & (reach <= 1.0)
+            chosen = here[valid]
+            theta[chosen] = reach[valid]
+            normal[chosen] = self.normal_at(segment[found[valid]], share[found[valid]])
+        return theta, normal
+
+    def normal_near(self, points: np.ndarray) -> np.ndarray:
+        """The outward unit normal (k, 2) of the boundary at its nearest point to each of
+        ``points`` (k, 2), interpolated between the vertex normals so it turns smoothly."""
+        _, index = self.tree.query_nearest(shapely.points(points), all_matches=False)
+        a, b = self.start[index], self.end[index]
+        edge = b - a
+        t = np.clip(((points - a) * edge).sum(axis=1) / np.maximum((edge * edge).sum(axis=1), 1e-300), 0.0, 1.0)
+        return self.normal_at(index, t)
+
+
+def _scanline_hits(a: np.ndarray, b: np.ndarray, lines: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Every segment's crossings with the grid ``lines`` (sorted coordinates): the segments'
+    ends' coordinates across the lines are ``a`` and ``b`` (m,). A segment meets the lines
+    at ``min <= line < max`` (half-open). Returns each crossing's line index, segment index
+    and share along the segment from ``a``."""
+    first = np.searchsorted(lines, np.minimum(a, b), side="left")
+    span = np.searchsorted(lines, np.maximum(a, b), side="left") - first
+    segment = np.repeat(np.arange(len(a)), span)
+    line = np.repeat(first, span) + (np.arange(len(segment)) - np.repeat(np.cumsum(span) - span, span))
+    share = (lines[line] - a[segment]) / (b[segment] - a[segment])
+    return line, segment, share
+
+
+def _outward_links(inside: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Every link from an ``inside`` node (rows, columns) to an outside neighbour, in the
+    four directions at once (one batch of crossings, not four): each link's node's row and
+    column, and its step's rows and columns (k,) each."""
+    rows, cols = np.nonzero(inside)
+    links = [(dr, dc, ~inside[rows + dr, cols + dc]) for dr, dc in _LINKS]
+    r = np.concatenate([rows[out] for _, _, out in links])
+    c = np.concatenate([cols[out] for _, _, out in links])
+    dr = np.concatenate([np.full(int(out.sum()), step) for step, _, out in links])
+    dc = np.concatenate([np.full(int(out.sum()), step) for _, step, out in links])
+    return r, c, dr, dc
+
+
+def _harmonic_normals(
+    shape: BaseGeometry, gx: np.ndarray, gy: np.ndarray, inside: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Laplace's equation for ``nx`` and ``ny`` on the inside nodes, the outline's outward
+    normal on the silhouette; both (rows, columns), carried past the silhouette outside."""
+    h = float(gx[0, 1] - gx[0, 0])
+    r, c, dr, dc = _outward_links(inside)
+    start = np.stack([gx[r, c], gy[r, c]], axis=1)
+    step = np.stack([dc * h, dr * h], axis=1).astype(float)
+    silhouette = _Silhouette.of(shape)
+    theta, normal = silhouette.link_crossings(gx[0], gy[:, 0], r, c, dr, dc)
+    missed = np.isnan(theta)
+    if missed.any():  # a link the scanline missed by rounding (a node on the outline): found by halving
+        theta[missed] = _crossing(shape, start[missed], step[missed])
+        normal[missed] = silhouette.normal_near(start[missed] + theta[missed, None] * step[missed])
+    crossing = start + theta[:, None] * step
+    # Ghost value g on the link's outer node, extrapolated through the silhouette value at
+    # theta: g = u + (n - u) / theta, so the stencil's -g moves (1/theta - 1) onto the
+    # diagonal and n / theta onto the right-hand side.
+    theta = np.maximum(theta, NEAREST_CROSSING)
+    diagonal = np.where(inside, 4.0, 1.0)
+    np.add.at(diagonal, (r, c), 1.0 / theta - 1.0)
+    rhs = np.zeros((2, *inside.shape))
+    for k in range(2):
+        np.add.at(rhs[k], (r, c), normal[:, k] / theta)
+    solved = _solve(diagonal, rhs, inside, _linear_guess(crossing, normal, gx, gy, inside))
+    # Outside: each ghost node the mean of its extrapolations, then the field carried on outwards.
+    total = np.zeros_like(rhs)
+    seen = np.zeros(inside.shape)
+    ghost_at = (r + dr, c + dc)
+    for k in range(2):
+        u = solved[k, r, c]
+        np.add.at(total[k], ghost_at, u + (normal[:, k] - u) / theta)
+    np.add.at(seen, ghost_at, 1.0)
+    ghost = seen > 0
+    field = np.where(ghost, total / np.maximum(seen, 1.0), solved)
+    return _carried_out(field, inside | ghost)
+
+
+def _linear_guess(
+    points: np.ndarray, normal: np.ndarray, gx: np.ndarray, gy: np.ndarray, inside: np.ndarray
+) -> np.ndarray:
+    """Where the solve starts (2, rows, columns): the linear field nearest, in least squares,
+    to the silhouette's ``normal`` (k, 2) at ``points`` (k, 2), on the inside nodes.
+
+    A linear field is harmonic, and the ghost-value scheme reproduces it exactly, so on a
+    disc (whose normals are ``p / R``) this is the answer, and on a round blob nearly: the
+    solve then only corrects what the form adds to it. Built from the form alone, so the
+    surface is the same whatever was inflated before it.
+    """
+    design = np.column_stack([points - points.mean(axis=0), np.ones(len(points))])
+    coefficients, *_ = np.linalg.lstsq(design, normal, rcond=None)
+    (ax, ay), (bx, by), (cx, cy) = coefficients
+    mx, my = points.mean(axis=0)
+    return np.stack([ax * (gx - mx) + bx * (gy - my) + cx, ay * (gx - mx) + by * (gy - my) + cy]) * inside
+
+
+def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray, guess: np.ndarray) -> np.ndarray:
+    """The 5-point system ``diagonal u - (sum of inside neighbours) = rhs`` on the inside
+    nodes, for both right-hand sides ``rhs`` (2, rows, columns) at once, from ``guess`` (2,
+    rows, columns; 0 outside); 0 elsewhere.
+
+    Conjugate gradients on the stencil itself, preconditioned by the diagonal: the system is
+    symmetric and diagonally dominant, and numpy does each step on the whole grid. (A sparse
+    direct solver would need scipy, whose import costs a command a third of a second.)
+
+    Each step is a few whole-array operations, since on these grids (a few thousand nodes)
+    their count, not their size, is the cost. The search direction and the solution stay 0
+    outside (the preconditioner is 0 there), so the stencil needs no mask: its values on
+    outside nodes only ever meet a 0. The stop is on the preconditioned residual's norm, a
+    share of the right-hand side's: the same answer to within it from any guess.
+    """
+    inverse = np.where(inside, 1.0 / diagonal, 0.0)[1:-1, 1:-1]
+    centre = diagonal[1:-1, 1:-1]
+    interior = (slice(None), slice(1, -1), slice(1, -1))
+
+    def apply(u: np.ndarray) -> np.ndarray:
+        """The stencil on the grid's interior (2, rows - 2, columns - 2); the grid's edge
+        nodes are outside the form (its margin)."""
+        around = u[:, :-2, 1:-1] + u[:, 2:, 1:-1]
+        around += u[:, 1:-1, :-2]
+        around += u[:, 1:-1, 2:]
+        return centre * u[interior] - around
+
+    def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        return np.einsum("kij,kij->k", a, b)
+
+    given = rhs[interior] * inside[1:-1, 1:-1]
+    stop = (SOLVER_TOLERANCE**2) * np.maximum(dot(given, given * inverse), 1e-300)
+    u = guess.copy()
+    residual = (given - apply(u)) * inside[1:-1, 1:-1]
+    z = residual * inverse
+    p = np.zeros_like(rhs)
+    p[interior] = z
+    rz = dot(residual, z)
+    for _ in range(SOLVER_STEPS):
+        if np.all(rz <= stop):
+            break
+        ap = apply(p)
+        alpha = rz / np.maximum(dot(p[interior], ap), 1e-300)
+        u += alpha[:, None, None] * p
+        residual -= alpha[:, None, None] * ap
+        z = residual * inverse
+        rz_next = dot(residual, z)
+        p[interior] *= (rz_next / np.maximum(rz, 1e-300))[:, None, None]
+        p[interior] += z
+        rz = rz_next
+    return u
+
+
+def _carried_out(field: np.ndarray, known: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``field`` (2, rows, columns) carried from the ``known`` nodes to their neighbours, ring
+    by ring (each new node the mean of its known neighbours), :data:`CARRY_RINGS` rings out;
+    nodes further out take a flat normal. A contour between such nodes lies outside the form
+    and is clipped away with it. The grid's edge nodes are never carried to (its margin)."""
+    field = np.where(known, field, 0.0)
+    known = known.copy()
+    interior = (slice(None), slice(1, -1), slice(1, -1))
+    for _ in range(CARRY_RINGS):
+        weight = known.astype(float)
+        weighted = field * weight
+        total = weighted[:, :-2, 1:-1] + weighted[:, 2:, 1:-1]
+        total += weighted[:, 1:-1, :-2]
+        total += weighted[:, 1:-1, 2:]
+        count = weight[:-2, 1:-1] + weight[2:, 1:-1]
+        count += weight[1:-1, :-2]
+        count += weight[1:-1, 2:]
+        new = ~known[1:-1, 1:-1] & (count > 0)
+        if not new.any():
+            break
+        field[interior] = np.where(new, total / np.maximum(count, 1.0), field[interior])
+        known[1:-1, 1:-1] |= new
+    return field[0], field[1]
+
+
+def _crossing(shape: BaseGeometry, start: np.ndarray, step: np.ndarray) -> np.ndarray:
+    """Where each link from an inside node ``start`` (k, 2) by ``step`` (2,) to an outside
+    node leaves the form, as a share of the link (k,) in (0, 1], by halving."""
+    lo = np.zeros(len(start))
+    hi = np.ones(len(start))
+    for _ in range(CROSSING_HALVINGS):
+        mid = (lo + hi) / 2.0
+        probe = start + mid[:, None] * step
+        inner = shapely.contains_xy(shape, probe[:, 0], probe[:, 1])
+        lo = np.where(inner, mid, lo)
+        hi = np.where(inner, hi, mid)
+    return (lo + hi) / 2.0
