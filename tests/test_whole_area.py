@@ -104,6 +104,13 @@ def test_the_walk_and_the_whole_area_shade_agree_on_convex_areas(shape, sun):
     assert swept.fraction == pytest.approx(eq1_fraction(sun.elevation), rel=0.02)
 
 
+def _elongation(polygon: BaseGeometry) -> float:
+    """The long side of the polygon's smallest enclosing rectangle over its short side."""
+    corners = shapely.get_coordinates(polygon.minimum_rotated_rectangle)[:3]
+    sides = np.hypot(*np.diff(corners, axis=0).T)
+    return float(sides.max() / max(sides.min(), 1e-9))
+
+
 @st.composite
 def star_or_polygon(draw):
     """A random star-shaped outline around (0, 0), or the hull of random points."""
@@ -137,8 +144,9 @@ def test_two_clicks_in_one_area_give_the_same_shade(polygon, azimuth, elevation,
     sun = svgshade.Sun(azimuth, elevation)
     first, second = (shade_in_area(make_area(s, polygon), sun).geometry for s in seeds)
     # Beside a straight edge the surface is flatter than a sphere: a light within 20 degrees
-    # of the drawing's normal may shade nothing there (README, what the surface gets wrong).
-    if elevation <= 70:
+    # of the drawing's normal may shade nothing there, and a thin wedge lit along its length
+    # shades only its tip, crumbs or nothing (README, what the surface gets wrong).
+    if elevation <= 70 and _elongation(polygon) <= 3.0:
         assert not first.is_empty
     assert first.is_empty == second.is_empty
     assert first.is_empty or iou(first, second) >= 0.95
@@ -239,3 +247,17 @@ def test_under_a_point_light_too_the_click_only_picks_the_area(write_svg_file, n
         assert iou(a, b) >= (0.95 if construction == "chords" else 0.99)
     if construction == "chords":
         assert iou(shades[0], point_oracle(area, lamp)) >= 0.85
+
+
+def test_a_thin_wedge_lit_along_its_length_shades_only_its_tip():
+    """The README's "thin wedges": the surface shades the far tip alone, the chords every chord."""
+    from svgshade.geometry.areas import make_area
+    from svgshade.shading.engine import shade_in_area
+
+    wedge = Polygon([(-98, 0), (0, 23), (76, 0)])
+    sun = svgshade.Sun(0, 52)  # from the right: the far tip is the left one
+    surface = shade_in_area(make_area((-11.0, 11.5), wedge), sun).geometry
+    chords = shade_in_area(make_area((-11.0, 11.5), wedge), sun, construction="chords")
+    assert surface.area < 0.01 * wedge.area
+    assert surface.is_empty or surface.centroid.x < -60
+    assert chords.fraction == pytest.approx(eq1_fraction(52), rel=0.05)
