@@ -428,7 +428,7 @@ def test_a_sweep_after_a_run_takes_the_runs_correspondence_and_makes_the_same_fi
     """Issue 15's reuse: `svgshade run` stored the tracked clicks; a sweep of the same frames
     and clicks takes what correspondence found there instead of matching again (matching is
     refused here), and its files are those of a sweep that matched."""
-    import svgshade.animation.animate as animate
+    import svgshade.animation.match as matching
     from svgshade.animation.animate import run_job
     from svgshade.animation.report import Method
 
@@ -441,7 +441,7 @@ def test_a_sweep_after_a_run_takes_the_runs_correspondence_and_makes_the_same_fi
     def no_matching(*_args, **_kwargs):
         raise AssertionError("correspondence ran again")
 
-    monkeypatch.setattr(animate, "match", no_matching)
+    monkeypatch.setattr(matching, "match", no_matching)
     again = sweep(load_job(job_file), LIGHTS, output=tmp_path / "again")
     assert again.carried is not None
     assert again.carried.reused > 0

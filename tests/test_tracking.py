@@ -550,7 +550,7 @@ def test_a_relight_reuses_the_tracking_and_a_changed_click_redoes_it(tmp_path, m
     """Rerun with only the light changed: where correspondence carried a shade before, its
     click is taken from report.json, not matched again (matching is refused here); the
     paper's test still runs first under the new light."""
-    import svgshade.animation.animate as animate
+    import svgshade.animation.match as matching
 
     job_file = write_ball(tmp_path)
     first = run_job(load_job(job_file))
@@ -562,7 +562,7 @@ def test_a_relight_reuses_the_tracking_and_a_changed_click_redoes_it(tmp_path, m
     def no_matching(*_args, **_kwargs):
         raise AssertionError("correspondence ran again")
 
-    monkeypatch.setattr(animate, "match", no_matching)
+    monkeypatch.setattr(matching, "match", no_matching)
     again = run_job(load_job(job_file))
     assert again.reused > 0
     assert all(f.shades[0].status is Status.PROPAGATED for f in again.frames[1:])
@@ -579,7 +579,7 @@ def test_a_relight_reuses_the_tracking_and_a_changed_click_redoes_it(tmp_path, m
 
 def counted_matching(monkeypatch) -> list[int]:
     """Correspondence counted: a 1 in the list for every call of the matcher."""
-    import svgshade.animation.animate as animate
+    import svgshade.animation.match as matching
     from svgshade.animation.correspond import match as original
 
     calls: list[int] = []
@@ -588,7 +588,7 @@ def counted_matching(monkeypatch) -> list[int]:
         calls.append(1)
         return original(*args, **kwargs)
 
-    monkeypatch.setattr(animate, "match", counted)
+    monkeypatch.setattr(matching, "match", counted)
     return calls
 
 
