@@ -86,13 +86,19 @@ def click(text: str) -> ClickAt:
     """Parse a click: ``X,Y``, ``area:N`` for the point of area N (``svgshade areas``),
     ``area:N+M+...`` for those areas as one form, or ``id:NAME`` for the area the element of
     that id paints or encloses (returned as NAME); see :mod:`svgshade.clicks`."""
-    from svgshade.clicks import named_click
+    from svgshade.clicks import named_click, read_click
+    from svgshade.io.limits import MAX_COORDINATE
 
     try:
         named = named_click(text)
     except ValueError as exc:
         raise InputError(str(exc), "--seed") from None
-    return point(text) if named is None else named
+    if named is None:
+        point(text)  # the command line's own message for text that is no point
+    try:
+        return read_click(text, MAX_COORDINATE)
+    except ValueError as exc:
+        raise InputError(str(exc), "--seed") from None
 
 
 #: ``--limit NAME=N``, repeated: raises one of svgshade.io.budget.Limits (see the README).

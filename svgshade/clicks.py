@@ -6,12 +6,14 @@
 - ``id:NAME``: the area the element of that id paints or encloses, or for a group every
   area it paints, as one form (a ``str`` here).
 
-Only the text is read here; :func:`svgshade.geometry.catalog.placed` puts a click on a drawing.
-This module imports nothing else of the package, so the job loader can use it.
+:func:`read_click` is the one parser of a click's text, for the command line, the job file,
+the sweep and the Inkscape extension (which passes its clicks to the command line). Only the
+text is read here; :func:`svgshade.geometry.catalog.placed` puts a click on a drawing.
 """
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 
@@ -55,6 +57,36 @@ def named_click(text: str) -> int | AreaUnion | str | None:
         return _number(area.group(1))
     element = ELEMENT_CLICK.fullmatch(text)
     return element.group(1) if element else None
+
+
+def read_click(text: str, max_coordinate: float) -> ClickAt:
+    """The click ``text`` names: ``X,Y`` (two finite numbers within ``max_coordinate`` of 0),
+    ``area:N`` (N from 1), ``area:N+M+...`` or ``id:NAME``. ``ValueError`` says what is wrong."""
+    named = named_click(text)
+    if named is not None:
+        if (isinstance(named, int) and named < 1) or (isinstance(named, AreaUnion) and min(named.numbers) < 1):
+            raise ValueError(f"areas are numbered from 1 (see svgshade areas), got '{text.strip()}'")
+        return named
+    return read_point(text, max_coordinate)
+
+
+def read_point(text: str, max_coordinate: float) -> Point:
+    """A point ``X,Y``: two finite numbers within ``max_coordinate`` of 0."""
+    parts = text.split(",")
+    try:
+        x, y = (float(p) for p in parts) if len(parts) == 2 else (math.nan, math.nan)
+    except ValueError:
+        x = y = math.nan
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise ValueError(f"a click is X,Y like 120,80, area:N, area:N+M or id:NAME, got '{text.strip()}'")
+    point_check((x, y), max_coordinate)
+    return (x, y)
+
+
+def point_check(point: Point, max_coordinate: float) -> None:
+    """``ValueError`` when a point lies beyond ``max_coordinate``: no drawing is that large."""
+    if max(abs(point[0]), abs(point[1])) > max_coordinate:
+        raise ValueError(f"a coordinate beyond {max_coordinate:g}: no drawing is that large")
 
 
 def _number(digits: str) -> int:

@@ -29,7 +29,7 @@ from pydantic import (
     model_validator,
 )
 
-from ..clicks import AreaUnion, ClickAt, click_text, named_click
+from ..clicks import AreaUnion, ClickAt, click_text, named_click, point_check, read_click
 from ..constructions import DEFAULT_CONSTRUCTION, Construction
 from ..drawing import Point
 from ..errors import InputError
@@ -71,19 +71,21 @@ Pair = Annotated[Point, _numbers(2)]
 
 
 def _click(value: object) -> object:
-    """A click (:mod:`svgshade.clicks`): two numbers; ``area:N``, which becomes the area's
-    number; ``area:N+M+...``, an :class:`AreaUnion`; or ``id:NAME``, which becomes the id."""
-    if isinstance(value, str):
-        named = named_click(value)
-        if named is not None and (not isinstance(named, int) or named >= 1):
-            return named
-    ok = (
-        isinstance(value, list | tuple)
-        and len(value) == 2
-        and all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in value)
+    """A click (:mod:`svgshade.clicks`): two numbers (a list, or the command line's ``X,Y``);
+    ``area:N``, which becomes the area's number; ``area:N+M+...``, an :class:`AreaUnion`; or
+    ``id:NAME``, which becomes the id. Text is read by :func:`svgshade.clicks.read_click`,
+    as on the command line."""
+    if isinstance(value, str):  # the command line's text, read by the same parser
+        if named_click(value) is None and value.count(",") != 1:
+            raise ValueError("expected two numbers, area:N, area:N+M or id:NAME")
+        return read_click(value, MAX_COORDINATE)
+    numbers = list(value) if isinstance(value, list | tuple) else []
+    ok = len(numbers) == 2 and all(
+        isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in numbers
     )
     if not ok:
         raise ValueError("expected two numbers, area:N, area:N+M or id:NAME")
+    point_check((float(numbers[0]), float(numbers[1])), MAX_COORDINATE)
     return value
 
 
