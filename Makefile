@@ -40,11 +40,14 @@ fuzz: $(BIN)/.installed
 	$(BIN)/python tests/fuzz_inputs.py --seconds $(FUZZ_SECONDS)
 
 docs: $(BIN)/.installed
+	$(BIN)/python -m pip install --quiet -e '.[docs]'
 	$(BIN)/python scripts/make_pictures.py
 	$(BIN)/python scripts/make_constructions.py
 	$(BIN)/python scripts/make_inkscape_screenshot.py
 	# The studio's screenshot, taken by its browser test in a real Chromium.
 	SVGSHADE_WRITE_DOCS=1 $(TEST_ENV) $(BIN)/python -m pytest -q tests/test_studio_browser.py -k seed_drag
+	# The site: README.md as its home page, the pages of docs/, the API from the docstrings.
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --site-dir site
 
 clean:
-	rm -rf $(VENV) svgshade-demo build *.egg-info .mypy_cache .ruff_cache
+	rm -rf $(VENV) svgshade-demo build site *.egg-info .mypy_cache .ruff_cache

@@ -4,7 +4,7 @@ Each frame holds five balls drifting and squashing a little from frame to
 frame, one click each on frame 1. The floor is what lxml alone takes to parse
 every frame and write it back; the aim is the whole job within 3 times that.
 
-Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_job``.
+Run: ``make bench`` (all benchmarks, into docs/benchmarks.md) or ``python -m benchmarks.bench_job``.
 """
 
 from __future__ import annotations
@@ -89,7 +89,7 @@ def measure(size: str) -> dict[str, Any]:
 
 
 def table(result: dict[str, Any]) -> str:
-    """The README's lines on the job's speed."""
+    """The Speed page's lines on the job's speed."""
     frames, shades = result["frames"], result["shades"]
     per_frame = result["run_s"] / frames
     floor_per_frame = result["floor_s"] / frames

@@ -8,7 +8,7 @@ the points per line, and the time per point against the paper's
 clicked area (the paint bucket); "rebuild" is a shade in a known area, what a
 light change costs; time per point is the rebuild's.
 
-Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_shade``.
+Run: ``make bench`` (all benchmarks, into docs/benchmarks.md) or ``python -m benchmarks.bench_shade``.
 """
 
 from __future__ import annotations
@@ -99,7 +99,7 @@ def measure(size: str) -> dict[str, Any]:
 
 
 def table(result: dict[str, Any]) -> str:
-    """The README's table of shade-line speed."""
+    """The Speed page's table of shade-line speed."""
     lines = [
         measured_on(result),
         "",

@@ -5,7 +5,7 @@ The CLI imports the library inside its commands, so neither loads numpy, shapely
 or svgelements; the aim is ``--version`` in under 0.15 s. A shade loads them (not scipy,
 which only a large drawing's background click and tracking between frames import).
 
-Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_startup``.
+Run: ``make bench`` (all benchmarks, into docs/benchmarks.md) or ``python -m benchmarks.bench_startup``.
 """
 
 from __future__ import annotations
@@ -47,7 +47,7 @@ def measure(size: str) -> dict[str, Any]:
 
 
 def table(result: dict[str, Any]) -> str:
-    """The README's table of start-up times."""
+    """The Speed page's table of start-up times."""
     lines = [
         measured_on(result),
         "",

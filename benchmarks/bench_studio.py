@@ -11,7 +11,7 @@ In the page (when Debian's Chromium is here, driven by Playwright): a drag on th
 from sending the light to the shades being in the page's DOM at the next frame the browser
 draws, over the WebSocket of a real ``svgshade studio``. The aim: within 50 ms.
 
-Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_studio``.
+Run: ``make bench`` (all benchmarks, into docs/benchmarks.md) or ``python -m benchmarks.bench_studio``.
 """
 
 from __future__ import annotations
@@ -155,7 +155,7 @@ def _wait(page: Any, script: str, timeout: float = 30.0) -> None:
 
 
 def table(result: dict[str, Any]) -> str:
-    """The README's lines on the studio's relight."""
+    """The Speed page's lines on the studio's relight."""
 
     def row(name: str, ms: dict[str, float] | None, aim: float) -> str:
         if ms is None:

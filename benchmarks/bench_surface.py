@@ -9,7 +9,7 @@
 - A frame of the bundled animation (``svgshade demo``'s job, 12 frames, its clicks carried
   through them), per construction: the surface must cost no more than the chords.
 
-Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_surface``.
+Run: ``make bench`` (all benchmarks, into docs/benchmarks.md) or ``python -m benchmarks.bench_surface``.
 """
 
 from __future__ import annotations
@@ -100,7 +100,7 @@ def measure(size: str) -> dict[str, Any]:
 
 
 def table(result: dict[str, Any]) -> str:
-    """The README's table of the surface construction's costs against its aims."""
+    """The Speed page's table of the surface construction's costs against its aims."""
     first, relight, ten = (result[k] * 1e3 for k in ("first_s", "relight_s", "ten_s"))
     frame = {k: v * 1e3 for k, v in result["frame_s"].items()}
     return "\n".join(

@@ -24,7 +24,7 @@ cluster's): a speed-up is the best of one kind over the best of another, with th
 round by round beside it. This shared machine's Python slows by up to half, for seconds or
 minutes at a time, and one kind's runs all taken before another's would compare two machines.
 
-Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_sweep``.
+Run: ``make bench`` (all benchmarks, into docs/benchmarks.md) or ``python -m benchmarks.bench_sweep``.
 """
 
 from __future__ import annotations
@@ -297,7 +297,7 @@ def _rounds(values: list[float] | None) -> str:
 
 
 def table(result: dict[str, Any]) -> str:
-    """The README's lines on a sweep's speed: each run's best time; each speed-up and ceiling
+    """The Speed page's lines on a sweep's speed: each run's best time; each speed-up and ceiling
     as the ratio of the best times, and round by round (its lowest and highest)."""
 
     def row(name: str, kind: str) -> str:

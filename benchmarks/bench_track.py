@@ -7,7 +7,7 @@ and posed a little (each blob drifts and squashes). Timed: the areas of the new 
 and the joint matching of the 10 sources. This is what a frame costs when the paper's
 width test rejects every candidate; a frame the paper's test carries costs none of it.
 
-Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_track``.
+Run: ``make bench`` (all benchmarks, into docs/benchmarks.md) or ``python -m benchmarks.bench_track``.
 """
 
 from __future__ import annotations
@@ -110,7 +110,7 @@ def measure(size: str) -> dict[str, Any]:
 
 
 def table(result: dict[str, Any]) -> str:
-    """The README's lines on tracking's speed."""
+    """The Speed page's lines on tracking's speed."""
     return "\n".join(
         [
             measured_on(result),

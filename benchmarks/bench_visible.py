@@ -16,7 +16,7 @@
   visible map included, at :data:`RINGS` rings. The aim: 16 times the rings cost at most
   32 times as much (near-linear).
 
-Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_visible``.
+Run: ``make bench`` (all benchmarks, into docs/benchmarks.md) or ``python -m benchmarks.bench_visible``.
 """
 
 from __future__ import annotations
@@ -262,7 +262,7 @@ def measure(size: str) -> dict[str, Any]:
 
 
 def table(result: dict[str, Any]) -> str:
-    """The README's lines on the visible map's speed."""
+    """The Speed page's lines on the visible map's speed."""
     flat, large, exported, tiles = result["flat_art"], result["large"], result["exported"], result["mosaic"]
     glazes = result["glazed"]
     (few, few_s), (many, many_s) = ((int(k), v) for k, v in result["rings"].items())

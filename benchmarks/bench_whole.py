@@ -4,7 +4,7 @@ The five areas of issue 10, stroked 2 units in a 400-unit drawing: a U, a cresce
 bent arm, a five-point star and a ghost with a wavy hem. For each, the time of a shade
 under a new sun once its area is known, and how many shade lines it has.
 
-Run: ``make bench`` (all benchmarks, into the README) or ``python -m benchmarks.bench_whole``.
+Run: ``make bench`` (all benchmarks, into docs/benchmarks.md) or ``python -m benchmarks.bench_whole``.
 """
 
 from __future__ import annotations
@@ -106,7 +106,7 @@ def _relight(name: str, shape: BaseGeometry, repeat: int) -> dict[str, Any]:
 
 
 def table(result: dict[str, Any]) -> str:
-    """The README's table of relights on non-convex areas."""
+    """The Speed page's table of relights on non-convex areas."""
     lines = [measured_on(result), "", "| area | relight | shade lines |", "| --- | ---: | ---: |"]
     lines += [f"| {r['name']} | {r['relight_s'] * 1e3:.2f} ms | {r['lines']} |" for r in result["rows"]]
     w = result["against_walk"]

@@ -1,11 +1,11 @@
-"""What the benchmarks share: timing, the machine they ran on, and the README tables.
+"""What the benchmarks share: timing, the machine they ran on, and the Speed page's tables.
 
 Every benchmark module has ``SIZES`` (``"smoke"``, the smallest, run by the
-tests; ``"full"``, for the README), ``measure(size) -> dict`` and
-``table(result) -> str`` (the markdown it puts in the README). ``python -m
+tests; ``"full"``, for the Speed page), ``measure(size) -> dict`` and
+``table(result) -> str`` (the markdown it puts in the Speed page). ``python -m
 benchmarks.run`` measures them all at full size, stores the results in
-``benchmarks/results.json`` and writes each table into the README between
-``<!-- bench:NAME -->`` and ``<!-- end -->``: the README's numbers are always
+``benchmarks/results.json`` and writes each table into the Speed page (``docs/benchmarks.md``) between
+``<!-- bench:NAME -->`` and ``<!-- end -->``: the page's numbers are always
 the output of that command.
 """
 
@@ -24,7 +24,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 #: The shared corpus of real drawings (../shared/corpus), read where it is and never copied.
 CORPUS = Path(os.environ.get("SVGSHADE_CORPUS", ROOT.parent / "shared" / "corpus"))
-README = ROOT / "README.md"
+#: The documentation page the benchmarks' tables live in (the site's "Speed").
+SPEED_PAGE = ROOT / "docs" / "benchmarks.md"
 RESULTS = Path(__file__).resolve().parent / "results.json"
 
 
@@ -64,7 +65,7 @@ def main_of(measure: Callable[[str], dict[str, Any]], table: Callable[[dict[str,
 
 
 def measured_on(result: dict[str, Any]) -> str:
-    """The line above a README table: by what command, where, when and how its numbers were
+    """The line above a Speed table: by what command, where, when and how its numbers were
     measured (results stored before commands and days were: by ``make bench``, no day)."""
     m = result["machine"]
     day = f", on {result['date']}" if "date" in result else ""
@@ -74,7 +75,7 @@ def measured_on(result: dict[str, Any]) -> str:
 
 
 def marked_section(text: str, name: str) -> re.Match[str] | None:
-    """The README's section for benchmark ``name``, between its markers."""
+    """The Speed page's section for benchmark ``name``, between its markers."""
     return re.search(rf"(<!-- bench:{re.escape(name)} -->\n)(.*?)(<!-- end -->)", text, flags=re.S)
 
 
@@ -82,5 +83,5 @@ def with_section(text: str, name: str, body: str) -> str:
     """``text`` with benchmark ``name``'s section replaced by ``body``."""
     found = marked_section(text, name)
     if found is None:
-        raise ValueError(f"README.md has no <!-- bench:{name} --> ... <!-- end --> section")
+        raise ValueError(f"{SPEED_PAGE.name} has no <!-- bench:{name} --> ... <!-- end --> section")
     return text[: found.start(2)] + body.rstrip("\n") + "\n" + text[found.end(2) :]

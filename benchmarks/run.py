@@ -1,9 +1,9 @@
-"""Run every benchmark at full size; store the results and write their README tables.
+"""Run every benchmark at full size; store the results and write their tables into docs/benchmarks.md.
 
 Run: ``make bench`` (or ``python -m benchmarks.run``). ``--smoke`` runs them at
 their smallest size and prints the tables without writing anything. ``--update NAME``
 measures only that benchmark (repeatable), after a change to it or to what it measures, and
-rewrites its results and README table, the others as stored: each table names the command,
+rewrites its results and table, the others as stored: each table names the command,
 machine and day of its numbers.
 
 Each benchmark runs in a process of its own, as a command would: one benchmark's imports and
@@ -31,7 +31,7 @@ from . import (
     bench_visible,
     bench_whole,
 )
-from .common import README, RESULTS, machine, with_section
+from .common import RESULTS, SPEED_PAGE, machine, with_section
 
 BENCHMARKS: dict[str, ModuleType] = {
     "shade": bench_shade,
@@ -47,7 +47,7 @@ BENCHMARKS: dict[str, ModuleType] = {
 
 
 def tables(results: dict[str, dict[str, object]]) -> dict[str, str]:
-    """Each benchmark's README table, from stored results."""
+    """Each benchmark's table, from stored results."""
     return {name: module.table(results[name]) for name, module in BENCHMARKS.items()}
 
 
@@ -86,11 +86,11 @@ def main(argv: list[str] | None = None) -> int:
             print(f"## {name}\n{text}")
     if not args.smoke:
         RESULTS.write_text(json.dumps(results, indent=2) + "\n")
-        readme = README.read_text()
+        readme = SPEED_PAGE.read_text()
         for name, text in tables(results).items():
             readme = with_section(readme, name, text)
-        README.write_text(readme)
-        print(f"wrote {RESULTS.name} and the README's tables", file=sys.stderr)
+        SPEED_PAGE.write_text(readme)
+        print(f"wrote {RESULTS.name} and the tables of {SPEED_PAGE.name}", file=sys.stderr)
     return 0
 
 

@@ -35,6 +35,23 @@ def corpus(relative: str) -> Path:
     return path
 
 
+def documentation() -> list[Path]:
+    """The README, then the documentation's pages in the site's order (``mkdocs.yml``'s nav,
+    the home page being the README): their examples run as tests in this order, in one folder."""
+    import yaml
+
+    nav = yaml.safe_load((ROOT / "mkdocs.yml").read_text())["nav"]
+    pages = [entry if isinstance(entry, str) else next(iter(entry.values())) for entry in nav]
+    return [ROOT / "README.md", *(ROOT / "docs" / page for page in pages if page != "index.md")]
+
+
+def documented_blocks(kind: str) -> list[str]:
+    """Every fenced ``kind`` block of the documentation, in its order."""
+    import re
+
+    return [b for page in documentation() for b in re.findall(rf"```{kind}\n(.*?)```", page.read_text(), flags=re.S)]
+
+
 def drawing_file(name: str) -> Path:
     """A test drawing by name: ``kenney/...`` from the shared corpus, the rest from fixtures/."""
     if name.startswith("kenney/"):

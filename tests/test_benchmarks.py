@@ -1,4 +1,4 @@
-"""The benchmarks run (at their smallest size), and the README's numbers are their output.
+"""The benchmarks run (at their smallest size), and the Speed page's numbers are their output.
 
 vpype's way: a benchmark that only prints rots; one that runs as a test keeps working, and a
 README table that must equal what ``make bench`` wrote cannot drift from the measurement.
@@ -22,7 +22,7 @@ from benchmarks import (
     bench_visible,
     bench_whole,
 )
-from benchmarks.common import README, RESULTS, marked_section
+from benchmarks.common import RESULTS, SPEED_PAGE, marked_section
 from benchmarks.run import BENCHMARKS, measured_apart, tables
 from svgshade.apps.variations import frame_chunks
 
@@ -95,10 +95,10 @@ def test_the_measured_version_answer_meets_its_aim():
 
 
 @pytest.mark.parametrize("name", sorted(BENCHMARKS))
-def test_the_readme_tables_are_what_make_bench_wrote(name):
+def test_the_speed_pages_tables_are_what_make_bench_wrote(name):
     results = json.loads(RESULTS.read_text())
-    section = marked_section(README.read_text(), name)
-    assert section is not None, f"README.md lacks the <!-- bench:{name} --> section"
+    section = marked_section(SPEED_PAGE.read_text(), name)
+    assert section is not None, f"{SPEED_PAGE.name} lacks the <!-- bench:{name} --> section"
     assert section.group(2).rstrip("\n") == tables(results)[name], "run `make bench` to measure again"
 
 
@@ -124,16 +124,16 @@ def test_a_benchmark_measured_in_a_new_process_gives_what_it_gives_here():
 
 def test_an_update_measures_one_benchmark_and_rewrites_only_its_table(tmp_path, monkeypatch):
     """``python -m benchmarks.run --update startup``: that benchmark is measured again (here a
-    stand-in, as the real one takes minutes), its stored result and README table replaced and
+    stand-in, as the real one takes minutes), its stored result and table replaced and
     marked with the command and the day; every other table stays as stored."""
     from benchmarks import run
 
-    readme, results = tmp_path / "README.md", tmp_path / "results.json"
-    readme.write_text(README.read_text())
+    readme, results = tmp_path / "benchmarks.md", tmp_path / "results.json"
+    readme.write_text(SPEED_PAGE.read_text())
     results.write_text(RESULTS.read_text())
     stored = json.loads(RESULTS.read_text())
     new = stored["startup"] | {"seconds": {k: v / 2 for k, v in stored["startup"]["seconds"].items()}}
-    monkeypatch.setattr(run, "README", readme)
+    monkeypatch.setattr(run, "SPEED_PAGE", readme)
     monkeypatch.setattr(run, "RESULTS", results)
     monkeypatch.setattr(run, "measured_apart", lambda name, size: new if (name, size) == ("startup", "full") else None)
     assert run.main(["--update", "startup"]) == 0
@@ -147,7 +147,7 @@ def test_an_update_measures_one_benchmark_and_rewrites_only_its_table(tmp_path, 
     assert f", on {written['startup']['date']};" in section.group(2)
     for name in BENCHMARKS:
         if name != "startup":
-            before, after = marked_section(README.read_text(), name), marked_section(readme.read_text(), name)
+            before, after = marked_section(SPEED_PAGE.read_text(), name), marked_section(readme.read_text(), name)
             assert before is not None
             assert after is not None
             assert after.group(2) == before.group(2)

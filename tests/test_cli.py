@@ -1,4 +1,5 @@
-"""The command line: every README example runs, output keeps the input, reference output."""
+"""The command line: every example of the README and the documentation's pages runs, output
+keeps the input, reference output."""
 
 import re
 import subprocess
@@ -10,14 +11,12 @@ import pytest
 from lxml import etree
 
 import svgshade
+from helpers import documentation, documented_blocks
 from svgshade.io.safexml import parse_svg_bytes
 
 README = Path(__file__).resolve().parent.parent / "README.md"
 INKSCAPE = "http://www.inkscape.org/namespaces/inkscape"
-
-
-def readme_blocks(kind: str) -> list[str]:
-    return re.findall(rf"```{kind}\n(.*?)```", README.read_text(), flags=re.S)
+readme_blocks = documented_blocks
 
 
 CONSOLE = [line[2:] for block in readme_blocks("console") for line in block.splitlines() if line.startswith("$ ")]
@@ -52,7 +51,7 @@ def test_every_readme_example_runs(tmp_path, monkeypatch, run):
             assert all(p.get("d") for p in drawn), line
     namespace: dict[str, object] = {}
     for block in readme_blocks("python"):
-        exec(compile(block, "README.md", "exec"), namespace)
+        exec(compile(block, "docs/python.md", "exec"), namespace)
     assert (tmp_path / "out" / "head.svg").exists()
     written = list((tmp_path / "out").glob("snowman-*.svg"))
     assert len(written) >= 6
@@ -188,7 +187,8 @@ def test_a_shade_of_a_drawing_loads_no_scipy(tmp_path):
 def test_the_readme_states_the_walks_bounds_as_the_code_has_them():
     from svgshade.shading.walk import MAX_POINTS, MAX_TRIES
 
-    found = re.search(r"bounded \(([\d,]+) points a direction, ([\d,]+) chord evaluations a line\)", README.read_text())
+    text = "\n".join(page.read_text() for page in documentation())
+    found = re.search(r"bounded \(([\d,]+) points a direction, ([\d,]+) chord evaluations a line\)", text)
     assert found is not None
     assert (int(found[1].replace(",", "")), int(found[2].replace(",", ""))) == (MAX_POINTS, MAX_TRIES)
 

@@ -1,4 +1,5 @@
-"""The README's bad-input table, run row by row: each row's exit code and message are true."""
+"""The documentation's bad-input table (docs/bad-input.md), run row by row: each row's exit
+code and message are true."""
 
 import gzip
 import re
@@ -6,7 +7,8 @@ from pathlib import Path
 
 import pytest
 
-README = Path(__file__).resolve().parent.parent / "README.md"
+#: The page of the documentation that holds the table.
+README = Path(__file__).resolve().parent.parent / "docs" / "bad-input.md"
 DISC = '<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="4"/>'
 
 

@@ -13,7 +13,6 @@ They skip, saying why, where Inkscape or Xvfb is missing; ``.ci/run`` installs b
 from __future__ import annotations
 
 import os
-import re
 import subprocess
 import sys
 from pathlib import Path
@@ -22,7 +21,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from helpers import FIXTURES, program
+from helpers import FIXTURES, documented_blocks, program
 from svgshade.io.render import render
 from svgshade.io.safexml import parse_svg_bytes
 
@@ -110,12 +109,10 @@ def test_inkscapes_png_export_matches_resvgs_render(tmp_path, shaded):
     assert shade.any()
 
 
-README = ROOT / "README.md"
-
-
 def readme_inkscape_block() -> str:
-    """The README's one ``shell`` block: the command line it documents for Inkscape."""
-    (block,) = re.findall(r"```shell\n(.*?)```", README.read_text(), flags=re.S)
+    """The documentation's one ``shell`` block (docs/inkscape.md): the command line it
+    documents for Inkscape."""
+    (block,) = documented_blocks("shell")
     return block
 
 

@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 import svgshade
-from helpers import eq1_fraction, svg_text, write_ball
+from helpers import documented_blocks, eq1_fraction, svg_text, write_ball
 from svgshade.animation.job import load_job
 from svgshade.apps.cluster import SWEEP_CONFIG
 from svgshade.apps.variations import CHUNK_FRAMES, SWEEP_NAME, frame_chunks, sun_variations, sweep
@@ -453,12 +453,11 @@ def test_a_sweep_after_a_run_takes_the_runs_correspondence_and_makes_the_same_fi
 
 @pytest.mark.process
 def test_the_readmes_dask_commands_start_a_cluster_that_sweeps(bounce, tmp_path):
-    """The README's commands, as written there (another port, these paths): the settings of
+    """The documentation's commands (docs/sweeps.md), as written there (another port, these paths): the settings of
     :data:`SWEEP_CONFIG` exported, a real `dask scheduler`, a real `dask worker` of 2
     processes, both with those settings, and the sweep through them gives the serial sweep's
     files."""
     import os
-    import re
     import shlex
     import socket
     import subprocess
@@ -466,13 +465,12 @@ def test_the_readmes_dask_commands_start_a_cluster_that_sweeps(bounce, tmp_path)
     import time
 
     pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
-    readme = (Path(__file__).resolve().parent.parent / "README.md").read_text()
-    (block,) = [b for b in re.findall(r"```sh\n(.*?)```", readme, flags=re.S) if "dask scheduler" in b]
+    (block,) = [b for b in documented_blocks("sh") if "dask scheduler" in b]
     commands = [c.split("  #")[0].strip() for c in block.replace("\\\n", " ").splitlines() if c.strip()]
     assert [c.split()[0] for c in commands] == ["export", "dask", "dask", "svgshade"]
     assert [c.split()[1] for c in commands[1:]] == ["scheduler", "worker", "sweep"]
     exported = dict(word.split("=", 1) for word in shlex.split(commands.pop(0))[1:])
-    # The README sets what SWEEP_CONFIG holds, in the variables Dask reads (a.b-c -> DASK_A__B_C).
+    # The page sets what SWEEP_CONFIG holds, in the variables Dask reads (a.b-c -> DASK_A__B_C).
     variables = {"DASK_" + "__".join(p.replace("-", "_").upper() for p in key.split(".")): key for key in SWEEP_CONFIG}
     assert exported == {variable: str(SWEEP_CONFIG[key]) for variable, key in variables.items()}
     with socket.socket() as probe:
