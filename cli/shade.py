@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, NamedTuple
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -16,9 +16,7 @@ from svgshade.paint import SHADE_PAINT, SHADOW_PAINT
 from . import options
 
 if TYPE_CHECKING:
-    import svgshade
-    from svgshade.clicks import ClickAt
-    from svgshade.drawing import Point
+    pass
 from .output import say
 
 
@@ -107,126 +105,44 @@ def shade(
     shadow-2, ... With no clicks given, the circles (clicks) and lines
     (drags) drawn in the drawing's 'svgshade' layer are used, named by their label or id.
     """
-    import svgshade
-    from svgshade.drawing import MarkKind
+    from svgshade.animation.animate import shade_drawing
+    from svgshade.animation.job import Job, LightTrack, ShadeJob, ShadowJob
+    from svgshade.animation.report import Status
+    from svgshade.errors import printable
     from svgshade.io.files import same_file
 
     the_light = options.light(light, sun)
     chosen = options.construction(construction, walk)
-    # The clicks and drags, from the options...
-    clicks = [Click(f"shade-{i}", options.click(s), False) for i, s in enumerate(seed or [], start=1)]
-    clicks += [
-        Click(f"shade-{len(clicks) + i}", options.click(s), True) for i, s in enumerate(concave_seed or [], start=1)
-    ]
-    drags = [Drag(f"shadow-{i}", *options.drag(s)) for i, s in enumerate(shadow or [], start=1)]
     paint = options.paint(color, opacity, "--color")
     shadow_paint = options.paint(shadow_color, shadow_opacity, "--shadow-color")
+    layers = tuple(layer) if layer else None
+    # The clicks and drags, from the options (with none, the drawing's own: see shade_drawing).
+    clicks = [(options.click(s), False) for s in seed or []] + [(options.click(s), True) for s in concave_seed or []]
+    shades = tuple(
+        ShadeJob(f"shade-{i}", {1: at}, paint, concave=concave, layers=layers, construction=chosen)
+        for i, (at, concave) in enumerate(clicks, start=1)
+    )
+    shadows = tuple(
+        ShadowJob(f"shadow-{i}", {1: options.drag(s)}, shadow_paint, layers=layers)
+        for i, s in enumerate(shadow or [], start=1)
+    )
     if same_file(output, input):
         raise InputError("the output would overwrite the input; choose another output file", output)
-    drawing = svgshade.read_svg(input, limits=options.limits(limit, max_bytes))
-    if not (clicks or drags):
-        # ...or drawn in the drawing: circles in its svgshade layer are clicks, lines drags.
-        clicks = [Click(m.name, m.points[0], False) for m in drawing.marks if m.kind is MarkKind.SEED]
-        drags = [Drag(m.name, m.points[0], m.points[1]) for m in drawing.marks if m.kind is MarkKind.DRAG]
-        if not (clicks or drags):
-            raise InputError(
-                "no clicks: give --seed X,Y (or --concave-seed, --shadow), "
-                "or draw circles in a layer labelled 'svgshade'",
-                input,
-            )
-    layers = layer or None
-    if any(not isinstance(c.at, tuple) for c in clicks):
-        clicks = _placed(clicks, drawing, input, layers, invisible_layer, close_gaps)
-    try:  # a click's error names the drawing it was made on
-        items: list[svgshade.Shade | svgshade.Shadow] = [
-            svgshade.build_shade(
-                drawing,
-                the_light,
-                c.point,
-                name=c.name,
-                concave=c.concave,
-                layers=layers,
-                invisible_layer=invisible_layer,
-                close_gaps=close_gaps,
-                construction=chosen,
-                joined=c.joined,
-            )
-            for c in clicks
-        ]
-        items += [
-            svgshade.build_shadow(
-                drawing,
-                the_light,
-                d.start,
-                d.end,
-                name=d.name,
-                layers=layers,
-                invisible_layer=invisible_layer,
-                close_gaps=close_gaps,
-            )
-            for d in drags
-        ]
-    except InputError as exc:
-        if exc.source is not None:
-            raise
-        raise InputError(exc.message, input, exc.line, exc.column) from None
-    from svgshade.shading.engine import Shade, empty_reason
-
-    empty = [item for item in items if isinstance(item, Shade) and item.geometry.is_empty]
-    for item in empty:
-        say(f"svgshade: warning: shade '{item.name}' is empty ({empty_reason(item)})", err=True)
-    paints = {c.name: paint for c in clicks} | {d.name: shadow_paint for d in drags}
-    svgshade.write_svg(drawing, items, output, paints, invisible_layer=invisible_layer)
-    counts = [_count(len(clicks), "shade"), *([_count(len(drags), "shadow")] if drags else [])]
+    # One drawing is a job of one frame, run by the path every job takes.
+    job = Job(
+        source=input, frames=(input,), layers_file=None, output=output.parent,
+        light=LightTrack(((1, the_light),)), shades=shades, shadows=shadows,
+        invisible_layer=invisible_layer, close_gaps=close_gaps,
+    )  # fmt: skip
+    warnings: list[str] = []
+    result = shade_drawing(job, output, warn=warnings.append, limits=options.limits(limit, max_bytes))
+    for message in warnings:
+        say(f"svgshade: warning: {printable(message)}", err=True)
+    empty = sum(1 for e in result.shades if e.status is Status.EMPTY)
+    counts = [_count(len(result.shades), "shade"), *([_count(len(result.shadows), "shadow")] if result.shadows else [])]
     if empty:
-        counts.insert(1, "empty" if len(clicks) == 1 else f"{len(empty)} of them empty")
+        counts.insert(1, "empty" if len(result.shades) == 1 else f"{empty} of them empty")
     say(f"wrote {output} ({', '.join(counts)})")
-
-
-def _placed(
-    clicks: list[Click],
-    drawing: svgshade.Drawing,
-    input: Path,
-    layers: list[str] | None,
-    invisible_layer: str,
-    close_gaps: float,
-) -> list[Click]:
-    """The clicks given by area number, area union or element id, placed at points."""
-    from svgshade.geometry.areas import InkKey
-    from svgshade.geometry.catalog import list_areas, placed
-
-    entries = list_areas(drawing, InkKey.of(layers, invisible_layer, close_gaps))
-
-    def place(c: Click) -> Click:
-        first, *more = placed(c.at, entries, drawing, str(input))
-        return c._replace(at=first, joined=tuple(more))
-
-    return [place(c) for c in clicks]
-
-
-class Click(NamedTuple):
-    """A click for a shade: its name, where (a point, or the number of an area), and whether
-    the shade is concave."""
-
-    name: str
-    at: ClickAt  # a point, an area's number or union, or an element's id (svgshade.clicks)
-    concave: bool
-    joined: tuple[Point, ...] = ()  # clicks in the further areas of a union
-
-    @property
-    def point(self) -> Point:
-        """Where the click is, once any area number has been placed."""
-        if not isinstance(self.at, tuple):
-            raise InputError(f"{self.at} was not placed on the drawing")
-        return self.at
-
-
-class Drag(NamedTuple):
-    """A drag for a shadow: its name, from the casting area to the receiving one."""
-
-    name: str
-    start: Point
-    end: Point
 
 
 def _count(n: int, what: str) -> str:

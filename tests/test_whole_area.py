@@ -171,7 +171,7 @@ def test_an_empty_shade_is_said_and_marked_empty(write_svg_file, run, tmp_path):
     path = write_svg_file(outline_svg(SHAPES["star"]), viewbox="0 0 400 400", name="star.svg")
     code, _, err = run("shade", path, "-o", tmp_path / "o.svg", "--sun", "0,90", "--seed", "200,200")
     assert code == 0
-    assert "shade 'shade-1' is empty (the light faces the drawing)" in err
+    assert "shade 'shade-1', frame 1 (star.svg): empty (the light faces the drawing)" in err
     job = tmp_path / "job.yaml"
     job.write_text(
         "frames: [star.svg]\noutput: out\nlight: {sun: {azimuth: 0, elevation: 90}}\n"

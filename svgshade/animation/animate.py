@@ -25,16 +25,18 @@ from lxml import etree
 from ..drawing import MarkKind
 from ..errors import InputError
 from ..io.budget import DEFAULT_LIMITS, Limits
+from ..io.files import atomic_write
 from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint
 from .frames import Frame, read_frame_files, read_layer_frames
 from .job import Job, ShadeJob, ShadowJob
 from .match import match_pending
 from .outputs import CarriedJob, FrameResult, frame_outputs, write_outputs
 from .remember import Remembered, tracking_of
+from .shaded import frame_file
 from .tracked import Claim, Entry, Pending, RunState, Tracked, TrackedShade, TrackedShadow, Warn
 
 __all__ = ["CarriedJob", "Carrying", "Entry", "FrameResult", "RunResult", "Warn", "carry_job", "read_job_frames",
-           "run_job"]  # fmt: skip
+           "run_job", "shade_drawing"]  # fmt: skip
 
 
 @dataclass
@@ -97,6 +99,26 @@ def carry_job(
     return carrying.carried(document, results)
 
 
+def shade_drawing(job: Job, output: Path, *, warn: Warn | None = None, limits: Limits = DEFAULT_LIMITS) -> FrameResult:
+    """``svgshade shade``: a job of one drawing (``job.frames``' one file) shaded and written to
+    ``output`` (atomically, never over the drawing), by the carry every job takes. Its clicks
+    are the job's, or, when it lists none, those drawn in the drawing's svgshade layer."""
+    (frame,) = read_frame_files(job.frames, limits)
+    listed = bool(job.shades or job.shadows)
+    if not listed and not frame.marks:
+        raise InputError(
+            "no clicks: give --seed X,Y (or --concave-seed, --shadow), or draw circles in a layer labelled 'svgshade'",
+            frame.source,
+        )
+    carrying = Carrying(job, [frame], warn=warn, marks=not listed, targets={frame.number: output})
+    carried = carrying.carried(None, [next(carrying)])
+    (result,) = carried.frames
+    items = [e.item for e in result.shades + result.shadows if e.item is not None]
+    data = frame_file(frame.drawing, items, carried.paints, job.invisible_layer, frame.data, output)
+    atomic_write(output, data, [frame.source])
+    return result
+
+
 def read_job_frames(
     job: Job, limits: Limits = DEFAULT_LIMITS, *, drawn: bool = True
 ) -> tuple[etree._ElementTree | None, list[Frame]]:
@@ -118,16 +140,30 @@ class Carrying:
     last two frames, each item's track) lives here between frames, so a caller may stop after
     any frame and go on later (the studio's safe mode approves each frame before the next)."""
 
-    def __init__(self, job: Job, frames: list[Frame], *, warn: Warn | None = None, remember: bool = False) -> None:
+    def __init__(
+        self,
+        job: Job,
+        frames: list[Frame],
+        *,
+        warn: Warn | None = None,
+        remember: bool = False,
+        marks: bool = True,
+        targets: dict[int, Path] | None = None,
+    ) -> None:
+        """``marks``: the clicks drawn in the frames' svgshade layers join the job's.
+        ``targets``: where each frame is written, when not the job's output folder (checked
+        by :func:`~svgshade.animation.outputs.frame_outputs`)."""
         self.job, self.frames = job, frames
-        self.shade_specs, self.shadow_specs = _with_marks(job, frames)
+        self.shade_specs, self.shadow_specs = (
+            _with_marks(job, frames) if marks else (list(job.shades), list(job.shadows))
+        )
         if not self.shade_specs and not self.shadow_specs:
             raise InputError(
                 "the job has no shades or shadows: list them under shades: or draw circles in an 'svgshade' layer",
                 job.source,
             )
         _check_frames_of_clicks(job, self.shade_specs, self.shadow_specs, len(frames))
-        self._targets = frame_outputs(job, {f.number: f.source for f in frames})
+        self._targets = targets if targets is not None else frame_outputs(job, {f.number: f.source for f in frames})
         remembered = Remembered.of(job, frames, self.shade_specs, self.shadow_specs, warn) if remember else None
         self.run = RunState(job, warn, remembered=remembered)
         # Shades first, then shadows, each in the job's order: claims and matching go by it.

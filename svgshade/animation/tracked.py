@@ -47,6 +47,12 @@ Spec = TypeVar("Spec", ShadeJob, ShadowJob)
 Built = TypeVar("Built", Shade, Shadow)
 
 
+def where(kind: Kind, name: str, frame: Frame) -> str:
+    """A shade or shadow in ``frame``, as every message names it (the command line's, a
+    job's, the studio's)."""
+    return f"{kind} '{name}', frame {frame.number} ({frame.source.name})"
+
+
 @dataclass(frozen=True)
 class Entry:
     """One shade's or shadow's outcome in one frame: its report row, and what was built."""
@@ -167,7 +173,7 @@ class Tracked(ABC, Generic[Spec, Built]):
 
     def where(self, frame: Frame) -> str:
         """The item in ``frame``, as messages name it."""
-        return f"{self.kind} '{self.name}', frame {frame.number} ({frame.source.name})"
+        return where(self.kind, self.name, frame)
 
     def outcome(self, run: RunState, frame: Frame, light: Light, claims: list[Claim]) -> Entry | Pending | None:
         """The item in one frame: seeded where the job clicks, else carried from the frame

@@ -32,6 +32,7 @@ from ..animation.animate import Carrying, FrameResult, RunResult, read_job_frame
 from ..animation.frames import Frame
 from ..animation.job import Job, LightTrack, ShadeJob, ShadowJob, job_text, load_job
 from ..animation.report import Method, Status
+from ..animation.tracked import Kind, where
 from ..clicks import AreaUnion, ClickAt
 from ..drawing import Point
 from ..errors import InputError
@@ -355,10 +356,16 @@ class Session:
 
     def _check(self, job: Job, name: str, number: int) -> None:
         """Build ``name`` on frame ``number`` as ``job`` has it: raises what the command line would."""
-        planned = _planned(job, name, number, self.frame(number))
-        if planned is not None:
-            settings = RelightSettings(job.invisible_layer, job.close_gaps)
-            build_in_frame(self.frame(number), job.light.at(number), planned, settings)
+        frame = self.frame(number)
+        try:
+            planned = _planned(job, name, number, frame)
+            if planned is not None:
+                settings = RelightSettings(job.invisible_layer, job.close_gaps)
+                build_in_frame(frame, job.light.at(number), planned, settings)
+        except InputError as exc:  # named as a run names it
+            kind: Kind = "shadow" if any(d.name == name for d in job.shadows) else "shade"
+            message = f"{where(kind, name, frame)}: {exc.message}"
+            raise InputError(message, exc.source or frame.source, exc.line, exc.column) from None
 
     def _new_name(self, kind: str) -> str:
         taken = [int(m.group(2)) for s in self.specs if (m := _NAME.fullmatch(s.name))]
