@@ -20,6 +20,7 @@ if TYPE_CHECKING:
     from svgshade.drawing import Point
     from svgshade.io.budget import Limits
     from svgshade.light import Light
+    from svgshade.shading.tones import ToneSet
 
 
 def numbers(text: str, count: int, what: str) -> tuple[float, ...]:
@@ -99,6 +100,25 @@ def click(text: str) -> ClickAt:
         return read_click(text, MAX_COORDINATE)
     except ValueError as exc:
         raise InputError(str(exc), "--seed") from None
+
+
+def tones(names: str | None, thresholds: list[str] | None) -> ToneSet:
+    """The tones ``--tones a,b`` lists, with each ``--tone NAME=T``'s threshold."""
+    from svgshade.shading.tones import NO_TONES, ToneSet
+
+    if not names and not thresholds:
+        return NO_TONES
+    overrides: dict[str, float] = {}
+    for setting in thresholds or ():
+        name, _, value = setting.partition("=")
+        try:
+            overrides[name.strip()] = float(value)
+        except ValueError:
+            raise typer.BadParameter(f"a tone's threshold is NAME=T like shadow2=-0.4, got '{setting}'") from None
+    try:
+        return ToneSet.of(names or "", overrides)
+    except InputError as exc:
+        raise typer.BadParameter(exc.message, param_hint="--tones/--tone") from None
 
 
 #: ``--limit NAME=N``, repeated: raises one of svgshade.io.budget.Limits (see the README).

@@ -94,6 +94,28 @@ def shade(
             help="Stroke ends this close to other ink (user units) close areas.",
         ),
     ] = 0.0,
+    tones: Annotated[
+        str | None,
+        typer.Option(
+            "--tones",
+            metavar="shadow,shadow2,highlight",
+            help="Tones besides the shade, each its own path: shadow2 (the core shadow, n.l < -0.5) and highlight "
+            "(n.l > 0.85), read off the form's surface.",
+        ),
+    ] = None,
+    tone: Annotated[
+        list[str] | None,
+        typer.Option("--tone", metavar="NAME=T", help="A tone's threshold on n.l, -1..1 (shadow2=-0.4). Repeatable."),
+    ] = None,
+    trace: Annotated[
+        bool,
+        typer.Option(
+            "--trace", help="Also draw each tone's terminator as a trace line (blue shadows, red highlights)."
+        ),
+    ] = False,
+    hide_trace: Annotated[
+        bool, typer.Option("--hide-trace", help="Write the Trace layer hidden (with --trace).")
+    ] = False,
     max_bytes: options.MaxBytes = DEFAULT_MAX_BYTES,
     limit: options.LimitSettings = None,
 ) -> None:
@@ -110,6 +132,7 @@ def shade(
     from svgshade.animation.report import Status
     from svgshade.errors import printable
     from svgshade.io.files import same_file
+    from svgshade.paint import TraceStyle
 
     the_light = options.light(light, sun)
     chosen = options.construction(construction, walk)
@@ -132,7 +155,8 @@ def shade(
     job = Job(
         source=input, frames=(input,), layers_file=None, output=output.parent,
         light=LightTrack(((1, the_light),)), shades=shades, shadows=shadows,
-        invisible_layer=invisible_layer, close_gaps=close_gaps,
+        invisible_layer=invisible_layer, close_gaps=close_gaps, tones=options.tones(tones, tone),
+        trace=TraceStyle(shown=not hide_trace) if trace or hide_trace else None,
     )  # fmt: skip
     warnings: list[str] = []
     result = shade_drawing(job, output, warn=warnings.append, limits=options.limits(limit, max_bytes))

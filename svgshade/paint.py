@@ -34,3 +34,21 @@ class Paint:
 SHADE_PAINT = Paint()
 #: Default paint of shadows: a little darker than shades, as a cast shadow usually is.
 SHADOW_PAINT = Paint(color="#14122a", opacity=0.5)
+#: The highlight tone's default look: a translucent white (svgshade.shading.tones).
+HIGHLIGHT_PAINT = Paint("#ffffff", 0.5)
+
+
+@dataclass(frozen=True)
+class TraceStyle:
+    """How trace lines are drawn (colour-trace lines, 色トレス): each tone's terminator as a
+    stroke, blue for shadows and red for highlights by default, ``width`` in root user units
+    (``None``: a four-hundredth of the drawing's diagonal), in a ``Trace`` sub-layer of the
+    Shading layer that Inkscape can show or hide (``shown``)."""
+
+    shadow: str = "#2a5cff"
+    highlight: str = "#ff3b30"
+    width: float | None = None
+    shown: bool = True
+
+    def colour(self, tone: str) -> str:
+        return self.highlight if tone == "highlight" else self.shadow

@@ -46,7 +46,9 @@ def test_every_readme_example_runs(tmp_path, monkeypatch, run):
             said = re.search(r"\((\d+) shades?(?:, (\d+) shadows?)?\)", out)
             assert said is not None, out
             document = parse_svg_bytes((tmp_path / args[args.index("-o") + 1]).read_bytes(), line)
-            drawn = document.getroot().xpath("//*[@class='svgshade-shade' or @class='svgshade-shadow']")
+            # One path a shade or shadow; a shade's further tones (data-tone) are paths of their own.
+            kinds = "(@class='svgshade-shade' or @class='svgshade-shadow')"
+            drawn = document.getroot().xpath(f"//*[{kinds} and (not(@data-tone) or @data-tone='shadow')]")
             assert len(drawn) == int(said.group(1)) + int(said.group(2) or 0), line
             assert all(p.get("d") for p in drawn), line
     namespace: dict[str, object] = {}
@@ -60,8 +62,8 @@ def test_every_readme_example_runs(tmp_path, monkeypatch, run):
 
 
 def assert_each_shade_one_clean_path(path: Path) -> None:
-    """Issue 23's clean path, as written: one ``<path>`` a shade or shadow, non-zero, its
-    pieces never overlapping. Measured with svgpathtools (not our reader): with every hole
+    """Issue 23's clean path, as written: one ``<path>`` a shade or shadow (and a tone of it),
+    non-zero, its pieces never overlapping. Measured with svgpathtools (not our reader): with every hole
     wound against its outline and no overlap, the rings' signed areas add up to the even-odd
     area; two pieces overlapping, or a hole wound the wrong way, would not."""
     import shapely
@@ -69,7 +71,7 @@ def assert_each_shade_one_clean_path(path: Path) -> None:
 
     tree = parse_svg_bytes(path.read_bytes(), path)
     found = tree.getroot().xpath("//*[@class='svgshade-shade' or @class='svgshade-shadow']")
-    names = [p.get("data-name") for p in found]
+    names = [(p.get("data-name"), p.get("data-tone")) for p in found]
     assert len(names) == len(set(names)), f"{path.name}: a shade written as several paths"
     for element in found:
         assert "fill-rule:nonzero" in element.get("style", ""), path.name

@@ -16,7 +16,8 @@ from svgshade.clicks import AreaUnion
 from svgshade.constructions import CONSTRUCTIONS
 from svgshade.errors import InputError
 from svgshade.light import PointLight, Sun
-from svgshade.paint import Paint
+from svgshade.paint import Paint, TraceStyle
+from svgshade.shading.tones import TONE_NAMES, ToneSet
 
 FRAMES = ("a_1.svg", "a_2.svg", "a_3.svg")
 
@@ -61,6 +62,12 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
         elevations = draw(st.lists(st.floats(-90, 90, allow_nan=False), min_size=1, max_size=2, unique=True))
         variations = tuple((None, Sun(a, e)) for a in azimuths for e in elevations)
     glob = draw(st.booleans())
+    tone_names = draw(st.lists(st.sampled_from(TONE_NAMES), max_size=3, unique=True))
+    thresholds: dict[str, float] = {
+        t: draw(st.floats(-1, 1, allow_nan=False)) for t in tone_names if draw(st.booleans())
+    }
+    colour = st.from_regex(r"#[0-9a-f]{6}", fullmatch=True)
+    traces = st.one_of(st.none(), st.builds(TraceStyle, colour, colour, st.none(), st.booleans()))
     return Job(
         source=folder / "job.yaml",
         frames=tuple(folder / f for f in FRAMES),
@@ -74,6 +81,8 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
         review_below=draw(st.floats(0, 1, allow_nan=False)),
         variations=variations,
         frames_glob="a_*.svg" if glob else None,
+        tones=ToneSet.of(tone_names, thresholds),
+        trace=draw(traces),
     )
 
 

@@ -37,7 +37,8 @@ from ..io.files import read_regular, resolved
 from ..io.layers import DEFAULT_INVISIBLE_LAYER
 from ..io.limits import MAX_COORDINATE, MAX_JOB_BYTES, MAX_VARIATIONS
 from ..light import Light, PointLight, Sun
-from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint
+from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint, TraceStyle
+from ..shading.tones import NO_TONES, ToneSet
 
 _COUNT_WORDS = {2: "two", 3: "three"}
 #: A shade carried into a frame with less confidence than this is ``uncertain``: written,
@@ -254,6 +255,12 @@ class _VariationsSpec(_Strict):
         return self
 
 
+class _TraceSpec(_Strict):
+    shadow: Colour = TraceStyle.shadow
+    highlight: Colour = TraceStyle.highlight
+    shown: bool = True
+
+
 class _JobSpec(_Strict):
     frames: Any
     output: Annotated[str, Field(min_length=1)]
@@ -266,6 +273,21 @@ class _JobSpec(_Strict):
     variations: (
         _VariationsSpec | Annotated[list[_NamedLight], Field(min_length=1, max_length=MAX_VARIATIONS)] | None
     ) = None
+    #: The tones every shade carries (svgshade.shading.tones): a list of names, or names with
+    #: their thresholds on n . l ({shadow2: -0.4, highlight: 0.85}).
+    tones: list[str] | dict[str, Finite] | None = None
+    #: Trace lines: true, or their colours ({shadow: "#2a5cff", highlight: "#ff3b30"}).
+    trace: bool | _TraceSpec = False
+
+    @field_validator("tones")
+    @classmethod
+    def _tones(cls, value: list[str] | dict[str, float] | None) -> list[str] | dict[str, float] | None:
+        if value is not None:
+            try:
+                _tone_set(value)
+            except InputError as exc:
+                raise ValueError(exc.message) from None
+        return value
 
     @field_validator("frames")
     @classmethod
@@ -359,6 +381,18 @@ class Job:
     variations: tuple[tuple[str | None, Light], ...] = ()
     #: The glob the frames were given as (``frames: walk/*.svg``), kept for writing the job back.
     frames_glob: str | None = None
+    #: The tones every shade carries besides itself (``tones:``, svgshade.shading.tones).
+    tones: ToneSet = NO_TONES
+    #: Trace lines of every tone's terminator (``trace: true``), or ``None``.
+    trace: TraceStyle | None = None
+
+    @property
+    def built_tones(self) -> ToneSet:
+        """The tones shades are built with: the job's, or with trace lines and no tones, the
+        shadow alone (so that its terminator is exact, as every tone's is)."""
+        if self.trace is not None and not self.tones.thresholds:
+            return ToneSet.of("shadow")
+        return self.tones
 
 
 def natural_key(path: Path) -> list[int | str]:
@@ -604,6 +638,8 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
         review_below=spec.review_below,
         variations=_variations(spec.variations),
         frames_glob=spec.frames if isinstance(spec.frames, str) else None,
+        tones=_tone_set(spec.tones) if spec.tones is not None else NO_TONES,
+        trace=_trace(spec.trace),
     )
 
 
@@ -677,10 +713,38 @@ def _spec_of(job: Job) -> _JobSpec:
         fields["review_below"] = job.review_below
     if job.variations:
         fields["variations"] = _variations_spec(job)
+    fields |= _look_fields(job)
     try:
         return _JobSpec(**fields)
     except ValidationError as exc:
         raise InputError(f"the job cannot be written as a job file ({exc.errors()[0]['msg']})", job.source) from None
+
+
+def _look_fields(job: Job) -> dict[str, Any]:
+    """The job file's ``tones:`` and ``trace:``, where the job sets them."""
+    fields: dict[str, Any] = {}
+    if job.tones.thresholds:
+        fields["tones"] = dict(job.tones.thresholds)
+    if job.trace is not None:
+        colours = {k: getattr(job.trace, k) for k in ("shadow", "highlight", "shown")}
+        fields["trace"] = True if job.trace == TraceStyle() else _TraceSpec(**colours)
+    return fields
+
+
+def _trace(value: bool | _TraceSpec) -> TraceStyle | None:
+    """A job's ``trace:``: ``true`` for the default lines, or their colours; ``None`` for none."""
+    if value is False:
+        return None
+    if value is True:
+        return TraceStyle()
+    return TraceStyle(shadow=value.shadow, highlight=value.highlight, shown=value.shown)
+
+
+def _tone_set(value: list[str] | dict[str, float]) -> ToneSet:
+    """A job's ``tones:``: names, or names and thresholds (:meth:`ToneSet.of`)."""
+    if isinstance(value, dict):
+        return ToneSet.of(list(value), value)
+    return ToneSet.of(value)
 
 
 def _light_fields(light: Light) -> dict[str, Any]:

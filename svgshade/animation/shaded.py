@@ -14,8 +14,16 @@ from lxml import etree
 from ..drawing import Drawing
 from ..io.layers import SHADING_LAYER_ID
 from ..io.splice import serialized
-from ..io.writer import Drawn, add_shading_layer, decimals_for, output_tree, packed_for, simplify_for
-from ..paint import Paint
+from ..io.writer import (
+    Drawn,
+    add_shading_layer,
+    decimals_for,
+    output_tree,
+    packed_for,
+    simplify_for,
+    trace_for,
+)
+from ..paint import Paint, TraceStyle
 from .frames import frame_layers
 
 Items = Sequence[Drawn]
@@ -28,13 +36,16 @@ def frame_file(
     invisible_layer: str,
     original: bytes | Path | None,
     name: str | Path,
+    trace: TraceStyle | None = None,
 ) -> bytes:
     """A frame file's output: ``drawing``'s document with one Shading layer of ``items``,
-    ``original`` being what it was read from and ``name`` the output's file name."""
+    ``original`` being what it was read from and ``name`` the output's file name; with
+    ``trace``, the tones' trace lines in its Trace sub-layer."""
     tree = output_tree(drawing.document, invisible_layer)
     layer = add_shading_layer(
-        tree.getroot(), items, paints, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing)
-    )
+        tree.getroot(), items, paints, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing),
+        trace_for(drawing, trace),
+    )  # fmt: skip
     return packed_for(name, serialized(tree, original, [layer]))
 
 
@@ -45,14 +56,16 @@ def layer_frames_file(
     invisible_layer: str,
     original: bytes | Path | None,
     name: str | Path,
+    trace: TraceStyle | None = None,
 ) -> bytes:
     """A layer-frames document's output: a Shading sub-layer in each frame layer, from each
-    frame's (number, drawing, items)."""
+    frame's (number, drawing, items), with ``trace`` its trace lines too."""
     tree = output_tree(document, invisible_layer)
     layers = frame_layers(tree.getroot(), invisible_layer)
     added = []
     for number, drawing, items in frames:
         layer_id = f"{SHADING_LAYER_ID}-{number}"
         parent = layers[number - 1]
-        added.append(add_shading_layer(parent, items, paints, decimals_for(drawing), layer_id, simplify_for(drawing)))
+        look = (decimals_for(drawing), layer_id, simplify_for(drawing), trace_for(drawing, trace))
+        added.append(add_shading_layer(parent, items, paints, *look))
     return packed_for(name, serialized(tree, original, added))

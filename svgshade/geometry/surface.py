@@ -41,6 +41,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections import OrderedDict
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
 from typing import cast
@@ -77,6 +78,14 @@ SOLVER_TOLERANCE = 1e-4
 SOLVER_STEPS = 2000
 #: Rings of nodes the field is carried past the silhouette (the contour's reach outside).
 CARRY_RINGS = 3
+#: Newton steps that move each contour point onto its level set (:meth:`Surface.snapper`)...
+SNAP_STEPS = 2
+#: ...each at most this share of a cell; points where the in-plane normal's squared length
+#: passes this (beyond the silhouette, where the field is only carried on) are not moved.
+SNAP_REACH = 0.5
+SNAP_PAST_SILHOUETTE = 1.25
+#: A tone off zero is contoured on a grid this many times finer (:attr:`Surface.refined`).
+TONE_REFINEMENT = 3
 #: Surfaces a :class:`SurfaceMemo` keeps, the most recently used.
 MEMO_SURFACES = 64
 
@@ -106,6 +115,17 @@ class Surface:
         return gx, gy
 
     @cached_property
+    def refined(self) -> Surface:
+        """The surface on a grid :data:`TONE_REFINEMENT` times finer, its normals interpolated
+        bilinearly between the nodes (exactly, where the field is linear, as on a disc), kept:
+        a tone off zero can be a band along the silhouette thinner than a cell, and its
+        threshold bends ``n . l`` within a cell more than the shade's does."""
+        k = TONE_REFINEMENT
+        xs = np.interp(np.arange((len(self.xs) - 1) * k + 1) / k, np.arange(len(self.xs)), self.xs)
+        ys = np.interp(np.arange((len(self.ys) - 1) * k + 1) / k, np.arange(len(self.ys)), self.ys)
+        return Surface(xs=xs, ys=ys, nx=_upsampled(self.nx, k), ny=_upsampled(self.ny, k))
+
+    @cached_property
     def every_node(self) -> np.ndarray:
         """A mask (rows, columns) that masks no node, for contourpy, kept."""
         return np.zeros(self.nx.shape, dtype=bool)
@@ -126,25 +146,118 @@ class Surface:
         inclination is (``paper-notes.md``). ``concave`` inverts the surface (a dent,
         section 4.3), shading the side nearer the light.
         """
+        return self.below(light, 0.0, concave)
+
+    def below(self, light: Light, threshold: float, concave: bool = False) -> np.ndarray:
+        """A smooth quantity positive exactly where ``n . l < threshold`` (rows, columns): as
+        :meth:`unlit`, with ``a + threshold`` for ``a`` (``n . l = nz b - a``, and ``x |x|``
+        keeps the order of what it squares). A tone is a threshold on it; its negation is
+        positive where ``n . l > threshold`` (:mod:`svgshade.shading.tones`)."""
+        a, b = self._light_terms(light, concave)
+        if not threshold:
+            return a * np.abs(a) - self.nz_squared * b * np.abs(b)
+        # Off zero a tone hugs the silhouette in a band thinner than a cell: nz^2 is taken
+        # as it runs on past the silhouette (below 0), not clipped there, so that the contour
+        # between the last node inside and the first outside follows it without a kink.
+        shifted = a + threshold
+        running = 1.0 - self.nx * self.nx - self.ny * self.ny
+        return shifted * np.abs(shifted) - running * b * np.abs(b)
+
+    def _light_terms(self, light: Light, concave: bool) -> tuple[np.ndarray, np.ndarray]:
+        """``a = -(nx, ny) . l_xy`` and ``b = l_z`` at each node (see :meth:`unlit`)."""
         sign = -1.0 if concave else 1.0
         if isinstance(light, Sun):
             # The light travels along d with inclination theta: l = (-d sin theta, cos theta).
             travel = light.direction
             a = sign * (self.nx * travel[0] + self.ny * travel[1]) * math.sin(light.theta)
-            b = np.full(self.nx.shape, math.cos(light.theta))
-        else:
-            gx, gy = self.grid
-            tx, ty, tz = light.x - gx, light.y - gy, np.full(gx.shape, light.z)
-            length = np.sqrt(tx * tx + ty * ty + tz * tz)
-            length[length == 0] = 1.0
-            a = -sign * (self.nx * tx + self.ny * ty) / length
-            b = tz / length
-        return a * np.abs(a) - self.nz_squared * b * np.abs(b)
+            return a, np.full(self.nx.shape, math.cos(light.theta))
+        gx, gy = self.grid
+        tx, ty, tz = light.x - gx, light.y - gy, np.full(gx.shape, light.z)
+        length = np.sqrt(tx * tx + ty * ty + tz * tz)
+        length[length == 0] = 1.0
+        return -sign * (self.nx * tx + self.ny * ty) / length, tz / length
 
     def region(self, light: Light, concave: bool = False) -> BaseGeometry:
         """Where the surface faces away from ``light`` (``n . l < 0``), as polygons over the
         grid's extent, not yet clipped to the form."""
-        values = self.unlit(light, concave)
+        return self.where_positive(self.unlit(light, concave))
+
+    def snapper(self, light: Light, threshold: float, concave: bool) -> Callable[[np.ndarray], np.ndarray]:
+        """What moves contour points (k, 2) onto the curve ``n . l = threshold``.
+
+        Linear interpolation of the contoured quantity between nodes leaves the terminator up
+        to a fifth of a cell off where ``n . l`` bends within the cell (near the silhouette,
+        where ``nz`` changes fastest). Each point takes :data:`SNAP_STEPS` Newton steps on the
+        same quantity evaluated exactly at the point, the normals interpolated bilinearly
+        there (exact for a linear field, a disc's), each step at most :data:`SNAP_REACH` of a
+        cell."""
+        h = float(self.xs[1] - self.xs[0])
+
+        x0, x1, y0, y1 = self.xs[0], self.xs[-1], self.ys[0], self.ys[-1]
+
+        def snap(points: np.ndarray) -> np.ndarray:
+            # Points on the grid's own edge close the region there, and points past the
+            # silhouette are clipped away with it: only the terminator inside is snapped.
+            edge = (points[:, 0] <= x0) | (points[:, 0] >= x1) | (points[:, 1] <= y0) | (points[:, 1] >= y1)
+            nx, ny = self._normals_at(points)
+            edge |= nx * nx + ny * ny >= SNAP_PAST_SILHOUETTE
+            moved = points[~edge].copy()
+            for _ in range(SNAP_STEPS):
+                q = self._below_at(moved, light, threshold, concave)
+                gx = (self._below_at(moved + np.array([h * 1e-3, 0.0]), light, threshold, concave) - q) / (h * 1e-3)
+                gy = (self._below_at(moved + np.array([0.0, h * 1e-3]), light, threshold, concave) - q) / (h * 1e-3)
+                norm = gx * gx + gy * gy
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    step = np.where(norm > 0, -q / norm, 0.0)
+                dx, dy = step * gx, step * gy
+                length = np.hypot(dx, dy)
+                scale = np.minimum(1.0, SNAP_REACH * h / np.maximum(length, 1e-300))
+                moved[:, 0] += dx * scale
+                moved[:, 1] += dy * scale
+            snapped = points.copy()
+            snapped[~edge] = moved
+            return snapped
+
+        return snap
+
+    def _below_at(self, points: np.ndarray, light: Light, threshold: float, concave: bool) -> np.ndarray:
+        """:meth:`below`'s quantity at ``points`` (k, 2), the normals interpolated bilinearly."""
+        nx, ny = self._normals_at(points)
+        sign = -1.0 if concave else 1.0
+        if isinstance(light, Sun):
+            travel = light.direction
+            a = sign * (nx * travel[0] + ny * travel[1]) * math.sin(light.theta)
+            b = np.full(len(points), math.cos(light.theta))
+        else:
+            tx, ty = light.x - points[:, 0], light.y - points[:, 1]
+            tz = np.full(len(points), light.z)
+            length = np.sqrt(tx * tx + ty * ty + tz * tz)
+            length[length == 0] = 1.0
+            a, b = -sign * (nx * tx + ny * ty) / length, tz / length
+        shifted = a + threshold
+        return shifted * np.abs(shifted) - (1.0 - nx * nx - ny * ny) * b * np.abs(b)
+
+    def _normals_at(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The in-plane normal (k,) each at ``points`` (k, 2), bilinear between the nodes."""
+        h = float(self.xs[1] - self.xs[0])
+        u = np.clip((points[:, 0] - self.xs[0]) / h, 0.0, len(self.xs) - 1.000001)
+        v = np.clip((points[:, 1] - self.ys[0]) / h, 0.0, len(self.ys) - 1.000001)
+        c, r = np.minimum(u.astype(int), len(self.xs) - 2), np.minimum(v.astype(int), len(self.ys) - 2)
+        fu, fv = u - c, v - r
+
+        def at(field: np.ndarray) -> np.ndarray:
+            top = (1 - fu) * field[r, c] + fu * field[r, c + 1]
+            bottom = (1 - fu) * field[r + 1, c] + fu * field[r + 1, c + 1]
+            return (1 - fv) * top + fv * bottom
+
+        return at(self.nx), at(self.ny)
+
+    def where_positive(
+        self, values: np.ndarray, snap: Callable[[np.ndarray], np.ndarray] | None = None
+    ) -> BaseGeometry:
+        """Where ``values`` (rows, columns, finite) are above 0, contoured with linear
+        interpolation between nodes, as polygons over the grid's extent; ``snap`` moves the
+        contour's points (k, 2) onto the level set they stand for (:meth:`snapper`)."""
         if not (values > 0).any():
             return Polygon()
         gx, gy = self.grid
@@ -161,12 +274,19 @@ class Surface:
         points, ring_starts, polygon_starts = (cast(list[np.ndarray], part)[0] for part in filled)
         if points is None or len(polygon_starts) < 2:
             return Polygon()
+        if snap is not None:
+            points = snap(points)
         if (np.diff(ring_starts) >= 4).all():
             polygons = list(
                 shapely.from_ragged_array(shapely.GeometryType.POLYGON, points, (ring_starts, polygon_starts))
             )
         else:  # a degenerate ring (none seen): dropped ring by ring, as GEOS refuses it
             polygons = _polygons_one_by_one(points, ring_starts, polygon_starts)
+        if snap is not None and not all(shapely.is_valid(polygons)):
+            # A point snapped past its neighbour can fold a thin ring: such rings are repaired.
+            repaired = shapely.get_parts(shapely.make_valid(polygons))
+            polygons = [g for part in repaired for g in shapely.get_parts(part) if isinstance(g, Polygon)]
+            return shapely.union_all(polygons) if polygons else Polygon()
         if not polygons:
             return Polygon()
         if len(polygons) == 1:
@@ -203,6 +323,20 @@ class SurfaceMemo:
         if len(self._kept) > self.size:
             self._kept.popitem(last=False)
         return built
+
+
+def _upsampled(field: np.ndarray, k: int) -> np.ndarray:
+    """``field`` (rows, columns) bilinearly interpolated onto a grid ``k`` times finer
+    (((rows - 1) k + 1, (columns - 1) k + 1))."""
+    rows, cols = field.shape
+    r = np.arange((rows - 1) * k + 1) / k
+    c = np.arange((cols - 1) * k + 1) / k
+    r0 = np.minimum(r.astype(int), rows - 2)
+    c0 = np.minimum(c.astype(int), cols - 2)
+    fr, fc = (r - r0)[:, None], (c - c0)[None, :]
+    a, b = field[r0][:, c0], field[r0][:, c0 + 1]
+    cc, d = field[r0 + 1][:, c0], field[r0 + 1][:, c0 + 1]
+    return (1 - fr) * ((1 - fc) * a + fc * b) + fr * ((1 - fc) * cc + fc * d)
 
 
 def _polygons_one_by_one(points: np.ndarray, ring_starts: np.ndarray, polygon_starts: np.ndarray) -> list[Polygon]:

@@ -27,7 +27,7 @@ from shapely.geometry.polygon import orient
 
 from ..drawing import Drawing
 from ..labels import same_label
-from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint
+from ..paint import HIGHLIGHT_PAINT, SHADE_PAINT, SHADOW_PAINT, Paint, TraceStyle
 from .files import atomic_write
 from .layers import (
     DEFAULT_INVISIBLE_LAYER,
@@ -178,6 +178,21 @@ class Drawn(Protocol):
     @property
     def kind(self) -> DrawnKind: ...
 
+    @property
+    def tones(self) -> Sequence[DrawnTone]: ...
+
+    def terminators(self) -> Sequence[tuple[str, BaseGeometry]]: ...
+
+
+class DrawnTone(Protocol):
+    """A tone the writer draws beside its shade (:class:`svgshade.shading.tones.Tone`)."""
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def geometry(self) -> BaseGeometry: ...
+
 
 def _svg(tag: str) -> str:
     return f"{{{SVG_NS}}}{tag}"
@@ -199,6 +214,17 @@ def shaded_document(
     tree = output_tree(drawing.document, invisible_layer)
     add_shading_layer(tree.getroot(), shades, paint, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing))
     return tree
+
+
+def trace_for(drawing: Drawing, trace: TraceStyle | None) -> TraceStyle | None:
+    """``trace`` with its width set for ``drawing`` when it has none: a four-hundredth of the
+    drawing's diagonal, so lines look alike at any scale."""
+    if trace is None or trace.width is not None:
+        return trace
+    x0, y0, x1, y1 = drawing.bounds
+    from dataclasses import replace
+
+    return replace(trace, width=math.hypot(x1 - x0, y1 - y0) / 400.0)
 
 
 def output_tree(document: etree._ElementTree, invisible_layer: str = DEFAULT_INVISIBLE_LAYER) -> etree._ElementTree:
@@ -237,8 +263,10 @@ def add_shading_layer(
     decimals: int,
     layer_id: str,
     simplify: float = 0.0,
+    trace: TraceStyle | None = None,
 ) -> etree._Element:
-    """Append a Shading layer with one path per shade or shadow to ``parent``."""
+    """Append a Shading layer with one path per shade or shadow to ``parent`` (and with
+    ``trace``, a Trace sub-layer of their terminators, :class:`TraceStyle`)."""
     root = parent.getroottree().getroot()
     # Declare the inkscape prefix on the layer itself when the root lacks it,
     # so lxml does not invent an "ns0:" prefix.
@@ -259,13 +287,74 @@ def add_shading_layer(
         is_shadow = item.kind == "shadow"
         default = SHADOW_PAINT if is_shadow else SHADE_PAINT
         style = paint.get(item.name, default) if isinstance(paint, Mapping) else paint
-        el = etree.SubElement(layer, _svg("path"))
-        el.set("class", "svgshade-shadow" if is_shadow else "svgshade-shade")
-        el.set("data-name", item.name)
-        el.set("style", style.style())
-        el.set("d", d)
-        el.tail = "\n"
+        css = "svgshade-shadow" if is_shadow else "svgshade-shade"
+        el = _path(layer, css, item.name, style, d)
+        if item.tones:  # each tone its own path after the shade's, named by data-tone
+            el.set("data-tone", "shadow")
+            for tone in item.tones:
+                tone_d = geometry_to_path_data(tone.geometry, decimals, simplify)
+                if tone_d:
+                    _path(layer, css, item.name, _tone_paint(paint, item.name, tone.name, style), tone_d).set(
+                        "data-tone", tone.name
+                    )
+    if trace is not None:
+        _add_trace_layer(layer, items, decimals, trace)
     return layer
+
+
+def _add_trace_layer(layer: etree._Element, items: Sequence[Drawn], decimals: int, trace: TraceStyle) -> None:
+    """The Trace sub-layer: one stroked ``<path class="svgshade-trace">`` a tone's terminator."""
+    sub = etree.SubElement(layer, _svg("g"))
+    sub.set("id", f"{layer.get('id')}-trace")
+    sub.set(GROUPMODE, "layer")
+    sub.set(LABEL, "Trace")
+    if not trace.shown:
+        sub.set("style", "display:none")
+    sub.text, sub.tail = "\n", "\n"
+    width = trace.width if trace.width is not None else 1.0
+    for item in items:
+        for tone, lines in item.terminators():
+            d = lines_path_data(lines, decimals)
+            if not d:
+                continue
+            el = etree.SubElement(sub, _svg("path"))
+            el.set("class", "svgshade-trace")
+            el.set("data-name", item.name)
+            el.set("data-tone", tone)
+            el.set(
+                "style", f"fill:none;stroke:{trace.colour(tone)};stroke-width:{width:.{decimals}f};stroke-linecap:round"
+            )
+            el.set("d", d)
+            el.tail = "\n"
+
+
+def lines_path_data(geometry: BaseGeometry, decimals: int = 2) -> str:
+    """SVG path data of shapely lines (a LineString or MultiLineString), straight segments."""
+    parts = []
+    for line in shapely.get_parts(geometry):
+        xy = shapely.get_coordinates(line)
+        if len(xy) >= 2:
+            parts.append("M" + " L".join(f"{x:.{decimals}f},{y:.{decimals}f}" for x, y in xy))
+    return " ".join(parts)
+
+
+def _path(layer: etree._Element, css: str, name: str, style: Paint, d: str) -> etree._Element:
+    """One ``<path>`` of the Shading layer."""
+    el = etree.SubElement(layer, _svg("path"))
+    el.set("class", css)
+    el.set("data-name", name)
+    el.set("style", style.style())
+    el.set("d", d)
+    el.tail = "\n"
+    return el
+
+
+def _tone_paint(paint: Paint | Mapping[str, Paint], name: str, tone: str, shade: Paint) -> Paint:
+    """A tone's paint: ``NAME.TONE`` in a mapping of paints; else a second shadow takes the
+    shade's own paint (drawn over the shade, translucent paint darkens it again) and a
+    highlight :data:`~svgshade.paint.HIGHLIGHT_PAINT`."""
+    default = HIGHLIGHT_PAINT if tone == "highlight" else shade
+    return paint.get(f"{name}.{tone}", default) if isinstance(paint, Mapping) else default
 
 
 def _inverse_placement(parent: etree._Element) -> str | None:

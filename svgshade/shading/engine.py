@@ -51,6 +51,7 @@ from ..io.layers import DEFAULT_INVISIBLE_LAYER
 from ..light import Light, PointLight, Sun
 from .chordsweep import Run, point_runs, runs
 from .filter import bilateral_filter_lines
+from .tones import NO_TONES, Tone, ToneSet, terminator, tone_regions
 from .walk import Chord, Stop, Turning, Walker
 
 GAMMA = 0.1  # concave accentuation (Eq. 4)
@@ -141,11 +142,19 @@ class Shade:
     tries: int = 0
     lines: int = 1
     joined: tuple[Point, ...] = ()  # clicks in the further areas of a union
+    tones: tuple[Tone, ...] = ()  # the tones besides the shade itself (svgshade.shading.tones)
 
     @property
     def kind(self) -> Literal["shade"]:
         """What the writer draws this as (:class:`svgshade.io.writer.Drawn`)."""
         return "shade"
+
+    def terminators(self) -> list[tuple[str, BaseGeometry]]:
+        """Each tone's terminator (the shade's own first, as ``shadow``), inside the form
+        and never along its outline: what trace lines draw (:func:`tones.terminator`)."""
+        found = [("shadow", terminator(self.geometry, self.area))]
+        found += [(tone.name, terminator(tone.geometry, self.area)) for tone in self.tones]
+        return [(name, lines) for name, lines in found if not lines.is_empty]
 
     @property
     def clicks(self) -> tuple[Point, ...]:
@@ -292,6 +301,7 @@ def build_shade(
     construction: Construction = DEFAULT_CONSTRUCTION,
     joined: Sequence[Sequence[float]] = (),
     surfaces: SurfaceMemo | None = None,
+    tones: ToneSet = NO_TONES,
 ) -> Shade:
     """Build the shade of the closed area around ``seed`` (x, y) under ``light``, by
     ``construction`` (see the module docstring). ``joined`` are clicks in further areas that
@@ -311,8 +321,9 @@ def build_shade(
     inkmap = InkMap.of(drawing, InkKey.of(layers, invisible_layer, close_gaps))
     area = inkmap.united([seed, *joined], detail_fraction) if joined else inkmap.area_at(seed, detail_fraction)
     shade = shade_in_area(
-        area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction, surfaces=surfaces
-    )
+        area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction, surfaces=surfaces,
+        tones=tones,
+    )  # fmt: skip
     if not joined:
         return shade
     return dataclasses.replace(shade, joined=tuple((float(p[0]), float(p[1])) for p in joined))
@@ -327,15 +338,39 @@ def shade_in_area(
     protect: BaseGeometry | None = None,
     construction: Construction = DEFAULT_CONSTRUCTION,
     surfaces: SurfaceMemo | None = None,
+    tones: ToneSet = NO_TONES,
 ) -> Shade:
     """The shade construction of section 4.2 inside an already found area, by
     ``construction`` (see the module docstring); a surface is taken from ``surfaces`` when
-    it holds the area's form."""
+    it holds the area's form. With ``tones``, the tones besides the shade are read off the
+    form's surface whatever the construction, and kept in :attr:`Shade.tones`."""
+    threshold = tones.shadow_threshold if tones.thresholds else None
+    shade = _built(area, light, name, concave, protect, construction, surfaces, threshold)
+    if not tones.extra:
+        return shade
+    found = tone_regions(area, light, concave, shade.geometry, tones, protect, surfaces)
+    return dataclasses.replace(shade, tones=found)
+
+
+def _built(
+    area: Area,
+    light: Light,
+    name: str,
+    concave: bool,
+    protect: BaseGeometry | None,
+    construction: Construction,
+    surfaces: SurfaceMemo | None,
+    threshold: float | None,
+) -> Shade:
+    """:func:`shade_in_area`'s shade itself (``threshold``: the surface's shadow tone's, when
+    tones are asked for; ``None``, the plain shade)."""
     if construction not in CONSTRUCTIONS:
         raise InputError(f"a construction is one of {', '.join(CONSTRUCTIONS)}, got {construction!r}")
     if construction != "walk" and (isinstance(light, PointLight) or light.theta > 0.0):
         if construction == "surface":
-            return _on_surface(area, light, name=name, concave=concave, protect=protect, surfaces=surfaces)
+            return _on_surface(
+                area, light, name=name, concave=concave, protect=protect, surfaces=surfaces, threshold=threshold
+            )
         return _swept(area, light, name=name, concave=concave, protect=protect)
     walker = Walker(area, light, concave)
     start = walker.chord(float(area.seed[0]), float(area.seed[1]))
@@ -412,7 +447,14 @@ def _lines_geometry(
 
 
 def _on_surface(
-    area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None, surfaces: SurfaceMemo | None
+    area: Area,
+    light: Light,
+    *,
+    name: str,
+    concave: bool,
+    protect: BaseGeometry | None,
+    surfaces: SurfaceMemo | None,
+    threshold: float | None = None,
 ) -> Shade:
     """The shade read off the form's surface: where it faces away from the light, clipped to
     the area (so it passes under details and is cut out where they are drawn on top).
@@ -421,7 +463,13 @@ def _on_surface(
     its chords among them: propagation (section 5) compares their widths, which do not
     depend on how the shade's outline is drawn.
     """
-    region = area.form.surface_from(surfaces).region(light, concave)
+    surface = area.form.surface_from(surfaces)
+    if threshold is None:  # n . l < 0, contoured through the smooth quantity without a kink
+        region = surface.region(light, concave)
+    else:  # a tone asked for: n . l < threshold, its terminator snapped onto the curve itself
+        region = surface.where_positive(
+            surface.below(light, threshold, concave), surface.snapper(light, threshold, concave)
+        )
     geometry = _clean(region.intersection(area.polygon), area) if not region.is_empty else Polygon()
     line = LineWhenAsked(partial(_longest_run_line, area, light, concave))
     pieces = len(shapely.get_parts(geometry)) if not geometry.is_empty else 0

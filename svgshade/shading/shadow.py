@@ -70,6 +70,15 @@ class Shadow:
         return "shadow"
 
     @property
+    def tones(self) -> tuple[()]:
+        """A shadow has no tones of its own (:class:`svgshade.io.writer.Drawn`)."""
+        return ()
+
+    def terminators(self) -> list[tuple[str, BaseGeometry]]:
+        """A cast shadow's edge is the caster's, not a terminator: no trace lines."""
+        return []
+
+    @property
     def fraction(self) -> float:
         """The share of the receiving area the shadow covers (0..1)."""
         return float(self.geometry.area / self.area.polygon.area) if self.area.polygon.area > 0 else 0.0

@@ -1,0 +1,146 @@
+"""Tones: a colour designer's shadow, second shadow and highlight, each a region of the form's
+surface (:mod:`svgshade.geometry.surface`) where ``n . l`` crosses a threshold.
+
+Where the paper stops short: it builds one shade, the side away from the light. Cel pipelines
+paint each colour in several tones (a first shadow, a second, a highlight), and with a surface
+every tone is one more threshold on the same ``n . l``:
+
+- ``shadow``: ``n . l < 0``, the shade itself (the paper's, Eq. 1's crescent on a disc);
+- ``shadow2``: ``n . l < -0.5``, the core shadow, inside the shadow;
+- ``highlight``: ``n . l > 0.85``, the spot facing the light, touching no shadow.
+
+Thresholds can be set (:meth:`ToneSet.of`). A tone is clipped to its shade's area as the shade
+is, and nested: ``shadow2`` lies inside the shade, the highlight outside it. On a disc each tone
+is the sphere's own region of ``n . l`` (``tests/test_tones.py``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Literal, get_args
+
+from shapely.geometry import Polygon
+from shapely.geometry.base import BaseGeometry
+
+from ..errors import InputError
+from ..geometry.areas import Area
+from ..geometry.surface import SurfaceMemo
+from ..light import Light
+
+#: The tones a shade can carry beside itself, as the command line and jobs name them.
+ToneName = Literal["shadow", "shadow2", "highlight"]
+TONE_NAMES: tuple[ToneName, ...] = get_args(ToneName)
+#: Each tone's default threshold on ``n . l`` (below it for shadows, above it for the highlight).
+DEFAULT_THRESHOLDS: dict[ToneName, float] = {"shadow": 0.0, "shadow2": -0.5, "highlight": 0.85}
+
+
+@dataclass(frozen=True)
+class ToneSet:
+    """Which tones to build beside the shade, each with its threshold on ``n . l``, in the
+    order given. ``shadow`` (the shade itself) is always built; listing it changes nothing
+    but its threshold's place in the order."""
+
+    thresholds: tuple[tuple[ToneName, float], ...] = ()
+
+    @classmethod
+    def of(cls, names: str | Sequence[str], overrides: Mapping[str, float] | None = None) -> ToneSet:
+        """The tones ``names`` lists (``"shadow,shadow2,highlight"`` or a list), each at its
+        default threshold unless ``overrides`` sets it (``{"shadow2": -0.4}``)."""
+        listed = [n.strip() for n in (names.split(",") if isinstance(names, str) else names) if n.strip()]
+        overrides = dict(overrides or {})
+        chosen: list[tuple[ToneName, float]] = []
+        for name in [*listed, *(n for n in overrides if n not in listed)]:
+            tone = next((t for t in TONE_NAMES if t == name), None)
+            if tone is None:
+                raise InputError(f"a tone is one of {', '.join(TONE_NAMES)}, got '{name}'")
+            threshold = float(overrides.get(name, DEFAULT_THRESHOLDS[tone]))
+            if not -1.0 <= threshold <= 1.0:
+                raise InputError(f"a tone's threshold is n . l, from -1 to 1, got {threshold:g} for {name}")
+            if all(t != tone for t, _ in chosen):
+                chosen.append((tone, threshold))
+        return cls(tuple(chosen))
+
+    @property
+    def shadow_threshold(self) -> float:
+        return dict(self.thresholds).get("shadow", DEFAULT_THRESHOLDS["shadow"])
+
+    @property
+    def extra(self) -> tuple[tuple[ToneName, float], ...]:
+        """The tones besides the shade itself."""
+        return tuple((t, v) for t, v in self.thresholds if t != "shadow")
+
+
+#: No tones beside the shade: today's single shade.
+NO_TONES = ToneSet()
+
+
+@dataclass(frozen=True)
+class Tone:
+    """One tone of a shade: its name, its threshold on ``n . l`` and its region (root user
+    units, inside the shade's area; empty when the light gives none)."""
+
+    name: ToneName
+    threshold: float
+    geometry: BaseGeometry
+
+
+def tone_regions(
+    area: Area,
+    light: Light,
+    concave: bool,
+    shade: BaseGeometry,
+    tones: ToneSet,
+    protect: BaseGeometry | None = None,
+    surfaces: SurfaceMemo | None = None,
+) -> tuple[Tone, ...]:
+    """The tones of the shade ``shade`` of ``area`` under ``light``, besides the shade itself,
+    read off the area's form's surface and clipped to the area (and clear of ``protect``'s
+    ink): a second shadow inside ``shade``, a highlight outside it."""
+    surface = area.form.surface_from(surfaces).refined
+    found = []
+    for name, threshold in tones.extra:
+        below = surface.below(light, threshold, concave)
+        snap = surface.snapper(light, threshold, concave)
+        region = surface.where_positive(-below if name == "highlight" else below, snap)
+        clipped = region.intersection(area.polygon) if not region.is_empty else Polygon()
+        if name == "highlight":
+            clipped = clipped.difference(shade) if not shade.is_empty else clipped
+        else:
+            clipped = clipped.intersection(shade)
+        if protect is not None and not clipped.is_empty:
+            clipped = clipped.difference(protect)
+        found.append(Tone(name, threshold, _polygons(clipped, area)))
+    return tuple(found)
+
+
+#: Pieces of a tone smaller than this share of its area are the contour's crumbs.
+TONE_CRUMB_FRACTION = 1e-4
+
+
+def _polygons(geometry: BaseGeometry, area: Area) -> BaseGeometry:
+    """Only the polygons of ``geometry`` (a clip may leave lines and points on the outline),
+    none smaller than :data:`TONE_CRUMB_FRACTION` of the area."""
+    import shapely
+
+    floor = TONE_CRUMB_FRACTION * area.outline.area
+    kept = [g for g in shapely.get_parts(geometry) if isinstance(g, Polygon) and g.area > floor]
+    return shapely.union_all(kept) if len(kept) > 1 else kept[0] if kept else Polygon()
+
+
+#: A trace line keeps off the form's outline by this share of the area's pixel.
+TRACE_CLEARANCE_PIXELS = 0.75
+
+
+def terminator(region: BaseGeometry, area: Area) -> BaseGeometry:
+    """The tone's terminator: the boundary of its ``region`` inside the form, without the
+    parts that run along the area's outline or round its details (what colour-trace lines
+    draw, 色トレス), as lines in root user units; empty when the region is."""
+    import shapely
+
+    if region.is_empty:
+        return shapely.MultiLineString()
+    rim = area.polygon.boundary.buffer(TRACE_CLEARANCE_PIXELS * area.pixel, quad_segs=2)
+    lines = region.boundary.difference(rim)
+    kept = [g for g in shapely.get_parts(shapely.line_merge(lines)) if g.length > area.pixel]
+    return shapely.multilinestrings(kept) if kept else shapely.MultiLineString()
