@@ -7,6 +7,7 @@ shapely only once a command runs, so ``--version`` and ``--help`` are instant.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
 import typer
@@ -17,6 +18,7 @@ from svgshade.paint import Paint
 
 if TYPE_CHECKING:
     from svgshade.clicks import ClickAt
+    from svgshade.colour import Palette
     from svgshade.drawing import Point
     from svgshade.io.budget import Limits
     from svgshade.light import Light
@@ -119,6 +121,21 @@ def tones(names: str | None, thresholds: list[str] | None) -> ToneSet:
         return ToneSet.of(names or "", overrides)
     except InputError as exc:
         raise typer.BadParameter(exc.message, param_hint="--tones/--tone") from None
+
+
+def palette(mode: str, file: Path | None) -> Palette | None:
+    """The palette ``--paint palette`` and ``--palette FILE`` ask for; ``None`` for the overlay."""
+    if mode not in ("overlay", "palette"):
+        raise typer.BadParameter(f"is overlay or palette, got '{mode}'", param_hint="--paint")
+    if file is not None:
+        from svgshade.animation.job import load_palette
+
+        return load_palette(file)
+    if mode == "palette":
+        from svgshade.colour import Palette
+
+        return Palette()
+    return None
 
 
 #: ``--limit NAME=N``, repeated: raises one of svgshade.io.budget.Limits (see the README).

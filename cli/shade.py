@@ -107,6 +107,24 @@ def shade(
         list[str] | None,
         typer.Option("--tone", metavar="NAME=T", help="A tone's threshold on n.l, -1..1 (shadow2=-0.4). Repeatable."),
     ] = None,
+    paint_mode: Annotated[
+        str,
+        typer.Option(
+            "--paint",
+            metavar="overlay|palette",
+            help="overlay: one translucent colour a shade (--color, --opacity); palette: each tone painted opaque "
+            "in the tone colour of the paint under it (--palette, else a colour model).",
+        ),
+    ] = "overlay",
+    palette_file: Annotated[
+        Path | None,
+        typer.Option(
+            "--palette",
+            metavar="FILE.yaml",
+            help="Paints to their tones' colours ('#e8c39e': {shadow: '#b98a6e', shadow2: ..., highlight: ...}); "
+            "implies --paint palette.",
+        ),
+    ] = None,
     trace: Annotated[
         bool,
         typer.Option(
@@ -157,6 +175,7 @@ def shade(
         light=LightTrack(((1, the_light),)), shades=shades, shadows=shadows,
         invisible_layer=invisible_layer, close_gaps=close_gaps, tones=options.tones(tones, tone),
         trace=TraceStyle(shown=not hide_trace) if trace or hide_trace else None,
+        palette=options.palette(paint_mode, palette_file),
     )  # fmt: skip
     warnings: list[str] = []
     result = shade_drawing(job, output, warn=warnings.append, limits=options.limits(limit, max_bytes))

@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 
 from svgshade.animation.job import Job, LightTrack, ShadeJob, ShadowJob, job_text, load_job
 from svgshade.clicks import AreaUnion
+from svgshade.colour import Palette
 from svgshade.constructions import CONSTRUCTIONS
 from svgshade.errors import InputError
 from svgshade.light import PointLight, Sun
@@ -68,6 +69,8 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
     }
     colour = st.from_regex(r"#[0-9a-f]{6}", fullmatch=True)
     traces = st.one_of(st.none(), st.builds(TraceStyle, colour, colour, st.none(), st.booleans()))
+    sheets = st.dictionaries(colour, st.dictionaries(st.sampled_from(TONE_NAMES), colour, min_size=1), max_size=2)
+    palettes = st.one_of(st.none(), sheets.map(Palette.of))
     return Job(
         source=folder / "job.yaml",
         frames=tuple(folder / f for f in FRAMES),
@@ -83,6 +86,7 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
         frames_glob="a_*.svg" if glob else None,
         tones=ToneSet.of(tone_names, thresholds),
         trace=draw(traces),
+        palette=draw(palettes),
     )
 
 

@@ -30,6 +30,7 @@ from pydantic import (
 )
 
 from ..clicks import AreaUnion, ClickAt, click_text, named_click, point_check, read_click
+from ..colour import Palette
 from ..constructions import DEFAULT_CONSTRUCTION, Construction
 from ..drawing import Point
 from ..errors import InputError
@@ -278,6 +279,9 @@ class _JobSpec(_Strict):
     tones: list[str] | dict[str, Finite] | None = None
     #: Trace lines: true, or their colours ({shadow: "#2a5cff", highlight: "#ff3b30"}).
     trace: bool | _TraceSpec = False
+    #: Palette colours instead of the translucent overlay (svgshade.colour): true (the tone
+    #: model alone), a palette file, or the palette inline ({"#e8c39e": {shadow: "#b98a6e"}}).
+    palette: bool | str | dict[str, dict[str, str]] = False
 
     @field_validator("tones")
     @classmethod
@@ -385,6 +389,8 @@ class Job:
     tones: ToneSet = NO_TONES
     #: Trace lines of every tone's terminator (``trace: true``), or ``None``.
     trace: TraceStyle | None = None
+    #: Each tone painted in its paint's tone colour (``palette:``), or ``None``: the overlay.
+    palette: Palette | None = None
 
     @property
     def built_tones(self) -> ToneSet:
@@ -484,22 +490,17 @@ def _check_nodes(root: yaml.Node | None, path: Path) -> None:
             stack += [(item, depth + 1) for item in node.value]
 
 
-def load_job(path: str | Path, output: str | Path | None = None) -> Job:
-    """Read and validate a job file; raise :class:`InputError` listing every mistake.
-
-    A job is a thing people download and share, so it writes only inside its own folder
-    (its ``output:`` resolved, symlinks followed, must lie there); ``output`` (the command
-    line's ``-o``) replaces that folder and may be anywhere. Frames may be read from anywhere.
-    """
-    path = Path(path)
-    data = read_regular(path, MAX_JOB_BYTES, "job file")
+def _read_yaml(path: Path, what: str) -> tuple[Any, yaml.Node | None]:
+    """A YAML file's content and its root node, read as a job is (its size bounded, no
+    aliases, its depth bounded): ``what`` names the file in messages."""
+    data = read_regular(path, MAX_JOB_BYTES, what)
     try:
         text = data.decode("utf-8")
         # Aliases (*name) can make a small file expand a billion times when walked.
         for event in yaml.parse(text, Loader=_LOADER):
             if isinstance(event, yaml.AliasEvent):
                 line = event.start_mark.line + 1 if event.start_mark is not None else None
-                raise InputError(f"YAML aliases (*{event.anchor}) are not allowed in job files", path, line)
+                raise InputError(f"YAML aliases (*{event.anchor}) are not allowed in {what}s", path, line)
         loader = _LOADER(text)
         try:  # composed once, checked, then built from the same nodes
             root = loader.get_single_node()
@@ -508,7 +509,7 @@ def load_job(path: str | Path, output: str | Path | None = None) -> Job:
         finally:
             loader.dispose()
     except UnicodeDecodeError:
-        raise InputError("the job file is not UTF-8 text", path) from None
+        raise InputError(f"the {what} is not UTF-8 text", path) from None
     except RecursionError:
         raise InputError(_TOO_DEEP, path) from None
     except yaml.YAMLError as exc:
@@ -517,6 +518,25 @@ def load_job(path: str | Path, output: str | Path | None = None) -> Job:
         if "nesting depth" in problem:  # libyaml's own limit, said as ours is
             raise InputError(_TOO_DEEP, path) from None
         raise InputError(f"malformed YAML: {problem}", path, mark.line + 1 if mark else None) from None
+    return raw, root
+
+
+def load_palette(path: str | Path) -> Palette:
+    """A palette file (:class:`svgshade.colour.Palette`): paints to their tones' colours."""
+    path = Path(path)
+    raw, _ = _read_yaml(path, "palette file")
+    return Palette.of(raw, str(path))
+
+
+def load_job(path: str | Path, output: str | Path | None = None) -> Job:
+    """Read and validate a job file; raise :class:`InputError` listing every mistake.
+
+    A job is a thing people download and share, so it writes only inside its own folder
+    (its ``output:`` resolved, symlinks followed, must lie there); ``output`` (the command
+    line's ``-o``) replaces that folder and may be anywhere. Frames may be read from anywhere.
+    """
+    path = Path(path)
+    raw, root = _read_yaml(path, "job file")
     if not isinstance(raw, dict):
         raise InputError("a job is a mapping with frames, output, light and shades", path, 1)
     try:
@@ -640,6 +660,7 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
         frames_glob=spec.frames if isinstance(spec.frames, str) else None,
         tones=_tone_set(spec.tones) if spec.tones is not None else NO_TONES,
         trace=_trace(spec.trace),
+        palette=_palette(spec.palette, path, root),
     )
 
 
@@ -720,9 +741,26 @@ def _spec_of(job: Job) -> _JobSpec:
         raise InputError(f"the job cannot be written as a job file ({exc.errors()[0]['msg']})", job.source) from None
 
 
+def _palette(value: bool | str | dict[str, dict[str, str]], path: Path, root: yaml.Node | None) -> Palette | None:
+    """A job's ``palette:``: none, the model alone, a palette file (beside the job) or inline."""
+    if value is False:
+        return None
+    if value is True:
+        return Palette()
+    if isinstance(value, str):
+        return load_palette(path.parent / value)
+    try:
+        return Palette.of(value, str(path))
+    except InputError as exc:
+        raise InputError(exc.message, path, _line_of(root, ("palette",))) from None
+
+
 def _look_fields(job: Job) -> dict[str, Any]:
-    """The job file's ``tones:`` and ``trace:``, where the job sets them."""
+    """The job file's ``tones:``, ``trace:`` and ``palette:``, where the job sets them."""
     fields: dict[str, Any] = {}
+    if job.palette is not None:
+        sheet = {paint: dict(tones) for paint, tones in job.palette.colours.items()}
+        fields["palette"] = sheet or True
     if job.tones.thresholds:
         fields["tones"] = dict(job.tones.thresholds)
     if job.trace is not None:

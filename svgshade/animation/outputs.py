@@ -108,7 +108,14 @@ def write_outputs(job: Job, carried: CarriedJob, preview: bool) -> tuple[Path, t
             frames = [(r.frame.number, r.frame.drawing, _items(r)) for r in results]
             original = results[0].frame.data or job.layers_file
             data = layer_frames_file(
-                carried.document, frames, paints, job.invisible_layer, original, results[0].output, job.trace
+                carried.document,
+                frames,
+                paints,
+                job.invisible_layer,
+                original,
+                results[0].output,
+                job.trace,
+                job.palette,
             )
             batch.add(results[0].output, data, sources[:1])
             written[results[0].output] = data
@@ -116,7 +123,9 @@ def write_outputs(job: Job, carried: CarriedJob, preview: bool) -> tuple[Path, t
             for result in results:
                 original = result.frame.data or result.frame.source
                 drawing, items = result.frame.drawing, _items(result)
-                data = frame_file(drawing, items, paints, job.invisible_layer, original, result.output, job.trace)
+                data = frame_file(
+                    drawing, items, paints, job.invisible_layer, original, result.output, job.trace, job.palette
+                )
                 batch.add(result.output, data, [result.frame.source])
                 written[result.output] = data
         report = batch.add(job.output / REPORT_NAME, _report(job, results, carried.tracking).to_json(), sources[:1])

@@ -11,7 +11,9 @@ from pathlib import Path
 
 from lxml import etree
 
+from ..colour import Palette
 from ..drawing import Drawing
+from ..geometry.areas import InkKey, InkMap
 from ..io.layers import SHADING_LAYER_ID
 from ..io.splice import serialized
 from ..io.writer import (
@@ -24,6 +26,8 @@ from ..io.writer import (
     trace_for,
 )
 from ..paint import Paint, TraceStyle
+from ..shading.coat import PaintedPiece, painted_pieces
+from ..shading.engine import Shade
 from .frames import frame_layers
 
 Items = Sequence[Drawn]
@@ -37,14 +41,16 @@ def frame_file(
     original: bytes | Path | None,
     name: str | Path,
     trace: TraceStyle | None = None,
+    palette: Palette | None = None,
 ) -> bytes:
     """A frame file's output: ``drawing``'s document with one Shading layer of ``items``,
     ``original`` being what it was read from and ``name`` the output's file name; with
-    ``trace``, the tones' trace lines in its Trace sub-layer."""
+    ``trace``, the tones' trace lines in its Trace sub-layer; with ``palette``, each shade's
+    tones painted in the tone colours of the paints under them (:mod:`svgshade.shading.coat`)."""
     tree = output_tree(drawing.document, invisible_layer)
     layer = add_shading_layer(
         tree.getroot(), items, paints, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing),
-        trace_for(drawing, trace),
+        trace_for(drawing, trace), coats_of(drawing, items, invisible_layer, palette),
     )  # fmt: skip
     return packed_for(name, serialized(tree, original, [layer]))
 
@@ -57,6 +63,7 @@ def layer_frames_file(
     original: bytes | Path | None,
     name: str | Path,
     trace: TraceStyle | None = None,
+    palette: Palette | None = None,
 ) -> bytes:
     """A layer-frames document's output: a Shading sub-layer in each frame layer, from each
     frame's (number, drawing, items), with ``trace`` its trace lines too."""
@@ -67,5 +74,16 @@ def layer_frames_file(
         layer_id = f"{SHADING_LAYER_ID}-{number}"
         parent = layers[number - 1]
         look = (decimals_for(drawing), layer_id, simplify_for(drawing), trace_for(drawing, trace))
-        added.append(add_shading_layer(parent, items, paints, *look))
+        coats = coats_of(drawing, items, invisible_layer, palette)
+        added.append(add_shading_layer(parent, items, paints, *look, coats))
     return packed_for(name, serialized(tree, original, added))
+
+
+def coats_of(
+    drawing: Drawing, items: Items, invisible_layer: str, palette: Palette | None
+) -> dict[str, list[PaintedPiece]] | None:
+    """Each shade's painted pieces under ``palette`` (``None``: the translucent overlay)."""
+    if palette is None:
+        return None
+    inkmap = InkMap.of(drawing, InkKey.of(None, invisible_layer))
+    return {item.name: painted_pieces(item, inkmap, palette) for item in items if isinstance(item, Shade)}

@@ -194,6 +194,23 @@ class DrawnTone(Protocol):
     def geometry(self) -> BaseGeometry: ...
 
 
+class DrawnPiece(Protocol):
+    """A piece of a tone painted opaque in its paint's tone colour
+    (:class:`svgshade.shading.coat.PaintedPiece`; ``colour`` ``None``: the overlay)."""
+
+    @property
+    def tone(self) -> str: ...
+
+    @property
+    def base(self) -> str: ...
+
+    @property
+    def colour(self) -> str | None: ...
+
+    @property
+    def geometry(self) -> BaseGeometry: ...
+
+
 def _svg(tag: str) -> str:
     return f"{{{SVG_NS}}}{tag}"
 
@@ -264,9 +281,12 @@ def add_shading_layer(
     layer_id: str,
     simplify: float = 0.0,
     trace: TraceStyle | None = None,
+    coats: Mapping[str, Sequence[DrawnPiece]] | None = None,
 ) -> etree._Element:
     """Append a Shading layer with one path per shade or shadow to ``parent`` (and with
-    ``trace``, a Trace sub-layer of their terminators, :class:`TraceStyle`)."""
+    ``trace``, a Trace sub-layer of their terminators, :class:`TraceStyle`). A shade named in
+    ``coats`` is drawn as its painted pieces instead: one opaque path each, with ``data-tone``
+    and the paint it lies on as ``data-paint``."""
     root = parent.getroottree().getroot()
     # Declare the inkscape prefix on the layer itself when the root lacks it,
     # so lxml does not invent an "ns0:" prefix.
@@ -288,6 +308,9 @@ def add_shading_layer(
         default = SHADOW_PAINT if is_shadow else SHADE_PAINT
         style = paint.get(item.name, default) if isinstance(paint, Mapping) else paint
         css = "svgshade-shadow" if is_shadow else "svgshade-shade"
+        if coats is not None and item.name in coats:
+            _add_pieces(layer, css, item.name, coats[item.name], style, paint, decimals, simplify)
+            continue
         el = _path(layer, css, item.name, style, d)
         if item.tones:  # each tone its own path after the shade's, named by data-tone
             el.set("data-tone", "shadow")
@@ -336,6 +359,27 @@ def lines_path_data(geometry: BaseGeometry, decimals: int = 2) -> str:
         if len(xy) >= 2:
             parts.append("M" + " L".join(f"{x:.{decimals}f},{y:.{decimals}f}" for x, y in xy))
     return " ".join(parts)
+
+
+def _add_pieces(
+    layer: etree._Element,
+    css: str,
+    name: str,
+    pieces: Sequence[DrawnPiece],
+    overlay: Paint,
+    paint: Paint | Mapping[str, Paint],
+    decimals: int,
+    simplify: float,
+) -> None:
+    """A shade's painted pieces, each opaque in its colour (or, over a gradient, the overlay)."""
+    for piece in pieces:
+        d = geometry_to_path_data(piece.geometry, decimals, simplify)
+        if not d:
+            continue
+        look = Paint(piece.colour, 1.0) if piece.colour is not None else _tone_paint(paint, name, piece.tone, overlay)
+        el = _path(layer, css, name, look, d)
+        el.set("data-tone", piece.tone)
+        el.set("data-paint", piece.base)
 
 
 def _path(layer: etree._Element, css: str, name: str, style: Paint, d: str) -> etree._Element:

@@ -1,0 +1,142 @@
+"""Tone colours: each paint's own shadow, second shadow and highlight, as ink and paint does it.
+
+Cel pipelines do not darken a colour with a translucent overlay: a colour designer gives every
+paint its tones. In a real hand-painted frame each shadow keeps its paint's hue (within about
+3 degrees), rises in saturation (skin from 0.10 to 0.36) and falls in value only to 0.63-0.94
+of the paint, its channels by 0.60-0.94 each: not one multiply. :class:`ToneModel` does that in
+OKLCH (Björn Ottosson's OKLab in polar form, a perceptual space): the hue kept, the lightness
+scaled, the chroma raised most where the paint has least (a pale skin gains more than a
+saturated red), then brought into the sRGB gamut at the same lightness and hue. A
+:class:`Palette` overrides it paint by paint with the colour designer's own sheet.
+
+Colours are ``#rrggbb`` strings; OKLab values are (L, a, b) floats, L from 0 to 1.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+from .errors import InputError
+from .paint import HEX_COLOUR
+
+#: Bisection steps that bring a colour into the sRGB gamut at its lightness and hue.
+GAMUT_STEPS = 30
+#: A paint's chroma below this is grey: its hue is noise, and no chroma is added to it.
+GREY_CHROMA = 0.01
+
+
+def _to_linear(c: float) -> float:
+    return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+
+
+def _to_srgb(c: float) -> float:
+    return 12.92 * c if c <= 0.0031308 else 1.055 * c ** (1 / 2.4) - 0.055
+
+
+def oklab(colour: str) -> tuple[float, float, float]:
+    """``#rrggbb`` in OKLab (L, a, b)."""
+    r, g, b = (_to_linear(int(colour[i : i + 2], 16) / 255.0) for i in (1, 3, 5))
+    cone = (
+        0.4122214708 * r + 0.5363325363 * g + 0.0514459929 * b,
+        0.2119034982 * r + 0.6806995451 * g + 0.1073969566 * b,
+        0.0883024619 * r + 0.2817188376 * g + 0.6299787005 * b,
+    )
+    l_, m_, s_ = (math.copysign(abs(x) ** (1 / 3), x) for x in cone)
+    return (
+        0.2104542553 * l_ + 0.7936177850 * m_ - 0.0040720468 * s_,
+        1.9779984951 * l_ - 2.4285922050 * m_ + 0.4505937099 * s_,
+        0.0259040371 * l_ + 0.7827717662 * m_ - 0.8086757660 * s_,
+    )
+
+
+def _linear_rgb(lightness: float, a: float, b: float) -> tuple[float, float, float]:
+    l_ = lightness + 0.3963377774 * a + 0.2158037573 * b
+    m_ = lightness - 0.1055613458 * a - 0.0638541728 * b
+    s_ = lightness - 0.0894841775 * a - 1.2914855480 * b
+    long, medium, short = l_**3, m_**3, s_**3  # the cone responses
+    return (
+        4.0767416621 * long - 3.3077115913 * medium + 0.2309699292 * short,
+        -1.2684380046 * long + 2.6097574011 * medium - 0.3413193965 * short,
+        -0.0041960863 * long - 0.7034186147 * medium + 1.7076147010 * short,
+    )
+
+
+def oklch_colour(lightness: float, chroma: float, hue: float) -> str:
+    """``#rrggbb`` of OKLCH (L, C, hue in radians), its chroma lowered (at the same lightness
+    and hue) until it is inside the sRGB gamut."""
+    lightness = min(max(lightness, 0.0), 1.0)
+
+    def fits(c: float) -> bool:
+        return all(-1e-7 <= v <= 1 + 1e-7 for v in _linear_rgb(lightness, c * math.cos(hue), c * math.sin(hue)))
+
+    if not fits(chroma):
+        low, high = 0.0, chroma
+        for _ in range(GAMUT_STEPS):
+            middle = (low + high) / 2
+            low, high = (middle, high) if fits(middle) else (low, middle)
+        chroma = low
+    rgb = _linear_rgb(lightness, chroma * math.cos(hue), chroma * math.sin(hue))
+    return "#" + "".join(f"{round(min(max(_to_srgb(max(v, 0.0)), 0.0), 1.0) * 255):02x}" for v in rgb)
+
+
+@dataclass(frozen=True)
+class ToneModel:
+    """A paint's tone colours when no palette gives them, in OKLCH: each tone's lightness is
+    the paint's times ``*_lightness`` (a highlight's moves ``highlight_lift`` of the way to
+    white), and its chroma gains ``chroma_gain`` times ``exp(-C / chroma_reference)``: a pale
+    paint (a skin, C about 0.02) gains most, a saturated one almost nothing, as it already gains
+    saturation from its lower lightness. A highlight keeps ``highlight_chroma`` of the chroma. The defaults follow the
+    hand-painted frame's figures (see the module docstring and ``tests/test_colour.py``)."""
+
+    shadow_lightness: float = 0.84
+    shadow2_lightness: float = 0.66
+    chroma_gain: float = 0.12
+    chroma_reference: float = 0.022
+    highlight_lift: float = 0.6
+    highlight_chroma: float = 0.6
+
+    def colour(self, paint: str, tone: str) -> str:
+        """The colour of ``tone`` (shadow, shadow2 or highlight) for the paint ``paint``."""
+        lightness, a, b = oklab(paint)
+        chroma, hue = math.hypot(a, b), math.atan2(b, a)
+        if tone == "highlight":
+            return oklch_colour(
+                lightness + (1.0 - lightness) * self.highlight_lift, chroma * self.highlight_chroma, hue
+            )
+        scale = self.shadow2_lightness if tone == "shadow2" else self.shadow_lightness
+        gained = chroma + self.chroma_gain * math.exp(-chroma / self.chroma_reference)
+        return oklch_colour(lightness * scale, gained if chroma >= GREY_CHROMA else chroma, hue)
+
+
+@dataclass(frozen=True)
+class Palette:
+    """A colour designer's sheet: for a paint (``#rrggbb``, lower case), its tones' colours;
+    a paint or tone it does not list takes the :class:`ToneModel`'s."""
+
+    colours: Mapping[str, Mapping[str, str]] = field(default_factory=dict)
+    model: ToneModel = ToneModel()
+
+    @classmethod
+    def of(cls, data: object, source: str | None = None, model: ToneModel | None = None) -> Palette:
+        """A palette from its mapping (a palette file's content): ``{"#e8c39e": {shadow:
+        "#b98a6e", shadow2: "#8c5f4c", highlight: "#fff2e0"}}``."""
+        if not isinstance(data, Mapping):
+            raise InputError("a palette maps paints (#rrggbb) to their tones' colours", source)
+        colours: dict[str, dict[str, str]] = {}
+        for paint, tones in data.items():
+            if not (isinstance(paint, str) and HEX_COLOUR.fullmatch(paint) and isinstance(tones, Mapping)):
+                raise InputError(f"palette: '{paint}' is no paint (#rrggbb) with its tones", source)
+            for tone, colour in tones.items():
+                if tone not in ("shadow", "shadow2", "highlight"):
+                    raise InputError(f"palette: {paint}: a tone is shadow, shadow2 or highlight, got '{tone}'", source)
+                if not (isinstance(colour, str) and HEX_COLOUR.fullmatch(colour)):
+                    raise InputError(f"palette: {paint}: {tone} is no colour (#rrggbb): '{colour}'", source)
+            colours[paint.lower()] = {str(t): str(c).lower() for t, c in tones.items()}
+        return cls(colours, model or ToneModel())
+
+    def colour(self, paint: str, tone: str) -> str:
+        """``tone``'s colour for ``paint``: the sheet's, else the model's."""
+        listed = self.colours.get(paint.lower(), {}).get(tone)
+        return listed if listed is not None else self.model.colour(paint.lower(), tone)

@@ -1,0 +1,70 @@
+"""Palette colours: each tone of a shade painted, opaque, in the tone colour of the paint it lies on.
+
+Ink and paint fills each colour's shadow in that colour's own shadow colour, not a translucent
+dark overlay that greys the hues and darkens the outlines. A tone that crosses several paints
+(a shade across hair and skin, or across a form's colour bands) is split where the paints meet,
+and each piece takes its own paint's tone colour from the :class:`~svgshade.colour.Palette`
+(or its model). Over unpainted canvas (line art on the page) the base is the page's white.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import shapely
+from shapely.geometry import Polygon
+from shapely.geometry.base import BaseGeometry
+
+from ..colour import Palette
+from ..geometry.areas import InkMap
+from ..paint import HEX_COLOUR
+from .engine import Shade
+
+#: The base of a piece over unpainted canvas: the page.
+PAGE = "#ffffff"
+
+
+@dataclass(frozen=True)
+class PaintedPiece:
+    """One piece of a shade's tone over one paint: the tone, the paint under it (``base``,
+    ``#rrggbb``, or the paint's own key for a gradient), the colour it is painted (``None``:
+    the shade's translucent overlay, for a paint that is no flat colour) and its region
+    (root user units)."""
+
+    tone: str
+    base: str
+    colour: str | None
+    geometry: BaseGeometry
+
+
+def painted_pieces(shade: Shade, inkmap: InkMap, palette: Palette) -> list[PaintedPiece]:
+    """Every tone of ``shade`` (the shade itself as ``shadow``, then its tones) split by the
+    visible paints of ``inkmap`` under it, each piece in its paint's tone colour. Over a paint
+    that is no flat colour (a gradient) the piece keeps the translucent overlay."""
+    regions = [("shadow", shade.geometry), *((t.name, t.geometry) for t in shade.tones)]
+    pieces = []
+    for tone, region in regions:
+        if region.is_empty:
+            continue
+        rest = region
+        for index in sorted(inkmap.fill_tree.query(region, predicate="intersects").tolist()):
+            fill = inkmap.fills[index]
+            if fill.translucent or fill.paint is None:
+                continue
+            piece = _polygons(region.intersection(fill.visible_fill))
+            if piece.is_empty:
+                continue
+            colour = fill.paint[0]  # the paint is (fill, alpha): opaque here
+            flat = HEX_COLOUR.fullmatch(colour) is not None
+            base = colour.lower()
+            pieces.append(PaintedPiece(tone, base, palette.colour(base, tone) if flat else None, piece))
+            rest = rest.difference(fill.visible_fill)
+        rest = _polygons(rest)
+        if not rest.is_empty:
+            pieces.append(PaintedPiece(tone, PAGE, palette.colour(PAGE, tone), rest))
+    return pieces
+
+
+def _polygons(geometry: BaseGeometry) -> BaseGeometry:
+    kept = [g for g in shapely.get_parts(geometry) if isinstance(g, Polygon) and g.area > 0]
+    return shapely.union_all(kept) if len(kept) > 1 else kept[0] if kept else Polygon()

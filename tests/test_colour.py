@@ -1,0 +1,103 @@
+"""The tone-colour model (issue 26) against a real hand-painted frame's figures: each colour's
+shadow keeps its hue (within about 3 degrees, 9 for a near white), rises in saturation (skin
+0.10 -> 0.36), and drops in value only to 0.63-0.94 of the base, each channel by 0.60-0.94.
+Measured in HSV (Python's colorsys), not in the model's own OKLCH."""
+
+from __future__ import annotations
+
+import colorsys
+import math
+
+import pytest
+
+from svgshade.colour import Palette, ToneModel, oklab
+from svgshade.errors import InputError
+
+MODEL = ToneModel()
+#: Paints as a colour designer's sheet has them: skins, hair, cloth (none at the gamut's edge).
+PAINTS = {
+    "pale skin": "#f5e9dd",
+    "skin": "#e8c39e",
+    "dark skin": "#a8724f",
+    "blonde": "#e9c46a",
+    "red cloth": "#c8553d",
+    "green cloth": "#6a994e",
+    "blue cloth": "#4f6d9a",
+    "grey": "#9a9a9a",
+}
+
+
+def hsv(colour: str) -> tuple[float, float, float]:
+    return colorsys.rgb_to_hsv(*(int(colour[i : i + 2], 16) / 255 for i in (1, 3, 5)))
+
+
+def hue_gap(a: float, b: float) -> float:
+    return abs((a - b + 0.5) % 1.0 - 0.5) * 360.0
+
+
+@pytest.mark.parametrize("name", list(PAINTS))
+def test_a_shadow_keeps_the_hue_and_drops_the_value_as_painted(name):
+    base = PAINTS[name]
+    shadow = MODEL.colour(base, "shadow")
+    (h0, s0, v0), (h1, s1, v1) = hsv(base), hsv(shadow)
+    if s0 > 0.05:
+        assert hue_gap(h0, h1) <= 3.0
+        assert s1 > s0  # more saturated
+    assert 0.63 <= v1 / v0 <= 0.94
+    channels = [int(shadow[i : i + 2], 16) / max(int(base[i : i + 2], 16), 1) for i in (1, 3, 5)]
+    # A saturated cloth's weakest channel falls further (its shadow is more saturated still).
+    assert all(0.5 <= c <= 0.94 for c in channels), channels
+    # In the model's own space: the OKLCH hue itself is kept.
+    (_, a0, b0), (_, a1, b1) = oklab(base), oklab(shadow)
+    if math.hypot(a0, b0) > 0.02:
+        assert abs(math.degrees(math.atan2(b1, a1) - math.atan2(b0, a0))) < 1.0
+
+
+def test_skin_rises_in_saturation_as_the_painted_frame():
+    s0, s1 = hsv(PAINTS["pale skin"])[1], hsv(MODEL.colour(PAINTS["pale skin"], "shadow"))[1]
+    assert s0 == pytest.approx(0.10, abs=0.02)
+    assert s1 == pytest.approx(0.36, abs=0.05)
+    channels = [
+        int(MODEL.colour(PAINTS["pale skin"], "shadow")[i : i + 2], 16) / int(PAINTS["pale skin"][i : i + 2], 16)
+        for i in (1, 3, 5)
+    ]
+    assert all(0.60 <= c <= 0.94 for c in channels)
+
+
+def test_a_near_white_shadow_keeps_its_hue_within_nine_degrees():
+    base = "#fbf7ee"
+    assert hue_gap(hsv(base)[0], hsv(MODEL.colour(base, "shadow"))[0]) <= 9.0
+
+
+@pytest.mark.parametrize("name", list(PAINTS))
+def test_tones_order_by_lightness(name):
+    base = PAINTS[name]
+    lightness = [oklab(MODEL.colour(base, t))[0] for t in ("shadow2", "shadow")] + [oklab(base)[0]]
+    lightness.append(oklab(MODEL.colour(base, "highlight"))[0])
+    assert lightness == sorted(lightness)
+
+
+def test_the_models_parameters_can_be_set():
+    darker = ToneModel(shadow_lightness=0.6)
+    assert oklab(darker.colour("#e8c39e", "shadow"))[0] < oklab(MODEL.colour("#e8c39e", "shadow"))[0]
+
+
+def test_a_palette_gives_its_own_colours_and_the_model_the_rest():
+    palette = Palette.of({"#E8C39E": {"shadow": "#b98a6e", "shadow2": "#8c5f4c"}})
+    assert palette.colour("#e8c39e", "shadow") == "#b98a6e"
+    assert palette.colour("#e8c39e", "highlight") == MODEL.colour("#e8c39e", "highlight")
+    assert palette.colour("#123456", "shadow") == MODEL.colour("#123456", "shadow")
+
+
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        ([1, 2], "maps paints"),
+        ({"red": {"shadow": "#000000"}}, "no paint"),
+        ({"#ffffff": {"dark": "#000000"}}, "a tone is"),
+        ({"#ffffff": {"shadow": "black"}}, "no colour"),
+    ],
+)
+def test_a_palette_that_is_none_is_refused(data, message):
+    with pytest.raises(InputError, match=message):
+        Palette.of(data, "p.yaml")

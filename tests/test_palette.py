@@ -1,0 +1,98 @@
+"""Palette colours (issue 26): each tone painted opaque in the tone colour of the paint under
+it, split where the paints meet; exact colours from a palette file, the colour model for the
+rest; and on renders of real drawings, every ink pixel kept."""
+
+from __future__ import annotations
+
+import pytest
+from lxml import etree
+
+from helpers import FIXTURES, dark_pixels, svg_text
+from svgshade.io.render import render
+from svgshade.io.safexml import parse_svg_bytes
+
+#: A body of one skin paint carrying a lighter band of the same hue: one form, two paints.
+BANDED = (
+    '<circle cx="100" cy="100" r="70" fill="#e8c39e"/>'
+    '<path d="M 30 100 A 70 70 0 0 0 170 100 Z" fill="#f0d4b4"/>'
+    '<circle cx="100" cy="100" r="70" fill="none" stroke="#222" stroke-width="3"/>'
+)
+PALETTE = '"#e8c39e": {shadow: "#b98a6e", shadow2: "#8c5f4c"}\n"#f0d4b4": {shadow: "#c49a7a"}\n'
+
+
+def shaded(tmp_path, run, *extra: str) -> etree._Element:
+    drawing, out = tmp_path / "banded.svg", tmp_path / "out.svg"
+    drawing.write_text(svg_text(BANDED))
+    code, _, err = run("shade", drawing, "-o", out, "--sun", "135,35", "--seed", "100,60", *extra)
+    assert code == 0, err
+    return etree.fromstring(out.read_bytes())
+
+
+def test_a_tone_across_two_paints_is_split_and_painted_in_each_ones_colour(tmp_path, run):
+    (tmp_path / "palette.yaml").write_text(PALETTE)
+    root = shaded(tmp_path, run, "--tones", "shadow2", "--palette", str(tmp_path / "palette.yaml"))
+    pieces = root.xpath("//*[@class='svgshade-shade']")
+    painted = {(p.get("data-tone"), p.get("data-paint")): p.get("style") for p in pieces}
+    assert ("shadow", "#e8c39e") in painted
+    assert ("shadow", "#f0d4b4") in painted
+    assert "fill:#b98a6e" in painted[("shadow", "#e8c39e")]
+    assert "fill:#c49a7a" in painted[("shadow", "#f0d4b4")]
+    assert all("fill-opacity:1" in style for style in painted.values())
+    # The second shadow of the band comes from the model: the sheet does not list it.
+    from svgshade.colour import ToneModel
+
+    if ("shadow2", "#f0d4b4") in painted:
+        assert f"fill:{ToneModel().colour('#f0d4b4', 'shadow2')}" in painted[("shadow2", "#f0d4b4")]
+
+
+def test_without_a_palette_file_the_model_paints_every_tone(tmp_path, run):
+    from svgshade.colour import ToneModel
+
+    root = shaded(tmp_path, run, "--tones", "shadow2,highlight", "--paint", "palette")
+    for piece in root.xpath("//*[@class='svgshade-shade']"):
+        colour = ToneModel().colour(piece.get("data-paint"), piece.get("data-tone"))
+        assert f"fill:{colour}" in piece.get("style")
+
+
+def test_overlay_stays_the_default(tmp_path, run):
+    root = shaded(tmp_path, run)
+    (piece,) = root.xpath("//*[@class='svgshade-shade']")
+    assert piece.get("data-paint") is None
+    assert "fill-opacity:0.4" in piece.get("style")
+
+
+@pytest.mark.parametrize(
+    ("drawing", "seed"),
+    [("twemoji/1f431.svg", "area:1"), ("streamline/snail.svg", "area:1"), ("openmoji/1F438.svg", "area:1")],
+)
+def test_real_drawings_in_two_tones_and_a_highlight_keep_every_ink_pixel(tmp_path, run, drawing, seed):
+    """Rendered, the palette-painted output keeps every dark ink pixel of the drawing."""
+    source = FIXTURES / drawing
+    out = tmp_path / "out.svg"
+    args = ["--sun", "135,35", "--seed", seed, "--tones", "shadow2,highlight", "--paint", "palette"]
+    code, _, err = run("shade", source, "-o", out, *args)
+    assert code == 0, err
+    before = render(parse_svg_bytes(source.read_bytes(), source), 300)
+    after = render(parse_svg_bytes(out.read_bytes(), out), 300)
+    ink = dark_pixels(before, 90)
+    # The ink's own pixels, not its antialiased rim (an opaque paint beside a line softens the
+    # line's edge pixel as any abutting paint does): every dark pixel whose 4 neighbours are dark.
+    core = ink.copy()
+    core[1:-1, 1:-1] &= ink[:-2, 1:-1] & ink[2:, 1:-1] & ink[1:-1, :-2] & ink[1:-1, 2:]
+    assert core.sum() > 100
+    assert dark_pixels(after, 90)[core].all()
+    tones = {p.get("data-tone") for p in etree.fromstring(out.read_bytes()).xpath("//*[@class='svgshade-shade']")}
+    assert {"shadow", "shadow2"} <= tones
+
+
+def test_a_palette_file_that_is_not_one_is_one_line(tmp_path, run):
+    (tmp_path / "palette.yaml").write_text('"#e8c39e": {shadow: black}\n')
+    drawing = tmp_path / "d.svg"
+    drawing.write_text(svg_text(BANDED))
+    code, _, err = run("shade", drawing, "-o", tmp_path / "o.svg", "--sun", "0,40", "--seed", "100,60",
+                       "--palette", str(tmp_path / "palette.yaml"))  # fmt: skip
+    assert code == 1
+    assert len(err.strip().splitlines()) == 1
+    assert "palette.yaml" in err
+    assert "no colour" in err
+    assert not (tmp_path / "o.svg").exists()
