@@ -6,6 +6,8 @@
   normals. The aim: at least 100 times the paper's 148 ms a shade (at most 1.48 ms).
 - Ten shades relit, each on its own 400-vertex outline, in one process, each given as path
   data for the page as the studio's view does. The aim: at most 5 ms.
+- A relight of the same form with every tone on (a second shadow and a highlight, issue 26):
+  the aim is at most twice the plain relight.
 - A frame of the bundled animation (``svgshade demo``'s job, 12 frames, its clicks carried
   through them), per construction: the surface must cost no more than the chords.
 
@@ -32,6 +34,7 @@ from svgshade.constructions import Construction
 from svgshade.geometry.areas import make_area
 from svgshade.io.writer import outline_path_data
 from svgshade.shading.engine import shade_in_area
+from svgshade.shading.tones import ToneSet
 
 from .common import best_of, lobed_ring, machine, main_of, measured_on
 
@@ -40,6 +43,7 @@ FRAMES = {"smoke": 2, "full": 12}  # of the bundled animation (all of its 12)
 AIM_FIRST_MS = 25.0
 AIM_RELIGHT_MS = 1.48  # the paper's 148 ms, a hundred times over
 AIM_TEN_MS = 5.0
+AIM_TONES = 2.0  # a relight with every tone, over a plain one
 PAPER_MS = 148.0
 
 
@@ -80,6 +84,9 @@ def measure(size: str) -> dict[str, Any]:
     shade_in_area(area, sun)
     suns = [svgshade.Sun(azimuth, 40) for azimuth in range(0, 360, 10)]
     relight = min(best_of(partial(shade_in_area, area, s), repeat) for s in suns[::4])
+    every_tone = ToneSet.of("shadow,shadow2,highlight")
+    shade_in_area(area, sun, tones=every_tone)  # the finer grid the tones read, built once
+    toned = min(best_of(partial(shade_in_area, area, s, tones=every_tone), repeat) for s in suns[::4])
     frame_s, frames = _frame_times(FRAMES[size], max(1, repeat // 3))
     ten = [make_area((110.0 * i, 0.0), lobed(400, 110.0 * i)) for i in range(10)]
     for a in ten:
@@ -93,6 +100,7 @@ def measure(size: str) -> dict[str, Any]:
         "repeat": repeat,
         "first_s": first,
         "relight_s": relight,
+        "toned_s": toned,
         "ten_s": best_of(relight_ten, repeat),
         "frame_s": frame_s,
         "frames": frames,
@@ -101,7 +109,7 @@ def measure(size: str) -> dict[str, Any]:
 
 def table(result: dict[str, Any]) -> str:
     """The Speed page's table of the surface construction's costs against its aims."""
-    first, relight, ten = (result[k] * 1e3 for k in ("first_s", "relight_s", "ten_s"))
+    first, relight, ten, toned = (result[k] * 1e3 for k in ("first_s", "relight_s", "ten_s", "toned_s"))
     frame = {k: v * 1e3 for k, v in result["frame_s"].items()}
     return "\n".join(
         [
@@ -113,6 +121,8 @@ def table(result: dict[str, Any]) -> str:
             f"| relight of a built form (2,000 vertices) | {relight:.2f} ms ({PAPER_MS / relight:.0f}x the paper's"
             f" {PAPER_MS:g} ms) | <= {AIM_RELIGHT_MS:g} ms |",
             f"| ten shades relit, 400 vertices each, as path data | {ten:.1f} ms | <= {AIM_TEN_MS:g} ms |",
+            f"| relight with every tone on (2,000 vertices) | {toned:.2f} ms ({toned / relight:.0f}x the plain"
+            f" relight) | <= {AIM_TONES:g}x |",
             f"| a frame of the bundled animation ({result['frames']} frames), surface | {frame['surface']:.1f} ms"
             f" | <= chords |",
             f"| the same, chords | {frame['chords']:.1f} ms | |",

@@ -52,6 +52,7 @@ class TestShadeSelected(ComparisonMixin, TestCase):
         ("--id=ball", "--light=sun", "--azimuth=135", "--elevation=40"),
         ("--id=ball", "--light=point", "--x=40", "--y=40", "--z=80", "--color=#802020", "--opacity=0.6"),
         ("--id=ball", "--concave=true", "--azimuth=0", "--elevation=30"),
+        ("--id=ball", "--tones=shadow,shadow2,highlight", "--paint=palette", "--trace=true"),
     )
     compare_filters = (CompareNumericFuzzy(),)
 

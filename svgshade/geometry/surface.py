@@ -202,10 +202,12 @@ class Surface:
             nx, ny = self._normals_at(points)
             edge |= nx * nx + ny * ny >= SNAP_PAST_SILHOUETTE
             moved = points[~edge].copy()
+            step_x, step_y = np.array([h * 1e-3, 0.0]), np.array([0.0, h * 1e-3])
             for _ in range(SNAP_STEPS):
-                q = self._below_at(moved, light, threshold, concave)
-                gx = (self._below_at(moved + np.array([h * 1e-3, 0.0]), light, threshold, concave) - q) / (h * 1e-3)
-                gy = (self._below_at(moved + np.array([0.0, h * 1e-3]), light, threshold, concave) - q) / (h * 1e-3)
+                # The quantity at each point and a thousandth of a cell along x and y, at once.
+                probes = np.concatenate([moved, moved + step_x, moved + step_y])
+                q, qx, qy = np.split(self._below_at(probes, light, threshold, concave), 3)
+                gx, gy = (qx - q) / (h * 1e-3), (qy - q) / (h * 1e-3)
                 norm = gx * gx + gy * gy
                 with np.errstate(divide="ignore", invalid="ignore"):
                     step = np.where(norm > 0, -q / norm, 0.0)
@@ -284,7 +286,7 @@ class Surface:
             polygons = _polygons_one_by_one(points, ring_starts, polygon_starts)
         if snap is not None and not all(shapely.is_valid(polygons)):
             # A point snapped past its neighbour can fold a thin ring: such rings are repaired.
-            repaired = shapely.get_parts(shapely.make_valid(polygons))
+            repaired = shapely.get_parts(shapely.make_valid(polygons, method="structure", keep_collapsed=False))
             polygons = [g for part in repaired for g in shapely.get_parts(part) if isinstance(g, Polygon)]
             return shapely.union_all(polygons) if polygons else Polygon()
         if not polygons:

@@ -22,6 +22,8 @@ from .engine import Shade
 
 #: The base of a piece over unpainted canvas: the page.
 PAGE = "#ffffff"
+#: Pieces smaller than this share of their tone are the seams between paints' outlines.
+PIECE_CRUMB = 1e-4
 
 
 @dataclass(frozen=True)
@@ -46,12 +48,13 @@ def painted_pieces(shade: Shade, inkmap: InkMap, palette: Palette) -> list[Paint
     for tone, region in regions:
         if region.is_empty:
             continue
+        floor = PIECE_CRUMB * region.area
         rest = region
         for index in sorted(inkmap.fill_tree.query(region, predicate="intersects").tolist()):
             fill = inkmap.fills[index]
             if fill.translucent or fill.paint is None:
                 continue
-            piece = _polygons(region.intersection(fill.visible_fill))
+            piece = _polygons(region.intersection(fill.visible_fill), floor)
             if piece.is_empty:
                 continue
             colour = fill.paint[0]  # the paint is (fill, alpha): opaque here
@@ -59,12 +62,13 @@ def painted_pieces(shade: Shade, inkmap: InkMap, palette: Palette) -> list[Paint
             base = colour.lower()
             pieces.append(PaintedPiece(tone, base, palette.colour(base, tone) if flat else None, piece))
             rest = rest.difference(fill.visible_fill)
-        rest = _polygons(rest)
+        rest = _polygons(rest, floor)
         if not rest.is_empty:
             pieces.append(PaintedPiece(tone, PAGE, palette.colour(PAGE, tone), rest))
     return pieces
 
 
-def _polygons(geometry: BaseGeometry) -> BaseGeometry:
-    kept = [g for g in shapely.get_parts(geometry) if isinstance(g, Polygon) and g.area > 0]
+def _polygons(geometry: BaseGeometry, floor: float) -> BaseGeometry:
+    """The polygons of ``geometry`` larger than ``floor`` (square user units)."""
+    kept = [g for g in shapely.get_parts(geometry) if isinstance(g, Polygon) and g.area > floor]
     return shapely.union_all(kept) if len(kept) > 1 else kept[0] if kept else Polygon()

@@ -103,11 +103,13 @@ def tone_regions(
         below = surface.below(light, threshold, concave)
         snap = surface.snapper(light, threshold, concave)
         region = surface.where_positive(-below if name == "highlight" else below, snap)
-        clipped = region.intersection(area.polygon) if not region.is_empty else Polygon()
-        if name == "highlight":
+        if region.is_empty:
+            clipped: BaseGeometry = Polygon()
+        elif name == "highlight":  # in the area, off the shade
+            clipped = region.intersection(area.polygon)
             clipped = clipped.difference(shade) if not shade.is_empty else clipped
-        else:
-            clipped = clipped.intersection(shade)
+        else:  # a shadow inside the shade, which lies in the area already
+            clipped = region.intersection(shade)
         if protect is not None and not clipped.is_empty:
             clipped = clipped.difference(protect)
         found.append(Tone(name, threshold, _polygons(clipped, area)))

@@ -64,6 +64,10 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         pars.add_argument("--color", type=_colour, default=_colour("#1d1a3a"))
         pars.add_argument("--opacity", type=float, default=0.4)
         pars.add_argument("--concave", type=inkex.Boolean, default=False)
+        pars.add_argument("--tones", default="shadow")
+        pars.add_argument("--paint", default="overlay", choices=["overlay", "palette"])
+        pars.add_argument("--palette", default="")
+        pars.add_argument("--trace", type=inkex.Boolean, default=False)
 
     def effect(self):
         try:
@@ -181,7 +185,17 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         return "point: [" + ", ".join(f"{float(getattr(o, prefix + k))!r}" for k in "xyz") + "]"
 
     def _look(self):
-        return ["--color", str(self.options.color.to_rgb()), "--opacity", f"{self.options.opacity:g}"]
+        """The look options of the command line: paint, and tones, palette and trace lines."""
+        look = ["--color", str(self.options.color.to_rgb()), "--opacity", f"{self.options.opacity:g}"]
+        if self.options.tones != "shadow":
+            look += ["--tones", self.options.tones]
+        if self.options.paint == "palette":
+            look += ["--paint", "palette"]
+        if self.options.palette.strip():
+            look += ["--palette", self.options.palette.strip()]
+        if self.options.trace:
+            look += ["--trace"]
+        return look
 
     def _run(self, args, source):
         try:
