@@ -21,6 +21,7 @@ from .areas import areas
 from .demo import demo
 from .inkscape import inkscape
 from .preview import preview_light
+from .recolor import recolor
 from .render import render
 from .run import run
 from .shade import shade
@@ -40,6 +41,7 @@ app.command()(run)
 app.command()(sweep)
 app.command("preview-light")(preview_light)
 app.command()(render)
+app.command()(recolor)
 app.command()(areas)
 app.command()(demo)
 app.command()(studio)

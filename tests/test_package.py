@@ -27,6 +27,7 @@ def test_the_wheel_holds_the_package_data(tmp_path):
     names = set(zipfile.ZipFile(wheel).namelist())
     assert "svgshade/data/snowman.svg" in names
     assert "svgshade/data/bounce/job.yaml" in names
+    assert "svgshade/data/bounce/night.yaml" in names
     assert {f"svgshade/data/bounce/frames/ball_{i:02d}.svg" for i in range(1, 13)} <= names
     assert {f"svgshade/data/studio/{name}" for name in ("index.html", "studio.js", "studio.css")} <= names
     assert {f"svgshade/data/inkscape/{name}" for name in ("svgshade_shade.inx", "svgshade_animation.inx",

@@ -7,6 +7,7 @@ from __future__ import annotations
 import pytest
 from lxml import etree
 
+import svgshade
 from helpers import FIXTURES, dark_pixels, svg_text
 from svgshade.io.render import render
 from svgshade.io.safexml import parse_svg_bytes
@@ -96,3 +97,54 @@ def test_a_palette_file_that_is_not_one_is_one_line(tmp_path, run):
     assert "palette.yaml" in err
     assert "no colour" in err
     assert not (tmp_path / "o.svg").exists()
+
+
+def test_recolor_repaints_an_output_byte_for_byte_as_shading_with_that_palette(tmp_path, run):
+    day, night = tmp_path / "day.yaml", tmp_path / "night.yaml"
+    day.write_text(PALETTE)
+    night.write_text('"#e8c39e": {shadow: "#3b4a78", shadow2: "#242d52"}\n"#f0d4b4": {shadow: "#4a5a8a"}\n')
+    drawing = tmp_path / "banded.svg"
+    drawing.write_text(svg_text(BANDED))
+    args = ["--sun", "135,35", "--seed", "100,60", "--tones", "shadow2,highlight"]
+    for name, palette in (("day", day), ("night", night)):
+        code, _, err = run("shade", drawing, "-o", tmp_path / f"{name}.svg", *args, "--palette", palette)
+        assert code == 0, err
+    code, out, err = run("recolor", tmp_path / "day.svg", "--palette", night, "-o", tmp_path / "recoloured.svg")
+    assert code == 0, err
+    assert "recoloured" in out
+    assert (tmp_path / "recoloured.svg").read_bytes() == (tmp_path / "night.svg").read_bytes()
+    assert (tmp_path / "day.svg").read_bytes() != (tmp_path / "night.svg").read_bytes()
+
+
+def test_recolor_refuses_an_overlay_output_and_writes_nothing(tmp_path, run):
+    drawing = tmp_path / "banded.svg"
+    drawing.write_text(svg_text(BANDED))
+    code, _, err = run("shade", drawing, "-o", tmp_path / "o.svg", "--sun", "135,35", "--seed", "100,60")
+    assert code == 0, err
+    (tmp_path / "p.yaml").write_text(PALETTE)
+    code, _, err = run("recolor", tmp_path / "o.svg", "--palette", tmp_path / "p.yaml", "-o", tmp_path / "n.svg")
+    assert code == 1
+    assert "--paint palette" in err
+    assert not (tmp_path / "n.svg").exists()
+
+
+def test_recolor_repaints_a_jobs_frames(tmp_path, run):
+    import shutil
+    from pathlib import Path
+
+    bounce = Path(svgshade.__file__).parent / "data" / "bounce"
+    shutil.copytree(bounce, tmp_path / "bounce")
+    job = tmp_path / "bounce" / "job.yaml"
+    (tmp_path / "bounce" / "night.yaml").write_text('"#e85d4a": {shadow: "#5a1f3a"}\n')
+    job.write_text(job.read_text() + "palette: true\n")
+    assert run("run", job, "--quiet")[0] == 0
+    night_job = tmp_path / "bounce" / "night-job.yaml"
+    night_job.write_text(
+        job.read_text().replace("palette: true", "palette: night.yaml").replace("output: out", "output: night")
+    )
+    assert run("run", night_job, "--quiet")[0] == 0
+    code, _, err = run("recolor", tmp_path / "bounce" / "out", "--palette", tmp_path / "bounce" / "night.yaml",
+                       "-o", tmp_path / "recoloured")  # fmt: skip
+    assert code == 0, err
+    for frame in sorted((tmp_path / "bounce" / "night").glob("*.svg")):
+        assert (tmp_path / "recoloured" / frame.name).read_bytes() == frame.read_bytes(), frame.name

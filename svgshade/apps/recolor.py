@@ -1,0 +1,75 @@
+"""``svgshade recolor``: an earlier output's tones repainted for another palette, the geometry
+untouched (a night scene from a day's shading, a palette swapped per scene).
+
+Palette-painted outputs record on each piece the tone and the paint it lies on (``data-tone``,
+``data-paint``, :mod:`svgshade.shading.coat`): a piece's colour is the palette's for those two
+alone, never its geometry. So only each piece's ``style`` changes, in the bytes as they are, and
+the file is the one shading with that palette would have written, byte for byte.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..colour import Palette
+from ..errors import InputError
+from ..io.files import OutputBatch, make_folder, same_file
+from ..io.safexml import read_limited
+from ..paint import Paint
+
+#: A palette-painted piece as the writer writes it (its attributes in the writer's order).
+_PIECE = re.compile(
+    rb'(<path class="svgshade-shade" data-name="[^"]*" style=")([^"]*)(" d="[^"]*" '
+    rb'data-tone="(shadow|shadow2|highlight)" data-paint="(#[0-9a-f]{6})")'
+)
+
+
+@dataclass(frozen=True)
+class Recoloured:
+    """What :func:`recolor` wrote: each output and how many pieces it repainted."""
+
+    outputs: tuple[Path, ...]
+    pieces: int
+
+
+def recolored_bytes(data: bytes, palette: Palette) -> tuple[bytes, int]:
+    """``data`` (a palette-painted output's bytes) with every piece in ``palette``'s colour
+    for its tone and paint; and how many pieces there were."""
+    count = 0
+
+    def repaint(found: re.Match[bytes]) -> bytes:
+        nonlocal count
+        count += 1
+        tone, base = found.group(4).decode(), found.group(5).decode()
+        style = Paint(palette.colour(base, tone), 1.0).style().encode()
+        return found.group(1) + style + found.group(3)
+
+    return _PIECE.sub(repaint, data), count
+
+
+def recolor(source: Path, output: Path, palette: Palette) -> Recoloured:
+    """Repaint ``source`` (an output file, or a folder of them) into ``output`` (a file for a
+    file, a folder for a folder), all or nothing. An output with no painted piece (shaded
+    without ``--paint palette``) is refused: it has no paints recorded to repaint."""
+    files = sorted(p for p in source.iterdir() if p.suffix.lower() == ".svg") if source.is_dir() else [source]
+    if not files:
+        raise InputError("no .svg files to recolour", source)
+    targets = [output / f.name for f in files] if source.is_dir() else [output]
+    for file, target in zip(files, targets, strict=True):
+        if same_file(file, target):
+            raise InputError("the output would overwrite what is recoloured; choose another output", target)
+    recoloured = []
+    total = 0
+    for file in files:
+        data, count = recolored_bytes(read_limited(file), palette)
+        if count == 0:
+            raise InputError("no palette-painted shades to recolour (shade it with --paint palette)", file)
+        recoloured.append(data)
+        total += count
+    if source.is_dir():
+        make_folder(output)
+    with OutputBatch() as batch:
+        written = tuple(batch.add(t, d, files) for t, d in zip(targets, recoloured, strict=True))
+    return Recoloured(written, total)
