@@ -104,12 +104,20 @@ def click(text: str) -> ClickAt:
         raise InputError(str(exc), "--seed") from None
 
 
-def tones(names: str | None, thresholds: list[str] | None) -> ToneSet:
-    """The tones ``--tones a,b`` lists, with each ``--tone NAME=T``'s threshold."""
+def tones(names: str | None, thresholds: list[str] | None, rim: str | None = None) -> ToneSet:
+    """The tones ``--tones a,b`` lists, with each ``--tone NAME=T``'s threshold, and the rim
+    tone of ``--rim AZ,EL``."""
+    from svgshade.light import Sun
     from svgshade.shading.tones import NO_TONES, ToneSet
 
-    if not names and not thresholds:
+    if not names and not thresholds and rim is None:
         return NO_TONES
+    rim_light = None
+    if rim is not None:
+        try:
+            rim_light = Sun(*numbers(rim, 2, "--rim"))
+        except InputError as exc:
+            raise typer.BadParameter(exc.message, param_hint="--rim") from None
     overrides: dict[str, float] = {}
     for setting in thresholds or ():
         name, _, value = setting.partition("=")
@@ -118,7 +126,7 @@ def tones(names: str | None, thresholds: list[str] | None) -> ToneSet:
         except ValueError:
             raise typer.BadParameter(f"a tone's threshold is NAME=T like shadow2=-0.4, got '{setting}'") from None
     try:
-        return ToneSet.of(names or "", overrides)
+        return ToneSet.of(names or "", overrides, rim_light)
     except InputError as exc:
         raise typer.BadParameter(exc.message, param_hint="--tones/--tone") from None
 

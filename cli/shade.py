@@ -103,6 +103,15 @@ def shade(
             "(n.l > 0.85), read off the form's surface.",
         ),
     ] = None,
+    rim: Annotated[
+        str | None,
+        typer.Option(
+            "--rim",
+            metavar="AZ,EL",
+            help="A rim light, a sun behind the drawing (elevation below 0): a rim tone along the silhouette on "
+            "its side (its width: --tone rim=T, default 0.2).",
+        ),
+    ] = None,
     tone: Annotated[
         list[str] | None,
         typer.Option("--tone", metavar="NAME=T", help="A tone's threshold on n.l, -1..1 (shadow2=-0.4). Repeatable."),
@@ -173,7 +182,7 @@ def shade(
     job = Job(
         source=input, frames=(input,), layers_file=None, output=output.parent,
         light=LightTrack(((1, the_light),)), shades=shades, shadows=shadows,
-        invisible_layer=invisible_layer, close_gaps=close_gaps, tones=options.tones(tones, tone),
+        invisible_layer=invisible_layer, close_gaps=close_gaps, tones=options.tones(tones, tone, rim),
         trace=TraceStyle(shown=not hide_trace) if trace or hide_trace else None,
         palette=options.palette(paint_mode, palette_file),
     )  # fmt: skip

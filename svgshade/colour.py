@@ -101,7 +101,7 @@ class ToneModel:
         """The colour of ``tone`` (shadow, shadow2 or highlight) for the paint ``paint``."""
         lightness, a, b = oklab(paint)
         chroma, hue = math.hypot(a, b), math.atan2(b, a)
-        if tone == "highlight":
+        if tone in ("highlight", "rim"):  # a rim light's band is painted as a highlight
             return oklch_colour(
                 lightness + (1.0 - lightness) * self.highlight_lift, chroma * self.highlight_chroma, hue
             )
@@ -129,8 +129,10 @@ class Palette:
             if not (isinstance(paint, str) and HEX_COLOUR.fullmatch(paint) and isinstance(tones, Mapping)):
                 raise InputError(f"palette: '{paint}' is no paint (#rrggbb) with its tones", source)
             for tone, colour in tones.items():
-                if tone not in ("shadow", "shadow2", "highlight"):
-                    raise InputError(f"palette: {paint}: a tone is shadow, shadow2 or highlight, got '{tone}'", source)
+                if tone not in ("shadow", "shadow2", "highlight", "rim"):
+                    raise InputError(
+                        f"palette: {paint}: a tone is shadow, shadow2, highlight or rim, got '{tone}'", source
+                    )
                 if not (isinstance(colour, str) and HEX_COLOUR.fullmatch(colour)):
                     raise InputError(f"palette: {paint}: {tone} is no colour (#rrggbb): '{colour}'", source)
             colours[paint.lower()] = {str(t): str(c).lower() for t, c in tones.items()}
@@ -138,5 +140,6 @@ class Palette:
 
     def colour(self, paint: str, tone: str) -> str:
         """``tone``'s colour for ``paint``: the sheet's, else the model's."""
-        listed = self.colours.get(paint.lower(), {}).get(tone)
+        sheet = self.colours.get(paint.lower(), {})
+        listed = sheet.get(tone, sheet.get("highlight") if tone == "rim" else None)
         return listed if listed is not None else self.model.colour(paint.lower(), tone)

@@ -51,4 +51,4 @@ class TraceStyle:
     shown: bool = True
 
     def colour(self, tone: str) -> str:
-        return self.highlight if tone == "highlight" else self.shadow
+        return self.highlight if tone in ("highlight", "rim") else self.shadow

@@ -63,7 +63,7 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
         elevations = draw(st.lists(st.floats(-90, 90, allow_nan=False), min_size=1, max_size=2, unique=True))
         variations = tuple((None, Sun(a, e)) for a in azimuths for e in elevations)
     glob = draw(st.booleans())
-    tone_names = draw(st.lists(st.sampled_from(TONE_NAMES), max_size=3, unique=True))
+    tone_names = draw(st.lists(st.sampled_from([t for t in TONE_NAMES if t != "rim"]), max_size=3, unique=True))
     thresholds: dict[str, float] = {
         t: draw(st.floats(-1, 1, allow_nan=False)) for t in tone_names if draw(st.booleans())
     }

@@ -202,3 +202,24 @@ def test_a_job_carries_its_tones_and_trace_lines_through_every_frame(tmp_path):
         assert tones == ["highlight", "shadow", "shadow2"], output.name
         traced = {p.get("data-tone") for p in root.xpath("//*[@class='svgshade-trace']")}
         assert traced == {"shadow", "shadow2", "highlight"}, output.name
+
+
+@pytest.mark.parametrize(("azimuth", "elevation"), [(315, -20), (200, -35)])
+def test_a_rim_light_gives_the_spheres_rim_band(tmp_path, samples, azimuth, elevation):
+    """A sun behind the drawing lights a band along the silhouette on its side: the sphere's
+    ``n . l_rim > 0.2`` (nijiGPen's rim light)."""
+    rim = svgshade.Sun(azimuth, elevation)
+    tones = ToneSet.of("shadow", rim=rim)
+    shade = svgshade.build_shade(disc_drawing(tmp_path), svgshade.Sun(135, 35), (100, 100), tones=tones)
+    (band,) = [t for t in shade.tones if t.name == "rim"]
+    truth = sphere_facing(rim, samples) > DEFAULT_THRESHOLDS["rim"]
+    assert truth.any()
+    assert sampled_iou(band.geometry, truth, samples) >= 0.9
+    # On the rim light's side: its centroid lies toward the light's foot.
+    d = np.asarray(rim.direction)
+    assert (np.asarray(band.geometry.centroid.coords[0]) - 100.0) @ d < -0.5 * R
+
+
+def test_the_rim_tone_needs_its_light():
+    with pytest.raises(InputError, match="rim light"):
+        ToneSet.of("shadow,rim")

@@ -761,6 +761,8 @@ def _look_fields(job: Job) -> dict[str, Any]:
     if job.palette is not None:
         sheet = {paint: dict(tones) for paint, tones in job.palette.colours.items()}
         fields["palette"] = sheet or True
+    if job.tones.rim is not None:  # its light has no key in a job file yet
+        raise InputError("a rim light cannot be written into a job file yet", job.source)
     if job.tones.thresholds:
         fields["tones"] = dict(job.tones.thresholds)
     if job.trace is not None:

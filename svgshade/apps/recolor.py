@@ -22,7 +22,7 @@ from ..paint import Paint
 #: A palette-painted piece as the writer writes it (its attributes in the writer's order).
 _PIECE = re.compile(
     rb'(<path class="svgshade-shade" data-name="[^"]*" style=")([^"]*)(" d="[^"]*" '
-    rb'data-tone="(shadow|shadow2|highlight)" data-paint="(#[0-9a-f]{6})")'
+    rb'data-tone="(shadow|shadow2|highlight|rim)" data-paint="(#[0-9a-f]{6})")'
 )
 
 

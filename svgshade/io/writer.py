@@ -397,7 +397,7 @@ def _tone_paint(paint: Paint | Mapping[str, Paint], name: str, tone: str, shade:
     """A tone's paint: ``NAME.TONE`` in a mapping of paints; else a second shadow takes the
     shade's own paint (drawn over the shade, translucent paint darkens it again) and a
     highlight :data:`~svgshade.paint.HIGHLIGHT_PAINT`."""
-    default = HIGHLIGHT_PAINT if tone == "highlight" else shade
+    default = HIGHLIGHT_PAINT if tone in ("highlight", "rim") else shade
     return paint.get(f"{name}.{tone}", default) if isinstance(paint, Mapping) else default
 
 

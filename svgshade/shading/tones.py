@@ -7,7 +7,10 @@ every tone is one more threshold on the same ``n . l``:
 
 - ``shadow``: ``n . l < 0``, the shade itself (the paper's, Eq. 1's crescent on a disc);
 - ``shadow2``: ``n . l < -0.5``, the core shadow, inside the shadow;
-- ``highlight``: ``n . l > 0.85``, the spot facing the light, touching no shadow.
+- ``highlight``: ``n . l > 0.85``, the spot facing the light, touching no shadow;
+- ``rim``: ``n . l_rim > 0.2`` under a second light of its own (a rim light, typically behind
+  the drawing, elevation below 0): a band along the silhouette on that light's side, its width
+  set by the threshold (nijiGPen's rim light is the reference).
 
 Thresholds can be set (:meth:`ToneSet.of`). A tone is clipped to its shade's area as the shade
 is, and nested: ``shadow2`` lies inside the shade, the highlight outside it. On a disc each tone
@@ -29,25 +32,35 @@ from ..geometry.surface import SurfaceMemo
 from ..light import Light
 
 #: The tones a shade can carry beside itself, as the command line and jobs name them.
-ToneName = Literal["shadow", "shadow2", "highlight"]
+ToneName = Literal["shadow", "shadow2", "highlight", "rim"]
 TONE_NAMES: tuple[ToneName, ...] = get_args(ToneName)
 #: Each tone's default threshold on ``n . l`` (below it for shadows, above it for the highlight).
-DEFAULT_THRESHOLDS: dict[ToneName, float] = {"shadow": 0.0, "shadow2": -0.5, "highlight": 0.85}
+DEFAULT_THRESHOLDS: dict[ToneName, float] = {"shadow": 0.0, "shadow2": -0.5, "highlight": 0.85, "rim": 0.2}
+#: The tones that light the form (above their threshold), not shade it.
+LIT_TONES = ("highlight", "rim")
 
 
 @dataclass(frozen=True)
 class ToneSet:
     """Which tones to build beside the shade, each with its threshold on ``n . l``, in the
     order given. ``shadow`` (the shade itself) is always built; listing it changes nothing
-    but its threshold's place in the order."""
+    but its threshold's place in the order. ``rim`` is the rim tone's own light."""
 
     thresholds: tuple[tuple[ToneName, float], ...] = ()
+    rim: Light | None = None
 
     @classmethod
-    def of(cls, names: str | Sequence[str], overrides: Mapping[str, float] | None = None) -> ToneSet:
+    def of(
+        cls, names: str | Sequence[str], overrides: Mapping[str, float] | None = None, rim: Light | None = None
+    ) -> ToneSet:
         """The tones ``names`` lists (``"shadow,shadow2,highlight"`` or a list), each at its
-        default threshold unless ``overrides`` sets it (``{"shadow2": -0.4}``)."""
+        default threshold unless ``overrides`` sets it (``{"shadow2": -0.4}``); a ``rim``
+        light adds the rim tone."""
         listed = [n.strip() for n in (names.split(",") if isinstance(names, str) else names) if n.strip()]
+        if rim is not None and "rim" not in listed:
+            listed.append("rim")
+        if "rim" in listed and rim is None:
+            raise InputError("the rim tone needs a rim light (--rim AZ,EL: a sun behind the drawing)")
         overrides = dict(overrides or {})
         chosen: list[tuple[ToneName, float]] = []
         for name in [*listed, *(n for n in overrides if n not in listed)]:
@@ -59,7 +72,7 @@ class ToneSet:
                 raise InputError(f"a tone's threshold is n . l, from -1 to 1, got {threshold:g} for {name}")
             if all(t != tone for t, _ in chosen):
                 chosen.append((tone, threshold))
-        return cls(tuple(chosen))
+        return cls(tuple(chosen), rim)
 
     @property
     def shadow_threshold(self) -> float:
@@ -100,11 +113,14 @@ def tone_regions(
     surface = area.form.surface_from(surfaces).refined
     found = []
     for name, threshold in tones.extra:
-        below = surface.below(light, threshold, concave)
-        snap = surface.snapper(light, threshold, concave)
-        region = surface.where_positive(-below if name == "highlight" else below, snap)
+        lit_by = tones.rim if name == "rim" and tones.rim is not None else light
+        below = surface.below(lit_by, threshold, concave)
+        snap = surface.snapper(lit_by, threshold, concave)
+        region = surface.where_positive(-below if name in LIT_TONES else below, snap)
         if region.is_empty:
             clipped: BaseGeometry = Polygon()
+        elif name == "rim":  # in the area: a rim light catches the shadow side too
+            clipped = region.intersection(area.polygon)
         elif name == "highlight":  # in the area, off the shade
             clipped = region.intersection(area.polygon)
             clipped = clipped.difference(shade) if not shade.is_empty else clipped
