@@ -146,6 +146,25 @@ def palette(mode: str, file: Path | None) -> Palette | None:
     return None
 
 
+def soft_edge(text: str, drawing: Path) -> float | None:
+    """``--edge hard`` (``None``) or ``soft[=W]``: W user units, by default a hundredth of the
+    diagonal of the drawing's viewBox (read when the edge is soft)."""
+    kind, _, width = text.partition("=")
+    if kind not in ("hard", "soft") or (kind == "hard" and width):
+        raise typer.BadParameter(f"is hard or soft[=W], got '{text}'", param_hint="--edge")
+    if kind == "hard":
+        return None
+    if width:
+        value = numbers(width, 1, "--edge soft=W")[0]
+        if value <= 0:
+            raise typer.BadParameter(f"a soft edge is wider than 0, got {value:g}", param_hint="--edge")
+        return value
+    from svgshade.io.reader import read_svg
+
+    _, _, w, h = read_svg(drawing).viewbox
+    return ((w * w + h * h) ** 0.5) / 100.0
+
+
 #: ``--limit NAME=N``, repeated: raises one of svgshade.io.budget.Limits (see the README).
 LIMIT_HELP = (
     "Raise a limit on what a drawing may expand into, NAME=N: points, shape_points, elements, shapes, "

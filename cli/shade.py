@@ -134,6 +134,15 @@ def shade(
             "implies --paint palette.",
         ),
     ] = None,
+    edge: Annotated[
+        str,
+        typer.Option(
+            "--edge",
+            metavar="hard|soft[=W]",
+            help="soft: blur each shade's edge by W user units (default a hundredth of the drawing's size), "
+            "clipped to its area; Inkscape renders it.",
+        ),
+    ] = "hard",
     trace: Annotated[
         bool,
         typer.Option(
@@ -184,7 +193,7 @@ def shade(
         light=LightTrack(((1, the_light),)), shades=shades, shadows=shadows,
         invisible_layer=invisible_layer, close_gaps=close_gaps, tones=options.tones(tones, tone, rim),
         trace=TraceStyle(shown=not hide_trace) if trace or hide_trace else None,
-        palette=options.palette(paint_mode, palette_file),
+        palette=options.palette(paint_mode, palette_file), soft=options.soft_edge(edge, input),
     )  # fmt: skip
     warnings: list[str] = []
     result = shade_drawing(job, output, warn=warnings.append, limits=options.limits(limit, max_bytes))

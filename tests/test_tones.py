@@ -223,3 +223,33 @@ def test_a_rim_light_gives_the_spheres_rim_band(tmp_path, samples, azimuth, elev
 def test_the_rim_tone_needs_its_light():
     with pytest.raises(InputError, match="rim light"):
         ToneSet.of("shadow,rim")
+
+
+def test_a_soft_edge_blurs_the_shade_inside_its_area_and_keeps_the_ink(tmp_path, run):
+    from lxml import etree
+
+    from helpers import dark_pixels
+    from svgshade.io.render import render
+    from svgshade.io.safexml import parse_svg_bytes
+
+    path = tmp_path / "disc.svg"
+    path.write_text(svg_text(DISC))
+    outputs = {}
+    for edge in ("hard", "soft=3"):
+        out = tmp_path / f"{edge}.svg"
+        code, _, err = run("shade", path, "-o", out, "--sun", "0,35", "--seed", "100,100", "--edge", edge)
+        assert code == 0, err
+        outputs[edge] = out
+    root = etree.fromstring(outputs["soft=3"].read_bytes())
+    (blur,) = root.xpath("//*[local-name()='feGaussianBlur']")
+    assert float(blur.get("stdDeviation")) == 3.0
+    (shade,) = root.xpath("//*[@class='svgshade-shade']")
+    assert shade.get("filter", "").startswith("url(#")
+    assert shade.getparent().get("clip-path", "").startswith("url(#")
+    hard, soft = (render(parse_svg_bytes(p.read_bytes(), p), 400) for p in outputs.values())
+    row = 200  # across the disc's middle: the terminator runs across it
+    assert len(np.unique(soft[row, :, 0])) > len(np.unique(hard[row, :, 0]))  # more steps: a soft edge
+    ink = dark_pixels(hard, 90)
+    core = ink.copy()
+    core[1:-1, 1:-1] &= ink[:-2, 1:-1] & ink[2:, 1:-1] & ink[1:-1, :-2] & ink[1:-1, 2:]
+    assert dark_pixels(soft, 90)[core].all()

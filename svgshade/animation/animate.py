@@ -115,7 +115,7 @@ def shade_drawing(job: Job, output: Path, *, warn: Warn | None = None, limits: L
     (result,) = carried.frames
     items = [e.item for e in result.shades + result.shadows if e.item is not None]
     data = frame_file(
-        frame.drawing, items, carried.paints, job.invisible_layer, frame.data, output, job.trace, job.palette
+        frame.drawing, items, carried.paints, job.invisible_layer, frame.data, output, job.trace, job.palette, job.soft
     )
     atomic_write(output, data, [frame.source])
     return result

@@ -391,6 +391,8 @@ class Job:
     trace: TraceStyle | None = None
     #: Each tone painted in its paint's tone colour (``palette:``), or ``None``: the overlay.
     palette: Palette | None = None
+    #: Soft edges (``edge: soft=W``): each shade blurred by W user units; ``None``: hard edges.
+    soft: float | None = None
 
     @property
     def built_tones(self) -> ToneSet:

@@ -42,6 +42,7 @@ def frame_file(
     name: str | Path,
     trace: TraceStyle | None = None,
     palette: Palette | None = None,
+    soft: float | None = None,
 ) -> bytes:
     """A frame file's output: ``drawing``'s document with one Shading layer of ``items``,
     ``original`` being what it was read from and ``name`` the output's file name; with
@@ -50,7 +51,7 @@ def frame_file(
     tree = output_tree(drawing.document, invisible_layer)
     layer = add_shading_layer(
         tree.getroot(), items, paints, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing),
-        trace_for(drawing, trace), coats_of(drawing, items, invisible_layer, palette),
+        trace_for(drawing, trace), coats_of(drawing, items, invisible_layer, palette), soft,
     )  # fmt: skip
     return packed_for(name, serialized(tree, original, [layer]))
 

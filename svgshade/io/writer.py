@@ -181,6 +181,9 @@ class Drawn(Protocol):
     @property
     def tones(self) -> Sequence[DrawnTone]: ...
 
+    @property
+    def clip(self) -> BaseGeometry | None: ...
+
     def terminators(self) -> Sequence[tuple[str, BaseGeometry]]: ...
 
 
@@ -282,11 +285,14 @@ def add_shading_layer(
     simplify: float = 0.0,
     trace: TraceStyle | None = None,
     coats: Mapping[str, Sequence[DrawnPiece]] | None = None,
+    soft: float | None = None,
 ) -> etree._Element:
     """Append a Shading layer with one path per shade or shadow to ``parent`` (and with
     ``trace``, a Trace sub-layer of their terminators, :class:`TraceStyle`). A shade named in
     ``coats`` is drawn as its painted pieces instead: one opaque path each, with ``data-tone``
-    and the paint it lies on as ``data-paint``."""
+    and the paint it lies on as ``data-paint``. With ``soft`` (user units), each shade's paths
+    are blurred by that much (an SVG Gaussian blur Inkscape renders) inside a clip to their own
+    area, so the softened edge never spreads over ink."""
     root = parent.getroottree().getroot()
     # Declare the inkscape prefix on the layer itself when the root lacks it,
     # so lxml does not invent an "ns0:" prefix.
@@ -320,9 +326,44 @@ def add_shading_layer(
                     _path(layer, css, item.name, _tone_paint(paint, item.name, tone.name, style), tone_d).set(
                         "data-tone", tone.name
                     )
+    if soft is not None and soft > 0:
+        _soften(layer, items, decimals, simplify, soft)
     if trace is not None:
         _add_trace_layer(layer, items, decimals, trace)
     return layer
+
+
+def _soften(layer: etree._Element, items: Sequence[Drawn], decimals: int, simplify: float, width: float) -> None:
+    """Blur each shade's paths by ``width`` inside a clip to its area (:func:`add_shading_layer`)."""
+    layer_id = layer.get("id")
+    defs = etree.Element(_svg("defs"))
+    layer.insert(0, defs)
+    blur = etree.SubElement(
+        defs, _svg("filter"), id=f"{layer_id}-soft", x="-50%", y="-50%", width="200%", height="200%"
+    )
+    etree.SubElement(blur, _svg("feGaussianBlur"), stdDeviation=f"{width:.{decimals}f}")
+    for index, item in enumerate((i for i in items if i.clip is not None), start=1):
+        region = item.clip
+        assert region is not None
+        clip_id = f"{layer_id}-clip-{index}"
+        clip = etree.SubElement(defs, _svg("clipPath"), id=clip_id)
+        etree.SubElement(clip, _svg("path"), d=geometry_to_path_data(region, decimals, simplify))
+        group = etree.Element(_svg("g"), {"clip-path": f"url(#{clip_id})"})
+        paths = [e for e in layer if e.get("data-name") == item.name and e.tag == _svg("path")]
+        if not paths:
+            continue
+        paths[0].addprevious(group)
+        regions = {None: item.geometry, "shadow": item.geometry} | {t.name: t.geometry for t in item.tones}
+        for path in paths:
+            # Run on past the area's outline before the blur, so that only the terminator
+            # softens: the clip gives the outline (and every detail's edge) back, sharp.
+            tone = path.get("data-tone")
+            if path.get("data-paint") is None and tone in regions:
+                grown = regions[tone].buffer(3.0 * width, quad_segs=4).difference(region)
+                path.set("d", geometry_to_path_data(regions[tone].union(grown), decimals, simplify))
+            path.set("filter", f"url(#{layer_id}-soft)")
+            group.append(path)
+        group.tail = "\n"
 
 
 def _add_trace_layer(layer: etree._Element, items: Sequence[Drawn], decimals: int, trace: TraceStyle) -> None:

@@ -149,6 +149,11 @@ class Shade:
         """What the writer draws this as (:class:`svgshade.io.writer.Drawn`)."""
         return "shade"
 
+    @property
+    def clip(self) -> BaseGeometry:
+        """Where a softened shade may spread (:class:`svgshade.io.writer.Drawn`): its area."""
+        return self.area.polygon
+
     def terminators(self) -> list[tuple[str, BaseGeometry]]:
         """Each tone's terminator (the shade's own first, as ``shadow``), inside the form
         and never along its outline: what trace lines draw (:func:`tones.terminator`)."""

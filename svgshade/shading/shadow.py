@@ -74,6 +74,11 @@ class Shadow:
         """A shadow has no tones of its own (:class:`svgshade.io.writer.Drawn`)."""
         return ()
 
+    @property
+    def clip(self) -> None:
+        """A shadow keeps its hard edge (:class:`svgshade.io.writer.Drawn`)."""
+        return None
+
     def terminators(self) -> list[tuple[str, BaseGeometry]]:
         """A cast shadow's edge is the caster's, not a terminator: no trace lines."""
         return []
