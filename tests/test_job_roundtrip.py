@@ -64,6 +64,7 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
         variations = tuple((None, Sun(a, e)) for a in azimuths for e in elevations)
     glob = draw(st.booleans())
     tone_names = draw(st.lists(st.sampled_from([t for t in TONE_NAMES if t != "rim"]), max_size=3, unique=True))
+    rim = draw(st.one_of(st.none(), st.builds(Sun, st.floats(-360, 360, allow_nan=False), st.floats(-90, 0))))
     thresholds: dict[str, float] = {
         t: draw(st.floats(-1, 1, allow_nan=False)) for t in tone_names if draw(st.booleans())
     }
@@ -84,9 +85,10 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
         review_below=draw(st.floats(0, 1, allow_nan=False)),
         variations=variations,
         frames_glob="a_*.svg" if glob else None,
-        tones=ToneSet.of(tone_names, thresholds),
+        tones=ToneSet.of(tone_names, thresholds, rim) if tone_names or thresholds or rim else ToneSet(),
         trace=draw(traces),
         palette=draw(palettes),
+        soft=draw(st.one_of(st.none(), st.floats(0.01, 50, allow_nan=False))),
     )
 
 

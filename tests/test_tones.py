@@ -191,17 +191,23 @@ def test_a_job_carries_its_tones_and_trace_lines_through_every_frame(tmp_path):
     bounce = Path(svgshade.__file__).parent / "data" / "bounce"
     shutil.copytree(bounce, tmp_path / "bounce")
     job_file = tmp_path / "bounce" / "job.yaml"
-    job_file.write_text(job_file.read_text() + "tones: {shadow2: -0.4, highlight: 0.9}\ntrace: true\n")
+    extra = "tones: {shadow2: -0.4, highlight: 0.9}\ntrace: true\n"
+    extra += "rim: {azimuth: 315, elevation: -20}\nedge: {soft: 2}\n"
+    job_file.write_text(job_file.read_text() + extra)
     job = load_job(job_file)
-    assert job.tones == ToneSet.of(["shadow2", "highlight"], {"shadow2": -0.4, "highlight": 0.9})
+    rim = svgshade.Sun(315, -20)
+    assert job.tones == ToneSet.of(["shadow2", "highlight"], {"shadow2": -0.4, "highlight": 0.9}, rim)
+    assert job.soft == 2.0
     result = run_job(job)
     assert not result.lost
     for output in result.outputs:
         root = etree.fromstring(output.read_bytes())
         tones = sorted(p.get("data-tone") for p in root.xpath("//*[@class='svgshade-shade']"))
-        assert tones == ["highlight", "shadow", "shadow2"], output.name
+        assert set(tones) <= {"highlight", "rim", "shadow", "shadow2"}, output.name
+        assert {"shadow", "shadow2", "rim"} <= set(tones), output.name
         traced = {p.get("data-tone") for p in root.xpath("//*[@class='svgshade-trace']")}
-        assert traced == {"shadow", "shadow2", "highlight"}, output.name
+        assert {"shadow", "shadow2"} <= traced, output.name
+        assert root.xpath("//*[local-name()='feGaussianBlur']"), output.name
 
 
 @pytest.mark.parametrize(("azimuth", "elevation"), [(315, -20), (200, -35)])

@@ -15,7 +15,7 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 import yaml
 from pydantic import (
@@ -282,16 +282,19 @@ class _JobSpec(_Strict):
     #: Palette colours instead of the translucent overlay (svgshade.colour): true (the tone
     #: model alone), a palette file, or the palette inline ({"#e8c39e": {shadow: "#b98a6e"}}).
     palette: bool | str | dict[str, dict[str, str]] = False
+    #: A rim light for the rim tone (svgshade.shading.tones): {sun: {azimuth, elevation}}.
+    rim: _SunSpec | None = Field(default=None)
+    #: Edges: hard, or soft with a width in user units ({soft: 2.5}).
+    edge: Literal["hard"] | dict[Literal["soft"], Annotated[float, Field(gt=0, allow_inf_nan=False)]] = "hard"
 
-    @field_validator("tones")
-    @classmethod
-    def _tones(cls, value: list[str] | dict[str, float] | None) -> list[str] | dict[str, float] | None:
-        if value is not None:
+    @model_validator(mode="after")
+    def _tones(self) -> _JobSpec:
+        if self.tones is not None or self.rim is not None:
             try:
-                _tone_set(value)
+                _tone_set(self.tones or [], self.rim)
             except InputError as exc:
                 raise ValueError(exc.message) from None
-        return value
+        return self
 
     @field_validator("frames")
     @classmethod
@@ -660,9 +663,10 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
         review_below=spec.review_below,
         variations=_variations(spec.variations),
         frames_glob=spec.frames if isinstance(spec.frames, str) else None,
-        tones=_tone_set(spec.tones) if spec.tones is not None else NO_TONES,
+        tones=_tone_set(spec.tones or [], spec.rim) if spec.tones is not None or spec.rim is not None else NO_TONES,
         trace=_trace(spec.trace),
         palette=_palette(spec.palette, path, root),
+        soft=spec.edge["soft"] if isinstance(spec.edge, dict) else None,
     )
 
 
@@ -763,8 +767,12 @@ def _look_fields(job: Job) -> dict[str, Any]:
     if job.palette is not None:
         sheet = {paint: dict(tones) for paint, tones in job.palette.colours.items()}
         fields["palette"] = sheet or True
-    if job.tones.rim is not None:  # its light has no key in a job file yet
-        raise InputError("a rim light cannot be written into a job file yet", job.source)
+    if job.tones.rim is not None:
+        if not isinstance(job.tones.rim, Sun):
+            raise InputError("a rim light is a sun in a job file", job.source)
+        fields["rim"] = _SunSpec(azimuth=job.tones.rim.azimuth, elevation=job.tones.rim.elevation)
+    if job.soft is not None:
+        fields["edge"] = {"soft": job.soft}
     if job.tones.thresholds:
         fields["tones"] = dict(job.tones.thresholds)
     if job.trace is not None:
@@ -782,11 +790,13 @@ def _trace(value: bool | _TraceSpec) -> TraceStyle | None:
     return TraceStyle(shadow=value.shadow, highlight=value.highlight, shown=value.shown)
 
 
-def _tone_set(value: list[str] | dict[str, float]) -> ToneSet:
-    """A job's ``tones:``: names, or names and thresholds (:meth:`ToneSet.of`)."""
+def _tone_set(value: list[str] | dict[str, float], rim: _SunSpec | None = None) -> ToneSet:
+    """A job's ``tones:``: names, or names and thresholds (:meth:`ToneSet.of`), with the rim
+    tone of ``rim:``'s light."""
+    light = Sun(rim.azimuth, rim.elevation) if rim is not None else None
     if isinstance(value, dict):
-        return ToneSet.of(list(value), value)
-    return ToneSet.of(value)
+        return ToneSet.of(list(value), value, light)
+    return ToneSet.of(value, None, light)
 
 
 def _light_fields(light: Light) -> dict[str, Any]:

@@ -116,6 +116,7 @@ def write_outputs(job: Job, carried: CarriedJob, preview: bool) -> tuple[Path, t
                 results[0].output,
                 job.trace,
                 job.palette,
+                job.soft,
             )
             batch.add(results[0].output, data, sources[:1])
             written[results[0].output] = data
@@ -124,7 +125,15 @@ def write_outputs(job: Job, carried: CarriedJob, preview: bool) -> tuple[Path, t
                 original = result.frame.data or result.frame.source
                 drawing, items = result.frame.drawing, _items(result)
                 data = frame_file(
-                    drawing, items, paints, job.invisible_layer, original, result.output, job.trace, job.palette
+                    drawing,
+                    items,
+                    paints,
+                    job.invisible_layer,
+                    original,
+                    result.output,
+                    job.trace,
+                    job.palette,
+                    job.soft,
                 )
                 batch.add(result.output, data, [result.frame.source])
                 written[result.output] = data

@@ -65,6 +65,7 @@ def layer_frames_file(
     name: str | Path,
     trace: TraceStyle | None = None,
     palette: Palette | None = None,
+    soft: float | None = None,
 ) -> bytes:
     """A layer-frames document's output: a Shading sub-layer in each frame layer, from each
     frame's (number, drawing, items), with ``trace`` its trace lines too."""
@@ -76,7 +77,7 @@ def layer_frames_file(
         parent = layers[number - 1]
         look = (decimals_for(drawing), layer_id, simplify_for(drawing), trace_for(drawing, trace))
         coats = coats_of(drawing, items, invisible_layer, palette)
-        added.append(add_shading_layer(parent, items, paints, *look, coats))
+        added.append(add_shading_layer(parent, items, paints, *look, coats, soft))
     return packed_for(name, serialized(tree, original, added))
 
 

@@ -2,7 +2,8 @@
 
 ``variations`` sweeps a job under many lights (locally, in ``pools`` of processes, or on a
 Dask ``cluster``); ``studio`` and ``studio_server`` are the interactive studio, ``relight`` its
-live path; ``demo`` is ``svgshade demo``; ``extension`` installs the Inkscape extension.
+live path; ``demo`` is ``svgshade demo``; ``extension`` installs the Inkscape extension;
+``recolor`` repaints a palette-painted output for another palette.
 
 Imports every floor below.
 """
