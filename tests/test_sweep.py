@@ -648,3 +648,21 @@ def test_a_dask_port_that_is_not_a_scheduler_is_one_line_in_time(bounce, tmp_pat
     assert f"cannot reach the Dask scheduler at {address}" in lines[0]
     assert "Traceback" not in err
     assert not (tmp_path / "out").exists()
+
+
+def test_a_sweep_keeps_the_jobs_tones_palette_trace_and_soft_edges(bounce, tmp_path):
+    """The job's tones, palette colours, trace lines and soft edges travel to the workers with
+    the clicks: every light's frames have them."""
+    bounce.write_text(bounce.read_text() + "tones: [shadow2, highlight]\npalette: true\ntrace: true\nedge: {soft: 2}\n")
+    job = load_job(bounce)
+    sun = svgshade.Sun(200, 45)
+    swept = sweep(job, [svgshade.Variation("low", sun)], output=tmp_path / "sweep")
+    assert swept.carried is not None
+    frames = sorted((tmp_path / "sweep" / "low").glob("*.svg"))
+    assert len(frames) == 12
+    for frame in frames:
+        text = frame.read_text()
+        assert 'data-tone="shadow2"' in text
+        assert "svgshade-trace" in text
+        assert "feGaussianBlur" in text
+        assert 'data-paint="#e85d4a"' in text

@@ -46,6 +46,7 @@ from ..animation.job import Job, ShadeJob, ShadowJob
 from ..animation.preview import contact_sheet, render_image
 from ..animation.report import Review, Status
 from ..animation.shaded import frame_file, layer_frames_file
+from ..colour import Palette
 from ..constructions import DEFAULT_CONSTRUCTION, Construction
 from ..drawing import Drawing, Point, PortableDrawing
 from ..errors import InputError
@@ -54,9 +55,10 @@ from ..io.files import OutputBatch, check_output, make_folder, os_problem, resol
 from ..io.reader import drawing_from_tree
 from ..io.safexml import parse_svg_bytes, read_limited
 from ..light import Light, PointLight, Sun, light_spec
-from ..paint import Paint
+from ..paint import Paint, TraceStyle
 from ..shading.engine import Shade, build_shade
 from ..shading.shadow import Shadow, build_shadow
+from ..shading.tones import NO_TONES, ToneSet
 
 SWEEP_NAME = "sweep.json"
 #: Frames in one task: few, so that the first tasks start while tracking goes on and the
@@ -146,6 +148,22 @@ class FramePlan:
 
 
 @dataclass(frozen=True)
+class Look:
+    """What a job's shades look like besides their paint, as a sweep's workers need it: the
+    tones they are built with, trace lines, palette colours and soft edges (all ``None`` or
+    none: the plain overlay)."""
+
+    tones: ToneSet = NO_TONES
+    trace: TraceStyle | None = None
+    palette: Palette | None = None
+    soft: float | None = None
+
+    @classmethod
+    def of(cls, job: Job) -> Look:
+        return cls(job.built_tones, job.trace, job.palette, job.soft)
+
+
+@dataclass(frozen=True)
 class Task:
     """One (lights, frames) piece of a sweep, with everything a worker needs.
 
@@ -166,6 +184,7 @@ class Task:
     close_gaps: float
     paints: tuple[tuple[str, Paint], ...]
     drawings: tuple[tuple[int, PortableDrawing], ...] = ()
+    look: Look = field(default_factory=Look)
 
 
 class FrameCache:
@@ -260,7 +279,11 @@ def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
         _, (drawing,) = cache.read(name, data, False, task.invisible_layer, drawings.get(plan.number))
         for v in task.variations:
             items = _built(task, v.light, plan, drawing)
-            results.append(Output(v.name, name, frame_file(drawing, items, paints, task.invisible_layer, data, name)))
+            look = task.look
+            file = frame_file(
+                drawing, items, paints, task.invisible_layer, data, name, look.trace, look.palette, look.soft
+            )
+            results.append(Output(v.name, name, file))
     return results
 
 
@@ -273,7 +296,10 @@ def _layer_frames_output(task: Task, variation: Variation, frames: FrameCache) -
         drawing = drawings[plan.number - 1]
         shaded.append((plan.number, drawing, _built(task, variation.light, plan, drawing)))
     name = task.outputs[0][1]
-    file = layer_frames_file(tree, shaded, dict(task.paints), task.invisible_layer, data, name)
+    look = task.look
+    file = layer_frames_file(
+        tree, shaded, dict(task.paints), task.invisible_layer, data, name, look.trace, look.palette, look.soft
+    )
     return Output(variation.name, name, file)
 
 
@@ -281,21 +307,27 @@ def _built(task: Task, light: Light, plan: FramePlan, drawing: Drawing) -> list[
     items: list[Shade | Shadow] = []
     for item in plan.items:
         with contextlib.suppress(InputError):  # this light casts no shadow there (it faces the casting area)
-            items.append(build_planned(drawing, light, item, task.invisible_layer, task.close_gaps))
+            items.append(build_planned(drawing, light, item, task.invisible_layer, task.close_gaps, task.look.tones))
     return items
 
 
 def build_planned(
-    drawing: Drawing, light: Light, item: PlannedShade | PlannedShadow, invisible_layer: str, close_gaps: float
+    drawing: Drawing,
+    light: Light,
+    item: PlannedShade | PlannedShadow,
+    invisible_layer: str,
+    close_gaps: float,
+    tones: ToneSet = NO_TONES,
 ) -> Shade | Shadow:
-    """A tracked shade or shadow built under ``light`` from its click in ``drawing``. Raises
-    :class:`InputError` as the command line would (a shadow this light does not cast)."""
+    """A tracked shade or shadow built under ``light`` from its click in ``drawing`` (a shade
+    with ``tones``). Raises :class:`InputError` as the command line would (a shadow this
+    light does not cast)."""
     layers = list(item.layers) if item.layers else None
     if isinstance(item, PlannedShade):
         return build_shade(
             drawing, light, item.seed, name=item.name, concave=item.concave, layers=layers,
             construction=item.construction, invisible_layer=invisible_layer, close_gaps=close_gaps,
-            joined=item.joined,
+            joined=item.joined, tones=tones,
         )  # fmt: skip
     return build_shadow(
         drawing, light, item.start, item.end, name=item.name, layers=layers, invisible_layer=invisible_layer,
@@ -487,7 +519,8 @@ class _Queue:
         self.chunk = []
         job = self.job
         for group in _groups(self.variations, 1 if last else LIGHTS_PER_TASK):
-            self.add(Task(group, plans, data, outputs, False, job.invisible_layer, job.close_gaps, paints, drawings))
+            task = Task(group, plans, data, outputs, False, job.invisible_layer, job.close_gaps, paints, drawings)
+            self.add(replace(task, look=Look.of(job)))
 
     def layer_frames(self, carried: CarriedJob) -> None:
         assert self.job.layers_file is not None
@@ -500,7 +533,8 @@ class _Queue:
             digest = carried.frames[0].frame.digest
             self.tracked.keep(data[0][0], digest, True, self.job.invisible_layer, carried.document, drawings)
         for v in self.variations:  # one light a task: the whole document is one output a light
-            self.add(Task((v,), plans, data, outputs, True, self.job.invisible_layer, self.job.close_gaps, paints))
+            task = Task((v,), plans, data, outputs, True, self.job.invisible_layer, self.job.close_gaps, paints)
+            self.add(replace(task, look=Look.of(self.job)))
 
     @cached_property
     def paints(self) -> tuple[tuple[str, Paint], ...]:
