@@ -40,6 +40,7 @@ from ..io.limits import MAX_COORDINATE, MAX_JOB_BYTES, MAX_VARIATIONS
 from ..light import Light, PointLight, Sun
 from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint, TraceStyle
 from ..shading.tones import NO_TONES, ToneSet
+from .shaded import Look
 
 _COUNT_WORDS = {2: "two", 3: "three"}
 #: A shade carried into a frame with less confidence than this is ``uncertain``: written,
@@ -398,12 +399,12 @@ class Job:
     soft: float | None = None
 
     @property
-    def built_tones(self) -> ToneSet:
-        """The tones shades are built with: the job's, or with trace lines and no tones, the
-        shadow alone (so that its terminator is exact, as every tone's is)."""
-        if self.trace is not None and not self.tones.thresholds:
-            return ToneSet.of("shadow")
-        return self.tones
+    def look(self) -> Look:
+        """How the job's shades look besides their paint (:class:`~svgshade.animation.shaded.Look`).
+        Trace lines with no tones build the shadow alone as a tone, so that its terminator is
+        exact, as every tone's is."""
+        tones = ToneSet.of("shadow") if self.trace is not None and not self.tones.thresholds else self.tones
+        return Look(tones, self.trace, self.palette, self.soft)
 
 
 def natural_key(path: Path) -> list[int | str]:

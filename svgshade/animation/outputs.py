@@ -114,9 +114,7 @@ def write_outputs(job: Job, carried: CarriedJob, preview: bool) -> tuple[Path, t
                 job.invisible_layer,
                 original,
                 results[0].output,
-                job.trace,
-                job.palette,
-                job.soft,
+                job.look,
             )
             batch.add(results[0].output, data, sources[:1])
             written[results[0].output] = data
@@ -124,17 +122,7 @@ def write_outputs(job: Job, carried: CarriedJob, preview: bool) -> tuple[Path, t
             for result in results:
                 original = result.frame.data or result.frame.source
                 drawing, items = result.frame.drawing, _items(result)
-                data = frame_file(
-                    drawing,
-                    items,
-                    paints,
-                    job.invisible_layer,
-                    original,
-                    result.output,
-                    job.trace,
-                    job.palette,
-                    job.soft,
-                )
+                data = frame_file(drawing, items, paints, job.invisible_layer, original, result.output, job.look)
                 batch.add(result.output, data, [result.frame.source])
                 written[result.output] = data
         report = batch.add(job.output / REPORT_NAME, _report(job, results, carried.tracking).to_json(), sources[:1])

@@ -7,6 +7,7 @@ make the same files under other lights.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from lxml import etree
@@ -28,9 +29,26 @@ from ..io.writer import (
 from ..paint import Paint, TraceStyle
 from ..shading.coat import PaintedPiece, painted_pieces
 from ..shading.engine import Shade
+from ..shading.tones import NO_TONES, ToneSet
 from .frames import frame_layers
 
 Items = Sequence[Drawn]
+
+
+@dataclass(frozen=True)
+class Look:
+    """What a job's shades look like besides their paint: the tones they are built with, trace
+    lines, palette colours and soft edges (none of them: the plain overlay). A job's
+    (:attr:`svgshade.animation.job.Job.look`), sent as it is to a sweep's workers."""
+
+    tones: ToneSet = NO_TONES
+    trace: TraceStyle | None = None
+    palette: Palette | None = None
+    soft: float | None = None
+
+
+#: The plain overlay: no tones, trace lines, palette or soft edges.
+PLAIN = Look()
 
 
 def frame_file(
@@ -40,19 +58,13 @@ def frame_file(
     invisible_layer: str,
     original: bytes | Path | None,
     name: str | Path,
-    trace: TraceStyle | None = None,
-    palette: Palette | None = None,
-    soft: float | None = None,
+    look: Look = PLAIN,
 ) -> bytes:
     """A frame file's output: ``drawing``'s document with one Shading layer of ``items``,
-    ``original`` being what it was read from and ``name`` the output's file name; with
-    ``trace``, the tones' trace lines in its Trace sub-layer; with ``palette``, each shade's
-    tones painted in the tone colours of the paints under them (:mod:`svgshade.shading.coat`)."""
+    ``original`` being what it was read from and ``name`` the output's file name, drawn with
+    ``look``'s trace lines, palette colours and soft edges."""
     tree = output_tree(drawing.document, invisible_layer)
-    layer = add_shading_layer(
-        tree.getroot(), items, paints, decimals_for(drawing), SHADING_LAYER_ID, simplify_for(drawing),
-        trace_for(drawing, trace), coats_of(drawing, items, invisible_layer, palette), soft,
-    )  # fmt: skip
+    layer = _shading_layer(tree.getroot(), drawing, items, paints, invisible_layer, SHADING_LAYER_ID, look)
     return packed_for(name, serialized(tree, original, [layer]))
 
 
@@ -63,22 +75,34 @@ def layer_frames_file(
     invisible_layer: str,
     original: bytes | Path | None,
     name: str | Path,
-    trace: TraceStyle | None = None,
-    palette: Palette | None = None,
-    soft: float | None = None,
+    look: Look = PLAIN,
 ) -> bytes:
     """A layer-frames document's output: a Shading sub-layer in each frame layer, from each
-    frame's (number, drawing, items), with ``trace`` its trace lines too."""
+    frame's (number, drawing, items), drawn with ``look``."""
     tree = output_tree(document, invisible_layer)
     layers = frame_layers(tree.getroot(), invisible_layer)
-    added = []
-    for number, drawing, items in frames:
-        layer_id = f"{SHADING_LAYER_ID}-{number}"
-        parent = layers[number - 1]
-        look = (decimals_for(drawing), layer_id, simplify_for(drawing), trace_for(drawing, trace))
-        coats = coats_of(drawing, items, invisible_layer, palette)
-        added.append(add_shading_layer(parent, items, paints, *look, coats, soft))
+    added = [
+        _shading_layer(layers[n - 1], drawing, items, paints, invisible_layer, f"{SHADING_LAYER_ID}-{n}", look)
+        for n, drawing, items in frames
+    ]
     return packed_for(name, serialized(tree, original, added))
+
+
+def _shading_layer(
+    parent: etree._Element,
+    drawing: Drawing,
+    items: Items,
+    paints: Mapping[str, Paint],
+    invisible_layer: str,
+    layer_id: str,
+    look: Look,
+) -> etree._Element:
+    """One Shading layer of ``items`` in ``parent``, at ``drawing``'s precision, in ``look``."""
+    coats = coats_of(drawing, items, invisible_layer, look.palette)
+    return add_shading_layer(
+        parent, items, paints, decimals_for(drawing), layer_id, simplify_for(drawing),
+        trace_for(drawing, look.trace), coats, look.soft,
+    )  # fmt: skip
 
 
 def coats_of(

@@ -294,7 +294,7 @@ class ShadeBuilder:
         shade = build_shade(
             self.frame.drawing, self.light, seed, name=spec.name, concave=spec.concave, layers=layers,
             invisible_layer=job.invisible_layer, close_gaps=job.close_gaps, construction=spec.construction,
-            joined=joined, surfaces=self.run.surfaces, tones=job.built_tones,
+            joined=joined, surfaces=self.run.surfaces, tones=job.look.tones,
         )  # fmt: skip
         if spec.construction != "walk" and not joined:
             self.built[shade.area.polygon] = shade

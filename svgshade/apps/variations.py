@@ -45,8 +45,7 @@ from ..animation.frames import digest_of, frame_layers, frames_of_document, isol
 from ..animation.job import Job, ShadeJob, ShadowJob
 from ..animation.preview import contact_sheet, render_image
 from ..animation.report import Review, Status
-from ..animation.shaded import frame_file, layer_frames_file
-from ..colour import Palette
+from ..animation.shaded import Look, frame_file, layer_frames_file
 from ..constructions import DEFAULT_CONSTRUCTION, Construction
 from ..drawing import Drawing, Point, PortableDrawing
 from ..errors import InputError
@@ -55,7 +54,7 @@ from ..io.files import OutputBatch, check_output, make_folder, os_problem, resol
 from ..io.reader import drawing_from_tree
 from ..io.safexml import parse_svg_bytes, read_limited
 from ..light import Light, PointLight, Sun, light_spec
-from ..paint import Paint, TraceStyle
+from ..paint import Paint
 from ..shading.engine import Shade, build_shade
 from ..shading.shadow import Shadow, build_shadow
 from ..shading.tones import NO_TONES, ToneSet
@@ -145,22 +144,6 @@ class FramePlan:
     def items(self) -> tuple[PlannedShade | PlannedShadow, ...]:
         """The shades, then the shadows."""
         return (*self.shades, *self.shadows)
-
-
-@dataclass(frozen=True)
-class Look:
-    """What a job's shades look like besides their paint, as a sweep's workers need it: the
-    tones they are built with, trace lines, palette colours and soft edges (all ``None`` or
-    none: the plain overlay)."""
-
-    tones: ToneSet = NO_TONES
-    trace: TraceStyle | None = None
-    palette: Palette | None = None
-    soft: float | None = None
-
-    @classmethod
-    def of(cls, job: Job) -> Look:
-        return cls(job.built_tones, job.trace, job.palette, job.soft)
 
 
 @dataclass(frozen=True)
@@ -279,10 +262,7 @@ def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
         _, (drawing,) = cache.read(name, data, False, task.invisible_layer, drawings.get(plan.number))
         for v in task.variations:
             items = _built(task, v.light, plan, drawing)
-            look = task.look
-            file = frame_file(
-                drawing, items, paints, task.invisible_layer, data, name, look.trace, look.palette, look.soft
-            )
+            file = frame_file(drawing, items, paints, task.invisible_layer, data, name, task.look)
             results.append(Output(v.name, name, file))
     return results
 
@@ -296,10 +276,7 @@ def _layer_frames_output(task: Task, variation: Variation, frames: FrameCache) -
         drawing = drawings[plan.number - 1]
         shaded.append((plan.number, drawing, _built(task, variation.light, plan, drawing)))
     name = task.outputs[0][1]
-    look = task.look
-    file = layer_frames_file(
-        tree, shaded, dict(task.paints), task.invisible_layer, data, name, look.trace, look.palette, look.soft
-    )
+    file = layer_frames_file(tree, shaded, dict(task.paints), task.invisible_layer, data, name, task.look)
     return Output(variation.name, name, file)
 
 
@@ -520,7 +497,7 @@ class _Queue:
         job = self.job
         for group in _groups(self.variations, 1 if last else LIGHTS_PER_TASK):
             task = Task(group, plans, data, outputs, False, job.invisible_layer, job.close_gaps, paints, drawings)
-            self.add(replace(task, look=Look.of(job)))
+            self.add(replace(task, look=job.look))
 
     def layer_frames(self, carried: CarriedJob) -> None:
         assert self.job.layers_file is not None
@@ -534,7 +511,7 @@ class _Queue:
             self.tracked.keep(data[0][0], digest, True, self.job.invisible_layer, carried.document, drawings)
         for v in self.variations:  # one light a task: the whole document is one output a light
             task = Task((v,), plans, data, outputs, True, self.job.invisible_layer, self.job.close_gaps, paints)
-            self.add(replace(task, look=Look.of(self.job)))
+            self.add(replace(task, look=self.job.look))
 
     @cached_property
     def paints(self) -> tuple[tuple[str, Paint], ...]:

@@ -57,6 +57,18 @@ def union_all(geometries: Sequence[BaseGeometry]) -> BaseGeometry:
     return _robust(lambda *parts, **grid: shapely.union_all(list(parts), **grid), list(geometries))
 
 
+def polygons_over(geometry: BaseGeometry, floor: float = 0.0) -> list[Polygon]:
+    """The polygons of ``geometry`` larger than ``floor`` (square user units): what a clip
+    leaves once its lines, points and crumbs are dropped."""
+    return [g for g in shapely.get_parts(geometry) if isinstance(g, Polygon) and g.area > floor]
+
+
+def joined_polygons(geometry: BaseGeometry, floor: float = 0.0) -> BaseGeometry:
+    """:func:`polygons_over` as one geometry: their union, the one polygon, or an empty one."""
+    kept = polygons_over(geometry, floor)
+    return shapely.union_all(kept) if len(kept) > 1 else kept[0] if kept else Polygon()
+
+
 def _robust(operation: Callable[..., BaseGeometry], inputs: list[BaseGeometry]) -> BaseGeometry:
     try:
         return operation(*inputs)

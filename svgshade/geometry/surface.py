@@ -123,7 +123,9 @@ class Surface:
         k = TONE_REFINEMENT
         xs = np.interp(np.arange((len(self.xs) - 1) * k + 1) / k, np.arange(len(self.xs)), self.xs)
         ys = np.interp(np.arange((len(self.ys) - 1) * k + 1) / k, np.arange(len(self.ys)), self.ys)
-        return Surface(xs=xs, ys=ys, nx=_upsampled(self.nx, k), ny=_upsampled(self.ny, k))
+        gx, gy = np.meshgrid(xs, ys)
+        nx, ny = self._normals_at(np.stack([gx.ravel(), gy.ravel()], axis=1))
+        return Surface(xs=xs, ys=ys, nx=nx.reshape(gx.shape), ny=ny.reshape(gx.shape))
 
     @cached_property
     def every_node(self) -> np.ndarray:
@@ -165,17 +167,8 @@ class Surface:
 
     def _light_terms(self, light: Light, concave: bool) -> tuple[np.ndarray, np.ndarray]:
         """``a = -(nx, ny) . l_xy`` and ``b = l_z`` at each node (see :meth:`unlit`)."""
-        sign = -1.0 if concave else 1.0
-        if isinstance(light, Sun):
-            # The light travels along d with inclination theta: l = (-d sin theta, cos theta).
-            travel = light.direction
-            a = sign * (self.nx * travel[0] + self.ny * travel[1]) * math.sin(light.theta)
-            return a, np.full(self.nx.shape, math.cos(light.theta))
         gx, gy = self.grid
-        tx, ty, tz = light.x - gx, light.y - gy, np.full(gx.shape, light.z)
-        length = np.sqrt(tx * tx + ty * ty + tz * tz)
-        length[length == 0] = 1.0
-        return -sign * (self.nx * tx + self.ny * ty) / length, tz / length
+        return _light_terms(self.nx, self.ny, gx, gy, light, concave)
 
     def region(self, light: Light, concave: bool = False) -> BaseGeometry:
         """Where the surface faces away from ``light`` (``n . l < 0``), as polygons over the
@@ -225,17 +218,7 @@ class Surface:
     def _below_at(self, points: np.ndarray, light: Light, threshold: float, concave: bool) -> np.ndarray:
         """:meth:`below`'s quantity at ``points`` (k, 2), the normals interpolated bilinearly."""
         nx, ny = self._normals_at(points)
-        sign = -1.0 if concave else 1.0
-        if isinstance(light, Sun):
-            travel = light.direction
-            a = sign * (nx * travel[0] + ny * travel[1]) * math.sin(light.theta)
-            b = np.full(len(points), math.cos(light.theta))
-        else:
-            tx, ty = light.x - points[:, 0], light.y - points[:, 1]
-            tz = np.full(len(points), light.z)
-            length = np.sqrt(tx * tx + ty * ty + tz * tz)
-            length[length == 0] = 1.0
-            a, b = -sign * (nx * tx + ny * ty) / length, tz / length
+        a, b = _light_terms(nx, ny, points[:, 0], points[:, 1], light, concave)
         shifted = a + threshold
         return shifted * np.abs(shifted) - (1.0 - nx * nx - ny * ny) * b * np.abs(b)
 
@@ -327,18 +310,22 @@ class SurfaceMemo:
         return built
 
 
-def _upsampled(field: np.ndarray, k: int) -> np.ndarray:
-    """``field`` (rows, columns) bilinearly interpolated onto a grid ``k`` times finer
-    (((rows - 1) k + 1, (columns - 1) k + 1))."""
-    rows, cols = field.shape
-    r = np.arange((rows - 1) * k + 1) / k
-    c = np.arange((cols - 1) * k + 1) / k
-    r0 = np.minimum(r.astype(int), rows - 2)
-    c0 = np.minimum(c.astype(int), cols - 2)
-    fr, fc = (r - r0)[:, None], (c - c0)[None, :]
-    a, b = field[r0][:, c0], field[r0][:, c0 + 1]
-    cc, d = field[r0 + 1][:, c0], field[r0 + 1][:, c0 + 1]
-    return (1 - fr) * ((1 - fc) * a + fc * b) + fr * ((1 - fc) * cc + fc * d)
+def _light_terms(
+    nx: np.ndarray, ny: np.ndarray, x: np.ndarray, y: np.ndarray, light: Light, concave: bool
+) -> tuple[np.ndarray, np.ndarray]:
+    """``a = -(nx, ny) . l_xy`` and ``b = l_z`` for normals ``nx``, ``ny`` at points ``x``,
+    ``y`` (arrays of one shape): a sun has one ``l``; a point light's is taken from each
+    point, as the paper's inclination is. ``concave`` inverts the surface."""
+    sign = -1.0 if concave else 1.0
+    if isinstance(light, Sun):
+        # The light travels along d with inclination theta: l = (-d sin theta, cos theta).
+        travel = light.direction
+        a = sign * (nx * travel[0] + ny * travel[1]) * math.sin(light.theta)
+        return a, np.full(nx.shape, math.cos(light.theta))
+    tx, ty, tz = light.x - x, light.y - y, np.full(x.shape, light.z)
+    length = np.sqrt(tx * tx + ty * ty + tz * tz)
+    length[length == 0] = 1.0
+    return -sign * (nx * tx + ny * ty) / length, tz / length
 
 
 def _polygons_one_by_one(points: np.ndarray, ring_starts: np.ndarray, polygon_starts: np.ndarray) -> list[Polygon]:

@@ -11,6 +11,7 @@ invisible lines are hidden. Files are written atomically and never over an input
 from __future__ import annotations
 
 import copy
+import dataclasses
 import gzip
 import math
 import re
@@ -242,9 +243,7 @@ def trace_for(drawing: Drawing, trace: TraceStyle | None) -> TraceStyle | None:
     if trace is None or trace.width is not None:
         return trace
     x0, y0, x1, y1 = drawing.bounds
-    from dataclasses import replace
-
-    return replace(trace, width=math.hypot(x1 - x0, y1 - y0) / 400.0)
+    return dataclasses.replace(trace, width=math.hypot(x1 - x0, y1 - y0) / 400.0)
 
 
 def output_tree(document: etree._ElementTree, invisible_layer: str = DEFAULT_INVISIBLE_LAYER) -> etree._ElementTree:

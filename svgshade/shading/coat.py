@@ -11,12 +11,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import shapely
-from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from ..colour import Palette
 from ..geometry.areas import InkMap
+from ..geometry.overlay import joined_polygons
 from ..paint import HEX_COLOUR
 from .engine import Shade
 
@@ -54,7 +53,7 @@ def painted_pieces(shade: Shade, inkmap: InkMap, palette: Palette) -> list[Paint
             fill = inkmap.fills[index]
             if fill.translucent or fill.paint is None:
                 continue
-            piece = _polygons(region.intersection(fill.visible_fill), floor)
+            piece = joined_polygons(region.intersection(fill.visible_fill), floor)
             if piece.is_empty:
                 continue
             colour = fill.paint[0]  # the paint is (fill, alpha): opaque here
@@ -62,13 +61,7 @@ def painted_pieces(shade: Shade, inkmap: InkMap, palette: Palette) -> list[Paint
             base = colour.lower()
             pieces.append(PaintedPiece(tone, base, palette.colour(base, tone) if flat else None, piece))
             rest = rest.difference(fill.visible_fill)
-        rest = _polygons(rest, floor)
+        rest = joined_polygons(rest, floor)
         if not rest.is_empty:
             pieces.append(PaintedPiece(tone, PAGE, palette.colour(PAGE, tone), rest))
     return pieces
-
-
-def _polygons(geometry: BaseGeometry, floor: float) -> BaseGeometry:
-    """The polygons of ``geometry`` larger than ``floor`` (square user units)."""
-    kept = [g for g in shapely.get_parts(geometry) if isinstance(g, Polygon) and g.area > floor]
-    return shapely.union_all(kept) if len(kept) > 1 else kept[0] if kept else Polygon()

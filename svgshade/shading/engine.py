@@ -45,6 +45,7 @@ from ..constructions import CONSTRUCTIONS, DEFAULT_CONSTRUCTION, Construction
 from ..drawing import Drawing, Point
 from ..errors import InputError
 from ..geometry.areas import DETAIL_FRACTION, Area, InkKey, InkMap
+from ..geometry.overlay import polygons_over
 from ..geometry.surface import SurfaceMemo
 from ..io.flatten import catmull_rom
 from ..io.layers import DEFAULT_INVISIBLE_LAYER
@@ -227,7 +228,7 @@ def _close(shade: np.ndarray, side: np.ndarray, dirs: np.ndarray, push: np.ndarr
     pushed = ring_polygon(np.concatenate([curve, (side + push[:, None] * dirs)[::-1]]))
     clipped = pushed.intersection(area.polygon)
     floor = 1e-9 * area.polygon.area  # drops the zero-area slivers clipping leaves at the ends
-    pieces = _pieces(clipped, floor)
+    pieces = polygons_over(clipped, floor)
     if len(pieces) <= 1:
         return pieces[0] if pieces else Polygon()
     # Pieces of the pushed strip that crossed a thin wall into another part of the
@@ -522,7 +523,7 @@ def _clean(geometry: BaseGeometry, area: Area) -> BaseGeometry:
     only across the area itself, never across ink or a detail drawn on top.
     """
     floor = CRUMB_FRACTION * area.outline.area
-    pieces = _pieces(geometry, floor)
+    pieces = polygons_over(geometry, floor)
     if len(pieces) > 1:
         joined = shapely.union_all(pieces)
         x0, y0, x1, y1 = joined.bounds
@@ -536,15 +537,10 @@ def _clean(geometry: BaseGeometry, area: Area) -> BaseGeometry:
         if pairs:
             grown = {k: pieces[k].buffer(reach, quad_segs=4) for k in {k for pair in pairs for k in pair}}
             lenses = shapely.union_all([grown[i].intersection(grown[j]) for i, j in pairs])
-            pieces = _pieces(joined.union(lenses.intersection(area.polygon)), floor)
+            pieces = polygons_over(joined.union(lenses.intersection(area.polygon)), floor)
     if not pieces:
         return Polygon()
     return shapely.union_all(pieces) if len(pieces) > 1 else pieces[0]
-
-
-def _pieces(geometry: BaseGeometry, floor: float) -> list[Polygon]:
-    """The polygons of ``geometry`` larger than ``floor`` (square user units)."""
-    return [g for g in shapely.get_parts(geometry) if isinstance(g, Polygon) and g.area > floor]
 
 
 def _swept(area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:

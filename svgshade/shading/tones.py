@@ -28,6 +28,7 @@ from shapely.geometry.base import BaseGeometry
 
 from ..errors import InputError
 from ..geometry.areas import Area
+from ..geometry.overlay import joined_polygons
 from ..geometry.surface import SurfaceMemo
 from ..light import Light
 
@@ -128,22 +129,12 @@ def tone_regions(
             clipped = region.intersection(shade)
         if protect is not None and not clipped.is_empty:
             clipped = clipped.difference(protect)
-        found.append(Tone(name, threshold, _polygons(clipped, area)))
+        found.append(Tone(name, threshold, joined_polygons(clipped, TONE_CRUMB_FRACTION * area.outline.area)))
     return tuple(found)
 
 
 #: Pieces of a tone smaller than this share of its area are the contour's crumbs.
 TONE_CRUMB_FRACTION = 1e-4
-
-
-def _polygons(geometry: BaseGeometry, area: Area) -> BaseGeometry:
-    """Only the polygons of ``geometry`` (a clip may leave lines and points on the outline),
-    none smaller than :data:`TONE_CRUMB_FRACTION` of the area."""
-    import shapely
-
-    floor = TONE_CRUMB_FRACTION * area.outline.area
-    kept = [g for g in shapely.get_parts(geometry) if isinstance(g, Polygon) and g.area > floor]
-    return shapely.union_all(kept) if len(kept) > 1 else kept[0] if kept else Polygon()
 
 
 #: A trace line keeps off the form's outline by this share of the area's pixel.
