@@ -21,7 +21,6 @@ from pathlib import Path
 from typing import Any
 
 import svgshade
-from svgshade.geometry.areas import InkMap
 
 from .common import best_of, machine, main_of, measured_on
 
@@ -67,17 +66,18 @@ REPEAT = {"smoke": 1, "full": 7}
 def _row(path: Path, repeat: int) -> dict[str, float]:
     start = time.perf_counter()
     drawing = svgshade.read_svg(path)
+    analysis = svgshade.Analysis(drawing)
     read_s = time.perf_counter() - start
     centre = (drawing.viewbox[2] / 2, drawing.viewbox[3] / 2)
-    inkmap = InkMap.of(drawing)
+    inkmap = analysis.inkmap()
 
     def first_shade() -> svgshade.Shade:
         inkmap.areas_found.clear()  # forget the area, so it is found again (the paint bucket)
-        return svgshade.build_shade(drawing, LIGHT, centre)
+        return svgshade.build_shade(analysis, LIGHT, centre)
 
     first = best_of(first_shade, repeat)
     points = len(first_shade().points)
-    rebuild = best_of(lambda: svgshade.build_shade(drawing, LIGHT, centre), repeat)  # a light change
+    rebuild = best_of(lambda: svgshade.build_shade(analysis, LIGHT, centre), repeat)  # a light change
     return {
         "segments": drawing.segment_count,
         "read_s": read_s,

@@ -24,7 +24,6 @@ import shapely
 
 import svgshade
 from svgshade.animation.correspond import FrameAreas, Source, frame_shift, match
-from svgshade.geometry.areas import InkMap
 
 from .common import best_of, machine, main_of, measured_on
 
@@ -70,15 +69,13 @@ def measure(size: str) -> dict[str, Any]:
         (text_n, centres), (text_n1, moved) = sprite(count, False), sprite(count, True)
         paths[0].write_text(text_n)
         paths[1].write_text(text_n1)
-        before = FrameAreas.of(svgshade.read_svg(paths[0]))
+        before = FrameAreas.build(svgshade.Analysis(svgshade.read_svg(paths[0])))
         after_drawing = svgshade.read_svg(paths[1])
         picked = list(range(0, count, count // shades))[:shades]
         sources = [Source(area) for area in (before.at(centres[i]) for i in picked) if area is not None]
 
         def areas() -> FrameAreas:
-            after_drawing.derived.forget(FrameAreas)
-            after_drawing.derived.forget(InkMap)
-            return FrameAreas.of(after_drawing)
+            return FrameAreas.build(svgshade.Analysis(after_drawing))  # nothing found yet
 
         areas_s = best_of(areas, repeat)
         after = areas()

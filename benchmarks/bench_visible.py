@@ -78,21 +78,22 @@ def character(shapes: int) -> str:
 
 def _flat_art(path: Path, repeat: int) -> dict[str, float]:
     drawing = svgshade.read_svg(path)
+    analysis = svgshade.Analysis(drawing)
 
     def visible_map() -> InkMap:
-        drawing.derived.forget(InkMap)
-        return InkMap.of(drawing)
+        analysis.forget_inkmaps()
+        return analysis.inkmap()
 
     build = best_of(visible_map, repeat)
     inkmap = visible_map()
 
     def first_click() -> svgshade.Shade:
         inkmap.areas_found.clear()
-        return svgshade.build_shade(drawing, LIGHTS[0], BODY)
+        return svgshade.build_shade(analysis, LIGHTS[0], BODY)
 
     first = best_of(first_click, repeat)
     shade = first_click()
-    rebuild = best_of(lambda: svgshade.build_shade(drawing, LIGHTS[1], BODY), repeat)
+    rebuild = best_of(lambda: svgshade.build_shade(analysis, LIGHTS[1], BODY), repeat)
     return {
         "shapes": len(drawing.shapes),
         "details": len(shade.area.details),
@@ -104,8 +105,9 @@ def _flat_art(path: Path, repeat: int) -> dict[str, float]:
 
 def _large(path: Path, repeat: int) -> dict[str, float]:
     drawing = svgshade.read_svg(path)
+    analysis = svgshade.Analysis(drawing)
     start = time.perf_counter()
-    inkmap = InkMap.of(drawing)
+    inkmap = analysis.inkmap()
     build = time.perf_counter() - start
 
     def background() -> None:
@@ -148,9 +150,10 @@ def _exported(path: Path) -> dict[str, float]:
     """Read, visible map and a first background click (the raster, then the canvas's pieces)."""
     start = time.perf_counter()
     drawing = svgshade.read_svg(path)
+    analysis = svgshade.Analysis(drawing)
     read = time.perf_counter() - start
     start = time.perf_counter()
-    inkmap = InkMap.of(drawing)
+    inkmap = analysis.inkmap()
     build = time.perf_counter() - start
     start = time.perf_counter()
     try:
@@ -203,11 +206,12 @@ def glazed(side: int, glazes: int) -> str:
 
 def _mosaic(path: Path) -> dict[str, float]:
     drawing = svgshade.read_svg(path)
+    analysis = svgshade.Analysis(drawing)
     start = time.perf_counter()
-    InkMap.of(drawing)
+    analysis.inkmap()
     build = time.perf_counter() - start
     start = time.perf_counter()
-    listed = len(list_areas(drawing))
+    listed = len(list_areas(analysis))
     return {
         "shapes": len(drawing.shapes),
         "visible_map_s": build,
@@ -232,8 +236,9 @@ def _rings(folder: Path, counts: tuple[int, int]) -> dict[str, float]:
         path = folder / f"target-{count}.svg"
         path.write_text(target(count))
         drawing = svgshade.read_svg(path)
+        analysis = svgshade.Analysis(drawing)
         start = time.perf_counter()
-        svgshade.build_shade(drawing, LIGHTS[0], (2000.0, 2000.0))
+        svgshade.build_shade(analysis, LIGHTS[0], (2000.0, 2000.0))
         found[str(count)] = time.perf_counter() - start
     return found
 

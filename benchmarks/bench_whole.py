@@ -71,6 +71,7 @@ def _against_walk(repeat: int) -> dict[str, float]:
         path = Path(tmp) / "ellipse.svg"
         path.write_text(bench_shade.drawing_text(2_000))
         drawing = svgshade.read_svg(path)
+        analysis = svgshade.Analysis(drawing)
     x, y = drawing.viewbox[2] / 2, drawing.viewbox[3] / 2
     times = {}
     lights: tuple[tuple[str, Light], ...] = (
@@ -82,7 +83,7 @@ def _against_walk(repeat: int) -> dict[str, float]:
         for method, construction in methods:
 
             def relight(light: Light = light, construction: Construction = construction) -> svgshade.Shade:
-                return svgshade.build_shade(drawing, light, (x, y), construction=construction)
+                return svgshade.build_shade(analysis, light, (x, y), construction=construction)
 
             relight()  # the area is found once
             times[f"{light_name}_{method}_s"] = best_of(relight, repeat)
@@ -98,11 +99,12 @@ def _relight(name: str, shape: BaseGeometry, repeat: int) -> dict[str, Any]:
             + "</svg>"
         )
         drawing = svgshade.read_svg(path)
+        analysis = svgshade.Analysis(drawing)
     click = shape.buffer(-10).representative_point()
     seed = (click.x, click.y)
-    svgshade.build_shade(drawing, SUNS[0], seed)  # the area is found once
-    relight = best_of(lambda: svgshade.build_shade(drawing, SUNS[1], seed), repeat)
-    return {"name": name, "relight_s": relight, "lines": svgshade.build_shade(drawing, SUNS[1], seed).lines}
+    svgshade.build_shade(analysis, SUNS[0], seed)  # the area is found once
+    relight = best_of(lambda: svgshade.build_shade(analysis, SUNS[1], seed), repeat)
+    return {"name": name, "relight_s": relight, "lines": svgshade.build_shade(analysis, SUNS[1], seed).lines}
 
 
 def table(result: dict[str, Any]) -> str:

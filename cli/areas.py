@@ -42,7 +42,8 @@ def areas(
     """
     import svgshade
     from svgshade.animation.preview import area_map_image, to_png_bytes
-    from svgshade.geometry.areas import InkKey
+    from svgshade.geometry.analysis import Analysis
+    from svgshade.geometry.areas import Bounds
     from svgshade.geometry.catalog import list_areas, map_document, parts
     from svgshade.io.files import atomic_write
     from svgshade.io.writer import packed_for, serialize
@@ -50,9 +51,10 @@ def areas(
     if output is not None and output.suffix.lower() not in (".png", ".svg", ".svgz"):
         raise InputError("a map is a .png or .svg file", output)
     drawing = svgshade.read_svg(input, limits=options.limits(limit, max_bytes))
-    ink = InkKey.of(layer or None, invisible_layer, close_gaps)
-    entries = list_areas(drawing, ink)
-    part_of = parts(drawing, entries, ink)
+    bounds = Bounds.of(layer or None, invisible_layer, close_gaps)
+    analysis = Analysis(drawing)
+    entries = list_areas(analysis, bounds)
+    part_of = parts(analysis, entries, bounds)
     if as_json:
         rows = [
             {"number": e.number, "paint": e.paint, "size": round(e.size, 6), "point": [round(v, 6) for v in e.point]}

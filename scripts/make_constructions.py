@@ -50,7 +50,8 @@ def clicks(label: str, path: Path, paints: list[str] | None) -> list[tuple[float
 
 def shaded(path: Path, seeds: list[tuple[float, float]], construction: Construction, tmp: Path) -> np.ndarray:
     drawing = svgshade.read_svg(path)
-    shades = [svgshade.build_shade(drawing, SUN, seed, construction=construction) for seed in seeds]
+    analysis = svgshade.Analysis(drawing)
+    shades = [svgshade.build_shade(analysis, SUN, seed, construction=construction) for seed in seeds]
     out = svgshade.write_svg(drawing, shades, tmp / f"{path.stem}-{construction}.svg")
     return render(svgshade.read_svg(out).document, CELL)
 

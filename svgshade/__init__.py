@@ -21,7 +21,9 @@ __version__ = "0.1.0"
 
 #: Each public name and the module that defines it.
 _EXPORTS = {
+    "Analysis": "geometry.analysis",
     "Area": "geometry.areas",
+    "Bounds": "geometry.areas",
     "Drawing": "drawing",
     "InputError": "errors",
     "Light": "light",
@@ -42,7 +44,9 @@ _EXPORTS = {
 }
 
 __all__ = [  # noqa: RUF022 (sorted, with the version last)
+    "Analysis",
     "Area",
+    "Bounds",
     "Drawing",
     "InputError",
     "Light",
@@ -70,7 +74,9 @@ if TYPE_CHECKING:
     from .drawing import Shape as Shape
     from .errors import InputError as InputError
     from .errors import SeedError as SeedError
+    from .geometry.analysis import Analysis as Analysis
     from .geometry.areas import Area as Area
+    from .geometry.areas import Bounds as Bounds
     from .io.reader import read_svg as read_svg
     from .io.writer import shaded_document as shaded_document
     from .io.writer import write_svg as write_svg

@@ -7,13 +7,10 @@ within ``Drawing.tolerance`` of the true curve.
 
 from __future__ import annotations
 
-import pickle
-from collections.abc import Hashable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from enum import StrEnum
 from functools import cached_property
 from pathlib import Path
-from typing import TypeVar, cast
 
 import numpy as np
 import shapely
@@ -21,9 +18,6 @@ from lxml import etree
 from shapely.geometry.base import BaseGeometry
 
 from .labels import same_label
-
-#: What a :class:`Derived` keeps: an ink map, a fill index, a frame's areas.
-Kept = TypeVar("Kept")
 
 #: A point of the drawing: (x, y) in root user units.
 Point = tuple[float, float]
@@ -97,51 +91,12 @@ class Mark:
     line: int | None = None
 
 
-class Derived:
-    """What is derived from one drawing and kept for the next question about it.
-
-    The one mutable part of a :class:`Drawing`, owned by it and filled on first use by the
-    classes that derive things from a drawing, each under its own type and key: an ink map
-    per choice of bounding ink (:meth:`svgshade.geometry.areas.InkMap.of`), a fill index per
-    invisible-lines layer (:meth:`svgshade.geometry.fills.FillIndex.of`), a frame's areas
-    (:meth:`svgshade.animation.correspond.FrameAreas.of`). All depend only on the drawing,
-    never on a light. The store names none of their types, so the data model imports
-    nothing above it.
-    """
-
-    def __init__(self) -> None:
-        self._kept: dict[tuple[type, Hashable], object] = {}
-        self._portable: set[tuple[type, Hashable]] = set()
-
-    def get(self, kind: type[Kept], key: Hashable) -> Kept | None:
-        """What was kept of ``kind`` under ``key``, or ``None``."""
-        return cast("Kept | None", self._kept.get((kind, key)))
-
-    def keep(self, kind: type[Kept], key: Hashable, value: Kept, *, portable: bool = True) -> Kept:
-        """Keep ``value`` of ``kind`` under ``key``; ``portable`` ones travel with
-        :meth:`Drawing.portable` (what shading asks for), the rest stay in this process."""
-        self._kept[(kind, key)] = value
-        if portable:
-            self._portable.add((kind, key))
-        return value
-
-    def forget(self, kind: type) -> None:
-        """Forget everything kept of ``kind`` (a benchmark builds it again)."""
-        for found in [k for k in self._kept if k[0] is kind]:
-            del self._kept[found]
-            self._portable.discard(found)
-
-    def portable(self) -> Derived:
-        """A copy of what is portable, as it is now."""
-        copy = Derived()
-        copy._kept = {k: v for k, v in self._kept.items() if k in self._portable}
-        copy._portable = set(copy._kept)
-        return copy
-
-
 @dataclass(frozen=True, eq=False)
 class Drawing:
     """A parsed SVG: the untouched document for writing back, and its flattened shapes.
+
+    A plain value: what is found on a drawing (ink maps, areas, fill indexes) is kept by an
+    :class:`~svgshade.geometry.analysis.Analysis` of it, owned by whoever analyses it.
 
     ``viewbox`` is (x, y, width, height) in user units. ``tolerance`` is the
     flattening tolerance in user units, derived from the drawing's size so
@@ -155,7 +110,6 @@ class Drawing:
     shapes: tuple[Shape, ...]
     layer_labels: tuple[str, ...]
     marks: tuple[Mark, ...] = ()
-    derived: Derived = field(default_factory=Derived, repr=False, compare=False)
 
     @cached_property
     def segment_count(self) -> int:
@@ -186,35 +140,3 @@ class Drawing:
     def has_layer(self, name: str) -> bool:
         """Whether a layer is labelled ``name`` (:func:`~svgshade.labels.same_label`)."""
         return any(same_label(label, name) for label in self.layer_labels)
-
-    def portable(self) -> PortableDrawing:
-        """The drawing as it is now, without its document: small, and cheap to send to
-        another process (a sweep's worker), where :meth:`PortableDrawing.drawing` puts it
-        back."""
-        shading = self.derived.portable()
-        fields = (self.source, self.viewbox, self.tolerance, self.shapes, self.layer_labels, self.marks, shading)
-        return PortableDrawing(pickle.dumps(fields, protocol=pickle.HIGHEST_PROTOCOL))
-
-
-@dataclass(frozen=True)
-class PortableDrawing:
-    """A :class:`Drawing` without the document it was read from, pickled: its flattened
-    shapes and the ink maps and fill indexes found on it so far (what shading asks for; not
-    the areas that tracking matches frames by, nor anything to do with the light).
-
-    A sweep sends its workers every frame as tracking left it, with the frame's bytes for the
-    document (:mod:`svgshade.apps.variations`). Flattening a frame and finding its areas costs a
-    worker several to tens of times more than unpickling what tracking found.
-
-    Pickled when made, in the thread that made it: tracking goes on filling the ink maps'
-    caches (an earlier frame's, too), and an executor's own thread, which sends the tasks,
-    must not read them half changed. Bytes are also sent as they are, however many tasks
-    (one a light, for a sweep's last frames) carry the same frame.
-    """
-
-    pickled: bytes
-
-    def drawing(self, document: etree._ElementTree) -> Drawing:
-        """The drawing again, with ``document`` (parsed from the bytes it was flattened from)."""
-        source, viewbox, tolerance, shapes, layer_labels, marks, derived = pickle.loads(self.pickled)
-        return Drawing(source, document, viewbox, tolerance, shapes, layer_labels, marks, derived)

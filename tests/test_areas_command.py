@@ -14,7 +14,7 @@ from shapely.geometry import Point, Polygon
 
 import svgshade
 from helpers import FIXTURES, corpus
-from svgshade.geometry.areas import InkMap
+from svgshade.geometry.analysis import Analysis
 from svgshade.geometry.catalog import list_areas
 
 DRAWINGS = ["openmoji/1F600.svg", "openmoji/1F427.svg", "twemoji/1f344.svg", "twemoji/1f43c.svg", "kenney"]
@@ -34,7 +34,7 @@ def test_each_listed_point_clicks_its_own_area(name):
     entries = list_areas(drawing)
     assert [e.number for e in entries] == list(range(1, len(entries) + 1))
     assert [e.size for e in entries] == sorted((e.size for e in entries), reverse=True)
-    inkmap = InkMap.of(drawing)
+    inkmap = Analysis(drawing).inkmap()
     for entry in entries:
         found = inkmap.area_at(entry.point).polygon
         assert found.symmetric_difference(entry.polygon).area < 1e-6 * entry.size, entry.number

@@ -76,9 +76,9 @@ BANDED = {
 @pytest.mark.parametrize("name", sorted(BANDED))
 def test_a_click_on_any_band_shades_the_whole_part_across_the_bands(name, sun):
     path = FIXTURES / "streamline" / name
-    drawing = svgshade.read_svg(path)
+    analysis = svgshade.Analysis(svgshade.read_svg(path))  # the forms found once, for every click
     clicks = [area_points(path, paint)[0] for paint in BANDED[name]]
-    shades = [svgshade.build_shade(drawing, sun, click) for click in clicks]
+    shades = [svgshade.build_shade(analysis, sun, click) for click in clicks]
     first = shades[0]
     for other in shades[1:]:
         assert other.geometry.symmetric_difference(first.geometry).area <= 0.01 * first.geometry.area
@@ -109,22 +109,20 @@ def test_a_union_of_areas_is_one_form(run, tmp_path):
     """``--seed area:1+2``: the Twemoji pig's face and snout (two paints, touching) shaded as
     one form: one surface inflated from their union, the shade across both; the same from the
     API's ``joined`` clicks, whichever area comes first."""
-    from svgshade.geometry.areas import InkMap
-
     path = FIXTURES / "twemoji" / "1f437.svg"
-    drawing = svgshade.read_svg(path)
-    entries = list_areas(drawing)
+    analysis = svgshade.Analysis(svgshade.read_svg(path))
+    entries = list_areas(analysis)
     face, snout = entries[0].point, entries[1].point
     sun = svgshade.Sun(135, 35)
-    alone = svgshade.build_shade(drawing, sun, face)
-    united = svgshade.build_shade(drawing, sun, face, joined=[snout])
-    again = svgshade.build_shade(drawing, sun, snout, joined=[face])
+    alone = svgshade.build_shade(analysis, sun, face)
+    united = svgshade.build_shade(analysis, sun, face, joined=[snout])
+    again = svgshade.build_shade(analysis, sun, snout, joined=[face])
     assert united.area.polygon.covers(Point(snout))
     assert united.area.polygon.covers(Point(face))
     assert not alone.area.polygon.covers(Point(snout))
     assert united.area.form is again.area.form  # kept: another light only re-thresholds it
     assert united.geometry.symmetric_difference(again.geometry).area <= 1e-6 * united.geometry.area
-    assert united.geometry.intersection(InkMap.of(drawing).area_at(snout).polygon).area > 0  # across the snout
+    assert united.geometry.intersection(analysis.inkmap().area_at(snout).polygon).area > 0  # across the snout
     assert_one_clean_shade(united)
     code, out, err = run("shade", path, "-o", tmp_path / "pig.svg", "--sun", "135,35", "--seed", "area:1+2")
     assert code == 0, err

@@ -42,14 +42,14 @@ def test_an_area_that_leaks_says_where_how_wide_and_what_to_pass(gapped):
 
 def test_closing_the_gap_makes_the_area_and_its_shade(gapped):
     drawing = svgshade.read_svg(gapped)
-    shade = svgshade.build_shade(drawing, SUN, (200, 200), close_gaps=2)
+    shade = svgshade.build_shade(drawing, SUN, (200, 200), bounds=svgshade.Bounds.of(close_gaps=2))
     assert shade.area.polygon.area == pytest.approx(math.pi * 99**2, rel=0.01)
     assert shade.fraction == pytest.approx(eq1_fraction(SUN.elevation), rel=0.03)
 
 
 def test_a_size_below_the_gap_leaves_it_open(gapped):
     with pytest.raises(SeedError, match="leaks through a gap"):
-        svgshade.build_shade(svgshade.read_svg(gapped), SUN, (200, 200), close_gaps=1.5)
+        svgshade.build_shade(svgshade.read_svg(gapped), SUN, (200, 200), bounds=svgshade.Bounds.of(close_gaps=1.5))
 
 
 def test_the_command_line_gives_the_hint_and_takes_the_size(gapped, run, tmp_path):
@@ -153,7 +153,7 @@ def test_a_ribbon_open_at_one_end_gets_the_gap_hint_and_closes(write_svg_file):
     assert width == pytest.approx(1.8, abs=0.1)
     assert math.hypot(x - 300, y - 200) < 1.5
     assert "try --close-gaps 2" in str(caught.value)
-    shade = svgshade.build_shade(drawing, SUN, (200, 200), close_gaps=2)
+    shade = svgshade.build_shade(drawing, SUN, (200, 200), bounds=svgshade.Bounds.of(close_gaps=2))
     assert shade.area.polygon.area == pytest.approx(math.pi * 99**2, rel=0.01)
     assert shade.fraction == pytest.approx(eq1_fraction(SUN.elevation), rel=0.03)
 
@@ -164,8 +164,8 @@ def test_a_ribbon_end_closes_to_another_ribbon(write_svg_file):
     lid = ribbon(LineString([(101 + 1.5, 100), (302, 100)]))  # its tip 1.5 from the left arm (x 99 to 101)
     drawing = svgshade.read_svg(write_svg_file(f'<path d="{u}"/><path d="{lid}"/>', viewbox="0 0 400 400"))
     with pytest.raises(SeedError, match=r"leaks through a gap of about 1\.5 units"):
-        svgshade.build_shade(drawing, SUN, (200, 200), close_gaps=1)
-    shade = svgshade.build_shade(drawing, SUN, (200, 200), close_gaps=2)
+        svgshade.build_shade(drawing, SUN, (200, 200), bounds=svgshade.Bounds.of(close_gaps=1))
+    shade = svgshade.build_shade(drawing, SUN, (200, 200), bounds=svgshade.Bounds.of(close_gaps=2))
     assert shade.area.polygon.area == pytest.approx(198 * 199, rel=0.02)
 
 
@@ -190,5 +190,5 @@ def test_a_stroke_end_over_a_thin_colour_still_closes_to_its_line(write_svg_file
     gapped circle are not line art, so the ends still close the gap between them."""
     bars = "".join(f'<rect x="299" y="{y}" width="31" height="1.5" fill="#fc9"/>' for y in (201.5, 197))
     drawing = svgshade.read_svg(write_svg_file(bars + GAPPED, viewbox="0 0 400 400"))
-    shade = svgshade.build_shade(drawing, SUN, (200, 200), close_gaps=2)
+    shade = svgshade.build_shade(drawing, SUN, (200, 200), bounds=svgshade.Bounds.of(close_gaps=2))
     assert shade.area.polygon.area == pytest.approx(math.pi * 99**2, rel=0.01)

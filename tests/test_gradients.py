@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import svgshade
-from svgshade.geometry.fills import paint_at
+from svgshade.geometry.analysis import Analysis
 
 GRADIENT = (
     '<defs><radialGradient id="{id}" cx="0.4" cy="0.35" r="0.6">'
@@ -23,15 +23,15 @@ def drawing(write_svg_file, gradient_id: str, name: str, stops: str | None = Non
 def test_the_same_gradient_under_another_id_is_the_same_paint(write_svg_file):
     a = drawing(write_svg_file, "warm", "a.svg")
     b = drawing(write_svg_file, "linearGradient4711", "b.svg")
-    assert paint_at(a, (100, 100)) == paint_at(b, (100, 100))
-    assert paint_at(a, (100, 100)) is not None
-    assert "url(" not in str(paint_at(a, (100, 100)))
+    assert Analysis(a).paint_at((100, 100)) == Analysis(b).paint_at((100, 100))
+    assert Analysis(a).paint_at((100, 100)) is not None
+    assert "url(" not in str(Analysis(a).paint_at((100, 100)))
 
 
 def test_other_stops_are_another_paint(write_svg_file):
     a = drawing(write_svg_file, "warm", "a.svg")
     b = drawing(write_svg_file, "warm", "b.svg", stops="#ff0000")
-    assert paint_at(a, (100, 100)) != paint_at(b, (100, 100))
+    assert Analysis(a).paint_at((100, 100)) != Analysis(b).paint_at((100, 100))
 
 
 def test_a_gradient_inherits_its_stops_through_href(write_svg_file):
@@ -39,7 +39,7 @@ def test_a_gradient_inherits_its_stops_through_href(write_svg_file):
     child = '<defs><radialGradient id="child" xlink:href="#base" cx="0.4" cy="0.35" r="0.6"/></defs>'
     inherited = svgshade.read_svg(write_svg_file(base + child + BALL.format(id="child"), "c.svg"))
     direct = drawing(write_svg_file, "warm", "d.svg")
-    assert paint_at(inherited, (100, 100)) == paint_at(direct, (100, 100))
+    assert Analysis(inherited).paint_at((100, 100)) == Analysis(direct).paint_at((100, 100))
 
 
 def test_a_job_carries_a_shade_across_frames_that_renamed_their_gradient(write_svg_file, tmp_path):

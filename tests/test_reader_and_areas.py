@@ -9,7 +9,7 @@ from shapely.geometry import Point
 import svgshade
 from helpers import eq1_fraction
 from svgshade.errors import SeedError
-from svgshade.geometry.areas import InkMap
+from svgshade.geometry.analysis import Analysis
 
 SUN = svgshade.Sun(135, 40)
 
@@ -101,7 +101,8 @@ def test_invisible_lines_bound_and_stay_invisible(write_svg_file, tmp_path, labe
     )
     drawing = svgshade.read_svg(path)
     kwargs = {"invisible_layer": option} if option else {}
-    shade = svgshade.build_shade(drawing, svgshade.Sun(0, 40), (70, 100), **kwargs)
+    bounds = svgshade.Bounds.of(**kwargs)
+    shade = svgshade.build_shade(drawing, svgshade.Sun(0, 40), (70, 100), bounds=bounds)
     # The invisible line splits the disc: the shade fills only the left half's share.
     assert shade.area.polygon.area == pytest.approx(math.pi * 59**2 / 2, rel=0.01)
     assert shade.geometry.bounds[2] <= 100 + 1e-6
@@ -154,18 +155,18 @@ def test_layer_option_limits_the_bounding_strokes(write_svg_file):
     )
     drawing = svgshade.read_svg(path)
     split = svgshade.build_shade(drawing, SUN, (100, 70))
-    whole = svgshade.build_shade(drawing, SUN, (100, 70), layers=["body"])
+    whole = svgshade.build_shade(drawing, SUN, (100, 70), bounds=svgshade.Bounds.of(["body"]))
     assert split.area.polygon.area < 0.55 * whole.area.polygon.area
     assert whole.fraction == pytest.approx(eq1_fraction(40), rel=0.03)
     # The clothes line does not bound it, but the shade still never paints over its ink.
-    ink = InkMap.of(drawing).ink
+    ink = Analysis(drawing).inkmap().ink
     assert all(whole.geometry.intersection(p).area < 1e-6 for p in ink)
 
 
 def test_unknown_layer_is_an_input_error(write_svg_file):
     drawing = svgshade.read_svg(write_svg_file('<circle cx="100" cy="100" r="60" fill="none" stroke="#000"/>'))
     with pytest.raises(svgshade.InputError, match="no layer labelled 'nope'"):
-        svgshade.build_shade(drawing, SUN, (100, 100), layers=["nope"])
+        svgshade.build_shade(drawing, SUN, (100, 100), bounds=svgshade.Bounds.of(["nope"]))
 
 
 @pytest.mark.parametrize(

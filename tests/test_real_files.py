@@ -13,7 +13,7 @@ import pytest
 import shapely
 
 import svgshade
-from svgshade.geometry.areas import InkMap
+from svgshade.geometry.analysis import Analysis
 from svgshade.geometry.catalog import list_areas
 
 INKSCAPE_LOGO = Path("/usr/share/inkscape/branding/inkscape.svg")
@@ -28,7 +28,7 @@ def test_many_translucent_highlights_cut_a_paint_into_its_faces_only(write_svg_f
     )
     path = write_svg_file('<rect x="0" y="50" width="340" height="100" fill="#3366aa"/>' + discs, viewbox="0 0 340 200")
     drawing = svgshade.read_svg(path)
-    inkmap = InkMap.of(drawing)
+    inkmap = Analysis(drawing).inkmap()
     (key,) = {f.paint for f in inkmap.fills if f.paint is not None and not f.translucent}
     inkmap.paint_region(key)
     calls = []

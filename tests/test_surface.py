@@ -169,7 +169,7 @@ def test_a_form_is_inflated_once_and_a_relight_only_rethresholds_it(tmp_path, mo
     import svgshade.geometry.areas
     import svgshade.geometry.surface
 
-    drawing = drawing_of(tmp_path, DISC)
+    drawing = svgshade.Analysis(drawing_of(tmp_path, DISC))  # what is found on it, kept
     inflated = []
 
     def counted(form):

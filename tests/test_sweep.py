@@ -333,14 +333,15 @@ def test_a_frame_sent_to_a_worker_shades_the_same_without_finding_its_areas_agai
     data = svg_text('<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>').encode()
     tracked = drawing_from_tree(parse_svg_bytes(data, "disc.svg"))
     sun = svgshade.Sun(30, 40)
-    here = svgshade.build_shade(tracked, sun, (100, 100))
-    sent = pickle.loads(pickle.dumps(tracked.portable()))
+    analysis = svgshade.Analysis(tracked)
+    here = svgshade.build_shade(analysis, sun, (100, 100))
+    sent = pickle.loads(pickle.dumps(analysis.portable()))
 
     def no_rebuild(*args, **kwargs):
         raise AssertionError("the worker found the areas again")
 
-    monkeypatch.setattr(InkMap, "_build", no_rebuild)
-    there = svgshade.build_shade(sent.drawing(parse_svg_bytes(data, "disc.svg")), sun, (100, 100))
+    monkeypatch.setattr(InkMap, "build", no_rebuild)
+    there = svgshade.build_shade(sent.analysis(parse_svg_bytes(data, "disc.svg")), sun, (100, 100))
     assert geometry_to_path_data(there.geometry, 3) == geometry_to_path_data(here.geometry, 3)
     assert there.fraction == pytest.approx(eq1_fraction(40), rel=0.02)
 
@@ -351,18 +352,16 @@ def test_a_frame_sent_is_the_frame_as_it_was_when_its_task_was_made():
     thread later."""
     import pickle
 
-    from svgshade.geometry.areas import ALL_INK, InkMap
     from svgshade.io.reader import drawing_from_tree
     from svgshade.io.safexml import parse_svg_bytes
 
     body = '<rect x="10" y="10" width="80" height="80" fill="#ffe" stroke="#000"/>'
     data = svg_text(body + body.replace('x="10"', 'x="110"')).encode()
-    drawing = drawing_from_tree(parse_svg_bytes(data, "two.svg"))
-    InkMap.of(drawing).area_at((50, 50))
-    portable = drawing.portable()
-    InkMap.of(drawing).area_at((150, 50))  # found after the task was made
-    sent = pickle.loads(pickle.dumps(portable)).drawing(parse_svg_bytes(data, "two.svg")).derived.get(InkMap, ALL_INK)
-    assert sent is not None
+    analysis = svgshade.Analysis(drawing_from_tree(parse_svg_bytes(data, "two.svg")))
+    analysis.inkmap().area_at((50, 50))
+    portable = analysis.portable()
+    analysis.inkmap().area_at((150, 50))  # found after the task was made
+    sent = pickle.loads(pickle.dumps(portable)).analysis(parse_svg_bytes(data, "two.svg")).inkmap()
     assert [a.seed for areas in sent.areas_found.values() for a in areas] == [(50.0, 50.0)]
 
 
@@ -373,7 +372,7 @@ def test_an_ink_map_is_sent_without_its_raster_and_answers_the_same(tmp_path):
 
     import shapely
 
-    from svgshade.geometry.areas import InkMap
+    from svgshade.geometry.analysis import Analysis
     from svgshade.geometry.canvas import RASTER_FROM
     from svgshade.io.reader import drawing_from_tree
     from svgshade.io.safexml import parse_svg_bytes
@@ -383,7 +382,7 @@ def test_an_ink_map_is_sent_without_its_raster_and_answers_the_same(tmp_path):
     )
     ring = '<circle cx="200" cy="200" r="30" fill="none" stroke="#000" stroke-width="2"/>'
     drawing = drawing_from_tree(parse_svg_bytes(svg_text(dots + ring, "0 0 420 420").encode(), "dots.svg"))
-    inkmap = InkMap.of(drawing)
+    inkmap = Analysis(drawing).inkmap()
     assert len(inkmap.canvas.polygons) >= RASTER_FROM
     assert inkmap.canvas.surely_open(shapely.Point(27.5, 27.5))  # the raster, made
     sent = pickle.dumps(inkmap)

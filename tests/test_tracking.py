@@ -29,7 +29,7 @@ from svgshade.animation.job import load_job
 from svgshade.animation.motion import PaintedPiece, overall_shift
 from svgshade.animation.preview import CHECK_COLOUR, contact_sheet
 from svgshade.animation.report import Method, Review, Status, read_report
-from svgshade.geometry.areas import InkMap
+from svgshade.geometry.analysis import Analysis
 from svgshade.geometry.ink import shape_fill_area
 from svgshade.io.reader import read_svg
 from svgshade.light import Sun
@@ -185,7 +185,7 @@ def assert_in_own_parts(result, shifts):
     """Each shade, moved back by its frame's shift, lies in the part of the untrimmed drawing."""
     drawings = {pose: read_svg(kenney(pose)) for pose in set(WALK)}
     for frame, pose, (dx, dy) in zip(result.frames, WALK, shifts, strict=True):
-        inkmap = InkMap.of(drawings[pose])
+        inkmap = Analysis(drawings[pose]).inkmap()
         for entry, (name, points) in zip(frame.shades, KENNEY_PARTS.items(), strict=True):
             assert entry.status in (Status.SEEDED, Status.PROPAGATED), (frame.frame.number, name, entry.status)
             shade = affinity.translate(built(entry).geometry, -dx, -dy)
@@ -453,7 +453,7 @@ def test_two_arms_of_one_colour_neither_swap_nor_merge(tmp_path):
     for i, (left, right) in enumerate([(60, 220), (95, 185), (120, 160)]):
         path = tmp_path / f"arms_{i}.svg"
         path.write_text(svg_text(arm.format(x=left) + arm.format(x=right), "0 0 300 300"))
-        frames.append(FrameAreas.of(read_svg(path)))
+        frames.append(FrameAreas.build(Analysis(read_svg(path))))
     sources = sources_at(frames[0], (70, 130), (230, 130))
     for after in frames[1:]:
         found = match(sources, after, frame_shift(frames[0], after))
@@ -466,7 +466,7 @@ def test_two_arms_of_one_colour_neither_swap_nor_merge(tmp_path):
     near.write_text(svg_text(arm.format(x=110) + arm.format(x=170), "0 0 300 300"))
     one_arm = tmp_path / "one.svg"
     one_arm.write_text(svg_text(arm.format(x=141), "0 0 300 300"))
-    before, alone = FrameAreas.of(read_svg(near)), FrameAreas.of(read_svg(one_arm))
+    before, alone = FrameAreas.build(Analysis(read_svg(near))), FrameAreas.build(Analysis(read_svg(one_arm)))
     sources = sources_at(before, (120, 130), (180, 130))
     assert all(s > 0.2 for s in (scores(sources[0], alone, None).max(), scores(sources[1], alone, None).max()))
     found = match(sources, alone, None)

@@ -15,7 +15,7 @@ from shapely.geometry.base import BaseGeometry
 
 import svgshade
 from helpers import eq1_fraction
-from svgshade.geometry.areas import InkMap
+from svgshade.geometry.analysis import Analysis
 
 SUN = svgshade.Sun(135, 40)
 CLICK = (215, 215)
@@ -81,12 +81,12 @@ def test_the_chin_casts_a_band_across_the_whole_visible_neck(write_svg_file):
 
 def test_a_head_over_a_neck_bounds_the_neck(write_svg_file):
     drawing = drawing_of(write_svg_file, CHIN_OVER_NECK)
-    neck = InkMap.of(drawing).area_at((200, 300)).polygon
+    neck = Analysis(drawing).inkmap().area_at((200, 300)).polygon
     head = Point(200, 140).buffer(60)
     assert neck.intersection(head).area < 1.0
     visible_neck = box(176, 190, 224, 400).difference(head)
     assert neck.area == pytest.approx(visible_neck.area, rel=0.02)
-    chin = InkMap.of(drawing).area_at((200, 140)).polygon
+    chin = Analysis(drawing).inkmap().area_at((200, 140)).polygon
     assert chin.area == pytest.approx(math.pi * 59**2, rel=0.01)  # not cut by the neck's hidden top
 
 
@@ -108,7 +108,7 @@ def test_a_stroke_across_an_area_divides_it(write_svg_file):
     body = (
         DISC.format(extra=' stroke="#000" stroke-width="2"') + '<path d="M90,200 H310" stroke="#000" stroke-width="3"/>'
     )
-    area = InkMap.of(drawing_of(write_svg_file, body)).area_at(CLICK)
+    area = Analysis(drawing_of(write_svg_file, body)).inkmap().area_at(CLICK)
     assert area.polygon.bounds[1] > 200  # the lower half only
     assert not area.details
 
@@ -117,7 +117,7 @@ def test_translucent_paint_bounds_areas_and_hides_nothing(write_svg_file):
     veil = '<rect x="150" y="100" width="200" height="60" fill="#000" fill-opacity="0.3"/>'
     line = '<path d="M200,100 V300" stroke="#000" stroke-width="2"/>'
     body = DISC.format(extra=' stroke="#000" stroke-width="2"') + line + veil
-    inkmap = InkMap.of(drawing_of(write_svg_file, body))
+    inkmap = Analysis(drawing_of(write_svg_file, body)).inkmap()
     under_veil = inkmap.area_at((250, 130)).polygon
     assert under_veil.bounds[0] > 199  # the line under the veil still bounds
     assert under_veil.bounds[3] == pytest.approx(160, abs=0.5)  # the veil's edge bounds
@@ -153,7 +153,7 @@ def test_a_dashed_outline_is_dashes_and_closes_nothing(write_svg_file):
     drawing = drawing_of(write_svg_file, dashed)
     with pytest.raises(svgshade.SeedError, match="not inside a closed area"):
         svgshade.build_shade(drawing, SUN, CLICK)
-    ink = InkMap.of(drawing).ink[0]
+    ink = Analysis(drawing).inkmap().ink[0]
     assert ink.area == pytest.approx(2 * math.pi * 100 * 10 / 16 * 2, rel=0.02)  # the dashes' share of the ring
 
 
@@ -174,7 +174,7 @@ def test_a_clip_path_cuts_the_geometry(write_svg_file, how):
     disc = '<circle cx="200" cy="200" r="100" fill="#f5c27a"/>'
     clipped = f'<g clip-path="url(#left)">{disc}</g>' if how == "group" else disc.replace("/>", f" {how}/>")
     under = '<rect x="180" y="80" width="160" height="240" fill="#68c" stroke="#000" stroke-width="2"/>'
-    inkmap = InkMap.of(drawing_of(write_svg_file, CLIP_LEFT_HALF + under + clipped))
+    inkmap = Analysis(drawing_of(write_svg_file, CLIP_LEFT_HALF + under + clipped)).inkmap()
     half = inkmap.area_at((150, 200)).polygon
     assert half.area == pytest.approx(math.pi * 100**2 / 2, rel=0.01)
     right = inkmap.area_at((260, 200)).polygon  # the clipped-off half hides nothing of the rect
@@ -186,7 +186,7 @@ def test_a_clip_path_follows_the_transforms_of_the_clipped_element(write_svg_fil
     disc = (
         '<g transform="translate(100 0)"><circle cx="100" cy="200" r="100" fill="#f5c27a" clip-path="url(#left)"/></g>'
     )
-    half = InkMap.of(drawing_of(write_svg_file, CLIP_LEFT_HALF + disc)).area_at((150, 200)).polygon
+    half = Analysis(drawing_of(write_svg_file, CLIP_LEFT_HALF + disc)).inkmap().area_at((150, 200)).polygon
     # The clip is in the circle's user space, moved with it: x up to 300 in the root's.
     assert half.bounds[2] == pytest.approx(300, abs=0.5)
     assert half.area == pytest.approx(math.pi * 100**2, rel=0.01)
@@ -195,14 +195,14 @@ def test_a_clip_path_follows_the_transforms_of_the_clipped_element(write_svg_fil
 def test_a_mask_clips_by_its_shapes(write_svg_file):
     mask = '<defs><mask id="m"><rect x="0" y="0" width="200" height="400" fill="#fff"/></mask></defs>'
     disc = '<circle cx="200" cy="200" r="100" fill="#f5c27a" mask="url(#m)"/>'
-    half = InkMap.of(drawing_of(write_svg_file, mask + disc)).area_at((150, 200)).polygon
+    half = Analysis(drawing_of(write_svg_file, mask + disc)).inkmap().area_at((150, 200)).polygon
     assert half.area == pytest.approx(math.pi * 100**2 / 2, rel=0.01)
 
 
 def test_a_bounding_box_clip_is_placed_on_the_shape(write_svg_file):
     clip = '<defs><clipPath id="bb" clipPathUnits="objectBoundingBox"><rect width="0.5" height="1"/></clipPath></defs>'
     disc = '<circle cx="200" cy="200" r="100" fill="#f5c27a" clip-path="url(#bb)"/>'
-    half = InkMap.of(drawing_of(write_svg_file, clip + disc)).area_at((150, 200)).polygon
+    half = Analysis(drawing_of(write_svg_file, clip + disc)).inkmap().area_at((150, 200)).polygon
     assert half.bounds[2] == pytest.approx(200, abs=0.5)
 
 
@@ -216,7 +216,7 @@ def test_on_a_large_drawing_the_background_is_refused_and_enclosed_areas_still_f
     )
     ring = '<circle cx="200" cy="200" r="30" fill="none" stroke="#000" stroke-width="2"/>'
     drawing = drawing_of(write_svg_file, dots + ring)
-    inkmap = InkMap.of(drawing)
+    inkmap = Analysis(drawing).inkmap()
     assert len(inkmap.canvas.polygons) >= RASTER_FROM
     with pytest.raises(svgshade.SeedError, match="not inside a closed area"):
         inkmap.area_at((27.5, 27.5))

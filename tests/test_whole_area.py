@@ -22,7 +22,7 @@ from shapely.geometry.base import BaseGeometry
 import svgshade
 from benchmarks.bench_whole import SHAPES, outline_svg  # the benchmark's areas
 from helpers import eq1_fraction
-from svgshade.geometry.areas import InkMap
+from svgshade.geometry.analysis import Analysis
 
 SUNS = [svgshade.Sun(135, 40), svgshade.Sun(20, 30)]
 
@@ -70,7 +70,7 @@ def clicks(area: Polygon, count: int = 5) -> list[tuple[float, float]]:
 @pytest.mark.parametrize("name", sorted(SHAPES))
 def test_a_non_convex_area_gets_one_shade_from_any_click_and_it_is_eq1_on_every_chord(write_svg_file, name, sun):
     drawing = svgshade.read_svg(write_svg_file(outline_svg(SHAPES[name]), viewbox="0 0 400 400"))
-    area = InkMap.of(drawing).area_at(clicks(SHAPES[name].buffer(-3))[0]).polygon
+    area = Analysis(drawing).inkmap().area_at(clicks(SHAPES[name].buffer(-3))[0]).polygon
     points = clicks(SHAPES[name].buffer(-3))
     shades = [svgshade.build_shade(drawing, sun, p, construction="chords").geometry for p in points]
     for a, b in itertools.combinations(shades, 2):
@@ -240,7 +240,7 @@ LAMPS = [svgshade.PointLight(450, -100, 300), svgshade.PointLight(130, 200, 150)
 def test_under_a_point_light_too_the_click_only_picks_the_area(write_svg_file, name, lamp, construction):
     drawing = svgshade.read_svg(write_svg_file(outline_svg(SHAPES[name]), viewbox="0 0 400 400"))
     points = clicks(SHAPES[name].buffer(-3))
-    area = InkMap.of(drawing).area_at(points[0]).polygon
+    area = Analysis(drawing).inkmap().area_at(points[0]).polygon
     shades = [svgshade.build_shade(drawing, lamp, p, construction=construction).geometry for p in points]
     assert not shades[0].is_empty
     for a, b in itertools.combinations(shades, 2):

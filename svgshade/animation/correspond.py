@@ -44,8 +44,9 @@ import shapely
 from shapely import affinity
 from shapely.geometry import Polygon
 
-from ..drawing import Drawing, Point
-from ..geometry.areas import ALL_INK, InkKey
+from ..drawing import Point
+from ..geometry.analysis import Analysis
+from ..geometry.areas import ALL_INK, Bounds
 from ..geometry.catalog import list_areas
 from ..io.gradients import paint_family
 from .motion import PaintedPiece, overall_shift
@@ -106,17 +107,12 @@ class FrameAreas:
     tree: shapely.STRtree
 
     @classmethod
-    def of(cls, drawing: Drawing, ink: InkKey = ALL_INK) -> FrameAreas:
-        """The areas of ``drawing`` that ``ink`` bounds, built once and kept in ``drawing.derived``."""
-        found = drawing.derived.get(FrameAreas, ink)
-        if found is None:  # tracking's own: not sent to a sweep's workers
-            found = drawing.derived.keep(FrameAreas, ink, cls._build(drawing, ink), portable=False)
-        return found
-
-    @classmethod
-    def _build(cls, drawing: Drawing, ink: InkKey) -> FrameAreas:
+    def build(cls, analysis: Analysis, bounds: Bounds = ALL_INK) -> FrameAreas:
+        """The areas of an analysed drawing that ``bounds`` bounds (:attr:`Frame.areas
+        <svgshade.animation.frames.Frame.areas>` keeps them)."""
+        drawing = analysis.drawing
         # An area wholly outside the viewBox has left the picture: it matches nothing.
-        entries = [e for e in list_areas(drawing, ink) if drawing.shows(e.polygon)]
+        entries = [e for e in list_areas(analysis, bounds) if drawing.shows(e.polygon)]
         polygons = [e.polygon for e in entries]
         tree = shapely.STRtree(polygons)
         families = [paint_family(e.paint) for e in entries]

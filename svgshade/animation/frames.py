@@ -20,11 +20,14 @@ from lxml import etree
 
 from ..drawing import Drawing, Mark
 from ..errors import InputError
+from ..geometry.analysis import Analysis
+from ..geometry.areas import Bounds
 from ..io.budget import DEFAULT_LIMITS, Limits, check_tree
 from ..io.layers import MARKS_LAYER, has_layer, layer_label, show
 from ..io.reader import drawing_from_tree
 from ..io.safexml import parse_svg_bytes, read_limited
 from ..labels import same_label
+from .correspond import FrameAreas
 
 
 @dataclass(frozen=True, eq=False)
@@ -51,12 +54,26 @@ class Frame:
     data: bytes = field(default=b"", repr=False)
     limits: Limits = field(default=DEFAULT_LIMITS, repr=False)
     digest: str = field(default="", repr=False)
+    _areas: dict[Bounds, FrameAreas] = field(default_factory=dict, init=False, repr=False)
 
     @cached_property
     def drawing(self) -> Drawing:
         """The frame flattened (:func:`svgshade.io.reader.drawing_from_tree`), once; raises
         :class:`InputError` for a frame that cannot be drawn (each time it is asked)."""
         return drawing_from_tree(self.document, self.source, limits=self.limits)
+
+    @cached_property
+    def analysis(self) -> Analysis:
+        """What is found on the frame's drawing (ink maps, areas, fill indexes), kept with the
+        frame for every question the run asks of it."""
+        return Analysis(self.drawing)
+
+    def areas(self, bounds: Bounds) -> FrameAreas:
+        """The frame's areas that ``bounds`` bounds, indexed for tracking, found once."""
+        found = self._areas.get(bounds)
+        if found is None:
+            found = self._areas[bounds] = FrameAreas.build(self.analysis, bounds)
+        return found
 
     def draw(self) -> Drawing:
         """Flatten the frame now, if it is not yet: where a frame that cannot be drawn must

@@ -13,6 +13,7 @@ import itertools
 import math
 import os
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -34,6 +35,7 @@ from ..colour import Palette
 from ..constructions import DEFAULT_CONSTRUCTION, Construction
 from ..drawing import Point
 from ..errors import InputError
+from ..geometry.areas import Bounds
 from ..io.files import read_regular, resolved
 from ..io.layers import DEFAULT_INVISIBLE_LAYER
 from ..io.limits import MAX_COORDINATE, MAX_JOB_BYTES, MAX_VARIATIONS
@@ -405,6 +407,11 @@ class Job:
         exact, as every tone's is."""
         tones = ToneSet.of("shadow") if self.trace is not None and not self.tones.thresholds else self.tones
         return Look(tones, self.trace, self.palette, self.soft)
+
+    def bounds(self, layers: Sequence[str] | None) -> Bounds:
+        """The ink that bounds an item's areas: its own ``layers`` (``None``: all), the job's
+        invisible-lines layer and gaps."""
+        return Bounds.of(layers, self.invisible_layer, self.close_gaps)
 
 
 def natural_key(path: Path) -> list[int | str]:

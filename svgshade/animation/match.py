@@ -12,8 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..drawing import Drawing, Point
-from ..geometry.areas import InkKey
+from ..drawing import Point
+from ..geometry.areas import Bounds
 from ..light import Light
 from .correspond import FrameArea, FrameAreas, Source, frame_shift, match
 from .frames import Frame
@@ -31,11 +31,11 @@ def match_pending(
             if entry is not None:
                 entries[item] = entry
         pending = [item for item in pending if item not in entries]
-    groups: dict[InkKey, list[Tracked[Any, Any]]] = {}
+    groups: dict[Bounds, list[Tracked[Any, Any]]] = {}
     for item in pending:
-        groups.setdefault(run.key(item.spec.layers), []).append(item)
+        groups.setdefault(run.job.bounds(item.spec.layers), []).append(item)
     for key, items in groups.items():
-        entries |= _match_group(run, frame, light, items, [c for c in claims if run.key(c.layers) == key])
+        entries |= _match_group(run, frame, light, items, [c for c in claims if run.job.bounds(c.layers) == key])
     return entries
 
 
@@ -64,13 +64,10 @@ def _match_group(
     paper's test carried another area's item into (``claims``) is taken."""
     previous = run.previous_frame
     assert previous is not None
-    key = run.key(items[0].layers)
+    key = run.job.bounds(items[0].layers)
 
-    def areas_of(drawing: Drawing) -> FrameAreas:
-        return FrameAreas.of(drawing, key)
-
-    before, after = areas_of(previous.drawing), areas_of(frame.drawing)
-    sources = _Sources(before, areas_of(run.frame_before.drawing) if run.frame_before is not None else None)
+    before, after = previous.areas(key), frame.areas(key)
+    sources = _Sources(before, run.frame_before.areas(key) if run.frame_before is not None else None)
     wanted = [(item, [sources.at(now, then) for now, then in item.clicks_before()]) for item in items]
     taken: dict[FrameArea, FrameArea] = {}
     for claim in claims:

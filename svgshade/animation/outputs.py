@@ -105,7 +105,7 @@ def write_outputs(job: Job, carried: CarriedJob, preview: bool) -> tuple[Path, t
     written: dict[Path, bytes] = {}
     with OutputBatch() as batch:
         if carried.document is not None:
-            frames = [(r.frame.number, r.frame.drawing, _items(r)) for r in results]
+            frames = [(r.frame.number, r.frame.analysis, _items(r)) for r in results]
             original = results[0].frame.data or job.layers_file
             data = layer_frames_file(
                 carried.document,
@@ -121,8 +121,8 @@ def write_outputs(job: Job, carried: CarriedJob, preview: bool) -> tuple[Path, t
         else:
             for result in results:
                 original = result.frame.data or result.frame.source
-                drawing, items = result.frame.drawing, _items(result)
-                data = frame_file(drawing, items, paints, job.invisible_layer, original, result.output, job.look)
+                frame, items = result.frame.analysis, _items(result)
+                data = frame_file(frame, items, paints, job.invisible_layer, original, result.output, job.look)
                 batch.add(result.output, data, [result.frame.source])
                 written[result.output] = data
         report = batch.add(job.output / REPORT_NAME, _report(job, results, carried.tracking).to_json(), sources[:1])

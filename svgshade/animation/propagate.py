@@ -30,9 +30,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..drawing import Drawing, Point
+from ..drawing import Point
 from ..errors import SeedError
-from ..geometry.fills import paint_at
+from ..geometry.analysis import Analysis
 from ..io.layers import DEFAULT_INVISIBLE_LAYER
 from ..shading.engine import Shade
 
@@ -110,12 +110,13 @@ class Propagated:
 def propagate(
     previous: Shade,
     before: Shade | None,
-    this_drawing: Drawing,
-    next_drawing: Drawing,
+    this_frame: Analysis,
+    next_frame: Analysis,
     build: Callable[[Point], Shade],
     invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
 ) -> Propagated:
-    """Carry ``previous`` (frame n; ``before`` is its frame n-1) into ``next_drawing``.
+    """Carry ``previous`` (frame n, analysed as ``this_frame``; ``before`` is its frame n-1)
+    into ``next_frame``.
 
     ``build(seed)`` builds the shade in frame n+1 (it carries the light, layers
     and concavity); a build that returns a shade already judged (the same object:
@@ -128,11 +129,11 @@ def propagate(
         earlier = candidates(before)
         if len(earlier) == len(direct):
             pool.append(direct + (direct - earlier))
-    colour = paint_at(this_drawing, previous.seed, invisible_layer)
+    colour = this_frame.paint_at(previous.seed, invisible_layer)
     tried = 0
     judged: set[int] = set()
     for point in np.concatenate(pool):
-        if paint_at(next_drawing, point, invisible_layer) != colour:
+        if next_frame.paint_at(point, invisible_layer) != colour:
             continue
         tried += 1
         try:
@@ -142,7 +143,7 @@ def propagate(
         if id(shade) in judged:
             continue  # the shade of an area already judged: the same Pi again
         judged.add(id(shade))
-        if not next_drawing.shows(shade.area.polygon):
+        if not next_frame.drawing.shows(shade.area.polygon):
             continue  # beyond the paper: an area wholly past the viewBox has left the picture
         pi, xi = similarity(previous, shade)
         if pi <= xi:

@@ -13,8 +13,8 @@ from pathlib import Path
 from lxml import etree
 
 from ..colour import Palette
-from ..drawing import Drawing
-from ..geometry.areas import InkKey, InkMap
+from ..geometry.analysis import Analysis
+from ..geometry.areas import Bounds
 from ..io.layers import SHADING_LAYER_ID
 from ..io.splice import serialized
 from ..io.writer import (
@@ -52,7 +52,7 @@ PLAIN = Look()
 
 
 def frame_file(
-    drawing: Drawing,
+    frame: Analysis,
     items: Items,
     paints: Mapping[str, Paint],
     invisible_layer: str,
@@ -60,17 +60,17 @@ def frame_file(
     name: str | Path,
     look: Look = PLAIN,
 ) -> bytes:
-    """A frame file's output: ``drawing``'s document with one Shading layer of ``items``,
-    ``original`` being what it was read from and ``name`` the output's file name, drawn with
-    ``look``'s trace lines, palette colours and soft edges."""
-    tree = output_tree(drawing.document, invisible_layer)
-    layer = _shading_layer(tree.getroot(), drawing, items, paints, invisible_layer, SHADING_LAYER_ID, look)
+    """A frame file's output: the analysed ``frame``'s document with one Shading layer of
+    ``items``, ``original`` being what it was read from and ``name`` the output's file name,
+    drawn with ``look``'s trace lines, palette colours and soft edges."""
+    tree = output_tree(frame.drawing.document, invisible_layer)
+    layer = _shading_layer(tree.getroot(), frame, items, paints, invisible_layer, SHADING_LAYER_ID, look)
     return packed_for(name, serialized(tree, original, [layer]))
 
 
 def layer_frames_file(
     document: etree._ElementTree,
-    frames: Sequence[tuple[int, Drawing, Items]],
+    frames: Sequence[tuple[int, Analysis, Items]],
     paints: Mapping[str, Paint],
     invisible_layer: str,
     original: bytes | Path | None,
@@ -78,27 +78,28 @@ def layer_frames_file(
     look: Look = PLAIN,
 ) -> bytes:
     """A layer-frames document's output: a Shading sub-layer in each frame layer, from each
-    frame's (number, drawing, items), drawn with ``look``."""
+    frame's (number, analysis, items), drawn with ``look``."""
     tree = output_tree(document, invisible_layer)
     layers = frame_layers(tree.getroot(), invisible_layer)
     added = [
-        _shading_layer(layers[n - 1], drawing, items, paints, invisible_layer, f"{SHADING_LAYER_ID}-{n}", look)
-        for n, drawing, items in frames
+        _shading_layer(layers[n - 1], frame, items, paints, invisible_layer, f"{SHADING_LAYER_ID}-{n}", look)
+        for n, frame, items in frames
     ]
     return packed_for(name, serialized(tree, original, added))
 
 
 def _shading_layer(
     parent: etree._Element,
-    drawing: Drawing,
+    frame: Analysis,
     items: Items,
     paints: Mapping[str, Paint],
     invisible_layer: str,
     layer_id: str,
     look: Look,
 ) -> etree._Element:
-    """One Shading layer of ``items`` in ``parent``, at ``drawing``'s precision, in ``look``."""
-    coats = coats_of(drawing, items, invisible_layer, look.palette)
+    """One Shading layer of ``items`` in ``parent``, at the ``frame``'s precision, in ``look``."""
+    drawing = frame.drawing
+    coats = coats_of(frame, items, invisible_layer, look.palette)
     return add_shading_layer(
         parent, items, paints, decimals_for(drawing), layer_id, simplify_for(drawing),
         trace_for(drawing, look.trace), coats, look.soft,
@@ -106,10 +107,10 @@ def _shading_layer(
 
 
 def coats_of(
-    drawing: Drawing, items: Items, invisible_layer: str, palette: Palette | None
+    frame: Analysis, items: Items, invisible_layer: str, palette: Palette | None
 ) -> dict[str, list[PaintedPiece]] | None:
     """Each shade's painted pieces under ``palette`` (``None``: the translucent overlay)."""
     if palette is None:
         return None
-    inkmap = InkMap.of(drawing, InkKey.of(None, invisible_layer))
+    inkmap = frame.inkmap(Bounds.of(None, invisible_layer))
     return {item.name: painted_pieces(item, inkmap, palette) for item in items if isinstance(item, Shade)}

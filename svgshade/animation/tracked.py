@@ -14,7 +14,7 @@ was lost or is uncertain so far, and the surfaces inflated so far.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Generic, Literal, TypeVar
 
@@ -22,9 +22,7 @@ import shapely
 
 from ..drawing import Point
 from ..errors import InputError, SeedError
-from ..geometry.areas import InkKey, InkMap
 from ..geometry.catalog import list_areas, placed
-from ..geometry.fills import paint_at
 from ..geometry.surface import SurfaceMemo
 from ..light import Light
 from ..paint import SHADE_PAINT
@@ -120,10 +118,6 @@ class RunState:
 
     def step(self, frame: Frame) -> None:
         self.frame_before, self.previous_frame = self.previous_frame, frame
-
-    def key(self, layers: Sequence[str] | None) -> InkKey:
-        """The ink that bounds an item's areas: its own layers, the job's gaps and invisible layer."""
-        return InkKey.of(layers, self.job.invisible_layer, self.job.close_gaps)
 
 
 @dataclass(frozen=True)
@@ -284,17 +278,14 @@ class ShadeBuilder:
 
     def __call__(self, seed: Point, joined: tuple[Point, ...] = ()) -> Shade:
         """The shade from ``seed``; with ``joined``, of the union of its area and theirs."""
-        job, spec = self.run.job, self.spec
-        layers = list(spec.layers) if spec.layers else None
+        spec, bounds = self.spec, self.run.job.bounds(self.spec.layers)
         if self.built and not joined:
-            inkmap = InkMap.of(self.frame.drawing, self.run.key(layers))
-            known = self.built.get(inkmap.area_at(seed).polygon)
+            known = self.built.get(self.frame.analysis.inkmap(bounds).area_at(seed).polygon)
             if known is not None:
                 return known
         shade = build_shade(
-            self.frame.drawing, self.light, seed, name=spec.name, concave=spec.concave, layers=layers,
-            invisible_layer=job.invisible_layer, close_gaps=job.close_gaps, construction=spec.construction,
-            joined=joined, surfaces=self.run.surfaces, tones=job.look.tones,
+            self.frame.analysis, self.light, seed, name=spec.name, concave=spec.concave, bounds=bounds,
+            construction=spec.construction, joined=joined, surfaces=self.run.surfaces, tones=self.run.job.look.tones,
         )  # fmt: skip
         if spec.construction != "walk" and not joined:
             self.built[shade.area.polygon] = shade
@@ -320,7 +311,7 @@ class TrackedShade(Tracked[ShadeJob, Shade]):
         if isinstance(at, tuple):
             return self.build(run, frame, light, (at,))
         # An area's number, a union or an element id, placed on this frame's areas.
-        entries = list_areas(frame.drawing, run.key(self.layers))
+        entries = list_areas(frame.analysis, run.job.bounds(self.layers))
         return self.build(run, frame, light, placed(at, entries, frame.drawing))
 
     def build(self, run: RunState, frame: Frame, light: Light, click: tuple[Point, ...]) -> Shade:
@@ -335,7 +326,8 @@ class TrackedShade(Tracked[ShadeJob, Shade]):
             return None
         assert run.previous_frame is not None
         build = ShadeBuilder(run, self.spec, frame, light)
-        result = propagate(previous, before, run.previous_frame.drawing, frame.drawing, build, run.job.invisible_layer)
+        before_frame, invisible = run.previous_frame.analysis, run.job.invisible_layer
+        result = propagate(previous, before, before_frame, frame.analysis, build, invisible)
         if result.shade is None or result.confidence is None:
             return None
         claims = [Claim(self.spec.layers, previous.seed, result.shade.seed)]
@@ -402,10 +394,7 @@ class TrackedShadow(Tracked[ShadowJob, Shadow]):
 
     def build(self, run: RunState, frame: Frame, light: Light, click: tuple[Point, ...]) -> Shadow:
         start, end = click
-        return build_shadow(
-            frame.drawing, light, start, end, name=self.name, layers=self.layers,
-            invisible_layer=run.job.invisible_layer, close_gaps=run.job.close_gaps,
-        )  # fmt: skip
+        return build_shadow(frame.analysis, light, start, end, name=self.name, bounds=run.job.bounds(self.layers))
 
     def carry(
         self, run: RunState, frame: Frame, light: Light, previous: Shadow, before: Shadow | None
@@ -414,18 +403,18 @@ class TrackedShadow(Tracked[ShadowJob, Shadow]):
         job = run.job
         assert run.previous_frame is not None
         drag = (previous.end[0] - previous.start[0], previous.end[1] - previous.start[1])
-        receiving = paint_at(run.previous_frame.drawing, previous.end, job.invisible_layer)
+        receiving = run.previous_frame.analysis.paint_at(previous.end, job.invisible_layer)
         # The casting shade is a plain shade of the casting area, bounded by the shadow's layers.
         casting = ShadeBuilder(run, ShadeJob(previous.name, {}, SHADE_PAINT, layers=self.spec.layers), frame, light)
         earlier = before.casting if before is not None else None
         moved = propagate(
-            previous.casting, earlier, run.previous_frame.drawing, frame.drawing, casting, job.invisible_layer
+            previous.casting, earlier, run.previous_frame.analysis, frame.analysis, casting, job.invisible_layer
         )
         if moved.shade is None or moved.confidence is None:
             return None
         start = moved.shade.seed
         end = (start[0] + drag[0], start[1] + drag[1])
-        if paint_at(frame.drawing, end, job.invisible_layer) != receiving:
+        if frame.analysis.paint_at(end, job.invisible_layer) != receiving:
             return None
         try:
             shadow = self.build(run, frame, light, (start, end))

@@ -17,6 +17,7 @@ from pathlib import Path
 from ..animation.animate import run_job
 from ..animation.job import load_job
 from ..errors import InputError
+from ..geometry.analysis import Analysis
 from ..io.files import make_folder
 from ..io.reader import read_svg
 from ..io.writer import write_svg
@@ -63,8 +64,9 @@ def run(folder: str | Path) -> DemoResult:
     with resources.as_file(resources.files("svgshade") / "data" / DRAWING) as bundled, _copying(source):
         shutil.copyfile(bundled, source)
     drawing = read_svg(source)
-    items: list[Shade | Shadow] = [build_shade(drawing, LIGHT, seed, name=name) for name, seed in SEEDS]
-    items += [build_shadow(drawing, LIGHT, a, b, name=name) for name, a, b in SHADOWS]
+    analysis = Analysis(drawing)  # every click's areas found on one ink map
+    items: list[Shade | Shadow] = [build_shade(analysis, LIGHT, seed, name=name) for name, seed in SEEDS]
+    items += [build_shadow(analysis, LIGHT, a, b, name=name) for name, a, b in SHADOWS]
     paints = {name: PAINT for name, _ in SEEDS} | {name: SHADOW_PAINT for name, _, _ in SHADOWS}
     shaded = write_svg(drawing, items, folder / "snowman-shaded.svg", paints)
     # The animation: copy the bundled job and its frames, then run the job there.

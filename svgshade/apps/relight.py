@@ -54,7 +54,7 @@ def build_in_frame(frame: Frame, light: Light, item: Planned, settings: RelightS
     """``item`` built in ``frame`` under ``light``. An error about the click names the
     frame's file, as the command line's does."""
     try:
-        return build_planned(frame.drawing, light, item, settings.invisible_layer, settings.close_gaps)
+        return build_planned(frame.analysis, light, item, settings.invisible_layer, settings.close_gaps)
     except InputError as exc:
         if exc.source is not None or exc.lines is not None:
             raise

@@ -36,7 +36,6 @@ from ..animation.tracked import Kind, where
 from ..clicks import AreaUnion, ClickAt
 from ..drawing import Point
 from ..errors import InputError
-from ..geometry.areas import InkKey
 from ..geometry.catalog import AreaEntry, area_number_at, list_areas, placed
 from ..io.budget import DEFAULT_LIMITS, Limits
 from ..io.files import read_regular, write_over_own
@@ -257,8 +256,7 @@ class Session:
 
     def _entries(self, spec: ShadeJob, number: int) -> list[AreaEntry]:
         """Frame ``number``'s areas as ``spec``'s bounding layers see them (``svgshade areas``)."""
-        layers = list(spec.layers) if spec.layers else None
-        return list_areas(self.frame(number).drawing, InkKey.of(layers, self.job.invisible_layer, self.job.close_gaps))
+        return list_areas(self.frame(number).analysis, self.job.bounds(spec.layers))
 
     def _union(self, spec: ShadeJob, number: int, points: tuple[Point, ...]) -> ClickAt:
         """The union of the areas at ``points`` on frame ``number`` (one area: its number)."""
@@ -479,8 +477,7 @@ def _planned(job: Job, name: str, number: int, frame: Frame) -> PlannedShade | P
         if s.name == name and seed is not None:
             if isinstance(seed, tuple):
                 return PlannedShade.of(name, (seed,), s)
-            layers = list(s.layers) if s.layers else None
-            entries = list_areas(frame.drawing, InkKey.of(layers, job.invisible_layer, job.close_gaps))
+            entries = list_areas(frame.analysis, job.bounds(s.layers))
             return PlannedShade.of(name, placed(seed, entries, frame.drawing), s)
     for d in job.shadows:
         if d.name == name and number in d.drags:

@@ -14,7 +14,7 @@ is the same from any click in its area. So a sweep
 
 The work is split into :class:`Task` values, one per (group of lights, chunk of frames),
 each holding the frames' own bytes and the frames as tracking left them, flattened and with
-their areas found (:class:`svgshade.drawing.PortableDrawing`): a worker needs neither the job
+their areas found (:class:`svgshade.geometry.analysis.PortableAnalysis`): a worker needs neither the job
 file nor a shared folder, only svgshade, and flattens no frame again. A task shades each of
 its frames under every light of its group, so a frame is parsed once per task, not once per
 light (measured by ``benchmarks/bench_sweep.py`` on 2 cores, when workers still flattened the
@@ -47,8 +47,10 @@ from ..animation.preview import contact_sheet, render_image
 from ..animation.report import Review, Status
 from ..animation.shaded import Look, frame_file, layer_frames_file
 from ..constructions import DEFAULT_CONSTRUCTION, Construction
-from ..drawing import Drawing, Point, PortableDrawing
+from ..drawing import Point
 from ..errors import InputError
+from ..geometry.analysis import Analysis, PortableAnalysis
+from ..geometry.areas import Bounds
 from ..io.budget import DEFAULT_LIMITS, Limits
 from ..io.files import OutputBatch, check_output, make_folder, os_problem, resolved
 from ..io.reader import drawing_from_tree
@@ -152,8 +154,8 @@ class Task:
 
     ``data`` holds the frames' files (``name`` -> bytes); for layer frames, the one
     document, and ``output`` the file name of every plan. ``outputs`` maps each plan's
-    frame number to its file name inside each variation's folder. ``drawings`` maps frame
-    files' numbers to their drawings as tracking left them (flattened, their areas found),
+    frame number to its file name inside each variation's folder. ``analyses`` maps frame
+    files' numbers to their analyses as tracking left them (flattened, their areas found),
     so that a worker need not do either again (none for layer frames: their one document
     is read whole).
     """
@@ -166,14 +168,15 @@ class Task:
     invisible_layer: str
     close_gaps: float
     paints: tuple[tuple[str, Paint], ...]
-    drawings: tuple[tuple[int, PortableDrawing], ...] = ()
+    analyses: tuple[tuple[int, PortableAnalysis], ...] = ()
     look: Look = field(default_factory=Look)
 
 
 class FrameCache:
     """The frames a process has read for earlier tasks, kept for the tasks of other lights.
 
-    A frame's drawing, and every area found on it, do not depend on the light: a worker
+    A frame's analysis (its drawing, and every area found on it) does not depend on the
+    light: a worker
     that shades the same frames under another light reads them once. Keyed by the file's
     name and a digest of its bytes; the least recently used are dropped past ``size``
     (``None``: none are).
@@ -181,13 +184,13 @@ class FrameCache:
 
     def __init__(self, size: int | None = 64) -> None:
         self.size = size
-        self._frames: OrderedDict[tuple[str, str, str], tuple[etree._ElementTree, list[Drawing]]] = OrderedDict()
+        self._frames: OrderedDict[tuple[str, str, str], tuple[etree._ElementTree, list[Analysis]]] = OrderedDict()
 
     def read(
-        self, name: str, data: bytes, layer_frames: bool, invisible_layer: str, portable: PortableDrawing | None = None
-    ) -> tuple[etree._ElementTree, list[Drawing]]:
-        """The parsed document and its drawings (one, or one per frame layer); a frame
-        file's drawing is ``portable`` with the document, when given, not flattened here."""
+        self, name: str, data: bytes, layer_frames: bool, invisible_layer: str, portable: PortableAnalysis | None = None
+    ) -> tuple[etree._ElementTree, list[Analysis]]:
+        """The parsed document and its analysed drawings (one, or one per frame layer); a frame
+        file's analysis is ``portable`` with the document, when given, not flattened here."""
         digest = digest_of(data)
         key = self._key(name, digest, layer_frames, invisible_layer)
         found = self._frames.get(key)
@@ -196,13 +199,13 @@ class FrameCache:
             return found
         tree = parse_svg_bytes(data, name)
         if layer_frames:
-            drawings = [f.drawing for f in frames_of_document(tree, Path(name), invisible_layer)]
+            analyses = [f.analysis for f in frames_of_document(tree, Path(name), invisible_layer)]
         elif portable is not None:
-            drawings = [portable.drawing(tree)]
+            analyses = [portable.analysis(tree)]
         else:
-            drawings = [drawing_from_tree(tree, Path(name))]
-        self.keep(name, digest, layer_frames, invisible_layer, tree, drawings)
-        return tree, drawings
+            analyses = [Analysis(drawing_from_tree(tree, Path(name)))]
+        self.keep(name, digest, layer_frames, invisible_layer, tree, analyses)
+        return tree, analyses
 
     def keep(
         self,
@@ -211,12 +214,12 @@ class FrameCache:
         layer_frames: bool,
         invisible_layer: str,
         tree: etree._ElementTree,
-        drawings: list[Drawing],
+        analyses: list[Analysis],
     ) -> None:
         """Hold a file already read, as :meth:`read` would have read it: ``tree`` parsed
         from the bytes of this ``digest`` (:func:`svgshade.animation.frames.digest_of`), and its
-        drawings (one, or one per frame layer)."""
-        self._frames[self._key(name, digest, layer_frames, invisible_layer)] = (tree, drawings)
+        analysed drawings (one, or one per frame layer)."""
+        self._frames[self._key(name, digest, layer_frames, invisible_layer)] = (tree, analyses)
         while self.size is not None and len(self._frames) > self.size:
             self._frames.popitem(last=False)
 
@@ -254,15 +257,15 @@ def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
     results = []
     files = dict(task.data)
     names = dict(task.outputs)
-    drawings = dict(task.drawings)
+    analyses = dict(task.analyses)
     paints = dict(task.paints)
     for plan in task.plans:
         name = names[plan.number]
         data = files[name]
-        _, (drawing,) = cache.read(name, data, False, task.invisible_layer, drawings.get(plan.number))
+        _, (frame,) = cache.read(name, data, False, task.invisible_layer, analyses.get(plan.number))
         for v in task.variations:
-            items = _built(task, v.light, plan, drawing)
-            file = frame_file(drawing, items, paints, task.invisible_layer, data, name, task.look)
+            items = _built(task, v.light, plan, frame)
+            file = frame_file(frame, items, paints, task.invisible_layer, data, name, task.look)
             results.append(Output(v.name, name, file))
     return results
 
@@ -270,46 +273,42 @@ def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
 def _layer_frames_output(task: Task, variation: Variation, frames: FrameCache) -> Output:
     """The one document of layer frames, every frame shaded under ``variation``'s light."""
     ((source, data),) = task.data
-    tree, drawings = frames.read(source, data, True, task.invisible_layer)
+    tree, analyses = frames.read(source, data, True, task.invisible_layer)
     shaded = []
     for plan in task.plans:
-        drawing = drawings[plan.number - 1]
-        shaded.append((plan.number, drawing, _built(task, variation.light, plan, drawing)))
+        frame = analyses[plan.number - 1]
+        shaded.append((plan.number, frame, _built(task, variation.light, plan, frame)))
     name = task.outputs[0][1]
     file = layer_frames_file(tree, shaded, dict(task.paints), task.invisible_layer, data, name, task.look)
     return Output(variation.name, name, file)
 
 
-def _built(task: Task, light: Light, plan: FramePlan, drawing: Drawing) -> list[Shade | Shadow]:
+def _built(task: Task, light: Light, plan: FramePlan, frame: Analysis) -> list[Shade | Shadow]:
     items: list[Shade | Shadow] = []
     for item in plan.items:
         with contextlib.suppress(InputError):  # this light casts no shadow there (it faces the casting area)
-            items.append(build_planned(drawing, light, item, task.invisible_layer, task.close_gaps, task.look.tones))
+            items.append(build_planned(frame, light, item, task.invisible_layer, task.close_gaps, task.look.tones))
     return items
 
 
 def build_planned(
-    drawing: Drawing,
+    frame: Analysis,
     light: Light,
     item: PlannedShade | PlannedShadow,
     invisible_layer: str,
     close_gaps: float,
     tones: ToneSet = NO_TONES,
 ) -> Shade | Shadow:
-    """A tracked shade or shadow built under ``light`` from its click in ``drawing`` (a shade
-    with ``tones``). Raises :class:`InputError` as the command line would (a shadow this
-    light does not cast)."""
-    layers = list(item.layers) if item.layers else None
+    """A tracked shade or shadow built under ``light`` from its click in the analysed
+    ``frame`` (a shade with ``tones``). Raises :class:`InputError` as the command line would
+    (a shadow this light does not cast)."""
+    bounds = Bounds.of(item.layers, invisible_layer, close_gaps)
     if isinstance(item, PlannedShade):
         return build_shade(
-            drawing, light, item.seed, name=item.name, concave=item.concave, layers=layers,
-            construction=item.construction, invisible_layer=invisible_layer, close_gaps=close_gaps,
-            joined=item.joined, tones=tones,
+            frame, light, item.seed, name=item.name, concave=item.concave, bounds=bounds,
+            construction=item.construction, joined=item.joined, tones=tones,
         )  # fmt: skip
-    return build_shadow(
-        drawing, light, item.start, item.end, name=item.name, layers=layers, invisible_layer=invisible_layer,
-        close_gaps=close_gaps,
-    )  # fmt: skip
+    return build_shadow(frame, light, item.start, item.end, name=item.name, bounds=bounds)
 
 
 # --------------------------------------------------------------------------- the sweep
@@ -462,7 +461,7 @@ class _Queue:
     done: int = 0
     #: The tracked frames, for tasks run here (no executor): tracking has flattened each
     #: and found its areas already. An executor's workers are other processes: their tasks
-    #: carry the frames instead (``Task.drawings``), and they parse only the documents.
+    #: carry the frames instead (``Task.analyses``), and they parse only the documents.
     tracked: FrameCache = field(default_factory=lambda: FrameCache(size=None))
 
     def frame(self, result: FrameResult) -> None:
@@ -470,7 +469,7 @@ class _Queue:
         if self.executor is None:
             frame = result.frame
             self.tracked.keep(frame.source.name, frame.digest, False, self.job.invisible_layer, frame.document,
-                              [frame.drawing])  # fmt: skip
+                              [frame.analysis])  # fmt: skip
         if result.frame.number == len(self.job.frames):
             self.flush(last=True)
         elif result.frame.number in self.chunk_ends:
@@ -489,14 +488,14 @@ class _Queue:
         plans = tuple(plan_of(self.job, r) for r in self.chunk)
         data = tuple((r.frame.source.name, r.frame.data) for r in self.chunk)
         outputs = tuple((r.frame.number, r.frame.source.name) for r in self.chunk)
-        drawings = (
-            () if self.executor is None else tuple((r.frame.number, r.frame.drawing.portable()) for r in self.chunk)
+        analyses = (
+            () if self.executor is None else tuple((r.frame.number, r.frame.analysis.portable()) for r in self.chunk)
         )
         paints = self.paints
         self.chunk = []
         job = self.job
         for group in _groups(self.variations, 1 if last else LIGHTS_PER_TASK):
-            task = Task(group, plans, data, outputs, False, job.invisible_layer, job.close_gaps, paints, drawings)
+            task = Task(group, plans, data, outputs, False, job.invisible_layer, job.close_gaps, paints, analyses)
             self.add(replace(task, look=job.look))
 
     def layer_frames(self, carried: CarriedJob) -> None:
@@ -506,9 +505,9 @@ class _Queue:
         outputs = tuple((p.number, self.job.layers_file.name) for p in plans)
         paints = self.paints
         if self.executor is None and carried.document is not None:
-            drawings = [r.frame.drawing for r in carried.frames]
+            analyses = [r.frame.analysis for r in carried.frames]
             digest = carried.frames[0].frame.digest
-            self.tracked.keep(data[0][0], digest, True, self.job.invisible_layer, carried.document, drawings)
+            self.tracked.keep(data[0][0], digest, True, self.job.invisible_layer, carried.document, analyses)
         for v in self.variations:  # one light a task: the whole document is one output a light
             task = Task((v,), plans, data, outputs, True, self.job.invisible_layer, self.job.close_gaps, paints)
             self.add(replace(task, look=self.job.look))

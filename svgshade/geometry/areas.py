@@ -14,7 +14,7 @@ import colorsys
 import itertools
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 
 import numpy as np
@@ -117,15 +117,17 @@ class Area:
 
 
 @dataclass(frozen=True)
-class InkKey:
+class Bounds:
     """Which ink bounds areas: the bounding layers (``None``: all), casefolded and sorted,
     the invisible-lines layer, and the gaps closed (up to this many user units). One value
-    from the command line or job to every stage that finds areas, and the key their caches
-    are kept under."""
+    from the command line or job to every stage that finds areas, and the key their ink
+    maps are kept under (:class:`svgshade.geometry.analysis.Analysis`). ``spelled`` is the
+    layers as the user wrote them, for messages; it is not part of the key."""
 
     layers: tuple[str, ...] | None
     invisible_layer: str
     close_gaps: float = 0.0
+    spelled: tuple[str, ...] = field(default=(), compare=False)
 
     @classmethod
     def of(
@@ -133,13 +135,23 @@ class InkKey:
         layers: Sequence[str] | None = None,
         invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
         close_gaps: float = 0.0,
-    ) -> InkKey:
+    ) -> Bounds:
         chosen = tuple(sorted(label.casefold() for label in layers)) if layers else None
-        return cls(chosen, invisible_layer.casefold(), float(close_gaps))
+        return cls(chosen, invisible_layer.casefold(), float(close_gaps), tuple(layers or ()))
+
+    def check(self, drawing: Drawing) -> None:
+        """Raise :class:`InputError` naming the drawing when a bounding layer is not in it,
+        or the gap size is not a size."""
+        for label in self.spelled:
+            if not drawing.has_layer(label):
+                known = ", ".join(repr(label) for label in drawing.layer_labels) or "none"
+                raise InputError(f"no layer labelled '{label}' (layers: {known})", drawing.source)
+        if not (math.isfinite(self.close_gaps) and self.close_gaps >= 0):
+            raise InputError(f"a gap size is a number of user units, 0 or more, got {self.close_gaps}")
 
 
 #: All the drawing's ink bounds areas; the default invisible-lines layer; no gap closed.
-ALL_INK = InkKey.of()
+ALL_INK = Bounds.of()
 
 
 class InkMap:
@@ -199,26 +211,12 @@ class InkMap:
         self._unions: dict[tuple[float, ...], Area] = {}
 
     @classmethod
-    def of(cls, drawing: Drawing, ink: InkKey = ALL_INK) -> InkMap:
-        """The ink map of ``drawing`` bounded by ``ink`` (its layers, its invisible-lines
-        layer, its gaps closed), built once and kept in ``drawing.derived``."""
-        if not (math.isfinite(ink.close_gaps) and ink.close_gaps >= 0):
-            raise InputError(f"a gap size is a number of user units, 0 or more, got {ink.close_gaps}")
-        inkmap = drawing.derived.get(InkMap, ink)
-        if inkmap is None:
-            try:
-                inkmap = cls._build(drawing, ink)
-            except InputError as exc:
-                if exc.source is not None:
-                    raise
-                raise InputError(exc.message, drawing.source, exc.line, exc.column) from None  # name the file
-            drawing.derived.keep(InkMap, ink, inkmap)
-        return inkmap
-
-    @classmethod
-    def _build(cls, drawing: Drawing, ink: InkKey) -> InkMap:
+    def build(cls, drawing: Drawing, bounds: Bounds = ALL_INK) -> InkMap:
+        """The ink map of ``drawing`` bounded by ``bounds`` (its layers, its invisible-lines
+        layer, its gaps closed), built now: :meth:`Analysis.inkmap
+        <svgshade.geometry.analysis.Analysis.inkmap>` builds each once."""
         tol = drawing.tolerance
-        layers, invisible_layer = ink.layers, ink.invisible_layer
+        layers, invisible_layer = bounds.layers, bounds.invisible_layer
         bounding: list[tuple[int, Shape]] = []
         walls: list[BaseGeometry] = []
         protect: list[BaseGeometry] = []
@@ -242,7 +240,7 @@ class InkMap:
                 if shape.fill is not None and order > first:
                     protect.append(shape_fill_area(shape, tol))
         painted = paint_in_order(bounding, tol)
-        return cls(drawing, painted, walls, shapely.union_all(protect) if protect else None, ink.close_gaps)
+        return cls(drawing, painted, walls, shapely.union_all(protect) if protect else None, bounds.close_gaps)
 
     def area_at(self, seed: Sequence[float], detail_fraction: float = DETAIL_FRACTION) -> Area:
         """The closed area around ``seed`` (x, y), as a paint bucket sees it.

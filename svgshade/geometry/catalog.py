@@ -22,7 +22,8 @@ from ..errors import InputError
 from ..io.layers import GROUPMODE, LABEL
 from ..io.namespaces import INKSCAPE_NS, SVG_NS
 from ..io.writer import decimals_for, geometry_to_path_data, output_tree
-from .areas import ALL_INK, InkKey, InkMap
+from .analysis import Analysis
+from .areas import ALL_INK, Bounds
 from .ink import shape_fill_area
 
 #: Areas smaller than this share of the drawing's ink extent are slivers: not listed.
@@ -47,9 +48,10 @@ class AreaEntry:
         return float(self.polygon.area)
 
 
-def list_areas(drawing: Drawing, ink: InkKey = ALL_INK) -> list[AreaEntry]:
-    """Every area of ``drawing`` that ``ink`` bounds, numbered; see the module docstring."""
-    inkmap = InkMap.of(drawing, ink)
+def list_areas(subject: Drawing | Analysis, bounds: Bounds = ALL_INK) -> list[AreaEntry]:
+    """Every area of a drawing (or of an analysed one) that ``bounds`` bounds, numbered;
+    see the module docstring."""
+    inkmap = Analysis.of(subject).inkmap(bounds)
     x0, y0, x1, y1 = inkmap.extent
     floor = MIN_SHARE * (x1 - x0) * (y1 - y0)
     found: list[tuple[str | None, Polygon]] = []
@@ -75,13 +77,15 @@ def list_areas(drawing: Drawing, ink: InkKey = ALL_INK) -> list[AreaEntry]:
 MAX_PART_AREAS = 300
 
 
-def parts(drawing: Drawing, entries: Sequence[AreaEntry], ink: InkKey = ALL_INK) -> dict[int, tuple[int, ...]]:
+def parts(
+    subject: Drawing | Analysis, entries: Sequence[AreaEntry], bounds: Bounds = ALL_INK
+) -> dict[int, tuple[int, ...]]:
     """The areas that are shaded as one form with others (the bands one outline encloses,
     :meth:`InkMap._outlined_part`): each such area's number, to the numbers of its part's
     areas. Empty for a drawing of more than :data:`MAX_PART_AREAS` areas."""
     if len(entries) > MAX_PART_AREAS:
         return {}
-    inkmap = InkMap.of(drawing, ink)
+    inkmap = Analysis.of(subject).inkmap(bounds)
     by_form: dict[int, list[int]] = {}
     for entry in entries:
         if entry.paint is None:

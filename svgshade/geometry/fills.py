@@ -13,9 +13,7 @@ from dataclasses import dataclass
 import shapely
 from shapely.geometry.base import BaseGeometry
 
-from ..drawing import Drawing
-from ..io.layers import DEFAULT_INVISIBLE_LAYER
-from .areas import InkKey, InkMap
+from .visible import Painted
 
 
 @dataclass(frozen=True, eq=False)
@@ -31,18 +29,10 @@ class FillIndex:
     tree: shapely.STRtree | None
 
     @classmethod
-    def of(cls, drawing: Drawing, invisible_layer: str = DEFAULT_INVISIBLE_LAYER) -> FillIndex:
-        """The fill index of ``drawing``, built once and kept in ``drawing.derived``."""
-        key = invisible_layer.casefold()
-        index = drawing.derived.get(FillIndex, key)
-        if index is None:
-            index = drawing.derived.keep(FillIndex, key, cls._build(drawing, invisible_layer))
-        return index
-
-    @classmethod
-    def _build(cls, drawing: Drawing, invisible_layer: str) -> FillIndex:
-        # The visible map of every layer already holds each shape's whole fill, in order.
-        painted = InkMap.of(drawing, InkKey.of(None, invisible_layer)).painted
+    def build(cls, painted: Sequence[Painted]) -> FillIndex:
+        """The index of the fills of ``painted``: an ink map's visible map of every layer
+        (:attr:`InkMap.painted <svgshade.geometry.areas.InkMap.painted>`), which already
+        holds each shape's whole fill, in order."""
         fills = tuple(
             (p.order, p.shape.fill, p.fill) for p in painted if p.shape.fill is not None and not p.fill.is_empty
         )
@@ -55,8 +45,3 @@ class FillIndex:
         where = shapely.Point(float(point[0]), float(point[1]))
         hits = [self.fills[i] for i in self.tree.query(where, predicate="intersects")]
         return max(hits, key=lambda f: f[0])[1] if hits else None
-
-
-def paint_at(drawing: Drawing, point: Sequence[float], invisible_layer: str = DEFAULT_INVISIBLE_LAYER) -> str | None:
-    """The fill of the topmost visible filled shape of ``drawing`` at ``point``, or ``None``."""
-    return FillIndex.of(drawing, invisible_layer).paint_at(point)

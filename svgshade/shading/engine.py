@@ -44,11 +44,11 @@ from shapely.geometry.base import BaseGeometry
 from ..constructions import CONSTRUCTIONS, DEFAULT_CONSTRUCTION, Construction
 from ..drawing import Drawing, Point
 from ..errors import InputError
-from ..geometry.areas import DETAIL_FRACTION, Area, InkKey, InkMap
+from ..geometry.analysis import Analysis
+from ..geometry.areas import ALL_INK, DETAIL_FRACTION, Area, Bounds
 from ..geometry.overlay import polygons_over
 from ..geometry.surface import SurfaceMemo
 from ..io.flatten import catmull_rom
-from ..io.layers import DEFAULT_INVISIBLE_LAYER
 from ..light import Light, PointLight, Sun
 from .chordsweep import Run, point_runs, runs
 from .filter import bilateral_filter_lines
@@ -294,16 +294,14 @@ def on_chords(points: np.ndarray, far: np.ndarray, near: np.ndarray) -> np.ndarr
 
 
 def build_shade(
-    drawing: Drawing,
+    subject: Drawing | Analysis,
     light: Light,
     seed: Sequence[float],
     *,
     name: str = "shade",
     concave: bool = False,
-    layers: Sequence[str] | None = None,
-    invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
+    bounds: Bounds = ALL_INK,
     detail_fraction: float = DETAIL_FRACTION,
-    close_gaps: float = 0.0,
     construction: Construction = DEFAULT_CONSTRUCTION,
     joined: Sequence[Sequence[float]] = (),
     surfaces: SurfaceMemo | None = None,
@@ -313,18 +311,15 @@ def build_shade(
     ``construction`` (see the module docstring). ``joined`` are clicks in further areas that
     form one form with the seed's (:meth:`InkMap.united`; they must touch it or each other).
 
-    ``layers`` limits the strokes that bound the shade to those layers (all when
-    ``None``); stroke ends up to ``close_gaps`` user units from other ink close the
-    area (:mod:`svgshade.geometry.gaps`). Raises :class:`~svgshade.errors.SeedError` when the
+    ``subject`` is the drawing, or an :class:`~svgshade.geometry.analysis.Analysis` of it that
+    keeps the areas found for the next call. ``bounds`` says which ink bounds the area: its
+    layers (all by default), the invisible-lines layer, and the gaps closed
+    (:mod:`svgshade.geometry.gaps`). Raises :class:`~svgshade.errors.SeedError` when the
     seed is not inside a closed area.
     """
     if len(seed) != 2:
         raise InputError(f"a seed is two numbers, got {tuple(seed)}")
-    for label in layers or ():
-        if not drawing.has_layer(label):
-            known = ", ".join(repr(label) for label in drawing.layer_labels) or "none"
-            raise InputError(f"no layer labelled '{label}' (layers: {known})", drawing.source)
-    inkmap = InkMap.of(drawing, InkKey.of(layers, invisible_layer, close_gaps))
+    inkmap = Analysis.of(subject).inkmap(bounds)
     area = inkmap.united([seed, *joined], detail_fraction) if joined else inkmap.area_at(seed, detail_fraction)
     shade = shade_in_area(
         area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction, surfaces=surfaces,

@@ -33,8 +33,8 @@ from shapely.geometry.base import BaseGeometry
 
 from ..drawing import Drawing, Point
 from ..errors import InputError, SeedError
-from ..geometry.areas import DETAIL_FRACTION, Area, InkKey, InkMap
-from ..io.layers import DEFAULT_INVISIBLE_LAYER
+from ..geometry.analysis import Analysis
+from ..geometry.areas import ALL_INK, DETAIL_FRACTION, Area, Bounds
 from ..light import Light
 from .engine import Shade, ring_polygon, shade_in_area
 
@@ -108,18 +108,17 @@ def _crossing(start: np.ndarray, end: np.ndarray, cast: Area, receive: Area) -> 
 
 
 def build_shadow(
-    drawing: Drawing,
+    subject: Drawing | Analysis,
     light: Light,
     start: Sequence[float],
     end: Sequence[float],
     *,
     name: str = "shadow",
-    layers: Sequence[str] | None = None,
-    invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
+    bounds: Bounds = ALL_INK,
     detail_fraction: float = DETAIL_FRACTION,
-    close_gaps: float = 0.0,
 ) -> Shadow:
-    """The shadow the area around ``start`` casts on the area around ``end`` (a drag).
+    """The shadow the area around ``start`` casts on the area around ``end`` (a drag), in a
+    drawing or an analysed one; ``bounds`` as for :func:`~svgshade.shading.engine.build_shade`.
 
     Raises :class:`~svgshade.errors.SeedError` when the drag starts or ends
     outside every closed area or stays in one area, and
@@ -129,7 +128,7 @@ def build_shadow(
     a = np.asarray(start, dtype=float).reshape(2)
     b = np.asarray(end, dtype=float).reshape(2)
     what = f"shadow drag ({a[0]:g}, {a[1]:g}) to ({b[0]:g}, {b[1]:g})"
-    inkmap = InkMap.of(drawing, InkKey.of(layers, invisible_layer, close_gaps))
+    inkmap = Analysis.of(subject).inkmap(bounds)
     try:
         cast = inkmap.area_at((float(a[0]), float(a[1])), detail_fraction)
         receive = inkmap.area_at((float(b[0]), float(b[1])), detail_fraction)
