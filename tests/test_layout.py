@@ -118,3 +118,26 @@ def test_eq1_is_written_once():
 )
 def test_named_modules_stay_apart(module, must_not_import):
     assert must_not_import not in GRAPH[module]
+
+
+#: Modules a test reaches other than by importing them, and how.
+REACHED_OTHERWISE = {
+    "svgshade.drawing": "through svgshade.Drawing and svgshade.read_svg, the package's own exports",
+}
+
+
+def test_every_stage_module_is_imported_by_a_test():
+    """Each module has tests of its own (``tests/test_stages.py`` holds those of modules no
+    other test needs): a module only reached through the command line is tested by chance."""
+    tests = Path(__file__).resolve().parent
+    imported: set[str] = set()
+    for path in tests.glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("svgshade"):
+                imported.add(node.module or "")
+                imported.update(f"{node.module}.{a.name}" for a in node.names)
+            elif isinstance(node, ast.Import):
+                imported.update(a.name for a in node.names)
+    stages = [m for m, p in MODULES.items() if p.name != "__init__.py"]
+    untested = [m for m in stages if m not in imported and m not in REACHED_OTHERWISE]
+    assert not untested, f"no test imports {untested}"
