@@ -178,11 +178,11 @@ def shade(
     # The clicks and drags, from the options (with none, the drawing's own: see shade_drawing).
     clicks = [(options.click(s), False) for s in seed or []] + [(options.click(s), True) for s in concave_seed or []]
     shades = tuple(
-        ShadeJob(f"shade-{i}", {1: at}, paint, concave=concave, layers=layers, construction=chosen)
+        ShadeJob.of(f"shade-{i}", {1: at}, paint, concave=concave, layers=layers, construction=chosen)
         for i, (at, concave) in enumerate(clicks, start=1)
     )
     shadows = tuple(
-        ShadowJob(f"shadow-{i}", {1: options.drag(s)}, shadow_paint, layers=layers)
+        ShadowJob.of(f"shadow-{i}", {1: options.drag(s)}, shadow_paint, layers=layers)
         for i, s in enumerate(shadow or [], start=1)
     )
     if same_file(output, input):

@@ -129,7 +129,7 @@ def _job(input: Path, output: Path, seeds: list[str] | None) -> Job:
             raise InputError("--seed is for one drawing; a job lists its own clicks", "--seed")
         return load_job(input, output)
     clicks = [options.click(text) for text in seeds or ()]
-    shades = tuple(ShadeJob(f"shade-{i}", {1: at}, SHADE_PAINT) for i, at in enumerate(clicks, start=1))
+    shades = tuple(ShadeJob.of(f"shade-{i}", {1: at}, SHADE_PAINT) for i, at in enumerate(clicks, start=1))
     return Job(
         source=input, frames=(input,), layers_file=None, output=output,
         # The light the clicks are tracked under: one drawing has nothing to track.

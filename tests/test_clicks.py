@@ -47,7 +47,7 @@ def _job(tmp_path, text: str) -> object:
         f"shades: [{{name: s, seeds: [{{frame: 1, at: {json.dumps(text)}}}]}}]\n"
     )
     try:
-        return load_job(path).shades[0].seeds[1]
+        return load_job(path).shades[0].clicks[1]
     except InputError:
         return None
 

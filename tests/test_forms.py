@@ -215,7 +215,7 @@ def test_a_union_in_a_job_is_carried_through_every_frame_as_one_form(tmp_path, a
     assert all(len(r["shades"][0]["joined"]) == 1 for r in rows)
     assert f"at: '{at}'" in job_text(job)  # written back as given...
     (tmp_path / "again.yaml").write_text(job_text(job))
-    assert load_job(tmp_path / "again.yaml").shades[0].seeds == job.shades[0].seeds  # ...and read back the same
+    assert load_job(tmp_path / "again.yaml").shades[0].clicks == job.shades[0].clicks  # ...and read back the same
 
 
 def test_a_union_whose_areas_part_is_lost_with_a_reason(tmp_path):

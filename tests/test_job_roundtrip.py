@@ -48,10 +48,17 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
     seeds = st.dictionaries(frame_number, click, min_size=1, max_size=2)
     drags = st.dictionaries(frame_number, st.tuples(point, point), min_size=1, max_size=2)
     shades = tuple(
-        ShadeJob(n, draw(seeds), draw(paint), draw(st.booleans()), draw(layers), construction=draw(constructions))
+        ShadeJob.of(
+            n,
+            draw(seeds),
+            draw(paint),
+            concave=draw(st.booleans()),
+            layers=draw(layers),
+            construction=draw(constructions),
+        )
         for n in names[:split]
     )
-    shadows = tuple(ShadowJob(n, draw(drags), draw(paint), draw(layers)) for n in names[split:])
+    shadows = tuple(ShadowJob.of(n, draw(drags), draw(paint), layers=draw(layers)) for n in names[split:])
     kind = draw(st.sampled_from(["none", "named", "points", "suns"]))
     variations: tuple[tuple[str | None, Sun | PointLight], ...] = ()
     if kind == "named":
@@ -93,12 +100,9 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
 
 
 def without_lines(job: Job) -> Job:
-    """The job without the lines of its clicks in its file (they are where the text put them)."""
-    return dataclasses.replace(
-        job,
-        shades=tuple(dataclasses.replace(s, lines={}) for s in job.shades),
-        shadows=tuple(dataclasses.replace(s, lines={}) for s in job.shadows),
-    )
+    """The job without the lines of its clicks in its file (they are where the text put them,
+    and no part of the job: ``Job.lines`` is not compared; this holds that it is not)."""
+    return dataclasses.replace(job, lines={})
 
 
 @pytest.fixture(scope="module")

@@ -1,5 +1,6 @@
 """Animation jobs (section 5): job files, keyframes, frames, drawn clicks, propagation, report."""
 
+import dataclasses
 import json
 import math
 import re
@@ -13,6 +14,7 @@ import svgshade
 from helpers import FIXTURES, built, corpus, eq1_fraction
 from svgshade.animation.animate import run_job
 from svgshade.animation.job import LightTrack, load_job
+from svgshade.errors import InputError
 
 BUNDLED_BOUNCE = Path(svgshade.__file__).parent / "data" / "bounce"
 
@@ -278,7 +280,7 @@ def test_numbers_in_a_job_are_read_as_yaml_1_2_reads_them(tmp_path):
     job = load_job(write_job(tmp_path, text + "    opacity: 6e-1\n"))
     assert job.light.at(12) == svgshade.Sun(135.0, 20.0)
     assert job.shades[0].paint.opacity == 0.6
-    assert job.shades[0].seeds == {1: (100.0, 75.0)}
+    assert job.shades[0].clicks == {1: (100.0, 75.0)}
 
 
 @pytest.mark.parametrize(("text", "words"), JOB_ERRORS, ids=[str(i) for i in range(len(JOB_ERRORS))])
@@ -374,9 +376,7 @@ def _same_job(a, b):
     import dataclasses
 
     def plain(job):
-        shades = tuple(dataclasses.replace(s, lines={}) for s in job.shades)
-        shadows = tuple(dataclasses.replace(s, lines={}) for s in job.shadows)
-        return dataclasses.replace(job, source=Path("job.yaml"), shades=shades, shadows=shadows)
+        return dataclasses.replace(job, source=Path("job.yaml"))
 
     return plain(a) == plain(b)
 
@@ -475,3 +475,30 @@ def test_too_many_or_colliding_frames_are_refused_before_any_is_read(tmp_path, r
     assert code == 1
     assert says in err
     assert "malformed" not in err
+
+
+def test_a_shade_is_declared_once_for_the_file_and_the_run(tmp_path):
+    """The job file's ``shades:`` entries are the run's shades themselves (one pydantic
+    declaration, read and written): ``walk: true`` reads as ``construction: walk``, a
+    contradiction is one line naming the entry, and a shade made in code writes the same text
+    as one read from a file."""
+    from svgshade.animation.job import ShadeJob, job_text
+    from svgshade.paint import SHADE_PAINT
+
+    (tmp_path / "a.svg").write_text('<svg xmlns="http://www.w3.org/2000/svg"/>')
+    head = "frames: [a.svg]\noutput: out\nlight: {sun: {azimuth: 0, elevation: 40}}\nshades:\n"
+    job = load_job(write_job(tmp_path, head + "  - {name: s, walk: true, concave: false, seeds: [{at: area:2}]}\n"))
+    (shade,) = job.shades
+    assert type(shade) is ShadeJob
+    assert shade.construction == "walk"
+    assert shade.clicks == {1: 2}
+    made = ShadeJob.of("s", {1: 2}, SHADE_PAINT, construction="walk")
+    assert made == shade.written()
+    assert job_text(job) == job_text(dataclasses.replace(job, shades=(made,)))
+    assert "concave" not in job_text(job)  # what is a default is not written, however the file spelled it
+    with pytest.raises(InputError) as caught:
+        load_job(write_job(tmp_path, head + "  - {name: s, walk: true, construction: chords, seeds: [{at: [1, 1]}]}\n"))
+    assert str(caught.value) == f"{tmp_path / 'job.yaml'}:5: shades[0]: walk: true is construction: walk, not chords"
+    moved = shade.with_click(3, (4.0, 5.0)).with_click(1, 7)
+    assert moved.clicks == {1: 7, 3: (4.0, 5.0)}
+    assert shade.clicks == {1: 2}  # frozen: a new shade, this one as it was

@@ -325,7 +325,7 @@ def test_what_decides_the_tracking_besides_the_clicks_is_in_its_key(tmp_path):
     job = job_file(tmp_path)
     key = tracking_of(job, job.shades, job.shadows)
     assert tracking_of(dataclasses.replace(job, close_gaps=1.0), job.shades, job.shadows) != key
-    layered = [dataclasses.replace(job.shades[0], layers=("ink",))]
+    layered = [job.shades[0].model_copy(update={"layers": ("ink",)})]
     assert tracking_of(job, layered, job.shadows) != key
     assert tracking_of(dataclasses.replace(job, light=job.light), job.shades, job.shadows) == key  # not the light
     assert Remembered.of(job, [], list(job.shades), []).clicks == {}  # no earlier run

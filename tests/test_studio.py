@@ -134,7 +134,7 @@ def test_save_writes_the_job_the_command_line_runs_to_the_same_file(snowman, run
     done = session.save()
     job_path = snowman.with_name("snowman.job.yaml")
     job = load_job(job_path)
-    assert [s.seeds for s in job.shades] == [{1: HEAD}]
+    assert [s.clicks for s in job.shades] == [{1: HEAD}]
     assert job.light.at(1) == Sun(300, 30)
     (output,) = done.outputs
     assert (output.parent / "report.json").is_file()
@@ -193,9 +193,9 @@ def test_safe_mode_approves_rejects_reseeds_and_accepts_the_rest(bounce):
     assert "pending" not in states
     assert "lost" not in states
     assert session.approved == set(range(2, 13))
-    assert load_job(bounce).shades[0].seeds == {1: (100.0, 75.0)}  # nothing saved yet
+    assert load_job(bounce).shades[0].clicks == {1: (100.0, 75.0)}  # nothing saved yet
     session.save()
-    assert load_job(bounce).shades[0].seeds == {1: (100.0, 75.0), 5: reseed}
+    assert load_job(bounce).shades[0].clicks == {1: (100.0, 75.0), 5: reseed}
 
 
 def test_a_drawing_with_nothing_to_carry_has_no_frames_pending(tmp_path):
@@ -274,7 +274,7 @@ def test_shift_click_joins_an_area_to_the_selected_shades_form_and_takes_it_out(
     (view,) = session.view(1).shades
     united = outline(view.d)
     assert [e.paint for e in list_areas(session.frames[0].drawing)] == ["#a0522d", "#c0724d"]  # area 1, area 2
-    assert session.job.shades[0].seeds == {1: AreaUnion((1, 2))}
+    assert session.job.shades[0].clicks == {1: AreaUnion((1, 2))}
     assert len(view.points) == 2  # a mark in each area
     assert united.bounds[1] < 60 < alone.bounds[1]  # up into the head
     expected = build_shade(session.frames[0].drawing, Sun(135, 40), body, joined=[head])
@@ -285,9 +285,9 @@ def test_shift_click_joins_an_area_to_the_selected_shades_form_and_takes_it_out(
     assert code == 0, err
     assert output.read_bytes() == (tmp_path / "cli.svg").read_bytes()
     session.place(name, 1, (body, (100.0, 80.0)))  # the head's mark moved within the head: the same union
-    assert session.job.shades[0].seeds == {1: AreaUnion((1, 2))}
+    assert session.job.shades[0].clicks == {1: AreaUnion((1, 2))}
     session.join(name, 1, head)
-    assert session.job.shades[0].seeds == {1: 1}
+    assert session.job.shades[0].clicks == {1: 1}
     assert outline(session.view(1).shades[0].d).symmetric_difference(alone).area < 0.01 * alone.area
     with pytest.raises(InputError, match="keeps one area at least"):
         session.join(name, 1, body)

@@ -214,7 +214,7 @@ def test_seed_drag_the_light_save_and_look(tmp_path, studio_on, page):
         page.text_content("#message") == "saved snowman.job.yaml; wrote 1 output and report.json into snowman-shaded/"
     )
     job = load_job(tmp_path / "snowman.job.yaml")
-    ((seed_frame, seed),) = job.shades[0].seeds.items()
+    ((seed_frame, seed),) = job.shades[0].clicks.items()
     assert seed_frame == 1
     assert isinstance(seed, tuple)
     assert math.dist(seed, HEAD) < 1.5  # the click, as the page placed it
@@ -403,7 +403,7 @@ def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):
     saved = load_job(job_path)
     assert [f for f, _ in saved.light.keys] == [1, 6, 12]
     assert saved.light.at(6) == Sun(60, saved.light.at(6).elevation)  # type: ignore[union-attr]
-    seeds = saved.shades[0].seeds
+    seeds = saved.shades[0].clicks
     assert sorted(seeds) == [1, 5]
     assert math.dist(seeds[5], ball) < 1.5  # type: ignore[arg-type]
     report = (tmp_path / "bounce" / "out" / "report.json").read_text()

@@ -16,7 +16,7 @@ by the paper's test, else matched by area correspondence with the others still p
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -26,7 +26,7 @@ from ..drawing import MarkKind
 from ..errors import InputError
 from ..io.budget import DEFAULT_LIMITS, Limits
 from ..io.files import atomic_write
-from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint
+from ..paint import Paint
 from .frames import Frame, read_frame_files, read_layer_frames
 from .job import Job, ShadeJob, ShadowJob
 from .match import match_pending
@@ -209,24 +209,25 @@ def _with_marks(job: Job, frames: list[Frame]) -> tuple[list[ShadeJob], list[Sha
     for frame in frames:
         for mark in frame.marks:
             if mark.kind is MarkKind.SEED:
-                spec = shades.get(mark.name) or ShadeJob(mark.name, {}, SHADE_PAINT)
-                shades[mark.name] = replace(spec, seeds={**spec.seeds, frame.number: mark.points[0]})
+                spec = shades.get(mark.name) or ShadeJob.of(mark.name, {})
+                shades[mark.name] = spec.with_click(frame.number, mark.points[0])
             else:
-                shadow = shadows.get(mark.name) or ShadowJob(mark.name, {}, SHADOW_PAINT)
+                shadow = shadows.get(mark.name) or ShadowJob.of(mark.name, {})
                 start, end = mark.points
-                shadows[mark.name] = replace(shadow, drags={**shadow.drags, frame.number: (start, end)})
+                shadows[mark.name] = shadow.with_click(frame.number, (start, end))
     return list(shades.values()), list(shadows.values())
 
 
 def _check_frames_of_clicks(job: Job, shades: list[ShadeJob], shadows: list[ShadowJob], count: int) -> None:
-    clicked: list[tuple[str, ShadeJob | ShadowJob, list[int]]] = [("shades", s, list(s.seeds)) for s in shades]
-    clicked += [("shadows", s, list(s.drags)) for s in shadows]
+    clicked: list[tuple[str, ShadeJob | ShadowJob, list[int]]] = [("shades", s, list(s.clicks)) for s in shades]
+    clicked += [("shadows", s, list(s.clicks)) for s in shadows]
     for kind, spec, numbers in clicked:
         for number in numbers:
             if number > count:
-                where = f"{kind}[{spec.name}]" if number not in spec.lines else f"{kind} '{spec.name}'"
+                key = (spec.name, number)
+                where = f"{kind}[{spec.name}]" if key not in job.lines else f"{kind} '{spec.name}'"
                 message = f"{where}: a click for frame {number}, but there are {count} frames"
-                raise InputError(message, job.source, spec.lines.get(number))
+                raise InputError(message, job.source, job.lines.get(key))
 
 
 def _paints(shades: list[ShadeJob], shadows: list[ShadowJob]) -> dict[str, Paint]:

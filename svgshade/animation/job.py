@@ -13,7 +13,7 @@ import itertools
 import math
 import os
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -157,45 +157,154 @@ class _LightTrackSpec(_Strict):
         return self
 
 
-class _Seed(_Strict):
+class Seed(_Strict):
+    """A shade's click on one frame (``{frame: 5, at: [x, y]}``)."""
+
     frame: Annotated[int, Field(ge=1)] = 1
     at: Click
 
+    @classmethod
+    def of(cls, frame: int, at: ClickAt) -> Seed:
+        """The seed of a click already read (an area's number, not ``area:N``)."""
+        return cls.model_validate({"frame": frame, "at": _click_out(at)})
 
-class _Drag(_Strict):
+
+class Drag(_Strict):
+    """A shadow's drag on one frame (``{frame: 5, from: [x, y], to: [x, y]}``)."""
+
     model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
     frame: Annotated[int, Field(ge=1)] = 1
     start: Pair = Field(alias="from")
     end: Pair = Field(alias="to")
 
 
-class _ShadeSpec(_Strict):
+class ShadeJob(_Strict):
+    """One shade of the job, as the job file gives it (an entry of ``shades:``) and as a run
+    carries it: one declaration, read and written by pydantic. Its :attr:`clicks` by frame
+    are what tracking asks for; :meth:`of` makes one from them."""
+
     name: Annotated[str, Field(min_length=1)]
-    seeds: list[_Seed] = []
+    seeds: tuple[Seed, ...] = ()
     color: Colour = SHADE_PAINT.color
     opacity: Annotated[float, Field(ge=0, le=1)] = SHADE_PAINT.opacity
     concave: bool = False
-    construction: Construction | None = None
-    walk: bool = False  # the short form of construction: walk
-    layers: list[str] | None = None
+    construction: Construction = DEFAULT_CONSTRUCTION  # how the shade is built (svgshade.constructions)
+    layers: tuple[str, ...] | None = None
 
-    @model_validator(mode="after")
-    def _one_construction(self) -> _ShadeSpec:
-        if self.walk and self.construction not in (None, "walk"):
-            raise ValueError(f"walk: true is construction: walk, not {self.construction}")
-        return self
+    @model_validator(mode="before")
+    @classmethod
+    def _walk(cls, data: Any) -> Any:
+        """``walk: true`` is the short form of ``construction: walk``."""
+        if not isinstance(data, dict) or "walk" not in data:
+            return data
+        data = dict(data)
+        walk = data.pop("walk")
+        if not isinstance(walk, bool):
+            raise ValueError("walk: expected true or false")
+        if walk:
+            if data.get("construction") not in (None, "walk"):
+                raise ValueError(f"walk: true is construction: walk, not {data['construction']}")
+            data["construction"] = "walk"
+        return data
+
+    @classmethod
+    def of(
+        cls,
+        name: str,
+        clicks: Mapping[int, ClickAt],
+        paint: Paint = SHADE_PAINT,
+        *,
+        concave: bool = False,
+        layers: Sequence[str] | None = None,
+        construction: Construction = DEFAULT_CONSTRUCTION,
+    ) -> ShadeJob:
+        """A shade clicked at ``clicks`` (frame -> click), in ``paint``; only what differs from
+        a default is set, and so written back (:func:`job_text`)."""
+        fields: dict[str, Any] = {"name": name, "color": paint.color, "opacity": paint.opacity}
+        fields["seeds"] = [Seed.of(f, at) for f, at in sorted(clicks.items())]
+        if concave:
+            fields["concave"] = True
+        if construction != DEFAULT_CONSTRUCTION:
+            fields["construction"] = construction
+        if layers:
+            fields["layers"] = tuple(layers)
+        return cls(**fields)
 
     @property
-    def chosen_construction(self) -> Construction:
-        return "walk" if self.walk else self.construction or DEFAULT_CONSTRUCTION
+    def clicks(self) -> dict[int, ClickAt]:
+        """Frame -> its click (a point, an area's number or union, or an element's id)."""
+        return {seed.frame: seed.at for seed in self.seeds}
+
+    @property
+    def paint(self) -> Paint:
+        return Paint(self.color, self.opacity)
+
+    def with_click(self, frame: int, at: ClickAt) -> ShadeJob:
+        """This shade clicked at ``at`` on ``frame`` too (instead of its click there)."""
+        seeds = sorted([*(s for s in self.seeds if s.frame != frame), Seed.of(frame, at)], key=lambda s: s.frame)
+        return self.model_copy(update={"seeds": tuple(seeds)})
+
+    def with_paint(self, paint: Paint) -> ShadeJob:
+        return self.model_copy(update={"color": paint.color, "opacity": paint.opacity})
+
+    def written(self) -> ShadeJob:
+        """The same shade with only what :meth:`of` sets set: as :func:`job_text` writes it,
+        however its file spelled it (``walk: true``, ``concave: false``)."""
+        return ShadeJob.of(
+            self.name, self.clicks, self.paint, concave=self.concave, layers=self.layers, construction=self.construction
+        )
 
 
-class _ShadowSpec(_Strict):
+class ShadowJob(_Strict):
+    """One shadow of the job (an entry of ``shadows:``), as :class:`ShadeJob` is one shade:
+    its :attr:`clicks` are its drags by frame, each (start, end)."""
+
     name: Annotated[str, Field(min_length=1)]
-    drags: list[_Drag] = []
+    drags: tuple[Drag, ...] = ()
     color: Colour = SHADOW_PAINT.color
     opacity: Annotated[float, Field(ge=0, le=1)] = SHADOW_PAINT.opacity
-    layers: list[str] | None = None
+    layers: tuple[str, ...] | None = None
+
+    @classmethod
+    def of(
+        cls,
+        name: str,
+        clicks: Mapping[int, tuple[Point, Point]],
+        paint: Paint = SHADOW_PAINT,
+        *,
+        layers: Sequence[str] | None = None,
+    ) -> ShadowJob:
+        """A shadow dragged as ``clicks`` say (frame -> (start, end)), in ``paint``."""
+        fields: dict[str, Any] = {"name": name, "color": paint.color, "opacity": paint.opacity}
+        fields["drags"] = [
+            Drag.model_validate({"frame": f, "from": a, "to": b}) for f, (a, b) in sorted(clicks.items())
+        ]
+        if layers:
+            fields["layers"] = tuple(layers)
+        return cls(**fields)
+
+    @property
+    def clicks(self) -> dict[int, tuple[Point, Point]]:
+        """Frame -> its drag (start, end)."""
+        return {d.frame: (d.start, d.end) for d in self.drags}
+
+    @property
+    def paint(self) -> Paint:
+        return Paint(self.color, self.opacity)
+
+    def with_click(self, frame: int, drag: tuple[Point, Point]) -> ShadowJob:
+        """This shadow dragged as ``drag`` on ``frame`` too (instead of its drag there)."""
+        start, end = drag
+        kept = [d for d in self.drags if d.frame != frame]
+        drags = sorted([*kept, Drag.model_validate({"frame": frame, "from": start, "to": end})], key=lambda d: d.frame)
+        return self.model_copy(update={"drags": tuple(drags)})
+
+    def with_paint(self, paint: Paint) -> ShadowJob:
+        return self.model_copy(update={"color": paint.color, "opacity": paint.opacity})
+
+    def written(self) -> ShadowJob:
+        """The same shadow as :func:`job_text` writes it (see :meth:`ShadeJob.written`)."""
+        return ShadowJob.of(self.name, self.clicks, self.paint, layers=self.layers)
 
 
 class _Range(_Strict):
@@ -269,8 +378,8 @@ class _JobSpec(_Strict):
     frames: Any
     output: Annotated[str, Field(min_length=1)]
     light: _LightTrackSpec
-    shades: list[_ShadeSpec] = []
-    shadows: list[_ShadowSpec] = []
+    shades: list[ShadeJob] = []
+    shadows: list[ShadowJob] = []
     invisible_layer: Annotated[str, Field(min_length=1)] = DEFAULT_INVISIBLE_LAYER
     close_gaps: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 0.0
     review_below: Annotated[float, Field(ge=0, le=1, allow_inf_nan=False)] = DEFAULT_REVIEW_BELOW
@@ -349,30 +458,6 @@ class LightTrack:
 
 
 @dataclass(frozen=True)
-class ShadeJob:
-    """One shade of the job: its seeds by frame (frame -> (x, y)) and its look."""
-
-    name: str
-    seeds: dict[int, ClickAt]  # a point, an area's number or union, or an element's id
-    paint: Paint
-    concave: bool = False
-    layers: tuple[str, ...] | None = None
-    lines: dict[int, int | None] = field(default_factory=dict)  # frame -> the job file line of its seed
-    construction: Construction = DEFAULT_CONSTRUCTION  # how the shade is built (svgshade.constructions)
-
-
-@dataclass(frozen=True)
-class ShadowJob:
-    """One shadow of the job: its drags by frame (frame -> (start, end))."""
-
-    name: str
-    drags: dict[int, tuple[Point, Point]]
-    paint: Paint
-    layers: tuple[str, ...] | None = None
-    lines: dict[int, int | None] = field(default_factory=dict)  # frame -> the job file line of its drag
-
-
-@dataclass(frozen=True)
 class Job:
     """A loaded job. ``frames`` are SVG paths (one per frame), or ``layers_file`` is the one
     SVG whose top-level layers are the frames (``frames`` is then empty)."""
@@ -399,6 +484,9 @@ class Job:
     palette: Palette | None = None
     #: Soft edges (``edge: soft=W``): each shade blurred by W user units; ``None``: hard edges.
     soft: float | None = None
+    #: The job file's line of each click, by (shade or shadow name, frame): not the job's
+    #: content, only where messages point.
+    lines: Mapping[tuple[str, int], int | None] = field(default_factory=dict, compare=False, repr=False)
 
     @property
     def look(self) -> Look:
@@ -636,36 +724,18 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
         keys = tuple((k.frame, k.light()) for k in track.keyframes)
     else:
         keys = ((1, _LightSpec(sun=track.sun, point=track.point).light()),)
-    shades = tuple(
-        ShadeJob(
-            name=s.name,
-            seeds={seed.frame: seed.at for seed in s.seeds},
-            paint=Paint(s.color, s.opacity),
-            concave=s.concave,
-            construction=s.chosen_construction,
-            layers=tuple(s.layers) if s.layers else None,
-            lines={seed.frame: _line_of(root, ("shades", i, "seeds", j)) for j, seed in enumerate(s.seeds)},
-        )
-        for i, s in enumerate(spec.shades)
-    )
-    shadows = tuple(
-        ShadowJob(
-            name=s.name,
-            drags={d.frame: (d.start, d.end) for d in s.drags},
-            paint=Paint(s.color, s.opacity),
-            layers=tuple(s.layers) if s.layers else None,
-            lines={d.frame: _line_of(root, ("shadows", i, "drags", j)) for j, d in enumerate(s.drags)},
-        )
-        for i, s in enumerate(spec.shadows)
-    )
+    lines = {(s.name, seed.frame): _line_of(root, ("shades", i, "seeds", j)) for i, s in enumerate(spec.shades)
+             for j, seed in enumerate(s.seeds)}  # fmt: skip
+    lines |= {(s.name, d.frame): _line_of(root, ("shadows", i, "drags", j)) for i, s in enumerate(spec.shadows)
+              for j, d in enumerate(s.drags)}  # fmt: skip
     return Job(
         source=path,
         frames=frames,
         layers_file=layers_file,
         output=output,
         light=LightTrack(keys),
-        shades=shades,
-        shadows=shadows,
+        shades=tuple(spec.shades),
+        shadows=tuple(spec.shadows),
         invisible_layer=spec.invisible_layer,
         close_gaps=spec.close_gaps,
         review_below=spec.review_below,
@@ -675,6 +745,7 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
         trace=_trace(spec.trace),
         palette=_palette(spec.palette, path, root),
         soft=spec.edge["soft"] if isinstance(spec.edge, dict) else None,
+        lines=lines,
     )
 
 
@@ -737,9 +808,9 @@ def _spec_of(job: Job) -> _JobSpec:
     )
     fields: dict[str, Any] = {"frames": frames, "output": relative(job.output), "light": light}
     if job.shades:
-        fields["shades"] = [_shade_spec(s) for s in job.shades]
+        fields["shades"] = [s.written() for s in job.shades]
     if job.shadows:
-        fields["shadows"] = [_shadow_spec(s) for s in job.shadows]
+        fields["shadows"] = [s.written() for s in job.shadows]
     if job.invisible_layer != DEFAULT_INVISIBLE_LAYER:
         fields["invisible_layer"] = job.invisible_layer
     if job.close_gaps:
@@ -811,34 +882,6 @@ def _light_fields(light: Light) -> dict[str, Any]:
     if isinstance(light, Sun):
         return {"sun": _SunSpec(azimuth=light.azimuth, elevation=light.elevation)}
     return {"point": (light.x, light.y, light.z)}
-
-
-def _shade_spec(shade: ShadeJob) -> _ShadeSpec:
-    fields: dict[str, Any] = {
-        "name": shade.name,
-        "seeds": [_Seed.model_validate({"frame": f, "at": _click_out(at)}) for f, at in sorted(shade.seeds.items())],
-        "color": shade.paint.color,
-        "opacity": shade.paint.opacity,
-    }
-    if shade.concave:
-        fields["concave"] = True
-    if shade.construction != DEFAULT_CONSTRUCTION:
-        fields["construction"] = shade.construction
-    if shade.layers:
-        fields["layers"] = list(shade.layers)
-    return _ShadeSpec(**fields)
-
-
-def _shadow_spec(shadow: ShadowJob) -> _ShadowSpec:
-    fields: dict[str, Any] = {
-        "name": shadow.name,
-        "drags": [_Drag.model_validate({"frame": f, "from": a, "to": b}) for f, (a, b) in sorted(shadow.drags.items())],
-        "color": shadow.paint.color,
-        "opacity": shadow.paint.opacity,
-    }
-    if shadow.layers:
-        fields["layers"] = list(shadow.layers)
-    return _ShadowSpec(**fields)
 
 
 def _variations_spec(job: Job) -> _VariationsSpec | list[_NamedLight]:

@@ -45,9 +45,9 @@ class Remembered:
             return cls()
         base = job.source.parent
         clicks: dict[tuple[str, str, int], object] = {
-            ("shade", s.name, n): at for s in shades for n, at in s.seeds.items()
+            ("shade", s.name, n): at for s in shades for n, at in s.clicks.items()
         }
-        clicks |= {("shadow", s.name, n): drag for s in shadows for n, drag in s.drags.items()}
+        clicks |= {("shadow", s.name, n): drag for s in shadows for n, drag in s.clicks.items()}
         found: dict[tuple[int, str, str], tuple[tuple[Point, ...], float]] = {}
         for earlier, frame in zip(report.frames, frames, strict=True):
             if earlier.source.split("#")[0] != Path(os.path.relpath(frame.source, base)).as_posix():

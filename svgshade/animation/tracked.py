@@ -14,7 +14,7 @@ was lost or is uncertain so far, and the surfaces inflated so far.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Generic, Literal, TypeVar
 
@@ -25,7 +25,6 @@ from ..errors import InputError, SeedError
 from ..geometry.catalog import list_areas, placed
 from ..geometry.surface import SurfaceMemo
 from ..light import Light
-from ..paint import SHADE_PAINT
 from ..shading.engine import Shade, build_shade, empty_reason
 from ..shading.shadow import Shadow, build_shadow
 from .correspond import FrameArea, Match
@@ -178,7 +177,8 @@ class Tracked(ABC, Generic[Spec, Built]):
                 built = self.seeded(run, frame, light)
             except InputError as exc:
                 where = self.where(frame)
-                raise InputError(f"{where}: {exc.message}", run.job.source, self.spec.lines.get(frame.number)) from None
+                line = run.job.lines.get((self.name, frame.number))
+                raise InputError(f"{where}: {exc.message}", run.job.source, line) from None
             self.track.advance(built)
             return self.row(run, frame, built, None)
         if self.track.previous is None or run.previous_frame is None:
@@ -225,7 +225,7 @@ class Tracked(ABC, Generic[Spec, Built]):
 
     @property
     @abstractmethod
-    def clicks(self) -> dict[int, object]:
+    def clicks(self) -> Mapping[int, object]:
         """The job's clicks for the item, by frame number."""
 
     @property
@@ -299,15 +299,15 @@ class TrackedShade(Tracked[ShadeJob, Shade]):
     kind = "shade"
 
     @property
-    def clicks(self) -> dict[int, object]:
-        return dict(self.spec.seeds)
+    def clicks(self) -> Mapping[int, object]:
+        return self.spec.clicks
 
     @property
     def restart(self) -> str:
         return "seed it again to restart"
 
     def seeded(self, run: RunState, frame: Frame, light: Light) -> Shade:
-        at = self.spec.seeds[frame.number]
+        at = self.spec.clicks[frame.number]
         if isinstance(at, tuple):
             return self.build(run, frame, light, (at,))
         # An area's number, a union or an element id, placed on this frame's areas.
@@ -382,15 +382,15 @@ class TrackedShadow(Tracked[ShadowJob, Shadow]):
     kind = "shadow"
 
     @property
-    def clicks(self) -> dict[int, object]:
-        return dict(self.spec.drags)
+    def clicks(self) -> Mapping[int, object]:
+        return self.spec.clicks
 
     @property
     def restart(self) -> str:
         return "drag it again to restart"
 
     def seeded(self, run: RunState, frame: Frame, light: Light) -> Shadow:
-        return self.build(run, frame, light, self.spec.drags[frame.number])
+        return self.build(run, frame, light, self.spec.clicks[frame.number])
 
     def build(self, run: RunState, frame: Frame, light: Light, click: tuple[Point, ...]) -> Shadow:
         start, end = click
@@ -405,7 +405,7 @@ class TrackedShadow(Tracked[ShadowJob, Shadow]):
         drag = (previous.end[0] - previous.start[0], previous.end[1] - previous.start[1])
         receiving = run.previous_frame.analysis.paint_at(previous.end, job.invisible_layer)
         # The casting shade is a plain shade of the casting area, bounded by the shadow's layers.
-        casting = ShadeBuilder(run, ShadeJob(previous.name, {}, SHADE_PAINT, layers=self.spec.layers), frame, light)
+        casting = ShadeBuilder(run, ShadeJob.of(previous.name, {}, layers=self.spec.layers), frame, light)
         earlier = before.casting if before is not None else None
         moved = propagate(
             previous.casting, earlier, run.previous_frame.analysis, frame.analysis, casting, job.invisible_layer
@@ -426,7 +426,7 @@ class TrackedShadow(Tracked[ShadowJob, Shadow]):
 
     def row(self, run: RunState, frame: Frame, built: Shadow, carried: Carried | None) -> Entry:
         if carried is None:  # the drag as the job gives it
-            start, end = self.spec.drags[frame.number]
+            start, end = self.spec.clicks[frame.number]
             return Entry(Row(self.name, Status.SEEDED, (start, end), None, len(built.border)), built)
         status = self.status(run, frame, carried)
         row = Row(

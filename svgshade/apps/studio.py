@@ -43,7 +43,7 @@ from ..io.layers import DEFAULT_INVISIBLE_LAYER
 from ..io.limits import MAX_JOB_BYTES
 from ..io.writer import serialize
 from ..light import Light, Sun
-from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint
+from ..paint import Paint
 from .relight import RelightPool, RelightSettings, Relit, build_in_frame, relight
 from .variations import PlannedShade, PlannedShadow, plan_of
 
@@ -200,10 +200,10 @@ class Session:
         name = self._new_name("shadow" if kind == "shadow" else "shade")
         if kind == "shadow":
             start, end = _drag(points)
-            shadow = ShadowJob(name, {number: (start, end)}, SHADOW_PAINT)
+            shadow = ShadowJob.of(name, {number: (start, end)})
             job = dataclasses.replace(self.job, shadows=(*self.job.shadows, shadow))
         else:
-            shade = ShadeJob(name, {number: _one(points)}, SHADE_PAINT, concave=kind == "concave")
+            shade = ShadeJob.of(name, {number: _one(points)}, concave=kind == "concave")
             job = dataclasses.replace(self.job, shades=(*self.job.shades, shade))
         self._check(job, name, number)
         self._edit(job, number)
@@ -217,17 +217,11 @@ class Session:
         if isinstance(spec, ShadeJob):
             # A union's marks: one in each of its areas; one moved moves that member.
             seed = _one(points) if len(points) <= 1 else self._union(spec, number, points)
-            shades = tuple(
-                dataclasses.replace(s, seeds={**s.seeds, number: seed}) if s.name == name else s
-                for s in self.job.shades
-            )
+            shades = tuple(s.with_click(number, seed) if s.name == name else s for s in self.job.shades)
             job = dataclasses.replace(self.job, shades=shades)
         else:
             drag = _drag(points)
-            shadows = tuple(
-                dataclasses.replace(s, drags={**s.drags, number: drag}) if s.name == name else s
-                for s in self.job.shadows
-            )
+            shadows = tuple(s.with_click(number, drag) if s.name == name else s for s in self.job.shadows)
             job = dataclasses.replace(self.job, shadows=shadows)
         self._check(job, name, number)
         self._edit(job, number)
@@ -247,9 +241,7 @@ class Session:
         if not numbers:
             raise InputError("a shade's form keeps one area at least (delete the shade instead)", self.job.source)
         seed: ClickAt = AreaUnion(tuple(numbers)) if len(numbers) > 1 else numbers[0]
-        shades = tuple(
-            dataclasses.replace(s, seeds={**s.seeds, number: seed}) if s.name == name else s for s in self.job.shades
-        )
+        shades = tuple(s.with_click(number, seed) if s.name == name else s for s in self.job.shades)
         job = dataclasses.replace(self.job, shades=shades)
         self._check(job, name, number)
         self._edit(job, number)
@@ -266,7 +258,7 @@ class Session:
 
     def _clicks_on(self, spec: ShadeJob, number: int, entries: list[AreaEntry]) -> tuple[Point, ...]:
         """A shade's clicks on frame ``number``: as seeded there, or as carried there."""
-        given = spec.seeds.get(number)
+        given = spec.clicks.get(number)
         if given is not None:
             return placed(given, entries, self.frame(number).drawing)
         results = self.carried_through(number)
@@ -293,8 +285,8 @@ class Session:
         paint = Paint(color, opacity)
         self.job = dataclasses.replace(
             self.job,
-            shades=tuple(dataclasses.replace(s, paint=paint) if s.name == name else s for s in self.job.shades),
-            shadows=tuple(dataclasses.replace(s, paint=paint) if s.name == name else s for s in self.job.shadows),
+            shades=tuple(s.with_paint(paint) if s.name == name else s for s in self.job.shades),
+            shadows=tuple(s.with_paint(paint) if s.name == name else s for s in self.job.shadows),
         )  # a paint changes no click: what was carried stands
 
     def set_light(self, number: int, light: Light) -> None:
@@ -443,7 +435,7 @@ class Session:
             kind: MarkKind = "shadow" if isinstance(spec, ShadowJob) else ("concave" if spec.concave else "seed")
             entry = entries.get(spec.name)
             row = entry.row if entry is not None else None
-            here = spec.drags if isinstance(spec, ShadowJob) else spec.seeds
+            here = spec.clicks
             one = built.get(spec.name, Relit(""))
             points: tuple[Point, ...] = () if row is None or row.click is None else tuple(row.click)
             status, method, confidence = (None, None, None) if row is None else (row.status, row.method, row.confidence)
@@ -473,15 +465,15 @@ class Session:
 def _planned(job: Job, name: str, number: int, frame: Frame) -> PlannedShade | PlannedShadow | None:
     """``name``'s click given on ``frame`` (numbered ``number``), placed there."""
     for s in job.shades:
-        seed = s.seeds.get(number)
+        seed = s.clicks.get(number)
         if s.name == name and seed is not None:
             if isinstance(seed, tuple):
                 return PlannedShade.of(name, (seed,), s)
             entries = list_areas(frame.analysis, job.bounds(s.layers))
             return PlannedShade.of(name, placed(seed, entries, frame.drawing), s)
     for d in job.shadows:
-        if d.name == name and number in d.drags:
-            return PlannedShadow.of(name, d.drags[number], d)
+        if d.name == name and number in d.clicks:
+            return PlannedShadow.of(name, d.clicks[number], d)
     return None
 
 
