@@ -21,10 +21,10 @@ demo: $(BIN)/.installed
 # The in-process tests, on both cores; `make test-slow` runs the ones that start svgshade as its
 # own process (serially: they time signals).
 test: $(BIN)/.installed
-	$(TEST_ENV) $(BIN)/python -m pytest -q -n 2 -m "not process"
+	$(TEST_ENV) $(BIN)/python -m pytest -q -n 2 -m "not process and not timed"
 
 test-slow: $(BIN)/.installed
-	$(TEST_ENV) $(BIN)/python -m pytest -q -m process
+	$(TEST_ENV) $(BIN)/python -m pytest -q -m "process or timed"
 
 lint: $(BIN)/.installed
 	$(BIN)/ruff check .

@@ -6,13 +6,16 @@ Exit codes: 0 done, 1 bad input (one line on stderr per mistake, nothing written
 
 from __future__ import annotations
 
+import functools
 import os
 import signal
 import sys
+from collections.abc import Callable
 from types import FrameType
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
+import typer.main
 
 from svgshade import __version__
 from svgshade.errors import InputError
@@ -103,9 +106,18 @@ def main(argv: list[str] | None = None) -> int:
         signal.signal(signal.SIGINT, previous[1])
 
 
+@functools.cache
+def command() -> Callable[..., Any]:
+    """The app as one click command, built once: typer reads every command's signature to
+    build it, which an in-process caller (the tests, a script) would otherwise pay each call.
+    Called as typer calls it (``app()`` is ``get_command(app)(...)``), without typer's
+    pretty exception hook, which the app turns off."""
+    return typer.main.get_command(app)
+
+
 def _main(argv: list[str] | None) -> int:
     try:
-        result = app(args=argv, prog_name="svgshade", standalone_mode=False)
+        result = command()(args=argv, prog_name="svgshade", standalone_mode=False)
     except InputError as exc:
         for line in str(exc).splitlines():  # a job file's mistakes come one to a line
             print(f"svgshade: error: {line}", file=sys.stderr)

@@ -77,6 +77,7 @@ def test_the_sweep_benchmark_runs_serial_and_on_two_processes():
     assert "the executor's ceiling" in bench_sweep.table(result)
 
 
+@pytest.mark.timed
 def test_busy_tasks_last_about_as_long_as_asked():
     busy = bench_sweep.BusyTasks.lasting(0.02, 3)
     start = time.perf_counter()

@@ -10,7 +10,6 @@ import errno
 import os
 import stat
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -496,21 +495,33 @@ BOMBS = {
 
 
 @pytest.mark.parametrize("name", list(BOMBS))
-def test_a_bomb_is_refused_at_once_with_its_figure_and_limit(tmp_path, run, name):
+def test_a_bomb_is_refused_at_once_with_its_figure_and_limit(tmp_path, run, name, monkeypatch):
+    """At once: from the raw tree's cost, before svgelements draws a single shape of it (the
+    clicks of the svgshade layer are counted as they are read, :mod:`svgshade.io.budget`);
+    never after any area of it is looked for."""
+    import svgelements
+
+    from svgshade.geometry.areas import InkMap
+
     text, limit = BOMBS[name]
     bomb = tmp_path / "bomb.svg"
     bomb.write_text(text())
-    started = time.monotonic()
+
+    def reached(*args, **kwargs):
+        raise AssertionError("the bomb was read on")
+
+    monkeypatch.setattr(InkMap, "build", reached)
+    if limit != "marks":
+        monkeypatch.setattr(svgelements.SVG, "parse", reached)
     code, _, err = run("areas", bomb, "--max-bytes", str(200_000_000))
     assert code == 1
     line = one_line(err)
     assert "bomb.svg" in line
     assert "too complex" in line
     assert f"--limit {limit}=N" in line
-    assert time.monotonic() - started < 20
 
 
-def test_three_thousand_layer_frames_are_refused_before_any_is_read(tmp_path, run):
+def test_three_thousand_layer_frames_are_refused_before_any_is_read(tmp_path, run, monkeypatch):
     layers = "".join(f'<g inkscape:groupmode="layer" inkscape:label="f{i}">{DISC}</g>' for i in range(3000))
     (tmp_path / "anim.svg").write_text(svg_text(layers))
     job = tmp_path / "job.yaml"
@@ -518,12 +529,17 @@ def test_three_thousand_layer_frames_are_refused_before_any_is_read(tmp_path, ru
         "frames: {layers: anim.svg}\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
         "shades: [{name: disc, seeds: [{frame: 1, at: [100, 100]}]}]\n"
     )
-    started = time.monotonic()
+    import svgshade.animation.frames
+
+    def read(*args, **kwargs):
+        raise AssertionError("a frame was read")
+
+    monkeypatch.setattr(svgshade.animation.frames, "drawing_from_tree", read)
+    monkeypatch.setattr(svgshade.animation.frames, "isolate_frame", read)
     code, _, err = run("run", job)
     assert code == 1
     assert "3,000 frame layers" in one_line(err)
     assert "--limit frames=N" in err
-    assert time.monotonic() - started < 10
 
 
 def test_a_limit_can_be_raised_from_the_command_line(tmp_path, run):

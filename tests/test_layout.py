@@ -141,3 +141,47 @@ def test_every_stage_module_is_imported_by_a_test():
     stages = [m for m, p in MODULES.items() if p.name != "__init__.py"]
     untested = [m for m in stages if m not in imported and m not in REACHED_OTHERWISE]
     assert not untested, f"no test imports {untested}"
+
+
+_CLOCKS = {"monotonic", "perf_counter", "time", "process_time"}
+
+
+def _reads_a_clock(node: ast.AST) -> bool:
+    return any(
+        isinstance(n, ast.Call) and isinstance(n.func, ast.Attribute) and n.func.attr in _CLOCKS
+        and isinstance(n.func.value, ast.Name) and n.func.value.id == "time"
+        for n in ast.walk(node)
+    )  # fmt: skip
+
+
+def _marks(decorators: list[ast.expr]) -> set[str]:
+    found = set()
+    for d in decorators:
+        target = d.func if isinstance(d, ast.Call) else d
+        if isinstance(target, ast.Attribute):
+            found.add(target.attr)
+    return found
+
+
+def test_make_test_asserts_on_no_clock():
+    """Wall-clock asserts live in the benchmarks and the ``timed`` and ``process`` tiers of
+    ``make test-slow``: on a busy machine a timing is no verdict on behaviour."""
+    tests = Path(__file__).resolve().parent
+    timing = []
+    for path in sorted(tests.glob("test_*.py")):
+        module = ast.parse(path.read_text())
+        tiered = {
+            m.attr
+            for node in module.body
+            if isinstance(node, ast.Assign)
+            and any(isinstance(t, ast.Name) and t.id == "pytestmark" for t in node.targets)
+            for m in ast.walk(node.value)
+            if isinstance(m, ast.Attribute)
+        }
+        for node in ast.walk(module):
+            if isinstance(node, ast.FunctionDef) and node.name.startswith("test_"):
+                if (_marks(node.decorator_list) | tiered) & {"process", "timed"}:
+                    continue
+                if any(isinstance(a, ast.Assert) and _reads_a_clock(a) for a in ast.walk(node)):
+                    timing.append(f"{path.name}::{node.name}")
+    assert not timing, f"wall-clock asserts in make test: {timing}"

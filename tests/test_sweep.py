@@ -604,6 +604,7 @@ def test_a_jobs_named_lights_are_capped_as_the_command_lines_are(bounce, run, tm
     assert "10000" in err.replace(",", "")
 
 
+@pytest.mark.timed
 @pytest.mark.parametrize("answer", ["silence", "garbage", "scheme"])
 def test_a_dask_port_that_is_not_a_scheduler_is_one_line_in_time(bounce, tmp_path, run, monkeypatch, answer):
     """A port that accepts and never speaks, one that answers garbage, an unknown scheme:
