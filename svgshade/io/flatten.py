@@ -7,6 +7,7 @@ Points are ``(n, 2)`` float arrays. The drawing's tolerance is a fixed share
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 
@@ -59,37 +60,103 @@ def flatten_path(path: se.Path, tolerance: float) -> tuple[list[np.ndarray], lis
     """Flatten an svgelements path into subpaths of points and their closed flags.
 
     Each curve starts where the previous segment ended (svgelements can leave
-    ``start`` unset on malformed path data); half-built segments are skipped.
+    ``start`` unset on malformed path data); half-built segments are skipped. The path's
+    curves are evaluated together (:func:`_curve_points`), the same numbers as one at a time.
     """
-    subpaths: list[list[np.ndarray]] = []
+    subpaths: list[list[np.ndarray | int]] = []
     closed: list[bool] = []
-    current: list[np.ndarray] | None = None
+    current: list[np.ndarray | int] | None = None
+    curves = _Curves()
+    last: list[float] = []
     for seg in path:
         if seg.end is None or any(getattr(seg, name, 0) is None for name in ("control", "control1", "control2")):
             continue  # draw what is whole
-        end = np.array([_xy(seg.end)])
         if isinstance(seg, se.Move) or current is None:
-            first = end if isinstance(seg, se.Move) or seg.start is None else np.array([_xy(seg.start)])
-            current = [first]
+            last = _xy(seg.end) if isinstance(seg, se.Move) or seg.start is None else _xy(seg.start)
+            current = [np.array([last])]
             subpaths.append(current)
             closed.append(False)
             if isinstance(seg, se.Move):
                 continue
-        start = current[-1][-1]
         if isinstance(seg, se.Close):
             closed[-1] = True
             current = None
-        elif isinstance(seg, se.Line):
-            current.append(end)
+        else:
+            last = curves.add(seg, last, current)
+    return [np.concatenate([curves.points(p, tolerance) for p in parts]) for parts in subpaths], closed
+
+
+class _Curves:
+    """The curves of one path, kept by their place in its subpaths (an index: cubics from 0,
+    quadratics from -1 down) and evaluated together when first asked for."""
+
+    def __init__(self) -> None:
+        self.cubics: list[list[float]] = []  # control points, x0 y0 ... x3 y3
+        self.quadratics: list[list[float]] = []
+        self.evaluated: tuple[list[np.ndarray], list[np.ndarray]] | None = None
+
+    def add(self, seg: se.PathSegment, start: list[float], into: list[np.ndarray | int]) -> list[float]:
+        """Put ``seg`` (from ``start``) in a subpath's parts; return where it ends."""
+        end = _xy(seg.end)
+        if isinstance(seg, se.Line):
+            into.append(np.array([end]))
         elif isinstance(seg, se.CubicBezier):
-            current.append(cubic_points(np.array([start, _xy(seg.control1), _xy(seg.control2), end[0]]), tolerance))
+            into.append(len(self.cubics))
+            self.cubics.append([*start, *_xy(seg.control1), *_xy(seg.control2), *end])
         elif isinstance(seg, se.QuadraticBezier):
-            current.append(quadratic_points(np.array([start, _xy(seg.control), end[0]]), tolerance))
+            into.append(-1 - len(self.quadratics))
+            self.quadratics.append([*start, *_xy(seg.control), *end])
         elif isinstance(seg, se.Arc):
+            end = start  # an arc of no curve leaves the pen where it was
             for cubic in seg.as_cubic_curves():
-                control = [_xy(q) for q in (cubic.start, cubic.control1, cubic.control2, cubic.end)]
-                current.append(cubic_points(np.array(control), tolerance))
-    return [np.concatenate(parts) for parts in subpaths], closed
+                into.append(len(self.cubics))
+                self.cubics.append(
+                    [v for q in (cubic.start, cubic.control1, cubic.control2, cubic.end) for v in _xy(q)]
+                )
+                end = _xy(cubic.end)
+        else:
+            return start
+        return end
+
+    def points(self, part: np.ndarray | int, tolerance: float) -> np.ndarray:
+        """A part's points: a line's end, or a curve's points past its start."""
+        if isinstance(part, np.ndarray):
+            return part
+        if self.evaluated is None:
+            cubic = _curve_points(np.array(self.cubics).reshape(-1, 4, 2), tolerance) if self.cubics else []
+            quadratic = _curve_points(np.array(self.quadratics).reshape(-1, 3, 2), tolerance) if self.quadratics else []
+            self.evaluated = (cubic, quadratic)
+        return self.evaluated[0][part] if part >= 0 else self.evaluated[1][-1 - part]
+
+
+def _curve_points(controls: np.ndarray, tolerance: float) -> list[np.ndarray]:
+    """:func:`cubic_points` (``controls`` (m, 4, 2)) or :func:`quadratic_points` ((m, 3, 2)) of
+    m curves at once: each curve's points, excluding its start. The chord counts, parameters
+    and sums are the ones those take, term for term, so the points are the same to the bit."""
+    if controls.shape[1] == 4:
+        a = controls[:, 0] - 2 * controls[:, 1] + controls[:, 2]
+        b = controls[:, 1] - 2 * controls[:, 2] + controls[:, 3]
+        bounds = [6.0 * max(math.hypot(*x), math.hypot(*y)) for x, y in zip(a.tolist(), b.tolist(), strict=True)]
+    else:
+        d = controls[:, 0] - 2 * controls[:, 1] + controls[:, 2]
+        bounds = [2.0 * math.hypot(*x) for x in d.tolist()]
+    counts = [_chord_count(bound, tolerance) for bound in bounds]
+    t = np.concatenate([_parameters(n) for n in counts])[:, None]
+    each = np.repeat(controls, counts, axis=0)
+    u = 1.0 - t
+    if controls.shape[1] == 4:
+        points = u**3 * each[:, 0] + 3 * u * u * t * each[:, 1] + 3 * u * t * t * each[:, 2] + t**3 * each[:, 3]
+    else:
+        points = u * u * each[:, 0] + 2 * u * t * each[:, 1] + t * t * each[:, 2]
+    return np.split(points, np.cumsum(counts)[:-1])
+
+
+@functools.cache
+def _parameters(count: int) -> np.ndarray:
+    """The parameters of a curve cut into ``count`` chords, excluding 0: (count,), read only."""
+    t = np.linspace(0.0, 1.0, count + 1)[1:]
+    t.flags.writeable = False
+    return t
 
 
 def catmull_rom(points: np.ndarray, per_span: int = 8) -> np.ndarray:
