@@ -85,6 +85,7 @@ def test_busy_tasks_last_about_as_long_as_asked():
     assert 0.02 < time.perf_counter() - start < 0.2  # 3 x 20 ms, on a machine that may be busy
 
 
+@pytest.mark.timed  # starts each command as its own process, and bounds the times it measures
 def test_the_startup_benchmark_times_each_command():
     result = bench_startup.measure("smoke")
     assert set(result["seconds"]) == {"--version", "--help", "shade --help", " ".join(bench_startup.SHADE)}
@@ -115,6 +116,7 @@ def test_the_studio_benchmark_relights_every_shade_here_and_on_every_core():
     assert "not measured" in bench_studio.table(result)  # the page's row, not run at smoke size
 
 
+@pytest.mark.process
 def test_a_benchmark_measured_in_a_new_process_gives_what_it_gives_here():
     """A sweep's pool forks its workers from the process that measures it: after the other
     benchmarks that process is bigger, and the fork slower, than a command's would be."""

@@ -51,6 +51,7 @@ def test_a_sweep_on_two_processes_equals_the_serial_one_file_for_file(bounce, tm
     same_files(tmp_path / "serial", tmp_path / "pool")
 
 
+@pytest.mark.process  # a real Dask cluster: a scheduler and two worker processes
 def test_a_sweep_on_a_local_dask_cluster_equals_the_serial_one(bounce, tmp_path):
     distributed = pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
     dask = pytest.importorskip("dask")

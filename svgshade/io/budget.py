@@ -122,6 +122,9 @@ class Cost:
         )
 
 
+#: No cost: a subtree being costed, while it is (a reference back into it adds nothing).
+_NOTHING = Cost()
+
 _COUNTED = (
     ("points", "points (counting what <use> and clips clone)"),
     ("elements", "elements (counting what <use> clones)"),
@@ -158,46 +161,58 @@ class _Costing:
         # is soon another element's, and its cost would be taken for that one's.
         self.memo: dict[etree._Element, Cost] = {}
         self.limits, self.source = limits, source
+        self.caps = tuple(getattr(limits, name) for name, _ in _COUNTED)  # read once, asked per element
 
     def of(self, element: etree._Element) -> Cost:
         key = element
         known = self.memo.get(key)
         if known is not None:
             return known
-        self.memo[key] = Cost()  # a reference cycle adds nothing more (the reader refuses it)
-        total = self._own(element)
+        self.memo[key] = _NOTHING  # a reference cycle adds nothing more (the reader refuses it)
+        tag = element.tag
+        name = tag[tag.rfind("}") + 1 :] if isinstance(tag, str) else ""
+        points, elements, shapes, data_bytes = self._own(element, name)
+        # Summed as plain integers: a drawing of 300,000 elements is costed element by element.
         for child in element:
             if isinstance(child.tag, str):
-                total = total + self.of(child)
-        target = self._used(element)
+                cost = self.of(child)
+                points += cost.points
+                elements += cost.elements
+                shapes += cost.shapes
+                data_bytes += cost.data_bytes
+        target = self._used(element) if name == "use" else None
         if target is not None:
-            total = total + self.of(target)
+            cost = self.of(target)
+            points, elements = points + cost.points, elements + cost.elements
+            shapes, data_bytes = shapes + cost.shapes, data_bytes + cost.data_bytes
         for clip in self._clips(element):
-            clipped = self.of(clip)
-            total = total + Cost(points=clipped.points * max(total.shapes, 1))
-        self._check_early(total)
+            points += self.of(clip).points * max(shapes, 1)
+        total = Cost(points, elements, shapes, data_bytes)
+        if points > self.caps[0] or elements > self.caps[1] or shapes > self.caps[2] or data_bytes > self.caps[3]:
+            self._check_early(total)
         self.memo[key] = total
         return total
 
-    def _own(self, element: etree._Element) -> Cost:
-        name = etree.QName(element).localname
+    def _own(self, element: etree._Element, name: str) -> tuple[int, int, int, int]:
+        """The element's own (points, elements, shapes, data bytes)."""
         data = element.get("d") or element.get("points")
         points = len(_NUMBER.findall(data.encode())) // 2 + 1 if data else (8 if name in _BASIC else 0)
         if points > self.limits.shape_points:  # before svgelements spends minutes on it
             raise self.limits.refuse("shape_points", points, "points in one shape", self.source, element.sourceline)
         href = element.get("href") or element.get(_XLINK_HREF) or ""
-        data_bytes = len(href) if href.lstrip().startswith("data:") else 0
-        return Cost(points, 1, 1 if name in _DRAWN else 0, data_bytes)
+        data_bytes = len(href) if href and href.lstrip().startswith("data:") else 0
+        return points, 1, 1 if name in _DRAWN else 0, data_bytes
 
     def _used(self, element: etree._Element) -> etree._Element | None:
         """What a ``<use>`` clones, found as svgelements finds it."""
-        if etree.QName(element).localname != "use":
-            return None
         url = element.get("href") if element.get("href") is not None else element.get(_XLINK_HREF)
         return None if url is None else self.by_id.get(url[1:])
 
     def _clips(self, element: etree._Element) -> list[etree._Element]:
         """The clip paths and masks of ``element``, from its attributes or its style."""
+        raw = element.get("style") or ""
+        if element.get("clip-path") is None and element.get("mask") is None and "url(" not in raw:
+            return []
         style = {
             key.strip(): value for key, _, value in (p.partition(":") for p in (element.get("style") or "").split(";"))
         }
