@@ -22,6 +22,7 @@ if TYPE_CHECKING:
     from svgshade.drawing import Point
     from svgshade.io.budget import Limits
     from svgshade.light import Light
+    from svgshade.shading.cast import CastSettings
     from svgshade.shading.tones import ToneSet
 
 
@@ -163,6 +164,17 @@ def soft_edge(text: str, drawing: Path) -> float | None:
 
     _, _, w, h = read_svg(drawing).viewbox
     return ((w * w + h * h) ** 0.5) / 100.0
+
+
+def cast(cast_shadows: bool, depth_gap: float | None) -> CastSettings | None:
+    """``--cast-shadows`` (with ``--depth-gap SHARE``, or the default gap), or none."""
+    if not cast_shadows:
+        if depth_gap is not None:
+            raise typer.BadParameter("is a setting of --cast-shadows", param_hint="--depth-gap")
+        return None
+    from svgshade.shading.cast import CastSettings
+
+    return CastSettings() if depth_gap is None else CastSettings(depth_gap)
 
 
 #: ``--limit NAME=N``, repeated: raises one of svgshade.io.budget.Limits (see the README).

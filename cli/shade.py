@@ -152,6 +152,25 @@ def shade(
     hide_trace: Annotated[
         bool, typer.Option("--hide-trace", help="Write the Trace layer hidden (with --trace).")
     ] = False,
+    cast_shadows: Annotated[
+        bool,
+        typer.Option(
+            "--cast-shadows",
+            help="Each shaded form drawn over another shaded form casts its shadow on it (the stacking order "
+            "says what is in front); a --shadow drag overrides the pair it joins.",
+        ),
+    ] = False,
+    depth_gap: Annotated[
+        float | None,
+        typer.Option(
+            "--depth-gap",
+            min=0.0,
+            max=10.0,
+            metavar="SHARE",
+            help="With --cast-shadows: how far in front a form lies of the one it is drawn over, as a share of "
+            "its inscribed radius (default 0.25).",
+        ),
+    ] = None,
     max_bytes: options.MaxBytes = DEFAULT_MAX_BYTES,
     limit: options.LimitSettings = None,
 ) -> None:
@@ -194,6 +213,7 @@ def shade(
         invisible_layer=invisible_layer, close_gaps=close_gaps, tones=options.tones(tones, tone, rim),
         trace=TraceStyle(shown=not hide_trace) if trace or hide_trace else None,
         palette=options.palette(paint_mode, palette_file), soft=options.soft_edge(edge, input),
+        cast=options.cast(cast_shadows, depth_gap),
     )  # fmt: skip
     warnings: list[str] = []
     result = shade_drawing(job, output, warn=warnings.append, limits=options.limits(limit, max_bytes))

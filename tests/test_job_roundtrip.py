@@ -18,6 +18,7 @@ from svgshade.constructions import CONSTRUCTIONS
 from svgshade.errors import InputError
 from svgshade.light import PointLight, Sun
 from svgshade.paint import Paint, TraceStyle
+from svgshade.shading.cast import CastSettings
 from svgshade.shading.tones import TONE_NAMES, ToneSet
 
 FRAMES = ("a_1.svg", "a_2.svg", "a_3.svg")
@@ -96,6 +97,7 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
         trace=draw(traces),
         palette=draw(palettes),
         soft=draw(st.one_of(st.none(), st.floats(0.01, 50, allow_nan=False))),
+        cast=draw(st.one_of(st.none(), st.builds(CastSettings, st.floats(0, 10, allow_nan=False)))),
     )
 
 

@@ -41,6 +41,7 @@ from ..io.layers import DEFAULT_INVISIBLE_LAYER
 from ..io.limits import MAX_COORDINATE, MAX_JOB_BYTES, MAX_VARIATIONS
 from ..light import Light, PointLight, Sun
 from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint, TraceStyle
+from ..shading.cast import DEPTH_GAP_SHARE, CastSettings
 from ..shading.tones import NO_TONES, ToneSet
 from .shaded import Look
 
@@ -374,6 +375,10 @@ class _TraceSpec(_Strict):
     shown: bool = True
 
 
+class _CastSpec(_Strict):
+    depth_gap: Annotated[float, Field(ge=0, le=10, allow_inf_nan=False)] = DEPTH_GAP_SHARE
+
+
 class _JobSpec(_Strict):
     frames: Any
     output: Annotated[str, Field(min_length=1)]
@@ -398,6 +403,9 @@ class _JobSpec(_Strict):
     rim: _SunSpec | None = Field(default=None)
     #: Edges: hard, or soft with a width in user units ({soft: 2.5}).
     edge: Literal["hard"] | dict[Literal["soft"], Annotated[float, Field(gt=0, allow_inf_nan=False)]] = "hard"
+    #: Cast shadows from the stacking order: true, or with the depth gap between a form and
+    #: one drawn over it, a share of the front form's inscribed radius ({depth_gap: 0.25}).
+    cast_shadows: bool | _CastSpec = False
 
     @model_validator(mode="after")
     def _tones(self) -> _JobSpec:
@@ -484,6 +492,8 @@ class Job:
     palette: Palette | None = None
     #: Soft edges (``edge: soft=W``): each shade blurred by W user units; ``None``: hard edges.
     soft: float | None = None
+    #: Cast shadows from the stacking order (``cast_shadows: true``), or ``None``: none.
+    cast: CastSettings | None = None
     #: The job file's line of each click, by (shade or shadow name, frame): not the job's
     #: content, only where messages point.
     lines: Mapping[tuple[str, int], int | None] = field(default_factory=dict, compare=False, repr=False)
@@ -494,7 +504,7 @@ class Job:
         Trace lines with no tones build the shadow alone as a tone, so that its terminator is
         exact, as every tone's is."""
         tones = ToneSet.of("shadow") if self.trace is not None and not self.tones.thresholds else self.tones
-        return Look(tones, self.trace, self.palette, self.soft)
+        return Look(tones, self.trace, self.palette, self.soft, self.cast)
 
     def bounds(self, layers: Sequence[str] | None) -> Bounds:
         """The ink that bounds an item's areas: its own ``layers`` (``None``: all), the job's
@@ -745,6 +755,7 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
         trace=_trace(spec.trace),
         palette=_palette(spec.palette, path, root),
         soft=spec.edge["soft"] if isinstance(spec.edge, dict) else None,
+        cast=_cast(spec.cast_shadows),
         lines=lines,
     )
 
@@ -852,12 +863,22 @@ def _look_fields(job: Job) -> dict[str, Any]:
         fields["rim"] = _SunSpec(azimuth=job.tones.rim.azimuth, elevation=job.tones.rim.elevation)
     if job.soft is not None:
         fields["edge"] = {"soft": job.soft}
+    if job.cast is not None:
+        plain = job.cast == CastSettings()
+        fields["cast_shadows"] = True if plain else _CastSpec(depth_gap=job.cast.depth_gap)
     if job.tones.thresholds:
         fields["tones"] = dict(job.tones.thresholds)
     if job.trace is not None:
         colours = {k: getattr(job.trace, k) for k in ("shadow", "highlight", "shown")}
         fields["trace"] = True if job.trace == TraceStyle() else _TraceSpec(**colours)
     return fields
+
+
+def _cast(value: bool | _CastSpec) -> CastSettings | None:
+    """A job's ``cast_shadows:``: none, the default gap, or a gap of its own."""
+    if value is False:
+        return None
+    return CastSettings() if value is True else CastSettings(value.depth_gap)
 
 
 def _trace(value: bool | _TraceSpec) -> TraceStyle | None:

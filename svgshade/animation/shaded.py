@@ -27,8 +27,10 @@ from ..io.writer import (
     trace_for,
 )
 from ..paint import Paint, TraceStyle
+from ..shading.cast import CastSettings, with_cast_shadows
 from ..shading.coat import PaintedPiece, painted_pieces
 from ..shading.engine import Shade
+from ..shading.shadow import Shadow
 from ..shading.tones import NO_TONES, ToneSet
 from .frames import frame_layers
 
@@ -45,6 +47,7 @@ class Look:
     trace: TraceStyle | None = None
     palette: Palette | None = None
     soft: float | None = None
+    cast: CastSettings | None = None  # cast shadows from the stacking order (svgshade.shading.cast)
 
 
 #: The plain overlay: no tones, trace lines, palette or soft edges.
@@ -97,13 +100,32 @@ def _shading_layer(
     layer_id: str,
     look: Look,
 ) -> etree._Element:
-    """One Shading layer of ``items`` in ``parent``, at the ``frame``'s precision, in ``look``."""
+    """One Shading layer of ``items`` in ``parent``, at the ``frame``'s precision, in ``look``
+    (the shadows the shaded forms cast on each other merged into their receivers' shades)."""
     drawing = frame.drawing
+    if look.cast is not None:
+        items = cast_among(items, look.cast)
     coats = coats_of(frame, items, invisible_layer, look.palette)
     return add_shading_layer(
         parent, items, paints, decimals_for(drawing), layer_id, simplify_for(drawing),
         trace_for(drawing, look.trace), coats, look.soft,
     )  # fmt: skip
+
+
+def cast_among(items: Items, settings: CastSettings) -> list[Drawn]:
+    """``items`` with the shadows their shades cast on each other (a shadow drag between two
+    of them is the shadow of that pair)."""
+    shades = [item for item in items if isinstance(item, Shade)]
+    dragged = [(item.casting.area, item.area) for item in items if isinstance(item, Shadow)]
+    pairs = frozenset(
+        (front.name, back.name)
+        for front in shades
+        for back in shades
+        for casting, receiving in dragged
+        if front.area.form.silhouette.equals(casting.form.silhouette) and back.area.polygon.equals(receiving.polygon)
+    )
+    cast = iter(with_cast_shadows(shades, settings, pairs))
+    return [next(cast) if isinstance(item, Shade) else item for item in items]
 
 
 def coats_of(

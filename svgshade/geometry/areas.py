@@ -31,7 +31,7 @@ from .canvas import UnpaintedCanvas
 from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
 from .ink import shape_fill_area, shape_ink
 from .rays import Walls
-from .surface import Surface, SurfaceMemo, inflate
+from .surface import Heights, Surface, SurfaceMemo, heights, inflate
 from .visible import Painted, PaintKey, paint_in_order
 
 #: The paper's "pixel" (minimum search interval, bilateral sigma_1) is this
@@ -73,6 +73,14 @@ class Form:
     def __init__(self, silhouette: BaseGeometry) -> None:
         self.silhouette = silhouette
         self._surface: Surface | None = None
+        self._heights: Heights | None = None
+
+    @property
+    def heights(self) -> Heights:
+        """The form's heights (:func:`svgshade.geometry.surface.heights`), built once."""
+        if self._heights is None:
+            self._heights = heights(self.silhouette)
+        return self._heights
 
     @property
     def surface(self) -> Surface:
@@ -88,7 +96,7 @@ class Form:
 
     def __getstate__(self) -> dict[str, object]:
         # The surface is rebuilt where it is needed rather than sent to another process.
-        return {"silhouette": self.silhouette, "_surface": None}
+        return {"silhouette": self.silhouette, "_surface": None, "_heights": None}
 
 
 @dataclass(frozen=True, eq=False)
@@ -99,7 +107,8 @@ class Area:
     it); ``outline`` is the same without holes. ``walls`` are the edges a shade
     walk respects: the outline and the holes that are not details. ``pixel``
     is the paper's pixel for this area, in user units. ``form`` is what the
-    surface construction inflates (:class:`Form`).
+    surface construction inflates (:class:`Form`). ``order`` is the painter's order of the
+    paint it was found on (what is drawn later lies in front), ``None`` on bare canvas.
     """
 
     seed: Point
@@ -109,6 +118,7 @@ class Area:
     details: tuple[Polygon, ...]
     pixel: float
     form: Form
+    order: int | None = None
 
     def contains(self, points: np.ndarray) -> np.ndarray:
         """Boolean (n,) mask of ``points`` (n, 2) inside the area."""
@@ -266,7 +276,7 @@ class InkMap:
         opaque = [f for f in under if not f.translucent]
         if opaque:
             area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
-            area = self._outlined_part(area, point, detail_fraction) or area
+            area = replace(self._outlined_part(area, point, detail_fraction) or area, order=opaque[0].order)
         else:
             piece = None if self.canvas.surely_open(point) else self.canvas.piece_at(point)
             if piece is None:

@@ -42,7 +42,7 @@ import itertools
 import math
 from collections import OrderedDict
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 from typing import cast
 
@@ -243,42 +243,122 @@ class Surface:
         """Where ``values`` (rows, columns, finite) are above 0, contoured with linear
         interpolation between nodes, as polygons over the grid's extent; ``snap`` moves the
         contour's points (k, 2) onto the level set they stand for (:meth:`snapper`)."""
-        if not (values > 0).any():
-            return Polygon()
         gx, gy = self.grid
-        # The generator's class itself: contourpy.contour_generator() first checks the values
-        # for NaNs through a masked array, which cost more than the contouring here (these
-        # values are finite by construction).
-        generator = contourpy.SerialContourGenerator(
-            gx, gy, values, self.every_node, corner_mask=False, line_type=contourpy.LineType.Separate,
-            fill_type=contourpy.FillType.ChunkCombinedOffsetOffset, quad_as_tri=False,
-            z_interp=contourpy.ZInterp.Linear,
-        )  # fmt: skip
-        # One chunk: every point, where each ring starts, and where each polygon's rings start.
-        filled = generator.filled(0.0, np.inf)
-        points, ring_starts, polygon_starts = (cast(list[np.ndarray], part)[0] for part in filled)
-        if points is None or len(polygon_starts) < 2:
-            return Polygon()
-        if snap is not None:
-            points = snap(points)
-        if (np.diff(ring_starts) >= 4).all():
-            polygons = list(
-                shapely.from_ragged_array(shapely.GeometryType.POLYGON, points, (ring_starts, polygon_starts))
-            )
-        else:  # a degenerate ring (none seen): dropped ring by ring, as GEOS refuses it
-            polygons = _polygons_one_by_one(points, ring_starts, polygon_starts)
-        if snap is not None and not all(shapely.is_valid(polygons)):
-            # A point snapped past its neighbour can fold a thin ring: such rings are repaired.
-            repaired = shapely.get_parts(shapely.make_valid(polygons, method="structure", keep_collapsed=False))
-            polygons = [g for part in repaired for g in shapely.get_parts(part) if isinstance(g, Polygon)]
-            return shapely.union_all(polygons) if polygons else Polygon()
-        if not polygons:
-            return Polygon()
-        if len(polygons) == 1:
-            return cast(Polygon, polygons[0])
-        # The filled contour's polygons are disjoint by construction: no union to compute.
-        joined = shapely.multipolygons(polygons)
-        return joined if joined.is_valid else shapely.union_all([shapely.make_valid(p) for p in polygons])
+        return positive_region(gx, gy, values, self.every_node, snap)
+
+
+def positive_region(
+    gx: np.ndarray,
+    gy: np.ndarray,
+    values: np.ndarray,
+    every_node: np.ndarray,
+    snap: Callable[[np.ndarray], np.ndarray] | None = None,
+) -> BaseGeometry:
+    """Where ``values`` (rows, columns, finite) on the nodes ``gx``, ``gy`` are above 0, as
+    :meth:`Surface.where_positive` says; ``every_node`` is a mask of no node."""
+    if not (values > 0).any():
+        return Polygon()
+    # The generator's class itself: contourpy.contour_generator() first checks the values
+    # for NaNs through a masked array, which cost more than the contouring here (these
+    # values are finite by construction).
+    generator = contourpy.SerialContourGenerator(
+        gx, gy, values, every_node, corner_mask=False, line_type=contourpy.LineType.Separate,
+        fill_type=contourpy.FillType.ChunkCombinedOffsetOffset, quad_as_tri=False,
+        z_interp=contourpy.ZInterp.Linear,
+    )  # fmt: skip
+    # One chunk: every point, where each ring starts, and where each polygon's rings start.
+    filled = generator.filled(0.0, np.inf)
+    points, ring_starts, polygon_starts = (cast(list[np.ndarray], part)[0] for part in filled)
+    if points is None or len(polygon_starts) < 2:
+        return Polygon()
+    if snap is not None:
+        points = snap(points)
+    if (np.diff(ring_starts) >= 4).all():
+        polygons = list(shapely.from_ragged_array(shapely.GeometryType.POLYGON, points, (ring_starts, polygon_starts)))
+    else:  # a degenerate ring (none seen): dropped ring by ring, as GEOS refuses it
+        polygons = _polygons_one_by_one(points, ring_starts, polygon_starts)
+    if snap is not None and not all(shapely.is_valid(polygons)):
+        # A point snapped past its neighbour can fold a thin ring: such rings are repaired.
+        repaired = shapely.get_parts(shapely.make_valid(polygons, method="structure", keep_collapsed=False))
+        polygons = [g for part in repaired for g in shapely.get_parts(part) if isinstance(g, Polygon)]
+        return shapely.union_all(polygons) if polygons else Polygon()
+    if not polygons:
+        return Polygon()
+    if len(polygons) == 1:
+        return cast(Polygon, polygons[0])
+    # The filled contour's polygons are disjoint by construction: no union to compute.
+    joined = shapely.multipolygons(polygons)
+    return joined if joined.is_valid else shapely.union_all([shapely.make_valid(p) for p in polygons])
+
+
+#: Grid cells along a form's longer side, for its heights (:func:`heights`).
+HEIGHT_CELLS = 64
+
+
+@dataclass(frozen=True)
+class Heights:
+    """A form's heights on a grid, for what needs depth and not only normals (cast shadows,
+    :mod:`svgshade.shading.cast`): ``xs`` (columns,), ``ys`` (rows,), ``h`` (rows, columns),
+    negative outside the form; ``radius`` is its largest inscribed radius. Root user units."""
+
+    xs: np.ndarray
+    ys: np.ndarray
+    h: np.ndarray
+    radius: float
+    _slices: dict[int, tuple[tuple[float, BaseGeometry], ...]] = field(default_factory=dict, repr=False, compare=False)
+
+    def above(self, level: float) -> BaseGeometry:
+        """Where the form is higher than ``level``, contoured between nodes."""
+        gx, gy = np.meshgrid(self.xs, self.ys)
+        return positive_region(gx, gy, self.h - level, np.zeros(self.h.shape, dtype=bool))
+
+    def slices(self, count: int) -> tuple[tuple[float, BaseGeometry], ...]:
+        """``count`` heights from 0 to the top, each with where the form is higher (at 0,
+        nothing: the caller has the exact silhouette), kept: they do not depend on a light."""
+        found = self._slices.get(count)
+        if found is None:
+            top = float(self.h.max(initial=0.0))
+            levels = [float(v) for v in np.linspace(0.0, top, count)]
+            found = self._slices[count] = tuple((v, self.above(v) if v > 0 else Polygon()) for v in levels)
+        return found
+
+
+def heights(silhouette: BaseGeometry, cells: int = HEIGHT_CELLS) -> Heights:
+    """The heights of a surface of circular cross-sections over ``silhouette``:
+    ``h = sqrt(d (2 w - d))`` at a point ``d`` from the outline whose ridge (where steepest
+    ascent of ``d`` ends) is ``w`` from it. On a disc it is the hemisphere, across a tube a
+    half cylinder: the surfaces whose normals :func:`inflate` finds on those forms."""
+    x0, y0, x1, y1 = silhouette.bounds
+    step = max(x1 - x0, y1 - y0) / cells or 1.0
+    xs = np.arange(x0 - step, x1 + 2 * step, step)
+    ys = np.arange(y0 - step, y1 + 2 * step, step)
+    gx, gy = np.meshgrid(xs, ys)
+    inside = shapely.contains_xy(silhouette, gx, gy)
+    d = np.full(gx.shape, -1.0)
+    d[inside] = shapely.distance(shapely.points(gx[inside], gy[inside]), silhouette.boundary)
+    w = _ridge(d)
+    h = np.where(inside, np.sqrt(np.clip(d * (2.0 * w - d), 0.0, None)), -step)
+    return Heights(xs, ys, h, float(d.max(initial=0.0)))
+
+
+def _ridge(d: np.ndarray) -> np.ndarray:
+    """For each node, ``d`` at the ridge its steepest ascent ends on (rows, columns)."""
+    rows, cols = d.shape
+    padded = np.pad(d, 1, constant_values=-np.inf)
+    index = np.arange(rows * cols).reshape(rows, cols)
+    best, nxt = d.copy(), index.copy()
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            if dy == dx == 0:
+                continue
+            there = padded[1 + dy : 1 + dy + rows, 1 + dx : 1 + dx + cols]
+            higher = there > best
+            best = np.where(higher, there, best)
+            nxt = np.where(higher, index + dy * cols + dx, nxt)
+    flat = nxt.ravel()
+    for _ in range(int(math.log2(rows * cols)) + 2):  # pointer doubling: every path ends on its ridge
+        flat = flat[flat]
+    return d.ravel()[flat].reshape(rows, cols)
 
 
 class SurfaceMemo:

@@ -1,0 +1,161 @@
+"""Cast shadows from the stacking order: 2.5D shadow mapping in the drawing's own units.
+
+Where the paper stops short: its only cast shadows are self-shadows an artist drags
+(section 4.3, Eq. 5), one drag per pair of areas and frame. Yet the drawing already says
+what lies in front of what: painter's order. A form drawn over another it overlaps or
+touches (the head over the neck, the fringe over the face, an arm over the torso) lies in
+front of it, and casts a shadow on it. Here every shaded form is raised over the forms
+drawn before it by a depth gap, and a point of a receiving form is in shadow where the
+ray from it toward the light passes through the raised form's volume.
+
+The model, in the units of the drawing (z toward the viewer):
+
+- The receiver is its plane (z = 0): what a cel artist paints a cast shadow on is the
+  part's flat colour, and the receiver's own shade already says how it turns.
+- The occluder is its inflated form, raised by the depth gap ``g``: the volume over its
+  silhouette from z = g to z = g + h(p). ``h`` is the height of a surface of circular
+  cross-sections, ``h = sqrt(d (2 w - d))`` for a point at distance ``d`` from the outline
+  whose ridge (reached by steepest ascent of ``d``) is ``w`` from it: a disc's hemisphere
+  and a tube's half cylinder, the same surface the shading's normals describe
+  (:mod:`svgshade.geometry.surface`) on those forms.
+- A ray from a receiver point toward a sun at elevation ``e`` rises by ``tan e`` a unit.
+  The shadow is then the union, over heights ``lam`` from 0 to the form's top, of the part
+  of the silhouette at least ``lam`` high, moved away from the light by
+  ``(g + lam) / tan e`` (:data:`HEIGHT_LEVELS` of them, close enough to leave no gap).
+
+The gap is a share of the occluder's size (:data:`DEPTH_GAP_SHARE` of its largest
+inscribed radius): forms drawn to scale against each other keep their shadows in scale.
+A drag for a pair (the paper's Eq. 5) overrides the automatic shadow of that pair. A point
+light is taken as a sun from the occluder's centre, and a light from behind the drawing
+casts nothing forward.
+
+Shadows are clipped to the receiver's area (its details included, as its shade is) less
+the occluder itself, and merged into the receiver's shade, so that it stays one clean
+path in the receiver's shadow tone.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from shapely import affinity
+from shapely.geometry import Polygon
+from shapely.geometry.base import BaseGeometry
+
+from ..geometry import overlay
+from ..geometry.areas import Area
+from ..geometry.surface import Heights
+from ..light import Light
+from .engine import Shade
+
+#: The default depth gap between a form and one drawn over it, as a share of the front
+#: form's largest inscribed radius.
+DEPTH_GAP_SHARE = 0.25
+#: The heights the occluder's volume is cut at (its silhouette is the first).
+HEIGHT_LEVELS = 16
+#: A form lies over another when they come this close (a share of the larger one's
+#: inscribed radius): touching, across the line drawn between them.
+TOUCH_SHARE = 0.2
+
+
+@dataclass(frozen=True)
+class CastSettings:
+    """Cast shadows for every shaded form: ``depth_gap`` is the gap between a form and one
+    drawn over it, as a share of the front form's inscribed radius."""
+
+    depth_gap: float = DEPTH_GAP_SHARE
+
+
+def shadow_region(silhouette: BaseGeometry, height: Heights, light: Light, gap: float) -> BaseGeometry:
+    """Where the form over ``silhouette``, raised by ``gap``, shades the plane under it."""
+    c = silhouette.centroid
+    travel, inclination = light.at(np.array([[c.x, c.y]]))
+    theta = float(inclination[0])
+    if not 0.0 < theta < math.pi / 2:
+        return Polygon()  # a light facing the drawing casts nothing aside; one from behind, nothing forward
+    d = travel[0]
+    run = math.tan(theta)  # horizontal travel per unit of height: 1 / tan(elevation)
+    pieces: list[BaseGeometry] = []
+    for level, higher in height.slices(HEIGHT_LEVELS):
+        part = silhouette if level == 0.0 else higher
+        if part.is_empty:
+            continue
+        shift = (gap + level) * run
+        pieces.append(affinity.translate(part, float(d[0] * shift), float(d[1] * shift)))
+    return overlay.union_all(pieces)
+
+
+def _receiving_region(area: Area, front: BaseGeometry) -> BaseGeometry:
+    """Where a receiver's shadow from the ``front`` silhouette may lie: its area with the
+    details it is shaded under, but the front form itself (its line included), when it is
+    one of them."""
+    details = [d for d in area.details if not d.intersects(front)]
+    return overlay.union_all([area.polygon, *details]) if details else area.polygon
+
+
+def _lies_over(front: Area, back: Area) -> bool:
+    """Whether ``front`` is drawn over ``back`` and overlaps or touches it."""
+    if front.order is None or back.order is None or front.order <= back.order:
+        return False
+    # Across the line drawn between them, however thick: a share of the larger form's size.
+    reach = TOUCH_SHARE * max(front.form.heights.radius, back.form.heights.radius)
+    return bool(shapely.dwithin(front.form.silhouette, back.outline, reach))
+
+
+def with_cast_shadows(
+    shades: Sequence[Shade], settings: CastSettings, dragged: frozenset[tuple[str, str]] = frozenset()
+) -> list[Shade]:
+    """``shades`` with the shadows each casts on the shaded forms it lies over merged into
+    theirs (see the module docstring). A form lies over the forms it is drawn over and
+    touches, and over what those lie over: one depth gap a step, so that a toadstool's cap
+    over its collar over its stem shades the stem from twice the gap. ``dragged`` are the
+    (casting, receiving) shade names a drag already shadows: the drag's shadow is theirs."""
+    steps = _steps_behind(shades)
+    regions: dict[tuple[str, int], BaseGeometry] = {}  # a front form's shadow, by its steps in front
+    found: dict[str, list[BaseGeometry]] = {}
+    for front in shades:
+        form = front.area.form
+        for back in shades:
+            count = steps.get((front.name, back.name))
+            if count is None or (front.name, back.name) in dragged:
+                continue
+            if (front.name, count) not in regions:
+                gap = count * settings.depth_gap * form.heights.radius
+                regions[(front.name, count)] = shadow_region(form.silhouette, form.heights, front.light, gap)
+            region = regions[(front.name, count)]
+            cast = overlay.difference(
+                overlay.intersection(region, _receiving_region(back.area, form.silhouette)), form.silhouette
+            )
+            if not cast.is_empty and cast.area > back.area.pixel**2:
+                found.setdefault(back.name, []).append(cast)
+    return [_merged(shade, found[shade.name]) if shade.name in found else shade for shade in shades]
+
+
+def _steps_behind(shades: Sequence[Shade]) -> dict[tuple[str, str], int]:
+    """For each (front, back) pair of shade names where the front form lies over the back
+    one, directly or through others, the fewest steps between them."""
+    over = {
+        front.name: [back.name for back in shades if back is not front and _lies_over(front.area, back.area)]
+        for front in shades
+    }
+    found: dict[tuple[str, str], int] = {}
+    for start in over:
+        reached, frontier, step = {start}, [start], 0
+        while frontier:
+            step += 1
+            frontier = [b for name in frontier for b in over[name] if b not in reached]
+            for name in frontier:
+                reached.add(name)
+                found[(start, name)] = step
+    return found
+
+
+def _merged(shade: Shade, casts: list[BaseGeometry]) -> Shade:
+    """``shade`` with the shadows cast on its area: one region, in its shadow tone."""
+    geometry = overlay.joined_polygons(overlay.union_all([shade.geometry, *casts]), shade.area.pixel**2)
+    return dataclasses.replace(shade, geometry=geometry)

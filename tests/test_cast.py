@@ -1,0 +1,203 @@
+"""Cast shadows from the stacking order (issue 27): no drag, the painter's order says what is
+in front.
+
+Oracles: the shadow a hemisphere raised by the depth gap casts on a plane, in closed form
+(the convex hull of its points moved along the light); the painter's order itself (swapped,
+the shadow goes the other way); the paper's own drag, which keeps its pair; a real drawing
+(the Tux Paint toadstool) rendered with every ink pixel kept.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+from shapely.geometry.base import BaseGeometry
+
+import svgshade
+from helpers import corpus, svg_text
+from svgshade.geometry.surface import heights
+from svgshade.shading.cast import DEPTH_GAP_SHARE, CastSettings, with_cast_shadows
+
+BACKDROP = '<rect x="20" y="20" width="360" height="360" fill="#88aacc" stroke="#000" stroke-width="1"/>'
+DISC = '<circle cx="200" cy="200" r="40" fill="#ffcc88" stroke="#000" stroke-width="1"/>'
+
+
+def analysis_of(tmp_path, body: str, viewbox: str = "0 0 400 400") -> svgshade.Analysis:
+    path = tmp_path / "in.svg"
+    path.write_text(svg_text(body, viewbox))
+    return svgshade.Analysis(svgshade.read_svg(path))
+
+
+def hemisphere_shadow(centre: tuple[float, float], radius: float, sun: svgshade.Sun, gap: float) -> BaseGeometry:
+    """The shadow on the plane z = 0 of a hemisphere of ``radius`` standing on z = ``gap``:
+    each of its points moved away from the light by its height over the plane times
+    tan(inclination), and their convex hull (a hemisphere is convex)."""
+    travel, inclination = sun.at(np.array([centre]))
+    d, run = travel[0], math.tan(float(inclination[0]))
+    phi, z = np.meshgrid(np.linspace(0, 2 * math.pi, 241), np.linspace(0, radius, 61))
+    r = np.sqrt(np.clip(radius**2 - z**2, 0, None))
+    x = centre[0] + r * np.cos(phi) + d[0] * (gap + z) * run
+    y = centre[1] + r * np.sin(phi) + d[1] * (gap + z) * run
+    return shapely.MultiPoint(np.column_stack([x.ravel(), y.ravel()])).convex_hull
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(135, 40), svgshade.Sun(0, 30), svgshade.Sun(270, 55)], ids=str)
+def test_a_disc_over_a_plane_casts_the_shadow_of_a_hemisphere_raised_by_the_gap(tmp_path, sun):
+    analysis = analysis_of(tmp_path, BACKDROP + DISC)
+    back = svgshade.build_shade(analysis, sun, (50, 50), name="back")
+    disc = svgshade.build_shade(analysis, sun, (200, 200), name="disc")
+    cast_back, cast_disc = with_cast_shadows([back, disc], CastSettings())
+    assert cast_disc.geometry.equals(disc.geometry)  # the backdrop is behind the disc: it casts nothing on it
+    got = cast_back.geometry.difference(back.geometry)
+    form = disc.area.form.silhouette
+    radius = heights(form).radius
+    centre = (form.centroid.x, form.centroid.y)
+    assert radius == pytest.approx(39.5, abs=0.2)  # the disc inside its stroke
+    expected = hemisphere_shadow(centre, radius, sun, DEPTH_GAP_SHARE * radius)
+    expected = expected.difference(form).intersection(back.area.polygon).difference(back.geometry)
+    assert expected.area > 0.1 * form.area
+    iou = got.intersection(expected).area / got.union(expected).area
+    assert iou >= 0.9, iou
+    # Away from the light: every point of the cast shadow is downwind of the disc's centre.
+    travel, _ = sun.at(np.array([centre]))
+    c = shapely.get_coordinates(got.centroid)[0]
+    assert float(np.dot(c - np.array(centre), travel[0])) > 0
+
+
+def test_a_larger_gap_throws_the_shadow_further(tmp_path):
+    analysis = analysis_of(tmp_path, BACKDROP + DISC)
+    sun = svgshade.Sun(135, 40)
+    back = svgshade.build_shade(analysis, sun, (50, 50), name="back")
+    disc = svgshade.build_shade(analysis, sun, (200, 200), name="disc")
+    near, _ = with_cast_shadows([back, disc], CastSettings(0.0))
+    far, _ = with_cast_shadows([back, disc], CastSettings(1.0))
+    travel, _ = sun.at(np.array([[200.0, 200.0]]))
+
+    def reach(shade: svgshade.Shade) -> float:
+        points = shapely.get_coordinates(shade.geometry.difference(back.geometry))
+        return float((points - 200.0).dot(travel[0]).max())
+
+    assert reach(far) > reach(near) + 0.5 * 39.5 * math.tan(math.radians(50))
+
+
+HEAD = '<circle cx="100" cy="70" r="45" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
+NECK = '<rect x="80" y="90" width="40" height="90" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
+
+
+def test_a_head_over_its_neck_shades_the_neck_under_the_chin_and_not_the_other_way(tmp_path):
+    """Sun from above: the chin's shadow falls on the neck, at its top; drawn the other way
+    round (the neck over the head) the neck lies in front, and the head gets nothing from
+    being drawn first."""
+    sun = svgshade.Sun(90, 50)  # from the top of the page: shadows fall down it
+    analysis = analysis_of(tmp_path, NECK + HEAD, "0 0 200 200")
+    head = svgshade.build_shade(analysis, sun, (100, 60), name="head")
+    neck = svgshade.build_shade(analysis, sun, (100, 160), name="neck")
+    cast_head, cast_neck = with_cast_shadows([head, neck], CastSettings())
+    added = cast_neck.geometry.difference(neck.geometry)
+    assert added.area > 0.1 * neck.area.polygon.area
+    assert added.bounds[1] <= neck.area.polygon.bounds[1] + 1.0  # right under the chin
+    assert added.centroid.y < neck.area.polygon.centroid.y  # the top of the neck, not its foot
+    assert cast_head.geometry.equals(head.geometry)
+    swapped = analysis_of(tmp_path, HEAD + NECK, "0 0 200 200")
+    head2 = svgshade.build_shade(swapped, sun, (100, 50), name="head")
+    neck2 = svgshade.build_shade(swapped, sun, (100, 160), name="neck")
+    _, neck_after = with_cast_shadows([head2, neck2], CastSettings())
+    assert neck_after.geometry.equals(neck2.geometry)  # the neck is in front: the head casts nothing on it
+
+
+def test_a_fringe_over_a_face_casts_a_band_across_the_forehead(tmp_path):
+    face = '<circle cx="100" cy="110" r="70" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
+    fringe = (
+        '<path d="M 35 95 C 40 20 160 20 165 95 C 130 70 70 70 35 95 Z" fill="#6a3b1f" stroke="#000" stroke-width="2"/>'
+    )
+    sun = svgshade.Sun(90, 45)
+    analysis = analysis_of(tmp_path, face + fringe, "0 0 200 200")
+    shade = svgshade.build_shade(analysis, sun, (100, 150), name="face")
+    hair = svgshade.build_shade(analysis, sun, (100, 50), name="fringe")
+    face_after, _ = with_cast_shadows([shade, hair], CastSettings())
+    band = face_after.geometry.difference(shade.geometry)
+    assert band.area > 200
+    x0, _, x1, y1 = band.bounds
+    assert x1 - x0 > 60  # across the forehead
+    assert y1 < 130  # under the fringe, above the face's middle
+    assert band.distance(hair.area.form.silhouette) < 3.0  # from the fringe's edge
+
+
+def test_a_drag_keeps_its_pair_and_a_light_facing_the_drawing_casts_nothing(tmp_path):
+    analysis = analysis_of(tmp_path, NECK + HEAD, "0 0 200 200")
+    sun = svgshade.Sun(90, 50)
+    head = svgshade.build_shade(analysis, sun, (100, 60), name="head")
+    neck = svgshade.build_shade(analysis, sun, (100, 160), name="neck")
+    _, kept = with_cast_shadows([head, neck], CastSettings(), frozenset({("head", "neck")}))
+    assert kept.geometry.equals(neck.geometry)
+    above = svgshade.Sun(90, 90)
+    facing = [svgshade.build_shade(analysis, above, p, name=n) for p, n in (((100, 60), "head"), ((100, 160), "neck"))]
+    assert [s.geometry for s in with_cast_shadows(facing, CastSettings())] == [s.geometry for s in facing]
+
+
+def test_the_command_line_and_a_job_cast_shadows_carried_through_every_frame(tmp_path, run):
+    sun = "90,50"
+    for n, dx in enumerate((0, 10, 20), start=1):
+        body = NECK.replace('x="80"', f'x="{80 + dx}"') + HEAD.replace('cx="100"', f'cx="{100 + dx}"')
+        (tmp_path / f"f{n}.svg").write_text(svg_text(body))
+    plain, cast = tmp_path / "plain.svg", tmp_path / "cast.svg"
+    args = ("shade", tmp_path / "f1.svg", "--sun", sun, "--seed", "100,60", "--seed", "100,160")
+    assert run(*args, "-o", plain)[0] == 0
+    assert run(*args, "-o", cast, "--cast-shadows")[0] == 0
+    code, _, err = run(*args, "-o", tmp_path / "x.svg", "--depth-gap", "0.5")
+    assert code == 2
+    assert "--cast-shadows" in err
+
+    def neck_area(path) -> float:
+        neck = svgshade.read_svg(path).document.getroot().xpath("//*[@data-name='shade-2']")[0]
+        return float(_shape_of(neck.get("d")).area)
+
+    assert neck_area(cast) > 1.5 * neck_area(plain)
+    (tmp_path / "job.yaml").write_text(
+        "frames: [f1.svg, f2.svg, f3.svg]\noutput: out\nlight: {sun: {azimuth: 90, elevation: 50}}\n"
+        "cast_shadows: {depth_gap: 0.25}\n"
+        "shades:\n  - {name: head, seeds: [{at: [100, 60]}]}\n  - {name: neck, seeds: [{at: [100, 160]}]}\n"
+    )
+    assert run("run", tmp_path / "job.yaml", "--quiet")[0] == 0
+    for n, dx in enumerate((0, 10, 20), start=1):
+        document = svgshade.read_svg(tmp_path / "out" / f"f{n}.svg").document.getroot()
+        neck = _shape_of(document.xpath("//*[@data-name='neck']")[0].get("d"))
+        chin = shapely.box(85 + dx, 116, 115 + dx, 124)  # the neck just under the chin, wherever the head went
+        assert neck.intersection(chin).area > 0.5 * chin.area, n
+
+
+def _shape_of(d: str) -> BaseGeometry:
+    """A written shade's path data as a shapely geometry, read with svgelements (not our
+    reader): its rings, holes wound against their outlines, as even-odd polygons."""
+    import svgelements
+
+    from svgshade.io.flatten import flatten_path
+
+    rings, _ = flatten_path(svgelements.Path(d), 0.01)
+    shape: BaseGeometry = shapely.Polygon()
+    for ring in rings:
+        if len(ring) >= 3:
+            shape = shape.symmetric_difference(shapely.Polygon(ring))
+    return shape
+
+
+def test_the_toadstools_cap_shadows_its_collar_and_stem():
+    """The Tux Paint toadstool: its cap is drawn over the collar, the collar over the stem."""
+    from svgshade.geometry.catalog import list_areas
+
+    analysis = svgshade.Analysis(svgshade.read_svg(corpus("tuxpaint-stamps/toadstool.svg")))
+    entries = list_areas(analysis)
+    sun = svgshade.Sun(60, 40)
+    cap, stem, collar = (svgshade.build_shade(analysis, sun, entries[i].point, name=n) for i, n in
+                         ((0, "cap"), (1, "stem"), (3, "collar")))  # fmt: skip
+    after = {s.name: s for s in with_cast_shadows([cap, stem, collar], CastSettings())}
+    assert after["cap"].geometry.equals(cap.geometry)
+    under_cap = after["collar"].geometry.difference(collar.geometry)
+    assert under_cap.area > 0.2 * collar.area.polygon.area
+    assert under_cap.centroid.y < collar.area.polygon.centroid.y  # the collar's top, under the cap
+    stem_top = after["stem"].geometry.difference(stem.geometry)
+    assert stem_top.area > 0.02 * stem.area.polygon.area  # through the collar, from twice the gap
+    assert stem_top.centroid.y < stem.area.polygon.centroid.y
