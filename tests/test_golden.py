@@ -35,6 +35,22 @@ PAIRS = {
     "twemoji-cat-face": ("fixtures/twemoji/1f431.svg", "--sun 135,35 --seed area:1"),
     "streamline-snail": ("fixtures/streamline/snail.svg", "--sun 60,30 --seed area:1"),
     "openmoji-frog-point-light": ("fixtures/openmoji/1F438.svg", "--light 90,-20,60 --seed 36,45 --color #1d3a2a"),
+    "twemoji-lion-cast-shadows": (
+        "fixtures/twemoji/1f981.svg",
+        "--sun 90,40 --seed area:1 --seed area:2 --seed area:3 --cast-shadows",
+    ),
+    "twemoji-pig-union": ("fixtures/twemoji/1f437.svg", "--sun 135,35 --seed area:1+2"),
+    "streamline-pear-tones-trace": (
+        "fixtures/streamline/pear.svg",
+        "--sun 135,40 --seed area:1 --tones shadow2,highlight --trace",
+    ),
+    "twemoji-fox-palette": ("fixtures/twemoji/1f98a.svg", "--sun 120,40 --seed area:1 --seed area:2 --paint palette"),
+    "streamline-mushroom-soft-edge": ("fixtures/streamline/mushroom.svg", "--sun 60,35 --seed area:1 --edge soft=1.5"),
+    "openmoji-penguin-concave": ("fixtures/openmoji/1F427.svg", "--sun 135,40 --seed area:1 --concave-seed area:2"),
+    "inkscape-snowman-mm-rim": (
+        "fixtures/inkscape/snowman-inkscape-1.2-mm.svg",
+        "--sun 135,35 --seed area:1 --seed area:2 --rim 315,-20 --tones shadow",
+    ),
 }
 
 
