@@ -21,6 +21,7 @@ import sys
 from types import ModuleType
 
 from . import (
+    bench_cast,
     bench_job,
     bench_shade,
     bench_startup,
@@ -43,6 +44,7 @@ BENCHMARKS: dict[str, ModuleType] = {
     "track": bench_track,
     "sweep": bench_sweep,
     "studio": bench_studio,
+    "cast": bench_cast,
 }
 
 

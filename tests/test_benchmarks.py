@@ -13,6 +13,7 @@ import time
 import pytest
 
 from benchmarks import (
+    bench_cast,
     bench_job,
     bench_shade,
     bench_startup,
@@ -49,6 +50,14 @@ def test_the_visible_benchmark_finds_the_body_and_its_spots_and_refuses_the_back
     assert result["large"]["background_s"] > 0  # (it raises if the click was not refused)
     glazed = result["glazed"]
     assert glazed["listed"] > glazed["shapes"] - glazed["glazes"]  # the glazes cut the tiles into more areas
+
+
+def test_the_cast_shadow_benchmark_casts_on_the_backdrop_and_the_discs():
+    result = bench_cast.measure("smoke")
+    assert result["forms"] == bench_cast.FORMS
+    assert result["receivers"] >= 5  # the backdrop and the discs drawn over by the next
+    assert result["frame_s"] > 0
+    assert "a relight (heights kept)" in bench_cast.table(result)
 
 
 def test_the_whole_area_benchmark_relights_every_non_convex_area():

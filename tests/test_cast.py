@@ -201,3 +201,34 @@ def test_the_toadstools_cap_shadows_its_collar_and_stem():
     stem_top = after["stem"].geometry.difference(stem.geometry)
     assert stem_top.area > 0.02 * stem.area.polygon.area  # through the collar, from twice the gap
     assert stem_top.centroid.y < stem.area.polygon.centroid.y
+
+
+@pytest.mark.parametrize(
+    ("drawing", "seeds", "sun"),
+    [
+        ("fixtures/twemoji/1f981.svg", ("area:1", "area:2", "area:3"), "135,35"),  # the face over the mane
+        ("toadstool", ("area:1", "area:2", "area:4"), "90,40"),  # the cap over the collar over the stem
+    ],
+    ids=["twemoji-lion", "tuxpaint-toadstool"],
+)
+def test_cast_shadows_rendered_keep_every_ink_pixel_and_darken_only_the_receivers(tmp_path, run, drawing, seeds, sun):
+    """Rendered, the cast shadows keep every dark ink pixel of the drawing, darken pixels
+    only inside the receivers' areas, and darken more of them than the self shades alone."""
+    from helpers import ROOT, dark_pixels
+    from svgshade.io.render import render
+    from svgshade.io.safexml import parse_svg_bytes
+
+    source = corpus("tuxpaint-stamps/toadstool.svg") if drawing == "toadstool" else ROOT / drawing
+    args = ["--sun", sun, *(a for seed in seeds for a in ("--seed", seed))]
+    plain, cast = tmp_path / "plain.svg", tmp_path / "cast.svg"
+    assert run("shade", source, "-o", plain, *args)[0] == 0
+    assert run("shade", source, "-o", cast, *args, "--cast-shadows")[0] == 0
+    before, shaded, after = (render(parse_svg_bytes(p.read_bytes(), p), 300) for p in (source, plain, cast))
+    ink = dark_pixels(before, 90)
+    core = ink.copy()
+    core[1:-1, 1:-1] &= ink[:-2, 1:-1] & ink[2:, 1:-1] & ink[1:-1, :-2] & ink[1:-1, 2:]
+    assert core.sum() > 100
+    assert dark_pixels(after, 90)[core].all()
+    darker = after[..., :3].astype(int).sum(axis=2) < shaded[..., :3].astype(int).sum(axis=2) - 12
+    assert darker.sum() > 200  # the cast shadows show
+    assert not (darker & ~(before[..., 3] > 0)).any()  # and only on the drawing, none on the page

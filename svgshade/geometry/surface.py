@@ -42,7 +42,7 @@ import itertools
 import math
 from collections import OrderedDict
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cached_property
 from typing import cast
 
@@ -292,7 +292,7 @@ def positive_region(
 
 
 #: Grid cells along a form's longer side, for its heights (:func:`heights`).
-HEIGHT_CELLS = 64
+HEIGHT_CELLS = 32
 
 
 @dataclass(frozen=True)
@@ -305,22 +305,21 @@ class Heights:
     ys: np.ndarray
     h: np.ndarray
     radius: float
-    _slices: dict[int, tuple[tuple[float, BaseGeometry], ...]] = field(default_factory=dict, repr=False, compare=False)
 
-    def above(self, level: float) -> BaseGeometry:
-        """Where the form is higher than ``level``, contoured between nodes."""
-        gx, gy = np.meshgrid(self.xs, self.ys)
-        return positive_region(gx, gy, self.h - level, np.zeros(self.h.shape, dtype=bool))
-
-    def slices(self, count: int) -> tuple[tuple[float, BaseGeometry], ...]:
-        """``count`` heights from 0 to the top, each with where the form is higher (at 0,
-        nothing: the caller has the exact silhouette), kept: they do not depend on a light."""
-        found = self._slices.get(count)
-        if found is None:
-            top = float(self.h.max(initial=0.0))
-            levels = [float(v) for v in np.linspace(0.0, top, count)]
-            found = self._slices[count] = tuple((v, self.above(v) if v > 0 else Polygon()) for v in levels)
-        return found
+    def at(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """The heights at points ``x``, ``y`` (arrays of one shape), bilinear between nodes;
+        off the grid, as outside the form (negative)."""
+        step = float(self.xs[1] - self.xs[0])
+        rows, cols = self.h.shape
+        fx, fy = (x - self.xs[0]) / step, (y - self.ys[0]) / step
+        off = (fx < 0) | (fy < 0) | (fx > cols - 1) | (fy > rows - 1)
+        j = np.clip(np.floor(fx).astype(int), 0, cols - 2)
+        i = np.clip(np.floor(fy).astype(int), 0, rows - 2)
+        tx, ty = np.clip(fx - j, 0.0, 1.0), np.clip(fy - i, 0.0, 1.0)
+        h = self.h
+        top = h[i, j] * (1 - tx) + h[i, j + 1] * tx
+        bottom = h[i + 1, j] * (1 - tx) + h[i + 1, j + 1] * tx
+        return np.where(off, -step, top * (1 - ty) + bottom * ty)
 
 
 def heights(silhouette: BaseGeometry, cells: int = HEIGHT_CELLS) -> Heights:
@@ -335,7 +334,10 @@ def heights(silhouette: BaseGeometry, cells: int = HEIGHT_CELLS) -> Heights:
     gx, gy = np.meshgrid(xs, ys)
     inside = shapely.contains_xy(silhouette, gx, gy)
     d = np.full(gx.shape, -1.0)
-    d[inside] = shapely.distance(shapely.points(gx[inside], gy[inside]), silhouette.boundary)
+    # The outline within a tenth of a cell: distances to a curve flattened for drawing cost
+    # more than the rest of the heights together.
+    edge = silhouette.boundary.simplify(0.1 * step)
+    d[inside] = shapely.distance(shapely.points(gx[inside], gy[inside]), edge)
     w = _ridge(d)
     h = np.where(inside, np.sqrt(np.clip(d * (2.0 * w - d), 0.0, None)), -step)
     return Heights(xs, ys, h, float(d.max(initial=0.0)))

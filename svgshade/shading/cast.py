@@ -43,21 +43,22 @@ from dataclasses import dataclass
 
 import numpy as np
 import shapely
-from shapely import affinity
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from ..geometry import overlay
 from ..geometry.areas import Area
-from ..geometry.surface import Heights
+from ..geometry.surface import Heights, positive_region
 from ..light import Light
 from .engine import Shade
 
 #: The default depth gap between a form and one drawn over it, as a share of the front
 #: form's largest inscribed radius.
 DEPTH_GAP_SHARE = 0.25
-#: The heights the occluder's volume is cut at (its silhouette is the first).
-HEIGHT_LEVELS = 16
+#: At most this many heights the occluder's volume is sampled at, from 0 to its top.
+HEIGHT_LEVELS = 48
+#: Grid cells along a shadow region's longer side, at least (finer where the heights are).
+REGION_CELLS = 48
 #: A form lies over another when they come this close (a share of the larger one's
 #: inscribed radius): touching, across the line drawn between them.
 TOUCH_SHARE = 0.2
@@ -71,8 +72,20 @@ class CastSettings:
     depth_gap: float = DEPTH_GAP_SHARE
 
 
-def shadow_region(silhouette: BaseGeometry, height: Heights, light: Light, gap: float) -> BaseGeometry:
-    """Where the form over ``silhouette``, raised by ``gap``, shades the plane under it."""
+def shadow_region(
+    silhouette: BaseGeometry,
+    height: Heights,
+    light: Light,
+    gap: float,
+    within: tuple[float, float, float, float] | None = None,
+) -> BaseGeometry:
+    """Where the form over ``silhouette``, raised by ``gap``, shades the plane under it.
+
+    A point ``q`` of the plane is in shadow when, for some height ``lam`` of the form, the
+    form is at least ``lam`` high at ``q`` moved back toward the light by
+    ``(gap + lam) / tan(elevation)``: where ``max over lam of h(q - shift(lam)) - lam`` is
+    positive, taken at :data:`HEIGHT_LEVELS` heights on a grid as fine as the heights' and
+    contoured once; only ``within`` (xmin, ymin, xmax, ymax: a receiver's box), when given."""
     c = silhouette.centroid
     travel, inclination = light.at(np.array([[c.x, c.y]]))
     theta = float(inclination[0])
@@ -80,22 +93,41 @@ def shadow_region(silhouette: BaseGeometry, height: Heights, light: Light, gap: 
         return Polygon()  # a light facing the drawing casts nothing aside; one from behind, nothing forward
     d = travel[0]
     run = math.tan(theta)  # horizontal travel per unit of height: 1 / tan(elevation)
-    pieces: list[BaseGeometry] = []
-    for level, higher in height.slices(HEIGHT_LEVELS):
-        part = silhouette if level == 0.0 else higher
-        if part.is_empty:
-            continue
-        shift = (gap + level) * run
-        pieces.append(affinity.translate(part, float(d[0] * shift), float(d[1] * shift)))
-    return overlay.union_all(pieces)
+    top = float(height.h.max(initial=0.0))
+    step = float(height.xs[1] - height.xs[0])
+    reach = (gap + top) * run
+    x0, y0, x1, y1 = silhouette.bounds
+    box = [
+        min(x0, x0 + d[0] * reach),
+        min(y0, y0 + d[1] * reach),
+        max(x1, x1 + d[0] * reach),
+        max(y1, y1 + d[1] * reach),
+    ]
+    if within is not None:
+        box = [max(box[0], within[0]), max(box[1], within[1]), min(box[2], within[2]), min(box[3], within[3])]
+        if box[0] >= box[2] or box[1] >= box[3]:
+            return Polygon()  # the shadow cannot reach it
+    # As fine as the heights, or REGION_CELLS along the region's longer side if that is
+    # coarser; heights close enough that the shadow moves at most a cell from one to the next.
+    step = max(step, max(box[2] - box[0], box[3] - box[1]) / REGION_CELLS)
+    xs = np.arange(box[0] - 2 * step, box[2] + 2 * step, step)
+    ys = np.arange(box[1] - 2 * step, box[3] + 2 * step, step)
+    gx, gy = np.meshgrid(xs, ys)
+    levels = np.linspace(0.0, top, min(max(math.ceil(top * run / step) + 1, 2), HEIGHT_LEVELS))[:, None, None]
+    shifts = (gap + levels) * run  # (levels, 1, 1): every height at once
+    best = (height.at(gx - d[0] * shifts, gy - d[1] * shifts) - levels).max(axis=0)
+    return positive_region(gx, gy, best, np.zeros(gx.shape, dtype=bool))
 
 
-def _receiving_region(area: Area, front: BaseGeometry) -> BaseGeometry:
+def _receiving_region(area: Area, front: BaseGeometry, kept: dict[tuple[int, ...], BaseGeometry]) -> BaseGeometry:
     """Where a receiver's shadow from the ``front`` silhouette may lie: its area with the
     details it is shaded under, but the front form itself (its line included), when it is
-    one of them."""
-    details = [d for d in area.details if not d.intersects(front)]
-    return overlay.union_all([area.polygon, *details]) if details else area.polygon
+    one of them. ``kept`` holds the receiver's regions found so far, by the details in them."""
+    chosen = tuple(i for i, d in enumerate(area.details) if not d.intersects(front))
+    if chosen not in kept:
+        parts = [area.polygon, *(area.details[i] for i in chosen)]
+        kept[chosen] = overlay.union_all(parts) if chosen else area.polygon
+    return kept[chosen]
 
 
 def _lies_over(front: Area, back: Area) -> bool:
@@ -116,21 +148,20 @@ def with_cast_shadows(
     over its collar over its stem shades the stem from twice the gap. ``dragged`` are the
     (casting, receiving) shade names a drag already shadows: the drag's shadow is theirs."""
     steps = _steps_behind(shades)
-    regions: dict[tuple[str, int], BaseGeometry] = {}  # a front form's shadow, by its steps in front
     found: dict[str, list[BaseGeometry]] = {}
+    receiving: dict[str, dict[tuple[int, ...], BaseGeometry]] = {s.name: {} for s in shades}
     for front in shades:
         form = front.area.form
         for back in shades:
             count = steps.get((front.name, back.name))
             if count is None or (front.name, back.name) in dragged:
                 continue
-            if (front.name, count) not in regions:
-                gap = count * settings.depth_gap * form.heights.radius
-                regions[(front.name, count)] = shadow_region(form.silhouette, form.heights, front.light, gap)
-            region = regions[(front.name, count)]
-            cast = overlay.difference(
-                overlay.intersection(region, _receiving_region(back.area, form.silhouette)), form.silhouette
-            )
+            gap = count * settings.depth_gap * form.heights.radius
+            region = shadow_region(form.silhouette, form.heights, front.light, gap, back.area.outline.bounds)
+            if region.is_empty:
+                continue
+            cast = overlay.intersection(region, _receiving_region(back.area, form.silhouette, receiving[back.name]))
+            cast = overlay.difference(cast, form.silhouette)
             if not cast.is_empty and cast.area > back.area.pixel**2:
                 found.setdefault(back.name, []).append(cast)
     return [_merged(shade, found[shade.name]) if shade.name in found else shade for shade in shades]
