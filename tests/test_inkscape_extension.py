@@ -66,6 +66,15 @@ class TestShadowDrag(ComparisonMixin, TestCase):
     compare_filters = (CompareNumericFuzzy(),)
 
 
+class TestCastShadows(ComparisonMixin, TestCase):
+    """Cast shadows ticked: the head, drawn over the neck, shades it under the chin."""
+
+    effect_class = extension.ShadeExtension
+    compare_file = "svg/head.svg"
+    comparisons = (("--id=head", "--id=neck", "--azimuth=90", "--elevation=50", "--cast_shadows=true"),)
+    compare_filters = (CompareNumericFuzzy(),)
+
+
 class TestShadeMarks(ComparisonMixin, TestCase):
     """Nothing selected: the circles of the svgshade layer are the clicks."""
 

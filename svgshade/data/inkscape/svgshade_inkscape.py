@@ -68,6 +68,7 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         pars.add_argument("--paint", default="overlay", choices=["overlay", "palette"])
         pars.add_argument("--palette", default="")
         pars.add_argument("--trace", type=inkex.Boolean, default=False)
+        pars.add_argument("--cast_shadows", type=inkex.Boolean, default=False)
 
     def effect(self):
         try:
@@ -185,7 +186,8 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         return "point: [" + ", ".join(f"{float(getattr(o, prefix + k))!r}" for k in "xyz") + "]"
 
     def _look(self):
-        """The look options of the command line: paint, and tones, palette and trace lines."""
+        """The look options of the command line: paint, and tones, palette, trace lines and
+        cast shadows."""
         look = ["--color", str(self.options.color.to_rgb()), "--opacity", f"{self.options.opacity:g}"]
         if self.options.tones != "shadow":
             look += ["--tones", self.options.tones]
@@ -195,6 +197,8 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
             look += ["--palette", self.options.palette.strip()]
         if self.options.trace:
             look += ["--trace"]
+        if self.options.cast_shadows:
+            look += ["--cast-shadows"]
         return look
 
     def _run(self, args, source):
