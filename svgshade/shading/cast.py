@@ -21,7 +21,7 @@ The model, in the units of the drawing (z toward the viewer):
 - A ray from a receiver point toward a sun at elevation ``e`` rises by ``tan e`` a unit.
   The shadow is then the union, over heights ``lam`` from 0 to the form's top, of the part
   of the silhouette at least ``lam`` high, moved away from the light by
-  ``(g + lam) / tan e`` (:data:`HEIGHT_LEVELS` of them, close enough to leave no gap).
+  ``(g + lam) / tan e``: sampled on a grid and contoured once (:func:`shadow_region`).
 
 The gap is a share of the occluder's size (:data:`DEPTH_GAP_SHARE` of its largest
 inscribed radius): forms drawn to scale against each other keep their shadows in scale.
@@ -58,7 +58,10 @@ DEPTH_GAP_SHARE = 0.25
 #: At most this many heights the occluder's volume is sampled at, from 0 to its top.
 HEIGHT_LEVELS = 48
 #: Grid cells along a shadow region's longer side, at least (finer where the heights are).
-REGION_CELLS = 48
+REGION_CELLS = 40
+#: Cells the shadow moves between two sampled heights: close enough to leave no gap (the
+#: heights are smooth over a cell), and at most :data:`HEIGHT_LEVELS` of them.
+LEVEL_TRAVEL = 1.5
 #: A form lies over another when they come this close (a share of the larger one's
 #: inscribed radius): touching, across the line drawn between them.
 TOUCH_SHARE = 0.2
@@ -107,13 +110,13 @@ def shadow_region(
         box = [max(box[0], within[0]), max(box[1], within[1]), min(box[2], within[2]), min(box[3], within[3])]
         if box[0] >= box[2] or box[1] >= box[3]:
             return Polygon()  # the shadow cannot reach it
-    # As fine as the heights, or REGION_CELLS along the region's longer side if that is
-    # coarser; heights close enough that the shadow moves at most a cell from one to the next.
+    # As fine as the heights, or REGION_CELLS along the region's longer side if that is coarser.
     step = max(step, max(box[2] - box[0], box[3] - box[1]) / REGION_CELLS)
     xs = np.arange(box[0] - 2 * step, box[2] + 2 * step, step)
     ys = np.arange(box[1] - 2 * step, box[3] + 2 * step, step)
     gx, gy = np.meshgrid(xs, ys)
-    levels = np.linspace(0.0, top, min(max(math.ceil(top * run / step) + 1, 2), HEIGHT_LEVELS))[:, None, None]
+    count = min(max(math.ceil(top * run / (LEVEL_TRAVEL * step)) + 1, 2), HEIGHT_LEVELS)
+    levels = np.linspace(0.0, top, count)[:, None, None]
     shifts = (gap + levels) * run  # (levels, 1, 1): every height at once
     best = (height.at(gx - d[0] * shifts, gy - d[1] * shifts) - levels).max(axis=0)
     return positive_region(gx, gy, best, np.zeros(gx.shape, dtype=bool))
