@@ -166,15 +166,29 @@ def soft_edge(text: str, drawing: Path) -> float | None:
     return ((w * w + h * h) ** 0.5) / 100.0
 
 
-def cast(cast_shadows: bool, depth_gap: float | None) -> CastSettings | None:
-    """``--cast-shadows`` (with ``--depth-gap SHARE``, or the default gap), or none."""
+def cast(cast_shadows: bool, depth_gaps: list[str] | None) -> CastSettings | None:
+    """``--cast-shadows`` with its ``--depth-gap SHARE`` and ``FRONT:BACK=SHARE`` (or the
+    default gap), or none."""
     if not cast_shadows:
-        if depth_gap is not None:
+        if depth_gaps:
             raise typer.BadParameter("is a setting of --cast-shadows", param_hint="--depth-gap")
         return None
-    from svgshade.shading.cast import CastSettings
+    from svgshade.shading.cast import DEPTH_GAP_SHARE, CastSettings
 
-    return CastSettings() if depth_gap is None else CastSettings(depth_gap)
+    share, pairs = DEPTH_GAP_SHARE, []
+    for text in depth_gaps or []:
+        pair, _, value = text.rpartition("=")
+        gap = numbers(value, 1, "--depth-gap")[0]
+        if not 0.0 <= gap <= 10.0:
+            raise typer.BadParameter(f"a depth gap is a share from 0 to 10, got {gap:g}", param_hint="--depth-gap")
+        if not pair:
+            share = gap
+            continue
+        front, colon, back = pair.partition(":")
+        if not (colon and front and back):
+            raise typer.BadParameter(f"is SHARE or FRONT:BACK=SHARE, got '{text}'", param_hint="--depth-gap")
+        pairs.append((front, back, gap))
+    return CastSettings(share, tuple(pairs))
 
 
 #: ``--limit NAME=N``, repeated: raises one of svgshade.io.budget.Limits (see the README).

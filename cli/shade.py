@@ -161,14 +161,12 @@ def shade(
         ),
     ] = False,
     depth_gap: Annotated[
-        float | None,
+        list[str] | None,
         typer.Option(
             "--depth-gap",
-            min=0.0,
-            max=10.0,
-            metavar="SHARE",
+            metavar="SHARE|FRONT:BACK=SHARE",
             help="With --cast-shadows: how far in front a form lies of the one it is drawn over, as a share of "
-            "its inscribed radius (default 0.25).",
+            "its inscribed radius (default 0.25); FRONT:BACK=SHARE sets one pair (shade-1:shade-2=0.6). Repeatable.",
         ),
     ] = None,
     max_bytes: options.MaxBytes = DEFAULT_MAX_BYTES,
@@ -206,6 +204,13 @@ def shade(
     )
     if same_file(output, input):
         raise InputError("the output would overwrite the input; choose another output file", output)
+    cast = options.cast(cast_shadows, depth_gap)
+    named = {s.name for s in shades}
+    for front, back, _ in cast.pairs if cast is not None else ():
+        if not {front, back} <= named:
+            known = ", ".join(sorted(named)) or "none"
+            raise typer.BadParameter(f"names shades that are not clicked: {front}:{back} (shades: {known})",
+                                     param_hint="--depth-gap")  # fmt: skip
     # One drawing is a job of one frame, run by the path every job takes.
     job = Job(
         source=input, frames=(input,), layers_file=None, output=output.parent,
@@ -213,7 +218,7 @@ def shade(
         invisible_layer=invisible_layer, close_gaps=close_gaps, tones=options.tones(tones, tone, rim),
         trace=TraceStyle(shown=not hide_trace) if trace or hide_trace else None,
         palette=options.palette(paint_mode, palette_file), soft=options.soft_edge(edge, input),
-        cast=options.cast(cast_shadows, depth_gap),
+        cast=cast,
     )  # fmt: skip
     warnings: list[str] = []
     result = shade_drawing(job, output, warn=warnings.append, limits=options.limits(limit, max_bytes))

@@ -232,3 +232,49 @@ def test_cast_shadows_rendered_keep_every_ink_pixel_and_darken_only_the_receiver
     darker = after[..., :3].astype(int).sum(axis=2) < shaded[..., :3].astype(int).sum(axis=2) - 12
     assert darker.sum() > 200  # the cast shadows show
     assert not (darker & ~(before[..., 3] > 0)).any()  # and only on the drawing, none on the page
+
+
+def test_a_pairs_own_gap_overrides_the_default_in_a_job_and_on_the_command_line(tmp_path, run):
+    """``cast_shadows: {pairs: [...]}`` and ``--depth-gap FRONT:BACK=SHARE``: that pair's gap,
+    whatever the default; a pair naming no shade is one line naming it."""
+    from svgshade.animation.job import job_text, load_job
+
+    analysis = analysis_of(tmp_path, NECK + HEAD, "0 0 200 200")
+    sun = svgshade.Sun(90, 50)
+    head = svgshade.build_shade(analysis, sun, (100, 60), name="head")
+    neck = svgshade.build_shade(analysis, sun, (100, 160), name="neck")
+    plain = with_cast_shadows([head, neck], CastSettings(0.0))[1]
+    paired = with_cast_shadows([head, neck], CastSettings(0.0, (("head", "neck", 1.0),)))[1]
+    other = with_cast_shadows([head, neck], CastSettings(0.0, (("neck", "head", 1.0),)))[1]
+    assert paired.geometry.area > plain.geometry.area + 50
+    assert other.geometry.equals(plain.geometry)  # another pair's gap is not this one's
+    (tmp_path / "f1.svg").write_text(svg_text(NECK + HEAD))
+    head_text = "frames: [f1.svg]\noutput: out\nlight: {sun: {azimuth: 90, elevation: 50}}\n"
+    shades = "shades:\n  - {name: head, seeds: [{at: [100, 60]}]}\n  - {name: neck, seeds: [{at: [100, 160]}]}\n"
+    (tmp_path / "job.yaml").write_text(
+        head_text + "cast_shadows: {depth_gap: 0, pairs: [{front: head, back: neck, depth_gap: 1}]}\n" + shades
+    )
+    job = load_job(tmp_path / "job.yaml")
+    assert job.cast == CastSettings(0.0, (("head", "neck", 1.0),))
+    (tmp_path / "again.yaml").write_text(job_text(job))
+    assert load_job(tmp_path / "again.yaml").cast == job.cast
+    (tmp_path / "bad.yaml").write_text(
+        head_text + "cast_shadows:\n  pairs:\n    - {front: head, back: nose, depth_gap: 1}\n" + shades
+    )
+    code, _, err = run("run", tmp_path / "bad.yaml")
+    assert code == 1
+    assert err.strip() == (
+        f"svgshade: error: {tmp_path / 'bad.yaml'}:6: cast_shadows.pairs[0]: no shade named 'nose' (shades: head, neck)"
+    )
+    args = ("shade", tmp_path / "f1.svg", "--sun", "90,50", "--seed", "100,60", "--seed", "100,160", "--cast-shadows")
+    assert run(*args, "-o", tmp_path / "a.svg", "--depth-gap", "0", "--depth-gap", "shade-1:shade-2=1")[0] == 0
+    assert run(*args, "-o", tmp_path / "b.svg", "--depth-gap", "0")[0] == 0
+
+    def neck_area(path) -> float:
+        element = svgshade.read_svg(path).document.getroot().xpath("//*[@data-name='shade-2']")[0]
+        return float(_shape_of(element.get("d")).area)
+
+    assert neck_area(tmp_path / "a.svg") > neck_area(tmp_path / "b.svg") + 50
+    code, _, err = run(*args, "-o", tmp_path / "c.svg", "--depth-gap", "shade-1:shade-9=1")
+    assert code == 2
+    assert "shade-9" in err

@@ -60,6 +60,13 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
         for n in names[:split]
     )
     shadows = tuple(ShadowJob.of(n, draw(drags), draw(paint), layers=draw(layers)) for n in names[split:])
+    gaps = st.floats(0, 10, allow_nan=False)
+    shade_names = names[:split]
+    cast_pairs: st.SearchStrategy[tuple[tuple[str, str, float], ...]] = (
+        st.lists(st.tuples(st.sampled_from(shade_names), st.sampled_from(shade_names), gaps), max_size=2).map(tuple)
+        if shade_names
+        else st.just(())
+    )
     kind = draw(st.sampled_from(["none", "named", "points", "suns"]))
     variations: tuple[tuple[str | None, Sun | PointLight], ...] = ()
     if kind == "named":
@@ -97,7 +104,7 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
         trace=draw(traces),
         palette=draw(palettes),
         soft=draw(st.one_of(st.none(), st.floats(0.01, 50, allow_nan=False))),
-        cast=draw(st.one_of(st.none(), st.builds(CastSettings, st.floats(0, 10, allow_nan=False)))),
+        cast=draw(st.one_of(st.none(), st.builds(CastSettings, gaps, cast_pairs))),
     )
 
 

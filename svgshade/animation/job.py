@@ -375,8 +375,19 @@ class _TraceSpec(_Strict):
     shown: bool = True
 
 
+Gap = Annotated[float, Field(ge=0, le=10, allow_inf_nan=False)]
+
+
+class _PairGap(_Strict):
+    front: Annotated[str, Field(min_length=1)]
+    back: Annotated[str, Field(min_length=1)]
+    depth_gap: Gap
+
+
 class _CastSpec(_Strict):
-    depth_gap: Annotated[float, Field(ge=0, le=10, allow_inf_nan=False)] = DEPTH_GAP_SHARE
+    depth_gap: Gap = DEPTH_GAP_SHARE
+    #: The gap of a pair of shades ({front: head, back: neck, depth_gap: 0.6}).
+    pairs: list[_PairGap] = []
 
 
 class _JobSpec(_Strict):
@@ -755,7 +766,7 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
         trace=_trace(spec.trace),
         palette=_palette(spec.palette, path, root),
         soft=spec.edge["soft"] if isinstance(spec.edge, dict) else None,
-        cast=_cast(spec.cast_shadows),
+        cast=_cast(spec, path, root),
         lines=lines,
     )
 
@@ -865,7 +876,8 @@ def _look_fields(job: Job) -> dict[str, Any]:
         fields["edge"] = {"soft": job.soft}
     if job.cast is not None:
         plain = job.cast == CastSettings()
-        fields["cast_shadows"] = True if plain else _CastSpec(depth_gap=job.cast.depth_gap)
+        pairs = [_PairGap(front=f, back=b, depth_gap=g) for f, b, g in job.cast.pairs]
+        fields["cast_shadows"] = True if plain else _CastSpec(depth_gap=job.cast.depth_gap, pairs=pairs)
     if job.tones.thresholds:
         fields["tones"] = dict(job.tones.thresholds)
     if job.trace is not None:
@@ -874,11 +886,22 @@ def _look_fields(job: Job) -> dict[str, Any]:
     return fields
 
 
-def _cast(value: bool | _CastSpec) -> CastSettings | None:
-    """A job's ``cast_shadows:``: none, the default gap, or a gap of its own."""
+def _cast(spec: _JobSpec, path: Path, root: yaml.Node | None) -> CastSettings | None:
+    """A job's ``cast_shadows:``: none, the default gap, or gaps of its own (a pair's shades
+    must be the job's)."""
+    value = spec.cast_shadows
     if value is False:
         return None
-    return CastSettings() if value is True else CastSettings(value.depth_gap)
+    if value is True:
+        return CastSettings()
+    names = {s.name for s in spec.shades}
+    for i, pair in enumerate(value.pairs):
+        unknown = [n for n in (pair.front, pair.back) if n not in names]
+        if unknown:
+            known = ", ".join(sorted(names)) or "none"
+            message = f"cast_shadows.pairs[{i}]: no shade named '{unknown[0]}' (shades: {known})"
+            raise InputError(message, path, _line_of(root, ("cast_shadows", "pairs", i)))
+    return CastSettings(value.depth_gap, tuple((p.front, p.back, p.depth_gap) for p in value.pairs))
 
 
 def _trace(value: bool | _TraceSpec) -> TraceStyle | None:

@@ -70,9 +70,16 @@ TOUCH_SHARE = 0.2
 @dataclass(frozen=True)
 class CastSettings:
     """Cast shadows for every shaded form: ``depth_gap`` is the gap between a form and one
-    drawn over it, as a share of the front form's inscribed radius."""
+    drawn over it, as a share of the front form's inscribed radius, one gap a step; ``pairs``
+    set it for a (front, back) pair of shade names, whatever the steps between them."""
 
     depth_gap: float = DEPTH_GAP_SHARE
+    pairs: tuple[tuple[str, str, float], ...] = ()
+
+    def gap_share(self, front: str, back: str, steps: int) -> float:
+        """The gap between ``front`` and ``back``, ``steps`` apart, as a share of the front's radius."""
+        given = [share for f, b, share in self.pairs if (f, b) == (front, back)]
+        return given[-1] if given else steps * self.depth_gap
 
 
 def shadow_region(
@@ -159,7 +166,7 @@ def with_cast_shadows(
             count = steps.get((front.name, back.name))
             if count is None or (front.name, back.name) in dragged:
                 continue
-            gap = count * settings.depth_gap * form.heights.radius
+            gap = settings.gap_share(front.name, back.name, count) * form.heights.radius
             region = shadow_region(form.silhouette, form.heights, front.light, gap, back.area.outline.bounds)
             if region.is_empty:
                 continue
