@@ -75,6 +75,15 @@ class TestCastShadows(ComparisonMixin, TestCase):
     compare_filters = (CompareNumericFuzzy(),)
 
 
+class TestCastShadowsInFrames(ComparisonMixin, TestCase):
+    """Cast shadows ticked in Shade animation: every frame's head shades its neck."""
+
+    effect_class = extension.ShadeExtension
+    compare_file = "svg/heads.svg"
+    comparisons = (("--mode=animation", "--azimuth=90", "--elevation=50", "--cast_shadows=true"),)
+    compare_filters = (CompareNumericFuzzy(),)
+
+
 class TestShadeMarks(ComparisonMixin, TestCase):
     """Nothing selected: the circles of the svgshade layer are the clicks."""
 

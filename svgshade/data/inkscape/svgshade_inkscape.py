@@ -152,6 +152,8 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         color = self.options.color.to_rgb()
         # No shades listed: the marks drawn in the svgshade layer are the clicks.
         text = "frames: {layers: document.svg}\noutput: out\nlight:\n" + light
+        if self.options.cast_shadows:
+            text += "cast_shadows: true\n"
         with open(job, "w", encoding="utf-8") as handle:
             handle.write(text)
         self._run([command, "run", job, "--quiet"], source)
