@@ -65,7 +65,7 @@ def _frame_times(frames: int, repeat: int) -> tuple[dict[str, float], int]:
         frames = len(job.frames)  # the animation may have fewer
         methods: tuple[Construction, ...] = ("surface", "chords")
         for construction in methods:
-            shades = tuple(dataclasses.replace(s, construction=construction) for s in job.shades)
+            shades = tuple(s.model_copy(update={"construction": construction}) for s in job.shades)
             this = dataclasses.replace(job, shades=shades, output=Path(tmp) / f"out-{construction}")
             found[construction] = best_of(partial(run_job, this), repeat) / frames
     return found, frames

@@ -206,11 +206,12 @@ def shade(
         raise InputError("the output would overwrite the input; choose another output file", output)
     cast = options.cast(cast_shadows, depth_gap)
     named = {s.name for s in shades}
-    for front, back, _ in cast.pairs if cast is not None else ():
-        if not {front, back} <= named:
-            known = ", ".join(sorted(named)) or "none"
-            raise typer.BadParameter(f"names shades that are not clicked: {front}:{back} (shades: {known})",
-                                     param_hint="--depth-gap")  # fmt: skip
+    unknown = cast.unknown_pair(named) if cast is not None else None
+    if cast is not None and unknown is not None:
+        front, back, _ = cast.pairs[unknown[0]]
+        known = ", ".join(sorted(named)) or "none"
+        raise typer.BadParameter(f"names shades that are not clicked: {front}:{back} (shades: {known})",
+                                 param_hint="--depth-gap")  # fmt: skip
     # One drawing is a job of one frame, run by the path every job takes.
     job = Job(
         source=input, frames=(input,), layers_file=None, output=output.parent,

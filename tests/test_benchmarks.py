@@ -18,6 +18,7 @@ from benchmarks import (
     bench_shade,
     bench_startup,
     bench_studio,
+    bench_surface,
     bench_sweep,
     bench_track,
     bench_visible,
@@ -50,6 +51,15 @@ def test_the_visible_benchmark_finds_the_body_and_its_spots_and_refuses_the_back
     assert result["large"]["background_s"] > 0  # (it raises if the click was not refused)
     glazed = result["glazed"]
     assert glazed["listed"] > glazed["shapes"] - glazed["glazes"]  # the glazes cut the tiles into more areas
+
+
+def test_the_surface_benchmark_measures_a_form_a_relight_tones_and_a_job_at_smoke_size():
+    """Every benchmark runs at smoke size in make test: one that no longer runs (this one once
+    built its job's shades the way of a dataclass they no longer are) fails here, not in make bench."""
+    result = bench_surface.measure("smoke")
+    assert result["frames"] == bench_surface.FRAMES["smoke"]
+    assert 0 < result["relight_s"] < result["first_s"]
+    assert "relight of a built form" in bench_surface.table(result)
 
 
 def test_the_cast_shadow_benchmark_casts_on_the_backdrop_and_the_discs():

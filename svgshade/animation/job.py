@@ -16,7 +16,7 @@ import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, TypeVar
 
 import yaml
 from pydantic import (
@@ -179,6 +179,16 @@ class Drag(_Strict):
     end: Pair = Field(alias="to")
 
 
+Clicked = TypeVar("Clicked", Seed, Drag)
+
+
+def _in_frame_order(clicks: tuple[Clicked, ...], given: Clicked) -> tuple[Clicked, ...]:
+    """``clicks`` with ``given`` in place of the one of its frame, in frame order."""
+    kept: list[Clicked] = [c for c in clicks if c.frame != given.frame]
+    kept.append(given)
+    return tuple(sorted(kept, key=lambda c: c.frame))
+
+
 class ShadeJob(_Strict):
     """One shade of the job, as the job file gives it (an entry of ``shades:``) and as a run
     carries it: one declaration, read and written by pydantic. Its :attr:`clicks` by frame
@@ -242,8 +252,7 @@ class ShadeJob(_Strict):
 
     def with_click(self, frame: int, at: ClickAt) -> ShadeJob:
         """This shade clicked at ``at`` on ``frame`` too (instead of its click there)."""
-        seeds = sorted([*(s for s in self.seeds if s.frame != frame), Seed.of(frame, at)], key=lambda s: s.frame)
-        return self.model_copy(update={"seeds": tuple(seeds)})
+        return self.model_copy(update={"seeds": _in_frame_order(self.seeds, Seed.of(frame, at))})
 
     def with_paint(self, paint: Paint) -> ShadeJob:
         return self.model_copy(update={"color": paint.color, "opacity": paint.opacity})
@@ -296,9 +305,8 @@ class ShadowJob(_Strict):
     def with_click(self, frame: int, drag: tuple[Point, Point]) -> ShadowJob:
         """This shadow dragged as ``drag`` on ``frame`` too (instead of its drag there)."""
         start, end = drag
-        kept = [d for d in self.drags if d.frame != frame]
-        drags = sorted([*kept, Drag.model_validate({"frame": frame, "from": start, "to": end})], key=lambda d: d.frame)
-        return self.model_copy(update={"drags": tuple(drags)})
+        given = Drag.model_validate({"frame": frame, "from": start, "to": end})
+        return self.model_copy(update={"drags": _in_frame_order(self.drags, given)})
 
     def with_paint(self, paint: Paint) -> ShadowJob:
         return self.model_copy(update={"color": paint.color, "opacity": paint.opacity})
@@ -894,14 +902,14 @@ def _cast(spec: _JobSpec, path: Path, root: yaml.Node | None) -> CastSettings | 
         return None
     if value is True:
         return CastSettings()
+    settings = CastSettings(value.depth_gap, tuple((p.front, p.back, p.depth_gap) for p in value.pairs))
     names = {s.name for s in spec.shades}
-    for i, pair in enumerate(value.pairs):
-        unknown = [n for n in (pair.front, pair.back) if n not in names]
-        if unknown:
-            known = ", ".join(sorted(names)) or "none"
-            message = f"cast_shadows.pairs[{i}]: no shade named '{unknown[0]}' (shades: {known})"
-            raise InputError(message, path, _line_of(root, ("cast_shadows", "pairs", i)))
-    return CastSettings(value.depth_gap, tuple((p.front, p.back, p.depth_gap) for p in value.pairs))
+    unknown = settings.unknown_pair(names)
+    if unknown is not None:
+        i, name = unknown
+        message = f"cast_shadows.pairs[{i}]: no shade named '{name}' (shades: {', '.join(sorted(names)) or 'none'})"
+        raise InputError(message, path, _line_of(root, ("cast_shadows", "pairs", i)))
+    return settings
 
 
 def _trace(value: bool | _TraceSpec) -> TraceStyle | None:

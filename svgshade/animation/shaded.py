@@ -124,8 +124,8 @@ def cast_among(items: Items, settings: CastSettings) -> list[Drawn]:
         for casting, receiving in dragged
         if front.area.form.silhouette.equals(casting.form.silhouette) and back.area.polygon.equals(receiving.polygon)
     )
-    cast = iter(with_cast_shadows(shades, settings, pairs))
-    return [next(cast) if isinstance(item, Shade) else item for item in items]
+    cast = {shade.name: shade for shade in with_cast_shadows(shades, settings, pairs)}
+    return [cast[item.name] if isinstance(item, Shade) else item for item in items]
 
 
 def coats_of(

@@ -132,7 +132,6 @@ class PortableAnalysis:
     def analysis(self, document: etree._ElementTree) -> Analysis:
         """The analysis again, its drawing with ``document`` (parsed from the bytes it was
         flattened from)."""
-        sent: _Sent = pickle.loads(self.pickled)
-        d = sent
-        drawing = Drawing(d.source, document, d.viewbox, d.tolerance, d.shapes, d.layer_labels, d.marks)
-        return Analysis(drawing, sent.inkmaps, sent.fills)
+        s: _Sent = pickle.loads(self.pickled)
+        drawing = Drawing(s.source, document, s.viewbox, s.tolerance, s.shapes, s.layer_labels, s.marks)
+        return Analysis(drawing, s.inkmaps, s.fills)

@@ -23,8 +23,9 @@ Why this surface and not another (measured on a disc, a 1.8:1 ellipse and a caps
   normals turn all the way round each blob.
 
 The surface is a field of normals, not of heights: what a shade needs is ``n . l``, and
-a tone is a threshold on it. Nothing but the form's outline goes in and nothing leaves
-the engine (the paper's "no 3D model").
+a tone is a threshold on it. Only cast shadows need depth, and :func:`heights` gives it,
+the same surface on the forms where these normals are a sphere's or a tube's. Nothing but
+the form's outline goes in and nothing leaves the engine (the paper's "no 3D model").
 
 The field is solved on a grid of :func:`grid_cells` cells along the form's longer
 side. The silhouette condition is met where the outline crosses each grid link (a ghost
@@ -224,18 +225,8 @@ class Surface:
 
     def _normals_at(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The in-plane normal (k,) each at ``points`` (k, 2), bilinear between the nodes."""
-        h = float(self.xs[1] - self.xs[0])
-        u = np.clip((points[:, 0] - self.xs[0]) / h, 0.0, len(self.xs) - 1.000001)
-        v = np.clip((points[:, 1] - self.ys[0]) / h, 0.0, len(self.ys) - 1.000001)
-        c, r = np.minimum(u.astype(int), len(self.xs) - 2), np.minimum(v.astype(int), len(self.ys) - 2)
-        fu, fv = u - c, v - r
-
-        def at(field: np.ndarray) -> np.ndarray:
-            top = (1 - fu) * field[r, c] + fu * field[r, c + 1]
-            bottom = (1 - fu) * field[r + 1, c] + fu * field[r + 1, c + 1]
-            return (1 - fv) * top + fv * bottom
-
-        return at(self.nx), at(self.ny)
+        (nx, ny), _ = bilinear(self.xs, self.ys, points[:, 0], points[:, 1], self.nx, self.ny)
+        return nx, ny
 
     def where_positive(
         self, values: np.ndarray, snap: Callable[[np.ndarray], np.ndarray] | None = None
@@ -245,6 +236,27 @@ class Surface:
         contour's points (k, 2) onto the level set they stand for (:meth:`snapper`)."""
         gx, gy = self.grid
         return positive_region(gx, gy, values, self.every_node, snap)
+
+
+def bilinear(
+    xs: np.ndarray, ys: np.ndarray, x: np.ndarray, y: np.ndarray, *fields: np.ndarray
+) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
+    """Each of ``fields`` (rows, columns, on the uniform grid of nodes ``xs``, ``ys``) at the
+    points ``x``, ``y`` (arrays of one shape), bilinear between the nodes and held at the
+    grid's edge past it; and a mask of the points off the grid."""
+    h = float(xs[1] - xs[0])
+    u0, v0 = (x - xs[0]) / h, (y - ys[0]) / h
+    off = (u0 < 0) | (v0 < 0) | (u0 > len(xs) - 1) | (v0 > len(ys) - 1)
+    u, v = np.clip(u0, 0.0, len(xs) - 1.000001), np.clip(v0, 0.0, len(ys) - 1.000001)
+    c, r = np.minimum(u.astype(int), len(xs) - 2), np.minimum(v.astype(int), len(ys) - 2)
+    fu, fv = u - c, v - r
+
+    def at(field: np.ndarray) -> np.ndarray:
+        top = (1 - fu) * field[r, c] + fu * field[r, c + 1]
+        bottom = (1 - fu) * field[r + 1, c] + fu * field[r + 1, c + 1]
+        return (1 - fv) * top + fv * bottom
+
+    return tuple(at(f) for f in fields), off
 
 
 def positive_region(
@@ -309,17 +321,8 @@ class Heights:
     def at(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         """The heights at points ``x``, ``y`` (arrays of one shape), bilinear between nodes;
         off the grid, as outside the form (negative)."""
-        step = float(self.xs[1] - self.xs[0])
-        rows, cols = self.h.shape
-        fx, fy = (x - self.xs[0]) / step, (y - self.ys[0]) / step
-        off = (fx < 0) | (fy < 0) | (fx > cols - 1) | (fy > rows - 1)
-        j = np.clip(np.floor(fx).astype(int), 0, cols - 2)
-        i = np.clip(np.floor(fy).astype(int), 0, rows - 2)
-        tx, ty = np.clip(fx - j, 0.0, 1.0), np.clip(fy - i, 0.0, 1.0)
-        h = self.h
-        top = h[i, j] * (1 - tx) + h[i, j + 1] * tx
-        bottom = h[i + 1, j] * (1 - tx) + h[i + 1, j + 1] * tx
-        return np.where(off, -step, top * (1 - ty) + bottom * ty)
+        (h,), off = bilinear(self.xs, self.ys, x, y, self.h)
+        return np.where(off, -float(self.xs[1] - self.xs[0]), h)
 
 
 def heights(silhouette: BaseGeometry, cells: int = HEIGHT_CELLS) -> Heights:

@@ -38,7 +38,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -81,6 +81,14 @@ class CastSettings:
         given = [share for f, b, share in self.pairs if (f, b) == (front, back)]
         return given[-1] if given else steps * self.depth_gap
 
+    def unknown_pair(self, names: Collection[str]) -> tuple[int, str] | None:
+        """The first pair naming a shade not among ``names``: its place and that name."""
+        for i, (front, back, _) in enumerate(self.pairs):
+            for name in (front, back):
+                if name not in names:
+                    return i, name
+        return None
+
 
 def shadow_region(
     silhouette: BaseGeometry,
@@ -94,8 +102,10 @@ def shadow_region(
     A point ``q`` of the plane is in shadow when, for some height ``lam`` of the form, the
     form is at least ``lam`` high at ``q`` moved back toward the light by
     ``(gap + lam) / tan(elevation)``: where ``max over lam of h(q - shift(lam)) - lam`` is
-    positive, taken at :data:`HEIGHT_LEVELS` heights on a grid as fine as the heights' and
-    contoured once; only ``within`` (xmin, ymin, xmax, ymax: a receiver's box), when given."""
+    positive, taken at heights :data:`LEVEL_TRAVEL` cells of the shadow's travel apart (at
+    most :data:`HEIGHT_LEVELS`) on a grid as fine as the heights' (at least
+    :data:`REGION_CELLS` along it) and contoured once; only ``within`` (xmin, ymin, xmax,
+    ymax: a receiver's box), when given."""
     c = silhouette.centroid
     travel, inclination = light.at(np.array([[c.x, c.y]]))
     theta = float(inclination[0])
@@ -157,23 +167,24 @@ def with_cast_shadows(
     touches, and over what those lie over: one depth gap a step, so that a toadstool's cap
     over its collar over its stem shades the stem from twice the gap. ``dragged`` are the
     (casting, receiving) shade names a drag already shadows: the drag's shadow is theirs."""
-    steps = _steps_behind(shades)
+    by_name = {s.name: s for s in shades}
     found: dict[str, list[BaseGeometry]] = {}
     receiving: dict[str, dict[tuple[int, ...], BaseGeometry]] = {s.name: {} for s in shades}
-    for front in shades:
+    place = {s.name: i for i, s in enumerate(shades)}
+    pairs = sorted(_steps_behind(shades).items(), key=lambda pair: (place[pair[0][0]], place[pair[0][1]]))
+    for (front_name, back_name), count in pairs:  # in the shades' order, fronts then backs
+        if (front_name, back_name) in dragged:
+            continue
+        front, back = by_name[front_name], by_name[back_name]
         form = front.area.form
-        for back in shades:
-            count = steps.get((front.name, back.name))
-            if count is None or (front.name, back.name) in dragged:
-                continue
-            gap = settings.gap_share(front.name, back.name, count) * form.heights.radius
-            region = shadow_region(form.silhouette, form.heights, front.light, gap, back.area.outline.bounds)
-            if region.is_empty:
-                continue
-            cast = overlay.intersection(region, _receiving_region(back.area, form.silhouette, receiving[back.name]))
-            cast = overlay.difference(cast, form.silhouette)
-            if not cast.is_empty and cast.area > back.area.pixel**2:
-                found.setdefault(back.name, []).append(cast)
+        gap = settings.gap_share(front_name, back_name, count) * form.heights.radius
+        region = shadow_region(form.silhouette, form.heights, front.light, gap, back.area.outline.bounds)
+        if region.is_empty:
+            continue
+        cast = overlay.intersection(region, _receiving_region(back.area, form.silhouette, receiving[back_name]))
+        cast = overlay.difference(cast, form.silhouette)
+        if not cast.is_empty and cast.area > back.area.pixel**2:
+            found.setdefault(back_name, []).append(cast)
     return [_merged(shade, found[shade.name]) if shade.name in found else shade for shade in shades]
 
 
@@ -189,7 +200,7 @@ def _steps_behind(shades: Sequence[Shade]) -> dict[tuple[str, str], int]:
         reached, frontier, step = {start}, [start], 0
         while frontier:
             step += 1
-            frontier = [b for name in frontier for b in over[name] if b not in reached]
+            frontier = list(dict.fromkeys(b for name in frontier for b in over[name] if b not in reached))
             for name in frontier:
                 reached.add(name)
                 found[(start, name)] = step
