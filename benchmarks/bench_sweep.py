@@ -92,6 +92,11 @@ def _forget_frames() -> None:
     FRAMES.clear()
 
 
+def _busy(loops: int) -> int:
+    """A task of pure CPU: ``sum(range(loops))`` (module level, so a process pool can send it)."""
+    return sum(range(loops))
+
+
 @dataclass(frozen=True)
 class BusyTasks:
     """``count`` tasks of pure Python busy work, each about ``seconds`` long here."""
@@ -108,11 +113,11 @@ class BusyTasks:
 
     def serial(self) -> None:
         for _ in range(self.count):
-            sum(range(self.loops))
+            _busy(self.loops)
 
     def on(self, executor: Executor | None) -> None:
         assert executor is not None
-        futures = [executor.submit(sum, range(self.loops)) for _ in range(self.count)]
+        futures = [executor.submit(_busy, self.loops) for _ in range(self.count)]
         for future in as_completed(futures):
             future.result()
 

@@ -178,7 +178,7 @@ def test_a_sweep_stopped_by_sigterm_resumes_to_the_same_files(bounce, tmp_path):
     from lxml import etree
 
     exe = Path(sys.executable).with_name("svgshade")
-    args = [exe, "sweep", bounce, "--azimuth", "0:315:45", "--elevation", "25,50", "--quiet"]
+    args: list[str | Path] = [exe, "sweep", bounce, "--azimuth", "0:315:45", "--elevation", "25,50", "--quiet"]
     subprocess.run([*args, "-o", tmp_path / "whole", "--workers", "1"], check=True, capture_output=True)
     start = time.monotonic()
     subprocess.run([*args, "-o", tmp_path / "timed", "--workers", "2"], check=True, capture_output=True)
