@@ -306,6 +306,72 @@ def test_each_link_meets_the_silhouette_where_it_first_leaves_the_form(form):
     assert np.allclose(np.hypot(*normal[found].T), 1.0)
 
 
+def test_a_convex_form_is_inflated_as_drawn():
+    """A convex form has no notch to close, so its outline is inflated as drawn: on a
+    64-gon disc the in-plane normal is the hemisphere's ``p / R`` to within 1e-3 everywhere
+    inside (closing it first moved its vertices, and the normals by 1e-2)."""
+    from svgshade.geometry import surface
+
+    built = surface.inflate(Point(0, 0).buffer(40, quad_segs=16))
+    gx, gy = built.grid
+    inner = np.hypot(gx, gy) < 39.5
+    assert np.abs(built.nx[inner] - gx[inner] / 40).max() < 1e-3
+    assert np.abs(built.ny[inner] - gy[inner] / 40).max() < 1e-3
+
+
+def test_a_corner_keeps_each_sides_own_normal():
+    """Where the outline turns sharply (a box's corner, a wedge's tip) each side keeps its
+    own normal up to the corner; where it bends gently (a flattened curve) the normal turns
+    smoothly through the vertex."""
+    from svgshade.geometry import surface
+
+    box = surface._Silhouette.of(surface._oriented(Polygon([(0, 0), (100, 0), (100, 50), (0, 50)])))
+    along = np.full(len(box.start), 0.05)  # a twentieth of each side from its start corner
+    outward = box.normal_at(np.arange(len(box.start)), along)
+    edge = box.end - box.start
+    own = np.stack([edge[:, 1], -edge[:, 0]], axis=1) / np.hypot(*edge.T)[:, None]
+    assert np.allclose(outward, own)
+    disc = surface._Silhouette.of(surface._oriented(Point(0, 0).buffer(10, quad_segs=16)))
+    start = disc.normal_at(np.arange(len(disc.start)), np.zeros(len(disc.start)))
+    assert np.allclose(start, disc.start / 10, atol=1e-9)  # the vertex's own radial normal
+
+
+def test_an_ellipse_starts_near_its_answer(monkeypatch):
+    """The solve starts from the cubic harmonic polynomial nearest the silhouette's normals:
+    on a 1.25:0.8 ellipse it is within 0.03 of the solved field (a linear start is 0.11
+    off), so a squashed ball takes a few steps, not dozens."""
+    from svgshade.geometry import surface
+
+    ellipse = affinity.scale(Point(0, 0).buffer(40, quad_segs=32), 1.25, 0.8)
+    solved = surface.inflate(ellipse)
+    monkeypatch.setattr(surface, "SOLVER_STEPS", 0)
+    started = surface.inflate(ellipse)
+    inside = np.asarray(shapely.contains_xy(ellipse, *solved.grid))
+    assert np.abs(started.nx - solved.nx)[inside].max() < 0.03
+    assert np.abs(started.ny - solved.ny)[inside].max() < 0.03
+
+
+def test_links_to_the_outlines_extreme_vertex_need_no_halving(monkeypatch):
+    """The grid's nodes lie on the form's bounds, so a ball's extreme vertices can sit on
+    grid nodes, a rounding error from a link's end: the scanline still finds the links'
+    crossings there, without halving a link (the bundled bounce's balls, as read)."""
+    import re
+    from importlib import resources
+
+    from svgshade.geometry import surface
+
+    def refuse(*_args):
+        raise AssertionError("a link was halved")
+
+    monkeypatch.setattr(surface, "_crossing", refuse)
+    frames = Path(str(resources.files("svgshade.data") / "bounce" / "frames"))
+    for frame in sorted(frames.glob("*.svg")):
+        text = frame.read_text()
+        centre = [float(m[1]) for m in (re.search(rf'{axis}="([0-9.]+)"', text) for axis in ("cx", "cy")) if m]
+        area = svgshade.Analysis(svgshade.read_svg(frame)).inkmap().area_at(centre)
+        surface.inflate(area.form.silhouette)
+
+
 def test_on_a_disc_the_solve_starts_at_its_answer(monkeypatch):
     """The solve starts from the linear field nearest the silhouette's normals: on a disc
     that is the hemisphere's own ``p / R``, so no conjugate-gradient step is needed."""

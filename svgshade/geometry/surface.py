@@ -64,6 +64,11 @@ CELLS_PER_INTRICACY = 11.0
 #: Notches in a form's outline narrower than twice this share of the square root of its
 #: area do not shape its surface.
 NOTCH_FRACTION = 0.03
+#: An outline that turns by more than this many degrees at a vertex has a corner there: the
+#: normal keeps each side's own up to it (see _Silhouette).
+CORNER_TURN = 40.0
+#: A form whose area is this share of its convex hull's, or more, is convex: it has no notches.
+CONVEX_SHARE = 1.0 - 1e-9
 #: An outline of more vertices than this is simplified before its notches are closed.
 CLOSING_VERTICES = 5000
 #: Grid cells the grid reaches past the form on every side.
@@ -71,8 +76,12 @@ GRID_MARGIN = 2
 #: A link the outline crosses closer than this share of a cell to its inside node takes
 #: the silhouette's value at that node (the ghost value's extrapolation blows up there).
 NEAREST_CROSSING = 0.05
+#: A crossing this share of a link past its far node is taken at that node (a rounding error).
+LINK_ROUNDING = 1e-9
 #: Halvings of a grid link that place the outline's crossing on it.
 CROSSING_HALVINGS = 10
+#: The solve starts from the harmonic polynomial of this degree nearest the silhouette's normals.
+GUESS_DEGREE = 3
 #: The normals' solve stops when its residual is this share of the right-hand side's...
 SOLVER_TOLERANCE = 1e-4
 #: ...or after this many conjugate-gradient steps.
@@ -463,8 +472,8 @@ def _without_notches(form: BaseGeometry) -> BaseGeometry:
     the silhouette's normals and leave a lit nick in the shade. Only gaps narrower than
     twice that are bridged; the shade is clipped to the exact area afterwards."""
     reach = NOTCH_FRACTION * math.sqrt(form.area)
-    if reach <= 0:
-        return form
+    if reach <= 0 or form.area >= form.convex_hull.area * CONVEX_SHARE:
+        return form  # a convex form (a ball, an egg) has no notch: its closing is itself
     # GEOS's buffer of an outline of many thousand fine teeth runs out of memory: such an
     # outline is simplified to half the reach first (its rims then move by up to that much).
     if shapely.get_num_coordinates(form) > CLOSING_VERTICES:
@@ -486,14 +495,21 @@ def _oriented(geometry: BaseGeometry) -> BaseGeometry:
 @dataclass(frozen=True, eq=False)
 class _Silhouette:
     """The form's boundary as segments, for the outward normal at any point near it:
-    ``start`` and ``end`` (m, 2) of each segment, ``vertex_normal`` (m, 2) at each start
-    (the two segments' normals meeting there, each weighted by its length) and
-    ``next_index`` (m,) of the segment that follows each."""
+    ``start`` and ``end`` (m, 2) of each segment, and the outward unit normal it has at
+    each end, ``normal_in`` and ``normal_out`` (m, 2): the normal turns linearly between them.
+
+    Where the outline bends gently (a curve flattened into segments), both segments meeting
+    at a vertex take the vertex's normal there (theirs weighted by length), so the normal
+    turns smoothly along the curve. Where it turns by more than :data:`CORNER_TURN` (a
+    wedge's tip, a box's corner), each keeps its own normal up to the corner: averaged, the
+    corner's normal would be smeared along the whole of both edges, bending a straight
+    side's shade.
+    """
 
     start: np.ndarray
     end: np.ndarray
-    vertex_normal: np.ndarray
-    next_index: np.ndarray
+    normal_in: np.ndarray
+    normal_out: np.ndarray
 
     @cached_property
     def tree(self) -> shapely.STRtree:
@@ -502,35 +518,38 @@ class _Silhouette:
 
     @classmethod
     def of(cls, shape: BaseGeometry) -> _Silhouette:
-        starts, ends, normals, nexts = [], [], [], []
-        count = 0
+        starts, ends, ins, outs = [], [], [], []
+        corner = math.cos(math.radians(CORNER_TURN))
         for part in shapely.get_parts(shape):
             for ring in (part.exterior, *part.interiors):
                 xy = np.asarray(ring.coords)[:-1]  # oriented: the form lies left of every ring
                 if len(xy) < 3:
                     continue
-                following = np.roll(xy, -1, axis=0)
+                following = np.concatenate([xy[1:], xy[:1]])
                 edge = following - xy
                 length = np.hypot(*edge.T)
                 keep = length > 0
                 xy, following, edge, length = xy[keep], following[keep], edge[keep], length[keep]
                 outward = np.stack([edge[:, 1], -edge[:, 0]], axis=1) / length[:, None]
+                before = np.concatenate([outward[-1:], outward[:-1]])  # the segment ending at each start
                 # Weighted by length: a notch far shorter than its neighbours barely turns them.
                 weighted = outward * length[:, None]
-                at_vertex = weighted + np.roll(weighted, 1, axis=0)
+                at_vertex = weighted + np.concatenate([weighted[-1:], weighted[:-1]])
                 at_vertex /= np.maximum(np.hypot(*at_vertex.T), 1e-300)[:, None]
+                sharp = (outward * before).sum(axis=1) < corner  # a corner at each segment's start
+                normal_in = np.where(sharp[:, None], outward, at_vertex)
+                sharp_out = np.concatenate([sharp[1:], sharp[:1]])  # a corner at each segment's end
+                normal_out = np.where(sharp_out[:, None], outward, np.concatenate([at_vertex[1:], at_vertex[:1]]))
                 starts.append(xy)
                 ends.append(following)
-                normals.append(at_vertex)
-                nexts.append(count + (np.arange(len(xy)) + 1) % len(xy))
-                count += len(xy)
-        return cls(np.concatenate(starts), np.concatenate(ends), np.concatenate(normals), np.concatenate(nexts))
+                ins.append(normal_in)
+                outs.append(normal_out)
+        return cls(np.concatenate(starts), np.concatenate(ends), np.concatenate(ins), np.concatenate(outs))
 
     def normal_at(self, index: np.ndarray, share: np.ndarray) -> np.ndarray:
         """The outward unit normal (k, 2) at ``share`` (k,) of the way along each segment
-        ``index`` (k,), interpolated between its vertex normals so it turns smoothly."""
-        following = self.vertex_normal[self.next_index[index]]
-        mixed = (1 - share)[:, None] * self.vertex_normal[index] + share[:, None] * following
+        ``index`` (k,), turning linearly between its ends' normals."""
+        mixed = (1 - share)[:, None] * self.normal_in[index] + share[:, None] * self.normal_out[index]
         return mixed / np.maximum(np.hypot(*mixed.T), 1e-300)[:, None]
 
     def link_crossings(
@@ -570,14 +589,16 @@ class _Silhouette:
                 forward, np.searchsorted(keys, key, side="right"), np.searchsorted(keys, key, side="left") - 1
             )
             valid = (found >= 0) & (found < len(keys))
-            found = np.clip(found, 0, max(len(keys) - 1, 0))
+            found = np.minimum(np.maximum(found, 0), max(len(keys) - 1, 0))
             if len(keys) == 0:
                 continue
             h = float(along_lines[1] - along_lines[0])
             reach = (along[found] - origin) * np.where(forward, 1.0, -1.0) / h
-            valid &= (line[order][found] == link_line[here]) & (reach > 0) & (reach <= 1.0)
+            # A crossing a rounding error past the link's far node is that node (the outline's
+            # extreme vertex on a grid line): kept, not left to halving.
+            valid &= (line[order][found] == link_line[here]) & (reach > 0) & (reach <= 1.0 + LINK_ROUNDING)
             chosen = here[valid]
-            theta[chosen] = reach[valid]
+            theta[chosen] = np.minimum(reach[valid], 1.0)
             normal[chosen] = self.normal_at(segment[found[valid]], share[found[valid]])
         return theta, normal
 
@@ -608,12 +629,25 @@ def _outward_links(inside: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarr
     """Every link from an ``inside`` node (rows, columns) to an outside neighbour, in the
     four directions at once (one batch of crossings, not four): each link's node's row and
     column, and its step's rows and columns (k,) each."""
-    rows, cols = np.nonzero(inside)
-    links = [(dr, dc, ~inside[rows + dr, cols + dc]) for dr, dc in _LINKS]
-    r = np.concatenate([rows[out] for _, _, out in links])
-    c = np.concatenate([cols[out] for _, _, out in links])
-    dr = np.concatenate([np.full(int(out.sum()), step) for step, _, out in links])
-    dc = np.concatenate([np.full(int(out.sum()), step) for _, step, out in links])
+    outside = ~inside
+    height, width = inside.shape
+    found = []
+    for row_step, column_step in _LINKS:  # an inside node whose neighbour that step away is outside
+        here = (
+            slice(max(-row_step, 0), height - max(row_step, 0)),
+            slice(max(-column_step, 0), width - max(column_step, 0)),
+        )
+        there = (
+            slice(max(row_step, 0), height + min(row_step, 0)),
+            slice(max(column_step, 0), width + min(column_step, 0)),
+        )
+        rows, cols = np.nonzero(inside[here] & outside[there])
+        found.append((rows + max(-row_step, 0), cols + max(-column_step, 0)))
+    counts = [len(rows) for rows, _ in found]
+    r = np.concatenate([rows for rows, _ in found])
+    c = np.concatenate([cols for _, cols in found])
+    dr = np.repeat([step for step, _ in _LINKS], counts)
+    dc = np.repeat([step for _, step in _LINKS], counts)
     return r, c, dr, dc
 
 
@@ -642,7 +676,7 @@ def _harmonic_normals(
     rhs = np.zeros((2, *inside.shape))
     for k in range(2):
         np.add.at(rhs[k], (r, c), normal[:, k] / theta)
-    solved = _solve(diagonal, rhs, inside, _linear_guess(crossing, normal, gx, gy, inside))
+    solved = _solve(diagonal, rhs, inside, _harmonic_guess(crossing, normal, gx, gy, inside))
     # Outside: each ghost node the mean of its extrapolations, then the field carried on outwards.
     total = np.zeros_like(rhs)
     seen = np.zeros(inside.shape)
@@ -656,22 +690,41 @@ def _harmonic_normals(
     return _carried_out(field, inside | ghost)
 
 
-def _linear_guess(
+def _harmonic_guess(
     points: np.ndarray, normal: np.ndarray, gx: np.ndarray, gy: np.ndarray, inside: np.ndarray
 ) -> np.ndarray:
-    """Where the solve starts (2, rows, columns): the linear field nearest, in least squares,
-    to the silhouette's ``normal`` (k, 2) at ``points`` (k, 2), on the inside nodes.
+    """Where the solve starts (2, rows, columns): the harmonic polynomial of degree
+    :data:`GUESS_DEGREE` nearest, in least squares, to the silhouette's ``normal`` (k, 2) at
+    ``points`` (k, 2), on the inside nodes.
 
-    A linear field is harmonic, and the ghost-value scheme reproduces it exactly, so on a
-    disc (whose normals are ``p / R``) this is the answer, and on a round blob nearly: the
-    solve then only corrects what the form adds to it. Built from the form alone, so the
-    surface is the same whatever was inflated before it.
+    The real and imaginary parts of ``z**k`` are harmonic, and the 5-point stencil is exact
+    on polynomials up to degree 3, so on a disc (whose normals are ``p / R``, degree 1) this
+    is the answer, and on an ellipse or a squashed ball nearly: the solve then only corrects
+    what the form adds to it, in about 20 steps where a linear start takes 33. Built from the
+    form alone, so the surface is the same whatever was inflated before it.
     """
-    design = np.column_stack([points - points.mean(axis=0), np.ones(len(points))])
-    coefficients, *_ = np.linalg.lstsq(design, normal, rcond=None)
-    (ax, ay), (bx, by), (cx, cy) = coefficients
-    mx, my = points.mean(axis=0)
-    return np.stack([ax * (gx - mx) + bx * (gy - my) + cx, ay * (gx - mx) + by * (gy - my) + cy]) * inside
+    centre = points.mean(axis=0)
+    scale = max(float(np.ptp(points, axis=0).max()) / 2.0, 1e-300)  # keeps z's powers near 1
+    z = ((points[:, 0] - centre[0]) + 1j * (points[:, 1] - centre[1])) / scale
+    powers = np.cumprod(np.repeat(z[:, None], GUESS_DEGREE, axis=1), axis=1)  # z, z^2, ... (k, degree)
+    design = np.column_stack([np.ones(len(z)), powers.real, powers.imag])
+    # The normal equations of a few columns, their |z| <= 1: far cheaper than lstsq's SVD, and
+    # a billionth of the diagonal's mean added keeps a form with few crossings solvable.
+    gram = design.T @ design
+    gram.flat[:: len(gram) + 1] += 1e-9 * float(np.trace(gram)) / len(gram)
+    coefficients = np.linalg.solve(gram, design.T @ normal)  # (1 + 2 degree, 2)
+    # Each field is c + Re(sum_k (a_k - i b_k) z^k): Horner's rule on the nodes' z, once a field.
+    z_nodes = ((gx - centre[0]) + 1j * (gy - centre[1])) / scale
+    fields = []
+    for k in range(2):
+        c, a, b = coefficients[0, k], coefficients[1 : 1 + GUESS_DEGREE, k], coefficients[1 + GUESS_DEGREE :, k]
+        value = np.full(z_nodes.shape, a[-1] - 1j * b[-1])
+        for j in range(GUESS_DEGREE - 2, -1, -1):
+            value *= z_nodes
+            value += a[j] - 1j * b[j]
+        value *= z_nodes
+        fields.append(value.real + c)
+    return np.stack(fields) * inside
 
 
 def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray, guess: np.ndarray) -> np.ndarray:
@@ -683,73 +736,114 @@ def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray, guess: np.
     symmetric and diagonally dominant, and numpy does each step on the whole grid. (A sparse
     direct solver would need scipy, whose import costs a command a third of a second.)
 
-    Each step is a few whole-array operations, since on these grids (a few thousand nodes)
-    their count, not their size, is the cost. The search direction and the solution stay 0
+    On these grids (a few thousand nodes) the cost is the number of array operations, and
+    how contiguous their operands are, not their size. So both fields lie end to end in one
+    flat array, where a node's neighbours are ``-1``, ``+1``, ``-columns`` and ``+columns``
+    away: every operand of a step is a contiguous run of it, and each field's part is one
+    row of a (2, m) view. (Slices of the (2, rows, columns) grids cost three times as much.)
+    The grids' first and last rows are outside the form (its margin), so an inside node's
+    neighbours are always of its own field. The search direction and the solution stay 0
     outside (the preconditioner is 0 there), so the stencil needs no mask: its values on
     outside nodes only ever meet a 0. The stop is on the preconditioned residual's norm, a
     share of the right-hand side's: the same answer to within it from any guess.
     """
-    inverse = np.where(inside, 1.0 / diagonal, 0.0)[1:-1, 1:-1]
-    centre = diagonal[1:-1, 1:-1]
-    interior = (slice(None), slice(1, -1), slice(1, -1))
+    columns = inside.shape[1]
+    size = inside.size  # nodes a field
+    span = slice(columns, 2 * size - columns)  # every node with four neighbours in the flat array
+    fields = 2, size - columns  # the view of a run over ``span`` as one row a field
+
+    def flat(grids: np.ndarray) -> np.ndarray:
+        """``grids`` (2, rows, columns) over ``span``, as one contiguous run."""
+        return np.ascontiguousarray(grids).reshape(-1)[span].copy()
+
+    def both(grid: np.ndarray) -> np.ndarray:
+        """One (rows, columns) grid for both fields, over ``span``."""
+        once = grid.reshape(-1)
+        return np.concatenate([once[columns:], once[: size - columns]])
+
+    mask = both(inside).astype(float)
+    inverse = both(1.0 / diagonal) * mask
+    centre = both(diagonal)
+    n = 2 * size
 
     def apply(u: np.ndarray) -> np.ndarray:
-        """The stencil on the grid's interior (2, rows - 2, columns - 2); the grid's edge
-        nodes are outside the form (its margin)."""
-        around = u[:, :-2, 1:-1] + u[:, 2:, 1:-1]
-        around += u[:, 1:-1, :-2]
-        around += u[:, 1:-1, 2:]
-        return centre * u[interior] - around
+        """The stencil over ``span`` of ``u`` (2 * rows * columns,)."""
+        out = centre * u[span]
+        out -= u[columns - 1 : n - columns - 1]
+        out -= u[columns + 1 : n - columns + 1]
+        out -= u[: n - 2 * columns]
+        out -= u[2 * columns :]
+        return out
 
     def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        return np.einsum("kij,kij->k", a, b)
+        """Each field's dot product (2,) of two runs over ``span``."""
+        return np.einsum("km,km->k", a.reshape(fields), b.reshape(fields))
 
-    given = rhs[interior] * inside[1:-1, 1:-1]
+    def per_field(values: np.ndarray) -> np.ndarray:
+        """A (2,) of one value a field, to scale a (2, m) view of a run."""
+        return values[:, None]
+
+    given = flat(rhs) * mask
     stop = (SOLVER_TOLERANCE**2) * np.maximum(dot(given, given * inverse), 1e-300)
-    u = guess.copy()
-    residual = (given - apply(u)) * inside[1:-1, 1:-1]
+    u = np.ascontiguousarray(guess, dtype=float).reshape(-1).copy()
+    residual = (given - apply(u)) * mask
     z = residual * inverse
-    p = np.zeros_like(rhs)
-    p[interior] = z
+    p = np.zeros(n)
+    inner_p = p[span]  # a view: the search direction over ``span``, updated in place
+    inner_p[:] = z
+    inner_u = u[span]
     rz = dot(residual, z)
     for _ in range(SOLVER_STEPS):
-        if np.all(rz <= stop):
+        if rz[0] <= stop[0] and rz[1] <= stop[1]:  # two floats: cheaper than an array's all()
             break
         ap = apply(p)
-        alpha = rz / np.maximum(dot(p[interior], ap), 1e-300)
-        u += alpha[:, None, None] * p
-        residual -= alpha[:, None, None] * ap
-        z = residual * inverse
+        alpha = per_field(rz / np.maximum(dot(inner_p, ap), 1e-300))
+        inner_u.reshape(fields)[...] += alpha * inner_p.reshape(fields)
+        ap.reshape(fields)[...] *= alpha
+        residual -= ap
+        np.multiply(residual, inverse, out=z)
         rz_next = dot(residual, z)
-        p[interior] *= (rz_next / np.maximum(rz, 1e-300))[:, None, None]
-        p[interior] += z
+        inner_p.reshape(fields)[...] *= per_field(rz_next / np.maximum(rz, 1e-300))
+        inner_p += z
         rz = rz_next
-    return u
+    return u.reshape(rhs.shape)
 
 
 def _carried_out(field: np.ndarray, known: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``field`` (2, rows, columns) carried from the ``known`` nodes to their neighbours, ring
     by ring (each new node the mean of its known neighbours), :data:`CARRY_RINGS` rings out;
     nodes further out take a flat normal. A contour between such nodes lies outside the form
-    and is clipped away with it. The grid's edge nodes are never carried to (its margin)."""
-    field = np.where(known, field, 0.0)
-    known = known.copy()
-    interior = (slice(None), slice(1, -1), slice(1, -1))
+    and is clipped away with it. The grid's edge nodes are never carried to (its margin).
+
+    On flat arrays, as :func:`_solve` is and for the same reason: a node's neighbours are
+    ``-1``, ``+1``, ``-columns`` and ``+columns`` away; a node of the grid's first or last
+    column sees the next row's, but such nodes are never carried to."""
+    rows, columns = known.shape
+    size = known.size
+    span = slice(columns, size - columns)
+    edge = np.zeros(known.shape, dtype=bool)
+    edge[:, [0, -1]] = True
+    edge = edge.reshape(-1)[span]
+    values = np.where(known, field, 0.0).reshape(2, size)
+    weight = known.reshape(size).astype(float)
+
+    def around(flat: np.ndarray) -> np.ndarray:
+        """The sum of each node's four neighbours over ``span`` (of the last axis)."""
+        total = flat[..., columns - 1 : size - columns - 1] + flat[..., columns + 1 : size - columns + 1]
+        total += flat[..., : size - 2 * columns]
+        total += flat[..., 2 * columns :]
+        return total
+
     for _ in range(CARRY_RINGS):
-        weight = known.astype(float)
-        weighted = field * weight
-        total = weighted[:, :-2, 1:-1] + weighted[:, 2:, 1:-1]
-        total += weighted[:, 1:-1, :-2]
-        total += weighted[:, 1:-1, 2:]
-        count = weight[:-2, 1:-1] + weight[2:, 1:-1]
-        count += weight[1:-1, :-2]
-        count += weight[1:-1, 2:]
-        new = ~known[1:-1, 1:-1] & (count > 0)
+        count = around(weight)
+        new = (weight[span] == 0) & (count > 0) & ~edge
         if not new.any():
             break
-        field[interior] = np.where(new, total / np.maximum(count, 1.0), field[interior])
-        known[1:-1, 1:-1] |= new
-    return field[0], field[1]
+        mean = around(values * weight) / np.maximum(count, 1.0)
+        values[:, span] = np.where(new, mean, values[:, span])
+        weight[span] = np.where(new, 1.0, weight[span])
+    carried = values.reshape(2, rows, columns)
+    return carried[0], carried[1]
 
 
 def _crossing(shape: BaseGeometry, start: np.ndarray, step: np.ndarray) -> np.ndarray:
