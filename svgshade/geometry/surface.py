@@ -167,15 +167,15 @@ class Surface:
         positive where ``n . l > threshold`` (:mod:`svgshade.shading.tones`)."""
         a, b = self._light_terms(light, concave)
         if not threshold:
-            return a * np.abs(a) - self.nz_squared * b * np.abs(b)
+            return a * np.abs(a) - self.nz_squared * (b * np.abs(b))
         # Off zero a tone hugs the silhouette in a band thinner than a cell: nz^2 is taken
         # as it runs on past the silhouette (below 0), not clipped there, so that the contour
         # between the last node inside and the first outside follows it without a kink.
         shifted = a + threshold
         running = 1.0 - self.nx * self.nx - self.ny * self.ny
-        return shifted * np.abs(shifted) - running * b * np.abs(b)
+        return shifted * np.abs(shifted) - running * (b * np.abs(b))
 
-    def _light_terms(self, light: Light, concave: bool) -> tuple[np.ndarray, np.ndarray]:
+    def _light_terms(self, light: Light, concave: bool) -> tuple[np.ndarray, np.ndarray | float]:
         """``a = -(nx, ny) . l_xy`` and ``b = l_z`` at each node (see :meth:`unlit`)."""
         gx, gy = self.grid
         return _light_terms(self.nx, self.ny, gx, gy, light, concave)
@@ -230,7 +230,7 @@ class Surface:
         nx, ny = self._normals_at(points)
         a, b = _light_terms(nx, ny, points[:, 0], points[:, 1], light, concave)
         shifted = a + threshold
-        return shifted * np.abs(shifted) - (1.0 - nx * nx - ny * ny) * b * np.abs(b)
+        return shifted * np.abs(shifted) - (1.0 - nx * nx - ny * ny) * (b * np.abs(b))
 
     def _normals_at(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The in-plane normal (k,) each at ``points`` (k, 2), bilinear between the nodes."""
@@ -406,16 +406,18 @@ class SurfaceMemo:
 
 def _light_terms(
     nx: np.ndarray, ny: np.ndarray, x: np.ndarray, y: np.ndarray, light: Light, concave: bool
-) -> tuple[np.ndarray, np.ndarray]:
+) -> tuple[np.ndarray, np.ndarray | float]:
     """``a = -(nx, ny) . l_xy`` and ``b = l_z`` for normals ``nx``, ``ny`` at points ``x``,
-    ``y`` (arrays of one shape): a sun has one ``l``; a point light's is taken from each
-    point, as the paper's inclination is. ``concave`` inverts the surface."""
+    ``y`` (arrays of one shape): a sun has one ``l``, so its ``b`` is one number; a point
+    light's is taken from each point, as the paper's inclination is. ``concave`` inverts
+    the surface."""
     sign = -1.0 if concave else 1.0
     if isinstance(light, Sun):
         # The light travels along d with inclination theta: l = (-d sin theta, cos theta).
-        travel = light.direction
-        a = sign * (nx * travel[0] + ny * travel[1]) * math.sin(light.theta)
-        return a, np.full(nx.shape, math.cos(light.theta))
+        along = sign * math.sin(light.theta)
+        a = nx * (light.direction[0] * along)
+        a += ny * (light.direction[1] * along)
+        return a, math.cos(light.theta)
     tx, ty, tz = light.x - x, light.y - y, np.full(x.shape, light.z)
     length = np.sqrt(tx * tx + ty * ty + tz * tz)
     length[length == 0] = 1.0
