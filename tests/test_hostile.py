@@ -521,6 +521,23 @@ def test_a_bomb_is_refused_at_once_with_its_figure_and_limit(tmp_path, run, name
     assert f"--limit {limit}=N" in line
 
 
+def test_too_many_elements_are_refused_on_their_count_before_any_is_costed(tmp_path, run, monkeypatch):
+    """Elements as written over the limit are refused on their count alone: no subtree is
+    costed (in Python, element by element) and no attribute is read for NaNs."""
+    from svgshade.io import budget, reader
+
+    def reached(*args, **kwargs):
+        raise AssertionError("the tree was read on")
+
+    monkeypatch.setattr(budget._Costing, "of", reached)
+    monkeypatch.setattr(reader, "_check_numbers", reached)
+    bomb = tmp_path / "bomb.svg"
+    bomb.write_text(svg_text(DISC + "<g></g>" * 300))
+    code, _, err = run("areas", bomb, "--limit", "elements=250")
+    assert code == 1
+    assert "302 elements, over the limit of 250" in one_line(err)
+
+
 def test_three_thousand_layer_frames_are_refused_before_any_is_read(tmp_path, run, monkeypatch):
     layers = "".join(f'<g inkscape:groupmode="layer" inkscape:label="f{i}">{DISC}</g>' for i in range(3000))
     (tmp_path / "anim.svg").write_text(svg_text(layers))

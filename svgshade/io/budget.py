@@ -138,6 +138,11 @@ def check_tree(root: etree._Element, limits: Limits, source: Source) -> Cost:
     rules = sum((e.text or "").count("{") for e in root.iter("{*}style", "style"))
     if rules > limits.css_rules:
         raise limits.refuse("css_rules", rules, "CSS rules", source)
+    # The elements as written, before any is costed: a tree of 300,000 empty groups is
+    # refused on its count alone, without costing each subtree in Python.
+    written = sum(1 for _ in root.iter(etree.Element))
+    if written > limits.elements:
+        raise limits.refuse("elements", written, "elements", source)
     try:
         cost = _Costing(root, limits, source).of(root)
     except RecursionError:

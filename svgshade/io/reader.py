@@ -15,6 +15,7 @@ import math
 import re
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any, cast
 
 import numpy as np
 import svgelements as se
@@ -116,14 +117,21 @@ _GEOMETRY_ATTRIBUTES = (
 _NOT_A_NUMBER = re.compile(r"(?i)(?<![a-z])(nan|inf(inity)?)(?![a-z])")
 
 
+#: The attributes that could spell a NaN or an infinity, found by libxml2 itself: asking each
+#: element for each geometry attribute in Python costs seconds on a large drawing.
+_MAYBE_NOT_A_NUMBER = etree.XPath(
+    "//@*[contains(translate(., 'NAIF', 'naif'), 'nan') or contains(translate(., 'NAIF', 'naif'), 'inf')]"
+)
+
+
 def _check_numbers(root: etree._Element, source: Path | None) -> None:
     """Refuse NaN and infinite numbers in geometry (svgelements would silently drop them)."""
-    for element in root.iter(etree.Element):
-        for name in _GEOMETRY_ATTRIBUTES:
-            value = element.get(name)
-            if value is not None and _NOT_A_NUMBER.search(value):
-                tag = etree.QName(element).localname
-                raise InputError(f'<{tag}> {name}="{value[:40]}" is not a finite number', source, element.sourceline)
+    for value in cast(list[Any], _MAYBE_NOT_A_NUMBER(root)):
+        name = str(value.attrname)
+        if name in _GEOMETRY_ATTRIBUTES and _NOT_A_NUMBER.search(value):
+            element = value.getparent()
+            tag = etree.QName(element).localname
+            raise InputError(f'<{tag}> {name}="{value[:40]}" is not a finite number', source, element.sourceline)
 
 
 def _viewbox(root: etree._Element, svg: se.SVG) -> tuple[float, float, float, float]:
@@ -227,8 +235,8 @@ def drawing_from_tree(
 ) -> Drawing:
     """Flatten an already parsed (safe) SVG tree, refused at once when it would expand past
     ``limits`` (:func:`svgshade.io.budget.check_tree`)."""
+    check_tree(tree.getroot(), limits, source)  # a bomb first, before any attribute is read
     _check_numbers(tree.getroot(), source)
-    check_tree(tree.getroot(), limits, source)
     work = copy.deepcopy(tree.getroot())
     elements: list[etree._Element] = []
     group_chains: list[tuple[str, ...]] = []
