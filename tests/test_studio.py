@@ -318,3 +318,57 @@ def test_a_save_never_replaces_a_job_another_session_wrote(snowman):
     with pytest.raises(InputError, match="someone else wrote this file"):
         first.save()  # the reopened session wrote it since
     assert load_job(job_path).light.at(1) == Sun(10, 30)
+
+
+HEAD_OVER_NECK = (
+    '<rect x="80" y="90" width="40" height="90" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
+    '<circle cx="100" cy="70" r="45" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
+)
+
+
+def test_cast_shadows_on_show_the_chins_shadow_and_save_as_the_command_line_runs(tmp_path, run):
+    """Cast shadows ticked: the neck's shade takes the chin's shadow at once (the live view
+    is the run's output), the saved job says ``cast_shadows: true``, and its output is
+    ``svgshade shade --cast-shadows``'s, byte for byte. Unticked, the neck is as before."""
+    drawing = tmp_path / "head.svg"
+    drawing.write_text(svg_text(HEAD_OVER_NECK, "0 0 200 200"))
+    session = Session.open(drawing)
+    session.set_light(1, Sun(90, 50))
+    session.add(1, "seed", ((100.0, 60.0),))
+    session.add(1, "seed", ((100.0, 160.0),))
+    plain = {v.name: outline(v.d) for v in session.view(1).shades}
+    session.set_cast_shadows(True)
+    cast = {v.name: outline(v.d) for v in session.view(1).shades}
+    neck = plain["shade-2"]
+    added = cast["shade-2"].difference(neck)
+    assert added.area > 200.0  # the chin's shadow across the neck's top
+    assert added.bounds[1] < 117.0  # right under the chin (its foot at y 115)...
+    assert added.centroid.y < 147.0  # ...on the neck's upper half, not at its foot
+    assert cast["shade-1"].symmetric_difference(plain["shade-1"]).area < 1e-6  # nothing falls on the head
+    done = session.save()
+    assert "cast_shadows: true" in drawing.with_name("head.job.yaml").read_text()
+    cli = tmp_path / "cli.svg"
+    code, _, err = run("shade", drawing, "--sun", "90,50", "--seed", "100,60", "--seed", "100,160",
+                       "--cast-shadows", "-o", cli)  # fmt: skip
+    assert code == 0, err
+    assert done.outputs[0].read_bytes() == cli.read_bytes()
+    session.set_cast_shadows(False)
+    assert outline(session.view(1).shades[1].d).symmetric_difference(neck).area < 1e-6
+
+
+def test_cast_shadows_relight_the_same_on_every_core(tmp_path):
+    """With cast shadows on, a pool of workers relights the frame's shades together, so
+    each receiver has every form in front of it: the same paths as in one process."""
+    drawing = tmp_path / "head.svg"
+    drawing.write_text(svg_text(HEAD_OVER_NECK, "0 0 200 200"))
+    here, pooled = Session.open(drawing), Session.open(drawing)
+    pooled.use_every_core(2)
+    try:
+        for session in (here, pooled):
+            session.set_light(1, Sun(90, 50))
+            session.add(1, "seed", ((100.0, 60.0),))
+            session.add(1, "seed", ((100.0, 160.0),))
+            session.set_cast_shadows(True)
+        assert [v.d for v in pooled.view(1).shades] == [v.d for v in here.view(1).shades]
+    finally:
+        pooled.close()

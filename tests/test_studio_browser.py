@@ -16,6 +16,7 @@ With ``SVGSHADE_WRITE_DOCS=1`` the first test also writes the README's screensho
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import re
@@ -33,6 +34,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from PIL import Image
+from shapely.geometry import Point
 from test_studio import outline
 
 from helpers import FIXTURES, ROOT, program, wait_for
@@ -332,6 +334,72 @@ def more_marks(page, drawing: Path) -> None:
     page.mouse.click(*on_screen(page, (HEAD[0] - 10, HEAD[1] + 10)))  # a new shade in the head
     wait_until(page, "() => !document.getElementById('message').classList.contains('error')", "the error cleared")
     assert page.text_content("#message") == ""
+
+
+def test_cast_shadows_and_a_sun_behind_from_the_page(tmp_path, studio_on, page):
+    """On a head drawn over its neck: ticking Cast shadows lays the chin's shadow on the
+    neck's shade in the page; ticking Behind mirrors the sun behind the drawing, so the
+    head's shade covers more than half of it, and a drag on the sphere keeps it behind.
+    Save writes both into the job."""
+    drawing = tmp_path / "head.svg"
+    shutil.copy(ROOT / "tests" / "data" / "svg" / "head.svg", drawing)
+    studio = studio_on(drawing)
+    page.goto(studio.url)
+    wait_until(page, "() => document.querySelector('#drawing').getAttribute('href')", "the drawing")
+    page.locator("#azimuth").fill("90")
+    page.locator("#elevation").fill("50")
+    page.locator("#elevation").press("Tab")
+    wait_until(
+        page, "() => document.getElementById('light-text').textContent.startsWith('sun 90\u00b0, 50\u00b0')", "light"
+    )
+    page.mouse.click(*on_screen(page, (100.0, 60.0)))
+    wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "the head's shade")
+    page.mouse.click(*on_screen(page, (100.0, 160.0)))
+    wait_until(page, "() => document.querySelectorAll('#shades path').length === 2", "the neck's shade")
+    plain = shade_paths(page)["shade-2"]
+    neck = outline(plain)
+    assert not page.is_checked("#cast")
+
+    page.check("#cast")
+    wait_until(page, "() => document.querySelector('#shades path[data-name=\"shade-2\"]').getAttribute('d') "
+               f"!== {json.dumps(plain)}", "the chin's shadow")  # fmt: skip
+    added = outline(shade_paths(page)["shade-2"]).difference(neck)
+    assert added.area > 200.0
+    assert added.bounds[1] < 117.0  # right under the chin
+
+    head_disc = Point(100, 70).buffer(44)
+    lit_front = outline(shade_paths(page)["shade-1"]).area
+    page.check("#behind")
+    wait_until(
+        page, "() => document.getElementById('light-text').textContent.startsWith('sun 90\u00b0, -50\u00b0')", "behind"
+    )
+    time.sleep(0.3)
+    assert outline(shade_paths(page)["shade-1"]).area > 0.55 * head_disc.area > lit_front
+    # A drag on the sphere toward its top, Behind still ticked: the sun stays behind.
+    sphere = page.locator("#sphere").bounding_box()
+    cx, cy = sphere["x"] + sphere["width"] / 2, sphere["y"] + sphere["height"] / 2
+    page.mouse.move(cx, cy)
+    page.mouse.down()
+    for step in range(1, 8):
+        page.mouse.move(cx, cy - step * 0.1 * (sphere["height"] / 2 - 2))
+        time.sleep(0.03)
+    page.mouse.up()
+    time.sleep(0.3)
+    text = wait_until(
+        page,
+        "() => document.getElementById('light-text').textContent.match(/sun ([0-9.]+)\u00b0, (-[0-9.]+)\u00b0/)",
+        "the dragged light",
+    )
+    assert 75.0 < float(text[1]) < 105.0  # toward the sphere's top: from the top of the page
+    assert -60.0 < float(text[2]) < -30.0  # and still behind
+
+    page.click("#save")
+    wait_until(page, "() => document.getElementById('message').textContent.startsWith('saved')", "the save")
+    job = load_job(tmp_path / "head.job.yaml")
+    assert job.cast is not None
+    sun = job.light.at(1)
+    assert isinstance(sun, Sun)
+    assert sun.elevation < 0
 
 
 def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):

@@ -106,6 +106,11 @@ def test_the_websocket_edits_the_session(client):
             "seed (5, 5) is not inside a closed area (it is on the background, or the area around it is open)"
         )
         assert ask(id=5, op="nonsense")["error"].startswith("not a studio message")
+        assert hello["session"]["cast_shadows"] is False
+        cast = ask(id=6, op="cast", frame=1, on=True)
+        assert cast["ok"]
+        assert cast["session"]["cast_shadows"] is True
+        assert ask(id=7, op="cast", frame=1, on="no")["error"].startswith("not a studio message")
         live.send_text("[1, 2")
         assert live.receive_json()["error"].startswith("not a studio message")
 

@@ -4,7 +4,10 @@ A relight rebuilds each shade and shadow of one frame under a new light from its
 click (:func:`svgshade.apps.variations.build_planned`) and gives its outline as path data
 (:func:`svgshade.io.writer.outline_path_data`). The shades are independent, so
 :class:`RelightPool` shares them among worker processes, so a frame of many shades relights
-in about the time of its share of them (``benchmarks/bench_studio.py`` measures it).
+in about the time of its share of them (``benchmarks/bench_studio.py`` measures it). With
+cast shadows on, each shade also takes the shadows the others cast on it, as a run's output
+does (:func:`svgshade.animation.shaded.cast_among`): then the frame's shades are built
+together, in one process, since each receiver needs every form in front of it.
 
 Each worker is forked once, when the pool starts, and keeps the frames it was forked with
 (their drawings, and the areas it finds on them, built on first use and kept: the areas
@@ -21,9 +24,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ..animation.frames import Frame
+from ..animation.shaded import cast_among
 from ..errors import InputError
-from ..io.writer import decimals_for, outline_path_data
+from ..io.writer import Drawn, decimals_for, outline_path_data
 from ..light import Light
+from ..shading.cast import CastSettings
 from ..shading.engine import Shade
 from ..shading.shadow import Shadow
 from .pools import started_pool
@@ -44,10 +49,11 @@ class Relit:
 @dataclass(frozen=True)
 class RelightSettings:
     """What besides the clicks and the light decides a shade: the job's invisible-lines
-    layer and gap size."""
+    layer and gap size, and its cast shadows (``None``: none)."""
 
     invisible_layer: str
     close_gaps: float
+    cast: CastSettings | None = None
 
 
 def build_in_frame(frame: Frame, light: Light, item: Planned, settings: RelightSettings) -> Shade | Shadow:
@@ -64,15 +70,20 @@ def build_in_frame(frame: Frame, light: Light, item: Planned, settings: RelightS
 def relight(frame: Frame, light: Light, items: Sequence[Planned], settings: RelightSettings) -> list[Relit]:
     """``items`` of ``frame`` built under ``light``, here, in order."""
     decimals = decimals_for(frame.drawing)
-    found = []
+    built: list[Drawn | InputError] = []
     for item in items:
         try:
-            built = build_in_frame(frame, light, item, settings)
+            built.append(build_in_frame(frame, light, item, settings))
         except InputError as exc:
-            found.append(Relit("", str(exc)))
-            continue
-        found.append(Relit(outline_path_data(built.geometry, decimals)))
-    return found
+            built.append(exc)
+    if settings.cast is not None:
+        shaded = [one for one in built if not isinstance(one, InputError)]
+        with_shadows = iter(cast_among(shaded, settings.cast))
+        built = [one if isinstance(one, InputError) else next(with_shadows) for one in built]
+    return [
+        Relit("", str(one)) if isinstance(one, InputError) else Relit(outline_path_data(one.geometry, decimals))
+        for one in built
+    ]
 
 
 #: The frames a worker was forked with (filled once in each worker by the pool's initializer).
@@ -100,7 +111,7 @@ class RelightPool:
     def relight(self, number: int, light: Light, items: Sequence[Planned], settings: RelightSettings) -> list[Relit]:
         """Frame ``number``'s ``items`` under ``light``, in order: one share a worker (every
         ``workers``-th item, so that neighbours in the list, often alike in size, are spread)."""
-        if len(items) < 2:
+        if len(items) < 2 or settings.cast is not None:  # cast shadows: the frame's shades together
             return relight(self.frames[number - 1], light, items, settings)
         shares = [list(items[i :: self.workers]) for i in range(self.workers)]
         futures = [self._pool.submit(_relight_in_worker, number, light, share, settings) for share in shares if share]

@@ -44,6 +44,7 @@ from ..io.limits import MAX_JOB_BYTES
 from ..io.writer import serialize
 from ..light import Light, Sun
 from ..paint import Paint
+from ..shading.cast import CastSettings
 from .relight import RelightPool, RelightSettings, Relit, build_in_frame, relight
 from .variations import PlannedShade, PlannedShadow, plan_of
 
@@ -316,6 +317,12 @@ class Session:
     def set_safe_mode(self, on: bool) -> None:
         self.safe_mode = on
 
+    def set_cast_shadows(self, on: bool) -> None:
+        """Cast shadows from the stacking order on or off (the job's ``cast_shadows:``); the
+        gaps the job set are kept. A look, like a paint: what was carried stands."""
+        cast = (self.job.cast or CastSettings()) if on else None
+        self.job = dataclasses.replace(self.job, cast=cast)
+
     def accept(self, number: int) -> None:
         """Safe mode: frame ``number`` is right; the next one is carried."""
         self.frame(number)
@@ -424,7 +431,7 @@ class Session:
     def _views(self, frame: Frame, light: Light, result: FrameResult | None) -> list[ShadeView]:
         entries = {} if result is None else {e.name: e for e in (*result.shades, *result.shadows)}
         items = [] if result is None else list(plan_of(self.job, result).items)
-        settings = RelightSettings(self.job.invisible_layer, self.job.close_gaps)
+        settings = RelightSettings(self.job.invisible_layer, self.job.close_gaps, self.job.cast)
         if self.pool is not None:
             relit = self.pool.relight(frame.number, light, items, settings)
         else:

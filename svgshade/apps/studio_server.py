@@ -297,6 +297,13 @@ class _Live:
         self.session.set_safe_mode(bool(ask.message["on"]))
         return ask.frame
 
+    def _op_cast(self, ask: _Ask, reply: dict[str, Any]) -> int:
+        on = ask.message["on"]
+        if not isinstance(on, bool):
+            raise ValueError(f"cast shadows are on (true) or off (false), got {str(on)[:20]!r}")
+        self.session.set_cast_shadows(on)
+        return ask.frame
+
     def _op_accept(self, ask: _Ask, reply: dict[str, Any]) -> int:
         self.session.accept(ask.frame)
         return min(ask.frame + 1, self.session.count)  # the next frame, carried for approval
@@ -322,6 +329,7 @@ class _Live:
         states = s.states()
         return {
             "frames": s.count, "viewbox": list(s.viewbox()), "keys": list(s.keys), "safe_mode": s.safe_mode,
+            "cast_shadows": s.job.cast is not None,
             "frontier": s.frontier(), "approved": sorted(s.approved), "rejected": sorted(s.rejected),
             "states": states, "job": s.job.source.name,
             "names": [{"name": p.name, "color": p.paint.color, "opacity": p.paint.opacity} for p in s.specs],

@@ -87,6 +87,7 @@ function draw() {
   const s = state.session;
   $("job").textContent = s.job;
   $("safe").checked = s.safe_mode;
+  $("cast").checked = s.cast_shadows;
   const [x, y, w, h] = s.viewbox;
   const image = $("drawing");
   const href = `frame/${state.frame}.svg?token=${encodeURIComponent(TOKEN)}`;
@@ -393,9 +394,11 @@ function drawLight() {
   document.querySelector(`input[name=light][value=${mode}]`).checked = true;
   $("sun-fields").hidden = mode !== "sun";
   $("point-fields").hidden = mode !== "point";
+  $("behind-hint").hidden = mode !== "sun";
   if (light.sun) {
     setField("azimuth", light.sun.azimuth);
     setField("elevation", light.sun.elevation);
+    $("behind").checked = light.sun.elevation < 0;
   } else {
     ["px", "py", "pz"].forEach((id, i) => setField(id, light.point[i]));
   }
@@ -457,7 +460,9 @@ function lightFromSphere(event) {
   if (lightMode() === "sun") {
     let azimuth = (Math.atan2(-v, u) * 180) / Math.PI;
     if (azimuth < 0) azimuth += 360;
-    return { sun: { azimuth: round(azimuth), elevation: round((Math.asin(w) * 180) / Math.PI) } };
+    // Behind: the same point of the sphere, on its far side (the light below the drawing's plane).
+    const elevation = (Math.asin(w) * 180) / Math.PI;
+    return { sun: { azimuth: round(azimuth), elevation: round($("behind").checked ? -elevation : elevation) } };
   }
   const [x, y, bw, bh] = state.session.viewbox;
   const [px, py, pz] = state.view.light.point;
@@ -516,6 +521,16 @@ for (const id of ["azimuth", "elevation", "px", "py", "pz"]) {
     }
   });
 }
+
+// Behind, ticked or not: the sun mirrored through the drawing's plane (to 40 degrees when it
+// lies in the plane, where mirroring would change nothing).
+$("behind").addEventListener("change", () => {
+  const sun = state.view.light.sun || { azimuth: 90, elevation: 40 };
+  const away = Math.abs(sun.elevation) < 1 ? 40 : Math.abs(sun.elevation);
+  sendLight({ sun: { azimuth: sun.azimuth, elevation: $("behind").checked ? -away : away } });
+});
+
+$("cast").addEventListener("change", async () => take(await ask("cast", { on: $("cast").checked })));
 
 for (const radio of document.querySelectorAll("input[name=light]")) {
   radio.addEventListener("change", () => {
