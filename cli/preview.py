@@ -27,7 +27,15 @@ def preview_light(
     light: Annotated[
         list[str] | None, typer.Option("--light", metavar="X,Y,Z", help="A point light. Repeatable.")
     ] = None,
-    sun: Annotated[list[str] | None, typer.Option("--sun", metavar="AZ,EL", help="A sun. Repeatable.")] = None,
+    sun: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--sun",
+            metavar="AZ,EL",
+            help="A sun. An elevation below 0 is behind the drawing: a comic's top light is usually"
+            " above and behind (90,-20). Repeatable.",
+        ),
+    ] = None,
     job: Annotated[
         Path | None, typer.Option("--job", metavar="JOB.yaml", help="One sphere per frame of this job's light.")
     ] = None,
