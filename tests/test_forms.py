@@ -5,6 +5,8 @@
   where something is drawn between them.
 - Nested colour bands inside one outline are one form: a click on any band shades the whole
   part, across the bands.
+- A form runs on under the shapes drawn in front of it, as its own shapes are drawn: the
+  edge a head or a fringe makes across it is no silhouette of its own.
 
 Drawings: fixtures/streamline (Streamline Emojis, CC BY 4.0), fixtures/twemoji (Twemoji,
 CC BY 4.0), and the Tux Paint toadstool read from ../shared/corpus (see fixtures/CREDITS.md).
@@ -243,3 +245,45 @@ def test_a_sweep_takes_a_union_of_areas(tmp_path, run):
         (element,) = parse_svg_bytes(out.read_bytes(), out).getroot().xpath("//*[@class='svgshade-shade']")
         _, _, ymin, ymax = svgpathtools.parse_path(element.get("d")).bbox()
         assert ymax - ymin > 120, folder  # across the head and the body: one form
+
+
+HEAD = '<circle cx="100" cy="70" r="45" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
+NECK = '<rect x="80" y="90" width="40" height="90" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
+
+
+def test_a_neck_runs_on_under_the_head_so_a_sun_behind_leaves_no_lit_rim_under_the_chin(write_svg_file):
+    """A sun above and behind the drawing: a neck drawn as a tube, on under the head, faces
+    away from it all along (its normals lie across it; only its ends turn up or down). Read
+    off the visible part alone, the chin's edge would be a silhouette facing up, lit."""
+    drawing = svgshade.read_svg(write_svg_file(NECK + HEAD))
+    sun = svgshade.Sun(90, -45)
+    neck = svgshade.build_shade(drawing, sun, (100, 160))
+    visible = neck.area.polygon
+    assert neck.geometry.area >= 0.95 * visible.area
+    assert neck.area.form.silhouette.bounds[1] <= 91.0  # the form reaches the rect's top, under the chin
+
+
+def test_a_face_under_a_fringe_has_the_whole_faces_terminator(write_svg_file):
+    """A fringe drawn over the top of a round face: under a sun from the side, the face's
+    shade is the whole face's, clipped to what shows, not a terminator bent along the
+    fringe's edge. The oracle: the same face drawn alone, its shade clipped the same way."""
+    face = '<circle cx="100" cy="100" r="60" fill="#ffe0c0"/>'
+    fringe = '<path d="M30,40 H170 V85 Q100,70 30,85 Z" fill="#6b3a1e"/>'
+    sun = svgshade.Sun(10, 35)
+    under = svgshade.build_shade(svgshade.read_svg(write_svg_file(face + fringe, name="fringe.svg")), sun, (100, 130))
+    alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(face, name="alone.svg")), sun, (100, 130))
+    expected = alone.geometry.intersection(under.area.polygon)
+    overlap = under.geometry.intersection(expected).area / under.geometry.union(expected).area
+    assert overlap >= 0.97
+
+
+def test_a_shape_showing_in_two_places_keeps_each_visible_form(write_svg_file):
+    """One skin shape under a shirt, showing as a face above it and a hand below: which part
+    the hidden skin belongs to is unknown, so each piece's form is the piece that shows."""
+    skin = '<rect x="60" y="20" width="80" height="170" rx="30" fill="#ffe0c0"/>'
+    shirt = '<rect x="40" y="80" width="120" height="60" fill="#3060c0"/>'
+    drawing = svgshade.read_svg(write_svg_file(skin + shirt))
+    face = svgshade.build_shade(drawing, svgshade.Sun(90, 40), (100, 50))
+    assert face.area.form.silhouette.equals_exact(face.area.outline, 1e-9) or (
+        face.area.form.silhouette.symmetric_difference(face.area.outline).area < 1e-6 * face.area.outline.area
+    )

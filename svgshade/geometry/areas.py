@@ -58,6 +58,8 @@ PART_UNPAINTED = 0.02
 #: Another piece of the same paint larger than this share of the area, touching a shape
 #: painted over the area, means that shape divides the area: it is no detail.
 DIVIDES = 0.01
+#: A form runs on under the shapes in front of it when that adds more than this share of it.
+HIDDEN_FRACTION = 0.01
 
 
 class Form:
@@ -439,12 +441,18 @@ class InkMap:
             if g.area > DIVIDES * piece.area
             and not (g.bounds == piece.bounds and abs(g.area - piece.area) <= 1e-9 * piece.area)
         ]
+        over = self._painted_over(piece, lowest, makers)
+        detail_of = [_is_detail(d, silhouette, piece, others, self.tolerance) for d in over]
         details = [
-            overlay.intersection(d.footprint, silhouette)
-            for d in self._painted_over(piece, lowest, makers)
-            if _is_detail(d, silhouette, piece, others, self.tolerance)
+            overlay.intersection(d.footprint, silhouette) for d, is_one in zip(over, detail_of, strict=True) if is_one
         ]
-        return make_area(seed, piece, detail_fraction, under=overlay.union_all(details) if details else None)
+        under = overlay.union_all(details) if details else None
+        area = make_area(seed, piece, detail_fraction, under=under)
+        shown = [g for f in makers for g in shapely.get_parts(f.visible_fill)]  # what shows of its shapes
+        elsewhere = [g for g in shown if isinstance(g, Polygon) and overlay.intersection(g, piece).area <= 0]
+        occluders = [d for d, is_one in zip(over, detail_of, strict=True) if not is_one]
+        behind = _hidden_part(area, silhouette, occluders, elsewhere)
+        return replace(area, form=Form(behind)) if behind is not None else area
 
     def _painted_over(self, piece: Polygon, lowest: int, makers: list[Painted]) -> list[Painted]:
         """The shapes painted after the lowest of ``makers`` whose footprint touches ``piece``."""
@@ -476,6 +484,35 @@ def _tones_of_one_colour(paints: set[str]) -> bool:
     hues = sorted(h * 360.0 for h, _, _ in found)
     gaps = [b - a for a, b in itertools.pairwise(hues)] + [hues[0] + 360.0 - hues[-1]]
     return 360.0 - max(gaps) <= BAND_HUE_DEGREES  # the smallest arc holding every hue
+
+
+def _hidden_part(
+    area: Area, silhouette: BaseGeometry, occluders: list[Painted], elsewhere: list[Polygon]
+) -> Polygon | None:
+    """The form of ``area`` run on under the shapes drawn in front of it, as its own shapes
+    are drawn (``silhouette``), or ``None`` when nothing of it is hidden.
+
+    Where the paper stops short: its areas are what is visible. But the edge where a head
+    covers a neck, or a fringe a face, is the front shape's outline, not the back one's: as
+    a silhouette it would turn the surface there (a lit rim under the chin when the light
+    is behind, a terminator bent along the fringe). The artist drew the neck on under the
+    head; so its surface is inflated from what was drawn of it, and the shade is clipped to
+    what shows. Not where the hidden part joins another piece that shows of the same
+    shapes (``elsewhere``: a skin shape under a shirt, showing as face and hands): which
+    part it belongs to is then unknown, and the form stays the visible one.
+    """
+    if not occluders:
+        return None
+    hidden = overlay.intersection(silhouette, overlay.union_all([o.footprint for o in occluders]))
+    if hidden.is_empty or hidden.area <= 0:
+        return None
+    grown = overlay.union(area.form.silhouette, hidden)
+    found = next((g for g in shapely.get_parts(grown) if isinstance(g, Polygon) and g.intersects(area.polygon)), None)
+    if found is None or found.area <= area.form.silhouette.area * (1.0 + HIDDEN_FRACTION):
+        return None
+    if any(found.intersects(g) for g in elsewhere):
+        return None
+    return Polygon(found.exterior, [h for h in found.interiors if Polygon(h).area >= DETAIL_FRACTION * found.area])
 
 
 def _is_detail(
