@@ -450,7 +450,13 @@ class InkMap:
         area = make_area(seed, piece, detail_fraction, under=under)
         shown = [g for f in makers for g in shapely.get_parts(f.visible_fill)]  # what shows of its shapes
         elsewhere = [g for g in shown if isinstance(g, Polygon) and overlay.intersection(g, piece).area <= 0]
-        occluders = [d for d, is_one in zip(over, detail_of, strict=True) if not is_one]
+        # Shapes with an opaque fill hide what they cover; a line drawn over the area (an
+        # outline path of its own) is ink that bounds it, as the area's own stroke would.
+        occluders = [
+            d
+            for d, is_one in zip(over, detail_of, strict=True)
+            if not is_one and d.paint is not None and not d.translucent
+        ]
         behind = _hidden_part(area, silhouette, occluders, elsewhere)
         return replace(area, form=Form(behind)) if behind is not None else area
 
