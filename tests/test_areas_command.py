@@ -73,12 +73,16 @@ def test_an_area_click_is_the_click_at_its_point(run, tmp_path):
     assert by_number.read_bytes() == by_point.read_bytes()
 
 
-def test_an_area_number_past_the_last_says_how_many_there_are(run, tmp_path):
+def test_an_area_number_past_the_last_says_how_many_there_are(run, tmp_path, write_svg_file):
     path = FIXTURES / "openmoji/1F600.svg"
     count = len(list_areas(svgshade.read_svg(path)))
     code, _, err = run("shade", path, "-o", tmp_path / "o.svg", "--sun", "135,40", "--seed", "area:999")
     assert code == 1
     assert f"area:999: the drawing has {count} areas" in err
+    one = write_svg_file('<circle cx="100" cy="100" r="50" fill="#ffe" stroke="#000"/>')
+    code, _, err = run("shade", one, "-o", tmp_path / "one.svg", "--sun", "135,40", "--seed", "area:2")
+    assert code == 1
+    assert "area:2: the drawing has 1 area (see svgshade areas)" in err
 
 
 def test_a_mosaic_of_a_paint_a_tile_lists_each_tiles_visible_part(tmp_path):

@@ -101,7 +101,8 @@ def parts(
 def area_point(entries: Sequence[AreaEntry], number: int, source: str | None = None) -> Point:
     """The click of area ``number``, or an error saying how many there are."""
     if not 1 <= number <= len(entries):
-        raise InputError(f"area:{number}: the drawing has {len(entries)} areas (see svgshade areas)", source)
+        count = f"{len(entries)} area{'' if len(entries) == 1 else 's'}"
+        raise InputError(f"area:{number}: the drawing has {count} (see svgshade areas)", source)
     return entries[number - 1].point
 
 
