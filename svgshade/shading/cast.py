@@ -21,7 +21,8 @@ The model, in the units of the drawing (z toward the viewer):
 - A ray from a receiver point toward a sun at elevation ``e`` rises by ``tan e`` a unit.
   The shadow is then the union, over heights ``lam`` from 0 to the form's top, of the part
   of the silhouette at least ``lam`` high, moved away from the light by
-  ``(g + lam) / tan e``: sampled on a grid and contoured once (:func:`shadow_region`).
+  ``(g + lam) / tan e``: every height at once, as a running maximum along the light on a
+  grid whose rows follow it, contoured once (:func:`shadow_region`).
 
 The gap is a share of the occluder's size (:data:`DEPTH_GAP_SHARE` of its largest
 inscribed radius): forms drawn to scale against each other keep their shadows in scale.
@@ -55,13 +56,8 @@ from .engine import Shade
 #: The default depth gap between a form and one drawn over it, as a share of the front
 #: form's largest inscribed radius.
 DEPTH_GAP_SHARE = 0.25
-#: At most this many heights the occluder's volume is sampled at, from 0 to its top.
-HEIGHT_LEVELS = 48
 #: Grid cells along a shadow region's longer side, at least (finer where the heights are).
 REGION_CELLS = 40
-#: Cells the shadow moves between two sampled heights: close enough to leave no gap (the
-#: heights are smooth over a cell), and at most :data:`HEIGHT_LEVELS` of them.
-LEVEL_TRAVEL = 1.5
 #: A form lies over another when they come this close (a share of the larger one's
 #: inscribed radius): touching, across the line drawn between them.
 TOUCH_SHARE = 0.2
@@ -97,24 +93,27 @@ def shadow_region(
     gap: float,
     within: tuple[float, float, float, float] | None = None,
 ) -> BaseGeometry:
-    """Where the form over ``silhouette``, raised by ``gap``, shades the plane under it.
+    """Where the form over ``silhouette``, raised by ``gap``, shades the plane under it; only
+    ``within`` (xmin, ymin, xmax, ymax: a receiver's box), when given.
 
-    A point ``q`` of the plane is in shadow when, for some height ``lam`` of the form, the
-    form is at least ``lam`` high at ``q`` moved back toward the light by
-    ``(gap + lam) / tan(elevation)``: where ``max over lam of h(q - shift(lam)) - lam`` is
-    positive, taken at heights :data:`LEVEL_TRAVEL` cells of the shadow's travel apart (at
-    most :data:`HEIGHT_LEVELS`) on a grid as fine as the heights' (at least
-    :data:`REGION_CELLS` along it) and contoured once; only ``within`` (xmin, ymin, xmax,
-    ymax: a receiver's box), when given."""
+    A ray from a point of the plane toward the light rises ``1 / run`` a unit of travel. On a
+    grid whose rows run along the light's travel ``d`` (``s`` along it), as fine as the
+    heights' (at least :data:`REGION_CELLS` along the region), the point at ``s`` is in shadow
+    when some point ``v`` of the form upstream, at least the gap's travel ``gap run`` back,
+    rises above the ray: ``h(v) >= (s - v) / run - gap``, that is ``max over v <= s - gap run
+    of (h(v) + v / run) >= s / run - gap``. The maximum over everything upstream is a running
+    maximum along each row (``np.maximum.accumulate``): every height of the form at once, in a
+    few grid operations, contoured once.
+    """
     c = silhouette.centroid
     travel, inclination = light.at(np.array([[c.x, c.y]]))
     theta = float(inclination[0])
     if not 0.0 < theta < math.pi / 2:
         return Polygon()  # a light facing the drawing casts nothing aside; one from behind, nothing forward
-    d = travel[0]
+    d = travel[0] / max(float(np.hypot(*travel[0])), 1e-300)
+    across = np.array([-d[1], d[0]])
     run = math.tan(theta)  # horizontal travel per unit of height: 1 / tan(elevation)
     top = float(height.h.max(initial=0.0))
-    step = float(height.xs[1] - height.xs[0])
     reach = (gap + top) * run
     x0, y0, x1, y1 = silhouette.bounds
     box = [
@@ -127,16 +126,30 @@ def shadow_region(
         box = [max(box[0], within[0]), max(box[1], within[1]), min(box[2], within[2]), min(box[3], within[3])]
         if box[0] >= box[2] or box[1] >= box[3]:
             return Polygon()  # the shadow cannot reach it
-    # As fine as the heights, or REGION_CELLS along the region's longer side if that is coarser.
+    step = float(height.xs[1] - height.xs[0])
     step = max(step, max(box[2] - box[0], box[3] - box[1]) / REGION_CELLS)
-    xs = np.arange(box[0] - 2 * step, box[2] + 2 * step, step)
-    ys = np.arange(box[1] - 2 * step, box[3] + 2 * step, step)
-    gx, gy = np.meshgrid(xs, ys)
-    count = min(max(math.ceil(top * run / (LEVEL_TRAVEL * step)) + 1, 2), HEIGHT_LEVELS)
-    levels = np.linspace(0.0, top, count)[:, None, None]
-    shifts = (gap + levels) * run  # (levels, 1, 1): every height at once
-    best = (height.at(gx - d[0] * shifts, gy - d[1] * shifts) - levels).max(axis=0)
-    return positive_region(gx, gy, best, np.zeros(gx.shape, dtype=bool))
+    corners = np.array([[box[0], box[1]], [box[2], box[1]], [box[0], box[3]], [box[2], box[3]]])
+    form = np.array([[x0, y0], [x1, y0], [x0, y1], [x1, y1]])
+    along, side = corners @ d, corners @ across
+    # The rows start upstream of the form, so every point of it that can shade the box is on them.
+    start = min(float(along.min()), float((form @ d).min())) - 2 * step
+    ss = np.arange(start, float(along.max()) + 2 * step, step)
+    ws = np.arange(float(side.min()) - 2 * step, float(side.max()) + 2 * step, step)
+    gs, gw = np.meshgrid(ss, ws)  # (rows across the light, columns along it)
+    gx, gy = gs * d[0] + gw * across[0], gs * d[1] + gw * across[1]
+    rising = np.maximum.accumulate(height.at(gx, gy) + gs / run, axis=1)
+    # The running maximum a gap's travel back along each row, linear between the samples.
+    back = (gs - gap * run - start) / step
+    first = np.clip(np.floor(back).astype(int), 0, len(ss) - 2)
+    share = np.clip(back - first, 0.0, 1.0)
+    rows = np.arange(len(ws))[:, None]
+    upstream = (1 - share) * rising[rows, first] + share * rising[rows, first + 1]
+    upstream = np.where(back >= 0, upstream, -np.inf)
+    shaded = upstream - gs / run + gap
+    keep = (gs >= float(along.min()) - 2 * step)[0]  # the columns over the box (the rest is upstream)
+    gx, gy, shaded = gx[:, keep], gy[:, keep], shaded[:, keep]
+    shaded = np.where(np.isfinite(shaded), shaded, -top - 1.0)
+    return positive_region(gx, gy, shaded, np.zeros(gx.shape, dtype=bool))
 
 
 def _receiving_region(area: Area, front: BaseGeometry, kept: dict[tuple[int, ...], BaseGeometry]) -> BaseGeometry:
