@@ -205,12 +205,8 @@ class Surface:
             nx, ny = self._normals_at(points)
             edge |= nx * nx + ny * ny >= SNAP_PAST_SILHOUETTE
             moved = points[~edge].copy()
-            step_x, step_y = np.array([h * 1e-3, 0.0]), np.array([0.0, h * 1e-3])
             for _ in range(SNAP_STEPS):
-                # The quantity at each point and a thousandth of a cell along x and y, at once.
-                probes = np.concatenate([moved, moved + step_x, moved + step_y])
-                q, qx, qy = np.split(self._below_at(probes, light, threshold, concave), 3)
-                gx, gy = (qx - q) / (h * 1e-3), (qy - q) / (h * 1e-3)
+                q, gx, gy = self._below_with_gradient(moved, light, threshold, concave)
                 norm = gx * gx + gy * gy
                 with np.errstate(divide="ignore", invalid="ignore"):
                     step = np.where(norm > 0, -q / norm, 0.0)
@@ -224,6 +220,34 @@ class Surface:
             return snapped
 
         return snap
+
+    def _below_with_gradient(
+        self, points: np.ndarray, light: Light, threshold: float, concave: bool
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`below`'s quantity at ``points`` (k, 2) and its x and y derivatives (k,) each.
+
+        Under a sun, exactly: the quantity is ``s |s| - (1 - nx^2 - ny^2) B`` with ``s`` linear
+        in the normals and ``B`` one number, and the bilinear normals' derivatives are the
+        cell's own. A point light's direction changes from point to point: its derivatives
+        are taken a thousandth of a cell along x and along y."""
+        if not isinstance(light, Sun):
+            h = float(self.xs[1] - self.xs[0]) * 1e-3
+            probes = np.concatenate([points, points + np.array([h, 0.0]), points + np.array([0.0, h])])
+            q, qx, qy = np.split(self._below_at(probes, light, threshold, concave), 3)
+            return q, (qx - q) / h, (qy - q) / h
+        (nx, ny), (nx_x, ny_x), (nx_y, ny_y) = bilinear_with_gradient(
+            self.xs, self.ys, points[:, 0], points[:, 1], self.nx, self.ny
+        )
+        along = (-1.0 if concave else 1.0) * math.sin(light.theta)
+        cx, cy = light.direction[0] * along, light.direction[1] * along
+        b = math.cos(light.theta)
+        lift = b * abs(b)
+        shifted = nx * cx + ny * cy + threshold
+        q = shifted * np.abs(shifted) - (1.0 - nx * nx - ny * ny) * lift
+        twice = 2.0 * np.abs(shifted)
+        qx = twice * (nx_x * cx + ny_x * cy) + 2.0 * lift * (nx * nx_x + ny * ny_x)
+        qy = twice * (nx_y * cx + ny_y * cy) + 2.0 * lift * (nx * nx_y + ny * ny_y)
+        return q, qx, qy
 
     def _below_at(self, points: np.ndarray, light: Light, threshold: float, concave: bool) -> np.ndarray:
         """:meth:`below`'s quantity at ``points`` (k, 2), the normals interpolated bilinearly."""
@@ -266,6 +290,28 @@ def bilinear(
         return (1 - fv) * top + fv * bottom
 
     return tuple(at(f) for f in fields), off
+
+
+def bilinear_with_gradient(
+    xs: np.ndarray, ys: np.ndarray, x: np.ndarray, y: np.ndarray, *fields: np.ndarray
+) -> tuple[tuple[np.ndarray, ...], tuple[np.ndarray, ...], tuple[np.ndarray, ...]]:
+    """Each of ``fields`` at the points ``x``, ``y`` as :func:`bilinear` gives it, and its
+    derivatives along x and along y there (the cell's own: the bilinear interpolant's), as
+    three tuples of one array a field."""
+    h = float(xs[1] - xs[0])
+    u = np.clip((x - xs[0]) / h, 0.0, len(xs) - 1.000001)
+    v = np.clip((y - ys[0]) / h, 0.0, len(ys) - 1.000001)
+    c, r = np.minimum(u.astype(int), len(xs) - 2), np.minimum(v.astype(int), len(ys) - 2)
+    fu, fv = u - c, v - r
+    values, along_x, along_y = [], [], []
+    for field in fields:
+        f00, f01, f10, f11 = field[r, c], field[r, c + 1], field[r + 1, c], field[r + 1, c + 1]
+        top = f00 + fu * (f01 - f00)
+        bottom = f10 + fu * (f11 - f10)
+        values.append(top + fv * (bottom - top))
+        along_x.append(((1 - fv) * (f01 - f00) + fv * (f11 - f10)) / h)
+        along_y.append((bottom - top) / h)
+    return tuple(values), tuple(along_x), tuple(along_y)
 
 
 def positive_region(
