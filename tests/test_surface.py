@@ -306,6 +306,14 @@ def test_each_link_meets_the_silhouette_where_it_first_leaves_the_form(form):
     assert np.allclose(np.hypot(*normal[found].T), 1.0)
 
 
+def off_the_hemisphere(built, radius: float, within: float) -> float:
+    """How far a surface inflated from a disc of ``radius`` at the origin is from the
+    hemisphere's in-plane normal ``p / radius``, at its nodes nearer the centre than ``within``."""
+    gx, gy = built.grid
+    inner = np.hypot(gx, gy) < within
+    return float(max(np.abs(built.nx - gx / radius)[inner].max(), np.abs(built.ny - gy / radius)[inner].max()))
+
+
 def test_a_convex_form_is_inflated_as_drawn():
     """A convex form has no notch to close, so its outline is inflated as drawn: on a
     64-gon disc the in-plane normal is the hemisphere's ``p / R`` to within 1e-3 everywhere
@@ -313,10 +321,7 @@ def test_a_convex_form_is_inflated_as_drawn():
     from svgshade.geometry import surface
 
     built = surface.inflate(Point(0, 0).buffer(40, quad_segs=16))
-    gx, gy = built.grid
-    inner = np.hypot(gx, gy) < 39.5
-    assert np.abs(built.nx[inner] - gx[inner] / 40).max() < 1e-3
-    assert np.abs(built.ny[inner] - gy[inner] / 40).max() < 1e-3
+    assert off_the_hemisphere(built, 40, within=39.5) < 1e-3
 
 
 def test_a_corner_keeps_each_sides_own_normal():
@@ -373,16 +378,13 @@ def test_links_to_the_outlines_extreme_vertex_need_no_halving(monkeypatch):
 
 
 def test_on_a_disc_the_solve_starts_at_its_answer(monkeypatch):
-    """The solve starts from the linear field nearest the silhouette's normals: on a disc
-    that is the hemisphere's own ``p / R``, so no conjugate-gradient step is needed."""
+    """The solve starts from the harmonic polynomial nearest the silhouette's normals: on a
+    disc that is the hemisphere's own ``p / R``, so no conjugate-gradient step is needed."""
     from svgshade.geometry import surface
 
     monkeypatch.setattr(surface, "SOLVER_STEPS", 0)
     built = surface.inflate(Point(0, 0).buffer(40, quad_segs=128))
-    gx, gy = built.grid
-    inner = np.hypot(gx, gy) < 38
-    assert np.abs(built.nx[inner] - gx[inner] / 40).max() < 2e-3
-    assert np.abs(built.ny[inner] - gy[inner] / 40).max() < 2e-3
+    assert off_the_hemisphere(built, 40, within=38) < 2e-3
 
 
 def test_a_suns_snap_gradient_is_the_quantitys_own():

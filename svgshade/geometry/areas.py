@@ -448,8 +448,6 @@ class InkMap:
         ]
         under = overlay.union_all(details) if details else None
         area = make_area(seed, piece, detail_fraction, under=under)
-        shown = [g for f in makers for g in shapely.get_parts(f.visible_fill)]  # what shows of its shapes
-        elsewhere = [g for g in shown if isinstance(g, Polygon) and overlay.intersection(g, piece).area <= 0]
         # Shapes with an opaque fill hide what they cover; a line drawn over the area (an
         # outline path of its own) is ink that bounds it, as the area's own stroke would.
         occluders = [
@@ -457,7 +455,7 @@ class InkMap:
             for d, is_one in zip(over, detail_of, strict=True)
             if not is_one and d.paint is not None and not d.translucent
         ]
-        behind = _hidden_part(area, silhouette, occluders, elsewhere)
+        behind = _hidden_part(area, silhouette, occluders, makers)
         return replace(area, form=Form(behind)) if behind is not None else area
 
     def _painted_over(self, piece: Polygon, lowest: int, makers: list[Painted]) -> list[Painted]:
@@ -493,7 +491,7 @@ def _tones_of_one_colour(paints: set[str]) -> bool:
 
 
 def _hidden_part(
-    area: Area, silhouette: BaseGeometry, occluders: list[Painted], elsewhere: list[Polygon]
+    area: Area, silhouette: BaseGeometry, occluders: list[Painted], makers: list[Painted]
 ) -> Polygon | None:
     """The form of ``area`` run on under the shapes drawn in front of it, as its own shapes
     are drawn (``silhouette``), or ``None`` when nothing of it is hidden.
@@ -503,8 +501,8 @@ def _hidden_part(
     a silhouette it would turn the surface there (a lit rim under the chin when the light
     is behind, a terminator bent along the fringe). The artist drew the neck on under the
     head; so its surface is inflated from what was drawn of it, and the shade is clipped to
-    what shows. Not where the hidden part joins another piece that shows of the same
-    shapes (``elsewhere``: a skin shape under a shirt, showing as face and hands): which
+    what shows. Not where the hidden part joins another piece that shows of the shapes that
+    make the area (``makers``: a skin shape under a shirt, showing as face and hands): which
     part it belongs to is then unknown, and the form stays the visible one.
     """
     if not occluders:
@@ -516,8 +514,9 @@ def _hidden_part(
     found = next((g for g in shapely.get_parts(grown) if isinstance(g, Polygon) and g.intersects(area.polygon)), None)
     if found is None or found.area <= area.form.silhouette.area * (1.0 + HIDDEN_FRACTION):
         return None
-    if any(found.intersects(g) for g in elsewhere):
-        return None
+    shown = [g for f in makers for g in shapely.get_parts(f.visible_fill) if isinstance(g, Polygon)]
+    if any(found.intersects(g) and overlay.intersection(g, area.polygon).area <= 0 for g in shown):
+        return None  # it joins a piece of them that shows elsewhere
     return Polygon(found.exterior, [h for h in found.interiors if Polygon(h).area >= DETAIL_FRACTION * found.area])
 
 

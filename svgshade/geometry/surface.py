@@ -238,9 +238,7 @@ class Surface:
         (nx, ny), (nx_x, ny_x), (nx_y, ny_y) = bilinear_with_gradient(
             self.xs, self.ys, points[:, 0], points[:, 1], self.nx, self.ny
         )
-        along = (-1.0 if concave else 1.0) * math.sin(light.theta)
-        cx, cy = light.direction[0] * along, light.direction[1] * along
-        b = math.cos(light.theta)
+        cx, cy, b = _sun_terms(light, concave)
         lift = b * abs(b)
         shifted = nx * cx + ny * cy + threshold
         q = shifted * np.abs(shifted) - (1.0 - nx * nx - ny * ny) * lift
@@ -277,12 +275,7 @@ def bilinear(
     """Each of ``fields`` (rows, columns, on the uniform grid of nodes ``xs``, ``ys``) at the
     points ``x``, ``y`` (arrays of one shape), bilinear between the nodes and held at the
     grid's edge past it; and a mask of the points off the grid."""
-    h = float(xs[1] - xs[0])
-    u0, v0 = (x - xs[0]) / h, (y - ys[0]) / h
-    off = (u0 < 0) | (v0 < 0) | (u0 > len(xs) - 1) | (v0 > len(ys) - 1)
-    u, v = np.clip(u0, 0.0, len(xs) - 1.000001), np.clip(v0, 0.0, len(ys) - 1.000001)
-    c, r = np.minimum(u.astype(int), len(xs) - 2), np.minimum(v.astype(int), len(ys) - 2)
-    fu, fv = u - c, v - r
+    r, c, fu, fv, off = _cells(xs, ys, x, y)
 
     def at(field: np.ndarray) -> np.ndarray:
         top = (1 - fu) * field[r, c] + fu * field[r, c + 1]
@@ -299,10 +292,7 @@ def bilinear_with_gradient(
     derivatives along x and along y there (the cell's own: the bilinear interpolant's), as
     three tuples of one array a field."""
     h = float(xs[1] - xs[0])
-    u = np.clip((x - xs[0]) / h, 0.0, len(xs) - 1.000001)
-    v = np.clip((y - ys[0]) / h, 0.0, len(ys) - 1.000001)
-    c, r = np.minimum(u.astype(int), len(xs) - 2), np.minimum(v.astype(int), len(ys) - 2)
-    fu, fv = u - c, v - r
+    r, c, fu, fv, _ = _cells(xs, ys, x, y)
     values, along_x, along_y = [], [], []
     for field in fields:
         f00, f01, f10, f11 = field[r, c], field[r, c + 1], field[r + 1, c], field[r + 1, c + 1]
@@ -312,6 +302,20 @@ def bilinear_with_gradient(
         along_x.append(((1 - fv) * (f01 - f00) + fv * (f11 - f10)) / h)
         along_y.append((bottom - top) / h)
     return tuple(values), tuple(along_x), tuple(along_y)
+
+
+def _cells(
+    xs: np.ndarray, ys: np.ndarray, x: np.ndarray, y: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The cell of the uniform grid ``xs``, ``ys`` each point ``x``, ``y`` lies in (held at
+    the grid's edge past it): its row and column, the point's share across the cell along x
+    and along y, and a mask of the points off the grid."""
+    h = float(xs[1] - xs[0])
+    u0, v0 = (x - xs[0]) / h, (y - ys[0]) / h
+    off = (u0 < 0) | (v0 < 0) | (u0 > len(xs) - 1) | (v0 > len(ys) - 1)
+    u, v = np.clip(u0, 0.0, len(xs) - 1.000001), np.clip(v0, 0.0, len(ys) - 1.000001)
+    c, r = np.minimum(u.astype(int), len(xs) - 2), np.minimum(v.astype(int), len(ys) - 2)
+    return r, c, u - c, v - r, off
 
 
 def positive_region(
@@ -459,15 +463,21 @@ def _light_terms(
     the surface."""
     sign = -1.0 if concave else 1.0
     if isinstance(light, Sun):
-        # The light travels along d with inclination theta: l = (-d sin theta, cos theta).
-        along = sign * math.sin(light.theta)
-        a = nx * (light.direction[0] * along)
-        a += ny * (light.direction[1] * along)
-        return a, math.cos(light.theta)
+        cx, cy, b = _sun_terms(light, concave)
+        a = nx * cx
+        a += ny * cy
+        return a, b
     tx, ty, tz = light.x - x, light.y - y, np.full(x.shape, light.z)
     length = np.sqrt(tx * tx + ty * ty + tz * tz)
     length[length == 0] = 1.0
     return -sign * (nx * tx + ny * ty) / length, tz / length
+
+
+def _sun_terms(sun: Sun, concave: bool) -> tuple[float, float, float]:
+    """A sun's ``a = cx nx + cy ny`` coefficients and its ``b = l_z`` (see :func:`_light_terms`):
+    the light travels along d with inclination theta, l = (-d sin theta, cos theta)."""
+    along = (-1.0 if concave else 1.0) * math.sin(sun.theta)
+    return sun.direction[0] * along, sun.direction[1] * along, math.cos(sun.theta)
 
 
 def _polygons_one_by_one(points: np.ndarray, ring_starts: np.ndarray, polygon_starts: np.ndarray) -> list[Polygon]:
@@ -814,13 +824,13 @@ def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray, guess: np.
     centre = both(diagonal)
     n = 2 * size
 
+    around = _neighbours(n, columns)
+
     def apply(u: np.ndarray) -> np.ndarray:
         """The stencil over ``span`` of ``u`` (2 * rows * columns,)."""
         out = centre * u[span]
-        out -= u[columns - 1 : n - columns - 1]
-        out -= u[columns + 1 : n - columns + 1]
-        out -= u[: n - 2 * columns]
-        out -= u[2 * columns :]
+        for neighbour in around:
+            out -= u[neighbour]
         return out
 
     def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -857,6 +867,27 @@ def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray, guess: np.
     return u.reshape(rhs.shape)
 
 
+def _neighbours(length: int, columns: int) -> tuple[slice, slice, slice, slice]:
+    """The four neighbours of every node but the first and last row's, on grids of
+    ``columns`` laid end to end along an axis of ``length``: the runs ``-1``, ``+1``,
+    ``-columns`` and ``+columns`` away from the run ``columns : length - columns``."""
+    return (
+        slice(columns - 1, length - columns - 1),
+        slice(columns + 1, length - columns + 1),
+        slice(0, length - 2 * columns),
+        slice(2 * columns, length),
+    )
+
+
+def _neighbour_sum(flat: np.ndarray, columns: int) -> np.ndarray:
+    """The sum of each node's four neighbours (:func:`_neighbours`) along the last axis of ``flat``."""
+    left, right, up, down = _neighbours(flat.shape[-1], columns)
+    total = flat[..., left] + flat[..., right]
+    total += flat[..., up]
+    total += flat[..., down]
+    return total
+
+
 def _carried_out(field: np.ndarray, known: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``field`` (2, rows, columns) carried from the ``known`` nodes to their neighbours, ring
     by ring (each new node the mean of its known neighbours), :data:`CARRY_RINGS` rings out;
@@ -875,19 +906,12 @@ def _carried_out(field: np.ndarray, known: np.ndarray) -> tuple[np.ndarray, np.n
     values = np.where(known, field, 0.0).reshape(2, size)
     weight = known.reshape(size).astype(float)
 
-    def around(flat: np.ndarray) -> np.ndarray:
-        """The sum of each node's four neighbours over ``span`` (of the last axis)."""
-        total = flat[..., columns - 1 : size - columns - 1] + flat[..., columns + 1 : size - columns + 1]
-        total += flat[..., : size - 2 * columns]
-        total += flat[..., 2 * columns :]
-        return total
-
     for _ in range(CARRY_RINGS):
-        count = around(weight)
+        count = _neighbour_sum(weight, columns)
         new = (weight[span] == 0) & (count > 0) & ~edge
         if not new.any():
             break
-        mean = around(values * weight) / np.maximum(count, 1.0)
+        mean = _neighbour_sum(values * weight, columns) / np.maximum(count, 1.0)
         values[:, span] = np.where(new, mean, values[:, span])
         weight[span] = np.where(new, 1.0, weight[span])
     carried = values.reshape(2, rows, columns)

@@ -138,17 +138,15 @@ def shadow_region(
     gs, gw = np.meshgrid(ss, ws)  # (rows across the light, columns along it)
     gx, gy = gs * d[0] + gw * across[0], gs * d[1] + gw * across[1]
     rising = np.maximum.accumulate(height.at(gx, gy) + gs / run, axis=1)
-    # The running maximum a gap's travel back along each row, linear between the samples.
-    back = (gs - gap * run - start) / step
+    # The running maximum a gap's travel back along each row (the same columns back on every
+    # row), linear between the samples; only the columns over the box are contoured.
+    keep = ss >= float(along.min()) - 2 * step
+    back = (ss[keep] - gap * run - start) / step
     first = np.clip(np.floor(back).astype(int), 0, len(ss) - 2)
     share = np.clip(back - first, 0.0, 1.0)
-    rows = np.arange(len(ws))[:, None]
-    upstream = (1 - share) * rising[rows, first] + share * rising[rows, first + 1]
-    upstream = np.where(back >= 0, upstream, -np.inf)
-    shaded = upstream - gs / run + gap
-    keep = (gs >= float(along.min()) - 2 * step)[0]  # the columns over the box (the rest is upstream)
-    gx, gy, shaded = gx[:, keep], gy[:, keep], shaded[:, keep]
-    shaded = np.where(np.isfinite(shaded), shaded, -top - 1.0)
+    upstream = (1 - share) * rising[:, first] + share * rising[:, first + 1]
+    shaded = np.where(back >= 0, upstream - ss[keep] / run + gap, -top - 1.0)  # nothing upstream: lit
+    gx, gy = gx[:, keep], gy[:, keep]
     return positive_region(gx, gy, shaded, np.zeros(gx.shape, dtype=bool))
 
 
