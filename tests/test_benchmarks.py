@@ -91,9 +91,15 @@ def test_the_sweep_benchmark_runs_serial_and_on_two_processes():
     # 2 lights: one task a chunk of frames, and the last chunk one task a light
     assert result["tasks"] == len(frame_chunks(bench_sweep.SIZES["smoke"][1])) - 1 + 2
     (ceiling,) = result["pool_ceilings"]  # one round at the smallest size
-    assert 0.5 < ceiling < 2.5  # 2 processes: at most about 2x, and never a stall
+    assert ceiling > 0
     assert result["pool_speedups"] == [pytest.approx(result["serial_s"] / result["pool_s"])]
     assert "the executor's ceiling" in bench_sweep.table(result)
+
+
+@pytest.mark.timed  # bounds a time ratio: run alone, not beside another test worker on 2 cores
+def test_the_pool_ceiling_is_at_most_two_processes_and_never_a_stall():
+    (ceiling,) = bench_sweep.measure("smoke")["pool_ceilings"]
+    assert 0.5 < ceiling < 2.5  # 2 processes: at most about 2x, and never a stall
 
 
 @pytest.mark.timed
