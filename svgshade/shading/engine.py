@@ -46,7 +46,7 @@ from ..drawing import Drawing, Point
 from ..errors import InputError
 from ..geometry.analysis import Analysis
 from ..geometry.areas import ALL_INK, DETAIL_FRACTION, Area, Bounds
-from ..geometry.overlay import polygons_over
+from ..geometry.overlay import intersection, joined_polygons, polygons_over
 from ..geometry.surface import SurfaceMemo
 from ..io.flatten import catmull_rom
 from ..light import Light, PointLight, Sun
@@ -144,6 +144,7 @@ class Shade:
     lines: int = 1
     joined: tuple[Point, ...] = ()  # clicks in the further areas of a union
     tones: tuple[Tone, ...] = ()  # the tones besides the shade itself (svgshade.shading.tones)
+    other_keys: tuple[Light, ...] = ()  # further key lights the shade is also out of (shade_in_area)
 
     @property
     def kind(self) -> Literal["shade"]:
@@ -306,10 +307,13 @@ def build_shade(
     joined: Sequence[Sequence[float]] = (),
     surfaces: SurfaceMemo | None = None,
     tones: ToneSet = NO_TONES,
+    other_keys: Sequence[Light] = (),
 ) -> Shade:
     """Build the shade of the closed area around ``seed`` (x, y) under ``light``, by
     ``construction`` (see the module docstring). ``joined`` are clicks in further areas that
     form one form with the seed's (:meth:`InkMap.united`; they must touch it or each other).
+    ``other_keys`` are further key lights: the shade is then where none of them reaches
+    (:func:`shade_in_area`).
 
     ``subject`` is the drawing, or an :class:`~svgshade.geometry.analysis.Analysis` of it that
     keeps the areas found for the next call. ``bounds`` says which ink bounds the area: its
@@ -323,7 +327,7 @@ def build_shade(
     area = inkmap.united([seed, *joined], detail_fraction) if joined else inkmap.area_at(seed, detail_fraction)
     shade = shade_in_area(
         area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction, surfaces=surfaces,
-        tones=tones,
+        tones=tones, other_keys=other_keys,
     )  # fmt: skip
     if not joined:
         return shade
@@ -340,17 +344,48 @@ def shade_in_area(
     construction: Construction = DEFAULT_CONSTRUCTION,
     surfaces: SurfaceMemo | None = None,
     tones: ToneSet = NO_TONES,
+    other_keys: Sequence[Light] = (),
 ) -> Shade:
     """The shade construction of section 4.2 inside an already found area, by
     ``construction`` (see the module docstring); a surface is taken from ``surfaces`` when
     it holds the area's form. With ``tones``, the tones besides the shade are read off the
-    form's surface whatever the construction, and kept in :attr:`Shade.tones`."""
+    form's surface whatever the construction, and kept in :attr:`Shade.tones`.
+
+    Past the paper, which takes one light: with ``other_keys`` (further key lights, as a
+    colour designer's sheet lights a character by a key and a fill) the shade is where no key
+    light reaches, the intersection of each one's shade by the same construction; each
+    shadow tone likewise, and the highlight is wherever any key light gives one, off the
+    shade. The shade line (what propagation compares) stays ``light``'s: a form's widths
+    along one light are what carry it from frame to frame."""
     threshold = tones.shadow_threshold if tones.thresholds else None
     shade = _built(area, light, name, concave, protect, construction, surfaces, threshold)
+    if other_keys:
+        shade = _under_every_key(shade, other_keys, construction, surfaces, threshold, protect)
     if not tones.extra:
         return shade
-    found = tone_regions(area, light, concave, shade.geometry, tones, protect, surfaces)
+    found = tone_regions(area, light, concave, shade.geometry, tones, protect, surfaces, tuple(other_keys))
     return dataclasses.replace(shade, tones=found)
+
+
+def _under_every_key(
+    shade: Shade,
+    other_keys: Sequence[Light],
+    construction: Construction,
+    surfaces: SurfaceMemo | None,
+    threshold: float | None,
+    protect: BaseGeometry | None,
+) -> Shade:
+    """``shade`` (under its own light) cut to where none of ``other_keys`` reaches either:
+    the intersection of every key light's shade of the same area, by the same construction."""
+    geometry = shade.geometry
+    for other in other_keys:
+        if geometry.is_empty:
+            break
+        under = _built(shade.area, other, shade.name, shade.concave, protect, construction, surfaces, threshold)
+        geometry = joined_polygons(intersection(geometry, under.geometry), CRUMB_FRACTION * shade.area.outline.area)
+    pieces = len(shapely.get_parts(geometry)) if not geometry.is_empty else 0
+    lines = pieces if construction == "surface" else shade.lines
+    return dataclasses.replace(shade, geometry=geometry, lines=lines, other_keys=tuple(other_keys))
 
 
 def _built(

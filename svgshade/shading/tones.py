@@ -28,8 +28,8 @@ from shapely.geometry.base import BaseGeometry
 
 from ..errors import InputError
 from ..geometry.areas import Area
-from ..geometry.overlay import joined_polygons
-from ..geometry.surface import SurfaceMemo
+from ..geometry.overlay import intersection, joined_polygons, union_all
+from ..geometry.surface import Surface, SurfaceMemo
 from ..light import Light
 
 #: The tones a shade can carry beside itself, as the command line and jobs name them.
@@ -107,17 +107,18 @@ def tone_regions(
     tones: ToneSet,
     protect: BaseGeometry | None = None,
     surfaces: SurfaceMemo | None = None,
+    other_keys: tuple[Light, ...] = (),
 ) -> tuple[Tone, ...]:
     """The tones of the shade ``shade`` of ``area`` under ``light``, besides the shade itself,
     read off the area's form's surface and clipped to the area (and clear of ``protect``'s
-    ink): a second shadow inside ``shade``, a highlight outside it."""
+    ink): a second shadow inside ``shade``, a highlight outside it. With further key lights
+    ``other_keys``, a shadow tone is where every key light leaves it (the intersection) and
+    the highlight is where any one gives it (the union)."""
     surface = area.form.surface_from(surfaces).refined
     found = []
     for name, threshold in tones.extra:
-        lit_by = tones.rim if name == "rim" and tones.rim is not None else light
-        below = surface.below(lit_by, threshold, concave)
-        snap = surface.snapper(lit_by, threshold, concave)
-        region = surface.where_positive(-below if name in LIT_TONES else below, snap)
+        keys = (tones.rim,) if name == "rim" and tones.rim is not None else (light, *other_keys)
+        region = _tone_region(surface, keys, name, threshold, concave)
         if region.is_empty:
             clipped: BaseGeometry = Polygon()
         elif name == "rim":  # in the area: a rim light catches the shadow side too
@@ -131,6 +132,26 @@ def tone_regions(
             clipped = clipped.difference(protect)
         found.append(Tone(name, threshold, joined_polygons(clipped, TONE_CRUMB_FRACTION * area.outline.area)))
     return tuple(found)
+
+
+def _tone_region(
+    surface: Surface, keys: tuple[Light, ...], name: ToneName, threshold: float, concave: bool
+) -> BaseGeometry:
+    """Where tone ``name`` lies on ``surface`` under the key lights ``keys``: a lit tone where
+    any of them gives it, a shadow tone where all of them do."""
+    regions = []
+    for lit_by in keys:
+        below = surface.below(lit_by, threshold, concave)
+        snap = surface.snapper(lit_by, threshold, concave)
+        regions.append(surface.where_positive(-below if name in LIT_TONES else below, snap))
+    if len(regions) == 1:
+        return regions[0]
+    if name in LIT_TONES:
+        return union_all(regions)
+    common = regions[0]
+    for region in regions[1:]:
+        common = intersection(common, region)
+    return common
 
 
 #: Pieces of a tone smaller than this share of its area are the contour's crumbs.
