@@ -59,6 +59,29 @@ def light(light_text: str | None, sun_text: str | None) -> Light:
         raise typer.BadParameter(str(exc)) from None
 
 
+def key_lights(light_texts: list[str] | None, sun_texts: list[str] | None) -> tuple[Light, ...]:
+    """The key lights ``--sun AZ,EL`` and ``--light X,Y,Z`` give (each repeatable): the suns,
+    then the point lights, at least one. The first is the one a shade's line follows."""
+    from svgshade.light import MAX_KEY_LIGHTS, PointLight, Sun
+
+    if not light_texts and not sun_texts:
+        raise typer.BadParameter("give a light: --sun AZ,EL or --light X,Y,Z", param_hint="--light/--sun")
+    if len(light_texts or ()) + len(sun_texts or ()) > MAX_KEY_LIGHTS:
+        raise typer.BadParameter(f"at most {MAX_KEY_LIGHTS} key lights", param_hint="--light/--sun")
+    found: list[Light] = []
+    for text in sun_texts or ():
+        try:
+            found.append(Sun(*numbers(text, 2, "--sun")))
+        except InputError as exc:
+            raise typer.BadParameter(str(exc), param_hint="--sun") from None
+    for text in light_texts or ():
+        try:
+            found.append(PointLight(*numbers(text, 3, "--light")))
+        except InputError as exc:
+            raise typer.BadParameter(str(exc), param_hint="--light") from None
+    return tuple(found)
+
+
 def construction(name: str, walk: bool) -> Construction:
     """The construction ``--construction NAME`` names, or ``walk`` for ``--walk`` (which
     only ``--construction walk`` or none may go with)."""

@@ -44,25 +44,37 @@ def preview_light(
         float, typer.Option("--radius", min=1e-9, max=1e9, help="The sphere's radius in user units.")
     ] = 50.0,
     size: Annotated[int, typer.Option("--size", min=16, max=4096, help="Pixels a sphere, for PNG output.")] = 256,
+    together: Annotated[
+        bool,
+        typer.Option(
+            "--together", help="One sphere under every light given, as key lights (a shade where none reaches)."
+        ),
+    ] = False,
 ) -> None:
-    """Show what a light does to a round shape: a disc shaded by the engine, the light's side marked."""
+    """Show what a light does to a round shape: a disc shaded by the engine, the light's side marked.
+
+    A job with several key lights (``lights:``) shows each frame's sphere under all of them."""
     from svgshade.animation.job import load_job
     from svgshade.animation.preview import light_sphere, save_document_or_png, sphere_row
     from svgshade.light import PointLight, Sun
 
     centre = options.point(at)
-    lights: list[Light] = []
-    lights += [_parsed(Sun, options.numbers(text, 2, "--sun")) for text in sun or []]
-    lights += [_parsed(PointLight, options.numbers(text, 3, "--light")) for text in light or []]
+    given: list[Light] = []
+    given += [_parsed(Sun, options.numbers(text, 2, "--sun")) for text in sun or []]
+    given += [_parsed(PointLight, options.numbers(text, 3, "--light")) for text in light or []]
+    if together and not given:
+        raise typer.BadParameter("lights every sphere given by --sun or --light", param_hint="--together")
+    # Each sphere's key lights: every light given on one sphere, or one sphere a light.
+    keys: list[tuple[Light, ...]] = [tuple(given)] if together else [(each,) for each in given]
     if job is not None:
         loaded = load_job(job)
         count = len(loaded.frames) or _layer_count(loaded)
-        lights += [loaded.light.at(frame) for frame in range(1, count + 1)]
-    if not lights:
+        keys += [(loaded.light.at(frame), *loaded.other_keys_at(frame)) for frame in range(1, count + 1)]
+    if not keys:
         raise typer.BadParameter(
             "give --sun AZ,EL or --light X,Y,Z (repeatable), or --job JOB.yaml", param_hint="--sun/--light/--job"
         )
-    spheres = [light_sphere(each, radius=radius, at=centre) for each in lights]
+    spheres = [light_sphere(first, radius=radius, at=centre, other_keys=rest) for first, *rest in keys]
     document = sphere_row(spheres)
     save_document_or_png(document, output, size * len(spheres))
     say(f"wrote {output} ({len(spheres)} sphere{'s' if len(spheres) != 1 else ''})")

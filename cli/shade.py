@@ -48,10 +48,17 @@ def shade(
         ),
     ] = None,
     light: Annotated[
-        str | None, typer.Option("--light", metavar="X,Y,Z", help="A point light X,Y,Z (Z > 0: in front).")
+        list[str] | None,
+        typer.Option("--light", metavar="X,Y,Z", help="A point light X,Y,Z (Z > 0: in front). Repeatable: see --sun."),
     ] = None,
     sun: Annotated[
-        str | None, typer.Option("--sun", metavar="AZ,EL", help="A sun AZ,EL in degrees (AZ 0: from the right).")
+        list[str] | None,
+        typer.Option(
+            "--sun",
+            metavar="AZ,EL",
+            help="A sun AZ,EL in degrees (AZ 0: from the right). Repeatable, with --light too: several key "
+            "lights, and each shade is where none of them reaches.",
+        ),
     ] = None,
     color: Annotated[
         str, typer.Option("--color", metavar="#RRGGBB", help="Shade colour, #RRGGBB.")
@@ -187,7 +194,7 @@ def shade(
     from svgshade.io.files import same_file
     from svgshade.paint import TraceStyle
 
-    the_light = options.light(light, sun)
+    key, *other_keys = options.key_lights(light, sun)
     chosen = options.construction(construction, walk)
     paint = options.paint(color, opacity, "--color")
     shadow_paint = options.paint(shadow_color, shadow_opacity, "--shadow-color")
@@ -215,7 +222,8 @@ def shade(
     # One drawing is a job of one frame, run by the path every job takes.
     job = Job(
         source=input, frames=(input,), layers_file=None, output=output.parent,
-        light=LightTrack(((1, the_light),)), shades=shades, shadows=shadows,
+        light=LightTrack(((1, key),)), other_keys=tuple(LightTrack(((1, k),)) for k in other_keys),
+        shades=shades, shadows=shadows,
         invisible_layer=invisible_layer, close_gaps=close_gaps, tones=options.tones(tones, tone, rim),
         trace=TraceStyle(shown=not hide_trace) if trace or hide_trace else None,
         palette=options.palette(paint_mode, palette_file), soft=options.soft_edge(edge, input),

@@ -24,6 +24,10 @@ import numpy as np
 
 from .errors import InputError
 
+#: Key lights a shade may take (the command line's repeated --sun and --light, a job's
+#: ``lights:``): each one shades every form of every frame again.
+MAX_KEY_LIGHTS = 8
+
 
 def _finite(name: str, *values: float) -> None:
     for v in values:

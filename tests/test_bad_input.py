@@ -25,6 +25,8 @@ INPUTS: dict[str, str | bytes] = {
     "good.svg": GOOD,
 }
 
+NINE_SUNS = [a for k in range(9) for a in ("--sun", f"{40 * k},45")]
+
 CASES = [
     # (arguments, exit code, words the one stderr line must hold)
     (
@@ -108,11 +110,11 @@ CASES = [
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,120", "--seed", "100,100"], 2, ["elevation"]),
     (["shade", "good.svg", "-o", "out.svg", "--light", "1,2", "--seed", "100,100"], 2, ["--light"]),
     (
-        ["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--light", "1,2,3", "--seed", "100,100"],
+        ["shade", "good.svg", "-o", "out.svg", *NINE_SUNS, "--seed", "100,100"],
         2,
-        ["exactly one"],
+        ["at most 8 key lights"],
     ),
-    (["shade", "good.svg", "-o", "out.svg", "--seed", "100,100"], 2, ["exactly one"]),
+    (["shade", "good.svg", "-o", "out.svg", "--seed", "100,100"], 2, ["give a light"]),
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "a,b"], 2, ["a point"]),
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45"], 1, ["no clicks", "svgshade"]),
     (["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100", "--opacity", "2"], 2, ["opacity"]),

@@ -4,6 +4,7 @@ keeps the input, reference output."""
 import re
 import subprocess
 import sys
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -143,13 +144,21 @@ def test_the_readme_job_file_is_a_valid_job(tmp_path, run):
     """The job shown in the README loads and runs as it stands."""
     from svgshade.animation.job import load_job
 
-    block, variations = readme_blocks("yaml")
+    block, lights, variations = readme_blocks("yaml")
     run("demo", "-o", tmp_path / "d")
     job = tmp_path / "d" / "bounce" / "readme-job.yaml"
     job.write_text(block)
     loaded = load_job(job)
     assert len(loaded.frames) == 12
     assert loaded.shades[0].name == "ball"
+    code, _, err = run("run", job, "--quiet")
+    assert code == 0, err
+    # The several-lights block in place of the job's light: a key, a fill and a rim.
+    light = block[block.index("light:") : block.index("# lights:")]
+    job.write_text(block.replace(light, textwrap.dedent(lights)))
+    loaded = load_job(job)
+    assert loaded.other_keys_at(12) == (svgshade.Sun(30, 30),)
+    assert loaded.tones.rim == svgshade.Sun(300, -20)
     code, _, err = run("run", job, "--quiet")
     assert code == 0, err
     # The sweep section's variations block, added to that job: 8 azimuths by 2 elevations.

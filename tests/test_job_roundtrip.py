@@ -42,7 +42,9 @@ frame_number = st.integers(1, len(FRAMES))
 
 @st.composite
 def jobs(draw: st.DrawFn, folder: Path) -> Job:
-    keyframes = draw(st.lists(st.tuples(frame_number, light), min_size=1, max_size=3, unique_by=lambda k: k[0]))
+    tracks = st.lists(st.tuples(frame_number, light), min_size=1, max_size=3, unique_by=lambda k: k[0]).map(
+        lambda keys: LightTrack(tuple(sorted(keys, key=lambda k: k[0])))
+    )
     names = draw(st.lists(name, min_size=0, max_size=4, unique=True))
     split = draw(st.integers(0, len(names)))
     constructions = st.sampled_from(CONSTRUCTIONS)
@@ -92,7 +94,8 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
         frames=tuple(folder / f for f in FRAMES),
         layers_file=None,
         output=folder / draw(st.sampled_from(["out", "renders/out"])),
-        light=LightTrack(tuple(sorted(keyframes, key=lambda k: k[0]))),
+        light=draw(tracks),
+        other_keys=tuple(draw(st.lists(tracks, max_size=2))),
         shades=shades,
         shadows=shadows,
         invisible_layer=draw(st.sampled_from(["invisible", "Hidden lines"])),

@@ -238,6 +238,10 @@ shades:
       - {frame: 1, at: [100, 75]}
 """
 
+LIGHT_OF_GOOD_JOB = GOOD_JOB[GOOD_JOB.index("light:") : GOOD_JOB.index("shades:")]
+
+RIM_A_POINT = "lights:\n  - sun: {azimuth: 45, elevation: 30}\n  - role: rim\n    point: [1, 2, 3]\n"
+
 JOB_ERRORS = [
     (
         GOOD_JOB.replace("      - {frame: 1, at: [100, 75]}", "      - {frame: 1, at: [100]}"),
@@ -259,7 +263,23 @@ JOB_ERRORS = [
         GOOD_JOB.replace("{frame: 1, at: [100, 75]}", "{frame: 1, at: [5, 5]}"),
         ["job.yaml:10: shade 'ball', frame 1", "not inside a closed area"],
     ),
-    (GOOD_JOB.replace("light:", "lamp:"), ["job.yaml:3: lamp: unknown key", "job.yaml:1: light: Field required"]),
+    (GOOD_JOB.replace("light:", "lamp:"), ["job.yaml:3: lamp: unknown key"]),
+    (
+        GOOD_JOB.replace("light:\n  keyframes:\n", "keyframes:\n"),
+        ["job.yaml:3: keyframes: unknown key"],
+    ),
+    (
+        GOOD_JOB.replace(LIGHT_OF_GOOD_JOB, "lights:\n  - role: rim\n    sun: {azimuth: 135, elevation: -30}\n"),
+        ["job.yaml:3: lights: needs a key light (role: key, the default)"],
+    ),
+    (
+        GOOD_JOB.replace(LIGHT_OF_GOOD_JOB, RIM_A_POINT),
+        ["job.yaml:5: lights[1]: a rim light is one sun"],
+    ),
+    (
+        GOOD_JOB.replace("light:", "lights:\n  - sun: {azimuth: 45, elevation: 30}\nlight:"),
+        ["give the light as 'light:' or as 'lights:', one of them"],
+    ),
     (GOOD_JOB.replace("  - name: ball", "  - name: [ball"), ["job.yaml:", "malformed YAML"]),
     ("- just\n- a list\n", ["job.yaml:1: a job is a mapping"]),
     (

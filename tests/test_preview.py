@@ -53,6 +53,27 @@ def test_preview_light_along_a_jobs_keyframes(tmp_path, run):
     assert Image.open(tmp_path / "strip.png").size == (40 * 12, 40)
 
 
+def test_one_sphere_under_several_key_lights_marks_each_and_shades_where_none_reaches(tmp_path, run):
+    """``--together``: the sphere's shade is the engine's under both key lights, whose Eq. 1
+    crescents meet in the lower band only (each alone would shade far more)."""
+    key, fill = svgshade.Sun(135, 35), svgshade.Sun(45, 35)
+    both = light_sphere(key, other_keys=(fill,))
+    alone = light_sphere(key)
+    assert 0 < both.shade.geometry.area < 0.5 * alone.shade.geometry.area
+    assert both.shade.geometry.difference(alone.shade.geometry).area < 1e-6 * alone.shade.geometry.area
+    marks = both.document.getroot().xpath("//*[starts-with(@id, 'svgshade-light-mark')]")
+    assert [m.get("id") for m in marks] == ["svgshade-light-mark", "svgshade-light-mark-2"]
+    code, stdout, err = run(
+        "preview-light", "--sun", "135,35", "--sun", "45,35", "--together", "-o", tmp_path / "s.svg"
+    )
+    assert code == 0, err
+    assert "1 sphere" in stdout
+    code, _, err = run("preview-light", "--together", "-o", tmp_path / "none.svg")
+    assert code == 2
+    assert "--together" in err
+    assert not (tmp_path / "none.svg").exists()
+
+
 def test_render_pngs_gif_and_sheet(tmp_path, run):
     shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
     code, stdout, err = run("run", tmp_path / "bounce" / "job.yaml", "--preview")

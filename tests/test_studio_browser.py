@@ -478,6 +478,38 @@ def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):
     assert '"lost"' not in report
 
 
+def test_a_job_with_a_key_and_a_fill_light_shades_and_shows_both(tmp_path, studio_on, page):
+    """A job of two key lights (``lights:``): the page's shade is the engine's under both (the
+    band neither reaches), the light's line names the second, the sphere is lit on both upper
+    sides and dark only at its bottom, and Save keeps both lights."""
+    shutil.copytree(ROOT / "svgshade" / "data" / "bounce", tmp_path / "bounce")
+    job_path = tmp_path / "bounce" / "job.yaml"
+    text = job_path.read_text()
+    light = text[text.index("light:") : text.index("shades:")]
+    job_path.write_text(
+        text.replace(light, "lights:\n  - sun: {azimuth: 135, elevation: 35}\n  - sun: {azimuth: 45, elevation: 35}\n")
+    )
+    studio = studio_on(job_path)
+    page.goto(studio.url)
+    wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "frame 1's shade")
+    wait_until(page, "() => document.getElementById('light-text').textContent.includes('+ 1 key light')", "the fill")
+    frame = read_svg(tmp_path / "bounce" / "frames" / "ball_01.svg")
+    both = build_shade(frame, Sun(135, 35), (100, 75), other_keys=(Sun(45, 35),))
+    alone = build_shade(frame, Sun(135, 35), (100, 75))
+    drawn = outline(shade_paths(page)["ball"])
+    assert drawn.symmetric_difference(both.geometry).area < 0.03 * both.geometry.area
+    assert drawn.area < 0.6 * alone.geometry.area
+    pixels = shot(page.locator("#sphere")).sum(axis=2)
+    size = pixels.shape[0]
+    upper_left, upper_right = pixels[size // 4, size // 4], pixels[size // 4, 3 * size // 4]
+    bottom = pixels[size - size // 12, size // 2]
+    assert min(upper_left, upper_right) > 2 * bottom  # both keys light the top; neither the bottom
+    page.click("#save")
+    wait_until(page, "() => document.getElementById('message').textContent.startsWith('saved')", "the save")
+    saved = load_job(job_path)
+    assert (saved.light.at(1), saved.other_keys_at(1)) == (Sun(135, 35), (Sun(45, 35),))
+
+
 def test_the_server_listens_on_the_loopback_only_and_stops_on_ctrl_c(tmp_path):
     drawing = tmp_path / "snowman.svg"
     drawing.write_bytes((FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg").read_bytes())

@@ -39,7 +39,7 @@ from ..geometry.areas import Bounds
 from ..io.files import read_regular, resolved
 from ..io.layers import DEFAULT_INVISIBLE_LAYER
 from ..io.limits import MAX_COORDINATE, MAX_JOB_BYTES, MAX_VARIATIONS
-from ..light import Light, PointLight, Sun
+from ..light import MAX_KEY_LIGHTS, Light, PointLight, Sun
 from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint, TraceStyle
 from ..shading.cast import DEPTH_GAP_SHARE, CastSettings
 from ..shading.tones import NO_TONES, ToneSet
@@ -392,6 +392,18 @@ class _PairGap(_Strict):
     depth_gap: Gap
 
 
+class _RoledLightSpec(_LightTrackSpec):
+    #: What the light does: a key light shades (a form's shade is where no key light reaches);
+    #: a rim light gives the rim tone (svgshade.shading.tones), and is one sun.
+    role: Literal["key", "rim"] = "key"
+
+    @model_validator(mode="after")
+    def _rim_is_a_sun(self) -> _RoledLightSpec:
+        if self.role == "rim" and self.sun is None:
+            raise ValueError("a rim light is one sun: {role: rim, sun: {azimuth, elevation}}")
+        return self
+
+
 class _CastSpec(_Strict):
     depth_gap: Gap = DEPTH_GAP_SHARE
     #: The gap of a pair of shades ({front: head, back: neck, depth_gap: 0.6}).
@@ -401,7 +413,10 @@ class _CastSpec(_Strict):
 class _JobSpec(_Strict):
     frames: Any
     output: Annotated[str, Field(min_length=1)]
-    light: _LightTrackSpec
+    light: _LightTrackSpec | None = None
+    #: Several lights, each a light track with a role: the first key light is the one
+    #: propagation follows; further key lights shade with it (svgshade.shading.engine).
+    lights: Annotated[list[_RoledLightSpec], Field(min_length=1, max_length=MAX_KEY_LIGHTS + 1)] | None = None
     shades: list[ShadeJob] = []
     shadows: list[ShadowJob] = []
     invisible_layer: Annotated[str, Field(min_length=1)] = DEFAULT_INVISIBLE_LAYER
@@ -427,10 +442,34 @@ class _JobSpec(_Strict):
     cast_shadows: bool | _CastSpec = False
 
     @model_validator(mode="after")
+    def _one_lighting(self) -> _JobSpec:
+        if (self.light is None) == (self.lights is None):
+            raise ValueError("give the light as 'light:' or as 'lights:', one of them")
+        if any(light.role == "rim" for light in self.lights or ()) and self.rim is not None:
+            raise ValueError("give one rim light: in 'lights:' or as 'rim:'")
+        return self
+
+    @field_validator("lights")
+    @classmethod
+    def _lights(cls, value: list[_RoledLightSpec] | None) -> list[_RoledLightSpec] | None:
+        if value is not None:
+            if not any(light.role == "key" for light in value):
+                raise ValueError("needs a key light (role: key, the default)")
+            if sum(light.role == "rim" for light in value) > 1:
+                raise ValueError("give one rim light")
+        return value
+
+    @property
+    def rim_light(self) -> _SunSpec | None:
+        """The rim light, given as ``rim:`` or in ``lights:`` (with ``role: rim``)."""
+        rims = [light.sun for light in self.lights or () if light.role == "rim"]
+        return rims[0] if rims else self.rim
+
+    @model_validator(mode="after")
     def _tones(self) -> _JobSpec:
-        if self.tones is not None or self.rim is not None:
+        if self.tones is not None or self.rim_light is not None:
             try:
-                _tone_set(self.tones or [], self.rim)
+                _tone_set(self.tones or [], self.rim_light)
             except InputError as exc:
                 raise ValueError(exc.message) from None
         return self
@@ -499,6 +538,9 @@ class Job:
     invisible_layer: str
     close_gaps: float = 0.0
     review_below: float = DEFAULT_REVIEW_BELOW  # a carried shade less confident than this is uncertain
+    #: Further key lights (``lights:`` after the first key): each frame's shades are where
+    #: none of the key lights reaches (svgshade.shading.engine.shade_in_area).
+    other_keys: tuple[LightTrack, ...] = ()
     #: A sweep's lights (``variations:``): each a name (``None``: named after the light) and a light.
     variations: tuple[tuple[str | None, Light], ...] = ()
     #: The glob the frames were given as (``frames: walk/*.svg``), kept for writing the job back.
@@ -524,6 +566,10 @@ class Job:
         exact, as every tone's is."""
         tones = ToneSet.of("shadow") if self.trace is not None and not self.tones.thresholds else self.tones
         return Look(tones, self.trace, self.palette, self.soft, self.cast)
+
+    def other_keys_at(self, number: int) -> tuple[Light, ...]:
+        """The further key lights in frame ``number`` (1-based), each from its own track."""
+        return tuple(track.at(number) for track in self.other_keys)
 
     def bounds(self, layers: Sequence[str] | None) -> Bounds:
         """The ink that bounds an item's areas: its own ``layers`` (``None``: all), the job's
@@ -748,11 +794,7 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
                 path,
                 line,
             )
-    track = spec.light
-    if track.keyframes is not None:
-        keys = tuple((k.frame, k.light()) for k in track.keyframes)
-    else:
-        keys = ((1, _LightSpec(sun=track.sun, point=track.point).light()),)
+    key, *other_keys = [spec.light] if spec.light is not None else [t for t in spec.lights or () if t.role == "key"]
     lines = {(s.name, seed.frame): _line_of(root, ("shades", i, "seeds", j)) for i, s in enumerate(spec.shades)
              for j, seed in enumerate(s.seeds)}  # fmt: skip
     lines |= {(s.name, d.frame): _line_of(root, ("shadows", i, "drags", j)) for i, s in enumerate(spec.shadows)
@@ -762,7 +804,8 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
         frames=frames,
         layers_file=layers_file,
         output=output,
-        light=LightTrack(keys),
+        light=_track(key),
+        other_keys=tuple(_track(track) for track in other_keys),
         shades=tuple(spec.shades),
         shadows=tuple(spec.shadows),
         invisible_layer=spec.invisible_layer,
@@ -770,13 +813,20 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
         review_below=spec.review_below,
         variations=_variations(spec.variations),
         frames_glob=spec.frames if isinstance(spec.frames, str) else None,
-        tones=_tone_set(spec.tones or [], spec.rim) if spec.tones is not None or spec.rim is not None else NO_TONES,
+        tones=_tone_set(spec.tones or [], spec.rim_light) if spec.tones is not None or spec.rim_light else NO_TONES,
         trace=_trace(spec.trace),
         palette=_palette(spec.palette, path, root),
         soft=spec.edge["soft"] if isinstance(spec.edge, dict) else None,
         cast=_cast(spec, path, root),
         lines=lines,
     )
+
+
+def _track(spec: _LightTrackSpec) -> LightTrack:
+    """A job file's light track: one light, or keyframes."""
+    if spec.keyframes is not None:
+        return LightTrack(tuple((k.frame, k.light()) for k in spec.keyframes))
+    return LightTrack(((1, _LightSpec(sun=spec.sun, point=spec.point).light()),))
 
 
 def _variations(spec: _VariationsSpec | list[_NamedLight] | None) -> tuple[tuple[str | None, Light], ...]:
@@ -830,13 +880,11 @@ def _spec_of(job: Job) -> _JobSpec:
         frames = {"layers": relative(job.layers_file)}
     elif job.frames_glob is not None:
         frames = job.frames_glob  # what load_job resolves it to is job.frames
-    keys = job.light.keys
-    light = (
-        _LightTrackSpec(**_light_fields(keys[0][1]))
-        if len(keys) == 1 and keys[0][0] == 1
-        else _LightTrackSpec(keyframes=[_Keyframe(frame=f, **_light_fields(k)) for f, k in keys])
-    )
-    fields: dict[str, Any] = {"frames": frames, "output": relative(job.output), "light": light}
+    fields: dict[str, Any] = {"frames": frames, "output": relative(job.output)}
+    if job.other_keys:
+        fields["lights"] = [_RoledLightSpec(**_track_fields(t)) for t in (job.light, *job.other_keys)]
+    else:
+        fields["light"] = _LightTrackSpec(**_track_fields(job.light))
     if job.shades:
         fields["shades"] = [s.written() for s in job.shades]
     if job.shadows:
@@ -854,6 +902,14 @@ def _spec_of(job: Job) -> _JobSpec:
         return _JobSpec(**fields)
     except ValidationError as exc:
         raise InputError(f"the job cannot be written as a job file ({exc.errors()[0]['msg']})", job.source) from None
+
+
+def _track_fields(track: LightTrack) -> dict[str, Any]:
+    """A light track's fields in a job file: its one light, or its keyframes."""
+    keys = track.keys
+    if len(keys) == 1 and keys[0][0] == 1:
+        return _light_fields(keys[0][1])
+    return {"keyframes": [_Keyframe(frame=f, **_light_fields(k)) for f, k in keys]}
 
 
 def _palette(value: bool | str | dict[str, dict[str, str]], path: Path, root: yaml.Node | None) -> Palette | None:

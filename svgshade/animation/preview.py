@@ -67,9 +67,10 @@ def _disc_svg(radius: float, stroke: float) -> bytes:
     ).encode()
 
 
-def _marker(light: Light, radius: float, stroke: float) -> etree._Element:
-    """Where the light comes from: a dot outside the rim on its azimuth, and a ray to the disc."""
-    g = etree.Element(f"{{{SVG_NS}}}g", id="svgshade-light-mark")
+def _marker(light: Light, radius: float, stroke: float, number: int = 1) -> etree._Element:
+    """Where the light comes from: a dot outside the rim on its azimuth, and a ray to the disc
+    (``number``: which of the sphere's lights, from 1)."""
+    g = etree.Element(f"{{{SVG_NS}}}g", id="svgshade-light-mark" + (f"-{number}" if number > 1 else ""))
     if isinstance(light, Sun):
         toward = -light.direction
         reach = 1.35 + 0.2 * math.cos(math.radians(light.elevation))
@@ -98,25 +99,33 @@ def _marker(light: Light, radius: float, stroke: float) -> etree._Element:
     return g
 
 
-def light_sphere(light: Light, radius: float = 50.0, at: Sequence[float] = (0.0, 0.0)) -> Sphere:
-    """The preview sphere for ``light``: a disc of ``radius`` shaded by the engine.
+def light_sphere(
+    light: Light, radius: float = 50.0, at: Sequence[float] = (0.0, 0.0), other_keys: Sequence[Light] = ()
+) -> Sphere:
+    """The preview sphere for ``light``: a disc of ``radius`` shaded by the engine, under
+    ``other_keys`` too (further key lights: the shade is where none reaches), each light
+    marked.
 
     A point light is taken in the drawing's units with the disc centred at
     ``at``, so the preview shows the light as a drawing there would see it.
     """
     if not (math.isfinite(radius) and radius > 0):
         raise InputError(f"a sphere's radius must be a positive number, got {radius}")
-    local = light
-    if isinstance(light, PointLight):
-        local = PointLight(light.x - at[0], light.y - at[1], light.z)
+    local, *others = (_local(each, at) for each in (light, *other_keys))
     stroke = radius / 25.0
     tree = parse_svg_bytes(_disc_svg(radius, stroke), "preview sphere")
     drawing = drawing_from_tree(tree)
-    shade = build_shade(drawing, local, (0.0, 0.0), name="sphere")
+    shade = build_shade(drawing, local, (0.0, 0.0), name="sphere", other_keys=others)
     document = output_tree(drawing.document)
     add_shading_layer(document.getroot(), [shade], SPHERE_PAINT, SPHERE_DECIMALS, SHADING_LAYER_ID)
-    document.getroot().append(_marker(local, radius, stroke))
+    for number, each in enumerate((local, *others), start=1):
+        document.getroot().append(_marker(each, radius, stroke, number))
     return Sphere(light, shade, document)
+
+
+def _local(light: Light, at: Sequence[float]) -> Light:
+    """``light`` as a sphere centred at ``at`` sees it (a sun is the same everywhere)."""
+    return PointLight(light.x - at[0], light.y - at[1], light.z) if isinstance(light, PointLight) else light
 
 
 def sphere_row(spheres: Sequence[Sphere]) -> etree._ElementTree:

@@ -49,18 +49,22 @@ class Relit:
 @dataclass(frozen=True)
 class RelightSettings:
     """What besides the clicks and the light decides a shade: the job's invisible-lines
-    layer and gap size, and its cast shadows (``None``: none)."""
+    layer and gap size, its cast shadows (``None``: none), and the frame's further key
+    lights (the studio moves the first key light only)."""
 
     invisible_layer: str
     close_gaps: float
     cast: CastSettings | None = None
+    other_keys: tuple[Light, ...] = ()
 
 
 def build_in_frame(frame: Frame, light: Light, item: Planned, settings: RelightSettings) -> Shade | Shadow:
     """``item`` built in ``frame`` under ``light``. An error about the click names the
     frame's file, as the command line's does."""
     try:
-        return build_planned(frame.analysis, light, item, settings.invisible_layer, settings.close_gaps)
+        return build_planned(
+            frame.analysis, light, item, settings.invisible_layer, settings.close_gaps, other_keys=settings.other_keys
+        )
     except InputError as exc:
         if exc.source is not None or exc.lines is not None:
             raise

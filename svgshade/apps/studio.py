@@ -82,8 +82,9 @@ class ShadeView:
 
 @dataclass(frozen=True)
 class FrameView:
-    """One frame under its light: every shade and shadow, the frame's state, and how
-    long building its shades took here (seconds)."""
+    """One frame under its light: every shade and shadow, the frame's state, how long
+    building its shades took here (seconds), and the job's further key lights in it (the
+    studio moves ``light``, the first key light; the others shade with it)."""
 
     number: int
     light: Light
@@ -92,6 +93,7 @@ class FrameView:
     approved: bool
     rejected: bool
     seconds: float
+    other_keys: tuple[Light, ...] = ()
 
 
 class Session:
@@ -357,7 +359,7 @@ class Session:
         try:
             planned = _planned(job, name, number, frame)
             if planned is not None:
-                settings = RelightSettings(job.invisible_layer, job.close_gaps)
+                settings = RelightSettings(job.invisible_layer, job.close_gaps, other_keys=job.other_keys_at(number))
                 build_in_frame(frame, job.light.at(number), planned, settings)
         except InputError as exc:  # named as a run names it
             kind: Kind = "shadow" if any(d.name == name for d in job.shadows) else "shade"
@@ -425,13 +427,15 @@ class Session:
             state = "pending"
         return FrameView(
             number, light, views, state, number in self.approved or number == 1, number in self.rejected,
-            time.perf_counter() - start,
+            time.perf_counter() - start, self.job.other_keys_at(number),
         )  # fmt: skip
 
     def _views(self, frame: Frame, light: Light, result: FrameResult | None) -> list[ShadeView]:
         entries = {} if result is None else {e.name: e for e in (*result.shades, *result.shadows)}
         items = [] if result is None else list(plan_of(self.job, result).items)
-        settings = RelightSettings(self.job.invisible_layer, self.job.close_gaps, self.job.cast)
+        settings = RelightSettings(
+            self.job.invisible_layer, self.job.close_gaps, self.job.cast, self.job.other_keys_at(frame.number)
+        )
         if self.pool is not None:
             relit = self.pool.relight(frame.number, light, items, settings)
         else:

@@ -366,7 +366,8 @@ class _Ask:
 
 def _view(view: FrameView) -> dict[str, Any]:
     return {
-        "frame": view.number, "light": light_spec(view.light), "state": view.state, "approved": view.approved,
+        "frame": view.number, "light": light_spec(view.light), "other_keys": [light_spec(k) for k in view.other_keys],
+        "state": view.state, "approved": view.approved,
         "rejected": view.rejected, "ms": round(view.seconds * 1000, 2),
         "shades": [
             {

@@ -136,11 +136,14 @@ class PlannedShadow:
 
 @dataclass(frozen=True)
 class FramePlan:
-    """One frame's light-free work: its number and the tracked seeds and drags."""
+    """One frame's work but for its key light: its number, the tracked seeds and drags, and
+    the job's further key lights in that frame (a variation replaces the first key light
+    only, as a fill light stays where it is while the key is swept)."""
 
     number: int
     shades: tuple[PlannedShade, ...]
     shadows: tuple[PlannedShadow, ...]
+    other_keys: tuple[Light, ...] = ()
 
     @property
     def items(self) -> tuple[PlannedShade | PlannedShadow, ...]:
@@ -287,7 +290,11 @@ def _built(task: Task, light: Light, plan: FramePlan, frame: Analysis) -> list[S
     items: list[Shade | Shadow] = []
     for item in plan.items:
         with contextlib.suppress(InputError):  # this light casts no shadow there (it faces the casting area)
-            items.append(build_planned(frame, light, item, task.invisible_layer, task.close_gaps, task.look.tones))
+            items.append(
+                build_planned(
+                    frame, light, item, task.invisible_layer, task.close_gaps, task.look.tones, plan.other_keys
+                )
+            )
     return items
 
 
@@ -298,15 +305,16 @@ def build_planned(
     invisible_layer: str,
     close_gaps: float,
     tones: ToneSet = NO_TONES,
+    other_keys: tuple[Light, ...] = (),
 ) -> Shade | Shadow:
     """A tracked shade or shadow built under ``light`` from its click in the analysed
-    ``frame`` (a shade with ``tones``). Raises :class:`InputError` as the command line would
-    (a shadow this light does not cast)."""
+    ``frame`` (a shade with ``tones``, and out of ``other_keys`` too). Raises
+    :class:`InputError` as the command line would (a shadow this light does not cast)."""
     bounds = Bounds.of(item.layers, invisible_layer, close_gaps)
     if isinstance(item, PlannedShade):
         return build_shade(
             frame, light, item.seed, name=item.name, concave=item.concave, bounds=bounds,
-            construction=item.construction, joined=item.joined, tones=tones,
+            construction=item.construction, joined=item.joined, tones=tones, other_keys=other_keys,
         )  # fmt: skip
     return build_shadow(frame, light, item.start, item.end, name=item.name, bounds=bounds)
 
@@ -345,7 +353,8 @@ def plan_of(job: Job, result: FrameResult) -> FramePlan:
             continue
         start, end = entry.row.click
         shadows.append(PlannedShadow.of(entry.name, (start, end), shadow_specs.get(entry.name)))
-    return FramePlan(result.frame.number, tuple(shades), tuple(shadows))
+    number = result.frame.number
+    return FramePlan(number, tuple(shades), tuple(shadows), job.other_keys_at(number))
 
 
 def sweep(

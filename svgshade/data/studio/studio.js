@@ -406,8 +406,10 @@ function drawLight() {
     ? `sun ${round(light.sun.azimuth)}\u00b0, ${round(light.sun.elevation)}\u00b0`
     : `point ${light.point.map(round).join(", ")}`;
   const timing = window.svgshadeStats.lastRelightMs === null ? "" : ` \u00b7 ${round(window.svgshadeStats.lastRelightMs)} ms`;
-  $("light-text").textContent = text + timing;
-  paintSphere(towardLight(light));
+  const others = state.view.other_keys || [];
+  const more = others.length ? ` + ${others.length} key light${others.length > 1 ? "s" : ""}` : "";
+  $("light-text").textContent = text + more + timing;
+  paintSphere([light, ...others].map(towardLight));
 }
 
 function setField(id, value) {
@@ -419,8 +421,9 @@ function round(v) {
   return Math.round(v * 10) / 10;
 }
 
-// The paper's Figure 2: a sphere lit by the light, so its lit side faces the light.
-function paintSphere(l) {
+// The paper's Figure 2: a sphere lit by the key lights (each a unit vector toward it), so its
+// lit side faces them; the cel tone of the unlit side is where none of them reaches.
+function paintSphere(keys) {
   const canvas = $("sphere");
   const g = canvas.getContext("2d");
   const size = canvas.width;
@@ -433,7 +436,8 @@ function paintSphere(l) {
       const q = 1 - u * u - v * v;
       const k = 4 * (j * size + i);
       if (q < 0) continue; // transparent outside the disc
-      const lit = Math.max(0, u * l[0] + v * l[1] + Math.sqrt(q) * l[2]);
+      const w = Math.sqrt(q);
+      const lit = Math.max(0, ...keys.map((l) => u * l[0] + v * l[1] + w * l[2]));
       const shade = lit < 0.05 ? 0.22 : 0.3 + 0.7 * lit; // the unlit side in a flat cel tone
       image.data[k] = 250 * shade;
       image.data[k + 1] = 236 * shade;
