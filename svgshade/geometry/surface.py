@@ -275,14 +275,18 @@ def bilinear(
     """Each of ``fields`` (rows, columns, on the uniform grid of nodes ``xs``, ``ys``) at the
     points ``x``, ``y`` (arrays of one shape), bilinear between the nodes and held at the
     grid's edge past it; and a mask of the points off the grid."""
-    r, c, fu, fv, off = _cells(xs, ys, x, y)
+    cell, fu, fv = _cells(xs, ys, x, y)
+    columns = len(xs)
 
     def at(field: np.ndarray) -> np.ndarray:
-        top = (1 - fu) * field[r, c] + fu * field[r, c + 1]
-        bottom = (1 - fu) * field[r + 1, c] + fu * field[r + 1, c + 1]
+        flat = field.ravel()
+        f00, f01 = np.take(flat, cell), np.take(flat, cell + 1)
+        f10, f11 = np.take(flat, cell + columns), np.take(flat, cell + columns + 1)
+        top = (1 - fu) * f00 + fu * f01
+        bottom = (1 - fu) * f10 + fu * f11
         return (1 - fv) * top + fv * bottom
 
-    return tuple(at(f) for f in fields), off
+    return tuple(at(f) for f in fields), _off_grid(xs, ys, x, y)
 
 
 def bilinear_with_gradient(
@@ -292,10 +296,13 @@ def bilinear_with_gradient(
     derivatives along x and along y there (the cell's own: the bilinear interpolant's), as
     three tuples of one array a field."""
     h = float(xs[1] - xs[0])
-    r, c, fu, fv, _ = _cells(xs, ys, x, y)
+    cell, fu, fv = _cells(xs, ys, x, y)
+    columns = len(xs)
     values, along_x, along_y = [], [], []
     for field in fields:
-        f00, f01, f10, f11 = field[r, c], field[r, c + 1], field[r + 1, c], field[r + 1, c + 1]
+        flat = field.ravel()
+        f00, f01 = np.take(flat, cell), np.take(flat, cell + 1)
+        f10, f11 = np.take(flat, cell + columns), np.take(flat, cell + columns + 1)
         top = f00 + fu * (f01 - f00)
         bottom = f10 + fu * (f11 - f10)
         values.append(top + fv * (bottom - top))
@@ -304,18 +311,24 @@ def bilinear_with_gradient(
     return tuple(values), tuple(along_x), tuple(along_y)
 
 
-def _cells(
-    xs: np.ndarray, ys: np.ndarray, x: np.ndarray, y: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def _cells(xs: np.ndarray, ys: np.ndarray, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The cell of the uniform grid ``xs``, ``ys`` each point ``x``, ``y`` lies in (held at
-    the grid's edge past it): its row and column, the point's share across the cell along x
-    and along y, and a mask of the points off the grid."""
+    the grid's edge past it), as the flat index of its first node (row times columns plus
+    column), and the point's share across the cell along x and along y. Few numpy calls, a
+    snap step makes this lookup twice (``np.clip`` alone costs more than the arithmetic here)."""
     h = float(xs[1] - xs[0])
-    u0, v0 = (x - xs[0]) / h, (y - ys[0]) / h
-    off = (u0 < 0) | (v0 < 0) | (u0 > len(xs) - 1) | (v0 > len(ys) - 1)
-    u, v = np.clip(u0, 0.0, len(xs) - 1.000001), np.clip(v0, 0.0, len(ys) - 1.000001)
-    c, r = np.minimum(u.astype(int), len(xs) - 2), np.minimum(v.astype(int), len(ys) - 2)
-    return r, c, u - c, v - r, off
+    u = np.minimum(np.maximum((x - float(xs[0])) / h, 0.0), len(xs) - 1.000001)
+    v = np.minimum(np.maximum((y - float(ys[0])) / h, 0.0), len(ys) - 1.000001)
+    c = np.minimum(u.astype(np.intp), len(xs) - 2)
+    r = np.minimum(v.astype(np.intp), len(ys) - 2)
+    return r * len(xs) + c, u - c, v - r
+
+
+def _off_grid(xs: np.ndarray, ys: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """A mask of the points ``x``, ``y`` off the grid of nodes ``xs``, ``ys``."""
+    h = float(xs[1] - xs[0])
+    u, v = (x - float(xs[0])) / h, (y - float(ys[0])) / h
+    return (u < 0) | (v < 0) | (u > len(xs) - 1) | (v > len(ys) - 1)
 
 
 def positive_region(
