@@ -106,6 +106,9 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
         tones=ToneSet.of(tone_names, thresholds, rim) if tone_names or thresholds or rim else ToneSet(),
         trace=draw(traces),
         palette=draw(palettes),
+        palette_keys=tuple(
+            sorted(draw(st.lists(st.tuples(st.integers(2, 12), palettes), max_size=2, unique_by=lambda k: k[0])))
+        ),
         soft=draw(st.one_of(st.none(), st.floats(0.01, 50, allow_nan=False))),
         cast=draw(st.one_of(st.none(), st.builds(CastSettings, gaps, cast_pairs))),
     )

@@ -148,3 +148,50 @@ def test_recolor_repaints_a_jobs_frames(tmp_path, run):
     assert code == 0, err
     for frame in sorted((tmp_path / "bounce" / "night").glob("*.svg")):
         assert (tmp_path / "recoloured" / frame.name).read_bytes() == frame.read_bytes(), frame.name
+
+
+def test_a_jobs_palette_changes_at_its_keyframes_and_each_frame_is_as_shaded_with_that_palette(tmp_path, run):
+    """Day for six frames, night from frame 7, the overlay from frame 11: each frame byte for
+    byte what a job of that one palette writes (the palette is swapped, never blended)."""
+    import shutil
+    from pathlib import Path
+
+    bounce = Path(svgshade.__file__).parent / "data" / "bounce"
+    shutil.copytree(bounce, tmp_path / "bounce")
+    folder = tmp_path / "bounce"
+    (folder / "night.yaml").write_text('"#e85d4a": {shadow: "#5a1f3a"}\n')
+    base = (folder / "job.yaml").read_text()
+    runs = {"day": "palette: true\n", "night": "palette: night.yaml\n", "plain": ""}
+    for name, palette in runs.items():
+        (folder / f"{name}-job.yaml").write_text(base.replace("output: out", f"output: {name}") + palette)
+        assert run("run", folder / f"{name}-job.yaml", "--quiet")[0] == 0
+    keyed = (
+        "palette:\n  keyframes:\n    - {frame: 1, palette: true}\n    - {frame: 7, palette: night.yaml}\n"
+        "    - {frame: 11, palette: false}\n"
+    )
+    (folder / "keyed.yaml").write_text(base.replace("output: out", "output: keyed") + keyed)
+    code, _, err = run("run", folder / "keyed.yaml", "--quiet")
+    assert code == 0, err
+    frames = sorted((folder / "keyed").glob("*.svg"))
+    assert len(frames) == 12
+    for number, frame in enumerate(frames, start=1):
+        name = "day" if number < 7 else "night" if number < 11 else "plain"
+        assert frame.read_bytes() == (folder / name / frame.name).read_bytes(), (number, name)
+
+
+def test_palette_keyframes_out_of_order_are_one_line(tmp_path, run):
+    import shutil
+    from pathlib import Path
+
+    bounce = Path(svgshade.__file__).parent / "data" / "bounce"
+    shutil.copytree(bounce, tmp_path / "bounce")
+    job = tmp_path / "bounce" / "job.yaml"
+    job.write_text(
+        job.read_text() + "palette:\n  keyframes:\n    - {frame: 5, palette: true}\n    - {frame: 2, palette: false}\n"
+    )
+    code, _, err = run("run", job, "--quiet")
+    assert code == 1
+    assert "job.yaml:" in err
+    assert "increasing frame order" in err
+    assert len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "bounce" / "out").exists()

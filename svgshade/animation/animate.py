@@ -114,7 +114,7 @@ def shade_drawing(job: Job, output: Path, *, warn: Warn | None = None, limits: L
     carried = carrying.carried(None, [next(carrying)])
     (result,) = carried.frames
     items = [e.item for e in result.shades + result.shadows if e.item is not None]
-    data = frame_file(frame.analysis, items, carried.paints, job.invisible_layer, frame.data, output, job.look)
+    data = frame_file(frame.analysis, items, carried.paints, job.invisible_layer, frame.data, output, job.look.at(1))
     atomic_write(output, data, [frame.source])
     return result
 

@@ -404,6 +404,26 @@ class _RoledLightSpec(_LightTrackSpec):
         return self
 
 
+class _PaletteKey(_Strict):
+    frame: Annotated[int, Field(ge=1)]
+    #: As ``palette:`` itself: false (the overlay), true (the colour model), a file, or inline.
+    palette: bool | str | dict[str, dict[str, str]]
+
+
+class _PaletteKeysSpec(_Strict):
+    #: A palette from each keyframe's frame on (a night scene's from its first frame); the
+    #: first holds before it. Palettes do not blend: a colour designer's sheet is swapped.
+    keyframes: Annotated[list[_PaletteKey], Field(min_length=1)]
+
+    @field_validator("keyframes")
+    @classmethod
+    def _in_order(cls, value: list[_PaletteKey]) -> list[_PaletteKey]:
+        frames = [k.frame for k in value]
+        if frames != sorted(set(frames)):
+            raise ValueError("keyframes must be in increasing frame order, one per frame")
+        return value
+
+
 class _CastSpec(_Strict):
     depth_gap: Gap = DEPTH_GAP_SHARE
     #: The gap of a pair of shades ({front: head, back: neck, depth_gap: 0.6}).
@@ -432,7 +452,7 @@ class _JobSpec(_Strict):
     trace: bool | _TraceSpec = False
     #: Palette colours instead of the translucent overlay (svgshade.colour): true (the tone
     #: model alone), a palette file, or the palette inline ({"#e8c39e": {shadow: "#b98a6e"}}).
-    palette: bool | str | dict[str, dict[str, str]] = False
+    palette: bool | str | dict[str, dict[str, str]] | _PaletteKeysSpec = False
     #: A rim light for the rim tone (svgshade.shading.tones): {sun: {azimuth, elevation}}.
     rim: _SunSpec | None = Field(default=None)
     #: Edges: hard, or soft with a width in user units ({soft: 2.5}).
@@ -549,8 +569,11 @@ class Job:
     tones: ToneSet = NO_TONES
     #: Trace lines of every tone's terminator (``trace: true``), or ``None``.
     trace: TraceStyle | None = None
-    #: Each tone painted in its paint's tone colour (``palette:``), or ``None``: the overlay.
+    #: Each tone painted in its paint's tone colour (``palette:``), or ``None``: the overlay;
+    #: from frame 1 (the first keyframe's, with keyframes).
     palette: Palette | None = None
+    #: The palette's later keyframes (frame, palette or ``None``), each holding from its frame.
+    palette_keys: tuple[tuple[int, Palette | None], ...] = ()
     #: Soft edges (``edge: soft=W``): each shade blurred by W user units; ``None``: hard edges.
     soft: float | None = None
     #: Cast shadows from the stacking order (``cast_shadows: true``), or ``None``: none.
@@ -565,7 +588,7 @@ class Job:
         Trace lines with no tones build the shadow alone as a tone, so that its terminator is
         exact, as every tone's is."""
         tones = ToneSet.of("shadow") if self.trace is not None and not self.tones.thresholds else self.tones
-        return Look(tones, self.trace, self.palette, self.soft, self.cast)
+        return Look(tones, self.trace, self.palette, self.soft, self.cast, self.palette_keys)
 
     def other_keys_at(self, number: int) -> tuple[Light, ...]:
         """The further key lights in frame ``number`` (1-based), each from its own track."""
@@ -794,6 +817,7 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
                 path,
                 line,
             )
+    palette, *palette_keys = _palettes(spec.palette, path, root)
     key, *other_keys = [spec.light] if spec.light is not None else [t for t in spec.lights or () if t.role == "key"]
     lines = {(s.name, seed.frame): _line_of(root, ("shades", i, "seeds", j)) for i, s in enumerate(spec.shades)
              for j, seed in enumerate(s.seeds)}  # fmt: skip
@@ -815,7 +839,8 @@ def _resolve(spec: _JobSpec, path: Path, root: yaml.Node | None, output: Path | 
         frames_glob=spec.frames if isinstance(spec.frames, str) else None,
         tones=_tone_set(spec.tones or [], spec.rim_light) if spec.tones is not None or spec.rim_light else NO_TONES,
         trace=_trace(spec.trace),
-        palette=_palette(spec.palette, path, root),
+        palette=palette,
+        palette_keys=tuple(palette_keys),
         soft=spec.edge["soft"] if isinstance(spec.edge, dict) else None,
         cast=_cast(spec, path, root),
         lines=lines,
@@ -912,8 +937,23 @@ def _track_fields(track: LightTrack) -> dict[str, Any]:
     return {"keyframes": [_Keyframe(frame=f, **_light_fields(k)) for f, k in keys]}
 
 
-def _palette(value: bool | str | dict[str, dict[str, str]], path: Path, root: yaml.Node | None) -> Palette | None:
-    """A job's ``palette:``: none, the model alone, a palette file (beside the job) or inline."""
+def _palettes(
+    value: bool | str | dict[str, dict[str, str]] | _PaletteKeysSpec, path: Path, root: yaml.Node | None
+) -> tuple[Palette | None, *tuple[tuple[int, Palette | None], ...]]:  # the first, then (frame, palette) each
+    """A job's ``palette:``: the palette from frame 1, then its later keyframes (frame,
+    palette), each read as :func:`_palette` reads one."""
+    if not isinstance(value, _PaletteKeysSpec):
+        return (_palette(value, path, root, ("palette",)),)
+    keys = value.keyframes
+    read = [_palette(k.palette, path, root, ("palette", "keyframes", i, "palette")) for i, k in enumerate(keys)]
+    return (read[0], *((k.frame, palette) for k, palette in zip(keys[1:], read[1:], strict=True)))
+
+
+def _palette(
+    value: bool | str | dict[str, dict[str, str]], path: Path, root: yaml.Node | None, where: tuple[str | int, ...]
+) -> Palette | None:
+    """One palette of a job: none, the model alone, a palette file (beside the job) or inline
+    (at ``where`` in the job file, for messages)."""
     if value is False:
         return None
     if value is True:
@@ -923,15 +963,19 @@ def _palette(value: bool | str | dict[str, dict[str, str]], path: Path, root: ya
     try:
         return Palette.of(value, str(path))
     except InputError as exc:
-        raise InputError(exc.message, path, _line_of(root, ("palette",))) from None
+        raise InputError(exc.message, path, _line_of(root, where)) from None
 
 
 def _look_fields(job: Job) -> dict[str, Any]:
     """The job file's ``tones:``, ``trace:`` and ``palette:``, where the job sets them."""
     fields: dict[str, Any] = {}
-    if job.palette is not None:
-        sheet = {paint: dict(tones) for paint, tones in job.palette.colours.items()}
-        fields["palette"] = sheet or True
+    if job.palette_keys:
+        keys = [(1, job.palette), *job.palette_keys]
+        fields["palette"] = _PaletteKeysSpec(
+            keyframes=[_PaletteKey(frame=f, palette=_palette_field(p)) for f, p in keys]
+        )
+    elif job.palette is not None:
+        fields["palette"] = _palette_field(job.palette)
     if job.tones.rim is not None:
         if not isinstance(job.tones.rim, Sun):
             raise InputError("a rim light is a sun in a job file", job.source)
@@ -948,6 +992,14 @@ def _look_fields(job: Job) -> dict[str, Any]:
         colours = {k: getattr(job.trace, k) for k in ("shadow", "highlight", "shown")}
         fields["trace"] = True if job.trace == TraceStyle() else _TraceSpec(**colours)
     return fields
+
+
+def _palette_field(palette: Palette | None) -> bool | dict[str, dict[str, str]]:
+    """One palette as a job file writes it: inline, true for the colour model alone, false
+    for the overlay."""
+    if palette is None:
+        return False
+    return {paint: dict(tones) for paint, tones in palette.colours.items()} or True
 
 
 def _cast(spec: _JobSpec, path: Path, root: yaml.Node | None) -> CastSettings | None:

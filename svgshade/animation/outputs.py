@@ -122,7 +122,8 @@ def write_outputs(job: Job, carried: CarriedJob, preview: bool) -> tuple[Path, t
             for result in results:
                 original = result.frame.data or result.frame.source
                 frame, items = result.frame.analysis, _items(result)
-                data = frame_file(frame, items, paints, job.invisible_layer, original, result.output, job.look)
+                look = job.look.at(result.frame.number)
+                data = frame_file(frame, items, paints, job.invisible_layer, original, result.output, look)
                 batch.add(result.output, data, [result.frame.source])
                 written[result.output] = data
         report = batch.add(job.output / REPORT_NAME, _report(job, results, carried.tracking).to_json(), sources[:1])

@@ -6,6 +6,7 @@ make the same files under other lights.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -48,6 +49,18 @@ class Look:
     palette: Palette | None = None
     soft: float | None = None
     cast: CastSettings | None = None  # cast shadows from the stacking order (svgshade.shading.cast)
+    #: The palette's later keyframes (frame, palette or ``None``: the overlay), each from its frame.
+    palette_keys: tuple[tuple[int, Palette | None], ...] = ()
+
+    def at(self, number: int) -> Look:
+        """The look of frame ``number`` (from 1): its palette the last keyframe's at or before it."""
+        if not self.palette_keys:
+            return self
+        palette = self.palette
+        for frame, keyed in self.palette_keys:
+            if frame <= number:
+                palette = keyed
+        return dataclasses.replace(self, palette=palette, palette_keys=())
 
 
 #: The plain overlay: no tones, trace lines, palette or soft edges.
@@ -65,7 +78,8 @@ def frame_file(
 ) -> bytes:
     """A frame file's output: the analysed ``frame``'s document with one Shading layer of
     ``items``, ``original`` being what it was read from and ``name`` the output's file name,
-    drawn with ``look``'s trace lines, palette colours and soft edges."""
+    drawn with ``look``'s trace lines, palette colours and soft edges (a job's look with
+    palette keyframes: :meth:`Look.at` the frame's number)."""
     tree = output_tree(frame.drawing.document, invisible_layer)
     layer = _shading_layer(tree.getroot(), frame, items, paints, invisible_layer, SHADING_LAYER_ID, look)
     return packed_for(name, serialized(tree, original, [layer]))
@@ -81,11 +95,11 @@ def layer_frames_file(
     look: Look = PLAIN,
 ) -> bytes:
     """A layer-frames document's output: a Shading sub-layer in each frame layer, from each
-    frame's (number, analysis, items), drawn with ``look``."""
+    frame's (number, analysis, items), drawn with ``look`` as it is at that frame."""
     tree = output_tree(document, invisible_layer)
     layers = frame_layers(tree.getroot(), invisible_layer)
     added = [
-        _shading_layer(layers[n - 1], frame, items, paints, invisible_layer, f"{SHADING_LAYER_ID}-{n}", look)
+        _shading_layer(layers[n - 1], frame, items, paints, invisible_layer, f"{SHADING_LAYER_ID}-{n}", look.at(n))
         for n, frame, items in frames
     ]
     return packed_for(name, serialized(tree, original, added))

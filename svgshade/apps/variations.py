@@ -268,7 +268,7 @@ def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
         _, (frame,) = cache.read(name, data, False, task.invisible_layer, analyses.get(plan.number))
         for v in task.variations:
             items = _built(task, v.light, plan, frame)
-            file = frame_file(frame, items, paints, task.invisible_layer, data, name, task.look)
+            file = frame_file(frame, items, paints, task.invisible_layer, data, name, task.look.at(plan.number))
             results.append(Output(v.name, name, file))
     return results
 
