@@ -38,6 +38,13 @@ SHADOW_PAINT = Paint(color="#14122a", opacity=0.5)
 HIGHLIGHT_PAINT = Paint("#ffffff", 0.5)
 
 
+def tone_paint(tone: str, shade: Paint) -> Paint:
+    """A tone's overlay paint by default: a second shadow takes its ``shade``'s own paint
+    (drawn over the shade, translucent paint darkens it again); a highlight and a rim
+    :data:`HIGHLIGHT_PAINT`."""
+    return HIGHLIGHT_PAINT if tone in ("highlight", "rim") else shade
+
+
 @dataclass(frozen=True)
 class TraceStyle:
     """How trace lines are drawn (colour-trace lines, 色トレス): each tone's terminator as a

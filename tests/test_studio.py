@@ -372,3 +372,20 @@ def test_cast_shadows_relight_the_same_on_every_core(tmp_path):
         assert [v.d for v in pooled.view(1).shades] == [v.d for v in here.view(1).shades]
     finally:
         pooled.close()
+
+
+def test_tones_set_in_a_session_keep_the_jobs_thresholds_and_need_its_rim_light(bounce):
+    job = bounce
+    job.write_text(job.read_text().replace("elevation: 60", "elevation: 30"))  # low enough for a core shadow
+    job.write_text(job.read_text() + "tones: {shadow2: -0.4}\n")
+    session = Session.open(job)
+    session.set_tones(["shadow2", "highlight"])
+    assert session.job.tones.thresholds == (("shadow2", -0.4), ("highlight", 0.85))
+    (view,) = session.view(1).shades
+    assert [name for name, d in view.tones if d] == ["shadow2", "highlight"]
+    with pytest.raises(InputError, match="rim light"):
+        session.set_tones(["rim"])
+    assert [name for name, _ in session.job.tones.thresholds] == ["shadow2", "highlight"]  # as it was
+    session.set_tones([])
+    assert session.job.tones.thresholds == ()
+    assert session.view(1).shades[0].tones == ()

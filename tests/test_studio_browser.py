@@ -510,6 +510,43 @@ def test_a_job_with_a_key_and_a_fill_light_shades_and_shows_both(tmp_path, studi
     assert (saved.light.at(1), saved.other_keys_at(1)) == (Sun(135, 35), (Sun(45, 35),))
 
 
+def test_tones_ticked_on_the_page_are_the_engines_and_saved(tmp_path, studio_on, page):
+    """Second shadow and Highlight ticked: each shade gets the engine's tones of that frame
+    under that light (the second shadow inside the shade, the highlight off it), drawn over
+    it; Save writes ``tones:``; unticked, they go."""
+    shutil.copytree(ROOT / "svgshade" / "data" / "bounce", tmp_path / "bounce")
+    job_path = tmp_path / "bounce" / "job.yaml"
+    # A sun low enough for a core shadow (at elevation 60 a ball has none).
+    job_path.write_text(job_path.read_text().replace("elevation: 60", "elevation: 30"))
+    studio = studio_on(job_path)
+    page.goto(studio.url)
+    wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "frame 1's shade")
+    assert page.locator("#tone-boxes input[data-tone=rim]").is_disabled()  # the job has no rim light
+    page.check("#tone-boxes input[data-tone=shadow2]")
+    page.check("#tone-boxes input[data-tone=highlight]")
+    wait_until(page, "() => document.querySelectorAll('#tones path').length === 2", "two tones")
+    script = "() => [...document.querySelectorAll('#tones path')].map(p => [p.dataset.tone, p.getAttribute('d')])"
+    tones = dict(page.evaluate(script))
+    frame = read_svg(tmp_path / "bounce" / "frames" / "ball_01.svg")
+    from svgshade.shading.tones import ToneSet
+
+    built = build_shade(frame, Sun(135, 30), (100, 75), tones=ToneSet.of("shadow2,highlight"))
+    engine = {tone.name: tone.geometry for tone in built.tones}
+    shade = outline(shade_paths(page)["ball"])
+    for name in ("shadow2", "highlight"):
+        drawn = outline(tones[name])
+        assert drawn.area > 0
+        assert drawn.symmetric_difference(engine[name]).area < 0.03 * engine[name].area, name
+    assert outline(tones["shadow2"]).difference(shade).area < 0.01 * outline(tones["shadow2"]).area
+    assert outline(tones["highlight"]).intersection(shade).area < 0.01 * outline(tones["highlight"]).area
+    page.click("#save")
+    wait_until(page, "() => document.getElementById('message').textContent.startsWith('saved')", "the save")
+    assert [name for name, _ in load_job(job_path).tones.extra] == ["shadow2", "highlight"]
+    page.uncheck("#tone-boxes input[data-tone=shadow2]")
+    page.uncheck("#tone-boxes input[data-tone=highlight]")
+    wait_until(page, "() => document.querySelectorAll('#tones path').length === 0", "no tones")
+
+
 def test_the_server_listens_on_the_loopback_only_and_stops_on_ctrl_c(tmp_path):
     drawing = tmp_path / "snowman.svg"
     drawing.write_bytes((FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg").read_bytes())

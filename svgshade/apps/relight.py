@@ -31,6 +31,7 @@ from ..light import Light
 from ..shading.cast import CastSettings
 from ..shading.engine import Shade
 from ..shading.shadow import Shadow
+from ..shading.tones import NO_TONES, ToneSet
 from .pools import started_pool
 from .variations import PlannedShade, PlannedShadow, build_planned
 
@@ -44,6 +45,8 @@ class Relit:
 
     d: str
     error: str | None = None
+    #: A shade's further tones as (tone name, path data), in its tone order.
+    tones: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -56,6 +59,7 @@ class RelightSettings:
     close_gaps: float
     cast: CastSettings | None = None
     other_keys: tuple[Light, ...] = ()
+    tones: ToneSet = NO_TONES  # the tones every shade is built with besides itself
 
 
 def build_in_frame(frame: Frame, light: Light, item: Planned, settings: RelightSettings) -> Shade | Shadow:
@@ -63,8 +67,9 @@ def build_in_frame(frame: Frame, light: Light, item: Planned, settings: RelightS
     frame's file, as the command line's does."""
     try:
         return build_planned(
-            frame.analysis, light, item, settings.invisible_layer, settings.close_gaps, other_keys=settings.other_keys
-        )
+            frame.analysis, light, item, settings.invisible_layer, settings.close_gaps, settings.tones,
+            settings.other_keys,
+        )  # fmt: skip
     except InputError as exc:
         if exc.source is not None or exc.lines is not None:
             raise
@@ -84,10 +89,16 @@ def relight(frame: Frame, light: Light, items: Sequence[Planned], settings: Reli
         shaded = [one for one in built if not isinstance(one, InputError)]
         with_shadows = iter(cast_among(shaded, settings.cast))
         built = [one if isinstance(one, InputError) else next(with_shadows) for one in built]
-    return [
-        Relit("", str(one)) if isinstance(one, InputError) else Relit(outline_path_data(one.geometry, decimals))
-        for one in built
-    ]
+    return [Relit("", str(one)) if isinstance(one, InputError) else _relit(one, decimals) for one in built]
+
+
+def _relit(drawn: Drawn, decimals: int) -> Relit:
+    """A built shade or shadow as the page draws it: its outline, and a shade's tones."""
+    tones = drawn.tones if isinstance(drawn, Shade) else ()
+    return Relit(
+        outline_path_data(drawn.geometry, decimals),
+        tones=tuple((tone.name, outline_path_data(tone.geometry, decimals)) for tone in tones),
+    )
 
 
 #: The frames a worker was forked with (filled once in each worker by the pool's initializer).

@@ -22,6 +22,7 @@ from __future__ import annotations
 import dataclasses
 import re
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
@@ -45,6 +46,7 @@ from ..io.writer import serialize
 from ..light import Light, Sun
 from ..paint import Paint
 from ..shading.cast import CastSettings
+from ..shading.tones import NO_TONES, ToneSet
 from .relight import RelightPool, RelightSettings, Relit, build_in_frame, relight
 from .variations import PlannedShade, PlannedShadow, plan_of
 
@@ -78,6 +80,8 @@ class ShadeView:
     confidence: float | None
     seeded_here: bool
     error: str | None = None
+    #: A shade's further tones as (tone name, path data) (the job's ``tones:``).
+    tones: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -325,6 +329,18 @@ class Session:
         cast = (self.job.cast or CastSettings()) if on else None
         self.job = dataclasses.replace(self.job, cast=cast)
 
+    def set_tones(self, names: Sequence[str]) -> None:
+        """The tones every shade carries besides itself (the job's ``tones:``): ``names`` of
+        ``shadow2``, ``highlight`` and ``rim``, each at the threshold the job had for it (or
+        its default), the shade's own as the job had it, and the job's rim light for the rim.
+        A look, like a paint: what was carried stands."""
+        old = self.job.tones
+        kept: dict[str, float] = {n: threshold for n, threshold in old.thresholds if n in names or n == "shadow"}
+        if "rim" in names and old.rim is None:
+            raise InputError("the rim tone needs a rim light (rim: in the job)", self.job.source)
+        tones = ToneSet.of([*names], kept, old.rim if "rim" in names else None)
+        self.job = dataclasses.replace(self.job, tones=tones if tones.thresholds else NO_TONES)
+
     def accept(self, number: int) -> None:
         """Safe mode: frame ``number`` is right; the next one is carried."""
         self.frame(number)
@@ -434,8 +450,9 @@ class Session:
         entries = {} if result is None else {e.name: e for e in (*result.shades, *result.shadows)}
         items = [] if result is None else list(plan_of(self.job, result).items)
         settings = RelightSettings(
-            self.job.invisible_layer, self.job.close_gaps, self.job.cast, self.job.other_keys_at(frame.number)
-        )
+            self.job.invisible_layer, self.job.close_gaps, self.job.cast, self.job.other_keys_at(frame.number),
+            self.job.look.tones,
+        )  # fmt: skip
         if self.pool is not None:
             relit = self.pool.relight(frame.number, light, items, settings)
         else:
@@ -451,9 +468,8 @@ class Session:
             points: tuple[Point, ...] = () if row is None or row.click is None else tuple(row.click)
             status, method, confidence = (None, None, None) if row is None else (row.status, row.method, row.confidence)
             seeded = frame.number in here
-            views.append(
-                ShadeView(spec.name, kind, one.d, points, spec.paint, status, method, confidence, seeded, one.error)
-            )
+            answer = (one.d, points, spec.paint, status, method, confidence, seeded, one.error)
+            views.append(ShadeView(spec.name, kind, *answer, tones=one.tones))
         return views
 
     # ------------------------------------------------------------------ saving

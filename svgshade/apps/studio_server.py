@@ -37,6 +37,8 @@ from ..drawing import Point
 from ..errors import InputError
 from ..io.safexml import parse_json
 from ..light import light_of_spec, light_spec
+from ..paint import Paint, tone_paint
+from ..shading.tones import TONE_NAMES
 from .studio import FrameView, Session
 
 #: The largest request body or WebSocket message the studio takes: a message is one edit.
@@ -304,6 +306,13 @@ class _Live:
         self.session.set_cast_shadows(on)
         return ask.frame
 
+    def _op_tones(self, ask: _Ask, reply: dict[str, Any]) -> int:
+        names = ask.message["tones"]
+        if not (isinstance(names, list) and all(isinstance(n, str) for n in names)) or len(names) > len(TONE_NAMES):
+            raise ValueError(f"tones are a list of {', '.join(TONE_NAMES)}")
+        self.session.set_tones(names)
+        return ask.frame
+
     def _op_accept(self, ask: _Ask, reply: dict[str, Any]) -> int:
         self.session.accept(ask.frame)
         return min(ask.frame + 1, self.session.count)  # the next frame, carried for approval
@@ -329,11 +338,18 @@ class _Live:
         states = s.states()
         return {
             "frames": s.count, "viewbox": list(s.viewbox()), "keys": list(s.keys), "safe_mode": s.safe_mode,
-            "cast_shadows": s.job.cast is not None,
+            "cast_shadows": s.job.cast is not None, "tones": [name for name, _ in s.job.tones.extra],
+            "rim_light": s.job.tones.rim is not None,
             "frontier": s.frontier(), "approved": sorted(s.approved), "rejected": sorted(s.rejected),
             "states": states, "job": s.job.source.name,
             "names": [{"name": p.name, "color": p.paint.color, "opacity": p.paint.opacity} for p in s.specs],
         }  # fmt: skip
+
+
+def _tone(name: str, d: str, shade: Paint) -> dict[str, Any]:
+    """One tone of a shade as the page draws it: over the shade, in the tone's overlay paint."""
+    paint = tone_paint(name, shade)
+    return {"tone": name, "d": d, "color": paint.color, "opacity": paint.opacity}
 
 
 @dataclass(frozen=True)
@@ -376,6 +392,7 @@ def _view(view: FrameView) -> dict[str, Any]:
                 "status": None if v.status is None else str(v.status),
                 "method": None if v.method is None else str(v.method), "confidence": v.confidence,
                 "seeded_here": v.seeded_here, "error": v.error,
+                "tones": [_tone(name, d, v.paint) for name, d in v.tones],
             }
             for v in view.shades
         ],

@@ -28,7 +28,7 @@ from shapely.geometry.polygon import orient
 
 from ..drawing import Drawing
 from ..labels import same_label
-from ..paint import HIGHLIGHT_PAINT, SHADE_PAINT, SHADOW_PAINT, Paint, TraceStyle
+from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint, TraceStyle, tone_paint
 from .files import atomic_write
 from .layers import (
     DEFAULT_INVISIBLE_LAYER,
@@ -434,10 +434,9 @@ def _path(layer: etree._Element, css: str, name: str, style: Paint, d: str) -> e
 
 
 def _tone_paint(paint: Paint | Mapping[str, Paint], name: str, tone: str, shade: Paint) -> Paint:
-    """A tone's paint: ``NAME.TONE`` in a mapping of paints; else a second shadow takes the
-    shade's own paint (drawn over the shade, translucent paint darkens it again) and a
-    highlight :data:`~svgshade.paint.HIGHLIGHT_PAINT`."""
-    default = HIGHLIGHT_PAINT if tone in ("highlight", "rim") else shade
+    """A tone's paint: ``NAME.TONE`` in a mapping of paints; else its overlay paint
+    (:func:`~svgshade.paint.tone_paint`)."""
+    default = tone_paint(tone, shade)
     return paint.get(f"{name}.{tone}", default) if isinstance(paint, Mapping) else default
 
 

@@ -88,6 +88,10 @@ function draw() {
   $("job").textContent = s.job;
   $("safe").checked = s.safe_mode;
   $("cast").checked = s.cast_shadows;
+  for (const box of document.querySelectorAll("#tone-boxes input")) {
+    box.checked = s.tones.includes(box.dataset.tone);
+    box.disabled = box.dataset.tone === "rim" && !s.rim_light;
+  }
   const [x, y, w, h] = s.viewbox;
   const image = $("drawing");
   const href = `frame/${state.frame}.svg?token=${encodeURIComponent(TOKEN)}`;
@@ -120,6 +124,27 @@ function drawShades() {
     path.dataset.status = shade.status || "";
   }
   for (const stale of shown.values()) stale.remove();
+  drawTones();
+}
+
+// A shade's further tones, over it, in the paint a run's overlay gives each (the server's).
+function drawTones() {
+  const group = $("tones");
+  group.replaceChildren();
+  for (const shade of state.view.shades) {
+    for (const tone of shade.tones || []) {
+      if (!tone.d) continue;
+      const path = document.createElementNS(SVG_NS, "path");
+      path.dataset.name = shade.name;
+      path.dataset.tone = tone.tone;
+      path.setAttribute("d", tone.d);
+      path.setAttribute("fill-rule", "nonzero");
+      path.setAttribute("pointer-events", "none");
+      path.setAttribute("fill", tone.color);
+      path.setAttribute("fill-opacity", tone.opacity);
+      group.appendChild(path);
+    }
+  }
 }
 
 function unitsPerPixel() {
@@ -535,6 +560,13 @@ $("behind").addEventListener("change", () => {
 });
 
 $("cast").addEventListener("change", async () => take(await ask("cast", { on: $("cast").checked })));
+
+for (const box of document.querySelectorAll("#tone-boxes input")) {
+  box.addEventListener("change", async () => {
+    const tones = [...document.querySelectorAll("#tone-boxes input")].filter((b) => b.checked).map((b) => b.dataset.tone);
+    take(await ask("tones", { tones }));
+  });
+}
 
 for (const radio of document.querySelectorAll("input[name=light]")) {
   radio.addEventListener("change", () => {
