@@ -387,5 +387,5 @@ def test_tones_set_in_a_session_keep_the_jobs_thresholds_and_need_its_rim_light(
         session.set_tones(["rim"])
     assert [name for name, _ in session.job.tones.thresholds] == ["shadow2", "highlight"]  # as it was
     session.set_tones([])
-    assert session.job.tones.thresholds == ()
+    assert not session.job.tones.thresholds
     assert session.view(1).shades[0].tones == ()
