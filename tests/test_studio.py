@@ -380,7 +380,7 @@ def test_tones_set_in_a_session_keep_the_jobs_thresholds_and_need_its_rim_light(
     job.write_text(job.read_text() + "tones: {shadow2: -0.4}\n")
     session = Session.open(job)
     session.set_tones(["shadow2", "highlight"])
-    assert session.job.tones.thresholds == (("shadow2", -0.4), ("highlight", 0.85))
+    assert list(session.job.tones.thresholds) == [("shadow2", -0.4), ("highlight", 0.85)]
     (view,) = session.view(1).shades
     assert [name for name, d in view.tones if d] == ["shadow2", "highlight"]
     with pytest.raises(InputError, match="rim light"):
