@@ -19,7 +19,7 @@ from .output import say
 
 if TYPE_CHECKING:
     from svgshade.animation.job import Job
-    from svgshade.apps.variations import Variation
+    from svgshade.apps.variations import NamedPalette, Variation
 
 
 def sweep(
@@ -37,6 +37,15 @@ def sweep(
     ] = None,
     light: Annotated[
         list[str] | None, typer.Option("--light", metavar="X,Y,Z", help="A point light. Repeatable.")
+    ] = None,
+    palette: Annotated[
+        list[Path] | None,
+        typer.Option(
+            "--palette",
+            metavar="FILE.yaml",
+            help="Also sweep palettes: every light in each palette's tone colours, into LIGHT-NAME folders "
+            "(NAME: the file's stem). Repeatable.",
+        ),
     ] = None,
     workers: Annotated[
         int | None, typer.Option("--workers", min=1, help="Processes (default: every core; 1: none).")
@@ -62,14 +71,18 @@ def sweep(
 
     from svgshade.animation.preview import to_png_bytes
     from svgshade.apps.pools import started_pool, stop_pool
-    from svgshade.apps.variations import default_workers, sprite_sheet
+    from svgshade.apps.variations import default_workers, sprite_sheet, with_palettes
     from svgshade.apps.variations import sweep as run_sweep
     from svgshade.io.files import atomic_write
 
     if sheet is not None and sheet.suffix.lower() != ".png":
         raise typer.BadParameter("a sprite sheet is a .png file", param_hint="--sheet")
     job = _job(input, output, seed)
-    lights = _variations(job, azimuth, elevation, light)
+    lights = with_palettes(_variations(job, azimuth, elevation, light), _palettes(palette or []))
+    if len(lights) > MAX_VARIATIONS:
+        raise InputError(
+            f"{len(lights):,} lights and palettes, over the {MAX_VARIATIONS:,} a sweep may have", "--palette"
+        )
     address = dask or os.environ.get("DASK_SCHEDULER_ADDRESS") or None
     cluster = None
     executor: Executor | None = None
@@ -162,6 +175,18 @@ def _variations(job: Job, azimuth: str | None, elevation: str | None, lights: li
     if job.variations:
         return [Variation(name or variation_name(light), light) for name, light in job.variations]
     raise InputError("no lights to sweep: give --azimuth and --elevation, --light, or a job's variations:", job.source)
+
+
+def _palettes(files: list[Path]) -> list[NamedPalette]:
+    """The palettes ``--palette`` names, each named after its file's stem (one folder name each)."""
+    from svgshade.animation.job import load_palette
+    from svgshade.apps.variations import NamedPalette
+
+    stems = [f.stem for f in files]
+    twice = sorted({stem for stem in stems if stems.count(stem) > 1})
+    if twice:
+        raise typer.BadParameter(f"two palettes named {twice[0]!r}: each names its folders", param_hint="--palette")
+    return [NamedPalette(f.stem, load_palette(f)) for f in files]
 
 
 def _axis(text: str, hint: str) -> list[float]:

@@ -667,3 +667,37 @@ def test_a_sweep_keeps_the_jobs_tones_palette_trace_and_soft_edges(bounce, tmp_p
         assert "svgshade-trace" in text
         assert "feGaussianBlur" in text
         assert 'data-paint="#e85d4a"' in text
+
+
+def test_a_sweep_over_palettes_paints_each_light_as_a_sweep_of_that_palettes_job(bounce, tmp_path, run):
+    """``--palette day.yaml --palette night.yaml``: two folders a light, each frame byte for
+    byte what a sweep of the job with that ``palette:`` writes; sweep.json names the palette."""
+    import json
+
+    folder = bounce.parent
+    (folder / "day.yaml").write_text('"#e85d4a": {shadow: "#b8402f"}\n')
+    (folder / "night.yaml").write_text('"#e85d4a": {shadow: "#5a1f3a"}\n')
+    args = ("--azimuth", "90", "--elevation", "35", "--workers", "1")
+    code, out, err = run("sweep", bounce, "-o", tmp_path / "both", *args, "--palette", folder / "day.yaml",
+                         "--palette", folder / "night.yaml")  # fmt: skip
+    assert code == 0, err
+    assert "wrote 2 lights x 12 outputs" in out
+    index = json.loads((tmp_path / "both" / SWEEP_NAME).read_text())
+    assert [(v["name"], v["palette"]) for v in index["variations"]] == [
+        ("az090-el35-day", "day"), ("az090-el35-night", "night"),
+    ]  # fmt: skip
+    for name in ("day", "night"):
+        job = folder / f"{name}-job.yaml"
+        job.write_text(bounce.read_text() + f"palette: {name}.yaml\n")
+        assert run("sweep", job, "-o", tmp_path / name, *args)[0] == 0
+        frames = sorted(p.name for p in (tmp_path / name / "az090-el35").glob("*.svg"))
+        assert len(frames) == 12
+        _same, differ, missing = filecmp.cmpfiles(
+            tmp_path / name / "az090-el35", tmp_path / "both" / f"az090-el35-{name}", frames, shallow=False
+        )
+        assert (differ, missing) == ([], [])
+    code, _, err = run("sweep", bounce, "-o", tmp_path / "twice", *args, "--palette", folder / "day.yaml",
+                       "--palette", tmp_path / "day.yaml")  # fmt: skip
+    assert code == 2
+    assert "two palettes named 'day'" in err
+    assert not (tmp_path / "twice").exists()

@@ -46,6 +46,7 @@ from ..animation.job import Job, ShadeJob, ShadowJob
 from ..animation.preview import contact_sheet, render_image
 from ..animation.report import Review, Status
 from ..animation.shaded import Look, frame_file, layer_frames_file
+from ..colour import Palette
 from ..constructions import DEFAULT_CONSTRUCTION, Construction
 from ..drawing import Point
 from ..errors import InputError
@@ -72,10 +73,36 @@ LIGHTS_PER_TASK = 8
 
 @dataclass(frozen=True)
 class Variation:
-    """One light of a sweep, and the folder name its frames go to (``az045-el25``)."""
+    """One light of a sweep, and the folder name its frames go to (``az045-el25``); with a
+    ``palette`` (a sweep over palettes, ``az045-el25-night``), its frames are painted in that
+    palette's tone colours, whatever the job's palette (or its keyframes) says."""
 
     name: str
     light: Light
+    palette: NamedPalette | None = None
+
+    def look(self, look: Look, number: int) -> Look:
+        """The look of frame ``number`` in this variation: the job's ``look`` at that frame,
+        its palette this variation's when it has one."""
+        if self.palette is None:
+            return look.at(number)
+        return replace(look, palette=self.palette.palette, palette_keys=())
+
+
+@dataclass(frozen=True)
+class NamedPalette:
+    """A palette a sweep varies, and the name its variations' folders take (its file's stem)."""
+
+    name: str
+    palette: Palette
+
+
+def with_palettes(variations: Sequence[Variation], palettes: Sequence[NamedPalette]) -> list[Variation]:
+    """Every light of ``variations`` under every one of ``palettes``, light first, each
+    folder named after both (``az045-el25-night``); ``variations`` as they are without any."""
+    if not palettes:
+        return list(variations)
+    return [Variation(f"{v.name}-{p.name}", v.light, p) for v in variations for p in palettes]
 
 
 def variation_name(light: Light) -> str:
@@ -268,7 +295,7 @@ def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
         _, (frame,) = cache.read(name, data, False, task.invisible_layer, analyses.get(plan.number))
         for v in task.variations:
             items = _built(task, v.light, plan, frame)
-            file = frame_file(frame, items, paints, task.invisible_layer, data, name, task.look.at(plan.number))
+            file = frame_file(frame, items, paints, task.invisible_layer, data, name, v.look(task.look, plan.number))
             results.append(Output(v.name, name, file))
     return results
 
@@ -282,7 +309,8 @@ def _layer_frames_output(task: Task, variation: Variation, frames: FrameCache) -
         frame = analyses[plan.number - 1]
         shaded.append((plan.number, frame, _built(task, variation.light, plan, frame)))
     name = task.outputs[0][1]
-    file = layer_frames_file(tree, shaded, dict(task.paints), task.invisible_layer, data, name, task.look)
+    look = task.look if variation.palette is None else variation.look(task.look, 1)
+    file = layer_frames_file(tree, shaded, dict(task.paints), task.invisible_layer, data, name, look)
     return Output(variation.name, name, file)
 
 
@@ -591,6 +619,7 @@ def _write_index(result: SweepResult, job: Job, inputs: Sequence[Path]) -> None:
             {
                 "name": v.name,
                 **light_spec(v.light),
+                **({"palette": v.palette.name} if v.palette is not None else {}),
                 "outputs": [Path(os.path.relpath(p, result.folder)).as_posix() for p in result.outputs[v.name]],
             }
             for v in result.variations
