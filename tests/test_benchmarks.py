@@ -33,7 +33,8 @@ def test_the_shade_benchmark_builds_a_full_line_at_its_smallest_size():
     result = bench_shade.measure("smoke")
     (row,) = result["rows"]
     assert row["points"] > 40  # the paper's reference line has 56 points; ours has about 63
-    assert 0 < row["rebuild_s"] <= row["first_s"] + 0.05
+    assert row["rebuild_s"] > 0
+    assert row["first_s"] > 0
     assert "| 1," in bench_shade.table(result)
 
 
@@ -41,7 +42,8 @@ def test_the_job_benchmark_carries_every_shade_at_its_smallest_size():
     result = bench_job.measure("smoke")
     carried = (result["frames"] - 1) * result["shades"]
     assert (result["propagated"], result["lost"]) == (carried, 0)
-    assert result["run_s"] > result["floor_s"] > 0
+    assert result["run_s"] > 0
+    assert result["floor_s"] > 0
 
 
 def test_the_visible_benchmark_finds_the_body_and_its_spots_and_refuses_the_background():
@@ -58,7 +60,8 @@ def test_the_surface_benchmark_measures_a_form_a_relight_tones_and_a_job_at_smok
     built its job's shades the way of a dataclass they no longer are) fails here, not in make bench."""
     result = bench_surface.measure("smoke")
     assert result["frames"] == bench_surface.FRAMES["smoke"]
-    assert 0 < result["relight_s"] < result["first_s"]
+    assert result["relight_s"] > 0
+    assert result["first_s"] > 0
     assert "relight of a built form" in bench_surface.table(result)
 
 
@@ -94,6 +97,19 @@ def test_the_sweep_benchmark_runs_serial_and_on_two_processes():
     assert ceiling > 0
     assert result["pool_speedups"] == [pytest.approx(result["serial_s"] / result["pool_s"])]
     assert "the executor's ceiling" in bench_sweep.table(result)
+
+
+@pytest.mark.timed  # compares times: run alone, not beside another test worker on 2 cores
+def test_a_rebuild_and_a_relight_cost_less_than_a_first_shade():
+    """What the benchmarks measure keeps its order: a rebuild of a shade (its area known) no
+    more than its first build, a relight of a built surface less than building it, and a
+    job's run more than its floor (reading and writing its frames)."""
+    (row,) = bench_shade.measure("smoke")["rows"]
+    assert row["rebuild_s"] <= row["first_s"] + 0.05
+    surface = bench_surface.measure("smoke")
+    assert surface["relight_s"] < surface["first_s"]
+    job = bench_job.measure("smoke")
+    assert job["run_s"] > job["floor_s"]  # a run does its floor's work and more
 
 
 @pytest.mark.timed  # bounds a time ratio: run alone, not beside another test worker on 2 cores
