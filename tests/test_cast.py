@@ -278,3 +278,23 @@ def test_a_pairs_own_gap_overrides_the_default_in_a_job_and_on_the_command_line(
     code, _, err = run(*args, "-o", tmp_path / "c.svg", "--depth-gap", "shade-1:shade-9=1")
     assert code == 2
     assert "shade-9" in err
+
+
+def test_under_two_key_lights_the_chins_shadow_is_where_neither_reaches(tmp_path):
+    """A key from the upper left and a fill from the upper right: each alone casts the chin's
+    shadow on the neck aside; together the cast shadow is only what both leave, as the
+    shades are (their intersection)."""
+    key, fill = svgshade.Sun(120, 45), svgshade.Sun(60, 45)
+    analysis = analysis_of(tmp_path, NECK + HEAD, "0 0 200 200")
+
+    def cast_on_neck(light: svgshade.Sun, *others: svgshade.Sun) -> BaseGeometry:
+        head = svgshade.build_shade(analysis, light, (100, 60), name="head", other_keys=others)
+        neck = svgshade.build_shade(analysis, light, (100, 160), name="neck", other_keys=others)
+        _, after = with_cast_shadows([head, neck], CastSettings())
+        return after.geometry
+
+    under_key, under_fill, under_both = cast_on_neck(key), cast_on_neck(fill), cast_on_neck(key, fill)
+    assert under_both.area > 0  # the band right under the chin stays dark under both
+    common = under_key.intersection(under_fill)
+    assert under_both.difference(common).area < 0.02 * under_both.area
+    assert under_both.area < 0.9 * min(under_key.area, under_fill.area)

@@ -150,6 +150,20 @@ def shadow_region(
     return positive_region(gx, gy, shaded, np.zeros(gx.shape, dtype=bool))
 
 
+def _unlit_by_every_key(
+    silhouette: BaseGeometry, height: Heights, keys: Sequence[Light], gap: float, back: Area
+) -> BaseGeometry:
+    """The front form's shadow on ``back`` where no key light reaches: with several key lights
+    (a key and a fill) the intersection of the shadow each one casts, as the shades they
+    leave are (:func:`svgshade.shading.engine.shade_in_area`)."""
+    region = shadow_region(silhouette, height, keys[0], gap, back.outline.bounds)
+    for light in keys[1:]:
+        if region.is_empty:
+            break
+        region = overlay.intersection(region, shadow_region(silhouette, height, light, gap, back.outline.bounds))
+    return region
+
+
 def _receiving_region(area: Area, front: BaseGeometry, kept: dict[tuple[int, ...], BaseGeometry]) -> BaseGeometry:
     """Where a receiver's shadow from the ``front`` silhouette may lie: its area with the
     details it is shaded under, but the front form itself (its line included), when it is
@@ -189,7 +203,7 @@ def with_cast_shadows(
         front, back = by_name[front_name], by_name[back_name]
         form = front.area.form
         gap = settings.gap_share(front_name, back_name, count) * form.heights.radius
-        region = shadow_region(form.silhouette, form.heights, front.light, gap, back.area.outline.bounds)
+        region = _unlit_by_every_key(form.silhouette, form.heights, (front.light, *front.other_keys), gap, back.area)
         if region.is_empty:
             continue
         cast = overlay.intersection(region, _receiving_region(back.area, form.silhouette, receiving[back_name]))
