@@ -53,6 +53,7 @@ class TestShadeSelected(ComparisonMixin, TestCase):
         ("--id=ball", "--light=point", "--x=40", "--y=40", "--z=80", "--color=#802020", "--opacity=0.6"),
         ("--id=ball", "--concave=true", "--azimuth=0", "--elevation=30"),
         ("--id=ball", "--tones=shadow,shadow2,highlight", "--paint=palette", "--trace=true"),
+        ("--id=ball", "--azimuth=135", "--elevation=35", "--fill=true", "--fill_azimuth=45", "--fill_elevation=35"),
     )
     compare_filters = (CompareNumericFuzzy(),)
 
@@ -101,6 +102,7 @@ class TestShadeAnimation(ComparisonMixin, TestCase):
     comparisons = (
         ("--mode=animation", "--azimuth=135", "--elevation=60"),
         ("--mode=animation", "--azimuth=135", "--elevation=60", "--keyframes=true", "--last_elevation=20"),
+        ("--mode=animation", "--azimuth=135", "--elevation=40", "--keyframes=true", "--last_elevation=20", "--fill=true"),
     )
     compare_filters = (CompareNumericFuzzy(),)
 

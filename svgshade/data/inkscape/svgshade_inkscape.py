@@ -61,6 +61,9 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
             pars.add_argument(f"--{prefix}y", type=float, default=0.0)
             pars.add_argument(f"--{prefix}z", type=float, default=100.0)
         pars.add_argument("--keyframes", type=inkex.Boolean, default=False)
+        pars.add_argument("--fill", type=inkex.Boolean, default=False)
+        pars.add_argument("--fill_azimuth", type=float, default=45.0)
+        pars.add_argument("--fill_elevation", type=float, default=30.0)
         pars.add_argument("--color", type=_colour, default=_colour("#1d1a3a"))
         pars.add_argument("--opacity", type=float, default=0.4)
         pars.add_argument("--concave", type=inkex.Boolean, default=False)
@@ -144,14 +147,20 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         job = os.path.join(folder, "job.yaml")
         frames = max(_frame_count(self.svg), 1)
         first = self._light_yaml("")
-        if self.options.keyframes and frames > 1:
-            last = self._light_yaml("last_")
-            light = f"  keyframes:\n    - {{frame: 1, {first}}}\n    - {{frame: {frames}, {last}}}\n"
-        else:
-            light = f"  {first}\n"
-        color = self.options.color.to_rgb()
+        moving = self.options.keyframes and frames > 1
+        keys = [f"{{frame: 1, {first}}}", f"{{frame: {frames}, {self._light_yaml('last_')}}}"]
+
+        def track(indent):  # the key light: one light, or its keyframes indented under it
+            return "keyframes:\n" + "".join(f"{' ' * indent}- {k}\n" for k in keys) if moving else first + "\n"
+
         # No shades listed: the marks drawn in the svgshade layer are the clicks.
-        text = "frames: {layers: document.svg}\noutput: out\nlight:\n" + light
+        text = "frames: {layers: document.svg}\noutput: out\n"
+        if self.options.fill:  # two key lights: the key's track, and the fill's one sun on every frame
+            fill = f"sun: {{azimuth: {self.options.fill_azimuth:g}, elevation: {self.options.fill_elevation:g}}}"
+            text += f"lights:\n  - {track(6)}  - {fill}\n"
+        else:
+            text += f"light:\n  {track(4)}"
+        color = self.options.color.to_rgb()
         if self.options.cast_shadows:
             text += "cast_shadows: true\n"
         with open(job, "w", encoding="utf-8") as handle:
@@ -174,10 +183,13 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
     # ------------------------------------------------------------------ shared
 
     def _light(self, prefix):
+        """The command line's lights: the key light, and the fill light when asked for (a
+        second key sun: every shade is where neither reaches)."""
         o = self.options
+        fill = ["--sun", f"{o.fill_azimuth:g},{o.fill_elevation:g}"] if o.fill else []
         if o.light == "sun":
-            return ["--sun", f"{getattr(o, prefix + 'azimuth'):g},{getattr(o, prefix + 'elevation'):g}"]
-        return ["--light", ",".join(f"{getattr(o, prefix + k):g}" for k in "xyz")]
+            return ["--sun", f"{getattr(o, prefix + 'azimuth'):g},{getattr(o, prefix + 'elevation'):g}", *fill]
+        return ["--light", ",".join(f"{getattr(o, prefix + k):g}" for k in "xyz"), *fill]
 
     def _light_yaml(self, prefix):
         o = self.options
