@@ -102,7 +102,14 @@ class TestShadeAnimation(ComparisonMixin, TestCase):
     comparisons = (
         ("--mode=animation", "--azimuth=135", "--elevation=60"),
         ("--mode=animation", "--azimuth=135", "--elevation=60", "--keyframes=true", "--last_elevation=20"),
-        ("--mode=animation", "--azimuth=135", "--elevation=40", "--keyframes=true", "--last_elevation=20", "--fill=true"),
+        (
+            "--mode=animation",
+            "--azimuth=135",
+            "--elevation=40",
+            "--keyframes=true",
+            "--last_elevation=20",
+            "--fill=true",
+        ),
     )
     compare_filters = (CompareNumericFuzzy(),)
 
