@@ -23,6 +23,16 @@ from .labels import same_label
 Point = tuple[float, float]
 
 
+@dataclass(frozen=True)
+class PaintSpace:
+    """Where a shape's paint server lies: ``matrix`` (a, b, c, d, e, f, as SVG writes one)
+    maps the element's own user space to root user units, and ``box`` (x0, y0, x1, y1) is the
+    element's bounding box in its own user space (what ``objectBoundingBox`` units refer to)."""
+
+    matrix: tuple[float, float, float, float, float, float]
+    box: tuple[float, float, float, float]
+
+
 @dataclass(frozen=True, eq=False)
 class Shape:
     """One rendered SVG element (path, rect, circle, ... or a ``<use>`` clone), flattened.
@@ -59,6 +69,8 @@ class Shape:
     dash_offset: float = 0.0
     clips: tuple[tuple[tuple[np.ndarray, ...], ...], ...] = ()
     groups: tuple[str, ...] = ()
+    #: For a shape filled with a gradient: where its gradient lies (``None`` otherwise).
+    paint_space: PaintSpace | None = None
 
     @property
     def segment_count(self) -> int:

@@ -146,7 +146,7 @@ def test_two_clicks_in_one_area_give_the_same_shade(polygon, azimuth, elevation,
     # Beside a straight edge the surface is flatter than a sphere: a light within 20 degrees
     # of the drawing's normal may shade nothing there, and a thin wedge lit along its length
     # shades only its tip, crumbs or nothing (README, what the surface gets wrong).
-    if elevation <= 70 and _elongation(polygon) <= 3.0:
+    if elevation < 70 and _elongation(polygon) <= 3.0:  # 70 is 20 degrees from the normal: may shade nothing
         assert not first.is_empty
     assert first.is_empty == second.is_empty
     assert first.is_empty or iou(first, second) >= 0.95

@@ -3,8 +3,10 @@ untouched (a night scene from a day's shading, a palette swapped per scene).
 
 Palette-painted outputs record on each piece the tone and the paint it lies on (``data-tone``,
 ``data-paint``, :mod:`svgshade.shading.coat`): a piece's colour is the palette's for those two
-alone, never its geometry. So only each piece's ``style`` changes, in the bytes as they are, and
-the file is the one shading with that palette would have written, byte for byte.
+alone, never its geometry; a piece over a gradient is painted with a gradient of its own, whose
+stops record their tone and the stop colour they were painted from. So only each piece's
+``style`` (and each such stop's colour) changes, in the bytes as they are, and the file is the
+one shading with that palette would have written, byte for byte.
 """
 
 from __future__ import annotations
@@ -22,6 +24,16 @@ from ..paint import Paint
 #: A palette-painted piece as the writer writes it (its attributes in the writer's order).
 _PIECE = re.compile(
     rb'(<path class="svgshade-shade" data-name="[^"]*" style=")([^"]*)(" d="[^"]*" '
+    rb'data-tone="(shadow|shadow2|highlight|rim)" data-paint="(#[0-9a-f]{6})")'
+)
+
+
+#: A piece painted with a gradient of its own (its stops are repainted, not its style).
+_GRADIENT_PIECE = re.compile(rb'<path class="svgshade-shade" data-name="[^"]*" style="fill:url\(#[^"]*-gradient-\d+\)')
+#: A stop of a piece's gradient, over a gradient-filled shape (its attributes in the writer's
+#: order): its colour is the palette's for its tone and the stop colour it was painted from.
+_STOP = re.compile(
+    rb'(<stop offset="[^"]*" style="stop-color:)(#[0-9a-f]{6})(;stop-opacity:[^"]*" '
     rb'data-tone="(shadow|shadow2|highlight|rim)" data-paint="(#[0-9a-f]{6})")'
 )
 
@@ -46,7 +58,11 @@ def recolored_bytes(data: bytes, palette: Palette) -> tuple[bytes, int]:
         style = Paint(palette.colour(base, tone), 1.0).style().encode()
         return found.group(1) + style + found.group(3)
 
-    return _PIECE.sub(repaint, data), count
+    def restop(found: re.Match[bytes]) -> bytes:
+        tone, base = found.group(4).decode(), found.group(5).decode()
+        return found.group(1) + palette.colour(base, tone).encode() + found.group(3)
+
+    return _STOP.sub(restop, _PIECE.sub(repaint, data)), count + len(_GRADIENT_PIECE.findall(data))
 
 
 def recolor(source: Path, output: Path, palette: Palette) -> Recoloured:

@@ -10,11 +10,14 @@ turns the reference into that value as a string, so propagation's colour check
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
+from dataclasses import dataclass
 
+import numpy as np
 import svgelements as se
 from lxml import etree
 
-from .namespaces import XLINK_NS
+from .namespaces import SVG_NS, XLINK_NS
 
 _GEOMETRY = {
     "linearGradient": ("x1", "y1", "x2", "y2"),
@@ -103,3 +106,109 @@ def paint_family(paint: str | None) -> str | None:
     if not bracket or kind not in _GEOMETRY or start < 0:
         return paint
     return f"{kind}({rest[start:]}"
+
+
+# --------------------------------------------------------------------------- tone gradients
+
+#: A gradient's geometry where the file gives none, in ``objectBoundingBox`` units (SVG's
+#: defaults; ``fx``, ``fy`` default to ``cx``, ``cy``).
+_DEFAULTS = {
+    "linearGradient": {"x1": 0.0, "y1": 0.0, "x2": 1.0, "y2": 0.0},
+    "radialGradient": {"cx": 0.5, "cy": 0.5, "r": 0.5, "fr": 0.0},
+}
+#: A gradient stop: its offset (0-1), its colour (``#rrggbb``) and its opacity as written.
+Stop = tuple[float, str, str]
+
+
+@dataclass(frozen=True)
+class PlacedGradient:
+    """A gradient as a paint value gives it (:func:`paint_value`), placed in root user units:
+    ``geometry`` its coordinates (``x1`` ... or ``cx`` ...) in the gradient's own space,
+    ``matrix`` (a, b, c, d, e, f) from that space to root user units (the shape's transforms,
+    its box for ``objectBoundingBox`` units, and the gradient's own transform), ``spread`` its
+    ``spreadMethod`` and ``stops`` its stops. So a shade's piece over a gradient-filled shape
+    is painted with the same gradient in other colours, lying where the shape's own lies."""
+
+    kind: str
+    geometry: tuple[tuple[str, float], ...]
+    matrix: tuple[float, float, float, float, float, float]
+    spread: str | None
+    stops: tuple[Stop, ...]
+
+    @classmethod
+    def of(
+        cls,
+        value: str,
+        space: tuple[float, float, float, float, float, float],
+        box: tuple[float, float, float, float],
+    ) -> PlacedGradient | None:
+        """The gradient of paint ``value`` filling a shape whose own user space maps to root
+        user units by ``space`` and whose box there is ``box``; ``None`` for a value that is no
+        gradient, or one this cannot place (a percentage in user space units)."""
+        kind, bracket, rest = value.partition("(")
+        if not bracket or kind not in _GEOMETRY or not rest.endswith(")"):
+            return None
+        fields: dict[str, str] = {}
+        for part in rest[:-1].split(";"):
+            name, _, text = part.partition("=")
+            fields[name] = text
+        by_box = fields.get("gradientUnits", "objectBoundingBox") != "userSpaceOnUse"
+        geometry = dict(_DEFAULTS[kind])
+        for name in _GEOMETRY[kind]:
+            given = fields.get(name)
+            if given is None:
+                continue
+            if given.endswith("%"):
+                if not by_box:
+                    return None  # a share of the viewport: not placed here
+                geometry[name] = float(given[:-1]) / 100.0
+            else:
+                geometry[name] = float(given)
+        if kind == "radialGradient":
+            geometry.setdefault("fx", geometry["cx"])
+            geometry.setdefault("fy", geometry["cy"])
+        matrix = _matrix(space)
+        if by_box:
+            x0, y0, x1, y1 = box
+            if x1 <= x0 or y1 <= y0:
+                return None  # a box of no area paints nothing with its gradient
+            matrix = matrix @ np.array([[x1 - x0, 0.0, x0], [0.0, y1 - y0, y0], [0.0, 0.0, 1.0]])
+        if fields.get("gradientTransform"):
+            own = se.Matrix(fields["gradientTransform"])
+            matrix = matrix @ np.array([[own.a, own.c, own.e], [own.b, own.d, own.f], [0.0, 0.0, 1.0]])
+        stops = tuple(_stop(text) for text in fields.get("stops", "").split(",") if text)
+        a, c, e, b, d, f = (float(v) for v in matrix[:2].ravel())
+        return cls(kind, tuple(sorted(geometry.items())), (a, b, c, d, e, f), fields.get("spreadMethod"), stops)
+
+    def element(self, element_id: str, tone: str, colours: Sequence[str]) -> etree._Element:
+        """The gradient as an SVG element of id ``element_id``, its stops in ``colours`` (one a
+        stop, in order), each recording the ``tone`` and the colour it was painted from
+        (``data-tone``, ``data-paint``: what ``svgshade recolor`` repaints)."""
+        attributes = {"id": element_id, "gradientUnits": "userSpaceOnUse"}
+        attributes |= {name: f"{value:.6g}" for name, value in self.geometry if name != "fr" or value}
+        attributes["gradientTransform"] = "matrix({})".format(" ".join(f"{v:.6g}" for v in self.matrix))
+        if self.spread:
+            attributes["spreadMethod"] = self.spread
+        gradient = etree.Element(f"{{{SVG_NS}}}{self.kind}", attributes)
+        for (offset, base, opacity), colour in zip(self.stops, colours, strict=True):
+            etree.SubElement(
+                gradient,
+                f"{{{SVG_NS}}}stop",
+                {
+                    "offset": f"{offset:.6g}",
+                    "style": f"stop-color:{colour};stop-opacity:{opacity}",
+                    "data-tone": tone,
+                    "data-paint": base,
+                },
+            )
+        return gradient
+
+
+def _matrix(m: tuple[float, float, float, float, float, float]) -> np.ndarray:
+    a, b, c, d, e, f = m
+    return np.array([[a, c, e], [b, d, f], [0.0, 0.0, 1.0]])
+
+
+def _stop(text: str) -> Stop:
+    offset, colour, opacity = text.split(" ")
+    return float(offset), colour, opacity

@@ -21,7 +21,7 @@ import numpy as np
 import svgelements as se
 from lxml import etree
 
-from ..drawing import Drawing, Mark, MarkKind, Shape
+from ..drawing import Drawing, Mark, MarkKind, PaintSpace, Shape
 from ..errors import InputError
 from ..labels import same_label
 from .budget import DEFAULT_LIMITS, Limits, check_tree
@@ -191,7 +191,9 @@ class _UserSpace:
 def _parse(work: etree._Element, source: Path | None) -> se.SVG:
     """svgelements' reading of the annotated working copy."""
     try:
-        return se.SVG.parse(io.BytesIO(etree.tostring(work)), reify=True, ppi=96.0, parse_display_none=True)
+        # Unreified: each shape keeps its transforms (where its gradient lies, _paint_space);
+        # its outline is reified when it is flattened (_subpaths), to the same numbers.
+        return se.SVG.parse(io.BytesIO(etree.tostring(work)), reify=False, ppi=96.0, parse_display_none=True)
     except RecursionError:
         raise InputError(
             "cannot read the SVG: a <use> refers to itself, or references nest too deeply", source
@@ -375,7 +377,27 @@ def _shape(
         stroke_alpha=_alpha(element.stroke) * opacity,
         dashes=_dashes(values.get("stroke-dasharray"), space.scale * _stroke_scale(element)),
         dash_offset=_float(values.get("stroke-dashoffset"), 0.0) * space.scale * _stroke_scale(element),
+        paint_space=_paint_space(element, space, subpaths)
+        if str(values.get("fill", "")).strip().startswith("url(")
+        else None,
     )
+
+
+def _paint_space(element: se.Shape, space: _UserSpace, subpaths: tuple[np.ndarray, ...]) -> PaintSpace | None:
+    """Where the element's gradient lies: its own user space in root user units (its
+    transforms, parsed unreified, then the viewBox's inverse), and its box there, from its
+    flattened outline (``subpaths``, root user units) mapped back."""
+    m = element.transform
+    own = np.array([[m.a, m.c, m.e], [m.b, m.d, m.f], [0.0, 0.0, 1.0]])
+    root = np.array([[*space.matrix[0], space.offset[0]], [*space.matrix[1], space.offset[1]], [0.0, 0.0, 1.0]]) @ own
+    points = [p for p in subpaths if len(p)]
+    if not points or not np.all(np.isfinite(root)) or abs(np.linalg.det(root[:2, :2])) < MIN_DETERMINANT:
+        return None
+    back = np.linalg.inv(root)
+    local = np.concatenate(points) @ back[:2, :2].T + back[:2, 2]
+    (x0, y0), (x1, y1) = local.min(axis=0), local.max(axis=0)
+    a, c, e, b, d, f = (float(v) for v in root[:2].ravel())
+    return PaintSpace((a, b, c, d, e, f), (float(x0), float(y0), float(x1), float(y1)))
 
 
 def _mark(

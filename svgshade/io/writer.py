@@ -30,6 +30,7 @@ from ..drawing import Drawing
 from ..labels import same_label
 from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint, TraceStyle, tone_paint
 from .files import atomic_write
+from .gradients import PlacedGradient
 from .layers import (
     DEFAULT_INVISIBLE_LAYER,
     GROUPMODE,
@@ -213,6 +214,12 @@ class DrawnPiece(Protocol):
 
     @property
     def geometry(self) -> BaseGeometry: ...
+
+    @property
+    def gradient(self) -> PlacedGradient | None: ...
+
+    @property
+    def stop_colours(self) -> tuple[str, ...]: ...
 
 
 def _svg(tag: str) -> str:
@@ -411,10 +418,19 @@ def _add_pieces(
     decimals: int,
     simplify: float,
 ) -> None:
-    """A shade's painted pieces, each opaque in its colour (or, over a gradient, the overlay)."""
+    """A shade's painted pieces, each opaque in its colour; over a gradient, in the gradient
+    recoloured (written just before it, in the layer) or, where it cannot be placed, the overlay."""
     for piece in pieces:
         d = geometry_to_path_data(piece.geometry, decimals, simplify)
         if not d:
+            continue
+        if piece.gradient is not None:
+            number = sum(1 for g in layer if g.tag in (_svg("linearGradient"), _svg("radialGradient")))
+            gradient_id = f"{layer.get('id') or 'svgshade-shading'}-gradient-{number + 1}"
+            layer.append(piece.gradient.element(gradient_id, piece.tone, piece.stop_colours))
+            el = _path(layer, css, name, f"fill:url(#{gradient_id});fill-opacity:1;fill-rule:nonzero;stroke:none", d)
+            el.set("data-tone", piece.tone)
+            el.set("data-paint", piece.base)
             continue
         look = Paint(piece.colour, 1.0) if piece.colour is not None else _tone_paint(paint, name, piece.tone, overlay)
         el = _path(layer, css, name, look, d)
@@ -422,12 +438,12 @@ def _add_pieces(
         el.set("data-paint", piece.base)
 
 
-def _path(layer: etree._Element, css: str, name: str, style: Paint, d: str) -> etree._Element:
-    """One ``<path>`` of the Shading layer."""
+def _path(layer: etree._Element, css: str, name: str, style: Paint | str, d: str) -> etree._Element:
+    """One ``<path>`` of the Shading layer, in a paint or a style of its own."""
     el = etree.SubElement(layer, _svg("path"))
     el.set("class", css)
     el.set("data-name", name)
-    el.set("style", style.style())
+    el.set("style", style.style() if isinstance(style, Paint) else style)
     el.set("d", d)
     el.tail = "\n"
     return el

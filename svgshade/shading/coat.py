@@ -14,8 +14,10 @@ from dataclasses import dataclass
 from shapely.geometry.base import BaseGeometry
 
 from ..colour import Palette
+from ..drawing import PaintSpace
 from ..geometry.areas import InkMap
 from ..geometry.overlay import joined_polygons
+from ..io.gradients import PlacedGradient
 from ..paint import HEX_COLOUR
 from .engine import Shade
 
@@ -30,18 +32,21 @@ class PaintedPiece:
     """One piece of a shade's tone over one paint: the tone, the paint under it (``base``,
     ``#rrggbb``, or the paint's own key for a gradient), the colour it is painted (``None``:
     the shade's translucent overlay, for a paint that is no flat colour) and its region
-    (root user units)."""
+    (root user units). Over a gradient, ``gradient`` is that gradient placed where the
+    shape's own lies, painted with ``stop_colours``: each stop's tone colour."""
 
     tone: str
     base: str
     colour: str | None
     geometry: BaseGeometry
+    gradient: PlacedGradient | None = None
+    stop_colours: tuple[str, ...] = ()
 
 
 def painted_pieces(shade: Shade, inkmap: InkMap, palette: Palette) -> list[PaintedPiece]:
     """Every tone of ``shade`` (the shade itself as ``shadow``, then its tones) split by the
-    visible paints of ``inkmap`` under it, each piece in its paint's tone colour. Over a paint
-    that is no flat colour (a gradient) the piece keeps the translucent overlay."""
+    visible paints of ``inkmap`` under it, each piece in its paint's tone colour; over a
+    gradient, the gradient in its stops' tone colours."""
     regions = [("shadow", shade.geometry), *((t.name, t.geometry) for t in shade.tones)]
     pieces = []
     for tone, region in regions:
@@ -57,11 +62,26 @@ def painted_pieces(shade: Shade, inkmap: InkMap, palette: Palette) -> list[Paint
             if piece.is_empty:
                 continue
             colour = fill.paint[0]  # the paint is (fill, alpha): opaque here
-            flat = HEX_COLOUR.fullmatch(colour) is not None
-            base = colour.lower()
-            pieces.append(PaintedPiece(tone, base, palette.colour(base, tone) if flat else None, piece))
+            if HEX_COLOUR.fullmatch(colour) is not None:
+                pieces.append(PaintedPiece(tone, colour.lower(), palette.colour(colour.lower(), tone), piece))
+            else:
+                pieces.append(_over_gradient(tone, colour, fill.shape.paint_space, palette, piece))
             rest = rest.difference(fill.visible_fill)
         rest = joined_polygons(rest, floor)
         if not rest.is_empty:
             pieces.append(PaintedPiece(tone, PAGE, palette.colour(PAGE, tone), rest))
     return pieces
+
+
+def _over_gradient(
+    tone: str, value: str, space: PaintSpace | None, palette: Palette, piece: BaseGeometry
+) -> PaintedPiece:
+    """A piece of ``tone`` over a shape filled with gradient ``value``: the same gradient where
+    the shape's lies, each stop in its colour's tone colour (a colour designer's sheet gives
+    every stop's colour its tones, as it gives a flat paint's). A gradient that cannot be
+    placed (no paint space read, a share of the viewport) keeps the translucent overlay."""
+    placed = PlacedGradient.of(value, space.matrix, space.box) if space is not None else None
+    if placed is None:
+        return PaintedPiece(tone, value, None, piece)
+    colours = tuple(palette.colour(c, tone) if HEX_COLOUR.fullmatch(c) else c for _, c, _ in placed.stops)
+    return PaintedPiece(tone, value, None, piece, placed, colours)
