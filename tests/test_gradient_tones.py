@@ -5,6 +5,8 @@ the shade, each pixel is (near) the model's shadow colour of the pixel the drawi
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import shapely
@@ -35,7 +37,7 @@ def hexed(pixel: np.ndarray) -> str:
     return f"#{r:02x}{g:02x}{b:02x}"
 
 
-def shaded(tmp_path, run, fill: str = "url(#g)", *extra: str) -> tuple:
+def shaded(tmp_path, run, fill: str = "url(#g)", *extra: str) -> tuple[Path, Path]:
     body = DISC.replace('fill="url(#g)"', f'fill="{fill}"')
     source, out = tmp_path / "disc.svg", tmp_path / "out.svg"
     source.write_text(svg_text(body))
