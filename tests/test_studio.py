@@ -389,3 +389,22 @@ def test_tones_set_in_a_session_keep_the_jobs_thresholds_and_need_its_rim_light(
     session.set_tones([])
     assert not session.job.tones.thresholds
     assert session.view(1).shades[0].tones == ()
+
+
+def test_a_further_key_light_is_keyed_as_the_first_and_shades_with_it(bounce):
+    job = bounce
+    text = job.read_text()
+    light = text[text.index("light:") : text.index("shades:")]
+    job.write_text(text.replace(light, LIGHTS_OF_A_KEY_AND_A_FILL))
+    session = Session.open(job)
+    session.set_other_key(6, 0, Sun(20, 30))  # one light on every frame: it is moved on every frame
+    assert session.job.other_keys[0].keys == ((1, Sun(20, 30)),)
+    (view,) = session.view(1).shades
+    frame = session.frame(1)
+    both = build_shade(frame.drawing, session.job.light.at(1), (100, 75), other_keys=(Sun(20, 30),))
+    assert outline(view.d).symmetric_difference(both.geometry).area < 0.03 * both.geometry.area
+    with pytest.raises(InputError, match="1 further key lights, not a number 2"):
+        session.set_other_key(1, 1, Sun(0, 30))
+
+
+LIGHTS_OF_A_KEY_AND_A_FILL = "lights:\n  - sun: {azimuth: 135, elevation: 40}\n  - sun: {azimuth: 45, elevation: 35}\n"

@@ -504,10 +504,20 @@ def test_a_job_with_a_key_and_a_fill_light_shades_and_shows_both(tmp_path, studi
     upper_left, upper_right = pixels[size // 4, size // 4], pixels[size // 4, 3 * size // 4]
     bottom = pixels[size - size // 12, size // 2]
     assert min(upper_left, upper_right) > 2 * bottom  # both keys light the top; neither the bottom
+    # The fill moved from its own fields, low from the right: the shade is the engine's under it.
+    page.locator("#other-keys input[data-field=azimuth]").fill("0")
+    page.locator("#other-keys input[data-field=elevation]").fill("20")
+    page.locator("#other-keys input[data-field=elevation]").press("Tab")
+    moved = build_shade(frame, Sun(135, 35), (100, 75), other_keys=(Sun(0, 20),))
+
+    def drawn_as_moved():
+        return outline(shade_paths(page)["ball"]).symmetric_difference(moved.geometry).area < 0.03 * moved.geometry.area
+
+    wait_for("the fill moved", drawn_as_moved, 30.0)
     page.click("#save")
     wait_until(page, "() => document.getElementById('message').textContent.startsWith('saved')", "the save")
     saved = load_job(job_path)
-    assert (saved.light.at(1), saved.other_keys_at(1)) == (Sun(135, 35), (Sun(45, 35),))
+    assert (saved.light.at(1), saved.other_keys_at(1)) == (Sun(135, 35), (Sun(0, 20),))
 
 
 def test_tones_ticked_on_the_page_are_the_engines_and_saved(tmp_path, studio_on, page):

@@ -287,6 +287,14 @@ class _Live:
         self.session.set_light(ask.frame, light_of_spec(ask.message["light"]))
         return ask.frame
 
+    def _op_other_key(self, ask: _Ask, reply: dict[str, Any]) -> int:
+        """A further key light moved on this frame: ``index`` (from 0) and its light."""
+        index = ask.message["index"]
+        if not isinstance(index, int) or isinstance(index, bool):
+            raise ValueError(f"a further key light's index is a whole number, got {str(index)[:20]!r}")
+        self.session.set_other_key(ask.frame, index, light_of_spec(ask.message["light"]))
+        return ask.frame
+
     def _op_key(self, ask: _Ask, reply: dict[str, Any]) -> int:
         self.session.add_key(ask.frame)
         return ask.frame

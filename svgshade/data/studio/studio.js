@@ -435,6 +435,50 @@ function drawLight() {
   const more = others.length ? ` + ${others.length} key light${others.length > 1 ? "s" : ""}` : "";
   $("light-text").textContent = text + more + timing;
   paintSphere([light, ...others].map(towardLight));
+  drawOtherKeys(others);
+}
+
+// The further key lights' fields, one row each: a sun's azimuth and elevation, or a point
+// light's x, y, z. A change moves that light on this frame, keyed as the first light is.
+function drawOtherKeys(others) {
+  const box = $("other-keys");
+  if (box.children.length !== others.length || [...box.children].some((row, i) => row.dataset.kind !== kindOf(others[i]))) {
+    box.replaceChildren(...others.map((light, index) => otherKeyRow(light, index)));
+  }
+  others.forEach((light, index) => {
+    const values = light.sun ? [light.sun.azimuth, light.sun.elevation] : light.point;
+    box.children[index].querySelectorAll("input").forEach((field, k) => {
+      if (document.activeElement !== field) field.value = round(values[k]);
+    });
+  });
+}
+
+function kindOf(light) {
+  return light.sun ? "sun" : "point";
+}
+
+function otherKeyRow(light, index) {
+  const row = document.createElement("div");
+  row.className = "row";
+  row.dataset.kind = kindOf(light);
+  row.dataset.index = index;
+  const names = light.sun ? ["azimuth", "elevation"] : ["x", "y", "z"];
+  row.append(`key ${index + 2}`);
+  for (const name of names) {
+    const label = document.createElement("label");
+    const field = document.createElement("input");
+    field.type = "number";
+    field.step = "1";
+    field.dataset.field = name;
+    label.append(` ${name} `, field);
+    row.append(label);
+  }
+  row.addEventListener("change", async () => {
+    const values = [...row.querySelectorAll("input")].map((f) => Number(f.value));
+    const moved = light.sun ? { sun: { azimuth: values[0], elevation: values[1] } } : { point: values };
+    take(await ask("other_key", { index, light: moved }));
+  });
+  return row;
 }
 
 function setField(id, value) {
