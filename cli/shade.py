@@ -92,6 +92,13 @@ def shade(
     walk: Annotated[
         bool, typer.Option("--walk", help="Short for --construction walk: the paper's single walk from each click.")
     ] = False,
+    creases: Annotated[
+        bool,
+        typer.Option(
+            "--creases",
+            help="Lines drawn inside a form (a nose, a fold, a seam) crease its surface: the shade follows the fold.",
+        ),
+    ] = False,
     close_gaps: Annotated[
         float,
         typer.Option(
@@ -202,7 +209,7 @@ def shade(
     # The clicks and drags, from the options (with none, the drawing's own: see shade_drawing).
     clicks = [(options.click(s), False) for s in seed or []] + [(options.click(s), True) for s in concave_seed or []]
     shades = tuple(
-        ShadeJob.of(f"shade-{i}", {1: at}, paint, concave=concave, layers=layers, construction=chosen)
+        ShadeJob.of(f"shade-{i}", {1: at}, paint, concave=concave, layers=layers, construction=chosen, creases=creases)
         for i, (at, concave) in enumerate(clicks, start=1)
     )
     shadows = tuple(

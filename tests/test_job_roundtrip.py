@@ -58,6 +58,7 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
             concave=draw(st.booleans()),
             layers=draw(layers),
             construction=draw(constructions),
+            creases=draw(st.booleans()),
         )
         for n in names[:split]
     )

@@ -172,9 +172,9 @@ def test_a_form_is_inflated_once_and_a_relight_only_rethresholds_it(tmp_path, mo
     drawing = svgshade.Analysis(drawing_of(tmp_path, DISC))  # what is found on it, kept
     inflated = []
 
-    def counted(form):
+    def counted(form, creases=None):
         inflated.append(form)
-        return svgshade.geometry.surface.inflate(form)
+        return svgshade.geometry.surface.inflate(form, creases=creases)
 
     monkeypatch.setattr(svgshade.geometry.areas, "inflate", counted)
     first = svgshade.build_shade(drawing, svgshade.Sun(135, 40), (100, 100))
@@ -240,9 +240,9 @@ def test_a_pose_drawn_again_is_inflated_once_a_run_and_shades_the_same(tmp_path,
     inflated: list[BaseGeometry] = []
     plain_inflate = svgshade.geometry.surface.inflate
 
-    def counted(form, cells=None):
+    def counted(form, cells=None, creases=None):
         inflated.append(form)
-        return plain_inflate(form, cells)
+        return plain_inflate(form, cells, creases)
 
     outputs = {}
     for memo in ("kept", "none"):
@@ -250,7 +250,11 @@ def test_a_pose_drawn_again_is_inflated_once_a_run_and_shades_the_same(tmp_path,
         with monkeypatch.context() as patch:
             patch.setattr(svgshade.geometry.surface, "inflate", counted)
             if memo == "none":
-                patch.setattr(svgshade.geometry.surface.SurfaceMemo, "inflated", lambda self, form: counted(form))
+                patch.setattr(
+                    svgshade.geometry.surface.SurfaceMemo,
+                    "inflated",
+                    lambda self, form, creases=None: counted(form, creases=creases),
+                )
             inflated.clear()
             run_job(load_job(tmp_path / memo / "job.yaml"))
         outputs[memo] = {p.name: p.read_bytes() for p in sorted((tmp_path / memo / "out").glob("*.svg"))}

@@ -201,6 +201,8 @@ class ShadeJob(_Strict):
     concave: bool = False
     construction: Construction = DEFAULT_CONSTRUCTION  # how the shade is built (svgshade.constructions)
     layers: tuple[str, ...] | None = None
+    #: Lines drawn inside the form (a nose, a fold) crease its surface (svgshade.shading.engine).
+    creases: bool = False
 
     @model_validator(mode="before")
     @classmethod
@@ -228,6 +230,7 @@ class ShadeJob(_Strict):
         concave: bool = False,
         layers: Sequence[str] | None = None,
         construction: Construction = DEFAULT_CONSTRUCTION,
+        creases: bool = False,
     ) -> ShadeJob:
         """A shade clicked at ``clicks`` (frame -> click), in ``paint``; only what differs from
         a default is set, and so written back (:func:`job_text`)."""
@@ -239,6 +242,8 @@ class ShadeJob(_Strict):
             fields["construction"] = construction
         if layers:
             fields["layers"] = tuple(layers)
+        if creases:
+            fields["creases"] = True
         return cls(**fields)
 
     @property
@@ -261,8 +266,9 @@ class ShadeJob(_Strict):
         """The same shade with only what :meth:`of` sets set: as :func:`job_text` writes it,
         however its file spelled it (``walk: true``, ``concave: false``)."""
         return ShadeJob.of(
-            self.name, self.clicks, self.paint, concave=self.concave, layers=self.layers, construction=self.construction
-        )
+            self.name, self.clicks, self.paint, concave=self.concave, layers=self.layers,
+            construction=self.construction, creases=self.creases,
+        )  # fmt: skip
 
 
 class ShadowJob(_Strict):

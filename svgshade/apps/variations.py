@@ -136,6 +136,7 @@ class PlannedShade:
     layers: tuple[str, ...] | None
     construction: Construction
     joined: tuple[Point, ...] = ()
+    creases: bool = False
 
     @classmethod
     def of(cls, name: str, clicks: tuple[Point, ...], spec: ShadeJob | None) -> PlannedShade:
@@ -144,7 +145,7 @@ class PlannedShade:
         seed, joined = clicks[0], clicks[1:]
         if spec is None:
             return cls(name, seed, False, None, DEFAULT_CONSTRUCTION, joined)
-        return cls(name, seed, spec.concave, spec.layers, spec.construction, joined)
+        return cls(name, seed, spec.concave, spec.layers, spec.construction, joined, spec.creases)
 
 
 @dataclass(frozen=True)
@@ -343,6 +344,7 @@ def build_planned(
         return build_shade(
             frame, light, item.seed, name=item.name, concave=item.concave, bounds=bounds,
             construction=item.construction, joined=item.joined, tones=tones, other_keys=other_keys,
+            creases=item.creases,
         )  # fmt: skip
     return build_shadow(frame, light, item.start, item.end, name=item.name, bounds=bounds)
 

@@ -58,6 +58,10 @@ PART_UNPAINTED = 0.02
 #: Another piece of the same paint larger than this share of the area, touching a shape
 #: painted over the area, means that shape divides the area: it is no detail.
 DIVIDES = 0.01
+#: A detail this elongated (:func:`_elongation`: about a line thirteen times as long as it is
+#: wide; OpenMoji's frog's smile is 5.7) is a line drawn on the form: a crease, when creases
+#: are asked for. A band of teeth (4.5) or a tongue (3) is a shape, not a line.
+CREASE_ELONGATION = 5.0
 #: A form runs on under the shapes in front of it when that adds more than this share of it.
 HIDDEN_FRACTION = 0.01
 
@@ -72,10 +76,12 @@ class Form:
     another click only re-thresholds the kept normals.
     """
 
-    def __init__(self, silhouette: BaseGeometry) -> None:
+    def __init__(self, silhouette: BaseGeometry, creases: BaseGeometry | None = None) -> None:
         self.silhouette = silhouette
+        self.creases = creases  # lines drawn inside it that fold its surface (svgshade.geometry.surface.inflate)
         self._surface: Surface | None = None
         self._heights: Heights | None = None
+        self._creased: dict[bytes, Form] = {}  # this form with creases, by their geometry
 
     @property
     def heights(self) -> Heights:
@@ -93,12 +99,27 @@ class Form:
         """The inflated surface, built once; taken from ``memo`` when an earlier frame of
         the same run had this very form."""
         if self._surface is None:
-            self._surface = inflate(self.silhouette) if memo is None else memo.inflated(self.silhouette)
+            if memo is None:
+                self._surface = inflate(self.silhouette, creases=self.creases)
+            else:
+                self._surface = memo.inflated(self.silhouette, self.creases)
         return self._surface
+
+    def creased(self, lines: Sequence[Polygon]) -> Form:
+        """This form with ``lines`` (polygons inside it) as creases of its surface, kept: every
+        copy of an area shares its form, and so its creased form."""
+        if not lines:
+            return self
+        creases = shapely.union_all(list(lines))
+        key = shapely.to_wkb(creases, hex=False, output_dimension=2, include_srid=False)
+        if key not in self._creased:
+            self._creased[key] = Form(self.silhouette, creases)
+        return self._creased[key]
 
     def __getstate__(self) -> dict[str, object]:
         # The surface is rebuilt where it is needed rather than sent to another process.
-        return {"silhouette": self.silhouette, "_surface": None, "_heights": None}
+        return {"silhouette": self.silhouette, "creases": self.creases, "_surface": None, "_heights": None,
+                "_creased": {}}  # fmt: skip
 
 
 @dataclass(frozen=True, eq=False)
@@ -121,6 +142,13 @@ class Area:
     pixel: float
     form: Form
     order: int | None = None
+
+    @property
+    def crease_lines(self) -> tuple[Polygon, ...]:
+        """The details drawn as open lines (a nose, a fold, a seam: elongated past
+        :data:`CREASE_ELONGATION`), which may crease the form's surface (``--creases``). A
+        closed outline drawn on the form (a mouth's, its ink a ring) is a feature, not a fold."""
+        return tuple(d for d in self.details if not d.interiors and _elongation(d) > CREASE_ELONGATION)
 
     def contains(self, points: np.ndarray) -> np.ndarray:
         """Boolean (n,) mask of ``points`` (n, 2) inside the area."""
@@ -518,6 +546,12 @@ def _hidden_part(
     if any(found.intersects(g) and overlay.intersection(g, area.polygon).area <= 0 for g in shown):
         return None  # it joins a piece of them that shows elsewhere
     return Polygon(found.exterior, [h for h in found.interiors if Polygon(h).area >= DETAIL_FRACTION * found.area])
+
+
+def _elongation(polygon: Polygon) -> float:
+    """How far ``polygon`` is from a disc: its perimeter squared over 4 pi its area (1 for a
+    disc, about 3 for a line eight times as long as it is wide, 5 for one of thirteen)."""
+    return polygon.length**2 / (4.0 * math.pi * polygon.area) if polygon.area > 0 else math.inf
 
 
 def _is_detail(

@@ -453,14 +453,16 @@ class SurfaceMemo:
         self._kept: OrderedDict[bytes, Surface] = OrderedDict()
         self.inflations = 0  # surfaces built, not found (for tests and benchmarks)
 
-    def inflated(self, form: BaseGeometry) -> Surface:
-        """``inflate(form)``, built only if this memo has not built it already."""
+    def inflated(self, form: BaseGeometry, creases: BaseGeometry | None = None) -> Surface:
+        """``inflate(form, creases=creases)``, built only if this memo has not built it already."""
         key = shapely.to_wkb(form, hex=False, output_dimension=2, include_srid=False)
+        if creases is not None:
+            key += b"|" + shapely.to_wkb(creases, hex=False, output_dimension=2, include_srid=False)
         found = self._kept.get(key)
         if found is not None:
             self._kept.move_to_end(key)
             return found
-        built = self._kept[key] = inflate(form)
+        built = self._kept[key] = inflate(form, creases=creases)
         self.inflations += 1
         if len(self._kept) > self.size:
             self._kept.popitem(last=False)
@@ -504,14 +506,25 @@ def _polygons_one_by_one(points: np.ndarray, ring_starts: np.ndarray, polygon_st
     return found
 
 
-def inflate(form: BaseGeometry, cells: int | None = None) -> Surface:
+def inflate(form: BaseGeometry, cells: int | None = None, creases: BaseGeometry | None = None) -> Surface:
     """The surface inflated from ``form`` (a Polygon or MultiPolygon in user units), its
     silhouette the form's boundary: outline and holes alike; on a grid of ``cells`` along
-    its longer side (by default, :func:`grid_cells` of it)."""
+    its longer side (by default, :func:`grid_cells` of it).
+
+    ``creases`` (polygons inside the form: the ink of a nose line, a fold, a seam) are cut out
+    of it after its notches are closed, so that the surface folds along each as along a
+    silhouette of either side, as Johnston's Lumo reads interior lines (past the paper). A
+    crease thinner than a cell leaves the nodes either side of it inside: the links between
+    them that cross it are found too (:func:`_crease_links`), and each side meets it."""
     shape = _oriented(_without_notches(form))
     if shape.is_empty:
         raise ValueError("a surface needs a form with area")
     cells = cells or grid_cells(shape)
+    folds = None
+    if creases is not None and not creases.is_empty:
+        cut = _oriented(shape.difference(creases))
+        if not cut.is_empty:
+            shape, folds = cut, shapely.get_coordinates(creases.boundary)
     x0, y0, x1, y1 = shape.bounds
     h = max(x1 - x0, y1 - y0) / cells
     # Cells a side, rounded so that the same form at another scale gets the same grid (the
@@ -523,7 +536,7 @@ def inflate(form: BaseGeometry, cells: int | None = None) -> Surface:
     inside = np.asarray(shapely.contains_xy(shape, gx, gy), dtype=bool)
     inside[[0, -1], :] = False  # the margin keeps every neighbour of an inside node on the grid
     inside[:, [0, -1]] = False
-    nx, ny = _harmonic_normals(shape, gx, gy, inside)
+    nx, ny = _harmonic_normals(shape, gx, gy, inside, folds)
     return Surface(xs=xs, ys=ys, nx=nx, ny=ny)
 
 
@@ -723,10 +736,12 @@ def _outward_links(inside: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarr
 
 
 def _harmonic_normals(
-    shape: BaseGeometry, gx: np.ndarray, gy: np.ndarray, inside: np.ndarray
+    shape: BaseGeometry, gx: np.ndarray, gy: np.ndarray, inside: np.ndarray, folds: np.ndarray | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """Laplace's equation for ``nx`` and ``ny`` on the inside nodes, the outline's outward
-    normal on the silhouette; both (rows, columns), carried past the silhouette outside."""
+    normal on the silhouette; both (rows, columns), carried past the silhouette outside.
+    ``folds`` are points (k, 2) along the creases cut out of ``shape``, near which links
+    between inside nodes are looked at for crossings too."""
     h = float(gx[0, 1] - gx[0, 0])
     r, c, dr, dc = _outward_links(inside)
     start = np.stack([gx[r, c], gy[r, c]], axis=1)
@@ -738,6 +753,15 @@ def _harmonic_normals(
         theta[missed] = _crossing(shape, start[missed], step[missed])
         normal[missed] = silhouette.normal_near(start[missed] + theta[missed, None] * step[missed])
     crossing = start + theta[:, None] * step
+    guess_from = (crossing, normal)  # the cubic guess reads the silhouette's crossings only
+    crossed = _crease_links(silhouette, folds, gx, gy, inside) if folds is not None else None
+    if crossed is not None:  # links between inside nodes that cross a crease: boundary links too
+        fr, fc, fdr, fdc, ftheta, fnormal = crossed
+        r, c, dr, dc = (np.concatenate(p) for p in ((r, fr), (c, fc), (dr, fdr), (dc, fdc)))
+        theta, normal = np.concatenate([theta, ftheta]), np.concatenate([normal, fnormal])
+        crease_links = len(fr)
+    else:
+        crease_links = 0
     # Ghost value g on the link's outer node, extrapolated through the silhouette value at
     # theta: g = u + (n - u) / theta, so the stencil's -g moves (1/theta - 1) onto the
     # diagonal and n / theta onto the right-hand side.
@@ -747,10 +771,18 @@ def _harmonic_normals(
     rhs = np.zeros((2, *inside.shape))
     for k in range(2):
         np.add.at(rhs[k], (r, c), normal[:, k] / theta)
-    solved = _solve(diagonal, rhs, inside, _harmonic_guess(crossing, normal, gx, gy, inside))
+    width = inside.shape[1]
+    cut = (
+        (r[-crease_links:] * width + c[-crease_links:], (r + dr)[-crease_links:] * width + (c + dc)[-crease_links:])
+        if crease_links
+        else None
+    )
+    solved = _solve(diagonal, rhs, inside, _harmonic_guess(*guess_from, gx, gy, inside), cut)
     # Outside: each ghost node the mean of its extrapolations, then the field carried on outwards.
     total = np.zeros_like(rhs)
     seen = np.zeros(inside.shape)
+    if crease_links:  # a crease link's far node is inside, with its own value: no ghost
+        r, c, dr, dc, theta, normal = (a[:-crease_links] for a in (r, c, dr, dc, theta, normal))
     ghost_at = (r + dr, c + dc)
     for k in range(2):
         u = solved[k, r, c]
@@ -759,6 +791,60 @@ def _harmonic_normals(
     ghost = seen > 0
     field = np.where(ghost, total / np.maximum(seen, 1.0), solved)
     return _carried_out(field, inside | ghost)
+
+
+#: Candidate links for a crease lie within this many cells of its rings.
+CREASE_REACH = 1.5
+
+
+def _crease_links(
+    silhouette: _Silhouette, folds: np.ndarray, gx: np.ndarray, gy: np.ndarray, inside: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None:
+    """The links between two inside nodes that cross the silhouette near ``folds`` (points
+    (k, 2) along the creases: a crease thinner than a cell has a node either side of it):
+    each one's node (rows, columns), step (rows, columns), share to the crossing and outward
+    normal there, as :meth:`_Silhouette.link_crossings` gives them; ``None`` when there is
+    none."""
+    h = float(gx[0, 1] - gx[0, 0])
+    near = np.zeros(inside.shape, dtype=bool)
+    x0, y0 = float(gx[0, 0]), float(gy[0, 0])
+    # The creases' points, and points between them a third of a cell apart at most.
+    dense = [folds]
+    if len(folds) > 1:
+        gaps = np.hypot(*np.diff(folds, axis=0).T)
+        for k in range(1, int(min(np.ceil(gaps.max() / (h / 3.0)), 64))):
+            share = k / np.ceil(gaps.max() / (h / 3.0))
+            dense.append(folds[:-1] + share * np.diff(folds, axis=0))
+    for points in dense:
+        cols = np.clip(np.rint((points[:, 0] - x0) / h).astype(int), 0, inside.shape[1] - 1)
+        rows = np.clip(np.rint((points[:, 1] - y0) / h).astype(int), 0, inside.shape[0] - 1)
+        near[rows, cols] = True
+    reach = math.ceil(CREASE_REACH)
+    grown = near.copy()
+    for _ in range(reach):
+        grown[1:] |= grown[:-1]
+        grown[:-1] |= grown[1:]
+        grown[:, 1:] |= grown[:, :-1]
+        grown[:, :-1] |= grown[:, 1:]
+    found = []
+    for row_step, column_step in _LINKS:
+        rows, cols = np.nonzero(inside & grown)
+        to_r, to_c = rows + row_step, cols + column_step
+        ok = (to_r >= 0) & (to_r < inside.shape[0]) & (to_c >= 0) & (to_c < inside.shape[1])
+        rows, cols, to_r, to_c = rows[ok], cols[ok], to_r[ok], to_c[ok]
+        both = inside[to_r, to_c]
+        found.append((rows[both], cols[both], row_step, column_step))
+    r = np.concatenate([f[0] for f in found])
+    c = np.concatenate([f[1] for f in found])
+    dr = np.concatenate([np.full(len(f[0]), f[2]) for f in found])
+    dc = np.concatenate([np.full(len(f[0]), f[3]) for f in found])
+    if len(r) == 0:
+        return None
+    theta, normal = silhouette.link_crossings(gx[0], gy[:, 0], r, c, dr, dc)
+    crossed = ~np.isnan(theta)
+    if not crossed.any():
+        return None
+    return r[crossed], c[crossed], dr[crossed], dc[crossed], theta[crossed], normal[crossed]
 
 
 def _harmonic_guess(
@@ -798,10 +884,18 @@ def _harmonic_guess(
     return np.stack(fields) * inside
 
 
-def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray, guess: np.ndarray) -> np.ndarray:
+def _solve(
+    diagonal: np.ndarray,
+    rhs: np.ndarray,
+    inside: np.ndarray,
+    guess: np.ndarray,
+    cut: tuple[np.ndarray, np.ndarray] | None = None,
+) -> np.ndarray:
     """The 5-point system ``diagonal u - (sum of inside neighbours) = rhs`` on the inside
     nodes, for both right-hand sides ``rhs`` (2, rows, columns) at once, from ``guess`` (2,
-    rows, columns; 0 outside); 0 elsewhere.
+    rows, columns; 0 outside); 0 elsewhere. ``cut`` are links (node, neighbour: flat indices
+    of one grid, both ways round) a crease crosses: there the neighbour is no neighbour, its
+    term in the sum taken out (the crease's boundary terms are in ``diagonal`` and ``rhs``).
 
     Conjugate gradients on the stencil itself, preconditioned by the diagonal: the system is
     symmetric and diagonally dominant, and numpy does each step on the whole grid. (A sparse
@@ -839,11 +933,17 @@ def _solve(diagonal: np.ndarray, rhs: np.ndarray, inside: np.ndarray, guess: np.
 
     around = _neighbours(n, columns)
 
+    if cut is not None:  # both fields: the second lies ``size`` further along
+        node = np.concatenate([cut[0], cut[0] + size]) - columns  # in a run over ``span``
+        neighbour_of = np.concatenate([cut[1], cut[1] + size])
+
     def apply(u: np.ndarray) -> np.ndarray:
         """The stencil over ``span`` of ``u`` (2 * rows * columns,)."""
         out = centre * u[span]
         for neighbour in around:
             out -= u[neighbour]
+        if cut is not None:
+            np.add.at(out, node, u[neighbour_of])
         return out
 
     def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -45,7 +45,7 @@ from ..constructions import CONSTRUCTIONS, DEFAULT_CONSTRUCTION, Construction
 from ..drawing import Drawing, Point
 from ..errors import InputError
 from ..geometry.analysis import Analysis
-from ..geometry.areas import ALL_INK, DETAIL_FRACTION, Area, Bounds
+from ..geometry.areas import ALL_INK, DETAIL_FRACTION, Area, Bounds, Form
 from ..geometry.overlay import intersection, joined_polygons, polygons_over
 from ..geometry.surface import SurfaceMemo
 from ..io.flatten import catmull_rom
@@ -308,12 +308,13 @@ def build_shade(
     surfaces: SurfaceMemo | None = None,
     tones: ToneSet = NO_TONES,
     other_keys: Sequence[Light] = (),
+    creases: bool = False,
 ) -> Shade:
     """Build the shade of the closed area around ``seed`` (x, y) under ``light``, by
     ``construction`` (see the module docstring). ``joined`` are clicks in further areas that
     form one form with the seed's (:meth:`InkMap.united`; they must touch it or each other).
     ``other_keys`` are further key lights: the shade is then where none of them reaches
-    (:func:`shade_in_area`).
+    (:func:`shade_in_area`). With ``creases``, lines drawn inside the form fold its surface.
 
     ``subject`` is the drawing, or an :class:`~svgshade.geometry.analysis.Analysis` of it that
     keeps the areas found for the next call. ``bounds`` says which ink bounds the area: its
@@ -327,7 +328,7 @@ def build_shade(
     area = inkmap.united([seed, *joined], detail_fraction) if joined else inkmap.area_at(seed, detail_fraction)
     shade = shade_in_area(
         area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction, surfaces=surfaces,
-        tones=tones, other_keys=other_keys,
+        tones=tones, other_keys=other_keys, creases=creases,
     )  # fmt: skip
     if not joined:
         return shade
@@ -345,6 +346,7 @@ def shade_in_area(
     surfaces: SurfaceMemo | None = None,
     tones: ToneSet = NO_TONES,
     other_keys: Sequence[Light] = (),
+    creases: bool = False,
 ) -> Shade:
     """The shade construction of section 4.2 inside an already found area, by
     ``construction`` (see the module docstring); a surface is taken from ``surfaces`` when
@@ -356,14 +358,20 @@ def shade_in_area(
     light reaches, the intersection of each one's shade by the same construction; each
     shadow tone likewise, and the highlight is wherever any key light gives one, off the
     shade. The shade line (what propagation compares) stays ``light``'s: a form's widths
-    along one light are what carry it from frame to frame."""
+    along one light are what carry it from frame to frame.
+
+    Past the paper too, and only when asked (``creases``: issue 23 has details never shape
+    the surface): the lines drawn inside the form (:attr:`Area.crease_lines`: a nose, a fold,
+    a seam) crease its surface, as Lumo reads interior lines; the surface construction and
+    the tones read the creased surface."""
     threshold = tones.shadow_threshold if tones.thresholds else None
-    shade = _built(area, light, name, concave, protect, construction, surfaces, threshold)
+    form = area.form.creased(area.crease_lines) if creases else area.form
+    shade = _built(area, light, name, concave, protect, construction, surfaces, threshold, form)
     if other_keys:
-        shade = _under_every_key(shade, other_keys, construction, surfaces, threshold, protect)
+        shade = _under_every_key(shade, other_keys, construction, surfaces, threshold, protect, form)
     if not tones.extra:
         return shade
-    found = tone_regions(area, light, concave, shade.geometry, tones, protect, surfaces, tuple(other_keys))
+    found = tone_regions(area, light, concave, shade.geometry, tones, protect, surfaces, tuple(other_keys), form)
     return dataclasses.replace(shade, tones=found)
 
 
@@ -374,6 +382,7 @@ def _under_every_key(
     surfaces: SurfaceMemo | None,
     threshold: float | None,
     protect: BaseGeometry | None,
+    form: Form,
 ) -> Shade:
     """``shade`` (under its own light) cut to where none of ``other_keys`` reaches either:
     the intersection of every key light's shade of the same area, by the same construction."""
@@ -381,7 +390,7 @@ def _under_every_key(
     for other in other_keys:
         if geometry.is_empty:
             break
-        under = _built(shade.area, other, shade.name, shade.concave, protect, construction, surfaces, threshold)
+        under = _built(shade.area, other, shade.name, shade.concave, protect, construction, surfaces, threshold, form)
         geometry = joined_polygons(intersection(geometry, under.geometry), CRUMB_FRACTION * shade.area.outline.area)
     pieces = len(shapely.get_parts(geometry)) if not geometry.is_empty else 0
     lines = pieces if construction == "surface" else shade.lines
@@ -397,16 +406,18 @@ def _built(
     construction: Construction,
     surfaces: SurfaceMemo | None,
     threshold: float | None,
+    form: Form,
 ) -> Shade:
     """:func:`shade_in_area`'s shade itself (``threshold``: the surface's shadow tone's, when
-    tones are asked for; ``None``, the plain shade)."""
+    tones are asked for; ``None``, the plain shade), on ``form``'s surface."""
     if construction not in CONSTRUCTIONS:
         raise InputError(f"a construction is one of {', '.join(CONSTRUCTIONS)}, got {construction!r}")
     if construction != "walk" and (isinstance(light, PointLight) or light.theta > 0.0):
         if construction == "surface":
             return _on_surface(
-                area, light, name=name, concave=concave, protect=protect, surfaces=surfaces, threshold=threshold
-            )
+                area, light, name=name, concave=concave, protect=protect, surfaces=surfaces, threshold=threshold,
+                form=form,
+            )  # fmt: skip
         return _swept(area, light, name=name, concave=concave, protect=protect)
     walker = Walker(area, light, concave)
     start = walker.chord(float(area.seed[0]), float(area.seed[1]))
@@ -491,6 +502,7 @@ def _on_surface(
     protect: BaseGeometry | None,
     surfaces: SurfaceMemo | None,
     threshold: float | None = None,
+    form: Form | None = None,
 ) -> Shade:
     """The shade read off the form's surface: where it faces away from the light, clipped to
     the area (so it passes under details and is cut out where they are drawn on top).
@@ -499,7 +511,7 @@ def _on_surface(
     its chords among them: propagation (section 5) compares their widths, which do not
     depend on how the shade's outline is drawn.
     """
-    surface = area.form.surface_from(surfaces)
+    surface = (form or area.form).surface_from(surfaces)
     if threshold is None:  # n . l < 0, contoured through the smooth quantity without a kink
         region = surface.region(light, concave)
     else:  # a tone asked for: n . l < threshold, its terminator snapped onto the curve itself

@@ -27,7 +27,7 @@ from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from ..errors import InputError
-from ..geometry.areas import Area
+from ..geometry.areas import Area, Form
 from ..geometry.overlay import intersection, joined_polygons, union_all
 from ..geometry.surface import Surface, SurfaceMemo
 from ..light import Light
@@ -108,13 +108,14 @@ def tone_regions(
     protect: BaseGeometry | None = None,
     surfaces: SurfaceMemo | None = None,
     other_keys: tuple[Light, ...] = (),
+    form: Form | None = None,
 ) -> tuple[Tone, ...]:
     """The tones of the shade ``shade`` of ``area`` under ``light``, besides the shade itself,
     read off the area's form's surface and clipped to the area (and clear of ``protect``'s
     ink): a second shadow inside ``shade``, a highlight outside it. With further key lights
     ``other_keys``, a shadow tone is where every key light leaves it (the intersection) and
     the highlight is where any one gives it (the union)."""
-    surface = area.form.surface_from(surfaces).refined
+    surface = (form or area.form).surface_from(surfaces).refined  # ``form``: the area's, or creased
     found = []
     for name, threshold in tones.extra:
         keys = (tones.rim,) if name == "rim" and tones.rim is not None else (light, *other_keys)
