@@ -257,3 +257,33 @@ def test_the_extension_replaces_only_svgshades_own_shading_layers():
     assert extension._is_shading_layer(marked)
     assert extension._is_shading_layer(legacy)
     assert not any(extension._is_shading_layer(e) for e in users)
+
+
+def test_the_creases_tick_folds_the_shade_as_the_command_line_does(tmp_path, run):
+    """A face with a fold line drawn inside it, selected, Creases ticked: the Shading layer's
+    shade is the one ``svgshade shade --creases`` writes, and not the plain one."""
+    import subprocess
+
+    from svgshade.io.safexml import parse_svg_bytes
+
+    drawing = tmp_path / "fold.svg"
+    drawing.write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200" width="200" height="200">'
+        '<circle id="face" cx="100" cy="100" r="60" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
+        '<path d="M 55 100 H 145" fill="none" stroke="#000" stroke-width="2"/></svg>'
+    )
+
+    def shade_d(data: bytes) -> str:
+        (path,) = parse_svg_bytes(data, "out").getroot().xpath("//*[@class='svgshade-shade']")
+        return path.get("d")
+
+    ticked = subprocess.run(
+        [sys.executable, str(SCRIPT), "--id=face", "--azimuth=270", "--elevation=40", "--creases=true", str(drawing)],
+        capture_output=True, check=True, timeout=120,
+    )  # fmt: skip
+    for flag, out in (("--creases", "creased.svg"), (None, "plain.svg")):
+        args = ["shade", drawing, "-o", tmp_path / out, "--sun", "270,40", "--seed", "id:face", "--color", "#1d1a3a",
+                "--opacity", "0.4"]  # fmt: skip
+        assert run(*args, *([flag] if flag else []))[0] == 0
+    assert shade_d(ticked.stdout) == shade_d((tmp_path / "creased.svg").read_bytes())
+    assert shade_d(ticked.stdout) != shade_d((tmp_path / "plain.svg").read_bytes())

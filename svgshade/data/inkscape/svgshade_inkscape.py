@@ -67,6 +67,7 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         pars.add_argument("--color", type=_colour, default=_colour("#1d1a3a"))
         pars.add_argument("--opacity", type=float, default=0.4)
         pars.add_argument("--concave", type=inkex.Boolean, default=False)
+        pars.add_argument("--creases", type=inkex.Boolean, default=False)
         pars.add_argument("--tones", default="shadow")
         pars.add_argument("--paint", default="overlay", choices=["overlay", "palette"])
         pars.add_argument("--palette", default="")
@@ -213,6 +214,8 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
             look += ["--trace"]
         if self.options.cast_shadows:
             look += ["--cast-shadows"]
+        if self.options.creases:
+            look += ["--creases"]
         return look
 
     def _run(self, args, source):
