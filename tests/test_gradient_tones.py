@@ -84,3 +84,28 @@ def test_recolor_repaints_a_gradients_stops_byte_for_byte_as_shading_with_that_p
     assert code == 0, err
     assert (tmp_path / "recoloured.svg").read_bytes() == direct.read_bytes()
     assert b"#402060" in direct.read_bytes()
+
+
+def test_a_shade_over_a_gradient_that_fades_out_keeps_the_overlay_and_darkens(tmp_path, run):
+    """A shading layer that fades to transparent (as Fluent's emoji draw theirs) over a flat
+    paint: its tone in the same fade would shade nothing, so the piece keeps the translucent
+    overlay, and the rendered shade is darker than the drawing everywhere inside it."""
+    fade = (
+        '<defs><radialGradient id="f" cx="0.4" cy="0.4" r="0.6"><stop offset="0" stop-color="#ffffff" '
+        'stop-opacity="0.6"/><stop offset="1" stop-color="#ffffff" stop-opacity="0"/></radialGradient></defs>'
+        '<circle cx="100" cy="100" r="60" fill="#d04020"/><circle cx="100" cy="100" r="60" fill="url(#f)"/>'
+    )
+    source, out = tmp_path / "fade.svg", tmp_path / "out.svg"
+    source.write_text(svg_text(fade))
+    code, _, err = run("shade", source, "-o", out, "--sun", "135,30", "--seed", "100,100", "--paint", "palette")
+    assert code == 0, err
+    root = etree.fromstring(out.read_bytes())
+    pieces = root.xpath("//*[@class='svgshade-shade']")
+    assert pieces
+    assert all("url(" not in p.get("style") for p in pieces)
+    before, after = (render(etree.parse(str(p)), 200).astype(float) for p in (source, out))
+    shade = svgshade.build_shade(svgshade.read_svg(source), svgshade.Sun(135, 30), (100, 100)).geometry
+    ys, xs = np.mgrid[0:200, 0:200] + 0.5
+    inside = shapely.contains_xy(shade.buffer(-3), xs, ys)
+    assert inside.sum() > 300
+    assert (after[inside][:, :3].sum(axis=1) < before[inside][:, :3].sum(axis=1) - 30).all()

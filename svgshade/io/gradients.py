@@ -116,6 +116,8 @@ _DEFAULTS = {
     "linearGradient": {"x1": 0.0, "y1": 0.0, "x2": 1.0, "y2": 0.0},
     "radialGradient": {"cx": 0.5, "cy": 0.5, "r": 0.5, "fr": 0.0},
 }
+#: A stop at or above this opacity is opaque.
+OPAQUE_STOP = 0.999
 #: A gradient stop: its offset (0-1), its colour (``#rrggbb``) and its opacity as written.
 Stop = tuple[float, str, str]
 
@@ -180,6 +182,11 @@ class PlacedGradient:
         a, c, e, b, d, f = (float(v) for v in matrix[:2].ravel())
         return cls(kind, tuple(sorted(geometry.items())), (a, b, c, d, e, f), fields.get("spreadMethod"), stops)
 
+    @property
+    def opaque(self) -> bool:
+        """Whether every stop is opaque (what a tone painted opaque over it may take)."""
+        return all(_opacity(opacity) >= OPAQUE_STOP for _, _, opacity in self.stops)
+
     def element(self, element_id: str, tone: str, colours: Sequence[str]) -> etree._Element:
         """The gradient as an SVG element of id ``element_id``, its stops in ``colours`` (one a
         stop, in order), each recording the ``tone`` and the colour it was painted from
@@ -212,3 +219,10 @@ def _matrix(m: tuple[float, float, float, float, float, float]) -> np.ndarray:
 def _stop(text: str) -> Stop:
     offset, colour, opacity = text.split(" ")
     return float(offset), colour, opacity
+
+
+def _opacity(text: str) -> float:
+    try:
+        return float(text[:-1]) / 100.0 if text.endswith("%") else float(text)
+    except ValueError:
+        return 1.0
