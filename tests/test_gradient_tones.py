@@ -13,7 +13,7 @@ import shapely
 from lxml import etree
 
 import svgshade
-from helpers import svg_text
+from helpers import FIXTURES, svg_text
 from svgshade.colour import ToneModel
 from svgshade.io.render import render
 
@@ -109,3 +109,30 @@ def test_a_shade_over_a_gradient_that_fades_out_keeps_the_overlay_and_darkens(tm
     inside = shapely.contains_xy(shade.buffer(-3), xs, ys)
     assert inside.sum() > 300
     assert (after[inside][:, :3].sum(axis=1) < before[inside][:, :3].sum(axis=1) - 30).all()
+
+
+@pytest.mark.parametrize("name", ["red-apple", "grinning-face", "tangerine"])
+def test_real_gradient_drawings_shade_visibly_in_palette_paint(tmp_path, run, name):
+    """Fluent's emoji (every part a gradient; fixtures/CREDITS.md), shaded in palette paint
+    with tones: the command writes one path a tone piece, and rendered, the shade is darker
+    than the drawing across most of its inside (no piece painted in a fade that shows nothing)."""
+    source, out = FIXTURES / "fluent" / f"{name}.svg", tmp_path / "out.svg"
+    args = ["--sun", "135,35", "--seed", "area:1", "--paint", "palette", "--tones", "shadow2,highlight"]
+    code, _, err = run("shade", source, "-o", out, *args)
+    assert code == 0, err
+    assert etree.fromstring(out.read_bytes()).xpath("//*[@class='svgshade-shade']")
+    width = 256
+    before, after = (render(etree.parse(str(p)), width).astype(float) for p in (source, out))
+    drawing = svgshade.read_svg(source)
+    catalog = svgshade.Analysis(drawing)
+    from svgshade.geometry.catalog import list_areas
+
+    first = list_areas(drawing)[0]
+    shade = svgshade.build_shade(catalog, svgshade.Sun(135, 35), first.point).geometry
+    x0, y0, w, _ = drawing.viewbox
+    scale = width / w
+    ys, xs = np.mgrid[0:width, 0:width] + 0.5
+    inside = shapely.contains_xy(shade.buffer(-2.0 / scale), x0 + xs / scale, y0 + ys / scale)
+    assert inside.sum() > 200
+    darker = after[inside][:, :3].sum(axis=1) < before[inside][:, :3].sum(axis=1) - 15
+    assert darker.mean() > 0.9

@@ -414,3 +414,15 @@ def test_a_suns_snap_gradient_is_the_quantitys_own():
             built._below_at(points - np.array([0.0, h]), sun, threshold, concave),
         )
         assert np.allclose(qy, (ahead - behind) / (2 * h), atol=1e-3)
+
+
+def test_a_form_thinner_than_the_grid_inflates_flat_and_shades_nothing():
+    """A sliver so thin that no grid node lies inside it (the fuzzer's mutated Twemoji drawing
+    found one): a flat surface, an empty shade, no crash."""
+    from shapely.geometry import Polygon
+
+    sliver = Polygon([(0, 0), (100, 0.01), (100, 0.03)])
+    surface = svgshade.geometry.surface.inflate(sliver)
+    assert not np.any(surface.nx)
+    assert not np.any(surface.ny)
+    assert surface.region(svgshade.Sun(90, 30)).is_empty

@@ -860,6 +860,8 @@ def _harmonic_guess(
     what the form adds to it, in about 20 steps where a linear start takes 33. Built from the
     form alone, so the surface is the same whatever was inflated before it.
     """
+    if len(points) == 0:  # a form thinner than the grid's cells holds no node: a flat start
+        return np.zeros((2, *gx.shape))
     centre = points.mean(axis=0)
     scale = max(float(np.ptp(points, axis=0).max()) / 2.0, 1e-300)  # keeps z's powers near 1
     z = ((points[:, 0] - centre[0]) + 1j * (points[:, 1] - centre[1])) / scale
