@@ -44,30 +44,11 @@ def point(text: str) -> Point:
     return (x, y)
 
 
-def light(light_text: str | None, sun_text: str | None) -> Light:
-    """The one light given by ``--light X,Y,Z`` or ``--sun AZ,EL``."""
+def given_lights(light_texts: list[str] | None, sun_texts: list[str] | None) -> list[Light]:
+    """The lights repeated ``--sun AZ,EL`` and ``--light X,Y,Z`` give: the suns, then the
+    point lights (maybe none)."""
     from svgshade.light import PointLight, Sun
 
-    if (light_text is None) == (sun_text is None):
-        raise typer.BadParameter("give exactly one of --light X,Y,Z or --sun AZ,EL", param_hint="--light/--sun")
-    try:
-        if light_text is not None:
-            return PointLight(*numbers(light_text, 3, "--light"))
-        assert sun_text is not None
-        return Sun(*numbers(sun_text, 2, "--sun"))
-    except InputError as exc:
-        raise typer.BadParameter(str(exc)) from None
-
-
-def key_lights(light_texts: list[str] | None, sun_texts: list[str] | None) -> tuple[Light, ...]:
-    """The key lights ``--sun AZ,EL`` and ``--light X,Y,Z`` give (each repeatable): the suns,
-    then the point lights, at least one. The first is the one a shade's line follows."""
-    from svgshade.light import MAX_KEY_LIGHTS, PointLight, Sun
-
-    if not light_texts and not sun_texts:
-        raise typer.BadParameter("give a light: --sun AZ,EL or --light X,Y,Z", param_hint="--light/--sun")
-    if len(light_texts or ()) + len(sun_texts or ()) > MAX_KEY_LIGHTS:
-        raise typer.BadParameter(f"at most {MAX_KEY_LIGHTS} key lights", param_hint="--light/--sun")
     found: list[Light] = []
     for text in sun_texts or ():
         try:
@@ -79,7 +60,20 @@ def key_lights(light_texts: list[str] | None, sun_texts: list[str] | None) -> tu
             found.append(PointLight(*numbers(text, 3, "--light")))
         except InputError as exc:
             raise typer.BadParameter(str(exc), param_hint="--light") from None
-    return tuple(found)
+    return found
+
+
+def key_lights(light_texts: list[str] | None, sun_texts: list[str] | None) -> tuple[Light, ...]:
+    """The key lights ``--sun AZ,EL`` and ``--light X,Y,Z`` give (:func:`given_lights`), at
+    least one and at most :data:`~svgshade.light.MAX_KEY_LIGHTS`. The first is the one a
+    shade's line follows."""
+    from svgshade.light import MAX_KEY_LIGHTS
+
+    if not light_texts and not sun_texts:
+        raise typer.BadParameter("give a light: --sun AZ,EL or --light X,Y,Z", param_hint="--light/--sun")
+    if len(light_texts or ()) + len(sun_texts or ()) > MAX_KEY_LIGHTS:
+        raise typer.BadParameter(f"at most {MAX_KEY_LIGHTS} key lights", param_hint="--light/--sun")
+    return tuple(given_lights(light_texts, sun_texts))
 
 
 def construction(name: str, walk: bool) -> Construction:

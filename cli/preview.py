@@ -2,13 +2,10 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, TypeVar
+from typing import TYPE_CHECKING, Annotated
 
 import typer
-
-from svgshade.errors import InputError
 
 from . import options
 from .output import say
@@ -16,8 +13,6 @@ from .output import say
 if TYPE_CHECKING:
     from svgshade.animation.job import Job
     from svgshade.light import Light
-
-T = TypeVar("T")
 
 
 def preview_light(
@@ -56,12 +51,9 @@ def preview_light(
     A job with several key lights (``lights:``) shows each frame's sphere under all of them."""
     from svgshade.animation.job import load_job
     from svgshade.animation.preview import light_sphere, save_document_or_png, sphere_row
-    from svgshade.light import PointLight, Sun
 
     centre = options.point(at)
-    given: list[Light] = []
-    given += [_parsed(Sun, options.numbers(text, 2, "--sun")) for text in sun or []]
-    given += [_parsed(PointLight, options.numbers(text, 3, "--light")) for text in light or []]
+    given = options.given_lights(light, sun)
     if together and not given:
         raise typer.BadParameter("lights every sphere given by --sun or --light", param_hint="--together")
     # Each sphere's key lights: every light given on one sphere, or one sphere a light.
@@ -78,14 +70,6 @@ def preview_light(
     document = sphere_row(spheres)
     save_document_or_png(document, output, size * len(spheres))
     say(f"wrote {output} ({len(spheres)} sphere{'s' if len(spheres) != 1 else ''})")
-
-
-def _parsed(make: Callable[..., T], values: tuple[float, ...]) -> T:
-    """``make(*values)``, an input error turned into a usage error."""
-    try:
-        return make(*values)
-    except InputError as exc:
-        raise typer.BadParameter(exc.message) from None
 
 
 def _layer_count(job: Job) -> int:

@@ -534,6 +534,16 @@ class LightTrack:
 
     keys: tuple[tuple[int, Light], ...]
 
+    def keyed(self, frame: int, light: Light) -> LightTrack:
+        """This track with ``light`` on ``frame``: on its keyframe there, or on its one keyframe
+        when it holds one light for every frame; else on a new keyframe."""
+        keys = dict(self.keys)
+        if frame not in keys and len(keys) == 1:
+            keys = {next(iter(keys)): light}
+        else:
+            keys[frame] = light
+        return LightTrack(tuple(sorted(keys.items())))
+
     def at(self, frame: int) -> Light:
         keys = self.keys
         if frame <= keys[0][0]:

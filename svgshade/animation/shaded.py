@@ -60,6 +60,10 @@ class Look:
         for frame, keyed in self.palette_keys:
             if frame <= number:
                 palette = keyed
+        return self.with_palette(palette)
+
+    def with_palette(self, palette: Palette | None) -> Look:
+        """This look with ``palette`` on every frame (``None``: the overlay), its keyframes gone."""
         return dataclasses.replace(self, palette=palette, palette_keys=())
 
 

@@ -300,7 +300,7 @@ class Session:
         """The light of frame ``number``: its keyframe's, when it has one or the light is
         the same in every frame (one keyframe); else a new keyframe there."""
         self.frame(number)
-        self.job = dataclasses.replace(self.job, light=_with_light(self.job.light, number, light))
+        self.job = dataclasses.replace(self.job, light=self.job.light.keyed(number, light))
 
     def set_other_key(self, number: int, index: int, light: Light) -> None:
         """Further key light ``index`` (from 0, the job's ``lights:`` after the first key) in
@@ -309,7 +309,7 @@ class Session:
         tracks = list(self.job.other_keys)
         if not 0 <= index < len(tracks):
             raise InputError(f"the job has {len(tracks)} further key lights, not a number {index + 1}", self.job.source)
-        tracks[index] = _with_light(tracks[index], number, light)
+        tracks[index] = tracks[index].keyed(number, light)
         self.job = dataclasses.replace(self.job, other_keys=tuple(tracks))
 
     def add_key(self, number: int) -> None:
@@ -473,8 +473,11 @@ class Session:
             points: tuple[Point, ...] = () if row is None or row.click is None else tuple(row.click)
             status, method, confidence = (None, None, None) if row is None else (row.status, row.method, row.confidence)
             seeded = frame.number in here
-            answer = (one.d, points, spec.paint, status, method, confidence, seeded, one.error)
-            views.append(ShadeView(spec.name, kind, *answer, tones=one.tones))
+            views.append(
+                ShadeView(
+                    spec.name, kind, one.d, points, spec.paint, status, method, confidence, seeded, one.error, one.tones
+                )
+            )
         return views
 
     # ------------------------------------------------------------------ saving
@@ -492,17 +495,6 @@ class Session:
         result = run_job(saved)
         self.job = dataclasses.replace(saved, light=self.job.light)
         return result
-
-
-def _with_light(track: LightTrack, number: int, light: Light) -> LightTrack:
-    """``track`` with ``light`` on frame ``number``: on its keyframe there, or on its one
-    keyframe when it holds one light for every frame; else on a new keyframe."""
-    keys = dict(track.keys)
-    if number not in keys and len(keys) == 1:
-        keys = {next(iter(keys)): light}
-    else:
-        keys[number] = light
-    return LightTrack(tuple(sorted(keys.items())))
 
 
 def _planned(job: Job, name: str, number: int, frame: Frame) -> PlannedShade | PlannedShadow | None:

@@ -81,12 +81,9 @@ class Variation:
     light: Light
     palette: NamedPalette | None = None
 
-    def look(self, look: Look, number: int) -> Look:
-        """The look of frame ``number`` in this variation: the job's ``look`` at that frame,
-        its palette this variation's when it has one."""
-        if self.palette is None:
-            return look.at(number)
-        return replace(look, palette=self.palette.palette, palette_keys=())
+    def look(self, look: Look) -> Look:
+        """The job's ``look`` in this variation: its palette this variation's, when it has one."""
+        return look if self.palette is None else look.with_palette(self.palette.palette)
 
 
 @dataclass(frozen=True)
@@ -296,7 +293,7 @@ def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
         _, (frame,) = cache.read(name, data, False, task.invisible_layer, analyses.get(plan.number))
         for v in task.variations:
             items = _built(task, v.light, plan, frame)
-            file = frame_file(frame, items, paints, task.invisible_layer, data, name, v.look(task.look, plan.number))
+            file = frame_file(frame, items, paints, task.invisible_layer, data, name, v.look(task.look).at(plan.number))
             results.append(Output(v.name, name, file))
     return results
 
@@ -310,7 +307,7 @@ def _layer_frames_output(task: Task, variation: Variation, frames: FrameCache) -
         frame = analyses[plan.number - 1]
         shaded.append((plan.number, frame, _built(task, variation.light, plan, frame)))
     name = task.outputs[0][1]
-    look = task.look if variation.palette is None else variation.look(task.look, 1)
+    look = variation.look(task.look)  # each frame layer takes it as it is at that frame
     file = layer_frames_file(tree, shaded, dict(task.paints), task.invisible_layer, data, name, look)
     return Output(variation.name, name, file)
 

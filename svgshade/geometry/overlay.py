@@ -23,7 +23,7 @@ paints, translucent cuts and details (:mod:`areas`).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 import shapely
 from shapely.errors import GEOSException
@@ -48,6 +48,19 @@ def union(a: BaseGeometry, b: BaseGeometry) -> BaseGeometry:
 
 def symmetric_difference(a: BaseGeometry, b: BaseGeometry) -> BaseGeometry:
     return _robust(shapely.symmetric_difference, [a, b])
+
+
+def intersection_of(geometries: Iterable[BaseGeometry]) -> BaseGeometry:
+    """What all of ``geometries`` (at least one) cover, one pair at a time; once that is empty
+    the rest are not taken, so that a generator of them is not built further (each key
+    light's shadow, when the first leaves none)."""
+    items = iter(geometries)
+    common = next(items)
+    for geometry in items:
+        if common.is_empty:
+            break
+        common = intersection(common, geometry)
+    return common
 
 
 def union_all(geometries: Sequence[BaseGeometry]) -> BaseGeometry:

@@ -524,7 +524,7 @@ def inflate(form: BaseGeometry, cells: int | None = None, creases: BaseGeometry 
     if creases is not None and not creases.is_empty:
         cut = _oriented(shape.difference(creases))
         if not cut.is_empty:
-            shape, folds = cut, shapely.get_coordinates(creases.boundary)
+            shape, folds = cut, creases
     x0, y0, x1, y1 = shape.bounds
     h = max(x1 - x0, y1 - y0) / cells
     # Cells a side, rounded so that the same form at another scale gets the same grid (the
@@ -736,12 +736,12 @@ def _outward_links(inside: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarr
 
 
 def _harmonic_normals(
-    shape: BaseGeometry, gx: np.ndarray, gy: np.ndarray, inside: np.ndarray, folds: np.ndarray | None = None
+    shape: BaseGeometry, gx: np.ndarray, gy: np.ndarray, inside: np.ndarray, folds: BaseGeometry | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """Laplace's equation for ``nx`` and ``ny`` on the inside nodes, the outline's outward
     normal on the silhouette; both (rows, columns), carried past the silhouette outside.
-    ``folds`` are points (k, 2) along the creases cut out of ``shape``, near which links
-    between inside nodes are looked at for crossings too."""
+    ``folds`` are the creases cut out of ``shape``: the links between inside nodes that cross
+    them are boundary links too, of the node either side (:func:`_crease_links`)."""
     h = float(gx[0, 1] - gx[0, 0])
     r, c, dr, dc = _outward_links(inside)
     start = np.stack([gx[r, c], gy[r, c]], axis=1)
@@ -753,36 +753,25 @@ def _harmonic_normals(
         theta[missed] = _crossing(shape, start[missed], step[missed])
         normal[missed] = silhouette.normal_near(start[missed] + theta[missed, None] * step[missed])
     crossing = start + theta[:, None] * step
-    guess_from = (crossing, normal)  # the cubic guess reads the silhouette's crossings only
-    crossed = _crease_links(silhouette, folds, gx, gy, inside) if folds is not None else None
-    if crossed is not None:  # links between inside nodes that cross a crease: boundary links too
-        fr, fc, fdr, fdc, ftheta, fnormal = crossed
-        r, c, dr, dc = (np.concatenate(p) for p in ((r, fr), (c, fc), (dr, fdr), (dc, fdc)))
-        theta, normal = np.concatenate([theta, ftheta]), np.concatenate([normal, fnormal])
-        crease_links = len(fr)
-    else:
-        crease_links = 0
     # Ghost value g on the link's outer node, extrapolated through the silhouette value at
     # theta: g = u + (n - u) / theta, so the stencil's -g moves (1/theta - 1) onto the
     # diagonal and n / theta onto the right-hand side.
     theta = np.maximum(theta, NEAREST_CROSSING)
     diagonal = np.where(inside, 4.0, 1.0)
-    np.add.at(diagonal, (r, c), 1.0 / theta - 1.0)
     rhs = np.zeros((2, *inside.shape))
-    for k in range(2):
-        np.add.at(rhs[k], (r, c), normal[:, k] / theta)
-    width = inside.shape[1]
-    cut = (
-        (r[-crease_links:] * width + c[-crease_links:], (r + dr)[-crease_links:] * width + (c + dc)[-crease_links:])
-        if crease_links
-        else None
-    )
-    solved = _solve(diagonal, rhs, inside, _harmonic_guess(*guess_from, gx, gy, inside), cut)
+    _add_boundary(diagonal, rhs, r, c, theta, normal)
+    cut = None
+    folded = _crease_links(silhouette, folds, gx, gy, inside) if folds is not None else None
+    if folded is not None:  # the same terms a side; the node over the crease is no neighbour
+        fr, fc, fdr, fdc, ftheta, fnormal = folded
+        _add_boundary(diagonal, rhs, fr, fc, np.maximum(ftheta, NEAREST_CROSSING), fnormal)
+        width = inside.shape[1]
+        cut = (fr * width + fc, (fr + fdr) * width + (fc + fdc))
+    # The cubic guess reads the silhouette's crossings only: a crease breaks the field.
+    solved = _solve(diagonal, rhs, inside, _harmonic_guess(crossing, normal, gx, gy, inside), cut)
     # Outside: each ghost node the mean of its extrapolations, then the field carried on outwards.
     total = np.zeros_like(rhs)
     seen = np.zeros(inside.shape)
-    if crease_links:  # a crease link's far node is inside, with its own value: no ghost
-        r, c, dr, dc, theta, normal = (a[:-crease_links] for a in (r, c, dr, dc, theta, normal))
     ghost_at = (r + dr, c + dc)
     for k in range(2):
         u = solved[k, r, c]
@@ -793,51 +782,37 @@ def _harmonic_normals(
     return _carried_out(field, inside | ghost)
 
 
+def _add_boundary(
+    diagonal: np.ndarray, rhs: np.ndarray, r: np.ndarray, c: np.ndarray, theta: np.ndarray, normal: np.ndarray
+) -> None:
+    """The boundary terms of links from nodes ``r``, ``c`` (k,) meeting the silhouette at share
+    ``theta`` (k,) with ``normal`` (k, 2) there, added into ``diagonal`` and ``rhs`` in place."""
+    np.add.at(diagonal, (r, c), 1.0 / theta - 1.0)
+    for k in range(2):
+        np.add.at(rhs[k], (r, c), normal[:, k] / theta)
+
+
 #: Candidate links for a crease lie within this many cells of its rings.
 CREASE_REACH = 1.5
 
 
 def _crease_links(
-    silhouette: _Silhouette, folds: np.ndarray, gx: np.ndarray, gy: np.ndarray, inside: np.ndarray
+    silhouette: _Silhouette, folds: BaseGeometry, gx: np.ndarray, gy: np.ndarray, inside: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None:
-    """The links between two inside nodes that cross the silhouette near ``folds`` (points
-    (k, 2) along the creases: a crease thinner than a cell has a node either side of it):
-    each one's node (rows, columns), step (rows, columns), share to the crossing and outward
-    normal there, as :meth:`_Silhouette.link_crossings` gives them; ``None`` when there is
-    none."""
+    """The links between two inside nodes that cross the silhouette by the creases ``folds``
+    (a crease thinner than a cell has a node either side of it): each one's node (rows,
+    columns), step (rows, columns), share to the crossing and outward normal there, as
+    :meth:`_Silhouette.link_crossings` gives them; ``None`` when there is none. Only the
+    nodes within :data:`CREASE_REACH` cells of a crease are tried."""
     h = float(gx[0, 1] - gx[0, 0])
-    near = np.zeros(inside.shape, dtype=bool)
-    x0, y0 = float(gx[0, 0]), float(gy[0, 0])
-    # The creases' points, and points between them a third of a cell apart at most.
-    dense = [folds]
-    if len(folds) > 1:
-        gaps = np.hypot(*np.diff(folds, axis=0).T)
-        for k in range(1, int(min(np.ceil(gaps.max() / (h / 3.0)), 64))):
-            share = k / np.ceil(gaps.max() / (h / 3.0))
-            dense.append(folds[:-1] + share * np.diff(folds, axis=0))
-    for points in dense:
-        cols = np.clip(np.rint((points[:, 0] - x0) / h).astype(int), 0, inside.shape[1] - 1)
-        rows = np.clip(np.rint((points[:, 1] - y0) / h).astype(int), 0, inside.shape[0] - 1)
-        near[rows, cols] = True
-    reach = math.ceil(CREASE_REACH)
-    grown = near.copy()
-    for _ in range(reach):
-        grown[1:] |= grown[:-1]
-        grown[:-1] |= grown[1:]
-        grown[:, 1:] |= grown[:, :-1]
-        grown[:, :-1] |= grown[:, 1:]
+    near = inside & shapely.contains_xy(folds.buffer(CREASE_REACH * h, quad_segs=2), gx, gy)
+    rows, cols = np.nonzero(near)
     found = []
-    for row_step, column_step in _LINKS:
-        rows, cols = np.nonzero(inside & grown)
-        to_r, to_c = rows + row_step, cols + column_step
-        ok = (to_r >= 0) & (to_r < inside.shape[0]) & (to_c >= 0) & (to_c < inside.shape[1])
-        rows, cols, to_r, to_c = rows[ok], cols[ok], to_r[ok], to_c[ok]
-        both = inside[to_r, to_c]
-        found.append((rows[both], cols[both], row_step, column_step))
-    r = np.concatenate([f[0] for f in found])
-    c = np.concatenate([f[1] for f in found])
-    dr = np.concatenate([np.full(len(f[0]), f[2]) for f in found])
-    dc = np.concatenate([np.full(len(f[0]), f[3]) for f in found])
+    for row_step, column_step in _LINKS:  # the margin keeps every neighbour of an inside node on the grid
+        both = inside[rows + row_step, cols + column_step]
+        count = int(both.sum())
+        found.append((rows[both], cols[both], np.full(count, row_step), np.full(count, column_step)))
+    r, c, dr, dc = (np.concatenate(parts) for parts in zip(*found, strict=True))
     if len(r) == 0:
         return None
     theta, normal = silhouette.link_crossings(gx[0], gy[:, 0], r, c, dr, dc)

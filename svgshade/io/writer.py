@@ -424,15 +424,16 @@ def _add_pieces(
         d = geometry_to_path_data(piece.geometry, decimals, simplify)
         if not d:
             continue
+        look: Paint | str
         if piece.gradient is not None:
             number = sum(1 for g in layer if g.tag in (_svg("linearGradient"), _svg("radialGradient")))
             gradient_id = f"{layer.get('id') or 'svgshade-shading'}-gradient-{number + 1}"
             layer.append(piece.gradient.element(gradient_id, piece.tone, piece.stop_colours))
-            el = _path(layer, css, name, f"fill:url(#{gradient_id});fill-opacity:1;fill-rule:nonzero;stroke:none", d)
-            el.set("data-tone", piece.tone)
-            el.set("data-paint", piece.base)
-            continue
-        look = Paint(piece.colour, 1.0) if piece.colour is not None else _tone_paint(paint, name, piece.tone, overlay)
+            look = f"fill:url(#{gradient_id});fill-opacity:1;fill-rule:nonzero;stroke:none"
+        elif piece.colour is not None:
+            look = Paint(piece.colour, 1.0)
+        else:
+            look = _tone_paint(paint, name, piece.tone, overlay)
         el = _path(layer, css, name, look, d)
         el.set("data-tone", piece.tone)
         el.set("data-paint", piece.base)

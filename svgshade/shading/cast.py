@@ -156,12 +156,7 @@ def _unlit_by_every_key(
     """The front form's shadow on ``back`` where no key light reaches: with several key lights
     (a key and a fill) the intersection of the shadow each one casts, as the shades they
     leave are (:func:`svgshade.shading.engine.shade_in_area`)."""
-    region = shadow_region(silhouette, height, keys[0], gap, back.outline.bounds)
-    for light in keys[1:]:
-        if region.is_empty:
-            break
-        region = overlay.intersection(region, shadow_region(silhouette, height, light, gap, back.outline.bounds))
-    return region
+    return overlay.intersection_of(shadow_region(silhouette, height, light, gap, back.outline.bounds) for light in keys)
 
 
 def _receiving_region(area: Area, front: BaseGeometry, kept: dict[tuple[int, ...], BaseGeometry]) -> BaseGeometry:

@@ -501,8 +501,8 @@ def _on_surface(
     concave: bool,
     protect: BaseGeometry | None,
     surfaces: SurfaceMemo | None,
-    threshold: float | None = None,
-    form: Form | None = None,
+    threshold: float | None,
+    form: Form,
 ) -> Shade:
     """The shade read off the form's surface: where it faces away from the light, clipped to
     the area (so it passes under details and is cut out where they are drawn on top).
@@ -511,7 +511,7 @@ def _on_surface(
     its chords among them: propagation (section 5) compares their widths, which do not
     depend on how the shade's outline is drawn.
     """
-    surface = (form or area.form).surface_from(surfaces)
+    surface = form.surface_from(surfaces)  # the area's form, or that form creased
     if threshold is None:  # n . l < 0, contoured through the smooth quantity without a kink
         region = surface.region(light, concave)
     else:  # a tone asked for: n . l < threshold, its terminator snapped onto the curve itself

@@ -28,7 +28,7 @@ from shapely.geometry.base import BaseGeometry
 
 from ..errors import InputError
 from ..geometry.areas import Area, Form
-from ..geometry.overlay import intersection, joined_polygons, union_all
+from ..geometry.overlay import intersection_of, joined_polygons, union_all
 from ..geometry.surface import Surface, SurfaceMemo
 from ..light import Light
 
@@ -140,19 +140,18 @@ def _tone_region(
 ) -> BaseGeometry:
     """Where tone ``name`` lies on ``surface`` under the key lights ``keys``: a lit tone where
     any of them gives it, a shadow tone where all of them do."""
-    regions = []
-    for lit_by in keys:
+
+    def under(lit_by: Light) -> BaseGeometry:
         below = surface.below(lit_by, threshold, concave)
-        snap = surface.snapper(lit_by, threshold, concave)
-        regions.append(surface.where_positive(-below if name in LIT_TONES else below, snap))
-    if len(regions) == 1:
-        return regions[0]
+        return surface.where_positive(
+            -below if name in LIT_TONES else below, surface.snapper(lit_by, threshold, concave)
+        )
+
+    if len(keys) == 1:
+        return under(keys[0])
     if name in LIT_TONES:
-        return union_all(regions)
-    common = regions[0]
-    for region in regions[1:]:
-        common = intersection(common, region)
-    return common
+        return union_all([under(lit_by) for lit_by in keys])
+    return intersection_of(under(lit_by) for lit_by in keys)
 
 
 #: Pieces of a tone smaller than this share of its area are the contour's crumbs.
