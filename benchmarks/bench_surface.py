@@ -20,6 +20,7 @@ import dataclasses
 import shutil
 import sys
 import tempfile
+from collections.abc import Callable
 from functools import partial
 from importlib import resources
 from pathlib import Path
@@ -36,7 +37,7 @@ from svgshade.io.writer import outline_path_data
 from svgshade.shading.engine import shade_in_area
 from svgshade.shading.tones import ToneSet
 
-from .common import best_of, lobed_ring, machine, main_of, measured_on
+from .common import best_of, best_of_each, lobed_ring, machine, main_of, measured_on
 
 SIZES = {"smoke": 1, "full": 9}  # runs of each, the best kept
 FRAMES = {"smoke": 2, "full": 12}  # of the bundled animation (all of its 12)
@@ -55,7 +56,6 @@ def lobed(vertices: int, cx: float = 0.0, cy: float = 0.0, radius: float = 45.0)
 def _frame_times(frames: int, repeat: int) -> tuple[dict[str, float], int]:
     """Seconds a frame of the bundled job's first ``frames``, carried whole, by
     construction; and how many frames were carried."""
-    found: dict[str, float] = {}
     with tempfile.TemporaryDirectory() as tmp:
         bounce = Path(tmp) / "bounce"
         shutil.copytree(str(resources.files("svgshade.data") / "bounce"), bounce)
@@ -64,11 +64,13 @@ def _frame_times(frames: int, repeat: int) -> tuple[dict[str, float], int]:
         job = load_job(bounce / "job.yaml")
         frames = len(job.frames)  # the animation may have fewer
         methods: tuple[Construction, ...] = ("surface", "chords")
+        runs: dict[str, Callable[[], Any]] = {}
         for construction in methods:
             shades = tuple(s.model_copy(update={"construction": construction}) for s in job.shades)
             this = dataclasses.replace(job, shades=shades, output=Path(tmp) / f"out-{construction}")
-            found[construction] = best_of(partial(run_job, this), repeat) / frames
-    return found, frames
+            runs[construction] = partial(run_job, this)
+        found = best_of_each(runs, repeat)
+    return {construction: seconds / frames for construction, seconds in found.items()}, frames
 
 
 def measure(size: str) -> dict[str, Any]:
@@ -87,7 +89,7 @@ def measure(size: str) -> dict[str, Any]:
     every_tone = ToneSet.of("shadow,shadow2,highlight")
     shade_in_area(area, sun, tones=every_tone)  # the finer grid the tones read, built once
     toned = min(best_of(partial(shade_in_area, area, s, tones=every_tone), repeat) for s in suns[::4])
-    frame_s, frames = _frame_times(FRAMES[size], max(1, repeat // 3))
+    frame_s, frames = _frame_times(FRAMES[size], repeat)
     ten = [make_area((110.0 * i, 0.0), lobed(400, 110.0 * i)) for i in range(10)]
     for a in ten:
         shade_in_area(a, sun)

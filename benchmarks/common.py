@@ -46,6 +46,21 @@ def best_of(fn: Callable[[], Any], repeat: int) -> float:
     return min(times)
 
 
+def best_of_each(fns: dict[str, Callable[[], Any]], repeat: int) -> dict[str, float]:
+    """The fastest of ``repeat`` runs of each of ``fns``, in seconds, by name: each run once
+    first (unmeasured, so the first named does not pay for what all of them warm), then
+    their runs interleaved, so a slow spell of the machine falls on all of them alike."""
+    for fn in fns.values():
+        fn()
+    times: dict[str, list[float]] = {name: [] for name in fns}
+    for _ in range(repeat):
+        for name, fn in fns.items():
+            start = time.perf_counter()
+            fn()
+            times[name].append(time.perf_counter() - start)
+    return {name: min(found) for name, found in times.items()}
+
+
 def machine() -> dict[str, Any]:
     """What the numbers were measured on."""
     cpu = platform.processor() or platform.machine()

@@ -120,6 +120,22 @@ def test_the_chords_construction_keeps_eq1_exactly_where_the_surface_does_not():
     assert surface.geometry.centroid.x < -30  # the far cap (the light comes from the right)
 
 
+def test_a_surface_shades_line_is_eq1_on_the_sweeps_own_chords_unsmoothed():
+    """A surface shade's line is what propagation reads, not its border: Eq. 1's S on each
+    chord of the sweep's longest run, as computed (no Eq. 2 filter, which would move them off
+    their chords), its chords the sweep's own lines only (none carried past its ends, which
+    lie a fraction of a spacing outside the first and last)."""
+    form = Point(0, 0).buffer(40, quad_segs=64)
+    sun = svgshade.Sun(30, 50)
+    surface = shade_in_area(make_area((0.0, 0.0), form), sun)
+    chords = shade_in_area(make_area((0.0, 0.0), form), sun, construction="chords")
+    assert np.array_equal(surface.points, surface.raw_points)
+    k = (1 - math.cos(math.radians(90 - 50))) / 2  # Eq. 1's share, the inclination 40 degrees
+    np.testing.assert_allclose(surface.raw_points, surface.far + k * (surface.near - surface.far), atol=1e-9)
+    np.testing.assert_allclose(surface.far, chords.far)  # the chords' own core: the same chords
+    assert not np.allclose(chords.points, chords.raw_points)  # the chords' border is filtered
+
+
 def test_a_lamp_over_the_centre_shades_the_spheres_ring(tmp_path):
     z = 60.0
     shade = svgshade.build_shade(drawing_of(tmp_path, DISC), svgshade.PointLight(100, 100, z), (120, 100))

@@ -100,6 +100,7 @@ TONE_REFINEMENT = 3
 MEMO_SURFACES = 64
 
 _LINKS = ((0, 1), (0, -1), (1, 0), (-1, 0))  # (row step, column step) to the 4 neighbours
+_LINK_STEPS = np.array(_LINKS)
 
 
 @dataclass(frozen=True, eq=False)
@@ -650,22 +651,24 @@ class _Silhouette:
         """
         theta = np.full(len(rows), np.nan)
         normal = np.full((len(rows), 2), np.nan)
+        met_links, met_segments, met_shares = [], [], []  # both axes' crossings, their normals taken at once
         for axis, lines, along_lines, link_line, link_from, step in (
             (1, ys, xs, rows, cols, dc),  # links along rows: crossings of the row lines, x along them
             (0, xs, ys, cols, rows, dr),
         ):
-            on = step != 0
-            if not on.any():
+            here = np.flatnonzero(step)
+            if len(here) == 0:
                 continue
             line, segment, share = _scanline_hits(self.start[:, axis], self.end[:, axis], lines)
+            if len(line) == 0:
+                continue
             across = 1 - axis
             along = self.start[segment, across] + share * (self.end[segment, across] - self.start[segment, across])
             # One sorted key for (line, position along it): lines are a whole span apart.
             span = float(along_lines[-1] - along_lines[0]) * 2.0 + 1.0
             keys = line * span + (along - along_lines[0])
             order = np.argsort(keys, kind="stable")
-            keys, along, segment, share = keys[order], along[order], segment[order], share[order]
-            here = np.nonzero(on)[0]
+            keys, along, segment, share, line = keys[order], along[order], segment[order], share[order], line[order]
             origin = along_lines[link_from[here]]
             forward = step[here] > 0
             key = link_line[here] * span + (origin - along_lines[0])
@@ -673,17 +676,20 @@ class _Silhouette:
                 forward, np.searchsorted(keys, key, side="right"), np.searchsorted(keys, key, side="left") - 1
             )
             valid = (found >= 0) & (found < len(keys))
-            found = np.minimum(np.maximum(found, 0), max(len(keys) - 1, 0))
-            if len(keys) == 0:
-                continue
+            found = np.minimum(np.maximum(found, 0), len(keys) - 1)  # np.clip's wrapper costs more
             h = float(along_lines[1] - along_lines[0])
             reach = (along[found] - origin) * np.where(forward, 1.0, -1.0) / h
             # A crossing a rounding error past the link's far node is that node (the outline's
             # extreme vertex on a grid line): kept, not left to halving.
-            valid &= (line[order][found] == link_line[here]) & (reach > 0) & (reach <= 1.0 + LINK_ROUNDING)
+            valid &= (line[found] == link_line[here]) & (reach > 0) & (reach <= 1.0 + LINK_ROUNDING)
             chosen = here[valid]
             theta[chosen] = np.minimum(reach[valid], 1.0)
-            normal[chosen] = self.normal_at(segment[found[valid]], share[found[valid]])
+            met_links.append(chosen)
+            met_segments.append(segment[found[valid]])
+            met_shares.append(share[found[valid]])
+        if met_links:
+            chosen = np.concatenate(met_links)
+            normal[chosen] = self.normal_at(np.concatenate(met_segments), np.concatenate(met_shares))
         return theta, normal
 
     def normal_near(self, points: np.ndarray) -> np.ndarray:
@@ -704,7 +710,8 @@ def _scanline_hits(a: np.ndarray, b: np.ndarray, lines: np.ndarray) -> tuple[np.
     first = np.searchsorted(lines, np.minimum(a, b), side="left")
     span = np.searchsorted(lines, np.maximum(a, b), side="left") - first
     segment = np.repeat(np.arange(len(a)), span)
-    line = np.repeat(first, span) + (np.arange(len(segment)) - np.repeat(np.cumsum(span) - span, span))
+    # The k-th crossing of a segment meets line first + k: k counts on from the segment's own first crossing.
+    line = np.arange(len(segment)) + np.repeat(first - (np.cumsum(span) - span), span)
     share = (lines[line] - a[segment]) / (b[segment] - a[segment])
     return line, segment, share
 
@@ -714,25 +721,15 @@ def _outward_links(inside: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarr
     four directions at once (one batch of crossings, not four): each link's node's row and
     column, and its step's rows and columns (k,) each."""
     outside = ~inside
-    height, width = inside.shape
-    found = []
-    for row_step, column_step in _LINKS:  # an inside node whose neighbour that step away is outside
-        here = (
-            slice(max(-row_step, 0), height - max(row_step, 0)),
-            slice(max(-column_step, 0), width - max(column_step, 0)),
-        )
-        there = (
-            slice(max(row_step, 0), height + min(row_step, 0)),
-            slice(max(column_step, 0), width + min(column_step, 0)),
-        )
-        rows, cols = np.nonzero(inside[here] & outside[there])
-        found.append((rows + max(-row_step, 0), cols + max(-column_step, 0)))
-    counts = [len(rows) for rows, _ in found]
-    r = np.concatenate([rows for rows, _ in found])
-    c = np.concatenate([cols for _, cols in found])
-    dr = np.repeat([step for step, _ in _LINKS], counts)
-    dc = np.repeat([step for _, step in _LINKS], counts)
-    return r, c, dr, dc
+    links = np.zeros((len(_LINKS), *inside.shape), dtype=bool)  # by step, an inside node whose neighbour is outside
+    for which, (row_step, column_step) in enumerate(_LINKS):
+        rows = slice(max(-row_step, 0), inside.shape[0] - max(row_step, 0))
+        cols = slice(max(-column_step, 0), inside.shape[1] - max(column_step, 0))
+        rows_there = slice(max(row_step, 0), inside.shape[0] + min(row_step, 0))
+        cols_there = slice(max(column_step, 0), inside.shape[1] + min(column_step, 0))
+        np.logical_and(inside[rows, cols], outside[rows_there, cols_there], out=links[which, rows, cols])
+    step, r, c = np.nonzero(links)  # by step, then row, then column
+    return r, c, _LINK_STEPS[step, 0], _LINK_STEPS[step, 1]
 
 
 def _harmonic_normals(
@@ -770,15 +767,13 @@ def _harmonic_normals(
     # The cubic guess reads the silhouette's crossings only: a crease breaks the field.
     solved = _solve(diagonal, rhs, inside, _harmonic_guess(crossing, normal, gx, gy, inside), cut)
     # Outside: each ghost node the mean of its extrapolations, then the field carried on outwards.
-    total = np.zeros_like(rhs)
-    seen = np.zeros(inside.shape)
-    ghost_at = (r + dr, c + dc)
-    for k in range(2):
-        u = solved[k, r, c]
-        np.add.at(total[k], ghost_at, u + (normal[:, k] - u) / theta)
-    np.add.at(seen, ghost_at, 1.0)
+    ghost_at = (r + dr) * inside.shape[1] + (c + dc)  # flat indices of the links' outer nodes
+    u = solved[:, r, c]  # (2, k)
+    extrapolated = u + (normal.T - u) / theta
+    total = np.stack([np.bincount(ghost_at, weights=e, minlength=inside.size) for e in extrapolated])
+    seen = np.bincount(ghost_at, minlength=inside.size).reshape(inside.shape)
     ghost = seen > 0
-    field = np.where(ghost, total / np.maximum(seen, 1.0), solved)
+    field = np.where(ghost, total.reshape(rhs.shape) / np.maximum(seen, 1), solved)
     return _carried_out(field, inside | ghost)
 
 
@@ -837,28 +832,32 @@ def _harmonic_guess(
     """
     if len(points) == 0:  # a form thinner than the grid's cells holds no node: a flat start
         return np.zeros((2, *gx.shape))
-    centre = points.mean(axis=0)
-    scale = max(float(np.ptp(points, axis=0).max()) / 2.0, 1e-300)  # keeps z's powers near 1
+    # Each step below is one numpy call on small arrays, its cost the call's, not the work:
+    # sums, not mean and ptp (which are Python wrappers around them), one design matrix
+    # filled in place, and both fields' polynomials in one (2, rows, columns) Horner pass.
+    centre = points.sum(axis=0) / len(points)
+    scale = max(float((points.max(axis=0) - points.min(axis=0)).max()) / 2.0, 1e-300)  # keeps z's powers near 1
     z = ((points[:, 0] - centre[0]) + 1j * (points[:, 1] - centre[1])) / scale
     powers = np.cumprod(np.repeat(z[:, None], GUESS_DEGREE, axis=1), axis=1)  # z, z^2, ... (k, degree)
-    design = np.column_stack([np.ones(len(z)), powers.real, powers.imag])
+    design = np.empty((len(z), 1 + 2 * GUESS_DEGREE))  # 1, then Re z^k, then Im z^k
+    design[:, 0] = 1.0
+    design[:, 1 : 1 + GUESS_DEGREE] = powers.real
+    design[:, 1 + GUESS_DEGREE :] = powers.imag
     # The normal equations of a few columns, their |z| <= 1: far cheaper than lstsq's SVD, and
     # a billionth of the diagonal's mean added keeps a form with few crossings solvable.
     gram = design.T @ design
     gram.flat[:: len(gram) + 1] += 1e-9 * float(np.trace(gram)) / len(gram)
     coefficients = np.linalg.solve(gram, design.T @ normal)  # (1 + 2 degree, 2)
-    # Each field is c + Re(sum_k (a_k - i b_k) z^k): Horner's rule on the nodes' z, once a field.
+    # Each field is c + Re(sum_k (a_k - i b_k) z^k): Horner's rule on the nodes' z, both fields at once.
     z_nodes = ((gx - centre[0]) + 1j * (gy - centre[1])) / scale
-    fields = []
-    for k in range(2):
-        c, a, b = coefficients[0, k], coefficients[1 : 1 + GUESS_DEGREE, k], coefficients[1 + GUESS_DEGREE :, k]
-        value = np.full(z_nodes.shape, a[-1] - 1j * b[-1])
-        for j in range(GUESS_DEGREE - 2, -1, -1):
-            value *= z_nodes
-            value += a[j] - 1j * b[j]
+    terms = (coefficients[1 : 1 + GUESS_DEGREE] - 1j * coefficients[1 + GUESS_DEGREE :])[:, :, None, None]
+    value = np.broadcast_to(terms[-1], (2, *z_nodes.shape)) * z_nodes
+    for j in range(GUESS_DEGREE - 2, -1, -1):
+        value += terms[j]
         value *= z_nodes
-        fields.append(value.real + c)
-    return np.stack(fields) * inside
+    fields = value.real + coefficients[0][:, None, None]
+    fields *= inside
+    return fields
 
 
 def _solve(
@@ -990,20 +989,25 @@ def _carried_out(field: np.ndarray, known: np.ndarray) -> tuple[np.ndarray, np.n
     rows, columns = known.shape
     size = known.size
     span = slice(columns, size - columns)
-    edge = np.zeros(known.shape, dtype=bool)
-    edge[:, [0, -1]] = True
-    edge = edge.reshape(-1)[span]
+    open_to = np.ones(known.shape, dtype=bool)  # the nodes a ring may carry to: not the edge columns
+    open_to[:, 0] = open_to[:, -1] = False
+    open_to = open_to.reshape(-1)[span] & ~known.reshape(-1)[span]
+    # Unknown nodes hold 0 and weigh 0, carried ones their mean and 1: so the sum of a node's
+    # neighbours' values is the sum over its known ones, with no weighting to multiply in.
     values = np.where(known, field, 0.0).reshape(2, size)
     weight = known.reshape(size).astype(float)
-
+    inner_values, inner_weight = values[:, span], weight[span]  # views, carried into in place
     for _ in range(CARRY_RINGS):
         count = _neighbour_sum(weight, columns)
-        new = (weight[span] == 0) & (count > 0) & ~edge
+        new = open_to & (count > 0)
         if not new.any():
             break
-        mean = _neighbour_sum(values * weight, columns) / np.maximum(count, 1.0)
-        values[:, span] = np.where(new, mean, values[:, span])
-        weight[span] = np.where(new, 1.0, weight[span])
+        count = np.maximum(count, 1.0, out=count)
+        mean = _neighbour_sum(values, columns)
+        mean /= count
+        np.copyto(inner_values, mean, where=new)
+        np.copyto(inner_weight, 1.0, where=new)
+        open_to &= ~new
     carried = values.reshape(2, rows, columns)
     return carried[0], carried[1]
 

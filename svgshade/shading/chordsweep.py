@@ -192,8 +192,10 @@ def _overlap_pairs(before: list[Point], after: list[Point]) -> list[tuple[int, i
     return pairs
 
 
-def runs(area: Area, sun: Sun, concave: bool) -> list[Run]:
-    """The sweep's shade lines for ``area`` under ``sun``; see the module docstring."""
+def runs(area: Area, sun: Sun, concave: bool, extended: bool = True) -> list[Run]:
+    """The sweep's shade lines for ``area`` under ``sun``; see the module docstring. Without
+    ``extended``, each run is its core chords only: what propagation reads of a line, when
+    the line closes no shade (the surface construction's)."""
     sweep = SunSweep(area, sun)
     offsets = sweep.offsets()
     if len(offsets) < 2:
@@ -206,7 +208,8 @@ def runs(area: Area, sun: Sun, concave: bool) -> list[Run]:
     lines = [[(float(a), float(b)) for a, b in c.tolist() if b - a >= sweep.pixel] for c in sweep.chords(offsets)]
     finished = _link(lines, offsets)
     kept = [chain for chain in finished if len(chain) >= MIN_RUN]
-    return [_run(sweep, chain, core, k, concave) for chain, core in _extended(sweep, kept, step)]
+    cores = _extended(sweep, kept, step) if extended else [(chain, slice(0, len(chain))) for chain in kept]
+    return [_run(sweep, chain, core, k, concave) for chain, core in cores]
 
 
 Chain = list[tuple[float, Point]]  # (offset, (near t, far t)) per chord

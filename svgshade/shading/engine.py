@@ -392,7 +392,7 @@ def _under_every_key(
             break
         under = _built(shade.area, other, shade.name, shade.concave, protect, construction, surfaces, threshold, form)
         geometry = joined_polygons(intersection(geometry, under.geometry), CRUMB_FRACTION * shade.area.outline.area)
-    pieces = len(shapely.get_parts(geometry)) if not geometry.is_empty else 0
+    pieces = int(shapely.get_num_geometries(geometry)) if not geometry.is_empty else 0
     lines = pieces if construction == "surface" else shade.lines
     return dataclasses.replace(shade, geometry=geometry, lines=lines, other_keys=tuple(other_keys))
 
@@ -520,25 +520,31 @@ def _on_surface(
         )
     geometry = _clean(region.intersection(area.polygon), area) if not region.is_empty else Polygon()
     line = LineWhenAsked(partial(_longest_run_line, area, light, concave))
-    pieces = len(shapely.get_parts(geometry)) if not geometry.is_empty else 0
+    pieces = int(shapely.get_num_geometries(geometry)) if not geometry.is_empty else 0
     return _result(area, light, name, concave, line, geometry, protect, (Stop.OUTLINE,) * 2, 0, pieces)
 
 
 def _longest_run_line(area: Area, light: Light, concave: bool) -> ShadeLine:
     """The shade line of the sweep's longest run of chords in ``area`` (section 4.2: Eq. 1
-    or Eq. 3 on each chord, Eq. 4 and Eq. 2 on the line)."""
-    found = _sweep(area, light, concave)
+    or Eq. 3 on each chord, Eq. 4 on the line), as propagation reads it.
+
+    Past the paper: its points are not smoothed by Eq. 2. The paper filters the shade line
+    because it is the shade's border; a surface shade's border is the surface's contour, and
+    of this line propagation reads only the chords' widths (Eqs. 6-8) and its candidates at
+    quarters of its length (section 5.1), which the filter moves by a fraction of a pixel.
+    For the same reason the run is not carried past its end lines (that serves a border)."""
+    found = _sweep(area, light, concave, extended=False)
     if not found:
         return ShadeLine.empty()
     run = max(found, key=lambda r: len(r.shade))
-    raw = concave_accentuation(run.shade, run.far, run.near) if concave else run.shade.copy()
-    (points,) = bilateral_filter_lines([raw], area.pixel)
+    points = concave_accentuation(run.shade, run.far, run.near) if concave else run.shade.copy()
     return _run_line(points, run)
 
 
-def _sweep(area: Area, light: Light, concave: bool) -> list[Run]:
-    """The sweep's runs of chords in ``area`` that make a line (two chords or more)."""
-    swept = runs(area, light, concave) if isinstance(light, Sun) else point_runs(area, light, concave)
+def _sweep(area: Area, light: Light, concave: bool, extended: bool = True) -> list[Run]:
+    """The sweep's runs of chords in ``area`` that make a line (two chords or more); without
+    ``extended``, their core chords only (see :func:`~svgshade.shading.chordsweep.runs`)."""
+    swept = runs(area, light, concave, extended) if isinstance(light, Sun) else point_runs(area, light, concave)
     return [r for r in swept if len(r.shade) >= 2]
 
 
