@@ -75,6 +75,8 @@ def _frame_times(frames: int, repeat: int) -> tuple[dict[str, float], int]:
 
 def measure(size: str) -> dict[str, Any]:
     repeat = SIZES[size]
+    # The frames first, in a process that has done nothing else yet, as `svgshade run` does.
+    frame_s, frames = _frame_times(FRAMES[size], repeat)
     sun, other = svgshade.Sun(100, 35), svgshade.Sun(230, 50)
     outline = lobed(2000, radius=420)
 
@@ -89,7 +91,6 @@ def measure(size: str) -> dict[str, Any]:
     every_tone = ToneSet.of("shadow,shadow2,highlight")
     shade_in_area(area, sun, tones=every_tone)  # the finer grid the tones read, built once
     toned = min(best_of(partial(shade_in_area, area, s, tones=every_tone), repeat) for s in suns[::4])
-    frame_s, frames = _frame_times(FRAMES[size], repeat)
     ten = [make_area((110.0 * i, 0.0), lobed(400, 110.0 * i)) for i in range(10)]
     for a in ten:
         shade_in_area(a, sun)

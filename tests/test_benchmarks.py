@@ -137,6 +137,18 @@ def test_the_measured_version_answer_meets_its_aim():
     assert json.loads(RESULTS.read_text())["startup"]["seconds"]["--version"] < bench_startup.AIM_S
 
 
+def test_the_measured_surface_meets_issue_23s_aims():
+    """The Speed page's stored numbers for the surface construction meet the aims it names (the
+    tones' aside, which its prose says is not met): a bound on what ``make bench`` measured on
+    this machine, which a change that makes a frame dearer than the chords' fails once
+    re-measured."""
+    surface = json.loads(RESULTS.read_text())["surface"]
+    assert surface["first_s"] <= bench_surface.AIM_FIRST_MS / 1e3
+    assert surface["relight_s"] <= bench_surface.AIM_RELIGHT_MS / 1e3
+    assert surface["ten_s"] <= bench_surface.AIM_TEN_MS / 1e3
+    assert surface["frame_s"]["surface"] <= surface["frame_s"]["chords"]
+
+
 @pytest.mark.parametrize("name", sorted(BENCHMARKS))
 def test_the_speed_pages_tables_are_what_make_bench_wrote(name):
     results = json.loads(RESULTS.read_text())
