@@ -26,6 +26,8 @@ import random
 import sys
 import tempfile
 import time
+from collections.abc import Callable
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -35,7 +37,7 @@ from svgshade.geometry.areas import InkMap
 from svgshade.geometry.catalog import list_areas
 
 from . import bench_shade
-from .common import best_of, machine, main_of, measured_on
+from .common import best_of, best_of_each, machine, main_of, measured_on
 
 SIZES = {"smoke": (40, 2_000), "full": (200, 100_000)}
 BLOBS = {"smoke": 50, "full": 5200}
@@ -229,18 +231,22 @@ def target(rings: int) -> str:
     return f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 4000 4000">{circles}</svg>'
 
 
-def _rings(folder: Path, counts: tuple[int, int]) -> dict[str, float]:
-    """Seconds for a first click in the innermost ring (the visible map built), by count."""
-    found: dict[str, float] = {}
+def _click_innermost(drawing: svgshade.Drawing) -> None:
+    svgshade.build_shade(svgshade.Analysis(drawing), LIGHTS[0], (2000.0, 2000.0))
+
+
+def _rings(folder: Path, counts: tuple[int, int], repeat: int) -> dict[str, float]:
+    """Seconds for a first click in the innermost ring (the visible map built), by count:
+    the best of ``repeat`` clicks, each on the drawing analysed anew, the counts' clicks
+    interleaved (so that a slow spell of the machine does not fall on one count alone)."""
+    clicks: dict[str, Callable[[], None]] = {}
     for count in counts:
         path = folder / f"target-{count}.svg"
         path.write_text(target(count))
         drawing = svgshade.read_svg(path)
-        analysis = svgshade.Analysis(drawing)
-        start = time.perf_counter()
-        svgshade.build_shade(analysis, LIGHTS[0], (2000.0, 2000.0))
-        found[str(count)] = time.perf_counter() - start
-    return found
+
+        clicks[str(count)] = partial(_click_innermost, drawing)
+    return best_of_each(clicks, repeat)
 
 
 def measure(size: str) -> dict[str, Any]:
@@ -262,7 +268,7 @@ def measure(size: str) -> dict[str, Any]:
             "exported": _exported(exported),
             "mosaic": _mosaic(tiles),
             "glazed": {**_mosaic(glazes), "glazes": GLAZED[size][1]},
-            "rings": _rings(Path(tmp), RINGS[size]),
+            "rings": _rings(Path(tmp), RINGS[size], REPEAT[size]),
         }
 
 

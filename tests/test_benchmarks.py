@@ -137,6 +137,14 @@ def test_the_measured_version_answer_meets_its_aim():
     assert json.loads(RESULTS.read_text())["startup"]["seconds"]["--version"] < bench_startup.AIM_S
 
 
+def test_the_measured_nested_rings_cost_near_linearly():
+    """Issue 24's aim, on the Speed page's stored numbers: 16 times the rings at most 32 times
+    the cost (a change that makes the visible map quadratic again fails once re-measured)."""
+    rings = json.loads(RESULTS.read_text())["visible"]["rings"]
+    small, large = bench_visible.RINGS["full"]
+    assert rings[str(large)] <= bench_visible.AIM_RINGS_RATIO * rings[str(small)]
+
+
 def test_the_measured_surface_meets_issue_23s_aims():
     """The Speed page's stored numbers for the surface construction meet the aims it names (the
     tones' aside, which its prose says is not met): a bound on what ``make bench`` measured on

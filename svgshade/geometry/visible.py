@@ -27,6 +27,7 @@ from shapely.geometry.base import BaseGeometry
 
 from ..drawing import Shape
 from .ink import shape_fill_area, shape_ink
+from .outlines import meeting_outlines
 
 #: An alpha at or above this is opaque.
 OPAQUE = 0.999
@@ -84,6 +85,11 @@ def _union(parts: list[BaseGeometry]) -> BaseGeometry:
     return shapely.union_all(parts)
 
 
+def _covers_all(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry) -> bool:
+    """Whether a shape's cover (:func:`_cover`) is all it paints: no part of it translucent."""
+    return (fill.is_empty or shape.fill_alpha >= OPAQUE) and (stroke.is_empty or shape.stroke_alpha >= OPAQUE)
+
+
 def _cover(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry) -> BaseGeometry:
     """What a shape hides of everything painted before it: its opaque parts."""
     parts = []
@@ -100,49 +106,81 @@ PIECE_SEGMENTS = 1
 
 
 #: A shape whose box meets more covers' boxes than this (a ring of a target, holding every
-#: ring inside it) has its covers found through the pieces of their outlines.
+#: ring inside it) has its covers found through their outlines.
 MANY_COVERS = 64
+#: Once this many shapes have each met :data:`MANY_COVERS`, the drawing nests (a target, tree
+#: rings, contour lines): the rest are answered by one sweep over every outline.
+NESTED_SHAPES = 8
+#: The sweep gives up past this many crossings an outline chain (a tangle of strokes, where
+#: the segments' boxes are quick): the boxes answer then.
+SWEEP_CROSSINGS = 2
 
 
 class _Covers:
-    """What each shape hides, indexed to find the covers that touch a geometry in about the
+    """What each shape hides, indexed to find the covers that touch a shape in about the
     time the touching ones take, however the shapes nest.
 
     Most shapes meet few covers' boxes: those whose geometry meets the shape's box are
     taken (a superset of the touching ones, which cuts nothing more). A bounding-box index
     alone is quadratic on nested shapes, though: the box of a ring of a target holds every
     ring inside it. For a shape whose box meets over :data:`MANY_COVERS` boxes, a cover
-    touches it when their outlines meet (found through boxes of the outlines' single
-    segments, which only neighbours share; built the first time it is needed), when the
-    cover lies inside it (the cover's point inside it, one vectorised test) or when it lies
-    inside the cover (its point inside the cover)."""
+    touches it when their outlines meet, when the cover lies inside it (a point of each of
+    the cover's polygons inside it, one vectorised test) or when it lies inside the cover
+    (a point of each of its polygons inside the cover). Whose outlines meet is found through
+    the boxes of the outlines' single segments, which only neighbours share, for the first
+    :data:`NESTED_SHAPES` such shapes; past them, by one sweep over every outline
+    (:func:`~svgshade.geometry.outlines.meeting_outlines`): on nested rings the segments'
+    boxes pair up as the square of the ring count, and the sweep does not.
 
-    def __init__(self, geometries: list[BaseGeometry]) -> None:
+    ``queries`` are, for each shape, geometries whose union is what it paints (its cover
+    itself when that is all of it)."""
+
+    def __init__(self, geometries: list[BaseGeometry], queries: list[list[BaseGeometry]]) -> None:
         self.geometries = geometries
+        self.queries = queries
         self.array = np.asarray(geometries, dtype=object)
         self.whole = shapely.STRtree(geometries)
+        self.nested = 0  # shapes that have met MANY_COVERS boxes so far
 
-    def touching(self, parts: list[BaseGeometry]) -> list[int]:
-        """The indices of the covers that meet ``parts`` (or, when few covers are near, their
-        box), in order."""
+    def touching(self, shape: int) -> list[int]:
+        """The indices of the covers that meet what ``shape`` paints (or, when few covers are
+        near, its box), in order."""
+        parts = self.queries[shape]
+        if not parts:
+            return []
         boxes = np.array([g.bounds for g in parts])
         bounds = shapely.box(*boxes[:, :2].min(axis=0), *boxes[:, 2:].max(axis=0))
         near_box = self.whole.query(bounds)
         if len(near_box) <= MANY_COVERS:
             return sorted(near_box[shapely.intersects(self.array[near_box], bounds)].tolist())
-        found: set[int] = set()
-        segments, owner = self.segments
+        self.nested += 1
+        meeting = self.meeting if self.nested > NESTED_SHAPES else None
+        if meeting is not None:
+            return sorted(meeting[shape] | self.nesting[shape])
+        found = self._meeting_by_segments(parts)
         points, where, xy = self.points
+        for part in parts:
+            shapely.prepare(part)
+            inside = points.query(shapely.box(*part.bounds))
+            found |= {int(where[k]) for k in inside[shapely.contains_xy(part, *xy[inside].T)]}
+            own = shapely.point_on_surface(shapely.get_parts(part))  # a point of each of its polygons
+            which, near = self.whole.query(own)
+            shapely.prepare(self.array[near])  # once each: a prepared polygon answers a point in log time
+            found |= set(near[shapely.intersects(self.array[near], own[which])].tolist())
+        return sorted(found)
+
+    def _meeting_by_segments(self, parts: list[BaseGeometry]) -> set[int]:
+        """The covers whose geometry meets one of ``parts`` and whose outline's segments'
+        boxes meet the parts' (the others can only lie inside or around them)."""
+        segments, owner = self.segments
         _, hits = segments.query(shapely.box(*_piece_boxes(parts)[0].T))
         near = np.unique(owner[hits])
         candidates = self.array[near]
+        found: set[int] = set()
         for part in parts:
             shapely.prepare(part)
             found |= {int(j) for j in near[shapely.intersects(part, candidates)]}
-            inside = points.query(shapely.box(*part.bounds))
-            found |= {int(where[k]) for k in inside[shapely.contains_xy(part, *xy[inside].T)]}
-            found |= set(self.whole.query(shapely.point_on_surface(part), predicate="intersects").tolist())
-        return sorted(found)
+        return found
 
     @cached_property
     def segments(self) -> tuple[shapely.STRtree, np.ndarray]:
@@ -151,12 +189,75 @@ class _Covers:
         return shapely.STRtree(shapely.box(*boxes.T)), owner
 
     @cached_property
+    def meeting(self) -> list[set[int]] | None:
+        """For each shape, the covers whose outlines meet those of what it paints: one sweep
+        over every cover and every shape's own geometries (a shape's cover, when it is all
+        the shape paints, stands for it); ``None`` when the outlines cross too often for a
+        sweep (:data:`SWEEP_CROSSINGS`)."""
+        covers = len(self.geometries)
+        items: list[BaseGeometry] = list(self.geometries)
+        asking: dict[int, int] = {}  # an item that stands for what a shape paints: that shape
+        for shape, parts in enumerate(self.queries):
+            for part in parts:
+                if part is self.geometries[shape]:
+                    asking[shape] = shape
+                else:
+                    asking[len(items)] = shape
+                    items.append(part)
+        pairs = meeting_outlines(items, crossings=SWEEP_CROSSINGS)
+        if pairs is None:
+            return None
+        found: list[set[int]] = [set() for _ in self.geometries]
+        for a, b in pairs:
+            for item, other in ((a, b), (b, a)):
+                if other < covers and item in asking:
+                    found[asking[item]].add(other)
+        return found
+
+    @cached_property
+    def nesting(self) -> list[set[int]]:
+        """For each shape, the covers above it that lie inside what it paints or that what it
+        paints lies inside, their outlines apart (a polygon's point inside the other), for
+        every shape at once: each pair a box holds is tested in one vectorised call, the
+        polygons prepared (a point in log time)."""
+        found: list[set[int]] = [set() for _ in self.geometries]
+        parts = [(shape, part) for shape, own in enumerate(self.queries) for part in own]
+        if not parts:
+            return found
+        part_shape = np.array([shape for shape, _ in parts])
+        part_array = np.asarray([part for _, part in parts], dtype=object)
+        shapely.prepare(part_array)
+        shapely.prepare(self.array)
+        points, where, xy = self.points
+        # A cover's point inside a part of a shape below it.
+        part_index, point_index = points.query(part_array)
+        above = where[point_index] > part_shape[part_index]
+        part_index, point_index = part_index[above], point_index[above]
+        inside = shapely.contains_xy(part_array[part_index], xy[point_index, 0], xy[point_index, 1])
+        for shape, cover in zip(
+            part_shape[part_index[inside]].tolist(), where[point_index[inside]].tolist(), strict=True
+        ):
+            found[shape].add(cover)
+        # A part's point (one a polygon) inside a cover above its shape.
+        polygons, polygon_part = shapely.get_parts(part_array, return_index=True)
+        own = shapely.point_on_surface(polygons)
+        point_index, cover_index = self.whole.query(own)
+        above = cover_index > part_shape[polygon_part[point_index]]
+        point_index, cover_index = point_index[above], cover_index[above]
+        inside = shapely.intersects(self.array[cover_index], own[point_index])
+        shapes = part_shape[polygon_part[point_index[inside]]]
+        for shape, cover in zip(shapes.tolist(), cover_index[inside].tolist(), strict=True):
+            found[shape].add(cover)
+        return found
+
+    @cached_property
     def points(self) -> tuple[shapely.STRtree, np.ndarray, np.ndarray]:
-        """A point inside each cover that has one, indexed; whose each is (m,); and where
+        """A point inside each polygon of each cover, indexed; whose each is (m,); and where
         (m, 2)."""
-        present = np.array([not g.is_empty for g in self.geometries], dtype=bool)
-        found = shapely.point_on_surface(self.array[present]) if present.any() else np.zeros(0, dtype=object)
-        return shapely.STRtree(found), np.nonzero(present)[0], shapely.get_coordinates(found).reshape(-1, 2)
+        polygons, owner = shapely.get_parts(self.array, return_index=True)
+        present = ~shapely.is_empty(polygons)
+        found = shapely.point_on_surface(polygons[present]) if present.any() else np.zeros(0, dtype=object)
+        return shapely.STRtree(found), owner[present], shapely.get_coordinates(found).reshape(-1, 2)
 
 
 def _piece_boxes(geometries: Sequence[BaseGeometry]) -> tuple[np.ndarray, np.ndarray]:
@@ -192,11 +293,16 @@ def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> lis
         fills.append(shape_fill_area(shape, tolerance) if shape.fill is not None and shape.fill_alpha > 0 else _EMPTY)
         ink = shape_ink(shape, tolerance)
         strokes.append(shapely.union_all(ink) if ink else _EMPTY)
-    covers = _Covers([_cover(shape, f, s) for (_, shape), f, s in zip(shapes, fills, strokes, strict=True)])
+    geometries, queries = [], []
+    for (_, shape), fill, stroke in zip(shapes, fills, strokes, strict=True):
+        cover = _cover(shape, fill, stroke)
+        whole = [g for g in (fill, stroke) if not g.is_empty]
+        geometries.append(cover)
+        queries.append([cover] if whole and _covers_all(shape, fill, stroke) else whole)
+    covers = _Covers(geometries, queries)
     painted = []
     for i, ((order, shape), fill, stroke) in enumerate(zip(shapes, fills, strokes, strict=True)):
-        whole = [g for g in (fill, stroke) if not g.is_empty]
-        above = [covers.geometries[j] for j in covers.touching(whole) if j > i] if whole else []
+        above = [covers.geometries[j] for j in covers.touching(i) if j > i]
         hidden_above = _union(above)
         visible_stroke = stroke.difference(hidden_above) if not stroke.is_empty and above else stroke
         visible_fill = fill
