@@ -55,6 +55,8 @@ def areas(
     analysis = Analysis(drawing)
     entries = list_areas(analysis, bounds)
     part_of = parts(analysis, entries, bounds)
+    for line in analysis.left_out():
+        say(f"svgshade: warning: {line}", err=True)
     if as_json:
         rows = [
             {"number": e.number, "paint": e.paint, "size": round(e.size, 6), "point": [round(v, 6) for v in e.point]}

@@ -237,9 +237,11 @@ def shade(
         cast=cast,
     )  # fmt: skip
     warnings: list[str] = []
-    result = shade_drawing(job, output, warn=warnings.append, limits=options.limits(limit, max_bytes))
-    for message in warnings:
-        say(f"svgshade: warning: {printable(message)}", err=True)
+    try:
+        result = shade_drawing(job, output, warn=warnings.append, limits=options.limits(limit, max_bytes))
+    finally:  # what was warned before a refusal explains it (a shape left out under a click)
+        for message in warnings:
+            say(f"svgshade: warning: {printable(message)}", err=True)
     empty = sum(1 for e in result.shades if e.status is Status.EMPTY)
     counts = [_count(len(result.shades), "shade"), *([_count(len(result.shadows), "shadow")] if result.shadows else [])]
     if empty:

@@ -7,6 +7,7 @@ code for a bug), no traceback, and nothing written or clobbered.
 from __future__ import annotations
 
 import errno
+import math
 import os
 import stat
 import threading
@@ -571,17 +572,79 @@ def test_a_limit_can_be_raised_from_the_command_line(tmp_path, run):
     assert "no limit named 'nonsense'" in one_line(err)
 
 
-def test_geos_failing_on_a_shape_is_one_line_naming_the_file_and_shape(tmp_path, run, good, monkeypatch):
+def test_geos_failing_on_a_shape_leaves_it_out_with_a_warning_naming_the_file_line_and_shape(
+    tmp_path, run, good, monkeypatch
+):
+    """GEOS failing on a shape even after every repair (here, on every shape) does not refuse
+    the drawing: the shape is left out, with one warning line naming the file, the line and
+    the shape; the click, now on bare canvas, is refused in its own line."""
+
     def fail(*_args: object) -> None:
         raise GEOSException("std::bad_alloc")
 
     monkeypatch.setattr(ink, "_even_odd", fail)
     code, _, err = run("shade", good, "-o", tmp_path / "out.svg", *SHADE)
     assert code == 1
+    warning, refusal = err.strip().splitlines()
+    assert "Traceback" not in err
+    assert warning.startswith(f"svgshade: warning: {good}: <circle> (line ")
+    assert "<circle>" in warning
+    assert "too complex to compute (std::bad_alloc); it is left out" in warning
+    assert "good.svg" in refusal
+    assert "not inside a closed area" in refusal
+
+
+LEFT_OUT = (
+    '<rect x="0" y="0" width="200" height="200" fill="#acd"/>\n'
+    '<rect x="30" y="30" width="140" height="140" fill="#fc9" stroke="#000" stroke-width="2" clip-path="url(#c)"/>\n'
+    '<circle cx="100" cy="100" r="40" fill="#6a4" stroke="#000" stroke-width="2"/>\n'
+    '<clipPath id="c"><rect x="20" y="20" width="160" height="160"/></clipPath>'
+)
+
+
+def clip_fails(monkeypatch) -> None:
+    """GEOS failing on the clipped square's clip alone, however it is repaired."""
+
+    clip_region = ink.clip_region
+
+    def fail(shape, tolerance):
+        if shape.clips:
+            raise GEOSException("TopologyException: unable to assign free hole to a shell")
+        return clip_region(shape, tolerance)
+
+    monkeypatch.setattr(ink, "clip_region", fail)
+
+
+def test_a_shape_geos_cannot_compute_is_left_out_and_the_rest_is_shaded(tmp_path, run, monkeypatch):
+    drawing = tmp_path / "clipped.svg"
+    drawing.write_text(svg_text(LEFT_OUT))
+    clip_fails(monkeypatch)
+    out = tmp_path / "out.svg"
+    code, stdout, err = run("shade", drawing, "-o", out, "--sun", "135,40", "--seed", "100,100")
+    assert code == 0, err
+    assert "wrote" in stdout
+    assert out.exists()
     line = one_line(err)
-    assert "good.svg" in line
-    assert "<circle>" in line
-    assert "too complex to compute" in line
+    assert line.startswith(f"svgshade: warning: {drawing}: <rect> (line 2)")
+    assert "free hole" in line
+    assert "it is left out" in line
+    shade = svgshade.build_shade(svgshade.read_svg(out), svgshade.Sun(135, 40), (100, 100))
+    assert shade.area.outline.area == pytest.approx(math.pi * 39**2, rel=0.02)  # the disc, the square or not
+
+
+def test_the_areas_command_warns_of_a_shape_left_out_and_lists_the_rest(tmp_path, run, monkeypatch):
+    drawing = tmp_path / "clipped.svg"
+    drawing.write_text(svg_text(LEFT_OUT))
+    clip_fails(monkeypatch)
+    code, stdout, err = run("areas", drawing)
+    assert code == 0, err
+    assert "free hole" in one_line(err)
+    assert "area" in stdout.splitlines()[0]
+    monkeypatch.undo()
+    code, stdout_whole, err = run("areas", drawing)
+    assert code == 0
+    assert err == ""
+    assert stdout_whole != stdout  # the square, left out, bounds the disc's surround no more
 
 
 def test_an_output_folder_that_is_a_file_is_one_line(tmp_path, run, good):

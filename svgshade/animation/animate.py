@@ -170,6 +170,7 @@ class Carrying:
         self._items: list[Tracked[Any, Any]] = [TrackedShade(spec) for spec in self.shade_specs]
         self._items += [TrackedShadow(spec) for spec in self.shadow_specs]
         self._next = 0
+        self._left_out: set[str] = set()  # the warnings of shapes left out, said so far
 
     def __iter__(self) -> Iterator[FrameResult]:
         return self
@@ -185,14 +186,25 @@ class Carrying:
         run = self.run
         light = self.job.light.at(frame.number)
         claims: list[Claim] = []
-        outcomes = [(item, item.outcome(run, frame, light, claims)) for item in self._items]
-        pending = [item for item, outcome in outcomes if isinstance(outcome, Pending)]
-        matched = match_pending(run, frame, light, pending, claims) if pending else {}
+        try:
+            outcomes = [(item, item.outcome(run, frame, light, claims)) for item in self._items]
+            pending = [item for item, outcome in outcomes if isinstance(outcome, Pending)]
+            matched = match_pending(run, frame, light, pending, claims) if pending else {}
+        finally:  # said even when a click is refused: a shape left out may be why
+            self._say_left_out(frame)
         entries = {item: matched.get(item, outcome) for item, outcome in outcomes}
         shades = [e for item, e in entries.items() if item.kind == "shade" and isinstance(e, Entry)]
         shadows = [e for item, e in entries.items() if item.kind == "shadow" and isinstance(e, Entry)]
         run.step(frame)
         return FrameResult(frame, self._targets[frame.number], shades, shadows)
+
+    def _say_left_out(self, frame: Frame) -> None:
+        """Warn of each shape the frame's ink maps left out (GEOS failed on it), once a run: a
+        layer frame's file holds every frame's shapes."""
+        for line in frame.analysis.left_out():
+            if line not in self._left_out:
+                self._left_out.add(line)
+                self.run.say(line)
 
     def carried(self, document: etree._ElementTree | None, results: list[FrameResult]) -> CarriedJob:
         """What :func:`carry_job` returns, once every frame is carried."""

@@ -72,6 +72,18 @@ class Analysis:
         self._inkmaps[bounds] = built
         return built
 
+    def left_out(self) -> list[str]:
+        """One warning line for each shape the ink maps built so far had to leave out (GEOS
+        failed on it, repairs and all): ``FILE: <shape> (line N): why; it is left out``, each
+        once."""
+        name = str(self.drawing.source) if self.drawing.source is not None else "the drawing"
+        lines = {
+            f"{name}: {why}; it is left out, as if not drawn": None
+            for m in self._inkmaps.values()
+            for why in m.left_out
+        }
+        return list(lines)
+
     def fills(self, invisible_layer: str = DEFAULT_INVISIBLE_LAYER) -> FillIndex:
         """The index of the visible fills of every layer (the invisible lines' aside)."""
         key = invisible_layer.casefold()

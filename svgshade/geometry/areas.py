@@ -15,7 +15,7 @@ import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
-from functools import cached_property
+from functools import cached_property, partial
 
 import numpy as np
 import shapely
@@ -32,7 +32,7 @@ from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
 from .ink import shape_fill_area, shape_ink
 from .rays import Walls
 from .surface import Heights, Surface, SurfaceMemo, heights, inflate
-from .visible import Painted, PaintKey, paint_in_order
+from .visible import NO_FILL, NO_INK, Painted, PaintKey, computed_or_left_out, paint_in_order
 
 #: The paper's "pixel" (minimum search interval, bilateral sigma_1) is this
 #: fraction of the square root of the clicked area, so shading is scale invariant.
@@ -216,8 +216,10 @@ class InkMap:
         walls: list[BaseGeometry],
         protect: BaseGeometry | None,
         close_gaps: float = 0.0,
+        left_out: tuple[str, ...] = (),
     ) -> None:
         self.tolerance = drawing.tolerance  # not the drawing: an ink map is sent to sweeps' workers
+        self.left_out = left_out  # a line naming each shape GEOS failed on, repairs and all: it bounds nothing
         self.painted = painted
         strokes = tuple([p.visible_stroke for p in painted if not p.visible_stroke.is_empty] + walls)
         self.close_gaps = close_gaps
@@ -267,20 +269,23 @@ class InkMap:
             (i for i, s in enumerate(drawing.shapes) if layers is None or any(s.in_layer(n) for n in layers)),
             len(drawing.shapes),
         )
+        left_out: list[str] = []
         for order, shape in enumerate(drawing.shapes):
             if shape.in_layer(invisible_layer):
                 # Invisible lines close areas even in a hidden layer, and are never drawn.
-                walls.extend(shape_ink(shape, tol, as_wall=True))
+                walls.extend(computed_or_left_out(partial(shape_ink, shape, tol, as_wall=True), NO_INK, left_out))
             elif shape.hidden:
                 continue
             elif layers is None or any(shape.in_layer(name) for name in layers):
                 bounding.append((order, shape))
             else:
-                protect.extend(shape_ink(shape, tol))
+                protect.extend(computed_or_left_out(partial(shape_ink, shape, tol), NO_INK, left_out))
                 if shape.fill is not None and order > first:
-                    protect.append(shape_fill_area(shape, tol))
+                    protect.append(computed_or_left_out(partial(shape_fill_area, shape, tol), NO_FILL, left_out))
         painted = paint_in_order(bounding, tol)
-        return cls(drawing, painted, walls, shapely.union_all(protect) if protect else None, bounds.close_gaps)
+        left_out += [p.left_out for p in painted if p.left_out is not None]
+        protected = shapely.union_all(protect) if protect else None
+        return cls(drawing, painted, walls, protected, bounds.close_gaps, tuple(left_out))
 
     def area_at(self, seed: Sequence[float], detail_fraction: float = DETAIL_FRACTION) -> Area:
         """The closed area around ``seed`` (x, y), as a paint bucket sees it.

@@ -13,9 +13,11 @@ failure it is repaired and tried again, in this order:
    it changes is never seen;
 3. each input cleaned by ``buffer(0)`` as well, on the coarsest grid.
 
-Only when all of these fail is the original error raised (and the command line reports
-it as an internal error: a bug to fix, not the user's input). tests/test_overlay.py holds
-each stage to an operation that fails as GEOS does until that stage's repair.
+Only when all of these fail is the original error raised. A shape whose own geometry
+fails so (its fill, stroke or clip) is left out of the visible map, as if not drawn, with
+a warning naming it (:func:`svgshade.geometry.visible.computed_or_left_out`): a paint
+bucket goes on without the one shape rather than refuse the drawing. tests/test_overlay.py
+holds each stage to an operation that fails as GEOS does until that stage's repair.
 
 Used where a drawing's own geometry meets: fills, clips and even-odd rings (:mod:`ink`),
 paints, translucent cuts and details (:mod:`areas`).

@@ -16,9 +16,10 @@ in root user units.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TypeVar
 
 import numpy as np
 import shapely
@@ -26,6 +27,7 @@ from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from ..drawing import Shape
+from ..errors import InputError
 from .ink import shape_fill_area, shape_ink
 from .outlines import meeting_outlines
 
@@ -37,7 +39,12 @@ ALPHA_DECIMALS = 3
 #: A visible paint, compared by value: the fill and its alpha.
 PaintKey = tuple[str, float]
 
-_EMPTY = Polygon()
+_EMPTY: BaseGeometry = Polygon()
+#: What a shape left out has of a fill, and of ink (never added to: shared).
+NO_FILL: BaseGeometry = _EMPTY
+NO_INK: list[BaseGeometry] = []
+
+T = TypeVar("T")
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,6 +63,7 @@ class Painted:
     stroke: BaseGeometry
     visible_fill: BaseGeometry
     visible_stroke: BaseGeometry
+    left_out: str | None = None  # GEOS failed on the shape, repairs and all (the line naming it): it paints nothing
 
     @cached_property
     def paint(self) -> PaintKey | None:
@@ -280,6 +288,31 @@ def _piece_boxes(geometries: Sequence[BaseGeometry]) -> tuple[np.ndarray, np.nda
     return boxes, owner_of_part[part_of_ring[ring[starts]]]
 
 
+def computed_or_left_out(compute: Callable[[], T], nothing: T, left_out: list[str]) -> T:
+    """What ``compute`` gives of a shape's geometry (:func:`~svgshade.geometry.ink.shape_ink`,
+    :func:`~svgshade.geometry.ink.shape_fill_area`), or ``nothing`` when GEOS fails on the
+    shape even after every repair (:mod:`svgshade.geometry.overlay`), the line naming the
+    shape (its line in the file included) and the failure added to ``left_out``: a paint
+    bucket leaves out the one shape it cannot compute and goes on (the commands warn with
+    that line), rather than refuse the whole drawing."""
+    try:
+        return compute()
+    except InputError as error:  # the only one these raise: GEOS failing (ink._computable)
+        left_out.append(error.message)
+        return nothing
+
+
+def _painted_geometry(shape: Shape, tolerance: float) -> tuple[BaseGeometry, BaseGeometry, str | None]:
+    """A shape's whole fill and stroke, and ``None``; or nothing, and why it is left out."""
+    why: list[str] = []
+    filled = shape.fill is not None and shape.fill_alpha > 0
+    fill = computed_or_left_out(lambda: shape_fill_area(shape, tolerance) if filled else _EMPTY, _EMPTY, why)
+    ink = computed_or_left_out(lambda: shape_ink(shape, tolerance), NO_INK, why)
+    if why:
+        return _EMPTY, _EMPTY, why[0]
+    return fill, shapely.union_all(ink) if ink else _EMPTY, None
+
+
 def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> list[Painted]:
     """Each shape's whole and visible geometry, for (paint order, shape) pairs in that order.
 
@@ -289,10 +322,12 @@ def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> lis
     """
     fills: list[BaseGeometry] = []
     strokes: list[BaseGeometry] = []
+    left_out: list[str | None] = []
     for _, shape in shapes:
-        fills.append(shape_fill_area(shape, tolerance) if shape.fill is not None and shape.fill_alpha > 0 else _EMPTY)
-        ink = shape_ink(shape, tolerance)
-        strokes.append(shapely.union_all(ink) if ink else _EMPTY)
+        fill, stroke, why = _painted_geometry(shape, tolerance)
+        fills.append(fill)
+        strokes.append(stroke)
+        left_out.append(why)
     geometries, queries = [], []
     for (_, shape), fill, stroke in zip(shapes, fills, strokes, strict=True):
         cover = _cover(shape, fill, stroke)
@@ -310,5 +345,5 @@ def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> lis
             over_fill = [g for g in (hidden_above, stroke) if not g.is_empty]
             if over_fill:
                 visible_fill = fill.difference(_union(over_fill))
-        painted.append(Painted(order, shape, fill, stroke, visible_fill, visible_stroke))
+        painted.append(Painted(order, shape, fill, stroke, visible_fill, visible_stroke, left_out[i]))
     return painted
