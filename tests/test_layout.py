@@ -8,6 +8,7 @@ is an arrow running back up all the same.
 from __future__ import annotations
 
 import ast
+import functools
 import re
 from graphlib import CycleError, TopologicalSorter
 from pathlib import Path
@@ -49,7 +50,13 @@ def _imports(path: Path) -> set[str]:
 
 
 MODULES = {_module_name(p): p for p in PACKAGE.rglob("*.py") if "data" not in p.relative_to(PACKAGE).parts}
-GRAPH = {name: {m for m in _imports(path) if m in MODULES} for name, path in MODULES.items()}
+
+
+@functools.cache
+def import_graph() -> dict[str, set[str]]:
+    """Each module's svgshade imports, by full name: parsed when a test first asks (not as
+    this file is collected, in every test worker)."""
+    return {name: {m for m in _imports(path) if m in MODULES} for name, path in MODULES.items()}
 
 
 def floor_of(module: str) -> int:
@@ -68,7 +75,7 @@ def test_every_module_lives_on_a_floor():
 def test_no_module_imports_a_floor_above_its_own():
     upward = [
         f"{m} (floor {floor_of(m)}) imports {d} (floor {floor_of(d)})"
-        for m, deps in GRAPH.items()
+        for m, deps in import_graph().items()
         if m != "svgshade"  # the package's lazy exports name every floor
         for d in deps
         if floor_of(d) > floor_of(m)
@@ -78,10 +85,10 @@ def test_no_module_imports_a_floor_above_its_own():
 
 def test_the_modules_import_one_way():
     try:
-        order = list(TopologicalSorter(GRAPH).static_order())
+        order = list(TopologicalSorter(import_graph()).static_order())
     except CycleError as exc:
         pytest.fail(f"an import cycle: {exc.args[1]}")
-    assert set(order) >= set(GRAPH)
+    assert set(order) >= set(import_graph())
 
 
 def test_each_floor_says_its_place_in_the_flow():
@@ -117,7 +124,7 @@ def test_eq1_is_written_once():
     ],
 )
 def test_named_modules_stay_apart(module, must_not_import):
-    assert must_not_import not in GRAPH[module]
+    assert must_not_import not in import_graph()[module]
 
 
 #: Modules a test reaches other than by importing them, and how.

@@ -158,7 +158,7 @@ def test_a_light_named_longer_than_a_file_name_may_be_is_one_error(bounce, tmp_p
 
 def test_a_dask_address_that_does_not_answer_is_one_line_and_writes_nothing(bounce, tmp_path, run, monkeypatch):
     pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
-    monkeypatch.setattr("svgshade.apps.cluster.CONNECT_SECONDS", 2.0)
+    monkeypatch.setattr("svgshade.apps.cluster.CONNECT_SECONDS", 1.0)
     code, _, err = run("sweep", bounce, "-o", tmp_path / "out", "--azimuth", "0", "--elevation", "30",
                        "--dask", "tcp://127.0.0.1:9")  # fmt: skip
     assert code == 1
@@ -616,7 +616,7 @@ def test_a_dask_port_that_is_not_a_scheduler_is_one_line_in_time(bounce, tmp_pat
     import time
 
     pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
-    monkeypatch.setattr("svgshade.apps.cluster.CONNECT_SECONDS", 2.0)
+    monkeypatch.setattr("svgshade.apps.cluster.CONNECT_SECONDS", 1.0)
     server = socket.create_server(("127.0.0.1", 0))
     port = server.getsockname()[1]
     accepted: list[socket.socket] = []
