@@ -391,6 +391,34 @@ def test_tones_set_in_a_session_keep_the_jobs_thresholds_and_need_its_rim_light(
     assert session.view(1).shades[0].tones == ()
 
 
+def test_palette_paint_in_a_session_paints_each_piece_in_its_tone_colour_and_is_saved(bounce):
+    """Palette paint on: the ball's shade is drawn as pieces over its paint, opaque in the
+    paint's shadow colour (the tone model's, the palette listing none); a colour set for it
+    is the piece's; off and on again, it comes back; Save writes it into the job's palette,
+    and the run paints it."""
+    from svgshade.colour import Palette
+
+    ball = "#e85d4a"
+    session = Session.open(bounce)
+    assert session.view(1).shades[0].pieces == ()  # the overlay
+    session.set_palette(True)
+    (view,) = session.view(1).shades
+    (piece,) = view.pieces
+    assert (piece.tone, piece.base, piece.colour) == ("shadow", ball, Palette().colour(ball, "shadow"))
+    assert outline(piece.d).symmetric_difference(outline(view.d)).area < 0.01 * outline(view.d).area
+    session.set_palette_colour(ball, "shadow", "#123456")
+    assert [p.colour for p in session.view(1).shades[0].pieces] == ["#123456"]
+    session.set_palette(False)
+    assert session.view(1).shades[0].pieces == ()
+    session.set_palette(True)
+    assert [p.colour for p in session.view(1).shades[0].pieces] == ["#123456"]
+    done = session.save()
+    saved = load_job(bounce).palette
+    assert saved is not None
+    assert saved.colours == {ball: {"shadow": "#123456"}}
+    assert "fill:#123456;fill-opacity:1" in done.outputs[0].read_text()
+
+
 def test_a_further_key_light_is_keyed_as_the_first_and_shades_with_it(bounce):
     job = bounce
     text = job.read_text()

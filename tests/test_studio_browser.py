@@ -557,6 +557,42 @@ def test_tones_ticked_on_the_page_are_the_engines_and_saved(tmp_path, studio_on,
     wait_until(page, "() => document.querySelectorAll('#tones path').length === 0", "no tones")
 
 
+def test_palette_paint_from_the_page_paints_the_pieces_and_a_picked_colour_is_theirs(tmp_path, studio_on, page):
+    """Palette paint ticked: the ball's shade is drawn as an opaque piece in its paint's
+    shadow colour (the engine's), the palette panel lists the ball's paint; a colour picked
+    there repaints the piece and is saved into the job's palette; unticked, the overlay."""
+    from svgshade.colour import Palette
+
+    ball = "#e85d4a"
+    shutil.copytree(ROOT / "svgshade" / "data" / "bounce", tmp_path / "bounce")
+    job_path = tmp_path / "bounce" / "job.yaml"
+    studio = studio_on(job_path)
+    page.goto(studio.url)
+    wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "frame 1's shade")
+    assert page.locator("#palette-panel").is_hidden()
+    page.check("#palette")
+    wait_until(page, "() => document.querySelectorAll('#tones path.piece').length === 1", "the shade's piece")
+    piece = page.locator("#tones path.piece")
+    assert piece.get_attribute("fill") == Palette().colour(ball, "shadow")
+    assert piece.get_attribute("fill-opacity") == "1"
+    assert shade_paths(page)["ball"] == ""  # the overlay gives way to the piece
+    shade = build_shade(read_svg(tmp_path / "bounce" / "frames" / "ball_01.svg"), Sun(135, 60), (100, 75))
+    drawn = outline(piece.get_attribute("d") or "")
+    assert drawn.symmetric_difference(shade.geometry).area < 0.02 * shade.geometry.area
+    picker = page.locator(f"#palette-panel tr[data-paint='{ball}'] input[data-tone=shadow]")
+    picker.fill("#123456")
+    wait_until(page, "() => document.querySelector('#tones path.piece').getAttribute('fill') === '#123456'", "the pick")
+    page.click("#save")
+    wait_until(page, "() => document.getElementById('message').textContent.startsWith('saved')", "the save")
+    saved = load_job(job_path).palette
+    assert saved is not None
+    assert saved.colours == {ball: {"shadow": "#123456"}}
+    page.uncheck("#palette")
+    wait_until(page, "() => document.querySelectorAll('#tones path.piece').length === 0", "the overlay again")
+    assert shade_paths(page)["ball"].startswith("M")
+    assert page.locator("#palette-panel").is_hidden()
+
+
 def test_the_server_listens_on_the_loopback_only_and_stops_on_ctrl_c(tmp_path):
     drawing = tmp_path / "snowman.svg"
     drawing.write_bytes((FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg").read_bytes())

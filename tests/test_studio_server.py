@@ -111,6 +111,19 @@ def test_the_websocket_edits_the_session(client):
         assert cast["ok"]
         assert cast["session"]["cast_shadows"] is True
         assert ask(id=7, op="cast", frame=1, on="no")["error"].startswith("not a studio message")
+        assert hello["session"]["palette"] is False
+        painted = ask(id=8, op="palette", frame=1, on=True)
+        assert painted["session"]["palette"] is True
+        (piece,) = painted["view"]["shades"][0]["pieces"]
+        assert piece["tone"] == "shadow"
+        assert piece["d"].startswith("M")
+        recoloured = ask(id=9, op="palette", frame=1, paint=piece["base"], tone="shadow", colour="#123456")
+        assert [p["colour"] for p in recoloured["view"]["shades"][0]["pieces"]] == ["#123456"]
+        for wrong in ({"on": "yes"}, {"paint": "red", "tone": "shadow", "colour": "#123456"},
+                      {"paint": piece["base"], "tone": "glow", "colour": "#123456"},
+                      {"paint": piece["base"], "tone": "shadow", "colour": "#12345"}):  # fmt: skip
+            assert ask(id=10, op="palette", frame=1, **wrong)["error"].startswith("not a studio message")
+        assert [p["colour"] for p in ask(id=11, op="view", frame=1)["view"]["shades"][0]["pieces"]] == ["#123456"]
         live.send_text("[1, 2")
         assert live.receive_json()["error"].startswith("not a studio message")
 

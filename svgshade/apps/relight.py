@@ -24,11 +24,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ..animation.frames import Frame
-from ..animation.shaded import cast_among
+from ..animation.shaded import cast_among, coats_of
+from ..colour import Palette
 from ..errors import InputError
 from ..io.writer import Drawn, decimals_for, outline_path_data
 from ..light import Light
 from ..shading.cast import CastSettings
+from ..shading.coat import PaintedPiece
 from ..shading.engine import Shade
 from ..shading.shadow import Shadow
 from ..shading.tones import NO_TONES, ToneSet
@@ -36,6 +38,19 @@ from .pools import started_pool
 from .variations import PlannedShade, PlannedShadow, build_planned
 
 Planned = PlannedShade | PlannedShadow
+
+
+@dataclass(frozen=True)
+class RelitPiece:
+    """A piece of a relit shade's tone over one paint, as the page draws it in palette paint
+    (:class:`svgshade.shading.coat.PaintedPiece`): the tone, the paint under it, the colour it
+    is painted (``None``: the shade's overlay, over a paint that is no flat colour) and its
+    outline's path data."""
+
+    tone: str
+    base: str
+    colour: str | None
+    d: str
 
 
 @dataclass(frozen=True)
@@ -47,6 +62,8 @@ class Relit:
     error: str | None = None
     #: A shade's further tones as (tone name, path data), in its tone order.
     tones: tuple[tuple[str, str], ...] = ()
+    #: In palette paint: every tone's pieces, each over one paint (none: the overlay).
+    pieces: tuple[RelitPiece, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -60,6 +77,7 @@ class RelightSettings:
     cast: CastSettings | None = None
     other_keys: tuple[Light, ...] = ()
     tones: ToneSet = NO_TONES  # the tones every shade is built with besides itself
+    palette: Palette | None = None  # the frame's palette paint (None: the translucent overlay)
 
 
 def build_in_frame(frame: Frame, light: Light, item: Planned, settings: RelightSettings) -> Shade | Shadow:
@@ -89,15 +107,22 @@ def relight(frame: Frame, light: Light, items: Sequence[Planned], settings: Reli
         shaded = [one for one in built if not isinstance(one, InputError)]
         with_shadows = iter(cast_among(shaded, settings.cast))
         built = [one if isinstance(one, InputError) else next(with_shadows) for one in built]
-    return [Relit("", str(one)) if isinstance(one, InputError) else _relit(one, decimals) for one in built]
+    drawn = [one for one in built if not isinstance(one, InputError)]
+    coats = coats_of(frame.analysis, drawn, settings.invisible_layer, settings.palette) or {}
+    return [
+        Relit("", str(one)) if isinstance(one, InputError) else _relit(one, decimals, coats.get(one.name, ()))
+        for one in built
+    ]
 
 
-def _relit(drawn: Drawn, decimals: int) -> Relit:
-    """A built shade or shadow as the page draws it: its outline, and a shade's tones."""
+def _relit(drawn: Drawn, decimals: int, coat: Sequence[PaintedPiece]) -> Relit:
+    """A built shade or shadow as the page draws it: its outline, a shade's tones, and in
+    palette paint its pieces."""
     tones = drawn.tones if isinstance(drawn, Shade) else ()
     return Relit(
         outline_path_data(drawn.geometry, decimals),
         tones=tuple((tone.name, outline_path_data(tone.geometry, decimals)) for tone in tones),
+        pieces=tuple(RelitPiece(p.tone, p.base, p.colour, outline_path_data(p.geometry, decimals)) for p in coat),
     )
 
 

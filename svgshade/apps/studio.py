@@ -35,6 +35,7 @@ from ..animation.job import Job, LightTrack, ShadeJob, ShadowJob, job_text, load
 from ..animation.report import Method, Status
 from ..animation.tracked import Kind, where
 from ..clicks import AreaUnion, ClickAt
+from ..colour import Palette
 from ..drawing import Point
 from ..errors import InputError
 from ..geometry.catalog import AreaEntry, area_number_at, list_areas, placed
@@ -47,7 +48,7 @@ from ..light import Light, Sun
 from ..paint import Paint
 from ..shading.cast import CastSettings
 from ..shading.tones import NO_TONES, ToneSet
-from .relight import RelightPool, RelightSettings, Relit, build_in_frame, relight
+from .relight import RelightPool, RelightSettings, Relit, RelitPiece, build_in_frame, relight
 from .variations import PlannedShade, PlannedShadow, plan_of
 
 MarkKind = Literal["seed", "concave", "shadow"]
@@ -82,6 +83,8 @@ class ShadeView:
     error: str | None = None
     #: A shade's further tones as (tone name, path data) (the job's ``tones:``).
     tones: tuple[tuple[str, str], ...] = ()
+    #: In palette paint (the job's ``palette:``), every tone's pieces, each over one paint.
+    pieces: tuple[RelitPiece, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -119,6 +122,8 @@ class Session:
         #: The job file as this session read or last wrote it (``None``: there was none), so
         #: that Save never replaces a job someone else wrote meanwhile.
         self.saved: bytes | None = None
+        #: The palette palette paint last had, while it is off (turned on again, it comes back).
+        self._palette_set: Palette | None = None
 
     def use_every_core(self, workers: int) -> None:
         """Relight on ``workers`` processes, forked now with this session's frames (call it
@@ -346,6 +351,27 @@ class Session:
         tones = ToneSet.of([*names], kept, old.rim if "rim" in names else None)
         self.job = dataclasses.replace(self.job, tones=tones if tones.thresholds else NO_TONES)
 
+    def set_palette(self, on: bool) -> None:
+        """Palette paint on (each tone opaque in its paint's tone colour: the job's
+        ``palette:``) or off (the translucent overlay). Turned off and on again, the colours
+        set here come back. A look, like a paint: what was carried stands."""
+        if on:
+            palette = self.job.palette or self._palette_set or Palette()
+        else:
+            self._palette_set = self.job.palette or self._palette_set
+            palette = None
+        self.job = dataclasses.replace(self.job, palette=palette, palette_keys=())
+
+    def set_palette_colour(self, paint: str, tone: str, colour: str) -> None:
+        """The colour of ``tone`` over ``paint`` (both ``#rrggbb``) in the palette, set as a
+        colour designer's sheet sets it (the job's ``palette:`` lists it); palette paint on."""
+        palette = self.job.palette or self._palette_set or Palette()
+        sheet = {p: dict(tones) for p, tones in palette.colours.items()}
+        sheet.setdefault(paint.lower(), {})[tone] = colour
+        self.job = dataclasses.replace(
+            self.job, palette=Palette.of(sheet, str(self.job.source), palette.model), palette_keys=()
+        )
+
     def accept(self, number: int) -> None:
         """Safe mode: frame ``number`` is right; the next one is carried."""
         self.frame(number)
@@ -454,9 +480,10 @@ class Session:
     def _views(self, frame: Frame, light: Light, result: FrameResult | None) -> list[ShadeView]:
         entries = {} if result is None else {e.name: e for e in (*result.shades, *result.shadows)}
         items = [] if result is None else list(plan_of(self.job, result).items)
+        look = self.job.look.at(frame.number)
         settings = RelightSettings(
             self.job.invisible_layer, self.job.close_gaps, self.job.cast, self.job.other_keys_at(frame.number),
-            self.job.look.tones,
+            look.tones, look.palette,
         )  # fmt: skip
         if self.pool is not None:
             relit = self.pool.relight(frame.number, light, items, settings)
@@ -475,7 +502,18 @@ class Session:
             seeded = frame.number in here
             views.append(
                 ShadeView(
-                    spec.name, kind, one.d, points, spec.paint, status, method, confidence, seeded, one.error, one.tones
+                    spec.name,
+                    kind,
+                    one.d,
+                    points,
+                    spec.paint,
+                    status,
+                    method,
+                    confidence,
+                    seeded,
+                    one.error,
+                    tones=one.tones,
+                    pieces=one.pieces,
                 )
             )
         return views

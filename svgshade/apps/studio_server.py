@@ -37,7 +37,7 @@ from ..drawing import Point
 from ..errors import InputError
 from ..io.safexml import parse_json
 from ..light import light_of_spec, light_spec
-from ..paint import Paint, tone_paint
+from ..paint import HEX_COLOUR, Paint, tone_paint
 from ..shading.tones import TONE_NAMES
 from .studio import FrameView, Session
 
@@ -321,6 +321,25 @@ class _Live:
         self.session.set_tones(names)
         return ask.frame
 
+    def _op_palette(self, ask: _Ask, reply: dict[str, Any]) -> int:
+        """Palette paint on or off (``on``); or, with ``paint``, ``tone`` and ``colour`` (each
+        ``#rrggbb`` but the tone), that tone's colour over that paint, palette paint on."""
+        if "paint" in ask.message:
+            paint, tone, colour = (ask.message[k] for k in ("paint", "tone", "colour"))
+            if not all(isinstance(v, str) for v in (paint, tone, colour)):
+                raise ValueError("a palette colour is a paint, a tone and a colour, each a string")
+            if not (HEX_COLOUR.fullmatch(paint) and HEX_COLOUR.fullmatch(colour)):
+                raise ValueError(f"a paint and its tone's colour are #rrggbb, got {paint[:20]!r} and {colour[:20]!r}")
+            if tone not in TONE_NAMES:
+                raise ValueError(f"a tone is one of {', '.join(TONE_NAMES)}, got {tone[:20]!r}")
+            self.session.set_palette_colour(paint, tone, colour)
+            return ask.frame
+        on = ask.message["on"]
+        if not isinstance(on, bool):
+            raise ValueError(f"palette paint is on (true) or off (false), got {str(on)[:20]!r}")
+        self.session.set_palette(on)
+        return ask.frame
+
     def _op_accept(self, ask: _Ask, reply: dict[str, Any]) -> int:
         self.session.accept(ask.frame)
         return min(ask.frame + 1, self.session.count)  # the next frame, carried for approval
@@ -347,6 +366,7 @@ class _Live:
         return {
             "frames": s.count, "viewbox": list(s.viewbox()), "keys": list(s.keys), "safe_mode": s.safe_mode,
             "cast_shadows": s.job.cast is not None, "tones": [name for name, _ in s.job.tones.extra],
+            "palette": s.job.palette is not None,
             "rim_light": s.job.tones.rim is not None,
             "frontier": s.frontier(), "approved": sorted(s.approved), "rejected": sorted(s.rejected),
             "states": states, "job": s.job.source.name,
@@ -401,6 +421,7 @@ def _view(view: FrameView) -> dict[str, Any]:
                 "method": None if v.method is None else str(v.method), "confidence": v.confidence,
                 "seeded_here": v.seeded_here, "error": v.error,
                 "tones": [_tone(name, d, v.paint) for name, d in v.tones],
+                "pieces": [{"tone": p.tone, "base": p.base, "colour": p.colour, "d": p.d} for p in v.pieces],
             }
             for v in view.shades
         ],

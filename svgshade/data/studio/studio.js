@@ -88,6 +88,7 @@ function draw() {
   $("job").textContent = s.job;
   $("safe").checked = s.safe_mode;
   $("cast").checked = s.cast_shadows;
+  $("palette").checked = s.palette;
   for (const box of document.querySelectorAll("#tone-boxes input")) {
     box.checked = s.tones.includes(box.dataset.tone);
     box.disabled = box.dataset.tone === "rim" && !s.rim_light;
@@ -118,13 +119,79 @@ function drawShades() {
       path.setAttribute("pointer-events", "none");
       group.appendChild(path);
     }
-    path.setAttribute("d", shade.d);
+    // In palette paint the pieces are the shade (drawn with the tones): its overlay is not.
+    path.setAttribute("d", shade.pieces && shade.pieces.length ? "" : shade.d);
     path.setAttribute("fill", shade.color);
     path.setAttribute("fill-opacity", shade.opacity);
     path.dataset.status = shade.status || "";
   }
   for (const stale of shown.values()) stale.remove();
   drawTones();
+  drawPalette();
+}
+
+// In palette paint, every tone's pieces, each opaque in its paint's tone colour (a piece over
+// a paint that is no flat colour keeps the shade's overlay), shadow first, as the writer orders them.
+function drawPieces(group, shade) {
+  for (const piece of shade.pieces) {
+    if (!piece.d) continue;
+    const path = document.createElementNS(SVG_NS, "path");
+    path.dataset.name = shade.name;
+    path.dataset.tone = piece.tone;
+    path.dataset.base = piece.base;
+    path.setAttribute("class", "piece");
+    path.setAttribute("d", piece.d);
+    path.setAttribute("fill-rule", "nonzero");
+    path.setAttribute("pointer-events", "none");
+    path.setAttribute("fill", piece.colour || shade.color);
+    path.setAttribute("fill-opacity", piece.colour ? 1 : shade.opacity);
+    group.appendChild(path);
+  }
+}
+
+// The palette panel: each paint under this frame's shades, with its tones' colours as this
+// frame paints them; picking a colour sets that paint's tone in the job's palette.
+const PANEL_TONES = ["shadow", "shadow2", "highlight", "rim"];
+function drawPalette() {
+  const panel = $("palette-panel");
+  panel.hidden = !state.session.palette;
+  if (panel.hidden) return;
+  const paints = new Map();
+  for (const shade of state.view.shades) {
+    for (const piece of shade.pieces || []) {
+      if (!piece.colour || !/^#[0-9a-f]{6}$/.test(piece.base)) continue;
+      if (!paints.has(piece.base)) paints.set(piece.base, {});
+      paints.get(piece.base)[piece.tone] = piece.colour;
+    }
+  }
+  const body = panel.querySelector("tbody");
+  if (body.contains(document.activeElement)) return; // a colour being picked: keep its input
+  body.replaceChildren();
+  for (const [base, tones] of [...paints].sort()) {
+    const row = document.createElement("tr");
+    row.dataset.paint = base;
+    const name = document.createElement("td");
+    const swatch = document.createElement("span");
+    swatch.className = "swatch";
+    swatch.style.backgroundColor = base; // through the CSSOM: the page's policy refuses style attributes
+    name.append(swatch, ` ${base}`);
+    row.appendChild(name);
+    for (const tone of PANEL_TONES) {
+      const cell = document.createElement("td");
+      if (tones[tone]) {
+        const input = document.createElement("input");
+        input.type = "color";
+        input.value = tones[tone];
+        input.dataset.tone = tone;
+        input.title = `${tone} over ${base}`;
+        input.addEventListener("change", async () =>
+          take(await ask("palette", { paint: base, tone, colour: input.value })));
+        cell.appendChild(input);
+      }
+      row.appendChild(cell);
+    }
+    body.appendChild(row);
+  }
 }
 
 // A shade's further tones, over it, in the paint a run's overlay gives each (the server's).
@@ -132,6 +199,10 @@ function drawTones() {
   const group = $("tones");
   group.replaceChildren();
   for (const shade of state.view.shades) {
+    if (shade.pieces && shade.pieces.length) {
+      drawPieces(group, shade);
+      continue;
+    }
     for (const tone of shade.tones || []) {
       if (!tone.d) continue;
       const path = document.createElementNS(SVG_NS, "path");
@@ -604,6 +675,7 @@ $("behind").addEventListener("change", () => {
 });
 
 $("cast").addEventListener("change", async () => take(await ask("cast", { on: $("cast").checked })));
+$("palette").addEventListener("change", async () => take(await ask("palette", { on: $("palette").checked })));
 
 for (const box of document.querySelectorAll("#tone-boxes input")) {
   box.addEventListener("change", async () => {
