@@ -374,6 +374,25 @@ def test_cast_shadows_relight_the_same_on_every_core(tmp_path):
         pooled.close()
 
 
+def test_palette_paint_relights_the_same_on_every_core(tmp_path):
+    """Each worker of a pool paints its share of the shades in the palette's colours: the
+    same pieces as in one process."""
+    drawing = tmp_path / "head.svg"
+    drawing.write_text(svg_text(HEAD_OVER_NECK, "0 0 200 200"))
+    here, pooled = Session.open(drawing), Session.open(drawing)
+    pooled.use_every_core(2)
+    try:
+        for session in (here, pooled):
+            session.add(1, "seed", ((100.0, 60.0),))
+            session.add(1, "seed", ((100.0, 160.0),))
+            session.set_palette_colour("#ffe0c0", "shadow", "#a0522d")
+        pieces = [v.pieces for v in pooled.view(1).shades]
+        assert pieces == [v.pieces for v in here.view(1).shades]
+        assert [[p.colour for p in shade] for shade in pieces] == [["#a0522d"], ["#a0522d"]]
+    finally:
+        pooled.close()
+
+
 def test_tones_set_in_a_session_keep_the_jobs_thresholds_and_need_its_rim_light(bounce):
     job = bounce
     job.write_text(job.read_text().replace("elevation: 60", "elevation: 30"))  # low enough for a core shadow
