@@ -520,6 +520,46 @@ def test_a_job_with_a_key_and_a_fill_light_shades_and_shows_both(tmp_path, studi
     assert (saved.light.at(1), saved.other_keys_at(1)) == (Sun(135, 35), (Sun(0, 20),))
 
 
+def test_a_drag_on_the_sphere_from_a_further_key_light_moves_that_light(tmp_path, studio_on, page):
+    """Every key light is a dot on the sphere; a drag from the fill's dot moves the fill (the
+    first light stays), and the shade is the engine's under both."""
+    shutil.copytree(ROOT / "svgshade" / "data" / "bounce", tmp_path / "bounce")
+    job_path = tmp_path / "bounce" / "job.yaml"
+    text = job_path.read_text()
+    light = text[text.index("light:") : text.index("shades:")]
+    job_path.write_text(
+        text.replace(light, "lights:\n  - sun: {azimuth: 135, elevation: 35}\n  - sun: {azimuth: 45, elevation: 35}\n")
+    )
+    studio = studio_on(job_path)
+    page.goto(studio.url)
+    wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "frame 1's shade")
+    box = page.locator("#sphere").bounding_box()
+    assert box is not None
+    r = box["width"] / 2 - 2
+    centre = (box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+
+    def at(sun: Sun) -> tuple[float, float]:  # where a sun faces the sphere, on the page
+        a, e = math.radians(sun.azimuth), math.radians(sun.elevation)
+        return centre[0] + r * math.cos(e) * math.cos(a), centre[1] - r * math.cos(e) * math.sin(a)
+
+    page.mouse.move(*at(Sun(45, 35)))
+    page.mouse.down()
+    page.mouse.move(*at(Sun(20, 50)), steps=8)
+    page.mouse.up()
+    fields = "() => [...document.querySelectorAll('#other-keys input')].map(f => Number(f.value))"
+    wait_until(page, f"() => Math.abs(({fields})()[0] - 20) < 2", "the fill's fields at azimuth 20")
+    azimuth, elevation = page.evaluate(fields)
+    assert abs(elevation - 50) < 2
+    assert (page.input_value("#azimuth"), page.input_value("#elevation")) == ("135", "35")  # the first stays
+    frame = read_svg(tmp_path / "bounce" / "frames" / "ball_01.svg")
+    moved = build_shade(frame, Sun(135, 35), (100, 75), other_keys=(Sun(azimuth, elevation),))
+
+    def drawn_as_moved():
+        return outline(shade_paths(page)["ball"]).symmetric_difference(moved.geometry).area < 0.03 * moved.geometry.area
+
+    wait_for("the shade under the moved fill", drawn_as_moved, 30.0)
+
+
 def test_tones_ticked_on_the_page_are_the_engines_and_saved(tmp_path, studio_on, page):
     """Second shadow and Highlight ticked: each shade gets the engine's tones of that frame
     under that light (the second shadow inside the shade, the highlight off it), drawn over

@@ -586,30 +586,63 @@ function paintSphere(keys) {
     }
   }
   g.putImageData(image, 0, 0);
+  // Each key light where it faces the sphere: the first filled, the further ones ringed (a
+  // drag from one moves it); a light behind the drawing dashed, on the far side.
+  keys.forEach((l, index) => {
+    g.beginPath();
+    g.arc(size / 2 + l[0] * r, size / 2 + l[1] * r, 3.5, 0, 2 * Math.PI);
+    g.setLineDash(l[2] < 0 ? [2, 2] : []);
+    g.lineWidth = 1.5;
+    g.strokeStyle = "#2a2a3a";
+    g.fillStyle = index === 0 ? "#ffffff" : "rgba(255,255,255,0.25)";
+    g.fill();
+    g.stroke();
+  });
+  g.setLineDash([]);
 }
 
-// A drag on the sphere: the point under the pointer is the one facing the light.
-function lightFromSphere(event) {
-  const canvas = $("sphere");
-  const rect = canvas.getBoundingClientRect();
+// Where on the sphere a pointer event is, in its unit disc (x right, y down).
+function onSphere(event) {
+  const rect = $("sphere").getBoundingClientRect();
   const r = rect.width / 2 - 2;
-  let u = (event.clientX - rect.left - rect.width / 2) / r;
-  let v = (event.clientY - rect.top - rect.height / 2) / r;
+  return [(event.clientX - rect.left - rect.width / 2) / r, (event.clientY - rect.top - rect.height / 2) / r];
+}
+
+// Which key light a drag on the sphere moves: the one whose point on it is nearest the
+// pointer (null: the first; else the further key's index), so every light can be dragged.
+function keyUnder(event) {
+  const [u, v] = onSphere(event);
+  const lights = [state.view.light, ...(state.view.other_keys || [])];
+  let best = 0;
+  let nearest = Infinity;
+  lights.forEach((light, index) => {
+    const l = towardLight(light);
+    const d = Math.hypot(l[0] - u, l[1] - v);
+    if (d < nearest) [best, nearest] = [index, d];
+  });
+  return best === 0 ? null : best - 1;
+}
+
+// A drag on the sphere: the point under the pointer is the one facing the light, moved as
+// the light it moves is (a sun or a point light; behind the drawing if it was).
+function lightFromSphere(event, current = state.view.light) {
+  let [u, v] = onSphere(event);
   const n = Math.hypot(u, v);
   if (n > 1) {
     u /= n;
     v /= n;
   }
   const w = Math.sqrt(Math.max(0, 1 - u * u - v * v));
-  if (lightMode() === "sun") {
+  if (current.sun) {
     let azimuth = (Math.atan2(-v, u) * 180) / Math.PI;
     if (azimuth < 0) azimuth += 360;
     // Behind: the same point of the sphere, on its far side (the light below the drawing's plane).
     const elevation = (Math.asin(w) * 180) / Math.PI;
-    return { sun: { azimuth: round(azimuth), elevation: round($("behind").checked ? -elevation : elevation) } };
+    const behind = current === state.view.light ? $("behind").checked : current.sun.elevation < 0;
+    return { sun: { azimuth: round(azimuth), elevation: round(behind ? -elevation : elevation) } };
   }
   const [x, y, bw, bh] = state.session.viewbox;
-  const [px, py, pz] = state.view.light.point;
+  const [px, py, pz] = current.point;
   const c = [x + bw / 2, y + bh / 2];
   const distance = Math.hypot(px - c[0], py - c[1], pz) || Math.max(bw, bh);
   return { point: [c[0] + distance * u, c[1] + distance * v, Math.max(1, distance * w)].map(round) };
@@ -619,18 +652,18 @@ function lightFromSphere(event) {
 let lightInFlight = false;
 let lightWaiting = null;
 
-function sendLight(light) {
-  lightWaiting = light;
+function sendLight(light, index = null) {
+  lightWaiting = { light, index };
   if (!lightInFlight) pumpLight();
 }
 
 async function pumpLight() {
   if (!lightWaiting) return;
-  const light = lightWaiting;
+  const { light, index } = lightWaiting;
   lightWaiting = null;
   lightInFlight = true;
   const started = performance.now();
-  const reply = await ask("light", { light });
+  const reply = index === null ? await ask("light", { light }) : await ask("other_key", { index, light });
   take(reply, null, true);
   requestAnimationFrame(() => {
     const ms = performance.now() - started;
@@ -643,13 +676,18 @@ async function pumpLight() {
 }
 
 let sphereDrag = false;
+let sphereKey = null; // the light a drag on the sphere moves: null, the first; else a further key's index
+function draggedLight() {
+  return sphereKey === null ? state.view.light : state.view.other_keys[sphereKey];
+}
 $("sphere").addEventListener("pointerdown", (event) => {
   sphereDrag = true;
+  sphereKey = keyUnder(event);
   $("sphere").setPointerCapture(event.pointerId);
-  sendLight(lightFromSphere(event));
+  sendLight(lightFromSphere(event, draggedLight()), sphereKey);
 });
 $("sphere").addEventListener("pointermove", (event) => {
-  if (sphereDrag) sendLight(lightFromSphere(event));
+  if (sphereDrag) sendLight(lightFromSphere(event, draggedLight()), sphereKey);
 });
 $("sphere").addEventListener("pointerup", () => {
   sphereDrag = false;
