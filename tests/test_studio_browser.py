@@ -478,10 +478,9 @@ def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):
     assert '"lost"' not in report
 
 
-def test_a_job_with_a_key_and_a_fill_light_shades_and_shows_both(tmp_path, studio_on, page):
-    """A job of two key lights (``lights:``): the page's shade is the engine's under both (the
-    band neither reaches), the light's line names the second, the sphere is lit on both upper
-    sides and dark only at its bottom, and Save keeps both lights."""
+def bounce_lit_by_a_key_and_a_fill(tmp_path: Path, studio_on, page) -> Path:
+    """The bundled bounce, lit by a key (upper left) and a fill (upper right), open in a studio
+    page showing frame 1's shade: the job's path."""
     shutil.copytree(ROOT / "svgshade" / "data" / "bounce", tmp_path / "bounce")
     job_path = tmp_path / "bounce" / "job.yaml"
     text = job_path.read_text()
@@ -489,9 +488,16 @@ def test_a_job_with_a_key_and_a_fill_light_shades_and_shows_both(tmp_path, studi
     job_path.write_text(
         text.replace(light, "lights:\n  - sun: {azimuth: 135, elevation: 35}\n  - sun: {azimuth: 45, elevation: 35}\n")
     )
-    studio = studio_on(job_path)
-    page.goto(studio.url)
+    page.goto(studio_on(job_path).url)
     wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "frame 1's shade")
+    return job_path
+
+
+def test_a_job_with_a_key_and_a_fill_light_shades_and_shows_both(tmp_path, studio_on, page):
+    """A job of two key lights (``lights:``): the page's shade is the engine's under both (the
+    band neither reaches), the light's line names the second, the sphere is lit on both upper
+    sides and dark only at its bottom, and Save keeps both lights."""
+    job_path = bounce_lit_by_a_key_and_a_fill(tmp_path, studio_on, page)
     wait_until(page, "() => document.getElementById('light-text').textContent.includes('+ 1 key light')", "the fill")
     frame = read_svg(tmp_path / "bounce" / "frames" / "ball_01.svg")
     both = build_shade(frame, Sun(135, 35), (100, 75), other_keys=(Sun(45, 35),))
@@ -523,16 +529,7 @@ def test_a_job_with_a_key_and_a_fill_light_shades_and_shows_both(tmp_path, studi
 def test_a_drag_on_the_sphere_from_a_further_key_light_moves_that_light(tmp_path, studio_on, page):
     """Every key light is a dot on the sphere; a drag from the fill's dot moves the fill (the
     first light stays), and the shade is the engine's under both."""
-    shutil.copytree(ROOT / "svgshade" / "data" / "bounce", tmp_path / "bounce")
-    job_path = tmp_path / "bounce" / "job.yaml"
-    text = job_path.read_text()
-    light = text[text.index("light:") : text.index("shades:")]
-    job_path.write_text(
-        text.replace(light, "lights:\n  - sun: {azimuth: 135, elevation: 35}\n  - sun: {azimuth: 45, elevation: 35}\n")
-    )
-    studio = studio_on(job_path)
-    page.goto(studio.url)
-    wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "frame 1's shade")
+    bounce_lit_by_a_key_and_a_fill(tmp_path, studio_on, page)
     box = page.locator("#sphere").bounding_box()
     assert box is not None
     r = box["width"] / 2 - 2
