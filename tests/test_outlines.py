@@ -64,6 +64,18 @@ def test_every_pair_whose_outlines_cross_is_found_and_none_that_do_not_touch(see
         assert_as_geos_finds([random_shape(rng) for _ in range(rng.randint(2, 25))])
 
 
+def test_boxes_on_whole_units_sharing_edges_corners_and_spans_are_found_as_geos_finds_them():
+    """The sweep's degenerate cases, many at once: vertical edges on one x, edges lying along
+    each other, corners meeting corners, identical shapes."""
+    rng = random.Random(3)
+    for _ in range(100):
+        boxes = []
+        for _ in range(rng.randint(2, 12)):
+            x, y = rng.randint(0, 10), rng.randint(0, 10)
+            boxes.append(box(x, y, x + rng.randint(1, 5), y + rng.randint(1, 5)))
+        assert_as_geos_finds([*boxes, boxes[0]])  # the first drawn twice: identical outlines
+
+
 def test_nested_rings_that_never_touch_meet_nothing_and_one_across_them_meets_each():
     rings = [Point(0, 0).buffer(10 + 3 * k, quad_segs=16).difference(Point(0, 0).buffer(9 + 3 * k)) for k in range(30)]
     assert meeting_outlines(rings) == set()
