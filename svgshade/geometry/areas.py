@@ -142,6 +142,20 @@ class Area:
     pixel: float
     form: Form
     order: int | None = None
+    #: :meth:`with_details`'s regions found so far, by the details filled in.
+    _with_details: dict[tuple[int, ...], BaseGeometry] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
+
+    def with_details(self, chosen: tuple[int, ...]) -> BaseGeometry:
+        """The area with the details ``chosen`` (indices into :attr:`details`) filled in, as a
+        shade may lie under them: found once for each choice and kept, so that a relight (a
+        cast shadow clipped to its receiver again) does not union them again."""
+        found = self._with_details.get(chosen)
+        if found is None:
+            parts = [self.polygon, *(self.details[i] for i in chosen)]
+            found = self._with_details[chosen] = overlay.union_all(parts) if chosen else self.polygon
+        return found
 
     @property
     def crease_lines(self) -> tuple[Polygon, ...]:

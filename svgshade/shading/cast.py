@@ -50,7 +50,7 @@ from shapely.geometry.base import BaseGeometry
 from ..geometry import overlay
 from ..geometry.areas import Area
 from ..geometry.surface import Heights, positive_region
-from ..light import Light
+from ..light import Light, Sun
 from .engine import Shade
 
 #: The default depth gap between a form and one drawn over it, as a share of the front
@@ -105,12 +105,15 @@ def shadow_region(
     maximum along each row (``np.maximum.accumulate``): every height of the form at once, in a
     few grid operations, contoured once.
     """
-    c = silhouette.centroid
-    travel, inclination = light.at(np.array([[c.x, c.y]]))
-    theta = float(inclination[0])
+    if isinstance(light, Sun):  # one direction everywhere: no centroid to ask
+        travel, theta = np.asarray(light.direction, dtype=float), light.theta
+    else:
+        c = silhouette.centroid
+        travels, inclination = light.at(np.array([[c.x, c.y]]))
+        travel, theta = travels[0], float(inclination[0])
     if not 0.0 < theta < math.pi / 2:
         return Polygon()  # a light facing the drawing casts nothing aside; one from behind, nothing forward
-    d = travel[0] / max(float(np.hypot(*travel[0])), 1e-300)
+    d = travel / max(float(np.hypot(*travel)), 1e-300)
     across = np.array([-d[1], d[0]])
     run = math.tan(theta)  # horizontal travel per unit of height: 1 / tan(elevation)
     top = float(height.h.max(initial=0.0))
@@ -135,15 +138,15 @@ def shadow_region(
     start = min(float(along.min()), float((form @ d).min())) - 2 * step
     ss = np.arange(start, float(along.max()) + 2 * step, step)
     ws = np.arange(float(side.min()) - 2 * step, float(side.max()) + 2 * step, step)
-    gs, gw = np.meshgrid(ss, ws)  # (rows across the light, columns along it)
+    gs, gw = ss[None, :], ws[:, None]  # (rows across the light, columns along it), by broadcasting
     gx, gy = gs * d[0] + gw * across[0], gs * d[1] + gw * across[1]
     rising = np.maximum.accumulate(height.at(gx, gy) + gs / run, axis=1)
     # The running maximum a gap's travel back along each row (the same columns back on every
     # row), linear between the samples; only the columns over the box are contoured.
     keep = ss >= float(along.min()) - 2 * step
     back = (ss[keep] - gap * run - start) / step
-    first = np.clip(np.floor(back).astype(int), 0, len(ss) - 2)
-    share = np.clip(back - first, 0.0, 1.0)
+    first = np.minimum(np.maximum(np.floor(back).astype(int), 0), len(ss) - 2)  # np.clip's wrapper costs more
+    share = np.minimum(np.maximum(back - first, 0.0), 1.0)
     upstream = (1 - share) * rising[:, first] + share * rising[:, first + 1]
     shaded = np.where(back >= 0, upstream - ss[keep] / run + gap, -top - 1.0)  # nothing upstream: lit
     gx, gy = gx[:, keep], gy[:, keep]
@@ -159,15 +162,11 @@ def _unlit_by_every_key(
     return overlay.intersection_of(shadow_region(silhouette, height, light, gap, back.outline.bounds) for light in keys)
 
 
-def _receiving_region(area: Area, front: BaseGeometry, kept: dict[tuple[int, ...], BaseGeometry]) -> BaseGeometry:
+def _receiving_region(area: Area, front: BaseGeometry) -> BaseGeometry:
     """Where a receiver's shadow from the ``front`` silhouette may lie: its area with the
     details it is shaded under, but the front form itself (its line included), when it is
-    one of them. ``kept`` holds the receiver's regions found so far, by the details in them."""
-    chosen = tuple(i for i, d in enumerate(area.details) if not d.intersects(front))
-    if chosen not in kept:
-        parts = [area.polygon, *(area.details[i] for i in chosen)]
-        kept[chosen] = overlay.union_all(parts) if chosen else area.polygon
-    return kept[chosen]
+    one of them (kept by the area for the next relight: :meth:`Area.with_details`)."""
+    return area.with_details(tuple(i for i, d in enumerate(area.details) if not d.intersects(front)))
 
 
 def _lies_over(front: Area, back: Area) -> bool:
@@ -189,7 +188,6 @@ def with_cast_shadows(
     (casting, receiving) shade names a drag already shadows: the drag's shadow is theirs."""
     by_name = {s.name: s for s in shades}
     found: dict[str, list[BaseGeometry]] = {}
-    receiving: dict[str, dict[tuple[int, ...], BaseGeometry]] = {s.name: {} for s in shades}
     place = {s.name: i for i, s in enumerate(shades)}
     pairs = sorted(_steps_behind(shades).items(), key=lambda pair: (place[pair[0][0]], place[pair[0][1]]))
     for (front_name, back_name), count in pairs:  # in the shades' order, fronts then backs
@@ -201,7 +199,7 @@ def with_cast_shadows(
         region = _unlit_by_every_key(form.silhouette, form.heights, (front.light, *front.other_keys), gap, back.area)
         if region.is_empty:
             continue
-        cast = overlay.intersection(region, _receiving_region(back.area, form.silhouette, receiving[back_name]))
+        cast = overlay.intersection(region, _receiving_region(back.area, form.silhouette))
         cast = overlay.difference(cast, form.silhouette)
         if not cast.is_empty and cast.area > back.area.pixel**2:
             found.setdefault(back_name, []).append(cast)
