@@ -31,6 +31,7 @@ import heapq
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from enum import IntEnum
 
 import numpy as np
 import shapely
@@ -123,11 +124,19 @@ def _extent(chains: _Chains) -> float:
     return size if size > 0 and math.isfinite(size) else 1.0
 
 
+class _Event(IntEnum):
+    """What happens at an x of the sweep, in the order events at one x are taken: starts
+    first and ends last, so that chains meeting at that x are alive together there."""
+
+    START = 0
+    VERTICAL = 1
+    CROSS = 2
+    END = 3
+
+
 class _Sweep:
     """One sweep over ``chains``: the order of the chains alive at the sweep's x (``alive``,
     lowest y first), the events still to come (a heap), and the pairs of owners found."""
-
-    START, VERTICAL, CROSS, END = 0, 1, 2, 3  # at one x: starts first, ends last, so chains meeting there meet
 
     def __init__(self, chains: _Chains, reach: float, budget: int | None) -> None:
         self.chains = chains
@@ -136,15 +145,15 @@ class _Sweep:
         self.alive: list[int] = []
         self.cursor = [0] * len(chains.xs)  # the segment each chain was last read on
         self.found: set[tuple[int, int]] = set()
-        self.events: list[tuple[float, int, int, int]] = []  # (x, kind, chain or vertical, other chain)
+        self.events: list[tuple[float, _Event, int, int]] = []  # (x, kind, chain (or -1), other chain (or -1))
         for c, px in enumerate(chains.xs):
-            self.events.append((float(px[0]), self.START, c, -1))
-            self.events.append((float(px[-1]), self.END, c, -1))
+            self.events.append((float(px[0]), _Event.START, c, -1))
+            self.events.append((float(px[-1]), _Event.END, c, -1))
         self.verticals_at: dict[float, list[int]] = {}  # the vertical segments at each x
         for v, (x, _, _, _) in enumerate(chains.verticals):
             self.verticals_at.setdefault(x, []).append(v)
         for x in self.verticals_at:
-            self.events.append((x, self.VERTICAL, -1, -1))
+            self.events.append((x, _Event.VERTICAL, -1, -1))
         heapq.heapify(self.events)
         self.crossings: set[tuple[int, int, float]] = set()  # scheduled, so none is scheduled twice
 
@@ -153,11 +162,11 @@ class _Sweep:
             if self.budget is not None and len(self.crossings) > self.budget:
                 return None
             x, kind, c, other = heapq.heappop(self.events)
-            if kind == self.START:
+            if kind == _Event.START:
                 self._start(c, x)
-            elif kind == self.END:
+            elif kind == _Event.END:
                 self._end(c, x)
-            elif kind == self.VERTICAL:
+            elif kind == _Event.VERTICAL:
                 self._vertical(x)
             else:
                 self._cross(c, other, x)
@@ -273,4 +282,4 @@ class _Sweep:
             cross = min(max(x0 + (x1 - x0) * g0 / (g0 - g1), x0), x1)
         if (below, above, cross) not in self.crossings:
             self.crossings.add((below, above, cross))
-            heapq.heappush(self.events, (cross, self.CROSS, below, above))
+            heapq.heappush(self.events, (cross, _Event.CROSS, below, above))
