@@ -13,7 +13,7 @@ from svgshade.io.layers import DEFAULT_INVISIBLE_LAYER
 from svgshade.io.limits import DEFAULT_MAX_BYTES
 
 from . import options
-from .output import emit, say
+from .output import emit, say, warn
 
 
 def areas(
@@ -56,7 +56,7 @@ def areas(
     entries = list_areas(analysis, bounds)
     part_of = parts(analysis, entries, bounds)
     for line in analysis.left_out():
-        say(f"svgshade: warning: {line}", err=True)
+        warn(line)
     if as_json:
         rows = [
             {"number": e.number, "paint": e.paint, "size": round(e.size, 6), "point": [round(v, 6) for v in e.point]}

@@ -20,6 +20,11 @@ def say(text: str, *, err: bool = False) -> None:
     emit(printable(text), err=err)
 
 
+def warn(message: str) -> None:
+    """One warning line on stderr: ``svgshade: warning: MESSAGE``."""
+    say(f"svgshade: warning: {message}", err=True)
+
+
 def emit(text: str, *, err: bool = False) -> None:
     """Print ``text`` as it is (a command's JSON); nothing, once its reader has gone."""
     try:

@@ -17,7 +17,7 @@ from . import options
 
 if TYPE_CHECKING:
     pass
-from .output import say
+from .output import say, warn
 
 
 def shade(
@@ -197,7 +197,6 @@ def shade(
     from svgshade.animation.animate import shade_drawing
     from svgshade.animation.job import Job, LightTrack, ShadeJob, ShadowJob
     from svgshade.animation.report import Status
-    from svgshade.errors import printable
     from svgshade.io.files import same_file
     from svgshade.paint import TraceStyle
 
@@ -241,7 +240,7 @@ def shade(
         result = shade_drawing(job, output, warn=warnings.append, limits=options.limits(limit, max_bytes))
     finally:  # what was warned before a refusal explains it (a shape left out under a click)
         for message in warnings:
-            say(f"svgshade: warning: {printable(message)}", err=True)
+            warn(message)
     empty = sum(1 for e in result.shades if e.status is Status.EMPTY)
     counts = [_count(len(result.shades), "shade"), *([_count(len(result.shadows), "shadow")] if result.shadows else [])]
     if empty:

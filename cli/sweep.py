@@ -15,7 +15,7 @@ from svgshade.errors import InputError
 from svgshade.io.limits import DEFAULT_MAX_BYTES, MAX_VARIATIONS
 
 from . import options
-from .output import say
+from .output import say, warn
 
 if TYPE_CHECKING:
     from svgshade.animation.job import Job
@@ -93,12 +93,12 @@ def sweep(
         executor = cluster.executor
     elif (workers or default_workers()) > 1:
         executor = started_pool(workers or default_workers())  # up while the frames are tracked
-    warn = None if quiet else (lambda message: say(f"svgshade: warning: {message}", err=True))
+    warnings = None if quiet else warn
     interrupted = True  # until the sweep returns: an error, Ctrl-C or SIGTERM stops the workers
     try:
         with _bar(not quiet and sys.stderr.isatty()) as progress:
             result = run_sweep(
-                job, lights, executor, output=output, resume=resume, warn=warn,
+                job, lights, executor, output=output, resume=resume, warn=warnings,
                 limits=options.limits(limit, max_bytes), progress=progress,
             )  # fmt: skip
         interrupted = False

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import re
 import shutil
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -356,41 +357,42 @@ def test_cast_shadows_on_show_the_chins_shadow_and_save_as_the_command_line_runs
     assert outline(session.view(1).shades[1].d).symmetric_difference(neck).area < 1e-6
 
 
-def test_cast_shadows_relight_the_same_on_every_core(tmp_path):
+@pytest.fixture
+def head_here_and_pooled(tmp_path) -> Iterator[tuple[Session, Session]]:
+    """The head over its neck, each clicked, in two sessions: one relighting here, one on a
+    pool of two workers (closed after the test)."""
+    drawing = tmp_path / "head.svg"
+    drawing.write_text(svg_text(HEAD_OVER_NECK, "0 0 200 200"))
+    here, pooled = Session.open(drawing), Session.open(drawing)
+    pooled.use_every_core(2)
+    try:
+        for session in (here, pooled):
+            session.add(1, "seed", ((100.0, 60.0),))
+            session.add(1, "seed", ((100.0, 160.0),))
+        yield here, pooled
+    finally:
+        pooled.close()
+
+
+def test_cast_shadows_relight_the_same_on_every_core(head_here_and_pooled):
     """With cast shadows on, a pool of workers relights the frame's shades together, so
     each receiver has every form in front of it: the same paths as in one process."""
-    drawing = tmp_path / "head.svg"
-    drawing.write_text(svg_text(HEAD_OVER_NECK, "0 0 200 200"))
-    here, pooled = Session.open(drawing), Session.open(drawing)
-    pooled.use_every_core(2)
-    try:
-        for session in (here, pooled):
-            session.set_light(1, Sun(90, 50))
-            session.add(1, "seed", ((100.0, 60.0),))
-            session.add(1, "seed", ((100.0, 160.0),))
-            session.set_cast_shadows(True)
-        assert [v.d for v in pooled.view(1).shades] == [v.d for v in here.view(1).shades]
-    finally:
-        pooled.close()
+    here, pooled = head_here_and_pooled
+    for session in (here, pooled):
+        session.set_light(1, Sun(90, 50))
+        session.set_cast_shadows(True)
+    assert [v.d for v in pooled.view(1).shades] == [v.d for v in here.view(1).shades]
 
 
-def test_palette_paint_relights_the_same_on_every_core(tmp_path):
+def test_palette_paint_relights_the_same_on_every_core(head_here_and_pooled):
     """Each worker of a pool paints its share of the shades in the palette's colours: the
     same pieces as in one process."""
-    drawing = tmp_path / "head.svg"
-    drawing.write_text(svg_text(HEAD_OVER_NECK, "0 0 200 200"))
-    here, pooled = Session.open(drawing), Session.open(drawing)
-    pooled.use_every_core(2)
-    try:
-        for session in (here, pooled):
-            session.add(1, "seed", ((100.0, 60.0),))
-            session.add(1, "seed", ((100.0, 160.0),))
-            session.set_palette_colour("#ffe0c0", "shadow", "#a0522d")
-        pieces = [v.pieces for v in pooled.view(1).shades]
-        assert pieces == [v.pieces for v in here.view(1).shades]
-        assert [[p.colour for p in shade] for shade in pieces] == [["#a0522d"], ["#a0522d"]]
-    finally:
-        pooled.close()
+    here, pooled = head_here_and_pooled
+    for session in (here, pooled):
+        session.set_palette_colour("#ffe0c0", "shadow", "#a0522d")
+    pieces = [v.pieces for v in pooled.view(1).shades]
+    assert pieces == [v.pieces for v in here.view(1).shades]
+    assert [[p.colour for p in shade] for shade in pieces] == [["#a0522d"], ["#a0522d"]]
 
 
 def test_tones_set_in_a_session_keep_the_jobs_thresholds_and_need_its_rim_light(bounce):

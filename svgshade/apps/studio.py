@@ -356,7 +356,7 @@ class Session:
         ``palette:``) or off (the translucent overlay). Turned off and on again, the colours
         set here come back. A look, like a paint: what was carried stands."""
         if on:
-            palette = self.job.palette or self._palette_set or Palette()
+            palette = self._palette()
         else:
             self._palette_set = self.job.palette or self._palette_set
             palette = None
@@ -365,12 +365,17 @@ class Session:
     def set_palette_colour(self, paint: str, tone: str, colour: str) -> None:
         """The colour of ``tone`` over ``paint`` (both ``#rrggbb``) in the palette, set as a
         colour designer's sheet sets it (the job's ``palette:`` lists it); palette paint on."""
-        palette = self.job.palette or self._palette_set or Palette()
+        palette = self._palette()
         sheet = {p: dict(tones) for p, tones in palette.colours.items()}
         sheet.setdefault(paint.lower(), {})[tone] = colour
         self.job = dataclasses.replace(
             self.job, palette=Palette.of(sheet, str(self.job.source), palette.model), palette_keys=()
         )
+
+    def _palette(self) -> Palette:
+        """The palette palette paint paints in: the job's, else the one it had when last
+        turned off here, else the tone model's alone."""
+        return self.job.palette or self._palette_set or Palette()
 
     def accept(self, number: int) -> None:
         """Safe mode: frame ``number`` is right; the next one is carried."""
@@ -500,22 +505,11 @@ class Session:
             points: tuple[Point, ...] = () if row is None or row.click is None else tuple(row.click)
             status, method, confidence = (None, None, None) if row is None else (row.status, row.method, row.confidence)
             seeded = frame.number in here
-            views.append(
-                ShadeView(
-                    spec.name,
-                    kind,
-                    one.d,
-                    points,
-                    spec.paint,
-                    status,
-                    method,
-                    confidence,
-                    seeded,
-                    one.error,
-                    tones=one.tones,
-                    pieces=one.pieces,
-                )
-            )
+            view = ShadeView(
+                spec.name, kind, one.d, points, spec.paint, status, method, confidence, seeded, one.error,
+                tones=one.tones, pieces=one.pieces,
+            )  # fmt: skip
+            views.append(view)
         return views
 
     # ------------------------------------------------------------------ saving

@@ -79,8 +79,8 @@ class Analysis:
         name = str(self.drawing.source) if self.drawing.source is not None else "the drawing"
         lines = {
             f"{name}: {why}; it is left out, as if not drawn": None
-            for m in self._inkmaps.values()
-            for why in m.left_out
+            for inkmap in self._inkmaps.values()
+            for why in inkmap.left_out
         }
         return list(lines)
 

@@ -720,15 +720,21 @@ def _outward_links(inside: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarr
     """Every link from an ``inside`` node (rows, columns) to an outside neighbour, in the
     four directions at once (one batch of crossings, not four): each link's node's row and
     column, and its step's rows and columns (k,) each."""
-    outside = ~inside
-    links = np.zeros((len(_LINKS), *inside.shape), dtype=bool)  # by step, an inside node whose neighbour is outside
+    return _links(inside, ~inside)
+
+
+def _links(start: np.ndarray, end: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Every link from a ``start`` node to a neighbour that is an ``end`` node (both masks,
+    rows by columns), in the four directions at once: each link's node's row and column, and
+    its step's rows and columns (k,) each, by step, then row, then column."""
+    links = np.zeros((len(_LINKS), *start.shape), dtype=bool)  # by step, a start node whose neighbour ends it
     for which, (row_step, column_step) in enumerate(_LINKS):
-        rows = slice(max(-row_step, 0), inside.shape[0] - max(row_step, 0))
-        cols = slice(max(-column_step, 0), inside.shape[1] - max(column_step, 0))
-        rows_there = slice(max(row_step, 0), inside.shape[0] + min(row_step, 0))
-        cols_there = slice(max(column_step, 0), inside.shape[1] + min(column_step, 0))
-        np.logical_and(inside[rows, cols], outside[rows_there, cols_there], out=links[which, rows, cols])
-    step, r, c = np.nonzero(links)  # by step, then row, then column
+        rows = slice(max(-row_step, 0), start.shape[0] - max(row_step, 0))
+        cols = slice(max(-column_step, 0), start.shape[1] - max(column_step, 0))
+        rows_there = slice(max(row_step, 0), start.shape[0] + min(row_step, 0))
+        cols_there = slice(max(column_step, 0), start.shape[1] + min(column_step, 0))
+        np.logical_and(start[rows, cols], end[rows_there, cols_there], out=links[which, rows, cols])
+    step, r, c = np.nonzero(links)
     return r, c, _LINK_STEPS[step, 0], _LINK_STEPS[step, 1]
 
 
@@ -801,13 +807,7 @@ def _crease_links(
     nodes within :data:`CREASE_REACH` cells of a crease are tried."""
     h = float(gx[0, 1] - gx[0, 0])
     near = inside & shapely.contains_xy(folds.buffer(CREASE_REACH * h, quad_segs=2), gx, gy)
-    rows, cols = np.nonzero(near)
-    found = []
-    for row_step, column_step in _LINKS:  # the margin keeps every neighbour of an inside node on the grid
-        both = inside[rows + row_step, cols + column_step]
-        count = int(both.sum())
-        found.append((rows[both], cols[both], np.full(count, row_step), np.full(count, column_step)))
-    r, c, dr, dc = (np.concatenate(parts) for parts in zip(*found, strict=True))
+    r, c, dr, dc = _links(near, inside)
     if len(r) == 0:
         return None
     theta, normal = silhouette.link_crossings(gx[0], gy[:, 0], r, c, dr, dc)

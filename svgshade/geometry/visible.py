@@ -163,19 +163,8 @@ class _Covers:
             return sorted(near_box[shapely.intersects(self.array[near_box], bounds)].tolist())
         self.nested += 1
         meeting = self.meeting if self.nested > NESTED_SHAPES else None
-        if meeting is not None:
-            return sorted(meeting[shape] | self.nesting[shape])
-        found = self._meeting_by_segments(parts)
-        points, where, xy = self.points
-        for part in parts:
-            shapely.prepare(part)
-            inside = points.query(shapely.box(*part.bounds))
-            found |= {int(where[k]) for k in inside[shapely.contains_xy(part, *xy[inside].T)]}
-            own = shapely.point_on_surface(shapely.get_parts(part))  # a point of each of its polygons
-            which, near = self.whole.query(own)
-            shapely.prepare(self.array[near])  # once each: a prepared polygon answers a point in log time
-            found |= set(near[shapely.intersects(self.array[near], own[which])].tolist())
-        return sorted(found)
+        met = meeting[shape] if meeting is not None else self._meeting_by_segments(parts)
+        return sorted(met | self.nesting[shape])
 
     def _meeting_by_segments(self, parts: list[BaseGeometry]) -> set[int]:
         """The covers whose geometry meets one of ``parts`` and whose outline's segments'

@@ -177,7 +177,7 @@ class PlacedGradient:
             matrix = matrix @ np.array([[x1 - x0, 0.0, x0], [0.0, y1 - y0, y0], [0.0, 0.0, 1.0]])
         if fields.get("gradientTransform"):
             own = se.Matrix(fields["gradientTransform"])
-            matrix = matrix @ np.array([[own.a, own.c, own.e], [own.b, own.d, own.f], [0.0, 0.0, 1.0]])
+            matrix = matrix @ _matrix((own.a, own.b, own.c, own.d, own.e, own.f))
         stops = tuple(_stop(text) for text in fields.get("stops", "").split(",") if text)
         a, c, e, b, d, f = (float(v) for v in matrix[:2].ravel())
         return cls(kind, tuple(sorted(geometry.items())), (a, b, c, d, e, f), fields.get("spreadMethod"), stops)

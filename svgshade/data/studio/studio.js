@@ -130,21 +130,22 @@ function drawShades() {
   drawPalette();
 }
 
+// One of a shade's tones (or, in palette paint, a piece of one) over it, as the page draws it.
+function tonePath(shade, tone, d, fill, opacity) {
+  const path = svgElement("path", { d, "fill-rule": "nonzero", "pointer-events": "none", fill, "fill-opacity": opacity });
+  path.dataset.name = shade.name;
+  path.dataset.tone = tone;
+  return path;
+}
+
 // In palette paint, every tone's pieces, each opaque in its paint's tone colour (a piece over
 // a paint that is no flat colour keeps the shade's overlay), shadow first, as the writer orders them.
 function drawPieces(group, shade) {
   for (const piece of shade.pieces) {
     if (!piece.d) continue;
-    const path = document.createElementNS(SVG_NS, "path");
-    path.dataset.name = shade.name;
-    path.dataset.tone = piece.tone;
+    const path = tonePath(shade, piece.tone, piece.d, piece.colour || shade.color, piece.colour ? 1 : shade.opacity);
     path.dataset.base = piece.base;
     path.setAttribute("class", "piece");
-    path.setAttribute("d", piece.d);
-    path.setAttribute("fill-rule", "nonzero");
-    path.setAttribute("pointer-events", "none");
-    path.setAttribute("fill", piece.colour || shade.color);
-    path.setAttribute("fill-opacity", piece.colour ? 1 : shade.opacity);
     group.appendChild(path);
   }
 }
@@ -204,16 +205,7 @@ function drawTones() {
       continue;
     }
     for (const tone of shade.tones || []) {
-      if (!tone.d) continue;
-      const path = document.createElementNS(SVG_NS, "path");
-      path.dataset.name = shade.name;
-      path.dataset.tone = tone.tone;
-      path.setAttribute("d", tone.d);
-      path.setAttribute("fill-rule", "nonzero");
-      path.setAttribute("pointer-events", "none");
-      path.setAttribute("fill", tone.color);
-      path.setAttribute("fill-opacity", tone.opacity);
-      group.appendChild(path);
+      if (tone.d) group.appendChild(tonePath(shade, tone.tone, tone.d, tone.color, tone.opacity));
     }
   }
 }
