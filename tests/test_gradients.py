@@ -55,3 +55,17 @@ def test_a_job_carries_a_shade_across_frames_that_renamed_their_gradient(write_s
     )
     result = run_job(load_job(job))
     assert [f.shades[0].status for f in result.frames] == ["seeded", "propagated"]
+
+
+def test_an_offset_that_is_no_number_is_0_and_offsets_are_clamped_as_renderers_read_them(write_svg_file):
+    """A stop offset of '.47!' (found by the fuzz run) read as 0, and 150% as 1, as browsers and
+    Inkscape draw them: the same paint as the stops written so, not an internal error."""
+
+    def paint(stops: str, name: str) -> object:
+        gradient = f'<defs><linearGradient id="g">{stops}</linearGradient></defs>'
+        return Analysis(svgshade.read_svg(write_svg_file(gradient + BALL.format(id="g"), name))).paint_at((100, 100))
+
+    odd = paint('<stop offset=".47!" stop-color="#f00"/><stop offset="150%" stop-color="#00f"/>', "odd.svg")
+    plain = paint('<stop offset="0" stop-color="#f00"/><stop offset="1" stop-color="#00f"/>', "plain.svg")
+    assert odd == plain
+    assert "stops=0 #ff0000 1,1 #0000ff 1" in str(plain)

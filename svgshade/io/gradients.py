@@ -56,13 +56,25 @@ def _number(raw: str | None) -> str:
     return _NUMBER.sub(lambda m: f"{float(m.group(0)):.6g}", raw.strip())
 
 
+_OFFSET = re.compile(rf"\s*({_NUMBER.pattern})(%?)\s*")
+
+
+def _offset(raw: str | None) -> float:
+    """A stop's offset in [0, 1]: a number or a percentage. Anything else is 0, as browsers
+    and Inkscape take an offset they cannot read, and the value is clamped as SVG says."""
+    match = _OFFSET.fullmatch(raw or "")
+    if match is None:
+        return 0.0
+    value = float(match.group(1)) / (100 if match.group(2) else 1)
+    return min(max(value, 0.0), 1.0)
+
+
 def _stops(element: etree._Element) -> list[str]:
     stops = []
     for stop in element:
         if not isinstance(stop.tag, str) or etree.QName(stop).localname != "stop":
             continue
-        offset = (stop.get("offset") or "0").strip()
-        value = float(offset[:-1]) / 100 if offset.endswith("%") else float(_number(offset) or 0)
+        value = _offset(stop.get("offset"))
         opacity = _number(_style(stop, "stop-opacity")) or "1"
         stops.append(f"{value:.6g} {_colour(_style(stop, 'stop-color'))} {opacity}")
     return stops
