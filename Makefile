@@ -2,11 +2,12 @@
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
-# Tests never write into the checkout (tests/conftest.py checks), bytecode included. With no
-# bytecode written, pytest would rewrite the asserts of every module of every installed
-# distribution that declares a pytest plugin (all of hypothesis and anyio) in each worker, each
-# run: plugins are not autoloaded, and the two the tests use are named in pyproject.toml's addopts.
-TEST_ENV := PYTHONDONTWRITEBYTECODE=1 PYTEST_DISABLE_PLUGIN_AUTOLOAD=1
+# Tests never write into the checkout (tests/conftest.py checks). Bytecode goes to a cache inside
+# the venv, for the test workers and for every svgshade process the tests start; without one,
+# each process compiled the package anew, and pytest rewrote the asserts of every module of
+# every installed distribution that declares a pytest plugin (all of hypothesis and anyio).
+# Plugins are not autoloaded: the two the tests use are named in pyproject.toml's addopts.
+TEST_ENV := PYTHONDONTWRITEBYTECODE= PYTHONPYCACHEPREFIX=$(CURDIR)/$(VENV)/pycache PYTEST_DISABLE_PLUGIN_AUTOLOAD=1
 
 .PHONY: demo test test-slow lint bench fuzz docs clean
 

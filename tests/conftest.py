@@ -2,8 +2,8 @@
 writes into the checkout.
 
 Tests write only under pytest's temporary folders: hypothesis's home folder is in the
-system's temporary folder, pytest's cache is off (``-p no:cacheprovider``), and bytecode is
-not written (``sys.dont_write_bytecode``, ``PYTHONDONTWRITEBYTECODE`` in the Makefile). At
+system's temporary folder, pytest's cache is off (``-p no:cacheprovider``), and bytecode goes to
+the Makefile's cache under ``.venv`` (``PYTHONPYCACHEPREFIX``) or is not written at all. At
 the end of the session, any new file in the checkout fails it.
 """
 
@@ -20,7 +20,11 @@ from hypothesis.configuration import set_hypothesis_home_dir
 from helpers import svg_text
 from svgshade_cli.main import main
 
-sys.dont_write_bytecode = True
+if sys.pycache_prefix is None:
+    # No bytecode cache outside the checkout (the Makefile gives one under .venv): write none,
+    # in this process or in the commands the tests start.
+    sys.dont_write_bytecode = True
+    os.environ["PYTHONDONTWRITEBYTECODE"] = "1"
 # Hypothesis's examples and caches, kept between runs, outside the checkout.
 set_hypothesis_home_dir(Path(tempfile.gettempdir()) / "svgshade-hypothesis")
 
