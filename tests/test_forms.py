@@ -18,7 +18,6 @@ import math
 
 import pytest
 import shapely
-import svgpathtools
 from shapely.geometry import Point
 
 import svgshade
@@ -146,6 +145,8 @@ def test_a_union_of_areas_apart_or_unknown_is_refused_in_one_line(run, tmp_path)
 def test_a_click_on_a_groups_id_shades_the_groups_union(write_svg_file, run, tmp_path):
     """``--seed id:GROUP`` on a ``<g>``: the areas its shapes paint, as one form (a head and a
     body in two paints); a shape's own id still gives its own area."""
+    import svgpathtools  # here: it imports scipy, a second each test worker pays at collection
+
     path = write_svg_file(
         '<g id="bear"><circle id="body" cx="100" cy="140" r="50" fill="#a0522d"/>'
         '<circle id="head" cx="100" cy="70" r="35" fill="#c0724d"/></g>'
@@ -235,6 +236,8 @@ def test_a_union_whose_areas_part_is_lost_with_a_reason(tmp_path):
 
 def test_a_sweep_takes_a_union_of_areas(tmp_path, run):
     """``svgshade sweep --seed area:1+2``: each light's shade is the union's."""
+    import svgpathtools  # here: it imports scipy, a second each test worker pays at collection
+
     path = tmp_path / "bear.svg"
     path.write_text(bear_svg(0))
     code, _, err = run("sweep", path, "--seed", "area:1+2", "--azimuth", "0,180", "--elevation", "40",

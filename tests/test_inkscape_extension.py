@@ -4,19 +4,23 @@
 The references are regenerated, after a deliberate change, with
 ``EXPORT_COMPARE=1 .venv/bin/python -m pytest tests/test_inkscape_extension.py`` (inkex's
 convention); the tests then fail until the new files are reviewed and renamed from
-``.export`` as inkex says. The extension runs the real ``svgshade`` command of this
-checkout, as Inkscape would find it on PATH.
+``.export`` as inkex says.
+
+In the comparisons the extension runs in this process, as inkex's tester runs it, and so does
+the svgshade command it starts (tests/inprocess.py). The tests marked ``process`` run the
+script as Inkscape does, and the real ``svgshade`` command of this checkout, found on PATH.
 """
 
 from __future__ import annotations
 
-import importlib.util
 import os
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from inprocess import SCRIPT, InProcessSubprocess, effect_output
+from inprocess import extension as extension_script
 
 # inkex sets numpy to raise on invalid values when imported (inkex/paths): the errstate
 # keeps that to the import, not to every test this worker runs afterwards.
@@ -25,20 +29,18 @@ with np.errstate():
     from inkex.tester.filters import CompareNumericFuzzy
 
 ROOT = Path(__file__).resolve().parent.parent
-SCRIPT = ROOT / "svgshade" / "data" / "inkscape" / "svgshade_inkscape.py"
 
 
-def _extension_module():
-    spec = importlib.util.spec_from_file_location("svgshade_inkscape", SCRIPT)
-    assert spec is not None
-    assert spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    with np.errstate():  # it imports inkex too
-        spec.loader.exec_module(module)
-    return module
+extension = extension_script()
 
 
-extension = _extension_module()
+@pytest.fixture(autouse=True)
+def svgshade_in_process(request, monkeypatch):
+    """The extension's svgshade run in this process, unless the test runs the script itself."""
+    if request.node.get_closest_marker("process") is None:
+        monkeypatch.setattr(extension, "subprocess", InProcessSubprocess)
+
+
 # The extension finds svgshade on PATH, as in Inkscape: this checkout's own command.
 os.environ["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}"
 
@@ -126,23 +128,14 @@ def _run(args, source: Path) -> tuple[int, str]:
 
 
 def test_a_rerun_replaces_the_shading_layer(tmp_path):
-    import subprocess
-
-    first = subprocess.run(
-        [sys.executable, str(SCRIPT), "--id=ball", str(ROOT / "tests/data/svg/ball.svg")],
-        capture_output=True, check=True, timeout=120,
-    )  # fmt: skip
-    (tmp_path / "once.svg").write_bytes(first.stdout)
-    second = subprocess.run(
-        [sys.executable, str(SCRIPT), "--id=ball", "--azimuth=0", str(tmp_path / "once.svg")],
-        capture_output=True, check=True, timeout=120,
-    )  # fmt: skip
-    text = second.stdout.decode()
+    (tmp_path / "once.svg").write_bytes(effect_output("--id=ball", ROOT / "tests/data/svg/ball.svg"))
+    text = effect_output("--id=ball", "--azimuth=0", tmp_path / "once.svg").decode()
     assert text.count('id="svgshade-shading"') == 1
     assert text.count('class="svgshade-shade"') == 1
     assert 'id="ball"' in text  # the drawing itself is kept
 
 
+@pytest.mark.process
 def test_an_error_is_the_commands_own_line_naming_the_document(tmp_path):
     source = tmp_path / "open.svg"
     source.write_text(
@@ -160,6 +153,7 @@ def test_an_error_is_the_commands_own_line_naming_the_document(tmp_path):
     assert "Traceback" not in err
 
 
+@pytest.mark.process
 def test_without_svgshade_on_path_it_says_so_in_one_line(tmp_path):
     import subprocess
 
@@ -172,6 +166,7 @@ def test_without_svgshade_on_path_it_says_so_in_one_line(tmp_path):
     assert done.stderr.strip() == extension.NOT_FOUND
 
 
+@pytest.mark.process
 def test_with_an_errors_file_the_error_goes_there_and_nothing_to_stderr(tmp_path):
     """For a batch run: anything on stderr opens Inkscape's message box, which waits for a
     click. A relative name is from the shell's folder (Inkscape runs the script in its own)."""
@@ -262,8 +257,6 @@ def test_the_extension_replaces_only_svgshades_own_shading_layers():
 def test_the_creases_tick_folds_the_shade_as_the_command_line_does(tmp_path, run):
     """A face with a fold line drawn inside it, selected, Creases ticked: the Shading layer's
     shade is the one ``svgshade shade --creases`` writes, and not the plain one."""
-    import subprocess
-
     from svgshade.io.safexml import parse_svg_bytes
 
     drawing = tmp_path / "fold.svg"
@@ -277,13 +270,10 @@ def test_the_creases_tick_folds_the_shade_as_the_command_line_does(tmp_path, run
         (path,) = parse_svg_bytes(data, "out").getroot().xpath("//*[@class='svgshade-shade']")
         return path.get("d")
 
-    ticked = subprocess.run(
-        [sys.executable, str(SCRIPT), "--id=face", "--azimuth=270", "--elevation=40", "--creases=true", str(drawing)],
-        capture_output=True, check=True, timeout=120,
-    )  # fmt: skip
+    ticked = effect_output("--id=face", "--azimuth=270", "--elevation=40", "--creases=true", drawing)
     for flag, out in (("--creases", "creased.svg"), (None, "plain.svg")):
         args = ["shade", drawing, "-o", tmp_path / out, "--sun", "270,40", "--seed", "id:face", "--color", "#1d1a3a",
                 "--opacity", "0.4"]  # fmt: skip
         assert run(*args, *([flag] if flag else []))[0] == 0
-    assert shade_d(ticked.stdout) == shade_d((tmp_path / "creased.svg").read_bytes())
-    assert shade_d(ticked.stdout) != shade_d((tmp_path / "plain.svg").read_bytes())
+    assert shade_d(ticked) == shade_d((tmp_path / "creased.svg").read_bytes())
+    assert shade_d(ticked) != shade_d((tmp_path / "plain.svg").read_bytes())

@@ -10,18 +10,16 @@ spliced in, so removing the layer's bytes gives the input byte for byte.
 
 from __future__ import annotations
 
-import os
-import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from inprocess import effect_output
 from lxml import etree
 
 from helpers import FIXTURES
 
 ROOT = Path(__file__).resolve().parent.parent
-SCRIPT = ROOT / "svgshade" / "data" / "inkscape" / "svgshade_inkscape.py"
 SVGSHADE = Path(sys.executable).with_name("svgshade")
 
 # name: the ids the extension selects (head, body) and the clicks the command line gets.
@@ -89,17 +87,14 @@ def test_a_job_adds_only_its_layer_byte_for_byte(tmp_path, run, name):
 
 
 @pytest.mark.parametrize("name", list(FILES))
-def test_the_extension_adds_only_its_layer(tmp_path, name):
+def test_the_extension_adds_only_its_layer(tmp_path, name, monkeypatch):
     source = FIXTURES / "inkscape" / name
     head, body = FILES[name]
-    env_path = f"{SVGSHADE.parent}"
-    done = subprocess.run(
-        [sys.executable, str(SCRIPT), f"--id={head}", f"--id={body}", "--azimuth=135", "--elevation=35", str(source)],
-        capture_output=True, check=False, timeout=120, env={**os.environ, "PATH": env_path, "HOME": str(tmp_path)},
-    )  # fmt: skip
-    assert done.returncode == 0, done.stderr.decode()
-    assert shading_paths(done.stdout) == ["svgshade-shade", "svgshade-shade"]
-    assert canonical_without_shading(done.stdout) == canonical_without_shading(source.read_bytes())
+    monkeypatch.setenv("PATH", str(SVGSHADE.parent))  # the extension finds svgshade on PATH, as in Inkscape
+    monkeypatch.setenv("HOME", str(tmp_path))
+    written = effect_output(f"--id={head}", f"--id={body}", "--azimuth=135", "--elevation=35", source)
+    assert shading_paths(written) == ["svgshade-shade", "svgshade-shade"]
+    assert canonical_without_shading(written) == canonical_without_shading(source.read_bytes())
 
 
 def test_a_rerun_on_its_own_output_replaces_the_layer_and_keeps_the_rest(tmp_path, run):

@@ -5,6 +5,7 @@ sweep; and a job that cannot be written is refused, not written short."""
 from __future__ import annotations
 
 import dataclasses
+import operator
 from pathlib import Path
 
 import pytest
@@ -28,28 +29,40 @@ point = st.tuples(coordinate, coordinate)
 sun = st.builds(Sun, st.floats(-720, 720, allow_nan=False), st.floats(-90, 90, allow_nan=False))
 point_light = st.builds(PointLight, coordinate, coordinate, coordinate)
 light = st.one_of(sun, point_light)
-name = st.from_regex(r"[A-Za-z][A-Za-z0-9_-]{0,8}", fullmatch=True)
+# Names and colours built from their parts, not by regex: hypothesis draws them several
+# times faster, and they are the same sets of strings.
+_LETTERS = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+name = st.builds(operator.add, st.sampled_from(_LETTERS), st.text(_LETTERS + "0123456789_-", max_size=8))
+colour = st.integers(0, 0xFFFFFF).map(lambda value: f"#{value:06x}")
 click = st.one_of(
     point,
     st.integers(1, 500),
     st.lists(st.integers(1, 500), min_size=2, max_size=4).map(lambda n: AreaUnion(tuple(n))),
     name,
 )
-paint = st.builds(Paint, st.from_regex(r"#[0-9a-f]{6}", fullmatch=True), st.floats(0, 1, allow_nan=False))
+paint = st.builds(Paint, colour, st.floats(0, 1, allow_nan=False))
 layers = st.one_of(st.none(), st.lists(name, min_size=1, max_size=2).map(tuple))
 frame_number = st.integers(1, len(FRAMES))
 
 
+# The strategies are built once, not in each draw: building one costs hypothesis more than
+# drawing from it.
+tracks = st.lists(st.tuples(frame_number, light), min_size=1, max_size=3, unique_by=lambda k: k[0]).map(
+    lambda keys: LightTrack(tuple(sorted(keys, key=lambda k: k[0])))
+)
+constructions = st.sampled_from(CONSTRUCTIONS)
+seeds = st.dictionaries(frame_number, click, min_size=1, max_size=2)
+drags = st.dictionaries(frame_number, st.tuples(point, point), min_size=1, max_size=2)
+gaps = st.floats(0, 10, allow_nan=False)
+traces = st.one_of(st.none(), st.builds(TraceStyle, colour, colour, st.none(), st.booleans()))
+sheets = st.dictionaries(colour, st.dictionaries(st.sampled_from(TONE_NAMES), colour, min_size=1), max_size=2)
+palettes = st.one_of(st.none(), sheets.map(Palette.of))
+
+
 @st.composite
 def jobs(draw: st.DrawFn, folder: Path) -> Job:
-    tracks = st.lists(st.tuples(frame_number, light), min_size=1, max_size=3, unique_by=lambda k: k[0]).map(
-        lambda keys: LightTrack(tuple(sorted(keys, key=lambda k: k[0])))
-    )
     names = draw(st.lists(name, min_size=0, max_size=4, unique=True))
     split = draw(st.integers(0, len(names)))
-    constructions = st.sampled_from(CONSTRUCTIONS)
-    seeds = st.dictionaries(frame_number, click, min_size=1, max_size=2)
-    drags = st.dictionaries(frame_number, st.tuples(point, point), min_size=1, max_size=2)
     shades = tuple(
         ShadeJob.of(
             n,
@@ -63,7 +76,6 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
         for n in names[:split]
     )
     shadows = tuple(ShadowJob.of(n, draw(drags), draw(paint), layers=draw(layers)) for n in names[split:])
-    gaps = st.floats(0, 10, allow_nan=False)
     shade_names = names[:split]
     cast_pairs: st.SearchStrategy[tuple[tuple[str, str, float], ...]] = (
         st.lists(st.tuples(st.sampled_from(shade_names), st.sampled_from(shade_names), gaps), max_size=2).map(tuple)
@@ -86,10 +98,6 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
     thresholds: dict[str, float] = {
         t: draw(st.floats(-1, 1, allow_nan=False)) for t in tone_names if draw(st.booleans())
     }
-    colour = st.from_regex(r"#[0-9a-f]{6}", fullmatch=True)
-    traces = st.one_of(st.none(), st.builds(TraceStyle, colour, colour, st.none(), st.booleans()))
-    sheets = st.dictionaries(colour, st.dictionaries(st.sampled_from(TONE_NAMES), colour, min_size=1), max_size=2)
-    palettes = st.one_of(st.none(), sheets.map(Palette.of))
     return Job(
         source=folder / "job.yaml",
         frames=tuple(folder / f for f in FRAMES),

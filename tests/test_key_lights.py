@@ -11,7 +11,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 import shapely
-import svgpathtools
 from test_tones import ALL, DISC, R, disc_drawing, sampled_iou, sphere_facing
 
 import svgshade
@@ -121,6 +120,8 @@ def test_a_job_with_two_keyframed_key_lights_shades_each_frame_under_both(tmp_pa
 
 def written_shade(path: Path) -> shapely.Polygon:
     """The one shade an output holds, read with svgpathtools (not svgshade's reader): one piece."""
+    import svgpathtools  # here: it imports scipy, a second each test worker pays at collection
+
     tree = parse_svg_bytes(path.read_bytes(), path)
     (element,) = tree.getroot().xpath("//*[@class='svgshade-shade']")
     (ring,) = svgpathtools.parse_path(element.get("d")).continuous_subpaths()

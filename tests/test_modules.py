@@ -8,12 +8,12 @@ from __future__ import annotations
 
 import io
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pytest
 import shapely
 import svgelements
-import svgpathtools
 from lxml import etree
 from shapely.geometry import Point, box
 
@@ -24,6 +24,9 @@ from svgshade.geometry.visible import paint_in_order
 from svgshade.io.budget import DEFAULT_LIMITS, check_tree
 from svgshade.io.flatten import cubic_points, quadratic_points
 from svgshade.shading.chordsweep import runs
+
+if TYPE_CHECKING:
+    import svgpathtools
 
 
 def _deviation(chord_ends: np.ndarray, curve: svgpathtools.path.Segment) -> float:
@@ -42,6 +45,8 @@ def _deviation(chord_ends: np.ndarray, curve: svgpathtools.path.Segment) -> floa
 
 @pytest.mark.parametrize("tolerance", [1.0, 0.1, 0.01])
 def test_a_cubic_is_flattened_within_the_tolerance_of_the_true_curve(tolerance):
+    import svgpathtools  # here: it imports scipy, a second each test worker pays at collection
+
     p = np.array([[0.0, 0.0], [30.0, 90.0], [80.0, -60.0], [100.0, 10.0]])
     points = np.vstack([p[:1], cubic_points(p, tolerance)])
     curve = svgpathtools.CubicBezier(*(complex(x, y) for x, y in p))
@@ -52,6 +57,8 @@ def test_a_cubic_is_flattened_within_the_tolerance_of_the_true_curve(tolerance):
 
 @pytest.mark.parametrize("tolerance", [1.0, 0.05])
 def test_a_quadratic_is_flattened_within_the_tolerance_of_the_true_curve(tolerance):
+    import svgpathtools  # here: it imports scipy, a second each test worker pays at collection
+
     p = np.array([[0.0, 0.0], [50.0, 120.0], [100.0, 0.0]])
     points = np.vstack([p[:1], quadratic_points(p, tolerance)])
     curve = svgpathtools.QuadraticBezier(*(complex(x, y) for x, y in p))

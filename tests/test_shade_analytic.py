@@ -9,7 +9,6 @@ import math
 
 import numpy as np
 import pytest
-import svgpathtools
 
 import svgshade
 from helpers import eq1_fraction, svg_text
@@ -114,6 +113,8 @@ def test_scale_invariance(tmp_path, viewbox, size, k):
 
 def test_written_beziers_enclose_the_shade_area(tmp_path):
     """An independent oracle (svgpathtools) measures the written cubic Beziers."""
+    import svgpathtools  # here: it imports scipy, a second each test worker pays at collection
+
     drawing = drawing_of(tmp_path, DISC)
     shade = svgshade.build_shade(drawing, svgshade.Sun(135, 30), (100, 100), name="ball")
     out = svgshade.write_svg(drawing, [shade], tmp_path / "out.svg")

@@ -64,11 +64,14 @@ def overall_shift(before: Sequence[PaintedPiece], after: Sequence[PaintedPiece])
         return None
     cell = side / GRID_CELLS
     size = 2 * GRID_CELLS  # padded: shifts up to the whole extent either way do not wrap
-    total = np.zeros((size, size))
+    # The paints' correlations summed as spectra: the transform is linear, so one inverse
+    # transform gives the sum of each paint's.
+    spectrum = np.zeros((size, size // 2 + 1), dtype=complex)
     for paint in common:
         a = _mask([p.polygon for p in before if p.paint == paint], x0, y0, cell, size)
         b = _mask([p.polygon for p in after if p.paint == paint], x0, y0, cell, size)
-        total += np.fft.irfft2(np.fft.rfft2(b) * np.conj(np.fft.rfft2(a)), s=(size, size))
+        spectrum += np.fft.rfft2(b) * np.conj(np.fft.rfft2(a))
+    total = np.fft.irfft2(spectrum, s=(size, size))
     peak = tuple(int(i) for i in np.unravel_index(int(np.argmax(total)), total.shape))
     if _rival(total, peak) >= AMBIGUOUS * total[peak]:
         return None

@@ -5,9 +5,10 @@ click that no obstacle (visible ink, invisible lines, visible fills) covers; it 
 not reach the edge of the obstacles' extent, or the click was on the background or
 in an area that leaks out. Three ways to find it, cheapest first:
 
-* near the click (:meth:`UnpaintedCanvas._local_piece`): a window grows from the
-  click, peeling off only the obstacles that touch the piece, nearest first; most
-  areas close within a small window, in milliseconds whatever the drawing's size;
+* near the click (:meth:`UnpaintedCanvas._local_piece`), once there are
+  :data:`LOCAL_FROM` obstacles: a window grows from the click, peeling off only the
+  obstacles that touch the piece, nearest first; most areas close within a small window,
+  in milliseconds whatever the drawing's size;
 * on large drawings, a raster of the obstacles says at once when the click's free
   cells reach the edge (:meth:`UnpaintedCanvas.surely_open`): the background;
 * else the whole canvas in pieces, from one union of the obstacles, once per drawing
@@ -38,6 +39,10 @@ _FIRST_WINDOW = 1.0 / 16.0
 #: is found among the whole canvas's pieces.
 LOCAL_REACH = 0.25
 LOCAL_BUDGET = 256
+#: Below this many obstacles, the whole canvas's pieces (one union, kept) cost less than a
+#: window grown for each click: a part outlined by 16 strokes took 8 ms a click in windows,
+#: and 9 ms for every piece at once.
+LOCAL_FROM = 64
 #: Cells across the raster that answers "certainly open" at once (see surely_open)...
 RASTER_CELLS = 1024
 #: ...drawn for drawings of at least this many obstacles.
@@ -144,7 +149,7 @@ class UnpaintedCanvas:
     def piece_at(self, point: shapely.Point, extra: BaseGeometry | None = None) -> Polygon | None:
         """The enclosed piece of unpainted canvas around ``point``, or ``None`` when it is open:
         found near the click when it closes there, else from the whole canvas's pieces."""
-        if extra is None:
+        if extra is None and len(self.polygons) >= LOCAL_FROM:
             local = self._local_piece(point)
             if local is not None:
                 return local
