@@ -45,7 +45,7 @@ from pathlib import Path
 from typing import Any
 
 from svgshade.animation.job import Job, load_job
-from svgshade.apps.variations import FRAMES, Variation, sun_variations, sweep
+from svgshade.apps.variations import Variation, sun_variations, sweep, worker_frames
 
 from .common import CORPUS, machine, main_of, measured_on
 
@@ -88,8 +88,8 @@ def _chicken_job(folder: Path) -> Path | None:
 
 
 def _forget_frames() -> None:
-    """Empty this process's frame cache: every run starts cold, as a new sweep would."""
-    FRAMES.clear()
+    """Empty this worker process's frame cache: every run starts cold, as a new sweep would."""
+    worker_frames().clear()
 
 
 def _busy(loops: int) -> int:

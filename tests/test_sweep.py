@@ -253,10 +253,11 @@ def test_a_serial_sweep_flattens_each_frame_once_for_the_tracking_and_every_ligh
 
     monkeypatch.setattr(frames, "drawing_from_tree", counted)  # the tracking's
     monkeypatch.setattr(variations, "drawing_from_tree", counted)  # the tasks'
-    monkeypatch.setattr(variations, "FRAMES", variations.FrameCache())
+    variations.worker_frames.cache_clear()  # the pool's workers are forked from this process
     serial = tmp_path / "serial"
     sweep(load_job(bounce), LIGHTS, output=serial)
     assert sorted(flattened) == sorted(p.name for p in (bounce.parent / "frames").glob("*.svg"))
+    assert len(variations.worker_frames()) == 0  # a serial sweep reads through its own frames, not a worker's
     flattened.clear()
     with ProcessPoolExecutor(2) as pool:  # the workers read the frames again: the same files
         sweep(load_job(bounce), LIGHTS, pool, output=tmp_path / "pool")

@@ -28,6 +28,7 @@ every output complete or absent. The same tasks give the same bytes whichever ex
 from __future__ import annotations
 
 import contextlib
+import functools
 import json
 import os
 from collections import OrderedDict
@@ -214,6 +215,10 @@ class FrameCache:
         self.size = size
         self._frames: OrderedDict[tuple[str, str, str], tuple[etree._ElementTree, list[Analysis]]] = OrderedDict()
 
+    def __len__(self) -> int:
+        """How many files it holds."""
+        return len(self._frames)
+
     def read(
         self, name: str, data: bytes, layer_frames: bool, invisible_layer: str, portable: PortableAnalysis | None = None
     ) -> tuple[etree._ElementTree, list[Analysis]]:
@@ -260,8 +265,13 @@ class FrameCache:
         self._frames.clear()
 
 
-#: This process's frames (a worker's, or the caller's in a serial sweep).
-FRAMES = FrameCache()
+@functools.cache
+def worker_frames() -> FrameCache:
+    """The frames of the worker process this runs in: a pool's or a Dask worker's own, made
+    on its first task and kept for its life, so that its later tasks of the same frames
+    read them once. Only :func:`run_worker_task` uses it; a serial sweep reads through its
+    own :class:`FrameCache`, which the tracking filled."""
+    return FrameCache()
 
 
 @dataclass(frozen=True)
@@ -273,13 +283,16 @@ class Output:
     data: bytes
 
 
-def run_task(task: Task, frames: FrameCache | None = None) -> list[Output]:
-    """Shade a task's frames under each of its lights, reading them through ``frames``
-    (default: this process's :data:`FRAMES`).
+def run_worker_task(task: Task) -> list[Output]:
+    """What an executor runs: :func:`run_task` through the worker's own frames.
 
     A top-level function of an importable module, so that any executor can send it.
     """
-    cache = FRAMES if frames is None else frames
+    return run_task(task, worker_frames())
+
+
+def run_task(task: Task, cache: FrameCache) -> list[Output]:
+    """Shade a task's frames under each of its lights, reading them through ``cache``."""
     if task.layer_frames:
         return [_layer_frames_output(task, v, cache) for v in task.variations]
     results = []
@@ -574,7 +587,7 @@ class _Queue:
         if self.executor is None:
             self.serial.append(task)
         else:
-            self.futures.append(self.executor.submit(run_task, task))
+            self.futures.append(self.executor.submit(run_worker_task, task))
 
     def results(self) -> Iterable[list[Output]]:
         """Each started task's outputs, as they are done."""
