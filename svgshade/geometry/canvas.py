@@ -39,9 +39,9 @@ _FIRST_WINDOW = 1.0 / 16.0
 #: is found among the whole canvas's pieces.
 LOCAL_REACH = 0.25
 LOCAL_BUDGET = 256
-#: Below this many obstacles, the whole canvas's pieces (one union, kept) cost less than a
-#: window grown for each click: a part outlined by 16 strokes took 8 ms a click in windows,
-#: and 9 ms for every piece at once.
+#: Below this many obstacles, the whole canvas's pieces (one union, kept for every later
+#: click) cost less than a window grown for each click: with few obstacles, each window
+#: peels nearly all of them again.
 LOCAL_FROM = 64
 #: Cells across the raster that answers "certainly open" at once (see surely_open)...
 RASTER_CELLS = 1024
