@@ -360,7 +360,7 @@ def shade_in_area(
     shade. The shade line (what propagation compares) stays ``light``'s: a form's widths
     along one light are what carry it from frame to frame.
 
-    Past the paper too, and only when asked (``creases``: issue 23 has details never shape
+    Past the paper too, and only when asked (``creases``; by default details never shape
     the surface): the lines drawn inside the form (:attr:`Area.crease_lines`: a nose, a fold,
     a seam) crease its surface, as Lumo reads interior lines; the surface construction and
     the tones read the creased surface."""
