@@ -149,8 +149,12 @@ def tones(names: str | None, thresholds: list[str] | None, rim: str | None = Non
         raise typer.BadParameter(exc.message, param_hint="--tones/--tone") from None
 
 
-def palette(mode: str, file: Path | None) -> Palette | None:
-    """The palette ``--paint palette`` and ``--palette FILE`` ask for; ``None`` for the overlay."""
+def palette(mode: str | None, file: Path | None, overlay_asked: bool = False) -> Palette | None:
+    """The palette ``--paint`` and ``--palette FILE`` ask for; ``None`` for the overlay. With
+    no ``--paint``, the palette, unless an overlay colour or opacity was given
+    (``overlay_asked``): a colour asked for is the colour wanted."""
+    if mode is None:
+        mode = "overlay" if overlay_asked and file is None else "palette"
     if mode not in ("overlay", "palette"):
         raise typer.BadParameter(f"is overlay or palette, got '{mode}'", param_hint="--paint")
     if file is not None:

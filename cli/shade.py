@@ -61,17 +61,39 @@ def shade(
         ),
     ] = None,
     color: Annotated[
-        str, typer.Option("--color", metavar="#RRGGBB", help="Shade colour, #RRGGBB.")
-    ] = SHADE_PAINT.color,
+        str | None,
+        typer.Option(
+            "--color",
+            metavar="#RRGGBB",
+            help=f"The overlay's shade colour, #RRGGBB (default {SHADE_PAINT.color}); given, it asks for the "
+            "overlay unless --paint palette says otherwise.",
+        ),
+    ] = None,
     opacity: Annotated[
-        float, typer.Option("--opacity", min=0.0, max=1.0, help="Shade opacity, 0..1.")
-    ] = SHADE_PAINT.opacity,
+        float | None,
+        typer.Option(
+            "--opacity",
+            min=0.0,
+            max=1.0,
+            help=f"The overlay's shade opacity, 0..1 (default {SHADE_PAINT.opacity:g}); given, it asks for the "
+            "overlay.",
+        ),
+    ] = None,
     shadow_color: Annotated[
-        str, typer.Option("--shadow-color", metavar="#RRGGBB", help="Shadow colour.")
-    ] = SHADOW_PAINT.color,
+        str | None,
+        typer.Option(
+            "--shadow-color", metavar="#RRGGBB", help=f"The overlay's shadow colour (default {SHADOW_PAINT.color})."
+        ),
+    ] = None,
     shadow_opacity: Annotated[
-        float, typer.Option("--shadow-opacity", min=0.0, max=1.0, help="Shadow opacity, 0..1.")
-    ] = SHADOW_PAINT.opacity,
+        float | None,
+        typer.Option(
+            "--shadow-opacity",
+            min=0.0,
+            max=1.0,
+            help=f"The overlay's shadow opacity, 0..1 (default {SHADOW_PAINT.opacity:g}).",
+        ),
+    ] = None,
     layer: Annotated[
         list[str] | None,
         typer.Option("--layer", metavar="NAME", help="Only strokes of this layer bound the shades. Repeatable."),
@@ -131,14 +153,15 @@ def shade(
         typer.Option("--tone", metavar="NAME=T", help="A tone's threshold on n.l, -1..1 (shadow2=-0.4). Repeatable."),
     ] = None,
     paint_mode: Annotated[
-        str,
+        str | None,
         typer.Option(
             "--paint",
             metavar="overlay|palette",
-            help="overlay: one translucent colour a shade (--color, --opacity); palette: each tone painted opaque "
-            "in the tone colour of the paint under it (--palette, else a colour model).",
+            help="palette (the default): each tone painted opaque in the tone colour of the paint under it "
+            "(--palette, else a colour model); overlay (the default once a colour or opacity is given): one "
+            "translucent colour a shade (--color, --opacity).",
         ),
-    ] = "overlay",
+    ] = None,
     palette_file: Annotated[
         Path | None,
         typer.Option(
@@ -202,8 +225,13 @@ def shade(
 
     key, *other_keys = options.key_lights(light, sun)
     chosen = options.construction(construction, walk)
-    paint = options.paint(color, opacity, "--color")
-    shadow_paint = options.paint(shadow_color, shadow_opacity, "--shadow-color")
+    paint = options.paint(color or SHADE_PAINT.color, SHADE_PAINT.opacity if opacity is None else opacity, "--color")
+    shadow_paint = options.paint(
+        shadow_color or SHADOW_PAINT.color,
+        SHADOW_PAINT.opacity if shadow_opacity is None else shadow_opacity,
+        "--shadow-color",
+    )
+    overlay_asked = any(v is not None for v in (color, opacity, shadow_color, shadow_opacity))
     layers = tuple(layer) if layer else None
     # The clicks and drags, from the options (with none, the drawing's own: see shade_drawing).
     clicks = [(options.click(s), False) for s in seed or []] + [(options.click(s), True) for s in concave_seed or []]
@@ -232,7 +260,7 @@ def shade(
         shades=shades, shadows=shadows,
         invisible_layer=invisible_layer, close_gaps=close_gaps, tones=options.tones(tones, tone, rim),
         trace=TraceStyle(shown=not hide_trace) if trace or hide_trace else None,
-        palette=options.palette(paint_mode, palette_file), soft=options.soft_edge(edge, input),
+        palette=options.palette(paint_mode, palette_file, overlay_asked), soft=options.soft_edge(edge, input),
         cast=cast,
     )  # fmt: skip
     warnings: list[str] = []

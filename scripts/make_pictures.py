@@ -36,7 +36,7 @@ def main() -> None:
 
 
 def _tones_picture() -> None:
-    """Twemoji's cat (fixtures/, CC-BY 4.0) shaded today's way, a translucent overlay, beside
+    """Twemoji's cat (fixtures/, CC-BY 4.0) shaded with the translucent overlay, beside
     two tones and a highlight in the cat's own tone colours with their trace lines."""
     from svgshade_cli.main import main as cli
 
@@ -44,7 +44,7 @@ def _tones_picture() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         overlay, toned = Path(tmp) / "overlay.svg", Path(tmp) / "toned.svg"
         common = ["shade", str(cat), "--sun", "135,35", "--seed", "area:1"]
-        cli([*common, "-o", str(overlay)])
+        cli([*common, "-o", str(overlay), "--paint", "overlay"])
         cli([*common, "-o", str(toned), "--tones", "shadow2,highlight", "--paint", "palette", "--trace"])
         images = [render(read_svg(path).document, 300) for path in (overlay, toned)]
     gap = np.full((images[0].shape[0], 24, 4), 255, dtype=np.uint8)

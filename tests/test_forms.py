@@ -156,8 +156,9 @@ def test_a_click_on_a_groups_id_shades_the_groups_union(write_svg_file, run, tmp
         out = tmp_path / f"{click[3:]}.svg"
         code, _, err = run("shade", path, "-o", out, "--sun", "0,40", "--seed", click)
         assert code == 0, err
-        (element,) = parse_svg_bytes(out.read_bytes(), out).getroot().xpath("//*[@class='svgshade-shade']")
-        outputs[click] = svgpathtools.parse_path(element.get("d"))
+        # Every piece of the shade: palette paint writes one a paint it lies on (head, body).
+        pieces = parse_svg_bytes(out.read_bytes(), out).getroot().xpath("//*[@class='svgshade-shade']")
+        outputs[click] = svgpathtools.parse_path(" ".join(p.get("d") for p in pieces))
     bear_box, head_box = (outputs[c].bbox() for c in ("id:bear", "id:head"))  # (xmin, xmax, ymin, ymax)
     assert bear_box[3] > 150  # the group's shade runs down the body...
     assert bear_box[2] < 60  # ...and up the head: one form of both
@@ -245,8 +246,8 @@ def test_a_sweep_takes_a_union_of_areas(tmp_path, run):
     assert code == 0, err
     for folder in ("az000-el40", "az180-el40"):
         out = tmp_path / "sweep" / folder / "bear.svg"
-        (element,) = parse_svg_bytes(out.read_bytes(), out).getroot().xpath("//*[@class='svgshade-shade']")
-        _, _, ymin, ymax = svgpathtools.parse_path(element.get("d")).bbox()
+        pieces = parse_svg_bytes(out.read_bytes(), out).getroot().xpath("//*[@class='svgshade-shade']")
+        _, _, ymin, ymax = svgpathtools.parse_path(" ".join(p.get("d") for p in pieces)).bbox()
         assert ymax - ymin > 120, folder  # across the head and the body: one form
 
 

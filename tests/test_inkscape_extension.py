@@ -52,7 +52,16 @@ class TestShadeSelected(ComparisonMixin, TestCase):
     compare_file = "svg/ball.svg"
     comparisons = (
         ("--id=ball", "--light=sun", "--azimuth=135", "--elevation=40"),
-        ("--id=ball", "--light=point", "--x=40", "--y=40", "--z=80", "--color=#802020", "--opacity=0.6"),
+        (
+            "--id=ball",
+            "--light=point",
+            "--x=40",
+            "--y=40",
+            "--z=80",
+            "--color=#802020",
+            "--opacity=0.6",
+            "--paint=overlay",
+        ),
         ("--id=ball", "--concave=true", "--azimuth=0", "--elevation=30"),
         ("--id=ball", "--tones=shadow,shadow2,highlight", "--paint=palette", "--trace=true"),
         ("--id=ball", "--azimuth=135", "--elevation=35", "--fill=true", "--fill_azimuth=45", "--fill_elevation=35"),
@@ -270,7 +279,7 @@ def test_the_creases_tick_folds_the_shade_as_the_command_line_does(tmp_path, run
         (path,) = parse_svg_bytes(data, "out").getroot().xpath("//*[@class='svgshade-shade']")
         return path.get("d")
 
-    ticked = effect_output("--id=face", "--azimuth=270", "--elevation=40", "--creases=true", drawing)
+    ticked = effect_output("--id=face", "--azimuth=270", "--elevation=40", "--creases=true", "--paint=overlay", drawing)
     for flag, out in (("--creases", "creased.svg"), (None, "plain.svg")):
         args = ["shade", drawing, "-o", tmp_path / out, "--sun", "270,40", "--seed", "id:face", "--color", "#1d1a3a",
                 "--opacity", "0.4"]  # fmt: skip

@@ -55,11 +55,26 @@ def test_without_a_palette_file_the_model_paints_every_tone(tmp_path, run):
         assert f"fill:{colour}" in piece.get("style")
 
 
-def test_overlay_stays_the_default(tmp_path, run):
-    root = shaded(tmp_path, run)
-    (piece,) = root.xpath("//*[@class='svgshade-shade']")
-    assert piece.get("data-paint") is None
-    assert "fill-opacity:0.4" in piece.get("style")
+@pytest.mark.parametrize(
+    ("args", "painted"),
+    [
+        ((), True),  # palette paint, the default
+        (("--paint", "overlay"), False),
+        (("--color", "#204060"), False),  # a colour asked for is the overlay's
+        (("--opacity", "0.5"), False),
+        (("--color", "#204060", "--paint", "palette"), True),  # unless the palette is asked for too
+    ],
+)
+def test_palette_paint_is_the_default_and_a_colour_given_asks_for_the_overlay(tmp_path, run, args, painted):
+    root = shaded(tmp_path, run, *args)
+    pieces = root.xpath("//*[@class='svgshade-shade']")
+    if painted:
+        assert pieces
+        assert all(p.get("data-paint") and "fill-opacity:1" in p.get("style") for p in pieces)
+    else:
+        (piece,) = pieces
+        assert piece.get("data-paint") is None
+        assert "fill-opacity:1" not in piece.get("style")
 
 
 @pytest.mark.parametrize(
@@ -119,7 +134,8 @@ def test_recolor_repaints_an_output_byte_for_byte_as_shading_with_that_palette(t
 def test_recolor_refuses_an_overlay_output_and_writes_nothing(tmp_path, run):
     drawing = tmp_path / "banded.svg"
     drawing.write_text(svg_text(BANDED))
-    code, _, err = run("shade", drawing, "-o", tmp_path / "o.svg", "--sun", "135,35", "--seed", "100,60")
+    code, _, err = run("shade", drawing, "-o", tmp_path / "o.svg", "--sun", "135,35", "--seed", "100,60",
+                       "--paint", "overlay")  # fmt: skip
     assert code == 0, err
     (tmp_path / "p.yaml").write_text(PALETTE)
     code, _, err = run("recolor", tmp_path / "o.svg", "--palette", tmp_path / "p.yaml", "-o", tmp_path / "n.svg")
@@ -161,7 +177,7 @@ def test_a_jobs_palette_changes_at_its_keyframes_and_each_frame_is_as_shaded_wit
     folder = tmp_path / "bounce"
     (folder / "night.yaml").write_text('"#e85d4a": {shadow: "#5a1f3a"}\n')
     base = (folder / "job.yaml").read_text()
-    runs = {"day": "palette: true\n", "night": "palette: night.yaml\n", "plain": ""}
+    runs = {"day": "", "night": "palette: night.yaml\n", "plain": "palette: false\n"}
     for name, palette in runs.items():
         (folder / f"{name}-job.yaml").write_text(base.replace("output: out", f"output: {name}") + palette)
         assert run("run", folder / f"{name}-job.yaml", "--quiet")[0] == 0

@@ -421,6 +421,8 @@ def test_palette_paint_in_a_session_paints_each_piece_in_its_tone_colour_and_is_
 
     ball = "#e85d4a"
     session = Session.open(bounce)
+    assert session.view(1).shades[0].pieces != ()  # palette paint, the default
+    session.set_palette(False)
     assert session.view(1).shades[0].pieces == ()  # the overlay
     session.set_palette(True)
     (view,) = session.view(1).shades

@@ -111,7 +111,10 @@ def test_the_websocket_edits_the_session(client):
         assert cast["ok"]
         assert cast["session"]["cast_shadows"] is True
         assert ask(id=7, op="cast", frame=1, on="no")["error"].startswith("not a studio message")
-        assert hello["session"]["palette"] is False
+        assert hello["session"]["palette"] is True  # palette paint, the default
+        plain = ask(id=80, op="palette", frame=1, on=False)
+        assert plain["session"]["palette"] is False
+        assert plain["view"]["shades"][0]["pieces"] == []
         painted = ask(id=8, op="palette", frame=1, on=True)
         assert painted["session"]["palette"] is True
         (piece,) = painted["view"]["shades"][0]["pieces"]

@@ -456,9 +456,10 @@ class _JobSpec(_Strict):
     tones: list[str] | dict[str, Finite] | None = None
     #: Trace lines: true, or their colours ({shadow: "#2a5cff", highlight: "#ff3b30"}).
     trace: bool | _TraceSpec = False
-    #: Palette colours instead of the translucent overlay (svgshade.colour): true (the tone
-    #: model alone), a palette file, or the palette inline ({"#e8c39e": {shadow: "#b98a6e"}}).
-    palette: bool | str | dict[str, dict[str, str]] | _PaletteKeysSpec = False
+    #: Each tone in its paint's own tone colour (svgshade.colour): true (the default, the tone
+    #: model alone), a palette file, or the palette inline ({"#e8c39e": {shadow: "#b98a6e"}});
+    #: false for the translucent overlay of each shade's colour and opacity.
+    palette: bool | str | dict[str, dict[str, str]] | _PaletteKeysSpec = True
     #: A rim light for the rim tone (svgshade.shading.tones): {sun: {azimuth, elevation}}.
     rim: _SunSpec | None = Field(default=None)
     #: Edges: hard, or soft with a width in user units ({soft: 2.5}).
@@ -585,9 +586,9 @@ class Job:
     tones: ToneSet = NO_TONES
     #: Trace lines of every tone's terminator (``trace: true``), or ``None``.
     trace: TraceStyle | None = None
-    #: Each tone painted in its paint's tone colour (``palette:``), or ``None``: the overlay;
-    #: from frame 1 (the first keyframe's, with keyframes).
-    palette: Palette | None = None
+    #: Each tone painted in its paint's tone colour (``palette:``; the tone model alone by
+    #: default), or ``None``: the overlay; from frame 1 (the first keyframe's, with keyframes).
+    palette: Palette | None = field(default_factory=Palette)
     #: The palette's later keyframes (frame, palette or ``None``), each holding from its frame.
     palette_keys: tuple[tuple[int, Palette | None], ...] = ()
     #: Soft edges (``edge: soft=W``): each shade blurred by W user units; ``None``: hard edges.
@@ -990,7 +991,7 @@ def _look_fields(job: Job) -> dict[str, Any]:
         fields["palette"] = _PaletteKeysSpec(
             keyframes=[_PaletteKey(frame=f, palette=_palette_field(p)) for f, p in keys]
         )
-    elif job.palette is not None:
+    elif job.palette != Palette():  # the default: the tone model alone
         fields["palette"] = _palette_field(job.palette)
     if job.tones.rim is not None:
         if not isinstance(job.tones.rim, Sun):

@@ -19,6 +19,7 @@ document's ``svgshade`` layer. Coordinates are the document's root user units.
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import shutil
@@ -69,7 +70,7 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         pars.add_argument("--concave", type=inkex.Boolean, default=False)
         pars.add_argument("--creases", type=inkex.Boolean, default=False)
         pars.add_argument("--tones", default="shadow")
-        pars.add_argument("--paint", default="overlay", choices=["overlay", "palette"])
+        pars.add_argument("--paint", default="palette", choices=["palette", "overlay"])
         pars.add_argument("--palette", default="")
         pars.add_argument("--trace", type=inkex.Boolean, default=False)
         pars.add_argument("--cast_shadows", type=inkex.Boolean, default=False)
@@ -164,11 +165,17 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         color = self.options.color.to_rgb()
         if self.options.cast_shadows:
             text += "cast_shadows: true\n"
+        overlay = self.options.paint == "overlay" and not self.options.palette.strip()
+        if overlay:
+            text += "palette: false\n"
+        elif self.options.palette.strip():  # beside the document, not the job: absolute
+            text += f"palette: {json.dumps(os.path.abspath(self.options.palette.strip()))}\n"
         with open(job, "w", encoding="utf-8") as handle:
             handle.write(text)
         self._run([command, "run", job, "--quiet"], source)
         written = os.path.join(folder, "out", "document.svg")
-        self._paint(written, str(color), self.options.opacity)
+        if overlay:
+            self._paint(written, str(color), self.options.opacity)
         return written
 
     def _paint(self, written, color, opacity):
@@ -204,10 +211,9 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         """The look options of the command line: paint, and tones, palette, trace lines and
         cast shadows."""
         look = ["--color", str(self.options.color.to_rgb()), "--opacity", f"{self.options.opacity:g}"]
+        look += ["--paint", self.options.paint]  # a colour given asks for the overlay, unless this says
         if self.options.tones != "shadow":
             look += ["--tones", self.options.tones]
-        if self.options.paint == "palette":
-            look += ["--paint", "palette"]
         if self.options.palette.strip():
             look += ["--palette", self.options.palette.strip()]
         if self.options.trace:
