@@ -257,7 +257,7 @@ def test_live_preview_follows_the_light_and_apply_writes_the_command_line_layer(
     expected = tmp_path / "cli.svg"
     subprocess.run(
         [SVGSHADE, "shade", original, "-o", expected, "--sun", "315,40", "--seed", "id:circle2",
-         "--color", "#1d1a3a", "--opacity", "0.4"],
+         "--color", "#1d1a3a", "--opacity", "0.4", "--paint", "palette"],  # the dialog's defaults
         check=True, capture_output=True,
     )  # fmt: skip
     assert applied == rerun == shade_d(expected)

@@ -563,8 +563,9 @@ def test_tones_ticked_on_the_page_are_the_engines_and_saved(tmp_path, studio_on,
     it; Save writes ``tones:``; unticked, they go."""
     shutil.copytree(ROOT / "svgshade" / "data" / "bounce", tmp_path / "bounce")
     job_path = tmp_path / "bounce" / "job.yaml"
-    # A sun low enough for a core shadow (at elevation 60 a ball has none).
-    job_path.write_text(job_path.read_text().replace("elevation: 60", "elevation: 30"))
+    # A sun low enough for a core shadow (at elevation 60 a ball has none); the tones over
+    # the overlay (palette paint draws each tone's pieces instead: tested below).
+    job_path.write_text(job_path.read_text().replace("elevation: 60", "elevation: 30") + "palette: false\n")
     studio = studio_on(job_path)
     page.goto(studio.url)
     wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "frame 1's shade")
@@ -595,9 +596,9 @@ def test_tones_ticked_on_the_page_are_the_engines_and_saved(tmp_path, studio_on,
 
 
 def test_palette_paint_from_the_page_paints_the_pieces_and_a_picked_colour_is_theirs(tmp_path, studio_on, page):
-    """Palette paint ticked: the ball's shade is drawn as an opaque piece in its paint's
-    shadow colour (the engine's), the palette panel lists the ball's paint; a colour picked
-    there repaints the piece and is saved into the job's palette; unticked, the overlay."""
+    """Palette paint on (the default): the ball's shade is drawn as an opaque piece in its
+    paint's shadow colour (the engine's), the palette panel lists the ball's paint; a colour
+    picked there repaints the piece and is saved into the job's palette; unticked, the overlay."""
     from svgshade.colour import Palette
 
     ball = "#e85d4a"
@@ -606,13 +607,13 @@ def test_palette_paint_from_the_page_paints_the_pieces_and_a_picked_colour_is_th
     studio = studio_on(job_path)
     page.goto(studio.url)
     wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "frame 1's shade")
-    assert page.locator("#palette-panel").is_hidden()
-    page.check("#palette")
+    assert page.locator("#palette").is_checked()
     wait_until(page, "() => document.querySelectorAll('#tones path.piece').length === 1", "the shade's piece")
+    assert page.locator("#palette-panel").is_visible()
     piece = page.locator("#tones path.piece")
     assert piece.get_attribute("fill") == Palette().colour(ball, "shadow")
     assert piece.get_attribute("fill-opacity") == "1"
-    assert shade_paths(page)["ball"] == ""  # the overlay gives way to the piece
+    assert page.locator("#shades path").get_attribute("fill") == "none"  # the overlay gives way to the piece
     shade = build_shade(read_svg(tmp_path / "bounce" / "frames" / "ball_01.svg"), Sun(135, 60), (100, 75))
     drawn = outline(piece.get_attribute("d") or "")
     assert drawn.symmetric_difference(shade.geometry).area < 0.02 * shade.geometry.area
@@ -627,6 +628,7 @@ def test_palette_paint_from_the_page_paints_the_pieces_and_a_picked_colour_is_th
     page.uncheck("#palette")
     wait_until(page, "() => document.querySelectorAll('#tones path.piece').length === 0", "the overlay again")
     assert shade_paths(page)["ball"].startswith("M")
+    assert page.locator("#shades path").get_attribute("fill") != "none"
     assert page.locator("#palette-panel").is_hidden()
 
 

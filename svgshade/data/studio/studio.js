@@ -119,9 +119,11 @@ function drawShades() {
       path.setAttribute("pointer-events", "none");
       group.appendChild(path);
     }
-    // In palette paint the pieces are the shade (drawn with the tones): its overlay is not.
-    path.setAttribute("d", shade.pieces && shade.pieces.length ? "" : shade.d);
-    path.setAttribute("fill", shade.color);
+    // In palette paint the pieces paint the shade (drawn with the tones): its overlay is not
+    // filled, and keeps its outline.
+    const painted = shade.pieces && shade.pieces.length;
+    path.setAttribute("d", shade.d);
+    path.setAttribute("fill", painted ? "none" : shade.color);
     path.setAttribute("fill-opacity", shade.opacity);
     path.dataset.status = shade.status || "";
   }
