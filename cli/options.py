@@ -95,10 +95,11 @@ def drag(text: str) -> tuple[Point, Point]:
     return point(parts[0]), point(parts[1])
 
 
-def paint(color: str, opacity: float, hint: str) -> Paint:
-    """A validated Paint, or a usage error naming the option ``hint``."""
+def paint(color: str | None, opacity: float | None, hint: str, default: Paint) -> Paint:
+    """A validated Paint, ``default``'s colour or opacity where one is not given; or a usage
+    error naming the option ``hint``."""
     try:
-        return Paint(color, opacity)
+        return Paint(default.color if color is None else color, default.opacity if opacity is None else opacity)
     except InputError as exc:
         raise typer.BadParameter(exc.message, param_hint=hint) from None
 

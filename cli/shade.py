@@ -225,12 +225,8 @@ def shade(
 
     key, *other_keys = options.key_lights(light, sun)
     chosen = options.construction(construction, walk)
-    paint = options.paint(color or SHADE_PAINT.color, SHADE_PAINT.opacity if opacity is None else opacity, "--color")
-    shadow_paint = options.paint(
-        shadow_color or SHADOW_PAINT.color,
-        SHADOW_PAINT.opacity if shadow_opacity is None else shadow_opacity,
-        "--shadow-color",
-    )
+    paint = options.paint(color, opacity, "--color", SHADE_PAINT)
+    shadow_paint = options.paint(shadow_color, shadow_opacity, "--shadow-color", SHADOW_PAINT)
     overlay_asked = any(v is not None for v in (color, opacity, shadow_color, shadow_opacity))
     layers = tuple(layer) if layer else None
     # The clicks and drags, from the options (with none, the drawing's own: see shade_drawing).

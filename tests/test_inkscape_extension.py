@@ -16,6 +16,7 @@ from __future__ import annotations
 import os
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -286,3 +287,23 @@ def test_the_creases_tick_folds_the_shade_as_the_command_line_does(tmp_path, run
         assert run(*args, *([flag] if flag else []))[0] == 0
     assert shade_d(ticked) == shade_d((tmp_path / "creased.svg").read_bytes())
     assert shade_d(ticked) != shade_d((tmp_path / "plain.svg").read_bytes())
+
+
+def test_an_animation_is_painted_in_the_dialogs_paint():
+    """Animation mode: palette paint (the default) leaves each shade in its paint's tone colour;
+    the overlay paints every shade in the dialog's colour and opacity."""
+    from svgshade.io.safexml import parse_svg_bytes
+
+    source = ROOT / "tests" / "data" / "svg" / "frames.svg"
+
+    def shades(*args: str) -> list[Any]:
+        written = effect_output("--mode=animation", "--azimuth=135", "--elevation=60", *args, source)
+        return parse_svg_bytes(written, "out").getroot().xpath("//*[@class='svgshade-shade']")
+
+    painted = shades()
+    assert painted
+    assert all(p.get("data-paint") and "fill-opacity:1" in p.get("style") for p in painted)
+    overlaid = shades("--paint=overlay", "--color=#802020", "--opacity=0.6")
+    assert overlaid
+    assert all(p.get("data-paint") is None for p in overlaid)
+    assert all("fill:#802020" in p.get("style") and "fill-opacity:0.6" in p.get("style") for p in overlaid)

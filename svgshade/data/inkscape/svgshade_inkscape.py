@@ -165,11 +165,12 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         color = self.options.color.to_rgb()
         if self.options.cast_shadows:
             text += "cast_shadows: true\n"
-        overlay = self.options.paint == "overlay" and not self.options.palette.strip()
+        palette = self._palette_file()
+        overlay = self.options.paint == "overlay" and not palette
         if overlay:
             text += "palette: false\n"
-        elif self.options.palette.strip():  # beside the document, not the job: absolute
-            text += f"palette: {json.dumps(os.path.abspath(self.options.palette.strip()))}\n"
+        elif palette:  # beside the document, not the job: absolute
+            text += f"palette: {json.dumps(os.path.abspath(palette))}\n"
         with open(job, "w", encoding="utf-8") as handle:
             handle.write(text)
         self._run([command, "run", job, "--quiet"], source)
@@ -189,6 +190,10 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         document.write(written)
 
     # ------------------------------------------------------------------ shared
+
+    def _palette_file(self):
+        """The palette file the dialog names, or "" for none."""
+        return self.options.palette.strip()
 
     def _light(self, prefix):
         """The command line's lights: the key light, and the fill light when asked for (a
@@ -214,8 +219,8 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         look += ["--paint", self.options.paint]  # a colour given asks for the overlay, unless this says
         if self.options.tones != "shadow":
             look += ["--tones", self.options.tones]
-        if self.options.palette.strip():
-            look += ["--palette", self.options.palette.strip()]
+        if self._palette_file():
+            look += ["--palette", self._palette_file()]
         if self.options.trace:
             look += ["--trace"]
         if self.options.cast_shadows:
