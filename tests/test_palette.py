@@ -211,3 +211,28 @@ def test_palette_keyframes_out_of_order_are_one_line(tmp_path, run):
     assert "increasing frame order" in err
     assert len(err.strip().splitlines()) == 1
     assert not (tmp_path / "bounce" / "out").exists()
+
+
+def test_a_shade_on_one_paint_is_one_piece_the_shade_itself_and_across_two_each_paints_own(write_svg_file):
+    """On one paint the shade is its one piece, uncut (the relight draws it by the shade's own
+    path data); across the two bands, one piece a band, together the shade, apart."""
+    from svgshade.colour import Palette
+    from svgshade.geometry.analysis import Analysis
+    from svgshade.geometry.areas import Bounds
+    from svgshade.light import Sun
+    from svgshade.shading.coat import painted_pieces
+    from svgshade.shading.engine import build_shade
+
+    plain = Analysis(svgshade.read_svg(write_svg_file('<circle cx="100" cy="100" r="70" fill="#e8c39e"/>', "p.svg")))
+    shade = build_shade(plain, Sun(135, 35), (100, 100))
+    (piece,) = painted_pieces(shade, plain.inkmap(Bounds.of(None, "invisible")), Palette())
+    assert piece.geometry is shade.geometry
+    assert piece.base == "#e8c39e"
+
+    banded = Analysis(svgshade.read_svg(write_svg_file(BANDED, "b.svg")))
+    shade = build_shade(banded, Sun(135, 35), (100, 60))
+    pieces = painted_pieces(shade, banded.inkmap(Bounds.of(None, "invisible")), Palette())
+    assert sorted(p.base for p in pieces) == ["#e8c39e", "#f0d4b4"]
+    whole = pieces[0].geometry.union(pieces[1].geometry)
+    assert whole.symmetric_difference(shade.geometry).area < 1e-6 * shade.geometry.area
+    assert pieces[0].geometry.intersection(pieces[1].geometry).area < 1e-9 * shade.geometry.area

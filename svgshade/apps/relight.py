@@ -23,6 +23,8 @@ import multiprocessing
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from shapely.geometry.base import BaseGeometry
+
 from ..animation.frames import Frame
 from ..animation.shaded import cast_among, coats_of
 from ..colour import Palette
@@ -119,10 +121,17 @@ def _relit(drawn: Drawn, decimals: int, coat: Sequence[PaintedPiece]) -> Relit:
     """A built shade or shadow as the page draws it: its outline, a shade's tones, and in
     palette paint its pieces."""
     tones = drawn.tones if isinstance(drawn, Shade) else ()
+    # A piece that is its whole tone (a tone on one paint) is drawn by that tone's path data.
+    written = {id(g): outline_path_data(g, decimals) for g in (drawn.geometry, *(tone.geometry for tone in tones))}
+
+    def path_data(geometry: BaseGeometry) -> str:
+        found = written.get(id(geometry))
+        return found if found is not None else outline_path_data(geometry, decimals)
+
     return Relit(
-        outline_path_data(drawn.geometry, decimals),
-        tones=tuple((tone.name, outline_path_data(tone.geometry, decimals)) for tone in tones),
-        pieces=tuple(RelitPiece(p.tone, p.base, p.colour, outline_path_data(p.geometry, decimals)) for p in coat),
+        written[id(drawn.geometry)],
+        tones=tuple((tone.name, written[id(tone.geometry)]) for tone in tones),
+        pieces=tuple(RelitPiece(p.tone, p.base, p.colour, path_data(p.geometry)) for p in coat),
     )
 
 

@@ -11,12 +11,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from ..colour import Palette
 from ..drawing import PaintSpace
 from ..geometry.areas import InkMap
 from ..geometry.overlay import joined_polygons
+from ..geometry.visible import Painted
 from ..io.gradients import PlacedGradient
 from ..paint import HEX_COLOUR
 from .engine import Shade
@@ -53,24 +55,41 @@ def painted_pieces(shade: Shade, inkmap: InkMap, palette: Palette) -> list[Paint
         if region.is_empty:
             continue
         floor = PIECE_CRUMB * region.area
-        rest = region
-        for index in sorted(inkmap.fill_tree.query(region, predicate="intersects").tolist()):
-            fill = inkmap.fills[index]
-            if fill.translucent or fill.paint is None:
-                continue
-            piece = joined_polygons(region.intersection(fill.visible_fill), floor)
-            if piece.is_empty:
-                continue
+        over, rest = _over_paints(region, inkmap, floor)
+        for fill, piece in over:
+            assert fill.paint is not None  # _over_paints takes painted fills only
             colour = fill.paint[0]  # the paint is (fill, alpha): opaque here
             if HEX_COLOUR.fullmatch(colour) is not None:
                 pieces.append(PaintedPiece(tone, colour.lower(), palette.colour(colour.lower(), tone), piece))
             else:
                 pieces.append(_over_gradient(tone, colour, fill.shape.paint_space, palette, piece))
-            rest = rest.difference(fill.visible_fill)
-        rest = joined_polygons(rest, floor)
         if not rest.is_empty:
             pieces.append(PaintedPiece(tone, PAGE, palette.colour(PAGE, tone), rest))
     return pieces
+
+
+def _over_paints(
+    region: BaseGeometry, inkmap: InkMap, floor: float
+) -> tuple[list[tuple[Painted, BaseGeometry]], BaseGeometry]:
+    """``region`` split by the opaque visible paints under it, in painter's order (pieces
+    under ``floor`` dropped), and what lies over no paint.
+
+    Visible fills never overlap, so when what lies outside the first fill under the region is
+    a crumb (a shade on one paint, the common case), that fill is the region's one piece:
+    the others merely touch it, and the cut that tells so is the only one made."""
+    candidates = sorted(inkmap.fill_tree.query(region, predicate="intersects").tolist())
+    under = [f for f in (inkmap.fills[i] for i in candidates) if not f.translucent and f.paint is not None]
+    pieces: list[tuple[Painted, BaseGeometry]] = []
+    rest = region
+    for fill in under:
+        outside = rest.difference(fill.visible_fill)
+        if rest is region and outside.area <= floor:
+            return [(fill, region)], Polygon()
+        piece = joined_polygons(region.intersection(fill.visible_fill), floor)
+        if not piece.is_empty:
+            pieces.append((fill, piece))
+            rest = outside
+    return pieces, joined_polygons(rest, floor)
 
 
 def _over_gradient(
