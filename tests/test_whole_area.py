@@ -16,7 +16,7 @@ import pytest
 import shapely
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
-from shapely.geometry import LineString, Point, Polygon
+from shapely.geometry import Point, Polygon
 from shapely.geometry.base import BaseGeometry
 
 import svgshade
@@ -27,26 +27,46 @@ from svgshade.geometry.analysis import Analysis
 SUNS = [svgshade.Sun(135, 40), svgshade.Sun(20, 30)]
 
 
-def oracle(area: Polygon, sun: svgshade.Sun, spacing: float = 0.5) -> BaseGeometry:
-    """Eq. 1 on every chord: each piece of each line along the light, its far k of it."""
+def oracle(area: Polygon, sun: svgshade.Sun, spacing: float = 0.5) -> np.ndarray:
+    """Eq. 1 on every chord: each piece of each line along the light, its far k of it.
+    Returned as one strip a shaded run, ``spacing`` wide: the lines are ``spacing`` apart, so
+    the strips tile the area's shaded part without overlapping (:func:`cells_iou`)."""
     d = sun.direction
     n = np.array([-d[1], d[0]])
     k = eq1_fraction(sun.elevation)
     coords = np.asarray(area.exterior.coords)
     lo, hi = (coords @ n).min(), (coords @ n).max()
     reach = float(np.ptp(coords @ d)) + 10
-    strips = []
-    for c in np.arange(lo + spacing / 2, hi, spacing):
-        centre = c * n
-        line = LineString([centre - reach * 2 * d - 1e4 * d, centre + 1e4 * d])
-        for piece in getattr(area.intersection(line), "geoms", [area.intersection(line)]):
-            if piece.geom_type != "LineString" or piece.length == 0:
-                continue
-            a, b = np.asarray(piece.coords[0]), np.asarray(piece.coords[-1])
-            near, far = (a, b) if (b - a) @ d > 0 else (b, a)
-            s = far + k * (near - far)
-            strips.append(LineString([s, far]).buffer(spacing / 2, cap_style="flat"))
-    return shapely.union_all(strips).intersection(area)
+    centres = np.arange(lo + spacing / 2, hi, spacing)[:, None] * n
+    lines = shapely.linestrings(np.stack([centres - (reach * 2 + 1e4) * d, centres + 1e4 * d], axis=1))
+    a, b = _piece_ends(area, lines)
+    forward = ((b - a) @ d > 0)[:, None]
+    near, far = np.where(forward, a, b), np.where(forward, b, a)
+    return _strips(far + k * (near - far), far, spacing, area)
+
+
+def _piece_ends(area: Polygon, lines: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Where each piece of ``area`` cut by each of ``lines`` starts and ends: two (pieces, 2) arrays."""
+    pieces = shapely.get_parts(shapely.intersection(area, lines))
+    pieces = pieces[(shapely.get_type_id(pieces) == 1) & (shapely.length(pieces) > 0)]  # line strings
+    return shapely.get_coordinates(shapely.get_point(pieces, 0)), shapely.get_coordinates(shapely.get_point(pieces, -1))
+
+
+def _strips(start: np.ndarray, end: np.ndarray, width: float, area: Polygon) -> np.ndarray:
+    """Flat-capped strips ``width`` wide from each ``start`` to each ``end`` (two (n, 2)
+    arrays), clipped to ``area``."""
+    length = np.hypot(*(end - start).T)
+    start, end, length = start[length > 0], end[length > 0], length[length > 0]
+    side = (end - start) / length[:, None] @ np.array([[0.0, 1.0], [-1.0, 0.0]]) * width / 2
+    return shapely.intersection(
+        shapely.polygons(np.stack([start + side, end + side, end - side, start - side], axis=1)), area
+    )
+
+
+def cells_iou(shade: BaseGeometry, cells: np.ndarray) -> float:
+    """IoU of a shade and an oracle given as an array of cells that do not overlap one another."""
+    common = float(shapely.area(shapely.intersection(cells, shade)).sum())
+    return common / (shade.area + float(shapely.area(cells).sum()) - common)
 
 
 def iou(a, b) -> float:
@@ -75,7 +95,7 @@ def test_a_non_convex_area_gets_one_shade_from_any_click_and_it_is_eq1_on_every_
     shades = [svgshade.build_shade(drawing, sun, p, construction="chords").geometry for p in points]
     for a, b in itertools.combinations(shades, 2):
         assert iou(a, b) >= 0.95
-    assert iou(shades[0], oracle(area, sun)) >= 0.85
+    assert cells_iou(shades[0], oracle(area, sun)) >= 0.85
 
 
 @pytest.mark.parametrize("sun", SUNS, ids=["sun-135-40", "sun-20-30"])
@@ -202,33 +222,33 @@ def test_a_job_reports_each_shades_fraction_and_lines(write_svg_file, tmp_path):
     assert rows[0]["fraction"] > 1.5 * rows[1]["fraction"]
 
 
-def point_oracle(area: Polygon, light: svgshade.PointLight, spacing: float = 0.5) -> BaseGeometry:
+def point_oracle(area: Polygon, light: svgshade.PointLight, spacing: float = 0.5) -> np.ndarray:
     """Eq. 1 on every chord through the light's foot: each piece of each line through it
-    (0.5 apart at the farthest wall), its far k of it, theta at the piece's middle."""
+    (0.5 apart at the farthest wall), its far k of it, theta at the piece's middle. Returned
+    as the cell of the fan each shaded run stands for (half a line's angle either side of
+    it): the cells tile the fan without overlapping (:func:`cells_iou`)."""
     foot = np.array([light.x, light.y])
     coords = np.asarray(area.exterior.coords)
     reach = float(np.hypot(*(coords - foot).T).max()) + 10
-    strips = []
-    for phi in np.arange(0, math.pi, spacing / reach):
-        u = np.array([math.cos(phi), math.sin(phi)])
-        line = LineString([foot - reach * u, foot + reach * u])
-        cut = area.intersection(line)
-        for piece in shapely.get_parts(cut):
-            if piece.geom_type != "LineString" or piece.length == 0:
-                continue
-            ends = [np.asarray(piece.coords[0]), np.asarray(piece.coords[-1])]
-            if (ends[0] - foot) @ u * ((ends[1] - foot) @ u) < 0:  # the foot is on this piece
-                halves = [(foot, ends[0]), (foot, ends[1])]
-            else:
-                closer, farther = sorted(ends, key=lambda e: float(np.hypot(*(e - foot))))
-                halves = [(closer, farther)]
-            for near, far in halves:
-                middle = float(np.hypot(*((near + far) / 2 - foot)))
-                k = (1 - math.cos(math.atan2(middle, light.z))) / 2
-                s = far + k * (near - far)
-                if np.hypot(*(far - s)) > 0:
-                    strips.append(LineString([s, far]).buffer(spacing / 2, cap_style="flat"))
-    return shapely.union_all(strips).intersection(area)
+    u = np.array([[math.cos(phi), math.sin(phi)] for phi in np.arange(0, math.pi, spacing / reach)])
+    a, b = _piece_ends(area, shapely.linestrings(np.stack([foot - reach * u, foot + reach * u], axis=1)))
+    across = ((a - foot) * (b - foot)).sum(axis=1) < 0  # the foot is on this piece (all three on one line)
+    a_nearer = (np.hypot(*(a - foot).T) <= np.hypot(*(b - foot).T))[:, None]
+    # A piece through the foot is two halves, each from the foot to one of its ends.
+    near = np.concatenate([np.where(across[:, None], foot, np.where(a_nearer, a, b)), np.tile(foot, (across.sum(), 1))])
+    far = np.concatenate([np.where(across[:, None], a, np.where(a_nearer, b, a)), b[across]])
+    middle = np.hypot(*((near + far) / 2 - foot).T)
+    k = (1 - np.cos(np.arctan2(middle, light.z))) / 2
+    start = far + k[:, None] * (near - far)
+    inner, outer = np.hypot(*(start - foot).T), np.hypot(*(far - foot).T)
+    angle = np.arctan2(far[:, 1] - foot[1], far[:, 0] - foot[0])
+    half = spacing / reach / 2
+    left = np.c_[np.cos(angle - half), np.sin(angle - half)]
+    right = np.c_[np.cos(angle + half), np.sin(angle + half)]
+    corners = foot + np.stack(
+        [inner[:, None] * left, outer[:, None] * left, outer[:, None] * right, inner[:, None] * right], axis=1
+    )
+    return shapely.intersection(shapely.polygons(corners[outer > inner]), area)
 
 
 LAMPS = [svgshade.PointLight(450, -100, 300), svgshade.PointLight(130, 200, 150)]
@@ -246,7 +266,7 @@ def test_under_a_point_light_too_the_click_only_picks_the_area(write_svg_file, n
     for a, b in itertools.combinations(shades, 2):
         assert iou(a, b) >= (0.95 if construction == "chords" else 0.99)
     if construction == "chords":
-        assert iou(shades[0], point_oracle(area, lamp)) >= 0.85
+        assert cells_iou(shades[0], point_oracle(area, lamp)) >= 0.85
 
 
 def test_a_thin_wedge_lit_along_its_length_shades_only_its_tip():
