@@ -9,6 +9,7 @@ Drawings are written here; none needs the corpus.
 from __future__ import annotations
 
 import math
+import os
 import pickle
 
 import numpy as np
@@ -171,6 +172,30 @@ def test_a_file_is_read_whole_or_refused_and_written_atomically_never_over_its_i
     assert out.read_bytes() == b"new"
     assert source.read_bytes() == b"x" * 100
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(TEMP_PREFIX)]
+
+
+def test_an_input_is_known_by_its_path_its_links_and_its_inode(tmp_path):
+    """The inputs an output is checked against, worked out once (a sweep checks every frame's
+    output against every frame): a symlink to one and a hard link to one are that input too."""
+    from svgshade.io.files import Inputs, check_output
+
+    source, other = tmp_path / "in.svg", tmp_path / "other.svg"
+    source.write_bytes(b"x")
+    other.write_bytes(b"x")  # the same bytes, another file
+    (tmp_path / "soft.svg").symlink_to(source)
+    os.link(source, tmp_path / "hard.svg")
+    inputs = Inputs.of([source, tmp_path / "not-yet.svg"])
+    assert source in inputs
+    assert tmp_path / "sub" / ".." / "in.svg" in inputs
+    assert tmp_path / "soft.svg" in inputs
+    assert tmp_path / "hard.svg" in inputs
+    assert tmp_path / "not-yet.svg" in inputs  # known by its path before it exists
+    assert other not in inputs
+    assert tmp_path / "new.svg" not in inputs
+    for taken in ("hard.svg", "soft.svg"):
+        with pytest.raises(InputError, match="overwrite an input"):
+            check_output(tmp_path / taken, inputs)
+    assert check_output(other, inputs) == other
 
 
 # --------------------------------------------------------------------------- geometry

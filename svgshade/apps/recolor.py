@@ -17,7 +17,7 @@ from pathlib import Path
 
 from ..colour import Palette
 from ..errors import InputError
-from ..io.files import OutputBatch, make_folder, same_file
+from ..io.files import Inputs, OutputBatch, make_folder, same_file
 from ..io.safexml import read_limited
 from ..paint import Paint
 
@@ -86,6 +86,7 @@ def recolor(source: Path, output: Path, palette: Palette) -> Recoloured:
         total += count
     if source.is_dir():
         make_folder(output)
+    inputs = Inputs.of(files)
     with OutputBatch() as batch:
-        written = tuple(batch.add(t, d, files) for t, d in zip(targets, recoloured, strict=True))
+        written = tuple(batch.add(t, d, inputs) for t, d in zip(targets, recoloured, strict=True))
     return Recoloured(written, total)

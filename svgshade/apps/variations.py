@@ -54,7 +54,7 @@ from ..errors import InputError
 from ..geometry.analysis import Analysis, PortableAnalysis
 from ..geometry.areas import Bounds
 from ..io.budget import DEFAULT_LIMITS, Limits
-from ..io.files import OutputBatch, check_output, make_folder, os_problem, resolved
+from ..io.files import Inputs, OutputBatch, check_output, make_folder, os_problem, resolved
 from ..io.reader import drawing_from_tree
 from ..io.safexml import parse_svg_bytes, read_limited
 from ..light import Light, PointLight, Sun, light_spec
@@ -458,13 +458,13 @@ def sweep(
     return result
 
 
-def _check_outputs(job: Job, variations: Sequence[Variation], folder: Path) -> list[Path]:
+def _check_outputs(job: Job, variations: Sequence[Variation], folder: Path) -> Inputs:
     """Every output of the sweep checked before anything is tracked or shaded, as ``svgshade
     run`` checks its own: each light's folder lies inside ``folder`` once symlinks are
     followed (a light's folder that is a link elsewhere is refused), and no output, nor
     ``sweep.json``, is an input (a frame, the layer file, the job) or anything but a file.
     Returns the inputs, for the writes to check again."""
-    inputs = [job.source, *job.frames, *([job.layers_file] if job.layers_file is not None else [])]
+    inputs = Inputs.of([job.source, *job.frames, *([job.layers_file] if job.layers_file is not None else [])])
     names = [job.layers_file.name] if job.layers_file is not None else [f.name for f in job.frames]
     root = resolved(folder)
     if folder.is_dir():
@@ -478,7 +478,7 @@ def _check_outputs(job: Job, variations: Sequence[Variation], folder: Path) -> l
     return inputs
 
 
-def _check_light_folder(name: str, light_folder: Path, root: Path, names: list[str], inputs: list[Path]) -> None:
+def _check_light_folder(name: str, light_folder: Path, root: Path, names: list[str], inputs: Inputs) -> None:
     where = resolved(light_folder)
     if not where.is_relative_to(root) or where == root:
         raise InputError(
@@ -624,7 +624,7 @@ def _groups(variations: Sequence[Variation], size: int) -> list[tuple[Variation,
     return [tuple(variations[i : i + size]) for i in range(0, len(variations), size)]
 
 
-def _write_index(result: SweepResult, job: Job, inputs: Sequence[Path]) -> None:
+def _write_index(result: SweepResult, job: Job, inputs: Inputs) -> None:
     index = {
         "job": Path(os.path.relpath(job.source, result.folder)).as_posix(),
         "variations": [

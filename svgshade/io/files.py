@@ -26,6 +26,7 @@ import signal
 import stat
 import threading
 from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
 from pathlib import Path
 from types import TracebackType
 
@@ -94,12 +95,7 @@ def resolved(path: str | Path) -> Path:
 
 def same_file(a: str | Path, b: str | Path) -> bool:
     """Whether two paths name one file (the same path once resolved, or the same inode)."""
-    if resolved(a) == resolved(b):
-        return True
-    try:
-        return os.path.samefile(a, b)
-    except OSError:  # either does not exist (yet)
-        return False
+    return a in Inputs.of([b])
 
 
 def make_folder(path: str | Path) -> Path:
@@ -115,13 +111,43 @@ def make_folder(path: str | Path) -> Path:
     return path
 
 
-def check_output(path: str | Path, inputs: Iterable[str | Path] = ()) -> Path:
+@dataclass(frozen=True)
+class Inputs:
+    """The files no output may be, each known by its resolved path and, where it exists, its
+    inode: what :func:`same_file` compares, worked out once. A run of n frames checks n
+    outputs against n inputs; comparing pairs would resolve n squared paths."""
+
+    paths: frozenset[Path]
+    inodes: frozenset[tuple[int, int]]
+
+    @classmethod
+    def of(cls, files: Iterable[str | Path]) -> Inputs:
+        files = list(files)
+        inodes = set()
+        for file in files:
+            with contextlib.suppress(OSError):  # one not there (yet) is known by its path alone
+                found = os.stat(file)
+                inodes.add((found.st_dev, found.st_ino))
+        return cls(frozenset(resolved(f) for f in files), frozenset(inodes))
+
+    def __contains__(self, path: object) -> bool:
+        if not isinstance(path, (str, Path)):
+            return False
+        if resolved(path) in self.paths:
+            return True
+        try:
+            found = os.stat(path)
+        except OSError:  # not there (yet)
+            return False
+        return (found.st_dev, found.st_ino) in self.inodes
+
+
+def check_output(path: str | Path, inputs: Inputs | Iterable[str | Path] = ()) -> Path:
     """Refuse an output that would overwrite an input, lies in no folder, or is not a
     regular file (a folder, a device, a FIFO, a socket); return it as a :class:`Path`."""
     path = Path(path)
-    for given in inputs:
-        if same_file(path, given):
-            raise InputError("the output would overwrite an input; choose another output file", path)
+    if path in (inputs if isinstance(inputs, Inputs) else Inputs.of(inputs)):
+        raise InputError("the output would overwrite an input; choose another output file", path)
     parent = path.parent if str(path.parent) else Path(".")
     try:
         if not parent.is_dir():
@@ -207,7 +233,7 @@ class OutputBatch:
         self,
         path: str | Path,
         data: bytes,
-        inputs: Iterable[str | Path] = (),
+        inputs: Inputs | Iterable[str | Path] = (),
         *,
         executable: bool = False,
         new: bool = False,
