@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import copy
 import hashlib
+from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -128,12 +129,12 @@ def _without_templates(layers: list[etree._Element]) -> list[etree._Element]:
     for layer in layers:
         hrefs = {(use.get(_HREFS[0]) or use.get(_HREFS[1]) or "") for use in layer.iter("{*}use")}
         cloned_by.append({h[1:] for h in hrefs if h.startswith("#")})
+    layers_cloning = Counter(i for ids in cloned_by for i in ids)  # how many layers clone each id
     kept = []
-    for i, layer in enumerate(layers):
-        others = set().union(*(c for j, c in enumerate(cloned_by) if j != i))
+    for layer, own in zip(layers, cloned_by, strict=True):
         hidden = "display:none" in (layer.get("style") or "").replace(" ", "") or layer.get("display") == "none"
-        ids = {e.get("id") for e in layer.iter() if isinstance(e.tag, str) and e.get("id")}
-        if not (hidden and ids & others):
+        ids = {e.get("id") or "" for e in layer.iter() if isinstance(e.tag, str)} - {""} if hidden else set()
+        if not any(layers_cloning[i] > (i in own) for i in ids):  # no other layer clones its parts
             kept.append(layer)
     return kept or layers
 
