@@ -32,7 +32,11 @@ light = st.one_of(sun, point_light)
 # Names and colours built from their parts, not by regex: hypothesis draws them several
 # times faster, and they are the same sets of strings.
 _LETTERS = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-name = st.builds(operator.add, st.sampled_from(_LETTERS), st.text(_LETTERS + "0123456789_-", max_size=8))
+# Names YAML 1.2 reads as numbers (and YAML 1.1 as text): a job file writes them quoted.
+_NUMBER_LIKE = st.sampled_from(["1e3", "1.5e6", "2E10", "0.5e-3", "7."])
+name = st.one_of(
+    st.builds(operator.add, st.sampled_from(_LETTERS), st.text(_LETTERS + "0123456789_-", max_size=8)), _NUMBER_LIKE
+)
 colour = st.integers(0, 0xFFFFFF).map(lambda value: f"#{value:06x}")
 click = st.one_of(
     point,

@@ -663,12 +663,19 @@ class _JobLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore
     sign in the exponent) are text, so ``elevation: 1e1`` would be refused as "not a number"."""
 
 
-_JobLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?$"),
-    list("-+.0123456789"),
-)
+class _JobDumper(getattr(yaml, "CSafeDumper", yaml.SafeDumper)):  # type: ignore[misc]
+    """The writer that matches :class:`_JobLoader`: a text it would read as a number (a name
+    ``1e3``, which YAML 1.1 calls text) is written quoted, so it reads back as the text."""
+
+
+for _yaml_class in (_JobLoader, _JobDumper):
+    _yaml_class.add_implicit_resolver(
+        "tag:yaml.org,2002:float",
+        re.compile(r"^[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?$"),
+        list("-+.0123456789"),
+    )
 _LOADER: Any = _JobLoader
+_DUMPER: Any = _JobDumper
 #: A job nests a few levels deep; deeper is refused before anything walks it.
 MAX_YAML_DEPTH = 64
 #: A number in a job with more characters than this is refused (Python refuses to read
@@ -899,9 +906,12 @@ def job_text(job: Job, comment: str | None = None) -> str:
     spec = _spec_of(job)
     data = spec.model_dump(by_alias=True, exclude_unset=True)
     head = "".join(f"# {line}\n" for line in comment.splitlines()) if comment else ""
-    text = head + yaml.safe_dump(_plain(data), sort_keys=False, default_flow_style=None, width=100, allow_unicode=True)
-    try:
-        again = _JobSpec.model_validate(yaml.safe_load(text))
+    body = yaml.dump(
+        _plain(data), Dumper=_DUMPER, sort_keys=False, default_flow_style=None, width=100, allow_unicode=True
+    )
+    text = head + body
+    try:  # read back as load_job reads it
+        again = _JobSpec.model_validate(yaml.load(text, Loader=_LOADER))
     except ValidationError as exc:
         raise InputError(f"the job cannot be written as a job file ({exc.errors()[0]['msg']})", job.source) from None
     if again != spec:
