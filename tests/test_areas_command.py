@@ -145,6 +145,7 @@ def test_the_listing_says_which_areas_are_one_form(run):
     assert parts[1] is None
 
 
+@pytest.mark.process  # a fresh interpreter, started as the command is
 def test_a_reader_that_stops_reading_does_not_stop_the_map(tmp_path):
     """``svgshade areas IN -o MAP.png | head``: the pipe closes before the listing is done;
     the map is written all the same, nothing is said on stderr and the exit status is 0."""

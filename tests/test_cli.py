@@ -166,6 +166,7 @@ def test_the_readme_job_file_is_a_valid_job(tmp_path, run):
     assert len(load_job(job).variations) == 16
 
 
+@pytest.mark.process  # a fresh interpreter, started as the command is
 def test_version_and_help_load_none_of_the_geometry_libraries():
     """The CLI imports the library inside its commands: --version and --help stay instant."""
     probe = (
@@ -180,6 +181,7 @@ def test_version_and_help_load_none_of_the_geometry_libraries():
     assert out.stdout.strip().splitlines()[-1] == "[]"
 
 
+@pytest.mark.process  # a fresh interpreter, started as the command is
 def test_a_shade_of_a_drawing_loads_no_scipy(tmp_path):
     """scipy costs a command half a second to import (ndimage and optimize): only a large
     drawing's background click and tracking between frames import it, when they need it."""

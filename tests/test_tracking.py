@@ -22,7 +22,7 @@ from PIL import Image
 from shapely import affinity
 
 from helpers import assert_one_clean_shade, ball_shape, built, corpus, eq1_fraction, svg_text, write_ball
-from svgshade.animation.animate import run_job
+from svgshade.animation.animate import carry_job, run_job
 from svgshade.animation.correspond import FrameAreas, Source, frame_shift, match, scores
 from svgshade.animation.frames import read_layer_frames
 from svgshade.animation.job import load_job
@@ -119,7 +119,7 @@ def test_the_funky_chicken_keeps_every_part_and_both_wings_their_names(tmp_path)
     job = write_job(
         tmp_path, f"frames: chick/*.svg\noutput: out\nlight: {{sun: {{azimuth: 135, elevation: 40}}}}\nshades:\n{lines}"
     )
-    result = run_job(load_job(job))
+    result = carry_job(load_job(job))  # what is carried; writing it is other tests'
     assert len(result.frames) == 32
     methods = set()
     for frame in result.frames:
@@ -143,7 +143,7 @@ def test_the_bouncing_ball_is_carried_through_all_thirty_frames(tmp_path):
         "frames: ball/*.svg\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\n"
         "shades:\n  - {name: ball, seeds: [{frame: 1, at: [400, 200]}]}\n",
     )
-    result = run_job(load_job(job))
+    result = carry_job(load_job(job))
     assert statuses(result) == ["seeded"] + ["propagated"] * 29
     for frame in result.frames:
         ball = element_fill(frame.frame.drawing, "ellipse_2")

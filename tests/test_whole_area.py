@@ -38,7 +38,7 @@ def oracle(area: Polygon, sun: svgshade.Sun, spacing: float = 0.5) -> np.ndarray
     lo, hi = (coords @ n).min(), (coords @ n).max()
     reach = float(np.ptp(coords @ d)) + 10
     centres = np.arange(lo + spacing / 2, hi, spacing)[:, None] * n
-    lines = shapely.linestrings(np.stack([centres - (reach * 2 + 1e4) * d, centres + 1e4 * d], axis=1))
+    lines = np.asarray(shapely.linestrings(np.stack([centres - (reach * 2 + 1e4) * d, centres + 1e4 * d], axis=1)))
     a, b = _piece_ends(area, lines)
     forward = ((b - a) @ d > 0)[:, None]
     near, far = np.where(forward, a, b), np.where(forward, b, a)
@@ -58,14 +58,21 @@ def _strips(start: np.ndarray, end: np.ndarray, width: float, area: Polygon) -> 
     length = np.hypot(*(end - start).T)
     start, end, length = start[length > 0], end[length > 0], length[length > 0]
     side = (end - start) / length[:, None] @ np.array([[0.0, 1.0], [-1.0, 0.0]]) * width / 2
-    return shapely.intersection(
-        shapely.polygons(np.stack([start + side, end + side, end - side, start - side], axis=1)), area
+    return np.asarray(
+        shapely.intersection(
+            shapely.polygons(np.stack([start + side, end + side, end - side, start - side], axis=1)), area
+        )
     )
 
 
 def cells_iou(shade: BaseGeometry, cells: np.ndarray) -> float:
-    """IoU of a shade and an oracle given as an array of cells that do not overlap one another."""
-    common = float(shapely.area(shapely.intersection(cells, shade)).sum())
+    """IoU of a shade and an oracle given as an array of cells that do not overlap one another.
+    The cells are clipped in runs of neighbours, each against the shade cut to the run's box:
+    a clip costs what the shade has there, not all of its vertices."""
+    common = 0.0
+    for run in np.array_split(cells, max(1, len(cells) // 32)):
+        near = shapely.clip_by_rect(shade, *shapely.total_bounds(run))
+        common += float(shapely.area(shapely.intersection(run, near)).sum())
     return common / (shade.area + float(shapely.area(cells).sum()) - common)
 
 
@@ -231,7 +238,7 @@ def point_oracle(area: Polygon, light: svgshade.PointLight, spacing: float = 0.5
     coords = np.asarray(area.exterior.coords)
     reach = float(np.hypot(*(coords - foot).T).max()) + 10
     u = np.array([[math.cos(phi), math.sin(phi)] for phi in np.arange(0, math.pi, spacing / reach)])
-    a, b = _piece_ends(area, shapely.linestrings(np.stack([foot - reach * u, foot + reach * u], axis=1)))
+    a, b = _piece_ends(area, np.asarray(shapely.linestrings(np.stack([foot - reach * u, foot + reach * u], axis=1))))
     across = ((a - foot) * (b - foot)).sum(axis=1) < 0  # the foot is on this piece (all three on one line)
     a_nearer = (np.hypot(*(a - foot).T) <= np.hypot(*(b - foot).T))[:, None]
     # A piece through the foot is two halves, each from the foot to one of its ends.
