@@ -236,3 +236,31 @@ def test_a_shade_on_one_paint_is_one_piece_the_shade_itself_and_across_two_each_
     whole = pieces[0].geometry.union(pieces[1].geometry)
     assert whole.symmetric_difference(shade.geometry).area < 1e-6 * shade.geometry.area
     assert pieces[0].geometry.intersection(pieces[1].geometry).area < 1e-9 * shade.geometry.area
+
+
+def test_a_dragged_shadow_is_painted_in_the_shadow_colour_of_each_paint_it_falls_on(tmp_path, run):
+    """A head over a neck outlined once and painted in two bands (skin, and a collar): the
+    drag's shadow on the neck is split where the paints meet, each piece opaque in its paint's own shadow colour
+    from the palette file, as the neck's shade is; with the overlay, one translucent path."""
+    drawing = tmp_path / "head.svg"
+    drawing.write_text(
+        svg_text(
+            '<rect x="80" y="90" width="40" height="80" fill="#e8c39e"/>'
+            '<rect x="80" y="135" width="40" height="35" fill="#f0d4b4"/>'
+            '<rect x="80" y="90" width="40" height="80" fill="none" stroke="#222" stroke-width="2"/>'
+            '<circle cx="100" cy="70" r="40" fill="#e8c39e" stroke="#222" stroke-width="2"/>'
+        )
+    )
+    (tmp_path / "palette.yaml").write_text(PALETTE)
+    common = ["shade", drawing, "--sun", "90,40", "--seed", "100,60", "--shadow", "100,100:100,130"]
+    code, _, err = run(*common, "-o", tmp_path / "out.svg", "--palette", tmp_path / "palette.yaml")
+    assert code == 0, err
+    shadow = etree.fromstring((tmp_path / "out.svg").read_bytes()).xpath("//*[@class='svgshade-shadow']")
+    painted = {p.get("data-paint"): p.get("style") for p in shadow}
+    assert set(painted) == {"#e8c39e", "#f0d4b4"}
+    assert "fill:#b98a6e;fill-opacity:1;" in painted["#e8c39e"]
+    assert "fill:#c49a7a;fill-opacity:1;" in painted["#f0d4b4"]
+    code, _, err = run(*common, "-o", tmp_path / "overlay.svg", "--paint", "overlay")
+    assert code == 0, err
+    (overlay,) = etree.fromstring((tmp_path / "overlay.svg").read_bytes()).xpath("//*[@class='svgshade-shadow']")
+    assert "fill-opacity:0.5" in overlay.get("style")

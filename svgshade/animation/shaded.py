@@ -149,8 +149,8 @@ def cast_among(items: Items, settings: CastSettings) -> list[Drawn]:
 def coats_of(
     frame: Analysis, items: Items, invisible_layer: str, palette: Palette | None
 ) -> dict[str, list[PaintedPiece]] | None:
-    """Each shade's painted pieces under ``palette`` (``None``: the translucent overlay)."""
+    """Each shade's and shadow's painted pieces under ``palette`` (``None``: the translucent overlay)."""
     if palette is None:
         return None
     inkmap = frame.inkmap(Bounds.of(None, invisible_layer))
-    return {item.name: painted_pieces(item, inkmap, palette) for item in items if isinstance(item, Shade)}
+    return {item.name: painted_pieces(item, inkmap, palette) for item in items if isinstance(item, Shade | Shadow)}

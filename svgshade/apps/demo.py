@@ -14,17 +14,13 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
-from ..animation.animate import run_job
-from ..animation.job import load_job
+from ..animation.animate import run_job, shade_drawing
+from ..animation.job import Job, LightTrack, ShadeJob, ShadowJob, load_job
 from ..errors import InputError
-from ..geometry.analysis import Analysis
 from ..io.files import make_folder
-from ..io.reader import read_svg
-from ..io.writer import write_svg
+from ..io.layers import DEFAULT_INVISIBLE_LAYER
 from ..light import Sun
-from ..paint import Paint
-from ..shading.engine import Shade, build_shade
-from ..shading.shadow import Shadow, build_shadow
+from ..paint import SHADE_PAINT, SHADOW_PAINT
 
 DRAWING = "snowman.svg"
 LIGHT = Sun(azimuth=135.0, elevation=35.0)
@@ -32,8 +28,6 @@ LIGHT = Sun(azimuth=135.0, elevation=35.0)
 SEEDS = (("head", (120.0, 60.0)), ("body", (150.0, 200.0)))
 #: (name, drag start, drag end): from the casting area (head) to the receiving one (body).
 SHADOWS = (("chin", (120.0, 130.0), (126.0, 160.0)),)
-PAINT = Paint(color="#3b3f7a", opacity=0.35)
-SHADOW_PAINT = Paint(color="#2a2d5c", opacity=0.45)
 
 
 @dataclass(frozen=True)
@@ -63,12 +57,16 @@ def run(folder: str | Path) -> DemoResult:
     source = folder / DRAWING
     with resources.as_file(resources.files("svgshade") / "data" / DRAWING) as bundled, _copying(source):
         shutil.copyfile(bundled, source)
-    drawing = read_svg(source)
-    analysis = Analysis(drawing)  # every click's areas found on one ink map
-    items: list[Shade | Shadow] = [build_shade(analysis, LIGHT, seed, name=name) for name, seed in SEEDS]
-    items += [build_shadow(analysis, LIGHT, a, b, name=name) for name, a, b in SHADOWS]
-    paints = {name: PAINT for name, _ in SEEDS} | {name: SHADOW_PAINT for name, _, _ in SHADOWS}
-    shaded = write_svg(drawing, items, folder / "snowman-shaded.svg", paints)
+    # The drawing as `svgshade shade` shades it: a job of one frame, painted in the snow's
+    # own tone colours (the default palette paint).
+    snowman = Job(
+        source=source, frames=(source,), layers_file=None, output=folder, light=LightTrack(((1, LIGHT),)),
+        shades=tuple(ShadeJob.of(name, {1: seed}, SHADE_PAINT) for name, seed in SEEDS),
+        shadows=tuple(ShadowJob.of(name, {1: (a, b)}, SHADOW_PAINT) for name, a, b in SHADOWS),
+        invisible_layer=DEFAULT_INVISIBLE_LAYER,
+    )  # fmt: skip
+    shaded = folder / "snowman-shaded.svg"
+    shade_drawing(snowman, shaded)
     # The animation: copy the bundled job and its frames, then run the job there.
     bounce = folder / "bounce"
     with resources.as_file(resources.files("svgshade") / "data" / "bounce") as bundled, _copying(bounce):

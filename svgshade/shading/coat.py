@@ -22,6 +22,7 @@ from ..geometry.visible import Painted
 from ..io.gradients import PlacedGradient
 from ..paint import HEX_COLOUR
 from .engine import Shade
+from .shadow import Shadow
 
 #: The base of a piece over unpainted canvas: the page.
 PAGE = "#ffffff"
@@ -45,10 +46,11 @@ class PaintedPiece:
     stop_colours: tuple[str, ...] = ()
 
 
-def painted_pieces(shade: Shade, inkmap: InkMap, palette: Palette) -> list[PaintedPiece]:
+def painted_pieces(shade: Shade | Shadow, inkmap: InkMap, palette: Palette) -> list[PaintedPiece]:
     """Every tone of ``shade`` (the shade itself as ``shadow``, then its tones) split by the
     visible paints of ``inkmap`` under it, each piece in its paint's tone colour; over a
-    gradient, the gradient in its stops' tone colours."""
+    gradient, the gradient in its stops' tone colours. A cast shadow (a drag's) is painted as
+    a shade is: in the shadow tone of the paint it falls on, as ink and paint paints one."""
     regions = [("shadow", shade.geometry), *((t.name, t.geometry) for t in shade.tones)]
     pieces = []
     for tone, region in regions:
