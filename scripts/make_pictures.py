@@ -45,7 +45,7 @@ def _tones_picture() -> None:
         overlay, toned = Path(tmp) / "overlay.svg", Path(tmp) / "toned.svg"
         common = ["shade", str(cat), "--sun", "135,35", "--seed", "area:1"]
         cli([*common, "-o", str(overlay), "--paint", "overlay"])
-        cli([*common, "-o", str(toned), "--tones", "shadow2,highlight", "--paint", "palette", "--trace"])
+        cli([*common, "-o", str(toned), "--tones", "shadow2,highlight", "--trace"])
         images = [render(read_svg(path).document, 300) for path in (overlay, toned)]
     gap = np.full((images[0].shape[0], 24, 4), 255, dtype=np.uint8)
     strip = np.concatenate([images[0], gap, images[1]], axis=1)
