@@ -407,31 +407,6 @@ def test_on_a_disc_the_solve_starts_at_its_answer(monkeypatch):
     assert off_the_hemisphere(built, 40, within=38) < 2e-3
 
 
-def test_a_suns_snap_gradient_is_the_quantitys_own():
-    """The Newton snap's gradient under a sun is the derivative of the quantity it snaps
-    (finite differences of :meth:`Surface._below_at`, the oracle), inside the form's cells."""
-    from svgshade.geometry import surface
-
-    built = surface.inflate(affinity.scale(Point(0, 0).buffer(40, quad_segs=32), 1.3, 0.8))
-    rng = np.random.default_rng(5)
-    points = rng.uniform(-30, 30, size=(200, 2)) * (1.3, 0.8)
-    h = float(built.xs[1] - built.xs[0]) * 1e-4
-    for sun, threshold, concave in ((svgshade.Sun(135, 40), 0.0, False), (svgshade.Sun(20, 60), -0.5, True)):
-        q, qx, qy = built._below_with_gradient(points, sun, threshold, concave)
-        assert np.allclose(q, built._below_at(points, sun, threshold, concave))
-        # Central differences, each within one grid cell (the bilinear field is smooth there).
-        ahead, behind = (
-            built._below_at(points + np.array([h, 0.0]), sun, threshold, concave),
-            built._below_at(points - np.array([h, 0.0]), sun, threshold, concave),
-        )
-        assert np.allclose(qx, (ahead - behind) / (2 * h), atol=1e-3)
-        ahead, behind = (
-            built._below_at(points + np.array([0.0, h]), sun, threshold, concave),
-            built._below_at(points - np.array([0.0, h]), sun, threshold, concave),
-        )
-        assert np.allclose(qy, (ahead - behind) / (2 * h), atol=1e-3)
-
-
 def test_a_form_thinner_than_the_grid_inflates_flat_and_shades_nothing():
     """A sliver so thin that no grid node lies inside it (the fuzzer's mutated Twemoji drawing
     found one): a flat surface, an empty shade, no crash."""

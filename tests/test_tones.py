@@ -114,9 +114,10 @@ def test_a_tone_that_is_none_is_refused(names, overrides, message):
         ToneSet.of(names, overrides)
 
 
-def test_a_toned_shade_is_the_plain_one_its_terminator_snapped(tmp_path):
-    """Without tones a shade is as before (tests/test_golden.py holds it); with them its
-    terminator is snapped onto the curve n . l = 0, moving it by under a tenth of a cell."""
+def test_a_toned_shade_is_the_plain_one_on_the_tones_finer_grid(tmp_path):
+    """Without tones a shade is as before (tests/test_golden.py holds it); with them it is
+    contoured on the grid its tones are, three times finer, so that they nest: it moves by
+    under a tenth of a cell."""
     drawing = disc_drawing(tmp_path)
     sun = svgshade.Sun(135, 35)
     plain = svgshade.build_shade(drawing, sun, (100, 100))

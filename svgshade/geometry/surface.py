@@ -42,7 +42,6 @@ from __future__ import annotations
 import itertools
 import math
 from collections import OrderedDict
-from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
 from typing import cast
@@ -88,12 +87,6 @@ SOLVER_TOLERANCE = 1e-4
 SOLVER_STEPS = 2000
 #: Rings of nodes the field is carried past the silhouette (the contour's reach outside).
 CARRY_RINGS = 3
-#: Newton steps that move each contour point onto its level set (:meth:`Surface.snapper`)...
-SNAP_STEPS = 2
-#: ...each at most this share of a cell; points where the in-plane normal's squared length
-#: passes this (beyond the silhouette, where the field is only carried on) are not moved.
-SNAP_REACH = 0.5
-SNAP_PAST_SILHOUETTE = 1.25
 #: A tone off zero is contoured on a grid this many times finer (:attr:`Surface.refined`).
 TONE_REFINEMENT = 3
 #: Surfaces a :class:`SurfaceMemo` keeps, the most recently used.
@@ -186,88 +179,16 @@ class Surface:
         grid's extent, not yet clipped to the form."""
         return self.where_positive(self.unlit(light, concave))
 
-    def snapper(self, light: Light, threshold: float, concave: bool) -> Callable[[np.ndarray], np.ndarray]:
-        """What moves contour points (k, 2) onto the curve ``n . l = threshold``.
-
-        Linear interpolation of the contoured quantity between nodes leaves the terminator up
-        to a fifth of a cell off where ``n . l`` bends within the cell (near the silhouette,
-        where ``nz`` changes fastest). Each point takes :data:`SNAP_STEPS` Newton steps on the
-        same quantity evaluated exactly at the point, the normals interpolated bilinearly
-        there (exact for a linear field, a disc's), each step at most :data:`SNAP_REACH` of a
-        cell."""
-        h = float(self.xs[1] - self.xs[0])
-
-        x0, x1, y0, y1 = self.xs[0], self.xs[-1], self.ys[0], self.ys[-1]
-
-        def snap(points: np.ndarray) -> np.ndarray:
-            # Points on the grid's own edge close the region there, and points past the
-            # silhouette are clipped away with it: only the terminator inside is snapped.
-            edge = (points[:, 0] <= x0) | (points[:, 0] >= x1) | (points[:, 1] <= y0) | (points[:, 1] >= y1)
-            nx, ny = self._normals_at(points)
-            edge |= nx * nx + ny * ny >= SNAP_PAST_SILHOUETTE
-            moved = points[~edge].copy()
-            for _ in range(SNAP_STEPS):
-                q, gx, gy = self._below_with_gradient(moved, light, threshold, concave)
-                norm = gx * gx + gy * gy
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    step = np.where(norm > 0, -q / norm, 0.0)
-                dx, dy = step * gx, step * gy
-                length = np.hypot(dx, dy)
-                scale = np.minimum(1.0, SNAP_REACH * h / np.maximum(length, 1e-300))
-                moved[:, 0] += dx * scale
-                moved[:, 1] += dy * scale
-            snapped = points.copy()
-            snapped[~edge] = moved
-            return snapped
-
-        return snap
-
-    def _below_with_gradient(
-        self, points: np.ndarray, light: Light, threshold: float, concave: bool
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """:meth:`below`'s quantity at ``points`` (k, 2) and its x and y derivatives (k,) each.
-
-        Under a sun, exactly: the quantity is ``s |s| - (1 - nx^2 - ny^2) B`` with ``s`` linear
-        in the normals and ``B`` one number, and the bilinear normals' derivatives are the
-        cell's own. A point light's direction changes from point to point: its derivatives
-        are taken a thousandth of a cell along x and along y."""
-        if not isinstance(light, Sun):
-            h = float(self.xs[1] - self.xs[0]) * 1e-3
-            probes = np.concatenate([points, points + np.array([h, 0.0]), points + np.array([0.0, h])])
-            q, qx, qy = np.split(self._below_at(probes, light, threshold, concave), 3)
-            return q, (qx - q) / h, (qy - q) / h
-        (nx, ny), (nx_x, ny_x), (nx_y, ny_y) = bilinear_with_gradient(
-            self.xs, self.ys, points[:, 0], points[:, 1], self.nx, self.ny
-        )
-        cx, cy, b = _sun_terms(light, concave)
-        lift = b * abs(b)
-        shifted = nx * cx + ny * cy + threshold
-        q = shifted * np.abs(shifted) - (1.0 - nx * nx - ny * ny) * lift
-        twice = 2.0 * np.abs(shifted)
-        qx = twice * (nx_x * cx + ny_x * cy) + 2.0 * lift * (nx * nx_x + ny * ny_x)
-        qy = twice * (nx_y * cx + ny_y * cy) + 2.0 * lift * (nx * nx_y + ny * ny_y)
-        return q, qx, qy
-
-    def _below_at(self, points: np.ndarray, light: Light, threshold: float, concave: bool) -> np.ndarray:
-        """:meth:`below`'s quantity at ``points`` (k, 2), the normals interpolated bilinearly."""
-        nx, ny = self._normals_at(points)
-        a, b = _light_terms(nx, ny, points[:, 0], points[:, 1], light, concave)
-        shifted = a + threshold
-        return shifted * np.abs(shifted) - (1.0 - nx * nx - ny * ny) * (b * np.abs(b))
-
     def _normals_at(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The in-plane normal (k,) each at ``points`` (k, 2), bilinear between the nodes."""
         (nx, ny), _ = bilinear(self.xs, self.ys, points[:, 0], points[:, 1], self.nx, self.ny)
         return nx, ny
 
-    def where_positive(
-        self, values: np.ndarray, snap: Callable[[np.ndarray], np.ndarray] | None = None
-    ) -> BaseGeometry:
+    def where_positive(self, values: np.ndarray) -> BaseGeometry:
         """Where ``values`` (rows, columns, finite) are above 0, contoured with linear
-        interpolation between nodes, as polygons over the grid's extent; ``snap`` moves the
-        contour's points (k, 2) onto the level set they stand for (:meth:`snapper`)."""
+        interpolation between nodes, as polygons over the grid's extent."""
         gx, gy = self.grid
-        return positive_region(gx, gy, values, self.every_node, snap)
+        return positive_region(gx, gy, values, self.every_node)
 
 
 def bilinear(
@@ -290,33 +211,11 @@ def bilinear(
     return tuple(at(f) for f in fields), _off_grid(xs, ys, x, y)
 
 
-def bilinear_with_gradient(
-    xs: np.ndarray, ys: np.ndarray, x: np.ndarray, y: np.ndarray, *fields: np.ndarray
-) -> tuple[tuple[np.ndarray, ...], tuple[np.ndarray, ...], tuple[np.ndarray, ...]]:
-    """Each of ``fields`` at the points ``x``, ``y`` as :func:`bilinear` gives it, and its
-    derivatives along x and along y there (the cell's own: the bilinear interpolant's), as
-    three tuples of one array a field."""
-    h = float(xs[1] - xs[0])
-    cell, fu, fv = _cells(xs, ys, x, y)
-    columns = len(xs)
-    values, along_x, along_y = [], [], []
-    for field in fields:
-        flat = field.ravel()
-        f00, f01 = np.take(flat, cell), np.take(flat, cell + 1)
-        f10, f11 = np.take(flat, cell + columns), np.take(flat, cell + columns + 1)
-        top = f00 + fu * (f01 - f00)
-        bottom = f10 + fu * (f11 - f10)
-        values.append(top + fv * (bottom - top))
-        along_x.append(((1 - fv) * (f01 - f00) + fv * (f11 - f10)) / h)
-        along_y.append((bottom - top) / h)
-    return tuple(values), tuple(along_x), tuple(along_y)
-
-
 def _cells(xs: np.ndarray, ys: np.ndarray, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The cell of the uniform grid ``xs``, ``ys`` each point ``x``, ``y`` lies in (held at
     the grid's edge past it), as the flat index of its first node (row times columns plus
-    column), and the point's share across the cell along x and along y. Few numpy calls, a
-    snap step makes this lookup twice (``np.clip`` alone costs more than the arithmetic here)."""
+    column), and the point's share across the cell along x and along y. Few numpy calls
+    (``np.clip`` alone costs more than the arithmetic here)."""
     h = float(xs[1] - xs[0])
     u = np.minimum(np.maximum((x - float(xs[0])) / h, 0.0), len(xs) - 1.000001)
     v = np.minimum(np.maximum((y - float(ys[0])) / h, 0.0), len(ys) - 1.000001)
@@ -337,7 +236,6 @@ def positive_region(
     gy: np.ndarray,
     values: np.ndarray,
     every_node: np.ndarray,
-    snap: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> BaseGeometry:
     """Where ``values`` (rows, columns, finite) on the nodes ``gx``, ``gy`` are above 0, as
     :meth:`Surface.where_positive` says; ``every_node`` is a mask of no node."""
@@ -356,17 +254,10 @@ def positive_region(
     points, ring_starts, polygon_starts = (cast(list[np.ndarray], part)[0] for part in filled)
     if points is None or len(polygon_starts) < 2:
         return Polygon()
-    if snap is not None:
-        points = snap(points)
     if (np.diff(ring_starts) >= 4).all():
         polygons = list(shapely.from_ragged_array(shapely.GeometryType.POLYGON, points, (ring_starts, polygon_starts)))
     else:  # a degenerate ring (none seen): dropped ring by ring, as GEOS refuses it
         polygons = _polygons_one_by_one(points, ring_starts, polygon_starts)
-    if snap is not None and not all(shapely.is_valid(polygons)):
-        # A point snapped past its neighbour can fold a thin ring: such rings are repaired.
-        repaired = shapely.get_parts(shapely.make_valid(polygons, method="structure", keep_collapsed=False))
-        polygons = [g for part in repaired for g in shapely.get_parts(part) if isinstance(g, Polygon)]
-        return shapely.union_all(polygons) if polygons else Polygon()
     if not polygons:
         return Polygon()
     if len(polygons) == 1:

@@ -514,10 +514,9 @@ def _on_surface(
     surface = form.surface_from(surfaces)  # the area's form, or that form creased
     if threshold is None:  # n . l < 0, contoured through the smooth quantity without a kink
         region = surface.region(light, concave)
-    else:  # a tone asked for: n . l < threshold, its terminator snapped onto the curve itself
-        region = surface.where_positive(
-            surface.below(light, threshold, concave), surface.snapper(light, threshold, concave)
-        )
+    else:  # tones asked for: n . l < threshold on the tones' finer grid, as theirs are
+        fine = surface.refined
+        region = fine.where_positive(fine.below(light, threshold, concave))
     geometry = _clean(region.intersection(area.polygon), area) if not region.is_empty else Polygon()
     line = LineWhenAsked(partial(_longest_run_line, area, light, concave))
     pieces = int(shapely.get_num_geometries(geometry)) if not geometry.is_empty else 0

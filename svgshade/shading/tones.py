@@ -139,13 +139,16 @@ def _tone_region(
     surface: Surface, keys: tuple[Light, ...], name: ToneName, threshold: float, concave: bool
 ) -> BaseGeometry:
     """Where tone ``name`` lies on ``surface`` under the key lights ``keys``: a lit tone where
-    any of them gives it, a shadow tone where all of them do."""
+    any of them gives it, a shadow tone where all of them do.
+
+    ``surface`` is the form's refined one, as the toned shade's is: three times finer, its
+    linear contour keeps a terminator within about a thousandth of a disc's radius of the
+    sphere's, as close as Newton steps onto the curve from the plain grid came, at a third
+    of their cost and with no snapped point folding a ring that must then be repaired."""
 
     def under(lit_by: Light) -> BaseGeometry:
         below = surface.below(lit_by, threshold, concave)
-        return surface.where_positive(
-            -below if name in LIT_TONES else below, surface.snapper(lit_by, threshold, concave)
-        )
+        return surface.where_positive(-below if name in LIT_TONES else below)
 
     if len(keys) == 1:
         return under(keys[0])
