@@ -19,12 +19,13 @@ Then there is no overall motion to undo, rather than a guess between the two.
 
 from __future__ import annotations
 
-from collections.abc import Hashable, Iterable, Sequence
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+import shapely
 from PIL import Image, ImageDraw
-from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry import LinearRing, MultiPolygon, Polygon
 
 from ..drawing import Point
 
@@ -68,9 +69,9 @@ def overall_shift(before: Sequence[PaintedPiece], after: Sequence[PaintedPiece])
     # transform gives the sum of each paint's.
     spectrum = np.zeros((size, size // 2 + 1), dtype=complex)
     for paint in common:
-        a = _mask([p.polygon for p in before if p.paint == paint], x0, y0, cell, size)
-        b = _mask([p.polygon for p in after if p.paint == paint], x0, y0, cell, size)
-        spectrum += np.fft.rfft2(b) * np.conj(np.fft.rfft2(a))
+        a = _mask([p.polygon for p in before if p.paint == paint], x0, y0, cell)
+        b = _mask([p.polygon for p in after if p.paint == paint], x0, y0, cell)
+        spectrum += _spectrum(b, size) * np.conj(_spectrum(a, size))
     total = np.fft.irfft2(spectrum, s=(size, size))
     peak = tuple(int(i) for i in np.unravel_index(int(np.argmax(total)), total.shape))
     if _rival(total, peak) >= AMBIGUOUS * total[peak]:
@@ -104,23 +105,33 @@ def _paints_by_size(before: Sequence[PaintedPiece], after: Sequence[PaintedPiece
     return sorted(common, key=lambda paint: -sizes[paint])[:MAX_PAINTS]
 
 
-def _mask(polygons: list[Polygon | MultiPolygon], x0: float, y0: float, cell: float, size: int) -> np.ndarray:
-    """The polygons rasterised (1 inside, 0 outside) on a ``size`` square grid of ``cell``
-    user units from (x0, y0), as a float (size, size) array."""
-    image = Image.new("L", (size, size), 0)
+def _mask(polygons: list[Polygon | MultiPolygon], x0: float, y0: float, cell: float) -> np.ndarray:
+    """The polygons rasterised (1 inside, 0 outside) on the grid of ``cell`` user units from
+    (x0, y0) that holds the frames' common extent (:data:`GRID_CELLS` a side, and a cell
+    more for the far edge): a float (cells, cells) array, the padding left to :func:`_spectrum`."""
+    cells = GRID_CELLS + 2
+    image = Image.new("L", (cells, cells), 0)
     draw = ImageDraw.Draw(image)
     for geometry in polygons:
         parts = geometry.geoms if isinstance(geometry, MultiPolygon) else [geometry]
         for polygon in parts:
-            draw.polygon(_cells(polygon.exterior.coords, x0, y0, cell), fill=1)
+            draw.polygon(_cells(polygon.exterior, x0, y0, cell), fill=1)
             for hole in polygon.interiors:
-                draw.polygon(_cells(hole.coords, x0, y0, cell), fill=0)
+                draw.polygon(_cells(hole, x0, y0, cell), fill=0)
     return np.asarray(image, dtype=float)
 
 
-def _cells(coords: Iterable[Sequence[float]], x0: float, y0: float, cell: float) -> list[Point]:
-    xy = (np.asarray(list(coords), dtype=float)[:, :2] - (x0, y0)) / cell
-    return [(float(x), float(y)) for x, y in xy]
+def _spectrum(mask: np.ndarray, size: int) -> np.ndarray:
+    """The real 2D transform of ``mask`` padded with zeros to ``size`` a side, (size, size // 2
+    + 1): the rows along the first axis, then the columns, each transform padding as it goes,
+    so that the padding's rows are never transformed (they are zero)."""
+    return np.fft.fft(np.fft.rfft(mask, n=size, axis=1), n=size, axis=0)
+
+
+def _cells(ring: LinearRing, x0: float, y0: float, cell: float) -> list[float]:
+    """A ring's vertices in cells from (x0, y0), flat (x, y, x, y, ...), as Pillow draws them."""
+    xy = (shapely.get_coordinates(ring) - (x0, y0)) / cell
+    return xy.ravel().tolist()
 
 
 def _refined(values: np.ndarray, peak: tuple[int, ...], axis: int) -> float:
