@@ -479,7 +479,11 @@ BOMBS = {
     "many-circles": (lambda: svg_text(DISC + '<circle cx="5" cy="5" r="1"/>' * 60_000), "shapes"),
     "one-huge-self-crossing-path": (
         lambda: svg_text(
-            DISC + '<path d="M0,0 ' + " ".join(f"L{(i * 37) % 200},{(i * 91) % 200}" for i in range(600_000)) + '"/>'
+            # 600,000 vertices: the same 200 again and again (i * 37 and i * 91 repeat every 200 modulo 200)
+            DISC
+            + '<path d="M0,0 '
+            + " ".join([" ".join(f"L{(i * 37) % 200},{(i * 91) % 200}" for i in range(200))] * 3000)
+            + '"/>'
         ),
         "shape_points",
     ),

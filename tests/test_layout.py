@@ -133,13 +133,18 @@ REACHED_OTHERWISE = {
 }
 
 
+@functools.cache
+def parsed_tests() -> dict[Path, ast.Module]:
+    """Every module of the tests, parsed once for the tests that read them."""
+    return {path: ast.parse(path.read_text()) for path in sorted(Path(__file__).resolve().parent.glob("*.py"))}
+
+
 def test_every_stage_module_is_imported_by_a_test():
     """Each module has tests of its own (``tests/test_stages.py`` holds those of modules no
     other test needs): a module only reached through the command line is tested by chance."""
-    tests = Path(__file__).resolve().parent
     imported: set[str] = set()
-    for path in tests.glob("*.py"):
-        for node in ast.walk(ast.parse(path.read_text())):
+    for module in parsed_tests().values():
+        for node in ast.walk(module):
             if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("svgshade"):
                 imported.add(node.module or "")
                 imported.update(f"{node.module}.{a.name}" for a in node.names)
@@ -173,10 +178,10 @@ def _marks(decorators: list[ast.expr]) -> set[str]:
 def test_make_test_asserts_on_no_clock():
     """Wall-clock asserts live in the benchmarks and the ``timed`` and ``process`` tiers of
     ``make test-slow``: on a busy machine a timing is no verdict on behaviour."""
-    tests = Path(__file__).resolve().parent
     timing = []
-    for path in sorted(tests.glob("test_*.py")):
-        module = ast.parse(path.read_text())
+    for path, module in parsed_tests().items():
+        if not path.name.startswith("test_"):
+            continue
         tiered = {
             m.attr
             for node in module.body
