@@ -118,7 +118,8 @@ def shade(
         bool,
         typer.Option(
             "--creases",
-            help="Lines drawn inside a form (a nose, a fold, a seam) crease its surface: the shade follows the fold.",
+            help="Lines drawn inside a form (a nose, a fold, a seam) crease its surface, and its thin necks (a head "
+            "on its neck, a hand at its wrist) part it: the shade follows the fold, and each part is a volume.",
         ),
     ] = False,
     close_gaps: Annotated[

@@ -188,9 +188,9 @@ def test_a_form_is_inflated_once_and_a_relight_only_rethresholds_it(tmp_path, mo
     drawing = svgshade.Analysis(drawing_of(tmp_path, DISC))  # what is found on it, kept
     inflated = []
 
-    def counted(form, creases=None):
+    def counted(form, creases=None, parts=None):
         inflated.append(form)
-        return svgshade.geometry.surface.inflate(form, creases=creases)
+        return svgshade.geometry.surface.inflate(form, creases=creases, parts=parts)
 
     monkeypatch.setattr(svgshade.geometry.areas, "inflate", counted)
     first = svgshade.build_shade(drawing, svgshade.Sun(135, 40), (100, 100))
@@ -256,9 +256,9 @@ def test_a_pose_drawn_again_is_inflated_once_a_run_and_shades_the_same(tmp_path,
     inflated: list[BaseGeometry] = []
     plain_inflate = svgshade.geometry.surface.inflate
 
-    def counted(form, cells=None, creases=None):
+    def counted(form, cells=None, creases=None, parts=None):
         inflated.append(form)
-        return plain_inflate(form, cells, creases)
+        return plain_inflate(form, cells, creases, parts)
 
     outputs = {}
     for memo in ("kept", "none"):
@@ -269,7 +269,7 @@ def test_a_pose_drawn_again_is_inflated_once_a_run_and_shades_the_same(tmp_path,
                 patch.setattr(
                     svgshade.geometry.surface.SurfaceMemo,
                     "inflated",
-                    lambda self, form, creases=None: counted(form, creases=creases),
+                    lambda self, form, creases=None, parts=None: counted(form, creases=creases, parts=parts),
                 )
             inflated.clear()
             run_job(load_job(tmp_path / memo / "job.yaml"))

@@ -4,8 +4,9 @@
 painter's order; ``gaps`` closes small gaps in line art; ``canvas`` and ``overlay`` are the
 robust set operations; ``areas`` finds the closed area around a click and its form (the
 silhouette an artist shades as one thing); ``surface`` inflates a form into the field of
-normals every shade is read off; ``rays`` are an area's walls; ``fills`` says which paint lies
-under a point; ``catalog`` numbers and maps every area (``svgshade areas``).
+normals every shade is read off, and ``parts`` finds the necks that part a form into
+volumes; ``rays`` are an area's walls; ``fills`` says which paint lies under a point;
+``catalog`` numbers and maps every area (``svgshade areas``).
 
 Imports floors 0 and 1 only.
 """

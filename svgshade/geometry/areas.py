@@ -30,6 +30,7 @@ from . import overlay
 from .canvas import UnpaintedCanvas
 from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
 from .ink import shape_fill_area, shape_ink
+from .parts import Parts, parts_of
 from .rays import Walls
 from .surface import Heights, Surface, SurfaceMemo, heights, inflate
 from .visible import NO_FILL, NO_INK, Painted, PaintKey, computed_or_left_out, paint_in_order
@@ -76,12 +77,15 @@ class Form:
     another click only re-thresholds the kept normals.
     """
 
-    def __init__(self, silhouette: BaseGeometry, creases: BaseGeometry | None = None) -> None:
+    def __init__(
+        self, silhouette: BaseGeometry, creases: BaseGeometry | None = None, parts: Parts | None = None
+    ) -> None:
         self.silhouette = silhouette
         self.creases = creases  # lines drawn inside it that fold its surface (svgshade.geometry.surface.inflate)
+        self.parts = parts  # its necks, which part its surface (svgshade.geometry.parts)
         self._surface: Surface | None = None
         self._heights: Heights | None = None
-        self._creased: dict[bytes, Form] = {}  # this form with creases, by their geometry
+        self._creased: dict[bytes, Form] = {}  # this form with creases and parts, by the creases' geometry
 
     @property
     def heights(self) -> Heights:
@@ -100,26 +104,25 @@ class Form:
         the same run had this very form."""
         if self._surface is None:
             if memo is None:
-                self._surface = inflate(self.silhouette, creases=self.creases)
+                self._surface = inflate(self.silhouette, creases=self.creases, parts=self.parts)
             else:
-                self._surface = memo.inflated(self.silhouette, self.creases)
+                self._surface = memo.inflated(self.silhouette, self.creases, self.parts)
         return self._surface
 
     def creased(self, lines: Sequence[Polygon]) -> Form:
-        """This form with ``lines`` (polygons inside it) as creases of its surface, kept: every
-        copy of an area shares its form, and so its creased form."""
-        if not lines:
-            return self
-        creases = shapely.union_all(list(lines))
-        key = shapely.to_wkb(creases, hex=False, output_dimension=2, include_srid=False)
+        """This form with ``lines`` (polygons inside it) as creases of its surface and its necks
+        parting it (:func:`svgshade.geometry.parts.parts_of`), kept: every copy of an area
+        shares its form, and so its creased form."""
+        creases = shapely.union_all(list(lines)) if lines else None
+        key = b"" if creases is None else shapely.to_wkb(creases, hex=False, output_dimension=2, include_srid=False)
         if key not in self._creased:
-            self._creased[key] = Form(self.silhouette, creases)
+            self._creased[key] = Form(self.silhouette, creases, parts_of(self.silhouette))
         return self._creased[key]
 
     def __getstate__(self) -> dict[str, object]:
         # The surface is rebuilt where it is needed rather than sent to another process.
-        return {"silhouette": self.silhouette, "creases": self.creases, "_surface": None, "_heights": None,
-                "_creased": {}}  # fmt: skip
+        return {"silhouette": self.silhouette, "creases": self.creases, "parts": self.parts, "_surface": None,
+                "_heights": None, "_creased": {}}  # fmt: skip
 
 
 @dataclass(frozen=True, eq=False)

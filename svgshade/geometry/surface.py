@@ -54,6 +54,7 @@ from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
 
 from ..light import Light, Sun
+from .parts import Parts
 
 #: Grid cells along the longer side of a form's bounds, fewest and most (the shade's
 #: resolution before it is clipped to the exact outline)...
@@ -345,16 +346,17 @@ class SurfaceMemo:
         self._kept: OrderedDict[bytes, Surface] = OrderedDict()
         self.inflations = 0  # surfaces built, not found (for tests and benchmarks)
 
-    def inflated(self, form: BaseGeometry, creases: BaseGeometry | None = None) -> Surface:
-        """``inflate(form, creases=creases)``, built only if this memo has not built it already."""
+    def inflated(self, form: BaseGeometry, creases: BaseGeometry | None = None, parts: Parts | None = None) -> Surface:
+        """``inflate(form, creases=creases, parts=parts)``, built only if this memo has not built
+        it already."""
         key = shapely.to_wkb(form, hex=False, output_dimension=2, include_srid=False)
-        if creases is not None:
-            key += b"|" + shapely.to_wkb(creases, hex=False, output_dimension=2, include_srid=False)
+        for extra in (creases, None if parts is None else parts.cuts):
+            key += b"|" + (b"" if extra is None else shapely.to_wkb(extra, hex=False, output_dimension=2))
         found = self._kept.get(key)
         if found is not None:
             self._kept.move_to_end(key)
             return found
-        built = self._kept[key] = inflate(form, creases=creases)
+        built = self._kept[key] = inflate(form, creases=creases, parts=parts)
         self.inflations += 1
         if len(self._kept) > self.size:
             self._kept.popitem(last=False)
@@ -398,7 +400,9 @@ def _polygons_one_by_one(points: np.ndarray, ring_starts: np.ndarray, polygon_st
     return found
 
 
-def inflate(form: BaseGeometry, cells: int | None = None, creases: BaseGeometry | None = None) -> Surface:
+def inflate(
+    form: BaseGeometry, cells: int | None = None, creases: BaseGeometry | None = None, parts: Parts | None = None
+) -> Surface:
     """The surface inflated from ``form`` (a Polygon or MultiPolygon in user units), its
     silhouette the form's boundary: outline and holes alike; on a grid of ``cells`` along
     its longer side (by default, :func:`grid_cells` of it).
@@ -407,11 +411,25 @@ def inflate(form: BaseGeometry, cells: int | None = None, creases: BaseGeometry 
     of it after its notches are closed, so that the surface folds along each as along a
     silhouette of either side, as Johnston's Lumo reads interior lines (past the paper). A
     crease thinner than a cell leaves the nodes either side of it inside: the links between
-    them that cross it are found too (:func:`_crease_links`), and each side meets it."""
+    them that cross it are found too (:func:`_crease_links`), and each side meets it.
+
+    ``parts`` (:mod:`svgshade.geometry.parts`) cut the form at its necks too: the surface is
+    the cut one over the parts that are the wider side of their cuts, and the uncut one over
+    the parts blended into a wider neighbour (each node takes the nearer part's)."""
     shape = _oriented(_without_notches(form))
     if shape.is_empty:
         raise ValueError("a surface needs a form with area")
     cells = cells or grid_cells(shape)
+    if parts is not None:
+        necks = parts.cuts if creases is None else shapely.union_all([creases, parts.cuts])
+        parted, whole = inflate(form, cells, necks), inflate(form, cells, creases)
+        if parts.blended.is_empty or parted.nx.shape != whole.nx.shape:
+            return parted
+        gx, gy = whole.grid
+        nodes = shapely.points(gx, gy)
+        wider = shapely.difference(shape, parts.blended)
+        near = shapely.distance(nodes, parts.blended) < shapely.distance(nodes, wider)
+        return Surface(whole.xs, whole.ys, np.where(near, whole.nx, parted.nx), np.where(near, whole.ny, parted.ny))
     folds = None
     if creases is not None and not creases.is_empty:
         cut = _oriented(shape.difference(creases))

@@ -362,8 +362,9 @@ def shade_in_area(
 
     Past the paper too, and only when asked (``creases``; by default details never shape
     the surface): the lines drawn inside the form (:attr:`Area.crease_lines`: a nose, a fold,
-    a seam) crease its surface, as Lumo reads interior lines; the surface construction and
-    the tones read the creased surface."""
+    a seam) crease its surface, as Lumo reads interior lines, and its thin necks part it (a
+    head on its neck, a hand at its wrist: :mod:`svgshade.geometry.parts`); the surface
+    construction and the tones read the creased surface."""
     threshold = tones.shadow_threshold if tones.thresholds else None
     form = area.form.creased(area.crease_lines) if creases else area.form
     shade = _built(area, light, name, concave, protect, construction, surfaces, threshold, form)

@@ -1,0 +1,173 @@
+"""Parts within one form: where a thin neck joins two blobs, the form is cut (the minima rule).
+
+Past the paper: its areas are closed by lines, and one paint often fills several parts inside
+one outline. Skin paints a face, its neck and a hand; one shirt colour paints a torso and its
+sleeves. An artist shades each part as a volume of its own. Hoffman and Richards' minima rule
+puts part boundaries at the outline's concave extremes. Singh, Seyranian and Hoffman's
+short-cut rule pairs them by the shortest cut between them. Here a cut joins two concave
+points of the outline across the inside. It is a neck when it is short beside the wider of the
+two pieces it leaves, at most :data:`NECK_RATIO` of that piece's inscribed diameter. A head on
+its neck is cut at the chin line, and a hand at its wrist. A peanut's shallow waist is not cut.
+
+The cuts fold the form's surface as creases do (:func:`svgshade.geometry.surface.inflate`):
+each part is inflated as a blob of its own, its silhouette running along the cut. They are
+asked for with the creases (``--creases``), and off by default like them. Two shapes that
+touch are two areas already; this is for one area that holds several parts.
+
+Units: root user units.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+import shapely.ops
+from shapely.geometry import LineString, Polygon
+from shapely.geometry.base import BaseGeometry
+from shapely.geometry.polygon import orient
+
+#: A cut is a neck when it is at most this share of the inscribed diameter of the wider of
+#: the two pieces it leaves.
+NECK_RATIO = 0.5
+#: The outline is simplified to this share of the square root of the form's area before its
+#: concave points are found (a flattened curve's own wiggles are no concavity).
+SIMPLIFY_SHARE = 0.01
+#: A cut's ends turn inward by at least this many degrees, summed over the outline within
+#: :data:`TURN_REACH` of them.
+CONCAVE_DEGREES = 30.0
+#: ...that reach, as a share of the square root of the form's area.
+TURN_REACH = 0.08
+#: A piece a cut leaves is at least this share of the form's area (no sliver is a part).
+MIN_PART_SHARE = 0.02
+#: The crease a cut becomes: this share of the square root of the form's area wide.
+CUT_WIDTH_SHARE = 1e-3
+
+
+def neck_cuts(silhouette: BaseGeometry) -> tuple[LineString, ...]:
+    """The necks of each polygon of ``silhouette``, as segments from outline to outline
+    through the inside, none crossing another; empty when it has none."""
+    found: list[LineString] = []
+    for polygon in shapely.get_parts(silhouette):
+        if isinstance(polygon, Polygon) and not polygon.is_empty:
+            found.extend(_necks(polygon))
+    return tuple(found)
+
+
+def _necks(polygon: Polygon) -> list[LineString]:
+    scale = math.sqrt(polygon.area)
+    ring = orient(Polygon(polygon.exterior), 1.0).exterior.simplify(SIMPLIFY_SHARE * scale)
+    points = np.asarray(ring.coords)[:-1]
+    if len(points) < 4:
+        return []
+    candidates = _concave_points(points, TURN_REACH * scale)
+    # No piece is wider than the form: a cut longer than this is no neck of any.
+    longest = NECK_RATIO * 2 * _inscribed_radius(polygon)
+    shapely.prepare(polygon)
+    cuts: list[tuple[float, LineString]] = []
+    for i, a in enumerate(candidates):
+        for b in candidates[i + 1 :]:
+            if math.dist(points[a], points[b]) <= longest:
+                found = _neck(polygon, points[a], points[b])
+                if found is not None:
+                    cuts.append(found)
+    chosen: list[LineString] = []
+    for _, cut in sorted(cuts, key=lambda pair: pair[0]):
+        if not any(cut.intersects(other) for other in chosen):
+            chosen.append(cut)
+    return chosen
+
+
+def _concave_points(points: np.ndarray, reach: float) -> list[int]:
+    """The vertices of a counter-clockwise ring (k, 2) where the outline bends inward: the
+    turn summed within ``reach`` along the ring past :data:`CONCAVE_DEGREES`, one vertex (the
+    most inward, itself a right turn) a bend."""
+    ahead = np.roll(points, -1, axis=0) - points
+    behind = points - np.roll(points, 1, axis=0)
+    turn = np.arctan2(behind[:, 0] * ahead[:, 1] - behind[:, 1] * ahead[:, 0], (behind * ahead).sum(axis=1))
+    along = np.concatenate([[0.0], np.cumsum(np.hypot(*ahead.T))])
+    total, length = along[-1], along[:-1]
+    # Each vertex's summed turn: the vertices within ``reach`` of it along the ring, either way.
+    gap = np.abs(length[:, None] - length[None, :])
+    near = np.minimum(gap, total - gap) <= reach
+    summed = (near * turn[None, :]).sum(axis=1)
+    inward = -summed  # a right turn on a counter-clockwise ring is concave
+    # The most inward vertex of each bend: the strongest first, none within ``reach`` of one kept.
+    kept: list[int] = []
+    for i in np.argsort(-inward).tolist():
+        if inward[i] < math.radians(CONCAVE_DEGREES):
+            break
+        if turn[i] < 0 and not any(min(gap[i, j], total - gap[i, j]) <= reach for j in kept):
+            kept.append(i)
+    return sorted(kept)
+
+
+def _neck(polygon: Polygon, a: np.ndarray, b: np.ndarray) -> tuple[float, LineString] | None:
+    """The cut from ``a`` to ``b`` (outline points) with its score (its length over the wider
+    piece's inscribed diameter), when it is a neck of ``polygon``; else ``None``."""
+    cut = LineString([a, b])
+    if cut.length == 0 or not polygon.buffer(1e-6 * math.sqrt(polygon.area)).covers(cut):
+        return None
+    split = shapely.get_parts(_split(polygon, [_extended(cut, 1e-3 * math.sqrt(polygon.area))]))
+    pieces = [p for p in split if isinstance(p, Polygon) and p.area > 0]
+    if len(pieces) != 2 or min(p.area for p in pieces) < MIN_PART_SHARE * polygon.area:
+        return None
+    widest = max(_inscribed_radius(p) for p in pieces)
+    score = cut.length / (2 * widest)
+    return (score, cut) if score <= NECK_RATIO else None
+
+
+def _inscribed_radius(polygon: Polygon) -> float:
+    tolerance = 1e-3 * math.sqrt(polygon.area)
+    return float(shapely.maximum_inscribed_circle(polygon, tolerance).length)
+
+
+@dataclass(frozen=True, eq=False)
+class Parts:
+    """A form's necks and what they part it into: ``cuts`` (the necks as thin polygons, the
+    creases of :func:`svgshade.geometry.surface.inflate`) and ``blended``, the parts that
+    stay blended into a wider neighbour (a neck between a head and shoulders, an ear, a hand
+    at its wrist), in root user units.
+
+    Each part the cut makes the wider of its two sides (a head above its neck) is a blob of
+    its own, its silhouette running along the cut: its dome closes at the chin line. A part
+    that is the narrower side of any of its cuts keeps the surface of the form uncut, so an
+    ear does not turn a silhouette of its own toward the head, on the lit side as on the far."""
+
+    cuts: BaseGeometry
+    blended: BaseGeometry
+
+
+def parts_of(silhouette: BaseGeometry) -> Parts | None:
+    """The :class:`Parts` of ``silhouette``, or ``None`` when it has no neck."""
+    cuts = neck_cuts(silhouette)
+    if not cuts:
+        return None
+    scale = math.sqrt(silhouette.area)
+    reach = 1e-3 * scale
+    extended = [_extended(cut, reach) for cut in cuts]
+    pieces = [p for p in shapely.get_parts(_split(silhouette, extended)) if isinstance(p, Polygon) and p.area > 0]
+    radius = [_inscribed_radius(p) for p in pieces]
+    narrow: set[int] = set()
+    for cut in cuts:
+        middle = cut.interpolate(0.5, normalized=True).buffer(2 * reach)
+        beside = [i for i, p in enumerate(pieces) if p.intersects(middle)]
+        if len(beside) == 2:
+            narrow.add(min(beside, key=lambda i: radius[i]))
+    blended = shapely.union_all([pieces[i] for i in sorted(narrow)]) if narrow else Polygon()
+    width = CUT_WIDTH_SHARE * scale
+    creases = shapely.union_all([cut.buffer(width / 2, cap_style="flat") for cut in cuts])
+    return Parts(creases, blended)
+
+
+def _extended(cut: LineString, reach: float) -> LineString:
+    """``cut`` a little past the outline either way, so that a split sees it cross."""
+    a, b = np.asarray(cut.coords[0]), np.asarray(cut.coords[-1])
+    d = (b - a) / cut.length * reach
+    return LineString([a - d, b + d])
+
+
+def _split(polygon: BaseGeometry, lines: list[LineString]) -> BaseGeometry:
+    return shapely.ops.split(polygon, shapely.MultiLineString(lines))
