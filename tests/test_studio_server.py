@@ -111,6 +111,10 @@ def test_the_websocket_edits_the_session(client):
         assert cast["ok"]
         assert cast["session"]["cast_shadows"] is True
         assert ask(id=7, op="cast", frame=1, on="no")["error"].startswith("not a studio message")
+        assert hello["session"]["creases"] is False
+        assert ask(id=61, op="creases", frame=1, on=True)["session"]["creases"] is True
+        assert ask(id=62, op="creases", frame=1, on=1)["error"].startswith("not a studio message")
+        assert ask(id=63, op="creases", frame=1, on=False)["session"]["creases"] is False
         assert hello["session"]["palette"] is True  # palette paint, the default
         plain = ask(id=80, op="palette", frame=1, on=False)
         assert plain["session"]["palette"] is False

@@ -113,6 +113,9 @@ class Session:
         self.frames = frames
         self.document = document
         self.safe_mode = False
+        #: Every shade's lines and necks crease and part its surface (each shade's ``creases:``),
+        #: the shades clicked from now on too; on when the job had it on every shade.
+        self.creases = bool(job.shades) and all(s.creases for s in job.shades)
         self.approved: set[int] = set()
         self.rejected: set[int] = set()
         self._carry: Carrying | None = None
@@ -215,7 +218,7 @@ class Session:
             shadow = ShadowJob.of(name, {number: (start, end)})
             job = dataclasses.replace(self.job, shadows=(*self.job.shadows, shadow))
         else:
-            shade = ShadeJob.of(name, {number: _one(points)}, concave=kind == "concave")
+            shade = ShadeJob.of(name, {number: _one(points)}, concave=kind == "concave", creases=self.creases)
             job = dataclasses.replace(self.job, shades=(*self.job.shades, shade))
         self._check(job, name, number)
         self._edit(job, number)
@@ -338,6 +341,15 @@ class Session:
         gaps the job set are kept. A look, like a paint: what was carried stands."""
         cast = (self.job.cast or CastSettings()) if on else None
         self.job = dataclasses.replace(self.job, cast=cast)
+
+    def set_creases(self, on: bool) -> None:
+        """Lines drawn inside each form crease its surface and its thin necks part it, for
+        every shade and those clicked from now on, or for none (each shade's ``creases:``).
+        Not a look: a creased shade has other widths, which the paper's test compares, so
+        the job is carried again from frame 1."""
+        self.creases = on
+        shades = tuple(s.model_copy(update={"creases": on}) for s in self.job.shades)
+        self._edit(dataclasses.replace(self.job, shades=shades), 1)
 
     def set_tones(self, names: Sequence[str]) -> None:
         """The tones every shade carries besides itself (the job's ``tones:``): ``names`` of

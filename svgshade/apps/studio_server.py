@@ -308,10 +308,11 @@ class _Live:
         return ask.frame
 
     def _op_cast(self, ask: _Ask, reply: dict[str, Any]) -> int:
-        on = ask.message["on"]
-        if not isinstance(on, bool):
-            raise ValueError(f"cast shadows are on (true) or off (false), got {str(on)[:20]!r}")
-        self.session.set_cast_shadows(on)
+        self.session.set_cast_shadows(_switch(ask, "cast shadows"))
+        return ask.frame
+
+    def _op_creases(self, ask: _Ask, reply: dict[str, Any]) -> int:
+        self.session.set_creases(_switch(ask, "creases"))
         return ask.frame
 
     def _op_tones(self, ask: _Ask, reply: dict[str, Any]) -> int:
@@ -365,7 +366,8 @@ class _Live:
         states = s.states()
         return {
             "frames": s.count, "viewbox": list(s.viewbox()), "keys": list(s.keys), "safe_mode": s.safe_mode,
-            "cast_shadows": s.job.cast is not None, "tones": [name for name, _ in s.job.tones.extra],
+            "cast_shadows": s.job.cast is not None, "creases": s.creases,
+            "tones": [name for name, _ in s.job.tones.extra],
             "palette": s.job.palette is not None,
             "rim_light": s.job.tones.rim is not None,
             "frontier": s.frontier(), "approved": sorted(s.approved), "rejected": sorted(s.rejected),
@@ -406,6 +408,14 @@ class _Ask:
             raise ValueError("points are [x, y] pairs of numbers")
         points = tuple((float(p[0]), float(p[1])) for p in raw)
         return cls(str(message["op"]), frame, str(message.get("name", "")), points, message)
+
+
+def _switch(ask: _Ask, what: str) -> bool:
+    """A box's ``on``: true or false, nothing else."""
+    on = ask.message["on"]
+    if not isinstance(on, bool):
+        raise ValueError(f"{what} are on (true) or off (false), got {str(on)[:20]!r}")
+    return on
 
 
 def _view(view: FrameView) -> dict[str, Any]:

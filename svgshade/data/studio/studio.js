@@ -88,6 +88,7 @@ function draw() {
   $("job").textContent = s.job;
   $("safe").checked = s.safe_mode;
   $("cast").checked = s.cast_shadows;
+  $("creases").checked = s.creases;
   $("palette").checked = s.palette;
   for (const box of document.querySelectorAll("#tone-boxes input")) {
     box.checked = s.tones.includes(box.dataset.tone);
@@ -707,6 +708,7 @@ $("behind").addEventListener("change", () => {
 });
 
 $("cast").addEventListener("change", async () => take(await ask("cast", { on: $("cast").checked })));
+$("creases").addEventListener("change", async () => take(await ask("creases", { on: $("creases").checked })));
 $("palette").addEventListener("change", async () => take(await ask("palette", { on: $("palette").checked })));
 
 for (const box of document.querySelectorAll("#tone-boxes input")) {
