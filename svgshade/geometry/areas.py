@@ -116,8 +116,14 @@ class Form:
         creases = shapely.union_all(list(lines)) if lines else None
         key = b"" if creases is None else shapely.to_wkb(creases, hex=False, output_dimension=2, include_srid=False)
         if key not in self._creased:
-            self._creased[key] = Form(self.silhouette, creases, parts_of(self.silhouette))
+            self._creased[key] = Form(self.silhouette, creases, self.necks)
         return self._creased[key]
+
+    @cached_property
+    def necks(self) -> Parts | None:
+        """What the form's thin necks part it into (:func:`svgshade.geometry.parts.parts_of`),
+        found once for every set of creases."""
+        return parts_of(self.silhouette)
 
     def __getstate__(self) -> dict[str, object]:
         # The surface is rebuilt where it is needed rather than sent to another process.

@@ -65,12 +65,13 @@ def _necks(polygon: Polygon) -> list[LineString]:
     candidates = _concave_points(points, TURN_REACH * scale)
     # No piece is wider than the form: a cut longer than this is no neck of any.
     longest = NECK_RATIO * 2 * _inscribed_radius(polygon)
-    shapely.prepare(polygon)
+    inside = polygon.buffer(1e-6 * scale)  # where a cut may run, its ends on the outline
+    shapely.prepare(inside)
     cuts: list[tuple[float, LineString]] = []
     for i, a in enumerate(candidates):
         for b in candidates[i + 1 :]:
             if math.dist(points[a], points[b]) <= longest:
-                found = _neck(polygon, points[a], points[b])
+                found = _neck(polygon, inside, points[a], points[b])
                 if found is not None:
                     cuts.append(found)
     chosen: list[LineString] = []
@@ -89,26 +90,38 @@ def _concave_points(points: np.ndarray, reach: float) -> list[int]:
     turn = np.arctan2(behind[:, 0] * ahead[:, 1] - behind[:, 1] * ahead[:, 0], (behind * ahead).sum(axis=1))
     along = np.concatenate([[0.0], np.cumsum(np.hypot(*ahead.T))])
     total, length = along[-1], along[:-1]
-    # Each vertex's summed turn: the vertices within ``reach`` of it along the ring, either way.
-    gap = np.abs(length[:, None] - length[None, :])
-    near = np.minimum(gap, total - gap) <= reach
-    summed = (near * turn[None, :]).sum(axis=1)
+    # Each vertex's summed turn: the vertices within ``reach`` of it along the ring, either way,
+    # from running sums over the ring laid out three times (once each side for the wrap).
+    if 2 * reach >= total:
+        summed = np.full(len(points), turn.sum())
+    else:
+        laid = np.concatenate([length - total, length, length + total])
+        running = np.concatenate([[0.0], np.cumsum(np.tile(turn, 3))])
+        first = np.searchsorted(laid, length - reach, side="left")
+        past = np.searchsorted(laid, length + reach, side="right")
+        summed = running[past] - running[first]
     inward = -summed  # a right turn on a counter-clockwise ring is concave
+
+    def apart(i: int, j: int) -> float:
+        gap = abs(float(length[i] - length[j]))
+        return min(gap, total - gap)
+
     # The most inward vertex of each bend: the strongest first, none within ``reach`` of one kept.
     kept: list[int] = []
     for i in np.argsort(-inward).tolist():
         if inward[i] < math.radians(CONCAVE_DEGREES):
             break
-        if turn[i] < 0 and not any(min(gap[i, j], total - gap[i, j]) <= reach for j in kept):
+        if turn[i] < 0 and not any(apart(i, j) <= reach for j in kept):
             kept.append(i)
     return sorted(kept)
 
 
-def _neck(polygon: Polygon, a: np.ndarray, b: np.ndarray) -> tuple[float, LineString] | None:
+def _neck(polygon: Polygon, inside: BaseGeometry, a: np.ndarray, b: np.ndarray) -> tuple[float, LineString] | None:
     """The cut from ``a`` to ``b`` (outline points) with its score (its length over the wider
-    piece's inscribed diameter), when it is a neck of ``polygon``; else ``None``."""
+    piece's inscribed diameter), when it is a neck of ``polygon`` (``inside``: the polygon a
+    hair grown, which a cut lies in); else ``None``."""
     cut = LineString([a, b])
-    if cut.length == 0 or not polygon.buffer(1e-6 * math.sqrt(polygon.area)).covers(cut):
+    if cut.length == 0 or not inside.covers(cut):
         return None
     split = shapely.get_parts(_split(polygon, [_extended(cut, 1e-3 * math.sqrt(polygon.area))]))
     pieces = [p for p in split if isinstance(p, Polygon) and p.area > 0]

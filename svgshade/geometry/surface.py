@@ -420,16 +420,22 @@ def inflate(
     if shape.is_empty:
         raise ValueError("a surface needs a form with area")
     cells = cells or grid_cells(shape)
-    if parts is not None:
-        necks = parts.cuts if creases is None else shapely.union_all([creases, parts.cuts])
-        parted, whole = inflate(form, cells, necks), inflate(form, cells, creases)
-        if parts.blended.is_empty or parted.nx.shape != whole.nx.shape:
-            return parted
-        gx, gy = whole.grid
-        nodes = shapely.points(gx, gy)
-        wider = shapely.difference(shape, parts.blended)
-        near = shapely.distance(nodes, parts.blended) < shapely.distance(nodes, wider)
-        return Surface(whole.xs, whole.ys, np.where(near, whole.nx, parted.nx), np.where(near, whole.ny, parted.ny))
+    if parts is None:
+        return _inflated(shape, cells, creases)
+    necks = parts.cuts if creases is None else shapely.union_all([creases, parts.cuts])
+    parted, whole = _inflated(shape, cells, necks), _inflated(shape, cells, creases)
+    if parts.blended.is_empty or parted.nx.shape != whole.nx.shape:
+        return parted
+    gx, gy = whole.grid
+    nodes = shapely.points(gx, gy)
+    wider = shapely.difference(shape, parts.blended)
+    near = shapely.distance(nodes, parts.blended) < shapely.distance(nodes, wider)
+    return Surface(whole.xs, whole.ys, np.where(near, whole.nx, parted.nx), np.where(near, whole.ny, parted.ny))
+
+
+def _inflated(shape: BaseGeometry, cells: int, creases: BaseGeometry | None) -> Surface:
+    """:func:`inflate` of ``shape`` (its notches closed and oriented) with ``creases``, on a
+    grid of ``cells``."""
     folds = None
     if creases is not None and not creases.is_empty:
         cut = _oriented(shape.difference(creases))

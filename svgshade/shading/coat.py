@@ -84,13 +84,13 @@ def _over_paints(
     pieces: list[tuple[Painted, BaseGeometry]] = []
     rest = region
     for fill in under:
-        outside = rest.difference(fill.visible_fill)
-        if rest is region and outside.area <= floor:
+        outside = rest.difference(fill.visible_fill) if rest is region else None  # no piece taken yet
+        if outside is not None and outside.area <= floor:
             return [(fill, region)], Polygon()
         piece = joined_polygons(region.intersection(fill.visible_fill), floor)
-        if not piece.is_empty:
+        if not piece.is_empty:  # what is left is cut only by the fills that take a piece
             pieces.append((fill, piece))
-            rest = outside
+            rest = outside if outside is not None else rest.difference(fill.visible_fill)
     return pieces, joined_polygons(rest, floor)
 
 
