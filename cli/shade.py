@@ -251,9 +251,8 @@ def shade(
         raise typer.BadParameter(f"names shades that are not clicked: {front}:{back} (shades: {known})",
                                  param_hint="--depth-gap")  # fmt: skip
     # One drawing is a job of one frame, run by the path every job takes.
-    job = Job(
-        source=input, frames=(input,), layers_file=None, output=output.parent,
-        light=LightTrack(((1, key),)), other_keys=tuple(LightTrack(((1, k),)) for k in other_keys),
+    job = Job.of_drawing(
+        input, output.parent, key, other_keys=tuple(LightTrack(((1, k),)) for k in other_keys),
         shades=shades, shadows=shadows,
         invisible_layer=invisible_layer, close_gaps=close_gaps, tones=options.tones(tones, tone, rim),
         trace=TraceStyle(shown=not hide_trace) if trace or hide_trace else None,

@@ -132,8 +132,7 @@ def _bar(shown: bool) -> Iterator[Callable[[int, int], None] | None]:
 
 def _job(input: Path, output: Path, seeds: list[str] | None) -> Job:
     """The job: a job file, or one drawing with its --seed clicks."""
-    from svgshade.animation.job import Job, LightTrack, ShadeJob, load_job
-    from svgshade.io.layers import DEFAULT_INVISIBLE_LAYER
+    from svgshade.animation.job import Job, ShadeJob, load_job
     from svgshade.light import Sun
     from svgshade.paint import SHADE_PAINT
 
@@ -143,12 +142,8 @@ def _job(input: Path, output: Path, seeds: list[str] | None) -> Job:
         return load_job(input, output)
     clicks = [options.click(text) for text in seeds or ()]
     shades = tuple(ShadeJob.of(f"shade-{i}", {1: at}, SHADE_PAINT) for i, at in enumerate(clicks, start=1))
-    return Job(
-        source=input, frames=(input,), layers_file=None, output=output,
-        # The light the clicks are tracked under: one drawing has nothing to track.
-        light=LightTrack(((1, Sun(135.0, 40.0)),)), shades=shades, shadows=(),
-        invisible_layer=DEFAULT_INVISIBLE_LAYER,
-    )  # fmt: skip
+    # The light the clicks are tracked under: one drawing has nothing to track.
+    return Job.of_drawing(input, output, Sun(135.0, 40.0), shades=shades)
 
 
 def _variations(job: Job, azimuth: str | None, elevation: str | None, lights: list[str] | None) -> list[Variation]:

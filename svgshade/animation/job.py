@@ -599,6 +599,29 @@ class Job:
     #: content, only where messages point.
     lines: Mapping[tuple[str, int], int | None] = field(default_factory=dict, compare=False, repr=False)
 
+    @classmethod
+    def of_drawing(
+        cls,
+        drawing: Path,
+        output: Path,
+        light: Light,
+        *,
+        source: Path | None = None,
+        shades: Sequence[ShadeJob] = (),
+        shadows: Sequence[ShadowJob] = (),
+        invisible_layer: str = DEFAULT_INVISIBLE_LAYER,
+        **settings: Any,
+    ) -> Job:
+        """A job of one frame, ``drawing``, under ``light``, writing into the folder ``output``:
+        what ``svgshade shade``, a sweep of one drawing, the demo and a new studio session run.
+        ``source`` is where the job would be saved (the drawing itself by default); ``settings``
+        are any other of the job's fields (``other_keys``, ``tones``, ``palette``, ...)."""
+        return cls(
+            source=source or drawing, frames=(drawing,), layers_file=None, output=output,
+            light=LightTrack(((1, light),)), shades=tuple(shades), shadows=tuple(shadows),
+            invisible_layer=invisible_layer, **settings,
+        )  # fmt: skip
+
     @property
     def look(self) -> Look:
         """How the job's shades look besides their paint (:class:`~svgshade.animation.shaded.Look`).

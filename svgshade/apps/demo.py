@@ -15,10 +15,9 @@ from importlib import resources
 from pathlib import Path
 
 from ..animation.animate import run_job, shade_drawing
-from ..animation.job import Job, LightTrack, ShadeJob, ShadowJob, load_job
+from ..animation.job import Job, ShadeJob, ShadowJob, load_job
 from ..errors import InputError
 from ..io.files import make_folder
-from ..io.layers import DEFAULT_INVISIBLE_LAYER
 from ..light import Sun
 from ..paint import SHADE_PAINT, SHADOW_PAINT
 
@@ -59,11 +58,10 @@ def run(folder: str | Path) -> DemoResult:
         shutil.copyfile(bundled, source)
     # The drawing as `svgshade shade` shades it: a job of one frame, painted in the snow's
     # own tone colours (the default palette paint).
-    snowman = Job(
-        source=source, frames=(source,), layers_file=None, output=folder, light=LightTrack(((1, LIGHT),)),
-        shades=tuple(ShadeJob.of(name, {1: seed}, SHADE_PAINT) for name, seed in SEEDS),
-        shadows=tuple(ShadowJob.of(name, {1: (a, b)}, SHADOW_PAINT) for name, a, b in SHADOWS),
-        invisible_layer=DEFAULT_INVISIBLE_LAYER,
+    snowman = Job.of_drawing(
+        source, folder, LIGHT,
+        shades=[ShadeJob.of(name, {1: seed}, SHADE_PAINT) for name, seed in SEEDS],
+        shadows=[ShadowJob.of(name, {1: (a, b)}, SHADOW_PAINT) for name, a, b in SHADOWS],
     )  # fmt: skip
     shaded = folder / "snowman-shaded.svg"
     shade_drawing(snowman, shaded)

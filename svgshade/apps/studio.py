@@ -41,7 +41,6 @@ from ..errors import InputError
 from ..geometry.catalog import AreaEntry, area_number_at, list_areas, placed
 from ..io.budget import DEFAULT_LIMITS, Limits
 from ..io.files import read_regular, write_over_own
-from ..io.layers import DEFAULT_INVISIBLE_LAYER
 from ..io.limits import MAX_JOB_BYTES
 from ..io.writer import serialize
 from ..light import Light, Sun
@@ -165,10 +164,7 @@ class Session:
                 raise InputError(
                     f"a job is already there: open it (svgshade studio {target}) or save elsewhere with --job", target
                 )
-            job = Job(
-                source=target, frames=(path,), layers_file=None, output=target.parent / f"{stem}-shaded",
-                light=LightTrack(((1, DEFAULT_LIGHT),)), shades=(), shadows=(), invisible_layer=DEFAULT_INVISIBLE_LAYER,
-            )  # fmt: skip
+            job = Job.of_drawing(path, target.parent / f"{stem}-shaded", DEFAULT_LIGHT, source=target)
         document, frames = read_job_frames(job, limits)
         session = cls(job, frames, document)
         session.saved = saved
