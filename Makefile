@@ -22,10 +22,12 @@ $(BIN)/.installed: pyproject.toml
 demo: $(BIN)/.installed
 	$(BIN)/svgshade demo -o svgshade-demo
 
-# The in-process tests, on both cores; `make test-slow` runs the ones that start svgshade as its
-# own process (serially: they time signals).
+# The in-process tests, on both cores, each core taking tests from the other's queue once its
+# own is done (worksteal: a few tests take seconds, and a core left idle at the end is wall
+# time); `make test-slow` runs the ones that start svgshade as its own process (serially:
+# they time signals).
 test: $(BIN)/.installed
-	$(TEST_ENV) $(BIN)/python -m pytest -q -n 2 -m "not process and not timed"
+	$(TEST_ENV) $(BIN)/python -m pytest -q -n 2 --dist worksteal -m "not process and not timed"
 
 test-slow: $(BIN)/.installed
 	$(TEST_ENV) $(BIN)/python -m pytest -q -m "process or timed"

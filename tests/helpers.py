@@ -12,6 +12,7 @@ from typing import TypeVar
 import numpy as np
 import pytest
 import shapely
+from shapely.geometry.base import BaseGeometry
 
 from svgshade.animation.animate import Entry
 from svgshade.shading.engine import Shade
@@ -71,6 +72,14 @@ def svg_text(body: str, viewbox: str = "0 0 200 200", size: str | None = None) -
     w, h = viewbox.split()[2:]
     size = size or f'width="{w}" height="{h}"'
     return SVG_HEAD.format(size=f'{size} viewBox="{viewbox}"') + body + "</svg>"
+
+
+def iou(a: BaseGeometry, b: BaseGeometry) -> float:
+    """Intersection over union of two polygonal geometries, 0 when both are empty. The union's
+    area is ``|a| + |b| - |a & b|`` (exact for polygons), so only one overlay is computed."""
+    common = a.intersection(b).area
+    union = a.area + b.area - common
+    return common / union if union > 0 else 0.0
 
 
 def eq1_fraction(elevation: float) -> float:

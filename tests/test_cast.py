@@ -17,7 +17,7 @@ import shapely
 from shapely.geometry.base import BaseGeometry
 
 import svgshade
-from helpers import corpus, svg_text
+from helpers import corpus, iou, svg_text
 from svgshade.geometry.surface import heights
 from svgshade.shading.cast import DEPTH_GAP_SHARE, CastSettings, with_cast_shadows
 
@@ -59,8 +59,8 @@ def test_a_disc_over_a_plane_casts_the_shadow_of_a_hemisphere_raised_by_the_gap(
     expected = hemisphere_shadow(centre, radius, sun, DEPTH_GAP_SHARE * radius)
     expected = expected.difference(form).intersection(back.area.polygon).difference(back.geometry)
     assert expected.area > 0.1 * form.area
-    iou = got.intersection(expected).area / got.union(expected).area
-    assert iou >= 0.9, iou
+    overlap = iou(got, expected)
+    assert overlap >= 0.9, overlap
     # Away from the light: every point of the cast shadow is downwind of the disc's centre.
     travel, _ = sun.at(np.array([centre]))
     c = shapely.get_coordinates(got.centroid)[0]

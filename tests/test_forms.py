@@ -21,7 +21,7 @@ import shapely
 from shapely.geometry import Point
 
 import svgshade
-from helpers import FIXTURES, assert_one_clean_shade, built, corpus
+from helpers import FIXTURES, assert_one_clean_shade, built, corpus, iou
 from svgshade.animation.report import Method
 from svgshade.geometry.catalog import list_areas
 from svgshade.io.safexml import parse_svg_bytes
@@ -277,8 +277,7 @@ def test_a_face_under_a_fringe_has_the_whole_faces_terminator(write_svg_file):
     under = svgshade.build_shade(svgshade.read_svg(write_svg_file(face + fringe, name="fringe.svg")), sun, (100, 130))
     alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(face, name="alone.svg")), sun, (100, 130))
     expected = alone.geometry.intersection(under.area.polygon)
-    overlap = under.geometry.intersection(expected).area / under.geometry.union(expected).area
-    assert overlap >= 0.97
+    assert iou(under.geometry, expected) >= 0.97
 
 
 def test_a_shape_showing_in_two_places_keeps_each_visible_form(write_svg_file):

@@ -16,6 +16,7 @@ from shapely import affinity
 from shapely.geometry import LineString, Point, Polygon, box
 
 import svgshade
+from helpers import iou
 from svgshade.geometry.areas import Form, make_area
 from svgshade.geometry.parts import neck_cuts, parts_of
 from svgshade.geometry.surface import SurfaceMemo
@@ -57,10 +58,6 @@ def test_a_head_is_cut_from_its_neck_at_the_chin():
 def test_blobs_tubes_and_a_shallow_waist_have_no_neck(name):
     assert neck_cuts(UNCUT[name]) == ()
     assert parts_of(UNCUT[name]) is None
-
-
-def iou(a, b) -> float:
-    return a.intersection(b).area / a.union(b).area
 
 
 @pytest.mark.parametrize("sun", [svgshade.Sun(135, 40), svgshade.Sun(60, 35), svgshade.Sun(200, 30)])

@@ -185,10 +185,10 @@ def test_a_preview_that_cannot_render_leaves_every_output_as_it_was(tmp_path, ru
         frame.write_text(
             text[:at] + slow + '<rect width="100%" height="100%" opacity="0.01" filter="url(#slow)"/>' + text[at:]
         )
-    monkeypatch.setattr(render_module.RENDERER, "seconds", 1.0)
+    monkeypatch.setattr(render_module.RENDERER, "seconds", 0.25)
     code, _, err = run("run", tmp_path / "bounce" / "job.yaml", "--preview")
     assert code == 1
-    assert "took over 1 s" in err
+    assert "took over 0.25 s" in err
     assert not (tmp_path / "bounce" / "out").exists() or not list((tmp_path / "bounce" / "out").iterdir())
     code, _, err = run("run", tmp_path / "bounce" / "job.yaml")
     assert code == 0, err  # the same frames shade without previews

@@ -24,7 +24,7 @@ from shapely.geometry.base import BaseGeometry
 
 import svgshade
 from benchmarks.common import lobed_ring
-from helpers import eq1_fraction, svg_text
+from helpers import eq1_fraction, iou, svg_text
 from svgshade.geometry.areas import make_area
 from svgshade.shading.engine import shade_in_area
 
@@ -37,10 +37,6 @@ def drawing_of(tmp_path, body, name="d.svg"):
     path = tmp_path / name
     path.write_text(svg_text(body))
     return svgshade.read_svg(path)
-
-
-def iou(a: BaseGeometry, b: BaseGeometry) -> float:
-    return a.intersection(b).area / a.union(b).area
 
 
 def sphere_crescent(sun: svgshade.Sun, centre=(100.0, 100.0), radius=R) -> BaseGeometry:

@@ -21,7 +21,7 @@ from shapely.geometry.base import BaseGeometry
 
 import svgshade
 from benchmarks.bench_whole import SHAPES, outline_svg  # the benchmark's areas
-from helpers import eq1_fraction
+from helpers import eq1_fraction, iou
 from svgshade.geometry.analysis import Analysis
 
 SUNS = [svgshade.Sun(135, 40), svgshade.Sun(20, 30)]
@@ -74,10 +74,6 @@ def cells_iou(shade: BaseGeometry, cells: np.ndarray) -> float:
         near = shapely.clip_by_rect(shade, *shapely.total_bounds(run))
         common += float(shapely.area(shapely.intersection(run, near)).sum())
     return common / (shade.area + float(shapely.area(cells).sum()) - common)
-
-
-def iou(a, b) -> float:
-    return a.intersection(b).area / a.union(b).area
 
 
 def clicks(area: Polygon, count: int = 5) -> list[tuple[float, float]]:

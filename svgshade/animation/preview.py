@@ -153,7 +153,9 @@ def sphere_row(spheres: Sequence[Sphere]) -> etree._ElementTree:
 
 def to_png_bytes(image: Image.Image) -> bytes:
     buffer = io.BytesIO()
-    image.save(buffer, format="PNG", optimize=True)
+    # zlib's default level, not Pillow's optimize (level 9 and a search): a frame's PNG is
+    # about a seventh larger and written in a quarter of the time, and a render writes many.
+    image.save(buffer, format="PNG")
     return buffer.getvalue()
 
 
