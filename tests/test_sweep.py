@@ -158,7 +158,7 @@ def test_a_light_named_longer_than_a_file_name_may_be_is_one_error(bounce, tmp_p
 
 def test_a_dask_address_that_does_not_answer_is_one_line_and_writes_nothing(bounce, tmp_path, run, monkeypatch):
     pytest.importorskip("distributed", reason="Dask is the optional extra svgshade[dask]")
-    monkeypatch.setattr("svgshade.apps.cluster.CONNECT_SECONDS", 1.0)
+    monkeypatch.setattr("svgshade.apps.cluster.CONNECT_SECONDS", 0.3)
     code, _, err = run("sweep", bounce, "-o", tmp_path / "out", "--azimuth", "0", "--elevation", "30",
                        "--dask", "tcp://127.0.0.1:9")  # fmt: skip
     assert code == 1

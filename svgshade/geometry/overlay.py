@@ -79,9 +79,15 @@ def polygons_over(geometry: BaseGeometry, floor: float = 0.0) -> list[Polygon]:
 
 
 def joined_polygons(geometry: BaseGeometry, floor: float = 0.0) -> BaseGeometry:
-    """:func:`polygons_over` as one geometry: their union, the one polygon, or an empty one."""
+    """:func:`polygons_over` as one geometry: a multipolygon of them, the one polygon, or an
+    empty one. The polygons of one valid geometry (what an overlay returns) already meet at
+    points at most, so they make a valid multipolygon as they are, without a union's overlay;
+    an invalid geometry's are joined by a union."""
     kept = polygons_over(geometry, floor)
-    return shapely.union_all(kept) if len(kept) > 1 else kept[0] if kept else Polygon()
+    if len(kept) < 2:
+        return kept[0] if kept else Polygon()
+    joined = shapely.multipolygons(kept)
+    return joined if joined.is_valid else shapely.union_all(kept)
 
 
 def _robust(operation: Callable[..., BaseGeometry], inputs: list[BaseGeometry]) -> BaseGeometry:

@@ -89,7 +89,7 @@ SOLVER_STEPS = 2000
 #: Rings of nodes the field is carried past the silhouette (the contour's reach outside).
 CARRY_RINGS = 3
 #: A tone off zero is contoured on a grid this many times finer (:attr:`Surface.refined`).
-TONE_REFINEMENT = 3
+TONE_REFINEMENT = 2
 #: Surfaces a :class:`SurfaceMemo` keeps, the most recently used.
 MEMO_SURFACES = 64
 
@@ -143,6 +143,12 @@ class Surface:
         kept: every relight reads it."""
         return np.clip(1.0 - self.nx * self.nx - self.ny * self.ny, 0.0, 1.0)
 
+    @cached_property
+    def nz_squared_running(self) -> np.ndarray:
+        """``1 - nx^2 - ny^2`` at each node, as it runs on past the silhouette (below 0 there;
+        rows, columns), kept: every tone off zero reads it (:meth:`below`)."""
+        return 1.0 - self.nx * self.nx - self.ny * self.ny
+
     def unlit(self, light: Light, concave: bool = False) -> np.ndarray:
         """A smooth quantity with the sign of ``-n . l`` at each node (rows, columns).
 
@@ -167,8 +173,7 @@ class Surface:
         # as it runs on past the silhouette (below 0), not clipped there, so that the contour
         # between the last node inside and the first outside follows it without a kink.
         shifted = a + threshold
-        running = 1.0 - self.nx * self.nx - self.ny * self.ny
-        return shifted * np.abs(shifted) - running * (b * np.abs(b))
+        return shifted * np.abs(shifted) - self.nz_squared_running * (b * np.abs(b))
 
     def _light_terms(self, light: Light, concave: bool) -> tuple[np.ndarray, np.ndarray | float]:
         """``a = -(nx, ny) . l_xy`` and ``b = l_z`` at each node (see :meth:`unlit`)."""

@@ -365,7 +365,9 @@ def shade_in_area(
     a seam) crease its surface, as Lumo reads interior lines, and its thin necks part it (a
     head on its neck, a hand at its wrist: :mod:`svgshade.geometry.parts`); the surface
     construction and the tones read the creased surface."""
-    threshold = tones.shadow_threshold if tones.thresholds else None
+    # The shade's own threshold moved off 0 is read off the tones' finer grid, as they are; at 0
+    # (the default) the shade is the plain one, so turning tones on never moves the shade.
+    threshold = tones.shadow_threshold or None
     form = area.form.creased(area.crease_lines) if creases else area.form
     shade = _built(area, light, name, concave, protect, construction, surfaces, threshold, form)
     if other_keys:
@@ -515,7 +517,7 @@ def _on_surface(
     surface = form.surface_from(surfaces)  # the area's form, or that form creased
     if threshold is None:  # n . l < 0, contoured through the smooth quantity without a kink
         region = surface.region(light, concave)
-    else:  # tones asked for: n . l < threshold on the tones' finer grid, as theirs are
+    else:  # a shadow tone's threshold set off 0: n . l < threshold on the tones' finer grid
         fine = surface.refined
         region = fine.where_positive(fine.below(light, threshold, concave))
     geometry = _clean(region.intersection(area.polygon), area) if not region.is_empty else Polygon()

@@ -141,10 +141,12 @@ def _tone_region(
     """Where tone ``name`` lies on ``surface`` under the key lights ``keys``: a lit tone where
     any of them gives it, a shadow tone where all of them do.
 
-    ``surface`` is the form's refined one, as the toned shade's is: three times finer, its
-    linear contour keeps a terminator within about a thousandth of a disc's radius of the
-    sphere's, as close as Newton steps onto the curve from the plain grid came, at a third
-    of their cost and with no snapped point folding a ring that must then be repaired."""
+    ``surface`` is the form's refined one (:data:`~svgshade.geometry.surface.TONE_REFINEMENT`
+    times finer): off zero a tone can be a band along the rim thinner than a cell of the
+    plain grid. Twice finer, its linear contour keeps a second shadow's and a highlight's
+    terminator within about two thousandths of a disc's radius of the sphere's (three times
+    finer did no better, at twice the nodes to contour); the shade's own, on the plain grid,
+    keeps within eight thousandths."""
 
     def under(lit_by: Light) -> BaseGeometry:
         below = surface.below(lit_by, threshold, concave)
