@@ -163,7 +163,9 @@ def test_two_clicks_in_one_area_give_the_same_shade(polygon, azimuth, elevation,
 
     x0, y0, x1, y1 = polygon.bounds
     seeds = [(x0 + u * (x1 - x0), y0 + v * (y1 - y0)) for u, v in (a, b)]
-    assume(all(polygon.buffer(-1).contains(Point(s)) for s in seeds))
+    with np.errstate(divide="ignore", invalid="ignore"):  # GEOS's float warnings on a spiky random star
+        inner = polygon.buffer(-1)
+    assume(all(inner.contains(Point(s)) for s in seeds))
     sun = svgshade.Sun(azimuth, elevation)
     first, second = (shade_in_area(make_area(s, polygon), sun).geometry for s in seeds)
     # Beside a straight edge the surface is flatter than a sphere: a light within 20 degrees
