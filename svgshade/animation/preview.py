@@ -153,8 +153,8 @@ def sphere_row(spheres: Sequence[Sphere]) -> etree._ElementTree:
 
 def to_png_bytes(image: Image.Image) -> bytes:
     buffer = io.BytesIO()
-    # zlib's default level, not Pillow's optimize (level 9 and a search): a frame's PNG is
-    # about a seventh larger and written in a quarter of the time, and a render writes many.
+    # zlib's default level, not Pillow's optimize (level 9 and a search): a render writes many
+    # frames, and the search costs far more time than the few bytes it saves.
     image.save(buffer, format="PNG")
     return buffer.getvalue()
 
