@@ -70,6 +70,23 @@ def test_a_second_shadow_thinner_than_a_grid_cell_keeps_its_area(tmp_path, sampl
     assert abs(second.geometry.area - truth) < 0.005 * np.pi * R * R
 
 
+@pytest.mark.parametrize("name", ["disc", "pear"])
+def test_turning_tones_on_leaves_the_shade_where_it_was(tmp_path, name):
+    """The shade at its default threshold is the plain one, to the vertex, with every tone on
+    or none: the studio's tone list and a job's ``tones:`` never move it."""
+    from helpers import FIXTURES
+    from svgshade.geometry.catalog import list_areas
+
+    drawing = disc_drawing(tmp_path) if name == "disc" else svgshade.read_svg(FIXTURES / "streamline" / "pear.svg")
+    click = (100, 100) if name == "disc" else list_areas(drawing)[0].point  # the pear's body
+    for sun in (svgshade.Sun(135, 40), svgshade.Sun(300, 60)):
+        plain = svgshade.build_shade(drawing, sun, click)
+        toned = svgshade.build_shade(drawing, sun, click, tones=ALL)
+        assert toned.tones
+        assert not plain.tones
+        assert shapely.equals_exact(toned.geometry, plain.geometry, tolerance=0.0)
+
+
 def test_tones_nest_the_second_shadow_in_the_shadow_and_the_highlight_apart(tmp_path):
     shade = svgshade.build_shade(disc_drawing(tmp_path), svgshade.Sun(135, 35), (100, 100), tones=ALL)
     tones = {t.name: t.geometry for t in shade.tones}
