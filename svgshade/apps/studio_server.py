@@ -304,7 +304,7 @@ class _Live:
         return ask.frame
 
     def _op_safe(self, ask: _Ask, reply: dict[str, Any]) -> int:
-        self.session.set_safe_mode(bool(ask.message["on"]))
+        self.session.set_safe_mode(_switch(ask, "safe mode"))
         return ask.frame
 
     def _op_cast(self, ask: _Ask, reply: dict[str, Any]) -> int:
@@ -335,10 +335,7 @@ class _Live:
                 raise ValueError(f"a tone is one of {', '.join(TONE_NAMES)}, got {tone[:20]!r}")
             self.session.set_palette_colour(paint, tone, colour)
             return ask.frame
-        on = ask.message["on"]
-        if not isinstance(on, bool):
-            raise ValueError(f"palette paint is on (true) or off (false), got {str(on)[:20]!r}")
-        self.session.set_palette(on)
+        self.session.set_palette(_switch(ask, "palette paint"))
         return ask.frame
 
     def _op_accept(self, ask: _Ask, reply: dict[str, Any]) -> int:
@@ -411,10 +408,10 @@ class _Ask:
 
 
 def _switch(ask: _Ask, what: str) -> bool:
-    """A box's ``on``: true or false, nothing else."""
+    """A box's ``on``: true or false, nothing else (a string "false" is no way to say off)."""
     on = ask.message["on"]
     if not isinstance(on, bool):
-        raise ValueError(f"{what} are on (true) or off (false), got {str(on)[:20]!r}")
+        raise ValueError(f"{what}: on (true) or off (false), got {str(on)[:20]!r}")
     return on
 
 
