@@ -118,8 +118,15 @@ def shade(
         bool,
         typer.Option(
             "--creases",
-            help="Lines drawn inside a form (a nose, a fold, a seam) crease its surface, and its thin necks (a head "
-            "on its neck, a hand at its wrist) part it: the shade follows the fold, and each part is a volume.",
+            help="Lines drawn inside a form (a nose, a fold, a seam) crease its surface: the shade follows the fold.",
+        ),
+    ] = False,
+    parts: Annotated[
+        bool,
+        typer.Option(
+            "--parts",
+            help="A form's thin necks (a head on its neck, a hand at its wrist) part its surface: each part is "
+            "a volume of its own.",
         ),
     ] = False,
     close_gaps: Annotated[
@@ -233,7 +240,16 @@ def shade(
     # The clicks and drags, from the options (with none, the drawing's own: see shade_drawing).
     clicks = [(options.click(s), False) for s in seed or []] + [(options.click(s), True) for s in concave_seed or []]
     shades = tuple(
-        ShadeJob.of(f"shade-{i}", {1: at}, paint, concave=concave, layers=layers, construction=chosen, creases=creases)
+        ShadeJob.of(
+            f"shade-{i}",
+            {1: at},
+            paint,
+            concave=concave,
+            layers=layers,
+            construction=chosen,
+            creases=creases,
+            parts=parts,
+        )
         for i, (at, concave) in enumerate(clicks, start=1)
     )
     shadows = tuple(

@@ -242,6 +242,8 @@ MESSAGES = [
     {"op": "key", "frame": 2},
     {"op": "unkey", "frame": 2},
     {"op": "safe", "frame": 1, "on": True},
+    {"op": "creases", "frame": 1, "on": True},
+    {"op": "parts", "frame": 1, "on": True},
     {"op": "accept", "frame": 1},
     {"op": "reject", "frame": 2},
     {"op": "accept_rest", "frame": 1},

@@ -31,7 +31,7 @@ def test_a_line_inside_a_form_creases_its_surface_and_the_far_side_is_shaded_alo
     creased = svgshade.build_shade(analysis, FROM_BELOW, (100, 130), creases=True)
     plain = svgshade.build_shade(analysis, FROM_BELOW, (100, 130))
     assert creased.area.crease_lines  # the fold's ink is a line detail of the form
-    surface = creased.area.form.creased(creased.area.crease_lines).surface
+    surface = creased.area.form.shaped(creased.area.crease_lines).surface
     (_, ny), _ = bilinear(surface.xs, surface.ys, np.array([100.0, 100.0]), np.array([104.0, 96.0]), surface.nx,
                           surface.ny)  # fmt: skip
     assert ny[0] < -0.5 < 0.5 < ny[1]  # below the line its normal turns up, above it down: toward the line

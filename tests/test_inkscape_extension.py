@@ -264,28 +264,41 @@ def test_the_extension_replaces_only_svgshades_own_shading_layers():
     assert not any(extension._is_shading_layer(e) for e in users)
 
 
-def test_the_creases_tick_folds_the_shade_as_the_command_line_does(tmp_path, run):
-    """A face with a fold line drawn inside it, selected, Creases ticked: the Shading layer's
-    shade is the one ``svgshade shade --creases`` writes, and not the plain one."""
+#: A face with a fold line drawn inside it (creases fold it), and a head on its neck drawn as
+#: one outline (parts part it at the chin): each shape's id is "face".
+TICKED_DRAWINGS = {
+    "creases": '<circle id="face" cx="100" cy="100" r="60" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
+    '<path d="M 55 100 H 145" fill="none" stroke="#000" stroke-width="2"/>',
+    "parts": '<path id="face" d="M 88 112 A 45 45 0 1 1 112 112 L 112 185 L 88 185 Z" fill="#ffe0c0" stroke="#000"'
+    ' stroke-width="2"/>',
+}
+
+
+@pytest.mark.parametrize(("tick", "sun"), [("creases", "270,40"), ("parts", "135,40")])
+def test_the_creases_and_parts_ticks_shade_as_the_command_line_does(tmp_path, run, tick, sun):
+    """The shape selected, its tick ticked: the Shading layer's shade is the one
+    ``svgshade shade --creases`` (or ``--parts``) writes, and not the plain one."""
     from svgshade.io.safexml import parse_svg_bytes
 
-    drawing = tmp_path / "fold.svg"
+    drawing = tmp_path / f"{tick}.svg"
     drawing.write_text(
-        '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200" width="200" height="200">'
-        '<circle id="face" cx="100" cy="100" r="60" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
-        '<path d="M 55 100 H 145" fill="none" stroke="#000" stroke-width="2"/></svg>'
+        f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200" width="200" height="200">'
+        f"{TICKED_DRAWINGS[tick]}</svg>"
     )
 
     def shade_d(data: bytes) -> str:
         (path,) = parse_svg_bytes(data, "out").getroot().xpath("//*[@class='svgshade-shade']")
         return path.get("d")
 
-    ticked = effect_output("--id=face", "--azimuth=270", "--elevation=40", "--creases=true", "--paint=overlay", drawing)
-    for flag, out in (("--creases", "creased.svg"), (None, "plain.svg")):
-        args = ["shade", drawing, "-o", tmp_path / out, "--sun", "270,40", "--seed", "id:face", "--color", "#1d1a3a",
+    azimuth, elevation = sun.split(",")
+    ticked = effect_output(
+        "--id=face", f"--azimuth={azimuth}", f"--elevation={elevation}", f"--{tick}=true", "--paint=overlay", drawing
+    )
+    for flag, out in ((f"--{tick}", "ticked.svg"), (None, "plain.svg")):
+        args = ["shade", drawing, "-o", tmp_path / out, "--sun", sun, "--seed", "id:face", "--color", "#1d1a3a",
                 "--opacity", "0.4"]  # fmt: skip
         assert run(*args, *([flag] if flag else []))[0] == 0
-    assert shade_d(ticked) == shade_d((tmp_path / "creased.svg").read_bytes())
+    assert shade_d(ticked) == shade_d((tmp_path / "ticked.svg").read_bytes())
     assert shade_d(ticked) != shade_d((tmp_path / "plain.svg").read_bytes())
 
 

@@ -76,6 +76,7 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
             layers=draw(layers),
             construction=draw(constructions),
             creases=draw(st.booleans()),
+            parts=draw(st.booleans()),
         )
         for n in names[:split]
     )

@@ -1,4 +1,4 @@
-"""Parts within one form (issue 27): a thin neck parts it (the minima rule), with the creases.
+"""Parts within one form (issue 27): a thin neck parts it (the minima rule), with ``parts``.
 
 The oracles: where a dumbbell's and a head's necks are, by construction; a head parted from
 its neck shades as the same head drawn alone does (the sphere's crescent, closed at the chin);
@@ -7,6 +7,7 @@ a part blended into a wider neighbour (an ear) shades as the uncut form does the
 
 from __future__ import annotations
 
+import itertools
 import pickle
 
 import numpy as np
@@ -69,7 +70,7 @@ def test_a_head_parted_from_its_neck_shades_as_the_head_alone(sun):
     above = box(-100, -100, 100, chin - 2)
     alone = shade_in_area(make_area((0.0, 0.0), head), sun).geometry.intersection(above)
     area = make_area((0.0, 0.0), HEAD_ON_NECK)
-    parted = shade_in_area(area, sun, creases=True).geometry.intersection(above)
+    parted = shade_in_area(area, sun, parts=True).geometry.intersection(above)
     uncut = shade_in_area(area, sun).geometry.intersection(above)
     assert iou(parted, alone) >= 0.95
     assert iou(parted, alone) > iou(uncut, alone)
@@ -92,13 +93,13 @@ def test_a_part_blended_into_a_wider_one_keeps_the_uncut_surface(angle, sun):
     assert not parts.blended.is_empty
     area = make_area((0.0, 0.0), form)
     on_ear = ear.difference(face.buffer(1))
-    parted = shade_in_area(area, sun, creases=True).geometry.intersection(on_ear)
+    parted = shade_in_area(area, sun, parts=True).geometry.intersection(on_ear)
     uncut = shade_in_area(area, sun).geometry.intersection(on_ear)
     assert parted.symmetric_difference(uncut).area <= 0.005 * on_ear.area
 
 
 def test_a_parted_form_crosses_processes_and_the_memo_keeps_it_apart_from_the_uncut():
-    form = Form(HEAD_ON_NECK).creased(())
+    form = Form(HEAD_ON_NECK).shaped(parted=True)
     assert form.parts is not None
     again = pickle.loads(pickle.dumps(form))
     assert shapely.equals(again.parts.cuts, form.parts.cuts)
@@ -108,3 +109,25 @@ def test_a_parted_form_crosses_processes_and_the_memo_keeps_it_apart_from_the_un
     assert memo.inflations == 2
     assert not np.array_equal(uncut.nx, parted.nx)
     assert np.array_equal(parted.nx, form.surface.nx)
+
+
+def test_parts_and_creases_are_switched_each_on_its_own():
+    """A head on its neck with a fold line across the head: ``parts`` alone parts the form at
+    the chin and leaves the fold alone, ``creases`` alone folds it and leaves the neck uncut;
+    with neither the form is its own (its surface the one already built)."""
+    fold = box(-40, -1, 40, 1)  # a line drawn across the head
+    form = Form(HEAD_ON_NECK)
+    parted, creased, both = form.shaped(parted=True), form.shaped([fold]), form.shaped([fold], parted=True)
+    assert form.shaped() is form
+    assert parted.parts is not None
+    assert parted.creases is None
+    assert creased.parts is None
+    assert creased.creases is not None
+    assert both.parts is not None
+    assert both.creases is not None
+    assert form.shaped(parted=True) is parted  # kept: every copy of an area shares them
+    disc = Form(Point(0, 0).buffer(50))
+    assert disc.shaped(parted=True) is disc  # no neck to part: the form itself
+    surfaces = [f.surface.nx for f in (form, parted, creased, both)]
+    for a, b in itertools.combinations(surfaces, 2):
+        assert not np.array_equal(a, b)

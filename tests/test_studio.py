@@ -363,34 +363,38 @@ HEAD_ON_NECK_ONE_OUTLINE = (
 )
 
 
-def test_creases_ticked_part_every_shade_and_the_new_ones_and_save_as_the_command_line_runs(tmp_path, run):
-    """Creases and parts ticked: the head's shade closes at the chin at once (its form is
-    parted at its neck), a shade clicked afterwards is creased too, the saved job says
-    ``creases: true`` on each, and its output is ``svgshade shade --creases``'s, byte for byte.
-    Unticked, the shade is as before."""
+def test_parts_ticked_part_every_shade_and_the_new_ones_and_save_as_the_command_line_runs(tmp_path, run):
+    """Parts ticked: the head's shade closes at the chin at once (its form is parted at its
+    neck), a shade clicked afterwards is parted too, the saved job says ``parts: true`` on
+    each, and its output is ``svgshade shade --parts``'s, byte for byte. Unticked, the shade is
+    as before. Creases are a box of their own: on a form with no line drawn inside, ticked,
+    they change nothing."""
     drawing = tmp_path / "one.svg"
     drawing.write_text(svg_text(HEAD_ON_NECK_ONE_OUTLINE, "0 0 200 200"))
     session = Session.open(drawing)
-    assert session.creases is False
+    assert session.parts is False
     session.set_light(1, Sun(135, 40))
     session.add(1, "seed", ((100.0, 70.0),))
     plain = outline(session.view(1).shades[0].d)
     session.set_creases(True)
+    assert outline(session.view(1).shades[0].d).symmetric_difference(plain).area < 1e-6
+    session.set_creases(False)
+    session.set_parts(True)
     parted = outline(session.view(1).shades[0].d)
     assert parted.symmetric_difference(plain).area > 50.0
-    session.add(1, "seed", ((100.0, 60.0),))  # the same area again: creased as the first
+    session.add(1, "seed", ((100.0, 60.0),))  # the same area again: parted as the first
     both = [outline(v.d) for v in session.view(1).shades]
     assert both[1].symmetric_difference(both[0]).area < 1e-6
     done = session.save()
     saved = load_job(drawing.with_name("one.job.yaml"))
-    assert [s.creases for s in saved.shades] == [True, True]
-    assert Session.open(drawing.with_name("one.job.yaml")).creases is True
+    assert [(s.parts, s.creases) for s in saved.shades] == [(True, False), (True, False)]
+    assert Session.open(drawing.with_name("one.job.yaml")).parts is True
     cli = tmp_path / "cli.svg"
-    code, _, err = run("shade", drawing, "--sun", "135,40", "--seed", "100,70", "--seed", "100,60", "--creases",
+    code, _, err = run("shade", drawing, "--sun", "135,40", "--seed", "100,70", "--seed", "100,60", "--parts",
                        "-o", cli)  # fmt: skip
     assert code == 0, err
     assert done.outputs[0].read_bytes() == cli.read_bytes()
-    session.set_creases(False)
+    session.set_parts(False)
     assert outline(session.view(1).shades[0].d).symmetric_difference(plain).area < 1e-6
 
 

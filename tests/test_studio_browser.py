@@ -402,10 +402,10 @@ def test_cast_shadows_and_a_sun_behind_from_the_page(tmp_path, studio_on, page):
     assert sun.elevation < 0
 
 
-def test_creases_and_parts_from_the_page(tmp_path, studio_on, page):
-    """On a head and its neck drawn as one outline: ticking Creases and parts closes the head's
-    shade at the chin in the page (its form parted at the neck), and Save writes ``creases:
-    true`` on the shade."""
+def test_parts_from_the_page(tmp_path, studio_on, page):
+    """On a head and its neck drawn as one outline: ticking Parts closes the head's shade at
+    the chin in the page (its form parted at the neck), and Save writes ``parts: true`` on the
+    shade; the Creases box beside it stays as it was."""
     drawing = tmp_path / "one.svg"
     drawing.write_text(svg_text(HEAD_ON_NECK_ONE_OUTLINE, "0 0 200 200"))
     studio = studio_on(drawing)
@@ -414,14 +414,15 @@ def test_creases_and_parts_from_the_page(tmp_path, studio_on, page):
     page.mouse.click(*on_screen(page, (100.0, 70.0)))
     wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "the shade")
     plain = shade_paths(page)["shade-1"]
-    assert not page.is_checked("#creases")
-    page.check("#creases")
+    assert not page.is_checked("#parts")
+    page.check("#parts")
     wait_until(page, "() => document.querySelector('#shades path[data-name=\"shade-1\"]').getAttribute('d') "
                f"!== {json.dumps(plain)}", "the parted shade")  # fmt: skip
     assert outline(shade_paths(page)["shade-1"]).symmetric_difference(outline(plain)).area > 20.0
     page.click("#save")
     wait_until(page, "() => document.getElementById('message').textContent.startsWith('saved')", "the save")
-    assert [s.creases for s in load_job(tmp_path / "one.job.yaml").shades] == [True]
+    assert [(s.parts, s.creases) for s in load_job(tmp_path / "one.job.yaml").shades] == [(True, False)]
+    assert not page.is_checked("#creases")
 
 
 def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):

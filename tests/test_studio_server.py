@@ -115,6 +115,9 @@ def test_the_websocket_edits_the_session(client):
         assert ask(id=61, op="creases", frame=1, on=True)["session"]["creases"] is True
         assert ask(id=62, op="creases", frame=1, on=1)["error"].startswith("not a studio message")
         assert ask(id=63, op="creases", frame=1, on=False)["session"]["creases"] is False
+        assert hello["session"]["parts"] is False
+        assert ask(id=67, op="parts", frame=1, on=True)["session"]["parts"] is True
+        assert ask(id=68, op="parts", frame=1, on="yes")["error"].startswith("not a studio message")
         # Safe mode takes a boolean too: the string "false" once turned it on (any truthy value did).
         assert ask(id=64, op="safe", frame=1, on="false")["error"].startswith("not a studio message")
         assert ask(id=65, op="safe", frame=1, on=True)["session"]["safe_mode"] is True

@@ -203,6 +203,8 @@ class ShadeJob(_Strict):
     layers: tuple[str, ...] | None = None
     #: Lines drawn inside the form (a nose, a fold) crease its surface (svgshade.shading.engine).
     creases: bool = False
+    #: The form's thin necks part its surface (a head on its neck: svgshade.geometry.parts).
+    parts: bool = False
 
     @model_validator(mode="before")
     @classmethod
@@ -231,6 +233,7 @@ class ShadeJob(_Strict):
         layers: Sequence[str] | None = None,
         construction: Construction = DEFAULT_CONSTRUCTION,
         creases: bool = False,
+        parts: bool = False,
     ) -> ShadeJob:
         """A shade clicked at ``clicks`` (frame -> click), in ``paint``; only what differs from
         a default is set, and so written back (:func:`job_text`)."""
@@ -244,6 +247,8 @@ class ShadeJob(_Strict):
             fields["layers"] = tuple(layers)
         if creases:
             fields["creases"] = True
+        if parts:
+            fields["parts"] = True
         return cls(**fields)
 
     @property
@@ -267,7 +272,7 @@ class ShadeJob(_Strict):
         however its file spelled it (``walk: true``, ``concave: false``)."""
         return ShadeJob.of(
             self.name, self.clicks, self.paint, concave=self.concave, layers=self.layers,
-            construction=self.construction, creases=self.creases,
+            construction=self.construction, creases=self.creases, parts=self.parts,
         )  # fmt: skip
 
 

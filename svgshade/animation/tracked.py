@@ -286,7 +286,7 @@ class ShadeBuilder:
         shade = build_shade(
             self.frame.analysis, self.light, seed, name=spec.name, concave=spec.concave, bounds=bounds,
             construction=spec.construction, joined=joined, surfaces=self.run.surfaces, tones=self.run.job.look.tones,
-            other_keys=self.run.job.other_keys_at(self.frame.number), creases=spec.creases,
+            other_keys=self.run.job.other_keys_at(self.frame.number), creases=spec.creases, parts=spec.parts,
         )  # fmt: skip
         if spec.construction != "walk" and not joined:
             self.built[shade.area.polygon] = shade

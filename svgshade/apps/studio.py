@@ -112,9 +112,11 @@ class Session:
         self.frames = frames
         self.document = document
         self.safe_mode = False
-        #: Every shade's lines and necks crease and part its surface (each shade's ``creases:``),
-        #: the shades clicked from now on too; on when the job had it on every shade.
+        #: Every shade's lines crease its surface (each shade's ``creases:``), and its thin necks
+        #: part it (``parts:``), the shades clicked from now on too; each on when the job had it
+        #: on every shade.
         self.creases = bool(job.shades) and all(s.creases for s in job.shades)
+        self.parts = bool(job.shades) and all(s.parts for s in job.shades)
         self.approved: set[int] = set()
         self.rejected: set[int] = set()
         self._carry: Carrying | None = None
@@ -214,7 +216,9 @@ class Session:
             shadow = ShadowJob.of(name, {number: (start, end)})
             job = dataclasses.replace(self.job, shadows=(*self.job.shadows, shadow))
         else:
-            shade = ShadeJob.of(name, {number: _one(points)}, concave=kind == "concave", creases=self.creases)
+            shade = ShadeJob.of(
+                name, {number: _one(points)}, concave=kind == "concave", creases=self.creases, parts=self.parts
+            )
             job = dataclasses.replace(self.job, shades=(*self.job.shades, shade))
         self._check(job, name, number)
         self._edit(job, number)
@@ -339,12 +343,22 @@ class Session:
         self.job = dataclasses.replace(self.job, cast=cast)
 
     def set_creases(self, on: bool) -> None:
-        """Lines drawn inside each form crease its surface and its thin necks part it, for
-        every shade and those clicked from now on, or for none (each shade's ``creases:``).
-        Not a look: a creased shade has other widths, which the paper's test compares, so
-        the job is carried again from frame 1."""
+        """Lines drawn inside each form crease its surface, for every shade and those clicked
+        from now on, or for none (each shade's ``creases:``)."""
         self.creases = on
-        shades = tuple(s.model_copy(update={"creases": on}) for s in self.job.shades)
+        self._reshape("creases", on)
+
+    def set_parts(self, on: bool) -> None:
+        """Each form's thin necks part its surface, for every shade and those clicked from now
+        on, or for none (each shade's ``parts:``)."""
+        self.parts = on
+        self._reshape("parts", on)
+
+    def _reshape(self, key: str, on: bool) -> None:
+        """Every shade's ``key`` (``creases`` or ``parts``) set to ``on``. Not a look: a
+        creased or parted shade has other widths, which the paper's test compares, so the job
+        is carried again from frame 1."""
+        shades = tuple(s.model_copy(update={key: on}) for s in self.job.shades)
         self._edit(dataclasses.replace(self.job, shades=shades), 1)
 
     def set_tones(self, names: Sequence[str]) -> None:

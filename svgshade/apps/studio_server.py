@@ -315,6 +315,10 @@ class _Live:
         self.session.set_creases(_switch(ask, "creases"))
         return ask.frame
 
+    def _op_parts(self, ask: _Ask, reply: dict[str, Any]) -> int:
+        self.session.set_parts(_switch(ask, "parts"))
+        return ask.frame
+
     def _op_tones(self, ask: _Ask, reply: dict[str, Any]) -> int:
         names = ask.message["tones"]
         if not (isinstance(names, list) and all(isinstance(n, str) for n in names)) or len(names) > len(TONE_NAMES):
@@ -363,7 +367,7 @@ class _Live:
         states = s.states()
         return {
             "frames": s.count, "viewbox": list(s.viewbox()), "keys": list(s.keys), "safe_mode": s.safe_mode,
-            "cast_shadows": s.job.cast is not None, "creases": s.creases,
+            "cast_shadows": s.job.cast is not None, "creases": s.creases, "parts": s.parts,
             "tones": [name for name, _ in s.job.tones.extra],
             "palette": s.job.palette is not None,
             "rim_light": s.job.tones.rim is not None,

@@ -135,6 +135,7 @@ class PlannedShade:
     construction: Construction
     joined: tuple[Point, ...] = ()
     creases: bool = False
+    parts: bool = False
 
     @classmethod
     def of(cls, name: str, clicks: tuple[Point, ...], spec: ShadeJob | None) -> PlannedShade:
@@ -143,7 +144,7 @@ class PlannedShade:
         seed, joined = clicks[0], clicks[1:]
         if spec is None:
             return cls(name, seed, False, None, DEFAULT_CONSTRUCTION, joined)
-        return cls(name, seed, spec.concave, spec.layers, spec.construction, joined, spec.creases)
+        return cls(name, seed, spec.concave, spec.layers, spec.construction, joined, spec.creases, spec.parts)
 
 
 @dataclass(frozen=True)
@@ -354,7 +355,7 @@ def build_planned(
         return build_shade(
             frame, light, item.seed, name=item.name, concave=item.concave, bounds=bounds,
             construction=item.construction, joined=item.joined, tones=tones, other_keys=other_keys,
-            creases=item.creases,
+            creases=item.creases, parts=item.parts,
         )  # fmt: skip
     return build_shadow(frame, light, item.start, item.end, name=item.name, bounds=bounds)
 

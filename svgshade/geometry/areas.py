@@ -85,7 +85,7 @@ class Form:
         self.parts = parts  # its necks, which part its surface (svgshade.geometry.parts)
         self._surface: Surface | None = None
         self._heights: Heights | None = None
-        self._creased: dict[bytes, Form] = {}  # this form with creases and parts, by the creases' geometry
+        self._shaped: dict[tuple[bytes, bool], Form] = {}  # with creases or parts: by the creases' geometry, parted
 
     @property
     def heights(self) -> Heights:
@@ -109,15 +109,19 @@ class Form:
                 self._surface = memo.inflated(self.silhouette, self.creases, self.parts)
         return self._surface
 
-    def creased(self, lines: Sequence[Polygon]) -> Form:
-        """This form with ``lines`` (polygons inside it) as creases of its surface and its necks
-        parting it (:func:`svgshade.geometry.parts.parts_of`), kept: every copy of an area
-        shares its form, and so its creased form."""
+    def shaped(self, lines: Sequence[Polygon] = (), parted: bool = False) -> Form:
+        """This form with ``lines`` (polygons inside it) as creases of its surface and, when
+        ``parted``, its necks parting it (:func:`svgshade.geometry.parts.parts_of`), kept:
+        every copy of an area shares its form, and so its shaped forms. With neither (no lines,
+        or no necks to part), the form itself, whose surface may be built already."""
+        parts = self.necks if parted else None
+        if not lines and parts is None:
+            return self
         creases = shapely.union_all(list(lines)) if lines else None
-        key = b"" if creases is None else shapely.to_wkb(creases, hex=False, output_dimension=2, include_srid=False)
-        if key not in self._creased:
-            self._creased[key] = Form(self.silhouette, creases, self.necks)
-        return self._creased[key]
+        key = (b"" if creases is None else shapely.to_wkb(creases, hex=False, output_dimension=2), parts is not None)
+        if key not in self._shaped:
+            self._shaped[key] = Form(self.silhouette, creases, parts)
+        return self._shaped[key]
 
     @cached_property
     def necks(self) -> Parts | None:
@@ -128,7 +132,7 @@ class Form:
     def __getstate__(self) -> dict[str, object]:
         # The surface is rebuilt where it is needed rather than sent to another process.
         return {"silhouette": self.silhouette, "creases": self.creases, "parts": self.parts, "_surface": None,
-                "_heights": None, "_creased": {}}  # fmt: skip
+                "_heights": None, "_shaped": {}}  # fmt: skip
 
 
 @dataclass(frozen=True, eq=False)

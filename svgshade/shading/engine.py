@@ -309,12 +309,14 @@ def build_shade(
     tones: ToneSet = NO_TONES,
     other_keys: Sequence[Light] = (),
     creases: bool = False,
+    parts: bool = False,
 ) -> Shade:
     """Build the shade of the closed area around ``seed`` (x, y) under ``light``, by
     ``construction`` (see the module docstring). ``joined`` are clicks in further areas that
     form one form with the seed's (:meth:`InkMap.united`; they must touch it or each other).
     ``other_keys`` are further key lights: the shade is then where none of them reaches
-    (:func:`shade_in_area`). With ``creases``, lines drawn inside the form fold its surface.
+    (:func:`shade_in_area`). With ``creases``, lines drawn inside the form fold its surface;
+    with ``parts``, its thin necks part it.
 
     ``subject`` is the drawing, or an :class:`~svgshade.geometry.analysis.Analysis` of it that
     keeps the areas found for the next call. ``bounds`` says which ink bounds the area: its
@@ -328,7 +330,7 @@ def build_shade(
     area = inkmap.united([seed, *joined], detail_fraction) if joined else inkmap.area_at(seed, detail_fraction)
     shade = shade_in_area(
         area, light, name=name, concave=concave, protect=inkmap.protect, construction=construction, surfaces=surfaces,
-        tones=tones, other_keys=other_keys, creases=creases,
+        tones=tones, other_keys=other_keys, creases=creases, parts=parts,
     )  # fmt: skip
     if not joined:
         return shade
@@ -347,6 +349,7 @@ def shade_in_area(
     tones: ToneSet = NO_TONES,
     other_keys: Sequence[Light] = (),
     creases: bool = False,
+    parts: bool = False,
 ) -> Shade:
     """The shade construction of section 4.2 inside an already found area, by
     ``construction`` (see the module docstring); a surface is taken from ``surfaces`` when
@@ -360,15 +363,16 @@ def shade_in_area(
     shade. The shade line (what propagation compares) stays ``light``'s: a form's widths
     along one light are what carry it from frame to frame.
 
-    Past the paper too, and only when asked (``creases``; by default details never shape
-    the surface): the lines drawn inside the form (:attr:`Area.crease_lines`: a nose, a fold,
-    a seam) crease its surface, as Lumo reads interior lines, and its thin necks part it (a
-    head on its neck, a hand at its wrist: :mod:`svgshade.geometry.parts`); the surface
-    construction and the tones read the creased surface."""
+    Past the paper too, and only when asked (by default details never shape the surface):
+    with ``creases`` the lines drawn inside the form (:attr:`Area.crease_lines`: a nose, a
+    fold, a seam) crease its surface, as Lumo reads interior lines; with ``parts`` its thin
+    necks part it (a head on its neck, a hand at its wrist: :mod:`svgshade.geometry.parts`).
+    Each is asked for on its own; the surface construction and the tones read the shaped
+    surface."""
     # The shade's own threshold moved off 0 is read off the tones' finer grid, as they are; at 0
     # (the default) the shade is the plain one, so turning tones on never moves the shade.
     threshold = tones.shadow_threshold or None
-    form = area.form.creased(area.crease_lines) if creases else area.form
+    form = area.form.shaped(area.crease_lines if creases else (), parted=parts)
     shade = _built(area, light, name, concave, protect, construction, surfaces, threshold, form)
     if other_keys:
         shade = _under_every_key(shade, other_keys, construction, surfaces, threshold, protect, form)
@@ -514,7 +518,7 @@ def _on_surface(
     its chords among them: propagation (section 5) compares their widths, which do not
     depend on how the shade's outline is drawn.
     """
-    surface = form.surface_from(surfaces)  # the area's form, or that form creased
+    surface = form.surface_from(surfaces)  # the area's form, or that form creased or parted
     if threshold is None:  # n . l < 0, contoured through the smooth quantity without a kink
         region = surface.region(light, concave)
     else:  # a shadow tone's threshold set off 0: n . l < threshold on the tones' finer grid

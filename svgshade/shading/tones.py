@@ -115,7 +115,7 @@ def tone_regions(
     ink): a second shadow inside ``shade``, a highlight outside it. With further key lights
     ``other_keys``, a shadow tone is where every key light leaves it (the intersection) and
     the highlight is where any one gives it (the union)."""
-    surface = (form or area.form).surface_from(surfaces).refined  # ``form``: the area's, or creased
+    surface = (form or area.form).surface_from(surfaces).refined  # ``form``: the area's, or shaped
     found = []
     for name, threshold in tones.extra:
         keys = (tones.rim,) if name == "rim" and tones.rim is not None else (light, *other_keys)

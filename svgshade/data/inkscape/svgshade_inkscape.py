@@ -69,6 +69,7 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         pars.add_argument("--opacity", type=float, default=0.4)
         pars.add_argument("--concave", type=inkex.Boolean, default=False)
         pars.add_argument("--creases", type=inkex.Boolean, default=False)
+        pars.add_argument("--parts", type=inkex.Boolean, default=False)
         pars.add_argument("--tones", default="shadow")
         pars.add_argument("--paint", default="palette", choices=["palette", "overlay"])
         pars.add_argument("--palette", default="")
@@ -227,6 +228,8 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
             look += ["--cast-shadows"]
         if self.options.creases:
             look += ["--creases"]
+        if self.options.parts:
+            look += ["--parts"]
         return look
 
     def _run(self, args, source):

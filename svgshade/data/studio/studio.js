@@ -89,6 +89,7 @@ function draw() {
   $("safe").checked = s.safe_mode;
   $("cast").checked = s.cast_shadows;
   $("creases").checked = s.creases;
+  $("parts").checked = s.parts;
   $("palette").checked = s.palette;
   for (const box of document.querySelectorAll("#tone-boxes input")) {
     box.checked = s.tones.includes(box.dataset.tone);
@@ -709,6 +710,7 @@ $("behind").addEventListener("change", () => {
 
 $("cast").addEventListener("change", async () => take(await ask("cast", { on: $("cast").checked })));
 $("creases").addEventListener("change", async () => take(await ask("creases", { on: $("creases").checked })));
+$("parts").addEventListener("change", async () => take(await ask("parts", { on: $("parts").checked })));
 $("palette").addEventListener("change", async () => take(await ask("palette", { on: $("palette").checked })));
 
 for (const box of document.querySelectorAll("#tone-boxes input")) {
