@@ -126,6 +126,63 @@ def test_a_fringe_over_a_face_casts_a_band_across_the_forehead(tmp_path):
     assert band.distance(hair.area.form.silhouette) < 3.0  # from the fringe's edge
 
 
+#: Hair of one paint drawn in two shapes: a mass behind the head, and a lock over its upper left.
+HAIR_BEHIND = '<circle cx="100" cy="75" r="62" fill="#301020"/>'
+HEAD_UNDER_HAIR = '<circle cx="100" cy="120" r="50" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
+LOCK = '<ellipse cx="78" cy="82" rx="30" ry="14" fill="#301020"/>'
+
+
+def test_a_lock_of_hair_over_the_head_casts_and_the_hair_behind_it_does_not(tmp_path):
+    """One area of one paint, two places in the painter's order: the lock drawn over the head
+    casts on it, just below the lock; the mass drawn behind the head casts nothing on it, so
+    the head's upper right, under the mass alone, stays lit. (The area was given one place,
+    the mass's, and the hair cast nothing.)"""
+    sun = svgshade.Sun(90, 45)  # from above the page
+    analysis = analysis_of(tmp_path, HAIR_BEHIND + HEAD_UNDER_HAIR + LOCK, "0 0 200 200")
+    head = svgshade.build_shade(analysis, sun, (100, 150), name="head")
+    hair = svgshade.build_shade(analysis, sun, (100, 30), name="hair")
+    assert sorted(s.order for s in hair.area.strata) == [0, 2]  # the mass, then the lock
+    head_after, hair_after = with_cast_shadows([head, hair], CastSettings())
+    band = head_after.geometry.difference(head.geometry)
+    assert band.area > 150
+    assert band.distance(shapely.Point(78, 82).buffer(1)) < 20  # just below the lock
+    x0, y0, x1, y1 = band.bounds
+    assert y1 < 120  # a band under the lock, not the head down to its middle
+    assert x0 >= 45
+    assert x1 <= 112  # no wider than the lock (a sun from above casts straight down)
+    assert y0 >= 80  # below the lock's middle, on the head
+    upper_right = shapely.box(118, 75, 140, 95).intersection(head.area.polygon)
+    assert head_after.geometry.intersection(upper_right).area < 0.02 * upper_right.area
+    # The head casts on the mass behind it (below the head, as the sun is above), not on the lock.
+    on_hair = hair_after.geometry.difference(hair.geometry)
+    assert on_hair.intersection(shapely.Point(78, 82).buffer(8)).area < 1.0
+
+
+def test_the_lottie_chickens_hair_shadows_its_face():
+    """The corpus's Lottie chicken: its afro is one paint drawn behind the head, with a lock over
+    the head's upper left. In every fourth frame of its 32 (and the last), under a sun from
+    above, the lock shadows most of the face between the hair and the glasses."""
+    import glob
+
+    from svgshade.geometry.catalog import list_areas
+
+    frames = sorted(glob.glob(str(corpus("lottie-funky-chicken") / "*.svg")))
+    assert len(frames) == 32
+    sun = svgshade.Sun(90, 45)
+    for path in [*frames[::4], frames[-1]]:
+        analysis = svgshade.Analysis(svgshade.read_svg(path))
+        entries = list_areas(analysis)
+        hair = max((e for e in entries if e.paint == "#2e0925"), key=lambda e: e.size)
+        yellow = sorted((e for e in entries if e.paint == "#ffdf0a"), key=lambda e: -e.size)
+        face = yellow[1]  # the body is the largest; the face above the glasses the next
+        shades = [svgshade.build_shade(analysis, sun, e.point, name=n) for e, n in ((hair, "hair"), (face, "face"))]
+        _, face_after = with_cast_shadows(shades, CastSettings())
+        shadowed = face_after.geometry.difference(shades[1].geometry)
+        assert shadowed.area > 0.4 * face.size, path
+        lock = next(s for s in shades[0].area.strata if s.order == max(t.order for t in shades[0].area.strata))
+        assert shadowed.centroid.y > lock.region.centroid.y, path  # below the lock, the light being above
+
+
 def test_a_drag_keeps_its_pair_and_a_light_facing_the_drawing_casts_nothing(tmp_path):
     analysis = analysis_of(tmp_path, NECK + HEAD, "0 0 200 200")
     sun = svgshade.Sun(90, 50)

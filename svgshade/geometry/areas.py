@@ -86,6 +86,7 @@ class Form:
         self._surface: Surface | None = None
         self._heights: Heights | None = None
         self._shaped: dict[tuple[bytes, bool], Form] = {}  # with creases or parts: by the creases' geometry, parted
+        self._part_heights: dict[bytes, Heights] = {}  # a part's own heights, by its geometry
 
     @property
     def heights(self) -> Heights:
@@ -93,6 +94,15 @@ class Form:
         if self._heights is None:
             self._heights = heights(self.silhouette)
         return self._heights
+
+    def part_heights(self, part: BaseGeometry) -> Heights:
+        """The heights of ``part`` of the form (a lock of hair drawn over the face, of the hair
+        drawn behind it) as a volume of its own, built once for each part."""
+        key = shapely.to_wkb(part, hex=False, output_dimension=2)
+        found = self._part_heights.get(key)
+        if found is None:
+            found = self._part_heights[key] = heights(part)
+        return found
 
     @property
     def surface(self) -> Surface:
@@ -132,7 +142,18 @@ class Form:
     def __getstate__(self) -> dict[str, object]:
         # The surface is rebuilt where it is needed rather than sent to another process.
         return {"silhouette": self.silhouette, "creases": self.creases, "parts": self.parts, "_surface": None,
-                "_heights": None, "_shaped": {}}  # fmt: skip
+                "_heights": None, "_shaped": {}, "_part_heights": {}}  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Stratum:
+    """A part of an area painted at one step of the painter's order: what ``order``'s shape
+    (its place in the painter's order) leaves visible of its paint in the area, ``region``
+    (root user units). Hair drawn in two shapes of one paint, one behind the head and a lock
+    over the face, makes one area of two strata."""
+
+    order: int
+    region: BaseGeometry
 
 
 @dataclass(frozen=True, eq=False)
@@ -144,7 +165,9 @@ class Area:
     walk respects: the outline and the holes that are not details. ``pixel``
     is the paper's pixel for this area, in user units. ``form`` is what the
     surface construction inflates (:class:`Form`). ``order`` is the painter's order of the
-    paint it was found on (what is drawn later lies in front), ``None`` on bare canvas.
+    paint it was found on (what is drawn later lies in front), ``None`` on bare canvas;
+    ``strata`` its parts at each order, when the shapes of its paint lie at more than one
+    (empty when they do not: then ``order`` is where all of it lies).
     """
 
     seed: Point
@@ -155,6 +178,7 @@ class Area:
     pixel: float
     form: Form
     order: int | None = None
+    strata: tuple[Stratum, ...] = ()
     #: :meth:`with_details`'s regions found so far, by the details filled in.
     _with_details: dict[tuple[int, ...], BaseGeometry] = field(
         default_factory=dict, init=False, repr=False, compare=False
@@ -516,7 +540,10 @@ class InkMap:
             if not is_one and d.paint is not None and not d.translucent
         ]
         behind = _hidden_part(area, silhouette, occluders, makers)
-        return replace(area, form=Form(behind)) if behind is not None else area
+        if behind is not None:
+            area = replace(area, form=Form(behind))
+        strata = _strata(piece, makers)
+        return replace(area, strata=strata) if strata else area
 
     def _painted_over(self, piece: Polygon, lowest: int, makers: list[Painted]) -> list[Painted]:
         """The shapes painted after the lowest of ``makers`` whose footprint touches ``piece``."""
@@ -607,6 +634,16 @@ def _is_detail(
     if rim.intersection(footprint.buffer(tolerance)).length > DETAIL_RIM * rim.length:
         return False
     return not any(g.distance(footprint) <= 0 for g in others)
+
+
+def _strata(piece: Polygon, makers: list[Painted]) -> tuple[Stratum, ...]:
+    """The parts of ``piece`` each of the shapes that paint it leaves visible, by their place in
+    the painter's order; none when those shapes lie at one place (one shape, most often)."""
+    if len({f.order for f in makers}) < 2:
+        return ()
+    parts = [(f.order, overlay.intersection(f.visible_fill, piece)) for f in makers]
+    found = tuple(Stratum(order, region) for order, region in parts if region.area > 0)
+    return found if len({s.order for s in found}) > 1 else ()
 
 
 def make_area(

@@ -33,6 +33,13 @@ casts nothing forward.
 Shadows are clipped to the receiver's area (its details included, as its shade is) less
 the occluder itself, and merged into the receiver's shade, so that it stays one clean
 path in the receiver's shadow tone.
+
+An area is not always at one place in the painter's order: one paint drawn in several
+shapes (hair behind the head, and a lock of it over the face) makes one area of several
+strata (:class:`~svgshade.geometry.areas.Stratum`). A form then lies over another by its
+strata drawn after some of the other's, and those parts alone cast, each as a volume of its
+own, as a lock drawn as a shape of its own would; they fall only on the strata drawn before
+them (:func:`_overlap`).
 """
 
 from __future__ import annotations
@@ -48,7 +55,7 @@ from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from ..geometry import overlay
-from ..geometry.areas import Area
+from ..geometry.areas import Area, Stratum
 from ..geometry.surface import Heights, positive_region
 from ..light import Light, Sun
 from .engine import Shade
@@ -169,13 +176,54 @@ def _receiving_region(area: Area, front: BaseGeometry) -> BaseGeometry:
     return area.with_details(tuple(i for i, d in enumerate(area.details) if not d.intersects(front)))
 
 
+@dataclass(frozen=True)
+class _Overlap:
+    """How one form lies over another in the painter's order: the part of the front form that
+    casts (``caster``: its whole silhouette, or the strata of it drawn after some of the
+    back's) and the part of the back form that receives (``receiver``: ``None`` for its
+    whole area, or the strata of it drawn before some of the front's)."""
+
+    caster: BaseGeometry
+    whole: bool  # the caster is the front form's whole silhouette
+    receiver: BaseGeometry | None
+
+
+def _strata(area: Area) -> tuple[Stratum, ...] | None:
+    """The area's parts by their place in the painter's order (one, all of it, when its
+    paint's shapes lie at one place); ``None`` on bare canvas, which has no place."""
+    if area.strata:
+        return area.strata
+    return None if area.order is None else (Stratum(area.order, area.polygon),)
+
+
+def _overlap(front: Area, back: Area) -> _Overlap | None:
+    """What of ``front`` is drawn over what of ``back`` (``None``: nothing).
+
+    Past a single order an area: an area of one paint can be drawn in shapes at several places
+    in the painter's order, as hair is drawn behind the head with a lock of it over the face.
+    Then the lock casts on the face and the rest of the hair does not, and the face casts on
+    the hair behind it and not on the lock."""
+    fronts, backs = _strata(front), _strata(back)
+    if fronts is None or backs is None:
+        return None
+    casting = [f for f in fronts if any(f.order > b.order for b in backs)]
+    if not casting:
+        return None
+    receiving = [b for b in backs if any(f.order > b.order for f in casting)]
+    whole = len(casting) == len(fronts)
+    caster = front.form.silhouette if whole else overlay.union_all([f.region for f in casting])
+    receiver = None if len(receiving) == len(backs) else overlay.union_all([b.region for b in receiving])
+    return _Overlap(caster, whole, receiver)
+
+
 def _lies_over(front: Area, back: Area) -> bool:
-    """Whether ``front`` is drawn over ``back`` and overlaps or touches it."""
-    if front.order is None or back.order is None or front.order <= back.order:
+    """Whether something of ``front`` is drawn over ``back`` and overlaps or touches it."""
+    overlap = _overlap(front, back)
+    if overlap is None:
         return False
     # Across the line drawn between them, however thick: a share of the larger form's size.
     reach = TOUCH_SHARE * max(front.form.heights.radius, back.form.heights.radius)
-    return bool(shapely.dwithin(front.form.silhouette, back.outline, reach))
+    return bool(shapely.dwithin(overlap.caster, back.outline if overlap.receiver is None else overlap.receiver, reach))
 
 
 def with_cast_shadows(
@@ -194,13 +242,21 @@ def with_cast_shadows(
         if (front_name, back_name) in dragged:
             continue
         front, back = by_name[front_name], by_name[back_name]
+        overlap = _overlap(front.area, back.area)
+        if overlap is None:  # through others, but nothing of it is drawn over this one
+            continue
         form = front.area.form
-        gap = settings.gap_share(front_name, back_name, count) * form.heights.radius
-        region = _unlit_by_every_key(form.silhouette, form.heights, (front.light, *front.other_keys), gap, back.area)
+        # A part of a form that casts (a lock of hair over the face, of hair drawn behind the
+        # head) casts as a shape of its own drawn there would: its own volume, its own gap.
+        height = form.heights if overlap.whole else form.part_heights(overlap.caster)
+        gap = settings.gap_share(front_name, back_name, count) * height.radius
+        region = _unlit_by_every_key(overlap.caster, height, (front.light, *front.other_keys), gap, back.area)
         if region.is_empty:
             continue
-        cast = overlay.intersection(region, _receiving_region(back.area, form.silhouette))
-        cast = overlay.difference(cast, form.silhouette)
+        cast = overlay.intersection(region, _receiving_region(back.area, overlap.caster))
+        if overlap.receiver is not None:
+            cast = overlay.intersection(cast, overlap.receiver)
+        cast = overlay.difference(cast, overlap.caster)
         if not cast.is_empty and cast.area > back.area.pixel**2:
             found.setdefault(back_name, []).append(cast)
     return [_merged(shade, found[shade.name]) if shade.name in found else shade for shade in shades]
