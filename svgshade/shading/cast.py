@@ -199,10 +199,10 @@ def _strata(area: Area) -> tuple[Stratum, ...] | None:
 def _overlap(front: Area, back: Area) -> _Overlap | None:
     """What of ``front`` is drawn over what of ``back`` (``None``: nothing).
 
-    Past a single order an area: an area of one paint can be drawn in shapes at several places
-    in the painter's order, as hair is drawn behind the head with a lock of it over the face.
-    Then the lock casts on the face and the rest of the hair does not, and the face casts on
-    the hair behind it and not on the lock."""
+    An area need not lie at one place in the painter's order: one paint can be drawn in shapes
+    at several places, as hair is drawn behind the head with a lock of it over the face. Then
+    the lock casts on the face and the rest of the hair does not, and the face casts on the
+    hair behind it and not on the lock."""
     fronts, backs = _strata(front), _strata(back)
     if fronts is None or backs is None:
         return None
