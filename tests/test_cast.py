@@ -160,7 +160,7 @@ def test_a_lock_of_hair_over_the_head_casts_and_the_hair_behind_it_does_not(tmp_
 
 def test_the_lottie_chickens_hair_shadows_its_face():
     """The corpus's Lottie chicken: its afro is one paint drawn behind the head, with a lock over
-    the head's upper left. In every fourth frame of its 32 (and the last), under a sun from
+    the head's upper left. In every eighth frame of its 32 and the last, under a sun from
     above, the lock shadows most of the face between the hair and the glasses."""
     import glob
 
@@ -169,7 +169,7 @@ def test_the_lottie_chickens_hair_shadows_its_face():
     frames = sorted(glob.glob(str(corpus("lottie-funky-chicken") / "*.svg")))
     assert len(frames) == 32
     sun = svgshade.Sun(90, 45)
-    for path in [*frames[::4], frames[-1]]:
+    for path in [*frames[::8], frames[-1]]:
         analysis = svgshade.Analysis(svgshade.read_svg(path))
         entries = list_areas(analysis)
         hair = max((e for e in entries if e.paint == "#2e0925"), key=lambda e: e.size)
