@@ -11,8 +11,9 @@ its neck is cut at the chin line, and a hand at its wrist. A peanut's shallow wa
 
 The cuts fold the form's surface as creases do (:func:`svgshade.geometry.surface.inflate`):
 each part is inflated as a blob of its own, its silhouette running along the cut. They are
-asked for with the creases (``--creases``), and off by default like them. Two shapes that
-touch are two areas already; this is for one area that holds several parts.
+asked for with ``--parts`` (a shade's ``parts: true``), apart from the creases, and off by
+default like them. Two shapes that touch are two areas already; this is for one area that
+holds several parts.
 
 Units: root user units.
 """
