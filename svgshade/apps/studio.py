@@ -354,7 +354,7 @@ class Session:
         self.parts = on
         self._reshape("parts", on)
 
-    def _reshape(self, key: str, on: bool) -> None:
+    def _reshape(self, key: Literal["creases", "parts"], on: bool) -> None:
         """Every shade's ``key`` (``creases`` or ``parts``) set to ``on``. Not a look: a
         creased or parted shade has other widths, which the paper's test compares, so the job
         is carried again from frame 1."""
