@@ -17,6 +17,13 @@ $(BIN)/.installed: pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[test,lint]'
 	# inkex for the extension's tests, without the PyGObject it declares (see pyproject.toml).
 	$(BIN)/python -m pip install --quiet --no-deps 'inkex==1.4.1'
+	# The tests' bytecode cache (TEST_ENV's PYTHONPYCACHEPREFIX) filled once, here: with a prefix
+	# set Python reads bytecode from it alone, so on a fresh machine the first `make test` compiled
+	# the standard library and every installed library again in each worker. (The standard
+	# library's own tests and tools, which nothing imports, are left out.)
+	$(TEST_ENV) $(BIN)/python -m compileall -q -j 0 -x '/(test|tests|idlelib|tkinter|lib2to3|turtledemo|ensurepip|site-packages)/' \
+		"$$($(BIN)/python -c 'import sysconfig; print(sysconfig.get_paths()["stdlib"])')" > /dev/null
+	$(TEST_ENV) $(BIN)/python -m compileall -q -j 0 $(VENV)/lib svgshade cli > /dev/null
 	touch $@
 
 demo: $(BIN)/.installed
