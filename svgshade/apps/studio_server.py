@@ -236,6 +236,8 @@ class _Live:
     def _do(self, message: dict[str, Any]) -> dict[str, Any]:
         ask = _Ask.of(message)
         handler = getattr(self, f"_op_{ask.op}", None)
+        if handler is None and ask.op in BOXES:
+            handler = self._op_box
         if handler is None:
             raise ValueError(f"unknown op {ask.op!r}")
         reply: dict[str, Any] = {"ok": True}
@@ -303,20 +305,10 @@ class _Live:
         self.session.remove_key(ask.frame)
         return ask.frame
 
-    def _op_safe(self, ask: _Ask, reply: dict[str, Any]) -> int:
-        self.session.set_safe_mode(_switch(ask, "safe mode"))
-        return ask.frame
-
-    def _op_cast(self, ask: _Ask, reply: dict[str, Any]) -> int:
-        self.session.set_cast_shadows(_switch(ask, "cast shadows"))
-        return ask.frame
-
-    def _op_creases(self, ask: _Ask, reply: dict[str, Any]) -> int:
-        self.session.set_creases(_switch(ask, "creases"))
-        return ask.frame
-
-    def _op_parts(self, ask: _Ask, reply: dict[str, Any]) -> int:
-        self.session.set_parts(_switch(ask, "parts"))
+    def _op_box(self, ask: _Ask, reply: dict[str, Any]) -> int:
+        """One of the page's boxes (:data:`BOXES`) ticked or not."""
+        what, turn = BOXES[ask.op]
+        turn(self.session, _switch(ask, what))
         return ask.frame
 
     def _op_tones(self, ask: _Ask, reply: dict[str, Any]) -> int:
@@ -409,6 +401,16 @@ class _Ask:
             raise ValueError("points are [x, y] pairs of numbers")
         points = tuple((float(p[0]), float(p[1])) for p in raw)
         return cls(str(message["op"]), frame, str(message.get("name", "")), points, message)
+
+
+#: The page's boxes, by their op: what each turns on or off, in words for an error, and the
+#: session's setter that turns it.
+BOXES: dict[str, tuple[str, Callable[[Session, bool], None]]] = {
+    "safe": ("safe mode", Session.set_safe_mode),
+    "cast": ("cast shadows", Session.set_cast_shadows),
+    "creases": ("creases", Session.set_creases),
+    "parts": ("parts", Session.set_parts),
+}
 
 
 def _switch(ask: _Ask, what: str) -> bool:

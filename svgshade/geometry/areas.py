@@ -184,6 +184,15 @@ class Area:
         default_factory=dict, init=False, repr=False, compare=False
     )
 
+    @property
+    def places(self) -> tuple[Stratum, ...] | None:
+        """The area's parts by their place in the painter's order: its :attr:`strata`, or all of
+        it at :attr:`order` when its paint's shapes lie at one place; ``None`` on bare canvas,
+        which has no place."""
+        if self.strata:
+            return self.strata
+        return None if self.order is None else (Stratum(self.order, self.polygon),)
+
     def with_details(self, chosen: tuple[int, ...]) -> BaseGeometry:
         """The area with the details ``chosen`` (indices into :attr:`details`) filled in, as a
         shade may lie under them: found once for each choice and kept, so that a relight (a

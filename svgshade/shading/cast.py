@@ -55,7 +55,7 @@ from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from ..geometry import overlay
-from ..geometry.areas import Area, Stratum
+from ..geometry.areas import Area
 from ..geometry.surface import Heights, positive_region
 from ..light import Light, Sun
 from .engine import Shade
@@ -188,14 +188,6 @@ class _Overlap:
     receiver: BaseGeometry | None
 
 
-def _strata(area: Area) -> tuple[Stratum, ...] | None:
-    """The area's parts by their place in the painter's order (one, all of it, when its
-    paint's shapes lie at one place); ``None`` on bare canvas, which has no place."""
-    if area.strata:
-        return area.strata
-    return None if area.order is None else (Stratum(area.order, area.polygon),)
-
-
 def _overlap(front: Area, back: Area) -> _Overlap | None:
     """What of ``front`` is drawn over what of ``back`` (``None``: nothing).
 
@@ -203,7 +195,7 @@ def _overlap(front: Area, back: Area) -> _Overlap | None:
     at several places, as hair is drawn behind the head with a lock of it over the face. Then
     the lock casts on the face and the rest of the hair does not, and the face casts on the
     hair behind it and not on the lock."""
-    fronts, backs = _strata(front), _strata(back)
+    fronts, backs = front.places, back.places
     if fronts is None or backs is None:
         return None
     casting = [f for f in fronts if any(f.order > b.order for b in backs)]
