@@ -22,7 +22,7 @@ from helpers import eq1_fraction
 from svgshade.geometry.areas import make_area
 from svgshade.geometry.visible import paint_in_order
 from svgshade.io.budget import DEFAULT_LIMITS, check_tree
-from svgshade.io.flatten import cubic_points, quadratic_points
+from svgshade.io.flatten import _arc_cubics, cubic_points, quadratic_points
 from svgshade.shading.chordsweep import runs
 
 if TYPE_CHECKING:
@@ -64,6 +64,29 @@ def test_a_quadratic_is_flattened_within_the_tolerance_of_the_true_curve(toleran
     curve = svgpathtools.QuadraticBezier(*(complex(x, y) for x, y in p))
     assert points[-1] == pytest.approx(p[-1])
     assert _deviation(points, curve) <= tolerance
+
+
+def test_an_arc_is_cut_into_svgelements_own_cubics_to_the_bit():
+    """The reader's arcs (of paths, circles, rotated and skewed ellipses, rounded rects) are
+    the cubics svgelements' ``as_cubic_curves`` gives, every float equal: what the reader
+    flattened before it built them itself."""
+    rng = np.random.default_rng(7)
+    paths = [svgelements.Path(svgelements.Rect(0, 0, 40, 30, 6, 4))]
+    for _ in range(300):
+        x0, y0, rx, ry, turn, x1, y1 = rng.uniform([-99, -99, 0.01, 0.01, -360, -99, -99], [99, 99, 90, 90, 360, 99, 99])
+        large, sweep = rng.integers(0, 2, 2)
+        paths.append(svgelements.Path(f"M {x0} {y0} A {rx} {ry} {turn} {large} {sweep} {x1} {y1}"))
+        ellipse = svgelements.Ellipse(x0, y0, rx, ry, transform=f"rotate({turn}) skewX({turn / 12})")
+        paths.append(svgelements.Path(ellipse))
+    arcs = 0
+    for path in paths:
+        path.reify()
+        for seg in path:
+            if isinstance(seg, svgelements.Arc):
+                cut = [[v for q in (c.start, c.control1, c.control2, c.end) for v in (q.x, q.y)] for c in seg.as_cubic_curves()]
+                assert _arc_cubics(seg) == cut
+                arcs += 1
+    assert arcs > 600
 
 
 @pytest.mark.parametrize(("azimuth", "elevation"), [(30, 40), (200, 15), (90, 70)])

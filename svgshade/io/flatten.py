@@ -108,12 +108,10 @@ class _Curves:
             self.quadratics.append([*start, *_xy(seg.control), *end])
         elif isinstance(seg, se.Arc):
             end = start  # an arc of no curve leaves the pen where it was
-            for cubic in seg.as_cubic_curves():
+            for cubic in _arc_cubics(seg):
                 into.append(len(self.cubics))
-                self.cubics.append(
-                    [v for q in (cubic.start, cubic.control1, cubic.control2, cubic.end) for v in _xy(q)]
-                )
-                end = _xy(cubic.end)
+                self.cubics.append(cubic)
+                end = cubic[6:]
         else:
             return start
         return end
@@ -127,6 +125,48 @@ class _Curves:
             quadratic = _curve_points(np.array(self.quadratics).reshape(-1, 3, 2), tolerance) if self.quadratics else []
             self.evaluated = (cubic, quadratic)
         return self.evaluated[0][part] if part >= 0 else self.evaluated[1][-1 - part]
+
+
+#: svgelements cuts an arc into cubics of at most this sweep (radians).
+ARC_PIECE_SWEEP = math.tau / 12.0
+
+
+def _arc_cubics(arc: se.Arc) -> list[list[float]]:
+    """The arc's cubics (x0 y0 ... x3 y3 each), as svgelements' ``Arc.as_cubic_curves`` cuts
+    and fits them: pieces of at most :data:`ARC_PIECE_SWEEP`, each with tangents of the classic
+    length ``sin(s) (sqrt(4 + 3 tan^2(s/2)) - 1) / 3``, the last ending on the arc's own end.
+
+    The same operations in the same order, so the same floats to the bit, but without a
+    ``CubicBezier`` and four ``Point`` objects built for each piece: on a drawing of circles
+    and rounded corners that building was most of the time spent flattening.
+    """
+    pieces = int(math.ceil(abs(arc.sweep) / ARC_PIECE_SWEEP))
+    if pieces == 0:
+        return []
+    step = arc.sweep / float(pieces)
+    alpha = math.sin(step) * (math.sqrt(4 + 3 * pow(math.tan(step / 2.0), 2)) - 1) / 3.0
+    theta = arc.get_rotation()
+    cos_theta, sin_theta = math.cos(theta), math.sin(theta)
+    rx, ry, x0, y0 = arc.rx, arc.ry, arc.center.x, arc.center.y
+    t = arc.get_start_t()
+    sx, sy = arc.start.x, arc.start.y
+    cubics = []
+    for i in range(pieces):
+        next_t = t + step
+        cos_t, sin_t = math.cos(t), math.sin(t)
+        d1x = -rx * cos_theta * sin_t - ry * sin_theta * cos_t
+        d1y = -rx * sin_theta * sin_t + ry * cos_theta * cos_t
+        cos_t, sin_t = math.cos(next_t), math.sin(next_t)
+        if i == pieces - 1:
+            ex, ey = arc.end.x, arc.end.y
+        else:
+            ex = x0 + rx * cos_t * cos_theta - ry * sin_t * sin_theta
+            ey = y0 + rx * cos_t * sin_theta + ry * sin_t * cos_theta
+        d2x = -rx * cos_theta * sin_t - ry * sin_theta * cos_t
+        d2y = -rx * sin_theta * sin_t + ry * cos_theta * cos_t
+        cubics.append([sx, sy, sx + alpha * d1x, sy + alpha * d1y, ex - alpha * d2x, ey - alpha * d2y, ex, ey])
+        sx, sy, t = ex, ey, next_t
+    return cubics
 
 
 def _curve_points(controls: np.ndarray, tolerance: float) -> list[np.ndarray]:
