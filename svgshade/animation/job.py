@@ -713,13 +713,21 @@ _TOO_DEEP = f"the YAML nests deeper than a job ever does (over {MAX_YAML_DEPTH} 
 _NUMBER_TAGS = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float")
 
 
+class _SharedNode(Exception):
+    """A node met twice in a composed document: only an alias (*name) does that."""
+
+
 def _check_nodes(root: yaml.Node | None, path: Path) -> None:
     """Refuse what YAML allows and a job never means, each with its line: a key given
     twice in one mapping (YAML would keep the last silently), nesting deeper than
     :data:`MAX_YAML_DEPTH`, and numbers longer than :data:`MAX_NUMBER_CHARS`."""
     stack: list[tuple[yaml.Node, int]] = [(root, 1)] if root is not None else []
+    met: set[int] = set()
     while stack:  # iterative: the nesting is not trusted yet
         node, depth = stack.pop()
+        if id(node) in met:
+            raise _SharedNode  # an alias: walking on would expand it
+        met.add(id(node))
         line = node.start_mark.line + 1
         if depth > MAX_YAML_DEPTH:
             raise InputError(_TOO_DEEP, path, line)
@@ -747,18 +755,19 @@ def _read_yaml(path: Path, what: str) -> tuple[Any, yaml.Node | None]:
     data = read_regular(path, MAX_JOB_BYTES, what)
     try:
         text = data.decode("utf-8")
-        # Aliases (*name) can make a small file expand a billion times when walked.
-        for event in yaml.parse(text, Loader=_LOADER):
-            if isinstance(event, yaml.AliasEvent):
-                line = event.start_mark.line + 1 if event.start_mark is not None else None
-                raise InputError(f"YAML aliases (*{event.anchor}) are not allowed in {what}s", path, line)
         loader = _LOADER(text)
         try:  # composed once, checked, then built from the same nodes
-            root = loader.get_single_node()
-            _check_nodes(root, path)
+            try:
+                root = loader.get_single_node()
+                _check_nodes(root, path)
+            except (_SharedNode, InputError, yaml.YAMLError, RecursionError):
+                _refuse_aliases(text, path, what)  # said first, whatever else is wrong
+                raise
             raw = loader.construct_document(root) if root is not None else None
         finally:
             loader.dispose()
+    except _SharedNode:
+        raise InputError(f"YAML aliases are not allowed in {what}s", path) from None
     except UnicodeDecodeError:
         raise InputError(f"the {what} is not UTF-8 text", path) from None
     except RecursionError:
@@ -770,6 +779,17 @@ def _read_yaml(path: Path, what: str) -> tuple[Any, yaml.Node | None]:
             raise InputError(_TOO_DEEP, path) from None
         raise InputError(f"malformed YAML: {problem}", path, mark.line + 1 if mark else None) from None
     return raw, root
+
+
+def _refuse_aliases(text: str, path: Path, what: str) -> None:
+    """Refuse the text's first alias (*name), by name and line. Aliases can make a small file
+    expand a billion times when walked. Composing shares an alias's node (no expansion), and
+    :func:`_check_nodes` stops at the first node it meets twice; only then is the text's event
+    stream read, to say which alias it was and where."""
+    for event in yaml.parse(text, Loader=_LOADER):
+        if isinstance(event, yaml.AliasEvent):
+            line = event.start_mark.line + 1 if event.start_mark is not None else None
+            raise InputError(f"YAML aliases (*{event.anchor}) are not allowed in {what}s", path, line)
 
 
 def load_palette(path: str | Path) -> Palette:
