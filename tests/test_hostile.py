@@ -398,9 +398,9 @@ def test_a_billion_octaves_render_as_the_last_ones_that_can_show():
 
 
 def test_a_render_that_never_ends_is_killed_and_the_next_one_works():
-    renderer = Renderer(seconds=1)
+    renderer = Renderer(seconds=0.25)
     try:
-        with pytest.raises(InputError, match="took over 1 s"):
+        with pytest.raises(InputError, match="took over 0.25 s"):
             renderer.render(HANG.encode(), 300, "hang.svg")
         renderer.seconds = RENDER_SECONDS  # the next render starts a new child: the usual limit
         ok = renderer.render(svg_text(DISC).encode(), 50)
@@ -432,13 +432,13 @@ def test_a_very_tall_canvas_is_refused_before_rendering(tmp_path, run):
 
 
 def test_a_hung_render_from_the_command_line_is_one_line(tmp_path, run, monkeypatch):
-    monkeypatch.setattr(render_module.RENDERER, "seconds", 1.0)
+    monkeypatch.setattr(render_module.RENDERER, "seconds", 0.25)
     hang = tmp_path / "hang.svg"
     hang.write_text(SLOW)
     code, _, err = run("render", hang, "--sheet", tmp_path / "sheet.png")
     assert code == 1
     assert "hang.svg" in one_line(err)
-    assert "took over 1 s" in err
+    assert "took over 0.25 s" in err
 
 
 def test_gif_never_overwrites_an_input(tmp_path, run, good):
