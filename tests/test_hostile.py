@@ -400,7 +400,7 @@ def test_a_billion_octaves_render_as_the_last_ones_that_can_show():
 def test_a_render_that_never_ends_is_killed_and_the_next_one_works():
     renderer = Renderer(seconds=0.25)
     try:
-        with pytest.raises(InputError, match="took over 0.25 s"):
+        with pytest.raises(InputError, match=r"took over 0\.25 s"):
             renderer.render(HANG.encode(), 300, "hang.svg")
         renderer.seconds = RENDER_SECONDS  # the next render starts a new child: the usual limit
         ok = renderer.render(svg_text(DISC).encode(), 50)

@@ -73,7 +73,8 @@ def test_an_arc_is_cut_into_svgelements_own_cubics_to_the_bit():
     rng = np.random.default_rng(7)
     paths = [svgelements.Path(svgelements.Rect(0, 0, 40, 30, 6, 4))]
     for _ in range(300):
-        x0, y0, rx, ry, turn, x1, y1 = rng.uniform([-99, -99, 0.01, 0.01, -360, -99, -99], [99, 99, 90, 90, 360, 99, 99])
+        low, high = [-99, -99, 0.01, 0.01, -360, -99, -99], [99, 99, 90, 90, 360, 99, 99]
+        x0, y0, rx, ry, turn, x1, y1 = rng.uniform(low, high)
         large, sweep = rng.integers(0, 2, 2)
         paths.append(svgelements.Path(f"M {x0} {y0} A {rx} {ry} {turn} {large} {sweep} {x1} {y1}"))
         ellipse = svgelements.Ellipse(x0, y0, rx, ry, transform=f"rotate({turn}) skewX({turn / 12})")
@@ -83,7 +84,8 @@ def test_an_arc_is_cut_into_svgelements_own_cubics_to_the_bit():
         path.reify()
         for seg in path:
             if isinstance(seg, svgelements.Arc):
-                cut = [[v for q in (c.start, c.control1, c.control2, c.end) for v in (q.x, q.y)] for c in seg.as_cubic_curves()]
+                pieces = seg.as_cubic_curves()
+                cut = [[v for q in (c.start, c.control1, c.control2, c.end) for v in (q.x, q.y)] for c in pieces]
                 assert _arc_cubics(seg) == cut
                 arcs += 1
     assert arcs > 600

@@ -713,7 +713,7 @@ _TOO_DEEP = f"the YAML nests deeper than a job ever does (over {MAX_YAML_DEPTH} 
 _NUMBER_TAGS = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float")
 
 
-class _SharedNode(Exception):
+class _SharedNodeError(Exception):
     """A node met twice in a composed document: only an alias (*name) does that."""
 
 
@@ -726,7 +726,7 @@ def _check_nodes(root: yaml.Node | None, path: Path) -> None:
     while stack:  # iterative: the nesting is not trusted yet
         node, depth = stack.pop()
         if id(node) in met:
-            raise _SharedNode  # an alias: walking on would expand it
+            raise _SharedNodeError  # an alias: walking on would expand it
         met.add(id(node))
         line = node.start_mark.line + 1
         if depth > MAX_YAML_DEPTH:
@@ -760,13 +760,13 @@ def _read_yaml(path: Path, what: str) -> tuple[Any, yaml.Node | None]:
             try:
                 root = loader.get_single_node()
                 _check_nodes(root, path)
-            except (_SharedNode, InputError, yaml.YAMLError, RecursionError):
+            except (_SharedNodeError, InputError, yaml.YAMLError, RecursionError):
                 _refuse_aliases(text, path, what)  # said first, whatever else is wrong
                 raise
             raw = loader.construct_document(root) if root is not None else None
         finally:
             loader.dispose()
-    except _SharedNode:
+    except _SharedNodeError:
         raise InputError(f"YAML aliases are not allowed in {what}s", path) from None
     except UnicodeDecodeError:
         raise InputError(f"the {what} is not UTF-8 text", path) from None

@@ -140,7 +140,7 @@ def _arc_cubics(arc: se.Arc) -> list[list[float]]:
     ``CubicBezier`` and four ``Point`` objects built for each piece: on a drawing of circles
     and rounded corners that building was most of the time spent flattening.
     """
-    pieces = int(math.ceil(abs(arc.sweep) / ARC_PIECE_SWEEP))
+    pieces = math.ceil(abs(arc.sweep) / ARC_PIECE_SWEEP)
     if pieces == 0:
         return []
     step = arc.sweep / float(pieces)
