@@ -93,6 +93,21 @@ def _union(parts: list[BaseGeometry]) -> BaseGeometry:
     return shapely.union_all(parts)
 
 
+def _without(geometry: BaseGeometry, cutters: list[BaseGeometry]) -> BaseGeometry:
+    """``geometry`` less each of ``cutters``, one at a time, each that still meets what is left.
+
+    The same region as less their union, for less: a shape low in the order (a body under
+    twenty parts) is touched by many covers, and their union nodes each against all the
+    others, where most of what they overlap lies outside the shape; one at a time, only
+    what crosses the shape is noded, and a cover that meets nothing left is skipped."""
+    for cutter in cutters:
+        if geometry.is_empty:
+            break
+        if not cutter.is_empty and shapely.intersects(geometry, cutter):
+            geometry = geometry.difference(cutter)
+    return geometry
+
+
 def _covers_all(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry) -> bool:
     """Whether a shape's cover (:func:`_cover`) is all it paints: no part of it translucent."""
     return (fill.is_empty or shape.fill_alpha >= OPAQUE) and (stroke.is_empty or shape.stroke_alpha >= OPAQUE)
@@ -327,12 +342,7 @@ def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> lis
     painted = []
     for i, ((order, shape), fill, stroke) in enumerate(zip(shapes, fills, strokes, strict=True)):
         above = [covers.geometries[j] for j in covers.touching(i) if j > i]
-        hidden_above = _union(above)
-        visible_stroke = stroke.difference(hidden_above) if not stroke.is_empty and above else stroke
-        visible_fill = fill
-        if not fill.is_empty:
-            over_fill = [g for g in (hidden_above, stroke) if not g.is_empty]
-            if over_fill:
-                visible_fill = fill.difference(_union(over_fill))
+        visible_stroke = _without(stroke, above)
+        visible_fill = _without(fill, [*above, stroke])
         painted.append(Painted(order, shape, fill, stroke, visible_fill, visible_stroke, left_out[i]))
     return painted
