@@ -31,13 +31,15 @@ demo: $(BIN)/.installed
 
 # The in-process tests, on both cores, each core taking tests from the other's queue once its
 # own is done (worksteal: a few tests take seconds, and a core left idle at the end is wall
-# time); `make test-slow` runs the ones that start svgshade as its own process (serially:
-# they time signals).
+# time), each property test drawing half its examples; `make test-slow` runs the ones that
+# start svgshade as its own process (serially: they time signals), then every property test
+# with all its examples.
 test: $(BIN)/.installed
-	$(TEST_ENV) $(BIN)/python -m pytest -q -n 2 --dist worksteal -m "not process and not timed"
+	SVGSHADE_EXAMPLES=0.5 $(TEST_ENV) $(BIN)/python -m pytest -q -n 2 --dist worksteal -m "not process and not timed"
 
 test-slow: $(BIN)/.installed
 	$(TEST_ENV) $(BIN)/python -m pytest -q -m "process or timed"
+	$(TEST_ENV) $(BIN)/python -m pytest -q -n 2 --dist worksteal -m "property and not process and not timed"
 
 lint: $(BIN)/.installed
 	$(BIN)/ruff check .

@@ -22,6 +22,17 @@ T = TypeVar("T")
 
 ROOT = Path(__file__).resolve().parent.parent
 FIXTURES = ROOT / "fixtures"
+#: The share of each property test's examples a run draws: ``make test`` draws half
+#: (SVGSHADE_EXAMPLES=0.5), ``make test-slow`` and a plain ``pytest`` all of them.
+EXAMPLES_SHARE = float(os.environ.get("SVGSHADE_EXAMPLES", "1"))
+
+
+def examples(full: int) -> int:
+    """A property test's example count in this run: its ``full`` count, times :data:`EXAMPLES_SHARE`
+    (at least 20, so that a quick run still draws every kind its strategies draw)."""
+    return max(20, round(full * EXAMPLES_SHARE)) if EXAMPLES_SHARE < 1 else full
+
+
 #: Real drawings and animations beside the checkout (../shared/corpus, see its README.md;
 #: SVGSHADE_CORPUS names another place). Repository-snapshot material there (Kenney, Tux
 #: Paint, Lottie) is read from there, never copied into the project.

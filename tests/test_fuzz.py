@@ -5,13 +5,19 @@ Each case must succeed or fail with an InputError: no other exception, no hang.
 
 import random
 
+import pytest
 from fuzz_inputs import TINY_JOB, case, run_case, tiny_job
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from helpers import examples
 
+
+@pytest.mark.property
 @settings(
-    max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture]
+    max_examples=examples(150),
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
 )
 @given(
     kind=st.sampled_from(["svg", "job"]),
@@ -25,8 +31,11 @@ def test_mutated_inputs_never_crash_or_hang(tmp_path_factory, kind, seed_file, s
     assert run_case(kind, data, folder) is None
 
 
+@pytest.mark.property
 @settings(
-    max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture]
+    max_examples=examples(80),
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
 )
 @given(
     kind=st.sampled_from(["svg", "job"]),
@@ -41,8 +50,11 @@ def test_the_second_rounds_classes_never_crash_or_hang(tmp_path_factory, kind, s
     assert run_case(kind, data, folder) is None
 
 
+@pytest.mark.property
 @settings(
-    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture]
+    max_examples=examples(60),
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
 )
 @given(
     kind=st.sampled_from(["report", "message", "sweep"]),

@@ -12,6 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from helpers import examples
 from svgshade.animation.job import Job, LightTrack, ShadeJob, ShadowJob, job_text, load_job
 from svgshade.clicks import AreaUnion
 from svgshade.colour import Palette
@@ -142,8 +143,9 @@ def folder(tmp_path_factory) -> Path:
     return found
 
 
+@pytest.mark.property
 def test_a_job_written_and_read_back_is_the_same_job(folder):
-    @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @settings(max_examples=examples(150), deadline=None, suppress_health_check=[HealthCheck.too_slow])
     @given(jobs(folder))
     def check(job: Job) -> None:
         job.source.write_text(job_text(job, "a comment\nof two lines"))

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from shapely.geometry import Point, Polygon
 
 import svgshade
-from helpers import eq1_fraction
+from helpers import eq1_fraction, examples
 from svgshade.geometry.areas import make_area
 from svgshade.shading.engine import shade_in_area
 from svgshade.shading.walk import MAX_POINTS, Stop
@@ -87,7 +87,8 @@ def star(draw):
     return np.c_[radii * np.cos(angles), radii * np.sin(angles)]
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@pytest.mark.property
+@settings(max_examples=examples(60), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(
     outline=star(),
     azimuth=st.floats(0, 360),
@@ -109,7 +110,8 @@ def test_random_star_shapes_terminate_and_stay_inside(outline, azimuth, elevatio
     assert shade.geometry.difference(polygon).area <= 1e-9 * polygon.area
 
 
-@settings(max_examples=80, deadline=None)
+@pytest.mark.property
+@settings(max_examples=examples(80), deadline=None)
 @given(
     rx=st.floats(30, 120),
     ry=st.floats(30, 120),
@@ -148,7 +150,10 @@ def convex_polygon(draw):
 KITE = Polygon([(58, -52), (0, -34), (-24, 53), (26, 0)])
 
 
-@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@pytest.mark.property
+@settings(
+    max_examples=examples(80), deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much]
+)
 @example(hull=KITE, azimuth=235.0, elevation=13.0, u=0.5, v=0.25)
 @given(
     hull=convex_polygon(),

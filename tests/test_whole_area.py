@@ -21,7 +21,7 @@ from shapely.geometry.base import BaseGeometry
 
 import svgshade
 from benchmarks.bench_whole import SHAPES, outline_svg  # the benchmark's areas
-from helpers import eq1_fraction, iou
+from helpers import eq1_fraction, examples, iou
 from svgshade.geometry.analysis import Analysis
 
 SUNS = [svgshade.Sun(135, 40), svgshade.Sun(20, 30)]
@@ -149,7 +149,10 @@ def star_or_polygon(draw):
     return polygon
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@pytest.mark.property
+@settings(
+    max_examples=examples(60), deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much]
+)
 @given(
     polygon=star_or_polygon(),
     azimuth=st.floats(0, 360),
