@@ -103,3 +103,19 @@ def test_the_canvas_is_cut_in_pieces_where_geos_alone_cannot():
     free = sum(p.area for p in enclosed + open_)
     assert free == pytest.approx(frame.area - frame.intersection(walls.buffer(0)).area, rel=1e-4)
     assert len(enclosed) >= 10  # the face's areas, each enclosed by its outlines
+
+
+def test_cutting_one_at_a_time_leaves_what_cutting_by_the_union_leaves():
+    """``overlay.without``: a body less twenty overlapping discs, one at a time (skipping those
+    that miss what is left), is the body less their union, to a millionth of its area."""
+    import numpy as np
+
+    rng = np.random.default_rng(3)
+    body = shapely.Point(0, 0).buffer(50, quad_segs=32)
+    cutters = [shapely.Point(*rng.uniform(-80, 80, 2)).buffer(rng.uniform(5, 30)) for _ in range(20)]
+    cutters.append(box(500, 500, 510, 510))  # meets nothing: skipped
+    cut = overlay.without(body, cutters)
+    oracle = body.difference(shapely.union_all(cutters))
+    assert 0 < cut.area < body.area
+    assert cut.symmetric_difference(oracle).area <= 1e-6 * body.area
+    assert overlay.without(body, [body, *cutters]).is_empty

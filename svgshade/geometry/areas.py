@@ -495,7 +495,7 @@ class InkMap:
         if region is None:
             same = overlay.union_all([f.visible_fill for f in self.opaque_fills(paint)])
             near_ink = [self.ink[i] for i in self.ink_tree.query(same, predicate="intersects").tolist()]
-            region = overlay.difference(same, overlay.union_all(near_ink)) if near_ink else same
+            region = overlay.without(same, near_ink)
             self._paint_regions[paint] = region
         return region
 

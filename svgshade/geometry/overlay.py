@@ -65,6 +65,21 @@ def intersection_of(geometries: Iterable[BaseGeometry]) -> BaseGeometry:
     return common
 
 
+def without(geometry: BaseGeometry, cutters: Iterable[BaseGeometry]) -> BaseGeometry:
+    """``geometry`` less each of ``cutters``, one at a time, each that still meets what is left.
+
+    The same region as ``geometry`` less their union, for less where many cutters touch it
+    and overlap each other mostly outside it (a body under twenty parts, a paint's fills
+    under the ink): their union nodes each cutter against all the others; one at a time,
+    only what crosses ``geometry`` is noded, and a cutter that meets nothing left is skipped."""
+    for cutter in cutters:
+        if geometry.is_empty:
+            break
+        if not cutter.is_empty and shapely.intersects(geometry, cutter):
+            geometry = difference(geometry, cutter)
+    return geometry
+
+
 def union_all(geometries: Sequence[BaseGeometry]) -> BaseGeometry:
     """The union of ``geometries`` (an empty polygon for none)."""
     if not geometries:

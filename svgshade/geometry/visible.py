@@ -28,6 +28,7 @@ from shapely.geometry.base import BaseGeometry
 
 from ..drawing import Shape
 from ..errors import InputError
+from . import overlay
 from .ink import shape_fill_area, shape_ink
 from .outlines import meeting_outlines
 
@@ -91,21 +92,6 @@ def _union(parts: list[BaseGeometry]) -> BaseGeometry:
     if len(parts) == 2:
         return parts[0].union(parts[1])
     return shapely.union_all(parts)
-
-
-def _without(geometry: BaseGeometry, cutters: list[BaseGeometry]) -> BaseGeometry:
-    """``geometry`` less each of ``cutters``, one at a time, each that still meets what is left.
-
-    The same region as less their union, for less: a shape low in the order (a body under
-    twenty parts) is touched by many covers, and their union nodes each against all the
-    others, where most of what they overlap lies outside the shape; one at a time, only
-    what crosses the shape is noded, and a cover that meets nothing left is skipped."""
-    for cutter in cutters:
-        if geometry.is_empty:
-            break
-        if not cutter.is_empty and shapely.intersects(geometry, cutter):
-            geometry = geometry.difference(cutter)
-    return geometry
 
 
 def _covers_all(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry) -> bool:
@@ -342,7 +328,7 @@ def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> lis
     painted = []
     for i, ((order, shape), fill, stroke) in enumerate(zip(shapes, fills, strokes, strict=True)):
         above = [covers.geometries[j] for j in covers.touching(i) if j > i]
-        visible_stroke = _without(stroke, above)
-        visible_fill = _without(fill, [*above, stroke])
+        visible_stroke = overlay.without(stroke, above)
+        visible_fill = overlay.without(fill, [*above, stroke])
         painted.append(Painted(order, shape, fill, stroke, visible_fill, visible_stroke, left_out[i]))
     return painted
