@@ -20,7 +20,11 @@ INKSCAPE = "http://www.inkscape.org/namespaces/inkscape"
 readme_blocks = documented_blocks
 
 
-CONSOLE = [line[2:] for block in readme_blocks("console") for line in block.splitlines() if line.startswith("$ ")]
+# Each command once: a page shows the same command as another (the demo, a job's run), and
+# it writes the same files from the same inputs again.
+CONSOLE = list(
+    dict.fromkeys(line[2:] for block in readme_blocks("console") for line in block.splitlines() if line.startswith("$ "))
+)
 
 
 def split_args(line: str) -> list[str]:

@@ -178,6 +178,8 @@ def test_a_preview_that_cannot_render_leaves_every_output_as_it_was(tmp_path, ru
     import svgshade.io.render as render_module
 
     shutil.copytree(BUNDLED_BOUNCE, tmp_path / "bounce")
+    for extra in sorted((tmp_path / "bounce" / "frames").glob("*.svg"))[3:]:
+        extra.unlink()  # three frames make a batch as twelve do, in a quarter of the time
     slow = '<filter id="slow">' + '<feTurbulence baseFrequency="0.01" numOctaves="24"/>' * 1000 + "</filter>"
     for frame in (tmp_path / "bounce").rglob("*.svg"):
         text = frame.read_text()
