@@ -22,9 +22,8 @@ readme_blocks = documented_blocks
 
 # Each command once: a page shows the same command as another (the demo, a job's run), and
 # it writes the same files from the same inputs again.
-CONSOLE = list(
-    dict.fromkeys(line[2:] for block in readme_blocks("console") for line in block.splitlines() if line.startswith("$ "))
-)
+_SHOWN = [line[2:] for block in readme_blocks("console") for line in block.splitlines() if line.startswith("$ ")]
+CONSOLE = list(dict.fromkeys(_SHOWN))
 
 
 def split_args(line: str) -> list[str]:
