@@ -131,16 +131,15 @@ def test_a_tone_that_is_none_is_refused(names, overrides, message):
         ToneSet.of(names, overrides)
 
 
-def test_a_toned_shade_is_the_plain_one_on_the_tones_finer_grid(tmp_path):
-    """Without tones a shade is as before (tests/test_golden.py holds it); with them it is
-    contoured on the grid its tones are, three times finer, so that they nest: it moves by
-    under a tenth of a cell."""
+def test_a_toned_shade_is_the_plain_one_and_each_tone_a_path_of_its_own(tmp_path):
+    """Without tones a shade is as before (tests/test_golden.py holds it); with them it is the
+    same region (its tones are read off the same grid), and each tone is written as its own path."""
     drawing = disc_drawing(tmp_path)
     sun = svgshade.Sun(135, 35)
     plain = svgshade.build_shade(drawing, sun, (100, 100))
     toned = svgshade.build_shade(drawing, sun, (100, 100), tones=ALL)
     assert plain.tones == ()
-    assert plain.geometry.symmetric_difference(toned.geometry).area < 0.01 * plain.geometry.area
+    assert plain.geometry.symmetric_difference(toned.geometry).area < 1e-9 * plain.geometry.area
     written = tmp_path / "t.svg"
     svgshade.write_svg(drawing, [toned], written)
     paths = written.read_text().count('data-tone="')

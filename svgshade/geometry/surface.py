@@ -88,8 +88,10 @@ SOLVER_TOLERANCE = 1e-4
 SOLVER_STEPS = 2000
 #: Rings of nodes the field is carried past the silhouette (the contour's reach outside).
 CARRY_RINGS = 3
-#: A tone off zero is contoured on a grid this many times finer (:attr:`Surface.refined`).
-TONE_REFINEMENT = 2
+#: A tone off zero is contoured on a grid this many times finer (:attr:`Surface.refined`):
+#: on the plain grid itself. On a disc its terminator keeps within a quarter of a percent of
+#: the radius of the sphere's there (two thousandths, twice finer, at twice the toned relight).
+TONE_REFINEMENT = 1
 #: Surfaces a :class:`SurfaceMemo` keeps, the most recently used.
 MEMO_SURFACES = 64
 
@@ -124,8 +126,11 @@ class Surface:
         """The surface on a grid :data:`TONE_REFINEMENT` times finer, its normals interpolated
         bilinearly between the nodes (exactly, where the field is linear, as on a disc), kept:
         a tone off zero can be a band along the silhouette thinner than a cell, and its
-        threshold bends ``n . l`` within a cell more than the shade's does."""
+        threshold bends ``n . l`` within a cell more than the shade's does. At a refinement of
+        1, the surface itself."""
         k = TONE_REFINEMENT
+        if k == 1:
+            return self
         xs = np.interp(np.arange((len(self.xs) - 1) * k + 1) / k, np.arange(len(self.xs)), self.xs)
         ys = np.interp(np.arange((len(self.ys) - 1) * k + 1) / k, np.arange(len(self.ys)), self.ys)
         gx, gy = np.meshgrid(xs, ys)

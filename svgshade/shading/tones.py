@@ -23,6 +23,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Literal, get_args
 
+import shapely
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
@@ -123,16 +124,25 @@ def tone_regions(
         if region.is_empty:
             clipped: BaseGeometry = Polygon()
         elif name == "rim":  # in the area: a rim light catches the shadow side too
-            clipped = region.intersection(area.polygon)
+            clipped = _clipped(region, area.polygon)
         elif name == "highlight":  # in the area, off the shade
-            clipped = region.intersection(area.polygon)
-            clipped = clipped.difference(shade) if not shade.is_empty else clipped
+            clipped = _clipped(region, area.polygon)
+            clipped = clipped.difference(shade) if shapely.intersects(clipped, shade) else clipped
         else:  # a shadow inside the shade, which lies in the area already
             clipped = region.intersection(shade)
         if protect is not None and not clipped.is_empty:
             clipped = clipped.difference(protect)
         found.append(Tone(name, threshold, joined_polygons(clipped, TONE_CRUMB_FRACTION * area.outline.area)))
     return tuple(found)
+
+
+def _clipped(region: BaseGeometry, within: BaseGeometry) -> BaseGeometry:
+    """``region`` clipped to ``within`` (an area's polygon, or a shade): as it is where it lies
+    inside already, as a highlight mostly does, with no overlay. The test is a prepared
+    geometry's, which an area's polygon keeps for every relight: microseconds, where the
+    overlay against an outline of thousands of vertices costs most of a tone."""
+    shapely.prepare(within)
+    return region if shapely.contains_properly(within, region) else region.intersection(within)
 
 
 def _tone_region(
@@ -142,11 +152,12 @@ def _tone_region(
     any of them gives it, a shadow tone where all of them do.
 
     ``surface`` is the form's refined one (:data:`~svgshade.geometry.surface.TONE_REFINEMENT`
-    times finer): off zero a tone can be a band along the rim thinner than a cell of the
-    plain grid. Twice finer, its linear contour keeps a second shadow's and a highlight's
-    terminator within about two thousandths of a disc's radius of the sphere's (three times
-    finer did no better, at twice the nodes to contour); the shade's own, on the plain grid,
-    keeps within eight thousandths."""
+    times finer; now the plain grid). Off zero a tone can be a band along the rim thinner than
+    a cell; its contour through ``nz^2`` run on past the silhouette (:meth:`Surface.below
+    <svgshade.geometry.surface.Surface.below>`) still keeps a second shadow's and a
+    highlight's terminator within a quarter of a percent of a disc's radius of the sphere's,
+    as the shade's own keeps (twice finer: a tenth of a percent, at twice the toned relight's
+    cost)."""
 
     def under(lit_by: Light) -> BaseGeometry:
         below = surface.below(lit_by, threshold, concave)
