@@ -7,7 +7,9 @@
 - Ten shades relit, each on its own 400-vertex outline, in one process, each given as path
   data for the page as the studio's view does. The aim: at most 5 ms.
 - A relight of the same form with every tone on (a second shadow and a highlight, issue 26):
-  the aim is at most twice the plain relight.
+  the aim is at most twice the plain relight. Given three ways: the cheapest toned relight
+  over the cheapest plain one (nine suns each), each sun's toned over its plain, and all nine
+  toned together over all nine plain (what a sweep of the light costs).
 - A frame of the bundled animation (``svgshade demo``'s job, 12 frames, its clicks carried
   through them), per construction: the surface must cost no more than the chords.
 
@@ -87,10 +89,14 @@ def measure(size: str) -> dict[str, Any]:
     area = make_area((0.0, 0.0), outline)
     shade_in_area(area, sun)
     suns = [svgshade.Sun(azimuth, 40) for azimuth in range(0, 360, 10)]
-    relight = min(best_of(partial(shade_in_area, area, s), repeat) for s in suns[::4])
     every_tone = ToneSet.of("shadow,shadow2,highlight")
-    shade_in_area(area, sun, tones=every_tone)  # the finer grid the tones read, built once
-    toned = min(best_of(partial(shade_in_area, area, s, tones=every_tone), repeat) for s in suns[::4])
+    shade_in_area(area, sun, tones=every_tone)
+    # Each light plain and toned in turn, so that both see the machine alike.
+    plain_each, toned_each = [], []
+    for s in suns[::4]:
+        plain_each.append(best_of(partial(shade_in_area, area, s), repeat))
+        toned_each.append(best_of(partial(shade_in_area, area, s, tones=every_tone), repeat))
+    relight, toned = min(plain_each), min(toned_each)
     ten = [make_area((110.0 * i, 0.0), lobed(400, 110.0 * i)) for i in range(10)]
     for a in ten:
         shade_in_area(a, sun)
@@ -104,6 +110,8 @@ def measure(size: str) -> dict[str, Any]:
         "first_s": first,
         "relight_s": relight,
         "toned_s": toned,
+        "toned_ratios": [t / p for t, p in zip(toned_each, plain_each, strict=True)],  # light by light
+        "toned_over_plain": sum(toned_each) / sum(plain_each),  # over every light together
         "ten_s": best_of(relight_ten, repeat),
         "frame_s": frame_s,
         "frames": frames,
@@ -114,6 +122,7 @@ def table(result: dict[str, Any]) -> str:
     """The Speed page's table of the surface construction's costs against its aims."""
     first, relight, ten, toned = (result[k] * 1e3 for k in ("first_s", "relight_s", "ten_s", "toned_s"))
     frame = {k: v * 1e3 for k, v in result["frame_s"].items()}
+    ratios, over = result["toned_ratios"], result["toned_over_plain"]
     return "\n".join(
         [
             measured_on(result),
@@ -124,8 +133,9 @@ def table(result: dict[str, Any]) -> str:
             f"| relight of a built form (2,000 vertices) | {relight:.2f} ms ({PAPER_MS / relight:.0f}x the paper's"
             f" {PAPER_MS:g} ms) | <= {AIM_RELIGHT_MS:g} ms |",
             f"| ten shades relit, 400 vertices each, as path data | {ten:.1f} ms | <= {AIM_TEN_MS:g} ms |",
-            f"| relight with every tone on (2,000 vertices) | {toned:.2f} ms ({toned / relight:.0f}x the plain"
-            f" relight) | <= {AIM_TONES:g}x |",
+            f"| relight with every tone on (2,000 vertices) | {toned:.2f} ms ({toned / relight:.1f}x the plain"
+            f" relight; under the same light {min(ratios):.1f}-{max(ratios):.1f}x, {over:.1f}x over the"
+            f" {len(ratios)} lights) | <= {AIM_TONES:g}x |",
             f"| a frame of the bundled animation ({result['frames']} frames), surface | {frame['surface']:.1f} ms"
             f" | <= chords |",
             f"| the same, chords | {frame['chords']:.1f} ms | |",
