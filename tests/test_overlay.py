@@ -105,17 +105,28 @@ def test_the_canvas_is_cut_in_pieces_where_geos_alone_cannot():
     assert len(enclosed) >= 10  # the face's areas, each enclosed by its outlines
 
 
-def test_cutting_one_at_a_time_leaves_what_cutting_by_the_union_leaves():
-    """``overlay.without``: a body less twenty overlapping discs, one at a time (skipping those
-    that miss what is left), is the body less their union, to a millionth of its area."""
+@pytest.mark.parametrize("count", [20, 2 * overlay.ONE_BY_ONE])
+def test_cutting_one_at_a_time_leaves_what_cutting_by_the_union_leaves(count, monkeypatch):
+    """``overlay.without``: a body less overlapping discs, one at a time (skipping those that
+    miss what is left), is the body less their union, to a millionth of its area; past
+    :data:`~svgshade.geometry.overlay.ONE_BY_ONE` of them it is one cut by their union (one
+    at a time, each cut costs what is left: quadratic on a paint spread over a tiling)."""
     import numpy as np
 
     rng = np.random.default_rng(3)
     body = shapely.Point(0, 0).buffer(50, quad_segs=32)
-    cutters = [shapely.Point(*rng.uniform(-80, 80, 2)).buffer(rng.uniform(5, 30)) for _ in range(20)]
+    cutters = [shapely.Point(*rng.uniform(-60, 60, 2)).buffer(rng.uniform(3, 12)) for _ in range(count)]
     cutters.append(box(500, 500, 510, 510))  # meets nothing: skipped
+    cuts = []
+    difference = overlay.difference
+    monkeypatch.setattr(overlay, "difference", lambda a, b: cuts.append(b) or difference(a, b))
     cut = overlay.without(body, cutters)
     oracle = body.difference(shapely.union_all(cutters))
     assert 0 < cut.area < body.area
     assert cut.symmetric_difference(oracle).area <= 1e-6 * body.area
-    assert overlay.without(body, [body, *cutters]).is_empty
+    meeting = sum(1 for c in cutters if c.intersects(body))
+    if meeting > overlay.ONE_BY_ONE:
+        assert len(cuts) == 1
+    else:
+        assert 1 < len(cuts) <= meeting
+    assert overlay.without(body, [body, *cutters]).area <= 1e-9 * body.area

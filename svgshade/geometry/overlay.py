@@ -65,6 +65,13 @@ def intersection_of(geometries: Iterable[BaseGeometry]) -> BaseGeometry:
     return common
 
 
+#: More cutters than this that meet the geometry are joined first (:func:`without`): each
+#: difference costs the size of what is left, so one at a time is quadratic where a paint's
+#: region spans a whole tiling under hundreds of lines (Inkscape's tesselation-P3: three
+#: minutes, against one second for the union).
+ONE_BY_ONE = 32
+
+
 def without(geometry: BaseGeometry, cutters: Iterable[BaseGeometry]) -> BaseGeometry:
     """``geometry`` less each of ``cutters``, one at a time, each that still meets what is left.
 
@@ -72,10 +79,13 @@ def without(geometry: BaseGeometry, cutters: Iterable[BaseGeometry]) -> BaseGeom
     and overlap each other mostly outside it (a body under twenty parts, a paint's fills
     under the ink): their union nodes each cutter against all the others; one at a time,
     only what crosses ``geometry`` is noded, and a cutter that meets nothing left is skipped."""
-    for cutter in cutters:
+    meeting = [c for c in cutters if not c.is_empty and shapely.intersects(geometry, c)]
+    if len(meeting) > ONE_BY_ONE:
+        return difference(geometry, union_all(meeting))
+    for cutter in meeting:
         if geometry.is_empty:
             break
-        if not cutter.is_empty and shapely.intersects(geometry, cutter):
+        if shapely.intersects(geometry, cutter):
             geometry = difference(geometry, cutter)
     return geometry
 
