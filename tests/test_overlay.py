@@ -119,7 +119,12 @@ def test_cutting_one_at_a_time_leaves_what_cutting_by_the_union_leaves(count, mo
     cutters.append(box(500, 500, 510, 510))  # meets nothing: skipped
     cuts = []
     difference = overlay.difference
-    monkeypatch.setattr(overlay, "difference", lambda a, b: cuts.append(b) or difference(a, b))
+
+    def counted(a, b):
+        cuts.append(b)
+        return difference(a, b)
+
+    monkeypatch.setattr(overlay, "difference", counted)
     cut = overlay.without(body, cutters)
     oracle = body.difference(shapely.union_all(cutters))
     assert 0 < cut.area < body.area
