@@ -78,7 +78,8 @@ def without(geometry: BaseGeometry, cutters: Iterable[BaseGeometry]) -> BaseGeom
     The same region as ``geometry`` less their union, for less where many cutters touch it
     and overlap each other mostly outside it (a body under twenty parts, a paint's fills
     under the ink): their union nodes each cutter against all the others; one at a time,
-    only what crosses ``geometry`` is noded, and a cutter that meets nothing left is skipped."""
+    only what crosses ``geometry`` is noded, and a cutter that meets nothing left is skipped.
+    Past :data:`ONE_BY_ONE` cutters that meet it, it is cut once by their union."""
     meeting = [c for c in cutters if not c.is_empty and shapely.intersects(geometry, c)]
     if len(meeting) > ONE_BY_ONE:
         return difference(geometry, union_all(meeting))
