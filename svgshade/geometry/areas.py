@@ -32,7 +32,7 @@ from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
 from .ink import shape_fill_area, shape_ink
 from .parts import Parts, parts_of
 from .rays import Walls
-from .surface import Heights, Surface, SurfaceMemo, heights, inflate
+from .surface import Heights, Surface, SurfaceMemo, exact_key, heights, inflate
 from .visible import NO_FILL, NO_INK, Painted, PaintKey, computed_or_left_out, paint_in_order
 
 #: The paper's "pixel" (minimum search interval, bilateral sigma_1) is this
@@ -98,7 +98,7 @@ class Form:
     def part_heights(self, part: BaseGeometry) -> Heights:
         """The heights of ``part`` of the form (a lock of hair drawn over the face, of the hair
         drawn behind it) as a volume of its own, built once for each part."""
-        key = shapely.to_wkb(part, hex=False, output_dimension=2)
+        key = exact_key(part)
         found = self._part_heights.get(key)
         if found is None:
             found = self._part_heights[key] = heights(part)
@@ -128,7 +128,7 @@ class Form:
         if not lines and parts is None:
             return self
         creases = shapely.union_all(list(lines)) if lines else None
-        key = (b"" if creases is None else shapely.to_wkb(creases, hex=False, output_dimension=2), parts is not None)
+        key = (exact_key(creases), parts is not None)
         if key not in self._shaped:
             self._shaped[key] = Form(self.silhouette, creases, parts)
         return self._shaped[key]

@@ -88,10 +88,6 @@ SOLVER_TOLERANCE = 1e-4
 SOLVER_STEPS = 2000
 #: Rings of nodes the field is carried past the silhouette (the contour's reach outside).
 CARRY_RINGS = 3
-#: A tone off zero is contoured on a grid this many times finer (:attr:`Surface.refined`):
-#: on the plain grid itself. On a disc its terminator keeps within a quarter of a percent of
-#: the radius of the sphere's there (two thousandths, twice finer, at twice the toned relight).
-TONE_REFINEMENT = 1
 #: Surfaces a :class:`SurfaceMemo` keeps, the most recently used.
 MEMO_SURFACES = 64
 
@@ -120,22 +116,6 @@ class Surface:
         """The nodes' x and y (rows, columns each), kept: every relight contours over them."""
         gx, gy = np.meshgrid(self.xs, self.ys)
         return gx, gy
-
-    @cached_property
-    def refined(self) -> Surface:
-        """The surface on a grid :data:`TONE_REFINEMENT` times finer, its normals interpolated
-        bilinearly between the nodes (exactly, where the field is linear, as on a disc), kept:
-        a tone off zero can be a band along the silhouette thinner than a cell, and its
-        threshold bends ``n . l`` within a cell more than the shade's does. At a refinement of
-        1, the surface itself."""
-        k = TONE_REFINEMENT
-        if k == 1:
-            return self
-        xs = np.interp(np.arange((len(self.xs) - 1) * k + 1) / k, np.arange(len(self.xs)), self.xs)
-        ys = np.interp(np.arange((len(self.ys) - 1) * k + 1) / k, np.arange(len(self.ys)), self.ys)
-        gx, gy = np.meshgrid(xs, ys)
-        nx, ny = self._normals_at(np.stack([gx.ravel(), gy.ravel()], axis=1))
-        return Surface(xs=xs, ys=ys, nx=nx.reshape(gx.shape), ny=ny.reshape(gx.shape))
 
     @cached_property
     def every_node(self) -> np.ndarray:
@@ -189,11 +169,6 @@ class Surface:
         """Where the surface faces away from ``light`` (``n . l < 0``), as polygons over the
         grid's extent, not yet clipped to the form."""
         return self.where_positive(self.unlit(light, concave))
-
-    def _normals_at(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The in-plane normal (k,) each at ``points`` (k, 2), bilinear between the nodes."""
-        (nx, ny), _ = bilinear(self.xs, self.ys, points[:, 0], points[:, 1], self.nx, self.ny)
-        return nx, ny
 
     def where_positive(self, values: np.ndarray) -> BaseGeometry:
         """Where ``values`` (rows, columns, finite) are above 0, contoured with linear
@@ -341,6 +316,12 @@ def _ridge(d: np.ndarray) -> np.ndarray:
     return d.ravel()[flat].reshape(rows, cols)
 
 
+def exact_key(geometry: BaseGeometry | None) -> bytes:
+    """A key for what is built from ``geometry``: its coordinates to the last bit (its 2D WKB;
+    empty for none), so that what is found under it is what the geometry would build."""
+    return b"" if geometry is None else shapely.to_wkb(geometry, hex=False, output_dimension=2, include_srid=False)
+
+
 class SurfaceMemo:
     """The surfaces one run has inflated, by their form's exact outline: a pose an animation
     holds, or draws again (a bounce's way down and up, a cycle's frames), is inflated once.
@@ -359,9 +340,7 @@ class SurfaceMemo:
     def inflated(self, form: BaseGeometry, creases: BaseGeometry | None = None, parts: Parts | None = None) -> Surface:
         """``inflate(form, creases=creases, parts=parts)``, built only if this memo has not built
         it already."""
-        key = shapely.to_wkb(form, hex=False, output_dimension=2, include_srid=False)
-        for extra in (creases, None if parts is None else parts.cuts):
-            key += b"|" + (b"" if extra is None else shapely.to_wkb(extra, hex=False, output_dimension=2))
+        key = b"|".join(exact_key(g) for g in (form, creases, None if parts is None else parts.cuts))
         found = self._kept.get(key)
         if found is not None:
             self._kept.move_to_end(key)

@@ -208,9 +208,9 @@ def _overlap(front: Area, back: Area) -> _Overlap | None:
     return _Overlap(caster, whole, receiver)
 
 
-def _lies_over(front: Area, back: Area) -> bool:
-    """Whether something of ``front`` is drawn over ``back`` and overlaps or touches it."""
-    overlap = _overlap(front, back)
+def _lies_over(front: Area, back: Area, overlap: _Overlap | None) -> bool:
+    """Whether something of ``front`` is drawn over ``back`` (``overlap``: what of it is) and
+    overlaps or touches it."""
     if overlap is None:
         return False
     # Across the line drawn between them, however thick: a share of the larger form's size.
@@ -229,12 +229,13 @@ def with_cast_shadows(
     by_name = {s.name: s for s in shades}
     found: dict[str, list[BaseGeometry]] = {}
     place = {s.name: i for i, s in enumerate(shades)}
-    pairs = sorted(_steps_behind(shades).items(), key=lambda pair: (place[pair[0][0]], place[pair[0][1]]))
+    overlaps = {(f.name, b.name): _overlap(f.area, b.area) for f in shades for b in shades if b is not f}
+    pairs = sorted(_steps_behind(shades, overlaps).items(), key=lambda pair: (place[pair[0][0]], place[pair[0][1]]))
     for (front_name, back_name), count in pairs:  # in the shades' order, fronts then backs
         if (front_name, back_name) in dragged:
             continue
         front, back = by_name[front_name], by_name[back_name]
-        overlap = _overlap(front.area, back.area)
+        overlap = overlaps[(front_name, back_name)]
         if overlap is None:  # through others, but nothing of it is drawn over this one
             continue
         form = front.area.form
@@ -254,11 +255,18 @@ def with_cast_shadows(
     return [_merged(shade, found[shade.name]) if shade.name in found else shade for shade in shades]
 
 
-def _steps_behind(shades: Sequence[Shade]) -> dict[tuple[str, str], int]:
+def _steps_behind(
+    shades: Sequence[Shade], overlaps: dict[tuple[str, str], _Overlap | None]
+) -> dict[tuple[str, str], int]:
     """For each (front, back) pair of shade names where the front form lies over the back
-    one, directly or through others, the fewest steps between them."""
+    one, directly or through others, the fewest steps between them; ``overlaps`` says what of
+    each front is drawn over each back (:func:`_overlap`)."""
     over = {
-        front.name: [back.name for back in shades if back is not front and _lies_over(front.area, back.area)]
+        front.name: [
+            back.name
+            for back in shades
+            if back is not front and _lies_over(front.area, back.area, overlaps[(front.name, back.name)])
+        ]
         for front in shades
     }
     found: dict[tuple[str, str], int] = {}

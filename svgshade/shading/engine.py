@@ -369,7 +369,7 @@ def shade_in_area(
     necks part it (a head on its neck, a hand at its wrist: :mod:`svgshade.geometry.parts`).
     Each is asked for on its own; the surface construction and the tones read the shaped
     surface."""
-    # The shade's own threshold moved off 0 is read off the tones' grid, as they are; at 0
+    # The shade's own threshold moved off 0 is read as the tones are; at 0
     # (the default) the shade is the plain one, so turning tones on never moves the shade.
     threshold = tones.shadow_threshold or None
     form = area.form.shaped(area.crease_lines if creases else (), parted=parts)
@@ -521,9 +521,8 @@ def _on_surface(
     surface = form.surface_from(surfaces)  # the area's form, or that form creased or parted
     if threshold is None:  # n . l < 0, contoured through the smooth quantity without a kink
         region = surface.region(light, concave)
-    else:  # a shadow tone's threshold set off 0: n . l < threshold on the tones' grid
-        fine = surface.refined
-        region = fine.where_positive(fine.below(light, threshold, concave))
+    else:  # a shadow tone's threshold set off 0: n . l < threshold, as the tones are read
+        region = surface.where_positive(surface.below(light, threshold, concave))
     geometry = _clean(region.intersection(area.polygon), area) if not region.is_empty else Polygon()
     line = LineWhenAsked(partial(_longest_run_line, area, light, concave))
     pieces = int(shapely.get_num_geometries(geometry)) if not geometry.is_empty else 0

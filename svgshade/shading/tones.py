@@ -116,7 +116,7 @@ def tone_regions(
     ink): a second shadow inside ``shade``, a highlight outside it. With further key lights
     ``other_keys``, a shadow tone is where every key light leaves it (the intersection) and
     the highlight is where any one gives it (the union)."""
-    surface = (form or area.form).surface_from(surfaces).refined  # ``form``: the area's, or shaped
+    surface = (form or area.form).surface_from(surfaces)  # ``form``: the area's, or shaped
     found = []
     for name, threshold in tones.extra:
         keys = (tones.rim,) if name == "rim" and tones.rim is not None else (light, *other_keys)
@@ -151,13 +151,12 @@ def _tone_region(
     """Where tone ``name`` lies on ``surface`` under the key lights ``keys``: a lit tone where
     any of them gives it, a shadow tone where all of them do.
 
-    ``surface`` is the form's refined one (:data:`~svgshade.geometry.surface.TONE_REFINEMENT`
-    times finer; now the plain grid). Off zero a tone can be a band along the rim thinner than
-    a cell; its contour through ``nz^2`` run on past the silhouette (:meth:`Surface.below
-    <svgshade.geometry.surface.Surface.below>`) still keeps a second shadow's and a
-    highlight's terminator within a quarter of a percent of a disc's radius of the sphere's,
-    as the shade's own keeps (twice finer: a tenth of a percent, at twice the toned relight's
-    cost)."""
+    ``surface`` is the form's, on the shade's own grid. Off zero a tone can be a band along the
+    rim thinner than a cell; its contour through ``nz^2`` run on past the silhouette
+    (:meth:`Surface.below <svgshade.geometry.surface.Surface.below>`) still keeps a second
+    shadow's and a highlight's terminator within a quarter of a percent of a disc's radius of
+    the sphere's, as the shade's own keeps. A grid twice finer kept a tenth of a percent, at
+    twice the toned relight's cost."""
 
     def under(lit_by: Light) -> BaseGeometry:
         below = surface.below(lit_by, threshold, concave)
