@@ -4,7 +4,9 @@ in front.
 Oracles: the shadow a hemisphere raised by the depth gap casts on a plane, in closed form
 (the convex hull of its points moved along the light); the painter's order itself (swapped,
 the shadow goes the other way); the paper's own drag, which keeps its pair; a real drawing
-(the Tux Paint toadstool) rendered with every ink pixel kept.
+(the Tux Paint toadstool) rendered with every ink pixel kept. Within one form: an arm its two
+lines close off, raised by the gap, throws its shadow no further than its height allows, and on
+the far side alone (the Streamline monkey's arm on its body).
 """
 
 from __future__ import annotations
@@ -265,8 +267,9 @@ def test_the_toadstools_cap_shadows_its_collar_and_stem():
     [
         ("fixtures/twemoji/1f981.svg", ("area:1", "area:2", "area:3"), "135,35"),  # the face over the mane
         ("toadstool", ("area:1", "area:2", "area:4"), "90,40"),  # the cap over the collar over the stem
+        ("fixtures/streamline/monkey.svg", ("area:1",), "135,40"),  # the arm over the body, one area
     ],
-    ids=["twemoji-lion", "tuxpaint-toadstool"],
+    ids=["twemoji-lion", "tuxpaint-toadstool", "streamline-monkey"],
 )
 def test_cast_shadows_rendered_keep_every_ink_pixel_and_darken_only_the_receivers(tmp_path, run, drawing, seeds, sun):
     """Rendered, the cast shadows keep every dark ink pixel of the drawing, darken pixels
@@ -355,3 +358,61 @@ def test_under_two_key_lights_the_chins_shadow_is_where_neither_reaches(tmp_path
     common = under_key.intersection(under_fill)
     assert under_both.difference(common).area < 0.02 * under_both.area
     assert under_both.area < 0.9 * min(under_key.area, under_fill.area)
+
+
+#: A body with an arm drawn over it as two edges run in from its outline, the gap between
+#: their inner ends (20) left open where the arm joins the shoulder: the arm is box(20, 100, 140, 140).
+BODY_WITH_ARM = (
+    '<rect x="20" y="20" width="200" height="200" fill="#c08050" stroke="#000" stroke-width="2"/>'
+    '<path d="M20,100 L140,100" fill="none" stroke="#000" stroke-width="2"/>'
+    '<path d="M20,140 L140,140 L140,120" fill="none" stroke="#000" stroke-width="2"/>'
+)
+
+
+def test_an_arm_its_own_lines_close_off_shadows_the_body_beyond_it_and_not_the_lit_side(tmp_path):
+    """Lit from the left, the arm (a tube 40 wide raised by the gap, its end a dome of the
+    heights' circular sections, ``h = sqrt(t (40 - t))`` a distance ``t`` in from its end)
+    shadows the body just past its end, as far as the highest ray over that dome reaches:
+    ``gap run + max over t of (h(t) run - t)``, ``run`` being ``1 / tan e``. Lit from the
+    right, its shadow falls off the body (the outline it runs from): nothing is cast."""
+    analysis = analysis_of(tmp_path, BODY_WITH_ARM, "0 0 240 240")
+    left = svgshade.Sun(180, 40)
+    body = svgshade.build_shade(analysis, left, (180, 60), name="body")
+    (arm,) = body.area.front_parts
+    assert iou(arm, shapely.box(20, 100, 140, 140)) > 0.97
+    (after,) = with_cast_shadows([body], CastSettings())
+    cast = after.geometry.difference(body.geometry)
+    gap, run = DEPTH_GAP_SHARE * 20.0, 1 / math.tan(math.radians(40))
+    t = np.linspace(0.0, 20.0, 2001)
+    reach = gap * run + float((np.sqrt(t * (40 - t)) * run - t).max())
+    x0, y0, x1, y1 = cast.bounds
+    assert x0 >= 140 - 1.0
+    assert x1 == pytest.approx(140 + reach, abs=1.5)
+    assert y0 >= 95  # beside the arm, along the light
+    assert y1 <= 145
+    assert cast.area > 0.5 * 40 * (reach - gap * run)
+    right = svgshade.Sun(0, 40)
+    lit = svgshade.build_shade(analysis, right, (180, 60), name="body")
+    assert with_cast_shadows([lit], CastSettings())[0].geometry.equals(lit.geometry)
+
+
+def test_the_streamline_monkeys_arm_shadows_its_body():
+    """The monkey's body and arm are one paint in one outline; the arm is drawn over the body
+    by its sleeve's lower edge and its forearm's upper edge, each run in from the outline. Lit
+    from the upper left, the arm shadows the body below and right of it, and nothing of that
+    lies on the arm or on its lit side. (Streamline Emojis, fixtures/streamline, CC BY 4.0.)"""
+    from helpers import FIXTURES
+
+    analysis = svgshade.Analysis(svgshade.read_svg(FIXTURES / "streamline" / "monkey.svg"))
+    sun = svgshade.Sun(135, 40)
+    body = svgshade.build_shade(analysis, sun, (17.64, 38.73), name="body")
+    (arm,) = body.area.front_parts
+    assert arm.covers(shapely.Point(18.5, 31.0))  # the forearm
+    assert arm.covers(shapely.Point(8.0, 29.7))  # the hand
+    assert not arm.intersects(shapely.Point(27.0, 36.0))  # the belly
+    (after,) = with_cast_shadows([body], CastSettings())
+    cast = after.geometry.difference(body.geometry)
+    assert cast.area > 0.02 * body.area.polygon.area
+    assert cast.intersection(arm).area < 1e-6 * cast.area
+    travel = np.asarray(sun.direction)
+    assert np.dot(np.asarray(cast.centroid.coords[0]) - np.asarray(arm.centroid.coords[0]), travel) > 0

@@ -2,7 +2,9 @@
 
 The oracles: where a dumbbell's and a head's necks are, by construction; a head parted from
 its neck shades as the same head drawn alone does (the sphere's crescent, closed at the chin);
-a part blended into a wider neighbour (an ear) shades as the uncut form does there.
+a part blended into a wider neighbour (an ear) shades as the uncut form does there. Two lines
+run in from an outline close off the part between them, by construction; one line, or two
+whose ends lie far apart, close nothing.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from shapely.geometry import LineString, Point, Polygon, box
 import svgshade
 from helpers import iou
 from svgshade.geometry.areas import Form, make_area
-from svgshade.geometry.parts import neck_cuts, parts_of
+from svgshade.geometry.parts import InkLine, lined_parts, neck_cuts, parts_of
 from svgshade.geometry.surface import SurfaceMemo
 from svgshade.shading.engine import shade_in_area
 
@@ -131,3 +133,36 @@ def test_parts_and_creases_are_switched_each_on_its_own():
     surfaces = [f.surface.nx for f in (form, parted, creased, both)]
     for a, b in itertools.combinations(surfaces, 2):
         assert not np.array_equal(a, b)
+
+
+BODY = box(0, 0, 100, 100)
+
+
+def ink_lines(*paths: list[tuple[float, float]], width: float = 2.0) -> list[InkLine]:
+    return [InkLine(LineString(p), width) for p in paths]
+
+
+@pytest.mark.parametrize("reverse", [False, True], ids=["drawn-inward", "drawn-outward"])
+def test_two_lines_run_in_from_the_outline_close_off_the_arm_between_them(reverse):
+    """An arm drawn over a body as its two edges, each run in from the body's outline, the
+    gap between their inner ends (10) left open: the part is the arm, however the lines run."""
+    upper: list[tuple[float, float]] = [(0, 40), (60, 40)]
+    lower: list[tuple[float, float]] = [(0, 60), (60, 60), (60, 50)]
+    lines = ink_lines(*(p[::-1] if reverse else p for p in (upper, lower)))
+    (part,) = lined_parts(BODY, lines)
+    assert iou(part, box(0, 40, 60, 60)) > 0.999
+
+
+@pytest.mark.parametrize(
+    "paths",
+    [
+        ([(0, 40), (60, 40)],),  # one line: a fold, no part
+        ([(0, 40), (30, 40)], [(0, 60), (30, 60)]),  # inner ends 20 apart, lines of 30: open
+        ([(0, 40), (100, 40)], [(0, 60), (60, 60), (60, 50)]),  # a line across the form, outline to outline
+        ([(20, 40), (60, 40)], [(20, 60), (60, 60), (60, 50)]),  # lines drawn inside, off the outline
+        ([(0, 40), (60, 40)], [(0, 42), (60, 42), (60, 41)]),  # a sliver between them: no part
+    ],
+    ids=["one-line", "ends-far-apart", "across", "inside", "sliver"],
+)
+def test_lines_that_do_not_close_a_part_give_none(paths):
+    assert lined_parts(BODY, ink_lines(*paths)) == ()

@@ -30,7 +30,7 @@ from . import overlay
 from .canvas import UnpaintedCanvas
 from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
 from .ink import shape_fill_area, shape_ink
-from .parts import Parts, parts_of
+from .parts import InkLine, Parts, lined_parts, parts_of
 from .rays import Walls
 from .surface import Heights, Surface, SurfaceMemo, exact_key, heights, inflate
 from .visible import NO_FILL, NO_INK, Painted, PaintKey, computed_or_left_out, paint_in_order
@@ -179,6 +179,9 @@ class Area:
     form: Form
     order: int | None = None
     strata: tuple[Stratum, ...] = ()
+    #: Parts of the area its own lines close off (:func:`svgshade.geometry.parts.lined_parts`:
+    #: an arm drawn over the body by two lines run in from the outline), in front of the rest.
+    front_parts: tuple[Polygon, ...] = ()
     #: :meth:`with_details`'s regions found so far, by the details filled in.
     _with_details: dict[tuple[int, ...], BaseGeometry] = field(
         default_factory=dict, init=False, repr=False, compare=False
@@ -551,6 +554,9 @@ class InkMap:
         behind = _hidden_part(area, silhouette, occluders, makers)
         if behind is not None:
             area = replace(area, form=Form(behind))
+        front = _front_parts(silhouette, piece, over)
+        if front:
+            area = replace(area, front_parts=front)
         strata = _strata(piece, makers)
         return replace(area, strata=strata) if strata else area
 
@@ -653,6 +659,22 @@ def _strata(piece: Polygon, makers: list[Painted]) -> tuple[Stratum, ...]:
     parts = [(f.order, overlay.intersection(f.visible_fill, piece)) for f in makers]
     found = tuple(Stratum(order, region) for order, region in parts if region.area > 0)
     return found if len({s.order for s in found}) > 1 else ()
+
+
+def _front_parts(silhouette: BaseGeometry, piece: Polygon, over: list[Painted]) -> tuple[Polygon, ...]:
+    """The parts of an area (``piece``, of the fills ``silhouette``) that the open lines drawn
+    over it close off (:func:`svgshade.geometry.parts.lined_parts`): of the fills whole, the
+    volume a part casts from, its lines' ink in it."""
+    lines = [
+        InkLine(shapely.LineString(points), d.shape.stroke_width)
+        for d in over
+        if d.shape.stroke is not None and d.shape.stroke_width > 0 and not d.visible_stroke.is_empty
+        for points, closed in zip(d.shape.subpaths, d.shape.closed, strict=True)
+        if not closed and len(points) >= 2
+    ]
+    if len(lines) < 2:
+        return ()
+    return tuple(part for part in lined_parts(silhouette, lines) if part.intersects(piece))
 
 
 def make_area(

@@ -15,12 +15,20 @@ asked for with ``--parts`` (a shade's ``parts: true``), apart from the creases, 
 default like them. Two shapes that touch are two areas already; this is for one area that
 holds several parts.
 
+Lines drawn in from the outline close parts too (:func:`lined_parts`). Line art often draws a
+limb over its body with two strokes that run in from the outline and stop short of each other:
+the Streamline monkey's arm is its sleeve's lower edge and its forearm's upper edge, each drawn
+from the body's outline into it, the gap between their ends left open where the arm joins the
+shoulder. Two such lines whose inner ends nearly meet close off a part, drawn in front of the
+rest of its form: cast shadows (:mod:`svgshade.shading.cast`) let it shadow the rest.
+
 Units: root user units.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -185,3 +193,106 @@ def _extended(cut: LineString, reach: float) -> LineString:
 
 def _split(polygon: BaseGeometry, lines: list[LineString]) -> BaseGeometry:
     return shapely.ops.split(polygon, shapely.MultiLineString(lines))
+
+
+#: Two lines drawn in from the outline close a part when their inner ends are at most this
+#: share of the longer line apart (the monkey's arm: 5.6 units apart, lines of 3.6 and 15).
+LINE_GAP_SHARE = 0.5
+#: A line runs in from the outline when one end lies within this many line widths of it and
+#: the other, inside, farther than twice that.
+LINE_END_WIDTHS = 1.0
+#: A line drawn on a form lies on it: at most this share of its length past the outline.
+LINE_OUTSIDE_SHARE = 0.05
+
+
+@dataclass(frozen=True)
+class InkLine:
+    """An open line drawn over a form: a stroke's centre line (root user units) and its width."""
+
+    path: LineString
+    width: float
+
+
+@dataclass(frozen=True)
+class _Inlet:
+    """A line that runs in from the outline: its points from the outline inward (k, 2), its
+    length and its width."""
+
+    points: np.ndarray
+    length: float
+    width: float
+
+    @property
+    def tip(self) -> np.ndarray:
+        return self.points[-1]
+
+
+def lined_parts(outline: BaseGeometry, lines: Sequence[InkLine]) -> tuple[Polygon, ...]:
+    """The parts of ``outline`` (a form's fills, whole: their ink not cut out) that pairs of
+    ``lines`` close off, each the smaller side of its cut (see the module docstring).
+
+    Beyond the paper, whose areas are closed by lines alone. A pair closes a part when each of
+    its lines runs in from the outline (:data:`LINE_END_WIDTHS`), their inner ends are at most
+    :data:`LINE_GAP_SHARE` of the longer line apart, and the cut they make with the gap
+    bridged, outline to outline, splits the outline in two, the smaller side at least
+    :data:`MIN_PART_SHARE` of it. The closest pairs are taken first, each line in one pair.
+    The smaller side is taken as the part in front: a limb drawn over its body, whose
+    contour the lines are. A single line (a fold, a thigh's edge) closes nothing."""
+    inlets = [i for i in (_inlet(outline, line) for line in lines) if i is not None]
+    pairs = sorted(
+        (float(np.hypot(*(a.tip - b.tip))), i, j)
+        for i, a in enumerate(inlets)
+        for j, b in enumerate(inlets)
+        if i < j and float(np.hypot(*(a.tip - b.tip))) <= LINE_GAP_SHARE * max(a.length, b.length)
+    )
+    used: set[int] = set()
+    found: list[Polygon] = []
+    for _, i, j in pairs:
+        if i in used or j in used:
+            continue
+        part = _closed_off(outline, inlets[i], inlets[j])
+        if part is not None:
+            found.append(part)
+            used.update((i, j))
+    return tuple(found)
+
+
+def _inlet(outline: BaseGeometry, line: InkLine) -> _Inlet | None:
+    """``line`` as an inlet of ``outline``, from its end on the outline to its end inside;
+    ``None`` when it is not one (both ends on the outline, or both inside, or off the form)."""
+    points = np.asarray(line.path.coords)
+    if len(points) < 2 or line.width <= 0 or line.path.length == 0:
+        return None
+    ends = shapely.points(points[[0, -1]])
+    apart = np.asarray(shapely.distance(ends, outline.boundary))  # (2,): each end from the outline
+    near = apart <= LINE_END_WIDTHS * line.width
+    deep = np.asarray(shapely.covers(outline, ends)) & (apart > 2 * LINE_END_WIDTHS * line.width)
+    if not ((near[0] and deep[1]) or (near[1] and deep[0])):
+        return None
+    outside = line.path.difference(outline.buffer(line.width, quad_segs=2)).length
+    if outside > LINE_OUTSIDE_SHARE * line.path.length:
+        return None
+    return _Inlet(points if near[0] else points[::-1], line.path.length, line.width)
+
+
+def _closed_off(outline: BaseGeometry, a: _Inlet, b: _Inlet) -> Polygon | None:
+    """The smaller side of ``outline`` that inlets ``a`` and ``b`` cut off with the gap between
+    their tips bridged, or ``None`` when the cut does not split it in two."""
+    bridge = LineString([a.tip, b.tip])
+    if not outline.covers(bridge):
+        return None
+    reach = 2 * LINE_END_WIDTHS * max(a.width, b.width)  # on past the outline, so that the split sees it cross
+
+    def past(points: np.ndarray) -> np.ndarray:
+        step = points[0] - points[1]
+        return points[0] + step / max(float(np.hypot(*step)), 1e-300) * reach
+
+    cut = LineString(np.concatenate([[past(a.points)], a.points, b.points[::-1], [past(b.points)]]))
+    pieces = sorted(
+        (p for p in shapely.get_parts(_split(outline, [cut])) if isinstance(p, Polygon) and p.area > 0),
+        key=lambda p: -p.area,
+    )
+    if len(pieces) < 2 or sum(p.area for p in pieces[2:]) > MIN_PART_SHARE * outline.area:
+        return None  # the cut crosses the outline elsewhere too, or does not reach it
+    part = pieces[1]
+    return part if part.area >= MIN_PART_SHARE * outline.area else None

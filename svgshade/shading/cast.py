@@ -30,6 +30,10 @@ A drag for a pair (the paper's Eq. 5) overrides the automatic shadow of that pai
 light is taken as a sun from the occluder's centre, and a light from behind the drawing
 casts nothing forward.
 
+Within one form too: a part its own lines close off (an arm drawn over the body by two lines
+run in from the outline, :func:`svgshade.geometry.parts.lined_parts`) lies one step in front of
+the rest of it, and casts on it as a form drawn over it would.
+
 Shadows are clipped to the receiver's area (its details included, as its shade is) less
 the occluder itself, and merged into the receiver's shade, so that it stays one clean
 path in the receiver's shadow tone.
@@ -243,16 +247,38 @@ def with_cast_shadows(
         # head) casts as a shape of its own drawn there would: its own volume, its own gap.
         height = form.heights if overlap.whole else form.part_heights(overlap.caster)
         gap = settings.gap_share(front_name, back_name, count) * height.radius
-        region = _unlit_by_every_key(overlap.caster, height, (front.light, *front.other_keys), gap, back.area)
-        if region.is_empty:
-            continue
-        cast = overlay.intersection(region, _receiving_region(back.area, overlap.caster))
-        if overlap.receiver is not None:
-            cast = overlay.intersection(cast, overlap.receiver)
-        cast = overlay.difference(cast, overlap.caster)
-        if not cast.is_empty and cast.area > back.area.pixel**2:
+        cast = _cast_on(back.area, overlap.caster, height, (front.light, *front.other_keys), gap, overlap.receiver)
+        if cast is not None:
             found.setdefault(back_name, []).append(cast)
+    for shade in shades:  # a part of a form its own lines close off casts on the rest of it
+        for part in shade.area.front_parts:
+            height = shade.area.form.part_heights(part)
+            gap = settings.depth_gap * height.radius  # one step in front
+            cast = _cast_on(shade.area, part, height, (shade.light, *shade.other_keys), gap)
+            if cast is not None:
+                found.setdefault(shade.name, []).append(cast)
     return [_merged(shade, found[shade.name]) if shade.name in found else shade for shade in shades]
+
+
+def _cast_on(
+    back: Area,
+    caster: BaseGeometry,
+    height: Heights,
+    keys: Sequence[Light],
+    gap: float,
+    receiver: BaseGeometry | None = None,
+) -> BaseGeometry | None:
+    """The shadow ``caster`` (with its ``height``, raised by ``gap``) casts under the key lights
+    ``keys`` on the area ``back``, or on its part ``receiver``: clipped to it, less the caster
+    itself; ``None`` when it is smaller than a pixel of the area."""
+    region = _unlit_by_every_key(caster, height, keys, gap, back)
+    if region.is_empty:
+        return None
+    cast = overlay.intersection(region, _receiving_region(back, caster))
+    if receiver is not None:
+        cast = overlay.intersection(cast, receiver)
+    cast = overlay.difference(cast, caster)
+    return cast if not cast.is_empty and cast.area > back.pixel**2 else None
 
 
 def _steps_behind(
