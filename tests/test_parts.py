@@ -166,3 +166,11 @@ def test_two_lines_run_in_from_the_outline_close_off_the_arm_between_them(revers
 )
 def test_lines_that_do_not_close_a_part_give_none(paths):
     assert lined_parts(BODY, ink_lines(*paths)) == ()
+
+
+def test_hatching_run_in_from_the_outline_closes_no_part():
+    """Twenty lines run in from one side, 5 apart: any two neighbours would close a strip of
+    the form past the sliver limit, but so many lines from one outline are hatching."""
+    hatch = [[(0.0, 2.5 + 5 * k), (50.0, 2.5 + 5 * k)] for k in range(20)]
+    assert len(lined_parts(BODY, ink_lines(*hatch[4:6]))) == 1  # two of them alone close their strip
+    assert lined_parts(BODY, ink_lines(*hatch)) == ()

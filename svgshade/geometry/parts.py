@@ -237,42 +237,52 @@ def lined_parts(outline: BaseGeometry, lines: Sequence[InkLine]) -> tuple[Polygo
     bridged, outline to outline, splits the outline in two, the smaller side at least
     :data:`MIN_PART_SHARE` of it. The closest pairs are taken first, each line in one pair.
     The smaller side is taken as the part in front: a limb drawn over its body, whose
-    contour the lines are. A single line (a fold, a thigh's edge) closes nothing."""
-    inlets = [i for i in (_inlet(outline, line) for line in lines) if i is not None]
-    pairs = sorted(
-        (float(np.hypot(*(a.tip - b.tip))), i, j)
-        for i, a in enumerate(inlets)
-        for j, b in enumerate(inlets)
-        if i < j and float(np.hypot(*(a.tip - b.tip))) <= LINE_GAP_SHARE * max(a.length, b.length)
-    )
+    contour the lines are. A single line (a fold, a thigh's edge) closes nothing, and nor do
+    more than :data:`MAX_INLETS` lines run in from one outline: hatching, not contours."""
+    inlets = _inlets(outline, lines)
+    if len(inlets) < 2 or len(inlets) > MAX_INLETS:
+        return ()
+    tips = np.array([i.tip for i in inlets])
+    gaps = np.hypot(*(tips[:, None, :] - tips[None, :, :]).transpose(2, 0, 1))  # (k, k)
+    lengths = np.array([i.length for i in inlets])
+    close = np.triu(gaps <= LINE_GAP_SHARE * np.maximum(lengths[:, None], lengths[None, :]), k=1)
     used: set[int] = set()
     found: list[Polygon] = []
-    for _, i, j in pairs:
+    for i, j in sorted(zip(*np.nonzero(close), strict=True), key=lambda ij: gaps[ij]):
         if i in used or j in used:
             continue
         part = _closed_off(outline, inlets[i], inlets[j])
         if part is not None:
             found.append(part)
-            used.update((i, j))
+            used.update((int(i), int(j)))
     return tuple(found)
 
 
-def _inlet(outline: BaseGeometry, line: InkLine) -> _Inlet | None:
-    """``line`` as an inlet of ``outline``, from its end on the outline to its end inside;
-    ``None`` when it is not one (both ends on the outline, or both inside, or off the form)."""
-    points = np.asarray(line.path.coords)
-    if len(points) < 2 or line.width <= 0 or line.path.length == 0:
-        return None
-    ends = shapely.points(points[[0, -1]])
-    apart = np.asarray(shapely.distance(ends, outline.boundary))  # (2,): each end from the outline
-    near = apart <= LINE_END_WIDTHS * line.width
-    deep = np.asarray(shapely.covers(outline, ends)) & (apart > 2 * LINE_END_WIDTHS * line.width)
-    if not ((near[0] and deep[1]) or (near[1] and deep[0])):
-        return None
-    outside = line.path.difference(outline.buffer(line.width, quad_segs=2)).length
-    if outside > LINE_OUTSIDE_SHARE * line.path.length:
-        return None
-    return _Inlet(points if near[0] else points[::-1], line.path.length, line.width)
+#: More lines than this run in from one outline are hatching, and close no part.
+MAX_INLETS = 16
+
+
+def _inlets(outline: BaseGeometry, lines: Sequence[InkLine]) -> list[_Inlet]:
+    """The ``lines`` that run in from ``outline``, each from its end on the outline to its end
+    inside: not those with both ends on it (an outline's own stroke) or both inside (a
+    detail), nor those that leave the form. Their ends are judged all at once."""
+    kept = [line for line in lines if line.width > 0 and line.path.length > 0 and len(line.path.coords) >= 2]
+    if not kept:
+        return []
+    points = [np.asarray(line.path.coords) for line in kept]
+    ends = shapely.points(np.array([[p[0], p[-1]] for p in points]))  # (k, 2): each line's first and last
+    width = np.array([line.width for line in kept])[:, None]
+    apart = np.asarray(shapely.distance(ends, outline.boundary))
+    near = apart <= LINE_END_WIDTHS * width
+    deep = np.asarray(shapely.covers(outline, ends)) & (apart > 2 * LINE_END_WIDTHS * width)
+    found = []
+    for line, p, (near_first, near_last), (deep_first, deep_last) in zip(kept, points, near, deep, strict=True):
+        if not ((near_first and deep_last) or (near_last and deep_first)):
+            continue
+        if line.path.difference(outline.buffer(line.width, quad_segs=2)).length > LINE_OUTSIDE_SHARE * line.path.length:
+            continue
+        found.append(_Inlet(p if near_first else p[::-1], line.path.length, line.width))
+    return found
 
 
 def _closed_off(outline: BaseGeometry, a: _Inlet, b: _Inlet) -> Polygon | None:
