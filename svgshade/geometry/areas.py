@@ -182,10 +182,6 @@ class Area:
     #: Parts of the area its own lines close off (:func:`svgshade.geometry.parts.lined_parts`:
     #: an arm drawn over the body by two lines run in from the outline), in front of the rest.
     front_parts: tuple[Polygon, ...] = ()
-    #: :meth:`with_details`'s regions found so far, by the details filled in.
-    _with_details: dict[tuple[int, ...], BaseGeometry] = field(
-        default_factory=dict, init=False, repr=False, compare=False
-    )
 
     @property
     def places(self) -> tuple[Stratum, ...] | None:
@@ -195,16 +191,6 @@ class Area:
         if self.strata:
             return self.strata
         return None if self.order is None else (Stratum(self.order, self.polygon),)
-
-    def with_details(self, chosen: tuple[int, ...]) -> BaseGeometry:
-        """The area with the details ``chosen`` (indices into :attr:`details`) filled in, as a
-        shade may lie under them: found once for each choice and kept, so that a relight (a
-        cast shadow clipped to its receiver again) does not union them again."""
-        found = self._with_details.get(chosen)
-        if found is None:
-            parts = [self.polygon, *(self.details[i] for i in chosen)]
-            found = self._with_details[chosen] = overlay.union_all(parts) if chosen else self.polygon
-        return found
 
     @property
     def crease_lines(self) -> tuple[Polygon, ...]:

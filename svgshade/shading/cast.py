@@ -173,11 +173,15 @@ def _unlit_by_every_key(
     return overlay.intersection_of(shadow_region(silhouette, height, light, gap, back.outline.bounds) for light in keys)
 
 
-def _receiving_region(area: Area, front: BaseGeometry) -> BaseGeometry:
-    """Where a receiver's shadow from the ``front`` silhouette may lie: its area with the
-    details it is shaded under, but the front form itself (its line included), when it is
-    one of them (kept by the area for the next relight: :meth:`Area.with_details`)."""
-    return area.with_details(tuple(i for i, d in enumerate(area.details) if not d.intersects(front)))
+def _on_receiver(region: BaseGeometry, area: Area, front: BaseGeometry) -> BaseGeometry:
+    """``region`` where a receiver's shadow from the ``front`` silhouette may lie: in its area
+    and the details it is shaded under, but the front form itself (its line included), when it
+    is one of them. Clipped to the area and to each detail the region meets, apart: a backdrop
+    with ten discs over it receives from each disc, and joining the area with the nine other
+    discs for each of them would cost more than the shadows."""
+    details = [d for d in area.details if d.intersects(region) and not d.intersects(front)]
+    pieces = [overlay.intersection(region, area.polygon), *(overlay.intersection(region, d) for d in details)]
+    return overlay.union_all(pieces) if details else pieces[0]
 
 
 @dataclass(frozen=True)
@@ -274,7 +278,7 @@ def _cast_on(
     region = _unlit_by_every_key(caster, height, keys, gap, back)
     if region.is_empty:
         return None
-    cast = overlay.intersection(region, _receiving_region(back, caster))
+    cast = _on_receiver(region, back, caster)
     if receiver is not None:
         cast = overlay.intersection(cast, receiver)
     cast = overlay.difference(cast, caster)
