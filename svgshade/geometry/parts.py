@@ -33,6 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import shapely
+import shapely.errors
 import shapely.ops
 from shapely.geometry import LineString, Polygon
 from shapely.geometry.base import BaseGeometry
@@ -240,7 +241,7 @@ def lined_parts(outline: BaseGeometry, lines: Sequence[InkLine]) -> tuple[Polygo
     contour the lines are. A single line (a fold, a thigh's edge) closes nothing, and nor do
     more than :data:`MAX_INLETS` lines run in from one outline: hatching, not contours."""
     inlets = _inlets(outline, lines)
-    if len(inlets) < 2 or len(inlets) > MAX_INLETS:
+    if len(inlets) < 2:
         return ()
     tips = np.array([i.tip for i in inlets])
     gaps = np.hypot(*(tips[:, None, :] - tips[None, :, :]).transpose(2, 0, 1))  # (k, k)
@@ -275,14 +276,19 @@ def _inlets(outline: BaseGeometry, lines: Sequence[InkLine]) -> list[_Inlet]:
     apart = np.asarray(shapely.distance(ends, outline.boundary))
     near = apart <= LINE_END_WIDTHS * width
     deep = np.asarray(shapely.covers(outline, ends)) & (apart > 2 * LINE_END_WIDTHS * width)
+    inward = (near[:, 0] & deep[:, 1]) | (near[:, 1] & deep[:, 0])
+    if inward.sum() > MAX_INLETS:
+        return []  # hatching: judged on the ends alone, before any line is measured against the form
+    grown: dict[float, BaseGeometry] = {}  # the outline grown by each width the lines are drawn in
     found = []
-    for line, p, (near_first, near_last), (deep_first, deep_last) in zip(kept, points, near, deep, strict=True):
-        if not ((near_first and deep_last) or (near_last and deep_first)):
+    for k in np.flatnonzero(inward).tolist():
+        line = kept[k]
+        if line.width not in grown:
+            grown[line.width] = outline.buffer(line.width, quad_segs=2)
+        if line.path.difference(grown[line.width]).length > LINE_OUTSIDE_SHARE * line.path.length:
             continue
-        if line.path.difference(outline.buffer(line.width, quad_segs=2)).length > LINE_OUTSIDE_SHARE * line.path.length:
-            continue
-        found.append(_Inlet(p if near_first else p[::-1], line.path.length, line.width))
-    return found
+        found.append(_Inlet(points[k] if near[k, 0] else points[k][::-1], line.path.length, line.width))
+    return found if len(found) <= MAX_INLETS else []
 
 
 def _closed_off(outline: BaseGeometry, a: _Inlet, b: _Inlet) -> Polygon | None:
@@ -298,9 +304,12 @@ def _closed_off(outline: BaseGeometry, a: _Inlet, b: _Inlet) -> Polygon | None:
         return points[0] + step / max(float(np.hypot(*step)), 1e-300) * reach
 
     cut = LineString(np.concatenate([[past(a.points)], a.points, b.points[::-1], [past(b.points)]]))
+    try:
+        split = _split(outline, [cut])
+    except (shapely.errors.GEOSException, ValueError):
+        return None  # GEOS cannot node the cut (it folds back over itself): no part
     pieces = sorted(
-        (p for p in shapely.get_parts(_split(outline, [cut])) if isinstance(p, Polygon) and p.area > 0),
-        key=lambda p: -p.area,
+        (p for p in shapely.get_parts(split) if isinstance(p, Polygon) and p.area > 0), key=lambda p: -p.area
     )
     if len(pieces) < 2 or sum(p.area for p in pieces[2:]) > MIN_PART_SHARE * outline.area:
         return None  # the cut crosses the outline elsewhere too, or does not reach it
