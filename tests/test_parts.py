@@ -161,8 +161,9 @@ def test_two_lines_run_in_from_the_outline_close_off_the_arm_between_them(revers
         ([(0, 40), (100, 40)], [(0, 60), (60, 60), (60, 50)]),  # a line across the form, outline to outline
         ([(20, 40), (60, 40)], [(20, 60), (60, 60), (60, 50)]),  # lines drawn inside, off the outline
         ([(0, 40), (60, 40)], [(0, 42), (60, 42), (60, 41)]),  # a sliver between them: no part
+        ([(0, 5), (90, 5)], [(0, 55), (90, 55), (90, 50)]),  # near halves (0.45): neither is in front
     ],
-    ids=["one-line", "ends-far-apart", "across", "inside", "sliver"],
+    ids=["one-line", "ends-far-apart", "across", "inside", "sliver", "halves"],
 )
 def test_lines_that_do_not_close_a_part_give_none(paths):
     assert lined_parts(BODY, ink_lines(*paths)) == ()

@@ -204,6 +204,9 @@ LINE_GAP_SHARE = 0.5
 LINE_END_WIDTHS = 1.0
 #: A line drawn on a form lies on it: at most this share of its length past the outline.
 LINE_OUTSIDE_SHARE = 0.05
+#: The part two lines close off is at most this share of the form: a cut into near halves
+#: does not say which of them is in front (a limb is the smaller by far: the monkey's arm, 0.17).
+FRONT_PART_SHARE = 0.4
 
 
 @dataclass(frozen=True)
@@ -236,9 +239,9 @@ def lined_parts(outline: BaseGeometry, lines: Sequence[InkLine]) -> tuple[Polygo
     its lines runs in from the outline (:data:`LINE_END_WIDTHS`), their inner ends are at most
     :data:`LINE_GAP_SHARE` of the longer line apart, and the cut they make with the gap
     bridged, outline to outline, splits the outline in two, the smaller side at least
-    :data:`MIN_PART_SHARE` of it. The closest pairs are taken first, each line in one pair.
-    The smaller side is taken as the part in front: a limb drawn over its body, whose
-    contour the lines are. A single line (a fold, a thigh's edge) closes nothing, and nor do
+    :data:`MIN_PART_SHARE` of it and at most :data:`FRONT_PART_SHARE`. The closest pairs are
+    taken first, each line in one pair. The smaller side is taken as the part in front: a limb
+    drawn over its body, whose contour the lines are. A single line (a fold, a thigh's edge) closes nothing, and nor do
     more than :data:`MAX_INLETS` lines run in from one outline: hatching, not contours."""
     inlets = _inlets(outline, lines)
     if len(inlets) < 2:
@@ -314,4 +317,4 @@ def _closed_off(outline: BaseGeometry, a: _Inlet, b: _Inlet) -> Polygon | None:
     if len(pieces) < 2 or sum(p.area for p in pieces[2:]) > MIN_PART_SHARE * outline.area:
         return None  # the cut crosses the outline elsewhere too, or does not reach it
     part = pieces[1]
-    return part if part.area >= MIN_PART_SHARE * outline.area else None
+    return part if MIN_PART_SHARE * outline.area <= part.area <= FRONT_PART_SHARE * outline.area else None
