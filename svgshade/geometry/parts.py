@@ -276,9 +276,11 @@ def _inlets(outline: BaseGeometry, lines: Sequence[InkLine]) -> list[_Inlet]:
     points = [np.asarray(line.path.coords) for line in kept]
     ends = shapely.points(np.array([[p[0], p[-1]] for p in points]))  # (k, 2): each line's first and last
     width = np.array([line.width for line in kept])[:, None]
-    apart = np.asarray(shapely.distance(ends, outline.boundary))
-    near = apart <= LINE_END_WIDTHS * width
-    deep = np.asarray(shapely.covers(outline, ends)) & (apart > 2 * LINE_END_WIDTHS * width)
+    rim = outline.boundary
+    shapely.prepare([rim, outline])  # a prepared outline is asked with an index, not edge by edge
+    near = np.asarray(shapely.dwithin(rim, ends, LINE_END_WIDTHS * width))
+    far = ~np.asarray(shapely.dwithin(rim, ends, 2 * LINE_END_WIDTHS * width))
+    deep = np.asarray(shapely.covers(outline, ends)) & far
     inward = (near[:, 0] & deep[:, 1]) | (near[:, 1] & deep[:, 0])
     if inward.sum() > MAX_INLETS:
         return []  # hatching: judged on the ends alone, before any line is measured against the form
