@@ -160,6 +160,15 @@ CASES = {
         {"f_1.svg": svg(DISC), "job.yaml": JOB},
         ["sweep", "job.yaml", "-o", "lights", "--azimuth", "0:360:0.001", "--elevation", "45"],
     ),
+    "a job of over 10,000 named lights": (
+        {
+            "f_1.svg": svg(DISC),
+            "job.yaml": JOB
+            + "variations:\n"
+            + "".join(f"  - {{name: l{i}, sun: {{azimuth: 0, elevation: 45}}}}\n" for i in range(10_001)),
+        },
+        ["sweep", "job.yaml", "-o", "lights"],
+    ),
     "a job of more frames than the limit": (
         {
             "f.svg": svg(DISC),

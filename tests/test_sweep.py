@@ -597,13 +597,22 @@ def test_a_sweep_of_too_many_lights_is_refused_before_any_is_made(tmp_path, run,
     assert not (tmp_path / "out").exists()
 
 
-def test_a_jobs_named_lights_are_capped_as_the_command_lines_are(bounce, run, tmp_path):
+def test_a_jobs_named_lights_are_capped_as_the_command_lines_are(bounce, run, tmp_path, monkeypatch):
+    """Refused from the composed YAML, by the key's line, before ten thousand lights are built
+    and validated."""
+    from svgshade.animation import job
+
+    def reached(*args, **kwargs):
+        raise AssertionError("the lights were built")
+
+    monkeypatch.setattr(job._JobSpec, "model_validate", reached)
+    before = bounce.read_text()
     lights = "".join(f"  - {{name: l{i}, sun: {{azimuth: {i % 360}, elevation: 30}}}}\n" for i in range(10_001))
-    bounce.write_text(bounce.read_text() + "variations:\n" + lights)
+    bounce.write_text(before + "variations:\n" + lights)
     code, _, err = run("sweep", bounce, "-o", tmp_path / "out", "--workers", "1")
     assert code == 1
-    assert "variations" in err
-    assert "10000" in err.replace(",", "")
+    line = before.count("\n") + 1
+    assert f"job.yaml:{line}: variations: at most 10,000 lights, not 10,001" in err
 
 
 @pytest.mark.timed

@@ -13,7 +13,7 @@ import itertools
 import math
 import os
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal, TypeVar
@@ -749,9 +749,12 @@ def _check_nodes(root: yaml.Node | None, path: Path) -> None:
             stack += [(item, depth + 1) for item in node.value]
 
 
-def _read_yaml(path: Path, what: str) -> tuple[Any, yaml.Node | None]:
+def _read_yaml(
+    path: Path, what: str, refuse: Callable[[yaml.Node, Path], None] | None = None
+) -> tuple[Any, yaml.Node | None]:
     """A YAML file's content and its root node, read as a job is (its size bounded, no
-    aliases, its depth bounded): ``what`` names the file in messages."""
+    aliases, its depth bounded): ``what`` names the file in messages. ``refuse`` is asked of
+    the composed root first, to refuse what would cost too much to build (a job's lights)."""
     data = read_regular(path, MAX_JOB_BYTES, what)
     try:
         text = data.decode("utf-8")
@@ -759,6 +762,8 @@ def _read_yaml(path: Path, what: str) -> tuple[Any, yaml.Node | None]:
         try:  # composed once, checked, then built from the same nodes
             try:
                 root = loader.get_single_node()
+                if refuse is not None and root is not None:
+                    refuse(root, path)
                 _check_nodes(root, path)
             except (_SharedNodeError, InputError, yaml.YAMLError, RecursionError):
                 _refuse_aliases(text, path, what)  # said first, whatever else is wrong
@@ -792,6 +797,19 @@ def _refuse_aliases(text: str, path: Path, what: str) -> None:
             raise InputError(f"YAML aliases (*{event.anchor}) are not allowed in {what}s", path, line)
 
 
+def _refuse_too_many_lights(root: yaml.Node, path: Path) -> None:
+    """Refuse a job's named lights (``variations:`` as a list) past :data:`MAX_VARIATIONS` from
+    the composed nodes, by their count and line: building and validating ten thousand lights
+    first cost a second more than composing them."""
+    if not isinstance(root, yaml.MappingNode):
+        return
+    for key, value in root.value:
+        named = getattr(key, "value", None) == "variations" and isinstance(value, yaml.SequenceNode)
+        if named and len(value.value) > MAX_VARIATIONS:
+            message = f"variations: at most {MAX_VARIATIONS:,} lights, not {len(value.value):,}"
+            raise InputError(message, path, key.start_mark.line + 1)
+
+
 def load_palette(path: str | Path) -> Palette:
     """A palette file (:class:`svgshade.colour.Palette`): paints to their tones' colours."""
     path = Path(path)
@@ -807,7 +825,7 @@ def load_job(path: str | Path, output: str | Path | None = None) -> Job:
     line's ``-o``) replaces that folder and may be anywhere. Frames may be read from anywhere.
     """
     path = Path(path)
-    raw, root = _read_yaml(path, "job file")
+    raw, root = _read_yaml(path, "job file", _refuse_too_many_lights)
     if not isinstance(raw, dict):
         raise InputError("a job is a mapping with frames, output, light and shades", path, 1)
     try:
