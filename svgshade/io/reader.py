@@ -325,8 +325,11 @@ def _subpaths(
 ) -> tuple[tuple[np.ndarray, ...], tuple[bool, ...]]:
     """The element flattened, in root user units, every coordinate checked finite."""
     try:
-        path = se.Path(element)
-        path.reify()  # shapes svgelements could not reify (a rotated ellipse) keep a transform
+        if type(element) is se.Path and element.transform.is_identity():
+            path = element  # nothing to reify: flattened as it is, the same numbers, no copy made
+        else:
+            path = se.Path(element)
+            path.reify()  # shapes svgelements could not reify (a rotated ellipse) keep a transform
         with np.errstate(over="ignore", invalid="ignore"):  # non-finite results are refused below
             flat, closed = flatten_path(path, tolerance / space.scale)
     except (ValueError, ZeroDivisionError, TypeError, OverflowError) as exc:
