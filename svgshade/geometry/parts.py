@@ -207,6 +207,8 @@ LINE_OUTSIDE_SHARE = 0.05
 #: The part two lines close off is at most this share of the form: a cut into near halves
 #: does not say which of them is in front (a limb is the smaller by far: the monkey's arm, 0.17).
 FRONT_PART_SHARE = 0.4
+#: More lines than this run in from one outline are hatching, and close no part.
+MAX_INLETS = 16
 
 
 @dataclass(frozen=True)
@@ -241,8 +243,9 @@ def lined_parts(outline: BaseGeometry, lines: Sequence[InkLine]) -> tuple[Polygo
     bridged, outline to outline, splits the outline in two, the smaller side at least
     :data:`MIN_PART_SHARE` of it and at most :data:`FRONT_PART_SHARE`. The closest pairs are
     taken first, each line in one pair. The smaller side is taken as the part in front: a limb
-    drawn over its body, whose contour the lines are. A single line (a fold, a thigh's edge) closes nothing, and nor do
-    more than :data:`MAX_INLETS` lines run in from one outline: hatching, not contours."""
+    drawn over its body, whose contour the lines are. A single line (a fold, a thigh's edge)
+    closes nothing, and nor do more than :data:`MAX_INLETS` lines run in from one outline:
+    hatching, not contours."""
     inlets = _inlets(outline, lines)
     if len(inlets) < 2:
         return ()
@@ -260,10 +263,6 @@ def lined_parts(outline: BaseGeometry, lines: Sequence[InkLine]) -> tuple[Polygo
             found.append(part)
             used.update((int(i), int(j)))
     return tuple(found)
-
-
-#: More lines than this run in from one outline are hatching, and close no part.
-MAX_INLETS = 16
 
 
 def _inlets(outline: BaseGeometry, lines: Sequence[InkLine]) -> list[_Inlet]:
