@@ -416,3 +416,22 @@ def test_the_streamline_monkeys_arm_shadows_its_body():
     assert cast.intersection(arm).area < 1e-6 * cast.area
     travel = np.asarray(sun.direction)
     assert np.dot(np.asarray(cast.centroid.coords[0]) - np.asarray(arm.centroid.coords[0]), travel) > 0
+
+
+@pytest.mark.parametrize("cx", [70.0, 145.0, 148.0, 150.5, 151.0, 154.0, 185.0])
+def test_a_form_lies_over_another_within_a_share_of_the_larger_ones_radius(tmp_path, cx):
+    """A disc drawn over a rectangle: inside it (at 70), or beside it, 0 to 40 units off (the ink
+    between them included). It lies over the rectangle when that is within :data:`TOUCH_SHARE`
+    of the larger form's radius as its heights give it, whether or not the heights had to be
+    built to say so (inside, or far off, they are not)."""
+    from svgshade.shading.cast import TOUCH_SHARE, _lies_over, _overlap
+
+    rect = '<rect x="20" y="20" width="100" height="60" fill="#88aacc" stroke="#000" stroke-width="1"/>'
+    disc = f'<circle cx="{cx}" cy="50" r="25" fill="#ffcc88" stroke="#000" stroke-width="1"/>'
+    analysis = analysis_of(tmp_path, rect + disc, "0 0 300 120")
+    sun = svgshade.Sun(135, 40)
+    back = svgshade.build_shade(analysis, sun, (25, 25), name="back").area
+    front = svgshade.build_shade(analysis, sun, (cx, 50), name="front").area
+    reach = TOUCH_SHARE * max(heights(front.form.silhouette).radius, heights(back.form.silhouette).radius)
+    apart = front.form.silhouette.distance(back.outline)
+    assert _lies_over(front, back, _overlap(front, back)) == (apart <= reach)
