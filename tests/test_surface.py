@@ -413,3 +413,24 @@ def test_a_form_thinner_than_the_grid_inflates_flat_and_shades_nothing():
     assert not np.any(surface.nx)
     assert not np.any(surface.ny)
     assert surface.region(svgshade.Sun(90, 30)).is_empty
+
+
+@pytest.mark.parametrize(
+    "shape",
+    [
+        Point(0, 0).buffer(40),
+        affinity.scale(Point(0, 0).buffer(40), 3, 1),
+        LineString([(0, 0), (200, 0)]).buffer(8, cap_style="flat"),
+        LineString([(0, 0), (100, 0), (100, 100)]).buffer(15),
+        Polygon(lobed_ring(400, 0, 0, 45)),
+    ],
+    ids=["disc", "ellipse", "bar", "bent-arm", "lobed"],
+)
+def test_the_radius_bound_is_never_below_the_heights_radius_and_close_on_round_forms(shape):
+    """:func:`radius_bound` stands in for the heights' radius where only a bound is asked (cast
+    shadows' touch test): from the box alone, never below it, and within a cell on a disc."""
+    from svgshade.geometry.surface import HEIGHT_CELLS, heights, radius_bound
+
+    assert heights(shape).radius <= radius_bound(shape)
+    disc = Point(0, 0).buffer(40)
+    assert radius_bound(disc) - heights(disc).radius <= 2 * 80 / HEIGHT_CELLS

@@ -83,10 +83,10 @@ def without(geometry: BaseGeometry, cutters: Iterable[BaseGeometry]) -> BaseGeom
     meeting = [c for c in cutters if not c.is_empty and shapely.intersects(geometry, c)]
     if len(meeting) > ONE_BY_ONE:
         return difference(geometry, union_all(meeting))
-    for cutter in meeting:
+    for i, cutter in enumerate(meeting):
         if geometry.is_empty:
             break
-        if shapely.intersects(geometry, cutter):
+        if i == 0 or shapely.intersects(geometry, cutter):  # the first meets it: it was just asked
             geometry = difference(geometry, cutter)
     return geometry
 

@@ -269,7 +269,7 @@ def _inlets(outline: BaseGeometry, lines: Sequence[InkLine]) -> list[_Inlet]:
     """The ``lines`` that run in from ``outline``, each from its end on the outline to its end
     inside: not those with both ends on it (an outline's own stroke) or both inside (a
     detail), nor those that leave the form. Their ends are judged all at once."""
-    kept = [line for line in lines if line.width > 0 and line.path.length > 0 and len(line.path.coords) >= 2]
+    kept = [line for line in lines if line.width > 0 and line.path.length > 0]
     if not kept:
         return []
     points = [np.asarray(line.path.coords) for line in kept]
@@ -292,7 +292,7 @@ def _inlets(outline: BaseGeometry, lines: Sequence[InkLine]) -> list[_Inlet]:
         if line.path.difference(grown[line.width]).length > LINE_OUTSIDE_SHARE * line.path.length:
             continue
         found.append(_Inlet(points[k] if near[k, 0] else points[k][::-1], line.path.length, line.width))
-    return found if len(found) <= MAX_INLETS else []
+    return found
 
 
 def _closed_off(outline: BaseGeometry, a: _Inlet, b: _Inlet) -> Polygon | None:

@@ -255,6 +255,9 @@ def positive_region(
 
 #: Grid cells along a form's longer side, for its heights (:func:`heights`).
 HEIGHT_CELLS = 32
+#: The heights measure from the outline simplified within this share of a cell: distances to a
+#: curve flattened for drawing cost more than the rest of the heights together.
+HEIGHT_EDGE_SHARE = 0.1
 
 
 @dataclass(frozen=True)
@@ -287,13 +290,19 @@ def heights(silhouette: BaseGeometry, cells: int = HEIGHT_CELLS) -> Heights:
     gx, gy = np.meshgrid(xs, ys)
     inside = shapely.contains_xy(silhouette, gx, gy)
     d = np.full(gx.shape, -1.0)
-    # The outline within a tenth of a cell: distances to a curve flattened for drawing cost
-    # more than the rest of the heights together.
-    edge = silhouette.boundary.simplify(0.1 * step)
+    edge = silhouette.boundary.simplify(HEIGHT_EDGE_SHARE * step)
     d[inside] = shapely.distance(shapely.points(gx[inside], gy[inside]), edge)
     w = _ridge(d)
     h = np.where(inside, np.sqrt(np.clip(d * (2.0 * w - d), 0.0, None)), -step)
     return Heights(xs, ys, h, float(d.max(initial=0.0)))
+
+
+def radius_bound(silhouette: BaseGeometry, cells: int = HEIGHT_CELLS) -> float:
+    """At least the ``radius`` :func:`heights` gives ``silhouette``, found from its box alone:
+    half the box's smaller side (no inscribed circle is wider), and a cell of the heights' grid
+    more for the outline they measure from, simplified within :data:`HEIGHT_EDGE_SHARE` of one."""
+    x0, y0, x1, y1 = silhouette.bounds
+    return min(x1 - x0, y1 - y0) / 2 + max(x1 - x0, y1 - y0) / cells
 
 
 def _ridge(d: np.ndarray) -> np.ndarray:

@@ -60,7 +60,7 @@ from shapely.geometry.base import BaseGeometry
 
 from ..geometry import overlay
 from ..geometry.areas import Area
-from ..geometry.surface import HEIGHT_CELLS, Heights, positive_region
+from ..geometry.surface import Heights, positive_region, radius_bound
 from ..light import Light, Sun
 from .engine import Shade
 
@@ -228,17 +228,11 @@ def _lies_over(front: Area, back: Area, overlap: _Overlap | None) -> bool:
     # (a backdrop under discs that lie in it never builds its heights for this).
     if shapely.dwithin(overlap.caster, receiver, 0.0):
         return True
-    if not shapely.dwithin(overlap.caster, receiver, TOUCH_SHARE * max(_radius_bound(front), _radius_bound(back))):
+    bound = max(radius_bound(front.form.silhouette), radius_bound(back.form.silhouette))
+    if not shapely.dwithin(overlap.caster, receiver, TOUCH_SHARE * bound):
         return False
     reach = TOUCH_SHARE * max(front.form.heights.radius, back.form.heights.radius)
     return bool(shapely.dwithin(overlap.caster, receiver, reach))
-
-
-def _radius_bound(area: Area) -> float:
-    """At least the inscribed radius its heights give an area's form: half the smaller side of
-    its box, and a cell of the heights' grid more for the outline they simplify."""
-    x0, y0, x1, y1 = area.form.silhouette.bounds
-    return min(x1 - x0, y1 - y0) / 2 + max(x1 - x0, y1 - y0) / HEIGHT_CELLS
 
 
 def with_cast_shadows(
