@@ -598,14 +598,18 @@ def test_a_sweep_of_too_many_lights_is_refused_before_any_is_made(tmp_path, run,
 
 
 def test_a_jobs_named_lights_are_capped_as_the_command_lines_are(bounce, run, tmp_path, monkeypatch):
-    """Refused from the composed YAML, by the key's line, before ten thousand lights are built
-    and validated."""
+    """Refused from the YAML's events, by the key's line, before ten thousand lights are
+    composed, built and validated."""
     from svgshade.animation import job
 
-    def reached(*args, **kwargs):
-        raise AssertionError("the lights were built")
+    def reached(what):
+        def step(*args, **kwargs):
+            raise AssertionError(f"the lights were {what}")
 
-    monkeypatch.setattr(job._JobSpec, "model_validate", reached)
+        return step
+
+    monkeypatch.setattr(job._JobSpec, "model_validate", reached("built"))
+    monkeypatch.setattr(job._JobLoader, "get_single_node", reached("composed"))
     before = bounce.read_text()
     lights = "".join(f"  - {{name: l{i}, sun: {{azimuth: {i % 360}, elevation: 30}}}}\n" for i in range(10_001))
     bounce.write_text(before + "variations:\n" + lights)

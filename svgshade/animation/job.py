@@ -750,20 +750,20 @@ def _check_nodes(root: yaml.Node | None, path: Path) -> None:
 
 
 def _read_yaml(
-    path: Path, what: str, refuse: Callable[[yaml.Node, Path], None] | None = None
+    path: Path, what: str, refuse: Callable[[str, Path], None] | None = None
 ) -> tuple[Any, yaml.Node | None]:
     """A YAML file's content and its root node, read as a job is (its size bounded, no
     aliases, its depth bounded): ``what`` names the file in messages. ``refuse`` is asked of
-    the composed root first, to refuse what would cost too much to build (a job's lights)."""
+    the text first, to refuse what would cost too much to compose and build (a job's lights)."""
     data = read_regular(path, MAX_JOB_BYTES, what)
     try:
         text = data.decode("utf-8")
         loader = _LOADER(text)
         try:  # composed once, checked, then built from the same nodes
             try:
+                if refuse is not None:
+                    refuse(text, path)
                 root = loader.get_single_node()
-                if refuse is not None and root is not None:
-                    refuse(root, path)
                 _check_nodes(root, path)
             except (_SharedNodeError, InputError, yaml.YAMLError, RecursionError):
                 _refuse_aliases(text, path, what)  # said first, whatever else is wrong
@@ -797,17 +797,42 @@ def _refuse_aliases(text: str, path: Path, what: str) -> None:
             raise InputError(f"YAML aliases (*{event.anchor}) are not allowed in {what}s", path, line)
 
 
-def _refuse_too_many_lights(root: yaml.Node, path: Path) -> None:
-    """Refuse a job's named lights (``variations:`` as a list) past :data:`MAX_VARIATIONS` from
-    the composed nodes, by their count and line: building and validating ten thousand lights
-    first cost a second more than composing them."""
-    if not isinstance(root, yaml.MappingNode):
+def _refuse_too_many_lights(text: str, path: Path) -> None:
+    """Refuse a job's named lights (``variations:`` as a list) past :data:`MAX_VARIATIONS`, by
+    their count and the key's line, from the text's event stream, before anything is composed:
+    composing ten thousand lights cost most of a second, their events a tenth of one. Text
+    that does not parse is left to the composer, which says where and why."""
+    depth = 0  # of the collection an event lies in: 1 is the top-level mapping
+    top_mapping = False
+    key_next = False  # the next event at depth 1 is a key of the top-level mapping
+    lights: yaml.ScalarEvent | None = None  # the key ``variations``, while its list runs
+    items = 0
+    try:
+        for event in yaml.parse(text, Loader=_LOADER):
+            starts = isinstance(event, yaml.MappingStartEvent | yaml.SequenceStartEvent)
+            ends = isinstance(event, yaml.MappingEndEvent | yaml.SequenceEndEvent)
+            if lights is not None and depth == 2 and not ends:  # an item of the lights' list
+                items += 1
+                if items > MAX_VARIATIONS:
+                    line = lights.start_mark.line + 1 if lights.start_mark is not None else None
+                    raise InputError(f"variations: at most {MAX_VARIATIONS:,} lights, not {items:,}", path, line)
+            if depth == 1 and top_mapping and not ends:
+                if key_next:
+                    named = isinstance(event, yaml.ScalarEvent) and event.value == "variations"
+                    lights = event if named and isinstance(event, yaml.ScalarEvent) else None
+                elif not isinstance(event, yaml.SequenceStartEvent):
+                    lights = None  # variations: given otherwise than as a list (a grid of suns)
+                key_next = not key_next
+            if starts:
+                depth += 1
+                if depth == 1:
+                    top_mapping = key_next = isinstance(event, yaml.MappingStartEvent)
+            elif ends:
+                depth -= 1
+                if depth == 1:
+                    lights = None  # a value at depth 1 has ended: the lights' list, if it was it
+    except yaml.YAMLError:
         return
-    for key, value in root.value:
-        named = getattr(key, "value", None) == "variations" and isinstance(value, yaml.SequenceNode)
-        if named and len(value.value) > MAX_VARIATIONS:
-            message = f"variations: at most {MAX_VARIATIONS:,} lights, not {len(value.value):,}"
-            raise InputError(message, path, key.start_mark.line + 1)
 
 
 def load_palette(path: str | Path) -> Palette:
