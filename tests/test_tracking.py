@@ -108,11 +108,18 @@ def element_fill(drawing, element_id):
     return shape_fill_area(shape, drawing.tolerance)
 
 
-def test_the_funky_chicken_keeps_every_part_and_both_wings_their_names(tmp_path):
+@pytest.mark.parametrize(
+    "frames", [pytest.param(10, id="first-10"), pytest.param(32, id="all-32", marks=pytest.mark.long)]
+)
+def test_the_funky_chicken_keeps_every_part_and_both_wings_their_names(tmp_path, frames):
     """Two wings and the body of one yellow, two lenses of one pink: clicks on frame 1 only.
-    In all 32 frames each shade lies in the element it was clicked on (ids the matcher never reads)."""
+    In every frame each shade lies in the element it was clicked on (ids the matcher never
+    reads). The first 10 frames already carry shades both ways (frame 4 is the first a body
+    is matched in, frame 6 a wing); all 32 take seconds, and run in ``make test-slow``."""
     source = corpus("lottie-funky-chicken")
     shutil.copytree(source, tmp_path / "chick", ignore=shutil.ignore_patterns("*.txt"))
+    for extra in sorted((tmp_path / "chick").glob("*.svg"))[frames:]:
+        extra.unlink()
     lines = "".join(
         f"  - {{name: {n}, seeds: [{{frame: 1, at: [{x}, {y}]}}]}}\n" for n, ((x, y), _) in CHICKEN_PARTS.items()
     )
@@ -120,7 +127,7 @@ def test_the_funky_chicken_keeps_every_part_and_both_wings_their_names(tmp_path)
         tmp_path, f"frames: chick/*.svg\noutput: out\nlight: {{sun: {{azimuth: 135, elevation: 40}}}}\nshades:\n{lines}"
     )
     result = carry_job(load_job(job))  # what is carried; writing it is other tests'
-    assert len(result.frames) == 32
+    assert len(result.frames) == frames
     methods = set()
     for frame in result.frames:
         for entry, (name, (_, element)) in zip(frame.shades, CHICKEN_PARTS.items(), strict=True):
