@@ -800,8 +800,8 @@ def _refuse_aliases(text: str, path: Path, what: str) -> None:
 def _refuse_too_many_lights(text: str, path: Path) -> None:
     """Refuse a job's named lights (``variations:`` as a list) past :data:`MAX_VARIATIONS`, by
     their count and the key's line, from the text's event stream, before anything is composed:
-    composing ten thousand lights cost most of a second, their events a tenth of one. Text
-    that does not parse is left to the composer, which says where and why."""
+    composing the lights costs several times what reading their events does. Text that does
+    not parse is left to the composer, which says where and why."""
     depth = 0  # of the collection an event lies in: 1 is the top-level mapping
     top_mapping = False
     key_next = False  # the next event at depth 1 is a key of the top-level mapping
