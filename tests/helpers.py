@@ -87,7 +87,10 @@ def svg_text(body: str, viewbox: str = "0 0 200 200", size: str | None = None) -
 
 def iou(a: BaseGeometry, b: BaseGeometry) -> float:
     """Intersection over union of two polygonal geometries, 0 when both are empty. The union's
-    area is ``|a| + |b| - |a & b|`` (exact for polygons), so only one overlay is computed."""
+    area is ``|a| + |b| - |a & b|`` (exact for polygons), so only one overlay is computed, and
+    none for two geometries equal vertex for vertex (the same shade from two clicks): 1."""
+    if a.equals_exact(b, tolerance=0.0):
+        return 1.0 if a.area > 0 else 0.0
     common = a.intersection(b).area
     union = a.area + b.area - common
     return common / union if union > 0 else 0.0
