@@ -41,6 +41,15 @@ def shade(
             help="A click for a concave shade (toward the light). Repeatable.",
         ),
     ] = None,
+    marking: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--marking",
+            metavar="X,Y|area:N|id:NAME",
+            help="A click for a marking painted on the form under it (an eye, a stripe): shaded as --seed is, "
+            "casting no shadow with --cast-shadows. Repeatable.",
+        ),
+    ] = None,
     shadow: Annotated[
         list[str] | None,
         typer.Option(
@@ -219,9 +228,10 @@ def shade(
 ) -> None:
     """Shade the clicked areas of one drawing and cast the dragged shadows.
 
-    --seed shades sit away from the light, --concave-seed ones toward it; --shadow
-    drags go from the casting area to the receiving one. Shades are named shade-1,
-    shade-2, ... (--seed ones first, then --concave-seed ones), shadows shadow-1,
+    --seed shades sit away from the light, --concave-seed ones toward it, --marking ones
+    as --seed ones do, casting nothing; --shadow drags go from the casting area to the
+    receiving one. Shades are named shade-1, shade-2, ... (--seed ones first, then
+    --concave-seed ones, then --marking ones), shadows shadow-1,
     shadow-2, ... With no clicks given, the circles (clicks) and lines
     (drags) drawn in the drawing's 'svgshade' layer are used, named by their label or id.
     """
@@ -238,19 +248,21 @@ def shade(
     overlay_asked = any(v is not None for v in (color, opacity, shadow_color, shadow_opacity))
     layers = tuple(layer) if layer else None
     # The clicks and drags, from the options (with none, the drawing's own: see shade_drawing).
-    clicks = [(options.click(s), False) for s in seed or []] + [(options.click(s), True) for s in concave_seed or []]
+    kinds = [(seed, "seed"), (concave_seed, "concave"), (marking, "marking")]
+    clicks = [(options.click(s), kind) for given, kind in kinds for s in given or []]
     shades = tuple(
         ShadeJob.of(
             f"shade-{i}",
             {1: at},
             paint,
-            concave=concave,
+            concave=kind == "concave",
             layers=layers,
             construction=chosen,
             creases=creases,
             parts=parts,
+            marking=kind == "marking",
         )
-        for i, (at, concave) in enumerate(clicks, start=1)
+        for i, (at, kind) in enumerate(clicks, start=1)
     )
     shadows = tuple(
         ShadowJob.of(f"shadow-{i}", {1: options.drag(s)}, shadow_paint, layers=layers)

@@ -228,6 +228,56 @@ def test_the_command_line_and_a_job_cast_shadows_carried_through_every_frame(tmp
         assert neck.intersection(chin).area > 0.5 * chin.area, n
 
 
+#: A disc drawn over the disc on the backdrop, and over the backdrop beside it.
+COVER = '<circle cx="170" cy="170" r="25" fill="#cc8844" stroke="#000" stroke-width="1"/>'
+
+
+def test_a_marking_casts_nothing_and_still_receives(tmp_path):
+    """The disc on the backdrop marked as a marking painted on it (an eye on a face): the
+    backdrop takes the shadow of the disc drawn over both alone, as if the marked disc cast
+    nothing, and the marked disc still takes the shadow of the one over it."""
+    analysis = analysis_of(tmp_path, BACKDROP + DISC + COVER)
+    sun = svgshade.Sun(135, 40)
+    back = svgshade.build_shade(analysis, sun, (50, 50), name="back")
+    disc = svgshade.build_shade(analysis, sun, (225, 225), name="disc")
+    cover = svgshade.build_shade(analysis, sun, (170, 170), name="cover")
+    every = with_cast_shadows([back, disc, cover], CastSettings())
+    marked = with_cast_shadows([back, disc, cover], CastSettings(markings=frozenset({"disc"})))
+    (cover_alone, _) = with_cast_shadows([back, cover], CastSettings())
+    assert marked[0].geometry.equals(cover_alone.geometry)
+    assert every[0].geometry.area > marked[0].geometry.area + 0.1 * disc.area.form.silhouette.area
+    assert marked[1].geometry.equals(every[1].geometry)  # it receives as before
+    assert marked[1].geometry.area > disc.geometry.area + 100.0  # the cover's shadow on it
+
+
+def test_the_command_lines_marking_is_shaded_as_a_seed_and_casts_nothing(tmp_path, run):
+    """``--marking`` shades its area as ``--seed`` does, and with ``--cast-shadows`` casts
+    nothing: the backdrop's shade is the one written without cast shadows; a job's
+    ``marking: true`` writes the same."""
+    drawing = tmp_path / "disc.svg"
+    drawing.write_text(svg_text(BACKDROP + DISC, "0 0 400 400"))
+
+    def written(out: str, *clicks: str) -> dict[str, str]:
+        code, _, err = run("shade", drawing, "-o", tmp_path / out, "--sun", "135,40", *clicks)
+        assert code == 0, err
+        document = svgshade.read_svg(tmp_path / out).document.getroot()
+        return {p.get("data-name"): p.get("d") for p in document.xpath("//*[@class='svgshade-shade']")}
+
+    plain = written("plain.svg", "--seed", "50,50", "--seed", "200,200")
+    seeded = written("seeded.svg", "--seed", "50,50", "--seed", "200,200", "--cast-shadows")
+    marked = written("marked.svg", "--seed", "50,50", "--marking", "200,200", "--cast-shadows")
+    assert marked["shade-2"] == seeded["shade-2"] == plain["shade-2"]  # the disc's own shade
+    assert marked["shade-1"] == plain["shade-1"] != seeded["shade-1"]
+    (tmp_path / "job.yaml").write_text(
+        "frames: [disc.svg]\noutput: out\nlight: {sun: {azimuth: 135, elevation: 40}}\ncast_shadows: true\n"
+        "shades:\n  - {name: shade-1, seeds: [{at: [50, 50]}]}\n"
+        "  - {name: shade-2, seeds: [{at: [200, 200]}], marking: true}\n"
+    )
+    assert run("run", tmp_path / "job.yaml", "--quiet")[0] == 0
+    document = svgshade.read_svg(tmp_path / "out" / "disc.svg").document.getroot()
+    assert document.xpath("//*[@data-name='shade-1']")[0].get("d") == plain["shade-1"]
+
+
 def _shape_of(d: str) -> BaseGeometry:
     """A written shade's path data as a shapely geometry, read with svgelements (not our
     reader): its rings, holes wound against their outlines, as even-odd polygons."""

@@ -320,3 +320,27 @@ def test_an_animation_is_painted_in_the_dialogs_paint():
     assert overlaid
     assert all(p.get("data-paint") is None for p in overlaid)
     assert all("fill:#802020" in p.get("style") and "fill-opacity:0.6" in p.get("style") for p in overlaid)
+
+
+def test_the_marking_tick_casts_nothing_as_the_command_lines_marking_does(capsys):
+    """Head and neck selected, cast shadows and Marking ticked: each is a marking painted on
+    what lies under it, so neither casts, and the Shading layer is the one without cast
+    shadows; with Marking unticked the head shades the neck under the chin. Concave and
+    Marking together are one clear line, as a marking is shaded as a plain shade is."""
+    from svgshade.io.safexml import parse_svg_bytes
+
+    source = ROOT / "tests" / "data" / "svg" / "head.svg"
+
+    def shades(*ticks: str) -> dict[str, str]:
+        data = effect_output("--id=head", "--id=neck", "--azimuth=90", "--elevation=50", *ticks, source)
+        found = parse_svg_bytes(data, "out").getroot().xpath("//*[@class='svgshade-shade']")
+        return {p.get("data-name"): p.get("d") for p in found}
+
+    plain = shades()
+    marked = shades("--cast_shadows=true", "--marking=true")
+    assert marked == plain
+    assert shades("--cast_shadows=true") != plain
+    with pytest.raises(SystemExit):
+        shades("--cast_shadows=true", "--marking=true", "--concave=true")
+    said = [line for line in capsys.readouterr().err.splitlines() if line.strip()]
+    assert said == ["svgshade: a marking is shaded as a plain shade is: tick Concave or Marking, not both"]

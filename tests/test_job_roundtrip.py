@@ -78,6 +78,7 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
             construction=draw(constructions),
             creases=draw(st.booleans()),
             parts=draw(st.booleans()),
+            marking=draw(st.booleans()),
         )
         for n in names[:split]
     )

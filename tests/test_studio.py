@@ -17,6 +17,7 @@ from svgshade.animation.job import load_job
 from svgshade.animation.report import Status
 from svgshade.apps.studio import Session
 from svgshade.errors import InputError
+from svgshade.io.safexml import parse_svg_bytes
 from svgshade.light import PointLight, Sun
 from svgshade.shading.engine import build_shade
 
@@ -327,16 +328,23 @@ HEAD_OVER_NECK = (
 )
 
 
-def test_cast_shadows_on_show_the_chins_shadow_and_save_as_the_command_line_runs(tmp_path, run):
-    """Cast shadows ticked: the neck's shade takes the chin's shadow at once (the live view
-    is the run's output), the saved job says ``cast_shadows: true``, and its output is
-    ``svgshade shade --cast-shadows``'s, byte for byte. Unticked, the neck is as before."""
+def head_over_neck_clicked(tmp_path: Path) -> tuple[Path, Session]:
+    """The head drawn over its neck, in a session lit from above, the head clicked (shade-1)
+    and then the neck (shade-2)."""
     drawing = tmp_path / "head.svg"
     drawing.write_text(svg_text(HEAD_OVER_NECK, "0 0 200 200"))
     session = Session.open(drawing)
     session.set_light(1, Sun(90, 50))
     session.add(1, "seed", ((100.0, 60.0),))
     session.add(1, "seed", ((100.0, 160.0),))
+    return drawing, session
+
+
+def test_cast_shadows_on_show_the_chins_shadow_and_save_as_the_command_line_runs(tmp_path, run):
+    """Cast shadows ticked: the neck's shade takes the chin's shadow at once (the live view
+    is the run's output), the saved job says ``cast_shadows: true``, and its output is
+    ``svgshade shade --cast-shadows``'s, byte for byte. Unticked, the neck is as before."""
+    drawing, session = head_over_neck_clicked(tmp_path)
     plain = {v.name: outline(v.d) for v in session.view(1).shades}
     session.set_cast_shadows(True)
     cast = {v.name: outline(v.d) for v in session.view(1).shades}
@@ -500,3 +508,33 @@ def test_a_further_key_light_is_keyed_as_the_first_and_shades_with_it(bounce):
 
 
 LIGHTS_OF_A_KEY_AND_A_FILL = "lights:\n  - sun: {azimuth: 135, elevation: 40}\n  - sun: {azimuth: 45, elevation: 35}\n"
+
+
+def test_a_marking_ticked_casts_nothing_and_saves_as_the_command_lines_marking(tmp_path, run):
+    """The head ticked as a marking painted on the neck: with cast shadows on, the neck is as
+    without them; the saved job says ``marking: true`` on the head, and its output is
+    ``svgshade shade --marking``'s, byte for byte. Unticked, the chin's shadow is back."""
+    drawing, session = head_over_neck_clicked(tmp_path)
+    neck = outline(session.view(1).shades[1].d)
+    session.set_cast_shadows(True)
+    session.set_marking("shade-1", True)
+    assert outline(session.view(1).shades[1].d).symmetric_difference(neck).area < 1e-6
+    done = session.save()
+    saved = load_job(drawing.with_name("head.job.yaml"))
+    assert [s.marking for s in saved.shades] == [True, False]
+    cli = tmp_path / "cli.svg"
+    code, _, err = run("shade", drawing, "--sun", "90,50", "--seed", "100,160", "--marking", "100,60",
+                       "--cast-shadows", "-o", cli)  # fmt: skip
+    assert code == 0, err
+    # The command line names its --seed shades first: the neck is its shade-1, the head its shade-2.
+    written, studio = (
+        {p.get("data-name"): p.get("d") for p in parse_svg_bytes(path.read_bytes(), path).getroot().iter()
+         if p.get("class") == "svgshade-shade"}
+        for path in (cli, done.outputs[0])
+    )  # fmt: skip
+    assert (written["shade-1"], written["shade-2"]) == (studio["shade-2"], studio["shade-1"])
+    session.set_marking("shade-1", False)
+    assert outline(session.view(1).shades[1].d).difference(neck).area > 200.0  # the chin's shadow again
+    session.add(1, "shadow", ((100.0, 60.0), (100.0, 160.0)))
+    with pytest.raises(InputError, match="no marking"):
+        session.set_marking("shadow-3", True)

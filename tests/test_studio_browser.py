@@ -338,7 +338,8 @@ def more_marks(page, drawing: Path) -> None:
 
 def test_cast_shadows_and_a_sun_behind_from_the_page(tmp_path, studio_on, page):
     """On a head drawn over its neck: ticking Cast shadows lays the chin's shadow on the
-    neck's shade in the page; ticking Behind mirrors the sun behind the drawing, so the
+    neck's shade in the page, and ticking the head's marking box takes it off again (a marking
+    casts nothing), unticking it puts it back; ticking Behind mirrors the sun behind the drawing, so the
     head's shade covers more than half of it, and a drag on the sphere keeps it behind.
     Save writes both into the job."""
     drawing = tmp_path / "head.svg"
@@ -366,6 +367,14 @@ def test_cast_shadows_and_a_sun_behind_from_the_page(tmp_path, studio_on, page):
     added = outline(shade_paths(page)["shade-2"]).difference(neck)
     assert added.area > 200.0
     assert added.bounds[1] < 117.0  # right under the chin
+    cast = shade_paths(page)["shade-2"]
+    # The head's box in the list ticked: a marking painted on the neck, it casts nothing.
+    page.check('#names li[data-name="shade-1"] input.marking')
+    wait_until(page, "() => document.querySelector('#shades path[data-name=\"shade-2\"]').getAttribute('d') "
+               f"=== {json.dumps(plain)}", "the neck without the chin's shadow")  # fmt: skip
+    page.uncheck('#names li[data-name="shade-1"] input.marking')
+    wait_until(page, "() => document.querySelector('#shades path[data-name=\"shade-2\"]').getAttribute('d') "
+               f"=== {json.dumps(cast)}", "the chin's shadow again")  # fmt: skip
 
     head_disc = Point(100, 70).buffer(44)
     lit_front = outline(shade_paths(page)["shade-1"]).area

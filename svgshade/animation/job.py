@@ -14,7 +14,7 @@ import math
 import os
 import re
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Annotated, Any, Literal, TypeVar
 
@@ -205,6 +205,9 @@ class ShadeJob(_Strict):
     creases: bool = False
     #: The form's thin necks part its surface (a head on its neck: svgshade.geometry.parts).
     parts: bool = False
+    #: A marking painted on the form under it (an eye, a stripe): shaded, and with cast
+    #: shadows on, casting none (svgshade.shading.cast.CastSettings).
+    marking: bool = False
 
     @model_validator(mode="before")
     @classmethod
@@ -234,6 +237,7 @@ class ShadeJob(_Strict):
         construction: Construction = DEFAULT_CONSTRUCTION,
         creases: bool = False,
         parts: bool = False,
+        marking: bool = False,
     ) -> ShadeJob:
         """A shade clicked at ``clicks`` (frame -> click), in ``paint``; only what differs from
         a default is set, and so written back (:func:`job_text`)."""
@@ -249,6 +253,8 @@ class ShadeJob(_Strict):
             fields["creases"] = True
         if parts:
             fields["parts"] = True
+        if marking:
+            fields["marking"] = True
         return cls(**fields)
 
     @property
@@ -272,7 +278,7 @@ class ShadeJob(_Strict):
         however its file spelled it (``walk: true``, ``concave: false``)."""
         return ShadeJob.of(
             self.name, self.clicks, self.paint, concave=self.concave, layers=self.layers,
-            construction=self.construction, creases=self.creases, parts=self.parts,
+            construction=self.construction, creases=self.creases, parts=self.parts, marking=self.marking,
         )  # fmt: skip
 
 
@@ -633,7 +639,14 @@ class Job:
         Trace lines with no tones build the shadow alone as a tone, so that its terminator is
         exact, as every tone's is."""
         tones = ToneSet.of("shadow") if self.trace is not None and not self.tones.thresholds else self.tones
-        return Look(tones, self.trace, self.palette, self.soft, self.cast, self.palette_keys)
+        return Look(tones, self.trace, self.palette, self.soft, self.cast_settings, self.palette_keys)
+
+    @property
+    def cast_settings(self) -> CastSettings | None:
+        """The job's cast shadows (``cast_shadows:``) with its shades' markings, or ``None``."""
+        if self.cast is None:
+            return None
+        return replace(self.cast, markings=frozenset(s.name for s in self.shades if s.marking))
 
     def other_keys_at(self, number: int) -> tuple[Light, ...]:
         """The further key lights in frame ``number`` (1-based), each from its own track."""

@@ -304,6 +304,17 @@ class Session:
             shadows=tuple(s.with_paint(paint) if s.name == name else s for s in self.job.shadows),
         )  # a paint changes no click: what was carried stands
 
+    def set_marking(self, name: str, on: bool) -> None:
+        """Whether shade ``name`` is a marking painted on the form under it (an eye, a stripe):
+        with cast shadows on, it casts none (its ``marking:``). A look, in every frame."""
+        spec = self._spec(name)
+        if isinstance(spec, ShadowJob):
+            raise InputError("a shadow drag is no marking: only a shade can be painted on a form", name)
+        self.job = dataclasses.replace(
+            self.job,
+            shades=tuple(s.model_copy(update={"marking": on}) if s.name == name else s for s in self.job.shades),
+        )  # a marking changes no click: what was carried stands
+
     def set_light(self, number: int, light: Light) -> None:
         """The light of frame ``number``: its keyframe's, when it has one or the light is
         the same in every frame (one keyframe); else a new keyframe there."""
@@ -509,7 +520,7 @@ class Session:
         items = [] if result is None else list(plan_of(self.job, result).items)
         look = self.job.look.at(frame.number)
         settings = RelightSettings(
-            self.job.invisible_layer, self.job.close_gaps, self.job.cast, self.job.other_keys_at(frame.number),
+            self.job.invisible_layer, self.job.close_gaps, look.cast, self.job.other_keys_at(frame.number),
             look.tones, look.palette,
         )  # fmt: skip
         if self.pool is not None:

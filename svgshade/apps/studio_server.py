@@ -33,6 +33,7 @@ from starlette.responses import PlainTextResponse, Response
 from starlette.routing import Route, WebSocketRoute
 from starlette.websockets import WebSocket, WebSocketDisconnect
 
+from ..animation.job import ShadeJob
 from ..drawing import Point
 from ..errors import InputError
 from ..io.safexml import parse_json
@@ -284,6 +285,10 @@ class _Live:
         self.session.set_paint(ask.name, str(ask.message["color"]), float(ask.message["opacity"]))
         return ask.frame
 
+    def _op_marking(self, ask: _Ask, reply: dict[str, Any]) -> int:
+        self.session.set_marking(ask.name, bool(ask.message["on"]))
+        return ask.frame
+
     def _op_light(self, ask: _Ask, reply: dict[str, Any]) -> int:
         """The live path: the shades relit, without the session's summary."""
         self.session.set_light(ask.frame, light_of_spec(ask.message["light"]))
@@ -365,7 +370,11 @@ class _Live:
             "rim_light": s.job.tones.rim is not None,
             "frontier": s.frontier(), "approved": sorted(s.approved), "rejected": sorted(s.rejected),
             "states": states, "job": s.job.source.name,
-            "names": [{"name": p.name, "color": p.paint.color, "opacity": p.paint.opacity} for p in s.specs],
+            "names": [
+                {"name": p.name, "color": p.paint.color, "opacity": p.paint.opacity,
+                 "marking": p.marking if isinstance(p, ShadeJob) else None}
+                for p in s.specs
+            ],
         }  # fmt: skip
 
 

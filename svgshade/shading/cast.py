@@ -78,10 +78,18 @@ TOUCH_SHARE = 0.2
 class CastSettings:
     """Cast shadows for every shaded form: ``depth_gap`` is the gap between a form and one
     drawn over it, as a share of the front form's inscribed radius, one gap a step; ``pairs``
-    set it for a (front, back) pair of shade names, whatever the steps between them."""
+    set it for a (front, back) pair of shade names, whatever the steps between them.
+
+    ``markings`` name the shades that are markings painted on the form under them (an eye, a
+    stripe, a spot): they cast nothing, and are no step in depth. Where the paper and the
+    stacking order stop short: a disc drawn on a rectangle is a ball in front of a wall or a
+    spot painted on it, and nothing drawn tells which (a survey of the corpus found forms
+    wholly inside the one under them at every share of its size, from eyes at 1% to the
+    toadstool's spots at 30%), so the artist says it, shade by shade."""
 
     depth_gap: float = DEPTH_GAP_SHARE
     pairs: tuple[tuple[str, str, float], ...] = ()
+    markings: frozenset[str] = frozenset()
 
     def gap_share(self, front: str, back: str, steps: int) -> float:
         """The gap between ``front`` and ``back``, ``steps`` apart, as a share of the front's radius."""
@@ -247,7 +255,8 @@ def with_cast_shadows(
     found: dict[str, list[BaseGeometry]] = {}
     place = {s.name: i for i, s in enumerate(shades)}
     overlaps = {(f.name, b.name): _overlap(f.area, b.area) for f in shades for b in shades if b is not f}
-    pairs = sorted(_steps_behind(shades, overlaps).items(), key=lambda pair: (place[pair[0][0]], place[pair[0][1]]))
+    steps = _steps_behind(shades, overlaps, settings.markings)
+    pairs = sorted(steps.items(), key=lambda pair: (place[pair[0][0]], place[pair[0][1]]))
     for (front_name, back_name), count in pairs:  # in the shades' order, fronts then backs
         if (front_name, back_name) in dragged:
             continue
@@ -264,6 +273,8 @@ def with_cast_shadows(
         if cast is not None:
             found.setdefault(back_name, []).append(cast)
     for shade in shades:  # a part of a form its own lines close off casts on the rest of it
+        if shade.name in settings.markings:
+            continue
         for part in shade.area.front_parts:
             height = shade.area.form.part_heights(part)
             gap = settings.depth_gap * height.radius  # one step in front
@@ -295,16 +306,19 @@ def _cast_on(
 
 
 def _steps_behind(
-    shades: Sequence[Shade], overlaps: dict[tuple[str, str], _Overlap | None]
+    shades: Sequence[Shade], overlaps: dict[tuple[str, str], _Overlap | None], markings: Collection[str] = ()
 ) -> dict[tuple[str, str], int]:
     """For each (front, back) pair of shade names where the front form lies over the back
     one, directly or through others, the fewest steps between them; ``overlaps`` says what of
-    each front is drawn over each back (:func:`_overlap`)."""
+    each front is drawn over each back (:func:`_overlap`). A marking lies over nothing: it is
+    painted on the form under it, no step in depth between the forms over it and that form."""
     over = {
         front.name: [
             back.name
             for back in shades
-            if back is not front and _lies_over(front.area, back.area, overlaps[(front.name, back.name)])
+            if back is not front
+            and front.name not in markings
+            and _lies_over(front.area, back.area, overlaps[(front.name, back.name)])
         ]
         for front in shades
     }

@@ -35,6 +35,7 @@ GROUPMODE = f"{{{INKSCAPE_NS}}}groupmode"
 LABEL = f"{{{INKSCAPE_NS}}}label"
 MARKS_LAYER = "svgshade"
 INVISIBLE_LAYER = "invisible"
+MARKING_NOT_CONCAVE = "svgshade: a marking is shaded as a plain shade is: tick Concave or Marking, not both"
 NOT_FOUND = (
     "svgshade is not on PATH: put its folder there (.venv/bin of svgshade's checkout, after make demo), "
     "then restart Inkscape"
@@ -68,6 +69,7 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         pars.add_argument("--color", type=_colour, default=_colour("#1d1a3a"))
         pars.add_argument("--opacity", type=float, default=0.4)
         pars.add_argument("--concave", type=inkex.Boolean, default=False)
+        pars.add_argument("--marking", type=inkex.Boolean, default=False)
         pars.add_argument("--creases", type=inkex.Boolean, default=False)
         pars.add_argument("--parts", type=inkex.Boolean, default=False)
         pars.add_argument("--tones", default="shadow")
@@ -115,11 +117,13 @@ class ShadeExtension(inkex.EffectExtension):  # type: ignore[misc]  # inkex is r
         return output
 
     def _clicks(self):
-        """The command line's clicks: ``--seed`` (or ``--concave-seed``) for each selected
-        object's centre, ``--shadow`` for each selected line, and the ids of those lines.
-        Nothing when nothing is selected: svgshade then takes the svgshade layer's marks."""
+        """The command line's clicks: ``--seed`` (or ``--concave-seed``, or ``--marking``) for
+        each selected object's centre, ``--shadow`` for each selected line, and the ids of those
+        lines. Nothing when nothing is selected: svgshade then takes the svgshade layer's marks."""
         args, drags = [], []
-        seed = "--concave-seed" if self.options.concave else "--seed"
+        if self.options.concave and self.options.marking:
+            raise inkex.AbortExtension(MARKING_NOT_CONCAVE)
+        seed = "--concave-seed" if self.options.concave else "--marking" if self.options.marking else "--seed"
         # Measured on a copy: reading transforms through inkex can rewrite them in place
         # (translate(0,-752.36218) came back as translate(0, -752.362)).
         scratch = deepcopy(self.document).getroot()

@@ -284,11 +284,22 @@ function drawNames() {
     const repaint = async () => take(await ask("paint", { name: entry.name, color: color.value, opacity: Number(opacity.value) }));
     color.addEventListener("change", repaint);
     opacity.addEventListener("change", repaint);
+    const extras = [];
+    if (entry.marking !== null && entry.marking !== undefined) {
+      // A shade can be a marking painted on the form under it (an eye, a stripe): it casts no shadow.
+      const marking = document.createElement("input");
+      marking.type = "checkbox";
+      marking.className = "marking";
+      marking.checked = entry.marking;
+      marking.title = "A marking painted on the form under it (an eye, a stripe): casts no shadow";
+      marking.addEventListener("change", async () => take(await ask("marking", { name: entry.name, on: marking.checked })));
+      extras.push(marking);
+    }
     const remove = document.createElement("button");
     remove.textContent = "\u00d7";
     remove.title = "Delete";
     remove.addEventListener("click", async () => take(await ask("delete", { name: entry.name })));
-    item.append(name, status, color, opacity, remove);
+    item.append(name, status, color, opacity, ...extras, remove);
     list.appendChild(item);
   }
 }
