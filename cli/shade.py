@@ -278,6 +278,10 @@ def shade(
         known = ", ".join(sorted(named)) or "none"
         raise typer.BadParameter(f"names shades that are not clicked: {front}:{back} (shades: {known})",
                                  param_hint="--depth-gap")  # fmt: skip
+    in_front = cast.marking_in_front({s.name for s in shades if s.marking}) if cast is not None else None
+    if in_front is not None:
+        message = f"{in_front[1]} is a --marking and casts nothing, so has no gap"
+        raise typer.BadParameter(message, param_hint="--depth-gap")
     # One drawing is a job of one frame, run by the path every job takes.
     job = Job.of_drawing(
         input, output.parent, key, other_keys=tuple(LightTrack(((1, k),)) for k in other_keys),

@@ -276,6 +276,19 @@ def test_the_command_lines_marking_is_shaded_as_a_seed_and_casts_nothing(tmp_pat
     assert run("run", tmp_path / "job.yaml", "--quiet")[0] == 0
     document = svgshade.read_svg(tmp_path / "out" / "disc.svg").document.getroot()
     assert document.xpath("//*[@data-name='shade-1']")[0].get("d") == plain["shade-1"]
+    # A depth gap in front of a marking means nothing: said, not ignored.
+    code, _, err = run("shade", drawing, "-o", tmp_path / "x.svg", "--sun", "135,40", "--seed", "50,50",
+                       "--marking", "200,200", "--cast-shadows", "--depth-gap", "shade-2:shade-1=0.5")  # fmt: skip
+    assert code == 2
+    assert "shade-2 is a --marking and casts nothing" in err
+    (tmp_path / "gap.yaml").write_text(
+        (tmp_path / "job.yaml")
+        .read_text()
+        .replace("cast_shadows: true", "cast_shadows: {pairs: [{front: shade-2, back: shade-1, depth_gap: 0.5}]}")
+    )
+    code, _, err = run("run", tmp_path / "gap.yaml")
+    assert code == 1
+    assert "gap.yaml:4: cast_shadows.pairs[0]: 'shade-2' is a marking (marking: true) and casts nothing" in err
 
 
 def _shape_of(d: str) -> BaseGeometry:

@@ -84,9 +84,10 @@ def jobs(draw: st.DrawFn, folder: Path) -> Job:
     )
     shadows = tuple(ShadowJob.of(n, draw(drags), draw(paint), layers=draw(layers)) for n in names[split:])
     shade_names = names[:split]
+    fronts = [s.name for s in shades if not s.marking]  # a marking casts nothing: no gap in front of it
     cast_pairs: st.SearchStrategy[tuple[tuple[str, str, float], ...]] = (
-        st.lists(st.tuples(st.sampled_from(shade_names), st.sampled_from(shade_names), gaps), max_size=2).map(tuple)
-        if shade_names
+        st.lists(st.tuples(st.sampled_from(fronts), st.sampled_from(shade_names), gaps), max_size=2).map(tuple)
+        if fronts
         else st.just(())
     )
     kind = draw(st.sampled_from(["none", "named", "points", "suns"]))

@@ -1148,6 +1148,11 @@ def _cast(spec: _JobSpec, path: Path, root: yaml.Node | None) -> CastSettings | 
         i, name = unknown
         message = f"cast_shadows.pairs[{i}]: no shade named '{name}' (shades: {', '.join(sorted(names)) or 'none'})"
         raise InputError(message, path, _line_of(root, ("cast_shadows", "pairs", i)))
+    in_front = settings.marking_in_front({s.name for s in spec.shades if s.marking})
+    if in_front is not None:
+        i, name = in_front
+        message = f"cast_shadows.pairs[{i}]: '{name}' is a marking (marking: true) and casts nothing, so has no gap"
+        raise InputError(message, path, _line_of(root, ("cast_shadows", "pairs", i)))
     return settings
 
 

@@ -96,6 +96,14 @@ class CastSettings:
         given = [share for f, b, share in self.pairs if (f, b) == (front, back)]
         return given[-1] if given else steps * self.depth_gap
 
+    def marking_in_front(self, markings: Collection[str]) -> tuple[int, str] | None:
+        """The first pair whose front is one of ``markings`` (which cast nothing, so a gap in
+        front of them means nothing): its place and that name."""
+        for i, (front, _, _) in enumerate(self.pairs):
+            if front in markings:
+                return i, front
+        return None
+
     def unknown_pair(self, names: Collection[str]) -> tuple[int, str] | None:
         """The first pair naming a shade not among ``names``: its place and that name."""
         for i, (front, back, _) in enumerate(self.pairs):
