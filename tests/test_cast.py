@@ -487,7 +487,7 @@ def test_a_form_lies_over_another_within_a_share_of_the_larger_ones_radius(tmp_p
     between them included). It lies over the rectangle when that is within :data:`TOUCH_SHARE`
     of the larger form's radius as its heights give it, whether or not the heights had to be
     built to say so (inside, or far off, they are not)."""
-    from svgshade.shading.cast import TOUCH_SHARE, _lies_over, _overlap
+    from svgshade.shading.cast import TOUCH_SHARE, _lying_over, _overlap
 
     rect = '<rect x="20" y="20" width="100" height="60" fill="#88aacc" stroke="#000" stroke-width="1"/>'
     disc = f'<circle cx="{cx}" cy="50" r="25" fill="#ffcc88" stroke="#000" stroke-width="1"/>'
@@ -497,4 +497,6 @@ def test_a_form_lies_over_another_within_a_share_of_the_larger_ones_radius(tmp_p
     front = svgshade.build_shade(analysis, sun, (cx, 50), name="front").area
     reach = TOUCH_SHARE * max(heights(front.form.silhouette).radius, heights(back.form.silhouette).radius)
     apart = front.form.silhouette.distance(back.outline)
-    assert _lies_over(front, back, _overlap(front, back)) == (apart <= reach)
+    overlap = _overlap(front, back)
+    assert overlap is not None
+    assert _lying_over([(front, back, overlap)]) == [apart <= reach]

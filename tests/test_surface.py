@@ -427,10 +427,11 @@ def test_a_form_thinner_than_the_grid_inflates_flat_and_shades_nothing():
     ids=["disc", "ellipse", "bar", "bent-arm", "lobed"],
 )
 def test_the_radius_bound_is_never_below_the_heights_radius_and_close_on_round_forms(shape):
-    """:func:`radius_bound` stands in for the heights' radius where only a bound is asked (cast
+    """:func:`radius_bounds` stands in for the heights' radius where only a bound is asked (cast
     shadows' touch test): from the box alone, never below it, and within a cell on a disc."""
-    from svgshade.geometry.surface import HEIGHT_CELLS, heights, radius_bound
+    from svgshade.geometry.surface import HEIGHT_CELLS, heights, radius_bounds
 
-    assert heights(shape).radius <= radius_bound(shape)
     disc = Point(0, 0).buffer(40)
-    assert radius_bound(disc) - heights(disc).radius <= 2 * 80 / HEIGHT_CELLS
+    bound, disc_bound = radius_bounds(np.array([shape.bounds, disc.bounds]))
+    assert heights(shape).radius <= bound
+    assert disc_bound - heights(disc).radius <= 2 * 80 / HEIGHT_CELLS

@@ -297,12 +297,13 @@ def heights(silhouette: BaseGeometry, cells: int = HEIGHT_CELLS) -> Heights:
     return Heights(xs, ys, h, float(d.max(initial=0.0)))
 
 
-def radius_bound(silhouette: BaseGeometry, cells: int = HEIGHT_CELLS) -> float:
-    """At least the ``radius`` :func:`heights` gives ``silhouette``, found from its box alone:
-    half the box's smaller side (no inscribed circle is wider), and a cell of the heights' grid
-    more for the outline they measure from, simplified within :data:`HEIGHT_EDGE_SHARE` of one."""
-    x0, y0, x1, y1 = silhouette.bounds
-    return min(x1 - x0, y1 - y0) / 2 + max(x1 - x0, y1 - y0) / cells
+def radius_bounds(boxes: np.ndarray, cells: int = HEIGHT_CELLS) -> np.ndarray:
+    """At least the ``radius`` :func:`heights` gives each silhouette, found from its box alone
+    (``boxes`` (n, 4): xmin, ymin, xmax, ymax, as ``shapely.bounds`` gives them; (n,)): half the
+    box's smaller side (no inscribed circle is wider), and a cell of the heights' grid more for
+    the outline they measure from, simplified within :data:`HEIGHT_EDGE_SHARE` of one."""
+    width, height = boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1]
+    return np.minimum(width, height) / 2 + np.maximum(width, height) / cells
 
 
 def _ridge(d: np.ndarray) -> np.ndarray:

@@ -60,7 +60,7 @@ from shapely.geometry.base import BaseGeometry
 
 from ..geometry import overlay
 from ..geometry.areas import Area
-from ..geometry.surface import Heights, positive_region, radius_bound
+from ..geometry.surface import Heights, positive_region, radius_bounds
 from ..light import Light, Sun
 from .engine import Shade
 
@@ -232,23 +232,32 @@ def _overlap(front: Area, back: Area) -> _Overlap | None:
     return _Overlap(caster, whole, receiver)
 
 
-def _lies_over(front: Area, back: Area, overlap: _Overlap | None) -> bool:
-    """Whether something of ``front`` is drawn over ``back`` (``overlap``: what of it is) and
-    overlaps or touches it."""
-    if overlap is None:
-        return False
-    receiver = back.outline if overlap.receiver is None else overlap.receiver
-    # Across the line drawn between them, however thick: a share of the larger form's size. The
-    # forms' heights give it, but they are built only when it matters: forms that overlap or
-    # touch are within any reach, and forms farther apart than a bound of it are within none
-    # (a backdrop under discs that lie in it never builds its heights for this).
-    if shapely.dwithin(overlap.caster, receiver, 0.0):
-        return True
-    bound = max(radius_bound(front.form.silhouette), radius_bound(back.form.silhouette))
-    if not shapely.dwithin(overlap.caster, receiver, TOUCH_SHARE * bound):
-        return False
-    reach = TOUCH_SHARE * max(front.form.heights.radius, back.form.heights.radius)
-    return bool(shapely.dwithin(overlap.caster, receiver, reach))
+def _lying_over(pairs: Sequence[tuple[Area, Area, _Overlap]]) -> list[bool]:
+    """For each (front, back, overlap) pair (``overlap``: what of the front is drawn over the
+    back), whether it overlaps or touches the back.
+
+    Across the line drawn between them, however thick: within a share of the larger form's
+    size, :data:`TOUCH_SHARE` of its radius. The forms' heights give the radius, but they are
+    built only when it decides: forms that overlap or touch are within any reach, and forms
+    farther apart than a bound of it are within none (a backdrop under discs that lie in it
+    never builds its heights for this). All pairs are asked at once, each question an array
+    operation over them: a frame of ten forms asks it of a hundred pairs."""
+    if not pairs:
+        return []
+    casters = np.array([overlap.caster for _, _, overlap in pairs], dtype=object)
+    receivers = np.array([b.outline if o.receiver is None else o.receiver for _, b, o in pairs], dtype=object)
+    found = np.asarray(shapely.dwithin(casters, receivers, 0.0), dtype=bool)
+    apart = np.flatnonzero(~found)
+    if apart.size:
+        fronts = shapely.bounds(np.array([pairs[i][0].form.silhouette for i in apart], dtype=object))
+        backs = shapely.bounds(np.array([pairs[i][1].form.silhouette for i in apart], dtype=object))
+        bound = np.maximum(radius_bounds(fronts), radius_bounds(backs))
+        near = np.asarray(shapely.dwithin(casters[apart], receivers[apart], TOUCH_SHARE * bound), dtype=bool)
+        for i in apart[near].tolist():
+            front, back, _ = pairs[i]
+            reach = TOUCH_SHARE * max(front.form.heights.radius, back.form.heights.radius)
+            found[i] = bool(shapely.dwithin(casters[i], receivers[i], reach))
+    return [bool(f) for f in found]
 
 
 def with_cast_shadows(
@@ -320,16 +329,17 @@ def _steps_behind(
     one, directly or through others, the fewest steps between them; ``overlaps`` says what of
     each front is drawn over each back (:func:`_overlap`). A marking lies over nothing: it is
     painted on the form under it, no step in depth between the forms over it and that form."""
-    over = {
-        front.name: [
-            back.name
-            for back in shades
-            if back is not front
-            and front.name not in markings
-            and _lies_over(front.area, back.area, overlaps[(front.name, back.name)])
-        ]
+    asked = [
+        (front, back, overlap)
         for front in shades
-    }
+        if front.name not in markings
+        for back in shades
+        if back is not front and (overlap := overlaps[(front.name, back.name)]) is not None
+    ]
+    over: dict[str, list[str]] = {front.name: [] for front in shades}
+    for (front, back, _), lies in zip(asked, _lying_over([(f.area, b.area, o) for f, b, o in asked]), strict=True):
+        if lies:
+            over[front.name].append(back.name)
     found: dict[tuple[str, str], int] = {}
     for start in over:
         reached, frontier, step = {start}, [start], 0
