@@ -249,8 +249,8 @@ def _lying_over(pairs: Sequence[tuple[Area, Area, _Overlap]]) -> list[bool]:
     found = np.asarray(shapely.dwithin(casters, receivers, 0.0), dtype=bool)
     apart = np.flatnonzero(~found)
     if apart.size:
-        fronts = shapely.bounds(np.array([pairs[i][0].form.silhouette for i in apart], dtype=object))
-        backs = shapely.bounds(np.array([pairs[i][1].form.silhouette for i in apart], dtype=object))
+        fronts = shapely.bounds(np.array([pairs[i][0].form.silhouette for i in apart.tolist()], dtype=object))
+        backs = shapely.bounds(np.array([pairs[i][1].form.silhouette for i in apart.tolist()], dtype=object))
         bound = np.maximum(radius_bounds(fronts), radius_bounds(backs))
         near = np.asarray(shapely.dwithin(casters[apart], receivers[apart], TOUCH_SHARE * bound), dtype=bool)
         for i in apart[near].tolist():
