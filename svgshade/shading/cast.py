@@ -83,9 +83,9 @@ class CastSettings:
     ``markings`` name the shades that are markings painted on the form under them (an eye, a
     stripe, a spot): they cast nothing, and are no step in depth. Where the paper and the
     stacking order stop short: a disc drawn on a rectangle is a ball in front of a wall or a
-    spot painted on it, and nothing drawn tells which (a survey of the corpus found forms
-    wholly inside the one under them at every share of its size, from eyes at 1% to the
-    toadstool's spots at 30%), so the artist says it, shade by shade."""
+    spot painted on it, and nothing drawn tells which (in the corpus, forms wholly inside the
+    one under them come at every share of its size, from under 1%, an eye, to over half), so
+    the artist says it, shade by shade."""
 
     depth_gap: float = DEPTH_GAP_SHARE
     pairs: tuple[tuple[str, str, float], ...] = ()
