@@ -528,8 +528,8 @@ def test_a_bomb_is_refused_at_once_with_its_figure_and_limit(tmp_path, run, name
 
 
 def test_too_many_elements_are_refused_on_their_count_before_any_is_costed(tmp_path, run, monkeypatch):
-    """Elements as written over the limit are refused on their count alone: no subtree is
-    costed (in Python, element by element) and no attribute is read for NaNs."""
+    """Elements, or drawn shapes, as written over the limit are refused on their count alone:
+    no subtree is costed (in Python, element by element) and no attribute is read for NaNs."""
     from svgshade.io import budget, reader
 
     def reached(*args, **kwargs):
@@ -542,6 +542,11 @@ def test_too_many_elements_are_refused_on_their_count_before_any_is_costed(tmp_p
     code, _, err = run("areas", bomb, "--limit", "elements=250")
     assert code == 1
     assert "302 elements, over the limit of 250" in one_line(err)
+    # So are drawn shapes as written (in any namespace or none), before each is costed.
+    bomb.write_text(svg_text(DISC + '<circle r="1"/><svg:rect xmlns:svg="http://www.w3.org/2000/svg"/>' * 150))
+    code, _, err = run("areas", bomb, "--limit", "shapes=250")
+    assert code == 1
+    assert "301 shapes, over the limit of 250" in one_line(err)
 
 
 def test_three_thousand_layer_frames_are_refused_before_any_is_read(tmp_path, run, monkeypatch):

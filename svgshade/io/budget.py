@@ -37,6 +37,8 @@ Source = str | PathLike[str] | None
 _NUMBER = re.compile(rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 _BASIC = frozenset({"rect", "circle", "ellipse", "line"})
 _DRAWN = _BASIC | {"path", "polyline", "polygon"}
+#: The drawn shapes' tags as lxml's ``iter`` finds them, in any namespace or none.
+_DRAWN_TAGS = tuple(sorted({f"{{*}}{name}" for name in _DRAWN} | _DRAWN))
 _XLINK_HREF = "{http://www.w3.org/1999/xlink}href"
 _CLIP_URL = re.compile(r"url\(\s*['\"]?#([^)'\"\s]+)")
 
@@ -143,6 +145,11 @@ def check_tree(root: etree._Element, limits: Limits, source: Source) -> Cost:
     written = sum(1 for _ in root.iter(etree.Element))
     if written > limits.elements:
         raise limits.refuse("elements", written, "elements", source)
+    # So are the drawn shapes as written (what <use> clones only adds to them): 60,000 circles
+    # are refused on their count, before each is costed.
+    drawn = sum(1 for _ in root.iter(*_DRAWN_TAGS))
+    if drawn > limits.shapes:
+        raise limits.refuse("shapes", drawn, "shapes", source)
     try:
         cost = _Costing(root, limits, source).of(root)
     except RecursionError:
