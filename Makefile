@@ -33,7 +33,7 @@ demo: $(BIN)/.installed
 # own is done (worksteal: a few tests take seconds, and a core left idle at the end is wall
 # time), each property test drawing half its examples; `make test-slow` runs the ones that
 # start svgshade as its own process (serially: they time signals), then every property test
-# with all its examples and every whole corpus animation (`long`: make test carries its first frames).
+# with all its examples and every `long` case (a whole corpus animation; make test runs a smaller one).
 test: $(BIN)/.installed
 	SVGSHADE_EXAMPLES=0.5 $(TEST_ENV) $(BIN)/python -m pytest -q -n 2 --dist worksteal -m "not process and not timed and not long"
 

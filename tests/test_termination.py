@@ -190,10 +190,14 @@ def test_a_zigzag_near_an_end_does_not_stop_a_convex_line():
     assert shade.fraction == pytest.approx(eq1_fraction(light.elevation), rel=0.02)
 
 
-def test_a_jagged_outline_of_many_thousand_teeth_ends_bounded():
-    """A pathological outline: a circle with 20,000 sawteeth. The walk ends within its bounds."""
-    t = np.linspace(0, 2 * math.pi, 40000, endpoint=False)
-    r = 80 + 1.5 * (np.arange(40000) % 2)
+@pytest.mark.parametrize(
+    "vertices", [pytest.param(8_000, id="4000-teeth"), pytest.param(40_000, id="20000-teeth", marks=pytest.mark.long)]
+)
+def test_a_jagged_outline_of_many_thousand_teeth_ends_bounded(vertices):
+    """A pathological outline: a circle with thousands of sawteeth (4,000 in ``make test``,
+    20,000 in ``make test-slow``, which takes seconds). The walk ends within its bounds."""
+    t = np.linspace(0, 2 * math.pi, vertices, endpoint=False)
+    r = 80 + 1.5 * (np.arange(vertices) % 2)
     polygon = Polygon(np.c_[r * np.cos(t), r * np.sin(t)])
     # The lamp stands off the seed (a lamp right above it has no chord there: no shade at all).
     for light in (svgshade.Sun(30, 40), svgshade.PointLight(30, -20, 60)):
