@@ -293,7 +293,11 @@ function drawNames() {
       marking.checked = entry.marking;
       marking.title = "A marking painted on the form under it (an eye, a stripe): casts no shadow";
       marking.addEventListener("change", async () => take(await ask("marking", { name: entry.name, on: marking.checked })));
-      extras.push(marking);
+      const label = document.createElement("label");
+      label.className = "marking";
+      label.title = marking.title;
+      label.append(marking, "marking");
+      extras.push(label);
     }
     const remove = document.createElement("button");
     remove.textContent = "\u00d7";
