@@ -167,6 +167,9 @@ KENNEY_PARTS = {
     "arm": {"walk_a": (96.7, 92.5), "walk_b": (93.9, 94.5)},
 }
 WALK = ["walk_a", "walk_b", "walk_a", "walk_b", "walk_a", "walk_b"]
+#: The walk cycle's frames a test carries: three in ``make test`` (a step and back: each pose
+#: from the other), all six in ``make test-slow``.
+WALK_FRAMES = [pytest.param(3, id="3-frames"), pytest.param(len(WALK), id="6-frames", marks=pytest.mark.long)]
 
 
 def kenney(pose):
@@ -191,7 +194,7 @@ def trimmed(pose: str, pad: float) -> tuple[str, tuple[float, float]]:
 def assert_in_own_parts(result, shifts):
     """Each shade, moved back by its frame's shift, lies in the part of the untrimmed drawing."""
     drawings = {pose: read_svg(kenney(pose)) for pose in set(WALK)}
-    for frame, pose, (dx, dy) in zip(result.frames, WALK, shifts, strict=True):
+    for frame, pose, (dx, dy) in zip(result.frames, WALK[: len(result.frames)], shifts, strict=True):
         inkmap = Analysis(drawings[pose]).inkmap()
         for entry, (name, points) in zip(frame.shades, KENNEY_PARTS.items(), strict=True):
             assert entry.status in (Status.SEEDED, Status.PROPAGATED), (frame.frame.number, name, entry.status)
@@ -210,10 +213,11 @@ def shade_lines(first_shift):
     )
 
 
-def test_a_walk_cycle_of_trimmed_sprite_frames_keeps_every_part(tmp_path):
+@pytest.mark.parametrize("frames", WALK_FRAMES)
+def test_a_walk_cycle_of_trimmed_sprite_frames_keeps_every_part(tmp_path, frames):
     """Each frame cropped to its own content: the figure moves within every new viewBox."""
     shifts = []
-    for i, pose in enumerate(WALK, start=1):
+    for i, pose in enumerate(WALK[:frames], start=1):
         text, shift = trimmed(pose, pad=3 + 2 * (i % 3))
         (tmp_path / f"walk_{i}.svg").write_text(text)
         shifts.append(shift)
@@ -245,7 +249,7 @@ def inkscape_walk(tmp_path, moves):
     """The walk cycle as one Inkscape 0.92 file: xmlns:svg, sodipodi:namedview, every frame a
     sub-layer of one 'walk' layer, moved by a transform, all but the first hidden, one locked."""
     layers = []
-    for i, (pose, (dx, dy)) in enumerate(zip(WALK, moves, strict=True), start=1):
+    for i, (pose, (dx, dy)) in enumerate(zip(WALK[: len(moves)], moves, strict=True), start=1):
         text = kenney(pose).read_text()
         opening = re.search(r"<svg[^>]*>", text)
         assert opening is not None
@@ -274,8 +278,9 @@ def inkscape_walk(tmp_path, moves):
     return path
 
 
-def test_an_inkscape_layer_per_frame_walk_cycle_keeps_every_part(tmp_path):
-    moves = [(0, 0), (6, 1), (12, 0), (18, 1), (24, 0), (30, 1)]  # the animator moved each frame's layer
+@pytest.mark.parametrize("frames", WALK_FRAMES)
+def test_an_inkscape_layer_per_frame_walk_cycle_keeps_every_part(tmp_path, frames):
+    moves = [(0, 0), (6, 1), (12, 0), (18, 1), (24, 0), (30, 1)][:frames]  # the animator moved each frame's layer
     inkscape_walk(tmp_path, moves)
     first = (10 + moves[0][0], 5 + moves[0][1])
     job = write_job(
