@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -102,6 +102,15 @@ def paint(color: str | None, opacity: float | None, hint: str, default: Paint) -
         return Paint(default.color if color is None else color, default.opacity if opacity is None else opacity)
     except InputError as exc:
         raise typer.BadParameter(exc.message, param_hint=hint) from None
+
+
+#: How a click is written on the command line (parsed by :func:`click`).
+CLICK_METAVAR = "X,Y|area:N|id:NAME"
+
+
+def clicks(flag: str, help: str) -> Any:
+    """A repeatable option of clicks (``--seed``, ``--concave-seed``, ``--marking``)."""
+    return typer.Option(flag, metavar=CLICK_METAVAR, help=help)
 
 
 def click(text: str) -> ClickAt:

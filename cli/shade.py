@@ -25,28 +25,22 @@ def shade(
     output: Annotated[Path, typer.Option("-o", "--output", metavar="OUT.svg", help="Where to write the shaded SVG.")],
     seed: Annotated[
         list[str] | None,
-        typer.Option(
+        options.clicks(
             "--seed",
-            metavar="X,Y|area:N|id:NAME",
-            help="A click X,Y inside an area, in root user units; area:N (see svgshade areas), or area:N+M+... "
+            "A click X,Y inside an area, in root user units; area:N (see svgshade areas), or area:N+M+... "
             "for those areas as one form; or id:NAME, the area the element of that id paints or encloses. "
             "Repeatable.",
         ),
     ] = None,
     concave_seed: Annotated[
         list[str] | None,
-        typer.Option(
-            "--concave-seed",
-            metavar="X,Y|area:N|id:NAME",
-            help="A click for a concave shade (toward the light). Repeatable.",
-        ),
+        options.clicks("--concave-seed", "A click for a concave shade (toward the light). Repeatable."),
     ] = None,
     marking: Annotated[
         list[str] | None,
-        typer.Option(
+        options.clicks(
             "--marking",
-            metavar="X,Y|area:N|id:NAME",
-            help="A click for a marking painted on the form under it (an eye, a stripe): shaded as --seed is, "
+            "A click for a marking painted on the form under it (an eye, a stripe): shaded as --seed is, "
             "casting no shadow with --cast-shadows. Repeatable.",
         ),
     ] = None,

@@ -13,7 +13,7 @@ import itertools
 import math
 import os
 import re
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Annotated, Any, Literal, TypeVar
@@ -814,38 +814,44 @@ def _refuse_too_many_lights(text: str, path: Path) -> None:
     """Refuse a job's named lights (``variations:`` as a list) past :data:`MAX_VARIATIONS`, by
     their count and the key's line, from the text's event stream, before anything is composed:
     composing the lights costs several times what reading their events does. Text that does
-    not parse is left to the composer, which says where and why."""
+    not parse is left to the composer, which says where and why. A job that never names the key
+    is not read for it."""
+    if "variations" not in text:
+        return
+    try:
+        for count, key in enumerate(_top_level_list(yaml.parse(text, Loader=_LOADER), "variations"), start=1):
+            if count > MAX_VARIATIONS:
+                line = key.start_mark.line + 1 if key.start_mark is not None else None
+                raise InputError(f"variations: at most {MAX_VARIATIONS:,} lights, not {count:,}", path, line)
+    except yaml.YAMLError:
+        return
+
+
+def _top_level_list(events: Iterable[yaml.Event], name: str) -> Iterator[yaml.ScalarEvent]:
+    """The key ``name`` of a document's top-level mapping, once for each item of the list it
+    holds (nothing when it holds no list), read off the document's ``events``."""
     depth = 0  # of the collection an event lies in: 1 is the top-level mapping
     top_mapping = False
     key_next = False  # the next event at depth 1 is a key of the top-level mapping
-    lights: yaml.ScalarEvent | None = None  # the key ``variations``, while its list runs
-    items = 0
-    try:
-        for event in yaml.parse(text, Loader=_LOADER):
-            starts = isinstance(event, yaml.MappingStartEvent | yaml.SequenceStartEvent)
-            ends = isinstance(event, yaml.MappingEndEvent | yaml.SequenceEndEvent)
-            if lights is not None and depth == 2 and not ends:  # an item of the lights' list
-                items += 1
-                if items > MAX_VARIATIONS:
-                    line = lights.start_mark.line + 1 if lights.start_mark is not None else None
-                    raise InputError(f"variations: at most {MAX_VARIATIONS:,} lights, not {items:,}", path, line)
-            if depth == 1 and top_mapping and not ends:
-                if key_next:
-                    named = isinstance(event, yaml.ScalarEvent) and event.value == "variations"
-                    lights = event if named and isinstance(event, yaml.ScalarEvent) else None
-                elif not isinstance(event, yaml.SequenceStartEvent):
-                    lights = None  # variations: given otherwise than as a list (a grid of suns)
-                key_next = not key_next
-            if starts:
-                depth += 1
-                if depth == 1:
-                    top_mapping = key_next = isinstance(event, yaml.MappingStartEvent)
-            elif ends:
-                depth -= 1
-                if depth == 1:
-                    lights = None  # a value at depth 1 has ended: the lights' list, if it was it
-    except yaml.YAMLError:
-        return
+    key: yaml.ScalarEvent | None = None  # the key ``name``, while its list runs
+    for event in events:
+        ends = isinstance(event, yaml.MappingEndEvent | yaml.SequenceEndEvent)
+        if key is not None and depth == 2 and not ends:  # an item of the list begins
+            yield key
+        if depth == 1 and top_mapping and not ends:
+            if key_next:
+                key = event if isinstance(event, yaml.ScalarEvent) and event.value == name else None
+            elif not isinstance(event, yaml.SequenceStartEvent):
+                key = None  # the key holds no list (``variations:`` as a grid of suns)
+            key_next = not key_next
+        if isinstance(event, yaml.MappingStartEvent | yaml.SequenceStartEvent):
+            depth += 1
+            if depth == 1:
+                top_mapping = key_next = isinstance(event, yaml.MappingStartEvent)
+        elif ends:
+            depth -= 1
+            if depth == 1:
+                key = None  # a value at depth 1 has ended: the list, if it was the key's
 
 
 def load_palette(path: str | Path) -> Palette:

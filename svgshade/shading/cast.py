@@ -271,8 +271,9 @@ def with_cast_shadows(
     by_name = {s.name: s for s in shades}
     found: dict[str, list[BaseGeometry]] = {}
     place = {s.name: i for i, s in enumerate(shades)}
-    overlaps = {(f.name, b.name): _overlap(f.area, b.area) for f in shades for b in shades if b is not f}
-    steps = _steps_behind(shades, overlaps, settings.markings)
+    fronts = [f for f in shades if f.name not in settings.markings]  # a marking casts nothing
+    overlaps = {(f.name, b.name): _overlap(f.area, b.area) for f in fronts for b in shades if b is not f}
+    steps = _steps_behind(shades, overlaps)
     pairs = sorted(steps.items(), key=lambda pair: (place[pair[0][0]], place[pair[0][1]]))
     for (front_name, back_name), count in pairs:  # in the shades' order, fronts then backs
         if (front_name, back_name) in dragged:
@@ -323,23 +324,20 @@ def _cast_on(
 
 
 def _steps_behind(
-    shades: Sequence[Shade], overlaps: dict[tuple[str, str], _Overlap | None], markings: Collection[str] = ()
+    shades: Sequence[Shade], overlaps: dict[tuple[str, str], _Overlap | None]
 ) -> dict[tuple[str, str], int]:
     """For each (front, back) pair of shade names where the front form lies over the back
     one, directly or through others, the fewest steps between them; ``overlaps`` says what of
-    each front is drawn over each back (:func:`_overlap`). A marking lies over nothing: it is
-    painted on the form under it, no step in depth between the forms over it and that form."""
-    asked = [
-        (front, back, overlap)
-        for front in shades
-        if front.name not in markings
-        for back in shades
-        if back is not front and (overlap := overlaps[(front.name, back.name)]) is not None
-    ]
-    over: dict[str, list[str]] = {front.name: [] for front in shades}
-    for (front, back, _), lies in zip(asked, _lying_over([(f.area, b.area, o) for f, b, o in asked]), strict=True):
+    each front is drawn over each back (:func:`_overlap`), for the fronts that cast. A marking
+    is no front of any pair: it lies over nothing, painted on the form under it, so it is no
+    step in depth between the forms over it and that form."""
+    by_name = {s.name: s for s in shades}
+    asked = [(names, overlap) for names, overlap in overlaps.items() if overlap is not None]
+    lying = _lying_over([(by_name[f].area, by_name[b].area, overlap) for (f, b), overlap in asked])
+    over: dict[str, list[str]] = {shade.name: [] for shade in shades}
+    for ((front, back), _), lies in zip(asked, lying, strict=True):
         if lies:
-            over[front.name].append(back.name)
+            over[front].append(back)
     found: dict[tuple[str, str], int] = {}
     for start in over:
         reached, frontier, step = {start}, [start], 0
