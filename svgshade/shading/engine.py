@@ -578,7 +578,9 @@ def _clean(geometry: BaseGeometry, area: Area) -> BaseGeometry:
     floor = CRUMB_FRACTION * area.outline.area
     pieces = polygons_over(geometry, floor)
     if len(pieces) > 1:
-        joined = shapely.union_all(pieces)
+        # The pieces of one overlay's result meet at points at most: a multipolygon as they
+        # are, where a union of them would overlay them again (half a relight's cost).
+        joined = shapely.multipolygons(pieces)
         x0, y0, x1, y1 = joined.bounds
         reach = JOIN_FRACTION * math.hypot(x1 - x0, y1 - y0)
         tree = shapely.STRtree(pieces)
@@ -593,7 +595,7 @@ def _clean(geometry: BaseGeometry, area: Area) -> BaseGeometry:
             pieces = polygons_over(joined.union(lenses.intersection(area.polygon)), floor)
     if not pieces:
         return Polygon()
-    return shapely.union_all(pieces) if len(pieces) > 1 else pieces[0]
+    return shapely.multipolygons(pieces) if len(pieces) > 1 else pieces[0]
 
 
 def _swept(area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:
