@@ -276,11 +276,34 @@ class Heights:
     h: np.ndarray
     radius: float
 
-    def at(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        """The heights at points ``x``, ``y`` (arrays of one shape), bilinear between nodes;
-        off the grid, as outside the form (negative)."""
-        (h,), off = bilinear(self.xs, self.ys, x, y, self.h)
-        return np.where(off, -float(self.xs[1] - self.xs[0]), h)
+    def on_lattice(
+        self, ss: np.ndarray, ws: np.ndarray, along: tuple[float, float], across: tuple[float, float]
+    ) -> np.ndarray:
+        """The heights (rows, columns: ``len(ws)``, ``len(ss)``) at the points ``s along + w
+        across`` of a lattice (``along`` and ``across`` unit vectors, ``ss`` and ``ws`` their
+        steps), bilinear between nodes; off the grid, as outside the form (negative).
+
+        Off the grid a point is held at its edge, whose two outer rings of nodes lie outside
+        the form (the grid runs a cell and more past the form's bounds), so it reads their
+        height with no mask to build. The lattice's grid coordinates are sums of a row's term
+        and a column's: a shadow's grid is a few thousand nodes, asked of once a pair of forms
+        and a light, so its arithmetic is what few numpy calls it can be."""
+        step, columns, rows = float(self.xs[1] - self.xs[0]), len(self.xs), len(self.ys)
+        x0, y0 = float(self.xs[0]) / step, float(self.ys[0]) / step
+        u = (ss * (along[0] / step) - x0)[None, :] + (ws * (across[0] / step))[:, None]
+        v = (ss * (along[1] / step) - y0)[None, :] + (ws * (across[1] / step))[:, None]
+        np.minimum(np.maximum(u, 0.0, out=u), columns - 1.000001, out=u)
+        np.minimum(np.maximum(v, 0.0, out=v), rows - 1.000001, out=v)
+        c, r = u.astype(np.intp), v.astype(np.intp)
+        u -= c
+        v -= r
+        cell = r * columns + c
+        flat = self.h.ravel()
+        f00, f01 = flat[cell], flat[cell + 1]
+        cell += columns
+        f10, f11 = flat[cell], flat[cell + 1]
+        top = f00 + u * (f01 - f00)
+        return top + v * (f10 + u * (f11 - f10) - top)
 
 
 def height_steps(boxes: np.ndarray) -> np.ndarray:

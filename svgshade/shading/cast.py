@@ -133,50 +133,53 @@ def shadow_region(
     few grid operations, contoured once.
     """
     if isinstance(light, Sun):  # one direction everywhere: no centroid to ask
-        travel, theta = np.asarray(light.direction, dtype=float), light.theta
+        travel, theta = tuple(light.direction.tolist()), light.theta
     else:
         c = silhouette.centroid
         travels, inclination = light.at(np.array([[c.x, c.y]]))
-        travel, theta = travels[0], float(inclination[0])
+        travel, theta = (float(travels[0][0]), float(travels[0][1])), float(inclination[0])
     if not 0.0 < theta < math.pi / 2:
         return Polygon()  # a light facing the drawing casts nothing aside; one from behind, nothing forward
-    d = travel / max(float(np.hypot(*travel)), 1e-300)
-    across = np.array([-d[1], d[0]])
+    # The set-up in plain floats: numpy's call costs more than the arithmetic on a few numbers.
+    length = max(math.hypot(travel[0], travel[1]), 1e-300)
+    d = (travel[0] / length, travel[1] / length)
+    across = (-d[1], d[0])
     run = math.tan(theta)  # horizontal travel per unit of height: 1 / tan(elevation)
     top = float(height.h.max(initial=0.0))
     reach = (gap + top) * run
     x0, y0, x1, y1 = silhouette.bounds
-    box = [
+    box = (
         min(x0, x0 + d[0] * reach),
         min(y0, y0 + d[1] * reach),
         max(x1, x1 + d[0] * reach),
         max(y1, y1 + d[1] * reach),
-    ]
+    )
     if within is not None:
-        box = [max(box[0], within[0]), max(box[1], within[1]), min(box[2], within[2]), min(box[3], within[3])]
+        box = (max(box[0], within[0]), max(box[1], within[1]), min(box[2], within[2]), min(box[3], within[3]))
         if box[0] >= box[2] or box[1] >= box[3]:
             return Polygon()  # the shadow cannot reach it
-    step = float(height.xs[1] - height.xs[0])
-    step = max(step, max(box[2] - box[0], box[3] - box[1]) / REGION_CELLS)
-    corners = np.array([[box[0], box[1]], [box[2], box[1]], [box[0], box[3]], [box[2], box[3]]])
-    form = np.array([[x0, y0], [x1, y0], [x0, y1], [x1, y1]])
-    along, side = corners @ d, corners @ across
+    step = max(float(height.xs[1] - height.xs[0]), max(box[2] - box[0], box[3] - box[1]) / REGION_CELLS)
+    corners = ((box[0], box[1]), (box[2], box[1]), (box[0], box[3]), (box[2], box[3]))
+    along = [x * d[0] + y * d[1] for x, y in corners]
+    side = [x * across[0] + y * across[1] for x, y in corners]
+    form_along = min(x * d[0] + y * d[1] for x, y in ((x0, y0), (x1, y0), (x0, y1), (x1, y1)))
     # The rows start upstream of the form, so every point of it that can shade the box is on them.
-    start = min(float(along.min()), float((form @ d).min())) - 2 * step
-    ss = np.arange(start, float(along.max()) + 2 * step, step)
-    ws = np.arange(float(side.min()) - 2 * step, float(side.max()) + 2 * step, step)
-    gs, gw = ss[None, :], ws[:, None]  # (rows across the light, columns along it), by broadcasting
-    gx, gy = gs * d[0] + gw * across[0], gs * d[1] + gw * across[1]
-    rising = np.maximum.accumulate(height.at(gx, gy) + gs / run, axis=1)
+    start = min(*along, form_along) - 2 * step
+    ss = np.arange(start, max(along) + 2 * step, step)
+    ws = np.arange(min(side) - 2 * step, max(side) + 2 * step, step)
+    rising = np.maximum.accumulate(height.on_lattice(ss, ws, d, across) + ss / run, axis=1)
     # The running maximum a gap's travel back along each row (the same columns back on every
     # row), linear between the samples; only the columns over the box are contoured.
-    keep = ss >= float(along.min()) - 2 * step
-    back = (ss[keep] - gap * run - start) / step
-    first = np.minimum(np.maximum(np.floor(back).astype(int), 0), len(ss) - 2)  # np.clip's wrapper costs more
+    keep = ss >= min(along) - 2 * step
+    kept = ss[keep]
+    back = (kept - (gap * run + start)) / step
+    first = np.minimum(np.maximum(back.astype(int), 0), len(ss) - 2)  # np.clip's wrapper costs more
     share = np.minimum(np.maximum(back - first, 0.0), 1.0)
-    upstream = (1 - share) * rising[:, first] + share * rising[:, first + 1]
-    shaded = np.where(back >= 0, upstream - ss[keep] / run + gap, -top - 1.0)  # nothing upstream: lit
-    gx, gy = gx[:, keep], gy[:, keep]
+    upstream = rising[:, first]
+    upstream += share * (rising[:, first + 1] - upstream)
+    shaded = np.where(back >= 0, upstream - (kept / run - gap), -top - 1.0)  # nothing upstream: lit
+    gx = kept[None, :] * d[0] + ws[:, None] * across[0]
+    gy = kept[None, :] * d[1] + ws[:, None] * across[1]
     return positive_region(gx, gy, shaded, np.zeros(gx.shape, dtype=bool))
 
 
