@@ -435,3 +435,26 @@ def test_the_radius_bound_is_never_below_the_heights_radius_and_close_on_round_f
     bound, disc_bound = radius_bounds(np.array([shape.bounds, disc.bounds]))
     assert heights(shape).radius <= bound
     assert disc_bound - heights(disc).radius <= 2 * 80 / HEIGHT_CELLS
+
+
+@pytest.mark.parametrize(
+    "lines",
+    [
+        Point(0, 0).buffer(40).boundary,
+        Point(0, 0).buffer(40).difference(Point(8, 4).buffer(12)).boundary,  # a ring with a hole
+        shapely.MultiPolygon([Point(0, 0).buffer(5), Point(30, 0).buffer(8)]).boundary,
+        LineString([(0, 0), (0, 0), (10, 0), (10, 10)]),  # a segment of no length among them
+    ],
+    ids=["ring", "holed", "two-rings", "zero-length-segment"],
+)
+def test_the_heights_distances_are_geos_distances_to_the_outline(lines, monkeypatch):
+    """:func:`distances_to` (every point against every segment, in numpy) against GEOS's own
+    point-to-line distance, the oracle, in one chunk and in chunks of a few points."""
+    from svgshade.geometry import surface
+
+    rng = np.random.default_rng(7)
+    x, y = rng.uniform(-60, 60, 500), rng.uniform(-60, 60, 500)
+    expected = shapely.distance(shapely.points(x, y), lines)
+    assert np.allclose(surface.distances_to(x, y, lines), expected, rtol=0, atol=1e-9)
+    monkeypatch.setattr(surface, "DISTANCE_PAIRS", 30)
+    assert np.allclose(surface.distances_to(x, y, lines), expected, rtol=0, atol=1e-9)

@@ -334,10 +334,49 @@ def heights(silhouette: BaseGeometry) -> Heights:
     d = np.full(gx.shape, -1.0)
     # Douglas-Peucker without keeping topology: only distances are asked of it.
     edge = silhouette.boundary.simplify(HEIGHT_EDGE_SHARE * step, preserve_topology=False)
-    d[inside] = shapely.distance(shapely.points(gx[inside], gy[inside]), edge)
+    d[inside] = distances_to(gx[inside], gy[inside], edge)
     w = _ridge(d)
     h = np.where(inside, np.sqrt(np.clip(d * (2.0 * w - d), 0.0, None)), -step)
     return Heights(xs, ys, h, float(d.max(initial=0.0)))
+
+
+#: Point-segment pairs :func:`distances_to` takes at once (its arrays' size, kept to a few MB).
+DISTANCE_PAIRS = 250_000
+
+
+def distances_to(x: np.ndarray, y: np.ndarray, lines: BaseGeometry) -> np.ndarray:
+    """The distance from each point ``x``, ``y`` ((n,) each) to the nearest segment of
+    ``lines`` (a line or lines; (n,)), in the points' units.
+
+    Every point against every segment, in chunks of :data:`DISTANCE_PAIRS`: on a form's
+    heights (a few hundred nodes, a few dozen segments once simplified) five times faster than
+    GEOS's distance point by point, which pays for a point geometry and a call each."""
+    if lines.geom_type in ("LineString", "LinearRing"):  # one line, the outline of a form without holes
+        coords = shapely.get_coordinates(lines)
+        a, b = coords[:-1], coords[1:]
+    else:
+        coords, part = shapely.get_coordinates(shapely.get_parts(lines), return_index=True)
+        same = part[1:] == part[:-1]  # a segment joins two points of one line
+        a, b = coords[:-1][same], coords[1:][same]
+    ab = b - a
+    length2 = np.einsum("ij,ij->i", ab, ab)
+    length2[length2 == 0] = 1.0  # a point as a segment: its first end is its nearest point
+    ux, uy = ab[:, 0] / length2, ab[:, 1] / length2
+    found = np.empty(len(x))
+    chunk = max(1, DISTANCE_PAIRS // max(len(a), 1))
+    for i in range(0, len(x), chunk):
+        dx = x[i : i + chunk, None] - a[:, 0]
+        dy = y[i : i + chunk, None] - a[:, 1]
+        t = dx * ux
+        t += dy * uy
+        np.minimum(np.maximum(t, 0.0, out=t), 1.0, out=t)  # the nearest point's share along each segment
+        dx -= t * ab[:, 0]
+        dy -= t * ab[:, 1]
+        dx *= dx
+        dy *= dy
+        dx += dy
+        found[i : i + chunk] = np.sqrt(dx.min(axis=1))
+    return found
 
 
 def radius_bounds(boxes: np.ndarray) -> np.ndarray:
