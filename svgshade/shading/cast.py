@@ -192,15 +192,53 @@ def _unlit_by_every_key(
     return overlay.intersection_of(shadow_region(silhouette, height, light, gap, back.outline.bounds) for light in keys)
 
 
-def _on_receiver(region: BaseGeometry, area: Area, front: BaseGeometry) -> BaseGeometry:
-    """``region`` where a receiver's shadow from the ``front`` silhouette may lie: in its area
-    and the details it is shaded under, but the front form itself (its line included), when it
-    is one of them. Clipped to the area and to each detail the region meets, apart: a backdrop
-    with ten discs over it receives from each disc, and joining the area with the nine other
-    discs for each of them would cost more than the shadows."""
-    details = [d for d in area.details if d.intersects(region) and not d.intersects(front)]
+@dataclass(frozen=True)
+class _Fall:
+    """A shadow falling on a receiver, not yet clipped to it: where the ``caster`` (a front
+    form's silhouette, or the part of it that casts) shades the plane outside itself, and the
+    part of the receiver it falls on (``part``: ``None`` for its whole area)."""
+
+    shadow: BaseGeometry
+    caster: BaseGeometry
+    part: BaseGeometry | None = None
+
+
+def _fall(
+    back: Area, caster: BaseGeometry, height: Heights, keys: Sequence[Light], gap: float, part: BaseGeometry | None
+) -> _Fall | None:
+    """The shadow ``caster`` (with its ``height``, raised by ``gap``) casts under the key lights
+    ``keys`` toward the area ``back`` (or its ``part``), outside the caster itself; ``None``
+    when there is none."""
+    region = _unlit_by_every_key(caster, height, keys, gap, back)
+    if region.is_empty:
+        return None
+    shadow = overlay.difference(region, caster)
+    return None if shadow.is_empty else _Fall(shadow, caster, part)
+
+
+def _on_receiver(area: Area, falls: Sequence[_Fall]) -> BaseGeometry | None:
+    """The shadows ``falls`` on ``area``, clipped to it; ``None`` when they cover less than a
+    pixel of it. The falls on the whole area are clipped together: a backdrop under ten discs
+    takes their ten shadows in one clip, where one clip a disc cost more than the shadows."""
+    whole = [f for f in falls if f.part is None]
+    pieces = [_clipped(overlay.union_all([f.shadow for f in whole]), area, [f.caster for f in whole])] if whole else []
+    pieces += [overlay.intersection(_clipped(f.shadow, area, [f.caster]), f.part) for f in falls if f.part is not None]
+    cast = overlay.union_all(pieces) if len(pieces) > 1 else pieces[0]
+    return cast if not cast.is_empty and cast.area > area.pixel**2 else None
+
+
+def _clipped(region: BaseGeometry, area: Area, casters: Sequence[BaseGeometry]) -> BaseGeometry:
+    """``region`` where a receiver's shadow may lie: in its area and the details it is shaded
+    under, but those that meet a caster (the front forms themselves, their lines included:
+    what falls there lies under them). Clipped to the area and to each detail the region
+    meets, apart: joining the area with a backdrop's ten discs would cost more than the shadows."""
+    details = np.array(area.details, dtype=object)
+    if details.size:  # each question asked of them all at once: a backdrop has a detail a disc
+        details = details[np.asarray(shapely.intersects(details, region), dtype=bool)]
+        on_caster = shapely.intersects(details[:, None], np.array(casters, dtype=object)[None, :])
+        details = details[~np.asarray(on_caster, dtype=bool).any(axis=1)]
     pieces = [overlay.intersection(region, area.polygon), *(overlay.intersection(region, d) for d in details)]
-    return overlay.union_all(pieces) if details else pieces[0]
+    return overlay.union_all(pieces) if len(pieces) > 1 else pieces[0]
 
 
 @dataclass(frozen=True)
@@ -272,7 +310,7 @@ def with_cast_shadows(
     over its collar over its stem shades the stem from twice the gap. ``dragged`` are the
     (casting, receiving) shade names a drag already shadows: the drag's shadow is theirs."""
     by_name = {s.name: s for s in shades}
-    found: dict[str, list[BaseGeometry]] = {}
+    found: dict[str, list[_Fall]] = {}
     place = {s.name: i for i, s in enumerate(shades)}
     fronts = [f for f in shades if f.name not in settings.markings]  # a marking casts nothing
     overlaps = {(f.name, b.name): _overlap(f.area, b.area) for f in fronts for b in shades if b is not f}
@@ -290,40 +328,20 @@ def with_cast_shadows(
         # head) casts as a shape of its own drawn there would: its own volume, its own gap.
         height = form.heights if overlap.whole else form.part_heights(overlap.caster)
         gap = settings.gap_share(front_name, back_name, count) * height.radius
-        cast = _cast_on(back.area, overlap.caster, height, (front.light, *front.other_keys), gap, overlap.receiver)
-        if cast is not None:
-            found.setdefault(back_name, []).append(cast)
+        fall = _fall(back.area, overlap.caster, height, (front.light, *front.other_keys), gap, overlap.receiver)
+        if fall is not None:
+            found.setdefault(back_name, []).append(fall)
     for shade in shades:  # a part of a form its own lines close off casts on the rest of it
         if shade.name in settings.markings:
             continue
         for part in shade.area.front_parts:
             height = shade.area.form.part_heights(part)
             gap = settings.depth_gap * height.radius  # one step in front
-            cast = _cast_on(shade.area, part, height, (shade.light, *shade.other_keys), gap)
-            if cast is not None:
-                found.setdefault(shade.name, []).append(cast)
-    return [_merged(shade, found[shade.name]) if shade.name in found else shade for shade in shades]
-
-
-def _cast_on(
-    back: Area,
-    caster: BaseGeometry,
-    height: Heights,
-    keys: Sequence[Light],
-    gap: float,
-    receiver: BaseGeometry | None = None,
-) -> BaseGeometry | None:
-    """The shadow ``caster`` (with its ``height``, raised by ``gap``) casts under the key lights
-    ``keys`` on the area ``back``, or on its part ``receiver``: clipped to it, less the caster
-    itself; ``None`` when it is smaller than a pixel of the area."""
-    region = _unlit_by_every_key(caster, height, keys, gap, back)
-    if region.is_empty:
-        return None
-    cast = _on_receiver(region, back, caster)
-    if receiver is not None:
-        cast = overlay.intersection(cast, receiver)
-    cast = overlay.difference(cast, caster)
-    return cast if not cast.is_empty and cast.area > back.pixel**2 else None
+            fall = _fall(shade.area, part, height, (shade.light, *shade.other_keys), gap, None)
+            if fall is not None:
+                found.setdefault(shade.name, []).append(fall)
+    casts = {name: _on_receiver(by_name[name].area, falls) for name, falls in found.items()}
+    return [_merged(shade, cast) if (cast := casts.get(shade.name)) is not None else shade for shade in shades]
 
 
 def _steps_behind(
@@ -353,7 +371,7 @@ def _steps_behind(
     return found
 
 
-def _merged(shade: Shade, casts: list[BaseGeometry]) -> Shade:
+def _merged(shade: Shade, cast: BaseGeometry) -> Shade:
     """``shade`` with the shadows cast on its area: one region, in its shadow tone."""
-    geometry = overlay.joined_polygons(overlay.union_all([shade.geometry, *casts]), shade.area.pixel**2)
+    geometry = overlay.joined_polygons(overlay.union(shade.geometry, cast), shade.area.pixel**2)
     return dataclasses.replace(shade, geometry=geometry)
