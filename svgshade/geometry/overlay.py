@@ -101,19 +101,23 @@ def union_all(geometries: Sequence[BaseGeometry]) -> BaseGeometry:
 def polygons_over(geometry: BaseGeometry, floor: float = 0.0) -> list[Polygon]:
     """The polygons of ``geometry`` larger than ``floor`` (square user units): what a clip
     leaves once its lines, points and crumbs are dropped."""
+    if isinstance(geometry, Polygon):  # the usual clip: get_parts would copy its every vertex
+        return [geometry] if not geometry.is_empty and geometry.area > floor else []
     return [g for g in shapely.get_parts(geometry) if isinstance(g, Polygon) and g.area > floor]
 
 
-def joined_polygons(geometry: BaseGeometry, floor: float = 0.0) -> BaseGeometry:
+def joined_polygons(geometry: BaseGeometry, floor: float = 0.0, overlaid: bool = False) -> BaseGeometry:
     """:func:`polygons_over` as one geometry: a multipolygon of them, the one polygon, or an
     empty one. The polygons of one valid geometry (what an overlay returns) already meet at
     points at most, so they make a valid multipolygon as they are, without a union's overlay;
-    an invalid geometry's are joined by a union."""
+    an invalid geometry's are joined by a union. With ``overlaid`` (``geometry`` is what an
+    overlay just returned, valid by construction) that is not asked: on a tone of a thousand
+    vertices the question costs a tenth of a relight."""
     kept = polygons_over(geometry, floor)
     if len(kept) < 2:
         return kept[0] if kept else Polygon()
     joined = shapely.multipolygons(kept)
-    return joined if joined.is_valid else shapely.union_all(kept)
+    return joined if overlaid or joined.is_valid else shapely.union_all(kept)
 
 
 def _robust(operation: Callable[..., BaseGeometry], inputs: list[BaseGeometry]) -> BaseGeometry:

@@ -240,7 +240,7 @@ def positive_region(
     points, ring_starts, polygon_starts = (cast(list[np.ndarray], part)[0] for part in filled)
     if points is None or len(polygon_starts) < 2:
         return Polygon()
-    if (np.diff(ring_starts) >= 4).all():
+    if (ring_starts[1:] - ring_starts[:-1]).min() >= 4:  # np.diff's wrapper costs more
         polygons = list(shapely.from_ragged_array(shapely.GeometryType.POLYGON, points, (ring_starts, polygon_starts)))
     else:  # a degenerate ring (none seen): dropped ring by ring, as GEOS refuses it
         polygons = _polygons_one_by_one(points, ring_starts, polygon_starts)

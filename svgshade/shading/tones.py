@@ -132,7 +132,9 @@ def tone_regions(
             clipped = region.intersection(shade)
         if protect is not None and not clipped.is_empty:
             clipped = clipped.difference(protect)
-        found.append(Tone(name, threshold, joined_polygons(clipped, TONE_CRUMB_FRACTION * area.outline.area)))
+        # ``clipped`` is an overlay's result, or a contour's region that was one already.
+        floor = TONE_CRUMB_FRACTION * area.outline.area
+        found.append(Tone(name, threshold, joined_polygons(clipped, floor, overlaid=True)))
     return tuple(found)
 
 
