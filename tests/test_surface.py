@@ -458,3 +458,22 @@ def test_the_heights_distances_are_geos_distances_to_the_outline(lines, monkeypa
     assert np.allclose(surface.distances_to(x, y, lines), expected, rtol=0, atol=1e-9)
     monkeypatch.setattr(surface, "DISTANCE_PAIRS", 30)
     assert np.allclose(surface.distances_to(x, y, lines), expected, rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize(("length", "width"), [(80, 80), (240, 40), (400, 40), (4000, 10)])
+def test_the_heights_grid_keeps_nodes_across_a_thin_form_and_stays_bounded(length, width):
+    """:func:`height_steps`: a round form gets :data:`HEIGHT_CELLS` along it; a thin one at least
+    :data:`HEIGHT_CELLS_ACROSS` across, finer along (a strap keeps heights to cast from); a
+    strand thinner than 1:12 no more than :data:`HEIGHT_CELLS_MOST` along."""
+    from svgshade.geometry.surface import HEIGHT_CELLS, HEIGHT_CELLS_ACROSS, HEIGHT_CELLS_MOST, heights
+
+    bar = shapely.box(0, 0, length, width)
+    found = heights(bar)
+    step = float(found.xs[1] - found.xs[0])
+    along, across = length / step, width / step
+    assert along >= HEIGHT_CELLS - 1e-9
+    assert along <= HEIGHT_CELLS_MOST + 1e-9
+    if length / width <= HEIGHT_CELLS_MOST / HEIGHT_CELLS_ACROSS:
+        assert across >= HEIGHT_CELLS_ACROSS - 1e-9
+        assert found.radius == pytest.approx(width / 2, abs=step)  # the strap's half width
+    assert found.h.size <= (HEIGHT_CELLS_MOST + 3) * (HEIGHT_CELLS_MOST + 3)

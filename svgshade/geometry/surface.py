@@ -256,8 +256,11 @@ def positive_region(
 #: Grid cells along a form's longer side, for its heights (:func:`heights`)...
 HEIGHT_CELLS = 24
 #: ...and fewest across its shorter one: a thin form (a lock of hair, a strap) keeps a few
-#: nodes across it, whose heights are all it casts from.
+#: nodes across it, whose heights are all it casts from...
 HEIGHT_CELLS_ACROSS = 8
+#: ...but never more than this along the longer side: a form thinner than 1:12 (a strand, a
+#: stroke drawn as a fill) is given fewer across rather than a grid of tens of thousands of nodes.
+HEIGHT_CELLS_MOST = 96
 #: The heights measure from the outline simplified within this share of a cell: distances to a
 #: curve flattened for drawing cost more than the rest of the heights together.
 HEIGHT_EDGE_SHARE = 0.1
@@ -309,15 +312,16 @@ class Heights:
 def height_steps(boxes: np.ndarray) -> np.ndarray:
     """The heights' grid step for forms of bounds ``boxes`` ((n, 4): xmin, ymin, xmax, ymax, as
     ``shapely.bounds`` gives them; (n,), root user units): :data:`HEIGHT_CELLS` along the longer
-    side, finer where that leaves fewer than :data:`HEIGHT_CELLS_ACROSS` across the shorter.
+    side, finer where that leaves fewer than :data:`HEIGHT_CELLS_ACROSS` across the shorter, up
+    to :data:`HEIGHT_CELLS_MOST` along the longer.
 
     Why these counts: on the disc of ``tests/test_cast.py`` the shadow of 24 cells matches a
     raised hemisphere's as well as 32 did (IoU 0.98), and the heights cost half (the distances
     from the outline, node by node, are most of them: a frame of ten forms builds ten)."""
     width, height = boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1]
     longer, shorter = np.maximum(width, height), np.minimum(width, height)
-    step = np.minimum(longer / HEIGHT_CELLS, shorter / HEIGHT_CELLS_ACROSS)
-    return np.where(step > 0, step, longer / HEIGHT_CELLS)
+    step = np.maximum(np.minimum(longer / HEIGHT_CELLS, shorter / HEIGHT_CELLS_ACROSS), longer / HEIGHT_CELLS_MOST)
+    return np.where(step > 0, step, 1.0)  # a point: any step
 
 
 def heights(silhouette: BaseGeometry) -> Heights:
