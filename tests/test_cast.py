@@ -85,6 +85,32 @@ def test_a_larger_gap_throws_the_shadow_further(tmp_path):
     assert reach(far) > reach(near) + 0.5 * 39.5 * math.tan(math.radians(50))
 
 
+def test_a_backdrop_under_several_discs_takes_each_ones_shadow_as_it_would_alone(tmp_path):
+    """The shadows falling on one receiver are clipped to it together: where it shows (off the
+    discs drawn over it), its shade is what each disc alone casts on it, the oracle, joined."""
+    discs = "".join(
+        f'<circle cx="{cx}" cy="{cy}" r="{r}" fill="#ffcc88" stroke="#000" stroke-width="1"/>'
+        for cx, cy, r in ((110, 150, 40), (175, 190, 35), (250, 160, 45))  # each touching the next
+    )
+    sun = svgshade.Sun(120, 35)
+    analysis = analysis_of(tmp_path, BACKDROP + discs)
+    back = svgshade.build_shade(analysis, sun, (30, 30), name="back")
+    fronts = [svgshade.build_shade(analysis, sun, (cx, cy), name=f"d{i}")
+              for i, (cx, cy) in enumerate(((110, 150), (175, 190), (250, 160)))]  # fmt: skip
+    together = with_cast_shadows([back, *fronts], CastSettings())[0].geometry
+    alone = shapely.union_all([with_cast_shadows([back, front], CastSettings())[0].geometry for front in fronts])
+    drawn_over = shapely.union_all([shapely.Point(cx, cy).buffer(r + 0.5) for cx, cy, r in
+                                    ((110, 150, 40), (175, 190, 35), (250, 160, 45))])  # fmt: skip
+    shown, expected = together.difference(drawn_over), alone.difference(drawn_over)
+    cast = expected.difference(back.geometry)  # what the discs' shadows add where the backdrop shows
+    assert cast.area > 0.2 * drawn_over.area
+    # Alike but for slivers along the discs' lines, a twentieth of a pixel wide at most (where
+    # this test's circles and the drawing's flattened ones part): under the ink.
+    apart = shown.symmetric_difference(expected)
+    assert apart.area < 1e-5 * expected.area
+    assert apart.buffer(-0.025 * back.area.pixel).is_empty
+
+
 HEAD = '<circle cx="100" cy="70" r="45" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
 NECK = '<rect x="80" y="90" width="40" height="90" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
 
