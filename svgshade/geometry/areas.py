@@ -183,6 +183,12 @@ class Area:
     #: an arm drawn over the body by two lines run in from the outline), in front of the rest.
     front_parts: tuple[Polygon, ...] = ()
 
+    @cached_property
+    def box(self) -> tuple[float, float, float, float]:
+        """The area's bounds (xmin, ymin, xmax, ymax), kept: cast shadows ask them of every pair."""
+        x0, y0, x1, y1 = self.outline.bounds
+        return (x0, y0, x1, y1)
+
     @property
     def places(self) -> tuple[Stratum, ...] | None:
         """The area's parts by their place in the painter's order: its :attr:`strata`, or all of

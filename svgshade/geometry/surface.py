@@ -272,12 +272,14 @@ _SELF_AND_NEIGHBOURS = ((0, 0), *((dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0
 class Heights:
     """A form's heights on a grid, for what needs depth and not only normals (cast shadows,
     :mod:`svgshade.shading.cast`): ``xs`` (columns,), ``ys`` (rows,), ``h`` (rows, columns),
-    negative outside the form; ``radius`` is its largest inscribed radius. Root user units."""
+    negative outside the form; ``radius`` is its largest inscribed radius; ``box`` the form's
+    bounds (xmin, ymin, xmax, ymax), kept: every shadow it casts starts from them. Root user units."""
 
     xs: np.ndarray
     ys: np.ndarray
     h: np.ndarray
     radius: float
+    box: tuple[float, float, float, float]
 
     def on_lattice(
         self, ss: np.ndarray, ws: np.ndarray, along: tuple[float, float], across: tuple[float, float]
@@ -341,7 +343,7 @@ def heights(silhouette: BaseGeometry) -> Heights:
     d[inside] = distances_to(gx[inside], gy[inside], edge)
     w = _ridge(d)
     h = np.where(inside, np.sqrt(np.clip(d * (2.0 * w - d), 0.0, None)), -step)
-    return Heights(xs, ys, h, float(d.max(initial=0.0)))
+    return Heights(xs, ys, h, float(d.max(initial=0.0)), (x0, y0, x1, y1))
 
 
 #: Point-segment pairs :func:`distances_to` takes at once (its arrays' size, kept to a few MB).

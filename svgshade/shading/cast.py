@@ -69,6 +69,8 @@ from .engine import Shade
 DEPTH_GAP_SHARE = 0.25
 #: Grid cells along a shadow region's longer side, at least (finer where the heights are).
 REGION_CELLS = 40
+#: No shadow (one empty polygon for all: shapely builds an empty one from its WKT each time).
+_NOTHING = Polygon()
 #: A form lies over another when they come this close (a share of the larger one's
 #: inscribed radius): touching, across the line drawn between them.
 TOUCH_SHARE = 0.2
@@ -139,7 +141,7 @@ def shadow_region(
         travels, inclination = light.at(np.array([[c.x, c.y]]))
         travel, theta = (float(travels[0][0]), float(travels[0][1])), float(inclination[0])
     if not 0.0 < theta < math.pi / 2:
-        return Polygon()  # a light facing the drawing casts nothing aside; one from behind, nothing forward
+        return _NOTHING  # a light facing the drawing casts nothing aside; one from behind, nothing forward
     # The set-up in plain floats: numpy's call costs more than the arithmetic on a few numbers.
     length = max(math.hypot(travel[0], travel[1]), 1e-300)
     d = (travel[0] / length, travel[1] / length)
@@ -147,7 +149,7 @@ def shadow_region(
     run = math.tan(theta)  # horizontal travel per unit of height: 1 / tan(elevation)
     top = float(height.h.max(initial=0.0))
     reach = (gap + top) * run
-    x0, y0, x1, y1 = silhouette.bounds
+    x0, y0, x1, y1 = height.box  # the silhouette's
     box = (
         min(x0, x0 + d[0] * reach),
         min(y0, y0 + d[1] * reach),
@@ -157,7 +159,7 @@ def shadow_region(
     if within is not None:
         box = (max(box[0], within[0]), max(box[1], within[1]), min(box[2], within[2]), min(box[3], within[3]))
         if box[0] >= box[2] or box[1] >= box[3]:
-            return Polygon()  # the shadow cannot reach it
+            return _NOTHING  # the shadow cannot reach it
     step = max(float(height.xs[1] - height.xs[0]), max(box[2] - box[0], box[3] - box[1]) / REGION_CELLS)
     corners = ((box[0], box[1]), (box[2], box[1]), (box[0], box[3]), (box[2], box[3]))
     along = [x * d[0] + y * d[1] for x, y in corners]
@@ -189,7 +191,7 @@ def _unlit_by_every_key(
     """The front form's shadow on ``back`` where no key light reaches: with several key lights
     (a key and a fill) the intersection of the shadow each one casts, as the shades they
     leave are (:func:`svgshade.shading.engine.shade_in_area`)."""
-    return overlay.intersection_of(shadow_region(silhouette, height, light, gap, back.outline.bounds) for light in keys)
+    return overlay.intersection_of(shadow_region(silhouette, height, light, gap, back.box) for light in keys)
 
 
 @dataclass(frozen=True)
