@@ -332,7 +332,7 @@ def heights(silhouette: BaseGeometry) -> Heights:
     ascent of ``d`` ends) is ``w`` from it. On a disc it is the hemisphere, across a tube a
     half cylinder: the surfaces whose normals :func:`inflate` finds on those forms."""
     x0, y0, x1, y1 = silhouette.bounds
-    step = float(height_steps(np.array([[x0, y0, x1, y1]]))[0]) or 1.0
+    step = float(height_steps(np.array([[x0, y0, x1, y1]]))[0])
     xs = np.arange(x0 - step, x1 + 2 * step, step)
     ys = np.arange(y0 - step, y1 + 2 * step, step)
     gx, gy = np.meshgrid(xs, ys)

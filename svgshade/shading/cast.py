@@ -223,7 +223,10 @@ def _on_receiver(area: Area, falls: Sequence[_Fall]) -> BaseGeometry | None:
     pixel of it. The falls on the whole area are clipped together: a backdrop under ten discs
     takes their ten shadows in one clip, where one clip a disc cost more than the shadows."""
     whole = [f for f in falls if f.part is None]
-    pieces = [_clipped(overlay.union_all([f.shadow for f in whole]), area, [f.caster for f in whole])] if whole else []
+    pieces = []
+    if whole:
+        shadows = whole[0].shadow if len(whole) == 1 else overlay.union_all([f.shadow for f in whole])
+        pieces.append(_clipped(shadows, area, [f.caster for f in whole]))
     pieces += [overlay.intersection(_clipped(f.shadow, area, [f.caster]), f.part) for f in falls if f.part is not None]
     cast = overlay.union_all(pieces) if len(pieces) > 1 else pieces[0]
     return cast if not cast.is_empty and cast.area > area.pixel**2 else None
