@@ -7,12 +7,11 @@ a plain disc has."""
 
 from __future__ import annotations
 
-import numpy as np
 import shapely
+from scipy.interpolate import RegularGridInterpolator
 
 import svgshade
 from helpers import svg_text
-from svgshade.geometry.surface import bilinear
 
 RIM = '<circle cx="100" cy="100" r="60" fill="#ffe0c0" stroke="#000" stroke-width="2"/>'
 FOLD = '<path d="M 55 100 H 145" fill="none" stroke="#000" stroke-width="2"/>'
@@ -32,8 +31,7 @@ def test_a_line_inside_a_form_creases_its_surface_and_the_far_side_is_shaded_alo
     plain = svgshade.build_shade(analysis, FROM_BELOW, (100, 130))
     assert creased.area.crease_lines  # the fold's ink is a line detail of the form
     surface = creased.area.form.shaped(creased.area.crease_lines).surface
-    (_, ny), _ = bilinear(surface.xs, surface.ys, np.array([100.0, 100.0]), np.array([104.0, 96.0]), surface.nx,
-                          surface.ny)  # fmt: skip
+    ny = RegularGridInterpolator((surface.ys, surface.xs), surface.ny)([(104.0, 100.0), (96.0, 100.0)])  # (y, x)
     assert ny[0] < -0.5 < 0.5 < ny[1]  # below the line its normal turns up, above it down: toward the line
     below, above = shapely.box(70, 102, 130, 108), shapely.box(70, 92, 130, 98)
     assert creased.geometry.intersection(below).area > 0.5 * below.area  # the side away from the light

@@ -114,10 +114,16 @@ def joined_polygons(geometry: BaseGeometry, floor: float = 0.0, overlaid: bool =
     overlay just returned, valid by construction) that is not asked: on a tone of a thousand
     vertices the question costs a tenth of a relight."""
     kept = polygons_over(geometry, floor)
-    if len(kept) < 2:
-        return kept[0] if kept else Polygon()
-    joined = shapely.multipolygons(kept)
-    return joined if overlaid or joined.is_valid else shapely.union_all(kept)
+    joined = as_one(kept)
+    return joined if len(kept) < 2 or overlaid or joined.is_valid else shapely.union_all(kept)
+
+
+def as_one(polygons: Sequence[Polygon]) -> BaseGeometry:
+    """``polygons`` (the pieces of one overlay's result, meeting at points at most) as one
+    geometry, with no overlay: an empty polygon for none, the one polygon, or their multipolygon."""
+    if len(polygons) < 2:
+        return polygons[0] if polygons else Polygon()
+    return shapely.multipolygons(polygons)
 
 
 def _robust(operation: Callable[..., BaseGeometry], inputs: list[BaseGeometry]) -> BaseGeometry:

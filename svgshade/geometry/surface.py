@@ -177,46 +177,6 @@ class Surface:
         return positive_region(gx, gy, values, self.every_node)
 
 
-def bilinear(
-    xs: np.ndarray, ys: np.ndarray, x: np.ndarray, y: np.ndarray, *fields: np.ndarray
-) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
-    """Each of ``fields`` (rows, columns, on the uniform grid of nodes ``xs``, ``ys``) at the
-    points ``x``, ``y`` (arrays of one shape), bilinear between the nodes and held at the
-    grid's edge past it; and a mask of the points off the grid."""
-    cell, fu, fv = _cells(xs, ys, x, y)
-    columns = len(xs)
-
-    def at(field: np.ndarray) -> np.ndarray:
-        flat = field.ravel()
-        f00, f01 = np.take(flat, cell), np.take(flat, cell + 1)
-        f10, f11 = np.take(flat, cell + columns), np.take(flat, cell + columns + 1)
-        top = (1 - fu) * f00 + fu * f01
-        bottom = (1 - fu) * f10 + fu * f11
-        return (1 - fv) * top + fv * bottom
-
-    return tuple(at(f) for f in fields), _off_grid(xs, ys, x, y)
-
-
-def _cells(xs: np.ndarray, ys: np.ndarray, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The cell of the uniform grid ``xs``, ``ys`` each point ``x``, ``y`` lies in (held at
-    the grid's edge past it), as the flat index of its first node (row times columns plus
-    column), and the point's share across the cell along x and along y. Few numpy calls
-    (``np.clip`` alone costs more than the arithmetic here)."""
-    h = float(xs[1] - xs[0])
-    u = np.minimum(np.maximum((x - float(xs[0])) / h, 0.0), len(xs) - 1.000001)
-    v = np.minimum(np.maximum((y - float(ys[0])) / h, 0.0), len(ys) - 1.000001)
-    c = np.minimum(u.astype(np.intp), len(xs) - 2)
-    r = np.minimum(v.astype(np.intp), len(ys) - 2)
-    return r * len(xs) + c, u - c, v - r
-
-
-def _off_grid(xs: np.ndarray, ys: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """A mask of the points ``x``, ``y`` off the grid of nodes ``xs``, ``ys``."""
-    h = float(xs[1] - xs[0])
-    u, v = (x - float(xs[0])) / h, (y - float(ys[0])) / h
-    return (u < 0) | (v < 0) | (u > len(xs) - 1) | (v > len(ys) - 1)
-
-
 def positive_region(
     gx: np.ndarray,
     gy: np.ndarray,

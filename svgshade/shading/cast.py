@@ -378,5 +378,5 @@ def _steps_behind(
 
 def _merged(shade: Shade, cast: BaseGeometry) -> Shade:
     """``shade`` with the shadows cast on its area: one region, in its shadow tone."""
-    geometry = overlay.joined_polygons(overlay.union(shade.geometry, cast), shade.area.pixel**2)
+    geometry = overlay.joined_polygons(overlay.union(shade.geometry, cast), shade.area.pixel**2, overlaid=True)
     return dataclasses.replace(shade, geometry=geometry)

@@ -46,7 +46,7 @@ from ..drawing import Drawing, Point
 from ..errors import InputError
 from ..geometry.analysis import Analysis
 from ..geometry.areas import ALL_INK, DETAIL_FRACTION, Area, Bounds, Form
-from ..geometry.overlay import intersection, joined_polygons, polygons_over
+from ..geometry.overlay import as_one, intersection, joined_polygons, polygons_over
 from ..geometry.surface import SurfaceMemo
 from ..io.flatten import catmull_rom
 from ..light import Light, PointLight, Sun
@@ -578,9 +578,9 @@ def _clean(geometry: BaseGeometry, area: Area) -> BaseGeometry:
     floor = CRUMB_FRACTION * area.outline.area
     pieces = polygons_over(geometry, floor)
     if len(pieces) > 1:
-        # The pieces of one overlay's result meet at points at most: a multipolygon as they
-        # are, where a union of them would overlay them again (half a relight's cost).
-        joined = shapely.multipolygons(pieces)
+        # The pieces of one overlay's result: a multipolygon as they are, where a union of them
+        # would overlay them again (half a relight's cost).
+        joined = as_one(pieces)
         x0, y0, x1, y1 = joined.bounds
         reach = JOIN_FRACTION * math.hypot(x1 - x0, y1 - y0)
         tree = shapely.STRtree(pieces)
@@ -593,9 +593,7 @@ def _clean(geometry: BaseGeometry, area: Area) -> BaseGeometry:
             grown = {k: pieces[k].buffer(reach, quad_segs=4) for k in {k for pair in pairs for k in pair}}
             lenses = shapely.union_all([grown[i].intersection(grown[j]) for i, j in pairs])
             pieces = polygons_over(joined.union(lenses.intersection(area.polygon)), floor)
-    if not pieces:
-        return Polygon()
-    return shapely.multipolygons(pieces) if len(pieces) > 1 else pieces[0]
+    return as_one(pieces)
 
 
 def _swept(area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:

@@ -118,6 +118,7 @@ def tone_regions(
     the highlight is where any one gives it (the union)."""
     surface = (form or area.form).surface_from(surfaces)  # ``form``: the area's, or shaped
     found = []
+    floor = TONE_CRUMB_FRACTION * area.outline.area
     for name, threshold in tones.extra:
         keys = (tones.rim,) if name == "rim" and tones.rim is not None else (light, *other_keys)
         region = _tone_region(surface, keys, name, threshold, concave)
@@ -133,7 +134,6 @@ def tone_regions(
         if protect is not None and not clipped.is_empty:
             clipped = clipped.difference(protect)
         # ``clipped`` is an overlay's result, or a contour's region that was one already.
-        floor = TONE_CRUMB_FRACTION * area.outline.area
         found.append(Tone(name, threshold, joined_polygons(clipped, floor, overlaid=True)))
     return tuple(found)
 
