@@ -95,6 +95,34 @@ def test_tones_nest_the_second_shadow_in_the_shadow_and_the_highlight_apart(tmp_
     assert 0 < tones["shadow2"].area < shade.geometry.area
 
 
+def test_a_toned_relight_reads_the_lights_terms_once_and_a_new_light_anew(tmp_path, monkeypatch):
+    from svgshade.geometry import surface
+
+    drawing = disc_drawing(tmp_path)
+    first, other = svgshade.Sun(135, 35), svgshade.Sun(300, 50)
+    area = svgshade.build_shade(drawing, first, (100, 100)).area
+    made: list[svgshade.Sun] = []
+    real = surface._light_terms
+
+    def counted(*args):
+        made.append(args[-2])  # the light
+        return real(*args)
+
+    monkeypatch.setattr(surface, "_light_terms", counted)
+    from svgshade.shading.engine import shade_in_area
+
+    toned = shade_in_area(area, other, tones=ALL)
+    assert made == [other]  # the shade's, then each tone's: one set of terms
+    again = shade_in_area(area, first, tones=ALL)
+    assert made == [other, first]
+    (tmp_path / "fresh").mkdir()
+    fresh = svgshade.build_shade(disc_drawing(tmp_path / "fresh"), first, (100, 100), tones=ALL)  # a new form
+    kept = [again.geometry, *(t.geometry for t in again.tones)]
+    for mine, theirs in zip(kept, [fresh.geometry, *(t.geometry for t in fresh.tones)], strict=True):
+        assert shapely.equals_exact(mine, theirs, tolerance=0.0)
+    assert len(toned.tones) == 2
+
+
 def test_a_threshold_can_be_set_and_moves_the_tone(tmp_path, samples):
     sun = svgshade.Sun(135, 40)
     drawing = disc_drawing(tmp_path)

@@ -114,6 +114,8 @@ def joined_polygons(geometry: BaseGeometry, floor: float = 0.0, overlaid: bool =
     overlay just returned, valid by construction) that is not asked: on a tone of a thousand
     vertices the question costs a tenth of a relight."""
     kept = polygons_over(geometry, floor)
+    if overlaid and isinstance(geometry, MultiPolygon) and len(kept) == shapely.get_num_geometries(geometry):
+        return geometry  # nothing dropped: the overlay's own multipolygon, not a copy of it
     joined = as_one(kept)
     return joined if len(kept) < 2 or overlaid or joined.is_valid else shapely.union_all(kept)
 

@@ -151,19 +151,37 @@ class Surface:
         :meth:`unlit`, with ``a + threshold`` for ``a`` (``n . l = nz b - a``, and ``x |x|``
         keeps the order of what it squares). A tone is a threshold on it; its negation is
         positive where ``n . l > threshold`` (:mod:`svgshade.shading.tones`)."""
-        a, b = self._light_terms(light, concave)
+        a, b = self.light_terms(light, concave)
         if not threshold:
             return a * np.abs(a) - self.nz_squared * (b * np.abs(b))
         # Off zero a tone hugs the silhouette in a band thinner than a cell: nz^2 is taken
         # as it runs on past the silhouette (below 0), not clipped there, so that the contour
         # between the last node inside and the first outside follows it without a kink.
         shifted = a + threshold
-        return shifted * np.abs(shifted) - self.nz_squared_running * (b * np.abs(b))
+        shifted *= np.abs(shifted)
+        shifted -= self.nz_squared_running * (b * np.abs(b))
+        return shifted
 
-    def _light_terms(self, light: Light, concave: bool) -> tuple[np.ndarray, np.ndarray | float]:
-        """``a = -(nx, ny) . l_xy`` and ``b = l_z`` at each node (see :meth:`unlit`)."""
-        gx, gy = self.grid
-        return _light_terms(self.nx, self.ny, gx, gy, light, concave)
+    def light_terms(self, light: Light, concave: bool) -> tuple[np.ndarray, np.ndarray | float]:
+        """``a = -(nx, ny) . l_xy`` and ``b = l_z`` at each node (see :meth:`unlit`), for the
+        last light asked kept (:attr:`_last_light`): a toned relight reads them for the shade
+        and again for each tone. Read only: they are shared."""
+        key = (light, concave)
+        kept = self._last_light.get(key)
+        if kept is None:
+            gx, gy = self.grid
+            kept = _light_terms(self.nx, self.ny, gx, gy, light, concave)
+            for terms in kept:
+                if isinstance(terms, np.ndarray):
+                    terms.setflags(write=False)  # shared by every reader of this light
+            self._last_light.clear()
+            self._last_light[key] = kept
+        return kept
+
+    @cached_property
+    def _last_light(self) -> dict[tuple[Light, bool], tuple[np.ndarray, np.ndarray | float]]:
+        """The light terms of the last (light, concave) asked, one entry (:meth:`light_terms`)."""
+        return {}
 
     def region(self, light: Light, concave: bool = False) -> BaseGeometry:
         """Where the surface faces away from ``light`` (``n . l < 0``), as polygons over the
