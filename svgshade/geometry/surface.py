@@ -313,14 +313,14 @@ def heights(silhouette: BaseGeometry) -> Heights:
     step = float(height_steps(np.array([[x0, y0, x1, y1]]))[0])
     xs = np.arange(x0 - step, x1 + 2 * step, step)
     ys = np.arange(y0 - step, y1 + 2 * step, step)
-    gx, gy = np.meshgrid(xs, ys)
+    gx, gy = np.meshgrid(xs, ys, copy=False)  # views: read, never written
     inside = shapely.contains_xy(silhouette, gx, gy)
     d = np.full(gx.shape, -1.0)
     # Douglas-Peucker without keeping topology: only distances are asked of it.
     edge = silhouette.boundary.simplify(HEIGHT_EDGE_SHARE * step, preserve_topology=False)
     d[inside] = distances_to(gx[inside], gy[inside], edge)
     w = _ridge(d)
-    h = np.where(inside, np.sqrt(np.clip(d * (2.0 * w - d), 0.0, None)), -step)
+    h = np.where(inside, np.sqrt(np.maximum(d * (2.0 * w - d), 0.0)), -step)  # np.clip's wrapper costs more
     return Heights(xs, ys, h, float(d.max(initial=0.0)), (x0, y0, x1, y1))
 
 
@@ -375,12 +375,17 @@ def radius_bounds(boxes: np.ndarray) -> np.ndarray:
 def _ridge(d: np.ndarray) -> np.ndarray:
     """For each node, ``d`` at the ridge its steepest ascent ends on (rows, columns): each node
     steps to its highest neighbour above it (the first of equals, itself when none is), and
-    pointer doubling follows every path to its end at once."""
+    pointer doubling follows every path to its end at once.
+
+    The grid's outer ring of nodes lies outside the form (:func:`heights` runs it a cell past
+    the form's bounds, below every node inside it): those nodes stay where they are, and no
+    node inside ever steps onto them, so the inner nodes' neighbours are read without padding."""
     rows, cols = d.shape
-    padded = np.pad(d, 1, constant_values=-np.inf)
-    around = np.stack([padded[1 + dy : 1 + dy + rows, 1 + dx : 1 + dx + cols] for dy, dx in _SELF_AND_NEIGHBOURS])
+    around = np.stack([d[1 + dy : rows - 1 + dy, 1 + dx : cols - 1 + dx] for dy, dx in _SELF_AND_NEIGHBOURS])
     offsets = np.array([dy * cols + dx for dy, dx in _SELF_AND_NEIGHBOURS])
-    flat = (np.arange(rows * cols).reshape(rows, cols) + offsets[around.argmax(axis=0)]).ravel()
+    steps = np.arange(rows * cols).reshape(rows, cols)
+    steps[1:-1, 1:-1] += offsets[around.argmax(axis=0)]
+    flat = steps.ravel()
     for _ in range(int(math.log2(rows * cols)) + 2):  # pointer doubling: every path ends on its ridge
         flat = flat[flat]
     return d.ravel()[flat].reshape(rows, cols)
