@@ -170,16 +170,20 @@ def shadow_region(
     ss = np.arange(start, max(along) + 2 * step, step)
     ws = np.arange(min(side) - 2 * step, max(side) + 2 * step, step)
     rising = np.maximum.accumulate(height.on_lattice(ss, ws, d, across) + ss / run, axis=1)
-    # The running maximum a gap's travel back along each row (the same columns back on every
-    # row), linear between the samples; only the columns over the box are contoured.
-    keep = ss >= min(along) - 2 * step
-    kept = ss[keep]
-    back = (kept - (gap * run + start)) / step
-    first = np.minimum(np.maximum(back.astype(int), 0), len(ss) - 2)  # np.clip's wrapper costs more
-    share = np.minimum(np.maximum(back - first, 0.0), 1.0)
-    upstream = rising[:, first]
-    upstream += share * (rising[:, first + 1] - upstream)
-    shaded = np.where(back >= 0, upstream - (kept / run - gap), -top - 1.0)  # nothing upstream: lit
+    # The running maximum a gap's travel back along each row: the same shift on every column,
+    # ``back`` columns (whole and a share), linear between the samples; a column with nothing
+    # that far upstream is lit. Only the columns over the box are contoured.
+    kept = ss[ss >= min(along) - 2 * step]
+    first = len(ss) - len(kept)
+    back = gap * run / step
+    whole, share = math.floor(back), back - math.floor(back)
+    reached = max(first, math.ceil(back))  # the first column with a sample ``back`` upstream
+    shaded = np.full((len(ws), len(kept)), -top - 1.0)
+    if reached < len(ss):
+        at = rising[:, reached - whole : len(ss) - whole]  # ``whole`` columns back
+        if share:  # and the share of one more, toward the column before
+            at = at - share * (at - rising[:, reached - whole - 1 : len(ss) - whole - 1])
+        shaded[:, reached - first :] = at - (ss[reached:] / run - gap)
     gx = kept[None, :] * d[0] + ws[:, None] * across[0]
     gy = kept[None, :] * d[1] + ws[:, None] * across[1]
     return positive_region(gx, gy, shaded, np.zeros(gx.shape, dtype=bool))
@@ -214,8 +218,19 @@ def _fall(
     region = _unlit_by_every_key(caster, height, keys, gap, back)
     if region.is_empty:
         return None
-    shadow = overlay.difference(region, caster)
+    shadow = overlay.difference(region, caster) if _meets_inside(caster, back) else region
     return None if shadow.is_empty else _Fall(shadow, caster, part)
+
+
+def _meets_inside(caster: BaseGeometry, back: Area) -> bool:
+    """Whether ``caster`` overlaps the inside of ``back``'s area, not only its edge. A form
+    drawn over another is cut out of the other's area already (its fill hides what lies
+    under it), so its shadow there is clipped away with the area and need not be cut off
+    the caster first: a relate on the area, prepared once for all its casters, costs a
+    seventh of the difference. A part of a form its own lines close off (or a stratum of
+    it) lies inside the area, and is cut."""
+    shapely.prepare(back.polygon)
+    return bool(shapely.relate_pattern(back.polygon, caster, "T********"))
 
 
 def _on_receiver(area: Area, falls: Sequence[_Fall]) -> BaseGeometry | None:
