@@ -231,7 +231,7 @@ def positive_region(
     return joined if joined.is_valid else shapely.union_all([shapely.make_valid(p) for p in polygons])
 
 
-#: Grid cells along a form's longer side, for its heights (:func:`heights`)...
+#: Grid cells along a form's longer side, for its heights (:func:`heights`; why: :func:`height_steps`)...
 HEIGHT_CELLS = 24
 #: ...and fewest across its shorter one: a thin form (a lock of hair, a strap) keeps a few
 #: nodes across it, whose heights are all it casts from...
@@ -281,12 +281,30 @@ class Heights:
         u -= c
         v -= r
         cell = r * columns + c
-        flat = self.h.ravel()
-        f00, f01 = flat[cell], flat[cell + 1]
-        cell += columns
-        f10, f11 = flat[cell], flat[cell + 1]
-        top = f00 + u * (f01 - f00)
-        return top + v * (f10 + u * (f11 - f10) - top)
+        base, along_x, along_y, twist = self._cells
+        found = base[cell]
+        found += u * along_x[cell]
+        found += v * along_y[cell]
+        u *= v
+        found += u * twist[cell]
+        return found
+
+    @cached_property
+    def top(self) -> float:
+        """The form's greatest height (root user units), kept: every shadow it casts reaches from it."""
+        return float(self.h.max(initial=0.0))
+
+    @cached_property
+    def _cells(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Each cell's bilinear terms by its first node's flat index (rows * columns each, the
+        last row and column unused), kept: ``h`` at the node, its rise to the next column and to
+        the next row, and their twist, so that a point is four reads and four products."""
+        h = self.h
+        rise_x, rise_y, twist = (np.zeros(h.shape) for _ in range(3))
+        rise_x[:, :-1] = h[:, 1:] - h[:, :-1]
+        rise_y[:-1, :] = h[1:, :] - h[:-1, :]
+        twist[:-1, :-1] = h[1:, 1:] - h[1:, :-1] - h[:-1, 1:] + h[:-1, :-1]
+        return h.ravel(), rise_x.ravel(), rise_y.ravel(), twist.ravel()
 
 
 def height_steps(boxes: np.ndarray) -> np.ndarray:
@@ -297,8 +315,15 @@ def height_steps(boxes: np.ndarray) -> np.ndarray:
 
     Why these counts: on the disc of ``tests/test_cast.py`` the shadow of 24 cells matches a
     raised hemisphere's as well as 32 did (IoU 0.98), and the heights cost half (the distances
-    from the outline, node by node, are most of them: a frame of ten forms builds ten)."""
-    width, height = boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1]
+    from the outline, node by node, are most of them: a frame of ten forms builds ten). 16
+    cells would cost half again and still match the disc within IoU 0.96-0.99, but the stroked
+    disc's inscribed radius (which sets the gap) comes out 39.16 for 39.5, and the Streamline
+    monkey's arm casts a tenth less on its body, under the share its test asks."""
+    return _height_step(boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1])
+
+
+def _height_step(width: np.ndarray | float, height: np.ndarray | float) -> np.ndarray:
+    """:func:`height_steps` for boxes of ``width`` and ``height`` (arrays of one shape, or numbers)."""
     longer, shorter = np.maximum(width, height), np.minimum(width, height)
     step = np.maximum(np.minimum(longer / HEIGHT_CELLS, shorter / HEIGHT_CELLS_ACROSS), longer / HEIGHT_CELLS_MOST)
     return np.where(step > 0, step, 1.0)  # a point: any step
@@ -310,10 +335,10 @@ def heights(silhouette: BaseGeometry) -> Heights:
     ascent of ``d`` ends) is ``w`` from it. On a disc it is the hemisphere, across a tube a
     half cylinder: the surfaces whose normals :func:`inflate` finds on those forms."""
     x0, y0, x1, y1 = silhouette.bounds
-    step = float(height_steps(np.array([[x0, y0, x1, y1]]))[0])
+    step = float(_height_step(x1 - x0, y1 - y0))
     xs = np.arange(x0 - step, x1 + 2 * step, step)
     ys = np.arange(y0 - step, y1 + 2 * step, step)
-    gx, gy = np.meshgrid(xs, ys, copy=False)  # views: read, never written
+    gx, gy = np.broadcast_to(xs, (len(ys), len(xs))), np.broadcast_to(ys[:, None], (len(ys), len(xs)))  # views
     inside = shapely.contains_xy(silhouette, gx, gy)
     d = np.full(gx.shape, -1.0)
     # Douglas-Peucker without keeping topology: only distances are asked of it.

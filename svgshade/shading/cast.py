@@ -147,7 +147,7 @@ def shadow_region(
     d = (travel[0] / length, travel[1] / length)
     across = (-d[1], d[0])
     run = math.tan(theta)  # horizontal travel per unit of height: 1 / tan(elevation)
-    top = float(height.h.max(initial=0.0))
+    top = height.top
     reach = (gap + top) * run
     x0, y0, x1, y1 = height.box  # the silhouette's
     box = (
@@ -254,7 +254,9 @@ def _clipped(region: BaseGeometry, area: Area, casters: Sequence[BaseGeometry]) 
     meets, apart: joining the area with a backdrop's ten discs would cost more than the shadows."""
     details = np.array(area.details, dtype=object)
     if details.size:  # each question asked of them all at once: a backdrop has a detail a disc
-        details = details[np.asarray(shapely.intersects(details, region), dtype=bool)]
+        # A detail under a pixel holds no shadow worth a union (one of no area cost a backdrop's
+        # ten shadows a third of their clip), as a shadow under a pixel is none (_on_receiver).
+        details = details[(shapely.area(details) > area.pixel**2) & shapely.intersects(details, region)]
         on_caster = shapely.intersects(details[:, None], np.array(casters, dtype=object)[None, :])
         details = details[~np.asarray(on_caster, dtype=bool).any(axis=1)]
     pieces = [overlay.intersection(region, area.polygon), *(overlay.intersection(region, d) for d in details)]
@@ -280,6 +282,10 @@ def _overlap(front: Area, back: Area) -> _Overlap | None:
     at several places, as hair is drawn behind the head with a lock of it over the face. Then
     the lock casts on the face and the rest of the hair does not, and the face casts on the
     hair behind it and not on the lock."""
+    if not front.strata and not back.strata:  # each at one place: what most pairs are, asked of every pair
+        if front.order is None or back.order is None or front.order <= back.order:
+            return None
+        return _Overlap(front.form.silhouette, True, None)
     fronts, backs = front.places, back.places
     if fronts is None or backs is None:
         return None
