@@ -201,8 +201,10 @@ def _unlit_by_every_key(
 @dataclass(frozen=True)
 class _Fall:
     """A shadow falling on a receiver, not yet clipped to it: where the ``caster`` (a front
-    form's silhouette, or the part of it that casts) shades the plane outside itself, and the
-    part of the receiver it falls on (``part``: ``None`` for its whole area)."""
+    form's silhouette, or the part of it that casts) shades the plane, outside itself where it
+    lies inside the receiver's area (elsewhere the receiver's clip leaves its footprint out,
+    :func:`_meets_inside`), and the part of the receiver it falls on (``part``: ``None`` for
+    its whole area)."""
 
     shadow: BaseGeometry
     caster: BaseGeometry
@@ -213,8 +215,8 @@ def _fall(
     back: Area, caster: BaseGeometry, height: Heights, keys: Sequence[Light], gap: float, part: BaseGeometry | None
 ) -> _Fall | None:
     """The shadow ``caster`` (with its ``height``, raised by ``gap``) casts under the key lights
-    ``keys`` toward the area ``back`` (or its ``part``), outside the caster itself; ``None``
-    when there is none."""
+    ``keys`` toward the area ``back`` (or its ``part``), cut off the caster where it lies
+    inside that area (:class:`_Fall`); ``None`` when there is none."""
     region = _unlit_by_every_key(caster, height, keys, gap, back)
     if region.is_empty:
         return None
