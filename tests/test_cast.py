@@ -186,6 +186,31 @@ def test_a_lock_of_hair_over_the_head_casts_and_the_hair_behind_it_does_not(tmp_
     assert on_hair.intersection(shapely.Point(78, 82).buffer(8)).area < 1.0
 
 
+def test_a_lock_whose_paint_meets_the_hair_at_a_corner_elsewhere_still_casts(tmp_path):
+    """A lock drawn over the face by a path of two shapes, the second a square that meets the
+    hair's mass at one corner only: GEOS gives that stratum of the hair its polygon and the
+    corner's point, and the lock's heights were asked of the point too and crashed (found on
+    Noto's face with monocle and ledger). The stratum is its polygons alone; the lock casts."""
+    body = (
+        '<rect x="20" y="20" width="100" height="100" fill="#301020"/>'  # the hair's mass, behind the face
+        '<rect x="20" y="100" width="100" height="100" fill="#ffe0c0" stroke="#000" stroke-width="1"/>'
+        '<path d="M60 90 H80 V140 H60 Z M120 10 H130 V20 H120 Z" fill="#301020"/>'  # the lock, and a corner
+    )
+    analysis = analysis_of(tmp_path, body, "0 0 200 220")
+    sun = svgshade.Sun(90, 45)
+    hair = svgshade.build_shade(analysis, sun, (30, 30), name="hair")
+    face = svgshade.build_shade(analysis, sun, (40, 170), name="face")
+    assert [s.order for s in hair.area.strata] == [0, 2]
+    assert all(s.region.geom_type in ("Polygon", "MultiPolygon") for s in hair.area.strata)
+    face_after, _ = with_cast_shadows([face, hair], CastSettings())
+    band = face_after.geometry.difference(face.geometry)
+    assert band.area > 50
+    x0, y0, x1, _ = band.bounds
+    assert x0 >= 55  # under the lock...
+    assert x1 <= 85
+    assert y0 >= 100  # ...on the face
+
+
 def test_the_lottie_chickens_hair_shadows_its_face():
     """The corpus's Lottie chicken: its afro is one paint drawn behind the head, with a lock over
     the head's upper left. In every eighth frame of its 32 and the last, under a sun from

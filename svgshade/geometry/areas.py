@@ -648,7 +648,10 @@ def _strata(piece: Polygon, makers: list[Painted]) -> tuple[Stratum, ...]:
     the painter's order; none when those shapes lie at one place (one shape, most often)."""
     if len({f.order for f in makers}) < 2:
         return ()
+    # Polygons only: where a shape's fill meets the piece at a corner alone, GEOS gives the point
+    # too, and a stratum that casts (cast shadows) is a volume over its region.
     parts = [(f.order, overlay.intersection(f.visible_fill, piece)) for f in makers]
+    parts = [(order, overlay.joined_polygons(region, overlaid=True)) for order, region in parts]
     found = tuple(Stratum(order, region) for order, region in parts if region.area > 0)
     return found if len({s.order for s in found}) > 1 else ()
 
