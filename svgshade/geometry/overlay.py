@@ -98,6 +98,13 @@ def union_all(geometries: Sequence[BaseGeometry]) -> BaseGeometry:
     return _robust(lambda *parts, **grid: shapely.union_all(list(parts), **grid), list(geometries))
 
 
+def united(pieces: Sequence[BaseGeometry]) -> BaseGeometry:
+    """The union of ``pieces`` (at least one, each an overlay's result, valid): the one piece as
+    it is, with no overlay. :func:`union_all` of one geometry still overlays it (it cleans what
+    is given), which on a receiver's clipped shadows cost as much as the clip."""
+    return pieces[0] if len(pieces) == 1 else union_all(pieces)
+
+
 def polygons_over(geometry: BaseGeometry, floor: float = 0.0) -> list[Polygon]:
     """The polygons of ``geometry`` larger than ``floor`` (square user units): what a clip
     leaves once its lines, points and crumbs are dropped."""

@@ -271,7 +271,7 @@ class Heights:
         height with no mask to build. The lattice's grid coordinates are sums of a row's term
         and a column's: a shadow's grid is a few thousand nodes, asked of once a pair of forms
         and a light, so its arithmetic is what few numpy calls it can be."""
-        step, columns, rows = float(self.xs[1] - self.xs[0]), len(self.xs), len(self.ys)
+        step, columns, rows = self.step, len(self.xs), len(self.ys)
         x0, y0 = float(self.xs[0]) / step, float(self.ys[0]) / step
         u = (ss * (along[0] / step) - x0)[None, :] + (ws * (across[0] / step))[:, None]
         v = (ss * (along[1] / step) - y0)[None, :] + (ws * (across[1] / step))[:, None]
@@ -288,6 +288,11 @@ class Heights:
         u *= v
         found += u * twist[cell]
         return found
+
+    @cached_property
+    def step(self) -> float:
+        """The grid's step (root user units), kept: every shadow it casts is read on a lattice of it."""
+        return float(self.xs[1] - self.xs[0])
 
     @cached_property
     def top(self) -> float:

@@ -160,7 +160,7 @@ def shadow_region(
         box = (max(box[0], within[0]), max(box[1], within[1]), min(box[2], within[2]), min(box[3], within[3]))
         if box[0] >= box[2] or box[1] >= box[3]:
             return _NOTHING  # the shadow cannot reach it
-    step = max(float(height.xs[1] - height.xs[0]), max(box[2] - box[0], box[3] - box[1]) / REGION_CELLS)
+    step = max(height.step, max(box[2] - box[0], box[3] - box[1]) / REGION_CELLS)
     corners = ((box[0], box[1]), (box[2], box[1]), (box[0], box[3]), (box[2], box[3]))
     along = [x * d[0] + y * d[1] for x, y in corners]
     side = [x * across[0] + y * across[1] for x, y in corners]
@@ -242,10 +242,9 @@ def _on_receiver(area: Area, falls: Sequence[_Fall]) -> BaseGeometry | None:
     whole = [f for f in falls if f.part is None]
     pieces = []
     if whole:
-        shadows = whole[0].shadow if len(whole) == 1 else overlay.union_all([f.shadow for f in whole])
-        pieces.append(_clipped(shadows, area, [f.caster for f in whole]))
+        pieces.append(_clipped(overlay.united([f.shadow for f in whole]), area, [f.caster for f in whole]))
     pieces += [overlay.intersection(_clipped(f.shadow, area, [f.caster]), f.part) for f in falls if f.part is not None]
-    cast = overlay.union_all(pieces) if len(pieces) > 1 else pieces[0]
+    cast = overlay.united(pieces)
     return cast if not cast.is_empty and cast.area > area.pixel**2 else None
 
 
@@ -262,7 +261,7 @@ def _clipped(region: BaseGeometry, area: Area, casters: Sequence[BaseGeometry]) 
         on_caster = shapely.intersects(details[:, None], np.array(casters, dtype=object)[None, :])
         details = details[~np.asarray(on_caster, dtype=bool).any(axis=1)]
     pieces = [overlay.intersection(region, area.polygon), *(overlay.intersection(region, d) for d in details)]
-    return overlay.union_all(pieces) if len(pieces) > 1 else pieces[0]
+    return overlay.united(pieces)
 
 
 @dataclass(frozen=True)
