@@ -66,6 +66,31 @@ def test_a_quadratic_is_flattened_within_the_tolerance_of_the_true_curve(toleran
     assert _deviation(points, curve) <= tolerance
 
 
+def test_a_curve_is_flattened_to_the_same_bits_whatever_the_processor():
+    """Each flattened point is the Bernstein sum in IEEE products and sums, the same on every
+    processor: numpy's ``u**3`` is its ``power``, which on a processor with AVX-512 is a vector
+    routine a last bit away from the C library's, and a drawing read on one machine then had
+    other points than on another (the points decide where GEOS finds two strokes touching, and
+    Streamline's pear grew a spike between three strokes on one and not the other). The oracle
+    is the same sum in Python's floats, whose products round as numpy's do everywhere."""
+    rng = np.random.default_rng(11)
+    for _ in range(200):
+        for order, flatten in ((4, cubic_points), (3, quadratic_points)):
+            p = rng.uniform(-500.0, 500.0, (order, 2))
+            points = flatten(p, 0.01)
+            n = len(points)
+            for k, point in enumerate(points.tolist(), start=1):
+                t = np.linspace(0.0, 1.0, n + 1)[k].item()
+                u = 1.0 - t
+                for axis in (0, 1):
+                    c = [float(v) for v in p[:, axis]]
+                    if order == 4:
+                        want = u * u * u * c[0] + 3 * u * u * t * c[1] + 3 * u * t * t * c[2] + t * t * t * c[3]
+                    else:
+                        want = u * u * c[0] + 2 * u * t * c[1] + t * t * c[2]
+                    assert point[axis] == want, (order, k, axis)
+
+
 def test_an_arc_is_cut_into_svgelements_own_cubics_to_the_bit():
     """The reader's arcs (of paths, circles, rotated and skewed ellipses, rounded rects) are
     the cubics svgelements' ``as_cubic_curves`` gives, every float equal: what the reader

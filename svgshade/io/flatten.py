@@ -35,13 +35,18 @@ def _chord_count(second_derivative_bound: float, tolerance: float) -> int:
 
 
 def cubic_points(p: np.ndarray, tolerance: float) -> np.ndarray:
-    """Points on the cubic with control points ``p`` (4, 2), excluding the start."""
+    """Points on the cubic with control points ``p`` (4, 2), excluding the start.
+
+    Cubes as products, never ``**3``: numpy's power is a vector routine on a processor with
+    AVX-512 and the C library's elsewhere, a last bit apart, and the points of a drawing must
+    not depend on the machine that reads it (where two strokes nearly touch, that bit decides
+    what GEOS finds). Products and sums round the same everywhere."""
     a = p[0] - 2 * p[1] + p[2]
     b = p[1] - 2 * p[2] + p[3]
     n = _chord_count(6.0 * max(math.hypot(*a), math.hypot(*b)), tolerance)
     t = np.linspace(0.0, 1.0, n + 1)[1:, None]
     u = 1.0 - t
-    return u**3 * p[0] + 3 * u * u * t * p[1] + 3 * u * t * t * p[2] + t**3 * p[3]
+    return u * u * u * p[0] + 3 * u * u * t * p[1] + 3 * u * t * t * p[2] + t * t * t * p[3]
 
 
 def quadratic_points(p: np.ndarray, tolerance: float) -> np.ndarray:
@@ -185,7 +190,8 @@ def _curve_points(controls: np.ndarray, tolerance: float) -> list[np.ndarray]:
     each = np.repeat(controls, counts, axis=0)
     u = 1.0 - t
     if controls.shape[1] == 4:
-        points = u**3 * each[:, 0] + 3 * u * u * t * each[:, 1] + 3 * u * t * t * each[:, 2] + t**3 * each[:, 3]
+        c0, c1, c2, c3 = (each[:, k] for k in range(4))
+        points = u * u * u * c0 + 3 * u * u * t * c1 + 3 * u * t * t * c2 + t * t * t * c3
     else:
         points = u * u * each[:, 0] + 2 * u * t * each[:, 1] + t * t * each[:, 2]
     return np.split(points, np.cumsum(counts)[:-1])
@@ -216,5 +222,5 @@ def catmull_rom(points: np.ndarray, per_span: int = 8) -> np.ndarray:
     c2 = p2 - (p3 - p1) / 6.0
     u = 1.0 - t
     a, b, c, d = (x[:, None, :] for x in (p1, c1, c2, p2))
-    spans = u**3 * a + 3 * u * u * t * b + 3 * u * t * t * c + t**3 * d
+    spans = u * u * u * a + 3 * u * u * t * b + 3 * u * t * t * c + t * t * t * d
     return np.concatenate([spans.reshape(-1, points.shape[1]), points[-1:]])
