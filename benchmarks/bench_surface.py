@@ -9,7 +9,9 @@
 - A relight of the same form with every tone on (a second shadow and a highlight, issue 26):
   the aim is at most twice the plain relight. Given three ways: the cheapest toned relight
   over the cheapest plain one (nine suns each), each sun's toned over its plain, and all nine
-  toned together over all nine plain (what a sweep of the light costs).
+  toned together over all nine plain (what a sweep of the light costs); and the same over the
+  areas of real drawings (the first listed of each Streamline and Twemoji drawing in fixtures/,
+  tens to hundreds of vertices each), where the fixed cost of each contour and clip weighs more.
 - A frame of the bundled animation (``svgshade demo``'s job, 12 frames, its clicks carried
   through them), per construction: the surface must cost no more than the chords.
 
@@ -34,15 +36,18 @@ import svgshade
 from svgshade.animation.animate import run_job
 from svgshade.animation.job import load_job
 from svgshade.constructions import Construction
-from svgshade.geometry.areas import make_area
+from svgshade.geometry.areas import Area, make_area
+from svgshade.geometry.catalog import list_areas
 from svgshade.io.writer import outline_path_data
 from svgshade.shading.engine import shade_in_area
 from svgshade.shading.tones import ToneSet
 
-from .common import best_of, best_of_each, lobed_ring, machine, main_of, measured_on
+from .common import ROOT, best_of, best_of_each, lobed_ring, machine, main_of, measured_on
 
 SIZES = {"smoke": 1, "full": 9}  # runs of each, the best kept
 FRAMES = {"smoke": 2, "full": 12}  # of the bundled animation (all of its 12)
+REAL = {"smoke": 1, "full": 6}  # areas of each real drawing, the first listed
+REAL_DRAWINGS = ("fixtures/streamline", "fixtures/twemoji")
 AIM_FIRST_MS = 25.0
 AIM_RELIGHT_MS = 1.48  # the paper's 148 ms, a hundred times over
 AIM_TEN_MS = 5.0
@@ -75,6 +80,31 @@ def _frame_times(frames: int, repeat: int) -> tuple[dict[str, float], int]:
     return {construction: seconds / frames for construction, seconds in found.items()}, frames
 
 
+def _real_areas(per_drawing: int) -> list[Area]:
+    """The first ``per_drawing`` listed areas of each real drawing of :data:`REAL_DRAWINGS`."""
+    found = []
+    for folder in REAL_DRAWINGS:
+        for path in sorted((ROOT / folder).glob("*.svg")):
+            analysis = svgshade.Analysis(svgshade.read_svg(path))
+            inkmap = analysis.inkmap()
+            found += [inkmap.area_at(entry.point) for entry in list_areas(analysis)[:per_drawing]]
+    return found
+
+
+def _real_ratios(areas: list[Area], light: svgshade.Sun, tones: ToneSet, repeat: int) -> list[tuple[float, float]]:
+    """Each area's (plain, toned) relight under ``light``, seconds, each built first."""
+    found = []
+    for area in areas:
+        shade_in_area(area, light, tones=tones)
+        found.append(
+            (
+                best_of(partial(shade_in_area, area, light), repeat),
+                best_of(partial(shade_in_area, area, light, tones=tones), repeat),
+            )
+        )
+    return found
+
+
 def measure(size: str) -> dict[str, Any]:
     repeat = SIZES[size]
     # The frames first, in a process that has done nothing else yet, as `svgshade run` does.
@@ -104,9 +134,12 @@ def measure(size: str) -> dict[str, Any]:
     def relight_ten() -> list[str]:
         return [outline_path_data(shade_in_area(a, other).geometry) for a in ten]
 
+    real = _real_ratios(_real_areas(REAL[size]), svgshade.Sun(120, 40), every_tone, repeat)
     return {
         "machine": machine(),
         "repeat": repeat,
+        "real_plain_s": [p for p, _ in real],
+        "real_toned_s": [t for _, t in real],
         "first_s": first,
         "relight_s": relight,
         "toned_s": toned,
@@ -136,10 +169,24 @@ def table(result: dict[str, Any]) -> str:
             f"| relight with every tone on (2,000 vertices) | {toned:.2f} ms ({toned / relight:.1f}x the plain"
             f" relight; under the same light {min(ratios):.1f}-{max(ratios):.1f}x, {over:.1f}x over the"
             f" {len(ratios)} lights) | <= {AIM_TONES:g}x |",
+            _real_row(result),
             f"| a frame of the bundled animation ({result['frames']} frames), surface | {frame['surface']:.1f} ms"
             f" | <= chords |",
             f"| the same, chords | {frame['chords']:.1f} ms | |",
         ]
+    )
+
+
+def _real_row(result: dict[str, Any]) -> str:
+    """The table's row of the toned relight over real drawings' areas (none stored: a dash)."""
+    plain, toned = result.get("real_plain_s", []), result.get("real_toned_s", [])
+    if not plain:
+        return "| relight with every tone on, real drawings' areas | not measured | <= 2x |"
+    each = [t / p for t, p in zip(toned, plain, strict=True)]
+    return (
+        f"| relight with every tone on, {len(plain)} areas of real drawings ({min(plain) * 1e3:.2f}-"
+        f"{max(plain) * 1e3:.2f} ms plain) | {sum(toned) / sum(plain):.1f}x the plain relights together; "
+        f"{min(each):.1f}-{max(each):.1f}x area by area | <= {AIM_TONES:g}x |"
     )
 
 
