@@ -178,10 +178,11 @@ def table(result: dict[str, Any]) -> str:
 
 
 def _real_row(result: dict[str, Any]) -> str:
-    """The table's row of the toned relight over real drawings' areas (none stored: a dash)."""
+    """The table's row of the toned relight over real drawings' areas ("not measured" for results
+    stored before it was measured)."""
     plain, toned = result.get("real_plain_s", []), result.get("real_toned_s", [])
     if not plain:
-        return "| relight with every tone on, real drawings' areas | not measured | <= 2x |"
+        return f"| relight with every tone on, real drawings' areas | not measured | <= {AIM_TONES:g}x |"
     each = [t / p for t, p in zip(toned, plain, strict=True)]
     return (
         f"| relight with every tone on, {len(plain)} areas of real drawings ({min(plain) * 1e3:.2f}-"
