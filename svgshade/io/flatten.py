@@ -34,27 +34,36 @@ def _chord_count(second_derivative_bound: float, tolerance: float) -> int:
     return int(min(max(n, 1), MAX_CHORDS_PER_CURVE))
 
 
-def cubic_points(p: np.ndarray, tolerance: float) -> np.ndarray:
-    """Points on the cubic with control points ``p`` (4, 2), excluding the start.
+def _cubic(t: np.ndarray, p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray) -> np.ndarray:
+    """The cubic Bernstein sum of control points ``p0``-``p3`` at parameters ``t`` (broadcast
+    against them), every curve the reader flattens and every shade line densified.
 
     Cubes as products, never ``**3``: numpy's power is a vector routine on a processor with
     AVX-512 and the C library's elsewhere, a last bit apart, and the points of a drawing must
     not depend on the machine that reads it (where two strokes nearly touch, that bit decides
     what GEOS finds). Products and sums round the same everywhere."""
+    u = 1.0 - t
+    return u * u * u * p0 + 3 * u * u * t * p1 + 3 * u * t * t * p2 + t * t * t * p3
+
+
+def _quadratic(t: np.ndarray, p0: np.ndarray, p1: np.ndarray, p2: np.ndarray) -> np.ndarray:
+    """The quadratic Bernstein sum of ``p0``-``p2`` at parameters ``t``, in products (:func:`_cubic`)."""
+    u = 1.0 - t
+    return u * u * p0 + 2 * u * t * p1 + t * t * p2
+
+
+def cubic_points(p: np.ndarray, tolerance: float) -> np.ndarray:
+    """Points on the cubic with control points ``p`` (4, 2), excluding the start."""
     a = p[0] - 2 * p[1] + p[2]
     b = p[1] - 2 * p[2] + p[3]
     n = _chord_count(6.0 * max(math.hypot(*a), math.hypot(*b)), tolerance)
-    t = np.linspace(0.0, 1.0, n + 1)[1:, None]
-    u = 1.0 - t
-    return u * u * u * p[0] + 3 * u * u * t * p[1] + 3 * u * t * t * p[2] + t * t * t * p[3]
+    return _cubic(np.linspace(0.0, 1.0, n + 1)[1:, None], *p)
 
 
 def quadratic_points(p: np.ndarray, tolerance: float) -> np.ndarray:
     """Points on the quadratic with control points ``p`` (3, 2), excluding the start."""
     n = _chord_count(2.0 * math.hypot(*(p[0] - 2 * p[1] + p[2])), tolerance)
-    t = np.linspace(0.0, 1.0, n + 1)[1:, None]
-    u = 1.0 - t
-    return u * u * p[0] + 2 * u * t * p[1] + t * t * p[2]
+    return _quadratic(np.linspace(0.0, 1.0, n + 1)[1:, None], *p)
 
 
 def _xy(point: se.Point) -> list[float]:
@@ -188,12 +197,8 @@ def _curve_points(controls: np.ndarray, tolerance: float) -> list[np.ndarray]:
     counts = [_chord_count(bound, tolerance) for bound in bounds]
     t = np.concatenate([_parameters(n) for n in counts])[:, None]
     each = np.repeat(controls, counts, axis=0)
-    u = 1.0 - t
-    if controls.shape[1] == 4:
-        c0, c1, c2, c3 = (each[:, k] for k in range(4))
-        points = u * u * u * c0 + 3 * u * u * t * c1 + 3 * u * t * t * c2 + t * t * t * c3
-    else:
-        points = u * u * each[:, 0] + 2 * u * t * each[:, 1] + t * t * each[:, 2]
+    terms = (each[:, k] for k in range(controls.shape[1]))
+    points = _cubic(t, *terms) if controls.shape[1] == 4 else _quadratic(t, *terms)
     return np.split(points, np.cumsum(counts)[:-1])
 
 
@@ -220,7 +225,5 @@ def catmull_rom(points: np.ndarray, per_span: int = 8) -> np.ndarray:
     t = np.linspace(0.0, 1.0, per_span, endpoint=False)[None, :, None]
     c1 = p1 + (p2 - p0) / 6.0
     c2 = p2 - (p3 - p1) / 6.0
-    u = 1.0 - t
-    a, b, c, d = (x[:, None, :] for x in (p1, c1, c2, p2))
-    spans = u * u * u * a + 3 * u * u * t * b + 3 * u * t * t * c + t * t * t * d
+    spans = _cubic(t, *(x[:, None, :] for x in (p1, c1, c2, p2)))
     return np.concatenate([spans.reshape(-1, points.shape[1]), points[-1:]])
