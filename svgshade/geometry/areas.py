@@ -293,7 +293,9 @@ class InkMap:
         for f in self.fills:
             assert f.paint is not None
             self.fills_by_paint.setdefault(f.paint, []).append(f)
-        self.translucent_fills = tuple(f for f in self.fills if f.translucent)
+        # The translucent fills whose edges bound areas (visible's rule): not those that fade
+        # out before their outline (a blush over a cheek leaves the face one area).
+        self.veils = tuple(f for f in self.fills if f.translucent and f.edge_seen)
         obstacles = self.ink + tuple(p.visible_fill for p in self.fills)
         self.protect = protect
         if obstacles:
@@ -459,7 +461,7 @@ class InkMap:
         if face is None or face.area <= area.polygon.area * (1.0 + BAND_FRACTION):
             return None
         near = [self.fills[i] for i in self.fill_tree.query(face, predicate="intersects").tolist()]
-        if any(f.translucent and f.visible_fill.intersects(face) for f in near):
+        if any(f.translucent and f.edge_seen and f.visible_fill.intersects(face) for f in near):
             return None  # a veil over it bounds its areas (visible's rule), and so the part
         paints = {f.paint for f in near if f.paint is not None}
         inside = [
@@ -501,7 +503,7 @@ class InkMap:
         pieces = self._paint_pieces.get(paint)
         if pieces is None:
             region = self.paint_region(paint)
-            pieces = _faces(list(shapely.get_parts(region)), [f.visible_fill for f in self.translucent_fills])
+            pieces = _faces(list(shapely.get_parts(region)), [f.visible_fill for f in self.veils])
             pieces = [g for g in pieces if g.area > 0]
             self._paint_pieces[paint] = pieces
         return pieces

@@ -5,8 +5,11 @@ each its fill and then its stroke:
 
 * opaque paint hides what is below it;
 * translucent paint (an alpha below 1, from ``opacity``, ``fill-opacity`` or
-  ``stroke-opacity``) hides nothing but changes the colour: its edges bound
-  areas, and the edges under it still show through;
+  ``stroke-opacity``, or a gradient with a stop not opaque) hides nothing but changes
+  the colour: its edges bound areas, and the edges under it still show through;
+* but a gradient fill that fades out before its own outline (a blush, a glow, the soft
+  shading layers of Noto's and Fluent's emoji) has no edge to see: it bounds nothing
+  (:attr:`Painted.edge_seen`);
 * hidden shapes (``display:none``, ``visibility:hidden``, zero opacity) neither
   hide nor bound anything: the reader leaves them out of here.
 
@@ -28,6 +31,7 @@ from shapely.geometry.base import BaseGeometry
 
 from ..drawing import Shape
 from ..errors import InputError
+from ..io.gradients import PlacedGradient, stops_opaque
 from . import overlay
 from .ink import shape_fill_area, shape_ink
 from .outlines import meeting_outlines
@@ -75,7 +79,21 @@ class Painted:
 
     @property
     def translucent(self) -> bool:
-        return self.shape.fill_alpha < OPAQUE
+        return not fill_opaque(self.shape)
+
+    @cached_property
+    def edge_seen(self) -> bool:
+        """Whether the fill's outline shows: everywhere but a gradient that has faded to
+        :data:`UNSEEN_EDGE_ALPHA` or less all along what of its outline is visible (a
+        translucent fill's edges bound areas, :mod:`svgshade.geometry.areas`; one no eye can
+        see must not). Noto's blush is brightest near its top, which the eyes cover."""
+        space = self.shape.paint_space
+        placed = PlacedGradient.of(self.shape.fill, space.matrix, space.box) if space and self.shape.fill else None
+        if placed is None or self.visible_fill.is_empty:
+            return True
+        along = _outline_samples(self.fill)
+        shown = along[shapely.intersects_xy(self.visible_fill, along[:, 0], along[:, 1])]
+        return bool(len(shown)) and bool((self.shape.fill_alpha * placed.opacity_at(shown)).max() > UNSEEN_EDGE_ALPHA)
 
     @cached_property
     def footprint(self) -> BaseGeometry:
@@ -94,15 +112,34 @@ def _union(parts: list[BaseGeometry]) -> BaseGeometry:
     return shapely.union_all(parts)
 
 
+#: A fading gradient's outline is unseen where its opacity there is at most this, all along it.
+UNSEEN_EDGE_ALPHA = 0.1
+#: Points taken along a fill's outline to tell whether it shows (:attr:`Painted.edge_seen`).
+EDGE_SAMPLES = 256
+
+
+def fill_opaque(shape: Shape) -> bool:
+    """Whether a shape's fill hides what lies under it: opaque, and no gradient that fades."""
+    return shape.fill_alpha >= OPAQUE and (shape.fill is None or stops_opaque(shape.fill))
+
+
+def _outline_samples(geometry: BaseGeometry) -> np.ndarray:
+    """About :data:`EDGE_SAMPLES` points (n, 2) along ``geometry``'s rings, evenly spaced or
+    closer (each ring's own vertices among them)."""
+    rings = shapely.boundary([g for g in shapely.get_parts(geometry) if isinstance(g, Polygon)])
+    step = float(shapely.length(rings).sum()) / EDGE_SAMPLES
+    return shapely.get_coordinates(shapely.segmentize(rings, step) if step > 0 else rings)
+
+
 def _covers_all(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry) -> bool:
     """Whether a shape's cover (:func:`_cover`) is all it paints: no part of it translucent."""
-    return (fill.is_empty or shape.fill_alpha >= OPAQUE) and (stroke.is_empty or shape.stroke_alpha >= OPAQUE)
+    return (fill.is_empty or fill_opaque(shape)) and (stroke.is_empty or shape.stroke_alpha >= OPAQUE)
 
 
 def _cover(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry) -> BaseGeometry:
     """What a shape hides of everything painted before it: its opaque parts."""
     parts = []
-    if not fill.is_empty and shape.fill_alpha >= OPAQUE:
+    if not fill.is_empty and fill_opaque(shape):
         parts.append(fill)
     if not stroke.is_empty and shape.stroke_alpha >= OPAQUE:
         parts.append(stroke)

@@ -9,6 +9,7 @@ turns the reference into that value as a string, so propagation's colour check
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -199,6 +200,31 @@ class PlacedGradient:
         """Whether every stop is opaque (what a tone painted opaque over it may take)."""
         return all(_opacity(opacity) >= OPAQUE_STOP for _, _, opacity in self.stops)
 
+    def opacity_at(self, points: np.ndarray) -> np.ndarray:
+        """The stops' opacity the gradient paints at ``points`` (n, 2; root user units), (n,):
+        each point's place along the gradient (0 at its start, 1 at its end; through its
+        ``spreadMethod`` past them) and the stops' opacities interpolated there, as SVG paints."""
+        if not self.stops:
+            return np.zeros(len(points))  # SVG: a gradient without stops paints nothing
+        a, b, c, d, e, f = self.matrix
+        inverse = np.linalg.inv(np.array([[a, c, e], [b, d, f], [0.0, 0.0, 1.0]]))
+        own = points @ inverse[:2, :2].T + inverse[:2, 2]  # in the gradient's own space
+        geometry = dict(self.geometry)
+        if self.kind == "linearGradient":
+            start = np.array([geometry["x1"], geometry["y1"]])
+            run = np.array([geometry["x2"], geometry["y2"]]) - start
+            length = float(run @ run)
+            place = (own - start) @ run / length if length > 0 else np.ones(len(own))
+        else:
+            place = _conical_place(own, geometry)
+        if self.spread == "reflect":
+            place = 1.0 - np.abs(np.mod(place, 2.0) - 1.0)
+        elif self.spread == "repeat":
+            place = np.mod(place, 1.0)
+        # Offsets never fall back (SVG takes each as at least the one before).
+        offsets = np.maximum.accumulate([offset for offset, _, _ in self.stops])
+        return np.interp(place, offsets, [_opacity(opacity) for _, _, opacity in self.stops])
+
     def element(self, element_id: str, tone: str, colours: Sequence[str]) -> etree._Element:
         """The gradient as an SVG element of id ``element_id``, its stops in ``colours`` (one a
         stop, in order), each recording the ``tone`` and the colour it was painted from
@@ -221,6 +247,40 @@ class PlacedGradient:
                 },
             )
         return gradient
+
+
+def _conical_place(points: np.ndarray, geometry: dict[str, float]) -> np.ndarray:
+    """Each point's place (n,) along a radial gradient, in its own space: the largest ``t`` whose
+    circle (centre ``f + t (c - f)``, radius ``fr + t (r - fr)``) passes through the point, as
+    SVG 2 paints a two-point conical gradient; 0 where none does."""
+    focus = np.array([geometry["fx"], geometry["fy"]])
+    toward = np.array([geometry["cx"], geometry["cy"]]) - focus
+    fr = geometry.get("fr", 0.0)
+    grows = geometry["r"] - fr
+    q = points - focus
+    quadratic = float(toward @ toward) - grows * grows
+    half_linear = q @ toward + fr * grows
+    constant = (q * q).sum(axis=1) - fr * fr
+    if abs(quadratic) < 1e-12:  # the focus on the circle: one root
+        with np.errstate(divide="ignore", invalid="ignore"):
+            place = np.where(half_linear != 0, constant / (2.0 * half_linear), 0.0)
+    else:
+        root = np.sqrt(np.maximum(half_linear * half_linear - quadratic * constant, 0.0))
+        place = np.maximum((half_linear + root) / quadratic, (half_linear - root) / quadratic)
+    return np.where(fr + place * grows >= 0, place, 0.0)
+
+
+@functools.lru_cache(maxsize=4096)  # asked of every shape's fill, a few times each; paints repeat
+def stops_opaque(value: str) -> bool:
+    """Whether paint ``value`` (:func:`paint_value`'s, or a flat colour) is opaque wherever it
+    paints: a flat colour, or a gradient whose every stop is opaque. A gradient that fades (a
+    blush, a glow, Fluent's and Noto's shading layers: a colour to transparent) is not."""
+    kind, bracket, rest = value.partition("(")
+    start = rest.rfind("stops=")
+    if not bracket or kind not in _GEOMETRY or start < 0:
+        return True
+    stops = rest[start + len("stops=") : -1]
+    return all(_opacity(text.rsplit(" ", 1)[-1]) >= OPAQUE_STOP for text in stops.split(",") if text)
 
 
 def _matrix(m: tuple[float, float, float, float, float, float]) -> np.ndarray:

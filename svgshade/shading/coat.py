@@ -100,12 +100,13 @@ def _over_gradient(
     """A piece of ``tone`` over a shape filled with gradient ``value``: the same gradient where
     the shape's lies, each stop in its colour's tone colour (a colour designer's sheet gives
     every stop's colour its tones, as it gives a flat paint's). A gradient that cannot be
-    placed (no paint space read, a share of the viewport), or one with a stop not opaque,
-    keeps the translucent overlay."""
+    placed (no paint space read, a share of the viewport) keeps the translucent overlay.
+
+    The gradient is opaque: one that fades out (Fluent's and Noto's shading layers: a colour to
+    transparent) is translucent in the visible map, so the piece over it is over the paint
+    that shows through it."""
     placed = PlacedGradient.of(value, space.matrix, space.box) if space is not None else None
-    if placed is None or not placed.opaque:
-        # A gradient that fades out (Fluent's shading layers: a colour to transparent) shows
-        # what lies under it: its tone in the same fade would shade nothing there.
+    if placed is None or not placed.opaque:  # not placed (an opaque paint's gradient always is)
         return PaintedPiece(tone, value, None, piece)
     colours = tuple(palette.colour(c, tone) if HEX_COLOUR.fullmatch(c) else c for _, c, _ in placed.stops)
     return PaintedPiece(tone, value, None, piece, placed, colours)
