@@ -10,6 +10,7 @@ import svgshade
 from helpers import eq1_fraction
 from svgshade.errors import SeedError
 from svgshade.geometry.analysis import Analysis
+from svgshade.geometry.catalog import list_areas
 
 SUN = svgshade.Sun(135, 40)
 
@@ -78,6 +79,35 @@ def test_stroke_width_sets_the_area_edge(write_svg_file):
     path = write_svg_file('<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="10"/>')
     shade = svgshade.build_shade(svgshade.read_svg(path), SUN, (100, 100))
     assert shade.area.polygon.area == pytest.approx(math.pi * 55**2, rel=5e-3)
+
+
+def test_a_mask_symbol_or_marker_written_among_the_shapes_draws_nothing_where_it_stands(write_svg_file):
+    """SVG draws their content only through a reference: the masked rect (clipped by the mask),
+    and the symbol where a ``<use>`` places it, once."""
+    path = write_svg_file(
+        '<mask id="m"><rect width="50" height="50" fill="#fff"/></mask>'
+        '<symbol id="s"><rect id="in-symbol" width="10" height="10" fill="#0f0"/></symbol>'
+        '<marker id="k"><rect width="2" height="2" fill="#ff0"/></marker>'
+        '<g><mask id="inner"><circle cx="5" cy="5" r="5" fill="#fff"/></mask></g>'
+        '<rect id="drawn" width="80" height="80" fill="#333" mask="url(#m)"/>'
+        '<use xlink:href="#s" x="150" y="150"/>'
+    )
+    drawing = svgshade.read_svg(path)
+    assert [(s.tag, s.fill) for s in drawing.shapes] == [("rect", "#333333"), ("rect", "#00ff00")]
+    assert len(drawing.shapes[0].clips) == 1  # the mask still clips what it masks
+    assert drawing.shapes[1].subpaths[0].min(axis=0) == pytest.approx((150, 150))
+
+
+def test_an_inline_mask_over_a_face_leaves_the_face_its_own_paint(write_svg_file):
+    """DiceBear's avatars (and Figma's exports) write masks inline, after what they lie over:
+    its white shape is no fill, and a click on the face is a click on the face's own paint."""
+    face = '<circle cx="100" cy="100" r="70" fill="#d78774"/>'
+    mask = '<mask id="a" style="mask-type:luminance"><circle cx="100" cy="100" r="70" fill="#fff"/></mask>'
+    glaze = '<g mask="url(#a)"><rect width="200" height="200" fill="#fff" opacity=".36"/></g>'
+    analysis = Analysis(svgshade.read_svg(write_svg_file(face + mask + glaze)))
+    assert [entry.paint for entry in list_areas(analysis)] == ["#d78774"]
+    area = analysis.inkmap().area_at((100, 150))
+    assert area.polygon.area == pytest.approx(math.pi * 70**2, rel=0.01)
 
 
 def test_hidden_elements_and_layers_do_not_bound(write_svg_file):

@@ -55,6 +55,7 @@ def _annotate(
     # A Shading layer from an earlier run is output, not drawing: it must not bound shades.
     for old in [e for e in root.iter(etree.Element) if is_shading_layer(e)]:
         detach(old)
+    _set_aside_unrendered(root)
 
     def walk(element: etree._Element, chain: tuple[str, ...]) -> None:
         for child in element:
@@ -80,6 +81,31 @@ def _annotate(
 
     walk(root, ())
     return chains
+
+
+#: Elements SVG never renders where they stand, only through a reference to them: a mask's
+#: shapes (through ``mask=``), a symbol's (through ``<use>``), a marker's (at a path's vertices).
+UNRENDERED = frozenset({"mask", "symbol", "marker"})
+
+
+def _set_aside_unrendered(root: etree._Element) -> None:
+    """Move every :data:`UNRENDERED` element of the working copy out of the drawing, into a
+    ``<defs>`` of its own, where svgelements reads but does not draw it: it draws a ``<mask>``,
+    a ``<symbol>`` or a ``<marker>`` written among the shapes as if its content were drawn
+    there (DiceBear's avatars and Figma's exports write their masks inline: each white mask
+    shape was taken for an opaque white fill over the face it masks). A ``<use>`` still finds
+    its symbol by id; masks are read from the original tree (:mod:`svgshade.io.clips`)."""
+    unrendered = [
+        e
+        for e in root.iter(etree.Element)
+        if etree.QName(e).localname in UNRENDERED
+        and not any(etree.QName(a).localname in ("defs", *UNRENDERED) for a in e.iterancestors())
+    ]
+    if unrendered:
+        namespace = etree.QName(root).namespace
+        aside = etree.SubElement(root, f"{{{namespace}}}defs" if namespace else "defs")
+        for element in unrendered:
+            aside.append(element)  # lxml moves it, out of where it stood
 
 
 def _prepare_path(path: etree._Element) -> None:
