@@ -81,14 +81,17 @@ def test_stroke_width_sets_the_area_edge(write_svg_file):
     assert shade.area.polygon.area == pytest.approx(math.pi * 55**2, rel=5e-3)
 
 
-def test_a_mask_symbol_or_marker_written_among_the_shapes_draws_nothing_where_it_stands(write_svg_file):
+def test_a_mask_symbol_marker_or_flowed_text_among_the_shapes_draws_nothing_where_it_stands(write_svg_file):
     """SVG draws their content only through a reference: the masked rect (clipped by the mask),
-    and the symbol where a ``<use>`` places it, once."""
+    and the symbol where a ``<use>`` places it, once. Inkscape 0.4x's flowed text draws its
+    text alone (and browsers nothing): its frame is no shape."""
     path = write_svg_file(
         '<mask id="m"><rect width="50" height="50" fill="#fff"/></mask>'
         '<symbol id="s"><rect id="in-symbol" width="10" height="10" fill="#0f0"/></symbol>'
         '<marker id="k"><rect width="2" height="2" fill="#ff0"/></marker>'
         '<g><mask id="inner"><circle cx="5" cy="5" r="5" fill="#fff"/></mask></g>'
+        '<flowRoot style="fill:#000"><flowRegion><rect x="100" y="10" width="90" height="40"/></flowRegion>'
+        "<flowPara>a label</flowPara></flowRoot>"
         '<rect id="drawn" width="80" height="80" fill="#333" mask="url(#m)"/>'
         '<use xlink:href="#s" x="150" y="150"/>'
     )

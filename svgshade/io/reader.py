@@ -83,16 +83,18 @@ def _annotate(
     return chains
 
 
-#: Elements SVG never renders where they stand, only through a reference to them: a mask's
-#: shapes (through ``mask=``), a symbol's (through ``<use>``), a marker's (at a path's vertices).
-UNRENDERED = frozenset({"mask", "symbol", "marker"})
+#: Elements whose shapes are not drawn where they stand: a mask's (drawn only through ``mask=``),
+#: a symbol's (through ``<use>``), a marker's (at a path's vertices); and SVG 1.2's flowed text,
+#: which Inkscape 0.4x-0.92 wrote and no browser or resvg draws, Inkscape only its text: the
+#: frame of its ``<flowRegion>`` is no shape (svgelements drew it, black, over the drawing).
+UNRENDERED = frozenset({"mask", "symbol", "marker", "flowRoot"})
 
 
 def _set_aside_unrendered(root: etree._Element) -> None:
     """Move every :data:`UNRENDERED` element of the working copy out of the drawing, into a
     ``<defs>`` of its own, where svgelements reads but does not draw it: it draws a ``<mask>``,
-    a ``<symbol>`` or a ``<marker>`` written among the shapes as if its content were drawn
-    there (DiceBear's avatars and Figma's exports write their masks inline: each white mask
+    a ``<symbol>``, a ``<marker>`` or a ``<flowRoot>`` written among the shapes as if its
+    content were drawn there (DiceBear's avatars and Figma's exports write their masks inline: each white mask
     shape was taken for an opaque white fill over the face it masks). A ``<use>`` still finds
     its symbol by id; masks are read from the original tree (:mod:`svgshade.io.clips`)."""
     unrendered = [
