@@ -84,11 +84,20 @@ def oklch_colour(lightness: float, chroma: float, hue: float) -> str:
 @dataclass(frozen=True)
 class ToneModel:
     """A paint's tone colours when no palette gives them, in OKLCH: each tone's lightness is
-    the paint's times ``*_lightness`` (a highlight's moves ``highlight_lift`` of the way to
-    white), and its chroma gains ``chroma_gain`` times ``exp(-C / chroma_reference)``: a pale
-    paint (a skin, C about 0.02) gains most, a saturated one almost nothing, as it already gains
-    saturation from its lower lightness. A highlight keeps ``highlight_chroma`` of the chroma. The defaults follow the
-    hand-painted frame's figures (see the module docstring and ``tests/test_colour.py``)."""
+    the paint's times ``*_lightness``, and its chroma gains ``chroma_gain`` times
+    ``exp(-C / chroma_reference)``: a pale paint (a skin, C about 0.02) gains most, a saturated
+    one almost nothing, as it already gains saturation from its lower lightness. The shadows'
+    defaults follow the hand-painted frame's figures (see the module docstring and
+    ``tests/test_colour.py``).
+
+    A highlight moves ``highlight_lift`` of the way to white, and keeps ``highlight_chroma`` of
+    the chroma, on a paint as light as ``highlight_full_lightness`` or lighter: a skin's is near
+    white. A darker paint's moves less, and keeps more of its chroma, in proportion to its
+    lightness, but never less than ``highlight_least_share`` of the full lift (black hair's
+    highlight is a dark grey): on brown fur or black hair a colour designer's highlight is a
+    lighter tone of the paint, where the full lift gave a pale patch of another material
+    (Noto's bear, DiceBear's black hair). No real frame's figures back this part: a sheet's own
+    highlight colours (:class:`Palette`) replace it."""
 
     shadow_lightness: float = 0.84
     shadow2_lightness: float = 0.66
@@ -96,14 +105,19 @@ class ToneModel:
     chroma_reference: float = 0.022
     highlight_lift: float = 0.6
     highlight_chroma: float = 0.6
+    highlight_full_lightness: float = 0.85
+    highlight_least_share: float = 0.5
 
     def colour(self, paint: str, tone: str) -> str:
         """The colour of ``tone`` (shadow, shadow2 or highlight) for the paint ``paint``."""
         lightness, a, b = oklab(paint)
         chroma, hue = math.hypot(a, b), math.atan2(b, a)
         if tone in ("highlight", "rim"):  # a rim light's band is painted as a highlight
+            share = min(1.0, max(self.highlight_least_share, lightness / self.highlight_full_lightness))
             return oklch_colour(
-                lightness + (1.0 - lightness) * self.highlight_lift, chroma * self.highlight_chroma, hue
+                lightness + (1.0 - lightness) * self.highlight_lift * share,
+                chroma * (1.0 - (1.0 - self.highlight_chroma) * share),
+                hue,
             )
         scale = self.shadow2_lightness if tone == "shadow2" else self.shadow_lightness
         gained = chroma + self.chroma_gain * math.exp(-chroma / self.chroma_reference)

@@ -77,6 +77,35 @@ def test_tones_order_by_lightness(name):
     assert lightness == sorted(lightness)
 
 
+def lift(paint: str, model: ToneModel = MODEL) -> float:
+    """The share of the way to white a paint's highlight moves, in OKLab lightness."""
+    lightness = oklab(paint)[0]
+    return (oklab(model.colour(paint, "highlight"))[0] - lightness) / (1.0 - lightness)
+
+
+def test_a_pale_paints_highlight_moves_the_full_lift_toward_white():
+    assert lift(PAINTS["skin"]) == pytest.approx(MODEL.highlight_lift, abs=0.01)
+
+
+@pytest.mark.parametrize("paint", ["#7b5549", "#4e342e", "#1b1b1b"])
+def test_a_dark_paints_highlight_is_a_lighter_tone_of_it_not_a_pastel(paint):
+    """Brown fur, dark hair: the highlight keeps the hue and most of the chroma, and lifts in
+    proportion to the paint's lightness (never below half the full lift), where the full lift
+    made a pale patch of another material."""
+    _, a, b = oklab(paint)
+    assert MODEL.highlight_lift * MODEL.highlight_least_share - 0.01 <= lift(paint) <= 0.7 * MODEL.highlight_lift
+    high = MODEL.colour(paint, "highlight")
+    _, ha, hb = oklab(high)
+    chroma = math.hypot(a, b)
+    if chroma > 0.02:
+        assert math.hypot(ha, hb) >= 0.7 * chroma
+        assert hue_gap(hsv(paint)[0], hsv(high)[0]) <= 5.0
+
+
+def test_black_hair_gets_a_highlight_that_shows():
+    assert oklab(MODEL.colour("#000000", "highlight"))[0] > 0.25
+
+
 def test_the_models_parameters_can_be_set():
     darker = ToneModel(shadow_lightness=0.6)
     assert oklab(darker.colour("#e8c39e", "shadow"))[0] < oklab(MODEL.colour("#e8c39e", "shadow"))[0]
