@@ -11,6 +11,7 @@ from helpers import eq1_fraction
 from svgshade.errors import SeedError
 from svgshade.geometry.analysis import Analysis
 from svgshade.geometry.catalog import list_areas
+from svgshade.io.render import render
 
 SUN = svgshade.Sun(135, 40)
 
@@ -99,6 +100,24 @@ def test_a_mask_symbol_marker_or_flowed_text_among_the_shapes_draws_nothing_wher
     assert [(s.tag, s.fill) for s in drawing.shapes] == [("rect", "#333333"), ("rect", "#00ff00")]
     assert len(drawing.shapes[0].clips) == 1  # the mask still clips what it masks
     assert drawing.shapes[1].subpaths[0].min(axis=0) == pytest.approx((150, 150))
+
+
+@pytest.mark.parametrize(
+    ("options", "drawn"),
+    [
+        ('<g systemLanguage="fr"><rect width="90" height="90" fill="#f00"/></g><g><rect width="90" height="90"'
+         ' fill="#0f0"/></g>', "#00ff00"),
+        ('<g systemLanguage="de, en-GB"><rect width="90" height="90" fill="#00f"/></g><rect width="90" height="90"'
+         ' fill="#f00"/>', "#0000ff"),
+        ('<foreignObject requiredExtensions="http://ns.adobe.com/AdobeIllustrator/10.0/" width="1" height="1"/>'
+         '<g><rect width="90" height="90" fill="#0f0"/></g><rect width="90" height="90" fill="#f00"/>', "#00ff00"),
+    ],
+)  # fmt: skip
+def test_a_switch_draws_its_first_child_whose_conditions_hold_as_resvg_does(write_svg_file, options, drawn):
+    path = write_svg_file(f"<switch>{options}</switch>", viewbox="0 0 100 100")
+    assert [s.fill for s in svgshade.read_svg(path).shapes] == [drawn]
+    pixel = render(path.read_bytes(), 100)[45, 45, :3]
+    assert "#" + "".join(f"{int(v):02x}" for v in pixel) == drawn
 
 
 def test_an_inline_mask_over_a_face_leaves_the_face_its_own_paint(write_svg_file):

@@ -90,24 +90,55 @@ def _annotate(
 UNRENDERED = frozenset({"mask", "symbol", "marker", "flowRoot"})
 
 
+#: The language a ``<switch>`` is read in, as resvg reads it by default (and a browser set to English).
+SWITCH_LANGUAGE = "en"
+#: What a ``<switch>`` does not choose among: no graphics, nothing it would draw.
+_NOT_CHOSEN = frozenset({"title", "desc", "metadata"})
+
+
 def _set_aside_unrendered(root: etree._Element) -> None:
-    """Move every :data:`UNRENDERED` element of the working copy out of the drawing, into a
-    ``<defs>`` of its own, where svgelements reads but does not draw it: it draws a ``<mask>``,
-    a ``<symbol>``, a ``<marker>`` or a ``<flowRoot>`` written among the shapes as if its
-    content were drawn there (DiceBear's avatars and Figma's exports write their masks inline: each white mask
-    shape was taken for an opaque white fill over the face it masks). A ``<use>`` still finds
-    its symbol by id; masks are read from the original tree (:mod:`svgshade.io.clips`)."""
-    unrendered = [
-        e
-        for e in root.iter(etree.Element)
-        if etree.QName(e).localname in UNRENDERED
-        and not any(etree.QName(a).localname in ("defs", *UNRENDERED) for a in e.iterancestors())
-    ]
-    if unrendered:
+    """Move what is not drawn where it stands out of the working copy's drawing, into a
+    ``<defs>`` of its own, where svgelements reads but does not draw it:
+
+    - every :data:`UNRENDERED` element: svgelements draws a ``<mask>``, a ``<symbol>``, a
+      ``<marker>`` or a ``<flowRoot>`` written among the shapes as if its content were drawn
+      there (DiceBear's avatars and Figma's exports write their masks inline: each white mask
+      shape was taken for an opaque white fill over the face it masks);
+    - every child of a ``<switch>`` but the one it draws, the first whose conditions hold
+      (:func:`_switch_holds`): svgelements drew them all.
+
+    A ``<use>`` still finds its symbol by id; masks are read from the original tree
+    (:mod:`svgshade.io.clips`)."""
+
+    def aside_already(e: etree._Element) -> bool:
+        return any(etree.QName(a).localname in ("defs", *UNRENDERED) for a in e.iterancestors())
+
+    found = [e for e in root.iter(etree.Element) if etree.QName(e).localname in UNRENDERED and not aside_already(e)]
+    for switch in [e for e in root.iter(etree.Element) if etree.QName(e).localname == "switch"]:
+        if aside_already(switch):
+            continue
+        options = [c for c in switch if isinstance(c.tag, str) and etree.QName(c).localname not in _NOT_CHOSEN]
+        chosen = next((c for c in options if _switch_holds(c)), None)
+        found += [c for c in options if c is not chosen and c not in found]
+    if found:
         namespace = etree.QName(root).namespace
         aside = etree.SubElement(root, f"{{{namespace}}}defs" if namespace else "defs")
-        for element in unrendered:
+        for element in found:
             aside.append(element)  # lxml moves it, out of where it stood
+
+
+def _switch_holds(element: etree._Element) -> bool:
+    """Whether a ``<switch>``'s child's conditions hold: no ``requiredExtensions`` (none is
+    supported; Illustrator's exports name its own, whose ``<foreignObject>`` is skipped so), and
+    a ``systemLanguage`` that names :data:`SWITCH_LANGUAGE` if it has one. ``requiredFeatures``,
+    dropped by SVG 2, holds."""
+    if element.get("requiredExtensions") is not None:
+        return False
+    languages = element.get("systemLanguage")
+    if languages is None:
+        return True
+    tags = [t.strip().lower() for t in languages.split(",")]
+    return any(t == SWITCH_LANGUAGE or t.startswith(SWITCH_LANGUAGE + "-") for t in tags)
 
 
 def _prepare_path(path: etree._Element) -> None:
