@@ -21,6 +21,11 @@ INPUTS: dict[str, str | bytes] = {
         '<svg xmlns="http://www.w3.org/2000/svg"><text>&c;</text></svg>'
     ),
     "nan.svg": svg_text(DISC + '\n<path d="M NaN,10 L 20,20" stroke="#000"/>'),
+    # A mask's shape no one can draw (an arc of overflowing radii), masking a disc on line 3.
+    "bad-mask.svg": svg_text(
+        '<mask id="m"><path d="M0,0 A1e308,1e308 0 0 1 10,10" fill="#fff"/></mask>\n\n'
+        '<circle cx="100" cy="100" r="60" fill="#f5c27a" mask="url(#m)"/>'
+    ),
     "open.svg": svg_text('<path d="M40,100 A60,60 0 1 1 100,160" fill="none" stroke="#000" stroke-width="2"/>'),
     "good.svg": GOOD,
 }
@@ -139,6 +144,11 @@ CASES = [
         for radius in ("1e300", "inf", "nan", "0")
     ],
     (["run", "sub"], 1, ["sub", "is a folder, not a file"]),
+    (
+        ["shade", "bad-mask.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"],
+        1,
+        ["bad-mask.svg:3:", "cannot read the clip or mask of <circle>"],
+    ),
 ]
 
 

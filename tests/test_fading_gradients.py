@@ -134,3 +134,23 @@ def test_notos_heart_eyes_face_is_one_area_under_its_blush_and_shades_as_one_pie
     assert shapely.get_num_geometries(shade.geometry) == 1
     centre = shade.geometry.centroid
     assert min(centre.x, centre.y) > 64  # a sun from the upper left: on the lower right
+
+
+@pytest.mark.parametrize(
+    "value",
+    [
+        "radialGradient(cx=1}0.46;r=0.5;stops=0 #ffffff 1,1 #ffffff 0)",  # a fuzzed file's number
+        "linearGradient(gradientTransform=scale(0);x1=0;x2=1;stops=0 #ffffff 1,1 #ffffff 0)",  # no area
+        "linearGradient(gradientTransform=matrix(1 0 0 1e400 0 0);stops=0 #ffffff 1,1 #ffffff 0)",
+        "linearGradient(x1=0;x2=1;stops=0 #ffffff 1 junk)",
+        "linearGradient(gradientTransform=matrix(1 0 0);stops=0 #ffffff 1,1 #ffffff 0)",  # svgelements: IndexError
+    ],
+)
+def test_a_gradient_that_cannot_be_placed_is_not_and_its_fill_still_reads(write_svg_file, value):
+    assert PlacedGradient.of(value, (1.0, 0.0, 0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 10.0, 10.0)) is None
+
+
+def test_a_fading_gradient_flattened_to_a_line_still_leaves_the_face_readable(write_svg_file):
+    body = face(FADES_OUT).replace('r="0.5">', 'r="0.5" gradientTransform="scale(0)">')
+    inkmap = Analysis(svgshade.read_svg(write_svg_file(body))).inkmap()
+    assert inkmap.area_at((100, 50)).polygon.area > 0

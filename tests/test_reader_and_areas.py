@@ -120,6 +120,17 @@ def test_a_switch_draws_its_first_child_whose_conditions_hold_as_resvg_does(writ
     assert "#" + "".join(f"{int(v):02x}" for v in pixel) == drawn
 
 
+def test_a_mask_with_text_between_its_shapes_still_clips(write_svg_file):
+    """Text after a mask's child is no part of it (it was read with the child, and refused)."""
+    path = write_svg_file(
+        '<mask id="m"><rect width="50" height="50" fill="#fff"/>stray text &amp; more</mask>'
+        '<rect width="80" height="80" fill="#333" mask="url(#m)"/>'
+    )
+    (shape,) = svgshade.read_svg(path).shapes
+    (((ring,),),) = shape.clips  # one clip, of one child, of one ring
+    assert ring.max(axis=0) == pytest.approx((50, 50))
+
+
 def test_an_inline_mask_over_a_face_leaves_the_face_its_own_paint(write_svg_file):
     """DiceBear's avatars (and Figma's exports) write masks inline, after what they lie over:
     its white shape is no fill, and a click on the face is a click on the face's own paint."""

@@ -14,6 +14,7 @@ units (exact for transforms that do not rotate or skew); content cloned by
 
 from __future__ import annotations
 
+import copy
 import io
 import re
 from collections.abc import Callable
@@ -90,7 +91,9 @@ def _rings(
         group = etree.SubElement(group, f"{{{SVG_NS}}}g", transform=str(target.get("transform")))
     for child in target:
         if isinstance(child.tag, str):
-            group.append(etree.fromstring(etree.tostring(child)))
+            copied = copy.deepcopy(child)
+            copied.tail = None  # text after the child is no part of it (a serialised tail was parsed as such)
+            group.append(copied)
     try:
         svg = se.SVG.parse(io.BytesIO(etree.tostring(outer)), reify=True, ppi=96.0)
     except Exception:  # a clip svgelements cannot read clips nothing

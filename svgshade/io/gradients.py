@@ -10,6 +10,7 @@ turns the reference into that value as a string, so propagation's colour check
 from __future__ import annotations
 
 import functools
+import math
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -131,6 +132,8 @@ _DEFAULTS = {
 }
 #: A stop at or above this opacity is opaque.
 OPAQUE_STOP = 0.999
+#: A gradient's placement whose determinant is below this flattens it: it is not placed.
+SINGULAR = 1e-12
 #: A gradient stop: its offset (0-1), its colour (``#rrggbb``) and its opacity as written.
 Stop = tuple[float, str, str]
 
@@ -159,7 +162,28 @@ class PlacedGradient:
     ) -> PlacedGradient | None:
         """The gradient of paint ``value`` filling a shape whose own user space maps to root
         user units by ``space`` and whose box there is ``box``; ``None`` for a value that is no
-        gradient, or one this cannot place (a percentage in user space units)."""
+        gradient, or one this cannot place (a percentage in user space units, a number or a
+        transform that cannot be read, a transform that flattens the gradient to a line)."""
+        try:
+            placed = cls._read(value, space, box)
+        except Exception:  # svgelements raises bare errors on an odd transform (an IndexError)
+            return None  # a broken or hostile file's value: no renderer places it either
+        if placed is None:
+            return None
+        a, b, c, d, e, f = placed.matrix
+        numbers = [a, b, c, d, e, f, *(v for _, v in placed.geometry)]
+        if not all(math.isfinite(v) for v in numbers) or abs(a * d - b * c) < SINGULAR:
+            return None
+        return placed
+
+    @classmethod
+    def _read(
+        cls,
+        value: str,
+        space: tuple[float, float, float, float, float, float],
+        box: tuple[float, float, float, float],
+    ) -> PlacedGradient | None:
+        """:meth:`of`'s reading, raising on what cannot be read."""
         kind, bracket, rest = value.partition("(")
         if not bracket or kind not in _GEOMETRY or not rest.endswith(")"):
             return None
@@ -207,16 +231,18 @@ class PlacedGradient:
         if not self.stops:
             return np.zeros(len(points))  # SVG: a gradient without stops paints nothing
         a, b, c, d, e, f = self.matrix
-        inverse = np.linalg.inv(np.array([[a, c, e], [b, d, f], [0.0, 0.0, 1.0]]))
-        own = points @ inverse[:2, :2].T + inverse[:2, 2]  # in the gradient's own space
         geometry = dict(self.geometry)
-        if self.kind == "linearGradient":
-            start = np.array([geometry["x1"], geometry["y1"]])
-            run = np.array([geometry["x2"], geometry["y2"]]) - start
-            length = float(run @ run)
-            place = (own - start) @ run / length if length > 0 else np.ones(len(own))
-        else:
-            place = _conical_place(own, geometry)
+        with np.errstate(all="ignore"):  # a hostile file's huge numbers: a place that is no number is 0
+            inverse = np.linalg.inv(np.array([[a, c, e], [b, d, f], [0.0, 0.0, 1.0]]))
+            own = points @ inverse[:2, :2].T + inverse[:2, 2]  # in the gradient's own space
+            if self.kind == "linearGradient":
+                start = np.array([geometry["x1"], geometry["y1"]])
+                run = np.array([geometry["x2"], geometry["y2"]]) - start
+                length = float(run @ run)
+                place = (own - start) @ run / length if length > 0 else np.ones(len(own))
+            else:
+                place = _conical_place(own, geometry)
+            place = np.where(np.isfinite(place), place, 0.0)
         if self.spread == "reflect":
             place = 1.0 - np.abs(np.mod(place, 2.0) - 1.0)
         elif self.spread == "repeat":

@@ -336,7 +336,8 @@ def drawing_from_tree(
             shape = replace(shape, groups=group_chains[int(group_index)])
         index = element.values.get(_INDEX)
         if index is not None and is_clipped(elements[int(index)]):
-            shape = replace(shape, clips=_clip_rings(elements[int(index)], by_id, space, tolerance, subpaths))
+            clips = _clip_rings(elements[int(index)], by_id, space, tolerance, subpaths, source, line)
+            shape = replace(shape, clips=clips)
         shapes.append(shape)
     labels = tuple(dict.fromkeys(label for chain in chains for label in chain))
     return Drawing(
@@ -356,14 +357,21 @@ def _clip_rings(
     space: _UserSpace,
     tolerance: float,
     subpaths: tuple[np.ndarray, ...],
+    source: Path | None = None,
+    line: int | None = None,
 ) -> tuple[tuple[tuple[np.ndarray, ...], ...], ...]:
-    """The element's clips in root user units, bounding-box ones placed on its box."""
+    """The element's clips in root user units, bounding-box ones placed on its box; a clip's
+    shape that cannot be flattened is refused as a drawn one is, naming the clipped element."""
 
     def flatten(clip_shape: se.Shape) -> tuple[np.ndarray, ...]:
-        path = se.Path(clip_shape)
-        path.reify()
-        with np.errstate(over="ignore", invalid="ignore"):
-            flat, _ = flatten_path(path, tolerance)
+        try:
+            path = se.Path(clip_shape)
+            path.reify()
+            with np.errstate(over="ignore", invalid="ignore"):
+                flat, _ = flatten_path(path, tolerance)
+        except (ValueError, ZeroDivisionError, TypeError, OverflowError) as exc:
+            what = f"<{etree.QName(element).localname}>"
+            raise InputError(f"cannot read the clip or mask of {what}: {exc}", source, line) from None
         return tuple(p for p in flat if len(p) >= 3 and np.all(np.isfinite(p)))
 
     placed = []
