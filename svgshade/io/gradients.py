@@ -136,6 +136,9 @@ OPAQUE_STOP = 0.999
 SINGULAR = 1e-12
 #: A gradient stop: its offset (0-1), its colour (``#rrggbb``) and its opacity as written.
 Stop = tuple[float, str, str]
+#: An affine map as SVG writes it, (a, b, c, d, e, f), and a box (x0, y0, x1, y1).
+Affine = tuple[float, float, float, float, float, float]
+Box = tuple[float, float, float, float]
 
 
 @dataclass(frozen=True)
@@ -149,17 +152,12 @@ class PlacedGradient:
 
     kind: str
     geometry: tuple[tuple[str, float], ...]
-    matrix: tuple[float, float, float, float, float, float]
+    matrix: Affine
     spread: str | None
     stops: tuple[Stop, ...]
 
     @classmethod
-    def of(
-        cls,
-        value: str,
-        space: tuple[float, float, float, float, float, float],
-        box: tuple[float, float, float, float],
-    ) -> PlacedGradient | None:
+    def of(cls, value: str, space: Affine, box: Box) -> PlacedGradient | None:
         """The gradient of paint ``value`` filling a shape whose own user space maps to root
         user units by ``space`` and whose box there is ``box``; ``None`` for a value that is no
         gradient, or one this cannot place (a percentage in user space units, a number or a
@@ -177,12 +175,7 @@ class PlacedGradient:
         return placed
 
     @classmethod
-    def _read(
-        cls,
-        value: str,
-        space: tuple[float, float, float, float, float, float],
-        box: tuple[float, float, float, float],
-    ) -> PlacedGradient | None:
+    def _read(cls, value: str, space: Affine, box: Box) -> PlacedGradient | None:
         """:meth:`of`'s reading, raising on what cannot be read."""
         kind, bracket, rest = value.partition("(")
         if not bracket or kind not in _GEOMETRY or not rest.endswith(")"):
@@ -309,7 +302,7 @@ def stops_opaque(value: str) -> bool:
     return all(_opacity(text.rsplit(" ", 1)[-1]) >= OPAQUE_STOP for text in stops.split(",") if text)
 
 
-def _matrix(m: tuple[float, float, float, float, float, float]) -> np.ndarray:
+def _matrix(m: Affine) -> np.ndarray:
     a, b, c, d, e, f = m
     return np.array([[a, c, e], [b, d, f], [0.0, 0.0, 1.0]])
 
