@@ -154,3 +154,31 @@ def test_a_fading_gradient_flattened_to_a_line_still_leaves_the_face_readable(wr
     body = face(FADES_OUT).replace('r="0.5">', 'r="0.5" gradientTransform="scale(0)">')
     inkmap = Analysis(svgshade.read_svg(write_svg_file(body))).inkmap()
     assert inkmap.area_at((100, 50)).polygon.area > 0
+
+
+def half_glow(inner_opacity: str) -> str:
+    """A face of one paint, its right half under a layer drawn on the face's own outline (Fluent
+    draws its light so): ``inner_opacity`` at the layer's straight edge down the middle, opaque
+    at the face's edge."""
+    return (
+        '<defs><linearGradient id="h" gradientUnits="userSpaceOnUse" x1="100" y1="0" x2="180" y2="0">'
+        f'<stop offset="0" stop-color="#fff2c0" stop-opacity="{inner_opacity}"/><stop offset="1" stop-color="#fff2c0"/>'
+        "</linearGradient></defs>"
+        '<circle cx="100" cy="100" r="80" fill="#f5c27a"/>'
+        '<path d="M100,20 A80,80 0 0 1 100,180 Z" fill="url(#h)"/>'
+    )
+
+
+def test_a_layer_whose_edge_shows_only_along_the_faces_own_outline_leaves_the_face_one_area(write_svg_file):
+    inkmap = Analysis(svgshade.read_svg(write_svg_file(half_glow("0")))).inkmap()
+    assert inkmap.area_at((60, 100)).polygon.equals(inkmap.area_at((150, 100)).polygon)
+    assert inkmap.area_at((60, 100)).polygon.area == pytest.approx(
+        Point(100, 100).buffer(80, quad_segs=64).area, rel=0.01
+    )
+
+
+def test_a_layer_whose_edge_shows_across_the_face_still_cuts_it(write_svg_file):
+    inkmap = Analysis(svgshade.read_svg(write_svg_file(half_glow("0.8")))).inkmap()
+    left, right = inkmap.area_at((60, 100)).polygon, inkmap.area_at((150, 100)).polygon
+    assert left.intersection(right).area < 1e-6
+    assert left.bounds[2] == pytest.approx(100, abs=0.5)

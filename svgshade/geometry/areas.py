@@ -13,7 +13,7 @@ from __future__ import annotations
 import colorsys
 import itertools
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from functools import cached_property, partial
 
@@ -461,7 +461,8 @@ class InkMap:
         if face is None or face.area <= area.polygon.area * (1.0 + BAND_FRACTION):
             return None
         near = [self.fills[i] for i in self.fill_tree.query(face, predicate="intersects").tolist()]
-        if any(f.translucent and f.edge_seen and f.visible_fill.intersects(face) for f in near):
+        veils = [f for f in near if f.translucent and f.visible_fill.intersects(face)]
+        if any(f.edge_seen_in(face, self.tolerance) for f in veils):
             return None  # a veil over it bounds its areas (visible's rule), and so the part
         paints = {f.paint for f in near if f.paint is not None}
         inside = [
@@ -503,7 +504,9 @@ class InkMap:
         pieces = self._paint_pieces.get(paint)
         if pieces is None:
             region = self.paint_region(paint)
-            pieces = _faces(list(shapely.get_parts(region)), [f.visible_fill for f in self.veils])
+            cuts = [f.visible_fill for f in self.veils]
+            seen_in = [partial(f.edge_seen_in, reach=self.tolerance) for f in self.veils]
+            pieces = _faces(list(shapely.get_parts(region)), cuts, seen_in)
             pieces = [g for g in pieces if g.area > 0]
             self._paint_pieces[paint] = pieces
         return pieces
@@ -714,14 +717,17 @@ def make_area(
     )
 
 
-def _faces(given: list[BaseGeometry], cuts: list[BaseGeometry]) -> list[Polygon]:
+def _faces(
+    given: list[BaseGeometry], cuts: list[BaseGeometry], seen_in: Sequence[Callable[[Polygon], bool]] = ()
+) -> list[Polygon]:
     """The polygons of ``given`` cut by each of ``cuts`` in turn into the faces they make: a cut
     splits only the parts it overlaps (found by their boxes first, then exactly), inside it
     and outside, and empty halves are dropped, so the parts are the faces the cuts make, not
     two to the power of the cuts. Part by part, so that a cut costs what it crosses, not the
-    whole paint (a tiling of many translucent tiles)."""
+    whole paint (a tiling of many translucent tiles). With ``seen_in`` (one predicate a cut),
+    a part is split only by a cut whose edge shows in it (:meth:`Painted.edge_seen_in`)."""
     parts = [g for g in given if isinstance(g, Polygon)]
-    for cut in cuts:
+    for k, cut in enumerate(cuts):
         if not parts:
             break
         array = np.asarray(parts, dtype=object)
@@ -733,6 +739,8 @@ def _faces(given: list[BaseGeometry], cuts: list[BaseGeometry]) -> list[Polygon]
         shapely.prepare(cut)  # tested against every part near it
         # A part wholly inside the cut is one face already: only those it crosses are split.
         near = near[shapely.intersects(cut, array[near]) & ~shapely.contains(cut, array[near])]
+        if seen_in:
+            near = np.array([i for i in near.tolist() if seen_in[k](parts[i])], dtype=int)
         split = set(near.tolist())
         halves = [h for i in near for h in (overlay.intersection(parts[i], cut), overlay.difference(parts[i], cut))]
         parts = [g for i, g in enumerate(parts) if i not in split]

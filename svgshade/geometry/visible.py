@@ -83,17 +83,39 @@ class Painted:
 
     @cached_property
     def edge_seen(self) -> bool:
-        """Whether the fill's outline shows: everywhere but a gradient that has faded to
-        :data:`UNSEEN_EDGE_ALPHA` or less all along what of its outline is visible (a
+        """Whether the fill's outline shows anywhere: everywhere but a gradient that has faded
+        to :data:`UNSEEN_EDGE_ALPHA` or less all along what of its outline is visible (a
         translucent fill's edges bound areas, :mod:`svgshade.geometry.areas`; one no eye can
         see must not). Noto's blush is brightest near its top, which the eyes cover."""
+        edge = self._visible_edge
+        return edge is None or bool((edge[1] > UNSEEN_EDGE_ALPHA).any())
+
+    def edge_seen_in(self, part: BaseGeometry, reach: float) -> bool:
+        """Whether the fill's outline shows where it runs through ``part`` (a paint's piece it
+        would cut), farther than ``reach`` from the part's own outline: a fading layer drawn
+        on the outline of the face it shades (Fluent's) shows its edge there, along the face's
+        edge, and fades out across the face, and the face is not cut where nothing shows."""
+        edge = self._visible_edge
+        if edge is None:
+            return True
+        points, alpha = edge
+        seen = points[alpha > UNSEEN_EDGE_ALPHA]
+        if not len(seen):
+            return False
+        inside = seen[shapely.contains_xy(part, seen[:, 0], seen[:, 1])]
+        return bool(len(inside)) and bool((shapely.distance(part.boundary, shapely.points(inside)) > reach).any())
+
+    @cached_property
+    def _visible_edge(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """Points (n, 2) along the visible part of a gradient fill's outline and the fill's
+        opacity at each (n,), kept; ``None`` for a fill whose edge always shows (a flat one)."""
         space = self.shape.paint_space
         placed = PlacedGradient.of(self.shape.fill, space.matrix, space.box) if space and self.shape.fill else None
         if placed is None or self.visible_fill.is_empty:
-            return True
+            return None
         along = _outline_samples(self.fill)
         shown = along[shapely.intersects_xy(self.visible_fill, along[:, 0], along[:, 1])]
-        return bool(len(shown)) and bool((self.shape.fill_alpha * placed.opacity_at(shown)).max() > UNSEEN_EDGE_ALPHA)
+        return shown, self.shape.fill_alpha * placed.opacity_at(shown)
 
     @cached_property
     def footprint(self) -> BaseGeometry:
