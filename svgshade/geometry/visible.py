@@ -109,8 +109,7 @@ class Painted:
     def _visible_edge(self) -> tuple[np.ndarray, np.ndarray] | None:
         """Points (n, 2) along the visible part of a gradient fill's outline and the fill's
         opacity at each (n,), kept; ``None`` for a fill whose edge always shows (a flat one)."""
-        space = self.shape.paint_space
-        placed = PlacedGradient.of(self.shape.fill, space.matrix, space.box) if space and self.shape.fill else None
+        placed = PlacedGradient.filling(self.shape)
         if placed is None or self.visible_fill.is_empty:
             return None
         along = _outline_samples(self.fill)

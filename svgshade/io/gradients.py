@@ -19,6 +19,7 @@ import numpy as np
 import svgelements as se
 from lxml import etree
 
+from ..drawing import Shape
 from .namespaces import SVG_NS, XLINK_NS
 
 _GEOMETRY = {
@@ -175,15 +176,19 @@ class PlacedGradient:
         return placed
 
     @classmethod
+    def filling(cls, shape: Shape) -> PlacedGradient | None:
+        """The gradient ``shape`` is filled with, placed (:meth:`of`); ``None`` for a flat fill,
+        none, or a gradient whose placement was not read."""
+        space = shape.paint_space
+        return cls.of(shape.fill, space.matrix, space.box) if space is not None and shape.fill else None
+
+    @classmethod
     def _read(cls, value: str, space: Affine, box: Box) -> PlacedGradient | None:
         """:meth:`of`'s reading, raising on what cannot be read."""
-        kind, bracket, rest = value.partition("(")
-        if not bracket or kind not in _GEOMETRY or not rest.endswith(")"):
+        read = _fields(value)
+        if read is None:
             return None
-        fields: dict[str, str] = {}
-        for part in rest[:-1].split(";"):
-            name, _, text = part.partition("=")
-            fields[name] = text
+        kind, fields = read
         by_box = fields.get("gradientUnits", "objectBoundingBox") != "userSpaceOnUse"
         geometry = dict(_DEFAULTS[kind])
         for name in _GEOMETRY[kind]:
@@ -215,7 +220,7 @@ class PlacedGradient:
     @property
     def opaque(self) -> bool:
         """Whether every stop is opaque (what a tone painted opaque over it may take)."""
-        return all(_opacity(opacity) >= OPAQUE_STOP for _, _, opacity in self.stops)
+        return all(_opaque(opacity) for _, _, opacity in self.stops)
 
     def opacity_at(self, points: np.ndarray) -> np.ndarray:
         """The stops' opacity the gradient paints at ``points`` (n, 2; root user units), (n,):
@@ -294,12 +299,23 @@ def stops_opaque(value: str) -> bool:
     """Whether paint ``value`` (:func:`paint_value`'s, or a flat colour) is opaque wherever it
     paints: a flat colour, or a gradient whose every stop is opaque. A gradient that fades (a
     blush, a glow, Fluent's and Noto's shading layers: a colour to transparent) is not."""
+    read = _fields(value)
+    stops = read[1].get("stops", "") if read is not None else ""
+    return all(_opaque(text.rsplit(" ", 1)[-1]) for text in stops.split(",") if text)
+
+
+def _fields(value: str) -> tuple[str, dict[str, str]] | None:
+    """A gradient's paint value (:func:`paint_value`'s) as its kind and its fields by name
+    (``cx``, ``gradientTransform``, ``stops``, ...), each as written; ``None`` for a flat paint."""
     kind, bracket, rest = value.partition("(")
-    start = rest.rfind("stops=")
-    if not bracket or kind not in _GEOMETRY or start < 0:
-        return True
-    stops = rest[start + len("stops=") : -1]
-    return all(_opacity(text.rsplit(" ", 1)[-1]) >= OPAQUE_STOP for text in stops.split(",") if text)
+    if not bracket or kind not in _GEOMETRY or not rest.endswith(")"):
+        return None
+    return kind, dict(part.partition("=")[::2] for part in rest[:-1].split(";"))
+
+
+def _opaque(opacity: str) -> bool:
+    """Whether a stop's opacity, as written, is opaque (:data:`OPAQUE_STOP`)."""
+    return _opacity(opacity) >= OPAQUE_STOP
 
 
 def _matrix(m: Affine) -> np.ndarray:

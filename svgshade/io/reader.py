@@ -83,6 +83,11 @@ def _annotate(
     return chains
 
 
+#: What svgelements and the flattening raise on a shape no one can draw (an arc of overflowing
+#: radii, a path it cannot reify): refused as the shape's one line, never a traceback.
+UNFLATTENABLE = (ValueError, ZeroDivisionError, TypeError, OverflowError)
+
+
 #: Elements whose shapes are not drawn where they stand: a mask's (drawn only through ``mask=``),
 #: a symbol's (through ``<use>``), a marker's (at a path's vertices); and SVG 1.2's flowed text,
 #: which Inkscape 0.4x-0.92 wrote and no browser or resvg draws, Inkscape only its text: the
@@ -369,7 +374,7 @@ def _clip_rings(
             path.reify()
             with np.errstate(over="ignore", invalid="ignore"):
                 flat, _ = flatten_path(path, tolerance)
-        except (ValueError, ZeroDivisionError, TypeError, OverflowError) as exc:
+        except UNFLATTENABLE as exc:
             what = f"<{etree.QName(element).localname}>"
             raise InputError(f"cannot read the clip or mask of {what}: {exc}", source, line) from None
         return tuple(p for p in flat if len(p) >= 3 and np.all(np.isfinite(p)))
@@ -399,7 +404,7 @@ def _subpaths(
             path.reify()  # shapes svgelements could not reify (a rotated ellipse) keep a transform
         with np.errstate(over="ignore", invalid="ignore"):  # non-finite results are refused below
             flat, closed = flatten_path(path, tolerance / space.scale)
-    except (ValueError, ZeroDivisionError, TypeError, OverflowError) as exc:
+    except UNFLATTENABLE as exc:
         raise InputError(f"cannot read <{element.__class__.__name__.lower()}>: {exc}", source, line) from None
     subpaths = tuple(space.apply(p) for p in flat)
     for p in subpaths:

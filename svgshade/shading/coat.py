@@ -15,7 +15,7 @@ from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from ..colour import Palette
-from ..drawing import PaintSpace
+from ..drawing import Shape
 from ..geometry.areas import InkMap
 from ..geometry.overlay import joined_polygons
 from ..geometry.visible import Painted
@@ -64,7 +64,7 @@ def painted_pieces(shade: Shade | Shadow, inkmap: InkMap, palette: Palette) -> l
             if HEX_COLOUR.fullmatch(colour) is not None:
                 pieces.append(PaintedPiece(tone, colour.lower(), palette.colour(colour.lower(), tone), piece))
             else:
-                pieces.append(_over_gradient(tone, colour, fill.shape.paint_space, palette, piece))
+                pieces.append(_over_gradient(tone, colour, fill.shape, palette, piece))
         if not rest.is_empty:
             pieces.append(PaintedPiece(tone, PAGE, palette.colour(PAGE, tone), rest))
     return pieces
@@ -94,10 +94,8 @@ def _over_paints(
     return pieces, joined_polygons(rest, floor)
 
 
-def _over_gradient(
-    tone: str, value: str, space: PaintSpace | None, palette: Palette, piece: BaseGeometry
-) -> PaintedPiece:
-    """A piece of ``tone`` over a shape filled with gradient ``value``: the same gradient where
+def _over_gradient(tone: str, value: str, shape: Shape, palette: Palette, piece: BaseGeometry) -> PaintedPiece:
+    """A piece of ``tone`` over ``shape``, filled with gradient ``value``: the same gradient where
     the shape's lies, each stop in its colour's tone colour (a colour designer's sheet gives
     every stop's colour its tones, as it gives a flat paint's). A gradient that cannot be
     placed (no paint space read, a share of the viewport) keeps the translucent overlay.
@@ -105,8 +103,8 @@ def _over_gradient(
     The gradient is opaque: one that fades out (Fluent's and Noto's shading layers: a colour to
     transparent) is translucent in the visible map, so the piece over it is over the paint
     that shows through it."""
-    placed = PlacedGradient.of(value, space.matrix, space.box) if space is not None else None
-    if placed is None or not placed.opaque:  # not placed (an opaque paint's gradient always is)
+    placed = PlacedGradient.filling(shape)
+    if placed is None:
         return PaintedPiece(tone, value, None, piece)
     colours = tuple(palette.colour(c, tone) if HEX_COLOUR.fullmatch(c) else c for _, c, _ in placed.stops)
     return PaintedPiece(tone, value, None, piece, placed, colours)
