@@ -4,13 +4,17 @@ is the sphere's normal in closed form, not the engine's surface)."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 import shapely
+import svgpathtools
 
 import svgshade
 from helpers import svg_text
 from svgshade.errors import InputError
+from svgshade.io.safexml import parse_svg_bytes
 from svgshade.shading.tones import DEFAULT_THRESHOLDS, ToneSet
 
 R = 59.0  # the disc's inner radius: r 60, stroke 2
@@ -172,6 +176,22 @@ def test_a_toned_shade_is_the_plain_one_and_each_tone_a_path_of_its_own(tmp_path
     svgshade.write_svg(drawing, [toned], written)
     paths = written.read_text().count('data-tone="')
     assert paths == 3
+
+
+def test_a_lit_area_with_no_shade_still_draws_its_highlight(tmp_path):
+    """A sun straight above lights all of the disc: its shade is empty, but its highlight is
+    the sphere's cap ``n . l > 0.85``, a disc of radius ``R sqrt(1 - 0.85^2)``, and it is drawn
+    (a form cut into areas by glazes has such areas on its lit side)."""
+    drawing = disc_drawing(tmp_path)
+    toned = svgshade.build_shade(drawing, svgshade.Sun(135, 90), (100, 100), tones=ToneSet.of("highlight"))
+    assert toned.geometry.is_empty
+    written = tmp_path / "t.svg"
+    svgshade.write_svg(drawing, [toned], written)
+    root = parse_svg_bytes(written.read_bytes(), written).getroot()
+    (path,) = root.xpath("//*[@class='svgshade-shade']")
+    assert path.get("data-tone") == "highlight"
+    drawn = svgpathtools.parse_path(path.get("d")).area()
+    assert abs(drawn) == pytest.approx(math.pi * R**2 * (1 - 0.85**2), rel=0.02)
 
 
 def _analytic_terminator(sun: svgshade.Sun, threshold: float) -> np.ndarray:

@@ -314,8 +314,9 @@ def add_shading_layer(
     layer.text, layer.tail = "\n", "\n"
     for item in items:
         d = geometry_to_path_data(item.geometry, decimals, simplify)
-        if not d:
-            continue  # an empty shade (light facing the drawing) draws nothing
+        tones = [(tone.name, geometry_to_path_data(tone.geometry, decimals, simplify)) for tone in item.tones]
+        if not d and not any(tone_d for _, tone_d in tones):
+            continue  # nothing to draw: the light faces the area, and it has no highlight either
         is_shadow = item.kind == "shadow"
         default = SHADOW_PAINT if is_shadow else SHADE_PAINT
         style = paint.get(item.name, default) if isinstance(paint, Mapping) else paint
@@ -323,15 +324,15 @@ def add_shading_layer(
         if coats is not None and item.name in coats:
             _add_pieces(layer, css, item.name, coats[item.name], style, paint, decimals, simplify)
             continue
-        el = _path(layer, css, item.name, style, d)
-        if item.tones:  # each tone its own path after the shade's, named by data-tone
-            el.set("data-tone", "shadow")
-            for tone in item.tones:
-                tone_d = geometry_to_path_data(tone.geometry, decimals, simplify)
-                if tone_d:
-                    _path(layer, css, item.name, _tone_paint(paint, item.name, tone.name, style), tone_d).set(
-                        "data-tone", tone.name
-                    )
+        if d:  # a lit area's shade is empty, but its highlight (a tone) is drawn all the same
+            el = _path(layer, css, item.name, style, d)
+            if tones:
+                el.set("data-tone", "shadow")
+        for tone_name, tone_d in tones:  # each tone its own path after the shade's, named by data-tone
+            if tone_d:
+                _path(layer, css, item.name, _tone_paint(paint, item.name, tone_name, style), tone_d).set(
+                    "data-tone", tone_name
+                )
     if soft is not None and soft > 0:
         _soften(layer, items, decimals, simplify, soft)
     if trace is not None:
