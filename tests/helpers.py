@@ -12,6 +12,7 @@ from typing import TypeVar
 import numpy as np
 import pytest
 import shapely
+from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from svgshade.animation.animate import Entry
@@ -120,6 +121,23 @@ def assert_one_clean_shade(shade: Shade) -> None:
                 continue
             gap = shapely.shortest_line(a, b)
             assert gap.length == 0 or not free.covers(gap), f"{shade.name}: a crack at {gap.centroid}"
+
+
+def assert_a_crescent_under_its_details(shade: Shade) -> None:
+    """The shade is its form's crescent where the area shows: the form's own region facing
+    away (its surface's, clipped to its silhouette) comes in pieces that each reach the form's
+    rim, as a crescent's do (a patch on the lit side of an eye or a spot, or a band along a
+    stripe, would not), and the shade lies in it. The form is the area's outline with its
+    details filled in, or run on under what is drawn over it: under the shapes in front, and
+    under the veils that cut the paint into areas."""
+    form = shade.area.form.silhouette
+    assert isinstance(form, Polygon)
+    facing_away = shapely.intersection(shade.area.form.surface.region(shade.light), form)
+    rim = form.exterior.buffer(shade.area.pixel * 2)
+    for piece in shapely.get_parts(facing_away):
+        if piece.area > 1e-4 * form.area:  # the contour's crumbs where the surface grazes the light
+            assert piece.intersects(rim), f"a patch away from the rim at {piece.representative_point()}"
+    assert shade.geometry.difference(facing_away.buffer(shade.area.pixel)).area < 1e-6 * form.area
 
 
 def dark_pixels(rgba: np.ndarray, threshold: int = 60) -> np.ndarray:

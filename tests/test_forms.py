@@ -21,26 +21,13 @@ import shapely
 from shapely.geometry import Point
 
 import svgshade
-from helpers import FIXTURES, assert_one_clean_shade, built, corpus, iou
+from helpers import FIXTURES, assert_a_crescent_under_its_details, assert_one_clean_shade, built, corpus, iou
 from svgshade.animation.report import Method
 from svgshade.geometry.catalog import list_areas
 from svgshade.io.safexml import parse_svg_bytes
 
 SUNS = [svgshade.Sun(135, 40), svgshade.Sun(300, 30), svgshade.Sun(200, 55)]
 SUN_IDS = ["sun-135-40", "sun-300-30", "sun-200-55"]
-
-
-def pieces(geometry):
-    return [g for g in shapely.get_parts(geometry) if not g.is_empty]
-
-
-def assert_a_crescent_under_its_details(shade: svgshade.Shade) -> None:
-    """Every piece of the shade reaches the form's rim: a crescent does, and so do its pieces
-    where a whisker or a spot drawn over it cuts it; a patch on the lit side of an eye or a
-    spot, or a band along a stripe, would not."""
-    rim = shade.area.outline.exterior.buffer(shade.area.pixel * 2)
-    for piece in pieces(shade.geometry):
-        assert piece.intersects(rim), f"a patch away from the rim at {piece.representative_point()}"
 
 
 def area_points(path, paint):

@@ -11,7 +11,7 @@ import pytest
 from lxml import etree
 
 import svgshade
-from helpers import FIXTURES, built, corpus, eq1_fraction
+from helpers import FIXTURES, assert_a_crescent_under_its_details, built, corpus, eq1_fraction
 from svgshade.animation.animate import run_job
 from svgshade.animation.job import LightTrack, load_job
 from svgshade.errors import InputError
@@ -138,8 +138,12 @@ def test_kenney_walk_cycle_from_one_click(tmp_path):
     assert methods["leg"][1:] == ["matched"] * 3
     assert lost == []
     for frame in result.frames:
+        # The click lies in the gloss painted over the head (a white veil at 0.2): the gloss
+        # bounds the area, not the form, so the shade is the head's crescent where it shows.
         head = built(frame.shades[0])
-        assert head.geometry.area > 0.05 * head.area.polygon.area
+        assert isinstance(head, svgshade.Shade)
+        assert head.geometry.area > 0
+        assert_a_crescent_under_its_details(head)
         assert head.geometry.difference(head.area.polygon).area < 1e-9
 
 

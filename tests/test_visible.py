@@ -240,6 +240,29 @@ def test_a_ladybug_whose_spots_touch_its_edge_keeps_its_whole_back(write_svg_fil
         assert shade.geometry.intersection(spot).area < 1e-6
 
 
+def test_a_veils_edge_bounds_areas_but_not_the_form_they_are_cut_from(write_svg_file):
+    """A glaze over half a disc (a glow, a blush whose edge shows) cuts it into two areas, as
+    issue 9's rule says, but an artist shades the disc as one form whatever glazes lie on it:
+    both areas take the disc's surface, and their shades together are Eq. 1's crescent of the
+    whole disc. Domed apart, each half would take its own crescent, the veil's edge its rim.
+    A gloss at the rim of one half is its detail (walked under), as on a disc with no veil."""
+    veil = '<rect x="200" y="80" width="130" height="250" fill="#fff" fill-opacity="0.3"/>'
+    gloss = '<circle cx="112" cy="180" r="10" fill="#fff"/>'  # touching the rim, on the lit side
+    analysis = Analysis(drawing_of(write_svg_file, DISC.format(extra="") + veil + gloss))
+    left, right = (svgshade.build_shade(analysis, SUN, click) for click in ((170, 230), (230, 230)))
+    assert right.area.polygon.bounds[0] == pytest.approx(200, abs=0.5)  # the veil's edge bounds the area
+    assert left.area.polygon.bounds[2] == pytest.approx(200, abs=0.5)
+    assert any(d.covers(Point(112, 180)) for d in left.area.details)
+    assert left.area.outline.area == pytest.approx(math.pi * 100**2 / 2, rel=0.01)  # the gloss walked under
+    assert left.area.form is right.area.form
+    assert left.area.form.silhouette.area == pytest.approx(math.pi * 100**2, rel=0.01)
+    together = left.geometry.union(right.geometry)
+    assert left.geometry.area > 0.05 * together.area  # the crescent runs across the veil's edge
+    assert together.area == pytest.approx(eq1_fraction(SUN.elevation) * math.pi * 100**2, rel=0.03)
+    assert together.centroid.x > 200  # on the far side
+    assert together.centroid.y > 200
+
+
 def test_translucent_cuts_make_the_faces_the_whole_paint_cut_at_once_makes():
     """Part by part (issue 24's tiling of translucent tiles), the faces are those of the
     naive cut of the whole paint by each fill in turn: as many, of the same areas, tiling

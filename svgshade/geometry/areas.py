@@ -308,6 +308,10 @@ class InkMap:
         self._paint_regions: dict[PaintKey, BaseGeometry] = {}
         self._paint_pieces: dict[PaintKey, list[Polygon]] = {}
         self._unions: dict[tuple[float, ...], Area] = {}
+        # The form of each piece of a paint that veils cut into areas, by the paint, the piece's
+        # place among its region's pieces and the detail fraction: every area cut from it
+        # shares it, and so its surface.
+        self._forms_under_veils: dict[tuple[PaintKey, int, float], Form] = {}
 
     @classmethod
     def build(cls, drawing: Drawing, bounds: Bounds = ALL_INK) -> InkMap:
@@ -524,23 +528,21 @@ class InkMap:
         piece = next((g for g in self.paint_pieces(top.paint) if g.covers(point)), None)
         if piece is None:
             raise SeedError(f"seed ({point.x:g}, {point.y:g}) is on a line of the drawing; click inside an area")
-        makers = [f for f in self.fills_by_paint[top.paint] if f.visible_fill.intersects(piece)]
-        silhouette = overlay.union_all([f.fill for f in makers])
-        lowest = min(f.order for f in makers)
-        # Other pieces of the same paint, big enough that a shape touching both divides them.
-        others = [
-            g
-            for g in shapely.get_parts(region)
-            if g.area > DIVIDES * piece.area
-            and not (g.bounds == piece.bounds and abs(g.area - piece.area) <= 1e-9 * piece.area)
-        ]
+        # The piece of the paint the veils over it cut this area from (the whole piece when none
+        # do), asked of every piece at once: traced art has a paint in thousands of pieces.
+        parts = shapely.get_parts(region)
+        hit = np.flatnonzero(shapely.covers(parts, piece.representative_point()))
+        at = int(hit[0]) if len(hit) else -1
+        whole = parts[at] if at >= 0 else piece
+        others = _other_pieces(parts, at, DIVIDES * piece.area)
+        makers, silhouette, lowest = self._makers(top.paint, piece)
         over = self._painted_over(piece, lowest, makers)
-        detail_of = [_is_detail(d, silhouette, piece, others, self.tolerance) for d in over]
-        details = [
-            overlay.intersection(d.footprint, silhouette) for d, is_one in zip(over, detail_of, strict=True) if is_one
-        ]
-        under = overlay.union_all(details) if details else None
-        area = make_area(seed, piece, detail_fraction, under=under)
+        inside = [_detail_part(d, silhouette, piece, others, self.tolerance) for d in over]
+        detail_of = [part is not None for part in inside]
+        area = make_area(seed, piece, detail_fraction, under=_united(inside))
+        if whole.area > piece.area * (1.0 + HIDDEN_FRACTION):
+            form = self._form_under_veils(seed, top.paint, parts, at, detail_fraction)
+            area = replace(area, form=form)
         # Shapes with an opaque fill hide what they cover; a line drawn over the area (an
         # outline path of its own) is ink that bounds it, as the area's own stroke would.
         occluders = [
@@ -556,6 +558,37 @@ class InkMap:
             area = replace(area, front_parts=front)
         strata = _strata(piece, makers)
         return replace(area, strata=strata) if strata else area
+
+    def _makers(self, paint: PaintKey, piece: Polygon) -> tuple[list[Painted], BaseGeometry, int]:
+        """The fills of ``paint`` that paint ``piece``, their silhouette (their whole fills,
+        hidden parts included) and the lowest's place in the painter's order."""
+        makers = [f for f in self.fills_by_paint[paint] if f.visible_fill.intersects(piece)]
+        return makers, overlay.union_all([f.fill for f in makers]), min(f.order for f in makers)
+
+    def _form_under_veils(
+        self, seed: Point, paint: PaintKey, parts: np.ndarray, at: int, detail_fraction: float
+    ) -> Form:
+        """The form of an area that translucent fills over its paint cut from ``parts[at]`` (of
+        the pieces of ``paint``'s visible region): the whole piece of the paint, its details
+        walked under as an area's are.
+
+        Where the paper stops short, and past issue 9's rule: a veil's edge bounds areas (the
+        colour a paint bucket sees changes there), but an artist shades the face as one form
+        whatever glazes lie on it (Fluent's glows, a blush whose edge shows). As a silhouette
+        the veil's edge would dome each piece on its own: a terminator bent along the glaze,
+        a lit band beside it. So the surface is inflated from the whole piece, as a neck's is
+        from what was drawn of it (:func:`_hidden_part`), and the shade is clipped to the area."""
+        key = (paint, at, detail_fraction)
+        found = self._forms_under_veils.get(key)
+        if found is None:
+            whole = parts[at]
+            makers, silhouette, lowest = self._makers(paint, whole)
+            others = _other_pieces(parts, at, DIVIDES * whole.area)
+            over = self._painted_over(whole, lowest, makers)
+            inside = [_detail_part(d, silhouette, whole, others, self.tolerance) for d in over]
+            found = make_area(seed, whole, detail_fraction, under=_united(inside)).form
+            self._forms_under_veils[key] = found
+        return found
 
     def _painted_over(self, piece: Polygon, lowest: int, makers: list[Painted]) -> list[Painted]:
         """The shapes painted after the lowest of ``makers`` whose footprint touches ``piece``."""
@@ -619,33 +652,54 @@ def _hidden_part(
     return Polygon(found.exterior, [h for h in found.interiors if Polygon(h).area >= DETAIL_FRACTION * found.area])
 
 
+def _other_pieces(parts: np.ndarray, at: int, floor: float) -> np.ndarray:
+    """The pieces of a paint's region (``parts``) but its ``at``-th, larger than ``floor``
+    (square user units): those a shape touching the area and one of them divides it from."""
+    keep = shapely.area(parts) > floor
+    if at >= 0:
+        keep[at] = False
+    return parts[keep]
+
+
+def _united(parts: Sequence[BaseGeometry | None]) -> BaseGeometry | None:
+    """The union of the ``parts`` that are given (the details' parts, :func:`_detail_part`);
+    ``None`` for none."""
+    given = [g for g in parts if g is not None]
+    return overlay.union_all(given) if given else None
+
+
 def _elongation(polygon: Polygon) -> float:
     """How far ``polygon`` is from a disc: its perimeter squared over 4 pi its area (1 for a
     disc, about 3 for a line eight times as long as it is wide, 5 for one of thirteen)."""
     return polygon.length**2 / (4.0 * math.pi * polygon.area) if polygon.area > 0 else math.inf
 
 
-def _is_detail(
-    shape: Painted, silhouette: BaseGeometry, piece: Polygon, others: list[BaseGeometry], tolerance: float
-) -> bool:
-    """Whether a shape painted over an area is a detail of it (the shade passes under it)
-    rather than an occluder (it bounds the area).
+def _detail_part(
+    shape: Painted, silhouette: BaseGeometry, piece: Polygon, others: np.ndarray, tolerance: float
+) -> BaseGeometry | None:
+    """The part of a shape painted over an area within the silhouette of the shapes that
+    make it (``silhouette``) when the shape is a detail of it (the shade passes under it);
+    ``None`` when it is an occluder (it bounds the area).
 
-    A detail lies almost entirely (:data:`DETAIL_INSIDE`) within the silhouette of the
-    shapes that make the area, hidden parts included: eyes, spots, a gloss blob even
-    where it touches the rim. A shape that reaches well beyond it (a head over a neck)
-    is an occluder. So is one that runs along most of the area's rim (:data:`DETAIL_RIM`:
-    an outline stroke drawn on a fill that reaches under all of it), and one that
-    divides the area, joining it to another piece of the same paint (a stroke across a
-    face).
+    A detail lies almost entirely (:data:`DETAIL_INSIDE`) within that silhouette, hidden
+    parts included: eyes, spots, a gloss blob even where it touches the rim. A shape that
+    reaches well beyond it (a head over a neck) is an occluder. So is one that runs along
+    most of the area's rim (:data:`DETAIL_RIM`: an outline stroke drawn on a fill that
+    reaches under all of it), and one that divides the area, joining it to another piece of
+    the same paint (``others``, an array of them: a stroke across a face).
     """
     footprint = shape.footprint
-    if footprint.area <= 0 or overlay.intersection(footprint, silhouette).area < DETAIL_INSIDE * footprint.area:
-        return False
+    if footprint.area <= 0:
+        return None
+    inside = overlay.intersection(footprint, silhouette)
+    if inside.area < DETAIL_INSIDE * footprint.area:
+        return None
     rim = piece.exterior
     if rim.intersection(footprint.buffer(tolerance)).length > DETAIL_RIM * rim.length:
-        return False
-    return not any(g.distance(footprint) <= 0 for g in others)
+        return None
+    if others.size and shapely.intersects(others, footprint).any():
+        return None
+    return inside
 
 
 def _strata(piece: Polygon, makers: list[Painted]) -> tuple[Stratum, ...]:

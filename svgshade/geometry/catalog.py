@@ -81,7 +81,8 @@ def parts(
     subject: Drawing | Analysis, entries: Sequence[AreaEntry], bounds: Bounds = ALL_INK
 ) -> dict[int, tuple[int, ...]]:
     """The areas that are shaded as one form with others (the bands one outline encloses,
-    :meth:`InkMap._outlined_part`): each such area's number, to the numbers of its part's
+    :meth:`InkMap._outlined_part`; the pieces veils cut from one piece of a paint,
+    :meth:`InkMap._form_under_veils`): each such area's number, to the numbers of its form's
     areas. Empty for a drawing of more than :data:`MAX_PART_AREAS` areas."""
     if len(entries) > MAX_PART_AREAS:
         return {}
