@@ -27,6 +27,41 @@ GAMUT_STEPS = 30
 GREY_CHROMA = 0.01
 
 
+@dataclass(frozen=True)
+class Glaze:
+    """A flat translucent fill painted over a paint (a gloss, a glow, a blush): its colour
+    (``#rrggbb``) and its opacity (0..1, its groups' included)."""
+
+    colour: str
+    alpha: float
+
+    @property
+    def recorded(self) -> str:
+        """How an output records it (``data-glaze``, :func:`glazes_of` reads it back)."""
+        return f"{self.colour} {self.alpha:g}"
+
+
+def glazed(colour: str, glazes: tuple[Glaze, ...]) -> str:
+    """``colour`` (``#rrggbb``) with each of ``glazes`` painted over it in turn, as a renderer
+    composites a translucent fill: in sRGB, each channel ``alpha * glaze + (1 - alpha) * under``."""
+    if not glazes:
+        return colour
+    channels = [int(colour[i : i + 2], 16) / 255.0 for i in (1, 3, 5)]
+    for glaze in glazes:
+        over = [int(glaze.colour[i : i + 2], 16) / 255.0 for i in (1, 3, 5)]
+        channels = [glaze.alpha * g + (1.0 - glaze.alpha) * c for g, c in zip(over, channels, strict=True)]
+    return "#" + "".join(f"{round(min(max(c, 0.0), 1.0) * 255):02x}" for c in channels)
+
+
+def glazes_of(recorded: str) -> tuple[Glaze, ...]:
+    """The glazes an output recorded (``"#ffffff 0.3,#000000 0.2"``, :attr:`Glaze.recorded`)."""
+    found = []
+    for item in recorded.split(","):
+        colour, alpha = item.split()
+        found.append(Glaze(colour, float(alpha)))
+    return tuple(found)
+
+
 def _to_linear(c: float) -> float:
     return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
 

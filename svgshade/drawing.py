@@ -71,6 +71,9 @@ class Shape:
     groups: tuple[str, ...] = ()
     #: For a shape filled with a gradient: where its gradient lies (``None`` otherwise).
     paint_space: PaintSpace | None = None
+    #: The shape or a group around it has a ``filter`` (a blur, a glow): its geometry is read
+    #: as drawn, unfiltered, so what it paints is not known to its edge.
+    filtered: bool = False
 
     @property
     def segment_count(self) -> int:

@@ -6,7 +6,9 @@ Palette-painted outputs record on each piece the tone and the paint it lies on (
 alone, never its geometry; a piece over a gradient is painted with a gradient of its own, whose
 stops record their tone and the stop colour they were painted from. So only each piece's
 ``style`` (and each such stop's colour) changes, in the bytes as they are, and the file is the
-one shading with that palette would have written, byte for byte.
+one shading with that palette would have written, byte for byte. A piece under the artist's
+glazes records them (``data-glaze``): its colour is the new tone colour with them composited
+over it again.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..colour import Palette
+from ..colour import Palette, glazed, glazes_of
 from ..errors import InputError
 from ..io.files import Inputs, OutputBatch, make_folder, same_file
 from ..io.safexml import read_limited
@@ -24,7 +26,7 @@ from ..paint import Paint
 #: A palette-painted piece as the writer writes it (its attributes in the writer's order).
 _PIECE = re.compile(
     rb'(<path class="svgshade-shade" data-name="[^"]*" style=")([^"]*)(" d="[^"]*" '
-    rb'data-tone="(shadow|shadow2|highlight|rim)" data-paint="(#[0-9a-f]{6})")'
+    rb'data-tone="(shadow|shadow2|highlight|rim)" data-paint="(#[0-9a-f]{6})"(?: data-glaze="([^"]*)")?)'
 )
 
 
@@ -54,8 +56,11 @@ def recolored_bytes(data: bytes, palette: Palette) -> tuple[bytes, int]:
     def repaint(found: re.Match[bytes]) -> bytes:
         nonlocal count
         count += 1
-        tone, base = found.group(4).decode(), found.group(5).decode()
-        style = Paint(palette.colour(base, tone), 1.0).style().encode()
+        tone, base, recorded = found.group(4).decode(), found.group(5).decode(), found.group(6)
+        colour = palette.colour(base, tone)
+        if recorded is not None:
+            colour = glazed(colour, glazes_of(recorded.decode()))
+        style = Paint(colour, 1.0).style().encode()
         return found.group(1) + style + found.group(3)
 
     def restop(found: re.Match[bytes]) -> bytes:

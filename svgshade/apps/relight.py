@@ -47,12 +47,14 @@ class RelitPiece:
     """A piece of a relit shade's tone over one paint, as the page draws it in palette paint
     (:class:`svgshade.shading.coat.PaintedPiece`): the tone, the paint under it, the colour it
     is painted (``None``: the shade's overlay, over a paint that is no flat colour) and its
-    outline's path data."""
+    outline's path data. ``glazed``: the colour has the artist's glazes over the paint there
+    composited over the tone colour, so it is not the paint's tone colour itself."""
 
     tone: str
     base: str
     colour: str | None
     d: str
+    glazed: bool = False
 
 
 @dataclass(frozen=True)
@@ -131,7 +133,7 @@ def _relit(drawn: Drawn, decimals: int, coat: Sequence[PaintedPiece]) -> Relit:
     return Relit(
         written[id(drawn.geometry)],
         tones=tuple((tone.name, written[id(tone.geometry)]) for tone in tones),
-        pieces=tuple(RelitPiece(p.tone, p.base, p.colour, path_data(p.geometry)) for p in coat),
+        pieces=tuple(RelitPiece(p.tone, p.base, p.colour, path_data(p.geometry), bool(p.glazes)) for p in coat),
     )
 
 

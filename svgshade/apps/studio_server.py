@@ -443,7 +443,10 @@ def _view(view: FrameView) -> dict[str, Any]:
                 "method": None if v.method is None else str(v.method), "confidence": v.confidence,
                 "seeded_here": v.seeded_here, "error": v.error,
                 "tones": [_tone(name, d, v.paint) for name, d in v.tones],
-                "pieces": [{"tone": p.tone, "base": p.base, "colour": p.colour, "d": p.d} for p in v.pieces],
+                "pieces": [
+                    {"tone": p.tone, "base": p.base, "colour": p.colour, "d": p.d, "glazed": p.glazed}
+                    for p in v.pieces
+                ],
             }
             for v in view.shades
         ],

@@ -455,6 +455,7 @@ def _shape(
         paint_space=_paint_space(element, space, subpaths)
         if str(values.get("fill", "")).strip().startswith("url(")
         else None,
+        filtered=str(values.get("filter", "none")).strip() not in ("", "none"),  # svgelements passes a group's on
     )
 
 

@@ -26,6 +26,7 @@ from lxml import etree
 from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
 
+from ..colour import Glaze
 from ..drawing import Drawing
 from ..labels import same_label
 from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint, TraceStyle, tone_paint
@@ -220,6 +221,9 @@ class DrawnPiece(Protocol):
 
     @property
     def stop_colours(self) -> tuple[str, ...]: ...
+
+    @property
+    def glazes(self) -> tuple[Glaze, ...]: ...
 
 
 def _svg(tag: str) -> str:
@@ -438,6 +442,8 @@ def _add_pieces(
         el = _path(layer, css, name, look, d)
         el.set("data-tone", piece.tone)
         el.set("data-paint", piece.base)
+        if piece.glazes:  # what svgshade recolor composites over a new palette's tone colour
+            el.set("data-glaze", ",".join(g.recorded for g in piece.glazes))
 
 
 def _path(layer: etree._Element, css: str, name: str, style: Paint | str, d: str) -> etree._Element:

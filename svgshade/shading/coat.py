@@ -5,6 +5,13 @@ dark overlay that greys the hues and darkens the outlines. A tone that crosses s
 (a shade across hair and skin, or across a form's colour bands) is split where the paints meet,
 and each piece takes its own paint's tone colour from the :class:`~svgshade.colour.Palette`
 (or its model). Over unpainted canvas (line art on the page) the base is the page's white.
+
+Past the paper: the shading lies on top of the drawing, so an opaque piece would hide the
+glazes the artist painted over the paint (a gloss, a glow, a blush: flat translucent fills).
+Where one lies over a piece, the piece is split there and painted in its tone colour with the
+glaze composited over it, as the drawing paints the glaze over the paint: the gloss stays on
+the shaded paint. A glaze with a gradient or a filter has no one colour to composite, and is
+covered as before.
 """
 
 from __future__ import annotations
@@ -14,8 +21,9 @@ from dataclasses import dataclass
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
-from ..colour import Palette
+from ..colour import Glaze, Palette, glazed
 from ..drawing import Shape
+from ..geometry import overlay
 from ..geometry.areas import InkMap
 from ..geometry.overlay import joined_polygons
 from ..geometry.visible import Painted
@@ -36,7 +44,9 @@ class PaintedPiece:
     ``#rrggbb``, or the paint's own key for a gradient), the colour it is painted (``None``:
     the shade's translucent overlay, for a paint that is no flat colour) and its region
     (root user units). Over a gradient, ``gradient`` is that gradient placed where the
-    shape's own lies, painted with ``stop_colours``: each stop's tone colour."""
+    shape's own lies, painted with ``stop_colours``: each stop's tone colour. ``glazes`` are
+    the flat translucent fills drawn over the paint there, in painter's order: ``colour`` is
+    the tone colour with them composited over it."""
 
     tone: str
     base: str
@@ -44,6 +54,7 @@ class PaintedPiece:
     geometry: BaseGeometry
     gradient: PlacedGradient | None = None
     stop_colours: tuple[str, ...] = ()
+    glazes: tuple[Glaze, ...] = ()
 
 
 def painted_pieces(shade: Shade | Shadow, inkmap: InkMap, palette: Palette) -> list[PaintedPiece]:
@@ -62,12 +73,48 @@ def painted_pieces(shade: Shade | Shadow, inkmap: InkMap, palette: Palette) -> l
             assert fill.paint is not None  # _over_paints takes painted fills only
             colour = fill.paint[0]  # the paint is (fill, alpha): opaque here
             if HEX_COLOUR.fullmatch(colour) is not None:
-                pieces.append(PaintedPiece(tone, colour.lower(), palette.colour(colour.lower(), tone), piece))
+                pieces += _glazed_pieces(tone, colour.lower(), palette, piece, inkmap, floor)
             else:
                 pieces.append(_over_gradient(tone, colour, fill.shape, palette, piece))
         if not rest.is_empty:
-            pieces.append(PaintedPiece(tone, PAGE, palette.colour(PAGE, tone), rest))
+            pieces += _glazed_pieces(tone, PAGE, palette, rest, inkmap, floor)
     return pieces
+
+
+def _glazed_pieces(
+    tone: str, base: str, palette: Palette, piece: BaseGeometry, inkmap: InkMap, floor: float
+) -> list[PaintedPiece]:
+    """``piece`` of ``tone`` over the flat paint ``base``, split where flat glazes lie over it,
+    each part in the tone colour with its glazes composited over it (pieces under ``floor``
+    dropped): one piece where none does, the common case."""
+    candidates = sorted(inkmap.fill_tree.query(piece, predicate="intersects").tolist())  # painter's order
+    over = [inkmap.fills[i] for i in candidates if _flat_glaze(inkmap.fills[i]) is not None]
+    parts: list[tuple[tuple[Glaze, ...], BaseGeometry]] = [((), piece)]
+    for fill in over:
+        glaze = _flat_glaze(fill)
+        assert glaze is not None
+        cut = fill.visible_fill
+        split: list[tuple[tuple[Glaze, ...], BaseGeometry]] = []
+        for glazes, part in parts:
+            if not part.intersects(cut):
+                split.append((glazes, part))
+                continue
+            inside = joined_polygons(overlay.intersection(part, cut), floor)
+            outside = joined_polygons(overlay.difference(part, cut), floor)
+            split += [(g, p) for g, p in (((*glazes, glaze), inside), (glazes, outside)) if not p.is_empty]
+        parts = split
+    colour = palette.colour(base, tone)
+    return [PaintedPiece(tone, base, glazed(colour, glazes), part, glazes=glazes) for glazes, part in parts]
+
+
+def _flat_glaze(fill: Painted) -> Glaze | None:
+    """``fill`` as a glaze, when it is one of one colour: translucent, flat, unfiltered."""
+    if not fill.translucent or fill.paint is None or fill.shape.filtered:
+        return None
+    colour, alpha = fill.paint
+    if HEX_COLOUR.fullmatch(colour) is None or not 0.0 < alpha < 1.0:
+        return None  # a gradient (one that fades is translucent at alpha 1): no one colour
+    return Glaze(colour.lower(), alpha)
 
 
 def _over_paints(

@@ -164,7 +164,8 @@ function drawPalette() {
   const paints = new Map();
   for (const shade of state.view.shades) {
     for (const piece of shade.pieces || []) {
-      if (!piece.colour || !/^#[0-9a-f]{6}$/.test(piece.base)) continue;
+      // A glazed piece's colour has the artist's glazes over it: not the paint's tone colour.
+      if (!piece.colour || piece.glazed || !/^#[0-9a-f]{6}$/.test(piece.base)) continue;
       if (!paints.has(piece.base)) paints.set(piece.base, {});
       paints.get(piece.base)[piece.tone] = piece.colour;
     }
