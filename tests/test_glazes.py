@@ -40,6 +40,20 @@ def pieces(data: bytes) -> list[etree._Element]:
     return parse_svg_bytes(data, "out.svg").getroot().xpath("//*[@class='svgshade-shade']")
 
 
+def assert_drawn_as_under_the_glaze(data: bytes, glaze: str, tone: str) -> None:
+    """The output ``data`` renders as the drawing does with every shade piece painted by hand in
+    the plain ``tone`` colour just before the glaze (its first element ``glaze``): the glaze over
+    the shade, as resvg composites it."""
+    reference = parse_svg_bytes(svg_text(DISC + glaze).encode(), "reference.svg").getroot()
+    drawn = next(e for e in reference.iter(f"{SVG}rect"))
+    for piece in pieces(data):
+        drawn.addprevious(etree.Element(f"{SVG}path", d=piece.get("d", ""), fill=tone))
+    ours = render(data, 400).astype(int)
+    truth = render(etree.tostring(reference), 400).astype(int)
+    off = np.abs(ours[..., :3] - truth[..., :3]).max(axis=-1) > 3
+    assert off.mean() < 0.002  # the pieces' antialiased seams at the glaze's edge, no more
+
+
 def test_a_flat_glaze_stays_over_the_shaded_paint_as_resvg_paints_it(tmp_path, run):
     data = shaded(tmp_path, run, GLAZE.format(extra=""))
     tone = ToneModel().colour(PAINT, "shadow")
@@ -50,32 +64,36 @@ def test_a_flat_glaze_stays_over_the_shaded_paint_as_resvg_paints_it(tmp_path, r
         assert glaze.colour == "#ffffff"
         assert glaze.alpha == pytest.approx(0.35, abs=1 / 255)  # read as svgelements keeps it, in 8 bits
         assert f"fill:{glazed(tone, (glaze,))};" in piece.get("style", "")
-    # The reference: every piece painted in the plain tone colour, under the glaze.
-    reference = parse_svg_bytes(svg_text(DISC + GLAZE.format(extra="")).encode(), "reference.svg").getroot()
-    glaze_element = reference.find(f"{SVG}rect")
-    assert glaze_element is not None
-    for piece in pieces(data):
-        painted = etree.Element(f"{SVG}path", d=piece.get("d", ""), fill=tone)
-        glaze_element.addprevious(painted)
-    ours = render(data, 400).astype(int)
-    truth = render(etree.tostring(reference), 400).astype(int)
-    off = np.abs(ours[..., :3] - truth[..., :3]).max(axis=-1) > 3
-    assert off.mean() < 0.002  # the pieces' antialiased seams at the glaze's edge, no more
+    assert_drawn_as_under_the_glaze(data, GLAZE.format(extra=""), tone)
 
 
-def test_a_glaze_that_is_filtered_or_a_gradient_is_covered_as_before(tmp_path, run):
-    """A blurred glaze has no edge where its outline lies, and a gradient no one colour: the
-    piece under it is the plain tone colour (the glaze covered), not a hard-edged composite."""
+#: A glaze that fades (a soft light, a blush: a gradient from white at half opacity to none).
+FADING = (
+    '<defs><linearGradient id="g" x1="0" x2="1"><stop offset="0" stop-color="#fff" stop-opacity="0.5"/>'
+    '<stop offset="1" stop-color="#fff" stop-opacity="0.1"/></linearGradient></defs>'
+    '<rect x="100" y="100" width="90" height="90" fill="url(#g)"/>'
+)
+
+
+def test_a_gradient_glaze_is_drawn_again_over_the_shade_as_resvg_paints_it(tmp_path, run):
+    """A glaze that fades has no one colour: it is drawn again over the pieces that cover it,
+    in its own gradient where the shape's lies."""
+    data = shaded(tmp_path, run, FADING)
+    copies = parse_svg_bytes(data, "out.svg").getroot().xpath("//*[@class='svgshade-glaze']")
+    assert copies
+    assert not [p for p in pieces(data) if p.get("data-glaze")]  # no one colour to composite
+    assert_drawn_as_under_the_glaze(data, FADING, ToneModel().colour(PAINT, "shadow"))
+
+
+def test_a_glaze_that_is_filtered_is_covered_as_before(tmp_path, run):
+    """A blurred glaze has no edge where its outline lies: neither composited with a hard edge
+    nor drawn again unblurred, it is covered by the piece in the plain tone colour."""
     blurred = '<defs><filter id="soft"><feGaussianBlur stdDeviation="4"/></filter></defs>' + GLAZE.format(
         extra=' filter="url(#soft)"'
     )
-    assert not [p for p in pieces(shaded(tmp_path, run, blurred)) if p.get("data-glaze")]
-    fading = (
-        '<defs><linearGradient id="g"><stop offset="0" stop-color="#fff" stop-opacity="0.5"/>'
-        '<stop offset="1" stop-color="#fff" stop-opacity="0.2"/></linearGradient></defs>'
-        '<rect x="100" y="100" width="90" height="90" fill="url(#g)"/>'
-    )
-    assert not [p for p in pieces(shaded(tmp_path, run, fading)) if p.get("data-glaze")]
+    data = shaded(tmp_path, run, blurred)
+    assert not [p for p in pieces(data) if p.get("data-glaze")]
+    assert not parse_svg_bytes(data, "out.svg").getroot().xpath("//*[@class='svgshade-glaze']")
 
 
 @pytest.mark.parametrize("glazes", [(), (Glaze("#ffffff", 0.35),), (Glaze("#ff0000", 0.5), Glaze("#000000", 0.25))])

@@ -14,8 +14,10 @@ from lxml import etree
 
 import svgshade
 from helpers import FIXTURES, svg_text
-from svgshade.colour import ToneModel
+from svgshade.colour import Palette, ToneModel
 from svgshade.io.render import render
+from svgshade.shading.coat import coat_of
+from svgshade.shading.tones import ToneSet
 
 #: A disc in a diagonal gradient, in a rotated and moved group: its gradient in bounding-box units.
 DISC = (
@@ -115,12 +117,14 @@ def test_a_shade_over_a_gradient_that_fades_out_keeps_the_overlay_and_darkens(tm
 def test_real_gradient_drawings_shade_visibly_in_palette_paint(tmp_path, run, name):
     """Fluent's emoji (every part a gradient; fixtures/CREDITS.md), shaded in palette paint
     with tones: the command writes one path a tone piece, and rendered, the shade is darker
-    than the drawing across most of its inside (no piece painted in a fade that shows nothing)."""
+    than the drawing across most of its inside (no piece painted in a fade that shows nothing),
+    with the artist's own glazes drawn again over it (tests/test_glazes.py)."""
     source, out = FIXTURES / "fluent" / f"{name}.svg", tmp_path / "out.svg"
     args = ["--sun", "135,35", "--seed", "area:1", "--paint", "palette", "--tones", "shadow2,highlight"]
     code, _, err = run("shade", source, "-o", out, *args)
     assert code == 0, err
-    assert etree.fromstring(out.read_bytes()).xpath("//*[@class='svgshade-shade']")
+    root = etree.fromstring(out.read_bytes())
+    assert root.xpath("//*[@class='svgshade-shade']")
     width = 256
     before, after = (render(etree.parse(str(p)), width).astype(float) for p in (source, out))
     drawing = svgshade.read_svg(source)
@@ -132,7 +136,13 @@ def test_real_gradient_drawings_shade_visibly_in_palette_paint(tmp_path, run, na
     x0, y0, w, _ = drawing.viewbox
     scale = width / w
     ys, xs = np.mgrid[0:width, 0:width] + 0.5
+    toned = svgshade.build_shade(catalog, svgshade.Sun(135, 35), first.point, tones=ToneSet.of("shadow2,highlight"))
+    coat = coat_of(toned, catalog.inkmap(), Palette())
+    assert len(root.xpath("//*[@class='svgshade-glaze']")) == len(coat.glazes)  # each drawn again
     inside = shapely.contains_xy(shade.buffer(-2.0 / scale), x0 + xs / scale, y0 + ys / scale)
     assert inside.sum() > 200
     darker = after[inside][:, :3].sum(axis=1) < before[inside][:, :3].sum(axis=1) - 15
-    assert darker.mean() > 0.9
+    # Not all of it: the apple's soft light at its foot, drawn again over the shade, lightens an
+    # eighth of it (0.88 darker; the faces and the tangerine 0.98 and 1.0). A piece painted in a
+    # fade that shows nothing would leave next to none of it darker.
+    assert darker.mean() > 0.85

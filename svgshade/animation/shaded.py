@@ -29,7 +29,7 @@ from ..io.writer import (
 )
 from ..paint import Paint, TraceStyle
 from ..shading.cast import CastSettings, with_cast_shadows
-from ..shading.coat import PaintedPiece, painted_pieces
+from ..shading.coat import Coat, coat_of
 from ..shading.engine import Shade
 from ..shading.shadow import Shadow
 from ..shading.tones import NO_TONES, ToneSet
@@ -146,11 +146,9 @@ def cast_among(items: Items, settings: CastSettings) -> list[Drawn]:
     return [cast[item.name] if isinstance(item, Shade) else item for item in items]
 
 
-def coats_of(
-    frame: Analysis, items: Items, invisible_layer: str, palette: Palette | None
-) -> dict[str, list[PaintedPiece]] | None:
-    """Each shade's and shadow's painted pieces under ``palette`` (``None``: the translucent overlay)."""
+def coats_of(frame: Analysis, items: Items, invisible_layer: str, palette: Palette | None) -> dict[str, Coat] | None:
+    """Each shade's and shadow's palette paint under ``palette`` (``None``: the translucent overlay)."""
     if palette is None:
         return None
     inkmap = frame.inkmap(Bounds.of(None, invisible_layer))
-    return {item.name: painted_pieces(item, inkmap, palette) for item in items if isinstance(item, Shade | Shadow)}
+    return {item.name: coat_of(item, inkmap, palette) for item in items if isinstance(item, Shade | Shadow)}

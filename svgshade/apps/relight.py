@@ -32,7 +32,7 @@ from ..errors import InputError
 from ..io.writer import Drawn, decimals_for, outline_path_data
 from ..light import Light
 from ..shading.cast import CastSettings
-from ..shading.coat import PaintedPiece
+from ..shading.coat import Coat, PaintedPiece
 from ..shading.engine import Shade
 from ..shading.shadow import Shadow
 from ..shading.tones import NO_TONES, ToneSet
@@ -114,9 +114,15 @@ def relight(frame: Frame, light: Light, items: Sequence[Planned], settings: Reli
     drawn = [one for one in built if not isinstance(one, InputError)]
     coats = coats_of(frame.analysis, drawn, settings.invisible_layer, settings.palette) or {}
     return [
-        Relit("", str(one)) if isinstance(one, InputError) else _relit(one, decimals, coats.get(one.name, ()))
+        Relit("", str(one)) if isinstance(one, InputError) else _relit(one, decimals, _pieces(coats.get(one.name)))
         for one in built
     ]
+
+
+def _pieces(coat: Coat | None) -> Sequence[PaintedPiece]:
+    """A coat's pieces, as the page draws them (its gradient glazes are drawn again in a run's
+    output only: the page paints no gradient)."""
+    return () if coat is None else coat.pieces
 
 
 def _relit(drawn: Drawn, decimals: int, coat: Sequence[PaintedPiece]) -> Relit:

@@ -226,6 +226,30 @@ class DrawnPiece(Protocol):
     def glazes(self) -> tuple[Glaze, ...]: ...
 
 
+class DrawnGlaze(Protocol):
+    """A glaze with a gradient drawn again over a shade's pieces
+    (:class:`svgshade.shading.coat.GlazeCopy`)."""
+
+    @property
+    def geometry(self) -> BaseGeometry: ...
+
+    @property
+    def gradient(self) -> PlacedGradient: ...
+
+    @property
+    def alpha(self) -> float: ...
+
+
+class DrawnCoat(Protocol):
+    """A shade's palette paint (:class:`svgshade.shading.coat.Coat`): its pieces, then its glazes."""
+
+    @property
+    def pieces(self) -> Sequence[DrawnPiece]: ...
+
+    @property
+    def glazes(self) -> Sequence[DrawnGlaze]: ...
+
+
 def _svg(tag: str) -> str:
     return f"{{{SVG_NS}}}{tag}"
 
@@ -294,7 +318,7 @@ def add_shading_layer(
     layer_id: str,
     simplify: float = 0.0,
     trace: TraceStyle | None = None,
-    coats: Mapping[str, Sequence[DrawnPiece]] | None = None,
+    coats: Mapping[str, DrawnCoat] | None = None,
     soft: float | None = None,
 ) -> etree._Element:
     """Append a Shading layer with one path per shade or shadow to ``parent`` (and with
@@ -326,7 +350,8 @@ def add_shading_layer(
         style = paint.get(item.name, default) if isinstance(paint, Mapping) else paint
         css = "svgshade-shadow" if is_shadow else "svgshade-shade"
         if coats is not None and item.name in coats:
-            _add_pieces(layer, css, item.name, coats[item.name], style, paint, decimals, simplify)
+            _add_pieces(layer, css, item.name, coats[item.name].pieces, style, paint, decimals, simplify)
+            _add_glazes(layer, item.name, coats[item.name].glazes, decimals, simplify)
             continue
         if d:  # a lit area's shade is empty, but its highlight (a tone) is drawn all the same
             el = _path(layer, css, item.name, style, d)
@@ -369,7 +394,7 @@ def _soften(layer: etree._Element, items: Sequence[Drawn], decimals: int, simpli
             # Run on past the area's outline before the blur, so that only the terminator
             # softens: the clip gives the outline (and every detail's edge) back, sharp.
             tone = path.get("data-tone")
-            if path.get("data-paint") is None and tone in regions:
+            if path.get("data-paint") is None and path.get("class") != "svgshade-glaze" and tone in regions:
                 grown = regions[tone].buffer(3.0 * width, quad_segs=4).difference(region)
                 path.set("d", geometry_to_path_data(regions[tone].union(grown), decimals, simplify))
             path.set("filter", f"url(#{layer_id}-soft)")
@@ -431,8 +456,7 @@ def _add_pieces(
             continue
         look: Paint | str
         if piece.gradient is not None:
-            number = sum(1 for g in layer if g.tag in (_svg("linearGradient"), _svg("radialGradient")))
-            gradient_id = f"{layer.get('id') or 'svgshade-shading'}-gradient-{number + 1}"
+            gradient_id = _gradient_id(layer)
             layer.append(piece.gradient.element(gradient_id, piece.tone, piece.stop_colours))
             look = f"fill:url(#{gradient_id});fill-opacity:1;fill-rule:nonzero;stroke:none"
         elif piece.colour is not None:
@@ -444,6 +468,26 @@ def _add_pieces(
         el.set("data-paint", piece.base)
         if piece.glazes:  # what svgshade recolor composites over a new palette's tone colour
             el.set("data-glaze", ",".join(g.recorded for g in piece.glazes))
+
+
+def _add_glazes(layer: etree._Element, name: str, glazes: Sequence[DrawnGlaze], decimals: int, simplify: float) -> None:
+    """The artist's gradient glazes over a shade's pieces, drawn again where the pieces cover
+    them, each in its own gradient (its stops as drawn: ``svgshade recolor`` leaves them) and
+    opacity, class ``svgshade-glaze``."""
+    for glaze in glazes:
+        d = geometry_to_path_data(glaze.geometry, decimals, simplify)
+        if not d:
+            continue
+        gradient_id = _gradient_id(layer)
+        layer.append(glaze.gradient.element(gradient_id, "glaze", [colour for _, colour, _ in glaze.gradient.stops]))
+        style = f"fill:url(#{gradient_id});fill-opacity:{glaze.alpha:.4g};fill-rule:nonzero;stroke:none"
+        _path(layer, "svgshade-glaze", name, style, d)
+
+
+def _gradient_id(layer: etree._Element) -> str:
+    """The id of the next gradient written in the Shading layer ``layer``."""
+    number = sum(1 for g in layer if g.tag in (_svg("linearGradient"), _svg("radialGradient")))
+    return f"{layer.get('id') or 'svgshade-shading'}-gradient-{number + 1}"
 
 
 def _path(layer: etree._Element, css: str, name: str, style: Paint | str, d: str) -> etree._Element:

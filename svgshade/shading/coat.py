@@ -10,8 +10,10 @@ Past the paper: the shading lies on top of the drawing, so an opaque piece would
 glazes the artist painted over the paint (a gloss, a glow, a blush: flat translucent fills).
 Where one lies over a piece, the piece is split there and painted in its tone colour with the
 glaze composited over it, as the drawing paints the glaze over the paint: the gloss stays on
-the shaded paint. A glaze with a gradient or a filter has no one colour to composite, and is
-covered as before.
+the shaded paint. A glaze with a gradient (a blush, a soft light: Noto's and Fluent's) has no
+one colour to composite: it is drawn again over the pieces that cover it, with its own gradient
+where the shape's lies (:class:`GlazeCopy`). A glaze with a filter (a blur) is known only by its
+unfiltered outline, and is covered as before.
 """
 
 from __future__ import annotations
@@ -55,6 +57,54 @@ class PaintedPiece:
     gradient: PlacedGradient | None = None
     stop_colours: tuple[str, ...] = ()
     glazes: tuple[Glaze, ...] = ()
+
+
+@dataclass(frozen=True)
+class GlazeCopy:
+    """A glaze the artist painted with a gradient over a shade's paint, drawn again over the
+    pieces that cover it: where (``geometry``, root user units), its ``gradient`` placed where
+    the shape's own lies, and its opacity (``alpha``, its groups' included)."""
+
+    geometry: BaseGeometry
+    gradient: PlacedGradient
+    alpha: float
+
+
+@dataclass(frozen=True)
+class Coat:
+    """A shade's or shadow's palette paint, as the writer draws it: its ``pieces``, then the
+    gradient glazes drawn again over them, in painter's order."""
+
+    pieces: tuple[PaintedPiece, ...]
+    glazes: tuple[GlazeCopy, ...] = ()
+
+
+def coat_of(shade: Shade | Shadow, inkmap: InkMap, palette: Palette) -> Coat:
+    """``shade``'s palette paint: its :func:`painted_pieces`, and the gradient glazes over them."""
+    pieces = painted_pieces(shade, inkmap, palette)
+    return Coat(tuple(pieces), tuple(_gradient_glazes(pieces, inkmap)))
+
+
+def _gradient_glazes(pieces: list[PaintedPiece], inkmap: InkMap) -> list[GlazeCopy]:
+    """The glazes with a gradient (unfiltered, placed) over the opaque ones of ``pieces``, each
+    where they cover it, in painter's order."""
+    covering = [p.geometry for p in pieces if p.colour is not None or p.gradient is not None]
+    if not covering:
+        return []
+    covered = overlay.union_all(covering)
+    floor = PIECE_CRUMB * covered.area
+    found = []
+    for i in sorted(inkmap.fill_tree.query(covered, predicate="intersects").tolist()):
+        fill = inkmap.fills[i]
+        if not fill.translucent or fill.shape.filtered or _flat_glaze(fill) is not None:
+            continue
+        placed = PlacedGradient.filling(fill.shape)
+        if placed is None:
+            continue
+        region = joined_polygons(overlay.intersection(fill.visible_fill, covered), floor)
+        if not region.is_empty:
+            found.append(GlazeCopy(region, placed, fill.shape.fill_alpha))
+    return found
 
 
 def painted_pieces(shade: Shade | Shadow, inkmap: InkMap, palette: Palette) -> list[PaintedPiece]:
