@@ -29,7 +29,7 @@ from ..io.writer import (
 )
 from ..paint import Paint, TraceStyle
 from ..shading.cast import CastSettings, with_cast_shadows
-from ..shading.coat import Coat, coat_of
+from ..shading.coat import Coat, PaintedPiece, coat_of, painted_pieces
 from ..shading.engine import Shade
 from ..shading.shadow import Shadow
 from ..shading.tones import NO_TONES, ToneSet
@@ -152,3 +152,14 @@ def coats_of(frame: Analysis, items: Items, invisible_layer: str, palette: Palet
         return None
     inkmap = frame.inkmap(Bounds.of(None, invisible_layer))
     return {item.name: coat_of(item, inkmap, palette) for item in items if isinstance(item, Shade | Shadow)}
+
+
+def pieces_of(
+    frame: Analysis, items: Items, invisible_layer: str, palette: Palette | None
+) -> dict[str, list[PaintedPiece]]:
+    """Each shade's and shadow's painted pieces under ``palette`` (none: the translucent overlay),
+    without the glazes drawn again over them: what the studio's live view draws."""
+    if palette is None:
+        return {}
+    inkmap = frame.inkmap(Bounds.of(None, invisible_layer))
+    return {item.name: painted_pieces(item, inkmap, palette) for item in items if isinstance(item, Shade | Shadow)}

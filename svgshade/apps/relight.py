@@ -26,13 +26,13 @@ from dataclasses import dataclass
 from shapely.geometry.base import BaseGeometry
 
 from ..animation.frames import Frame
-from ..animation.shaded import cast_among, coats_of
+from ..animation.shaded import cast_among, pieces_of
 from ..colour import Palette
 from ..errors import InputError
 from ..io.writer import Drawn, decimals_for, outline_path_data
 from ..light import Light
 from ..shading.cast import CastSettings
-from ..shading.coat import Coat, PaintedPiece
+from ..shading.coat import PaintedPiece
 from ..shading.engine import Shade
 from ..shading.shadow import Shadow
 from ..shading.tones import NO_TONES, ToneSet
@@ -112,17 +112,11 @@ def relight(frame: Frame, light: Light, items: Sequence[Planned], settings: Reli
         with_shadows = iter(cast_among(shaded, settings.cast))
         built = [one if isinstance(one, InputError) else next(with_shadows) for one in built]
     drawn = [one for one in built if not isinstance(one, InputError)]
-    coats = coats_of(frame.analysis, drawn, settings.invisible_layer, settings.palette) or {}
+    coats = pieces_of(frame.analysis, drawn, settings.invisible_layer, settings.palette)
     return [
-        Relit("", str(one)) if isinstance(one, InputError) else _relit(one, decimals, _pieces(coats.get(one.name)))
+        Relit("", str(one)) if isinstance(one, InputError) else _relit(one, decimals, coats.get(one.name, ()))
         for one in built
     ]
-
-
-def _pieces(coat: Coat | None) -> Sequence[PaintedPiece]:
-    """A coat's pieces, as the page draws them (its gradient glazes are drawn again in a run's
-    output only: the page paints no gradient)."""
-    return () if coat is None else coat.pieces
 
 
 def _relit(drawn: Drawn, decimals: int, coat: Sequence[PaintedPiece]) -> Relit:
