@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
@@ -91,16 +92,22 @@ def _gradient_glazes(pieces: list[PaintedPiece], inkmap: InkMap) -> list[GlazeCo
     covering = [p.geometry for p in pieces if p.colour is not None or p.gradient is not None]
     if not covering:
         return []
+    # The fills the pieces touch, asked of them all at once: most drawings have no glaze, and
+    # then no union of the pieces is made.
+    touched = np.unique(inkmap.fill_tree.query(np.array(covering, dtype=object), predicate="intersects")[1])
+    glazes = []
+    for i in touched.tolist():  # in painter's order
+        fill = inkmap.fills[i]
+        if fill.translucent and not fill.shape.filtered and _flat_glaze(fill) is None:
+            placed = PlacedGradient.filling(fill.shape)
+            if placed is not None:
+                glazes.append((fill, placed))
+    if not glazes:
+        return []
     covered = overlay.union_all(covering)
     floor = PIECE_CRUMB * covered.area
     found = []
-    for i in sorted(inkmap.fill_tree.query(covered, predicate="intersects").tolist()):
-        fill = inkmap.fills[i]
-        if not fill.translucent or fill.shape.filtered or _flat_glaze(fill) is not None:
-            continue
-        placed = PlacedGradient.filling(fill.shape)
-        if placed is None:
-            continue
+    for fill, placed in glazes:
         region = joined_polygons(overlay.intersection(fill.visible_fill, covered), floor)
         if not region.is_empty:
             found.append(GlazeCopy(region, placed, fill.shape.fill_alpha))
