@@ -145,11 +145,9 @@ def _glazed_pieces(
     each part in the tone colour with its glazes composited over it (pieces under ``floor``
     dropped): one piece where none does, the common case."""
     candidates = sorted(inkmap.fill_tree.query(piece, predicate="intersects").tolist())  # painter's order
-    over = [inkmap.fills[i] for i in candidates if _flat_glaze(inkmap.fills[i]) is not None]
+    over = [(inkmap.fills[i], glaze) for i in candidates if (glaze := _flat_glaze(inkmap.fills[i])) is not None]
     parts: list[tuple[tuple[Glaze, ...], BaseGeometry]] = [((), piece)]
-    for fill in over:
-        glaze = _flat_glaze(fill)
-        assert glaze is not None
+    for fill, glaze in over:
         cut = fill.visible_fill
         split: list[tuple[tuple[Glaze, ...], BaseGeometry]] = []
         for glazes, part in parts:
