@@ -78,6 +78,10 @@ CASES = {
         SHADE,
     ),
     "a click on a line": ({"in.svg": svg(DISC)}, [*SHADE[:-1], "160,100"]),
+    "a click on translucent paint alone (a glass)": (
+        {"in.svg": svg('<circle cx="100" cy="100" r="60" fill="#8cf" fill-opacity="0.5"/>')},
+        [*SHADE[:-1], "100,100"],
+    ),
     "a missing file": ({}, SHADE),
     "the output equal to the input": (
         {"in.svg": svg(DISC)},

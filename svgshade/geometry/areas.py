@@ -374,6 +374,11 @@ class InkMap:
             area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
             area = replace(self._outlined_part(area, point, detail_fraction) or area, order=opaque[0].order)
         else:
+            if under:  # translucent paint alone hides nothing and bounds the canvas: no area
+                raise SeedError(
+                    f"{where} is on translucent paint ({under[-1].shape.describe()}) over no opaque paint: "
+                    "a shade lies on an opaque paint or on a closed area of canvas"
+                )
             piece = None if self.canvas.surely_open(point) else self.canvas.piece_at(point)
             if piece is None:
                 raise SeedError(f"{where} {self._leak_hint((sx, sy), point, where)}")
