@@ -46,10 +46,20 @@ def glazed(colour: str, glazes: tuple[Glaze, ...]) -> str:
     composites a translucent fill: in sRGB, each channel ``alpha * glaze + (1 - alpha) * under``."""
     if not glazes:
         return colour
-    channels = [int(colour[i : i + 2], 16) / 255.0 for i in (1, 3, 5)]
+    channels = srgb(colour)
     for glaze in glazes:
-        over = [int(glaze.colour[i : i + 2], 16) / 255.0 for i in (1, 3, 5)]
-        channels = [glaze.alpha * g + (1.0 - glaze.alpha) * c for g, c in zip(over, channels, strict=True)]
+        over = srgb(glaze.colour)
+        channels = tuple(glaze.alpha * g + (1.0 - glaze.alpha) * c for g, c in zip(over, channels, strict=True))
+    return hex_colour(channels)
+
+
+def srgb(colour: str) -> tuple[float, ...]:
+    """``#rrggbb`` as its sRGB channels (red, green, blue), each 0..1."""
+    return tuple(int(colour[i : i + 2], 16) / 255.0 for i in (1, 3, 5))
+
+
+def hex_colour(channels: tuple[float, ...]) -> str:
+    """sRGB channels (red, green, blue; clipped to 0..1) as ``#rrggbb``."""
     return "#" + "".join(f"{round(min(max(c, 0.0), 1.0) * 255):02x}" for c in channels)
 
 
@@ -72,7 +82,7 @@ def _to_srgb(c: float) -> float:
 
 def oklab(colour: str) -> tuple[float, float, float]:
     """``#rrggbb`` in OKLab (L, a, b)."""
-    r, g, b = (_to_linear(int(colour[i : i + 2], 16) / 255.0) for i in (1, 3, 5))
+    r, g, b = (_to_linear(c) for c in srgb(colour))
     cone = (
         0.4122214708 * r + 0.5363325363 * g + 0.0514459929 * b,
         0.2119034982 * r + 0.6806995451 * g + 0.1073969566 * b,
@@ -113,7 +123,7 @@ def oklch_colour(lightness: float, chroma: float, hue: float) -> str:
             low, high = (middle, high) if fits(middle) else (low, middle)
         chroma = low
     rgb = _linear_rgb(lightness, chroma * math.cos(hue), chroma * math.sin(hue))
-    return "#" + "".join(f"{round(min(max(_to_srgb(max(v, 0.0)), 0.0), 1.0) * 255):02x}" for v in rgb)
+    return hex_colour(tuple(_to_srgb(max(v, 0.0)) for v in rgb))
 
 
 @dataclass(frozen=True)

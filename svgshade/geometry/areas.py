@@ -22,6 +22,7 @@ import shapely
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
+from ..colour import srgb
 from ..drawing import Drawing, Point, Shape
 from ..errors import InputError, SeedError
 from ..io.layers import DEFAULT_INVISIBLE_LAYER
@@ -209,6 +210,25 @@ class Area:
         """Boolean (n,) mask of ``points`` (n, 2) inside the area."""
         pts = np.asarray(points, dtype=float).reshape(-1, 2)
         return shapely.contains_xy(self.polygon, pts[:, 0], pts[:, 1])
+
+
+@dataclass(frozen=True)
+class _Painting:
+    """How a piece of one paint is painted: the fills of the paint that paint it (``makers``),
+    their ``silhouette`` (their whole fills, hidden parts included), the shapes painted ``over``
+    it after the lowest of them, and for each of those its part within the silhouette when it
+    is a detail (:func:`_detail_part`; ``None``: an occluder)."""
+
+    makers: tuple[Painted, ...]
+    silhouette: BaseGeometry
+    over: tuple[Painted, ...]
+    details: tuple[BaseGeometry | None, ...]
+
+    @property
+    def under(self) -> BaseGeometry | None:
+        """The details' parts as one geometry, what the area walks under; ``None`` for none."""
+        given = [g for g in self.details if g is not None]
+        return overlay.union_all(given) if given else None
 
 
 @dataclass(frozen=True)
@@ -539,12 +559,8 @@ class InkMap:
         hit = np.flatnonzero(shapely.covers(parts, piece.representative_point()))
         at = int(hit[0]) if len(hit) else -1
         whole = parts[at] if at >= 0 else piece
-        others = _other_pieces(parts, at, DIVIDES * piece.area)
-        makers, silhouette, lowest = self._makers(top.paint, piece)
-        over = self._painted_over(piece, lowest, makers)
-        inside = [_detail_part(d, silhouette, piece, others, self.tolerance) for d in over]
-        detail_of = [part is not None for part in inside]
-        area = make_area(seed, piece, detail_fraction, under=_united(inside))
+        painting = self._painting(top.paint, piece, _other_pieces(parts, at, DIVIDES * piece.area))
+        area = make_area(seed, piece, detail_fraction, under=painting.under)
         if whole.area > piece.area * (1.0 + HIDDEN_FRACTION):
             form = self._form_under_veils(seed, top.paint, parts, at, detail_fraction)
             area = replace(area, form=form)
@@ -552,23 +568,26 @@ class InkMap:
         # outline path of its own) is ink that bounds it, as the area's own stroke would.
         occluders = [
             d
-            for d, is_one in zip(over, detail_of, strict=True)
-            if not is_one and d.paint is not None and not d.translucent
+            for d, part in zip(painting.over, painting.details, strict=True)
+            if part is None and d.paint is not None and not d.translucent
         ]
-        behind = _hidden_part(area, silhouette, occluders, makers)
+        behind = _hidden_part(area, painting.silhouette, occluders, painting.makers)
         if behind is not None:
             area = replace(area, form=Form(behind))
-        front = _front_parts(silhouette, piece, over)
+        front = _front_parts(painting.silhouette, piece, painting.over)
         if front:
             area = replace(area, front_parts=front)
-        strata = _strata(piece, makers)
+        strata = _strata(piece, painting.makers)
         return replace(area, strata=strata) if strata else area
 
-    def _makers(self, paint: PaintKey, piece: Polygon) -> tuple[list[Painted], BaseGeometry, int]:
-        """The fills of ``paint`` that paint ``piece``, their silhouette (their whole fills,
-        hidden parts included) and the lowest's place in the painter's order."""
+    def _painting(self, paint: PaintKey, piece: Polygon, others: np.ndarray) -> _Painting:
+        """How ``piece`` of ``paint`` is painted (:class:`_Painting`); ``others`` are the paint's
+        other pieces (:func:`_other_pieces`), which a detail may not touch."""
         makers = [f for f in self.fills_by_paint[paint] if f.visible_fill.intersects(piece)]
-        return makers, overlay.union_all([f.fill for f in makers]), min(f.order for f in makers)
+        silhouette = overlay.union_all([f.fill for f in makers])
+        over = self._painted_over(piece, min(f.order for f in makers), makers)
+        details = tuple(_detail_part(d, silhouette, piece, others, self.tolerance) for d in over)
+        return _Painting(tuple(makers), silhouette, tuple(over), details)
 
     def _form_under_veils(
         self, seed: Point, paint: PaintKey, parts: np.ndarray, at: int, detail_fraction: float
@@ -587,11 +606,8 @@ class InkMap:
         found = self._forms_under_veils.get(key)
         if found is None:
             whole = parts[at]
-            makers, silhouette, lowest = self._makers(paint, whole)
-            others = _other_pieces(parts, at, DIVIDES * whole.area)
-            over = self._painted_over(whole, lowest, makers)
-            inside = [_detail_part(d, silhouette, whole, others, self.tolerance) for d in over]
-            found = make_area(seed, whole, detail_fraction, under=_united(inside)).form
+            painting = self._painting(paint, whole, _other_pieces(parts, at, DIVIDES * whole.area))
+            found = make_area(seed, whole, detail_fraction, under=painting.under).form
             self._forms_under_veils[key] = found
         return found
 
@@ -615,8 +631,7 @@ def _tones_of_one_colour(paints: set[str]) -> bool:
     for paint in paints:
         if not HEX_COLOUR.fullmatch(paint):
             return False
-        red, green, blue = (int(paint[i : i + 2], 16) / 255.0 for i in (1, 3, 5))
-        found.append(colorsys.rgb_to_hsv(red, green, blue))
+        found.append(colorsys.rgb_to_hsv(*srgb(paint)))
     greys = [s < BAND_GREY_SATURATION for _, s, _ in found]
     if all(greys):
         return True
@@ -628,7 +643,7 @@ def _tones_of_one_colour(paints: set[str]) -> bool:
 
 
 def _hidden_part(
-    area: Area, silhouette: BaseGeometry, occluders: list[Painted], makers: list[Painted]
+    area: Area, silhouette: BaseGeometry, occluders: Sequence[Painted], makers: Sequence[Painted]
 ) -> Polygon | None:
     """The form of ``area`` run on under the shapes drawn in front of it, as its own shapes
     are drawn (``silhouette``), or ``None`` when nothing of it is hidden.
@@ -666,13 +681,6 @@ def _other_pieces(parts: np.ndarray, at: int, floor: float) -> np.ndarray:
     return parts[keep]
 
 
-def _united(parts: Sequence[BaseGeometry | None]) -> BaseGeometry | None:
-    """The union of the ``parts`` that are given (the details' parts, :func:`_detail_part`);
-    ``None`` for none."""
-    given = [g for g in parts if g is not None]
-    return overlay.union_all(given) if given else None
-
-
 def _elongation(polygon: Polygon) -> float:
     """How far ``polygon`` is from a disc: its perimeter squared over 4 pi its area (1 for a
     disc, about 3 for a line eight times as long as it is wide, 5 for one of thirteen)."""
@@ -707,7 +715,7 @@ def _detail_part(
     return inside
 
 
-def _strata(piece: Polygon, makers: list[Painted]) -> tuple[Stratum, ...]:
+def _strata(piece: Polygon, makers: Sequence[Painted]) -> tuple[Stratum, ...]:
     """The parts of ``piece`` each of the shapes that paint it leaves visible, by their place in
     the painter's order; none when those shapes lie at one place (one shape, most often)."""
     if len({f.order for f in makers}) < 2:
@@ -720,7 +728,7 @@ def _strata(piece: Polygon, makers: list[Painted]) -> tuple[Stratum, ...]:
     return found if len({s.order for s in found}) > 1 else ()
 
 
-def _front_parts(silhouette: BaseGeometry, piece: Polygon, over: list[Painted]) -> tuple[Polygon, ...]:
+def _front_parts(silhouette: BaseGeometry, piece: Polygon, over: Sequence[Painted]) -> tuple[Polygon, ...]:
     """The parts of an area (``piece``, of the fills ``silhouette``) that the open lines drawn
     over it close off (:func:`svgshade.geometry.parts.lined_parts`): of the fills whole, the
     volume a part casts from, its lines' ink in it."""

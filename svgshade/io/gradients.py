@@ -228,10 +228,9 @@ class PlacedGradient:
         ``spreadMethod`` past them) and the stops' opacities interpolated there, as SVG paints."""
         if not self.stops:
             return np.zeros(len(points))  # SVG: a gradient without stops paints nothing
-        a, b, c, d, e, f = self.matrix
         geometry = dict(self.geometry)
         with np.errstate(all="ignore"):  # a hostile file's huge numbers: a place that is no number is 0
-            inverse = np.linalg.inv(np.array([[a, c, e], [b, d, f], [0.0, 0.0, 1.0]]))
+            inverse = np.linalg.inv(_matrix(self.matrix))
             own = points @ inverse[:2, :2].T + inverse[:2, 2]  # in the gradient's own space
             if self.kind == "linearGradient":
                 start = np.array([geometry["x1"], geometry["y1"]])

@@ -370,10 +370,7 @@ def _clip_rings(
 
     def flatten(clip_shape: se.Shape) -> tuple[np.ndarray, ...]:
         try:
-            path = se.Path(clip_shape)
-            path.reify()
-            with np.errstate(over="ignore", invalid="ignore"):
-                flat, _ = flatten_path(path, tolerance)
+            flat, _ = _flattened(clip_shape, tolerance)
         except UNFLATTENABLE as exc:
             what = f"<{etree.QName(element).localname}>"
             raise InputError(f"cannot read the clip or mask of {what}: {exc}", source, line) from None
@@ -392,18 +389,25 @@ def _clip_rings(
     return tuple(placed)
 
 
+def _flattened(element: se.Shape, tolerance: float) -> tuple[list[np.ndarray], list[bool]]:
+    """An svgelements shape as a path, its transform reified, flattened within ``tolerance``
+    (its own units): its subpaths and whether each closes. Raises one of :data:`UNFLATTENABLE`
+    on a shape no one can draw; the points may not be finite (the callers refuse or drop them)."""
+    if type(element) is se.Path and element.transform.is_identity():
+        path = element  # nothing to reify: flattened as it is, the same numbers, no copy made
+    else:
+        path = se.Path(element)
+        path.reify()  # shapes svgelements could not reify (a rotated ellipse) keep a transform
+    with np.errstate(over="ignore", invalid="ignore"):
+        return flatten_path(path, tolerance)
+
+
 def _subpaths(
     element: se.Shape, space: _UserSpace, tolerance: float, source: Path | None, line: int | None
 ) -> tuple[tuple[np.ndarray, ...], tuple[bool, ...]]:
     """The element flattened, in root user units, every coordinate checked finite."""
     try:
-        if type(element) is se.Path and element.transform.is_identity():
-            path = element  # nothing to reify: flattened as it is, the same numbers, no copy made
-        else:
-            path = se.Path(element)
-            path.reify()  # shapes svgelements could not reify (a rotated ellipse) keep a transform
-        with np.errstate(over="ignore", invalid="ignore"):  # non-finite results are refused below
-            flat, closed = flatten_path(path, tolerance / space.scale)
+        flat, closed = _flattened(element, tolerance / space.scale)
     except UNFLATTENABLE as exc:
         raise InputError(f"cannot read <{element.__class__.__name__.lower()}>: {exc}", source, line) from None
     subpaths = tuple(space.apply(p) for p in flat)

@@ -341,9 +341,7 @@ def add_shading_layer(
         layer.set("transform", undo)
     layer.text, layer.tail = "\n", "\n"
     for item in items:
-        d = geometry_to_path_data(item.geometry, decimals, simplify)
-        tones = [(tone.name, geometry_to_path_data(tone.geometry, decimals, simplify)) for tone in item.tones]
-        if not d and not any(tone_d for _, tone_d in tones):
+        if item.geometry.is_empty and all(tone.geometry.is_empty for tone in item.tones):
             continue  # nothing to draw: the light faces the area, and it has no highlight either
         is_shadow = item.kind == "shadow"
         default = SHADOW_PAINT if is_shadow else SHADE_PAINT
@@ -353,14 +351,16 @@ def add_shading_layer(
             _add_pieces(layer, css, item.name, coats[item.name].pieces, style, paint, decimals, simplify)
             _add_glazes(layer, item.name, coats[item.name].glazes, decimals, simplify)
             continue
+        d = geometry_to_path_data(item.geometry, decimals, simplify)
         if d:  # a lit area's shade is empty, but its highlight (a tone) is drawn all the same
             el = _path(layer, css, item.name, style, d)
-            if tones:
+            if item.tones:
                 el.set("data-tone", "shadow")
-        for tone_name, tone_d in tones:  # each tone its own path after the shade's, named by data-tone
+        for tone in item.tones:  # each tone its own path after the shade's, named by data-tone
+            tone_d = geometry_to_path_data(tone.geometry, decimals, simplify)
             if tone_d:
-                _path(layer, css, item.name, _tone_paint(paint, item.name, tone_name, style), tone_d).set(
-                    "data-tone", tone_name
+                _path(layer, css, item.name, _tone_paint(paint, item.name, tone.name, style), tone_d).set(
+                    "data-tone", tone.name
                 )
     if soft is not None and soft > 0:
         _soften(layer, items, decimals, simplify, soft)
@@ -456,9 +456,7 @@ def _add_pieces(
             continue
         look: Paint | str
         if piece.gradient is not None:
-            gradient_id = _gradient_id(layer)
-            layer.append(piece.gradient.element(gradient_id, piece.tone, piece.stop_colours))
-            look = f"fill:url(#{gradient_id});fill-opacity:1;fill-rule:nonzero;stroke:none"
+            look = _gradient_fill(layer, piece.gradient, piece.tone, piece.stop_colours, 1.0)
         elif piece.colour is not None:
             look = Paint(piece.colour, 1.0)
         else:
@@ -478,16 +476,19 @@ def _add_glazes(layer: etree._Element, name: str, glazes: Sequence[DrawnGlaze], 
         d = geometry_to_path_data(glaze.geometry, decimals, simplify)
         if not d:
             continue
-        gradient_id = _gradient_id(layer)
-        layer.append(glaze.gradient.element(gradient_id, "glaze", [colour for _, colour, _ in glaze.gradient.stops]))
-        style = f"fill:url(#{gradient_id});fill-opacity:{glaze.alpha:.4g};fill-rule:nonzero;stroke:none"
-        _path(layer, "svgshade-glaze", name, style, d)
+        colours = [colour for _, colour, _ in glaze.gradient.stops]
+        _path(layer, "svgshade-glaze", name, _gradient_fill(layer, glaze.gradient, "glaze", colours, glaze.alpha), d)
 
 
-def _gradient_id(layer: etree._Element) -> str:
-    """The id of the next gradient written in the Shading layer ``layer``."""
+def _gradient_fill(
+    layer: etree._Element, gradient: PlacedGradient, tone: str, colours: Sequence[str], opacity: float
+) -> str:
+    """The style of a path filled with ``gradient`` in ``colours`` (its stops recording
+    ``tone``) at ``opacity``, the gradient written into the Shading layer ``layer`` just before it."""
     number = sum(1 for g in layer if g.tag in (_svg("linearGradient"), _svg("radialGradient")))
-    return f"{layer.get('id') or 'svgshade-shading'}-gradient-{number + 1}"
+    gradient_id = f"{layer.get('id') or 'svgshade-shading'}-gradient-{number + 1}"
+    layer.append(gradient.element(gradient_id, tone, colours))
+    return f"fill:url(#{gradient_id});fill-opacity:{opacity:.4g};fill-rule:nonzero;stroke:none"
 
 
 def _path(layer: etree._Element, css: str, name: str, style: Paint | str, d: str) -> etree._Element:
