@@ -16,7 +16,8 @@ import pytest
 import shapely.geometry
 
 import svgshade
-from helpers import FIXTURES, assert_one_clean_shade, corpus, eq1_fraction
+from helpers import FIXTURES, assert_a_crescent_under_its_details, assert_one_clean_shade, corpus, eq1_fraction
+from svgshade.geometry.areas import HIDDEN_FRACTION
 from svgshade.geometry.catalog import list_areas
 
 LIGHTS = [svgshade.Sun(135, 40), svgshade.Sun(300, 25)]
@@ -70,6 +71,13 @@ def check_shade(drawing: svgshade.Drawing, light: svgshade.Sun, seed: tuple[floa
 
 def check_shaded_away_from_light(shade: svgshade.Shade, light: svgshade.Sun) -> None:
     area = shade.area.polygon
+    if shade.area.form.silhouette.area > (1.0 + HIDDEN_FRACTION) * shade.area.outline.area:
+        # The form runs on under what is drawn in front of it (Twemoji's frog's belly is the
+        # bottom of an ellipse under the head): the part that shows may face the light. The
+        # shade is the whole form's crescent where the area shows, its pieces joined where
+        # the stripes or limbs in front cut it.
+        assert_a_crescent_under_its_details(shade, bridged=True)
+        return
     assert shade.geometry.area > 0.02 * area.area, f"{shade.seed}: no shade"
     # Away from the light: the shade's centre lies along the light's travel from the area's.
     shift = np.subtract(shade.geometry.centroid.coords[0], area.centroid.coords[0])

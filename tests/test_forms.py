@@ -267,6 +267,29 @@ def test_a_face_under_a_fringe_has_the_whole_faces_terminator(write_svg_file):
     assert iou(under.geometry, expected) >= 0.97
 
 
+WHOLE_HEAD = '<circle cx="100" cy="100" r="60" fill="#ffcc4d"/>'  # its chin shows under the muzzle
+MUZZLE = '<ellipse cx="100" cy="128" rx="72" ry="24" fill="#ffffff"/>'  # wider than the head
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(90, 40), svgshade.Sun(20, 35), svgshade.Sun(300, 30)])
+@pytest.mark.parametrize("clicked", [(100, 60), (100, 157)], ids=["face", "chin"])
+def test_a_head_under_a_muzzle_is_one_form_though_its_chin_shows(write_svg_file, sun, clicked):
+    """Twemoji's tiger and lion: a head drawn whole under a muzzle wider than it, its chin
+    showing below. The hidden part joins the face to the chin, a peek of the same head: the
+    form is the whole head, whichever is clicked, and its shade the head's drawn alone,
+    clipped to what shows (no band along the muzzle's edge)."""
+    under = svgshade.build_shade(
+        svgshade.read_svg(write_svg_file(WHOLE_HEAD + MUZZLE, name="muzzle.svg")), sun, clicked
+    )
+    alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(WHOLE_HEAD, name="alone.svg")), sun, clicked)
+    assert under.area.form.silhouette.area == pytest.approx(math.pi * 60**2, rel=0.01)
+    expected = alone.geometry.intersection(under.area.polygon)
+    if expected.area < 0.02 * under.area.polygon.area:  # the head's lit side shows: nearly nothing
+        assert under.geometry.area < 0.02 * under.area.polygon.area + expected.area
+    else:
+        assert iou(under.geometry, expected) >= 0.95
+
+
 def test_a_shape_showing_in_two_places_keeps_each_visible_form(write_svg_file):
     """One skin shape under a shirt, showing as a face above it and a hand below: which part
     the hidden skin belongs to is unknown, so each piece's form is the piece that shows."""

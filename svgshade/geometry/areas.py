@@ -66,6 +66,10 @@ DIVIDES = 0.01
 CREASE_ELONGATION = 5.0
 #: A form runs on under the shapes in front of it when that adds more than this share of it.
 HIDDEN_FRACTION = 0.01
+#: Where the part of a form hidden under the shapes in front joins pieces of it that show
+#: elsewhere, pieces of at most this share of the largest are peeks of one form (a chin under
+#: a muzzle, a crumb between a stripe and the outline): the form runs on through them.
+PEEK_FRACTION = 0.1
 
 
 class Form:
@@ -655,7 +659,10 @@ def _hidden_part(
     head; so its surface is inflated from what was drawn of it, and the shade is clipped to
     what shows. Not where the hidden part joins another piece that shows of the shapes that
     make the area (``makers``: a skin shape under a shirt, showing as face and hands): which
-    part it belongs to is then unknown, and the form stays the visible one.
+    part it belongs to is then unknown, and the form stays the visible one. Unless all the
+    pieces it joins but the largest are peeks of it (:data:`PEEK_FRACTION`: Twemoji's tiger's
+    chin under its muzzle, the crumbs of yellow between its stripes and its outline): then
+    the form is the whole of what it joins, whichever of them was clicked.
     """
     if not occluders:
         return None
@@ -663,13 +670,24 @@ def _hidden_part(
     if hidden.is_empty or hidden.area <= 0:
         return None
     grown = overlay.union(area.form.silhouette, hidden)
-    found = next((g for g in shapely.get_parts(grown) if isinstance(g, Polygon) and g.intersects(area.polygon)), None)
+    found = _part_meeting(grown, area.polygon)
     if found is None or found.area <= area.form.silhouette.area * (1.0 + HIDDEN_FRACTION):
         return None
     shown = [g for f in makers for g in shapely.get_parts(f.visible_fill) if isinstance(g, Polygon)]
-    if any(found.intersects(g) and overlay.intersection(g, area.polygon).area <= 0 for g in shown):
-        return None  # it joins a piece of them that shows elsewhere
+    joined = [g for g in shown if found.intersects(g) and overlay.intersection(g, area.polygon).area <= 0]
+    if joined:  # it joins pieces of them that show elsewhere
+        sizes = sorted([area.polygon.area, *(g.area for g in joined)])
+        if sizes[-2] > PEEK_FRACTION * sizes[-1]:
+            return None  # two of them large: which the hidden part belongs to is unknown
+        found = _part_meeting(overlay.union_all([found, *joined]), area.polygon)
+        if found is None:
+            return None
     return Polygon(found.exterior, [h for h in found.interiors if Polygon(h).area >= DETAIL_FRACTION * found.area])
+
+
+def _part_meeting(geometry: BaseGeometry, piece: Polygon) -> Polygon | None:
+    """The first polygon of ``geometry`` that meets ``piece``, or ``None``."""
+    return next((g for g in shapely.get_parts(geometry) if isinstance(g, Polygon) and g.intersects(piece)), None)
 
 
 def _other_pieces(parts: np.ndarray, at: int, floor: float) -> np.ndarray:
