@@ -16,7 +16,7 @@ from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
 from svgshade.animation.animate import Entry
-from svgshade.shading.engine import JOIN_FRACTION, Shade
+from svgshade.shading.engine import Shade
 from svgshade.shading.shadow import Shadow
 
 T = TypeVar("T")
@@ -123,16 +123,13 @@ def assert_one_clean_shade(shade: Shade) -> None:
             assert gap.length == 0 or not free.covers(gap), f"{shade.name}: a crack at {gap.centroid}"
 
 
-def assert_a_crescent_under_its_details(shade: Shade, bridged: bool = False) -> None:
+def assert_a_crescent_under_its_details(shade: Shade) -> None:
     """The shade is its form's crescent where the area shows: the form's own region facing
     away (its surface's, clipped to its silhouette) comes in pieces that each reach the form's
     rim, as a crescent's do (a patch on the lit side of an eye or a spot, or a band along a
     stripe, would not), and the shade lies in it. The form is the area's outline with its
     details filled in, or run on under what is drawn over it: under the shapes in front, and
-    under the veils that cut the paint into areas. ``bridged``: the shade may also join its
-    pieces across the cracks between them (issue 23's clean shade), within
-    ``engine.JOIN_FRACTION`` of its size of them, where stripes or limbs drawn in front cut
-    the crescent into pieces close together."""
+    under the veils that cut the paint into areas."""
     form = shade.area.form.silhouette
     assert isinstance(form, Polygon)
     facing_away = shapely.intersection(shade.area.form.surface.region(shade.light), form)
@@ -140,11 +137,7 @@ def assert_a_crescent_under_its_details(shade: Shade, bridged: bool = False) -> 
     for piece in shapely.get_parts(facing_away):
         if piece.area > 1e-4 * form.area:  # the contour's crumbs where the surface grazes the light
             assert piece.intersects(rim), f"a patch away from the rim at {piece.representative_point()}"
-    reach = shade.area.pixel
-    if bridged and not shade.geometry.is_empty:
-        x0, y0, x1, y1 = shade.geometry.bounds
-        reach = max(reach, JOIN_FRACTION * math.hypot(x1 - x0, y1 - y0))
-    assert shade.geometry.difference(facing_away.buffer(reach)).area < 1e-6 * form.area
+    assert shade.geometry.difference(facing_away.buffer(shade.area.pixel)).area < 1e-6 * form.area
 
 
 def dark_pixels(rgba: np.ndarray, threshold: int = 60) -> np.ndarray:

@@ -74,9 +74,10 @@ def check_shaded_away_from_light(shade: svgshade.Shade, light: svgshade.Sun) -> 
     if shade.area.form.silhouette.area > (1.0 + HIDDEN_FRACTION) * shade.area.outline.area:
         # The form runs on under what is drawn in front of it (Twemoji's frog's belly is the
         # bottom of an ellipse under the head): the part that shows may face the light. The
-        # shade is the whole form's crescent where the area shows, its pieces joined where
-        # the stripes or limbs in front cut it.
-        assert_a_crescent_under_its_details(shade, bridged=True)
+        # shade is the whole form's crescent where the area shows. The crescent oracle holds
+        # the cracks' bridges too: where the tiger's stripe 15 parts its crescent, a bridge
+        # grown to the whole crack reach left a knob on its edge, over the lit side.
+        assert_a_crescent_under_its_details(shade)
         return
     assert shade.geometry.area > 0.02 * area.area, f"{shade.seed}: no shade"
     # Away from the light: the shade's centre lies along the light's travel from the area's.

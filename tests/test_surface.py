@@ -26,7 +26,7 @@ import svgshade
 from benchmarks.common import lobed_ring
 from helpers import eq1_fraction, iou, svg_text
 from svgshade.geometry.areas import make_area
-from svgshade.shading.engine import shade_in_area
+from svgshade.shading.engine import JOIN_FRACTION, shade_in_area
 
 R = 59.0  # the disc's inner radius: r 60, stroke 2
 DISC = '<circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000" stroke-width="2"/>'
@@ -236,6 +236,49 @@ def test_merged_parts_get_a_dome_each():
         row = LineString([(centre[0] - radius - 1, centre[1]), (centre[0], centre[1])]).intersection(shade)
         assert row.length == pytest.approx(2 * radius * eq1_fraction(40), rel=0.15)
     assert shade.geom_type == "Polygon"  # the two crescents meet at the neck: one piece
+
+
+SQUARE = make_area((50.0, 50.0), Polygon([(0, 0), (100, 0), (100, 100), (0, 100)]))
+
+
+def test_a_crack_between_pieces_is_filled_and_the_fill_ends_with_it():
+    """Two pieces of a shade side by side, a crack 0.2 wide between them (issue 23): the clean
+    shade is one piece that covers the crack, and the fill ends where the crack does. A lens
+    of all that lies within the crack reach of both ran on past the crack's ends, a knob on
+    the shade's edge."""
+    from svgshade.shading.engine import _clean
+
+    left, right = shapely.box(20, 20, 49.9, 80), shapely.box(50.1, 20, 80, 60)
+    reach = JOIN_FRACTION * math.hypot(60, 60)
+    clean = _clean(shapely.multipolygons([left, right]), SQUARE)
+    assert clean.geom_type == "Polygon"
+    assert clean.covers(shapely.box(49.9, 20.5, 50.1, 59.5))  # the crack, but for its ends' fillets
+    assert clean.difference(shapely.box(20, 20, 80, 80)).area == 0  # no knob past the crack's open end
+    beside = shapely.box(49.9, 60, 50.1, 80)  # past its end in the corner: a fillet at most
+    assert clean.intersection(beside).difference(shapely.box(49.9, 60, 50.1, 60 + reach)).area < 1e-9
+
+
+def test_tips_close_together_are_joined_by_a_bridge_the_size_of_their_gap():
+    """Two pieces whose tips come within 0.3 of each other (crescents meeting at a neck): one
+    piece, joined by a bridge a few gap widths across, not by one the whole reach across."""
+    from svgshade.shading.engine import _clean
+
+    upper, lower = Polygon([(30, 20), (70, 20), (50, 49.85)]), Polygon([(50, 50.15), (70, 80), (30, 80)])
+    clean = _clean(shapely.multipolygons([upper, lower]), SQUARE)
+    assert clean.geom_type == "Polygon"
+    assert clean.area - upper.area - lower.area < (4 * 0.3) ** 2
+
+
+def test_pieces_that_touch_are_filled_only_in_the_hollows_beside_the_point():
+    """Pieces meeting at a point (a terminator through a stripe's tip) need no lens: what lay
+    within the crack reach of both was a disc round the point, a knob on the shade's edge.
+    Only the narrow hollows either side of the point are filled."""
+    from svgshade.shading.engine import _clean
+
+    upper, lower = Polygon([(30, 20), (70, 20), (50, 50)]), Polygon([(50, 50), (70, 80), (30, 80)])
+    reach = JOIN_FRACTION * math.hypot(40, 60)
+    clean = _clean(shapely.multipolygons([upper, lower]), SQUARE)
+    assert clean.area - upper.area - lower.area < 0.2 * math.pi * reach**2
 
 
 def test_a_pose_drawn_again_is_inflated_once_a_run_and_shades_the_same(tmp_path, monkeypatch):

@@ -566,14 +566,19 @@ CRUMB_FRACTION = 1e-4
 #: Pieces of one shade closer than this share of its size (its bounds' diagonal), with no
 #: ink between them, are joined: a gap that narrow is a crack, not two shades.
 JOIN_FRACTION = 0.01
+#: Where only the tips of two pieces come close, the gap is bridged by growing each by this
+#: many times its width: a lens about four gap widths across, where growing them by the whole
+#: reach left a knob that size on the shade's edge. 1.25 left a neck's crescents apart where
+#: the gap lies at the outline's corner (the lens fell outside the area); 1.5 joined them.
+BRIDGE_WIDTHS = 2.0
 
 
 def _clean(geometry: BaseGeometry, area: Area) -> BaseGeometry:
     """The clipped shade as one clean geometry: no crumbs, and no cracks between pieces.
 
     Two pieces closer than :data:`JOIN_FRACTION` of the shade's size are bridged by what
-    lies within that distance of both, clipped to the area again: so pieces are joined
-    only across the area itself, never across ink or a detail drawn on top.
+    lies near both (:func:`_bridge`), clipped to the area again: so pieces are joined only
+    across the area itself, never across ink or a detail drawn on top.
     """
     floor = CRUMB_FRACTION * area.outline.area
     pieces = polygons_over(geometry, floor)
@@ -589,11 +594,50 @@ def _clean(geometry: BaseGeometry, area: Area) -> BaseGeometry:
             for i, j in zip(*tree.query(pieces, predicate="dwithin", distance=reach).tolist(), strict=True)
             if i < j
         ]
-        if pairs:
-            grown = {k: pieces[k].buffer(reach, quad_segs=4) for k in {k for pair in pairs for k in pair}}
-            lenses = shapely.union_all([grown[i].intersection(grown[j]) for i, j in pairs])
-            pieces = polygons_over(joined.union(lenses.intersection(area.polygon)), floor)
+        bridges = [_bridge(pieces[i], pieces[j], reach, area.polygon) for i, j in pairs]
+        bridges = [b for b in bridges if not b.is_empty]
+        if bridges:
+            pieces = polygons_over(joined.union(shapely.union_all(bridges)), floor)
     return as_one(pieces)
+
+
+def _bridge(piece: Polygon, other: Polygon, reach: float, within: BaseGeometry) -> BaseGeometry:
+    """What joins two pieces of a shade across the crack between them (at most ``reach``
+    wide) inside the area's polygon ``within``, never running on past it:
+
+    - where their edges run side by side, the hollow the pair closed by ``reach`` fills
+      (grown together, then shrunk back), within ``reach`` of both: the crack itself, ending
+      in a fillet. What lies within ``reach`` of both, unclosed, runs on past the crack's
+      ends where the pieces meet at a corner (a stripe's tip between them): a knob the size
+      of ``reach`` on the shade's edge, over the lit side;
+    - where only their tips come close (two crescents at a neck), which closing leaves
+      open, what lies within :data:`BRIDGE_WIDTHS` gap widths of both: a lens a few gap
+      widths across. Pieces that already touch need none there.
+    """
+    # Only what lies near both matters: within ``reach`` of both bounds. The closing there
+    # reads the pieces up to twice ``reach`` further out, so each is cut to that window
+    # first (a rectangle's clip, in one pass): its buffers are then of tens of vertices, not
+    # of the whole piece's hundreds.
+    (ax0, ay0, ax1, ay1), (bx0, by0, bx1, by1) = piece.bounds, other.bounds
+    x0, y0 = max(ax0, bx0) - reach, max(ay0, by0) - reach
+    x1, y1 = min(ax1, bx1) + reach, min(ay1, by1) + reach
+    if x0 > x1 or y0 > y1:
+        return Polygon()
+    margin = 3.0 * reach
+    window = (x0 - margin, y0 - margin, x1 + margin, y1 + margin)
+    near, other_near = shapely.clip_by_rect(piece, *window), shapely.clip_by_rect(other, *window)
+    grown, other_grown = near.buffer(reach, quad_segs=4), other_near.buffer(reach, quad_segs=4)
+    closed = grown.union(other_grown).buffer(-reach, quad_segs=4)
+    found = grown.intersection(other_grown).intersection(closed).intersection(within)
+    parts = shapely.get_parts(found)
+    if (shapely.intersects(parts, piece) & shapely.intersects(parts, other)).any():
+        return found  # one part of it joins them: a lens besides would cap the crack's ends
+    width = float(shapely.distance(near, other_near))
+    if width > 0.0:
+        grow = min(reach, BRIDGE_WIDTHS * width)
+        lens = near.buffer(grow, quad_segs=4).intersection(other_near.buffer(grow, quad_segs=4))
+        found = found.union(lens.intersection(within))
+    return found
 
 
 def _swept(area: Area, light: Light, *, name: str, concave: bool, protect: BaseGeometry | None) -> Shade:
