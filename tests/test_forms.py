@@ -290,6 +290,37 @@ def test_a_head_under_a_muzzle_is_one_form_though_its_chin_shows(write_svg_file,
         assert iou(under.geometry, expected) >= 0.95
 
 
+LINE_HEAD = '<circle cx="100" cy="100" r="60" fill="#debb7e"/>'
+LINE_BAND = '<path d="M40,100 A60,60 0 0 1 160,100 Q100,70 40,100 Z" fill="#f0d5a8"/>'  # a lighter top, its own tone
+LINE_MUZZLE = '<ellipse cx="100" cy="140" rx="28" ry="26" fill="#f7e5c6"/>'  # over the chin, below the head
+LINE_INK = (
+    '<circle cx="100" cy="100" r="60" fill="none" stroke="#45413c" stroke-width="3"/>'
+    '<ellipse cx="100" cy="140" rx="28" ry="26" fill="none" stroke="#45413c" stroke-width="3"/>'
+)
+
+
+@pytest.mark.parametrize("banded", [False, True], ids=["one-paint", "two-bands"])
+@pytest.mark.parametrize("sun", [svgshade.Sun(90, 40), svgshade.Sun(300, 35)])
+def test_in_line_art_a_face_runs_on_under_a_muzzle_its_own_line_parts_from_it(write_svg_file, sun, banded):
+    """Streamline's bear: a muzzle filled over the head and outlined by a line of its own,
+    so the line's ink lies between the face and the muzzle's fill. The face's form still runs
+    on under the muzzle (the whole head), with or without the artist's lighter band over its
+    top, and its shade is the head's drawn alone clipped to what shows: no band along the
+    muzzle's line. The oracle: the same head and outline with no muzzle."""
+    band = LINE_BAND if banded else ""
+    drawing = write_svg_file(LINE_HEAD + band + LINE_MUZZLE + LINE_INK, name="bear.svg")
+    under = svgshade.build_shade(svgshade.read_svg(drawing), sun, (100, 95))
+    alone_ink = LINE_INK.split("/>")[0] + "/>"
+    alone = svgshade.build_shade(
+        svgshade.read_svg(write_svg_file(LINE_HEAD + band + alone_ink, name="alone.svg")), sun, (100, 95)
+    )
+    if banded:
+        assert under.area.polygon.covers(Point(100, 50))  # the band is of the face's one form
+    assert under.area.form.silhouette.covers(Point(100, 155))  # under the muzzle, in the head
+    expected = alone.geometry.intersection(under.area.polygon)
+    assert iou(under.geometry, expected) >= 0.95
+
+
 def test_a_shape_showing_in_two_places_keeps_each_visible_form(write_svg_file):
     """One skin shape under a shirt, showing as a face above it and a hand below: which part
     the hidden skin belongs to is unknown, so each piece's form is the piece that shows."""

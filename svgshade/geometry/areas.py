@@ -66,6 +66,13 @@ DIVIDES = 0.01
 CREASE_ELONGATION = 5.0
 #: A form runs on under the shapes in front of it when that adds more than this share of it.
 HIDDEN_FRACTION = 0.01
+#: What of an area's form runs on past its outline, in pieces thinner on average (twice the
+#: area over the perimeter) than this share of the square root of the part's area, is the
+#: fill under the part's own outline line, not under a shape in front (:func:`_run_on_as`).
+RUN_ON_WIDTH_FRACTION = 0.05
+#: A fill in front that a line's ink parts from an area covers its form out to this many of
+#: the line's widths (:meth:`InkMap._in_front_across_ink`): the line between, and a margin.
+ACROSS_INK_WIDTHS = 1.5
 #: Where the part of a form hidden under the shapes in front joins pieces of it that show
 #: elsewhere, pieces of at most this share of the largest are peeks of one form (a chin under
 #: a muzzle, a crumb between a stripe and the outline): the form runs on through them.
@@ -396,7 +403,8 @@ class InkMap:
         opaque = [f for f in under if not f.translucent]
         if opaque:
             area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
-            area = replace(self._outlined_part(area, point, detail_fraction) or area, order=opaque[0].order)
+            outlined = self._outlined_part(area, point, detail_fraction)
+            area = replace(area if outlined is None else _run_on_as(outlined, area), order=opaque[0].order)
         else:
             if under:  # translucent paint alone hides nothing and bounds the canvas: no area
                 raise SeedError(
@@ -575,7 +583,8 @@ class InkMap:
             for d, part in zip(painting.over, painting.details, strict=True)
             if part is None and d.paint is not None and not d.translucent
         ]
-        behind = _hidden_part(area, painting.silhouette, occluders, painting.makers)
+        covers = [o.footprint for o in occluders] + self._in_front_across_ink(piece, painting)
+        behind = _hidden_part(area, painting.silhouette, covers, painting.makers)
         if behind is not None:
             area = replace(area, form=Form(behind))
         front = _front_parts(painting.silhouette, piece, painting.over)
@@ -615,6 +624,33 @@ class InkMap:
             self._forms_under_veils[key] = found
         return found
 
+    def _in_front_across_ink(self, piece: Polygon, painting: _Painting) -> list[BaseGeometry]:
+        """What covers the silhouette of the shapes making ``piece`` from the opaque fills
+        painted over them that the ink of a line drawn over them parts from the piece: in line
+        art a muzzle drawn over a head, with its own outline stroke around it (Streamline's
+        bear). Each fill grown by that ink's width, so that it covers the line between too.
+
+        Past issue 9's reading, for the form only: such a fill touches the area at no point
+        (the line's ink lies between), so it is no occluder of it, and as the area's outline
+        the line would notch the form there: a band along the muzzle's edge. A fill that only
+        abuts the silhouette (a neighbour sharing the line) covers too little of it to count."""
+        lines = [d for d, part in zip(painting.over, painting.details, strict=True) if part is None and d.paint is None]
+        widths = [2.0 * d.footprint.area / d.footprint.length for d in lines if d.footprint.length > 0]
+        if not widths:
+            return []
+        reach = ACROSS_INK_WIDTHS * max(widths)
+        lowest = min(f.order for f in painting.makers)
+        seen = {id(d) for d in (*painting.over, *painting.makers)}
+        near = sorted(self._footprint_tree.query(piece.buffer(reach), predicate="intersects").tolist())
+        floor = HIDDEN_FRACTION * piece.area
+        found = []
+        for shape in (self.painted[i] for i in near):
+            if shape.order <= lowest or id(shape) in seen or shape.paint is None or shape.translucent:
+                continue
+            if overlay.intersection(shape.fill, painting.silhouette).area > floor:
+                found.append(shape.footprint.buffer(reach, quad_segs=4))
+        return found
+
     def _painted_over(self, piece: Polygon, lowest: int, makers: list[Painted]) -> list[Painted]:
         """The shapes painted after the lowest of ``makers`` whose footprint touches ``piece``."""
         grown = piece.buffer(self.tolerance)
@@ -647,7 +683,7 @@ def _tones_of_one_colour(paints: set[str]) -> bool:
 
 
 def _hidden_part(
-    area: Area, silhouette: BaseGeometry, occluders: Sequence[Painted], makers: Sequence[Painted]
+    area: Area, silhouette: BaseGeometry, covers: Sequence[BaseGeometry], makers: Sequence[Painted]
 ) -> Polygon | None:
     """The form of ``area`` run on under the shapes drawn in front of it, as its own shapes
     are drawn (``silhouette``), or ``None`` when nothing of it is hidden.
@@ -664,9 +700,9 @@ def _hidden_part(
     chin under its muzzle, the crumbs of yellow between its stripes and its outline): then
     the form is the whole of what it joins, whichever of them was clicked.
     """
-    if not occluders:
+    if not covers:
         return None
-    hidden = overlay.intersection(silhouette, overlay.union_all([o.footprint for o in occluders]))
+    hidden = overlay.intersection(silhouette, overlay.union_all(covers))
     if hidden.is_empty or hidden.area <= 0:
         return None
     grown = overlay.union(area.form.silhouette, hidden)
@@ -683,6 +719,28 @@ def _hidden_part(
         if found is None:
             return None
     return Polygon(found.exterior, [h for h in found.interiors if Polygon(h).area >= DETAIL_FRACTION * found.area])
+
+
+def _run_on_as(part: Area, painted: Area) -> Area:
+    """The part an outline encloses (``part``, its bands one form), its form run on where the
+    form of the ``painted`` area it was found from runs on past that area's outline: under the
+    shapes in front of it, or the veils over it (a bear's face of two bands under its muzzle)."""
+    if painted.form.silhouette.area <= (1.0 + HIDDEN_FRACTION) * painted.outline.area:
+        return part  # the painted area's form is its own outline: nothing runs on
+    beyond = overlay.union(painted.outline, part.form.silhouette)
+    run_on = overlay.difference(painted.form.silhouette, beyond)
+    # Pieces thinner than a line are the paint's fill run on under the part's own outline
+    # (OpenMoji draws its fills out to the outline's middle): as the form they would turn
+    # its rim a line's width outside what shows, and leave a lit strip along the far side.
+    thinnest = RUN_ON_WIDTH_FRACTION * math.sqrt(part.polygon.area)
+    kept = [g for g in shapely.get_parts(run_on) if g.length > 0 and 2.0 * g.area / g.length > thinnest]
+    if not kept:
+        return part
+    grown = _part_meeting(overlay.union_all([part.form.silhouette, *kept]), part.polygon)
+    if grown is None:
+        return part
+    holes = [h for h in grown.interiors if Polygon(h).area >= DETAIL_FRACTION * grown.area]
+    return replace(part, form=Form(Polygon(grown.exterior, holes)))
 
 
 def _part_meeting(geometry: BaseGeometry, piece: Polygon) -> Polygon | None:
