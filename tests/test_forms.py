@@ -290,6 +290,28 @@ def test_a_head_under_a_muzzle_is_one_form_though_its_chin_shows(write_svg_file,
         assert iou(under.geometry, expected) >= 0.95
 
 
+@pytest.mark.parametrize("first", ["face", "chin"])
+def test_a_head_and_its_peeking_chin_share_one_form_whichever_is_clicked_first(write_svg_file, first):
+    """The face and the chin that peeks out under the muzzle are one form: one object, so one
+    surface, built from the face whichever is clicked first, and `svgshade areas` says so."""
+    from svgshade.geometry.analysis import Analysis
+    from svgshade.geometry.catalog import parts
+
+    drawing = svgshade.read_svg(write_svg_file(WHOLE_HEAD + MUZZLE, name="muzzle.svg"))
+    inkmap = Analysis(drawing).inkmap()
+    clicks = {"face": (100, 60), "chin": (100, 157)}
+    order = [first, *(k for k in clicks if k != first)]
+    found = {k: inkmap.area_at(clicks[k]).form for k in order}
+    assert found["face"] is found["chin"]
+    assert found["face"].silhouette.area == pytest.approx(math.pi * 60**2, rel=0.01)
+    entries = list_areas(drawing)
+    hints = parts(drawing, entries)
+    face, chin = (
+        next(e.number for e in entries if e.paint == "#ffcc4d" and abs(e.point[1] - y) < 40) for y in (60, 157)
+    )
+    assert hints[face] == hints[chin] == tuple(sorted((face, chin)))
+
+
 LINE_HEAD = '<circle cx="100" cy="100" r="60" fill="#debb7e"/>'
 LINE_BAND = '<path d="M40,100 A60,60 0 0 1 160,100 Q100,70 40,100 Z" fill="#f0d5a8"/>'  # a lighter top, its own tone
 LINE_MUZZLE = '<ellipse cx="100" cy="140" rx="28" ry="26" fill="#f7e5c6"/>'  # over the chin, below the head

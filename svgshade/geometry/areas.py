@@ -586,7 +586,12 @@ class InkMap:
         covers = [o.footprint for o in occluders] + self._in_front_across_ink(piece, painting)
         behind = _hidden_part(area, painting.silhouette, covers, painting.makers)
         if behind is not None:
-            area = replace(area, form=Form(behind))
+            run_on, peeks = behind
+            largest = max(peeks, key=lambda g: g.area, default=None)
+            shared = None
+            if largest is not None and largest.area > piece.area:
+                shared = self._form_of_piece(largest, detail_fraction)
+            area = replace(area, form=Form(run_on) if shared is None else shared)
         front = _front_parts(painting.silhouette, piece, painting.over)
         if front:
             area = replace(area, front_parts=front)
@@ -623,6 +628,17 @@ class InkMap:
             found = make_area(seed, whole, detail_fraction, under=painting.under).form
             self._forms_under_veils[key] = found
         return found
+
+    def _form_of_piece(self, piece: Polygon, detail_fraction: float) -> Form | None:
+        """The form of the area of the paint piece ``piece`` (``None`` when no area is found
+        there): the form a piece that only peeks out of it shares (:func:`_hidden_part`), built
+        from the largest piece as a click there builds it, whichever piece is clicked first, so
+        that they share one form (and one surface) and the listing says so."""
+        x, y = piece.representative_point().coords[0]
+        try:
+            return self.area_at((x, y), detail_fraction).form
+        except SeedError:
+            return None
 
     def _in_front_across_ink(self, piece: Polygon, painting: _Painting) -> list[BaseGeometry]:
         """What covers the silhouette of the shapes making ``piece`` from the opaque fills
@@ -684,9 +700,10 @@ def _tones_of_one_colour(paints: set[str]) -> bool:
 
 def _hidden_part(
     area: Area, silhouette: BaseGeometry, covers: Sequence[BaseGeometry], makers: Sequence[Painted]
-) -> Polygon | None:
+) -> tuple[Polygon, list[Polygon]] | None:
     """The form of ``area`` run on under the shapes drawn in front of it, as its own shapes
-    are drawn (``silhouette``), or ``None`` when nothing of it is hidden.
+    are drawn (``silhouette``), or ``None`` when nothing of it is hidden; with it, the pieces
+    that show of ``makers`` elsewhere that it takes in as peeks (none where it joins none).
 
     Where the paper stops short: its areas are what is visible. But the edge where a head
     covers a neck, or a fringe a face, is the front shape's outline, not the back one's: as
@@ -718,7 +735,8 @@ def _hidden_part(
         found = _part_meeting(overlay.union_all([found, *joined]), area.polygon)
         if found is None:
             return None
-    return Polygon(found.exterior, [h for h in found.interiors if Polygon(h).area >= DETAIL_FRACTION * found.area])
+    holes = [h for h in found.interiors if Polygon(h).area >= DETAIL_FRACTION * found.area]
+    return Polygon(found.exterior, holes), joined
 
 
 def _run_on_as(part: Area, painted: Area) -> Area:
