@@ -241,6 +241,25 @@ class _Painting:
         given = [g for g in self.details if g is not None]
         return overlay.union_all(given) if given else None
 
+    @property
+    def lowest(self) -> int:
+        """The painter's place of the lowest of the makers: what is painted after it is over."""
+        return min(f.order for f in self.makers)
+
+    @property
+    def occluders(self) -> list[Painted]:
+        """The shapes over the piece with an opaque fill that are no details: they hide the form."""
+        return [
+            d
+            for d, part in zip(self.over, self.details, strict=True)
+            if part is None and d.paint is not None and not d.translucent
+        ]
+
+    @property
+    def lines(self) -> list[Painted]:
+        """The shapes over the piece with no fill that are no details: lines drawn over it."""
+        return [d for d, part in zip(self.over, self.details, strict=True) if part is None and d.paint is None]
+
 
 @dataclass(frozen=True)
 class Bounds:
@@ -578,12 +597,7 @@ class InkMap:
             area = replace(area, form=form)
         # Shapes with an opaque fill hide what they cover; a line drawn over the area (an
         # outline path of its own) is ink that bounds it, as the area's own stroke would.
-        occluders = [
-            d
-            for d, part in zip(painting.over, painting.details, strict=True)
-            if part is None and d.paint is not None and not d.translucent
-        ]
-        covers = [o.footprint for o in occluders] + self._in_front_across_ink(piece, painting)
+        covers = [o.footprint for o in painting.occluders] + self._in_front_across_ink(piece, painting)
         behind = _hidden_part(area, painting.silhouette, covers, painting.makers)
         if behind is not None:
             run_on, peeks = behind
@@ -650,12 +664,11 @@ class InkMap:
         (the line's ink lies between), so it is no occluder of it, and as the area's outline
         the line would notch the form there: a band along the muzzle's edge. A fill that only
         abuts the silhouette (a neighbour sharing the line) covers too little of it to count."""
-        lines = [d for d, part in zip(painting.over, painting.details, strict=True) if part is None and d.paint is None]
-        widths = [2.0 * d.footprint.area / d.footprint.length for d in lines if d.footprint.length > 0]
+        widths = [2.0 * d.footprint.area / d.footprint.length for d in painting.lines if d.footprint.length > 0]
         if not widths:
             return []
         reach = ACROSS_INK_WIDTHS * max(widths)
-        lowest = min(f.order for f in painting.makers)
+        lowest = painting.lowest
         seen = {id(d) for d in (*painting.over, *painting.makers)}
         near = sorted(self._footprint_tree.query(piece.buffer(reach), predicate="intersects").tolist())
         floor = HIDDEN_FRACTION * piece.area
@@ -735,8 +748,7 @@ def _hidden_part(
         found = _part_meeting(overlay.union_all([found, *joined]), area.polygon)
         if found is None:
             return None
-    holes = [h for h in found.interiors if Polygon(h).area >= DETAIL_FRACTION * found.area]
-    return Polygon(found.exterior, holes), joined
+    return _small_holes_filled(found), joined
 
 
 def _run_on_as(part: Area, painted: Area) -> Area:
@@ -755,10 +767,13 @@ def _run_on_as(part: Area, painted: Area) -> Area:
     if not kept:
         return part
     grown = _part_meeting(overlay.union_all([part.form.silhouette, *kept]), part.polygon)
-    if grown is None:
-        return part
-    holes = [h for h in grown.interiors if Polygon(h).area >= DETAIL_FRACTION * grown.area]
-    return replace(part, form=Form(Polygon(grown.exterior, holes)))
+    return part if grown is None else replace(part, form=Form(_small_holes_filled(grown)))
+
+
+def _small_holes_filled(form: Polygon) -> Polygon:
+    """``form`` with its holes smaller than :data:`DETAIL_FRACTION` of it filled in, as an
+    area's form fills its details' holes (:func:`make_area`)."""
+    return Polygon(form.exterior, [h for h in form.interiors if Polygon(h).area >= DETAIL_FRACTION * form.area])
 
 
 def _part_meeting(geometry: BaseGeometry, piece: Polygon) -> Polygon | None:
