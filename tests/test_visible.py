@@ -192,6 +192,29 @@ def test_a_clip_path_follows_the_transforms_of_the_clipped_element(write_svg_fil
     assert half.area == pytest.approx(math.pi * 100**2, rel=0.01)
 
 
+@pytest.mark.parametrize(
+    "clip",
+    [
+        '<clipPath id="left"><use href="#half"/></clipPath>',
+        '<clipPath id="left"><use xlink:href="#half"/></clipPath>',
+        '<clipPath id="left"><use href="#again"/></clipPath><use id="again" href="#half"/>',  # a use of a use
+        '<clipPath id="left"><use href="#moved" transform="translate(-100 0)"/></clipPath>'
+        '<rect id="moved" x="100" y="0" width="200" height="400"/>',
+    ],
+)
+def test_a_clip_drawn_by_use_clips_by_the_shape_it_names(write_svg_file, clip):
+    """SVGO writes a shape a clip repeats once, and the clip as a <use> of it (Noto's emoji):
+    the clip is the shape it names, placed where the use places it. It used to clip the whole
+    shape away (Noto's right cherry, red over the stem's green, was not in the drawing)."""
+    defs = f'<defs><rect id="half" x="0" y="0" width="200" height="400"/>{clip}</defs>'
+    disc = '<circle cx="200" cy="200" r="100" fill="#f5c27a" clip-path="url(#left)"/>'
+    namespaces = 'xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink"'
+    svg = f'<svg {namespaces} width="400" height="400">{defs}{disc}</svg>'
+    half = Analysis(svgshade.read_svg(write_svg_file(svg))).inkmap().area_at((150, 200)).polygon
+    assert half.bounds[2] == pytest.approx(200, abs=0.5)
+    assert half.area == pytest.approx(math.pi * 100**2 / 2, rel=0.01)
+
+
 def test_a_mask_clips_by_its_shapes(write_svg_file):
     mask = '<defs><mask id="m"><rect x="0" y="0" width="200" height="400" fill="#fff"/></mask></defs>'
     disc = '<circle cx="200" cy="200" r="100" fill="#f5c27a" mask="url(#m)"/>'

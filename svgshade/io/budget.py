@@ -30,6 +30,7 @@ from lxml import etree
 
 from ..errors import InputError
 from .limits import DEFAULT_MAX_BYTES
+from .namespaces import HREFS, use_target
 
 #: Where the drawing came from, for errors.
 Source = str | PathLike[str] | None
@@ -39,7 +40,6 @@ _BASIC = frozenset({"rect", "circle", "ellipse", "line"})
 _DRAWN = _BASIC | {"path", "polyline", "polygon"}
 #: The drawn shapes' tags as lxml's ``iter`` finds them, in any namespace or none.
 _DRAWN_TAGS = tuple(sorted({f"{{*}}{name}" for name in _DRAWN} | _DRAWN))
-_XLINK_HREF = "{http://www.w3.org/1999/xlink}href"
 _CLIP_URL = re.compile(r"url\(\s*['\"]?#([^)'\"\s]+)")
 
 
@@ -211,14 +211,14 @@ class _Costing:
         points = len(_NUMBER.findall(data.encode())) // 2 + 1 if data else (8 if name in _BASIC else 0)
         if points > self.limits.shape_points:  # before svgelements spends minutes on it
             raise self.limits.refuse("shape_points", points, "points in one shape", self.source, element.sourceline)
-        href = element.get("href") or element.get(_XLINK_HREF) or ""
+        href = next((element.get(h) for h in HREFS if element.get(h)), "") or ""
         data_bytes = len(href) if href and href.lstrip().startswith("data:") else 0
         return points, 1, 1 if name in _DRAWN else 0, data_bytes
 
     def _used(self, element: etree._Element) -> etree._Element | None:
         """What a ``<use>`` clones, found as svgelements finds it."""
-        url = element.get("href") if element.get("href") is not None else element.get(_XLINK_HREF)
-        return None if url is None else self.by_id.get(url[1:])
+        target = use_target(*(element.get(h) for h in HREFS))
+        return None if target is None else self.by_id.get(target)
 
     def _clips(self, element: etree._Element) -> list[etree._Element]:
         """The clip paths and masks of ``element``, from its attributes or its style."""

@@ -23,7 +23,7 @@ import numpy as np
 import svgelements as se
 from lxml import etree
 
-from .namespaces import SVG_NS
+from .namespaces import HREFS, SVG_NS, XLINK_NS, use_target
 
 #: A clip: its rings (each (n, 2), root user units), grouped by the clip child they outline.
 ClipRings = tuple[tuple[np.ndarray, ...], ...]
@@ -74,15 +74,25 @@ def clips_of(
                 continue
             units = target.get("clipPathUnits" if attribute == "clip-path" else "maskContentUnits")
             bounding_box = units == "objectBoundingBox"
-            clips.append((_rings(target, se.Matrix() if bounding_box else _ctm(node), flatten), bounding_box))
+            matrix = se.Matrix() if bounding_box else _ctm(node)
+            clips.append((_rings(target, matrix, flatten, by_id), bounding_box))
     return tuple(clips)
 
 
 def _rings(
-    target: etree._Element, matrix: se.Matrix, flatten: Callable[[se.Shape], tuple[np.ndarray, ...]]
+    target: etree._Element,
+    matrix: se.Matrix,
+    flatten: Callable[[se.Shape], tuple[np.ndarray, ...]],
+    by_id: dict[str, etree._Element],
 ) -> ClipRings:
     """The clip's children, flattened in the coordinate system ``matrix`` gives them."""
-    outer = etree.Element(f"{{{SVG_NS}}}svg", nsmap={None: SVG_NS})
+    outer = etree.Element(f"{{{SVG_NS}}}svg", nsmap={None: SVG_NS, "xlink": XLINK_NS})
+    # A clip drawn by <use> (SVGO writes every shape a clip repeats so: Noto's emoji) names
+    # its shape elsewhere in the file; the shapes it names come along, unrendered, so that
+    # the clip has them. Without them it clipped the whole shape away.
+    defs = etree.SubElement(outer, f"{{{SVG_NS}}}defs")
+    for referenced in _used(target, by_id):
+        defs.append(_detached(referenced))
     m = matrix  # str(Matrix) is not SVG syntax: write the transform out
     group = etree.SubElement(
         outer, f"{{{SVG_NS}}}g", transform=f"matrix({m.a!r} {m.b!r} {m.c!r} {m.d!r} {m.e!r} {m.f!r})"
@@ -91,9 +101,7 @@ def _rings(
         group = etree.SubElement(group, f"{{{SVG_NS}}}g", transform=str(target.get("transform")))
     for child in target:
         if isinstance(child.tag, str):
-            copied = copy.deepcopy(child)
-            copied.tail = None  # text after the child is no part of it (a serialised tail was parsed as such)
-            group.append(copied)
+            group.append(_detached(child))
     try:
         svg = se.SVG.parse(io.BytesIO(etree.tostring(outer)), reify=True, ppi=96.0)
     except Exception:  # a clip svgelements cannot read clips nothing
@@ -101,3 +109,28 @@ def _rings(
     return tuple(
         flatten(shape) for shape in svg.elements() if isinstance(shape, se.Shape) and not isinstance(shape, se.Group)
     )
+
+
+def _used(target: etree._Element, by_id: dict[str, etree._Element]) -> list[etree._Element]:
+    """The elements the ``<use>`` elements in ``target`` name, and those they name in turn,
+    each once (a loop of uses ends), none that contains ``target`` (a clip of its own user)."""
+    found: dict[str, etree._Element] = {}
+    pending = [target]
+    while pending and len(found) < MAX_CLIPS * 4:
+        node = pending.pop()
+        for use in node.iter(f"{{{SVG_NS}}}use"):
+            name = use_target(*(use.get(h) for h in HREFS)) or ""
+            element = by_id.get(name)
+            if element is None or name in found or element in (target, *target.iterancestors()):
+                continue
+            found[name] = element
+            pending.append(element)
+    return list(found.values())
+
+
+def _detached(element: etree._Element) -> etree._Element:
+    """A copy of ``element`` for the clip's own document: without the text after it, which a
+    serialised tail would make part of it."""
+    copied = copy.deepcopy(element)
+    copied.tail = None
+    return copied

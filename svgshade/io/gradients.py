@@ -20,14 +20,13 @@ import svgelements as se
 from lxml import etree
 
 from ..drawing import Shape
-from .namespaces import SVG_NS, XLINK_NS
+from .namespaces import HREFS, SVG_NS
 
 _GEOMETRY = {
     "linearGradient": ("x1", "y1", "x2", "y2"),
     "radialGradient": ("cx", "cy", "r", "fx", "fy", "fr"),
 }
 _COMMON = ("gradientUnits", "gradientTransform", "spreadMethod")
-_HREFS = ("href", f"{{{XLINK_NS}}}href")
 #: href chains longer than this are cut (a loop, or a hostile file).
 MAX_CHAIN = 32
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
@@ -100,7 +99,7 @@ def paint_value(reference: str, by_id: dict[str, etree._Element]) -> str:
                 values[name] = _number(element.get(name)) if name != "gradientUnits" else str(element.get(name))
         if not stops:
             stops = _stops(element)
-        href = next((element.get(h) for h in _HREFS if element.get(h)), "") or ""
+        href = next((element.get(h) for h in HREFS if element.get(h)), "") or ""
         element = by_id.get(href[1:]) if href.startswith("#") else None
     attributes = ";".join(f"{name}={values[name]}" for name in sorted(values))
     return f"{kind}({attributes};stops={','.join(stops)})"

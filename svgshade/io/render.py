@@ -30,6 +30,7 @@ import numpy as np
 from lxml import etree
 
 from ..errors import InputError
+from .namespaces import HREFS
 
 #: Each render may take this long, in seconds.
 RENDER_SECONDS = 60.0
@@ -217,9 +218,6 @@ def _rendered(data: bytes, width: int) -> tuple[bytes, int, int]:  # pragma: no 
     return image.tobytes(), image.height, image.width
 
 
-_HREFS = ("href", "{http://www.w3.org/1999/xlink}href")
-
-
 def _renderable(document: etree._ElementTree) -> etree._ElementTree:
     """A copy to render: every reference to something outside the document removed, and
     turbulence octaves clamped to :data:`MAX_OCTAVES`."""
@@ -227,7 +225,7 @@ def _renderable(document: etree._ElementTree) -> etree._ElementTree:
     for element in tree.getroot().iter(etree.Element):
         if etree.QName(element).localname == "feTurbulence" and _octaves(element.get("numOctaves")) > MAX_OCTAVES:
             element.set("numOctaves", str(MAX_OCTAVES))
-        for name in _HREFS:
+        for name in HREFS:
             value = (element.get(name) or "").strip()
             if value and not value.startswith(("#", "data:")):
                 del element.attrib[name]
