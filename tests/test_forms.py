@@ -353,3 +353,61 @@ def test_a_shape_showing_in_two_places_keeps_each_visible_form(write_svg_file):
     assert face.area.form.silhouette.equals_exact(face.area.outline, 1e-9) or (
         face.area.form.silhouette.symmetric_difference(face.area.outline).area < 1e-6 * face.area.outline.area
     )
+
+
+FLAT_HEAD = '<circle cx="100" cy="100" r="60" fill="#efb086"/>'
+#: An artist's shade band over the head's left, in a darker tone of its colour (EmojiOne's
+#: nose): the circle's left arc and a flatter arc inside it through its top and bottom.
+FLAT_BAND = '<path d="M100,40 A60,60 0 0 0 100,160 A75,75 0 0 1 100,40 Z" fill="{paint}"/>'
+FLAT_CLICKS = {"head": (130, 100), "band": (50, 100)}
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(0, 40), svgshade.Sun(180, 35), svgshade.Sun(250, 30)])
+@pytest.mark.parametrize("clicked", sorted(FLAT_CLICKS))
+def test_in_flat_art_a_band_over_a_form_is_shaded_as_part_of_it(write_svg_file, sun, clicked):
+    """Flat art with no outline draws an artist's shade band over the form, a tone of its
+    colour along its rim. A click on the head or on the band shades the one part: the shade
+    of the head drawn alone, in one paint, whichever is clicked, crossing the band where it
+    falls there (a sun from the right), and none along the band's inner edge. Before, each
+    was shaded as its own form: a crescent along the band's edge, on the part's lit side."""
+    band = FLAT_BAND.format(paint="#dda37c")
+    drawing = svgshade.read_svg(write_svg_file(FLAT_HEAD + band, name="nose.svg"))
+    analysis = svgshade.Analysis(drawing)
+    shades = {k: svgshade.build_shade(analysis, sun, point) for k, point in FLAT_CLICKS.items()}
+    shade = shades[clicked]
+    assert shades["head"].area.form is shades["band"].area.form
+    for point in FLAT_CLICKS.values():
+        assert shade.area.polygon.covers(Point(point))
+    alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(FLAT_HEAD, name="alone.svg")), sun, (130, 100))
+    assert iou(shade.geometry, alone.geometry) >= 0.95
+    assert_one_clean_shade(shade)
+
+
+@pytest.mark.parametrize(
+    ("shape", "inside"),
+    [
+        (FLAT_BAND.format(paint="#6aa0d8"), (50, 100)),  # a crescent of another colour: a part of its own
+        (FLAT_BAND.format(paint="#4d3322"), (50, 100)),  # of the head's hue, far darker (a car's glass and frame)
+        ('<ellipse cx="100" cy="130" rx="35" ry="30" fill="#f7d0b0"/>', (100, 140)),  # a muzzle meeting the chin
+        ('<circle cx="90" cy="90" r="25" fill="#dda37c"/>', (90, 90)),  # a patch round an eye
+    ],
+    ids=["other-colour", "far-darker", "muzzle", "patch"],
+)
+def test_in_flat_art_a_shape_on_a_form_that_is_no_band_stays_apart(write_svg_file, shape, inside):
+    """What is no band stays apart: a crescent of another colour or of the head's hue at under
+    half its value, and shapes of the head's tones that do not run along its rim for a third
+    of their own (a muzzle meeting the chin, a patch round an eye)."""
+    drawing = svgshade.read_svg(write_svg_file(FLAT_HEAD + shape, name="head.svg"))
+    inkmap = svgshade.Analysis(drawing).inkmap()
+    assert not inkmap.area_at((150, 80)).polygon.covers(Point(inside))
+    assert not inkmap.area_at(inside).polygon.covers(Point(150, 80))
+
+
+def test_in_flat_art_a_band_over_a_shape_whose_fill_has_a_spike_is_found(write_svg_file):
+    """A path that runs out and back along one line (Twemoji's koala's head has such a spike)
+    fills a polygon and a line, a geometry collection, which has no boundary: the band over
+    it is found all the same, where the rim of the shapes under it was read from the whole."""
+    spiked = '<path d="M100,40 L100,20 L100,40 A60,60 0 1 0 100,160 A60,60 0 1 0 100,40 Z" fill="#efb086"/>'
+    drawing = svgshade.read_svg(write_svg_file(spiked + FLAT_BAND.format(paint="#dda37c"), name="spiked.svg"))
+    inkmap = svgshade.Analysis(drawing).inkmap()
+    assert inkmap.area_at(FLAT_CLICKS["band"]).polygon.area == pytest.approx(math.pi * 60**2, rel=0.01)

@@ -55,6 +55,17 @@ BAND_FRACTION = 0.1
 BAND_HUE_DEGREES = 30.0
 #: ...or they are all greys, of a saturation (HSV) under this.
 BAND_GREY_SATURATION = 0.12
+#: In flat art (no outline between them), a band drawn over a piece of another tone of its
+#: colour runs along the rim of that piece's shapes for at least this share of its own rim:
+#: an artist's shade band on a nose, a lemon, a pear (0.31-0.61 on EmojiOne's). A muzzle
+#: (0.03), an eye patch (0) or a pineapple's scale (at most 0.28) is a shape on the part.
+BAND_RIM_SHARE = 0.3
+#: ...and its value (HSV) is at least this share of the part's, or the part's of its: a
+#: painted shadow keeps 0.63-0.94 of its colour's (issue 26's hand-painted frame).
+BAND_VALUE_RATIO = 0.5
+#: Two pieces of paint share an edge when their rims run together for this share of the
+#: shorter rim: a band along its part, not pieces meeting at a corner.
+EDGE_SHARED = 0.05
 #: A part one outline encloses is a coloured part when at most this share of it is unpainted.
 PART_UNPAINTED = 0.02
 #: Another piece of the same paint larger than this share of the area, touching a shape
@@ -423,6 +434,9 @@ class InkMap:
         if opaque:
             area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
             outlined = self._outlined_part(area, point, detail_fraction)
+            if outlined is None:
+                banded = self._banded_part(area, point, opaque[0], detail_fraction)
+                outlined, area = (None, area) if banded is None else banded
             area = replace(area if outlined is None else _run_on_as(outlined, area), order=opaque[0].order)
         else:
             if under:  # translucent paint alone hides nothing and bounds the canvas: no area
@@ -542,6 +556,83 @@ class InkMap:
         if not found:
             return None
         return make_area(area.seed, found[0], detail_fraction, under=under)
+
+    def _banded_part(
+        self, area: Area, point: shapely.Point, top: Painted, detail_fraction: float
+    ) -> tuple[Area, Area] | None:
+        """The part that flat art's bands make around a painted ``area`` (``top``'s paint at
+        ``point``), with the painted area of the part's back piece, whose form the part's runs
+        on as; ``None`` when the area is no band and has none.
+
+        Past :meth:`_outlined_part`, which finds the part by its outline: flat art has none,
+        and draws an artist's shade band over the part, a shape of another tone of its colour
+        within it and along its rim (EmojiOne's nose, lemon, pear, a frog's eyes). A paint
+        bucket sees the band and the rest apart; shaded apart, the band domed on its own
+        and took a shade along its inner edge, on the lit side of the part. So a piece and the
+        bands over it (:meth:`_is_band_over`), each at least :data:`BAND_FRACTION` of the part,
+        are one part, whichever is clicked, and its tones split where their paints meet.
+        """
+        assert top.paint is not None
+        piece = next((g for g in self.paint_pieces(top.paint) if g.covers(point)), None)
+        if piece is None:
+            return None
+        back = (top.paint, piece)
+        under = [b for b in self._touching_tones(top.paint, piece) if self._is_band_over(b, back)]
+        if under:  # the click is on a band: the part is found from the piece it lies over
+            back = max(under, key=lambda b: b[1].area)
+        bands = [b for b in self._touching_tones(*back) if self._is_band_over(back, b)]
+        whole = overlay.union_all([back[1], *(g for _, g in bands)]).area
+        bands = [b for b in bands if b[1].area >= BAND_FRACTION * whole]
+        if not bands or back[1].area < BAND_FRACTION * whole:
+            return None
+        polygon = _part_meeting(overlay.union_all([back[1], *(g for _, g in bands)]), back[1])
+        if polygon is None or not polygon.covers(point):
+            return None
+        found = [
+            self._painted_area(area.seed, g.representative_point(), self._top_at(paint, g), detail_fraction)
+            for paint, g in (back, *bands)
+        ]
+        details = [d for a in found for d in a.details]
+        part = make_area(area.seed, polygon, detail_fraction, under=overlay.union_all(details) if details else None)
+        return part, found[0]
+
+    def _is_band_over(self, back: tuple[PaintKey, Polygon], front: tuple[PaintKey, Polygon]) -> bool:
+        """Whether the visible piece ``front`` of its paint is a band over the piece ``back`` of
+        its own (flat art, :meth:`_banded_part`): painted after the shapes that paint
+        ``back``, within their silhouette (:data:`DETAIL_INSIDE`), and along its rim for at least
+        :data:`BAND_RIM_SHARE` of its own."""
+        back_makers = [f for f in self.opaque_fills(back[0]) if f.visible_fill.intersects(back[1])]
+        front_makers = [f for f in self.opaque_fills(front[0]) if f.visible_fill.intersects(front[1])]
+        if not back_makers or not front_makers:
+            return False
+        if min(f.order for f in front_makers) < min(f.order for f in back_makers):
+            return False  # drawn under the piece: a band lies over it
+        silhouette = overlay.union_all([f.fill for f in back_makers])
+        if overlay.intersection(front[1], silhouette).area < DETAIL_INSIDE * front[1].area:
+            return False
+        # The union's polygons alone: a collection (a shape that is a line as well) has no boundary.
+        rim = shapely.multipolygons([g for g in shapely.get_parts(silhouette) if isinstance(g, Polygon)]).boundary
+        along = front[1].exterior.intersection(rim.buffer(2.0 * self.tolerance)).length
+        return along >= BAND_RIM_SHARE * front[1].exterior.length
+
+    def _touching_tones(self, paint: PaintKey, piece: Polygon) -> list[tuple[PaintKey, Polygon]]:
+        """The visible pieces of other opaque paints, tones of ``paint``'s colour as flat art's
+        bands are (:func:`_flat_tones`), that share an edge with ``piece`` (no ink between)."""
+        reach = piece.buffer(2.0 * self.tolerance)
+        paints = {self.fills[i].paint for i in self.fill_tree.query(reach, predicate="intersects").tolist()} - {paint}
+        tones = [q for q in paints if q is not None and self.opaque_fills(q) and _flat_tones(paint[0], q[0])]
+        shared = EDGE_SHARED * piece.length
+        return [
+            (other, g)
+            for other in tones
+            for g in self.paint_pieces(other)
+            if g.intersects(reach) and g.boundary.intersection(reach).length > min(shared, EDGE_SHARED * g.length)
+        ]
+
+    def _top_at(self, paint: PaintKey, piece: Polygon) -> Painted:
+        """The topmost opaque fill of ``paint`` that paints ``piece`` (a piece of it)."""
+        where = piece.representative_point()
+        return max((f for f in self.opaque_fills(paint) if f.visible_fill.covers(where)), key=lambda f: f.order)
 
     def opaque_fills(self, paint: PaintKey) -> list[Painted]:
         """The opaque fills of one paint, in painter's order."""
@@ -690,6 +781,16 @@ class InkMap:
     def _footprint_tree(self) -> shapely.STRtree:
         """The painted shapes' footprints, indexed: a click looks only at the shapes near it."""
         return shapely.STRtree([p.footprint for p in self.painted])
+
+
+def _flat_tones(paint: str, other: str) -> bool:
+    """Whether two paints of flat art, meeting with no line between, are tones of one colour
+    as an artist's band and its part are (:func:`_tones_of_one_colour`), and near in value
+    (:data:`BAND_VALUE_RATIO`): a car's pale glass and its dark frame share a hue, not a form."""
+    if not _tones_of_one_colour({paint, other}):
+        return False
+    values = sorted(max(srgb(p)) for p in (paint, other))
+    return values[0] >= BAND_VALUE_RATIO * values[1]
 
 
 def _tones_of_one_colour(paints: set[str]) -> bool:
