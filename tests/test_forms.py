@@ -411,3 +411,22 @@ def test_in_flat_art_a_band_over_a_shape_whose_fill_has_a_spike_is_found(write_s
     drawing = svgshade.read_svg(write_svg_file(spiked + FLAT_BAND.format(paint="#dda37c"), name="spiked.svg"))
     inkmap = svgshade.Analysis(drawing).inkmap()
     assert inkmap.area_at(FLAT_CLICKS["band"]).polygon.area == pytest.approx(math.pi * 60**2, rel=0.01)
+
+
+@pytest.mark.parametrize("sun", SUNS, ids=SUN_IDS)
+def test_notos_hearts_are_each_one_part_with_their_darker_band(sun):
+    """Noto's heart-eyes: each heart a red shape with a darker red band drawn over its top
+    right, no outline. A click on the band shades the whole heart, as a click on the heart
+    does: one form, one shade, a crescent of the whole heart where it shows."""
+    path = FIXTURES / "noto" / "1f60d.svg"
+    analysis = svgshade.Analysis(svgshade.read_svg(path))
+    hearts, bands = area_points(path, "#f44336"), area_points(path, "#c62828")[:2]  # the two largest: the bands
+    assert len(hearts) == 2
+    for band in bands:
+        heart = next(h for h in hearts if Point(h).distance(Point(band)) < 40)
+        on_heart, on_band = (svgshade.build_shade(analysis, sun, p) for p in (heart, band))
+        assert on_band.area.form is on_heart.area.form
+        assert on_heart.area.polygon.covers(Point(band))
+        assert on_band.geometry.symmetric_difference(on_heart.geometry).area <= 1e-6 * on_heart.area.polygon.area
+        assert_a_crescent_under_its_details(on_band)
+        assert_one_clean_shade(on_band)
