@@ -48,6 +48,9 @@ DETAIL_INSIDE = 0.9
 #: A shape painted over an area that runs along more than this share of the area's rim
 #: is its outline, not a detail.
 DETAIL_RIM = 0.5
+#: A visible piece of one paint: its paint, and its polygon (root user units).
+_Piece = tuple[PaintKey, Polygon]
+
 #: In a part one outline encloses, a piece of another paint at least this share of the part
 #: is a band of it (the shade crosses it); a smaller one is a detail (cut out).
 BAND_FRACTION = 0.1
@@ -569,18 +572,18 @@ class InkMap:
         within it and along its rim (EmojiOne's nose, lemon, pear, a frog's eyes). A paint
         bucket sees the band and the rest apart; shaded apart, the band domed on its own
         and took a shade along its inner edge, on the lit side of the part. So a piece and the
-        bands over it (:meth:`_is_band_over`), each at least :data:`BAND_FRACTION` of the part,
+        bands over it (:meth:`_bands_over`), each at least :data:`BAND_FRACTION` of the part,
         are one part, whichever is clicked, and its tones split where their paints meet.
         """
         assert top.paint is not None
         piece = next((g for g in self.paint_pieces(top.paint) if g.covers(point)), None)
         if piece is None:
             return None
-        back = (top.paint, piece)
-        under = [b for b in self._touching_tones(top.paint, piece) if self._is_band_over(b, back)]
+        back: _Piece = (top.paint, piece)
+        under = [b for b in self._touching_tones(*back) if self._bands_over(b, [back])]
         if under:  # the click is on a band: the part is found from the piece it lies over
             back = max(under, key=lambda b: b[1].area)
-        bands = [b for b in self._touching_tones(*back) if self._is_band_over(back, b)]
+        bands = self._bands_over(back, self._touching_tones(*back))
         whole = overlay.union_all([back[1], *(g for _, g in bands)]).area
         bands = [b for b in bands if b[1].area >= BAND_FRACTION * whole]
         if not bands or back[1].area < BAND_FRACTION * whole:
@@ -596,37 +599,61 @@ class InkMap:
         part = make_area(area.seed, polygon, detail_fraction, under=overlay.union_all(details) if details else None)
         return part, found[0]
 
-    def _is_band_over(self, back: tuple[PaintKey, Polygon], front: tuple[PaintKey, Polygon]) -> bool:
-        """Whether the visible piece ``front`` of its paint is a band over the piece ``back`` of
-        its own (flat art, :meth:`_banded_part`): painted after the shapes that paint
-        ``back``, within their silhouette (:data:`DETAIL_INSIDE`), and along its rim for at least
-        :data:`BAND_RIM_SHARE` of its own."""
-        back_makers = [f for f in self.opaque_fills(back[0]) if f.visible_fill.intersects(back[1])]
-        front_makers = [f for f in self.opaque_fills(front[0]) if f.visible_fill.intersects(front[1])]
-        if not back_makers or not front_makers:
-            return False
-        if min(f.order for f in front_makers) < min(f.order for f in back_makers):
-            return False  # drawn under the piece: a band lies over it
-        silhouette = overlay.union_all([f.fill for f in back_makers])
-        if overlay.intersection(front[1], silhouette).area < DETAIL_INSIDE * front[1].area:
-            return False
+    def _bands_over(self, back: _Piece, fronts: list[_Piece]) -> list[_Piece]:
+        """Those of the visible pieces ``fronts`` (of other paints) that are bands over the
+        piece ``back`` (flat art, :meth:`_banded_part`): painted after the shapes that paint
+        ``back``, within their silhouette (:data:`DETAIL_INSIDE`), along its rim for at least
+        :data:`BAND_RIM_SHARE` of their own, and large enough to be a tenth of a part of the
+        two (:data:`BAND_FRACTION`; asked first, as it is the cheapest: most pieces that
+        touch a form are its small details)."""
+        fronts = [f for f in fronts if f[1].area >= BAND_FRACTION * (back[1].area + f[1].area)]
+        makers = self._makers_of(back) if fronts else []
+        x0, y0, x1, y1 = shapely.total_bounds([f.fill for f in makers]) if makers else (0.0, 0.0, 0.0, 0.0)
+        fronts = [f for f in fronts if _within_box(f[1], (x0, y0, x1, y1))]
+        if not fronts:
+            return []
+        lowest = min(f.order for f in makers)
+        silhouette = overlay.union_all([f.fill for f in makers])
         # The union's polygons alone: a collection (a shape that is a line as well) has no boundary.
         rim = shapely.multipolygons([g for g in shapely.get_parts(silhouette) if isinstance(g, Polygon)]).boundary
-        along = front[1].exterior.intersection(rim.buffer(2.0 * self.tolerance)).length
-        return along >= BAND_RIM_SHARE * front[1].exterior.length
+        near_rim = rim.buffer(2.0 * self.tolerance)
+        found = []
+        for paint, g in fronts:
+            painters = self._makers_of((paint, g))
+            if not painters or min(f.order for f in painters) < lowest:
+                continue  # drawn under the piece: a band lies over it
+            if overlay.intersection(g, silhouette).area < DETAIL_INSIDE * g.area:
+                continue
+            if g.exterior.intersection(near_rim).length >= BAND_RIM_SHARE * g.exterior.length:
+                found.append((paint, g))
+        return found
 
-    def _touching_tones(self, paint: PaintKey, piece: Polygon) -> list[tuple[PaintKey, Polygon]]:
+    def _makers_of(self, piece: _Piece) -> list[Painted]:
+        """The opaque fills of the piece's paint that paint it, found by the fills' index."""
+        paint, polygon = piece
+        near = (self.fills[i] for i in self.fill_tree.query(polygon).tolist())
+        return [f for f in near if f.paint == paint and not f.translucent and f.visible_fill.intersects(polygon)]
+
+    def _touching_tones(self, paint: PaintKey, piece: Polygon) -> list[_Piece]:
         """The visible pieces of other opaque paints, tones of ``paint``'s colour as flat art's
-        bands are (:func:`_flat_tones`), that share an edge with ``piece`` (no ink between)."""
+        bands are (:func:`_flat_tones`), that share an edge with ``piece`` (no ink between),
+        and large enough to make a part with it, as its band or as the piece it is a band of:
+        at least :data:`BAND_FRACTION` of the two (most pieces that touch a form are its
+        small details, and the shared edge is the dearest test)."""
         reach = piece.buffer(2.0 * self.tolerance)
+        shapely.prepare(reach)
         paints = {self.fills[i].paint for i in self.fill_tree.query(reach, predicate="intersects").tolist()} - {paint}
         tones = [q for q in paints if q is not None and self.opaque_fills(q) and _flat_tones(paint[0], q[0])]
+        smallest = BAND_FRACTION / (1.0 - BAND_FRACTION) * piece.area
         shared = EDGE_SHARED * piece.length
+        candidates = [(q, g) for q in tones for g in self.paint_pieces(q) if g.area >= smallest]
+        if not candidates:
+            return []
+        hit = shapely.intersects(reach, np.asarray([g for _, g in candidates], dtype=object))
         return [
-            (other, g)
-            for other in tones
-            for g in self.paint_pieces(other)
-            if g.intersects(reach) and g.boundary.intersection(reach).length > min(shared, EDGE_SHARED * g.length)
+            (q, g)
+            for (q, g), touching in zip(candidates, hit.tolist(), strict=True)
+            if touching and g.boundary.intersection(reach).length > min(shared, EDGE_SHARED * g.length)
         ]
 
     def _top_at(self, paint: PaintKey, piece: Polygon) -> Painted:
@@ -781,6 +808,15 @@ class InkMap:
     def _footprint_tree(self) -> shapely.STRtree:
         """The painted shapes' footprints, indexed: a click looks only at the shapes near it."""
         return shapely.STRtree([p.footprint for p in self.painted])
+
+
+def _within_box(piece: Polygon, box: tuple[float, float, float, float]) -> bool:
+    """Whether ``piece``'s bounds lie within ``box`` (xmin, ymin, xmax, ymax), a margin of a
+    tenth of the box's size allowed: what lies within shapes lies within their box."""
+    x0, y0, x1, y1 = box
+    margin = 0.1 * max(x1 - x0, y1 - y0)
+    px0, py0, px1, py1 = piece.bounds
+    return px0 >= x0 - margin and py0 >= y0 - margin and px1 <= x1 + margin and py1 <= y1 + margin
 
 
 def _flat_tones(paint: str, other: str) -> bool:
