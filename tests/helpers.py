@@ -213,3 +213,13 @@ def write_ball(folder: Path) -> Path:
         "shades:\n  - {name: ball, seeds: [{frame: 1, at: [70, 245]}]}\n"
     )
     return job
+
+
+def eroded(mask: np.ndarray) -> np.ndarray:
+    """Pixels of ``mask`` (rows, columns, bool) whose 8 neighbours are in it too: a render's
+    antialiased edges left out."""
+    out = mask.copy()
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            out &= np.roll(np.roll(mask, dy, axis=0), dx, axis=1)
+    return out

@@ -7,21 +7,12 @@ import pytest
 import shapely
 
 import svgshade
-from helpers import drawing_file, svg_text
+from helpers import drawing_file, eroded, svg_text
 from svgshade.io.render import render
 from svgshade.io.writer import shaded_document
 
 DEMO = Path(svgshade.__file__).parent / "data" / "snowman.svg"
 WIDTH = 480
-
-
-def _erode(mask: np.ndarray) -> np.ndarray:
-    """Pixels whose 8 neighbours are in ``mask`` too (drops antialiased edges)."""
-    out = mask.copy()
-    for dy in (-1, 0, 1):
-        for dx in (-1, 0, 1):
-            out &= np.roll(np.roll(mask, dy, axis=0), dx, axis=1)
-    return out
 
 
 def _ink(rgba: np.ndarray) -> np.ndarray:
@@ -38,7 +29,7 @@ CASES = [
 
 
 def _check(before, after, allowed_areas, viewbox):
-    ink = _erode(_ink(before))
+    ink = eroded(_ink(before))
     assert ink.sum() > 100
     diff = np.abs(after.astype(int) - before.astype(int)).max(axis=-1)
     assert diff[ink].max() <= 2, "a shade painted over ink"
