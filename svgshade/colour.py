@@ -23,8 +23,13 @@ from .paint import HEX_COLOUR
 
 #: Bisection steps that bring a colour into the sRGB gamut at its lightness and hue.
 GAMUT_STEPS = 30
-#: A paint's chroma below this is grey: its hue is noise, and no chroma is added to it.
+#: A paint's chroma below this is grey: its hue is noise, and no chroma is added to it...
 GREY_CHROMA = 0.01
+#: ...and the gain comes in over this much more chroma, so that two near-whites a hair apart
+#: in chroma shade alike: at one step from grey, Twemoji's cool greys (C 0.010-0.015) took a
+#: sky blue shadow where a grey a thousandth less chromatic took a grey one. A pale skin
+#: (C 0.021) gains in full.
+GREY_CHROMA_RAMP = 0.01
 
 
 @dataclass(frozen=True)
@@ -131,7 +136,8 @@ class ToneModel:
     """A paint's tone colours when no palette gives them, in OKLCH: each tone's lightness is
     the paint's times ``*_lightness``, and its chroma gains ``chroma_gain`` times
     ``exp(-C / chroma_reference)``: a pale paint (a skin, C about 0.02) gains most, a saturated
-    one almost nothing, as it already gains saturation from its lower lightness. The shadows'
+    one almost nothing, as it already gains saturation from its lower lightness; a grey none,
+    and a near-grey (:data:`GREY_CHROMA` to :data:`GREY_CHROMA_RAMP` more) part of it. The shadows'
     defaults follow the hand-painted frame's figures (see the module docstring and
     ``tests/test_colour.py``).
 
@@ -165,8 +171,9 @@ class ToneModel:
                 hue,
             )
         scale = self.shadow2_lightness if tone == "shadow2" else self.shadow_lightness
-        gained = chroma + self.chroma_gain * math.exp(-chroma / self.chroma_reference)
-        return oklch_colour(lightness * scale, gained if chroma >= GREY_CHROMA else chroma, hue)
+        ramp = min(1.0, max(0.0, (chroma - GREY_CHROMA) / GREY_CHROMA_RAMP))
+        gained = chroma + ramp * self.chroma_gain * math.exp(-chroma / self.chroma_reference)
+        return oklch_colour(lightness * scale, gained, hue)
 
 
 @dataclass(frozen=True)

@@ -6,6 +6,7 @@ Measured in HSV (Python's colorsys), not in the model's own OKLCH."""
 from __future__ import annotations
 
 import colorsys
+import itertools
 import math
 
 import pytest
@@ -130,3 +131,19 @@ def test_a_palette_gives_its_own_colours_and_the_model_the_rest():
 def test_a_palette_that_is_none_is_refused(data, message):
     with pytest.raises(InputError, match=message):
         Palette.of(data, "p.yaml")
+
+
+def test_near_greys_a_hair_apart_in_chroma_take_shadows_alike():
+    """The chroma gain comes in smoothly from grey: a cool near-white (Twemoji's #e1e8ed, C
+    0.010) no longer takes a sky-blue shadow where a grey a thousandth less chromatic took a
+    grey one (a step of 0.07 in the shadow's chroma). Along one hue, paints a hex step apart
+    (C about 0.001) take shadows at most 0.01 apart in chroma, never less chromatic than
+    the paint."""
+    from svgshade.colour import oklch_colour
+
+    paints = [oklch_colour(0.92, c, math.radians(240.0)) for c in [0.002 + 0.0005 * i for i in range(57)]]
+    given = [math.hypot(*oklab(p)[1:]) for p in paints]
+    chromas = [math.hypot(*oklab(MODEL.colour(p, "shadow"))[1:]) for p in paints]
+    steps = [abs(b - a) for a, b in itertools.pairwise(chromas)]
+    assert max(steps) <= 0.01, max(steps)
+    assert all(c >= g - 0.001 for c, g in zip(chromas, given, strict=True))
