@@ -436,11 +436,10 @@ class InkMap:
         opaque = [f for f in under if not f.translucent]
         if opaque:
             area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
-            outlined = self._outlined_part(area, point, detail_fraction)
-            if outlined is None:
-                banded = self._banded_part(area, point, opaque[0], detail_fraction)
-                outlined, area = (None, area) if banded is None else banded
-            area = replace(area if outlined is None else _run_on_as(outlined, area), order=opaque[0].order)
+            part = self._outlined_part(area, point, detail_fraction)
+            if part is None and (banded := self._banded_part(area, point, opaque[0], detail_fraction)) is not None:
+                part, area = banded  # the part, and the painted area of the piece its bands lie over
+            area = replace(area if part is None else _run_on_as(part, area), order=opaque[0].order)
         else:
             if under:  # translucent paint alone hides nothing and bounds the canvas: no area
                 raise SeedError(
