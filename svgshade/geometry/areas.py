@@ -590,10 +590,12 @@ class InkMap:
         polygon = _part_meeting(overlay.union_all([back[1], *(g for _, g in bands)]), back[1])
         if polygon is None or not polygon.covers(point):
             return None
-        found = [
-            self._painted_area(area.seed, g.representative_point(), self._top_at(paint, g), detail_fraction)
-            for paint, g in (back, *bands)
-        ]
+        found = []
+        for paint, g in (back, *bands):
+            top_fill = self._top_at(paint, g)
+            if top_fill is None:  # no fill of the paint covers the piece's own point: none is safe
+                return None
+            found.append(self._painted_area(area.seed, g.representative_point(), top_fill, detail_fraction))
         details = [d for a in found for d in a.details]
         part = make_area(area.seed, polygon, detail_fraction, under=overlay.union_all(details) if details else None)
         return part, found[0]
@@ -655,10 +657,15 @@ class InkMap:
             if touching and g.boundary.intersection(reach).length > min(shared, EDGE_SHARED * g.length)
         ]
 
-    def _top_at(self, paint: PaintKey, piece: Polygon) -> Painted:
-        """The topmost opaque fill of ``paint`` that paints ``piece`` (a piece of it)."""
+    def _top_at(self, paint: PaintKey, piece: Polygon) -> Painted | None:
+        """The topmost opaque fill of ``paint`` that paints ``piece`` (a piece of it) at the
+        piece's own point, as a click there finds it; ``None`` for none."""
         where = piece.representative_point()
-        return max((f for f in self.opaque_fills(paint) if f.visible_fill.covers(where)), key=lambda f: f.order)
+        return max(
+            (f for f in self._makers_of((paint, piece)) if f.visible_fill.covers(where)),
+            key=lambda f: f.order,
+            default=None,
+        )
 
     def opaque_fills(self, paint: PaintKey) -> list[Painted]:
         """The opaque fills of one paint, in painter's order."""
