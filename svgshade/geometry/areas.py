@@ -575,15 +575,12 @@ class InkMap:
         are one part, whichever is clicked, and its tones split where their paints meet.
         """
         assert top.paint is not None
-        piece = next((g for g in self.paint_pieces(top.paint) if g.covers(point)), None)
-        if piece is None:
-            return None
-        back: _Piece = (top.paint, piece)
+        back: _Piece = (top.paint, area.polygon)  # the painted area is its paint's piece
         under = [b for b in self._touching_tones(*back) if self._bands_over(b, [back])]
         if under:  # the click is on a band: the part is found from the piece it lies over
             back = max(under, key=lambda b: b[1].area)
         bands = self._bands_over(back, self._touching_tones(*back))
-        whole = overlay.union_all([back[1], *(g for _, g in bands)]).area
+        whole = back[1].area + sum(g.area for _, g in bands)  # visible pieces of paints: disjoint
         bands = [b for b in bands if b[1].area >= BAND_FRACTION * whole]
         if not bands or back[1].area < BAND_FRACTION * whole:
             return None
@@ -607,7 +604,7 @@ class InkMap:
         :data:`BAND_RIM_SHARE` of their own, and large enough to be a tenth of a part of the
         two (:data:`BAND_FRACTION`; asked first, as it is the cheapest: most pieces that
         touch a form are its small details)."""
-        fronts = [f for f in fronts if f[1].area >= BAND_FRACTION * (back[1].area + f[1].area)]
+        fronts = [f for f in fronts if _band_sized(f[1].area, back[1].area)]
         makers = self._makers_of(back) if fronts else []
         x0, y0, x1, y1 = shapely.total_bounds([f.fill for f in makers]) if makers else (0.0, 0.0, 0.0, 0.0)
         fronts = [f for f in fronts if _within_box(f[1], (x0, y0, x1, y1))]
@@ -645,9 +642,8 @@ class InkMap:
         shapely.prepare(reach)
         paints = {self.fills[i].paint for i in self.fill_tree.query(reach, predicate="intersects").tolist()} - {paint}
         tones = [q for q in paints if q is not None and self.opaque_fills(q) and _flat_tones(paint[0], q[0])]
-        smallest = BAND_FRACTION / (1.0 - BAND_FRACTION) * piece.area
         shared = EDGE_SHARED * piece.length
-        candidates = [(q, g) for q in tones for g in self.paint_pieces(q) if g.area >= smallest]
+        candidates = [(q, g) for q in tones for g in self.paint_pieces(q) if _band_sized(g.area, piece.area)]
         if not candidates:
             return []
         hit = shapely.intersects(reach, np.asarray([g for _, g in candidates], dtype=object))
@@ -814,6 +810,12 @@ class InkMap:
     def _footprint_tree(self) -> shapely.STRtree:
         """The painted shapes' footprints, indexed: a click looks only at the shapes near it."""
         return shapely.STRtree([p.footprint for p in self.painted])
+
+
+def _band_sized(piece: float, beside: float) -> bool:
+    """Whether a piece of ``piece`` square units is at least :data:`BAND_FRACTION` of a part
+    it makes with one of ``beside``: the least a band, or the piece under bands, may be."""
+    return piece >= BAND_FRACTION * (piece + beside)
 
 
 def _within_box(piece: Polygon, box: tuple[float, float, float, float]) -> bool:

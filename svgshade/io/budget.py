@@ -30,7 +30,7 @@ from lxml import etree
 
 from ..errors import InputError
 from .limits import DEFAULT_MAX_BYTES
-from .namespaces import HREFS, use_target
+from .namespaces import href_of, use_target
 
 #: Where the drawing came from, for errors.
 Source = str | PathLike[str] | None
@@ -211,13 +211,13 @@ class _Costing:
         points = len(_NUMBER.findall(data.encode())) // 2 + 1 if data else (8 if name in _BASIC else 0)
         if points > self.limits.shape_points:  # before svgelements spends minutes on it
             raise self.limits.refuse("shape_points", points, "points in one shape", self.source, element.sourceline)
-        href = next((element.get(h) for h in HREFS if element.get(h)), "") or ""
+        href = href_of(element)
         data_bytes = len(href) if href and href.lstrip().startswith("data:") else 0
         return points, 1, 1 if name in _DRAWN else 0, data_bytes
 
     def _used(self, element: etree._Element) -> etree._Element | None:
         """What a ``<use>`` clones, found as svgelements finds it."""
-        target = use_target(*(element.get(h) for h in HREFS))
+        target = use_target(element)
         return None if target is None else self.by_id.get(target)
 
     def _clips(self, element: etree._Element) -> list[etree._Element]:

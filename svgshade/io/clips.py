@@ -23,7 +23,7 @@ import numpy as np
 import svgelements as se
 from lxml import etree
 
-from .namespaces import HREFS, SVG_NS, XLINK_NS, use_target
+from .namespaces import SVG_NS, XLINK_NS, use_target
 
 #: A clip: its rings (each (n, 2), root user units), grouped by the clip child they outline.
 ClipRings = tuple[tuple[np.ndarray, ...], ...]
@@ -119,7 +119,7 @@ def _used(target: etree._Element, by_id: dict[str, etree._Element]) -> list[etre
     while pending and len(found) < MAX_CLIPS * 4:
         node = pending.pop()
         for use in node.iter(f"{{{SVG_NS}}}use"):
-            name = use_target(*(use.get(h) for h in HREFS)) or ""
+            name = use_target(use) or ""
             element = by_id.get(name)
             if element is None or name in found or element in (target, *target.iterancestors()):
                 continue

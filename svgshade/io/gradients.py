@@ -20,7 +20,7 @@ import svgelements as se
 from lxml import etree
 
 from ..drawing import Shape
-from .namespaces import HREFS, SVG_NS
+from .namespaces import SVG_NS, href_of
 
 _GEOMETRY = {
     "linearGradient": ("x1", "y1", "x2", "y2"),
@@ -99,7 +99,7 @@ def paint_value(reference: str, by_id: dict[str, etree._Element]) -> str:
                 values[name] = _number(element.get(name)) if name != "gradientUnits" else str(element.get(name))
         if not stops:
             stops = _stops(element)
-        href = next((element.get(h) for h in HREFS if element.get(h)), "") or ""
+        href = href_of(element)
         element = by_id.get(href[1:]) if href.startswith("#") else None
     attributes = ";".join(f"{name}={values[name]}" for name in sorted(values))
     return f"{kind}({attributes};stops={','.join(stops)})"

@@ -1,4 +1,6 @@
-"""The XML namespaces svgshade reads and writes."""
+"""The XML namespaces svgshade reads and writes, and how an element names another."""
+
+from lxml import etree
 
 SVG_NS = "http://www.w3.org/2000/svg"
 XLINK_NS = "http://www.w3.org/1999/xlink"
@@ -10,10 +12,16 @@ XINCLUDE_NS = "http://www.w3.org/2001/XInclude"
 HREFS = ("href", f"{{{XLINK_NS}}}href")
 
 
-def use_target(href: str | None, xlink_href: str | None) -> str | None:
-    """The id a ``<use>`` with these ``href`` and ``xlink:href`` values clones, as
-    svgelements finds it: ``href`` wherever it is set, even empty, and its first character
-    dropped, whether it is ``#`` or not (``href="xa"`` names ``a``); None when
-    neither is set."""
-    url = href if href is not None else xlink_href
+def href_of(element: etree._Element) -> str:
+    """What ``element`` names by ``href``, else by ``xlink:href``: the first of them set and
+    not empty; empty for neither."""
+    return next((value for value in (element.get(h) for h in HREFS) if value), "")
+
+
+def use_target(element: etree._Element) -> str | None:
+    """The id a ``<use>`` clones, as svgelements finds it: its ``href`` wherever it is set,
+    even empty, else its ``xlink:href``, the first character dropped, whether it is ``#`` or
+    not (``href="xa"`` names ``a``); None when neither is set."""
+    href = element.get(HREFS[0])
+    url = href if href is not None else element.get(HREFS[1])
     return None if url is None else url[1:]
