@@ -1,6 +1,11 @@
 """The XML namespaces svgshade reads and writes, and how an element names another."""
 
-from lxml import etree
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # the command line's --version and --help import this module, never lxml
+    from lxml import etree
 
 SVG_NS = "http://www.w3.org/2000/svg"
 XLINK_NS = "http://www.w3.org/1999/xlink"
