@@ -68,6 +68,18 @@ def hex_colour(channels: tuple[float, ...]) -> str:
     return "#" + "".join(f"{round(min(max(c, 0.0), 1.0) * 255):02x}" for c in channels)
 
 
+#: The page under bare canvas, as the tones of what lies over it take it: white.
+PAGE = "#ffffff"
+
+
+def faded(tone: str, page_tone: str, alpha: float) -> str:
+    """The tone colour ``tone`` of a paint painted at ``alpha`` over bare canvas (a faded layer's,
+    a tint's), where the page under it takes the same tone (``page_tone``): the paint's tone
+    over the page's, composited as the paint is over the page. A faded character's shade is as
+    faded as its paint, and a faint tint's is the page's shade, tinted."""
+    return glazed(page_tone, (Glaze(tone, alpha),))
+
+
 def glazes_of(recorded: str) -> tuple[Glaze, ...]:
     """The glazes an output recorded (``"#ffffff 0.3,#000000 0.2"``, :attr:`Glaze.recorded`)."""
     found = []

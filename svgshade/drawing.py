@@ -74,6 +74,10 @@ class Shape:
     #: The shape or a group around it has a ``filter`` (a blur, a glow): its geometry is read
     #: as drawn, unfiltered, so what it paints is not known to its edge.
     filtered: bool = False
+    #: What of ``fill_alpha`` and ``stroke_alpha`` the enclosing groups' ``opacity`` gives (a
+    #: faded layer's): within such a group its shapes hide one another as if opaque, as a
+    #: renderer composites the group before fading it.
+    group_alpha: float = 1.0
 
     @property
     def segment_count(self) -> int:

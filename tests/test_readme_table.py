@@ -78,9 +78,14 @@ CASES = {
         SHADE,
     ),
     "a click on a line": ({"in.svg": svg(DISC)}, [*SHADE[:-1], "160,100"]),
-    "a click on translucent paint alone (a glass)": (
-        {"in.svg": svg('<circle cx="100" cy="100" r="60" fill="#8cf" fill-opacity="0.5"/>')},
-        [*SHADE[:-1], "100,100"],
+    "a click on a glaze where it runs past the paint under it": (
+        {
+            "in.svg": svg(
+                '<rect x="20" y="20" width="80" height="80" fill="#fc8"/>'
+                '<circle cx="100" cy="100" r="50" fill="#8cf" fill-opacity="0.5"/>'
+            )
+        },
+        [*SHADE[:-1], "130,130"],
     ),
     "a missing file": ({}, SHADE),
     "the output equal to the input": (

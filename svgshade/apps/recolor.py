@@ -8,7 +8,8 @@ stops record their tone and the stop colour they were painted from. So only each
 ``style`` (and each such stop's colour) changes, in the bytes as they are, and the file is the
 one shading with that palette would have written, byte for byte. A piece under the artist's
 glazes records them (``data-glaze``): its colour is the new tone colour with them composited
-over it again.
+over it again. A piece over a faded paint (translucent over bare canvas) records the paint's
+opacity (``data-alpha``): its colour is the new tone colour composited over the page's again.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..colour import Palette, glazed, glazes_of
+from ..colour import PAGE, Palette, faded, glazed, glazes_of
 from ..errors import InputError
 from ..io.files import Inputs, OutputBatch, make_folder, same_file
 from ..io.safexml import read_limited
@@ -26,7 +27,8 @@ from ..paint import Paint
 #: A palette-painted piece as the writer writes it (its attributes in the writer's order).
 _PIECE = re.compile(
     rb'(<path class="svgshade-shade" data-name="[^"]*" style=")([^"]*)(" d="[^"]*" '
-    rb'data-tone="(shadow|shadow2|highlight|rim)" data-paint="(#[0-9a-f]{6})"(?: data-glaze="([^"]*)")?)'
+    rb'data-tone="(shadow|shadow2|highlight|rim)" data-paint="(#[0-9a-f]{6})"'
+    rb'(?: data-alpha="([^"]*)")?(?: data-glaze="([^"]*)")?)'
 )
 
 
@@ -56,8 +58,10 @@ def recolored_bytes(data: bytes, palette: Palette) -> tuple[bytes, int]:
     def repaint(found: re.Match[bytes]) -> bytes:
         nonlocal count
         count += 1
-        tone, base, recorded = found.group(4).decode(), found.group(5).decode(), found.group(6)
+        tone, base, alpha, recorded = found.group(4).decode(), found.group(5).decode(), found.group(6), found.group(7)
         colour = palette.colour(base, tone)
+        if alpha is not None:  # a faded paint's piece: its tone over the page's
+            colour = faded(colour, palette.colour(PAGE, tone), float(alpha))
         if recorded is not None:
             colour = glazed(colour, glazes_of(recorded.decode()))
         style = Paint(colour, 1.0).style().encode()

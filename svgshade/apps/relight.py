@@ -48,7 +48,8 @@ class RelitPiece:
     (:class:`svgshade.shading.coat.PaintedPiece`): the tone, the paint under it, the colour it
     is painted (``None``: the shade's overlay, over a paint that is no flat colour) and its
     outline's path data. ``glazed``: the colour has the artist's glazes over the paint there
-    composited over the tone colour, so it is not the paint's tone colour itself."""
+    composited over the tone colour, or is a faded paint's tone over the page's, so it is not
+    the paint's tone colour itself."""
 
     tone: str
     base: str
@@ -133,7 +134,9 @@ def _relit(drawn: Drawn, decimals: int, coat: Sequence[PaintedPiece]) -> Relit:
     return Relit(
         written[id(drawn.geometry)],
         tones=tuple((tone.name, written[id(tone.geometry)]) for tone in tones),
-        pieces=tuple(RelitPiece(p.tone, p.base, p.colour, path_data(p.geometry), bool(p.glazes)) for p in coat),
+        pieces=tuple(
+            RelitPiece(p.tone, p.base, p.colour, path_data(p.geometry), bool(p.glazes) or p.alpha < 1.0) for p in coat
+        ),
     )
 
 

@@ -32,6 +32,7 @@ from shapely.geometry.base import BaseGeometry
 from ..drawing import Shape
 from ..errors import InputError
 from ..io.gradients import PlacedGradient, stops_opaque
+from ..paint import HEX_COLOUR
 from . import overlay
 from .ink import shape_fill_area, shape_ink
 from .outlines import meeting_outlines
@@ -59,7 +60,8 @@ class Painted:
     ``order`` is its place in painter's order; ``fill`` and ``stroke`` are its
     whole fill and stroke ink (hidden parts included), ``visible_fill`` and
     ``visible_stroke`` what of them no opaque paint above covers (a shape's own
-    stroke covers its own fill).
+    stroke covers its own fill). ``over_canvas``: a translucent flat fill with nothing
+    painted under it, which is a paint of its own (:func:`_over_canvas`).
     """
 
     order: int
@@ -69,6 +71,7 @@ class Painted:
     visible_fill: BaseGeometry
     visible_stroke: BaseGeometry
     left_out: str | None = None  # GEOS failed on the shape, repairs and all (the line naming it): it paints nothing
+    over_canvas: bool = False
 
     @cached_property
     def paint(self) -> PaintKey | None:
@@ -79,7 +82,8 @@ class Painted:
 
     @property
     def translucent(self) -> bool:
-        return not fill_opaque(self.shape)
+        """Whether the fill is a veil over other paint: translucent, and not over bare canvas."""
+        return not self.over_canvas and not fill_opaque(self.shape)
 
     @cached_property
     def edge_seen(self) -> bool:
@@ -152,15 +156,16 @@ def _outline_samples(geometry: BaseGeometry) -> np.ndarray:
     return shapely.get_coordinates(shapely.segmentize(rings, step) if step > 0 else rings)
 
 
-def _covers_all(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry) -> bool:
+def _covers_all(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry, over_canvas: bool = False) -> bool:
     """Whether a shape's cover (:func:`_cover`) is all it paints: no part of it translucent."""
-    return (fill.is_empty or fill_opaque(shape)) and (stroke.is_empty or shape.stroke_alpha >= OPAQUE)
+    return (fill.is_empty or over_canvas or fill_opaque(shape)) and (stroke.is_empty or shape.stroke_alpha >= OPAQUE)
 
 
-def _cover(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry) -> BaseGeometry:
-    """What a shape hides of everything painted before it: its opaque parts."""
+def _cover(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry, over_canvas: bool = False) -> BaseGeometry:
+    """What a shape hides of everything painted before it: its opaque parts, and its fill when
+    it is over bare canvas (:func:`_over_canvas`: all it can hide is its faded group's)."""
     parts = []
-    if not fill.is_empty and fill_opaque(shape):
+    if not fill.is_empty and (over_canvas or fill_opaque(shape)):
         parts.append(fill)
     if not stroke.is_empty and shape.stroke_alpha >= OPAQUE:
         parts.append(stroke)
@@ -376,17 +381,74 @@ def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> lis
         fills.append(fill)
         strokes.append(stroke)
         left_out.append(why)
+    # Before the covers: a fill over bare canvas hides its faded group's shapes under it.
+    on_canvas = _over_canvas([shape for _, shape in shapes], fills, strokes, tolerance)
     geometries, queries = [], []
-    for (_, shape), fill, stroke in zip(shapes, fills, strokes, strict=True):
-        cover = _cover(shape, fill, stroke)
+    for i, ((_, shape), fill, stroke) in enumerate(zip(shapes, fills, strokes, strict=True)):
+        cover = _cover(shape, fill, stroke, i in on_canvas)
         whole = [g for g in (fill, stroke) if not g.is_empty]
         geometries.append(cover)
-        queries.append([cover] if whole and _covers_all(shape, fill, stroke) else whole)
+        queries.append([cover] if whole and _covers_all(shape, fill, stroke, i in on_canvas) else whole)
     covers = _Covers(geometries, queries)
     painted = []
     for i, ((order, shape), fill, stroke) in enumerate(zip(shapes, fills, strokes, strict=True)):
         above = [covers.geometries[j] for j in covers.touching(i) if j > i]
         visible_stroke = overlay.without(stroke, above)
         visible_fill = overlay.without(fill, [*above, stroke])
-        painted.append(Painted(order, shape, fill, stroke, visible_fill, visible_stroke, left_out[i]))
+        painted.append(Painted(order, shape, fill, stroke, visible_fill, visible_stroke, left_out[i], i in on_canvas))
     return painted
+
+
+def _over_canvas(
+    shapes: Sequence[Shape], fills: Sequence[BaseGeometry], strokes: Sequence[BaseGeometry], tolerance: float
+) -> set[int]:
+    """The indices of the translucent flat fills painted over bare canvas: a paint of its own
+    each (:attr:`Painted.over_canvas`).
+
+    Past the rule that translucent paint is a veil over the paint under it: over nothing it
+    veils nothing, and the eye sees its own colour on the page. A character whose layer or
+    group is faded (``opacity="0.9"``, a Lottie fade-in, an Inkscape layer's opacity) is all
+    translucent fills, and as veils it had no area to click. A renderer composites such a group
+    before fading it, so within it a shape opaque of its own hides the ones under it: a fill is
+    over canvas when nothing drawn before its faded group (:func:`_faded_runs`) lies under it,
+    and, where earlier shapes of the group do, when it is opaque of its own. Only flat,
+    unfiltered fills are: a gradient that fades is a glow or a soft shading layer, whose edge
+    :attr:`Painted.edge_seen` reads, and a blurred fill has no known edge."""
+    candidates = [
+        i
+        for i, shape in enumerate(shapes)
+        if not fills[i].is_empty
+        and not fill_opaque(shape)
+        and shape.fill_alpha > 0.0
+        and not shape.filtered
+        and shape.fill is not None
+        and HEX_COLOUR.fullmatch(shape.fill) is not None
+    ]
+    if not candidates:
+        return set()
+    run_start = _faded_runs(shapes)
+    drawn = [(i, g) for i, pair in enumerate(zip(fills, strokes, strict=True)) for g in pair if not g.is_empty]
+    tree = shapely.STRtree([g for _, g in drawn])
+    found = set()
+    for i in candidates:
+        floor = tolerance * fills[i].length  # an edge shared with a neighbour, flattened apart: no overlap
+        under = [j for j, g in (drawn[k] for k in tree.query(fills[i], predicate="intersects").tolist())
+                 if j < i and overlay.intersection(fills[i], g).area > floor]  # fmt: skip
+        if any(j < run_start[i] for j in under):
+            continue  # over paint drawn before its group: a veil over it
+        if under and shapes[i].fill_alpha < OPAQUE * shapes[i].group_alpha:
+            continue  # translucent of its own over its group's shapes: a veil over them
+        found.add(i)
+    return found
+
+
+def _faded_runs(shapes: Sequence[Shape]) -> list[int]:
+    """For each shape, the first of the shapes in its faded group: the run of shapes in a row
+    whose groups fade them alike (:attr:`Shape.group_alpha` below 1; a shape not faded by its
+    groups is a run of its own). Two faded groups in a row faded alike are taken as one."""
+    starts: list[int] = []
+    for i, shape in enumerate(shapes):
+        faded = shape.group_alpha < OPAQUE
+        same = i > 0 and faded and abs(shapes[i - 1].group_alpha - shape.group_alpha) < 10.0**-ALPHA_DECIMALS
+        starts.append(starts[-1] if same else i)
+    return starts

@@ -335,11 +335,12 @@ def drawing_from_tree(
                 if len(marks) > limits.marks:
                     raise limits.refuse("marks", len(marks), "clicks in the svgshade layer", source, line)
             continue
-        shape = _shape(element, subpaths, closed, chain, space, source, line, by_id)
+        index = element.values.get(_INDEX)
+        node = elements[int(index)] if index is not None else None
+        shape = _shape(element, subpaths, closed, chain, space, source, line, by_id, _opacities(element.values, node))
         group_index = element.values.get(_GROUPS)
         if group_index is not None:
             shape = replace(shape, groups=group_chains[int(group_index)])
-        index = element.values.get(_INDEX)
         if index is not None and is_clipped(elements[int(index)]):
             clips = _clip_rings(elements[int(index)], by_id, space, tolerance, subpaths, source, line)
             shape = replace(shape, clips=clips)
@@ -428,8 +429,10 @@ def _shape(
     source: Path | None,
     line: int | None,
     by_id: dict[str, etree._Element],
+    opacities: tuple[float, float],
 ) -> Shape:
-    """A :class:`Shape` of a flattened element, with its paint, stroke and visibility."""
+    """A :class:`Shape` of a flattened element, with its paint, stroke and visibility;
+    ``opacities`` are its opacity and what of it its groups give (:func:`_opacities`)."""
     values = element.values
     # implicit_stroke_width carries every transform, also through <use>; stroke_width does not.
     stroke_width = float(element.implicit_stroke_width or 0.0) * space.scale if element.stroke is not None else 0.0
@@ -437,7 +440,7 @@ def _shape(
         raise InputError(f"<{_tag(element)}> has a stroke width that is not a finite number", source, line)
     visibility = str(values.get("visibility", "visible")).strip()
     display = str(values.get("display", "inline")).strip()
-    opacity = min(max(_float(values.get("opacity"), 1.0), 0.0), 1.0)
+    opacity, group_alpha = opacities
     return Shape(
         tag=_tag(element),
         element_id=values.get("id"),
@@ -454,6 +457,7 @@ def _shape(
         closed=closed,
         fill_alpha=_alpha(element.fill) * opacity,
         stroke_alpha=_alpha(element.stroke) * opacity,
+        group_alpha=group_alpha,
         dashes=_dashes(values.get("stroke-dasharray"), space.scale * _stroke_scale(element)),
         dash_offset=_float(values.get("stroke-dashoffset"), 0.0) * space.scale * _stroke_scale(element),
         paint_space=_paint_space(element, space, subpaths)
@@ -529,6 +533,41 @@ def _alpha(color: se.Color | None) -> float:
     if color is None or color.value is None:
         return 0.0
     return float(color.alpha) / 255.0
+
+
+#: Elements whose shapes are drawn where a ``<use>`` or a reference puts them, not where they lie.
+_REFERENCED = frozenset({"defs", "symbol", "clipPath", "mask", "pattern", "marker"})
+
+
+def _opacities(values: dict[str, object], node: etree._Element | None) -> tuple[float, float]:
+    """A shape's opacity, and what of it its groups give (a faded layer's), 0..1.
+
+    ``opacity`` is no inherited property: a group's composites the group, and nested ones
+    multiply. svgelements hands the nearest one declared down instead (``values``), so that a
+    shape of its own opacity in a faded group lost the group's. So the product is read off the
+    element ``node`` (the working copy's) and its ancestors. A shape a ``<use>`` clones (its
+    element in ``<defs>``) keeps svgelements' reading, which has the ``<use>``'s; so does one
+    whose opacity is not its own chain's (a stylesheet's)."""
+    handed = min(max(_float(values.get("opacity"), 1.0), 0.0), 1.0)
+    if node is None or any(etree.QName(a).localname in _REFERENCED for a in node.iterancestors()):
+        return handed, 1.0
+    own = _declared_opacity(node)
+    declared = [d for d in map(_declared_opacity, node.iterancestors()) if d is not None]
+    nearest = own if own is not None else (declared[0] if declared else 1.0)
+    if abs(nearest - handed) > 1e-9:
+        # Not the opacity this element's own chain hands down: a stylesheet's, or a <use>'s
+        # that clones an element drawn elsewhere too. svgelements' reading stands.
+        return handed, 1.0
+    groups = math.prod(declared)
+    return (1.0 if own is None else own) * groups, groups
+
+
+def _declared_opacity(element: etree._Element) -> float | None:
+    """The ``opacity`` an element declares (its ``style``'s before its attribute's), 0..1."""
+    declared = [d.split(":", 1) for d in str(element.get("style", "")).split(";") if ":" in d]
+    styled = [v for k, v in declared if k.strip() == "opacity"]
+    raw = styled[-1] if styled else element.get("opacity")
+    return None if raw is None else min(max(_float(raw, 1.0), 0.0), 1.0)
 
 
 def _tag(element: se.SVGElement) -> str:

@@ -225,6 +225,9 @@ class DrawnPiece(Protocol):
     @property
     def glazes(self) -> tuple[Glaze, ...]: ...
 
+    @property
+    def alpha(self) -> float: ...
+
 
 class DrawnGlaze(Protocol):
     """A glaze with a gradient drawn again over a shade's pieces
@@ -464,6 +467,8 @@ def _add_pieces(
         el = _path(layer, css, name, look, d)
         el.set("data-tone", piece.tone)
         el.set("data-paint", piece.base)
+        if piece.alpha < 1.0:  # a faded paint's tone, over the page's (what recolor composites again)
+            el.set("data-alpha", f"{piece.alpha:g}")
         if piece.glazes:  # what svgshade recolor composites over a new palette's tone colour
             el.set("data-glaze", ",".join(g.recorded for g in piece.glazes))
 

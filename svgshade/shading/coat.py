@@ -5,6 +5,9 @@ dark overlay that greys the hues and darkens the outlines. A tone that crosses s
 (a shade across hair and skin, or across a form's colour bands) is split where the paints meet,
 and each piece takes its own paint's tone colour from the :class:`~svgshade.colour.Palette`
 (or its model). Over unpainted canvas (line art on the page) the base is the page's white.
+A flat paint that is translucent over bare canvas (a faded layer's, a tint's:
+``Painted.over_canvas``) lies over the page, and both take the tone: each piece is the paint's
+tone colour composited at the paint's opacity over the page's tone colour (:func:`faded`).
 
 Past the paper: the shading lies on top of the drawing, so an opaque piece would hide the
 glazes the artist painted over the paint (a gloss, a glow, a blush: flat translucent fills).
@@ -24,7 +27,7 @@ import numpy as np
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
-from ..colour import Glaze, Palette, glazed
+from ..colour import PAGE, Glaze, Palette, faded, glazed
 from ..drawing import Shape
 from ..geometry import overlay
 from ..geometry.areas import InkMap
@@ -35,8 +38,6 @@ from ..paint import HEX_COLOUR
 from .engine import Shade
 from .shadow import Shadow
 
-#: The base of a piece over unpainted canvas: the page.
-PAGE = "#ffffff"
 #: Pieces smaller than this share of their tone are the seams between paints' outlines.
 PIECE_CRUMB = 1e-4
 
@@ -49,7 +50,8 @@ class PaintedPiece:
     (root user units). Over a gradient, ``gradient`` is that gradient placed where the
     shape's own lies, painted with ``stop_colours``: each stop's tone colour. ``glazes`` are
     the flat translucent fills drawn over the paint there, in painter's order: ``colour`` is
-    the tone colour with them composited over it."""
+    the tone colour with them composited over it. ``alpha`` is the paint's own: below 1 for a
+    translucent paint over bare canvas, whose tone colour is composited over the page's first."""
 
     tone: str
     base: str
@@ -58,6 +60,7 @@ class PaintedPiece:
     gradient: PlacedGradient | None = None
     stop_colours: tuple[str, ...] = ()
     glazes: tuple[Glaze, ...] = ()
+    alpha: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -128,9 +131,11 @@ def painted_pieces(shade: Shade | Shadow, inkmap: InkMap, palette: Palette) -> l
         over, rest = _over_paints(region, inkmap, floor)
         for fill, piece in over:
             assert fill.paint is not None  # _over_paints takes painted fills only
-            colour = fill.paint[0]  # the paint is (fill, alpha): opaque here
+            # The paint is (fill, alpha): opaque, or a flat paint over bare canvas
+            # (Painted.over_canvas), whose tone the page's shows through.
+            colour, alpha = fill.paint
             if HEX_COLOUR.fullmatch(colour) is not None:
-                pieces += _glazed_pieces(tone, colour.lower(), palette, piece, inkmap, floor)
+                pieces += _glazed_pieces(tone, colour.lower(), palette, piece, inkmap, floor, alpha)
             else:
                 pieces.append(_over_gradient(tone, colour, fill.shape, palette, piece))
         if not rest.is_empty:
@@ -139,11 +144,11 @@ def painted_pieces(shade: Shade | Shadow, inkmap: InkMap, palette: Palette) -> l
 
 
 def _glazed_pieces(
-    tone: str, base: str, palette: Palette, piece: BaseGeometry, inkmap: InkMap, floor: float
+    tone: str, base: str, palette: Palette, piece: BaseGeometry, inkmap: InkMap, floor: float, alpha: float = 1.0
 ) -> list[PaintedPiece]:
-    """``piece`` of ``tone`` over the flat paint ``base``, split where flat glazes lie over it,
-    each part in the tone colour with its glazes composited over it (pieces under ``floor``
-    dropped): one piece where none does, the common case."""
+    """``piece`` of ``tone`` over the flat paint ``base`` (of opacity ``alpha``), split where
+    flat glazes lie over it, each part in the tone colour with its glazes composited over it
+    (pieces under ``floor`` dropped): one piece where none does, the common case."""
     candidates = sorted(inkmap.fill_tree.query(piece, predicate="intersects").tolist())  # painter's order
     over = [(inkmap.fills[i], glaze) for i in candidates if (glaze := _flat_glaze(inkmap.fills[i])) is not None]
     parts: list[tuple[tuple[Glaze, ...], BaseGeometry]] = [((), piece)]
@@ -159,7 +164,11 @@ def _glazed_pieces(
             split += [(g, p) for g, p in (((*glazes, glaze), inside), (glazes, outside)) if not p.is_empty]
         parts = split
     colour = palette.colour(base, tone)
-    return [PaintedPiece(tone, base, glazed(colour, glazes), part, glazes=glazes) for glazes, part in parts]
+    if alpha < 1.0:
+        colour = faded(colour, palette.colour(PAGE, tone), alpha)
+    return [
+        PaintedPiece(tone, base, glazed(colour, glazes), part, glazes=glazes, alpha=alpha) for glazes, part in parts
+    ]
 
 
 def _flat_glaze(fill: Painted) -> Glaze | None:

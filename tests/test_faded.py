@@ -1,0 +1,161 @@
+"""Faded drawings: a group's ``opacity`` (a faded layer, a Lottie fade-in, an Inkscape layer's
+opacity) and translucent paint over bare canvas.
+
+A renderer composites a group before fading it, and nested opacities multiply. Translucent paint
+over nothing veils nothing: the eye sees its own colour on the page, so it is a paint of its own,
+and within a faded group a shape opaque of its own hides the ones under it. Before, every shape
+of a faded drawing was a veil over nothing, and the drawing had no area to click.
+
+The oracles: resvg's own compositing for the opacities, and the same drawing unfaded for the
+areas and the shades (fading a drawing changes its colours, not its forms).
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+from lxml import etree
+
+import svgshade
+from helpers import FIXTURES, iou, svg_text
+from svgshade.colour import PAGE, ToneModel, faded
+from svgshade.geometry.catalog import list_areas
+from svgshade.io.render import render
+from svgshade.io.safexml import parse_svg_bytes
+
+SUN = svgshade.Sun(135, 40)
+#: Three red squares in a group of 0.8 in a group of 0.5: the first and second of opacity 0.5 of
+#: their own (an attribute, a style), the third of none.
+NESTED = (
+    '<g opacity="0.5"><g opacity="0.8">'
+    '<rect x="0" width="10" height="10" fill="#f00" opacity="0.5"/>'
+    '<rect x="20" width="10" height="10" fill="#f00" style="opacity:0.5"/>'
+    '<rect x="40" width="10" height="10" fill="#f00"/>'
+    "</g></g>"
+)
+
+
+def test_nested_opacities_multiply_as_resvg_composites_them(tmp_path):
+    path = tmp_path / "nested.svg"
+    path.write_text(svg_text(NESTED, viewbox="0 0 60 10"))
+    shapes = svgshade.read_svg(path).shapes
+    pixels = render(path.read_bytes(), 60)  # RGBA, one pixel a unit, over no page
+    for shape, x in zip(shapes, (5, 25, 45), strict=True):
+        assert shape.fill_alpha == pytest.approx(pixels[5, x, 3] / 255.0, abs=1.5 / 255)
+    assert [round(s.fill_alpha, 6) for s in shapes] == [0.2, 0.2, 0.4]
+    assert [round(s.group_alpha, 6) for s in shapes] == [0.4, 0.4, 0.4]
+
+
+def faded_copy(text: str, opacity: float = 0.85) -> str:
+    """``text`` (an SVG) with everything it draws in one group of ``opacity``."""
+    start = re.search(r"<svg[^>]*>", text)
+    assert start is not None
+    end = text.rindex("</svg>")
+    return f'{text[: start.end()]}<g opacity="{opacity}">{text[start.end() : end]}</g></svg>'
+
+
+@pytest.mark.parametrize(
+    "fixture",
+    [
+        "twemoji/1f431.svg",  # flat stacked fills: eyes, nose and mouth over the face
+        "streamline/pear.svg",  # outlined, a ground shadow of opacity .15 of its own, bands
+        "openmoji/1F600.svg",  # line art over colour fills
+    ],
+)
+def test_a_faded_drawing_has_the_areas_and_shades_of_the_drawing_unfaded(tmp_path, fixture):
+    source = FIXTURES / fixture
+    faded_path = tmp_path / "faded.svg"
+    faded_path.write_text(faded_copy(source.read_text()))
+    plain, fading = (svgshade.Analysis(svgshade.read_svg(p)) for p in (source, faded_path))
+    listed, listed_faded = list_areas(plain), list_areas(fading)
+    assert len(listed) == len(listed_faded) > 1
+    for a, b in zip(listed, listed_faded, strict=True):
+        assert b.size == pytest.approx(a.size, rel=1e-6)
+        assert b.point == pytest.approx(a.point, abs=1e-6)
+    for entry in listed[:3]:
+        shade = svgshade.build_shade(plain, SUN, entry.point).geometry
+        faded_shade = svgshade.build_shade(fading, SUN, entry.point).geometry
+        assert shade.is_empty == faded_shade.is_empty
+        assert shade.is_empty or iou(shade, faded_shade) > 0.999
+
+
+def test_translucent_paint_alone_is_a_paint_and_a_glaze_over_paint_stays_a_veil(tmp_path):
+    path = tmp_path / "glass.svg"
+    path.write_text(
+        svg_text(
+            '<circle cx="60" cy="100" r="40" fill="#8cf" fill-opacity="0.5"/>'  # over nothing
+            '<rect x="120" y="60" width="70" height="80" fill="#fc8"/>'
+            '<circle cx="180" cy="100" r="30" fill="#fff" fill-opacity="0.5"/>',  # half over the rect
+            viewbox="0 0 240 200",
+        )
+    )
+    inkmap = svgshade.Analysis(svgshade.read_svg(path)).inkmap()
+    alone, _, glaze = inkmap.fills
+    assert alone.over_canvas
+    assert not alone.translucent
+    assert glaze.translucent
+    assert not glaze.over_canvas
+    assert inkmap.area_at((60, 100)).polygon.area == pytest.approx(np.pi * 40**2, rel=0.01)
+    with pytest.raises(svgshade.SeedError, match="over no opaque paint"):
+        inkmap.area_at((200, 100))  # the glaze where it runs past the rect, over nothing
+
+
+PAINT = "#e8a33d"
+FACE = f'<circle cx="100" cy="100" r="70" fill="{PAINT}"/><circle cx="80" cy="80" r="10" fill="#ffffff"/>'
+
+
+def shaded(tmp_path, run, body: str, *extra: str) -> bytes:
+    drawing, out = tmp_path / "in.svg", tmp_path / "out.svg"
+    drawing.write_text(svg_text(body))
+    code, _, err = run("shade", drawing, "-o", out, "--sun", "135,40", "--seed", "120,120", *extra)
+    assert code == 0, err
+    return out.read_bytes()
+
+
+def pieces(data: bytes) -> list[etree._Element]:
+    return parse_svg_bytes(data, "out.svg").getroot().xpath("//*[@class='svgshade-shade']")
+
+
+@pytest.mark.parametrize("opacity", [0.9, 0.3])
+def test_a_faded_paints_tone_lies_over_the_pages_as_the_paint_lies_over_the_page(tmp_path, run, opacity):
+    """A faded character's shade is as faded as its paint (the page's tone showing through at
+    0.1), and a faint tint's is the page's shade, tinted: the tone colour composited at the
+    paint's opacity over the page's tone colour, written opaque, the opacity recorded."""
+    data = shaded(tmp_path, run, f'<g opacity="{opacity}">{FACE}</g>', "--tones", "shadow2,highlight")
+    model = ToneModel()
+    found = pieces(data)
+    assert {p.get("data-tone") for p in found} == {"shadow", "shadow2", "highlight"}
+    for piece in found:
+        tone = piece.get("data-tone", "")
+        colour = faded(model.colour(PAINT, tone), model.colour(PAGE, tone), opacity)
+        assert piece.get("data-paint") == PAINT
+        assert piece.get("data-alpha") == f"{opacity:g}"
+        assert f"fill:{colour};fill-opacity:1;" in piece.get("style", "")
+    # Against resvg: where the shade lies, the output is the page's tone under the paint's
+    # tone at the paint's opacity, as a hand-painted stack of the two renders.
+    plain = shaded(tmp_path, run, f'<g opacity="{opacity}">{FACE}</g>')  # no tone over the shade
+    (shadow,) = pieces(plain)
+    hand = svg_text(
+        f'<path d="{shadow.get("d")}" fill="{model.colour(PAGE, "shadow")}"/>'
+        f'<path d="{shadow.get("d")}" fill="{model.colour(PAINT, "shadow")}" fill-opacity="{opacity}"/>'
+    )
+    ours, truth = render(plain, 200).astype(int), render(hand.encode(), 200).astype(int)
+    inside = render(svg_text(f'<path d="{shadow.get("d")}" fill="#000"/>').encode(), 200)[..., 3] == 255
+    inside[:, :-1] &= inside[:, 1:]  # off the piece's antialiased edge
+    assert inside.sum() > 500
+    assert np.abs(ours[inside][:, :3] - truth[inside][:, :3]).max() <= 2
+
+
+def test_recolor_composites_a_faded_paints_tones_again_byte_for_byte(tmp_path, run):
+    night = tmp_path / "night.yaml"
+    night.write_text(f'"{PAINT}": {{shadow: "#3b4a78", shadow2: "#242d52", highlight: "#c0c8e8"}}\n')
+    body, args = f'<g opacity="0.8">{FACE}</g>', ("--tones", "shadow2,highlight")
+    shaded(tmp_path, run, body, *args)
+    (tmp_path / "out.svg").rename(tmp_path / "day.svg")
+    at_night = shaded(tmp_path, run, body, *args, "--palette", str(night))
+    assert all(p.get("data-alpha") == "0.8" for p in pieces(at_night))
+    code, _, err = run("recolor", tmp_path / "day.svg", "--palette", night, "-o", tmp_path / "recoloured.svg")
+    assert code == 0, err
+    assert (tmp_path / "recoloured.svg").read_bytes() == at_night
