@@ -576,10 +576,12 @@ class InkMap:
         """
         assert top.paint is not None
         back: _Piece = (top.paint, area.polygon)  # the painted area is its paint's piece
-        under = [b for b in self._touching_tones(*back) if self._bands_over(b, [back])]
+        touching = self._touching_tones(*back)
+        under = [b for b in touching if self._bands_over(b, [back])]
         if under:  # the click is on a band: the part is found from the piece it lies over
             back = max(under, key=lambda b: b[1].area)
-        bands = self._bands_over(back, self._touching_tones(*back))
+            touching = self._touching_tones(*back)
+        bands = self._bands_over(back, touching)
         whole = back[1].area + sum(g.area for _, g in bands)  # visible pieces of paints: disjoint
         bands = [b for b in bands if b[1].area >= BAND_FRACTION * whole]
         if not bands or back[1].area < BAND_FRACTION * whole:

@@ -148,6 +148,18 @@ def fill_opaque(shape: Shape) -> bool:
     return shape.fill_alpha >= OPAQUE and (shape.fill is None or stops_opaque(shape.fill))
 
 
+def flat_translucent(shape: Shape) -> bool:
+    """Whether a shape's fill is one flat colour painted translucent, unfiltered: a glaze over
+    the paint under it (:mod:`svgshade.shading.coat`), or a paint of its own over bare canvas
+    (:func:`_over_canvas`). A gradient has no one colour, and a blurred fill no known edge."""
+    return (
+        shape.fill is not None
+        and HEX_COLOUR.fullmatch(shape.fill) is not None
+        and 0.0 < shape.fill_alpha < OPAQUE
+        and not shape.filtered
+    )
+
+
 def _outline_samples(geometry: BaseGeometry) -> np.ndarray:
     """About :data:`EDGE_SAMPLES` points (n, 2) along ``geometry``'s rings, evenly spaced or
     closer (each ring's own vertices among them)."""
@@ -385,10 +397,11 @@ def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> lis
     on_canvas = _over_canvas([shape for _, shape in shapes], fills, strokes, tolerance)
     geometries, queries = [], []
     for i, ((_, shape), fill, stroke) in enumerate(zip(shapes, fills, strokes, strict=True)):
-        cover = _cover(shape, fill, stroke, i in on_canvas)
+        over_canvas = i in on_canvas
+        cover = _cover(shape, fill, stroke, over_canvas)
         whole = [g for g in (fill, stroke) if not g.is_empty]
         geometries.append(cover)
-        queries.append([cover] if whole and _covers_all(shape, fill, stroke, i in on_canvas) else whole)
+        queries.append([cover] if whole and _covers_all(shape, fill, stroke, over_canvas) else whole)
     covers = _Covers(geometries, queries)
     painted = []
     for i, ((order, shape), fill, stroke) in enumerate(zip(shapes, fills, strokes, strict=True)):
@@ -411,19 +424,10 @@ def _over_canvas(
     translucent fills, and as veils it had no area to click. A renderer composites such a group
     before fading it, so within it a shape opaque of its own hides the ones under it: a fill is
     over canvas when nothing drawn before its faded group (:func:`_faded_runs`) lies under it,
-    and, where earlier shapes of the group do, when it is opaque of its own. Only flat,
-    unfiltered fills are: a gradient that fades is a glow or a soft shading layer, whose edge
-    :attr:`Painted.edge_seen` reads, and a blurred fill has no known edge."""
-    candidates = [
-        i
-        for i, shape in enumerate(shapes)
-        if not fills[i].is_empty
-        and not fill_opaque(shape)
-        and shape.fill_alpha > 0.0
-        and not shape.filtered
-        and shape.fill is not None
-        and HEX_COLOUR.fullmatch(shape.fill) is not None
-    ]
+    and, where earlier shapes of the group do, when it is opaque of its own. Only flat
+    translucent fills are (:func:`flat_translucent`): a gradient that fades is a glow or a soft
+    shading layer, whose edge :attr:`Painted.edge_seen` reads."""
+    candidates = [i for i, shape in enumerate(shapes) if not fills[i].is_empty and flat_translucent(shape)]
     if not candidates:
         return set()
     run_start = _faded_runs(shapes)
@@ -432,11 +436,13 @@ def _over_canvas(
     found = set()
     for i in candidates:
         floor = tolerance * fills[i].length  # an edge shared with a neighbour, flattened apart: no overlap
-        under = [j for j, g in (drawn[k] for k in tree.query(fills[i], predicate="intersects").tolist())
-                 if j < i and overlay.intersection(fills[i], g).area > floor]  # fmt: skip
-        if any(j < run_start[i] for j in under):
+        near = (drawn[k] for k in sorted(tree.query(fills[i], predicate="intersects").tolist()))  # in painter's order
+        # The lowest shape under it says all: drawn before its group or not (a glaze over a
+        # tiled floor is not cut against every tile).
+        lowest = next((j for j, g in near if j < i and overlay.intersection(fills[i], g).area > floor), None)
+        if lowest is not None and lowest < run_start[i]:
             continue  # over paint drawn before its group: a veil over it
-        if under and shapes[i].fill_alpha < OPAQUE * shapes[i].group_alpha:
+        if lowest is not None and shapes[i].fill_alpha < OPAQUE * shapes[i].group_alpha:
             continue  # translucent of its own over its group's shapes: a veil over them
         found.add(i)
     return found

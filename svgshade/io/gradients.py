@@ -20,7 +20,7 @@ import svgelements as se
 from lxml import etree
 
 from ..drawing import Shape
-from .namespaces import SVG_NS, href_of
+from .namespaces import SVG_NS, declared, href_of
 
 _GEOMETRY = {
     "linearGradient": ("x1", "y1", "x2", "y2"),
@@ -30,15 +30,6 @@ _COMMON = ("gradientUnits", "gradientTransform", "spreadMethod")
 #: href chains longer than this are cut (a loop, or a hostile file).
 MAX_CHAIN = 32
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
-
-
-def _style(element: etree._Element, name: str) -> str | None:
-    """A presentation value from the style attribute, else the attribute itself."""
-    for part in (element.get("style") or "").split(";"):
-        key, _, value = part.partition(":")
-        if key.strip() == name:
-            return value.strip()
-    return element.get(name)
 
 
 def _colour(raw: str | None) -> str:
@@ -77,8 +68,8 @@ def _stops(element: etree._Element) -> list[str]:
         if not isinstance(stop.tag, str) or etree.QName(stop).localname != "stop":
             continue
         value = _offset(stop.get("offset"))
-        opacity = _number(_style(stop, "stop-opacity")) or "1"
-        stops.append(f"{value:.6g} {_colour(_style(stop, 'stop-color'))} {opacity}")
+        opacity = _number(declared(stop, "stop-opacity")) or "1"
+        stops.append(f"{value:.6g} {_colour(declared(stop, 'stop-color'))} {opacity}")
     return stops
 
 

@@ -1,4 +1,5 @@
-"""The XML namespaces svgshade reads and writes, and how an element names another."""
+"""The XML namespaces svgshade reads and writes, how an element names another, and what it
+declares in its style or its attributes."""
 
 from __future__ import annotations
 
@@ -21,6 +22,17 @@ def href_of(element: etree._Element) -> str:
     """What ``element`` names by ``href``, else by ``xlink:href``: the first of them set and
     not empty; empty for neither."""
     return next((value for value in (element.get(h) for h in HREFS) if value), "")
+
+
+def declared(element: etree._Element, name: str) -> str | None:
+    """The value ``element`` declares for the presentation property ``name``: its ``style``'s
+    (the last declaration, as CSS takes it), else its attribute's; None for neither."""
+    found = None
+    for part in (element.get("style") or "").split(";"):
+        key, colon, value = part.partition(":")
+        if colon and key.strip() == name:
+            found = value.strip()
+    return found if found is not None else element.get(name)
 
 
 def use_target(element: etree._Element) -> str | None:

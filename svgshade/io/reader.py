@@ -30,6 +30,7 @@ from .flatten import drawing_tolerance, flatten_path
 from .gradients import paint_value
 from .layers import LABEL, MARKS_LAYER, detach, is_shading_layer, layer_label
 from .limits import MAX_COORDINATE
+from .namespaces import declared
 from .pathdata import with_tiny_arcs_rescaled
 from .safexml import parse_svg_bytes, read_limited
 
@@ -315,6 +316,7 @@ def drawing_from_tree(
     shapes: list[Shape] = []
     marks: list[Mark] = []
     points = 0
+    opacity_chains: dict[etree._Element, _Chain] = {}  # each group's, for the shapes under it
     for element in svg.elements():
         if not isinstance(element, se.Shape) or isinstance(element, se.Group):
             continue
@@ -337,7 +339,8 @@ def drawing_from_tree(
             continue
         index = element.values.get(_INDEX)
         node = elements[int(index)] if index is not None else None
-        shape = _shape(element, subpaths, closed, chain, space, source, line, by_id, _opacities(element.values, node))
+        opacities = _opacities(element.values, node, opacity_chains)
+        shape = _shape(element, subpaths, closed, chain, space, source, line, by_id, opacities)
         group_index = element.values.get(_GROUPS)
         if group_index is not None:
             shape = replace(shape, groups=group_chains[int(group_index)])
@@ -539,34 +542,62 @@ def _alpha(color: se.Color | None) -> float:
 _REFERENCED = frozenset({"defs", "symbol", "clipPath", "mask", "pattern", "marker"})
 
 
-def _opacities(values: dict[str, object], node: etree._Element | None) -> tuple[float, float]:
+@dataclass(frozen=True)
+class _Chain:
+    """What an element and its ancestors declare of ``opacity``: whether one of them is
+    referenced (:data:`_REFERENCED`), the nearest declared (``None``: none is), and the
+    product of all of them."""
+
+    referenced: bool = False
+    nearest: float | None = None
+    product: float = 1.0
+
+
+def _chain(element: etree._Element | None, chains: dict[etree._Element, _Chain]) -> _Chain:
+    """``element``'s :class:`_Chain`, kept in ``chains`` (the read's, one entry a group): the
+    shapes of a group share their groups' chain."""
+    if element is None:
+        return _Chain()
+    found = chains.get(element)
+    if found is None:
+        outer, own = _chain(element.getparent(), chains), _declared_opacity(element)
+        found = _Chain(
+            outer.referenced or etree.QName(element).localname in _REFERENCED,
+            outer.nearest if own is None else own,
+            outer.product * (1.0 if own is None else own),
+        )
+        chains[element] = found
+    return found
+
+
+def _opacities(
+    values: dict[str, object], node: etree._Element | None, chains: dict[etree._Element, _Chain]
+) -> tuple[float, float]:
     """A shape's opacity, and what of it its groups give (a faded layer's), 0..1.
 
     ``opacity`` is no inherited property: a group's composites the group, and nested ones
     multiply. svgelements hands the nearest one declared down instead (``values``), so that a
     shape of its own opacity in a faded group lost the group's. So the product is read off the
-    element ``node`` (the working copy's) and its ancestors. A shape a ``<use>`` clones (its
-    element in ``<defs>``) keeps svgelements' reading, which has the ``<use>``'s; so does one
-    whose opacity is not its own chain's (a stylesheet's)."""
+    element ``node`` (the working copy's) and its ancestors (their :class:`_Chain`, kept in
+    ``chains``). A shape a ``<use>`` clones (its element in ``<defs>``) keeps svgelements'
+    reading, which has the ``<use>``'s; so does one whose opacity is not its own chain's (a
+    stylesheet's)."""
     handed = min(max(_float(values.get("opacity"), 1.0), 0.0), 1.0)
-    if node is None or any(etree.QName(a).localname in _REFERENCED for a in node.iterancestors()):
+    groups = _chain(None if node is None else node.getparent(), chains)
+    if node is None or groups.referenced:
         return handed, 1.0
     own = _declared_opacity(node)
-    declared = [d for d in map(_declared_opacity, node.iterancestors()) if d is not None]
-    nearest = own if own is not None else (declared[0] if declared else 1.0)
+    nearest = own if own is not None else (groups.nearest if groups.nearest is not None else 1.0)
     if abs(nearest - handed) > 1e-9:
         # Not the opacity this element's own chain hands down: a stylesheet's, or a <use>'s
         # that clones an element drawn elsewhere too. svgelements' reading stands.
         return handed, 1.0
-    groups = math.prod(declared)
-    return (1.0 if own is None else own) * groups, groups
+    return (1.0 if own is None else own) * groups.product, groups.product
 
 
 def _declared_opacity(element: etree._Element) -> float | None:
-    """The ``opacity`` an element declares (its ``style``'s before its attribute's), 0..1."""
-    declared = [d.split(":", 1) for d in str(element.get("style", "")).split(";") if ":" in d]
-    styled = [v for k, v in declared if k.strip() == "opacity"]
-    raw = styled[-1] if styled else element.get("opacity")
+    """The ``opacity`` an element declares, 0..1 (None: it declares none)."""
+    raw = declared(element, "opacity")
     return None if raw is None else min(max(_float(raw, 1.0), 0.0), 1.0)
 
 

@@ -32,7 +32,7 @@ from ..drawing import Shape
 from ..geometry import overlay
 from ..geometry.areas import InkMap
 from ..geometry.overlay import joined_polygons
-from ..geometry.visible import Painted
+from ..geometry.visible import Painted, flat_translucent
 from ..io.gradients import PlacedGradient
 from ..paint import HEX_COLOUR
 from .engine import Shade
@@ -173,12 +173,10 @@ def _glazed_pieces(
 
 def _flat_glaze(fill: Painted) -> Glaze | None:
     """``fill`` as a glaze, when it is one of one colour: translucent, flat, unfiltered."""
-    if not fill.translucent or fill.paint is None or fill.shape.filtered:
-        return None
+    if not fill.translucent or fill.paint is None or not flat_translucent(fill.shape):
+        return None  # opaque, or a gradient (one that fades is translucent at alpha 1): no one colour
     colour, alpha = fill.paint
-    if HEX_COLOUR.fullmatch(colour) is None or not 0.0 < alpha < 1.0:
-        return None  # a gradient (one that fades is translucent at alpha 1): no one colour
-    return Glaze(colour.lower(), alpha)
+    return Glaze(colour.lower(), alpha) if alpha > 0.0 else None  # alphas are kept to 3 decimals
 
 
 def _over_paints(
