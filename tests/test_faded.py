@@ -26,6 +26,8 @@ from svgshade.io.render import render
 from svgshade.io.safexml import parse_svg_bytes
 
 SUN = svgshade.Sun(135, 40)
+#: A background's colour, under a faded drawing.
+SKY = "#cfe8ff"
 #: Three red squares in a group of 0.8 in a group of 0.5: the first and second of opacity 0.5 of
 #: their own (an attribute, a style), the third of none.
 NESTED = (
@@ -48,12 +50,20 @@ def test_nested_opacities_multiply_as_resvg_composites_them(tmp_path):
     assert [round(s.group_alpha, 6) for s in shapes] == [0.4, 0.4, 0.4]
 
 
-def faded_copy(text: str, opacity: float = 0.85) -> str:
-    """``text`` (an SVG) with everything it draws in one group of ``opacity``."""
+def faded_copy(text: str, opacity: float = 0.85, under: str = "") -> str:
+    """``text`` (an SVG) with everything it draws in one group of ``opacity``, drawn over ``under``."""
     start = re.search(r"<svg[^>]*>", text)
     assert start is not None
     end = text.rindex("</svg>")
-    return f'{text[: start.end()]}<g opacity="{opacity}">{text[start.end() : end]}</g></svg>'
+    return f'{text[: start.end()]}{under}<g opacity="{opacity}">{text[start.end() : end]}</g></svg>'
+
+
+def sky_of(text: str) -> str:
+    """A background for ``text`` (an SVG): a rectangle over its whole viewBox."""
+    viewbox = re.search(r'<svg[^>]*viewBox="([^"]+)"', text)
+    assert viewbox is not None
+    x, y, w, h = viewbox.group(1).replace(",", " ").split()
+    return f'<rect x="{x}" y="{y}" width="{w}" height="{h}" fill="{SKY}"/>'
 
 
 @pytest.mark.parametrize(
@@ -64,10 +74,16 @@ def faded_copy(text: str, opacity: float = 0.85) -> str:
         "openmoji/1F600.svg",  # line art over colour fills
     ],
 )
-def test_a_faded_drawing_has_the_areas_and_shades_of_the_drawing_unfaded(tmp_path, fixture):
-    source = FIXTURES / fixture
-    faded_path = tmp_path / "faded.svg"
-    faded_path.write_text(faded_copy(source.read_text()))
+@pytest.mark.parametrize("background", [False, True], ids=["over the page", "over a background"])
+def test_a_faded_drawing_has_the_areas_and_shades_of_the_drawing_unfaded(tmp_path, fixture, background):
+    """Over a background, the faded group is one veil over it: its shapes keep their own
+    stacking (an eye is the face's detail), where before each was a veil over the background
+    and every area listed was the background's."""
+    text = (FIXTURES / fixture).read_text()
+    source, faded_path = tmp_path / "plain.svg", tmp_path / "faded.svg"
+    sky = sky_of(text) if background else ""
+    source.write_text(faded_copy(text, 1.0, sky))  # in a group of 1: drawn as it is
+    faded_path.write_text(faded_copy(text, under=sky))
     plain, fading = (svgshade.Analysis(svgshade.read_svg(p)) for p in (source, faded_path))
     listed, listed_faded = list_areas(plain), list_areas(fading)
     assert len(listed) == len(listed_faded) > 1
@@ -93,10 +109,10 @@ def test_translucent_paint_alone_is_a_paint_and_a_glaze_over_paint_stays_a_veil(
     )
     inkmap = svgshade.Analysis(svgshade.read_svg(path)).inkmap()
     alone, _, glaze = inkmap.fills
-    assert alone.over_canvas
+    assert alone.own_paint
     assert not alone.translucent
     assert glaze.translucent
-    assert not glaze.over_canvas
+    assert not glaze.own_paint
     assert inkmap.area_at((60, 100)).polygon.area == pytest.approx(np.pi * 40**2, rel=0.01)
     with pytest.raises(svgshade.SeedError, match="over no opaque paint"):
         inkmap.area_at((200, 100))  # the glaze where it runs past the rect, over nothing
@@ -104,6 +120,36 @@ def test_translucent_paint_alone_is_a_paint_and_a_glaze_over_paint_stays_a_veil(
 
 PAINT = "#e8a33d"
 FACE = f'<circle cx="100" cy="100" r="70" fill="{PAINT}"/><circle cx="80" cy="80" r="10" fill="#ffffff"/>'
+GRASS = "#7fb069"
+#: A background of two colours, met along y = 130: the sky above, the grass below.
+SKY_AND_GRASS = f'<rect width="200" height="130" fill="{SKY}"/><rect y="130" width="200" height="70" fill="{GRASS}"/>'
+
+
+@pytest.mark.parametrize(("opacity", "layer"), [(0.85, True), (0.4, False)], ids=["a faded layer", "a faint veil"])
+def test_a_faded_group_over_paint_is_a_layer_of_its_own_and_a_faint_one_a_veil(tmp_path, opacity, layer):
+    """A faded character over a background keeps its own stacking: the eye is the face's
+    detail, and the face is an area of its own whatever lies under it; the background shows
+    through it. A faint group over paint (Noto's shading layers, Fluent's motion ghosts) is a
+    veil over it, as a glaze is: the area there is the background's."""
+    path = tmp_path / "layer.svg"
+    path.write_text(svg_text(f'{SKY_AND_GRASS}<g opacity="{opacity}">{FACE}</g>'))
+    inkmap = svgshade.Analysis(svgshade.read_svg(path)).inkmap()
+    sky, grass, face, eye = inkmap.fills
+    assert (face.own_paint, eye.own_paint) == (layer, layer)
+    assert face.translucent is not layer
+    area = inkmap.area_at((120, 120))
+    if layer:
+        assert [s.colour for s in face.seen_through] == [GRASS, SKY]  # the topmost first
+        assert sum(s.geometry.area for s in face.seen_through) == pytest.approx(face.fill.area)
+        assert not eye.seen_through[0].geometry.intersects(grass.fill)  # the eye lies over the sky only
+        assert area.outline.area == pytest.approx(face.fill.area, rel=1e-9)
+        assert [d.area for d in area.details] == pytest.approx([eye.fill.area], rel=1e-9)
+        assert sky.visible_fill.intersection(face.fill).area == pytest.approx(0, abs=1e-6)
+    else:
+        assert face.seen_through == eye.seen_through == ()
+        # The sky's, seen through the veil (whose edge bounds it, as a translucent edge does).
+        assert area.polygon.difference(sky.visible_fill).area == pytest.approx(0, abs=1e-6)
+        assert area.polygon.difference(face.fill).area == pytest.approx(0, abs=1e-6)
 
 
 def shaded(tmp_path, run, body: str, *extra: str) -> bytes:
@@ -148,14 +194,51 @@ def test_a_faded_paints_tone_lies_over_the_pages_as_the_paint_lies_over_the_page
     assert np.abs(ours[inside][:, :3] - truth[inside][:, :3]).max() <= 2
 
 
-def test_recolor_composites_a_faded_paints_tones_again_byte_for_byte(tmp_path, run):
+@pytest.mark.parametrize("under", ["", SKY_AND_GRASS], ids=["over the page", "over a background"])
+def test_recolor_composites_a_faded_paints_tones_again_byte_for_byte(tmp_path, run, under):
     night = tmp_path / "night.yaml"
     night.write_text(f'"{PAINT}": {{shadow: "#3b4a78", shadow2: "#242d52", highlight: "#c0c8e8"}}\n')
-    body, args = f'<g opacity="0.8">{FACE}</g>', ("--tones", "shadow2,highlight")
+    body, args = f'{under}<g opacity="0.8">{FACE}</g>', ("--tones", "shadow2,highlight")
     shaded(tmp_path, run, body, *args)
     (tmp_path / "out.svg").rename(tmp_path / "day.svg")
     at_night = shaded(tmp_path, run, body, *args, "--palette", str(night))
     assert all(p.get("data-alpha") == "0.8" for p in pieces(at_night))
+    assert {p.get("data-under") for p in pieces(at_night)} == ({SKY, GRASS} if under else {None})
     code, _, err = run("recolor", tmp_path / "day.svg", "--palette", night, "-o", tmp_path / "recoloured.svg")
     assert code == 0, err
     assert (tmp_path / "recoloured.svg").read_bytes() == at_night
+
+
+def test_a_faded_paints_tone_over_a_background_lies_over_the_backgrounds_tone(tmp_path, run):
+    """A faded character over a background of two colours: each tone piece is split where the
+    background's colours meet under it, and painted in the paint's tone composited at its
+    opacity over the tone of the background there, the background recorded; against resvg,
+    as a hand-painted stack of the two."""
+    opacity = 0.8
+    data = shaded(tmp_path, run, f'{SKY_AND_GRASS}<g opacity="{opacity}">{FACE}</g>', "--tones", "shadow2")
+    model = ToneModel()
+    found = pieces(data)
+    assert {(p.get("data-tone"), p.get("data-under")) for p in found} == {
+        (tone, under) for tone in ("shadow", "shadow2") for under in (SKY, GRASS)
+    }
+    hand = ""
+    for piece in found:
+        tone, under = piece.get("data-tone", ""), piece.get("data-under", "")
+        colour = faded(model.colour(PAINT, tone), model.colour(under, tone), opacity)
+        assert (piece.get("data-paint"), piece.get("data-alpha")) == (PAINT, f"{opacity:g}")
+        assert f"fill:{colour};fill-opacity:1;" in piece.get("style", "")
+        hand += f'<path d="{piece.get("d")}" fill="{model.colour(under, tone)}"/>'
+        hand += f'<path d="{piece.get("d")}" fill="{model.colour(PAINT, tone)}" fill-opacity="{opacity}"/>'
+    ours, truth = render(data, 200).astype(int), render(svg_text(hand).encode(), 200).astype(int)
+    inside, edges = np.zeros(ours.shape[:2], dtype=bool), np.zeros(ours.shape[:2], dtype=bool)
+    for piece in found:  # off every piece's antialiased edge: a second shadow's over the shadow too
+        alpha = render(svg_text(f'<path d="{piece.get("d")}" fill="#000"/>').encode(), 200)[..., 3]
+        inside |= alpha == 255
+        edges |= (alpha > 0) & (alpha < 255)
+    edges[:, 1:] |= edges[:, :-1].copy()
+    edges[:, :-1] |= edges[:, 1:].copy()
+    edges[1:, :] |= edges[:-1, :].copy()
+    edges[:-1, :] |= edges[1:, :].copy()
+    inside &= ~edges
+    assert inside.sum() > 500
+    assert np.abs(ours[inside][:, :3] - truth[inside][:, :3]).max() <= 2

@@ -8,8 +8,9 @@ stops record their tone and the stop colour they were painted from. So only each
 ``style`` (and each such stop's colour) changes, in the bytes as they are, and the file is the
 one shading with that palette would have written, byte for byte. A piece under the artist's
 glazes records them (``data-glaze``): its colour is the new tone colour with them composited
-over it again. A piece over a faded paint (translucent over bare canvas) records the paint's
-opacity (``data-alpha``): its colour is the new tone colour composited over the page's again.
+over it again. A piece over a faded paint (a translucent paint of its own) records the paint's
+opacity (``data-alpha``), and the background that shows through it where that is not the page
+(``data-under``): its colour is the new tone colour composited over that one's again.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from ..paint import Paint
 _PIECE = re.compile(
     rb'(<path class="svgshade-shade" data-name="[^"]*" style=")([^"]*)(" d="[^"]*" '
     rb'data-tone="(shadow|shadow2|highlight|rim)" data-paint="(#[0-9a-f]{6})"'
-    rb'(?: data-alpha="([^"]*)")?(?: data-glaze="([^"]*)")?)'
+    rb'(?: data-alpha="([^"]*)")?(?: data-under="(#[0-9a-f]{6})")?(?: data-glaze="([^"]*)")?)'
 )
 
 
@@ -58,10 +59,11 @@ def recolored_bytes(data: bytes, palette: Palette) -> tuple[bytes, int]:
     def repaint(found: re.Match[bytes]) -> bytes:
         nonlocal count
         count += 1
-        tone, base, alpha, recorded = found.group(4).decode(), found.group(5).decode(), found.group(6), found.group(7)
+        tone, base, alpha, under, recorded = (found.group(k) for k in range(4, 9))
+        tone, base = tone.decode(), base.decode()
         colour = palette.colour(base, tone)
-        if alpha is not None:  # a faded paint's piece: its tone over the page's
-            colour = faded(colour, palette.colour(PAGE, tone), float(alpha))
+        if alpha is not None:  # a faded paint's piece: its tone over the page's, or the background's
+            colour = faded(colour, palette.colour(under.decode() if under else PAGE, tone), float(alpha))
         if recorded is not None:
             colour = glazed(colour, glazes_of(recorded.decode()))
         style = Paint(colour, 1.0).style().encode()

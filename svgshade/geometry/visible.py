@@ -39,6 +39,10 @@ from .outlines import meeting_outlines
 
 #: An alpha at or above this is opaque.
 OPAQUE = 0.999
+#: A faded group at this opacity or more over other paint is a faded layer: the eye reads its own
+#: stacking (its colours outweigh what shows through). Below it, it is a veil over that paint:
+#: Noto's shading layers (0.2), Fluent's motion ghosts over a shaking face (0.4-0.5).
+FADED_LAYER_ALPHA = 0.55
 #: Alphas are compared to this many decimals when telling paints apart.
 ALPHA_DECIMALS = 3
 
@@ -54,14 +58,26 @@ T = TypeVar("T")
 
 
 @dataclass(frozen=True, eq=False)
+class SeenThrough:
+    """A flat opaque paint drawn before a faded group, where it shows through a fill of the
+    group that is a paint of its own (:attr:`Painted.seen_through`): its colour (``#rrggbb``)
+    and where (root user units)."""
+
+    colour: str
+    geometry: BaseGeometry
+
+
+@dataclass(frozen=True, eq=False)
 class Painted:
     """One shape's painted geometry, whole and visible.
 
     ``order`` is its place in painter's order; ``fill`` and ``stroke`` are its
     whole fill and stroke ink (hidden parts included), ``visible_fill`` and
     ``visible_stroke`` what of them no opaque paint above covers (a shape's own
-    stroke covers its own fill). ``over_canvas``: a translucent flat fill with nothing
-    painted under it, which is a paint of its own (:func:`_over_canvas`).
+    stroke covers its own fill). ``own_paint``: a translucent flat fill that is a paint of its
+    own, not a veil (:func:`_own_paints`): over bare canvas, or a faded group's shape opaque of
+    its own. ``seen_through``: for one of the latter over paint drawn before its group, those
+    paints where they show through it (what lies outside them is over the page).
     """
 
     order: int
@@ -71,7 +87,8 @@ class Painted:
     visible_fill: BaseGeometry
     visible_stroke: BaseGeometry
     left_out: str | None = None  # GEOS failed on the shape, repairs and all (the line naming it): it paints nothing
-    over_canvas: bool = False
+    own_paint: bool = False
+    seen_through: tuple[SeenThrough, ...] = ()
 
     @cached_property
     def paint(self) -> PaintKey | None:
@@ -82,8 +99,8 @@ class Painted:
 
     @property
     def translucent(self) -> bool:
-        """Whether the fill is a veil over other paint: translucent, and not over bare canvas."""
-        return not self.over_canvas and not fill_opaque(self.shape)
+        """Whether the fill is a veil over other paint: translucent, and no paint of its own."""
+        return not self.own_paint and not fill_opaque(self.shape)
 
     @cached_property
     def edge_seen(self) -> bool:
@@ -151,7 +168,7 @@ def fill_opaque(shape: Shape) -> bool:
 def flat_translucent(shape: Shape) -> bool:
     """Whether a shape's fill is one flat colour painted translucent, unfiltered: a glaze over
     the paint under it (:mod:`svgshade.shading.coat`), or a paint of its own over bare canvas
-    (:func:`_over_canvas`). A gradient has no one colour, and a blurred fill no known edge."""
+    (:func:`_own_paints`). A gradient has no one colour, and a blurred fill no known edge."""
     return (
         shape.fill is not None
         and HEX_COLOUR.fullmatch(shape.fill) is not None
@@ -168,16 +185,16 @@ def _outline_samples(geometry: BaseGeometry) -> np.ndarray:
     return shapely.get_coordinates(shapely.segmentize(rings, step) if step > 0 else rings)
 
 
-def _covers_all(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry, over_canvas: bool = False) -> bool:
+def _covers_all(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry, own_paint: bool = False) -> bool:
     """Whether a shape's cover (:func:`_cover`) is all it paints: no part of it translucent."""
-    return (fill.is_empty or over_canvas or fill_opaque(shape)) and (stroke.is_empty or shape.stroke_alpha >= OPAQUE)
+    return (fill.is_empty or own_paint or fill_opaque(shape)) and (stroke.is_empty or shape.stroke_alpha >= OPAQUE)
 
 
-def _cover(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry, over_canvas: bool = False) -> BaseGeometry:
+def _cover(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry, own_paint: bool = False) -> BaseGeometry:
     """What a shape hides of everything painted before it: its opaque parts, and its fill when
-    it is over bare canvas (:func:`_over_canvas`: all it can hide is its faded group's)."""
+    it is a paint of its own (:func:`_own_paints`)."""
     parts = []
-    if not fill.is_empty and (over_canvas or fill_opaque(shape)):
+    if not fill.is_empty and (own_paint or fill_opaque(shape)):
         parts.append(fill)
     if not stroke.is_empty and shape.stroke_alpha >= OPAQUE:
         parts.append(stroke)
@@ -393,59 +410,98 @@ def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> lis
         fills.append(fill)
         strokes.append(stroke)
         left_out.append(why)
-    # Before the covers: a fill over bare canvas hides its faded group's shapes under it.
-    on_canvas = _over_canvas([shape for _, shape in shapes], fills, strokes, tolerance)
+    # Before the covers: a paint of its own hides its faded group's shapes under it.
+    own = _own_paints([shape for _, shape in shapes], fills, strokes, tolerance)
     geometries, queries = [], []
     for i, ((_, shape), fill, stroke) in enumerate(zip(shapes, fills, strokes, strict=True)):
-        over_canvas = i in on_canvas
-        cover = _cover(shape, fill, stroke, over_canvas)
+        cover = _cover(shape, fill, stroke, i in own)
         whole = [g for g in (fill, stroke) if not g.is_empty]
         geometries.append(cover)
-        queries.append([cover] if whole and _covers_all(shape, fill, stroke, over_canvas) else whole)
+        queries.append([cover] if whole and _covers_all(shape, fill, stroke, i in own) else whole)
     covers = _Covers(geometries, queries)
     painted = []
     for i, ((order, shape), fill, stroke) in enumerate(zip(shapes, fills, strokes, strict=True)):
         above = [covers.geometries[j] for j in covers.touching(i) if j > i]
         visible_stroke = overlay.without(stroke, above)
         visible_fill = overlay.without(fill, [*above, stroke])
-        painted.append(Painted(order, shape, fill, stroke, visible_fill, visible_stroke, left_out[i], i in on_canvas))
+        through = own.get(i, ())
+        painted.append(
+            Painted(order, shape, fill, stroke, visible_fill, visible_stroke, left_out[i], i in own, through)
+        )
     return painted
 
 
-def _over_canvas(
+def _own_paints(
     shapes: Sequence[Shape], fills: Sequence[BaseGeometry], strokes: Sequence[BaseGeometry], tolerance: float
-) -> set[int]:
-    """The indices of the translucent flat fills painted over bare canvas: a paint of its own
-    each (:attr:`Painted.over_canvas`).
+) -> dict[int, tuple[SeenThrough, ...]]:
+    """The translucent flat fills that are a paint of their own (:attr:`Painted.own_paint`), not
+    a veil, by index: each with the paints drawn before its faded group that show through it
+    (:func:`_seen_through`; none over bare canvas or over the group's own shapes only).
 
-    Past the rule that translucent paint is a veil over the paint under it: over nothing it
-    veils nothing, and the eye sees its own colour on the page. A character whose layer or
-    group is faded (``opacity="0.9"``, a Lottie fade-in, an Inkscape layer's opacity) is all
-    translucent fills, and as veils it had no area to click. A renderer composites such a group
-    before fading it, so within it a shape opaque of its own hides the ones under it: a fill is
-    over canvas when nothing drawn before its faded group (:func:`_faded_runs`) lies under it,
-    and, where earlier shapes of the group do, when it is opaque of its own. Only flat
-    translucent fills are (:func:`flat_translucent`): a gradient that fades is a glow or a soft
-    shading layer, whose edge :attr:`Painted.edge_seen` reads."""
+    Past the rule that translucent paint is a veil over the paint under it:
+
+    - over nothing it veils nothing, and the eye sees its own colour on the page. A character
+      whose layer or group is faded (``opacity="0.9"``, a Lottie fade-in, an Inkscape layer's
+      opacity) is all translucent fills, and as veils it had no area to click;
+    - a renderer composites a faded group before fading it, so within the group a shape opaque
+      of its own hides the ones under it, and the group is one veil over what lies under it.
+      A faded layer (a faded character over a background: :data:`FADED_LAYER_ALPHA` or more)
+      is what the eye reads there: its shapes are its own paints, with its own stacking (an
+      eye over the face is the face's detail, not a second veil over the background), and the
+      background is hidden where the layer is. What shows through is kept for their tone
+      colours (:attr:`Painted.seen_through`). A fainter group (a shading layer, a motion
+      ghost) stays a veil over the paint under it.
+
+    So a fill is a paint of its own when nothing drawn before it lies under it; when it is
+    opaque of its own in a faded group and only the group's shapes lie under it; and when it is
+    opaque of its own in a faded layer over paint. Only flat translucent fills are
+    (:func:`flat_translucent`): a gradient that fades is a glow or a soft shading layer, whose
+    edge :attr:`Painted.edge_seen` reads."""
     candidates = [i for i, shape in enumerate(shapes) if not fills[i].is_empty and flat_translucent(shape)]
     if not candidates:
-        return set()
+        return {}
     run_start = _faded_runs(shapes)
     drawn = [(i, g) for i, pair in enumerate(zip(fills, strokes, strict=True)) for g in pair if not g.is_empty]
     tree = shapely.STRtree([g for _, g in drawn])
-    found = set()
+    found: dict[int, tuple[SeenThrough, ...]] = {}
     for i in candidates:
+        shape = shapes[i]
+        own_opaque = shape.group_alpha < OPAQUE and shape.fill_alpha >= OPAQUE * shape.group_alpha
         floor = tolerance * fills[i].length  # an edge shared with a neighbour, flattened apart: no overlap
-        near = (drawn[k] for k in sorted(tree.query(fills[i], predicate="intersects").tolist()))  # in painter's order
+        near = [drawn[k] for k in sorted(tree.query(fills[i], predicate="intersects").tolist())]  # painter's order
         # The lowest shape under it says all: drawn before its group or not (a glaze over a
         # tiled floor is not cut against every tile).
         lowest = next((j for j, g in near if j < i and overlay.intersection(fills[i], g).area > floor), None)
-        if lowest is not None and lowest < run_start[i]:
-            continue  # over paint drawn before its group: a veil over it
-        if lowest is not None and shapes[i].fill_alpha < OPAQUE * shapes[i].group_alpha:
-            continue  # translucent of its own over its group's shapes: a veil over them
-        found.add(i)
+        if lowest is None or (own_opaque and lowest >= run_start[i]):
+            found[i] = ()  # over bare canvas, or over its own group's shapes only
+        elif own_opaque and shape.group_alpha >= FADED_LAYER_ALPHA:  # a faded layer over paint
+            under = [j for j, g in near if j < run_start[i] and g is fills[j]]
+            found[i] = _seen_through(shapes, fills, under, fills[i])
+        # else a veil over the paint under it: translucent of its own, or in a faint group
     return found
+
+
+def _seen_through(
+    shapes: Sequence[Shape], fills: Sequence[BaseGeometry], under: Sequence[int], fill: BaseGeometry
+) -> tuple[SeenThrough, ...]:
+    """The flat opaque paints among the fills ``under`` (indices in painter's order, drawn before
+    the faded group of ``fill``) where they lie under ``fill``, the topmost taking its part
+    first: what shows through the group there. A veil under it is passed over, and a gradient
+    hides what lies under it but is left out (no one colour): the coat takes the page's tone
+    colour where nothing is kept (:mod:`svgshade.shading.coat`)."""
+    found = []
+    rest = fill
+    for j in reversed(under):
+        if rest.is_empty:
+            break
+        if not fill_opaque(shapes[j]):
+            continue
+        part = overlay.intersection(rest, fills[j])
+        colour = shapes[j].fill or ""
+        if not part.is_empty and HEX_COLOUR.fullmatch(colour) is not None:
+            found.append(SeenThrough(colour.lower(), part))
+        rest = overlay.difference(rest, fills[j])
+    return tuple(found)
 
 
 def _faded_runs(shapes: Sequence[Shape]) -> list[int]:

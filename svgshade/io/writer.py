@@ -26,7 +26,7 @@ from lxml import etree
 from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
 
-from ..colour import Glaze
+from ..colour import PAGE, Glaze
 from ..drawing import Drawing
 from ..labels import same_label
 from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint, TraceStyle, tone_paint
@@ -227,6 +227,9 @@ class DrawnPiece(Protocol):
 
     @property
     def alpha(self) -> float: ...
+
+    @property
+    def under(self) -> str: ...
 
 
 class DrawnGlaze(Protocol):
@@ -469,6 +472,8 @@ def _add_pieces(
         el.set("data-paint", piece.base)
         if piece.alpha < 1.0:  # a faded paint's tone, over the page's (what recolor composites again)
             el.set("data-alpha", f"{piece.alpha:g}")
+            if piece.under != PAGE:  # ...or over the background's that shows through its group
+                el.set("data-under", piece.under)
         if piece.glazes:  # what svgshade recolor composites over a new palette's tone colour
             el.set("data-glaze", ",".join(g.recorded for g in piece.glazes))
 

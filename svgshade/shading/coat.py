@@ -5,9 +5,11 @@ dark overlay that greys the hues and darkens the outlines. A tone that crosses s
 (a shade across hair and skin, or across a form's colour bands) is split where the paints meet,
 and each piece takes its own paint's tone colour from the :class:`~svgshade.colour.Palette`
 (or its model). Over unpainted canvas (line art on the page) the base is the page's white.
-A flat paint that is translucent over bare canvas (a faded layer's, a tint's:
-``Painted.over_canvas``) lies over the page, and both take the tone: each piece is the paint's
-tone colour composited at the paint's opacity over the page's tone colour (:func:`faded`).
+A flat paint that is translucent and a paint of its own (a faded layer's, a tint's:
+``Painted.own_paint``) lies over the page, or over the paints drawn before its faded group
+(``Painted.seen_through``), and what lies under it takes the tone with it: each piece is the
+paint's tone colour composited at the paint's opacity over the tone colour of what is under it
+(:func:`faded`): the page's, or the background's showing through.
 
 Past the paper: the shading lies on top of the drawing, so an opaque piece would hide the
 glazes the artist painted over the paint (a gloss, a glow, a blush: flat translucent fills).
@@ -51,7 +53,8 @@ class PaintedPiece:
     shape's own lies, painted with ``stop_colours``: each stop's tone colour. ``glazes`` are
     the flat translucent fills drawn over the paint there, in painter's order: ``colour`` is
     the tone colour with them composited over it. ``alpha`` is the paint's own: below 1 for a
-    translucent paint over bare canvas, whose tone colour is composited over the page's first."""
+    translucent paint of its own, whose tone colour is composited over ``under``'s (the page's,
+    or a background's showing through the paint's faded group)."""
 
     tone: str
     base: str
@@ -61,6 +64,7 @@ class PaintedPiece:
     stop_colours: tuple[str, ...] = ()
     glazes: tuple[Glaze, ...] = ()
     alpha: float = 1.0
+    under: str = PAGE
 
 
 @dataclass(frozen=True)
@@ -131,11 +135,12 @@ def painted_pieces(shade: Shade | Shadow, inkmap: InkMap, palette: Palette) -> l
         over, rest = _over_paints(region, inkmap, floor)
         for fill, piece in over:
             assert fill.paint is not None  # _over_paints takes painted fills only
-            # The paint is (fill, alpha): opaque, or a flat paint over bare canvas
-            # (Painted.over_canvas), whose tone the page's shows through.
+            # The paint is (fill, alpha): opaque, or a flat paint of its own (Painted.own_paint),
+            # through which the page's tone, or a background's, shows.
             colour, alpha = fill.paint
             if HEX_COLOUR.fullmatch(colour) is not None:
-                pieces += _glazed_pieces(tone, colour.lower(), palette, piece, inkmap, floor, alpha)
+                for under, part in _seen_through(fill, piece, floor):
+                    pieces += _glazed_pieces(tone, colour.lower(), palette, part, inkmap, floor, alpha, under)
             else:
                 pieces.append(_over_gradient(tone, colour, fill.shape, palette, piece))
         if not rest.is_empty:
@@ -143,12 +148,38 @@ def painted_pieces(shade: Shade | Shadow, inkmap: InkMap, palette: Palette) -> l
     return pieces
 
 
+def _seen_through(fill: Painted, piece: BaseGeometry, floor: float) -> list[tuple[str, BaseGeometry]]:
+    """``piece`` (over ``fill``) split by what shows through the fill (:attr:`Painted.seen_through`),
+    each part with the colour under it (the page's outside them; parts under ``floor``
+    dropped): the whole piece over the page for a fill that lets nothing through."""
+    if not fill.seen_through:
+        return [(PAGE, piece)]
+    found, rest = [], piece
+    for seen in fill.seen_through:
+        if not rest.intersects(seen.geometry):
+            continue
+        part = joined_polygons(overlay.intersection(rest, seen.geometry), floor)
+        if not part.is_empty:
+            found.append((seen.colour, part))
+        rest = overlay.difference(rest, seen.geometry)
+    rest = joined_polygons(rest, floor)
+    return [*found, (PAGE, rest)] if not rest.is_empty else found
+
+
 def _glazed_pieces(
-    tone: str, base: str, palette: Palette, piece: BaseGeometry, inkmap: InkMap, floor: float, alpha: float = 1.0
+    tone: str,
+    base: str,
+    palette: Palette,
+    piece: BaseGeometry,
+    inkmap: InkMap,
+    floor: float,
+    alpha: float = 1.0,
+    under: str = PAGE,
 ) -> list[PaintedPiece]:
-    """``piece`` of ``tone`` over the flat paint ``base`` (of opacity ``alpha``), split where
-    flat glazes lie over it, each part in the tone colour with its glazes composited over it
-    (pieces under ``floor`` dropped): one piece where none does, the common case."""
+    """``piece`` of ``tone`` over the flat paint ``base`` (of opacity ``alpha``, over ``under``),
+    split where flat glazes lie over it, each part in the tone colour with its glazes
+    composited over it (pieces under ``floor`` dropped): one piece where none does, the
+    common case."""
     candidates = sorted(inkmap.fill_tree.query(piece, predicate="intersects").tolist())  # painter's order
     over = [(inkmap.fills[i], glaze) for i in candidates if (glaze := _flat_glaze(inkmap.fills[i])) is not None]
     parts: list[tuple[tuple[Glaze, ...], BaseGeometry]] = [((), piece)]
@@ -165,9 +196,10 @@ def _glazed_pieces(
         parts = split
     colour = palette.colour(base, tone)
     if alpha < 1.0:
-        colour = faded(colour, palette.colour(PAGE, tone), alpha)
+        colour = faded(colour, palette.colour(under, tone), alpha)
     return [
-        PaintedPiece(tone, base, glazed(colour, glazes), part, glazes=glazes, alpha=alpha) for glazes, part in parts
+        PaintedPiece(tone, base, glazed(colour, glazes), part, glazes=glazes, alpha=alpha, under=under)
+        for glazes, part in parts
     ]
 
 
