@@ -50,6 +50,36 @@ def test_nested_opacities_multiply_as_resvg_composites_them(tmp_path):
     assert [round(s.group_alpha, 6) for s in shapes] == [0.4, 0.4, 0.4]
 
 
+#: Clones: a <use> of opacity 0.5 of a rect of 0.3 in <defs>; in a group of 0.8, uses of a group
+#: of 0.5 in <defs>, of an opaque rect, and of it at 0.5; a drawn rect of 0.5 in a group of 0.9,
+#: and an Inkscape clone of it (a <use> of the drawn element) in a group of 0.5.
+CLONES = (
+    '<defs><rect id="a" width="10" height="10" fill="#f00" opacity="0.3"/>'
+    '<g id="b" opacity="0.5"><rect width="10" height="10" fill="#f00"/></g>'
+    '<rect id="c" width="10" height="10" fill="#f00"/></defs>'
+    '<use href="#a" y="5" opacity="0.5"/>'
+    '<g opacity="0.8"><use href="#b" x="20" y="5"/><use xlink:href="#c" x="40" y="5"/>'
+    '<use href="#c" x="60" y="5" opacity="0.5"/></g>'
+    '<g opacity="0.9"><rect id="o" x="80" y="5" width="10" height="10" fill="#f00" opacity="0.5"/></g>'
+    '<g opacity="0.5"><use href="#o" x="20"/></g>'
+)
+
+
+def test_a_clone_is_as_faded_as_the_use_and_what_it_names_together(tmp_path):
+    """A ``<use>`` draws its element as a group where it stands: the use's opacity, its groups'
+    and those of the elements it names multiply, and the groups' part is what fades it as a
+    layer. svgelements hands the nearest down (0.3 for the first, where resvg paints 0.15).
+    A <use> nested in what another clones keeps svgelements' reading (not checked here)."""
+    path = tmp_path / "clones.svg"
+    path.write_text(svg_text(CLONES, viewbox="0 0 120 20"))
+    shapes = svgshade.read_svg(path).shapes
+    pixels = render(path.read_bytes(), 120)  # RGBA, one pixel a unit, over no page
+    for shape, x in zip(shapes, (5, 25, 45, 65, 85, 105), strict=True):
+        assert shape.fill_alpha == pytest.approx(pixels[10, x, 3] / 255.0, abs=1.5 / 255)
+    assert [round(s.fill_alpha, 6) for s in shapes] == [0.15, 0.4, 0.8, 0.4, 0.45, 0.25]
+    assert [round(s.group_alpha, 6) for s in shapes] == [0.5, 0.4, 0.8, 0.4, 0.9, 0.5]
+
+
 def faded_copy(text: str, opacity: float = 0.85, under: str = "") -> str:
     """``text`` (an SVG) with everything it draws in one group of ``opacity``, drawn over ``under``."""
     start = re.search(r"<svg[^>]*>", text)

@@ -30,7 +30,7 @@ from .flatten import drawing_tolerance, flatten_path
 from .gradients import paint_value
 from .layers import LABEL, MARKS_LAYER, detach, is_shading_layer, layer_label
 from .limits import MAX_COORDINATE
-from .namespaces import declared
+from .namespaces import declared, use_target
 from .pathdata import with_tiny_arcs_rescaled
 from .safexml import parse_svg_bytes, read_limited
 
@@ -40,6 +40,8 @@ _LINE = "svgshade-line"
 _LAYER = "svgshade-layer"
 _NAME = "svgshade-name"
 _INDEX = "svgshade-index"
+#: The ``_INDEX`` of a ``<use>``, marked on it and handed down to what it clones.
+_USE = "svgshade-use"
 #: On each group with an id, the index of its chain of group ids (outermost first) in the
 #: list :func:`_annotate` returns: svgelements hands a group's attributes down to its shapes.
 _GROUPS = "svgshade-groups"
@@ -64,6 +66,8 @@ def _annotate(
                 continue  # comments, processing instructions
             child.set(_LINE, str(child.sourceline or 0))
             child.set(_INDEX, str(len(elements)))
+            if etree.QName(child).localname == "use":
+                child.set(_USE, str(len(elements)))
             elements.append(child)
             own_name = child.get(LABEL) or child.get("id")
             if own_name and layer_label(child) is None:
@@ -339,7 +343,9 @@ def drawing_from_tree(
             continue
         index = element.values.get(_INDEX)
         node = elements[int(index)] if index is not None else None
-        opacities = _opacities(element.values, node, opacity_chains)
+        use_index = element.values.get(_USE)
+        use = elements[int(use_index)] if use_index is not None else None
+        opacities = _opacities(element.values, node, opacity_chains, use)
         shape = _shape(element, subpaths, closed, chain, space, source, line, by_id, opacities)
         group_index = element.values.get(_GROUPS)
         if group_index is not None:
@@ -571,7 +577,10 @@ def _chain(element: etree._Element | None, chains: dict[etree._Element, _Chain])
 
 
 def _opacities(
-    values: dict[str, object], node: etree._Element | None, chains: dict[etree._Element, _Chain]
+    values: dict[str, object],
+    node: etree._Element | None,
+    chains: dict[etree._Element, _Chain],
+    use: etree._Element | None = None,
 ) -> tuple[float, float]:
     """A shape's opacity, and what of it its groups give (a faded layer's), 0..1.
 
@@ -579,20 +588,54 @@ def _opacities(
     multiply. svgelements hands the nearest one declared down instead (``values``), so that a
     shape of its own opacity in a faded group lost the group's. So the product is read off the
     element ``node`` (the working copy's) and its ancestors (their :class:`_Chain`, kept in
-    ``chains``). A shape a ``<use>`` clones (its element in ``<defs>``) keeps svgelements'
-    reading, which has the ``<use>``'s; so does one whose opacity is not its own chain's (a
-    stylesheet's)."""
+    ``chains``). A shape a ``<use>`` clones is drawn as if in a group where the ``<use>``
+    stands (SVG 2's ``use`` element shadow tree): its chain runs from it up to the element the
+    ``<use>`` names, then on from the ``<use>`` itself (the nearest one, ``use``). svgelements'
+    reading stands for what these chains do not explain: a shape in ``<defs>`` drawn by no
+    ``<use>``, an opacity not the chain's own (a stylesheet's), a ``<use>`` itself cloned by
+    another."""
     handed = min(max(_float(values.get("opacity"), 1.0), 0.0), 1.0)
-    groups = _chain(None if node is None else node.getparent(), chains)
-    if node is None or groups.referenced:
+    if node is None:
+        return handed, 1.0
+    # A clone (what a <use> draws, svgelements handing the <use>'s mark down to it) is drawn
+    # where the <use> stands, whether its element lies in <defs> or is drawn elsewhere too.
+    groups: _Chain | None = _chain(node.getparent(), chains) if use is None else _cloned_chain(node, use, chains)
+    if groups is None or groups.referenced:
         return handed, 1.0
     own = _declared_opacity(node)
     nearest = own if own is not None else (groups.nearest if groups.nearest is not None else 1.0)
-    if abs(nearest - handed) > 1e-9:
-        # Not the opacity this element's own chain hands down: a stylesheet's, or a <use>'s
-        # that clones an element drawn elsewhere too. svgelements' reading stands.
+    if abs(nearest - handed) > 1e-9:  # not the opacity its chain hands down: a stylesheet's
         return handed, 1.0
     return (1.0 if own is None else own) * groups.product, groups.product
+
+
+def _cloned_chain(
+    node: etree._Element, use: etree._Element | None, chains: dict[etree._Element, _Chain]
+) -> _Chain | None:
+    """The :class:`_Chain` of the groups over ``node`` as the ``<use>`` ``use`` draws it: the
+    elements from ``node``'s parent up to the one ``use`` names, inside the ``<use>``'s own
+    chain; None where that is not what draws it (no ``<use>``, one that names no ancestor of
+    ``node``, or one that is itself in ``<defs>``)."""
+    if use is None:
+        return None
+    outer = _chain(use, chains)
+    target = use_target(use)
+    if outer.referenced or not target:
+        return None
+    inner = []
+    element: etree._Element | None = node
+    while element is not None and element.get("id") != target:
+        element = element.getparent()
+        if element is not None:
+            inner.append(element)
+    if element is None:
+        return None  # the <use> names no ancestor of it
+    found = outer
+    for group in reversed(inner):  # outermost first: the one named, then down to node's parent
+        own = _declared_opacity(group)
+        if own is not None:
+            found = _Chain(False, own, found.product * own)
+    return found
 
 
 def _declared_opacity(element: etree._Element) -> float | None:
