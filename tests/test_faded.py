@@ -272,3 +272,40 @@ def test_a_faded_paints_tone_over_a_background_lies_over_the_backgrounds_tone(tm
     inside &= ~edges
     assert inside.sum() > 500
     assert np.abs(ours[inside][:, :3] - truth[inside][:, :3]).max() <= 2
+
+
+#: A thermometer's glass (the Meteocons' kind): an outline drawn over a faint gradient within it.
+GLASS = "M80 30 h40 v100 a35 35 0 1 1 -40 0 z"
+GLASS_OUTLINE = f'<path d="{GLASS}" fill="none" stroke="#9ca3af" stroke-width="4"/>'
+GLASS_FILL = (
+    '<defs><linearGradient id="glass" x1="0" x2="1"><stop offset="0" stop-color="#fff" stop-opacity="0.05"/>'
+    '<stop offset="1" stop-color="#d1d5db" stop-opacity="0.1"/></linearGradient>'
+    '<radialGradient id="glow"><stop offset="0" stop-color="#fc0" stop-opacity="0.6"/>'
+    '<stop offset="1" stop-color="#fc0" stop-opacity="0.2"/></radialGradient></defs>'
+    f'<path d="{GLASS}" fill="url(#glass)"/><circle cx="170" cy="40" r="20" fill="url(#glow)"/>'
+)
+
+
+def test_a_veil_over_the_canvas_leaves_the_canvas_to_its_ink(tmp_path, run):
+    """A translucent gradient over bare canvas hides nothing: the canvas seen through it is an
+    area as the ink bounds it, the same as without the veil, and the veil is drawn again over
+    the shade there. Before, every fill bounded the canvas, and the glass had no area. Where
+    the veil runs over open canvas (a glow with no outline), there is still nothing to shade."""
+    glass, bare = tmp_path / "glass.svg", tmp_path / "bare.svg"
+    glass.write_text(svg_text(GLASS_FILL + GLASS_OUTLINE))
+    bare.write_text(svg_text(GLASS_OUTLINE))
+    seed = (100, 150)
+    found, oracle = (svgshade.Analysis(svgshade.read_svg(p)).inkmap().area_at(seed) for p in (glass, bare))
+    assert oracle.polygon.area > 3000
+    assert found.polygon.area == pytest.approx(oracle.polygon.area, rel=1e-9)
+    assert found.polygon.symmetric_difference(oracle.polygon).area == pytest.approx(0, abs=1e-6)
+    shades = [svgshade.build_shade(svgshade.Analysis(svgshade.read_svg(p)), SUN, seed).geometry for p in (glass, bare)]
+    assert iou(*shades) == 1.0
+    out = tmp_path / "out.svg"
+    code, _, err = run("shade", glass, "-o", out, "--sun", "135,40", "--seed", "100,150")
+    assert code == 0, err
+    root = parse_svg_bytes(out.read_bytes(), "out.svg").getroot()
+    (copy,) = root.xpath("//*[@class='svgshade-glaze']")  # the glass, drawn again over its shade
+    assert "url(#" in copy.get("style", "")
+    with pytest.raises(svgshade.SeedError, match="over no opaque paint"):
+        svgshade.Analysis(svgshade.read_svg(glass)).inkmap().area_at((170, 40))

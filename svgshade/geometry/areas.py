@@ -360,13 +360,18 @@ class InkMap:
         # The translucent fills whose edges bound areas (visible's rule): not those that fade
         # out before their outline (a blush over a cheek leaves the face one area).
         self.veils = tuple(f for f in self.fills if f.translucent and f.edge_seen)
-        obstacles = self.ink + tuple(p.visible_fill for p in self.fills)
+        drawn = self.ink + tuple(p.visible_fill for p in self.fills)
         self.protect = protect
-        if obstacles:
-            xs = shapely.bounds(np.array(obstacles, dtype=object))
+        if drawn:
+            xs = shapely.bounds(np.array(drawn, dtype=object))
             self.extent = (float(xs[:, 0].min()), float(xs[:, 1].min()), float(xs[:, 2].max()), float(xs[:, 3].max()))
         else:
             self.extent = drawing.bounds
+        # Past the rule that every fill bounds the canvas: a veil over it (a translucent
+        # gradient, a thermometer's glass within its outline) hides nothing, and the canvas
+        # seen through it is the canvas, bounded by the ink and the paint around it. The coat
+        # draws such a veil again over a shade there (a gradient glaze), as over a paint.
+        obstacles = self.ink + tuple(p.visible_fill for p in self.fills if not p.translucent)
         self.canvas = UnpaintedCanvas(obstacles, self.extent, drawing.tolerance)
         self.areas_found: dict[float, list[Area]] = {}
         self._paint_regions: dict[PaintKey, BaseGeometry] = {}
@@ -441,12 +446,12 @@ class InkMap:
                 part, area = banded  # the part, and the painted area of the piece its bands lie over
             area = replace(area if part is None else _run_on_as(part, area), order=opaque[0].order)
         else:
-            if under:  # translucent paint alone hides nothing and bounds the canvas: no area
+            piece = None if self.canvas.surely_open(point) else self.canvas.piece_at(point)
+            if piece is None and under:  # translucent paint over open canvas: nothing to shade
                 raise SeedError(
                     f"{where} is on translucent paint ({under[-1].shape.describe()}) over no opaque paint: "
                     "a shade lies on an opaque paint or on a closed area of canvas"
                 )
-            piece = None if self.canvas.surely_open(point) else self.canvas.piece_at(point)
             if piece is None:
                 raise SeedError(f"{where} {self._leak_hint((sx, sy), point, where)}")
             area = make_area((sx, sy), piece, detail_fraction)
