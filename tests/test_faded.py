@@ -102,6 +102,8 @@ def sky_of(text: str) -> str:
         "twemoji/1f431.svg",  # flat stacked fills: eyes, nose and mouth over the face
         "streamline/pear.svg",  # outlined, a ground shadow of opacity .15 of its own, bands
         "openmoji/1F600.svg",  # line art over colour fills
+        "fluent/red-apple.svg",  # gradient fills, opaque of their own in the faded group
+        "noto/1f60d.svg",  # gradient fills and gradient shading layers that fade out
     ],
 )
 @pytest.mark.parametrize("background", [False, True], ids=["over the page", "over a background"])
@@ -153,6 +155,12 @@ FACE = f'<circle cx="100" cy="100" r="70" fill="{PAINT}"/><circle cx="80" cy="80
 GRASS = "#7fb069"
 #: A background of two colours, met along y = 130: the sky above, the grass below.
 SKY_AND_GRASS = f'<rect width="200" height="130" fill="{SKY}"/><rect y="130" width="200" height="70" fill="{GRASS}"/>'
+#: A face of one colour painted as a gradient (its two stops alike), with a white eye.
+GRADIENT_FACE = (
+    f'<defs><radialGradient id="face"><stop offset="0" stop-color="{PAINT}"/>'
+    f'<stop offset="1" stop-color="{PAINT}"/></radialGradient></defs>'
+    '<circle cx="100" cy="100" r="70" fill="url(#face)"/><circle cx="80" cy="80" r="10" fill="#ffffff"/>'
+)
 
 
 @pytest.mark.parametrize(("opacity", "layer"), [(0.85, True), (0.4, False)], ids=["a faded layer", "a faint veil"])
@@ -194,6 +202,23 @@ def pieces(data: bytes) -> list[etree._Element]:
     return parse_svg_bytes(data, "out.svg").getroot().xpath("//*[@class='svgshade-shade']")
 
 
+def assert_renders_alike_inside(ours: bytes, truth: bytes, found: list[etree._Element]) -> None:
+    """resvg renders ``ours`` as ``truth`` (two SVGs of 200 units square) within 2 levels a
+    channel inside the pieces ``found``, off every piece's antialiased edge (where pieces
+    meet, and where a second shadow lies over the shadow)."""
+    ours_pixels, truth_pixels = render(ours, 200).astype(int), render(truth, 200).astype(int)
+    inside, edges = np.zeros(ours_pixels.shape[:2], dtype=bool), np.zeros(ours_pixels.shape[:2], dtype=bool)
+    for piece in found:
+        alpha = render(svg_text(f'<path d="{piece.get("d")}" fill="#000"/>').encode(), 200)[..., 3]
+        inside |= alpha == 255
+        edges |= (alpha > 0) & (alpha < 255)
+    for shift in ((0, 1), (0, -1), (1, 0), (-1, 0)):
+        edges |= np.roll(edges, shift, axis=(0, 1))
+    inside &= ~edges
+    assert inside.sum() > 500
+    assert np.abs(ours_pixels[inside][:, :3] - truth_pixels[inside][:, :3]).max() <= 2
+
+
 @pytest.mark.parametrize("opacity", [0.9, 0.3])
 def test_a_faded_paints_tone_lies_over_the_pages_as_the_paint_lies_over_the_page(tmp_path, run, opacity):
     """A faded character's shade is as faded as its paint (the page's tone showing through at
@@ -217,23 +242,28 @@ def test_a_faded_paints_tone_lies_over_the_pages_as_the_paint_lies_over_the_page
         f'<path d="{shadow.get("d")}" fill="{model.colour(PAGE, "shadow")}"/>'
         f'<path d="{shadow.get("d")}" fill="{model.colour(PAINT, "shadow")}" fill-opacity="{opacity}"/>'
     )
-    ours, truth = render(plain, 200).astype(int), render(hand.encode(), 200).astype(int)
-    inside = render(svg_text(f'<path d="{shadow.get("d")}" fill="#000"/>').encode(), 200)[..., 3] == 255
-    inside[:, :-1] &= inside[:, 1:]  # off the piece's antialiased edge
-    assert inside.sum() > 500
-    assert np.abs(ours[inside][:, :3] - truth[inside][:, :3]).max() <= 2
+    assert_renders_alike_inside(plain, hand.encode(), [shadow])
 
 
-@pytest.mark.parametrize("under", ["", SKY_AND_GRASS], ids=["over the page", "over a background"])
-def test_recolor_composites_a_faded_paints_tones_again_byte_for_byte(tmp_path, run, under):
+@pytest.mark.parametrize(
+    ("under", "face"),
+    [("", FACE), (SKY_AND_GRASS, FACE), (SKY_AND_GRASS, GRADIENT_FACE)],
+    ids=["over the page", "over a background", "a gradient over a background"],
+)
+def test_recolor_composites_a_faded_paints_tones_again_byte_for_byte(tmp_path, run, under, face):
     night = tmp_path / "night.yaml"
     night.write_text(f'"{PAINT}": {{shadow: "#3b4a78", shadow2: "#242d52", highlight: "#c0c8e8"}}\n')
-    body, args = f'{under}<g opacity="0.8">{FACE}</g>', ("--tones", "shadow2,highlight")
+    body, args = f'{under}<g opacity="0.8">{face}</g>', ("--tones", "shadow2,highlight")
     shaded(tmp_path, run, body, *args)
     (tmp_path / "out.svg").rename(tmp_path / "day.svg")
     at_night = shaded(tmp_path, run, body, *args, "--palette", str(night))
-    assert all(p.get("data-alpha") == "0.8" for p in pieces(at_night))
-    assert {p.get("data-under") for p in pieces(at_night)} == ({SKY, GRASS} if under else {None})
+    if face == FACE:  # one colour each piece, composited
+        assert all(p.get("data-alpha") == "0.8" for p in pieces(at_night))
+        assert {p.get("data-under") for p in pieces(at_night)} == ({SKY, GRASS} if under else {None})
+    else:  # the gradient's pieces over the background's, its stops in the night's colours
+        assert {p.get("data-paint") for p in pieces(at_night) if "url(" not in p.get("style", "")} == {SKY, GRASS}
+        assert b"stop-color:#3b4a78" in at_night
+    assert at_night != (tmp_path / "day.svg").read_bytes()
     code, _, err = run("recolor", tmp_path / "day.svg", "--palette", night, "-o", tmp_path / "recoloured.svg")
     assert code == 0, err
     assert (tmp_path / "recoloured.svg").read_bytes() == at_night
@@ -259,19 +289,7 @@ def test_a_faded_paints_tone_over_a_background_lies_over_the_backgrounds_tone(tm
         assert f"fill:{colour};fill-opacity:1;" in piece.get("style", "")
         hand += f'<path d="{piece.get("d")}" fill="{model.colour(under, tone)}"/>'
         hand += f'<path d="{piece.get("d")}" fill="{model.colour(PAINT, tone)}" fill-opacity="{opacity}"/>'
-    ours, truth = render(data, 200).astype(int), render(svg_text(hand).encode(), 200).astype(int)
-    inside, edges = np.zeros(ours.shape[:2], dtype=bool), np.zeros(ours.shape[:2], dtype=bool)
-    for piece in found:  # off every piece's antialiased edge: a second shadow's over the shadow too
-        alpha = render(svg_text(f'<path d="{piece.get("d")}" fill="#000"/>').encode(), 200)[..., 3]
-        inside |= alpha == 255
-        edges |= (alpha > 0) & (alpha < 255)
-    edges[:, 1:] |= edges[:, :-1].copy()
-    edges[:, :-1] |= edges[:, 1:].copy()
-    edges[1:, :] |= edges[:-1, :].copy()
-    edges[:-1, :] |= edges[1:, :].copy()
-    inside &= ~edges
-    assert inside.sum() > 500
-    assert np.abs(ours[inside][:, :3] - truth[inside][:, :3]).max() <= 2
+    assert_renders_alike_inside(data, svg_text(hand).encode(), found)
 
 
 #: A thermometer's glass (the Meteocons' kind): an outline drawn over a faint gradient within it.
@@ -309,3 +327,20 @@ def test_a_veil_over_the_canvas_leaves_the_canvas_to_its_ink(tmp_path, run):
     assert "url(#" in copy.get("style", "")
     with pytest.raises(svgshade.SeedError, match="over no opaque paint"):
         svgshade.Analysis(svgshade.read_svg(glass)).inkmap().area_at((170, 40))
+
+
+def test_a_faded_gradients_tone_is_painted_as_a_faded_flat_paints(tmp_path, run):
+    """A faded gradient's tone is its stops' tone colours at the group's opacity over a piece in
+    the tone colour of what is under it. The oracle: a gradient of one colour renders as that
+    flat colour faded does (resvg), background by background, tone by tone."""
+    opacity, args = 0.8, ("--tones", "shadow2")
+    flat = shaded(tmp_path, run, f'{SKY_AND_GRASS}<g opacity="{opacity}">{FACE}</g>', *args)
+    graded = shaded(tmp_path, run, f'{SKY_AND_GRASS}<g opacity="{opacity}">{GRADIENT_FACE}</g>', *args)
+    under = [p for p in pieces(graded) if "url(" not in p.get("style", "")]
+    over = [p for p in pieces(graded) if "url(" in p.get("style", "")]
+    assert {(p.get("data-tone"), p.get("data-paint")) for p in under} == {
+        (tone, paint) for tone in ("shadow", "shadow2") for paint in (SKY, GRASS)
+    }
+    assert len(over) == len(under)
+    assert all(f"fill-opacity:{opacity:g};" in p.get("style", "") for p in over)
+    assert_renders_alike_inside(graded, flat, under)

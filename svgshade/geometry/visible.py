@@ -454,10 +454,11 @@ def _own_paints(
 
     So a fill is a paint of its own when nothing drawn before it lies under it; when it is
     opaque of its own in a faded group and only the group's shapes lie under it; and when it is
-    opaque of its own in a faded layer over paint. Only flat translucent fills are
-    (:func:`flat_translucent`): a gradient that fades is a glow or a soft shading layer, whose
-    edge :attr:`Painted.edge_seen` reads."""
-    candidates = [i for i, shape in enumerate(shapes) if not fills[i].is_empty and flat_translucent(shape)]
+    opaque of its own in a faded layer over paint. Only flat translucent fills are, and in a
+    faded group what would hide what is under it unfaded (:func:`_may_be_own_paint`): a
+    gradient that fades is a glow or a soft shading layer, whose edge :attr:`Painted.edge_seen`
+    reads."""
+    candidates = [i for i, shape in enumerate(shapes) if not fills[i].is_empty and _may_be_own_paint(shape)]
     if not candidates:
         return {}
     run_start = _faded_runs(shapes)
@@ -479,6 +480,21 @@ def _own_paints(
             found[i] = _seen_through(shapes, fills, under, fills[i])
         # else a veil over the paint under it: translucent of its own, or in a faint group
     return found
+
+
+def _may_be_own_paint(shape: Shape) -> bool:
+    """Whether a shape's fill may be a paint of its own (:func:`_own_paints`): flat and
+    translucent (:func:`flat_translucent`), or in a faded group what would hide what is under
+    it unfaded: of no opacity of its own, flat or a gradient whose stops are all opaque, blurred
+    or not (a faded Noto or Fluent character's face and its soft shading)."""
+    if flat_translucent(shape):
+        return True
+    return (
+        shape.fill is not None
+        and shape.group_alpha < OPAQUE
+        and shape.fill_alpha >= OPAQUE * shape.group_alpha
+        and stops_opaque(shape.fill)
+    )
 
 
 def _seen_through(

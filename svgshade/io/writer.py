@@ -461,8 +461,8 @@ def _add_pieces(
         if not d:
             continue
         look: Paint | str
-        if piece.gradient is not None:
-            look = _gradient_fill(layer, piece.gradient, piece.tone, piece.stop_colours, 1.0)
+        if piece.gradient is not None:  # at a faded gradient's opacity, over the piece under it
+            look = _gradient_fill(layer, piece.gradient, piece.tone, piece.stop_colours, piece.alpha)
         elif piece.colour is not None:
             look = Paint(piece.colour, 1.0)
         else:
@@ -470,7 +470,7 @@ def _add_pieces(
         el = _path(layer, css, name, look, d)
         el.set("data-tone", piece.tone)
         el.set("data-paint", piece.base)
-        if piece.alpha < 1.0:  # a faded paint's tone, over the page's (what recolor composites again)
+        if piece.alpha < 1.0 and piece.gradient is None:  # a faded paint's tone over the page's (recolor's to redo)
             el.set("data-alpha", f"{piece.alpha:g}")
             if piece.under != PAGE:  # ...or over the background's that shows through its group
                 el.set("data-under", piece.under)

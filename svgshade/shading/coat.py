@@ -54,7 +54,8 @@ class PaintedPiece:
     the flat translucent fills drawn over the paint there, in painter's order: ``colour`` is
     the tone colour with them composited over it. ``alpha`` is the paint's own: below 1 for a
     translucent paint of its own, whose tone colour is composited over ``under``'s (the page's,
-    or a background's showing through the paint's faded group)."""
+    or a background's showing through the paint's faded group); over a gradient, the opacity
+    the gradient piece is drawn at, over a piece in ``under``'s tone colour."""
 
     tone: str
     base: str
@@ -141,6 +142,10 @@ def painted_pieces(shade: Shade | Shadow, inkmap: InkMap, palette: Palette) -> l
             if HEX_COLOUR.fullmatch(colour) is not None:
                 for under, part in _seen_through(fill, piece, floor):
                     pieces += _glazed_pieces(tone, colour.lower(), palette, part, inkmap, floor, alpha, under)
+            elif alpha < 1.0:  # a faded gradient: what is under it in its tone, the gradient's over it
+                for under, part in _seen_through(fill, piece, floor):
+                    pieces.append(PaintedPiece(tone, under, palette.colour(under, tone), part))
+                    pieces.append(_over_gradient(tone, colour, fill.shape, palette, part, alpha))
             else:
                 pieces.append(_over_gradient(tone, colour, fill.shape, palette, piece))
         if not rest.is_empty:
@@ -235,11 +240,17 @@ def _over_paints(
     return pieces, joined_polygons(rest, floor)
 
 
-def _over_gradient(tone: str, value: str, shape: Shape, palette: Palette, piece: BaseGeometry) -> PaintedPiece:
+def _over_gradient(
+    tone: str, value: str, shape: Shape, palette: Palette, piece: BaseGeometry, alpha: float = 1.0
+) -> PaintedPiece:
     """A piece of ``tone`` over ``shape``, filled with gradient ``value``: the same gradient where
     the shape's lies, each stop in its colour's tone colour (a colour designer's sheet gives
     every stop's colour its tones, as it gives a flat paint's). A gradient that cannot be
     placed (no paint space read, a share of the viewport) keeps the translucent overlay.
+
+    A faded gradient (``alpha`` below 1, a faded group's) is painted at its opacity over a piece
+    in the tone colour of what is under it, as the drawing paints the gradient over the page:
+    the two composite as a flat faded paint's one colour does (:func:`faded`), stop by stop.
 
     The gradient is opaque: one that fades out (Fluent's and Noto's shading layers: a colour to
     transparent) is translucent in the visible map, so the piece over it is over the paint
@@ -248,4 +259,4 @@ def _over_gradient(tone: str, value: str, shape: Shape, palette: Palette, piece:
     if placed is None:
         return PaintedPiece(tone, value, None, piece)
     colours = tuple(palette.colour(c, tone) if HEX_COLOUR.fullmatch(c) else c for _, c, _ in placed.stops)
-    return PaintedPiece(tone, value, None, piece, placed, colours)
+    return PaintedPiece(tone, value, None, piece, placed, colours, alpha=alpha)
