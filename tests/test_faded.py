@@ -101,6 +101,7 @@ def sky_of(text: str) -> str:
     [
         "twemoji/1f431.svg",  # flat stacked fills: eyes, nose and mouth over the face
         "streamline/pear.svg",  # outlined, a ground shadow of opacity .15 of its own, bands
+        "streamline/bear-face.svg",  # outlined: the faded outline hides the fills' edges under it
         "openmoji/1F600.svg",  # line art over colour fills
         "fluent/red-apple.svg",  # gradient fills, opaque of their own in the faded group
         "noto/1f60d.svg",  # gradient fills and gradient shading layers that fade out
@@ -122,7 +123,7 @@ def test_a_faded_drawing_has_the_areas_and_shades_of_the_drawing_unfaded(tmp_pat
     for a, b in zip(listed, listed_faded, strict=True):
         assert b.size == pytest.approx(a.size, rel=1e-6)
         assert b.point == pytest.approx(a.point, abs=1e-6)
-    for entry in listed[:3]:
+    for entry in listed[:5]:
         shade = svgshade.build_shade(plain, SUN, entry.point).geometry
         faded_shade = svgshade.build_shade(fading, SUN, entry.point).geometry
         assert shade.is_empty == faded_shade.is_empty

@@ -185,18 +185,24 @@ def _outline_samples(geometry: BaseGeometry) -> np.ndarray:
     return shapely.get_coordinates(shapely.segmentize(rings, step) if step > 0 else rings)
 
 
-def _covers_all(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry, own_paint: bool = False) -> bool:
+def _covers_all(
+    shape: Shape, fill: BaseGeometry, stroke: BaseGeometry, own_fill: bool = False, own_stroke: bool = False
+) -> bool:
     """Whether a shape's cover (:func:`_cover`) is all it paints: no part of it translucent."""
-    return (fill.is_empty or own_paint or fill_opaque(shape)) and (stroke.is_empty or shape.stroke_alpha >= OPAQUE)
+    return (fill.is_empty or own_fill or fill_opaque(shape)) and (
+        stroke.is_empty or own_stroke or shape.stroke_alpha >= OPAQUE
+    )
 
 
-def _cover(shape: Shape, fill: BaseGeometry, stroke: BaseGeometry, own_paint: bool = False) -> BaseGeometry:
-    """What a shape hides of everything painted before it: its opaque parts, and its fill when
-    it is a paint of its own (:func:`_own_paints`)."""
+def _cover(
+    shape: Shape, fill: BaseGeometry, stroke: BaseGeometry, own_fill: bool = False, own_stroke: bool = False
+) -> BaseGeometry:
+    """What a shape hides of everything painted before it: its opaque parts, and its fill or
+    stroke when that is a paint of its own (:func:`_own_paints`)."""
     parts = []
-    if not fill.is_empty and (own_paint or fill_opaque(shape)):
+    if not fill.is_empty and (own_fill or fill_opaque(shape)):
         parts.append(fill)
-    if not stroke.is_empty and shape.stroke_alpha >= OPAQUE:
+    if not stroke.is_empty and (own_stroke or shape.stroke_alpha >= OPAQUE):
         parts.append(stroke)
     return _union(parts)
 
@@ -414,28 +420,39 @@ def paint_in_order(shapes: Sequence[tuple[int, Shape]], tolerance: float) -> lis
     own = _own_paints([shape for _, shape in shapes], fills, strokes, tolerance)
     geometries, queries = [], []
     for i, ((_, shape), fill, stroke) in enumerate(zip(shapes, fills, strokes, strict=True)):
-        cover = _cover(shape, fill, stroke, i in own)
+        own_fill, own_stroke = i in own.fills, i in own.strokes
+        cover = _cover(shape, fill, stroke, own_fill, own_stroke)
         whole = [g for g in (fill, stroke) if not g.is_empty]
         geometries.append(cover)
-        queries.append([cover] if whole and _covers_all(shape, fill, stroke, i in own) else whole)
+        queries.append([cover] if whole and _covers_all(shape, fill, stroke, own_fill, own_stroke) else whole)
     covers = _Covers(geometries, queries)
     painted = []
     for i, ((order, shape), fill, stroke) in enumerate(zip(shapes, fills, strokes, strict=True)):
         above = [covers.geometries[j] for j in covers.touching(i) if j > i]
         visible_stroke = overlay.without(stroke, above)
         visible_fill = overlay.without(fill, [*above, stroke])
-        through = own.get(i, ())
+        through = own.fills.get(i, ())
         painted.append(
-            Painted(order, shape, fill, stroke, visible_fill, visible_stroke, left_out[i], i in own, through)
+            Painted(order, shape, fill, stroke, visible_fill, visible_stroke, left_out[i], i in own.fills, through)
         )
     return painted
 
 
+@dataclass(frozen=True)
+class _OwnPaints:
+    """What of a drawing's translucent paint is a paint of its own, hiding what lies under it
+    (:func:`_own_paints`), by shape index: fills, each with the paints drawn before its faded
+    group that show through it, and strokes."""
+
+    fills: dict[int, tuple[SeenThrough, ...]]
+    strokes: frozenset[int]
+
+
 def _own_paints(
     shapes: Sequence[Shape], fills: Sequence[BaseGeometry], strokes: Sequence[BaseGeometry], tolerance: float
-) -> dict[int, tuple[SeenThrough, ...]]:
-    """The translucent flat fills that are a paint of their own (:attr:`Painted.own_paint`), not
-    a veil, by index: each with the paints drawn before its faded group that show through it
+) -> _OwnPaints:
+    """The translucent fills and strokes that are a paint of their own (:attr:`Painted.own_paint`),
+    not a veil; each such fill with the paints drawn before its faded group that show through it
     (:func:`_seen_through`; none over bare canvas or over the group's own shapes only).
 
     Past the rule that translucent paint is a veil over the paint under it:
@@ -457,29 +474,52 @@ def _own_paints(
     opaque of its own in a faded layer over paint. Only flat translucent fills are, and in a
     faded group what would hide what is under it unfaded (:func:`_may_be_own_paint`): a
     gradient that fades is a glow or a soft shading layer, whose edge :attr:`Painted.edge_seen`
-    reads."""
-    candidates = [i for i, shape in enumerate(shapes) if not fills[i].is_empty and _may_be_own_paint(shape)]
-    if not candidates:
-        return {}
+    reads. A stroke opaque of its own in a faded group hides what is under it by the same rule
+    (a faded outline hides the fill's edge under it, as it does unfaded); over bare canvas there
+    is nothing for it to hide."""
+    fill_candidates = [i for i, shape in enumerate(shapes) if not fills[i].is_empty and _may_be_own_paint(shape)]
+    stroke_candidates = [
+        i
+        for i, shape in enumerate(shapes)
+        if not strokes[i].is_empty
+        and shape.group_alpha < OPAQUE
+        and OPAQUE * shape.group_alpha <= shape.stroke_alpha < OPAQUE
+    ]
+    if not fill_candidates and not stroke_candidates:
+        return _OwnPaints({}, frozenset())
     run_start = _faded_runs(shapes)
     drawn = [(i, g) for i, pair in enumerate(zip(fills, strokes, strict=True)) for g in pair if not g.is_empty]
     tree = shapely.STRtree([g for _, g in drawn])
+
+    def under(i: int, painted: BaseGeometry) -> tuple[list[tuple[int, BaseGeometry]], int | None]:
+        """What is drawn under ``painted`` (shape ``i``'s fill or stroke), in painter's order,
+        and the lowest of it, by shape index (``None``: nothing). The lowest says all: drawn
+        before its group or not (a glaze over a tiled floor is not cut against every tile)."""
+        floor = tolerance * painted.length  # an edge shared with a neighbour, flattened apart: no overlap
+        near = [drawn[k] for k in sorted(tree.query(painted, predicate="intersects").tolist())]
+        lowest = next((j for j, g in near if j < i and overlay.intersection(painted, g).area > floor), None)
+        return near, lowest
+
     found: dict[int, tuple[SeenThrough, ...]] = {}
-    for i in candidates:
+    for i in fill_candidates:
         shape = shapes[i]
         own_opaque = shape.group_alpha < OPAQUE and shape.fill_alpha >= OPAQUE * shape.group_alpha
-        floor = tolerance * fills[i].length  # an edge shared with a neighbour, flattened apart: no overlap
-        near = [drawn[k] for k in sorted(tree.query(fills[i], predicate="intersects").tolist())]  # painter's order
-        # The lowest shape under it says all: drawn before its group or not (a glaze over a
-        # tiled floor is not cut against every tile).
-        lowest = next((j for j, g in near if j < i and overlay.intersection(fills[i], g).area > floor), None)
+        near, lowest = under(i, fills[i])
         if lowest is None or (own_opaque and lowest >= run_start[i]):
             found[i] = ()  # over bare canvas, or over its own group's shapes only
         elif own_opaque and shape.group_alpha >= FADED_LAYER_ALPHA:  # a faded layer over paint
-            under = [j for j, g in near if j < run_start[i] and g is fills[j]]
-            found[i] = _seen_through(shapes, fills, under, fills[i])
+            below = [j for j, g in near if j < run_start[i] and g is fills[j]]
+            found[i] = _seen_through(shapes, fills, below, fills[i])
         # else a veil over the paint under it: translucent of its own, or in a faint group
-    return found
+    own_strokes = []
+    for i in stroke_candidates:
+        if shapes[i].group_alpha >= FADED_LAYER_ALPHA:
+            own_strokes.append(i)
+        else:
+            _, lowest = under(i, strokes[i])
+            if lowest is not None and lowest >= run_start[i]:
+                own_strokes.append(i)  # over its own group's shapes only
+    return _OwnPaints(found, frozenset(own_strokes))
 
 
 def _may_be_own_paint(shape: Shape) -> bool:
