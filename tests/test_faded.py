@@ -19,7 +19,7 @@ import pytest
 from lxml import etree
 
 import svgshade
-from helpers import FIXTURES, iou, svg_text
+from helpers import FIXTURES, corpus, iou, svg_text
 from svgshade.colour import PAGE, ToneModel, faded
 from svgshade.geometry.catalog import list_areas
 from svgshade.io.render import render
@@ -112,7 +112,20 @@ def test_a_faded_drawing_has_the_areas_and_shades_of_the_drawing_unfaded(tmp_pat
     """Over a background, the faded group is one veil over it: its shapes keep their own
     stacking (an eye is the face's detail), where before each was a veil over the background
     and every area listed was the background's."""
-    text = (FIXTURES / fixture).read_text()
+    assert_fading_keeps_areas_and_shades(tmp_path, (FIXTURES / fixture).read_text(), background)
+
+
+def test_a_faded_glazes_edge_bounds_areas_as_it_does_unfaded(tmp_path):
+    """Tux Paint's orange (Inkscape clip art): a white gloss, a gradient to transparent at 0.75,
+    whose edge shows (a little over the 0.1 of an unseen edge) and cuts the orange in two. The
+    group that fades the gloss fades the orange under it too: the edge shows against it as it
+    did, and the orange is still two areas, where the gloss's edge read as unseen faded."""
+    assert_fading_keeps_areas_and_shades(tmp_path, corpus("tuxpaint-stamps/orange.svg").read_text(), False)
+
+
+def assert_fading_keeps_areas_and_shades(tmp_path, text: str, background: bool) -> None:
+    """The drawing ``text`` faded to 0.85 (over a background, or over the page) lists the areas
+    of the drawing unfaded, and its first five areas' shades are theirs (IoU over 0.999)."""
     source, faded_path = tmp_path / "plain.svg", tmp_path / "faded.svg"
     sky = sky_of(text) if background else ""
     source.write_text(faded_copy(text, 1.0, sky))  # in a group of 1: drawn as it is

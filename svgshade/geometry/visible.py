@@ -129,13 +129,18 @@ class Painted:
     @cached_property
     def _visible_edge(self) -> tuple[np.ndarray, np.ndarray] | None:
         """Points (n, 2) along the visible part of a gradient fill's outline and the fill's
-        opacity at each (n,), kept; ``None`` for a fill whose edge always shows (a flat one)."""
+        opacity within its groups at each (n,), kept; ``None`` for a fill whose edge always
+        shows (a flat one)."""
         placed = PlacedGradient.filling(self.shape)
         if placed is None or self.visible_fill.is_empty:
             return None
         along = _outline_samples(self.fill)
         shown = along[shapely.intersects_xy(self.visible_fill, along[:, 0], along[:, 1])]
-        return shown, self.shape.fill_alpha * placed.opacity_at(shown)
+        # Its opacity within its groups: a faded group fades the paint under the glaze with it,
+        # and the edge shows against that paint as it does unfaded (a faded drawing has the
+        # areas of the drawing unfaded).
+        own_alpha = self.shape.fill_alpha / self.shape.group_alpha if self.shape.group_alpha > 0 else 0.0
+        return shown, own_alpha * placed.opacity_at(shown)
 
     @cached_property
     def footprint(self) -> BaseGeometry:
