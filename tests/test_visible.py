@@ -311,3 +311,30 @@ def test_translucent_cuts_make_the_faces_the_whole_paint_cut_at_once_makes():
         for cut in cuts:
             inside = face.intersection(cut).area
             assert inside == pytest.approx(0, abs=1e-6) or inside == pytest.approx(face.area, rel=1e-6)
+
+
+@pytest.mark.parametrize("clip", ['clip-path="url(#left)"', 'mask="url(#m)"'])
+def test_a_clip_under_nested_transforms_is_where_resvg_clips(write_svg_file, clip):
+    """The clip's user space is the clipping element's: its own transform, then each of its
+    groups' outward. They were composed the wrong way round, which is the same for one
+    transform and not for two: a masked group inside a moved and scaled one (Vite+'s logo
+    drawn at another scale) was clipped at the wrong place, and its shapes vanished."""
+    from svgshade.io.render import render
+
+    defs = (
+        '<defs><clipPath id="left"><rect x="0" y="0" width="200" height="400"/></clipPath>'
+        '<mask id="m" maskUnits="userSpaceOnUse" style="mask-type:alpha">'
+        '<rect x="0" y="0" width="200" height="400" fill="#fff"/></mask></defs>'
+    )
+    body = (
+        '<g transform="translate(40 30)"><g transform="scale(0.8) rotate(10 200 200)">'
+        f'<g {clip} transform="translate(20 0) scale(0.9)"><circle cx="200" cy="200" r="100" fill="#f5c27a"/></g>'
+        "</g></g>"
+    )
+    path = write_svg_file(defs + body, viewbox="0 0 400 400")
+    (painted,) = Analysis(svgshade.read_svg(path)).inkmap().painted
+    covered = render(path.read_bytes(), 400)[..., 3] > 127  # one pixel a unit
+    ys, xs = covered.nonzero()
+    assert painted.visible_fill.area == pytest.approx(covered.sum(), rel=0.02)
+    x0, y0, x1, y1 = painted.visible_fill.bounds
+    assert (x0, y0, x1, y1) == pytest.approx((xs.min(), ys.min(), xs.max() + 1, ys.max() + 1), abs=1.5)

@@ -55,7 +55,8 @@ def _ctm(element: etree._Element) -> se.Matrix:
     for node in chain[:-1]:  # the root <svg>'s viewBox is the user space itself
         raw = node.get("transform")
         if raw:
-            matrix = se.Matrix(raw) * matrix
+            # svgelements applies the left matrix first: the element's own, then each outer one.
+            matrix = matrix * se.Matrix(raw)
     return matrix
 
 
