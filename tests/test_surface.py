@@ -520,3 +520,42 @@ def test_the_heights_grid_keeps_nodes_across_a_thin_form_and_stays_bounded(lengt
         assert across >= HEIGHT_CELLS_ACROSS - 1e-9
         assert found.radius == pytest.approx(width / 2, abs=step)  # the strap's half width
     assert found.h.size <= (HEIGHT_CELLS_MOST + 3) * (HEIGHT_CELLS_MOST + 3)
+
+
+@pytest.mark.parametrize("fixture", ["streamline/snail.svg", "streamline/mushroom.svg", "openmoji/1F388.svg"])
+def test_a_drawing_at_another_scale_takes_the_same_shades(tmp_path, fixture):
+    """Shading is scale invariant: the drawing drawn 2.5 times larger and moved (its viewBox
+    with it) lists the same areas, and each takes the same shade, moved and scaled so. The
+    notches' closing grew an overlay's sliver (a spike a thousandth of a unit wide, where a
+    part's pieces were joined) into a bump of the whole reach, and the slivers lie elsewhere
+    at another scale: the snail's shell took a shade 1.5% apart, the mushroom's 1%."""
+    import re
+
+    from helpers import FIXTURES
+    from svgshade.geometry.catalog import list_areas
+
+    scale, dx, dy, sun = 2.5, 13.0, 7.0, svgshade.Sun(135, 40)
+    text = (FIXTURES / fixture).read_text()
+    head = re.search(r"<svg[^>]*>", text)
+    assert head is not None
+    viewbox = re.search(r'viewBox="([^"]+)"', head.group(0))
+    assert viewbox is not None
+    x, y, w, h = (float(v) for v in viewbox.group(1).replace(",", " ").split())
+    moved = head.group(0).replace(
+        viewbox.group(0), f'viewBox="{x * scale + dx} {y * scale + dy} {w * scale} {h * scale}"'
+    )
+    end = text.rindex("</svg>")
+    big = f'{moved}<g transform="translate({dx} {dy}) scale({scale})">{text[head.end() : end]}</g></svg>'
+    (tmp_path / "big.svg").write_text(big)
+    small, large = (svgshade.Analysis(svgshade.read_svg(p)) for p in (FIXTURES / fixture, tmp_path / "big.svg"))
+    listed, listed_large = list_areas(small), list_areas(large)
+    assert [round(e.size * scale**2, 6) for e in listed] == pytest.approx([e.size for e in listed_large], rel=1e-6)
+    for entry in listed[:4]:
+        shade = svgshade.build_shade(small, sun, entry.point).geometry
+        point = (entry.point[0] * scale + dx, entry.point[1] * scale + dy)
+        larger = svgshade.build_shade(large, sun, point).geometry
+        back = shapely.make_valid(
+            affinity.scale(affinity.translate(larger, -dx, -dy), 1 / scale, 1 / scale, origin=(0, 0))
+        )
+        assert shade.is_empty == larger.is_empty
+        assert shade.is_empty or iou(shade, back) > 0.999

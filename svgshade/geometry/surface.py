@@ -69,6 +69,12 @@ NOTCH_FRACTION = 0.03
 CORNER_TURN = 40.0
 #: A form whose area is this share of its convex hull's, or more, is convex: it has no notches.
 CONVEX_SHARE = 1.0 - 1e-9
+#: Slivers of a form thinner than twice this share of its notches' reach are opened away first...
+SLIVER_SHARE = 0.01
+#: ...when its outline has one's tip: a turn back of more than this many degrees at a vertex...
+SPIKE_TURN = 172.0
+#: ...or across an edge shorter than this share of the edges either side of it.
+SPIKE_TIP_SHARE = 0.1
 #: An outline of more vertices than this is simplified before its notches are closed.
 CLOSING_VERTICES = 5000
 #: Grid cells the grid reaches past the form on every side.
@@ -572,8 +578,42 @@ def _without_notches(form: BaseGeometry) -> BaseGeometry:
     # outline is simplified to half the reach first (its rims then move by up to that much).
     if shapely.get_num_coordinates(form) > CLOSING_VERTICES:
         form = form.simplify(reach / 2.0, preserve_topology=True)
+    # An overlay's sliver (a spike a thousandth of a unit wide, where pieces of a part were
+    # joined) has no area but grows by the whole reach, and the closing keeps a bump of it:
+    # the same form read at another scale, its slivers elsewhere, took a shade 1.5% apart
+    # (Streamline's snail). Opened away first, by a share of the reach too small to move an edge,
+    # with mitred joins, which keep the outline's own vertices (round ones add an arc at each).
+    if _has_spikes(form):  # most forms have none, and the opening costs as much as the closing
+        sliver = SLIVER_SHARE * reach
+        with np.errstate(divide="ignore", invalid="ignore"):  # GEOS's float flags at a spike's tip
+            opened = form.buffer(-sliver, join_style="mitre").buffer(sliver, join_style="mitre")
+        if not opened.is_empty and opened.is_valid and np.isfinite(shapely.get_coordinates(opened)).all():
+            form = opened
     closed = form.buffer(reach, quad_segs=8).buffer(-reach, quad_segs=8)
     return closed if not closed.is_empty else form
+
+
+def _has_spikes(form: BaseGeometry) -> bool:
+    """Whether an outline of ``form`` turns back on itself (by more than :data:`SPIKE_TURN`
+    degrees) at a vertex, or across an edge far shorter than the two beside it: the tip of
+    a sliver (a spike), which a closing would grow into a bump."""
+    rings = shapely.get_rings(np.asarray(shapely.get_parts(form)))
+    coords, ring = shapely.get_coordinates(rings, return_index=True)
+    edges = coords[1:] - coords[:-1]
+    length = np.hypot(edges[:, 0], edges[:, 1])
+    keep = (ring[1:] == ring[:-1]) & (length > 0)  # a ring's own edges, none of no length
+    edges, length, ring = edges[keep], length[keep], ring[1:][keep]
+    # Each edge with the next one of its ring, the last with the first (a ring is closed).
+    after = np.arange(1, len(edges) + 1)
+    last = np.flatnonzero(np.r_[ring[1:] != ring[:-1], True])
+    first = np.r_[0, last[:-1] + 1]
+    after[last] = first
+    unit = edges / length[:, None]
+    back = math.cos(math.radians(SPIKE_TURN))  # the cosine of a turn back: near -1
+    turned = np.einsum("ij,ij->i", unit, unit[after]) < back
+    two = after[after]  # across the next edge: a tip of two vertices
+    short = length[after] < SPIKE_TIP_SHARE * np.minimum(length, length[two])
+    return bool(turned.any() or (short & (np.einsum("ij,ij->i", unit, unit[two]) < back)).any())
 
 
 def _oriented(geometry: BaseGeometry) -> BaseGeometry:
