@@ -971,7 +971,9 @@ def _detail_part(
     rim = piece.exterior
     if rim.intersection(footprint.buffer(tolerance)).length > DETAIL_RIM * rim.length:
         return None
-    if others.size and shapely.intersects(others, footprint).any():
+    # Within the drawing's tolerance, not exactly: whether two flattened outlines touch, or
+    # miss by a rounding error, must not depend on the scale they are drawn at.
+    if others.size and shapely.dwithin(others, footprint, tolerance).any():
         return None
     return inside
 
