@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -84,6 +85,22 @@ def svg_text(body: str, viewbox: str = "0 0 200 200", size: str | None = None) -
     w, h = viewbox.split()[2:]
     size = size or f'width="{w}" height="{h}"'
     return SVG_HEAD.format(size=f'{size} viewBox="{viewbox}"') + body + "</svg>"
+
+
+def svg_parts(text: str) -> tuple[str, str]:
+    """A whole SVG document's opening ``<svg ...>`` tag and what it draws (all between that tag
+    and the closing one), to wrap the drawing in a group of one's own."""
+    opening = re.search(r"<svg[^>]*>", text)
+    assert opening is not None
+    return opening.group(0), text[opening.end() : text.rindex("</svg>")]
+
+
+def viewbox_of(svg_tag: str) -> tuple[float, float, float, float]:
+    """The viewBox (x, y, width, height) an ``<svg ...>`` tag or a document declares."""
+    found = re.search(r'<svg[^>]*viewBox="([^"]+)"', svg_tag)
+    assert found is not None
+    x, y, w, h = (float(v) for v in found.group(1).replace(",", " ").split())
+    return x, y, w, h
 
 
 def iou(a: BaseGeometry, b: BaseGeometry) -> float:

@@ -12,14 +12,12 @@ areas and the shades (fading a drawing changes its colours, not its forms).
 
 from __future__ import annotations
 
-import re
-
 import numpy as np
 import pytest
 from lxml import etree
 
 import svgshade
-from helpers import FIXTURES, corpus, iou, svg_text
+from helpers import FIXTURES, corpus, iou, svg_parts, svg_text, viewbox_of
 from svgshade.colour import PAGE, ToneModel, faded
 from svgshade.geometry.catalog import list_areas
 from svgshade.io.render import render
@@ -82,18 +80,14 @@ def test_a_clone_is_as_faded_as_the_use_and_what_it_names_together(tmp_path):
 
 def faded_copy(text: str, opacity: float = 0.85, under: str = "") -> str:
     """``text`` (an SVG) with everything it draws in one group of ``opacity``, drawn over ``under``."""
-    start = re.search(r"<svg[^>]*>", text)
-    assert start is not None
-    end = text.rindex("</svg>")
-    return f'{text[: start.end()]}{under}<g opacity="{opacity}">{text[start.end() : end]}</g></svg>'
+    head, drawn = svg_parts(text)
+    return f'{head}{under}<g opacity="{opacity}">{drawn}</g></svg>'
 
 
 def sky_of(text: str) -> str:
     """A background for ``text`` (an SVG): a rectangle over its whole viewBox."""
-    viewbox = re.search(r'<svg[^>]*viewBox="([^"]+)"', text)
-    assert viewbox is not None
-    x, y, w, h = viewbox.group(1).replace(",", " ").split()
-    return f'<rect x="{x}" y="{y}" width="{w}" height="{h}" fill="{SKY}"/>'
+    x, y, w, h = viewbox_of(text)
+    return f'<rect x="{x:g}" y="{y:g}" width="{w:g}" height="{h:g}" fill="{SKY}"/>'
 
 
 @pytest.mark.parametrize(

@@ -531,21 +531,14 @@ def test_a_drawing_at_another_scale_takes_the_same_shades(tmp_path, fixture):
     at another scale: the snail's shell took a shade 1.5% apart, the mushroom's 1%."""
     import re
 
-    from helpers import FIXTURES
+    from helpers import FIXTURES, svg_parts, viewbox_of
     from svgshade.geometry.catalog import list_areas
 
     scale, dx, dy, sun = 2.5, 13.0, 7.0, svgshade.Sun(135, 40)
-    text = (FIXTURES / fixture).read_text()
-    head = re.search(r"<svg[^>]*>", text)
-    assert head is not None
-    viewbox = re.search(r'viewBox="([^"]+)"', head.group(0))
-    assert viewbox is not None
-    x, y, w, h = (float(v) for v in viewbox.group(1).replace(",", " ").split())
-    moved = head.group(0).replace(
-        viewbox.group(0), f'viewBox="{x * scale + dx} {y * scale + dy} {w * scale} {h * scale}"'
-    )
-    end = text.rindex("</svg>")
-    big = f'{moved}<g transform="translate({dx} {dy}) scale({scale})">{text[head.end() : end]}</g></svg>'
+    head, drawn = svg_parts((FIXTURES / fixture).read_text())
+    x, y, w, h = viewbox_of(head)
+    moved = re.sub(r'viewBox="[^"]+"', f'viewBox="{x * scale + dx} {y * scale + dy} {w * scale} {h * scale}"', head)
+    big = f'{moved}<g transform="translate({dx} {dy}) scale({scale})">{drawn}</g></svg>'
     (tmp_path / "big.svg").write_text(big)
     small, large = (svgshade.Analysis(svgshade.read_svg(p)) for p in (FIXTURES / fixture, tmp_path / "big.svg"))
     listed, listed_large = list_areas(small), list_areas(large)

@@ -486,9 +486,7 @@ def _own_paints(
     stroke_candidates = [
         i
         for i, shape in enumerate(shapes)
-        if not strokes[i].is_empty
-        and shape.group_alpha < OPAQUE
-        and OPAQUE * shape.group_alpha <= shape.stroke_alpha < OPAQUE
+        if not strokes[i].is_empty and shape.stroke_alpha < OPAQUE and _opaque_of_its_own(shape.stroke_alpha, shape)
     ]
     if not fill_candidates and not stroke_candidates:
         return _OwnPaints({}, frozenset())
@@ -508,7 +506,7 @@ def _own_paints(
     found: dict[int, tuple[SeenThrough, ...]] = {}
     for i in fill_candidates:
         shape = shapes[i]
-        own_opaque = shape.group_alpha < OPAQUE and shape.fill_alpha >= OPAQUE * shape.group_alpha
+        own_opaque = _opaque_of_its_own(shape.fill_alpha, shape)
         near, lowest = under(i, fills[i])
         if lowest is None or (own_opaque and lowest >= run_start[i]):
             found[i] = ()  # over bare canvas, or over its own group's shapes only
@@ -534,12 +532,13 @@ def _may_be_own_paint(shape: Shape) -> bool:
     or not (a faded Noto or Fluent character's face and its soft shading)."""
     if flat_translucent(shape):
         return True
-    return (
-        shape.fill is not None
-        and shape.group_alpha < OPAQUE
-        and shape.fill_alpha >= OPAQUE * shape.group_alpha
-        and stops_opaque(shape.fill)
-    )
+    return shape.fill is not None and _opaque_of_its_own(shape.fill_alpha, shape) and stops_opaque(shape.fill)
+
+
+def _opaque_of_its_own(alpha: float, shape: Shape) -> bool:
+    """Whether paint of ``alpha`` (the shape's fill's or stroke's, its groups' fade included) is
+    opaque but for the faded group it is in: a renderer paints it opaque within the group."""
+    return shape.group_alpha < OPAQUE and alpha >= OPAQUE * shape.group_alpha
 
 
 def _seen_through(

@@ -350,8 +350,8 @@ def drawing_from_tree(
         group_index = element.values.get(_GROUPS)
         if group_index is not None:
             shape = replace(shape, groups=group_chains[int(group_index)])
-        if index is not None and is_clipped(elements[int(index)]):
-            clips = _clip_rings(elements[int(index)], by_id, space, tolerance, subpaths, source, line)
+        if node is not None and is_clipped(node):
+            clips = _clip_rings(node, by_id, space, tolerance, subpaths, source, line)
             shape = replace(shape, clips=clips)
         shapes.append(shape)
     labels = tuple(dict.fromkeys(label for chain in chains for label in chain))
@@ -558,6 +558,14 @@ class _Chain:
     nearest: float | None = None
     product: float = 1.0
 
+    def around(self, own: float | None, referenced: bool = False) -> _Chain:
+        """The chain of an element inside this one that declares ``own`` (``None``: nothing)
+        and is ``referenced`` or not."""
+        referenced = self.referenced or referenced
+        if own is None:
+            return replace(self, referenced=referenced)
+        return _Chain(referenced, own, self.product * own)
+
 
 def _chain(element: etree._Element | None, chains: dict[etree._Element, _Chain]) -> _Chain:
     """``element``'s :class:`_Chain`, kept in ``chains`` (the read's, one entry a group): the
@@ -566,12 +574,8 @@ def _chain(element: etree._Element | None, chains: dict[etree._Element, _Chain])
         return _Chain()
     found = chains.get(element)
     if found is None:
-        outer, own = _chain(element.getparent(), chains), _declared_opacity(element)
-        found = _Chain(
-            outer.referenced or etree.QName(element).localname in _REFERENCED,
-            outer.nearest if own is None else own,
-            outer.product * (1.0 if own is None else own),
-        )
+        referenced = etree.QName(element).localname in _REFERENCED
+        found = _chain(element.getparent(), chains).around(_declared_opacity(element), referenced)
         chains[element] = found
     return found
 
@@ -609,15 +613,12 @@ def _opacities(
     return (1.0 if own is None else own) * groups.product, groups.product
 
 
-def _cloned_chain(
-    node: etree._Element, use: etree._Element | None, chains: dict[etree._Element, _Chain]
-) -> _Chain | None:
+def _cloned_chain(node: etree._Element, use: etree._Element, chains: dict[etree._Element, _Chain]) -> _Chain | None:
     """The :class:`_Chain` of the groups over ``node`` as the ``<use>`` ``use`` draws it: the
     elements from ``node``'s parent up to the one ``use`` names, inside the ``<use>``'s own
-    chain; None where that is not what draws it (no ``<use>``, one that names no ancestor of
-    ``node``, or one that is itself in ``<defs>``)."""
-    if use is None:
-        return None
+    chain (their being in ``<defs>`` or a ``<symbol>`` is what a ``<use>`` is for); None where
+    that is not what draws it (a ``<use>`` that names no ancestor of ``node``, or one that is
+    itself in ``<defs>``)."""
     outer = _chain(use, chains)
     target = use_target(use)
     if outer.referenced or not target:
@@ -632,9 +633,7 @@ def _cloned_chain(
         return None  # the <use> names no ancestor of it
     found = outer
     for group in reversed(inner):  # outermost first: the one named, then down to node's parent
-        own = _declared_opacity(group)
-        if own is not None:
-            found = _Chain(False, own, found.product * own)
+        found = found.around(_declared_opacity(group))
     return found
 
 

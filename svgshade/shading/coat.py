@@ -139,24 +139,23 @@ def painted_pieces(shade: Shade | Shadow, inkmap: InkMap, palette: Palette) -> l
             # The paint is (fill, alpha): opaque, or a flat paint of its own (Painted.own_paint),
             # through which the page's tone, or a background's, shows.
             colour, alpha = fill.paint
-            if HEX_COLOUR.fullmatch(colour) is not None:
-                for under, part in _seen_through(fill, piece, floor):
+            for under, part in _by_what_shows_through(fill, piece, floor):
+                if HEX_COLOUR.fullmatch(colour) is not None:
                     pieces += _glazed_pieces(tone, colour.lower(), palette, part, inkmap, floor, alpha, under)
-            elif alpha < 1.0:  # a faded gradient: what is under it in its tone, the gradient's over it
-                for under, part in _seen_through(fill, piece, floor):
+                    continue
+                if alpha < 1.0:  # a faded gradient: what is under it in its tone, the gradient over it
                     pieces.append(PaintedPiece(tone, under, palette.colour(under, tone), part))
-                    pieces.append(_over_gradient(tone, colour, fill.shape, palette, part, alpha))
-            else:
-                pieces.append(_over_gradient(tone, colour, fill.shape, palette, piece))
+                pieces.append(_over_gradient(tone, colour, fill.shape, palette, part, alpha))
         if not rest.is_empty:
             pieces += _glazed_pieces(tone, PAGE, palette, rest, inkmap, floor)
     return pieces
 
 
-def _seen_through(fill: Painted, piece: BaseGeometry, floor: float) -> list[tuple[str, BaseGeometry]]:
+def _by_what_shows_through(fill: Painted, piece: BaseGeometry, floor: float) -> list[tuple[str, BaseGeometry]]:
     """``piece`` (over ``fill``) split by what shows through the fill (:attr:`Painted.seen_through`),
     each part with the colour under it (the page's outside them; parts under ``floor``
-    dropped): the whole piece over the page for a fill that lets nothing through."""
+    dropped): the whole piece over the page for a fill that lets nothing through (an opaque
+    one, whose tone colour no page's takes part in)."""
     if not fill.seen_through:
         return [(PAGE, piece)]
     found, rest = [], piece
