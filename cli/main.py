@@ -22,6 +22,7 @@ from svgshade.errors import InputError
 
 from .areas import areas
 from .demo import demo
+from .entry import STOPPED_BY
 from .inkscape import inkscape
 from .preview import preview_light
 from .recolor import recolor
@@ -67,12 +68,17 @@ def _root(
 
 
 class Terminated(BaseException):
-    """SIGTERM, raised where the program is so that temporary files are cleaned up."""
+    """SIGTERM or a hang-up (``signum``), raised where the program is so that temporary
+    files are cleaned up."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
 
 
 def _terminate(signum: int, frame: FrameType | None) -> None:
     _stop_quietly_in_an_import(signum, frame)
-    raise Terminated()
+    raise Terminated(signum)
 
 
 def _interrupt(signum: int, frame: FrameType | None) -> None:
@@ -98,12 +104,13 @@ def _stop_quietly_in_an_import(signum: int, frame: FrameType | None) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     """Run the app; input errors become one line on stderr and exit status 1."""
-    previous = signal.signal(signal.SIGTERM, _terminate), signal.signal(signal.SIGINT, _interrupt)
+    handlers = {signum: _interrupt if signum == signal.SIGINT else _terminate for signum in STOPPED_BY}
+    previous = {signum: signal.signal(signum, handler) for signum, handler in handlers.items()}
     try:
         return _main(argv)
     finally:
-        signal.signal(signal.SIGTERM, previous[0])
-        signal.signal(signal.SIGINT, previous[1])
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
 
 
 @functools.cache
@@ -129,8 +136,8 @@ def _main(argv: list[str] | None) -> int:
         return 130
     except KeyboardInterrupt:
         return _stopped(signal.SIGINT)
-    except Terminated:
-        return _stopped(signal.SIGTERM)
+    except Terminated as stop:
+        return _stopped(stop.signum)
     except Exception as exc:  # click's usage errors arrive here too
         usage = _usage_error(exc)
         if usage is not None:
@@ -155,7 +162,7 @@ def _stopped(signum: int) -> int:
 
 
 def _stopped_line(signum: int) -> str:
-    what = "terminated" if signum == signal.SIGTERM else "interrupted"
+    what = STOPPED_BY.get(signum, "interrupted")
     return f"svgshade: {what}; outputs already written are complete, the rest were not started"
 
 

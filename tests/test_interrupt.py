@@ -49,7 +49,11 @@ def check_outputs(out: Path) -> int:
     return len(frames)
 
 
-@pytest.mark.parametrize(("sig", "code"), [(signal.SIGTERM, 143), (signal.SIGINT, 130)], ids=["sigterm", "ctrl-c"])
+@pytest.mark.parametrize(
+    ("sig", "code"),
+    [(signal.SIGTERM, 143), (signal.SIGINT, 130), (signal.SIGHUP, 129)],
+    ids=["sigterm", "ctrl-c", "hang-up"],
+)
 def test_an_interrupted_run_leaves_outputs_complete_or_absent(job, sig, code):
     exe = Path(sys.executable).with_name("svgshade")
     # Quick runs to time a whole run, then interrupts spread over it.
@@ -74,7 +78,7 @@ def test_an_interrupted_run_leaves_outputs_complete_or_absent(job, sig, code):
             interrupted += 1
             said = [line for line in err.splitlines() if line.strip()]
             assert len(said) == 1, err
-            assert said[0].startswith((b"svgshade: interrupted", b"svgshade: terminated")), err
+            assert said[0].startswith((b"svgshade: interrupted", b"svgshade: terminated", b"svgshade: hung up")), err
         check_outputs(out)
     assert interrupted > 0
     subprocess.run([exe, "run", job, "--quiet"], check=True, capture_output=True)

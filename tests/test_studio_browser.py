@@ -434,7 +434,7 @@ def test_parts_from_the_page(tmp_path, studio_on, page):
     assert not page.is_checked("#creases")
 
 
-def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):
+def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page, request):
     shutil.copytree(ROOT / "svgshade" / "data" / "bounce", tmp_path / "bounce")
     job_path = tmp_path / "bounce" / "job.yaml"
     studio = studio_on(job_path)
@@ -442,6 +442,7 @@ def test_safe_mode_on_the_bundled_animation(tmp_path, studio_on, page):
     from svgshade_cli.studio import redirect_file
 
     redirect = redirect_file(studio.url)
+    request.addfinalizer(lambda: shutil.rmtree(redirect.parent))  # as the studio removes it when it stops
     page.goto(redirect.as_uri())
     page.wait_for_url(studio.url, timeout=30_000)  # the redirect to the studio
     wait_until(page, "() => document.querySelectorAll('#shades path').length === 1", "frame 1's shade")
@@ -679,6 +680,44 @@ def test_the_server_listens_on_the_loopback_only_and_stops_on_ctrl_c(tmp_path):
     assert code == 0, out
     assert "svgshade studio stopped" in out
     assert "Traceback" not in out
+
+
+@pytest.mark.parametrize("how", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP], ids=["ctrl-c", "term", "hang-up"])
+def test_the_page_that_hands_the_token_to_the_browser_is_removed_when_the_studio_stops(tmp_path, how):
+    """The studio hands the browser a private page with its token (``redirect_file``); when it
+    stops, by Ctrl-C, a kill or a terminal hanging up, the page's folder goes with it."""
+    drawing = tmp_path / "snowman.svg"
+    drawing.write_bytes((FIXTURES / "inkscape" / "snowman-inkscape-1.2.svg").read_bytes())
+    handed = tmp_path / "handed.txt"
+    browser = tmp_path / "browser"
+    browser.write_text(f'#!/bin/sh\necho "$1" >> {handed}\n')
+    browser.chmod(0o700)
+    temporary = tmp_path / "tmp"
+    temporary.mkdir()
+    environment = {**os.environ, "BROWSER": str(browser), "TMPDIR": str(temporary)}
+    process = subprocess.Popen(
+        [SVGSHADE, "studio", str(drawing), "--port", "0"], env=environment,
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True,
+    )  # fmt: skip
+    try:
+        wait_for("the browser handed the page", handed.exists, timeout=30)
+        page = Path(handed.read_text().split()[0].removeprefix("file://"))
+        assert page.parent.parent == temporary
+        assert page.exists()
+        os.killpg(process.pid, how)
+        out, _ = process.communicate(timeout=20)
+    finally:
+        if process.poll() is None:
+            process.kill()
+    code, said = {signal.SIGINT: (0, "svgshade studio stopped"), signal.SIGTERM: (143, "svgshade: terminated")}.get(
+        how, (129, "svgshade: hung up")
+    )
+    assert process.returncode == code, out
+    assert said in out
+    assert "Traceback" not in out
+    assert "Task" not in out  # asyncio's "Task was destroyed but it is pending"
+    assert not page.parent.exists()
+    assert list(temporary.iterdir()) == []
 
 
 def _listening(port: int) -> list[str]:

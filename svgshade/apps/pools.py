@@ -21,7 +21,9 @@ from concurrent.futures import InvalidStateError, ProcessPoolExecutor
 from multiprocessing.context import BaseContext
 from typing import Any
 
-_HELD = {signal.SIGINT, signal.SIGTERM}
+from ..io.files import STOP_SIGNALS
+
+_HELD = set(STOP_SIGNALS)
 
 
 def started_pool(
@@ -45,6 +47,7 @@ def started_pool(
 
 def _quiet(initializer: Callable[..., None] | None, initargs: tuple[Any, ...]) -> None:
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signal.signal(signal.SIGHUP, signal.SIG_DFL)  # a closed terminal's hang-up ends a worker too
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, _HELD)  # held while the pool forked
     if initializer is not None:

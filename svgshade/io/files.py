@@ -303,11 +303,16 @@ class OutputBatch:
             self._new.clear()
 
 
+#: The signals that stop a run: Ctrl-C, a kill, and a closed terminal's hang-up. The command
+#: line turns each into a clean stop; they are held back while outputs are renamed into place.
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+
+
 @contextlib.contextmanager
 def _signals_held() -> Iterator[None]:
-    """Hold SIGINT and SIGTERM back (in the main thread, where Python runs their handlers)
-    until the block ends; they are delivered then."""
-    held = {signal.SIGINT, signal.SIGTERM}
+    """Hold the signals that stop a run (:data:`STOP_SIGNALS`) back (in the main thread,
+    where Python runs their handlers) until the block ends; they are delivered then."""
+    held = set(STOP_SIGNALS)
     if threading.current_thread() is not threading.main_thread():
         yield
         return
