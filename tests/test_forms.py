@@ -355,6 +355,39 @@ def test_a_shape_showing_in_two_places_keeps_each_visible_form(write_svg_file):
     )
 
 
+MASKED_HEAD = (
+    '<defs><clipPath id="head"><circle cx="100" cy="100" r="60"/></clipPath></defs>'
+    '<circle cx="100" cy="100" r="60" fill="#fcc21b"/>'
+    '<g clip-path="url(#head)" fill="#ffffff">'  # the straps run from rim to rim, clipped to the head
+    '<rect x="30" y="100" width="140" height="6"/><rect x="30" y="126" width="140" height="6"/>'
+    '<rect x="70" y="92" width="60" height="48" rx="8"/></g>'
+)
+MASKED_CLICKS = {"face": (100, 70), "between the straps": (50, 116), "chin": (100, 150)}
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(135, 35), svgshade.Sun(300, 40)])
+@pytest.mark.parametrize("clicked", sorted(MASKED_CLICKS))
+def test_a_face_divided_by_a_mask_and_its_straps_is_one_form(write_svg_file, sun, clicked):
+    """Noto's face with a medical mask: the mask and its straps lie on the head (clipped to
+    it) and divide what shows of it into a face, strips between the straps and a chin. They
+    are things on the form, as details are, so its form runs on under them: the whole head,
+    one for every piece, and each piece's shade is the head's drawn alone, clipped to what
+    shows. Before, the face domed on its own and took a band along the straps."""
+    masked = svgshade.read_svg(write_svg_file(MASKED_HEAD, name="masked.svg"))
+    under = svgshade.build_shade(masked, sun, MASKED_CLICKS[clicked])
+    alone = svgshade.build_shade(
+        svgshade.read_svg(write_svg_file(MASKED_HEAD.split("<g ")[0], name="alone.svg")), sun, (100, 100)
+    )
+    assert under.area.form.silhouette.area == pytest.approx(math.pi * 60**2, rel=0.01)
+    expected = alone.geometry.intersection(under.area.polygon)
+    if expected.area < 0.02 * under.area.polygon.area:  # on the lit side: nearly nothing
+        assert under.geometry.area < 0.02 * under.area.polygon.area + expected.area
+    else:
+        assert iou(under.geometry, expected) >= 0.95
+    inkmap = svgshade.Analysis(masked).inkmap()
+    assert len({id(inkmap.area_at(point).form) for point in MASKED_CLICKS.values()}) == 1
+
+
 FLAT_HEAD = '<circle cx="100" cy="100" r="60" fill="#efb086"/>'
 #: An artist's shade band over the head's left, in a darker tone of its colour (EmojiOne's
 #: nose): the circle's left arc and a flatter arc inside it through its top and bottom.

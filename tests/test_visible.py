@@ -343,10 +343,11 @@ def test_a_clip_under_nested_transforms_is_where_resvg_clips(write_svg_file, cli
 @pytest.mark.parametrize("corner", ["110", "109.999999999"], ids=["touching", "missing by a rounding error"])
 def test_a_shape_that_misses_another_piece_of_the_paint_by_a_rounding_error_still_divides_it(write_svg_file, corner):
     """Fxemoji's envelope: its back shows as a left and a right flap either side of the front
-    flaps, which divide them, so each flap is an area and a form of its own. Whether a front
-    flap's corner touches the far flap or misses it by a rounding error (here a billionth of a
-    unit, as flattening at another scale left it) must not decide that: missing it, the front
-    flap read as a detail of the near one, whose form became the whole back with a hole."""
+    flaps, which divide them, so each flap is an area of its own; the front flaps lie on the
+    back, so the back's form runs on under them, the whole back. Whether a front flap's
+    corner touches the far flap or misses it by a rounding error (here a billionth of a unit,
+    as flattening at another scale left it) must not decide that: missing it, the front flap
+    read as a detail of the near one, whose form became the whole back with a hole."""
     back = '<rect x="0" y="0" width="200" height="100" fill="#4a90d9"/>'
     front = (
         f'<path d="M90 0 L{corner} 0 L90 50 Z" fill="#f5a623"/>'  # meets the right flap at a corner only
@@ -356,4 +357,5 @@ def test_a_shape_that_misses_another_piece_of_the_paint_by_a_rounding_error_stil
     left = inkmap.area_at((20, 80))
     assert left.details == ()
     assert left.outline.area == pytest.approx(90 * 100, rel=1e-6)  # the flap itself
-    assert left.form.silhouette.area == pytest.approx(left.outline.area, rel=1e-6)
+    assert left.form.silhouette.area == pytest.approx(200 * 100, rel=1e-6)  # the whole back, no hole
+    assert left.form is inkmap.area_at((180, 80)).form  # the right flap's too

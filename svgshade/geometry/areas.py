@@ -728,10 +728,10 @@ class InkMap:
         behind = _hidden_part(area, painting.silhouette, covers, painting.makers)
         if behind is not None:
             run_on, peeks = behind
-            largest = max(peeks, key=lambda g: g.area, default=None)
-            shared = None
-            if largest is not None and largest.area > piece.area:
-                shared = self._form_of_piece(largest, detail_fraction)
+            # The form is built from the largest of the pieces it joins, the first by place
+            # among pieces as large (an envelope's two flaps), so that each shares it.
+            largest = max([piece, *peeks], key=_by_size_then_place)
+            shared = None if largest is piece else self._form_of_piece(largest, detail_fraction)
             area = replace(area, form=Form(run_on) if shared is None else shared)
         front = _front_parts(painting.silhouette, piece, painting.over)
         if front:
@@ -880,7 +880,10 @@ def _hidden_part(
     part it belongs to is then unknown, and the form stays the visible one. Unless all the
     pieces it joins but the largest are peeks of it (:data:`PEEK_FRACTION`: Twemoji's tiger's
     chin under its muzzle, the crumbs of yellow between its stripes and its outline): then
-    the form is the whole of what it joins, whichever of them was clicked.
+    the form is the whole of what it joins, whichever of them was clicked. Or unless what
+    hides it lies on the form, within its silhouette as a detail does, though it divides what
+    shows (:func:`_all_on_the_form`: a mask and its straps across a face, sunglasses, a fox's
+    cheek fur, a horn's stripes): then the form is the shapes as drawn, one for every piece.
     """
     if not covers:
         return None
@@ -895,12 +898,34 @@ def _hidden_part(
     joined = [g for g in shown if found.intersects(g) and overlay.intersection(g, area.polygon).area <= 0]
     if joined:  # it joins pieces of them that show elsewhere
         sizes = sorted([area.polygon.area, *(g.area for g in joined)])
-        if sizes[-2] > PEEK_FRACTION * sizes[-1]:
+        if sizes[-2] <= PEEK_FRACTION * sizes[-1]:
+            found = _part_meeting(overlay.union_all([found, *joined]), area.polygon)
+        elif _all_on_the_form(covers, hidden, silhouette):
+            # What divides the pieces lies on the form: the form is the shapes as drawn, under
+            # whatever lies on them between pieces this piece does not touch (a lower strap).
+            found = _part_meeting(overlay.union_all([found, *joined, silhouette]), area.polygon)
+        else:
             return None  # two of them large: which the hidden part belongs to is unknown
-        found = _part_meeting(overlay.union_all([found, *joined]), area.polygon)
         if found is None:
             return None
     return _small_holes_filled(found), joined
+
+
+def _by_size_then_place(piece: Polygon) -> tuple[float, float, float]:
+    """A piece's rank among the pieces one form joins: the largest first, then the leftmost
+    and topmost (a strict order, so that every piece of them names the same one)."""
+    x0, y0, _, _ = piece.bounds
+    return (piece.area, -x0, -y0)
+
+
+def _all_on_the_form(covers: Sequence[BaseGeometry], hidden: BaseGeometry, silhouette: BaseGeometry) -> bool:
+    """Whether every shape of ``covers`` that hides part of the form (``hidden``) lies on it:
+    within its ``silhouette`` by :data:`DETAIL_INSIDE`, as a detail does, though it divides
+    what shows (Noto's medical mask and its straps across a face, clipped to the head; a
+    bandana, a belt). A shape that reaches well past it (a shirt over a skin shape that shows
+    as a face above and a hand below) is a thing in front, and the pieces stay apart."""
+    hiding = [c for c in covers if overlay.intersection(c, hidden).area > 0]
+    return bool(hiding) and all(overlay.intersection(c, silhouette).area >= DETAIL_INSIDE * c.area for c in hiding)
 
 
 def _run_on_as(part: Area, painted: Area) -> Area:
