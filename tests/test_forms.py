@@ -416,6 +416,31 @@ def test_in_flat_art_a_band_over_a_form_is_shaded_as_part_of_it(write_svg_file, 
     assert_one_clean_shade(shade)
 
 
+#: A base under the head in the band's own tone, drawn first, whose visible part touches the
+#: band along the head's lower left: one paint, so one piece with the band.
+FLAT_BASE = '<rect x="20" y="150" width="160" height="24" fill="#dda37c"/>'
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(0, 40), svgshade.Sun(180, 35)])
+@pytest.mark.parametrize("clicked", sorted(FLAT_CLICKS))
+def test_a_band_whose_paint_runs_on_into_a_shape_beside_the_form_is_still_its_band(write_svg_file, sun, clicked):
+    """EmojiOne's mantel clock: the dark tone of its body's left half is its base's too, and
+    the two touch, so the paint bucket's piece is the band and the base. The band is still
+    the part's: the piece's part painted over the form, not the base drawn under it, which
+    stays out of the part. The oracle is the same drawing without the base (the head and its
+    band as one form). Before, the band domed on its own, with a shade along its inner edge."""
+    band = FLAT_BAND.format(paint="#dda37c")
+    based = svgshade.read_svg(write_svg_file(FLAT_BASE + FLAT_HEAD + band, name="clock.svg"))
+    shade = svgshade.build_shade(based, sun, FLAT_CLICKS[clicked])
+    for point in FLAT_CLICKS.values():
+        assert shade.area.polygon.covers(Point(point))
+    assert not shade.area.polygon.intersects(Point(30, 168))  # the base, below the head
+    alone = svgshade.build_shade(
+        svgshade.read_svg(write_svg_file(FLAT_HEAD + band, name="alone.svg")), sun, FLAT_CLICKS[clicked]
+    )
+    assert iou(shade.geometry, alone.geometry) >= 0.95
+
+
 @pytest.mark.parametrize(
     ("shape", "inside"),
     [

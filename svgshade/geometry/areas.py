@@ -613,25 +613,42 @@ class InkMap:
         touch a form are its small details)."""
         fronts = [f for f in fronts if _band_sized(f[1].area, back[1].area)]
         makers = self._makers_of(back) if fronts else []
-        x0, y0, x1, y1 = shapely.total_bounds([f.fill for f in makers]) if makers else (0.0, 0.0, 0.0, 0.0)
+        if not makers:
+            return []
+        lowest = min(f.order for f in makers)
+        fronts = [band for f in fronts if (band := self._painted_over_piece(f, lowest)) is not None]
+        x0, y0, x1, y1 = shapely.total_bounds([f.fill for f in makers])
         fronts = [f for f in fronts if _within_box(f[1], (x0, y0, x1, y1))]
         if not fronts:
             return []
-        lowest = min(f.order for f in makers)
         silhouette = overlay.union_all([f.fill for f in makers])
         # The union's polygons alone: a collection (a shape that is a line as well) has no boundary.
         rim = shapely.multipolygons([g for g in shapely.get_parts(silhouette) if isinstance(g, Polygon)]).boundary
         near_rim = rim.buffer(2.0 * self.tolerance)
         found = []
         for paint, g in fronts:
-            painters = self._makers_of((paint, g))
-            if not painters or min(f.order for f in painters) < lowest:
-                continue  # drawn under the piece: a band lies over it
             if overlay.intersection(g, silhouette).area < DETAIL_INSIDE * g.area:
                 continue
             if g.exterior.intersection(near_rim).length >= BAND_RIM_SHARE * g.exterior.length:
                 found.append((paint, g))
         return found
+
+    def _painted_over_piece(self, front: _Piece, lowest: int) -> _Piece | None:
+        """What of the visible piece ``front`` the shapes painted after the place ``lowest``
+        paint (a band lies over its piece): the whole piece when all of them are, ``None`` when
+        none is. Past the paint bucket's piece: one paint often makes a band over a part and a
+        part beside it that touches it (EmojiOne's mantel clock: the dark tone of its body's
+        left half is its base's too), and only the band lies over the part."""
+        paint, piece = front
+        painters = self._makers_of(front)
+        over = [f for f in painters if f.order > lowest]
+        if len(over) == len(painters):
+            return front if over else None
+        if not over:
+            return None
+        painted = overlay.intersection(piece, overlay.union_all([f.visible_fill for f in over]))
+        largest = max(overlay.polygons_over(painted), key=lambda g: g.area, default=None)
+        return None if largest is None else (paint, largest)
 
     def _makers_of(self, piece: _Piece) -> list[Painted]:
         """The opaque fills of the piece's paint that paint it, found by the fills' index."""
