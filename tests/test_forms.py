@@ -416,6 +416,53 @@ def test_in_flat_art_a_band_over_a_form_is_shaded_as_part_of_it(write_svg_file, 
     assert_one_clean_shade(shade)
 
 
+def _stepped_glow(steps: int) -> str:
+    """Noto's angry face's glow: ``steps`` nested ellipses over the head, clipped to it, each a
+    step of colour from the head's yellow toward an orange (0.005-0.008 apart in OKLab)."""
+    start, end = (0xFC, 0xC2, 0x1B), (0xF7, 0x93, 0x29)
+    shapes = []
+    for k in range(1, steps + 1):
+        t = k / 8
+        colour = "#" + "".join(f"{round(a + (b - a) * t):02x}" for a, b in zip(start, end, strict=True))
+        shapes.append(f'<ellipse cx="100" cy="70" rx="{70 - 6 * k}" ry="{44 - 4 * k}" fill="{colour}"/>')
+    return f'<g clip-path="url(#head)">{"".join(shapes)}</g>'
+
+
+GLOW_HEAD = '<defs><clipPath id="head"><circle cx="100" cy="100" r="60"/></clipPath></defs>' + (
+    '<circle cx="100" cy="100" r="60" fill="#fcc21b"/>'
+)
+GLOW_CLICKS = {"face": (100, 140), "outer ring": (100, 108), "inner ring": (100, 70)}
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(135, 40), svgshade.Sun(300, 35)])
+@pytest.mark.parametrize("clicked", sorted(GLOW_CLICKS))
+def test_a_glow_drawn_in_steps_of_colour_is_paint_on_the_form(write_svg_file, sun, clicked):
+    """Noto's angry face: a glow drawn as a stack of opaque shapes, each a step of colour from
+    the one under it. The eye sees a gradient with no edge; a paint bucket sees rings. So the
+    face and every ring are one part, whichever is clicked, shaded as the head drawn alone:
+    before, each ring domed on its own, a stripe along it on the far side."""
+    drawing = svgshade.read_svg(write_svg_file(GLOW_HEAD + _stepped_glow(8), name="glow.svg"))
+    shade = svgshade.build_shade(drawing, sun, GLOW_CLICKS[clicked])
+    for point in GLOW_CLICKS.values():
+        assert shade.area.polygon.covers(Point(point))
+    alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(GLOW_HEAD, name="alone.svg")), sun, (100, 100))
+    assert iou(shade.geometry, alone.geometry) >= 0.95
+
+
+@pytest.mark.parametrize(("steps", "one_part"), [(1, False), (2, True)], ids=["two-paints", "three-paints"])
+def test_two_paints_a_step_apart_are_two_parts_three_are_a_glow(write_svg_file, steps, one_part):
+    """Two paints as near as a glow's steps are two parts the artist told apart (Twemoji's
+    fox: its ears' orange and its face's lie 0.010 apart): a gradient is three paints or more.
+    Here a patch inside the face, off its rim (no band), of one step or two."""
+    patches = "".join(
+        f'<ellipse cx="100" cy="90" rx="{30 - 8 * k}" ry="{20 - 5 * k}" fill="{colour}"/>'
+        for k, colour in enumerate(["#fbbe1c", "#fbb91e"][:steps])
+    )
+    drawing = svgshade.read_svg(write_svg_file(GLOW_HEAD + patches, name="patch.svg"))
+    inkmap = svgshade.Analysis(drawing).inkmap()
+    assert inkmap.area_at((100, 140)).polygon.covers(Point(100, 90)) is one_part
+
+
 #: A base under the head in the band's own tone, drawn first, whose visible part touches the
 #: band along the head's lower left: one paint, so one piece with the band.
 FLAT_BASE = '<rect x="20" y="150" width="160" height="24" fill="#dda37c"/>'

@@ -22,7 +22,7 @@ import shapely
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
-from ..colour import srgb
+from ..colour import oklab, srgb
 from ..drawing import Drawing, Point, Shape
 from ..errors import InputError, SeedError
 from ..io.layers import DEFAULT_INVISIBLE_LAYER
@@ -66,6 +66,14 @@ BAND_RIM_SHARE = 0.3
 #: ...and its value (HSV) is at least this share of the part's, or the part's of its: a
 #: painted shadow keeps 0.63-0.94 of its colour's (issue 26's hand-painted frame).
 BAND_VALUE_RATIO = 0.5
+#: Two paints of flat art that meet with no line between, their colours nearer than this in
+#: OKLab (about a just noticeable difference), are steps of one gradient drawn in shapes: the
+#: eye sees no edge between them. Noto's stepped glows step by 0.005-0.008; an artist's shade
+#: band lies 0.045 from its part, a muzzle 0.08.
+GRADIENT_STEP = 0.02
+#: ...and a gradient is at least this many paints, each a step from the next: two paints that
+#: near are two parts the artist told apart (Twemoji's fox's ears and face, 0.010 apart).
+GRADIENT_PAINTS = 3
 #: Two pieces of paint share an edge when their rims run together for this share of the
 #: shorter rim: a band along its part, not pieces meeting at a corner.
 EDGE_SHARED = 0.05
@@ -381,6 +389,10 @@ class InkMap:
         # place among its region's pieces and the detail fraction: every area cut from it
         # shares it, and so its surface.
         self._forms_under_veils: dict[tuple[PaintKey, int, float], Form] = {}
+        # The parts a gradient drawn in shapes makes that are being found (:meth:`_stepped_part`):
+        # an area asked for inside one meanwhile (a piece's form, shared with a larger piece) is
+        # its piece's own, neither joined again nor kept.
+        self._stepping: list[Polygon] = []
 
     @classmethod
     def build(cls, drawing: Drawing, bounds: Bounds = ALL_INK) -> InkMap:
@@ -439,11 +451,16 @@ class InkMap:
             raise SeedError(f"{where} is on a line of the drawing; click inside an area")
         under = [self.fills[i] for i in self.fill_tree.query(point) if self.fills[i].visible_fill.covers(point)]
         opaque = [f for f in under if not f.translucent]
+        stepping = any(p.covers(point) for p in self._stepping)
         if opaque:
             area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
             part = self._outlined_part(area, point, detail_fraction)
-            if part is None and (banded := self._banded_part(area, point, opaque[0], detail_fraction)) is not None:
-                part, area = banded  # the part, and the painted area of the piece its bands lie over
+            if part is None:
+                joined = self._banded_part(area, point, opaque[0], detail_fraction)
+                if joined is None and not stepping:
+                    joined = self._stepped_part(area, point, opaque[0], detail_fraction)
+                if joined is not None:
+                    part, area = joined  # the part, and the painted area of the piece it runs on as
             area = replace(area if part is None else _run_on_as(part, area), order=opaque[0].order)
         else:
             piece = None if self.canvas.surely_open(point) else self.canvas.piece_at(point)
@@ -455,7 +472,8 @@ class InkMap:
             if piece is None:
                 raise SeedError(f"{where} {self._leak_hint((sx, sy), point, where)}")
             area = make_area((sx, sy), piece, detail_fraction)
-        known.append(area)
+        if not stepping:
+            known.append(area)
         return area
 
     def _leak_hint(self, seed: Point, point: shapely.Point, where: str) -> str:
@@ -604,6 +622,48 @@ class InkMap:
         part = make_area(area.seed, polygon, detail_fraction, under=overlay.union_all(details) if details else None)
         return part, found[0]
 
+    def _stepped_part(
+        self, area: Area, point: shapely.Point, top: Painted, detail_fraction: float
+    ) -> tuple[Area, Area] | None:
+        """The part a gradient drawn in shapes makes with ``area`` (``top``'s paint at
+        ``point``), with the painted area of its largest piece; ``None`` when the paints a step
+        of colour away (:data:`GRADIENT_STEP`) that meet it, one after another, are fewer than
+        :data:`GRADIENT_PAINTS` with its own.
+
+        Past the paint bucket: flat art draws a glow or a blush as a stack of opaque shapes,
+        each a step of colour from the one under it (Noto's angry face: twenty ellipses from
+        its yellow to an orange). The eye sees a gradient, with no edge; a paint bucket sees
+        a ring of each step, and shaded apart each ring domed on its own (a stripe along each
+        ring on the far side). So the pieces that steps of colour join, however many, are one
+        part, whichever is clicked, its form the whole, and its tones split where the paints
+        meet as a band's are."""
+        assert top.paint is not None
+        start: _Piece = (top.paint, area.polygon)
+        joined, frontier = [start], [start]
+        while frontier:
+            for step in self._touching_pieces(*frontier.pop(), related=_one_step, band_sized=False):
+                if not any(step[0] == q and step[1].equals(g) for q, g in joined):
+                    joined.append(step)
+                    frontier.append(step)
+        if len({paint for paint, _ in joined}) < GRADIENT_PAINTS:
+            return None
+        polygon = _part_meeting(overlay.union_all([g for _, g in joined]), area.polygon)
+        if polygon is None or not polygon.covers(point):
+            return None
+        found = []
+        self._stepping.append(polygon)
+        try:
+            for paint, g in sorted(joined, key=lambda piece: -piece[1].area):  # the largest first
+                top_fill = self._top_at(paint, g)
+                if top_fill is None:  # no fill of the paint covers the piece's own point: none is safe
+                    return None
+                found.append(self._painted_area(area.seed, g.representative_point(), top_fill, detail_fraction))
+        finally:
+            self._stepping.pop()
+        details = [d for a in found for d in a.details]
+        part = make_area(area.seed, polygon, detail_fraction, under=overlay.union_all(details) if details else None)
+        return part, found[0]
+
     def _bands_over(self, back: _Piece, fronts: list[_Piece]) -> list[_Piece]:
         """Those of the visible pieces ``fronts`` (of other paints) that are bands over the
         piece ``back`` (flat art, :meth:`_banded_part`): painted after the shapes that paint
@@ -662,12 +722,29 @@ class InkMap:
         and large enough to make a part with it, as its band or as the piece it is a band of:
         at least :data:`BAND_FRACTION` of the two (most pieces that touch a form are its
         small details, and the shared edge is the dearest test)."""
-        reach = piece.buffer(2.0 * self.tolerance)
+        return self._touching_pieces(paint, piece, related=_flat_tones, band_sized=True)
+
+    def _touching_pieces(
+        self, paint: PaintKey, piece: Polygon, *, related: Callable[[str, str], bool], band_sized: bool
+    ) -> list[_Piece]:
+        """The visible pieces of other opaque paints whose colour is ``related`` to ``paint``'s
+        that share an edge with ``piece`` (no ink between); with ``band_sized``, only those that
+        could be a band of it or the piece it is a band of (:func:`_band_sized`)."""
+        # The paints near it first, by the bounds alone: most pieces meet none that is related,
+        # and growing a piece of hundreds of vertices costs more than the rest.
+        grow = 2.0 * self.tolerance
+        x0, y0, x1, y1 = piece.bounds
+        near = shapely.box(x0 - grow, y0 - grow, x1 + grow, y1 + grow)
+        paints = {self.fills[i].paint for i in self.fill_tree.query(near).tolist()} - {paint}
+        tones = [q for q in paints if q is not None and self.opaque_fills(q) and related(paint[0], q[0])]
+        if not tones:
+            return []
+        reach = piece.buffer(grow)
         shapely.prepare(reach)
-        paints = {self.fills[i].paint for i in self.fill_tree.query(reach, predicate="intersects").tolist()} - {paint}
-        tones = [q for q in paints if q is not None and self.opaque_fills(q) and _flat_tones(paint[0], q[0])]
         shared = EDGE_SHARED * piece.length
-        candidates = [(q, g) for q in tones for g in self.paint_pieces(q) if _band_sized(g.area, piece.area)]
+        candidates = [
+            (q, g) for q in tones for g in self.paint_pieces(q) if not band_sized or _band_sized(g.area, piece.area)
+        ]
         if not candidates:
             return []
         hit = shapely.intersects(reach, np.asarray([g for _, g in candidates], dtype=object))
@@ -859,6 +936,14 @@ def _flat_tones(paint: str, other: str) -> bool:
         return False
     values = sorted(max(srgb(p)) for p in (paint, other))
     return values[0] >= BAND_VALUE_RATIO * values[1]
+
+
+def _one_step(paint: str, other: str) -> bool:
+    """Whether two paints ('#rrggbb' each) are steps of one gradient drawn in shapes: nearer
+    than :data:`GRADIENT_STEP` in OKLab. A gradient or any other paint is no step."""
+    if not (HEX_COLOUR.fullmatch(paint) and HEX_COLOUR.fullmatch(other)):
+        return False
+    return math.dist(oklab(paint), oklab(other)) < GRADIENT_STEP
 
 
 def _tones_of_one_colour(paints: set[str]) -> bool:
