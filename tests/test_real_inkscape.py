@@ -168,3 +168,56 @@ def test_inkscapes_own_examples_list_their_areas_and_shade(name):
     shade = svgshade.build_shade(drawing, svgshade.Sun(135, 40), largest.point)
     assert 0 < shade.fraction < 1
     assert shade.geometry.within(largest.polygon.buffer(drawing.tolerance))
+
+
+#: Drawings an artist opens in Inkscape and edits: flat art, glazes and clips, line art; and a
+#: character built as Inkscape users build one, of shapes in nested transformed groups, one
+#: clipped (its clip moves onto each child when it is ungrouped).
+EDITED = ("twemoji/1f431.svg", "noto/1f60d.svg", "fluent/red-apple.svg", "streamline/bear-face.svg", "grouped")
+GROUPED = (
+    '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 240 240">'
+    '<defs><clipPath id="upper"><rect x="-80" y="-90" width="160" height="62"/></clipPath></defs>'
+    '<g transform="translate(120 130) rotate(-8)">'
+    '<g transform="scale(1.1 0.95)">'
+    '<circle cx="0" cy="0" r="80" fill="#f2b35e"/>'
+    '<g clip-path="url(#upper)"><ellipse cx="0" cy="-40" rx="70" ry="45" fill="#e89f48"/></g>'
+    '<rect x="-30" y="20" width="60" height="36" rx="14" fill="#fbe3c0"/>'
+    "</g>"
+    '<g transform="translate(0 -14)"><circle cx="-28" cy="0" r="9" fill="#3a2a20"/>'
+    '<circle cx="28" cy="0" r="9" fill="#3a2a20"/></g>'
+    "</g></svg>"
+)
+
+
+@pytest.mark.parametrize("name", EDITED)
+def test_a_drawing_edited_in_inkscape_lists_and_shades_as_before(tmp_path, name):
+    """What Inkscape's edits keep, svgshade keeps: every shape turned into a path (a circle into
+    four arcs of Bezier curves) and every group ungrouped, three deep (each group's transform,
+    opacity and clip pushed down into its children, as Inkscape does), the drawing lists the
+    same areas (sizes within 1%: the curves are not quite circles) and its main areas take the
+    same shades (IoU 0.98) as drawn. The oracle is the drawing as the artist first drew it."""
+    import svgshade
+    from helpers import iou
+    from svgshade.geometry.catalog import list_areas
+
+    drawn = FIXTURES / name
+    if name == "grouped":
+        drawn = tmp_path / "grouped.svg"
+        drawn.write_text(GROUPED)
+    edited = tmp_path / "edited.svg"
+    ungroup = "select-all:all;selection-ungroup"
+    actions = f"select-all:all;object-to-path;{ungroup};{ungroup};{ungroup};export-filename:{edited};export-do"
+    done = run_inkscape([f"--actions={actions}", str(drawn)], os.environ.copy())
+    assert edited.is_file(), done.stderr
+    svg = "{http://www.w3.org/2000/svg}"
+    groups = parse_svg_bytes(edited.read_bytes(), edited).iter(f"{svg}g")
+    # Nothing left grouped but a clip's own shapes: the edit did what it says.
+    assert all(any(a.tag == f"{svg}clipPath" for a in g.iterancestors()) for g in groups)
+    before, after = (svgshade.Analysis(svgshade.read_svg(p)) for p in (drawn, edited))
+    listed, relisted = ([e for e in list_areas(a) if e.size > 0.01 * list_areas(a)[0].size] for a in (before, after))
+    assert [round(e.size) for e in relisted] == pytest.approx([round(e.size) for e in listed], rel=0.01)
+    sun = svgshade.Sun(135, 40)
+    for entry in listed[:4]:
+        shade, reshade = (svgshade.build_shade(a, sun, entry.point).geometry for a in (before, after))
+        if not (shade.is_empty and reshade.is_empty):
+            assert iou(shade, reshade) >= 0.98, entry.point
