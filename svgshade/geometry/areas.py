@@ -640,9 +640,11 @@ class InkMap:
         assert top.paint is not None
         start: _Piece = (top.paint, area.polygon)
         joined, frontier = [start], [start]
+        seen = {id(area.polygon)}  # the paint's pieces are kept objects (paint_pieces): met by identity
         while frontier:
             for step in self._touching_pieces(*frontier.pop(), related=_one_step, band_sized=False):
-                if not any(step[0] == q and step[1].equals(g) for q, g in joined):
+                if id(step[1]) not in seen and not (step[0] == top.paint and step[1].equals(area.polygon)):
+                    seen.add(id(step[1]))
                     joined.append(step)
                     frontier.append(step)
         if len({paint for paint, _ in joined}) < GRADIENT_PAINTS:
