@@ -50,6 +50,22 @@ def test_nested_transforms_and_use_give_the_same_area(write_svg_file, tmp_path):
     assert b.geometry.area == pytest.approx(a.geometry.area, rel=0.01)
 
 
+@pytest.mark.parametrize("transform", ["", "translate(10 5)"], ids=["untransformed", "transformed"])
+def test_path_data_that_breaks_off_is_drawn_up_to_the_break(write_svg_file, transform):
+    """An ``H`` with no number (a fuzzed Twemoji path: ``...5.162-2HF2.839z``) leaves
+    svgelements a line to ``Point(None, y)``. The path is drawn up to the break, as browsers
+    render path data up to its first error, transformed or not: before, a transformed one was
+    refused with a Python error's text, and an untransformed one crashed the reader."""
+    broken = "M20 100 L100 20 L180 100 L100 180 Z M40 150 L60 150 L60 170 HF2z"
+    body = f'<g transform="{transform or "matrix(1 0 0 1 0 0)"}"><path fill="#ffcc4d" d="{broken}"/></g>'
+    drawing = svgshade.read_svg(write_svg_file(body, viewbox="0 0 200 200"))
+    (shape,) = drawing.shapes
+    first = shape.subpaths[0] - ([10.0, 5.0] if transform else [0.0, 0.0])
+    assert np.allclose(first.min(axis=0), [20, 20])
+    assert np.allclose(first.max(axis=0), [180, 180])
+    assert len(shape.subpaths) == 2  # the second subpath as far as its break
+
+
 def test_touching_open_strokes_close_an_area(write_svg_file):
     # Two open half circles that only meet at their round-capped ends (OpenMoji style).
     path = write_svg_file(

@@ -70,6 +70,17 @@ def _xy(point: se.Point) -> list[float]:
     return [point.x, point.y]
 
 
+def half_built(seg: se.PathSegment) -> bool:
+    """Whether malformed path data left ``seg`` without a point it needs: its end or a control
+    point unset, or a point with a coordinate unset (``H`` with no number ends at
+    ``Point(None, y)``)."""
+    points = [
+        seg.end,
+        *(getattr(seg, name, None) for name in ("control", "control1", "control2") if hasattr(seg, name)),
+    ]
+    return any(p is None or p.x is None or p.y is None for p in points)
+
+
 def flatten_path(path: se.Path, tolerance: float) -> tuple[list[np.ndarray], list[bool]]:
     """Flatten an svgelements path into subpaths of points and their closed flags.
 
@@ -83,7 +94,7 @@ def flatten_path(path: se.Path, tolerance: float) -> tuple[list[np.ndarray], lis
     curves = _Curves()
     last: list[float] = []
     for seg in path:
-        if seg.end is None or any(getattr(seg, name, 0) is None for name in ("control", "control1", "control2")):
+        if half_built(seg):
             continue  # draw what is whole
         if isinstance(seg, se.Move) or current is None:
             last = _xy(seg.end) if isinstance(seg, se.Move) or seg.start is None else _xy(seg.start)

@@ -26,7 +26,7 @@ from ..errors import InputError
 from ..labels import same_label
 from .budget import DEFAULT_LIMITS, Limits, check_tree
 from .clips import clips_of, is_clipped
-from .flatten import drawing_tolerance, flatten_path
+from .flatten import drawing_tolerance, flatten_path, half_built
 from .gradients import paint_value
 from .layers import LABEL, MARKS_LAYER, detach, is_shading_layer, layer_label
 from .limits import MAX_COORDINATE
@@ -407,6 +407,9 @@ def _flattened(element: se.Shape, tolerance: float) -> tuple[list[np.ndarray], l
         path = element  # nothing to reify: flattened as it is, the same numbers, no copy made
     else:
         path = se.Path(element)
+        for i in reversed(range(len(path))):  # as flattening does: what is whole is drawn
+            if half_built(path[i]):
+                del path[i]
         path.reify()  # shapes svgelements could not reify (a rotated ellipse) keep a transform
     with np.errstate(over="ignore", invalid="ignore"):
         return flatten_path(path, tolerance)
