@@ -11,6 +11,7 @@ from helpers import eq1_fraction
 from svgshade.errors import SeedError
 from svgshade.geometry.analysis import Analysis
 from svgshade.geometry.catalog import list_areas
+from svgshade.geometry.ink import shape_fill_area
 from svgshade.io.render import render
 
 SUN = svgshade.Sun(135, 40)
@@ -64,6 +65,51 @@ def test_path_data_that_breaks_off_is_drawn_up_to_the_break(write_svg_file, tran
     assert np.allclose(first.min(axis=0), [20, 20])
     assert np.allclose(first.max(axis=0), [180, 180])
     assert len(shape.subpaths) == 2  # the second subpath as far as its break
+
+
+#: Path data with an error in it, each drawn by resvg (as by browsers) up to its first error.
+BROKEN_PATHS = [
+    "M20 20 L380 20 L380 380 L20 380 Z M60 60 h",  # a relative h with no number: svgelements raised
+    "M20 20 L380 20 L380 200 HF2 Z",  # an H with no number, then a stray letter
+    "M20 20 L380 20 L380 380 L20 380 Z M40 40 L100",  # a lineto of one number
+    "M20 20 h360 v360 h-360 z 5 5",  # a number after a closepath
+    "M20 20 L380 20 A10 10 0 0 2 380 380 L20 380",  # an arc flag that is no flag
+    "M20 20 L380 20 L380 380 L20 380 Z M 60 60 L 1e",  # a number cut in its exponent
+]
+
+
+#: Path data that is whole however it is written: none of it may be cut.
+WHOLE_PATHS = [
+    "M0 0 10 10 20 0z",  # a moveto's further pairs are linetos
+    "m1,1 2,2 Z m3 3 l1 1",  # commas, and a relative moveto after a closepath
+    "M0 0a5 5 0 0010 0",  # an arc's flags written together with no separator
+    "M-.5.5L1e-5 2E3l+3-4",  # numbers run together by their signs and points, and exponents
+    "M0 0 zz",  # closepaths in a row
+    "\n M 0 0\tL 1 1 \n",  # white space of every kind around it
+    "",  # no data at all: nothing drawn, and nothing cut
+]
+
+
+@pytest.mark.parametrize("d", WHOLE_PATHS)
+def test_whole_path_data_is_never_cut(d):
+    """The cut of path data in error must not touch data that is whole, however it is
+    written: a cut there would drop part of a drawing without a word."""
+    from svgshade.io.pathdata import drawable_prefix
+
+    assert drawable_prefix(d) is None
+
+
+@pytest.mark.parametrize("d", BROKEN_PATHS)
+def test_path_data_with_an_error_is_read_as_resvg_draws_it(write_svg_file, d):
+    """SVG draws a path up to the command in error (implementation notes F.2), as resvg and
+    browsers do. svgelements raised on some such data, refusing the whole drawing, and left a
+    point unset on other. The oracle is resvg's render: the fill read covers the pixels it
+    paints (one pixel a unit)."""
+    path = write_svg_file(f'<path fill="#ffcc4d" d="{d}"/>', viewbox="0 0 400 400")
+    drawing = svgshade.read_svg(path)
+    (shape,) = drawing.shapes
+    covered = render(path.read_bytes(), 400)[..., 3] > 127
+    assert shape_fill_area(shape, drawing.tolerance).area == pytest.approx(covered.sum(), rel=0.02)
 
 
 def test_touching_open_strokes_close_an_area(write_svg_file):

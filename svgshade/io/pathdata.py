@@ -1,5 +1,7 @@
 """Path data svgelements cannot compute, made computable without changing what it draws.
 
+Path data with an error is drawn up to the error, as SVG says (:func:`drawable_prefix`).
+
 An elliptical arc whose radii are too small to reach its end point is drawn, per SVG
 (implementation notes, F.6.6), with its radii scaled up until they do: only their ratio
 matters. svgelements squares the radii on the way, and radii such as ``1e-200`` underflow
@@ -23,6 +25,49 @@ def _skip(d: str, at: int) -> int:
     while at < len(d) and d[at] in _SEPARATORS:
         at += 1
     return at
+
+
+def drawable_prefix(d: str) -> str | None:
+    """``d`` cut where it stops being path data, or ``None`` when it is whole.
+
+    SVG draws a path "up to (but not including) the path command containing the first error"
+    (SVG 1.1, implementation notes F.2), as browsers do. svgelements instead raises on some
+    errors, refusing the whole drawing (a relative ``h`` with no number), and on others
+    leaves a point with a coordinate unset. So the data is cut at the end of its last whole
+    segment: before an unknown letter or a stray character, a command with no arguments or
+    too few, or data that does not start with a moveto."""
+    at, command, index, good = _skip(d, 0), "", 0, 0
+    while at < len(d):
+        if d[at].isalpha():
+            if command and command != "z" and (index == 0 or index % _ARITY[command]):
+                break  # the command before had no arguments, or too few
+            command, index = d[at].lower(), 0
+            if command not in _ARITY or (good == 0 and command != "m"):
+                break
+            at = _skip(d, at + 1)
+            if command == "z":
+                good = at
+            continue
+        if not command or command == "z":
+            break  # a number with no command, or after a closepath
+        position = index % _ARITY[command]
+        if command == "a" and position in (3, 4):
+            if d[at] not in "01":
+                break
+            end = at + 1
+        else:
+            found = _NUMBER.match(d, at)
+            if found is None:
+                break
+            end = found.end()
+        index += 1
+        if index % _ARITY[command] == 0:
+            good = end
+        at = _skip(d, end)
+    else:
+        if not command or command == "z" or (index and index % _ARITY[command] == 0):
+            return None  # whole
+    return d[:good].rstrip(_SEPARATORS)
 
 
 def with_tiny_arcs_rescaled(d: str) -> str | None:

@@ -31,7 +31,7 @@ from .gradients import paint_value
 from .layers import LABEL, MARKS_LAYER, detach, is_shading_layer, layer_label
 from .limits import MAX_COORDINATE
 from .namespaces import declared, use_target
-from .pathdata import with_tiny_arcs_rescaled
+from .pathdata import drawable_prefix, with_tiny_arcs_rescaled
 from .safexml import parse_svg_bytes, read_limited
 
 # Private attributes on the working copy; svgelements copies attributes down
@@ -153,11 +153,17 @@ def _switch_holds(element: etree._Element) -> bool:
 
 def _prepare_path(path: etree._Element) -> None:
     """A ``<path>`` of the working copy made readable by svgelements 1.9.6, which raises
-    TypeError on a path without ``d`` and divides by zero on tiny arc radii."""
+    TypeError on a path without ``d`` or with an error in it (drawn up to the error instead,
+    as SVG says: :func:`drawable_prefix`) and divides by zero on tiny arc radii."""
     d = path.get("d")
     if d is None:
         path.set("d", "")
-    elif "a" in d or "A" in d:
+        return
+    cut = drawable_prefix(d)
+    if cut is not None:
+        path.set("d", cut)
+        d = cut
+    if "a" in d or "A" in d:
         rescaled = with_tiny_arcs_rescaled(d)
         if rescaled is not None:
             path.set("d", rescaled)
