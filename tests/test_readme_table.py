@@ -156,6 +156,14 @@ CASES = {
         {"in.svg": svg('<path d="M40,100 A1e-300,1e-300 0 1 1 160,100 Z" fill="#ffe" stroke="#000"/>')},
         [*SHADE[:-1], "100,80"],
     ),
+    "path data with an error in it (`M10 10 h`, `L20`, a stray letter)": (
+        {
+            "in.svg": svg(
+                '<path d="M40,100 A60,60 0 1 1 160,100 A60,60 0 1 1 40,100 Z M100,100 h" fill="#ffe" stroke="#000"/>'
+            )
+        },
+        [*SHADE[:-1], "100,80"],
+    ),
     "a self-intersecting outline": (
         {"in.svg": svg('<path d="M40,40 L160,160 L160,40 L40,160 Z" fill="#fc9" stroke="#000" stroke-width="2"/>')},
         [*SHADE[:-1], "60,100"],
