@@ -143,11 +143,23 @@ def test_notos_heart_eyes_face_is_one_area_under_its_blush_and_shades_as_one_pie
         "linearGradient(gradientTransform=scale(0);x1=0;x2=1;stops=0 #ffffff 1,1 #ffffff 0)",  # no area
         "linearGradient(gradientTransform=matrix(1 0 0 1e400 0 0);stops=0 #ffffff 1,1 #ffffff 0)",
         "linearGradient(x1=0;x2=1;stops=0 #ffffff 1 junk)",
-        "linearGradient(gradientTransform=matrix(1 0 0);stops=0 #ffffff 1,1 #ffffff 0)",  # svgelements: IndexError
     ],
 )
 def test_a_gradient_that_cannot_be_placed_is_not_and_its_fill_still_reads(write_svg_file, value):
     assert PlacedGradient.of(value, (1.0, 0.0, 0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 10.0, 10.0)) is None
+
+
+@pytest.mark.parametrize("transform", ["matrix(1 0 0)", "rotate(a)", "scale(2) junk"])
+def test_a_gradient_transform_with_an_error_in_it_is_none(transform):
+    """As resvg reads it (a red-to-blue gradient under ``matrix(1 0 0)`` renders as with no
+    transform): svgelements raised an IndexError on the first, and the gradient was refused."""
+    stops = "stops=0 #ff0000 1,1 #0000ff 1"
+    placed = PlacedGradient.of(
+        f"linearGradient(gradientTransform={transform};{stops})", (1.0, 0.0, 0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 10.0, 10.0)
+    )
+    plain = PlacedGradient.of(f"linearGradient({stops})", (1.0, 0.0, 0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 10.0, 10.0))
+    assert placed is not None
+    assert placed == plain
 
 
 def test_a_fading_gradient_flattened_to_a_line_still_leaves_the_face_readable(write_svg_file):

@@ -78,6 +78,65 @@ BROKEN_PATHS = [
 ]
 
 
+#: Transform lists, whole and not: resvg (as browsers) ignores one with an error in it.
+TRANSFORMS = [
+    "rotate(a)",  # svgelements raised an IndexError, refusing the drawing
+    "matrix(1 0 0)",  # too few numbers: the same
+    "rotate(45 50)",  # a rotate of two numbers
+    "translate(20) junk",
+    "translate(10),,scale(2)",  # two commas between functions
+    "scale()",
+    "translate(20-5)",  # whole: two numbers, run together by a sign
+    "translate(20 30) , scale(0.5)",  # whole: one comma between functions
+    "translate (10)",  # whole: white space before the parenthesis
+]
+
+
+@pytest.mark.parametrize(
+    ("text", "whole"),
+    [
+        ("", True),
+        ("matrix(1,0,0,1,0,0) rotate(45, 50, 50)", True),
+        ("skewX(30)skewY(1e-3)", True),
+        ("translate(10),", True),  # a comma after the last, as resvg takes
+        (",translate(10)", False),
+        ("scale(2", False),
+        ("TRANSLATE(10)", False),
+    ],
+)
+def test_a_transform_list_is_whole_or_not_as_svg_writes_it(text, whole):
+    from svgshade.io.transforms import readable_transform
+
+    assert readable_transform(text) is whole
+
+
+@pytest.mark.parametrize("transform", TRANSFORMS)
+def test_a_transform_is_read_as_resvg_draws_it(write_svg_file, tmp_path, transform, run):
+    """A transform list with an error in it is no transform at all, as resvg and browsers read
+    it; a whole one is read whole. The oracle is resvg's render: the rect read lies where it
+    paints it (one pixel a unit). And a layer so transformed is written into, as Inkscape
+    layers are (the writer undoes the layers' transforms for the shading layer)."""
+    body = f'<g transform="{transform}"><rect x="10" y="10" width="20" height="20" fill="#0f0"/></g>'
+    path = write_svg_file(body, viewbox="0 0 100 100")
+    drawing = svgshade.read_svg(path)
+    (shape,) = drawing.shapes
+    covered = render(path.read_bytes(), 100)[..., 3] > 127
+    ys, xs = covered.nonzero()
+    bounds = shape_fill_area(shape, drawing.tolerance).bounds
+    assert bounds == pytest.approx((xs.min(), ys.min(), xs.max() + 1, ys.max() + 1), abs=0.6)
+    layered = write_svg_file(
+        f'<g inkscape:groupmode="layer" inkscape:label="Colour" transform="{transform}">'
+        '<circle cx="40" cy="40" r="30" fill="#fc0"/></g>',
+        name="layered.svg",
+        viewbox="0 0 100 100",
+    )
+    point = list_areas(svgshade.read_svg(layered))[0].point
+    code, _, err = run(
+        "shade", layered, "-o", tmp_path / "out.svg", "--sun", "135,40", "--seed", f"{point[0]},{point[1]}"
+    )
+    assert code == 0, err
+
+
 #: Path data that is whole however it is written: none of it may be cut.
 WHOLE_PATHS = [
     "M0 0 10 10 20 0z",  # a moveto's further pairs are linetos

@@ -164,6 +164,10 @@ CASES = {
         },
         [*SHADE[:-1], "100,80"],
     ),
+    "a transform with an error in it (`rotate(a)`, `matrix(1 0 0)`)": (
+        {"in.svg": svg('<g transform="rotate(a)"><circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000"/></g>')},
+        [*SHADE[:-1], "100,80"],
+    ),
     "a self-intersecting outline": (
         {"in.svg": svg('<path d="M40,40 L160,160 L160,40 L40,160 Z" fill="#fc9" stroke="#000" stroke-width="2"/>')},
         [*SHADE[:-1], "60,100"],

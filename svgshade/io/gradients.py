@@ -21,6 +21,7 @@ from lxml import etree
 
 from ..drawing import Shape
 from .namespaces import SVG_NS, declared, href_of
+from .transforms import readable_transform
 
 _GEOMETRY = {
     "linearGradient": ("x1", "y1", "x2", "y2"),
@@ -200,7 +201,7 @@ class PlacedGradient:
             if x1 <= x0 or y1 <= y0:
                 return None  # a box of no area paints nothing with its gradient
             matrix = matrix @ np.array([[x1 - x0, 0.0, x0], [0.0, y1 - y0, y0], [0.0, 0.0, 1.0]])
-        if fields.get("gradientTransform"):
+        if fields.get("gradientTransform") and readable_transform(fields["gradientTransform"]):
             own = se.Matrix(fields["gradientTransform"])
             matrix = matrix @ _matrix((own.a, own.b, own.c, own.d, own.e, own.f))
         stops = tuple(_stop(text) for text in fields.get("stops", "").split(",") if text)

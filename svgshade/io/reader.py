@@ -33,6 +33,7 @@ from .limits import MAX_COORDINATE
 from .namespaces import declared, use_target
 from .pathdata import drawable_prefix, with_tiny_arcs_rescaled
 from .safexml import parse_svg_bytes, read_limited
+from .transforms import TRANSFORM_ATTRIBUTES, readable_transform
 
 # Private attributes on the working copy; svgelements copies attributes down
 # to every descendant (and into <use> clones), which is exactly the inheritance we want.
@@ -82,6 +83,9 @@ def _annotate(
                 _mark_group(child, groups_of.get(id(element), ()), groups_of, group_chains)
             if etree.QName(child).localname == "path":
                 _prepare_path(child)
+            for attribute in TRANSFORM_ATTRIBUTES:  # one with an error is none, as resvg reads it
+                if not readable_transform(child.get(attribute, "")):
+                    del child.attrib[attribute]
             walk(child, inner)
 
     walk(root, ())

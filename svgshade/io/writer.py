@@ -47,6 +47,7 @@ from .layers import (
 )
 from .namespaces import INKSCAPE_NS, SVG_NS, XINCLUDE_NS
 from .splice import serialized
+from .transforms import readable_transform
 
 #: A ring vertex turning more than this (degrees) is drawn as a corner.
 CORNER_DEGREES = 40.0
@@ -526,7 +527,7 @@ def _inverse_placement(parent: etree._Element) -> str | None:
     element: etree._Element | None = parent
     while element is not None and element.getparent() is not None:
         own = element.get("transform")
-        if own:
+        if own and readable_transform(own):  # one with an error is none, as the reader reads it
             placed = placed * se.Matrix(own)  # svgelements applies the left one first: inner first
         element = element.getparent()
     if placed.is_identity():
