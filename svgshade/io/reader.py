@@ -84,7 +84,8 @@ def _annotate(
             if etree.QName(child).localname == "path":
                 _prepare_path(child)
             for attribute in TRANSFORM_ATTRIBUTES:  # one with an error is none, as resvg reads it
-                if not readable_transform(child.get(attribute, "")):
+                value = child.get(attribute)
+                if value is not None and not readable_transform(value):
                     del child.attrib[attribute]
             walk(child, inner)
 
