@@ -609,17 +609,32 @@ class InkMap:
         bands = [b for b in bands if b[1].area >= BAND_FRACTION * whole]
         if not bands or back[1].area < BAND_FRACTION * whole:
             return None
-        polygon = _part_meeting(overlay.union_all([back[1], *(g for _, g in bands)]), back[1])
+        return self._joined_part(area.seed, point, [back, *bands], detail_fraction)
+
+    def _joined_part(
+        self, seed: Point, point: shapely.Point, pieces: list[_Piece], detail_fraction: float, stepping: bool = False
+    ) -> tuple[Area, Area] | None:
+        """The part the visible ``pieces`` of several paints make together around ``point``, its
+        details theirs, with the painted area of the first piece (the one its form runs on as);
+        ``None`` when they make none there, or a piece has no fill of its paint at its own point.
+        With ``stepping`` the part is kept in :attr:`_stepping` while the pieces' areas are found."""
+        polygon = _part_meeting(overlay.union_all([g for _, g in pieces]), pieces[0][1])
         if polygon is None or not polygon.covers(point):
             return None
         found = []
-        for paint, g in (back, *bands):
-            top_fill = self._top_at(paint, g)
-            if top_fill is None:  # no fill of the paint covers the piece's own point: none is safe
-                return None
-            found.append(self._painted_area(area.seed, g.representative_point(), top_fill, detail_fraction))
+        if stepping:
+            self._stepping.append(polygon)
+        try:
+            for paint, g in pieces:
+                top_fill = self._top_at(paint, g)
+                if top_fill is None:  # no fill of the paint covers the piece's own point: none is safe
+                    return None
+                found.append(self._painted_area(seed, g.representative_point(), top_fill, detail_fraction))
+        finally:
+            if stepping:
+                self._stepping.pop()
         details = [d for a in found for d in a.details]
-        part = make_area(area.seed, polygon, detail_fraction, under=overlay.union_all(details) if details else None)
+        part = make_area(seed, polygon, detail_fraction, under=overlay.union_all(details) if details else None)
         return part, found[0]
 
     def _stepped_part(
@@ -649,22 +664,8 @@ class InkMap:
                     frontier.append(step)
         if len({paint for paint, _ in joined}) < GRADIENT_PAINTS:
             return None
-        polygon = _part_meeting(overlay.union_all([g for _, g in joined]), area.polygon)
-        if polygon is None or not polygon.covers(point):
-            return None
-        found = []
-        self._stepping.append(polygon)
-        try:
-            for paint, g in sorted(joined, key=lambda piece: -piece[1].area):  # the largest first
-                top_fill = self._top_at(paint, g)
-                if top_fill is None:  # no fill of the paint covers the piece's own point: none is safe
-                    return None
-                found.append(self._painted_area(area.seed, g.representative_point(), top_fill, detail_fraction))
-        finally:
-            self._stepping.pop()
-        details = [d for a in found for d in a.details]
-        part = make_area(area.seed, polygon, detail_fraction, under=overlay.union_all(details) if details else None)
-        return part, found[0]
+        largest_first = sorted(joined, key=lambda piece: -piece[1].area)
+        return self._joined_part(area.seed, point, largest_first, detail_fraction, stepping=True)
 
     def _bands_over(self, back: _Piece, fronts: list[_Piece]) -> list[_Piece]:
         """Those of the visible pieces ``fronts`` (of other paints) that are bands over the

@@ -24,6 +24,7 @@ import svgelements as se
 from lxml import etree
 
 from .namespaces import SVG_NS, XLINK_NS, use_target
+from .transforms import readable_transform
 
 #: A clip: its rings (each (n, 2), root user units), grouped by the clip child they outline.
 ClipRings = tuple[tuple[np.ndarray, ...], ...]
@@ -48,13 +49,14 @@ def is_clipped(element: etree._Element) -> bool:
     return any(_reference(node, name) for node in [element, *element.iterancestors()] for name in ("clip-path", "mask"))
 
 
-def _ctm(element: etree._Element) -> se.Matrix:
-    """The element's transforms and its ancestors', up to the root's user space."""
+def placement(element: etree._Element) -> se.Matrix:
+    """The element's transforms and its ancestors', up to the root's user space; a transform
+    with an error in it is none, as resvg reads it (:func:`readable_transform`)."""
     matrix = se.Matrix()
     chain = [element, *element.iterancestors()]
     for node in chain[:-1]:  # the root <svg>'s viewBox is the user space itself
         raw = node.get("transform")
-        if raw:
+        if raw and readable_transform(raw):
             # svgelements applies the left matrix first: the element's own, then each outer one.
             matrix = matrix * se.Matrix(raw)
     return matrix
@@ -75,7 +77,7 @@ def clips_of(
                 continue
             units = target.get("clipPathUnits" if attribute == "clip-path" else "maskContentUnits")
             bounding_box = units == "objectBoundingBox"
-            matrix = se.Matrix() if bounding_box else _ctm(node)
+            matrix = se.Matrix() if bounding_box else placement(node)
             clips.append((_rings(target, matrix, flatten, by_id), bounding_box))
     return tuple(clips)
 

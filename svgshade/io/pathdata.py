@@ -17,12 +17,15 @@ from collections.abc import Iterator
 #: Radii with a larger of the two below this are rescaled (to exactly this).
 TINY_RADIUS = 1e-9
 _ARITY = {"m": 2, "l": 2, "h": 1, "v": 1, "c": 6, "s": 4, "q": 4, "t": 2, "a": 7, "z": 0}
-_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
-_SEPARATORS = " \t\r\n\f,"
+#: A number as SVG writes one in path data and transform lists (sign, digits, point, exponent).
+NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+#: What may separate numbers: white space and commas.
+SEPARATORS = " \t\r\n\f,"
 
 
-def _skip(d: str, at: int) -> int:
-    while at < len(d) and d[at] in _SEPARATORS:
+def skip_separators(d: str, at: int) -> int:
+    """Where the first character of ``d`` from ``at`` that separates nothing is."""
+    while at < len(d) and d[at] in SEPARATORS:
         at += 1
     return at
 
@@ -36,7 +39,7 @@ def drawable_prefix(d: str) -> str | None:
     leaves a point with a coordinate unset. So the data is cut at the end of its last whole
     segment: before an unknown letter or a stray character, a command with no arguments or
     too few, or data that does not start with a moveto."""
-    at, command, index, good = _skip(d, 0), "", 0, 0
+    at, command, index, good = skip_separators(d, 0), "", 0, 0
     while at < len(d):
         if d[at].isalpha():
             if command and command != "z" and (index == 0 or index % _ARITY[command]):
@@ -44,7 +47,7 @@ def drawable_prefix(d: str) -> str | None:
             command, index = d[at].lower(), 0
             if command not in _ARITY or (good == 0 and command != "m"):
                 break
-            at = _skip(d, at + 1)
+            at = skip_separators(d, at + 1)
             if command == "z":
                 good = at
             continue
@@ -56,18 +59,18 @@ def drawable_prefix(d: str) -> str | None:
                 break
             end = at + 1
         else:
-            found = _NUMBER.match(d, at)
+            found = NUMBER.match(d, at)
             if found is None:
                 break
             end = found.end()
         index += 1
         if index % _ARITY[command] == 0:
             good = end
-        at = _skip(d, end)
+        at = skip_separators(d, end)
     else:
         if not command or command == "z" or (index and index % _ARITY[command] == 0):
             return None  # whole
-    return d[:good].rstrip(_SEPARATORS)
+    return d[:good].rstrip(SEPARATORS)
 
 
 def with_tiny_arcs_rescaled(d: str) -> str | None:
@@ -97,13 +100,13 @@ def _arguments(d: str) -> Iterator[tuple[str, int, int, int, float]]:
     """Each argument of the path data: its command (lower case), its place among that
     command's arguments, where it is in ``d``, and its value (an arc's flags are one
     character, maybe unseparated). Raises ValueError where ``d`` cannot be read."""
-    at, command, index = _skip(d, 0), "", 0
+    at, command, index = skip_separators(d, 0), "", 0
     while at < len(d):
         if d[at].isalpha():
             command, index = d[at].lower(), 0
             if command not in _ARITY:
                 raise ValueError(command)
-            at = _skip(d, at + 1)
+            at = skip_separators(d, at + 1)
             continue
         if not command or _ARITY[command] == 0:
             raise ValueError(d[at])
@@ -113,12 +116,12 @@ def _arguments(d: str) -> Iterator[tuple[str, int, int, int, float]]:
                 raise ValueError(d[at])
             start, end, value = at, at + 1, float(d[at])
         else:
-            found = _NUMBER.match(d, at)
+            found = NUMBER.match(d, at)
             if found is None:
                 raise ValueError(d[at])
             start, end, value = found.start(), found.end(), float(found.group(0))
         yield command, position, start, end, value
-        at, index = _skip(d, end), index + 1
+        at, index = skip_separators(d, end), index + 1
 
 
 def _rescaled(radii: list[tuple[int, int, float]]) -> list[tuple[int, int, str]]:

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import re
 
+from .pathdata import NUMBER, skip_separators
+
 #: The attributes that hold a transform list.
 TRANSFORM_ATTRIBUTES = ("transform", "gradientTransform", "patternTransform")
 #: Each transform function and how many numbers it takes (SVG 1.1, section 7.6).
@@ -24,8 +26,6 @@ _ARGUMENTS = {
 }
 #: One function, after the white space and the one comma that may come before it.
 _FUNCTION = re.compile(r"\s*(,?)\s*(matrix|translate|scale|rotate|skewX|skewY)\s*\(([^()]*)\)")
-_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
-_SEPARATORS = " \t\r\n\f,"
 
 
 def readable_transform(text: str) -> bool:
@@ -47,11 +47,10 @@ def _count(arguments: str) -> int:
     signs and points; -1 when it holds anything else."""
     at, count = 0, 0
     while True:
-        while at < len(arguments) and arguments[at] in _SEPARATORS:
-            at += 1
+        at = skip_separators(arguments, at)
         if at == len(arguments):
             return count
-        found = _NUMBER.match(arguments, at)
+        found = NUMBER.match(arguments, at)
         if found is None:
             return -1
         at, count = found.end(), count + 1

@@ -21,7 +21,6 @@ from typing import Literal, Protocol
 
 import numpy as np
 import shapely
-import svgelements as se
 from lxml import etree
 from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
@@ -30,6 +29,7 @@ from ..colour import PAGE, Glaze
 from ..drawing import Drawing
 from ..labels import same_label
 from ..paint import SHADE_PAINT, SHADOW_PAINT, Paint, TraceStyle, tone_paint
+from .clips import placement
 from .files import atomic_write
 from .gradients import PlacedGradient
 from .layers import (
@@ -47,7 +47,6 @@ from .layers import (
 )
 from .namespaces import INKSCAPE_NS, SVG_NS, XINCLUDE_NS
 from .splice import serialized
-from .transforms import readable_transform
 
 #: A ring vertex turning more than this (degrees) is drawn as a corner.
 CORNER_DEGREES = 40.0
@@ -523,13 +522,7 @@ def _tone_paint(paint: Paint | Mapping[str, Paint], name: str, tone: str, shade:
 def _inverse_placement(parent: etree._Element) -> str | None:
     """The ``transform`` that undoes every transform from the root down to ``parent``
     (an Inkscape layer frame moved, or inside a moved layer), or ``None`` when there is none."""
-    placed = se.Matrix()
-    element: etree._Element | None = parent
-    while element is not None and element.getparent() is not None:
-        own = element.get("transform")
-        if own and readable_transform(own):  # one with an error is none, as the reader reads it
-            placed = placed * se.Matrix(own)  # svgelements applies the left one first: inner first
-        element = element.getparent()
+    placed = placement(parent)
     if placed.is_identity():
         return None
     inverse = ~placed
