@@ -158,6 +158,17 @@ def test_whole_path_data_is_never_cut(d):
     assert drawable_prefix(d) is None
 
 
+@pytest.mark.parametrize("d", [*WHOLE_PATHS, *BROKEN_PATHS, "M12", "M1 2 3", "M0 0 a1 1 0 2 0 5 5"])
+def test_the_one_pass_match_of_whole_path_data_never_takes_broken_data_for_whole(d):
+    """Whole path data is matched in one pass, and only what that does not match is read
+    command by command: the one pass must never take data with an error for whole (a number
+    split in two, "M12" as "M1 2", would hide the error)."""
+    from svgshade.io import pathdata
+
+    fast = pathdata._WHOLE.fullmatch(d) is not None
+    assert fast is (d in WHOLE_PATHS)
+
+
 @pytest.mark.parametrize("d", BROKEN_PATHS)
 def test_path_data_with_an_error_is_read_as_resvg_draws_it(write_svg_file, d):
     """SVG draws a path up to the command in error (implementation notes F.2), as resvg and

@@ -30,6 +30,18 @@ def skip_separators(d: str, at: int) -> int:
     return at
 
 
+_S = r"[ \t\r\n\f,]*+"
+_N = r"(?>[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)"  # atomic: "12" is one number, never two
+_FLAG = r"[01]"
+_GROUPS = {"MmLlTt": 2 * [_N], "HhVv": [_N], "Cc": 6 * [_N], "SsQq": 4 * [_N], "Aa": [_N, _N, _N, _FLAG, _FLAG, _N, _N]}
+_COMMAND = (
+    "|".join(f"[{letters}](?:{''.join(_S + a for a in arguments)})++" for letters, arguments in _GROUPS.items())
+    + "|[Zz]"
+)
+#: Path data that is whole, as :func:`drawable_prefix` reads it, matched in one pass: most is.
+_WHOLE = re.compile(f"{_S}(?:[Mm](?:{''.join(_S + _N for _ in range(2))})++(?:{_S}(?:{_COMMAND}))*+)?{_S}")
+
+
 def drawable_prefix(d: str) -> str | None:
     """``d`` cut where it stops being path data, or ``None`` when it is whole.
 
@@ -39,6 +51,12 @@ def drawable_prefix(d: str) -> str | None:
     leaves a point with a coordinate unset. So the data is cut at the end of its last whole
     segment: before an unknown letter or a stray character, a command with no arguments or
     too few, or data that does not start with a moveto."""
+    # In one pass of the regex engine; only the rest is read command by command.
+    return None if _WHOLE.fullmatch(d) else _cut(d)
+
+
+def _cut(d: str) -> str | None:
+    """:func:`drawable_prefix`, command by command."""
     at, command, index, good = skip_separators(d, 0), "", 0, 0
     while at < len(d):
         if d[at].isalpha():
