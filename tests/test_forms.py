@@ -404,16 +404,125 @@ def test_in_flat_art_a_band_over_a_form_is_shaded_as_part_of_it(write_svg_file, 
     falls there (a sun from the right), and none along the band's inner edge. Before, each
     was shaded as its own form: a crescent along the band's edge, on the part's lit side."""
     band = FLAT_BAND.format(paint="#dda37c")
-    drawing = svgshade.read_svg(write_svg_file(FLAT_HEAD + band, name="nose.svg"))
-    analysis = svgshade.Analysis(drawing)
-    shades = {k: svgshade.build_shade(analysis, sun, point) for k, point in FLAT_CLICKS.items()}
+    assert_one_part_shaded_as_drawn_alone(write_svg_file, FLAT_HEAD + band, FLAT_HEAD, FLAT_CLICKS, clicked, sun)
+
+
+def assert_one_part_shaded_as_drawn_alone(write_svg_file, drawn, alone, clicks, clicked, sun):
+    """Every click of ``clicks`` (by name) in the drawing ``drawn`` finds one part of one form,
+    and the ``clicked`` one shades it as the first click shades ``alone`` (the part drawn alone)."""
+    analysis = svgshade.Analysis(svgshade.read_svg(write_svg_file(drawn, name="drawn.svg")))
+    shades = {name: svgshade.build_shade(analysis, sun, point) for name, point in clicks.items()}
     shade = shades[clicked]
-    assert shades["head"].area.form is shades["band"].area.form
-    for point in FLAT_CLICKS.values():
+    assert len({id(s.area.form) for s in shades.values()}) == 1
+    for point in clicks.values():
         assert shade.area.polygon.covers(Point(point))
-    alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(FLAT_HEAD, name="alone.svg")), sun, (130, 100))
-    assert iou(shade.geometry, alone.geometry) >= 0.95
+    first = next(iter(clicks.values()))
+    by_itself = svgshade.build_shade(svgshade.read_svg(write_svg_file(alone, name="alone.svg")), sun, first)
+    assert iou(shade.geometry, by_itself.geometry) >= 0.95
     assert_one_clean_shade(shade)
+
+
+def _rim_crescent(depth: float, paint: str) -> str:
+    """A thin crescent along the head's lower right rim (FLAT_HEAD's circle), from -20 to 110
+    degrees, ``depth`` units deep at its middle: its outer arc the head's own, its inner arc a
+    flatter one back (Noto's faces' orange crescent). 6 deep: 4.6% of the head, and 0.52 of its
+    rim on the head's."""
+    x1, y1 = 100 + 60 * math.cos(math.radians(-20)), 100 + 60 * math.sin(math.radians(-20))
+    x2, y2 = 100 + 60 * math.cos(math.radians(110)), 100 + 60 * math.sin(math.radians(110))
+    half_chord, sagitta = 60 * math.sin(math.radians(65)), 60 * (1 - math.cos(math.radians(65))) - depth
+    radius = (half_chord**2 + sagitta**2) / (2 * sagitta)
+    return f'<path d="M{x1},{y1} A60,60 0 0 1 {x2},{y2} A{radius},{radius} 0 0 0 {x1},{y1} Z" fill="{paint}"/>'
+
+
+#: A radial gradient from a yellow out to an orange, as Noto paints its faces.
+GRADIENT_HEAD = (
+    '<defs><radialGradient id="skin" cx="100" cy="90" r="60" gradientUnits="userSpaceOnUse">'
+    '<stop offset="0.5" stop-color="#fde030"/><stop offset="1" stop-color="#f4a223"/></radialGradient></defs>'
+    '<circle cx="100" cy="100" r="60" fill="url(#skin)"/>'
+)
+RIM_CLICKS = {"head": (100, 90), "crescent": (140.3, 140.3)}
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(135, 40), svgshade.Sun(45, 35), svgshade.Sun(300, 30)])
+@pytest.mark.parametrize("clicked", sorted(RIM_CLICKS))
+@pytest.mark.parametrize(
+    ("head", "paint"), [(FLAT_HEAD, "#dda37c"), (GRADIENT_HEAD, "#eb8f00")], ids=["flat-head", "gradient-head"]
+)
+def test_a_thin_crescent_along_a_forms_rim_is_a_band_of_it(write_svg_file, sun, clicked, head, paint):
+    """Noto draws each face as a radial gradient from yellow out to orange, and over its lower
+    rim a thin crescent of flat orange: 4.6% of the face, too small for a band by its size
+    alone, but along the rim for half its own. It is a band of the face: a click on either
+    shades the head drawn alone, whichever is clicked, the shade crossing the crescent on the
+    far side. Before, the crescent was a form of its own (and a gradient no paint's tone), a
+    thin dome with a shade along its outer edge and a highlight in dashes along its inner."""
+    assert_one_part_shaded_as_drawn_alone(
+        write_svg_file, head + _rim_crescent(6, paint), head, RIM_CLICKS, clicked, sun
+    )
+
+
+@pytest.mark.parametrize(
+    ("shape", "inside"),
+    [
+        (_rim_crescent(1.5, "#dda37c"), (148.2, 134.6)),  # 0.6% of the head: a rim line, no band
+        ('<circle cx="136" cy="136" r="9" fill="#dda37c"/>', (136, 136)),  # a spot touching the rim
+    ],
+    ids=["too-thin", "spot-at-the-rim"],
+)
+def test_a_small_shape_of_the_forms_tone_at_its_rim_that_is_no_band_stays_apart(write_svg_file, shape, inside):
+    """The rim band's bounds: a crescent under 2% of the head, and a spot of the head's tone
+    that touches the rim at a point (none of its own rim along the head's), stay apart."""
+    drawing = svgshade.read_svg(write_svg_file(FLAT_HEAD + shape, name="head.svg"))
+    inkmap = svgshade.Analysis(drawing).inkmap()
+    assert inkmap.area_at(inside).polygon.area < 0.03 * math.pi * 60**2  # the shape's own
+    assert not inkmap.area_at(FLAT_CLICKS["head"]).polygon.covers(Point(inside))
+
+
+#: Fxemoji's buttons: a rounded square, a thin band of a darker tone along its bottom rim (8.7%
+#: of the square, 0.53 of its rim along the square's), and a white glyph over it that divides it
+#: (here a thick frame: the orange shows outside it and inside it).
+BUTTON = '<rect x="20" y="20" width="160" height="160" rx="12" fill="#ffb636"/>'
+BUTTON_BAND = '<path d="M20,166 H180 V168 A12,12 0 0 1 168,180 H32 A12,12 0 0 1 20,168 Z" fill="#ed9b43"/>'
+BUTTON_GLYPH = '<path d="M60,60 H140 V140 H60 Z M80,80 V120 H120 V80 Z" fill="#ffffff" fill-rule="evenodd"/>'
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(135, 40), svgshade.Sun(250, 35)])
+@pytest.mark.parametrize("clicked", [(40, 40), (100, 174), (100, 100)], ids=["outside", "band", "inside"])
+def test_a_buttons_band_joins_a_form_that_runs_on_under_the_glyph_that_divides_it(write_svg_file, sun, clicked):
+    """Fxemoji's buttons: the band along the bottom is the button's, and the button's form
+    still runs on under the glyph that divides what shows of it, whichever piece is clicked:
+    the shade is the button's drawn without the band (its form the whole square). Before, the
+    band was a form of its own; joined, the part's form stopped at the glyph's edge (domed
+    between its strokes: highlights in scraps round the glyph), as the run on was looked for
+    past the part's outline only, not in its holes."""
+    banded = svgshade.read_svg(write_svg_file(BUTTON + BUTTON_BAND + BUTTON_GLYPH, name="button.svg"))
+    shade = svgshade.build_shade(banded, sun, clicked)
+    square = shapely.box(20, 20, 180, 180).buffer(-12).buffer(12)
+    assert shade.area.form.silhouette.area == pytest.approx(square.area, rel=0.01)
+    if clicked != (100, 100):  # the band and what shows outside the glyph are one part
+        assert shade.area.polygon.covers(Point(100, 174))
+        assert shade.area.polygon.covers(Point(40, 40))
+    plain = svgshade.read_svg(write_svg_file(BUTTON + BUTTON_GLYPH, name="plain.svg"))
+    alone = svgshade.build_shade(plain, sun, clicked)
+    if alone.geometry.is_empty:  # the piece inside the glyph lies in the middle, lit
+        assert shade.geometry.is_empty
+    else:
+        assert iou(shade.geometry, alone.geometry) >= 0.95
+
+
+@pytest.mark.parametrize("sun", SUNS, ids=SUN_IDS)
+def test_notos_face_and_the_crescent_along_its_rim_are_one_form(sun):
+    """Noto's heart-eyes face: a radial gradient from yellow out to orange, and a crescent of
+    flat orange over its lower right rim. A click on the crescent shades the face, as a click
+    on the face does, and the face's shade runs on across the crescent where it lies there."""
+    path = FIXTURES / "noto" / "1f60d.svg"
+    analysis = svgshade.Analysis(svgshade.read_svg(path))
+    (crescent,) = area_points(path, "#eb8f00")
+    face = list_areas(analysis)[0].point  # the largest area: the face
+    on_face, on_crescent = (svgshade.build_shade(analysis, sun, p) for p in (face, crescent))
+    assert on_crescent.area.form is on_face.area.form
+    assert on_face.area.polygon.covers(Point(crescent))
+    assert on_crescent.geometry.symmetric_difference(on_face.geometry).area <= 1e-6 * on_face.area.polygon.area
+    assert_one_clean_shade(on_face)
 
 
 def _stepped_glow(steps: int) -> str:

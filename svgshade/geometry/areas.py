@@ -25,6 +25,7 @@ from shapely.geometry.base import BaseGeometry
 from ..colour import oklab, srgb
 from ..drawing import Drawing, Point, Shape
 from ..errors import InputError, SeedError
+from ..io.gradients import opaque_stop_colours
 from ..io.layers import DEFAULT_INVISIBLE_LAYER
 from ..paint import HEX_COLOUR
 from . import overlay
@@ -66,6 +67,13 @@ BAND_RIM_SHARE = 0.3
 #: ...and its value (HSV) is at least this share of the part's, or the part's of its: a
 #: painted shadow keeps 0.63-0.94 of its colour's (issue 26's hand-painted frame).
 BAND_VALUE_RATIO = 0.5
+#: A band of flat art smaller than :data:`BAND_FRACTION` of its part, down to this share of
+#: it, is a band still when it runs along the part's rim for at least
+#: :data:`RIM_BAND_SHARE` of its own: a thin crescent drawn along the rim, as Noto draws an
+#: orange one along the lower rim of each face (4.5% of the face, 0.52 of its rim on the
+#: face's). A shape that small that only touches the rim (a spot, an ear's tip) is a detail.
+RIM_BAND_FRACTION = 0.02
+RIM_BAND_SHARE = 0.45
 #: Two paints of flat art that meet with no line between, their colours nearer than this in
 #: OKLab (about a just noticeable difference), are steps of one gradient drawn in shapes: the
 #: eye sees no edge between them. Noto's stepped glows step by 0.005-0.008; an artist's shade
@@ -604,9 +612,9 @@ class InkMap:
         if under:  # the click is on a band: the part is found from the piece it lies over
             back = max(under, key=lambda b: b[1].area)
             touching = self._touching_tones(*back)
-        bands = self._bands_over(back, touching)
-        whole = back[1].area + sum(g.area for _, g in bands)  # visible pieces of paints: disjoint
-        bands = [b for b in bands if b[1].area >= BAND_FRACTION * whole]
+        found = self._bands_over(back, touching)
+        whole = back[1].area + sum(g.area for (_, g), _ in found)  # visible pieces of paints: disjoint
+        bands = [band for band, rim_share in found if _band_of(band[1].area, whole, rim_share)]
         if not bands or back[1].area < BAND_FRACTION * whole:
             return None
         return self._joined_part(area.seed, point, [back, *bands], detail_fraction)
@@ -667,14 +675,15 @@ class InkMap:
         largest_first = sorted(joined, key=lambda piece: -piece[1].area)
         return self._joined_part(area.seed, point, largest_first, detail_fraction, stepping=True)
 
-    def _bands_over(self, back: _Piece, fronts: list[_Piece]) -> list[_Piece]:
+    def _bands_over(self, back: _Piece, fronts: list[_Piece]) -> list[tuple[_Piece, float]]:
         """Those of the visible pieces ``fronts`` (of other paints) that are bands over the
-        piece ``back`` (flat art, :meth:`_banded_part`): painted after the shapes that paint
-        ``back``, within their silhouette (:data:`DETAIL_INSIDE`), along its rim for at least
-        :data:`BAND_RIM_SHARE` of their own, and large enough to be a tenth of a part of the
-        two (:data:`BAND_FRACTION`; asked first, as it is the cheapest: most pieces that
-        touch a form are its small details)."""
-        fronts = [f for f in fronts if _band_sized(f[1].area, back[1].area)]
+        piece ``back`` (flat art, :meth:`_banded_part`), each with the share of its rim that
+        runs along ``back``'s shapes' rim: painted after the shapes that paint ``back``,
+        within their silhouette (:data:`DETAIL_INSIDE`), along its rim for at least
+        :data:`BAND_RIM_SHARE` of their own, and large enough to be a band of a part of the
+        two (:func:`_band_of`; the least size asked first, as it is the cheapest: most pieces
+        that touch a form are its small details)."""
+        fronts = [f for f in fronts if _band_sized(f[1].area, back[1].area, RIM_BAND_FRACTION)]
         makers = self._makers_of(back) if fronts else []
         if not makers:
             return []
@@ -692,8 +701,9 @@ class InkMap:
         for paint, g in fronts:
             if overlay.intersection(g, silhouette).area < DETAIL_INSIDE * g.area:
                 continue
-            if g.exterior.intersection(near_rim).length >= BAND_RIM_SHARE * g.exterior.length:
-                found.append((paint, g))
+            rim_share = g.exterior.intersection(near_rim).length / g.exterior.length
+            if rim_share >= BAND_RIM_SHARE and _band_of(g.area, g.area + back[1].area, rim_share):
+                found.append(((paint, g), rim_share))
         return found
 
     def _painted_over_piece(self, front: _Piece, lowest: int) -> _Piece | None:
@@ -723,8 +733,9 @@ class InkMap:
         """The visible pieces of other opaque paints, tones of ``paint``'s colour as flat art's
         bands are (:func:`_flat_tones`), that share an edge with ``piece`` (no ink between),
         and large enough to make a part with it, as its band or as the piece it is a band of:
-        at least :data:`BAND_FRACTION` of the two (most pieces that touch a form are its
-        small details, and the shared edge is the dearest test)."""
+        at least :data:`RIM_BAND_FRACTION` of the two, the least a thin band along the rim may
+        be (most pieces that touch a form are its small details, and the shared edge is the
+        dearest test)."""
         return self._touching_pieces(paint, piece, related=_flat_tones, band_sized=True)
 
     def _touching_pieces(
@@ -746,7 +757,10 @@ class InkMap:
         shapely.prepare(reach)
         shared = EDGE_SHARED * piece.length
         candidates = [
-            (q, g) for q in tones for g in self.paint_pieces(q) if not band_sized or _band_sized(g.area, piece.area)
+            (q, g)
+            for q in tones
+            for g in self.paint_pieces(q)
+            if not band_sized or _band_sized(g.area, piece.area, RIM_BAND_FRACTION)
         ]
         if not candidates:
             return []
@@ -916,10 +930,17 @@ class InkMap:
         return shapely.STRtree([p.footprint for p in self.painted])
 
 
-def _band_sized(piece: float, beside: float) -> bool:
-    """Whether a piece of ``piece`` square units is at least :data:`BAND_FRACTION` of a part
-    it makes with one of ``beside``: the least a band, or the piece under bands, may be."""
-    return piece >= BAND_FRACTION * (piece + beside)
+def _band_sized(piece: float, beside: float, fraction: float = BAND_FRACTION) -> bool:
+    """Whether a piece of ``piece`` square units is at least ``fraction`` of a part it makes
+    with one of ``beside``: the least a band, or the piece under bands, may be."""
+    return piece >= fraction * (piece + beside)
+
+
+def _band_of(piece: float, whole: float, rim_share: float) -> bool:
+    """Whether a band of flat art of ``piece`` square units, ``rim_share`` of its rim along its
+    part's, is large enough to be a band of a part of ``whole``: :data:`BAND_FRACTION` of it,
+    or :data:`RIM_BAND_FRACTION` for a thin band along the rim (:data:`RIM_BAND_SHARE`)."""
+    return piece >= BAND_FRACTION * whole or (piece >= RIM_BAND_FRACTION * whole and rim_share >= RIM_BAND_SHARE)
 
 
 def _within_box(piece: Polygon, box: tuple[float, float, float, float]) -> bool:
@@ -934,11 +955,28 @@ def _within_box(piece: Polygon, box: tuple[float, float, float, float]) -> bool:
 def _flat_tones(paint: str, other: str) -> bool:
     """Whether two paints of flat art, meeting with no line between, are tones of one colour
     as an artist's band and its part are (:func:`_tones_of_one_colour`), and near in value
-    (:data:`BAND_VALUE_RATIO`): a car's pale glass and its dark frame share a hue, not a form."""
+    (:data:`BAND_VALUE_RATIO`): a car's pale glass and its dark frame share a hue, not a form.
+    A gradient beside a flat paint is taken as its stop nearest that paint (:func:`_as_flat`)."""
+    paint, other = _as_flat(paint, other), _as_flat(other, paint)
     if not _tones_of_one_colour({paint, other}):
         return False
     values = sorted(max(srgb(p)) for p in (paint, other))
     return values[0] >= BAND_VALUE_RATIO * values[1]
+
+
+def _as_flat(paint: str, other: str) -> str:
+    """``paint`` as a flat colour beside the flat paint ``other``: itself when it is one; for a
+    gradient whose stops are all opaque, its stop nearest ``other`` in OKLab.
+
+    Past flat art's bands: Noto draws a face as a radial gradient from yellow out to orange,
+    and over its lower rim a crescent of flat orange, the gradient's colour there run on (a
+    band of the face, as an artist's shade band is). Compared as a gradient, no paint was a
+    tone of the face: the crescent was a form of its own, a thin dome shaded along its rim.
+    Two gradients stay unrelated: where they meet, which of their stops meet is not known."""
+    if HEX_COLOUR.fullmatch(paint) or not HEX_COLOUR.fullmatch(other):
+        return paint
+    stops = [s for s in opaque_stop_colours(paint) if HEX_COLOUR.fullmatch(s)]
+    return min(stops, key=lambda s: math.dist(oklab(s), oklab(other)), default=paint)
 
 
 def _one_step(paint: str, other: str) -> bool:
@@ -1035,11 +1073,13 @@ def _all_on_the_form(covers: Sequence[BaseGeometry], hidden: BaseGeometry, silho
 
 def _run_on_as(part: Area, painted: Area) -> Area:
     """The part an outline encloses (``part``, its bands one form), its form run on where the
-    form of the ``painted`` area it was found from runs on past that area's outline: under the
-    shapes in front of it, or the veils over it (a bear's face of two bands under its muzzle)."""
-    if painted.form.silhouette.area <= (1.0 + HIDDEN_FRACTION) * painted.outline.area:
-        return part  # the painted area's form is its own outline: nothing runs on
-    beyond = overlay.union(painted.outline, part.form.silhouette)
+    form of the ``painted`` area it was found from runs on past that area's outline, or into a
+    hole of it: under the shapes in front of it, or the veils over it (a bear's face of two
+    bands under its muzzle, Fxemoji's button under the glyph that divides it)."""
+    drawn = _outline_and_bounding_holes(painted)
+    if painted.form.silhouette.area <= (1.0 + HIDDEN_FRACTION) * drawn.area:
+        return part  # the painted area's form is its own outline and holes: nothing runs on
+    beyond = overlay.union(drawn, part.form.silhouette)
     run_on = overlay.difference(painted.form.silhouette, beyond)
     # Pieces thinner than a line are the paint's fill run on under the part's own outline
     # (OpenMoji draws its fills out to the outline's middle): as the form they would turn
@@ -1050,6 +1090,14 @@ def _run_on_as(part: Area, painted: Area) -> Area:
         return part
     grown = _part_meeting(overlay.union_all([part.form.silhouette, *kept]), part.polygon)
     return part if grown is None else replace(part, form=Form(_small_holes_filled(grown)))
+
+
+def _outline_and_bounding_holes(area: Area) -> Polygon:
+    """``area``'s outline with the holes of its polygon that bound it, not its details' (at
+    least :data:`DETAIL_FRACTION` of the outline, as :func:`make_area` tells them): its form
+    as drawn, before any running on."""
+    least = DETAIL_FRACTION * area.outline.area
+    return Polygon(area.outline.exterior, [h for h in area.polygon.interiors if Polygon(h).area >= least])
 
 
 def _small_holes_filled(form: Polygon) -> Polygon:

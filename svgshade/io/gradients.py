@@ -294,6 +294,18 @@ def stops_opaque(value: str) -> bool:
     return all(_opaque(text.rsplit(" ", 1)[-1]) for text in stops.split(",") if text)
 
 
+@functools.lru_cache(maxsize=4096)  # asked of the paints of pieces that meet, a few times each
+def opaque_stop_colours(value: str) -> tuple[str, ...]:
+    """The colours ('#rrggbb') of the stops of gradient paint ``value`` (:func:`paint_value`'s),
+    in order, when every stop is opaque; none for a flat paint or a gradient that fades."""
+    read = _fields(value)
+    texts = [t for t in (read[1].get("stops", "") if read is not None else "").split(",") if t]
+    stops = [_stop(t) for t in texts if t.count(" ") == 2]
+    if not stops or len(stops) < len(texts) or not all(_opaque(opacity) for _, _, opacity in stops):
+        return ()
+    return tuple(colour for _, colour, _ in stops)
+
+
 def _fields(value: str) -> tuple[str, dict[str, str]] | None:
     """A gradient's paint value (:func:`paint_value`'s) as its kind and its fields by name
     (``cx``, ``gradientTransform``, ``stops``, ...), each as written; ``None`` for a flat paint."""
