@@ -23,6 +23,7 @@ from shapely.geometry import Point
 import svgshade
 from helpers import FIXTURES, assert_a_crescent_under_its_details, assert_one_clean_shade, built, corpus, iou
 from svgshade.animation.report import Method
+from svgshade.geometry.areas import Form, InkMap
 from svgshade.geometry.catalog import list_areas
 from svgshade.io.safexml import parse_svg_bytes
 
@@ -379,13 +380,99 @@ def test_a_face_divided_by_a_mask_and_its_straps_is_one_form(write_svg_file, sun
         svgshade.read_svg(write_svg_file(MASKED_HEAD.split("<g ")[0], name="alone.svg")), sun, (100, 100)
     )
     assert under.area.form.silhouette.area == pytest.approx(math.pi * 60**2, rel=0.01)
-    expected = alone.geometry.intersection(under.area.polygon)
-    if expected.area < 0.02 * under.area.polygon.area:  # on the lit side: nearly nothing
-        assert under.geometry.area < 0.02 * under.area.polygon.area + expected.area
-    else:
-        assert iou(under.geometry, expected) >= 0.95
+    assert_the_shade_drawn_alone_where_it_shows(under, alone)
     inkmap = svgshade.Analysis(masked).inkmap()
     assert len({id(inkmap.area_at(point).form) for point in MASKED_CLICKS.values()}) == 1
+
+
+def assert_the_shade_drawn_alone_where_it_shows(shade, alone):
+    """``shade`` is the ``alone`` shade (its form drawn by itself) clipped to what shows of
+    its area: nearly nothing where that lies on the lit side."""
+    expected = alone.geometry.intersection(shade.area.polygon)
+    if expected.area < 0.02 * shade.area.polygon.area:  # on the lit side: nearly nothing
+        assert shade.geometry.area < 0.02 * shade.area.polygon.area + expected.area
+    else:
+        assert iou(shade.geometry, expected) >= 0.95
+
+
+#: Streamline's nerd: glasses over the head, their lenses within it and their arms (a line)
+#: run out past its rim, divide it into a face above and a face below; a bow tie over the chin
+#: reaches past the rim too, but divides nothing.
+GLASSES_FACE = '<circle cx="100" cy="100" r="60" fill="#ffe500"/>'
+GLASSES_HEAD = (
+    GLASSES_FACE + '<circle cx="72" cy="85" r="16" fill="#00b8f0"/><circle cx="128" cy="85" r="16" fill="#00b8f0"/>'
+    '<path d="M30,85 H170" stroke="#45413c" stroke-width="3" fill="none"/>'
+    '<rect x="78" y="150" width="44" height="26" fill="#ff6242"/>'
+)
+GLASSES_CLICKS = {"above": (100, 50), "below": (100, 130)}
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(135, 35), svgshade.Sun(60, 40), svgshade.Sun(250, 30)])
+@pytest.mark.parametrize("clicked", sorted(GLASSES_CLICKS))
+def test_a_head_divided_by_glasses_is_one_form_though_a_bow_tie_reaches_past_it(write_svg_file, sun, clicked):
+    """The glasses divide the head, and lie on it; the bow tie over the chin reaches past it
+    and divides nothing, so it does not part the pieces the glasses divide: one form, the
+    whole head, for both, each shaded as the head drawn alone where it shows. Before, the
+    lower piece, asked whether every shape over it lay on the form, counted the bow tie and
+    kept to itself, and the upper piece shared its form (the larger's), which does not hold
+    it: the face above the glasses took no shade at all."""
+    drawing = svgshade.read_svg(write_svg_file(GLASSES_HEAD, name="nerd.svg"))
+    analysis = svgshade.Analysis(drawing)
+    shade = svgshade.build_shade(analysis, sun, GLASSES_CLICKS[clicked])
+    assert shade.area.form.silhouette.area == pytest.approx(math.pi * 60**2, rel=0.01)
+    inkmap = analysis.inkmap()
+    assert len({id(inkmap.area_at(point).form) for point in GLASSES_CLICKS.values()}) == 1
+    alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(GLASSES_FACE, name="alone.svg")), sun, (100, 100))
+    assert_the_shade_drawn_alone_where_it_shows(shade, alone)
+
+
+def test_a_piece_never_takes_a_shared_form_that_does_not_hold_it(write_svg_file, monkeypatch):
+    """A piece shares the form of the largest piece its form joins, as a click there finds
+    it; should that click find a form that does not hold this piece (the two decided apart),
+    the piece keeps its own run on: a form that misses it would shade none of it."""
+    elsewhere = Form(shapely.box(300, 300, 400, 400))
+    monkeypatch.setattr(InkMap, "_form_of_piece", lambda self, piece, detail_fraction: elsewhere)
+    inkmap = svgshade.Analysis(svgshade.read_svg(write_svg_file(GLASSES_HEAD, name="nerd.svg"))).inkmap()
+    above = inkmap.area_at(GLASSES_CLICKS["above"])
+    assert above.form is not elsewhere
+    assert above.form.silhouette.covers(above.polygon)
+
+
+@pytest.mark.parametrize("sun", SUNS, ids=SUN_IDS)
+def test_streamlines_nerds_face_above_and_below_its_glasses_is_one_form(sun):
+    """Streamline's nerd face: the glasses divide the yellow into a face above and a face
+    below them, and the bow tie reaches past the chin. Both pieces are one form, the whole
+    head (a circle of radius 20), and the face above the glasses takes its share of the shade."""
+    path = FIXTURES / "streamline" / "nerd-face.svg"
+    analysis = svgshade.Analysis(svgshade.read_svg(path))
+    above, below = sorted(area_points(path, "#ffe500")[:2], key=lambda p: p[1])
+    inkmap = analysis.inkmap()
+    forms = {id(inkmap.area_at(point).form) for point in (above, below)}
+    assert len(forms) == 1
+    assert inkmap.area_at(above).form.silhouette.area == pytest.approx(math.pi * 20**2, rel=0.01)
+    assert inkmap.area_at(above).form.silhouette.covers(inkmap.area_at(above).polygon)
+
+
+#: Fluent's snowman: a head and a body drawn as one white shape, two circles that meet at a
+#: waist, and a scarf tied there (clipped to the shape: it lies on it, as a mask does).
+SNOWMAN = (
+    '<defs><clipPath id="snow"><circle cx="100" cy="60" r="35"/><circle cx="100" cy="140" r="55"/></clipPath></defs>'
+    '<path d="M100,25 A35,35 0 1 1 119.96,88.75 A55,55 0 1 1 80.04,88.75 A35,35 0 0 1 100,25 Z" fill="#ffffff"'
+    ' stroke="#b4acbc" stroke-width="2"/>'
+    '<rect x="40" y="80" width="120" height="18" fill="#0084ce" clip-path="url(#snow)"/>'
+)
+
+
+def test_a_scarf_tied_at_a_waist_parts_two_balls_drawn_as_one_shape(write_svg_file):
+    """The scarf lies on the white shape and divides it, as a mask divides a face, but at a
+    waist: both halves bulge past it, so they are two balls, each its own form (the head
+    shaded as a head). A band as wide across a round head divides one form (the mask)."""
+    inkmap = svgshade.Analysis(svgshade.read_svg(write_svg_file(SNOWMAN, name="snowman.svg"))).inkmap()
+    head, body = inkmap.area_at((100, 50)), inkmap.area_at((100, 150))
+    assert head.form is not body.form
+    assert head.form.silhouette.area < 0.5 * (head.polygon.area + body.polygon.area)
+    assert not head.form.silhouette.covers(Point(100, 150))
+    assert not body.form.silhouette.covers(Point(100, 50))
 
 
 FLAT_HEAD = '<circle cx="100" cy="100" r="60" fill="#efb086"/>'

@@ -32,7 +32,7 @@ from . import overlay
 from .canvas import UnpaintedCanvas
 from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
 from .ink import shape_fill_area, shape_ink
-from .parts import InkLine, Parts, lined_parts, parts_of
+from .parts import InkLine, Parts, lined_parts, parts_of, waist_between
 from .rays import Walls
 from .surface import Heights, Surface, SurfaceMemo, exact_key, heights, inflate
 from .visible import NO_FILL, NO_INK, Painted, PaintKey, computed_or_left_out, paint_in_order
@@ -836,13 +836,15 @@ class InkMap:
         # Shapes with an opaque fill hide what they cover; a line drawn over the area (an
         # outline path of its own) is ink that bounds it, as the area's own stroke would.
         covers = [o.footprint for o in painting.occluders] + self._in_front_across_ink(piece, painting)
-        behind = _hidden_part(area, painting.silhouette, covers, painting.makers)
+        behind = _hidden_part(area, painting.silhouette, covers, painting.makers, self.tolerance)
         if behind is not None:
             run_on, peeks = behind
             # The form is built from the largest of the pieces it joins, the first by place
             # among pieces as large (an envelope's two flaps), so that each shares it.
             largest = max([piece, *peeks], key=_by_size_then_place)
             shared = None if largest is piece else self._form_of_piece(largest, detail_fraction)
+            if shared is not None and not _holds(shared, piece):
+                shared = None  # the largest piece's form was found otherwise: it is no form of this one
             area = replace(area, form=Form(run_on) if shared is None else shared)
         front = _front_parts(painting.silhouette, piece, painting.over)
         if front:
@@ -1007,7 +1009,7 @@ def _tones_of_one_colour(paints: set[str]) -> bool:
 
 
 def _hidden_part(
-    area: Area, silhouette: BaseGeometry, covers: Sequence[BaseGeometry], makers: Sequence[Painted]
+    area: Area, silhouette: BaseGeometry, covers: Sequence[BaseGeometry], makers: Sequence[Painted], tolerance: float
 ) -> tuple[Polygon, list[Polygon]] | None:
     """The form of ``area`` run on under the shapes drawn in front of it, as its own shapes
     are drawn (``silhouette``), or ``None`` when nothing of it is hidden; with it, the pieces
@@ -1025,8 +1027,12 @@ def _hidden_part(
     chin under its muzzle, the crumbs of yellow between its stripes and its outline): then
     the form is the whole of what it joins, whichever of them was clicked. Or unless what
     hides it lies on the form, within its silhouette as a detail does, though it divides what
-    shows (:func:`_all_on_the_form`: a mask and its straps across a face, sunglasses, a fox's
-    cheek fur, a horn's stripes): then the form is the shapes as drawn, one for every piece.
+    shows (:func:`_on_the_form`: a mask and its straps across a face, sunglasses, a fox's
+    cheek fur, a horn's stripes): then the form is the shapes as drawn, one for every piece;
+    but not where what divides them spans a waist of the shapes (:func:`spans_a_waist
+    <svgshade.geometry.parts.spans_a_waist>`: a snowman's scarf between its head and body, two
+    balls drawn as one shape). ``tolerance`` (user units) is how near a shape must come to a
+    piece to touch it.
     """
     if not covers:
         return None
@@ -1043,7 +1049,7 @@ def _hidden_part(
         sizes = sorted([area.polygon.area, *(g.area for g in joined)])
         if sizes[-2] <= PEEK_FRACTION * sizes[-1]:
             found = _part_meeting(overlay.union_all([found, *joined]), area.polygon)
-        elif _all_on_the_form(covers, hidden, silhouette):
+        elif _on_the_form(_dividing(covers, joined, tolerance), hidden, silhouette, area.polygon, joined):
             # What divides the pieces lies on the form: the form is the shapes as drawn, under
             # whatever lies on them between pieces this piece does not touch (a lower strap).
             found = _part_meeting(overlay.union_all([found, *joined, silhouette]), area.polygon)
@@ -1054,6 +1060,12 @@ def _hidden_part(
     return _small_holes_filled(found), joined
 
 
+def _holds(form: Form, piece: Polygon) -> bool:
+    """Whether ``form``'s silhouette holds ``piece``, but for a share of it under
+    :data:`HIDDEN_FRACTION`: a form shared with another piece must be this one's too."""
+    return overlay.difference(piece, form.silhouette).area <= HIDDEN_FRACTION * piece.area
+
+
 def _by_size_then_place(piece: Polygon) -> tuple[float, float, float]:
     """A piece's rank among the pieces one form joins: the largest first, then the leftmost
     and topmost (a strict order, so that every piece of them names the same one)."""
@@ -1061,12 +1073,43 @@ def _by_size_then_place(piece: Polygon) -> tuple[float, float, float]:
     return (piece.area, -x0, -y0)
 
 
+def _dividing(covers: Sequence[BaseGeometry], pieces: Sequence[Polygon], tolerance: float) -> list[BaseGeometry]:
+    """Those of ``covers`` that come within ``tolerance`` of any of ``pieces`` (the other
+    pieces a form's hidden part joins): what divides the form's pieces, not only hides it."""
+    if not pieces:
+        return []
+    others = np.asarray(pieces, dtype=object)
+    return [c for c in covers if bool(shapely.dwithin(c, others, tolerance).any())]
+
+
+def _on_the_form(
+    dividing: Sequence[BaseGeometry],
+    hidden: BaseGeometry,
+    silhouette: BaseGeometry,
+    piece: Polygon,
+    others: Sequence[Polygon],
+) -> bool:
+    """Whether what divides a form's ``piece`` from its ``others`` (``dividing``) lies on it
+    (:func:`_all_on_the_form`) and spans no waist between them (:func:`waist_between
+    <svgshade.geometry.parts.waist_between>`): a snowman's scarf, tied between its head and
+    body, parts two balls drawn as one shape."""
+    if not _all_on_the_form(dividing, hidden, silhouette):
+        return False
+    return not waist_between(silhouette, overlay.union_all(dividing), piece, others)
+
+
 def _all_on_the_form(covers: Sequence[BaseGeometry], hidden: BaseGeometry, silhouette: BaseGeometry) -> bool:
     """Whether every shape of ``covers`` that hides part of the form (``hidden``) lies on it:
     within its ``silhouette`` by :data:`DETAIL_INSIDE`, as a detail does, though it divides
     what shows (Noto's medical mask and its straps across a face, clipped to the head; a
     bandana, a belt). A shape that reaches well past it (a shirt over a skin shape that shows
-    as a face above and a hand below) is a thing in front, and the pieces stay apart."""
+    as a face above and a hand below) is a thing in front, and the pieces stay apart.
+
+    The caller gives only the shapes that touch the other pieces, those that divide: a bow tie
+    over a chin that reaches past the head divides nothing (Streamline's nerd's glasses divide
+    its face; its bow tie only hides its chin). Asked of every shape, the lower piece's form
+    stopped at the glasses while the upper piece's was the whole head, and the upper piece,
+    sharing the larger's form, took one that did not hold it: no shade at all."""
     hiding = [c for c in covers if overlay.intersection(c, hidden).area > 0]
     return bool(hiding) and all(overlay.intersection(c, silhouette).area >= DETAIL_INSIDE * c.area for c in hiding)
 

@@ -185,6 +185,69 @@ def parts_of(silhouette: BaseGeometry) -> Parts | None:
     return Parts(creases, blended)
 
 
+#: A shape spans a waist when it comes within this share of the square root of the form's
+#: area of each of the waist's two concave points...
+WAIST_REACH = 0.02
+#: ...and a waist is at most this many times the inscribed diameter of the narrower of the
+#: two halves it parts: both bulge about as wide (Fluent's snowman's waist: 1.21 times what of
+#: its head lies above it; a cut across Fluent's medical mask between its straps' joins, 2.5
+#: times the strip of mask it leaves or more).
+WAIST_RATIO = 1.5
+
+
+def waist_between(silhouette: BaseGeometry, cover: BaseGeometry, piece: Polygon, others: Sequence[Polygon]) -> bool:
+    """Whether ``cover``, lying over ``silhouette`` and dividing what shows of it into
+    ``piece`` and ``others``, spans a waist between them: it reaches both concave points of
+    the outline (within :data:`WAIST_REACH`) that a cut through the inside joins, the cut
+    about as narrow as either half it parts the silhouette into (:data:`WAIST_RATIO`), one
+    holding most of ``piece``, the other most of one of ``others``.
+
+    A waist need not be a neck: a snowman's head and body, drawn as one white shape, meet at
+    a waist as wide as the head, and the scarf tied there parts two balls. A mask's straps
+    across a round face, a glyph across a button or a mask's stripes across it divide pieces
+    of one form: no waist, or one far wider than a half it leaves, or none with the pieces on
+    either side. Only the concave points the cover reaches are paired, so a silhouette of many
+    bends costs what lies there."""
+    for polygon in shapely.get_parts(silhouette):
+        if not isinstance(polygon, Polygon) or polygon.is_empty or not polygon.intersects(piece):
+            continue
+        scale = math.sqrt(polygon.area)
+        ring = orient(Polygon(polygon.exterior), 1.0).exterior.simplify(SIMPLIFY_SHARE * scale)
+        points = np.asarray(ring.coords)[:-1]
+        if len(points) < 4:
+            continue
+        bends = points[_concave_points(points, TURN_REACH * scale)]
+        if len(bends) < 2:
+            continue
+        reached = bends[shapely.dwithin(cover, shapely.points(bends), WAIST_REACH * scale)]
+        inside = polygon.buffer(1e-3 * scale)
+        for i in range(len(reached)):
+            for j in range(i + 1, len(reached)):
+                cut = LineString([reached[i], reached[j]])
+                if cut.length > 0 and inside.covers(cut) and _parts_apart(polygon, cut, piece, others):
+                    return True
+    return False
+
+
+def _parts_apart(polygon: Polygon, cut: LineString, piece: Polygon, others: Sequence[Polygon]) -> bool:
+    """Whether ``cut`` parts ``polygon`` into two halves, each a part (:data:`MIN_PART_SHARE`)
+    wider than the cut (:data:`WAIST_RATIO`), one holding most of ``piece`` and the other most
+    of one of ``others``."""
+    split = shapely.get_parts(_split(polygon, [_extended(cut, 1e-3 * math.sqrt(polygon.area))]))
+    halves = [g for g in split if isinstance(g, Polygon) and g.area > 0]
+    if len(halves) != 2 or min(g.area for g in halves) < MIN_PART_SHARE * polygon.area:
+        return False
+    if cut.length > WAIST_RATIO * 2 * min(_inscribed_radius(g) for g in halves):
+        return False
+
+    def side(shape: Polygon) -> int | None:
+        held = [shapely.intersection(shape, half).area for half in halves]
+        return next((k for k, a in enumerate(held) if a > 0.5 * shape.area), None)
+
+    mine = side(piece)
+    return mine is not None and any(side(other) == 1 - mine for other in others)
+
+
 def _extended(cut: LineString, reach: float) -> LineString:
     """``cut`` a little past the outline either way, so that a split sees it cross."""
     a, b = np.asarray(cut.coords[0]), np.asarray(cut.coords[-1])
