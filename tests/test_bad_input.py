@@ -21,6 +21,8 @@ INPUTS: dict[str, str | bytes] = {
         '<svg xmlns="http://www.w3.org/2000/svg"><text>&c;</text></svg>'
     ),
     "nan.svg": svg_text(DISC + '\n<path d="M NaN,10 L 20,20" stroke="#000"/>'),
+    # A radius too large for a double, on line 2: svgelements's arcs of it gave a Python error's words.
+    "huge.svg": svg_text(DISC + '\n<circle cx="50" cy="50" r="1e999" fill="#000"/>'),
     # A mask's shape no one can draw (an arc of overflowing radii), masking a disc on line 3.
     "bad-mask.svg": svg_text(
         '<mask id="m"><path d="M0,0 A1e308,1e308 0 0 1 10,10" fill="#fff"/></mask>\n\n'
@@ -70,6 +72,11 @@ CASES = [
         ["shade", "nan.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"],
         1,
         ["nan.svg:2:", "not a finite number"],
+    ),
+    (
+        ["shade", "huge.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "100,100"],
+        1,
+        ["huge.svg:2:", "<circle> has coordinates that are not finite numbers"],
     ),
     (
         ["shade", "good.svg", "-o", "out.svg", "--sun", "0,45", "--seed", "3,3"],

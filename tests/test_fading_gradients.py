@@ -141,12 +141,23 @@ def test_notos_heart_eyes_face_is_one_area_under_its_blush_and_shades_as_one_pie
     [
         "radialGradient(cx=1}0.46;r=0.5;stops=0 #ffffff 1,1 #ffffff 0)",  # a fuzzed file's number
         "linearGradient(gradientTransform=scale(0);x1=0;x2=1;stops=0 #ffffff 1,1 #ffffff 0)",  # no area
-        "linearGradient(gradientTransform=matrix(1 0 0 1e400 0 0);stops=0 #ffffff 1,1 #ffffff 0)",
         "linearGradient(x1=0;x2=1;stops=0 #ffffff 1 junk)",
     ],
 )
 def test_a_gradient_that_cannot_be_placed_is_not_and_its_fill_still_reads(write_svg_file, value):
     assert PlacedGradient.of(value, (1.0, 0.0, 0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 10.0, 10.0)) is None
+
+
+def test_a_gradient_transform_with_a_number_too_large_for_a_double_is_no_transform():
+    """``matrix(1 0 0 1e400 0 0)`` is an error in the transform list, as in path data: resvg
+    and browsers draw the gradient untransformed, and so it is placed."""
+    space, box = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 10.0, 10.0)
+    plain = PlacedGradient.of("linearGradient(x1=0;x2=1;stops=0 #ffffff 1,1 #ffffff 0)", space, box)
+    huge = PlacedGradient.of(
+        "linearGradient(gradientTransform=matrix(1 0 0 1e400 0 0);x1=0;x2=1;stops=0 #ffffff 1,1 #ffffff 0)", space, box
+    )
+    assert plain is not None
+    assert huge == plain
 
 
 @pytest.mark.parametrize("transform", ["matrix(1 0 0)", "rotate(a)", "scale(2) junk"])

@@ -75,6 +75,7 @@ BROKEN_PATHS = [
     "M20 20 h360 v360 h-360 z 5 5",  # a number after a closepath
     "M20 20 L380 20 A10 10 0 0 2 380 380 L20 380",  # an arc flag that is no flag
     "M20 20 L380 20 L380 380 L20 380 Z M 60 60 L 1e",  # a number cut in its exponent
+    "M20 20 L380 20 L380 380 L20 380 Z M60 60 A1e999 5 0 0 1 100 100 L60 100 Z",  # too large for a double
 ]
 
 
@@ -89,6 +90,7 @@ TRANSFORMS = [
     "translate(20-5)",  # whole: two numbers, run together by a sign
     "translate(20 30) , scale(0.5)",  # whole: one comma between functions
     "translate (10)",  # whole: white space before the parenthesis
+    "translate(1e999)",  # a number too large for a double: svgelements placed the shape at infinity
 ]
 
 
@@ -102,6 +104,8 @@ TRANSFORMS = [
         (",translate(10)", False),
         ("scale(2", False),
         ("TRANSLATE(10)", False),
+        ("scale(1e999)", False),
+        ("scale(1e300)", True),  # huge, but a double: the shape's coordinates are refused, saying so
     ],
 )
 def test_a_transform_list_is_whole_or_not_as_svg_writes_it(text, whole):
@@ -137,6 +141,8 @@ def test_a_transform_is_read_as_resvg_draws_it(write_svg_file, tmp_path, transfo
     assert code == 0, err
 
 
+#: Exponents of three digits that a double holds: whole, though not in the one pass.
+HUGE_BUT_WHOLE = "M0 0 L1e300 1e-300 .5e+100 0"
 #: Path data that is whole however it is written: none of it may be cut.
 WHOLE_PATHS = [
     "M0 0 10 10 20 0z",  # a moveto's further pairs are linetos
@@ -144,6 +150,7 @@ WHOLE_PATHS = [
     "M0 0a5 5 0 0010 0",  # an arc's flags written together with no separator
     "M-.5.5L1e-5 2E3l+3-4",  # numbers run together by their signs and points, and exponents
     "M0 0 zz",  # closepaths in a row
+    HUGE_BUT_WHOLE,
     "\n M 0 0\tL 1 1 \n",  # white space of every kind around it
     "",  # no data at all: nothing drawn, and nothing cut
 ]
@@ -163,10 +170,10 @@ def test_the_one_pass_match_of_whole_path_data_never_takes_broken_data_for_whole
     """Whole path data is matched in one pass, and only what that does not match is read
     command by command: the one pass must never take data with an error for whole (a number
     split in two, "M12" as "M1 2", would hide the error)."""
-    from svgshade.io import pathdata
+    from svgshade.io.pathdata import whole_in_one_pass
 
-    fast = pathdata._WHOLE.fullmatch(d) is not None
-    assert fast is (d in WHOLE_PATHS)
+    # Numbers that may be too large for a double are read one by one (HUGE_BUT_WHOLE is whole).
+    assert whole_in_one_pass(d) is (d in WHOLE_PATHS and d != HUGE_BUT_WHOLE)
 
 
 @pytest.mark.parametrize("d", BROKEN_PATHS)

@@ -156,16 +156,22 @@ CASES = {
         {"in.svg": svg('<path d="M40,100 A1e-300,1e-300 0 1 1 160,100 Z" fill="#ffe" stroke="#000"/>')},
         [*SHADE[:-1], "100,80"],
     ),
-    "path data with an error in it (`M10 10 h`, `L20`, a stray letter)": (
+    "path data with an error in it (`M10 10 h`, `L20`, a stray letter, a number too large for a double: `1e999`)": (
         {
             "in.svg": svg(
                 '<path d="M40,100 A60,60 0 1 1 160,100 A60,60 0 1 1 40,100 Z M100,100 h" fill="#ffe" stroke="#000"/>'
+                '<path d="M10,10 A1e999,5 0 0 1 30,30" fill="#000"/>'
             )
         },
         [*SHADE[:-1], "100,80"],
     ),
-    "a transform with an error in it (`rotate(a)`, `matrix(1 0 0)`)": (
-        {"in.svg": svg('<g transform="rotate(a)"><circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000"/></g>')},
+    "a transform with an error in it (`rotate(a)`, `matrix(1 0 0)`, `scale(1e999)`)": (
+        {
+            "in.svg": svg(
+                '<g transform="rotate(a)"><circle cx="100" cy="100" r="60" fill="#ffe" stroke="#000"/></g>'
+                '<rect x="5" y="5" width="9" height="9" transform="scale(1e999)"/>'
+            )
+        },
         [*SHADE[:-1], "100,80"],
     ),
     "a self-intersecting outline": (

@@ -312,7 +312,7 @@ def test_a_frame_that_cannot_be_drawn_stops_the_sweep_with_its_line_and_writes_n
     """Frame 10 is flattened only when tracking reaches it, once tasks of frames 1 to 6 have
     started on the pool: its error is still one line, and nothing is written."""
     frame = bounce.parent / "frames" / "ball_10.svg"
-    frame.write_text(frame.read_text().replace('d="M20,250 H180"', 'd="M20,250 H1e999"'))
+    frame.write_text(frame.read_text().replace('d="M20,250 H180"', 'd="M20,250 H1e300"'))
     code, _, err = run("sweep", bounce, "-o", tmp_path / "out", "--azimuth", "0:270:90", "--elevation", "30",
                        "--workers", "2")  # fmt: skip
     assert code == 1

@@ -11,6 +11,7 @@ kept) to ones that still cannot reach, so the arc drawn is the same.
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterator
 
@@ -38,6 +39,8 @@ _COMMAND = (
     "|".join(f"[{letters}](?:{''.join(_S + a for a in arguments)})++" for letters, arguments in _GROUPS.items())
     + "|[Zz]"
 )
+#: What may be a number too large for a double: 309 digits or more, or an exponent of three.
+_MAY_OVERFLOW = re.compile(r"\d{309}|[eE][-+]?\d{3}")
 #: Path data that is whole, as :func:`drawable_prefix` reads it, matched in one pass: most is.
 _WHOLE = re.compile(f"{_S}(?:[Mm](?:{''.join(_S + _N for _ in range(2))})++(?:{_S}(?:{_COMMAND}))*+)?{_S}")
 
@@ -50,9 +53,18 @@ def drawable_prefix(d: str) -> str | None:
     errors, refusing the whole drawing (a relative ``h`` with no number), and on others
     leaves a point with a coordinate unset. So the data is cut at the end of its last whole
     segment: before an unknown letter or a stray character, a command with no arguments or
-    too few, or data that does not start with a moveto."""
+    too few, a number too large for a double (``1e999``: browsers and resvg take it for an
+    error; svgelements made it an infinite arc radius and divided by it), or data that does
+    not start with a moveto."""
     # In one pass of the regex engine; only the rest is read command by command.
-    return None if _WHOLE.fullmatch(d) else _cut(d)
+    return None if whole_in_one_pass(d) else _cut(d)
+
+
+def whole_in_one_pass(d: str) -> bool:
+    """Whether path data ``d`` is whole by one pass of the regex engine (most is): every
+    command with its arguments, and no number that may be too large for a double. What is
+    not may still be whole: :func:`drawable_prefix` then reads it command by command."""
+    return _WHOLE.fullmatch(d) is not None and _MAY_OVERFLOW.search(d) is None
 
 
 def _cut(d: str) -> str | None:
@@ -78,7 +90,7 @@ def _cut(d: str) -> str | None:
             end = at + 1
         else:
             found = NUMBER.match(d, at)
-            if found is None:
+            if found is None or not math.isfinite(float(found.group())):
                 break
             end = found.end()
         index += 1

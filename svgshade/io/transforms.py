@@ -2,13 +2,15 @@
 
 A ``transform`` (or ``gradientTransform``, ``patternTransform``) that is not a whole
 transform list (``rotate(a)``, ``matrix(1 0 0)``, ``translate(20) junk``, ``rotate(45 50)``) is
-ignored by resvg and by browsers: the element is drawn untransformed. svgelements instead
-raises on some (an IndexError, which refused the whole drawing) and half-reads others. So such
-an attribute is taken as absent, wherever the package reads one (:func:`readable_transform`).
+ignored by resvg and by browsers: the element is drawn untransformed; so is one with a number
+too large for a double (``translate(1e999)``). svgelements instead raises on some (an
+IndexError, which refused the whole drawing) and half-reads others. So such an attribute is
+taken as absent, wherever the package reads one (:func:`readable_transform`).
 """
 
 from __future__ import annotations
 
+import math
 import re
 
 from .pathdata import NUMBER, skip_separators
@@ -51,6 +53,6 @@ def _count(arguments: str) -> int:
         if at == len(arguments):
             return count
         found = NUMBER.match(arguments, at)
-        if found is None:
+        if found is None or not math.isfinite(float(found.group())):  # 1e999: an error, as in path data
             return -1
         at, count = found.end(), count + 1
