@@ -463,6 +463,40 @@ SNOWMAN = (
 )
 
 
+#: A thin stick held in front of a ball, reaching past it both ways (a guide dog's harness
+#: handle, a wand): it divides what shows of the ball, but hides only a strip of it.
+STICK = '<rect x="20" y="96" width="160" height="6" fill="#8a5a2b" transform="rotate(30 100 100)"/>'
+STICK_CLICKS = {"above": (80, 60), "below": (120, 140)}
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(135, 35), svgshade.Sun(300, 40)])
+@pytest.mark.parametrize("clicked", sorted(STICK_CLICKS))
+def test_a_thin_stick_in_front_of_a_form_is_a_strip_on_it(write_svg_file, sun, clicked):
+    """A stick in front of a ball, reaching past it, divides what shows of it in two; unlike a
+    shirt over a skin shape (which hides as much of it as shows), it hides only a strip, and
+    the form runs on under a strip: one form, the whole ball, each piece shaded as the ball
+    drawn alone where it shows. Before, each half domed on its own, a highlight along the
+    stick on one and a shade along it on the other."""
+    drawing = svgshade.read_svg(write_svg_file(FLAT_HEAD + STICK, name="stick.svg"))
+    analysis = svgshade.Analysis(drawing)
+    shade = svgshade.build_shade(analysis, sun, STICK_CLICKS[clicked])
+    assert shade.area.form.silhouette.area == pytest.approx(math.pi * 60**2, rel=0.01)
+    inkmap = analysis.inkmap()
+    assert len({id(inkmap.area_at(point).form) for point in STICK_CLICKS.values()}) == 1
+    alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(FLAT_HEAD, name="alone.svg")), sun, (100, 100))
+    assert_the_shade_drawn_alone_where_it_shows(shade, alone)
+
+
+def test_a_strap_over_a_waist_is_a_strip_and_parts_nothing(write_svg_file):
+    """The snowman's shape with a thin strap over its waist (a guide dog's harness from its
+    nape to its belly): a strip runs on over a waist, so the head and the body are one form,
+    where the scarf, a band, parts them."""
+    strap = '<rect x="40" y="87" width="120" height="4" fill="#6d4534" clip-path="url(#snow)"/>'
+    strapped = SNOWMAN.split("<rect")[0] + strap
+    inkmap = svgshade.Analysis(svgshade.read_svg(write_svg_file(strapped, name="strapped.svg"))).inkmap()
+    assert inkmap.area_at((100, 50)).form is inkmap.area_at((100, 150)).form
+
+
 def test_a_scarf_tied_at_a_waist_parts_two_balls_drawn_as_one_shape(write_svg_file):
     """The scarf lies on the white shape and divides it, as a mask divides a face, but at a
     waist: both halves bulge past it, so they are two balls, each its own form (the head

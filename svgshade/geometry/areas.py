@@ -103,6 +103,11 @@ RUN_ON_WIDTH_FRACTION = 0.05
 #: A fill in front that a line's ink parts from an area covers its form out to this many of
 #: the line's widths (:meth:`InkMap._in_front_across_ink`): the line between, and a margin.
 ACROSS_INK_WIDTHS = 1.5
+#: A shape in front whose part over a form is at most this share of the square root of the
+#: form's silhouette wide on average (twice its area over its perimeter) is a strip on the
+#: form, whatever lies past it: a guide dog's harness strap (0.04), where a shirt over a skin
+#: shape hides a part half as wide as the skin shape is tall (0.3).
+THIN_COVER = 0.08
 #: Where the part of a form hidden under the shapes in front joins pieces of it that show
 #: elsewhere, pieces of at most this share of the largest are peeks of one form (a chin under
 #: a muzzle, a crumb between a stripe and the outline): the form runs on through them.
@@ -1090,12 +1095,14 @@ def _on_the_form(
     others: Sequence[Polygon],
 ) -> bool:
     """Whether what divides a form's ``piece`` from its ``others`` (``dividing``) lies on it
-    (:func:`_all_on_the_form`) and spans no waist between them (:func:`waist_between
-    <svgshade.geometry.parts.waist_between>`): a snowman's scarf, tied between its head and
-    body, parts two balls drawn as one shape."""
+    (:func:`_all_on_the_form`) and, but for strips (:func:`_a_strip_on`), spans no waist
+    between them (:func:`waist_between <svgshade.geometry.parts.waist_between>`): a snowman's
+    scarf, tied between its head and body, parts two balls drawn as one shape."""
     if not _all_on_the_form(dividing, hidden, silhouette):
         return False
-    return not waist_between(silhouette, overlay.union_all(dividing), piece, others)
+    # A strip runs on over a waist too: a harness strap from a dog's nape to its belly.
+    bands = [c for c in dividing if not _a_strip_on(c, silhouette)]
+    return not bands or not waist_between(silhouette, overlay.union_all(bands), piece, others)
 
 
 def _all_on_the_form(covers: Sequence[BaseGeometry], hidden: BaseGeometry, silhouette: BaseGeometry) -> bool:
@@ -1109,9 +1116,23 @@ def _all_on_the_form(covers: Sequence[BaseGeometry], hidden: BaseGeometry, silho
     over a chin that reaches past the head divides nothing (Streamline's nerd's glasses divide
     its face; its bow tie only hides its chin). Asked of every shape, the lower piece's form
     stopped at the glasses while the upper piece's was the whole head, and the upper piece,
-    sharing the larger's form, took one that did not hold it: no shade at all."""
+    sharing the larger's form, took one that did not hold it: no shade at all.
+
+    A thin shape that reaches past the form lies on it too, as far as the form goes: what it
+    hides of the form is a strip (:data:`THIN_COVER`: a harness's straps and handle across a
+    guide dog, a stick held in front), and the form runs on under a strip, where a shirt hides
+    as much of the skin shape as shows of it."""
     hiding = [c for c in covers if overlay.intersection(c, hidden).area > 0]
-    return bool(hiding) and all(overlay.intersection(c, silhouette).area >= DETAIL_INSIDE * c.area for c in hiding)
+    return bool(hiding) and all(
+        overlay.intersection(c, silhouette).area >= DETAIL_INSIDE * c.area or _a_strip_on(c, silhouette) for c in hiding
+    )
+
+
+def _a_strip_on(cover: BaseGeometry, silhouette: BaseGeometry) -> bool:
+    """Whether what ``cover`` hides of ``silhouette`` is a strip: at most :data:`THIN_COVER`
+    of the silhouette's square root wide on average (twice its area over its perimeter)."""
+    on = overlay.intersection(cover, silhouette)
+    return on.length > 0 and 2.0 * on.area / on.length <= THIN_COVER * math.sqrt(silhouette.area)
 
 
 def _run_on_as(part: Area, painted: Area) -> Area:
