@@ -416,13 +416,18 @@ def test_a_head_divided_by_glasses_is_one_form_though_a_bow_tie_reaches_past_it(
     lower piece, asked whether every shape over it lay on the form, counted the bow tie and
     kept to itself, and the upper piece shared its form (the larger's), which does not hold
     it: the face above the glasses took no shade at all."""
-    drawing = svgshade.read_svg(write_svg_file(GLASSES_HEAD, name="nerd.svg"))
-    analysis = svgshade.Analysis(drawing)
-    shade = svgshade.build_shade(analysis, sun, GLASSES_CLICKS[clicked])
+    assert_the_whole_head_is_one_form(write_svg_file, GLASSES_HEAD, GLASSES_FACE, GLASSES_CLICKS, clicked, sun)
+
+
+def assert_the_whole_head_is_one_form(write_svg_file, drawn, head, clicks, clicked, sun):
+    """In ``drawn``, every click of ``clicks`` finds one form, the whole ``head`` (a circle of
+    radius 60 at the middle), and the ``clicked`` one shades the head drawn alone where it shows."""
+    analysis = svgshade.Analysis(svgshade.read_svg(write_svg_file(drawn, name="drawn.svg")))
+    shade = svgshade.build_shade(analysis, sun, clicks[clicked])
     assert shade.area.form.silhouette.area == pytest.approx(math.pi * 60**2, rel=0.01)
     inkmap = analysis.inkmap()
-    assert len({id(inkmap.area_at(point).form) for point in GLASSES_CLICKS.values()}) == 1
-    alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(GLASSES_FACE, name="alone.svg")), sun, (100, 100))
+    assert len({id(inkmap.area_at(point).form) for point in clicks.values()}) == 1
+    alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(head, name="alone.svg")), sun, (100, 100))
     assert_the_shade_drawn_alone_where_it_shows(shade, alone)
 
 
@@ -477,14 +482,7 @@ def test_a_thin_stick_in_front_of_a_form_is_a_strip_on_it(write_svg_file, sun, c
     the form runs on under a strip: one form, the whole ball, each piece shaded as the ball
     drawn alone where it shows. Before, each half domed on its own, a highlight along the
     stick on one and a shade along it on the other."""
-    drawing = svgshade.read_svg(write_svg_file(FLAT_HEAD + STICK, name="stick.svg"))
-    analysis = svgshade.Analysis(drawing)
-    shade = svgshade.build_shade(analysis, sun, STICK_CLICKS[clicked])
-    assert shade.area.form.silhouette.area == pytest.approx(math.pi * 60**2, rel=0.01)
-    inkmap = analysis.inkmap()
-    assert len({id(inkmap.area_at(point).form) for point in STICK_CLICKS.values()}) == 1
-    alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(FLAT_HEAD, name="alone.svg")), sun, (100, 100))
-    assert_the_shade_drawn_alone_where_it_shows(shade, alone)
+    assert_the_whole_head_is_one_form(write_svg_file, FLAT_HEAD + STICK, FLAT_HEAD, STICK_CLICKS, clicked, sun)
 
 
 def test_a_strap_over_a_waist_is_a_strip_and_parts_nothing(write_svg_file):
