@@ -15,6 +15,7 @@ CC BY 4.0), and the Tux Paint toadstool read from ../shared/corpus (see fixtures
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import pytest
 import shapely
@@ -92,6 +93,48 @@ def test_small_pieces_inside_an_outline_stay_details():
     gloss = area_points(path, "#fff5e3")[1]
     assert not body.area.polygon.covers(Point(gloss))
     assert body.area.outline.covers(Point(gloss))  # inside the form: it never shaped the surface
+
+
+#: OpenMoji's rainbow apple, as a disc: one outline (a stroke) round stripes of colour that run
+#: from side to side with no line between them.
+def _striped_disc(colours: Sequence[str]) -> str:
+    height = 120 / len(colours)
+    stripes = "".join(
+        f'<rect x="40" y="{40 + k * height}" width="120" height="{height}" fill="{c}"/>' for k, c in enumerate(colours)
+    )
+    return (
+        '<defs><clipPath id="disc"><circle cx="100" cy="100" r="60"/></clipPath></defs>'
+        f'<g clip-path="url(#disc)">{stripes}</g>'
+        '<circle cx="100" cy="100" r="60" fill="none" stroke="#000" stroke-width="3"/>'
+    )
+
+
+RAINBOW = ["#61b2e4", "#fcea2b", "#ea5a47", "#8967aa"]
+PLAIN_DISC = '<circle cx="100" cy="100" r="60" fill="#fcea2b" stroke="#000" stroke-width="3"/>'
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(135, 40), svgshade.Sun(300, 30)])
+@pytest.mark.parametrize("stripe", range(len(RAINBOW)))
+def test_stripes_of_colour_inside_one_outline_are_one_form(write_svg_file, sun, stripe):
+    """OpenMoji's rainbow apple: inside one outline, stripes of four colours from side to
+    side, no line between. They are paint on one form: a click on any stripe shades the disc
+    drawn in one paint. Before, each stripe (no tone of the others) domed on its own, a shade
+    along its lower edge and a highlight along its upper: stripes along the light."""
+    clicks = {k: (100, 40 + (k + 0.5) * 120 / len(RAINBOW)) for k in range(len(RAINBOW))}
+    assert_one_part_shaded_as_drawn_alone(write_svg_file, _striped_disc(RAINBOW), PLAIN_DISC, clicks, stripe, sun)
+
+
+@pytest.mark.parametrize("colours", [RAINBOW[:2], RAINBOW[:3]], ids=["two-paints", "one-off-the-outline"])
+def test_other_colours_inside_one_outline_that_stripe_it_in_two_or_miss_it_stay_apart(write_svg_file, colours):
+    """Two paints of other colours that both meet the outline are two parts as likely as a
+    pattern (a shirt and its collar); and where one paint meets the outline nowhere (a lens in
+    its frame, here a patch in the middle stripe), the outline holds several parts."""
+    body = _striped_disc(colours)
+    if len(colours) == 3:
+        body += '<rect x="70" y="85" width="60" height="30" fill="#8967aa"/>'  # 16% of the disc
+    inkmap = svgshade.Analysis(svgshade.read_svg(write_svg_file(body, name="striped.svg"))).inkmap()
+    top, bottom = inkmap.area_at((100, 45)), inkmap.area_at((100, 155))
+    assert top.form is not bottom.form
 
 
 def test_a_union_of_areas_is_one_form(run, tmp_path):

@@ -85,6 +85,9 @@ GRADIENT_PAINTS = 3
 #: Two pieces of paint share an edge when their rims run together for this share of the
 #: shorter rim: a band along its part, not pieces meeting at a corner.
 EDGE_SHARED = 0.05
+#: Bands of other colours in a part one outline encloses, all along its outline, are stripes of
+#: colour on one form when there are at least this many paints (:func:`_stripes`).
+STRIPE_PAINTS = 3
 #: A part one outline encloses is a coloured part when at most this share of it is unpainted.
 PART_UNPAINTED = 0.02
 #: Another piece of the same paint larger than this share of the area, touching a shape
@@ -585,7 +588,7 @@ class InkMap:
         bands = [(p, g) for p, g in inside if g.area >= BAND_FRACTION * face.area]
         if len({p for p, _ in bands}) < 2 or not any(g.covers(point) for _, g in bands):
             return None  # one paint (or a click on a detail): the area is what it is
-        if not _tones_of_one_colour({p[0] for p, _ in bands}):
+        if not _tones_of_one_colour({p[0] for p, _ in bands}) and not _stripes(bands, face, self.tolerance):
             return None  # parts of other colours (a lens in its frame): the outline holds several
         details = [g for _, g in inside if g.area < BAND_FRACTION * face.area]
         under = overlay.union_all(details) if details else None
@@ -935,6 +938,24 @@ class InkMap:
     def _footprint_tree(self) -> shapely.STRtree:
         """The painted shapes' footprints, indexed: a click looks only at the shapes near it."""
         return shapely.STRtree([p.footprint for p in self.painted])
+
+
+def _stripes(bands: Sequence[_Piece], part: Polygon, tolerance: float) -> bool:
+    """Whether ``bands`` (pieces of a ``part`` one outline encloses) are stripes of colour on
+    it: of :data:`STRIPE_PAINTS` paints or more, every one running along the part's outline
+    somewhere (for more than ``tolerance``), as OpenMoji's rainbow apple is striped in six
+    colours from side to side, or a flag in three. A lens inside its frame, or a spot inside a
+    cap, meets the outline nowhere; two paints that meet it are two parts (a shirt and its
+    collar) as likely as a pattern.
+
+    Past :meth:`InkMap._outlined_part`'s tones of one colour: stripes of other colours are
+    paint on one form; each shaded as its own, every stripe took a shade along its lower edge
+    and a highlight along its upper (stripes along the light)."""
+    if len({paint for paint, _ in bands}) < STRIPE_PAINTS:
+        return False
+    rim = part.exterior.buffer(tolerance)
+    shapely.prepare(rim)
+    return all(shapely.intersection(band.exterior, rim).length > tolerance for _, band in bands)
 
 
 def _band_sized(piece: float, beside: float, fraction: float = BAND_FRACTION) -> bool:
