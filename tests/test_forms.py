@@ -538,6 +538,26 @@ def test_a_strap_over_a_waist_is_a_strip_and_parts_nothing(write_svg_file):
     assert inkmap.area_at((100, 50)).form is inkmap.area_at((100, 150)).form
 
 
+@pytest.mark.parametrize("sun", SUNS, ids=SUN_IDS)
+def test_streamlines_penguins_body_runs_on_under_its_face(write_svg_file, sun):
+    """Streamline's penguin: the dark body is a disc (radius 18.99), its white face drawn over
+    it with a line of its own, and the part the line art encloses is the dark crescent and its
+    lighter band. The body's form is the disc, run on under the face, so the part is shaded as
+    the disc drawn alone where it shows (a disc the size of the form: the fill inside the body's
+    line). Before, the part was a crescent of its own, with a shade along its inner edge."""
+    path = FIXTURES / "streamline" / "penguin-1.svg"
+    analysis = svgshade.Analysis(svgshade.read_svg(path))
+    body = svgshade.build_shade(analysis, sun, area_points(path, "#656769")[0])
+    assert body.area.form.silhouette.area == pytest.approx(math.pi * 18.99**2, rel=0.05)
+    radius = math.sqrt(body.area.form.silhouette.area / math.pi)
+    disc = f'<circle cx="25.76" cy="22.36" r="{radius}" fill="#656769"/>'
+    alone = svgshade.build_shade(
+        svgshade.read_svg(write_svg_file(disc, viewbox="0 0 48 48", name="disc.svg")), sun, (25.76, 22.36)
+    )
+    expected = alone.geometry.intersection(body.area.polygon)
+    assert iou(body.geometry, expected) >= 0.9
+
+
 def test_a_scarf_tied_at_a_waist_parts_two_balls_drawn_as_one_shape(write_svg_file):
     """The scarf lies on the white shape and divides it, as a mask divides a face, but at a
     waist: both halves bulge past it, so they are two balls, each its own form (the head

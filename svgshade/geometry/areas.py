@@ -103,6 +103,10 @@ HIDDEN_FRACTION = 0.01
 #: area over the perimeter) than this share of the square root of the part's area, is the
 #: fill under the part's own outline line, not under a shape in front (:func:`_run_on_as`).
 RUN_ON_WIDTH_FRACTION = 0.05
+#: A detail an area walks under that its part does not hold is its form run on under a shape
+#: with a line of its own when it is at least this share of the part's square root wide on
+#: average (Streamline's penguin's face: 0.75); a strip (the mushroom's spot rim: 0.09) is not.
+DETAIL_RUN_ON_WIDTH = 0.25
 #: A fill in front that a line's ink parts from an area covers its form out to this many of
 #: the line's widths (:meth:`InkMap._in_front_across_ink`): the line between, and a margin.
 ACROSS_INK_WIDTHS = 1.5
@@ -1159,22 +1163,48 @@ def _a_strip_on(cover: BaseGeometry, silhouette: BaseGeometry) -> bool:
 def _run_on_as(part: Area, painted: Area) -> Area:
     """The part an outline encloses (``part``, its bands one form), its form run on where the
     form of the ``painted`` area it was found from runs on past that area's outline, or into a
-    hole of it: under the shapes in front of it, or the veils over it (a bear's face of two
-    bands under its muzzle, Fxemoji's button under the glyph that divides it)."""
+    hole of it (:func:`_run_on_past`): under the shapes in front of it, or the veils over it (a
+    bear's face of two bands under its muzzle, Fxemoji's button under the glyph that divides
+    it); and under the details it walks under that the part does not (:func:`_run_on_under`:
+    a penguin's body under its face)."""
+    kept = _run_on_past(part, painted) + _run_on_under(part, painted)
+    if not kept:
+        return part
+    grown = _part_meeting(overlay.union_all([part.form.silhouette, *kept]), part.polygon)
+    return part if grown is None else replace(part, form=Form(_small_holes_filled(grown)))
+
+
+def _run_on_past(part: Area, painted: Area) -> list[Polygon]:
+    """What of the ``painted`` area's form runs on past its outline and the holes that bound
+    it, outside the ``part``'s form, in pieces thicker than a line."""
     drawn = _outline_and_bounding_holes(painted)
     if painted.form.silhouette.area <= (1.0 + HIDDEN_FRACTION) * drawn.area:
-        return part  # the painted area's form is its own outline and holes: nothing runs on
+        return []  # the painted area's form is its own outline and holes: nothing runs on
     beyond = overlay.union(drawn, part.form.silhouette)
     run_on = overlay.difference(painted.form.silhouette, beyond)
     # Pieces thinner than a line are the paint's fill run on under the part's own outline
     # (OpenMoji draws its fills out to the outline's middle): as the form they would turn
     # its rim a line's width outside what shows, and leave a lit strip along the far side.
     thinnest = RUN_ON_WIDTH_FRACTION * math.sqrt(part.polygon.area)
-    kept = [g for g in shapely.get_parts(run_on) if g.length > 0 and 2.0 * g.area / g.length > thinnest]
-    if not kept:
-        return part
-    grown = _part_meeting(overlay.union_all([part.form.silhouette, *kept]), part.polygon)
-    return part if grown is None else replace(part, form=Form(_small_holes_filled(grown)))
+    return [g for g in shapely.get_parts(run_on) if g.length > 0 and 2.0 * g.area / g.length > thinnest]
+
+
+def _run_on_under(part: Area, painted: Area) -> list[Polygon]:
+    """The details the ``painted`` area walks under that the ``part``'s form does not hold, in
+    pieces a body's worth wide (:data:`DETAIL_RUN_ON_WIDTH`).
+
+    In line art a shape over the area with a line of its own is a region of its own, outside
+    the part the line art encloses, though the area's form runs on under it: Streamline's
+    penguin's dark body is a disc, its white face drawn over it with an outline, and the part
+    (the dark crescent and its lighter band) was shaded as a crescent, a shade along its inner
+    edge. What of a detail the part does not hold in a strip (a spot's rim under the cap's
+    outline, Streamline's mushroom) is the fill under a line, not the form."""
+    if not painted.details:
+        return []
+    under = overlay.intersection(overlay.union_all(list(painted.details)), painted.form.silhouette)
+    run_on = overlay.difference(under, part.form.silhouette)
+    widest = DETAIL_RUN_ON_WIDTH * math.sqrt(part.polygon.area)
+    return [g for g in shapely.get_parts(run_on) if g.length > 0 and 2.0 * g.area / g.length >= widest]
 
 
 def _outline_and_bounding_holes(area: Area) -> Polygon:
