@@ -958,7 +958,6 @@ def _stripes(bands: Sequence[_Piece], part: Polygon, tolerance: float) -> bool:
     if len({paint for paint, _ in bands}) < STRIPE_PAINTS:
         return False
     rim = part.exterior.buffer(tolerance)
-    shapely.prepare(rim)
     return all(shapely.intersection(band.exterior, rim).length > tolerance for _, band in bands)
 
 
@@ -1059,8 +1058,8 @@ def _hidden_part(
     hides it lies on the form, within its silhouette as a detail does, though it divides what
     shows (:func:`_on_the_form`: a mask and its straps across a face, sunglasses, a fox's
     cheek fur, a horn's stripes): then the form is the shapes as drawn, one for every piece;
-    but not where what divides them spans a waist of the shapes (:func:`spans_a_waist
-    <svgshade.geometry.parts.spans_a_waist>`: a snowman's scarf between its head and body, two
+    but not where what divides them spans a waist of the shapes (:func:`waist_between
+    <svgshade.geometry.parts.waist_between>`: a snowman's scarf between its head and body, two
     balls drawn as one shape). ``tolerance`` (user units) is how near a shape must come to a
     piece to touch it.
     """
@@ -1079,7 +1078,7 @@ def _hidden_part(
         sizes = sorted([area.polygon.area, *(g.area for g in joined)])
         if sizes[-2] <= PEEK_FRACTION * sizes[-1]:
             found = _part_meeting(overlay.union_all([found, *joined]), area.polygon)
-        elif _on_the_form(_dividing(covers, joined, tolerance), hidden, silhouette, area.polygon, joined):
+        elif _on_the_form(_dividing(covers, joined, tolerance), silhouette, area.polygon, joined):
             # What divides the pieces lies on the form: the form is the shapes as drawn, under
             # whatever lies on them between pieces this piece does not touch (a lower strap).
             found = _part_meeting(overlay.union_all([found, *joined, silhouette]), area.polygon)
@@ -1113,50 +1112,40 @@ def _dividing(covers: Sequence[BaseGeometry], pieces: Sequence[Polygon], toleran
 
 
 def _on_the_form(
-    dividing: Sequence[BaseGeometry],
-    hidden: BaseGeometry,
-    silhouette: BaseGeometry,
-    piece: Polygon,
-    others: Sequence[Polygon],
+    dividing: Sequence[BaseGeometry], silhouette: BaseGeometry, piece: Polygon, others: Sequence[Polygon]
 ) -> bool:
-    """Whether what divides a form's ``piece`` from its ``others`` (``dividing``) lies on it
-    (:func:`_all_on_the_form`) and, but for strips (:func:`_a_strip_on`), spans no waist
-    between them (:func:`waist_between <svgshade.geometry.parts.waist_between>`): a snowman's
-    scarf, tied between its head and body, parts two balls drawn as one shape."""
-    if not _all_on_the_form(dividing, hidden, silhouette):
+    """Whether what divides a form's ``piece`` from its ``others`` (``dividing``, the shapes in
+    front that touch them) lies on the form, and, but for strips, spans no waist between them
+    (:func:`waist_between <svgshade.geometry.parts.waist_between>`: a snowman's scarf, tied
+    between its head and body, parts two balls drawn as one shape).
+
+    A shape lies on the form when it lies within its ``silhouette`` by :data:`DETAIL_INSIDE`, as
+    a detail does, though it divides what shows (Noto's medical mask and its straps across a
+    face, clipped to the head; a bandana, a belt). A shape that reaches well past it (a shirt
+    over a skin shape that shows as a face above and a hand below) is a thing in front, and
+    the pieces stay apart. Unless what it hides of the form is a strip (:func:`_a_strip`: a
+    harness's straps and handle across a guide dog, a stick held in front): the form runs on
+    under a strip, where a shirt hides as much of the skin shape as shows of it.
+
+    Only the shapes that touch the other pieces count, those that divide: a bow tie over a
+    chin that reaches past the head divides nothing (Streamline's nerd's glasses divide its
+    face; its bow tie only hides its chin). Asked of every shape, the lower piece's form
+    stopped at the glasses while the upper piece's was the whole head, and the upper piece,
+    sharing the larger's form, took one that did not hold it: no shade at all."""
+    # What of each shape lies on the silhouette, found once: what it hides of the form is that.
+    over = [(c, overlay.intersection(c, silhouette)) for c in dividing]
+    hiding = [(c, on) for c, on in over if on.area > 0]
+    if not hiding or not all(on.area >= DETAIL_INSIDE * c.area or _a_strip(on, silhouette) for c, on in hiding):
         return False
     # A strip runs on over a waist too: a harness strap from a dog's nape to its belly.
-    bands = [c for c in dividing if not _a_strip_on(c, silhouette)]
+    bands = [c for c, on in over if not _a_strip(on, silhouette)]
     return not bands or not waist_between(silhouette, overlay.union_all(bands), piece, others)
 
 
-def _all_on_the_form(covers: Sequence[BaseGeometry], hidden: BaseGeometry, silhouette: BaseGeometry) -> bool:
-    """Whether every shape of ``covers`` that hides part of the form (``hidden``) lies on it:
-    within its ``silhouette`` by :data:`DETAIL_INSIDE`, as a detail does, though it divides
-    what shows (Noto's medical mask and its straps across a face, clipped to the head; a
-    bandana, a belt). A shape that reaches well past it (a shirt over a skin shape that shows
-    as a face above and a hand below) is a thing in front, and the pieces stay apart.
-
-    The caller gives only the shapes that touch the other pieces, those that divide: a bow tie
-    over a chin that reaches past the head divides nothing (Streamline's nerd's glasses divide
-    its face; its bow tie only hides its chin). Asked of every shape, the lower piece's form
-    stopped at the glasses while the upper piece's was the whole head, and the upper piece,
-    sharing the larger's form, took one that did not hold it: no shade at all.
-
-    A thin shape that reaches past the form lies on it too, as far as the form goes: what it
-    hides of the form is a strip (:data:`THIN_COVER`: a harness's straps and handle across a
-    guide dog, a stick held in front), and the form runs on under a strip, where a shirt hides
-    as much of the skin shape as shows of it."""
-    hiding = [c for c in covers if overlay.intersection(c, hidden).area > 0]
-    return bool(hiding) and all(
-        overlay.intersection(c, silhouette).area >= DETAIL_INSIDE * c.area or _a_strip_on(c, silhouette) for c in hiding
-    )
-
-
-def _a_strip_on(cover: BaseGeometry, silhouette: BaseGeometry) -> bool:
-    """Whether what ``cover`` hides of ``silhouette`` is a strip: at most :data:`THIN_COVER`
-    of the silhouette's square root wide on average (twice its area over its perimeter)."""
-    on = overlay.intersection(cover, silhouette)
+def _a_strip(on: BaseGeometry, silhouette: BaseGeometry) -> bool:
+    """Whether ``on``, what a shape in front hides of ``silhouette``, is a strip: at most
+    :data:`THIN_COVER` of the silhouette's square root wide on average (twice its area over its
+    perimeter)."""
     return on.length > 0 and 2.0 * on.area / on.length <= THIN_COVER * math.sqrt(silhouette.area)
 
 

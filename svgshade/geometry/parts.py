@@ -68,20 +68,16 @@ def neck_cuts(silhouette: BaseGeometry) -> tuple[LineString, ...]:
 
 def _necks(polygon: Polygon) -> list[LineString]:
     scale = math.sqrt(polygon.area)
-    ring = orient(Polygon(polygon.exterior), 1.0).exterior.simplify(SIMPLIFY_SHARE * scale)
-    points = np.asarray(ring.coords)[:-1]
-    if len(points) < 4:
-        return []
-    candidates = _concave_points(points, TURN_REACH * scale)
+    bends = _bends(polygon)
     # No piece is wider than the form: a cut longer than this is no neck of any.
     longest = NECK_RATIO * 2 * _inscribed_radius(polygon)
     inside = polygon.buffer(1e-6 * scale)  # where a cut may run, its ends on the outline
     shapely.prepare(inside)
     cuts: list[tuple[float, LineString]] = []
-    for i, a in enumerate(candidates):
-        for b in candidates[i + 1 :]:
-            if math.dist(points[a], points[b]) <= longest:
-                found = _neck(polygon, inside, points[a], points[b])
+    for i, a in enumerate(bends):
+        for b in bends[i + 1 :]:
+            if math.dist(a, b) <= longest:
+                found = _neck(polygon, inside, a, b)
                 if found is not None:
                     cuts.append(found)
     chosen: list[LineString] = []
@@ -89,6 +85,18 @@ def _necks(polygon: Polygon) -> list[LineString]:
         if not any(cut.intersects(other) for other in chosen):
             chosen.append(cut)
     return chosen
+
+
+def _bends(polygon: Polygon) -> np.ndarray:
+    """The points (k, 2) where ``polygon``'s outline bends inward (:func:`_concave_points`), on
+    the outline simplified to :data:`SIMPLIFY_SHARE` of its size; none for an outline of fewer
+    than four points so simplified."""
+    scale = math.sqrt(polygon.area)
+    ring = orient(Polygon(polygon.exterior), 1.0).exterior.simplify(SIMPLIFY_SHARE * scale)
+    points = np.asarray(ring.coords)[:-1]
+    if len(points) < 4:
+        return np.empty((0, 2))
+    return points[_concave_points(points, TURN_REACH * scale)]
 
 
 def _concave_points(points: np.ndarray, reach: float) -> list[int]:
@@ -212,11 +220,7 @@ def waist_between(silhouette: BaseGeometry, cover: BaseGeometry, piece: Polygon,
         if not isinstance(polygon, Polygon) or polygon.is_empty or not polygon.intersects(piece):
             continue
         scale = math.sqrt(polygon.area)
-        ring = orient(Polygon(polygon.exterior), 1.0).exterior.simplify(SIMPLIFY_SHARE * scale)
-        points = np.asarray(ring.coords)[:-1]
-        if len(points) < 4:
-            continue
-        bends = points[_concave_points(points, TURN_REACH * scale)]
+        bends = _bends(polygon)
         if len(bends) < 2:
             continue
         reached = bends[shapely.dwithin(cover, shapely.points(bends), WAIST_REACH * scale)]

@@ -24,6 +24,13 @@ NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 SEPARATORS = " \t\r\n\f,"
 
 
+def finite_number_at(text: str, at: int) -> re.Match[str] | None:
+    """The number written at ``at`` in ``text`` (:data:`NUMBER`), or ``None`` for none, or for
+    one too large for a double (``1e999``): an error, as resvg and browsers read it."""
+    found = NUMBER.match(text, at)
+    return found if found is not None and math.isfinite(float(found.group())) else None
+
+
 def skip_separators(d: str, at: int) -> int:
     """Where the first character of ``d`` from ``at`` that separates nothing is."""
     while at < len(d) and d[at] in SEPARATORS:
@@ -32,7 +39,7 @@ def skip_separators(d: str, at: int) -> int:
 
 
 _S = r"[ \t\r\n\f,]*+"
-_N = r"(?>[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)"  # atomic: "12" is one number, never two
+_N = f"(?>{NUMBER.pattern})"  # atomic: "12" is one number, never two
 _FLAG = r"[01]"
 _GROUPS = {"MmLlTt": 2 * [_N], "HhVv": [_N], "Cc": 6 * [_N], "SsQq": 4 * [_N], "Aa": [_N, _N, _N, _FLAG, _FLAG, _N, _N]}
 _COMMAND = (
@@ -89,8 +96,8 @@ def _cut(d: str) -> str | None:
                 break
             end = at + 1
         else:
-            found = NUMBER.match(d, at)
-            if found is None or not math.isfinite(float(found.group())):
+            found = finite_number_at(d, at)
+            if found is None:
                 break
             end = found.end()
         index += 1

@@ -10,10 +10,9 @@ taken as absent, wherever the package reads one (:func:`readable_transform`).
 
 from __future__ import annotations
 
-import math
 import re
 
-from .pathdata import NUMBER, skip_separators
+from .pathdata import finite_number_at, skip_separators
 
 #: The attributes that hold a transform list.
 TRANSFORM_ATTRIBUTES = ("transform", "gradientTransform", "patternTransform")
@@ -52,7 +51,7 @@ def _count(arguments: str) -> int:
         at = skip_separators(arguments, at)
         if at == len(arguments):
             return count
-        found = NUMBER.match(arguments, at)
-        if found is None or not math.isfinite(float(found.group())):  # 1e999: an error, as in path data
+        found = finite_number_at(arguments, at)
+        if found is None:  # not a number, or one too large for a double: an error, as in path data
             return -1
         at, count = found.end(), count + 1
