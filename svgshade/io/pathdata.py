@@ -46,8 +46,11 @@ _COMMAND = (
     "|".join(f"[{letters}](?:{''.join(_S + a for a in arguments)})++" for letters, arguments in _GROUPS.items())
     + "|[Zz]"
 )
-#: What may be a number too large for a double: 309 digits or more, or an exponent of three.
-_MAY_OVERFLOW = re.compile(r"\d{309}|[eE][-+]?\d{3}")
+#: What may be a number too large for a double: an exponent of three digits, or 309 digits.
+#: Two patterns, each asked only where it could match: an alternation of them cost the regex
+#: engine its literal prefix scan (0.19 s on 8.5 MB of real path data, where these take 0.06).
+_BIG_EXPONENT = re.compile(r"[eE][-+]?\d{3}")
+_LONG_DIGITS = re.compile(r"\d{309}")
 #: Path data that is whole, as :func:`drawable_prefix` reads it, matched in one pass: most is.
 _WHOLE = re.compile(f"{_S}(?:[Mm](?:{''.join(_S + _N for _ in range(2))})++(?:{_S}(?:{_COMMAND}))*+)?{_S}")
 
@@ -71,7 +74,14 @@ def whole_in_one_pass(d: str) -> bool:
     """Whether path data ``d`` is whole by one pass of the regex engine (most is): every
     command with its arguments, and no number that may be too large for a double. What is
     not may still be whole: :func:`drawable_prefix` then reads it command by command."""
-    return _WHOLE.fullmatch(d) is not None and _MAY_OVERFLOW.search(d) is None
+    return _WHOLE.fullmatch(d) is not None and not _may_overflow(d)
+
+
+def _may_overflow(d: str) -> bool:
+    """Whether path data ``d`` may hold a number too large for a double."""
+    if ("e" in d or "E" in d) and _BIG_EXPONENT.search(d) is not None:
+        return True
+    return len(d) >= 309 and _LONG_DIGITS.search(d) is not None
 
 
 def _cut(d: str) -> str | None:
