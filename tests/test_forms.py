@@ -8,8 +8,9 @@
 - A form runs on under the shapes drawn in front of it, as its own shapes are drawn: the
   edge a head or a fringe makes across it is no silhouette of its own.
 
-Drawings: fixtures/streamline (Streamline Emojis, CC BY 4.0), fixtures/twemoji (Twemoji,
-CC BY 4.0), and the Tux Paint toadstool read from ../shared/corpus (see fixtures/CREDITS.md).
+Drawings: fixtures/streamline (Streamline Emojis, CC BY 4.0), fixtures/streamline-flex
+(Streamline Flex, CC BY 4.0), fixtures/twemoji (Twemoji, CC BY 4.0), and the Tux Paint
+toadstool read from ../shared/corpus (see fixtures/CREDITS.md).
 """
 
 from __future__ import annotations
@@ -526,6 +527,49 @@ def test_a_thin_stick_in_front_of_a_form_is_a_strip_on_it(write_svg_file, sun, c
     drawn alone where it shows. Before, each half domed on its own, a highlight along the
     stick on one and a shade along it on the other."""
     assert_the_whole_head_is_one_form(write_svg_file, FLAT_HEAD + STICK, FLAT_HEAD, STICK_CLICKS, clicked, sun)
+
+
+#: A band wound across a ball, its loose end hanging past the rim (a thread round a spool):
+#: wider than a strip (14 of the head's 106 square root), but mostly on the form; and a cap
+#: over the top reaching well past it, which only hides the top, dividing nothing. Both in
+#: one compound path, as Streamline draws them.
+WOUND_BAND = '<path d="M20,94 H160 V108 H20 Z M30,20 H170 V60 H30 Z" fill="#8a5a2b"/>'
+WOUND_CLICKS = {"above": (100, 75), "below": (100, 140)}
+
+
+@pytest.mark.parametrize("sun", [svgshade.Sun(135, 35), svgshade.Sun(300, 40)])
+@pytest.mark.parametrize("clicked", sorted(WOUND_CLICKS))
+def test_a_band_wound_across_a_form_with_a_loose_end_is_on_it(write_svg_file, sun, clicked):
+    """A band across a ball, a fifth of it hanging past the rim, and a cap over the top in the
+    same compound path: the band divides what shows of the ball and lies on it but for its end,
+    as a thread wound round a spool does; the cap divides nothing. One form, the whole ball,
+    each piece shaded as the ball drawn alone where it shows. Before, the compound path was
+    one shape reaching well past the ball (a shirt's case) and each piece domed on its own."""
+    assert_the_whole_head_is_one_form(write_svg_file, FLAT_HEAD + WOUND_BAND, FLAT_HEAD, WOUND_CLICKS, clicked, sun)
+
+
+@pytest.mark.parametrize("sun", SUNS, ids=SUN_IDS)
+def test_streamline_flex_spools_body_is_one_form_under_its_thread(write_svg_file, sun):
+    """Streamline Flex's spool of thread: one light body path, and over it one dark compound
+    path of the two caps and the thread wound round the body in two turns, its loose end
+    hanging past it. What shows of the body is three bands between the turns; each is of one
+    form, the body as drawn, and shaded as the body drawn alone where it shows. Before, each
+    band domed on its own, a shade along its lower edge and a highlight in each."""
+    path = FIXTURES / "streamline-flex" / "thread-post-tweet-flat.svg"
+    analysis = svgshade.Analysis(svgshade.read_svg(path))
+    bands = area_points(path, "#8fbffa")
+    assert len(bands) == 3
+    body_path = parse_svg_bytes(path.read_bytes(), path).find(".//{http://www.w3.org/2000/svg}path")
+    assert body_path is not None
+    assert body_path.get("fill") == "#8fbffa"  # the body, drawn first
+    body_svg = f'<path d="{body_path.get("d")}" fill="#8fbffa"/>'
+    body = svgshade.read_svg(write_svg_file(body_svg, viewbox="0 0 14 14", name="body.svg"))
+    alone = svgshade.build_shade(body, sun, bands[0])
+    inkmap = analysis.inkmap()
+    assert len({id(inkmap.area_at(point).form) for point in bands}) == 1
+    assert inkmap.area_at(bands[0]).form.silhouette.area == pytest.approx(alone.area.polygon.area, rel=0.01)
+    for point in bands:
+        assert_the_shade_drawn_alone_where_it_shows(svgshade.build_shade(analysis, sun, point), alone)
 
 
 def test_a_strap_over_a_waist_is_a_strip_and_parts_nothing(write_svg_file):

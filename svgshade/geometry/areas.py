@@ -115,6 +115,12 @@ ACROSS_INK_WIDTHS = 1.5
 #: form, whatever lies past it: a guide dog's harness strap (0.04), where a shirt over a skin
 #: shape hides a part half as wide as the skin shape is tall (0.3).
 THIN_COVER = 0.08
+#: ...and a shape in front that lies on the form by at least :data:`BAND_INSIDE` of its area
+#: and hides a band of it at most this share wide is a band across the form, though what
+#: lies past it is more than a strip's end (a thread wound round a spool, its loose end
+#: hanging past it: 0.14), where a shirt's part is twice as wide (0.3).
+BAND_COVER = 0.18
+BAND_INSIDE = 0.5
 #: Where the part of a form hidden under the shapes in front joins pieces of it that show
 #: elsewhere, pieces of at most this share of the largest are peeks of one form (a chin under
 #: a muzzle, a crumb between a stripe and the outline): the form runs on through them.
@@ -1078,7 +1084,7 @@ def _hidden_part(
         sizes = sorted([area.polygon.area, *(g.area for g in joined)])
         if sizes[-2] <= PEEK_FRACTION * sizes[-1]:
             found = _part_meeting(overlay.union_all([found, *joined]), area.polygon)
-        elif _on_the_form(_dividing(covers, joined, tolerance), silhouette, area.polygon, joined):
+        elif _on_the_form(_dividing(covers, area.polygon, joined, tolerance), silhouette, area.polygon, joined):
             # What divides the pieces lies on the form: the form is the shapes as drawn, under
             # whatever lies on them between pieces this piece does not touch (a lower strap).
             found = _part_meeting(overlay.union_all([found, *joined, silhouette]), area.polygon)
@@ -1102,13 +1108,19 @@ def _by_size_then_place(piece: Polygon) -> tuple[float, float, float]:
     return (piece.area, -x0, -y0)
 
 
-def _dividing(covers: Sequence[BaseGeometry], pieces: Sequence[Polygon], tolerance: float) -> list[BaseGeometry]:
-    """Those of ``covers`` that come within ``tolerance`` of any of ``pieces`` (the other
-    pieces a form's hidden part joins): what divides the form's pieces, not only hides it."""
-    if not pieces:
+def _dividing(
+    covers: Sequence[BaseGeometry], piece: Polygon, others: Sequence[Polygon], tolerance: float
+) -> list[BaseGeometry]:
+    """The pieces of ``covers`` that come within ``tolerance`` of two or more of ``piece`` and
+    its ``others`` (the other pieces a form's hidden part joins): what divides the form's
+    pieces, not only hides it. Each cover is taken piece by piece: a compound path is several
+    shapes in one (Streamline's spool's caps, which only hide its ends, and the thread wound
+    round it, which divides it)."""
+    if not others:
         return []
-    others = np.asarray(pieces, dtype=object)
-    return [c for c in covers if bool(shapely.dwithin(c, others, tolerance).any())]
+    shown = np.asarray([piece, *others], dtype=object)
+    parts = [part for cover in covers for part in shapely.get_parts(cover)]
+    return [part for part in parts if int(np.count_nonzero(shapely.dwithin(part, shown, tolerance))) >= 2]
 
 
 def _on_the_form(
@@ -1125,21 +1137,39 @@ def _on_the_form(
     over a skin shape that shows as a face above and a hand below) is a thing in front, and
     the pieces stay apart. Unless what it hides of the form is a strip (:func:`_a_strip`: a
     harness's straps and handle across a guide dog, a stick held in front): the form runs on
-    under a strip, where a shirt hides as much of the skin shape as shows of it.
+    under a strip, where a shirt hides as much of the skin shape as shows of it. Or unless it
+    is a band across the form, mostly on it (:func:`_lies_on`: a thread wound round a spool,
+    its loose end hanging past).
 
-    Only the shapes that touch the other pieces count, those that divide: a bow tie over a
-    chin that reaches past the head divides nothing (Streamline's nerd's glasses divide its
-    face; its bow tie only hides its chin). Asked of every shape, the lower piece's form
-    stopped at the glasses while the upper piece's was the whole head, and the upper piece,
-    sharing the larger's form, took one that did not hold it: no shade at all."""
+    Only the shapes that touch two of the pieces count, those that divide (:func:`_dividing`,
+    piece by piece of a compound path): a bow tie over a chin that reaches past the head
+    divides nothing (Streamline's nerd's glasses divide its face; its bow tie only hides its
+    chin), nor do a spool's caps, drawn in one path with the thread that divides it. Asked of
+    every shape, the lower piece's form stopped at the glasses while the upper piece's was the
+    whole head, and the upper piece, sharing the larger's form, took one that did not hold it:
+    no shade at all."""
     # What of each shape lies on the silhouette, found once: what it hides of the form is that.
     over = [(c, overlay.intersection(c, silhouette)) for c in dividing]
     hiding = [(c, on) for c, on in over if on.area > 0]
-    if not hiding or not all(on.area >= DETAIL_INSIDE * c.area or _a_strip(on, silhouette) for c, on in hiding):
+    if not hiding or not all(_lies_on(c, on, silhouette) for c, on in hiding):
         return False
     # A strip runs on over a waist too: a harness strap from a dog's nape to its belly.
     bands = [c for c, on in over if not _a_strip(on, silhouette)]
     return not bands or not waist_between(silhouette, overlay.union_all(bands), piece, others)
+
+
+def _lies_on(cover: BaseGeometry, on: BaseGeometry, silhouette: BaseGeometry) -> bool:
+    """Whether ``cover``, a shape in front that hides ``on`` of ``silhouette``, lies on the form:
+    within it as a detail does (:data:`DETAIL_INSIDE`), a strip whatever lies past it
+    (:func:`_a_strip`), or a band across it mostly on it (:data:`BAND_COVER`)."""
+    if on.area >= DETAIL_INSIDE * cover.area or _a_strip(on, silhouette):
+        return True
+    return on.area >= BAND_INSIDE * cover.area and _width(on) <= BAND_COVER * math.sqrt(silhouette.area)
+
+
+def _width(shape: BaseGeometry) -> float:
+    """``shape``'s width on average: twice its area over its perimeter (0 for no area)."""
+    return 2.0 * shape.area / shape.length if shape.length > 0 else 0.0
 
 
 def _a_strip(on: BaseGeometry, silhouette: BaseGeometry) -> bool:
