@@ -9,7 +9,8 @@
   edge a head or a fringe makes across it is no silhouette of its own.
 
 Drawings: fixtures/streamline (Streamline Emojis, CC BY 4.0), fixtures/streamline-flex
-(Streamline Flex, CC BY 4.0), fixtures/twemoji (Twemoji, CC BY 4.0), and the Tux Paint
+(Streamline Flex, CC BY 4.0), fixtures/streamline-plump (Streamline Plump, CC BY 4.0),
+fixtures/twemoji (Twemoji, CC BY 4.0), and the Tux Paint
 toadstool read from ../shared/corpus (see fixtures/CREDITS.md).
 """
 
@@ -570,6 +571,49 @@ def test_streamline_flex_spools_body_is_one_form_under_its_thread(write_svg_file
     assert inkmap.area_at(bands[0]).form.silhouette.area == pytest.approx(alone.area.polygon.area, rel=0.01)
     for point in bands:
         assert_the_shade_drawn_alone_where_it_shows(svgshade.build_shade(analysis, sun, point), alone)
+
+
+#: A balloon drawn as line art: its envelope an ellipse, and a narrower ellipse of the same
+#: paint over it, its own outline touching the envelope's at the top and the bottom: the
+#: middle gore, which divides what shows of the envelope into a left and a right gore.
+BALLOON = (
+    '<g stroke="#2859c5" stroke-width="6"><ellipse cx="100" cy="100" rx="75" ry="55" fill="#8fbffa"/>'
+    '<ellipse cx="100" cy="100" rx="33" ry="55" fill="#8fbffa"/></g>'
+)
+BALLOON_GORES = {"left": (45, 100), "right": (155, 100)}
+
+
+@pytest.mark.parametrize("sun", SUNS, ids=SUN_IDS)
+def test_a_gore_drawn_over_a_balloon_lies_on_it(write_svg_file, sun):
+    """The balloon's middle gore lies within its envelope, a shape drawn on it as a mask is on
+    a face, though its outline divides the envelope in two: the left and right gores are of one
+    form, the envelope as drawn (its fill, out to its line's middle), and each is shaded as the
+    envelope drawn alone where it shows.
+    Before, the middle gore's fill, grown by its line's width to cover the line between, reached
+    past the envelope where the two outlines meet, so it was a thing in front: each side gore
+    domed on its own, a shade along the middle gore's edge."""
+    analysis = svgshade.Analysis(svgshade.read_svg(write_svg_file(BALLOON, name="balloon.svg")))
+    inkmap = analysis.inkmap()
+    gores = [inkmap.area_at(point) for point in BALLOON_GORES.values()]
+    assert gores[0].form is gores[1].form
+    assert gores[0].form.silhouette.area == pytest.approx(math.pi * 75 * 55, rel=0.02)
+    envelope = '<ellipse cx="100" cy="100" rx="75" ry="55" fill="#8fbffa"/>'  # its fill, as drawn
+    alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(envelope, name="alone.svg")), sun, (100, 100))
+    for point in BALLOON_GORES.values():
+        assert_the_shade_drawn_alone_where_it_shows(svgshade.build_shade(analysis, sun, point), alone)
+
+
+def test_streamline_plumps_balloon_gores_are_one_envelope():
+    """Streamline Plump's hot-air balloon, drawn as the balloon above is (an envelope and a
+    middle gore of one paint, each with its outline): both side gores are of one form, the
+    envelope (an 18 by 13 ellipse), and the middle gore keeps its own, what shows inside its line."""
+    path = FIXTURES / "streamline-plump" / "hot-air-balloon.svg"
+    inkmap = svgshade.Analysis(svgshade.read_svg(path)).inkmap()
+    middle, right, left = (inkmap.area_at(point) for point in area_points(path, "#8fbffa")[:3])
+    assert left.form is right.form
+    assert left.form.silhouette.area == pytest.approx(math.pi * 18 * 13, rel=0.02)
+    assert middle.form is not left.form
+    assert middle.form.silhouette.area == pytest.approx(math.pi * 6.5 * 11.5, rel=0.02)  # inside its line
 
 
 def test_a_strap_over_a_waist_is_a_strip_and_parts_nothing(write_svg_file):

@@ -935,7 +935,11 @@ class InkMap:
             if shape.order <= lowest or id(shape) in seen or shape.paint is None or shape.translucent:
                 continue
             if overlay.intersection(shape.fill, painting.silhouette).area > floor:
-                found.append(shape.footprint.buffer(reach, quad_segs=4))
+                # Grown into the silhouette only: past it the growth covers no line between,
+                # and it would make a shape that lies on the form reach past it (a balloon's
+                # middle gore, drawn within it and touching its outline top and bottom).
+                grown = overlay.intersection(shape.footprint.buffer(reach, quad_segs=4), painting.silhouette)
+                found.append(overlay.union(shape.footprint, grown))
         return found
 
     def _painted_over(self, piece: Polygon, lowest: int, makers: list[Painted]) -> list[Painted]:
