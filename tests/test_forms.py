@@ -616,6 +616,79 @@ def test_streamline_plumps_balloon_gores_are_one_envelope():
     assert middle.form.silhouette.area == pytest.approx(math.pi * 6.5 * 11.5, rel=0.02)  # inside its line
 
 
+#: A zebra's ball: white, with four black stripes across it, clipped to it (Twemoji's tiger
+#: and zebra draw stripes so): shapes of another paint lying on the ball and dividing it.
+STRIPED_BALL = (
+    '<defs><clipPath id="ball"><circle cx="100" cy="100" r="60"/></clipPath></defs>'
+    '<circle cx="100" cy="100" r="60" fill="#f4f4f4"/><g clip-path="url(#ball)" fill="#303030">'
+    + "".join(f'<rect x="30" y="{y}" width="140" height="12"/>' for y in (52, 82, 112, 142))
+    + "</g>"
+)
+STRIPE_CLICKS = {"upper stripe": (100, 88), "lower stripe": (100, 118), "white between": (100, 103)}
+
+
+@pytest.mark.parametrize("sun", SUNS, ids=SUN_IDS)
+@pytest.mark.parametrize("clicked", sorted(STRIPE_CLICKS))
+def test_stripes_across_a_form_are_paint_on_it(write_svg_file, sun, clicked):
+    """A stripe lies on the ball, within it, and divides it: paint on the form, not a form of
+    its own. A click on a stripe or on the white between finds the one form, the ball, and each
+    is shaded as the ball drawn alone where it shows. Before, each stripe domed on its own: a
+    shade along its lower edge and a highlight at its end, stripes along the light."""
+    ball = '<circle cx="100" cy="100" r="60" fill="#f4f4f4"/>'
+    assert_the_whole_head_is_one_form(write_svg_file, STRIPED_BALL, ball, STRIPE_CLICKS, clicked, sun)
+
+
+def test_every_square_of_a_checked_flag_is_of_the_flags_form(write_svg_file):
+    """A checked flag: a dark rectangle, and its light squares drawn over it as one path. Every
+    square lies on the flag and the path divides it, so each, the middle one too (met all round
+    by one piece of the flag's dark, as an eye is by a face), shares the flag's form."""
+    squares = "".join(
+        f"M{x},{y} h20 v20 h-20 Z" for row, y in enumerate((40, 60, 80)) for x in range(40 + 20 * (row % 2), 160, 40)
+    )
+    flag = f'<rect x="40" y="40" width="120" height="60" fill="#2e3ecd"/><path d="{squares}" fill="#6bafff"/>'
+    inkmap = svgshade.Analysis(svgshade.read_svg(write_svg_file(flag, name="flag.svg"))).inkmap()
+    centres = [(x + 10, y + 10) for row, y in enumerate((40, 60, 80)) for x in range(40, 160, 20)]
+    forms = {id(inkmap.area_at(point).form) for point in centres}
+    assert len(forms) == 1
+    assert inkmap.area_at((70, 70)).form.silhouette.area == pytest.approx(120 * 60, rel=0.01)
+
+
+ON_A_FORM_BUT_NO_BAND_ACROSS_IT = {
+    "an eye in a face": (
+        '<circle cx="100" cy="100" r="60" fill="#efb086"/><circle cx="80" cy="90" r="10" fill="#303030"/>',
+        (80, 90),
+    ),
+    "a face on the dark shape drawn as its outline": (
+        '<circle cx="100" cy="100" r="64" fill="#353541"/><circle cx="100" cy="100" r="60" fill="#efb086"/>',
+        (100, 100),
+    ),
+    "a letter O on a button": (
+        '<circle cx="100" cy="100" r="60" fill="#f4900c"/>'
+        '<path d="M100,60 A40,40 0 1 1 99.99,60 Z M100,72 A28,28 0 1 0 100.01,72 Z" fill="#ffffff"/>',
+        (100, 66),
+    ),
+    "a lid across a box, wider than a band": (
+        '<defs><clipPath id="ball"><circle cx="100" cy="100" r="60"/></clipPath></defs>'
+        '<circle cx="100" cy="100" r="60" fill="#84462d"/>'
+        '<rect x="30" y="60" width="140" height="40" fill="#5a2d1b" clip-path="url(#ball)"/>',
+        (100, 80),
+    ),
+}
+
+
+@pytest.mark.parametrize("case", sorted(ON_A_FORM_BUT_NO_BAND_ACROSS_IT))
+def test_a_shape_on_a_form_but_no_band_across_it_keeps_its_own_form(write_svg_file, case):
+    """A shape lies on one of another paint but is no band across it, so it is a form of its
+    own, as the paper's details are: an eye leaves the face one piece round it; a face drawn on
+    a dark shape a little larger (Kenney's filled outlines) leaves a ring; what a letter O on a
+    button encloses of the button meets no rim of it; a lid across a box cuts it rim to rim,
+    but is as wide as a quarter of it, a thing on it (sunglasses are as wide)."""
+    drawn, point = ON_A_FORM_BUT_NO_BAND_ACROSS_IT[case]
+    inkmap = svgshade.Analysis(svgshade.read_svg(write_svg_file(drawn, name="drawn.svg"))).inkmap()
+    area = inkmap.area_at(point)
+    assert area.form.silhouette.area == pytest.approx(area.polygon.area, rel=0.01)
+
+
 def test_a_strap_over_a_waist_is_a_strip_and_parts_nothing(write_svg_file):
     """The snowman's shape with a thin strap over its waist (a guide dog's harness from its
     nape to its belly): a strip runs on over a waist, so the head and the body are one form,

@@ -415,6 +415,10 @@ class InkMap:
         # place among its region's pieces and the detail fraction: every area cut from it
         # shares it, and so its surface.
         self._forms_under_veils: dict[tuple[PaintKey, int, float], Form] = {}
+        # Every form a piece runs on as, by its silhouette normalized (:meth:`_kept_form`): the
+        # pieces of one shape that the shapes over it divide each find the shape's silhouette,
+        # and share one form, and so one surface, whichever of them built it.
+        self._forms_by_silhouette: dict[bytes, Form] = {}
         # The parts a gradient drawn in shapes makes that are being found (:meth:`_stepped_part`):
         # an area asked for inside one meanwhile (a piece's form, shared with a larger piece) is
         # its piece's own, neither joined again nor kept.
@@ -479,15 +483,7 @@ class InkMap:
         opaque = [f for f in under if not f.translucent]
         stepping = any(p.covers(point) for p in self._stepping)
         if opaque:
-            area = self._painted_area((sx, sy), point, opaque[0], detail_fraction)
-            part = self._outlined_part(area, point, detail_fraction)
-            if part is None:
-                joined = self._banded_part(area, point, opaque[0], detail_fraction)
-                if joined is None and not stepping:
-                    joined = self._stepped_part(area, point, opaque[0], detail_fraction)
-                if joined is not None:
-                    part, area = joined  # the part, and the painted area of the piece it runs on as
-            area = replace(area if part is None else _run_on_as(part, area), order=opaque[0].order)
+            area = self._area_on_paint((sx, sy), point, opaque[0], detail_fraction, stepping)
         else:
             piece = None if self.canvas.surely_open(point) else self.canvas.piece_at(point)
             if piece is None and under:  # translucent paint over open canvas: nothing to shade
@@ -498,9 +494,34 @@ class InkMap:
             if piece is None:
                 raise SeedError(f"{where} {self._leak_hint((sx, sy), point, where)}")
             area = make_area((sx, sy), piece, detail_fraction)
+        area = replace(area, form=self._kept_form(area.form))
         if not stepping:
             known.append(area)
         return area
+
+    def _area_on_paint(
+        self, seed: Point, point: shapely.Point, top: Painted, detail_fraction: float, stepping: bool
+    ) -> Area:
+        """The area a click at ``point`` on the opaque paint ``top`` finds: the part its outline
+        encloses, its bands or its gradient's steps make, when it is one of those; otherwise
+        the painted area, with the form of what it lies across when it is paint on a form."""
+        area = self._painted_area(seed, point, top, detail_fraction)
+        part = self._outlined_part(area, point, detail_fraction)
+        if part is None:
+            joined = self._banded_part(area, point, top, detail_fraction)
+            if joined is None and not stepping:
+                joined = self._stepped_part(area, point, top, detail_fraction)
+            if joined is not None:
+                part, area = joined  # the part, and the painted area of the piece it runs on as
+        if part is None:
+            return replace(self._on_the_form_beneath(area, top, detail_fraction), order=top.order)
+        return replace(_run_on_as(part, area), order=top.order)
+
+    def _kept_form(self, form: Form) -> Form:
+        """The form kept for ``form``'s silhouette (normalized: the same shape, however its
+        union was ordered), ``form`` itself the first time."""
+        key = exact_key(shapely.normalize(form.silhouette))
+        return self._forms_by_silhouette.setdefault(key, form)
 
     def _leak_hint(self, seed: Point, point: shapely.Point, where: str) -> str:
         """Why an unpainted area is open, with the narrowest gap whose closing closes it."""
@@ -901,6 +922,63 @@ class InkMap:
             self._forms_under_veils[key] = found
         return found
 
+    def _on_the_form_beneath(self, area: Area, top: Painted, detail_fraction: float) -> Area:
+        """``area`` (of ``top``'s paint) with the form of the shape of another paint it lies on,
+        when it lies across that shape as a band: within its fill (:data:`DETAIL_INSIDE` of the
+        shapes that paint the area), no wider than a band (:data:`BAND_COVER`), and cutting it
+        rim to rim. ``area`` as it is otherwise.
+
+        Where the paper stops short: a detail is a form of its own (an eye on a face, a spot on
+        a cap: a click on one shades it alone). But a shape across a form is paint on it, not a
+        form: a zebra's or a tiger's stripes, a checked flag's squares, a belt, a tie. Each domed
+        on its own, a stripe took a shade along its lower edge and a highlight at its end (stripes
+        along the light); as the form it lies on, each stripe takes that form's shade where it
+        shows, and the stripes and the body between them shade as one thing. A detail inside
+        a form divides nothing (the face shows all round an eye), and stays its own."""
+        makers = self._makers_of((top.paint, area.polygon)) if top.paint is not None else []
+        if not makers:
+            return area
+        silhouette = overlay.union_all([f.fill for f in makers])
+        lowest = min(f.order for f in makers)
+        beneath = [
+            self.painted[i]
+            for i in self._footprint_tree.query(silhouette, predicate="intersects").tolist()
+            if self.painted[i].order < lowest
+        ]
+        inside = DETAIL_INSIDE * silhouette.area
+        holding = [
+            f
+            for f in beneath
+            if f.paint is not None and f.paint != top.paint and not f.translucent
+            and overlay.intersection(f.fill, silhouette).area >= inside
+        ]  # fmt: skip
+        if not holding:
+            return area
+        under = max(holding, key=lambda f: f.order)  # the shape it is painted on
+        assert under.paint is not None
+        # It lies across the shape, as drawn: a band, cutting its rim in two or more runs (a
+        # stripe across a body, rim to rim). A detail leaves the shape one piece round it (an
+        # eye in a face; a face within the dark shape drawn under it as its outline), and what
+        # a glyph's or a loop's ink encloses of it (a letter's counter on a button, a strap's
+        # loop on a disc) meets no rim. The shapes that paint the area are taken whole: a
+        # checked flag's squares are one path, the square in the middle met all round by one
+        # piece of the flag.
+        on = overlay.intersection(silhouette, under.fill)
+        if _width(on) > BAND_COVER * math.sqrt(under.fill.area):
+            return area  # no band: a thing on it (sunglasses, a lid), a form of its own
+        floor = DIVIDES * under.fill.area
+        rest = [g for g in shapely.get_parts(overlay.difference(under.fill, silhouette)) if g.area > floor]
+        rim = under.fill.boundary
+        if len(rest) < 2 or int(np.count_nonzero(shapely.dwithin(rim, rest, self.tolerance))) < 2:
+            return area
+        touched = [g for g in self.paint_pieces(under.paint) if overlay.intersection(g, under.visible_fill).area > 0]
+        if not touched:
+            return area
+        form = self._form_of_piece(max(touched, key=_by_size_then_place), detail_fraction)
+        if form is None or not _holds(form, area.polygon):
+            return area
+        return replace(area, form=form)
+
     def _form_of_piece(self, piece: Polygon, detail_fraction: float) -> Form | None:
         """The form of the area of the paint piece ``piece`` (``None`` when no area is found
         there): the form a piece that only peeks out of it shares (:func:`_hidden_part`), built
@@ -1180,7 +1258,7 @@ def _a_strip(on: BaseGeometry, silhouette: BaseGeometry) -> bool:
     """Whether ``on``, what a shape in front hides of ``silhouette``, is a strip: at most
     :data:`THIN_COVER` of the silhouette's square root wide on average (twice its area over its
     perimeter)."""
-    return on.length > 0 and 2.0 * on.area / on.length <= THIN_COVER * math.sqrt(silhouette.area)
+    return on.length > 0 and _width(on) <= THIN_COVER * math.sqrt(silhouette.area)
 
 
 def _run_on_as(part: Area, painted: Area) -> Area:
