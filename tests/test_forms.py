@@ -16,6 +16,7 @@ toadstool read from ../shared/corpus (see fixtures/CREDITS.md).
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Sequence
 
@@ -26,6 +27,7 @@ from shapely.geometry import Point
 import svgshade
 from helpers import FIXTURES, assert_a_crescent_under_its_details, assert_one_clean_shade, built, corpus, iou
 from svgshade.animation.report import Method
+from svgshade.geometry import areas as areas_module
 from svgshade.geometry.areas import Form, InkMap
 from svgshade.geometry.catalog import list_areas
 from svgshade.io.safexml import parse_svg_bytes
@@ -687,6 +689,45 @@ def test_a_shape_on_a_form_but_no_band_across_it_keeps_its_own_form(write_svg_fi
     inkmap = svgshade.Analysis(svgshade.read_svg(write_svg_file(drawn, name="drawn.svg"))).inkmap()
     area = inkmap.area_at(point)
     assert area.form.silhouette.area == pytest.approx(area.polygon.area, rel=0.01)
+
+
+#: Mauritania's flag as circle-flags draws it: a red field with notches at its sides, a green
+#: band over its middle: what shows of the red is a top and a bottom band, as large as each
+#: other to the last bits but one.
+NOTCHED_FLAG = (
+    '<defs><clipPath id="disc"><circle cx="256" cy="256" r="256"/></clipPath></defs><g clip-path="url(#disc)">'
+    '<path fill="#d80027" d="M0 0h512v128l-32 128l32 128v128H0V384l32-128L0 128Z"/>'
+    '<path fill="#6da544" d="M0 128h512v256H0Z"/></g>'
+)
+
+
+def test_two_bands_as_large_as_each_other_share_one_form(write_svg_file):
+    """The red field's two bands each run on under the green into the whole field, and each
+    names the larger of the two as the one to build it from. Found two ways (a paint's piece,
+    a shape's visible part), one band's size differed from the other's in its last bits, so
+    each named the other, without end: a RecursionError. Ranked to nine digits, both name the
+    top band, and share its form."""
+    inkmap = svgshade.Analysis(svgshade.read_svg(write_svg_file(NOTCHED_FLAG, viewbox="0 0 512 512"))).inkmap()
+    red = ("#d80027", 1.0)
+    as_pieces = [g for g in inkmap.paint_pieces(red) if g.area > 1]
+    as_shown = [g for f in inkmap.opaque_fills(red) for g in shapely.get_parts(f.visible_fill) if g.area > 1]
+    for way in (as_pieces, as_shown):
+        assert max(way, key=areas_module._by_size_then_place).bounds[1] == pytest.approx(0)  # the top band
+    top, bottom = inkmap.area_at((256, 64)), inkmap.area_at((256, 448))
+    assert top.form is bottom.form
+    assert top.form.silhouette.covers(Point(256, 256))
+
+
+def test_pieces_that_each_name_the_other_still_find_a_form(write_svg_file, monkeypatch):
+    """Should two pieces each rank the other first however they are ranked (every rank asked
+    here is larger than the last), a piece whose form is being found for the other is not
+    asked again: each keeps its run on, and the click finds a form, not a RecursionError."""
+    counter = itertools.count()
+    monkeypatch.setattr(areas_module, "_by_size_then_place", lambda piece: (next(counter), 0.0, 0.0))
+    inkmap = svgshade.Analysis(svgshade.read_svg(write_svg_file(NOTCHED_FLAG, viewbox="0 0 512 512"))).inkmap()
+    for point in ((256, 64), (256, 448)):
+        area = inkmap.area_at(point)
+        assert area.form.silhouette.covers(Point(256, 256))
 
 
 def test_a_strap_over_a_waist_is_a_strip_and_parts_nothing(write_svg_file):

@@ -419,6 +419,9 @@ class InkMap:
         # pieces of one shape that the shapes over it divide each find the shape's silhouette,
         # and share one form, and so one surface, whichever of them built it.
         self._forms_by_silhouette: dict[bytes, Form] = {}
+        # The pieces whose form is being found for another (:meth:`_form_of_piece`): two pieces
+        # that each name the other's form must not ask for it without end.
+        self._forms_being_found: set[tuple[float, float, float]] = set()
         # The parts a gradient drawn in shapes makes that are being found (:meth:`_stepped_part`):
         # an area asked for inside one meanwhile (a piece's form, shared with a larger piece) is
         # its piece's own, neither joined again nor kept.
@@ -985,10 +988,16 @@ class InkMap:
         from the largest piece as a click there builds it, whichever piece is clicked first, so
         that they share one form (and one surface) and the listing says so."""
         x, y = piece.representative_point().coords[0]
+        key = (round(x, RANK_DIGITS), round(y, RANK_DIGITS), detail_fraction)
+        if key in self._forms_being_found:
+            return None  # asked again while its own form is found: it keeps its run on
+        self._forms_being_found.add(key)
         try:
             return self.area_at((x, y), detail_fraction).form
         except SeedError:
             return None
+        finally:
+            self._forms_being_found.discard(key)
 
     def _in_front_across_ink(self, piece: Polygon, painting: _Painting) -> list[BaseGeometry]:
         """What covers the silhouette of the shapes making ``piece`` from the opaque fills
@@ -1183,11 +1192,19 @@ def _holds(form: Form, piece: Polygon) -> bool:
     return overlay.difference(piece, form.silhouette).area <= HIDDEN_FRACTION * piece.area
 
 
+#: Significant digits a piece's size and place are ranked to (:func:`_by_size_then_place`).
+RANK_DIGITS = 9
+
+
 def _by_size_then_place(piece: Polygon) -> tuple[float, float, float]:
     """A piece's rank among the pieces one form joins: the largest first, then the leftmost
-    and topmost (a strict order, so that every piece of them names the same one)."""
+    and topmost (a strict order, so that every piece of them names the same one). Ranked to
+    :data:`RANK_DIGITS`: one piece found two ways (a paint's piece, a shape's visible part)
+    differs in its last bits, and two pieces as large (a flag's top and bottom bands) must
+    not each name the other by those bits."""
     x0, y0, _, _ = piece.bounds
-    return (piece.area, -x0, -y0)
+    size, left, top = (float(f"{v:.{RANK_DIGITS}g}") for v in (piece.area, -x0, -y0))
+    return (size, left, top)
 
 
 def _dividing(
