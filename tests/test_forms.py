@@ -730,6 +730,62 @@ def test_pieces_that_each_name_the_other_still_find_a_form(write_svg_file, monke
         assert area.form.silhouette.covers(Point(256, 256))
 
 
+#: A round flag as circle-flags draws one: three stripes side by side and a star on the
+#: middle one, all clipped to one disc by a mask; no shape under them.
+ROUND_FLAG = (
+    '<defs><mask id="round"><circle cx="100" cy="100" r="60" fill="#fff"/></mask></defs><g mask="url(#round)">'
+    '<rect x="40" y="40" width="40" height="120" fill="#6da544"/><rect x="80" y="40" width="40" height="120"'
+    ' fill="#ffda44"/><rect x="120" y="40" width="40" height="120" fill="#d80027"/>'
+    '<path d="M100,88 l4,9 h9 l-7,6 l3,9 l-9,-5 l-9,5 l3,-9 l-7,-6 h9 Z" fill="#3a3a3a"/></g>'
+)
+ROUND_FLAG_CLICKS = {"left stripe": (60, 100), "middle stripe": (100, 130), "right stripe": (140, 100)}
+
+
+@pytest.mark.parametrize("sun", SUNS, ids=SUN_IDS)
+@pytest.mark.parametrize("clicked", sorted(ROUND_FLAG_CLICKS))
+def test_stripes_clipped_to_one_disc_are_one_form(write_svg_file, sun, clicked):
+    """The flag's stripes fill the disc their mask clips them to, each along its rim: one part,
+    the disc, whichever stripe is clicked, its shade the disc's drawn alone (the star, a detail,
+    cut out). Before, each stripe domed on its own: a shade down its right edge, a highlight
+    down its left."""
+    analysis = svgshade.Analysis(svgshade.read_svg(write_svg_file(ROUND_FLAG, name="flag.svg")))
+    shade = svgshade.build_shade(analysis, sun, ROUND_FLAG_CLICKS[clicked])
+    assert shade.area.form.silhouette.area == pytest.approx(math.pi * 60**2, rel=0.01)
+    for point in ROUND_FLAG_CLICKS.values():
+        assert shade.area.polygon.covers(Point(point))  # every stripe is of the part
+    disc = svgshade.read_svg(write_svg_file('<circle cx="100" cy="100" r="60" fill="#ffda44"/>', name="disc.svg"))
+    alone = svgshade.build_shade(disc, sun, (100, 100))
+    assert iou(shade.geometry, alone.geometry.intersection(shade.area.polygon)) >= 0.95
+
+
+@pytest.mark.parametrize(
+    ("drawn", "radius"),
+    [
+        (  # a figure on a background, the whole drawing clipped to its artboard (a Figma export)
+            '<defs><clipPath id="board"><rect width="200" height="200"/></clipPath></defs><g clip-path="url(#board)">'
+            '<rect width="200" height="200" fill="#deeeff"/><circle cx="100" cy="100" r="50" fill="#f06e00"/></g>',
+            50,
+        ),
+        (  # a lens in its frame: a band inside the clip that meets no rim of it
+            '<defs><mask id="round"><circle cx="100" cy="100" r="60" fill="#fff"/></mask></defs>'
+            '<g mask="url(#round)"><rect x="40" y="40" width="120" height="120" fill="#3a3a3a"/>'
+            '<circle cx="100" cy="100" r="35" fill="#8fd3ff"/></g>',
+            35,
+        ),
+    ],
+    ids=["a figure on an artboard", "a lens in its frame"],
+)
+def test_shapes_under_one_clip_that_are_no_stripes_keep_their_own_forms(write_svg_file, drawn, radius):
+    """Shapes clipped alike that are no stripes of the clip's shape: a band-sized piece inside
+    it, away from its rim (a disc of ``radius`` at the middle), is a part of its own, its form
+    its own, and so is the piece round it."""
+    inkmap = svgshade.Analysis(svgshade.read_svg(write_svg_file(drawn, name="drawn.svg"))).inkmap()
+    inside, around = inkmap.area_at((100, 100)), inkmap.area_at((100, 45))
+    assert inside.polygon.area == pytest.approx(math.pi * radius**2, rel=0.01)
+    assert inside.form.silhouette.area == pytest.approx(inside.polygon.area, rel=0.01)
+    assert not around.polygon.covers(Point(100, 100))
+
+
 def test_a_strap_over_a_waist_is_a_strip_and_parts_nothing(write_svg_file):
     """The snowman's shape with a thin strap over its waist (a guide dog's harness from its
     nape to its belly): a strip runs on over a waist, so the head and the body are one form,

@@ -31,7 +31,7 @@ from ..paint import HEX_COLOUR
 from . import overlay
 from .canvas import UnpaintedCanvas
 from .gaps import HINT_LIMIT, GapCloser, gap_closers, suggested_size
-from .ink import shape_fill_area, shape_ink
+from .ink import clip_region, shape_fill_area, shape_ink
 from .parts import InkLine, Parts, lined_parts, parts_of, waist_between
 from .rays import Walls
 from .surface import Heights, Surface, SurfaceMemo, exact_key, heights, inflate
@@ -422,6 +422,8 @@ class InkMap:
         # The pieces whose form is being found for another (:meth:`_form_of_piece`): two pieces
         # that each name the other's form must not ask for it without end.
         self._forms_being_found: set[tuple[float, float, float]] = set()
+        # Each clip's region, by what its rings are (:meth:`_clip_of`).
+        self._clips: dict[bytes, BaseGeometry | None] = {}
         # The parts a gradient drawn in shapes makes that are being found (:meth:`_stepped_part`):
         # an area asked for inside one meanwhile (a piece's form, shared with a larger piece) is
         # its piece's own, neither joined again nor kept.
@@ -512,6 +514,8 @@ class InkMap:
         part = self._outlined_part(area, point, detail_fraction)
         if part is None:
             joined = self._banded_part(area, point, top, detail_fraction)
+            if joined is None:
+                joined = self._clipped_stripes(area, point, top, detail_fraction)
             if joined is None and not stepping:
                 joined = self._stepped_part(area, point, top, detail_fraction)
             if joined is not None:
@@ -519,6 +523,63 @@ class InkMap:
         if part is None:
             return replace(self._on_the_form_beneath(area, top, detail_fraction), order=top.order)
         return replace(_run_on_as(part, area), order=top.order)
+
+    def _clipped_stripes(
+        self, area: Area, point: shapely.Point, top: Painted, detail_fraction: float
+    ) -> tuple[Area, Area] | None:
+        """The part that stripes of several paints make around a painted ``area`` (``top``'s
+        paint at ``point``) where one clip path or mask clips them all and they fill it, with
+        the painted area of the clicked stripe; ``None`` otherwise.
+
+        Past :func:`_stripes`, which finds stripes inside an outline: flat art has none, and
+        draws a round flag, a badge or a striped ball as bands side by side, each clipped to
+        one disc (circle-flags' masks). Each band domed on its own, a shade along its lower
+        edge and a highlight at its end (stripes along the light). So the pieces of a clip's
+        shapes are one part, the clip's shape, when they fill it (but for
+        :data:`PART_UNPAINTED`), two paints or more are bands of it (each at least
+        :data:`BAND_FRACTION`) and every band runs along its rim: smaller pieces (a star, an
+        emblem) are details, and a band inside it (a lens in a frame) means parts of their
+        own, as a whole drawing clipped to its artboard has (its figure away from the rim)."""
+        clip = self._clip_of(top)
+        if clip is None or clip.area <= 0:
+            return None
+        key = self._clip_key(top)
+        clipped = [f for f in self.fills if not f.translucent and f.paint is not None and self._clip_key(f) == key]
+        reach = clip.buffer(self.tolerance)
+        shapely.prepare(reach)
+        pieces = [
+            (paint, g)
+            for paint in dict.fromkeys(f.paint for f in clipped if f.paint is not None)
+            for g in self.paint_pieces(paint)
+            if shapely.contains(reach, g)
+        ]
+        if sum(g.area for _, g in pieces) < (1.0 - PART_UNPAINTED) * clip.area:
+            return None
+        bands = [(paint, g) for paint, g in pieces if g.area >= BAND_FRACTION * clip.area]
+        clicked = next(((paint, g) for paint, g in bands if g.covers(point)), None)
+        if clicked is None or len({paint for paint, _ in bands}) < 2:
+            return None
+        rim = clip.boundary.buffer(self.tolerance)
+        if not all(shapely.intersection(g.exterior, rim).length > self.tolerance for _, g in bands):
+            return None
+        return self._joined_part(area.seed, point, [clicked, *(b for b in bands if b is not clicked)], detail_fraction)
+
+    def _clip_of(self, fill: Painted) -> BaseGeometry | None:
+        """Where ``fill``'s clip paths and masks let it paint (``None``: everywhere), kept by
+        what they are: shapes under one group's clip share it."""
+        key = self._clip_key(fill)
+        if key is None:
+            return None
+        if key not in self._clips:
+            self._clips[key] = clip_region(fill.shape, self.tolerance)
+        return self._clips[key]
+
+    def _clip_key(self, fill: Painted) -> bytes | None:
+        """What ``fill``'s clips are, as bytes (``None`` for none): every ring of every clip."""
+        clips = fill.shape.clips
+        if not clips:
+            return None
+        return b"|".join(b";".join(ring.tobytes() for ring in child) for clip in clips for child in clip)
 
     def _kept_form(self, form: Form) -> Form:
         """The form kept for ``form``'s silhouette (normalized: the same shape, however its
