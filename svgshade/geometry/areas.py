@@ -540,11 +540,14 @@ class InkMap:
         :data:`BAND_FRACTION`) and every band runs along its rim: smaller pieces (a star, an
         emblem) are details, and a band inside it (a lens in a frame) means parts of their
         own, as a whole drawing clipped to its artboard has (its figure away from the rim)."""
+        key = _clip_key(top)
         clip = self._clip_of(top)
-        if clip is None or clip.area <= 0:
+        if key is None or clip is None or clip.area <= 0 or area.polygon.area < BAND_FRACTION * clip.area:
+            return None  # unclipped, or no band of its clip (a tile of a mosaic): asked first, as cheap
+        rim = clip.boundary.buffer(self.tolerance)
+        if shapely.intersection(area.polygon.exterior, rim).length <= self.tolerance:
             return None
-        key = self._clip_key(top)
-        clipped = [f for f in self.fills if not f.translucent and f.paint is not None and self._clip_key(f) == key]
+        clipped = [f for f in self._fills_by_clip[key] if not f.translucent and f.paint is not None]
         reach = clip.buffer(self.tolerance)
         shapely.prepare(reach)
         pieces = [
@@ -559,7 +562,6 @@ class InkMap:
         clicked = next(((paint, g) for paint, g in bands if g.covers(point)), None)
         if clicked is None or len({paint for paint, _ in bands}) < 2:
             return None
-        rim = clip.boundary.buffer(self.tolerance)
         if not all(shapely.intersection(g.exterior, rim).length > self.tolerance for _, g in bands):
             return None
         return self._joined_part(area.seed, point, [clicked, *(b for b in bands if b is not clicked)], detail_fraction)
@@ -567,19 +569,22 @@ class InkMap:
     def _clip_of(self, fill: Painted) -> BaseGeometry | None:
         """Where ``fill``'s clip paths and masks let it paint (``None``: everywhere), kept by
         what they are: shapes under one group's clip share it."""
-        key = self._clip_key(fill)
+        key = _clip_key(fill)
         if key is None:
             return None
         if key not in self._clips:
             self._clips[key] = clip_region(fill.shape, self.tolerance)
         return self._clips[key]
 
-    def _clip_key(self, fill: Painted) -> bytes | None:
-        """What ``fill``'s clips are, as bytes (``None`` for none): every ring of every clip."""
-        clips = fill.shape.clips
-        if not clips:
-            return None
-        return b"|".join(b";".join(ring.tobytes() for ring in child) for clip in clips for child in clip)
+    @cached_property
+    def _fills_by_clip(self) -> dict[bytes, list[Painted]]:
+        """The fills under each clip (by :func:`_clip_key`), in painter's order."""
+        found: dict[bytes, list[Painted]] = {}
+        for fill in self.fills:
+            key = _clip_key(fill)
+            if key is not None:
+                found.setdefault(key, []).append(fill)
+        return found
 
     def _kept_form(self, form: Form) -> Form:
         """The form kept for ``form``'s silhouette (normalized: the same shape, however its
@@ -1100,6 +1105,14 @@ class InkMap:
     def _footprint_tree(self) -> shapely.STRtree:
         """The painted shapes' footprints, indexed: a click looks only at the shapes near it."""
         return shapely.STRtree([p.footprint for p in self.painted])
+
+
+def _clip_key(fill: Painted) -> bytes | None:
+    """What ``fill``'s clips are, as bytes (``None`` for none): every ring of every clip."""
+    clips = fill.shape.clips
+    if not clips:
+        return None
+    return b"|".join(b";".join(ring.tobytes() for ring in child) for clip in clips for child in clip)
 
 
 def _stripes(bands: Sequence[_Piece], part: Polygon, tolerance: float) -> bool:
