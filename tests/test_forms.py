@@ -758,6 +758,27 @@ def test_stripes_clipped_to_one_disc_are_one_form(write_svg_file, sun, clicked):
     assert iou(shade.geometry, alone.geometry.intersection(shade.area.polygon)) >= 0.95
 
 
+#: A round flag of three bands parted by thin white stripes (Mozambique's fimbriations),
+#: clipped to one disc: each white stripe is 6% of the disc, under a band's tenth.
+FIMBRIATED_FLAG = (
+    '<defs><mask id="round"><circle cx="100" cy="100" r="60" fill="#fff"/></mask></defs><g mask="url(#round)">'
+    '<rect x="40" y="40" width="120" height="34" fill="#496e2d"/><rect x="40" y="74" width="120" height="6"'
+    ' fill="#eeeeee"/><rect x="40" y="80" width="120" height="40" fill="#333333"/><rect x="40" y="120"'
+    ' width="120" height="6" fill="#eeeeee"/><rect x="40" y="126" width="120" height="34" fill="#ffda44"/></g>'
+)
+
+
+def test_bands_parted_by_thin_stripes_along_the_rim_are_one_part(write_svg_file):
+    """Thin stripes between a clip's bands, along its rim, are of the part too: the bands are
+    joined through them, and a click on any band or stripe, first, finds the whole disc. Before,
+    the bands were joined only to one another, and each, parted from the next, was its own."""
+    drawing = svgshade.read_svg(write_svg_file(FIMBRIATED_FLAG, name="flag.svg"))
+    for clicked in ((100, 77), (100, 55), (100, 100), (100, 140)):
+        area = svgshade.Analysis(drawing).inkmap().area_at(clicked)  # each click the first
+        assert area.form.silhouette.area == pytest.approx(math.pi * 60**2, rel=0.01)
+        assert all(area.polygon.covers(Point(100, y)) for y in (55, 77, 100, 123, 140))
+
+
 @pytest.mark.parametrize(
     ("drawn", "radius"),
     [

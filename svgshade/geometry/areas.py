@@ -537,15 +537,20 @@ class InkMap:
         edge and a highlight at its end (stripes along the light). So the pieces of a clip's
         shapes are one part, the clip's shape, when they fill it (but for
         :data:`PART_UNPAINTED`), two paints or more are bands of it (each at least
-        :data:`BAND_FRACTION`) and every band runs along its rim: smaller pieces (a star, an
-        emblem) are details, and a band inside it (a lens in a frame) means parts of their
-        own, as a whole drawing clipped to its artboard has (its figure away from the rim)."""
+        :data:`BAND_FRACTION`) and every band runs along its rim: thinner stripes along the rim
+        are of it too, smaller pieces inside (a star, an emblem) are details, and a band inside
+        it (a lens in a frame) means parts of their own, as a whole drawing clipped to its
+        artboard has (its figure away from the rim)."""
         key = _clip_key(top)
         clip = self._clip_of(top)
-        if key is None or clip is None or clip.area <= 0 or area.polygon.area < BAND_FRACTION * clip.area:
-            return None  # unclipped, or no band of its clip (a tile of a mosaic): asked first, as cheap
+        if key is None or clip is None or clip.area <= 0 or area.polygon.area < RIM_BAND_FRACTION * clip.area:
+            return None  # unclipped, or no stripe of its clip (a tile of a mosaic): asked first, as cheap
         rim = clip.boundary.buffer(self.tolerance)
-        if shapely.intersection(area.polygon.exterior, rim).length <= self.tolerance:
+
+        def on_rim(g: Polygon) -> bool:
+            return bool(shapely.intersection(g.exterior, rim).length > self.tolerance)
+
+        if not on_rim(area.polygon):
             return None
         clipped = [f for f in self._fills_by_clip[key] if not f.translucent and f.paint is not None]
         reach = clip.buffer(self.tolerance)
@@ -559,12 +564,16 @@ class InkMap:
         if sum(g.area for _, g in pieces) < (1.0 - PART_UNPAINTED) * clip.area:
             return None
         bands = [(paint, g) for paint, g in pieces if g.area >= BAND_FRACTION * clip.area]
-        clicked = next(((paint, g) for paint, g in bands if g.covers(point)), None)
-        if clicked is None or len({paint for paint, _ in bands}) < 2:
+        if len({paint for paint, _ in bands}) < 2 or not all(on_rim(g) for _, g in bands):
             return None
-        if not all(shapely.intersection(g.exterior, rim).length > self.tolerance for _, g in bands):
+        # Thinner stripes along the rim are of it too (a flag's white fimbriations between its
+        # bands, down to RIM_BAND_FRACTION of it): the bands are joined through them.
+        stripes = [(paint, g) for paint, g in pieces if g.area >= RIM_BAND_FRACTION * clip.area and on_rim(g)]
+        clicked = next(((paint, g) for paint, g in stripes if g.covers(point)), None)
+        if clicked is None:
             return None
-        return self._joined_part(area.seed, point, [clicked, *(b for b in bands if b is not clicked)], detail_fraction)
+        joined = [clicked, *(s for s in stripes if s is not clicked)]
+        return self._joined_part(area.seed, point, joined, detail_fraction)
 
     def _clip_of(self, fill: Painted) -> BaseGeometry | None:
         """Where ``fill``'s clip paths and masks let it paint (``None``: everywhere), kept by
