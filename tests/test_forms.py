@@ -730,6 +730,51 @@ def test_pieces_that_each_name_the_other_still_find_a_form(write_svg_file, monke
         assert area.form.silhouette.covers(Point(256, 256))
 
 
+#: Twemoji's frog, drawn so: a pale ellipse for the body first, and the green head over it,
+#: reaching past it at the top (its eyes' bumps), its lower edge the mouth.
+FROG_BODY = '<ellipse cx="100" cy="110" rx="70" ry="60" fill="#c6e5b3"/>'
+FROG_HEAD = (
+    '<path d="M30,115 C30,85 40,65 50,58 A16,16 0 1 1 80,50 C93,47 107,47 120,50 A16,16 0 1 1 150,58'
+    ' C160,65 170,85 170,115 C140,125 60,125 30,115 Z" fill="#77b255"/>'
+)
+FROG_CLICKS = {"head": (100, 85), "body": (100, 150)}
+
+
+@pytest.mark.parametrize("sun", SUNS, ids=SUN_IDS)
+@pytest.mark.parametrize("clicked", sorted(FROG_CLICKS))
+def test_a_head_drawn_over_its_pale_underside_is_one_part_with_it(write_svg_file, sun, clicked):
+    """The green head and the pale body are tones of one colour; the head lies within the body
+    but for its bumps, and each runs along the rim of the two: the body's underside and its
+    upper band, one part whichever is clicked, shaded as the frog drawn in one colour. Before,
+    each domed on its own: the head took a second shadow all along its mouth."""
+    analysis = svgshade.Analysis(svgshade.read_svg(write_svg_file(FROG_BODY + FROG_HEAD, name="frog.svg")))
+    shade = svgshade.build_shade(analysis, sun, FROG_CLICKS[clicked])
+    assert all(shade.area.polygon.covers(Point(point)) for point in FROG_CLICKS.values())
+    one_colour = (FROG_BODY + FROG_HEAD).replace("#c6e5b3", "#77b255")
+    alone = svgshade.build_shade(svgshade.read_svg(write_svg_file(one_colour, name="alone.svg")), sun, (100, 85))
+    assert iou(shade.geometry, alone.geometry) >= 0.95
+
+
+def test_a_face_over_hair_of_a_near_hue_stays_its_own_part(write_svg_file):
+    """The frog's shapes in Twemoji's blonde hair (under) and skin (over), 18 degrees of hue
+    apart: tones of one colour as bands go, but another stuff, so each keeps its own part."""
+    drawn = (FROG_BODY + FROG_HEAD).replace("#c6e5b3", "#ffe51e").replace("#77b255", "#f3d2a2")
+    inkmap = svgshade.Analysis(svgshade.read_svg(write_svg_file(drawn, name="hair.svg"))).inkmap()
+    face = inkmap.area_at(FROG_CLICKS["head"])
+    assert not face.polygon.covers(Point(FROG_CLICKS["body"]))
+    assert face.form.silhouette.area < 1.02 * face.polygon.area
+
+
+def test_a_face_over_a_mane_of_its_tone_stays_its_own_part(write_svg_file):
+    """A face drawn over a mane of a tone of its colour lies within it, but the mane shows all
+    round it and the face meets no rim of the two: a part of its own, its form the face."""
+    mane = '<circle cx="100" cy="100" r="70" fill="#d9822b"/><circle cx="100" cy="105" r="45" fill="#ffb74d"/>'
+    inkmap = svgshade.Analysis(svgshade.read_svg(write_svg_file(mane, name="lion.svg"))).inkmap()
+    face = inkmap.area_at((100, 105))
+    assert face.polygon.area == pytest.approx(math.pi * 45**2, rel=0.01)
+    assert face.form.silhouette.area == pytest.approx(face.polygon.area, rel=0.01)
+
+
 #: A round flag as circle-flags draws one: three stripes side by side and a star on the
 #: middle one, all clipped to one disc by a mask; no shape under them.
 ROUND_FLAG = (

@@ -64,6 +64,14 @@ BAND_GREY_SATURATION = 0.12
 #: an artist's shade band on a nose, a lemon, a pear (0.31-0.61 on EmojiOne's). A muzzle
 #: (0.03), an eye patch (0) or a pineapple's scale (at most 0.28) is a shape on the part.
 BAND_RIM_SHARE = 0.3
+#: A shape of a tone of its colour drawn over another that lies within it by this share or
+#: more, both along the rim of the two, is the other's upper band and the other its underside
+#: (:meth:`InkMap._underside_part`: Twemoji's frog's head over its pale body, 0.87).
+UNDERSIDE_INSIDE = 0.75
+#: ...and its hue within this many degrees of the other's, or both near greys: a pale underside
+#: is its body's hue paled (the frog's: 1 degree; a lion's muzzle: 2), where hair over a face of
+#: a near hue is another stuff (Twemoji's blonde hair and skin: 11 to 18).
+UNDERSIDE_HUE_DEGREES = 6.0
 #: ...and its value (HSV) is at least this share of the part's, or the part's of its: a
 #: painted shadow keeps 0.63-0.94 of its colour's (issue 26's hand-painted frame).
 BAND_VALUE_RATIO = 0.5
@@ -515,6 +523,8 @@ class InkMap:
         if part is None:
             joined = self._banded_part(area, point, top, detail_fraction)
             if joined is None:
+                joined = self._underside_part(area, point, top, detail_fraction)
+            if joined is None:
                 joined = self._clipped_stripes(area, point, top, detail_fraction)
             if joined is None and not stepping:
                 joined = self._stepped_part(area, point, top, detail_fraction)
@@ -523,6 +533,49 @@ class InkMap:
         if part is None:
             return replace(self._on_the_form_beneath(area, top, detail_fraction), order=top.order)
         return replace(_run_on_as(part, area), order=top.order)
+
+    def _underside_part(
+        self, area: Area, point: shapely.Point, top: Painted, detail_fraction: float
+    ) -> tuple[Area, Area] | None:
+        """The part a shape of a tone of its colour makes with the shape it is drawn over,
+        around a painted ``area`` (``top``'s paint at ``point``), with the painted area of the
+        clicked piece; ``None`` when the area makes none.
+
+        Past :meth:`_banded_part`, whose band lies within the part: flat art also draws a
+        body's pale underside as a shape under the body (Twemoji's frog: a pale ellipse, and
+        the green head over it, reaching past it at the eyes, its lower edge the mouth). Each
+        domed on its own: the head took a second shadow all along its mouth, a band on the lit
+        side of the frog. So two touching pieces of tones of one hue (within
+        :data:`UNDERSIDE_HUE_DEGREES`, or greys) are one part when the
+        upper shape lies within the lower by :data:`UNDERSIDE_INSIDE` but reaches past it (a
+        shape wholly within is a band of it, or paint on it), each piece runs along the
+        rim of the two for :data:`BAND_RIM_SHARE` of its own and each is a band of them
+        (:data:`BAND_FRACTION`). A face over a mane of its tone is not: the mane shows all
+        round it, and the face meets no rim."""
+        assert top.paint is not None
+        clicked: _Piece = (top.paint, area.polygon)
+        for other in self._touching_tones(*clicked):
+            if not _tones_of_one_colour(
+                {_as_flat(top.paint[0], other[0][0]), _as_flat(other[0][0], top.paint[0])}, UNDERSIDE_HUE_DEGREES
+            ):
+                continue
+            whole = clicked[1].area + other[1].area
+            if min(clicked[1].area, other[1].area) < BAND_FRACTION * whole:
+                continue
+            makers = {piece: self._makers_of(piece) for piece in (clicked, other)}
+            if not all(makers.values()):
+                continue
+            upper, lower = sorted((clicked, other), key=lambda piece: -max(f.order for f in makers[piece]))
+            upper_fill = overlay.union_all([f.fill for f in makers[upper]])
+            lower_fill = overlay.union_all([f.fill for f in makers[lower]])
+            inside = overlay.intersection(upper_fill, lower_fill).area / upper_fill.area
+            if not UNDERSIDE_INSIDE <= inside < DETAIL_INSIDE:
+                continue  # apart, or within it: a band of it (_banded_part), or paint on it
+            rim = overlay.union(clicked[1], other[1]).boundary.buffer(2.0 * self.tolerance)
+            shares = [g.exterior.intersection(rim).length / g.exterior.length for _, g in (clicked, other)]
+            if min(shares) >= BAND_RIM_SHARE:
+                return self._joined_part(area.seed, point, [clicked, other], detail_fraction)
+        return None
 
     def _clipped_stripes(
         self, area: Area, point: shapely.Point, top: Painted, detail_fraction: float
@@ -1198,10 +1251,10 @@ def _one_step(paint: str, other: str) -> bool:
     return math.dist(oklab(paint), oklab(other)) < GRADIENT_STEP
 
 
-def _tones_of_one_colour(paints: set[str]) -> bool:
+def _tones_of_one_colour(paints: set[str], degrees: float = BAND_HUE_DEGREES) -> bool:
     """Whether ``paints`` ('#rrggbb' each) are tones of one colour, as an artist's bands are:
-    all of one hue (within :data:`BAND_HUE_DEGREES`), or all near greys. A gradient or any
-    other paint is no tone."""
+    all of one hue (within ``degrees``, :data:`BAND_HUE_DEGREES` unless told), or all near
+    greys. A gradient or any other paint is no tone."""
     found = []
     for paint in paints:
         if not HEX_COLOUR.fullmatch(paint):
@@ -1214,7 +1267,7 @@ def _tones_of_one_colour(paints: set[str]) -> bool:
         return False
     hues = sorted(h * 360.0 for h, _, _ in found)
     gaps = [b - a for a, b in itertools.pairwise(hues)] + [hues[0] + 360.0 - hues[-1]]
-    return 360.0 - max(gaps) <= BAND_HUE_DEGREES  # the smallest arc holding every hue
+    return 360.0 - max(gaps) <= degrees  # the smallest arc holding every hue
 
 
 def _hidden_part(
