@@ -430,6 +430,8 @@ class InkMap:
         # The pieces whose form is being found for another (:meth:`_form_of_piece`): two pieces
         # that each name the other's form must not ask for it without end.
         self._forms_being_found: set[tuple[float, float, float]] = set()
+        # The touching tones of each piece asked (:meth:`_touching_tones`), with the piece.
+        self._tones_touching: dict[tuple[PaintKey, int], tuple[Polygon, list[_Piece]]] = {}
         # Each clip's region, by what its rings are (:meth:`_clip_of`).
         self._clips: dict[bytes, BaseGeometry | None] = {}
         # The parts a gradient drawn in shapes makes that are being found (:meth:`_stepped_part`):
@@ -521,13 +523,12 @@ class InkMap:
         area = self._painted_area(seed, point, top, detail_fraction)
         part = self._outlined_part(area, point, detail_fraction)
         if part is None:
-            joined = self._banded_part(area, point, top, detail_fraction)
-            if joined is None:
-                joined = self._underside_part(area, point, top, detail_fraction)
-            if joined is None:
-                joined = self._clipped_stripes(area, point, top, detail_fraction)
-            if joined is None and not stepping:
-                joined = self._stepped_part(area, point, top, detail_fraction)
+            # The parts that pieces of several paints make, asked in turn; a gradient's steps
+            # not while one is being found (:attr:`_stepping`).
+            finders = [self._banded_part, self._underside_part, self._clipped_stripes]
+            if not stepping:
+                finders.append(self._stepped_part)
+            joined = next((j for find in finders if (j := find(area, point, top, detail_fraction)) is not None), None)
             if joined is not None:
                 part, area = joined  # the part, and the painted area of the piece it runs on as
         if part is None:
@@ -555,9 +556,7 @@ class InkMap:
         assert top.paint is not None
         clicked: _Piece = (top.paint, area.polygon)
         for other in self._touching_tones(*clicked):
-            if not _tones_of_one_colour(
-                {_as_flat(top.paint[0], other[0][0]), _as_flat(other[0][0], top.paint[0])}, UNDERSIDE_HUE_DEGREES
-            ):
+            if not _flat_tones(top.paint[0], other[0][0], UNDERSIDE_HUE_DEGREES):
                 continue
             whole = clicked[1].area + other[1].area
             if min(clicked[1].area, other[1].area) < BAND_FRACTION * whole:
@@ -572,8 +571,7 @@ class InkMap:
             if not UNDERSIDE_INSIDE <= inside < DETAIL_INSIDE:
                 continue  # apart, or within it: a band of it (_banded_part), or paint on it
             rim = overlay.union(clicked[1], other[1]).boundary.buffer(2.0 * self.tolerance)
-            shares = [g.exterior.intersection(rim).length / g.exterior.length for _, g in (clicked, other)]
-            if min(shares) >= BAND_RIM_SHARE:
+            if min(_rim_share(g, rim) for _, g in (clicked, other)) >= BAND_RIM_SHARE:
                 return self._joined_part(area.seed, point, [clicked, other], detail_fraction)
         return None
 
@@ -595,25 +593,20 @@ class InkMap:
         it (a lens in a frame) means parts of their own, as a whole drawing clipped to its
         artboard has (its figure away from the rim)."""
         key = _clip_key(top)
-        clip = self._clip_of(top)
+        clip = None if key is None else self._clip_of(key, top)
         if key is None or clip is None or clip.area <= 0 or area.polygon.area < RIM_BAND_FRACTION * clip.area:
             return None  # unclipped, or no stripe of its clip (a tile of a mosaic): asked first, as cheap
         rim = clip.boundary.buffer(self.tolerance)
 
         def on_rim(g: Polygon) -> bool:
-            return bool(shapely.intersection(g.exterior, rim).length > self.tolerance)
+            return _meets(g, rim, self.tolerance)
 
         if not on_rim(area.polygon):
             return None
-        clipped = [f for f in self._fills_by_clip[key] if not f.translucent and f.paint is not None]
+        paints = dict.fromkeys(f.paint for f in self._fills_by_clip[key] if not f.translucent and f.paint is not None)
         reach = clip.buffer(self.tolerance)
         shapely.prepare(reach)
-        pieces = [
-            (paint, g)
-            for paint in dict.fromkeys(f.paint for f in clipped if f.paint is not None)
-            for g in self.paint_pieces(paint)
-            if shapely.contains(reach, g)
-        ]
+        pieces = [(paint, g) for paint in paints for g in self.paint_pieces(paint) if shapely.contains(reach, g)]
         if sum(g.area for _, g in pieces) < (1.0 - PART_UNPAINTED) * clip.area:
             return None
         bands = [(paint, g) for paint, g in pieces if g.area >= BAND_FRACTION * clip.area]
@@ -628,12 +621,9 @@ class InkMap:
         joined = [clicked, *(s for s in stripes if s is not clicked)]
         return self._joined_part(area.seed, point, joined, detail_fraction)
 
-    def _clip_of(self, fill: Painted) -> BaseGeometry | None:
-        """Where ``fill``'s clip paths and masks let it paint (``None``: everywhere), kept by
-        what they are: shapes under one group's clip share it."""
-        key = _clip_key(fill)
-        if key is None:
-            return None
+    def _clip_of(self, key: bytes, fill: Painted) -> BaseGeometry | None:
+        """Where ``fill``'s clip paths and masks (``key``, :func:`_clip_key`) let it paint, kept
+        by what they are: shapes under one group's clip share it."""
         if key not in self._clips:
             self._clips[key] = clip_region(fill.shape, self.tolerance)
         return self._clips[key]
@@ -871,7 +861,7 @@ class InkMap:
         for paint, g in fronts:
             if overlay.intersection(g, silhouette).area < DETAIL_INSIDE * g.area:
                 continue
-            rim_share = g.exterior.intersection(near_rim).length / g.exterior.length
+            rim_share = _rim_share(g, near_rim)
             if rim_share >= BAND_RIM_SHARE and _band_of(g.area, g.area + back[1].area, rim_share):
                 found.append(((paint, g), rim_share))
         return found
@@ -905,8 +895,14 @@ class InkMap:
         and large enough to make a part with it, as its band or as the piece it is a band of:
         at least :data:`RIM_BAND_FRACTION` of the two, the least a thin band along the rim may
         be (most pieces that touch a form are its small details, and the shared edge is the
-        dearest test)."""
-        return self._touching_pieces(paint, piece, related=_flat_tones, band_sized=True)
+        dearest test). Kept for each piece (:attr:`_tones_touching`): the bands' part and the
+        underside's each ask it of the clicked piece."""
+        key = (paint, id(piece))
+        kept = self._tones_touching.get(key)
+        if kept is None or kept[0] is not piece:  # the paint's pieces are kept objects: met by identity
+            kept = (piece, self._touching_pieces(paint, piece, related=_flat_tones, band_sized=True))
+            self._tones_touching[key] = kept
+        return kept[1]
 
     def _touching_pieces(
         self, paint: PaintKey, piece: Polygon, *, related: Callable[[str, str], bool], band_sized: bool
@@ -1094,8 +1090,7 @@ class InkMap:
         # loop on a disc) meets no rim. The shapes that paint the area are taken whole: a
         # checked flag's squares are one path, the square in the middle met all round by one
         # piece of the flag.
-        on = overlay.intersection(silhouette, under.fill)
-        if _width(on) > BAND_COVER * math.sqrt(under.fill.area):
+        if not _a_band(overlay.intersection(silhouette, under.fill), under.fill):
             return area  # no band: a thing on it (sunglasses, a lid), a form of its own
         floor = DIVIDES * under.fill.area
         rest = [g for g in shapely.get_parts(overlay.difference(under.fill, silhouette)) if g.area > floor]
@@ -1116,7 +1111,7 @@ class InkMap:
         from the largest piece as a click there builds it, whichever piece is clicked first, so
         that they share one form (and one surface) and the listing says so."""
         x, y = piece.representative_point().coords[0]
-        key = (round(x, RANK_DIGITS), round(y, RANK_DIGITS), detail_fraction)
+        key = (_ranked(x), _ranked(y), detail_fraction)
         if key in self._forms_being_found:
             return None  # asked again while its own form is found: it keeps its run on
         self._forms_being_found.add(key)
@@ -1137,7 +1132,7 @@ class InkMap:
         (the line's ink lies between), so it is no occluder of it, and as the area's outline
         the line would notch the form there: a band along the muzzle's edge. A fill that only
         abuts the silhouette (a neighbour sharing the line) covers too little of it to count."""
-        widths = [2.0 * d.footprint.area / d.footprint.length for d in painting.lines if d.footprint.length > 0]
+        widths = [_width(d.footprint) for d in painting.lines if d.footprint.length > 0]
         if not widths:
             return []
         reach = ACROSS_INK_WIDTHS * max(widths)
@@ -1191,7 +1186,7 @@ def _stripes(bands: Sequence[_Piece], part: Polygon, tolerance: float) -> bool:
     if len({paint for paint, _ in bands}) < STRIPE_PAINTS:
         return False
     rim = part.exterior.buffer(tolerance)
-    return all(shapely.intersection(band.exterior, rim).length > tolerance for _, band in bands)
+    return all(_meets(band, rim, tolerance) for _, band in bands)
 
 
 def _band_sized(piece: float, beside: float, fraction: float = BAND_FRACTION) -> bool:
@@ -1216,13 +1211,14 @@ def _within_box(piece: Polygon, box: tuple[float, float, float, float]) -> bool:
     return px0 >= x0 - margin and py0 >= y0 - margin and px1 <= x1 + margin and py1 <= y1 + margin
 
 
-def _flat_tones(paint: str, other: str) -> bool:
+def _flat_tones(paint: str, other: str, degrees: float = BAND_HUE_DEGREES) -> bool:
     """Whether two paints of flat art, meeting with no line between, are tones of one colour
-    as an artist's band and its part are (:func:`_tones_of_one_colour`), and near in value
+    as an artist's band and its part are (:func:`_tones_of_one_colour`, within ``degrees``
+    of hue), and near in value
     (:data:`BAND_VALUE_RATIO`): a car's pale glass and its dark frame share a hue, not a form.
     A gradient beside a flat paint is taken as its stop nearest that paint (:func:`_as_flat`)."""
     paint, other = _as_flat(paint, other), _as_flat(other, paint)
-    if not _tones_of_one_colour({paint, other}):
+    if not _tones_of_one_colour({paint, other}, degrees):
         return False
     values = sorted(max(srgb(p)) for p in (paint, other))
     return values[0] >= BAND_VALUE_RATIO * values[1]
@@ -1339,8 +1335,13 @@ def _by_size_then_place(piece: Polygon) -> tuple[float, float, float]:
     differs in its last bits, and two pieces as large (a flag's top and bottom bands) must
     not each name the other by those bits."""
     x0, y0, _, _ = piece.bounds
-    size, left, top = (float(f"{v:.{RANK_DIGITS}g}") for v in (piece.area, -x0, -y0))
-    return (size, left, top)
+    return (_ranked(piece.area), _ranked(-x0), _ranked(-y0))
+
+
+def _ranked(value: float) -> float:
+    """``value`` to :data:`RANK_DIGITS` significant digits: the same for one quantity found
+    two ways, whatever its last bits."""
+    return float(f"{value:.{RANK_DIGITS}g}")
 
 
 def _dividing(
@@ -1399,12 +1400,29 @@ def _lies_on(cover: BaseGeometry, on: BaseGeometry, silhouette: BaseGeometry) ->
     (:func:`_a_strip`), or a band across it mostly on it (:data:`BAND_COVER`)."""
     if on.area >= DETAIL_INSIDE * cover.area or _a_strip(on, silhouette):
         return True
-    return on.area >= BAND_INSIDE * cover.area and _width(on) <= BAND_COVER * math.sqrt(silhouette.area)
+    return on.area >= BAND_INSIDE * cover.area and _a_band(on, silhouette)
 
 
 def _width(shape: BaseGeometry) -> float:
     """``shape``'s width on average: twice its area over its perimeter (0 for no area)."""
     return 2.0 * shape.area / shape.length if shape.length > 0 else 0.0
+
+
+def _a_band(on: BaseGeometry, silhouette: BaseGeometry) -> bool:
+    """Whether ``on``, what a shape hides of ``silhouette``, is no wider than a band across it:
+    at most :data:`BAND_COVER` of the silhouette's square root wide on average."""
+    return _width(on) <= BAND_COVER * math.sqrt(silhouette.area)
+
+
+def _rim_share(piece: Polygon, rim: BaseGeometry) -> float:
+    """The share of ``piece``'s outline that runs within ``rim`` (a rim grown to a zone)."""
+    return float(piece.exterior.intersection(rim).length / piece.exterior.length)
+
+
+def _meets(piece: Polygon, rim: BaseGeometry, tolerance: float) -> bool:
+    """Whether ``piece``'s outline runs within ``rim`` (a rim grown to a zone) for more than
+    ``tolerance``: it meets the rim along a stretch, not at a point."""
+    return bool(shapely.intersection(piece.exterior, rim).length > tolerance)
 
 
 def _a_strip(on: BaseGeometry, silhouette: BaseGeometry) -> bool:
@@ -1440,7 +1458,7 @@ def _run_on_past(part: Area, painted: Area) -> list[Polygon]:
     # (OpenMoji draws its fills out to the outline's middle): as the form they would turn
     # its rim a line's width outside what shows, and leave a lit strip along the far side.
     thinnest = RUN_ON_WIDTH_FRACTION * math.sqrt(part.polygon.area)
-    return [g for g in shapely.get_parts(run_on) if g.length > 0 and 2.0 * g.area / g.length > thinnest]
+    return [g for g in shapely.get_parts(run_on) if _width(g) > thinnest]
 
 
 def _run_on_under(part: Area, painted: Area) -> list[Polygon]:
@@ -1458,7 +1476,7 @@ def _run_on_under(part: Area, painted: Area) -> list[Polygon]:
     under = overlay.intersection(overlay.union_all(list(painted.details)), painted.form.silhouette)
     run_on = overlay.difference(under, part.form.silhouette)
     widest = DETAIL_RUN_ON_WIDTH * math.sqrt(part.polygon.area)
-    return [g for g in shapely.get_parts(run_on) if g.length > 0 and 2.0 * g.area / g.length >= widest]
+    return [g for g in shapely.get_parts(run_on) if _width(g) >= widest]
 
 
 def _outline_and_bounding_holes(area: Area) -> Polygon:

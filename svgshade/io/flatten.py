@@ -28,9 +28,9 @@ def drawing_tolerance(viewbox: Sequence[float]) -> float:
 def _chord_count(second_derivative_bound: float, tolerance: float) -> int:
     """Chords that keep a polynomial curve within ``tolerance``: the chord error of a
     polynomial is at most max|B''| h^2 / 8 for a parameter step h."""
-    if not math.isfinite(second_derivative_bound):  # a curve of coordinates that are not finite:
-        return 1  # its points are not either, and the reader refuses them, saying so
-    if second_derivative_bound <= 0:
+    # A curve of coordinates that are not finite: its points are not either, and the reader
+    # refuses them, saying so.
+    if not math.isfinite(second_derivative_bound) or second_derivative_bound <= 0:
         return 1
     n = math.ceil(math.sqrt(second_derivative_bound / (8.0 * tolerance)))
     return int(min(max(n, 1), MAX_CHORDS_PER_CURVE))
